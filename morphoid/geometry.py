@@ -1,0 +1,65 @@
+"""World-frame geometry of a robot at a configuration, from pinocchio's forward kinematics.
+
+Index 0 of every array is the base body; index ``k + 1`` is the body of ``robot.joints[k]``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from .robot import Robot
+
+
+@dataclass(frozen=True)
+class Pose:
+    """Bodies and joints of a robot at one configuration, in the world frame."""
+
+    masses: np.ndarray  # (nb,) [kg]
+    coms: np.ndarray  # (nb, 3) [m]
+    inertias: np.ndarray  # (nb, 3, 3) [kg m^2] about each body's CoM, world axes
+    origins: np.ndarray  # (nb, 3) [m] joint origins (base: its frame origin)
+    axes: np.ndarray  # (nb, 3) unit joint axes (base: zero)
+    rotations: np.ndarray  # (nb, 3, 3) joint frame orientations
+
+
+def body_ids(robot: Robot) -> list[int]:
+    """Pinocchio joint ids of the bodies, base first."""
+    return [robot.base_pin_id] + [j.pin_id for j in robot.joints]
+
+
+def pose(robot: Robot, q: np.ndarray, data: pin.Data | None = None) -> Pose:
+    """Forward kinematics of every body at the full configuration ``q``."""
+    model = robot.model
+    data = data if data is not None else model.createData()
+    pin.forwardKinematics(model, data, q)
+    ids = body_ids(robot)
+    nb = len(ids)
+    masses, coms = np.empty(nb), np.empty((nb, 3))
+    inertias, origins = np.empty((nb, 3, 3)), np.empty((nb, 3))
+    axes, rotations = np.zeros((nb, 3)), np.empty((nb, 3, 3))
+    for k, jid in enumerate(ids):
+        placement, inertia = data.oMi[jid], model.inertias[jid]
+        rot = placement.rotation
+        masses[k] = inertia.mass
+        coms[k] = placement.act(inertia.lever)
+        inertias[k] = rot @ inertia.inertia @ rot.T
+        origins[k] = placement.translation
+        rotations[k] = rot
+        if k > 0:
+            axes[k] = rot @ robot.joints[k - 1].axis_local
+    return Pose(masses, coms, inertias, origins, axes, rotations)
+
+
+def length_scale(robot: Robot, neutral_pose: Pose | None = None) -> float:
+    """Characteristic size L [m]: the largest distance of a joint or CoM from the base origin."""
+    p = neutral_pose if neutral_pose is not None else pose(robot, robot.neutral())
+    extent = max(np.linalg.norm(p.coms, axis=1).max(), np.linalg.norm(p.origins, axis=1).max())
+    return float(max(extent, 1e-3))
+
+
+def rotation_about(axis: np.ndarray, angle: float) -> np.ndarray:
+    """Rotation matrix by ``angle`` [rad] about the unit ``axis`` (Rodrigues)."""
+    return pin.AngleAxis(angle, np.asarray(axis, dtype=float)).matrix()

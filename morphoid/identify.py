@@ -1,0 +1,174 @@
+"""``identify``: the paper's algorithm for a robot's morphological symmetry group, verified.
+
+1. Bodies and unique bodies (mass and principal moments equal within ``BODY_TOL``).
+2. Candidate isometries G_B from the base body (:mod:`morphoid.candidates`).
+3. Kinematic branches, their types and instances (:mod:`morphoid.branches`).
+4. The joint-space action of each candidate (:mod:`morphoid.joint_action`).
+5. Verification at random configurations against pinocchio (:mod:`morphoid.verify`).
+6. Classification: exact (every residual < 1e-9), approximate (<= tol) or broken, with diagnosis.
+7. Closure, Cayley table, generators, abstract structure and point group (:mod:`morphoid.group`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from .branches import BranchType, branch_permutation, branch_types
+from .candidates import Candidate, base_candidates
+from .errors import MorphoidError
+from .finite_group import FiniteGroup, structure_label
+from .geometry import length_scale, pose
+from .group import (
+    EXACT_TOL,
+    Rejection,
+    SymmetryElement,
+    cayley_table,
+    closed_subset,
+    generators,
+)
+from .joint_action import derive_joint_action
+from .point_group import describe, schoenflies
+from .robot import Robot
+from .symmetry_group import BodyClass, RobotInfo, SymmetryGroup
+from .verify import ACCEPTANCE_TESTS, verify
+
+# Evidence for the default: docs/tolerance.md. Over the bundled robots, symmetries that are exact
+# up to CAD rounding have acceptance residuals <= 4e-4, while the nearest wrong candidates sit at
+# >= 1e-2; 1e-3 separates the two with margin on both sides.
+DEFAULT_TOL = 1e-3
+BODY_TOL = 1e-2
+DEFAULT_SAMPLES = 128
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """The intermediate results of every stage, for ``--verbose`` and for tests."""
+
+    body_classes: tuple[BodyClass, ...]
+    candidates: tuple[Candidate, ...]
+    branch_types: tuple[BranchType, ...]
+    branch_permutations: dict[str, dict[str, list[int]]]  # element name -> branch label -> perm
+
+
+def body_classes(robot: Robot, masses, inertias) -> tuple[BodyClass, ...]:
+    """Group bodies whose mass and principal moments agree within BODY_TOL (relative)."""
+    names = [robot.base_links[0] if robot.base_links else "base"] + [
+        j.links[0] if j.links else j.name for j in robot.joints
+    ]
+    moments = [np.sort(np.linalg.eigvalsh(inertia)) for inertia in inertias]
+    classes: list[list[int]] = []
+    for k in range(len(masses)):
+        for members in classes:
+            r = members[0]
+            scale_m = max(masses[r], masses[k], 1e-12)
+            scale_i = max(np.abs(moments[r]).max(), np.abs(moments[k]).max(), 1e-12)
+            if (abs(masses[r] - masses[k]) <= BODY_TOL * scale_m
+                    and np.abs(moments[r] - moments[k]).max() <= BODY_TOL * scale_i):
+                members.append(k)
+                break
+        else:
+            classes.append([k])
+    return tuple(
+        BodyClass(
+            links=tuple(names[k] for k in members), mass=float(masses[members[0]]),
+            principal_moments=tuple(float(x) for x in moments[members[0]]),
+        )
+        for members in classes
+    )
+
+
+def _status(worst: float, tol: float) -> str:
+    if worst < EXACT_TOL:
+        return "exact"
+    return "approximate" if worst <= tol else "broken"
+
+
+def find_symmetries(
+    robot: Robot, *, tol: float = DEFAULT_TOL, kinematic_only: bool = False,
+    samples: int = DEFAULT_SAMPLES, seed: int = 0,
+) -> tuple[SymmetryGroup, Analysis]:
+    """Run the identification algorithm on a loaded robot."""
+    if tol <= 0:
+        raise MorphoidError(f"--tol must be positive, got {tol}")
+    p0 = pose(robot, robot.neutral())
+    L = length_scale(robot, p0)
+    classes = body_classes(robot, p0.masses, p0.inertias)
+    candidates = base_candidates(robot, p0, L)
+    types = branch_types(robot)
+
+    accepted: list[SymmetryElement] = []
+    rejected: list[Rejection] = []
+    for cand in candidates:
+        name, words, _ = describe(cand.R)
+        action, mismatch = derive_joint_action(robot, cand.R, p0, L)
+        if mismatch is not None:
+            rejected.append(Rejection(name, words, cand.R, "kinematics",
+                                      f"{mismatch.quantity}: {mismatch.detail}"))
+            continue
+        check = verify(robot, cand.R, action, p0, L, tol, samples=samples, seed=seed)
+        status = _status(check.worst, tol)
+        if status == "broken" and not kinematic_only:
+            worst_test = max(ACCEPTANCE_TESTS, key=lambda k: check.residuals[k])
+            reason = f"{worst_test} residual {check.residuals[worst_test]:.3g} > tol {tol:g}"
+            rejected.append(Rejection(name, words, cand.R, "dynamics", reason,
+                                      dict(check.residuals), check.discrepancies))
+            continue
+        accepted.append(SymmetryElement(name, words, cand.R, action, status, check))
+
+    kept, dropped = closed_subset(robot, accepted)
+    for element in dropped:
+        rejected.append(Rejection(
+            element.name, element.words, element.R, "closure",
+            "its products with other accepted elements are not symmetries",
+            dict(element.verification.residuals), element.verification.discrepancies,
+        ))
+    cayley = cayley_table(robot, kept)
+    abstract = FiniteGroup(cayley=cayley, names=tuple(e.name for e in kept))
+    abstract.check_axioms()
+    perms = {
+        e.name: {b.label: branch_permutation(b, list(e.action.joint_map)) for b in types}
+        for e in kept
+    }
+    info = RobotInfo(
+        name=robot.name, source=robot.source, sha256=robot.sha256,
+        base="floating" if robot.floating_base else "fixed",
+        joints=tuple((j.name, j.type, j.nq, j.nv) for j in robot.joints),
+        length_scale=L, mass=float(p0.masses.sum()),
+    )
+    group = SymmetryGroup(
+        robot=info, elements=tuple(kept), rejected=tuple(rejected), cayley=cayley,
+        generators=tuple(kept[g].name for g in generators(cayley)),
+        label=structure_label(abstract), point_group=schoenflies([e.R for e in kept]),
+        tol=tol, kinematic_only=kinematic_only, samples=samples,
+        branches=tuple(types), branch_permutations=perms, body_classes=classes,
+        pinocchio_robot=robot,
+    )
+    return group, Analysis(classes, tuple(candidates), types, perms)
+
+
+def identify(
+    robot: str | Path | Robot | pin.Model, *, fixed_base: bool | None = None,
+    tol: float = DEFAULT_TOL, kinematic_only: bool = False, samples: int = DEFAULT_SAMPLES,
+    xacro_args: dict[str, str] | None = None, package_dirs=(), seed: int = 0,
+) -> SymmetryGroup:
+    """Identify the morphological symmetry group of a robot.
+
+    ``robot`` is a URDF/xacro path, a bundled example-robot-data name, a loaded :class:`Robot`,
+    or a pinocchio model (taken as is: its root joint decides floating or fixed base).
+    """
+    from .loading import load_robot, robot_from_model
+
+    if isinstance(robot, Robot):
+        loaded = robot
+    elif isinstance(robot, pin.Model):
+        loaded = robot_from_model(robot)
+    else:
+        loaded = load_robot(robot, fixed_base=fixed_base, xacro_args=xacro_args,
+                            package_dirs=package_dirs)
+    group, _ = find_symmetries(loaded, tol=tol, kinematic_only=kinematic_only,
+                               samples=samples, seed=seed)
+    return group

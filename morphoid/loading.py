@@ -1,0 +1,39 @@
+"""``load_robot``: from a path or a bundled robot name to a validated :class:`Robot`."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from .description import raise_if_invalid, read_description
+from .robot import Robot, build_robot, robot_from_model
+from .robots import resolve_robot
+
+__all__ = ["load_robot", "robot_from_model"]
+
+
+def load_robot(
+    robot: str | Path,
+    *,
+    fixed_base: bool | None = None,
+    xacro_args: dict[str, str] | None = None,
+    package_dirs: Sequence[str | Path] = (),
+) -> Robot:
+    """Resolve, expand (xacro), validate and build a robot.
+
+    The base is floating unless ``fixed_base`` is set, the URDF fixes its root to ``world``, or a
+    bundled robot is known to be fixed (arms, hands, pendulums).
+    """
+    path, bundled = resolve_robot(str(robot))
+    dirs = [Path(d) for d in package_dirs]
+    if bundled is not None:
+        dirs.append(bundled.package_root)
+        if fixed_base is None and not bundled.floating_base:
+            fixed_base = True
+    description = read_description(path, xacro_args=xacro_args, package_dirs=dirs)
+    raise_if_invalid(description.xml, str(path))
+    name = bundled.name if bundled is not None else (description.name or path.stem)
+    return build_robot(
+        description.xml, name=name, source=str(path), sha256=description.sha256,
+        fixed_base=fixed_base, source_lines=description.source_lines,
+    )

@@ -1,0 +1,100 @@
+"""The result of identification: :class:`SymmetryGroup`, the object every other command consumes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .branches import BranchType
+from .group import Rejection, SymmetryElement
+
+if TYPE_CHECKING:
+    from .robot import Robot
+
+
+@dataclass(frozen=True)
+class RobotInfo:
+    """What the spec records about the robot."""
+
+    name: str
+    source: str
+    sha256: str  # of the expanded URDF text
+    base: str  # floating | fixed
+    joints: tuple[tuple[str, str, int, int], ...]  # (name, type, nq, nv) in pinocchio order
+    length_scale: float  # L [m]
+    mass: float  # [kg]
+
+    @property
+    def joint_names(self) -> list[str]:
+        """Joint names in the joint-space order."""
+        return [j[0] for j in self.joints]
+
+
+@dataclass(frozen=True)
+class BodyClass:
+    """Bodies with equal mass and principal moments (a class of size one is a unique body)."""
+
+    links: tuple[str, ...]
+    mass: float
+    principal_moments: tuple[float, float, float]
+
+
+@dataclass(frozen=True, eq=False)
+class SymmetryGroup:
+    """A robot's morphological symmetry group G, with every element verified.
+
+    ``elements[0]`` is the identity; ``cayley[a, b]`` is the index of g_a g_b.
+    """
+
+    robot: RobotInfo
+    elements: tuple[SymmetryElement, ...]
+    rejected: tuple[Rejection, ...]
+    cayley: np.ndarray
+    generators: tuple[str, ...]
+    label: str  # abstract structure, e.g. C2xC2 (always shown with the order)
+    point_group: str  # Schoenflies symbol of {R_g}
+    tol: float
+    kinematic_only: bool = False
+    samples: int = 128
+    branches: tuple[BranchType, ...] = ()
+    branch_permutations: dict[str, dict[str, list[int]]] = field(default_factory=dict)
+    body_classes: tuple[BodyClass, ...] = ()
+    pinocchio_robot: Robot | None = field(default=None, repr=False)
+
+    @property
+    def order(self) -> int:
+        """|G|."""
+        return len(self.elements)
+
+    @property
+    def names(self) -> list[str]:
+        """Element names in the spec's order."""
+        return [e.name for e in self.elements]
+
+    def element(self, name: str) -> SymmetryElement:
+        """The element called ``name``."""
+        for e in self.elements:
+            if e.name == name:
+                return e
+        raise KeyError(f"no element {name!r}; elements: {', '.join(self.names)}")
+
+    @property
+    def title(self) -> str:
+        """"C2xC2 (order 4), point group C2v"."""
+        return f"{self.label} (order {self.order}), point group {self.point_group}"
+
+    def save(self, path: str | Path) -> Path:
+        """Write the spec YAML (validated against the JSON Schema), atomically."""
+        from .spec import save_spec
+
+        return save_spec(self, Path(path))
+
+    @classmethod
+    def load(cls, path: str | Path) -> SymmetryGroup:
+        """Read and validate a spec YAML written by :meth:`save`."""
+        from .spec import load_spec
+
+        return load_spec(Path(path))

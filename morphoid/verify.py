@@ -1,0 +1,191 @@
+"""Verification of a candidate symmetry against the robot's own dynamics, and its diagnosis.
+
+For an element g = (R, joint action) and random configurations q (never the ones used to derive
+g), morphoid checks with pinocchio (relative residuals, worst over samples and bodies):
+
+- ``com``: body CoMs map by R, c_phi(k)(g.q) = R c_k(q)                          (/ L)
+- ``inertia``: world-frame rotational inertias, I_phi(k)(g.q) = R I_k(q) R^T      (/ max ||I||)
+- ``mass_matrix_js``: M_js(g.q) = rho(g) M_js(q) rho(g)^T                        (/ ||M_js||)
+- ``mass_matrix``: the same on the floating-base M, with the base action           (/ ||M||)
+- ``potential``: U(g.q; R gravity) = U(q; gravity), the environment transformed    (/ m g L)
+- ``parameters``: the paired bodies' masses, CoMs, inertias, joint origins and axes at q0 and
+  g.q0, each relative to its own scale (the paper's constraints on kinematic and dynamic
+  parameters); this is the test that names the links that break a symmetry.
+
+Floors keep tiny bodies from dominating: masses below ``MASS_FLOOR`` x total mass and inertias below
+``INERTIA_FLOOR`` x the largest body inertia are compared against those floors.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from .geometry import Pose, pose
+from .joint_action import JointAction
+from .robot import Robot
+from .transform import act_q, random_configurations, signed_permutation, velocity_rep
+
+MASS_FLOOR = 1e-3
+INERTIA_FLOOR = 1e-3
+LENGTH_FLOOR = 1e-2  # fraction of L under which a lever arm is compared against 0.01 L
+GRAVITY = np.array([0.0, 0.0, -9.81])
+TESTS = ("com", "inertia", "mass_matrix_js", "mass_matrix", "potential", "parameters")
+# The tests that decide acceptance against --tol: the dynamics themselves (mass matrices and
+# potential energy) and the kinematics (CoMs). ``inertia`` and ``parameters`` are reported and drive
+# the diagnosis, but a product of inertia of 5e-5 kg m^2 with the wrong sign on one shoulder
+# (Solo12's hind legs) must not outvote a mass matrix that is equivariant to 1e-4.
+ACCEPTANCE_TESTS = ("com", "mass_matrix_js", "mass_matrix", "potential")
+
+
+@dataclass(frozen=True)
+class Discrepancy:
+    """One quantity of a pair of links that differs under an element."""
+
+    source_link: str
+    image_link: str
+    quantity: str  # mass | CoM | rotational inertia | joint origin | joint axis
+    source_value: str
+    image_value: str
+    relative: float
+
+    def __str__(self) -> str:
+        if self.source_link == self.image_link:
+            return (f"{self.source_link} {self.quantity} is not invariant: {self.source_value} maps to "
+                    f"{self.image_value} ({100 * self.relative:.3g}%)")
+        return (f"{self.image_link} {self.quantity} {self.image_value} vs {self.source_link} "
+                f"{self.source_value} ({100 * self.relative:.3g}%)")
+
+
+def _fmt_vec(x: np.ndarray, unit: str) -> str:
+    return "[" + ", ".join(f"{v:.4g}" for v in x) + f"] {unit}"
+
+
+def _rel(diff: float, scale: float) -> float:
+    return float(diff / scale) if scale > 0 else (0.0 if diff == 0 else np.inf)
+
+
+def _body_link(robot: Robot, k: int) -> str:
+    links = robot.base_links if k == 0 else robot.joints[k - 1].links
+    return links[0] if links else (robot.joints[k - 1].name if k else "base")
+
+
+def parameter_discrepancies(robot: Robot, R, action: JointAction, p0: Pose, L: float) -> list[Discrepancy]:
+    """Compare paired bodies and joints at q0 and g.q0, topologically, worst quantity per pair."""
+    q_img = act_q(robot, R, action, robot.neutral())
+    p1 = pose(robot, q_img)
+    phi = [0] + [int(i) + 1 for i in action.joint_map]
+    total = p0.masses.sum()
+    inertia_ref = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
+    out = []
+    for k in range(len(phi)):
+        m = phi[k]
+        src_name, img_name = _body_link(robot, k), _body_link(robot, m)
+        items = []
+        if k > 0:
+            j = k - 1
+            parent_src = robot.joints[j].parent + 1
+            parent_img = robot.joints[m - 1].parent + 1
+            lever_src = R @ (p0.origins[k] - p0.origins[parent_src])
+            lever_img = p1.origins[m] - p1.origins[parent_img]
+            scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
+            items.append(("joint origin", _fmt_vec(lever_src, "m"), _fmt_vec(lever_img, "m"),
+                          _rel(np.linalg.norm(lever_img - lever_src), scale)))
+            cosine = abs(float((R @ p0.axes[k]) @ p1.axes[m]))
+            items.append(("joint axis", _fmt_vec(R @ p0.axes[k], ""), _fmt_vec(p1.axes[m], ""),
+                          1.0 - min(cosine, 1.0)))
+        items.append(("mass", f"{p0.masses[k]:.4g} kg", f"{p1.masses[m]:.4g} kg",
+                      _rel(abs(p1.masses[m] - p0.masses[k]), max(p0.masses[k], MASS_FLOOR * total))))
+        com_src = R @ (p0.coms[k] - p0.origins[k])
+        com_img = p1.coms[m] - p1.origins[m]
+        items.append(("CoM", _fmt_vec(com_src, "m"), _fmt_vec(com_img, "m"),
+                      _rel(np.linalg.norm(com_img - com_src), max(np.linalg.norm(com_src), LENGTH_FLOOR * L))))
+        inertia_src = R @ p0.inertias[k] @ R.T
+        items.append(("rotational inertia", _fmt_vec(np.diag(inertia_src), "kg m^2 (diag)"),
+                      _fmt_vec(np.diag(p1.inertias[m]), "kg m^2 (diag)"),
+                      _rel(np.linalg.norm(p1.inertias[m] - inertia_src),
+                           max(np.linalg.norm(inertia_src), INERTIA_FLOOR * inertia_ref))))
+        quantity, sv, iv, rel = max(items, key=lambda t: t[3])
+        out.append(Discrepancy(src_name, img_name, quantity, sv, iv, rel))
+    return out
+
+
+@dataclass(frozen=True)
+class Verification:
+    """Worst relative residual of each test, and what breaks the element."""
+
+    residuals: dict[str, float]
+    preserves_gravity: bool
+    feasible_limits: bool
+    limit_mismatch: float
+    discrepancies: tuple[Discrepancy, ...]  # pairs over tolerance, worst first
+
+    @property
+    def worst(self) -> float:
+        """The largest acceptance residual: what --tol is compared with."""
+        return max(self.residuals[k] for k in ACCEPTANCE_TESTS)
+
+
+def _limits_feasible(robot: Robot, action: JointAction) -> tuple[bool, float]:
+    """Do the joint position limits map onto themselves: s [lo_j, hi_j] + o = [lo_i, hi_i]?"""
+    worst = 0.0
+    for i, joint in enumerate(robot.joints):
+        src = robot.joints[int(action.perm[i])]
+        if not (np.isfinite(src.lower) and np.isfinite(joint.lower)):
+            continue
+        lo, hi = sorted((action.sign[i] * src.lower + action.offset[i],
+                         action.sign[i] * src.upper + action.offset[i]))
+        span = max(joint.upper - joint.lower, 1e-9)
+        worst = max(worst, abs(lo - joint.lower) / span, abs(hi - joint.upper) / span)
+    return worst <= 1e-6, float(worst)
+
+
+def verify(
+    robot: Robot, R: np.ndarray, action: JointAction, p0: Pose, L: float, tol: float,
+    samples: int = 128, seed: int = 0,
+) -> Verification:
+    """Check g = (R, action) at ``samples`` random configurations against pinocchio."""
+    model = robot.model
+    data_a, data_b = model.createData(), model.createData()
+    rng = np.random.default_rng(seed)
+    qs = random_configurations(robot, samples, rng)
+    gqs = act_q(robot, R, action, qs)
+    rho = velocity_rep(robot, R, action)
+    rho_js = signed_permutation(action)
+    js = slice(robot.v_js_offset(), model.nv)
+    phi = np.array([0] + [int(i) + 1 for i in action.joint_map])
+    total_mass = p0.masses.sum()
+    # World inertias are compared at the robot's scale (the largest body inertia); per-body
+    # relative differences are the ``parameters`` test, which names the links.
+    inertia_scale = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
+    res = dict.fromkeys(TESTS, 0.0)
+    for q, gq in zip(qs, gqs):
+        a, b = pose(robot, q, data_a), pose(robot, gq, data_b)
+        com_err = np.linalg.norm(b.coms[phi] - a.coms @ R.T, axis=1) / L
+        inertia_err = np.linalg.norm(b.inertias[phi] - R @ a.inertias @ R.T, axis=(1, 2)) / inertia_scale
+        res["com"] = max(res["com"], float(com_err.max()))
+        res["inertia"] = max(res["inertia"], float(inertia_err.max()))
+        Ma = pin.crba(model, data_a, q)
+        Mb = pin.crba(model, data_b, gq)
+        Ma, Mb = np.triu(Ma) + np.triu(Ma, 1).T, np.triu(Mb) + np.triu(Mb, 1).T
+        full = np.linalg.norm(Mb - rho @ Ma @ rho.T) / np.linalg.norm(Ma)
+        Ma_js, Mb_js = Ma[js, js], Mb[js, js]
+        part = np.linalg.norm(Mb_js - rho_js @ Ma_js @ rho_js.T) / max(np.linalg.norm(Ma_js), 1e-300)
+        res["mass_matrix"] = max(res["mass_matrix"], float(full))
+        res["mass_matrix_js"] = max(res["mass_matrix_js"], float(part if robot.n_js else 0.0))
+        u_a = -float(a.masses @ (a.coms @ GRAVITY))
+        u_b = -float(b.masses @ (b.coms @ (R @ GRAVITY)))
+        res["potential"] = max(res["potential"], abs(u_b - u_a) / (total_mass * 9.81 * L))
+    discrepancies = parameter_discrepancies(robot, R, action, p0, L)
+    res["parameters"] = max(d.relative for d in discrepancies)
+    over = sorted((d for d in discrepancies if d.relative > tol), key=lambda d: -d.relative)
+    feasible, limit_mismatch = _limits_feasible(robot, action)
+    return Verification(
+        residuals=res,
+        preserves_gravity=bool(np.allclose(R @ np.array([0.0, 0.0, 1.0]), [0.0, 0.0, 1.0], atol=1e-9)),
+        feasible_limits=feasible,
+        limit_mismatch=limit_mismatch,
+        discrepancies=tuple(over),
+    )
