@@ -122,7 +122,9 @@ def _frame(u: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 def _generate(features: list[Feature], tol: float) -> list[np.ndarray]:
     """All R in O(3) mapping a non-parallel reference pair (u, v) onto same-label images."""
-    points = [f for f in features if not f.is_line]
+    # The base CoM is tested, never used to generate: it is short and noisy, so the angles it makes
+    # with the anchors are unreliable.
+    points = [f for f in features if not f.is_line and f.label != "com"]
     ordered = sorted(points, key=lambda f: -np.linalg.norm(f.vector)) + [f for f in features if f.is_line]
     u = ordered[0]
     u_hat = u.vector / np.linalg.norm(u.vector)
@@ -161,17 +163,31 @@ def _match_error(R: np.ndarray, features: list[Feature], L: float) -> float:
 def _dedupe(rotations: list[np.ndarray]) -> list[np.ndarray]:
     unique: list[np.ndarray] = []
     for R in rotations:
-        if all(np.abs(R - S).max() > 1e-6 for S in unique):
+        if all(np.abs(R - S).max() > 1e-3 for S in unique):
             unique.append(R)
     return unique
 
 
-def snap(R: np.ndarray, atol: float = 1e-9) -> np.ndarray:
-    """Project onto O(3) (polar decomposition) and round entries within ``atol`` of 0, ±1/2, ±1."""
+_NICE = (0.0, 0.5, -0.5, 1.0, -1.0, np.sqrt(3) / 2, -np.sqrt(3) / 2, np.sqrt(0.5), -np.sqrt(0.5))
+
+
+def _polar(R: np.ndarray) -> np.ndarray:
     u, _, vt = np.linalg.svd(R)
-    R = u @ vt
-    for nice in (0.0, 0.5, -0.5, 1.0, -1.0, np.sqrt(3) / 2, -np.sqrt(3) / 2, np.sqrt(0.5), -np.sqrt(0.5)):
-        R = np.where(np.abs(R - nice) < atol, nice, R)
+    return u @ vt
+
+
+def snap(R: np.ndarray, atol: float = 1e-3) -> np.ndarray:
+    """Nearest orthogonal matrix, rounded to 0, ±1/2, ±sqrt(2)/2, ±sqrt(3)/2, ±1 when within atol.
+
+    Anchors from CAD are noisy at the 1e-4 level; the symmetry they approximate is exact.
+    Rounding is kept only if the result is still orthogonal.
+    """
+    R = _polar(R)
+    rounded = R.copy()
+    for nice in _NICE:
+        rounded = np.where(np.abs(R - nice) < atol, nice, rounded)
+    if np.abs(rounded @ rounded.T - np.eye(3)).max() < 1e-12:
+        return rounded
     return R
 
 

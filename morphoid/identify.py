@@ -145,7 +145,7 @@ def find_symmetries(
         label=structure_label(abstract), point_group=schoenflies([e.R for e in kept]),
         tol=tol, kinematic_only=kinematic_only, samples=samples,
         branches=tuple(types), branch_permutations=perms, body_classes=classes,
-        pinocchio_robot=robot,
+        warnings=robot.warnings, pinocchio_robot=robot,
     )
     return group, Analysis(classes, tuple(candidates), types, perms)
 

@@ -77,69 +77,85 @@ def _snap_angle(angle: float, atol: float = 1e-7) -> float:
     return _wrap(float(nice) if abs(nice - angle) < atol else angle)
 
 
-def _child_features(robot: Robot, p: Pose, j: int) -> tuple[list[np.ndarray], list[int]]:
-    """World points rigidly moved by joint j: its body's CoM, then its child joints' origins."""
+def _child_features(robot: Robot, p: Pose, j: int):
+    """What joint j moves rigidly: its body's CoM, its child joints' origins and their axes."""
     kids = robot.children(j)
     points = [p.coms[j + 1]] + [p.origins[k + 1] for k in kids]
-    return points, kids
+    axes = [p.axes[k + 1] for k in kids]
+    return points, axes, kids
 
 
-def _point_cost(mapped: list[np.ndarray], image: list[np.ndarray], labels: list, L: float) -> float:
-    """CoM distance plus optimally paired child-joint origins, in units of L."""
+def _feature_cost(mapped, mapped_axes, image, image_axes, labels, L: float) -> float:
+    """CoM distance plus optimally paired child-joint origins (/L) plus their axis mismatch."""
     cost = np.linalg.norm(mapped[0] - image[0]) / L
     for label in set(labels):
         idx = [k for k, lab in enumerate(labels) if lab == label]
         a = np.array([mapped[1 + k] for k in idx])
         b = np.array([image[1 + k] for k in idx])
-        d = np.linalg.norm(a[:, None] - b[None], axis=2)
+        d = np.linalg.norm(a[:, None] - b[None], axis=2) / L
         rows, cols = linear_sum_assignment(d)
-        cost += d[rows, cols].sum() / L
+        for r, c in zip(rows, cols):
+            u, w = mapped_axes[idx[r]], image_axes[idx[c]]
+            cost += d[r, c] + min(np.linalg.norm(u - w), np.linalg.norm(u + w))
     return float(cost)
+
+
+def _perp_angle(axis, a, b, floor) -> float | None:
+    """Signed angle about ``axis`` turning the normal part of a onto that of b (None if tiny)."""
+    a_perp, b_perp = a - axis * (a @ axis), b - axis * (b @ axis)
+    if min(np.linalg.norm(a_perp), np.linalg.norm(b_perp)) <= floor:
+        return None
+    return float(np.arctan2(axis @ np.cross(a_perp, b_perp), a_perp @ b_perp))
 
 
 def _best_offset(robot, R, p0, p_img, j, i, L) -> float:
     """Angle (or displacement) of image joint i that best matches the R-mapped child body of j."""
     joint = robot.joints[i]
     origin, axis = p_img.origins[i + 1], p_img.axes[i + 1]
-    src_points, src_kids = _child_features(robot, p0, j)
-    img_points, img_kids = _child_features(robot, p_img, i)
+    src_points, src_axes, src_kids = _child_features(robot, p0, j)
+    img_points, img_axes, img_kids = _child_features(robot, p_img, i)
     if len(src_kids) != len(img_kids):
         return 0.0
     signatures = subtree_signatures(robot)
     labels = [signatures[k] for k in img_kids]
     mapped = [R @ x for x in src_points]
+    mapped_axes = [R @ a for a in src_axes]
     mapped_inertia = R @ p0.inertias[j + 1] @ R.T
 
     if joint.type == PRISMATIC:
-        shifts = [axis @ (m - x) for m, x in zip(mapped, img_points)]
-        trials = [0.0] + [float(s) for s in shifts]
+        trials = [0.0] + [float(axis @ (m - x)) for m, x in zip(mapped, img_points)]
 
         def moved(t):
-            return [x + t * axis for x in img_points], p_img.inertias[i + 1]
+            return [x + t * axis for x in img_points], img_axes, p_img.inertias[i + 1]
     else:
         trials = [0.0, np.pi / 2, np.pi, -np.pi / 2]
         for m in mapped:
             for x in img_points:
-                a, b = x - origin, m - origin
-                a_perp, b_perp = a - axis * (a @ axis), b - axis * (b @ axis)
-                if min(np.linalg.norm(a_perp), np.linalg.norm(b_perp)) > 1e-6 * L:
-                    trials.append(np.arctan2(axis @ np.cross(a_perp, b_perp), a_perp @ b_perp))
+                angle = _perp_angle(axis, x - origin, m - origin, 1e-6 * L)
+                if angle is not None:
+                    trials.append(angle)
+        for m in mapped_axes:
+            for x in img_axes:
+                for sgn in (1.0, -1.0):
+                    angle = _perp_angle(axis, sgn * x, m, 1e-6)
+                    if angle is not None:
+                        trials.append(angle)
 
         def moved(t):
             rot = rotation_about(axis, t)
             pts = [origin + rot @ (x - origin) for x in img_points]
-            return pts, rot @ p_img.inertias[i + 1] @ rot.T
+            return pts, [rot @ a for a in img_axes], rot @ p_img.inertias[i + 1] @ rot.T
 
-    # Positions decide; the inertia only breaks ties (bodies whose CoM and child joints lie on
+    # Geometry decides; the inertia only breaks ties (bodies whose CoM and child joints lie on
     # the axis). Real URDFs get inertias wrong far more often than joint origins.
     inertia_scale = max(np.linalg.norm(mapped_inertia), 1e-12)
     scored = []
     for t in trials:
-        pts, inertia = moved(t)
-        scored.append((_point_cost(mapped, pts, labels, L),
+        pts, axes, inertia = moved(t)
+        scored.append((_feature_cost(mapped, mapped_axes, pts, axes, labels, L),
                        float(np.linalg.norm(mapped_inertia - inertia) / inertia_scale)))
-    best_points = min(c for c, _ in scored)
-    tied = [k for k, (c, _) in enumerate(scored) if c <= best_points + 1e-4]
+    best_geometry = min(c for c, _ in scored)
+    tied = [k for k, (c, _) in enumerate(scored) if c <= best_geometry + 1e-4]
     best_inertia = min(scored[k][1] for k in tied)
     # Among equally good angles prefer the first (simplest) trial: 0, then pi/2, pi, then fits.
     chosen = trials[next(k for k in tied if scored[k][1] <= best_inertia + 1e-6)]

@@ -7,7 +7,10 @@ from pathlib import Path
 
 from .description import raise_if_invalid, read_description
 from .robot import Robot, build_robot, robot_from_model
-from .robots import resolve_robot
+from .errors import RobotNotFound
+from .robots import bundled_robots, resolve_robot, robots_dir
+
+BUNDLED_PREFIX = "example-robot-data:"
 
 __all__ = ["load_robot", "robot_from_model"]
 
@@ -24,7 +27,7 @@ def load_robot(
     The base is floating unless ``fixed_base`` is set, the URDF fixes its root to ``world``, or a
     bundled robot is known to be fixed (arms, hands, pendulums).
     """
-    path, bundled = resolve_robot(str(robot))
+    path, bundled = _resolve(str(robot))
     dirs = [Path(d) for d in package_dirs]
     if bundled is not None:
         dirs.append(bundled.package_root)
@@ -34,6 +37,31 @@ def load_robot(
     raise_if_invalid(description.xml, str(path))
     name = bundled.name if bundled is not None else (description.name or path.stem)
     return build_robot(
-        description.xml, name=name, source=str(path), sha256=description.sha256,
+        description.xml, name=name, source=portable_source(path), sha256=description.sha256,
         fixed_base=fixed_base, source_lines=description.source_lines,
     )
+
+
+def portable_source(path: Path) -> str:
+    """How a spec records where the robot came from: bundled files by their place in the data."""
+    root = robots_dir()
+    if root is not None:
+        try:
+            return BUNDLED_PREFIX + path.resolve().relative_to(root.resolve()).as_posix()
+        except ValueError:
+            pass
+    return str(path)
+
+
+def _resolve(arg: str):
+    if arg.startswith(BUNDLED_PREFIX):
+        root = robots_dir()
+        relative = arg[len(BUNDLED_PREFIX):]
+        if root is None or not (root / relative).is_file():
+            raise RobotNotFound(f"{arg}: not in the installed example-robot-data "
+                                "(pip install example-robot-data, or pass --robot FILE)")
+        for bundled in bundled_robots().values():
+            if bundled.path.resolve() == (root / relative).resolve():
+                return bundled.path, bundled
+        return root / relative, None
+    return resolve_robot(arg)

@@ -71,6 +71,7 @@ class Robot:
     base_links: tuple[str, ...]
     link_inertials: dict[str, LinkInertial] = field(repr=False)
     source_lines: dict[tuple[str, str], int] = field(default_factory=dict, repr=False)
+    warnings: tuple[str, ...] = ()
 
     @property
     def base_pin_id(self) -> int:

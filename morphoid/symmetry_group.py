@@ -62,6 +62,8 @@ class SymmetryGroup:
     branches: tuple[BranchType, ...] = ()
     branch_permutations: dict[str, dict[str, list[int]]] = field(default_factory=dict)
     body_classes: tuple[BodyClass, ...] = ()
+    warnings: tuple[str, ...] = ()
+    artifacts: dict[str, dict[str, str]] = field(default_factory=dict)  # name -> {file, sha256}
     pinocchio_robot: Robot | None = field(default=None, repr=False)
 
     @property
