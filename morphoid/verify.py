@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
+from scipy.optimize import linear_sum_assignment
 
 from .geometry import Pose, pose
 from .joint_action import JointAction
@@ -53,10 +54,10 @@ class Discrepancy:
 
     def __str__(self) -> str:
         if self.source_link == self.image_link:
-            return (f"{self.source_link} {self.quantity} is not invariant: {self.source_value} maps to "
-                    f"{self.image_value} ({100 * self.relative:.3g}%)")
+            return (f"{self.source_link} {self.quantity} is not invariant: {self.image_value}, "
+                    f"mapped {self.source_value} ({100 * self.relative:.3g}%)")
         return (f"{self.image_link} {self.quantity} {self.image_value} vs {self.source_link} "
-                f"{self.source_value} ({100 * self.relative:.3g}%)")
+                f"{self.source_value} mapped ({100 * self.relative:.3g}%)")
 
 
 def _fmt_vec(x: np.ndarray, unit: str) -> str:
@@ -72,42 +73,95 @@ def _body_link(robot: Robot, k: int) -> str:
     return links[0] if links else (robot.joints[k - 1].name if k else "base")
 
 
+_INERTIA_ENTRIES = (("ixx", 0, 0), ("iyy", 1, 1), ("izz", 2, 2), ("ixy", 0, 1), ("ixz", 0, 2), ("iyz", 1, 2))
+
+
+@dataclass(frozen=True)
+class _MassPoint:
+    """A body or link at a configuration: mass, CoM and inertia in world axes."""
+
+    name: str
+    mass: float
+    com: np.ndarray
+    inertia: np.ndarray
+
+
+def _links_of(robot: Robot, k: int, p: Pose) -> list[_MassPoint]:
+    links = robot.base_links if k == 0 else robot.joints[k - 1].links
+    rot, origin = p.rotations[k], p.origins[k]
+    out = []
+    for name in links:
+        li = robot.link_inertials.get(name)
+        if li is not None and li.mass > 0:
+            out.append(_MassPoint(name, li.mass, origin + rot @ li.com, rot @ li.inertia @ rot.T))
+    return out
+
+
+def _compare_mass(src: _MassPoint, img: _MassPoint, R, origin_src, origin_img, frame_img,
+                  mass_floor: float, length_floor: float, inertia_floor: float) -> list:
+    """(quantity, source value, image value, relative) for mass, CoM and inertia of a pair.
+
+    Values are written in the image body's joint frame, where a maintainer fixes the URDF.
+    """
+    items = [("mass", f"{src.mass:.4g} kg", f"{img.mass:.4g} kg",
+              _rel(abs(img.mass - src.mass), max(src.mass, mass_floor)))]
+    com_src = frame_img.T @ (R @ (src.com - origin_src))
+    com_img = frame_img.T @ (img.com - origin_img)
+    items.append(("CoM", _fmt_vec(com_src, "m"), _fmt_vec(com_img, "m"),
+                  _rel(np.linalg.norm(com_img - com_src), max(np.linalg.norm(com_src), length_floor))))
+    inertia_src = frame_img.T @ (R @ src.inertia @ R.T) @ frame_img
+    inertia_img = frame_img.T @ img.inertia @ frame_img
+    label, r, c = max(_INERTIA_ENTRIES, key=lambda e: abs(inertia_img[e[1], e[2]] - inertia_src[e[1], e[2]]))
+    items.append(("rotational inertia", f"{label} {inertia_src[r, c]:.4g} kg m^2",
+                  f"{label} {inertia_img[r, c]:.4g} kg m^2",
+                  _rel(np.linalg.norm(inertia_img - inertia_src),
+                       max(np.linalg.norm(inertia_src), inertia_floor))))
+    return items
+
+
 def parameter_discrepancies(robot: Robot, R, action: JointAction, p0: Pose, L: float) -> list[Discrepancy]:
-    """Compare paired bodies and joints at q0 and g.q0, topologically, worst quantity per pair."""
+    """Compare paired bodies and joints at q0 and g.q0 (the paper's parameter constraints).
+
+    One entry per body pair, its worst quantity. Where pinocchio merged several URDF links into
+    one body, the links are paired too, so the diagnosis names the link to fix (a foot fixed to
+    a shin), not only the body.
+    """
     q_img = act_q(robot, R, action, robot.neutral())
     p1 = pose(robot, q_img)
     phi = [0] + [int(i) + 1 for i in action.joint_map]
     total = p0.masses.sum()
     inertia_ref = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
+    floors = (MASS_FLOOR * total, LENGTH_FLOOR * L, INERTIA_FLOOR * inertia_ref)
     out = []
     for k in range(len(phi)):
         m = phi[k]
-        src_name, img_name = _body_link(robot, k), _body_link(robot, m)
+        frame = p1.rotations[m]
         items = []
         if k > 0:
-            j = k - 1
-            parent_src = robot.joints[j].parent + 1
+            parent_src = robot.joints[k - 1].parent + 1
             parent_img = robot.joints[m - 1].parent + 1
             lever_src = R @ (p0.origins[k] - p0.origins[parent_src])
             lever_img = p1.origins[m] - p1.origins[parent_img]
             scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
-            items.append(("joint origin", _fmt_vec(lever_src, "m"), _fmt_vec(lever_img, "m"),
+            items.append((_body_link(robot, k), _body_link(robot, m), "joint origin",
+                          _fmt_vec(lever_src, "m"), _fmt_vec(lever_img, "m"),
                           _rel(np.linalg.norm(lever_img - lever_src), scale)))
             cosine = abs(float((R @ p0.axes[k]) @ p1.axes[m]))
-            items.append(("joint axis", _fmt_vec(R @ p0.axes[k], ""), _fmt_vec(p1.axes[m], ""),
-                          1.0 - min(cosine, 1.0)))
-        items.append(("mass", f"{p0.masses[k]:.4g} kg", f"{p1.masses[m]:.4g} kg",
-                      _rel(abs(p1.masses[m] - p0.masses[k]), max(p0.masses[k], MASS_FLOOR * total))))
-        com_src = R @ (p0.coms[k] - p0.origins[k])
-        com_img = p1.coms[m] - p1.origins[m]
-        items.append(("CoM", _fmt_vec(com_src, "m"), _fmt_vec(com_img, "m"),
-                      _rel(np.linalg.norm(com_img - com_src), max(np.linalg.norm(com_src), LENGTH_FLOOR * L))))
-        inertia_src = R @ p0.inertias[k] @ R.T
-        items.append(("rotational inertia", _fmt_vec(np.diag(inertia_src), "kg m^2 (diag)"),
-                      _fmt_vec(np.diag(p1.inertias[m]), "kg m^2 (diag)"),
-                      _rel(np.linalg.norm(p1.inertias[m] - inertia_src),
-                           max(np.linalg.norm(inertia_src), INERTIA_FLOOR * inertia_ref))))
-        quantity, sv, iv, rel = max(items, key=lambda t: t[3])
+            items.append((_body_link(robot, k), _body_link(robot, m), "joint axis",
+                          _fmt_vec(R @ p0.axes[k], ""), _fmt_vec(p1.axes[m], ""), 1.0 - min(cosine, 1.0)))
+        body_src = _MassPoint(_body_link(robot, k), p0.masses[k], p0.coms[k], p0.inertias[k])
+        body_img = _MassPoint(_body_link(robot, m), p1.masses[m], p1.coms[m], p1.inertias[m])
+        pairs = [(body_src, body_img)]
+        links_src, links_img = _links_of(robot, k, p0), _links_of(robot, m, p1)
+        if len(links_src) > 1 and len(links_src) == len(links_img):
+            cost = np.array([[np.linalg.norm(R @ a.com - b.com) / L + abs(a.mass - b.mass) / max(a.mass, b.mass)
+                              for b in links_img] for a in links_src])
+            rows, cols = linear_sum_assignment(cost)
+            pairs = [(links_src[r], links_img[c]) for r, c in zip(rows, cols)]
+        for a, b in pairs:
+            for quantity, sv, iv, rel in _compare_mass(a, b, R, p0.origins[k], p1.origins[m], frame, *floors):
+                items.append((a.name, b.name, quantity, sv, iv, rel))
+        src_name, img_name, quantity, sv, iv, rel = max(items, key=lambda t: t[5])
         out.append(Discrepancy(src_name, img_name, quantity, sv, iv, rel))
     return out
 

@@ -1,0 +1,1 @@
+"""The morphoid command-line application (typer)."""

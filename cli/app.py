@@ -1,0 +1,133 @@
+"""The ``morphoid`` command line: parses options, calls the library, renders with rich.
+
+Every library error (:class:`morphoid.errors.MorphoidError`) becomes one line on stderr and exit
+code 2, in one place: :func:`main`.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from morphoid.errors import MorphoidError, UsageError
+
+app = typer.Typer(
+    name="morphoid",
+    help="Find, verify and use the morphological symmetries of a robot from its URDF.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+
+def console() -> Console:
+    """Rich console on stdout; plain when piped, honouring NO_COLOR and FORCE_COLOR."""
+    width = int(os.environ["COLUMNS"]) if os.environ.get("COLUMNS", "").isdigit() else None
+    if width is None and not sys.stdout.isatty():
+        width = 140  # tables of joint maps need room; a pipe has no width of its own
+    return Console(width=width, highlight=False, soft_wrap=False)
+
+
+def _xacro_args(items: list[str]) -> dict[str, str]:
+    out = {}
+    for item in items:
+        if ":=" not in item:
+            raise UsageError(f"--xacro-arg {item!r}: expected NAME:=VALUE, e.g. --xacro-arg prefix:=left_")
+        key, value = item.split(":=", 1)
+        out[key] = value
+    return out
+
+
+@app.command()
+def identify(
+    robot: Annotated[str, typer.Argument(help="A .urdf/.xacro file or a bundled robot name (see `morphoid robots`).")],
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="Spec file to write [default: <robot>.symmetry.yaml].")] = None,
+    fixed_base: Annotated[bool, typer.Option("--fixed-base", help="Treat the root link as fixed to the world.")] = False,
+    tol: Annotated[float | None, typer.Option("--tol", help="Relative dynamics residual under which a symmetry is accepted [default: 1e-3].")] = None,
+    kinematic_only: Annotated[bool, typer.Option("--kinematic-only", help="Accept every kinematic symmetry whatever the inertias; residuals are still reported.")] = False,
+    xacro_arg: Annotated[list[str], typer.Option("--xacro-arg", help="xacro argument NAME:=VALUE (repeatable).")] = [],  # noqa: B006
+    package_dir: Annotated[list[Path], typer.Option("--package-dir", help="Folder resolving package:// and $(find pkg) (repeatable).")] = [],  # noqa: B006
+    as_json: Annotated[bool, typer.Option("--json", help="Print the spec as JSON on stdout instead of the summary.")] = False,
+    verbose: Annotated[bool, typer.Option("--verbose", "-v", help="Show every stage of the algorithm.")] = False,
+    samples: Annotated[int, typer.Option("--samples", help="Random configurations per verification test.")] = 128,
+) -> None:
+    """Identify a robot's morphological symmetry group, verify it, and write the spec."""
+    from cli.render import render_identify
+    from morphoid.identify import DEFAULT_TOL, find_symmetries
+    from morphoid.loading import load_robot
+    from morphoid.spec import to_document
+
+    if samples < 1:
+        raise UsageError("--samples must be at least 1")
+    loaded = load_robot(robot, fixed_base=True if fixed_base else None,
+                        xacro_args=_xacro_args(xacro_arg), package_dirs=package_dir)
+    group, analysis = find_symmetries(loaded, tol=DEFAULT_TOL if tol is None else tol,
+                                      kinematic_only=kinematic_only, samples=samples)
+    out = output if output is not None else Path(f"{loaded.name}.symmetry.yaml")
+    group = _write_outputs(group, out)
+    if as_json:
+        sys.stdout.write(json.dumps(to_document(group), indent=2) + "\n")
+        return
+    render_identify(console(), group, analysis, str(out), verbose)
+
+
+def _write_outputs(group, out: Path):
+    """Write SPEC.yaml (and SPEC.npz when the representation module is available)."""
+    try:
+        from morphoid.artifacts import write_artifacts
+    except ImportError:
+        group.save(out)
+        return group
+    return write_artifacts(group, out)
+
+
+@app.command()
+def robots() -> None:
+    """List the robots bundled in example-robot-data that morphoid can load by name."""
+    from morphoid.loading import portable_source
+    from morphoid.robots import bundled_robots
+
+    found = bundled_robots()
+    if not found:
+        raise MorphoidError("example-robot-data is not installed: pip install example-robot-data")
+    table = Table(title=f"{len(found)} bundled robots")
+    for col in ("name", "base", "description"):
+        table.add_column(col)
+    for name in sorted(found):
+        b = found[name]
+        table.add_row(name, "floating" if b.floating_base else "fixed", portable_source(b.path))
+    console().print(table)
+
+
+def main() -> None:
+    """Entry point: run the app, turning library errors into one line and exit code 2."""
+    try:
+        app(standalone_mode=False)
+    except MorphoidError as e:
+        Console(stderr=True, highlight=False, soft_wrap=True).print(f"morphoid: error: {e}", markup=False)
+        sys.exit(e.exit_code)
+    except (typer.Exit, SystemExit) as e:
+        code = getattr(e, "exit_code", getattr(e, "code", 0))
+        sys.exit(code if isinstance(code, int) else 0)
+    except typer.Abort:
+        sys.exit(130)
+    except Exception as e:
+        if hasattr(e, "show") and hasattr(e, "exit_code"):  # click's usage errors, vendored by typer
+            e.show()
+            sys.exit(2)
+        if os.environ.get("MORPHOID_DEBUG"):
+            raise
+        sys.stderr.write(f"morphoid: internal error: {type(e).__name__}: {e} "
+                         "(set MORPHOID_DEBUG=1 for the traceback and please report it)\n")
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
