@@ -50,7 +50,7 @@ def identify(
     robot: Annotated[str, typer.Argument(help="A .urdf/.xacro file or a bundled robot name (see `morphoid robots`).")],
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Spec file to write [default: <robot>.symmetry.yaml].")] = None,
     fixed_base: Annotated[bool, typer.Option("--fixed-base", help="Treat the root link as fixed to the world.")] = False,
-    tol: Annotated[float | None, typer.Option("--tol", help="Relative dynamics residual under which a symmetry is accepted [default: 1e-3].")] = None,
+    tol: Annotated[float | None, typer.Option("--tol", help="Relative dynamics residual under which a symmetry is accepted [default: 2e-2, see docs/tolerance.md].")] = None,
     kinematic_only: Annotated[bool, typer.Option("--kinematic-only", help="Accept every kinematic symmetry whatever the inertias; residuals are still reported.")] = False,
     xacro_arg: Annotated[list[str], typer.Option("--xacro-arg", help="xacro argument NAME:=VALUE (repeatable).")] = [],  # noqa: B006
     package_dir: Annotated[list[Path], typer.Option("--package-dir", help="Folder resolving package:// and $(find pkg) (repeatable).")] = [],  # noqa: B006

@@ -194,6 +194,9 @@ def snap(R: np.ndarray, atol: float = 1e-3) -> np.ndarray:
 def base_candidates(robot: Robot, p0: Pose, L: float) -> list[Candidate]:
     """Every isometry of O(3) that carries the base's anchors onto themselves, scored on G_B."""
     features = base_features(robot, p0, L)
+    # The CoM is scored (com_error), never matched: an off-centre battery must lead to a
+    # diagnosed, rejected candidate, not to a candidate silently never tried.
+    features = [f for f in features if f.label != "com"]
     directions = [f.vector / np.linalg.norm(f.vector) for f in features]
     spans_plane = any(
         np.linalg.norm(np.cross(a, b)) > _PARALLEL for a in directions for b in directions

@@ -36,10 +36,12 @@ from .robot import Robot
 from .symmetry_group import BodyClass, RobotInfo, SymmetryGroup
 from .verify import ACCEPTANCE_TESTS, verify
 
-# Evidence for the default: docs/tolerance.md. Over the bundled robots, symmetries that are exact
-# up to CAD rounding have acceptance residuals <= 4e-4, while the nearest wrong candidates sit at
-# >= 1e-2; 1e-3 separates the two with margin on both sides.
-DEFAULT_TOL = 1e-3
+# Evidence for the default: docs/tolerance.md (regenerate with benchmarks/tolerance_evidence.py).
+# Over the 63 bundled robots, left/right symmetries that only CAD rounding, sensor placement or an
+# unmirrored link break stay at or below 1.9e-2 (pr2, a1's off-centre trunk, Talos's unmirrored
+# forearm), while candidates that are wrong by construction start at 3.2e-2 (go1's up/down
+# reflection; bolt's front/back 4.3e-2; simple_humanoid's front/back 1.2e-1).
+DEFAULT_TOL = 2e-2
 BODY_TOL = 1e-2
 DEFAULT_SAMPLES = 128
 

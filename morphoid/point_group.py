@@ -24,7 +24,7 @@ def _axis_name(u: np.ndarray) -> str:
     for name, e in _AXES.items():
         if abs(abs(u @ e) - 1.0) < 1e-6:
             return name
-    return "[" + ",".join(f"{c:.3g}" for c in u) + "]"
+    return "[" + ",".join(f"{(0.0 if abs(c) < 5e-4 else c):.3g}" for c in u) + "]"
 
 
 def _rotation_axis_angle(R: np.ndarray) -> tuple[np.ndarray, float]:

@@ -1,0 +1,99 @@
+"""Identification on synthetic robots whose symmetry group is known by construction."""
+
+import numpy as np
+import pytest
+import urdf_factory as factory
+
+from morphoid import identify
+
+EXACT = 1e-9
+
+
+def _group(tmp_path, name, text, **kw):
+    return identify(factory.write(tmp_path, name, text), samples=64, **kw)
+
+
+def test_chiral_tripod_is_c3(tmp_path):
+    # Three identical legs every 120 deg on a disc (I_xx = I_yy: degenerate principal moments),
+    # each leg chiral (thigh CoM off its own plane): the 120 deg rotations are symmetries, the
+    # reflections are not, and the lifted base CoM rules out the up/down reflection.
+    g = _group(tmp_path, "c3", factory.star(3, chiral=0.02))
+    assert (g.label, g.order, g.point_group) == ("C3", 3, "C3")
+    assert sorted(g.names) == ["e", "r120_z", "r240_z"]
+    assert all(e.status == "exact" for e in g.elements)
+    rotation = g.element("r120_z")
+    assert np.allclose(rotation.R @ [1, 0, 0], [-0.5, np.sqrt(3) / 2, 0])
+    # Legs are permuted cyclically, never reflected: every hip keeps its sign.
+    assert sorted(rotation.action.perm[[0, 3, 6]].tolist()) == [0, 3, 6]
+    assert all(s == 1 for s in rotation.action.sign)
+    reflections = [r for r in g.rejected if r.name.startswith("s_")]
+    assert reflections and all(r.stage == "dynamics" for r in reflections)
+    assert any("thigh" in d.source_link for r in reflections for d in r.discrepancies)
+
+
+def test_mirror_symmetric_tripod_is_d3(tmp_path):
+    # The same tripod with legs that are their own mirror image: three vertical mirror planes,
+    # one through each leg, join the rotations: C3v, abstractly the dihedral group of order 6.
+    g = _group(tmp_path, "d3", factory.star(3))
+    assert (g.label, g.order, g.point_group) == ("D3", 6, "C3v")
+    mirrors = [e for e in g.elements if e.name.startswith("s_")]
+    assert len(mirrors) == 3
+    for m in mirrors:  # a mirror through a leg flips the sign of its hip (a z rotation axis)
+        assert np.isclose(np.linalg.det(m.R), -1)
+        assert -1 in m.action.sign
+
+
+@pytest.mark.parametrize("chiral, label, order, point_group", [(0.02, "C4", 4, "C4"), (0.0, "D4", 8, "C4v")])
+def test_four_fold_star(tmp_path, chiral, label, order, point_group):
+    g = _group(tmp_path, f"star4_{chiral}", factory.star(4, chiral=chiral))
+    assert (g.label, g.order, g.point_group) == (label, order, point_group)
+    assert all(e.status == "exact" for e in g.elements)
+
+
+def test_biped_has_the_sagittal_reflection(tmp_path):
+    g = _group(tmp_path, "biped", factory.biped())
+    assert (g.label, g.order, g.point_group) == ("C2", 2, "Cs")
+    s = g.element("s_xz")
+    assert s.status == "exact" and s.verification.preserves_gravity
+    names = g.robot.joint_names
+    left, right = names.index("left_hip"), names.index("right_hip")
+    assert s.action.perm[left] == right and s.action.perm[right] == left
+    # hip yaw (z axis, a pseudo-vector) flips under a reflection through xz; pitch (y) does not
+    assert s.action.sign[left] == -1
+    assert s.action.sign[names.index("left_knee")] == 1
+
+
+def test_biped_with_a_heavier_foot_is_trivial_and_names_the_foot(tmp_path):
+    # The left foot is fixed to the shin, so pinocchio merges it: the diagnosis must still name
+    # the URDF link, not the merged body.
+    g = _group(tmp_path, "heavy", factory.biped(heavy_foot=1.3))
+    assert (g.label, g.order) == ("C1", 1)
+    sagittal = next(r for r in g.rejected if r.name == "s_xz")
+    assert sagittal.stage == "dynamics"
+    assert {d.source_link for d in sagittal.discrepancies[:2]} | {d.image_link for d in sagittal.discrepancies[:2]} >= {"left_foot"}
+
+
+def test_unmirrored_thigh_breaks_the_mirror_and_is_diagnosed(tmp_path):
+    g = _group(tmp_path, "unmirrored", factory.biped(unmirrored_thigh=True))
+    assert "s_xz" not in g.names
+    sagittal = next(r for r in g.rejected if r.name == "s_xz")
+    worst = sagittal.discrepancies[0]
+    assert worst.quantity == "CoM" and "thigh" in worst.source_link and worst.relative > 0.2
+    # Copies (not mirror images) of a leg are related by a rotation: a 180 deg turn about z,
+    # realised with the hip-yaw offset pi, is an exact symmetry of this robot.
+    turn = g.element("r180_z")
+    assert turn.status == "exact"
+    assert np.allclose(np.abs(turn.action.offset[[0, 3]]), np.pi)
+
+
+def test_asymmetric_robot_has_only_the_identity(tmp_path):
+    g = _group(tmp_path, "asym", factory.asymmetric())
+    assert (g.label, g.order, g.point_group, g.names) == ("C1", 1, "C1", ["e"])
+    assert g.generators == ()
+
+
+def test_kinematic_only_accepts_the_broken_mirror(tmp_path):
+    g = _group(tmp_path, "heavy_k", factory.biped(heavy_foot=1.3), kinematic_only=True)
+    assert "s_xz" in g.names
+    assert g.element("s_xz").status == "broken"
+    assert g.element("s_xz").verification.worst > 0.02

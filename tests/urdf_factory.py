@@ -1,0 +1,105 @@
+"""Small synthetic URDFs whose symmetry is known by construction (test oracles).
+
+Every robot is a base with legs; each leg is hip (z) -> thigh (y) -> knee (y) -> shin, with an
+optional foot fixed to the shin. Inertias are those of solid boxes, so every tensor is physical.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def box_inertia(m: float, a: float, b: float, c: float) -> np.ndarray:
+    """Inertia [kg m^2] of a solid box of mass m and edges a, b, c about its centre."""
+    return m / 12.0 * np.diag([b * b + c * c, a * a + c * c, a * a + b * b])
+
+
+def _inertial(m, com, inertia) -> str:
+    i = inertia
+    return (f'<inertial><origin xyz="{float(com[0])!r} {float(com[1])!r} {float(com[2])!r}" rpy="0 0 0"/>'
+            f'<mass value="{float(m)!r}"/>'
+            f'<inertia ixx="{float(i[0, 0])!r}" ixy="{float(i[0, 1])!r}" ixz="{float(i[0, 2])!r}" '
+            f'iyy="{float(i[1, 1])!r}" iyz="{float(i[1, 2])!r}" izz="{float(i[2, 2])!r}"/></inertial>')
+
+
+def _link(name, m, com, inertia) -> str:
+    return f'<link name="{name}">{_inertial(m, com, inertia)}</link>\n'
+
+
+def _joint(name, kind, parent, child, xyz, rpy=(0, 0, 0), axis=(0, 0, 1), limit=(-2.0, 2.0)) -> str:
+    lim = "" if kind == "continuous" else f'<limit lower="{limit[0]}" upper="{limit[1]}" effort="10" velocity="10"/>'
+    return (f'<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>'
+            f'<origin xyz="{float(xyz[0])!r} {float(xyz[1])!r} {float(xyz[2])!r}" rpy="{float(rpy[0])!r} {float(rpy[1])!r} {float(rpy[2])!r}"/>'
+            f'<axis xyz="{axis[0]} {axis[1]} {axis[2]}"/>{lim}</joint>\n')
+
+
+def _leg(prefix: str, base: str, xyz, yaw: float, chiral: float = 0.0, thigh_mass: float = 0.4,
+         foot_mass: float | None = None, thigh_com_y: float | None = None) -> str:
+    """One leg at ``xyz`` on the base, turned by ``yaw`` about z; ``chiral`` puts the thigh CoM
+    off the leg's own plane (so the leg has no mirror image among its copies)."""
+    cy = chiral if thigh_com_y is None else thigh_com_y
+    s = _joint(f"{prefix}_hip", "revolute", base, f"{prefix}_hip_link", xyz, (0, 0, yaw), (0, 0, 1))
+    s += _link(f"{prefix}_hip_link", 0.2, (0.03, 0, 0), box_inertia(0.2, 0.06, 0.04, 0.04))
+    s += _joint(f"{prefix}_thigh_joint", "revolute", f"{prefix}_hip_link", f"{prefix}_thigh", (0.06, 0, 0),
+                axis=(0, 1, 0))
+    thigh = box_inertia(thigh_mass, 0.04, 0.04, 0.2)
+    if chiral:  # the box turned 20 deg about the leg's long axis: physical, and not mirror-symmetric
+        c, sn = np.cos(0.35), np.sin(0.35)
+        turn = np.array([[c, -sn, 0], [sn, c, 0], [0, 0, 1]])
+        thigh = turn @ box_inertia(thigh_mass, 0.08, 0.03, 0.2) @ turn.T
+    s += _link(f"{prefix}_thigh", thigh_mass, (0.01, cy, -0.1), thigh)
+    s += _joint(f"{prefix}_knee", "revolute", f"{prefix}_thigh", f"{prefix}_shin", (0, 0, -0.2), axis=(0, 1, 0))
+    s += _link(f"{prefix}_shin", 0.2, (0, 0, -0.1), box_inertia(0.2, 0.03, 0.03, 0.2))
+    if foot_mass is not None:
+        s += _joint(f"{prefix}_ankle", "fixed", f"{prefix}_shin", f"{prefix}_foot", (0, 0, -0.2))
+        s += _link(f"{prefix}_foot", foot_mass, (0.02, 0, -0.01), box_inertia(foot_mass, 0.08, 0.05, 0.02))
+    return s
+
+
+def star(n_legs: int, *, chiral: float = 0.0, radius: float = 0.2, base_com_z: float = 0.02) -> str:
+    """A disc-shaped base (I_xx = I_yy) with n identical legs every 360/n degrees.
+
+    ``chiral=0`` gives mirror-symmetric legs (point group C_nv, abstract D_n); ``chiral != 0`` gives
+    legs without a mirror image (C_n). ``base_com_z`` lifts the base CoM so that the up/down
+    reflection is not a symmetry.
+    """
+    s = f'<robot name="star{n_legs}">\n'
+    m = 2.0
+    disc = np.diag([m * (3 * radius**2 + 0.05**2) / 12, m * (3 * radius**2 + 0.05**2) / 12, m * radius**2 / 2])
+    s += _link("base", m, (0, 0, base_com_z), disc)
+    for k in range(n_legs):
+        a = 2 * np.pi * k / n_legs
+        s += _leg(f"leg{k}", "base", (radius * np.cos(a), radius * np.sin(a), 0), a, chiral=chiral)
+    return s + "</robot>\n"
+
+
+def biped(*, heavy_foot: float = 1.0, unmirrored_thigh: bool = False) -> str:
+    """Pelvis with a left and a right leg; the legs are mirror images (sagittal symmetry C2/Cs).
+
+    ``heavy_foot`` multiplies the left foot's mass (the foot is fixed to the shin, so pinocchio
+    merges it into the shin body). ``unmirrored_thigh`` copies the left thigh's CoM to the right
+    leg without flipping its y, the classic copy-paste bug of a mirrored limb.
+    """
+    s = '<robot name="biped">\n'
+    s += _link("pelvis", 3.0, (0, 0, 0.03), box_inertia(3.0, 0.15, 0.3, 0.1))
+    for side, y in (("left", 0.1), ("right", -0.1)):
+        cy = 0.015 if (side == "left" or unmirrored_thigh) else -0.015
+        foot = 0.3 * (heavy_foot if side == "left" else 1.0)
+        s += _leg(side, "pelvis", (0.0, y, -0.05), 0.0, thigh_com_y=cy, foot_mass=foot)
+    return s + "</robot>\n"
+
+
+def asymmetric() -> str:
+    """A base with two legs of different lengths at irregular places: only the identity."""
+    s = '<robot name="asym">\n'
+    s += _link("base", 2.0, (0.03, -0.02, 0.01), box_inertia(2.0, 0.3, 0.2, 0.1))
+    s += _leg("a", "base", (0.15, 0.08, 0.0), 0.3)
+    s += _leg("b", "base", (-0.12, -0.1, 0.0), 2.0, thigh_mass=0.7)
+    return s + "</robot>\n"
+
+
+def write(tmp_path, name: str, text: str):
+    """Write a URDF into tmp_path and return its path."""
+    path = tmp_path / f"{name}.urdf"
+    path.write_text(text)
+    return path
