@@ -5,6 +5,7 @@ Index 0 of every array is the base body; index ``k + 1`` is the body of ``robot.
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,26 +31,35 @@ def body_ids(robot: Robot) -> list[int]:
     return [robot.base_pin_id] + [j.pin_id for j in robot.joints]
 
 
+def _body_constants(robot: Robot):
+    """Masses, CoM levers and CoM inertias of the bodies in their joint frames (cached)."""
+    cached = _CONSTANTS.get(robot)
+    if cached is None:
+        model = robot.model
+        ids = body_ids(robot)
+        masses = np.array([model.inertias[j].mass for j in ids])
+        levers = np.array([model.inertias[j].lever for j in ids])
+        local = np.array([model.inertias[j].inertia for j in ids])
+        axes = np.array([np.zeros(3)] + [j.axis_local for j in robot.joints])
+        cached = (ids, masses, levers, local, axes)
+        _CONSTANTS[robot] = cached
+    return cached
+
+
+_CONSTANTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
 def pose(robot: Robot, q: np.ndarray, data: pin.Data | None = None) -> Pose:
     """Forward kinematics of every body at the full configuration ``q``."""
     model = robot.model
     data = data if data is not None else model.createData()
     pin.forwardKinematics(model, data, q)
-    ids = body_ids(robot)
-    nb = len(ids)
-    masses, coms = np.empty(nb), np.empty((nb, 3))
-    inertias, origins = np.empty((nb, 3, 3)), np.empty((nb, 3))
-    axes, rotations = np.zeros((nb, 3)), np.empty((nb, 3, 3))
-    for k, jid in enumerate(ids):
-        placement, inertia = data.oMi[jid], model.inertias[jid]
-        rot = placement.rotation
-        masses[k] = inertia.mass
-        coms[k] = placement.act(inertia.lever)
-        inertias[k] = rot @ inertia.inertia @ rot.T
-        origins[k] = placement.translation
-        rotations[k] = rot
-        if k > 0:
-            axes[k] = rot @ robot.joints[k - 1].axis_local
+    ids, masses, levers, local, axes_local = _body_constants(robot)
+    H = np.array([data.oMi[j].homogeneous for j in ids])
+    rotations, origins = H[:, :3, :3], H[:, :3, 3]
+    coms = origins + np.einsum("kij,kj->ki", rotations, levers)
+    inertias = rotations @ local @ rotations.transpose(0, 2, 1)
+    axes = np.einsum("kij,kj->ki", rotations, axes_local)
     return Pose(masses, coms, inertias, origins, axes, rotations)
 
 

@@ -32,7 +32,7 @@ def _wrap_offsets(robot: Robot, offset: np.ndarray) -> np.ndarray:
     for i, joint in enumerate(robot.joints):
         if joint.type != PRISMATIC:
             w = (out[i] + np.pi) % (2 * np.pi) - np.pi
-            out[i] = np.pi if np.isclose(w, -np.pi, atol=1e-9) else w
+            out[i] = np.pi if abs(w + np.pi) < 1e-9 else w
     return np.where(np.abs(out) < 1e-12, 0.0, out)
 
 

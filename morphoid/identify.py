@@ -34,7 +34,7 @@ from .joint_action import derive_joint_action
 from .point_group import describe, schoenflies
 from .robot import Robot
 from .symmetry_group import BodyClass, RobotInfo, SymmetryGroup
-from .verify import ACCEPTANCE_TESTS, verify
+from .verify import ACCEPTANCE_TESTS, draw_samples, verify
 
 # Evidence for the default: docs/tolerance.md (regenerate with benchmarks/tolerance_evidence.py).
 # Over the 63 bundled robots, left/right symmetries that only CAD rounding, sensor placement or an
@@ -102,6 +102,7 @@ def find_symmetries(
     candidates = base_candidates(robot, p0, L)
     types = branch_types(robot)
 
+    draws = draw_samples(robot, samples, seed)
     accepted: list[SymmetryElement] = []
     rejected: list[Rejection] = []
     for cand in candidates:
@@ -111,7 +112,7 @@ def find_symmetries(
             rejected.append(Rejection(name, words, cand.R, "kinematics",
                                       f"{mismatch.quantity}: {mismatch.detail}"))
             continue
-        check = verify(robot, cand.R, action, p0, L, tol, samples=samples, seed=seed)
+        check = verify(robot, cand.R, action, p0, L, tol, draws)
         status = _status(check.worst, tol)
         if status == "broken" and not kinematic_only:
             worst_test = max(ACCEPTANCE_TESTS, key=lambda k: check.residuals[k])

@@ -23,7 +23,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
+from .assignment import linear_sum_assignment
 
 from .branches import subtree_signatures
 from .geometry import Pose, pose, rotation_about

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
-from scipy.linalg import block_diag
 
 from .joint_action import JointAction
 from .robot import CONTINUOUS, Robot
@@ -46,7 +45,10 @@ def velocity_rep(robot: Robot, R: np.ndarray, action: JointAction) -> np.ndarray
     rho_js = signed_permutation(action)
     if not robot.floating_base:
         return rho_js
-    return block_diag(R, np.linalg.det(R) * R, rho_js)
+    n = len(rho_js)
+    rho = np.zeros((6 + n, 6 + n))
+    rho[:3, :3], rho[3:6, 3:6], rho[6:, 6:] = R, np.linalg.det(R) * R, rho_js
+    return rho
 
 
 def act_q(robot: Robot, R: np.ndarray, action: JointAction, q: np.ndarray) -> np.ndarray:

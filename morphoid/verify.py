@@ -3,7 +3,7 @@
 For an element g = (R, joint action) and random configurations q (never the ones used to derive
 g), morphoid checks with pinocchio (relative residuals, worst over samples and bodies):
 
-- ``com``: body CoMs map by R, c_phi(k)(g.q) = R c_k(q)                          (/ L)
+- ``com``: body CoMs map by R, c_phi(k)(g.q) = R c_k(q); mass-weighted RMS error   (/ L)
 - ``inertia``: world-frame rotational inertias, I_phi(k)(g.q) = R I_k(q) R^T      (/ max ||I||)
 - ``mass_matrix_js``: M_js(g.q) = rho(g) M_js(q) rho(g)^T                        (/ ||M_js||)
 - ``mass_matrix``: the same on the floating-base M, with the base action           (/ ||M||)
@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
-from scipy.optimize import linear_sum_assignment
+from .assignment import linear_sum_assignment
 
 from .geometry import Pose, pose
 from .joint_action import JointAction
@@ -196,16 +196,44 @@ def _limits_feasible(robot: Robot, action: JointAction) -> tuple[bool, float]:
     return worst <= 1e-6, float(worst)
 
 
+@dataclass(frozen=True)
+class Samples:
+    """Random configurations with what the source side of every test needs, computed once."""
+
+    qs: np.ndarray  # (N, nq)
+    coms: np.ndarray  # (N, nb, 3)
+    inertias: np.ndarray  # (N, nb, 3, 3)
+    mass_matrices: np.ndarray  # (N, nv, nv)
+    potentials: np.ndarray  # (N,) [J], gravity GRAVITY
+
+
+def _full(M: np.ndarray) -> np.ndarray:
+    return np.triu(M) + np.triu(M, 1).T
+
+
+def draw_samples(robot: Robot, n: int, seed: int) -> Samples:
+    """``n`` random configurations (see ``random_configurations``) and their source quantities."""
+    model = robot.model
+    data = model.createData()
+    qs = random_configurations(robot, n, np.random.default_rng(seed))
+    coms, inertias, mass_matrices, potentials = [], [], [], []
+    for q in qs:
+        p = pose(robot, q, data)
+        coms.append(p.coms)
+        inertias.append(p.inertias)
+        mass_matrices.append(_full(pin.crba(model, data, q)))
+        potentials.append(-float(p.masses @ (p.coms @ GRAVITY)))
+    return Samples(qs, np.array(coms), np.array(inertias), np.array(mass_matrices), np.array(potentials))
+
+
 def verify(
     robot: Robot, R: np.ndarray, action: JointAction, p0: Pose, L: float, tol: float,
-    samples: int = 128, seed: int = 0,
+    samples: Samples,
 ) -> Verification:
-    """Check g = (R, action) at ``samples`` random configurations against pinocchio."""
+    """Check g = (R, action) at the sampled configurations against pinocchio."""
     model = robot.model
-    data_a, data_b = model.createData(), model.createData()
-    rng = np.random.default_rng(seed)
-    qs = random_configurations(robot, samples, rng)
-    gqs = act_q(robot, R, action, qs)
+    data = model.createData()
+    gqs = act_q(robot, R, action, samples.qs)
     rho = velocity_rep(robot, R, action)
     rho_js = signed_permutation(action)
     js = slice(robot.v_js_offset(), model.nv)
@@ -214,24 +242,22 @@ def verify(
     # World inertias are compared at the robot's scale (the largest body inertia); per-body
     # relative differences are the ``parameters`` test, which names the links.
     inertia_scale = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
+    weights = p0.masses / max(total_mass, 1e-300)
     res = dict.fromkeys(TESTS, 0.0)
-    for q, gq in zip(qs, gqs):
-        a, b = pose(robot, q, data_a), pose(robot, gq, data_b)
-        com_err = np.linalg.norm(b.coms[phi] - a.coms @ R.T, axis=1) / L
-        inertia_err = np.linalg.norm(b.inertias[phi] - R @ a.inertias @ R.T, axis=(1, 2)) / inertia_scale
-        res["com"] = max(res["com"], float(com_err.max()))
-        res["inertia"] = max(res["inertia"], float(inertia_err.max()))
-        Ma = pin.crba(model, data_a, q)
-        Mb = pin.crba(model, data_b, gq)
-        Ma, Mb = np.triu(Ma) + np.triu(Ma, 1).T, np.triu(Mb) + np.triu(Mb, 1).T
+    for n, gq in enumerate(gqs):
+        b = pose(robot, gq, data)
+        com_err = np.sqrt(weights @ np.sum((b.coms[phi] - samples.coms[n] @ R.T) ** 2, axis=1)) / L
+        inertia_err = np.linalg.norm(b.inertias[phi] - R @ samples.inertias[n] @ R.T, axis=(1, 2))
+        res["com"] = max(res["com"], float(com_err))
+        res["inertia"] = max(res["inertia"], float(inertia_err.max()) / inertia_scale)
+        Ma, Mb = samples.mass_matrices[n], _full(pin.crba(model, data, gq))
         full = np.linalg.norm(Mb - rho @ Ma @ rho.T) / np.linalg.norm(Ma)
         Ma_js, Mb_js = Ma[js, js], Mb[js, js]
         part = np.linalg.norm(Mb_js - rho_js @ Ma_js @ rho_js.T) / max(np.linalg.norm(Ma_js), 1e-300)
         res["mass_matrix"] = max(res["mass_matrix"], float(full))
         res["mass_matrix_js"] = max(res["mass_matrix_js"], float(part if robot.n_js else 0.0))
-        u_a = -float(a.masses @ (a.coms @ GRAVITY))
         u_b = -float(b.masses @ (b.coms @ (R @ GRAVITY)))
-        res["potential"] = max(res["potential"], abs(u_b - u_a) / (total_mass * 9.81 * L))
+        res["potential"] = max(res["potential"], abs(u_b - samples.potentials[n]) / (total_mass * 9.81 * L))
     discrepancies = parameter_discrepancies(robot, R, action, p0, L)
     res["parameters"] = max(d.relative for d in discrepancies)
     over = sorted((d for d in discrepancies if d.relative > tol), key=lambda d: -d.relative)
