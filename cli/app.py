@@ -16,6 +16,7 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
+from cli.errors import handle_errors, report
 from morphoid.errors import MorphoidError, UsageError
 
 app = typer.Typer(
@@ -46,6 +47,7 @@ def _xacro_args(items: list[str]) -> dict[str, str]:
 
 
 @app.command()
+@handle_errors
 def identify(
     robot: Annotated[str, typer.Argument(help="A .urdf/.xacro file or a bundled robot name (see `morphoid robots`).")],
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Spec file to write [default: <robot>.symmetry.yaml].")] = None,
@@ -89,6 +91,7 @@ def _write_outputs(group, out: Path):
 
 
 @app.command()
+@handle_errors
 def robots() -> None:
     """List the robots bundled in example-robot-data that morphoid can load by name."""
     from morphoid.loading import portable_source
@@ -109,9 +112,10 @@ def robots() -> None:
 def main() -> None:
     """Entry point: run the app, turning library errors into one line and exit code 2."""
     try:
-        app(standalone_mode=False)
+        code = app(standalone_mode=False)  # non-standalone click returns Exit codes instead of raising
+        sys.exit(code if isinstance(code, int) else 0)
     except MorphoidError as e:
-        Console(stderr=True, highlight=False, soft_wrap=True).print(f"morphoid: error: {e}", markup=False)
+        report(e)
         sys.exit(e.exit_code)
     except (typer.Exit, SystemExit) as e:
         code = getattr(e, "exit_code", getattr(e, "code", 0))

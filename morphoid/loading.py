@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from pathlib import Path
 
-from .description import raise_if_invalid, read_description
-from .robot import Robot, build_robot, robot_from_model
+from .description import read_description
 from .errors import RobotNotFound
+from .robot import Robot, build_robot, robot_from_model
 from .robots import bundled_robots, resolve_robot, robots_dir
+from .validation import raise_if_invalid
 
 BUNDLED_PREFIX = "example-robot-data:"
 
@@ -25,7 +27,9 @@ def load_robot(
     """Resolve, expand (xacro), validate and build a robot.
 
     The base is floating unless ``fixed_base`` is set, the URDF fixes its root to ``world``, or a
-    bundled robot is known to be fixed (arms, hands, pendulums).
+    bundled robot is known to be fixed (arms, hands, pendulums). Errors in the description raise
+    :class:`~morphoid.errors.DescriptionError`; its warnings (see :mod:`morphoid.validation`) end
+    up in ``Robot.warnings``.
     """
     path, bundled = _resolve(str(robot))
     dirs = [Path(d) for d in package_dirs]
@@ -34,12 +38,13 @@ def load_robot(
         if fixed_base is None and not bundled.floating_base:
             fixed_base = True
     description = read_description(path, xacro_args=xacro_args, package_dirs=dirs)
-    raise_if_invalid(description.xml, str(path))
+    warnings = raise_if_invalid(description.xml, str(path))
     name = bundled.name if bundled is not None else (description.name or path.stem)
-    return build_robot(
+    robot = build_robot(
         description.xml, name=name, source=portable_source(path), sha256=description.sha256,
         fixed_base=fixed_base, source_lines=description.source_lines,
     )
+    return dataclasses.replace(robot, warnings=(*robot.warnings, *warnings))
 
 
 def portable_source(path: Path) -> str:
