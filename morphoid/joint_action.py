@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 from .assignment import linear_sum_assignment
 
-from .branches import subtree_signatures
+from .branches import subtree, subtree_signatures
 from .geometry import Pose, pose, rotation_about
 from .robot import CONTINUOUS, PRISMATIC, Robot
 
@@ -156,10 +156,43 @@ def _best_offset(robot, R, p0, p_img, j, i, L) -> float:
                        float(np.linalg.norm(mapped_inertia - inertia) / inertia_scale)))
     best_geometry = min(c for c, _ in scored)
     tied = [k for k, (c, _) in enumerate(scored) if c <= best_geometry + 1e-4]
+    if len({round(trials[k], 6) for k in tied}) > 1:
+        # The child body cannot tell these angles apart (its CoM and child joints sit on the
+        # axis): let the whole subtree below decide, deeper joints at their zero angle.
+        deep = {k: _subtree_cost(robot, R, p0, p_img, j, i, trials[k], joint.type == PRISMATIC, L) for k in tied}
+        best_deep = min(deep.values())
+        tied = [k for k in tied if deep[k] <= best_deep + 1e-4]
     best_inertia = min(scored[k][1] for k in tied)
     # Among equally good angles prefer the first (simplest) trial: 0, then pi/2, pi, then fits.
     chosen = trials[next(k for k in tied if scored[k][1] <= best_inertia + 1e-6)]
     return float(chosen) if joint.type == PRISMATIC else _snap_angle(chosen)
+
+
+def _subtree_cost(robot, R, p0, p_img, j, i, t, prismatic, L) -> float:
+    """Mismatch of every joint origin and CoM below j (mapped by R) and below i (turned by t)."""
+    signatures = subtree_signatures(robot)
+    origin, axis = p_img.origins[i + 1], p_img.axes[i + 1]
+    if prismatic:
+        def move(x):
+            return x + t * axis
+    else:
+        rot = rotation_about(axis, t)
+
+        def move(x):
+            return origin + rot @ (x - origin)
+    cost = 0.0
+    below_src, below_img = subtree(robot, j), subtree(robot, i)
+    for label in {signatures[k] for k in below_src}:
+        src = [k for k in below_src if signatures[k] == label]
+        img = [k for k in below_img if signatures[k] == label]
+        if len(src) != len(img):
+            return np.inf
+        a = np.array([np.concatenate([R @ p0.origins[k + 1], R @ p0.coms[k + 1]]) for k in src])
+        b = np.array([np.concatenate([move(p_img.origins[k + 1]), move(p_img.coms[k + 1])]) for k in img])
+        d = np.linalg.norm(a[:, None] - b[None], axis=2) / L
+        rows, cols = linear_sum_assignment(d)
+        cost += float(d[rows, cols].sum())
+    return cost
 
 
 def _pair(robot, R, p0, p_img, sources, images, L):

@@ -1,0 +1,449 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: alex_psyonic_hands
+  source: example-robot-data:alex_description/urdf/alex_psyonic_hands.urdf
+  sha256: 1fb8a4f8db2347af4f5260141bedfbfdd23309b7cbeed3e552f033553b69851b
+  base: fixed
+  length_scale: 0.7159317689193573
+  mass: 47.71683788000001
+joints:
+- {name: SpineYaw, type: revolute, nq: 1, nv: 1}
+- {name: SpineRoll, type: revolute, nq: 1, nv: 1}
+- {name: SpinePitch, type: revolute, nq: 1, nv: 1}
+- {name: LeftShoulderPitch, type: revolute, nq: 1, nv: 1}
+- {name: LeftShoulderRoll, type: revolute, nq: 1, nv: 1}
+- {name: LeftShoulderYaw, type: revolute, nq: 1, nv: 1}
+- {name: LeftElbowPitch, type: revolute, nq: 1, nv: 1}
+- {name: LeftWristYaw, type: revolute, nq: 1, nv: 1}
+- {name: LeftWristRoll, type: revolute, nq: 1, nv: 1}
+- {name: LeftGripperYaw, type: revolute, nq: 1, nv: 1}
+- {name: Left_index_q1, type: revolute, nq: 1, nv: 1}
+- {name: Left_index_q2, type: revolute, nq: 1, nv: 1}
+- {name: Left_middle_q1, type: revolute, nq: 1, nv: 1}
+- {name: Left_middle_q2, type: revolute, nq: 1, nv: 1}
+- {name: Left_pinky_q1, type: revolute, nq: 1, nv: 1}
+- {name: Left_pinky_q2, type: revolute, nq: 1, nv: 1}
+- {name: Left_ring_q1, type: revolute, nq: 1, nv: 1}
+- {name: Left_ring_q2, type: revolute, nq: 1, nv: 1}
+- {name: Left_thumb_q1, type: revolute, nq: 1, nv: 1}
+- {name: Left_thumb_q2, type: revolute, nq: 1, nv: 1}
+- {name: NeckYaw, type: revolute, nq: 1, nv: 1}
+- {name: NeckPitch, type: revolute, nq: 1, nv: 1}
+- {name: RightShoulderPitch, type: revolute, nq: 1, nv: 1}
+- {name: RightShoulderRoll, type: revolute, nq: 1, nv: 1}
+- {name: RightShoulderYaw, type: revolute, nq: 1, nv: 1}
+- {name: RightElbowPitch, type: revolute, nq: 1, nv: 1}
+- {name: RightWristYaw, type: revolute, nq: 1, nv: 1}
+- {name: RightWristRoll, type: revolute, nq: 1, nv: 1}
+- {name: RightGripperYaw, type: revolute, nq: 1, nv: 1}
+- {name: Right_index_q1, type: revolute, nq: 1, nv: 1}
+- {name: Right_index_q2, type: revolute, nq: 1, nv: 1}
+- {name: Right_middle_q1, type: revolute, nq: 1, nv: 1}
+- {name: Right_middle_q2, type: revolute, nq: 1, nv: 1}
+- {name: Right_pinky_q1, type: revolute, nq: 1, nv: 1}
+- {name: Right_pinky_q2, type: revolute, nq: 1, nv: 1}
+- {name: Right_ring_q1, type: revolute, nq: 1, nv: 1}
+- {name: Right_ring_q2, type: revolute, nq: 1, nv: 1}
+- {name: Right_thumb_q1, type: revolute, nq: 1, nv: 1}
+- {name: Right_thumb_q2, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['link "LeftPsyonicAbilityBaseLink": principal moments 0.000266232, 0.00101148, 0.00140154
+      kg m^2 violate the triangle inequality I1 + I2 >= I3 (0.00127772 < 0.00140154), which every rigid
+      body satisfies; the body is negligible (0.2 kg is 0.42% of the robot''s 47.7 kg; errors start at
+      5%), so morphoid keeps it as written; recompute the inertia tensor', 'link "Left_thumb_base": principal
+      moments 0.000266232, 0.00101148, 0.00140154 kg m^2 violate the triangle inequality I1 + I2 >= I3
+      (0.00127772 < 0.00140154), which every rigid body satisfies; the body is negligible (0.4 kg is 0.84%
+      of the robot''s 47.7 kg; errors start at 5%), so morphoid keeps it as written; recompute the inertia
+      tensor', 'link "RightPsyonicAbilityBaseLink": principal moments 0.000266232, 0.00101148, 0.00140154
+      kg m^2 violate the triangle inequality I1 + I2 >= I3 (0.00127772 < 0.00140154), which every rigid
+      body satisfies; the body is negligible (0.2 kg is 0.42% of the robot''s 47.7 kg; errors start at
+      5%), so morphoid keeps it as written; recompute the inertia tensor', 'link "Right_thumb_base": principal
+      moments 0.000266232, 0.00101148, 0.00140154 kg m^2 violate the triangle inequality I1 + I2 >= I3
+      (0.00127772 < 0.00140154), which every rigid body satisfies; the body is negligible (0.2 kg is 0.42%
+      of the robot''s 47.7 kg; errors start at 5%), so morphoid keeps it as written; recompute the inertia
+      tensor', 'joint "Left_index_q2": <mimic> names joint "index_q1" which does not exist (did you mean
+      "Left_index_q1" or "Right_index_q1" or "Left_index_q2"); pinocchio ignores the mimic, and so does
+      morphoid; fix the mimic joint', 'joint "Left_middle_q2": <mimic> names joint "middle_q1" which does
+      not exist (did you mean "Left_middle_q1" or "Right_middle_q1" or "Left_middle_q2"); pinocchio ignores
+      the mimic, and so does morphoid; fix the mimic joint', 'joint "Left_ring_q2": <mimic> names joint
+      "ring_q1" which does not exist (did you mean "Left_ring_q1" or "Right_ring_q1" or "Left_ring_q2");
+      pinocchio ignores the mimic, and so does morphoid; fix the mimic joint', 'joint "Left_pinky_q2":
+      <mimic> names joint "pinky_q1" which does not exist (did you mean "Left_pinky_q1" or "Right_pinky_q1"
+      or "Left_pinky_q2"); pinocchio ignores the mimic, and so does morphoid; fix the mimic joint', 'joint
+      "Right_index_q2": <mimic> names joint "index_q1" which does not exist (did you mean "Left_index_q1"
+      or "Right_index_q1" or "Left_index_q2"); pinocchio ignores the mimic, and so does morphoid; fix
+      the mimic joint', 'joint "Right_middle_q2": <mimic> names joint "middle_q1" which does not exist
+      (did you mean "Left_middle_q1" or "Right_middle_q1" or "Left_middle_q2"); pinocchio ignores the
+      mimic, and so does morphoid; fix the mimic joint', 'joint "Right_ring_q2": <mimic> names joint "ring_q1"
+      which does not exist (did you mean "Left_ring_q1" or "Right_ring_q1" or "Left_ring_q2"); pinocchio
+      ignores the mimic, and so does morphoid; fix the mimic joint', 'joint "Right_pinky_q2": <mimic>
+      names joint "pinky_q1" which does not exist (did you mean "Left_pinky_q1" or "Right_pinky_q1" or
+      "Left_pinky_q2"); pinocchio ignores the mimic, and so does morphoid; fix the mimic joint']
+branches:
+- label: b1
+  dof: 39
+  instances: [SpineYaw]
+body_classes:
+- links: [Pelvis]
+  mass: 4.074
+  principal_moments: [0.01001260239607575, 0.015378702960860614, 0.016222944643063626]
+- links: [SpineYawLink]
+  mass: 1.839
+  principal_moments: [0.004789681943767764, 0.007162111980797522, 0.00760718507543471]
+- links: [SpineRollLink]
+  mass: 0.235
+  principal_moments: [0.00014802898132273452, 0.0001876533155188447, 0.00019589670315842093]
+- links: [Torso]
+  mass: 17.574
+  principal_moments: [0.15345802020297453, 0.15870076734416097, 0.24726173045286437]
+- links: [LeftShoulderPitchLink, RightShoulderPitchLink]
+  mass: 2.99
+  principal_moments: [0.005026569297603343, 0.011118463325750927, 0.011889467376645733]
+- links: [LeftShoulderRollLink, RightShoulderRollLink]
+  mass: 0.972
+  principal_moments: [0.0011266780085743883, 0.0025964226543925325, 0.0030206993370330824]
+- links: [LeftShoulderYawLink]
+  mass: 2.91
+  principal_moments: [0.002936350755303602, 0.026558635989557555, 0.026891313255138875]
+- links: [LeftElbowPitchLink]
+  mass: 0.45
+  principal_moments: [0.0004003291705504046, 0.0007184997207015404, 0.0007637711087480565]
+- links: [LeftWristYawLink, RightWristYawLink]
+  mass: 1.547
+  principal_moments: [0.0015166907048181839, 0.003786140010013884, 0.004075369285167935]
+- links: [LeftWristRollLink]
+  mass: 0.909
+  principal_moments: [0.00047133063920424525, 0.0004934306460988927, 0.0005164387146968626]
+- links: [LeftGripperYawLink]
+  mass: 0.851
+  principal_moments: [0.0008189013531368964, 0.002899250380015052, 0.0033070102000921356]
+- links: [Left_index_L1, Left_middle_L1, Left_pinky_L1, Left_ring_L1, Right_index_L1, Right_middle_L1,
+    Right_pinky_L1, Right_ring_L1]
+  mass: 0.00635888
+  principal_moments: [2.9643184512483866e-07, 3.6960129905070815e-06, 3.817645464368084e-06]
+- links: [Left_index_L2, Left_middle_L2, Left_pinky_L2, Left_ring_L2, Right_index_L2, Right_middle_L2,
+    Right_pinky_L2, Right_ring_L2]
+  mass: 0.00645
+  principal_moments: [1.7139139886839606e-07, 2.635526467608146e-06, 2.6464521335234624e-06]
+- links: [Left_thumb_L1, Right_thumb_L1]
+  mass: 0.00268342
+  principal_moments: [1.1440863996043884e-07, 7.427177191894852e-07, 8.147951808500764e-07]
+- links: [Left_thumb_L2, Right_thumb_L2]
+  mass: 0.0055
+  principal_moments: [2.8785503972911166e-06, 1.7089164018176497e-05, 1.8020743784532425e-05]
+- links: [NeckYawLink]
+  mass: 1.141
+  principal_moments: [0.0009763300526939752, 0.007433139793453339, 0.007566696153852689]
+- links: [Head]
+  mass: 1.677
+  principal_moments: [0.0044079231390487155, 0.007950637836617322, 0.008298791024333965]
+- links: [RightShoulderYawLink]
+  mass: 2.91
+  principal_moments: [0.0029791433780065523, 0.024604825039679104, 0.024871531582314373]
+- links: [RightElbowPitchLink]
+  mass: 0.45
+  principal_moments: [0.00033344785934373073, 0.0006469151273348183, 0.0006814370133214515]
+- links: [RightWristRollLink]
+  mass: 0.909
+  principal_moments: [0.0005386314978599615, 0.0005593036615412819, 0.0006007648405987572]
+- links: [RightGripperYawLink]
+  mass: 0.651
+  principal_moments: [0.0008945335819482376, 0.0031226693920247905, 0.003603737432367927]
+group:
+  label: C2
+  order: 2
+  point_group: C2
+  generators: [r180_z]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.4999964923557072
+    residuals:
+      com: 0.0085
+      inertia: 0.0095
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.363
+    diagnosis:
+    - source_link: Pelvis
+      image_link: Pelvis
+      quantity: CoM
+      source_value: '[0.0103, 0.001599, 0.05646] m'
+      image_value: '[-0.0103, -0.001599, 0.05646] m'
+      relative: 0.36294071456714905
+    branch_permutations:
+      b1: [0]
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0379 > tol 0.02
+  residuals:
+    com: 0.00437
+    inertia: 0.0107
+    mass_matrix_js: 0.0379
+    mass_matrix: 0.0379
+    potential: 0.00663
+    parameters: 1.24
+  diagnosis:
+  - source_link: LeftPsyonicAbilityBaseLink
+    image_link: Right_thumb_base
+    quantity: CoM
+    source_value: '[0.02242, -0.000158, -0.02559] m'
+    image_value: '[0.04638, 0.003596, -0.05992] m'
+    relative: 1.2356877947368523
+  - source_link: RightPsyonicAbilityBaseLink
+    image_link: Left_thumb_base
+    quantity: CoM
+    source_value: '[-0.02242, 0.000158, -0.02559] m'
+    image_value: '[0.001715, -0.003651, -0.05596] m'
+    relative: 1.1458672252127866
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.01357, 0.007163] m'
+    image_value: '[0.03237, -0.01357, 0.007163] m'
+    relative: 0.7575231889750812
+  - source_link: Right_thumb_L1
+    image_link: Left_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.003116] m'
+    image_value: '[0.01461, -0.001891, -0.003116] m'
+    relative: 0.4139200153412476
+  - source_link: Left_thumb_L1
+    image_link: Right_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.003116] m'
+    image_value: '[0.01461, -0.001891, -0.003116] m'
+    relative: 0.4139200153412475
+  - source_link: Right_thumb_L2
+    image_link: Left_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.00415] m'
+    image_value: '[0.03002, 0.005595, -0.00415] m'
+    relative: 0.26935084761694733
+  - source_link: Left_thumb_L2
+    image_link: Right_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.00415] m'
+    image_value: '[0.03002, 0.005595, -0.00415] m'
+    relative: 0.2693508476169473
+  - source_link: LeftWristRollLink
+    image_link: RightWristRollLink
+    quantity: CoM
+    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+    relative: 0.17020735260134418
+  - source_link: RightWristRollLink
+    image_link: LeftWristRollLink
+    quantity: CoM
+    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+    relative: 0.14561708981589544
+  - source_link: RightElbowPitchLink
+    image_link: LeftElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0003922 kg m^2
+    image_value: izz 0.0004897 kg m^2
+    relative: 0.1441225640489734
+  - source_link: LeftElbowPitchLink
+    image_link: RightElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0004897 kg m^2
+    image_value: izz 0.0003922 kg m^2
+    relative: 0.12801913334347365
+  - source_link: NeckYawLink
+    image_link: NeckYawLink
+    quantity: CoM
+    source_value: '[0.007143, -0.006943, 0.1098] m'
+    image_value: '[0.007143, 0.006943, 0.1098] m'
+    relative: 0.1259228882815216
+  - source_link: SpineYawLink
+    image_link: SpineYawLink
+    quantity: CoM
+    source_value: '[0.00785, -0.001802, 0.03065] m'
+    image_value: '[0.00785, 0.001802, 0.03065] m'
+    relative: 0.1137108020141097
+  - source_link: RightShoulderYawLink
+    image_link: LeftShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.0246 kg m^2
+    image_value: iyy 0.02655 kg m^2
+    relative: 0.10055921697615865
+  - source_link: LeftShoulderYawLink
+    image_link: RightShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.02655 kg m^2
+    image_value: iyy 0.0246 kg m^2
+    relative: 0.09313916855741974
+  - source_link: SpineRollLink
+    image_link: SpineRollLink
+    quantity: CoM
+    source_value: '[0.000674, -0.000626, 0.019] m'
+    image_value: '[0.000674, 0.000626, 0.019] m'
+    relative: 0.06583147346936802
+  - source_link: Pelvis
+    image_link: Pelvis
+    quantity: CoM
+    source_value: '[-0.0103, 0.001599, 0.05646] m'
+    image_value: '[-0.0103, -0.001599, 0.05646] m'
+    relative: 0.05570338545127768
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0379 > tol 0.02
+  residuals:
+    com: 0.00938
+    inertia: 0.0107
+    mass_matrix_js: 0.0379
+    mass_matrix: 0.0379
+    potential: 0.00663
+    parameters: 1.24
+  diagnosis:
+  - source_link: LeftPsyonicAbilityBaseLink
+    image_link: Right_thumb_base
+    quantity: CoM
+    source_value: '[0.02242, -0.000158, -0.02559] m'
+    image_value: '[0.04638, 0.003596, -0.05992] m'
+    relative: 1.2356877947368523
+  - source_link: RightPsyonicAbilityBaseLink
+    image_link: Left_thumb_base
+    quantity: CoM
+    source_value: '[-0.02242, 0.000158, -0.02559] m'
+    image_value: '[0.001715, -0.003651, -0.05596] m'
+    relative: 1.1458672252127866
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.01357, 0.007163] m'
+    image_value: '[0.03237, -0.01357, 0.007163] m'
+    relative: 0.7575231889750811
+  - source_link: Right_thumb_L1
+    image_link: Left_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.003116] m'
+    image_value: '[0.01461, -0.001891, -0.003116] m'
+    relative: 0.4139200153412476
+  - source_link: Left_thumb_L1
+    image_link: Right_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.003116] m'
+    image_value: '[0.01461, -0.001891, -0.003116] m'
+    relative: 0.4139200153412475
+  - source_link: Pelvis
+    image_link: Pelvis
+    quantity: CoM
+    source_value: '[0.0103, -0.001599, 0.05646] m'
+    image_value: '[-0.0103, -0.001599, 0.05646] m'
+    relative: 0.3586406211512844
+  - source_link: Left_thumb_L2
+    image_link: Right_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.00415] m'
+    image_value: '[0.03002, 0.005595, -0.00415] m'
+    relative: 0.2693508476169473
+  - source_link: Right_thumb_L2
+    image_link: Left_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.00415] m'
+    image_value: '[0.03002, 0.005595, -0.00415] m'
+    relative: 0.2693508476169473
+  - source_link: LeftWristRollLink
+    image_link: RightWristRollLink
+    quantity: CoM
+    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+    relative: 0.1702073526013442
+  - source_link: RightWristRollLink
+    image_link: LeftWristRollLink
+    quantity: CoM
+    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+    relative: 0.14561708981589544
+  - source_link: RightElbowPitchLink
+    image_link: LeftElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0003922 kg m^2
+    image_value: izz 0.0004897 kg m^2
+    relative: 0.14412256404897342
+  - source_link: LeftElbowPitchLink
+    image_link: RightElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0004897 kg m^2
+    image_value: izz 0.0003922 kg m^2
+    relative: 0.12801913334347367
+  - source_link: NeckYawLink
+    image_link: NeckYawLink
+    quantity: CoM
+    source_value: '[0.007143, -0.006943, 0.1098] m'
+    image_value: '[0.007143, 0.006943, 0.1098] m'
+    relative: 0.12592288828152157
+  - source_link: SpineYawLink
+    image_link: SpineYawLink
+    quantity: CoM
+    source_value: '[0.00785, -0.001802, 0.03065] m'
+    image_value: '[0.00785, 0.001802, 0.03065] m'
+    relative: 0.11371080201410967
+  - source_link: RightShoulderYawLink
+    image_link: LeftShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.0246 kg m^2
+    image_value: iyy 0.02655 kg m^2
+    relative: 0.10055921697615865
+  - source_link: LeftShoulderYawLink
+    image_link: RightShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.02655 kg m^2
+    image_value: iyy 0.0246 kg m^2
+    relative: 0.09313916855741974
+  - source_link: SpineRollLink
+    image_link: SpineRollLink
+    quantity: CoM
+    source_value: '[0.000674, -0.000626, 0.019] m'
+    image_value: '[0.000674, 0.000626, 0.019] m'
+    relative: 0.06583147346936802

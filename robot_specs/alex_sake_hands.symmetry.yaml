@@ -1,0 +1,352 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: alex_sake_hands
+  source: example-robot-data:alex_description/urdf/alex_sake_hands.urdf
+  sha256: e1e16982e59730e993bd3c3b32cb49575e15025a3f0520d01947c7cfb17b4b5b
+  base: fixed
+  length_scale: 0.7159317689193573
+  mass: 47.598000000000006
+joints:
+- {name: SpineYaw, type: revolute, nq: 1, nv: 1}
+- {name: SpineRoll, type: revolute, nq: 1, nv: 1}
+- {name: SpinePitch, type: revolute, nq: 1, nv: 1}
+- {name: LeftShoulderPitch, type: revolute, nq: 1, nv: 1}
+- {name: LeftShoulderRoll, type: revolute, nq: 1, nv: 1}
+- {name: LeftShoulderYaw, type: revolute, nq: 1, nv: 1}
+- {name: LeftElbowPitch, type: revolute, nq: 1, nv: 1}
+- {name: LeftWristYaw, type: revolute, nq: 1, nv: 1}
+- {name: LeftWristRoll, type: revolute, nq: 1, nv: 1}
+- {name: LeftGripperYaw, type: revolute, nq: 1, nv: 1}
+- {name: Left_GRIPPER_X1, type: revolute, nq: 1, nv: 1}
+- {name: Left_GRIPPER_X2, type: revolute, nq: 1, nv: 1}
+- {name: NeckYaw, type: revolute, nq: 1, nv: 1}
+- {name: NeckPitch, type: revolute, nq: 1, nv: 1}
+- {name: RightShoulderPitch, type: revolute, nq: 1, nv: 1}
+- {name: RightShoulderRoll, type: revolute, nq: 1, nv: 1}
+- {name: RightShoulderYaw, type: revolute, nq: 1, nv: 1}
+- {name: RightElbowPitch, type: revolute, nq: 1, nv: 1}
+- {name: RightWristYaw, type: revolute, nq: 1, nv: 1}
+- {name: RightWristRoll, type: revolute, nq: 1, nv: 1}
+- {name: RightGripperYaw, type: revolute, nq: 1, nv: 1}
+- {name: Right_GRIPPER_X1, type: revolute, nq: 1, nv: 1}
+- {name: Right_GRIPPER_X2, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 23
+  instances: [SpineYaw]
+body_classes:
+- links: [Pelvis]
+  mass: 4.074
+  principal_moments: [0.01001260239607575, 0.015378702960860614, 0.016222944643063626]
+- links: [SpineYawLink]
+  mass: 1.839
+  principal_moments: [0.004789681943767764, 0.007162111980797522, 0.00760718507543471]
+- links: [SpineRollLink]
+  mass: 0.235
+  principal_moments: [0.00014802898132273452, 0.0001876533155188447, 0.00019589670315842093]
+- links: [Torso]
+  mass: 17.574
+  principal_moments: [0.15345802020297453, 0.15870076734416097, 0.24726173045286437]
+- links: [LeftShoulderPitchLink, RightShoulderPitchLink]
+  mass: 2.99
+  principal_moments: [0.005026569297603343, 0.011118463325750927, 0.011889467376645733]
+- links: [LeftShoulderRollLink, RightShoulderRollLink]
+  mass: 0.972
+  principal_moments: [0.0011266780085743883, 0.0025964226543925325, 0.0030206993370330824]
+- links: [LeftShoulderYawLink]
+  mass: 2.91
+  principal_moments: [0.002936350755303602, 0.026558635989557555, 0.026891313255138875]
+- links: [LeftElbowPitchLink]
+  mass: 0.45
+  principal_moments: [0.0004003291705504046, 0.0007184997207015404, 0.0007637711087480565]
+- links: [LeftWristYawLink, RightWristYawLink]
+  mass: 1.547
+  principal_moments: [0.0015166907048181839, 0.003786140010013884, 0.004075369285167935]
+- links: [LeftWristRollLink]
+  mass: 0.909
+  principal_moments: [0.00047133063920424525, 0.0004934306460988927, 0.0005164387146968626]
+- links: [LeftGripperYawLink, RightGripperYawLink]
+  mass: 0.5509999999999999
+  principal_moments: [0.0003355524782694807, 0.0015147217885242436, 0.001709090057083955]
+- links: [LeftSakeBaseFingerLink1, LeftSakeBaseFingerLink2, RightSakeBaseFingerLink1, RightSakeBaseFingerLink2]
+  mass: 0.1
+  principal_moments: [0.0002000000000000001, 0.0002676000000000001, 0.0002676000000000001]
+- links: [NeckYawLink]
+  mass: 1.141
+  principal_moments: [0.0009763300526939752, 0.007433139793453339, 0.007566696153852689]
+- links: [Head]
+  mass: 1.677
+  principal_moments: [0.0044079231390487155, 0.007950637836617322, 0.008298791024333965]
+- links: [RightShoulderYawLink]
+  mass: 2.91
+  principal_moments: [0.0029791433780065523, 0.024604825039679104, 0.024871531582314373]
+- links: [RightElbowPitchLink]
+  mass: 0.45
+  principal_moments: [0.00033344785934373073, 0.0006469151273348183, 0.0006814370133214515]
+- links: [RightWristRollLink]
+  mass: 0.909
+  principal_moments: [0.0005386314978599615, 0.0005593036615412819, 0.0006007648405987572]
+group:
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  generators: [s_xz, r180_z]
+  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 14, 15, 16, 17, 18, 19, 20, 22, 21, 12, 13, 3, 4, 5, 6, 7, 8, 9, 11, 10]
+      sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.00401
+      inertia: 0.0107
+      mass_matrix_js: 0.00201
+      mass_matrix: 0.00201
+      potential: 0.000246
+      parameters: 0.758
+    diagnosis:
+    - source_link: Head
+      image_link: Head
+      quantity: CoM
+      source_value: '[0.03237, 0.01357, 0.007163] m'
+      image_value: '[0.03237, -0.01357, 0.007163] m'
+      relative: 0.7575231889750812
+    - source_link: LeftWristRollLink
+      image_link: RightWristRollLink
+      quantity: CoM
+      source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+      image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+      relative: 0.17020735260134418
+    - source_link: RightWristRollLink
+      image_link: LeftWristRollLink
+      quantity: CoM
+      source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+      image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+      relative: 0.14561708981589544
+    - source_link: RightElbowPitchLink
+      image_link: LeftElbowPitchLink
+      quantity: rotational inertia
+      source_value: izz 0.0003922 kg m^2
+      image_value: izz 0.0004897 kg m^2
+      relative: 0.1441225640489734
+    - source_link: LeftElbowPitchLink
+      image_link: RightElbowPitchLink
+      quantity: rotational inertia
+      source_value: izz 0.0004897 kg m^2
+      image_value: izz 0.0003922 kg m^2
+      relative: 0.12801913334347365
+    - source_link: NeckYawLink
+      image_link: NeckYawLink
+      quantity: CoM
+      source_value: '[0.007143, -0.006943, 0.1098] m'
+      image_value: '[0.007143, 0.006943, 0.1098] m'
+      relative: 0.1259228882815216
+    - source_link: SpineYawLink
+      image_link: SpineYawLink
+      quantity: CoM
+      source_value: '[0.00785, -0.001802, 0.03065] m'
+      image_value: '[0.00785, 0.001802, 0.03065] m'
+      relative: 0.1137108020141097
+    - source_link: RightShoulderYawLink
+      image_link: LeftShoulderYawLink
+      quantity: rotational inertia
+      source_value: iyy 0.0246 kg m^2
+      image_value: iyy 0.02655 kg m^2
+      relative: 0.10055921697615865
+    - source_link: LeftShoulderYawLink
+      image_link: RightShoulderYawLink
+      quantity: rotational inertia
+      source_value: iyy 0.02655 kg m^2
+      image_value: iyy 0.0246 kg m^2
+      relative: 0.09313916855741974
+    - source_link: LeftGripperYawLink
+      image_link: RightGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, 0.009761] m'
+      image_value: '[-0.000217, -0.000349, 0.009761] m'
+      relative: 0.07144577167797674
+    - source_link: RightGripperYawLink
+      image_link: LeftGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, 0.009761] m'
+      image_value: '[-0.000217, -0.000349, 0.009761] m'
+      relative: 0.07144577167797674
+    - source_link: SpineRollLink
+      image_link: SpineRollLink
+      quantity: CoM
+      source_value: '[0.000674, -0.000626, 0.019] m'
+      image_value: '[0.000674, 0.000626, 0.019] m'
+      relative: 0.06583147346936802
+    - source_link: Pelvis
+      image_link: Pelvis
+      quantity: CoM
+      source_value: '[-0.0103, 0.001599, 0.05646] m'
+      image_value: '[-0.0103, -0.001599, 0.05646] m'
+      relative: 0.05570338545127768
+    branch_permutations:
+      b1: [0]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.4999964923557072
+    residuals:
+      com: 0.00851
+      inertia: 0.0095
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.363
+    diagnosis:
+    - source_link: Pelvis
+      image_link: Pelvis
+      quantity: CoM
+      source_value: '[0.0103, 0.001599, 0.05646] m'
+      image_value: '[-0.0103, -0.001599, 0.05646] m'
+      relative: 0.36294071456714905
+    branch_permutations:
+      b1: [0]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 14, 15, 16, 17, 18, 19, 20, 22, 21, 12, 13, 3, 4, 5, 6, 7, 8, 9, 11, 10]
+      sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.4999964923557072
+    residuals:
+      com: 0.00923
+      inertia: 0.0107
+      mass_matrix_js: 0.00201
+      mass_matrix: 0.00201
+      potential: 0.000246
+      parameters: 0.758
+    diagnosis:
+    - source_link: Head
+      image_link: Head
+      quantity: CoM
+      source_value: '[0.03237, 0.01357, 0.007163] m'
+      image_value: '[0.03237, -0.01357, 0.007163] m'
+      relative: 0.7575231889750811
+    - source_link: Pelvis
+      image_link: Pelvis
+      quantity: CoM
+      source_value: '[0.0103, -0.001599, 0.05646] m'
+      image_value: '[-0.0103, -0.001599, 0.05646] m'
+      relative: 0.3586406211512844
+    - source_link: LeftWristRollLink
+      image_link: RightWristRollLink
+      quantity: CoM
+      source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+      image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+      relative: 0.1702073526013442
+    - source_link: RightWristRollLink
+      image_link: LeftWristRollLink
+      quantity: CoM
+      source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+      image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+      relative: 0.14561708981589544
+    - source_link: RightElbowPitchLink
+      image_link: LeftElbowPitchLink
+      quantity: rotational inertia
+      source_value: izz 0.0003922 kg m^2
+      image_value: izz 0.0004897 kg m^2
+      relative: 0.14412256404897342
+    - source_link: LeftElbowPitchLink
+      image_link: RightElbowPitchLink
+      quantity: rotational inertia
+      source_value: izz 0.0004897 kg m^2
+      image_value: izz 0.0003922 kg m^2
+      relative: 0.12801913334347367
+    - source_link: NeckYawLink
+      image_link: NeckYawLink
+      quantity: CoM
+      source_value: '[0.007143, -0.006943, 0.1098] m'
+      image_value: '[0.007143, 0.006943, 0.1098] m'
+      relative: 0.12592288828152157
+    - source_link: SpineYawLink
+      image_link: SpineYawLink
+      quantity: CoM
+      source_value: '[0.00785, -0.001802, 0.03065] m'
+      image_value: '[0.00785, 0.001802, 0.03065] m'
+      relative: 0.11371080201410967
+    - source_link: RightShoulderYawLink
+      image_link: LeftShoulderYawLink
+      quantity: rotational inertia
+      source_value: iyy 0.0246 kg m^2
+      image_value: iyy 0.02655 kg m^2
+      relative: 0.10055921697615865
+    - source_link: LeftShoulderYawLink
+      image_link: RightShoulderYawLink
+      quantity: rotational inertia
+      source_value: iyy 0.02655 kg m^2
+      image_value: iyy 0.0246 kg m^2
+      relative: 0.09313916855741974
+    - source_link: LeftGripperYawLink
+      image_link: RightGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, 0.009761] m'
+      image_value: '[-0.000217, -0.000349, 0.009761] m'
+      relative: 0.07144577167797675
+    - source_link: RightGripperYawLink
+      image_link: LeftGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, 0.009761] m'
+      image_value: '[-0.000217, -0.000349, 0.009761] m'
+      relative: 0.07144577167797675
+    - source_link: SpineRollLink
+      image_link: SpineRollLink
+      quantity: CoM
+      source_value: '[0.000674, -0.000626, 0.019] m'
+      image_value: '[0.000674, 0.000626, 0.019] m'
+      relative: 0.06583147346936802
+    branch_permutations:
+      b1: [0]
+rejected: []

@@ -1,0 +1,521 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: anymal
+  source: example-robot-data:anymal_b_simple_description/robots/anymal.urdf
+  sha256: 9f85de351af569eec3af82477535e0e4a483c9e03edd8095e342292f315316e2
+  base: floating
+  length_scale: 0.5883689491780874
+  mass: 30.475397462000004
+joints:
+- {name: LF_HAA, type: revolute, nq: 1, nv: 1}
+- {name: LF_HFE, type: revolute, nq: 1, nv: 1}
+- {name: LF_KFE, type: revolute, nq: 1, nv: 1}
+- {name: LH_HAA, type: revolute, nq: 1, nv: 1}
+- {name: LH_HFE, type: revolute, nq: 1, nv: 1}
+- {name: LH_KFE, type: revolute, nq: 1, nv: 1}
+- {name: RF_HAA, type: revolute, nq: 1, nv: 1}
+- {name: RF_HFE, type: revolute, nq: 1, nv: 1}
+- {name: RF_KFE, type: revolute, nq: 1, nv: 1}
+- {name: RH_HAA, type: revolute, nq: 1, nv: 1}
+- {name: RH_HFE, type: revolute, nq: 1, nv: 1}
+- {name: RH_KFE, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
+      inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
+      (1e-06 kg is under 0.01% of the robot''s 30.5 kg; errors start at 5%), so morphoid keeps it as written;
+      recompute the inertia tensor']
+branches:
+- label: b1
+  dof: 3
+  instances: [LF_HAA, LH_HAA, RF_HAA, RH_HAA]
+body_classes:
+- links: [base]
+  mass: 16.843508758000002
+  principal_moments: [0.2184787555617908, 0.6242574097378104, 0.6406339603404176]
+- links: [LF_HIP, LH_HIP, RF_HIP, RH_HIP]
+  mass: 1.42462064
+  principal_moments: [0.001977582982614994, 0.0023024880410333036, 0.0024334107857217034]
+- links: [LF_THIGH, LH_THIGH, RF_THIGH, RH_THIGH]
+  mass: 1.634976467
+  principal_moments: [0.0022830178320809333, 0.012042684679451169, 0.012269681468077895]
+- links: [LF_SHANK, LH_SHANK, RF_SHANK, RH_SHANK]
+  mass: 0.34837506900000004
+  principal_moments: [0.0006750260343047621, 0.007237827583719599, 0.00777338916897517]
+group:
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  generators: [s_yz, s_xz]
+  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8]
+      sign: [1, -1, -1, 1, -1, -1, 1, -1, -1, 1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.00465
+      inertia: 0.00901
+      mass_matrix_js: 1.42e-09
+      mass_matrix: 0.00235
+      potential: 0.00346
+      parameters: 0.384
+    diagnosis:
+    - source_link: imu_link
+      image_link: imu_link
+      quantity: CoM
+      source_value: '[-0.038, 0.06245, 0.1837] m'
+      image_value: '[0.038, 0.06245, 0.1837] m'
+      relative: 0.3843991912329785
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.00309
+      inertia: 0.00712
+      mass_matrix_js: 1.5e-09
+      mass_matrix: 0.00156
+      potential: 0.00228
+      parameters: 0.632
+    diagnosis:
+    - source_link: imu_link
+      image_link: imu_link
+      quantity: CoM
+      source_value: '[0.038, -0.06245, 0.1837] m'
+      image_value: '[0.038, 0.06245, 0.1837] m'
+      relative: 0.6317297234868291
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [9, 10, 11, 6, 7, 8, 3, 4, 5, 0, 1, 2]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.00559
+      inertia: 0.00959
+      mass_matrix_js: 2.03e-09
+      mass_matrix: 0.00282
+      potential: 0.00415
+      parameters: 0.739
+    diagnosis:
+    - source_link: imu_link
+      image_link: imu_link
+      quantity: CoM
+      source_value: '[-0.038, -0.06245, 0.1837] m'
+      image_value: '[0.038, 0.06245, 0.1837] m'
+      relative: 0.7394898118008886
+    branch_permutations:
+      b1: [3, 2, 1, 0]
+rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.128 > tol 0.02
+  residuals:
+    com: 0.128
+    inertia: 0.00959
+    mass_matrix_js: 0.0328
+    mass_matrix: 0.0655
+    potential: 0.0951
+    parameters: 2.0
+  diagnosis:
+  - source_link: base_inertia
+    image_link: base_inertia
+    quantity: CoM
+    source_value: '[-0.001961, -0.001413, -0.05021] m'
+    image_value: '[-0.001961, -0.001413, 0.05021] m'
+    relative: 1.9976868672687422
+  - source_link: LF_SHANK
+    image_link: LF_SHANK
+    quantity: CoM
+    source_value: '[-0.01544, -0.004617, -0.02669] m'
+    image_value: '[0.03082, -0.004617, 0.0008931] m'
+    relative: 1.7275141088483725
+  - source_link: RF_SHANK
+    image_link: RF_SHANK
+    quantity: CoM
+    source_value: '[-0.01544, 0.004617, -0.02669] m'
+    image_value: '[0.03082, 0.004617, 0.0008931] m'
+    relative: 1.7275141088483725
+  - source_link: LH_SHANK
+    image_link: LH_SHANK
+    quantity: CoM
+    source_value: '[0.01544, -0.004617, -0.02669] m'
+    image_value: '[-0.03082, -0.004617, 0.0008931] m'
+    relative: 1.7275141038309476
+  - source_link: RH_SHANK
+    image_link: RH_SHANK
+    quantity: CoM
+    source_value: '[0.01544, 0.004617, -0.02669] m'
+    image_value: '[-0.03082, 0.004617, 0.0008931] m'
+    relative: 1.7275141038309476
+  - source_link: LF_THIGH
+    image_link: LF_THIGH
+    quantity: rotational inertia
+    source_value: ixz -0.0002878 kg m^2
+    image_value: ixz 0.0002878 kg m^2
+    relative: 0.048215450260048205
+  - source_link: RF_THIGH
+    image_link: RF_THIGH
+    quantity: rotational inertia
+    source_value: ixz -0.0002878 kg m^2
+    image_value: ixz 0.0002878 kg m^2
+    relative: 0.048215450260048205
+  - source_link: LH_THIGH
+    image_link: LH_THIGH
+    quantity: rotational inertia
+    source_value: ixz 0.0002878 kg m^2
+    image_value: ixz -0.0002878 kg m^2
+    relative: 0.04821545026004803
+  - source_link: RH_THIGH
+    image_link: RH_THIGH
+    quantity: rotational inertia
+    source_value: ixz 0.0002878 kg m^2
+    image_value: ixz -0.0002878 kg m^2
+    relative: 0.04821545026004803
+  - source_link: LF_HIP
+    image_link: LF_HIP
+    quantity: rotational inertia
+    source_value: iyz -2.647e-05 kg m^2
+    image_value: iyz 2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: LH_HIP
+    image_link: LH_HIP
+    quantity: rotational inertia
+    source_value: iyz -2.647e-05 kg m^2
+    image_value: iyz 2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: RF_HIP
+    image_link: RF_HIP
+    quantity: rotational inertia
+    source_value: iyz 2.647e-05 kg m^2
+    image_value: iyz -2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: RH_HIP
+    image_link: RH_HIP
+    quantity: rotational inertia
+    source_value: iyz 2.647e-05 kg m^2
+    image_value: iyz -2.647e-05 kg m^2
+    relative: 0.024942501628878413
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.128 > tol 0.02
+  residuals:
+    com: 0.128
+    inertia: 0.00712
+    mass_matrix_js: 0.0328
+    mass_matrix: 0.0656
+    potential: 0.095
+    parameters: 2.0
+  diagnosis:
+  - source_link: base_inertia
+    image_link: base_inertia
+    quantity: CoM
+    source_value: '[0.001961, -0.001413, -0.05021] m'
+    image_value: '[-0.001961, -0.001413, 0.05021] m'
+    relative: 1.9992093793769672
+  - source_link: LH_SHANK
+    image_link: LF_SHANK
+    quantity: CoM
+    source_value: '[-0.01544, -0.004617, -0.02669] m'
+    image_value: '[0.03082, -0.004617, 0.0008931] m'
+    relative: 1.7275141063396608
+  - source_link: RH_SHANK
+    image_link: RF_SHANK
+    quantity: CoM
+    source_value: '[-0.01544, 0.004617, -0.02669] m'
+    image_value: '[0.03082, 0.004617, 0.0008931] m'
+    relative: 1.7275141063396608
+  - source_link: LF_SHANK
+    image_link: LH_SHANK
+    quantity: CoM
+    source_value: '[0.01544, -0.004617, -0.02669] m'
+    image_value: '[-0.03082, -0.004617, 0.0008931] m'
+    relative: 1.7275141063396606
+  - source_link: RF_SHANK
+    image_link: RH_SHANK
+    quantity: CoM
+    source_value: '[0.01544, 0.004617, -0.02669] m'
+    image_value: '[-0.03082, 0.004617, 0.0008931] m'
+    relative: 1.7275141063396606
+  - source_link: LH_THIGH
+    image_link: LF_THIGH
+    quantity: rotational inertia
+    source_value: ixz -0.0002878 kg m^2
+    image_value: ixz 0.0002878 kg m^2
+    relative: 0.048215450260048205
+  - source_link: RH_THIGH
+    image_link: RF_THIGH
+    quantity: rotational inertia
+    source_value: ixz -0.0002878 kg m^2
+    image_value: ixz 0.0002878 kg m^2
+    relative: 0.048215450260048205
+  - source_link: LF_THIGH
+    image_link: LH_THIGH
+    quantity: rotational inertia
+    source_value: ixz 0.0002878 kg m^2
+    image_value: ixz -0.0002878 kg m^2
+    relative: 0.04821545026004803
+  - source_link: RF_THIGH
+    image_link: RH_THIGH
+    quantity: rotational inertia
+    source_value: ixz 0.0002878 kg m^2
+    image_value: ixz -0.0002878 kg m^2
+    relative: 0.04821545026004803
+  - source_link: LF_HIP
+    image_link: LH_HIP
+    quantity: rotational inertia
+    source_value: iyz -2.647e-05 kg m^2
+    image_value: iyz 2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: LH_HIP
+    image_link: LF_HIP
+    quantity: rotational inertia
+    source_value: iyz -2.647e-05 kg m^2
+    image_value: iyz 2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: RF_HIP
+    image_link: RH_HIP
+    quantity: rotational inertia
+    source_value: iyz 2.647e-05 kg m^2
+    image_value: iyz -2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: RH_HIP
+    image_link: RF_HIP
+    quantity: rotational inertia
+    source_value: iyz 2.647e-05 kg m^2
+    image_value: iyz -2.647e-05 kg m^2
+    relative: 0.024942501628878413
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.128 > tol 0.02
+  residuals:
+    com: 0.128
+    inertia: 0.00901
+    mass_matrix_js: 0.0328
+    mass_matrix: 0.0655
+    potential: 0.0949
+    parameters: 2.0
+  diagnosis:
+  - source_link: base_inertia
+    image_link: base_inertia
+    quantity: CoM
+    source_value: '[-0.001961, 0.001413, -0.05021] m'
+    image_value: '[-0.001961, -0.001413, 0.05021] m'
+    relative: 1.9984780902149424
+  - source_link: LF_SHANK
+    image_link: RF_SHANK
+    quantity: CoM
+    source_value: '[-0.01544, 0.004617, -0.02669] m'
+    image_value: '[0.03082, 0.004617, 0.0008931] m'
+    relative: 1.7275141088483725
+  - source_link: RF_SHANK
+    image_link: LF_SHANK
+    quantity: CoM
+    source_value: '[-0.01544, -0.004617, -0.02669] m'
+    image_value: '[0.03082, -0.004617, 0.0008931] m'
+    relative: 1.7275141088483725
+  - source_link: LH_SHANK
+    image_link: RH_SHANK
+    quantity: CoM
+    source_value: '[0.01544, 0.004617, -0.02669] m'
+    image_value: '[-0.03082, 0.004617, 0.0008931] m'
+    relative: 1.7275141038309476
+  - source_link: RH_SHANK
+    image_link: LH_SHANK
+    quantity: CoM
+    source_value: '[0.01544, -0.004617, -0.02669] m'
+    image_value: '[-0.03082, -0.004617, 0.0008931] m'
+    relative: 1.7275141038309476
+  - source_link: LF_THIGH
+    image_link: RF_THIGH
+    quantity: rotational inertia
+    source_value: ixz -0.0002878 kg m^2
+    image_value: ixz 0.0002878 kg m^2
+    relative: 0.048215450260048205
+  - source_link: RF_THIGH
+    image_link: LF_THIGH
+    quantity: rotational inertia
+    source_value: ixz -0.0002878 kg m^2
+    image_value: ixz 0.0002878 kg m^2
+    relative: 0.048215450260048205
+  - source_link: LH_THIGH
+    image_link: RH_THIGH
+    quantity: rotational inertia
+    source_value: ixz 0.0002878 kg m^2
+    image_value: ixz -0.0002878 kg m^2
+    relative: 0.04821545026004803
+  - source_link: RH_THIGH
+    image_link: LH_THIGH
+    quantity: rotational inertia
+    source_value: ixz 0.0002878 kg m^2
+    image_value: ixz -0.0002878 kg m^2
+    relative: 0.04821545026004803
+  - source_link: LF_HIP
+    image_link: RF_HIP
+    quantity: rotational inertia
+    source_value: iyz 2.647e-05 kg m^2
+    image_value: iyz -2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: LH_HIP
+    image_link: RH_HIP
+    quantity: rotational inertia
+    source_value: iyz 2.647e-05 kg m^2
+    image_value: iyz -2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: RF_HIP
+    image_link: LF_HIP
+    quantity: rotational inertia
+    source_value: iyz -2.647e-05 kg m^2
+    image_value: iyz 2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: RH_HIP
+    image_link: LH_HIP
+    quantity: rotational inertia
+    source_value: iyz -2.647e-05 kg m^2
+    image_value: iyz 2.647e-05 kg m^2
+    relative: 0.024942501628878413
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.128 > tol 0.02
+  residuals:
+    com: 0.128
+    inertia: 0.00587
+    mass_matrix_js: 0.0328
+    mass_matrix: 0.0656
+    potential: 0.0948
+    parameters: 2.0
+  diagnosis:
+  - source_link: base_inertia
+    image_link: base_inertia
+    quantity: CoM
+    source_value: '[0.001961, 0.001413, -0.05021] m'
+    image_value: '[-0.001961, -0.001413, 0.05021] m'
+    relative: 2.0
+  - source_link: LH_SHANK
+    image_link: RF_SHANK
+    quantity: CoM
+    source_value: '[-0.01544, 0.004617, -0.02669] m'
+    image_value: '[0.03082, 0.004617, 0.0008931] m'
+    relative: 1.7275141063396608
+  - source_link: RH_SHANK
+    image_link: LF_SHANK
+    quantity: CoM
+    source_value: '[-0.01544, -0.004617, -0.02669] m'
+    image_value: '[0.03082, -0.004617, 0.0008931] m'
+    relative: 1.7275141063396608
+  - source_link: LF_SHANK
+    image_link: RH_SHANK
+    quantity: CoM
+    source_value: '[0.01544, 0.004617, -0.02669] m'
+    image_value: '[-0.03082, 0.004617, 0.0008931] m'
+    relative: 1.7275141063396606
+  - source_link: RF_SHANK
+    image_link: LH_SHANK
+    quantity: CoM
+    source_value: '[0.01544, -0.004617, -0.02669] m'
+    image_value: '[-0.03082, -0.004617, 0.0008931] m'
+    relative: 1.7275141063396606
+  - source_link: LH_THIGH
+    image_link: RF_THIGH
+    quantity: rotational inertia
+    source_value: ixz -0.0002878 kg m^2
+    image_value: ixz 0.0002878 kg m^2
+    relative: 0.048215450260048205
+  - source_link: RH_THIGH
+    image_link: LF_THIGH
+    quantity: rotational inertia
+    source_value: ixz -0.0002878 kg m^2
+    image_value: ixz 0.0002878 kg m^2
+    relative: 0.048215450260048205
+  - source_link: LF_THIGH
+    image_link: RH_THIGH
+    quantity: rotational inertia
+    source_value: ixz 0.0002878 kg m^2
+    image_value: ixz -0.0002878 kg m^2
+    relative: 0.04821545026004803
+  - source_link: RF_THIGH
+    image_link: LH_THIGH
+    quantity: rotational inertia
+    source_value: ixz 0.0002878 kg m^2
+    image_value: ixz -0.0002878 kg m^2
+    relative: 0.04821545026004803
+  - source_link: LF_HIP
+    image_link: RH_HIP
+    quantity: rotational inertia
+    source_value: iyz 2.647e-05 kg m^2
+    image_value: iyz -2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: LH_HIP
+    image_link: RF_HIP
+    quantity: rotational inertia
+    source_value: iyz 2.647e-05 kg m^2
+    image_value: iyz -2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: RF_HIP
+    image_link: LH_HIP
+    quantity: rotational inertia
+    source_value: iyz -2.647e-05 kg m^2
+    image_value: iyz 2.647e-05 kg m^2
+    relative: 0.024942501628878413
+  - source_link: RH_HIP
+    image_link: LF_HIP
+    quantity: rotational inertia
+    source_value: iyz -2.647e-05 kg m^2
+    image_value: iyz 2.647e-05 kg m^2
+    relative: 0.024942501628878413

@@ -1,0 +1,568 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: anymal_c
+  source: example-robot-data:anymal_c_simple_description/urdf/anymal.urdf
+  sha256: c45196fd362d03ced73a38763d05bcf89da6347da1b38bc32bb8c2339f72da76
+  base: floating
+  length_scale: 0.6302198258761029
+  mass: 52.13485
+joints:
+- {name: LF_HAA, type: revolute, nq: 1, nv: 1}
+- {name: LF_HFE, type: revolute, nq: 1, nv: 1}
+- {name: LF_KFE, type: revolute, nq: 1, nv: 1}
+- {name: LH_HAA, type: revolute, nq: 1, nv: 1}
+- {name: LH_HFE, type: revolute, nq: 1, nv: 1}
+- {name: LH_KFE, type: revolute, nq: 1, nv: 1}
+- {name: RF_HAA, type: revolute, nq: 1, nv: 1}
+- {name: RF_HFE, type: revolute, nq: 1, nv: 1}
+- {name: RF_KFE, type: revolute, nq: 1, nv: 1}
+- {name: RH_HAA, type: revolute, nq: 1, nv: 1}
+- {name: RH_HFE, type: revolute, nq: 1, nv: 1}
+- {name: RH_KFE, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['link "depth_camera_front_camera": principal moments 8.67232e-06, 0.000668801, 0.00137355
+      kg m^2 violate the triangle inequality I1 + I2 >= I3 (0.000677473 < 0.00137355), which every rigid
+      body satisfies; the body is negligible (0.16043 kg is 0.31% of the robot''s 52.1 kg; errors start
+      at 5%), so morphoid keeps it as written; recompute the inertia tensor', 'link "depth_camera_rear_camera":
+      principal moments 8.67232e-06, 0.000668801, 0.00137355 kg m^2 violate the triangle inequality I1
+      + I2 >= I3 (0.000677473 < 0.00137355), which every rigid body satisfies; the body is negligible
+      (0.16043 kg is 0.31% of the robot''s 52.1 kg; errors start at 5%), so morphoid keeps it as written;
+      recompute the inertia tensor', 'link "depth_camera_left_camera": principal moments 8.67232e-06,
+      0.000668801, 0.00137355 kg m^2 violate the triangle inequality I1 + I2 >= I3 (0.000677473 < 0.00137355),
+      which every rigid body satisfies; the body is negligible (0.16043 kg is 0.31% of the robot''s 52.1
+      kg; errors start at 5%), so morphoid keeps it as written; recompute the inertia tensor', 'link "depth_camera_right_camera":
+      principal moments 8.67232e-06, 0.000668801, 0.00137355 kg m^2 violate the triangle inequality I1
+      + I2 >= I3 (0.000677473 < 0.00137355), which every rigid body satisfies; the body is negligible
+      (0.16043 kg is 0.31% of the robot''s 52.1 kg; errors start at 5%), so morphoid keeps it as written;
+      recompute the inertia tensor', 'link "hatch": principal moments -8.04932e-19, 7.53445e-20, 0.003
+      kg m^2 violate the triangle inequality I1 + I2 >= I3 (-7.29587e-19 < 0.003), which every rigid body
+      satisfies; the body is negligible (0.142 kg is 0.27% of the robot''s 52.1 kg; errors start at 5%),
+      so morphoid keeps it as written; recompute the inertia tensor']
+branches:
+- label: b1
+  dof: 3
+  instances: [LF_HAA, LH_HAA, RF_HAA, RH_HAA]
+body_classes:
+- links: [base]
+  mass: 26.37317000000001
+  principal_moments: [0.21451252716746355, 1.7852152715540828, 1.8358450827884174]
+- links: [LF_HIP, LH_HIP, RF_HIP, RH_HIP]
+  mass: 2.781
+  principal_moments: [0.003290813421878169, 0.004918677075546263, 0.005857289071013482]
+- links: [LF_THIGH, LH_THIGH, RF_THIGH, RH_THIGH]
+  mass: 3.0709999999999997
+  principal_moments: [0.004184654769969377, 0.029894289475626914, 0.030249983131844346]
+- links: [LF_SHANK, LH_SHANK, RF_SHANK, RH_SHANK]
+  mass: 0.5884199999999999
+  principal_moments: [0.001119272616867996, 0.009238375559648989, 0.010163657162232595]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
+      offset: [0.0, -0.00018925648508627546, 0.0, 0.0, -0.00018925648526701977, 0.0, 0.0, 0.00018925648453604893,
+        0.0, 0.0, 0.00018925648471723733, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.0040368380837786e-05
+    residuals:
+      com: 0.000411
+      inertia: 0.0102
+      mass_matrix_js: 0.000655
+      mass_matrix: 0.000354
+      potential: 0.000284
+      parameters: 1.33
+    diagnosis:
+    - source_link: hatch
+      image_link: hatch
+      quantity: rotational inertia
+      source_value: ixy -0.001 kg m^2
+      image_value: ixy 0.001 kg m^2
+      relative: 1.3333333333333333
+    - source_link: RH_KFE
+      image_link: LH_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.908e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
+      relative: 0.11231765111353127
+    - source_link: LH_KFE
+      image_link: RH_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.908e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
+      relative: 0.11231765111353106
+    - source_link: RF_KFE
+      image_link: LF_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.908e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
+      relative: 0.11231765111352465
+    - source_link: LF_KFE
+      image_link: RF_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.908e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
+      relative: 0.11231765111352446
+    - source_link: LH_HFE
+      image_link: RH_HFE
+      quantity: rotational inertia
+      source_value: ixz -0.0001084 kg m^2
+      image_value: ixz 0.0001084 kg m^2
+      relative: 0.11231758389502346
+    - source_link: RH_HFE
+      image_link: LH_HFE
+      quantity: rotational inertia
+      source_value: ixz 0.0001084 kg m^2
+      image_value: ixz -0.0001084 kg m^2
+      relative: 0.11231758389502344
+    - source_link: RF_HFE
+      image_link: LF_HFE
+      quantity: rotational inertia
+      source_value: ixz -0.0001084 kg m^2
+      image_value: ixz 0.0001084 kg m^2
+      relative: 0.11231758389501692
+    - source_link: LF_HFE
+      image_link: RF_HFE
+      quantity: rotational inertia
+      source_value: ixz 0.0001084 kg m^2
+      image_value: ixz -0.0001084 kg m^2
+      relative: 0.11231758389501689
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.0402 > tol 0.02
+  residuals:
+    com: 0.0402
+    inertia: 0.0649
+    mass_matrix_js: 1.36e-11
+    mass_matrix: 0.0208
+    potential: 0.0285
+    parameters: 1.97
+  diagnosis:
+  - source_link: imu_link
+    image_link: imu_link
+    quantity: CoM
+    source_value: '[-0.2488, -0.00835, 0.04628] m'
+    image_value: '[0.2488, 0.00835, 0.04628] m'
+    relative: 1.9663089890733743
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.0445 > tol 0.02
+  residuals:
+    com: 0.0445
+    inertia: 0.00331
+    mass_matrix_js: 0.0162
+    mass_matrix: 0.0229
+    potential: 0.0312
+    parameters: 9.69
+  diagnosis:
+  - source_link: docking_hatch_cover
+    image_link: lidar
+    quantity: mass
+    source_value: 0.065 kg
+    image_value: 0.695 kg
+    relative: 9.69230769230769
+  - source_link: LH_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01027, -0.03309] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.595697543132914
+  - source_link: RF_shank_fixed
+    image_link: LH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01027, -0.03309] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5956975431297855
+  - source_link: RH_shank_fixed
+    image_link: LF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01021, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.5947290786477826
+  - source_link: LF_shank_fixed
+    image_link: RH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01021, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.5947290786446748
+  - source_link: RF_HFE
+    image_link: LH_HFE
+    quantity: rotational inertia
+    source_value: ixz 6.318e-05 kg m^2
+    image_value: ixz -0.0001084 kg m^2
+    relative: 0.13700922269985966
+  - source_link: LH_HFE
+    image_link: RF_HFE
+    quantity: rotational inertia
+    source_value: ixz 6.318e-05 kg m^2
+    image_value: ixz -0.0001084 kg m^2
+    relative: 0.1370092226998596
+  - source_link: LF_HFE
+    image_link: RH_HFE
+    quantity: rotational inertia
+    source_value: ixz -6.318e-05 kg m^2
+    image_value: ixz 0.0001084 kg m^2
+    relative: 0.13700922269985952
+  - source_link: RH_HFE
+    image_link: LF_HFE
+    quantity: rotational inertia
+    source_value: ixz -6.318e-05 kg m^2
+    image_value: ixz 0.0001084 kg m^2
+    relative: 0.1370092226998595
+  - source_link: LH_KFE
+    image_link: RF_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562948567
+  - source_link: LF_KFE
+    image_link: RH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562947905
+  - source_link: RH_KFE
+    image_link: LF_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562714102
+  - source_link: RF_KFE
+    image_link: LH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562713437
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.0445 > tol 0.02
+  residuals:
+    com: 0.0445
+    inertia: 0.0102
+    mass_matrix_js: 0.016
+    mass_matrix: 0.0229
+    potential: 0.0312
+    parameters: 9.69
+  diagnosis:
+  - source_link: docking_hatch_cover
+    image_link: lidar
+    quantity: mass
+    source_value: 0.065 kg
+    image_value: 0.695 kg
+    relative: 9.69230769230769
+  - source_link: RH_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01024, -0.0331] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5952130728509393
+  - source_link: LH_shank_fixed
+    image_link: LF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01024, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.595213072850671
+  - source_link: RF_shank_fixed
+    image_link: RH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01024, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.5952130728447185
+  - source_link: LF_shank_fixed
+    image_link: LH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01024, -0.0331] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5952130728443723
+  - source_link: RF_hip_fixed
+    image_link: RH_hip_fixed
+    quantity: CoM
+    source_value: '[0.048, -0.005428, -0.006598] m'
+    image_value: '[0.048, -0.008428, -0.001402] m'
+    relative: 0.12306559606151275
+  - source_link: RH_hip_fixed
+    image_link: RF_hip_fixed
+    quantity: CoM
+    source_value: '[0.048, 0.005428, -0.006598] m'
+    image_value: '[0.048, 0.008428, -0.001402] m'
+    relative: 0.12306559606151267
+  - source_link: LF_hip_fixed
+    image_link: LH_hip_fixed
+    quantity: CoM
+    source_value: '[0.048, 0.005428, -0.006598] m'
+    image_value: '[0.048, 0.008428, -0.001402] m'
+    relative: 0.12306559606130914
+  - source_link: LH_hip_fixed
+    image_link: LF_hip_fixed
+    quantity: CoM
+    source_value: '[0.048, -0.005428, -0.006598] m'
+    image_value: '[0.048, -0.008428, -0.001402] m'
+    relative: 0.12306559606130907
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.0402 > tol 0.02
+  residuals:
+    com: 0.0402
+    inertia: 0.0657
+    mass_matrix_js: 0.000655
+    mass_matrix: 0.0208
+    potential: 0.0285
+    parameters: 1.97
+  diagnosis:
+  - source_link: imu_link
+    image_link: imu_link
+    quantity: CoM
+    source_value: '[-0.2488, 0.00835, 0.04628] m'
+    image_value: '[0.2488, 0.00835, 0.04628] m'
+    relative: 1.9652025505651785
+  - source_link: LF_KFE
+    image_link: LH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.908e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.1123176511147009
+  - source_link: LH_KFE
+    image_link: LF_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.908e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231765111470088
+  - source_link: RF_KFE
+    image_link: RH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.908e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231765111235481
+  - source_link: RH_KFE
+    image_link: RF_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.908e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231765111235481
+  - source_link: LF_HFE
+    image_link: LH_HFE
+    quantity: rotational inertia
+    source_value: ixz 0.0001084 kg m^2
+    image_value: ixz -0.0001084 kg m^2
+    relative: 0.11231758389619217
+  - source_link: LH_HFE
+    image_link: LF_HFE
+    quantity: rotational inertia
+    source_value: ixz -0.0001084 kg m^2
+    image_value: ixz 0.0001084 kg m^2
+    relative: 0.11231758389619217
+  - source_link: RF_HFE
+    image_link: RH_HFE
+    quantity: rotational inertia
+    source_value: ixz -0.0001084 kg m^2
+    image_value: ixz 0.0001084 kg m^2
+    relative: 0.1123175838938482
+  - source_link: RH_HFE
+    image_link: RF_HFE
+    quantity: rotational inertia
+    source_value: ixz 0.0001084 kg m^2
+    image_value: ixz -0.0001084 kg m^2
+    relative: 0.11231758389384819
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: closure
+  reason: its products with other accepted elements are not symmetries
+  residuals:
+    com: 0.0192
+    inertia: 0.0649
+    mass_matrix_js: 0.0162
+    mass_matrix: 0.00993
+    potential: 0.0133
+    parameters: 2.0
+  diagnosis:
+  - source_link: battery
+    image_link: battery
+    quantity: CoM
+    source_value: '[-0.00067, -0.00023, 0.03362] m'
+    image_value: '[-0.00067, -0.00023, -0.03362] m'
+    relative: 1.9995561965601891
+  - source_link: LH_shank_fixed
+    image_link: LH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01027, -0.03309] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5956975431319045
+  - source_link: RF_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01027, -0.03309] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.595697543130795
+  - source_link: RH_shank_fixed
+    image_link: RH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01021, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.5947290786468256
+  - source_link: LF_shank_fixed
+    image_link: LF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01021, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.594729078645632
+  - source_link: LH_HFE
+    image_link: LH_HFE
+    quantity: rotational inertia
+    source_value: ixz 6.318e-05 kg m^2
+    image_value: ixz -0.0001084 kg m^2
+    relative: 0.13700922269986274
+  - source_link: RH_HFE
+    image_link: RH_HFE
+    quantity: rotational inertia
+    source_value: ixz -6.318e-05 kg m^2
+    image_value: ixz 0.0001084 kg m^2
+    relative: 0.13700922269986268
+  - source_link: RF_HFE
+    image_link: RF_HFE
+    quantity: rotational inertia
+    source_value: ixz 6.318e-05 kg m^2
+    image_value: ixz -0.0001084 kg m^2
+    relative: 0.13700922269985658
+  - source_link: LF_HFE
+    image_link: LF_HFE
+    quantity: rotational inertia
+    source_value: ixz -6.318e-05 kg m^2
+    image_value: ixz 0.0001084 kg m^2
+    relative: 0.1370092226998563
+  - source_link: LF_KFE
+    image_link: LF_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.112317715628311
+  - source_link: LH_KFE
+    image_link: LH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562831097
+  - source_link: RF_KFE
+    image_link: RF_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562830906
+  - source_link: RH_KFE
+    image_link: RH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562830906
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: closure
+  reason: its products with other accepted elements are not symmetries
+  residuals:
+    com: 0.0192
+    inertia: 0.0657
+    mass_matrix_js: 0.016
+    mass_matrix: 0.00994
+    potential: 0.0132
+    parameters: 2.0
+  diagnosis:
+  - source_link: battery
+    image_link: battery
+    quantity: CoM
+    source_value: '[-0.00067, 0.00023, 0.03362] m'
+    image_value: '[-0.00067, -0.00023, -0.03362] m'
+    relative: 1.9996029871792476
+  - source_link: LF_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01024, -0.0331] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5952130728508043
+  - source_link: RF_shank_fixed
+    image_link: LF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01024, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.5952130728508043
+  - source_link: LH_shank_fixed
+    image_link: RH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01024, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.5952130728445848
+  - source_link: RH_shank_fixed
+    image_link: LH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01024, -0.0331] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5952130728445066
+  - source_link: LF_hip_fixed
+    image_link: RF_hip_fixed
+    quantity: CoM
+    source_value: '[0.048, 0.005428, -0.006598] m'
+    image_value: '[0.048, 0.008428, -0.001402] m'
+    relative: 0.12306559606141092
+  - source_link: RF_hip_fixed
+    image_link: LF_hip_fixed
+    quantity: CoM
+    source_value: '[0.048, -0.005428, -0.006598] m'
+    image_value: '[0.048, -0.008428, -0.001402] m'
+    relative: 0.12306559606141092
+  - source_link: LH_hip_fixed
+    image_link: RH_hip_fixed
+    quantity: CoM
+    source_value: '[0.048, -0.005428, -0.006598] m'
+    image_value: '[0.048, -0.008428, -0.001402] m'
+    relative: 0.1230655960614109
+  - source_link: RH_hip_fixed
+    image_link: LH_hip_fixed
+    quantity: CoM
+    source_value: '[0.048, 0.005428, -0.006598] m'
+    image_value: '[0.048, 0.008428, -0.001402] m'
+    relative: 0.12306559606141089

@@ -1,0 +1,129 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: anymal_kinova
+  source: example-robot-data:anymal_b_simple_description/robots/anymal-kinova.urdf
+  sha256: 470cd048934c8789d786e1d44ce4d84a35c1a7ec886816fd0b81305d808feb56
+  base: floating
+  length_scale: 0.5883689491780874
+  mass: 35.693337462
+joints:
+- {name: LF_HAA, type: revolute, nq: 1, nv: 1}
+- {name: LF_HFE, type: revolute, nq: 1, nv: 1}
+- {name: LF_KFE, type: revolute, nq: 1, nv: 1}
+- {name: LH_HAA, type: revolute, nq: 1, nv: 1}
+- {name: LH_HFE, type: revolute, nq: 1, nv: 1}
+- {name: LH_KFE, type: revolute, nq: 1, nv: 1}
+- {name: RF_HAA, type: revolute, nq: 1, nv: 1}
+- {name: RF_HFE, type: revolute, nq: 1, nv: 1}
+- {name: RF_KFE, type: revolute, nq: 1, nv: 1}
+- {name: RH_HAA, type: revolute, nq: 1, nv: 1}
+- {name: RH_HFE, type: revolute, nq: 1, nv: 1}
+- {name: RH_KFE, type: revolute, nq: 1, nv: 1}
+- {name: j2s6s200_joint_1, type: revolute, nq: 1, nv: 1}
+- {name: j2s6s200_joint_2, type: revolute, nq: 1, nv: 1}
+- {name: j2s6s200_joint_3, type: revolute, nq: 1, nv: 1}
+- {name: j2s6s200_joint_4, type: revolute, nq: 1, nv: 1}
+- {name: j2s6s200_joint_5, type: revolute, nq: 1, nv: 1}
+- {name: j2s6s200_joint_6, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
+      inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
+      (1e-06 kg is under 0.01% of the robot''s 35.7 kg; errors start at 5%), so morphoid keeps it as written;
+      recompute the inertia tensor']
+branches:
+- label: b1
+  dof: 3
+  instances: [LF_HAA, LH_HAA, RF_HAA, RH_HAA]
+- label: b2
+  dof: 6
+  instances: [j2s6s200_joint_1]
+body_classes:
+- links: [base]
+  mass: 17.690448758
+  principal_moments: [0.22660599956063351, 0.7011859859991066, 0.7251875822605448]
+- links: [LF_HIP, LH_HIP, RF_HIP, RH_HIP]
+  mass: 1.42462064
+  principal_moments: [0.001977582982614994, 0.0023024880410333036, 0.0024334107857217034]
+- links: [LF_THIGH, LH_THIGH, RF_THIGH, RH_THIGH]
+  mass: 1.634976467
+  principal_moments: [0.0022830178320809333, 0.012042684679451169, 0.012269681468077895]
+- links: [LF_SHANK, LH_SHANK, RF_SHANK, RH_SHANK]
+  mass: 0.34837506900000004
+  principal_moments: [0.0006750260343047621, 0.007237827583719599, 0.00777338916897517]
+- links: [j2s6s200_link_1]
+  mass: 0.7477
+  principal_moments: [0.0005981599999999997, 0.00152031725204, 0.0015203172520400002]
+- links: [j2s6s200_link_2]
+  mass: 0.99
+  principal_moments: [0.0007919999999999993, 0.010502207990999999, 0.010502207991]
+- links: [j2s6s200_link_3]
+  mass: 0.6763
+  principal_moments: [0.000304335, 0.00142022431908, 0.00142022431908]
+- links: [j2s6s200_link_4, j2s6s200_link_5]
+  mass: 0.463
+  principal_moments: [9.259999999999997e-05, 0.0004321316048, 0.00043213160480000005]
+- links: [j2s6s200_link_6]
+  mass: 1.031
+  principal_moments: [0.0006119140725920365, 0.0007758125877743325, 0.0008037802384423361]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+      b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 15, 16, 17]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, -1, -1, -1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.353383458646618
+    residuals:
+      com: 0.00279
+      inertia: 0.00705
+      mass_matrix_js: 9.52e-10
+      mass_matrix: 0.00133
+      potential: 0.00194
+      parameters: 0.632
+    diagnosis:
+    - source_link: imu_link
+      image_link: imu_link
+      quantity: CoM
+      source_value: '[0.038, -0.06245, 0.1837] m'
+      image_value: '[0.038, 0.06245, 0.1837] m'
+      relative: 0.6317297234868291
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+      b2: [0]
+rejected: []

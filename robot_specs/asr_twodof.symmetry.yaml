@@ -1,0 +1,79 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: asr_twodof
+  source: example-robot-data:asr_twodof_description/urdf/TwoDofs.urdf
+  sha256: 316bee90aac526afdf82639d72e7841e333bb01bd8fc6d77baa1a98779742e3f
+  base: fixed
+  length_scale: 0.2827083302628347
+  mass: 2.1
+joints:
+- {name: J1, type: revolute, nq: 1, nv: 1}
+- {name: J2, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 2
+  instances: [J1]
+body_classes:
+- links: [world]
+  mass: 1.0
+  principal_moments: [0.1, 0.1, 0.1]
+- links: [Link1, Link2]
+  mass: 0.55
+  principal_moments: [0.001, 0.0010000000000000002, 0.0010000000000000002]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1]
+      sign: [1, 1]
+      offset: [0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[0.9999987317275396, 0.0015926529164868293, -4.572891718787063e-16], [0.0015926529164868293, -0.9999987317275395,
+        -3.64151697557019e-19], [4.572891718787063e-16, 3.64151697557019e-19, 1.0]]
+    joint_space:
+      perm: [0, 1]
+      sign: [-1, -1]
+      offset: [0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected: []

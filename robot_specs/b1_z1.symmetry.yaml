@@ -1,0 +1,168 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: b1_z1
+  source: example-robot-data:b1_description/urdf/b1-z1.urdf
+  sha256: 5e0f040a977cea41e83102a1144faf060ae9b112052529bba191d16d2db7c5c6
+  base: floating
+  length_scale: 0.6906128684773898
+  mass: 60.90997083000001
+joints:
+- {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: FL_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: joint1, type: revolute, nq: 1, nv: 1}
+- {name: joint2, type: revolute, nq: 1, nv: 1}
+- {name: joint3, type: revolute, nq: 1, nv: 1}
+- {name: joint4, type: revolute, nq: 1, nv: 1}
+- {name: joint5, type: revolute, nq: 1, nv: 1}
+- {name: joint6, type: revolute, nq: 1, nv: 1}
+- {name: jointGripper, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
+      inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
+      (1e-06 kg is under 0.01% of the robot''s 60.9 kg; errors start at 5%), so morphoid keeps it as written;
+      recompute the inertia tensor']
+branches:
+- label: b1
+  dof: 3
+  instances: [FL_hip_joint, FR_hip_joint, RL_hip_joint, RR_hip_joint]
+- label: b2
+  dof: 7
+  instances: [joint1]
+body_classes:
+- links: [base]
+  mass: 26.26947581000001
+  principal_moments: [0.1921067447928216, 0.8469240838189536, 0.8759464006994472]
+- links: [FL_hip, FR_hip, RL_hip, RR_hip]
+  mass: 2.366
+  principal_moments: [0.004536195023704268, 0.006643322768708157, 0.009806963589186403]
+- links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
+  mass: 4.2
+  principal_moments: [0.008148019010447798, 0.0459333743376726, 0.04871770683880419]
+- links: [FL_calf, FR_calf, RL_calf, RR_calf]
+  mass: 0.907
+  principal_moments: [0.0004061306678647752, 0.01606951554170395, 0.016216356282631714]
+- links: [link01]
+  mass: 0.67332551
+  principal_moments: [0.0007193079115368317, 0.0008393617215586214, 0.001283280366904547]
+- links: [link02]
+  mass: 1.19132258
+  principal_moments: [0.0010046826887863405, 0.02431125517369491, 0.024661152137518738]
+- links: [link03]
+  mass: 0.83940874
+  principal_moments: [0.0005584319847385675, 0.009387114176283283, 0.00954365383897814]
+- links: [link04]
+  mass: 0.56404563
+  principal_moments: [0.000302654756848166, 0.0009405295884601545, 0.0009816556546916797]
+- links: [link05]
+  mass: 0.38938492
+  principal_moments: [0.00016733219779236638, 0.0005473169661462473, 0.0005589608360613863]
+- links: [link06]
+  mass: 0.81479462
+  principal_moments: [0.0005637438140246148, 0.001850406780843349, 0.0018684538070926344]
+- links: [gripperMover]
+  mass: 0.27621302
+  principal_moments: [0.00017237761845259838, 0.00027088818778116594, 0.00035904419376623574]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+      b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8, 12, 13, 14, 15, 16, 17, 18]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, -1, -1, -1, -1, 1, -1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 3.141592653589793,
+        0.5114850201088013, -0.5114850201088021, 0.0, 3.141592653589793, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.1776117147660508
+    residuals:
+      com: 0.00505
+      inertia: 0.00247
+      mass_matrix_js: 0.0184
+      mass_matrix: 0.00247
+      potential: 0.00286
+      parameters: 0.655
+    diagnosis:
+    - source_link: gripperMover
+      image_link: gripperMover
+      quantity: CoM
+      source_value: '[0.01321, -0.004767, 0.003805] m'
+      image_value: '[0.01321, 0.004767, 0.003805] m'
+      relative: 0.6554075686284405
+    - source_link: trunk
+      image_link: trunk
+      quantity: CoM
+      source_value: '[0.008987, -0.002243, 0.003013] m'
+      image_value: '[0.008987, 0.002243, 0.003013] m'
+      relative: 0.46055604718392784
+    - source_link: link05
+      image_link: link05
+      quantity: CoM
+      source_value: '[0.03122, -3.823e-18, -0.006463] m'
+      image_value: '[0.03122, 7.704e-34, 0.006463] m'
+      relative: 0.40550094961177385
+    - source_link: link03
+      image_link: link03
+      quantity: CoM
+      source_value: '[0.1095, -0.005418, 0.02161] m'
+      image_value: '[0.1061, -0.005418, 0.03476] m'
+      relative: 0.12159727431529674
+    - source_link: link04
+      image_link: link04
+      quantity: rotational inertia
+      source_value: ixz -4.091e-05 kg m^2
+      image_value: ixz 4.091e-05 kg m^2
+      relative: 0.08395598923671238
+    - source_link: link02
+      image_link: link02
+      quantity: CoM
+      source_value: '[-0.1101, 0.0024, -0.001583] m'
+      image_value: '[-0.1101, 0.0024, 0.001583] m'
+      relative: 0.028732919844301964
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+      b2: [0]
+rejected: []

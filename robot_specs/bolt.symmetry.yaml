@@ -1,0 +1,173 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: bolt
+  source: example-robot-data:bolt_description/robots/bolt.urdf
+  sha256: 81138e8bcd5b39c59c5d18861ad6d9dff87f194cade4a33ce82f7268f9b8f4a8
+  base: floating
+  length_scale: 0.3755351335940025
+  mass: 1.25387789
+joints:
+- {name: FL_HAA, type: revolute, nq: 1, nv: 1}
+- {name: FL_HFE, type: revolute, nq: 1, nv: 1}
+- {name: FL_KFE, type: revolute, nq: 1, nv: 1}
+- {name: FR_HAA, type: revolute, nq: 1, nv: 1}
+- {name: FR_HFE, type: revolute, nq: 1, nv: 1}
+- {name: FR_KFE, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['link "FL_FOOT": mass is 0 but its inertia is not zero; morphoid keeps the inertia as written,
+      as pinocchio does; give the link its mass, or set the inertia to zero for a massless frame', 'link
+      "FR_FOOT": mass is 0 but its inertia is not zero; morphoid keeps the inertia as written, as pinocchio
+      does; give the link its mass, or set the inertia to zero for a massless frame']
+branches:
+- label: b1
+  dof: 3
+  instances: [FL_HAA, FR_HAA]
+body_classes:
+- links: [base_link]
+  mass: 0.61436936
+  principal_moments: [0.005785740000000001, 0.01938108, 0.02476124]
+- links: [FL_SHOULDER, FR_SHOULDER]
+  mass: 0.14004265
+  principal_moments: [5.859974972213692e-05, 0.00010332119756085425, 0.00014099905271700887]
+- links: [FL_UPPER_LEG, FR_UPPER_LEG]
+  mass: 0.14853845
+  principal_moments: [2.460689373106985e-05, 0.0004110700027760233, 0.000417563103492907]
+- links: [FL_LOWER_LEG, FR_LOWER_LEG]
+  mass: 0.03117243
+  principal_moments: [2.6982502687202987e-06, 0.00011544, 0.0001164317497312797]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2]
+      sign: [-1, 1, 1, -1, 1, 1]
+      offset: [0.0, 0.00011599989839039537, 0.0, 0.0, -0.00011599989839039537, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 5.7999949195419734e-06
+    residuals:
+      com: 2.82e-05
+      inertia: 6.01e-06
+      mass_matrix_js: 9.29e-05
+      mass_matrix: 3.5e-06
+      potential: 5.82e-06
+      parameters: 0.000328
+    diagnosis: []
+    branch_permutations:
+      b1: [1, 0]
+rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, 0.0781, 0.0386] m; nearest joint of the
+    same type is FL_HFE at [0.0, 0.0491, 0.0386] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, 0.0781, 0.0386] m; nearest joint of the
+    same type is FL_HFE at [0.0, 0.0491, 0.0386] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.043 > tol 0.02
+  residuals:
+    com: 0.043
+    inertia: 0.00191
+    mass_matrix_js: 9.28e-05
+    mass_matrix: 0.00881
+    potential: 0.0203
+    parameters: 1.64
+  diagnosis:
+  - source_link: FL_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004469, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.6440185487285204
+  - source_link: FR_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004471, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.6439694735802257
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, -0.0781, 0.0386] m; nearest joint of the
+    same type is FR_HFE at [0.0, -0.0491, 0.0386] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.043 > tol 0.02
+  residuals:
+    com: 0.043
+    inertia: 0.00191
+    mass_matrix_js: 2.01e-06
+    mass_matrix: 0.00881
+    potential: 0.0203
+    parameters: 1.64
+  diagnosis:
+  - source_link: FL_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004469, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.6440074842113954
+  - source_link: FR_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004471, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.643980543987094
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, -0.0781, 0.0386] m; nearest joint of the
+    same type is FR_HFE at [0.0, -0.0491, 0.0386] m'
+  residuals: {}
+  diagnosis: []

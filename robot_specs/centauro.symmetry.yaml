@@ -1,0 +1,194 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: centauro
+  source: example-robot-data:centauro_description/urdf/centauro.urdf
+  sha256: f16aed127c510580f546ad254fefb2c36c83b12c86403738bb8cdc8d835ec421
+  base: floating
+  length_scale: 0.9624852011857176
+  mass: 117.11808198
+joints:
+- {name: hip_yaw_1, type: revolute, nq: 1, nv: 1}
+- {name: hip_pitch_1, type: revolute, nq: 1, nv: 1}
+- {name: knee_pitch_1, type: revolute, nq: 1, nv: 1}
+- {name: ankle_pitch_1, type: revolute, nq: 1, nv: 1}
+- {name: ankle_yaw_1, type: revolute, nq: 1, nv: 1}
+- {name: j_wheel_1, type: revolute, nq: 1, nv: 1}
+- {name: hip_yaw_2, type: revolute, nq: 1, nv: 1}
+- {name: hip_pitch_2, type: revolute, nq: 1, nv: 1}
+- {name: knee_pitch_2, type: revolute, nq: 1, nv: 1}
+- {name: ankle_pitch_2, type: revolute, nq: 1, nv: 1}
+- {name: ankle_yaw_2, type: revolute, nq: 1, nv: 1}
+- {name: j_wheel_2, type: revolute, nq: 1, nv: 1}
+- {name: hip_yaw_3, type: revolute, nq: 1, nv: 1}
+- {name: hip_pitch_3, type: revolute, nq: 1, nv: 1}
+- {name: knee_pitch_3, type: revolute, nq: 1, nv: 1}
+- {name: ankle_pitch_3, type: revolute, nq: 1, nv: 1}
+- {name: ankle_yaw_3, type: revolute, nq: 1, nv: 1}
+- {name: j_wheel_3, type: revolute, nq: 1, nv: 1}
+- {name: hip_yaw_4, type: revolute, nq: 1, nv: 1}
+- {name: hip_pitch_4, type: revolute, nq: 1, nv: 1}
+- {name: knee_pitch_4, type: revolute, nq: 1, nv: 1}
+- {name: ankle_pitch_4, type: revolute, nq: 1, nv: 1}
+- {name: ankle_yaw_4, type: revolute, nq: 1, nv: 1}
+- {name: j_wheel_4, type: revolute, nq: 1, nv: 1}
+- {name: torso_yaw, type: revolute, nq: 1, nv: 1}
+- {name: j_arm1_1, type: revolute, nq: 1, nv: 1}
+- {name: j_arm1_2, type: revolute, nq: 1, nv: 1}
+- {name: j_arm1_3, type: revolute, nq: 1, nv: 1}
+- {name: j_arm1_4, type: revolute, nq: 1, nv: 1}
+- {name: j_arm1_5, type: revolute, nq: 1, nv: 1}
+- {name: j_arm1_6, type: revolute, nq: 1, nv: 1}
+- {name: j_arm2_1, type: revolute, nq: 1, nv: 1}
+- {name: j_arm2_2, type: revolute, nq: 1, nv: 1}
+- {name: j_arm2_3, type: revolute, nq: 1, nv: 1}
+- {name: j_arm2_4, type: revolute, nq: 1, nv: 1}
+- {name: j_arm2_5, type: revolute, nq: 1, nv: 1}
+- {name: j_arm2_6, type: revolute, nq: 1, nv: 1}
+- {name: d435_head_joint, type: revolute, nq: 1, nv: 1}
+- {name: velodyne_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [hip_yaw_1, hip_yaw_2, hip_yaw_3, hip_yaw_4]
+- label: b2
+  dof: 15
+  instances: [torso_yaw]
+body_classes:
+- links: [pelvis]
+  mass: 27.148529
+  principal_moments: [0.39548660699079136, 1.0525821099213313, 1.1233986958383064]
+- links: [hip1_1, hip1_2, hip1_3, hip1_4]
+  mass: 2.3349153
+  principal_moments: [0.002620075255161313, 0.006684816042117844, 0.006855163002720844]
+- links: [hip2_1, hip2_2, hip2_3, hip2_4]
+  mass: 3.4572118
+  principal_moments: [0.007307485936007769, 0.04908784310777057, 0.05046992995622165]
+- links: [knee_1, knee_2, knee_3, knee_4]
+  mass: 2.1199315
+  principal_moments: [0.004253492216321826, 0.01829960607771999, 0.018435588205958177]
+- links: [ankle1_1, ankle1_2, ankle1_3, ankle1_4]
+  mass: 1.4023368
+  principal_moments: [0.0016974312549971414, 0.004928948217377919, 0.0049992826276249415]
+- links: [ankle2_1, ankle2_2, ankle2_3, ankle2_4]
+  mass: 2.440929
+  principal_moments: [0.008056700476914308, 0.014281460775435734, 0.01771157844764995]
+- links: [wheel_1, wheel_2, wheel_3, wheel_4]
+  mass: 1.8569388
+  principal_moments: [0.008637359099999999, 0.0086373644, 0.016376551]
+- links: [torso_2]
+  mass: 12.892517860000002
+  principal_moments: [0.027294860721354654, 0.04803341327670896, 0.06422043801836207]
+- links: [arm1_1, arm2_1]
+  mass: 1.9628675
+  principal_moments: [0.0033261290935164118, 0.005419798822925815, 0.006893317883557773]
+- links: [arm1_2, arm2_2]
+  mass: 1.8595811
+  principal_moments: [0.003278570611106245, 0.015127894871290851, 0.0156794072176029]
+- links: [arm1_3, arm2_3]
+  mass: 1.6678109
+  principal_moments: [0.003208601699334466, 0.006880186316657442, 0.00737030798400809]
+- links: [arm1_4, arm2_4]
+  mass: 1.3157289
+  principal_moments: [0.001426363413336125, 0.004120195900108926, 0.004397295486554949]
+- links: [arm1_5, arm2_5]
+  mass: 1.4908547
+  principal_moments: [0.002722622172886643, 0.0077665725800760395, 0.008569626047037314]
+- links: [arm1_6, arm2_6]
+  mass: 2.3963612000000003
+  principal_moments: [0.0042036708386519635, 0.007472323801068574, 0.007721031394866988]
+- links: [d435_head_motor]
+  mass: 0.90278686
+  principal_moments: [0.0008676498307273403, 0.004327854054507593, 0.0046412525219963014]
+- links: [velodyne_motor]
+  mass: 0.33878686
+  principal_moments: [0.00014702998981944005, 0.00040767568489719503, 0.0005081833252833651]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+      b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 18, 19, 20, 21, 22, 23, 12, 13, 14, 15, 16, 17, 24,
+        31, 32, 33, 34, 35, 36, 25, 26, 27, 28, 29, 30, 37, 38]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
+        -1, -1, 1, -1, -1, 1, -1, 1, 1, -1, -1, 1, -1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 3.141592653589793]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.427996660722633
+    residuals:
+      com: 0.00519
+      inertia: 0.0458
+      mass_matrix_js: 0.000181
+      mass_matrix: 0.00309
+      potential: 0.00243
+      parameters: 1.0
+    diagnosis:
+    - source_link: D435_head_camera_link
+      image_link: D435_head_camera_link
+      quantity: CoM
+      source_value: '[0.03015, -0.0175, 0] m'
+      image_value: '[0.03015, 0.0175, 0] m'
+      relative: 1.003994211944975
+    - source_link: neck_1
+      image_link: neck_1
+      quantity: rotational inertia
+      source_value: ixy 9.43e-05 kg m^2
+      image_value: ixy -9.43e-05 kg m^2
+      relative: 0.17004180551725845
+    - source_link: pelvis
+      image_link: pelvis
+      quantity: CoM
+      source_value: '[-0.001632, -0.002653, 0.07917] m'
+      image_value: '[-0.001632, 0.002653, 0.07917] m'
+      relative: 0.06698079504870977
+    - source_link: velodyne_motor
+      image_link: velodyne_motor
+      quantity: joint origin
+      source_value: '[0.08534, -0.006161, 0.4] m'
+      image_value: '[0.08534, 0.006161, 0.4] m'
+      relative: 0.030122250808741764
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+      b2: [0]
+rejected: []

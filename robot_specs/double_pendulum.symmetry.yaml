@@ -1,0 +1,81 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: double_pendulum
+  source: example-robot-data:double_pendulum_description/urdf/double_pendulum.urdf
+  sha256: da35e78442a786afa652d01768226cb8224b6ff324e694c56a5e752bc40946be
+  base: fixed
+  length_scale: 0.23710557195530013
+  mass: 0.7010000000000001
+joints:
+- {name: joint1, type: revolute, nq: 1, nv: 1}
+- {name: joint2, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 2
+  instances: [joint1]
+body_classes:
+- links: [base_link]
+  mass: 0.10159
+  principal_moments: [1.8041691090491592e-05, 1.8106972280767483e-05, 2.704833662874093e-05]
+- links: [link1]
+  mass: 0.26703
+  principal_moments: [3.547914757598866e-05, 0.00038791000310733556, 0.0004092118493166759]
+- links: [link2]
+  mass: 0.33238
+  principal_moments: [1.4552999260196677e-05, 0.0011665999999999998, 0.0011753000007398034]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1]
+      sign: [1, 1]
+      offset: [0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1]
+      sign: [-1, -1]
+      offset: [0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 1.13e-05
+      inertia: 6.06e-05
+      mass_matrix_js: 3.4e-09
+      mass_matrix: 3.4e-09
+      potential: 6.97e-06
+      parameters: 0.000354
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected: []

@@ -1,0 +1,123 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: double_pendulum_simple
+  source: example-robot-data:double_pendulum_description/urdf/double_pendulum_simple.urdf
+  sha256: 0abde3dc5cd1100df4ff49e3a71d4e8e6fa8a5f118df809f3d0324df769d2fa6
+  base: fixed
+  length_scale: 0.20348525745124635
+  mass: 0.6000000000000001
+joints:
+- {name: joint1, type: revolute, nq: 1, nv: 1}
+- {name: joint2, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 2
+  instances: [joint1]
+body_classes:
+- links: [base_link]
+  mass: 0.1
+  principal_moments: [1.0, 1.0, 1.0]
+- links: [link1]
+  mass: 0.2
+  principal_moments: [2.0833e-05, 0.000177083, 0.000177083]
+- links: [link2]
+  mass: 0.3
+  principal_moments: [0.001015625, 0.001015625, 0.002]
+group:
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  generators: [s_xz, r180_x]
+  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1]
+      sign: [1, 1]
+      offset: [0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1]
+      sign: [-1, -1]
+      offset: [0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: r180_x
+    description: rotation by 180 deg about x
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [0, 1]
+      sign: [1, 1]
+      offset: [3.141592653589793, 0.0]
+    status: exact
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 3141592653.5897927
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xy
+    description: reflection through the xy-plane
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [0, 1]
+      sign: [-1, -1]
+      offset: [3.141592653589793, 0.0]
+    status: exact
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 3141592653.5897927
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected: []

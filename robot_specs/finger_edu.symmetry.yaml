@@ -1,0 +1,132 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: finger_edu
+  source: example-robot-data:finger_edu_description/robots/finger_edu.urdf
+  sha256: b8fc8e7d59db30b765db6cf0723e6b056ce348e4b8acce8dac1de0113c8f6378
+  base: fixed
+  length_scale: 0.34514091325138496
+  mass: 2.3377800000000004
+joints:
+- {name: finger_base_to_upper_joint, type: revolute, nq: 1, nv: 1}
+- {name: finger_upper_to_middle_joint, type: revolute, nq: 1, nv: 1}
+- {name: finger_middle_to_lower_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 3
+  instances: [finger_base_to_upper_joint]
+body_classes:
+- links: [base_link]
+  mass: 2.0
+  principal_moments: [0.011707444800146183, 0.2949153333333667, 0.29821205519978716]
+- links: [finger_upper_link, finger_middle_link]
+  mass: 0.14854
+  principal_moments: [2.353117295611502e-05, 0.00041, 0.000416468827043885]
+- links: [finger_lower_link]
+  mass: 0.0407
+  principal_moments: [1.7239458061057937e-07, 0.00015819273236451707, 0.00015819846027846063]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2]
+      sign: [1, 1, 1]
+      offset: [0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2]
+      sign: [-1, -1, -1]
+      offset: [3.141592653589793, 3.141592653589793, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.0000000000031173
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.292 > tol 0.02
+  residuals:
+    com: 0.292
+    inertia: 0.23
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.0
+    parameters: 2.0
+  diagnosis:
+  - source_link: finger_upper_link
+    image_link: finger_upper_link
+    quantity: CoM
+    source_value: '[0.079, 0, 0] m'
+    image_value: '[-0.079, 0, 0] m'
+    relative: 2.0
+  - source_link: finger_base_link
+    image_link: finger_base_link
+    quantity: CoM
+    source_value: '[0.1, 0, 0.683] m'
+    image_value: '[-0.1, 0, 0.683] m'
+    relative: 0.2897367311743901
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.292 > tol 0.02
+  residuals:
+    com: 0.292
+    inertia: 0.23
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.0
+    parameters: 2.0
+  diagnosis:
+  - source_link: finger_upper_link
+    image_link: finger_upper_link
+    quantity: CoM
+    source_value: '[0.079, 0, 0] m'
+    image_value: '[-0.079, 0, 0] m'
+    relative: 2.0
+  - source_link: finger_base_link
+    image_link: finger_base_link
+    quantity: CoM
+    source_value: '[0.1, 0, 0.683] m'
+    image_value: '[-0.1, 0, 0.683] m'
+    relative: 0.2897367311743901

@@ -1,0 +1,182 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: g1
+  source: example-robot-data:g1_description/urdf/g1_29dof_rev_1_0.urdf
+  sha256: 0e00fa4c4bc89b3ead3fcbd6d51964d3f03b834dc7fec9d5b9eab17dcafb8173
+  base: floating
+  length_scale: 0.7827653966696454
+  mass: 33.34114202000001
+joints:
+- {name: left_hip_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hip_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hip_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_knee_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_ankle_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_ankle_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_knee_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_ankle_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_ankle_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: waist_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: waist_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: waist_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_elbow_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_elbow_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_yaw_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [left_hip_pitch_joint, right_hip_pitch_joint]
+- label: b2
+  dof: 17
+  instances: [waist_yaw_joint]
+body_classes:
+- links: [pelvis]
+  mass: 3.814
+  principal_moments: [0.007918498327254149, 0.00931478208608613, 0.010554883758831981]
+- links: [left_hip_pitch_link, right_hip_pitch_link]
+  mass: 1.35
+  principal_moments: [0.0011621179514989645, 0.001534216928073759, 0.0018151651204272759]
+- links: [left_hip_roll_link, right_hip_roll_link]
+  mass: 1.52
+  principal_moments: [0.0014875486226773693, 0.002411691789435043, 0.00254985958788759]
+- links: [left_hip_yaw_link, right_hip_yaw_link]
+  mass: 1.702
+  principal_moments: [0.0016013936032850506, 0.007175748170198404, 0.007761658226516547]
+- links: [left_knee_link, right_knee_link]
+  mass: 1.932
+  principal_moments: [0.0014645847937006242, 0.011277774014863006, 0.01138044119143637]
+- links: [left_ankle_pitch_link, right_ankle_pitch_link]
+  mass: 0.074
+  principal_moments: [6.919497242006367e-06, 1.4080502757993634e-05, 1.89e-05]
+- links: [left_ankle_roll_link, right_ankle_roll_link]
+  mass: 0.608
+  principal_moments: [0.00021762144673794612, 0.0016160998936305907, 0.0016721786596314641]
+- links: [waist_yaw_link]
+  mass: 0.214
+  principal_moments: [0.00010220501679036798, 0.0001077144020367013, 0.00016353058117293064]
+- links: [waist_roll_link]
+  mass: 0.086
+  principal_moments: [6.339e-06, 7.079e-06, 8.245e-06]
+- links: [torso_link]
+  mass: 7.817000000000001
+  principal_moments: [0.02737332014163791, 0.1097725037265855, 0.12179520004705935]
+- links: [left_shoulder_pitch_link, right_shoulder_pitch_link]
+  mass: 0.718
+  principal_moments: [0.0004063939098039868, 0.00043284241524135444, 0.00046586367495465863]
+- links: [left_shoulder_roll_link, right_shoulder_roll_link]
+  mass: 0.643
+  principal_moments: [0.00038897745826655354, 0.0006180113880918407, 0.0006913111536416061]
+- links: [left_shoulder_yaw_link, right_shoulder_yaw_link]
+  mass: 0.734
+  principal_moments: [0.0004006607660962022, 0.0010321659314327738, 0.0010618733024710244]
+- links: [left_elbow_link, right_elbow_link]
+  mass: 0.6
+  principal_moments: [0.0002593534538024239, 0.0004216115721354626, 0.00044303497406211366]
+- links: [left_wrist_roll_link, right_wrist_roll_link]
+  mass: 0.08544498
+  principal_moments: [3.577984725796466e-05, 4.9664578582795495e-05, 5.482107072923988e-05]
+- links: [left_wrist_pitch_link, right_wrist_pitch_link]
+  mass: 0.48404956
+  principal_moments: [0.00016464795036121407, 0.000429873105411204, 0.0004303529575975818]
+- links: [left_wrist_yaw_link, right_wrist_yaw_link]
+  mass: 0.25457647
+  principal_moments: [0.00014756636246160797, 0.0005599934297835062, 0.0006461126029648082]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1]
+      b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 22, 23, 24, 25, 26, 27, 28, 15, 16, 17,
+        18, 19, 20, 21]
+      sign: [1, -1, -1, 1, 1, -1, 1, -1, -1, 1, 1, -1, -1, -1, 1, 1, -1, -1, 1, -1, 1, -1, 1, -1, -1,
+        1, -1, 1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.000423
+      inertia: 0.000764
+      mass_matrix_js: 0.00105
+      mass_matrix: 0.00027
+      potential: 0.000209
+      parameters: 0.0347
+    diagnosis:
+    - source_link: waist_yaw_link
+      image_link: waist_yaw_link
+      quantity: rotational inertia
+      source_value: ixy -2.703e-06 kg m^2
+      image_value: ixy 2.703e-06 kg m^2
+      relative: 0.03470729863020087
+    branch_permutations:
+      b1: [1, 0]
+      b2: [0]
+rejected:
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of left_hip_yaw_joint to [-0.0462, 0.1165, -0.251] m; nearest
+    joint of the same type is left_hip_yaw_joint at [-0.0074, 0.1165, -0.2579] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of left_hip_yaw_joint to [-0.0462, -0.1165, -0.251] m; nearest
+    joint of the same type is right_hip_yaw_joint at [-0.0074, -0.1165, -0.2579] m'
+  residuals: {}
+  diagnosis: []

@@ -1,0 +1,210 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: g1_with_hands
+  source: example-robot-data:g1_description/urdf/g1_29dof_with_hand_rev_1_0.urdf
+  sha256: d808f4791eee679840d30ab87ee5b599df73d869591a9f96e5768a7905acf985
+  base: floating
+  length_scale: 0.7827653966696454
+  mass: 34.394234
+joints:
+- {name: left_hip_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hip_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hip_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_knee_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_ankle_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_ankle_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_knee_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_ankle_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_ankle_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: waist_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: waist_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: waist_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_elbow_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hand_index_0_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hand_index_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hand_middle_0_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hand_middle_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hand_thumb_0_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hand_thumb_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hand_thumb_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_elbow_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hand_index_0_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hand_index_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hand_middle_0_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hand_middle_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hand_thumb_0_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hand_thumb_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hand_thumb_2_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [left_hip_pitch_joint, right_hip_pitch_joint]
+- label: b2
+  dof: 31
+  instances: [waist_yaw_joint]
+body_classes:
+- links: [pelvis]
+  mass: 3.814
+  principal_moments: [0.007918498327254149, 0.00931478208608613, 0.010554883758831981]
+- links: [left_hip_pitch_link, right_hip_pitch_link]
+  mass: 1.35
+  principal_moments: [0.0011621179514989645, 0.001534216928073759, 0.0018151651204272759]
+- links: [left_hip_roll_link, right_hip_roll_link]
+  mass: 1.52
+  principal_moments: [0.0014875486226773693, 0.002411691789435043, 0.00254985958788759]
+- links: [left_hip_yaw_link, right_hip_yaw_link]
+  mass: 1.702
+  principal_moments: [0.0016013936032850506, 0.007175748170198404, 0.007761658226516547]
+- links: [left_knee_link, right_knee_link]
+  mass: 1.932
+  principal_moments: [0.0014645847937006242, 0.011277774014863006, 0.01138044119143637]
+- links: [left_ankle_pitch_link, right_ankle_pitch_link]
+  mass: 0.074
+  principal_moments: [6.919497242006367e-06, 1.4080502757993634e-05, 1.89e-05]
+- links: [left_ankle_roll_link, right_ankle_roll_link]
+  mass: 0.608
+  principal_moments: [0.00021762144673794612, 0.0016160998936305907, 0.0016721786596314641]
+- links: [waist_yaw_link]
+  mass: 0.214
+  principal_moments: [0.00010220501679036798, 0.0001077144020367013, 0.00016353058117293064]
+- links: [waist_roll_link]
+  mass: 0.086
+  principal_moments: [6.339e-06, 7.079e-06, 8.245e-06]
+- links: [torso_link]
+  mass: 7.817000000000001
+  principal_moments: [0.02737332014163791, 0.1097725037265855, 0.12179520004705935]
+- links: [left_shoulder_pitch_link, right_shoulder_pitch_link]
+  mass: 0.718
+  principal_moments: [0.0004063939098039868, 0.00043284241524135444, 0.00046586367495465863]
+- links: [left_shoulder_roll_link, right_shoulder_roll_link]
+  mass: 0.643
+  principal_moments: [0.00038897745826655354, 0.0006180113880918407, 0.0006913111536416061]
+- links: [left_shoulder_yaw_link, right_shoulder_yaw_link]
+  mass: 0.734
+  principal_moments: [0.0004006607660962022, 0.0010321659314327738, 0.0010618733024710244]
+- links: [left_elbow_link, right_elbow_link]
+  mass: 0.6
+  principal_moments: [0.0002593534538024239, 0.0004216115721354626, 0.00044303497406211366]
+- links: [left_wrist_roll_link, right_wrist_roll_link]
+  mass: 0.08544498
+  principal_moments: [3.577984725796466e-05, 4.9664578582795495e-05, 5.482107072923988e-05]
+- links: [left_wrist_pitch_link, right_wrist_pitch_link]
+  mass: 0.48404956
+  principal_moments: [0.00016464795036121407, 0.000429873105411204, 0.0004303529575975818]
+- links: [left_wrist_yaw_link, right_wrist_yaw_link]
+  mass: 0.45741501
+  principal_moments: [0.00032384233040251694, 0.0008954189751188734, 0.0010598863782750516]
+- links: [left_hand_index_0_link, left_hand_middle_0_link, left_hand_thumb_1_link, right_hand_index_0_link,
+    right_hand_middle_0_link, right_hand_thumb_1_link]
+  mass: 0.0588507
+  principal_moments: [5.966595391974741e-06, 1.2290217005206359e-05, 1.28513623428189e-05]
+- links: [left_hand_index_1_link, left_hand_middle_1_link, left_hand_thumb_2_link, right_hand_index_1_link,
+    right_hand_middle_1_link, right_hand_thumb_2_link]
+  mass: 0.02030626
+  principal_moments: [1.5349522666308703e-06, 3.866453884177948e-06, 4.613143459191181e-06]
+- links: [left_hand_thumb_0_link, right_hand_thumb_0_link]
+  mass: 0.08623657
+  principal_moments: [1.4374107080864698e-05, 1.6005765721839085e-05, 1.654604632729622e-05]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1]
+      b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38,
+        39, 40, 41, 42, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28]
+      sign: [1, -1, -1, 1, 1, -1, 1, -1, -1, 1, 1, -1, -1, -1, 1, 1, -1, -1, 1, -1, 1, -1, -1, -1, -1,
+        -1, 1, -1, -1, 1, -1, -1, 1, -1, 1, -1, -1, -1, -1, -1, 1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.000417
+      inertia: 0.000764
+      mass_matrix_js: 0.0012
+      mass_matrix: 0.000262
+      potential: 0.000204
+      parameters: 0.0347
+    diagnosis:
+    - source_link: waist_yaw_link
+      image_link: waist_yaw_link
+      quantity: rotational inertia
+      source_value: ixy -2.703e-06 kg m^2
+      image_value: ixy 2.703e-06 kg m^2
+      relative: 0.03470729863020087
+    branch_permutations:
+      b1: [1, 0]
+      b2: [0]
+rejected:
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of left_hip_yaw_joint to [-0.0462, 0.1165, -0.251] m; nearest
+    joint of the same type is left_hip_yaw_joint at [-0.0074, 0.1165, -0.2579] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of left_hip_yaw_joint to [-0.0462, -0.1165, -0.251] m; nearest
+    joint of the same type is right_hip_yaw_joint at [-0.0074, -0.1165, -0.2579] m'
+  residuals: {}
+  diagnosis: []

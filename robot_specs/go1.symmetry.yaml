@@ -1,0 +1,457 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: go1
+  source: example-robot-data:go1_description/urdf/go1.urdf
+  sha256: 38454eb65ead5affc0ad3c838f1537da9b42919c518633cb8c375483cdbe87cc
+  base: floating
+  length_scale: 0.42702897150092983
+  mass: 13.100528999999998
+joints:
+- {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: FL_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
+      inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
+      (1e-06 kg is under 0.01% of the robot''s 13.1 kg; errors start at 5%), so morphoid keeps it as written;
+      recompute the inertia tensor']
+branches:
+- label: b1
+  dof: 3
+  instances: [FL_hip_joint, FR_hip_joint, RL_hip_joint, RR_hip_joint]
+body_classes:
+- links: [base]
+  mass: 5.561080999999999
+  principal_moments: [0.018151106418778273, 0.06800522831019007, 0.07743511703287675]
+- links: [FL_hip, FR_hip, RL_hip, RR_hip]
+  mass: 0.6799999999999999
+  principal_moments: [0.000398718978197274, 0.00046843815338634714, 0.000734064137097976]
+- links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
+  mass: 1.0090000000000001
+  principal_moments: [0.000709268137285377, 0.0046090286889462284, 0.00478717155405735]
+- links: [FL_calf, FR_calf, RL_calf, RR_calf]
+  mass: 0.195862
+  principal_moments: [3.5842755845174034e-05, 0.0014846752249315066, 0.0014976696916673418]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.00578
+      inertia: 0.00674
+      mass_matrix_js: 0.00575
+      mass_matrix: 0.00196
+      potential: 0.0039
+      parameters: 1.94
+    diagnosis:
+    - source_link: imu_link
+      image_link: imu_link
+      quantity: CoM
+      source_value: '[-0.01592, 0.06659, -0.00617] m'
+      image_value: '[-0.01592, -0.06659, -0.00617] m'
+      relative: 1.9373315106905191
+    - source_link: FL_calf
+      image_link: FR_calf
+      quantity: CoM
+      source_value: '[0.006197, -0.001408, -0.1167] m'
+      image_value: '[0.006197, 0.001408, -0.1167] m'
+      relative: 0.02409557943882187
+    - source_link: FR_calf
+      image_link: FL_calf
+      quantity: CoM
+      source_value: '[0.006197, -0.001408, -0.1167] m'
+      image_value: '[0.006197, 0.001408, -0.1167] m'
+      relative: 0.02409557943882187
+    - source_link: RL_calf
+      image_link: RR_calf
+      quantity: CoM
+      source_value: '[0.006197, -0.001408, -0.1167] m'
+      image_value: '[0.006197, 0.001408, -0.1167] m'
+      relative: 0.02409557943882187
+    - source_link: RR_calf
+      image_link: RL_calf
+      quantity: CoM
+      source_value: '[0.006197, -0.001408, -0.1167] m'
+      image_value: '[0.006197, 0.001408, -0.1167] m'
+      relative: 0.02409557943882187
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0435 > tol 0.02
+  residuals:
+    com: 0.00805
+    inertia: 0.00792
+    mass_matrix_js: 0.0435
+    mass_matrix: 0.00236
+    potential: 0.00393
+    parameters: 0.927
+  diagnosis:
+  - source_link: camera_rearDown
+    image_link: camera_rearDown
+    quantity: CoM
+    source_value: '[-0.0825, 0.0125, 0.04365] m'
+    image_value: '[-0.0825, 0.0125, -0.04365] m'
+    relative: 0.927055527931677
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+  - source_link: FL_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[-1.287e-17, 0, -0.213] m'
+    relative: 0.0587805321713281
+  - source_link: FR_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[-1.287e-17, 0, -0.213] m'
+    relative: 0.0587805321713281
+  - source_link: RL_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[-1.287e-17, 0, -0.213] m'
+    relative: 0.0587805321713281
+  - source_link: RR_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[-1.287e-17, 0, -0.213] m'
+    relative: 0.0587805321713281
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0439 > tol 0.02
+  residuals:
+    com: 0.00991
+    inertia: 0.0103
+    mass_matrix_js: 0.0439
+    mass_matrix: 0.00318
+    potential: 0.00575
+    parameters: 1.95
+  diagnosis:
+  - source_link: imu_link
+    image_link: imu_link
+    quantity: CoM
+    source_value: '[-0.01592, 0.06659, 0.00617] m'
+    image_value: '[-0.01592, -0.06659, -0.00617] m'
+    relative: 1.9456299629789884
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+  - source_link: FR_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+  - source_link: RR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+  - source_link: FL_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[-1.287e-17, 0, -0.213] m'
+    relative: 0.0587805321713281
+  - source_link: FR_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[-1.287e-17, 0, -0.213] m'
+    relative: 0.0587805321713281
+  - source_link: RL_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[-1.287e-17, 0, -0.213] m'
+    relative: 0.0587805321713281
+  - source_link: RR_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[-1.287e-17, 0, -0.213] m'
+    relative: 0.0587805321713281
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.0637 > tol 0.02
+  residuals:
+    com: 0.0637
+    inertia: 0.00674
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0205
+    potential: 0.0414
+    parameters: 2.16
+  diagnosis:
+  - source_link: ultraSound_left
+    image_link: camera_chin
+    quantity: CoM
+    source_value: '[0.0535, 0.0826, -0.00868] m'
+    image_value: '[0.2522, 0.0125, -0.0436] m'
+    relative: 2.1618302870628856
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.0642 > tol 0.02
+  residuals:
+    com: 0.0642
+    inertia: 0.0103
+    mass_matrix_js: 0.0435
+    mass_matrix: 0.0225
+    potential: 0.0436
+    parameters: 2.39
+  diagnosis:
+  - source_link: ultraSound_left
+    image_link: camera_face
+    quantity: CoM
+    source_value: '[0.0535, 0.0826, 0.00868] m'
+    image_value: '[0.2785, 0.0125, 0.0167] m'
+    relative: 2.3868089255520624
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+  - source_link: RL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+  - source_link: RR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+  - source_link: FL_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[7.943e-19, 0, -0.213] m'
+    relative: 0.05878053217132774
+  - source_link: FR_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[7.943e-19, 0, -0.213] m'
+    relative: 0.05878053217132774
+  - source_link: RL_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[7.943e-19, 0, -0.213] m'
+    relative: 0.05878053217132774
+  - source_link: RR_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[7.943e-19, 0, -0.213] m'
+    relative: 0.05878053217132774
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.0644 > tol 0.02
+  residuals:
+    com: 0.0644
+    inertia: 0.00792
+    mass_matrix_js: 0.0439
+    mass_matrix: 0.0226
+    potential: 0.0433
+    parameters: 2.39
+  diagnosis:
+  - source_link: ultraSound_right
+    image_link: camera_face
+    quantity: CoM
+    source_value: '[0.0535, 0.0826, 0.00868] m'
+    image_value: '[0.2785, 0.0125, 0.0167] m'
+    relative: 2.3868089255520624
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+  - source_link: RL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+  - source_link: RR_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+  - source_link: FL_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[7.943e-19, 0, -0.213] m'
+    relative: 0.05878053217132774
+  - source_link: FR_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[7.943e-19, 0, -0.213] m'
+    relative: 0.05878053217132774
+  - source_link: RL_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[7.943e-19, 0, -0.213] m'
+    relative: 0.05878053217132774
+  - source_link: RR_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01251, 0, -0.2126] m'
+    image_value: '[7.943e-19, 0, -0.213] m'
+    relative: 0.05878053217132774
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.064 > tol 0.02
+  residuals:
+    com: 0.064
+    inertia: 9.78e-05
+    mass_matrix_js: 0.00575
+    mass_matrix: 0.0205
+    potential: 0.0412
+    parameters: 2.16
+  diagnosis:
+  - source_link: ultraSound_right
+    image_link: camera_chin
+    quantity: CoM
+    source_value: '[0.0535, 0.0826, -0.00868] m'
+    image_value: '[0.2522, 0.0125, -0.0436] m'
+    relative: 2.1618302870628856
+  - source_link: FL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.02409557943882187
+  - source_link: FR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.02409557943882187
+  - source_link: RL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.02409557943882187
+  - source_link: RR_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.02409557943882187

@@ -1,0 +1,496 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: go2
+  source: example-robot-data:go2_description/urdf/go2.urdf
+  sha256: 3fb769f452410513a29f1d3bc9751e96def8771fa40a268f5b646c537e0b25f0
+  base: floating
+  length_scale: 0.42461446366317235
+  mass: 16.085000000000004
+joints:
+- {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: FL_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 3
+  instances: [FL_hip_joint, FR_hip_joint, RL_hip_joint, RR_hip_joint]
+body_classes:
+- links: [base]
+  mass: 7.277000000000002
+  principal_moments: [0.025688300658202105, 0.10295398959021439, 0.11267196482810346]
+- links: [FL_hip, FR_hip, RL_hip, RR_hip]
+  mass: 0.767
+  principal_moments: [0.0005399722113588496, 0.0006582883948752607, 0.0009981526242241689]
+- links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
+  mass: 1.2409999999999999
+  principal_moments: [0.0009417799990144606, 0.006003506400018487, 0.006151533517313224]
+- links: [FL_calf, FR_calf, RL_calf, RR_calf]
+  mass: 0.194
+  principal_moments: [4.339042139717379e-05, 0.0013945695425377732, 0.001415610996003197]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0023
+      mass_matrix_js: 0.0
+      mass_matrix: 1.27e-05
+      potential: 0.0
+      parameters: 0.00241
+    diagnosis: []
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0478 > tol 0.02
+  residuals:
+    com: 0.0185
+    inertia: 0.0278
+    mass_matrix_js: 0.0478
+    mass_matrix: 0.00638
+    potential: 0.0111
+    parameters: 0.493
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[0.02111, 0, 0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 0.49267185226913346
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: FL_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[3.094e-18, 0, -0.213] m'
+    relative: 0.06431441435152908
+  - source_link: FR_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[3.094e-18, 0, -0.213] m'
+    relative: 0.06431441435152908
+  - source_link: RL_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[3.094e-18, 0, -0.213] m'
+    relative: 0.06431441435152908
+  - source_link: RR_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[3.094e-18, 0, -0.213] m'
+    relative: 0.06431441435152908
+  - source_link: FL_hip
+    image_link: FL_hip
+    quantity: CoM
+    source_value: '[-0.0054, 0.00194, 0.000105] m'
+    image_value: '[-0.0054, 0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: FR_hip
+    image_link: FR_hip
+    quantity: CoM
+    source_value: '[-0.0054, -0.00194, 0.000105] m'
+    image_value: '[-0.0054, -0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: RL_hip
+    image_link: RL_hip
+    quantity: CoM
+    source_value: '[0.0054, 0.00194, 0.000105] m'
+    image_value: '[0.0054, 0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: RR_hip
+    image_link: RR_hip
+    quantity: CoM
+    source_value: '[0.0054, -0.00194, 0.000105] m'
+    image_value: '[0.0054, -0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0478 > tol 0.02
+  residuals:
+    com: 0.0185
+    inertia: 0.0279
+    mass_matrix_js: 0.0478
+    mass_matrix: 0.00638
+    potential: 0.0111
+    parameters: 0.493
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[0.02111, 0, 0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 0.49267185226913346
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: FR_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: RR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: FL_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[3.094e-18, 0, -0.213] m'
+    relative: 0.06431441435152908
+  - source_link: FR_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[3.094e-18, 0, -0.213] m'
+    relative: 0.06431441435152908
+  - source_link: RL_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[3.094e-18, 0, -0.213] m'
+    relative: 0.06431441435152908
+  - source_link: RR_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[3.094e-18, 0, -0.213] m'
+    relative: 0.06431441435152908
+  - source_link: FL_hip
+    image_link: FR_hip
+    quantity: CoM
+    source_value: '[-0.0054, -0.00194, 0.000105] m'
+    image_value: '[-0.0054, -0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: FR_hip
+    image_link: FL_hip
+    quantity: CoM
+    source_value: '[-0.0054, 0.00194, 0.000105] m'
+    image_value: '[-0.0054, 0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: RL_hip
+    image_link: RR_hip
+    quantity: CoM
+    source_value: '[0.0054, -0.00194, 0.000105] m'
+    image_value: '[0.0054, -0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: RR_hip
+    image_link: RL_hip
+    quantity: CoM
+    source_value: '[0.0054, 0.00194, 0.000105] m'
+    image_value: '[0.0054, 0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.0656 > tol 0.02
+  residuals:
+    com: 0.0656
+    inertia: 0.0023
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0216
+    potential: 0.0441
+    parameters: 2.0
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[-0.02111, 0, 0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 2.0
+  - source_link: FL_hip
+    image_link: RL_hip
+    quantity: CoM
+    source_value: '[0.0054, 0.00194, 0.000105] m'
+    image_value: '[0.0054, 0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: FR_hip
+    image_link: RR_hip
+    quantity: CoM
+    source_value: '[0.0054, -0.00194, 0.000105] m'
+    image_value: '[0.0054, -0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: RL_hip
+    image_link: FL_hip
+    quantity: CoM
+    source_value: '[-0.0054, 0.00194, 0.000105] m'
+    image_value: '[-0.0054, 0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: RR_hip
+    image_link: FR_hip
+    quantity: CoM
+    source_value: '[-0.0054, -0.00194, 0.000105] m'
+    image_value: '[-0.0054, -0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.0643 > tol 0.02
+  residuals:
+    com: 0.0643
+    inertia: 0.0279
+    mass_matrix_js: 0.0478
+    mass_matrix: 0.0233
+    potential: 0.0454
+    parameters: 1.94
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[-0.02111, 0, -0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 1.9383690169783723
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: RL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: RR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: FL_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[-9.241e-18, 0, -0.213] m'
+    relative: 0.06431441435152883
+  - source_link: FR_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[-9.241e-18, 0, -0.213] m'
+    relative: 0.06431441435152883
+  - source_link: RL_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[-9.241e-18, 0, -0.213] m'
+    relative: 0.06431441435152883
+  - source_link: RR_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[-9.241e-18, 0, -0.213] m'
+    relative: 0.06431441435152883
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.0643 > tol 0.02
+  residuals:
+    com: 0.0643
+    inertia: 0.0278
+    mass_matrix_js: 0.0478
+    mass_matrix: 0.0233
+    potential: 0.0454
+    parameters: 1.94
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[-0.02111, 0, -0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 1.9383690169783723
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: RL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: RR_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+  - source_link: FL_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[-9.241e-18, 0, -0.213] m'
+    relative: 0.06431441435152883
+  - source_link: FR_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[-9.241e-18, 0, -0.213] m'
+    relative: 0.06431441435152883
+  - source_link: RL_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[-9.241e-18, 0, -0.213] m'
+    relative: 0.06431441435152883
+  - source_link: RR_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01369, 0, -0.2126] m'
+    image_value: '[-9.241e-18, 0, -0.213] m'
+    relative: 0.06431441435152883
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.0656 > tol 0.02
+  residuals:
+    com: 0.0656
+    inertia: 3.22e-05
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0216
+    potential: 0.0441
+    parameters: 2.0
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[-0.02111, 0, 0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 2.0
+  - source_link: FL_hip
+    image_link: RR_hip
+    quantity: CoM
+    source_value: '[0.0054, -0.00194, 0.000105] m'
+    image_value: '[0.0054, -0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: FR_hip
+    image_link: RL_hip
+    quantity: CoM
+    source_value: '[0.0054, 0.00194, 0.000105] m'
+    image_value: '[0.0054, 0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: RL_hip
+    image_link: FR_hip
+    quantity: CoM
+    source_value: '[-0.0054, -0.00194, 0.000105] m'
+    image_value: '[-0.0054, -0.00194, -0.000105] m'
+    relative: 0.03659257177111122
+  - source_link: RR_hip
+    image_link: FL_hip
+    quantity: CoM
+    source_value: '[-0.0054, 0.00194, 0.000105] m'
+    image_value: '[-0.0054, 0.00194, -0.000105] m'
+    relative: 0.03659257177111122

@@ -1,0 +1,190 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: hector
+  source: example-robot-data:hector_description/robots/quadrotor_base.urdf
+  sha256: e9f1cf05a32909bd829eb1d3934a70383713d40cc923d929751526d42817a05e
+  base: floating
+  length_scale: 0.001
+  mass: 1.477
+joints: []
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches: []
+body_classes:
+- links: [base_link]
+  mass: 1.477
+  principal_moments: [0.01152, 0.01152, 0.0218]
+group:
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  generators: [s_xz, r180_z, r180_x]
+  cayley: [[0, 1, 2, 3, 4, 5, 6, 7], [1, 0, 3, 2, 5, 4, 7, 6], [2, 3, 0, 1, 6, 7, 4, 5], [3, 2, 1, 0,
+      7, 6, 5, 4], [4, 5, 6, 7, 0, 1, 2, 3], [5, 4, 7, 6, 1, 0, 3, 2], [6, 7, 4, 5, 2, 3, 0, 1], [7, 6,
+      5, 4, 3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations: {}
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations: {}
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations: {}
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations: {}
+  - name: r180_x
+    description: rotation by 180 deg about x
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: false
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations: {}
+  - name: s_xy
+    description: reflection through the xy-plane
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: false
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations: {}
+  - name: r180_y
+    description: rotation by 180 deg about y
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: false
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations: {}
+  - name: i
+    description: inversion through the base origin
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: false
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations: {}
+rejected: []

@@ -1,0 +1,113 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: hextilt
+  source: example-robot-data:hextilt_description/urdf/hextilt_flying_arm_5.urdf
+  sha256: 3297d3f0de3a6f4fb49a3698fe591e74a0579bb1569325058906a971d7fa6ba4
+  base: floating
+  length_scale: 0.3186403173991245
+  mass: 1.6864130000000002
+joints:
+- {name: flying_arm_5__j_base_link_link_1, type: revolute, nq: 1, nv: 1}
+- {name: flying_arm_5__j_link_1_link_2, type: revolute, nq: 1, nv: 1}
+- {name: flying_arm_5__j_link_2_link_3, type: revolute, nq: 1, nv: 1}
+- {name: flying_arm_5__j_link_3_link_4, type: revolute, nq: 1, nv: 1}
+- {name: flying_arm_5__j_link_4_link_5, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 5
+  instances: [flying_arm_5__j_base_link_link_1]
+body_classes:
+- links: [hextilt__base_link]
+  mass: 1.2991300000000001
+  principal_moments: [0.0020009032877397826, 0.0020139000342162586, 0.0030321000444016744]
+- links: [flying_arm_5__link_1]
+  mass: 0.12284
+  principal_moments: [2.3787427107280662e-05, 0.00021634999999999997, 0.0002362985728927195]
+- links: [flying_arm_5__link_2]
+  mass: 0.11474
+  principal_moments: [1.1636772867886902e-05, 4.7746944527041114e-05, 5.244728260507198e-05]
+- links: [flying_arm_5__link_3]
+  mass: 0.068772
+  principal_moments: [6.825019403828918e-06, 7.102487359791589e-06, 7.249293236379496e-06]
+- links: [flying_arm_5__link_4]
+  mass: 0.05914
+  principal_moments: [1.0443996979275844e-05, 2.2712002247461686e-05, 2.472000077326249e-05]
+- links: [flying_arm_5__link_5]
+  mass: 0.021791
+  principal_moments: [7.910700000000004e-06, 1.0818000000000002e-05, 1.5446000000000018e-05]
+group:
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4]
+      sign: [1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of flying_arm_5__j_link_3_link_4 to [0.0, -0.0119, -0.2586]
+    m; nearest joint of the same type is flying_arm_5__j_link_3_link_4 at [-0.0, 0.0119, -0.2586] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.0235 > tol 0.02
+  residuals:
+    com: 0.0235
+    inertia: 0.0312
+    mass_matrix_js: 0.00191
+    mass_matrix: 0.00758
+    potential: 0.0205
+    parameters: 0.986
+  diagnosis:
+  - source_link: hextilt__base_link
+    image_link: hextilt__base_link
+    quantity: CoM
+    source_value: '[0.005441, 0.003948, -0.008755] m'
+    image_value: '[-0.005441, 0.003948, -0.008755] m'
+    relative: 0.9858437821900571
+  - source_link: flying_arm_5__link_3
+    image_link: flying_arm_5__link_3
+    quantity: CoM
+    source_value: '[-0.0002083, -0.003122, -0.01197] m'
+    image_value: '[0.0002083, -0.003122, -0.01197] m'
+    relative: 0.03367776340506663
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of flying_arm_5__j_link_3_link_4 to [-0.0, -0.0119, -0.2586]
+    m; nearest joint of the same type is flying_arm_5__j_link_3_link_4 at [-0.0, 0.0119, -0.2586] m'
+  residuals: {}
+  diagnosis: []

@@ -1,0 +1,187 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: human
+  source: example-robot-data:human_description/robots/human.urdf
+  sha256: dd07967adaa5d4b4aee3e1537ccedca80cff996a2cda04090e0d88ca7c792c90
+  base: floating
+  length_scale: 1.0138471285159316
+  mass: 74.712
+joints:
+- {name: left_hip_Z, type: revolute, nq: 1, nv: 1}
+- {name: left_hip_X, type: revolute, nq: 1, nv: 1}
+- {name: left_hip_Y, type: revolute, nq: 1, nv: 1}
+- {name: left_knee_Z, type: revolute, nq: 1, nv: 1}
+- {name: left_ankle_Z, type: revolute, nq: 1, nv: 1}
+- {name: left_ankle_X, type: revolute, nq: 1, nv: 1}
+- {name: middle_lumbar_Z, type: revolute, nq: 1, nv: 1}
+- {name: middle_lumbar_X, type: revolute, nq: 1, nv: 1}
+- {name: middle_thoracic_Z, type: revolute, nq: 1, nv: 1}
+- {name: middle_thoracic_X, type: revolute, nq: 1, nv: 1}
+- {name: middle_thoracic_Y, type: revolute, nq: 1, nv: 1}
+- {name: left_clavicle_joint_X, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_Z, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_X, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_Y, type: revolute, nq: 1, nv: 1}
+- {name: left_elbow_Z, type: revolute, nq: 1, nv: 1}
+- {name: left_elbow_Y, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_Z, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_X, type: revolute, nq: 1, nv: 1}
+- {name: middle_cervical_Z, type: revolute, nq: 1, nv: 1}
+- {name: middle_cervical_X, type: revolute, nq: 1, nv: 1}
+- {name: middle_cervical_Y, type: revolute, nq: 1, nv: 1}
+- {name: right_clavicle_joint_X, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_Z, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_X, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_Y, type: revolute, nq: 1, nv: 1}
+- {name: right_elbow_Z, type: revolute, nq: 1, nv: 1}
+- {name: right_elbow_Y, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_Z, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_X, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_Z, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_X, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_Y, type: revolute, nq: 1, nv: 1}
+- {name: right_knee_Z, type: revolute, nq: 1, nv: 1}
+- {name: right_ankle_Z, type: revolute, nq: 1, nv: 1}
+- {name: right_ankle_X, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [left_hip_Z, right_hip_Z]
+- label: b2
+  dof: 24
+  instances: [middle_lumbar_Z]
+body_classes:
+- links: [middle_pelvis]
+  mass: 10.65
+  principal_moments: [0.07917940765513932, 0.0874242504816128, 0.10146634186324788]
+- links: [left_upperleg_virtual, left_upperleg_virtual_2, left_foot_virtual, middle_abdomen_virtual, middle_thorax_virtual,
+    middle_thorax_virtual_2, left_upperarm_virtual, left_upperarm_virtual_2, left_lowerarm_virtual, left_hand_virtual,
+    middle_head_virtual, middle_head_virtual_2, right_upperarm_virtual, right_upperarm_virtual_2, right_lowerarm_virtual,
+    right_hand_virtual, right_upperleg_virtual, right_upperleg_virtual_2, right_foot_virtual]
+  mass: 0.0
+  principal_moments: [0.0, 0.0, 0.0]
+- links: [left_upperleg, right_upperleg]
+  mass: 9.22
+  principal_moments: [0.03874657515825183, 0.15020674268559558, 0.16099668215615257]
+- links: [left_lowerleg, right_lowerleg]
+  mass: 3.6
+  principal_moments: [0.006890928341716464, 0.05443350712342444, 0.05507556453485908]
+- links: [left_foot, right_foot]
+  mass: 0.9
+  principal_moments: [0.0007251528869644175, 0.0036481416524609092, 0.0039267054605746764]
+- links: [middle_abdomen]
+  mass: 12.25
+  principal_moments: [0.021170866280956987, 0.04757392675335503, 0.06109520696568797]
+- links: [middle_thorax]
+  mass: 11.97
+  principal_moments: [0.026122930241569416, 0.058704875592705735, 0.07538219416572485]
+- links: [left_clavicle, right_clavicle]
+  mass: 0.156
+  principal_moments: [2.9698470454419168e-05, 0.00024973459723158953, 0.00027943306668600843]
+- links: [left_upperarm, right_upperarm]
+  mass: 1.8
+  principal_moments: [0.0026569936060786815, 0.013040981782421055, 0.014122024611500266]
+- links: [left_lowerarm, right_lowerarm]
+  mass: 1.28
+  principal_moments: [0.0011993679663914471, 0.0077375757754176945, 0.00825305625819086]
+- links: [left_hand, right_hand]
+  mass: 0.45
+  principal_moments: [0.0018586373783874381, 0.004804960387522473, 0.005776402234090087]
+- links: [middle_head]
+  mass: 5.03
+  principal_moments: [0.01695696905433135, 0.02739082968709718, 0.030472201258571478]
+group:
+  label: C2
+  order: 2
+  point_group: C2
+  generators: ['r180_[0.224,-0.975,0]']
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1]
+      b2: [0]
+  - name: r180_[0.224,-0.975,0]
+    description: rotation by 180 deg about [0.224,-0.975,0]
+    R: [[-0.8995156235160033, -0.43688859340868075, 0.0], [-0.43688859340868086, 0.8995156235160032, 0.0],
+      [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [30, 31, 32, 33, 34, 35, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23,
+        24, 25, 26, 27, 28, 29, 0, 1, 2, 3, 4, 5]
+      sign: [-1, 1, -1, 1, 1, -1, -1, -1, -1, -1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, -1, 1, -1, 1, 1, -1]
+      offset: [0.4521367759877677, 0.0, 3.141592653589793, 0.0, 0.0, 0.0, -0.4521367759877677, 0.0, 0.0,
+        0.0, 3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.4521367759877677, 0.0, 3.141592653589793, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 1.4999964923557072
+    residuals:
+      com: 0.0187
+      inertia: 0.249
+      mass_matrix_js: 0.00746
+      mass_matrix: 0.0107
+      potential: 0.00909
+      parameters: 1.21
+    diagnosis:
+    - source_link: middle_pelvis
+      image_link: middle_pelvis
+      quantity: CoM
+      source_value: '[-0.01606, -0.03559, 0.001] m'
+      image_value: '[0.03, -0.025, -0.001] m'
+      relative: 1.2110424148133323
+    - source_link: middle_abdomen
+      image_link: middle_abdomen
+      quantity: rotational inertia
+      source_value: ixy -0.01968 kg m^2
+      image_value: ixy 0.01968 kg m^2
+      relative: 0.6942494745303361
+    branch_permutations:
+      b1: [1, 0]
+      b2: [0]
+rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of left_shoulder_Z to [0.008, 0.324, 0.21] m; nearest joint
+    of the same type is left_shoulder_Z at [0.008, 0.474, 0.21] m'
+  residuals: {}
+  diagnosis: []
+- name: s_n[0.975,0.224,0]
+  description: reflection through the plane with normal [0.975,0.224,0]
+  R: [[-0.8995156235160033, -0.43688859340868075, 0.0], [-0.43688859340868086, 0.8995156235160032, 0.0],
+    [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of left_shoulder_Z to [-0.1487, 0.2879, -0.21] m; nearest joint
+    of the same type is left_shoulder_Z at [-0.2143, 0.4229, -0.21] m'
+  residuals: {}
+  diagnosis: []

@@ -1,0 +1,136 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: kinova
+  source: example-robot-data:kinova_description/robots/kinova.urdf
+  sha256: a9a0a8a1a21b82419b15293fca47b8a35c57e7200eaf1e39dadb6bfd7e44eabb
+  base: fixed
+  length_scale: 0.2755046460588278
+  mass: 4.83784
+joints:
+- {name: j2s6s200_joint_1, type: continuous, nq: 2, nv: 1}
+- {name: j2s6s200_joint_2, type: revolute, nq: 1, nv: 1}
+- {name: j2s6s200_joint_3, type: revolute, nq: 1, nv: 1}
+- {name: j2s6s200_joint_4, type: continuous, nq: 2, nv: 1}
+- {name: j2s6s200_joint_5, type: revolute, nq: 1, nv: 1}
+- {name: j2s6s200_joint_6, type: continuous, nq: 2, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [j2s6s200_joint_1]
+body_classes:
+- links: [base]
+  mass: 0.46784
+  principal_moments: [0.000374272, 0.000951270861568, 0.000951270861568]
+- links: [j2s6s200_link_1]
+  mass: 0.7477
+  principal_moments: [0.0005981599999999997, 0.00152031725204, 0.0015203172520400002]
+- links: [j2s6s200_link_2]
+  mass: 0.99
+  principal_moments: [0.0007919999999999993, 0.010502207990999999, 0.010502207991]
+- links: [j2s6s200_link_3]
+  mass: 0.6763
+  principal_moments: [0.000304335, 0.00142022431908, 0.00142022431908]
+- links: [j2s6s200_link_4, j2s6s200_link_5]
+  mass: 0.463
+  principal_moments: [9.259999999999997e-05, 0.0004321316048, 0.00043213160480000005]
+- links: [j2s6s200_link_6]
+  mass: 1.03
+  principal_moments: [0.0006020465870755484, 0.0007742145458816044, 0.0007950207948185758]
+group:
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  generators: [r180_z, s_xz]
+  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.353383458646618
+    residuals:
+      com: 2.0e-11
+      inertia: 9.43e-12
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 2.73e-11
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.353383458646618
+    residuals:
+      com: 1.99e-11
+      inertia: 9.42e-12
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 2.73e-11
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected: []

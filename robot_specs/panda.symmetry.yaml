@@ -1,0 +1,132 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: panda
+  source: example-robot-data:panda_description/urdf/panda.urdf
+  sha256: 63792d2679f22c4e41cda2c4d9d903644e628970ad0656b9eec8485113941555
+  base: fixed
+  length_scale: 1.0367415299871032
+  mass: 17.451901
+joints:
+- {name: panda_joint1, type: revolute, nq: 1, nv: 1}
+- {name: panda_joint2, type: revolute, nq: 1, nv: 1}
+- {name: panda_joint3, type: revolute, nq: 1, nv: 1}
+- {name: panda_joint4, type: revolute, nq: 1, nv: 1}
+- {name: panda_joint5, type: revolute, nq: 1, nv: 1}
+- {name: panda_joint6, type: revolute, nq: 1, nv: 1}
+- {name: panda_joint7, type: revolute, nq: 1, nv: 1}
+- {name: panda_finger_joint1, type: prismatic, nq: 1, nv: 1}
+- {name: panda_finger_joint2, type: prismatic, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['joint "panda_finger_joint2": mimics joint "panda_finger_joint1"; morphoid treats mimic joints
+      as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
+      model']
+branches:
+- label: b1
+  dof: 9
+  instances: [panda_joint1]
+body_classes:
+- links: [panda_link0]
+  mass: 0.629769
+  principal_moments: [0.0031305107846664603, 0.0038798390919025424, 0.004304650123430997]
+- links: [panda_link1]
+  mass: 4.970684
+  principal_moments: [0.008524556277543014, 0.7034354292338563, 0.7071370144886007]
+- links: [panda_link2]
+  mass: 0.646926
+  principal_moments: [0.0027342504979895143, 0.02830010693683384, 0.031032642565176634]
+- links: [panda_link3]
+  mass: 3.228604
+  principal_moments: [0.001246354440723819, 0.04147925727066559, 0.041501388288610566]
+- links: [panda_link4]
+  mass: 3.587895
+  principal_moments: [0.010620083333833186, 0.028148276242039763, 0.03495964042412705]
+- links: [panda_link5]
+  mass: 1.225946
+  principal_moments: [0.008034370472607986, 0.02885309126066156, 0.036762538266730434]
+- links: [panda_link6]
+  mass: 1.666555
+  principal_moments: [0.0015978650692349988, 0.004310373704197246, 0.005842761226567757]
+- links: [panda_link7]
+  mass: 1.465522
+  principal_moments: [0.00648372309967668, 0.014023429611894352, 0.01653759965853531]
+- links: [panda_leftfinger, panda_rightfinger]
+  mass: 0.015
+  principal_moments: [7.5e-07, 2.3749999999999997e-06, 2.3749999999999997e-06]
+group:
+  label: C2
+  order: 2
+  point_group: C2
+  generators: [r180_z]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.5421586742121619
+    residuals:
+      com: 0.015
+      inertia: 0.000426
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 1.27
+    diagnosis:
+    - source_link: panda_link0
+      image_link: panda_link0
+      quantity: CoM
+      source_value: '[0.04102, 0.00014, 0.04997] m'
+      image_value: '[-0.04102, -0.00014, 0.04997] m'
+      relative: 1.268890765511199
+    branch_permutations:
+      b1: [0]
+rejected:
+- name: s_n[0.473,-0.881,0]
+  description: reflection through the plane with normal [0.473,-0.881,0]
+  R: [[0.5523085532207745, 0.8336397675490146, 0.0], [0.8336397675490146, -0.5523085532207744, 0.0], [
+      0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of panda_finger_joint1 to [0.0486, 0.0734, 0.8676] m; nearest
+    joint of the same type is panda_finger_joint1 at [0.0486, 0.0734, 1.1984] m'
+  residuals: {}
+  diagnosis: []
+- name: s_n[0.881,0.473,0]
+  description: reflection through the plane with normal [0.881,0.473,0]
+  R: [[-0.5523085532207745, -0.8336397675490146, 0.0], [-0.8336397675490146, 0.5523085532207744, 0.0],
+    [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of panda_finger_joint1 to [-0.0486, -0.0734, 0.8676] m; nearest
+    joint of the same type is panda_finger_joint1 at [-0.0486, -0.0734, 1.1984] m'
+  residuals: {}
+  diagnosis: []

@@ -1,0 +1,219 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: quadruped
+  source: example-robot-data:quadruped_description/urdf/quadruped.urdf
+  sha256: faaf73930eae025ab54dd5185196f57a9c3ff7ff72dc67f4d27565dab2778fa3
+  base: floating
+  length_scale: 0.34507594024640537
+  mass: 2.7720000000000002
+joints:
+- {name: BL_HFE, type: revolute, nq: 1, nv: 1}
+- {name: BL_KFE, type: revolute, nq: 1, nv: 1}
+- {name: BR_HFE, type: revolute, nq: 1, nv: 1}
+- {name: BR_KFE, type: revolute, nq: 1, nv: 1}
+- {name: FL_HFE, type: revolute, nq: 1, nv: 1}
+- {name: FL_KFE, type: revolute, nq: 1, nv: 1}
+- {name: FR_HFE, type: revolute, nq: 1, nv: 1}
+- {name: FR_KFE, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 2
+  instances: [BL_HFE, BR_HFE, FL_HFE, FR_HFE]
+body_classes:
+- links: [base_link]
+  mass: 2.0
+  principal_moments: [0.00708333333333, 0.0270833333333, 0.0333333333333]
+- links: [BL_upperleg, BR_upperleg, FL_upperleg, FR_upperleg]
+  mass: 0.162
+  principal_moments: [1.0e-06, 0.000469609, 0.000469609]
+- links: [BL_shank, BR_shank, FL_shank, FR_shank]
+  mass: 0.031
+  principal_moments: [1.0e-06, 0.00013583001935483876, 0.00013583001935483876]
+group:
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  generators: [s_xy, r180_y, r180_x]
+  cayley: [[0, 1, 2, 3, 4, 5, 6, 7], [1, 0, 3, 2, 5, 4, 7, 6], [2, 3, 0, 1, 6, 7, 4, 5], [3, 2, 1, 0,
+      7, 6, 5, 4], [4, 5, 6, 7, 0, 1, 2, 3], [5, 4, 7, 6, 1, 0, 3, 2], [6, 7, 4, 5, 2, 3, 0, 1], [7, 6,
+      5, 4, 3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: s_xy
+    description: reflection through the xy-plane
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793,
+        0.0]
+    status: exact
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: r180_y
+    description: rotation by 180 deg about y
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [2, 3, 0, 1, 6, 7, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793,
+        0.0]
+    status: exact
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [2, 3, 0, 1, 6, 7, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+  - name: r180_x
+    description: rotation by 180 deg about x
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [4, 5, 6, 7, 0, 1, 2, 3]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793,
+        0.0]
+    status: exact
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [4, 5, 6, 7, 0, 1, 2, 3]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 4, 5, 2, 3, 0, 1]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [3, 2, 1, 0]
+  - name: i
+    description: inversion through the base origin
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [6, 7, 4, 5, 2, 3, 0, 1]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793,
+        0.0]
+    status: exact
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [3, 2, 1, 0]
+rejected: []

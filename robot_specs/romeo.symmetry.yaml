@@ -1,0 +1,536 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: romeo
+  source: example-robot-data:romeo_description/urdf/romeo.urdf
+  sha256: e73a3bf1fd209be00d918a25d2385eaba1823e0b41dbb8768db9497c3d576fbf
+  base: floating
+  length_scale: 0.8634709047790783
+  mass: 40.52937
+joints:
+- {name: LHipYaw, type: revolute, nq: 1, nv: 1}
+- {name: LHipRoll, type: revolute, nq: 1, nv: 1}
+- {name: LHipPitch, type: revolute, nq: 1, nv: 1}
+- {name: LKneePitch, type: revolute, nq: 1, nv: 1}
+- {name: LAnklePitch, type: revolute, nq: 1, nv: 1}
+- {name: LAnkleRoll, type: revolute, nq: 1, nv: 1}
+- {name: RHipYaw, type: revolute, nq: 1, nv: 1}
+- {name: RHipRoll, type: revolute, nq: 1, nv: 1}
+- {name: RHipPitch, type: revolute, nq: 1, nv: 1}
+- {name: RKneePitch, type: revolute, nq: 1, nv: 1}
+- {name: RAnklePitch, type: revolute, nq: 1, nv: 1}
+- {name: RAnkleRoll, type: revolute, nq: 1, nv: 1}
+- {name: TrunkYaw, type: revolute, nq: 1, nv: 1}
+- {name: LShoulderPitch, type: revolute, nq: 1, nv: 1}
+- {name: LShoulderYaw, type: revolute, nq: 1, nv: 1}
+- {name: LElbowRoll, type: revolute, nq: 1, nv: 1}
+- {name: LElbowYaw, type: revolute, nq: 1, nv: 1}
+- {name: LWristRoll, type: revolute, nq: 1, nv: 1}
+- {name: LWristYaw, type: revolute, nq: 1, nv: 1}
+- {name: LWristPitch, type: revolute, nq: 1, nv: 1}
+- {name: LFinger21, type: revolute, nq: 1, nv: 1}
+- {name: LFinger22, type: revolute, nq: 1, nv: 1}
+- {name: LFinger23, type: revolute, nq: 1, nv: 1}
+- {name: LFinger31, type: revolute, nq: 1, nv: 1}
+- {name: LFinger32, type: revolute, nq: 1, nv: 1}
+- {name: LFinger33, type: revolute, nq: 1, nv: 1}
+- {name: LHand, type: revolute, nq: 1, nv: 1}
+- {name: LFinger12, type: revolute, nq: 1, nv: 1}
+- {name: LFinger13, type: revolute, nq: 1, nv: 1}
+- {name: LThumb1, type: revolute, nq: 1, nv: 1}
+- {name: LThumb2, type: revolute, nq: 1, nv: 1}
+- {name: LThumb3, type: revolute, nq: 1, nv: 1}
+- {name: NeckYaw, type: revolute, nq: 1, nv: 1}
+- {name: NeckPitch, type: revolute, nq: 1, nv: 1}
+- {name: HeadPitch, type: revolute, nq: 1, nv: 1}
+- {name: HeadRoll, type: revolute, nq: 1, nv: 1}
+- {name: RShoulderPitch, type: revolute, nq: 1, nv: 1}
+- {name: RShoulderYaw, type: revolute, nq: 1, nv: 1}
+- {name: RElbowRoll, type: revolute, nq: 1, nv: 1}
+- {name: RElbowYaw, type: revolute, nq: 1, nv: 1}
+- {name: RWristRoll, type: revolute, nq: 1, nv: 1}
+- {name: RWristYaw, type: revolute, nq: 1, nv: 1}
+- {name: RWristPitch, type: revolute, nq: 1, nv: 1}
+- {name: RFinger21, type: revolute, nq: 1, nv: 1}
+- {name: RFinger22, type: revolute, nq: 1, nv: 1}
+- {name: RFinger23, type: revolute, nq: 1, nv: 1}
+- {name: RFinger31, type: revolute, nq: 1, nv: 1}
+- {name: RFinger32, type: revolute, nq: 1, nv: 1}
+- {name: RFinger33, type: revolute, nq: 1, nv: 1}
+- {name: RHand, type: revolute, nq: 1, nv: 1}
+- {name: RFinger12, type: revolute, nq: 1, nv: 1}
+- {name: RFinger13, type: revolute, nq: 1, nv: 1}
+- {name: RThumb1, type: revolute, nq: 1, nv: 1}
+- {name: RThumb2, type: revolute, nq: 1, nv: 1}
+- {name: RThumb3, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['joint "LFinger12": mimics joint "LHand"; morphoid treats mimic joints as independent joints
+      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "LFinger13":
+      mimics joint "LHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
+      so the symmetries found hold for the unconstrained model', 'joint "LFinger21": mimics joint "LHand";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "LFinger22": mimics joint "LHand"; morphoid treats mimic
+      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
+      model', 'joint "LFinger23": mimics joint "LHand"; morphoid treats mimic joints as independent joints
+      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "LFinger31":
+      mimics joint "LHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
+      so the symmetries found hold for the unconstrained model', 'joint "LFinger32": mimics joint "LHand";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "LFinger33": mimics joint "LHand"; morphoid treats mimic
+      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
+      model', 'joint "LThumb1": mimics joint "LHand"; morphoid treats mimic joints as independent joints
+      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "LThumb2":
+      mimics joint "LHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
+      so the symmetries found hold for the unconstrained model', 'joint "LThumb3": mimics joint "LHand";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "RFinger12": mimics joint "RHand"; morphoid treats mimic
+      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
+      model', 'joint "RFinger13": mimics joint "RHand"; morphoid treats mimic joints as independent joints
+      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "RFinger21":
+      mimics joint "RHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
+      so the symmetries found hold for the unconstrained model', 'joint "RFinger22": mimics joint "RHand";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "RFinger23": mimics joint "RHand"; morphoid treats mimic
+      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
+      model', 'joint "RFinger31": mimics joint "RHand"; morphoid treats mimic joints as independent joints
+      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "RFinger32":
+      mimics joint "RHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
+      so the symmetries found hold for the unconstrained model', 'joint "RFinger33": mimics joint "RHand";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "RThumb1": mimics joint "RHand"; morphoid treats mimic
+      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
+      model', 'joint "RThumb2": mimics joint "RHand"; morphoid treats mimic joints as independent joints
+      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "RThumb3":
+      mimics joint "RHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
+      so the symmetries found hold for the unconstrained model', 'joint "LHand": moves no mass (link "LFinger11Link"
+      and everything below it are massless, so joints "LFinger12", "LFinger13" below it move none either);
+      as mimic joints or their leaders they form a kinematic-only mechanism, which morphoid keeps, with
+      zero rows in the mass matrix', 'joint "RHand": moves no mass (link "RFinger11Link" and everything
+      below it are massless, so joints "RFinger12", "RFinger13" below it move none either); as mimic joints
+      or their leaders they form a kinematic-only mechanism, which morphoid keeps, with zero rows in the
+      mass matrix', 'joint "LFinger21": moves no mass (link "LFinger21Link" and everything below it are
+      massless, so joints "LFinger22", "LFinger23" below it move none either); as mimic joints or their
+      leaders they form a kinematic-only mechanism, which morphoid keeps, with zero rows in the mass matrix',
+    'joint "LFinger31": moves no mass (link "LFinger31Link" and everything below it are massless, so joints
+      "LFinger32", "LFinger33" below it move none either); as mimic joints or their leaders they form
+      a kinematic-only mechanism, which morphoid keeps, with zero rows in the mass matrix', 'joint "LThumb1":
+      moves no mass (link "LThumb1Link" and everything below it are massless, so joints "LThumb2", "LThumb3"
+      below it move none either); as mimic joints or their leaders they form a kinematic-only mechanism,
+      which morphoid keeps, with zero rows in the mass matrix', 'joint "RFinger21": moves no mass (link
+      "RFinger21Link" and everything below it are massless, so joints "RFinger22", "RFinger23" below it
+      move none either); as mimic joints or their leaders they form a kinematic-only mechanism, which
+      morphoid keeps, with zero rows in the mass matrix', 'joint "RFinger31": moves no mass (link "RFinger31Link"
+      and everything below it are massless, so joints "RFinger32", "RFinger33" below it move none either);
+      as mimic joints or their leaders they form a kinematic-only mechanism, which morphoid keeps, with
+      zero rows in the mass matrix', 'joint "RThumb1": moves no mass (link "RThumb1Link" and everything
+      below it are massless, so joints "RThumb2", "RThumb3" below it move none either); as mimic joints
+      or their leaders they form a kinematic-only mechanism, which morphoid keeps, with zero rows in the
+      mass matrix']
+branches:
+- label: b1
+  dof: 6
+  instances: [LHipYaw, RHipYaw]
+- label: b2
+  dof: 43
+  instances: [TrunkYaw]
+body_classes:
+- links: [base_link]
+  mass: 4.16277
+  principal_moments: [0.021437155444422908, 0.2381673092847597, 0.2419164352708174]
+- links: [LHipYawLink, RHipYawLink]
+  mass: 0.49477
+  principal_moments: [0.000622773, 0.0030366800000000004, 0.00347998]
+- links: [LHipRollLink, RHipRollLink]
+  mass: 0.6607
+  principal_moments: [0.000509559, 0.00089862, 0.000935392]
+- links: [LHipPitchLink, RHipPitchLink]
+  mass: 4.33935
+  principal_moments: [0.0121687, 0.132895, 0.133977]
+- links: [LKneePitchLink, RKneePitchLink]
+  mass: 2.61063
+  principal_moments: [0.00398482, 0.054913, 0.0549663]
+- links: [LAnklePitchLink, RAnklePitchLink]
+  mass: 0.5008
+  principal_moments: [0.000281451, 0.000429952, 0.000527665]
+- links: [l_ankle, r_ankle]
+  mass: 1.07155
+  principal_moments: [0.00350696, 0.0147353, 0.0162129]
+- links: [torso]
+  mass: 9.9216
+  principal_moments: [0.10998337043609595, 0.12690624987811874, 0.12990037968578527]
+- links: [LShoulderPitchLink, RShoulderPitchLink]
+  mass: 0.69402
+  principal_moments: [0.0005705720165660485, 0.001940663174384454, 0.0020101108090494983]
+- links: [LShoulderYawLink]
+  mass: 0.57151
+  principal_moments: [0.0006764056827245679, 0.0065672298656455535, 0.006645542451629879]
+- links: [LElbowRollLink, RElbowRollLink]
+  mass: 0.39848
+  principal_moments: [0.00017899486392047317, 0.0007795597418274593, 0.0008043303942520673]
+- links: [LElbowYawLink]
+  mass: 0.31265
+  principal_moments: [0.0003461091238483509, 0.0021102957250396384, 0.002126621151112011]
+- links: [LWristRollLink, RWristRollLink]
+  mass: 0.17563
+  principal_moments: [6.697549238661602e-05, 0.0008405864726580285, 0.0008511965349553558]
+- links: [LWristYawLink, RWristYawLink]
+  mass: 0.07595
+  principal_moments: [1.4539880739263388e-05, 3.8178940554231246e-05, 3.919077870650536e-05]
+- links: [l_wrist, r_wrist]
+  mass: 0.16569
+  principal_moments: [0.00010992289277686758, 0.0010792601814099238, 0.0011568359258132086]
+- links: [LFinger21Link, LFinger22Link, LFinger23Link, LFinger31Link, LFinger32Link, LFinger33Link, LFinger11Link,
+    LFinger12Link, LFinger13Link, LThumb1Link, LThumb2Link, LThumb3Link, RFinger21Link, RFinger22Link,
+    RFinger23Link, RFinger31Link, RFinger32Link, RFinger33Link, RFinger11Link, RFinger12Link, RFinger13Link,
+    RThumb1Link, RThumb2Link, RThumb3Link]
+  mass: 0.0
+  principal_moments: [0.0, 0.0, 0.0]
+- links: [NeckYawLink]
+  mass: 0.51016
+  principal_moments: [0.00018796179692887554, 0.0012215897377846707, 0.0012460834652864535]
+- links: [NeckPitchLink]
+  mass: 0.23875
+  principal_moments: [0.00023280311539413981, 0.0008184436877634139, 0.0008719811968424466]
+- links: [HeadPitchLink]
+  mass: 0.13981
+  principal_moments: [3.8612093521864924e-05, 5.411296237034361e-05, 7.25465441077915e-05]
+- links: [HeadRollLink]
+  mass: 1.41282
+  principal_moments: [0.007289349657308681, 0.014969802097553449, 0.01732319824513787]
+- links: [RShoulderYawLink]
+  mass: 0.57151
+  principal_moments: [0.0024031700125592853, 0.002420751702832619, 0.004823921714391905]
+- links: [RElbowYawLink]
+  mass: 0.31265
+  principal_moments: [0.0007354543992897729, 0.0008711580089261811, 0.0016066124072159522]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48,
+        49, 50, 51, 52, 53, 54]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1]
+      b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47,
+        48, 49, 50, 51, 52, 53, 54, 32, 33, 34, 35, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25,
+        26, 27, 28, 29, 30, 31]
+      sign: [-1, -1, 1, 1, 1, -1, -1, -1, 1, 1, 1, -1, -1, 1, -1, -1, -1, -1, -1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, 1, 1, 1, 1, -1, 1, 1, -1, 1, -1, -1, -1, -1, -1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.017
+      mass_matrix_js: 0.00644
+      mass_matrix: 0.000341
+      potential: 0.0
+      parameters: 0.83
+    diagnosis:
+    - source_link: RShoulderYawLink
+      image_link: LShoulderYawLink
+      quantity: rotational inertia
+      source_value: izz 0.002406 kg m^2
+      image_value: izz 0.006644 kg m^2
+      relative: 0.8300791286278727
+    - source_link: RElbowYawLink
+      image_link: LElbowYawLink
+      quantity: rotational inertia
+      source_value: izz 0.0007355 kg m^2
+      image_value: izz 0.002111 kg m^2
+      relative: 0.7926298574321273
+    - source_link: LShoulderYawLink
+      image_link: RShoulderYawLink
+      quantity: rotational inertia
+      source_value: izz 0.006644 kg m^2
+      image_value: izz 0.002406 kg m^2
+      relative: 0.5235336332339607
+    - source_link: LElbowYawLink
+      image_link: RElbowYawLink
+      quantity: rotational inertia
+      source_value: izz 0.002111 kg m^2
+      image_value: izz 0.0007355 kg m^2
+      relative: 0.5177569413309031
+    - source_link: r_wrist
+      image_link: l_wrist
+      quantity: rotational inertia
+      source_value: ixy -5.878e-20 kg m^2
+      image_value: ixy 4.726e-05 kg m^2
+      relative: 0.04692658408053263
+    - source_link: l_wrist
+      image_link: r_wrist
+      quantity: rotational inertia
+      source_value: ixy -4.726e-05 kg m^2
+      image_value: ixy 5.878e-20 kg m^2
+      relative: 0.04687500064285741
+    - source_link: torso
+      image_link: torso
+      quantity: rotational inertia
+      source_value: iyz 0.002008 kg m^2
+      image_value: iyz -0.002008 kg m^2
+      relative: 0.027182194363371374
+    - source_link: HeadRollLink
+      image_link: HeadRollLink
+      quantity: rotational inertia
+      source_value: iyz 0.0001915 kg m^2
+      image_value: iyz -0.0001915 kg m^2
+      relative: 0.023344221683387414
+    - source_link: NeckPitchLink
+      image_link: NeckPitchLink
+      quantity: rotational inertia
+      source_value: iyz -9.695e-06 kg m^2
+      image_value: iyz 9.695e-06 kg m^2
+      relative: 0.02280152217668649
+    branch_permutations:
+      b1: [1, 0]
+      b2: [0]
+rejected:
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0234 > tol 0.02
+  residuals:
+    com: 0.0133
+    inertia: 0.0235
+    mass_matrix_js: 0.0234
+    mass_matrix: 0.00772
+    potential: 0.00525
+    parameters: 0.83
+  diagnosis:
+  - source_link: RShoulderYawLink
+    image_link: LShoulderYawLink
+    quantity: rotational inertia
+    source_value: izz 0.002406 kg m^2
+    image_value: izz 0.006644 kg m^2
+    relative: 0.8300791286278727
+  - source_link: RElbowYawLink
+    image_link: LElbowYawLink
+    quantity: rotational inertia
+    source_value: izz 0.0007355 kg m^2
+    image_value: izz 0.002111 kg m^2
+    relative: 0.7926298574321273
+  - source_link: LShoulderYawLink
+    image_link: RShoulderYawLink
+    quantity: rotational inertia
+    source_value: izz 0.006644 kg m^2
+    image_value: izz 0.002406 kg m^2
+    relative: 0.5235336332339608
+  - source_link: LElbowYawLink
+    image_link: RElbowYawLink
+    quantity: rotational inertia
+    source_value: izz 0.002111 kg m^2
+    image_value: izz 0.0007355 kg m^2
+    relative: 0.5177569413309031
+  - source_link: LHipPitchLink
+    image_link: LHipPitchLink
+    quantity: CoM
+    source_value: '[0.00971, 0.00135, -0.1508] m'
+    image_value: '[-0.00971, 0.00135, -0.1508] m'
+    relative: 0.12848312263376518
+  - source_link: RHipPitchLink
+    image_link: RHipPitchLink
+    quantity: CoM
+    source_value: '[0.00971, -0.00135, -0.1508] m'
+    image_value: '[-0.00971, -0.00135, -0.1508] m'
+    relative: 0.12848312263376518
+  - source_link: LAnklePitchLink
+    image_link: LAnklePitchLink
+    quantity: CoM
+    source_value: '[0.00059, 0.00051, -0.00038] m'
+    image_value: '[0.00059, 0.00051, 0.00038] m'
+    relative: 0.08801686261733883
+  - source_link: RAnklePitchLink
+    image_link: RAnklePitchLink
+    quantity: CoM
+    source_value: '[0.00059, -0.00051, -0.00038] m'
+    image_value: '[0.00059, -0.00051, 0.00038] m'
+    relative: 0.08801686261733883
+  - source_link: base_link
+    image_link: base_link
+    quantity: CoM
+    source_value: '[-0.00932, 0, -0.2119] m'
+    image_value: '[0.00932, 0, -0.2119] m'
+    relative: 0.08788105959310767
+  - source_link: LKneePitchLink
+    image_link: LKneePitchLink
+    quantity: CoM
+    source_value: '[0.00532, -0.00075, -0.1226] m'
+    image_value: '[-0.00532, -0.00075, -0.1226] m'
+    relative: 0.08671720426972149
+  - source_link: RKneePitchLink
+    image_link: RKneePitchLink
+    quantity: CoM
+    source_value: '[0.00532, 0.00075, -0.1226] m'
+    image_value: '[-0.00532, 0.00075, -0.1226] m'
+    relative: 0.08671720426972149
+  - source_link: r_wrist
+    image_link: l_wrist
+    quantity: rotational inertia
+    source_value: ixy -1.659e-19 kg m^2
+    image_value: ixy 4.726e-05 kg m^2
+    relative: 0.046926584080532734
+  - source_link: l_wrist
+    image_link: r_wrist
+    quantity: rotational inertia
+    source_value: ixy -4.726e-05 kg m^2
+    image_value: ixy 6.117e-20 kg m^2
+    relative: 0.0468750006428575
+  - source_link: torso
+    image_link: torso
+    quantity: rotational inertia
+    source_value: iyz 0.002008 kg m^2
+    image_value: iyz -0.002008 kg m^2
+    relative: 0.02718219436337138
+  - source_link: LHipRollLink
+    image_link: LHipRollLink
+    quantity: CoM
+    source_value: '[0.00293, -0.00027, -0.00011] m'
+    image_value: '[0.00293, -0.00027, 0.00011] m'
+    relative: 0.025478565494489437
+  - source_link: RHipRollLink
+    image_link: RHipRollLink
+    quantity: CoM
+    source_value: '[0.00293, 0.00027, -0.00011] m'
+    image_value: '[0.00293, 0.00027, 0.00011] m'
+    relative: 0.025478565494489437
+  - source_link: l_ankle
+    image_link: l_ankle
+    quantity: rotational inertia
+    source_value: iyz -0.0003743 kg m^2
+    image_value: iyz 7.411e-19 kg m^2
+    relative: 0.02472636041621704
+  - source_link: r_ankle
+    image_link: r_ankle
+    quantity: rotational inertia
+    source_value: iyz 0.0003743 kg m^2
+    image_value: iyz -4.455e-19 kg m^2
+    relative: 0.024726360416216626
+  - source_link: HeadRollLink
+    image_link: HeadRollLink
+    quantity: rotational inertia
+    source_value: iyz 0.0001915 kg m^2
+    image_value: iyz -0.0001915 kg m^2
+    relative: 0.023344221683387404
+  - source_link: NeckPitchLink
+    image_link: NeckPitchLink
+    quantity: rotational inertia
+    source_value: iyz -9.695e-06 kg m^2
+    image_value: iyz 9.695e-06 kg m^2
+    relative: 0.02280152217668648
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0228 > tol 0.02
+  residuals:
+    com: 0.0133
+    inertia: 0.0237
+    mass_matrix_js: 0.0228
+    mass_matrix: 0.00772
+    potential: 0.00525
+    parameters: 0.128
+  diagnosis:
+  - source_link: LHipPitchLink
+    image_link: RHipPitchLink
+    quantity: CoM
+    source_value: '[0.00971, -0.00135, -0.1508] m'
+    image_value: '[-0.00971, -0.00135, -0.1508] m'
+    relative: 0.12848312263376518
+  - source_link: RHipPitchLink
+    image_link: LHipPitchLink
+    quantity: CoM
+    source_value: '[0.00971, 0.00135, -0.1508] m'
+    image_value: '[-0.00971, 0.00135, -0.1508] m'
+    relative: 0.12848312263376518
+  - source_link: LAnklePitchLink
+    image_link: RAnklePitchLink
+    quantity: CoM
+    source_value: '[0.00059, -0.00051, -0.00038] m'
+    image_value: '[0.00059, -0.00051, 0.00038] m'
+    relative: 0.08801686261733883
+  - source_link: RAnklePitchLink
+    image_link: LAnklePitchLink
+    quantity: CoM
+    source_value: '[0.00059, 0.00051, -0.00038] m'
+    image_value: '[0.00059, 0.00051, 0.00038] m'
+    relative: 0.08801686261733883
+  - source_link: base_link
+    image_link: base_link
+    quantity: CoM
+    source_value: '[-0.00932, 0, -0.2119] m'
+    image_value: '[0.00932, 0, -0.2119] m'
+    relative: 0.08788105959310767
+  - source_link: LKneePitchLink
+    image_link: RKneePitchLink
+    quantity: CoM
+    source_value: '[0.00532, 0.00075, -0.1226] m'
+    image_value: '[-0.00532, 0.00075, -0.1226] m'
+    relative: 0.08671720426972149
+  - source_link: RKneePitchLink
+    image_link: LKneePitchLink
+    quantity: CoM
+    source_value: '[0.00532, -0.00075, -0.1226] m'
+    image_value: '[-0.00532, -0.00075, -0.1226] m'
+    relative: 0.08671720426972149
+  - source_link: LHipRollLink
+    image_link: RHipRollLink
+    quantity: CoM
+    source_value: '[0.00293, 0.00027, -0.00011] m'
+    image_value: '[0.00293, 0.00027, 0.00011] m'
+    relative: 0.025478565494489437
+  - source_link: RHipRollLink
+    image_link: LHipRollLink
+    quantity: CoM
+    source_value: '[0.00293, -0.00027, -0.00011] m'
+    image_value: '[0.00293, -0.00027, 0.00011] m'
+    relative: 0.025478565494489437
+  - source_link: r_ankle
+    image_link: l_ankle
+    quantity: rotational inertia
+    source_value: iyz -0.0003743 kg m^2
+    image_value: iyz 7.411e-19 kg m^2
+    relative: 0.02472636041621704
+  - source_link: l_ankle
+    image_link: r_ankle
+    quantity: rotational inertia
+    source_value: iyz 0.0003743 kg m^2
+    image_value: iyz -4.455e-19 kg m^2
+    relative: 0.024726360416216626

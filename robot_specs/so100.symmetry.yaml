@@ -1,0 +1,113 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: so100
+  source: example-robot-data:so_arm_description/urdf/so100.urdf
+  sha256: aac37d11b14194d72bf5cc8d0880377f3b37ea52fe896f29d8640c7aa9ece3a5
+  base: fixed
+  length_scale: 0.2452355766222394
+  mass: 1.6089654
+joints:
+- {name: shoulder_pan, type: revolute, nq: 1, nv: 1}
+- {name: shoulder_lift, type: revolute, nq: 1, nv: 1}
+- {name: elbow_flex, type: revolute, nq: 1, nv: 1}
+- {name: wrist_flex, type: revolute, nq: 1, nv: 1}
+- {name: wrist_roll, type: revolute, nq: 1, nv: 1}
+- {name: gripper, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [shoulder_pan]
+body_classes:
+- links: [base]
+  mass: 1.0
+  principal_moments: [0.01, 0.01, 0.01]
+- links: [shoulder]
+  mass: 0.119226
+  principal_moments: [3.137120000000002e-05, 5.8997500000000026e-05, 5.942780000000008e-05]
+- links: [upper_arm]
+  mass: 0.162409
+  principal_moments: [7.015220000000003e-05, 0.00016716400000000008, 0.00021331200000000028]
+- links: [lower_arm]
+  mass: 0.147968
+  principal_moments: [4.842420000000005e-05, 0.00010774800000000012, 0.00013880300000000017]
+- links: [wrist]
+  mass: 0.0661321
+  principal_moments: [1.9470400000000023e-05, 2.3904100000000024e-05, 3.454030000000004e-05]
+- links: [gripper]
+  mass: 0.0929859
+  principal_moments: [2.7296100000000055e-05, 4.640980000000004e-05, 5.031360000000009e-05]
+- links: [jaw]
+  mass: 0.0202444
+  principal_moments: [2.995480000000007e-06, 8.996510000000019e-06, 1.1126500000000023e-05]
+group:
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected:
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0395 > tol 0.02
+  residuals:
+    com: 0.0164
+    inertia: 1.68e-08
+    mass_matrix_js: 0.0395
+    mass_matrix: 0.0395
+    potential: 0.000181
+    parameters: 0.47
+  diagnosis:
+  - source_link: wrist
+    image_link: wrist
+    quantity: CoM
+    source_value: '[0.008527, -0.03523, -2.346e-05] m'
+    image_value: '[-0.008527, -0.03523, -2.346e-05] m'
+    relative: 0.4704928517969561
+  - source_link: lower_arm
+    image_link: lower_arm
+    quantity: CoM
+    source_value: '[0.003396, 0.001378, 0.0768] m'
+    image_value: '[-0.003396, 0.001378, 0.0768] m'
+    relative: 0.08833721096007062
+  - source_link: gripper
+    image_link: gripper
+    quantity: CoM
+    source_value: '[0.005524, -0.02802, -0.0004836] m'
+    image_value: '[0.005524, -0.02802, 0.0004836] m'
+    relative: 0.03386419452403614
+  - source_link: jaw
+    image_link: jaw
+    quantity: CoM
+    source_value: '[-0.001617, -0.03035, -0.0004496] m'
+    image_value: '[-0.001617, -0.03035, 0.0004496] m'
+    relative: 0.02958675956754682

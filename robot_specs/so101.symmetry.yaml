@@ -1,0 +1,84 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: so101
+  source: example-robot-data:so_arm_description/urdf/so101.urdf
+  sha256: 80dc2c1029838e94687580eab3c1308ce11a0af67fa383362d44564071bf8c34
+  base: fixed
+  length_scale: 0.4291368425577216
+  mass: 0.6320060009999999
+joints:
+- {name: shoulder_pan, type: revolute, nq: 1, nv: 1}
+- {name: shoulder_lift, type: revolute, nq: 1, nv: 1}
+- {name: elbow_flex, type: revolute, nq: 1, nv: 1}
+- {name: wrist_flex, type: revolute, nq: 1, nv: 1}
+- {name: wrist_roll, type: revolute, nq: 1, nv: 1}
+- {name: gripper, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [shoulder_pan]
+body_classes:
+- links: [base_link]
+  mass: 0.147
+  principal_moments: [0.0001132328432002171, 0.00013180727904032427, 0.0001361268777594586]
+- links: [shoulder_link]
+  mass: 0.100006
+  principal_moments: [2.3955239835030715e-05, 8.103880894259973e-05, 8.378355122236961e-05]
+- links: [upper_arm_link]
+  mass: 0.103
+  principal_moments: [3.7245056292779764e-05, 0.000142486983402127, 0.0001508731603050933]
+- links: [lower_arm_link]
+  mass: 0.104
+  principal_moments: [2.8312456912253566e-05, 0.00014530364353121698, 0.00016026169955652962]
+- links: [wrist_link]
+  mass: 0.079
+  principal_moments: [1.8943443443779348e-05, 2.744737720897247e-05, 3.682647934724823e-05]
+- links: [gripper_link]
+  mass: 0.087000001
+  principal_moments: [2.4283925350149087e-05, 3.772288699876374e-05, 4.337349842378216e-05]
+- links: [moving_jaw_so101_v1_link]
+  mass: 0.012
+  principal_moments: [1.8652259035967718e-06, 5.290920121455268e-06, 6.63582397494798e-06]
+group:
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of shoulder_lift to [0.0692, 0.0183, 0.1166] m; nearest joint
+    of the same type is shoulder_lift at [0.0692, -0.0183, 0.1166] m'
+  residuals: {}
+  diagnosis: []

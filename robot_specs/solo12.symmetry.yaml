@@ -1,0 +1,320 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: solo12
+  source: example-robot-data:solo_description/robots/solo12.urdf
+  sha256: d200b04281c30544bb38fec2cc42c9284d45ff960c1380120b373abc5345aaa5
+  base: floating
+  length_scale: 0.35806201271156723
+  mass: 2.5000027900000004
+joints:
+- {name: FL_HAA, type: revolute, nq: 1, nv: 1}
+- {name: FL_HFE, type: revolute, nq: 1, nv: 1}
+- {name: FL_KFE, type: revolute, nq: 1, nv: 1}
+- {name: FR_HAA, type: revolute, nq: 1, nv: 1}
+- {name: FR_HFE, type: revolute, nq: 1, nv: 1}
+- {name: FR_KFE, type: revolute, nq: 1, nv: 1}
+- {name: HL_HAA, type: revolute, nq: 1, nv: 1}
+- {name: HL_HFE, type: revolute, nq: 1, nv: 1}
+- {name: HL_KFE, type: revolute, nq: 1, nv: 1}
+- {name: HR_HAA, type: revolute, nq: 1, nv: 1}
+- {name: HR_HFE, type: revolute, nq: 1, nv: 1}
+- {name: HR_KFE, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 3
+  instances: [FL_HAA, FR_HAA, HL_HAA, HR_HAA]
+body_classes:
+- links: [base_link]
+  mass: 1.16115091
+  principal_moments: [0.005785740000000001, 0.01938108, 0.02476124]
+- links: [FL_SHOULDER, FL_UPPER_LEG, FR_SHOULDER, FR_UPPER_LEG, HL_SHOULDER, HL_UPPER_LEG, HR_SHOULDER,
+    HR_UPPER_LEG]
+  mass: 0.14853845
+  principal_moments: [2.4606914389924907e-05, 0.00041107, 0.00041756308561007515]
+- links: [FL_LOWER_LEG, FR_LOWER_LEG, HL_LOWER_LEG, HR_LOWER_LEG]
+  mass: 0.03763607
+  principal_moments: [2.62453007531399e-06, 0.0001488193037682854, 0.0001492047736929714]
+group:
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  generators: [s_xy, r180_x, r180_y]
+  cayley: [[0, 1, 2, 3, 4, 5, 6, 7], [1, 0, 3, 2, 5, 4, 7, 6], [2, 3, 0, 1, 6, 7, 4, 5], [3, 2, 1, 0,
+      7, 6, 5, 4], [4, 5, 6, 7, 0, 1, 2, 3], [5, 4, 7, 6, 1, 0, 3, 2], [6, 7, 4, 5, 2, 3, 0, 1], [7, 6,
+      5, 4, 3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: s_xy
+    description: reflection through the xy-plane
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0,
+        0.0, 3.141592653589793, 0.0]
+    status: approximate
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 3.75e-05
+      inertia: 0.0
+      mass_matrix_js: 0.000135
+      mass_matrix: 7.54e-06
+      potential: 1.51e-05
+      parameters: 0.00034
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: r180_x
+    description: rotation by 180 deg about x
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8]
+      sign: [1, -1, -1, 1, -1, -1, 1, -1, -1, 1, -1, -1]
+      offset: [0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0,
+        0.0, 3.141592653589793, 0.0]
+    status: exact
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 3.75e-05
+      inertia: 0.0
+      mass_matrix_js: 0.000135
+      mass_matrix: 7.54e-06
+      potential: 1.51e-05
+      parameters: 0.00034
+    diagnosis: []
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+  - name: r180_y
+    description: rotation by 180 deg about y
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
+      offset: [0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0,
+        0.0, 3.141592653589793, 0.0]
+    status: approximate
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 0.0
+      inertia: 0.00413
+      mass_matrix_js: 0.0
+      mass_matrix: 0.000132
+      potential: 0.0
+      parameters: 0.225
+    diagnosis:
+    - source_link: FL_SHOULDER
+      image_link: HL_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy -4.671e-05 kg m^2
+      image_value: ixy 4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: FR_SHOULDER
+      image_link: HR_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy 4.671e-05 kg m^2
+      image_value: ixy -4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: HL_SHOULDER
+      image_link: FL_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy -4.671e-05 kg m^2
+      image_value: ixy 4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: HR_SHOULDER
+      image_link: FR_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy 4.671e-05 kg m^2
+      image_value: ixy -4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
+      sign: [1, -1, -1, 1, -1, -1, 1, -1, -1, 1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 3.75e-05
+      inertia: 0.00413
+      mass_matrix_js: 0.000135
+      mass_matrix: 0.000132
+      potential: 1.51e-05
+      parameters: 0.225
+    diagnosis:
+    - source_link: FL_SHOULDER
+      image_link: HL_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy -4.671e-05 kg m^2
+      image_value: ixy 4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: FR_SHOULDER
+      image_link: HR_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy 4.671e-05 kg m^2
+      image_value: ixy -4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: HL_SHOULDER
+      image_link: FL_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy -4.671e-05 kg m^2
+      image_value: ixy 4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: HR_SHOULDER
+      image_link: FR_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy 4.671e-05 kg m^2
+      image_value: ixy -4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [9, 10, 11, 6, 7, 8, 3, 4, 5, 0, 1, 2]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.00413
+      mass_matrix_js: 0.0
+      mass_matrix: 0.000132
+      potential: 0.0
+      parameters: 0.225
+    diagnosis:
+    - source_link: FL_SHOULDER
+      image_link: HR_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy 4.671e-05 kg m^2
+      image_value: ixy -4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: FR_SHOULDER
+      image_link: HL_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy -4.671e-05 kg m^2
+      image_value: ixy 4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: HL_SHOULDER
+      image_link: FR_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy 4.671e-05 kg m^2
+      image_value: ixy -4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: HR_SHOULDER
+      image_link: FL_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy -4.671e-05 kg m^2
+      image_value: ixy 4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    branch_permutations:
+      b1: [3, 2, 1, 0]
+  - name: i
+    description: inversion through the base origin
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [9, 10, 11, 6, 7, 8, 3, 4, 5, 0, 1, 2]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0,
+        0.0, 3.141592653589793, 0.0]
+    status: approximate
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 3.75e-05
+      inertia: 0.00413
+      mass_matrix_js: 0.000135
+      mass_matrix: 0.000132
+      potential: 1.51e-05
+      parameters: 0.225
+    diagnosis:
+    - source_link: FL_SHOULDER
+      image_link: HR_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy 4.671e-05 kg m^2
+      image_value: ixy -4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: FR_SHOULDER
+      image_link: HL_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy -4.671e-05 kg m^2
+      image_value: ixy 4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: HL_SHOULDER
+      image_link: FR_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy 4.671e-05 kg m^2
+      image_value: ixy -4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    - source_link: HR_SHOULDER
+      image_link: FL_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy -4.671e-05 kg m^2
+      image_value: ixy 4.671e-05 kg m^2
+      relative: 0.2252742947124083
+    branch_permutations:
+      b1: [3, 2, 1, 0]
+rejected: []

@@ -1,0 +1,219 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: solo8
+  source: example-robot-data:solo_description/robots/solo.urdf
+  sha256: 20d0ea671e0f49a9a1ea6ca171e44823201d0b1f8b50703ba3d3c5d9cadb4a98
+  base: floating
+  length_scale: 0.35687437573560693
+  mass: 2.1778489899999998
+joints:
+- {name: FL_HFE, type: revolute, nq: 1, nv: 1}
+- {name: FL_KFE, type: revolute, nq: 1, nv: 1}
+- {name: FR_HFE, type: revolute, nq: 1, nv: 1}
+- {name: FR_KFE, type: revolute, nq: 1, nv: 1}
+- {name: HL_HFE, type: revolute, nq: 1, nv: 1}
+- {name: HL_KFE, type: revolute, nq: 1, nv: 1}
+- {name: HR_HFE, type: revolute, nq: 1, nv: 1}
+- {name: HR_KFE, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 2
+  instances: [FL_HFE, FR_HFE, HL_HFE, HR_HFE]
+body_classes:
+- links: [base_link]
+  mass: 1.43315091
+  principal_moments: [0.005785740000000001, 0.01938108, 0.02476124]
+- links: [FL_UPPER_LEG, FR_UPPER_LEG, HL_UPPER_LEG, HR_UPPER_LEG]
+  mass: 0.14853845
+  principal_moments: [2.46069143899249e-05, 0.00041107000000000003, 0.00041756308561007515]
+- links: [FL_LOWER_LEG, FR_LOWER_LEG, HL_LOWER_LEG, HR_LOWER_LEG]
+  mass: 0.03763607
+  principal_moments: [2.62453007531399e-06, 0.0001488193037682854, 0.0001492047736929714]
+group:
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  generators: [s_xy, r180_x, r180_y]
+  cayley: [[0, 1, 2, 3, 4, 5, 6, 7], [1, 0, 3, 2, 5, 4, 7, 6], [2, 3, 0, 1, 6, 7, 4, 5], [3, 2, 1, 0,
+      7, 6, 5, 4], [4, 5, 6, 7, 0, 1, 2, 3], [5, 4, 7, 6, 1, 0, 3, 2], [6, 7, 4, 5, 2, 3, 0, 1], [7, 6,
+      5, 4, 3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: s_xy
+    description: reflection through the xy-plane
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793,
+        0.0]
+    status: approximate
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 4.03e-05
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 8.83e-06
+      potential: 1.51e-05
+      parameters: 0.00034
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: r180_x
+    description: rotation by 180 deg about x
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [2, 3, 0, 1, 6, 7, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793,
+        0.0]
+    status: exact
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [2, 3, 0, 1, 6, 7, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 4.03e-05
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 8.83e-06
+      potential: 1.51e-05
+      parameters: 0.00034
+    diagnosis: []
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+  - name: r180_y
+    description: rotation by 180 deg about y
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [4, 5, 6, 7, 0, 1, 2, 3]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793,
+        0.0]
+    status: exact
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [4, 5, 6, 7, 0, 1, 2, 3]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 4.03e-05
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 8.83e-06
+      potential: 1.51e-05
+      parameters: 0.00034
+    diagnosis: []
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 4, 5, 2, 3, 0, 1]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [3, 2, 1, 0]
+  - name: i
+    description: inversion through the base origin
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+    joint_space:
+      perm: [6, 7, 4, 5, 2, 3, 0, 1]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 3.141592653589793,
+        0.0]
+    status: approximate
+    preserves_gravity: false
+    feasible_limits: false
+    limit_mismatch: 0.15707963267948966
+    residuals:
+      com: 4.03e-05
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 8.83e-06
+      potential: 1.51e-05
+      parameters: 0.00034
+    diagnosis: []
+    branch_permutations:
+      b1: [3, 2, 1, 0]
+rejected: []

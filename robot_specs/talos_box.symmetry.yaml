@@ -1,0 +1,297 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: talos_box
+  source: example-robot-data:talos_data/robots/talos_reduced_box.urdf
+  sha256: 9dd77380ea419ccf66811a2ea8aa4b70349a43aec8133b35acee3ee841cbff46
+  base: floating
+  length_scale: 1.0412200141227699
+  mass: 90.27219200000002
+joints:
+- {name: leg_left_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_left_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_left_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_left_4_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_left_5_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_left_6_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_right_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_right_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_right_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_right_4_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_right_5_joint, type: revolute, nq: 1, nv: 1}
+- {name: leg_right_6_joint, type: revolute, nq: 1, nv: 1}
+- {name: torso_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: torso_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_4_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_5_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_6_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_7_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_left_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_4_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_5_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_6_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_7_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_right_joint, type: revolute, nq: 1, nv: 1}
+- {name: head_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: head_2_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['joint "gripper_left_inner_double_joint": mimics joint "gripper_left_joint"; morphoid treats
+      mimic joints as independent joints (pinocchio''s default), so the symmetries found hold for the
+      unconstrained model', 'joint "gripper_left_fingertip_1_joint": mimics joint "gripper_left_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_left_fingertip_2_joint": mimics joint "gripper_left_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_left_motor_single_joint": mimics joint "gripper_left_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_left_inner_single_joint": mimics joint "gripper_left_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_left_fingertip_3_joint": mimics joint "gripper_left_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_right_inner_double_joint": mimics joint "gripper_right_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_right_fingertip_1_joint": mimics joint "gripper_right_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_right_fingertip_2_joint": mimics joint "gripper_right_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_right_motor_single_joint": mimics joint "gripper_right_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_right_inner_single_joint": mimics joint "gripper_right_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_right_fingertip_3_joint": mimics joint "gripper_right_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model']
+branches:
+- label: b1
+  dof: 6
+  instances: [leg_left_1_joint, leg_right_1_joint]
+- label: b2
+  dof: 20
+  instances: [torso_1_joint]
+body_classes:
+- links: [base_link]
+  mass: 13.5381
+  principal_moments: [0.03994019578515309, 0.06988603908612365, 0.08239076512872319]
+- links: [leg_left_1_link, leg_right_1_link]
+  mass: 1.88569
+  principal_moments: [0.0026496564474110993, 0.004418110024903032, 0.00599623352768587]
+- links: [leg_left_2_link, leg_right_2_link]
+  mass: 2.37607
+  principal_moments: [0.003338157333700606, 0.004044017257415552, 0.004226825408883841]
+- links: [leg_left_3_link, leg_right_3_link]
+  mass: 6.82734
+  principal_moments: [0.024442803475951912, 0.11172521690010764, 0.12399697962394039]
+- links: [leg_left_4_link, leg_right_4_link]
+  mass: 3.63668
+  principal_moments: [0.011642613679159829, 0.029431970689101927, 0.035316415631738235]
+- links: [leg_left_5_link, leg_right_5_link]
+  mass: 1.24433
+  principal_moments: [0.0028603385538621237, 0.010078936315703392, 0.011981725130434485]
+- links: [leg_left_6_link, leg_right_6_link]
+  mass: 1.60457
+  principal_moments: [0.0033634304215134523, 0.005743757996382393, 0.006698278440859171]
+- links: [torso_1_link]
+  mass: 3.02433
+  principal_moments: [0.004291999394080185, 0.007477263372785632, 0.007613737233134182]
+- links: [torso_2_link]
+  mass: 17.56011
+  principal_moments: [0.24806308625927312, 0.27989059025278357, 0.37545117081331825]
+- links: [arm_left_1_link, arm_right_1_link]
+  mass: 1.42896
+  principal_moments: [0.0015390088351935943, 0.005681756570249018, 0.005825234594557387]
+- links: [arm_left_2_link, arm_right_2_link]
+  mass: 1.67729
+  principal_moments: [0.002733770546620033, 0.007936208305703216, 0.008141021147676756]
+- links: [arm_left_3_link, arm_right_3_link]
+  mass: 1.47029
+  principal_moments: [0.0022652455882669945, 0.004184278333131491, 0.004765476078601516]
+- links: [arm_left_4_link, arm_right_4_link]
+  mass: 1.10216
+  principal_moments: [0.0009551859515012378, 0.002182087589206779, 0.002612726459291983]
+- links: [arm_left_5_link, arm_right_5_link]
+  mass: 1.77792
+  principal_moments: [0.00227842459007201, 0.0034948663157019755, 0.004372709094226014]
+- links: [arm_left_6_link, arm_right_6_link]
+  mass: 0.30931
+  principal_moments: [0.000107, 0.000141, 0.000154]
+- links: [arm_left_7_link, arm_right_7_link]
+  mass: 1.5236210000000001
+  principal_moments: [0.0020472660122056647, 0.005487906999825987, 0.00601127004016449]
+- links: [gripper_left_motor_double_link, gripper_right_motor_double_link]
+  mass: 0.16889
+  principal_moments: [0.0011133747699872232, 0.0012021739427477485, 0.0013324512872650285]
+- links: [head_1_link]
+  mass: 0.65988
+  principal_moments: [0.0009090861314789653, 0.0010238284248945638, 0.001245085443626471]
+- links: [head_2_link]
+  mass: 1.42353
+  principal_moments: [0.00446935882307494, 0.00708890448117033, 0.007348670732326827]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1]
+      b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 22, 23, 24, 25, 26, 27, 28, 29, 14, 15, 16,
+        17, 18, 19, 20, 21, 30, 31]
+      sign: [-1, -1, 1, 1, 1, -1, -1, -1, 1, 1, 1, -1, -1, 1, -1, -1, -1, 1, -1, 1, -1, -1, -1, -1, -1,
+        1, -1, 1, -1, -1, 1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.006202944977103719, 0.0, 0.0, 0.0, 0.0, 0.0, 0.006202944977103719,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, -2.4738386881671977, 0.0, 0.0, 0.0,
+        0.0, 3.141592653589793, 0.0, 0.0, -2.4738386881671977, 0.0, -0.07851994749466273]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.3623419337950011
+    residuals:
+      com: 0.0104
+      inertia: 0.0071
+      mass_matrix_js: 0.00763
+      mass_matrix: 0.00297
+      potential: 0.0022
+      parameters: 1.23
+    diagnosis:
+    - source_link: arm_left_4_link
+      image_link: arm_right_4_link
+      quantity: CoM
+      source_value: '[-0.00655, 0.02107, -0.02612] m'
+      image_value: '[-0.00655, -0.02107, -0.02612] m'
+      relative: 1.2324473254469128
+    - source_link: arm_right_4_link
+      image_link: arm_left_4_link
+      quantity: CoM
+      source_value: '[-0.00655, 0.02107, -0.02612] m'
+      image_value: '[-0.00655, -0.02107, -0.02612] m'
+      relative: 1.2324473254469128
+    - source_link: arm_left_7_link
+      image_link: arm_right_7_link
+      quantity: CoM
+      source_value: '[-0.007525, 0.001378, -0.02463] m'
+      image_value: '[0.007525, 0.001378, -0.02463] m'
+      relative: 0.5835431529949106
+    - source_link: arm_right_7_link
+      image_link: arm_left_7_link
+      quantity: CoM
+      source_value: '[-0.007525, 0.001378, -0.02463] m'
+      image_value: '[0.007525, 0.001378, -0.02463] m'
+      relative: 0.5835431529949106
+    - source_link: gripper_left_motor_double_link
+      image_link: gripper_right_motor_double_link
+      quantity: joint origin
+      source_value: '[0, -0.02025, -0.1225] m'
+      image_value: '[-1.983e-13, 0.02025, -0.1225] m'
+      relative: 0.3262504000959507
+    - source_link: gripper_right_motor_double_link
+      image_link: gripper_left_motor_double_link
+      quantity: joint origin
+      source_value: '[1.983e-13, 0.02025, -0.1225] m'
+      image_value: '[-2.602e-18, -0.02025, -0.1225] m'
+      relative: 0.3262504000959507
+    - source_link: arm_left_3_link
+      image_link: arm_right_3_link
+      quantity: rotational inertia
+      source_value: iyz 0.000609 kg m^2
+      image_value: iyz -0.000609 kg m^2
+      relative: 0.26373492976465895
+    - source_link: arm_right_3_link
+      image_link: arm_left_3_link
+      quantity: rotational inertia
+      source_value: iyz 0.000609 kg m^2
+      image_value: iyz -0.000609 kg m^2
+      relative: 0.26373492976465895
+    - source_link: arm_left_1_link
+      image_link: arm_right_1_link
+      quantity: rotational inertia
+      source_value: ixy 0.000731 kg m^2
+      image_value: ixy -0.000731 kg m^2
+      relative: 0.25050024120364506
+    - source_link: arm_right_1_link
+      image_link: arm_left_1_link
+      quantity: rotational inertia
+      source_value: ixy 0.000731 kg m^2
+      image_value: ixy -0.000731 kg m^2
+      relative: 0.25050024120364506
+    - source_link: base_link
+      image_link: base_link
+      quantity: CoM
+      source_value: '[-0.08222, -0.00838, -0.07261] m'
+      image_value: '[-0.08222, 0.00838, -0.07261] m'
+      relative: 0.15234749027386993
+    - source_link: head_1_link
+      image_link: head_1_link
+      quantity: CoM
+      source_value: '[0.0012, -0.00145, 0.02165] m'
+      image_value: '[0.0012, 0.00145, 0.02165] m'
+      relative: 0.1334458638836639
+    - source_link: leg_left_2_link
+      image_link: leg_right_2_link
+      quantity: rotational inertia
+      source_value: ixy 0.000113 kg m^2
+      image_value: ixy -0.000113 kg m^2
+      relative: 0.04920705268363036
+    - source_link: leg_right_2_link
+      image_link: leg_left_2_link
+      quantity: rotational inertia
+      source_value: ixy 0.000113 kg m^2
+      image_value: ixy -0.000113 kg m^2
+      relative: 0.04920705268363036
+    - source_link: leg_left_1_link
+      image_link: leg_right_1_link
+      quantity: rotational inertia
+      source_value: iyz -7.8e-05 kg m^2
+      image_value: iyz 7.8e-05 kg m^2
+      relative: 0.030164449213028063
+    - source_link: leg_right_1_link
+      image_link: leg_left_1_link
+      quantity: rotational inertia
+      source_value: iyz -7.8e-05 kg m^2
+      image_value: iyz 7.8e-05 kg m^2
+      relative: 0.030164449213028063
+    - source_link: rgbd_link
+      image_link: rgbd_link
+      quantity: CoM
+      source_value: '[0.0658, 0.005177, 0.1982] m'
+      image_value: '[0.066, -7.623e-19, 0.1982] m'
+      relative: 0.024801261686538185
+    branch_permutations:
+      b1: [1, 0]
+      b2: [0]
+rejected: []

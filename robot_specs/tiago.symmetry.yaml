@@ -1,0 +1,178 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: tiago
+  source: example-robot-data:tiago_description/robots/tiago.urdf
+  sha256: 71f7582a95bc27425dee30aeda2f82bf5a93cb5caebc631c061a6f3d56388bfc
+  base: fixed
+  length_scale: 1.2623615149483316
+  mass: 65.894067
+joints:
+- {name: torso_lift_joint, type: prismatic, nq: 1, nv: 1}
+- {name: arm_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_4_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_5_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_6_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_7_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_index_abd_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_index_virtual_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_index_flex_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_index_virtual_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_index_flex_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_index_virtual_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_index_flex_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_index_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_little_abd_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_little_virtual_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_little_flex_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_little_virtual_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_little_flex_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_little_virtual_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_little_flex_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_middle_abd_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_middle_virtual_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_middle_flex_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_middle_virtual_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_middle_flex_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_middle_virtual_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_middle_flex_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_mrl_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_ring_abd_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_ring_virtual_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_ring_flex_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_ring_virtual_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_ring_flex_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_ring_virtual_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_ring_flex_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_thumb_abd_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_thumb_virtual_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_thumb_flex_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_thumb_virtual_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_thumb_flex_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: hand_thumb_joint, type: revolute, nq: 1, nv: 1}
+- {name: head_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: head_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: wheel_left_joint, type: continuous, nq: 2, nv: 1}
+- {name: wheel_right_joint, type: continuous, nq: 2, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['link "base_antenna_left_link": inertia is not positive semi-definite (principal moments
+      -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06 kg is under 0.01%
+      of the robot''s 65.9 kg; errors start at 5%), so morphoid keeps it as written; fix the inertia tensor,
+      e.g. the signs of ixy, ixz, iyz', 'link "base_antenna_right_link": inertia is not positive semi-definite
+      (principal moments -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06
+      kg is under 0.01% of the robot''s 65.9 kg; errors start at 5%), so morphoid keeps it as written;
+      fix the inertia tensor, e.g. the signs of ixy, ixz, iyz']
+branches:
+- label: b1
+  dof: 46
+  instances: [torso_lift_joint]
+- label: b2
+  dof: 1
+  instances: [wheel_left_joint, wheel_right_joint]
+body_classes:
+- links: [base_footprint]
+  mass: 43.10948200000001
+  principal_moments: [0.6710829214331783, 2.0417190653490507, 2.1129790279436436]
+- links: [torso_lift_link]
+  mass: 6.93198
+  principal_moments: [0.0893651956776681, 0.2447034628622407, 0.2504653414600912]
+- links: [arm_1_link]
+  mass: 2.083078
+  principal_moments: [0.001984901786563203, 0.008534392267859793, 0.010519294052326003]
+- links: [arm_2_link]
+  mass: 1.792499
+  principal_moments: [0.0016353150823751727, 0.0047024201489805845, 0.004833264768644246]
+- links: [arm_3_link]
+  mass: 2.27586
+  principal_moments: [0.002603849404496818, 0.018183482637223743, 0.01871666795827944]
+- links: [arm_4_link]
+  mass: 1.892788
+  principal_moments: [0.0022368017200383923, 0.01165867957411027, 0.012493518705851334]
+- links: [arm_5_link]
+  mass: 1.07424
+  principal_moments: [0.0004035231410145721, 0.001603281096516231, 0.001680195762469197]
+- links: [arm_6_link]
+  mass: 0.28722
+  principal_moments: [5.9e-05, 0.000106, 0.00012600000000000003]
+- links: [arm_7_link]
+  mass: 0.75955
+  principal_moments: [0.00041996324458737426, 0.002075044140663846, 0.0022325209284801946]
+- links: [hand_index_abd_link, hand_little_abd_link, hand_middle_abd_link, hand_ring_abd_link]
+  mass: 0.018
+  principal_moments: [0.0010000000000000002, 0.0010000000000000007, 0.0010000000000000009]
+- links: [hand_index_virtual_1_link, hand_index_virtual_2_link, hand_index_virtual_3_link, hand_little_virtual_1_link,
+    hand_little_virtual_2_link, hand_little_virtual_3_link, hand_middle_virtual_1_link, hand_middle_virtual_2_link,
+    hand_middle_virtual_3_link, hand_ring_virtual_1_link, hand_ring_virtual_2_link, hand_ring_virtual_3_link,
+    hand_thumb_virtual_1_link, hand_thumb_virtual_2_link]
+  mass: 0.01
+  principal_moments: [0.0010000000000000002, 0.0010000000000000007, 0.0010000000000000009]
+- links: [hand_index_flex_1_link, hand_index_flex_2_link, hand_little_flex_1_link, hand_little_flex_2_link,
+    hand_middle_flex_1_link, hand_middle_flex_2_link, hand_ring_flex_1_link, hand_ring_flex_2_link, hand_thumb_flex_1_link]
+  mass: 0.009
+  principal_moments: [0.0010000000000000002, 0.0010000000000000007, 0.0010000000000000009]
+- links: [hand_index_flex_3_link, hand_little_flex_3_link, hand_middle_flex_3_link, hand_ring_flex_3_link,
+    hand_thumb_flex_2_link]
+  mass: 0.015
+  principal_moments: [0.0010000000000000002, 0.0010000000000000007, 0.0010000000000000009]
+- links: [hand_index_link, hand_mrl_link, hand_thumb_link]
+  mass: 0.05
+  principal_moments: [0.0010000000000000005, 0.0010000000000000005, 0.0010000000000000009]
+- links: [hand_thumb_abd_link]
+  mass: 0.014
+  principal_moments: [0.0010000000000000005, 0.0010000000000000005, 0.0010000000000000009]
+- links: [head_1_link]
+  mass: 0.6222
+  principal_moments: [0.000861082871694885, 0.001219682679539424, 0.0014022344487656902]
+- links: [head_2_link]
+  mass: 0.88593
+  principal_moments: [0.0034642717630362974, 0.004351318341032407, 0.005531519379195365]
+- links: [wheel_left_link, wheel_right_link]
+  mass: 1.82362
+  principal_moments: [0.004997379304621881, 0.004997469735228868, 0.008392396920149247]
+group:
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+      b2: [0, 1]
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of hand_index_abd_joint to [0.1123, 0.9276, 0.733] m; nearest
+    joint of the same type is hand_little_abd_joint at [0.0738, 0.5794, 0.7385] m'
+  residuals: {}
+  diagnosis: []

@@ -1,0 +1,186 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: tiago_no_hand
+  source: example-robot-data:tiago_description/robots/tiago_no_hand.urdf
+  sha256: 059d8c091664ea57e7a927ed7c82b808e1cd95b8efcb223af2baf1ae3aaa1e77
+  base: fixed
+  length_scale: 1.0629641953916658
+  mass: 64.96186700000001
+joints:
+- {name: torso_lift_joint, type: prismatic, nq: 1, nv: 1}
+- {name: arm_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_4_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_5_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_6_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_7_joint, type: revolute, nq: 1, nv: 1}
+- {name: head_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: head_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: wheel_left_joint, type: continuous, nq: 2, nv: 1}
+- {name: wheel_right_joint, type: continuous, nq: 2, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['link "base_antenna_left_link": inertia is not positive semi-definite (principal moments
+      -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06 kg is under 0.01%
+      of the robot''s 65 kg; errors start at 5%), so morphoid keeps it as written; fix the inertia tensor,
+      e.g. the signs of ixy, ixz, iyz', 'link "base_antenna_right_link": inertia is not positive semi-definite
+      (principal moments -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06
+      kg is under 0.01% of the robot''s 65 kg; errors start at 5%), so morphoid keeps it as written; fix
+      the inertia tensor, e.g. the signs of ixy, ixz, iyz']
+branches:
+- label: b1
+  dof: 10
+  instances: [torso_lift_joint]
+- label: b2
+  dof: 1
+  instances: [wheel_left_joint, wheel_right_joint]
+body_classes:
+- links: [base_footprint]
+  mass: 43.10948200000001
+  principal_moments: [0.6710829214331783, 2.0417190653490507, 2.1129790279436436]
+- links: [torso_lift_link]
+  mass: 6.93198
+  principal_moments: [0.0893651956776681, 0.2447034628622407, 0.2504653414600912]
+- links: [arm_1_link]
+  mass: 2.083078
+  principal_moments: [0.001984901786563203, 0.008534392267859793, 0.010519294052326003]
+- links: [arm_2_link]
+  mass: 1.792499
+  principal_moments: [0.0016353150823751727, 0.0047024201489805845, 0.004833264768644246]
+- links: [arm_3_link]
+  mass: 2.27586
+  principal_moments: [0.002603849404496818, 0.018183482637223743, 0.01871666795827944]
+- links: [arm_4_link]
+  mass: 1.892788
+  principal_moments: [0.0022368017200383923, 0.01165867957411027, 0.012493518705851334]
+- links: [arm_5_link]
+  mass: 1.07424
+  principal_moments: [0.0004035231410145721, 0.001603281096516231, 0.001680195762469197]
+- links: [arm_6_link]
+  mass: 0.28722
+  principal_moments: [5.9e-05, 0.000106, 0.00012600000000000003]
+- links: [arm_7_link]
+  mass: 0.35934999999999995
+  principal_moments: [4.002480913882901e-06, 8.449643593702992e-05, 8.449891685091288e-05]
+- links: [head_1_link]
+  mass: 0.6222
+  principal_moments: [0.000861082871694885, 0.001219682679539424, 0.0014022344487656902]
+- links: [head_2_link]
+  mass: 0.88593
+  principal_moments: [0.0034642717630362974, 0.004351318341032407, 0.005531519379195365]
+- links: [wheel_left_link, wheel_right_link]
+  mass: 1.82362
+  principal_moments: [0.004997379304621881, 0.004997469735228868, 0.008392396920149247]
+group:
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+      b2: [0, 1]
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.0245 > tol 0.02
+  residuals:
+    com: 0.0245
+    inertia: 0.0132
+    mass_matrix_js: 0.0084
+    mass_matrix: 0.0084
+    potential: 0.000645
+    parameters: 2.45
+  diagnosis:
+  - source_link: arm_tool_link
+    image_link: wrist_ft_tool_link
+    quantity: CoM
+    source_value: '[-1.351e-12, 4.505e-13, -0.046] m'
+    image_value: '[-1.631e-13, 6.228e-14, 0.06658] m'
+    relative: 2.447282608695652
+  - source_link: arm_6_link
+    image_link: arm_6_link
+    quantity: CoM
+    source_value: '[-0.00531, -0.00021, -2e-05] m'
+    image_value: '[0.00531, 0.00021, 2e-05] m'
+    relative: 0.9998810078868814
+  - source_link: arm_1_link
+    image_link: arm_1_link
+    quantity: CoM
+    source_value: '[0.06399, -0.02255, -0.01461] m'
+    image_value: '[0.06399, 0.02255, -0.01461] m'
+    relative: 0.6497441481947881
+  - source_link: xtion_rgb_optical_frame
+    image_link: xtion_depth_optical_frame
+    quantity: CoM
+    source_value: '[0.0908, 0.08, 0.022] m'
+    image_value: '[0.0908, 0.08, -0.047] m'
+    relative: 0.560982284189529
+  - source_link: arm_2_link
+    image_link: arm_2_link
+    quantity: CoM
+    source_value: '[0.03526, 0.000327, -0.008489] m'
+    image_value: '[0.03526, 0.000327, 0.008489] m'
+    relative: 0.4680635616361992
+  - source_link: arm_4_link
+    image_link: arm_4_link
+    quantity: CoM
+    source_value: '[-0.09566, 0.01467, -0.01813] m'
+    image_value: '[-0.09566, 0.01467, 0.01813] m'
+    relative: 0.3683327240847234
+  - source_link: arm_5_link
+    image_link: arm_5_link
+    quantity: joint origin
+    source_value: '[0.027, 0.162, 0.02] m'
+    image_value: '[-0.027, 0.162, 0.02] m'
+    relative: 0.32638678106047847
+  - source_link: arm_3_link
+    image_link: arm_3_link
+    quantity: rotational inertia
+    source_value: iyz 0.000888 kg m^2
+    image_value: iyz -0.000888 kg m^2
+    relative: 0.09700799488231052
+  - source_link: torso_lift_link
+    image_link: torso_lift_link
+    quantity: rotational inertia
+    source_value: iyz -0.008281 kg m^2
+    image_value: iyz 0.008281 kg m^2
+    relative: 0.06580659446023235
+  - source_link: head_1_link
+    image_link: head_1_link
+    quantity: CoM
+    source_value: '[-0.00508, -0.00237, 0.07229] m'
+    image_value: '[-0.00508, 0.00237, 0.07229] m'
+    relative: 0.06537298385202002
+  - source_link: torso_fixed_link
+    image_link: torso_fixed_link
+    quantity: CoM
+    source_value: '[-0.03765, 0.00464, 0.4505] m'
+    image_value: '[-0.03765, -0.00464, 0.4505] m'
+    relative: 0.020526688692044534

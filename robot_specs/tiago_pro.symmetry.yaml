@@ -1,0 +1,159 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: tiago_pro
+  source: example-robot-data:tiago_pro_description/robots/tiago_pro.urdf
+  sha256: 69361d508b973ced8e74201564092d4b0adaa178b8e84b6e42b640fcea3ec0e3
+  base: fixed
+  length_scale: 1.1243985763498732
+  mass: 61.445274602709546
+joints:
+- {name: wheel_front_left_joint, type: continuous, nq: 2, nv: 1}
+- {name: wheel_front_right_joint, type: continuous, nq: 2, nv: 1}
+- {name: wheel_rear_left_joint, type: continuous, nq: 2, nv: 1}
+- {name: wheel_rear_right_joint, type: continuous, nq: 2, nv: 1}
+- {name: torso_lift_joint, type: prismatic, nq: 1, nv: 1}
+- {name: arm_left_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_4_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_5_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_6_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_left_7_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_left_finger_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_left_inner_finger_left_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_left_fingertip_left_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_left_inner_finger_right_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_left_fingertip_right_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_left_outer_finger_right_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_3_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_4_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_5_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_6_joint, type: revolute, nq: 1, nv: 1}
+- {name: arm_right_7_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_right_finger_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_right_inner_finger_left_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_right_fingertip_left_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_right_inner_finger_right_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_right_fingertip_right_joint, type: revolute, nq: 1, nv: 1}
+- {name: gripper_right_outer_finger_right_joint, type: revolute, nq: 1, nv: 1}
+- {name: head_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: head_2_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: ['joint "gripper_left_inner_finger_left_joint": mimics joint "gripper_left_finger_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_left_fingertip_left_joint": mimics joint "gripper_left_finger_joint";
+      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
+      hold for the unconstrained model', 'joint "gripper_left_inner_finger_right_joint": mimics joint
+      "gripper_left_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s default),
+      so the symmetries found hold for the unconstrained model', 'joint "gripper_left_outer_finger_right_joint":
+      mimics joint "gripper_left_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_left_fingertip_right_joint":
+      mimics joint "gripper_left_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_inner_finger_left_joint":
+      mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_fingertip_left_joint":
+      mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_inner_finger_right_joint":
+      mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_outer_finger_right_joint":
+      mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_fingertip_right_joint":
+      mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model']
+branches:
+- label: b1
+  dof: 1
+  instances: [wheel_front_left_joint, wheel_front_right_joint, wheel_rear_left_joint, wheel_rear_right_joint]
+- label: b2
+  dof: 29
+  instances: [torso_lift_joint]
+body_classes:
+- links: [base_footprint]
+  mass: 40.857732301866754
+  principal_moments: [0.39250299236529107, 0.7333078062035475, 0.907514885372009]
+- links: [wheel_front_left_link, wheel_front_right_link, wheel_rear_left_link, wheel_rear_right_link]
+  mass: 0.70767
+  principal_moments: [0.00035491999999996525, 0.00035528910596987833, 0.00040131089403015654]
+- links: [torso_lift_link]
+  mass: 3.43808005760296
+  principal_moments: [0.01778476929736331, 0.0298629792935919, 0.03018805730946182]
+- links: [arm_left_1_link, arm_left_3_link, arm_right_1_link, arm_right_3_link]
+  mass: 1.1325
+  principal_moments: [0.0009385346856355863, 0.0023801689605820833, 0.0025540063537823326]
+- links: [arm_left_2_link, arm_left_4_link, arm_right_2_link, arm_right_4_link]
+  mass: 1.0436
+  principal_moments: [0.0008281685604367812, 0.0015195113539308012, 0.0016366900856324223]
+- links: [arm_left_5_link, arm_right_5_link]
+  mass: 0.310763344920608
+  principal_moments: [0.0003040169839059712, 0.0014014508697400912, 0.0014979851376135402]
+- links: [arm_left_6_link, arm_right_6_link]
+  mass: 1.34587360139295
+  principal_moments: [0.0009976388352233038, 0.0011898218608522256, 0.0012661807668944754]
+- links: [arm_left_7_link, arm_right_7_link]
+  mass: 0.475823020899102
+  principal_moments: [0.0003734307924191593, 0.0005039082843827772, 0.0005763005356537587]
+- links: [gripper_left_outer_finger_left_link, gripper_left_outer_finger_right_link, gripper_right_outer_finger_left_link,
+    gripper_right_outer_finger_right_link]
+  mass: 0.0159887772377711
+  principal_moments: [4.382025916531311e-07, 6.036910681407146e-06, 6.1497269318820325e-06]
+- links: [gripper_left_inner_finger_left_link, gripper_left_inner_finger_right_link, gripper_right_inner_finger_left_link,
+    gripper_right_inner_finger_right_link]
+  mass: 0.018619
+  principal_moments: [2.547100000000006e-07, 4.880600000000007e-06, 4.957300000000011e-06]
+- links: [gripper_left_fingertip_left_link, gripper_left_fingertip_right_link, gripper_right_fingertip_left_link,
+    gripper_right_fingertip_right_link]
+  mass: 0.0335029606041878
+  principal_moments: [1.6511728411542284e-06, 2.8442813574110766e-06, 3.6975060696088355e-06]
+- links: [head_1_link]
+  mass: 0.15566
+  principal_moments: [0.00031528792774174414, 0.0003502219668580437, 0.0005389101054002119]
+- links: [head_2_link]
+  mass: 0.921359357446667
+  principal_moments: [0.002807995857068001, 0.005285511196238868, 0.00673605787918452]
+group:
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28, 29, 30, 31, 32]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+        1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+      b2: [0]
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of arm_left_7_joint to [0.839, -0.4411, 0.3865] m; nearest
+    joint of the same type is arm_right_7_joint at [0.7508, -0.409, 0.4375] m'
+  residuals: {}
+  diagnosis: []

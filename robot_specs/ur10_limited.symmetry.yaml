@@ -1,0 +1,136 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: ur10_limited
+  source: example-robot-data:ur_description/urdf/ur10_joint_limited_robot.urdf
+  sha256: 47efc7cc109c0d49d3d23d8845e602c3396bfe5e7f6f533909b29c318493dda1
+  base: fixed
+  length_scale: 1.2023512097064137
+  mass: 32.699999999999996
+joints:
+- {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}
+- {name: shoulder_lift_joint, type: revolute, nq: 1, nv: 1}
+- {name: elbow_joint, type: revolute, nq: 1, nv: 1}
+- {name: wrist_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: wrist_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: wrist_3_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [shoulder_pan_joint]
+body_classes:
+- links: [world]
+  mass: 4.0
+  principal_moments: [0.0061063308908, 0.0061063308908, 0.01125]
+- links: [shoulder_link]
+  mass: 7.778
+  principal_moments: [0.021875625, 0.0314743125769, 0.0314743125769]
+- links: [upper_arm_link]
+  mass: 12.93
+  principal_moments: [0.036365625, 0.421753803798, 0.421753803798]
+- links: [forearm_link]
+  mass: 3.87
+  principal_moments: [0.010884375, 0.111069694097, 0.111069694097]
+- links: [wrist_1_link, wrist_2_link]
+  mass: 1.96
+  principal_moments: [0.0051082479567, 0.0051082479567, 0.0055125]
+- links: [wrist_3_link]
+  mass: 0.202
+  principal_moments: [0.0005264622894149999, 0.000526462289415, 0.0005681249999999999]
+group:
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  generators: [s_yz, r180_z]
+  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.4999999999999671
+    residuals:
+      com: 4.55e-12
+      inertia: 8.93e-12
+      mass_matrix_js: 7.63e-12
+      mass_matrix: 7.63e-12
+      potential: 2.98e-12
+      parameters: 1.96e-11
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.4999999999999671
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [3.141592653589793, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.4999999999999671
+    residuals:
+      com: 4.55e-12
+      inertia: 8.93e-12
+      mass_matrix_js: 7.63e-12
+      mass_matrix: 7.63e-12
+      potential: 2.98e-12
+      parameters: 1.96e-11
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected: []

@@ -1,0 +1,136 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: ur3_gripper
+  source: example-robot-data:ur_description/urdf/ur3_gripper.urdf
+  sha256: ed726f227992641e0f24b4991e0b4edece4b769880c965cf0e8ac19437c5b45c
+  base: fixed
+  length_scale: 0.4944226357572465
+  mass: 10.63
+joints:
+- {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}
+- {name: shoulder_lift_joint, type: revolute, nq: 1, nv: 1}
+- {name: elbow_joint, type: revolute, nq: 1, nv: 1}
+- {name: wrist_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: wrist_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: wrist_3_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [shoulder_pan_joint]
+body_classes:
+- links: [world]
+  mass: 2.0
+  principal_moments: [0.0030531654454, 0.0030531654454, 0.005625]
+- links: [shoulder_link]
+  mass: 2.0
+  principal_moments: [0.005625, 0.0080931634294, 0.0080931634294]
+- links: [upper_arm_link]
+  mass: 3.42
+  principal_moments: [0.00961875, 0.0217284832211, 0.0217284832211]
+- links: [forearm_link]
+  mass: 1.26
+  principal_moments: [0.003543750000000001, 0.006546806443779999, 0.00654680644378]
+- links: [wrist_1_link, wrist_2_link]
+  mass: 0.8
+  principal_moments: [0.0020849991659999995, 0.002084999166, 0.0022499999999999994]
+- links: [wrist_3_link]
+  mass: 0.35
+  principal_moments: [0.000912187135125, 0.000912187135125, 0.000984375]
+group:
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  generators: [s_yz, r180_z]
+  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.5000000005713333
+    residuals:
+      com: 1.83e-09
+      inertia: 1.91e-09
+      mass_matrix_js: 2.69e-09
+      mass_matrix: 2.69e-09
+      potential: 1.16e-09
+      parameters: 7.18e-09
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.5000000005713333
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [3.141592653589793, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.5000000005713333
+    residuals:
+      com: 1.83e-09
+      inertia: 1.91e-09
+      mass_matrix_js: 2.69e-09
+      mass_matrix: 2.69e-09
+      potential: 1.16e-09
+      parameters: 7.18e-09
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected: []

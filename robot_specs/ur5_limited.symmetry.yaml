@@ -1,0 +1,136 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: ur5_limited
+  source: example-robot-data:ur_description/urdf/ur5_joint_limited_robot.urdf
+  sha256: 8b8daa5ee444419b44da46bbb994a4e7d41b496d2caa5c4bf996d1cd5706ba64
+  base: fixed
+  length_scale: 0.8293133378173256
+  mass: 20.9939
+joints:
+- {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}
+- {name: shoulder_lift_joint, type: revolute, nq: 1, nv: 1}
+- {name: elbow_joint, type: revolute, nq: 1, nv: 1}
+- {name: wrist_1_joint, type: revolute, nq: 1, nv: 1}
+- {name: wrist_2_joint, type: revolute, nq: 1, nv: 1}
+- {name: wrist_3_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [shoulder_pan_joint]
+body_classes:
+- links: [world]
+  mass: 4.0
+  principal_moments: [0.00443333156, 0.00443333156, 0.0072]
+- links: [shoulder_link]
+  mass: 3.7
+  principal_moments: [0.00666, 0.010267495893, 0.010267495893]
+- links: [upper_arm_link]
+  mass: 8.393
+  principal_moments: [0.0151074, 0.22689067591, 0.22689067591]
+- links: [forearm_link]
+  mass: 2.275
+  principal_moments: [0.004095, 0.049443313556, 0.049443313556]
+- links: [wrist_1_link, wrist_2_link]
+  mass: 1.219
+  principal_moments: [0.11117275553099998, 0.111172755531, 0.21941999999999998]
+- links: [wrist_3_link]
+  mass: 0.1879
+  principal_moments: [0.017136473145399997, 0.017136473145400004, 0.033821999999999984]
+group:
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  generators: [s_yz, r180_z]
+  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.4999999999999671
+    residuals:
+      com: 4.83e-12
+      inertia: 9.33e-12
+      mass_matrix_js: 7.78e-12
+      mass_matrix: 7.78e-12
+      potential: 3.29e-12
+      parameters: 1.96e-11
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.4999999999999671
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [3.141592653589793, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 0.4999999999999671
+    residuals:
+      com: 4.83e-12
+      inertia: 9.33e-12
+      mass_matrix_js: 7.78e-12
+      mass_matrix: 7.78e-12
+      potential: 3.29e-12
+      parameters: 1.96e-11
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected: []

@@ -1,0 +1,117 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: xarm7
+  source: example-robot-data:xarm_description/urdf/xarm7.urdf
+  sha256: fa967d080d05b53e2171499fc0a77dc7d51bf5d2992c0334eb0e886faa5a04a1
+  base: fixed
+  length_scale: 0.5624555537986486
+  mass: 11.317060000000001
+joints:
+- {name: joint1, type: revolute, nq: 1, nv: 1}
+- {name: joint2, type: revolute, nq: 1, nv: 1}
+- {name: joint3, type: revolute, nq: 1, nv: 1}
+- {name: joint4, type: revolute, nq: 1, nv: 1}
+- {name: joint5, type: revolute, nq: 1, nv: 1}
+- {name: joint6, type: revolute, nq: 1, nv: 1}
+- {name: joint7, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.02
+  samples: 128
+  kinematic_only: false
+  warnings: []
+branches:
+- label: b1
+  dof: 7
+  instances: [joint1]
+body_classes:
+- links: [world]
+  mass: 0.88556
+  principal_moments: [0.0016772467952872118, 0.003352824905872843, 0.003820228298839945]
+- links: [link1]
+  mass: 2.382
+  principal_moments: [0.002938650792627241, 0.005333836524139719, 0.005691266683233042]
+- links: [link2]
+  mass: 1.869
+  principal_moments: [0.0020131456173902553, 0.009377166699930304, 0.009598976682679446]
+- links: [link3]
+  mass: 1.6383
+  principal_moments: [0.0019586799179946027, 0.002940886005995211, 0.0035172140760101897]
+- links: [link4]
+  mass: 1.7269
+  principal_moments: [0.0018676265482913126, 0.0064794753616690855, 0.006571368090039613]
+- links: [link5]
+  mass: 1.3203
+  principal_moments: [0.0013489023829970448, 0.0049907559027603885, 0.005347291714242581]
+- links: [link6]
+  mass: 1.325
+  principal_moments: [0.0010727286578955803, 0.002216462642673625, 0.0024542086994308043]
+- links: [link7]
+  mass: 0.17
+  principal_moments: [5.852361679447749e-05, 9.3e-05, 0.00013217638320552294]
+group:
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6]
+      sign: [1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    branch_permutations:
+      b1: [0]
+rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.0211 > tol 0.02
+  residuals:
+    com: 0.0211
+    inertia: 0.142
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.0
+    parameters: 0.703
+  diagnosis:
+  - source_link: world
+    image_link: world
+    quantity: CoM
+    source_value: '[0.02113, 0.00163, 0.05649] m'
+    image_value: '[-0.02113, -0.00163, 0.05649] m'
+    relative: 0.7025604423863767
+- name: s_n[1,0.00688,0]
+  description: reflection through the plane with normal [1,0.00688,0]
+  R: [[-0.9999052068120755, -0.013768710546038388, 0.0], [-0.013768710546038388, 0.9999052068120755, 0.0],
+    [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of joint7 to [-0.206, -0.0028, 0.1205] m; nearest joint of
+    the same type is joint7 at [-0.206, -0.0028, 0.3145] m'
+  residuals: {}
+  diagnosis: []
+- name: s_n[0.00688,-1,0]
+  description: reflection through the plane with normal [0.00688,-1,0]
+  R: [[0.9999052068120755, 0.013768710546038388, 0.0], [0.013768710546038388, -0.9999052068120755, 0.0],
+    [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of joint7 to [0.206, 0.0028, 0.1205] m; nearest joint of the
+    same type is joint7 at [0.206, 0.0028, 0.3145] m'
+  residuals: {}
+  diagnosis: []
