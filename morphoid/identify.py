@@ -36,11 +36,11 @@ from .robot import Robot
 from .symmetry_group import BodyClass, RobotInfo, SymmetryGroup
 from .verify import ACCEPTANCE_TESTS, draw_samples, verify
 
-# Evidence for the default: docs/tolerance.md (regenerate with benchmarks/tolerance_evidence.py).
-# Over the 63 bundled robots, left/right symmetries that only CAD rounding, sensor placement or an
-# unmirrored link break stay at or below 1.9e-2 (pr2, a1's off-centre trunk, Talos's unmirrored
-# forearm), while candidates that are wrong by construction start at 3.2e-2 (go1's up/down
-# reflection; bolt's front/back 4.3e-2; simple_humanoid's front/back 1.2e-1).
+# Evidence for the default: docs/tolerance.md (regenerate with tools/tolerance_evidence.py).
+# Over the 64 bundled robots, sagittal mirrors broken only by CAD rounding, sensor placement or an
+# unmirrored link reach 1.9e-2 (pr2; a1's off-centre trunk 1.35e-2; Talos's copied forearm
+# 1.04e-2); mirrors that are wrong by construction reach down to 3.6e-2 (a1's up/down mirror),
+# with an overlap between 1.5e-2 and 2.6e-2 that docs/tolerance.md lists element by element.
 DEFAULT_TOL = 2e-2
 BODY_TOL = 1e-2
 DEFAULT_SAMPLES = 128
