@@ -68,6 +68,11 @@ def _residuals(res: dict[str, float]) -> dict[str, float]:
     return {k: 0.0 if v < 1e-12 else float(f"{min(v, 1e300):.3g}") for k, v in res.items()}
 
 
+def _fingerprint(x: float) -> float:
+    """A per-link residual to 6 significant digits (enough to see a 1e-4 relative edit)."""
+    return 0.0 if x < 1e-12 else float(f"{min(x, 1e300):.6g}")
+
+
 def to_document(group: SymmetryGroup) -> dict:
     """The spec as plain data (what YAML and ``--json`` print)."""
     r = group.robot
@@ -85,6 +90,7 @@ def to_document(group: SymmetryGroup) -> dict:
             "limit_mismatch": _float(min(v.limit_mismatch, 1e300)),
             "residuals": _residuals(v.residuals),
             "diagnosis": [_discrepancy(d) for d in v.discrepancies],
+            "link_residuals": {k: _fingerprint(x) for k, x in v.link_residuals.items()},
             "branch_permutations": {k: [int(x) for x in p]
                                     for k, p in group.branch_permutations.get(e.name, {}).items()},
         })
@@ -161,6 +167,7 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
             residuals=dict(e["residuals"]), preserves_gravity=e["preserves_gravity"],
             feasible_limits=e["feasible_limits"], limit_mismatch=e.get("limit_mismatch", 0.0),
             discrepancies=discrepancies(e["diagnosis"]),
+            link_residuals=dict(e.get("link_residuals", {})),
         )
         elements.append(SymmetryElement(e["name"], e["description"], np.array(e["R"], dtype=float),
                                         action, e["status"], check))

@@ -18,7 +18,7 @@ Floors keep tiny bodies from dominating: masses below ``MASS_FLOOR`` x total mas
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
@@ -175,6 +175,9 @@ class Verification:
     feasible_limits: bool
     limit_mismatch: float
     discrepancies: tuple[Discrepancy, ...]  # pairs over tolerance, worst first
+    # Worst relative parameter difference of every body pair, keyed by the source body's first
+    # link: the fingerprint `morphoid check` compares, so a 0.1% edit of any link shows.
+    link_residuals: dict[str, float] = field(default_factory=dict)
 
     @property
     def worst(self) -> float:
@@ -268,4 +271,5 @@ def verify(
         feasible_limits=feasible,
         limit_mismatch=limit_mismatch,
         discrepancies=tuple(over),
+        link_residuals={_body_link(robot, k): float(d.relative) for k, d in enumerate(discrepancies)},
     )

@@ -68,6 +68,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xz
@@ -95,6 +109,20 @@ group:
       source_value: '[0, -0.0041, -0.0005] m'
       image_value: '[0, 0.0041, -0.0005] m'
       relative: 1.985291755101052
+    link_residuals:
+      base: 1.98529
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: r180_y
@@ -123,6 +151,20 @@ group:
       source_value: '[0, 0.0041, 0.0005] m'
       image_value: '[0, 0.0041, -0.0005] m'
       relative: 0.2421087506220795
+    link_residuals:
+      base: 0.242109
+      FL_hip: 0.0154219
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0154219
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0154219
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0154219
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: i
@@ -151,6 +193,20 @@ group:
       source_value: '[0, -0.0041, 0.0005] m'
       image_value: '[0, 0.0041, -0.0005] m'
       relative: 2.0
+    link_residuals:
+      base: 2.0
+      FL_hip: 0.0154219
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0154219
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0154219
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0154219
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected:

@@ -183,6 +183,47 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      Pelvis: 0.0
+      SpineYawLink: 0.0
+      SpineRollLink: 0.0
+      Torso: 0.0
+      LeftShoulderPitchLink: 0.0
+      LeftShoulderRollLink: 0.0
+      LeftShoulderYawLink: 0.0
+      LeftElbowPitchLink: 0.0
+      LeftWristYawLink: 0.0
+      LeftWristRollLink: 0.0
+      LeftGripperYawLink: 0.0
+      Left_index_L1: 0.0
+      Left_index_L2: 0.0
+      Left_middle_L1: 0.0
+      Left_middle_L2: 0.0
+      Left_pinky_L1: 0.0
+      Left_pinky_L2: 0.0
+      Left_ring_L1: 0.0
+      Left_ring_L2: 0.0
+      Left_thumb_L1: 0.0
+      Left_thumb_L2: 0.0
+      NeckYawLink: 0.0
+      Head: 0.0
+      RightShoulderPitchLink: 0.0
+      RightShoulderRollLink: 0.0
+      RightShoulderYawLink: 0.0
+      RightElbowPitchLink: 0.0
+      RightWristYawLink: 0.0
+      RightWristRollLink: 0.0
+      RightGripperYawLink: 0.0
+      Right_index_L1: 0.0
+      Right_index_L2: 0.0
+      Right_middle_L1: 0.0
+      Right_middle_L2: 0.0
+      Right_pinky_L1: 0.0
+      Right_pinky_L2: 0.0
+      Right_ring_L1: 0.0
+      Right_ring_L2: 0.0
+      Right_thumb_L1: 0.0
+      Right_thumb_L2: 0.0
     branch_permutations:
       b1: [0]
   - name: r180_z
@@ -214,6 +255,47 @@ group:
       source_value: '[0.0103, 0.001599, 0.05646] m'
       image_value: '[-0.0103, -0.001599, 0.05646] m'
       relative: 0.36294071456714905
+    link_residuals:
+      Pelvis: 0.362941
+      SpineYawLink: 0.0
+      SpineRollLink: 0.0
+      Torso: 0.0
+      LeftShoulderPitchLink: 0.0
+      LeftShoulderRollLink: 0.0
+      LeftShoulderYawLink: 0.0
+      LeftElbowPitchLink: 0.0
+      LeftWristYawLink: 0.0
+      LeftWristRollLink: 0.0
+      LeftGripperYawLink: 0.0
+      Left_index_L1: 0.0
+      Left_index_L2: 0.0
+      Left_middle_L1: 0.0
+      Left_middle_L2: 0.0
+      Left_pinky_L1: 0.0
+      Left_pinky_L2: 0.0
+      Left_ring_L1: 0.0
+      Left_ring_L2: 0.0
+      Left_thumb_L1: 0.0
+      Left_thumb_L2: 0.0
+      NeckYawLink: 0.0
+      Head: 0.0
+      RightShoulderPitchLink: 0.0
+      RightShoulderRollLink: 0.0
+      RightShoulderYawLink: 0.0
+      RightElbowPitchLink: 0.0
+      RightWristYawLink: 0.0
+      RightWristRollLink: 0.0
+      RightGripperYawLink: 0.0
+      Right_index_L1: 0.0
+      Right_index_L2: 0.0
+      Right_middle_L1: 0.0
+      Right_middle_L2: 0.0
+      Right_pinky_L1: 0.0
+      Right_pinky_L2: 0.0
+      Right_ring_L1: 0.0
+      Right_ring_L2: 0.0
+      Right_thumb_L1: 0.0
+      Right_thumb_L2: 0.0
     branch_permutations:
       b1: [0]
 rejected:

@@ -119,6 +119,31 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      Pelvis: 0.0
+      SpineYawLink: 0.0
+      SpineRollLink: 0.0
+      Torso: 0.0
+      LeftShoulderPitchLink: 0.0
+      LeftShoulderRollLink: 0.0
+      LeftShoulderYawLink: 0.0
+      LeftElbowPitchLink: 0.0
+      LeftWristYawLink: 0.0
+      LeftWristRollLink: 0.0
+      LeftGripperYawLink: 0.0
+      LeftSakeBaseFingerLink1: 0.0
+      LeftSakeBaseFingerLink2: 0.0
+      NeckYawLink: 0.0
+      Head: 0.0
+      RightShoulderPitchLink: 0.0
+      RightShoulderRollLink: 0.0
+      RightShoulderYawLink: 0.0
+      RightElbowPitchLink: 0.0
+      RightWristYawLink: 0.0
+      RightWristRollLink: 0.0
+      RightGripperYawLink: 0.0
+      RightSakeBaseFingerLink1: 0.0
+      RightSakeBaseFingerLink2: 0.0
     branch_permutations:
       b1: [0]
   - name: s_xz
@@ -219,6 +244,31 @@ group:
       source_value: '[-0.0103, 0.001599, 0.05646] m'
       image_value: '[-0.0103, -0.001599, 0.05646] m'
       relative: 0.05570338545127768
+    link_residuals:
+      Pelvis: 0.0557034
+      SpineYawLink: 0.113711
+      SpineRollLink: 0.0658315
+      Torso: 0.00288874
+      LeftShoulderPitchLink: 0.00678448
+      LeftShoulderRollLink: 0.00140944
+      LeftShoulderYawLink: 0.0931392
+      LeftElbowPitchLink: 0.128019
+      LeftWristYawLink: 0.00200717
+      LeftWristRollLink: 0.170207
+      LeftGripperYawLink: 0.0714458
+      LeftSakeBaseFingerLink1: 0.0
+      LeftSakeBaseFingerLink2: 0.0
+      NeckYawLink: 0.125923
+      Head: 0.757523
+      RightShoulderPitchLink: 0.00682785
+      RightShoulderRollLink: 0.00140894
+      RightShoulderYawLink: 0.100559
+      RightElbowPitchLink: 0.144123
+      RightWristYawLink: 0.00201088
+      RightWristRollLink: 0.145617
+      RightGripperYawLink: 0.0714458
+      RightSakeBaseFingerLink1: 0.0
+      RightSakeBaseFingerLink2: 0.0
     branch_permutations:
       b1: [0]
   - name: r180_z
@@ -247,6 +297,31 @@ group:
       source_value: '[0.0103, 0.001599, 0.05646] m'
       image_value: '[-0.0103, -0.001599, 0.05646] m'
       relative: 0.36294071456714905
+    link_residuals:
+      Pelvis: 0.362941
+      SpineYawLink: 0.0
+      SpineRollLink: 0.0
+      Torso: 0.0
+      LeftShoulderPitchLink: 0.0
+      LeftShoulderRollLink: 0.0
+      LeftShoulderYawLink: 0.0
+      LeftElbowPitchLink: 0.0
+      LeftWristYawLink: 0.0
+      LeftWristRollLink: 0.0
+      LeftGripperYawLink: 0.0
+      LeftSakeBaseFingerLink1: 0.0
+      LeftSakeBaseFingerLink2: 0.0
+      NeckYawLink: 0.0
+      Head: 0.0
+      RightShoulderPitchLink: 0.0
+      RightShoulderRollLink: 0.0
+      RightShoulderYawLink: 0.0
+      RightElbowPitchLink: 0.0
+      RightWristYawLink: 0.0
+      RightWristRollLink: 0.0
+      RightGripperYawLink: 0.0
+      RightSakeBaseFingerLink1: 0.0
+      RightSakeBaseFingerLink2: 0.0
     branch_permutations:
       b1: [0]
   - name: s_yz
@@ -347,6 +422,31 @@ group:
       source_value: '[0.000674, -0.000626, 0.019] m'
       image_value: '[0.000674, 0.000626, 0.019] m'
       relative: 0.06583147346936802
+    link_residuals:
+      Pelvis: 0.358641
+      SpineYawLink: 0.113711
+      SpineRollLink: 0.0658315
+      Torso: 0.00288874
+      LeftShoulderPitchLink: 0.00678448
+      LeftShoulderRollLink: 0.00140944
+      LeftShoulderYawLink: 0.0931392
+      LeftElbowPitchLink: 0.128019
+      LeftWristYawLink: 0.00200717
+      LeftWristRollLink: 0.170207
+      LeftGripperYawLink: 0.0714458
+      LeftSakeBaseFingerLink1: 0.0
+      LeftSakeBaseFingerLink2: 0.0
+      NeckYawLink: 0.125923
+      Head: 0.757523
+      RightShoulderPitchLink: 0.00682785
+      RightShoulderRollLink: 0.00140894
+      RightShoulderYawLink: 0.100559
+      RightElbowPitchLink: 0.144123
+      RightWristYawLink: 0.00201088
+      RightWristRollLink: 0.145617
+      RightGripperYawLink: 0.0714458
+      RightSakeBaseFingerLink1: 0.0
+      RightSakeBaseFingerLink2: 0.0
     branch_permutations:
       b1: [0]
 rejected: []

@@ -87,6 +87,21 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      PELVIS_LINK: 0.0
+      LEFT_HIP_X_LINK: 0.0
+      LEFT_HIP_Z_LINK: 0.0
+      LEFT_THIGH: 0.0
+      LEFT_SHIN: 0.0
+      LEFT_ANKLE_Y_LINK: 0.0
+      LEFT_FOOT: 0.0
+      RIGHT_HIP_X_LINK: 0.0
+      RIGHT_HIP_Z_LINK: 0.0
+      RIGHT_THIGH: 0.0
+      RIGHT_SHIN: 0.0
+      RIGHT_ANKLE_Y_LINK: 0.0
+      RIGHT_FOOT: 0.0
+      TORSO_LINK: 0.0
     branch_permutations:
       b1: [0, 1]
       b2: [0]
@@ -110,6 +125,21 @@ group:
       potential: 3.63e-05
       parameters: 0.0156
     diagnosis: []
+    link_residuals:
+      PELVIS_LINK: 0.00152551
+      LEFT_HIP_X_LINK: 0.00396025
+      LEFT_HIP_Z_LINK: 0.000129929
+      LEFT_THIGH: 0.00200929
+      LEFT_SHIN: 0.0153521
+      LEFT_ANKLE_Y_LINK: 4.71118e-05
+      LEFT_FOOT: 0.00617868
+      RIGHT_HIP_X_LINK: 0.00396011
+      RIGHT_HIP_Z_LINK: 0.000129933
+      RIGHT_THIGH: 0.00200789
+      RIGHT_SHIN: 0.0155681
+      RIGHT_ANKLE_Y_LINK: 4.71118e-05
+      RIGHT_FOOT: 0.00617868
+      TORSO_LINK: 0.00379794
     branch_permutations:
       b1: [1, 0]
       b2: [0]

@@ -100,6 +100,24 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      palm_link: 0.0
+      link_0.0: 0.0
+      link_1.0: 0.0
+      link_2.0: 0.0
+      link_3.0: 0.0
+      link_12.0: 0.0
+      link_13.0: 0.0
+      link_14.0: 0.0
+      link_15.0: 0.0
+      link_4.0: 0.0
+      link_5.0: 0.0
+      link_6.0: 0.0
+      link_7.0: 0.0
+      link_8.0: 0.0
+      link_9.0: 0.0
+      link_10.0: 0.0
+      link_11.0: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
 rejected: []

@@ -71,6 +71,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      LF_HIP: 0.0
+      LF_THIGH: 0.0
+      LF_SHANK: 0.0
+      LH_HIP: 0.0
+      LH_THIGH: 0.0
+      LH_SHANK: 0.0
+      RF_HIP: 0.0
+      RF_THIGH: 0.0
+      RF_SHANK: 0.0
+      RH_HIP: 0.0
+      RH_THIGH: 0.0
+      RH_SHANK: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_yz
@@ -98,6 +112,20 @@ group:
       source_value: '[-0.038, 0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.3843991912329785
+    link_residuals:
+      base: 0.384399
+      LF_HIP: 0.0
+      LF_THIGH: 0.0
+      LF_SHANK: 1.30409e-08
+      LH_HIP: 0.0
+      LH_THIGH: 0.0
+      LH_SHANK: 1.30409e-08
+      RF_HIP: 0.0
+      RF_THIGH: 0.0
+      RF_SHANK: 1.30409e-08
+      RH_HIP: 0.0
+      RH_THIGH: 0.0
+      RH_SHANK: 1.30409e-08
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: s_xz
@@ -125,6 +153,20 @@ group:
       source_value: '[0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.6317297234868291
+    link_residuals:
+      base: 0.63173
+      LF_HIP: 0.0
+      LF_THIGH: 0.0
+      LF_SHANK: 2.19867e-08
+      LH_HIP: 0.0
+      LH_THIGH: 0.0
+      LH_SHANK: 2.19867e-08
+      RF_HIP: 0.0
+      RF_THIGH: 0.0
+      RF_SHANK: 2.19867e-08
+      RH_HIP: 0.0
+      RH_THIGH: 0.0
+      RH_SHANK: 2.19867e-08
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: r180_z
@@ -152,6 +194,20 @@ group:
       source_value: '[-0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.7394898118008886
+    link_residuals:
+      base: 0.73949
+      LF_HIP: 0.0
+      LF_THIGH: 0.0
+      LF_SHANK: 2.55101e-08
+      LH_HIP: 0.0
+      LH_THIGH: 0.0
+      LH_SHANK: 2.55101e-08
+      RF_HIP: 0.0
+      RF_THIGH: 0.0
+      RF_SHANK: 2.55101e-08
+      RH_HIP: 0.0
+      RH_THIGH: 0.0
+      RH_SHANK: 2.55101e-08
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected:

@@ -85,6 +85,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      LF_HIP: 0.0
+      LF_THIGH: 0.0
+      LF_SHANK: 0.0
+      LH_HIP: 0.0
+      LH_THIGH: 0.0
+      LH_SHANK: 0.0
+      RF_HIP: 0.0
+      RF_THIGH: 0.0
+      RF_SHANK: 0.0
+      RH_HIP: 0.0
+      RH_THIGH: 0.0
+      RH_SHANK: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xz
@@ -161,6 +175,20 @@ group:
       source_value: ixz 0.0001084 kg m^2
       image_value: ixz -0.0001084 kg m^2
       relative: 0.11231758389501689
+    link_residuals:
+      base: 1.33333
+      LF_HIP: 0.112318
+      LF_THIGH: 0.112318
+      LF_SHANK: 0.00018923
+      LH_HIP: 0.112318
+      LH_THIGH: 0.112318
+      LH_SHANK: 0.00018923
+      RF_HIP: 0.112318
+      RF_THIGH: 0.112318
+      RF_SHANK: 0.00018923
+      RH_HIP: 0.112318
+      RH_THIGH: 0.112318
+      RH_SHANK: 0.00018923
     branch_permutations:
       b1: [2, 3, 0, 1]
 rejected:

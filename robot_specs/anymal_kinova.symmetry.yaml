@@ -95,6 +95,26 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      LF_HIP: 0.0
+      LF_THIGH: 0.0
+      LF_SHANK: 0.0
+      LH_HIP: 0.0
+      LH_THIGH: 0.0
+      LH_SHANK: 0.0
+      RF_HIP: 0.0
+      RF_THIGH: 0.0
+      RF_SHANK: 0.0
+      RH_HIP: 0.0
+      RH_THIGH: 0.0
+      RH_SHANK: 0.0
+      j2s6s200_link_1: 0.0
+      j2s6s200_link_2: 0.0
+      j2s6s200_link_3: 0.0
+      j2s6s200_link_4: 0.0
+      j2s6s200_link_5: 0.0
+      j2s6s200_link_6: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
       b2: [0]
@@ -123,6 +143,26 @@ group:
       source_value: '[0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.6317297234868291
+    link_residuals:
+      base: 0.63173
+      LF_HIP: 0.0
+      LF_THIGH: 0.0
+      LF_SHANK: 2.19867e-08
+      LH_HIP: 0.0
+      LH_THIGH: 0.0
+      LH_SHANK: 2.19867e-08
+      RF_HIP: 0.0
+      RF_THIGH: 0.0
+      RF_SHANK: 2.19867e-08
+      RH_HIP: 0.0
+      RH_THIGH: 0.0
+      RH_SHANK: 2.19867e-08
+      j2s6s200_link_1: 0.0
+      j2s6s200_link_2: 0.0
+      j2s6s200_link_3: 0.0
+      j2s6s200_link_4: 0.0
+      j2s6s200_link_5: 0.0
+      j2s6s200_link_6: 4.00242e-12
     branch_permutations:
       b1: [2, 3, 0, 1]
       b2: [0]

@@ -52,6 +52,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {world: 0.0, Link1: 0.0, Link2: 0.0}
     branch_permutations:
       b1: [0]
   - name: s_xz
@@ -74,6 +75,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {world: 0.0, Link1: 0.0, Link2: 0.0}
     branch_permutations:
       b1: [0]
 rejected: []

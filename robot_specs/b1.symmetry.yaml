@@ -73,6 +73,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xy
@@ -149,6 +163,20 @@ group:
       source_value: '[0.01641, 0, -0.3496] m'
       image_value: '[-1.72e-17, 0, -0.35] m'
       relative: 0.04690834563860666
+    link_residuals:
+      base: 0.61866
+      FL_hip: 0.00967944
+      FL_thigh: 0.101796
+      FL_calf: 0.0469083
+      FR_hip: 0.00967944
+      FR_thigh: 0.101796
+      FR_calf: 0.0469083
+      RL_hip: 0.00967944
+      RL_thigh: 0.101796
+      RL_calf: 0.0469083
+      RR_hip: 0.00967944
+      RR_thigh: 0.101796
+      RR_calf: 0.0469083
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: r180_x
@@ -225,6 +253,20 @@ group:
       source_value: '[0.01641, 0, -0.3496] m'
       image_value: '[-1.72e-17, 0, -0.35] m'
       relative: 0.04690834563860666
+    link_residuals:
+      base: 0.771267
+      FL_hip: 0.00967944
+      FL_thigh: 0.101796
+      FL_calf: 0.0469083
+      FR_hip: 0.00967944
+      FR_thigh: 0.101796
+      FR_calf: 0.0469083
+      RL_hip: 0.00967944
+      RL_thigh: 0.101796
+      RL_calf: 0.0469083
+      RR_hip: 0.00967944
+      RR_thigh: 0.101796
+      RR_calf: 0.0469083
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: s_xz
@@ -252,6 +294,20 @@ group:
       source_value: '[0.008987, -0.002243, 0.003013] m'
       image_value: '[0.008987, 0.002243, 0.003013] m'
       relative: 0.46055604718392784
+    link_residuals:
+      base: 0.460556
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 6.14882e-05
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 6.14882e-05
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 6.14882e-05
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 6.14882e-05
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: r180_y
@@ -280,6 +336,20 @@ group:
       source_value: '[-0.008987, 0.002243, -0.003013] m'
       image_value: '[0.008987, 0.002243, 0.003013] m'
       relative: 1.946249759769366
+    link_residuals:
+      base: 1.94625
+      FL_hip: 0.00967944
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.00967944
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.00967944
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.00967944
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: s_yz
@@ -356,6 +426,20 @@ group:
       source_value: '[0.01641, 0, -0.3496] m'
       image_value: '[2.647e-17, 0, -0.35] m'
       relative: 0.04690834563860666
+    link_residuals:
+      base: 1.8453
+      FL_hip: 0.0
+      FL_thigh: 0.101796
+      FL_calf: 0.0469083
+      FR_hip: 0.0
+      FR_thigh: 0.101796
+      FR_calf: 0.0469083
+      RL_hip: 0.0
+      RL_thigh: 0.101796
+      RL_calf: 0.0469083
+      RR_hip: 0.0
+      RR_thigh: 0.101796
+      RR_calf: 0.0469083
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: r180_z
@@ -432,6 +516,20 @@ group:
       source_value: '[0.01641, 0, -0.3496] m'
       image_value: '[2.647e-17, 0, -0.35] m'
       relative: 0.04690834563860666
+    link_residuals:
+      base: 1.90191
+      FL_hip: 0.0
+      FL_thigh: 0.101796
+      FL_calf: 0.0469083
+      FR_hip: 0.0
+      FR_thigh: 0.101796
+      FR_calf: 0.0469083
+      RL_hip: 0.0
+      RL_thigh: 0.101796
+      RL_calf: 0.0469083
+      RR_hip: 0.0
+      RR_thigh: 0.101796
+      RR_calf: 0.0469083
     branch_permutations:
       b1: [3, 2, 1, 0]
   - name: i
@@ -460,6 +558,20 @@ group:
       source_value: '[-0.008987, -0.002243, -0.003013] m'
       image_value: '[0.008987, 0.002243, 0.003013] m'
       relative: 2.0
+    link_residuals:
+      base: 2.0
+      FL_hip: 0.00967944
+      FL_thigh: 0.0
+      FL_calf: 6.14882e-05
+      FR_hip: 0.00967944
+      FR_thigh: 0.0
+      FR_calf: 6.14882e-05
+      RL_hip: 0.00967944
+      RL_thigh: 0.0
+      RL_calf: 6.14882e-05
+      RR_hip: 0.00967944
+      RR_thigh: 0.0
+      RR_calf: 6.14882e-05
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected: []

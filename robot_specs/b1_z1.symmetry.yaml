@@ -103,6 +103,27 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.0
+      link01: 0.0
+      link02: 0.0
+      link03: 0.0
+      link04: 0.0
+      link05: 0.0
+      link06: 0.0
+      gripperMover: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
       b2: [0]
@@ -162,6 +183,27 @@ group:
       source_value: '[-0.1101, 0.0024, -0.001583] m'
       image_value: '[-0.1101, 0.0024, 0.001583] m'
       relative: 0.028732919844301964
+    link_residuals:
+      base: 0.460556
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 6.14882e-05
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 6.14882e-05
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 6.14882e-05
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 6.14882e-05
+      link01: 0.000675447
+      link02: 0.0287329
+      link03: 0.121597
+      link04: 0.083956
+      link05: 0.405501
+      link06: 0.0143428
+      gripperMover: 0.655408
     branch_permutations:
       b1: [1, 0, 3, 2]
       b2: [0]

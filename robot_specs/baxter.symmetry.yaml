@@ -101,6 +101,27 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      head: 0.0
+      left_upper_shoulder: 0.0
+      left_lower_shoulder: 0.0
+      left_upper_elbow: 0.0
+      left_lower_elbow: 0.0
+      left_upper_forearm: 0.0
+      left_lower_forearm: 0.0
+      left_wrist: 0.0
+      l_gripper_l_finger: 0.0
+      l_gripper_r_finger: 0.0
+      right_upper_shoulder: 0.0
+      right_lower_shoulder: 0.0
+      right_upper_elbow: 0.0
+      right_lower_elbow: 0.0
+      right_upper_forearm: 0.0
+      right_lower_forearm: 0.0
+      right_wrist: 0.0
+      r_gripper_l_finger: 0.0
+      r_gripper_r_finger: 0.0
     branch_permutations:
       b1: [0]
       b2: [0, 1]

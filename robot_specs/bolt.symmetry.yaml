@@ -65,6 +65,14 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.0
+      FL_UPPER_LEG: 0.0
+      FL_LOWER_LEG: 0.0
+      FR_SHOULDER: 0.0
+      FR_UPPER_LEG: 0.0
+      FR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [0, 1]
   - name: s_xz
@@ -86,6 +94,14 @@ group:
       potential: 5.82e-06
       parameters: 0.000328
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.000121286
+      FL_UPPER_LEG: 0.000327788
+      FL_LOWER_LEG: 0.000115699
+      FR_SHOULDER: 0.000121287
+      FR_UPPER_LEG: 0.000327788
+      FR_LOWER_LEG: 0.000115699
     branch_permutations:
       b1: [1, 0]
 rejected:

@@ -138,6 +138,47 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      pelvis: 0.0
+      hip1_1: 0.0
+      hip2_1: 0.0
+      knee_1: 0.0
+      ankle1_1: 0.0
+      ankle2_1: 0.0
+      wheel_1: 0.0
+      hip1_2: 0.0
+      hip2_2: 0.0
+      knee_2: 0.0
+      ankle1_2: 0.0
+      ankle2_2: 0.0
+      wheel_2: 0.0
+      hip1_3: 0.0
+      hip2_3: 0.0
+      knee_3: 0.0
+      ankle1_3: 0.0
+      ankle2_3: 0.0
+      wheel_3: 0.0
+      hip1_4: 0.0
+      hip2_4: 0.0
+      knee_4: 0.0
+      ankle1_4: 0.0
+      ankle2_4: 0.0
+      wheel_4: 0.0
+      torso_2: 0.0
+      arm1_1: 0.0
+      arm1_2: 0.0
+      arm1_3: 0.0
+      arm1_4: 0.0
+      arm1_5: 0.0
+      arm1_6: 0.0
+      arm2_1: 0.0
+      arm2_2: 0.0
+      arm2_3: 0.0
+      arm2_4: 0.0
+      arm2_5: 0.0
+      arm2_6: 0.0
+      d435_head_motor: 0.0
+      velodyne_motor: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
       b2: [0]
@@ -188,6 +229,47 @@ group:
       source_value: '[0.08534, -0.006161, 0.4] m'
       image_value: '[0.08534, 0.006161, 0.4] m'
       relative: 0.030122250808741764
+    link_residuals:
+      pelvis: 0.0669808
+      hip1_1: 0.0
+      hip2_1: 9.79337e-12
+      knee_1: 9.79322e-12
+      ankle1_1: 9.37957e-12
+      ankle2_1: 8.96585e-12
+      wheel_1: 4.80322e-12
+      hip1_2: 0.0
+      hip2_2: 9.79337e-12
+      knee_2: 9.79322e-12
+      ankle1_2: 9.37957e-12
+      ankle2_2: 8.96585e-12
+      wheel_2: 4.80322e-12
+      hip1_3: 0.0
+      hip2_3: 9.79337e-12
+      knee_3: 9.79322e-12
+      ankle1_3: 9.37957e-12
+      ankle2_3: 8.96585e-12
+      wheel_3: 4.80322e-12
+      hip1_4: 0.0
+      hip2_4: 9.79337e-12
+      knee_4: 9.79322e-12
+      ankle1_4: 9.37957e-12
+      ankle2_4: 8.96585e-12
+      wheel_4: 4.80322e-12
+      torso_2: 0.170042
+      arm1_1: 0.0
+      arm1_2: 0.0
+      arm1_3: 0.0
+      arm1_4: 0.0
+      arm1_5: 0.0
+      arm1_6: 0.000761001
+      arm2_1: 0.0
+      arm2_2: 0.0
+      arm2_3: 0.0
+      arm2_4: 0.0
+      arm2_5: 0.0
+      arm2_6: 0.000760708
+      d435_head_motor: 1.00399
+      velodyne_motor: 0.0301223
     branch_permutations:
       b1: [1, 0, 3, 2]
       b2: [0]

@@ -55,6 +55,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0, link1: 0.0, link2: 0.0}
     branch_permutations:
       b1: [0]
   - name: s_xz
@@ -76,6 +77,7 @@ group:
       potential: 6.97e-06
       parameters: 0.000354
     diagnosis: []
+    link_residuals: {base_link: 0.000354297, link1: 0.000177554, link2: 8.9678e-09}
     branch_permutations:
       b1: [0]
 rejected: []

@@ -55,6 +55,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0, link1: 0.0, link2: 0.0}
     branch_permutations:
       b1: [0]
   - name: s_xz
@@ -76,6 +77,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0, link1: 0.0, link2: 0.0}
     branch_permutations:
       b1: [0]
   - name: r180_x
@@ -97,6 +99,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0, link1: 0.0, link2: 0.0}
     branch_permutations:
       b1: [0]
   - name: s_xy
@@ -118,6 +121,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0, link1: 0.0, link2: 0.0}
     branch_permutations:
       b1: [0]
 rejected: []

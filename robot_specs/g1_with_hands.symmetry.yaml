@@ -156,6 +156,51 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      pelvis: 0.0
+      left_hip_pitch_link: 0.0
+      left_hip_roll_link: 0.0
+      left_hip_yaw_link: 0.0
+      left_knee_link: 0.0
+      left_ankle_pitch_link: 0.0
+      left_ankle_roll_link: 0.0
+      right_hip_pitch_link: 0.0
+      right_hip_roll_link: 0.0
+      right_hip_yaw_link: 0.0
+      right_knee_link: 0.0
+      right_ankle_pitch_link: 0.0
+      right_ankle_roll_link: 0.0
+      waist_yaw_link: 0.0
+      waist_roll_link: 0.0
+      torso_link: 0.0
+      left_shoulder_pitch_link: 0.0
+      left_shoulder_roll_link: 0.0
+      left_shoulder_yaw_link: 0.0
+      left_elbow_link: 0.0
+      left_wrist_roll_link: 0.0
+      left_wrist_pitch_link: 0.0
+      left_wrist_yaw_link: 0.0
+      left_hand_index_0_link: 0.0
+      left_hand_index_1_link: 0.0
+      left_hand_middle_0_link: 0.0
+      left_hand_middle_1_link: 0.0
+      left_hand_thumb_0_link: 0.0
+      left_hand_thumb_1_link: 0.0
+      left_hand_thumb_2_link: 0.0
+      right_shoulder_pitch_link: 0.0
+      right_shoulder_roll_link: 0.0
+      right_shoulder_yaw_link: 0.0
+      right_elbow_link: 0.0
+      right_wrist_roll_link: 0.0
+      right_wrist_pitch_link: 0.0
+      right_wrist_yaw_link: 0.0
+      right_hand_index_0_link: 0.0
+      right_hand_index_1_link: 0.0
+      right_hand_middle_0_link: 0.0
+      right_hand_middle_1_link: 0.0
+      right_hand_thumb_0_link: 0.0
+      right_hand_thumb_1_link: 0.0
+      right_hand_thumb_2_link: 0.0
     branch_permutations:
       b1: [0, 1]
       b2: [0]
@@ -188,6 +233,51 @@ group:
       source_value: ixy -2.703e-06 kg m^2
       image_value: ixy 2.703e-06 kg m^2
       relative: 0.03470729863020087
+    link_residuals:
+      pelvis: 0.0
+      left_hip_pitch_link: 0.0
+      left_hip_roll_link: 0.0
+      left_hip_yaw_link: 0.0
+      left_knee_link: 0.00789349
+      left_ankle_pitch_link: 0.0
+      left_ankle_roll_link: 0.0
+      right_hip_pitch_link: 0.0
+      right_hip_roll_link: 0.0
+      right_hip_yaw_link: 0.0
+      right_knee_link: 0.00789349
+      right_ankle_pitch_link: 0.0
+      right_ankle_roll_link: 0.0
+      waist_yaw_link: 0.0347073
+      waist_roll_link: 0.0058766
+      torso_link: 0.00458815
+      left_shoulder_pitch_link: 3.74098e-05
+      left_shoulder_roll_link: 0.0
+      left_shoulder_yaw_link: 0.0
+      left_elbow_link: 0.0
+      left_wrist_roll_link: 0.0
+      left_wrist_pitch_link: 0.0
+      left_wrist_yaw_link: 0.0
+      left_hand_index_0_link: 0.0
+      left_hand_index_1_link: 0.0
+      left_hand_middle_0_link: 0.0
+      left_hand_middle_1_link: 0.0
+      left_hand_thumb_0_link: 0.0
+      left_hand_thumb_1_link: 0.0
+      left_hand_thumb_2_link: 0.0
+      right_shoulder_pitch_link: 3.74103e-05
+      right_shoulder_roll_link: 0.0
+      right_shoulder_yaw_link: 0.0
+      right_elbow_link: 0.0
+      right_wrist_roll_link: 0.0
+      right_wrist_pitch_link: 0.0
+      right_wrist_yaw_link: 0.0
+      right_hand_index_0_link: 0.0
+      right_hand_index_1_link: 0.0
+      right_hand_middle_0_link: 0.0
+      right_hand_middle_1_link: 0.0
+      right_hand_thumb_0_link: 0.0
+      right_hand_thumb_1_link: 0.0
+      right_hand_thumb_2_link: 0.0
     branch_permutations:
       b1: [1, 0]
       b2: [0]

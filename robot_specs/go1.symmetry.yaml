@@ -71,6 +71,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xz
@@ -122,6 +136,20 @@ group:
       source_value: '[0.006197, -0.001408, -0.1167] m'
       image_value: '[0.006197, 0.001408, -0.1167] m'
       relative: 0.02409557943882187
+    link_residuals:
+      base: 1.93733
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.0240956
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.0240956
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.0240956
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.0240956
     branch_permutations:
       b1: [1, 0, 3, 2]
 rejected:

@@ -68,6 +68,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xz
@@ -89,6 +103,20 @@ group:
       potential: 0.0
       parameters: 0.00241
     diagnosis: []
+    link_residuals:
+      base: 0.00241311
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [1, 0, 3, 2]
 rejected:

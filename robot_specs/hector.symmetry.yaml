@@ -46,6 +46,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0}
     branch_permutations: {}
   - name: s_xz
     description: reflection through the xz-plane
@@ -66,6 +67,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0}
     branch_permutations: {}
   - name: r180_z
     description: rotation by 180 deg about z
@@ -86,6 +88,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0}
     branch_permutations: {}
   - name: s_yz
     description: reflection through the yz-plane
@@ -106,6 +109,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0}
     branch_permutations: {}
   - name: r180_x
     description: rotation by 180 deg about x
@@ -126,6 +130,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0}
     branch_permutations: {}
   - name: s_xy
     description: reflection through the xy-plane
@@ -146,6 +151,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0}
     branch_permutations: {}
   - name: r180_y
     description: rotation by 180 deg about y
@@ -166,6 +172,7 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0}
     branch_permutations: {}
   - name: i
     description: inversion through the base origin
@@ -186,5 +193,6 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals: {base_link: 0.0}
     branch_permutations: {}
 rejected: []

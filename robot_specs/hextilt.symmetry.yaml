@@ -67,6 +67,13 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      hextilt__base_link: 0.0
+      flying_arm_5__link_1: 0.0
+      flying_arm_5__link_2: 0.0
+      flying_arm_5__link_3: 0.0
+      flying_arm_5__link_4: 0.0
+      flying_arm_5__link_5: 0.0
     branch_permutations:
       b1: [0]
 rejected:

@@ -125,6 +125,44 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      middle_pelvis: 0.0
+      left_upperleg_virtual: 0.0
+      left_upperleg_virtual_2: 0.0
+      left_upperleg: 0.0
+      left_lowerleg: 0.0
+      left_foot_virtual: 0.0
+      left_foot: 0.0
+      middle_abdomen_virtual: 0.0
+      middle_abdomen: 0.0
+      middle_thorax_virtual: 0.0
+      middle_thorax_virtual_2: 0.0
+      middle_thorax: 0.0
+      left_clavicle: 0.0
+      left_upperarm_virtual: 0.0
+      left_upperarm_virtual_2: 0.0
+      left_upperarm: 0.0
+      left_lowerarm_virtual: 0.0
+      left_lowerarm: 0.0
+      left_hand_virtual: 0.0
+      left_hand: 0.0
+      middle_head_virtual: 0.0
+      middle_head_virtual_2: 0.0
+      middle_head: 0.0
+      right_clavicle: 0.0
+      right_upperarm_virtual: 0.0
+      right_upperarm_virtual_2: 0.0
+      right_upperarm: 0.0
+      right_lowerarm_virtual: 0.0
+      right_lowerarm: 0.0
+      right_hand_virtual: 0.0
+      right_hand: 0.0
+      right_upperleg_virtual: 0.0
+      right_upperleg_virtual_2: 0.0
+      right_upperleg: 0.0
+      right_lowerleg: 0.0
+      right_foot_virtual: 0.0
+      right_foot: 0.0
     branch_permutations:
       b1: [0, 1]
       b2: [0]
@@ -164,6 +202,44 @@ group:
       source_value: ixy -0.01968 kg m^2
       image_value: ixy 0.01968 kg m^2
       relative: 0.6942494745303361
+    link_residuals:
+      middle_pelvis: 1.21104
+      left_upperleg_virtual: 0.0
+      left_upperleg_virtual_2: 0.0
+      left_upperleg: 0.0
+      left_lowerleg: 0.0
+      left_foot_virtual: 0.0
+      left_foot: 0.0
+      middle_abdomen_virtual: 0.0
+      middle_abdomen: 0.694249
+      middle_thorax_virtual: 0.0
+      middle_thorax_virtual_2: 0.0
+      middle_thorax: 0.0
+      left_clavicle: 0.0
+      left_upperarm_virtual: 0.0
+      left_upperarm_virtual_2: 0.0
+      left_upperarm: 0.0
+      left_lowerarm_virtual: 0.0
+      left_lowerarm: 0.0
+      left_hand_virtual: 0.0
+      left_hand: 0.0
+      middle_head_virtual: 0.0
+      middle_head_virtual_2: 0.0
+      middle_head: 0.0
+      right_clavicle: 0.0
+      right_upperarm_virtual: 0.0
+      right_upperarm_virtual_2: 0.0
+      right_upperarm: 0.0
+      right_lowerarm_virtual: 0.0
+      right_lowerarm: 0.0
+      right_hand_virtual: 0.0
+      right_hand: 0.0
+      right_upperleg_virtual: 0.0
+      right_upperleg_virtual_2: 0.0
+      right_upperleg: 0.0
+      right_lowerleg: 0.0
+      right_foot_virtual: 0.0
+      right_foot: 0.0
     branch_permutations:
       b1: [1, 0]
       b2: [0]

@@ -84,6 +84,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      lf_hipassembly: 0.0
+      lf_upperleg: 0.0
+      lf_lowerleg: 0.0
+      lh_hipassembly: 0.0
+      lh_upperleg: 0.0
+      lh_lowerleg: 0.0
+      rf_hipassembly: 0.0
+      rf_upperleg: 0.0
+      rf_lowerleg: 0.0
+      rh_hipassembly: 0.0
+      rh_upperleg: 0.0
+      rh_lowerleg: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xy
@@ -112,6 +126,20 @@ group:
       source_value: '[0.2902, 0.0001, -0.09882] m'
       image_value: '[0.2902, 0.0001, 0.09882] m'
       relative: 0.6447024275492993
+    link_residuals:
+      base_link: 0.644702
+      lf_hipassembly: 0.0024161
+      lf_upperleg: 0.00729999
+      lf_lowerleg: 0.00160641
+      lh_hipassembly: 0.0024161
+      lh_upperleg: 0.00729999
+      lh_lowerleg: 0.00160641
+      rf_hipassembly: 0.0024161
+      rf_upperleg: 0.00729999
+      rf_lowerleg: 0.00160641
+      rh_hipassembly: 0.0024161
+      rh_upperleg: 0.00729999
+      rh_lowerleg: 0.00160641
     branch_permutations:
       b1: [0, 1, 2, 3]
 rejected:

@@ -154,6 +154,40 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      l_hip_1: 0.0
+      l_hip_2: 0.0
+      l_upper_leg: 0.0
+      l_lower_leg: 0.0
+      l_ankle_1: 0.0
+      l_ankle_2: 0.0
+      r_hip_1: 0.0
+      r_hip_2: 0.0
+      r_upper_leg: 0.0
+      r_lower_leg: 0.0
+      r_ankle_1: 0.0
+      r_ankle_2: 0.0
+      torso_1: 0.0
+      torso_2: 0.0
+      chest: 0.0
+      l_shoulder_1: 0.0
+      l_shoulder_2: 0.0
+      l_shoulder_3: 0.0
+      l_elbow_1: 0.0
+      l_forearm: 0.0
+      l_wrist_1: 0.0
+      l_hand: 0.0
+      neck_1: 0.0
+      neck_2: 0.0
+      head: 0.0
+      r_shoulder_1: 0.0
+      r_shoulder_2: 0.0
+      r_shoulder_3: 0.0
+      r_elbow_1: 0.0
+      r_forearm: 0.0
+      r_wrist_1: 0.0
+      r_hand: 0.0
     branch_permutations:
       b1: [0, 1]
       b2: [0]

@@ -68,6 +68,14 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      j2s6s200_link_1: 0.0
+      j2s6s200_link_2: 0.0
+      j2s6s200_link_3: 0.0
+      j2s6s200_link_4: 0.0
+      j2s6s200_link_5: 0.0
+      j2s6s200_link_6: 0.0
     branch_permutations:
       b1: [0]
   - name: r180_z
@@ -89,6 +97,14 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      j2s6s200_link_1: 0.0
+      j2s6s200_link_2: 0.0
+      j2s6s200_link_3: 0.0
+      j2s6s200_link_4: 0.0
+      j2s6s200_link_5: 0.0
+      j2s6s200_link_6: 0.0
     branch_permutations:
       b1: [0]
   - name: s_xz
@@ -110,6 +126,14 @@ group:
       potential: 0.0
       parameters: 2.73e-11
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      j2s6s200_link_1: 0.0
+      j2s6s200_link_2: 0.0
+      j2s6s200_link_3: 0.0
+      j2s6s200_link_4: 0.0
+      j2s6s200_link_5: 0.0
+      j2s6s200_link_6: 2.7304e-11
     branch_permutations:
       b1: [0]
   - name: s_yz
@@ -131,6 +155,14 @@ group:
       potential: 0.0
       parameters: 2.73e-11
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      j2s6s200_link_1: 0.0
+      j2s6s200_link_2: 0.0
+      j2s6s200_link_3: 1.03396e-12
+      j2s6s200_link_4: 0.0
+      j2s6s200_link_5: 0.0
+      j2s6s200_link_6: 2.72814e-11
     branch_permutations:
       b1: [0]
 rejected: []

@@ -68,6 +68,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      trunk: 0.0
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.0
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.0
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.0
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xz
@@ -89,6 +103,20 @@ group:
       potential: 0.000147
       parameters: 0.00618
     diagnosis: []
+    link_residuals:
+      trunk: 0.00324515
+      FL_hip: 0.0
+      FL_thigh: 0.0
+      FL_calf: 0.00617503
+      FR_hip: 0.0
+      FR_thigh: 0.0
+      FR_calf: 0.00617503
+      RL_hip: 0.0
+      RL_thigh: 0.0
+      RL_calf: 0.00617503
+      RR_hip: 0.0
+      RR_thigh: 0.0
+      RR_calf: 0.00617503
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: s_yz
@@ -165,6 +193,20 @@ group:
       source_value: '[-0.005914, 0, -0.2499] m'
       image_value: '[7.057e-18, 0, -0.25] m'
       relative: 0.02365950310751956
+    link_residuals:
+      trunk: 0.180779
+      FL_hip: 0.0
+      FL_thigh: 0.0517359
+      FL_calf: 0.0236595
+      FR_hip: 0.0
+      FR_thigh: 0.0517359
+      FR_calf: 0.0236595
+      RL_hip: 0.0
+      RL_thigh: 0.0517359
+      RL_calf: 0.0236595
+      RR_hip: 0.0
+      RR_thigh: 0.0517359
+      RR_calf: 0.0236595
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: r180_z
@@ -241,6 +283,20 @@ group:
       source_value: '[-0.005914, 0, -0.2499] m'
       image_value: '[7.057e-18, 0, -0.25] m'
       relative: 0.02365950310751956
+    link_residuals:
+      trunk: 0.180808
+      FL_hip: 0.0
+      FL_thigh: 0.0517359
+      FL_calf: 0.0236595
+      FR_hip: 0.0
+      FR_thigh: 0.0517359
+      FR_calf: 0.0236595
+      RL_hip: 0.0
+      RL_thigh: 0.0517359
+      RL_calf: 0.0236595
+      RR_hip: 0.0
+      RR_thigh: 0.0517359
+      RR_calf: 0.0236595
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected:

@@ -82,6 +82,17 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      panda_link0: 0.0
+      panda_link1: 0.0
+      panda_link2: 0.0
+      panda_link3: 0.0
+      panda_link4: 0.0
+      panda_link5: 0.0
+      panda_link6: 0.0
+      panda_link7: 0.0
+      panda_leftfinger: 0.0
+      panda_rightfinger: 0.0
     branch_permutations:
       b1: [0]
   - name: r180_z
@@ -109,6 +120,17 @@ group:
       source_value: '[0.04102, 0.00014, 0.04997] m'
       image_value: '[-0.04102, -0.00014, 0.04997] m'
       relative: 1.268890765511199
+    link_residuals:
+      panda_link0: 1.26889
+      panda_link1: 0.0
+      panda_link2: 0.0
+      panda_link3: 0.0
+      panda_link4: 0.0
+      panda_link5: 0.0
+      panda_link6: 0.0
+      panda_link7: 0.0
+      panda_leftfinger: 0.0
+      panda_rightfinger: 0.0
     branch_permutations:
       b1: [0]
 rejected:

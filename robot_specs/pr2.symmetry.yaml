@@ -147,6 +147,38 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_footprint: 0.0
+      torso_lift_link: 0.0
+      head_pan_link: 0.0
+      head_tilt_link: 0.0
+      l_shoulder_pan_link: 0.0
+      l_shoulder_lift_link: 0.0
+      l_upper_arm_roll_link: 0.0
+      l_elbow_flex_link: 0.0
+      l_forearm_roll_link: 0.0
+      l_wrist_flex_link: 0.0
+      l_wrist_roll_link: 0.0
+      l_gripper_l_finger_link: 0.0
+      l_gripper_l_finger_tip_link: 0.0
+      l_gripper_l_parallel_link: 0.0
+      l_gripper_r_finger_link: 0.0
+      l_gripper_r_finger_tip_link: 0.0
+      l_gripper_r_parallel_link: 0.0
+      laser_tilt_mount_link: 0.0
+      r_shoulder_pan_link: 0.0
+      r_shoulder_lift_link: 0.0
+      r_upper_arm_roll_link: 0.0
+      r_elbow_flex_link: 0.0
+      r_forearm_roll_link: 0.0
+      r_wrist_flex_link: 0.0
+      r_wrist_roll_link: 0.0
+      r_gripper_l_finger_link: 0.0
+      r_gripper_l_finger_tip_link: 0.0
+      r_gripper_l_parallel_link: 0.0
+      r_gripper_r_finger_link: 0.0
+      r_gripper_r_finger_tip_link: 0.0
+      r_gripper_r_parallel_link: 0.0
     branch_permutations:
       b1: [0]
   - name: s_xz
@@ -231,6 +263,38 @@ group:
       source_value: '[0.01014, -0.00032, -0.01211] m'
       image_value: '[0.01014, 0.00032, -0.01211] m'
       relative: 0.04051167660571029
+    link_residuals:
+      base_footprint: 0.0878136
+      torso_lift_link: 1.33639
+      head_pan_link: 0.64637
+      head_tilt_link: 1.4592
+      l_shoulder_pan_link: 0.484205
+      l_shoulder_lift_link: 1.14394
+      l_upper_arm_roll_link: 0.018614
+      l_elbow_flex_link: 0.0405117
+      l_forearm_roll_link: 0.00668999
+      l_wrist_flex_link: 8.47817e-05
+      l_wrist_roll_link: 0.0160017
+      l_gripper_l_finger_link: 0.0181873
+      l_gripper_l_finger_tip_link: 0.0
+      l_gripper_l_parallel_link: 0.0181873
+      l_gripper_r_finger_link: 0.0182762
+      l_gripper_r_finger_tip_link: 0.0
+      l_gripper_r_parallel_link: 0.0182762
+      laser_tilt_mount_link: 0.0
+      r_shoulder_pan_link: 0.484205
+      r_shoulder_lift_link: 1.14394
+      r_upper_arm_roll_link: 0.0185992
+      r_elbow_flex_link: 0.0405117
+      r_forearm_roll_link: 0.00668999
+      r_wrist_flex_link: 8.47817e-05
+      r_wrist_roll_link: 0.0160017
+      r_gripper_l_finger_link: 0.0181873
+      r_gripper_l_finger_tip_link: 0.0
+      r_gripper_l_parallel_link: 0.0181873
+      r_gripper_r_finger_link: 0.0182762
+      r_gripper_r_finger_tip_link: 0.0
+      r_gripper_r_parallel_link: 0.0182762
     branch_permutations:
       b1: [0]
 rejected: []

@@ -63,6 +63,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      BL_upperleg: 0.0
+      BL_shank: 0.0
+      BR_upperleg: 0.0
+      BR_shank: 0.0
+      FL_upperleg: 0.0
+      FL_shank: 0.0
+      FR_upperleg: 0.0
+      FR_shank: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xy
@@ -85,6 +95,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      BL_upperleg: 0.0
+      BL_shank: 0.0
+      BR_upperleg: 0.0
+      BR_shank: 0.0
+      FL_upperleg: 0.0
+      FL_shank: 0.0
+      FR_upperleg: 0.0
+      FR_shank: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: r180_y
@@ -107,6 +127,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      BL_upperleg: 0.0
+      BL_shank: 0.0
+      BR_upperleg: 0.0
+      BR_shank: 0.0
+      FL_upperleg: 0.0
+      FL_shank: 0.0
+      FR_upperleg: 0.0
+      FR_shank: 0.0
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: s_yz
@@ -128,6 +158,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      BL_upperleg: 0.0
+      BL_shank: 0.0
+      BR_upperleg: 0.0
+      BR_shank: 0.0
+      FL_upperleg: 0.0
+      FL_shank: 0.0
+      FR_upperleg: 0.0
+      FR_shank: 0.0
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: r180_x
@@ -150,6 +190,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      BL_upperleg: 0.0
+      BL_shank: 0.0
+      BR_upperleg: 0.0
+      BR_shank: 0.0
+      FL_upperleg: 0.0
+      FL_shank: 0.0
+      FR_upperleg: 0.0
+      FR_shank: 0.0
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: s_xz
@@ -171,6 +221,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      BL_upperleg: 0.0
+      BL_shank: 0.0
+      BR_upperleg: 0.0
+      BR_shank: 0.0
+      FL_upperleg: 0.0
+      FL_shank: 0.0
+      FR_upperleg: 0.0
+      FR_shank: 0.0
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: r180_z
@@ -192,6 +252,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      BL_upperleg: 0.0
+      BL_shank: 0.0
+      BR_upperleg: 0.0
+      BR_shank: 0.0
+      FL_upperleg: 0.0
+      FL_shank: 0.0
+      FR_upperleg: 0.0
+      FR_shank: 0.0
     branch_permutations:
       b1: [3, 2, 1, 0]
   - name: i
@@ -214,6 +284,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      BL_upperleg: 0.0
+      BL_shank: 0.0
+      BR_upperleg: 0.0
+      BR_shank: 0.0
+      FL_upperleg: 0.0
+      FL_shank: 0.0
+      FR_upperleg: 0.0
+      FR_shank: 0.0
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected: []

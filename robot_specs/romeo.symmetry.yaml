@@ -237,6 +237,63 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      LHipYawLink: 0.0
+      LHipRollLink: 0.0
+      LHipPitchLink: 0.0
+      LKneePitchLink: 0.0
+      LAnklePitchLink: 0.0
+      l_ankle: 0.0
+      RHipYawLink: 0.0
+      RHipRollLink: 0.0
+      RHipPitchLink: 0.0
+      RKneePitchLink: 0.0
+      RAnklePitchLink: 0.0
+      r_ankle: 0.0
+      torso: 0.0
+      LShoulderPitchLink: 0.0
+      LShoulderYawLink: 0.0
+      LElbowRollLink: 0.0
+      LElbowYawLink: 0.0
+      LWristRollLink: 0.0
+      LWristYawLink: 0.0
+      l_wrist: 0.0
+      LFinger21Link: 0.0
+      LFinger22Link: 0.0
+      LFinger23Link: 0.0
+      LFinger31Link: 0.0
+      LFinger32Link: 0.0
+      LFinger33Link: 0.0
+      LFinger11Link: 0.0
+      LFinger12Link: 0.0
+      LFinger13Link: 0.0
+      LThumb1Link: 0.0
+      LThumb2Link: 0.0
+      LThumb3Link: 0.0
+      NeckYawLink: 0.0
+      NeckPitchLink: 0.0
+      HeadPitchLink: 0.0
+      HeadRollLink: 0.0
+      RShoulderPitchLink: 0.0
+      RShoulderYawLink: 0.0
+      RElbowRollLink: 0.0
+      RElbowYawLink: 0.0
+      RWristRollLink: 0.0
+      RWristYawLink: 0.0
+      r_wrist: 0.0
+      RFinger21Link: 0.0
+      RFinger22Link: 0.0
+      RFinger23Link: 0.0
+      RFinger31Link: 0.0
+      RFinger32Link: 0.0
+      RFinger33Link: 0.0
+      RFinger11Link: 0.0
+      RFinger12Link: 0.0
+      RFinger13Link: 0.0
+      RThumb1Link: 0.0
+      RThumb2Link: 0.0
+      RThumb3Link: 0.0
     branch_permutations:
       b1: [0, 1]
       b2: [0]
@@ -318,6 +375,63 @@ group:
       source_value: iyz -9.695e-06 kg m^2
       image_value: iyz 9.695e-06 kg m^2
       relative: 0.02280152217668649
+    link_residuals:
+      base_link: 0.00261015
+      LHipYawLink: 0.0
+      LHipRollLink: 0.0
+      LHipPitchLink: 0.0
+      LKneePitchLink: 0.0
+      LAnklePitchLink: 0.0
+      l_ankle: 0.0
+      RHipYawLink: 0.0
+      RHipRollLink: 0.0
+      RHipPitchLink: 0.0
+      RKneePitchLink: 0.0
+      RAnklePitchLink: 0.0
+      r_ankle: 0.0
+      torso: 0.0271822
+      LShoulderPitchLink: 0.0084876
+      LShoulderYawLink: 0.523534
+      LElbowRollLink: 0.00562772
+      LElbowYawLink: 0.517757
+      LWristRollLink: 0.00150553
+      LWristYawLink: 0.000346605
+      l_wrist: 0.046875
+      LFinger21Link: 0.0
+      LFinger22Link: 7.64618e-08
+      LFinger23Link: 7.41391e-08
+      LFinger31Link: 0.0
+      LFinger32Link: 0.0
+      LFinger33Link: 1.3511e-07
+      LFinger11Link: 0.0
+      LFinger12Link: 0.0
+      LFinger13Link: 1.3511e-07
+      LThumb1Link: 0.0
+      LThumb2Link: 0.0
+      LThumb3Link: 5.7518e-07
+      NeckYawLink: 0.00296961
+      NeckPitchLink: 0.0228015
+      HeadPitchLink: 0.000321653
+      HeadRollLink: 0.0233442
+      RShoulderPitchLink: 0.0084876
+      RShoulderYawLink: 0.830079
+      RElbowRollLink: 0.00562772
+      RElbowYawLink: 0.79263
+      RWristRollLink: 0.00150553
+      RWristYawLink: 0.000346605
+      r_wrist: 0.0469266
+      RFinger21Link: 0.0
+      RFinger22Link: 7.64618e-08
+      RFinger23Link: 7.41391e-08
+      RFinger31Link: 0.0
+      RFinger32Link: 0.0
+      RFinger33Link: 1.3511e-07
+      RFinger11Link: 0.0
+      RFinger12Link: 0.0
+      RFinger13Link: 1.3511e-07
+      RThumb1Link: 0.0
+      RThumb2Link: 0.0
+      RThumb3Link: 5.7518e-07
     branch_permutations:
       b1: [1, 0]
       b2: [0]

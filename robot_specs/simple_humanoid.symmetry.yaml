@@ -117,6 +117,37 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      LLEG_LINK1: 0.0
+      LLEG_LINK2: 0.0
+      LLEG_LINK3: 0.0
+      LLEG_LINK4: 0.0
+      LLEG_LINK5: 0.0
+      l_ankle: 0.0
+      RLEG_LINK1: 0.0
+      RLEG_LINK2: 0.0
+      RLEG_LINK3: 0.0
+      RLEG_LINK4: 0.0
+      RLEG_LINK5: 0.0
+      r_ankle: 0.0
+      WAIST_LINK1: 0.0
+      WAIST_LINK2: 0.0
+      torso: 0.0
+      LARM_LINK1: 0.0
+      LARM_LINK2: 0.0
+      LARM_LINK3: 0.0
+      LARM_LINK4: 0.0
+      LARM_LINK5: 0.0
+      LARM_LINK6: 0.0
+      l_wrist: 0.0
+      RARM_LINK1: 0.0
+      RARM_LINK2: 0.0
+      RARM_LINK3: 0.0
+      RARM_LINK4: 0.0
+      RARM_LINK5: 0.0
+      RARM_LINK6: 0.0
+      r_wrist: 0.0
     branch_permutations:
       b1: [0, 1]
       b2: [0]
@@ -142,6 +173,37 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      LLEG_LINK1: 0.0
+      LLEG_LINK2: 0.0
+      LLEG_LINK3: 0.0
+      LLEG_LINK4: 0.0
+      LLEG_LINK5: 0.0
+      l_ankle: 0.0
+      RLEG_LINK1: 0.0
+      RLEG_LINK2: 0.0
+      RLEG_LINK3: 0.0
+      RLEG_LINK4: 0.0
+      RLEG_LINK5: 0.0
+      r_ankle: 0.0
+      WAIST_LINK1: 0.0
+      WAIST_LINK2: 0.0
+      torso: 0.0
+      LARM_LINK1: 0.0
+      LARM_LINK2: 0.0
+      LARM_LINK3: 0.0
+      LARM_LINK4: 0.0
+      LARM_LINK5: 0.0
+      LARM_LINK6: 0.0
+      l_wrist: 0.0
+      RARM_LINK1: 0.0
+      RARM_LINK2: 0.0
+      RARM_LINK3: 0.0
+      RARM_LINK4: 0.0
+      RARM_LINK5: 0.0
+      RARM_LINK6: 0.0
+      r_wrist: 0.0
     branch_permutations:
       b1: [1, 0]
       b2: [0]

@@ -71,6 +71,14 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base: 0.0
+      shoulder: 0.0
+      upper_arm: 0.0
+      lower_arm: 0.0
+      wrist: 0.0
+      gripper: 0.0
+      jaw: 0.0
     branch_permutations:
       b1: [0]
 rejected:

@@ -71,6 +71,14 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      shoulder_link: 0.0
+      upper_arm_link: 0.0
+      lower_arm_link: 0.0
+      wrist_link: 0.0
+      gripper_link: 0.0
+      moving_jaw_so101_v1_link: 0.0
     branch_permutations:
       b1: [0]
 rejected:

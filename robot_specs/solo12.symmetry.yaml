@@ -68,6 +68,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.0
+      FL_UPPER_LEG: 0.0
+      FL_LOWER_LEG: 0.0
+      FR_SHOULDER: 0.0
+      FR_UPPER_LEG: 0.0
+      FR_LOWER_LEG: 0.0
+      HL_SHOULDER: 0.0
+      HL_UPPER_LEG: 0.0
+      HL_LOWER_LEG: 0.0
+      HR_SHOULDER: 0.0
+      HR_UPPER_LEG: 0.0
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xy
@@ -90,6 +104,20 @@ group:
       potential: 1.51e-05
       parameters: 0.00034
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.0
+      FL_UPPER_LEG: 0.000339779
+      FL_LOWER_LEG: 0.0
+      FR_SHOULDER: 0.0
+      FR_UPPER_LEG: 0.000339779
+      FR_LOWER_LEG: 0.0
+      HL_SHOULDER: 0.0
+      HL_UPPER_LEG: 0.000339779
+      HL_LOWER_LEG: 0.0
+      HR_SHOULDER: 0.0
+      HR_UPPER_LEG: 0.000339779
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: r180_x
@@ -112,6 +140,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.0
+      FL_UPPER_LEG: 0.0
+      FL_LOWER_LEG: 0.0
+      FR_SHOULDER: 0.0
+      FR_UPPER_LEG: 0.0
+      FR_LOWER_LEG: 0.0
+      HL_SHOULDER: 0.0
+      HL_UPPER_LEG: 0.0
+      HL_LOWER_LEG: 0.0
+      HR_SHOULDER: 0.0
+      HR_UPPER_LEG: 0.0
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: s_xz
@@ -133,6 +175,20 @@ group:
       potential: 1.51e-05
       parameters: 0.00034
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.0
+      FL_UPPER_LEG: 0.000339779
+      FL_LOWER_LEG: 0.0
+      FR_SHOULDER: 0.0
+      FR_UPPER_LEG: 0.000339779
+      FR_LOWER_LEG: 0.0
+      HL_SHOULDER: 0.0
+      HL_UPPER_LEG: 0.000339779
+      HL_LOWER_LEG: 0.0
+      HR_SHOULDER: 0.0
+      HR_UPPER_LEG: 0.000339779
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: r180_y
@@ -179,6 +235,20 @@ group:
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
       relative: 0.2252742947124083
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.225274
+      FL_UPPER_LEG: 0.0
+      FL_LOWER_LEG: 0.0
+      FR_SHOULDER: 0.225274
+      FR_UPPER_LEG: 0.0
+      FR_LOWER_LEG: 0.0
+      HL_SHOULDER: 0.225274
+      HL_UPPER_LEG: 0.0
+      HL_LOWER_LEG: 0.0
+      HR_SHOULDER: 0.225274
+      HR_UPPER_LEG: 0.0
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: s_yz
@@ -224,6 +294,20 @@ group:
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
       relative: 0.2252742947124083
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.225274
+      FL_UPPER_LEG: 0.000339779
+      FL_LOWER_LEG: 0.0
+      FR_SHOULDER: 0.225274
+      FR_UPPER_LEG: 0.000339779
+      FR_LOWER_LEG: 0.0
+      HL_SHOULDER: 0.225274
+      HL_UPPER_LEG: 0.000339779
+      HL_LOWER_LEG: 0.0
+      HR_SHOULDER: 0.225274
+      HR_UPPER_LEG: 0.000339779
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: r180_z
@@ -269,6 +353,20 @@ group:
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
       relative: 0.2252742947124083
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.225274
+      FL_UPPER_LEG: 0.0
+      FL_LOWER_LEG: 0.0
+      FR_SHOULDER: 0.225274
+      FR_UPPER_LEG: 0.0
+      FR_LOWER_LEG: 0.0
+      HL_SHOULDER: 0.225274
+      HL_UPPER_LEG: 0.0
+      HL_LOWER_LEG: 0.0
+      HR_SHOULDER: 0.225274
+      HR_UPPER_LEG: 0.0
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [3, 2, 1, 0]
   - name: i
@@ -315,6 +413,20 @@ group:
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
       relative: 0.2252742947124083
+    link_residuals:
+      base_link: 0.0
+      FL_SHOULDER: 0.225274
+      FL_UPPER_LEG: 0.000339779
+      FL_LOWER_LEG: 0.0
+      FR_SHOULDER: 0.225274
+      FR_UPPER_LEG: 0.000339779
+      FR_LOWER_LEG: 0.0
+      HL_SHOULDER: 0.225274
+      HL_UPPER_LEG: 0.000339779
+      HL_LOWER_LEG: 0.0
+      HR_SHOULDER: 0.225274
+      HR_UPPER_LEG: 0.000339779
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected: []

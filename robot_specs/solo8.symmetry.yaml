@@ -63,6 +63,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_UPPER_LEG: 0.0
+      FL_LOWER_LEG: 0.0
+      FR_UPPER_LEG: 0.0
+      FR_LOWER_LEG: 0.0
+      HL_UPPER_LEG: 0.0
+      HL_LOWER_LEG: 0.0
+      HR_UPPER_LEG: 0.0
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: s_xy
@@ -85,6 +95,16 @@ group:
       potential: 1.51e-05
       parameters: 0.00034
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_UPPER_LEG: 0.000339779
+      FL_LOWER_LEG: 0.0
+      FR_UPPER_LEG: 0.000339779
+      FR_LOWER_LEG: 0.0
+      HL_UPPER_LEG: 0.000339779
+      HL_LOWER_LEG: 0.0
+      HR_UPPER_LEG: 0.000339779
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
   - name: r180_x
@@ -107,6 +127,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_UPPER_LEG: 0.0
+      FL_LOWER_LEG: 0.0
+      FR_UPPER_LEG: 0.0
+      FR_LOWER_LEG: 0.0
+      HL_UPPER_LEG: 0.0
+      HL_LOWER_LEG: 0.0
+      HR_UPPER_LEG: 0.0
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: s_xz
@@ -128,6 +158,16 @@ group:
       potential: 1.51e-05
       parameters: 0.00034
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_UPPER_LEG: 0.000339779
+      FL_LOWER_LEG: 0.0
+      FR_UPPER_LEG: 0.000339779
+      FR_LOWER_LEG: 0.0
+      HL_UPPER_LEG: 0.000339779
+      HL_LOWER_LEG: 0.0
+      HR_UPPER_LEG: 0.000339779
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: r180_y
@@ -150,6 +190,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_UPPER_LEG: 0.0
+      FL_LOWER_LEG: 0.0
+      FR_UPPER_LEG: 0.0
+      FR_LOWER_LEG: 0.0
+      HL_UPPER_LEG: 0.0
+      HL_LOWER_LEG: 0.0
+      HR_UPPER_LEG: 0.0
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: s_yz
@@ -171,6 +221,16 @@ group:
       potential: 1.51e-05
       parameters: 0.00034
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_UPPER_LEG: 0.000339779
+      FL_LOWER_LEG: 0.0
+      FR_UPPER_LEG: 0.000339779
+      FR_LOWER_LEG: 0.0
+      HL_UPPER_LEG: 0.000339779
+      HL_LOWER_LEG: 0.0
+      HR_UPPER_LEG: 0.000339779
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: r180_z
@@ -192,6 +252,16 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_UPPER_LEG: 0.0
+      FL_LOWER_LEG: 0.0
+      FR_UPPER_LEG: 0.0
+      FR_LOWER_LEG: 0.0
+      HL_UPPER_LEG: 0.0
+      HL_LOWER_LEG: 0.0
+      HR_UPPER_LEG: 0.0
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [3, 2, 1, 0]
   - name: i
@@ -214,6 +284,16 @@ group:
       potential: 1.51e-05
       parameters: 0.00034
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      FL_UPPER_LEG: 0.000339779
+      FL_LOWER_LEG: 0.0
+      FR_UPPER_LEG: 0.000339779
+      FR_LOWER_LEG: 0.0
+      HL_UPPER_LEG: 0.000339779
+      HL_LOWER_LEG: 0.0
+      HR_UPPER_LEG: 0.000339779
+      HR_LOWER_LEG: 0.0
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected: []

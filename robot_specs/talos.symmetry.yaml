@@ -163,6 +163,40 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      leg_left_1_link: 0.0
+      leg_left_2_link: 0.0
+      leg_left_3_link: 0.0
+      leg_left_4_link: 0.0
+      leg_left_5_link: 0.0
+      leg_left_6_link: 0.0
+      leg_right_1_link: 0.0
+      leg_right_2_link: 0.0
+      leg_right_3_link: 0.0
+      leg_right_4_link: 0.0
+      leg_right_5_link: 0.0
+      leg_right_6_link: 0.0
+      torso_1_link: 0.0
+      torso_2_link: 0.0
+      arm_left_1_link: 0.0
+      arm_left_2_link: 0.0
+      arm_left_3_link: 0.0
+      arm_left_4_link: 0.0
+      arm_left_5_link: 0.0
+      arm_left_6_link: 0.0
+      arm_left_7_link: 0.0
+      gripper_left_motor_double_link: 0.0
+      arm_right_1_link: 0.0
+      arm_right_2_link: 0.0
+      arm_right_3_link: 0.0
+      arm_right_4_link: 0.0
+      arm_right_5_link: 0.0
+      arm_right_6_link: 0.0
+      arm_right_7_link: 0.0
+      gripper_right_motor_double_link: 0.0
+      head_1_link: 0.0
+      head_2_link: 0.0
     branch_permutations:
       b1: [0, 1]
       b2: [0]
@@ -291,6 +325,40 @@ group:
       source_value: '[0.0658, 0.005177, 0.1982] m'
       image_value: '[0.066, -7.623e-19, 0.1982] m'
       relative: 0.024801261686538185
+    link_residuals:
+      base_link: 0.152347
+      leg_left_1_link: 0.0301644
+      leg_left_2_link: 0.0492071
+      leg_left_3_link: 0.0
+      leg_left_4_link: 0.0
+      leg_left_5_link: 0.0
+      leg_left_6_link: 0.00697442
+      leg_right_1_link: 0.0301644
+      leg_right_2_link: 0.0492071
+      leg_right_3_link: 0.0
+      leg_right_4_link: 0.0
+      leg_right_5_link: 0.0
+      leg_right_6_link: 0.00697442
+      torso_1_link: 0.00153132
+      torso_2_link: 0.00623297
+      arm_left_1_link: 0.2505
+      arm_left_2_link: 0.0168236
+      arm_left_3_link: 0.263735
+      arm_left_4_link: 1.23245
+      arm_left_5_link: 0.00767575
+      arm_left_6_link: 0.00384165
+      arm_left_7_link: 0.583543
+      gripper_left_motor_double_link: 0.32625
+      arm_right_1_link: 0.2505
+      arm_right_2_link: 0.0168236
+      arm_right_3_link: 0.263735
+      arm_right_4_link: 1.23245
+      arm_right_5_link: 0.00767575
+      arm_right_6_link: 0.00384165
+      arm_right_7_link: 0.583543
+      gripper_right_motor_double_link: 0.32625
+      head_1_link: 0.133446
+      head_2_link: 0.0248013
     branch_permutations:
       b1: [1, 0]
       b2: [0]

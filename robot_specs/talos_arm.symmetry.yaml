@@ -87,6 +87,15 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      arm_left_1_link: 0.0
+      arm_left_2_link: 0.0
+      arm_left_3_link: 0.0
+      arm_left_4_link: 0.0
+      arm_left_5_link: 0.0
+      arm_left_6_link: 0.0
+      arm_left_7_link: 0.0
+      gripper_left_motor_double_link: 0.0
     branch_permutations:
       b1: [0]
 rejected:

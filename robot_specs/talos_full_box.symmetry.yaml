@@ -189,6 +189,52 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_link: 0.0
+      leg_left_1_link: 0.0
+      leg_left_2_link: 0.0
+      leg_left_3_link: 0.0
+      leg_left_4_link: 0.0
+      leg_left_5_link: 0.0
+      leg_left_6_link: 0.0
+      leg_right_1_link: 0.0
+      leg_right_2_link: 0.0
+      leg_right_3_link: 0.0
+      leg_right_4_link: 0.0
+      leg_right_5_link: 0.0
+      leg_right_6_link: 0.0
+      torso_1_link: 0.0
+      torso_2_link: 0.0
+      arm_left_1_link: 0.0
+      arm_left_2_link: 0.0
+      arm_left_3_link: 0.0
+      arm_left_4_link: 0.0
+      arm_left_5_link: 0.0
+      arm_left_6_link: 0.0
+      arm_left_7_link: 0.0
+      gripper_left_inner_double_link: 0.0
+      gripper_left_fingertip_1_link: 0.0
+      gripper_left_fingertip_2_link: 0.0
+      gripper_left_inner_single_link: 0.0
+      gripper_left_fingertip_3_link: 0.0
+      gripper_left_motor_double_link: 0.0
+      gripper_left_motor_single_link: 0.0
+      arm_right_1_link: 0.0
+      arm_right_2_link: 0.0
+      arm_right_3_link: 0.0
+      arm_right_4_link: 0.0
+      arm_right_5_link: 0.0
+      arm_right_6_link: 0.0
+      arm_right_7_link: 0.0
+      gripper_right_inner_double_link: 0.0
+      gripper_right_fingertip_1_link: 0.0
+      gripper_right_fingertip_2_link: 0.0
+      gripper_right_inner_single_link: 0.0
+      gripper_right_fingertip_3_link: 0.0
+      gripper_right_motor_double_link: 0.0
+      gripper_right_motor_single_link: 0.0
+      head_1_link: 0.0
+      head_2_link: 0.0
     branch_permutations:
       b1: [0, 1]
       b2: [0]
@@ -275,6 +321,52 @@ group:
       source_value: '[-0.05709, -0.001531, -0.07625] m'
       image_value: '[-0.05709, 0.001531, -0.07625] m'
       relative: 0.032130401135429185
+    link_residuals:
+      base_link: 0.0321304
+      leg_left_1_link: 0.0
+      leg_left_2_link: 0.0
+      leg_left_3_link: 0.0
+      leg_left_4_link: 0.0
+      leg_left_5_link: 0.0
+      leg_left_6_link: 0.0
+      leg_right_1_link: 0.0
+      leg_right_2_link: 0.0
+      leg_right_3_link: 0.0
+      leg_right_4_link: 0.0
+      leg_right_5_link: 0.0
+      leg_right_6_link: 0.0
+      torso_1_link: 0.00395477
+      torso_2_link: 0.0129866
+      arm_left_1_link: 0.0
+      arm_left_2_link: 0.0
+      arm_left_3_link: 0.0
+      arm_left_4_link: 0.0
+      arm_left_5_link: 0.0
+      arm_left_6_link: 0.0
+      arm_left_7_link: 0.0336576
+      gripper_left_inner_double_link: 0.583823
+      gripper_left_fingertip_1_link: 6.35857e-12
+      gripper_left_fingertip_2_link: 6.35893e-12
+      gripper_left_inner_single_link: 0.00106543
+      gripper_left_fingertip_3_link: 5.61763e-12
+      gripper_left_motor_double_link: 1.32874
+      gripper_left_motor_single_link: 1.75241
+      arm_right_1_link: 0.0
+      arm_right_2_link: 0.0
+      arm_right_3_link: 0.0
+      arm_right_4_link: 0.0
+      arm_right_5_link: 0.0
+      arm_right_6_link: 0.0
+      arm_right_7_link: 0.0336576
+      gripper_right_inner_double_link: 0.583823
+      gripper_right_fingertip_1_link: 6.35893e-12
+      gripper_right_fingertip_2_link: 6.35857e-12
+      gripper_right_inner_single_link: 0.00106543
+      gripper_right_fingertip_3_link: 5.61763e-12
+      gripper_right_motor_double_link: 1.32874
+      gripper_right_motor_single_link: 1.75241
+      head_1_link: 0.144406
+      head_2_link: 0.0041841
     branch_permutations:
       b1: [1, 0]
       b2: [0]

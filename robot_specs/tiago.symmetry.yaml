@@ -164,6 +164,56 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_footprint: 0.0
+      torso_lift_link: 0.0
+      arm_1_link: 0.0
+      arm_2_link: 0.0
+      arm_3_link: 0.0
+      arm_4_link: 0.0
+      arm_5_link: 0.0
+      arm_6_link: 0.0
+      arm_7_link: 0.0
+      hand_index_abd_link: 0.0
+      hand_index_virtual_1_link: 0.0
+      hand_index_flex_1_link: 0.0
+      hand_index_virtual_2_link: 0.0
+      hand_index_flex_2_link: 0.0
+      hand_index_virtual_3_link: 0.0
+      hand_index_flex_3_link: 0.0
+      hand_index_link: 0.0
+      hand_little_abd_link: 0.0
+      hand_little_virtual_1_link: 0.0
+      hand_little_flex_1_link: 0.0
+      hand_little_virtual_2_link: 0.0
+      hand_little_flex_2_link: 0.0
+      hand_little_virtual_3_link: 0.0
+      hand_little_flex_3_link: 0.0
+      hand_middle_abd_link: 0.0
+      hand_middle_virtual_1_link: 0.0
+      hand_middle_flex_1_link: 0.0
+      hand_middle_virtual_2_link: 0.0
+      hand_middle_flex_2_link: 0.0
+      hand_middle_virtual_3_link: 0.0
+      hand_middle_flex_3_link: 0.0
+      hand_mrl_link: 0.0
+      hand_ring_abd_link: 0.0
+      hand_ring_virtual_1_link: 0.0
+      hand_ring_flex_1_link: 0.0
+      hand_ring_virtual_2_link: 0.0
+      hand_ring_flex_2_link: 0.0
+      hand_ring_virtual_3_link: 0.0
+      hand_ring_flex_3_link: 0.0
+      hand_thumb_abd_link: 0.0
+      hand_thumb_virtual_1_link: 0.0
+      hand_thumb_flex_1_link: 0.0
+      hand_thumb_virtual_2_link: 0.0
+      hand_thumb_flex_2_link: 0.0
+      hand_thumb_link: 0.0
+      head_1_link: 0.0
+      head_2_link: 0.0
+      wheel_left_link: 0.0
+      wheel_right_link: 0.0
     branch_permutations:
       b1: [0]
       b2: [0, 1]

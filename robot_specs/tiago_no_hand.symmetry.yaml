@@ -101,6 +101,20 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      base_footprint: 0.0
+      torso_lift_link: 0.0
+      arm_1_link: 0.0
+      arm_2_link: 0.0
+      arm_3_link: 0.0
+      arm_4_link: 0.0
+      arm_5_link: 0.0
+      arm_6_link: 0.0
+      arm_7_link: 0.0
+      head_1_link: 0.0
+      head_2_link: 0.0
+      wheel_left_link: 0.0
+      wheel_right_link: 0.0
     branch_permutations:
       b1: [0]
       b2: [0, 1]

@@ -68,6 +68,14 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      shoulder_link: 0.0
+      upper_arm_link: 0.0
+      forearm_link: 0.0
+      wrist_1_link: 0.0
+      wrist_2_link: 0.0
+      wrist_3_link: 0.0
     branch_permutations:
       b1: [0]
   - name: s_yz
@@ -89,6 +97,14 @@ group:
       potential: 2.98e-12
       parameters: 1.96e-11
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      shoulder_link: 0.0
+      upper_arm_link: 9.79346e-12
+      forearm_link: 9.79346e-12
+      wrist_1_link: 9.79341e-12
+      wrist_2_link: 1.23226e-12
+      wrist_3_link: 1.95868e-11
     branch_permutations:
       b1: [0]
   - name: r180_z
@@ -110,6 +126,14 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      shoulder_link: 0.0
+      upper_arm_link: 0.0
+      forearm_link: 0.0
+      wrist_1_link: 0.0
+      wrist_2_link: 0.0
+      wrist_3_link: 0.0
     branch_permutations:
       b1: [0]
   - name: s_xz
@@ -131,6 +155,14 @@ group:
       potential: 2.98e-12
       parameters: 1.96e-11
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      shoulder_link: 0.0
+      upper_arm_link: 9.79346e-12
+      forearm_link: 9.79346e-12
+      wrist_1_link: 9.79341e-12
+      wrist_2_link: 1.23226e-12
+      wrist_3_link: 1.95868e-11
     branch_permutations:
       b1: [0]
 rejected: []

@@ -68,6 +68,14 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      shoulder_link: 0.0
+      upper_arm_link: 0.0
+      forearm_link: 0.0
+      wrist_1_link: 0.0
+      wrist_2_link: 0.0
+      wrist_3_link: 0.0
     branch_permutations:
       b1: [0]
   - name: s_yz
@@ -89,6 +97,14 @@ group:
       potential: 1.16e-09
       parameters: 7.18e-09
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      shoulder_link: 0.0
+      upper_arm_link: 3.58979e-09
+      forearm_link: 3.58979e-09
+      wrist_1_link: 3.58979e-09
+      wrist_2_link: 4.51689e-10
+      wrist_3_link: 7.17959e-09
     branch_permutations:
       b1: [0]
   - name: r180_z
@@ -110,6 +126,14 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      shoulder_link: 0.0
+      upper_arm_link: 0.0
+      forearm_link: 0.0
+      wrist_1_link: 0.0
+      wrist_2_link: 0.0
+      wrist_3_link: 0.0
     branch_permutations:
       b1: [0]
   - name: s_xz
@@ -131,6 +155,14 @@ group:
       potential: 1.16e-09
       parameters: 7.18e-09
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      shoulder_link: 0.0
+      upper_arm_link: 3.58979e-09
+      forearm_link: 3.58979e-09
+      wrist_1_link: 3.58979e-09
+      wrist_2_link: 4.51689e-10
+      wrist_3_link: 7.17959e-09
     branch_permutations:
       b1: [0]
 rejected: []

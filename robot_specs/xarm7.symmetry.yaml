@@ -75,6 +75,15 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      link1: 0.0
+      link2: 0.0
+      link3: 0.0
+      link4: 0.0
+      link5: 0.0
+      link6: 0.0
+      link7: 0.0
     branch_permutations:
       b1: [0]
 rejected:

@@ -75,6 +75,15 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
+    link_residuals:
+      world: 0.0
+      link01: 0.0
+      link02: 0.0
+      link03: 0.0
+      link04: 0.0
+      link05: 0.0
+      link06: 0.0
+      gripperMover: 0.0
     branch_permutations:
       b1: [0]
   - name: r180_z
@@ -102,6 +111,15 @@ group:
       source_value: '[0.00335, 0.0001362, 0.02496] m'
       image_value: '[-0.00335, -0.0001362, 0.02496] m'
       relative: 0.2662636960816344
+    link_residuals:
+      world: 0.266264
+      link01: 0.0
+      link02: 0.0
+      link03: 0.0
+      link04: 0.0
+      link05: 0.0
+      link06: 0.0
+      gripperMover: 0.0
     branch_permutations:
       b1: [0]
 rejected:
