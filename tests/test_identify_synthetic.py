@@ -97,3 +97,36 @@ def test_kinematic_only_accepts_the_broken_mirror(tmp_path):
     assert "s_xz" in g.names
     assert g.element("s_xz").status == "broken"
     assert g.element("s_xz").verification.worst > 0.02
+
+
+def test_prismatic_and_continuous_joints(tmp_path):
+    g = _group(tmp_path, "sliders", factory.slider_pair())
+    assert "s_xz" in g.names and g.element("s_xz").status == "exact"
+    names = g.robot.joint_names
+    mirror = g.element("s_xz")
+    left, right = names.index("left_slide"), names.index("right_slide")
+    assert mirror.action.perm[left] == right
+    # the slider axes (+y and -y) are images of each other: a mirrored outward slide is an outward
+    # slide, so the sign is +1; the wheel axes (+y on both sides, pseudo-vectors) give -1 * -1 = +1
+    assert mirror.action.sign[left] == 1
+    wheel = names.index("left_wheel")
+    assert mirror.action.sign[wheel] == 1
+    assert dict((n, t) for n, t, *_ in g.robot.joints)["left_wheel"] == "continuous"
+    assert [nq for n, t, nq, nv in g.robot.joints if n == "left_wheel"] == [2]
+
+
+def test_world_root_is_detected_as_fixed_base(tmp_path):
+    floating = _group(tmp_path, "biped_free", factory.biped())
+    fixed = _group(tmp_path, "biped_world", factory.on_world(factory.biped()))
+    assert floating.robot.base == "floating" and fixed.robot.base == "fixed"
+    assert fixed.names == floating.names == ["e", "s_xz"]
+    forced = identify(factory.write(tmp_path, "biped_forced", factory.biped()), fixed_base=True, samples=32)
+    assert forced.robot.base == "fixed"
+
+
+def test_identify_takes_a_pinocchio_model(tmp_path):
+    import pinocchio as pin
+
+    model = pin.buildModelFromXML(factory.star(3, chiral=0.02), pin.JointModelFreeFlyer())
+    g = identify(model, samples=32)
+    assert (g.label, g.order) == ("C3", 3)

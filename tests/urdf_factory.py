@@ -103,3 +103,27 @@ def write(tmp_path, name: str, text: str):
     path = tmp_path / f"{name}.urdf"
     path.write_text(text)
     return path
+
+
+def slider_pair() -> str:
+    """A base with two mirrored telescopic arms along +y and -y (prismatic, axis pointing outward),
+    each ending in a wheel on a continuous joint: the xz mirror swaps them, with sign -1 on the
+    sliders (their axes are plain vectors and flip) and on the wheels (pseudo-vectors along y)."""
+    s = '<robot name="sliders">\n'
+    s += _link("base", 2.0, (0, 0, 0), box_inertia(2.0, 0.3, 0.2, 0.1))
+    for side, sgn in (("left", 1.0), ("right", -1.0)):
+        s += _joint(f"{side}_slide", "prismatic", "base", f"{side}_arm", (0.05, 0.1 * sgn, 0.0),
+                    axis=(0, sgn, 0), limit=(0.0, 0.2))
+        s += _link(f"{side}_arm", 0.3, (0.0, 0.05 * sgn, 0.01), box_inertia(0.3, 0.03, 0.1, 0.03))
+        s += _joint(f"{side}_wheel", "continuous", f"{side}_arm", f"{side}_wheel_link", (0.0, 0.1 * sgn, 0.0),
+                    axis=(0, 1, 0))
+        s += _link(f"{side}_wheel_link", 0.2, (0.0, 0.0, 0.0), box_inertia(0.2, 0.1, 0.02, 0.1))
+    return s + "</robot>\n"
+
+
+def on_world(text: str) -> str:
+    """The same robot with its root link fixed to a ``world`` link (a fixed-base robot)."""
+    root = "base" if '<link name="base">' in text else "pelvis"
+    head, rest = text.split("\n", 1)
+    return (head + '\n<link name="world"/>\n<joint name="anchor" type="fixed"><parent link="world"/>'
+            f'<child link="{root}"/><origin xyz="0 0 0.5" rpy="0 0 0"/></joint>\n' + rest)
