@@ -33,7 +33,6 @@ def stages(robot: str) -> dict[str, float]:
             "print(time.perf_counter()-t)")
     out["imports (fresh process)"] = float(subprocess.run([sys.executable, "-c", code], capture_output=True,
                                                           text=True, check=True).stdout)
-    from morphoid import identify as _  # noqa: F401  (warm imports for the in-process stages)
     from morphoid.candidates import base_candidates
     from morphoid.geometry import length_scale, pose
     from morphoid.identify import find_symmetries

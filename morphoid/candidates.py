@@ -24,8 +24,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from .assignment import linear_sum_assignment
 
+from .assignment import linear_sum_assignment
 from .branches import subtree_signatures
 from .geometry import Pose
 from .robot import Robot

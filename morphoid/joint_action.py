@@ -23,8 +23,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from .assignment import linear_sum_assignment
 
+from .assignment import linear_sum_assignment
 from .branches import subtree, subtree_signatures
 from .geometry import Pose, pose, rotation_about
 from .robot import CONTINUOUS, PRISMATIC, Robot

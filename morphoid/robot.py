@@ -131,12 +131,8 @@ def _urdf_inertials(root: etree._Element) -> dict[str, tuple[float, pin.SE3, np.
         )
         inertia = np.zeros((3, 3))
         if tensor is not None:
-            g = lambda k: float(tensor.get(k, 0.0))  # noqa: E731
-            inertia = np.array([
-                [g("ixx"), g("ixy"), g("ixz")],
-                [g("ixy"), g("iyy"), g("iyz")],
-                [g("ixz"), g("iyz"), g("izz")],
-            ])
+            xx, xy, xz, yy, yz, zz = (float(tensor.get(k, 0.0)) for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"))
+            inertia = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
         out[link.get("name")] = (mass, placement, inertia)
     return out
 

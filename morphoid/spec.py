@@ -63,8 +63,10 @@ def _discrepancy(d: Discrepancy) -> dict:
 
 
 def _residuals(res: dict[str, float]) -> dict[str, float]:
-    """Residuals to 3 significant digits, floating-point noise (< 1e-12) as 0: specs must not
-    drift between machines whose BLAS round differently."""
+    """Residuals to 3 significant digits, floating-point noise (< 1e-12) as 0.
+
+    Specs must not drift between machines whose BLAS round differently.
+    """
     return {k: 0.0 if v < 1e-12 else float(f"{min(v, 1e300):.3g}") for k, v in res.items()}
 
 

@@ -75,7 +75,7 @@ def act_v(robot: Robot, R: np.ndarray, action: JointAction, v: np.ndarray) -> np
 
 
 def random_configurations(robot: Robot, n: int, rng: np.random.Generator) -> np.ndarray:
-    """n random full configurations: joints uniform within limits (|angle| <= pi), random base."""
+    """N random full configurations: joints uniform within limits (|angle| <= pi), random base."""
     model = robot.model
     qs = np.tile(pin.neutral(model), (n, 1))
     for joint in robot.joints:

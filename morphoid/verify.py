@@ -22,8 +22,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
-from .assignment import linear_sum_assignment
 
+from .assignment import linear_sum_assignment
 from .geometry import Pose, pose
 from .joint_action import JointAction
 from .robot import Robot
@@ -186,7 +186,7 @@ class Verification:
 
 
 def _limits_feasible(robot: Robot, action: JointAction) -> tuple[bool, float]:
-    """Do the joint position limits map onto themselves: s [lo_j, hi_j] + o = [lo_i, hi_i]?"""
+    """Whether the joint position limits map onto themselves: s [lo_j, hi_j] + o = [lo_i, hi_i]."""
     worst = 0.0
     for i, joint in enumerate(robot.joints):
         src = robot.joints[int(action.perm[i])]

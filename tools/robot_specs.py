@@ -1,5 +1,6 @@
-"""Regenerate ``robot_specs/``: the verified symmetry spec of every robot bundled in
-example-robot-data, plus ``robot_specs/README.md``, a table of the results.
+"""Regenerate ``robot_specs/``, the verified symmetry specs of the bundled robots.
+
+Every robot bundled in example-robot-data gets one, plus ``robot_specs/README.md``, a table.
 
     python tools/robot_specs.py           # rewrite every spec
     python tools/robot_specs.py --check   # exit 1 if a committed spec drifted from a fresh run
@@ -106,6 +107,7 @@ def check_all() -> int:
 
 
 def main() -> None:
+    """Write the specs, or compare them with ``--check``."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="compare instead of writing")
     args = parser.parse_args()

@@ -1,5 +1,7 @@
-"""The evidence behind ``--tol``'s default: every candidate's acceptance residual over the bundled
-robots, identified with tol=1 so nothing is filtered, written to docs/tolerance.md.
+"""The evidence behind ``--tol``'s default, written to docs/tolerance.md.
+
+Every candidate's acceptance residual over the bundled robots, identified with tol=1 so nothing is
+filtered.
 
     python tools/tolerance_evidence.py
 """
@@ -30,9 +32,10 @@ def rows() -> list[tuple[float, str, str, str]]:
 
 
 def main() -> None:
+    """Write docs/tolerance.md."""
     table = rows()
     lines = [
-        "# Why `--tol` defaults to %g" % DEFAULT_TOL,
+        f"# Why `--tol` defaults to {DEFAULT_TOL:g}",
         "",
         "`--tol` bounds the worst *acceptance residual* of an element: the mass-weighted RMS error of",
         "the body CoMs (/ L), the joint-space and floating-base mass-matrix equivariance errors",
