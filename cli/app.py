@@ -109,6 +109,11 @@ def robots() -> None:
     console().print(table)
 
 
+from cli.basis_cmd import register as register_basis  # noqa: E402  (needs `app` above)
+
+register_basis(app)
+
+
 def main() -> None:
     """Entry point: run the app, turning library errors into one line and exit code 2."""
     try:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -12,6 +13,8 @@ from .branches import BranchType
 from .group import Rejection, SymmetryElement
 
 if TYPE_CHECKING:
+    from .finite_group import FiniteGroup, Irrep
+    from .representations import Representation
     from .robot import Robot
 
 
@@ -82,6 +85,26 @@ class SymmetryGroup:
             if e.name == name:
                 return e
         raise KeyError(f"no element {name!r}; elements: {', '.join(self.names)}")
+
+    @cached_property
+    def finite_group(self) -> FiniteGroup:
+        """The abstract group: the Cayley table with the element names."""
+        from .finite_group import FiniteGroup
+
+        return FiniteGroup(self.cayley, tuple(self.names))
+
+    @property
+    def irreps(self) -> tuple[Irrep, ...]:
+        """The real irreps of the group, trivial first (cached by Cayley table)."""
+        from .finite_group import real_irreps
+
+        return real_irreps(self.finite_group)
+
+    def rep(self, name: str) -> Representation:
+        """A named representation, e.g. ``"TqQ_js"`` (see morphoid.representations)."""
+        from .representations import representation
+
+        return representation(self, name)
 
     @property
     def title(self) -> str:

@@ -427,3 +427,5 @@ group:
     branch_permutations:
       b1: [0]
 rejected: []
+artifacts:
+  representations: {file: alex_nub_hands.symmetry.npz, sha256: 55bdb74ce9402af1f4ed6beb26550e5c9fa51ac71d097350ef8ba6d4c8382e43}

@@ -529,3 +529,5 @@ rejected:
     source_value: '[0.000674, -0.000626, 0.019] m'
     image_value: '[0.000674, 0.000626, 0.019] m'
     relative: 0.06583147346936802
+artifacts:
+  representations: {file: alex_psyonic_hands.symmetry.npz, sha256: 9461f0d5a411138bf4ab9ddc0b8daa38b6a80f26c7ec2f04d1e7c6174a252471}

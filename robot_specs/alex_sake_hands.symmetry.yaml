@@ -450,3 +450,5 @@ group:
     branch_permutations:
       b1: [0]
 rejected: []
+artifacts:
+  representations: {file: alex_sake_hands.symmetry.npz, sha256: 685c891ad2cf054be6a45afb25c2783fcbd23f0283a63d12d26d5933fa41a0af}

@@ -144,3 +144,5 @@ group:
       b1: [1, 0]
       b2: [0]
 rejected: []
+artifacts:
+  representations: {file: alexander.symmetry.npz, sha256: 27629cb8867f65f4d12cb8199b3e989e950ceff1259af361b1dc88a6618ebce8}

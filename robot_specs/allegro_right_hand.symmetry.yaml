@@ -121,3 +121,5 @@ group:
     branch_permutations:
       b1: [0, 1, 2, 3]
 rejected: []
+artifacts:
+  representations: {file: allegro_right_hand.symmetry.npz, sha256: 59f456085b5350487762845b76f3d544a5d2665d45f46e554487ddc7fb57b0ae}

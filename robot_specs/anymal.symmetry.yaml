@@ -575,3 +575,5 @@ rejected:
     source_value: iyz -2.647e-05 kg m^2
     image_value: iyz 2.647e-05 kg m^2
     relative: 0.024942501628878413
+artifacts:
+  representations: {file: anymal.symmetry.npz, sha256: 0ae30b78bdab9346f632a89140abc30b17810bea9c45c481b37c3f6f3a6c4f06}

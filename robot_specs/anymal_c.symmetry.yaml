@@ -594,3 +594,5 @@ rejected:
     source_value: '[0.048, 0.005428, -0.006598] m'
     image_value: '[0.048, 0.008428, -0.001402] m'
     relative: 0.12306559606141089
+artifacts:
+  representations: {file: anymal_c.symmetry.npz, sha256: d4ca90b924debc8d8b9f5df4d1da1c388f96e70d00d05a424b567f9e76703648}

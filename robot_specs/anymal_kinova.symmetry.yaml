@@ -167,3 +167,5 @@ group:
       b1: [2, 3, 0, 1]
       b2: [0]
 rejected: []
+artifacts:
+  representations: {file: anymal_kinova.symmetry.npz, sha256: c73fcddafd8f02c9e962795341643049309a4537048d6d9605f3f0be8e27e488}

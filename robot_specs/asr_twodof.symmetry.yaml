@@ -79,3 +79,5 @@ group:
     branch_permutations:
       b1: [0]
 rejected: []
+artifacts:
+  representations: {file: asr_twodof.symmetry.npz, sha256: 8fe12d853836512b17a5c6e49b2b8d4c0a5ca337b0db789baa712e525756906a}

@@ -575,3 +575,5 @@ group:
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected: []
+artifacts:
+  representations: {file: b1.symmetry.npz, sha256: 52225de1bf1ef984db0f005d9088f87ca2de69f7799dd44664cbc8ef3d4abe77}

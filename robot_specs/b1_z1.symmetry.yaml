@@ -208,3 +208,5 @@ group:
       b1: [1, 0, 3, 2]
       b2: [0]
 rejected: []
+artifacts:
+  representations: {file: b1_z1.symmetry.npz, sha256: ac44607a77c14cf32fb62219664dc608e374f1899b76636450b9098d3755d409}

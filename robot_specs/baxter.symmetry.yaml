@@ -229,3 +229,5 @@ rejected:
     source_value: iyz -0.0007809 kg m^2
     image_value: iyz 0.0007809 kg m^2
     relative: 0.03163008422851531
+artifacts:
+  representations: {file: baxter.symmetry.npz, sha256: 158593a12ffe101899edd1f6040c73a0322d3414210c4520469c1871f6a91611}

@@ -187,3 +187,5 @@ rejected:
     same type is FR_HFE at [0.0, -0.0491, 0.0386] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: bolt.symmetry.npz, sha256: ecb2ca96a6a62fac9a455be937b552a9b45591b0c82ad57d9461ba11897d3053}

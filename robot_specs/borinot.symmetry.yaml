@@ -79,3 +79,5 @@ rejected:
     source_value: '[-0.01962, 0.00244, -0.004812] m'
     image_value: '[0, 0.00244, 0.0202] m'
     relative: 1.5623020642724132
+artifacts:
+  representations: {file: borinot.symmetry.npz, sha256: f9d77468f01e6777b6e94b96b82dc13b95942aadc270546d3cb15df434c907ef}

@@ -274,3 +274,5 @@ group:
       b1: [1, 0, 3, 2]
       b2: [0]
 rejected: []
+artifacts:
+  representations: {file: centauro.symmetry.npz, sha256: 7bbd3e6e613e331b15684e1465a2b3cf2f7ac555fb1de6637362670fdcb99b3d}

@@ -81,3 +81,5 @@ group:
     branch_permutations:
       b1: [0]
 rejected: []
+artifacts:
+  representations: {file: double_pendulum.symmetry.npz, sha256: 866012a18908b69ee7f7614959aa3ce66b03bdd3cc70b73efe10e0cf1c33fee3}

@@ -81,3 +81,5 @@ group:
     branch_permutations:
       b1: [0]
 rejected: []
+artifacts:
+  representations: {file: double_pendulum_continuous.symmetry.npz, sha256: 5269a0181152365e1d5f58380bee76618be9fefe85690264b8d82270f6aeff4f}

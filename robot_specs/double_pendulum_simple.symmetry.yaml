@@ -125,3 +125,5 @@ group:
     branch_permutations:
       b1: [0]
 rejected: []
+artifacts:
+  representations: {file: double_pendulum_simple.symmetry.npz, sha256: acadbd39c1453f156ba43c34d87561168c3e7b66a5732b478e99ff9292e8490e}

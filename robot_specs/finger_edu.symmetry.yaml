@@ -132,3 +132,5 @@ rejected:
     source_value: '[0.1, 0, 0.683] m'
     image_value: '[-0.1, 0, 0.683] m'
     relative: 0.2897367311743901
+artifacts:
+  representations: {file: finger_edu.symmetry.npz, sha256: ad3ff30f69bae63edd9b7da7f50a5b46002dab299c008ec82502fb65c80c696f}

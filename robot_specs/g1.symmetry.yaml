@@ -242,3 +242,5 @@ rejected:
     joint of the same type is right_hip_yaw_joint at [-0.0074, -0.1165, -0.2579] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: g1.symmetry.npz, sha256: 723702d58cd03352c61fad8706c1370d40a450930a74f51139291350af4257e7}

@@ -298,3 +298,5 @@ rejected:
     joint of the same type is right_hip_yaw_joint at [-0.0074, -0.1165, -0.2579] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: g1_with_hands.symmetry.npz, sha256: edc887726a8339459d61fa28765affb9822475dccd69cd6ce969a308060e1da5}

@@ -483,3 +483,5 @@ rejected:
     source_value: '[0.006197, -0.001408, -0.1167] m'
     image_value: '[0.006197, 0.001408, -0.1167] m'
     relative: 0.02409557943882187
+artifacts:
+  representations: {file: go1.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

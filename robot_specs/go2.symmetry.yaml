@@ -522,3 +522,5 @@ rejected:
     source_value: '[-0.0054, 0.00194, 0.000105] m'
     image_value: '[-0.0054, 0.00194, -0.000105] m'
     relative: 0.03659257177111122
+artifacts:
+  representations: {file: go2.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

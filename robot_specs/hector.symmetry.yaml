@@ -196,3 +196,5 @@ group:
     link_residuals: {base_link: 0.0}
     branch_permutations: {}
 rejected: []
+artifacts:
+  representations: {file: hector.symmetry.npz, sha256: a367044b50011d5aef6219396cba86f51d9fe278c67b58659091235d71d02089}

@@ -118,3 +118,5 @@ rejected:
     m; nearest joint of the same type is flying_arm_5__j_link_3_link_4 at [-0.0, 0.0119, -0.2586] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: hextilt.symmetry.npz, sha256: 9cdb8d46ff16f227d0f539ab9b14099ef582f7fe91de73fccdb5dd0091629edc}

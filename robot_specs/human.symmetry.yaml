@@ -261,3 +261,5 @@ rejected:
     of the same type is left_shoulder_Z at [-0.2143, 0.4229, -0.21] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: human.symmetry.npz, sha256: f0d833883de855621fc8a2bdaf82d916a97ffb00da66396447eb0921af42d87b}

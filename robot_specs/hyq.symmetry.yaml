@@ -257,3 +257,5 @@ rejected:
     source_value: '[0.056, -0.0215, 0.00358] m'
     image_value: '[0.056, 0.0215, 0.00358] m'
     relative: 0.7155676830586527
+artifacts:
+  representations: {file: hyq.symmetry.npz, sha256: 0ce32d528af2784412194bdd666795fa3df1bd4a909fd9c53a6b47db9c273e62}

@@ -579,3 +579,5 @@ rejected:
     source_value: ixz -5.094e-05 kg m^2
     image_value: ixz 5.095e-05 kg m^2
     relative: 0.0520916817958278
+artifacts:
+  representations: {file: icub.symmetry.npz, sha256: 060d0de86de0fa16ffc4332550b6de371531d25b8d14d75bf705d03864bdfdc3}

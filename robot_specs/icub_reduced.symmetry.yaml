@@ -569,3 +569,5 @@ rejected:
     source_value: ixz -5.094e-05 kg m^2
     image_value: ixz 5.095e-05 kg m^2
     relative: 0.0520916817958278
+artifacts:
+  representations: {file: icub_reduced.symmetry.npz, sha256: 0348d09cbd4c43b9e682969fcb3ac5def90bede8a00fb088906b4440c49b0fab}

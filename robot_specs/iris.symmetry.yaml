@@ -198,3 +198,5 @@ rejected:
     source_value: '[0.13, -0.2, -0.023] m'
     image_value: '[0.13, -0.22, 0.023] m'
     relative: 0.2093098619958432
+artifacts:
+  representations: {file: iris.symmetry.npz, sha256: 6dd80ae3ea81ec9b7bf72bed194db4369e884a8b3e466268ca4dd30244bcf513}

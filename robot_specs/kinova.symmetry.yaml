@@ -166,3 +166,5 @@ group:
     branch_permutations:
       b1: [0]
 rejected: []
+artifacts:
+  representations: {file: kinova.symmetry.npz, sha256: a88ba1bb56aa5658c06076f9403e30b6732decc90d6f9a0796968504adf0d05e}

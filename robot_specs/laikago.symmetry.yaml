@@ -568,3 +568,5 @@ rejected:
     source_value: '[-0.001568, -0.008134, -0.000864] m'
     image_value: '[-0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
+artifacts:
+  representations: {file: laikago.symmetry.npz, sha256: 6dde962efff307c6344bf6bb5daa0787fb2011d5c08bad7a25a3178a404a2404}

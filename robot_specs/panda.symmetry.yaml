@@ -152,3 +152,5 @@ rejected:
     joint of the same type is panda_finger_joint1 at [-0.0486, -0.0734, 1.1984] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: panda.symmetry.npz, sha256: 631dea3433e36077497d67bf93d93a03f198a6a3a5ec300dbf8313f0db5b073d}

@@ -298,3 +298,5 @@ group:
     branch_permutations:
       b1: [0]
 rejected: []
+artifacts:
+  representations: {file: pr2.symmetry.npz, sha256: 4add4d6d2c1680ea8350eea4508608748b7e5634f3fe7787d84f9051f7204728}

@@ -297,3 +297,5 @@ group:
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected: []
+artifacts:
+  representations: {file: quadruped.symmetry.npz, sha256: 78d7482996949c5ff97df44337ce7556ab6c012d43c5251660f334c60a92763c}

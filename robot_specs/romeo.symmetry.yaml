@@ -648,3 +648,5 @@ rejected:
     source_value: iyz 0.0003743 kg m^2
     image_value: iyz -4.455e-19 kg m^2
     relative: 0.024726360416216626
+artifacts:
+  representations: {file: romeo.symmetry.npz, sha256: b223c43f8d7a60352806ec89d00d92b1806da29230feef3bc99668ddd938b659}

@@ -246,3 +246,5 @@ rejected:
     source_value: '[-0.11, 0, 0.25] m'
     image_value: '[0.11, 0, 0.25] m'
     relative: 0.8054772285320337
+artifacts:
+  representations: {file: simple_humanoid.symmetry.npz, sha256: 4e8010873c60967c0fa519c80bd4bc486610a0c253cdc0e45cdad5c2ca52c025}

@@ -246,3 +246,5 @@ rejected:
     source_value: '[-0.11, 0, 0.25] m'
     image_value: '[0.11, 0, 0.25] m'
     relative: 0.8054772285320337
+artifacts:
+  representations: {file: simple_humanoid_classical.symmetry.npz, sha256: bcf7f43923f2544601559d1f1a765d1ae810e69b455d68de3acfb0b60ce63839}

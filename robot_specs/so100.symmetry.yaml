@@ -119,3 +119,5 @@ rejected:
     source_value: '[-0.001617, -0.03035, -0.0004496] m'
     image_value: '[-0.001617, -0.03035, 0.0004496] m'
     relative: 0.02958675956754682
+artifacts:
+  representations: {file: so100.symmetry.npz, sha256: 314630efc5927f31a86d2cf6c7765eab3e7d7c7c0fedc2d641b00d970abb734b}

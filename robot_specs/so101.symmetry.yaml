@@ -90,3 +90,5 @@ rejected:
     of the same type is shoulder_lift at [0.0692, -0.0183, 0.1166] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: so101.symmetry.npz, sha256: 314630efc5927f31a86d2cf6c7765eab3e7d7c7c0fedc2d641b00d970abb734b}

@@ -430,3 +430,5 @@ group:
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected: []
+artifacts:
+  representations: {file: solo12.symmetry.npz, sha256: 84e89fd1939b363cd661b8d0c4c7d39b7644d058604e54cdf8ee7f8a220b5562}

@@ -297,3 +297,5 @@ group:
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected: []
+artifacts:
+  representations: {file: solo8.symmetry.npz, sha256: f3eaca7ab653dc90956a2b89e4c04b7d7919b5e64f41711d0d8bce04becc42c0}

@@ -142,3 +142,5 @@ rejected:
     source_value: iyz 0.000609 kg m^2
     image_value: iyz -0.000609 kg m^2
     relative: 0.26373492976465884
+artifacts:
+  representations: {file: talos_arm.symmetry.npz, sha256: af3058a7c2f00789320c9a17cd57c7a7cf401609056f0bb17f8182e67961c0c1}

@@ -363,3 +363,5 @@ group:
       b1: [1, 0]
       b2: [0]
 rejected: []
+artifacts:
+  representations: {file: talos_box.symmetry.npz, sha256: b50dacb70d33d3314ab0a5cc5200ff1f566532bf7858ccf6fca1525fdf17a9e8}

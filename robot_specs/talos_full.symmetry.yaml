@@ -371,3 +371,5 @@ group:
       b1: [1, 0]
       b2: [0]
 rejected: []
+artifacts:
+  representations: {file: talos_full.symmetry.npz, sha256: 5e1efe65430d1420e21d8b8a383ab495b9c664222435ad134015ef293b47f8a4}

@@ -226,3 +226,5 @@ rejected:
     joint of the same type is hand_little_abd_joint at [0.0738, 0.5794, 0.7385] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: tiago.symmetry.npz, sha256: d0f02e92329e04f5e68a96a773328bcb1f6ec4bf170959754bd4b61e103549e6}

@@ -367,3 +367,5 @@ rejected:
     of the same type is wheel_left_joint at [0.0, 0.2022, 0.0985] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: tiago_dual.symmetry.npz, sha256: ef7f68f6863106908e821ea1b0a3b1a00343128c4be8d8f3bd9409b2fc89f94c}

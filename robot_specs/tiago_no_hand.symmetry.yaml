@@ -198,3 +198,5 @@ rejected:
     source_value: '[-0.03765, 0.00464, 0.4505] m'
     image_value: '[-0.03765, -0.00464, 0.4505] m'
     relative: 0.020526688692044534
+artifacts:
+  representations: {file: tiago_no_hand.symmetry.npz, sha256: c805b2a5d41380ab9d29a7b9c1a339f741053c39e1c4d5ba1469c0ba4894ebdb}

@@ -192,3 +192,5 @@ rejected:
     joint of the same type is arm_right_7_joint at [0.7508, -0.409, 0.4375] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: tiago_pro.symmetry.npz, sha256: 7aa49fe9c5029c2218eafeb88677fe77ca1fa84f38e023a6655b7af99d9bb07e}

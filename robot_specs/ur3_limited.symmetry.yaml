@@ -166,3 +166,5 @@ group:
     branch_permutations:
       b1: [0]
 rejected: []
+artifacts:
+  representations: {file: ur3_limited.symmetry.npz, sha256: 9db47781e652e850096e52b081bef9e58ccfe86434fc0cf06dd3f156bb8fe2d3}

@@ -124,3 +124,5 @@ rejected:
     same type is joint7 at [0.206, 0.0028, 0.3145] m'
   residuals: {}
   diagnosis: []
+artifacts:
+  representations: {file: xarm7.symmetry.npz, sha256: 972c77f5cb0027f21ca7716d27b38d2434252e933dd4cac8a969e7851d55d3e1}

@@ -217,3 +217,5 @@ rejected:
     source_value: '[-0.1101, 0.0024, -0.001583] m'
     image_value: '[-0.1101, 0.0024, 0.001583] m'
     relative: 0.028732919844301836
+artifacts:
+  representations: {file: z1.symmetry.npz, sha256: f8140a4f56ef953d42ec353f9b6948085c46304d94b85381ed68b2943b7c9057}

@@ -1,0 +1,93 @@
+"""``morphoid basis`` (isotypic subspaces of a representation) and ``morphoid export``.
+
+Both read a spec YAML; errors are library errors, turned into exit code 2 by ``cli.app.main``.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.table import Table
+
+from morphoid.errors import UsageError
+
+EXPORT_FORMATS = ("morphosymm",)
+
+
+def basis(
+    spec: Annotated[Path, typer.Argument(help="A spec YAML written by `morphoid identify`.")],
+    rep: Annotated[str, typer.Option("--rep", help="Representation to decompose, e.g. TqQ_js, Q_js, legs, legs*R3, TqQ_js+R3.")] = "TqQ_js",
+    subgroup: Annotated[str | None, typer.Option("--subgroup", help="Comma-separated element names of a subgroup to use instead of the whole group, e.g. e,s_xz,s_yz,r180_z.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the subspaces as JSON instead of a table.")] = False,
+) -> None:
+    """Show the isotypic subspaces of a representation: irrep, multiplicity, dimension, mode."""
+    from cli.app import console
+    from morphoid.isotypic import validate_decomposition
+    from morphoid.modes import describe_modes
+    from morphoid.representations import restrict
+    from morphoid.symmetry_group import SymmetryGroup
+
+    group = SymmetryGroup.load(spec)
+    if subgroup is not None:
+        group = restrict(group, [n.strip() for n in subgroup.split(",") if n.strip()])
+    representation = group.rep(rep)
+    decomposition = representation.isotypic_decomposition()
+    modes = describe_modes(group, representation, decomposition)
+    residuals = validate_decomposition(group.finite_group, representation.matrices, decomposition)
+    rows = [
+        {"index": s.index, "irrep": s.irrep, "kind": s.kind, "irrep_dim": s.irrep_dim,
+         "multiplicity": s.multiplicity, "dim": s.dim, "rows": [s.start, s.stop],
+         "description": m.summary, "detail": m.detail}
+        for s, m in zip(decomposition.subspaces, modes, strict=True)
+    ]
+    if as_json:
+        document = {"spec": str(spec), "robot": group.robot.name, "group": group.label,
+                    "order": group.order, "elements": group.names, "rep": representation.name,
+                    "dim": representation.dim, "affine": representation.is_affine,
+                    "subspaces": rows, "residuals": residuals}
+        sys.stdout.write(json.dumps(document, indent=2) + "\n")
+        return
+    out = console()
+    table = Table(title=f"{representation.name} ({representation.dim} dims) of {group.robot.name}: "
+                        f"{len(rows)} isotypic subspaces under {group.label} (order {group.order})")
+    for column in ("#", "irrep", "kind", "multiplicity", "dim", "description"):
+        table.add_column(column, justify="right" if column in ("#", "multiplicity", "dim") else "left")
+    for row in rows:
+        table.add_row(str(row["index"]), row["irrep"], row["kind"], str(row["multiplicity"]),
+                      str(row["dim"]), row["description"])
+    out.print(table)
+    if representation.is_affine:
+        out.print("Q_js is affine (joint offsets): the subspaces are those of its linear part.")
+    worst = max(residuals.values(), default=0.0)
+    out.print(f"validated: T T^T = I, block diagonal, character projectors (max residual {worst:.1e})")
+
+
+def export(
+    spec: Annotated[Path, typer.Argument(help="A spec YAML written by `morphoid identify`.")],
+    to: Annotated[str, typer.Option("--to", help="Target format: morphosymm (a MorphoSymm robot config).")],
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="File to write [default: <robot>.morphosymm.yaml beside the spec].")] = None,
+) -> None:
+    """Export a spec to another project's format (MorphoSymm robot config)."""
+    from cli.app import console
+    from morphoid.morphosymm import write_morphosymm
+    from morphoid.symmetry_group import SymmetryGroup
+
+    if to not in EXPORT_FORMATS:
+        raise UsageError(f"--to {to}: unknown format; valid formats: {', '.join(EXPORT_FORMATS)}")
+    group = SymmetryGroup.load(spec)
+    out_path = output if output is not None else spec.with_name(f"{group.robot.name}.morphosymm.yaml")
+    config = write_morphosymm(group, out_path)
+    out = console()
+    out.print(f"wrote {out_path} (MorphoSymm config, group_label {config.document['group_label']})")
+    for note in config.notes:
+        out.print(f"note: {note}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``basis`` and ``export`` to the ``morphoid`` app."""
+    app.command("basis")(basis)
+    app.command("export")(export)

@@ -1,0 +1,153 @@
+"""``SPEC.npz``: the representations and isotypic bases of a spec, beside ``SPEC.yaml``.
+
+The YAML references the NPZ by file name and sha256 under ``artifacts.representations``; the NPZ
+is written first and the YAML second, each atomically (temporary file, then rename), so a
+reader never sees a YAML pointing at a half-written NPZ, and a stale or edited NPZ fails the
+hash check. The zip is written with fixed timestamps, so equal arrays give equal bytes.
+
+Arrays (``|G|`` elements in the order of ``group.elements``, n joints, nq position coordinates):
+
+- ``element_names``, ``generators``, ``cayley`` (|G| x |G|), ``R`` (|G| x 3 x 3)
+- ``rep_Q_js`` (|G| x nq x nq, the linear part), ``offset_Q_js`` (|G| x nq),
+  ``periodic_Q_js`` (nq, angles modulo 2 pi), ``coordinates_Q_js``
+- ``rep_TqQ_js`` (|G| x n x n), ``coordinates_TqQ_js`` (joint names)
+- for X in Q_js, TqQ_js: ``T_X`` (orthogonal, rows grouped by subspace, ``x_iso = T_X @ x``),
+  ``dims_X``, ``irreps_X``, ``kinds_X``, ``multiplicities_X``, ``descriptions_X``
+- ``rep_R3``, ``rep_R3_pseudo``, and when the robot has branches ``rep_legs``, ``legs``
+- ``irrep_names``, ``irrep_dims``, ``irrep_kinds``, ``characters`` (irreps x |G|), and
+  ``irrep_<name>`` (|G| x d x d) for each irrep
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import io
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from .errors import MorphoidError
+from .modes import describe_modes
+from .representations import main_branch
+from .spec import atomic_write
+from .symmetry_group import SymmetryGroup
+
+ARTIFACT_KEY = "representations"  # name of the NPZ's entry under ``artifacts`` in the YAML
+FORMAT_VERSION = 1
+ZIP_EPOCH = (1980, 1, 1, 0, 0, 0)  # fixed member timestamps: reproducible bytes and sha256
+
+
+class ArtifactError(MorphoidError):
+    """A spec's NPZ is missing, altered, or not the one its YAML references."""
+
+
+def artifact_arrays(group: SymmetryGroup) -> dict[str, np.ndarray]:
+    """Every array of ``SPEC.npz`` (see the module docstring), computed from the group."""
+    arrays: dict[str, np.ndarray] = {
+        "format_version": np.array(FORMAT_VERSION),
+        "element_names": _strings(group.names),
+        "generators": _strings(group.generators),
+        "cayley": np.asarray(group.cayley, dtype=np.int64),
+        "R": np.array([e.R for e in group.elements], dtype=float),
+    }
+    for name in ("Q_js", "TqQ_js"):
+        rep = group.rep(name)
+        basis = rep.isotypic_decomposition()
+        arrays[f"rep_{name}"] = rep.matrices
+        arrays[f"coordinates_{name}"] = _strings(rep.coordinates)
+        arrays[f"T_{name}"] = np.asarray(basis.T)
+        arrays[f"dims_{name}"] = np.asarray(basis.dims, dtype=np.int64)
+        arrays[f"irreps_{name}"] = _strings(s.irrep for s in basis.subspaces)
+        arrays[f"kinds_{name}"] = _strings(s.kind for s in basis.subspaces)
+        arrays[f"multiplicities_{name}"] = np.array(
+            [s.multiplicity for s in basis.subspaces], dtype=np.int64
+        )
+        arrays[f"descriptions_{name}"] = _strings(
+            m.summary for m in describe_modes(group, rep, basis)
+        )
+        if name == "Q_js":
+            arrays["offset_Q_js"] = rep.offsets
+            arrays["periodic_Q_js"] = rep.periodic
+    arrays["rep_R3"] = group.rep("R3").matrices
+    arrays["rep_R3_pseudo"] = group.rep("R3_pseudo").matrices
+    legs = main_branch(group)
+    if legs is not None:
+        arrays["rep_legs"] = group.rep("legs").matrices
+        arrays["legs"] = _strings(legs.instance_names)
+    irreps = group.irreps
+    arrays["irrep_names"] = _strings(i.name for i in irreps)
+    arrays["irrep_dims"] = np.array([i.dim for i in irreps], dtype=np.int64)
+    arrays["irrep_kinds"] = _strings(i.kind for i in irreps)
+    arrays["characters"] = np.array([i.character for i in irreps], dtype=float)
+    for irrep in irreps:
+        arrays[f"irrep_{irrep.name}"] = np.asarray(irrep.matrices, dtype=float)
+    return arrays
+
+
+def npz_path_for(yaml_path: str | Path) -> Path:
+    """``SPEC.npz`` beside ``SPEC.yaml`` (``solo12.symmetry.yaml`` -> ``solo12.symmetry.npz``)."""
+    return Path(yaml_path).with_suffix(".npz")
+
+
+def write_artifacts(group: SymmetryGroup, yaml_path: str | Path) -> SymmetryGroup:
+    """Write ``SPEC.npz``, then ``SPEC.yaml`` referencing it; return the group as saved."""
+    yaml_path = Path(yaml_path)
+    npz_path = npz_path_for(yaml_path)
+    data = npz_bytes(artifact_arrays(group))
+    atomic_write(npz_path, data)
+    entry = {"file": npz_path.name, "sha256": hashlib.sha256(data).hexdigest()}
+    group = dataclasses.replace(group, artifacts={**group.artifacts, ARTIFACT_KEY: entry})
+    group.save(yaml_path)
+    return group
+
+
+def load_artifacts(yaml_path: str | Path) -> dict[str, np.ndarray]:
+    """The arrays of the NPZ a spec references, after checking its sha256 (no pickles).
+
+    Raises ArtifactError when the entry or the file is missing, the hash differs, or the file
+    is not an NPZ of plain arrays.
+    """
+    yaml_path = Path(yaml_path)
+    group = SymmetryGroup.load(yaml_path)
+    regenerate = f"regenerate both with morphoid identify {group.robot.name} -o {yaml_path}"
+    entry = group.artifacts.get(ARTIFACT_KEY)
+    if entry is None:
+        raise ArtifactError(f"{yaml_path}: no artifacts.{ARTIFACT_KEY} entry; {regenerate}")
+    npz_path = yaml_path.parent / entry["file"]
+    try:
+        data = npz_path.read_bytes()
+    except OSError as e:
+        raise ArtifactError(f"{npz_path}: cannot read the NPZ referenced by {yaml_path} "
+                            f"({e.strerror}); {regenerate}") from e
+    digest = hashlib.sha256(data).hexdigest()
+    if digest != entry["sha256"]:
+        raise ArtifactError(
+            f"{npz_path}: sha256 {digest[:12]}... differs from {entry['sha256'][:12]}... "
+            f"recorded in {yaml_path} (the NPZ was modified or belongs to another spec); "
+            f"{regenerate}"
+        )
+    try:
+        with np.load(io.BytesIO(data), allow_pickle=False) as archive:
+            return {name: archive[name] for name in archive.files}
+    except (ValueError, OSError, zipfile.BadZipFile) as e:
+        raise ArtifactError(f"{npz_path}: not an NPZ of plain arrays ({e}); {regenerate}") from e
+
+
+def npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
+    """An ``np.load``-able NPZ of ``arrays`` whose bytes depend only on the arrays."""
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_DEFLATED) as archive:
+        for name, array in arrays.items():
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=ZIP_EPOCH)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            with archive.open(info, "w") as member:
+                np.lib.format.write_array(member, np.asarray(array), allow_pickle=False)
+    return buffer.getvalue()
+
+
+def _strings(values) -> np.ndarray:
+    """A unicode array (never dtype object, which would need pickle to load)."""
+    values = [str(v) for v in values]
+    return np.array(values, dtype=f"<U{max([1, *(len(v) for v in values)])}")
