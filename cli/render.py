@@ -102,8 +102,12 @@ def render_identify(console: Console, group: SymmetryGroup, analysis: Analysis |
             links = "; ".join(str(d) for d in x.discrepancies[:3])
             rejected.add_row(x.name, x.words, x.stage, x.reason, links or "-")
         console.print(rejected)
-    for w in group.warnings:
-        console.print(f"[yellow]warning:[/] {w}")
+    shown = group.warnings if verbose else group.warnings[:5]
+    for w in shown:
+        console.print(f"[yellow]warning:[/] {w}", markup=True, highlight=False)
+    if len(shown) < len(group.warnings):
+        console.print(f"[yellow]warning:[/] ... and {len(group.warnings) - len(shown)} more "
+                      "(all in the spec under identification.warnings, or with --verbose)")
     if output:
         console.print(f"\nwrote {output}")
 
