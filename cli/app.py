@@ -113,6 +113,10 @@ from cli.basis_cmd import register as register_basis  # noqa: E402  (needs `app`
 
 register_basis(app)
 
+from cli.show_cmd import register as _register_show  # noqa: E402  (needs `app` above)
+
+_register_show(app)
+
 
 def main() -> None:
     """Entry point: run the app, turning library errors into one line and exit code 2."""
