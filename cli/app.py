@@ -117,6 +117,10 @@ from cli.show_cmd import register as _register_show  # noqa: E402  (needs `app` 
 
 _register_show(app)
 
+from cli.augment_cmd import register as _register_augment  # noqa: E402  (needs `app` above)
+
+_register_augment(app)
+
 
 def main() -> None:
     """Entry point: run the app, turning library errors into one line and exit code 2."""

@@ -1,0 +1,460 @@
+"""Symmetry data augmentation: each sample x of a dataset becomes its orbit {g.x : g in G}.
+
+Paper, section "Data augmentation": a robot with symmetry group G turns every recorded sample
+(x, y) into |G| physically valid samples (g.x, g.y), each field transformed by its own
+representation, ``g.x = rho(g) x + b_g`` (see :mod:`morphoid.representations`). A field is named
+``NAME=REP`` with REP any representation of the group (``Q_js``, ``TqQ_js``, ``R3``, ``R3_pseudo``,
+``legs*R3``, sums with ``+``, ...) or one of:
+
+- ``quat``: base orientation as a quaternion ``(x, y, z, w)``, pinocchio's, Eigen's and scipy's
+  order (``quat_wxyz`` for ``(w, x, y, z)``, MuJoCo's). The spec acts on the base pose by
+  conjugation, ``R_B -> R_g R_B R_g^T``. That is conjugation by the *proper* rotation
+  ``det(R_g) R_g`` (the signs cancel), so the quaternion keeps w and its vector part, the rotation
+  axis, turns as a pseudo-vector: ``quat = R3_pseudo + trivial``. The map is linear and exact, keeps
+  the quaternion's sign (no hemisphere flips) and gives a proper rotation even when det R_g = -1.
+- ``rotmat``: the same orientation as a 3x3 matrix (or its 9 entries, row-major):
+  ``vec(R R_B R^T) = (R (x) R) vec(R_B)``, i.e. ``R3*R3``.
+- ``invariant``: copied unchanged, whatever its size (kinetic energy, terrain label).
+
+Arrays have one row per sample, ``(N, d)``, ``(N,)`` (d = 1) or ``(N, T, d)`` (a history of T
+frames, acted on frame by frame); a ``rotmat`` field may be ``(N, [T,] 3, 3)``. The output repeats
+the dataset once per selected element, identity first: rows ``k N .. (k+1) N - 1`` hold
+``g_k.x`` (so the original data is the first block), ``element`` is the index of g_k in
+``group.elements`` and ``element_names`` all the group's names. Joint angles are not wrapped:
+a round trip ``g^-1.(g.q)`` gives q back up to 2 pi. Float arrays keep their dtype; integer and
+boolean arrays (contact flags) keep theirs under pure permutations and become float64 otherwise.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import tempfile
+import zipfile
+from collections.abc import Iterable, Iterator, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .errors import MorphoidError
+from .representations import Representation, UnknownRepresentation, valid_names
+
+if TYPE_CHECKING:
+    from .symmetry_group import SymmetryGroup
+
+# Names that need no --field: the paper's proprioceptive measurements, in the base frame.
+DEFAULT_FIELDS = {
+    "q_js": "Q_js",  # joint positions [rad, m]
+    "v_js": "TqQ_js",  # joint velocities [rad/s, m/s]
+    "tau": "TqQ_js",  # joint torques [N m, N]
+    "base_lin_vel": "R3",  # base linear velocity, base frame [m/s]
+    "base_ang_vel": "R3_pseudo",  # base angular velocity, base frame [rad/s]
+    "feet_pos": "legs*R3",  # per-foot positions in the base frame, legs in branch-instance order [m]
+    "contact": "legs",  # per-leg contact states
+}
+ORIENTATIONS = {"quat": "R3_pseudo+trivial", "quat_wxyz": "trivial+R3_pseudo", "rotmat": "R3*R3"}
+INVARIANT = "invariant"
+RESERVED = ("element", "element_names")
+CHUNK_VALUES = 1 << 21  # values per block: 16 MB of float64, enough to amortize the Python loop
+_FIELD_SYNTAX = "--field NAME=REP (e.g. --field imu_acc=R3, --field energy=invariant)"
+
+
+class FieldError(MorphoidError, ValueError):
+    """Dataset fields that cannot be augmented as given; ``problems`` lists every one."""
+
+    def __init__(self, problems: list[str]):
+        self.problems = list(problems)
+        super().__init__("; ".join(self.problems))
+
+
+@dataclass(frozen=True, eq=False)
+class FieldAction:
+    """How one array is augmented: its representation, per-sample shape and output dtype.
+
+    ``rep`` is None for an ``invariant`` field (copied). ``kernels[g]`` applies rho(g) to a
+    ``(rows, dim)`` block.
+    """
+
+    name: str
+    spec: str
+    rep: Representation | None
+    sample_shape: tuple[int, ...]
+    dtype: np.dtype
+    default: bool
+    kernels: tuple[_Kernel, ...] = dataclasses.field(repr=False, default=())
+
+    @property
+    def dim(self) -> int:
+        """d, the size of the vector each frame is: the representation's dimension."""
+        return self.rep.dim if self.rep is not None else max(1, int(np.prod(self.sample_shape[-1:])))
+
+
+@dataclass(frozen=True, eq=False)
+class AugmentationPlan:
+    """What augmenting a dataset does, validated before any data is touched.
+
+    Every field's action, the elements to apply (indices into ``group.elements``, identity
+    first) and the number of samples N.
+    """
+
+    fields: tuple[FieldAction, ...]
+    elements: tuple[int, ...]
+    element_names: tuple[str, ...]  # all of the group's elements, in the spec's order
+    n_samples: int
+
+    @property
+    def n_out(self) -> int:
+        """Samples in the augmented dataset: |elements| x N."""
+        return len(self.elements) * self.n_samples
+
+    def output_shape(self, action: FieldAction) -> tuple[int, ...]:
+        """Shape of a field's augmented array."""
+        return (self.n_out, *action.sample_shape)
+
+    @property
+    def output_bytes(self) -> int:
+        """Size of the augmented arrays (without ``element``)."""
+        return sum(int(np.prod(self.output_shape(a))) * a.dtype.itemsize for a in self.fields)
+
+
+@dataclass(frozen=True, eq=False)
+class _Kernel:
+    """rho(g) on rows: a gather with signs when rho(g) is a signed permutation, else a matmul.
+
+    The gather is exact and keeps a NaN in its own coordinate; a dense product (a 120 degree
+    rotation) mixes the coordinates it rotates.
+    """
+
+    perm: np.ndarray | None
+    sign: np.ndarray | None  # None: all +1
+    matrix_t: np.ndarray | None  # rho(g)^T for the dense product
+    offset: np.ndarray | None  # None: zero
+
+    def __call__(self, x: np.ndarray, out: np.ndarray) -> None:
+        if x.dtype != out.dtype:
+            x = x.astype(out.dtype)
+        if self.perm is not None:
+            np.take(x, self.perm, axis=1, out=out, mode="clip")  # "raise" would buffer `out`
+            if self.sign is not None:
+                out *= self.sign
+        else:
+            np.matmul(x, self.matrix_t.astype(out.dtype, copy=False), out=out)
+        if self.offset is not None:
+            out += self.offset
+
+
+# ----------------------------------------------------------------------------- field specs
+def parse_fields(items: Iterable[str]) -> dict[str, str]:
+    """``["q=Q_js", "energy=invariant"]`` -> ``{"q": "Q_js", "energy": "invariant"}``."""
+    out: dict[str, str] = {}
+    problems = []
+    for item in items:
+        name, sep, rep = str(item).partition("=")
+        name, rep = name.strip(), rep.strip()
+        if not sep or not name or not rep:
+            problems.append(f"field {item!r}: expected NAME=REP, e.g. --field imu_acc=R3")
+        elif name in out and out[name] != rep:
+            problems.append(f"field {name!r} mapped twice ({out[name]} and {rep}); keep one")
+        else:
+            out[name] = rep
+    if problems:
+        raise FieldError(problems)
+    return out
+
+
+def field_representation(group: SymmetryGroup, spec: str) -> Representation:
+    """The representation a field spec names, e.g. ``R3+quat+Q_js``.
+
+    A group representation, ``quat``, ``quat_wxyz``, ``rotmat`` or a direct sum of them
+    (``R3+quat+Q_js`` is pinocchio's full floating-base configuration). Raises
+    UnknownRepresentation listing the valid names.
+    """
+    terms = [t.strip() for t in str(spec).split("+")]
+    expanded = []
+    for term in terms:
+        factors = [f.strip() for f in term.split("*")]
+        if len(factors) > 1 and any(f in ORIENTATIONS for f in factors):
+            raise UnknownRepresentation(
+                f"representation {spec!r}: an orientation ({', '.join(ORIENTATIONS)}) cannot be in a "
+                "product; give one field per orientation")
+        expanded.append(ORIENTATIONS.get(term, term))
+    try:
+        rep = group.rep("+".join(expanded))
+    except UnknownRepresentation as e:
+        bad = next((f.strip() for t in terms for f in t.split("*") if _unknown(group, f.strip())), None)
+        if bad is None:  # known names that do not combine (an affine Q_js in a product)
+            raise UnknownRepresentation(f"representation {spec!r}: {e}") from e
+        names = ", ".join([*valid_names(group), *ORIENTATIONS])
+        raise UnknownRepresentation(
+            f"unknown representation {bad!r}" + (f" in {spec!r}" if bad != spec else "")
+            + f"; valid names: {names} (combine with + and *, e.g. R3+quat+Q_js, legs*R3)") from e
+    coordinates = []
+    for term in terms:
+        if term in ORIENTATIONS:
+            coordinates += _orientation_coordinates(term)
+        else:
+            coordinates += group.rep(term).coordinates
+    return dataclasses.replace(rep, name="+".join(terms), coordinates=tuple(coordinates))
+
+
+def _orientation_coordinates(term: str) -> list[str]:
+    if term == "rotmat":
+        return [f"R{i}{j}" for i in range(3) for j in range(3)]
+    return ["qx", "qy", "qz", "qw"] if term == "quat" else ["qw", "qx", "qy", "qz"]
+
+
+def _unknown(group: SymmetryGroup, name: str) -> bool:
+    if not name:
+        return True
+    if name in ORIENTATIONS:
+        return False
+    try:
+        group.rep(name)
+    except UnknownRepresentation:
+        return True
+    return False
+
+
+# ----------------------------------------------------------------------------- planning
+def plan_augmentation(
+    arrays: Mapping[str, np.ndarray],
+    group: SymmetryGroup,
+    fields: Mapping[str, str] | Iterable[str] | None = None,
+    elements: Iterable[str] | str | None = None,
+) -> AugmentationPlan:
+    """Check every array against its representation and choose the elements, before any work.
+
+    ``fields`` maps array names to representations (or is a list of ``NAME=REP`` strings); the
+    names of :data:`DEFAULT_FIELDS` need no entry. ``elements`` is None or ``"all"`` for the whole
+    group, or element names (the identity is always included, first). Every problem (unmapped
+    array, unknown representation, dimension mismatch, different sample counts) is collected into
+    one :class:`FieldError`.
+    """
+    explicit = dict(fields) if isinstance(fields, Mapping) else parse_fields(fields or ())
+    chosen = _chosen_elements(group, elements)
+    problems: list[str] = []
+    if not arrays:
+        problems.append("the data holds no arrays")
+    for name in explicit:
+        if name not in arrays:
+            available = ", ".join(sorted(arrays)) or "none"
+            problems.append(f"field {name}={explicit[name]}: no array {name!r} in the data (arrays: {available})")
+    for name in RESERVED:
+        if name in arrays:
+            problems.append(f"array {name!r}: the name is reserved for the output's element index; rename it")
+    unmapped = [n for n in arrays if n not in explicit and n not in DEFAULT_FIELDS and n not in RESERVED]
+    if unmapped:
+        listing = ", ".join(f"{n} {tuple(np.shape(arrays[n]))}" for n in unmapped)
+        problems.append(f"no representation for {listing}: map each with {_FIELD_SYNTAX}; guessing would "
+                        f"corrupt data (default names: {', '.join(DEFAULT_FIELDS)})")
+    lengths = {n: np.shape(a)[0] for n, a in arrays.items() if np.ndim(a) > 0}
+    if len(set(lengths.values())) > 1:
+        listing = ", ".join(f"{n} {v}" for n, v in lengths.items())
+        problems.append(f"arrays have different numbers of samples ({listing}); every array needs one row per sample")
+    actions = []
+    for name, array in arrays.items():
+        spec = explicit.get(name, DEFAULT_FIELDS.get(name))
+        if spec is None or name in RESERVED:
+            continue
+        action = _field_action(group, name, spec, np.asarray(array), name not in explicit, chosen, problems)
+        if action is not None:
+            actions.append(action)
+    if problems:
+        raise FieldError(problems)
+    n = next(iter(lengths.values()), 0)
+    return AugmentationPlan(tuple(actions), tuple(chosen), tuple(group.names), int(n))
+
+
+def _chosen_elements(group: SymmetryGroup, elements) -> list[int]:
+    if elements is None or (isinstance(elements, str) and elements.strip() == "all"):
+        return list(range(group.order))
+    if isinstance(elements, str):
+        elements = elements.split(",")
+    names = [str(n).strip() for n in elements if str(n).strip()]
+    unknown = [n for n in dict.fromkeys(names) if n not in group.names]
+    if unknown:
+        raise FieldError([f"no element {', '.join(unknown)} in {group.robot.name}'s group; elements: "
+                          f"{', '.join(group.names)} (or all)"])
+    return list(dict.fromkeys([0, *(group.names.index(n) for n in names)]))
+
+
+def _field_action(group, name, spec, array, default, chosen, problems) -> FieldAction | None:
+    spec = str(spec).strip()
+    where = f"field {name}={spec}" + (" (default)" if default else "")
+    if not (np.issubdtype(array.dtype, np.number) or array.dtype == bool):
+        problems.append(f"{where}: array of {array.dtype}, not numbers")
+        return None
+    if array.ndim == 0:
+        problems.append(f"{where}: a scalar, not one row per sample; remove it from the data")
+        return None
+    sample_shape = tuple(array.shape[1:])
+    if spec == INVARIANT:
+        kernel = _Kernel(np.arange(int(np.prod(sample_shape[-1:]))), None, None, None)
+        return FieldAction(name, spec, None, sample_shape, array.dtype, default, (kernel,) * group.order)
+    try:
+        rep = field_representation(group, spec)
+    except UnknownRepresentation as e:
+        problems.append(f"{where}: {e}")
+        return None
+    d = _frame_size(spec, sample_shape)
+    if d != rep.dim:
+        per = "frame" if array.ndim > 2 else "sample"
+        problems.append(f"{where}: {d} value{'s' * (d != 1)} per {per} (shape {array.shape}) but {rep.name} has "
+                        f"dimension {rep.dim}{_hint(group, spec, d, rep.dim)}")
+        return None
+    kernels = tuple(_kernel(rep.matrices[g], rep.offsets[g]) for g in range(group.order))
+    keeps_integers = all(kernels[g].perm is not None and kernels[g].sign is None and kernels[g].offset is None
+                         for g in chosen)
+    dtype = array.dtype if np.issubdtype(array.dtype, np.inexact) or keeps_integers else np.dtype(float)
+    return FieldAction(name, spec, rep, sample_shape, np.dtype(dtype), default, kernels)
+
+
+def _frame_size(spec: str, sample_shape: tuple[int, ...]) -> int:
+    if spec == "rotmat" and sample_shape[-2:] == (3, 3):
+        return 9
+    return int(sample_shape[-1]) if sample_shape else 1
+
+
+def _hint(group, spec: str, d: int, dim: int) -> str:
+    if group.robot.base != "floating":
+        return ""
+    if spec == "Q_js" and d == dim + 7:
+        return "; a full pinocchio configuration? map it with --field NAME=R3+quat+Q_js"
+    if spec == "TqQ_js" and d == dim + 6:
+        return "; a full pinocchio velocity? map it with --field NAME=R3+R3_pseudo+TqQ_js"
+    return ""
+
+
+def _kernel(matrix: np.ndarray, offset: np.ndarray) -> _Kernel:
+    nonzero = matrix != 0
+    offset_or_none = offset.copy() if np.any(offset) else None
+    if (nonzero.sum(axis=1) == 1).all() and np.isin(matrix[nonzero], (-1.0, 1.0)).all():
+        perm = np.argmax(nonzero, axis=1) if len(matrix) else np.zeros(0, dtype=int)
+        sign = matrix[np.arange(len(matrix)), perm]
+        return _Kernel(perm, None if (sign > 0).all() else sign, None, offset_or_none)
+    return _Kernel(None, None, np.ascontiguousarray(matrix.T), offset_or_none)
+
+
+# ----------------------------------------------------------------------------- applying
+def augment(
+    arrays: Mapping[str, np.ndarray],
+    group: SymmetryGroup,
+    fields: Mapping[str, str] | Iterable[str] | None = None,
+    elements: Iterable[str] | str | None = None,
+    chunk: int | None = None,
+) -> dict[str, np.ndarray]:
+    """The augmented dataset in memory, ``{name: array, "element": ..., "element_names": ...}``.
+
+    Every array once per element, ``element`` the index into ``group.elements`` of the element
+    that made each sample and ``element_names`` the group's names. See the module docstring for the
+    layout and :func:`plan_augmentation` for ``fields`` and ``elements``; ``chunk`` is the number
+    of samples transformed per block (memory of the temporaries).
+    """
+    plan = plan_augmentation(arrays, group, fields, elements)
+    out = {}
+    for action in plan.fields:
+        result = np.empty(plan.output_shape(action), dtype=action.dtype)
+        values = int(np.prod(action.sample_shape))
+        flat = result.reshape(plan.n_out, values)
+        start = 0
+        for block in _blocks(plan, action, np.asarray(arrays[action.name]), chunk):
+            flat[start:start + len(block)] = block.reshape(len(block), values)
+            start += len(block)
+        out[action.name] = result
+    out["element"] = element_index(plan)
+    out["element_names"] = np.array(plan.element_names)
+    return out
+
+
+def element_index(plan: AugmentationPlan) -> np.ndarray:
+    """``element[k N + n] = plan.elements[k]``: which element made each output sample."""
+    return np.repeat(np.asarray(plan.elements, dtype=np.int64), plan.n_samples)
+
+
+def _blocks(plan: AugmentationPlan, action: FieldAction, x: np.ndarray, chunk: int | None) -> Iterator[np.ndarray]:
+    """The field's augmented rows, element by element, in blocks of ``chunk`` samples."""
+    n, d = plan.n_samples, action.dim
+    values = int(np.prod(action.sample_shape))  # per sample
+    if values == 0:  # a robot without joints has an empty q_js
+        for _ in plan.elements:
+            yield np.empty((n, *action.sample_shape), dtype=action.dtype)
+        return
+    step = max(1, int(chunk) if chunk else CHUNK_VALUES // values)
+    buffer = np.empty(min(step, max(n, 1)) * values, dtype=action.dtype)
+    for g in plan.elements:
+        kernel = action.kernels[g]
+        for start in range(0, n, step):
+            stop = min(start + step, n)
+            rows = x[start:stop].reshape(-1, d)
+            out = buffer[:rows.size].reshape(rows.shape)
+            kernel(rows, out)
+            yield out.reshape(stop - start, *action.sample_shape)
+
+
+def orbit(x: np.ndarray, rep: Representation) -> np.ndarray:
+    """``[g.x for g in G]``, shape ``(|G|, *x.shape)``.
+
+    ``x`` is ``(d,)``, ``(N, d)`` or ``(N, T, d)``, acted on along the last axis (angles are not
+    wrapped).
+    """
+    x = np.asarray(x, dtype=float)
+    if x.shape[-1:] != (rep.dim,):
+        raise FieldError([f"orbit under {rep.name}: the last axis of an array of shape {x.shape} must be "
+                          f"{rep.dim} long"])
+    return np.stack([x @ rep.matrices[g].T + rep.offsets[g] for g in range(len(rep.matrices))])
+
+
+# ----------------------------------------------------------------------------- streaming NPZ
+def write_augmented(
+    path: str | Path,
+    arrays: Mapping[str, np.ndarray],
+    group: SymmetryGroup,
+    fields: Mapping[str, str] | Iterable[str] | None = None,
+    elements: Iterable[str] | str | None = None,
+    chunk: int | None = None,
+) -> AugmentationPlan:
+    """Augment and write an ``.npz`` (what :func:`augment` returns), streaming block by block.
+
+    ``np.savez`` needs every array in memory; here each array's ``.npy`` member is written into
+    the (uncompressed) zip as it is computed, so memory stays at one block of ``chunk`` samples
+    whatever |G| N. The file appears only when complete (temporary file, then rename).
+    """
+    path = Path(path)
+    if path.suffix.lower() != ".npz":
+        raise FieldError([f"-o {path}: the output is an .npz file; name it {path.with_suffix('.npz').name}"])
+    plan = plan_augmentation(arrays, group, fields, elements)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle, zipfile.ZipFile(handle, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
+            for action in plan.fields:
+                blocks = _blocks(plan, action, np.asarray(arrays[action.name]), chunk)
+                _write_member(zf, action.name, plan.output_shape(action), action.dtype, blocks)
+            index = np.asarray(plan.elements, dtype=np.int64)
+            _write_member(zf, "element", (plan.n_out,), index.dtype,
+                          (np.full(plan.n_samples, g, dtype=np.int64) for g in index))
+            names = np.array(plan.element_names)
+            _write_member(zf, "element_names", names.shape, names.dtype, iter([names]))
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return plan
+
+
+def _write_member(zf: zipfile.ZipFile, name: str, shape, dtype, blocks: Iterator[np.ndarray]) -> None:
+    """One ``NAME.npy`` in the zip, header first, then the C-order data block by block."""
+    header = {"descr": np.lib.format.dtype_to_descr(np.dtype(dtype)), "fortran_order": False,
+              "shape": tuple(int(s) for s in shape)}
+    with zf.open(f"{name}.npy", "w", force_zip64=True) as member:
+        try:
+            np.lib.format.write_array_header_1_0(member, header)
+        except ValueError:  # a header over 64 KiB (never for these shapes)
+            np.lib.format.write_array_header_2_0(member, header)
+        for block in blocks:
+            member.write(np.ascontiguousarray(block, dtype=dtype).reshape(-1).view(np.uint8))
