@@ -38,9 +38,9 @@ from .verify import ACCEPTANCE_TESTS, draw_samples, verify
 
 # Evidence for the default: docs/tolerance.md (regenerate with tools/tolerance_evidence.py).
 # Over the 64 bundled robots, sagittal mirrors broken only by CAD rounding, sensor placement or an
-# unmirrored link reach 1.9e-2 (pr2; a1's off-centre trunk 1.35e-2; Talos's copied forearm
-# 1.04e-2); mirrors that are wrong by construction reach down to 3.6e-2 (a1's up/down mirror),
-# with an overlap between 1.5e-2 and 2.6e-2 that docs/tolerance.md lists element by element.
+# unmirrored link reach 1.96e-2 (pr2; romeo 1.7e-2; a1's off-centre trunk 1.35e-2; Talos's copied
+# forearm 1.04e-2); the nearest rejected candidates are romeo's front/back mirror (2.35e-2) and
+# tiago_no_hand's (2.45e-2), and mirrors wrong by construction start at 3.6e-2.
 DEFAULT_TOL = 2e-2
 BODY_TOL = 1e-2
 DEFAULT_SAMPLES = 128

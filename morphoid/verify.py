@@ -34,11 +34,13 @@ INERTIA_FLOOR = 1e-3
 LENGTH_FLOOR = 1e-2  # fraction of L under which a lever arm is compared against 0.01 L
 GRAVITY = np.array([0.0, 0.0, -9.81])
 TESTS = ("com", "inertia", "mass_matrix_js", "mass_matrix", "potential", "parameters")
-# The tests that decide acceptance against --tol: the dynamics themselves (mass matrices and
-# potential energy) and the kinematics (CoMs). ``inertia`` and ``parameters`` are reported and drive
-# the diagnosis, but a product of inertia of 5e-5 kg m^2 with the wrong sign on one shoulder
-# (Solo12's hind legs) must not outvote a mass matrix that is equivariant to 1e-4.
-ACCEPTANCE_TESTS = ("com", "mass_matrix_js", "mass_matrix", "potential")
+# The tests that decide acceptance against --tol: the dynamics (mass matrices, potential energy)
+# and the mass distribution in space (body CoMs, and world-frame inertias at the robot's scale,
+# which carry the centroidal angular momentum). ``parameters`` compares every link pair to its own
+# scale: it names the links that break an element, but a product of inertia of 5e-5 kg m^2 with the
+# wrong sign on one shoulder (Solo12's hind legs, 22% of that entry) must not outvote dynamics
+# that are equivariant to 1e-4.
+ACCEPTANCE_TESTS = ("com", "inertia", "mass_matrix_js", "mass_matrix", "potential")
 
 
 @dataclass(frozen=True)

@@ -192,11 +192,102 @@ group:
     branch_permutations:
       b1: [2, 3, 0, 1]
 rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0649 > tol 0.02
+  residuals:
+    com: 0.0192
+    inertia: 0.0649
+    mass_matrix_js: 0.0162
+    mass_matrix: 0.00993
+    potential: 0.0133
+    parameters: 2.0
+  diagnosis:
+  - source_link: battery
+    image_link: battery
+    quantity: CoM
+    source_value: '[-0.00067, -0.00023, 0.03362] m'
+    image_value: '[-0.00067, -0.00023, -0.03362] m'
+    relative: 1.9995561965601891
+  - source_link: LH_shank_fixed
+    image_link: LH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01027, -0.03309] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5956975431319045
+  - source_link: RF_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01027, -0.03309] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.595697543130795
+  - source_link: RH_shank_fixed
+    image_link: RH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01021, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.5947290786468256
+  - source_link: LF_shank_fixed
+    image_link: LF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01021, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.594729078645632
+  - source_link: LH_HFE
+    image_link: LH_HFE
+    quantity: rotational inertia
+    source_value: ixz 6.318e-05 kg m^2
+    image_value: ixz -0.0001084 kg m^2
+    relative: 0.13700922269986274
+  - source_link: RH_HFE
+    image_link: RH_HFE
+    quantity: rotational inertia
+    source_value: ixz -6.318e-05 kg m^2
+    image_value: ixz 0.0001084 kg m^2
+    relative: 0.13700922269986268
+  - source_link: RF_HFE
+    image_link: RF_HFE
+    quantity: rotational inertia
+    source_value: ixz 6.318e-05 kg m^2
+    image_value: ixz -0.0001084 kg m^2
+    relative: 0.13700922269985658
+  - source_link: LF_HFE
+    image_link: LF_HFE
+    quantity: rotational inertia
+    source_value: ixz -6.318e-05 kg m^2
+    image_value: ixz 0.0001084 kg m^2
+    relative: 0.1370092226998563
+  - source_link: LF_KFE
+    image_link: LF_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.112317715628311
+  - source_link: LH_KFE
+    image_link: LH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562831097
+  - source_link: RF_KFE
+    image_link: RF_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562830906
+  - source_link: RH_KFE
+    image_link: RH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.907e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231771562830906
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0402 > tol 0.02
+  reason: inertia residual 0.0649 > tol 0.02
   residuals:
     com: 0.0402
     inertia: 0.0649
@@ -373,7 +464,7 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0402 > tol 0.02
+  reason: inertia residual 0.0657 > tol 0.02
   residuals:
     com: 0.0402
     inertia: 0.0657
@@ -436,102 +527,11 @@ rejected:
     source_value: ixz 0.0001084 kg m^2
     image_value: ixz -0.0001084 kg m^2
     relative: 0.11231758389384819
-- name: s_xy
-  description: reflection through the xy-plane
-  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: closure
-  reason: its products with other accepted elements are not symmetries
-  residuals:
-    com: 0.0192
-    inertia: 0.0649
-    mass_matrix_js: 0.0162
-    mass_matrix: 0.00993
-    potential: 0.0133
-    parameters: 2.0
-  diagnosis:
-  - source_link: battery
-    image_link: battery
-    quantity: CoM
-    source_value: '[-0.00067, -0.00023, 0.03362] m'
-    image_value: '[-0.00067, -0.00023, -0.03362] m'
-    relative: 1.9995561965601891
-  - source_link: LH_shank_fixed
-    image_link: LH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01027, -0.03309] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5956975431319045
-  - source_link: RF_shank_fixed
-    image_link: RF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01027, -0.03309] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.595697543130795
-  - source_link: RH_shank_fixed
-    image_link: RH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01021, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5947290786468256
-  - source_link: LF_shank_fixed
-    image_link: LF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01021, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.594729078645632
-  - source_link: LH_HFE
-    image_link: LH_HFE
-    quantity: rotational inertia
-    source_value: ixz 6.318e-05 kg m^2
-    image_value: ixz -0.0001084 kg m^2
-    relative: 0.13700922269986274
-  - source_link: RH_HFE
-    image_link: RH_HFE
-    quantity: rotational inertia
-    source_value: ixz -6.318e-05 kg m^2
-    image_value: ixz 0.0001084 kg m^2
-    relative: 0.13700922269986268
-  - source_link: RF_HFE
-    image_link: RF_HFE
-    quantity: rotational inertia
-    source_value: ixz 6.318e-05 kg m^2
-    image_value: ixz -0.0001084 kg m^2
-    relative: 0.13700922269985658
-  - source_link: LF_HFE
-    image_link: LF_HFE
-    quantity: rotational inertia
-    source_value: ixz -6.318e-05 kg m^2
-    image_value: ixz 0.0001084 kg m^2
-    relative: 0.1370092226998563
-  - source_link: LF_KFE
-    image_link: LF_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.112317715628311
-  - source_link: LH_KFE
-    image_link: LH_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562831097
-  - source_link: RF_KFE
-    image_link: RF_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562830906
-  - source_link: RH_KFE
-    image_link: RH_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562830906
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: closure
-  reason: its products with other accepted elements are not symmetries
+  stage: dynamics
+  reason: inertia residual 0.0657 > tol 0.02
   residuals:
     com: 0.0192
     inertia: 0.0657

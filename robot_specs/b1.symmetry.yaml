@@ -46,13 +46,11 @@ body_classes:
   mass: 0.907
   principal_moments: [0.0004061306678647752, 0.01606951554170395, 0.016216356282631714]
 group:
-  label: C2xC2xC2
-  order: 8
-  point_group: D2h
-  generators: [s_xy, r180_x, r180_y]
-  cayley: [[0, 1, 2, 3, 4, 5, 6, 7], [1, 0, 3, 2, 5, 4, 7, 6], [2, 3, 0, 1, 6, 7, 4, 5], [3, 2, 1, 0,
-      7, 6, 5, 4], [4, 5, 6, 7, 0, 1, 2, 3], [5, 4, 7, 6, 1, 0, 3, 2], [6, 7, 4, 5, 2, 3, 0, 1], [7, 6,
-      5, 4, 3, 2, 1, 0]]
+  label: C2xC2
+  order: 4
+  point_group: C2h
+  generators: [s_xz, r180_y]
+  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
   elements:
   - name: e
     description: identity
@@ -89,186 +87,6 @@ group:
       RR_calf: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
-  - name: s_xy
-    description: reflection through the xy-plane
-    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
-      sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1]
-      offset: [0.0, 3.141592653589793, 0.04691264740316248, 0.0, 3.141592653589793, 0.04691264740316248,
-        0.0, 3.141592653589793, 0.04691264740316248, 0.0, 3.141592653589793, 0.04691264740316248]
-    status: approximate
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 1.6234563237015813
-    residuals:
-      com: 0.00577
-      inertia: 0.0686
-      mass_matrix_js: 0.0167
-      mass_matrix: 0.00336
-      potential: 0.00403
-      parameters: 0.619
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[0.008987, 0.002243, -0.003013] m'
-      image_value: '[0.008987, 0.002243, 0.003013] m'
-      relative: 0.618660441446801
-    - source_link: FL_thigh
-      image_link: FL_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371945
-    - source_link: FR_thigh
-      image_link: FR_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371945
-    - source_link: RL_thigh
-      image_link: RL_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371945
-    - source_link: RR_thigh
-      image_link: RR_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371945
-    - source_link: FL_foot
-      image_link: FL_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[-1.72e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: FR_foot
-      image_link: FR_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[-1.72e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: RL_foot
-      image_link: RL_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[-1.72e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: RR_foot
-      image_link: RR_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[-1.72e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    link_residuals:
-      base: 0.61866
-      FL_hip: 0.00967944
-      FL_thigh: 0.101796
-      FL_calf: 0.0469083
-      FR_hip: 0.00967944
-      FR_thigh: 0.101796
-      FR_calf: 0.0469083
-      RL_hip: 0.00967944
-      RL_thigh: 0.101796
-      RL_calf: 0.0469083
-      RR_hip: 0.00967944
-      RR_thigh: 0.101796
-      RR_calf: 0.0469083
-    branch_permutations:
-      b1: [0, 1, 2, 3]
-  - name: r180_x
-    description: rotation by 180 deg about x
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8]
-      sign: [1, -1, -1, 1, -1, -1, 1, -1, -1, 1, -1, -1]
-      offset: [0.0, 3.141592653589793, 0.04691264740316248, 0.0, 3.141592653589793, 0.04691264740316248,
-        0.0, 3.141592653589793, 0.04691264740316248, 0.0, 3.141592653589793, 0.04691264740316248]
-    status: approximate
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 1.6234563237015813
-    residuals:
-      com: 0.00718
-      inertia: 0.0687
-      mass_matrix_js: 0.0167
-      mass_matrix: 0.0041
-      potential: 0.00494
-      parameters: 0.771
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[0.008987, -0.002243, -0.003013] m'
-      image_value: '[0.008987, 0.002243, 0.003013] m'
-      relative: 0.7712668892211275
-    - source_link: FL_thigh
-      image_link: FR_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371945
-    - source_link: FR_thigh
-      image_link: FL_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371945
-    - source_link: RL_thigh
-      image_link: RR_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371945
-    - source_link: RR_thigh
-      image_link: RL_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371945
-    - source_link: FL_foot
-      image_link: FR_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[-1.72e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: FR_foot
-      image_link: FL_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[-1.72e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: RL_foot
-      image_link: RR_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[-1.72e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: RR_foot
-      image_link: RL_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[-1.72e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    link_residuals:
-      base: 0.771267
-      FL_hip: 0.00967944
-      FL_thigh: 0.101796
-      FL_calf: 0.0469083
-      FR_hip: 0.00967944
-      FR_thigh: 0.101796
-      FR_calf: 0.0469083
-      RL_hip: 0.00967944
-      RL_thigh: 0.101796
-      RL_calf: 0.0469083
-      RR_hip: 0.00967944
-      RR_thigh: 0.101796
-      RR_calf: 0.0469083
-    branch_permutations:
-      b1: [1, 0, 3, 2]
   - name: s_xz
     description: reflection through the xz-plane
     R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -352,186 +170,6 @@ group:
       RR_calf: 0.0
     branch_permutations:
       b1: [2, 3, 0, 1]
-  - name: s_yz
-    description: reflection through the yz-plane
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
-      sign: [1, -1, -1, 1, -1, -1, 1, -1, -1, 1, -1, -1]
-      offset: [0.0, 0.0, 0.04691264740316248, 0.0, 0.0, 0.04691264740316248, 0.0, 0.0, 0.04691264740316248,
-        0.0, 0.0, 0.04691264740316248]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.6234563237015813
-    residuals:
-      com: 0.0172
-      inertia: 0.0687
-      mass_matrix_js: 0.0167
-      mass_matrix: 0.00947
-      potential: 0.0116
-      parameters: 1.85
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[-0.008987, 0.002243, 0.003013] m'
-      image_value: '[0.008987, 0.002243, 0.003013] m'
-      relative: 1.8453041444681049
-    - source_link: FL_thigh
-      image_link: RL_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371955
-    - source_link: FR_thigh
-      image_link: RR_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371955
-    - source_link: RL_thigh
-      image_link: FL_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371955
-    - source_link: RR_thigh
-      image_link: FR_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371955
-    - source_link: FL_foot
-      image_link: RL_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[2.647e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: FR_foot
-      image_link: RR_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[2.647e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: RL_foot
-      image_link: FL_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[2.647e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: RR_foot
-      image_link: FR_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[2.647e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    link_residuals:
-      base: 1.8453
-      FL_hip: 0.0
-      FL_thigh: 0.101796
-      FL_calf: 0.0469083
-      FR_hip: 0.0
-      FR_thigh: 0.101796
-      FR_calf: 0.0469083
-      RL_hip: 0.0
-      RL_thigh: 0.101796
-      RL_calf: 0.0469083
-      RR_hip: 0.0
-      RR_thigh: 0.101796
-      RR_calf: 0.0469083
-    branch_permutations:
-      b1: [2, 3, 0, 1]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [9, 10, 11, 6, 7, 8, 3, 4, 5, 0, 1, 2]
-      sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.04691264740316248, 0.0, 0.0, 0.04691264740316248, 0.0, 0.0, 0.04691264740316248,
-        0.0, 0.0, 0.04691264740316248]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.6234563237015813
-    residuals:
-      com: 0.0177
-      inertia: 0.0686
-      mass_matrix_js: 0.0167
-      mass_matrix: 0.00975
-      potential: 0.0118
-      parameters: 1.9
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[-0.008987, -0.002243, 0.003013] m'
-      image_value: '[0.008987, 0.002243, 0.003013] m'
-      relative: 1.9019093717075086
-    - source_link: FL_thigh
-      image_link: RR_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371955
-    - source_link: FR_thigh
-      image_link: RL_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371955
-    - source_link: RL_thigh
-      image_link: FR_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371955
-    - source_link: RR_thigh
-      image_link: FL_thigh
-      quantity: rotational inertia
-      source_value: ixz 0.002344 kg m^2
-      image_value: ixz -0.002344 kg m^2
-      relative: 0.10179614091371955
-    - source_link: FL_foot
-      image_link: RR_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[2.647e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: FR_foot
-      image_link: RL_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[2.647e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: RL_foot
-      image_link: FR_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[2.647e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    - source_link: RR_foot
-      image_link: FL_foot
-      quantity: CoM
-      source_value: '[0.01641, 0, -0.3496] m'
-      image_value: '[2.647e-17, 0, -0.35] m'
-      relative: 0.04690834563860666
-    link_residuals:
-      base: 1.90191
-      FL_hip: 0.0
-      FL_thigh: 0.101796
-      FL_calf: 0.0469083
-      FR_hip: 0.0
-      FR_thigh: 0.101796
-      FR_calf: 0.0469083
-      RL_hip: 0.0
-      RL_thigh: 0.101796
-      RL_calf: 0.0469083
-      RR_hip: 0.0
-      RR_thigh: 0.101796
-      RR_calf: 0.0469083
-    branch_permutations:
-      b1: [3, 2, 1, 0]
   - name: i
     description: inversion through the base origin
     R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -574,6 +212,274 @@ group:
       RR_calf: 6.14882e-05
     branch_permutations:
       b1: [3, 2, 1, 0]
-rejected: []
+rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0686 > tol 0.02
+  residuals:
+    com: 0.00577
+    inertia: 0.0686
+    mass_matrix_js: 0.0167
+    mass_matrix: 0.00336
+    potential: 0.00403
+    parameters: 0.619
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[0.008987, 0.002243, -0.003013] m'
+    image_value: '[0.008987, 0.002243, 0.003013] m'
+    relative: 0.618660441446801
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+  - source_link: FL_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[-1.72e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: FR_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[-1.72e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: RL_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[-1.72e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: RR_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[-1.72e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0687 > tol 0.02
+  residuals:
+    com: 0.00718
+    inertia: 0.0687
+    mass_matrix_js: 0.0167
+    mass_matrix: 0.0041
+    potential: 0.00494
+    parameters: 0.771
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[0.008987, -0.002243, -0.003013] m'
+    image_value: '[0.008987, 0.002243, 0.003013] m'
+    relative: 0.7712668892211275
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+  - source_link: FR_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+  - source_link: RR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+  - source_link: FL_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[-1.72e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: FR_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[-1.72e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: RL_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[-1.72e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: RR_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[-1.72e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0687 > tol 0.02
+  residuals:
+    com: 0.0172
+    inertia: 0.0687
+    mass_matrix_js: 0.0167
+    mass_matrix: 0.00947
+    potential: 0.0116
+    parameters: 1.85
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.008987, 0.002243, 0.003013] m'
+    image_value: '[0.008987, 0.002243, 0.003013] m'
+    relative: 1.8453041444681049
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+  - source_link: RL_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+  - source_link: RR_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+  - source_link: FL_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[2.647e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: FR_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[2.647e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: RL_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[2.647e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: RR_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[2.647e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0686 > tol 0.02
+  residuals:
+    com: 0.0177
+    inertia: 0.0686
+    mass_matrix_js: 0.0167
+    mass_matrix: 0.00975
+    potential: 0.0118
+    parameters: 1.9
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.008987, -0.002243, 0.003013] m'
+    image_value: '[0.008987, 0.002243, 0.003013] m'
+    relative: 1.9019093717075086
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+  - source_link: RL_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+  - source_link: RR_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+  - source_link: FL_foot
+    image_link: RR_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[2.647e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: FR_foot
+    image_link: RL_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[2.647e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: RL_foot
+    image_link: FR_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[2.647e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
+  - source_link: RR_foot
+    image_link: FL_foot
+    quantity: CoM
+    source_value: '[0.01641, 0, -0.3496] m'
+    image_value: '[2.647e-17, 0, -0.35] m'
+    relative: 0.04690834563860666
 artifacts:
-  representations: {file: b1.symmetry.npz, sha256: 52225de1bf1ef984db0f005d9088f87ca2de69f7799dd44664cbc8ef3d4abe77}
+  representations: {file: b1.symmetry.npz, sha256: eceb3e259c5cff47bb14e4e40faa30c11cac67c177c1e3319f1eff977e1cfaed}

@@ -109,11 +109,11 @@ body_classes:
   mass: 0.33878686
   principal_moments: [0.00014702998981944005, 0.00040767568489719503, 0.0005081833252833651]
 group:
-  label: C2
-  order: 2
-  point_group: Cs
-  generators: [s_xz]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -182,97 +182,43 @@ group:
     branch_permutations:
       b1: [0, 1, 2, 3]
       b2: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 18, 19, 20, 21, 22, 23, 12, 13, 14, 15, 16, 17, 24,
-        31, 32, 33, 34, 35, 36, 25, 26, 27, 28, 29, 30, 37, 38]
-      sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1,
-        -1, -1, 1, -1, -1, 1, -1, 1, 1, -1, -1, 1, -1, 1, 1, 1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 3.141592653589793]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.427996660722633
-    residuals:
-      com: 0.00519
-      inertia: 0.0458
-      mass_matrix_js: 0.000181
-      mass_matrix: 0.00309
-      potential: 0.00243
-      parameters: 1.0
-    diagnosis:
-    - source_link: D435_head_camera_link
-      image_link: D435_head_camera_link
-      quantity: CoM
-      source_value: '[0.03015, -0.0175, 0] m'
-      image_value: '[0.03015, 0.0175, 0] m'
-      relative: 1.003994211944975
-    - source_link: neck_1
-      image_link: neck_1
-      quantity: rotational inertia
-      source_value: ixy 9.43e-05 kg m^2
-      image_value: ixy -9.43e-05 kg m^2
-      relative: 0.17004180551725845
-    - source_link: pelvis
-      image_link: pelvis
-      quantity: CoM
-      source_value: '[-0.001632, -0.002653, 0.07917] m'
-      image_value: '[-0.001632, 0.002653, 0.07917] m'
-      relative: 0.06698079504870977
-    - source_link: velodyne_motor
-      image_link: velodyne_motor
-      quantity: joint origin
-      source_value: '[0.08534, -0.006161, 0.4] m'
-      image_value: '[0.08534, 0.006161, 0.4] m'
-      relative: 0.030122250808741764
-    link_residuals:
-      pelvis: 0.0669808
-      hip1_1: 0.0
-      hip2_1: 9.79337e-12
-      knee_1: 9.79322e-12
-      ankle1_1: 9.37957e-12
-      ankle2_1: 8.96585e-12
-      wheel_1: 4.80322e-12
-      hip1_2: 0.0
-      hip2_2: 9.79337e-12
-      knee_2: 9.79322e-12
-      ankle1_2: 9.37957e-12
-      ankle2_2: 8.96585e-12
-      wheel_2: 4.80322e-12
-      hip1_3: 0.0
-      hip2_3: 9.79337e-12
-      knee_3: 9.79322e-12
-      ankle1_3: 9.37957e-12
-      ankle2_3: 8.96585e-12
-      wheel_3: 4.80322e-12
-      hip1_4: 0.0
-      hip2_4: 9.79337e-12
-      knee_4: 9.79322e-12
-      ankle1_4: 9.37957e-12
-      ankle2_4: 8.96585e-12
-      wheel_4: 4.80322e-12
-      torso_2: 0.170042
-      arm1_1: 0.0
-      arm1_2: 0.0
-      arm1_3: 0.0
-      arm1_4: 0.0
-      arm1_5: 0.0
-      arm1_6: 0.000761001
-      arm2_1: 0.0
-      arm2_2: 0.0
-      arm2_3: 0.0
-      arm2_4: 0.0
-      arm2_5: 0.0
-      arm2_6: 0.000760708
-      d435_head_motor: 1.00399
-      velodyne_motor: 0.0301223
-    branch_permutations:
-      b1: [1, 0, 3, 2]
-      b2: [0]
-rejected: []
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0458 > tol 0.02
+  residuals:
+    com: 0.00519
+    inertia: 0.0458
+    mass_matrix_js: 0.000181
+    mass_matrix: 0.00309
+    potential: 0.00243
+    parameters: 1.0
+  diagnosis:
+  - source_link: D435_head_camera_link
+    image_link: D435_head_camera_link
+    quantity: CoM
+    source_value: '[0.03015, -0.0175, 0] m'
+    image_value: '[0.03015, 0.0175, 0] m'
+    relative: 1.003994211944975
+  - source_link: neck_1
+    image_link: neck_1
+    quantity: rotational inertia
+    source_value: ixy 9.43e-05 kg m^2
+    image_value: ixy -9.43e-05 kg m^2
+    relative: 0.17004180551725845
+  - source_link: pelvis
+    image_link: pelvis
+    quantity: CoM
+    source_value: '[-0.001632, -0.002653, 0.07917] m'
+    image_value: '[-0.001632, 0.002653, 0.07917] m'
+    relative: 0.06698079504870977
+  - source_link: velodyne_motor
+    image_link: velodyne_motor
+    quantity: joint origin
+    source_value: '[0.08534, -0.006161, 0.4] m'
+    image_value: '[0.08534, 0.006161, 0.4] m'
+    relative: 0.030122250808741764
 artifacts:
-  representations: {file: centauro.symmetry.npz, sha256: 7bbd3e6e613e331b15684e1465a2b3cf2f7ac555fb1de6637362670fdcb99b3d}
+  representations: {file: centauro.symmetry.npz, sha256: 89e046670bd9c9b60da8bdecafa328953e3084cdb705ddc70216cca5b41347f7}

@@ -89,7 +89,7 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0235 > tol 0.02
+  reason: inertia residual 0.0312 > tol 0.02
   residuals:
     com: 0.0235
     inertia: 0.0312

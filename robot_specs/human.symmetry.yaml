@@ -97,11 +97,11 @@ body_classes:
   mass: 5.03
   principal_moments: [0.01695696905433135, 0.02739082968709718, 0.030472201258571478]
 group:
-  label: C2
-  order: 2
-  point_group: C2
-  generators: ['r180_[0.224,-0.975,0]']
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -166,83 +166,6 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
-  - name: r180_[0.224,-0.975,0]
-    description: rotation by 180 deg about [0.224,-0.975,0]
-    R: [[-0.8995156235160033, -0.43688859340868075, 0.0], [-0.43688859340868086, 0.8995156235160032, 0.0],
-      [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [30, 31, 32, 33, 34, 35, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23,
-        24, 25, 26, 27, 28, 29, 0, 1, 2, 3, 4, 5]
-      sign: [-1, 1, -1, 1, 1, -1, -1, -1, -1, -1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
-        1, 1, -1, 1, -1, 1, 1, -1]
-      offset: [0.4521367759877677, 0.0, 3.141592653589793, 0.0, 0.0, 0.0, -0.4521367759877677, 0.0, 0.0,
-        0.0, 3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.4521367759877677, 0.0, 3.141592653589793, 0.0, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 1.4999964923557072
-    residuals:
-      com: 0.0187
-      inertia: 0.249
-      mass_matrix_js: 0.00746
-      mass_matrix: 0.0107
-      potential: 0.00909
-      parameters: 1.21
-    diagnosis:
-    - source_link: middle_pelvis
-      image_link: middle_pelvis
-      quantity: CoM
-      source_value: '[-0.01606, -0.03559, 0.001] m'
-      image_value: '[0.03, -0.025, -0.001] m'
-      relative: 1.2110424148133323
-    - source_link: middle_abdomen
-      image_link: middle_abdomen
-      quantity: rotational inertia
-      source_value: ixy -0.01968 kg m^2
-      image_value: ixy 0.01968 kg m^2
-      relative: 0.6942494745303361
-    link_residuals:
-      middle_pelvis: 1.21104
-      left_upperleg_virtual: 0.0
-      left_upperleg_virtual_2: 0.0
-      left_upperleg: 0.0
-      left_lowerleg: 0.0
-      left_foot_virtual: 0.0
-      left_foot: 0.0
-      middle_abdomen_virtual: 0.0
-      middle_abdomen: 0.694249
-      middle_thorax_virtual: 0.0
-      middle_thorax_virtual_2: 0.0
-      middle_thorax: 0.0
-      left_clavicle: 0.0
-      left_upperarm_virtual: 0.0
-      left_upperarm_virtual_2: 0.0
-      left_upperarm: 0.0
-      left_lowerarm_virtual: 0.0
-      left_lowerarm: 0.0
-      left_hand_virtual: 0.0
-      left_hand: 0.0
-      middle_head_virtual: 0.0
-      middle_head_virtual_2: 0.0
-      middle_head: 0.0
-      right_clavicle: 0.0
-      right_upperarm_virtual: 0.0
-      right_upperarm_virtual_2: 0.0
-      right_upperarm: 0.0
-      right_lowerarm_virtual: 0.0
-      right_lowerarm: 0.0
-      right_hand_virtual: 0.0
-      right_hand: 0.0
-      right_upperleg_virtual: 0.0
-      right_upperleg_virtual_2: 0.0
-      right_upperleg: 0.0
-      right_lowerleg: 0.0
-      right_foot_virtual: 0.0
-      right_foot: 0.0
-    branch_permutations:
-      b1: [1, 0]
-      b2: [0]
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
@@ -261,5 +184,31 @@ rejected:
     of the same type is left_shoulder_Z at [-0.2143, 0.4229, -0.21] m'
   residuals: {}
   diagnosis: []
+- name: r180_[0.224,-0.975,0]
+  description: rotation by 180 deg about [0.224,-0.975,0]
+  R: [[-0.8995156235160033, -0.43688859340868075, 0.0], [-0.43688859340868086, 0.8995156235160032, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: inertia residual 0.249 > tol 0.02
+  residuals:
+    com: 0.0187
+    inertia: 0.249
+    mass_matrix_js: 0.00746
+    mass_matrix: 0.0107
+    potential: 0.00909
+    parameters: 1.21
+  diagnosis:
+  - source_link: middle_pelvis
+    image_link: middle_pelvis
+    quantity: CoM
+    source_value: '[-0.01606, -0.03559, 0.001] m'
+    image_value: '[0.03, -0.025, -0.001] m'
+    relative: 1.2110424148133323
+  - source_link: middle_abdomen
+    image_link: middle_abdomen
+    quantity: rotational inertia
+    source_value: ixy -0.01968 kg m^2
+    image_value: ixy 0.01968 kg m^2
+    relative: 0.6942494745303361
 artifacts:
-  representations: {file: human.symmetry.npz, sha256: f0d833883de855621fc8a2bdaf82d916a97ffb00da66396447eb0921af42d87b}
+  representations: {file: human.symmetry.npz, sha256: 4770fef53079ca1afa2b2a3dd2efc81fb986e4e25cfd091db73013ab6b470cea}

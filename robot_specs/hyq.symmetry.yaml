@@ -59,11 +59,11 @@ body_classes:
   mass: 0.881001
   principal_moments: [0.00047068204150475644, 0.012331054019447495, 0.012561361267680477]
 group:
-  label: C2
-  order: 2
-  point_group: Cs
-  generators: [s_xy]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -100,48 +100,6 @@ group:
       rh_lowerleg: 0.0
     branch_permutations:
       b1: [0, 1, 2, 3]
-  - name: s_xy
-    description: reflection through the xy-plane
-    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
-      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0,
-        3.141592653589793, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 2.3684210526274545
-    residuals:
-      com: 0.00863
-      inertia: 0.0456
-      mass_matrix_js: 0.000903
-      mass_matrix: 0.00706
-      potential: 0.0072
-      parameters: 0.645
-    diagnosis:
-    - source_link: trunk_imu
-      image_link: trunk_imu
-      quantity: CoM
-      source_value: '[0.2902, 0.0001, -0.09882] m'
-      image_value: '[0.2902, 0.0001, 0.09882] m'
-      relative: 0.6447024275492993
-    link_residuals:
-      base_link: 0.644702
-      lf_hipassembly: 0.0024161
-      lf_upperleg: 0.00729999
-      lf_lowerleg: 0.00160641
-      lh_hipassembly: 0.0024161
-      lh_upperleg: 0.00729999
-      lh_lowerleg: 0.00160641
-      rf_hipassembly: 0.0024161
-      rf_upperleg: 0.00729999
-      rf_lowerleg: 0.00160641
-      rh_hipassembly: 0.0024161
-      rh_upperleg: 0.00729999
-      rh_lowerleg: 0.00160641
-    branch_permutations:
-      b1: [0, 1, 2, 3]
 rejected:
 - name: i
   description: inversion through the base origin
@@ -162,6 +120,25 @@ rejected:
     source_value: '[-0.056, -0.0215, -0.00358] m'
     image_value: '[0.056, 0.0215, 0.00358] m'
     relative: 2.0
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0456 > tol 0.02
+  residuals:
+    com: 0.00863
+    inertia: 0.0456
+    mass_matrix_js: 0.000903
+    mass_matrix: 0.00706
+    potential: 0.0072
+    parameters: 0.645
+  diagnosis:
+  - source_link: trunk_imu
+    image_link: trunk_imu
+    quantity: CoM
+    source_value: '[0.2902, 0.0001, -0.09882] m'
+    image_value: '[0.2902, 0.0001, 0.09882] m'
+    relative: 0.6447024275492993
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -258,4 +235,4 @@ rejected:
     image_value: '[0.056, 0.0215, 0.00358] m'
     relative: 0.7155676830586527
 artifacts:
-  representations: {file: hyq.symmetry.npz, sha256: 0ce32d528af2784412194bdd666795fa3df1bd4a909fd9c53a6b47db9c273e62}
+  representations: {file: hyq.symmetry.npz, sha256: d0dea726dd8051eb66bf561ef76287b9ef890d039920a9f13e2527df1e9d0d55}

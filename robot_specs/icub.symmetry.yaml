@@ -196,7 +196,7 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0394 > tol 0.02
+  reason: inertia residual 0.096 > tol 0.02
   residuals:
     com: 0.0142
     inertia: 0.096
@@ -347,7 +347,7 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0338 > tol 0.02
+  reason: inertia residual 0.115 > tol 0.02
   residuals:
     com: 0.0142
     inertia: 0.115
@@ -468,7 +468,7 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0319 > tol 0.02
+  reason: inertia residual 0.115 > tol 0.02
   residuals:
     com: 3.7e-05
     inertia: 0.115

@@ -186,7 +186,7 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0421 > tol 0.02
+  reason: inertia residual 0.0616 > tol 0.02
   residuals:
     com: 0.0142
     inertia: 0.0616
@@ -337,7 +337,7 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0321 > tol 0.02
+  reason: inertia residual 0.0737 > tol 0.02
   residuals:
     com: 0.0142
     inertia: 0.0737
@@ -458,7 +458,7 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.034 > tol 0.02
+  reason: inertia residual 0.0737 > tol 0.02
   residuals:
     com: 3.7e-05
     inertia: 0.0737

@@ -440,7 +440,7 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0234 > tol 0.02
+  reason: inertia residual 0.0235 > tol 0.02
   residuals:
     com: 0.0133
     inertia: 0.0235
@@ -573,7 +573,7 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0228 > tol 0.02
+  reason: inertia residual 0.0237 > tol 0.02
   residuals:
     com: 0.0133
     inertia: 0.0237

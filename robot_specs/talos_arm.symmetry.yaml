@@ -103,7 +103,7 @@ rejected:
   description: reflection through the plane with normal [0,0.324,-0.946]
   R: [[1.0, 0.0, 0.0], [0.0, 0.7901903449206714, 0.612861500499216], [0.0, 0.6128615004992158, -0.7901903449206713]]
   stage: dynamics
-  reason: com residual 0.0354 > tol 0.02
+  reason: inertia residual 0.302 > tol 0.02
   residuals:
     com: 0.0354
     inertia: 0.302

@@ -91,7 +91,7 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0211 > tol 0.02
+  reason: inertia residual 0.142 > tol 0.02
   residuals:
     com: 0.0211
     inertia: 0.142

@@ -54,7 +54,7 @@ def test_anymal_has_k4():
 
 def test_hyq_is_kinematically_k4_but_its_trunk_breaks_the_mirrors():
     # HyQ's legs are placed symmetrically, but its trunk CoM sits 5.6 cm forward and 2.2 cm to
-    # the left of the base origin in this URDF: dynamically only the up/down mirror survives.
+    # the left of the base origin in this URDF: dynamically none of its mirrors survives.
     kinematic = identify("hyq", kinematic_only=True)
     assert {"s_xz", "s_yz", "r180_z"} <= set(kinematic.names) and kinematic.order >= 4
     g = identify("hyq")
