@@ -121,6 +121,10 @@ from cli.augment_cmd import register as _register_augment  # noqa: E402  (needs 
 
 _register_augment(app)
 
+from cli.decompose_cmd import register as _register_decompose  # noqa: E402  (needs `app` above)
+
+_register_decompose(app)
+
 
 def main() -> None:
     """Entry point: run the app, turning library errors into one line and exit code 2."""
