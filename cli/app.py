@@ -121,6 +121,10 @@ from cli.augment_cmd import register as _register_augment  # noqa: E402  (needs 
 
 _register_augment(app)
 
+from cli.check_cmd import register as _register_check  # noqa: E402  (needs `app` above)
+
+_register_check(app)
+
 from cli.decompose_cmd import register as _register_decompose  # noqa: E402  (needs `app` above)
 
 _register_decompose(app)

@@ -1,0 +1,550 @@
+"""``check_robot``: whether a robot description still has the symmetry its spec records.
+
+The gate ``morphoid check`` runs in CI. The current description is identified with the spec's
+tolerance and samples, then compared with the recorded group G:
+
+- the group: same label, order and elements (MORPHOID002); the same joints (MORPHOID005);
+- every recorded g = (R_g, joint map), the map translated through joint *names*, since
+  reordering a URDF's elements may change pinocchio's joint order but not the symmetry: the
+  current description must have g with that very map (MORPHOID003), its acceptance residuals
+  within tol (MORPHOID001);
+- the fingerprint: for every body pair (k, phi_g(k)), the worst relative parameter difference
+  r_k (mass, CoM, rotational inertia, joint origin, joint axis; :mod:`morphoid.verify`) must not
+  exceed the recorded one: r_k > r_k,rec + FINGERPRINT_ATOL + FINGERPRINT_RTOL r_k,rec is a
+  regression (MORPHOID004) naming the links, the quantity and both values.
+
+Why those thresholds: r_k is computed at the neutral pose without random samples, and the spec
+stores it to 6 significant digits. Harmless edits (reordered elements, visuals, meshes, comments)
+reproduce it bit for bit (tests/test_check.py), so the threshold only has to absorb the 6-digit
+rounding (one unit in the last digit is at most 1e-5 relative) and floating-point noise on exact
+pairs (< 1e-12, stored as 0). A 0.1% edit of a mass, CoM or inertia moves r_k by ~1e-3, a 0.1%
+tilt of a joint axis moves 1 - |cos| by 5e-7: both far above 1e-9 + 1e-4 r_k,rec. The current r_k
+is computed with the recorded length scale L and total mass, so a symmetric edit that changes the
+robot's size does not move the floored comparisons (``verify.LENGTH_FLOOR``, ``MASS_FLOOR``).
+
+What the spec cannot show: r_k is the *worst* quantity of the pair, so an edit that leaves the
+changed quantity below it (a 1% mass change on a pair whose CoMs already differ by 5%) is
+invisible to the fingerprint; tests/test_check_mutations.py counts those. Verification residuals
+that grew (3 digits kept, 5% margin) are then reported, as a note (MORPHOID008): a symmetric edit
+moves these normalised residuals too. A fingerprint that went down is a note (MORPHOID007).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .assignment import linear_sum_assignment
+from .errors import UsageError
+from .geometry import length_scale, pose
+from .group import same_element
+from .identify import DEFAULT_SAMPLES, DEFAULT_TOL, find_symmetries
+from .joint_action import JointAction
+from .robot import Robot
+from .symmetry_group import SymmetryGroup
+from .verify import (
+    ACCEPTANCE_TESTS,
+    INERTIA_FLOOR,
+    LENGTH_FLOOR,
+    MASS_FLOOR,
+    TESTS,
+    Discrepancy,
+    _compare_mass,
+    _fmt_vec,
+    _links_of,
+    _MassPoint,
+    _rel,
+    draw_samples,
+    verify,
+)
+
+FINGERPRINT_ATOL = 1e-9
+FINGERPRINT_RTOL = 1e-4
+RESIDUAL_ATOL = 1e-9
+# A spec keeps verification residuals to 3 digits, and tools/robot_specs.py accepts 5% between
+# machines for them (BLAS rounding moves the last digit): a residual that grew by more is news.
+RESIDUAL_RTOL = 5e-2
+R_ATOL = 1e-6  # same_element's tolerance on R_g
+MAX_CAUSES_IN_MESSAGE = 3
+
+
+@dataclass(frozen=True)
+class Rule:
+    """A kind of finding, with the stable id SARIF and annotations use."""
+
+    id: str
+    name: str
+    summary: str
+    level: str  # error | note
+
+
+RULES = (
+    Rule("MORPHOID001", "symmetry-broken",
+         "A recorded symmetry no longer holds: a residual exceeds the tolerance.", "error"),
+    Rule("MORPHOID002", "group-changed",
+         "The symmetry group differs from the recorded or expected one.", "error"),
+    Rule("MORPHOID003", "joint-map-changed",
+         "A symmetry still holds but maps the joints differently (pairing, sign or offset).", "error"),
+    Rule("MORPHOID004", "asymmetry-increased",
+         "Links paired by a symmetry differ more than the spec records.", "error"),
+    Rule("MORPHOID005", "joints-changed",
+         "Joints were added, removed or renamed since the spec was recorded.", "error"),
+    Rule("MORPHOID006", "order-below-minimum", "The symmetry group is smaller than --min-order.",
+         "error"),
+    Rule("MORPHOID007", "spec-outdated",
+         "The description changed but kept (or improved) its symmetry; the spec can be regenerated.",
+         "note"),
+    Rule("MORPHOID008", "residual-increased",
+         "A verification residual grew although no pair of links differs more than recorded.", "note"),
+)
+RULE = {r.name: r for r in RULES}
+
+
+@dataclass(frozen=True)
+class Cause:
+    """One quantity of one pair of links that differs, and where to fix it."""
+
+    discrepancy: Discrepancy
+    target: tuple[str, str]  # ("link" | "joint", name) of the image side, where a fix goes
+    recorded: float | None = None  # the pair's recorded fingerprint, if compared
+
+    def __str__(self) -> str:
+        text = str(self.discrepancy)
+        if self.target[0] == "joint":
+            text = f"joint {self.target[1]}: {text}"
+        if self.recorded is not None:
+            text += f", recorded {100 * self.recorded:.3g}%"
+        return text
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One thing the check found, e.g. a symmetry broken by one link's mass."""
+
+    rule: Rule
+    message: str  # one line, numbers included
+    element: str = ""  # symmetry element, "" for the group
+    target: tuple[str, str] | None = None  # ("link" | "joint", name) to point an annotation at
+    causes: tuple[Cause, ...] = ()
+
+    @property
+    def level(self) -> str:
+        """The finding's level: error (the check fails) or note."""
+        return self.rule.level
+
+    @property
+    def links(self) -> tuple[str, ...]:
+        """Every link the finding names, its target first."""
+        names = [self.target[1]] if self.target and self.target[0] == "link" else []
+        for c in self.causes:
+            names += [c.discrepancy.image_link, c.discrepancy.source_link]
+        return tuple(dict.fromkeys(names))
+
+    @property
+    def joints(self) -> tuple[str, ...]:
+        """Every joint the finding names."""
+        out = [self.target[1]] if self.target and self.target[0] == "joint" else []
+        out += [c.target[1] for c in self.causes if c.target[0] == "joint"]
+        return tuple(dict.fromkeys(out))
+
+
+@dataclass(frozen=True)
+class ElementCheck:
+    """A recorded element and what became of it."""
+
+    name: str
+    words: str
+    recorded_status: str  # exact | approximate | broken (kinematic-only specs)
+    status: str  # holds | broken | changed (another joint map) | missing (not identified)
+    worst: float  # acceptance residual of the recorded map on the current description
+    recorded_worst: float
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """The outcome of checking one description."""
+
+    robot: str
+    path: str  # the description file that was checked
+    spec: str | None  # the spec file compared against, if any
+    expected_label: str | None
+    expected_order: int | None
+    label: str
+    order: int
+    point_group: str
+    tol: float
+    elements: tuple[ElementCheck, ...]
+    findings: tuple[Finding, ...]
+    source_lines: dict[tuple[str, str], int] = field(default_factory=dict, repr=False)
+
+    @property
+    def holds(self) -> bool:
+        """True when no finding is an error."""
+        return not any(f.level == "error" for f in self.findings)
+
+    @property
+    def errors(self) -> tuple[Finding, ...]:
+        """The findings that fail the check."""
+        return tuple(f for f in self.findings if f.level == "error")
+
+    @property
+    def title(self) -> str:
+        """"C2xC2 (order 4), point group C2v"."""
+        return f"{self.label} (order {self.order}), point group {self.point_group}"
+
+    def line_of(self, finding: Finding) -> int | None:
+        """Line of the finding's <link> or <joint> in the file the user edits, if known."""
+        targets = [finding.target] if finding.target else []
+        targets += [c.target for c in finding.causes]
+        targets += [("link", name) for name in finding.links]
+        for target in targets:
+            if target in self.source_lines:
+                return self.source_lines[target]
+        return None
+
+
+def body_key(robot: Robot, k: int) -> str:
+    """The name ``Verification.link_residuals`` files body k under (its first link)."""
+    links = robot.base_links if k == 0 else robot.joints[k - 1].links
+    return links[0] if links else (robot.joints[k - 1].name if k else "base")
+
+
+def pair_quantities(robot: Robot, R: np.ndarray, action: JointAction, L: float,
+                    total_mass: float) -> dict[str, list[Cause]]:
+    """Every compared quantity of every body pair (k, phi(k)), keyed by ``body_key``.
+
+    The same comparisons as :func:`morphoid.verify.parameter_discrepancies` (whose per-body
+    maximum is the fingerprint), all of them rather than the worst, so a diagnosis names each
+    quantity that differs; ``L`` and ``total_mass`` set the floors (the recorded ones in a check).
+    """
+    from .transform import act_q
+
+    p0 = pose(robot, robot.neutral())
+    p1 = pose(robot, act_q(robot, R, action, robot.neutral()))
+    phi = [0] + [int(i) + 1 for i in action.joint_map]
+    inertia_ref = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
+    floors = (MASS_FLOOR * total_mass, LENGTH_FLOOR * L, INERTIA_FLOOR * inertia_ref)
+    out: dict[str, list[Cause]] = {}
+    for k, m in enumerate(phi):
+        causes = []
+        src_key, img_key = body_key(robot, k), body_key(robot, m)
+        if k > 0:
+            joint = ("joint", robot.joints[m - 1].name)
+            lever_src = R @ (p0.origins[k] - p0.origins[robot.joints[k - 1].parent + 1])
+            lever_img = p1.origins[m] - p1.origins[robot.joints[m - 1].parent + 1]
+            scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
+            causes.append(Cause(Discrepancy(
+                src_key, img_key, "joint origin", _fmt_vec(lever_src, "m"), _fmt_vec(lever_img, "m"),
+                _rel(np.linalg.norm(lever_img - lever_src), scale)), joint))
+            axis_src = R @ p0.axes[k]
+            cosine = abs(float(axis_src @ p1.axes[m]))
+            causes.append(Cause(Discrepancy(
+                src_key, img_key, "joint axis", _fmt_vec(axis_src, ""), _fmt_vec(p1.axes[m], ""),
+                1.0 - min(cosine, 1.0)), joint))
+        pairs = [(_MassPoint(src_key, p0.masses[k], p0.coms[k], p0.inertias[k]),
+                  _MassPoint(img_key, p1.masses[m], p1.coms[m], p1.inertias[m]))]
+        links_src, links_img = _links_of(robot, k, p0), _links_of(robot, m, p1)
+        if len(links_src) > 1 and len(links_src) == len(links_img):
+            cost = np.array([[np.linalg.norm(R @ a.com - b.com) / L
+                              + abs(a.mass - b.mass) / max(a.mass, b.mass) for b in links_img]
+                             for a in links_src])
+            rows, cols = linear_sum_assignment(cost)
+            pairs = [(links_src[r], links_img[c]) for r, c in zip(rows, cols, strict=True)]
+        for a, b in pairs:
+            for quantity, sv, iv, rel in _compare_mass(a, b, R, p0.origins[k], p1.origins[m],
+                                                       p1.rotations[m], *floors):
+                causes.append(Cause(Discrepancy(a.name, b.name, quantity, sv, iv, rel), ("link", b.name)))
+        out[src_key] = causes
+    return out
+
+
+def fingerprint(x: float) -> float:
+    """A per-pair residual as a spec stores it (6 significant digits, noise < 1e-12 as 0)."""
+    return 0.0 if x < 1e-12 else float(f"{min(x, 1e300):.6g}")
+
+
+def increased(recorded: float, current: float) -> bool:
+    """True when ``current`` is a regression of the recorded fingerprint (module docstring)."""
+    return current > recorded + FINGERPRINT_ATOL + FINGERPRINT_RTOL * recorded
+
+
+def translate_action(action: JointAction, recorded_names: Sequence[str],
+                     current_names: Sequence[str]) -> JointAction:
+    """A recorded joint map in the current joint order, matched by joint name."""
+    index = {name: i for i, name in enumerate(recorded_names)}
+    current_index = {name: i for i, name in enumerate(current_names)}
+    rows = [index[name] for name in current_names]
+    perm = np.array([current_index[recorded_names[int(action.perm[i])]] for i in rows], dtype=int)
+    return JointAction(perm=perm, sign=np.asarray(action.sign, dtype=float)[rows],
+                       offset=np.asarray(action.offset, dtype=float)[rows])
+
+
+def _worst(residuals: dict[str, float]) -> tuple[str, float]:
+    test = max(ACCEPTANCE_TESTS, key=lambda k: residuals.get(k, 0.0))
+    return test, float(residuals.get(test, 0.0))
+
+
+def _joint_map_changes(robot: Robot, recorded: JointAction, current: JointAction) -> list[str]:
+    """'FR_HFE <- +FL_HFE, now -FL_HFE' for every joint whose image changed."""
+    names = [j.name for j in robot.joints]
+
+    def term(action, i):
+        sign = "+" if action.sign[i] > 0 else "-"
+        offset = action.offset[i]
+        return f"{sign}{names[int(action.perm[i])]}" + (f"{offset:+.4g}" if abs(offset) > 1e-9 else "")
+
+    changes = []
+    for i in range(len(names)):
+        a, b = term(recorded, i), term(current, i)
+        if a != b:
+            changes.append(f"{names[i]} <- {a}, now {b}")
+    return changes
+
+
+def _dedupe(causes: list[Cause]) -> list[Cause]:
+    """One cause per pair of links and quantity (an involution shows each pair twice)."""
+    seen, out = set(), []
+    for c in sorted(causes, key=lambda c: -c.discrepancy.relative):
+        d = c.discrepancy
+        key = (frozenset((d.source_link, d.image_link)), d.quantity)
+        if key not in seen:
+            seen.add(key)
+            out.append(c)
+    return out
+
+
+def _residual_increases(recorded: dict[str, float], current: dict[str, float]) -> list[str]:
+    """'mass_matrix_js 2.34e-04, recorded 2.14e-04' for each verification residual that grew."""
+    out = []
+    for test in (t for t in TESTS if t != "parameters"):  # parameters: the fingerprint's job
+        rec, now = _round3(recorded.get(test, 0.0)), _round3(current.get(test, 0.0))
+        if now > rec * (1 + RESIDUAL_RTOL) + RESIDUAL_ATOL:
+            out.append(f"{test} residual {now:.3g}, recorded {rec:.3g}")
+    return out
+
+
+def _round3(x: float) -> float:
+    """A verification residual as a spec stores it (3 significant digits, noise as 0)."""
+    return 0.0 if x < 1e-12 else float(f"{min(x, 1e300):.3g}")
+
+
+def _more(items: list, shown: int = MAX_CAUSES_IN_MESSAGE) -> str:
+    return f" (and {len(items) - shown} more)" if len(items) > shown else ""
+
+
+def _compare_element(expected, e, loaded, current, tol, draws, names):
+    """(ElementCheck, findings) of one recorded element on the current description."""
+    action = translate_action(e.action, expected.robot.joint_names, names)
+    match = next((c for c in current.elements if same_element(c.as_pair, (e.R, action))), None)
+    same_R = next((c for c in current.elements if np.allclose(c.R, e.R, atol=R_ATOL)), None)
+    if match is not None:
+        residuals = match.verification.residuals
+    else:
+        p0 = pose(loaded, loaded.neutral())
+        residuals = verify(loaded, e.R, action, p0, length_scale(loaded, p0), tol, draws()).residuals
+    test, worst = _worst(residuals)
+    recorded_residuals = e.verification.residuals if e.verification else {}
+    rec_worst = _worst(recorded_residuals)[1]
+
+    quantities = pair_quantities(loaded, e.R, action, expected.robot.length_scale,
+                                 expected.robot.mass)
+    recorded_fp = e.verification.link_residuals if e.verification else {}
+    regressions, improved = [], []
+    for key, causes in quantities.items():
+        if key not in recorded_fp:
+            continue
+        rec = fingerprint(float(recorded_fp[key]))
+        now = fingerprint(max(c.discrepancy.relative for c in causes))
+        if increased(rec, now):
+            regressions += [Cause(c.discrepancy, c.target, rec) for c in causes
+                            if increased(rec, fingerprint(c.discrepancy.relative))]
+        elif increased(now, rec):
+            improved.append(key)
+    regressions = _dedupe(regressions)
+
+    findings = []
+    label = f"{e.name} ({e.words})"
+    if match is not None:
+        status = "holds"
+    elif same_R is not None:
+        status = "changed"
+        changes = _joint_map_changes(loaded, action, same_R.action)
+        first = changes[0].split(" <- ")[0] if changes else ""
+        findings.append(Finding(
+            RULE["joint-map-changed"],
+            f"{label} holds with another joint map: {'; '.join(changes[:MAX_CAUSES_IN_MESSAGE])}"
+            f"{_more(changes)} (a flipped or tilted joint axis, or swapped joint names?)",
+            e.name, ("joint", first) if first else None))
+    else:
+        status = "broken" if worst > tol or e.status == "broken" else "missing"
+    if status == "broken":
+        # The pairs that moved explain the break; pairs over tol that were already recorded so
+        # (Solo12's copied shoulder products of inertia) are not news.
+        causes = regressions or _dedupe([c for causes in quantities.values() for c in causes
+                                         if c.discrepancy.relative > tol])
+        text = "; ".join(str(c) for c in causes[:MAX_CAUSES_IN_MESSAGE])
+        findings.append(Finding(
+            RULE["symmetry-broken"],
+            f"{label} no longer holds: {test} residual {worst:.3g} > tol {tol:g} (recorded "
+            f"{rec_worst:.3g})" + (f"; {text}{_more(causes)}" if text else ""),
+            e.name, causes[0].target if causes else None, tuple(causes)))
+    else:
+        for c in regressions:
+            findings.append(Finding(
+                RULE["asymmetry-increased"], f"{label}: {c}", e.name, c.target, (c,)))
+        grown = _residual_increases(recorded_residuals, residuals) if not regressions else []
+        if grown:
+            # A note, not an error: a symmetric edit (four lighter legs) moves these normalised
+            # residuals too, while a one-sided edit hidden under a pair's recorded worst
+            # quantity shows only here (the spec keeps one number per pair of links).
+            findings.append(Finding(
+                RULE["residual-increased"],
+                f"{label}: {'; '.join(grown)}; no pair of links differs more than recorded",
+                e.name))
+    if improved and status == "holds":
+        findings.append(Finding(
+            RULE["spec-outdated"], f"{label}: {', '.join(improved)} now closer to their images than "
+            "recorded; regenerate the spec to tighten the check", e.name, ("link", improved[0])))
+    return ElementCheck(e.name, e.words, e.status, status, worst, rec_worst), findings
+
+
+def _blame(findings: list[Finding]) -> list[Finding]:
+    """Point each finding at the link it shares with the most other findings.
+
+    An edit of one link breaks every pair that link belongs to (under each element), while the
+    links it is paired with appear once: the common link is the one to fix.
+    """
+    counts = Counter(link for f in findings for c in f.causes
+                     for link in {c.discrepancy.source_link, c.discrepancy.image_link})
+    out = []
+    for f in findings:
+        if not f.causes or f.target is None or f.target[0] != "link":
+            out.append(f)
+            continue
+        d = f.causes[0].discrepancy
+        best = max((d.image_link, d.source_link), key=lambda name: counts[name])
+        out.append(Finding(f.rule, f.message, f.element, ("link", best), f.causes))
+    return out
+
+
+def check_robot(
+    robot: str | Path | Robot,
+    expected: SymmetryGroup | str | Path | None = None,
+    *,
+    expect_group: str | None = None,
+    min_order: int | None = None,
+    tol: float | None = None,
+    fixed_base: bool | None = None,
+    xacro_args: dict[str, str] | None = None,
+    package_dirs: Sequence[str | Path] = (),
+    samples: int | None = None,
+) -> CheckResult:
+    """Check a description against a recorded spec, a group label and/or a minimum order.
+
+    ``expected`` is a :class:`SymmetryGroup` or the path of its spec; its tol, samples,
+    kinematic-only flag and base type are used unless overridden. Raises
+    :class:`~morphoid.errors.MorphoidError` subclasses on bad input (exit code 2 in the CLI).
+    """
+    from .loading import load_robot
+
+    spec_path = None
+    if isinstance(expected, (str, Path)):
+        spec_path = str(expected)
+        expected = SymmetryGroup.load(expected)
+    if expected is None and expect_group is None and min_order is None:
+        raise UsageError("nothing to check against: pass --expect SPEC.yaml, --specs DIR, "
+                         "--expect-group LABEL or --min-order N")
+    if min_order is not None and min_order < 1:
+        raise UsageError(f"--min-order must be at least 1, got {min_order}")
+    if fixed_base is None and expected is not None:
+        fixed_base = expected.robot.base == "fixed"
+    if isinstance(robot, Robot):
+        loaded = robot
+    else:
+        loaded = load_robot(robot, fixed_base=fixed_base, xacro_args=xacro_args,
+                            package_dirs=package_dirs)
+    tol = tol if tol is not None else (expected.tol if expected is not None else DEFAULT_TOL)
+    samples = samples or (expected.samples if expected is not None else DEFAULT_SAMPLES)
+    kinematic_only = bool(expected.kinematic_only) if expected is not None else False
+    current, _ = find_symmetries(loaded, tol=tol, kinematic_only=kinematic_only, samples=samples)
+
+    findings: list[Finding] = []
+    elements: list[ElementCheck] = []
+    if expected is not None:
+        elements, findings = _compare(expected, loaded, current, tol, samples)
+    if expect_group is not None and current.label != expect_group:
+        findings.append(Finding(RULE["group-changed"],
+                                f"group {current.title}, expected {expect_group}"))
+    if min_order is not None and current.order < min_order:
+        findings.append(Finding(RULE["order-below-minimum"],
+                                f"group {current.title} has order {current.order} < --min-order "
+                                f"{min_order}"))
+    return CheckResult(
+        robot=loaded.name, path=_description_path(robot, loaded), spec=spec_path,
+        expected_label=expected.label if expected is not None else expect_group,
+        expected_order=expected.order if expected is not None else None,
+        label=current.label, order=current.order, point_group=current.point_group, tol=tol,
+        elements=tuple(elements), findings=tuple(findings), source_lines=dict(loaded.source_lines),
+    )
+
+
+def _compare(expected: SymmetryGroup, loaded: Robot, current: SymmetryGroup, tol: float,
+             samples: int) -> tuple[list[ElementCheck], list[Finding]]:
+    names = [j.name for j in loaded.joints]
+    recorded = expected.robot.joint_names
+    findings: list[Finding] = []
+    elements: list[ElementCheck] = []
+    if sorted(names) != sorted(recorded):
+        added = sorted(set(names) - set(recorded))
+        removed = sorted(set(recorded) - set(names))
+        parts = ([f"added {', '.join(added)}"] if added else []) + (
+            [f"removed {', '.join(removed)}"] if removed else [])
+        findings.append(Finding(
+            RULE["joints-changed"], f"joints {'; '.join(parts)} since the spec was recorded "
+            "(regenerate it with morphoid identify if intended)", "",
+            ("joint", added[0]) if added else None))
+    else:
+        cache: list = []
+
+        def draws():
+            if not cache:  # the verification samples, drawn only if an element must be re-verified
+                cache.append(draw_samples(loaded, samples, 0))
+            return cache[0]
+
+        for e in expected.elements[1:]:  # elements[0], the identity, holds by definition
+            check, found = _compare_element(expected, e, loaded, current, tol, draws, names)
+            elements.append(check)
+            findings += found
+        findings = _blame(findings)
+    # Broken elements have their own finding; say here why the others were not identified.
+    why = {x.name: f"{x.stage}: {x.reason}" for x in current.rejected}
+    missing = {e.name for e in elements if e.status == "missing"}
+    lost = [n + (f" ({why[n]})" if n in why and n in missing else "")
+            for n in expected.names if n not in current.names]
+    gained = [n for n in current.names if n not in expected.names]
+    if expected.label != current.label or expected.order != current.order or lost or gained:
+        parts = ([f"lost {', '.join(lost)}"] if lost else []) + (
+            [f"gained {', '.join(gained)}"] if gained else [])
+        findings.insert(0, Finding(
+            RULE["group-changed"],
+            f"group {current.title}, recorded {expected.title}" + (f": {'; '.join(parts)}" if parts else "")))
+    if current.robot.sha256 != expected.robot.sha256 and not any(f.level == "error" for f in findings):
+        findings.append(Finding(RULE["spec-outdated"],
+                                "the description changed since the spec was recorded (sha256) but "
+                                "keeps its symmetry"))
+    return elements, findings
+
+
+def _description_path(robot, loaded: Robot) -> str:
+    if isinstance(robot, Robot):
+        return loaded.source
+    path = Path(str(robot))
+    if path.is_file():
+        return str(path)
+    from .loading import _resolve
+
+    return str(_resolve(str(robot))[0])

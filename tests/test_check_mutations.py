@@ -1,0 +1,250 @@
+"""Mutation suite of ``morphoid check`` (the acceptance test of issue 5).
+
+Over every bundled robot whose recorded group (robot_specs/) is non-trivial and pairs bodies with
+each other, one link's mass, CoM or rotational inertia, or one joint's origin or axis, is perturbed
+by 1% and by 0.1% relative, or one joint's axis is flipped. Targets belong to a body that a
+non-identity element maps onto *another* body (a self-paired body keeps a mirror under a mass or
+inertia scaling), and are drawn with a fixed seed. Each mutant is written to tmp_path, its
+package:// meshes pointing at nothing (they are never loaded), and checked with the library against
+the committed spec (128 samples as recorded: identification costs ~0.1 s per robot whatever the
+samples, so fewer would not buy time).
+
+A mutation is *detected* when the check fails, and the perturbed link is *named* when an error
+finding names it (for a joint: the joint or its child link). A miss is *masked* when the changed
+quantity stays below the worst quantity the spec records for that pair of links: the spec keeps one
+number per pair (``link_residuals``), so such a change is invisible to any comparison with it.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import defaultdict
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+from lxml import etree
+
+from morphoid.check import (
+    check_robot,
+    fingerprint,
+    increased,
+    pair_quantities,
+    translate_action,
+)
+from morphoid.loading import load_robot
+from morphoid.robots import bundled_robots
+from morphoid.symmetry_group import SymmetryGroup
+
+SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
+SEED = 20240605
+LEVELS = (1e-2, 1e-3)
+LINK_KINDS = ("mass", "CoM", "rotational inertia")
+JOINT_KINDS = ("joint origin", "joint axis")
+FLIP = "axis flip"
+# What the suite reaches at 1% against the committed specs (105 and 97 of 124, see the printed
+# table), and every miss is masked: 100% needs a spec that keeps a number per quantity (and per
+# component) of each pair of links instead of the pair's worst.
+MIN_DETECTED_AT_1PCT = 0.84
+MIN_NAMED_AT_1PCT = 0.78
+
+
+@dataclass(frozen=True)
+class Mutation:
+    """One perturbation of one robot."""
+
+    robot: str
+    kind: str
+    target: str  # link (mass, CoM, inertia) or joint (origin, axis, flip) name
+    level: float | None  # relative size; None for a flip
+    names: frozenset[str]  # what counts as naming the target
+
+    def __str__(self) -> str:
+        size = "flip" if self.level is None else f"{100 * self.level:g}%"
+        return f"{self.robot}: {self.kind} of {self.target} ({size})"
+
+
+def _vector(text: str | None) -> np.ndarray:
+    return np.array([float(x) for x in text.split()]) if text else np.zeros(3)
+
+
+def _text(v: np.ndarray) -> str:
+    return " ".join(repr(float(x)) for x in v)
+
+
+def _unit(rng: np.random.Generator, orthogonal_to: np.ndarray | None = None) -> np.ndarray:
+    v = rng.normal(size=3)
+    if orthogonal_to is not None:
+        v -= (v @ orthogonal_to) * orthogonal_to
+    return v / np.linalg.norm(v)
+
+
+def targets(robot, spec: SymmetryGroup, root) -> dict[str, list[str]]:
+    """Links and joints of bodies that some element maps onto another body, by kind."""
+    names = [j.name for j in robot.joints]
+    paired_joints: set[str] = set()
+    for element in spec.elements[1:]:
+        joint_map = translate_action(element.action, spec.robot.joint_names, names).joint_map
+        paired_joints |= {names[k] for k, m in enumerate(joint_map) if k != m}
+    links = {link for j in robot.joints if j.name in paired_joints for link in j.links
+             if link in robot.link_inertials and robot.link_inertials[link].mass > 0}
+    xml_links = {el.get("name"): el for el in root.iter("link")}
+    xml_joints = {el.get("name"): el for el in root.iter("joint")}
+
+    def offset(el, path):
+        origin = el.find(path)
+        return origin is not None and np.linalg.norm(_vector(origin.get("xyz"))) > 1e-9
+
+    def has_inertia(name):
+        tensor = xml_links[name].find("inertial/inertia")
+        return tensor is not None and any(float(tensor.get(k, 0)) > 0 for k in ("ixx", "iyy", "izz"))
+
+    joints = sorted(paired_joints)
+    return {  # a 1% change of a zero vector or tensor changes nothing: those are left out
+        "mass": sorted(links),
+        "CoM": sorted(n for n in links if offset(xml_links[n], "inertial/origin")),
+        "rotational inertia": sorted(n for n in links if has_inertia(n)),
+        "joint origin": [n for n in joints if offset(xml_joints[n], "origin")],
+        "joint axis": joints,
+        FLIP: joints,
+    }
+
+
+def plan(rng: np.random.Generator) -> list[tuple[str, SymmetryGroup, list[Mutation]]]:
+    """One target per kind and robot, each at both levels (a flip once)."""
+    out = []
+    for name in sorted(bundled_robots()):
+        spec = SymmetryGroup.load(SPECS / f"{name}.symmetry.yaml")
+        if spec.order <= 1:
+            continue
+        robot = load_robot(name)
+        pool = targets(robot, spec, etree.fromstring(bundled_robots()[name].path.read_bytes()))
+        child = {j.name: j.links[0] for j in robot.joints if j.links}
+        mutations = []
+        for kind, names in pool.items():
+            if not names:
+                continue
+            target = str(rng.choice(names))
+            named = frozenset({target, child[target]} if target in child else {target})
+            for level in (None,) if kind == FLIP else LEVELS:
+                mutations.append(Mutation(name, kind, target, level, named))
+        if mutations:
+            out.append((name, spec, mutations))
+    return out
+
+
+def mutate(root, m: Mutation, rng: np.random.Generator) -> None:
+    """Apply ``m`` to the parsed URDF, in place."""
+    if m.kind in LINK_KINDS:
+        inertial = next(el for el in root.iter("link") if el.get("name") == m.target).find("inertial")
+        if m.kind == "mass":
+            mass = inertial.find("mass")
+            mass.set("value", repr(float(mass.get("value")) * (1 + m.level)))
+        elif m.kind == "CoM":
+            origin = inertial.find("origin")
+            com = _vector(origin.get("xyz"))
+            origin.set("xyz", _text(com + m.level * np.linalg.norm(com) * _unit(rng)))
+        else:
+            tensor = inertial.find("inertia")
+            for key in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz"):
+                if tensor.get(key) is not None:
+                    tensor.set(key, repr(float(tensor.get(key)) * (1 + m.level)))
+        return
+    joint = next(el for el in root.iter("joint") if el.get("name") == m.target)
+    if m.kind == "joint origin":
+        origin = joint.find("origin")
+        xyz = _vector(origin.get("xyz"))
+        origin.set("xyz", _text(xyz + m.level * np.linalg.norm(xyz) * _unit(rng)))
+        return
+    axis = joint.find("axis")
+    if axis is None:
+        axis = etree.SubElement(joint, "axis", xyz="1 0 0")  # the URDF default
+    a = _vector(axis.get("xyz"))
+    a /= np.linalg.norm(a)
+    # A relative tilt by `level` rad; a flip reverses the axis.
+    b = -a if m.kind == FLIP else a + m.level * _unit(rng, orthogonal_to=a)
+    axis.set("xyz", _text(b / np.linalg.norm(b)))
+
+
+def masked(m: Mutation, path, spec: SymmetryGroup) -> bool:
+    """Whether the changed quantity stays under its pair's recorded worst under every element."""
+    robot = load_robot(path, fixed_base=spec.robot.base == "fixed")
+    names = [j.name for j in robot.joints]
+    quantity = "joint axis" if m.kind == FLIP else m.kind
+    for element in spec.elements[1:]:
+        action = translate_action(element.action, spec.robot.joint_names, names)
+        quantities = pair_quantities(robot, element.R, action, spec.robot.length_scale, spec.robot.mass)
+        for key, causes in quantities.items():
+            recorded = fingerprint(element.verification.link_residuals.get(key, 0.0))
+            for c in causes:
+                d = c.discrepancy
+                if d.quantity == quantity and m.names & {d.source_link, d.image_link, key} \
+                        and increased(recorded, fingerprint(d.relative)):
+                    return False
+    return True
+
+
+def test_mutation_suite(tmp_path, capsys):
+    rng = np.random.default_rng(SEED)
+    start = time.perf_counter()
+    tally: dict[tuple[str, float | None], list[int]] = defaultdict(lambda: [0, 0, 0])
+    misses = []
+    n_robots = 0
+    for name, spec, mutations in plan(rng):
+        n_robots += 1
+        text = bundled_robots()[name].path.read_bytes()
+        for m in mutations:
+            root = etree.fromstring(text)
+            mutate(root, m, rng)
+            path = tmp_path / f"{name}.urdf"
+            path.write_bytes(etree.tostring(root))
+            result = check_robot(path, spec)
+            named = any(m.names & (set(f.links) | set(f.joints)) or any(n in f.message for n in m.names)
+                        for f in result.errors)
+            detected = not result.holds
+            row = tally[(m.kind, m.level)]
+            row[0] += 1
+            row[1] += detected
+            row[2] += detected and named
+            if not (detected and named):
+                misses.append((m, detected, masked(m, path, spec),
+                               "; ".join(f.message for f in result.errors)[:200]))
+    elapsed = time.perf_counter() - start
+
+    def rates(level):
+        rows = [v for (k, lv), v in tally.items() if lv == level]
+        n = sum(r[0] for r in rows)
+        return n, sum(r[1] for r in rows) / n, sum(r[2] for r in rows) / n
+
+    total = sum(v[0] for v in tally.values())
+    with capsys.disabled():
+        print(f"\nmorphoid check mutation suite: {total} mutations over {n_robots} robots, "
+              f"{elapsed:.1f} s (seed {SEED})")
+        print(f"  {'kind':20s} {'level':>6s} {'n':>4s} {'detected':>9s} {'named':>7s}")
+        for (kind, level), (n, det, nam) in sorted(tally.items(), key=lambda kv: (kv[0][0], -(kv[0][1] or 0))):
+            size = "flip" if level is None else f"{100 * level:g}%"
+            print(f"  {kind:20s} {size:>6s} {n:4d} {100 * det / n:8.1f}% {100 * nam / n:6.1f}%")
+        for level in (*LEVELS, None):
+            n, det, nam = rates(level)
+            size = "flip" if level is None else f"{100 * level:g}%"
+            print(f"  all at {size:5s}: {n} mutations, detected {100 * det:.1f}%, link named {100 * nam:.1f}%")
+        for m, detected, is_masked, message in misses:
+            if m.level is None or m.level >= LEVELS[0]:
+                why = "masked" if is_masked else "NOT MASKED"
+                print(f"  miss ({why}; {'detected' if detected else 'not detected'}): {m}: {message}")
+    assert total >= 200
+    n, detected, named = rates(LEVELS[0])
+    assert detected >= MIN_DETECTED_AT_1PCT and named >= MIN_NAMED_AT_1PCT
+    assert rates(None)[1:] == (1.0, 1.0)  # a flipped axis always changes the joint map
+    unexplained = [m for m, _, is_masked, _ in misses if not is_masked and (m.level or 1) >= LEVELS[0]]
+    assert not unexplained, f"misses the spec could have shown: {[str(m) for m in unexplained]}"
+
+
+@pytest.mark.parametrize("name", ["solo12", "talos"])
+def test_unmutated_copies_hold(name, tmp_path):
+    """The control: the verbatim file, moved to tmp_path with its meshes unreachable, holds."""
+    path = tmp_path / f"{name}.urdf"
+    path.write_bytes(bundled_robots()[name].path.read_bytes())
+    result = check_robot(path, SPECS / f"{name}.symmetry.yaml")
+    assert result.holds and {f.rule.name for f in result.findings} <= {"spec-outdated"}
