@@ -8,37 +8,42 @@ tolerance and samples, then compared with the recorded group G:
   reordering a URDF's elements may change pinocchio's joint order but not the symmetry: the
   current description must have g with that very map (MORPHOID003), its acceptance residuals
   within tol (MORPHOID001);
-- the fingerprint: for every body pair (k, phi_g(k)), the worst relative parameter difference
-  r_k (mass, CoM, rotational inertia, joint origin, joint axis; :mod:`morphoid.verify`) must not
-  exceed the recorded one: r_k > r_k,rec + FINGERPRINT_ATOL + FINGERPRINT_RTOL r_k,rec is a
-  regression (MORPHOID004) naming the links, the quantity and both values.
+- the fingerprint: for every body pair (k, phi_g(k)), the vector f_k of absolute relative
+  differences of :data:`morphoid.verify.FINGERPRINT_COMPONENTS` (mass; CoM x, y, z and the six
+  inertia entries in the image body's joint frame; joint origin and axis x, y, z in the base
+  frame) must not exceed the recorded one in any component: f_k,i > f_k,i,rec + FINGERPRINT_ATOL
+  + FINGERPRINT_RTOL f_k,i,rec is a regression (MORPHOID004) naming the links, the quantity whose
+  component grew, both values and the quantity's recorded relative difference.
 
-Why those thresholds: r_k is computed at the neutral pose without random samples, and the spec
+Why those thresholds: f_k is computed at the neutral pose without random samples, and the spec
 stores it to 6 significant digits. Harmless edits (reordered elements, visuals, meshes, comments)
 reproduce it bit for bit (tests/test_check.py), so the threshold only has to absorb the 6-digit
 rounding (one unit in the last digit is at most 1e-5 relative) and floating-point noise on exact
-pairs (< 1e-12, stored as 0). A 0.1% edit of a mass, CoM or inertia moves r_k by ~1e-3, a 0.1%
-tilt of a joint axis moves 1 - |cos| by 5e-7: both far above 1e-9 + 1e-4 r_k,rec. The current r_k
-is computed with the recorded length scale L and total mass, so a symmetric edit that changes the
-robot's size does not move the floored comparisons (``verify.LENGTH_FLOOR``, ``MASS_FLOOR``).
+pairs (< 1e-12, stored as 0). A 0.1% edit of a mass, CoM or inertia moves some component by
+~1e-3 / sqrt(3) or more, a 0.1% tilt of a joint axis moves a component of a' - s R a by ~1e-3
+(where 1 - |cos| moves by 5e-7): all far above 1e-9 + 1e-4 f_k,i,rec. The current f_k is computed
+with the recorded length scale L and total mass, so a symmetric edit that changes the robot's size
+does not move the floored comparisons (``verify.LENGTH_FLOOR``, ``MASS_FLOOR``).
 
-What the spec cannot show: r_k is the *worst* quantity of the pair, so an edit that leaves the
-changed quantity below it (a 1% mass change on a pair whose CoMs already differ by 5%) is
-invisible to the fingerprint; tests/test_check_mutations.py counts those. Verification residuals
-that grew (3 digits kept, 5% margin) are then reported, as a note (MORPHOID008): a symmetric edit
-moves these normalised residuals too. A fingerprint that went down is a note (MORPHOID007).
+Each component is compared on its own, so an edit shows even on a pair that already differs more
+in another quantity or component (a 1% mass change on a pair whose CoMs differ by 5%); one number
+per pair, the pair's worst, hid those. What the spec still cannot show: where pinocchio merged
+several links into one body, a component is the largest over the link pairs, so an edit of one
+link below another link's same component is invisible; and differences are absolute, so one that
+changes sign but not size is too. Verification residuals that grew (3 digits kept, 5% margin) are
+then reported, as a note (MORPHOID008): a symmetric edit moves these normalised residuals too. A
+fingerprint that went down without any component growing is a note (MORPHOID007).
 """
 
 from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
-from .assignment import linear_sum_assignment
 from .errors import UsageError
 from .geometry import length_scale, pose
 from .group import same_element
@@ -48,17 +53,12 @@ from .robot import Robot
 from .symmetry_group import SymmetryGroup
 from .verify import (
     ACCEPTANCE_TESTS,
-    INERTIA_FLOOR,
-    LENGTH_FLOOR,
-    MASS_FLOOR,
     TESTS,
-    Discrepancy,
-    _compare_mass,
-    _fmt_vec,
-    _links_of,
-    _MassPoint,
-    _rel,
+    Cause,
+    compare_pairs,
+    component_indices,
     draw_samples,
+    quantity_relative,
     verify,
 )
 
@@ -102,23 +102,6 @@ RULES = (
          "A verification residual grew although no pair of links differs more than recorded.", "note"),
 )
 RULE = {r.name: r for r in RULES}
-
-
-@dataclass(frozen=True)
-class Cause:
-    """One quantity of one pair of links that differs, and where to fix it."""
-
-    discrepancy: Discrepancy
-    target: tuple[str, str]  # ("link" | "joint", name) of the image side, where a fix goes
-    recorded: float | None = None  # the pair's recorded fingerprint, if compared
-
-    def __str__(self) -> str:
-        text = str(self.discrepancy)
-        if self.target[0] == "joint":
-            text = f"joint {self.target[1]}: {text}"
-        if self.recorded is not None:
-            text += f", recorded {100 * self.recorded:.3g}%"
-        return text
 
 
 @dataclass(frozen=True)
@@ -207,68 +190,13 @@ class CheckResult:
         return None
 
 
-def body_key(robot: Robot, k: int) -> str:
-    """The name ``Verification.link_residuals`` files body k under (its first link)."""
-    links = robot.base_links if k == 0 else robot.joints[k - 1].links
-    return links[0] if links else (robot.joints[k - 1].name if k else "base")
-
-
-def pair_quantities(robot: Robot, R: np.ndarray, action: JointAction, L: float,
-                    total_mass: float) -> dict[str, list[Cause]]:
-    """Every compared quantity of every body pair (k, phi(k)), keyed by ``body_key``.
-
-    The same comparisons as :func:`morphoid.verify.parameter_discrepancies` (whose per-body
-    maximum is the fingerprint), all of them rather than the worst, so a diagnosis names each
-    quantity that differs; ``L`` and ``total_mass`` set the floors (the recorded ones in a check).
-    """
-    from .transform import act_q
-
-    p0 = pose(robot, robot.neutral())
-    p1 = pose(robot, act_q(robot, R, action, robot.neutral()))
-    phi = [0] + [int(i) + 1 for i in action.joint_map]
-    inertia_ref = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
-    floors = (MASS_FLOOR * total_mass, LENGTH_FLOOR * L, INERTIA_FLOOR * inertia_ref)
-    out: dict[str, list[Cause]] = {}
-    for k, m in enumerate(phi):
-        causes = []
-        src_key, img_key = body_key(robot, k), body_key(robot, m)
-        if k > 0:
-            joint = ("joint", robot.joints[m - 1].name)
-            lever_src = R @ (p0.origins[k] - p0.origins[robot.joints[k - 1].parent + 1])
-            lever_img = p1.origins[m] - p1.origins[robot.joints[m - 1].parent + 1]
-            scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
-            causes.append(Cause(Discrepancy(
-                src_key, img_key, "joint origin", _fmt_vec(lever_src, "m"), _fmt_vec(lever_img, "m"),
-                _rel(np.linalg.norm(lever_img - lever_src), scale)), joint))
-            axis_src = R @ p0.axes[k]
-            cosine = abs(float(axis_src @ p1.axes[m]))
-            causes.append(Cause(Discrepancy(
-                src_key, img_key, "joint axis", _fmt_vec(axis_src, ""), _fmt_vec(p1.axes[m], ""),
-                1.0 - min(cosine, 1.0)), joint))
-        pairs = [(_MassPoint(src_key, p0.masses[k], p0.coms[k], p0.inertias[k]),
-                  _MassPoint(img_key, p1.masses[m], p1.coms[m], p1.inertias[m]))]
-        links_src, links_img = _links_of(robot, k, p0), _links_of(robot, m, p1)
-        if len(links_src) > 1 and len(links_src) == len(links_img):
-            cost = np.array([[np.linalg.norm(R @ a.com - b.com) / L
-                              + abs(a.mass - b.mass) / max(a.mass, b.mass) for b in links_img]
-                             for a in links_src])
-            rows, cols = linear_sum_assignment(cost)
-            pairs = [(links_src[r], links_img[c]) for r, c in zip(rows, cols, strict=True)]
-        for a, b in pairs:
-            for quantity, sv, iv, rel in _compare_mass(a, b, R, p0.origins[k], p1.origins[m],
-                                                       p1.rotations[m], *floors):
-                causes.append(Cause(Discrepancy(a.name, b.name, quantity, sv, iv, rel), ("link", b.name)))
-        out[src_key] = causes
-    return out
-
-
 def fingerprint(x: float) -> float:
-    """A per-pair residual as a spec stores it (6 significant digits, noise < 1e-12 as 0)."""
+    """A fingerprint component as a spec stores it (6 significant digits, noise < 1e-12 as 0)."""
     return 0.0 if x < 1e-12 else float(f"{min(x, 1e300):.6g}")
 
 
 def increased(recorded: float, current: float) -> bool:
-    """True when ``current`` is a regression of the recorded fingerprint (module docstring)."""
+    """True when ``current`` is a regression of a recorded fingerprint component (module docstring)."""
     return current > recorded + FINGERPRINT_ATOL + FINGERPRINT_RTOL * recorded
 
 
@@ -303,6 +231,17 @@ def _joint_map_changes(robot: Robot, recorded: JointAction, current: JointAction
         if a != b:
             changes.append(f"{names[i]} <- {a}, now {b}")
     return changes
+
+
+def _grown_causes(causes: Sequence[Cause], recorded: Sequence[float]) -> list[Cause]:
+    """The causes with a component grown beyond ``recorded``, each with its quantity's recorded value."""
+    out = []
+    for c in causes:
+        at = component_indices(c.discrepancy.quantity)
+        if any(increased(recorded[i], fingerprint(x)) for i, x in zip(at, c.components, strict=True)):
+            was = quantity_relative(c.discrepancy.quantity, [recorded[i] for i in at])
+            out.append(replace(c, recorded=fingerprint(was)))
+    return out
 
 
 def _dedupe(causes: list[Cause]) -> list[Cause]:
@@ -350,20 +289,18 @@ def _compare_element(expected, e, loaded, current, tol, draws, names):
     recorded_residuals = e.verification.residuals if e.verification else {}
     rec_worst = _worst(recorded_residuals)[1]
 
-    quantities = pair_quantities(loaded, e.R, action, expected.robot.length_scale,
-                                 expected.robot.mass)
+    pairs = compare_pairs(loaded, e.R, action, expected.robot.length_scale, expected.robot.mass)
     recorded_fp = e.verification.link_residuals if e.verification else {}
     regressions, improved = [], []
-    for key, causes in quantities.items():
-        if key not in recorded_fp:
+    for pair in pairs:
+        if pair.key not in recorded_fp:
             continue
-        rec = fingerprint(float(recorded_fp[key]))
-        now = fingerprint(max(c.discrepancy.relative for c in causes))
-        if increased(rec, now):
-            regressions += [Cause(c.discrepancy, c.target, rec) for c in causes
-                            if increased(rec, fingerprint(c.discrepancy.relative))]
-        elif increased(now, rec):
-            improved.append(key)
+        rec = [fingerprint(float(x)) for x in recorded_fp[pair.key]]
+        now = [fingerprint(x) for x in pair.fingerprint]
+        if any(increased(r, n) for r, n in zip(rec, now, strict=True)):
+            regressions += _grown_causes(pair.causes, rec)
+        elif any(increased(n, r) for r, n in zip(rec, now, strict=True)):
+            improved.append(pair.key)
     regressions = _dedupe(regressions)
 
     findings = []
@@ -384,7 +321,7 @@ def _compare_element(expected, e, loaded, current, tol, draws, names):
     if status == "broken":
         # The pairs that moved explain the break; pairs over tol that were already recorded so
         # (Solo12's copied shoulder products of inertia) are not news.
-        causes = regressions or _dedupe([c for causes in quantities.values() for c in causes
+        causes = regressions or _dedupe([c for pair in pairs for c in pair.causes
                                          if c.discrepancy.relative > tol])
         text = "; ".join(str(c) for c in causes[:MAX_CAUSES_IN_MESSAGE])
         findings.append(Finding(
@@ -399,8 +336,8 @@ def _compare_element(expected, e, loaded, current, tol, draws, names):
         grown = _residual_increases(recorded_residuals, residuals) if not regressions else []
         if grown:
             # A note, not an error: a symmetric edit (four lighter legs) moves these normalised
-            # residuals too, while a one-sided edit hidden under a pair's recorded worst
-            # quantity shows only here (the spec keeps one number per pair of links).
+            # residuals too, while a one-sided edit the fingerprint cannot see (one link of a
+            # merged body, under another link's larger difference) shows only here.
             findings.append(Finding(
                 RULE["residual-increased"],
                 f"{label}: {'; '.join(grown)}; no pair of links differs more than recorded",

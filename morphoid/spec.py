@@ -70,9 +70,12 @@ def _residuals(res: dict[str, float]) -> dict[str, float]:
     return {k: 0.0 if v < 1e-12 else float(f"{min(v, 1e300):.3g}") for k, v in res.items()}
 
 
-def _fingerprint(x: float) -> float:
-    """A per-link residual to 6 significant digits (enough to see a 1e-4 relative edit)."""
-    return 0.0 if x < 1e-12 else float(f"{min(x, 1e300):.6g}")
+def _fingerprint(components) -> list[float]:
+    """A pair's fingerprint to 6 significant digits (enough to see a 1e-4 relative edit), noise as 0.
+
+    One number per ``verify.FINGERPRINT_COMPONENTS``.
+    """
+    return [0.0 if x < 1e-12 else float(f"{min(float(x), 1e300):.6g}") for x in components]
 
 
 def to_document(group: SymmetryGroup) -> dict:
@@ -169,7 +172,7 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
             residuals=dict(e["residuals"]), preserves_gravity=e["preserves_gravity"],
             feasible_limits=e["feasible_limits"], limit_mismatch=e.get("limit_mismatch", 0.0),
             discrepancies=discrepancies(e["diagnosis"]),
-            link_residuals=dict(e.get("link_residuals", {})),
+            link_residuals={k: tuple(float(x) for x in v) for k, v in e.get("link_residuals", {}).items()},
         )
         elements.append(SymmetryElement(e["name"], e["description"], np.array(e["R"], dtype=float),
                                         action, e["status"], check))

@@ -10,7 +10,9 @@ g), morphoid checks with pinocchio (relative residuals, worst over samples and b
 - ``potential``: U(g.q; R gravity) = U(q; gravity), the environment transformed    (/ m g L)
 - ``parameters``: the paired bodies' masses, CoMs, inertias, joint origins and axes at q0 and
   g.q0, each relative to its own scale (the paper's constraints on kinematic and dynamic
-  parameters); this is the test that names the links that break a symmetry.
+  parameters); this is the test that names the links that break a symmetry. The same
+  comparisons, split into ``FINGERPRINT_COMPONENTS``, are each pair's fingerprint
+  (``Verification.link_residuals``), which ``morphoid check`` compares with the spec.
 
 Floors keep tiny bodies from dominating: masses below ``MASS_FLOOR`` x total mass and inertias below
 ``INERTIA_FLOOR`` x the largest body inertia are compared against those floors.
@@ -62,7 +64,81 @@ class Discrepancy:
                 f"{self.source_value} mapped ({100 * self.relative:.3g}%)")
 
 
-def _fmt_vec(x: np.ndarray, unit: str) -> str:
+# A pair's fingerprint, one absolute relative difference per component, in this order (the
+# spec's ``link_residuals`` arrays): CoM and inertia in the image body's joint frame, joint origin
+# (the lever from the parent joint) and axis in the base frame at q0.
+FINGERPRINT_COMPONENTS = (
+    "mass", "com_x", "com_y", "com_z", "ixx", "iyy", "izz", "ixy", "ixz", "iyz",
+    "origin_x", "origin_y", "origin_z", "axis_x", "axis_y", "axis_z",
+)
+QUANTITY_COMPONENTS = {
+    "mass": FINGERPRINT_COMPONENTS[0:1],
+    "CoM": FINGERPRINT_COMPONENTS[1:4],
+    "rotational inertia": FINGERPRINT_COMPONENTS[4:10],
+    "joint origin": FINGERPRINT_COMPONENTS[10:13],
+    "joint axis": FINGERPRINT_COMPONENTS[13:16],
+}
+_INERTIA_ENTRIES = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))  # ixx, iyy, izz, ixy, ixz, iyz
+
+
+def component_indices(quantity: str) -> list[int]:
+    """Positions of a quantity's components in ``FINGERPRINT_COMPONENTS``."""
+    return [FINGERPRINT_COMPONENTS.index(c) for c in QUANTITY_COMPONENTS[quantity]]
+
+
+def quantity_relative(quantity: str, components) -> float:
+    """A quantity's ``Discrepancy.relative`` rebuilt from its fingerprint components.
+
+    mass: the component; CoM and joint origin: the Euclidean norm; rotational inertia: the
+    Frobenius norm of the symmetric difference; joint axis: 1 - |cos| = ||b - s a||^2 / 2 (unit
+    axes, s the sign aligning them).
+    """
+    x = np.asarray(components, dtype=float)
+    if quantity == "rotational inertia":
+        return float(np.sqrt(x[:3] @ x[:3] + 2 * x[3:] @ x[3:]))
+    if quantity == "joint axis":
+        return float(x @ x / 2)
+    return float(np.linalg.norm(x))
+
+
+@dataclass(frozen=True)
+class Cause:
+    """One compared quantity of a pair of links, and where a fix goes.
+
+    ``components`` are the quantity's fingerprint components (``QUANTITY_COMPONENTS``);
+    ``recorded`` is the spec's relative difference of that quantity, set by ``morphoid check``.
+    """
+
+    discrepancy: Discrepancy
+    target: tuple[str, str]  # ("link" | "joint", name) of the image side, where a fix goes
+    components: tuple[float, ...] = ()
+    recorded: float | None = None
+
+    def __str__(self) -> str:
+        text = str(self.discrepancy)
+        if self.target[0] == "joint":
+            text = f"joint {self.target[1]}: {text}"
+        if self.recorded is not None:
+            text += f", recorded {100 * self.recorded:.3g}%"
+        return text
+
+
+@dataclass(frozen=True)
+class PairComparison:
+    """Body k and its image phi_g(k), every parameter compared at q0 and g.q0."""
+
+    key: str  # the source body's first link, under which ``Verification.link_residuals`` files it
+    causes: tuple[Cause, ...]  # joint origin and axis (k > 0), then mass, CoM, inertia per link pair
+    fingerprint: tuple[float, ...]  # per FINGERPRINT_COMPONENTS, the largest over the link pairs
+
+    @property
+    def worst(self) -> Cause:
+        """The quantity that differs most (relative to its own scale)."""
+        return max(self.causes, key=lambda c: c.discrepancy.relative)
+
+
+def fmt_vec(x: np.ndarray, unit: str) -> str:
+    """'[0.1, -0.2, 0] m': a vector as diagnoses print it."""
     return "[" + ", ".join(f"{v:.4g}" for v in x) + f"] {unit}"
 
 
@@ -70,12 +146,13 @@ def _rel(diff: float, scale: float) -> float:
     return float(diff / scale) if scale > 0 else (0.0 if diff == 0 else np.inf)
 
 
+def _rel_components(diff: np.ndarray, scale: float) -> tuple[float, ...]:
+    return tuple(_rel(abs(float(d)), scale) for d in diff)
+
+
 def _body_link(robot: Robot, k: int) -> str:
     links = robot.base_links if k == 0 else robot.joints[k - 1].links
     return links[0] if links else (robot.joints[k - 1].name if k else "base")
-
-
-_INERTIA_ENTRIES = (("ixx", 0, 0), ("iyy", 1, 1), ("izz", 2, 2), ("ixy", 0, 1), ("ixz", 0, 2), ("iyz", 1, 2))
 
 
 @dataclass(frozen=True)
@@ -100,72 +177,96 @@ def _links_of(robot: Robot, k: int, p: Pose) -> list[_MassPoint]:
 
 
 def _compare_mass(src: _MassPoint, img: _MassPoint, R, origin_src, origin_img, frame_img,
-                  mass_floor: float, length_floor: float, inertia_floor: float) -> list:
-    """(quantity, source value, image value, relative) for mass, CoM and inertia of a pair.
+                  mass_floor: float, length_floor: float, inertia_floor: float) -> list[Cause]:
+    """Mass, CoM and inertia of a pair of links, the image link the target.
 
     Values are written in the image body's joint frame, where a maintainer fixes the URDF.
     """
-    items = [("mass", f"{src.mass:.4g} kg", f"{img.mass:.4g} kg",
-              _rel(abs(img.mass - src.mass), max(src.mass, mass_floor)))]
+    target = ("link", img.name)
+    mass_scale = max(src.mass, mass_floor)
+    mass_rel = _rel(abs(img.mass - src.mass), mass_scale)
+    out = [Cause(Discrepancy(src.name, img.name, "mass", f"{src.mass:.4g} kg", f"{img.mass:.4g} kg",
+                             mass_rel), target, (mass_rel,))]
     com_src = frame_img.T @ (R @ (src.com - origin_src))
     com_img = frame_img.T @ (img.com - origin_img)
-    items.append(("CoM", _fmt_vec(com_src, "m"), _fmt_vec(com_img, "m"),
-                  _rel(np.linalg.norm(com_img - com_src), max(np.linalg.norm(com_src), length_floor))))
+    com_scale = max(np.linalg.norm(com_src), length_floor)
+    out.append(Cause(Discrepancy(src.name, img.name, "CoM", fmt_vec(com_src, "m"), fmt_vec(com_img, "m"),
+                                 _rel(np.linalg.norm(com_img - com_src), com_scale)),
+                     target, _rel_components(com_img - com_src, com_scale)))
     inertia_src = frame_img.T @ (R @ src.inertia @ R.T) @ frame_img
     inertia_img = frame_img.T @ img.inertia @ frame_img
-    label, r, c = max(_INERTIA_ENTRIES, key=lambda e: abs(inertia_img[e[1], e[2]] - inertia_src[e[1], e[2]]))
-    items.append(("rotational inertia", f"{label} {inertia_src[r, c]:.4g} kg m^2",
-                  f"{label} {inertia_img[r, c]:.4g} kg m^2",
-                  _rel(np.linalg.norm(inertia_img - inertia_src),
-                       max(np.linalg.norm(inertia_src), inertia_floor))))
-    return items
+    diff = inertia_img - inertia_src
+    inertia_scale = max(np.linalg.norm(inertia_src), inertia_floor)
+    k = max(range(len(_INERTIA_ENTRIES)), key=lambda i: abs(diff[_INERTIA_ENTRIES[i]]))
+    label, entry = QUANTITY_COMPONENTS["rotational inertia"][k], _INERTIA_ENTRIES[k]
+    out.append(Cause(Discrepancy(src.name, img.name, "rotational inertia",
+                                 f"{label} {inertia_src[entry]:.4g} kg m^2",
+                                 f"{label} {inertia_img[entry]:.4g} kg m^2",
+                                 _rel(np.linalg.norm(diff), inertia_scale)),
+                     target, _rel_components(np.array([diff[e] for e in _INERTIA_ENTRIES]), inertia_scale)))
+    return out
+
+
+def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, total_mass: float,
+                  p0: Pose | None = None) -> list[PairComparison]:
+    """Compare every body pair (k, phi(k)) at q0 and g.q0 (the paper's parameter constraints).
+
+    Each quantity is relative to its own scale: |m' - m| / max(m, MASS_FLOOR M); CoM and joint
+    origin |c' - R c| / max(|R c|, LENGTH_FLOOR L); inertia ||I' - R I R^T||_F / max(||I||_F,
+    INERTIA_FLOOR max_k ||I_k||_F); joint axis 1 - |a' . R a|. The fingerprint splits the same
+    differences per component (the axis as |a' - s R a|, s = sign(a' . R a)). Where pinocchio merged
+    several URDF links into one body, the links are paired too, so a diagnosis names the link to fix
+    (a foot fixed to a shin), not only the body. ``L`` and ``total_mass`` set the floors (the
+    recorded ones in a check); ``p0`` is the pose at q0 if already computed.
+    """
+    if p0 is None:
+        p0 = pose(robot, robot.neutral())
+    p1 = pose(robot, act_q(robot, R, action, robot.neutral()))
+    phi = [0] + [int(i) + 1 for i in action.joint_map]
+    inertia_ref = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
+    floors = (MASS_FLOOR * total_mass, LENGTH_FLOOR * L, INERTIA_FLOOR * inertia_ref)
+    out = []
+    for k, m in enumerate(phi):
+        src_key, img_key = _body_link(robot, k), _body_link(robot, m)
+        causes = []
+        if k > 0:
+            joint = ("joint", robot.joints[m - 1].name)
+            lever_src = R @ (p0.origins[k] - p0.origins[robot.joints[k - 1].parent + 1])
+            lever_img = p1.origins[m] - p1.origins[robot.joints[m - 1].parent + 1]
+            scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
+            causes.append(Cause(Discrepancy(
+                src_key, img_key, "joint origin", fmt_vec(lever_src, "m"), fmt_vec(lever_img, "m"),
+                _rel(np.linalg.norm(lever_img - lever_src), scale)),
+                joint, _rel_components(lever_img - lever_src, scale)))
+            axis_src, axis_img = R @ p0.axes[k], p1.axes[m]
+            cosine = float(axis_src @ axis_img)
+            causes.append(Cause(Discrepancy(
+                src_key, img_key, "joint axis", fmt_vec(axis_src, ""), fmt_vec(axis_img, ""),
+                1.0 - min(abs(cosine), 1.0)),
+                joint, tuple(float(x) for x in np.abs(axis_img - np.copysign(1.0, cosine) * axis_src))))
+        pairs = [(_MassPoint(src_key, p0.masses[k], p0.coms[k], p0.inertias[k]),
+                  _MassPoint(img_key, p1.masses[m], p1.coms[m], p1.inertias[m]))]
+        links_src, links_img = _links_of(robot, k, p0), _links_of(robot, m, p1)
+        if len(links_src) > 1 and len(links_src) == len(links_img):
+            cost = np.array([[np.linalg.norm(R @ a.com - b.com) / L
+                              + abs(a.mass - b.mass) / max(a.mass, b.mass) for b in links_img]
+                             for a in links_src])
+            rows, cols = linear_sum_assignment(cost)
+            pairs = [(links_src[r], links_img[c]) for r, c in zip(rows, cols, strict=True)]
+        for a, b in pairs:
+            causes += _compare_mass(a, b, R, p0.origins[k], p1.origins[m], p1.rotations[m], *floors)
+        fingerprint = np.zeros(len(FINGERPRINT_COMPONENTS))
+        for c in causes:
+            at = component_indices(c.discrepancy.quantity)
+            fingerprint[at] = np.maximum(fingerprint[at], c.components)
+        out.append(PairComparison(src_key, tuple(causes), tuple(float(x) for x in fingerprint)))
+    return out
 
 
 def parameter_discrepancies(robot: Robot, R, action: JointAction, p0: Pose, L: float) -> list[Discrepancy]:
-    """Compare paired bodies and joints at q0 and g.q0 (the paper's parameter constraints).
-
-    One entry per body pair, its worst quantity. Where pinocchio merged several URDF links into
-    one body, the links are paired too, so the diagnosis names the link to fix (a foot fixed to
-    a shin), not only the body.
-    """
-    q_img = act_q(robot, R, action, robot.neutral())
-    p1 = pose(robot, q_img)
-    phi = [0] + [int(i) + 1 for i in action.joint_map]
-    total = p0.masses.sum()
-    inertia_ref = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
-    floors = (MASS_FLOOR * total, LENGTH_FLOOR * L, INERTIA_FLOOR * inertia_ref)
-    out = []
-    for k in range(len(phi)):
-        m = phi[k]
-        frame = p1.rotations[m]
-        items = []
-        if k > 0:
-            parent_src = robot.joints[k - 1].parent + 1
-            parent_img = robot.joints[m - 1].parent + 1
-            lever_src = R @ (p0.origins[k] - p0.origins[parent_src])
-            lever_img = p1.origins[m] - p1.origins[parent_img]
-            scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
-            items.append((_body_link(robot, k), _body_link(robot, m), "joint origin",
-                          _fmt_vec(lever_src, "m"), _fmt_vec(lever_img, "m"),
-                          _rel(np.linalg.norm(lever_img - lever_src), scale)))
-            cosine = abs(float((R @ p0.axes[k]) @ p1.axes[m]))
-            items.append((_body_link(robot, k), _body_link(robot, m), "joint axis",
-                          _fmt_vec(R @ p0.axes[k], ""), _fmt_vec(p1.axes[m], ""), 1.0 - min(cosine, 1.0)))
-        body_src = _MassPoint(_body_link(robot, k), p0.masses[k], p0.coms[k], p0.inertias[k])
-        body_img = _MassPoint(_body_link(robot, m), p1.masses[m], p1.coms[m], p1.inertias[m])
-        pairs = [(body_src, body_img)]
-        links_src, links_img = _links_of(robot, k, p0), _links_of(robot, m, p1)
-        if len(links_src) > 1 and len(links_src) == len(links_img):
-            cost = np.array([[np.linalg.norm(R @ a.com - b.com) / L + abs(a.mass - b.mass) / max(a.mass, b.mass)
-                              for b in links_img] for a in links_src])
-            rows, cols = linear_sum_assignment(cost)
-            pairs = [(links_src[r], links_img[c]) for r, c in zip(rows, cols)]
-        for a, b in pairs:
-            for quantity, sv, iv, rel in _compare_mass(a, b, R, p0.origins[k], p1.origins[m], frame, *floors):
-                items.append((a.name, b.name, quantity, sv, iv, rel))
-        src_name, img_name, quantity, sv, iv, rel = max(items, key=lambda t: t[5])
-        out.append(Discrepancy(src_name, img_name, quantity, sv, iv, rel))
-    return out
+    """The worst quantity of every body pair (see ``compare_pairs``), the robot's own floors."""
+    pairs = compare_pairs(robot, R, action, L, float(p0.masses.sum()), p0)
+    return [pair.worst.discrepancy for pair in pairs]
 
 
 @dataclass(frozen=True)
@@ -177,9 +278,10 @@ class Verification:
     feasible_limits: bool
     limit_mismatch: float
     discrepancies: tuple[Discrepancy, ...]  # pairs over tolerance, worst first
-    # Worst relative parameter difference of every body pair, keyed by the source body's first
-    # link: the fingerprint `morphoid check` compares, so a 0.1% edit of any link shows.
-    link_residuals: dict[str, float] = field(default_factory=dict)
+    # The fingerprint of every body pair (``PairComparison.fingerprint``, FINGERPRINT_COMPONENTS),
+    # keyed by the source body's first link: what `morphoid check` compares component by
+    # component, so a 0.1% edit of any link shows even under a larger recorded difference.
+    link_residuals: dict[str, tuple[float, ...]] = field(default_factory=dict)
 
     @property
     def worst(self) -> float:
@@ -263,7 +365,8 @@ def verify(
         res["mass_matrix_js"] = max(res["mass_matrix_js"], float(part if robot.n_js else 0.0))
         u_b = -float(b.masses @ (b.coms @ (R @ GRAVITY)))
         res["potential"] = max(res["potential"], abs(u_b - samples.potentials[n]) / (total_mass * 9.81 * L))
-    discrepancies = parameter_discrepancies(robot, R, action, p0, L)
+    pairs = compare_pairs(robot, R, action, L, total_mass, p0)
+    discrepancies = [pair.worst.discrepancy for pair in pairs]
     res["parameters"] = max(d.relative for d in discrepancies)
     over = sorted((d for d in discrepancies if d.relative > tol), key=lambda d: -d.relative)
     feasible, limit_mismatch = _limits_feasible(robot, action)
@@ -273,5 +376,5 @@ def verify(
         feasible_limits=feasible,
         limit_mismatch=limit_mismatch,
         discrepancies=tuple(over),
-        link_residuals={_body_link(robot, k): float(d.relative) for k, d in enumerate(discrepancies)},
+        link_residuals={pair.key: pair.fingerprint for pair in pairs},
     )

@@ -55,7 +55,13 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {borinot__base_link: 0.0, flying_arm_2__link1: 0.0, flying_arm_2__link2: 0.0}
+    link_residuals:
+      borinot__base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      flying_arm_2__link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      flying_arm_2__link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
     branch_permutations:
       b1: [0]
 rejected:

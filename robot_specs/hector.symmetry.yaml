@@ -46,7 +46,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {base_link: 0.0}
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
   - name: s_xz
     description: reflection through the xz-plane
@@ -67,7 +68,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {base_link: 0.0}
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
   - name: r180_z
     description: rotation by 180 deg about z
@@ -88,7 +90,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {base_link: 0.0}
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
   - name: s_yz
     description: reflection through the yz-plane
@@ -109,7 +112,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {base_link: 0.0}
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
   - name: r180_x
     description: rotation by 180 deg about x
@@ -130,7 +134,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {base_link: 0.0}
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
   - name: s_xy
     description: reflection through the xy-plane
@@ -151,7 +156,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {base_link: 0.0}
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
   - name: r180_y
     description: rotation by 180 deg about y
@@ -172,7 +178,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {base_link: 0.0}
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
   - name: i
     description: inversion through the base origin
@@ -193,7 +200,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {base_link: 0.0}
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
 rejected: []
 artifacts:

@@ -44,7 +44,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {iris__base_link: 0.0}
+    link_residuals:
+      iris__base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
   - name: s_xz
     description: reflection through the xz-plane
@@ -65,7 +66,8 @@ group:
       potential: 0.0
       parameters: 0.0
     diagnosis: []
-    link_residuals: {iris__base_link: 0.0}
+    link_residuals:
+      iris__base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
   - name: r180_z
     description: rotation by 180 deg about z
@@ -92,7 +94,9 @@ group:
       source_value: '[0.13, -0.2, 0.023] m'
       image_value: '[0.13, -0.22, 0.023] m'
       relative: 0.0834573073542977
-    link_residuals: {iris__base_link: 0.0834573}
+    link_residuals:
+      iris__base_link: [0.0, 0.0, 0.0834573, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
     branch_permutations: {}
   - name: s_yz
     description: reflection through the yz-plane
@@ -119,7 +123,9 @@ group:
       source_value: '[0.13, 0.2, 0.023] m'
       image_value: '[0.13, 0.22, 0.023] m'
       relative: 0.0834573073542977
-    link_residuals: {iris__base_link: 0.0834573}
+    link_residuals:
+      iris__base_link: [0.0, 0.0, 0.0834573, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
     branch_permutations: {}
 rejected:
 - name: r180_x

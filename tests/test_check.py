@@ -23,7 +23,6 @@ from morphoid.check import (
     check_robot,
     fingerprint,
     increased,
-    pair_quantities,
     translate_action,
 )
 from morphoid.errors import SpecError, UsageError
@@ -31,6 +30,7 @@ from morphoid.joint_action import JointAction
 from morphoid.loading import load_robot
 from morphoid.robots import bundled_robots
 from morphoid.symmetry_group import SymmetryGroup
+from morphoid.verify import FINGERPRINT_COMPONENTS, compare_pairs, quantity_relative
 
 ROOT = Path(__file__).resolve().parents[1]
 SPECS = ROOT / "robot_specs"
@@ -113,14 +113,13 @@ def test_harmless_edits_raise_no_alarm(name, edit, tmp_path):
     assert result.holds, [f.message for f in result.errors]
     assert {e.status for e in result.elements} <= {"holds"}
     assert {f.rule.name for f in result.findings} <= {"spec-outdated"}
-    # The evidence behind FINGERPRINT_*: every pair's number is reproduced bit for bit.
+    # The evidence behind FINGERPRINT_*: every component of every pair is reproduced bit for bit.
     robot = load_robot(path, fixed_base=expected.robot.base == "fixed")
     names = [j.name for j in robot.joints]
     for element in expected.elements[1:]:
         action = translate_action(element.action, expected.robot.joint_names, names)
-        quantities = pair_quantities(robot, element.R, action, expected.robot.length_scale,
-                                     expected.robot.mass)
-        now = {k: fingerprint(max(c.discrepancy.relative for c in v)) for k, v in quantities.items()}
+        pairs = compare_pairs(robot, element.R, action, expected.robot.length_scale, expected.robot.mass)
+        now = {p.key: tuple(fingerprint(x) for x in p.fingerprint) for p in pairs}
         assert now == element.verification.link_residuals
 
 
@@ -132,18 +131,35 @@ def test_bundled_robots_hold_against_their_specs(name):
     assert (result.label, result.order) == (spec(name).label, spec(name).order)
 
 
-def test_pair_quantities_agree_with_the_verification_fingerprint():
-    """check.pair_quantities repeats verify.parameter_discrepancies, all quantities kept."""
+def test_compare_pairs_is_the_verification_fingerprint():
+    """verify() files compare_pairs' components; each quantity's relative is their norm."""
     from morphoid.identify import find_symmetries
 
     for name in ("solo12", "talos", "pr2"):
         robot = load_robot(name)
         group, _ = find_symmetries(robot)
         for element in group.elements[1:]:
-            quantities = pair_quantities(robot, element.R, element.action, group.robot.length_scale,
-                                         group.robot.mass)
-            worst = {k: max(c.discrepancy.relative for c in v) for k, v in quantities.items()}
-            assert worst == element.verification.link_residuals
+            pairs = compare_pairs(robot, element.R, element.action, group.robot.length_scale,
+                                  group.robot.mass)
+            assert {p.key: p.fingerprint for p in pairs} == element.verification.link_residuals
+            worst = max(p.worst.discrepancy.relative for p in pairs)
+            assert worst == element.verification.residuals["parameters"]
+            for pair in pairs:
+                assert len(pair.fingerprint) == len(FINGERPRINT_COMPONENTS)
+                for c in pair.causes:
+                    q = c.discrepancy.quantity
+                    assert np.isclose(quantity_relative(q, c.components), c.discrepancy.relative,
+                                      rtol=1e-9, atol=1e-12), (name, element.name, pair.key, q)
+
+
+def test_schema_documents_the_fingerprint_components():
+    from morphoid.spec import schema
+
+    entry = schema()["$defs"]["element"]["properties"]["link_residuals"]
+    items = entry["additionalProperties"]
+    assert items["minItems"] == items["maxItems"] == len(FINGERPRINT_COMPONENTS)
+    assert ", ".join(FINGERPRINT_COMPONENTS) in entry["description"]
+    assert ", ".join(FINGERPRINT_COMPONENTS) in schema()["description"]
 
 
 # --- joint order -----------------------------------------------------------------------------
@@ -216,6 +232,22 @@ def test_small_one_sided_edit_is_an_asymmetry_regression(tmp_path):
     assert found and all("RH_THIGH mass" in f.message or "vs RH_THIGH" in f.message for f in found)
     assert all(f.target == ("link", "RH_THIGH") for f in found)
     assert re.search(r"RH_THIGH mass \S+ kg vs [LR][HF]_THIGH \S+ kg mapped \(0\.1%\)", found[0].message)
+
+
+def test_edit_under_a_larger_recorded_difference_is_named(tmp_path):
+    """Go1's calves are recorded with CoMs 2.4% apart: a 1% heavier foot (merged into the calf
+    body) still shows, since the spec keeps every component of the pair, not only its worst."""
+    recorded = spec("go1").element("s_xz").verification.link_residuals["RR_calf"]
+    mass, com_y = (recorded[FINGERPRINT_COMPONENTS.index(c)] for c in ("mass", "com_y"))
+    assert mass == 0.0 and com_y > 0.02
+    root = urdf_root("go1")
+    foot = next(link for link in root.iter("link") if link.get("name") == "RR_foot")
+    foot.find("inertial/mass").set("value", repr(float(foot.find("inertial/mass").get("value")) * 1.01))
+    result = check_robot(write(root, tmp_path / "go1.urdf"), SPECS / "go1.symmetry.yaml")
+    (finding,) = result.errors
+    assert finding.rule.name == "asymmetry-increased" and finding.target == ("link", "RR_foot")
+    assert [c.discrepancy.quantity for c in finding.causes] == ["mass"]
+    assert re.search(r"RR_foot mass \S+ kg vs RL_foot \S+ kg mapped \(1%\), recorded 0%$", finding.message)
 
 
 def test_symmetric_edit_keeps_the_symmetry(tmp_path):

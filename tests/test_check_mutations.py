@@ -9,10 +9,12 @@ package:// meshes pointing at nothing (they are never loaded), and checked with 
 the committed spec (128 samples as recorded: identification costs ~0.1 s per robot whatever the
 samples, so fewer would not buy time).
 
-A mutation is *detected* when the check fails, and the perturbed link is *named* when an error
-finding names it (for a joint: the joint or its child link). A miss is *masked* when the changed
-quantity stays below the worst quantity the spec records for that pair of links: the spec keeps one
-number per pair (``link_residuals``), so such a change is invisible to any comparison with it.
+A mutation is *detected* when the check fails, and the perturbed link is *named* when a cause of
+an error finding has the perturbed quantity and names the link (for a joint: the joint or its child
+link); a flip, which changes the joint map, is named when an error finding names the joint. The
+spec keeps every component of every pair (``link_residuals``, ``verify.FINGERPRINT_COMPONENTS``),
+so an edit shows even under a larger recorded difference of the same pair: every mutation is
+detected and named at both levels.
 """
 
 from __future__ import annotations
@@ -26,13 +28,7 @@ import numpy as np
 import pytest
 from lxml import etree
 
-from morphoid.check import (
-    check_robot,
-    fingerprint,
-    increased,
-    pair_quantities,
-    translate_action,
-)
+from morphoid.check import check_robot, translate_action
 from morphoid.loading import load_robot
 from morphoid.robots import bundled_robots
 from morphoid.symmetry_group import SymmetryGroup
@@ -43,11 +39,11 @@ LEVELS = (1e-2, 1e-3)
 LINK_KINDS = ("mass", "CoM", "rotational inertia")
 JOINT_KINDS = ("joint origin", "joint axis")
 FLIP = "axis flip"
-# What the suite reaches at 1% against the committed specs (105 and 97 of 124, see the printed
-# table), and every miss is masked: 100% needs a spec that keeps a number per quantity (and per
-# component) of each pair of links instead of the pair's worst.
-MIN_DETECTED_AT_1PCT = 0.84
-MIN_NAMED_AT_1PCT = 0.78
+# What the suite reaches against the committed specs at 1% and at 0.1% (124 of 124 each, see the
+# printed table); with one number per pair, its worst quantity, it was 84.7% detected and 78.2%
+# named at 1%.
+MIN_DETECTED = 1.0
+MIN_NAMED = 1.0
 
 
 @dataclass(frozen=True)
@@ -167,22 +163,14 @@ def mutate(root, m: Mutation, rng: np.random.Generator) -> None:
     axis.set("xyz", _text(b / np.linalg.norm(b)))
 
 
-def masked(m: Mutation, path, spec: SymmetryGroup) -> bool:
-    """Whether the changed quantity stays under its pair's recorded worst under every element."""
-    robot = load_robot(path, fixed_base=spec.robot.base == "fixed")
-    names = [j.name for j in robot.joints]
-    quantity = "joint axis" if m.kind == FLIP else m.kind
-    for element in spec.elements[1:]:
-        action = translate_action(element.action, spec.robot.joint_names, names)
-        quantities = pair_quantities(robot, element.R, action, spec.robot.length_scale, spec.robot.mass)
-        for key, causes in quantities.items():
-            recorded = fingerprint(element.verification.link_residuals.get(key, 0.0))
-            for c in causes:
-                d = c.discrepancy
-                if d.quantity == quantity and m.names & {d.source_link, d.image_link, key} \
-                        and increased(recorded, fingerprint(d.relative)):
-                    return False
-    return True
+def names_target(m: Mutation, findings) -> bool:
+    """Whether an error finding names the target: through a cause of that quantity, or for a flip at all."""
+    if m.kind == FLIP:
+        return any(m.names & (set(f.links) | set(f.joints)) or any(n in f.message for n in m.names)
+                   for f in findings)
+    return any(c.discrepancy.quantity == m.kind
+               and m.names & {c.discrepancy.source_link, c.discrepancy.image_link, c.target[1]}
+               for f in findings for c in f.causes)
 
 
 def test_mutation_suite(tmp_path, capsys):
@@ -200,16 +188,14 @@ def test_mutation_suite(tmp_path, capsys):
             path = tmp_path / f"{name}.urdf"
             path.write_bytes(etree.tostring(root))
             result = check_robot(path, spec)
-            named = any(m.names & (set(f.links) | set(f.joints)) or any(n in f.message for n in m.names)
-                        for f in result.errors)
+            named = names_target(m, result.errors)
             detected = not result.holds
             row = tally[(m.kind, m.level)]
             row[0] += 1
             row[1] += detected
             row[2] += detected and named
             if not (detected and named):
-                misses.append((m, detected, masked(m, path, spec),
-                               "; ".join(f.message for f in result.errors)[:200]))
+                misses.append((m, detected, "; ".join(f.message for f in result.errors)[:200]))
     elapsed = time.perf_counter() - start
 
     def rates(level):
@@ -229,16 +215,13 @@ def test_mutation_suite(tmp_path, capsys):
             n, det, nam = rates(level)
             size = "flip" if level is None else f"{100 * level:g}%"
             print(f"  all at {size:5s}: {n} mutations, detected {100 * det:.1f}%, link named {100 * nam:.1f}%")
-        for m, detected, is_masked, message in misses:
-            if m.level is None or m.level >= LEVELS[0]:
-                why = "masked" if is_masked else "NOT MASKED"
-                print(f"  miss ({why}; {'detected' if detected else 'not detected'}): {m}: {message}")
+        for m, detected, message in misses:
+            print(f"  miss ({'detected' if detected else 'not detected'}): {m}: {message}")
     assert total >= 200
-    n, detected, named = rates(LEVELS[0])
-    assert detected >= MIN_DETECTED_AT_1PCT and named >= MIN_NAMED_AT_1PCT
+    for level in LEVELS:
+        n, detected, named = rates(level)
+        assert detected >= MIN_DETECTED and named >= MIN_NAMED, (level, [str(m) for m, *_ in misses])
     assert rates(None)[1:] == (1.0, 1.0)  # a flipped axis always changes the joint map
-    unexplained = [m for m, _, is_masked, _ in misses if not is_masked and (m.level or 1) >= LEVELS[0]]
-    assert not unexplained, f"misses the spec could have shown: {[str(m) for m in unexplained]}"
 
 
 @pytest.mark.parametrize("name", ["solo12", "talos"])
