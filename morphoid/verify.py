@@ -29,7 +29,7 @@ from .assignment import linear_sum_assignment
 from .geometry import Pose, pose
 from .joint_action import JointAction
 from .robot import Robot
-from .transform import act_q, random_configurations, signed_permutation, velocity_rep
+from .transform import act_q, random_configurations, velocity_rep
 
 MASS_FLOOR = 1e-3
 INERTIA_FLOOR = 1e-3
@@ -333,6 +333,27 @@ def draw_samples(robot: Robot, n: int, seed: int) -> Samples:
     return Samples(qs, np.array(coms), np.array(inertias), np.array(mass_matrices), np.array(potentials))
 
 
+def _conjugation(robot: Robot, R: np.ndarray, action: JointAction):
+    """M -> rho(g) M rho(g)^T without dense products (a 100-joint robot makes them the cost).
+
+    rho = diag(R, det(R) R, P) on a floating base, P the signed permutation of the joints:
+    (P X)_i = sign_i X[perm_i], so the joint rows and columns are gathered and signed.
+    """
+    n0 = robot.v_js_offset()
+    index = np.concatenate([np.arange(n0), n0 + action.perm])
+    signs = np.concatenate([np.ones(n0), action.sign])
+    base = velocity_rep(robot, R, action)[:n0, :n0] if n0 else None
+
+    def conjugate(M: np.ndarray) -> np.ndarray:
+        out = M[np.ix_(index, index)] * signs[:, None] * signs[None, :]
+        if base is not None:
+            out[:n0, :] = base @ out[:n0, :]
+            out[:, :n0] = out[:, :n0] @ base.T
+        return out
+
+    return conjugate
+
+
 def verify(
     robot: Robot, R: np.ndarray, action: JointAction, p0: Pose, L: float, tol: float,
     samples: Samples,
@@ -341,8 +362,7 @@ def verify(
     model = robot.model
     data = model.createData()
     gqs = act_q(robot, R, action, samples.qs)
-    rho = velocity_rep(robot, R, action)
-    rho_js = signed_permutation(action)
+    conjugate = _conjugation(robot, R, action)
     js = slice(robot.v_js_offset(), model.nv)
     phi = np.array([0] + [int(i) + 1 for i in action.joint_map])
     total_mass = p0.masses.sum()
@@ -358,9 +378,10 @@ def verify(
         res["com"] = max(res["com"], float(com_err))
         res["inertia"] = max(res["inertia"], float(inertia_err.max()) / inertia_scale)
         Ma, Mb = samples.mass_matrices[n], _full(pin.crba(model, data, gq))
-        full = np.linalg.norm(Mb - rho @ Ma @ rho.T) / np.linalg.norm(Ma)
+        mapped = conjugate(Ma)
+        full = np.linalg.norm(Mb - mapped) / np.linalg.norm(Ma)
         Ma_js, Mb_js = Ma[js, js], Mb[js, js]
-        part = np.linalg.norm(Mb_js - rho_js @ Ma_js @ rho_js.T) / max(np.linalg.norm(Ma_js), 1e-300)
+        part = np.linalg.norm(Mb_js - mapped[js, js]) / max(np.linalg.norm(Ma_js), 1e-300)
         res["mass_matrix"] = max(res["mass_matrix"], float(full))
         res["mass_matrix_js"] = max(res["mass_matrix_js"], float(part if robot.n_js else 0.0))
         u_b = -float(b.masses @ (b.coms @ (R @ GRAVITY)))
