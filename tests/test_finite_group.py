@@ -13,6 +13,7 @@ from collections import Counter
 
 import numpy as np
 import pytest
+from group_builders import MATRIX_ATOL, close_under_products, permutation, quaternion, rotation
 from scipy.linalg import block_diag, null_space
 
 import morphoid.finite_group as finite_group
@@ -28,39 +29,10 @@ from morphoid.finite_group import (
 )
 
 EXACT = 1e-12  # residual of identities that hold exactly up to rounding
-MATRIX_ATOL = 1e-9  # two matrices closer than this entrywise are one group element
 
 
-def rotation(angle: float) -> np.ndarray:
-    return np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
 
 
-def permutation(images) -> np.ndarray:
-    """Matrix sending e_i to e_(images[i])."""
-    matrix = np.zeros((len(images), len(images)))
-    matrix[list(images), range(len(images))] = 1.0
-    return matrix
-
-
-def quaternion(a, b, c, d) -> np.ndarray:
-    """Left multiplication by a + b i + c j + d k on R^4."""
-    return np.array([[a, -b, -c, -d], [b, a, -d, c], [c, d, a, -b], [d, -c, b, a]], dtype=float)
-
-
-def close_under_products(generators) -> np.ndarray:
-    """All products of the generators (breadth first, identity first): the group they generate."""
-    dim = generators[0].shape[0]
-    elements, frontier = [np.eye(dim)], [np.eye(dim)]
-    while frontier:
-        grown = []
-        for a in frontier:
-            for g in generators:
-                p = a @ g
-                if not any(np.abs(p - e).max() < MATRIX_ATOL for e in elements):
-                    elements.append(p)
-                    grown.append(p)
-        frontier = grown
-    return np.array(elements)
 
 
 REFLECTION = np.diag([1.0, -1.0])

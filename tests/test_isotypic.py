@@ -12,6 +12,7 @@ import itertools
 
 import numpy as np
 import pytest
+from group_builders import close_under_products, quaternion, rotation
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.linalg import block_diag
@@ -31,27 +32,7 @@ DECOMPOSITION_TOL = 1e-10  # every validation residual of an isotypic basis
 EXACT = 1e-12  # identities that hold up to rounding
 
 
-def rotation(angle: float) -> np.ndarray:
-    return np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
 
-
-def quaternion(a, b, c, d) -> np.ndarray:
-    return np.array([[a, -b, -c, -d], [b, a, -d, c], [c, d, a, -b], [d, -c, b, a]], dtype=float)
-
-
-def close_under_products(generators) -> np.ndarray:
-    dim = generators[0].shape[0]
-    elements, frontier = [np.eye(dim)], [np.eye(dim)]
-    while frontier:
-        grown = []
-        for a in frontier:
-            for g in generators:
-                p = a @ g
-                if not any(np.abs(p - e).max() < 1e-9 for e in elements):
-                    elements.append(p)
-                    grown.append(p)
-        frontier = grown
-    return np.array(elements)
 
 
 SIGNED_PERMUTATIONS_3D = [
