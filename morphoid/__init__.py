@@ -4,6 +4,9 @@
 >>> group = morphoid.identify("solo12")
 >>> group.label, group.order
 ('C2xC2xC2', 8)
+>>> basis = morphoid.isotypic_decomposition(group.rep("TqQ_js"))
+>>> [s.dim for s in basis.subspaces]
+[3, 3, 3, 3]
 """
 
 from .errors import DescriptionError, MorphoidError, RobotNotFound, SpecError, UnsupportedDescription
@@ -11,17 +14,59 @@ from .identify import DEFAULT_TOL, find_symmetries, identify
 from .loading import load_robot
 from .symmetry_group import SymmetryGroup
 
+# Loaded on first use (PEP 562): they pull in scipy.linalg, which `morphoid identify` never needs.
+_LAZY = {
+    "Representation": "representations",
+    "representation": "representations",
+    "IsotypicBasis": "isotypic",
+    "augment": "augment",
+    "orbit": "augment",
+    "check_robot": "check",
+    "decompose_trajectory": "harmonic",
+    "describe_modes": "modes",
+}
+
 __all__ = [
     "DEFAULT_TOL",
     "DescriptionError",
+    "IsotypicBasis",
     "MorphoidError",
+    "Representation",
     "RobotNotFound",
     "SpecError",
     "SymmetryGroup",
     "UnsupportedDescription",
+    "augment",
+    "check_robot",
+    "decompose_trajectory",
+    "describe_modes",
     "find_symmetries",
     "identify",
+    "isotypic_decomposition",
     "load_robot",
+    "orbit",
+    "representation",
 ]
 
 __version__ = "0.1.0"
+
+
+def isotypic_decomposition(rep, group=None):
+    """Isotypic basis of a :class:`~morphoid.representations.Representation`.
+
+    Or of plain matrices ``rep`` (|G|, d, d) of ``group``, a SymmetryGroup or a FiniteGroup.
+    """
+    from .isotypic import isotypic_decomposition as decompose
+
+    if group is None:
+        return rep.isotypic_decomposition()
+    finite = getattr(group, "finite_group", group)
+    return decompose(finite, rep)
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    raise AttributeError(f"module 'morphoid' has no attribute {name!r}")
