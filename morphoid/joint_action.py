@@ -31,6 +31,9 @@ from .robot import CONTINUOUS, PRISMATIC, Robot
 
 AXIS_TOL = 0.05  # 1 - |cos| allowed between mapped and image joint axes when pairing
 PAIR_TOL = 0.05  # joint-origin pairing tolerance, fraction of the robot's length scale
+NOISE_ANGLE = 1e-2  # [rad] a fitted offset this close to a multiple of pi/2 may be CAD noise
+NOISE_DISPLACEMENT = 1e-3  # fraction of L, the same for prismatic offsets around 0
+NOISE_COST = 2e-3  # ... if the right angle matches the child body within this much worse
 
 
 @dataclass(frozen=True)
@@ -165,6 +168,16 @@ def _best_offset(robot, R, p0, p_img, j, i, L) -> float:
     best_inertia = min(scored[k][1] for k in tied)
     # Among equally good angles prefer the first (simplest) trial: 0, then pi/2, pi, then fits.
     chosen = trials[next(k for k in tied if scored[k][1] <= best_inertia + 1e-6)]
+    # A fit a hair away from a right angle (or from zero displacement) is CAD noise absorbed into
+    # the offset (bolt's hips: 1.2e-4 rad): keep the right angle when it matches nearly as well,
+    # and leave the noise to the residuals, where it is reported.
+    step = 1.0 if joint.type == PRISMATIC else np.pi / 2
+    nice = 0.0 if joint.type == PRISMATIC else float(np.round(chosen / step) * step)
+    near = NOISE_DISPLACEMENT * L if joint.type == PRISMATIC else NOISE_ANGLE
+    if nice != chosen and abs(chosen - nice) < near:
+        pts, axes, _ = moved(nice)
+        if _feature_cost(mapped, mapped_axes, pts, axes, labels, L) <= best_geometry + NOISE_COST:
+            chosen = nice
     return float(chosen) if joint.type == PRISMATIC else _snap_angle(chosen)
 
 

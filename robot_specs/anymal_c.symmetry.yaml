@@ -107,18 +107,17 @@ group:
     joint_space:
       perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
       sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
-      offset: [0.0, -0.00018925648508627546, 0.0, 0.0, -0.00018925648526701977, 0.0, 0.0, 0.00018925648453604893,
-        0.0, 0.0, 0.00018925648471723733, 0.0]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.0040368380837786e-05
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
-      com: 0.000411
+      com: 0.000415
       inertia: 0.0102
-      mass_matrix_js: 0.000655
-      mass_matrix: 0.000354
-      potential: 0.000284
+      mass_matrix_js: 0.000769
+      mass_matrix: 0.000355
+      potential: 0.000287
       parameters: 1.33
     diagnosis:
     - source_link: hatch
@@ -127,30 +126,18 @@ group:
       source_value: ixy -0.001 kg m^2
       image_value: ixy 0.001 kg m^2
       relative: 1.3333333333333333
-    - source_link: RH_KFE
-      image_link: LH_KFE
-      quantity: rotational inertia
-      source_value: iyz -9.908e-05 kg m^2
-      image_value: iyz 9.909e-05 kg m^2
-      relative: 0.11231765111353127
     - source_link: LH_KFE
       image_link: RH_KFE
       quantity: rotational inertia
-      source_value: iyz -9.908e-05 kg m^2
+      source_value: iyz -9.909e-05 kg m^2
       image_value: iyz 9.909e-05 kg m^2
-      relative: 0.11231765111353106
-    - source_link: RF_KFE
-      image_link: LF_KFE
+      relative: 0.11231758389502348
+    - source_link: RH_KFE
+      image_link: LH_KFE
       quantity: rotational inertia
-      source_value: iyz -9.908e-05 kg m^2
+      source_value: iyz -9.909e-05 kg m^2
       image_value: iyz 9.909e-05 kg m^2
-      relative: 0.11231765111352465
-    - source_link: LF_KFE
-      image_link: RF_KFE
-      quantity: rotational inertia
-      source_value: iyz -9.908e-05 kg m^2
-      image_value: iyz 9.909e-05 kg m^2
-      relative: 0.11231765111352446
+      relative: 0.11231758389502348
     - source_link: LH_HFE
       image_link: RH_HFE
       quantity: rotational inertia
@@ -163,11 +150,23 @@ group:
       source_value: ixz 0.0001084 kg m^2
       image_value: ixz -0.0001084 kg m^2
       relative: 0.11231758389502344
+    - source_link: LF_KFE
+      image_link: RF_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.909e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
+      relative: 0.11231758389501692
     - source_link: RF_HFE
       image_link: LF_HFE
       quantity: rotational inertia
       source_value: ixz -0.0001084 kg m^2
       image_value: ixz 0.0001084 kg m^2
+      relative: 0.11231758389501692
+    - source_link: RF_KFE
+      image_link: LF_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.909e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
       relative: 0.11231758389501692
     - source_link: LF_HFE
       image_link: RF_HFE
@@ -180,28 +179,24 @@ group:
         0.666667, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      LF_THIGH: [0.0, 0.0, 0.000300197, 2.84071e-08, 0.0, 1.36711e-05, 1.36711e-05, 0.0330089, 3.12358e-06,
-        0.072236, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 0.0, 0.000168589, 0.000185557, 0.0, 5.77237e-06, 5.77237e-06, 2.87387e-06, 1.57798e-06,
-        0.000130231, 0.000178524, 0.0, 1.68934e-08, 0.0, 0.0, 0.0]
+      LF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      LH_THIGH: [0.0, 0.0, 0.000300197, 2.84071e-08, 0.0, 1.36711e-05, 1.36711e-05, 0.0330089, 3.12358e-06,
-        0.072236, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 0.0, 0.000168605, 0.000185558, 0.0, 5.72307e-06, 5.72307e-06, 2.87385e-06, 1.57798e-06,
-        0.000130233, 0.000178524, 0.0, 1.68934e-08, 0.0, 0.0, 0.0]
+      LH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RF_THIGH: [0.0, 0.0, 0.000300197, 2.84071e-08, 0.0, 1.36711e-05, 1.36711e-05, 0.0330089, 3.12358e-06,
-        0.072236, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 0.0, 0.000168605, 0.000185558, 0.0, 5.72307e-06, 5.72307e-06, 2.87385e-06, 1.57798e-06,
-        0.000130233, 0.000178524, 0.0, 1.68934e-08, 0.0, 0.0, 0.0]
+      RF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RH_THIGH: [0.0, 0.0, 0.000300197, 2.84071e-08, 0.0, 1.36711e-05, 1.36711e-05, 0.0330089, 3.12358e-06,
-        0.072236, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 0.0, 0.000168589, 0.000185557, 0.0, 5.77237e-06, 5.77237e-06, 2.87387e-06, 1.57798e-06,
-        0.000130231, 0.000178524, 0.0, 1.68934e-08, 0.0, 0.0, 0.0]
+      RH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
 rejected:
@@ -213,7 +208,7 @@ rejected:
   residuals:
     com: 0.0192
     inertia: 0.0649
-    mass_matrix_js: 0.0162
+    mass_matrix_js: 0.0163
     mass_matrix: 0.00993
     potential: 0.0133
     parameters: 2.0
@@ -224,30 +219,30 @@ rejected:
     source_value: '[-0.00067, -0.00023, 0.03362] m'
     image_value: '[-0.00067, -0.00023, -0.03362] m'
     relative: 1.9995561965601891
-  - source_link: LH_shank_fixed
-    image_link: LH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01027, -0.03309] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5956975431319045
-  - source_link: RF_shank_fixed
-    image_link: RF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01027, -0.03309] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.595697543130795
-  - source_link: RH_shank_fixed
-    image_link: RH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01021, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5947290786468256
   - source_link: LF_shank_fixed
     image_link: LF_shank_fixed
     quantity: CoM
-    source_value: '[0.00688, 0.01021, -0.0331] m'
+    source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.594729078645632
+    relative: 1.5952130728508043
+  - source_link: RF_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01024, -0.0331] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5952130728508043
+  - source_link: RH_shank_fixed
+    image_link: RH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.01024, -0.0331] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.5952130728448517
+  - source_link: LH_shank_fixed
+    image_link: LH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01024, -0.0331] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5952130728442386
   - source_link: LH_HFE
     image_link: LH_HFE
     quantity: rotational inertia
@@ -275,27 +270,27 @@ rejected:
   - source_link: LF_KFE
     image_link: LF_KFE
     quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
+    source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
-    relative: 0.112317715628311
-  - source_link: LH_KFE
-    image_link: LH_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562831097
+    relative: 0.11231758389501692
   - source_link: RF_KFE
     image_link: RF_KFE
     quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
+    source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562830906
+    relative: 0.11231758389501692
+  - source_link: LH_KFE
+    image_link: LH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.909e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231758389501686
   - source_link: RH_KFE
     image_link: RH_KFE
     quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
+    source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562830906
+    relative: 0.11231758389501684
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -323,7 +318,7 @@ rejected:
   residuals:
     com: 0.0445
     inertia: 0.00331
-    mass_matrix_js: 0.0162
+    mass_matrix_js: 0.0163
     mass_matrix: 0.0229
     potential: 0.0312
     parameters: 9.69
@@ -334,30 +329,30 @@ rejected:
     source_value: 0.065 kg
     image_value: 0.695 kg
     relative: 9.69230769230769
-  - source_link: LH_shank_fixed
-    image_link: RF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01027, -0.03309] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.595697543132914
-  - source_link: RF_shank_fixed
-    image_link: LH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01027, -0.03309] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5956975431297855
   - source_link: RH_shank_fixed
     image_link: LF_shank_fixed
     quantity: CoM
-    source_value: '[0.00688, 0.01021, -0.0331] m'
+    source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5947290786477826
+    relative: 1.5952130728509393
+  - source_link: LH_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01024, -0.0331] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.595213072850671
   - source_link: LF_shank_fixed
     image_link: RH_shank_fixed
     quantity: CoM
-    source_value: '[0.00688, 0.01021, -0.0331] m'
+    source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5947290786446748
+    relative: 1.5952130728447185
+  - source_link: RF_shank_fixed
+    image_link: LH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.01024, -0.0331] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.5952130728443723
   - source_link: RF_HFE
     image_link: LH_HFE
     quantity: rotational inertia
@@ -385,27 +380,27 @@ rejected:
   - source_link: LH_KFE
     image_link: RF_KFE
     quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
+    source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562948567
+    relative: 0.11231758389619219
   - source_link: LF_KFE
     image_link: RH_KFE
     quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
+    source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562947905
+    relative: 0.11231758389618555
   - source_link: RH_KFE
     image_link: LF_KFE
     quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
+    source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562714102
+    relative: 0.1123175838938482
   - source_link: RF_KFE
     image_link: LH_KFE
     quantity: rotational inertia
-    source_value: iyz -9.907e-05 kg m^2
+    source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231771562713437
+    relative: 0.11231758389384157
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -481,7 +476,7 @@ rejected:
   residuals:
     com: 0.0402
     inertia: 0.0657
-    mass_matrix_js: 0.000655
+    mass_matrix_js: 0.000769
     mass_matrix: 0.0208
     potential: 0.0285
     parameters: 1.97
@@ -495,27 +490,15 @@ rejected:
   - source_link: LF_KFE
     image_link: LH_KFE
     quantity: rotational inertia
-    source_value: iyz -9.908e-05 kg m^2
+    source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
-    relative: 0.1123176511147009
+    relative: 0.11231758389619219
   - source_link: LH_KFE
     image_link: LF_KFE
     quantity: rotational inertia
-    source_value: iyz -9.908e-05 kg m^2
+    source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231765111470088
-  - source_link: RF_KFE
-    image_link: RH_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.908e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231765111235481
-  - source_link: RH_KFE
-    image_link: RF_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.908e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231765111235481
+    relative: 0.11231758389619219
   - source_link: LF_HFE
     image_link: LH_HFE
     quantity: rotational inertia
@@ -534,11 +517,23 @@ rejected:
     source_value: ixz -0.0001084 kg m^2
     image_value: ixz 0.0001084 kg m^2
     relative: 0.1123175838938482
+  - source_link: RF_KFE
+    image_link: RH_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.909e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
+    relative: 0.11231758389384819
   - source_link: RH_HFE
     image_link: RF_HFE
     quantity: rotational inertia
     source_value: ixz 0.0001084 kg m^2
     image_value: ixz -0.0001084 kg m^2
+    relative: 0.11231758389384819
+  - source_link: RH_KFE
+    image_link: RF_KFE
+    quantity: rotational inertia
+    source_value: iyz -9.909e-05 kg m^2
+    image_value: iyz 9.909e-05 kg m^2
     relative: 0.11231758389384819
 - name: r180_x
   description: rotation by 180 deg about x
@@ -608,4 +603,4 @@ rejected:
     image_value: '[0.048, 0.008428, -0.001402] m'
     relative: 0.12306559606141089
 artifacts:
-  representations: {file: anymal_c.symmetry.npz, sha256: d4ca90b924debc8d8b9f5df4d1da1c388f96e70d00d05a424b567f9e76703648}
+  representations: {file: anymal_c.symmetry.npz, sha256: cc537f7b20a3b99bec0a284d742c1ddfcef801ea3ec098e9f8d9ad6c4ea89fbf}

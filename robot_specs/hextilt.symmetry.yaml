@@ -113,9 +113,9 @@ rejected:
   - source_link: flying_arm_5__link_3
     image_link: flying_arm_5__link_3
     quantity: CoM
-    source_value: '[-0.0002083, -0.003122, -0.01197] m'
+    source_value: '[-0.0002082, -0.003122, -0.01197] m'
     image_value: '[0.0002083, -0.003122, -0.01197] m'
-    relative: 0.03367776340506663
+    relative: 0.033675908890484385
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]

@@ -278,7 +278,7 @@ rejected:
     quantity: CoM
     source_value: '[0.06822, -0.01851, 0.007001] m'
     image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.24761749997454402
+    relative: 0.24762151025873183
   - source_link: r_hand
     image_link: r_hand
     quantity: CoM
@@ -294,9 +294,9 @@ rejected:
   - source_link: l_forearm
     image_link: l_forearm
     quantity: CoM
-    source_value: '[-0.0003463, 0.066, -0.004759] m'
+    source_value: '[-0.0003465, 0.066, -0.004759] m'
     image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14423529614703337
+    relative: 0.14423529632422014
   - source_link: l_shoulder_1
     image_link: l_shoulder_1
     quantity: CoM
@@ -350,44 +350,44 @@ rejected:
     image_link: chest
     quantity: joint origin
     source_value: '[0.0055, 1.459e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.459e-08, -4.041e-08] m'
-    relative: 1.8837337191887134
-  - source_link: r_shoulder_2
-    image_link: l_shoulder_2
-    quantity: CoM
-    source_value: '[9.411e-05, 0.00627, 0.0166] m'
-    image_value: '[9.4e-05, -0.00627, 0.0166] m'
-    relative: 0.7066816389493843
+    image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
+    relative: 1.8837337191378811
   - source_link: l_shoulder_2
     image_link: r_shoulder_2
     quantity: CoM
-    source_value: '[-9.387e-05, 0.00627, -0.0166] m'
+    source_value: '[-9.393e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
-    relative: 0.7066816389338461
+    relative: 0.7066683623981715
+  - source_link: r_shoulder_2
+    image_link: l_shoulder_2
+    quantity: CoM
+    source_value: '[9.405e-05, 0.00627, 0.0166] m'
+    image_value: '[9.4e-05, -0.00627, 0.0166] m'
+    relative: 0.7066683623946829
   - source_link: l_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
     source_value: ixx 5.442e-05 kg m^2
     image_value: ixx 0.000123 kg m^2
-    relative: 0.5213100867866655
+    relative: 0.521310087728555
   - source_link: r_shoulder_1
     image_link: l_shoulder_1
     quantity: rotational inertia
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
-    relative: 0.5213099881258962
+    relative: 0.5213099889346684
   - source_link: r_hand
     image_link: l_hand
     quantity: CoM
     source_value: '[0.06822, -0.01851, 0.007001] m'
     image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.24761030622876043
+    relative: 0.24762367491770768
   - source_link: l_hand
     image_link: r_hand
     quantity: CoM
     source_value: '[0.06822, -0.01851, -0.007001] m'
     image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.24760171674927028
+    relative: 0.24761508534594334
   - source_link: l_ankle_1
     image_link: l_ankle_1
     quantity: CoM
@@ -403,27 +403,27 @@ rejected:
   - source_link: l_forearm
     image_link: r_forearm
     quantity: CoM
-    source_value: '[0.0003469, -0.066, 0.00476] m'
+    source_value: '[0.0003469, -0.066, 0.004759] m'
     image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.1442502968112832
+    relative: 0.14423568102796602
   - source_link: r_forearm
     image_link: l_forearm
     quantity: CoM
-    source_value: '[-0.0003466, 0.066, -0.00476] m'
+    source_value: '[-0.0003466, 0.066, -0.004759] m'
     image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14424991215405916
+    relative: 0.14423529632590545
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
     source_value: iyy 4.335e-05 kg m^2
     image_value: iyy 5.791e-05 kg m^2
-    relative: 0.12990361715111975
+    relative: 0.12990405829651383
   - source_link: l_shoulder_3
     image_link: r_shoulder_3
     quantity: rotational inertia
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
-    relative: 0.12990338717793798
+    relative: 0.1299029460826802
   - source_link: r_lower_leg
     image_link: r_lower_leg
     quantity: CoM
@@ -460,11 +460,11 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.0737 > tol 0.02
   residuals:
-    com: 3.7e-05
+    com: 3.67e-05
     inertia: 0.0737
     mass_matrix_js: 0.034
     mass_matrix: 0.00114
-    potential: 4.39e-06
+    potential: 4.2e-06
     parameters: 61.6
   diagnosis:
   - source_link: r_upper_leg

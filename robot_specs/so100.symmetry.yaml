@@ -89,7 +89,7 @@ rejected:
   reason: mass_matrix_js residual 0.0395 > tol 0.02
   residuals:
     com: 0.0164
-    inertia: 1.68e-08
+    inertia: 2.52e-08
     mass_matrix_js: 0.0395
     mass_matrix: 0.0395
     potential: 0.000181
@@ -110,14 +110,14 @@ rejected:
   - source_link: gripper
     image_link: gripper
     quantity: CoM
-    source_value: '[0.005524, -0.02802, -0.0004836] m'
+    source_value: '[0.005524, -0.02802, -0.0004837] m'
     image_value: '[0.005524, -0.02802, 0.0004836] m'
-    relative: 0.03386419452403614
+    relative: 0.033866641833825456
   - source_link: jaw
     image_link: jaw
     quantity: CoM
     source_value: '[-0.001617, -0.03035, -0.0004496] m'
     image_value: '[-0.001617, -0.03035, 0.0004496] m'
-    relative: 0.02958675956754682
+    relative: 0.029586086183278834
 artifacts:
   representations: {file: so100.symmetry.npz, sha256: 314630efc5927f31a86d2cf6c7765eab3e7d7c7c0fedc2d641b00d970abb734b}
