@@ -84,8 +84,9 @@ def main() -> None:
     data = trajectory(robot, n, np.random.default_rng(0))
     inertia = JointSpaceInertia(robot)
     print(f"solo12, {group.title}: {K} subspaces of TqQ_js, {n:,} samples; M_js evaluated by the "
-          f"{'exact trigonometric form' if inertia.exact_form else 'batched RNEA'} "
-          f"({inertia.threads} thread(s) for the RNEA)")
+          f"{'exact trigonometric form' if inertia.exact_form else 'batched RNEA'}, the base rows by the "
+          f"{'trigonometric form' if inertia.base_form else 'batched RNEA'} "
+          f"({inertia.threads} thread(s) over chunks, or for the RNEA)")
     cases = {
         "joint-space q, v": ({"q": data["q"][:, 7:], "v": data["v"][:, 6:], "t": data["t"]}, False),
         "full q, v, tau": (data, True),

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import contextlib
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -207,8 +208,9 @@ def harmonic_analysis(
     """Project a checked trajectory onto the isotypic subspaces of ``TqQ_js`` and split its energy.
 
     ``basis`` and ``descriptions`` default to the group's (``describe_modes``); pass the spec's
-    saved ones with :func:`saved_basis`. Samples are processed ``chunk`` at a time, and
-    ``progress(done, total)`` is called after each chunk. Raises RobotMismatch.
+    saved ones with :func:`saved_basis`. Samples are processed ``chunk`` at a time, on ``threads``
+    threads (default: the usable cores) where no RNEA runs, and ``progress(done, total)`` is called
+    after each chunk, in order. Raises RobotMismatch.
     """
     check_robot(group, robot)
     if basis is None or descriptions is None:
@@ -233,15 +235,16 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
     v0 = robot.v_js_offset()
     periodic = periodic_joints(robot)
     has_tau = trajectory.tau is not None
-    q_iso, v_iso, p_iso = (np.empty((n, d)) for _ in range(3))
-    tau_iso = np.empty((n, d)) if has_tau else None
-    ke = np.empty((n, K))
-    ke_total, ke_cross = np.empty(n), np.empty(n)
-    ke_base = np.empty(n) if base else None
-    power = np.empty((n, K)) if has_tau else None
-    power_base = np.empty(n) if base and has_tau and trajectory.tau_full else None
+    with _small_pages():
+        q_iso, v_iso, p_iso = (np.empty((n, d)) for _ in range(3))
+        tau_iso = np.empty((n, d)) if has_tau else None
+        ke = np.empty((n, K))
+        ke_total, ke_cross = np.empty(n), np.empty(n)
+        ke_base = np.empty(n) if base else None
+        power = np.empty((n, K)) if has_tau else None
+        power_base = np.empty(n) if base and has_tau and trajectory.tau_full else None
     projectors = np.concatenate([T[r].T @ T[r] for r in rows])  # (K d, d): the stacked P_k
-    for start in range(0, n, chunk):
+    def decompose_chunk(start: int) -> int:
         s = slice(start, min(start + chunk, n))
         q = full_configuration(robot, trajectory.q[s], trajectory.q_full)
         delta = joint_angles(robot, joint_positions(robot, q, True)) - q_ref
@@ -252,20 +255,18 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
         v_js = v[:, v0:] if trajectory.v_full else v
         v_iso[s] = v_js @ T.T
         parts = (projectors @ v_js.T).reshape(K, d, -1)  # v_k = P_k v_js, samples last
-        products = inertia.apply(q, parts)  # M_js(q) v_k
+        # M_js(q) v_k, and with the base twist v_B also v_B^T M_BB v_B and M_jB v_B
+        products, base_energy2, coupling = inertia.apply_with_base(q, parts, v[:, :v0] if base else None)
         ke[s] = 0.5 * (parts * products).sum(axis=1).T
-        p_js = products.sum(axis=0).T
-        total = 0.5 * np.einsum("nd,nd->n", v_js, p_js)
+        p_js = products.sum(axis=0)  # samples last
+        total = 0.5 * np.einsum("dn,nd->n", p_js, v_js)
         if base:
-            a = np.zeros((len(q), robot.model.nv))
-            a[:, :v0] = v[:, :v0]
-            moved = inertia.rnea(q, a)  # M [v_B; 0] = [M_BB v_B; M_jB v_B]
-            ke_base[s] = 0.5 * np.einsum("nd,nd->n", v[:, :v0], moved[:, :v0])
-            total += ke_base[s] + np.einsum("nd,nd->n", v_js, moved[:, v0:])
-            p_js = p_js + moved[:, v0:]
+            ke_base[s] = 0.5 * base_energy2
+            total += ke_base[s] + np.einsum("dn,nd->n", coupling, v_js)
+            p_js += coupling
         ke_total[s] = total
         ke_cross[s] = total - ke[s].sum(axis=1) - (ke_base[s] if base else 0.0)
-        p_iso[s] = p_js @ T.T
+        p_iso[s] = p_js.T @ T.T
         if has_tau:
             tau = trajectory.tau[s]
             tau_iso[s] = (tau[:, v0:] if trajectory.tau_full else tau) @ T.T
@@ -273,8 +274,16 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
             power[s] = np.stack([work[:, r].sum(axis=1) for r in rows], axis=1)
             if power_base is not None:
                 power_base[s] = np.einsum("nd,nd->n", tau[:, :v0], v[:, :v0])
-        if progress is not None:
-            progress(s.stop, n)
+        return s.stop
+
+    starts = range(0, n, chunk)
+    # numpy lets the GIL go in each array operation, so chunks overlap on the cores; RNEA's
+    # model pool is not shared between threads, so it keeps to one
+    workers = inertia.threads if inertia.exact_form and (inertia.base_form or not base) else 1
+    with ThreadPoolExecutor(workers) as pool:
+        for stop in (pool.map(decompose_chunk, starts) if workers > 1 else map(decompose_chunk, starts)):
+            if progress is not None:
+                progress(stop, n)
     if has_tau and trajectory.tau_full and robot.floating_base and not base:
         notes.append("tau has base columns but v has none: the base's power is left out")
     return HarmonicAnalysis(
@@ -325,6 +334,26 @@ def _single_threaded_blas():
     except ImportError:
         return contextlib.nullcontext()
     return threadpool_limits(1, user_api="blas")
+
+
+@contextlib.contextmanager
+def _small_pages():
+    """Allocate without numpy's ``madvise(MADV_HUGEPAGE)`` (a no-op where numpy lacks the switch).
+
+    The outputs are written once, chunk after chunk; where the kernel compacts memory on a
+    huge-page fault (transparent_hugepage/defrag = madvise) the first touch of every 2 MiB stalls,
+    which cost 0.9 s of 3.4 s on 1e6 samples with full state, and huge pages buy a stream nothing.
+    """
+    core = getattr(np, "_core", None) or getattr(np, "core", None)  # numpy 2, numpy 1
+    switch = getattr(getattr(core, "multiarray", None), "_set_madvise_hugepage", None)
+    if switch is None:
+        yield
+        return
+    previous = switch(False)
+    try:
+        yield
+    finally:
+        switch(previous)
 
 
 def _share(part: float, total: float) -> float | None:

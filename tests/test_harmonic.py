@@ -107,11 +107,39 @@ def test_batched_mass_matrix_equals_crba(groups, name):
         expected[:, :, s] = (M @ vectors[:, :, s].T).T
     inertia = JointSpaceInertia(robot)
     assert inertia.exact_form == (name != "ur5")  # ur5's one chain of 6 joints: 5^5 functions, RNEA
+    assert inertia.base_form == robot.floating_base
     scale = np.abs(expected).max()
     assert np.abs(inertia.apply(q, vectors) - expected).max() < EXACT * scale
     rnea = JointSpaceInertia(robot)
     rnea.exact_form = False
     assert np.abs(rnea.apply(q, vectors) - expected).max() < EXACT * scale
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_full_mass_matrix_form_equals_crba(groups, name):
+    """The base rows too: M_BB and M_Bj in the trigonometric form (no RNEA) are crba's, at any base pose.
+
+    Also what the decomposition takes from them, v_B^T M_BB v_B and M_jB v_B, by both paths.
+    """
+    robot = groups[name].pinocchio_robot
+    rng = np.random.default_rng(3)
+    n = 40
+    q, v = _random_full(robot, n, rng, spread=np.pi)
+    data = robot.model.createData()
+    expected = np.array([np.triu(M) + np.triu(M, 1).T for M in (pin.crba(robot.model, data, qs).copy() for qs in q)])
+    inertia = JointSpaceInertia(robot)
+    assert inertia.exact_form and inertia.base_form
+    scale = np.abs(expected).max()
+    assert np.abs(inertia.mass_matrix(q) - expected).max() < EXACT * scale
+    v_base = v[:, :6]
+    energy2 = np.einsum("na,nab,nb->n", v_base, expected[:, :6, :6], v_base)
+    coupling = np.einsum("nja,na->jn", expected[:, 6:, :6], v_base)
+    none = np.zeros((0, robot.n_js, n))
+    for base_form in (True, False):
+        inertia.base_form = base_form
+        _, energy2_form, coupling_form = inertia.apply_with_base(q, none, v_base)
+        assert np.abs(energy2_form - energy2).max() < EXACT * np.abs(energy2).max()
+        assert np.abs(coupling_form - coupling).max() < EXACT * np.abs(coupling).max()
 
 
 def _chain() -> str:
@@ -450,17 +478,19 @@ def test_solo12_gaits_copied_in_the_world_split_swing_and_lift(groups, solo_stan
 
 
 # ----------------------------------------------------------------------------- input and plumbing
-def test_chunks_and_progress_do_not_change_the_result(groups):
+def test_chunks_threads_and_progress_do_not_change_the_result(groups):
     group = groups["bolt"]
     robot = group.pinocchio_robot
     q, v = _random_full(robot, 101, np.random.default_rng(8))
     calls = []
-    one = decompose_trajectory(group, robot, q, v, chunk=10, progress=lambda done, total: calls.append((done, total)))
-    other = decompose_trajectory(group, robot, q, v)
-    assert calls[-1] == (101, 101) and len(calls) == 11 and [c[0] for c in calls] == sorted(c[0] for c in calls)
-    for key, x in one.arrays().items():
-        if x.dtype.kind == "f":
-            assert np.allclose(x, other.arrays()[key], rtol=1e-13, atol=1e-15), key
+    one = decompose_trajectory(group, robot, q, v, chunk=10, threads=3,
+                               progress=lambda done, total: calls.append((done, total)))
+    others = [decompose_trajectory(group, robot, q, v), decompose_trajectory(group, robot, q, v, chunk=10, threads=1)]
+    assert calls == [(min(k * 10, 101), 101) for k in range(1, 12)]  # in order, though chunks run on 3 threads
+    for other in others:
+        for key, x in one.arrays().items():
+            if x.dtype.kind == "f":
+                assert np.allclose(x, other.arrays()[key], rtol=1e-13, atol=1e-15), key
 
 
 def test_time_integration(groups):
