@@ -37,6 +37,7 @@ from .errors import MorphoidError
 from .finite_group import FiniteGroup, structure_label
 from .isotypic import IsotypicBasis, isotypic_decomposition
 from .point_group import schoenflies
+from .transform import signed_permutation
 
 if TYPE_CHECKING:
     from .joint_action import JointAction
@@ -259,7 +260,7 @@ def _named(group: SymmetryGroup, key: str, full_name: str) -> Representation:
         return _joint_space_positions(group)
     if key == "TqQ_js":
         joints = group.robot.joints
-        matrices = np.array([_signed_permutation(e.action) for e in group.elements])
+        matrices = np.array([signed_permutation(e.action) for e in group.elements])
         matrices = matrices.reshape(fg.order, len(joints), len(joints))
         return _linear(key, fg, matrices, tuple(j[0] for j in joints), _joint_owners(group))
     if key == "R3":
@@ -345,13 +346,6 @@ def _joint_owners(group: SymmetryGroup) -> tuple[str, ...]:
             for j in range(root, root + branch.dof):
                 owners[j] = name
     return tuple(owners)
-
-
-def _signed_permutation(action: JointAction) -> np.ndarray:
-    n = len(action.perm)
-    rho = np.zeros((n, n))
-    rho[np.arange(n), np.asarray(action.perm, dtype=int)] = action.sign
-    return rho
 
 
 def _snap(values: np.ndarray) -> np.ndarray:
