@@ -82,12 +82,11 @@ def identify(
 
 
 def _write_outputs(group, out: Path):
-    """Write SPEC.yaml (and SPEC.npz when the representation module is available)."""
-    try:
-        from morphoid.artifacts import write_artifacts
-    except ImportError:
-        group.save(out)
-        return group
+    """Write SPEC.npz (representations, isotypic bases), then SPEC.yaml referencing it."""
+    from morphoid.artifacts import write_artifacts
+
+    if out.suffix.lower() == ".npz":
+        raise UsageError(f"-o {out}: the spec is YAML; SPEC.npz is written beside it (use -o {out.with_suffix('.yaml')})")
     return write_artifacts(group, out)
 
 

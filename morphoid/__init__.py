@@ -14,7 +14,7 @@ from .identify import DEFAULT_TOL, find_symmetries, identify
 from .loading import load_robot
 from .symmetry_group import SymmetryGroup
 
-# Loaded on first use (PEP 562): they pull in scipy.linalg, which `morphoid identify` never needs.
+# Loaded on first use (PEP 562): the library's identification needs none of them.
 _LAZY = {
     "Representation": "representations",
     "representation": "representations",

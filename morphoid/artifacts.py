@@ -31,7 +31,7 @@ import numpy as np
 from .errors import MorphoidError
 from .modes import describe_modes
 from .representations import main_branch
-from .spec import atomic_write
+from .spec import atomic_write, spec_text
 from .symmetry_group import SymmetryGroup
 
 ARTIFACT_KEY = "representations"  # name of the NPZ's entry under ``artifacts`` in the YAML
@@ -96,10 +96,13 @@ def write_artifacts(group: SymmetryGroup, yaml_path: str | Path) -> SymmetryGrou
     yaml_path = Path(yaml_path)
     npz_path = npz_path_for(yaml_path)
     data = npz_bytes(artifact_arrays(group))
-    atomic_write(npz_path, data)
     entry = {"file": npz_path.name, "sha256": hashlib.sha256(data).hexdigest()}
     group = dataclasses.replace(group, artifacts={**group.artifacts, ARTIFACT_KEY: entry})
-    group.save(yaml_path)
+    # Validate the YAML before touching either file: a refused spec must not leave an old YAML
+    # pointing at a new NPZ whose sha256 it does not record.
+    text = spec_text(group, yaml_path)
+    atomic_write(npz_path, data)
+    atomic_write(yaml_path, text)
     return group
 
 

@@ -9,8 +9,8 @@ is what verification decides, so a wrong inertia on one leg is reported, not sil
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
-from functools import lru_cache
 
 from .robot import PRISMATIC, Robot
 
@@ -20,14 +20,26 @@ def joint_kind(joint_type: str) -> str:
     return "P" if joint_type == PRISMATIC else "R"
 
 
-@lru_cache(maxsize=64)
-def subtree_signatures(robot: Robot) -> list[tuple]:
-    """Canonical structural signature of the subtree rooted at each joint (nested tuples)."""
+def subtree_signatures(robot: Robot) -> tuple[tuple, ...]:
+    """Canonical structural signature of the subtree rooted at each joint (nested tuples).
+
+    Cached per robot (weakly: the cache never keeps a robot and its pinocchio model alive).
+    """
+    cached = _SIGNATURES.get(robot)
+    if cached is None:
+        cached = _SIGNATURES[robot] = _signatures(robot)
+    return cached
+
+
+_SIGNATURES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _signatures(robot: Robot) -> tuple[tuple, ...]:
     signatures: list[tuple | None] = [None] * robot.n_js
     for i in reversed(range(robot.n_js)):  # pinocchio order is topological: children come later
         kids = sorted(signatures[c] for c in robot.children(i))
         signatures[i] = (joint_kind(robot.joints[i].type), tuple(kids))
-    return signatures  # type: ignore[return-value]
+    return tuple(signatures)  # type: ignore[arg-type]
 
 
 def subtree(robot: Robot, root: int) -> list[int]:

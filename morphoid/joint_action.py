@@ -257,10 +257,12 @@ def derive_joint_action(robot: Robot, R: np.ndarray, p0: Pose, L: float):
     for j in range(n):  # topological order: every parent is mapped before its children
         i = int(phi[j])
         joint_j, joint_i = robot.joints[j], robot.joints[i]
-        if joint_j.type != joint_i.type and PRISMATIC in (joint_j.type, joint_i.type):
+        if joint_j.type != joint_i.type:
+            # continuous (cos, sin) and bounded revolute coordinates cannot be swapped either
             return None, KinematicMismatch(
                 "branch structure", joint_j.name, joint_i.name,
-                f"{joint_j.type} joint maps onto {joint_i.type} joint", 1.0,
+                f"{joint_j.type} joint {joint_j.name} maps onto {joint_i.type} joint {joint_i.name}; "
+                f"give mirrored joints the same type", 1.0,
             )
         cosine = float((R @ p0.axes[j + 1]) @ p_img.axes[i + 1])
         if 1.0 - abs(cosine) > AXIS_TOL:

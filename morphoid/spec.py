@@ -239,12 +239,17 @@ def atomic_write(path: Path, data: str | bytes) -> None:
         raise
 
 
-def save_spec(group: SymmetryGroup, path: Path) -> Path:
-    """Validate and write the spec YAML atomically."""
+def spec_text(group: SymmetryGroup, path: Path) -> str:
+    """The validated YAML text of a spec (SpecError naming ``path`` if it is not valid)."""
     doc = to_document(group)
     validate(doc, str(path))
     _check_consistency(doc, str(path))
-    atomic_write(path, dump_yaml(doc))
+    return dump_yaml(doc)
+
+
+def save_spec(group: SymmetryGroup, path: Path) -> Path:
+    """Validate and write the spec YAML atomically."""
+    atomic_write(path, spec_text(group, path))
     return path
 
 

@@ -298,6 +298,11 @@ def _limits_feasible(robot: Robot, action: JointAction) -> tuple[bool, float]:
             continue
         lo, hi = sorted((action.sign[i] * src.lower + action.offset[i],
                          action.sign[i] * src.upper + action.offset[i]))
+        if joint.type != "prismatic":  # an interval of angles is the same shifted by 2 pi
+            if joint.upper - joint.lower >= 2 * np.pi - 1e-9 and src.upper - src.lower >= 2 * np.pi - 1e-9:
+                continue  # a full turn maps onto itself whatever the offset
+            turns = np.round((joint.lower - lo) / (2 * np.pi)) * 2 * np.pi
+            lo, hi = lo + turns, hi + turns
         span = max(joint.upper - joint.lower, 1e-9)
         worst = max(worst, abs(lo - joint.lower) / span, abs(hi - joint.upper) / span)
     return worst <= 1e-6, float(worst)
@@ -379,7 +384,7 @@ def verify(
         res["inertia"] = max(res["inertia"], float(inertia_err.max()) / inertia_scale)
         Ma, Mb = samples.mass_matrices[n], _full(pin.crba(model, data, gq))
         mapped = conjugate(Ma)
-        full = np.linalg.norm(Mb - mapped) / np.linalg.norm(Ma)
+        full = np.linalg.norm(Mb - mapped) / max(np.linalg.norm(Ma), 1e-300)
         Ma_js, Mb_js = Ma[js, js], Mb[js, js]
         part = np.linalg.norm(Mb_js - mapped[js, js]) / max(np.linalg.norm(Ma_js), 1e-300)
         res["mass_matrix"] = max(res["mass_matrix"], float(full))

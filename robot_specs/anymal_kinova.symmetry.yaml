@@ -127,8 +127,8 @@ group:
       offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
     status: approximate
     preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.353383458646618
+    feasible_limits: true
+    limit_mismatch: 5.570992621007869e-13
     residuals:
       com: 0.00279
       inertia: 0.00705

@@ -138,7 +138,7 @@ group:
     status: approximate
     preserves_gravity: true
     feasible_limits: false
-    limit_mismatch: 1.1776117147660508
+    limit_mismatch: 1.0042064670521313
     residuals:
       com: 0.00505
       inertia: 0.00247

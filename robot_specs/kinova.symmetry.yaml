@@ -116,8 +116,8 @@ group:
       offset: [0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
     status: exact
     preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.353383458646618
+    feasible_limits: true
+    limit_mismatch: 5.570992621007869e-13
     residuals:
       com: 2.0e-11
       inertia: 9.43e-12
@@ -149,8 +149,8 @@ group:
       offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
     status: exact
     preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.353383458646618
+    feasible_limits: true
+    limit_mismatch: 5.570992621007869e-13
     residuals:
       com: 1.99e-11
       inertia: 9.42e-12

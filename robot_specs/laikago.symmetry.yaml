@@ -135,7 +135,7 @@ group:
     status: approximate
     preserves_gravity: true
     feasible_limits: false
-    limit_mismatch: 1.5535836992503842
+    limit_mismatch: 1.3496421072025284
     residuals:
       com: 0.00717
       inertia: 0.0151
@@ -234,7 +234,7 @@ group:
     status: approximate
     preserves_gravity: true
     feasible_limits: false
-    limit_mismatch: 1.5535836992503842
+    limit_mismatch: 1.3496421072025284
     residuals:
       com: 0.00718
       inertia: 0.0149

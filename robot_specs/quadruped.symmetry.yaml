@@ -85,8 +85,8 @@ group:
         0.0]
     status: exact
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 0.0
       inertia: 0.0
@@ -117,8 +117,8 @@ group:
         0.0]
     status: exact
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 0.0
       inertia: 0.0
@@ -180,8 +180,8 @@ group:
         0.0]
     status: exact
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 0.0
       inertia: 0.0
@@ -274,8 +274,8 @@ group:
         0.0]
     status: exact
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 0.0
       inertia: 0.0

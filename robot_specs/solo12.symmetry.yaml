@@ -94,8 +94,8 @@ group:
         0.0, 3.141592653589793, 0.0]
     status: approximate
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 3.75e-05
       inertia: 0.0
@@ -134,8 +134,8 @@ group:
         0.0, 3.141592653589793, 0.0]
     status: exact
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 0.0
       inertia: 0.0
@@ -209,8 +209,8 @@ group:
         0.0, 3.141592653589793, 0.0]
     status: approximate
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 0.0
       inertia: 0.00413
@@ -391,8 +391,8 @@ group:
         0.0, 3.141592653589793, 0.0]
     status: approximate
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 3.75e-05
       inertia: 0.00413

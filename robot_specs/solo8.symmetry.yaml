@@ -85,8 +85,8 @@ group:
         0.0]
     status: approximate
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 4.03e-05
       inertia: 0.0
@@ -121,8 +121,8 @@ group:
         0.0]
     status: exact
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 0.0
       inertia: 0.0
@@ -188,8 +188,8 @@ group:
         0.0]
     status: exact
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 0.0
       inertia: 0.0
@@ -286,8 +286,8 @@ group:
         0.0]
     status: approximate
     preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.15707963267948966
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 4.03e-05
       inertia: 0.0

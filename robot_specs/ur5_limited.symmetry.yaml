@@ -87,8 +87,8 @@ group:
       offset: [0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
     status: exact
     preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.4999999999999671
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 4.83e-12
       inertia: 9.33e-12
@@ -121,8 +121,8 @@ group:
       offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
     status: exact
     preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.4999999999999671
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 0.0
       inertia: 0.0
@@ -150,8 +150,8 @@ group:
       offset: [3.141592653589793, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
     status: exact
     preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.4999999999999671
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
       com: 4.83e-12
       inertia: 9.33e-12

@@ -148,14 +148,33 @@ def test_missing_npz_or_entry_is_a_clear_error(solo_spec, solo12_group, tmp_path
 
 
 def test_a_failed_yaml_write_leaves_no_temporary_files(solo12_group, tmp_path, monkeypatch):
-    def refuse(*args, **kwargs):
-        raise OSError("disk full")
+    import morphoid.artifacts as artifacts
 
-    monkeypatch.setattr(morphoid.SymmetryGroup, "save", refuse)
+    write = artifacts.atomic_write
+
+    def refuse_yaml(path, data):
+        if path.suffix == ".yaml":
+            raise OSError("disk full")
+        write(path, data)
+
+    monkeypatch.setattr(artifacts, "atomic_write", refuse_yaml)
     with pytest.raises(OSError):
         write_artifacts(solo12_group, tmp_path / "s.yaml")
     assert [p.name for p in tmp_path.iterdir()] == ["s.npz"]  # complete, never half-written
     assert zipfile.is_zipfile(tmp_path / "s.npz")
+
+
+def test_an_invalid_spec_writes_neither_file(solo12_group, tmp_path, monkeypatch):
+    import morphoid.artifacts as artifacts
+    from morphoid.errors import SpecError
+
+    def invalid(group, path):
+        raise SpecError(f"{path}: invalid")
+
+    monkeypatch.setattr(artifacts, "spec_text", invalid)
+    with pytest.raises(SpecError):
+        write_artifacts(solo12_group, tmp_path / "s.yaml")
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_identify_writes_the_npz(tmp_path):

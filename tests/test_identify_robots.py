@@ -15,11 +15,12 @@ def test_solo12_has_order_8(solo12_group):
     names = g.robot.joint_names
     up_down = g.element("s_xy")
     # Raising a hanging leg by a reflection is undone by turning the hip flexion by pi (this URDF
-    # hangs the legs straight down at q0, so the offset is pi; limits are then not preserved).
+    # hangs the legs straight down at q0, so the offset is pi). Its limits are +-10 rad, more than
+    # a full turn, so they map onto themselves as sets of angles.
     hfe = [names.index(n) for n in names if n.endswith("HFE")]
     assert np.allclose(np.abs(up_down.action.offset[hfe]), np.pi)
     assert np.allclose(np.delete(up_down.action.offset, hfe), 0)
-    assert not up_down.verification.preserves_gravity and not up_down.verification.feasible_limits
+    assert not up_down.verification.preserves_gravity and up_down.verification.feasible_limits
     sagittal = g.element("s_xz")
     assert sagittal.verification.preserves_gravity and sagittal.verification.feasible_limits
     fl, fr = names.index("FL_HAA"), names.index("FR_HAA")

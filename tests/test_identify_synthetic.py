@@ -130,3 +130,38 @@ def test_identify_takes_a_pinocchio_model(tmp_path):
     model = pin.buildModelFromXML(factory.star(3, chiral=0.02), pin.JointModelFreeFlyer())
     g = identify(model, samples=32)
     assert (g.label, g.order) == ("C3", 3)
+
+
+def test_continuous_joint_never_pairs_with_a_revolute_one(tmp_path):
+    # (cos, sin) coordinates cannot be swapped with one angle: the mirror is a kinematic mismatch
+    text = factory.slider_pair().replace('<joint name="right_wheel" type="continuous">',
+                                         '<joint name="right_wheel" type="revolute">')
+    text = text.replace('<axis xyz="0 1 0"/></joint>\n<link name="right_wheel_link">',
+                        '<axis xyz="0 1 0"/><limit lower="-3.14" upper="3.14" effort="1" velocity="1"/></joint>\n'
+                        '<link name="right_wheel_link">')
+    g = _group(tmp_path, "mixed", text)
+    mirror = next(r for r in g.rejected if r.name == "s_xz")
+    assert mirror.stage == "kinematics" and "continuous joint left_wheel maps onto revolute joint" in mirror.reason
+
+
+def test_limits_map_modulo_a_full_turn(tmp_path):
+    # wheels limited to a full turn [-pi, pi] map their limits onto themselves whatever the offset;
+    # a half-turn range [0, pi] shifted by 2 pi is the same range, shifted by pi it is not
+    from morphoid.joint_action import JointAction
+    from morphoid.loading import load_robot
+    from morphoid.verify import _limits_feasible
+
+    text = factory.slider_pair().replace('type="continuous"', 'type="revolute"').replace(
+        '<axis xyz="0 1 0"/></joint>', '<axis xyz="0 1 0"/><limit lower="-3.141592653589793" '
+        'upper="3.141592653589793" effort="1" velocity="1"/></joint>')
+    robot = load_robot(factory.write(tmp_path, "wheels", text))
+    n, wheel = robot.n_js, [j.name for j in robot.joints].index("left_wheel")
+    offset = np.zeros(n)
+    action = JointAction(perm=np.arange(n), sign=np.ones(n), offset=offset)
+    offset[wheel] = np.pi
+    assert _limits_feasible(robot, action)[0]
+    half = load_robot(factory.write(tmp_path, "half", text.replace('lower="-3.141592653589793"', 'lower="0"')))
+    offset[wheel] = 2 * np.pi
+    assert _limits_feasible(half, action)[0]
+    offset[wheel] = np.pi
+    assert not _limits_feasible(half, action)[0]

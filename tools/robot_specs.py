@@ -59,6 +59,7 @@ def drift(committed, fresh, path: str = "") -> list[str]:
 def write_all() -> None:
     """Regenerate every spec (YAML and, when available, NPZ) and the README table."""
     from morphoid import identify
+    from morphoid.artifacts import write_artifacts
     from morphoid.robots import bundled_robots
 
     SPECS.mkdir(exist_ok=True)
@@ -66,12 +67,7 @@ def write_all() -> None:
     for name in sorted(bundled_robots()):
         group = identify(name)
         out = SPECS / f"{name}.symmetry.yaml"
-        try:
-            from morphoid.artifacts import write_artifacts
-
-            group = write_artifacts(group, out)
-        except ImportError:
-            group.save(out)
+        group = write_artifacts(group, out)
         status = ", ".join(f"{e.name} ({e.status})" for e in group.elements[1:]) or "-"
         rows.append(f"| {name} | {group.robot.base} | {len(group.robot.joints)} | {group.label} | {group.order} "
                     f"| {group.point_group} | {status} |")
