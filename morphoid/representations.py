@@ -31,7 +31,6 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.linalg import block_diag
 
 from .errors import MorphoidError
 from .finite_group import FiniteGroup, structure_label
@@ -129,6 +128,20 @@ def joint_space_affine(joints, action: JointAction) -> tuple[np.ndarray, np.ndar
         else:
             A[r, c], b[r] = s, o
     return _snap(A), b
+
+
+def block_diag(*blocks) -> np.ndarray:
+    """The block-diagonal matrix of square blocks (scalars count as 1x1).
+
+    scipy.linalg's would cost 0.2 s of import on every ``morphoid identify``.
+    """
+    blocks = [np.atleast_2d(np.asarray(b, dtype=float)) for b in blocks]
+    n = sum(b.shape[0] for b in blocks)
+    out, k = np.zeros((n, n)), 0
+    for b in blocks:
+        out[k:k + b.shape[0], k:k + b.shape[1]] = b
+        k += b.shape[0]
+    return out
 
 
 def valid_names(group: SymmetryGroup) -> list[str]:
