@@ -22,7 +22,7 @@ def show(
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Image to write, .png or .svg [default: <robot>.symmetries.png, or <robot>.modes.png].")] = None,
     element: Annotated[list[str], typer.Option("--element", help="Only this element, beside the identity (repeatable, or comma-separated).")] = [],  # noqa: B006
     modes: Annotated[bool, typer.Option("--modes", help="One panel per isotypic subspace of TqQ_js instead: the robot displaced from neutral along it.")] = False,
-    robot: Annotated[Path | None, typer.Option("--robot", help="The robot's URDF, when the spec's source is not at hand.")] = None,
+    robot: Annotated[str | None, typer.Option("--robot", help="The robot's URDF or xacro, or a bundled name, when the spec's source is not at hand.")] = None,
     seed: Annotated[int, typer.Option("--seed", help="Seed of --q random.")] = 0,
 ) -> None:
     """Draw the robot in the configuration g.q for every symmetry g, or its normal modes."""
