@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .datafile import npz_bytes
 from .errors import MorphoidError
 from .modes import describe_modes
 from .representations import main_branch
@@ -36,7 +37,6 @@ from .symmetry_group import SymmetryGroup
 
 ARTIFACT_KEY = "representations"  # name of the NPZ's entry under ``artifacts`` in the YAML
 FORMAT_VERSION = 1
-ZIP_EPOCH = (1980, 1, 1, 0, 0, 0)  # fixed member timestamps: reproducible bytes and sha256
 
 
 class ArtifactError(MorphoidError):
@@ -136,18 +136,6 @@ def load_artifacts(yaml_path: str | Path) -> dict[str, np.ndarray]:
             return {name: archive[name] for name in archive.files}
     except (ValueError, OSError, zipfile.BadZipFile) as e:
         raise ArtifactError(f"{npz_path}: not an NPZ of plain arrays ({e}); {regenerate}") from e
-
-
-def npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
-    """An ``np.load``-able NPZ of ``arrays`` whose bytes depend only on the arrays."""
-    buffer = io.BytesIO()
-    with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_DEFLATED) as archive:
-        for name, array in arrays.items():
-            info = zipfile.ZipInfo(f"{name}.npy", date_time=ZIP_EPOCH)
-            info.compress_type = zipfile.ZIP_DEFLATED
-            with archive.open(info, "w") as member:
-                np.lib.format.write_array(member, np.asarray(array), allow_pickle=False)
-    return buffer.getvalue()
 
 
 def _strings(values) -> np.ndarray:

@@ -28,8 +28,6 @@ boolean arrays (contact flags) keep theirs under pure permutations and become fl
 from __future__ import annotations
 
 import dataclasses
-import os
-import tempfile
 import zipfile
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
@@ -40,6 +38,7 @@ import numpy as np
 
 from .errors import MorphoidError
 from .representations import Representation, UnknownRepresentation, valid_names
+from .spec import atomic_open
 
 if TYPE_CHECKING:
     from .symmetry_group import SymmetryGroup
@@ -425,25 +424,15 @@ def write_augmented(
     if path.suffix.lower() != ".npz":
         raise FieldError([f"-o {path}: the output is an .npz file; name it {path.with_suffix('.npz').name}"])
     plan = plan_augmentation(arrays, group, fields, elements)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as handle, zipfile.ZipFile(handle, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
-            for action in plan.fields:
-                blocks = _blocks(plan, action, np.asarray(arrays[action.name]), chunk)
-                _write_member(zf, action.name, plan.output_shape(action), action.dtype, blocks)
-            index = np.asarray(plan.elements, dtype=np.int64)
-            _write_member(zf, "element", (plan.n_out,), index.dtype,
-                          (np.full(plan.n_samples, g, dtype=np.int64) for g in index))
-            names = np.array(plan.element_names)
-            _write_member(zf, "element_names", names.shape, names.dtype, iter([names]))
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_open(path) as handle, zipfile.ZipFile(handle, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
+        for action in plan.fields:
+            blocks = _blocks(plan, action, np.asarray(arrays[action.name]), chunk)
+            _write_member(zf, action.name, plan.output_shape(action), action.dtype, blocks)
+        index = np.asarray(plan.elements, dtype=np.int64)
+        _write_member(zf, "element", (plan.n_out,), index.dtype,
+                      (np.full(plan.n_samples, g, dtype=np.int64) for g in index))
+        names = np.array(plan.element_names)
+        _write_member(zf, "element_names", names.shape, names.dtype, iter([names]))
     return plan
 
 

@@ -108,10 +108,23 @@ def finite_rows(x: np.ndarray, name: str, path: str | Path, drop: bool) -> np.nd
     return ~bad
 
 
-def save_arrays(path: str | Path, arrays: Mapping[str, np.ndarray]) -> Path:
-    """Write an ``.npz`` atomically (temporary file, then rename)."""
-    path = Path(path)
+ZIP_EPOCH = (1980, 1, 1, 0, 0, 0)  # fixed member timestamps: the same arrays give the same bytes
+
+
+def npz_bytes(arrays: Mapping[str, np.ndarray]) -> bytes:
+    """An ``np.load``-able NPZ of ``arrays`` whose bytes depend only on the arrays."""
     buffer = io.BytesIO()
-    np.savez(buffer, **{k: np.asarray(v) for k, v in arrays.items()})
-    atomic_write(path, buffer.getvalue())
+    with zipfile.ZipFile(buffer, "w", compression=zipfile.ZIP_DEFLATED) as archive:
+        for name, array in arrays.items():
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=ZIP_EPOCH)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            with archive.open(info, "w") as member:
+                np.lib.format.write_array(member, np.asarray(array), allow_pickle=False)
+    return buffer.getvalue()
+
+
+def save_arrays(path: str | Path, arrays: Mapping[str, np.ndarray]) -> Path:
+    """Write an ``.npz`` atomically (temporary file, then rename), reproducible to the byte."""
+    path = Path(path)
+    atomic_write(path, npz_bytes(arrays))
     return path

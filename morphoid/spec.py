@@ -7,6 +7,7 @@ leaves a half-written spec.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import tempfile
@@ -223,13 +224,19 @@ def dump_yaml(doc: dict) -> str:
     return yaml.dump(doc, Dumper=Dumper, sort_keys=False, width=100, allow_unicode=True)
 
 
-def atomic_write(path: Path, data: str | bytes) -> None:
-    """Write to a temporary file beside ``path`` and rename it into place."""
+@contextlib.contextmanager
+def atomic_open(path: Path):
+    """A binary file handle whose content appears at ``path`` only when the block succeeds.
+
+    It writes to a temporary file beside ``path`` and renames it into place; on any error the
+    temporary file is removed and ``path`` is untouched.
+    """
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "wb") as handle:
-            handle.write(data.encode() if isinstance(data, str) else data)
+            yield handle
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a spec is an ordinary shared file
@@ -237,6 +244,12 @@ def atomic_write(path: Path, data: str | bytes) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def atomic_write(path: Path, data: str | bytes) -> None:
+    """Write to a temporary file beside ``path`` and rename it into place."""
+    with atomic_open(path) as handle:
+        handle.write(data.encode() if isinstance(data, str) else data)
 
 
 def spec_text(group: SymmetryGroup, path: Path) -> str:
