@@ -15,9 +15,10 @@ from typing import Annotated
 import typer
 from rich.console import Console
 from rich.table import Table
+from typer._click import exceptions as click_errors  # typer's vendored click
 
 from cli.errors import handle_errors, report
-from morphoid.errors import MorphoidError, UsageError
+from morphoid.errors import MorphoidError, UsageError, shorten
 
 app = typer.Typer(
     name="morphoid",
@@ -62,23 +63,38 @@ def identify(
     samples: Annotated[int, typer.Option("--samples", help="Random configurations per verification test.")] = 128,
 ) -> None:
     """Identify a robot's morphological symmetry group, verify it, and write the spec."""
+    from cli.options import check_samples, check_tol, safe_stem
     from cli.render import render_identify
     from morphoid.identify import DEFAULT_TOL, find_symmetries
     from morphoid.loading import load_robot
     from morphoid.spec import to_document
 
-    if samples < 1:
-        raise UsageError("--samples must be at least 1")
+    check_samples(samples)
+    check_tol(tol)
+    if output is not None:
+        _check_spec_output(output)
     loaded = load_robot(robot, fixed_base=True if fixed_base else None,
                         xacro_args=_xacro_args(xacro_arg), package_dirs=package_dir)
     group, analysis = find_symmetries(loaded, tol=DEFAULT_TOL if tol is None else tol,
                                       kinematic_only=kinematic_only, samples=samples)
-    out = output if output is not None else Path(f"{loaded.name}.symmetry.yaml")
+    out = output if output is not None else Path(f"{safe_stem(loaded.name)}.symmetry.yaml")
+    _check_spec_output(out)
     group = _write_outputs(group, out)
     if as_json:
         sys.stdout.write(json.dumps(to_document(group), indent=2) + "\n")
         return
     render_identify(console(), group, analysis, str(out), verbose)
+
+
+def _check_spec_output(out: Path) -> None:
+    """Refuse -o before any work: SPEC.yaml and the SPEC.npz beside it must both be writable."""
+    from morphoid.artifacts import npz_path_for
+    from morphoid.spec import check_output
+
+    if out.suffix.lower() == ".npz":
+        raise UsageError(f"-o {out}: the spec is YAML; SPEC.npz is written beside it (use -o {out.with_suffix('.yaml')})")
+    check_output(out)
+    check_output(npz_path_for(out), f"-o {out} (its NPZ)")
 
 
 def _write_outputs(group, out: Path):
@@ -131,7 +147,7 @@ _register_decompose(app)
 
 
 def main() -> None:
-    """Entry point: run the app, turning library errors into one line and exit code 2."""
+    """Entry point: run the app, turning library and usage errors into one line and exit code 2."""
     try:
         code = app(standalone_mode=False)  # non-standalone click returns Exit codes instead of raising
         sys.exit(code if isinstance(code, int) else 0)
@@ -141,17 +157,34 @@ def main() -> None:
     except (typer.Exit, SystemExit) as e:
         code = getattr(e, "exit_code", getattr(e, "code", 0))
         sys.exit(code if isinstance(code, int) else 0)
-    except typer.Abort:
-        sys.exit(130)
-    except Exception as e:
-        if hasattr(e, "show") and hasattr(e, "exit_code"):  # click's usage errors, vendored by typer
-            e.show()
+    except typer.Abort as e:
+        # click turns EOFError into Abort as well as Ctrl-C; only Ctrl-C is an interruption
+        if isinstance(e.__cause__, EOFError):
+            report(MorphoidError(f"an input ended unexpectedly ({e.__cause__ or 'EOFError'}); "
+                                 "check that the files given are complete"))
             sys.exit(2)
+        sys.stderr.write("morphoid: interrupted\n")
+        sys.exit(130)
+    except click_errors.NoArgsIsHelpError as e:
+        sys.stderr.write(e.ctx.get_help() + "\n" if e.ctx is not None else str(e) + "\n")
+        sys.exit(2)
+    except click_errors.ClickException as e:
+        report(MorphoidError(usage_message(e)))
+        sys.exit(2)
+    except Exception as e:
         if os.environ.get("MORPHOID_DEBUG"):
             raise
-        sys.stderr.write(f"morphoid: internal error: {type(e).__name__}: {e} "
+        message = shorten(f"{type(e).__name__}: {e}")
+        sys.stderr.write(f"morphoid: internal error: {message} "
                          "(set MORPHOID_DEBUG=1 for the traceback and please report it)\n")
         sys.exit(1)
+
+
+def usage_message(error: click_errors.ClickException) -> str:
+    """A click usage error on one line: the command, what is wrong, where to read the usage."""
+    ctx = getattr(error, "ctx", None)
+    command = ctx.command_path if ctx is not None else "morphoid"
+    return f"{command}: {error.format_message()}; see {command} --help"
 
 
 if __name__ == "__main__":

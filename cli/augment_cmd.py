@@ -29,12 +29,14 @@ def augment(
     from cli.app import console
     from morphoid.augment import parse_fields, write_augmented
     from morphoid.datafile import load_arrays
+    from morphoid.spec import check_output
     from morphoid.symmetry_group import SymmetryGroup
 
+    out_path = output if output is not None else data.with_name(f"{data.stem}.augmented.npz")
+    check_output(out_path)
     group = SymmetryGroup.load(symmetry)
     fields = parse_fields(field)
     arrays = load_arrays(data)
-    out_path = output if output is not None else data.with_name(f"{data.stem}.augmented.npz")
     plan = write_augmented(out_path, arrays, group, fields, elements, chunk=chunk)
     table = Table(title=f"{group.robot.name}: {plan.n_samples} samples x {len(plan.elements)} elements "
                         f"= {plan.n_out} samples")

@@ -72,7 +72,9 @@ def check(
 ) -> None:
     """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error)."""
     from cli.errors import report
+    from cli.options import check_tol
     from morphoid.check import check_robot
+    from morphoid.spec import check_output
     from morphoid.symmetry_group import SymmetryGroup
 
     if fmt not in FORMATS:
@@ -85,8 +87,9 @@ def check(
                          "--expect-group LABEL or --min-order N")
     if specs is not None and not specs.is_dir():
         raise UsageError(f"--specs {specs}: not a folder")
-    if tol is not None and tol <= 0:
-        raise UsageError(f"--tol must be positive, got {tol}")
+    check_tol(tol)
+    if output is not None:
+        check_output(output)
     xacro_args = _xacro_args(xacro_arg)
     expected = SymmetryGroup.load(expect) if expect is not None else None
 

@@ -41,12 +41,16 @@ def decompose(
     from cli.app import console
     from morphoid.harmonic import check_robot, harmonic_analysis
     from morphoid.harmonic_plot import check_plot_path, require_matplotlib, write_energy_plot
+    from morphoid.spec import check_output
     from morphoid.trajectory import TrajectoryKeys, read_trajectory
 
     if output is not None and output.suffix.lower() != ".npz":
         raise UsageError(f"-o {output}: the arrays are written as .npz; use -o OUT.npz")
+    if output is not None:
+        check_output(output)
     if plot is not None:
         check_plot_path(plot)
+        check_output(plot, "--plot")
         require_matplotlib()
     group, loaded, basis, descriptions = _group_and_robot(symmetry, robot)
     check_robot(group, loaded)

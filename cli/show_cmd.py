@@ -27,7 +27,9 @@ def show(
 ) -> None:
     """Draw the robot in the configuration g.q for every symmetry g, or its normal modes."""
     from cli.app import console
+    from cli.options import safe_stem
     from morphoid import show as pictures
+    from morphoid.spec import check_output
     from morphoid.symmetry_group import SymmetryGroup
 
     names = [n.strip() for item in element for n in item.split(",") if n.strip()]
@@ -36,9 +38,10 @@ def show(
                          "drop --element and --q")
     group = SymmetryGroup.load(spec)
     out = output if output is not None else Path(
-        f"{group.robot.name}.{'modes' if modes else 'symmetries'}.png")
+        f"{safe_stem(group.robot.name)}.{'modes' if modes else 'symmetries'}.png")
     if out.suffix.lower().lstrip(".") not in pictures.FORMATS:
         raise UsageError(f"-o {out}: use a .png or .svg file name")
+    check_output(out)
     loaded = pictures.robot_for(group, robot)
     if modes:
         picture = pictures.mode_picture(group, loaded)

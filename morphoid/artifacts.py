@@ -29,18 +29,17 @@ from pathlib import Path
 import numpy as np
 
 from .datafile import npz_bytes
-from .errors import MorphoidError
+from .errors import ArtifactError
 from .modes import describe_modes
 from .representations import main_branch
-from .spec import atomic_write, spec_text
+from .spec import artifact_bytes, atomic_write, spec_text
 from .symmetry_group import SymmetryGroup
+
+__all__ = ["ARTIFACT_KEY", "ArtifactError", "artifact_arrays", "load_artifacts", "npz_path_for",
+           "write_artifacts"]
 
 ARTIFACT_KEY = "representations"  # name of the NPZ's entry under ``artifacts`` in the YAML
 FORMAT_VERSION = 1
-
-
-class ArtifactError(MorphoidError):
-    """A spec's NPZ is missing, altered, or not the one its YAML references."""
 
 
 def artifact_arrays(group: SymmetryGroup) -> dict[str, np.ndarray]:
@@ -109,8 +108,9 @@ def write_artifacts(group: SymmetryGroup, yaml_path: str | Path) -> SymmetryGrou
 def load_artifacts(yaml_path: str | Path) -> dict[str, np.ndarray]:
     """The arrays of the NPZ a spec references, after checking its sha256 (no pickles).
 
-    Raises ArtifactError when the entry or the file is missing, the hash differs, or the file
-    is not an NPZ of plain arrays.
+    Raises ArtifactError when the entry or the file is missing, the hash differs, the file is
+    not an NPZ of plain arrays, or its arrays do not fit the spec (element names, shapes,
+    finite numbers).
     """
     yaml_path = Path(yaml_path)
     group = SymmetryGroup.load(yaml_path)
@@ -118,24 +118,35 @@ def load_artifacts(yaml_path: str | Path) -> dict[str, np.ndarray]:
     entry = group.artifacts.get(ARTIFACT_KEY)
     if entry is None:
         raise ArtifactError(f"{yaml_path}: no artifacts.{ARTIFACT_KEY} entry; {regenerate}")
-    npz_path = yaml_path.parent / entry["file"]
-    try:
-        data = npz_path.read_bytes()
-    except OSError as e:
-        raise ArtifactError(f"{npz_path}: cannot read the NPZ referenced by {yaml_path} "
-                            f"({e.strerror}); {regenerate}") from e
-    digest = hashlib.sha256(data).hexdigest()
-    if digest != entry["sha256"]:
-        raise ArtifactError(
-            f"{npz_path}: sha256 {digest[:12]}... differs from {entry['sha256'][:12]}... "
-            f"recorded in {yaml_path} (the NPZ was modified or belongs to another spec); "
-            f"{regenerate}"
-        )
+    npz_path, data = artifact_bytes(yaml_path, entry, regenerate)
     try:
         with np.load(io.BytesIO(data), allow_pickle=False) as archive:
-            return {name: archive[name] for name in archive.files}
-    except (ValueError, OSError, zipfile.BadZipFile) as e:
+            arrays = {name: archive[name] for name in archive.files}
+    except (ValueError, OSError, EOFError, zipfile.BadZipFile) as e:
         raise ArtifactError(f"{npz_path}: not an NPZ of plain arrays ({e}); {regenerate}") from e
+    _check_arrays(arrays, group, f"{npz_path}", regenerate)
+    return arrays
+
+
+def _check_arrays(arrays: dict[str, np.ndarray], group: SymmetryGroup, where: str, fix: str) -> None:
+    """The NPZ's arrays belong to this spec: its elements, its joints, finite numbers."""
+    order, n = group.order, len(group.robot.joints)
+    expected = {"element_names": (order,), "R": (order, 3, 3), "rep_TqQ_js": (order, n, n),
+                "T_TqQ_js": (n, n), "cayley": (order, order)}
+    for name, shape in expected.items():
+        if name not in arrays:
+            raise ArtifactError(f"{where}: has no array {name!r}; {fix}")
+        if arrays[name].shape != shape:
+            raise ArtifactError(f"{where}: {name!r} has shape {arrays[name].shape}, expected {shape} "
+                                f"for {group.robot.name}'s spec; {fix}")
+    if [str(x) for x in arrays["element_names"]] != list(group.names):
+        raise ArtifactError(f"{where}: element_names differ from the spec's elements; {fix}")
+    for name, array in arrays.items():
+        if array.dtype.kind == "f" and not np.all(np.isfinite(array)):
+            raise ArtifactError(f"{where}: {name!r} holds NaN or inf; {fix}")
+    dims = arrays.get("dims_TqQ_js")
+    if dims is None or dims.ndim != 1 or int(np.sum(dims)) != n or np.any(dims < 1):
+        raise ArtifactError(f"{where}: dims_TqQ_js does not split the {n} joint velocities; {fix}")
 
 
 def _strings(values) -> np.ndarray:

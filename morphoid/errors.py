@@ -6,11 +6,38 @@ on stderr and exit code 2. Messages name the file, the element and the fix.
 
 from __future__ import annotations
 
+import re
+
+MAX_MESSAGE = 1500  # characters of one error line; the middle of a longer message is cut
+MAX_WORD = 160  # characters of one echoed name or value (a 5 MB link name is cut to this)
+
+_LONG_WORD = re.compile(rf"\S{{{MAX_WORD + 1},}}")
+
+
+def shorten(text: str, limit: int = MAX_MESSAGE) -> str:
+    """``text`` on one line, long words and the middle of a long message cut with an ellipsis.
+
+    Errors echo names and values from the user's files; a hostile file must not turn one error
+    line into megabytes of stderr. The start (the file and element) and the end (the fix) stay.
+    """
+    text = " ".join(str(text).split())
+    half = MAX_WORD // 2
+    text = _LONG_WORD.sub(lambda m: f"{m[0][:half]}...({len(m[0])} chars)...{m[0][-half // 2:]}",
+                          text)
+    if len(text) > limit:
+        keep = (limit - 30) // 2
+        text = f"{text[:keep]} ...({len(text) - 2 * keep} chars cut)... {text[-keep:]}"
+    return text
+
 
 class MorphoidError(Exception):
-    """Base class of every error morphoid raises on bad input."""
+    """Base class of every error morphoid raises on bad input; ``str()`` is one short line."""
 
     exit_code = 2
+
+    def __str__(self) -> str:
+        """The message on one line, echoed names cut to a sensible length (:func:`shorten`)."""
+        return shorten(super().__str__())
 
 
 class RobotNotFound(MorphoidError):
@@ -41,5 +68,17 @@ class SpecError(MorphoidError):
     """A symmetry spec file is missing, malformed or fails its JSON Schema."""
 
 
+class ArtifactError(SpecError):
+    """A spec's NPZ is missing, altered, or not the one its YAML references."""
+
+
 class UsageError(MorphoidError):
     """Command-line options that contradict each other or name unknown things."""
+
+
+class OutputError(MorphoidError):
+    """An output path that morphoid refuses to write (a folder, a device, a FIFO, /proc, ...)."""
+
+
+class LimitError(MorphoidError):
+    """An input beyond a documented size or time limit (joints, xacro time and output, samples)."""

@@ -218,27 +218,30 @@ def random_pose(robot: Robot, rng: np.random.Generator, length: float = 1.0) -> 
 
 def read_configuration(robot: Robot, path: Path) -> np.ndarray:
     """One configuration from .npy, .npz, .csv or .txt: full (nq) or joint space (nq_js)."""
+    from .datafile import DataError, check_input_file, load_arrays, load_npy
+
     usage = "--q takes random, neutral or a .npy/.npz/.csv/.txt file with one configuration"
-    if not path.is_file():
-        raise ConfigurationError(f"{path}: no such file; {usage}")
     suffix = path.suffix.lower()
     try:
+        check_input_file(path)
         if suffix == ".npy":
-            values = np.load(path, allow_pickle=False)
+            values = load_npy(path)
         elif suffix == ".npz":
-            with np.load(path, allow_pickle=False) as archive:
-                names = list(archive.files)
-                key = "q" if "q" in names else (names[0] if len(names) == 1 else None)
-                if key is None:
-                    raise ConfigurationError(f"{path}: holds arrays {', '.join(names)}; "
-                                             "name the configuration q")
-                values = archive[key]
+            arrays = load_arrays(path)
+            names = list(arrays)
+            key = "q" if "q" in names else (names[0] if len(names) == 1 else None)
+            if key is None:
+                raise ConfigurationError(f"{path}: holds arrays {', '.join(names)}; "
+                                         "name the configuration q")
+            values = arrays[key]
         elif suffix in (".csv", ".txt"):
             values = np.loadtxt(path, delimiter="," if suffix == ".csv" else None, ndmin=1)
         else:
             raise ConfigurationError(f"{path}: unknown file type {suffix or '(none)'}; {usage}")
         values = np.asarray(values, dtype=float)
-    except (ValueError, OSError) as e:
+    except DataError as e:
+        raise ConfigurationError(f"{e}; {usage}") from e
+    except (ValueError, TypeError, OSError, EOFError) as e:
         raise ConfigurationError(f"{path}: cannot read a configuration ({e}); {usage}") from e
     if values.ndim == 2 and 1 in values.shape:
         values = values.reshape(-1)

@@ -8,8 +8,11 @@ leaves a half-written spec.
 from __future__ import annotations
 
 import contextlib
+import errno
+import hashlib
 import json
 import os
+import stat
 import tempfile
 from functools import lru_cache
 from importlib import resources
@@ -20,7 +23,7 @@ import numpy as np
 import yaml
 
 from .branches import BranchType
-from .errors import SpecError
+from .errors import ArtifactError, OutputError, SpecError
 from .group import Rejection, SymmetryElement
 from .joint_action import JointAction
 from .symmetry_group import BodyClass, RobotInfo, SymmetryGroup
@@ -128,26 +131,128 @@ def to_document(group: SymmetryGroup) -> dict:
     return doc
 
 
+MAX_SPEC_BYTES = 64 * 2**20  # a spec of a 1000-joint robot is a few MB
+MAX_ARTIFACT_BYTES = 512 * 2**20
+MAX_SAMPLES = 100_000  # random configurations per verification test (identify --samples)
+ORTHOGONALITY_TOL = 1e-6  # |R R^T - I| and ||det R| - 1| of a stored isometry (printed to 17 digits)
+
+
 def _check_consistency(doc: dict, where: str) -> None:
-    """What a schema cannot say: sizes agree, the Cayley table is a group table of that order."""
+    """Check what a schema cannot say.
+
+    Numbers are finite, sizes agree, R is orthogonal, perms are permutations, the Cayley table
+    is a group table of that order, the NPZ is named by a plain file name.
+    """
+    regenerate = "regenerate it with morphoid identify"
+    _check_finite(doc, where, "")
+    ident = doc["identification"]
+    if not ident["tol"] > 0:
+        raise SpecError(f"{where}: identification/tol is {ident['tol']}; a tolerance must be a finite "
+                        f"number > 0 (the default is 2e-2); {regenerate}")
+    if not 1 <= ident["samples"] <= MAX_SAMPLES:
+        raise SpecError(f"{where}: identification/samples is {ident['samples']}; expected 1 to "
+                        f"{MAX_SAMPLES}; {regenerate}")
+    names = [j["name"] for j in doc["joints"]]
+    twice = sorted({n for n in names if names.count(n) > 1}) if len(set(names)) != len(names) else []
+    if twice:
+        raise SpecError(f"{where}: joints: joint {twice[0]!r} is listed twice; {regenerate}")
     n_js = len(doc["joints"])
     g = doc["group"]
     order = g["order"]
     if len(g["elements"]) != order or len(g["cayley"]) != order:
         raise SpecError(f"{where}: group: order {order} but {len(g['elements'])} elements and "
-                        f"{len(g['cayley'])} Cayley rows; regenerate it with morphoid identify")
+                        f"{len(g['cayley'])} Cayley rows; {regenerate}")
+    element_names = [e["name"] for e in g["elements"]]
+    if len(set(element_names)) != len(element_names):
+        raise SpecError(f"{where}: group/elements: two elements share a name; {regenerate}")
+    for gen in g["generators"]:
+        if gen not in element_names:
+            raise SpecError(f"{where}: group/generators: {gen!r} is not an element; {regenerate}")
+    for kind, items in (("group/elements", g["elements"]), ("rejected", doc["rejected"])):
+        for e in items:
+            _check_isometry(np.array(e["R"], dtype=float), f"{where}: {kind}/{e['name']}/R")
     for e in g["elements"]:
         js = e["joint_space"]
         if not (len(js["perm"]) == len(js["sign"]) == len(js["offset"]) == n_js):
             raise SpecError(f"{where}: group/elements/{e['name']}/joint_space: expected {n_js} "
-                            "entries (one per joint); regenerate it with morphoid identify")
+                            f"entries (one per joint); {regenerate}")
         if sorted(js["perm"]) != list(range(n_js)):
-            raise SpecError(f"{where}: group/elements/{e['name']}/joint_space/perm is not a permutation")
+            raise SpecError(f"{where}: group/elements/{e['name']}/joint_space/perm is not a "
+                            f"permutation of 0..{n_js - 1}; {regenerate}")
+    for b in doc.get("branches", []):
+        unknown = [n for n in b["instances"] if n not in names]
+        if unknown:
+            raise SpecError(f"{where}: branches/{b['label']}: joint {unknown[0]!r} is not in joints; "
+                            f"{regenerate}")
     table = np.array(g["cayley"])
     if table.shape != (order, order) or table.max(initial=0) >= order or any(
         sorted(row) != list(range(order)) for row in table
     ):
         raise SpecError(f"{where}: group/cayley is not the table of a group of order {order}")
+    entry = doc.get("artifacts", {}).get("representations")
+    if entry is not None:
+        artifact_name(entry["file"], where)
+
+
+def _check_finite(node, where: str, at: str) -> None:
+    """Every number of the document is finite (YAML's .nan and .inf pass a JSON Schema)."""
+    if isinstance(node, dict):
+        for key, value in node.items():
+            _check_finite(value, where, f"{at}/{key}" if at else str(key))
+    elif isinstance(node, list):
+        for k, value in enumerate(node):
+            _check_finite(value, where, f"{at}/{k}")
+    elif isinstance(node, float) and not np.isfinite(node):
+        raise SpecError(f"{where}: {at or '(top level)'} is {node}; every number of a spec is finite; "
+                        "regenerate it with morphoid identify")
+
+
+def _check_isometry(R: np.ndarray, where: str) -> None:
+    error = float(np.abs(R @ R.T - np.eye(3)).max())
+    if not error <= ORTHOGONALITY_TOL or not abs(abs(np.linalg.det(R)) - 1) <= ORTHOGONALITY_TOL:
+        raise SpecError(f"{where} is not orthogonal with det +-1 (|R R^T - I| = {error:.3g}); "
+                        "regenerate the spec with morphoid identify")
+
+
+def artifact_name(name: str, where: str) -> str:
+    """The NPZ a spec references: a plain file name in the spec's own folder, nothing else."""
+    if not name or name in (".", "..") or "/" in name or "\\" in name or "\0" in name \
+            or Path(name).name != name:
+        raise SpecError(f"{where}: artifacts/representations/file {name!r} is not a file name "
+                        "beside the spec (paths to other folders are refused); regenerate it "
+                        "with morphoid identify")
+    return name
+
+
+def artifact_bytes(spec_path: Path, entry: dict, regenerate: str) -> tuple[Path, bytes]:
+    """The bytes of the NPZ a spec references, after checking the file and its sha256.
+
+    Refuses a name that leaves the spec's folder, anything but a regular file (``/dev/zero``
+    would never end), a file over ``MAX_ARTIFACT_BYTES``, and a sha256 other than the recorded one.
+    """
+    spec_path = Path(spec_path)
+    npz_path = spec_path.parent / artifact_name(entry["file"], str(spec_path))
+    try:
+        info = npz_path.stat()
+        if not stat.S_ISREG(info.st_mode):
+            raise ArtifactError(f"{npz_path}: the NPZ referenced by {spec_path} is not a regular file; "
+                            f"{regenerate}")
+        if info.st_size > MAX_ARTIFACT_BYTES:
+            raise ArtifactError(f"{npz_path}: {info.st_size} bytes, over the {MAX_ARTIFACT_BYTES >> 20} MB "
+                            f"of a spec's NPZ; {regenerate}")
+        with open(npz_path, "rb") as handle:
+            data = handle.read(MAX_ARTIFACT_BYTES + 1)
+    except OSError as e:
+        raise ArtifactError(f"{npz_path}: cannot read the NPZ referenced by {spec_path} "
+                        f"({e.strerror}); {regenerate}") from e
+    digest = hashlib.sha256(data).hexdigest()
+    if digest != entry["sha256"]:
+        raise ArtifactError(
+            f"{npz_path}: sha256 {digest[:12]}... differs from {str(entry['sha256'])[:12]}... "
+            f"recorded in {spec_path} (the NPZ was modified or belongs to another spec); "
+            f"{regenerate}"
+        )
+    return npz_path, data
 
 
 def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
@@ -224,16 +329,60 @@ def dump_yaml(doc: dict) -> str:
     return yaml.dump(doc, Dumper=Dumper, sort_keys=False, width=100, allow_unicode=True)
 
 
+# Where morphoid never writes: kernel and device file systems, whose "files" are not data.
+_SPECIAL_ROOTS = (Path("/proc"), Path("/sys"), Path("/dev"))
+
+
+def check_output(path: str | Path, option: str = "-o") -> Path:
+    """Refuse an output path that is not a regular file or absent; return it as a Path.
+
+    A folder, a device node (``/dev/full``), a FIFO, a socket, or anything under ``/proc``,
+    ``/sys`` or ``/dev`` raises :class:`OutputError`, so the atomic rename can never replace a
+    non-regular file. Missing folders are not an error: :func:`atomic_open` creates them (every
+    morphoid output does so).
+    """
+    text = str(path)
+    path = Path(path)
+    fix = f"name a regular file, e.g. {option} out/{path.name or 'out'}"
+    if text.endswith(("/", os.sep)) or path.is_dir():
+        raise OutputError(f"{option} {path}: is a folder; {fix}")
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        mode = None
+    except OSError as e:
+        raise OutputError(f"{option} {path}: cannot be written ({e.strerror}); {fix}") from e
+    if mode is not None and not stat.S_ISREG(mode):
+        kind = ("a FIFO" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode)
+                else "a device node" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "not a regular file")
+        raise OutputError(f"{option} {path}: is {kind}, which morphoid never replaces; {fix}")
+    resolved = Path(os.path.realpath(path))
+    for root in _SPECIAL_ROOTS:
+        if resolved == root or root in resolved.parents:
+            raise OutputError(f"{option} {path}: is under {root}, a system file system; {fix}")
+    for parent in resolved.parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise OutputError(f"{option} {path}: {parent} is not a folder; {fix}")
+            break
+    return path
+
+
 @contextlib.contextmanager
-def atomic_open(path: Path):
+def atomic_open(path: Path, option: str = "-o"):
     """A binary file handle whose content appears at ``path`` only when the block succeeds.
 
-    It writes to a temporary file beside ``path`` and renames it into place; on any error the
+    ``path`` is checked first (:func:`check_output`); missing folders are created. It writes to
+    a temporary file beside ``path`` and renames it into place; on any error, or Ctrl-C, the
     temporary file is removed and ``path`` is untouched.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    path = check_output(path, option)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name[:100]}.", suffix=".tmp")
+    except OSError as e:
+        raise OutputError(f"{option} {path}: cannot be written ({e.strerror}); choose another "
+                          "path") from e
     try:
         with os.fdopen(fd, "wb") as handle:
             yield handle
@@ -241,9 +390,19 @@ def atomic_open(path: Path):
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a spec is an ordinary shared file
         os.replace(tmp, path)
+    except OSError as e:
+        Path(tmp).unlink(missing_ok=True)
+        if e.errno in _WRITE_ERRNOS:
+            raise OutputError(f"{option} {path}: cannot be written ({e.strerror}); "
+                              f"free space or choose another path") from e
+        raise
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+_WRITE_ERRNOS = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO, errno.EROFS, errno.EACCES,
+                 errno.EPERM, errno.EISDIR, errno.ENOTDIR, errno.EXDEV}
 
 
 def atomic_write(path: Path, data: str | bytes) -> None:
@@ -267,19 +426,61 @@ def save_spec(group: SymmetryGroup, path: Path) -> Path:
 
 
 def load_spec(path: Path) -> SymmetryGroup:
-    """Read, validate and rebuild a spec; SpecError with the file and the problem otherwise."""
+    """Read, validate and rebuild a spec; SpecError with the file and the problem otherwise.
+
+    Every command reads specs through here: the YAML is checked against the schema and for
+    consistency (:func:`_check_consistency`), and the NPZ it references is checked by name,
+    file type, size and sha256 (:func:`artifact_bytes`).
+    """
+    path = Path(path)
     try:
-        text = path.read_text()
+        info = path.stat()
+        if stat.S_ISDIR(info.st_mode):
+            raise SpecError(f"{path}: is a folder; pass the spec file (SPEC.symmetry.yaml)")
+        if not stat.S_ISREG(info.st_mode):
+            raise SpecError(f"{path}: is not a regular file; pass the spec file written by "
+                            "morphoid identify")
+        if info.st_size > MAX_SPEC_BYTES:
+            raise SpecError(f"{path}: {info.st_size} bytes, over the {MAX_SPEC_BYTES >> 20} MB of "
+                            "a spec; pass the spec file written by morphoid identify")
+        raw = path.read_bytes()
     except FileNotFoundError as e:
         raise SpecError(f"{path}: no such spec file; create it with morphoid identify ROBOT -o {path}") from e
     except OSError as e:
         raise SpecError(f"{path}: cannot read the spec: {e.strerror}") from e
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        raise SpecError(f"{path}: not a text file (byte {e.start} is not UTF-8); pass the spec "
+                        "YAML written by morphoid identify") from e
     try:
         doc = yaml.safe_load(text)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         line = f" line {mark.line + 1}" if mark else ""
         raise SpecError(f"{path}:{line}: not valid YAML; regenerate it with morphoid identify") from e
+    except (RecursionError, MemoryError, ValueError, OverflowError) as e:
+        raise SpecError(f"{path}: not a morphoid spec ({type(e).__name__}); regenerate it with "
+                        "morphoid identify") from e
     if not isinstance(doc, dict):
         raise SpecError(f"{path}: not a morphoid spec (expected a mapping with schema_version)")
-    return from_document(doc, str(path))
+    group = from_document(doc, str(path))
+    entry = group.artifacts.get("representations")
+    if entry is not None:
+        artifact_bytes(path, entry, f"regenerate both with morphoid identify {group.robot.name} -o {path}")
+    return group
+
+
+def check_robot_matches(group: SymmetryGroup, joints, where: str) -> None:
+    """Raise SpecError unless ``joints`` ((name, type, nq, nv) in pinocchio order) are the spec's."""
+    expected = tuple((n, t, int(a), int(b)) for n, t, a, b in group.robot.joints)
+    joints = tuple((n, t, int(a), int(b)) for n, t, a, b in joints)
+    if joints == expected:
+        return
+    if len(joints) != len(expected):
+        what = f"{len(joints)} joints, the spec has {len(expected)}"
+    else:
+        k = next(i for i, (a, b) in enumerate(zip(joints, expected, strict=True)) if a != b)
+        what = f"joint {k} is {joints[k][0]!r} ({joints[k][1]}), the spec has {expected[k][0]!r} ({expected[k][1]})"
+    raise SpecError(f"{where}: its joints differ from the spec's ({what}); pass the robot the spec "
+                    "was made from, or regenerate the spec with morphoid identify")

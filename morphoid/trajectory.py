@@ -208,8 +208,8 @@ def _time_step(dt, key: str, source: str) -> float | None:
     if dt is None:
         return None
     values = np.asarray(dt, dtype=float).ravel()
-    if values.size == 0 or not np.all(np.isfinite(values)) or np.ptp(values) > 1e-12 * abs(values[0]) \
-            or values[0] <= 0:
-        raise DataError(f"{source}: '{key}' must be one positive time step [s] (got {values[:3].tolist()}); "
+    if values.size != 1 or not np.isfinite(values[0]) or values[0] <= 0:
+        got = f"{values.size} values" if values.size != 1 else f"{values[0]:g}"
+        raise DataError(f"{source}: '{key}' must be one positive time step [s] (a scalar; got {got}); "
                         "for uneven sampling give time stamps 't' instead")
     return float(values[0])
