@@ -27,12 +27,14 @@ import numpy as np
 
 from .assignment import linear_sum_assignment
 from .branches import subtree_signatures
+from .errors import LimitError
 from .geometry import Pose
 from .robot import Robot
 
 PAIR_TOL = 0.05  # anchor matching tolerance, fraction of the robot's length scale L
 INERTIA_TOL = 0.10  # relative Frobenius tolerance on the base inertia for membership in G_B
 _PARALLEL = 1e-3  # |sin| under which two directions count as parallel
+MAX_IDENTICAL_BRANCHES = 16  # copies of one branch type on the base (see _check_identical_branches)
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,7 @@ class Candidate:
 def base_features(robot: Robot, p0: Pose, L: float) -> list[Feature]:
     """The anchors and branch axes of the base, labelled by branch type, plus the base CoM."""
     signatures = subtree_signatures(robot)
+    _check_identical_branches(robot, signatures)
     labels = {sig: f"t{k}" for k, sig in enumerate(sorted(set(signatures)))}
     features = []
     for j in robot.children(-1):
@@ -68,6 +71,23 @@ def base_features(robot: Robot, p0: Pose, L: float) -> list[Feature]:
     if np.linalg.norm(p0.coms[0]) > 1e-3 * L and p0.masses[0] > 0:
         features.append(Feature(p0.coms[0], "com", False))
     return features
+
+
+def _check_identical_branches(robot: Robot, signatures) -> None:
+    """Refuse more than ``MAX_IDENTICAL_BRANCHES`` copies of one branch on the base.
+
+    n identical legs on a ring have 2n to 4n candidate isometries, each paired, verified and
+    multiplied with every other: the work grows like n^3 (16 legs take about 10 s), so the limit
+    is checked before any enumeration.
+    """
+    counts: dict = {}
+    for j in robot.children(-1):
+        counts.setdefault(signatures[j], []).append(robot.joints[j].name)
+    worst = max(counts.values(), key=len, default=[])
+    if len(worst) > MAX_IDENTICAL_BRANCHES:
+        raise LimitError(f"{robot.source}: the base carries {len(worst)} identical branches ({worst[0]}, "
+                         f"{worst[1]}, ...), over morphoid's limit of {MAX_IDENTICAL_BRANCHES} (the search "
+                         "grows like n^3); identify a model with fewer copies of the branch")
 
 
 def _principal_axes(inertia: np.ndarray) -> list[Feature]:

@@ -13,8 +13,12 @@ import contextlib
 import functools
 import hashlib
 import io
+import json
 import os
+import select
+import signal
 import threading
+import time
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -189,7 +193,127 @@ class _PackageNotFound(Exception):
         self.package = package
 
 
+XACRO_TIME_LIMIT = 30.0  # [s] of xacro evaluation; a macro calling itself twice per level never ends
+XACRO_OUTPUT_LIMIT = 64 * 2**20  # characters of expanded URDF (a 1000-joint robot is ~2 MB)
+XACRO_MEMORY_LIMIT = 2 * 2**30  # bytes the evaluating process may add to its address space
+
+
 def _expand_xacro(path: Path, args: dict[str, str], package_dirs: tuple[Path, ...]) -> str:
+    """Expand xacro in a forked child bounded in time, output size and memory.
+
+    xacro evaluates ``${...}`` as Python: ``${9**9**9}`` runs for minutes inside one bytecode,
+    where no signal can stop it, so the evaluation runs in a child process that is killed at
+    ``XACRO_TIME_LIMIT``. Without ``os.fork`` (Windows) it runs here, unbounded.
+    """
+    if not hasattr(os, "fork"):
+        with _XACRO_LOCK:
+            return _run_xacro(path, args, package_dirs)
+    with _XACRO_LOCK:  # held by the parent only: the child inherits it locked
+        read_end, write_end = os.pipe()
+        pid = os.fork()
+        if pid == 0:  # the child: evaluate, send JSON, exit without cleanup
+            code = 0
+            try:
+                os.close(read_end)
+                _limit_memory(XACRO_MEMORY_LIMIT)
+                payload = _child_payload(path, args, package_dirs)
+                with os.fdopen(write_end, "wb") as out:
+                    out.write(json.dumps(payload).encode("utf-8"))
+            except BaseException:
+                code = 1
+            finally:
+                os._exit(code)
+        os.close(write_end)
+        try:
+            data = _read_child(read_end, time.monotonic() + XACRO_TIME_LIMIT)
+        finally:
+            os.close(read_end)
+            _reap(pid)
+    where = [("xacro", "")]
+    if data is None:
+        where[0] = ("xacro", f"evaluation stopped after the {XACRO_TIME_LIMIT:g} s limit (a macro "
+                             "that calls itself, or a huge ${...} expression); fix the xacro source")
+    elif data == b"too large":
+        where[0] = ("xacro", f"the expanded URDF is over the {XACRO_OUTPUT_LIMIT >> 20} MB limit "
+                             "(a macro that calls itself, or a huge loop); fix the xacro source")
+    else:
+        try:
+            payload = json.loads(data.decode("utf-8"))
+        except (UnicodeDecodeError, ValueError):
+            payload = {"problems": [["xacro", "evaluation failed (out of memory, over the "
+                                              f"{XACRO_MEMORY_LIMIT >> 30} GB limit, or crashed); "
+                                              "fix the xacro source"]]}
+        if "xml" in payload:
+            return payload["xml"]
+        where = [tuple(p) for p in payload["problems"]]
+    raise DescriptionError(str(path), where)
+
+
+def _child_payload(path: Path, args: dict[str, str], package_dirs: tuple[Path, ...]) -> dict:
+    try:
+        xml = _run_xacro(path, args, package_dirs)
+    except DescriptionError as e:
+        return {"problems": [list(p) for p in e.problems]}
+    except MemoryError:
+        return {"problems": [["xacro", f"evaluation needs more than the {XACRO_MEMORY_LIMIT >> 30} GB "
+                                       "memory limit; fix the xacro source"]]}
+    except RecursionError:
+        return {"problems": [["xacro", "macros nest too deeply (infinite recursion?); fix the xacro "
+                                       "source"]]}
+    except Exception as e:  # xacro's own bugs on hostile input: still one line about the file
+        return {"problems": [["xacro", f"{type(e).__name__}: {e}; fix the xacro source"]]}
+    if len(xml) > XACRO_OUTPUT_LIMIT:
+        return {"problems": [["xacro", f"the expanded URDF is over the {XACRO_OUTPUT_LIMIT >> 20} MB "
+                                       "limit (a macro that calls itself, or a huge loop); fix the "
+                                       "xacro source"]]}
+    return {"xml": xml}
+
+
+def _limit_memory(extra: int) -> None:
+    """Cap the address space at its current size plus ``extra`` bytes (Linux; else no-op)."""
+    try:
+        import resource
+
+        with open("/proc/self/statm") as handle:
+            current = int(handle.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+        soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+        limit = current + extra
+        if hard != resource.RLIM_INFINITY:
+            limit = min(limit, hard)
+        resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
+    except (ImportError, OSError, ValueError):
+        pass
+
+
+def _read_child(fd: int, deadline: float) -> bytes | None:
+    """The child's output; None at the deadline, b"too large" past the output limit."""
+    chunks, size = [], 0
+    while True:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            return None
+        ready, _, _ = select.select([fd], [], [], left)
+        if not ready:
+            return None
+        chunk = os.read(fd, 1 << 20)
+        if not chunk:
+            return b"".join(chunks)
+        size += len(chunk)
+        if size > 2 * XACRO_OUTPUT_LIMIT + 4096:  # JSON escapes at most double the text
+            return b"too large"
+        chunks.append(chunk)
+
+
+def _reap(pid: int) -> None:
+    """Kill the child if it still runs, and wait for it (no zombie)."""
+    with contextlib.suppress(ProcessLookupError, ChildProcessError):
+        done, _ = os.waitpid(pid, os.WNOHANG)
+        if done == 0:
+            os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+
+
+def _run_xacro(path: Path, args: dict[str, str], package_dirs: tuple[Path, ...]) -> str:
     import xacro
     from xacro import substitution_args
 
@@ -208,7 +332,7 @@ def _expand_xacro(path: Path, args: dict[str, str], package_dirs: tuple[Path, ..
             return find(package) + rest
         return original_abs_filename(spec)
 
-    with _XACRO_LOCK, contextlib.ExitStack() as stack:
+    with contextlib.ExitStack() as stack:
         stack.enter_context(_patched(substitution_args, "_eval_find", find))
         stack.enter_context(_patched(substitution_args._eval_dict, "find", find, item=True))
         stack.enter_context(_patched(xacro, "abs_filename_spec", abs_filename_spec))

@@ -152,13 +152,24 @@ def valid_names(group: SymmetryGroup) -> list[str]:
             *(irrep.name for irrep in group.irreps)]
 
 
+MAX_TERMS = 256  # terms of a direct sum named on the command line
+MAX_DIM = 4096  # dimension of a named representation (|G| x dim x dim matrices are built)
+
+
 def representation(group: SymmetryGroup, name: str) -> Representation:
     """The named representation (see the module docstring), e.g. ``"TqQ_js+R3"``.
 
     Raises UnknownRepresentation listing the valid names.
     """
     terms = [term.strip() for term in str(name).split("+")]
+    if len(terms) > MAX_TERMS:
+        raise UnknownRepresentation(f"representation {str(name)[:60]}...: {len(terms)} terms, over the "
+                                    f"limit of {MAX_TERMS}; use a product such as legs*R3")
     reps = [_product(group, term, name) for term in terms]
+    dim = sum(r.dim for r in reps)
+    if dim > MAX_DIM:
+        raise UnknownRepresentation(f"representation {str(name)[:60]}: {dim} dimensions, over the limit "
+                                    f"of {MAX_DIM} (its matrices take |G| x dim^2 numbers); use fewer terms")
     rep = reps[0] if len(reps) == 1 else direct_sum(reps)
     return dataclasses.replace(rep, name="+".join(terms))
 

@@ -21,8 +21,10 @@ of them changes the dynamics noticeably, while a wrong inertia on a leg does; th
 
 from __future__ import annotations
 
+import codecs
 import difflib
 import functools
+import math
 import re
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
@@ -121,6 +123,9 @@ def validate_urdf(xml: str, path: str) -> list[Problem]:
     if _local(root) != "robot":
         return [Problem("robot", f"root element is <{_local(root)}>, not <robot>; "
                                  'a URDF file is one <robot name="..."> element')]
+    early = _check_document(xml, root)
+    if early:
+        return early
     problems: list[Problem] = []
     if not root.get("name"):
         problems.append(Problem("robot", 'has no name attribute; write <robot name="my_robot">'))
@@ -132,6 +137,7 @@ def validate_urdf(xml: str, path: str) -> list[Problem]:
                                          '<link name="...">'))
     for label, el in [*links.items(), *joints.items()]:
         _check_numbers(el, label, problems)
+        _check_magnitudes(el, label, problems)
     masses = {_name_of(label): _link_mass(link) for label, link in links.items()}
     total_mass = sum(m for m in masses.values() if m is not None and m > 0)
     for label, link in links.items():
@@ -144,6 +150,73 @@ def validate_urdf(xml: str, path: str) -> list[Problem]:
         _check_tree(root, link_names, problems)
         _check_moving_mass(joints, masses, problems)
     return problems
+
+
+MAX_JOINTS = 1000  # joints of a description; beyond, refused before pinocchio allocates anything
+MAX_LINKS = MAX_JOINTS + 1
+MAX_LENGTH = 1e6  # [m] |origin xyz| (and |rpy| [rad]); beyond, squares and products overflow
+MAX_INERTIAL = 1e9  # [kg], [kg m^2] mass and inertia entries
+AXIS_NORM_RANGE = (1e-6, 1e6)  # an axis is normalised; outside this its direction is noise or inf
+_ENCODING = re.compile(r"""^\s*<\?xml[^>]*?encoding\s*=\s*["']([^"']*)["']""")
+
+
+def _check_document(xml: str, root) -> list[Problem]:
+    """What refuses the whole file before any element is read: size, entities, encoding."""
+    problems = []
+    n_joints = sum(1 for _ in _children(root, "joint"))
+    n_links = sum(1 for _ in _children(root, "link"))
+    if n_joints > MAX_JOINTS or n_links > MAX_LINKS:
+        problems.append(Problem("robot", f"has {n_joints} joints and {n_links} links, over morphoid's "
+                                         f"limit of {MAX_JOINTS} joints ({MAX_LINKS} links); split the "
+                                         "description or remove the links no dynamics needs"))
+    if "<!ENTITY" in xml:
+        problems.append(Problem("robot", "declares XML entities (<!ENTITY ...>), which morphoid never "
+                                         "expands; write the values out (or generate them with xacro)"))
+    match = _ENCODING.match(xml)
+    if match:
+        declared = match[1]
+        try:
+            codec = codecs.lookup(declared).name
+        except LookupError:
+            codec = None
+        ascii_compatible = codec is not None and "ab".encode(codec, errors="replace") == b"ab"
+        if codec is None or not ascii_compatible or (codec not in ("utf-8", "ascii") and not xml.isascii()):
+            what = "an unknown encoding" if codec is None else "an encoding morphoid does not read"
+            problems.append(Problem("robot", f'the XML declaration names {what} ("{declared[:40]}"); '
+                                             'save the file as UTF-8 and write encoding="UTF-8"'))
+    return problems
+
+
+def _check_magnitudes(el, label: str, problems) -> None:
+    """Numbers that parse but break the arithmetic: huge lengths and masses, degenerate axes."""
+    for node in el.iter(etree.Element):
+        tag = _local(node)
+        bounds = {"origin": {"xyz": (MAX_LENGTH, "m"), "rpy": (MAX_LENGTH, "rad")},
+                  "mass": {"value": (MAX_INERTIAL, "kg")},
+                  "inertia": {k: (MAX_INERTIAL, "kg m^2") for k in _INERTIA_KEYS}}.get(tag, {})
+        for attr, (bound, unit) in bounds.items():
+            values = _numbers(node.get(attr), 3 if attr in ("xyz", "rpy") else 1)
+            if values is not None and np.abs(values).max() > bound:
+                problems.append(Problem(label, f'{_where(node, el)} {attr}="{node.get(attr)}" exceeds '
+                                               f"{bound:g} {unit}; fix the number (SI units)"))
+        if tag == "axis" and _local(el) == "joint":
+            xyz = _numbers(node.get("xyz"), 3)
+            if node.get("xyz") is None:
+                problems.append(Problem(label, '<axis> has no xyz; write <axis xyz="0 0 1"/>, or omit '
+                                               "<axis> for the default 1 0 0"))
+            elif xyz is not None and xyz.any():
+                norm = math.hypot(*(float(x) for x in xyz))
+                low, high = AXIS_NORM_RANGE
+                if not low <= norm <= high:
+                    problems.append(Problem(label, f'axis xyz="{node.get("xyz")}" has norm {norm:.3g}, '
+                                                   f"outside [{low:g}, {high:g}]; give a unit direction "
+                                                   'such as xyz="0 0 1"'))
+        if tag == "limit":
+            for attr in ("effort", "velocity"):
+                value = _numbers(node.get(attr), 1)
+                if value is not None and value[0] < 0:
+                    problems.append(Problem(label, f'<limit> {attr}="{node.get(attr)}" is negative; '
+                                                   f"limits of {attr} are >= 0"))
 
 
 def _named_children(root, tag: str, problems) -> dict[str, etree._Element]:
