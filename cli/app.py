@@ -149,6 +149,7 @@ _register_decompose(app)
 def main() -> None:
     """Entry point: run the app, turning library and usage errors into one line and exit code 2."""
     try:
+        _refuse_folder_outputs(sys.argv[1:])
         code = app(standalone_mode=False)  # non-standalone click returns Exit codes instead of raising
         sys.exit(code if isinstance(code, int) else 0)
     except MorphoidError as e:
@@ -180,11 +181,27 @@ def main() -> None:
         sys.exit(1)
 
 
+OUTPUT_OPTIONS = ("-o", "--output", "--plot")
+
+
+def _refuse_folder_outputs(argv: list[str]) -> None:
+    """Refuse ``-o DIR/``: click turns it into Path("DIR"), a file, before any check sees the slash."""
+    for k, arg in enumerate(argv):
+        option, _, value = arg.partition("=")
+        if option in OUTPUT_OPTIONS and not value and k + 1 < len(argv):
+            value = argv[k + 1]
+        elif option not in OUTPUT_OPTIONS or not value:
+            continue
+        if value.endswith(("/", os.sep)):
+            raise UsageError(f"{option} {value}: names a folder; name a file in it, e.g. {option} "
+                             f"{value}out.yaml")
+
+
 def usage_message(error: click_errors.ClickException) -> str:
     """A click usage error on one line: the command, what is wrong, where to read the usage."""
     ctx = getattr(error, "ctx", None)
     command = ctx.command_path if ctx is not None else "morphoid"
-    return f"{command}: {error.format_message()}; see {command} --help"
+    return f"{command}: {error.format_message().rstrip('.')}; see {command} --help"
 
 
 if __name__ == "__main__":

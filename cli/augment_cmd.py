@@ -27,7 +27,7 @@ def augment(
     from rich.table import Table
 
     from cli.app import console
-    from morphoid.augment import parse_fields, write_augmented
+    from morphoid.augment import FieldError, parse_fields, write_augmented
     from morphoid.datafile import load_arrays
     from morphoid.spec import check_output
     from morphoid.symmetry_group import SymmetryGroup
@@ -37,7 +37,10 @@ def augment(
     group = SymmetryGroup.load(symmetry)
     fields = parse_fields(field)
     arrays = load_arrays(data)
-    plan = write_augmented(out_path, arrays, group, fields, elements, chunk=chunk)
+    try:
+        plan = write_augmented(out_path, arrays, group, fields, elements, chunk=chunk)
+    except FieldError as e:  # name the dataset: the problems are about its arrays
+        raise FieldError([f"{data}: {e.problems[0]}", *e.problems[1:]]) from e
     table = Table(title=f"{group.robot.name}: {plan.n_samples} samples x {len(plan.elements)} elements "
                         f"= {plan.n_out} samples")
     for column in ("array", "shape", "representation", "augmented"):

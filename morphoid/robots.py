@@ -130,6 +130,13 @@ def bundled_robots() -> dict[str, BundledRobot]:
 def resolve_robot(arg: str) -> tuple[Path, BundledRobot | None]:
     """Find the description named by a command-line argument: a file path or a bundled name."""
     path = Path(arg).expanduser()
+    try:
+        path.stat()
+    except FileNotFoundError:
+        pass
+    except OSError as e:  # a name too long for the file system, a loop of links, ...
+        raise RobotNotFound(f"{arg}: not a readable file ({e.strerror}); pass the robot's URDF or xacro, "
+                            "or a bundled name") from e
     if path.is_file():
         if not path.name.endswith(DESCRIPTION_SUFFIXES):
             raise RobotNotFound(f"{arg}: not a .urdf, .xacro or .urdf.xacro file; pass the "

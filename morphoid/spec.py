@@ -208,6 +208,9 @@ def _check_finite(node, where: str, at: str) -> None:
 
 
 def _check_isometry(R: np.ndarray, where: str) -> None:
+    if not np.all(np.abs(R) <= 1 + ORTHOGONALITY_TOL):  # an orthogonal matrix has entries in [-1, 1]
+        raise SpecError(f"{where} has an entry of magnitude {float(np.abs(R).max()):.3g}, so it is not "
+                        "orthogonal; regenerate the spec with morphoid identify")
     error = float(np.abs(R @ R.T - np.eye(3)).max())
     if not error <= ORTHOGONALITY_TOL or not abs(abs(np.linalg.det(R)) - 1) <= ORTHOGONALITY_TOL:
         raise SpecError(f"{where} is not orthogonal with det +-1 (|R R^T - I| = {error:.3g}); "

@@ -257,7 +257,8 @@ _NUMERIC = {
     "mesh": {"scale": 3},
     "color": {"rgba": 4},
 }
-_FLOAT = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|[+-]?(inf|infinity|nan)", re.I)
+_FLOAT = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?|[+-]?(inf|infinity|nan)",
+                    re.I)  # ASCII digits: Python's float() takes Arabic-Indic ones, urdfdom does not
 _INERTIA_KEYS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
 
 
