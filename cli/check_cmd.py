@@ -70,7 +70,12 @@ def check(
     xacro_arg: Annotated[list[str], typer.Option("--xacro-arg", help="xacro argument NAME:=VALUE (repeatable).")] = [],  # noqa: B006
     package_dir: Annotated[list[Path], typer.Option("--package-dir", help="Folder resolving package:// and $(find pkg) (repeatable).")] = [],  # noqa: B006
 ) -> None:
-    """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error)."""
+    """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error).
+
+    A description that cannot be read (or has no spec) gives one error line on stderr and exit
+    code 2, but the others are still checked and the report is still written (stdout or -o),
+    listing the errors beside the results.
+    """
     from cli.errors import report
     from cli.options import check_tol
     from morphoid.check import check_robot

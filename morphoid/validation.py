@@ -152,7 +152,10 @@ def validate_urdf(xml: str, path: str) -> list[Problem]:
     return problems
 
 
-MAX_JOINTS = 1000  # joints of a description; beyond, refused before pinocchio allocates anything
+# Joints of a description; beyond, refused before pinocchio allocates anything. Identification
+# grows like n^2 in memory: a 300-joint chain takes about 3 GB and 1.5 min, a 1000-joint one 25 GB
+# (measured, issue 14); the largest bundled robot (tiago_dual) has 101.
+MAX_JOINTS = 300
 MAX_LINKS = MAX_JOINTS + 1
 MAX_LENGTH = 1e6  # [m] |origin xyz| (and |rpy| [rad]); beyond, squares and products overflow
 MAX_INERTIAL = 1e9  # [kg], [kg m^2] mass and inertia entries

@@ -139,16 +139,6 @@ def _mutated_number(rng: random.Random, text: str) -> tuple[str, str]:
     return text[:m.start(2)] + bad + text[m.end(2):], f"{m[1]}={bad[:12]!r}"
 
 
-def _robot_text(n_joints: int, kind: str) -> str:
-    link, joint, box = urdf_factory._link, urdf_factory._joint, urdf_factory.box_inertia
-    s = '<robot name="big">\n' + link("l0", 1.0, (0, 0, 0), box(1, .1, .1, .1))
-    for k in range(1, n_joints + 1):
-        parent = f"l{k - 1}" if kind == "chain" else "l0"
-        s += joint(f"j{k}", "revolute", parent, f"l{k}", (0.01, 0.001 * k, 0), axis=(0, 1, 0))
-        s += link(f"l{k}", 0.1, (0.005, 0, 0), box(0.1, .01, .01, .01))
-    return s + "</robot>\n"
-
-
 # --------------------------------------------------------------------------- categories
 
 IDENTIFY = ["identify", "robot.urdf", "-o", "out/robot.symmetry.yaml", "--samples", "8"]
@@ -181,8 +171,8 @@ def description_cases(rng: random.Random, base: Path, n: int) -> list[Case]:
         "truncated": text[: len(text) // 2],
         "root-not-robot": text.replace("<robot", "<robots", 1).replace("</robot>", "</robots>"),
         "5MB-link-name": text.replace('"pelvis"', '"' + "p" * 5_000_000 + '"', 1),
-        "chain-5000": _robot_text(4999, "chain"),
-        "fan-2000": _robot_text(2000, "fan"),
+        "chain-5000": urdf_factory.chain_text(4999),
+        "fan-2000": urdf_factory.chain_text(2000, "fan"),
         "ring-64-legs": urdf_factory.star(64, radius=0.5),
         "loop": text.replace('<child link="left_hip_link"/>', '<child link="pelvis"/>', 1),
     }

@@ -127,3 +127,13 @@ def on_world(text: str) -> str:
     head, rest = text.split("\n", 1)
     return (head + '\n<link name="world"/>\n<joint name="anchor" type="fixed"><parent link="world"/>'
             f'<child link="{root}"/><origin xyz="0 0 0.5" rpy="0 0 0"/></joint>\n' + rest)
+
+
+def chain_text(n_joints: int, kind: str = "chain") -> str:
+    """A serial chain (or, ``kind="fan"``, a fan on one base link) of ``n_joints`` revolute joints."""
+    s = '<robot name="big">\n' + _link("l0", 1.0, (0, 0, 0), box_inertia(1, .1, .1, .1))
+    for k in range(1, n_joints + 1):
+        parent = f"l{k - 1}" if kind == "chain" else "l0"
+        s += _joint(f"j{k}", "revolute", parent, f"l{k}", (0.01, 0.001 * k, 0), axis=(0, 1, 0))
+        s += _link(f"l{k}", 0.1, (0.005, 0, 0), box_inertia(0.1, .01, .01, .01))
+    return s + "</robot>\n"
