@@ -15,7 +15,7 @@ from rich.table import Table
 
 from morphoid.errors import UsageError
 
-EXPORT_FORMATS = ("morphosymm",)
+EXPORT_FORMATS = ("morphosymm", "isaaclab", "index-map")
 
 
 def basis(
@@ -68,16 +68,22 @@ def basis(
 
 def export(
     spec: Annotated[Path, typer.Argument(help="A spec YAML written by `morphoid identify`.")],
-    to: Annotated[str, typer.Option("--to", help="Target format: morphosymm (a MorphoSymm robot config).")],
-    output: Annotated[Path | None, typer.Option("-o", "--output", help="File to write [default: <robot>.morphosymm.yaml beside the spec].")] = None,
+    to: Annotated[str, typer.Option("--to", help="Target format: morphosymm (a MorphoSymm robot config), isaaclab (an rsl_rl compute_symmetric_states module), index-map (JSON of the same maps).")],
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="File to write [default: <robot>.morphosymm.yaml, <robot>_symmetry.py or .json beside the spec].")] = None,
+    layout: Annotated[Path | None, typer.Option("--layout", help="isaaclab/index-map: YAML with joint_order, default_joint_pos and the observation terms.")] = None,
+    elements: Annotated[str | None, typer.Option("--elements", "-e", help="isaaclab/index-map: gravity (the elements keeping gravity), all, or comma-separated names [default: gravity].")] = None,
 ) -> None:
-    """Export a spec to another project's format (MorphoSymm robot config)."""
+    """Export a spec to another project's format (MorphoSymm config, Isaac Lab symmetry module)."""
     from cli.app import console
     from morphoid.morphosymm import write_morphosymm
     from morphoid.symmetry_group import SymmetryGroup
 
     if to not in EXPORT_FORMATS:
         raise UsageError(f"--to {to}: unknown format; valid formats: {', '.join(EXPORT_FORMATS)}")
+    if to in ("isaaclab", "index-map"):
+        from cli.rl_export_cmd import export_rl
+
+        return export_rl(spec, to, layout, output, elements)
     group = SymmetryGroup.load(spec)
     out_path = output if output is not None else spec.with_name(f"{group.robot.name}.morphosymm.yaml")
     config = write_morphosymm(group, out_path)
