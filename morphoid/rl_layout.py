@@ -173,7 +173,7 @@ def _default_pose(value, joint_order: tuple[str, ...], problems: list[str]) -> d
                 continue
             matched = [n for n in joint_order if pattern.fullmatch(n)]
         if not matched:
-            problems.append(f"default_joint_pos/{key}: matches no joint of joint_order")
+            problems.append(f"default_joint_pos/{key}: matches no joint of joint_order (is it missing there?)")
         for name in matched:
             if name in pose and pose[name] != float(v):
                 problems.append(f"default_joint_pos: {name} is set by both {source[name]!r} and {key!r}")

@@ -1,0 +1,94 @@
+"""Time the generated ``compute_symmetric_states`` on a batch of 4096 x 235 ANYmal observations.
+
+The module is exported from ``robot_specs/anymal.symmetry.yaml`` with the layout of issue 16
+(Isaac Lab's rough-terrain velocity task: 48 proprioceptive values and an 11 x 17 height scan) and
+maps the batch by the four elements keeping gravity (|G| = 4). Budget: 5 ms with numpy. Prints the
+median of ``--repeats`` calls per dtype and its ratio to the budget (and torch's on CPU if it is
+installed); asserts nothing. Run: ``python benchmarks/bench_rl_export.py [--envs N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from morphoid.rl_export import build_maps  # noqa: E402
+from morphoid.rl_isaaclab import write_rl_export  # noqa: E402
+from morphoid.rl_layout import load_layout  # noqa: E402
+from morphoid.symmetry_group import SymmetryGroup  # noqa: E402
+
+BUDGET_MS = 5.0
+LAYOUT = """\
+joint_order: [LF_HAA, LH_HAA, RF_HAA, RH_HAA, LF_HFE, LH_HFE, RF_HFE, RH_HFE, LF_KFE, LH_KFE, RF_KFE, RH_KFE]
+default_joint_pos: {LF_HFE: 0.4, LH_HFE: -0.4, RF_HFE: 0.4, RH_HFE: -0.4,
+                    LF_KFE: -0.8, LH_KFE: 0.8, RF_KFE: -0.8, RH_KFE: 0.8}
+groups:
+  policy:
+    - {term: base_lin_vel, rep: R3}
+    - {term: base_ang_vel, rep: R3_pseudo}
+    - {term: projected_gravity, rep: R3}
+    - {term: velocity_commands, rep: planar_command}
+    - {term: joint_pos, rep: Q_js}
+    - {term: joint_vel, rep: TqQ_js}
+    - {term: actions, rep: TqQ_js}
+    - {term: height_scan, rep: grid, shape: [11, 17], axes: [y, x]}
+actions: {rep: TqQ_js}
+"""
+
+
+def generated_module(folder: Path):
+    spec = ROOT / "robot_specs" / "anymal.symmetry.yaml"
+    layout = folder / "layout.yaml"
+    layout.write_text(LAYOUT)
+    out = folder / "anymal_symmetry.py"
+    write_rl_export(build_maps(SymmetryGroup.load(spec), load_layout(layout), spec), out, "isaaclab")
+    module_spec = importlib.util.spec_from_file_location("anymal_symmetry", out)
+    module = importlib.util.module_from_spec(module_spec)
+    module_spec.loader.exec_module(module)
+    return module
+
+
+def median_ms(call, repeats: int) -> float:
+    call()  # warm-up: tables cast to the dtype, pages touched
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        call()
+        times.append(time.perf_counter() - start)
+    return 1e3 * float(np.median(times))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--envs", type=int, default=4096)
+    parser.add_argument("--repeats", type=int, default=50)
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as folder:
+        module = generated_module(Path(folder))
+    group_dim = sum(size for _, size in module.OBS_TERMS["policy"])
+    print(f"{args.envs} x {group_dim} observations x |G| = {len(module.ELEMENTS)} ({', '.join(module.ELEMENTS)})")
+    for dtype in (np.float32, np.float64):
+        obs = np.random.default_rng(0).standard_normal((args.envs, group_dim)).astype(dtype)
+        ms = median_ms(lambda obs=obs: module.compute_symmetric_states(None, obs=obs), args.repeats)
+        print(f"numpy {np.dtype(dtype).name}: {ms:6.2f} ms  ratio to the {BUDGET_MS:g} ms budget {ms / BUDGET_MS:.2f}")
+    try:
+        import torch
+    except ImportError:
+        print("torch: not installed (skipped)")
+        return
+    obs = torch.randn(args.envs, group_dim)
+    ms = median_ms(lambda: module.compute_symmetric_states(None, obs=obs), args.repeats)
+    print(f"torch float32 (cpu): {ms:6.2f} ms  ratio {ms / BUDGET_MS:.2f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,506 @@
+"""``morphoid export --to isaaclab|index-map``: the generated rsl_rl symmetry module, with numpy.
+
+Oracles: the hand-written ANYmal maps of Isaac Lab's velocity task (written out here from their
+description, in the simulator's breadth-first joint order), ``morphoid augment`` field by field,
+the group's Cayley table (a then b equals a.b; involutions), a terrain sampled before and after
+the isometry (height scans), and the (cos, sin) form of continuous joints.
+"""
+
+from __future__ import annotations
+
+import ast
+import importlib.util
+import itertools
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import urdf_factory as factory
+import yaml
+from typer.testing import CliRunner
+
+from cli.app import app
+from morphoid import SymmetryGroup, identify
+from morphoid.augment import augment
+from morphoid.representations import main_branch
+from morphoid.rl_export import build_maps, keeps_gravity
+from morphoid.rl_layout import parse_layout
+
+SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
+runner = CliRunner()
+EXACT = 1e-12  # gathers and sign flips are exact; dense 120 degree blocks round at 1e-16
+
+ISSUE_LAYOUT = """\
+joint_order: [LF_HAA, LH_HAA, RF_HAA, RH_HAA, LF_HFE, LH_HFE, RF_HFE, RH_HFE, LF_KFE, LH_KFE, RF_KFE, RH_KFE]
+default_joint_pos: {LF_HFE: 0.4, LH_HFE: -0.4, RF_HFE: 0.4, RH_HFE: -0.4,
+                    LF_KFE: -0.8, LH_KFE: 0.8, RF_KFE: -0.8, RH_KFE: 0.8}   # joint_pos terms are q - default
+groups:
+  policy:
+    - {term: base_lin_vel, rep: R3}
+    - {term: base_ang_vel, rep: R3_pseudo}
+    - {term: projected_gravity, rep: R3}
+    - {term: velocity_commands, rep: planar_command}        # (vx, vy, wz)
+    - {term: joint_pos, rep: Q_js}                          # in joint_order, relative to default_joint_pos
+    - {term: joint_vel, rep: TqQ_js}
+    - {term: actions, rep: TqQ_js}
+    - {term: height_scan, rep: grid, shape: [11, 17], axes: [y, x]}
+actions: {rep: TqQ_js}
+"""
+
+
+def load_module(path: Path):
+    """Import a generated file under a name of its own."""
+    name = f"generated_{abs(hash(str(path)))}"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def export(tmp_path: Path, spec: Path, layout: str | dict, *extra: str, to: str = "isaaclab"):
+    """Run the CLI; return (result, output path)."""
+    layout_path = tmp_path / "layout.yaml"
+    layout_path.write_text(layout if isinstance(layout, str) else yaml.safe_dump(layout, sort_keys=False))
+    out = tmp_path / ("robot_symmetry.py" if to == "isaaclab" else "robot_symmetry.json")
+    result = runner.invoke(app, ["export", str(spec), "--to", to, "--layout", str(layout_path), "-o", str(out),
+                                 *extra])
+    return result, out
+
+
+def exported(tmp_path: Path, spec: Path, layout, *extra: str):
+    result, out = export(tmp_path, spec, layout, *extra)
+    assert result.exit_code == 0, result.output + str(result.exception)
+    return load_module(out)
+
+
+def blocks(module, x: np.ndarray, group="policy") -> np.ndarray:
+    """``(|G|, N, D)``: the stacked output split per element."""
+    out, _ = module.compute_symmetric_states(None, obs=x, obs_type=group)
+    return out.reshape(len(module.ELEMENTS), len(x), -1)
+
+
+@pytest.fixture(scope="module")
+def synthetic(tmp_path_factory):
+    """Specs of synthetic robots: a D3 tripod (120 degree rotations), a D4 star, sliders with wheels."""
+    root = tmp_path_factory.mktemp("synthetic")
+    out = {}
+    for name, text in (("tripod", factory.star(3)), ("star4", factory.star(4)), ("sliders", factory.slider_pair())):
+        group = identify(factory.write(root, name, text), samples=32)
+        out[name] = group.save(root / f"{name}.symmetry.yaml")
+    return out
+
+
+# ----------------------------------------------------------------------------- ANYmal, by hand
+LF, LH, RF, RH = [0, 4, 8], [1, 5, 9], [2, 6, 10], [3, 7, 11]
+
+
+def hand_left_right_joints(j: np.ndarray) -> np.ndarray:
+    out = np.empty_like(j)
+    out[:, LF + LH], out[:, RF + RH] = j[:, RF + RH], j[:, LF + LH]
+    out[:, [0, 1, 2, 3]] *= -1  # HAA
+    return out
+
+
+def hand_front_back_joints(j: np.ndarray) -> np.ndarray:
+    out = np.empty_like(j)
+    out[:, LF + RF], out[:, LH + RH] = j[:, LH + RH], j[:, LF + RF]
+    out[:, 4:] *= -1  # HFE and KFE
+    return out
+
+
+def hand_obs(x: np.ndarray, which: str) -> np.ndarray:
+    lr = which == "left_right"
+    joints = hand_left_right_joints if lr else hand_front_back_joints
+    out = x.copy()
+    out[:, 0:3] *= [1, -1, 1] if lr else [-1, 1, 1]  # lin vel
+    out[:, 3:6] *= [-1, 1, -1] if lr else [1, -1, -1]  # ang vel (a pseudo-vector)
+    out[:, 6:9] *= [1, -1, 1] if lr else [-1, 1, 1]  # projected gravity
+    out[:, 9:12] *= [1, -1, -1] if lr else [-1, 1, -1]  # (vx, vy, wz)
+    for a in (12, 24, 36):
+        out[:, a:a + 12] = joints(x[:, a:a + 12])
+    scan = x[:, 48:235].reshape(-1, 11, 17)
+    out[:, 48:235] = np.flip(scan, axis=1 if lr else 2).reshape(-1, 187)
+    return out
+
+
+def test_anymal_issue_layout_equals_the_hand_written_maps(tmp_path):
+    module = exported(tmp_path, SPECS / "anymal.symmetry.yaml", ISSUE_LAYOUT)
+    assert module.ELEMENTS == ("e", "s_yz", "s_xz", "r180_z")
+    x = np.random.default_rng(0).standard_normal((64, 235))
+    out = blocks(module, x)
+    left_right, front_back = module.ELEMENTS.index("s_xz"), module.ELEMENTS.index("s_yz")
+    np.testing.assert_array_equal(out[0], x)
+    np.testing.assert_array_equal(out[left_right], hand_obs(x, "left_right"))
+    np.testing.assert_array_equal(out[front_back], hand_obs(x, "front_back"))
+    np.testing.assert_array_equal(out[module.ELEMENTS.index("r180_z")],
+                                  hand_obs(hand_obs(x, "left_right"), "front_back"))
+    a = x[:, :12]
+    _, actions = module.compute_symmetric_states(None, actions=a)
+    actions = actions.reshape(4, len(a), 12)
+    np.testing.assert_array_equal(actions[left_right], hand_left_right_joints(a))
+    np.testing.assert_array_equal(actions[front_back], hand_front_back_joints(a))
+
+
+def test_header_names_spec_elements_and_layout(tmp_path):
+    spec = SPECS / "anymal.symmetry.yaml"
+    result, out = export(tmp_path, spec, ISSUE_LAYOUT)
+    text = out.read_text()
+    import hashlib
+
+    header = ast.get_docstring(ast.parse(text))
+    assert hashlib.sha256(spec.read_bytes()).hexdigest() in header
+    assert hashlib.sha256((tmp_path / "layout.yaml").read_bytes()).hexdigest() in header
+    for name in ("s_yz: reflection through the yz-plane", "48:235 height_scan grid 11x17", "RslRlSymmetryCfg"):
+        assert name in header
+    top_imports = [n for n in ast.parse(text).body if isinstance(n, (ast.Import, ast.ImportFrom))]
+    assert [alias.name for n in top_imports for alias in n.names] == ["numpy"]  # no torch at module level
+
+
+def test_module_runs_with_torch_absent(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "torch", None)  # `import torch` raises ImportError
+    module = exported(tmp_path, SPECS / "anymal.symmetry.yaml", ISSUE_LAYOUT)
+    x = np.random.default_rng(1).standard_normal((8, 235)).astype(np.float32)
+    out, actions = module.compute_symmetric_states(None, obs=x, actions=x[:, :12])
+    assert out.shape == (32, 235) and out.dtype == np.float32 and actions.shape == (32, 12)
+
+
+def test_regex_default_pose_equals_the_explicit_one(tmp_path):
+    regex = ISSUE_LAYOUT.replace(
+        "default_joint_pos: {LF_HFE: 0.4, LH_HFE: -0.4, RF_HFE: 0.4, RH_HFE: -0.4,\n"
+        "                    LF_KFE: -0.8, LH_KFE: 0.8, RF_KFE: -0.8, RH_KFE: 0.8}",
+        'default_joint_pos: {".*HAA": 0.0, ".*F_HFE": 0.4, ".*H_HFE": -0.4, ".*F_KFE": -0.8, ".*H_KFE": 0.8}')
+    assert regex != ISSUE_LAYOUT
+    a = parse_layout(yaml.safe_load(ISSUE_LAYOUT)).default_joint_pos
+    b = parse_layout(yaml.safe_load(regex)).default_joint_pos
+    assert a == b
+
+
+# ----------------------------------------------------------------------------- against augment
+def shuffled_order(group: SymmetryGroup, seed: int) -> list[str]:
+    """A simulator joint order that is not pinocchio's."""
+    names = list(group.robot.joint_names)
+    return [names[i] for i in np.random.default_rng(seed).permutation(len(names))]
+
+
+def rich_layout(group: SymmetryGroup, order: list[str], default: dict | None = None) -> dict:
+    terms = [{"term": "base_lin_vel", "rep": "R3"}, {"term": "base_ang_vel", "rep": "R3_pseudo", "history": 3},
+             {"term": "base_quat", "rep": "quat"}, {"term": "joint_pos", "rep": "Q_js", "history": 2},
+             {"term": "joint_vel", "rep": "TqQ_js"}, {"term": "lin_ang", "rep": "R3+R3_pseudo"}]
+    if main_branch(group) is not None:
+        terms += [{"term": "feet_pos", "rep": "legs*R3"}, {"term": "contact", "rep": "legs"}]
+    layout = {"joint_order": order, "groups": {"policy": terms}, "actions": {"rep": "TqQ_js"}}
+    if default is not None:
+        layout["default_joint_pos"] = default
+    return layout
+
+
+def term_columns(module, term: str, group="policy") -> slice:
+    start = 0
+    for name, size in module.OBS_TERMS[group]:
+        if name == term:
+            return slice(start, start + size)
+        start += size
+    raise KeyError(term)
+
+
+AUGMENTED = {"base_lin_vel": "R3", "base_ang_vel": "R3_pseudo", "base_quat": "quat", "joint_pos": "Q_js",
+             "joint_vel": "TqQ_js", "lin_ang": "R3+R3_pseudo", "feet_pos": "legs*R3", "contact": "legs"}
+
+
+@pytest.mark.parametrize("robot", ["anymal", "solo12", "talos", "tripod"])
+def test_equals_augment_field_by_field(robot, synthetic, tmp_path):
+    """Every element (gravity-flipping ones too), random data, the simulator's joints shuffled."""
+    spec = synthetic[robot] if robot in synthetic else SPECS / f"{robot}.symmetry.yaml"
+    group = SymmetryGroup.load(spec)
+    order = shuffled_order(group, 3)
+    module = exported(tmp_path, spec, rich_layout(group, order), "--elements", "all")
+    assert module.ELEMENTS == tuple(group.names)
+    rng = np.random.default_rng(4)
+    n = 16
+    x = rng.standard_normal((n, sum(size for _, size in module.OBS_TERMS["policy"])))
+    out = blocks(module, x)
+    sim_to_spec = [order.index(name) for name in group.robot.joint_names]  # spec column -> sim column
+    arrays, reorder = {}, {}
+    for term, size in module.OBS_TERMS["policy"]:
+        values = x[:, term_columns(module, term)]
+        if term in ("joint_pos", "joint_vel"):
+            frames = values.reshape(n, -1, len(order))[:, :, sim_to_spec]
+            arrays[term] = frames if frames.shape[1] > 1 else frames[:, 0]
+        else:
+            arrays[term] = values.reshape(n, -1, size // 3 if term == "base_ang_vel" else size)
+            arrays[term] = arrays[term] if term == "base_ang_vel" else arrays[term][:, 0]
+        reorder[term] = sim_to_spec if term in ("joint_pos", "joint_vel") else None
+    expected = augment(arrays, group, AUGMENTED, "all")
+    for k in range(group.order):
+        for term, _ in module.OBS_TERMS["policy"]:
+            got = out[k][:, term_columns(module, term)].reshape(n, *arrays[term].shape[1:])
+            if reorder[term] is not None:
+                got = got[..., reorder[term]]
+            want = expected[term][k * n:(k + 1) * n]
+            np.testing.assert_allclose(got, want, atol=EXACT, err_msg=f"{robot} {group.names[k]} {term}")
+
+
+def symmetric_pose(group: SymmetryGroup, seed: int) -> np.ndarray:
+    """q0 = mean of g.q over the elements keeping gravity (a fixed point of each of them)."""
+    q = np.random.default_rng(seed).uniform(-0.5, 0.5, len(group.robot.joints))
+    rep = group.rep("Q_js")
+    return np.mean([rep.act(g, q) for g, e in enumerate(group.elements) if keeps_gravity(e)], axis=0)
+
+
+def test_relative_joint_positions_equal_augment_of_the_absolute_ones(tmp_path):
+    """x = q - q0 maps as augment maps q, then minus q0 (talos: its mirror has joint offsets)."""
+    spec = SPECS / "talos.symmetry.yaml"
+    group = SymmetryGroup.load(spec)
+    q0 = symmetric_pose(group, 5)
+    order = shuffled_order(group, 6)
+    default = dict(zip(group.robot.joint_names, map(float, q0)))
+    layout = {"joint_order": order, "default_joint_pos": default,
+              "groups": {"policy": [{"term": "joint_pos", "rep": "Q_js"}]}}
+    module = exported(tmp_path, spec, layout)
+    x = np.random.default_rng(7).standard_normal((10, len(order)))
+    out = blocks(module, x)
+    sim_to_spec = [order.index(name) for name in group.robot.joint_names]
+    q = x[:, sim_to_spec] + q0
+    expected = augment({"q_js": q}, group, None, "all")["q_js"].reshape(group.order, 10, -1) - q0
+    wrapped = np.angle(np.exp(1j * (out[:, :, sim_to_spec] - expected)))
+    assert np.abs(wrapped).max() < 1e-9
+
+
+def test_continuous_joints_map_as_one_angle(synthetic, tmp_path):
+    """A wheel is one angle in a simulator; its image agrees with augment's (cos, sin) form."""
+    spec = synthetic["sliders"]
+    group = SymmetryGroup.load(spec)
+    assert "continuous" in [j[1] for j in group.robot.joints]
+    order = list(group.robot.joint_names)
+    module = exported(tmp_path, spec, {"joint_order": order,
+                                       "groups": {"policy": [{"term": "joint_pos", "rep": "Q_js"}]}}, "-e", "all")
+    q = np.random.default_rng(8).uniform(-3, 3, (12, len(order)))
+    out = blocks(module, q)
+    cos_sin = []
+    for (_, kind, _, _), value in zip(group.robot.joints, q.T):
+        cos_sin += [np.cos(value), np.sin(value)] if kind == "continuous" else [value]
+    expected = augment({"q_js": np.stack(cos_sin, axis=1)}, group, None, "all")["q_js"].reshape(group.order, 12, -1)
+    for k in range(group.order):
+        col = 0
+        for j, (_, kind, _, _) in enumerate(group.robot.joints):
+            if kind == "continuous":
+                np.testing.assert_allclose([np.cos(out[k][:, j]), np.sin(out[k][:, j])],
+                                           [expected[k][:, col], expected[k][:, col + 1]], atol=1e-12)
+                col += 2
+            else:
+                np.testing.assert_allclose(out[k][:, j], expected[k][:, col], atol=1e-12)
+                col += 1
+
+
+# ----------------------------------------------------------------------------- group structure
+@pytest.mark.parametrize("robot", ["anymal", "solo12", "tripod", "star4"])
+def test_composition_and_involutions(robot, synthetic, tmp_path):
+    """Applying a, then b, equals applying b.a (the Cayley table); an involution applied twice is e."""
+    spec = synthetic[robot] if robot in synthetic else SPECS / f"{robot}.symmetry.yaml"
+    group = SymmetryGroup.load(spec)
+    layout = rich_layout(group, shuffled_order(group, 9))
+    layout["groups"]["policy"].append({"term": "command", "rep": "planar_command"})
+    if robot != "tripod":  # a 120 degree turn does not map a square grid onto itself
+        layout["groups"]["policy"].append({"term": "scan", "rep": "grid", "shape": [9, 9], "axes": ["x", "y"]})
+    module = exported(tmp_path, spec, layout)
+    names = list(module.ELEMENTS)
+    assert all(keeps_gravity(group.element(n)) for n in names)
+    index = [group.names.index(n) for n in names]
+    x = np.random.default_rng(10).standard_normal((6, sum(s for _, s in module.OBS_TERMS["policy"])))
+    once = blocks(module, x)
+    for a, b in itertools.product(range(len(names)), repeat=2):
+        twice = blocks(module, once[a])[b]
+        ba = names.index(group.names[group.cayley[index[b], index[a]]])
+        np.testing.assert_allclose(twice, once[ba], atol=EXACT, err_msg=f"{robot}: {names[b]} after {names[a]}")
+        if a == b and ba == 0:
+            np.testing.assert_allclose(twice, x, atol=EXACT)
+
+
+# ----------------------------------------------------------------------------- height scans
+def terrain(p: np.ndarray) -> np.ndarray:
+    """A smooth random terrain height [m] at horizontal points p (..., 2) [m]."""
+    k = np.array([[1.3, -0.4], [0.2, 2.1], [-1.7, 0.9]])
+    return np.sin(p @ k.T + [0.3, 1.1, -0.7]) @ [0.05, 0.03, 0.02] + 0.01 * p[..., 0] ** 3
+
+
+@pytest.mark.parametrize(("robot", "shape", "axes"), [("anymal", (11, 17), ("y", "x")),
+                                                     ("anymal", (17, 11), ("x", "y")),
+                                                     ("star4", (9, 9), ("y", "x"))])
+def test_height_scan_is_the_mirrored_terrain_sampled(robot, shape, axes, synthetic, tmp_path):
+    """Heights of the terrain mapped by R_g, h(R^T p), sampled on the same grid."""
+    spec = synthetic[robot] if robot in synthetic else SPECS / f"{robot}.symmetry.yaml"
+    group = SymmetryGroup.load(spec)
+    layout = {"joint_order": list(group.robot.joint_names),
+              "groups": {"policy": [{"term": "scan", "rep": "grid", "shape": list(shape), "axes": list(axes)}]}}
+    module = exported(tmp_path, spec, layout)
+    resolution = 0.1
+    cells = np.stack(np.meshgrid(*(np.arange(s) for s in shape), indexing="ij"), axis=-1)
+    centred = (cells - (np.array(shape) - 1) / 2) * resolution
+    points = centred[..., [axes.index("x"), axes.index("y")]]  # (rows, cols, 2) as (x, y)
+    x = terrain(points).reshape(1, -1)
+    out = blocks(module, x)
+    for k, name in enumerate(module.ELEMENTS):
+        R = group.element(name).R[:2, :2]
+        np.testing.assert_allclose(out[k][0], terrain(points @ R).reshape(-1), atol=1e-12, err_msg=name)
+
+
+# ----------------------------------------------------------------------------- index map
+def test_index_map_holds_the_same_maps(tmp_path):
+    spec = SPECS / "anymal.symmetry.yaml"
+    (tmp_path / "py").mkdir()
+    module = exported(tmp_path / "py", spec, ISSUE_LAYOUT)
+    result, out = export(tmp_path, spec, ISSUE_LAYOUT, to="index-map")
+    assert result.exit_code == 0, result.output
+    doc = json.loads(out.read_text())
+    assert [e["name"] for e in doc["elements"]] == list(module.ELEMENTS)
+    x = np.random.default_rng(11).standard_normal((5, 235))
+    expected = blocks(module, x)
+    policy = doc["observations"]["policy"]
+    assert policy["dim"] == 235 and policy["terms"][-1] == {
+        "term": "height_scan", "rep": "grid", "start": 48, "stop": 235, "history": 1, "frame_dim": 187}
+    for k, name in enumerate(module.ELEMENTS):
+        m = policy["maps"][name]
+        np.testing.assert_array_equal(np.array(m["sign"]) * x[:, m["index"]] + m["offset"], expected[k])
+        assert m["flipped"] == [i for i, s in enumerate(m["sign"]) if s < 0]
+    assert doc["actions"]["maps"]["s_xz"]["flipped"] == [0, 1, 2, 3]  # the HAA joints
+
+
+# ----------------------------------------------------------------------------- runtime behaviour
+def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
+    module = exported(tmp_path, SPECS / "anymal.symmetry.yaml", ISSUE_LAYOUT)
+    x = np.random.default_rng(12).standard_normal((3, 235))
+    mapped, _ = module.compute_symmetric_states(None, obs={"policy": x})
+    np.testing.assert_array_equal(mapped["policy"], module.compute_symmetric_states(None, obs=x)[0])
+    critic, _ = module.compute_symmetric_states(None, obs=x, obs_type="critic")  # Isaac Lab: critic = policy
+    np.testing.assert_array_equal(critic, mapped["policy"])
+    with pytest.raises(ValueError, match="'privileged' is not in the layout"):
+        module.compute_symmetric_states(None, obs={"privileged": x})
+    with pytest.raises(ValueError, match=r"shape \(N, 235\)"):
+        module.compute_symmetric_states(None, obs=x[:, :200])
+
+    class Robot:
+        joint_names = ["LF_HAA", "LF_HFE", "LF_KFE", "LH_HAA", "LH_HFE", "LH_KFE",
+                       "RF_HAA", "RF_HFE", "RF_KFE", "RH_HAA", "RH_HFE", "RH_KFE"]  # depth first
+
+    class Env:
+        scene = {"robot": Robot()}
+
+    with pytest.raises(ValueError, match="joint order"):
+        module.compute_symmetric_states(Env(), obs=x)
+
+    class Manager:
+        active_terms = {"policy": [t for t, _ in module.OBS_TERMS["policy"]][:-1]}
+        group_obs_term_dim = {"policy": [(s,) for _, s in module.OBS_TERMS["policy"]][:-1]}
+
+    class FlatEnv:
+        scene = {"robot": type("R", (), {"joint_names": list(module.JOINT_ORDER)})()}
+        observation_manager = Manager()
+
+    with pytest.raises(ValueError, match="height_scan"):
+        module.compute_symmetric_states(FlatEnv(), obs=x)
+
+
+# ----------------------------------------------------------------------------- refusals
+def refusal(tmp_path, spec, layout, *extra, to="isaaclab") -> str:
+    result, out = export(tmp_path, spec, layout, *extra, to=to)
+    assert result.exit_code == 2, result.output
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("morphoid: error: "), result.stderr
+    assert not out.exists()
+    return lines[0]
+
+
+def test_a_joint_missing_from_the_simulator_order_is_refused(tmp_path):
+    layout = ISSUE_LAYOUT.replace("RH_KFE]", "]", 1).replace(", RH_KFE: 0.8", "")
+    line = refusal(tmp_path, SPECS / "anymal.symmetry.yaml", layout)
+    assert "joint_order lacks RH_KFE" in line and "layout.yaml" in line
+    line = refusal(tmp_path, SPECS / "anymal.symmetry.yaml", ISSUE_LAYOUT.replace("RH_KFE]", "RH_KFE, WHEEL]", 1))
+    assert "WHEEL" in line and "not joints of anymal" in line
+    line = refusal(tmp_path, SPECS / "anymal.symmetry.yaml", ISSUE_LAYOUT.replace("RH_KFE]", "]", 1))
+    assert "default_joint_pos/RH_KFE: matches no joint of joint_order (is it missing there?)" in line
+
+
+def test_an_asymmetric_default_pose_is_refused_naming_the_joints(tmp_path):
+    layout = ISSUE_LAYOUT.replace("LH_HFE: -0.4", "LH_HFE: -0.3")
+    line = refusal(tmp_path, SPECS / "anymal.symmetry.yaml", layout)
+    assert "default_joint_pos is not symmetric under s_yz" in line and "LH_HFE" in line and "LF_HFE" in line
+    assert "LH_HFE is -0.3 but LF_HFE maps to -0.4" in line
+
+
+@pytest.mark.parametrize(("robot", "change", "elements", "message"), [
+    ("anymal", ("rep: R3}", "rep: R4}"), (), "unknown representation 'R4'"),
+    ("anymal", ("shape: [11, 17], ", ""), (), "a grid needs shape"),
+    ("anymal", ("rep: planar_command}", "rep: invariant}"), (), "needs size"),
+    ("anymal", ("{term: actions, rep: TqQ_js}", "{term: actions, rep: TqQ_js, sizee: 3}"), (), "unknown key 'sizee'"),
+    ("solo12", ("", ""), ("--elements", "all"), "turns the ground over"),
+    ("solo12", ("", ""), ("--elements", "s_xz,s_yz"), "not closed"),
+    ("tripod", ("", ""), (), "does not map the 11x17 grid onto itself"),
+])
+def test_refusals_are_one_line(robot, change, elements, message, synthetic, tmp_path):
+    spec = synthetic[robot] if robot in synthetic else SPECS / f"{robot}.symmetry.yaml"
+    if robot == "anymal":
+        layout = ISSUE_LAYOUT.replace(*change)
+    else:
+        group = SymmetryGroup.load(spec)
+        layout = {"joint_order": list(group.robot.joint_names), "groups": {"policy": [
+            {"term": "height_scan", "rep": "grid", "shape": [11, 17], "axes": ["y", "x"]}]}}
+    assert message in refusal(tmp_path, spec, layout, *elements)
+
+
+def test_usage_refusals(tmp_path):
+    spec = SPECS / "anymal.symmetry.yaml"
+    result = runner.invoke(app, ["export", str(spec), "--to", "isaaclab"])
+    assert result.exit_code == 2 and "needs --layout" in result.stderr
+    (tmp_path / "layout.yaml").write_text(ISSUE_LAYOUT)
+    result = runner.invoke(app, ["export", str(spec), "--to", "isaaclab", "--layout", str(tmp_path / "layout.yaml"),
+                                 "-o", str(tmp_path / "x.json")])
+    assert result.exit_code == 2 and "writes a .py file" in result.stderr
+    assert "not valid YAML" in refusal(tmp_path, spec, "groups: [policy: {")
+    result = runner.invoke(app, ["export", str(spec), "--to", "isaaclab", "--layout", str(tmp_path / "none.yaml")])
+    assert result.exit_code == 2 and "no such layout file" in result.stderr
+
+
+# ----------------------------------------------------------------------------- every legged robot
+def legged_floating_specs() -> list[str]:
+    names = []
+    for path in sorted(SPECS.glob("*.symmetry.yaml")):
+        doc = yaml.safe_load(path.read_text())
+        legs = max((len(b["instances"]) for b in doc["branches"]), default=0)
+        if doc["robot"]["base"] == "floating" and legs >= 2:
+            names.append(path.name.removesuffix(".symmetry.yaml"))
+    return names
+
+
+LEGGED = legged_floating_specs()
+
+
+def test_the_bundled_legged_robots_are_many():
+    assert len(LEGGED) >= 25 and {"anymal", "solo12", "go2", "g1", "talos", "bolt"} <= set(LEGGED)
+
+
+@pytest.mark.parametrize("robot", LEGGED)
+def test_every_bundled_legged_robot_exports(robot, tmp_path):
+    """A layout from the robot's joints (sorted by name, a symmetric default pose), Isaac Lab's terms."""
+    spec = SPECS / f"{robot}.symmetry.yaml"
+    group = SymmetryGroup.load(spec)
+    order = sorted(group.robot.joint_names)
+    default = dict(zip(group.robot.joint_names, map(float, symmetric_pose(group, 13))))
+    layout = {"joint_order": order, "default_joint_pos": default, "groups": {"policy": [
+        {"term": "base_lin_vel", "rep": "R3"}, {"term": "base_ang_vel", "rep": "R3_pseudo"},
+        {"term": "projected_gravity", "rep": "R3"}, {"term": "velocity_commands", "rep": "planar_command"},
+        {"term": "joint_pos", "rep": "Q_js"}, {"term": "joint_vel", "rep": "TqQ_js"},
+        {"term": "actions", "rep": "TqQ_js"}, {"term": "contact", "rep": "legs"},
+        {"term": "height_scan", "rep": "grid", "shape": [11, 17], "axes": ["y", "x"]}]},
+        "actions": {"rep": "TqQ_js"}}
+    module = exported(tmp_path, spec, layout)
+    assert module.ELEMENTS == tuple(e.name for e in group.elements if keeps_gravity(e))
+    maps = build_maps(group, parse_layout(layout), spec)
+    x = np.random.default_rng(14).standard_normal((4, maps.observations["policy"].dim))
+    np.testing.assert_array_equal(blocks(module, x).reshape(-1, x.shape[1]), maps.observations["policy"].apply(x))
+    gravity = np.tile([0.0, 0.0, -1.0], (1, 1))
+    for k, name in enumerate(module.ELEMENTS):  # projected gravity stays -e_z under every exported element
+        g_cols = slice(6, 9)
+        x[:, g_cols] = gravity
+        np.testing.assert_array_equal(blocks(module, x)[k][:, g_cols], np.tile(gravity, (4, 1)), err_msg=name)
