@@ -288,6 +288,9 @@ def _field_action(group, name, spec, array, default, chosen, problems) -> FieldA
     if array.ndim == 0:
         problems.append(f"{where}: a scalar, not one row per sample; remove it from the data")
         return None
+    if array.shape[0] == 0:
+        problems.append(f"{where}: no samples (shape {array.shape}); give at least one row")
+        return None
     if array.ndim > (4 if spec == "rotmat" else 3):
         problems.append(f"{where}: shape {array.shape} has {array.ndim} axes; arrays are N x d or N x T x d "
                         "(N samples, T history steps)")

@@ -36,8 +36,9 @@ def load_arrays(path: str | Path) -> dict[str, np.ndarray]:
 
     Refused before anything is allocated: a path that is not a regular file (a FIFO would never
     end), an empty file, a member whose ``.npy`` header declares more data than the member holds,
-    object arrays (pickles). Refused after reading: arrays of strings or complex numbers, empty
-    arrays, files without arrays, CSV that is not UTF-8 text or not one number per field.
+    object arrays (pickles). Refused after reading: files without arrays, CSV that is not UTF-8
+    text or not one number per field. Whether an array is usable (:func:`check_numeric`) is up to
+    the reader: an augmented file holds ``element_names`` strings beside its numbers.
     """
     path = Path(path)
     check_input_file(path)
@@ -50,8 +51,6 @@ def load_arrays(path: str | Path) -> dict[str, np.ndarray]:
         raise DataError(f"{path}: unsupported file type {suffix or '(none)'}; use .npz or .csv with a header")
     if not arrays:
         raise DataError(f"{path}: holds no arrays; save the data as named arrays (np.savez(path, q=q, v=v))")
-    for key, array in arrays.items():
-        check_numeric(array, key, path)
     return arrays
 
 
@@ -194,6 +193,7 @@ def require(arrays: Mapping[str, np.ndarray], key: str, path: str | Path, option
     if key not in arrays:
         available = ", ".join(sorted(arrays)) or "none"
         raise DataError(f"{path}: no array '{key}' (arrays: {available}); name yours with {option} NAME")
+    check_numeric(np.asarray(arrays[key]), key, path)
     return np.asarray(arrays[key], dtype=float)
 
 

@@ -76,6 +76,10 @@ def read_description(
     path = Path(path)
     if not path.is_file():
         raise RobotNotFound(f"{path}: no such file")
+    if path.stat().st_size > MAX_DESCRIPTION_BYTES:
+        raise DescriptionError(str(path), [("robot", f"the file is {path.stat().st_size >> 20} MB, over the "
+                                                     f"{MAX_DESCRIPTION_BYTES >> 20} MB limit of a description; "
+                                                     "remove what the dynamics does not need")])
     package_dirs = tuple(Path(d) for d in package_dirs)
     if path.suffix == ".xacro":
         xml = _expand_xacro(path, dict(xacro_args or {}), package_dirs)
@@ -193,6 +197,7 @@ class _PackageNotFound(Exception):
         self.package = package
 
 
+MAX_DESCRIPTION_BYTES = 64 * 2**20  # a URDF file (a 300-joint robot is under 1 MB)
 XACRO_TIME_LIMIT = 30.0  # [s] of xacro evaluation; a macro calling itself twice per level never ends
 XACRO_OUTPUT_LIMIT = 64 * 2**20  # characters of expanded URDF (a 1000-joint robot is ~2 MB)
 XACRO_MEMORY_LIMIT = 2 * 2**30  # bytes the evaluating process may add to its address space

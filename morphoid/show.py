@@ -174,13 +174,9 @@ def robot_for(group, path: str | Path | None = None) -> Robot:
         robot = load_robot(source, fixed_base=group.robot.base == "fixed")
     except RobotNotFound as e:
         raise RobotNotFound(f"{e}; give the robot's URDF with --robot PATH") from e
-    joints = tuple((j.name, j.type, j.nq, j.nv) for j in robot.joints)
-    expected = tuple((n, t, int(a), int(b)) for n, t, a, b in group.robot.joints)
-    if joints != expected:
-        raise UsageError(
-            f"{source}: its joints differ from the spec's ({len(joints)} vs {len(expected)}, "
-            f"first {[j[0] for j in joints[:3]]}); pass the URDF the spec was made from with --robot"
-        )
+    from .spec import check_robot_matches
+
+    check_robot_matches(group, [(j.name, j.type, j.nq, j.nv) for j in robot.joints], source)
     return robot
 
 

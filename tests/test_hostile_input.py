@@ -146,11 +146,13 @@ def test_csv_problems_name_the_file(tmp_path, content, words):
 
 
 def test_arrays_must_be_non_empty_real_numbers(tmp_path):
+    from morphoid.datafile import require
+
     for arrays, words in [({"q": np.array(["a", "b"])}, "strings"), ({"q": np.zeros((0, 3))}, "empty"),
                           ({"q": np.zeros(3, dtype=complex)}, "complex"), ({}, "holds no arrays")]:
         np.savez(tmp_path / "d.npz", **arrays)
         with pytest.raises(DataError, match=words):
-            load_arrays(tmp_path / "d.npz")
+            require(load_arrays(tmp_path / "d.npz"), "q", tmp_path / "d.npz", "--q-key")
 
 
 def test_dt_must_be_one_positive_number():

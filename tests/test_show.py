@@ -19,7 +19,7 @@ from typer.testing import CliRunner
 
 from cli.app import app
 from morphoid import show
-from morphoid.errors import UsageError
+from morphoid.errors import SpecError, UsageError
 from morphoid.symmetry_group import SymmetryGroup
 from morphoid.transform import act_q
 
@@ -334,7 +334,7 @@ def test_bad_configuration_files(loaded, tmp_path, content, message):
 
 def test_robot_must_match_the_spec(loaded):
     group, _ = loaded("solo12")
-    with pytest.raises(UsageError, match="joints differ from the spec"):
+    with pytest.raises(SpecError, match="joints differ from the spec"):
         show.robot_for(group, "example-robot-data:bolt_description/robots/bolt.urdf")
 
 
