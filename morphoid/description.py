@@ -213,6 +213,8 @@ def _expand_xacro(path: Path, args: dict[str, str], package_dirs: tuple[Path, ..
     if not hasattr(os, "fork"):
         with _XACRO_LOCK:
             return _run_xacro(path, args, package_dirs)
+    import xacro  # noqa: F401  (imported once here, not in every child)
+
     with _XACRO_LOCK:  # held by the parent only: the child inherits it locked
         read_end, write_end = os.pipe()
         pid = os.fork()

@@ -177,6 +177,7 @@ def permuted_spec(name: str, seed: int, tmp_path: Path) -> Path:
         js["perm"] = [int(new_of_old[js["perm"][k]]) for k in order]
         js["sign"] = [js["sign"][k] for k in order]
         js["offset"] = [js["offset"][k] for k in order]
+    doc.pop("artifacts", None)  # the NPZ (in the old joint order) is not copied: every read verifies it
     path = tmp_path / f"{name}.symmetry.yaml"
     path.write_text(yaml.safe_dump(doc, sort_keys=False))
     return path
