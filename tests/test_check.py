@@ -481,8 +481,9 @@ def test_readme_workflow_command_runs(tmp_path):
     shutil.copy(bundled_robots()["bolt"].path, tmp_path / "urdf" / "bolt.urdf")
     spec_dir = tmp_path / command[command.index("--specs") + 1]
     spec_dir.mkdir()
-    for name in ("solo12", "bolt"):
+    for name in ("solo12", "bolt"):  # a spec is its YAML and the NPZ it references, committed together
         shutil.copy(SPECS / f"{name}.symmetry.yaml", spec_dir)
+        shutil.copy(SPECS / f"{name}.symmetry.npz", spec_dir)
     exe = shutil.which("morphoid", path=os.pathsep.join([str(Path(sys.executable).parent),
                                                          os.environ.get("PATH", "")]))
     assert exe, "the morphoid entry point is not installed (pip install -e .)"
