@@ -6,6 +6,7 @@ Both read a spec YAML; errors are library errors, turned into exit code 2 by ``c
 from __future__ import annotations
 
 import json
+import re
 import sys
 from pathlib import Path
 from typing import Annotated
@@ -69,22 +70,40 @@ def basis(
 def export(
     spec: Annotated[Path, typer.Argument(help="A spec YAML written by `morphoid identify`.")],
     to: Annotated[str, typer.Option("--to", help="Target format: morphosymm (a MorphoSymm robot config).")],
-    output: Annotated[Path | None, typer.Option("-o", "--output", help="File to write [default: <robot>.morphosymm.yaml beside the spec].")] = None,
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="File to write [default: <name>.yaml beside the spec, the file name MorphoSymm loads by name].")] = None,
+    subgroup: Annotated[str | None, typer.Option("--subgroup", "--elements", help="Comma-separated element names of the subgroup to export, e.g. e,s_xz [default: the largest one MorphoSymm can express].")] = None,
+    name: Annotated[str | None, typer.Option("--name", help="MorphoSymm's robot name (robot_descriptions module <name>_description) [default: from a table of bundled robots, else the spec's].")] = None,
 ) -> None:
     """Export a spec to another project's format (MorphoSymm robot config)."""
-    from cli.app import console
-    from morphoid.morphosymm import write_morphosymm
-    from morphoid.symmetry_group import SymmetryGroup
-
     if to not in EXPORT_FORMATS:
         raise UsageError(f"--to {to}: unknown format; valid formats: {', '.join(EXPORT_FORMATS)}")
+    if to == "morphosymm":
+        _export_morphosymm(spec, output, subgroup, name)
+
+
+def _export_morphosymm(spec: Path, output: Path | None, subgroup: str | None, name: str | None) -> None:
+    from cli.app import console
+    from morphoid.morphosymm import loading_instructions, morphosymm_config, write_morphosymm
+    from morphoid.symmetry_group import SymmetryGroup
+
+    if name is not None and not re.fullmatch(r"[A-Za-z0-9_+\-]+", name):
+        raise UsageError(f"--name {name!r}: MorphoSymm loads <name>_description; use letters, "
+                         "digits, '_', '-' or '+'")
     group = SymmetryGroup.load(spec)
-    out_path = output if output is not None else spec.with_name(f"{group.robot.name}.morphosymm.yaml")
-    config = write_morphosymm(group, out_path)
+    elements = [n.strip() for n in subgroup.split(",") if n.strip()] if subgroup is not None else None
+    if output is None:  # the same plan write_morphosymm makes, to name the file before writing
+        output = spec.with_name(f"{morphosymm_config(group, subgroup=elements, name=name).document['name']}.yaml")
+    if output.resolve() == spec.resolve():
+        raise UsageError(f"-o {output}: that is the spec itself; choose another file")
+    config = write_morphosymm(group, output, subgroup=elements, name=name)
     out = console()
-    out.print(f"wrote {out_path} (MorphoSymm config, group_label {config.document['group_label']})")
+    plan = config.plan
+    out.print(f"wrote {output} (MorphoSymm config, name {config.document['name']}, group_label "
+              f"{plan.label}, order {plan.group.order})")
     for note in config.notes:
         out.print(f"note: {note}")
+    for line in loading_instructions(output, config.document["name"]):
+        out.print(line)
 
 
 def register(app: typer.Typer) -> None:
