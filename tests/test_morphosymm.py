@@ -1,0 +1,168 @@
+"""MorphoSymm interop, checked the way MorphoSymm uses a config (no MorphoSymm install needed).
+
+The oracle is independent of morphoid.morphosymm: MorphoSymm's fixed generator isometries per
+``group_label`` are written out below from its source (morpho-symm 0.1.10,
+``utils/robot_utils.py``: ``generate_euclidean_space_representations`` on escnn's
+``G.generators``), the joint action is MorphoSymm's (``center_state``: ``c = q_zero (-) q`` with
+pinocchio's difference, ``c -> rho c``, uncentre), and pinocchio forward kinematics at random
+configurations says whether the i-th entry really is the symmetry with the i-th isometry:
+every frame of the mechanism (each actuated joint and the link it moves) must land on R times
+a frame of the original configuration. Massless sensor frames fixed to the base (IMUs,
+cameras) are not part of the mechanism and many are placed asymmetrically, so they are left out.
+"""
+
+from __future__ import annotations
+
+import glob
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+import morphoid
+from cli.app import app
+from morphoid.errors import MorphoidError
+from morphoid.loading import load_robot
+from morphoid.morphosymm import CONVENTIONS, convention, morphosymm_config
+
+runner = CliRunner()
+SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
+S_XZ, S_YZ, S_XY = np.diag([1.0, -1, 1]), np.diag([-1.0, 1, 1]), np.diag([1.0, 1, -1])
+MORPHOSYMM_ISOMETRIES = {  # generator order of MorphoSymm's groups (see the module docstring)
+    "C2": [S_XZ],  # CyclicGroup(2): irrep(0) + irrep(1) + trivial
+    "K4": [S_XZ, S_YZ],  # Klein4: 'rectangle' + trivial, x and y swapped
+    "D4": [np.diag([-1.0, -1, 1]), S_XZ],  # DihedralGroup(2): [rotation, reflection]
+    "DH2": [S_XZ, S_YZ, S_XY],  # FullCylindricalDiscrete(2): hard-coded [hy, hx, hz]
+}
+EXACT_FK = 1e-7  # [m] per metre of robot size: exact elements agree to rounding
+APPROX_FK = 0.1  # fraction of the robot's size: approximate elements (CAD offsets) stay below
+
+
+def isometries(label: str) -> list[np.ndarray]:
+    if label in MORPHOSYMM_ISOMETRIES:
+        return MORPHOSYMM_ISOMETRIES[label]
+    n = int(label[1:])  # C<n>: CyclicGroup(n), irrep(1) + trivial on element(1)
+    c, s = np.cos(2 * np.pi / n), np.sin(2 * np.pi / n)
+    return [np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])]
+
+
+def generator_matrix(perm, reflection) -> np.ndarray:
+    rho = np.zeros((len(perm), len(perm)))
+    rho[np.arange(len(perm)), perm] = reflection
+    return rho
+
+
+def morphosymm_act(model, config, k, q):
+    """MorphoSymm's g_k . q on pinocchio's q (joint part; the base stays where it is)."""
+    nq_js = len(config["permutation_Q_js"][k])
+    start = model.nq - nq_js
+    neutral = pin.neutral(model)
+    q_zero = neutral.copy()
+    q_zero[start:] = np.array(config["q_zero"], dtype=float)[7:]
+    d0 = pin.difference(model, neutral, q_zero)
+    centred = pin.integrate(model, neutral, d0 - pin.difference(model, neutral, q))
+    mapped = centred.copy()
+    rho = generator_matrix(config["permutation_Q_js"][k], config["reflection_Q_js"][k])
+    mapped[start:] = rho @ centred[start:]
+    return pin.integrate(model, neutral, d0 - pin.difference(model, neutral, mapped))
+
+
+def mechanism_frames(robot) -> list[int]:
+    joints = {j.name for j in robot.joints}
+    moved = {j.links[0] for j in robot.joints}
+    return [i for i, f in enumerate(robot.model.frames)
+            if (f.type == pin.FrameType.JOINT and f.name in joints)
+            or (f.type == pin.FrameType.BODY and f.name in moved)]
+
+
+def fk_errors(robot, config, k, rotations, samples=6, seed=0):
+    """Worst distance [m] from R p_f(q) to the nearest frame at g_k.q, for each R in rotations."""
+    model, data = robot.model, robot.model.createData()
+    keep = mechanism_frames(robot)
+    rng = np.random.default_rng(seed)
+    lo = np.maximum(model.lowerPositionLimit, -3.0)
+    hi = np.minimum(model.upperPositionLimit, 3.0)
+    worst = np.zeros(len(rotations))
+    for _ in range(samples):
+        q = lo + (hi - lo) * rng.random(model.nq)
+        q = pin.normalize(model, q)
+        if robot.floating_base:
+            q[:7] = [0, 0, 0, 0, 0, 0, 1]  # identity base: X_g X_B X_g^-1 is the identity too
+        gq = morphosymm_act(model, config, k, q)
+        pin.framesForwardKinematics(model, data, q)
+        p = np.array([data.oMf[i].translation for i in keep])
+        pin.framesForwardKinematics(model, data, gq)
+        image = np.array([data.oMf[i].translation for i in keep])
+        for r, R in enumerate(rotations):
+            d = np.linalg.norm((p @ R.T)[:, None, :] - image[None, :, :], axis=2).min(axis=1)
+            worst[r] = max(worst[r], d.max())
+    return worst
+
+
+def check_fk_pairing(group, config):
+    """Every entry lands the frames on its own isometry, and on no other."""
+    robot = load_robot(group.robot.name, fixed_base=group.robot.base == "fixed")
+    label = config["group_label"]
+    own = isometries(label)
+    others = [e.R for e in group.elements[1:]]
+    L = group.robot.length_scale
+    for k, R in enumerate(own):
+        wrong = [X for X in [*own, *others] if not np.allclose(X, R, atol=1e-6)]
+        errors = fk_errors(robot, config, k, [R, *wrong])
+        status = group.element(config["morphoid_generators"][k]).status
+        bound = EXACT_FK * max(L, 1.0) if status == "exact" else APPROX_FK * L
+        assert errors[0] <= bound, (group.robot.name, k, errors[0])
+        assert np.all(errors[1:] > errors[0]), (group.robot.name, k, errors)
+    return errors
+
+
+@pytest.mark.parametrize("name, label", [("solo12", "DH2"), ("anymal", "K4"), ("bolt", "C2"),
+                                         ("a1", "C2"), ("b1", "C2"), ("ur5", "C2"),
+                                         ("kinova", "K4")])
+def test_fk_pairs_every_entry_with_morphosymm_isometry(name, label):
+    group = morphoid.SymmetryGroup.load(SPECS / f"{name}.symmetry.yaml")
+    config = morphosymm_config(group).document
+    assert config["group_label"] == label
+    check_fk_pairing(group, config)
+
+
+def test_morphoid_order_would_mispair_solo12_feet():
+    """The pre-fix export wrote morphoid's generator order (s_xy first) for DH2, whose first
+    generator is s_xz: MorphoSymm then applies the up/down mirror's entry as the sagittal one."""
+    group = morphoid.SymmetryGroup.load(SPECS / "solo12.symmetry.yaml")
+    config = morphosymm_config(group).document
+    k = config["morphoid_generators"].index("s_xy")
+    swapped = {**config, "permutation_Q_js": [config["permutation_Q_js"][k]],
+               "reflection_Q_js": [config["reflection_Q_js"][k]]}
+    right, wrong = fk_errors(load_robot("solo12"), swapped, 0, [S_XY, S_XZ])
+    assert right < 1e-9 and wrong > 0.1  # [m]: the feet land tens of centimetres off
+
+
+def test_every_bundled_robot_exports_fully_a_subgroup_or_is_refused():
+    full, partial, refused = [], [], []
+    for path in sorted(glob.glob(str(SPECS / "*.symmetry.yaml"))):
+        group = morphoid.SymmetryGroup.load(path)
+        try:
+            result = morphosymm_config(group)
+        except MorphoidError as e:
+            assert "\n" not in str(e) and group.robot.name in str(e)
+            refused.append(group.robot.name)
+            continue
+        check_fk_pairing(result.plan.group, result.document)
+        (partial if result.plan.left_out else full).append(group.robot.name)
+        if result.plan.left_out:
+            assert "left out" in result.notes[0]
+    assert {"solo12", "solo8", "anymal", "kinova", "bolt"} <= set(full)
+    assert {"a1", "b1", "ur5"} <= set(partial)
+    assert {"hector", "iris", "panda", "baxter"} <= set(refused)
+
+
+def test_convention_table_matches_the_independent_one():
+    for label, rotations in MORPHOSYMM_ISOMETRIES.items():
+        assert all(np.array_equal(a, b) for a, b in zip(CONVENTIONS[label].generators, rotations, strict=True))
+    assert np.allclose(convention("C3").generators[0], isometries("C3")[0])
+    assert convention("D8") is None and convention("DH4") is None and convention("C1") is None
+    assert [CONVENTIONS[k].order for k in ("C2", "K4", "D4", "DH2")] == [2, 4, 4, 8]
