@@ -60,7 +60,7 @@ def _xacro_args(items: list[str]) -> dict[str, str]:
 
 def check(
     robots: Annotated[list[str], typer.Argument(help="Descriptions: .urdf/.xacro files, globs such as 'urdf/**/*.urdf' (quoted; expanded by morphoid), or bundled robot names.")],
-    expect: Annotated[Path | None, typer.Option("--expect", help="Spec every ROBOT must match (written by morphoid identify).")] = None,
+    expect: Annotated[Path | None, typer.Option("--expect", help="Spec every ROBOT must match (written by morphoid identify), or a MorphoSymm robot config to audit.")] = None,
     specs: Annotated[Path | None, typer.Option("--specs", help="Folder of specs: ROBOT pairs with DIR/<name>.symmetry.yaml (urdf/solo12.urdf -> DIR/solo12.symmetry.yaml).")] = None,
     expect_group: Annotated[str | None, typer.Option("--expect-group", help="Group label every ROBOT must have, e.g. C2xC2.")] = None,
     min_order: Annotated[int | None, typer.Option("--min-order", help="Smallest group order accepted.")] = None,
@@ -72,7 +72,7 @@ def check(
 ) -> None:
     """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error)."""
     from cli.errors import report
-    from morphoid.check import check_robot
+    from morphoid.check import check_morphosymm, check_robot
     from morphoid.symmetry_group import SymmetryGroup
 
     if fmt not in FORMATS:
@@ -88,7 +88,11 @@ def check(
     if tol is not None and tol <= 0:
         raise UsageError(f"--tol must be positive, got {tol}")
     xacro_args = _xacro_args(xacro_arg)
-    expected = SymmetryGroup.load(expect) if expect is not None else None
+    morphosymm = _morphosymm_document(expect)
+    if morphosymm is not None and (expect_group is not None or min_order is not None):
+        raise UsageError("--expect with a MorphoSymm config checks its own group_label; "
+                         "drop --expect-group / --min-order")
+    expected = SymmetryGroup.load(expect) if expect is not None and morphosymm is None else None
 
     results, errors = [], []
     for robot in expand_robots(robots):
@@ -100,8 +104,13 @@ def check(
                     raise UsageError(f"no spec {spec} for {robot}; record one with: morphoid "
                                      f"identify {robot} -o {spec}")
                 expected = SymmetryGroup.load(spec)
-            result = check_robot(robot, expected, expect_group=expect_group, min_order=min_order,
-                                 tol=tol, xacro_args=xacro_args, package_dirs=package_dir)
+            if morphosymm is not None:
+                result = check_morphosymm(robot, expect, document=morphosymm, tol=tol,
+                                          xacro_args=xacro_args, package_dirs=package_dir)
+            else:
+                result = check_robot(robot, expected, expect_group=expect_group,
+                                     min_order=min_order, tol=tol, xacro_args=xacro_args,
+                                     package_dirs=package_dir)
             if spec is not None:
                 result = _with_spec(result, str(spec))
             results.append(result)
@@ -130,6 +139,19 @@ def check(
         else:
             _write(output, text)
     raise typer.Exit(code)
+
+
+def _morphosymm_document(expect: Path | None) -> dict | None:
+    """The YAML of --expect when it is a MorphoSymm robot config (recognised by its keys)."""
+    from morphoid.morphosymm import is_morphosymm_config, read_config_document
+
+    if expect is None or not expect.is_file():
+        return None
+    try:
+        document = read_config_document(expect)
+    except MorphoidError:
+        return None  # not ours to report: the spec reader names the problem
+    return document if is_morphosymm_config(document) else None
 
 
 def _console() -> Console:

@@ -44,7 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import UsageError
+from .errors import MorphoidError, UsageError
 from .geometry import length_scale, pose
 from .group import same_element
 from .identify import DEFAULT_SAMPLES, DEFAULT_TOL, find_symmetries
@@ -485,3 +485,180 @@ def _description_path(robot, loaded: Robot) -> str:
     from .loading import _resolve
 
     return str(_resolve(str(robot))[0])
+
+
+# ----------------------------------------------------------------------------- MorphoSymm configs
+def check_morphosymm(
+    robot: str | Path | Robot,
+    config_path: str | Path,
+    *,
+    document: dict | None = None,
+    tol: float | None = None,
+    xacro_args: dict[str, str] | None = None,
+    package_dirs: Sequence[str | Path] = (),
+    samples: int | None = None,
+) -> CheckResult:
+    """Audit a (hand-written) MorphoSymm robot config against the robot's dynamics.
+
+    Entry k of ``permutation_*``/``reflection_*`` is paired with generator k of the label's fixed
+    group, R_k from :func:`morphoid.morphosymm.convention`; with ``q_zero`` it is the joint action
+    MorphoSymm applies (:func:`morphoid.morphosymm.entry_action`). Each generator is verified like
+    any spec element (:func:`morphoid.verify.verify`: CoMs, inertias, mass matrices, potential,
+    at random configurations); when all hold, so is every element they generate. A generator
+    that does not hold is a MORPHOID001 finding naming the joints whose sign, permutation or zero
+    differs from the robot's own symmetry with that R, and the corrected entries.
+    """
+    from .loading import load_robot
+    from .morphosymm import entry_action, read_config, read_config_document
+
+    config_path = str(config_path)
+    document = read_config_document(config_path) if document is None else document
+    fixed_base = bool(document.get("fix_base", False))
+    loaded = robot if isinstance(robot, Robot) else load_robot(
+        robot, fixed_base=fixed_base or None, xacro_args=xacro_args, package_dirs=package_dirs)
+    joints = tuple((j.name, j.type, j.nq, j.nv) for j in loaded.joints)
+    config = read_config(document, config_path, joints)
+    tol = DEFAULT_TOL if tol is None else tol
+    samples = samples or DEFAULT_SAMPLES
+    current, _ = find_symmetries(loaded, tol=tol, samples=samples)
+    p0 = pose(loaded, loaded.neutral())
+    L = length_scale(loaded, p0)
+    draws = draw_samples(loaded, samples, 0)
+    names = [j.name for j in loaded.joints]
+
+    findings: list[Finding] = []
+    elements: list[ElementCheck] = []
+    generated: list[tuple[np.ndarray, JointAction]] = []
+    for entry in config.entries:
+        action = entry_action(config, entry, joints)
+        generated.append((entry.R, action))
+        result = verify(loaded, entry.R, action, p0, L, tol, draws)
+        test, worst = _worst(result.residuals)
+        words = f"generator {entry.index + 1} of {config.label}"
+        holds = worst <= tol
+        elements.append(ElementCheck(entry.name, words, "hand-written", "holds" if holds else "broken",
+                                     worst, 0.0))
+        if not holds:
+            findings.append(_config_finding(config, entry, action, current, names, test, worst, tol))
+    if all(e.status == "holds" for e in elements):
+        findings += _check_generated(config, loaded, generated, p0, L, tol, draws, elements)
+    return CheckResult(
+        robot=loaded.name, path=_description_path(robot, loaded), spec=config_path,
+        expected_label=config.label, expected_order=config.convention.order,
+        label=current.label, order=current.order, point_group=current.point_group, tol=tol,
+        elements=tuple(elements), findings=tuple(findings), source_lines=dict(loaded.source_lines),
+    )
+
+
+def _check_generated(config, loaded, generated, p0, L, tol, draws, elements) -> list[Finding]:
+    """Every element the generators generate: the relations hold and each is a symmetry."""
+    from .group import compose
+    from .point_group import describe
+
+    closure = [(np.eye(3), JointAction(perm=np.arange(loaded.n_js), sign=np.ones(loaded.n_js),
+                                       offset=np.zeros(loaded.n_js)))]
+    frontier = list(closure)
+    while frontier and len(closure) <= 4 * config.convention.order:
+        a = frontier.pop()
+        for g in generated:
+            b = compose(loaded, a, g)
+            if not any(same_element(b, c) for c in closure):
+                closure.append(b)
+                frontier.append(b)
+    if len(closure) != config.convention.order:
+        clash = next(describe(b[0])[0] for b in closure
+                     if sum(np.allclose(b[0], c[0], atol=R_ATOL) for c in closure) > 1)
+        return [Finding(RULE["joint-map-changed"],
+                        f"the entries do not generate {config.label} (order "
+                        f"{config.convention.order}) but {len(closure)} joint maps: {clash} gets two "
+                        "different ones, so MorphoSymm's representation is not a homomorphism")]
+    findings = []
+    shown = {e.name for e in elements}
+    for R, action in closure[1:]:
+        name = describe(R)[0]
+        if name in shown:
+            continue
+        result = verify(loaded, R, action, p0, L, tol, draws)
+        test, worst = _worst(result.residuals)
+        ok = worst <= tol
+        elements.append(ElementCheck(name, f"generated in {config.label}", "hand-written",
+                                     "holds" if ok else "broken", worst, 0.0))
+        if not ok:
+            findings.append(Finding(RULE["symmetry-broken"],
+                                    f"{name} (generated in {config.label}) does not hold: {test} "
+                                    f"residual {worst:.3g} > tol {tol:g}", name))
+    return findings
+
+
+def _config_finding(config, entry, action, current, names, test, worst, tol) -> Finding:
+    """MORPHOID001 for a generator entry: which joints are wrong and the corrected entries."""
+    label = f"{entry.name} (generator {entry.index + 1} of {config.label})"
+    head = (f"{label} does not hold as written in {Path(config.path).name}: {test} residual "
+            f"{worst:.3g} > tol {tol:g}")
+    truth = next((e for e in current.elements if np.allclose(e.R, entry.R, atol=R_ATOL)), None)
+    if truth is None:
+        return Finding(RULE["symmetry-broken"],
+                       f"{head}; {current.robot.name} has no symmetry {entry.name} at all "
+                       f"(its group is {current.title}), so {config.label} cannot hold; export "
+                       "the largest label it has with morphoid export --to morphosymm", entry.name)
+    right = truth.action
+    k = entry.index
+    wrong_perm = [names[i] for i in range(len(names)) if int(right.perm[i]) != int(action.perm[i])]
+    wrong_sign = [names[i] for i in range(len(names))
+                  if int(right.perm[i]) == int(action.perm[i]) and right.sign[i] != action.sign[i]]
+    parts = []
+    if wrong_perm:
+        parts.append(f"joints paired wrongly: {', '.join(wrong_perm)}")
+    if wrong_sign:
+        parts.append(f"joints with the wrong sign: {', '.join(wrong_sign)}")
+    exported = _exported_entries(current, config)
+    if exported is not None and truth.name in exported["morphoid_generators"]:
+        j = exported["morphoid_generators"].index(truth.name)
+        keys = ["permutation_TqQ_js", "reflection_TqQ_js"]
+        if wrong_perm or wrong_sign:
+            keys += ["permutation_Q_js", "reflection_Q_js"]
+        fixes = [f"{key}[{k}] = {exported[key][j]}" for key in keys]
+        if not wrong_perm and not wrong_sign:  # the signed permutation is right: q_zero is not
+            bad = [names[i] for i in range(len(names))
+                   if abs(_angle(exported["offsets"][j][i] - action.offset[i])) > 1e-6]
+            parts.append(f"q_zero gives the wrong offsets at: {', '.join(bad) or '(none)'}")
+            fixes.append(f"q_zero = {exported['q_zero']}")
+    else:
+        fixes = [f"permutation_TqQ_js[{k}] = {[int(p) for p in right.perm]}",
+                 f"reflection_TqQ_js[{k}] = {[int(x) for x in right.sign]}"]
+        if not wrong_perm and not wrong_sign:
+            parts.append("the offsets it needs are not linear about any q_zero")
+    corrected = verify_corrected(current, truth)
+    text = (f"{head}; {'; '.join(parts)}; corrected entries (residual {corrected:.1e}): "
+            f"{'; '.join(fixes)}")
+    first = (wrong_perm or wrong_sign or [""])[0]
+    return Finding(RULE["symmetry-broken"], text, entry.name, ("joint", first) if first else None)
+
+
+def verify_corrected(current: SymmetryGroup, element) -> float:
+    """The acceptance residual of the robot's own element (what the corrected entries give)."""
+    return _worst(element.verification.residuals)[1] if element.verification else 0.0
+
+
+def _exported_entries(current: SymmetryGroup, config) -> dict | None:
+    """What ``morphoid export`` writes for the config's label (None if it cannot), with offsets."""
+    from .morphosymm import fixed_point_offsets, joint_fixed_point, morphosymm_config
+    from .representations import restrict
+
+    names = [e.name for e in current.elements
+             if any(np.allclose(e.R, R, atol=R_ATOL) for R in config.convention.rotations)]
+    try:
+        exported = morphosymm_config(current, subgroup=names)
+        if exported.plan.label != config.label and exported.plan.group.order != config.convention.order:
+            return None
+        sub = restrict(current, names)
+        offsets = fixed_point_offsets(sub, joint_fixed_point(sub))
+    except MorphoidError:
+        return None
+    doc = dict(exported.document)
+    doc["offsets"] = [offsets[sub.names.index(n)] for n in doc["morphoid_generators"]]
+    return doc
+
+
+def _angle(x: float) -> float:
+    return (x + np.pi) % (2 * np.pi) - np.pi

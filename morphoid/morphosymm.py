@@ -479,14 +479,34 @@ class ReadConfig:
 def is_morphosymm_config(document) -> bool:
     """A MorphoSymm robot config (its keys), not a morphoid spec."""
     return (isinstance(document, dict) and "schema_version" not in document
-            and all(k in document for k in MORPHOSYMM_KEYS))
+            and any(k in document for k in (*MORPHOSYMM_KEYS, "permutation_TqQ_js")))
 
 
-def read_config_document(path: str | Path) -> dict:
-    """The YAML mapping of a config; ConfigError naming the file otherwise."""
+def read_config_document(path: str | Path, _depth: int = 0) -> dict:
+    """The YAML mapping of a config, its ``defaults`` merged in as MorphoSymm does.
+
+    MorphoSymm's ``load_config_hierarchy`` loads each parent named in ``defaults`` from the
+    config's own folder and lets the child override it; a parent that is not there (an exported
+    config outside MorphoSymm's folder names ``base_robot``) is skipped here. ConfigError names
+    the file for anything unreadable.
+    """
+    path = Path(path)
+    document = _read_yaml_mapping(path)
+    parents = document.get("defaults") or []
+    if not isinstance(parents, list) or _depth > 8:
+        raise ConfigError(f"{path}: defaults: expected a list of config names (no cycles)")
+    merged: dict = {}
+    for parent in parents:
+        parent_path = path.parent / f"{parent}.yaml"
+        if isinstance(parent, str) and parent != "_self_" and parent_path.is_file():
+            merged.update(read_config_document(parent_path, _depth + 1))
+    merged.update(document)
+    return merged
+
+
+def _read_yaml_mapping(path: Path) -> dict:
     import yaml
 
-    path = Path(path)
     try:
         document = yaml.safe_load(path.read_text())
     except FileNotFoundError as e:

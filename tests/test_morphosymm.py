@@ -166,3 +166,114 @@ def test_convention_table_matches_the_independent_one():
     assert np.allclose(convention("C3").generators[0], isometries("C3")[0])
     assert convention("D8") is None and convention("DH4") is None and convention("C1") is None
     assert [CONVENTIONS[k].order for k in ("C2", "K4", "D4", "DH2")] == [2, 4, 4, 8]
+
+
+# ----------------------------------------------------------------------------- audit
+def export(spec: Path, out: Path, *extra: str):
+    result = runner.invoke(app, ["export", str(spec), "--to", "morphosymm", "-o", str(out), *extra])
+    assert result.exit_code == 0, result.output
+    return yaml.safe_load(out.read_text())
+
+
+@pytest.mark.parametrize("name", ["solo12", "anymal", "bolt", "a1"])
+def test_round_trip_export_then_audit_holds(name, tmp_path):
+    out = tmp_path / f"{name}.yaml"
+    export(SPECS / f"{name}.symmetry.yaml", out)
+    result = runner.invoke(app, ["check", name, "--expect", str(out)])
+    assert result.exit_code == 0, result.output
+    assert "1 hold, 0 broken" in result.output
+
+
+def test_a_wrong_sign_names_the_joint_and_the_corrected_entries(tmp_path):
+    out = tmp_path / "anymal_b.yaml"
+    config = export(SPECS / "anymal.symmetry.yaml", out)
+    group = morphoid.SymmetryGroup.load(SPECS / "anymal.symmetry.yaml")
+    joint = group.robot.joint_names.index("RH_KFE")
+    right = list(config["reflection_TqQ_js"][1])
+    config["reflection_TqQ_js"][1][joint] *= -1  # generator 2 of K4: s_yz
+    config["reflection_Q_js"][1][joint] *= -1
+    out.write_text(yaml.safe_dump(config))
+    result = runner.invoke(app, ["check", "anymal", "--expect", str(out)])
+    assert result.exit_code == 1, result.output
+    text = " ".join(result.output.split())
+    assert "s_yz (generator 2 of K4) does not hold" in text
+    assert "joints with the wrong sign: RH_KFE" in text
+    assert f"reflection_TqQ_js[1] = {right}" in text.replace("\n", "")
+
+
+def test_entries_in_morphoid_order_are_caught(tmp_path):
+    """The defect the export had: anymal's [s_yz, s_xz] under K4's [s_xz, s_yz]."""
+    out = tmp_path / "anymal_b.yaml"
+    config = export(SPECS / "anymal.symmetry.yaml", out)
+    for key in ("permutation_Q_js", "reflection_Q_js", "permutation_TqQ_js", "reflection_TqQ_js"):
+        config[key] = config[key][::-1]
+    out.write_text(yaml.safe_dump(config))
+    result = runner.invoke(app, ["check", "anymal", "--expect", str(out)])
+    assert result.exit_code == 1, result.output
+    assert "joints paired wrongly" in result.output
+
+
+def wheeled_biped() -> str:
+    """Pelvis, two legs (hip and knee about y), a wheel on each (continuous, axis +y on the left
+    and -y on the right, so both roll forward with positive velocity): the pattern of wheeled
+    bipeds whose hand-written configs keep the wheel velocity's sign under the mirror."""
+    from tests.urdf_factory import _joint, _link, box_inertia
+
+    s = '<robot name="wheeled_biped">\n'
+    s += _link("pelvis", 3.0, (0, 0, 0.03), box_inertia(3.0, 0.15, 0.3, 0.1))
+    for side, y in (("left", 1.0), ("right", -1.0)):
+        s += _joint(f"{side}_hip", "revolute", "pelvis", f"{side}_thigh", (0.0, 0.1 * y, -0.05), axis=(0, 1, 0))
+        s += _link(f"{side}_thigh", 0.5, (0.01, 0.01 * y, -0.1), box_inertia(0.5, 0.04, 0.04, 0.2))
+        s += _joint(f"{side}_knee", "revolute", f"{side}_thigh", f"{side}_shin", (0, 0, -0.2), axis=(0, 1, 0))
+        s += _link(f"{side}_shin", 0.3, (-0.01, 0.0, -0.1), box_inertia(0.3, 0.03, 0.03, 0.2))
+        s += _joint(f"{side}_wheel", "continuous", f"{side}_shin", f"{side}_wheel_link", (0, 0.03 * y, -0.2),
+                    axis=(0, int(y), 0))
+        s += _link(f"{side}_wheel_link", 0.4, (0.0, 0.01 * y, 0.0), box_inertia(0.4, 0.1, 0.02, 0.1))
+    return s + "</robot>\n"
+
+
+def test_wheeled_biped_config_keeping_the_wheel_sign_is_corrected(tmp_path):
+    urdf = tmp_path / "wheeled_biped.urdf"
+    urdf.write_text(wheeled_biped())
+    # joints (pinocchio order): left_hip, left_knee, left_wheel, right_hip, right_knee, right_wheel;
+    # Q_js has (cos, sin) for each wheel: 8 coordinates
+    config = {
+        "defaults": ["base_robot", "_self_"], "name": "wheeled_biped", "group_label": "C2",
+        "permutation_Q_js": [[4, 5, 6, 7, 0, 1, 2, 3]], "reflection_Q_js": [[1, 1, 1, 1, 1, 1, 1, 1]],
+        "permutation_TqQ_js": [[3, 4, 5, 0, 1, 2]], "reflection_TqQ_js": [[1, 1, 1, 1, 1, 1]],
+    }
+    path = tmp_path / "wheeled_biped.yaml"
+    path.write_text(yaml.safe_dump(config))
+    result = runner.invoke(app, ["check", str(urdf), "--expect", str(path)])
+    assert result.exit_code == 1, result.output
+    text = " ".join(result.output.split())
+    assert "joints with the wrong sign: left_wheel, right_wheel" in text
+    assert "reflection_TqQ_js[0] = [1, 1, -1, 1, 1, -1]" in text
+    assert "reflection_Q_js[0] = [1, 1, 1, -1, 1, 1, 1, -1]" in text
+    # the corrected entries, written back, hold
+    config["reflection_TqQ_js"] = [[1, 1, -1, 1, 1, -1]]
+    config["reflection_Q_js"] = [[1, 1, 1, -1, 1, 1, 1, -1]]
+    path.write_text(yaml.safe_dump(config))
+    result = runner.invoke(app, ["check", str(urdf), "--expect", str(path)])
+    assert result.exit_code == 0, result.output
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda c: c.update(group_label="D8"), "group_label D8: not a group MorphoSymm builds"),
+    (lambda c: c.update(permutation_TqQ_js=[[0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]]), "not a permutation"),
+    (lambda c: c["reflection_TqQ_js"][0].__setitem__(0, 2), "entries must be 1 or -1"),
+    (lambda c: c.update(q_zero=[0.0] * 5), "q_zero: expected 7 + 12 entries"),
+    (lambda c: c["q_zero"].__setitem__(8, "__import__('os')"), "q_zero[8]"),
+    (lambda c: c.update(permutation_Q_js=[[1, 2]]), "permutation_Q_js[0]: expected 12 numbers"),
+])
+def test_bad_configs_are_one_line_exit_2(edit, message, tmp_path):
+    out = tmp_path / "bolt.yaml"
+    config = export(SPECS / "solo12.symmetry.yaml", tmp_path / "solo.yaml")
+    config["group_label"] = "C2"
+    for key in ("permutation_Q_js", "reflection_Q_js", "permutation_TqQ_js", "reflection_TqQ_js"):
+        config[key] = config[key][:1]
+    edit(config)
+    out.write_text(yaml.safe_dump(config))
+    result = runner.invoke(app, ["check", "solo12", "--expect", str(out)])
+    assert result.exit_code == 2, result.output
+    assert message in result.output and "Traceback" not in result.output
