@@ -21,7 +21,7 @@ from typer.testing import CliRunner
 
 import morphoid
 from cli.app import app
-from morphoid.morphosymm import ExportError, joint_fixed_point, morphosymm_label
+from morphoid.morphosymm import ExportError, joint_fixed_point, morphosymm_label, morphosymm_name
 from morphoid.representations import UnknownRepresentation, joint_space_affine
 
 runner = CliRunner()
@@ -134,7 +134,8 @@ def test_morphosymm_export_reproduces_the_joint_space_action(specs, robot, tmp_p
     config = yaml.safe_load(out.read_text())
     group = morphoid.SymmetryGroup.load(specs[robot])
     joints = group.robot.joints
-    assert config["name"] == robot and config["morphoid_generators"] == list(group.generators)
+    assert config["name"] == (morphosymm_name(robot) or robot)
+    assert config["morphoid_robot"] == robot and len(config["morphoid_generators"]) == len(group.generators)
     assert config["defaults"] == ["base_robot", "_self_"]
     nq = sum(j[2] for j in joints)
     q_zero = np.array(config.get("q_zero", [0.0] * 6 + [1.0] + [0.0] * nq))
@@ -143,7 +144,7 @@ def test_morphosymm_export_reproduces_the_joint_space_action(specs, robot, tmp_p
     rng = np.random.default_rng(7)
     qs = random_q(joints, rng)
     periodic = np.array([k == "revolute" for _, k, nq_i, _ in joints for _ in range(nq_i)])
-    for k, name in enumerate(group.generators):
+    for k, name in enumerate(config["morphoid_generators"]):
         action = group.element(name).action
         rho_v = generator_matrix(config["permutation_TqQ_js"][k], config["reflection_TqQ_js"][k])
         v = rng.normal(size=len(joints))
@@ -158,7 +159,7 @@ def test_morphosymm_export_reproduces_the_joint_space_action(specs, robot, tmp_p
     # The generators' matrices extend to a homomorphism of the spec's group (what MorphoSymm's
     # group_rep_from_gens assumes): words along the Cayley table give rho(gh) = rho(g) rho(h).
     gens = {name: generator_matrix(config["permutation_Q_js"][k], config["reflection_Q_js"][k])
-            for k, name in enumerate(group.generators)}
+            for k, name in enumerate(config["morphoid_generators"])}
     rho = {0: np.eye(nq)}
     frontier = [0]
     while frontier:
@@ -181,13 +182,16 @@ def test_solo12_export_centres_the_hip_flexions_at_a_right_angle(specs, tmp_path
     assert config["group_label"] == "DH2"
     hfe = np.array(config["q_zero"][7:])[1::3]
     assert np.allclose(np.abs(hfe), np.pi / 2)
-    assert config["permutation_kin_chain"][1] == [1, 0, 3, 2]  # r180_x swaps left and right
+    assert config["morphoid_generators"] == ["s_xz", "s_yz", "s_xy"]  # DH2's order
+    assert config["permutation_kin_chain"][0] == [1, 0, 3, 2]  # s_xz swaps left and right
+    assert config["permutation_kin_chain"][1] == [2, 3, 0, 1]  # s_yz swaps front and back
 
 
 def test_export_default_output_and_unknown_format(specs):
     result = runner.invoke(app, ["export", str(specs["bolt"]), "--to", "morphosymm"])
     assert result.exit_code == 0, result.output
-    assert specs["bolt"].with_name("bolt.morphosymm.yaml").is_file()
+    assert specs["bolt"].with_name("bolt.yaml").is_file()  # the name MorphoSymm loads it by
+    assert "load_symmetric_system(robot_name='bolt')" in " ".join(result.output.split())
     result = runner.invoke(app, ["export", str(specs["bolt"]), "--to", "escnn"])
     assert "valid formats: morphosymm" in str(result.exception)
 
@@ -204,7 +208,7 @@ def test_offsets_no_zero_configuration_absorbs_are_refused():
 
 
 @pytest.mark.parametrize("label, expected", [("C2", "C2"), ("C3", "C3"), ("C2xC2", "K4"),
-                                              ("C2xC2xC2", "DH2"), ("D3", "D6"), ("D4xC2", "DH4"),
-                                              ("C2xC4", None)])
+                                              ("C2xC2xC2", "DH2"), ("D2", "D4"), ("D3", None),
+                                              ("D4xC2", None), ("C2xC4", None), ("C1", None)])
 def test_morphosymm_group_labels(label, expected):
     assert morphosymm_label(label) == expected
