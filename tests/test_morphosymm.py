@@ -26,7 +26,7 @@ import morphoid
 from cli.app import app
 from morphoid.errors import MorphoidError
 from morphoid.loading import load_robot
-from morphoid.morphosymm import CONVENTIONS, convention, morphosymm_config
+from morphoid.morphosymm import CONVENTIONS, ExportError, convention, morphosymm_config
 
 runner = CliRunner()
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
@@ -277,3 +277,41 @@ def test_bad_configs_are_one_line_exit_2(edit, message, tmp_path):
     result = runner.invoke(app, ["check", "solo12", "--expect", str(out)])
     assert result.exit_code == 2, result.output
     assert message in result.output and "Traceback" not in result.output
+
+
+def test_subgroup_options_pick_what_is_exported(tmp_path):
+    out = tmp_path / "solo.yaml"
+    config = export(SPECS / "solo12.symmetry.yaml", out, "--elements", "gravity")
+    assert config["group_label"] == "K4" and config["morphoid_generators"] == ["s_xz", "s_yz"]
+    config = export(SPECS / "solo12.symmetry.yaml", out, "--subgroup", "e,s_xz", "--name", "solo_c2")
+    assert config["group_label"] == "C2" and config["name"] == "solo_c2"
+    result = runner.invoke(app, ["export", str(SPECS / "a1.symmetry.yaml"), "--to", "morphosymm",
+                                 "-o", str(out), "--subgroup", "e,s_xz,r180_y,i"])
+    # the library error; cli.app.main prints it as one line with exit code 2
+    assert isinstance(result.exception, ExportError)
+    assert "the largest it can is C2: --subgroup e,s_xz" in str(result.exception)
+
+
+def test_export_notes_what_was_left_out_and_refuses_without_joints(tmp_path):
+    result = runner.invoke(app, ["export", str(SPECS / "a1.symmetry.yaml"), "--to", "morphosymm",
+                                 "-o", str(tmp_path / "a1.yaml")])
+    assert result.exit_code == 0
+    assert "left out r180_y, i" in " ".join(result.output.split())
+    assert "Left out" in (tmp_path / "a1.yaml").read_text()
+    out = tmp_path / "hector.yaml"
+    result = runner.invoke(app, ["export", str(SPECS / "hector.symmetry.yaml"), "--to", "morphosymm",
+                                 "-o", str(out)])
+    assert isinstance(result.exception, ExportError) and not out.exists()
+    assert "hector has no joints" in str(result.exception)
+
+
+def test_refusal_is_one_line_and_exit_2_from_the_command_line(tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "panda.yaml"
+    done = subprocess.run([sys.executable, "-m", "cli.app", "export", str(SPECS / "panda.symmetry.yaml"),
+                           "--to", "morphosymm", "-o", str(out)], capture_output=True, text=True,
+                          cwd=Path(__file__).resolve().parents[1])
+    assert done.returncode == 2 and not out.exists()
+    assert done.stderr.count("\n") == 1 and "r180_z" in done.stderr
