@@ -8,8 +8,10 @@ hash check. The zip is written with fixed timestamps, so equal arrays give equal
 Arrays (``|G|`` elements in the order of ``group.elements``, n joints, nq position coordinates):
 
 - ``element_names``, ``generators``, ``cayley`` (|G| x |G|), ``R`` (|G| x 3 x 3)
-- ``rep_Q_js`` (|G| x nq x nq, the linear part), ``offset_Q_js`` (|G| x nq),
-  ``periodic_Q_js`` (nq, angles modulo 2 pi), ``coordinates_Q_js``
+- ``rep_Q_js`` (|G| x nq x nq, the linear part), ``offset_Q_js`` (|G| x nq; equal to
+  ``(I - rep_Q_js[g]) q*`` to the digit where a common fixed point q* exists, see
+  :func:`fixed_point_consistent_offsets`), ``periodic_Q_js`` (nq, angles modulo 2 pi),
+  ``coordinates_Q_js``
 - ``rep_TqQ_js`` (|G| x n x n), ``coordinates_TqQ_js`` (joint names)
 - for X in Q_js, TqQ_js: ``T_X`` (orthogonal, rows grouped by subspace, ``x_iso = T_X @ x``),
   ``dims_X``, ``irreps_X``, ``kinds_X``, ``multiplicities_X``, ``descriptions_X``
@@ -68,7 +70,7 @@ def artifact_arrays(group: SymmetryGroup) -> dict[str, np.ndarray]:
             m.summary for m in describe_modes(group, rep, basis)
         )
         if name == "Q_js":
-            arrays["offset_Q_js"] = rep.offsets
+            arrays["offset_Q_js"] = fixed_point_consistent_offsets(group, rep.offsets)
             arrays["periodic_Q_js"] = rep.periodic
     arrays["rep_R3"] = group.rep("R3").matrices
     arrays["rep_R3_pseudo"] = group.rep("R3_pseudo").matrices
@@ -84,6 +86,29 @@ def artifact_arrays(group: SymmetryGroup) -> dict[str, np.ndarray]:
     for irrep in irreps:
         arrays[f"irrep_{irrep.name}"] = np.asarray(irrep.matrices, dtype=float)
     return arrays
+
+
+def fixed_point_consistent_offsets(group: SymmetryGroup, offsets: np.ndarray) -> np.ndarray:
+    """``offset_Q_js``: the spec's offsets, each revolute angle's written as ``(I - A_g) q*``.
+
+    ``q*`` is the common fixed point of the joint-space action (MorphoSymm's ``q_zero``, the
+    centre of ``morphoid decompose``): the offsets then agree with it to the digit, not only
+    modulo 2 pi (Solo's hind hip flexions read -pi, their front ones pi). Without such a point
+    (a joint turned by a quarter turn) the spec's offsets are kept.
+    """
+    from .morphosymm import ExportError, fixed_point_offsets, joint_fixed_point
+
+    try:
+        exact = fixed_point_offsets(group, joint_fixed_point(group))
+    except ExportError:
+        return offsets
+    out = np.array(offsets, dtype=float, copy=True)
+    start = 0
+    for i, (_, kind, nq, _) in enumerate(group.robot.joints):
+        if kind != "continuous":
+            out[:, start] = exact[:, i]
+        start += int(nq)
+    return out
 
 
 def npz_path_for(yaml_path: str | Path) -> Path:

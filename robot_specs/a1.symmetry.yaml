@@ -483,4 +483,4 @@ rejected:
     image_value: ixz -0.0001412 kg m^2
     relative: 0.164068190766083
 artifacts:
-  representations: {file: a1.symmetry.npz, sha256: eceb3e259c5cff47bb14e4e40faa30c11cac67c177c1e3319f1eff977e1cfaed}
+  representations: {file: a1.symmetry.npz, sha256: 27dc2ff573de0e74cbaf463e4eac0a90072b472af52d04fedff89801631c8b32}

@@ -500,4 +500,4 @@ rejected:
     image_value: '[2.647e-17, 0, -0.35] m'
     relative: 0.04690834563860666
 artifacts:
-  representations: {file: b1.symmetry.npz, sha256: eceb3e259c5cff47bb14e4e40faa30c11cac67c177c1e3319f1eff977e1cfaed}
+  representations: {file: b1.symmetry.npz, sha256: 27dc2ff573de0e74cbaf463e4eac0a90072b472af52d04fedff89801631c8b32}

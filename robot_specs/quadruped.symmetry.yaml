@@ -298,4 +298,4 @@ group:
       b1: [3, 2, 1, 0]
 rejected: []
 artifacts:
-  representations: {file: quadruped.symmetry.npz, sha256: 78d7482996949c5ff97df44337ce7556ab6c012d43c5251660f334c60a92763c}
+  representations: {file: quadruped.symmetry.npz, sha256: 7c68974abb8f65158cdc902baac5a12f2ad52cfd1c774c8891db0eac5ea5c91a}

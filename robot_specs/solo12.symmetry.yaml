@@ -447,4 +447,4 @@ group:
       b1: [3, 2, 1, 0]
 rejected: []
 artifacts:
-  representations: {file: solo12.symmetry.npz, sha256: 84e89fd1939b363cd661b8d0c4c7d39b7644d058604e54cdf8ee7f8a220b5562}
+  representations: {file: solo12.symmetry.npz, sha256: b50a9c15bc555cc8071eda53c7a4192efb87296e144065c5ef0b421b8b3481ea}

@@ -314,4 +314,4 @@ group:
       b1: [3, 2, 1, 0]
 rejected: []
 artifacts:
-  representations: {file: solo8.symmetry.npz, sha256: f3eaca7ab653dc90956a2b89e4c04b7d7919b5e64f41711d0d8bce04becc42c0}
+  representations: {file: solo8.symmetry.npz, sha256: 1b1b3be71b5e96c2bf2147421a7a19efc16229c83518d656c24d6c61ea2bebe3}

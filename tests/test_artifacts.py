@@ -80,7 +80,8 @@ def test_npz_holds_the_issue_arrays_and_they_validate(solo_spec):
     for g, e in enumerate(group.elements):  # order of group.elements, spec conventions
         v = np.arange(n, dtype=float)
         assert np.array_equal(arrays["rep_TqQ_js"][g] @ v, e.action.sign * v[e.action.perm])
-        assert np.allclose(arrays["offset_Q_js"][g], e.action.offset)
+        turns = (arrays["offset_Q_js"][g] - e.action.offset) / (2 * np.pi)  # angles: modulo 2 pi
+        assert np.allclose(turns, np.round(turns), atol=1e-12)
     check_arrays(arrays)
     assert list(arrays["irreps_TqQ_js"]) == ["A4", "A5", "A6", "A7"]
     assert "all legs synchronized" in list(arrays["descriptions_TqQ_js"])

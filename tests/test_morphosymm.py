@@ -315,3 +315,21 @@ def test_refusal_is_one_line_and_exit_2_from_the_command_line(tmp_path):
                           cwd=Path(__file__).resolve().parents[1])
     assert done.returncode == 2 and not out.exists()
     assert done.stderr.count("\n") == 1 and "r180_z" in done.stderr
+
+
+@pytest.mark.parametrize("name", ["solo12", "anymal", "bolt", "kinova"])
+def test_npz_offsets_and_q_zero_agree_to_the_digit(name, tmp_path):
+    """offset_Q_js[g] = (I - rep_Q_js[g]) q_zero exactly, not modulo 2 pi (Solo's hind hips)."""
+    from morphoid.artifacts import load_artifacts, write_artifacts
+
+    group = morphoid.SymmetryGroup.load(SPECS / f"{name}.symmetry.yaml")
+    spec = tmp_path / f"{name}.symmetry.yaml"
+    write_artifacts(group, spec)
+    arrays = load_artifacts(spec)
+    config = export(spec, tmp_path / "config.yaml")
+    q_zero = np.array(config["q_zero"][7:])
+    revolute = arrays["periodic_Q_js"] | ~np.array([k == "continuous" for _, k, nq, _ in group.robot.joints
+                                                    for _ in range(nq)])
+    for g in range(group.order):
+        expected = (np.eye(len(q_zero)) - arrays["rep_Q_js"][g]) @ q_zero
+        assert np.allclose(arrays["offset_Q_js"][g][revolute], expected[revolute], atol=1e-12, rtol=0)
