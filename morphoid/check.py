@@ -597,10 +597,13 @@ def _config_finding(config, entry, action, current, names, test, worst, tol) -> 
             f"{worst:.3g} > tol {tol:g}")
     truth = next((e for e in current.elements if np.allclose(e.R, entry.R, atol=R_ATOL)), None)
     if truth is None:
+        rejected = next((r for r in current.rejected if np.allclose(r.R, entry.R, atol=R_ATOL)), None)
+        why = (f"identification rejects {entry.name} ({rejected.stage}: {rejected.reason})"
+               if rejected is not None else f"{entry.name} is not even a kinematic candidate")
         return Finding(RULE["symmetry-broken"],
-                       f"{head}; {current.robot.name} has no symmetry {entry.name} at all "
-                       f"(its group is {current.title}), so {config.label} cannot hold; export "
-                       "the largest label it has with morphoid export --to morphosymm", entry.name)
+                       f"{head}; {why}, so {current.robot.name}'s group is {current.title} and "
+                       f"{config.label} cannot hold; export the largest label it has with morphoid "
+                       "export --to morphosymm", entry.name)
     right = truth.action
     k = entry.index
     wrong_perm = [names[i] for i in range(len(names)) if int(right.perm[i]) != int(action.perm[i])]

@@ -333,3 +333,17 @@ def test_npz_offsets_and_q_zero_agree_to_the_digit(name, tmp_path):
     for g in range(group.order):
         expected = (np.eye(len(q_zero)) - arrays["rep_Q_js"][g]) @ q_zero
         assert np.allclose(arrays["offset_Q_js"][g][revolute], expected[revolute], atol=1e-12, rtol=0)
+
+
+def test_a_label_larger_than_the_robot_group_cannot_hold(tmp_path):
+    """Bolt has only the sagittal mirror: a K4 config's s_yz entry is refuted by the dynamics."""
+    out = tmp_path / "bolt.yaml"
+    config = export(SPECS / "bolt.symmetry.yaml", out)
+    config["group_label"] = "K4"
+    for key in ("permutation_Q_js", "reflection_Q_js", "permutation_TqQ_js", "reflection_TqQ_js"):
+        config[key] = [config[key][0], list(range(6)) if key.startswith("perm") else [1] * 6]
+    out.write_text(yaml.safe_dump(config))
+    result = runner.invoke(app, ["check", "bolt", "--expect", str(out)])
+    assert result.exit_code == 1, result.output
+    text = " ".join(result.output.split())
+    assert "s_yz (generator 2 of K4) does not hold" in text and "K4 cannot hold" in text
