@@ -80,7 +80,9 @@ def isaaclab_module(maps: RLMaps) -> str:
         lines.append(f"  {k}. {e.name}: {e.words}")
     lines += ["", f"Joint order: {', '.join(layout.joint_order)}."]
     if layout.default_joint_pos is not None:
-        lines.append("joint_pos terms (Q_js) are q - default_joint_pos; the default pose is symmetric.")
+        lines.append("Q_js terms are q - default_joint_pos (symmetric under every element):")
+        pose = ", ".join(f"{n}: {v:g}" for n, v in layout.default_joint_pos.items())
+        lines += textwrap.wrap(pose, 96, initial_indent="  ", subsequent_indent="  ")
     titled = [(f"Observation group {name}", m) for name, m in maps.observations.items()]
     titled += [("Actions", maps.actions)] if maps.actions else []
     for title, m in titled:

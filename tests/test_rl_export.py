@@ -404,7 +404,10 @@ def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
 
 # ----------------------------------------------------------------------------- refusals
 def refusal(tmp_path, spec, layout, *extra, to="isaaclab") -> str:
-    result, out = export(tmp_path, spec, layout, *extra, to=to)
+    """The one stderr line of a refused export (in a fresh folder, so that no output may appear)."""
+    folder = tmp_path / f"refused{len(list(tmp_path.glob('refused*')))}"
+    folder.mkdir()
+    result, out = export(folder, spec, layout, *extra, to=to)
     assert result.exit_code == 2, result.output
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("morphoid: error: "), result.stderr
@@ -504,3 +507,153 @@ def test_every_bundled_legged_robot_exports(robot, tmp_path):
         g_cols = slice(6, 9)
         x[:, g_cols] = gravity
         np.testing.assert_array_equal(blocks(module, x)[k][:, g_cols], np.tile(gravity, (4, 1)), err_msg=name)
+
+
+# ----------------------------------------------------------------------------- layout options
+def policy_layout(*terms, **top) -> dict:
+    return {"joint_order": ISSUE_ORDER, "groups": {"policy": list(terms)}, **top}
+
+
+ISSUE_ORDER = yaml.safe_load(ISSUE_LAYOUT)["joint_order"]
+
+
+def test_a_joint_subset_maps_within_itself_and_must_be_closed(tmp_path):
+    haa = ["RH_HAA", "LF_HAA", "LH_HAA", "RF_HAA"]
+    spec = SPECS / "anymal.symmetry.yaml"
+    full = exported(tmp_path, spec, policy_layout({"term": "v", "rep": "TqQ_js"}))
+    (tmp_path / "sub").mkdir()
+    sub = exported(tmp_path / "sub", spec, policy_layout({"term": "v", "rep": "TqQ_js", "joints": haa}))
+    x = np.random.default_rng(15).standard_normal((5, 12))
+    columns = [ISSUE_ORDER.index(n) for n in haa]
+    np.testing.assert_array_equal(blocks(sub, x[:, columns]), blocks(full, x)[:, :, columns])
+    line = refusal(tmp_path, spec, policy_layout({"term": "v", "rep": "TqQ_js", "joints": ["LF_HAA", "LH_HAA"]}))
+    assert "element s_xz maps RF_HAA onto LF_HAA, but RF_HAA is not among the term's joints" in line
+
+
+def test_leg_order_reorders_per_leg_terms(tmp_path):
+    """Contact flags and feet positions in a simulator's foot order (here LF, RF, LH, RH)."""
+    spec = SPECS / "anymal.symmetry.yaml"
+    terms = ({"term": "contact", "rep": "legs"}, {"term": "feet", "rep": "legs*R3"})
+    spec_order = exported(tmp_path, spec, policy_layout(*terms))
+    (tmp_path / "b").mkdir()
+    feet = ["LF_KFE", "RF_HAA", "LH_HFE", "RH_HAA"]  # any joint of a leg names it
+    sim_order = exported(tmp_path / "b", spec, policy_layout(*terms, leg_order=feet))
+    legs = [0, 2, 1, 3]  # spec instances LF, LH, RF, RH, in the order of `feet`
+    columns = legs + [4 + 3 * leg + c for leg in legs for c in range(3)]
+    x = np.random.default_rng(16).standard_normal((5, 16))
+    reordered = np.empty_like(x)
+    reordered[:, columns] = x  # sim column j holds spec column columns[j]
+    np.testing.assert_array_equal(blocks(sim_order, x), blocks(spec_order, reordered)[:, :, columns])
+    s_xz = sim_order.ELEMENTS.index("s_xz")
+    np.testing.assert_array_equal(blocks(sim_order, x)[s_xz][:, :4], x[:, [1, 0, 3, 2]])  # LF<->RF, LH<->RH
+    line = refusal(tmp_path, spec, policy_layout(*terms, leg_order=["LF_HAA", "LF_KFE", "LH_HAA", "RH_HAA"]))
+    assert "leg_order must name one joint of each leg once" in line
+
+
+def test_group_history_stacks_every_term_frame_by_frame(tmp_path):
+    spec = SPECS / "anymal.symmetry.yaml"
+    layout = {"joint_order": ISSUE_ORDER, "groups": {"policy": {"history": 3, "terms": [
+        {"term": "w", "rep": "R3_pseudo"}, {"term": "q", "rep": "Q_js", "history": 2}]}}}
+    module = exported(tmp_path, spec, layout)
+    assert module.OBS_TERMS["policy"] == (("w", 9), ("q", 24))
+    (tmp_path / "one").mkdir()
+    single = exported(tmp_path / "one", spec, policy_layout({"term": "w", "rep": "R3_pseudo"},
+                                                            {"term": "q", "rep": "Q_js"}))
+    frames = np.random.default_rng(17).standard_normal((3, 4, 15))  # 3 frames of (w, q), 4 envs
+    stacked = np.concatenate([frames[0, :, :3], frames[1, :, :3], frames[2, :, :3],
+                              frames[0, :, 3:], frames[1, :, 3:]], axis=1)
+    out = blocks(module, stacked)
+    for f in range(3):
+        np.testing.assert_array_equal(out[:, :, 3 * f:3 * f + 3], blocks(single, frames[f])[:, :, :3])
+    for f in range(2):
+        np.testing.assert_array_equal(out[:, :, 9 + 12 * f:21 + 12 * f], blocks(single, frames[f])[:, :, 3:])
+
+
+# ----------------------------------------------------------------------------- the torch branch
+FAKE_TORCH = '''
+import numpy as np
+
+long, float32, float64 = np.int64, np.float32, np.float64
+
+
+class Tensor:
+    """What the generated module uses of torch.Tensor, on numpy (views stay views)."""
+
+    def __init__(self, a):
+        self.a = a if isinstance(a, np.ndarray) else np.asarray(a)
+
+    shape = property(lambda self: self.a.shape)
+    ndim = property(lambda self: self.a.ndim)
+    dtype = property(lambda self: self.a.dtype)
+    device = property(lambda self: "cpu")
+
+    def index_select(self, dim, index):
+        return Tensor(np.take(self.a, index.a, axis=dim))
+
+    def view(self, *shape):
+        assert self.a.flags.c_contiguous, "torch's view needs a contiguous tensor"
+        return Tensor(self.a.reshape(shape))
+
+    def transpose(self, a, b):
+        return Tensor(np.swapaxes(self.a, a, b))
+
+    def reshape(self, *shape):
+        return Tensor(self.a.reshape(shape))
+
+    def clone(self):
+        return Tensor(self.a.copy())
+
+    def float(self):
+        return Tensor(self.a.astype(np.float32))
+
+    def __getitem__(self, key):
+        return Tensor(self.a[_unwrap(key)])
+
+    def __setitem__(self, key, value):
+        self.a[_unwrap(key)] = value.a if isinstance(value, Tensor) else value
+
+    def __mul__(self, other):
+        return Tensor(self.a * other.a)
+
+    def __add__(self, other):
+        return Tensor(self.a + other.a)
+
+    def __matmul__(self, other):
+        return Tensor(self.a @ other.a)
+
+
+def _unwrap(key):
+    if isinstance(key, tuple):
+        return tuple(_unwrap(k) for k in key)
+    return key.a if isinstance(key, Tensor) else key
+
+
+def is_floating_point(x):
+    return x.a.dtype.kind == "f"
+
+
+def as_tensor(a, dtype=None, device=None):
+    return Tensor(np.array(a, dtype=dtype))
+'''
+
+
+@pytest.mark.parametrize("robot", ["anymal", "tripod"])
+def test_the_torch_branch_equals_the_numpy_one(robot, synthetic, tmp_path, monkeypatch):
+    """Torch is not installed here: a numpy-backed stand-in runs the branch's indexing and shapes."""
+    import types
+
+    fake = types.ModuleType("torch")
+    exec(compile(FAKE_TORCH, "torch", "exec"), fake.__dict__)
+    monkeypatch.setitem(sys.modules, "torch", fake)
+    spec = synthetic[robot] if robot in synthetic else SPECS / f"{robot}.symmetry.yaml"
+    group = SymmetryGroup.load(spec)
+    layout = rich_layout(group, shuffled_order(group, 18))
+    module = exported(tmp_path, spec, layout, "--elements", "all")
+    x = np.random.default_rng(19).standard_normal((7, sum(s for _, s in module.OBS_TERMS["policy"])))
+    a = x[:, :len(order := layout["joint_order"])]
+    assert len(order) == len(group.robot.joints)
+    obs_np, act_np = module.compute_symmetric_states(None, obs=x, actions=a)
+    obs_t, act_t = module.compute_symmetric_states(None, obs=fake.Tensor(x), actions=fake.Tensor(a))
+    assert isinstance(obs_t, fake.Tensor) and isinstance(act_t, fake.Tensor)
+    np.testing.assert_allclose(obs_t.a, obs_np, atol=EXACT)
+    np.testing.assert_allclose(act_t.a, act_np, atol=EXACT)
