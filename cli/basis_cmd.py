@@ -84,6 +84,8 @@ def export(
         from cli.rl_export_cmd import export_rl
 
         return export_rl(spec, to, layout, output, elements)
+    if layout is not None or elements is not None:
+        raise UsageError(f"--layout and --elements are for --to isaaclab and --to index-map, not --to {to}")
     group = SymmetryGroup.load(spec)
     out_path = output if output is not None else spec.with_name(f"{group.robot.name}.morphosymm.yaml")
     config = write_morphosymm(group, out_path)

@@ -78,11 +78,10 @@ def isaaclab_module(maps: RLMaps) -> str:
     ]
     for k, e in enumerate(group.elements):
         lines.append(f"  {k}. {e.name}: {e.words}")
-    lines += ["", f"Joint order: {', '.join(layout.joint_order)}."]
+    lines += ["", "Joint order:", *_packed(list(layout.joint_order))]
     if layout.default_joint_pos is not None:
         lines.append("Q_js terms are q - default_joint_pos (symmetric under every element):")
-        pose = ", ".join(f"{n}: {v:g}" for n, v in layout.default_joint_pos.items())
-        lines += textwrap.wrap(pose, 96, initial_indent="  ", subsequent_indent="  ")
+        lines += _packed([f"{n}: {v:g}" for n, v in layout.default_joint_pos.items()])
     titled = [(f"Observation group {name}", m) for name, m in maps.observations.items()]
     titled += [("Actions", maps.actions)] if maps.actions else []
     for title, m in titled:
@@ -113,7 +112,7 @@ def isaaclab_module(maps: RLMaps) -> str:
     ]
     for name, m in maps.observations.items():
         terms = tuple((t.term.name, t.stop - t.start) for t in m.terms)
-        lines.append(f"    {name!r}: {terms!r},")
+        lines.append(f"    {name!r}: {_wrapped(terms, 8 + len(repr(name)))},")
     lines.append("}")
     lines.append(f"ACTION_DIM = {maps.actions.dim if maps.actions else None!r}")
     lines.append("")
@@ -124,6 +123,17 @@ def isaaclab_module(maps: RLMaps) -> str:
     lines.append(f"_ACTIONS = {_literal(maps.actions) if maps.actions else None}")
     lines.append("")
     return "\n".join(lines) + "\n" + RUNTIME
+
+
+def _packed(items: list[str], width: int = 96) -> list[str]:
+    """Comma-separated items on lines of at most ``width`` characters, indented by two."""
+    lines, line = [], ""
+    for item in items:
+        if line and len(line) + len(item) + 2 > width:
+            lines.append(line + ",")
+            line = ""
+        line = f"{line}, {item}" if line else f"  {item}"
+    return [*lines, line] if line else lines
 
 
 def _literal(m: GroupMap) -> str:

@@ -305,8 +305,12 @@ def test_composition_and_involutions(robot, synthetic, tmp_path):
     if robot != "tripod":  # a 120 degree turn does not map a square grid onto itself
         layout["groups"]["policy"].append({"term": "scan", "rep": "grid", "shape": [9, 9], "axes": ["x", "y"]})
     module = exported(tmp_path, spec, layout)
+    assert all(keeps_gravity(group.element(n)) for n in module.ELEMENTS)
+    assert_homomorphism(module, group, robot)
+
+
+def assert_homomorphism(module, group: SymmetryGroup, robot: str) -> None:
     names = list(module.ELEMENTS)
-    assert all(keeps_gravity(group.element(n)) for n in names)
     index = [group.names.index(n) for n in names]
     x = np.random.default_rng(10).standard_normal((6, sum(s for _, s in module.OBS_TERMS["policy"])))
     once = blocks(module, x)
@@ -456,6 +460,8 @@ def test_usage_refusals(tmp_path):
     spec = SPECS / "anymal.symmetry.yaml"
     result = runner.invoke(app, ["export", str(spec), "--to", "isaaclab"])
     assert result.exit_code == 2 and "needs --layout" in result.stderr
+    result = runner.invoke(app, ["export", str(spec), "--to", "morphosymm", "--layout", "x.yaml"])
+    assert "--layout and --elements are for --to isaaclab" in str(result.exception)
     (tmp_path / "layout.yaml").write_text(ISSUE_LAYOUT)
     result = runner.invoke(app, ["export", str(spec), "--to", "isaaclab", "--layout", str(tmp_path / "layout.yaml"),
                                  "-o", str(tmp_path / "x.json")])
@@ -502,6 +508,7 @@ def test_every_bundled_legged_robot_exports(robot, tmp_path):
     maps = build_maps(group, parse_layout(layout), spec)
     x = np.random.default_rng(14).standard_normal((4, maps.observations["policy"].dim))
     np.testing.assert_array_equal(blocks(module, x).reshape(-1, x.shape[1]), maps.observations["policy"].apply(x))
+    assert_homomorphism(module, group, robot)
     gravity = np.tile([0.0, 0.0, -1.0], (1, 1))
     for k, name in enumerate(module.ELEMENTS):  # projected gravity stays -e_z under every exported element
         g_cols = slice(6, 9)
