@@ -145,6 +145,7 @@ def build_maps(group: SymmetryGroup, layout: Layout, spec_path: str | Path = "<s
     sub = choose_elements(group, elements)
     _check_joint_order(group, layout)
     builder = _Builder(sub, layout)
+    builder.check_default_pose()  # actions relative to it (Isaac Lab's use_default_offset) map linearly
     observations = {name: builder.group_map(name, terms) for name, terms in layout.groups.items()}
     actions = builder.group_map("actions", layout.actions) if layout.actions else None
     builder.raise_problems()
@@ -249,7 +250,6 @@ class _Builder:
         default = self.layout.default_joint_pos if (rep == "Q_js" and term.relative) else None
         order, d = self.group.order, len(names)
         matrices, offsets = np.zeros((order, d, d)), np.zeros((order, d))
-        asymmetric = {}
         for g, element in enumerate(self.group.elements):
             a = element.action
             for r, name in enumerate(names):
@@ -259,23 +259,31 @@ class _Builder:
                     self.problems.append(f"{term.where}: element {element.name} maps {source} onto {name}, "
                                          f"but {source} is not among the term's joints; add it")
                     return None
-                s, o = float(a.sign[i]), float(a.offset[i]) if rep == "Q_js" else 0.0
-                matrices[g, r, col[source]] = s
-                if default is not None:
-                    o += s * default[source] - default[name]
-                    if self.kinds[name] != "prismatic":
-                        o = (o + np.pi) % (2 * np.pi) - np.pi
-                    if abs(o) > POSE_TOL:
-                        asymmetric.setdefault(element.name, []).append(
-                            f"{name} is {default[name]:g} but {source} maps to "
-                            f"{s * default[source] + float(a.offset[i]):g}")
-                    o = 0.0
-                offsets[g, r] = o
-        for element, joints in asymmetric.items():
-            self.problems.append(
-                f"default_joint_pos is not symmetric under {element}: {', '.join(joints)}; make it "
-                f"symmetric (g.q0 = q0) or leave {element} out with --elements")
+                matrices[g, r, col[source]] = a.sign[i]
+                # x = q - q0 maps by A x + (A q0 + b - q0): zero for the symmetric pose check_default_pose asks
+                offsets[g, r] = a.offset[i] if (rep == "Q_js" and default is None) else 0.0
         return matrices, offsets, tuple(names)
+
+    def check_default_pose(self) -> None:
+        """``g.q0 = q0`` (modulo 2 pi for angles) for every element, else a problem naming the joints."""
+        default = self.layout.default_joint_pos
+        if default is None:
+            return
+        names = self.group.robot.joint_names
+        for element in self.group.elements:
+            a, asymmetric = element.action, []
+            for i, name in enumerate(names):
+                source = names[int(a.perm[i])]
+                image = float(a.sign[i]) * default[source] + float(a.offset[i])
+                gap = image - default[name]
+                if self.kinds[name] != "prismatic":
+                    gap = (gap + np.pi) % (2 * np.pi) - np.pi
+                if abs(gap) > POSE_TOL:
+                    asymmetric.append(f"{name} is {default[name]:g} but {source} maps to {image:g}")
+            if asymmetric:
+                self.problems.append(
+                    f"default_joint_pos is not symmetric under {element.name}: {', '.join(asymmetric)}; "
+                    f"make it symmetric (g.q0 = q0) or leave {element.name} out with --elements")
 
     def planar_command(self, term: LayoutTerm):
         order = self.group.order

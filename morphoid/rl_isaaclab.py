@@ -80,7 +80,7 @@ def isaaclab_module(maps: RLMaps) -> str:
         lines.append(f"  {k}. {e.name}: {e.words}")
     lines += ["", "Joint order:", *_packed(list(layout.joint_order))]
     if layout.default_joint_pos is not None:
-        lines.append("Q_js terms are q - default_joint_pos (symmetric under every element):")
+        lines.append("Default joint positions (symmetric under every element):")
         lines += _packed([f"{n}: {v:g}" for n, v in layout.default_joint_pos.items()])
     titled = [(f"Observation group {name}", m) for name, m in maps.observations.items()]
     titled += [("Actions", maps.actions)] if maps.actions else []
@@ -90,7 +90,11 @@ def isaaclab_module(maps: RLMaps) -> str:
         for t in m.terms:
             history = f", history {t.term.history} (oldest first)" if t.term.history > 1 else ""
             shape = f" {t.term.shape[0]}x{t.term.shape[1]} axes {t.term.axes}" if t.term.shape else ""
-            lines.append(f"  {t.start}:{t.stop} {t.term.name} {t.term.rep}{shape}{history}")
+            joints = ""
+            if "Q_js" in t.term.rep.split("+"):
+                relative = t.term.relative and layout.default_joint_pos is not None
+                joints = " (q - default joint positions)" if relative else " (absolute q)"
+            lines.append(f"  {t.start}:{t.stop} {t.term.name} {t.term.rep}{shape}{history}{joints}")
     lines += [
         "",
         "Use (Isaac Lab agent config)::",

@@ -434,6 +434,10 @@ def test_an_asymmetric_default_pose_is_refused_naming_the_joints(tmp_path):
     line = refusal(tmp_path, SPECS / "anymal.symmetry.yaml", layout)
     assert "default_joint_pos is not symmetric under s_yz" in line and "LH_HFE" in line and "LF_HFE" in line
     assert "LH_HFE is -0.3 but LF_HFE maps to -0.4" in line
+    no_joint_pos = layout.replace("    - {term: joint_pos, rep: Q_js}", "")
+    assert no_joint_pos != layout  # the actions, relative to the pose, still need it symmetric
+    assert "default_joint_pos is not symmetric under s_yz" in refusal(tmp_path, SPECS / "anymal.symmetry.yaml",
+                                                                       no_joint_pos)
 
 
 @pytest.mark.parametrize(("robot", "change", "elements", "message"), [
