@@ -243,11 +243,20 @@ _ACTION_MAP = None if _ACTIONS is None else _GroupMap("actions", _ACTIONS)
 _CHECKED = set()
 
 
-def _group_for(obs_type, width):
+def _env_groups(env):
+    """The environment's observation groups, or None when it does not say."""
+    manager = getattr(getattr(env, "unwrapped", env), "observation_manager", None)
+    active = getattr(manager, "active_terms", None)
+    return set(active) if isinstance(active, dict) else None
+
+
+def _group_for(obs_type, width, env=None):
     if obs_type in _GROUPS:
         return _GROUPS[obs_type]
     # Isaac Lab's rule: without a critic group the critic observes the policy group.
-    if obs_type == "critic" and "policy" in _GROUPS and width == _GROUPS["policy"].dim:
+    env_groups = _env_groups(env)
+    no_critic = "critic" not in env_groups if env_groups is not None else True
+    if obs_type == "critic" and no_critic and "policy" in _GROUPS and width == _GROUPS["policy"].dim:
         return _GROUPS["policy"]
     raise ValueError(f"observation group {obs_type!r} is not in the layout this module was generated "
                      f"from (groups: {', '.join(_GROUPS)}); add it and regenerate")
@@ -257,7 +266,6 @@ def _check_env(env):
     """Once per env: the simulator's joint order and observation terms must be the layout's."""
     if env is None or id(env) in _CHECKED:
         return
-    _CHECKED.add(id(env))
     base = getattr(env, "unwrapped", env)
     try:
         joint_names = tuple(base.scene["robot"].joint_names)
@@ -269,15 +277,15 @@ def _check_env(env):
     manager = getattr(base, "observation_manager", None)
     active = getattr(manager, "active_terms", None)
     dims = getattr(manager, "group_obs_term_dim", None)
-    if not isinstance(active, dict) or not isinstance(dims, dict):
-        return
-    for group, terms in OBS_TERMS.items():
-        if group not in active:
-            continue
-        found = tuple((str(t), int(np.prod(d))) for t, d in zip(active[group], dims.get(group, ())))
-        if found != terms:
-            raise ValueError(f"observation group {group!r}: the environment has terms {found}, the layout "
-                             f"{terms}; regenerate with the environment's terms")
+    if isinstance(active, dict) and isinstance(dims, dict):
+        for group, terms in OBS_TERMS.items():
+            if group not in active:
+                continue
+            found = tuple((str(t), int(np.prod(d))) for t, d in zip(active[group], dims.get(group, ())))
+            if found != terms:
+                raise ValueError(f"observation group {group!r}: the environment has terms {found}, the "
+                                 f"layout {terms}; regenerate with the environment's terms")
+    _CHECKED.add(id(env))  # only once it passed: a failed check fails again on the next call
 
 
 def compute_symmetric_states(env, obs=None, actions=None, obs_type="policy"):
@@ -290,13 +298,13 @@ def compute_symmetric_states(env, obs=None, actions=None, obs_type="policy"):
     obs_aug = None
     if obs is not None:
         if hasattr(obs, "keys"):
-            mapped = {name: _group_for(name, obs[name].shape[-1])(obs[name]) for name in obs.keys()}
+            mapped = {name: _group_for(name, obs[name].shape[-1], env)(obs[name]) for name in obs.keys()}
             if hasattr(obs, "batch_size"):  # a TensorDict
                 obs_aug = type(obs)(mapped, batch_size=[len(ELEMENTS) * obs.batch_size[0]], device=obs.device)
             else:
                 obs_aug = mapped
         else:
-            obs_aug = _group_for(obs_type, obs.shape[-1])(obs)
+            obs_aug = _group_for(obs_type, obs.shape[-1], env)(obs)
     actions_aug = None
     if actions is not None:
         if _ACTION_MAP is None:

@@ -391,8 +391,10 @@ def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
     class Env:
         scene = {"robot": Robot()}
 
-    with pytest.raises(ValueError, match="joint order"):
-        module.compute_symmetric_states(Env(), obs=x)
+    env = Env()
+    for _ in range(2):  # and again on the next call
+        with pytest.raises(ValueError, match="joint order"):
+            module.compute_symmetric_states(env, obs=x)
 
     class Manager:
         active_terms = {"policy": [t for t, _ in module.OBS_TERMS["policy"]][:-1]}
@@ -404,6 +406,12 @@ def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
 
     with pytest.raises(ValueError, match="height_scan"):
         module.compute_symmetric_states(FlatEnv(), obs=x)
+    Manager.active_terms = {"policy": [t for t, _ in module.OBS_TERMS["policy"]], "critic": ["other"]}
+    Manager.group_obs_term_dim = {"policy": [(s,) for _, s in module.OBS_TERMS["policy"]], "critic": [(5,)]}
+    checked, _ = module.compute_symmetric_states(FlatEnv(), obs=x)  # the critic group is not in the layout
+    np.testing.assert_array_equal(checked, mapped["policy"])
+    with pytest.raises(ValueError, match="'critic' is not in the layout"):  # the env has a critic group of its own
+        module.compute_symmetric_states(FlatEnv(), obs=x, obs_type="critic")
 
 
 # ----------------------------------------------------------------------------- refusals
@@ -668,3 +676,19 @@ def test_the_torch_branch_equals_the_numpy_one(robot, synthetic, tmp_path, monke
     assert isinstance(obs_t, fake.Tensor) and isinstance(act_t, fake.Tensor)
     np.testing.assert_allclose(obs_t.a, obs_np, atol=EXACT)
     np.testing.assert_allclose(act_t.a, act_np, atol=EXACT)
+
+
+def test_entry_point_exports_and_refuses(tmp_path):
+    import subprocess
+
+    spec, layout = SPECS / "anymal.symmetry.yaml", tmp_path / "layout.yaml"
+    layout.write_text(ISSUE_LAYOUT)
+    exe = [sys.executable, "-m", "cli.app", "export", str(spec), "--layout", str(layout)]
+    done = subprocess.run([*exe, "--to", "isaaclab", "-o", str(tmp_path / "s.py")], capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 0 and "elements e, s_yz, s_xz, r180_z; policy 235, actions 12" in done.stdout
+    layout.write_text(ISSUE_LAYOUT.replace("LF_HAA, LH_HAA", "LH_HAA", 1))
+    bad = subprocess.run([*exe, "--to", "index-map", "-o", str(tmp_path / "s.json")], capture_output=True,
+                         text=True, timeout=120)
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "joint_order lacks LF_HAA" in bad.stderr
+    assert not (tmp_path / "s.json").exists()
