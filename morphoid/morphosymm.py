@@ -516,6 +516,8 @@ def _read_yaml_mapping(path: Path) -> dict:
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         raise ConfigError(f"{path}:{f' line {mark.line + 1}' if mark else ''}: not valid YAML") from e
+    except (ValueError, RecursionError) as e:  # not UTF-8 text; nesting deeper than Python's stack
+        raise ConfigError(f"{path}: not a YAML text file ({type(e).__name__})") from e
     if not isinstance(document, dict):
         raise ConfigError(f"{path}: not a MorphoSymm robot config (expected a mapping with "
                           f"{', '.join(MORPHOSYMM_KEYS)})")

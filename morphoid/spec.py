@@ -470,8 +470,31 @@ def load_spec(path: Path) -> SymmetryGroup:
     group = from_document(doc, str(path))
     entry = group.artifacts.get("representations")
     if entry is not None:
-        artifact_bytes(path, entry, f"regenerate both with morphoid identify {group.robot.name} -o {path}")
+        fix = f"regenerate both with morphoid identify {group.robot.name} -o {path}"
+        npz_path, data = artifact_bytes(path, entry, fix)
+        _check_artifact_names(group, npz_path, data, fix)
     return group
+
+
+def _check_artifact_names(group: SymmetryGroup, npz_path: Path, data: bytes, fix: str) -> None:
+    """The NPZ names the spec's joints and elements (an edited YAML no longer matches it)."""
+    import io
+    import zipfile
+
+    try:
+        with np.load(io.BytesIO(data), allow_pickle=False) as archive:
+            joints = [str(x) for x in archive["coordinates_TqQ_js"]]
+            elements = [str(x) for x in archive["element_names"]]
+    except (KeyError, ValueError, OSError, EOFError, zipfile.BadZipFile) as e:
+        raise ArtifactError(f"{npz_path}: not the NPZ of a spec ({type(e).__name__}); {fix}") from e
+    if joints != list(group.robot.joint_names):
+        k = next((i for i, (a, b) in enumerate(zip(joints, group.robot.joint_names)) if a != b),
+                 min(len(joints), len(group.robot.joint_names)))
+        raise ArtifactError(f"{npz_path}: its joints differ from the spec's (joint {k}: "
+                            f"{(joints[k:k + 1] or ['none'])[0]!r} in the NPZ, "
+                            f"{(list(group.robot.joint_names)[k:k + 1] or ['none'])[0]!r} in the YAML); {fix}")
+    if elements != list(group.names):
+        raise ArtifactError(f"{npz_path}: its elements differ from the spec's; {fix}")
 
 
 def check_robot_matches(group: SymmetryGroup, joints, where: str) -> None:
