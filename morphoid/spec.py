@@ -486,7 +486,8 @@ def _check_artifact_names(group: SymmetryGroup, npz_path: Path, data: bytes, fix
             joints = [str(x) for x in archive["coordinates_TqQ_js"]]
             elements = [str(x) for x in archive["element_names"]]
     except (KeyError, ValueError, OSError, EOFError, zipfile.BadZipFile) as e:
-        raise ArtifactError(f"{npz_path}: not the NPZ of a spec ({type(e).__name__}); {fix}") from e
+        raise ArtifactError(f"{npz_path}: not an NPZ of plain arrays with the spec's names "
+                            f"({type(e).__name__}: {e}); {fix}") from e
     if joints != list(group.robot.joint_names):
         k = next((i for i, (a, b) in enumerate(zip(joints, group.robot.joint_names)) if a != b),
                  min(len(joints), len(group.robot.joint_names)))
