@@ -53,8 +53,10 @@ def identify(
     robot: Annotated[str, typer.Argument(help="A .urdf/.xacro file or a bundled robot name (see `morphoid robots`).")],
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Spec file to write [default: <robot>.symmetry.yaml].")] = None,
     fixed_base: Annotated[bool, typer.Option("--fixed-base", help="Treat the root link as fixed to the world.")] = False,
-    tol: Annotated[float | None, typer.Option("--tol", help="Relative dynamics residual under which a symmetry is accepted [default: 2e-2, see docs/tolerance.md].")] = None,
+    tol: Annotated[float | None, typer.Option("--tol", help="Relative whole-body dynamics residual under which a symmetry is accepted [default: 7e-2, see docs/tolerance.md].")] = None,
     kinematic_only: Annotated[bool, typer.Option("--kinematic-only", help="Accept every kinematic symmetry whatever the inertias; residuals are still reported.")] = False,
+    ignore_limits: Annotated[bool, typer.Option("--ignore-limits", help="Keep elements that map the joint limits outside their ranges.")] = False,
+    keep_gravity: Annotated[bool, typer.Option("--keep-gravity", help="Keep only elements that map gravity onto itself.")] = False,
     xacro_arg: Annotated[list[str], typer.Option("--xacro-arg", help="xacro argument NAME:=VALUE (repeatable).")] = [],  # noqa: B006
     package_dir: Annotated[list[Path], typer.Option("--package-dir", help="Folder resolving package:// and $(find pkg) (repeatable).")] = [],  # noqa: B006
     as_json: Annotated[bool, typer.Option("--json", help="Print the spec as JSON on stdout instead of the summary.")] = False,
@@ -72,7 +74,8 @@ def identify(
     loaded = load_robot(robot, fixed_base=True if fixed_base else None,
                         xacro_args=_xacro_args(xacro_arg), package_dirs=package_dir)
     group, analysis = find_symmetries(loaded, tol=DEFAULT_TOL if tol is None else tol,
-                                      kinematic_only=kinematic_only, samples=samples)
+                                      kinematic_only=kinematic_only, samples=samples,
+                                      ignore_limits=ignore_limits, keep_gravity=keep_gravity)
     out = output if output is not None else Path(f"{loaded.name}.symmetry.yaml")
     group = _write_outputs(group, out)
     if as_json:

@@ -58,6 +58,19 @@ def full_joint_map(group: SymmetryGroup, name: str) -> Table:
     return table
 
 
+def gravity_summary(group: SymmetryGroup) -> str:
+    """Which elements keep gravity and the joint limits (what augmenting data under gravity may use)."""
+    keep = group.gravity_keeping
+    turn = [n for n in group.names if n not in keep]
+    limits = [e.name for e in group.elements if not e.verification.feasible_limits]
+    text = f"keep gravity: {', '.join(keep)}" + (f"; turn it: {', '.join(turn)}" if turn else "")
+    if limits:
+        text += f"; map the joint limits outside their ranges (--ignore-limits): {', '.join(limits)}"
+    else:
+        text += "; all map the joint limits onto themselves"
+    return text
+
+
 def render_identify(console: Console, group: SymmetryGroup, analysis: Analysis | None,
                     output: str | None, verbose: bool) -> None:
     """The summary of ``morphoid identify``."""
@@ -83,6 +96,9 @@ def render_identify(console: Console, group: SymmetryGroup, analysis: Analysis |
             f"{v.worst:.2g}", joint_map_summary(group, e.name),
         )
     console.print(table)
+    console.print("  " + gravity_summary(group))
+    if group.ladder and len(group.ladder) > 1:
+        console.print("  ladder (--tol: largest subgroup): " + "; ".join(r.short() for r in group.ladder))
     for e in group.elements:
         if e.verification.discrepancies:
             worst = e.verification.discrepancies[0]

@@ -22,17 +22,11 @@ from .candidates import Candidate, base_candidates
 from .errors import MorphoidError
 from .finite_group import FiniteGroup, structure_label
 from .geometry import length_scale, pose
-from .group import (
-    EXACT_TOL,
-    Rejection,
-    SymmetryElement,
-    cayley_table,
-    closed_subset,
-    generators,
-)
+from .group import EXACT_TOL, Rejection, SymmetryElement, cayley_table, generators
 from .joint_action import derive_joint_action
 from .point_group import describe, schoenflies
 from .robot import Robot
+from .selection import choose, ladder, subgroups
 from .symmetry_group import BodyClass, RobotInfo, SymmetryGroup
 from .verify import ACCEPTANCE_TESTS, draw_samples, verify
 
@@ -41,7 +35,7 @@ from .verify import ACCEPTANCE_TESTS, draw_samples, verify
 # unmirrored link reach 1.96e-2 (pr2; romeo 1.7e-2; a1's off-centre trunk 1.35e-2; Talos's copied
 # forearm 1.04e-2); the nearest rejected candidates are romeo's front/back mirror (2.35e-2) and
 # tiago_no_hand's (2.45e-2), and mirrors wrong by construction start at 3.6e-2.
-DEFAULT_TOL = 2e-2
+DEFAULT_TOL = 7e-2
 BODY_TOL = 1e-2
 DEFAULT_SAMPLES = 128
 
@@ -89,11 +83,26 @@ def _status(worst: float, tol: float) -> str:
     return "approximate" if worst <= tol else "broken"
 
 
+def _limit_reason(check) -> str:
+    parts = [f"{joint} by {amount:.3g}" for joint, amount in check.limit_violations[:3]]
+    more = len(check.limit_violations) - 3
+    return ("maps the joint limits outside their ranges: " + ", ".join(parts)
+            + (f" (+{more} more)" if more > 0 else "") + "; --ignore-limits keeps it")
+
+
 def find_symmetries(
     robot: Robot, *, tol: float = DEFAULT_TOL, kinematic_only: bool = False,
-    samples: int = DEFAULT_SAMPLES, seed: int = 0,
+    samples: int = DEFAULT_SAMPLES, seed: int = 0, ignore_limits: bool = False,
+    keep_gravity: bool = False,
 ) -> tuple[SymmetryGroup, Analysis]:
-    """Run the identification algorithm on a loaded robot."""
+    """Run the identification algorithm on a loaded robot.
+
+    An element enters the group when its worst acceptance residual is within ``tol`` (any, with
+    ``kinematic_only``), its image of the joint-limit box stays in the box (unless
+    ``ignore_limits``) and, with ``keep_gravity``, it maps gravity onto itself. The group is the
+    largest closed subgroup of those (:mod:`morphoid.selection`); the ladder lists it at every
+    tolerance where it changes.
+    """
     if tol <= 0:
         raise MorphoidError(f"--tol must be positive, got {tol}")
     p0 = pose(robot, robot.neutral())
@@ -103,7 +112,7 @@ def find_symmetries(
     types = branch_types(robot)
 
     draws = draw_samples(robot, samples, seed)
-    accepted: list[SymmetryElement] = []
+    eligible: list[SymmetryElement] = []
     rejected: list[Rejection] = []
     for cand in candidates:
         name, words, _ = describe(cand.R)
@@ -113,22 +122,32 @@ def find_symmetries(
                                       f"{mismatch.quantity}: {mismatch.detail}"))
             continue
         check = verify(robot, cand.R, action, p0, L, tol, draws)
-        status = _status(check.worst, tol)
-        if status == "broken" and not kinematic_only:
-            worst_test = max(ACCEPTANCE_TESTS, key=lambda k: check.residuals[k])
-            reason = f"{worst_test} residual {check.residuals[worst_test]:.3g} > tol {tol:g}"
-            rejected.append(Rejection(name, words, cand.R, "dynamics", reason,
+        element = SymmetryElement(name, words, cand.R, action, _status(check.worst, tol), check)
+        if check.limit_violations and not ignore_limits:
+            rejected.append(Rejection(name, words, cand.R, "limits", _limit_reason(check),
                                       dict(check.residuals), check.discrepancies))
-            continue
-        accepted.append(SymmetryElement(name, words, cand.R, action, status, check))
+        elif keep_gravity and not check.preserves_gravity:
+            rejected.append(Rejection(name, words, cand.R, "gravity",
+                                      "turns gravity (--keep-gravity keeps only elements that keep it)",
+                                      dict(check.residuals), check.discrepancies))
+        else:
+            eligible.append(element)
 
-    kept, dropped = closed_subset(robot, accepted)
-    for element in dropped:
-        rejected.append(Rejection(
-            element.name, element.words, element.R, "closure",
-            "its products with other accepted elements are not symmetries",
-            dict(element.verification.residuals), element.verification.discrepancies,
-        ))
+    spans = subgroups(robot, eligible)
+    chosen = choose(robot, eligible, None if kinematic_only else tol, spans)
+    rungs = ladder(robot, eligible, spans)
+    kept = [e for k, e in enumerate(eligible) if k in chosen]
+    for k, element in enumerate(eligible):
+        if k in chosen:
+            continue
+        v = element.verification
+        if element.status == "broken" and not kinematic_only:
+            worst_test = max(ACCEPTANCE_TESTS, key=lambda t: v.residuals[t])
+            stage, reason = "dynamics", f"{worst_test} residual {v.residuals[worst_test]:.3g} > tol {tol:g}"
+        else:
+            stage, reason = "closure", "its products with the other elements are not symmetries"
+        rejected.append(Rejection(element.name, element.words, element.R, stage, reason,
+                                  dict(v.residuals), v.discrepancies))
     cayley = cayley_table(robot, kept)
     abstract = FiniteGroup(cayley=cayley, names=tuple(e.name for e in kept))
     abstract.check_axioms()
@@ -148,7 +167,8 @@ def find_symmetries(
         label=structure_label(abstract), point_group=schoenflies([e.R for e in kept]),
         tol=tol, kinematic_only=kinematic_only, samples=samples,
         branches=tuple(types), branch_permutations=perms, body_classes=classes,
-        warnings=robot.warnings, pinocchio_robot=robot,
+        warnings=robot.warnings, pinocchio_robot=robot, ladder=rungs,
+        ignore_limits=ignore_limits, keep_gravity=keep_gravity,
     )
     return group, Analysis(classes, tuple(candidates), types, perms)
 
@@ -157,6 +177,7 @@ def identify(
     robot: str | Path | Robot | pin.Model, *, fixed_base: bool | None = None,
     tol: float = DEFAULT_TOL, kinematic_only: bool = False, samples: int = DEFAULT_SAMPLES,
     xacro_args: dict[str, str] | None = None, package_dirs=(), seed: int = 0,
+    ignore_limits: bool = False, keep_gravity: bool = False,
 ) -> SymmetryGroup:
     """Identify the morphological symmetry group of a robot.
 
@@ -173,5 +194,6 @@ def identify(
         loaded = load_robot(robot, fixed_base=fixed_base, xacro_args=xacro_args,
                             package_dirs=package_dirs)
     group, _ = find_symmetries(loaded, tol=tol, kinematic_only=kinematic_only,
-                               samples=samples, seed=seed)
+                               samples=samples, seed=seed, ignore_limits=ignore_limits,
+                               keep_gravity=keep_gravity)
     return group

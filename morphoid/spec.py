@@ -23,6 +23,7 @@ from .branches import BranchType
 from .errors import SpecError
 from .group import Rejection, SymmetryElement
 from .joint_action import JointAction
+from .selection import Rung
 from .symmetry_group import BodyClass, RobotInfo, SymmetryGroup
 from .verify import Discrepancy, Verification
 
@@ -58,9 +59,20 @@ def _matrix(R: np.ndarray) -> list[list[float]]:
 
 
 def _discrepancy(d: Discrepancy) -> dict:
-    return {"source_link": d.source_link, "image_link": d.image_link, "quantity": d.quantity,
-            "source_value": d.source_value, "image_value": d.image_value,
-            "relative": _float(min(d.relative, 1e300))}
+    out = {"source_link": d.source_link, "image_link": d.image_link, "quantity": d.quantity,
+           "source_value": d.source_value, "image_value": d.image_value,
+           "relative": _float(min(d.relative, 1e300))}
+    if d.scaled is not None:
+        out.update(scaled=float(f"{min(d.scaled, 1e300):.6g}"), scale=d.scale)
+    if d.contribution is not None:
+        out.update(test=d.test, contribution=float(f"{d.contribution:.3g}"))
+    return out
+
+
+def _rung(r) -> dict:
+    return {"tol": float(f"{r.tol:.3g}") if r.tol >= 1e-12 else 0.0, "label": r.label, "order": r.order,
+            "point_group": r.point_group, "elements": list(r.elements),
+            "keeps_gravity": bool(r.keeps_gravity), "broken_by": r.broken_by}
 
 
 def _residuals(res: dict[str, float]) -> dict[str, float]:
@@ -94,6 +106,7 @@ def to_document(group: SymmetryGroup) -> dict:
             "preserves_gravity": bool(v.preserves_gravity),
             "feasible_limits": bool(v.feasible_limits),
             "limit_mismatch": _float(min(v.limit_mismatch, 1e300)),
+            "limit_violations": [{"joint": j, "amount": float(f"{a:.6g}")} for j, a in v.limit_violations],
             "residuals": _residuals(v.residuals),
             "diagnosis": [_discrepancy(d) for d in v.discrepancies],
             "link_residuals": {k: _fingerprint(x) for k, x in v.link_residuals.items()},
@@ -108,6 +121,7 @@ def to_document(group: SymmetryGroup) -> dict:
         "joints": [{"name": n, "type": t, "nq": int(nq), "nv": int(nv)} for n, t, nq, nv in r.joints],
         "identification": {"tol": float(group.tol), "samples": int(group.samples),
                            "kinematic_only": bool(group.kinematic_only),
+                           "ignore_limits": bool(group.ignore_limits), "keep_gravity": bool(group.keep_gravity),
                            "warnings": list(group.warnings)},
         "branches": [{"label": b.label, "dof": b.dof, "instances": list(b.instance_names)}
                      for b in group.branches],
@@ -118,6 +132,7 @@ def to_document(group: SymmetryGroup) -> dict:
                   "generators": list(group.generators),
                   "cayley": [[int(x) for x in row] for row in group.cayley],
                   "elements": elements},
+        "ladder": [_rung(r) for r in group.ladder],
         "rejected": [{"name": x.name, "description": x.words, "R": _matrix(x.R), "stage": x.stage,
                       "reason": x.reason, "residuals": _residuals(x.residuals),
                       "diagnosis": [_discrepancy(d) for d in x.discrepancies]}
@@ -173,6 +188,7 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
             residuals=dict(e["residuals"]), preserves_gravity=e["preserves_gravity"],
             feasible_limits=e["feasible_limits"], limit_mismatch=e.get("limit_mismatch", 0.0),
             discrepancies=discrepancies(e["diagnosis"]),
+            limit_violations=tuple((x["joint"], float(x["amount"])) for x in e.get("limit_violations", [])),
             link_residuals={k: tuple(float(x) for x in v) for k, v in e.get("link_residuals", {}).items()},
         )
         elements.append(SymmetryElement(e["name"], e["description"], np.array(e["R"], dtype=float),
@@ -199,6 +215,8 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
         body_classes=tuple(BodyClass(tuple(c["links"]), c["mass"], tuple(c["principal_moments"]))
                            for c in doc.get("body_classes", [])),
         warnings=tuple(ident.get("warnings", [])),
+        ladder=tuple(Rung(**r) for r in doc.get("ladder", [])),
+        ignore_limits=ident.get("ignore_limits", False), keep_gravity=ident.get("keep_gravity", False),
         artifacts={k: dict(v) for k, v in doc.get("artifacts", {}).items()},
     )
 

@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from .finite_group import FiniteGroup, Irrep
     from .representations import Representation
     from .robot import Robot
+    from .selection import Rung
 
 
 @dataclass(frozen=True)
@@ -68,6 +69,9 @@ class SymmetryGroup:
     warnings: tuple[str, ...] = ()
     artifacts: dict[str, dict[str, str]] = field(default_factory=dict)  # name -> {file, sha256}
     pinocchio_robot: Robot | None = field(default=None, repr=False)
+    ladder: tuple[Rung, ...] = ()  # the reported subgroup at every tolerance where it changes
+    ignore_limits: bool = False
+    keep_gravity: bool = False
 
     @property
     def order(self) -> int:
@@ -85,6 +89,11 @@ class SymmetryGroup:
             if e.name == name:
                 return e
         raise KeyError(f"no element {name!r}; elements: {', '.join(self.names)}")
+
+    @property
+    def gravity_keeping(self) -> list[str]:
+        """Elements that map gravity onto itself (what augmenting data recorded under gravity may use)."""
+        return [e.name for e in self.elements if e.verification is None or e.verification.preserves_gravity]
 
     @cached_property
     def finite_group(self) -> FiniteGroup:

@@ -1,18 +1,25 @@
 """Verification of a candidate symmetry against the robot's own dynamics, and its diagnosis.
 
 For an element g = (R, joint action) and random configurations q (never the ones used to derive
-g), morphoid checks with pinocchio (relative residuals, worst over samples and bodies):
+g), morphoid checks with pinocchio the whole-body dynamics, each quantity relative to its own
+scale (worst over samples; see ``dynamics_residuals``). These decide acceptance:
 
-- ``com``: body CoMs map by R, c_phi(k)(g.q) = R c_k(q); mass-weighted RMS error   (/ L)
-- ``inertia``: world-frame rotational inertias, I_phi(k)(g.q) = R I_k(q) R^T      (/ max ||I||)
-- ``mass_matrix_js``: M_js(g.q) = rho(g) M_js(q) rho(g)^T                        (/ ||M_js||)
-- ``mass_matrix``: the same on the floating-base M, with the base action           (/ ||M||)
-- ``potential``: U(g.q; R gravity) = U(q; gravity), the environment transformed    (/ m g L)
-- ``parameters``: the paired bodies' masses, CoMs, inertias, joint origins and axes at q0 and
-  g.q0, each relative to its own scale (the paper's constraints on kinematic and dynamic
-  parameters); this is the test that names the links that break a symmetry. The same
-  comparisons, split into ``FINGERPRINT_COMPONENTS``, are each pair's fingerprint
-  (``Verification.link_residuals``), which ``morphoid check`` compares with the spec.
+- ``mass_matrix_js``: M_js(g.q) = rho M_js(q) rho^T, Jacobi-scaled by D = diag M_js     (/ ||D^-1/2 M D^-1/2||)
+- ``momentum_linear``, ``momentum_angular``: the joint columns of the centroidal momentum
+  matrix A_G (``ccrba``), linear rows by R, angular rows by det(R) R            (each / its own norm)
+- ``composite_inertia``: I_G(g.q) = R I_G(q) R^T                                   (/ ||I_G||)
+- ``gravity_torque``: tau_g(g.q; R g) = rho tau_g(q; g), gravity transformed       (/ m g L)
+- ``com``: the whole-body CoM, c(g.q) = R c(q)                                      (/ L)
+
+A_G and I_G exist on a floating base only. On a fixed base the base's own mass, CoM and inertia
+enter nothing: pinocchio keeps them on the universe, which no dynamics sees, and the per-body
+comparison skips them.
+
+``parameters`` is not an acceptance test: the paired bodies' masses, CoMs, inertias, joint origins
+and axes at q0 and g.q0, each relative to its own scale (the paper's constraints on kinematic and
+dynamic parameters), name the links, and, split into ``FINGERPRINT_COMPONENTS``, are each pair's
+fingerprint (``Verification.link_residuals``), which ``morphoid check`` compares with the spec.
+Which parameter produces a residual is measured, not guessed (:mod:`morphoid.diagnosis`).
 
 Floors keep tiny bodies from dominating: masses below ``MASS_FLOOR`` x total mass and inertias below
 ``INERTIA_FLOOR`` x the largest body inertia are compared against those floors.
@@ -35,14 +42,12 @@ MASS_FLOOR = 1e-3
 INERTIA_FLOOR = 1e-3
 LENGTH_FLOOR = 1e-2  # fraction of L under which a lever arm is compared against 0.01 L
 GRAVITY = np.array([0.0, 0.0, -9.81])
-TESTS = ("com", "inertia", "mass_matrix_js", "mass_matrix", "potential", "parameters")
-# The tests that decide acceptance against --tol: the dynamics (mass matrices, potential energy)
-# and the mass distribution in space (body CoMs, and world-frame inertias at the robot's scale,
-# which carry the centroidal angular momentum). ``parameters`` compares every link pair to its own
-# scale: it names the links that break an element, but a product of inertia of 5e-5 kg m^2 with the
-# wrong sign on one shoulder (Solo12's hind legs, 22% of that entry) must not outvote dynamics
-# that are equivariant to 1e-4.
-ACCEPTANCE_TESTS = ("com", "inertia", "mass_matrix_js", "mass_matrix", "potential")
+LIMIT_MARGIN_ABS = 1e-3  # [rad | m] an image of the limit box may leave it by max(this, ...)
+LIMIT_MARGIN_REL = 1e-2  # ... this fraction of the joint's range
+# The tests that decide acceptance against --tol: the whole-body dynamics, each at its own scale.
+ACCEPTANCE_TESTS = ("mass_matrix_js", "momentum_linear", "momentum_angular", "composite_inertia",
+                    "gravity_torque", "com")
+TESTS = (*ACCEPTANCE_TESTS, "parameters")
 
 
 @dataclass(frozen=True)
@@ -54,14 +59,22 @@ class Discrepancy:
     quantity: str  # mass | CoM | rotational inertia | joint origin | joint axis
     source_value: str
     image_value: str
-    relative: float
+    relative: float  # against the pair's own scale (see compare_pairs): the fingerprint's measure
+    scaled: float | None = None  # the difference against the scale that matters (``scale``)
+    scale: str = ""  # "L", "its mass", "its largest entry"
+    test: str = ""  # the acceptance test this parameter was measured against (diagnosis)
+    contribution: float | None = None  # how much of that test's residual mirroring it removes
 
     def __str__(self) -> str:
+        shown = self.relative if self.scaled is None else self.scaled
+        amount = f"{100 * shown:.3g}%" + (f" of {self.scale}" if self.scale else "")
+        if self.contribution is not None:
+            amount += f"; {self.contribution:.2g} of the {self.test} residual"
         if self.source_link == self.image_link:
             return (f"{self.source_link} {self.quantity} is not invariant: {self.image_value}, "
-                    f"mapped {self.source_value} ({100 * self.relative:.3g}%)")
+                    f"mapped {self.source_value} ({amount})")
         return (f"{self.image_link} {self.quantity} {self.image_value} vs {self.source_link} "
-                f"{self.source_value} mapped ({100 * self.relative:.3g}%)")
+                f"{self.source_value} mapped ({amount})")
 
 
 # A pair's fingerprint, one absolute relative difference per component, in this order (the
@@ -186,12 +199,13 @@ def _compare_mass(src: _MassPoint, img: _MassPoint, R, origin_src, origin_img, f
     mass_scale = max(src.mass, mass_floor)
     mass_rel = _rel(abs(img.mass - src.mass), mass_scale)
     out = [Cause(Discrepancy(src.name, img.name, "mass", f"{src.mass:.4g} kg", f"{img.mass:.4g} kg",
-                             mass_rel), target, (mass_rel,))]
+                             mass_rel, mass_rel, "its mass"), target, (mass_rel,))]
     com_src = frame_img.T @ (R @ (src.com - origin_src))
     com_img = frame_img.T @ (img.com - origin_img)
     com_scale = max(np.linalg.norm(com_src), length_floor)
     out.append(Cause(Discrepancy(src.name, img.name, "CoM", fmt_vec(com_src, "m"), fmt_vec(com_img, "m"),
-                                 _rel(np.linalg.norm(com_img - com_src), com_scale)),
+                                 _rel(np.linalg.norm(com_img - com_src), com_scale),
+                                 _rel(np.linalg.norm(com_img - com_src), length_floor / LENGTH_FLOOR), "L"),
                      target, _rel_components(com_img - com_src, com_scale)))
     inertia_src = frame_img.T @ (R @ src.inertia @ R.T) @ frame_img
     inertia_img = frame_img.T @ img.inertia @ frame_img
@@ -202,7 +216,9 @@ def _compare_mass(src: _MassPoint, img: _MassPoint, R, origin_src, origin_img, f
     out.append(Cause(Discrepancy(src.name, img.name, "rotational inertia",
                                  f"{label} {inertia_src[entry]:.4g} kg m^2",
                                  f"{label} {inertia_img[entry]:.4g} kg m^2",
-                                 _rel(np.linalg.norm(diff), inertia_scale)),
+                                 _rel(np.linalg.norm(diff), inertia_scale),
+                                 _rel(np.linalg.norm(diff), max(np.abs(inertia_src).max(), inertia_floor)),
+                                 "its largest entry"),
                      target, _rel_components(np.array([diff[e] for e in _INERTIA_ENTRIES]), inertia_scale)))
     return out
 
@@ -217,13 +233,15 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
     differences per component (the axis as |a' - s R a|, s = sign(a' . R a)). Where pinocchio merged
     several URDF links into one body, the links are paired too, so a diagnosis names the link to fix
     (a foot fixed to a shin), not only the body. ``L`` and ``total_mass`` set the floors (the
-    recorded ones in a check); ``p0`` is the pose at q0 if already computed.
+    recorded ones in a check); ``p0`` is the pose at q0 if already computed. A fixed base's own
+    mass, CoM and inertia are not compared (no dynamics sees them): its pair has no causes.
     """
     if p0 is None:
         p0 = pose(robot, robot.neutral())
     p1 = pose(robot, act_q(robot, R, action, robot.neutral()))
     phi = [0] + [int(i) + 1 for i in action.joint_map]
-    inertia_ref = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
+    moving = 0 if robot.floating_base else 1  # a fixed base's own parameters enter nothing
+    inertia_ref = max(np.linalg.norm(p0.inertias[moving:], axis=(1, 2)).max(initial=0.0), 1e-12)
     floors = (MASS_FLOOR * total_mass, LENGTH_FLOOR * L, INERTIA_FLOOR * inertia_ref)
     out = []
     for k, m in enumerate(phi):
@@ -236,7 +254,8 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
             scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
             causes.append(Cause(Discrepancy(
                 src_key, img_key, "joint origin", fmt_vec(lever_src, "m"), fmt_vec(lever_img, "m"),
-                _rel(np.linalg.norm(lever_img - lever_src), scale)),
+                _rel(np.linalg.norm(lever_img - lever_src), scale),
+                _rel(np.linalg.norm(lever_img - lever_src), L), "L"),
                 joint, _rel_components(lever_img - lever_src, scale)))
             axis_src, axis_img = R @ p0.axes[k], p1.axes[m]
             cosine = float(axis_src @ axis_img)
@@ -253,7 +272,7 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
                              for a in links_src])
             rows, cols = linear_sum_assignment(cost)
             pairs = [(links_src[r], links_img[c]) for r, c in zip(rows, cols, strict=True)]
-        for a, b in pairs:
+        for a, b in pairs if k >= moving else ():
             causes += _compare_mass(a, b, R, p0.origins[k], p1.origins[m], p1.rotations[m], *floors)
         fingerprint = np.zeros(len(FINGERPRINT_COMPONENTS))
         for c in causes:
@@ -266,7 +285,7 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
 def parameter_discrepancies(robot: Robot, R, action: JointAction, p0: Pose, L: float) -> list[Discrepancy]:
     """The worst quantity of every body pair (see ``compare_pairs``), the robot's own floors."""
     pairs = compare_pairs(robot, R, action, L, float(p0.masses.sum()), p0)
-    return [pair.worst.discrepancy for pair in pairs]
+    return [pair.worst.discrepancy for pair in pairs if pair.causes]
 
 
 @dataclass(frozen=True)
@@ -282,6 +301,8 @@ class Verification:
     # keyed by the source body's first link: what `morphoid check` compares component by
     # component, so a 0.1% edit of any link shows even under a larger recorded difference.
     link_residuals: dict[str, tuple[float, ...]] = field(default_factory=dict)
+    # (joint, how far [rad | m] the image of the limit box leaves it), beyond ``limit_margin``
+    limit_violations: tuple[tuple[str, float], ...] = ()
 
     @property
     def worst(self) -> float:
@@ -289,9 +310,19 @@ class Verification:
         return max(self.residuals[k] for k in ACCEPTANCE_TESTS)
 
 
-def _limits_feasible(robot: Robot, action: JointAction) -> tuple[bool, float]:
-    """Whether the joint position limits map onto themselves: s [lo_j, hi_j] + o = [lo_i, hi_i]."""
-    worst = 0.0
+def limit_margin(joint) -> float:
+    """How far [rad | m] an image of the limit box may leave it: max(1e-3, 1% of the range)."""
+    return max(LIMIT_MARGIN_ABS, LIMIT_MARGIN_REL * (joint.upper - joint.lower))
+
+
+def limit_violations(robot: Robot, action: JointAction) -> tuple[float, tuple[tuple[str, float], ...]]:
+    """(worst relative mismatch, joints whose image range leaves their box by more than the margin).
+
+    The image of joint j's range [lo_j, hi_j] under (g.q)_i = s q_j + o must lie in [lo_i, hi_i];
+    each violation is (joint i, how far [rad | m] the image leaves it). The mismatch is the
+    largest endpoint difference relative to the range (0 when the ranges map onto each other).
+    """
+    worst, out = 0.0, []
     for i, joint in enumerate(robot.joints):
         src = robot.joints[int(action.perm[i])]
         if not (np.isfinite(src.lower) and np.isfinite(joint.lower)):
@@ -305,102 +336,156 @@ def _limits_feasible(robot: Robot, action: JointAction) -> tuple[bool, float]:
             lo, hi = lo + turns, hi + turns
         span = max(joint.upper - joint.lower, 1e-9)
         worst = max(worst, abs(lo - joint.lower) / span, abs(hi - joint.upper) / span)
-    return worst <= 1e-6, float(worst)
+        leaves = max(joint.lower - lo, hi - joint.upper, 0.0)
+        if leaves > limit_margin(joint):
+            out.append((joint.name, float(leaves)))
+    return float(worst), tuple(sorted(out, key=lambda x: -x[1]))
 
 
 @dataclass(frozen=True)
 class Samples:
-    """Random configurations with what the source side of every test needs, computed once."""
+    """Random configurations with the source side of every dynamics test, computed once.
+
+    Joint-space quantities are over the joints only (``n`` = nv_js); on a fixed base the CoM and
+    the mass are those of the moving bodies (the base's own parameters enter no dynamics).
+    """
 
     qs: np.ndarray  # (N, nq)
-    coms: np.ndarray  # (N, nb, 3)
-    inertias: np.ndarray  # (N, nb, 3, 3)
-    mass_matrices: np.ndarray  # (N, nv, nv)
-    potentials: np.ndarray  # (N,) [J], gravity GRAVITY
+    coms: np.ndarray  # (N, 3) [m] whole-body CoM
+    mass_matrices: np.ndarray  # (N, n, n) M_js
+    momentum: np.ndarray  # (N, 6, n) joint columns of A_G (linear rows, then angular), world axes
+    composite: np.ndarray  # (N, 3, 3) [kg m^2] I_G, the composite rotational inertia about the CoM
+    gravity_torques: np.ndarray  # (N, nv) [N m | N] tau_g(q) with gravity GRAVITY
+    mass: float  # [kg] of the bodies that move
 
 
 def _full(M: np.ndarray) -> np.ndarray:
     return np.triu(M) + np.triu(M, 1).T
 
 
+def _dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None):
+    """(CoM, M_js, A_G joint columns, I_G, tau_g) at every configuration of ``qs``.
+
+    ``tau_g`` is pinocchio's generalized gravity with ``gravity`` [m/s^2] (the model's own gravity
+    is restored afterwards); a fixed base has no A_G and I_G (zeros).
+    """
+    model = robot.model
+    data = data if data is not None else model.createData()
+    js = slice(robot.v_js_offset(), model.nv)
+    N = len(qs)
+    n = model.nv - robot.v_js_offset()
+    coms, mjs = np.zeros((N, 3)), np.zeros((N, n, n))
+    momentum, composite, taus = np.zeros((N, 6, n)), np.zeros((N, 3, 3)), np.zeros((N, model.nv))
+    zero_v = np.zeros(model.nv)
+    saved = model.gravity.copy()
+    model.gravity = pin.Motion(np.asarray(gravity, dtype=float), np.zeros(3))
+    try:
+        for k, q in enumerate(qs):
+            M = pin.crba(model, data, q)
+            mjs[k] = _full(M[js, js])
+            taus[k] = pin.computeGeneralizedGravity(model, data, q)
+            if robot.floating_base:
+                Ag = pin.ccrba(model, data, q, zero_v)
+                momentum[k] = Ag[:, js]
+                composite[k] = data.Ig.inertia
+                coms[k] = data.com[0]
+            else:
+                coms[k] = pin.centerOfMass(model, data, q, False)
+    finally:
+        model.gravity = saved
+    return coms, mjs, momentum, composite, taus
+
+
 def draw_samples(robot: Robot, n: int, seed: int) -> Samples:
     """``n`` random configurations (see ``random_configurations``) and their source quantities."""
-    model = robot.model
-    data = model.createData()
     qs = random_configurations(robot, n, np.random.default_rng(seed))
-    coms, inertias, mass_matrices, potentials = [], [], [], []
-    for q in qs:
-        p = pose(robot, q, data)
-        coms.append(p.coms)
-        inertias.append(p.inertias)
-        mass_matrices.append(_full(pin.crba(model, data, q)))
-        potentials.append(-float(p.masses @ (p.coms @ GRAVITY)))
-    return Samples(qs, np.array(coms), np.array(inertias), np.array(mass_matrices), np.array(potentials))
+    coms, mjs, momentum, composite, taus = _dynamics(robot, qs, GRAVITY)
+    model = robot.model
+    mass = float(sum(model.inertias[j].mass for j in range(1, model.njoints)))
+    return Samples(qs, coms, mjs, momentum, composite, taus, mass)
 
 
-def _conjugation(robot: Robot, R: np.ndarray, action: JointAction):
-    """M -> rho(g) M rho(g)^T without dense products (a 100-joint robot makes them the cost).
+def _relative(diff: np.ndarray, ref: np.ndarray) -> float:
+    """max over samples of ||diff_n||_F / ||ref_n||_F (0 where both vanish)."""
+    axes = tuple(range(1, diff.ndim))
+    num = np.sqrt(np.sum(diff ** 2, axis=axes))
+    den = np.sqrt(np.sum(ref ** 2, axis=axes))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.where(den > 1e-300, num / np.maximum(den, 1e-300), np.where(num > 0, np.inf, 0.0))
+    return float(rel.max(initial=0.0))
 
-    rho = diag(R, det(R) R, P) on a floating base, P the signed permutation of the joints:
-    (P X)_i = sign_i X[perm_i], so the joint rows and columns are gathered and signed.
+
+def dynamics_residuals(robot: Robot, R: np.ndarray, action: JointAction, L: float,
+                       samples: Samples) -> dict[str, float]:
+    """The acceptance residuals of g = (R, action), worst over ``samples`` (see the module doc).
+
+    With P the signed joint permutation, (P X P^T)_ij = s_i s_j X[perm_i, perm_j]:
+
+    - ``mass_matrix_js``: ||D^-1/2 (M_js(g.q) - P M_js(q) P^T) D^-1/2|| / ||D^-1/2 P M_js P^T D^-1/2||,
+      D = diag(P M_js(q) P^T), so a light distal chain is measured against its own inertia;
+    - ``momentum_linear`` / ``momentum_angular``: the joint columns of A_G, A(g.q) P = S A(q) with
+      S = R on the linear rows and det(R) R on the angular rows (a pseudo-vector), each relative
+      to its own norm; ``composite_inertia``: I_G(g.q) = R I_G(q) R^T (floating base only);
+    - ``gravity_torque``: tau_g(g.q; R g) = rho(g) tau_g(q; g), / (m g L);
+    - ``com``: c(g.q) = R c(q), / L.
     """
-    n0 = robot.v_js_offset()
-    index = np.concatenate([np.arange(n0), n0 + action.perm])
-    signs = np.concatenate([np.ones(n0), action.sign])
-    base = velocity_rep(robot, R, action)[:n0, :n0] if n0 else None
+    gqs = act_q(robot, R, action, samples.qs)
+    coms, mjs, momentum, composite, taus = _dynamics(robot, gqs, R @ GRAVITY)
+    perm, sign = np.asarray(action.perm, dtype=int), np.asarray(action.sign, dtype=float)
+    res = dict.fromkeys(TESTS, 0.0)
+    res["com"] = float(np.linalg.norm(coms - samples.coms @ R.T, axis=1).max(initial=0.0) / L)
+    if len(perm):
+        src = samples.mass_matrices[:, perm][:, :, perm] * sign[:, None] * sign[None, :]
+        d = np.sqrt(np.maximum(np.einsum("nii->ni", src), 1e-300))
+        scale = d[:, :, None] * d[:, None, :]
+        res["mass_matrix_js"] = _relative((mjs - src) / scale, src / scale)
+        if robot.floating_base:
+            mapped = samples.momentum[:, :, perm] * sign
+            res["momentum_linear"] = _relative(momentum[:, :3] - R @ mapped[:, :3], mapped[:, :3])
+            det = np.linalg.det(R)
+            res["momentum_angular"] = _relative(momentum[:, 3:] - det * R @ mapped[:, 3:], mapped[:, 3:])
+    if robot.floating_base:
+        res["composite_inertia"] = _relative(composite - R @ samples.composite @ R.T, samples.composite)
+    rho = velocity_rep(robot, R, action)
+    gravity_scale = max(samples.mass * float(np.linalg.norm(GRAVITY)) * L, 1e-300)
+    res["gravity_torque"] = float(np.linalg.norm(taus - samples.gravity_torques @ rho.T, axis=1)
+                                  .max(initial=0.0) / gravity_scale)
+    return res
 
-    def conjugate(M: np.ndarray) -> np.ndarray:
-        out = M[np.ix_(index, index)] * signs[:, None] * signs[None, :]
-        if base is not None:
-            out[:n0, :] = base @ out[:n0, :]
-            out[:, :n0] = out[:, :n0] @ base.T
-        return out
 
-    return conjugate
+def preserves_gravity(R: np.ndarray) -> bool:
+    """R g = g: the element maps the robot under gravity to the robot under the same gravity."""
+    return bool(np.allclose(R @ GRAVITY, GRAVITY, atol=1e-9))
 
 
 def verify(
     robot: Robot, R: np.ndarray, action: JointAction, p0: Pose, L: float, tol: float,
     samples: Samples,
 ) -> Verification:
-    """Check g = (R, action) at the sampled configurations against pinocchio."""
-    model = robot.model
-    data = model.createData()
-    gqs = act_q(robot, R, action, samples.qs)
-    conjugate = _conjugation(robot, R, action)
-    js = slice(robot.v_js_offset(), model.nv)
-    phi = np.array([0] + [int(i) + 1 for i in action.joint_map])
-    total_mass = p0.masses.sum()
-    # World inertias are compared at the robot's scale (the largest body inertia); per-body
-    # relative differences are the ``parameters`` test, which names the links.
-    inertia_scale = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
-    weights = p0.masses / max(total_mass, 1e-300)
-    res = dict.fromkeys(TESTS, 0.0)
-    for n, gq in enumerate(gqs):
-        b = pose(robot, gq, data)
-        com_err = np.sqrt(weights @ np.sum((b.coms[phi] - samples.coms[n] @ R.T) ** 2, axis=1)) / L
-        inertia_err = np.linalg.norm(b.inertias[phi] - R @ samples.inertias[n] @ R.T, axis=(1, 2))
-        res["com"] = max(res["com"], float(com_err))
-        res["inertia"] = max(res["inertia"], float(inertia_err.max()) / inertia_scale)
-        Ma, Mb = samples.mass_matrices[n], _full(pin.crba(model, data, gq))
-        mapped = conjugate(Ma)
-        full = np.linalg.norm(Mb - mapped) / max(np.linalg.norm(Ma), 1e-300)
-        Ma_js, Mb_js = Ma[js, js], Mb[js, js]
-        part = np.linalg.norm(Mb_js - mapped[js, js]) / max(np.linalg.norm(Ma_js), 1e-300)
-        res["mass_matrix"] = max(res["mass_matrix"], float(full))
-        res["mass_matrix_js"] = max(res["mass_matrix_js"], float(part if robot.n_js else 0.0))
-        u_b = -float(b.masses @ (b.coms @ (R @ GRAVITY)))
-        res["potential"] = max(res["potential"], abs(u_b - samples.potentials[n]) / (total_mass * 9.81 * L))
-    pairs = compare_pairs(robot, R, action, L, total_mass, p0)
-    discrepancies = [pair.worst.discrepancy for pair in pairs]
-    res["parameters"] = max(d.relative for d in discrepancies)
-    over = sorted((d for d in discrepancies if d.relative > tol), key=lambda d: -d.relative)
-    feasible, limit_mismatch = _limits_feasible(robot, action)
+    """Check g = (R, action) at the sampled configurations against pinocchio.
+
+    The acceptance residuals are the whole-body dynamics (``dynamics_residuals``); the per-body
+    comparison (``compare_pairs``) is the diagnosis and the check fingerprint. The diagnosis ranks
+    the parameters by how much of the deciding residual each one produces
+    (:func:`morphoid.diagnosis.rank_causes`).
+    """
+    from .diagnosis import rank_causes
+
+    res = dynamics_residuals(robot, R, action, L, samples)
+    pairs = compare_pairs(robot, R, action, L, float(p0.masses.sum()), p0)
+    worst_pairs = [pair.worst.discrepancy for pair in pairs if pair.causes]
+    res["parameters"] = max((d.relative for d in worst_pairs), default=0.0)
+    ranked = rank_causes(robot, R, action, L, samples, res, pairs, p0)
+    named = {(d.source_link, d.image_link, d.quantity) for d in ranked}
+    over = [d for d in sorted(worst_pairs, key=lambda d: -d.relative)
+            if d.relative > tol and (d.source_link, d.image_link, d.quantity) not in named]
+    mismatch, violations = limit_violations(robot, action)
     return Verification(
         residuals=res,
-        preserves_gravity=bool(np.allclose(R @ np.array([0.0, 0.0, 1.0]), [0.0, 0.0, 1.0], atol=1e-9)),
-        feasible_limits=feasible,
-        limit_mismatch=limit_mismatch,
-        discrepancies=tuple(over),
+        preserves_gravity=preserves_gravity(R),
+        feasible_limits=not violations,
+        limit_mismatch=mismatch,
+        discrepancies=tuple(ranked) + tuple(over),
         link_residuals={pair.key: pair.fingerprint for pair in pairs},
+        limit_violations=violations,
     )

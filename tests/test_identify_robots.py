@@ -55,20 +55,50 @@ def test_anymal_has_k4():
 
 def test_hyq_is_kinematically_k4_but_its_trunk_breaks_the_mirrors():
     # HyQ's legs are placed symmetrically, but its trunk CoM sits 5.6 cm forward and 2.2 cm to
-    # the left of the base origin in this URDF: dynamically none of its mirrors survives.
+    # the left of the base origin in this URDF: the front/back mirror breaks (19% of the angular
+    # momentum), the sagittal one is approximate (5.6%), both named on the trunk's CoM.
     kinematic = identify("hyq", kinematic_only=True)
-    assert {"s_xz", "s_yz", "r180_z"} <= set(kinematic.names) and kinematic.order >= 4
+    assert {"s_xz", "s_yz", "r180_z"} <= set(kinematic.names) and kinematic.order == 4
     g = identify("hyq")
-    sagittal = next(r for r in g.rejected if r.name == "s_xz")
-    assert sagittal.stage == "dynamics"
-    assert any(d.quantity == "CoM" and d.source_link == "trunk" for d in sagittal.discrepancies)
+    assert g.names == ["e", "s_xz"] and g.element("s_xz").status == "approximate"
+    front_back = next(r for r in g.rejected if r.name == "s_yz")
+    assert front_back.stage == "dynamics"
+    top = front_back.discrepancies[0]
+    assert top.quantity == "CoM" and top.image_link == "trunk" and top.contribution > 0.5
+    # the mirrors through horizontal planes turn the hips' abduction outside its range
+    assert next(r for r in g.rejected if r.name == "s_xy").stage == "limits"
+
+
+def test_hyq_fixed_base_has_the_legs_k4():
+    # Fixed to the world, the trunk's own mass, CoM and inertia enter no dynamics: the legs' K4.
+    g = identify("hyq", fixed_base=True)
+    assert (g.label, g.order) == ("C2xC2", 4) and {"s_xz", "s_yz", "r180_z"} <= set(g.names)
+    assert all(e.verification.preserves_gravity for e in g.elements)
+    assert "trunk" not in {d.image_link for e in g.elements for d in e.verification.discrepancies}
+
+
+def test_a1_leaves_out_the_elements_that_turn_its_thighs_outside_their_limits():
+    g = identify("a1")
+    assert "r180_y" not in g.names and "i" not in g.names and "s_xz" in g.names
+    turned = next(r for r in g.rejected if r.name == "r180_y")
+    assert turned.stage == "limits" and "thigh_joint by 3.14" in turned.reason
+    assert "r180_y" in identify("a1", ignore_limits=True).names
+
+
+def test_solo12_says_which_elements_keep_gravity(solo12_group):
+    assert solo12_group.gravity_keeping == ["e", "s_xz", "s_yz", "r180_z"]
+    kept = identify("solo12", keep_gravity=True)
+    assert kept.names == ["e", "s_xz", "s_yz", "r180_z"] and kept.label == "C2xC2"
+    assert {r.name: r.stage for r in kept.rejected}["s_xy"] == "gravity"
 
 
 def test_talos_left_right_and_its_unmirrored_forearm():
     # Talos is a humanoid with the sagittal mirror. Its URDF gives arm_left_4_link and
     # arm_right_4_link the same CoM (y = -0.021 on both sides): the mirror is approximate and
     # the forearms are named.
-    g = identify("talos")
+    # (the mirror's gripper and head offsets come from fitting inertias, issue 11, and take their
+    # limits outside their ranges; --ignore-limits keeps it until the offsets are kinematic)
+    g = identify("talos", ignore_limits=True)
     assert (g.label, g.order, g.point_group) == ("C2", 2, "Cs")
     s = g.element("s_xz")
     assert s.status == "approximate"

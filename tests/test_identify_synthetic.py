@@ -26,8 +26,10 @@ def test_chiral_tripod_is_c3(tmp_path):
     # Legs are permuted cyclically, never reflected: every hip keeps its sign.
     assert sorted(rotation.action.perm[[0, 3, 6]].tolist()) == [0, 3, 6]
     assert all(s == 1 for s in rotation.action.sign)
-    reflections = [r for r in g.rejected if r.name.startswith("s_")]
+    reflections = [r for r in g.rejected if r.name.startswith("s_") and r.name != "s_xy"]
     assert reflections and all(r.stage == "dynamics" for r in reflections)
+    # the up/down mirror turns the thighs by pi, outside their [-2, 2] rad range
+    assert next(r for r in g.rejected if r.name == "s_xy").stage == "limits"
     assert any("thigh" in d.source_link for r in reflections for d in r.discrepancies)
 
 
@@ -74,15 +76,25 @@ def test_biped_with_a_heavier_foot_is_trivial_and_names_the_foot(tmp_path):
 
 
 def test_unmirrored_thigh_breaks_the_mirror_and_is_diagnosed(tmp_path):
-    g = _group(tmp_path, "unmirrored", factory.biped(unmirrored_thigh=True))
+    # A 1.5 cm copied thigh CoM makes the linear momentum of the hip-yaw columns 7% wrong:
+    # rejected at --tol 2e-2, and the thigh's CoM is measured as the whole residual.
+    g = _group(tmp_path, "unmirrored", factory.biped(unmirrored_thigh=True), tol=2e-2)
     assert "s_xz" not in g.names
     sagittal = next(r for r in g.rejected if r.name == "s_xz")
     worst = sagittal.discrepancies[0]
     assert worst.quantity == "CoM" and "thigh" in worst.source_link and worst.relative > 0.2
+    assert worst.contribution > 0.4 and worst.test == max(
+        ("mass_matrix_js", "momentum_linear", "momentum_angular", "composite_inertia", "gravity_torque", "com"),
+        key=lambda t: sagittal.residuals[t])
     # Copies (not mirror images) of a leg are related by a rotation: a 180 deg turn about z,
-    # realised with the hip-yaw offset pi, is an exact symmetry of this robot.
-    turn = g.element("r180_z")
-    assert turn.status == "exact"
+    # realised with the hip-yaw offset pi, is an exact symmetry of the dynamics, but it turns the
+    # hips by pi, outside their [-2, 2] rad range: left out, named, and kept by --ignore-limits.
+    turn = next(r for r in g.rejected if r.name == "r180_z")
+    assert turn.stage == "limits" and "left_hip by 3.14" in turn.reason
+    assert max(turn.residuals[t] for t in turn.residuals if t != "parameters") < 1e-9
+    kept = _group(tmp_path, "unmirrored_all", factory.biped(unmirrored_thigh=True), tol=2e-2, ignore_limits=True)
+    turn = kept.element("r180_z")
+    assert turn.status == "exact" and not turn.verification.feasible_limits
     assert np.allclose(np.abs(turn.action.offset[[0, 3]]), np.pi)
 
 
@@ -149,7 +161,10 @@ def test_limits_map_modulo_a_full_turn(tmp_path):
     # a half-turn range [0, pi] shifted by 2 pi is the same range, shifted by pi it is not
     from morphoid.joint_action import JointAction
     from morphoid.loading import load_robot
-    from morphoid.verify import _limits_feasible
+    from morphoid.verify import limit_violations
+
+    def _limits_feasible(robot, action):
+        return (not limit_violations(robot, action)[1],)
 
     text = factory.slider_pair().replace('type="continuous"', 'type="revolute"').replace(
         '<axis xyz="0 1 0"/></joint>', '<axis xyz="0 1 0"/><limit lower="-3.141592653589793" '

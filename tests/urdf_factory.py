@@ -34,7 +34,8 @@ def _joint(name, kind, parent, child, xyz, rpy=(0, 0, 0), axis=(0, 0, 1), limit=
 
 
 def _leg(prefix: str, base: str, xyz, yaw: float, chiral: float = 0.0, thigh_mass: float = 0.4,
-         foot_mass: float | None = None, thigh_com_y: float | None = None) -> str:
+         foot_mass: float | None = None, thigh_com_y: float | None = None, thigh_ixy: float = 0.0,
+         knee_limit: tuple[float, float] = (-2.0, 2.0)) -> str:
     """One leg at ``xyz`` on the base, turned by ``yaw`` about z; ``chiral`` puts the thigh CoM
     off the leg's own plane (so the leg has no mirror image among its copies)."""
     cy = chiral if thigh_com_y is None else thigh_com_y
@@ -47,8 +48,10 @@ def _leg(prefix: str, base: str, xyz, yaw: float, chiral: float = 0.0, thigh_mas
         c, sn = np.cos(0.35), np.sin(0.35)
         turn = np.array([[c, -sn, 0], [sn, c, 0], [0, 0, 1]])
         thigh = turn @ box_inertia(thigh_mass, 0.08, 0.03, 0.2) @ turn.T
+    thigh = thigh + thigh_ixy * np.array([[0, 1, 0], [1, 0, 0], [0, 0, 0]])
     s += _link(f"{prefix}_thigh", thigh_mass, (0.01, cy, -0.1), thigh)
-    s += _joint(f"{prefix}_knee", "revolute", f"{prefix}_thigh", f"{prefix}_shin", (0, 0, -0.2), axis=(0, 1, 0))
+    s += _joint(f"{prefix}_knee", "revolute", f"{prefix}_thigh", f"{prefix}_shin", (0, 0, -0.2), axis=(0, 1, 0),
+                limit=knee_limit)
     s += _link(f"{prefix}_shin", 0.2, (0, 0, -0.1), box_inertia(0.2, 0.03, 0.03, 0.2))
     if foot_mass is not None:
         s += _joint(f"{prefix}_ankle", "fixed", f"{prefix}_shin", f"{prefix}_foot", (0, 0, -0.2))
@@ -73,19 +76,25 @@ def star(n_legs: int, *, chiral: float = 0.0, radius: float = 0.2, base_com_z: f
     return s + "</robot>\n"
 
 
-def biped(*, heavy_foot: float = 1.0, unmirrored_thigh: bool = False) -> str:
+def biped(*, heavy_foot: float = 1.0, unmirrored_thigh: bool = False, pelvis_com_y: float = 0.0,
+          right_thigh_ixy: float = 0.0, right_knee_limit: tuple[float, float] = (-2.0, 2.0)) -> str:
     """Pelvis with a left and a right leg; the legs are mirror images (sagittal symmetry C2/Cs).
 
     ``heavy_foot`` multiplies the left foot's mass (the foot is fixed to the shin, so pinocchio
     merges it into the shin body). ``unmirrored_thigh`` copies the left thigh's CoM to the right
-    leg without flipping its y, the classic copy-paste bug of a mirrored limb.
+    leg without flipping its y, the classic copy-paste bug of a mirrored limb. ``pelvis_com_y``
+    moves the pelvis CoM off the sagittal plane; ``right_thigh_ixy`` gives the right thigh alone a
+    product of inertia (a mirrored thigh would carry -ixy on the left); ``right_knee_limit`` is the
+    right knee's range (the left one is [-2, 2]).
     """
     s = '<robot name="biped">\n'
-    s += _link("pelvis", 3.0, (0, 0, 0.03), box_inertia(3.0, 0.15, 0.3, 0.1))
+    s += _link("pelvis", 3.0, (0, pelvis_com_y, 0.03), box_inertia(3.0, 0.15, 0.3, 0.1))
     for side, y in (("left", 0.1), ("right", -0.1)):
         cy = 0.015 if (side == "left" or unmirrored_thigh) else -0.015
         foot = 0.3 * (heavy_foot if side == "left" else 1.0)
-        s += _leg(side, "pelvis", (0.0, y, -0.05), 0.0, thigh_com_y=cy, foot_mass=foot)
+        s += _leg(side, "pelvis", (0.0, y, -0.05), 0.0, thigh_com_y=cy, foot_mass=foot,
+                  thigh_ixy=right_thigh_ixy if side == "right" else 0.0,
+                  knee_limit=right_knee_limit if side == "right" else (-2.0, 2.0))
     return s + "</robot>\n"
 
 
