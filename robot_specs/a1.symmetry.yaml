@@ -21,9 +21,11 @@ joints:
 - {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
 - {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -43,11 +45,11 @@ body_classes:
   mass: 0.226
   principal_moments: [3.5483408034502235e-05, 0.003393933981431161, 0.003403441389465664]
 group:
-  label: C2xC2
-  order: 4
-  point_group: C2h
-  generators: [s_xz, r180_y]
-  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -60,12 +62,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -95,12 +99,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0135
-      inertia: 0.0021
       mass_matrix_js: 0.0
-      mass_matrix: 0.00413
-      potential: 0.00884
+      momentum_linear: 0.0
+      momentum_angular: 0.0156
+      composite_inertia: 0.00389
+      gravity_torque: 0.00891
+      com: 0.00891
       parameters: 1.99
     diagnosis:
     - source_link: trunk
@@ -109,6 +115,10 @@ group:
       source_value: '[0, -0.0041, -0.0005] m'
       image_value: '[0, 0.0041, -0.0005] m'
       relative: 1.985291755101052
+      scaled: 0.0203967
+      scale: L
+      test: momentum_angular
+      contribution: 1.0
     link_residuals:
       base: [0.0, 0.0, 1.98529, 0.0, 0.0, 0.0, 0.0, 0.00119305, 0.0, 0.000896418, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
@@ -126,111 +136,251 @@ group:
       RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
-  - name: r180_y
-    description: rotation by 180 deg about y
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
-      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
-      offset: [0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0,
-        0.0, 3.141592653589793, 0.0]
-    status: approximate
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.6000000000000001
-    residuals:
-      com: 0.00164
-      inertia: 0.0021
-      mass_matrix_js: 0.0
-      mass_matrix: 0.000493
-      potential: 0.00105
-      parameters: 0.242
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[0, 0.0041, 0.0005] m'
-      image_value: '[0, 0.0041, -0.0005] m'
-      relative: 0.2421087506220795
-    link_residuals:
-      base: [0.0, 0.0, 0.0, 0.242109, 0.0, 0.0, 0.0, 0.00119305, 0.0, 0.000896418, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FL_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [2, 3, 0, 1]
-  - name: i
-    description: inversion through the base origin
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [9, 10, 11, 6, 7, 8, 3, 4, 5, 0, 1, 2]
-      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-      offset: [0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0,
-        0.0, 3.141592653589793, 0.0]
-    status: approximate
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.6000000000000001
-    residuals:
-      com: 0.0136
-      inertia: 2.66e-05
-      mass_matrix_js: 0.0
-      mass_matrix: 0.00417
-      potential: 0.00883
-      parameters: 2.0
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[0, -0.0041, 0.0005] m'
-      image_value: '[0, 0.0041, -0.0005] m'
-      relative: 2.0
-    link_residuals:
-      base: [0.0, 0.0, 1.98529, 0.242109, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [3, 2, 1, 0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.0156
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: trunk CoM (s_xz)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.6, FR_calf_joint by 2.6, RL_calf_joint
+    by 2.6 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0089
-    inertia: 0.0158
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.00251
-    potential: 0.00429
+    mass_matrix_js: 0.0414
+    momentum_linear: 0.0785
+    momentum_angular: 0.0822
+    composite_inertia: 0.0276
+    gravity_torque: 0.00458
+    com: 0.00506
+    parameters: 0.242
+  diagnosis:
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003237, 0.02233, -0.02733] m'
+    image_value: '[-0.003237, 0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.14
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.003237, -0.02233, -0.02733] m'
+    image_value: '[-0.003237, -0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.0978
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003237, -0.02233, -0.02733] m'
+    image_value: '[-0.003237, -0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.0898
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003237, 0.02233, -0.02733] m'
+    image_value: '[-0.003237, 0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.0755
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0602
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[0, 0.0041, 0.0005] m'
+    image_value: '[0, 0.0041, -0.0005] m'
+    relative: 0.2421087506220795
+    scaled: 0.0024874
+    scale: L
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.0003513 kg m^2
+    image_value: ixz -0.0001412 kg m^2
+    relative: 0.16406819076608334
+    scaled: 0.231672
+    scale: its largest entry
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.0003513 kg m^2
+    image_value: ixz -0.0001412 kg m^2
+    relative: 0.16406819076608334
+    scaled: 0.231672
+    scale: its largest entry
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.0003513 kg m^2
+    image_value: ixz -0.0001412 kg m^2
+    relative: 0.16406819076608334
+    scaled: 0.231672
+    scale: its largest entry
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.0003513 kg m^2
+    image_value: ixz -0.0001412 kg m^2
+    relative: 0.16406819076608334
+    scaled: 0.231672
+    scale: its largest entry
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.6, FR_calf_joint by 2.6, RL_calf_joint
+    by 2.6 (+1 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0414
+    momentum_linear: 0.0785
+    momentum_angular: 0.0859
+    composite_inertia: 0.0279
+    gravity_torque: 0.0106
+    com: 0.0109
+    parameters: 2.0
+  diagnosis:
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003237, 0.02233, -0.02733] m'
+    image_value: '[-0.003237, 0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.194
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003237, 0.02233, -0.02733] m'
+    image_value: '[-0.003237, 0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.192
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0862
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0593
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[0, -0.0041, 0.0005] m'
+    image_value: '[0, 0.0041, -0.0005] m'
+    relative: 2.0
+    scaled: 0.0205478
+    scale: L
+  - source_link: FR_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.003237, -0.02233, -0.02733] m'
+    image_value: '[-0.003237, -0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+  - source_link: RR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003237, -0.02233, -0.02733] m'
+    image_value: '[-0.003237, -0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.0003513 kg m^2
+    image_value: ixz -0.0001412 kg m^2
+    relative: 0.16406819076608334
+    scaled: 0.231672
+    scale: its largest entry
+  - source_link: FR_calf
+    image_link: FL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.0003513 kg m^2
+    image_value: ixz -0.0001412 kg m^2
+    relative: 0.16406819076608334
+    scaled: 0.231672
+    scale: its largest entry
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.0003513 kg m^2
+    image_value: ixz -0.0001412 kg m^2
+    relative: 0.16406819076608334
+    scaled: 0.231672
+    scale: its largest entry
+  - source_link: RR_calf
+    image_link: RL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.0003513 kg m^2
+    image_value: ixz -0.0001412 kg m^2
+    relative: 0.16406819076608334
+    scaled: 0.231672
+    scale: its largest entry
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.000404
+    momentum_angular: 0.00145
+    composite_inertia: 0.00089
+    gravity_torque: 0.00106
+    com: 0.00106
     parameters: 0.242
   diagnosis:
   - source_link: trunk
@@ -239,132 +389,23 @@ rejected:
     source_value: '[0, 0.0041, 0.0005] m'
     image_value: '[0, 0.0041, -0.0005] m'
     relative: 0.2421087506220795
-  - source_link: FL_thigh
-    image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: RL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: RR_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: FL_calf
-    image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-  - source_link: FR_calf
-    image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-  - source_link: RL_calf
-    image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-  - source_link: RR_calf
-    image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-- name: r180_x
-  description: rotation by 180 deg about x
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
-  residuals:
-    com: 0.0161
-    inertia: 0.0158
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.00512
-    potential: 0.0104
-    parameters: 2.0
-  diagnosis:
-  - source_link: trunk
-    image_link: trunk
-    quantity: CoM
-    source_value: '[0, -0.0041, 0.0005] m'
-    image_value: '[0, 0.0041, -0.0005] m'
-    relative: 2.0
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: FR_thigh
-    image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: RR_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: FL_calf
-    image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-  - source_link: FR_calf
-    image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-  - source_link: RL_calf
-    image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-  - source_link: RR_calf
-    image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
+    scaled: 0.0024874
+    scale: L
+    test: momentum_angular
+    contribution: 0.778
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.00874
-    inertia: 0.0158
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.00238
-    potential: 0.00458
+    mass_matrix_js: 0.0414
+    momentum_linear: 0.0783
+    momentum_angular: 0.0823
+    composite_inertia: 0.0276
+    gravity_torque: 0.00489
+    com: 0.00466
     parameters: 0.183
   diagnosis:
   - source_link: FL_thigh
@@ -373,114 +414,215 @@ rejected:
     source_value: '[0.003237, -0.02233, -0.02733] m'
     image_value: '[-0.003237, -0.02233, -0.02733] m'
     relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.194
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: CoM
     source_value: '[0.003237, 0.02233, -0.02733] m'
     image_value: '[-0.003237, 0.02233, -0.02733] m'
     relative: 0.1826975077807986
-  - source_link: RL_thigh
-    image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: RR_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-  - source_link: FL_calf
-    image_link: RL_calf
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.188
+  - source_link: FL_thigh
+    image_link: RL_thigh
     quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.117
   - source_link: FR_calf
     image_link: RR_calf
     quantity: rotational inertia
     source_value: ixz 0.0003513 kg m^2
     image_value: ixz -0.0001412 kg m^2
     relative: 0.164068190766083
+    scaled: 0.231672
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0575
+  - source_link: RL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.003237, -0.02233, -0.02733] m'
+    image_value: '[-0.003237, -0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+  - source_link: RR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003237, 0.02233, -0.02733] m'
+    image_value: '[-0.003237, 0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+  - source_link: FL_calf
+    image_link: RL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.0003513 kg m^2
+    image_value: ixz -0.0001412 kg m^2
+    relative: 0.164068190766083
+    scaled: 0.231672
+    scale: its largest entry
   - source_link: RL_calf
     image_link: FL_calf
     quantity: rotational inertia
     source_value: ixz 0.0003513 kg m^2
     image_value: ixz -0.0001412 kg m^2
     relative: 0.164068190766083
+    scaled: 0.231672
+    scale: its largest entry
   - source_link: RR_calf
     image_link: FR_calf
     quantity: rotational inertia
     source_value: ixz 0.0003513 kg m^2
     image_value: ixz -0.0001412 kg m^2
     relative: 0.164068190766083
+    scaled: 0.231672
+    scale: its largest entry
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0161
-    inertia: 0.0158
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.00519
-    potential: 0.0108
+    mass_matrix_js: 0.0414
+    momentum_linear: 0.0783
+    momentum_angular: 0.086
+    composite_inertia: 0.0279
+    gravity_torque: 0.0107
+    com: 0.0109
     parameters: 1.99
   diagnosis:
-  - source_link: trunk
-    image_link: trunk
-    quantity: CoM
-    source_value: '[0, -0.0041, -0.0005] m'
-    image_value: '[0, 0.0041, -0.0005] m'
-    relative: 1.985291755101052
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
   - source_link: FR_thigh
     image_link: RL_thigh
     quantity: CoM
     source_value: '[0.003237, -0.02233, -0.02733] m'
     image_value: '[-0.003237, -0.02233, -0.02733] m'
     relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.247
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003237, 0.02233, -0.02733] m'
+    image_value: '[-0.003237, 0.02233, -0.02733] m'
+    relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
+    test: momentum_angular
+    contribution: 0.177
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0796
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0636
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[0, -0.0041, -0.0005] m'
+    image_value: '[0, 0.0041, -0.0005] m'
+    relative: 1.985291755101052
+    scaled: 0.0203967
+    scale: L
   - source_link: RL_thigh
     image_link: FR_thigh
     quantity: CoM
     source_value: '[0.003237, 0.02233, -0.02733] m'
     image_value: '[-0.003237, 0.02233, -0.02733] m'
     relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
   - source_link: RR_thigh
     image_link: FL_thigh
     quantity: CoM
     source_value: '[0.003237, -0.02233, -0.02733] m'
     image_value: '[-0.003237, -0.02233, -0.02733] m'
     relative: 0.1826975077807986
+    scaled: 0.0161034
+    scale: L
   - source_link: FL_calf
     image_link: RR_calf
     quantity: rotational inertia
     source_value: ixz 0.0003513 kg m^2
     image_value: ixz -0.0001412 kg m^2
     relative: 0.164068190766083
+    scaled: 0.231672
+    scale: its largest entry
   - source_link: FR_calf
     image_link: RL_calf
     quantity: rotational inertia
     source_value: ixz 0.0003513 kg m^2
     image_value: ixz -0.0001412 kg m^2
     relative: 0.164068190766083
+    scaled: 0.231672
+    scale: its largest entry
   - source_link: RL_calf
     image_link: FR_calf
     quantity: rotational inertia
     source_value: ixz 0.0003513 kg m^2
     image_value: ixz -0.0001412 kg m^2
     relative: 0.164068190766083
+    scaled: 0.231672
+    scale: its largest entry
   - source_link: RR_calf
     image_link: FL_calf
     quantity: rotational inertia
     source_value: ixz 0.0003513 kg m^2
     image_value: ixz -0.0001412 kg m^2
     relative: 0.164068190766083
+    scaled: 0.231672
+    scale: its largest entry
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.000404
+    momentum_angular: 0.0156
+    composite_inertia: 0.00386
+    gravity_torque: 0.00897
+    com: 0.00898
+    parameters: 2.0
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[0, -0.0041, 0.0005] m'
+    image_value: '[0, 0.0041, -0.0005] m'
+    relative: 2.0
+    scaled: 0.0205478
+    scale: L
+    test: momentum_angular
+    contribution: 0.974
 artifacts:
-  representations: {file: a1.symmetry.npz, sha256: eceb3e259c5cff47bb14e4e40faa30c11cac67c177c1e3319f1eff977e1cfaed}
+  representations: {file: a1.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

@@ -28,9 +28,11 @@ joints:
 - {name: RightWristRoll, type: revolute, nq: 1, nv: 1}
 - {name: RightGripperYaw, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -86,11 +88,11 @@ body_classes:
   mass: 0.909
   principal_moments: [0.0005386314978599615, 0.0005593036615412819, 0.0006007648405987572]
 group:
-  label: C2xC2
-  order: 4
-  point_group: C2v
-  generators: [s_xz, r180_z]
-  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -104,12 +106,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -146,349 +150,234 @@ group:
         0.0]
     branch_permutations:
       b1: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 12, 13, 14, 15, 16, 17, 18, 10, 11, 3, 4, 5, 6, 7, 8, 9]
-      sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -2.0290367795874626, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, -2.0290367795874626]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.38751805384807864
-    residuals:
-      com: 0.00404
-      inertia: 0.0107
-      mass_matrix_js: 0.00198
-      mass_matrix: 0.00198
-      potential: 0.000258
-      parameters: 0.758
-    diagnosis:
-    - source_link: Head
-      image_link: Head
-      quantity: CoM
-      source_value: '[0.03237, 0.01357, 0.007163] m'
-      image_value: '[0.03237, -0.01357, 0.007163] m'
-      relative: 0.7575231889750812
-    - source_link: LeftWristRollLink
-      image_link: RightWristRollLink
-      quantity: CoM
-      source_value: '[4.053e-05, -0.01038, 0.0003553] m'
-      image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-      relative: 0.17020735260134418
-    - source_link: leftNub
-      image_link: rightNub
-      quantity: rotational inertia
-      source_value: iyy 0.0004694 kg m^2
-      image_value: iyy 0.0003937 kg m^2
-      relative: 0.16148804590164134
-    - source_link: rightNub
-      image_link: leftNub
-      quantity: rotational inertia
-      source_value: iyy 0.0004694 kg m^2
-      image_value: iyy 0.0003937 kg m^2
-      relative: 0.16148804590164134
-    - source_link: RightWristRollLink
-      image_link: LeftWristRollLink
-      quantity: CoM
-      source_value: '[-4.81e-05, 0.01214, 0.000196] m'
-      image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-      relative: 0.14561708981589544
-    - source_link: RightElbowPitchLink
-      image_link: LeftElbowPitchLink
-      quantity: rotational inertia
-      source_value: izz 0.0003922 kg m^2
-      image_value: izz 0.0004897 kg m^2
-      relative: 0.1441225640489734
-    - source_link: LeftElbowPitchLink
-      image_link: RightElbowPitchLink
-      quantity: rotational inertia
-      source_value: izz 0.0004897 kg m^2
-      image_value: izz 0.0003922 kg m^2
-      relative: 0.12801913334347365
-    - source_link: NeckYawLink
-      image_link: NeckYawLink
-      quantity: CoM
-      source_value: '[0.007143, -0.006943, 0.1098] m'
-      image_value: '[0.007143, 0.006943, 0.1098] m'
-      relative: 0.1259228882815216
-    - source_link: SpineYawLink
-      image_link: SpineYawLink
-      quantity: CoM
-      source_value: '[0.00785, -0.001802, 0.03065] m'
-      image_value: '[0.00785, 0.001802, 0.03065] m'
-      relative: 0.1137108020141097
-    - source_link: RightShoulderYawLink
-      image_link: LeftShoulderYawLink
-      quantity: rotational inertia
-      source_value: iyy 0.0246 kg m^2
-      image_value: iyy 0.02655 kg m^2
-      relative: 0.10055921697615865
-    - source_link: LeftShoulderYawLink
-      image_link: RightShoulderYawLink
-      quantity: rotational inertia
-      source_value: iyy 0.02655 kg m^2
-      image_value: iyy 0.0246 kg m^2
-      relative: 0.09313916855741974
-    - source_link: SpineRollLink
-      image_link: SpineRollLink
-      quantity: CoM
-      source_value: '[0.000674, -0.000626, 0.019] m'
-      image_value: '[0.000674, 0.000626, 0.019] m'
-      relative: 0.06583147346936802
-    - source_link: Pelvis
-      image_link: Pelvis
-      quantity: CoM
-      source_value: '[-0.0103, 0.001599, 0.05646] m'
-      image_value: '[-0.0103, -0.001599, 0.05646] m'
-      relative: 0.05570338545127768
-    link_residuals:
-      Pelvis: [0.0, 0.0, 0.0557034, 0.0, 0.0, 0.0, 0.0, 0.0102075, 0.0, 0.0133082, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      SpineYawLink: [0.0, 0.0, 0.113711, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      SpineRollLink: [0.0, 0.0, 0.0658315, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      Torso: [0.0, 0.0, 0.000735977, 0.0, 0.0, 0.0, 0.0, 0.000488258, 0.0, 0.00198343, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      LeftShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00382705, 0.00353357, 0.00396206, 0.000933284, 0.000316964,
-        0.000792411, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderRollLink: [0.0, 0.000629596, 0.000244134, 3.38204e-05, 0.000120788, 0.00038652, 0.000265733,
-        0.000869671, 0.000314048, 0.000144945, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderYawLink: [0.0, 0.000626483, 0.0018583, 0.00228473, 0.0504624, 0.0515465, 0.00168032,
-        0.000266424, 0.041644, 4.74816e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftElbowPitchLink: [0.0, 0.0175902, 0.0654489, 0.0205264, 0.0816086, 0.0282423, 0.086865, 0.0143439,
-        0.00472189, 0.0215603, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristYawLink: [0.0, 0.000171413, 0.000332843, 4.7922e-05, 0.00111, 0.00123141, 0.000901878,
-        0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
-        0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0, 0.0, 0.102409, 0.102409, 0.0, 0.050514, 0.0171825, 0.0106837,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      NeckYawLink: [0.0, 0.0, 0.125923, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      Head: [0.0, 0.0, 0.757523, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0956966, 0.0,
-        0.0, 0.0, 0.0]
-      RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
-        0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderRollLink: [0.0, 0.000629754, 0.000244195, 3.38288e-05, 0.000120745, 0.000386383, 0.000265638,
-        0.000869362, 0.000313936, 0.000144894, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderYawLink: [0.0, 0.000625062, 0.00185409, 0.00227954, 0.0544825, 0.055653, 0.00181418,
-        0.000287649, 0.0449616, 5.12642e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightElbowPitchLink: [0.0, 0.0177461, 0.066029, 0.0207083, 0.0918741, 0.0317948, 0.0977917, 0.0161482,
-        0.00531586, 0.0242724, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristYawLink: [0.0, 0.000171406, 0.000332829, 4.792e-05, 0.00111206, 0.00123369, 0.000903548,
-        0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
-        0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0, 0.0, 0.102409, 0.102409, 0.0, 0.050514, 0.0171825, 0.0106837,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18]
-      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.4999964923557072
-    residuals:
-      com: 0.00859
-      inertia: 0.0095
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.363
-    diagnosis:
-    - source_link: Pelvis
-      image_link: Pelvis
-      quantity: CoM
-      source_value: '[0.0103, 0.001599, 0.05646] m'
-      image_value: '[-0.0103, -0.001599, 0.05646] m'
-      relative: 0.36294071456714905
-    link_residuals:
-      Pelvis: [0.0, 0.358641, 0.0557034, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0899513, 0.0133082, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      SpineYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      SpineRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Torso: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      LeftShoulderRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      LeftShoulderYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      LeftElbowPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      LeftWristYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      NeckYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Head: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightShoulderRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightShoulderYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightElbowPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightWristYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-    branch_permutations:
-      b1: [0]
-  - name: s_yz
-    description: reflection through the yz-plane
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 12, 13, 14, 15, 16, 17, 18, 10, 11, 3, 4, 5, 6, 7, 8, 9]
-      sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -2.0290367795873623, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -2.029036779587563]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.4999964923557072
-    residuals:
-      com: 0.00931
-      inertia: 0.0107
-      mass_matrix_js: 0.00198
-      mass_matrix: 0.00198
-      potential: 0.000258
-      parameters: 0.758
-    diagnosis:
-    - source_link: Head
-      image_link: Head
-      quantity: CoM
-      source_value: '[0.03237, 0.01357, 0.007163] m'
-      image_value: '[0.03237, -0.01357, 0.007163] m'
-      relative: 0.7575231889750811
-    - source_link: Pelvis
-      image_link: Pelvis
-      quantity: CoM
-      source_value: '[0.0103, -0.001599, 0.05646] m'
-      image_value: '[-0.0103, -0.001599, 0.05646] m'
-      relative: 0.3586406211512844
-    - source_link: LeftWristRollLink
-      image_link: RightWristRollLink
-      quantity: CoM
-      source_value: '[4.053e-05, -0.01038, 0.0003553] m'
-      image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-      relative: 0.1702073526013442
-    - source_link: rightNub
-      image_link: leftNub
-      quantity: rotational inertia
-      source_value: ixx 0.0004115 kg m^2
-      image_value: ixx 0.0004873 kg m^2
-      relative: 0.16148804590164914
-    - source_link: leftNub
-      image_link: rightNub
-      quantity: rotational inertia
-      source_value: ixx 0.0004115 kg m^2
-      image_value: ixx 0.0004873 kg m^2
-      relative: 0.16148804590163365
-    - source_link: RightWristRollLink
-      image_link: LeftWristRollLink
-      quantity: CoM
-      source_value: '[-4.81e-05, 0.01214, 0.000196] m'
-      image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-      relative: 0.14561708981589544
-    - source_link: RightElbowPitchLink
-      image_link: LeftElbowPitchLink
-      quantity: rotational inertia
-      source_value: izz 0.0003922 kg m^2
-      image_value: izz 0.0004897 kg m^2
-      relative: 0.14412256404897342
-    - source_link: LeftElbowPitchLink
-      image_link: RightElbowPitchLink
-      quantity: rotational inertia
-      source_value: izz 0.0004897 kg m^2
-      image_value: izz 0.0003922 kg m^2
-      relative: 0.12801913334347367
-    - source_link: NeckYawLink
-      image_link: NeckYawLink
-      quantity: CoM
-      source_value: '[0.007143, -0.006943, 0.1098] m'
-      image_value: '[0.007143, 0.006943, 0.1098] m'
-      relative: 0.12592288828152157
-    - source_link: SpineYawLink
-      image_link: SpineYawLink
-      quantity: CoM
-      source_value: '[0.00785, -0.001802, 0.03065] m'
-      image_value: '[0.00785, 0.001802, 0.03065] m'
-      relative: 0.11371080201410967
-    - source_link: RightShoulderYawLink
-      image_link: LeftShoulderYawLink
-      quantity: rotational inertia
-      source_value: iyy 0.0246 kg m^2
-      image_value: iyy 0.02655 kg m^2
-      relative: 0.10055921697615865
-    - source_link: LeftShoulderYawLink
-      image_link: RightShoulderYawLink
-      quantity: rotational inertia
-      source_value: iyy 0.02655 kg m^2
-      image_value: iyy 0.0246 kg m^2
-      relative: 0.09313916855741974
-    - source_link: SpineRollLink
-      image_link: SpineRollLink
-      quantity: CoM
-      source_value: '[0.000674, -0.000626, 0.019] m'
-      image_value: '[0.000674, 0.000626, 0.019] m'
-      relative: 0.06583147346936802
-    link_residuals:
-      Pelvis: [0.0, 0.358641, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0102075, 0.0899513, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      SpineYawLink: [0.0, 0.0, 0.113711, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      SpineRollLink: [0.0, 0.0, 0.0658315, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      Torso: [0.0, 0.0, 0.000735977, 0.0, 0.0, 0.0, 0.0, 0.000488258, 0.0, 0.00198343, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      LeftShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00382705, 0.00353357, 0.00396206, 0.000933284, 0.000316964,
-        0.000792411, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderRollLink: [0.0, 0.000629596, 0.000244134, 3.38204e-05, 0.000120788, 0.00038652, 0.000265733,
-        0.000869671, 0.000314048, 0.000144945, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderYawLink: [0.0, 0.000626483, 0.0018583, 0.00228473, 0.0504624, 0.0515465, 0.00168032,
-        0.000266424, 0.041644, 4.74816e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftElbowPitchLink: [0.0, 0.0175902, 0.0654489, 0.0205264, 0.0816086, 0.0282423, 0.086865, 0.0143439,
-        0.00472189, 0.0215603, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristYawLink: [0.0, 0.000171413, 0.000332843, 4.7922e-05, 0.00111, 0.00123141, 0.000901878,
-        0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
-        0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0, 0.0, 0.102409, 0.102409, 0.0, 0.050514, 0.0171825, 0.0106837,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      NeckYawLink: [0.0, 0.0, 0.125923, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      Head: [0.0, 0.0, 0.757523, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0956966, 0.0,
-        0.0, 0.0, 0.0]
-      RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
-        0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderRollLink: [0.0, 0.000629754, 0.000244195, 3.38288e-05, 0.000120745, 0.000386383, 0.000265638,
-        0.000869362, 0.000313936, 0.000144894, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderYawLink: [0.0, 0.000625062, 0.00185409, 0.00227954, 0.0544825, 0.055653, 0.00181418,
-        0.000287649, 0.0449616, 5.12642e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightElbowPitchLink: [0.0, 0.0177461, 0.066029, 0.0207083, 0.0918741, 0.0317948, 0.0977917, 0.0161482,
-        0.00531586, 0.0242724, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristYawLink: [0.0, 0.000171406, 0.000332829, 4.792e-05, 0.00111206, 0.00123369, 0.000903548,
-        0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
-        0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0, 0.0, 0.102409, 0.102409, 0.0, 0.050514, 0.0171825, 0.0106837,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-rejected: []
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: LeftGripperYaw by 2.03, RightGripperYaw by 2.03;
+    --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0341
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.000435
+    com: 0.000613
+    parameters: 0.758
+  diagnosis:
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.01357, 0.007163] m'
+    image_value: '[0.03237, -0.01357, 0.007163] m'
+    relative: 0.7575231889750812
+    scaled: 0.0379031
+    scale: L
+  - source_link: LeftWristRollLink
+    image_link: RightWristRollLink
+    quantity: CoM
+    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+    relative: 0.17020735260134418
+    scaled: 0.00247017
+    scale: L
+  - source_link: leftNub
+    image_link: rightNub
+    quantity: rotational inertia
+    source_value: iyy 0.0004694 kg m^2
+    image_value: iyy 0.0003937 kg m^2
+    relative: 0.16148804590164134
+    scaled: 0.254568
+    scale: its largest entry
+  - source_link: rightNub
+    image_link: leftNub
+    quantity: rotational inertia
+    source_value: iyy 0.0004694 kg m^2
+    image_value: iyy 0.0003937 kg m^2
+    relative: 0.16148804590164134
+    scaled: 0.254568
+    scale: its largest entry
+  - source_link: RightWristRollLink
+    image_link: LeftWristRollLink
+    quantity: CoM
+    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+    relative: 0.14561708981589544
+    scaled: 0.00247017
+    scale: L
+  - source_link: RightElbowPitchLink
+    image_link: LeftElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0003922 kg m^2
+    image_value: izz 0.0004897 kg m^2
+    relative: 0.1441225640489734
+    scaled: 0.222918
+    scale: its largest entry
+  - source_link: LeftElbowPitchLink
+    image_link: RightElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0004897 kg m^2
+    image_value: izz 0.0003922 kg m^2
+    relative: 0.12801913334347365
+    scaled: 0.195182
+    scale: its largest entry
+  - source_link: NeckYawLink
+    image_link: NeckYawLink
+    quantity: CoM
+    source_value: '[0.007143, -0.006943, 0.1098] m'
+    image_value: '[0.007143, 0.006943, 0.1098] m'
+    relative: 0.1259228882815216
+    scaled: 0.0193957
+    scale: L
+  - source_link: SpineYawLink
+    image_link: SpineYawLink
+    quantity: CoM
+    source_value: '[0.00785, -0.001802, 0.03065] m'
+    image_value: '[0.00785, 0.001802, 0.03065] m'
+    relative: 0.1137108020141097
+    scaled: 0.005034
+    scale: L
+  - source_link: RightShoulderYawLink
+    image_link: LeftShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.0246 kg m^2
+    image_value: iyy 0.02655 kg m^2
+    relative: 0.10055921697615865
+    scaled: 0.141973
+    scale: its largest entry
+  - source_link: LeftShoulderYawLink
+    image_link: RightShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.02655 kg m^2
+    image_value: iyy 0.0246 kg m^2
+    relative: 0.09313916855741974
+    scaled: 0.131832
+    scale: its largest entry
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14, RightGripperYaw by 2.03, LeftGripperYaw
+    by 2.03; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0341
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.000435
+    com: 0.000613
+    parameters: 0.758
+  diagnosis:
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.01357, 0.007163] m'
+    image_value: '[0.03237, -0.01357, 0.007163] m'
+    relative: 0.7575231889750811
+    scaled: 0.0379031
+    scale: L
+  - source_link: LeftWristRollLink
+    image_link: RightWristRollLink
+    quantity: CoM
+    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+    relative: 0.1702073526013442
+    scaled: 0.00247017
+    scale: L
+  - source_link: rightNub
+    image_link: leftNub
+    quantity: rotational inertia
+    source_value: ixx 0.0004115 kg m^2
+    image_value: ixx 0.0004873 kg m^2
+    relative: 0.16148804590164914
+    scaled: 0.254568
+    scale: its largest entry
+  - source_link: leftNub
+    image_link: rightNub
+    quantity: rotational inertia
+    source_value: ixx 0.0004115 kg m^2
+    image_value: ixx 0.0004873 kg m^2
+    relative: 0.16148804590163365
+    scaled: 0.254568
+    scale: its largest entry
+  - source_link: RightWristRollLink
+    image_link: LeftWristRollLink
+    quantity: CoM
+    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+    relative: 0.14561708981589544
+    scaled: 0.00247017
+    scale: L
+  - source_link: RightElbowPitchLink
+    image_link: LeftElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0003922 kg m^2
+    image_value: izz 0.0004897 kg m^2
+    relative: 0.14412256404897342
+    scaled: 0.222918
+    scale: its largest entry
+  - source_link: LeftElbowPitchLink
+    image_link: RightElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0004897 kg m^2
+    image_value: izz 0.0003922 kg m^2
+    relative: 0.12801913334347367
+    scaled: 0.195182
+    scale: its largest entry
+  - source_link: NeckYawLink
+    image_link: NeckYawLink
+    quantity: CoM
+    source_value: '[0.007143, -0.006943, 0.1098] m'
+    image_value: '[0.007143, 0.006943, 0.1098] m'
+    relative: 0.12592288828152157
+    scaled: 0.0193957
+    scale: L
+  - source_link: SpineYawLink
+    image_link: SpineYawLink
+    quantity: CoM
+    source_value: '[0.00785, -0.001802, 0.03065] m'
+    image_value: '[0.00785, 0.001802, 0.03065] m'
+    relative: 0.11371080201410967
+    scaled: 0.005034
+    scale: L
+  - source_link: RightShoulderYawLink
+    image_link: LeftShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.0246 kg m^2
+    image_value: iyy 0.02655 kg m^2
+    relative: 0.10055921697615865
+    scaled: 0.141973
+    scale: its largest entry
+  - source_link: LeftShoulderYawLink
+    image_link: RightShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.02655 kg m^2
+    image_value: iyy 0.0246 kg m^2
+    relative: 0.09313916855741974
+    scaled: 0.131832
+    scale: its largest entry
 artifacts:
-  representations: {file: alex_nub_hands.symmetry.npz, sha256: 55bdb74ce9402af1f4ed6beb26550e5c9fa51ac71d097350ef8ba6d4c8382e43}
+  representations: {file: alex_nub_hands.symmetry.npz, sha256: 87dbd66434ae92f4e12af78b441c84d4bda4e2e2cb6f4d3e68e9abda2977b1a3}

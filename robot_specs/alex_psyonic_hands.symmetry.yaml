@@ -48,9 +48,11 @@ joints:
 - {name: Right_thumb_q1, type: revolute, nq: 1, nv: 1}
 - {name: Right_thumb_q2, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "LeftPsyonicAbilityBaseLink": principal moments 0.000266232, 0.00101148, 0.00140154
       kg m^2 violate the triangle inequality I1 + I2 >= I3 (0.00127772 < 0.00140154), which every rigid
       body satisfies; the body is negligible (0.2 kg is 0.42% of the robot''s 47.7 kg; errors start at
@@ -154,11 +156,11 @@ body_classes:
   mass: 0.651
   principal_moments: [0.0008945335819482376, 0.0031226693920247905, 0.003603737432367927]
 group:
-  label: C2
-  order: 2
-  point_group: C2
-  generators: [r180_z]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -175,12 +177,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -237,320 +241,327 @@ group:
       Right_thumb_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
-        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38]
-      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
-        1, 1, 1, 1, 1, 1, 1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.4999964923557072
-    residuals:
-      com: 0.0085
-      inertia: 0.0095
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.363
-    diagnosis:
-    - source_link: Pelvis
-      image_link: Pelvis
-      quantity: CoM
-      source_value: '[0.0103, 0.001599, 0.05646] m'
-      image_value: '[-0.0103, -0.001599, 0.05646] m'
-      relative: 0.36294071456714905
-    link_residuals:
-      Pelvis: [0.0, 0.358641, 0.0557034, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0899513, 0.0133082, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      SpineYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      SpineRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Torso: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      LeftShoulderRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      LeftShoulderYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      LeftElbowPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      LeftWristYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      Left_index_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Left_index_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Left_middle_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Left_middle_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Left_pinky_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Left_pinky_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Left_ring_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Left_ring_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Left_thumb_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Left_thumb_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      NeckYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Head: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightShoulderRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightShoulderYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightElbowPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightWristYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      Right_index_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Right_index_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Right_middle_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Right_middle_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Right_pinky_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Right_pinky_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Right_ring_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Right_ring_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Right_thumb_L1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Right_thumb_L2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.177
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: RightPsyonicAbilityBaseLink mass (s_xz)
 rejected:
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0379 > tol 0.02
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14; --ignore-limits keeps it'
   residuals:
-    com: 0.00437
-    inertia: 0.0107
-    mass_matrix_js: 0.0379
-    mass_matrix: 0.0379
-    potential: 0.00663
-    parameters: 1.24
-  diagnosis:
-  - source_link: LeftPsyonicAbilityBaseLink
-    image_link: Right_thumb_base
-    quantity: CoM
-    source_value: '[0.02242, -0.000158, -0.02559] m'
-    image_value: '[0.04638, 0.003596, -0.05992] m'
-    relative: 1.2356877947368523
-  - source_link: RightPsyonicAbilityBaseLink
-    image_link: Left_thumb_base
-    quantity: CoM
-    source_value: '[-0.02242, 0.000158, -0.02559] m'
-    image_value: '[0.001715, -0.003651, -0.05596] m'
-    relative: 1.1458672252127866
-  - source_link: Head
-    image_link: Head
-    quantity: CoM
-    source_value: '[0.03237, 0.01357, 0.007163] m'
-    image_value: '[0.03237, -0.01357, 0.007163] m'
-    relative: 0.7575231889750812
-  - source_link: Right_thumb_L1
-    image_link: Left_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412476
-  - source_link: Left_thumb_L1
-    image_link: Right_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412475
-  - source_link: Right_thumb_L2
-    image_link: Left_thumb_L2
-    quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.26935084761694733
-  - source_link: Left_thumb_L2
-    image_link: Right_thumb_L2
-    quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.2693508476169473
-  - source_link: LeftWristRollLink
-    image_link: RightWristRollLink
-    quantity: CoM
-    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
-    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.17020735260134418
-  - source_link: RightWristRollLink
-    image_link: LeftWristRollLink
-    quantity: CoM
-    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
-    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-    relative: 0.14561708981589544
-  - source_link: RightElbowPitchLink
-    image_link: LeftElbowPitchLink
-    quantity: rotational inertia
-    source_value: izz 0.0003922 kg m^2
-    image_value: izz 0.0004897 kg m^2
-    relative: 0.1441225640489734
-  - source_link: LeftElbowPitchLink
-    image_link: RightElbowPitchLink
-    quantity: rotational inertia
-    source_value: izz 0.0004897 kg m^2
-    image_value: izz 0.0003922 kg m^2
-    relative: 0.12801913334347365
-  - source_link: NeckYawLink
-    image_link: NeckYawLink
-    quantity: CoM
-    source_value: '[0.007143, -0.006943, 0.1098] m'
-    image_value: '[0.007143, 0.006943, 0.1098] m'
-    relative: 0.1259228882815216
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: CoM
-    source_value: '[0.00785, -0.001802, 0.03065] m'
-    image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.1137108020141097
-  - source_link: RightShoulderYawLink
-    image_link: LeftShoulderYawLink
-    quantity: rotational inertia
-    source_value: iyy 0.0246 kg m^2
-    image_value: iyy 0.02655 kg m^2
-    relative: 0.10055921697615865
-  - source_link: LeftShoulderYawLink
-    image_link: RightShoulderYawLink
-    quantity: rotational inertia
-    source_value: iyy 0.02655 kg m^2
-    image_value: iyy 0.0246 kg m^2
-    relative: 0.09313916855741974
-  - source_link: SpineRollLink
-    image_link: SpineRollLink
-    quantity: CoM
-    source_value: '[0.000674, -0.000626, 0.019] m'
-    image_value: '[0.000674, 0.000626, 0.019] m'
-    relative: 0.06583147346936802
-  - source_link: Pelvis
-    image_link: Pelvis
-    quantity: CoM
-    source_value: '[-0.0103, 0.001599, 0.05646] m'
-    image_value: '[-0.0103, -0.001599, 0.05646] m'
-    relative: 0.05570338545127768
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0379 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14; --ignore-limits keeps it'
   residuals:
-    com: 0.00938
-    inertia: 0.0107
-    mass_matrix_js: 0.0379
-    mass_matrix: 0.0379
-    potential: 0.00663
+    mass_matrix_js: 0.177
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0118
+    com: 0.0112
     parameters: 1.24
   diagnosis:
+  - source_link: Left_thumb_base
+    image_link: RightPsyonicAbilityBaseLink
+    quantity: mass
+    source_value: 0.4 kg
+    image_value: 0.2 kg
+    relative: 0.5
+    scaled: 0.5
+    scale: its mass
+    test: mass_matrix_js
+    contribution: 0.068
   - source_link: LeftPsyonicAbilityBaseLink
     image_link: Right_thumb_base
     quantity: CoM
     source_value: '[0.02242, -0.000158, -0.02559] m'
     image_value: '[0.04638, 0.003596, -0.05992] m'
     relative: 1.2356877947368523
+    scaled: 0.0587171
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0616
   - source_link: RightPsyonicAbilityBaseLink
     image_link: Left_thumb_base
     quantity: CoM
     source_value: '[-0.02242, 0.000158, -0.02559] m'
     image_value: '[0.001715, -0.003651, -0.05596] m'
     relative: 1.1458672252127866
+    scaled: 0.0544491
+    scale: L
   - source_link: Head
     image_link: Head
     quantity: CoM
     source_value: '[0.03237, 0.01357, 0.007163] m'
     image_value: '[0.03237, -0.01357, 0.007163] m'
     relative: 0.7575231889750811
+    scaled: 0.0379031
+    scale: L
   - source_link: Right_thumb_L1
     image_link: Left_thumb_L1
     quantity: CoM
     source_value: '[0.01461, -0.001891, 0.003116] m'
     image_value: '[0.01461, -0.001891, -0.003116] m'
     relative: 0.4139200153412476
+    scaled: 0.00870344
+    scale: L
   - source_link: Left_thumb_L1
     image_link: Right_thumb_L1
     quantity: CoM
     source_value: '[0.01461, -0.001891, 0.003116] m'
     image_value: '[0.01461, -0.001891, -0.003116] m'
     relative: 0.4139200153412475
-  - source_link: Pelvis
-    image_link: Pelvis
-    quantity: CoM
-    source_value: '[0.0103, -0.001599, 0.05646] m'
-    image_value: '[-0.0103, -0.001599, 0.05646] m'
-    relative: 0.3586406211512844
+    scaled: 0.00870344
+    scale: L
   - source_link: Left_thumb_L2
     image_link: Right_thumb_L2
     quantity: CoM
     source_value: '[0.03002, 0.005595, 0.00415] m'
     image_value: '[0.03002, 0.005595, -0.00415] m'
     relative: 0.2693508476169473
+    scaled: 0.0115945
+    scale: L
   - source_link: Right_thumb_L2
     image_link: Left_thumb_L2
     quantity: CoM
     source_value: '[0.03002, 0.005595, 0.00415] m'
     image_value: '[0.03002, 0.005595, -0.00415] m'
     relative: 0.2693508476169473
+    scaled: 0.0115945
+    scale: L
   - source_link: LeftWristRollLink
     image_link: RightWristRollLink
     quantity: CoM
     source_value: '[4.053e-05, -0.01038, 0.0003553] m'
     image_value: '[-4.81e-05, -0.01214, 0.000196] m'
     relative: 0.1702073526013442
+    scaled: 0.00247017
+    scale: L
   - source_link: RightWristRollLink
     image_link: LeftWristRollLink
     quantity: CoM
     source_value: '[-4.81e-05, 0.01214, 0.000196] m'
     image_value: '[4.053e-05, 0.01038, 0.0003553] m'
     relative: 0.14561708981589544
+    scaled: 0.00247017
+    scale: L
   - source_link: RightElbowPitchLink
     image_link: LeftElbowPitchLink
     quantity: rotational inertia
     source_value: izz 0.0003922 kg m^2
     image_value: izz 0.0004897 kg m^2
     relative: 0.14412256404897342
+    scaled: 0.222918
+    scale: its largest entry
   - source_link: LeftElbowPitchLink
     image_link: RightElbowPitchLink
     quantity: rotational inertia
     source_value: izz 0.0004897 kg m^2
     image_value: izz 0.0003922 kg m^2
     relative: 0.12801913334347367
+    scaled: 0.195182
+    scale: its largest entry
   - source_link: NeckYawLink
     image_link: NeckYawLink
     quantity: CoM
     source_value: '[0.007143, -0.006943, 0.1098] m'
     image_value: '[0.007143, 0.006943, 0.1098] m'
     relative: 0.12592288828152157
+    scaled: 0.0193957
+    scale: L
   - source_link: SpineYawLink
     image_link: SpineYawLink
     quantity: CoM
     source_value: '[0.00785, -0.001802, 0.03065] m'
     image_value: '[0.00785, 0.001802, 0.03065] m'
     relative: 0.11371080201410967
+    scaled: 0.005034
+    scale: L
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
     source_value: iyy 0.0246 kg m^2
     image_value: iyy 0.02655 kg m^2
     relative: 0.10055921697615865
+    scaled: 0.141973
+    scale: its largest entry
   - source_link: LeftShoulderYawLink
     image_link: RightShoulderYawLink
     quantity: rotational inertia
     source_value: iyy 0.02655 kg m^2
     image_value: iyy 0.0246 kg m^2
     relative: 0.09313916855741974
-  - source_link: SpineRollLink
-    image_link: SpineRollLink
+    scaled: 0.131832
+    scale: its largest entry
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.177 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.177
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0118
+    com: 0.0112
+    parameters: 1.24
+  diagnosis:
+  - source_link: Left_thumb_base
+    image_link: RightPsyonicAbilityBaseLink
+    quantity: mass
+    source_value: 0.4 kg
+    image_value: 0.2 kg
+    relative: 0.5
+    scaled: 0.5
+    scale: its mass
+    test: mass_matrix_js
+    contribution: 0.068
+  - source_link: LeftPsyonicAbilityBaseLink
+    image_link: Right_thumb_base
     quantity: CoM
-    source_value: '[0.000674, -0.000626, 0.019] m'
-    image_value: '[0.000674, 0.000626, 0.019] m'
-    relative: 0.06583147346936802
+    source_value: '[0.02242, -0.000158, -0.02559] m'
+    image_value: '[0.04638, 0.003596, -0.05992] m'
+    relative: 1.2356877947368523
+    scaled: 0.0587171
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0616
+  - source_link: RightPsyonicAbilityBaseLink
+    image_link: Left_thumb_base
+    quantity: CoM
+    source_value: '[-0.02242, 0.000158, -0.02559] m'
+    image_value: '[0.001715, -0.003651, -0.05596] m'
+    relative: 1.1458672252127866
+    scaled: 0.0544491
+    scale: L
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.01357, 0.007163] m'
+    image_value: '[0.03237, -0.01357, 0.007163] m'
+    relative: 0.7575231889750812
+    scaled: 0.0379031
+    scale: L
+  - source_link: Right_thumb_L1
+    image_link: Left_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.003116] m'
+    image_value: '[0.01461, -0.001891, -0.003116] m'
+    relative: 0.4139200153412476
+    scaled: 0.00870344
+    scale: L
+  - source_link: Left_thumb_L1
+    image_link: Right_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.003116] m'
+    image_value: '[0.01461, -0.001891, -0.003116] m'
+    relative: 0.4139200153412475
+    scaled: 0.00870344
+    scale: L
+  - source_link: Right_thumb_L2
+    image_link: Left_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.00415] m'
+    image_value: '[0.03002, 0.005595, -0.00415] m'
+    relative: 0.26935084761694733
+    scaled: 0.0115945
+    scale: L
+  - source_link: Left_thumb_L2
+    image_link: Right_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.00415] m'
+    image_value: '[0.03002, 0.005595, -0.00415] m'
+    relative: 0.2693508476169473
+    scaled: 0.0115945
+    scale: L
+  - source_link: LeftWristRollLink
+    image_link: RightWristRollLink
+    quantity: CoM
+    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+    relative: 0.17020735260134418
+    scaled: 0.00247017
+    scale: L
+  - source_link: RightWristRollLink
+    image_link: LeftWristRollLink
+    quantity: CoM
+    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+    relative: 0.14561708981589544
+    scaled: 0.00247017
+    scale: L
+  - source_link: RightElbowPitchLink
+    image_link: LeftElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0003922 kg m^2
+    image_value: izz 0.0004897 kg m^2
+    relative: 0.1441225640489734
+    scaled: 0.222918
+    scale: its largest entry
+  - source_link: LeftElbowPitchLink
+    image_link: RightElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0004897 kg m^2
+    image_value: izz 0.0003922 kg m^2
+    relative: 0.12801913334347365
+    scaled: 0.195182
+    scale: its largest entry
+  - source_link: NeckYawLink
+    image_link: NeckYawLink
+    quantity: CoM
+    source_value: '[0.007143, -0.006943, 0.1098] m'
+    image_value: '[0.007143, 0.006943, 0.1098] m'
+    relative: 0.1259228882815216
+    scaled: 0.0193957
+    scale: L
+  - source_link: SpineYawLink
+    image_link: SpineYawLink
+    quantity: CoM
+    source_value: '[0.00785, -0.001802, 0.03065] m'
+    image_value: '[0.00785, 0.001802, 0.03065] m'
+    relative: 0.1137108020141097
+    scaled: 0.005034
+    scale: L
+  - source_link: RightShoulderYawLink
+    image_link: LeftShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.0246 kg m^2
+    image_value: iyy 0.02655 kg m^2
+    relative: 0.10055921697615865
+    scaled: 0.141973
+    scale: its largest entry
+  - source_link: LeftShoulderYawLink
+    image_link: RightShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.02655 kg m^2
+    image_value: iyy 0.0246 kg m^2
+    relative: 0.09313916855741974
+    scaled: 0.131832
+    scale: its largest entry
 artifacts:
-  representations: {file: alex_psyonic_hands.symmetry.npz, sha256: 9461f0d5a411138bf4ab9ddc0b8daa38b6a80f26c7ec2f04d1e7c6174a252471}
+  representations: {file: alex_psyonic_hands.symmetry.npz, sha256: 646559af128bbda601cc83e9a4e8afd9499cd753eb0cbdfd5b1dbec19c2dbd8c}

@@ -22,9 +22,11 @@ joints:
 - {name: RIGHT_ANKLE_X, type: revolute, nq: 1, nv: 1}
 - {name: SPINE_Z, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -79,12 +81,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -117,14 +121,26 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.000125
-      inertia: 0.0154
-      mass_matrix_js: 0.00164
-      mass_matrix: 0.000131
-      potential: 3.63e-05
+      mass_matrix_js: 0.00282
+      momentum_linear: 0.000176
+      momentum_angular: 0.00208
+      composite_inertia: 0.000634
+      gravity_torque: 4.17e-05
+      com: 3.83e-05
       parameters: 0.0156
-    diagnosis: []
+    diagnosis:
+    - source_link: LEFT_SHIN
+      image_link: RIGHT_SHIN
+      quantity: rotational inertia
+      source_value: iyy 0.1233 kg m^2
+      image_value: iyy 0.1214 kg m^2
+      relative: 0.015352119245358876
+      scaled: 0.0215266
+      scale: its largest entry
+      test: mass_matrix_js
+      contribution: 0.375
     link_residuals:
       PELVIS_LINK: [0.0, 0.0, 0.00116903, 0.0, 0.0, 0.0, 0.0, 0.000266524, 0.0, 0.00104525, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
@@ -157,6 +173,21 @@ group:
     branch_permutations:
       b1: [1, 0]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00282
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: RIGHT_SHIN rotational inertia (s_xz)
 rejected: []
 artifacts:
   representations: {file: alexander.symmetry.npz, sha256: 90deb5150244e511431c5886facbc0e8ebcecf258f08b068a8f83a2a7b1790e9}

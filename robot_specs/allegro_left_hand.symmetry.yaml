@@ -25,9 +25,11 @@ joints:
 - {name: joint_10.0, type: revolute, nq: 1, nv: 1}
 - {name: joint_11.0, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "link_11.0": principal moments 2.30064e-06, 3.48527e-06, 7.2659e-06 kg m^2 violate
       the triangle inequality I1 + I2 >= I3 (5.78591e-06 < 7.2659e-06), which every rigid body satisfies;
       the body is negligible (0.0096 kg is 1% of the robot''s 0.955 kg; errors start at 5%), so morphoid
@@ -92,12 +94,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -120,6 +124,14 @@ group:
       link_11.0: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0, 1, 2, 3]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected: []
 artifacts:
   representations: {file: allegro_left_hand.symmetry.npz, sha256: 59f456085b5350487762845b76f3d544a5d2665d45f46e554487ddc7fb57b0ae}

@@ -21,9 +21,11 @@ joints:
 - {name: RH_HFE, type: revolute, nq: 1, nv: 1}
 - {name: RH_KFE, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
       inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
       (1e-06 kg is under 0.01% of the robot''s 30.5 kg; errors start at 5%), so morphoid keeps it as written;
@@ -63,12 +65,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -98,20 +102,34 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.00465
-      inertia: 0.00901
-      mass_matrix_js: 1.42e-09
-      mass_matrix: 0.00235
-      potential: 0.00346
+      mass_matrix_js: 2.97e-09
+      momentum_linear: 8.08e-10
+      momentum_angular: 0.00784
+      composite_inertia: 0.00359
+      gravity_torque: 0.00346
+      com: 0.00346
       parameters: 0.384
     diagnosis:
+    - source_link: base_inertia
+      image_link: base_inertia
+      quantity: CoM
+      source_value: '[0.001961, -0.001413, 0.05021] m'
+      image_value: '[-0.001961, -0.001413, 0.05021] m'
+      relative: 0.07800847986492733
+      scaled: 0.00666438
+      scale: L
+      test: momentum_angular
+      contribution: 1.0
     - source_link: imu_link
       image_link: imu_link
       quantity: CoM
       source_value: '[-0.038, 0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.3843991912329785
+      scaled: 0.129171
+      scale: L
     link_residuals:
       base: [0.0, 0.384399, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00288974, 0.00496292, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
@@ -144,20 +162,34 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.00309
-      inertia: 0.00712
-      mass_matrix_js: 1.5e-09
-      mass_matrix: 0.00156
-      potential: 0.00228
+      mass_matrix_js: 2.84e-09
+      momentum_linear: 8.51e-10
+      momentum_angular: 0.00501
+      composite_inertia: 0.00271
+      gravity_torque: 0.0023
+      com: 0.0023
       parameters: 0.632
     diagnosis:
+    - source_link: base_inertia
+      image_link: base_inertia
+      quantity: CoM
+      source_value: '[-0.001961, 0.001413, 0.05021] m'
+      image_value: '[-0.001961, -0.001413, 0.05021] m'
+      relative: 0.056230395794110696
+      scaled: 0.00480385
+      scale: L
+      test: momentum_angular
+      contribution: 1.0
     - source_link: imu_link
       image_link: imu_link
       quantity: CoM
       source_value: '[0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.6317297234868291
+      scaled: 0.212282
+      scale: L
     link_residuals:
       base: [0.0, 0.0, 0.63173, 0.0, 0.0, 0.0, 0.0, 0.00288974, 0.0, 0.00300294, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
@@ -190,20 +222,34 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.00559
-      inertia: 0.00959
-      mass_matrix_js: 2.03e-09
-      mass_matrix: 0.00282
-      potential: 0.00415
+      mass_matrix_js: 3.81e-09
+      momentum_linear: 1.15e-09
+      momentum_angular: 0.00918
+      composite_inertia: 0.00414
+      gravity_torque: 0.00415
+      com: 0.00415
       parameters: 0.739
     diagnosis:
+    - source_link: base_inertia
+      image_link: base_inertia
+      quantity: CoM
+      source_value: '[0.001961, 0.001413, 0.05021] m'
+      image_value: '[-0.001961, -0.001413, 0.05021] m'
+      relative: 0.09616226048715326
+      scaled: 0.00821529
+      scale: L
+      test: momentum_angular
+      contribution: 1.0
     - source_link: imu_link
       image_link: imu_link
       quantity: CoM
       source_value: '[-0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.7394898118008886
+      scaled: 0.248493
+      scale: L
     link_residuals:
       base: [0.0, 0.384399, 0.63173, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00496292, 0.00300294, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
@@ -225,18 +271,48 @@ group:
         0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [3, 2, 1, 0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00501
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: base_inertia CoM (s_xz)
+- tol: 0.00918
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, s_yz, s_xz, r180_z]
+  keeps_gravity: true
+  broken_by: base_inertia CoM (r180_z)
+- tol: 0.244
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  elements: [e, s_xy, r180_y, s_yz, r180_x, s_xz, r180_z, i]
+  keeps_gravity: false
+  broken_by: base_inertia CoM (r180_y)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.128 > tol 0.02
+  reason: momentum_angular residual 0.244 > tol 0.07
   residuals:
-    com: 0.128
-    inertia: 0.00959
-    mass_matrix_js: 0.0328
-    mass_matrix: 0.0655
-    potential: 0.0951
+    mass_matrix_js: 0.0478
+    momentum_linear: 0.0363
+    momentum_angular: 0.244
+    composite_inertia: 0.0682
+    gravity_torque: 0.0967
+    com: 0.0968
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -245,89 +321,54 @@ rejected:
     source_value: '[-0.001961, -0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 1.9976868672687422
+    scaled: 0.170665
+    scale: L
+    test: momentum_angular
+    contribution: 0.786
   - source_link: LF_SHANK
     image_link: LF_SHANK
     quantity: CoM
     source_value: '[-0.01544, -0.004617, -0.02669] m'
     image_value: '[0.03082, -0.004617, 0.0008931] m'
     relative: 1.7275141088483725
+    scaled: 0.0915291
+    scale: L
   - source_link: RF_SHANK
     image_link: RF_SHANK
     quantity: CoM
     source_value: '[-0.01544, 0.004617, -0.02669] m'
     image_value: '[0.03082, 0.004617, 0.0008931] m'
     relative: 1.7275141088483725
+    scaled: 0.0915291
+    scale: L
   - source_link: LH_SHANK
     image_link: LH_SHANK
     quantity: CoM
     source_value: '[0.01544, -0.004617, -0.02669] m'
     image_value: '[-0.03082, -0.004617, 0.0008931] m'
     relative: 1.7275141038309476
+    scaled: 0.0915291
+    scale: L
   - source_link: RH_SHANK
     image_link: RH_SHANK
     quantity: CoM
     source_value: '[0.01544, 0.004617, -0.02669] m'
     image_value: '[-0.03082, 0.004617, 0.0008931] m'
     relative: 1.7275141038309476
-  - source_link: LF_THIGH
-    image_link: LF_THIGH
-    quantity: rotational inertia
-    source_value: ixz -0.0002878 kg m^2
-    image_value: ixz 0.0002878 kg m^2
-    relative: 0.048215450260048205
-  - source_link: RF_THIGH
-    image_link: RF_THIGH
-    quantity: rotational inertia
-    source_value: ixz -0.0002878 kg m^2
-    image_value: ixz 0.0002878 kg m^2
-    relative: 0.048215450260048205
-  - source_link: LH_THIGH
-    image_link: LH_THIGH
-    quantity: rotational inertia
-    source_value: ixz 0.0002878 kg m^2
-    image_value: ixz -0.0002878 kg m^2
-    relative: 0.04821545026004803
-  - source_link: RH_THIGH
-    image_link: RH_THIGH
-    quantity: rotational inertia
-    source_value: ixz 0.0002878 kg m^2
-    image_value: ixz -0.0002878 kg m^2
-    relative: 0.04821545026004803
-  - source_link: LF_HIP
-    image_link: LF_HIP
-    quantity: rotational inertia
-    source_value: iyz -2.647e-05 kg m^2
-    image_value: iyz 2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: LH_HIP
-    image_link: LH_HIP
-    quantity: rotational inertia
-    source_value: iyz -2.647e-05 kg m^2
-    image_value: iyz 2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: RF_HIP
-    image_link: RF_HIP
-    quantity: rotational inertia
-    source_value: iyz 2.647e-05 kg m^2
-    image_value: iyz -2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: RH_HIP
-    image_link: RH_HIP
-    quantity: rotational inertia
-    source_value: iyz 2.647e-05 kg m^2
-    image_value: iyz -2.647e-05 kg m^2
-    relative: 0.024942501628878413
+    scaled: 0.0915291
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.128 > tol 0.02
+  reason: momentum_angular residual 0.244 > tol 0.07
   residuals:
-    com: 0.128
-    inertia: 0.00712
-    mass_matrix_js: 0.0328
-    mass_matrix: 0.0656
-    potential: 0.095
+    mass_matrix_js: 0.0478
+    momentum_linear: 0.0363
+    momentum_angular: 0.244
+    composite_inertia: 0.0685
+    gravity_torque: 0.0969
+    com: 0.0969
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -336,89 +377,54 @@ rejected:
     source_value: '[0.001961, -0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 1.9992093793769672
+    scaled: 0.170796
+    scale: L
+    test: momentum_angular
+    contribution: 0.786
   - source_link: LH_SHANK
     image_link: LF_SHANK
     quantity: CoM
     source_value: '[-0.01544, -0.004617, -0.02669] m'
     image_value: '[0.03082, -0.004617, 0.0008931] m'
     relative: 1.7275141063396608
+    scaled: 0.0915291
+    scale: L
   - source_link: RH_SHANK
     image_link: RF_SHANK
     quantity: CoM
     source_value: '[-0.01544, 0.004617, -0.02669] m'
     image_value: '[0.03082, 0.004617, 0.0008931] m'
     relative: 1.7275141063396608
+    scaled: 0.0915291
+    scale: L
   - source_link: LF_SHANK
     image_link: LH_SHANK
     quantity: CoM
     source_value: '[0.01544, -0.004617, -0.02669] m'
     image_value: '[-0.03082, -0.004617, 0.0008931] m'
     relative: 1.7275141063396606
+    scaled: 0.0915291
+    scale: L
   - source_link: RF_SHANK
     image_link: RH_SHANK
     quantity: CoM
     source_value: '[0.01544, 0.004617, -0.02669] m'
     image_value: '[-0.03082, 0.004617, 0.0008931] m'
     relative: 1.7275141063396606
-  - source_link: LH_THIGH
-    image_link: LF_THIGH
-    quantity: rotational inertia
-    source_value: ixz -0.0002878 kg m^2
-    image_value: ixz 0.0002878 kg m^2
-    relative: 0.048215450260048205
-  - source_link: RH_THIGH
-    image_link: RF_THIGH
-    quantity: rotational inertia
-    source_value: ixz -0.0002878 kg m^2
-    image_value: ixz 0.0002878 kg m^2
-    relative: 0.048215450260048205
-  - source_link: LF_THIGH
-    image_link: LH_THIGH
-    quantity: rotational inertia
-    source_value: ixz 0.0002878 kg m^2
-    image_value: ixz -0.0002878 kg m^2
-    relative: 0.04821545026004803
-  - source_link: RF_THIGH
-    image_link: RH_THIGH
-    quantity: rotational inertia
-    source_value: ixz 0.0002878 kg m^2
-    image_value: ixz -0.0002878 kg m^2
-    relative: 0.04821545026004803
-  - source_link: LF_HIP
-    image_link: LH_HIP
-    quantity: rotational inertia
-    source_value: iyz -2.647e-05 kg m^2
-    image_value: iyz 2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: LH_HIP
-    image_link: LF_HIP
-    quantity: rotational inertia
-    source_value: iyz -2.647e-05 kg m^2
-    image_value: iyz 2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: RF_HIP
-    image_link: RH_HIP
-    quantity: rotational inertia
-    source_value: iyz 2.647e-05 kg m^2
-    image_value: iyz -2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: RH_HIP
-    image_link: RF_HIP
-    quantity: rotational inertia
-    source_value: iyz 2.647e-05 kg m^2
-    image_value: iyz -2.647e-05 kg m^2
-    relative: 0.024942501628878413
+    scaled: 0.0915291
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.128 > tol 0.02
+  reason: momentum_angular residual 0.243 > tol 0.07
   residuals:
-    com: 0.128
-    inertia: 0.00901
-    mass_matrix_js: 0.0328
-    mass_matrix: 0.0655
-    potential: 0.0949
+    mass_matrix_js: 0.0478
+    momentum_linear: 0.0363
+    momentum_angular: 0.243
+    composite_inertia: 0.0685
+    gravity_torque: 0.0967
+    com: 0.0968
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -427,89 +433,64 @@ rejected:
     source_value: '[-0.001961, 0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 1.9984780902149424
+    scaled: 0.170733
+    scale: L
+    test: momentum_angular
+    contribution: 0.785
+  - source_link: LH_THIGH
+    image_link: RH_THIGH
+    quantity: CoM
+    source_value: '[-0.003898, -0.05423, -0.2146] m'
+    image_value: '[0.003898, -0.05423, -0.2146] m'
+    relative: 0.035217822722018274
+    scaled: 0.0132501
+    scale: L
+    test: momentum_angular
+    contribution: 0.0516
   - source_link: LF_SHANK
     image_link: RF_SHANK
     quantity: CoM
     source_value: '[-0.01544, 0.004617, -0.02669] m'
     image_value: '[0.03082, 0.004617, 0.0008931] m'
     relative: 1.7275141088483725
+    scaled: 0.0915291
+    scale: L
   - source_link: RF_SHANK
     image_link: LF_SHANK
     quantity: CoM
     source_value: '[-0.01544, -0.004617, -0.02669] m'
     image_value: '[0.03082, -0.004617, 0.0008931] m'
     relative: 1.7275141088483725
+    scaled: 0.0915291
+    scale: L
   - source_link: LH_SHANK
     image_link: RH_SHANK
     quantity: CoM
     source_value: '[0.01544, 0.004617, -0.02669] m'
     image_value: '[-0.03082, 0.004617, 0.0008931] m'
     relative: 1.7275141038309476
+    scaled: 0.0915291
+    scale: L
   - source_link: RH_SHANK
     image_link: LH_SHANK
     quantity: CoM
     source_value: '[0.01544, -0.004617, -0.02669] m'
     image_value: '[-0.03082, -0.004617, 0.0008931] m'
     relative: 1.7275141038309476
-  - source_link: LF_THIGH
-    image_link: RF_THIGH
-    quantity: rotational inertia
-    source_value: ixz -0.0002878 kg m^2
-    image_value: ixz 0.0002878 kg m^2
-    relative: 0.048215450260048205
-  - source_link: RF_THIGH
-    image_link: LF_THIGH
-    quantity: rotational inertia
-    source_value: ixz -0.0002878 kg m^2
-    image_value: ixz 0.0002878 kg m^2
-    relative: 0.048215450260048205
-  - source_link: LH_THIGH
-    image_link: RH_THIGH
-    quantity: rotational inertia
-    source_value: ixz 0.0002878 kg m^2
-    image_value: ixz -0.0002878 kg m^2
-    relative: 0.04821545026004803
-  - source_link: RH_THIGH
-    image_link: LH_THIGH
-    quantity: rotational inertia
-    source_value: ixz 0.0002878 kg m^2
-    image_value: ixz -0.0002878 kg m^2
-    relative: 0.04821545026004803
-  - source_link: LF_HIP
-    image_link: RF_HIP
-    quantity: rotational inertia
-    source_value: iyz 2.647e-05 kg m^2
-    image_value: iyz -2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: LH_HIP
-    image_link: RH_HIP
-    quantity: rotational inertia
-    source_value: iyz 2.647e-05 kg m^2
-    image_value: iyz -2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: RF_HIP
-    image_link: LF_HIP
-    quantity: rotational inertia
-    source_value: iyz -2.647e-05 kg m^2
-    image_value: iyz 2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: RH_HIP
-    image_link: LH_HIP
-    quantity: rotational inertia
-    source_value: iyz -2.647e-05 kg m^2
-    image_value: iyz 2.647e-05 kg m^2
-    relative: 0.024942501628878413
+    scaled: 0.0915291
+    scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.128 > tol 0.02
+  reason: momentum_angular residual 0.243 > tol 0.07
   residuals:
-    com: 0.128
-    inertia: 0.00587
-    mass_matrix_js: 0.0328
-    mass_matrix: 0.0656
-    potential: 0.0948
+    mass_matrix_js: 0.0478
+    momentum_linear: 0.0363
+    momentum_angular: 0.243
+    composite_inertia: 0.0689
+    gravity_torque: 0.0969
+    com: 0.0969
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -518,77 +499,41 @@ rejected:
     source_value: '[0.001961, 0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 2.0
+    scaled: 0.170863
+    scale: L
+    test: momentum_angular
+    contribution: 0.785
   - source_link: LH_SHANK
     image_link: RF_SHANK
     quantity: CoM
     source_value: '[-0.01544, 0.004617, -0.02669] m'
     image_value: '[0.03082, 0.004617, 0.0008931] m'
     relative: 1.7275141063396608
+    scaled: 0.0915291
+    scale: L
   - source_link: RH_SHANK
     image_link: LF_SHANK
     quantity: CoM
     source_value: '[-0.01544, -0.004617, -0.02669] m'
     image_value: '[0.03082, -0.004617, 0.0008931] m'
     relative: 1.7275141063396608
+    scaled: 0.0915291
+    scale: L
   - source_link: LF_SHANK
     image_link: RH_SHANK
     quantity: CoM
     source_value: '[0.01544, 0.004617, -0.02669] m'
     image_value: '[-0.03082, 0.004617, 0.0008931] m'
     relative: 1.7275141063396606
+    scaled: 0.0915291
+    scale: L
   - source_link: RF_SHANK
     image_link: LH_SHANK
     quantity: CoM
     source_value: '[0.01544, -0.004617, -0.02669] m'
     image_value: '[-0.03082, -0.004617, 0.0008931] m'
     relative: 1.7275141063396606
-  - source_link: LH_THIGH
-    image_link: RF_THIGH
-    quantity: rotational inertia
-    source_value: ixz -0.0002878 kg m^2
-    image_value: ixz 0.0002878 kg m^2
-    relative: 0.048215450260048205
-  - source_link: RH_THIGH
-    image_link: LF_THIGH
-    quantity: rotational inertia
-    source_value: ixz -0.0002878 kg m^2
-    image_value: ixz 0.0002878 kg m^2
-    relative: 0.048215450260048205
-  - source_link: LF_THIGH
-    image_link: RH_THIGH
-    quantity: rotational inertia
-    source_value: ixz 0.0002878 kg m^2
-    image_value: ixz -0.0002878 kg m^2
-    relative: 0.04821545026004803
-  - source_link: RF_THIGH
-    image_link: LH_THIGH
-    quantity: rotational inertia
-    source_value: ixz 0.0002878 kg m^2
-    image_value: ixz -0.0002878 kg m^2
-    relative: 0.04821545026004803
-  - source_link: LF_HIP
-    image_link: RH_HIP
-    quantity: rotational inertia
-    source_value: iyz 2.647e-05 kg m^2
-    image_value: iyz -2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: LH_HIP
-    image_link: RF_HIP
-    quantity: rotational inertia
-    source_value: iyz 2.647e-05 kg m^2
-    image_value: iyz -2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: RF_HIP
-    image_link: LH_HIP
-    quantity: rotational inertia
-    source_value: iyz -2.647e-05 kg m^2
-    image_value: iyz 2.647e-05 kg m^2
-    relative: 0.024942501628878413
-  - source_link: RH_HIP
-    image_link: LF_HIP
-    quantity: rotational inertia
-    source_value: iyz -2.647e-05 kg m^2
-    image_value: iyz 2.647e-05 kg m^2
-    relative: 0.024942501628878413
+    scaled: 0.0915291
+    scale: L
 artifacts:
   representations: {file: anymal.symmetry.npz, sha256: 0ae30b78bdab9346f632a89140abc30b17810bea9c45c481b37c3f6f3a6c4f06}

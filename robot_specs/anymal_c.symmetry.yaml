@@ -21,9 +21,11 @@ joints:
 - {name: RH_HFE, type: revolute, nq: 1, nv: 1}
 - {name: RH_KFE, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "depth_camera_front_camera": principal moments 8.67232e-06, 0.000668801, 0.00137355
       kg m^2 violate the triangle inequality I1 + I2 >= I3 (0.000677473 < 0.00137355), which every rigid
       body satisfies; the body is negligible (0.16043 kg is 0.31% of the robot''s 52.1 kg; errors start
@@ -60,11 +62,11 @@ body_classes:
   mass: 0.5884199999999999
   principal_moments: [0.001119272616867996, 0.009238375559648989, 0.010163657162232595]
 group:
-  label: C2
-  order: 2
-  point_group: Cs
-  generators: [s_xz]
-  cayley: [[0, 1], [1, 0]]
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  generators: [r180_z, s_yz]
+  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
   elements:
   - name: e
     description: identity
@@ -77,12 +79,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -101,6 +105,198 @@ group:
       RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0, 1, 2, 3]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [9, 10, 11, 6, 7, 8, 3, 4, 5, 0, 1, 2]
+      sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 1.74e-11
+      momentum_linear: 9.03e-12
+      momentum_angular: 0.0571
+      composite_inertia: 0.0339
+      gravity_torque: 0.0286
+      com: 0.0286
+      parameters: 1.97
+    diagnosis:
+    - source_link: lidar
+      image_link: lidar
+      quantity: CoM
+      source_value: '[0.363, -0.012, 0.1342] m'
+      image_value: '[-0.363, 0.012, 0.1342] m'
+      relative: 1.8760317483855427
+      scaled: 1.15261
+      scale: L
+      test: momentum_angular
+      contribution: 1.0
+    - source_link: imu_link
+      image_link: imu_link
+      quantity: CoM
+      source_value: '[-0.2488, -0.00835, 0.04628] m'
+      image_value: '[0.2488, 0.00835, 0.04628] m'
+      relative: 1.9663089890733743
+      scaled: 0.79001
+      scale: L
+    link_residuals:
+      base: [0.735669, 1.9652, 0.133038, 0.0880301, 0.634517, 0.638743, 0.0629164, 0.0, 0.666667, 0.666667,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LF_HIP: [0.0, 9.74968e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.481e-12, 1.0667e-12, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      LF_THIGH: [0.0, 0.0, 2.051e-12, 0.0, 0.0, 0.0, 0.0, 2.68196e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12,
+        0.0, 0.0]
+      LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12, 0.0, 0.0]
+      LH_HIP: [0.0, 9.71013e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.48779e-12, 1.07201e-12, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      LH_THIGH: [0.0, 0.0, 2.24869e-12, 0.0, 0.0, 0.0, 0.0, 2.69049e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12,
+        0.0, 0.0]
+      LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12, 0.0, 0.0]
+      RF_HIP: [0.0, 9.71013e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.48779e-12, 1.07201e-12, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      RF_THIGH: [0.0, 0.0, 2.24869e-12, 0.0, 0.0, 0.0, 0.0, 2.69049e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12,
+        0.0, 0.0]
+      RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12, 0.0, 0.0]
+      RH_HIP: [0.0, 9.74968e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.481e-12, 1.0667e-12, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      RH_THIGH: [0.0, 0.0, 2.051e-12, 0.0, 0.0, 0.0, 0.0, 2.68196e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12,
+        0.0, 0.0]
+      RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12, 0.0, 0.0]
+    branch_permutations:
+      b1: [3, 2, 1, 0]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8]
+      sign: [1, -1, -1, 1, -1, -1, 1, -1, -1, 1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.000875
+      momentum_linear: 0.000369
+      momentum_angular: 0.0571
+      composite_inertia: 0.0345
+      gravity_torque: 0.0286
+      com: 0.0286
+      parameters: 1.97
+    diagnosis:
+    - source_link: lidar
+      image_link: lidar
+      quantity: CoM
+      source_value: '[0.363, 0.012, 0.1342] m'
+      image_value: '[-0.363, 0.012, 0.1342] m'
+      relative: 1.8750075038550167
+      scaled: 1.15198
+      scale: L
+      test: momentum_angular
+      contribution: 0.981
+    - source_link: imu_link
+      image_link: imu_link
+      quantity: CoM
+      source_value: '[-0.2488, 0.00835, 0.04628] m'
+      image_value: '[0.2488, 0.00835, 0.04628] m'
+      relative: 1.9652025505651785
+      scaled: 0.789566
+      scale: L
+    - source_link: LF_KFE
+      image_link: LH_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.909e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
+      relative: 0.11231758389619219
+      scaled: 0.11991
+      scale: its largest entry
+    - source_link: LH_KFE
+      image_link: LF_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.909e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
+      relative: 0.11231758389619219
+      scaled: 0.11991
+      scale: its largest entry
+    - source_link: LF_HFE
+      image_link: LH_HFE
+      quantity: rotational inertia
+      source_value: ixz 0.0001084 kg m^2
+      image_value: ixz -0.0001084 kg m^2
+      relative: 0.11231758389619217
+      scaled: 0.11991
+      scale: its largest entry
+    - source_link: LH_HFE
+      image_link: LF_HFE
+      quantity: rotational inertia
+      source_value: ixz -0.0001084 kg m^2
+      image_value: ixz 0.0001084 kg m^2
+      relative: 0.11231758389619217
+      scaled: 0.11991
+      scale: its largest entry
+    - source_link: RF_HFE
+      image_link: RH_HFE
+      quantity: rotational inertia
+      source_value: ixz -0.0001084 kg m^2
+      image_value: ixz 0.0001084 kg m^2
+      relative: 0.1123175838938482
+      scaled: 0.11991
+      scale: its largest entry
+    - source_link: RF_KFE
+      image_link: RH_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.909e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
+      relative: 0.11231758389384819
+      scaled: 0.11991
+      scale: its largest entry
+    - source_link: RH_HFE
+      image_link: RF_HFE
+      quantity: rotational inertia
+      source_value: ixz 0.0001084 kg m^2
+      image_value: ixz -0.0001084 kg m^2
+      relative: 0.11231758389384819
+      scaled: 0.11991
+      scale: its largest entry
+    - source_link: RH_KFE
+      image_link: RF_KFE
+      quantity: rotational inertia
+      source_value: iyz -9.909e-05 kg m^2
+      image_value: iyz 9.909e-05 kg m^2
+      relative: 0.11231758389384819
+      scaled: 0.11991
+      scale: its largest entry
+    link_residuals:
+      base: [0.735669, 1.9652, 0.00877236, 0.0880301, 0.634517, 0.638743, 0.0629164, 0.666667, 0.666667,
+        0.185107, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LF_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      LF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+        9.82099e-12, 0.0, 0.0]
+      LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12, 0.0, 0.0]
+      LH_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      LH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+        9.82099e-12, 0.0, 0.0]
+      LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12, 0.0, 0.0]
+      RF_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      RF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+        9.76557e-12, 0.0, 0.0]
+      RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12, 0.0, 0.0]
+      RH_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      RH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+        9.76557e-12, 0.0, 0.0]
+      RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12, 0.0, 0.0]
+    branch_permutations:
+      b1: [1, 0, 3, 2]
   - name: s_xz
     description: reflection through the xz-plane
     R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -112,68 +308,98 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.000415
-      inertia: 0.0102
-      mass_matrix_js: 0.000769
-      mass_matrix: 0.000355
-      potential: 0.000287
+      mass_matrix_js: 0.000875
+      momentum_linear: 0.000369
+      momentum_angular: 0.00117
+      composite_inertia: 0.00386
+      gravity_torque: 0.000297
+      com: 0.000298
       parameters: 1.33
     diagnosis:
+    - source_link: base_inertia
+      image_link: base_inertia
+      quantity: rotational inertia
+      source_value: ixy -0.00388 kg m^2
+      image_value: ixy 0.00388 kg m^2
+      relative: 0.020865266583120625
+      scaled: 0.0294632
+      scale: its largest entry
+      test: composite_inertia
+      contribution: 0.949
     - source_link: hatch
       image_link: hatch
       quantity: rotational inertia
       source_value: ixy -0.001 kg m^2
       image_value: ixy 0.001 kg m^2
       relative: 1.3333333333333333
+      scaled: 1.5566
+      scale: its largest entry
     - source_link: LH_KFE
       image_link: RH_KFE
       quantity: rotational inertia
       source_value: iyz -9.909e-05 kg m^2
       image_value: iyz 9.909e-05 kg m^2
       relative: 0.11231758389502348
+      scaled: 0.11991
+      scale: its largest entry
     - source_link: RH_KFE
       image_link: LH_KFE
       quantity: rotational inertia
       source_value: iyz -9.909e-05 kg m^2
       image_value: iyz 9.909e-05 kg m^2
       relative: 0.11231758389502348
+      scaled: 0.11991
+      scale: its largest entry
     - source_link: LH_HFE
       image_link: RH_HFE
       quantity: rotational inertia
       source_value: ixz -0.0001084 kg m^2
       image_value: ixz 0.0001084 kg m^2
       relative: 0.11231758389502346
+      scaled: 0.11991
+      scale: its largest entry
     - source_link: RH_HFE
       image_link: LH_HFE
       quantity: rotational inertia
       source_value: ixz 0.0001084 kg m^2
       image_value: ixz -0.0001084 kg m^2
       relative: 0.11231758389502344
+      scaled: 0.11991
+      scale: its largest entry
     - source_link: LF_KFE
       image_link: RF_KFE
       quantity: rotational inertia
       source_value: iyz -9.909e-05 kg m^2
       image_value: iyz 9.909e-05 kg m^2
       relative: 0.11231758389501692
+      scaled: 0.11991
+      scale: its largest entry
     - source_link: RF_HFE
       image_link: LF_HFE
       quantity: rotational inertia
       source_value: ixz -0.0001084 kg m^2
       image_value: ixz 0.0001084 kg m^2
       relative: 0.11231758389501692
+      scaled: 0.11991
+      scale: its largest entry
     - source_link: RF_KFE
       image_link: LF_KFE
       quantity: rotational inertia
       source_value: iyz -9.909e-05 kg m^2
       image_value: iyz 9.909e-05 kg m^2
       relative: 0.11231758389501692
+      scaled: 0.11991
+      scale: its largest entry
     - source_link: LF_HFE
       image_link: RF_HFE
       quantity: rotational inertia
       source_value: ixz 0.0001084 kg m^2
       image_value: ixz -0.0001084 kg m^2
       relative: 0.11231758389501689
+      scaled: 0.11991
+      scale: its largest entry
     link_residuals:
       base: [0.0, 0.0427413, 0.133038, 0.000270681, 3.21823e-12, 0.0625606, 0.0625606, 0.666667, 0.185107,
         0.666667, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -199,408 +425,502 @@ group:
       RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00386
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: base_inertia rotational inertia (s_xz)
+- tol: 0.0571
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, r180_z, s_yz, s_xz]
+  keeps_gravity: true
+  broken_by: lidar CoM (r180_z)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0649 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, LH_HAA by 0.23, RF_HAA by 0.23
+    (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0192
-    inertia: 0.0649
-    mass_matrix_js: 0.0163
-    mass_matrix: 0.00993
-    potential: 0.0133
+    mass_matrix_js: 0.03
+    momentum_linear: 0.00248
+    momentum_angular: 0.0267
+    composite_inertia: 0.03
+    gravity_torque: 0.0134
+    com: 0.0134
     parameters: 2.0
   diagnosis:
+  - source_link: LH_FOOT
+    image_link: LH_FOOT
+    quantity: rotational inertia
+    source_value: izz 0.002914 kg m^2
+    image_value: izz 8.319e-05 kg m^2
+    relative: 0.9262942893222805
+    scaled: 1.31081
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.134
+  - source_link: RH_FOOT
+    image_link: RH_FOOT
+    quantity: rotational inertia
+    source_value: izz 0.002914 kg m^2
+    image_value: izz 8.319e-05 kg m^2
+    relative: 0.9262942893219548
+    scaled: 1.31081
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.133
   - source_link: battery
     image_link: battery
     quantity: CoM
     source_value: '[-0.00067, -0.00023, 0.03362] m'
     image_value: '[-0.00067, -0.00023, -0.03362] m'
     relative: 1.9995561965601891
+    scaled: 0.106693
+    scale: L
   - source_link: LF_shank_fixed
     image_link: LF_shank_fixed
     quantity: CoM
     source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
     relative: 1.5952130728508043
+    scaled: 0.0894031
+    scale: L
   - source_link: RF_shank_fixed
     image_link: RF_shank_fixed
     quantity: CoM
     source_value: '[0.00688, -0.01024, -0.0331] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
     relative: 1.5952130728508043
+    scaled: 0.0894031
+    scale: L
   - source_link: RH_shank_fixed
     image_link: RH_shank_fixed
     quantity: CoM
     source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
     relative: 1.5952130728448517
+    scaled: 0.0894031
+    scale: L
   - source_link: LH_shank_fixed
     image_link: LH_shank_fixed
     quantity: CoM
     source_value: '[0.00688, -0.01024, -0.0331] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
     relative: 1.5952130728442386
+    scaled: 0.0894031
+    scale: L
   - source_link: LH_HFE
     image_link: LH_HFE
     quantity: rotational inertia
     source_value: ixz 6.318e-05 kg m^2
     image_value: ixz -0.0001084 kg m^2
     relative: 0.13700922269986274
+    scaled: 0.146271
+    scale: its largest entry
   - source_link: RH_HFE
     image_link: RH_HFE
     quantity: rotational inertia
     source_value: ixz -6.318e-05 kg m^2
     image_value: ixz 0.0001084 kg m^2
     relative: 0.13700922269986268
+    scaled: 0.146271
+    scale: its largest entry
   - source_link: RF_HFE
     image_link: RF_HFE
     quantity: rotational inertia
     source_value: ixz 6.318e-05 kg m^2
     image_value: ixz -0.0001084 kg m^2
     relative: 0.13700922269985658
+    scaled: 0.146271
+    scale: its largest entry
   - source_link: LF_HFE
     image_link: LF_HFE
     quantity: rotational inertia
     source_value: ixz -6.318e-05 kg m^2
     image_value: ixz 0.0001084 kg m^2
     relative: 0.1370092226998563
+    scaled: 0.146271
+    scale: its largest entry
   - source_link: LF_KFE
     image_link: LF_KFE
     quantity: rotational inertia
     source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
     relative: 0.11231758389501692
+    scaled: 0.11991
+    scale: its largest entry
   - source_link: RF_KFE
     image_link: RF_KFE
     quantity: rotational inertia
     source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
     relative: 0.11231758389501692
+    scaled: 0.11991
+    scale: its largest entry
   - source_link: LH_KFE
     image_link: LH_KFE
     quantity: rotational inertia
     source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
     relative: 0.11231758389501686
+    scaled: 0.11991
+    scale: its largest entry
   - source_link: RH_KFE
     image_link: RH_KFE
     quantity: rotational inertia
     source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
     relative: 0.11231758389501684
-- name: r180_z
-  description: rotation by 180 deg about z
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0649 > tol 0.02
-  residuals:
-    com: 0.0402
-    inertia: 0.0649
-    mass_matrix_js: 1.36e-11
-    mass_matrix: 0.0208
-    potential: 0.0285
-    parameters: 1.97
-  diagnosis:
-  - source_link: imu_link
-    image_link: imu_link
-    quantity: CoM
-    source_value: '[-0.2488, -0.00835, 0.04628] m'
-    image_value: '[0.2488, 0.00835, 0.04628] m'
-    relative: 1.9663089890733743
+    scaled: 0.11991
+    scale: its largest entry
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0445 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, LH_HAA by 0.23, RF_HAA by 0.23
+    (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0445
-    inertia: 0.00331
-    mass_matrix_js: 0.0163
-    mass_matrix: 0.0229
-    potential: 0.0312
+    mass_matrix_js: 0.03
+    momentum_linear: 0.00248
+    momentum_angular: 0.0609
+    composite_inertia: 0.0211
+    gravity_torque: 0.0315
+    com: 0.0316
     parameters: 9.69
   diagnosis:
+  - source_link: base_inertia
+    image_link: base_inertia
+    quantity: CoM
+    source_value: '[0.018, 0.002, -0.024] m'
+    image_value: '[-0.018, -0.002, 0.024] m'
+    relative: 2.0
+    scaled: 0.0954162
+    scale: L
+    test: momentum_angular
+    contribution: 0.679
+  - source_link: LF_FOOT
+    image_link: RH_FOOT
+    quantity: rotational inertia
+    source_value: izz 0.002914 kg m^2
+    image_value: izz 8.319e-05 kg m^2
+    relative: 0.926294289322024
+    scaled: 1.31081
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0629
   - source_link: docking_hatch_cover
     image_link: lidar
     quantity: mass
     source_value: 0.065 kg
     image_value: 0.695 kg
     relative: 9.69230769230769
+    scaled: 9.69231
+    scale: its mass
   - source_link: RH_shank_fixed
     image_link: LF_shank_fixed
     quantity: CoM
     source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
     relative: 1.5952130728509393
+    scaled: 0.0894031
+    scale: L
   - source_link: LH_shank_fixed
     image_link: RF_shank_fixed
     quantity: CoM
     source_value: '[0.00688, -0.01024, -0.0331] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
     relative: 1.595213072850671
+    scaled: 0.0894031
+    scale: L
   - source_link: LF_shank_fixed
     image_link: RH_shank_fixed
     quantity: CoM
     source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
     relative: 1.5952130728447185
+    scaled: 0.0894031
+    scale: L
   - source_link: RF_shank_fixed
     image_link: LH_shank_fixed
     quantity: CoM
     source_value: '[0.00688, -0.01024, -0.0331] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
     relative: 1.5952130728443723
+    scaled: 0.0894031
+    scale: L
   - source_link: RF_HFE
     image_link: LH_HFE
     quantity: rotational inertia
     source_value: ixz 6.318e-05 kg m^2
     image_value: ixz -0.0001084 kg m^2
     relative: 0.13700922269985966
+    scaled: 0.146271
+    scale: its largest entry
   - source_link: LH_HFE
     image_link: RF_HFE
     quantity: rotational inertia
     source_value: ixz 6.318e-05 kg m^2
     image_value: ixz -0.0001084 kg m^2
     relative: 0.1370092226998596
+    scaled: 0.146271
+    scale: its largest entry
   - source_link: LF_HFE
     image_link: RH_HFE
     quantity: rotational inertia
     source_value: ixz -6.318e-05 kg m^2
     image_value: ixz 0.0001084 kg m^2
     relative: 0.13700922269985952
+    scaled: 0.146271
+    scale: its largest entry
   - source_link: RH_HFE
     image_link: LF_HFE
     quantity: rotational inertia
     source_value: ixz -6.318e-05 kg m^2
     image_value: ixz 0.0001084 kg m^2
     relative: 0.1370092226998595
+    scaled: 0.146271
+    scale: its largest entry
   - source_link: LH_KFE
     image_link: RF_KFE
     quantity: rotational inertia
     source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
     relative: 0.11231758389619219
+    scaled: 0.11991
+    scale: its largest entry
   - source_link: LF_KFE
     image_link: RH_KFE
     quantity: rotational inertia
     source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
     relative: 0.11231758389618555
+    scaled: 0.11991
+    scale: its largest entry
   - source_link: RH_KFE
     image_link: LF_KFE
     quantity: rotational inertia
     source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
     relative: 0.1123175838938482
+    scaled: 0.11991
+    scale: its largest entry
   - source_link: RF_KFE
     image_link: LH_KFE
     quantity: rotational inertia
     source_value: iyz -9.909e-05 kg m^2
     image_value: iyz 9.909e-05 kg m^2
     relative: 0.11231758389384157
+    scaled: 0.11991
+    scale: its largest entry
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0445 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, LH_HAA by 0.23, RF_HAA by 0.23
+    (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0445
-    inertia: 0.0102
-    mass_matrix_js: 0.016
-    mass_matrix: 0.0229
-    potential: 0.0312
+    mass_matrix_js: 0.0294
+    momentum_linear: 0.0024
+    momentum_angular: 0.0609
+    composite_inertia: 0.0213
+    gravity_torque: 0.0315
+    com: 0.0315
     parameters: 9.69
   diagnosis:
+  - source_link: base_inertia
+    image_link: base_inertia
+    quantity: CoM
+    source_value: '[0.018, -0.002, -0.024] m'
+    image_value: '[-0.018, -0.002, 0.024] m'
+    relative: 1.9955703157132179
+    scaled: 0.0952049
+    scale: L
+    test: momentum_angular
+    contribution: 0.673
   - source_link: docking_hatch_cover
     image_link: lidar
     quantity: mass
     source_value: 0.065 kg
     image_value: 0.695 kg
     relative: 9.69230769230769
+    scaled: 9.69231
+    scale: its mass
   - source_link: RH_shank_fixed
     image_link: RF_shank_fixed
     quantity: CoM
     source_value: '[0.00688, -0.01024, -0.0331] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
     relative: 1.5952130728509393
+    scaled: 0.0894031
+    scale: L
   - source_link: LH_shank_fixed
     image_link: LF_shank_fixed
     quantity: CoM
     source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
     relative: 1.595213072850671
+    scaled: 0.0894031
+    scale: L
   - source_link: RF_shank_fixed
     image_link: RH_shank_fixed
     quantity: CoM
     source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
     relative: 1.5952130728447185
+    scaled: 0.0894031
+    scale: L
   - source_link: LF_shank_fixed
     image_link: LH_shank_fixed
     quantity: CoM
     source_value: '[0.00688, -0.01024, -0.0331] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
     relative: 1.5952130728443723
+    scaled: 0.0894031
+    scale: L
   - source_link: RF_hip_fixed
     image_link: RH_hip_fixed
     quantity: CoM
     source_value: '[0.048, -0.005428, -0.006598] m'
     image_value: '[0.048, -0.008428, -0.001402] m'
     relative: 0.12306559606151275
+    scaled: 0.00952049
+    scale: L
   - source_link: RH_hip_fixed
     image_link: RF_hip_fixed
     quantity: CoM
     source_value: '[0.048, 0.005428, -0.006598] m'
     image_value: '[0.048, 0.008428, -0.001402] m'
     relative: 0.12306559606151267
+    scaled: 0.00952049
+    scale: L
   - source_link: LF_hip_fixed
     image_link: LH_hip_fixed
     quantity: CoM
     source_value: '[0.048, 0.005428, -0.006598] m'
     image_value: '[0.048, 0.008428, -0.001402] m'
     relative: 0.12306559606130914
+    scaled: 0.00952049
+    scale: L
   - source_link: LH_hip_fixed
     image_link: LF_hip_fixed
     quantity: CoM
     source_value: '[0.048, -0.005428, -0.006598] m'
     image_value: '[0.048, -0.008428, -0.001402] m'
     relative: 0.12306559606130907
-- name: s_yz
-  description: reflection through the yz-plane
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0657 > tol 0.02
-  residuals:
-    com: 0.0402
-    inertia: 0.0657
-    mass_matrix_js: 0.000769
-    mass_matrix: 0.0208
-    potential: 0.0285
-    parameters: 1.97
-  diagnosis:
-  - source_link: imu_link
-    image_link: imu_link
-    quantity: CoM
-    source_value: '[-0.2488, 0.00835, 0.04628] m'
-    image_value: '[0.2488, 0.00835, 0.04628] m'
-    relative: 1.9652025505651785
-  - source_link: LF_KFE
-    image_link: LH_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.909e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231758389619219
-  - source_link: LH_KFE
-    image_link: LF_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.909e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231758389619219
-  - source_link: LF_HFE
-    image_link: LH_HFE
-    quantity: rotational inertia
-    source_value: ixz 0.0001084 kg m^2
-    image_value: ixz -0.0001084 kg m^2
-    relative: 0.11231758389619217
-  - source_link: LH_HFE
-    image_link: LF_HFE
-    quantity: rotational inertia
-    source_value: ixz -0.0001084 kg m^2
-    image_value: ixz 0.0001084 kg m^2
-    relative: 0.11231758389619217
-  - source_link: RF_HFE
-    image_link: RH_HFE
-    quantity: rotational inertia
-    source_value: ixz -0.0001084 kg m^2
-    image_value: ixz 0.0001084 kg m^2
-    relative: 0.1123175838938482
-  - source_link: RF_KFE
-    image_link: RH_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.909e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231758389384819
-  - source_link: RH_HFE
-    image_link: RF_HFE
-    quantity: rotational inertia
-    source_value: ixz 0.0001084 kg m^2
-    image_value: ixz -0.0001084 kg m^2
-    relative: 0.11231758389384819
-  - source_link: RH_KFE
-    image_link: RF_KFE
-    quantity: rotational inertia
-    source_value: iyz -9.909e-05 kg m^2
-    image_value: iyz 9.909e-05 kg m^2
-    relative: 0.11231758389384819
+    scaled: 0.00952049
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0657 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, LH_HAA by 0.23, RF_HAA by 0.23
+    (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0192
-    inertia: 0.0657
-    mass_matrix_js: 0.016
-    mass_matrix: 0.00994
-    potential: 0.0132
+    mass_matrix_js: 0.0294
+    momentum_linear: 0.0024
+    momentum_angular: 0.0266
+    composite_inertia: 0.0301
+    gravity_torque: 0.0134
+    com: 0.0134
     parameters: 2.0
   diagnosis:
+  - source_link: base_inertia
+    image_link: base_inertia
+    quantity: rotational inertia
+    source_value: ixy -0.00388 kg m^2
+    image_value: ixy 0.00388 kg m^2
+    relative: 0.022368473200554774
+    scaled: 0.0315859
+    scale: its largest entry
+    test: composite_inertia
+    contribution: 0.759
   - source_link: battery
     image_link: battery
     quantity: CoM
     source_value: '[-0.00067, 0.00023, 0.03362] m'
     image_value: '[-0.00067, -0.00023, -0.03362] m'
     relative: 1.9996029871792476
+    scaled: 0.106695
+    scale: L
+    test: composite_inertia
+    contribution: 0.102
   - source_link: LF_shank_fixed
     image_link: RF_shank_fixed
     quantity: CoM
     source_value: '[0.00688, -0.01024, -0.0331] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
     relative: 1.5952130728508043
+    scaled: 0.0894031
+    scale: L
   - source_link: RF_shank_fixed
     image_link: LF_shank_fixed
     quantity: CoM
     source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
     relative: 1.5952130728508043
+    scaled: 0.0894031
+    scale: L
   - source_link: LH_shank_fixed
     image_link: RH_shank_fixed
     quantity: CoM
     source_value: '[0.00688, 0.01024, -0.0331] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
     relative: 1.5952130728445848
+    scaled: 0.0894031
+    scale: L
   - source_link: RH_shank_fixed
     image_link: LH_shank_fixed
     quantity: CoM
     source_value: '[0.00688, -0.01024, -0.0331] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
     relative: 1.5952130728445066
+    scaled: 0.0894031
+    scale: L
   - source_link: LF_hip_fixed
     image_link: RF_hip_fixed
     quantity: CoM
     source_value: '[0.048, 0.005428, -0.006598] m'
     image_value: '[0.048, 0.008428, -0.001402] m'
     relative: 0.12306559606141092
+    scaled: 0.00952049
+    scale: L
   - source_link: RF_hip_fixed
     image_link: LF_hip_fixed
     quantity: CoM
     source_value: '[0.048, -0.005428, -0.006598] m'
     image_value: '[0.048, -0.008428, -0.001402] m'
     relative: 0.12306559606141092
+    scaled: 0.00952049
+    scale: L
   - source_link: LH_hip_fixed
     image_link: RH_hip_fixed
     quantity: CoM
     source_value: '[0.048, -0.005428, -0.006598] m'
     image_value: '[0.048, -0.008428, -0.001402] m'
     relative: 0.1230655960614109
+    scaled: 0.00952049
+    scale: L
   - source_link: RH_hip_fixed
     image_link: LH_hip_fixed
     quantity: CoM
     source_value: '[0.048, 0.005428, -0.006598] m'
     image_value: '[0.048, 0.008428, -0.001402] m'
     relative: 0.12306559606141089
+    scaled: 0.00952049
+    scale: L
 artifacts:
-  representations: {file: anymal_c.symmetry.npz, sha256: cc537f7b20a3b99bec0a284d742c1ddfcef801ea3ec098e9f8d9ad6c4ea89fbf}
+  representations: {file: anymal_c.symmetry.npz, sha256: 9d683e22918e045570968a942b8ee9e72727c06b20f8dcd6304dc6915167be6f}

@@ -27,9 +27,11 @@ joints:
 - {name: j2s6s200_joint_5, type: revolute, nq: 1, nv: 1}
 - {name: j2s6s200_joint_6, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
       inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
       (1e-06 kg is under 0.01% of the robot''s 35.7 kg; errors start at 5%), so morphoid keeps it as written;
@@ -87,12 +89,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -129,20 +133,34 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 5.570992621007869e-13
+    limit_violations: []
     residuals:
-      com: 0.00279
-      inertia: 0.00705
-      mass_matrix_js: 9.52e-10
-      mass_matrix: 0.00133
-      potential: 0.00194
+      mass_matrix_js: 2.27e-09
+      momentum_linear: 5.28e-10
+      momentum_angular: 0.00357
+      composite_inertia: 0.00255
+      gravity_torque: 0.00196
+      com: 0.00196
       parameters: 0.632
     diagnosis:
+    - source_link: base_inertia
+      image_link: base_inertia
+      quantity: CoM
+      source_value: '[-0.001961, 0.001413, 0.05021] m'
+      image_value: '[-0.001961, -0.001413, 0.05021] m'
+      relative: 0.056230395794110696
+      scaled: 0.00480385
+      scale: L
+      test: momentum_angular
+      contribution: 1.0
     - source_link: imu_link
       image_link: imu_link
       quantity: CoM
       source_value: '[0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.6317297234868291
+      scaled: 0.212282
+      scale: L
     link_residuals:
       base: [0.0, 0.0, 0.63173, 0.0, 0.0, 0.0, 0.0, 0.00288974, 0.0, 0.00300294, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
@@ -175,6 +193,21 @@ group:
     branch_permutations:
       b1: [2, 3, 0, 1]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00357
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: base_inertia CoM (s_xz)
 rejected: []
 artifacts:
   representations: {file: anymal_kinova.symmetry.npz, sha256: c73fcddafd8f02c9e962795341643049309a4537048d6d9605f3f0be8e27e488}

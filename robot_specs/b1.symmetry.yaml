@@ -21,9 +21,11 @@ joints:
 - {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
 - {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
       inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
       (1e-06 kg is under 0.01% of the robot''s 55.7 kg; errors start at 5%), so morphoid keeps it as written;
@@ -46,11 +48,11 @@ body_classes:
   mass: 0.907
   principal_moments: [0.0004061306678647752, 0.01606951554170395, 0.016216356282631714]
 group:
-  label: C2xC2
-  order: 4
-  point_group: C2h
-  generators: [s_xz, r180_y]
-  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -63,12 +65,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -98,12 +102,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.00428
-      inertia: 0.00345
-      mass_matrix_js: 6.71e-06
-      mass_matrix: 0.00232
-      potential: 0.0029
+      mass_matrix_js: 8.67e-06
+      momentum_linear: 0.0
+      momentum_angular: 0.00619
+      composite_inertia: 0.00149
+      gravity_torque: 0.00292
+      com: 0.00292
       parameters: 0.461
     diagnosis:
     - source_link: trunk
@@ -112,6 +118,10 @@ group:
       source_value: '[0.008987, -0.002243, 0.003013] m'
       image_value: '[0.008987, 0.002243, 0.003013] m'
       relative: 0.46055604718392784
+      scaled: 0.00649568
+      scale: L
+      test: momentum_angular
+      contribution: 0.999
     link_residuals:
       base: [0.0, 0.0, 0.460556, 0.0, 0.0, 0.0, 0.0, 0.0024955, 0.0, 0.0017348, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
@@ -133,249 +143,182 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
-  - name: r180_y
-    description: rotation by 180 deg about y
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
-      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
-      offset: [0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0,
-        0.0, 3.141592653589793, 0.0]
-    status: approximate
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.6981317007977318
-    residuals:
-      com: 0.0181
-      inertia: 0.00345
-      mass_matrix_js: 0.0
-      mass_matrix: 0.00982
-      potential: 0.0123
-      parameters: 1.95
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[-0.008987, 0.002243, -0.003013] m'
-      image_value: '[0.008987, 0.002243, 0.003013] m'
-      relative: 1.946249759769366
-    link_residuals:
-      base: [0.0, 1.8453, 0.0, 0.61866, 0.0, 0.0, 0.0, 0.0024955, 0.0, 0.0017348, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FL_hip: [0.0, 0.0, 0.0, 0.00967944, 0.0, 0.0, 0.0, 0.0, 0.000765453, 0.000317144, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_hip: [0.0, 0.0, 0.0, 0.00967944, 0.0, 0.0, 0.0, 0.0, 0.000765453, 0.000317144, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_hip: [0.0, 0.0, 0.0, 0.00967944, 0.0, 0.0, 0.0, 0.0, 0.000765453, 0.000317144, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_hip: [0.0, 0.0, 0.0, 0.00967944, 0.0, 0.0, 0.0, 0.0, 0.000765453, 0.000317144, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [2, 3, 0, 1]
-  - name: i
-    description: inversion through the base origin
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [9, 10, 11, 6, 7, 8, 3, 4, 5, 0, 1, 2]
-      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-      offset: [0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0,
-        0.0, 3.141592653589793, 0.0]
-    status: approximate
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 0.6981317007977318
-    residuals:
-      com: 0.0186
-      inertia: 1.04e-05
-      mass_matrix_js: 6.71e-06
-      mass_matrix: 0.0101
-      potential: 0.0126
-      parameters: 2.0
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[-0.008987, -0.002243, -0.003013] m'
-      image_value: '[0.008987, 0.002243, 0.003013] m'
-      relative: 2.0
-    link_residuals:
-      base: [0.0, 1.8453, 0.460556, 0.61866, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_hip: [0.0, 0.0, 0.0, 0.00967944, 0.0, 0.0, 0.0, 0.0, 0.000765453, 0.000317144, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FR_hip: [0.0, 0.0, 0.0, 0.00967944, 0.0, 0.0, 0.0, 0.0, 0.000765453, 0.000317144, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RL_hip: [0.0, 0.0, 0.0, 0.00967944, 0.0, 0.0, 0.0, 0.0, 0.000765453, 0.000317144, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RR_hip: [0.0, 0.0, 0.0, 0.00967944, 0.0, 0.0, 0.0, 0.0, 0.000765453, 0.000317144, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-    branch_permutations:
-      b1: [3, 2, 1, 0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00619
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: trunk CoM (s_xz)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0686 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.04, FR_calf_joint by 3.04, RL_calf_joint
+    by 3.04 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.00577
-    inertia: 0.0686
-    mass_matrix_js: 0.0167
-    mass_matrix: 0.00336
-    potential: 0.00403
+    mass_matrix_js: 0.0195
+    momentum_linear: 0.0034
+    momentum_angular: 0.019
+    composite_inertia: 0.0148
+    gravity_torque: 0.0041
+    com: 0.00414
     parameters: 0.619
   diagnosis:
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+    scaled: 0.144265
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.169
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+    scaled: 0.144265
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.125
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+    scaled: 0.144265
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.0867
   - source_link: trunk
     image_link: trunk
     quantity: CoM
     source_value: '[0.008987, 0.002243, -0.003013] m'
     image_value: '[0.008987, 0.002243, 0.003013] m'
     relative: 0.618660441446801
-  - source_link: FL_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
+    scaled: 0.00872558
+    scale: L
   - source_link: RL_thigh
     image_link: RL_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371945
-  - source_link: RR_thigh
+    scaled: 0.144265
+    scale: its largest entry
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.04, FR_calf_joint by 3.04, RL_calf_joint
+    by 3.04 (+5 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0195
+    momentum_linear: 0.0034
+    momentum_angular: 0.0198
+    composite_inertia: 0.0148
+    gravity_torque: 0.00503
+    com: 0.0051
+    parameters: 0.771
+  diagnosis:
+  - source_link: RL_thigh
     image_link: RR_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371945
-  - source_link: FL_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: FR_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RL_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RR_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-- name: r180_x
-  description: rotation by 180 deg about x
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0687 > tol 0.02
-  residuals:
-    com: 0.00718
-    inertia: 0.0687
-    mass_matrix_js: 0.0167
-    mass_matrix: 0.0041
-    potential: 0.00494
-    parameters: 0.771
-  diagnosis:
+    scaled: 0.144265
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.257
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+    scaled: 0.144265
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.195
   - source_link: trunk
     image_link: trunk
     quantity: CoM
     source_value: '[0.008987, -0.002243, -0.003013] m'
     image_value: '[0.008987, 0.002243, 0.003013] m'
     relative: 0.7712668892211275
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
+    scaled: 0.0108779
+    scale: L
+    test: momentum_angular
+    contribution: 0.111
   - source_link: FR_thigh
     image_link: FL_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371945
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
+    scaled: 0.144265
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: RL_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371945
-  - source_link: FL_foot
-    image_link: FR_foot
+    scaled: 0.144265
+    scale: its largest entry
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0006
+    momentum_angular: 0.0253
+    composite_inertia: 0.00735
+    gravity_torque: 0.0123
+    com: 0.0123
+    parameters: 1.95
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: FR_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RL_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RR_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
+    source_value: '[-0.008987, 0.002243, -0.003013] m'
+    image_value: '[0.008987, 0.002243, 0.003013] m'
+    relative: 1.946249759769366
+    scaled: 0.0274499
+    scale: L
+    test: momentum_angular
+    contribution: 0.974
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0687 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.04, FR_calf_joint by 3.04, RL_calf_joint
+    by 3.04 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0172
-    inertia: 0.0687
-    mass_matrix_js: 0.0167
-    mass_matrix: 0.00947
-    potential: 0.0116
+    mass_matrix_js: 0.0195
+    momentum_linear: 0.00308
+    momentum_angular: 0.0318
+    composite_inertia: 0.0176
+    gravity_torque: 0.0118
+    com: 0.0119
     parameters: 1.85
   diagnosis:
   - source_link: trunk
@@ -384,65 +327,59 @@ rejected:
     source_value: '[-0.008987, 0.002243, 0.003013] m'
     image_value: '[0.008987, 0.002243, 0.003013] m'
     relative: 1.8453041444681049
+    scaled: 0.0260262
+    scale: L
+    test: momentum_angular
+    contribution: 0.424
   - source_link: FL_thigh
     image_link: RL_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371955
+    scaled: 0.144265
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.103
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371955
+    scaled: 0.144265
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0716
   - source_link: RL_thigh
     image_link: FL_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371955
+    scaled: 0.144265
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FR_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371955
-  - source_link: FL_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: FR_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RL_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RR_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
+    scaled: 0.144265
+    scale: its largest entry
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0686 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.04, FR_calf_joint by 3.04, RL_calf_joint
+    by 3.04 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0177
-    inertia: 0.0686
-    mass_matrix_js: 0.0167
-    mass_matrix: 0.00975
-    potential: 0.0118
+    mass_matrix_js: 0.0195
+    momentum_linear: 0.00308
+    momentum_angular: 0.0318
+    composite_inertia: 0.0177
+    gravity_torque: 0.0121
+    com: 0.0122
     parameters: 1.9
   diagnosis:
   - source_link: trunk
@@ -451,53 +388,70 @@ rejected:
     source_value: '[-0.008987, -0.002243, 0.003013] m'
     image_value: '[0.008987, 0.002243, 0.003013] m'
     relative: 1.9019093717075086
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
+    scaled: 0.0268245
+    scale: L
+    test: momentum_angular
+    contribution: 0.448
   - source_link: FR_thigh
     image_link: RL_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371955
+    scaled: 0.144265
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.135
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+    scaled: 0.144265
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0811
   - source_link: RL_thigh
     image_link: FR_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371955
+    scaled: 0.144265
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FL_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371955
-  - source_link: FL_foot
-    image_link: RR_foot
+    scaled: 0.144265
+    scale: its largest entry
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 8.67e-06
+    momentum_linear: 0.0006
+    momentum_angular: 0.026
+    composite_inertia: 0.00744
+    gravity_torque: 0.0127
+    com: 0.0127
+    parameters: 2.0
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: FR_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RL_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RR_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
+    source_value: '[-0.008987, -0.002243, -0.003013] m'
+    image_value: '[0.008987, 0.002243, 0.003013] m'
+    relative: 2.0
+    scaled: 0.028208
+    scale: L
+    test: momentum_angular
+    contribution: 0.974
 artifacts:
-  representations: {file: b1.symmetry.npz, sha256: eceb3e259c5cff47bb14e4e40faa30c11cac67c177c1e3319f1eff977e1cfaed}
+  representations: {file: b1.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

@@ -28,9 +28,11 @@ joints:
 - {name: joint6, type: revolute, nq: 1, nv: 1}
 - {name: jointGripper, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
       inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
       (1e-06 kg is under 0.01% of the robot''s 60.9 kg; errors start at 5%), so morphoid keeps it as written;
@@ -77,11 +79,11 @@ body_classes:
   mass: 0.27621302
   principal_moments: [0.00017237761845259838, 0.00027088818778116594, 0.00035904419376623574]
 group:
-  label: C2
-  order: 2
-  point_group: Cs
-  generators: [s_xz]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -95,12 +97,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -127,98 +131,75 @@ group:
     branch_permutations:
       b1: [0, 1, 2, 3]
       b2: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8, 12, 13, 14, 15, 16, 17, 18]
-      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, -1, -1, -1, -1, 1, -1, 1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 3.141592653589793,
-        0.5114850201088013, -0.5114850201088021, 0.0, 3.141592653589793, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.0042064670521313
-    residuals:
-      com: 0.00505
-      inertia: 0.00247
-      mass_matrix_js: 0.0184
-      mass_matrix: 0.00247
-      potential: 0.00286
-      parameters: 0.655
-    diagnosis:
-    - source_link: gripperMover
-      image_link: gripperMover
-      quantity: CoM
-      source_value: '[0.01321, -0.004767, 0.003805] m'
-      image_value: '[0.01321, 0.004767, 0.003805] m'
-      relative: 0.6554075686284405
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[0.008987, -0.002243, 0.003013] m'
-      image_value: '[0.008987, 0.002243, 0.003013] m'
-      relative: 0.46055604718392784
-    - source_link: link05
-      image_link: link05
-      quantity: CoM
-      source_value: '[0.03122, -3.823e-18, -0.006463] m'
-      image_value: '[0.03122, 7.704e-34, 0.006463] m'
-      relative: 0.40550094961177385
-    - source_link: link03
-      image_link: link03
-      quantity: CoM
-      source_value: '[0.1095, -0.005418, 0.02161] m'
-      image_value: '[0.1061, -0.005418, 0.03476] m'
-      relative: 0.12159727431529674
-    - source_link: link04
-      image_link: link04
-      quantity: rotational inertia
-      source_value: ixz -4.091e-05 kg m^2
-      image_value: ixz 4.091e-05 kg m^2
-      relative: 0.08395598923671238
-    - source_link: link02
-      image_link: link02
-      quantity: CoM
-      source_value: '[-0.1101, 0.0024, -0.001583] m'
-      image_value: '[-0.1101, 0.0024, 0.001583] m'
-      relative: 0.028732919844301964
-    link_residuals:
-      base: [0.0, 0.0, 0.460556, 0.0, 0.0, 0.0, 0.0, 0.0024955, 0.0, 0.00162143, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      link01: [0.0, 0.000213179, 0.0, 0.0, 0.0, 0.0, 0.0, 7.08493e-05, 0.000472329, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      link02: [0.0, 0.0, 0.0, 0.0287329, 0.0, 0.0, 0.0, 0.0, 0.000296154, 0.000121232, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      link03: [0.0, 0.0307597, 0.0, 0.117642, 0.00662934, 0.0, 0.00662934, 0.000341459, 0.0118105, 0.00130593,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link04: [0.0, 0.0, 0.0, 0.0776212, 0.0, 0.0, 0.0, 0.0, 0.0587457, 0.00855841, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      link05: [0.0, 0.0, 0.0, 0.405501, 0.0, 0.0, 0.0, 0.0, 0.0922432, 0.000210786, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      link06: [0.0, 0.0, 0.0143428, 0.0, 0.0, 0.0, 0.0, 0.00582094, 0.0, 0.00338879, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      gripperMover: [0.0, 0.0, 0.655408, 0.0, 0.0, 0.0, 0.0, 0.0272887, 0.0, 0.00424815, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [1, 0, 3, 2]
-      b2: [0]
-rejected: []
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14, joint6 by 3.14, joint3 by 2.89
+    (+2 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0328
+    momentum_linear: 0.0145
+    momentum_angular: 0.0209
+    composite_inertia: 0.00332
+    gravity_torque: 0.00291
+    com: 0.00306
+    parameters: 0.655
+  diagnosis:
+  - source_link: gripperMover
+    image_link: gripperMover
+    quantity: CoM
+    source_value: '[0.01321, -0.004767, 0.003805] m'
+    image_value: '[0.01321, 0.004767, 0.003805] m'
+    relative: 0.6554075686284405
+    scaled: 0.0138054
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.209
+  - source_link: link03
+    image_link: link03
+    quantity: CoM
+    source_value: '[0.1095, -0.005418, 0.02161] m'
+    image_value: '[0.1061, -0.005418, 0.03476] m'
+    relative: 0.12159727431529674
+    scaled: 0.0196802
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.132
+  - source_link: link05
+    image_link: link05
+    quantity: CoM
+    source_value: '[0.03122, -3.823e-18, -0.006463] m'
+    image_value: '[0.03122, 7.704e-34, 0.006463] m'
+    relative: 0.40550094961177385
+    scaled: 0.0187172
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0747
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[0.008987, -0.002243, 0.003013] m'
+    image_value: '[0.008987, 0.002243, 0.003013] m'
+    relative: 0.46055604718392784
+    scaled: 0.00649568
+    scale: L
+  - source_link: link04
+    image_link: link04
+    quantity: rotational inertia
+    source_value: ixz -4.091e-05 kg m^2
+    image_value: ixz 4.091e-05 kg m^2
+    relative: 0.08395598923671238
+    scaled: 0.094799
+    scale: its largest entry
 artifacts:
-  representations: {file: b1_z1.symmetry.npz, sha256: ac44607a77c14cf32fb62219664dc608e374f1899b76636450b9098d3755d409}
+  representations: {file: b1_z1.symmetry.npz, sha256: 3a96e2372e4e9c8243020393db717fb3a92181efb8da29090715a3cc1d8c0322}

@@ -28,9 +28,11 @@ joints:
 - {name: r_gripper_l_finger_joint, type: prismatic, nq: 1, nv: 1}
 - {name: r_gripper_r_finger_joint, type: prismatic, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "l_gripper_r_finger_joint": mimics joint "l_gripper_l_finger_joint"; morphoid treats
       mimic joints as independent joints (pinocchio''s default), so the symmetries found hold for the
       unconstrained model', 'joint "r_gripper_r_finger_joint": mimics joint "r_gripper_l_finger_joint";
@@ -75,11 +77,11 @@ body_classes:
   mass: 0.03
   principal_moments: [0.02, 0.020086659016666668, 0.020086659016666668]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -93,12 +95,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -137,109 +141,203 @@ group:
     branch_permutations:
       b1: [0]
       b2: [0, 1]
-rejected:
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0258 > tol 0.02
-  residuals:
-    com: 0.00374
-    inertia: 0.00104
-    mass_matrix_js: 0.0258
-    mass_matrix: 0.0258
-    potential: 0.00058
-    parameters: 0.785
-  diagnosis:
-  - source_link: left_lower_elbow
-    image_link: right_lower_elbow
-    quantity: CoM
-    source_value: '[0.02611, 0.00159, 0.01117] m'
-    image_value: '[0.02611, 0.00159, -0.01117] m'
-    relative: 0.7854184469800874
-  - source_link: right_lower_elbow
-    image_link: left_lower_elbow
-    quantity: CoM
-    source_value: '[0.02611, 0.00159, 0.01117] m'
-    image_value: '[0.02611, 0.00159, -0.01117] m'
-    relative: 0.7854184469800867
-  - source_link: head
-    image_link: head
-    quantity: rotational inertia
-    source_value: iyz 0.001324 kg m^2
-    image_value: iyz -0.001324 kg m^2
-    relative: 0.3166143235283184
-  - source_link: right_lower_forearm
-    image_link: left_lower_forearm
-    quantity: CoM
-    source_value: '[0.06041, 0.00697, -0.006] m'
-    image_value: '[0.06041, 0.00697, 0.006] m'
-    relative: 0.19637990932707736
-  - source_link: left_lower_forearm
-    image_link: right_lower_forearm
-    quantity: CoM
-    source_value: '[0.06041, 0.00697, -0.006] m'
-    image_value: '[0.06041, 0.00697, 0.006] m'
-    relative: 0.19637990932707727
-  - source_link: left_hand_camera_link
-    image_link: right_hand_camera_axis_link
-    quantity: CoM
-    source_value: '[0.03825, -0.012, 0.1289] m'
-    image_value: '[0.03825, 0.012, 0.1289] m'
-    relative: 0.17778479411122464
-  - source_link: right_hand_camera_link
-    image_link: left_hand_camera_axis_link
-    quantity: CoM
-    source_value: '[0.03825, -0.012, 0.1289] m'
-    image_value: '[0.03825, 0.012, 0.1289] m'
-    relative: 0.1777847941112246
-  - source_link: left_lower_shoulder
-    image_link: right_lower_shoulder
-    quantity: rotational inertia
-    source_value: ixz -0.002077 kg m^2
-    image_value: ixz 0.002077 kg m^2
-    relative: 0.16012507464051312
-  - source_link: right_lower_shoulder
-    image_link: left_lower_shoulder
-    quantity: rotational inertia
-    source_value: ixz -0.002077 kg m^2
-    image_value: ixz 0.002077 kg m^2
-    relative: 0.1601250746405131
-  - source_link: left_upper_forearm
-    image_link: right_upper_forearm
-    quantity: rotational inertia
-    source_value: iyz 0.0006473 kg m^2
-    image_value: iyz -0.0006473 kg m^2
-    relative: 0.07945860586970635
-  - source_link: right_upper_forearm
-    image_link: left_upper_forearm
-    quantity: rotational inertia
-    source_value: iyz 0.0006473 kg m^2
-    image_value: iyz -0.0006473 kg m^2
-    relative: 0.07945860586970635
-  - source_link: left_upper_elbow
-    image_link: right_upper_elbow
-    quantity: rotational inertia
-    source_value: iyz -0.001084 kg m^2
-    image_value: iyz 0.001084 kg m^2
-    relative: 0.07686996040041445
-  - source_link: right_upper_elbow
-    image_link: left_upper_elbow
-    quantity: rotational inertia
-    source_value: iyz -0.001084 kg m^2
-    image_value: iyz 0.001084 kg m^2
-    relative: 0.07686996040041437
-  - source_link: left_upper_shoulder
-    image_link: right_upper_shoulder
-    quantity: rotational inertia
-    source_value: iyz -0.0007809 kg m^2
-    image_value: iyz 0.0007809 kg m^2
-    relative: 0.03163008422851531
-  - source_link: right_upper_shoulder
-    image_link: left_upper_shoulder
-    quantity: rotational inertia
-    source_value: iyz -0.0007809 kg m^2
-    image_value: iyz 0.0007809 kg m^2
-    relative: 0.03163008422851531
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 10, 11, 12, 13, 14, 15, 16, 18, 17, 1, 2, 3, 4, 5, 6, 7, 9, 8]
+      sign: [-1, -1, 1, -1, 1, -1, 1, -1, -1, -1, -1, 1, -1, 1, -1, 1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0418
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.00176
+      com: 0.00271
+      parameters: 0.785
+    diagnosis:
+    - source_link: left_lower_forearm
+      image_link: right_lower_forearm
+      quantity: CoM
+      source_value: '[0.06041, 0.00697, -0.006] m'
+      image_value: '[0.06041, 0.00697, 0.006] m'
+      relative: 0.19637990932707727
+      scaled: 0.00861335
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.449
+    - source_link: left_upper_forearm
+      image_link: right_upper_forearm
+      quantity: CoM
+      source_value: '[-0.00168, -0.0046, 0.1395] m'
+      image_value: '[-0.00168, 0.0046, 0.1395] m'
+      relative: 0.06589978437932119
+      scaled: 0.00660357
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.322
+    - source_link: left_lower_elbow
+      image_link: right_lower_elbow
+      quantity: CoM
+      source_value: '[0.02611, 0.00159, 0.01117] m'
+      image_value: '[0.02611, 0.00159, -0.01117] m'
+      relative: 0.7854184469800874
+      scaled: 0.0160352
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.102
+    - source_link: right_lower_elbow
+      image_link: left_lower_elbow
+      quantity: CoM
+      source_value: '[0.02611, 0.00159, 0.01117] m'
+      image_value: '[0.02611, 0.00159, -0.01117] m'
+      relative: 0.7854184469800867
+      scaled: 0.0160352
+      scale: L
+    - source_link: head
+      image_link: head
+      quantity: rotational inertia
+      source_value: iyz 0.001324 kg m^2
+      image_value: iyz -0.001324 kg m^2
+      relative: 0.5459319023373773
+      scaled: 0.812701
+      scale: its largest entry
+    - source_link: right_lower_forearm
+      image_link: left_lower_forearm
+      quantity: CoM
+      source_value: '[0.06041, 0.00697, -0.006] m'
+      image_value: '[0.06041, 0.00697, 0.006] m'
+      relative: 0.19637990932707736
+      scaled: 0.00861335
+      scale: L
+    - source_link: left_hand_camera_link
+      image_link: right_hand_camera_axis_link
+      quantity: CoM
+      source_value: '[0.03825, -0.012, 0.1289] m'
+      image_value: '[0.03825, 0.012, 0.1289] m'
+      relative: 0.17778479411122464
+      scaled: 0.0172267
+      scale: L
+    - source_link: right_hand_camera_link
+      image_link: left_hand_camera_axis_link
+      quantity: CoM
+      source_value: '[0.03825, -0.012, 0.1289] m'
+      image_value: '[0.03825, 0.012, 0.1289] m'
+      relative: 0.1777847941112246
+      scaled: 0.0172267
+      scale: L
+    - source_link: left_lower_shoulder
+      image_link: right_lower_shoulder
+      quantity: rotational inertia
+      source_value: ixz -0.002077 kg m^2
+      image_value: ixz 0.002077 kg m^2
+      relative: 0.16012507464051312
+      scaled: 0.211505
+      scale: its largest entry
+    - source_link: right_lower_shoulder
+      image_link: left_lower_shoulder
+      quantity: rotational inertia
+      source_value: ixz -0.002077 kg m^2
+      image_value: ixz 0.002077 kg m^2
+      relative: 0.1601250746405131
+      scaled: 0.211505
+      scale: its largest entry
+    - source_link: left_upper_forearm
+      image_link: right_upper_forearm
+      quantity: rotational inertia
+      source_value: iyz 0.0006473 kg m^2
+      image_value: iyz -0.0006473 kg m^2
+      relative: 0.07945860586970635
+      scaled: 0.113609
+      scale: its largest entry
+    - source_link: right_upper_forearm
+      image_link: left_upper_forearm
+      quantity: rotational inertia
+      source_value: iyz 0.0006473 kg m^2
+      image_value: iyz -0.0006473 kg m^2
+      relative: 0.07945860586970635
+      scaled: 0.113609
+      scale: its largest entry
+    - source_link: left_upper_elbow
+      image_link: right_upper_elbow
+      quantity: rotational inertia
+      source_value: iyz -0.001084 kg m^2
+      image_value: iyz 0.001084 kg m^2
+      relative: 0.07686996040041445
+      scaled: 0.111643
+      scale: its largest entry
+    - source_link: right_upper_elbow
+      image_link: left_upper_elbow
+      quantity: rotational inertia
+      source_value: iyz -0.001084 kg m^2
+      image_value: iyz 0.001084 kg m^2
+      relative: 0.07686996040041437
+      scaled: 0.111643
+      scale: its largest entry
+    link_residuals:
+      base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      head: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0460281, 0.0, 0.383278, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_upper_shoulder: [0.0, 0.0, 0.00895362, 0.0, 0.0, 0.0, 0.0, 0.0036145, 0.0, 0.0220718, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      left_lower_shoulder: [0.0, 0.0, 0.0, 0.153988, 0.0, 0.0, 0.0, 0.0, 0.112763, 0.0102199, 0.0, 0.0,
+        0.0, 0.0, 0.0, 9.79328e-12]
+      left_upper_elbow: [0.0, 0.0, 0.0145948, 0.0, 0.0, 0.0, 0.0, 0.0141711, 0.0, 0.0524755, 0.0, 0.0,
+        0.0, 6.92491e-12, 6.92491e-12, 0.0]
+      left_lower_elbow: [0.0, 3.84569e-12, 7.69183e-12, 0.785418, 0.0, 0.0, 0.0, 0.0, 0.0844943, 0.0222729,
+        8.45823e-12, 8.45823e-12, 0.0, 6.92491e-12, 6.92491e-12, 1.95866e-11]
+      left_upper_forearm: [0.0, 0.0, 0.0658998, 0.0, 0.0, 0.0, 1.05859e-12, 0.015365, 0.0, 0.054044, 6.9251e-12,
+        6.92563e-12, 0.0, 1.38498e-11, 1.38498e-11, 0.0]
+      left_lower_forearm: [0.0, 1.92271e-12, 2.88481e-12, 0.19638, 0.0, 0.0, 0.0, 0.0, 0.0432854, 0.0314632,
+        1.43515e-11, 1.43517e-11, 0.0, 1.38498e-11, 1.38498e-11, 2.93798e-11]
+      left_wrist: [0.0, 0.0462981, 0.177785, 0.0995965, 0.0, 0.0, 0.0, 0.023947, 0.0, 0.0216372, 1.38501e-11,
+        1.38492e-11, 0.0, 2.07747e-11, 2.07747e-11, 0.0]
+      l_gripper_l_finger: [0.0, 4.44527e-12, 2.90415e-11, 4.446e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.05776e-11,
+        2.09697e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+      l_gripper_r_finger: [0.0, 4.44527e-12, 2.90422e-11, 4.44686e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.09704e-11,
+        2.05776e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+      right_upper_shoulder: [0.0, 0.0, 0.00895362, 0.0, 0.0, 0.0, 0.0, 0.0036145, 0.0, 0.0220718, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      right_lower_shoulder: [0.0, 0.0, 0.0, 0.153988, 0.0, 0.0, 0.0, 0.0, 0.112763, 0.0102199, 0.0, 0.0,
+        0.0, 0.0, 0.0, 9.79328e-12]
+      right_upper_elbow: [0.0, 0.0, 0.0145948, 0.0, 0.0, 0.0, 0.0, 0.0141711, 0.0, 0.0524755, 0.0, 0.0,
+        0.0, 6.92491e-12, 6.92491e-12, 0.0]
+      right_lower_elbow: [0.0, 3.84618e-12, 7.69183e-12, 0.785418, 0.0, 0.0, 0.0, 0.0, 0.0844943, 0.0222729,
+        8.45823e-12, 8.45823e-12, 0.0, 6.92491e-12, 6.92491e-12, 1.95866e-11]
+      right_upper_forearm: [0.0, 0.0, 0.0658998, 0.0, 0.0, 0.0, 1.0585e-12, 0.015365, 0.0, 0.054044, 6.9251e-12,
+        6.92563e-12, 0.0, 1.38498e-11, 1.38498e-11, 0.0]
+      right_lower_forearm: [0.0, 1.92362e-12, 2.88481e-12, 0.19638, 0.0, 0.0, 0.0, 0.0, 0.0432854, 0.0314632,
+        1.43515e-11, 1.43517e-11, 0.0, 1.38498e-11, 1.38498e-11, 2.93798e-11]
+      right_wrist: [0.0, 0.0462981, 0.177785, 0.0995965, 0.0, 0.0, 0.0, 0.023947, 0.0, 0.0216372, 1.38501e-11,
+        1.38492e-11, 0.0, 2.07747e-11, 2.07747e-11, 0.0]
+      r_gripper_l_finger: [0.0, 4.44527e-12, 2.9042e-11, 4.44686e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.09704e-11,
+        2.05776e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+      r_gripper_r_finger: [0.0, 4.44527e-12, 2.90415e-11, 4.446e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.05776e-11,
+        2.09697e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+    branch_permutations:
+      b1: [0]
+      b2: [1, 0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.0418
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: right_lower_forearm CoM (s_xz)
+rejected: []
 artifacts:
-  representations: {file: baxter.symmetry.npz, sha256: 158593a12ffe101899edd1f6040c73a0322d3414210c4520469c1871f6a91611}
+  representations: {file: baxter.symmetry.npz, sha256: 960d317e938590b504bdf9504786a6f3de69e8327b6cd268adfbf28bceed07dd}

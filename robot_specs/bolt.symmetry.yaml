@@ -15,9 +15,11 @@ joints:
 - {name: FR_HFE, type: revolute, nq: 1, nv: 1}
 - {name: FR_KFE, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "FL_FOOT": mass is 0 but its inertia is not zero; morphoid keeps the inertia as written,
       as pinocchio does; give the link its mass, or set the inertia to zero for a massless frame', 'link
       "FR_FOOT": mass is 0 but its inertia is not zero; morphoid keeps the inertia as written, as pinocchio
@@ -57,12 +59,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -86,14 +90,26 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 3.58e-05
-      inertia: 7.96e-06
-      mass_matrix_js: 0.000191
-      mass_matrix: 9.03e-06
-      potential: 1.65e-05
+      mass_matrix_js: 0.000239
+      momentum_linear: 0.00024
+      momentum_angular: 0.000215
+      composite_inertia: 5.25e-05
+      gravity_torque: 2.12e-05
+      com: 1.77e-05
       parameters: 0.000434
-    diagnosis: []
+    diagnosis:
+    - source_link: FL_UPPER_LEG
+      image_link: FR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.1187] m'
+      image_value: '[-1.377e-05, -0.01936, -0.1187] m'
+      relative: 0.00022897503473514344
+      scaled: 7.33353e-05
+      scale: L
+      test: momentum_linear
+      contribution: 0.943
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [1.04968e-05, 1.10676e-05, 9.9608e-05, 7.69917e-06, 5.42406e-05, 5.42406e-05, 5.42406e-05,
@@ -108,6 +124,28 @@ group:
       FR_LOWER_LEG: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00024
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: FR_UPPER_LEG CoM (s_xz)
+- tol: 0.092
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, s_yz, s_xz, r180_z]
+  keeps_gravity: true
+  broken_by: FL_SHOULDER CoM (s_yz)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
@@ -125,31 +163,6 @@ rejected:
     same type is FL_HFE at [0.0, 0.0491, 0.0386] m'
   residuals: {}
   diagnosis: []
-- name: s_yz
-  description: reflection through the yz-plane
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.043 > tol 0.02
-  residuals:
-    com: 0.043
-    inertia: 0.00191
-    mass_matrix_js: 0.000191
-    mass_matrix: 0.00881
-    potential: 0.0203
-    parameters: 1.64
-  diagnosis:
-  - source_link: FL_SHOULDER
-    image_link: FL_SHOULDER
-    quantity: CoM
-    source_value: '[-0.01708, -0.004469, -0.01096] m'
-    image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 1.6440185487285204
-  - source_link: FR_SHOULDER
-    image_link: FR_SHOULDER
-    quantity: CoM
-    source_value: '[-0.01708, 0.004471, -0.01096] m'
-    image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 1.6439694735802257
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -158,31 +171,6 @@ rejected:
     same type is FR_HFE at [0.0, -0.0491, 0.0386] m'
   residuals: {}
   diagnosis: []
-- name: r180_z
-  description: rotation by 180 deg about z
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.043 > tol 0.02
-  residuals:
-    com: 0.043
-    inertia: 0.00191
-    mass_matrix_js: 2.01e-06
-    mass_matrix: 0.00881
-    potential: 0.0203
-    parameters: 1.64
-  diagnosis:
-  - source_link: FL_SHOULDER
-    image_link: FR_SHOULDER
-    quantity: CoM
-    source_value: '[-0.01708, 0.004469, -0.01096] m'
-    image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 1.6440074842113954
-  - source_link: FR_SHOULDER
-    image_link: FL_SHOULDER
-    quantity: CoM
-    source_value: '[-0.01708, -0.004471, -0.01096] m'
-    image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 1.643980543987094
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -191,5 +179,101 @@ rejected:
     same type is FR_HFE at [0.0, -0.0491, 0.0386] m'
   residuals: {}
   diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: momentum_angular residual 0.092 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.000242
+    momentum_linear: 0.00024
+    momentum_angular: 0.092
+    composite_inertia: 0.0241
+    gravity_torque: 0.0203
+    com: 0.0203
+    parameters: 1.64
+  diagnosis:
+  - source_link: FL_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004469, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.6440185487285204
+    scaled: 0.0909772
+    scale: L
+    test: momentum_angular
+    contribution: 0.425
+  - source_link: FR_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004471, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.6439694735802257
+    scaled: 0.0909759
+    scale: L
+    test: momentum_angular
+    contribution: 0.387
+  - source_link: FL_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: rotational inertia
+    source_value: ixz -2.154e-05 kg m^2
+    image_value: ixz 2.154e-05 kg m^2
+    relative: 0.3312365639365674
+    scaled: 0.441019
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0916
+  - source_link: FR_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: rotational inertia
+    source_value: ixz -2.154e-05 kg m^2
+    image_value: ixz 2.154e-05 kg m^2
+    relative: 0.3312412295195681
+    scaled: 0.440988
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0507
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: momentum_angular residual 0.092 > tol 0.07
+  residuals:
+    mass_matrix_js: 5.73e-06
+    momentum_linear: 1.31e-05
+    momentum_angular: 0.092
+    composite_inertia: 0.0241
+    gravity_torque: 0.0203
+    com: 0.0203
+    parameters: 1.64
+  diagnosis:
+  - source_link: FL_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004469, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.6440074842113954
+    scaled: 0.0909765
+    scale: L
+    test: momentum_angular
+    contribution: 0.792
+  - source_link: FL_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: rotational inertia
+    source_value: ixz -2.154e-05 kg m^2
+    image_value: ixz 2.154e-05 kg m^2
+    relative: 0.33123658614159984
+    scaled: 0.441019
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.148
+  - source_link: FR_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004471, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.643980543987094
+    scaled: 0.0909765
+    scale: L
 artifacts:
   representations: {file: bolt.symmetry.npz, sha256: 29db9ec37e0bcda0d993090aa824c2a73f97584ac6ccc638e7e5dcc1fc826402}

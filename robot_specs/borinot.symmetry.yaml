@@ -11,9 +11,11 @@ joints:
 - {name: flying_arm_2__j_bl_link1, type: revolute, nq: 1, nv: 1}
 - {name: flying_arm_2__j_link1_link2, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -47,12 +49,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -64,26 +68,48 @@ group:
         0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_n[0.617,0,0.787]
   description: reflection through the plane with normal [0.617,0,0.787]
   R: [[0.23820092800324089, 2.0290132898776843e-06, -0.9712158966441385], [2.0290132898583754e-06, 0.9999999999945959,
       2.586784408207056e-06], [-0.9712158966441385, 2.5867844081919107e-06, -0.23820092799783663]]
-  stage: dynamics
-  reason: inertia residual 0.312 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: flying_arm_2__j_bl_link1 by 1.81; --ignore-limits
+    keeps it'
   residuals:
-    com: 0.0887
-    inertia: 0.312
     mass_matrix_js: 0.0
-    mass_matrix: 0.0335
-    potential: 0.0839
+    momentum_linear: 0.000119
+    momentum_angular: 0.159
+    composite_inertia: 0.289
+    gravity_torque: 0.0846
+    com: 0.0846
     parameters: 1.56
   diagnosis:
+  - source_link: borinot__base_link
+    image_link: borinot__base_link
+    quantity: rotational inertia
+    source_value: izz 0.02796 kg m^2
+    image_value: izz 0.03981 kg m^2
+    relative: 0.31248410156243395
+    scaled: 0.441297
+    scale: its largest entry
+    test: composite_inertia
+    contribution: 0.827
   - source_link: borinot__base_link
     image_link: borinot__base_link
     quantity: CoM
     source_value: '[-0.01962, 0.00244, -0.004812] m'
     image_value: '[0, 0.00244, 0.0202] m'
     relative: 1.5623020642724132
+    scaled: 0.0930575
+    scale: L
 artifacts:
   representations: {file: borinot.symmetry.npz, sha256: f9d77468f01e6777b6e94b96b82dc13b95942aadc270546d3cb15df434c907ef}

@@ -48,9 +48,11 @@ joints:
 - {name: d435_head_joint, type: revolute, nq: 1, nv: 1}
 - {name: velodyne_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -130,12 +132,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -182,43 +186,57 @@ group:
     branch_permutations:
       b1: [0, 1, 2, 3]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0458 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: velodyne_joint by 3.14, ankle_pitch_4 by 0.104,
+    ankle_yaw_3 by 0.0592; --ignore-limits keeps it'
   residuals:
-    com: 0.00519
-    inertia: 0.0458
-    mass_matrix_js: 0.000181
-    mass_matrix: 0.00309
-    potential: 0.00243
+    mass_matrix_js: 0.00251
+    momentum_linear: 0.016
+    momentum_angular: 0.0137
+    composite_inertia: 0.00623
+    gravity_torque: 0.00288
+    com: 0.00261
     parameters: 1.0
   diagnosis:
+  - source_link: torso_2
+    image_link: torso_2
+    quantity: CoM
+    source_value: '[-0.0195, -0.004532, 0.1377] m'
+    image_value: '[-0.0195, 0.004532, 0.1377] m'
+    relative: 0.06514441334461496
+    scaled: 0.00941684
+    scale: L
+    test: momentum_linear
+    contribution: 0.771
   - source_link: D435_head_camera_link
     image_link: D435_head_camera_link
     quantity: CoM
     source_value: '[0.03015, -0.0175, 0] m'
     image_value: '[0.03015, 0.0175, 0] m'
     relative: 1.003994211944975
+    scaled: 0.0363642
+    scale: L
+    test: momentum_linear
+    contribution: 0.202
   - source_link: neck_1
     image_link: neck_1
     quantity: rotational inertia
     source_value: ixy 9.43e-05 kg m^2
     image_value: ixy -9.43e-05 kg m^2
     relative: 0.17004180551725845
-  - source_link: pelvis
-    image_link: pelvis
-    quantity: CoM
-    source_value: '[-0.001632, -0.002653, 0.07917] m'
-    image_value: '[-0.001632, 0.002653, 0.07917] m'
-    relative: 0.06698079504870977
-  - source_link: velodyne_motor
-    image_link: velodyne_motor
-    quantity: joint origin
-    source_value: '[0.08534, -0.006161, 0.4] m'
-    image_value: '[0.08534, 0.006161, 0.4] m'
-    relative: 0.030122250808741764
+    scaled: 0.170042
+    scale: its largest entry
 artifacts:
   representations: {file: centauro.symmetry.npz, sha256: 89e046670bd9c9b60da8bdecafa328953e3084cdb705ddc70216cca5b41347f7}

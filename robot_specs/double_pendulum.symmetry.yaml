@@ -11,9 +11,11 @@ joints:
 - {name: joint1, type: revolute, nq: 1, nv: 1}
 - {name: joint2, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -47,12 +49,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -72,23 +76,49 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 1.13e-05
-      inertia: 6.06e-05
-      mass_matrix_js: 3.4e-09
-      mass_matrix: 3.4e-09
-      potential: 6.97e-06
-      parameters: 0.000354
-    diagnosis: []
+      mass_matrix_js: 3.52e-09
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 8.16e-06
+      com: 8.17e-06
+      parameters: 0.000178
+    diagnosis:
+    - source_link: link1
+      image_link: link1
+      quantity: CoM
+      source_value: '[0.008611, -2.173e-06, 0.03601] m'
+      image_value: '[0.008611, 2.173e-06, 0.03601] m'
+      relative: 0.0001173571941361977
+      scaled: 1.83269e-05
+      scale: L
+      test: com
+      contribution: 1.0
     link_residuals:
-      base_link: [0.0, 0.0, 1.79519e-11, 0.0, 0.0, 0.0, 0.0, 5.41175e-12, 0.0, 0.000250526, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       link1: [0.0, 0.0, 0.000117357, 0.0, 0.0, 0.0, 0.0, 4.48699e-06, 0.0, 0.000125469, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       link2: [0.0, 0.0, 3.83568e-09, 0.0, 0.0, 0.0, 0.0, 4.65445e-10, 0.0, 6.32409e-09, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 8.17e-06
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: link1 CoM (s_xz)
 rejected: []
 artifacts:
   representations: {file: double_pendulum.symmetry.npz, sha256: 866012a18908b69ee7f7614959aa3ce66b03bdd3cc70b73efe10e0cf1c33fee3}

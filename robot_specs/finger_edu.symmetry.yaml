@@ -12,9 +12,11 @@ joints:
 - {name: finger_upper_to_middle_joint, type: revolute, nq: 1, nv: 1}
 - {name: finger_middle_to_lower_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -31,11 +33,11 @@ body_classes:
   mass: 0.0407
   principal_moments: [1.7239458061057937e-07, 0.00015819273236451707, 0.00015819846027846063]
 group:
-  label: C2
-  order: 2
-  point_group: Cs
-  generators: [s_xz]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -48,12 +50,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -64,45 +68,50 @@ group:
       finger_lower_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2]
-      sign: [-1, -1, -1]
-      offset: [3.141592653589793, 3.141592653589793, 0.0]
-    status: exact
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.0000000000031173
-    residuals:
-      com: 0.0
-      inertia: 0.0
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      finger_upper_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      finger_middle_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      finger_lower_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.201
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_yz]
+  keeps_gravity: true
+  broken_by: finger_upper_link CoM (s_yz)
 rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: finger_base_to_upper_joint by 3.14, finger_upper_to_middle_joint
+    by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.292 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: finger_base_to_upper_joint by 3.14, finger_upper_to_middle_joint
+    by 3.14; --ignore-limits keeps it'
   residuals:
-    com: 0.292
-    inertia: 0.23
     mass_matrix_js: 0.0
-    mass_matrix: 0.0
-    potential: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.201
     parameters: 2.0
   diagnosis:
   - source_link: finger_upper_link
@@ -111,23 +120,22 @@ rejected:
     source_value: '[0.079, 0, 0] m'
     image_value: '[-0.079, 0, 0] m'
     relative: 2.0
-  - source_link: finger_base_link
-    image_link: finger_base_link
-    quantity: CoM
-    source_value: '[0.1, 0, 0.683] m'
-    image_value: '[-0.1, 0, 0.683] m'
-    relative: 0.2897367311743901
+    scaled: 0.457784
+    scale: L
+    test: com
+    contribution: 1.0
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.292 > tol 0.02
+  reason: com residual 0.201 > tol 0.07
   residuals:
-    com: 0.292
-    inertia: 0.23
     mass_matrix_js: 0.0
-    mass_matrix: 0.0
-    potential: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.201
     parameters: 2.0
   diagnosis:
   - source_link: finger_upper_link
@@ -136,11 +144,9 @@ rejected:
     source_value: '[0.079, 0, 0] m'
     image_value: '[-0.079, 0, 0] m'
     relative: 2.0
-  - source_link: finger_base_link
-    image_link: finger_base_link
-    quantity: CoM
-    source_value: '[0.1, 0, 0.683] m'
-    image_value: '[-0.1, 0, 0.683] m'
-    relative: 0.2897367311743901
+    scaled: 0.457784
+    scale: L
+    test: com
+    contribution: 1.0
 artifacts:
-  representations: {file: finger_edu.symmetry.npz, sha256: ad3ff30f69bae63edd9b7da7f50a5b46002dab299c008ec82502fb65c80c696f}
+  representations: {file: finger_edu.symmetry.npz, sha256: 1819e6532809aa88edd54a5f152bf1e874f36b03a633da0b9db3ad90b49fe4af}

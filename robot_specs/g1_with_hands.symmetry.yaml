@@ -52,9 +52,11 @@ joints:
 - {name: right_hand_thumb_1_joint, type: revolute, nq: 1, nv: 1}
 - {name: right_hand_thumb_2_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -148,12 +150,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -254,20 +258,26 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.000417
-      inertia: 0.000764
-      mass_matrix_js: 0.0012
-      mass_matrix: 0.000262
-      potential: 0.000204
+      mass_matrix_js: 0.000601
+      momentum_linear: 0.00166
+      momentum_angular: 0.000927
+      composite_inertia: 0.000558
+      gravity_torque: 0.000288
+      com: 0.000204
       parameters: 0.0347
     diagnosis:
-    - source_link: waist_yaw_link
-      image_link: waist_yaw_link
-      quantity: rotational inertia
-      source_value: ixy -2.703e-06 kg m^2
-      image_value: ixy 2.703e-06 kg m^2
-      relative: 0.03470729863020087
+    - source_link: torso_link
+      image_link: torso_link
+      quantity: CoM
+      source_value: '[0.000931, -0.000346, 0.1508] m'
+      image_value: '[0.000931, 0.000346, 0.1508] m'
+      relative: 0.004588151406779737
+      scaled: 0.000884045
+      scale: L
+      test: momentum_linear
+      contribution: 0.974
     link_residuals:
       pelvis: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       left_hip_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -356,6 +366,21 @@ group:
     branch_permutations:
       b1: [1, 0]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00166
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: torso_link CoM (s_xz)
 rejected:
 - name: s_yz
   description: reflection through the yz-plane

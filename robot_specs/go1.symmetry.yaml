@@ -21,9 +21,11 @@ joints:
 - {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
 - {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
       inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
       (1e-06 kg is under 0.01% of the robot''s 13.1 kg; errors start at 5%), so morphoid keeps it as written;
@@ -63,12 +65,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -98,44 +102,44 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.00578
-      inertia: 0.00674
-      mass_matrix_js: 0.00575
-      mass_matrix: 0.00196
-      potential: 0.0039
+      mass_matrix_js: 0.00659
+      momentum_linear: 0.00391
+      momentum_angular: 0.00416
+      composite_inertia: 0.00243
+      gravity_torque: 0.00396
+      com: 0.00397
       parameters: 1.94
     diagnosis:
-    - source_link: imu_link
-      image_link: imu_link
-      quantity: CoM
-      source_value: '[-0.01592, 0.06659, -0.00617] m'
-      image_value: '[-0.01592, -0.06659, -0.00617] m'
-      relative: 1.9373315106905191
-    - source_link: FL_calf
-      image_link: FR_calf
-      quantity: CoM
-      source_value: '[0.006197, -0.001408, -0.1167] m'
-      image_value: '[0.006197, 0.001408, -0.1167] m'
-      relative: 0.02409557943882187
-    - source_link: FR_calf
-      image_link: FL_calf
-      quantity: CoM
-      source_value: '[0.006197, -0.001408, -0.1167] m'
-      image_value: '[0.006197, 0.001408, -0.1167] m'
-      relative: 0.02409557943882187
     - source_link: RL_calf
       image_link: RR_calf
       quantity: CoM
       source_value: '[0.006197, -0.001408, -0.1167] m'
       image_value: '[0.006197, 0.001408, -0.1167] m'
       relative: 0.02409557943882187
-    - source_link: RR_calf
-      image_link: RL_calf
+      scaled: 0.0065944
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.185
+    - source_link: FL_calf
+      image_link: FR_calf
       quantity: CoM
       source_value: '[0.006197, -0.001408, -0.1167] m'
       image_value: '[0.006197, 0.001408, -0.1167] m'
       relative: 0.02409557943882187
+      scaled: 0.0065944
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.163
+    - source_link: imu_link
+      image_link: imu_link
+      quantity: CoM
+      source_value: '[-0.01592, 0.06659, -0.00617] m'
+      image_value: '[-0.01592, -0.06659, -0.00617] m'
+      relative: 1.9373315106905191
+      scaled: 0.311876
+      scale: L
     link_residuals:
       base: [0.0, 0.267801, 1.93733, 0.0, 0.0, 0.0, 0.0, 0.0191124, 0.0, 0.0191124, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
@@ -157,336 +161,367 @@ group:
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00659
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: RR_calf CoM (s_xz)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0435 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.52, FR_calf_joint by 2.52, RL_calf_joint
+    by 2.52 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.00805
-    inertia: 0.00792
-    mass_matrix_js: 0.0435
-    mass_matrix: 0.00236
-    potential: 0.00393
+    mass_matrix_js: 0.0387
+    momentum_linear: 0.0792
+    momentum_angular: 0.0707
+    composite_inertia: 0.0229
+    gravity_torque: 0.00408
+    com: 0.00448
     parameters: 0.927
   diagnosis:
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.171
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.148
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.134
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644981983
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.0905
   - source_link: camera_rearDown
     image_link: camera_rearDown
     quantity: CoM
     source_value: '[-0.0825, 0.0125, 0.04365] m'
     image_value: '[-0.0825, 0.0125, -0.04365] m'
     relative: 0.927055527931677
+    scaled: 0.204436
+    scale: L
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.52, FR_calf_joint by 2.52, RL_calf_joint
+    by 2.52 (+5 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.039
+    momentum_linear: 0.0793
+    momentum_angular: 0.0702
+    composite_inertia: 0.0231
+    gravity_torque: 0.00629
+    com: 0.00619
+    parameters: 1.95
+  diagnosis:
   - source_link: FL_thigh
-    image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
-  - source_link: FR_thigh
     image_link: FR_thigh
     quantity: CoM
     source_value: '[0.003342, 0.01805, -0.03345] m'
     image_value: '[-0.003342, 0.01805, -0.03345] m'
     relative: 0.17516326644981983
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.306
   - source_link: RL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
-  - source_link: RR_thigh
     image_link: RR_thigh
     quantity: CoM
     source_value: '[0.003342, 0.01805, -0.03345] m'
     image_value: '[-0.003342, 0.01805, -0.03345] m'
     relative: 0.17516326644981983
-  - source_link: FL_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: FR_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: RL_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: RR_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-- name: r180_x
-  description: rotation by 180 deg about x
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0439 > tol 0.02
-  residuals:
-    com: 0.00991
-    inertia: 0.0103
-    mass_matrix_js: 0.0439
-    mass_matrix: 0.00318
-    potential: 0.00575
-    parameters: 1.95
-  diagnosis:
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.285
   - source_link: imu_link
     image_link: imu_link
     quantity: CoM
     source_value: '[-0.01592, 0.06659, 0.00617] m'
     image_value: '[-0.01592, -0.06659, -0.00617] m'
     relative: 1.9456299629789884
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    scaled: 0.313212
+    scale: L
   - source_link: FR_thigh
     image_link: FL_thigh
     quantity: CoM
     source_value: '[0.003342, -0.01805, -0.03345] m'
     image_value: '[-0.003342, -0.01805, -0.03345] m'
     relative: 0.17516326644981983
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    scaled: 0.0156523
+    scale: L
   - source_link: RR_thigh
     image_link: RL_thigh
     quantity: CoM
     source_value: '[0.003342, -0.01805, -0.03345] m'
     image_value: '[-0.003342, -0.01805, -0.03345] m'
     relative: 0.17516326644981983
-  - source_link: FL_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: FR_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: RL_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: RR_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
+    scaled: 0.0156523
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0637 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0637
-    inertia: 0.00674
     mass_matrix_js: 0.0
-    mass_matrix: 0.0205
-    potential: 0.0414
+    momentum_linear: 0.00123
+    momentum_angular: 0.082
+    composite_inertia: 0.0241
+    gravity_torque: 0.0415
+    com: 0.0415
     parameters: 2.16
   diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.0223, 0.002, 0.0005] m'
+    image_value: '[0.0223, 0.002, -0.0005] m'
+    relative: 1.992008598718216
+    scaled: 0.104469
+    scale: L
+    test: momentum_angular
+    contribution: 0.985
   - source_link: ultraSound_left
     image_link: camera_chin
     quantity: CoM
     source_value: '[0.0535, 0.0826, -0.00868] m'
     image_value: '[0.2522, 0.0125, -0.0436] m'
     relative: 2.1618302870628856
+    scaled: 0.500146
+    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.0642 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.52, FR_calf_joint by 2.52, RL_calf_joint
+    by 2.52 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0642
-    inertia: 0.0103
-    mass_matrix_js: 0.0435
-    mass_matrix: 0.0225
-    potential: 0.0436
+    mass_matrix_js: 0.0387
+    momentum_linear: 0.08
+    momentum_angular: 0.116
+    composite_inertia: 0.0299
+    gravity_torque: 0.0445
+    com: 0.0457
     parameters: 2.39
   diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.0223, 0.002, -0.0005] m'
+    image_value: '[0.0223, 0.002, -0.0005] m'
+    relative: 1.991508071400356
+    scaled: 0.104443
+    scale: L
+    test: momentum_angular
+    contribution: 0.373
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+    scaled: 0.0156523
+    scale: L
+    test: momentum_angular
+    contribution: 0.105
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+    scaled: 0.0156523
+    scale: L
+    test: momentum_angular
+    contribution: 0.0898
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0526
   - source_link: ultraSound_left
     image_link: camera_face
     quantity: CoM
     source_value: '[0.0535, 0.0826, 0.00868] m'
     image_value: '[0.2785, 0.0125, 0.0167] m'
     relative: 2.3868089255520624
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
-  - source_link: FR_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    scaled: 0.552196
+    scale: L
   - source_link: RL_thigh
     image_link: FL_thigh
     quantity: CoM
     source_value: '[0.003342, -0.01805, -0.03345] m'
     image_value: '[-0.003342, -0.01805, -0.03345] m'
     relative: 0.17516326644982055
+    scaled: 0.0156523
+    scale: L
   - source_link: RR_thigh
     image_link: FR_thigh
     quantity: CoM
     source_value: '[0.003342, 0.01805, -0.03345] m'
     image_value: '[-0.003342, 0.01805, -0.03345] m'
     relative: 0.17516326644982055
-  - source_link: FL_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: FR_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: RL_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: RR_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
+    scaled: 0.0156523
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.0644 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.52, FR_calf_joint by 2.52, RL_calf_joint
+    by 2.52 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0644
-    inertia: 0.00792
-    mass_matrix_js: 0.0439
-    mass_matrix: 0.0226
-    potential: 0.0433
+    mass_matrix_js: 0.039
+    momentum_linear: 0.0801
+    momentum_angular: 0.116
+    composite_inertia: 0.0296
+    gravity_torque: 0.0446
+    com: 0.0459
     parameters: 2.39
   diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.0223, -0.002, -0.0005] m'
+    image_value: '[0.0223, 0.002, -0.0005] m'
+    relative: 1.9995014731391065
+    scaled: 0.104862
+    scale: L
+    test: momentum_angular
+    contribution: 0.383
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.01805, -0.03345] m'
+    image_value: '[-0.003342, -0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+    scaled: 0.0156523
+    scale: L
+    test: momentum_angular
+    contribution: 0.109
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.01805, -0.03345] m'
+    image_value: '[-0.003342, 0.01805, -0.03345] m'
+    relative: 0.17516326644982055
+    scaled: 0.0156523
+    scale: L
+    test: momentum_angular
+    contribution: 0.0848
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0519
   - source_link: ultraSound_right
     image_link: camera_face
     quantity: CoM
     source_value: '[0.0535, 0.0826, 0.00868] m'
     image_value: '[0.2785, 0.0125, 0.0167] m'
     relative: 2.3868089255520624
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    scaled: 0.552196
+    scale: L
   - source_link: RL_thigh
     image_link: FR_thigh
     quantity: CoM
     source_value: '[0.003342, 0.01805, -0.03345] m'
     image_value: '[-0.003342, 0.01805, -0.03345] m'
     relative: 0.17516326644982055
+    scaled: 0.0156523
+    scale: L
   - source_link: RR_thigh
     image_link: FL_thigh
     quantity: CoM
     source_value: '[0.003342, -0.01805, -0.03345] m'
     image_value: '[-0.003342, -0.01805, -0.03345] m'
     relative: 0.17516326644982055
-  - source_link: FL_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: FR_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: RL_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: RR_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
+    scaled: 0.0156523
+    scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.064 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.064
-    inertia: 9.78e-05
-    mass_matrix_js: 0.00575
-    mass_matrix: 0.0205
-    potential: 0.0412
+    mass_matrix_js: 0.00659
+    momentum_linear: 0.0041
+    momentum_angular: 0.0823
+    composite_inertia: 0.0241
+    gravity_torque: 0.0417
+    com: 0.0417
     parameters: 2.16
   diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.0223, -0.002, 0.0005] m'
+    image_value: '[0.0223, 0.002, -0.0005] m'
+    relative: 2.0
+    scaled: 0.104888
+    scale: L
+    test: momentum_angular
+    contribution: 0.924
   - source_link: ultraSound_right
     image_link: camera_chin
     quantity: CoM
     source_value: '[0.0535, 0.0826, -0.00868] m'
     image_value: '[0.2522, 0.0125, -0.0436] m'
     relative: 2.1618302870628856
-  - source_link: FL_calf
-    image_link: RR_calf
-    quantity: CoM
-    source_value: '[0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.02409557943882187
-  - source_link: FR_calf
-    image_link: RL_calf
-    quantity: CoM
-    source_value: '[0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.02409557943882187
-  - source_link: RL_calf
-    image_link: FR_calf
-    quantity: CoM
-    source_value: '[0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.02409557943882187
-  - source_link: RR_calf
-    image_link: FL_calf
-    quantity: CoM
-    source_value: '[0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.02409557943882187
+    scaled: 0.500146
+    scale: L
 artifacts:
   representations: {file: go1.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

@@ -21,9 +21,11 @@ joints:
 - {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
 - {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -60,12 +62,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -95,14 +99,26 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0023
       mass_matrix_js: 0.0
-      mass_matrix: 1.27e-05
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.000529
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.00241
-    diagnosis: []
+    diagnosis:
+    - source_link: base
+      image_link: base
+      quantity: rotational inertia
+      source_value: ixy -0.0001217 kg m^2
+      image_value: ixy 0.0001217 kg m^2
+      relative: 0.0024131066757626133
+      scaled: 0.00332002
+      scale: its largest entry
+      test: composite_inertia
+      contribution: 1.0
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00165284, 0.0, 0.000423874, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
@@ -120,200 +136,157 @@ group:
       RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.000529
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: base rotational inertia (s_xz)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0478 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.66, FR_calf_joint by 2.66, RL_calf_joint
+    by 2.66 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0185
-    inertia: 0.0278
-    mass_matrix_js: 0.0478
-    mass_matrix: 0.00638
-    potential: 0.0111
+    mass_matrix_js: 0.0418
+    momentum_linear: 0.0842
+    momentum_angular: 0.0714
+    composite_inertia: 0.0215
+    gravity_torque: 0.0119
+    com: 0.0128
     parameters: 0.493
   diagnosis:
-  - source_link: base
-    image_link: base
-    quantity: CoM
-    source_value: '[0.02111, 0, 0.005366] m'
-    image_value: '[0.02111, 0, -0.005366] m'
-    relative: 0.49267185226913346
-  - source_link: FL_thigh
-    image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-  - source_link: RL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
   - source_link: RR_thigh
     image_link: RR_thigh
     quantity: CoM
     source_value: '[0.00374, 0.0223, -0.0327] m'
     image_value: '[-0.00374, 0.0223, -0.0327] m'
     relative: 0.18814603062647897
-  - source_link: FL_foot
-    image_link: FL_foot
+    scaled: 0.017616
+    scale: L
+    test: momentum_linear
+    contribution: 0.142
+  - source_link: RL_thigh
+    image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: FR_foot
-    image_link: FR_foot
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
+    test: momentum_linear
+    contribution: 0.131
+  - source_link: FL_thigh
+    image_link: FL_thigh
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: RL_foot
-    image_link: RL_foot
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
+    test: momentum_linear
+    contribution: 0.118
+  - source_link: FR_thigh
+    image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: RR_foot
-    image_link: RR_foot
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
+    test: momentum_linear
+    contribution: 0.111
+  - source_link: base
+    image_link: base
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: FL_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.0054, 0.00194, 0.000105] m'
-    image_value: '[-0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: FR_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.0054, -0.00194, 0.000105] m'
-    image_value: '[-0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RL_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.0054, 0.00194, 0.000105] m'
-    image_value: '[0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RR_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.0054, -0.00194, 0.000105] m'
-    image_value: '[0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
+    source_value: '[0.02111, 0, 0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 0.49267185226913346
+    scaled: 0.0252747
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0478 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.66, FR_calf_joint by 2.66, RL_calf_joint
+    by 2.66 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0185
-    inertia: 0.0279
-    mass_matrix_js: 0.0478
-    mass_matrix: 0.00638
-    potential: 0.0111
+    mass_matrix_js: 0.0418
+    momentum_linear: 0.0842
+    momentum_angular: 0.0714
+    composite_inertia: 0.0216
+    gravity_torque: 0.0119
+    com: 0.0128
     parameters: 0.493
   diagnosis:
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
+    test: momentum_linear
+    contribution: 0.286
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
+    test: momentum_linear
+    contribution: 0.275
   - source_link: base
     image_link: base
     quantity: CoM
     source_value: '[0.02111, 0, 0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
     relative: 0.49267185226913346
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    scaled: 0.0252747
+    scale: L
   - source_link: FR_thigh
     image_link: FL_thigh
     quantity: CoM
     source_value: '[0.00374, -0.0223, -0.0327] m'
     image_value: '[-0.00374, -0.0223, -0.0327] m'
     relative: 0.18814603062647897
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
   - source_link: RR_thigh
     image_link: RL_thigh
     quantity: CoM
     source_value: '[0.00374, -0.0223, -0.0327] m'
     image_value: '[-0.00374, -0.0223, -0.0327] m'
     relative: 0.18814603062647897
-  - source_link: FL_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: FR_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: RL_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: RR_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: FL_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.0054, -0.00194, 0.000105] m'
-    image_value: '[-0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: FR_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.0054, 0.00194, 0.000105] m'
-    image_value: '[-0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RL_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.0054, -0.00194, 0.000105] m'
-    image_value: '[0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RR_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.0054, 0.00194, 0.000105] m'
-    image_value: '[0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
+    scaled: 0.017616
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0656 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.09, RR_thigh_joint by 2.09,
+    FL_thigh_joint by 2.09 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0656
-    inertia: 0.0023
     mass_matrix_js: 0.0
-    mass_matrix: 0.0216
-    potential: 0.0441
+    momentum_linear: 0.00107
+    momentum_angular: 0.078
+    composite_inertia: 0.0216
+    gravity_torque: 0.0442
+    com: 0.0442
     parameters: 2.0
   diagnosis:
   - source_link: base
@@ -322,41 +295,23 @@ rejected:
     source_value: '[-0.02111, 0, 0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
     relative: 2.0
-  - source_link: FL_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.0054, 0.00194, 0.000105] m'
-    image_value: '[0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: FR_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.0054, -0.00194, 0.000105] m'
-    image_value: '[0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RL_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.0054, 0.00194, 0.000105] m'
-    image_value: '[-0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RR_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.0054, -0.00194, 0.000105] m'
-    image_value: '[-0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
+    scaled: 0.102603
+    scale: L
+    test: momentum_angular
+    contribution: 0.987
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.0643 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
+    FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0643
-    inertia: 0.0279
-    mass_matrix_js: 0.0478
-    mass_matrix: 0.0233
-    potential: 0.0454
+    mass_matrix_js: 0.0418
+    momentum_linear: 0.0846
+    momentum_angular: 0.113
+    composite_inertia: 0.0272
+    gravity_torque: 0.0464
+    com: 0.0475
     parameters: 1.94
   diagnosis:
   - source_link: base
@@ -365,65 +320,79 @@ rejected:
     source_value: '[-0.02111, 0, -0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
     relative: 1.9383690169783723
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    scaled: 0.0994408
+    scale: L
+    test: momentum_angular
+    contribution: 0.366
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: CoM
     source_value: '[0.00374, 0.0223, -0.0327] m'
     image_value: '[-0.00374, 0.0223, -0.0327] m'
     relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
+    test: momentum_angular
+    contribution: 0.127
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
+    test: momentum_angular
+    contribution: 0.107
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
+    scaled: 0.146201
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0571
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
+    scaled: 0.146201
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0561
   - source_link: RL_thigh
     image_link: FL_thigh
     quantity: CoM
     source_value: '[0.00374, -0.0223, -0.0327] m'
     image_value: '[-0.00374, -0.0223, -0.0327] m'
     relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
   - source_link: RR_thigh
     image_link: FR_thigh
     quantity: CoM
     source_value: '[0.00374, 0.0223, -0.0327] m'
     image_value: '[-0.00374, 0.0223, -0.0327] m'
     relative: 0.18814603062647897
-  - source_link: FL_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: FR_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: RL_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: RR_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
+    scaled: 0.017616
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.0643 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
+    FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0643
-    inertia: 0.0278
-    mass_matrix_js: 0.0478
-    mass_matrix: 0.0233
-    potential: 0.0454
+    mass_matrix_js: 0.0418
+    momentum_linear: 0.0846
+    momentum_angular: 0.113
+    composite_inertia: 0.0273
+    gravity_torque: 0.0464
+    com: 0.0475
     parameters: 1.94
   diagnosis:
   - source_link: base
@@ -432,65 +401,79 @@ rejected:
     source_value: '[-0.02111, 0, -0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
     relative: 1.9383690169783723
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    scaled: 0.0994408
+    scale: L
+    test: momentum_angular
+    contribution: 0.366
   - source_link: FR_thigh
     image_link: RL_thigh
     quantity: CoM
     source_value: '[0.00374, -0.0223, -0.0327] m'
     image_value: '[-0.00374, -0.0223, -0.0327] m'
     relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
+    test: momentum_angular
+    contribution: 0.122
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
+    test: momentum_angular
+    contribution: 0.112
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
+    scaled: 0.146201
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0571
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
+    scaled: 0.146201
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0561
   - source_link: RL_thigh
     image_link: FR_thigh
     quantity: CoM
     source_value: '[0.00374, 0.0223, -0.0327] m'
     image_value: '[-0.00374, 0.0223, -0.0327] m'
     relative: 0.18814603062647897
+    scaled: 0.017616
+    scale: L
   - source_link: RR_thigh
     image_link: FL_thigh
     quantity: CoM
     source_value: '[0.00374, -0.0223, -0.0327] m'
     image_value: '[-0.00374, -0.0223, -0.0327] m'
     relative: 0.18814603062647897
-  - source_link: FL_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: FR_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: RL_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: RR_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
+    scaled: 0.017616
+    scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0656 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.09, RR_thigh_joint by 2.09,
+    FL_thigh_joint by 2.09 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0656
-    inertia: 3.22e-05
     mass_matrix_js: 0.0
-    mass_matrix: 0.0216
-    potential: 0.0441
+    momentum_linear: 0.00107
+    momentum_angular: 0.078
+    composite_inertia: 0.0216
+    gravity_torque: 0.0442
+    com: 0.0442
     parameters: 2.0
   diagnosis:
   - source_link: base
@@ -499,29 +482,9 @@ rejected:
     source_value: '[-0.02111, 0, 0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
     relative: 2.0
-  - source_link: FL_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.0054, -0.00194, 0.000105] m'
-    image_value: '[0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: FR_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.0054, 0.00194, 0.000105] m'
-    image_value: '[0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RL_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.0054, -0.00194, 0.000105] m'
-    image_value: '[-0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RR_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.0054, 0.00194, 0.000105] m'
-    image_value: '[-0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
+    scaled: 0.102603
+    scale: L
+    test: momentum_angular
+    contribution: 0.987
 artifacts:
   representations: {file: go2.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

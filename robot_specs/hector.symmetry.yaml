@@ -9,9 +9,11 @@ robot:
   mass: 1.477
 joints: []
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches: []
 body_classes:
@@ -38,12 +40,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.35e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -60,12 +64,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.35e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -82,12 +88,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.35e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -104,12 +112,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.35e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -126,12 +136,14 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.35e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -148,12 +160,14 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.35e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -170,12 +184,14 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.35e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -192,17 +208,27 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.35e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
+ladder:
+- tol: 0.0
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  elements: [e, s_xz, r180_z, s_yz, r180_x, s_xy, r180_y, i]
+  keeps_gravity: false
+  broken_by: ''
 rejected: []
 artifacts:
   representations: {file: hector.symmetry.npz, sha256: a367044b50011d5aef6219396cba86f51d9fe278c67b58659091235d71d02089}

@@ -14,9 +14,11 @@ joints:
 - {name: flying_arm_5__j_link_3_link_4, type: revolute, nq: 1, nv: 1}
 - {name: flying_arm_5__j_link_4_link_5, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -59,12 +61,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -82,6 +86,14 @@ group:
         0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
@@ -94,14 +106,16 @@ rejected:
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0312 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: flying_arm_5__j_link_2_link_3 by 3.14, flying_arm_5__j_link_3_link_4
+    by 3.14; --ignore-limits keeps it'
   residuals:
-    com: 0.0235
-    inertia: 0.0312
-    mass_matrix_js: 0.00191
-    mass_matrix: 0.00758
-    potential: 0.0205
+    mass_matrix_js: 0.00695
+    momentum_linear: 0.00117
+    momentum_angular: 0.0544
+    composite_inertia: 0.08
+    gravity_torque: 0.0206
+    com: 0.0206
     parameters: 0.986
   diagnosis:
   - source_link: hextilt__base_link
@@ -110,12 +124,10 @@ rejected:
     source_value: '[0.005441, 0.003948, -0.008755] m'
     image_value: '[-0.005441, 0.003948, -0.008755] m'
     relative: 0.9858437821900571
-  - source_link: flying_arm_5__link_3
-    image_link: flying_arm_5__link_3
-    quantity: CoM
-    source_value: '[-0.0002082, -0.003122, -0.01197] m'
-    image_value: '[0.0002083, -0.003122, -0.01197] m'
-    relative: 0.033675908890484385
+    scaled: 0.0341526
+    scale: L
+    test: composite_inertia
+    contribution: 0.875
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]

@@ -45,9 +45,11 @@ joints:
 - {name: right_ankle_Z, type: revolute, nq: 1, nv: 1}
 - {name: right_ankle_X, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -117,12 +119,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -183,6 +187,14 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
@@ -205,14 +217,16 @@ rejected:
   description: rotation by 180 deg about [0.224,-0.975,0]
   R: [[-0.8995156235160033, -0.43688859340868075, 0.0], [-0.43688859340868086, 0.8995156235160032, 0.0],
     [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: inertia residual 0.249 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: middle_thoracic_Y by 3.14, middle_lumbar_Z by 2.81,
+    left_hip_Y by 2.62 (+6 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0187
-    inertia: 0.249
-    mass_matrix_js: 0.00746
-    mass_matrix: 0.0107
-    potential: 0.00909
+    mass_matrix_js: 0.00287
+    momentum_linear: 0.0156
+    momentum_angular: 0.0274
+    composite_inertia: 0.0569
+    gravity_torque: 0.00944
+    com: 0.00924
     parameters: 1.21
   diagnosis:
   - source_link: middle_pelvis
@@ -221,11 +235,19 @@ rejected:
     source_value: '[-0.01606, -0.03559, 0.001] m'
     image_value: '[0.03, -0.025, -0.001] m'
     relative: 1.2110424148133323
+    scaled: 0.0466621
+    scale: L
+    test: composite_inertia
+    contribution: 0.739
   - source_link: middle_abdomen
     image_link: middle_abdomen
     quantity: rotational inertia
     source_value: ixy -0.01968 kg m^2
     image_value: ixy 0.01968 kg m^2
     relative: 0.6942494745303361
+    scaled: 1.17057
+    scale: its largest entry
+    test: composite_inertia
+    contribution: 0.109
 artifacts:
   representations: {file: human.symmetry.npz, sha256: 4770fef53079ca1afa2b2a3dd2efc81fb986e4e25cfd091db73013ab6b470cea}

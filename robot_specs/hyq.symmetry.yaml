@@ -21,9 +21,11 @@ joints:
 - {name: rh_hfe_joint, type: revolute, nq: 1, nv: 1}
 - {name: rh_kfe_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base_link": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the
       triangle inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the
       body is negligible (1e-06 kg is under 0.01% of the robot''s 86.8 kg; errors start at 5%), so morphoid
@@ -59,11 +61,11 @@ body_classes:
   mass: 0.881001
   principal_moments: [0.00047068204150475644, 0.012331054019447495, 0.012561361267680477]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -76,12 +78,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -100,18 +104,102 @@ group:
       rh_lowerleg: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0, 1, 2, 3]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.000824
+      momentum_linear: 0.000156
+      momentum_angular: 0.0555
+      composite_inertia: 0.0133
+      gravity_torque: 0.0431
+      com: 0.0431
+      parameters: 0.716
+    diagnosis:
+    - source_link: trunk
+      image_link: trunk
+      quantity: CoM
+      source_value: '[0.056, -0.0215, 0.00358] m'
+      image_value: '[0.056, 0.0215, 0.00358] m'
+      relative: 0.7155676830586527
+      scaled: 0.0613765
+      scale: L
+      test: momentum_angular
+      contribution: 0.986
+    link_residuals:
+      base_link: [0.0, 0.0, 0.715568, 0.0, 0.0, 0.0, 0.0, 0.00449504, 0.0, 0.00070685, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      lf_hipassembly: [0.0, 9.49689e-12, 0.0, 2.39125e-12, 0.0, 0.0, 0.0, 0.00106726, 5.87925e-12, 0.00133407,
+        0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12]
+      lf_upperleg: [0.0, 1.68012e-12, 9.64788e-12, 0.0, 1.49699e-12, 1.49673e-12, 0.0, 5.82644e-12, 0.00506163,
+        0.00101233, 9.79355e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
+      lf_lowerleg: [0.0, 0.0, 9.79323e-12, 0.0015949, 0.0, 0.0, 0.0, 6.72471e-12, 0.0011359, 0.000158396,
+        9.79312e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
+      lh_hipassembly: [0.0, 9.49689e-12, 0.0, 2.39125e-12, 0.0, 0.0, 0.0, 0.00106726, 5.87903e-12, 0.00133407,
+        0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12]
+      lh_upperleg: [0.0, 1.68012e-12, 9.64824e-12, 0.0, 1.49699e-12, 1.49708e-12, 0.0, 5.8275e-12, 0.00506163,
+        0.00101233, 9.79355e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
+      lh_lowerleg: [0.0, 0.0, 9.7934e-12, 0.0015949, 0.0, 0.0, 0.0, 6.72448e-12, 0.0011359, 0.000158396,
+        9.79312e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
+      rf_hipassembly: [0.0, 9.49689e-12, 0.0, 2.39125e-12, 0.0, 0.0, 0.0, 0.00106726, 5.87903e-12, 0.00133407,
+        0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12]
+      rf_upperleg: [0.0, 1.68012e-12, 9.64788e-12, 0.0, 1.49699e-12, 1.49708e-12, 0.0, 5.8275e-12, 0.00506163,
+        0.00101233, 9.79355e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
+      rf_lowerleg: [0.0, 0.0, 9.79323e-12, 0.0015949, 0.0, 0.0, 0.0, 6.72448e-12, 0.0011359, 0.000158396,
+        9.79312e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
+      rh_hipassembly: [0.0, 9.49689e-12, 0.0, 2.39125e-12, 0.0, 0.0, 0.0, 0.00106726, 5.87925e-12, 0.00133407,
+        0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12]
+      rh_upperleg: [0.0, 1.68012e-12, 9.64824e-12, 0.0, 1.49699e-12, 1.49673e-12, 0.0, 5.82644e-12, 0.00506163,
+        0.00101233, 9.79355e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
+      rh_lowerleg: [0.0, 0.0, 9.79323e-12, 0.0015949, 0.0, 0.0, 0.0, 6.72471e-12, 0.0011359, 0.000158396,
+        9.79312e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [2, 3, 0, 1]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.0555
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: trunk CoM (s_xz)
+- tol: 0.19
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, s_yz, r180_z, s_xz]
+  keeps_gravity: true
+  broken_by: trunk CoM (r180_z)
 rejected:
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.144 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36, lh_haa_joint by 2.36, rf_haa_joint
+    by 2.36 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.144
-    inertia: 2.28e-05
-    mass_matrix_js: 0.000904
-    mass_matrix: 0.0968
-    potential: 0.119
+    mass_matrix_js: 0.000824
+    momentum_linear: 0.000156
+    momentum_angular: 0.192
+    composite_inertia: 0.0317
+    gravity_torque: 0.121
+    com: 0.121
     parameters: 2.0
   diagnosis:
   - source_link: trunk
@@ -120,55 +208,56 @@ rejected:
     source_value: '[-0.056, -0.0215, -0.00358] m'
     image_value: '[0.056, 0.0215, 0.00358] m'
     relative: 2.0
+    scaled: 0.171546
+    scale: L
+    test: momentum_angular
+    contribution: 0.996
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0456 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36, lh_haa_joint by 2.36, rf_haa_joint
+    by 2.36 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.00863
-    inertia: 0.0456
-    mass_matrix_js: 0.000903
-    mass_matrix: 0.00706
-    potential: 0.0072
+    mass_matrix_js: 0.000824
+    momentum_linear: 0.000156
+    momentum_angular: 0.0124
+    composite_inertia: 0.0338
+    gravity_torque: 0.00724
+    com: 0.00724
     parameters: 0.645
   diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: rotational inertia
+    source_value: ixz 0.2031 kg m^2
+    image_value: ixz -0.2031 kg m^2
+    relative: 0.04552087967686275
+    scaled: 0.0624983
+    scale: its largest entry
+    test: composite_inertia
+    contribution: 0.899
   - source_link: trunk_imu
     image_link: trunk_imu
     quantity: CoM
     source_value: '[0.2902, 0.0001, -0.09882] m'
     image_value: '[0.2902, 0.0001, 0.09882] m'
     relative: 0.6447024275492993
-- name: s_yz
-  description: reflection through the yz-plane
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.134 > tol 0.02
-  residuals:
-    com: 0.134
-    inertia: 0.046
-    mass_matrix_js: 0.000904
-    mass_matrix: 0.0903
-    potential: 0.112
-    parameters: 1.89
-  diagnosis:
-  - source_link: trunk_imu
-    image_link: trunk_imu
-    quantity: CoM
-    source_value: '[-0.2902, 0.0001, 0.09882] m'
-    image_value: '[0.2902, 0.0001, 0.09882] m'
-    relative: 1.8932401734321385
+    scaled: 0.282107
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0522 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36, lh_haa_joint by 2.36, rf_haa_joint
+    by 2.36 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0522
-    inertia: 0.046
-    mass_matrix_js: 1.21e-11
-    mass_matrix: 0.0353
-    potential: 0.0431
+    mass_matrix_js: 1.04e-11
+    momentum_linear: 6.39e-12
+    momentum_angular: 0.059
+    composite_inertia: 0.0357
+    gravity_torque: 0.0437
+    com: 0.0437
     parameters: 0.725
   diagnosis:
   - source_link: trunk
@@ -177,17 +266,87 @@ rejected:
     source_value: '[0.056, -0.0215, -0.00358] m'
     image_value: '[0.056, 0.0215, 0.00358] m'
     relative: 0.7254198181112123
+    scaled: 0.0622215
+    scale: L
+    test: momentum_angular
+    contribution: 1.0
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36, lh_haa_joint by 2.36, rf_haa_joint
+    by 2.36 (+1 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 2.12e-05
+    momentum_linear: 0.0
+    momentum_angular: 0.188
+    composite_inertia: 0.0303
+    gravity_torque: 0.113
+    com: 0.113
+    parameters: 2.0
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.056, 0.0215, -0.00358] m'
+    image_value: '[0.056, 0.0215, 0.00358] m'
+    relative: 1.8676088699088123
+    scaled: 0.160191
+    scale: L
+    test: momentum_angular
+    contribution: 1.0
+  - source_link: trunk_imu
+    image_link: trunk_imu
+    quantity: CoM
+    source_value: '[-0.2902, 0.0001, -0.09882] m'
+    image_value: '[0.2902, 0.0001, 0.09882] m'
+    relative: 1.9999998935963255
+    scaled: 0.875155
+    scale: L
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: momentum_angular residual 0.186 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.000824
+    momentum_linear: 0.000156
+    momentum_angular: 0.186
+    composite_inertia: 0.0601
+    gravity_torque: 0.112
+    com: 0.112
+    parameters: 1.89
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.056, 0.0215, 0.00358] m'
+    image_value: '[0.056, 0.0215, 0.00358] m'
+    relative: 1.8638041977341653
+    scaled: 0.159864
+    scale: L
+    test: momentum_angular
+    contribution: 0.996
+  - source_link: trunk_imu
+    image_link: trunk_imu
+    quantity: CoM
+    source_value: '[-0.2902, 0.0001, 0.09882] m'
+    image_value: '[0.2902, 0.0001, 0.09882] m'
+    relative: 1.8932401734321385
+    scaled: 0.82844
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.144 > tol 0.02
+  reason: momentum_angular residual 0.19 > tol 0.07
   residuals:
-    com: 0.144
-    inertia: 0.0456
-    mass_matrix_js: 1.29e-05
-    mass_matrix: 0.0967
-    potential: 0.12
+    mass_matrix_js: 2.12e-05
+    momentum_linear: 6.42e-12
+    momentum_angular: 0.19
+    composite_inertia: 0.0611
+    gravity_torque: 0.12
+    com: 0.12
     parameters: 2.0
   diagnosis:
   - source_link: trunk
@@ -196,43 +355,9 @@ rejected:
     source_value: '[-0.056, -0.0215, 0.00358] m'
     image_value: '[0.056, 0.0215, 0.00358] m'
     relative: 1.9964476443246448
-- name: r180_y
-  description: rotation by 180 deg about y
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.134 > tol 0.02
-  residuals:
-    com: 0.134
-    inertia: 0.00645
-    mass_matrix_js: 1.29e-05
-    mass_matrix: 0.0904
-    potential: 0.112
-    parameters: 2.0
-  diagnosis:
-  - source_link: trunk_imu
-    image_link: trunk_imu
-    quantity: CoM
-    source_value: '[-0.2902, 0.0001, -0.09882] m'
-    image_value: '[0.2902, 0.0001, 0.09882] m'
-    relative: 1.9999998935963255
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.0514 > tol 0.02
-  residuals:
-    com: 0.0514
-    inertia: 0.00645
-    mass_matrix_js: 0.000903
-    mass_matrix: 0.0346
-    potential: 0.0428
-    parameters: 0.716
-  diagnosis:
-  - source_link: trunk
-    image_link: trunk
-    quantity: CoM
-    source_value: '[0.056, -0.0215, 0.00358] m'
-    image_value: '[0.056, 0.0215, 0.00358] m'
-    relative: 0.7155676830586527
+    scaled: 0.171242
+    scale: L
+    test: momentum_angular
+    contribution: 1.0
 artifacts:
-  representations: {file: hyq.symmetry.npz, sha256: d0dea726dd8051eb66bf561ef76287b9ef890d039920a9f13e2527df1e9d0d55}
+  representations: {file: hyq.symmetry.npz, sha256: f74491f3103980dfb8a39a1163a9b7b72d5759e2d756dd0ae00a4d2ad13b10d0}

@@ -41,9 +41,11 @@ joints:
 - {name: r_wrist_pitch, type: revolute, nq: 1, nv: 1}
 - {name: r_wrist_yaw, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -146,12 +148,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -191,169 +195,199 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.096 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
+    by 3.14 (+17 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0142
-    inertia: 0.096
-    mass_matrix_js: 0.0394
-    mass_matrix: 0.00684
-    potential: 0.0074
+    mass_matrix_js: 0.345
+    momentum_linear: 0.0447
+    momentum_angular: 0.0465
+    composite_inertia: 0.0254
+    gravity_torque: 0.0111
+    com: 0.00825
     parameters: 96.0
   diagnosis:
-  - source_link: r_upper_leg
-    image_link: l_upper_leg
-    quantity: rotational inertia
-    source_value: ixx 1.402e-36 kg m^2
-    image_value: ixx 0.007591 kg m^2
-    relative: 95.96666447476447
-  - source_link: r_lower_leg
-    image_link: l_lower_leg
-    quantity: rotational inertia
-    source_value: iyy 4.493e-27 kg m^2
-    image_value: iyy 0.004451 kg m^2
-    relative: 55.17757757236755
-  - source_link: r_ankle_1
-    image_link: l_ankle_1
-    quantity: rotational inertia
-    source_value: iyy 5.421e-20 kg m^2
-    image_value: iyy 0.0006878 kg m^2
-    relative: 8.779604715746148
-  - source_link: r_hip_2
-    image_link: l_hip_2
-    quantity: rotational inertia
-    source_value: iyy -5.421e-20 kg m^2
-    image_value: iyy 0.000738 kg m^2
-    relative: 8.64333265795158
-  - source_link: r_hip_1
-    image_link: l_hip_1
-    quantity: rotational inertia
-    source_value: izz 0 kg m^2
-    image_value: izz 0.0005103 kg m^2
-    relative: 6.894242529161511
-  - source_link: chest
-    image_link: chest
-    quantity: joint origin
-    source_value: '[0.0055, -1.459e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
-    relative: 1.8837337191445134
-  - source_link: l_hip_1
-    image_link: r_hip_1
-    quantity: rotational inertia
-    source_value: izz 0.0005103 kg m^2
-    image_value: izz 0 kg m^2
-    relative: 1.0
-  - source_link: l_hip_2
-    image_link: r_hip_2
-    quantity: rotational inertia
-    source_value: iyy 0.000738 kg m^2
-    image_value: iyy -5.421e-20 kg m^2
-    relative: 1.0
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
     image_value: ixx 4.673e-44 kg m^2
     relative: 1.0
+    scaled: 1.42322
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.175
   - source_link: l_lower_leg
     image_link: r_lower_leg
     quantity: rotational inertia
     source_value: iyy 0.004451 kg m^2
     image_value: iyy -4.675e-35 kg m^2
     relative: 1.0
+    scaled: 1.39574
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.165
+  - source_link: r_upper_leg
+    image_link: l_upper_leg
+    quantity: rotational inertia
+    source_value: ixx 1.402e-36 kg m^2
+    image_value: ixx 0.007591 kg m^2
+    relative: 95.96666447476447
+    scaled: 95.9667
+    scale: its largest entry
+  - source_link: r_lower_leg
+    image_link: l_lower_leg
+    quantity: rotational inertia
+    source_value: iyy 4.493e-27 kg m^2
+    image_value: iyy 0.004451 kg m^2
+    relative: 55.17757757236755
+    scaled: 55.1776
+    scale: its largest entry
+  - source_link: r_ankle_1
+    image_link: l_ankle_1
+    quantity: rotational inertia
+    source_value: iyy 5.421e-20 kg m^2
+    image_value: iyy 0.0006878 kg m^2
+    relative: 8.779604715746148
+    scaled: 8.7796
+    scale: its largest entry
+  - source_link: r_hip_2
+    image_link: l_hip_2
+    quantity: rotational inertia
+    source_value: iyy -5.421e-20 kg m^2
+    image_value: iyy 0.000738 kg m^2
+    relative: 8.64333265795158
+    scaled: 8.64333
+    scale: its largest entry
+  - source_link: r_hip_1
+    image_link: l_hip_1
+    quantity: rotational inertia
+    source_value: izz 0 kg m^2
+    image_value: izz 0.0005103 kg m^2
+    relative: 6.894242529161511
+    scaled: 6.89424
+    scale: its largest entry
+  - source_link: chest
+    image_link: chest
+    quantity: joint origin
+    source_value: '[0.0055, -1.459e-08, 4.041e-08] m'
+    image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
+    relative: 1.8837337191445134
+    scaled: 0.0188373
+    scale: L
+  - source_link: l_hip_1
+    image_link: r_hip_1
+    quantity: rotational inertia
+    source_value: izz 0.0005103 kg m^2
+    image_value: izz 0 kg m^2
+    relative: 1.0
+    scaled: 1.52091
+    scale: its largest entry
+  - source_link: l_hip_2
+    image_link: r_hip_2
+    quantity: rotational inertia
+    source_value: iyy 0.000738 kg m^2
+    image_value: iyy -5.421e-20 kg m^2
+    relative: 1.0
+    scaled: 1.31841
+    scale: its largest entry
   - source_link: l_ankle_1
     image_link: r_ankle_1
     quantity: rotational inertia
     source_value: iyy 0.0006878 kg m^2
     image_value: iyy 5.421e-20 kg m^2
     relative: 1.0
+    scaled: 1.43712
+    scale: its largest entry
   - source_link: r_shoulder_2
     image_link: r_shoulder_2
     quantity: CoM
     source_value: '[9.406e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
     relative: 0.7067478155054809
+    scaled: 0.0214766
+    scale: L
   - source_link: l_shoulder_2
     image_link: l_shoulder_2
     quantity: CoM
     source_value: '[-9.394e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
     relative: 0.7067477160904624
+    scaled: 0.0214766
+    scale: L
   - source_link: l_hand
     image_link: l_hand
     quantity: CoM
     source_value: '[0.06822, -0.01851, 0.007001] m'
     image_value: '[0.07023, -0.00805, -0.007] m'
     relative: 0.24762151025873183
+    scaled: 0.0301225
+    scale: L
   - source_link: r_hand
     image_link: r_hand
     quantity: CoM
     source_value: '[0.06822, -0.01851, -0.007001] m'
     image_value: '[0.07023, -0.00805, 0.007] m'
     relative: 0.2476172499984378
+    scaled: 0.030122
+    scale: L
   - source_link: r_forearm
     image_link: r_forearm
     quantity: CoM
     source_value: '[0.0003469, -0.066, 0.004759] m'
     image_value: '[-0.000347, -0.066, -0.00476] m'
     relative: 0.14423568104283646
+    scaled: 0.0163447
+    scale: L
   - source_link: l_forearm
     image_link: l_forearm
     quantity: CoM
     source_value: '[-0.0003465, 0.066, -0.004759] m'
     image_value: '[0.000347, 0.066, 0.00476] m'
     relative: 0.14423529632422014
+    scaled: 0.0163446
+    scale: L
   - source_link: l_shoulder_1
     image_link: l_shoulder_1
     quantity: CoM
     source_value: '[5.088e-06, 0.0187, 0.00119] m'
     image_value: '[-5e-06, 0.0187, -0.00119] m'
     relative: 0.12701693899889513
+    scaled: 0.00407575
+    scale: L
   - source_link: r_shoulder_1
     image_link: r_shoulder_1
     quantity: CoM
     source_value: '[-4.912e-06, 0.0187, -0.00119] m'
     image_value: '[5e-06, 0.0187, 0.00119] m'
     relative: 0.12701690710784613
-  - source_link: torso_1
-    image_link: torso_1
-    quantity: rotational inertia
-    source_value: ixy 4.263e-05 kg m^2
-    image_value: ixy -4.263e-05 kg m^2
-    relative: 0.06915853993592734
-  - source_link: torso_2
-    image_link: torso_2
-    quantity: rotational inertia
-    source_value: ixz -5.094e-05 kg m^2
-    image_value: ixz 5.095e-05 kg m^2
-    relative: 0.05205591548616689
-  - source_link: r_ankle_2
-    image_link: l_ankle_2
-    quantity: CoM
-    source_value: '[0.008, -0.002036, 0.05526] m'
-    image_value: '[0.008, -7.289e-19, 0.0553] m'
-    relative: 0.03644284124376119
-  - source_link: l_ankle_2
-    image_link: r_ankle_2
-    quantity: CoM
-    source_value: '[0.008, 0.002015, 0.05526] m'
-    image_value: '[0.008, -1.674e-18, 0.0553] m'
-    relative: 0.03606870715006209
+    scaled: 0.00407575
+    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.115 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
+    by 3.14 (+18 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0142
-    inertia: 0.115
-    mass_matrix_js: 0.0338
-    mass_matrix: 0.00687
-    potential: 0.0074
+    mass_matrix_js: 0.215
+    momentum_linear: 0.0447
+    momentum_angular: 0.0348
+    composite_inertia: 0.0281
+    gravity_torque: 0.0111
+    com: 0.00825
     parameters: 1.88
   diagnosis:
   - source_link: chest
@@ -362,222 +396,243 @@ rejected:
     source_value: '[0.0055, 1.459e-08, 4.041e-08] m'
     image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
     relative: 1.8837337191378811
+    scaled: 0.0188373
+    scale: L
   - source_link: l_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
     source_value: ixx 5.442e-05 kg m^2
     image_value: ixx 0.000123 kg m^2
     relative: 0.8114955250312126
+    scaled: 0.811496
+    scale: its largest entry
   - source_link: l_shoulder_2
     image_link: r_shoulder_2
     quantity: CoM
     source_value: '[-9.393e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
     relative: 0.7066683623981715
+    scaled: 0.0214742
+    scale: L
   - source_link: r_shoulder_2
     image_link: l_shoulder_2
     quantity: CoM
     source_value: '[9.405e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
     relative: 0.7066683623946829
+    scaled: 0.0214742
+    scale: L
   - source_link: r_shoulder_1
     image_link: l_shoulder_1
     quantity: rotational inertia
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
     relative: 0.5408767501975992
+    scaled: 0.742739
+    scale: its largest entry
   - source_link: r_hand
     image_link: l_hand
     quantity: CoM
     source_value: '[0.06822, -0.01851, 0.007001] m'
     image_value: '[0.07023, -0.00805, -0.007] m'
     relative: 0.24762367491770768
+    scaled: 0.0301228
+    scale: L
   - source_link: l_hand
     image_link: r_hand
     quantity: CoM
     source_value: '[0.06822, -0.01851, -0.007001] m'
     image_value: '[0.07023, -0.00805, 0.007] m'
     relative: 0.24761508534594334
+    scaled: 0.0301217
+    scale: L
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
     source_value: iyy 4.335e-05 kg m^2
     image_value: iyy 5.791e-05 kg m^2
     relative: 0.20221469807026812
+    scaled: 0.202215
+    scale: its largest entry
   - source_link: l_shoulder_3
     image_link: r_shoulder_3
     quantity: rotational inertia
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
     relative: 0.2022129667464934
+    scaled: 0.202213
+    scale: its largest entry
   - source_link: l_ankle_1
     image_link: l_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, 0.0172] m'
     image_value: '[-0.0054, 0.00163, 0.0172] m'
     relative: 0.1801045876272971
+    scaled: 0.00558292
+    scale: L
   - source_link: r_ankle_1
     image_link: r_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, -0.0172] m'
     image_value: '[-0.0054, 0.00163, -0.0172] m'
     relative: 0.18009954472705278
+    scaled: 0.00558276
+    scale: L
   - source_link: l_forearm
     image_link: r_forearm
     quantity: CoM
     source_value: '[0.0003469, -0.066, 0.004759] m'
     image_value: '[-0.000347, -0.066, -0.00476] m'
     relative: 0.14423568102796602
+    scaled: 0.0163447
+    scale: L
   - source_link: r_forearm
     image_link: l_forearm
     quantity: CoM
     source_value: '[-0.0003466, 0.066, -0.004759] m'
     image_value: '[0.000347, 0.066, 0.00476] m'
     relative: 0.14423529632590545
-  - source_link: r_lower_leg
-    image_link: r_lower_leg
-    quantity: CoM
-    source_value: '[-0.1071, 0.001822, 0.00211] m'
-    image_value: '[-0.1071, 0.00182, -0.00211] m'
-    relative: 0.039389191241462194
-  - source_link: l_lower_leg
-    image_link: l_lower_leg
-    quantity: CoM
-    source_value: '[-0.1071, 0.001818, -0.00211] m'
-    image_value: '[-0.1071, 0.00182, 0.00211] m'
-    relative: 0.039389101104557345
-  - source_link: r_ankle_2
-    image_link: r_ankle_2
-    quantity: CoM
-    source_value: '[0.008001, 0.002026, 0.05526] m'
-    image_value: '[0.008, 6.777e-18, 0.0553] m'
-    relative: 0.03625774525453101
-  - source_link: l_ankle_2
-    image_link: l_ankle_2
-    quantity: CoM
-    source_value: '[0.007999, -0.002025, 0.05526] m'
-    image_value: '[0.008, 3.513e-18, 0.0553] m'
-    relative: 0.036253808032195516
-  - source_link: l_hip_2
-    image_link: l_hip_2
-    quantity: rotational inertia
-    source_value: ixz -1.084e-05 kg m^2
-    image_value: ixz 1.084e-05 kg m^2
-    relative: 0.03150112407470536
+    scaled: 0.0163446
+    scale: L
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.115 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: neck_roll by 0.175; --ignore-limits keeps it'
   residuals:
-    com: 3.67e-05
-    inertia: 0.115
-    mass_matrix_js: 0.0319
-    mass_matrix: 0.00114
-    potential: 4.51e-06
+    mass_matrix_js: 0.319
+    momentum_linear: 3.73e-05
+    momentum_angular: 0.0384
+    composite_inertia: 0.0149
+    gravity_torque: 6.64e-06
+    com: 5.59e-06
     parameters: 96.0
   diagnosis:
-  - source_link: r_upper_leg
-    image_link: l_upper_leg
-    quantity: rotational inertia
-    source_value: ixx 8.82e-28 kg m^2
-    image_value: ixx 0.007591 kg m^2
-    relative: 95.96666447476447
-  - source_link: r_lower_leg
-    image_link: l_lower_leg
-    quantity: rotational inertia
-    source_value: iyy -1.588e-24 kg m^2
-    image_value: iyy 0.004451 kg m^2
-    relative: 55.177577572367575
-  - source_link: r_ankle_1
-    image_link: l_ankle_1
-    quantity: rotational inertia
-    source_value: iyy 5.421e-20 kg m^2
-    image_value: iyy 0.0006878 kg m^2
-    relative: 8.779604715746144
-  - source_link: r_hip_2
-    image_link: l_hip_2
-    quantity: rotational inertia
-    source_value: iyy -5.421e-20 kg m^2
-    image_value: iyy 0.000738 kg m^2
-    relative: 8.64333265795158
-  - source_link: r_hip_1
-    image_link: l_hip_1
-    quantity: rotational inertia
-    source_value: izz 0 kg m^2
-    image_value: izz 0.0005103 kg m^2
-    relative: 6.894242529161511
-  - source_link: l_hip_1
-    image_link: r_hip_1
-    quantity: rotational inertia
-    source_value: izz 0.0005103 kg m^2
-    image_value: izz 0 kg m^2
-    relative: 1.0
-  - source_link: l_hip_2
-    image_link: r_hip_2
-    quantity: rotational inertia
-    source_value: iyy 0.000738 kg m^2
-    image_value: iyy -5.421e-20 kg m^2
-    relative: 1.0
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
     image_value: ixx 4.655e-45 kg m^2
     relative: 1.0
+    scaled: 1.42322
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.642
   - source_link: l_lower_leg
     image_link: r_lower_leg
     quantity: rotational inertia
     source_value: iyy 0.004451 kg m^2
     image_value: iyy -4.675e-35 kg m^2
     relative: 1.0
+    scaled: 1.39574
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.539
   - source_link: l_ankle_1
     image_link: r_ankle_1
     quantity: rotational inertia
     source_value: iyy 0.0006878 kg m^2
     image_value: iyy 5.421e-20 kg m^2
     relative: 1.0
+    scaled: 1.43712
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.388
+  - source_link: r_upper_leg
+    image_link: l_upper_leg
+    quantity: rotational inertia
+    source_value: ixx 8.82e-28 kg m^2
+    image_value: ixx 0.007591 kg m^2
+    relative: 95.96666447476447
+    scaled: 95.9667
+    scale: its largest entry
+  - source_link: r_lower_leg
+    image_link: l_lower_leg
+    quantity: rotational inertia
+    source_value: iyy -1.588e-24 kg m^2
+    image_value: iyy 0.004451 kg m^2
+    relative: 55.177577572367575
+    scaled: 55.1776
+    scale: its largest entry
+  - source_link: r_ankle_1
+    image_link: l_ankle_1
+    quantity: rotational inertia
+    source_value: iyy 5.421e-20 kg m^2
+    image_value: iyy 0.0006878 kg m^2
+    relative: 8.779604715746144
+    scaled: 8.7796
+    scale: its largest entry
+  - source_link: r_hip_2
+    image_link: l_hip_2
+    quantity: rotational inertia
+    source_value: iyy -5.421e-20 kg m^2
+    image_value: iyy 0.000738 kg m^2
+    relative: 8.64333265795158
+    scaled: 8.64333
+    scale: its largest entry
+  - source_link: r_hip_1
+    image_link: l_hip_1
+    quantity: rotational inertia
+    source_value: izz 0 kg m^2
+    image_value: izz 0.0005103 kg m^2
+    relative: 6.894242529161511
+    scaled: 6.89424
+    scale: its largest entry
+  - source_link: l_hip_1
+    image_link: r_hip_1
+    quantity: rotational inertia
+    source_value: izz 0.0005103 kg m^2
+    image_value: izz 0 kg m^2
+    relative: 1.0
+    scaled: 1.52091
+    scale: its largest entry
+  - source_link: l_hip_2
+    image_link: r_hip_2
+    quantity: rotational inertia
+    source_value: iyy 0.000738 kg m^2
+    image_value: iyy -5.421e-20 kg m^2
+    relative: 1.0
+    scaled: 1.31841
+    scale: its largest entry
   - source_link: l_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
     source_value: ixx 5.442e-05 kg m^2
     image_value: ixx 0.000123 kg m^2
     relative: 0.8114673958823263
+    scaled: 0.811467
+    scale: its largest entry
   - source_link: r_shoulder_1
     image_link: l_shoulder_1
     quantity: rotational inertia
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
     relative: 0.5408581040989605
+    scaled: 0.742714
+    scale: its largest entry
   - source_link: l_shoulder_3
     image_link: r_shoulder_3
     quantity: rotational inertia
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
     relative: 0.20221367237341423
+    scaled: 0.202214
+    scale: its largest entry
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
     source_value: iyy 4.335e-05 kg m^2
     image_value: iyy 5.791e-05 kg m^2
     relative: 0.20221367237341414
+    scaled: 0.202214
+    scale: its largest entry
   - source_link: chest
     image_link: chest
     quantity: rotational inertia
     source_value: iyz -0.004567 kg m^2
     image_value: iyz 0.004567 kg m^2
     relative: 0.11587050863034387
-  - source_link: torso_1
-    image_link: torso_1
-    quantity: rotational inertia
-    source_value: ixy 4.263e-05 kg m^2
-    image_value: ixy -4.263e-05 kg m^2
-    relative: 0.06915850693183248
-  - source_link: torso_2
-    image_link: torso_2
-    quantity: rotational inertia
-    source_value: ixz -5.094e-05 kg m^2
-    image_value: ixz 5.095e-05 kg m^2
-    relative: 0.0520916817958278
+    scaled: 0.158602
+    scale: its largest entry
 artifacts:
   representations: {file: icub.symmetry.npz, sha256: 060d0de86de0fa16ffc4332550b6de371531d25b8d14d75bf705d03864bdfdc3}

@@ -9,9 +9,11 @@ robot:
   mass: 1.5349999999999995
 joints: []
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches: []
 body_classes:
@@ -36,12 +38,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.34e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -58,12 +62,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.34e-12
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -80,12 +86,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.34e-12
+      com: 0.0
       parameters: 0.0835
     diagnosis:
     - source_link: iris__rotor_1
@@ -94,6 +102,8 @@ group:
       source_value: '[0.13, -0.2, 0.023] m'
       image_value: '[0.13, -0.22, 0.023] m'
       relative: 0.0834573073542977
+      scaled: 20.0
+      scale: L
     link_residuals:
       iris__base_link: [0.0, 0.0, 0.0834573, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
@@ -109,12 +119,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.34e-12
+      com: 0.0
       parameters: 0.0835
     diagnosis:
     - source_link: iris__rotor_1
@@ -123,86 +135,155 @@ group:
       source_value: '[0.13, 0.2, 0.023] m'
       image_value: '[0.13, 0.22, 0.023] m'
       relative: 0.0834573073542977
+      scaled: 20.0
+      scale: L
     link_residuals:
       iris__base_link: [0.0, 0.0, 0.0834573, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
     branch_permutations: {}
+ladder:
+- tol: 0.0
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, s_xz, r180_z, s_yz]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.599
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  elements: [e, s_xz, r180_z, s_yz, r180_x, s_xy, r180_y, i]
+  keeps_gravity: false
+  broken_by: iris__rotor_2 CoM (r180_x)
 rejected:
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.599 > tol 0.02
+  reason: com residual 0.599 > tol 0.07
   residuals:
-    com: 0.599
-    inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.000692
-    potential: 0.594
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.599
+    com: 0.599
     parameters: 0.192
   diagnosis:
+  - source_link: iris__rotor_0
+    image_link: iris__rotor_2
+    quantity: CoM
+    source_value: '[0.13, 0.22, -0.023] m'
+    image_value: '[0.13, 0.22, 0.023] m'
+    relative: 0.17928716616679055
+    scaled: 46.0
+    scale: L
+    test: com
+    contribution: 1.0
   - source_link: iris__rotor_1
     image_link: iris__rotor_3
     quantity: CoM
     source_value: '[-0.13, -0.2, -0.023] m'
     image_value: '[-0.13, -0.2, 0.023] m'
     relative: 0.1919518069148848
+    scaled: 46.0
+    scale: L
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.599 > tol 0.02
+  reason: com residual 0.599 > tol 0.07
   residuals:
-    com: 0.599
-    inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.000692
-    potential: 0.594
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.599
+    com: 0.599
     parameters: 0.192
   diagnosis:
+  - source_link: iris__rotor_0
+    image_link: iris__rotor_0
+    quantity: CoM
+    source_value: '[0.13, -0.22, -0.023] m'
+    image_value: '[0.13, -0.22, 0.023] m'
+    relative: 0.17928716616679055
+    scaled: 46.0
+    scale: L
+    test: com
+    contribution: 1.0
   - source_link: iris__rotor_1
     image_link: iris__rotor_1
     quantity: CoM
     source_value: '[-0.13, 0.2, -0.023] m'
     image_value: '[-0.13, 0.2, 0.023] m'
     relative: 0.1919518069148848
+    scaled: 46.0
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.599 > tol 0.02
+  reason: com residual 0.599 > tol 0.07
   residuals:
-    com: 0.599
-    inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.000692
-    potential: 0.594
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.599
+    com: 0.599
     parameters: 0.209
   diagnosis:
+  - source_link: iris__rotor_0
+    image_link: iris__rotor_3
+    quantity: CoM
+    source_value: '[-0.13, -0.22, -0.023] m'
+    image_value: '[-0.13, -0.2, 0.023] m'
+    relative: 0.19549996747171416
+    scaled: 50.1597
+    scale: L
+    test: com
+    contribution: 1.0
   - source_link: iris__rotor_1
     image_link: iris__rotor_2
     quantity: CoM
     source_value: '[0.13, 0.2, -0.023] m'
     image_value: '[0.13, 0.22, 0.023] m'
     relative: 0.2093098619958432
+    scaled: 50.1597
+    scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.599 > tol 0.02
+  reason: com residual 0.599 > tol 0.07
   residuals:
-    com: 0.599
-    inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.000692
-    potential: 0.594
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.599
+    com: 0.599
     parameters: 0.209
   diagnosis:
+  - source_link: iris__rotor_0
+    image_link: iris__rotor_1
+    quantity: CoM
+    source_value: '[-0.13, 0.22, -0.023] m'
+    image_value: '[-0.13, 0.2, 0.023] m'
+    relative: 0.19549996747171416
+    scaled: 50.1597
+    scale: L
+    test: com
+    contribution: 1.0
   - source_link: iris__rotor_1
     image_link: iris__rotor_0
     quantity: CoM
     source_value: '[0.13, -0.2, -0.023] m'
     image_value: '[0.13, -0.22, 0.023] m'
     relative: 0.2093098619958432
+    scaled: 50.1597
+    scale: L
 artifacts:
   representations: {file: iris.symmetry.npz, sha256: 6dd80ae3ea81ec9b7bf72bed194db4369e884a8b3e466268ca4dd30244bcf513}

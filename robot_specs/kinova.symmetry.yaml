@@ -15,9 +15,11 @@ joints:
 - {name: j2s6s200_joint_5, type: revolute, nq: 1, nv: 1}
 - {name: j2s6s200_joint_6, type: continuous, nq: 2, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -60,12 +62,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -89,12 +93,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -118,12 +124,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 5.570992621007869e-13
+    limit_violations: []
     residuals:
-      com: 2.0e-11
-      inertia: 9.43e-12
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 1.76e-11
       parameters: 2.73e-11
     diagnosis: []
     link_residuals:
@@ -151,12 +159,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 5.570992621007869e-13
+    limit_violations: []
     residuals:
-      com: 1.99e-11
-      inertia: 9.42e-12
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 1.74e-11
       parameters: 2.73e-11
     diagnosis: []
     link_residuals:
@@ -173,6 +183,14 @@ group:
         0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, r180_z, s_xz, s_yz]
+  keeps_gravity: true
+  broken_by: ''
 rejected: []
 artifacts:
   representations: {file: kinova.symmetry.npz, sha256: a88ba1bb56aa5658c06076f9403e30b6732decc90d6f9a0796968504adf0d05e}

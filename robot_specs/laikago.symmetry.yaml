@@ -21,9 +21,11 @@ joints:
 - {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
 - {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -43,11 +45,11 @@ body_classes:
   mass: 0.301
   principal_moments: [5.1843068848884254e-05, 0.0069690397521564055, 0.006983847753661952]
 group:
-  label: C2xC2
-  order: 4
-  point_group: C2v
-  generators: [s_xz, s_yz]
-  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -60,12 +62,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -95,14 +99,36 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.000308
-      inertia: 0.00242
-      mass_matrix_js: 0.00123
-      mass_matrix: 8.71e-05
-      potential: 0.000147
+      mass_matrix_js: 0.00148
+      momentum_linear: 0.00123
+      momentum_angular: 0.00126
+      composite_inertia: 0.00069
+      gravity_torque: 0.000154
+      com: 0.000154
       parameters: 0.00618
-    diagnosis: []
+    diagnosis:
+    - source_link: FL_calf
+      image_link: FR_calf
+      quantity: CoM
+      source_value: '[-0.002196, 0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.00617503403503396
+      scaled: 0.00161231
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.126
+    - source_link: RL_calf
+      image_link: RR_calf
+      quantity: CoM
+      source_value: '[-0.002196, 0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.00617503403503396
+      scaled: 0.00161231
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.0563
     link_residuals:
       trunk: [0.0, 0.0, 0.00324515, 0.0, 0.0, 0.0, 0.0, 0.00166386, 0.0, 0.000413534, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
@@ -124,216 +150,35 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
-  - name: s_yz
-    description: reflection through the yz-plane
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
-      sign: [1, -1, -1, 1, -1, -1, 1, -1, -1, 1, -1, -1]
-      offset: [0.0, 0.0, -0.023660054972666877, 0.0, 0.0, -0.023660054972666877, 0.0, 0.0, -0.023660054972666877,
-        0.0, 0.0, -0.023660054972666877]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.3496421072025284
-    residuals:
-      com: 0.00717
-      inertia: 0.0151
-      mass_matrix_js: 0.0101
-      mass_matrix: 0.0031
-      potential: 0.00542
-      parameters: 0.181
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[-0.002284, -4.1e-05, 0.02516] m'
-      image_value: '[0.002284, -4.1e-05, 0.02516] m'
-      relative: 0.18077865619027364
-    - source_link: FL_thigh
-      image_link: RL_thigh
-      quantity: rotational inertia
-      source_value: ixz -0.0002504 kg m^2
-      image_value: ixz 0.0002504 kg m^2
-      relative: 0.051735870374965465
-    - source_link: FR_thigh
-      image_link: RR_thigh
-      quantity: rotational inertia
-      source_value: ixz -0.0002504 kg m^2
-      image_value: ixz 0.0002504 kg m^2
-      relative: 0.051735870374965465
-    - source_link: RL_thigh
-      image_link: FL_thigh
-      quantity: rotational inertia
-      source_value: ixz -0.0002504 kg m^2
-      image_value: ixz 0.0002504 kg m^2
-      relative: 0.051735870374965465
-    - source_link: RR_thigh
-      image_link: FR_thigh
-      quantity: rotational inertia
-      source_value: ixz -0.0002504 kg m^2
-      image_value: ixz 0.0002504 kg m^2
-      relative: 0.051735870374965465
-    - source_link: FL_foot
-      image_link: RL_foot
-      quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: FR_foot
-      image_link: RR_foot
-      quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: RL_foot
-      image_link: FL_foot
-      quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: RR_foot
-      image_link: FR_foot
-      quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    link_residuals:
-      trunk: [0.0, 0.180779, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00166386, 0.0105203, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FL_calf: [0.0, 0.0236578, 0.0, 0.000279886, 0.000376938, 0.0, 0.000376938, 4.02581e-05, 0.0159285,
-        4.76277e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FR_calf: [0.0, 0.0236578, 0.0, 0.000279886, 0.000376938, 0.0, 0.000376938, 4.02581e-05, 0.0159285,
-        4.76277e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RL_calf: [0.0, 0.0236578, 0.0, 0.000279886, 0.000376938, 0.0, 0.000376938, 4.02581e-05, 0.0159285,
-        4.76277e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RR_calf: [0.0, 0.0236578, 0.0, 0.000279886, 0.000376938, 0.0, 0.000376938, 4.02581e-05, 0.0159285,
-        4.76277e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [2, 3, 0, 1]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [9, 10, 11, 6, 7, 8, 3, 4, 5, 0, 1, 2]
-      sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1]
-      offset: [0.0, 0.0, -0.023660054972666877, 0.0, 0.0, -0.023660054972666877, 0.0, 0.0, -0.023660054972666877,
-        0.0, 0.0, -0.023660054972666877]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.3496421072025284
-    residuals:
-      com: 0.00718
-      inertia: 0.0149
-      mass_matrix_js: 0.01
-      mass_matrix: 0.0031
-      potential: 0.00543
-      parameters: 0.181
-    diagnosis:
-    - source_link: trunk
-      image_link: trunk
-      quantity: CoM
-      source_value: '[-0.002284, 4.1e-05, 0.02516] m'
-      image_value: '[0.002284, -4.1e-05, 0.02516] m'
-      relative: 0.18080778063742234
-    - source_link: FL_thigh
-      image_link: RR_thigh
-      quantity: rotational inertia
-      source_value: ixz -0.0002504 kg m^2
-      image_value: ixz 0.0002504 kg m^2
-      relative: 0.051735870374965465
-    - source_link: FR_thigh
-      image_link: RL_thigh
-      quantity: rotational inertia
-      source_value: ixz -0.0002504 kg m^2
-      image_value: ixz 0.0002504 kg m^2
-      relative: 0.051735870374965465
-    - source_link: RL_thigh
-      image_link: FR_thigh
-      quantity: rotational inertia
-      source_value: ixz -0.0002504 kg m^2
-      image_value: ixz 0.0002504 kg m^2
-      relative: 0.051735870374965465
-    - source_link: RR_thigh
-      image_link: FL_thigh
-      quantity: rotational inertia
-      source_value: ixz -0.0002504 kg m^2
-      image_value: ixz 0.0002504 kg m^2
-      relative: 0.051735870374965465
-    - source_link: FL_foot
-      image_link: RR_foot
-      quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: FR_foot
-      image_link: RL_foot
-      quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: RL_foot
-      image_link: FR_foot
-      quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: RR_foot
-      image_link: FL_foot
-      quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    link_residuals:
-      trunk: [0.0, 0.180779, 0.00324515, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0105203, 0.000413534, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FL_calf: [0.0, 0.0236578, 0.00617503, 0.000279886, 0.000376938, 0.0, 0.000376938, 1.38947e-05, 0.0159285,
-        0.00117447, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      FR_calf: [0.0, 0.0236578, 0.00617503, 0.000279886, 0.000376938, 0.0, 0.000376938, 1.38947e-05, 0.0159285,
-        0.00117447, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RL_calf: [0.0, 0.0236578, 0.00617503, 0.000279886, 0.000376938, 0.0, 0.000376938, 1.38947e-05, 0.0159285,
-        0.00117447, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RR_calf: [0.0, 0.0236578, 0.00617503, 0.000279886, 0.000376938, 0.0, 0.000376938, 1.38947e-05, 0.0159285,
-        0.00117447, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [3, 2, 1, 0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00148
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: FR_calf CoM (s_xz)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0783 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.92, FR_calf_joint by 2.92, RL_calf_joint
+    by 2.92 (+9 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0783
-    inertia: 0.0149
-    mass_matrix_js: 0.0101
-    mass_matrix: 0.0319
-    potential: 0.0579
+    mass_matrix_js: 0.0132
+    momentum_linear: 0.0225
+    momentum_angular: 0.0948
+    composite_inertia: 0.029
+    gravity_torque: 0.0584
+    com: 0.0585
     parameters: 1.99
   diagnosis:
   - source_link: trunk
@@ -342,89 +187,55 @@ rejected:
     source_value: '[0.002284, -4.1e-05, -0.02516] m'
     image_value: '[0.002284, -4.1e-05, 0.02516] m'
     relative: 1.9918103691016797
+    scaled: 0.106493
+    scale: L
+    test: momentum_angular
+    contribution: 0.735
   - source_link: FL_hip
     image_link: FL_hip
     quantity: CoM
     source_value: '[-0.001568, -0.008134, -0.000864] m'
     image_value: '[-0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: FR_hip
     image_link: FR_hip
     quantity: CoM
     source_value: '[-0.001568, 0.008134, -0.000864] m'
     image_value: '[-0.001568, 0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: RL_hip
     image_link: RL_hip
     quantity: CoM
     source_value: '[0.001568, -0.008134, -0.000864] m'
     image_value: '[0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: RR_hip
     image_link: RR_hip
     quantity: CoM
     source_value: '[0.001568, 0.008134, -0.000864] m'
     image_value: '[0.001568, 0.008134, 0.000864] m'
     relative: 0.20747560707644974
-  - source_link: FL_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.05173587037496557
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.05173587037496557
-  - source_link: RL_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.05173587037496557
-  - source_link: RR_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.05173587037496557
-  - source_link: FL_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: FR_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: RL_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: RR_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
+    scaled: 0.00365627
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0783 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.92, FR_calf_joint by 2.92, RL_calf_joint
+    by 2.92 (+9 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0783
-    inertia: 0.0151
-    mass_matrix_js: 0.01
-    mass_matrix: 0.0319
-    potential: 0.0579
+    mass_matrix_js: 0.0129
+    momentum_linear: 0.0226
+    momentum_angular: 0.0949
+    composite_inertia: 0.029
+    gravity_torque: 0.0584
+    com: 0.0585
     parameters: 1.99
   diagnosis:
   - source_link: trunk
@@ -433,89 +244,55 @@ rejected:
     source_value: '[0.002284, 4.1e-05, -0.02516] m'
     image_value: '[0.002284, -4.1e-05, 0.02516] m'
     relative: 1.9918130126761493
+    scaled: 0.106493
+    scale: L
+    test: momentum_angular
+    contribution: 0.735
   - source_link: FL_hip
     image_link: FR_hip
     quantity: CoM
     source_value: '[-0.001568, 0.008134, -0.000864] m'
     image_value: '[-0.001568, 0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: FR_hip
     image_link: FL_hip
     quantity: CoM
     source_value: '[-0.001568, -0.008134, -0.000864] m'
     image_value: '[-0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: RL_hip
     image_link: RR_hip
     quantity: CoM
     source_value: '[0.001568, 0.008134, -0.000864] m'
     image_value: '[0.001568, 0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: RR_hip
     image_link: RL_hip
     quantity: CoM
     source_value: '[0.001568, -0.008134, -0.000864] m'
     image_value: '[0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.05173587037496557
-  - source_link: FR_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.05173587037496557
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.05173587037496557
-  - source_link: RR_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.05173587037496557
-  - source_link: FL_foot
-    image_link: FR_foot
-    quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: FR_foot
-    image_link: FL_foot
-    quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: RL_foot
-    image_link: RR_foot
-    quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: RR_foot
-    image_link: RL_foot
-    quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
+    scaled: 0.00365627
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0786 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0786
-    inertia: 0.00242
     mass_matrix_js: 0.0
-    mass_matrix: 0.0318
-    potential: 0.058
+    momentum_linear: 0.0127
+    momentum_angular: 0.0873
+    composite_inertia: 0.0304
+    gravity_torque: 0.0583
+    com: 0.0584
     parameters: 2.0
   diagnosis:
   - source_link: trunk
@@ -524,41 +301,175 @@ rejected:
     source_value: '[-0.002284, -4.1e-05, -0.02516] m'
     image_value: '[0.002284, -4.1e-05, 0.02516] m'
     relative: 1.999997367247
+    scaled: 0.106931
+    scale: L
+    test: momentum_angular
+    contribution: 0.874
   - source_link: FL_hip
     image_link: RL_hip
     quantity: CoM
     source_value: '[0.001568, -0.008134, -0.000864] m'
     image_value: '[0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: FR_hip
     image_link: RR_hip
     quantity: CoM
     source_value: '[0.001568, 0.008134, -0.000864] m'
     image_value: '[0.001568, 0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: RL_hip
     image_link: FL_hip
     quantity: CoM
     source_value: '[-0.001568, -0.008134, -0.000864] m'
     image_value: '[-0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: RR_hip
     image_link: FR_hip
     quantity: CoM
     source_value: '[-0.001568, 0.008134, -0.000864] m'
     image_value: '[-0.001568, 0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.92, FR_calf_joint by 2.92, RL_calf_joint
+    by 2.92 (+5 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0132
+    momentum_linear: 0.0126
+    momentum_angular: 0.0164
+    composite_inertia: 0.00557
+    gravity_torque: 0.00556
+    com: 0.00569
+    parameters: 0.181
+  diagnosis:
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0002504 kg m^2
+    image_value: ixz 0.0002504 kg m^2
+    relative: 0.051735870374965465
+    scaled: 0.0714924
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.14
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.000482, 0.02001, -0.032] m'
+    image_value: '[-0.000482, 0.02001, -0.032] m'
+    relative: 0.02554257299143899
+    scaled: 0.00203972
+    scale: L
+    test: momentum_angular
+    contribution: 0.136
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0002504 kg m^2
+    image_value: ixz 0.0002504 kg m^2
+    relative: 0.051735870374965465
+    scaled: 0.0714924
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.12
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.002284, -4.1e-05, 0.02516] m'
+    image_value: '[0.002284, -4.1e-05, 0.02516] m'
+    relative: 0.18077865619027364
+    scaled: 0.00966542
+    scale: L
+    test: momentum_angular
+    contribution: 0.119
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.92, FR_calf_joint by 2.92, RL_calf_joint
+    by 2.92 (+5 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0129
+    momentum_linear: 0.0127
+    momentum_angular: 0.0166
+    composite_inertia: 0.00542
+    gravity_torque: 0.00556
+    com: 0.00569
+    parameters: 0.181
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.002284, 4.1e-05, 0.02516] m'
+    image_value: '[0.002284, -4.1e-05, 0.02516] m'
+    relative: 0.18080778063742234
+    scaled: 0.00966697
+    scale: L
+    test: momentum_angular
+    contribution: 0.12
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0002504 kg m^2
+    image_value: ixz 0.0002504 kg m^2
+    relative: 0.051735870374965465
+    scaled: 0.0714924
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0797
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.000482, -0.02001, -0.032] m'
+    image_value: '[-0.000482, -0.02001, -0.032] m'
+    relative: 0.02554257299143899
+    scaled: 0.00203972
+    scale: L
+    test: momentum_angular
+    contribution: 0.0651
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0002504 kg m^2
+    image_value: ixz 0.0002504 kg m^2
+    relative: 0.051735870374965465
+    scaled: 0.0714924
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0586
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.000482, 0.02001, -0.032] m'
+    image_value: '[-0.000482, 0.02001, -0.032] m'
+    relative: 0.02554257299143899
+    scaled: 0.00203972
+    scale: L
+    test: momentum_angular
+    contribution: 0.0571
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0786 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0786
-    inertia: 0.000286
-    mass_matrix_js: 0.00123
-    mass_matrix: 0.0318
-    potential: 0.058
+    mass_matrix_js: 0.00148
+    momentum_linear: 0.0127
+    momentum_angular: 0.0874
+    composite_inertia: 0.0304
+    gravity_torque: 0.0583
+    com: 0.0584
     parameters: 2.0
   diagnosis:
   - source_link: trunk
@@ -567,29 +478,41 @@ rejected:
     source_value: '[-0.002284, 4.1e-05, -0.02516] m'
     image_value: '[0.002284, -4.1e-05, 0.02516] m'
     relative: 2.0
+    scaled: 0.106931
+    scale: L
+    test: momentum_angular
+    contribution: 0.874
   - source_link: FL_hip
     image_link: RR_hip
     quantity: CoM
     source_value: '[0.001568, 0.008134, -0.000864] m'
     image_value: '[0.001568, 0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: FR_hip
     image_link: RL_hip
     quantity: CoM
     source_value: '[0.001568, -0.008134, -0.000864] m'
     image_value: '[0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: RL_hip
     image_link: FR_hip
     quantity: CoM
     source_value: '[-0.001568, 0.008134, -0.000864] m'
     image_value: '[-0.001568, 0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
   - source_link: RR_hip
     image_link: FL_hip
     quantity: CoM
     source_value: '[-0.001568, -0.008134, -0.000864] m'
     image_value: '[-0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
+    scaled: 0.00365627
+    scale: L
 artifacts:
-  representations: {file: laikago.symmetry.npz, sha256: 6dde962efff307c6344bf6bb5daa0787fb2011d5c08bad7a25a3178a404a2404}
+  representations: {file: laikago.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

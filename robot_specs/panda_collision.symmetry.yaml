@@ -18,9 +18,11 @@ joints:
 - {name: panda_finger_joint1, type: prismatic, nq: 1, nv: 1}
 - {name: panda_finger_joint2, type: prismatic, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "panda_finger_joint2": mimics joint "panda_finger_joint1"; morphoid treats mimic joints
       as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
       model']
@@ -57,11 +59,11 @@ body_classes:
   mass: 0.015
   principal_moments: [7.5e-07, 2.3749999999999997e-06, 2.3749999999999997e-06]
 group:
-  label: C2
-  order: 2
-  point_group: C2
-  generators: [r180_z]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -74,12 +76,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -95,46 +99,29 @@ group:
       panda_rightfinger: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8]
-      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.5421586742121619
-    residuals:
-      com: 0.015
-      inertia: 0.000426
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 1.27
-    diagnosis:
-    - source_link: panda_link0
-      image_link: panda_link0
-      quantity: CoM
-      source_value: '[0.04102, 0.00014, 0.04997] m'
-      image_value: '[-0.04102, -0.00014, 0.04997] m'
-      relative: 1.268890765511199
-    link_residuals:
-      panda_link0: [0.0, 1.26888, 0.00433087, 0.0, 0.0, 0.0, 0.0, 0.0, 0.045547, 0.00249898, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      panda_link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link6: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link7: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_leftfinger: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_rightfinger: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: panda_joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
 - name: s_n[0.473,-0.881,0]
   description: reflection through the plane with normal [0.473,-0.881,0]
   R: [[0.5523085532207745, 0.8336397675490146, 0.0], [0.8336397675490146, -0.5523085532207744, 0.0], [
@@ -154,4 +141,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: panda_collision.symmetry.npz, sha256: 631dea3433e36077497d67bf93d93a03f198a6a3a5ec300dbf8313f0db5b073d}
+  representations: {file: panda_collision.symmetry.npz, sha256: f0db67e60663221605002ecf2165dfe425770bc9e22005c450a6fa4ac9970ef2}

@@ -39,9 +39,11 @@ joints:
 - {name: r_gripper_r_finger_tip_joint, type: revolute, nq: 1, nv: 1}
 - {name: r_gripper_r_parallel_root_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "sensor_mount_link": principal moments 0.001, 0.001, 0.01 kg m^2 violate the triangle
       inequality I1 + I2 >= I3 (0.002 < 0.01), which every rigid body satisfies; the body is negligible
       (0.05 kg is 0.019% of the robot''s 257 kg; errors start at 5%), so morphoid keeps it as written;
@@ -120,11 +122,11 @@ body_classes:
   mass: 0.051000000000000004
   principal_moments: [1.5411764705882335e-05, 0.00019999999999999998, 0.0002044117647058824]
 group:
-  label: C2
-  order: 2
-  point_group: Cs
-  generators: [s_xz]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -139,12 +141,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -202,153 +206,101 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 17, 18, 19, 20, 21, 22, 23, 27, 28, 29, 24, 25, 26, 16, 3, 4, 5, 6, 7, 8, 9, 13,
-        14, 15, 10, 11, 12]
-      sign: [1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 1, 1, 1, 1, 1, 1, 1, -1, 1, -1, 1, -1, 1, -1, 1, 1, 1,
-        1, 1, 1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    residuals:
-      com: 0.0187
-      inertia: 0.0196
-      mass_matrix_js: 0.000218
-      mass_matrix: 0.012
-      potential: 0.00636
-      parameters: 1.46
-    diagnosis:
-    - source_link: high_def_frame
-      image_link: high_def_frame
-      quantity: CoM
-      source_value: '[0.0232, 0.109, 0.0995] m'
-      image_value: '[0.0232, -0.109, 0.0995] m'
-      relative: 1.4591984518848269
-    - source_link: imu_link
-      image_link: imu_link
-      quantity: CoM
-      source_value: '[-0.02977, 0.1497, 0.164] m'
-      image_value: '[-0.02977, -0.1497, 0.164] m'
-      relative: 1.3363895218612232
-    - source_link: l_shoulder_lift_link
-      image_link: r_shoulder_lift_link
-      quantity: CoM
-      source_value: '[0.02195, 0.02664, -0.03127] m'
-      image_value: '[0.02195, -0.02664, -0.03127] m'
-      relative: 1.1439417420317397
-    - source_link: r_shoulder_lift_link
-      image_link: l_shoulder_lift_link
-      quantity: CoM
-      source_value: '[0.02195, 0.02664, -0.03127] m'
-      image_value: '[0.02195, -0.02664, -0.03127] m'
-      relative: 1.1439417420317397
-    - source_link: head_pan_link
-      image_link: head_pan_link
-      quantity: CoM
-      source_value: '[-0.005717, -0.01031, -0.02965] m'
-      image_value: '[-0.005717, 0.01031, -0.02965] m'
-      relative: 0.6463696537723532
-    - source_link: l_shoulder_pan_link
-      image_link: r_shoulder_pan_link
-      quantity: CoM
-      source_value: '[-0.001201, -0.02451, -0.09823] m'
-      image_value: '[-0.001201, 0.02451, -0.09823] m'
-      relative: 0.4842051300826049
-    - source_link: r_shoulder_pan_link
-      image_link: l_shoulder_pan_link
-      quantity: CoM
-      source_value: '[-0.001201, -0.02451, -0.09823] m'
-      image_value: '[-0.001201, 0.02451, -0.09823] m'
-      relative: 0.4842051300826049
-    - source_link: bl_caster_rotation_link
-      image_link: br_caster_rotation_link
-      quantity: rotational inertia
-      source_value: ixy 0.0007117 kg m^2
-      image_value: ixy -0.0007117 kg m^2
-      relative: 0.08781356392615708
-    - source_link: l_elbow_flex_link
-      image_link: r_elbow_flex_link
-      quantity: CoM
-      source_value: '[0.01014, -0.00032, -0.01211] m'
-      image_value: '[0.01014, 0.00032, -0.01211] m'
-      relative: 0.04051167660571029
-    - source_link: r_elbow_flex_link
-      image_link: l_elbow_flex_link
-      quantity: CoM
-      source_value: '[0.01014, -0.00032, -0.01211] m'
-      image_value: '[0.01014, 0.00032, -0.01211] m'
-      relative: 0.04051167660571029
-    link_residuals:
-      base_footprint: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0620924, 0.0, 0.00163985, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      torso_lift_link: [0.0, 0.0, 1.33639, 0.0, 0.0, 0.0, 0.0, 0.00226502, 0.0, 0.0156822, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      head_pan_link: [0.0, 0.0, 0.64637, 0.0, 0.0, 0.0, 0.0, 0.0236427, 0.0, 0.0513496, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      head_tilt_link: [0.0, 0.0, 1.4592, 0.0, 0.0, 0.0, 0.0, 0.0478381, 0.0, 0.0231586, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      l_shoulder_pan_link: [0.0, 0.0, 0.484205, 0.0, 0.0, 0.0, 0.0, 0.0952572, 0.0, 0.0921287, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      l_shoulder_lift_link: [0.0, 0.0, 1.14394, 0.0, 0.0, 0.0, 0.0, 0.270814, 0.0, 0.0602065, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      l_upper_arm_roll_link: [0.0, 0.000326049, 0.0017234, 0.0017234, 0.000662773, 2.22761e-06, 0.000665001,
-        0.00337517, 0.0122088, 0.00351466, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      l_elbow_flex_link: [0.0, 0.0, 0.0405117, 0.0, 0.0, 0.0, 0.0, 0.00664557, 0.0, 0.00648557, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      l_forearm_roll_link: [0.0, 0.0, 0.00180725, 0.0, 0.0, 0.0, 0.0, 0.00458788, 0.0, 0.00115295, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-      l_wrist_flex_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.71664e-05, 0.0, 3.7004e-05, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      l_wrist_roll_link: [0.0, 0.0, 0.0160017, 0.0, 0.0, 0.0, 0.0, 0.00258264, 0.0, 9.73167e-05, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-      l_gripper_l_finger_link: [0.0102269, 0.00550596, 0.00150162, 0.0172687, 1.45336e-05, 0.000113633,
-        1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      l_gripper_l_finger_tip_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      l_gripper_l_parallel_link: [0.0102269, 0.00550596, 0.00150162, 0.0172687, 1.45336e-05, 0.000113633,
-        1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      l_gripper_r_finger_link: [0.0102269, 0.00553286, 0.00150896, 0.0173531, 1.45336e-05, 0.000113633,
-        1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      l_gripper_r_finger_tip_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      l_gripper_r_parallel_link: [0.0102269, 0.00553286, 0.00150896, 0.0173531, 1.45336e-05, 0.000113633,
-        1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      laser_tilt_mount_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      r_shoulder_pan_link: [0.0, 0.0, 0.484205, 0.0, 0.0, 0.0, 0.0, 0.0952572, 0.0, 0.0921287, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      r_shoulder_lift_link: [0.0, 0.0, 1.14394, 0.0, 0.0, 0.0, 0.0, 0.270814, 0.0, 0.0602065, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      r_upper_arm_roll_link: [0.0, 0.000326199, 0.00172419, 0.00172419, 0.000662246, 2.22584e-06, 0.000664472,
-        0.00337248, 0.0121991, 0.00351186, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      r_elbow_flex_link: [0.0, 0.0, 0.0405117, 0.0, 0.0, 0.0, 0.0, 0.00664557, 0.0, 0.00648557, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      r_forearm_roll_link: [0.0, 0.0, 0.00180725, 0.0, 0.0, 0.0, 0.0, 0.00458788, 0.0, 0.00115295, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-      r_wrist_flex_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.71664e-05, 0.0, 3.7004e-05, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      r_wrist_roll_link: [0.0, 0.0, 0.0160017, 0.0, 0.0, 0.0, 0.0, 0.00258264, 0.0, 9.73167e-05, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-      r_gripper_l_finger_link: [0.0102269, 0.00550596, 0.00150162, 0.0172687, 1.45336e-05, 0.000113633,
-        1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      r_gripper_l_finger_tip_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      r_gripper_l_parallel_link: [0.0102269, 0.00550596, 0.00150162, 0.0172687, 1.45336e-05, 0.000113633,
-        1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      r_gripper_r_finger_link: [0.0102269, 0.00553286, 0.00150896, 0.0173531, 1.45336e-05, 0.000113633,
-        1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      r_gripper_r_finger_tip_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      r_gripper_r_parallel_link: [0.0102269, 0.00553286, 0.00150896, 0.0173531, 1.45336e-05, 0.000113633,
-        1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-rejected: []
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.335
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: r_shoulder_pan_link CoM (s_xz)
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: momentum_angular residual 0.335 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.00796
+    momentum_linear: 0.0129
+    momentum_angular: 0.335
+    composite_inertia: 0.0259
+    gravity_torque: 0.00834
+    com: 0.00713
+    parameters: 1.46
+  diagnosis:
+  - source_link: l_shoulder_pan_link
+    image_link: r_shoulder_pan_link
+    quantity: CoM
+    source_value: '[-0.001201, -0.02451, -0.09823] m'
+    image_value: '[-0.001201, 0.02451, -0.09823] m'
+    relative: 0.4842051300826049
+    scaled: 0.0392808
+    scale: L
+    test: momentum_angular
+    contribution: 0.864
+  - source_link: high_def_frame
+    image_link: high_def_frame
+    quantity: CoM
+    source_value: '[0.0232, 0.109, 0.0995] m'
+    image_value: '[0.0232, -0.109, 0.0995] m'
+    relative: 1.4591984518848269
+    scaled: 0.174667
+    scale: L
+  - source_link: imu_link
+    image_link: imu_link
+    quantity: CoM
+    source_value: '[-0.02977, 0.1497, 0.164] m'
+    image_value: '[-0.02977, -0.1497, 0.164] m'
+    relative: 1.3363895218612232
+    scaled: 0.239887
+    scale: L
+  - source_link: l_shoulder_lift_link
+    image_link: r_shoulder_lift_link
+    quantity: CoM
+    source_value: '[0.02195, 0.02664, -0.03127] m'
+    image_value: '[0.02195, -0.02664, -0.03127] m'
+    relative: 1.1439417420317397
+    scaled: 0.0426892
+    scale: L
+  - source_link: r_shoulder_lift_link
+    image_link: l_shoulder_lift_link
+    quantity: CoM
+    source_value: '[0.02195, 0.02664, -0.03127] m'
+    image_value: '[0.02195, -0.02664, -0.03127] m'
+    relative: 1.1439417420317397
+    scaled: 0.0426892
+    scale: L
+  - source_link: head_pan_link
+    image_link: head_pan_link
+    quantity: CoM
+    source_value: '[-0.005717, -0.01031, -0.02965] m'
+    image_value: '[-0.005717, 0.01031, -0.02965] m'
+    relative: 0.6463696537723532
+    scaled: 0.0165245
+    scale: L
+  - source_link: r_shoulder_pan_link
+    image_link: l_shoulder_pan_link
+    quantity: CoM
+    source_value: '[-0.001201, -0.02451, -0.09823] m'
+    image_value: '[-0.001201, 0.02451, -0.09823] m'
+    relative: 0.4842051300826049
+    scaled: 0.0392808
+    scale: L
+  - source_link: bl_caster_rotation_link
+    image_link: br_caster_rotation_link
+    quantity: rotational inertia
+    source_value: ixy 0.0007117 kg m^2
+    image_value: ixy -0.0007117 kg m^2
+    relative: 0.08781356392615708
+    scaled: 0.132284
+    scale: its largest entry
 artifacts:
-  representations: {file: pr2.symmetry.npz, sha256: 4add4d6d2c1680ea8350eea4508608748b7e5634f3fe7787d84f9051f7204728}
+  representations: {file: pr2.symmetry.npz, sha256: 8cefd6a36e8cda8c23f561d7d8444bb6c8abf6c829dca1f8c64a05d990b16be1}

@@ -64,9 +64,11 @@ joints:
 - {name: RThumb2, type: revolute, nq: 1, nv: 1}
 - {name: RThumb3, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "LFinger12": mimics joint "LHand"; morphoid treats mimic joints as independent joints
       (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "LFinger13":
       mimics joint "LHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
@@ -207,11 +209,11 @@ body_classes:
   mass: 0.31265
   principal_moments: [0.0007354543992897729, 0.0008711580089261811, 0.0016066124072159522]
 group:
-  label: C2
-  order: 2
-  point_group: Cs
-  generators: [s_xz]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -229,12 +231,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -299,198 +303,35 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47,
-        48, 49, 50, 51, 52, 53, 54, 32, 33, 34, 35, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25,
-        26, 27, 28, 29, 30, 31]
-      sign: [-1, -1, 1, 1, 1, -1, -1, -1, 1, 1, 1, -1, -1, 1, -1, -1, -1, -1, -1, 1, 1, 1, 1, 1, 1, 1,
-        1, 1, 1, 1, 1, 1, -1, 1, 1, -1, 1, -1, -1, -1, -1, -1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    residuals:
-      com: 0.0
-      inertia: 0.017
-      mass_matrix_js: 0.00644
-      mass_matrix: 0.000341
-      potential: 0.0
-      parameters: 0.83
-    diagnosis:
-    - source_link: RShoulderYawLink
-      image_link: LShoulderYawLink
-      quantity: rotational inertia
-      source_value: izz 0.002406 kg m^2
-      image_value: izz 0.006644 kg m^2
-      relative: 0.8300791286278727
-    - source_link: RElbowYawLink
-      image_link: LElbowYawLink
-      quantity: rotational inertia
-      source_value: izz 0.0007355 kg m^2
-      image_value: izz 0.002111 kg m^2
-      relative: 0.7926298574321273
-    - source_link: LShoulderYawLink
-      image_link: RShoulderYawLink
-      quantity: rotational inertia
-      source_value: izz 0.006644 kg m^2
-      image_value: izz 0.002406 kg m^2
-      relative: 0.5235336332339607
-    - source_link: LElbowYawLink
-      image_link: RElbowYawLink
-      quantity: rotational inertia
-      source_value: izz 0.002111 kg m^2
-      image_value: izz 0.0007355 kg m^2
-      relative: 0.5177569413309031
-    - source_link: r_wrist
-      image_link: l_wrist
-      quantity: rotational inertia
-      source_value: ixy -5.878e-20 kg m^2
-      image_value: ixy 4.726e-05 kg m^2
-      relative: 0.04692658408053263
-    - source_link: l_wrist
-      image_link: r_wrist
-      quantity: rotational inertia
-      source_value: ixy -4.726e-05 kg m^2
-      image_value: ixy 5.878e-20 kg m^2
-      relative: 0.04687500064285741
-    - source_link: torso
-      image_link: torso
-      quantity: rotational inertia
-      source_value: iyz 0.002008 kg m^2
-      image_value: iyz -0.002008 kg m^2
-      relative: 0.027182194363371374
-    - source_link: HeadRollLink
-      image_link: HeadRollLink
-      quantity: rotational inertia
-      source_value: iyz 0.0001915 kg m^2
-      image_value: iyz -0.0001915 kg m^2
-      relative: 0.023344221683387414
-    - source_link: NeckPitchLink
-      image_link: NeckPitchLink
-      quantity: rotational inertia
-      source_value: iyz -9.695e-06 kg m^2
-      image_value: iyz 9.695e-06 kg m^2
-      relative: 0.02280152217668649
-    link_residuals:
-      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000405085, 0.0, 0.00180065, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      LHipYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LHipRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LHipPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LKneePitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LAnklePitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      l_ankle: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RHipYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RHipRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RHipPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RKneePitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RAnklePitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      r_ankle: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      torso: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00338798, 0.0, 0.0189198, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      LShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00152044, 0.00580586, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      LShoulderYawLink: [0.0, 0.0, 0.0, 0.0, 0.181718, 0.181994, 0.452497, 0.039021, 0.0084181, 0.00142335,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LElbowRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00397689, 0.0, 0.000141176, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      LElbowYawLink: [0.0, 0.0, 0.0, 0.0, 0.167153, 0.165365, 0.455981, 0.0493152, 0.00103902, 0.000969384,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LWristRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00106379, 0.0, 4.07789e-05, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      LWristYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000244417, 0.0, 1.81093e-05, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      l_wrist: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0297986, 0.0107448, 0.00975841, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      LFinger21Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 8.74229e-08]
-      LFinger22Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64618e-08, 0.0, 0.0, 0.0,
-        8.7423e-08]
-      LFinger23Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.41391e-08, 0.0, 0.0, 0.0,
-        8.74228e-08]
-      LFinger31Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.33668e-07, 1.64125e-08,
-        7.46502e-08]
-      LFinger32Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.34103e-07, 1.64658e-08,
-        7.48925e-08]
-      LFinger33Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64658e-08, 1.34102e-07, 0.0,
-        1.34103e-07, 1.64658e-08, 7.48924e-08]
-      LFinger11Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.33669e-07, 1.64123e-08,
-        7.46502e-08]
-      LFinger12Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.34103e-07, 1.64656e-08,
-        7.48925e-08]
-      LFinger13Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64656e-08, 1.34102e-07, 0.0,
-        1.34103e-07, 1.64656e-08, 7.48924e-08]
-      LThumb1Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.21739e-07, 2.25283e-07,
-        7.6347e-08]
-      LThumb2Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.28807e-07, 3.70272e-07,
-        1.25483e-07]
-      LThumb3Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.29908e-07, 4.71161e-07, 0.0, 5.28807e-07,
-        3.70272e-07, 1.25483e-07]
-      NeckYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.1323e-05, 0.0, 0.00209784, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      NeckPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00258155, 0.0, 0.0159151, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      HeadPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000224249, 0.0, 3.79825e-05, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      HeadRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00428016, 0.0, 0.0159423, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00152044, 0.00580586, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      RShoulderYawLink: [0.0, 0.0, 0.0, 0.0, 0.288119, 0.288558, 0.717448, 0.061869, 0.0133472, 0.00225677,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RElbowRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00397689, 0.0, 0.000141176, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      RElbowYawLink: [0.0, 0.0, 0.0, 0.0, 0.255893, 0.253156, 0.698057, 0.0754963, 0.00159062, 0.00148402,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RWristRollLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00106379, 0.0, 4.07789e-05, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      RWristYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000244417, 0.0, 1.81093e-05, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      r_wrist: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0298314, 0.0107566, 0.00976915, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RFinger21Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 8.74229e-08]
-      RFinger22Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64618e-08, 0.0, 0.0, 0.0,
-        8.7423e-08]
-      RFinger23Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.41391e-08, 0.0, 0.0, 0.0,
-        8.74228e-08]
-      RFinger31Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.33668e-07, 1.64125e-08,
-        7.46502e-08]
-      RFinger32Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.34103e-07, 1.64658e-08,
-        7.48925e-08]
-      RFinger33Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64658e-08, 1.34102e-07, 0.0,
-        1.34103e-07, 1.64658e-08, 7.48924e-08]
-      RFinger11Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.33669e-07, 1.64123e-08,
-        7.46502e-08]
-      RFinger12Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.34103e-07, 1.64656e-08,
-        7.48925e-08]
-      RFinger13Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64656e-08, 1.34102e-07, 0.0,
-        1.34103e-07, 1.64656e-08, 7.48924e-08]
-      RThumb1Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.21739e-07, 2.25283e-07,
-        7.6347e-08]
-      RThumb2Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.28807e-07, 3.70272e-07,
-        1.25483e-07]
-      RThumb3Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.29908e-07, 4.71161e-07, 0.0, 5.28807e-07,
-        3.70272e-07, 1.25483e-07]
-    branch_permutations:
-      b1: [1, 0]
-      b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.151
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: RElbowYawLink rotational inertia (s_xz)
 rejected:
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0235 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: LHipYaw by 3.14, RHipYaw by 3.14, TrunkYaw by 3.14
+    (+10 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0133
-    inertia: 0.0235
-    mass_matrix_js: 0.0234
-    mass_matrix: 0.00772
-    potential: 0.00525
+    mass_matrix_js: 0.152
+    momentum_linear: 0.04
+    momentum_angular: 0.0227
+    composite_inertia: 0.0138
+    gravity_torque: 0.0075
+    com: 0.00615
     parameters: 0.83
   diagnosis:
   - source_link: RShoulderYawLink
@@ -499,131 +340,101 @@ rejected:
     source_value: izz 0.002406 kg m^2
     image_value: izz 0.006644 kg m^2
     relative: 0.8300791286278727
+    scaled: 1.0223
+    scale: its largest entry
   - source_link: RElbowYawLink
     image_link: LElbowYawLink
     quantity: rotational inertia
     source_value: izz 0.0007355 kg m^2
     image_value: izz 0.002111 kg m^2
     relative: 0.7926298574321273
+    scaled: 0.976821
+    scale: its largest entry
   - source_link: LShoulderYawLink
     image_link: RShoulderYawLink
     quantity: rotational inertia
     source_value: izz 0.006644 kg m^2
     image_value: izz 0.002406 kg m^2
     relative: 0.5235336332339608
+    scaled: 0.738099
+    scale: its largest entry
   - source_link: LElbowYawLink
     image_link: RElbowYawLink
     quantity: rotational inertia
     source_value: izz 0.002111 kg m^2
     image_value: izz 0.0007355 kg m^2
     relative: 0.5177569413309031
+    scaled: 0.739821
+    scale: its largest entry
   - source_link: LHipPitchLink
     image_link: LHipPitchLink
     quantity: CoM
     source_value: '[0.00971, 0.00135, -0.1508] m'
     image_value: '[-0.00971, 0.00135, -0.1508] m'
     relative: 0.12848312263376518
+    scaled: 0.0224906
+    scale: L
   - source_link: RHipPitchLink
     image_link: RHipPitchLink
     quantity: CoM
     source_value: '[0.00971, -0.00135, -0.1508] m'
     image_value: '[-0.00971, -0.00135, -0.1508] m'
     relative: 0.12848312263376518
+    scaled: 0.0224906
+    scale: L
   - source_link: LAnklePitchLink
     image_link: LAnklePitchLink
     quantity: CoM
     source_value: '[0.00059, 0.00051, -0.00038] m'
     image_value: '[0.00059, 0.00051, 0.00038] m'
     relative: 0.08801686261733883
+    scaled: 0.000880169
+    scale: L
   - source_link: RAnklePitchLink
     image_link: RAnklePitchLink
     quantity: CoM
     source_value: '[0.00059, -0.00051, -0.00038] m'
     image_value: '[0.00059, -0.00051, 0.00038] m'
     relative: 0.08801686261733883
+    scaled: 0.000880169
+    scale: L
   - source_link: base_link
     image_link: base_link
     quantity: CoM
     source_value: '[-0.00932, 0, -0.2119] m'
     image_value: '[0.00932, 0, -0.2119] m'
     relative: 0.08788105959310767
+    scaled: 0.0215873
+    scale: L
   - source_link: LKneePitchLink
     image_link: LKneePitchLink
     quantity: CoM
     source_value: '[0.00532, -0.00075, -0.1226] m'
     image_value: '[-0.00532, -0.00075, -0.1226] m'
     relative: 0.08671720426972149
+    scaled: 0.0123224
+    scale: L
   - source_link: RKneePitchLink
     image_link: RKneePitchLink
     quantity: CoM
     source_value: '[0.00532, 0.00075, -0.1226] m'
     image_value: '[-0.00532, 0.00075, -0.1226] m'
     relative: 0.08671720426972149
-  - source_link: r_wrist
-    image_link: l_wrist
-    quantity: rotational inertia
-    source_value: ixy -1.659e-19 kg m^2
-    image_value: ixy 4.726e-05 kg m^2
-    relative: 0.046926584080532734
-  - source_link: l_wrist
-    image_link: r_wrist
-    quantity: rotational inertia
-    source_value: ixy -4.726e-05 kg m^2
-    image_value: ixy 6.117e-20 kg m^2
-    relative: 0.0468750006428575
-  - source_link: torso
-    image_link: torso
-    quantity: rotational inertia
-    source_value: iyz 0.002008 kg m^2
-    image_value: iyz -0.002008 kg m^2
-    relative: 0.02718219436337138
-  - source_link: LHipRollLink
-    image_link: LHipRollLink
-    quantity: CoM
-    source_value: '[0.00293, -0.00027, -0.00011] m'
-    image_value: '[0.00293, -0.00027, 0.00011] m'
-    relative: 0.025478565494489437
-  - source_link: RHipRollLink
-    image_link: RHipRollLink
-    quantity: CoM
-    source_value: '[0.00293, 0.00027, -0.00011] m'
-    image_value: '[0.00293, 0.00027, 0.00011] m'
-    relative: 0.025478565494489437
-  - source_link: l_ankle
-    image_link: l_ankle
-    quantity: rotational inertia
-    source_value: iyz -0.0003743 kg m^2
-    image_value: iyz 7.411e-19 kg m^2
-    relative: 0.02472636041621704
-  - source_link: r_ankle
-    image_link: r_ankle
-    quantity: rotational inertia
-    source_value: iyz 0.0003743 kg m^2
-    image_value: iyz -4.455e-19 kg m^2
-    relative: 0.024726360416216626
-  - source_link: HeadRollLink
-    image_link: HeadRollLink
-    quantity: rotational inertia
-    source_value: iyz 0.0001915 kg m^2
-    image_value: iyz -0.0001915 kg m^2
-    relative: 0.023344221683387404
-  - source_link: NeckPitchLink
-    image_link: NeckPitchLink
-    quantity: rotational inertia
-    source_value: iyz -9.695e-06 kg m^2
-    image_value: iyz 9.695e-06 kg m^2
-    relative: 0.02280152217668648
+    scaled: 0.0123224
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0237 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: LHipYaw by 3.14, RHipYaw by 3.14, TrunkYaw by 3.14
+    (+10 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0133
-    inertia: 0.0237
-    mass_matrix_js: 0.0228
-    mass_matrix: 0.00772
-    potential: 0.00525
+    mass_matrix_js: 0.0307
+    momentum_linear: 0.04
+    momentum_angular: 0.0224
+    composite_inertia: 0.014
+    gravity_torque: 0.0075
+    com: 0.00615
     parameters: 0.128
   diagnosis:
   - source_link: LHipPitchLink
@@ -632,65 +443,105 @@ rejected:
     source_value: '[0.00971, -0.00135, -0.1508] m'
     image_value: '[-0.00971, -0.00135, -0.1508] m'
     relative: 0.12848312263376518
+    scaled: 0.0224906
+    scale: L
+    test: momentum_linear
+    contribution: 0.587
   - source_link: RHipPitchLink
     image_link: LHipPitchLink
     quantity: CoM
     source_value: '[0.00971, 0.00135, -0.1508] m'
     image_value: '[-0.00971, 0.00135, -0.1508] m'
     relative: 0.12848312263376518
+    scaled: 0.0224906
+    scale: L
   - source_link: LAnklePitchLink
     image_link: RAnklePitchLink
     quantity: CoM
     source_value: '[0.00059, -0.00051, -0.00038] m'
     image_value: '[0.00059, -0.00051, 0.00038] m'
     relative: 0.08801686261733883
+    scaled: 0.000880169
+    scale: L
   - source_link: RAnklePitchLink
     image_link: LAnklePitchLink
     quantity: CoM
     source_value: '[0.00059, 0.00051, -0.00038] m'
     image_value: '[0.00059, 0.00051, 0.00038] m'
     relative: 0.08801686261733883
+    scaled: 0.000880169
+    scale: L
   - source_link: base_link
     image_link: base_link
     quantity: CoM
     source_value: '[-0.00932, 0, -0.2119] m'
     image_value: '[0.00932, 0, -0.2119] m'
     relative: 0.08788105959310767
+    scaled: 0.0215873
+    scale: L
   - source_link: LKneePitchLink
     image_link: RKneePitchLink
     quantity: CoM
     source_value: '[0.00532, 0.00075, -0.1226] m'
     image_value: '[-0.00532, 0.00075, -0.1226] m'
     relative: 0.08671720426972149
+    scaled: 0.0123224
+    scale: L
   - source_link: RKneePitchLink
     image_link: LKneePitchLink
     quantity: CoM
     source_value: '[0.00532, -0.00075, -0.1226] m'
     image_value: '[-0.00532, -0.00075, -0.1226] m'
     relative: 0.08671720426972149
-  - source_link: LHipRollLink
-    image_link: RHipRollLink
-    quantity: CoM
-    source_value: '[0.00293, 0.00027, -0.00011] m'
-    image_value: '[0.00293, 0.00027, 0.00011] m'
-    relative: 0.025478565494489437
-  - source_link: RHipRollLink
-    image_link: LHipRollLink
-    quantity: CoM
-    source_value: '[0.00293, -0.00027, -0.00011] m'
-    image_value: '[0.00293, -0.00027, 0.00011] m'
-    relative: 0.025478565494489437
-  - source_link: r_ankle
-    image_link: l_ankle
+    scaled: 0.0123224
+    scale: L
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.151 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.151
+    momentum_linear: 0.0
+    momentum_angular: 0.00513
+    composite_inertia: 0.00185
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.83
+  diagnosis:
+  - source_link: LElbowYawLink
+    image_link: RElbowYawLink
     quantity: rotational inertia
-    source_value: iyz -0.0003743 kg m^2
-    image_value: iyz 7.411e-19 kg m^2
-    relative: 0.02472636041621704
-  - source_link: l_ankle
-    image_link: r_ankle
+    source_value: izz 0.002111 kg m^2
+    image_value: izz 0.0007355 kg m^2
+    relative: 0.5177569413309031
+    scaled: 0.739821
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.407
+  - source_link: RShoulderYawLink
+    image_link: LShoulderYawLink
     quantity: rotational inertia
-    source_value: iyz 0.0003743 kg m^2
-    image_value: iyz -4.455e-19 kg m^2
-    relative: 0.024726360416216626
+    source_value: izz 0.002406 kg m^2
+    image_value: izz 0.006644 kg m^2
+    relative: 0.8300791286278727
+    scaled: 1.0223
+    scale: its largest entry
+  - source_link: RElbowYawLink
+    image_link: LElbowYawLink
+    quantity: rotational inertia
+    source_value: izz 0.0007355 kg m^2
+    image_value: izz 0.002111 kg m^2
+    relative: 0.7926298574321273
+    scaled: 0.976821
+    scale: its largest entry
+  - source_link: LShoulderYawLink
+    image_link: RShoulderYawLink
+    quantity: rotational inertia
+    source_value: izz 0.006644 kg m^2
+    image_value: izz 0.002406 kg m^2
+    relative: 0.5235336332339607
+    scaled: 0.738099
+    scale: its largest entry
 artifacts:
-  representations: {file: romeo.symmetry.npz, sha256: b223c43f8d7a60352806ec89d00d92b1806da29230feef3bc99668ddd938b659}
+  representations: {file: romeo.symmetry.npz, sha256: 622c8fde1ab16d02c9a3be689fd26519e281f4858272dc5ce4d0edcf341d2b97}

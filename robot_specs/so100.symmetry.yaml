@@ -15,9 +15,11 @@ joints:
 - {name: wrist_roll, type: revolute, nq: 1, nv: 1}
 - {name: gripper, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -63,12 +65,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -81,18 +85,34 @@ group:
       jaw: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.0845
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_yz]
+  keeps_gravity: true
+  broken_by: wrist CoM (s_yz)
 rejected:
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0395 > tol 0.02
+  reason: mass_matrix_js residual 0.0845 > tol 0.07
   residuals:
-    com: 0.0164
-    inertia: 2.52e-08
-    mass_matrix_js: 0.0395
-    mass_matrix: 0.0395
-    potential: 0.000181
+    mass_matrix_js: 0.0845
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.000832
+    com: 0.0149
     parameters: 0.47
   diagnosis:
   - source_link: wrist
@@ -101,23 +121,19 @@ rejected:
     source_value: '[0.008527, -0.03523, -2.346e-05] m'
     image_value: '[-0.008527, -0.03523, -2.346e-05] m'
     relative: 0.4704928517969561
+    scaled: 0.0695375
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.602
   - source_link: lower_arm
     image_link: lower_arm
     quantity: CoM
     source_value: '[0.003396, 0.001378, 0.0768] m'
     image_value: '[-0.003396, 0.001378, 0.0768] m'
     relative: 0.08833721096007062
-  - source_link: gripper
-    image_link: gripper
-    quantity: CoM
-    source_value: '[0.005524, -0.02802, -0.0004837] m'
-    image_value: '[0.005524, -0.02802, 0.0004836] m'
-    relative: 0.033866641833825456
-  - source_link: jaw
-    image_link: jaw
-    quantity: CoM
-    source_value: '[-0.001617, -0.03035, -0.0004496] m'
-    image_value: '[-0.001617, -0.03035, 0.0004496] m'
-    relative: 0.029586086183278834
+    scaled: 0.0276961
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.233
 artifacts:
   representations: {file: so100.symmetry.npz, sha256: 314630efc5927f31a86d2cf6c7765eab3e7d7c7c0fedc2d641b00d970abb734b}

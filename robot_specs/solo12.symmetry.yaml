@@ -21,9 +21,11 @@ joints:
 - {name: HR_HFE, type: revolute, nq: 1, nv: 1}
 - {name: HR_KFE, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -60,12 +62,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -96,14 +100,56 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 3.75e-05
-      inertia: 0.0
-      mass_matrix_js: 0.000135
-      mass_matrix: 7.54e-06
-      potential: 1.51e-05
+      mass_matrix_js: 0.000168
+      momentum_linear: 0.000277
+      momentum_angular: 0.000291
+      composite_inertia: 7.09e-05
+      gravity_torque: 1.56e-05
+      com: 1.62e-05
       parameters: 0.00034
-    diagnosis: []
+    diagnosis:
+    - source_link: FR_UPPER_LEG
+      image_link: FR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.69141e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.221
+    - source_link: HL_UPPER_LEG
+      image_link: HL_UPPER_LEG
+      quantity: CoM
+      source_value: '[-1.377e-05, 0.01936, -0.07871] m'
+      image_value: '[1.377e-05, 0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.69141e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.136
+    - source_link: HR_UPPER_LEG
+      image_link: HR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.69141e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.118
+    - source_link: FL_UPPER_LEG
+      image_link: FL_UPPER_LEG
+      quantity: CoM
+      source_value: '[-1.377e-05, 0.01936, -0.07871] m'
+      image_value: '[1.377e-05, 0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.69141e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.0677
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -136,12 +182,14 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -171,14 +219,36 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 3.75e-05
-      inertia: 0.0
-      mass_matrix_js: 0.000135
-      mass_matrix: 7.54e-06
-      potential: 1.51e-05
+      mass_matrix_js: 0.000168
+      momentum_linear: 0.000277
+      momentum_angular: 0.000291
+      composite_inertia: 7.09e-05
+      gravity_torque: 1.56e-05
+      com: 1.62e-05
       parameters: 0.00034
-    diagnosis: []
+    diagnosis:
+    - source_link: FL_UPPER_LEG
+      image_link: FR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.69141e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.331
+    - source_link: HL_UPPER_LEG
+      image_link: HR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.69141e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.272
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -211,38 +281,52 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.00413
       mass_matrix_js: 0.0
-      mass_matrix: 0.000132
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0298
+      composite_inertia: 0.00505
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.225
     diagnosis:
-    - source_link: FL_SHOULDER
-      image_link: HL_SHOULDER
-      quantity: rotational inertia
-      source_value: ixy -4.671e-05 kg m^2
-      image_value: ixy 4.671e-05 kg m^2
-      relative: 0.2252742947124083
     - source_link: FR_SHOULDER
       image_link: HR_SHOULDER
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
+      test: momentum_angular
+      contribution: 0.291
+    - source_link: FL_SHOULDER
+      image_link: HL_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy -4.671e-05 kg m^2
+      image_value: ixy 4.671e-05 kg m^2
+      relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
+      test: momentum_angular
+      contribution: 0.29
     - source_link: HL_SHOULDER
       image_link: FL_SHOULDER
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
     - source_link: HR_SHOULDER
       image_link: FR_SHOULDER
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.159293, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -270,12 +354,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 3.75e-05
-      inertia: 0.00413
-      mass_matrix_js: 0.000135
-      mass_matrix: 0.000132
-      potential: 1.51e-05
+      mass_matrix_js: 0.000168
+      momentum_linear: 0.000277
+      momentum_angular: 0.0298
+      composite_inertia: 0.00505
+      gravity_torque: 1.56e-05
+      com: 1.62e-05
       parameters: 0.225
     diagnosis:
     - source_link: FL_SHOULDER
@@ -284,24 +370,36 @@ group:
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
+      test: momentum_angular
+      contribution: 0.291
     - source_link: FR_SHOULDER
       image_link: HR_SHOULDER
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
+      test: momentum_angular
+      contribution: 0.29
     - source_link: HL_SHOULDER
       image_link: FL_SHOULDER
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
     - source_link: HR_SHOULDER
       image_link: FR_SHOULDER
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.159293, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -333,12 +431,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.00413
       mass_matrix_js: 0.0
-      mass_matrix: 0.000132
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0298
+      composite_inertia: 0.00505
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.225
     diagnosis:
     - source_link: FL_SHOULDER
@@ -347,24 +447,36 @@ group:
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
+      test: momentum_angular
+      contribution: 0.291
     - source_link: FR_SHOULDER
       image_link: HL_SHOULDER
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
+      test: momentum_angular
+      contribution: 0.29
     - source_link: HL_SHOULDER
       image_link: FR_SHOULDER
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
     - source_link: HR_SHOULDER
       image_link: FL_SHOULDER
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.159293, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -393,38 +505,52 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 3.75e-05
-      inertia: 0.00413
-      mass_matrix_js: 0.000135
-      mass_matrix: 0.000132
-      potential: 1.51e-05
+      mass_matrix_js: 0.000168
+      momentum_linear: 0.000277
+      momentum_angular: 0.0298
+      composite_inertia: 0.00505
+      gravity_torque: 1.56e-05
+      com: 1.62e-05
       parameters: 0.225
     diagnosis:
-    - source_link: FL_SHOULDER
-      image_link: HR_SHOULDER
-      quantity: rotational inertia
-      source_value: ixy 4.671e-05 kg m^2
-      image_value: ixy -4.671e-05 kg m^2
-      relative: 0.2252742947124083
     - source_link: FR_SHOULDER
       image_link: HL_SHOULDER
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
+      test: momentum_angular
+      contribution: 0.291
+    - source_link: FL_SHOULDER
+      image_link: HR_SHOULDER
+      quantity: rotational inertia
+      source_value: ixy 4.671e-05 kg m^2
+      image_value: ixy -4.671e-05 kg m^2
+      relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
+      test: momentum_angular
+      contribution: 0.29
     - source_link: HL_SHOULDER
       image_link: FR_SHOULDER
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
     - source_link: HR_SHOULDER
       image_link: FL_SHOULDER
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
       relative: 0.2252742947124083
+      scaled: 0.320724
+      scale: its largest entry
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.159293, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -445,6 +571,28 @@ group:
       HR_LOWER_LEG: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [3, 2, 1, 0]
+ladder:
+- tol: 0.0
+  label: C2
+  order: 2
+  point_group: C2
+  elements: [e, r180_x]
+  keeps_gravity: false
+  broken_by: ''
+- tol: 0.000291
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, s_xy, r180_x, s_xz]
+  keeps_gravity: false
+  broken_by: FR_UPPER_LEG CoM (s_xy)
+- tol: 0.0298
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  elements: [e, s_xy, r180_x, s_xz, r180_y, s_yz, r180_z, i]
+  keeps_gravity: false
+  broken_by: HL_SHOULDER rotational inertia (i)
 rejected: []
 artifacts:
   representations: {file: solo12.symmetry.npz, sha256: 84e89fd1939b363cd661b8d0c4c7d39b7644d058604e54cdf8ee7f8a220b5562}

@@ -17,9 +17,11 @@ joints:
 - {name: HR_HFE, type: revolute, nq: 1, nv: 1}
 - {name: HR_KFE, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -55,12 +57,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -87,14 +91,56 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 4.03e-05
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 8.83e-06
-      potential: 1.51e-05
+      momentum_linear: 0.000263
+      momentum_angular: 0.000334
+      composite_inertia: 8.85e-05
+      gravity_torque: 1.94e-05
+      com: 2.0e-05
       parameters: 0.00034
-    diagnosis: []
+    diagnosis:
+    - source_link: HL_UPPER_LEG
+      image_link: HL_UPPER_LEG
+      quantity: CoM
+      source_value: '[-1.377e-05, 0.01936, -0.07871] m'
+      image_value: '[1.377e-05, 0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.189
+    - source_link: FL_UPPER_LEG
+      image_link: FL_UPPER_LEG
+      quantity: CoM
+      source_value: '[-1.377e-05, 0.01936, -0.07871] m'
+      image_value: '[1.377e-05, 0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.181
+    - source_link: HR_UPPER_LEG
+      image_link: HR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.102
+    - source_link: FR_UPPER_LEG
+      image_link: FR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.0619
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_UPPER_LEG: [0.0, 0.000339779, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -123,12 +169,14 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -154,14 +202,36 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 4.03e-05
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 8.83e-06
-      potential: 1.51e-05
+      momentum_linear: 0.000263
+      momentum_angular: 0.000334
+      composite_inertia: 8.85e-05
+      gravity_torque: 1.94e-05
+      com: 2.0e-05
       parameters: 0.00034
-    diagnosis: []
+    diagnosis:
+    - source_link: HL_UPPER_LEG
+      image_link: HR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.321
+    - source_link: FL_UPPER_LEG
+      image_link: FR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.252
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_UPPER_LEG: [0.0, 0.000339779, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -190,12 +260,14 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -221,14 +293,36 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 4.03e-05
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 8.83e-06
-      potential: 1.51e-05
+      momentum_linear: 0.000263
+      momentum_angular: 0.000334
+      composite_inertia: 8.85e-05
+      gravity_torque: 1.94e-05
+      com: 2.0e-05
       parameters: 0.00034
-    diagnosis: []
+    diagnosis:
+    - source_link: FL_UPPER_LEG
+      image_link: HL_UPPER_LEG
+      quantity: CoM
+      source_value: '[-1.377e-05, 0.01936, -0.07871] m'
+      image_value: '[1.377e-05, 0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.366
+    - source_link: FR_UPPER_LEG
+      image_link: HR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.163
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_UPPER_LEG: [0.0, 0.000339779, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -256,12 +350,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -288,14 +384,36 @@ group:
     preserves_gravity: false
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 4.03e-05
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 8.83e-06
-      potential: 1.51e-05
+      momentum_linear: 0.000263
+      momentum_angular: 0.000334
+      composite_inertia: 8.85e-05
+      gravity_torque: 1.94e-05
+      com: 2.0e-05
       parameters: 0.00034
-    diagnosis: []
+    diagnosis:
+    - source_link: FL_UPPER_LEG
+      image_link: HR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.01936, -0.07871] m'
+      image_value: '[-1.377e-05, -0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.332
+    - source_link: FR_UPPER_LEG
+      image_link: HL_UPPER_LEG
+      quantity: CoM
+      source_value: '[-1.377e-05, 0.01936, -0.07871] m'
+      image_value: '[1.377e-05, 0.01936, -0.07871] m'
+      relative: 0.00033977881641614904
+      scaled: 7.717e-05
+      scale: L
+      test: momentum_angular
+      contribution: 0.281
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_UPPER_LEG: [0.0, 0.000339779, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -312,6 +430,21 @@ group:
       HR_LOWER_LEG: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [3, 2, 1, 0]
+ladder:
+- tol: 0.0
+  label: C2xC2
+  order: 4
+  point_group: D2
+  elements: [e, r180_x, r180_y, r180_z]
+  keeps_gravity: false
+  broken_by: ''
+- tol: 0.000334
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  elements: [e, s_xy, r180_x, s_xz, r180_y, s_yz, r180_z, i]
+  keeps_gravity: false
+  broken_by: HL_UPPER_LEG CoM (s_xy)
 rejected: []
 artifacts:
   representations: {file: solo8.symmetry.npz, sha256: f3eaca7ab653dc90956a2b89e4c04b7d7919b5e64f41711d0d8bce04becc42c0}

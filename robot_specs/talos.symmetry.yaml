@@ -41,9 +41,11 @@ joints:
 - {name: head_1_joint, type: revolute, nq: 1, nv: 1}
 - {name: head_2_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "gripper_left_inner_double_joint": mimics joint "gripper_left_joint"; morphoid treats
       mimic joints as independent joints (pinocchio''s default), so the symmetries found hold for the
       unconstrained model', 'joint "gripper_left_fingertip_1_joint": mimics joint "gripper_left_joint";
@@ -135,11 +137,11 @@ body_classes:
   mass: 1.42353
   principal_moments: [0.00446935882307494, 0.00708890448117033, 0.007348670732326827]
 group:
-  label: C2
-  order: 2
-  point_group: Cs
-  generators: [s_xz]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -155,12 +157,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -202,195 +206,135 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 22, 23, 24, 25, 26, 27, 28, 29, 14, 15, 16,
-        17, 18, 19, 20, 21, 30, 31]
-      sign: [-1, -1, 1, 1, 1, -1, -1, -1, 1, 1, 1, -1, -1, 1, -1, -1, -1, 1, -1, 1, -1, -1, -1, -1, -1,
-        1, -1, 1, -1, -1, 1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        3.141592653589793, 0.0, 0.0, -2.4738386881671977, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 0.0,
-        0.0, -2.4738386881671977, 0.0, -0.07851994749466273]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.3623419337950011
-    residuals:
-      com: 0.0104
-      inertia: 0.0071
-      mass_matrix_js: 0.00763
-      mass_matrix: 0.00297
-      potential: 0.0022
-      parameters: 1.23
-    diagnosis:
-    - source_link: arm_left_4_link
-      image_link: arm_right_4_link
-      quantity: CoM
-      source_value: '[-0.00655, 0.02107, -0.02612] m'
-      image_value: '[-0.00655, -0.02107, -0.02612] m'
-      relative: 1.2324473254469128
-    - source_link: arm_right_4_link
-      image_link: arm_left_4_link
-      quantity: CoM
-      source_value: '[-0.00655, 0.02107, -0.02612] m'
-      image_value: '[-0.00655, -0.02107, -0.02612] m'
-      relative: 1.2324473254469128
-    - source_link: arm_left_7_link
-      image_link: arm_right_7_link
-      quantity: CoM
-      source_value: '[-0.007525, 0.001378, -0.02463] m'
-      image_value: '[0.007525, 0.001378, -0.02463] m'
-      relative: 0.5835431529949106
-    - source_link: arm_right_7_link
-      image_link: arm_left_7_link
-      quantity: CoM
-      source_value: '[-0.007525, 0.001378, -0.02463] m'
-      image_value: '[0.007525, 0.001378, -0.02463] m'
-      relative: 0.5835431529949106
-    - source_link: gripper_left_motor_double_link
-      image_link: gripper_right_motor_double_link
-      quantity: joint origin
-      source_value: '[0, -0.02025, -0.1225] m'
-      image_value: '[-1.983e-13, 0.02025, -0.1225] m'
-      relative: 0.3262504000959507
-    - source_link: gripper_right_motor_double_link
-      image_link: gripper_left_motor_double_link
-      quantity: joint origin
-      source_value: '[1.983e-13, 0.02025, -0.1225] m'
-      image_value: '[-2.602e-18, -0.02025, -0.1225] m'
-      relative: 0.3262504000959507
-    - source_link: arm_left_3_link
-      image_link: arm_right_3_link
-      quantity: rotational inertia
-      source_value: iyz 0.000609 kg m^2
-      image_value: iyz -0.000609 kg m^2
-      relative: 0.26373492976465895
-    - source_link: arm_right_3_link
-      image_link: arm_left_3_link
-      quantity: rotational inertia
-      source_value: iyz 0.000609 kg m^2
-      image_value: iyz -0.000609 kg m^2
-      relative: 0.26373492976465895
-    - source_link: arm_left_1_link
-      image_link: arm_right_1_link
-      quantity: rotational inertia
-      source_value: ixy 0.000731 kg m^2
-      image_value: ixy -0.000731 kg m^2
-      relative: 0.25050024120364506
-    - source_link: arm_right_1_link
-      image_link: arm_left_1_link
-      quantity: rotational inertia
-      source_value: ixy 0.000731 kg m^2
-      image_value: ixy -0.000731 kg m^2
-      relative: 0.25050024120364506
-    - source_link: base_link
-      image_link: base_link
-      quantity: CoM
-      source_value: '[-0.08222, -0.00838, -0.07261] m'
-      image_value: '[-0.08222, 0.00838, -0.07261] m'
-      relative: 0.15234749027386993
-    - source_link: head_1_link
-      image_link: head_1_link
-      quantity: CoM
-      source_value: '[0.0012, -0.00145, 0.02165] m'
-      image_value: '[0.0012, 0.00145, 0.02165] m'
-      relative: 0.1334458638836639
-    - source_link: leg_left_2_link
-      image_link: leg_right_2_link
-      quantity: rotational inertia
-      source_value: ixy 0.000113 kg m^2
-      image_value: ixy -0.000113 kg m^2
-      relative: 0.04920705268363036
-    - source_link: leg_right_2_link
-      image_link: leg_left_2_link
-      quantity: rotational inertia
-      source_value: ixy 0.000113 kg m^2
-      image_value: ixy -0.000113 kg m^2
-      relative: 0.04920705268363036
-    - source_link: leg_left_1_link
-      image_link: leg_right_1_link
-      quantity: rotational inertia
-      source_value: iyz -7.8e-05 kg m^2
-      image_value: iyz 7.8e-05 kg m^2
-      relative: 0.030164449213028063
-    - source_link: leg_right_1_link
-      image_link: leg_left_1_link
-      quantity: rotational inertia
-      source_value: iyz -7.8e-05 kg m^2
-      image_value: iyz 7.8e-05 kg m^2
-      relative: 0.030164449213028063
-    - source_link: rgbd_link
-      image_link: rgbd_link
-      quantity: CoM
-      source_value: '[0.0658, 0.005177, 0.1982] m'
-      image_value: '[0.066, -7.623e-19, 0.1982] m'
-      relative: 0.024801261686538185
-    link_residuals:
-      base_link: [0.0, 0.0, 0.152347, 0.0, 0.0, 0.0, 0.0, 0.00203152, 0.0, 0.0230065, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      leg_left_1_link: [0.0, 0.0, 0.0032932, 0.0, 0.0, 0.0, 0.0, 0.00809574, 0.0, 0.0197334, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      leg_left_2_link: [0.0, 0.0, 0.0247081, 0.0, 0.0, 0.0, 0.0, 0.0335549, 0.0, 0.00920532, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      leg_left_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      leg_left_4_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      leg_left_5_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      leg_left_6_link: [0.0, 0.0, 0.00592973, 0.0, 0.0, 0.0, 0.0, 0.00346008, 0.0, 0.00367633, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      leg_right_1_link: [0.0, 0.0, 0.0032932, 0.0, 0.0, 0.0, 0.0, 0.00809574, 0.0, 0.0197334, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      leg_right_2_link: [0.0, 0.0, 0.0247081, 0.0, 0.0, 0.0, 0.0, 0.0335549, 0.0, 0.00920532, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      leg_right_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      leg_right_4_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      leg_right_5_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      leg_right_6_link: [0.0, 0.0, 0.00592973, 0.0, 0.0, 0.0, 0.0, 0.00346008, 0.0, 0.00367633, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      torso_1_link: [0.0, 0.0, 0.00153132, 0.0, 0.0, 0.0, 0.0, 0.00017388, 0.0, 0.00017388, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      torso_2_link: [0.0, 0.0, 0.00623297, 0.0, 0.0, 0.0, 0.0, 0.00241242, 0.0, 2.64271e-05, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      arm_left_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.176537, 0.0, 0.01449, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      arm_left_2_link: [0.0, 0.0, 0.0168236, 0.0, 0.0, 0.0, 0.0, 0.00239453, 0.0, 0.00513115, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      arm_left_3_link: [0.0, 0.0, 0.127771, 0.0, 0.0, 0.0, 0.0, 0.0454398, 0.0, 0.180868, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      arm_left_4_link: [0.0, 0.0, 1.23245, 0.0, 0.0, 0.0, 0.0, 0.0571337, 0.0, 0.222312, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      arm_left_5_link: [0.0, 0.00150571, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00430202, 0.00330925, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      arm_left_6_link: [0.0, 0.00384165, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      arm_left_7_link: [0.0, 0.583543, 0.493574, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.00754801, 0.128316,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      gripper_left_motor_double_link: [0.0, 5.72568e-12, 0.0730248, 0.210529, 0.0, 0.0329373, 0.0329373,
-        0.00402263, 0.0115972, 0.0417665, 1.59751e-12, 0.32625, 0.0, 0.0, 9.79315e-12, 0.0]
-      arm_right_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.176537, 0.0, 0.01449, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      arm_right_2_link: [0.0, 0.0, 0.0168236, 0.0, 0.0, 0.0, 0.0, 0.00239453, 0.0, 0.00513115, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      arm_right_3_link: [0.0, 0.0, 0.127771, 0.0, 0.0, 0.0, 0.0, 0.0454398, 0.0, 0.180868, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      arm_right_4_link: [0.0, 0.0, 1.23245, 0.0, 0.0, 0.0, 0.0, 0.0571337, 0.0, 0.222312, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      arm_right_5_link: [0.0, 0.00150571, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00430202, 0.00330925, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      arm_right_6_link: [0.0, 0.00384165, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      arm_right_7_link: [0.0, 0.583543, 0.493574, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.00754801, 0.128316,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      gripper_right_motor_double_link: [0.0, 5.72579e-12, 0.0730248, 0.210529, 0.0, 0.0329373, 0.0329373,
-        0.00402263, 0.0115972, 0.0417665, 1.59755e-12, 0.32625, 0.0, 0.0, 9.79315e-12, 0.0]
-      head_1_link: [0.0, 0.0, 0.133446, 0.0, 0.0, 0.0, 0.0, 0.00432281, 0.0, 0.0443088, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      head_2_link: [0.0, 0.000973447, 0.0247822, 0.0, 0.00055746, 0.00055746, 0.0, 0.007085, 0.000223662,
-        0.00569402, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [1, 0]
-      b2: [0]
-rejected: []
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+rejected:
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_right_5_joint by
+    3.14, gripper_left_joint by 1.43 (+2 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.053
+    momentum_linear: 0.00415
+    momentum_angular: 0.00733
+    composite_inertia: 0.00462
+    gravity_torque: 0.00244
+    com: 0.0025
+    parameters: 1.23
+  diagnosis:
+  - source_link: gripper_left_motor_single_link
+    image_link: gripper_right_motor_single_link
+    quantity: CoM
+    source_value: '[-0.02589, -0.03309, -0.1289] m'
+    image_value: '[-0.02589, 0.03309, -0.1289] m'
+    relative: 0.4882304229283825
+    scaled: 0.0635601
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.182
+  - source_link: arm_left_4_link
+    image_link: arm_right_4_link
+    quantity: CoM
+    source_value: '[-0.00655, 0.02107, -0.02612] m'
+    image_value: '[-0.00655, -0.02107, -0.02612] m'
+    relative: 1.2324473254469128
+    scaled: 0.0404718
+    scale: L
+  - source_link: arm_right_4_link
+    image_link: arm_left_4_link
+    quantity: CoM
+    source_value: '[-0.00655, 0.02107, -0.02612] m'
+    image_value: '[-0.00655, -0.02107, -0.02612] m'
+    relative: 1.2324473254469128
+    scaled: 0.0404718
+    scale: L
+  - source_link: arm_left_7_link
+    image_link: arm_right_7_link
+    quantity: CoM
+    source_value: '[-0.007525, 0.001378, -0.02463] m'
+    image_value: '[0.007525, 0.001378, -0.02463] m'
+    relative: 0.5835431529949106
+    scaled: 0.0144542
+    scale: L
+  - source_link: arm_right_7_link
+    image_link: arm_left_7_link
+    quantity: CoM
+    source_value: '[-0.007525, 0.001378, -0.02463] m'
+    image_value: '[0.007525, 0.001378, -0.02463] m'
+    relative: 0.5835431529949106
+    scaled: 0.0144542
+    scale: L
+  - source_link: gripper_left_motor_double_link
+    image_link: gripper_right_motor_double_link
+    quantity: joint origin
+    source_value: '[0, -0.02025, -0.1225] m'
+    image_value: '[-1.983e-13, 0.02025, -0.1225] m'
+    relative: 0.3262504000959507
+    scaled: 0.0388967
+    scale: L
+  - source_link: gripper_right_motor_double_link
+    image_link: gripper_left_motor_double_link
+    quantity: joint origin
+    source_value: '[1.983e-13, 0.02025, -0.1225] m'
+    image_value: '[-2.602e-18, -0.02025, -0.1225] m'
+    relative: 0.3262504000959507
+    scaled: 0.0388967
+    scale: L
+  - source_link: arm_left_3_link
+    image_link: arm_right_3_link
+    quantity: rotational inertia
+    source_value: iyz 0.000609 kg m^2
+    image_value: iyz -0.000609 kg m^2
+    relative: 0.26373492976465895
+    scaled: 0.409226
+    scale: its largest entry
+  - source_link: arm_right_3_link
+    image_link: arm_left_3_link
+    quantity: rotational inertia
+    source_value: iyz 0.000609 kg m^2
+    image_value: iyz -0.000609 kg m^2
+    relative: 0.26373492976465895
+    scaled: 0.409226
+    scale: its largest entry
+  - source_link: arm_left_1_link
+    image_link: arm_right_1_link
+    quantity: rotational inertia
+    source_value: ixy 0.000731 kg m^2
+    image_value: ixy -0.000731 kg m^2
+    relative: 0.25050024120364506
+    scaled: 0.356327
+    scale: its largest entry
+  - source_link: arm_right_1_link
+    image_link: arm_left_1_link
+    quantity: rotational inertia
+    source_value: ixy 0.000731 kg m^2
+    image_value: ixy -0.000731 kg m^2
+    relative: 0.25050024120364506
+    scaled: 0.356327
+    scale: its largest entry
+  - source_link: base_link
+    image_link: base_link
+    quantity: CoM
+    source_value: '[-0.08222, -0.00838, -0.07261] m'
+    image_value: '[-0.08222, 0.00838, -0.07261] m'
+    relative: 0.15234749027386993
+    scaled: 0.0160965
+    scale: L
+  - source_link: head_1_link
+    image_link: head_1_link
+    quantity: CoM
+    source_value: '[0.0012, -0.00145, 0.02165] m'
+    image_value: '[0.0012, 0.00145, 0.02165] m'
+    relative: 0.1334458638836639
+    scaled: 0.00278519
+    scale: L
 artifacts:
-  representations: {file: talos.symmetry.npz, sha256: 63ebe7cc47fc1e6c3df89e4f8141f768edde2f6f14f3dbfbdf7a8911230597fe}
+  representations: {file: talos.symmetry.npz, sha256: 285afc7c90c521723dfda60609171c7fe273c5536c0638f9ee3eab708a77ce3d}

@@ -16,9 +16,11 @@ joints:
 - {name: arm_left_7_joint, type: revolute, nq: 1, nv: 1}
 - {name: gripper_left_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "gripper_left_inner_double_joint": mimics joint "gripper_left_joint"; morphoid treats
       mimic joints as independent joints (pinocchio''s default), so the symmetries found hold for the
       unconstrained model', 'joint "gripper_left_fingertip_1_joint": mimics joint "gripper_left_joint";
@@ -79,12 +81,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -99,18 +103,28 @@ group:
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_n[0,0.324,-0.946]
   description: reflection through the plane with normal [0,0.324,-0.946]
   R: [[1.0, 0.0, 0.0], [0.0, 0.7901903449206714, 0.612861500499216], [0.0, 0.6128615004992158, -0.7901903449206713]]
-  stage: dynamics
-  reason: inertia residual 0.302 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_left_2_joint by 0.921;
+    --ignore-limits keeps it'
   residuals:
-    com: 0.0354
-    inertia: 0.302
-    mass_matrix_js: 0.029
-    mass_matrix: 0.029
-    potential: 0.00969
+    mass_matrix_js: 0.0926
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00457
+    com: 0.00358
     parameters: 1.49
   diagnosis:
   - source_link: gripper_left_motor_double_link
@@ -119,29 +133,43 @@ rejected:
     source_value: '[-0.0227, 0.01781, -0.00977] m'
     image_value: '[0.0227, 0.01781, -0.00977] m'
     relative: 1.4903769970585314
+    scaled: 0.0701261
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.536
+  - source_link: gripper_left_motor_single_link
+    image_link: gripper_left_motor_single_link
+    quantity: CoM
+    source_value: '[-0.02589, -0.03309, -0.1289] m'
+    image_value: '[0.02589, -0.03309, -0.1289] m'
+    relative: 0.38199714867525686
+    scaled: 0.0799809
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.252
   - source_link: arm_left_4_link
     image_link: arm_left_4_link
     quantity: CoM
     source_value: '[-0.00655, 0.02107, -0.02612] m'
     image_value: '[-0.00655, -0.02107, -0.02612] m'
     relative: 1.2324473254469146
+    scaled: 0.0650906
+    scale: L
   - source_link: arm_left_7_link
     image_link: arm_left_7_link
     quantity: CoM
     source_value: '[-0.007525, 0.001378, -0.02463] m'
     image_value: '[0.007525, 0.001378, -0.02463] m'
     relative: 0.5835431529949106
-  - source_link: arm_left_1_link
-    image_link: arm_left_1_link
-    quantity: rotational inertia
-    source_value: iyz -0.001994 kg m^2
-    image_value: iyz -6e-05 kg m^2
-    relative: 0.4262738070113987
+    scaled: 0.0232467
+    scale: L
   - source_link: arm_left_3_link
     image_link: arm_left_3_link
     quantity: rotational inertia
     source_value: iyz 0.000609 kg m^2
     image_value: iyz -0.000609 kg m^2
     relative: 0.26373492976465884
+    scaled: 0.409226
+    scale: its largest entry
 artifacts:
   representations: {file: talos_arm.symmetry.npz, sha256: af3058a7c2f00789320c9a17cd57c7a7cf401609056f0bb17f8182e67961c0c1}

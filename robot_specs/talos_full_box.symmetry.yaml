@@ -53,9 +53,11 @@ joints:
 - {name: head_1_joint, type: revolute, nq: 1, nv: 1}
 - {name: head_2_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "gripper_left_inner_double_joint": mimics joint "gripper_left_joint"; morphoid treats
       mimic joints as independent joints (pinocchio''s default), so the symmetries found hold for the
       unconstrained model', 'joint "gripper_left_fingertip_1_joint": mimics joint "gripper_left_joint";
@@ -181,12 +183,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -267,12 +271,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0036
-      inertia: 0.00408
-      mass_matrix_js: 0.00399
-      mass_matrix: 0.000852
-      potential: 0.000522
+      mass_matrix_js: 0.0318
+      momentum_linear: 0.00476
+      momentum_angular: 0.00336
+      composite_inertia: 0.00163
+      gravity_torque: 0.000622
+      com: 0.000573
       parameters: 1.75
     diagnosis:
     - source_link: gripper_left_motor_single_link
@@ -281,60 +287,60 @@ group:
       source_value: '[-0.02524, -0.01123, -0.008158] m'
       image_value: '[0.02524, -0.01123, -0.008158] m'
       relative: 1.752406247806563
-    - source_link: gripper_right_motor_single_link
-      image_link: gripper_left_motor_single_link
-      quantity: CoM
-      source_value: '[-0.02524, -0.01123, -0.008158] m'
-      image_value: '[0.02524, -0.01123, -0.008158] m'
-      relative: 1.7524062478065625
+      scaled: 0.0485125
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.108
     - source_link: gripper_left_motor_double_link
       image_link: gripper_right_motor_double_link
       quantity: CoM
       source_value: '[-0.01965, 0.01857, -0.012] m'
       image_value: '[0.01965, 0.01857, -0.012] m'
       relative: 1.3287383644801696
+      scaled: 0.0377804
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.0612
+    - source_link: gripper_right_motor_single_link
+      image_link: gripper_left_motor_single_link
+      quantity: CoM
+      source_value: '[-0.02524, -0.01123, -0.008158] m'
+      image_value: '[0.02524, -0.01123, -0.008158] m'
+      relative: 1.7524062478065625
+      scaled: 0.0485125
+      scale: L
     - source_link: gripper_right_motor_double_link
       image_link: gripper_left_motor_double_link
       quantity: CoM
       source_value: '[-0.01965, 0.01857, -0.012] m'
       image_value: '[0.01965, 0.01857, -0.012] m'
       relative: 1.3287383644801687
+      scaled: 0.0377804
+      scale: L
     - source_link: gripper_right_inner_double_link
       image_link: gripper_left_inner_double_link
       quantity: CoM
       source_value: '[0.01328, 0.03685, -0.02315] m'
       image_value: '[-0.01328, 0.03685, -0.02315] m'
       relative: 0.5838230969592736
+      scaled: 0.0255336
+      scale: L
     - source_link: gripper_left_inner_double_link
       image_link: gripper_right_inner_double_link
       quantity: CoM
       source_value: '[0.01328, 0.03685, -0.02315] m'
       image_value: '[-0.01328, 0.03685, -0.02315] m'
       relative: 0.5838230969592733
+      scaled: 0.0255336
+      scale: L
     - source_link: head_1_link
       image_link: head_1_link
       quantity: CoM
       source_value: '[-0.001572, 0.001579, 0.02176] m'
       image_value: '[-0.001572, -0.001579, 0.02176] m'
       relative: 0.1444063322113569
-    - source_link: wrist_left_ft_link
-      image_link: wrist_right_ft_link
-      quantity: CoM
-      source_value: '[-0.000995, 0.001001, -0.05911] m'
-      image_value: '[0.000995, 0.001001, -0.05911] m'
-      relative: 0.033657591625374676
-    - source_link: wrist_right_ft_link
-      image_link: wrist_left_ft_link
-      quantity: CoM
-      source_value: '[0.000995, -0.001001, -0.05911] m'
-      image_value: '[-0.000995, -0.001001, -0.05911] m'
-      relative: 0.033657591625374676
-    - source_link: base_link
-      image_link: base_link
-      quantity: CoM
-      source_value: '[-0.05709, -0.001531, -0.07625] m'
-      image_value: '[-0.05709, 0.001531, -0.07625] m'
-      relative: 0.032130401135429185
+      scaled: 0.00303564
+      scale: L
     link_residuals:
       base_link: [0.0, 0.0, 0.0321304, 0.0, 0.0, 0.0, 0.0, 0.00146063, 0.0, 0.00547982, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
@@ -405,6 +411,21 @@ group:
     branch_permutations:
       b1: [1, 0]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.0318
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: gripper_right_motor_single_link CoM (s_xz)
 rejected: []
 artifacts:
   representations: {file: talos_full_box.symmetry.npz, sha256: 11129fd0b2a72c680b41205515153e74c7b2b39011309f76909973896751928a}

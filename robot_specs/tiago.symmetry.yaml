@@ -57,9 +57,11 @@ joints:
 - {name: wheel_left_joint, type: continuous, nq: 2, nv: 1}
 - {name: wheel_right_joint, type: continuous, nq: 2, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base_antenna_left_link": inertia is not positive semi-definite (principal moments
       -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06 kg is under 0.01%
       of the robot''s 65.9 kg; errors start at 5%), so morphoid keeps it as written; fix the inertia tensor,
@@ -156,12 +158,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -250,6 +254,14 @@ group:
     branch_permutations:
       b1: [0]
       b2: [0, 1]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_xz
   description: reflection through the xz-plane

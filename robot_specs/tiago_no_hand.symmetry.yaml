@@ -21,9 +21,11 @@ joints:
 - {name: wheel_left_joint, type: continuous, nq: 2, nv: 1}
 - {name: wheel_right_joint, type: continuous, nq: 2, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base_antenna_left_link": inertia is not positive semi-definite (principal moments
       -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06 kg is under 0.01%
       of the robot''s 65 kg; errors start at 5%), so morphoid keeps it as written; fix the inertia tensor,
@@ -93,12 +95,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -118,18 +122,28 @@ group:
     branch_permutations:
       b1: [0]
       b2: [0, 1]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.0245 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_5_joint by 3.14, arm_6_joint by 3.14, arm_3_joint
+    by 1.96 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0245
-    inertia: 0.0132
-    mass_matrix_js: 0.0084
-    mass_matrix: 0.0084
-    potential: 0.000645
+    mass_matrix_js: 0.45
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00289
+    com: 0.0258
     parameters: 2.45
   diagnosis:
   - source_link: arm_tool_link
@@ -138,65 +152,63 @@ rejected:
     source_value: '[-1.351e-12, 4.505e-13, -0.046] m'
     image_value: '[-1.631e-13, 6.228e-14, 0.06658] m'
     relative: 2.447282608695652
+    scaled: 0.105907
+    scale: L
   - source_link: arm_6_link
     image_link: arm_6_link
     quantity: CoM
     source_value: '[-0.00531, -0.00021, -2e-05] m'
     image_value: '[0.00531, 0.00021, 2e-05] m'
     relative: 0.9998810078868814
+    scaled: 0.00999881
+    scale: L
   - source_link: arm_1_link
     image_link: arm_1_link
     quantity: CoM
     source_value: '[0.06399, -0.02255, -0.01461] m'
     image_value: '[0.06399, 0.02255, -0.01461] m'
     relative: 0.6497441481947881
+    scaled: 0.042421
+    scale: L
   - source_link: xtion_rgb_optical_frame
     image_link: xtion_depth_optical_frame
     quantity: CoM
     source_value: '[0.0908, 0.08, 0.022] m'
     image_value: '[0.0908, 0.08, -0.047] m'
     relative: 0.560982284189529
+    scaled: 0.0649128
+    scale: L
   - source_link: arm_2_link
     image_link: arm_2_link
     quantity: CoM
     source_value: '[0.03526, 0.000327, -0.008489] m'
     image_value: '[0.03526, 0.000327, 0.008489] m'
     relative: 0.4680635616361992
+    scaled: 0.0159723
+    scale: L
   - source_link: arm_4_link
     image_link: arm_4_link
     quantity: CoM
     source_value: '[-0.09566, 0.01467, -0.01813] m'
     image_value: '[-0.09566, 0.01467, 0.01813] m'
     relative: 0.3683327240847234
+    scaled: 0.0341178
+    scale: L
   - source_link: arm_5_link
     image_link: arm_5_link
     quantity: joint origin
     source_value: '[0.027, 0.162, 0.02] m'
     image_value: '[-0.027, 0.162, 0.02] m'
     relative: 0.32638678106047847
+    scaled: 0.0508013
+    scale: L
   - source_link: arm_3_link
     image_link: arm_3_link
     quantity: rotational inertia
     source_value: iyz 0.000888 kg m^2
     image_value: iyz -0.000888 kg m^2
     relative: 0.09700799488231052
-  - source_link: torso_lift_link
-    image_link: torso_lift_link
-    quantity: rotational inertia
-    source_value: iyz -0.008281 kg m^2
-    image_value: iyz 0.008281 kg m^2
-    relative: 0.06580659446023235
-  - source_link: head_1_link
-    image_link: head_1_link
-    quantity: CoM
-    source_value: '[-0.00508, -0.00237, 0.07229] m'
-    image_value: '[-0.00508, 0.00237, 0.07229] m'
-    relative: 0.06537298385202002
-  - source_link: torso_fixed_link
-    image_link: torso_fixed_link
-    quantity: CoM
-    source_value: '[-0.03765, 0.00464, 0.4505] m'
-    image_value: '[-0.03765, -0.00464, 0.4505] m'
-    relative: 0.020526688692044534
+    scaled: 0.137128
+    scale: its largest entry
 artifacts:
   representations: {file: tiago_no_hand.symmetry.npz, sha256: c805b2a5d41380ab9d29a7b9c1a339f741053c39e1c4d5ba1469c0ba4894ebdb}

@@ -42,9 +42,11 @@ joints:
 - {name: head_1_joint, type: revolute, nq: 1, nv: 1}
 - {name: head_2_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "gripper_left_inner_finger_left_joint": mimics joint "gripper_left_finger_joint";
       morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
       hold for the unconstrained model', 'joint "gripper_left_fingertip_left_joint": mimics joint "gripper_left_finger_joint";
@@ -137,12 +139,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -199,6 +203,14 @@ group:
     branch_permutations:
       b1: [0, 1, 2, 3]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_xz
   description: reflection through the xz-plane

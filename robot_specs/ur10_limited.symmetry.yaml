@@ -15,9 +15,11 @@ joints:
 - {name: wrist_2_joint, type: revolute, nq: 1, nv: 1}
 - {name: wrist_3_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -60,12 +62,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -89,12 +93,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 4.55e-12
-      inertia: 8.93e-12
-      mass_matrix_js: 7.63e-12
-      mass_matrix: 7.63e-12
-      potential: 2.98e-12
+      mass_matrix_js: 1.16e-11
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 3.6e-12
+      com: 3.51e-12
       parameters: 1.96e-11
     diagnosis: []
     link_residuals:
@@ -123,12 +129,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -152,12 +160,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 4.55e-12
-      inertia: 8.93e-12
-      mass_matrix_js: 7.63e-12
-      mass_matrix: 7.63e-12
-      potential: 2.98e-12
+      mass_matrix_js: 1.16e-11
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 3.6e-12
+      com: 3.51e-12
       parameters: 1.96e-11
     diagnosis: []
     link_residuals:
@@ -175,6 +185,14 @@ group:
         0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, s_yz, r180_z, s_xz]
+  keeps_gravity: true
+  broken_by: ''
 rejected: []
 artifacts:
   representations: {file: ur10_limited.symmetry.npz, sha256: 9db47781e652e850096e52b081bef9e58ccfe86434fc0cf06dd3f156bb8fe2d3}

@@ -15,9 +15,11 @@ joints:
 - {name: wrist_2_joint, type: revolute, nq: 1, nv: 1}
 - {name: wrist_3_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -43,11 +45,11 @@ body_classes:
   mass: 0.35
   principal_moments: [0.000912187135125, 0.000912187135125, 0.000984375]
 group:
-  label: C2xC2
-  order: 4
-  point_group: C2v
-  generators: [s_yz, r180_z]
-  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -60,12 +62,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -78,103 +82,99 @@ group:
       wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: s_yz
-    description: reflection through the yz-plane
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5]
-      sign: [-1, -1, -1, -1, -1, -1]
-      offset: [0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.5000000005713333
-    residuals:
-      com: 1.83e-09
-      inertia: 1.91e-09
-      mass_matrix_js: 2.69e-09
-      mass_matrix: 2.69e-09
-      potential: 1.16e-09
-      parameters: 7.18e-09
-    diagnosis: []
-    link_residuals:
-      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      upper_arm_link: [0.0, 3.58979e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.35009e-09, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      forearm_link: [0.0, 3.58979e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.08743e-09, 0.0, 0.0, 0.0, 3.35608e-09,
-        0.0, 0.0, 0.0]
-      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 0.0, 0.0, 3.58979e-09,
-        0.0, 0.0, 0.0]
-      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 0.0, 0.0, 0.0, 7.17959e-09,
-        0.0, 0.0]
-      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 7.17959e-09, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5]
-      sign: [1, 1, 1, 1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
-    status: exact
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.5000000005713333
-    residuals:
-      com: 0.0
-      inertia: 0.0
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      upper_arm_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      forearm_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5]
-      sign: [-1, -1, -1, -1, -1, -1]
-      offset: [3.141592653589793, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.5000000005713333
-    residuals:
-      com: 1.83e-09
-      inertia: 1.91e-09
-      mass_matrix_js: 2.69e-09
-      mass_matrix: 2.69e-09
-      potential: 1.16e-09
-      parameters: 7.18e-09
-    diagnosis: []
-    link_residuals:
-      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      upper_arm_link: [0.0, 3.58979e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.35009e-09, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      forearm_link: [0.0, 3.58979e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.08743e-09, 0.0, 0.0, 0.0, 3.35608e-09,
-        0.0, 0.0, 0.0]
-      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 0.0, 0.0, 3.58979e-09,
-        0.0, 0.0, 0.0]
-      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 0.0, 0.0, 0.0, 7.17959e-09,
-        0.0, 0.0]
-      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 7.17959e-09, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-rejected: []
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+rejected:
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: shoulder_lift_joint by 3.14, wrist_1_joint by 3.14;
+    --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 3.04e-09
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 1.54e-09
+    com: 1.52e-09
+    parameters: 7.18e-09
+  diagnosis:
+  - source_link: forearm_link
+    image_link: forearm_link
+    quantity: CoM
+    source_value: '[3.828e-10, 0, 0.1066] m'
+    image_value: '[3.663e-18, 0, 0.1066] m'
+    relative: 3.5897933056515458e-09
+    scaled: 7.74159e-10
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.166
+  - source_link: upper_arm_link
+    image_link: upper_arm_link
+    quantity: CoM
+    source_value: '[4.373e-10, 0, 0.1218] m'
+    image_value: '[6.989e-18, 0, 0.1218] m'
+    relative: 3.5897932596044715e-09
+    scaled: 8.8452e-10
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.121
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14; --ignore-limits keeps
+    it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14, shoulder_lift_joint
+    by 3.14, wrist_1_joint by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 3.04e-09
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 1.54e-09
+    com: 1.52e-09
+    parameters: 7.18e-09
+  diagnosis:
+  - source_link: forearm_link
+    image_link: forearm_link
+    quantity: CoM
+    source_value: '[3.828e-10, -1.306e-17, 0.1066] m'
+    image_value: '[3.663e-18, 8.2e-19, 0.1066] m'
+    relative: 3.5897933056515574e-09
+    scaled: 7.74159e-10
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.166
+  - source_link: upper_arm_link
+    image_link: upper_arm_link
+    quantity: CoM
+    source_value: '[4.373e-10, -1.492e-17, 0.1218] m'
+    image_value: '[6.989e-18, -1.041e-18, 0.1218] m'
+    relative: 3.589793259604473e-09
+    scaled: 8.8452e-10
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.121
 artifacts:
-  representations: {file: ur3_gripper.symmetry.npz, sha256: 9db47781e652e850096e52b081bef9e58ccfe86434fc0cf06dd3f156bb8fe2d3}
+  representations: {file: ur3_gripper.symmetry.npz, sha256: a5d3ab55af482a956534e818fa9568c24643f922d917be28e521e787ea21af31}

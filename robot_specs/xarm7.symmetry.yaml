@@ -16,9 +16,11 @@ joints:
 - {name: joint6, type: revolute, nq: 1, nv: 1}
 - {name: joint7, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -50,11 +52,11 @@ body_classes:
   mass: 0.17
   principal_moments: [5.852361679447749e-05, 9.3e-05, 0.00013217638320552294]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: C2
+  generators: [r180_z]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -67,12 +69,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -86,26 +90,47 @@ group:
       link7: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+  - name: r180_z
+    description: rotation by 180 deg about z
+    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6]
+      sign: [1, 1, 1, 1, 1, 1, 1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link6: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link7: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [0]
+ladder:
+- tol: 0.0
+  label: C2
+  order: 2
+  point_group: C2
+  elements: [e, r180_z]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
-- name: r180_z
-  description: rotation by 180 deg about z
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.142 > tol 0.02
-  residuals:
-    com: 0.0211
-    inertia: 0.142
-    mass_matrix_js: 0.0
-    mass_matrix: 0.0
-    potential: 0.0
-    parameters: 0.703
-  diagnosis:
-  - source_link: world
-    image_link: world
-    quantity: CoM
-    source_value: '[0.02113, 0.00163, 0.05649] m'
-    image_value: '[-0.02113, -0.00163, 0.05649] m'
-    relative: 0.7025604423863767
 - name: s_n[1,0.00688,0]
   description: reflection through the plane with normal [1,0.00688,0]
   R: [[-0.9999052068120755, -0.013768710546038388, 0.0], [-0.013768710546038388, 0.9999052068120755, 0.0],
@@ -125,4 +150,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: xarm7.symmetry.npz, sha256: 972c77f5cb0027f21ca7716d27b38d2434252e933dd4cac8a969e7851d55d3e1}
+  representations: {file: xarm7.symmetry.npz, sha256: c16def0eb43b055b71947286d9cf5c434e8ddaecc6ea33ea712ea9030d01681d}

@@ -16,9 +16,11 @@ joints:
 - {name: joint6, type: revolute, nq: 1, nv: 1}
 - {name: jointGripper, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -50,11 +52,11 @@ body_classes:
   mass: 0.27621302
   principal_moments: [0.00017237761845259838, 0.00027088818778116594, 0.00035904419376623574]
 group:
-  label: C2
-  order: 2
-  point_group: C2
-  generators: [r180_z]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -67,12 +69,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -86,56 +90,43 @@ group:
       gripperMover: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5, 6]
-      sign: [1, 1, 1, 1, 1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.6000000000000001
-    residuals:
-      com: 0.00553
-      inertia: 0.00085
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.266
-    diagnosis:
-    - source_link: world
-      image_link: world
-      quantity: CoM
-      source_value: '[0.00335, 0.0001362, 0.02496] m'
-      image_value: '[-0.00335, -0.0001362, 0.02496] m'
-      relative: 0.2662636960816344
-    link_residuals:
-      world: [0.0, 0.266044, 0.010813, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0268169, 0.00256014, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      link01: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link02: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link03: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link04: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link05: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link06: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      gripperMover: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
 - name: s_n[1,0.0098,0]
   description: reflection through the plane with normal [1,0.0098,0]
   R: [[-0.9998078457337463, -0.01960284696786393, 0.0], [-0.01960284696786393, 0.9998078457337463, 0.0],
     [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint6 by 3.14, joint3 by 2.89, joint4 by 0.511
+    (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0203
-    inertia: 0.00744
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.0359
-    potential: 0.00995
+    mass_matrix_js: 0.0493
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0147
+    com: 0.0116
     parameters: 0.655
   diagnosis:
   - source_link: gripperMover
@@ -144,48 +135,50 @@ rejected:
     source_value: '[0.01321, -0.004767, 0.003805] m'
     image_value: '[0.01321, 0.004767, 0.003805] m'
     relative: 0.6554075686284402
-  - source_link: link05
-    image_link: link05
-    quantity: CoM
-    source_value: '[0.03122, 6.792e-18, -0.006463] m'
-    image_value: '[0.03122, -3.766e-20, 0.006463] m'
-    relative: 0.40550094961177197
-  - source_link: world
-    image_link: world
-    quantity: CoM
-    source_value: '[0.003352, -7.046e-05, 0.02496] m'
-    image_value: '[-0.00335, -0.0001362, 0.02496] m'
-    relative: 0.26613725337713123
+    scaled: 0.0261222
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.228
   - source_link: link03
     image_link: link03
     quantity: CoM
     source_value: '[0.1095, -0.005418, 0.02161] m'
     image_value: '[0.1061, -0.005418, 0.03476] m'
     relative: 0.12159727431529678
+    scaled: 0.0372385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0783
+  - source_link: link05
+    image_link: link05
+    quantity: CoM
+    source_value: '[0.03122, 6.792e-18, -0.006463] m'
+    image_value: '[0.03122, -3.766e-20, 0.006463] m'
+    relative: 0.40550094961177197
+    scaled: 0.0354163
+    scale: L
   - source_link: link04
     image_link: link04
     quantity: rotational inertia
     source_value: ixz -4.091e-05 kg m^2
     image_value: ixz 4.091e-05 kg m^2
     relative: 0.08395598923671294
-  - source_link: link02
-    image_link: link02
-    quantity: CoM
-    source_value: '[-0.1101, 0.0024, -0.001583] m'
-    image_value: '[-0.1101, 0.0024, 0.001583] m'
-    relative: 0.028732919844301836
+    scaled: 0.119426
+    scale: its largest entry
 - name: s_n[0.0098,-1,0]
   description: reflection through the plane with normal [0.0098,-1,0]
   R: [[0.9998078457337463, 0.01960284696786393, 0.0], [0.01960284696786393, -0.9998078457337463, 0.0],
     [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint6 by 3.14, joint1 by 3.12, joint3 by 2.89
+    (+2 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0195
-    inertia: 0.00744
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.0359
-    potential: 0.00995
+    mass_matrix_js: 0.0493
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0147
+    com: 0.0116
     parameters: 0.655
   diagnosis:
   - source_link: gripperMover
@@ -194,29 +187,35 @@ rejected:
     source_value: '[0.01321, -0.004767, 0.003805] m'
     image_value: '[0.01321, 0.004767, 0.003805] m'
     relative: 0.65540756862844
-  - source_link: link05
-    image_link: link05
-    quantity: CoM
-    source_value: '[0.03122, -3.183e-18, -0.006463] m'
-    image_value: '[0.03122, -3.957e-20, 0.006463] m'
-    relative: 0.40550094961177197
+    scaled: 0.0261222
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.228
   - source_link: link03
     image_link: link03
     quantity: CoM
     source_value: '[0.1095, -0.005418, 0.02161] m'
     image_value: '[0.1061, -0.005418, 0.03476] m'
     relative: 0.12159727431529682
+    scaled: 0.0372385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0783
+  - source_link: link05
+    image_link: link05
+    quantity: CoM
+    source_value: '[0.03122, -3.183e-18, -0.006463] m'
+    image_value: '[0.03122, -3.957e-20, 0.006463] m'
+    relative: 0.40550094961177197
+    scaled: 0.0354163
+    scale: L
   - source_link: link04
     image_link: link04
     quantity: rotational inertia
     source_value: ixz -4.091e-05 kg m^2
     image_value: ixz 4.091e-05 kg m^2
     relative: 0.08395598923671294
-  - source_link: link02
-    image_link: link02
-    quantity: CoM
-    source_value: '[-0.1101, 0.0024, -0.001583] m'
-    image_value: '[-0.1101, 0.0024, 0.001583] m'
-    relative: 0.028732919844301836
+    scaled: 0.119426
+    scale: its largest entry
 artifacts:
-  representations: {file: z1.symmetry.npz, sha256: f8140a4f56ef953d42ec353f9b6948085c46304d94b85381ed68b2943b7c9057}
+  representations: {file: z1.symmetry.npz, sha256: 3e61232b57c09d7f54da0b5eb8f90ee5cb060a71fcdac419c1e870bb41844658}

@@ -1,14 +1,22 @@
 """The evidence behind ``--tol``'s default, written to docs/tolerance.md.
 
 Every candidate's acceptance residual over the bundled robots, identified with tol=1 so nothing is
-filtered.
+filtered by the residual. Elements that map the joint limits outside their ranges are left out of
+any default group whatever the tolerance, so the evidence that decides the threshold is the
+candidates within their limits; the others are listed too.
+
+The widest gaps between consecutive residuals of those candidates in [GAP_LOW, GAP_HIGH] are where
+a threshold changes no answer when it is scaled; the default sits in one of them (see the text).
 
     python tools/tolerance_evidence.py
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
+
+import numpy as np
 
 from morphoid import find_symmetries, load_robot
 from morphoid.identify import DEFAULT_TOL
@@ -16,64 +24,181 @@ from morphoid.robots import bundled_robots
 from morphoid.verify import ACCEPTANCE_TESTS
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "tolerance.md"
+GAP_LOW, GAP_HIGH = 1e-2, 1.5e-1  # below: CAD rounding everywhere; above: defects nobody calls noise
+EXACT = 1e-9
 
 
-def rows() -> list[tuple[float, str, str, str]]:
-    """(worst acceptance residual, robot, element, its worst test) for every non-identity candidate."""
+@dataclass(frozen=True)
+class Row:
+    residual: float
+    robot: str
+    element: str
+    test: str
+    within_limits: bool
+    keeps_gravity: bool | None
+    cause: str
+
+
+def rows() -> list[Row]:
+    """One row per non-identity candidate that passed the kinematic stage, on every bundled robot."""
     out = []
     for name in sorted(bundled_robots()):
-        group, _ = find_symmetries(load_robot(name), tol=1.0)
-        verified = [(e.name, e.verification.residuals) for e in group.elements[1:]]
-        verified += [(r.name, r.residuals) for r in group.rejected if r.residuals]
-        for element, residuals in verified:
+        group, _ = find_symmetries(load_robot(name), tol=1.0, ignore_limits=True)
+        verified = [(e.name, e.verification.residuals, e.verification) for e in group.elements[1:]]
+        verified += [(r.name, r.residuals, None) for r in group.rejected if r.residuals]
+        causes = {r.name: r.discrepancies for r in group.rejected}
+        for element, residuals, v in verified:
             test = max(ACCEPTANCE_TESTS, key=lambda k: residuals[k])
-            out.append((residuals[test], name, element, test))
-    return sorted(out)
+            discrepancies = v.discrepancies if v is not None else causes.get(element, ())
+            cause = ""
+            if discrepancies and residuals[test] >= EXACT:
+                d = discrepancies[0]
+                cause = f"{d.image_link} {d.quantity}"
+            out.append(Row(residuals[test], name, element, test,
+                           not v.limit_violations if v is not None else True,
+                           None if v is None else v.preserves_gravity, cause))
+    return sorted(out, key=lambda r: r.residual)
+
+
+def gaps(table: list[Row], count: int = 4) -> list[tuple[Row, Row, float]]:
+    """The ``count`` widest multiplicative gaps between consecutive residuals in range, widest first.
+
+    Only candidates within their joint limits count (the others never enter a default group).
+    """
+    inside = [r for r in table if r.within_limits and GAP_LOW <= r.residual <= GAP_HIGH]
+    out = [(a, b, b.residual / a.residual) for a, b in zip(inside, inside[1:], strict=False)]
+    return sorted(out, key=lambda g: -g[2])[:count]
+
+
+def per_robot(table: list[Row], tol: float) -> list[tuple[str, float | None, float | None]]:
+    """(robot, worst accepted, best rejected) at ``tol``, candidates within their limits."""
+    out = []
+    for robot in sorted({r.robot for r in table}):
+        mine = [r.residual for r in table if r.robot == robot and r.within_limits]
+        accepted = [x for x in mine if x <= tol]
+        rejected = [x for x in mine if x > tol]
+        out.append((robot, max(accepted) if accepted else None, min(rejected) if rejected else None))
+    return out
+
+
+def _fmt(x: float | None) -> str:
+    return "-" if x is None else f"{x:.3g}"
 
 
 def main() -> None:
     """Write docs/tolerance.md."""
     table = rows()
+    feasible = [r.residual for r in table if r.within_limits and r.residual >= EXACT]
+    widest = gaps(table)
+    robots = per_robot(table, DEFAULT_TOL)
+    contrast = [(robot, a, b) for robot, a, b in robots if a is not None and b is not None and a >= EXACT]
+    alternatives = []
+    for tol in (1e-2, 2e-2, 3.5e-2, 5e-2, DEFAULT_TOL, 1e-1):
+        close = [x for x in feasible if tol / 1.25 <= x <= tol * 1.25]
+        accepted = sum(1 for x in feasible if x <= tol)
+        alternatives.append((tol, accepted, len(close)))
     lines = [
         f"# Why `--tol` defaults to {DEFAULT_TOL:g}",
         "",
-        "`--tol` bounds the worst *acceptance residual* of an element: the mass-weighted RMS error of",
-        "the body CoMs (/ L), the world-frame body inertias (/ the largest body inertia), the",
-        "joint-space and floating-base mass-matrix equivariance errors (relative Frobenius), and the",
-        "potential-energy error with gravity transformed (/ m g L), each the worst over 128 random",
-        "configurations. Below 1e-9 an element is *exact*.",
+        "`--tol` bounds the worst *acceptance residual* of an element, the whole-body dynamics, each",
+        "quantity relative to its own scale and the worst over 128 random configurations:",
         "",
-        "Every candidate isometry of every robot bundled in example-robot-data, identified with tol=1 so",
-        "that nothing is filtered (generated by `python tools/tolerance_evidence.py`):",
+        "- `mass_matrix_js`: ||D^-1/2 (M_js(g.q) - rho M_js(q) rho^T) D^-1/2|| / ||D^-1/2 rho M_js rho^T D^-1/2||,",
+        "  D its diagonal, so a light distal chain is measured against its own inertia;",
+        "- `momentum_linear`, `momentum_angular`: the joint columns of the centroidal momentum matrix",
+        "  A_G (pinocchio's `ccrba`), linear rows mapped by R and angular rows by det(R) R (a",
+        "  pseudo-vector), each relative to its own norm; `composite_inertia`: I_G(g.q) = R I_G(q) R^T",
+        "  (floating base only);",
+        "- `gravity_torque`: tau_g(g.q; R g) = rho tau_g(q; g), relative to m g L; `com`: the whole-body",
+        "  CoM, relative to L.",
         "",
-        "- Sagittal (left/right) mirrors of legged robots and humanoids, broken only by CAD rounding,",
-        "  sensor placement or an unmirrored link, all accepted: bolt 9e-5, solo12 1.4e-4, g1 1e-3,",
-        "  anymal 3e-3, b1 4.3e-3, go1 6e-3, anymal_c 1.0e-2, talos 1.04e-2 (a forearm inertial",
-        "  copied, not mirrored), a1 1.35e-2 (trunk CoM 4 mm off the plane), romeo 1.7e-2, pr2 1.96e-2.",
-        "- Mirrors that are wrong by construction, all rejected: up/down mirrors of quadrupeds whose",
-        "  thighs are not up/down symmetric (a1 3.6e-2, go1 4.4e-2, go2 4.8e-2, anymal_c 6.5e-2, b1",
-        "  6.9e-2), bolt's front/back mirror 4.3e-2, hyq's mirrors (trunk CoM 5.6 cm forward and 2.2 cm",
-        "  left) from 4.6e-2, simple_humanoid's front/back 1.2e-1.",
-        "- Mirrors of real robots with one large defect, rejected and diagnosed: baxter 2.6e-2,",
-        "  centauro 4.6e-2 (torso_2's inertia 17% off its mirror image), icub 1.15e-1 (right-leg links",
-        "  without rotational inertia).",
-        "- The default sits at the top of the first group, which it keeps whole; the nearest rejected",
-        "  candidates are romeo's front/back mirror (2.35e-2) and tiago_no_hand's (2.45e-2).",
-        "  `--tol 1e-2` keeps only the mirrors broken by less than 1% (it drops a1, romeo, pr2, talos);",
-        "  `--tol 1e-3` keeps what is symmetric to CAD precision (solo12, bolt, go2);",
-        "  `--kinematic-only` keeps every kinematic symmetry and still reports the residuals.",
+        "A fixed base's own mass, CoM and inertia enter none of them. Below 1e-9 an element is *exact*.",
+        "Per-body parameter differences are no longer part of acceptance: they are the diagnosis (ranked",
+        "by how much of the deciding residual mirroring each parameter removes) and the check fingerprint.",
         "",
-        "| worst residual | robot | element | worst test | accepted at the default |",
-        "|---:|---|---|---|---|",
+        "## The evidence",
+        "",
+        "Every candidate isometry of every robot bundled in example-robot-data that passed the",
+        "kinematic stage, identified with tol=1 (generated by `python tools/tolerance_evidence.py`).",
+        "Candidates that take the joint limits outside their ranges never enter a default group",
+        "(`--ignore-limits` keeps them), so the threshold is decided on the others.",
+        "",
+        "The widest gaps between consecutive residuals of candidates within their limits, in",
+        f"[{GAP_LOW:g}, {GAP_HIGH:g}] (a threshold in a gap changes no answer when moved inside it):",
+        "",
+        "| from | to | ratio | middle | just below | just above |",
+        "|---:|---:|---:|---:|---|---|",
+        *[f"| {a.residual:.3g} | {b.residual:.3g} | {r:.2f} | {np.sqrt(a.residual * b.residual):.2g} | "
+          f"{a.robot} {a.element} ({a.cause or a.test}) | {b.robot} {b.element} ({b.cause or b.test}) |"
+          for a, b, r in widest],
+        "",
+        "The default is a judgement on this evidence, and these are the alternatives:",
+        "",
+        "- **2e-2**, the middle of the widest gap, accepts only mirrors whose dynamics agree within",
+        "  1.6% (a1's sagittal mirror, its trunk CoM 4 mm off the plane, is the last). It rejects the",
+        "  cluster of copy-paste defects at 3-6% of one quantity: Solo12's front/back mirror and",
+        "  half-turn (hind shoulders' product of inertia copied, 3.0% of the angular momentum of the",
+        "  joint motion), talos_full's mirror (gripper motor CoMs, 3.2% of M_js), baxter's (forearm",
+        "  CoMs, 4.2%), hyq's sagittal mirror (trunk CoM 2.2 cm left, 5.6%), ANYmal C's front/back",
+        "  mirror (lidar CoM, 5.7%). Solo12 would be C2xC2 {e, s_xy, r180_x, s_xz}, of which only",
+        "  two elements keep gravity, and ANYmal C C2.",
+        f"- **{DEFAULT_TOL:g}** (the default), the middle of the widest gap above that cluster, accepts",
+        "  it: Solo12 keeps its order 8 (four elements keep gravity, what augmenting data recorded",
+        "  under gravity uses), ANYmal C gets the K4 its users expect, and every accepted element",
+        "  says which parameter produces its residual and how much of it. It rejects so100's mirror",
+        "  (wrist CoM, 8.5% of M_js), bolt's front/back mirror (shoulder CoMs, 9.2% of the angular",
+        "  momentum), and everything above.",
+        "- `--tol 1e-2` or `1e-3` keep what is symmetric to CAD precision; `--kinematic-only` keeps",
+        "  every kinematic symmetry and still reports the residuals; the ladder printed by",
+        "  `morphoid identify` and stored in the spec gives every robot's group at every tolerance.",
+        "",
+        "Alternatives (candidates within their limits; 'near' counts residuals within a factor 1.25,",
+        "whose status flips under a 25% change of the threshold):",
+        "",
+        "| --tol | accepted | near the threshold |",
+        "|---:|---:|---:|",
     ]
-    for value, robot, element, test in table:
-        if value < 1e-9:
+    for tol, accepted, close in alternatives:
+        mark = " (default)" if tol == DEFAULT_TOL else ""
+        lines.append(f"| {tol:g}{mark} | {accepted} of {len(feasible)} | {close} |")
+    lines += [
+        "",
+        f"## Per robot at the default ({DEFAULT_TOL:g})",
+        "",
+        "The worst accepted and the best rejected candidate residual of each robot (within limits,",
+        "exact ones aside) and their ratio: how far the robot's answer is from changing.",
+        "",
+        "| robot | worst accepted | best rejected | ratio |",
+        "|---|---:|---:|---:|",
+    ]
+    for robot, a, b in robots:
+        if a is None and b is None:
             continue
-        lines.append(f"| {value:.3g} | {robot} | {element} | {test} | {'yes' if value <= DEFAULT_TOL else 'no'} |")
-    exact = sum(1 for v, *_ in table if v < 1e-9)
+        ratio_text = f"{b / a:.3g}" if a is not None and b is not None and a >= EXACT else "-"
+        lines.append(f"| {robot} | {_fmt(a)} | {_fmt(b)} | {ratio_text} |")
+    if contrast:
+        worst = min(contrast, key=lambda x: x[2] / x[1])
+        lines += ["", f"Smallest per-robot contrast: {worst[0]}, {worst[1]:.3g} accepted against "
+                  f"{worst[2]:.3g} rejected ({worst[2] / worst[1]:.3g}x)."]
+    lines += [
+        "",
+        "## Every candidate",
+        "",
+        "| worst residual | robot | element | worst test | within limits | keeps gravity | largest cause | at the default |",
+        "|---:|---|---|---|---|---|---|---|",
+    ]
+    for r in table:
+        if r.residual < EXACT:
+            continue
+        status = "accepted" if r.residual <= DEFAULT_TOL and r.within_limits else "left out"
+        gravity = "-" if r.keeps_gravity is None else ("yes" if r.keeps_gravity else "no")
+        lines.append(f"| {r.residual:.3g} | {r.robot} | {r.element} | {r.test} | "
+                     f"{'yes' if r.within_limits else 'no'} | {gravity} | {r.cause or '-'} | {status} |")
+    exact = sum(1 for r in table if r.residual < EXACT)
     lines += ["", f"{exact} further candidates are exact (< 1e-9) and not listed.", ""]
     OUT.write_text("\n".join(lines))
-    print(f"wrote {OUT} ({len(table)} candidates)")
+    print(f"wrote {OUT} ({len(table)} candidates); widest gaps: "
+          + ", ".join(f"{a.residual:.3g}..{b.residual:.3g} ({r:.2f}x)" for a, b, r in widest))
 
 
 if __name__ == "__main__":
