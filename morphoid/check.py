@@ -460,7 +460,10 @@ def _compare(expected: SymmetryGroup, loaded: Robot, current: SymmetryGroup, tol
     # Broken elements have their own finding; say here why the others were not identified.
     why = {x.name: f"{x.stage}: {x.reason}" for x in current.rejected}
     missing = {e.name for e in elements if e.status == "missing"}
-    lost = [n + (f" ({why[n]})" if n in why and n in missing else "")
+    # a description edit that takes an element's joint limits outside their ranges (a flipped
+    # axis) loses it at the limits stage: the reason names the joints
+    left_out = {x.name for x in current.rejected if x.stage in ("limits", "gravity")}
+    lost = [n + (f" ({why[n]})" if n in why and (n in missing or n in left_out) else "")
             for n in expected.names if n not in current.names]
     gained = [n for n in current.names if n not in expected.names]
     if expected.label != current.label or expected.order != current.order or lost or gained:

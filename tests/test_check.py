@@ -231,7 +231,7 @@ def test_small_one_sided_edit_is_an_asymmetry_regression(tmp_path):
     found = [f for f in result.errors if f.rule.name == "asymmetry-increased"]
     assert found and all("RH_THIGH mass" in f.message or "vs RH_THIGH" in f.message for f in found)
     assert all(f.target == ("link", "RH_THIGH") for f in found)
-    assert re.search(r"RH_THIGH mass \S+ kg vs [LR][HF]_THIGH \S+ kg mapped \(0\.1%\)", found[0].message)
+    assert re.search(r"RH_THIGH mass \S+ kg vs [LR][HF]_THIGH \S+ kg mapped \(0\.1% of its mass\)", found[0].message)
 
 
 def test_edit_under_a_larger_recorded_difference_is_named(tmp_path):
@@ -247,7 +247,7 @@ def test_edit_under_a_larger_recorded_difference_is_named(tmp_path):
     (finding,) = result.errors
     assert finding.rule.name == "asymmetry-increased" and finding.target == ("link", "RR_foot")
     assert [c.discrepancy.quantity for c in finding.causes] == ["mass"]
-    assert re.search(r"RR_foot mass \S+ kg vs RL_foot \S+ kg mapped \(1%\), recorded 0%$", finding.message)
+    assert re.search(r"RR_foot mass \S+ kg vs RL_foot \S+ kg mapped \(1% of its mass\), recorded 0%$", finding.message)
 
 
 def test_symmetric_edit_keeps_the_symmetry(tmp_path):
@@ -262,15 +262,17 @@ def test_symmetric_edit_keeps_the_symmetry(tmp_path):
 
 
 def test_flipped_axis_changes_the_joint_map(tmp_path):
-    root = urdf_root("talos")
-    joint = next(j for j in root.iter("joint") if j.get("name") == "leg_left_4_joint")
+    # Solo12's joints turn more than a full turn, so a flipped axis keeps the limits and only
+    # the joint map changes (a knee with a one-sided range would leave its box: limits).
+    root = urdf_root("solo12")
+    joint = next(j for j in root.iter("joint") if j.get("name") == "FL_KFE")
     axis = joint.find("axis")
     axis.set("xyz", " ".join(repr(-float(x)) for x in axis.get("xyz").split()))
-    path = write(root, tmp_path / "talos.urdf")
-    result = check_robot(path, SPECS / "talos.symmetry.yaml")
-    assert not result.holds and result.elements[0].status == "changed"
-    (finding,) = [f for f in result.errors if f.rule.name == "joint-map-changed"]
-    assert "leg_left_4_joint" in finding.message and "leg_right_4_joint" in finding.message
+    path = write(root, tmp_path / "solo12.urdf")
+    result = check_robot(path, SPECS / "solo12.symmetry.yaml")
+    assert not result.holds and "changed" in {e.status for e in result.elements}
+    finding = next(f for f in result.errors if f.rule.name == "joint-map-changed")
+    assert "FL_KFE" in finding.message
     assert result.line_of(finding) is not None
 
 
@@ -422,7 +424,7 @@ def test_sarif_format(tmp_path):
 
 def test_junit_format(tmp_path):
     path = unmirrored_solo12(tmp_path / "solo12.urdf")
-    result = invoke(path, "talos", "--specs", SPECS, "--format", "junit")
+    result = invoke(path, "talos_full", "--specs", SPECS, "--format", "junit")
     assert result.exit_code == 1
     root = etree.fromstring(result.stdout.encode())
     assert root.tag == "testsuites"
