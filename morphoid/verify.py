@@ -406,7 +406,7 @@ def draw_samples(robot: Robot, n: int, seed: int) -> Samples:
 
 
 def _relative(diff: np.ndarray, ref: np.ndarray) -> float:
-    """max over samples of ||diff_n||_F / ||ref_n||_F (0 where both vanish)."""
+    """The worst over samples of ||diff_n||_F / ||ref_n||_F (0 where both vanish)."""
     axes = tuple(range(1, diff.ndim))
     num = np.sqrt(np.sum(diff ** 2, axis=axes))
     den = np.sqrt(np.sum(ref ** 2, axis=axes))

@@ -30,6 +30,8 @@ EXACT = 1e-9
 
 @dataclass(frozen=True)
 class Row:
+    """One candidate: its worst acceptance residual, where it comes from, and its limits and gravity."""
+
     residual: float
     robot: str
     element: str
@@ -184,7 +186,8 @@ def main() -> None:
         "",
         "## Every candidate",
         "",
-        "| worst residual | robot | element | worst test | within limits | keeps gravity | largest cause | at the default |",
+        "| worst residual | robot | element | worst test | within limits | keeps gravity | largest cause "
+        "| at the default |",
         "|---:|---|---|---|---|---|---|---|",
     ]
     for r in table:
