@@ -161,8 +161,8 @@ def test_quadruped_with_only_the_sagittal_mirror_pairs_left_and_right():
 
 
 def test_legs_no_symmetry_maps_onto_each_other_move_independently():
-    """hyq at tol 5e-2: only the up/down mirror s_xy (4.6e-2), which maps every leg onto itself."""
-    group = morphoid.identify("hyq", tol=5e-2)
+    """hyq at tol 5e-2, limits ignored: only the up/down mirror s_xy, which maps every leg onto itself."""
+    group = morphoid.identify("hyq", tol=5e-2, ignore_limits=True)
     assert group.names == ["e", "s_xy"]
     summaries = [m.summary for m in describe_modes(group, group.rep("TqQ_js"))]
     assert summaries == ["legs move independently (invariant)",
