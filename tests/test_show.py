@@ -25,13 +25,13 @@ from morphoid.transform import act_q
 
 ROOT = Path(__file__).resolve().parents[1]
 SPECS = ROOT / "robot_specs"
-ROBOTS = ["solo12", "bolt", "anymal", "ur5", "talos"]
+ROBOTS = ["solo12", "bolt", "anymal", "ur5", "talos_full"]
 POINT_TOL = 1e-9  # [m] floating-point noise of forward kinematics
 # URDFs whose kinematics are only approximately symmetric: (joints whose origins are not the
 # mirror image of their partner's, leaf joints whose drawn tip is not, largest miss [m]).
 ASYMMETRIC_JOINTS = {
     "bolt": ({"FL_KFE", "FR_KFE"}, {"FL_KFE", "FR_KFE"}, 1e-4),  # knee origins 23 um off
-    "talos": (
+    "talos_full": (
         {"gripper_left_joint", "gripper_right_joint"},  # gripper joint placements not mirrored
         {"leg_left_6_joint", "leg_right_6_joint",  # ankle frames differ: soles 0.7 mm apart
          "head_2_joint"},  # the head's farthest frame is its depth camera, 3.8 cm off-centre
@@ -41,7 +41,7 @@ ASYMMETRIC_JOINTS = {
 NONE_ASYMMETRIC = (set(), set(), 0.0)
 # (columns * 360 px, rows * 380 px + 90 px header, + 20 px per extra legend row) at 100 dpi
 EXPECTED_PIXELS = {"solo12": (1440, 850), "bolt": (720, 470), "anymal": (1440, 470),
-                   "ur5": (1440, 470), "talos": (720, 490)}
+                   "ur5": (1440, 470), "talos_full": (720, 550)}
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 runner = CliRunner()
@@ -209,7 +209,7 @@ def test_element_subset_keeps_the_identity(loaded):
 
 
 # ----------------------------------------------------------------------------- modes
-@pytest.mark.parametrize("name", ["solo12", "anymal", "talos"])
+@pytest.mark.parametrize("name", ["solo12", "anymal", "talos_full"])
 def test_mode_panels_move_along_their_subspace(loaded, name):
     group, robot = loaded(name)
     rep = group.rep("TqQ_js")
