@@ -72,7 +72,8 @@ def identify(
     if samples < 1:
         raise UsageError("--samples must be at least 1")
     loaded = load_robot(robot, fixed_base=True if fixed_base else None,
-                        xacro_args=_xacro_args(xacro_arg), package_dirs=package_dir)
+                        xacro_args=_xacro_args(xacro_arg), package_dirs=package_dir,
+                        kinematic_only=kinematic_only)
     group, analysis = find_symmetries(loaded, tol=DEFAULT_TOL if tol is None else tol,
                                       kinematic_only=kinematic_only, samples=samples,
                                       ignore_limits=ignore_limits, keep_gravity=keep_gravity)

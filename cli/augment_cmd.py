@@ -19,7 +19,7 @@ def augment(
     data: Annotated[Path, typer.Argument(help="Dataset: .npz (numeric arrays, one row per sample) or .csv with a header (columns q_js_0, q_js_1, ... make the array q_js).")],
     symmetry: Annotated[Path, typer.Option("--symmetry", "-s", help="Spec YAML written by `morphoid identify`.")],
     field: Annotated[list[str], typer.Option("--field", "-f", help="NAME=REP: the representation of array NAME, e.g. imu_acc=R3, base_quat=quat, energy=invariant (repeatable). Defaults: q_js=Q_js, v_js=TqQ_js, tau=TqQ_js, base_lin_vel=R3, base_ang_vel=R3_pseudo, feet_pos=legs*R3, contact=legs.")] = [],  # noqa: B006
-    elements: Annotated[str, typer.Option("--elements", "-e", help="all, or comma-separated element names (the identity is always kept, first).")] = "all",
+    elements: Annotated[str, typer.Option("--elements", "-e", help="gravity (the elements that keep gravity), all, or comma-separated element names (the identity is always kept, first).")] = "gravity",
     output: Annotated[Path | None, typer.Option("-o", "--output", help="The augmented .npz [default: <DATA>.augmented.npz].")] = None,
     chunk: Annotated[int | None, typer.Option("--chunk", min=1, help="Samples transformed and written per block (bounds memory).")] = None,
 ) -> None:
@@ -48,6 +48,14 @@ def augment(
     names = [plan.element_names[g] for g in plan.elements]
     out.print(f"{group.title}; elements {', '.join(names)} (originals first; 'element' indexes "
               "'element_names')")
+    turning = [e.name for e in group.elements
+               if e.verification is not None and not e.verification.preserves_gravity]
+    if elements.strip() == "gravity" and turning:
+        out.print(f"left out {', '.join(turning)}: they turn gravity (R g != g), so samples recorded under "
+                  "gravity would become samples under turned gravity; --elements all includes them")
+    elif turning and set(turning) & set(names):
+        out.print(f"[yellow]warning:[/] {', '.join(n for n in names if n in turning)} turn gravity: their "
+                  "images of data recorded under gravity are samples under turned gravity")
     out.print(f"wrote {out_path} ({plan.output_bytes / 1e6:.1f} MB)")
 
 

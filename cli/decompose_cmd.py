@@ -73,6 +73,11 @@ def decompose(
         sys.stdout.write(json.dumps(summary, indent=2) + "\n")
         return
     _render(console(), analysis, summary, traj, written)
+    turning = [e.name for e in group.elements
+               if e.verification is not None and not e.verification.preserves_gravity]
+    if turning:
+        console().print(f"note: the decomposition uses every element of {group.title}, "
+                        f"{', '.join(turning)} included: kinetic energy does not see gravity")
 
 
 def _group_and_robot(symmetry: Path | None, robot: str | None):

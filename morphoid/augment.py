@@ -227,7 +227,8 @@ def plan_augmentation(
 
     ``fields`` maps array names to representations (or is a list of ``NAME=REP`` strings); the
     names of :data:`DEFAULT_FIELDS` need no entry. ``elements`` is None or ``"all"`` for the whole
-    group, or element names (the identity is always included, first). Every problem (unmapped
+    group, ``"gravity"`` for the elements that keep gravity (``gravity_elements``), or element
+    names (the identity is always included, first). Every problem (unmapped
     array, unknown representation, dimension mismatch, different sample counts) is collected into
     one :class:`FieldError`.
     """
@@ -266,9 +267,21 @@ def plan_augmentation(
     return AugmentationPlan(tuple(actions), tuple(chosen), tuple(group.names), int(n))
 
 
+def gravity_elements(group: SymmetryGroup) -> list[int]:
+    """Indices of the elements that map gravity onto itself (R g = g), the identity first.
+
+    Data recorded under gravity stays physical only under those: the others (Solo's up/down
+    mirror) turn the robot upside down under the same gravity.
+    """
+    return [k for k, e in enumerate(group.elements)
+            if e.verification is None or e.verification.preserves_gravity]
+
+
 def _chosen_elements(group: SymmetryGroup, elements) -> list[int]:
     if elements is None or (isinstance(elements, str) and elements.strip() == "all"):
         return list(range(group.order))
+    if isinstance(elements, str) and elements.strip() == "gravity":
+        return gravity_elements(group)
     if isinstance(elements, str):
         elements = elements.split(",")
     names = [str(n).strip() for n in elements if str(n).strip()]

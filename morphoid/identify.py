@@ -192,7 +192,7 @@ def identify(
         loaded = robot_from_model(robot)
     else:
         loaded = load_robot(robot, fixed_base=fixed_base, xacro_args=xacro_args,
-                            package_dirs=package_dirs)
+                            package_dirs=package_dirs, kinematic_only=kinematic_only)
     group, _ = find_symmetries(loaded, tol=tol, kinematic_only=kinematic_only,
                                samples=samples, seed=seed, ignore_limits=ignore_limits,
                                keep_gravity=keep_gravity)

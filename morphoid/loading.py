@@ -23,13 +23,14 @@ def load_robot(
     fixed_base: bool | None = None,
     xacro_args: dict[str, str] | None = None,
     package_dirs: Sequence[str | Path] = (),
+    kinematic_only: bool = False,
 ) -> Robot:
     """Resolve, expand (xacro), validate and build a robot.
 
     The base is floating unless ``fixed_base`` is set, the URDF fixes its root to ``world``, or a
     bundled robot is known to be fixed (arms, hands, pendulums). Errors in the description raise
     :class:`~morphoid.errors.DescriptionError`; its warnings (see :mod:`morphoid.validation`) end
-    up in ``Robot.warnings``.
+    up in ``Robot.warnings``. With ``kinematic_only`` physically impossible inertias are warnings.
     """
     path, bundled = _resolve(str(robot))
     dirs = [Path(d) for d in package_dirs]
@@ -38,7 +39,7 @@ def load_robot(
         if fixed_base is None and not bundled.floating_base:
             fixed_base = True
     description = read_description(path, xacro_args=xacro_args, package_dirs=dirs)
-    warnings = raise_if_invalid(description.xml, str(path))
+    warnings = raise_if_invalid(description.xml, str(path), kinematic_only=kinematic_only)
     name = bundled.name if bundled is not None else (description.name or path.stem)
     robot = build_robot(
         description.xml, name=name, source=portable_source(path), sha256=description.sha256,

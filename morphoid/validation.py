@@ -82,13 +82,24 @@ class Problem:
         return f"{self.element}: {self.message}"
 
 
-def raise_if_invalid(xml: str, path: str) -> list[str]:
+IMPOSSIBLE_INERTIA = ("violate the triangle inequality", "is not positive semi-definite")
+KINEMATIC_ONLY_HINT = "; --kinematic-only analyses the kinematics anyway"
+
+
+def raise_if_invalid(xml: str, path: str, *, kinematic_only: bool = False) -> list[str]:
     """Raise on the errors of ``xml``; return its warnings as one-line strings.
 
     Raises :class:`DescriptionError` listing every error (then every unsupported feature) if there
     is any error, else :class:`UnsupportedDescription` listing the unsupported features, if any.
+    Physically impossible inertias (the triangle inequality, positive semi-definiteness) are
+    errors that point to ``--kinematic-only``; with ``kinematic_only`` (which ignores inertias)
+    they are warnings.
     """
     problems = validate_urdf(xml, str(path))
+    if kinematic_only:
+        problems = [Problem(p.element, p.message.removesuffix(KINEMATIC_ONLY_HINT), WARNING)
+                    if p.severity == ERROR and any(t in p.message for t in IMPOSSIBLE_INERTIA) else p
+                    for p in problems]
     errors = [p for p in problems if p.severity == ERROR]
     unsupported = [p for p in problems if p.severity == UNSUPPORTED]
     if errors:
@@ -276,7 +287,7 @@ def _check_inertial(link, label: str, total_mass: float, problems) -> None:
         return
     share = m / total_mass
     if share >= SIGNIFICANT_MASS_SHARE:
-        problems.append(Problem(label, f"{wrong}; {fix}"))
+        problems.append(Problem(label, f"{wrong}; {fix}{KINEMATIC_ONLY_HINT}"))
     else:
         problems.append(Problem(label, f"{wrong}; the body is negligible ({m:g} kg is "
                                        f"{_percent(share)} of the robot's {total_mass:.3g} kg; "

@@ -36,13 +36,29 @@ def files(folder: Path) -> list[str]:
     return sorted(p.name for p in folder.iterdir())
 
 
-def test_augment_writes_every_element(dataset, tmp_path):
-    out = tmp_path / "aug.npz"
+def test_augment_keeps_gravity_by_default(dataset, tmp_path):
+    # Solo12's group has order 8; four elements turn gravity (the up/down mirror and its products)
+    out = tmp_path / "aug_gravity.npz"
     result = runner.invoke(app, ["augment", str(dataset), "--symmetry", SOLO12, "--field", "base_quat=quat",
                                  "--field", "energy=invariant", "-o", str(out)])
     assert result.exit_code == 0, result.output
+    assert f"solo12: {N} samples x 4 elements = {4 * N} samples" in result.output
+    assert "left out s_xy, r180_x, r180_y, i: they turn gravity" in result.output
+    augmented = load_arrays(out)
+    group = SymmetryGroup.load(SOLO12)
+    kept = [group.names[k] for k in sorted(set(augmented["element"].tolist()))]
+    assert kept == ["e", "s_xz", "s_yz", "r180_z"]
+    assert all(group.element(n).verification.preserves_gravity for n in kept)
+
+
+def test_augment_writes_every_element(dataset, tmp_path):
+    out = tmp_path / "aug.npz"
+    result = runner.invoke(app, ["augment", str(dataset), "--symmetry", SOLO12, "--field", "base_quat=quat",
+                                 "--field", "energy=invariant", "--elements", "all", "-o", str(out)])
+    assert result.exit_code == 0, result.output
     for text in (f"solo12: {N} samples x 8 elements = {8 * N} samples", "contact", "legs (default)",
-                 "legs*R3 (default)", "quat", "C2xC2xC2 (order 8)", "originals first", f"wrote {out}"):
+                 "legs*R3 (default)", "quat", "C2xC2xC2 (order 8)", "originals first", f"wrote {out}",
+                 "warning: s_xy, r180_x, r180_y, i turn gravity"):
         assert text in result.output, text
     original, augmented = load_arrays(dataset), load_arrays(out)
     assert augmented["element"].tolist() == np.repeat(np.arange(8), N).tolist()
@@ -102,7 +118,8 @@ def test_nan_is_carried_not_a_crash(tmp_path):
     v[0, 0] = np.nan
     data = tmp_path / "nan.npz"
     np.savez(data, v_js=v)
-    result = runner.invoke(app, ["augment", str(data), "-s", SOLO12, "-o", str(tmp_path / "out.npz")])
+    result = runner.invoke(app, ["augment", str(data), "-s", SOLO12, "--elements", "all",
+                                 "-o", str(tmp_path / "out.npz")])
     assert result.exit_code == 0, result.output
     assert np.isnan(load_arrays(tmp_path / "out.npz")["v_js"]).sum() == 8
 
@@ -112,7 +129,7 @@ def test_installed_entry_point_augments(dataset, tmp_path):
     exe = [str(script)] if script.exists() else [sys.executable, "-m", "cli.app"]
     out = tmp_path / "aug.npz"
     done = subprocess.run([*exe, "augment", str(dataset), "--symmetry", SOLO12, "--field", "base_quat=quat",
-                           "--field", "energy=invariant", "--chunk", "3", "-o", str(out)],
+                           "--field", "energy=invariant", "--chunk", "3", "--elements", "all", "-o", str(out)],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert f"wrote {out}" in done.stdout

@@ -135,3 +135,20 @@ def test_knee_whose_range_does_not_mirror_is_left_out(tmp_path):
     assert "s_xz" in kept.names and not kept.element("s_xz").verification.feasible_limits
     # the left knee's image [-2, 1.5] stays inside its own box; the right knee's [-2, 2] leaves it
     assert [j for j, _ in kept.element("s_xz").verification.limit_violations] == ["right_knee"]
+
+
+def test_kinematic_only_runs_whatever_the_inertias(tmp_path):
+    from morphoid.errors import DescriptionError
+
+    # both thighs with principal moments 1, 1, 5 (x 1e-3 kg m^2): no rigid body has them
+    text = factory.biped()
+    for side in ("left", "right"):
+        start = text.index(f'<link name="{side}_thigh">')
+        i0 = text.index("<inertia ", start)
+        i1 = text.index("/>", i0) + 2
+        text = text[:i0] + '<inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.005"/>' + text[i1:]
+    path = factory.write(tmp_path, "impossible", text)
+    with pytest.raises(DescriptionError, match="left_thigh.*--kinematic-only analyses the kinematics anyway"):
+        identify(path)
+    g = identify(path, kinematic_only=True, samples=16)
+    assert "s_xz" in g.names and any("triangle inequality" in w for w in g.warnings)

@@ -155,9 +155,9 @@ def test_every_bundled_robot_exports_fully_a_subgroup_or_is_refused():
         (partial if result.plan.left_out else full).append(group.robot.name)
         if result.plan.left_out:
             assert "left out" in result.notes[0]
-    assert {"solo12", "solo8", "anymal", "kinova", "bolt"} <= set(full)
-    assert {"a1", "b1", "ur5"} <= set(partial)
-    assert {"hector", "iris", "panda", "baxter"} <= set(refused)
+    assert {"solo12", "solo8", "anymal", "kinova", "bolt", "a1", "b1"} <= set(full)
+    assert {"ur5"} <= set(partial)
+    assert {"hector", "iris", "panda", "pr2"} <= set(refused)
 
 
 def test_convention_table_matches_the_independent_one():
@@ -279,13 +279,20 @@ def test_bad_configs_are_one_line_exit_2(edit, message, tmp_path):
     assert message in result.output and "Traceback" not in result.output
 
 
+def _a1_limits_ignored(tmp_path):
+    """a1 with the elements that turn its thighs outside their ranges (C2h, not a MorphoSymm group)."""
+    path = tmp_path / "a1_all.symmetry.yaml"
+    morphoid.identify("a1", ignore_limits=True).save(path)
+    return path
+
+
 def test_subgroup_options_pick_what_is_exported(tmp_path):
     out = tmp_path / "solo.yaml"
     config = export(SPECS / "solo12.symmetry.yaml", out, "--elements", "gravity")
     assert config["group_label"] == "K4" and config["morphoid_generators"] == ["s_xz", "s_yz"]
     config = export(SPECS / "solo12.symmetry.yaml", out, "--subgroup", "e,s_xz", "--name", "solo_c2")
     assert config["group_label"] == "C2" and config["name"] == "solo_c2"
-    result = runner.invoke(app, ["export", str(SPECS / "a1.symmetry.yaml"), "--to", "morphosymm",
+    result = runner.invoke(app, ["export", str(_a1_limits_ignored(tmp_path)), "--to", "morphosymm",
                                  "-o", str(out), "--subgroup", "e,s_xz,r180_y,i"])
     # the library error; cli.app.main prints it as one line with exit code 2
     assert isinstance(result.exception, ExportError)
@@ -293,7 +300,7 @@ def test_subgroup_options_pick_what_is_exported(tmp_path):
 
 
 def test_export_notes_what_was_left_out_and_refuses_without_joints(tmp_path):
-    result = runner.invoke(app, ["export", str(SPECS / "a1.symmetry.yaml"), "--to", "morphosymm",
+    result = runner.invoke(app, ["export", str(_a1_limits_ignored(tmp_path)), "--to", "morphosymm",
                                  "-o", str(tmp_path / "a1.yaml")])
     assert result.exit_code == 0
     assert "left out r180_y, i" in " ".join(result.output.split())
