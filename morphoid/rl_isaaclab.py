@@ -78,9 +78,10 @@ def isaaclab_module(maps: RLMaps) -> str:
     ]
     for k, e in enumerate(group.elements):
         lines.append(f"  {k}. {e.name}: {e.words}")
-    lines += ["", f"Joint order: {', '.join(layout.joint_order)}."]
+    lines += ["", "Joint order:", *_packed(list(layout.joint_order))]
     if layout.default_joint_pos is not None:
-        lines.append("joint_pos terms (Q_js) are q - default_joint_pos; the default pose is symmetric.")
+        lines.append("Default joint positions (symmetric under every element):")
+        lines += _packed([f"{n}: {v:g}" for n, v in layout.default_joint_pos.items()])
     titled = [(f"Observation group {name}", m) for name, m in maps.observations.items()]
     titled += [("Actions", maps.actions)] if maps.actions else []
     for title, m in titled:
@@ -89,7 +90,11 @@ def isaaclab_module(maps: RLMaps) -> str:
         for t in m.terms:
             history = f", history {t.term.history} (oldest first)" if t.term.history > 1 else ""
             shape = f" {t.term.shape[0]}x{t.term.shape[1]} axes {t.term.axes}" if t.term.shape else ""
-            lines.append(f"  {t.start}:{t.stop} {t.term.name} {t.term.rep}{shape}{history}")
+            joints = ""
+            if "Q_js" in t.term.rep.split("+"):
+                relative = t.term.relative and layout.default_joint_pos is not None
+                joints = " (q - default joint positions)" if relative else " (absolute q)"
+            lines.append(f"  {t.start}:{t.stop} {t.term.name} {t.term.rep}{shape}{history}{joints}")
     lines += [
         "",
         "Use (Isaac Lab agent config)::",
@@ -111,7 +116,7 @@ def isaaclab_module(maps: RLMaps) -> str:
     ]
     for name, m in maps.observations.items():
         terms = tuple((t.term.name, t.stop - t.start) for t in m.terms)
-        lines.append(f"    {name!r}: {terms!r},")
+        lines.append(f"    {name!r}: {_wrapped(terms, 8 + len(repr(name)))},")
     lines.append("}")
     lines.append(f"ACTION_DIM = {maps.actions.dim if maps.actions else None!r}")
     lines.append("")
@@ -122,6 +127,17 @@ def isaaclab_module(maps: RLMaps) -> str:
     lines.append(f"_ACTIONS = {_literal(maps.actions) if maps.actions else None}")
     lines.append("")
     return "\n".join(lines) + "\n" + RUNTIME
+
+
+def _packed(items: list[str], width: int = 96) -> list[str]:
+    """Comma-separated items on lines of at most ``width`` characters, indented by two."""
+    lines, line = [], ""
+    for item in items:
+        if line and len(line) + len(item) + 2 > width:
+            lines.append(line + ",")
+            line = ""
+        line = f"{line}, {item}" if line else f"  {item}"
+    return [*lines, line] if line else lines
 
 
 def _literal(m: GroupMap) -> str:
@@ -227,11 +243,20 @@ _ACTION_MAP = None if _ACTIONS is None else _GroupMap("actions", _ACTIONS)
 _CHECKED = set()
 
 
-def _group_for(obs_type, width):
+def _env_groups(env):
+    """The environment's observation groups, or None when it does not say."""
+    manager = getattr(getattr(env, "unwrapped", env), "observation_manager", None)
+    active = getattr(manager, "active_terms", None)
+    return set(active) if isinstance(active, dict) else None
+
+
+def _group_for(obs_type, width, env=None):
     if obs_type in _GROUPS:
         return _GROUPS[obs_type]
     # Isaac Lab's rule: without a critic group the critic observes the policy group.
-    if obs_type == "critic" and "policy" in _GROUPS and width == _GROUPS["policy"].dim:
+    env_groups = _env_groups(env)
+    no_critic = "critic" not in env_groups if env_groups is not None else True
+    if obs_type == "critic" and no_critic and "policy" in _GROUPS and width == _GROUPS["policy"].dim:
         return _GROUPS["policy"]
     raise ValueError(f"observation group {obs_type!r} is not in the layout this module was generated "
                      f"from (groups: {', '.join(_GROUPS)}); add it and regenerate")
@@ -241,7 +266,6 @@ def _check_env(env):
     """Once per env: the simulator's joint order and observation terms must be the layout's."""
     if env is None or id(env) in _CHECKED:
         return
-    _CHECKED.add(id(env))
     base = getattr(env, "unwrapped", env)
     try:
         joint_names = tuple(base.scene["robot"].joint_names)
@@ -253,15 +277,15 @@ def _check_env(env):
     manager = getattr(base, "observation_manager", None)
     active = getattr(manager, "active_terms", None)
     dims = getattr(manager, "group_obs_term_dim", None)
-    if not isinstance(active, dict) or not isinstance(dims, dict):
-        return
-    for group, terms in OBS_TERMS.items():
-        if group not in active:
-            continue
-        found = tuple((str(t), int(np.prod(d))) for t, d in zip(active[group], dims.get(group, ())))
-        if found != terms:
-            raise ValueError(f"observation group {group!r}: the environment has terms {found}, the layout "
-                             f"{terms}; regenerate with the environment's terms")
+    if isinstance(active, dict) and isinstance(dims, dict):
+        for group, terms in OBS_TERMS.items():
+            if group not in active:
+                continue
+            found = tuple((str(t), int(np.prod(d))) for t, d in zip(active[group], dims.get(group, ())))
+            if found != terms:
+                raise ValueError(f"observation group {group!r}: the environment has terms {found}, the "
+                                 f"layout {terms}; regenerate with the environment's terms")
+    _CHECKED.add(id(env))  # only once it passed: a failed check fails again on the next call
 
 
 def compute_symmetric_states(env, obs=None, actions=None, obs_type="policy"):
@@ -274,13 +298,13 @@ def compute_symmetric_states(env, obs=None, actions=None, obs_type="policy"):
     obs_aug = None
     if obs is not None:
         if hasattr(obs, "keys"):
-            mapped = {name: _group_for(name, obs[name].shape[-1])(obs[name]) for name in obs.keys()}
+            mapped = {name: _group_for(name, obs[name].shape[-1], env)(obs[name]) for name in obs.keys()}
             if hasattr(obs, "batch_size"):  # a TensorDict
                 obs_aug = type(obs)(mapped, batch_size=[len(ELEMENTS) * obs.batch_size[0]], device=obs.device)
             else:
                 obs_aug = mapped
         else:
-            obs_aug = _group_for(obs_type, obs.shape[-1])(obs)
+            obs_aug = _group_for(obs_type, obs.shape[-1], env)(obs)
     actions_aug = None
     if actions is not None:
         if _ACTION_MAP is None:
