@@ -171,7 +171,7 @@ class _GroupMap:
         self.dim = self.index.shape[1]
         self.sign = np.asarray(table["sign"], dtype=np.float64).reshape(self.index.shape)
         self.offset = None if table["offset"] is None else np.asarray(table["offset"], dtype=np.float64)
-        self.flips = [bool((row < 0).any()) for row in self.sign]
+        self.flips = [_runs(np.flatnonzero(row < 0)) for row in self.sign]  # negated columns, as slices
         self.dense = [[(np.asarray(d, dtype=np.intp), np.asarray(s, dtype=np.intp),
                         np.ascontiguousarray(np.asarray(m, dtype=np.float64).T)) for d, s, m in blocks]
                       for blocks in table["dense"]]
@@ -193,8 +193,11 @@ class _GroupMap:
         out[0] = x
         for k in range(1, len(ELEMENTS)):
             np.take(x, self.index[k], axis=1, out=out[k], mode="clip")  # "raise" would buffer `out`
-            if self.flips[k]:
+            if len(self.flips[k]) > 16:  # scattered: one pass over the block
                 out[k] *= sign[k]
+            else:  # a few runs of columns: touch only those
+                for run in self.flips[k]:
+                    np.negative(out[k][:, run], out=out[k][:, run])
             for dst, src, mt in dense[k]:
                 out[k][:, dst] = x[:, src] @ mt
             if offset is not None:
@@ -236,6 +239,12 @@ class _GroupMap:
                            for blocks in self.dense])
             self._cache[(kind, key)] = tables
         return self._cache[(kind, key)]
+
+
+def _runs(columns):
+    """Consecutive columns as slices: [1, 2, 3, 7] -> [slice(1, 4), slice(7, 8)]."""
+    breaks = np.flatnonzero(np.diff(columns) != 1) + 1
+    return [slice(int(run[0]), int(run[-1]) + 1) for run in np.split(columns, breaks) if len(run)]
 
 
 _GROUPS = {name: _GroupMap(name, table) for name, table in _MAPS.items()}
