@@ -692,3 +692,23 @@ def test_entry_point_exports_and_refuses(tmp_path):
                          text=True, timeout=120)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "joint_order lacks LF_HAA" in bad.stderr
     assert not (tmp_path / "s.json").exists()
+
+
+@pytest.mark.parametrize("robot", ["solo12", "tripod"])
+def test_planar_command_turns_as_a_velocity_and_a_yaw_rate(robot, synthetic, tmp_path):
+    """(vx, vy, wz) maps as the linear velocity (vx, vy, 0) (R3) and the angular one (0, 0, wz) (R3_pseudo)."""
+    spec = synthetic[robot] if robot in synthetic else SPECS / f"{robot}.symmetry.yaml"
+    group = SymmetryGroup.load(spec)
+    module = exported(tmp_path, spec, {"joint_order": list(group.robot.joint_names),
+                                       "groups": {"policy": [{"term": "cmd", "rep": "planar_command"}]}},
+                      "--elements", "all")
+    command = np.random.default_rng(20).standard_normal((9, 3))
+    out = blocks(module, command)
+    n = len(command)
+    lin = np.c_[command[:, :2], np.zeros(n)]
+    ang = np.c_[np.zeros((n, 2)), command[:, 2]]
+    expected = augment({"base_lin_vel": lin, "base_ang_vel": ang}, group, None, "all")
+    for k in range(group.order):
+        np.testing.assert_allclose(out[k][:, :2], expected["base_lin_vel"][k * n:(k + 1) * n, :2], atol=EXACT)
+        np.testing.assert_allclose(out[k][:, 2], expected["base_ang_vel"][k * n:(k + 1) * n, 2], atol=EXACT)
+        np.testing.assert_allclose(expected["base_lin_vel"][k * n:(k + 1) * n, 2], 0.0, atol=EXACT)  # stays planar
