@@ -712,3 +712,12 @@ def test_planar_command_turns_as_a_velocity_and_a_yaw_rate(robot, synthetic, tmp
         np.testing.assert_allclose(out[k][:, :2], expected["base_lin_vel"][k * n:(k + 1) * n, :2], atol=EXACT)
         np.testing.assert_allclose(out[k][:, 2], expected["base_ang_vel"][k * n:(k + 1) * n, 2], atol=EXACT)
         np.testing.assert_allclose(expected["base_lin_vel"][k * n:(k + 1) * n, 2], 0.0, atol=EXACT)  # stays planar
+
+
+def test_the_readme_layout_is_the_issue_layout_and_exports(tmp_path):
+    readme = (SPECS.parent / "README.md").read_text()
+    section = readme.split("## RL training", 1)[1]
+    block = section.split("```yaml\n", 1)[1].split("```", 1)[0]
+    assert yaml.safe_load(block) == yaml.safe_load(ISSUE_LAYOUT)
+    module = exported(tmp_path, SPECS / "anymal.symmetry.yaml", block)
+    assert module.OBS_TERMS["policy"][-1] == ("height_scan", 187)
