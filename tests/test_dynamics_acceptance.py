@@ -152,3 +152,25 @@ def test_kinematic_only_runs_whatever_the_inertias(tmp_path):
         identify(path)
     g = identify(path, kinematic_only=True, samples=16)
     assert "s_xz" in g.names and any("triangle inequality" in w for w in g.warnings)
+
+
+def test_diagnosis_ranks_by_measured_contribution_not_by_relative_size(tmp_path):
+    # issue 11, item 6: a pelvis CoM 1.5 mm off the plane (10% of its own small lever) and a pelvis
+    # product of inertia (7% of its inertia). By relative size the CoM comes first; in the
+    # dynamics the product of inertia produces most of the deciding residual. The oracle: each
+    # defect alone, measured on the same test.
+    def mirror(name, **kw):
+        g = identify(factory.write(tmp_path, name, factory.biped(**kw)), samples=48, tol=1.0)
+        return g.element("s_xz").verification
+
+    both = mirror("both", pelvis_com_y=0.0015, pelvis_ixy=1e-3)
+    test = _deciding(both.residuals)
+    first, second = both.discrepancies[:2]
+    assert {first.quantity, second.quantity} == {"CoM", "rotational inertia"}
+    assert first.image_link == second.image_link == "pelvis" and first.test == second.test == test
+    alone = {"CoM": mirror("com", pelvis_com_y=0.0015).residuals[test],
+             "rotational inertia": mirror("ixy", pelvis_ixy=1e-3).residuals[test]}
+    assert alone[first.quantity] > alone[second.quantity]
+    assert first.contribution > second.contribution
+    assert first.quantity == "rotational inertia" and first.relative < second.relative
+    assert "ixy" in first.image_value and "of its largest entry" in str(first)

@@ -77,7 +77,8 @@ def star(n_legs: int, *, chiral: float = 0.0, radius: float = 0.2, base_com_z: f
 
 
 def biped(*, heavy_foot: float = 1.0, unmirrored_thigh: bool = False, pelvis_com_y: float = 0.0,
-          right_thigh_ixy: float = 0.0, right_knee_limit: tuple[float, float] = (-2.0, 2.0)) -> str:
+          right_thigh_ixy: float = 0.0, right_knee_limit: tuple[float, float] = (-2.0, 2.0),
+          pelvis_ixy: float = 0.0) -> str:
     """Pelvis with a left and a right leg; the legs are mirror images (sagittal symmetry C2/Cs).
 
     ``heavy_foot`` multiplies the left foot's mass (the foot is fixed to the shin, so pinocchio
@@ -85,10 +86,12 @@ def biped(*, heavy_foot: float = 1.0, unmirrored_thigh: bool = False, pelvis_com
     leg without flipping its y, the classic copy-paste bug of a mirrored limb. ``pelvis_com_y``
     moves the pelvis CoM off the sagittal plane; ``right_thigh_ixy`` gives the right thigh alone a
     product of inertia (a mirrored thigh would carry -ixy on the left); ``right_knee_limit`` is the
-    right knee's range (the left one is [-2, 2]).
+    right knee's range (the left one is [-2, 2]); ``pelvis_ixy`` a product of inertia of the
+    pelvis (odd under the sagittal mirror).
     """
     s = '<robot name="biped">\n'
-    s += _link("pelvis", 3.0, (0, pelvis_com_y, 0.03), box_inertia(3.0, 0.15, 0.3, 0.1))
+    pelvis = box_inertia(3.0, 0.15, 0.3, 0.1) + pelvis_ixy * np.array([[0, 1, 0], [1, 0, 0], [0, 0, 0]])
+    s += _link("pelvis", 3.0, (0, pelvis_com_y, 0.03), pelvis)
     for side, y in (("left", 0.1), ("right", -0.1)):
         cy = 0.015 if (side == "left" or unmirrored_thigh) else -0.015
         foot = 0.3 * (heavy_foot if side == "left" else 1.0)
