@@ -3,8 +3,10 @@
 The module is exported from ``robot_specs/anymal.symmetry.yaml`` with the layout of issue 16
 (Isaac Lab's rough-terrain velocity task: 48 proprioceptive values and an 11 x 17 height scan) and
 maps the batch by the four elements keeping gravity (|G| = 4). Budget: 5 ms with numpy. Prints the
-median of ``--repeats`` calls per dtype and its ratio to the budget (and torch's on CPU if it is
-installed); asserts nothing. Run: ``python benchmarks/bench_rl_export.py [--envs N]``.
+median and the best of ``--repeats`` calls per dtype with their ratios to the budget, and to the
+floor of writing |G| plain copies of the batch (the output is memory bound: on a loaded machine
+both grow together); torch's on CPU if it is installed. Asserts nothing.
+Run: ``python benchmarks/bench_rl_export.py [--envs N]``.
 """
 
 from __future__ import annotations
@@ -57,14 +59,20 @@ def generated_module(folder: Path):
     return module
 
 
-def median_ms(call, repeats: int) -> float:
+def timings_ms(call, repeats: int) -> tuple[float, float]:
+    """(median, best) of ``repeats`` calls [ms]; on a shared machine the best is the stable one."""
     call()  # warm-up: tables cast to the dtype, pages touched
     times = []
     for _ in range(repeats):
         start = time.perf_counter()
         call()
         times.append(time.perf_counter() - start)
-    return 1e3 * float(np.median(times))
+    return 1e3 * float(np.median(times)), 1e3 * float(np.min(times))
+
+
+def report(label: str, median: float, best: float) -> None:
+    print(f"{label}: median {median:6.2f} ms (ratio {median / BUDGET_MS:.2f}), best {best:6.2f} ms "
+          f"(ratio {best / BUDGET_MS:.2f}) of the {BUDGET_MS:g} ms budget")
 
 
 def main() -> None:
@@ -78,16 +86,21 @@ def main() -> None:
     print(f"{args.envs} x {group_dim} observations x |G| = {len(module.ELEMENTS)} ({', '.join(module.ELEMENTS)})")
     for dtype in (np.float32, np.float64):
         obs = np.random.default_rng(0).standard_normal((args.envs, group_dim)).astype(dtype)
-        ms = median_ms(lambda obs=obs: module.compute_symmetric_states(None, obs=obs), args.repeats)
-        print(f"numpy {np.dtype(dtype).name}: {ms:6.2f} ms  ratio to the {BUDGET_MS:g} ms budget {ms / BUDGET_MS:.2f}")
+        median, best = timings_ms(lambda obs=obs: module.compute_symmetric_states(None, obs=obs), args.repeats)
+        report(f"numpy {np.dtype(dtype).name}", median, best)
+        # The floor: writing |G| copies of the batch, what any implementation must do (memory bound).
+        shape = (len(module.ELEMENTS), *obs.shape)
+        floor_median, floor_best = timings_ms(
+            lambda obs=obs, shape=shape: np.broadcast_to(obs, shape).copy(), args.repeats)
+        print(f"  floor (|G| plain copies): median {floor_median:6.2f} ms, best {floor_best:6.2f} ms; "
+              f"ratio to it {median / floor_median:.2f} (median), {best / floor_best:.2f} (best)")
     try:
         import torch
     except ImportError:
         print("torch: not installed (skipped)")
         return
     obs = torch.randn(args.envs, group_dim)
-    ms = median_ms(lambda: module.compute_symmetric_states(None, obs=obs), args.repeats)
-    print(f"torch float32 (cpu): {ms:6.2f} ms  ratio {ms / BUDGET_MS:.2f}")
+    report("torch float32 (cpu)", *timings_ms(lambda: module.compute_symmetric_states(None, obs=obs), args.repeats))
 
 
 if __name__ == "__main__":
