@@ -4,8 +4,8 @@ The module is exported from ``robot_specs/anymal.symmetry.yaml`` with the layout
 (Isaac Lab's rough-terrain velocity task: 48 proprioceptive values and an 11 x 17 height scan) and
 maps the batch by the four elements keeping gravity (|G| = 4). Budget: 5 ms with numpy. Prints the
 median and the best of ``--repeats`` calls per dtype with their ratios to the budget, and to the
-floor of writing |G| plain copies of the batch (a loaded machine slows both; the ratio to the
-floor stays); torch's on CPU if it is installed. Asserts nothing.
+floor of writing |G| plain copies of the batch (a loaded machine slows both); torch's on CPU if
+it is installed. Asserts nothing.
 Run: ``python benchmarks/bench_rl_export.py [--envs N]``.
 """
 
