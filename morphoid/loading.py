@@ -7,7 +7,9 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from .description import read_description
-from .errors import RobotNotFound
+from .errors import RobotNotFound, UsageError
+from .mjcf import build_mjcf_robot, is_mjcf, read_mjcf
+from .mjcf_validation import raise_if_invalid_mjcf
 from .robot import Robot, build_robot, robot_from_model
 from .robots import bundled_robots, resolve_robot, robots_dir
 from .validation import raise_if_invalid
@@ -32,6 +34,8 @@ def load_robot(
     up in ``Robot.warnings``.
     """
     path, bundled = _resolve(str(robot))
+    if is_mjcf(path):
+        return _load_mjcf(path, fixed_base=fixed_base, xacro_args=xacro_args)
     dirs = [Path(d) for d in package_dirs]
     if bundled is not None:
         dirs.append(bundled.package_root)
@@ -44,6 +48,16 @@ def load_robot(
         description.xml, name=name, source=portable_source(path), sha256=description.sha256,
         fixed_base=fixed_base, source_lines=description.source_lines,
     )
+    return dataclasses.replace(robot, warnings=(*robot.warnings, *warnings))
+
+
+def _load_mjcf(path: Path, *, fixed_base: bool | None, xacro_args) -> Robot:
+    if xacro_args:
+        raise UsageError(f"{path}: --xacro-arg applies to xacro files, not to MJCF")
+    description = read_mjcf(path)
+    warnings = raise_if_invalid_mjcf(description)
+    robot = build_mjcf_robot(description, name=description.name or path.stem,
+                             source=portable_source(path), fixed_base=fixed_base)
     return dataclasses.replace(robot, warnings=(*robot.warnings, *warnings))
 
 

@@ -72,6 +72,7 @@ class Robot:
     link_inertials: dict[str, LinkInertial] = field(repr=False)
     source_lines: dict[tuple[str, str], int] = field(default_factory=dict, repr=False)
     warnings: tuple[str, ...] = ()
+    source_format: str = "urdf"  # urdf (also from xacro) | mjcf
 
     @property
     def base_pin_id(self) -> int:

@@ -18,7 +18,7 @@ from morphoid.errors import RobotNotFound
 
 __all__ = ["BundledRobot", "bundled_robots", "resolve_robot", "robots_dir"]
 
-DESCRIPTION_SUFFIXES = (".urdf", ".xacro")  # .urdf.xacro ends with .xacro
+DESCRIPTION_SUFFIXES = (".urdf", ".xacro", ".xml", ".mjcf")  # .urdf.xacro ends with .xacro
 
 # name -> (URDF path under example-robot-data's robots/ folder, floating base).
 # Names and files follow example_robot_data.robots_loader.ROBOTS (6.0). Floating base is its
@@ -132,11 +132,11 @@ def resolve_robot(arg: str) -> tuple[Path, BundledRobot | None]:
     path = Path(arg).expanduser()
     if path.is_file():
         if not path.name.endswith(DESCRIPTION_SUFFIXES):
-            raise RobotNotFound(f"{arg}: not a .urdf, .xacro or .urdf.xacro file; pass the "
-                                "robot's URDF or xacro")
+            raise RobotNotFound(f"{arg}: not a .urdf, .xacro, .urdf.xacro or MJCF .xml file; "
+                                "pass the robot's URDF, xacro or MuJoCo description")
         return path, None
     if path.is_dir():
-        raise RobotNotFound(f"{arg}: is a folder; pass the .urdf or .xacro file inside it")
+        raise RobotNotFound(f"{arg}: is a folder; pass the .urdf, .xacro or .xml file inside it")
     robots = _bundled_robots()
     key = arg.strip().lower().replace("-", "_")
     if key in robots:
