@@ -140,7 +140,7 @@ def find_symmetries(
         name=robot.name, source=robot.source, sha256=robot.sha256,
         base="floating" if robot.floating_base else "fixed",
         joints=tuple((j.name, j.type, j.nq, j.nv) for j in robot.joints),
-        length_scale=L, mass=float(p0.masses.sum()),
+        length_scale=L, mass=float(p0.masses.sum()), format=robot.source_format,
     )
     group = SymmetryGroup(
         robot=info, elements=tuple(kept), rejected=tuple(rejected), cayley=cayley,

@@ -104,7 +104,8 @@ def to_document(group: SymmetryGroup) -> dict:
         "schema_version": SCHEMA_VERSION,
         "generator": GENERATOR,
         "robot": {"name": r.name, "source": r.source, "sha256": r.sha256, "base": r.base,
-                  "length_scale": _float(r.length_scale), "mass": _float(r.mass)},
+                  "length_scale": _float(r.length_scale), "mass": _float(r.mass),
+                  **({"format": r.format} if r.format != "urdf" else {})},
         "joints": [{"name": n, "type": t, "nq": int(nq), "nv": int(nv)} for n, t, nq, nv in r.joints],
         "identification": {"tol": float(group.tol), "samples": int(group.samples),
                            "kinematic_only": bool(group.kinematic_only),
@@ -158,7 +159,7 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
     info = RobotInfo(
         name=r["name"], source=r["source"], sha256=r["sha256"], base=r["base"],
         joints=tuple((j["name"], j["type"], j["nq"], j["nv"]) for j in doc["joints"]),
-        length_scale=r["length_scale"], mass=r["mass"],
+        length_scale=r["length_scale"], mass=r["mass"], format=r.get("format", "urdf"),
     )
 
     def discrepancies(items):

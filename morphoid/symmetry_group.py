@@ -29,6 +29,7 @@ class RobotInfo:
     joints: tuple[tuple[str, str, int, int], ...]  # (name, type, nq, nv) in pinocchio order
     length_scale: float  # L [m]
     mass: float  # [kg]
+    format: str = "urdf"  # of the description: urdf (also from xacro) | mjcf
 
     @property
     def joint_names(self) -> list[str]:

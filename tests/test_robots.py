@@ -156,7 +156,7 @@ def test_resolve_a_file(tmp_path):
 
 
 @pytest.mark.parametrize(("arg", "fragment"), [
-    ("robot.sdf", "not a .urdf, .xacro or .urdf.xacro file"),
+    ("robot.sdf", "not a .urdf, .xacro, .urdf.xacro or MJCF .xml file"),
     ("missing/robot.urdf", "no such file"),
     (".", "is a folder"),
 ])

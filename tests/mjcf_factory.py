@@ -1,0 +1,111 @@
+"""Write a synthetic URDF (tests/urdf_factory.py) as the same robot in MJCF.
+
+Each link becomes a ``<body>``, each joint the ``<joint>`` of its child body (fixed joints none);
+joint origins become body ``pos``/``euler`` (``eulerseq="XYZ"``: URDF's roll-pitch-yaw about fixed
+axes). The options reproduce MJCF patterns found in MuJoCo Menagerie:
+
+- ``degrees``: ``compiler angle="degree"`` (MuJoCo's default) for ranges, refs and eulers;
+- ``classes``: joint ranges and damping from a ``childclass`` default, overridden per joint;
+- ``refs``: ``{joint: ref}``, the body written at qpos = ref (cassie's knees), so the MJCF robot at
+  qpos equals the URDF robot at q = qpos;
+- ``geom_bodies``: links written with a box geom of the link's mass instead of ``<inertial>`` (the
+  box's edges recovered from its diagonal inertia), so pinocchio computes their inertia;
+- ``free``: a ``<freejoint/>`` on the root body (a floating base, as morphoid gives the URDF).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from lxml import etree
+
+
+def _v(text: str | None, n: int = 3) -> list[float]:
+    return [float(x) for x in text.split()] if text else [0.0] * n
+
+
+def _fmt(values) -> str:
+    return " ".join(repr(float(x)) for x in values)
+
+
+def urdf_to_mjcf(urdf: str, *, degrees: bool = False, classes: bool = False,
+                 refs: dict[str, float] | None = None, geom_bodies: set[str] = frozenset(),
+                 free: bool = True) -> str:
+    """The MJCF text of the same robot (see the module docstring)."""
+    refs = refs or {}
+    root = etree.fromstring(urdf.encode())
+    links = {lk.get("name"): lk for lk in root.iter("link")}
+    joint_of = {j.find("child").get("link"): j for j in root.iter("joint")}
+    children: dict[str, list[str]] = {}
+    for child, j in joint_of.items():
+        children.setdefault(j.find("parent").get("link"), []).append(child)
+    (base,) = [n for n in links if n not in joint_of]
+    unit = 180 / math.pi if degrees else 1.0
+
+    def body(name: str, depth: int) -> str:
+        pad = "  " * depth
+        attrs = f'name="{name}"'
+        lines = []
+        j = joint_of.get(name)
+        if j is not None:
+            origin = j.find("origin")
+            xyz = _v(origin.get("xyz") if origin is not None else None)
+            rpy = _v(origin.get("rpy") if origin is not None else None)
+            axis = _v(j.find("axis").get("xyz")) if j.find("axis") is not None else [1, 0, 0]
+            ref = refs.get(j.get("name"), 0.0)
+            if ref:  # the body as written is the URDF link at q = ref
+                rpy = _rpy_after(rpy, axis, ref)
+            attrs += f' pos="{_fmt(xyz)}" euler="{_fmt(np.array(rpy) * unit)}"'
+            if j.get("type") != "fixed":
+                kind = "slide" if j.get("type") == "prismatic" else "hinge"
+                limit = j.find("limit")
+                jattrs = f'name="{j.get("name")}" type="{kind}" axis="{_fmt(axis)}"'
+                if limit is not None and j.get("type") != "continuous":
+                    scale = unit if kind == "hinge" else 1.0
+                    lo, hi = float(limit.get("lower")) * scale, float(limit.get("upper")) * scale
+                    if not (classes and (lo, hi) == (-2.0 * unit, 2.0 * unit)):
+                        jattrs += f' range="{_fmt([lo, hi])}"'
+                if ref:
+                    jattrs += f' ref="{ref * (unit if kind == "hinge" else 1.0)!r}"'
+                lines.append(f"{pad}  <joint {jattrs}/>")
+        if classes and depth == 2:
+            attrs += ' childclass="leg"'
+        inertial = links[name].find("inertial")
+        if inertial is not None:
+            mass = float(inertial.find("mass").get("value"))
+            com = _v(inertial.find("origin").get("xyz"))
+            t = inertial.find("inertia")
+            xx, yy, zz, xy, xz, yz = (float(t.get(k)) for k in ("ixx", "iyy", "izz", "ixy", "ixz",
+                                                                  "iyz"))
+            if name in geom_bodies:
+                edges = np.sqrt(6 / mass * np.array([yy + zz - xx, xx + zz - yy, xx + yy - zz]))
+                lines.append(f'{pad}  <geom type="box" size="{_fmt(edges / 2)}" '
+                             f'pos="{_fmt(com)}" mass="{mass!r}"/>')
+            else:
+                lines.append(f'{pad}  <inertial pos="{_fmt(com)}" mass="{mass!r}" '
+                             f'fullinertia="{_fmt([xx, yy, zz, xy, xz, yz])}"/>')
+        if free and depth == 1:
+            lines.insert(0, f"{pad}  <freejoint/>")
+        for child in children.get(name, []):
+            lines.append(body(child, depth + 1))
+        return f"{pad}<body {attrs}>\n" + "\n".join(lines) + f"\n{pad}</body>"
+
+    angle = "degree" if degrees else "radian"
+    default = ""
+    if classes:
+        lim = _fmt([-2.0 * unit, 2.0 * unit])
+        default = ('  <default>\n    <joint damping="0.1"/>\n    <default class="leg">\n'
+                   f'      <joint range="{lim}" damping="0.5"/>\n    </default>\n  </default>\n')
+    return (f'<mujoco model="{root.get("name")}">\n'
+            f'  <compiler angle="{angle}" eulerseq="XYZ" autolimits="true"/>\n{default}'
+            f"  <worldbody>\n{body(base, 1)}\n  </worldbody>\n</mujoco>\n")
+
+
+def _rpy_after(rpy, axis, angle) -> list[float]:
+    """URDF rpy of the frame Rz(y) Ry(p) Rx(r) turned by ``angle`` about its own ``axis``."""
+    import pinocchio as pin
+
+    r, p, y = rpy
+    rot = pin.rpy.rpyToMatrix(r, p, y) @ pin.exp3(np.array(axis, float) * angle)
+    return list(pin.rpy.matrixToRpy(rot))
