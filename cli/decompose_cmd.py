@@ -36,6 +36,7 @@ def decompose(
     t_key: Annotated[str | None, typer.Option("--t-key", help="Name of the time stamps [s] [default: t].")] = None,
     dt_key: Annotated[str | None, typer.Option("--dt-key", help="Name of the time step [s] [default: dt].")] = None,
     drop_nan: Annotated[bool, typer.Option("--drop-nan", help="Drop samples with NaN or inf instead of refusing the file.")] = False,
+    qpos_order: Annotated[str, typer.Option("--qpos-order", help="pinocchio, or mujoco for data recorded from MuJoCo (MJCF robots): base quaternion w x y z, free-joint qvel and qfrc linear part in the world frame; converted.")] = "pinocchio",
 ) -> None:
     """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
     from cli.app import console
@@ -45,6 +46,10 @@ def decompose(
 
     if output is not None and output.suffix.lower() != ".npz":
         raise UsageError(f"-o {output}: the arrays are written as .npz; use -o OUT.npz")
+    from morphoid.mujoco_state import QPOS_ORDERS, trajectory_from_mujoco
+
+    if qpos_order not in QPOS_ORDERS:
+        raise UsageError(f"--qpos-order {qpos_order}: expected one of {', '.join(QPOS_ORDERS)}")
     if plot is not None:
         check_plot_path(plot)
         require_matplotlib()
@@ -54,6 +59,8 @@ def decompose(
     keys = TrajectoryKeys(**{role: key for role, key in named.items() if key is not None})
     required = tuple(role for role, key in named.items() if key is not None and role != "q")
     trajectory = read_trajectory(traj, loaded, keys, required=required, drop_nan=drop_nan)
+    if qpos_order == "mujoco":
+        trajectory = trajectory_from_mujoco(loaded, trajectory)
     with _progress(trajectory.samples) as progress:
         analysis = harmonic_analysis(group, loaded, trajectory, basis=basis, descriptions=descriptions,
                                      progress=progress)
