@@ -191,7 +191,7 @@ class _Reader:
         geoms = tuple(self.attrs(g, active) for g in el.findall("geom"))
         body = MjcfBody(name=name, line=el.sourceline, parent=parent, joints=tuple(joints),
                         mass=None, geoms=geoms)
-        if inertial is not None:
+        if inertial is not None and self.compiler.get("inertiafromgeom") != "true":
             body = dataclasses.replace(body, **self.inertial(inertial))
         out.append(body)
         for child in el.findall("body"):
@@ -288,8 +288,9 @@ def build_mjcf_robot(description: MjcfDescription, *, name: str, source: str,
     try:
         model = pin.buildModelFromMJCF(str(path))  # never a root joint (module docstring)
     except (RuntimeError, ValueError) as e:
+        text = str(e).rsplit("message:", 1)[-1]  # pinocchio prefixes its source file and line
         raise DescriptionError(str(path), [("mujoco", f"pinocchio cannot read it: "
-                                                      f"{' '.join(str(e).split())}")]) from e
+                                                      f"{' '.join(text.split())}")]) from e
     floating = model.njoints > 1 and model.joints[1].shortname() == "JointModelFreeFlyer"
     _set_limits(model, description)
     robot = robot_from_model(model, name=name, source=source, sha256=description.sha256,

@@ -111,6 +111,10 @@ def _check_body(body: MjcfBody, description: MjcfDescription, total: float, prob
                                         "inverted; write the lower bound first"))
     if body.mass is not None:
         _check_inertial(body, label, total, problems)
+    elif description.compiler.get("inertiafromgeom") == "false":
+        problems.append(Problem(label, 'has no <inertial> while compiler inertiafromgeom="false" '
+                                       "(pinocchio then refuses the file); add an <inertial>, or "
+                                       'use inertiafromgeom="auto"'))
     elif _from_meshes(body, description):
         problems.append(Problem(label, "has no <inertial> and a mesh geom, so MuJoCo computes "
                                        "its inertia from the mesh, which morphoid does not read "

@@ -4,6 +4,7 @@ The oracles are the URDF twin loaded by pinocchio's URDF parser (forward kinemat
 limits at fresh configurations) and pinocchio's own inertia aggregation, never morphoid's output.
 """
 
+import importlib.util
 import os
 import re
 from pathlib import Path
@@ -13,6 +14,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 import urdf_factory
+import yaml
 from typer.testing import CliRunner
 
 from cli.app import app
@@ -264,6 +266,9 @@ INVALID = {
                    'body "leg" (line 2): has 2 joints ("a", "b")'),
     "inner free": (_bad('<body name="leg"><freejoint name="f"/><geom size="0.1"/></body>'),
                    'joint "f" (line 2): is a free joint in body "leg"'),
+    "inertiafromgeom false": (_bad('<body name="leg"><joint name="j"/><geom size="0.1"/></body>',
+                                   '<compiler inertiafromgeom="false"/>'),
+                              'body "leg" (line 2): has no <inertial> while compiler'),
     "xml": ("<mujoco><worldbody><body></worldbody></mujoco>", "mujoco: not well-formed XML"),
     "urdf in xml": ('<robot name="r"><link name="a"/></robot>',
                     "mujoco: root element is <robot>, not <mujoco>; rename it to .urdf"),
@@ -347,3 +352,47 @@ def test_menagerie_quadruped_and_its_urdf_twin(relative, bundled):
         k: v[:2] for k, v in joint_maps(urdf)["s_xz"].items()}
     if bundled == "go2":
         assert (mjcf.label, mjcf.point_group) == (urdf.label, urdf.point_group)
+
+
+def test_inertiafromgeom_true_takes_the_geoms_over_inertial(tmp_path):
+    """As MuJoCo and pinocchio do: the box geom's 2 kg, not the <inertial>'s 7 kg."""
+    path = tmp_path / "geoms.xml"
+    path.write_text('<mujoco model="g"><compiler inertiafromgeom="true"/><worldbody>'
+                    '<body name="base"><freejoint/><inertial pos="0 0 0" mass="7" '
+                    'diaginertia="0.1 0.1 0.1"/><geom type="box" size="0.1 0.2 0.3" mass="2"/>'
+                    "</body></worldbody></mujoco>")
+    robot = load_robot(path)
+    base = robot.link_inertials["base"]
+    assert base.mass == pytest.approx(2.0) and robot.model.inertias[1].mass == pytest.approx(2.0)
+    assert np.allclose(base.inertia, urdf_factory.box_inertia(2.0, 0.2, 0.4, 0.6), atol=1e-12)
+
+
+# --- robot_specs/mjcf: generated only from the shared folder ----------------------------------
+
+_tool_spec = importlib.util.spec_from_file_location("robot_specs_tool", ROOT / "tools" / "robot_specs.py")
+tool = importlib.util.module_from_spec(_tool_spec)
+_tool_spec.loader.exec_module(tool)
+MJCF_SPECS = sorted((ROOT / "robot_specs" / "mjcf").glob("*.symmetry.yaml"))
+
+
+@requires_menagerie
+@pytest.mark.parametrize("path", MJCF_SPECS, ids=lambda p: p.stem)
+def test_committed_mjcf_spec_matches_a_fresh_run(path):
+    name = path.name.removesuffix(".symmetry.yaml")
+    assert name in tool.mjcf_files(), f"{path} has no MJCF file in the shared folder"
+    problems = tool.drift(yaml.safe_load(path.read_text()), tool.fresh_mjcf_document(name))
+    assert not problems, f"{name} drifted: {problems[:3]}; run python tools/robot_specs.py --mjcf-only"
+
+
+@pytest.mark.parametrize("path", MJCF_SPECS, ids=lambda p: p.stem)
+def test_committed_mjcf_spec_loads_and_round_trips(path, tmp_path):
+    group = SymmetryGroup.load(path)
+    assert group.robot.format == "mjcf" and group.robot.source.startswith(tool.MJCF_SOURCE_PREFIX)
+    group.save(tmp_path / path.name)
+    assert yaml.safe_load((tmp_path / path.name).read_text()) == yaml.safe_load(path.read_text())
+
+
+def test_without_the_shared_folder_nothing_mjcf_is_generated_or_checked(tmp_path, monkeypatch):
+    monkeypatch.setenv("MORPHOID_MJCF_DIR", str(tmp_path / "absent"))
+    assert tool.shared_mjcf_dir() is None and tool.mjcf_files() == {}
+    assert tool.write_mjcf_only() == 1
