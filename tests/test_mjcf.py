@@ -396,3 +396,13 @@ def test_without_the_shared_folder_nothing_mjcf_is_generated_or_checked(tmp_path
     monkeypatch.setenv("MORPHOID_MJCF_DIR", str(tmp_path / "absent"))
     assert tool.shared_mjcf_dir() is None and tool.mjcf_files() == {}
     assert tool.write_mjcf_only() == 1
+
+
+def test_check_pairs_mjcf_files_with_specs_by_stem(tmp_path):
+    _, mjcf = write_twin(tmp_path, "biped_ref")
+    specs = tmp_path / "specs"
+    specs.mkdir()
+    assert runner.invoke(app, ["identify", str(mjcf), "-o",
+                               str(specs / "biped_ref.symmetry.yaml")]).exit_code == 0
+    result = runner.invoke(app, ["check", str(mjcf), "--specs", str(specs)])
+    assert result.exit_code == 0, result.output

@@ -105,3 +105,35 @@ def test_decompose_qpos_order_mujoco_gives_the_pinocchio_energies(robot, tmp_pat
     wrong = runner.invoke(app, ["decompose", str(tmp_path / "mj.npz"), "--robot", source,
                                 "--qpos-order", "mujocoo"])
     assert wrong.exit_code == 2 and "--qpos-order mujocoo" in wrong.output
+
+
+def test_augment_mujoco_states_with_quat_wxyz(robot):
+    """MuJoCo qpos and qvel augment as R3+quat_wxyz+Q_js and R3+R3_pseudo+TqQ_js.
+
+    The world-frame linear velocity turns by R like the base-frame one does (the base pose is
+    conjugated), so qvel needs no other map; checked against the pinocchio-order action and the
+    kinetic energy of each image (an exact symmetry keeps it).
+    """
+    from morphoid import identify
+    from morphoid.augment import augment
+    from morphoid.transform import act_q, act_v
+
+    group = identify(robot)
+    qs, vs, _ = pinocchio_states(robot, 8)
+    qpos, qvel, _ = to_mujoco(robot, qs, vs)
+    out = augment({"qpos": qpos, "qvel": qvel}, group,
+                  {"qpos": "R3+quat_wxyz+Q_js", "qvel": "R3+R3_pseudo+TqQ_js"})
+    model, data = robot.model, robot.model.createData()
+    for k, element in enumerate(group.elements):
+        rows = out["element"] == k
+        q, v, _ = from_mujoco(robot, out["qpos"][rows], out["qvel"][rows])
+        expected = act_q(robot, element.R, element.action, qs)
+        flip = np.sign(np.sum(q[:, 3:7] * expected[:, 3:7], axis=1))  # q and -q: one rotation
+        expected[:, 3:7] *= flip[:, None]
+        assert np.allclose(q, expected, atol=1e-12)
+        assert np.allclose(v, act_v(robot, element.R, element.action, vs), atol=1e-12)
+        for n in range(len(qs)):
+            energy = 0.5 * v[n] @ pin.crba(model, data, q[n]) @ v[n]
+            M = pin.crba(model, data, qs[n])
+            assert energy == pytest.approx(0.5 * vs[n] @ np.triu(M) @ vs[n]
+                                           + 0.5 * vs[n] @ np.triu(M, 1).T @ vs[n], rel=1e-9)
