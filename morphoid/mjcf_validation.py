@@ -65,6 +65,7 @@ def validate_mjcf(description: MjcfDescription) -> list[Problem]:
     total = sum(m for m in masses.values() if m is not None and m > 0)
     for body in bodies:
         _check_body(body, description, total, problems)
+    _check_unique(bodies, problems)
     _check_free_joints(bodies, problems)
     _check_moving_mass(bodies, masses, problems)
     _check_equalities(description, problems)
@@ -77,9 +78,11 @@ def _label(body: MjcfBody) -> str:
 
 def _check_body(body: MjcfBody, description: MjcfDescription, total: float, problems) -> None:
     label = _label(body)
-    if body.name.startswith("body #") and body.joints:
-        problems.append(Problem(label, 'has joints but no name; write <body name="..."> (specs '
-                                       "and diagnoses name bodies)"))
+    if body.name.startswith("body #"):
+        problems.append(Problem(f"<body> (line {body.line})",
+                                "has no name; pinocchio names unnamed bodies after their parent "
+                                "and silently drops those whose names then collide, with their "
+                                'joints; write <body name="...">'))
     moving = [j for j in body.joints if j.type != "free"]
     if len(moving) > 1:
         names = ", ".join(f'"{j.name}"' for j in moving)
@@ -120,6 +123,20 @@ def _check_body(body: MjcfBody, description: MjcfDescription, total: float, prob
                                        "its inertia from the mesh, which morphoid does not read "
                                        "(pinocchio would give it 1 kg); add an <inertial> with "
                                        "the body's mass and diaginertia"))
+
+
+def _check_unique(bodies, problems) -> None:
+    """Body names, and joint names, must be unique (pinocchio keys its frames by name)."""
+    seen: dict[tuple[str, str], int] = {}
+    for body in bodies:
+        items = [("body", body.name, body.line)] if not body.name.startswith("body #") else []
+        items += [("joint", j.name, j.line) for j in body.joints]
+        for kind, name, line in items:
+            if (kind, name) in seen:
+                problems.append(Problem(f'{kind} "{name}" (line {line})',
+                                        f"has the name of the {kind} at line "
+                                        f"{seen[(kind, name)]}; give each {kind} a unique name"))
+            seen.setdefault((kind, name), line)
 
 
 def _check_inertial(body: MjcfBody, label: str, total: float, problems) -> None:

@@ -269,6 +269,11 @@ INVALID = {
     "inertiafromgeom false": (_bad('<body name="leg"><joint name="j"/><geom size="0.1"/></body>',
                                    '<compiler inertiafromgeom="false"/>'),
                               'body "leg" (line 2): has no <inertial> while compiler'),
+    "unnamed body": (_bad('<body><geom size="0.1"/></body>'),
+                     "<body> (line 2): has no name; pinocchio names unnamed bodies"),
+    "duplicate joint": (_bad('<body name="a"><joint name="j"/><geom size="0.1"/></body>\n'
+                             '<body name="b"><joint name="j"/><geom size="0.1"/></body>'),
+                        'joint "j" (line 3): has the name of the joint at line 2'),
     "xml": ("<mujoco><worldbody><body></worldbody></mujoco>", "mujoco: not well-formed XML"),
     "urdf in xml": ('<robot name="r"><link name="a"/></robot>',
                     "mujoco: root element is <robot>, not <mujoco>; rename it to .urdf"),
@@ -406,3 +411,17 @@ def test_check_pairs_mjcf_files_with_specs_by_stem(tmp_path):
                                str(specs / "biped_ref.symmetry.yaml")]).exit_code == 0
     result = runner.invoke(app, ["check", str(mjcf), "--specs", str(specs)])
     assert result.exit_code == 0, result.output
+
+
+def test_show_and_export_take_an_mjcf_spec(tmp_path):
+    pytest.importorskip("matplotlib")
+    _, mjcf = write_twin(tmp_path, "biped_ref")
+    spec = tmp_path / "biped.symmetry.yaml"
+    assert runner.invoke(app, ["identify", str(mjcf), "-o", str(spec)]).exit_code == 0
+    shown = runner.invoke(app, ["show", str(spec), "-o", str(tmp_path / "biped.png")])
+    assert shown.exit_code == 0 and (tmp_path / "biped.png").stat().st_size > 0, shown.output
+    exported = runner.invoke(app, ["export", str(spec), "--to", "morphosymm", "-o",
+                                   str(tmp_path / "biped.morphosymm.yaml")])
+    assert exported.exit_code == 0, exported.output
+    config = yaml.safe_load((tmp_path / "biped.morphosymm.yaml").read_text())
+    assert config["group_label"] == "C2"
