@@ -425,3 +425,29 @@ def test_show_and_export_take_an_mjcf_spec(tmp_path):
     assert exported.exit_code == 0, exported.output
     config = yaml.safe_load((tmp_path / "biped.morphosymm.yaml").read_text())
     assert config["group_label"] == "C2"
+
+
+def test_slide_and_hinge_limits_under_degrees_and_ref(tmp_path):
+    """pinocchio 4.1 shifts both by ref and reads a slide's range as degrees; MuJoCo's range holds.
+
+    FK at qpos = ref is the pose written in the file (MuJoCo's definition of ref).
+    """
+    path = tmp_path / "s.xml"
+    path.write_text(
+        '<mujoco model="s"><worldbody><body name="base">'
+        '<inertial pos="0 0 0" mass="1" diaginertia="0.1 0.1 0.1"/>'
+        '<body name="slider" pos="0.5 0 0"><joint name="sl" type="slide" axis="1 0 0" ref="0.1" '
+        'range="0 0.3"/><inertial pos="0 0 0" mass="1" diaginertia="0.1 0.1 0.1"/></body>'
+        '<body name="arm" pos="0 0.5 0"><joint name="h" axis="0 0 1" ref="90" range="0 120"/>'
+        '<inertial pos="0 0 0" mass="1" diaginertia="0.1 0.1 0.1"/>'
+        '<body name="tip" pos="0.3 0 0"><inertial pos="0 0 0" mass="1" diaginertia="0.1 0.1 0.1"/>'
+        "</body></body></body></worldbody></mujoco>")
+    robot = load_robot(path)
+    limits = {j.name: (j.lower, j.upper) for j in robot.joints}
+    assert limits["sl"] == (pytest.approx(0.0), pytest.approx(0.3))
+    assert limits["h"] == (pytest.approx(0.0), pytest.approx(2 * np.pi / 3))
+    model, data = robot.model, robot.model.createData()
+    pin.framesForwardKinematics(model, data, np.array([0.1, np.pi / 2]))
+    tip = data.oMf[model.getFrameId("tip", pin.FrameType.BODY)].translation
+    slider = data.oMf[model.getFrameId("slider", pin.FrameType.BODY)].translation
+    assert np.allclose(slider, [0.5, 0, 0]) and np.allclose(tip, [0.3, 0.5, 0])
