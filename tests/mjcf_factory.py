@@ -10,7 +10,10 @@ axes). The options reproduce MJCF patterns found in MuJoCo Menagerie:
   qpos equals the URDF robot at q = qpos;
 - ``geom_bodies``: links written with a box geom of the link's mass instead of ``<inertial>`` (the
   box's edges recovered from its diagonal inertia), so pinocchio computes their inertia;
-- ``free``: a ``<freejoint/>`` on the root body (a floating base, as morphoid gives the URDF).
+- ``free``: a ``<freejoint/>`` on the root body (a floating base, as morphoid gives the URDF);
+- ``inertia_as``: ``full`` (``fullinertia``), or ``quat``/``euler``: principal moments
+  (``diaginertia``) in a principal frame given by a ``quat`` (w x y z) or an ``euler``;
+- ``body_quat``: body orientations as ``quat`` instead of ``euler``.
 """
 
 from __future__ import annotations
@@ -31,7 +34,7 @@ def _fmt(values) -> str:
 
 def urdf_to_mjcf(urdf: str, *, degrees: bool = False, classes: bool = False,
                  refs: dict[str, float] | None = None, geom_bodies: set[str] = frozenset(),
-                 free: bool = True) -> str:
+                 free: bool = True, inertia_as: str = "full", body_quat: bool = False) -> str:
     """The MJCF text of the same robot (see the module docstring)."""
     refs = refs or {}
     root = etree.fromstring(urdf.encode())
@@ -56,7 +59,10 @@ def urdf_to_mjcf(urdf: str, *, degrees: bool = False, classes: bool = False,
             ref = refs.get(j.get("name"), 0.0)
             if ref:  # the body as written is the URDF link at q = ref
                 rpy = _rpy_after(rpy, axis, ref)
-            attrs += f' pos="{_fmt(xyz)}" euler="{_fmt(np.array(rpy) * unit)}"'
+            if body_quat:
+                attrs += f' pos="{_fmt(xyz)}" quat="{_fmt(_quat(_rot(rpy)))}"'
+            else:
+                attrs += f' pos="{_fmt(xyz)}" euler="{_fmt(np.array(rpy) * unit)}"'
             if j.get("type") != "fixed":
                 kind = "slide" if j.get("type") == "prismatic" else "hinge"
                 limit = j.find("limit")
@@ -82,9 +88,21 @@ def urdf_to_mjcf(urdf: str, *, degrees: bool = False, classes: bool = False,
                 edges = np.sqrt(6 / mass * np.array([yy + zz - xx, xx + zz - yy, xx + yy - zz]))
                 lines.append(f'{pad}  <geom type="box" size="{_fmt(edges / 2)}" '
                              f'pos="{_fmt(com)}" mass="{mass!r}"/>')
-            else:
+            elif inertia_as == "full":
                 lines.append(f'{pad}  <inertial pos="{_fmt(com)}" mass="{mass!r}" '
                              f'fullinertia="{_fmt([xx, yy, zz, xy, xz, yz])}"/>')
+            else:
+                tensor = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+                moments, frame = np.linalg.eigh(tensor)
+                frame[:, 2] *= np.linalg.det(frame)  # a rotation
+                if inertia_as == "quat":
+                    where = f'quat="{_fmt(_quat(frame))}"'
+                else:
+                    import pinocchio as pin
+
+                    where = f'euler="{_fmt(pin.rpy.matrixToRpy(frame) * unit)}"'
+                lines.append(f'{pad}  <inertial pos="{_fmt(com)}" mass="{mass!r}" {where} '
+                             f'diaginertia="{_fmt(moments)}"/>')
         if free and depth == 1:
             lines.insert(0, f"{pad}  <freejoint/>")
         for child in children.get(name, []):
@@ -109,3 +127,17 @@ def _rpy_after(rpy, axis, angle) -> list[float]:
     r, p, y = rpy
     rot = pin.rpy.rpyToMatrix(r, p, y) @ pin.exp3(np.array(axis, float) * angle)
     return list(pin.rpy.matrixToRpy(rot))
+
+
+def _rot(rpy) -> np.ndarray:
+    import pinocchio as pin
+
+    return pin.rpy.rpyToMatrix(*rpy)
+
+
+def _quat(rot: np.ndarray) -> list[float]:
+    """w x y z of a rotation matrix."""
+    import pinocchio as pin
+
+    q = pin.Quaternion(rot)
+    return [q.w, q.x, q.y, q.z]

@@ -52,6 +52,12 @@ TWINS = {
                                                            "left_thigh", "right_thigh"}},
                     "C2", "Cs"),
     "triped_chiral": (urdf_factory.star(3, chiral=0.02), {}, "C3", "C3"),
+    # principal moments in a principal frame (quat), bodies turned by quaternions
+    "triped_quat": (urdf_factory.star(3, chiral=0.02), {"inertia_as": "quat", "body_quat": True},
+                    "C3", "C3"),
+    # principal frames by euler angles in degrees
+    "hexapod_euler": (urdf_factory.star(6), {"inertia_as": "euler", "degrees": True}, "D6",
+                      "C6v"),
 }
 
 
@@ -124,7 +130,7 @@ def urdf_factory_links(urdf_path: Path) -> list[str]:
     return [lk.get("name") for lk in root.iter("link") if lk.get("name") not in fixed]
 
 
-@pytest.mark.parametrize("name", ["biped_geoms", "biped_ref"])
+@pytest.mark.parametrize("name", ["biped_geoms", "biped_ref", "triped_quat", "hexapod_euler"])
 def test_body_inertias_add_up_to_pinocchios_joint_inertias(tmp_path, name):
     """Per-body inertias (parsed, or derived from geoms) against pinocchio's aggregation."""
     urdf, mjcf = write_twin(tmp_path, name)
