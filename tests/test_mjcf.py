@@ -317,10 +317,10 @@ def test_fixed_base_option_contradicting_the_file(tmp_path):
 
 MENAGERIE = {  # file -> (group label, an element it must contain), or the refusal
     "unitree_go2/go2.xml": ("C2", "s_xz"),
-    "anybotics_anymal_c/anymal_c.xml": (None, "s_xz"),
-    "unitree_h1/h1.xml": (None, "s_xz"),
+    "anybotics_anymal_c/anymal_c.xml": ("C2xC2", "s_xz"),
+    "unitree_h1/h1.xml": ("C2", "s_xz"),
     "unitree_g1/g1.xml": ("C2", "s_xz"),
-    "franka_emika_panda/panda.xml": ("C2", "r180_z"),
+    "franka_emika_panda/panda.xml": ("C1", "e"),  # r180_z maps joint1's limits outside
     "bitcraze_crazyflie_2/cf2.xml": ("C2xC2xC2", "s_xz"),
     "agility_cassie/cassie.xml": "ball (spherical) joint",
 }
@@ -350,7 +350,7 @@ def test_menagerie_robot_is_identified_or_refused(relative):
 @pytest.mark.parametrize(("relative", "bundled"), [("unitree_go2/go2.xml", "go2"),
                                                    ("anybotics_anymal_c/anymal_c.xml", "anymal_c")])
 def test_menagerie_quadruped_and_its_urdf_twin(relative, bundled):
-    """The sagittal mirror of both; where the descriptions agree (go2) the whole group."""
+    """The sagittal mirror of both, the same joint map, and the same group."""
     from morphoid.robots import bundled_robots
 
     if bundled not in bundled_robots():
@@ -361,8 +361,7 @@ def test_menagerie_quadruped_and_its_urdf_twin(relative, bundled):
     mirror = {k: v for k, v in joint_maps(mjcf)["s_xz"].items()}
     assert {k: v[:2] for k, v in mirror.items()} == {
         k: v[:2] for k, v in joint_maps(urdf)["s_xz"].items()}
-    if bundled == "go2":
-        assert (mjcf.label, mjcf.point_group) == (urdf.label, urdf.point_group)
+    assert (mjcf.label, mjcf.point_group) == (urdf.label, urdf.point_group)
 
 
 def test_inertiafromgeom_true_takes_the_geoms_over_inertial(tmp_path):
