@@ -26,7 +26,7 @@ PROGRESS_MIN_SAMPLES = 100_000  # a progress bar below this would only flicker
 def decompose(
     traj: Annotated[Path, typer.Argument(help="Trajectory .npz (no pickles) or .csv with a header: q (T x nq or T x nq_js), v (T x nv or T x nv_js), optional tau, t or dt. Pinocchio joint order, radians.")],
     symmetry: Annotated[Path | None, typer.Option("--symmetry", help="Spec YAML written by `morphoid identify` [default: identify --robot first].")] = None,
-    robot: Annotated[str | None, typer.Option("--robot", help="URDF/xacro or bundled robot name [default: the spec's source].")] = None,
+    robot: Annotated[str | None, typer.Option("--robot", help="URDF/xacro/MJCF file or bundled robot name [default: the spec's source].")] = None,
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Write every array (projections, energies, powers) to this .npz.")] = None,
     plot: Annotated[Path | None, typer.Option("--plot", help="Draw the energy share per subspace over time and the totals (.png or .svg).")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the summary as JSON instead of a table.")] = False,
@@ -36,6 +36,7 @@ def decompose(
     t_key: Annotated[str | None, typer.Option("--t-key", help="Name of the time stamps [s] [default: t].")] = None,
     dt_key: Annotated[str | None, typer.Option("--dt-key", help="Name of the time step [s] [default: dt].")] = None,
     drop_nan: Annotated[bool, typer.Option("--drop-nan", help="Drop samples with NaN or inf instead of refusing the file.")] = False,
+    qpos_order: Annotated[str, typer.Option("--qpos-order", help="pinocchio, or mujoco for data recorded from MuJoCo (MJCF robots): base quaternion w x y z, free-joint qvel and qfrc linear part in the world frame; converted.")] = "pinocchio",
 ) -> None:
     """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
     from cli.app import console
@@ -48,6 +49,10 @@ def decompose(
         raise UsageError(f"-o {output}: the arrays are written as .npz; use -o OUT.npz")
     if output is not None:
         check_output(output)
+    from morphoid.mujoco_state import QPOS_ORDERS, trajectory_from_mujoco
+
+    if qpos_order not in QPOS_ORDERS:
+        raise UsageError(f"--qpos-order {qpos_order}: expected one of {', '.join(QPOS_ORDERS)}")
     if plot is not None:
         check_plot_path(plot)
         check_output(plot, "--plot")
@@ -58,6 +63,8 @@ def decompose(
     keys = TrajectoryKeys(**{role: key for role, key in named.items() if key is not None})
     required = tuple(role for role, key in named.items() if key is not None and role != "q")
     trajectory = read_trajectory(traj, loaded, keys, required=required, drop_nan=drop_nan)
+    if qpos_order == "mujoco":
+        trajectory = trajectory_from_mujoco(loaded, trajectory)
     with _progress(trajectory.samples) as progress:
         analysis = harmonic_analysis(group, loaded, trajectory, basis=basis, descriptions=descriptions,
                                      progress=progress)
