@@ -456,3 +456,13 @@ def test_slide_and_hinge_limits_under_degrees_and_ref(tmp_path):
     tip = data.oMf[model.getFrameId("tip", pin.FrameType.BODY)].translation
     slider = data.oMf[model.getFrameId("slider", pin.FrameType.BODY)].translation
     assert np.allclose(slider, [0.5, 0, 0]) and np.allclose(tip, [0.3, 0.5, 0])
+
+
+@requires_menagerie
+def test_every_shared_mjcf_file_has_a_committed_spec_or_its_refusal():
+    table = (ROOT / "robot_specs" / "README.md").read_text()
+    folder = tool.shared_mjcf_dir()
+    for name, path in tool.mjcf_files().items():
+        relative = path.relative_to(folder).as_posix()
+        spec = ROOT / "robot_specs" / "mjcf" / f"{name}.symmetry.yaml"
+        assert spec.exists() or f"| {relative} | - | - | refused |" in table, relative

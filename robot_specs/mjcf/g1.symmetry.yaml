@@ -1,0 +1,319 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: g1_29dof_rev_1_0
+  source: mujoco_menagerie:unitree_g1/g1.xml
+  sha256: a5a93bad95569046a9409acf016e2ae7851a013607cdec8123564fb270dc8c1d
+  base: floating
+  length_scale: 0.7827653965068178
+  mass: 33.341142000000005
+  format: mjcf
+joints:
+- {name: left_hip_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hip_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_hip_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_knee_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_ankle_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_ankle_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_hip_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_knee_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_ankle_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_ankle_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: waist_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: waist_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: waist_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_shoulder_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_elbow_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: left_wrist_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_shoulder_yaw_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_elbow_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_roll_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_pitch_joint, type: revolute, nq: 1, nv: 1}
+- {name: right_wrist_yaw_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.07
+  samples: 128
+  kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
+  warnings: []
+branches:
+- label: b1
+  dof: 6
+  instances: [left_hip_pitch_joint, right_hip_pitch_joint]
+- label: b2
+  dof: 17
+  instances: [waist_yaw_joint]
+body_classes:
+- links: [pelvis]
+  mass: 3.813
+  principal_moments: [0.007918400000000003, 0.009308900000000002, 0.010549]
+- links: [left_hip_pitch_link, right_hip_pitch_link]
+  mass: 1.35
+  principal_moments: [0.00116212, 0.0015342199999999998, 0.0018151700000000003]
+- links: [left_hip_roll_link, right_hip_roll_link]
+  mass: 1.52
+  principal_moments: [0.00148755, 0.002411690000000001, 0.00254986]
+- links: [left_hip_yaw_link, right_hip_yaw_link]
+  mass: 1.702
+  principal_moments: [0.0016013900000000014, 0.00717575, 0.0077616600000000036]
+- links: [left_knee_link, right_knee_link]
+  mass: 1.932
+  principal_moments: [0.0014645800000000003, 0.011277800000000003, 0.011380400000000002]
+- links: [left_ankle_pitch_link, right_ankle_pitch_link]
+  mass: 0.074
+  principal_moments: [6.919500000000002e-06, 1.4080500000000005e-05, 1.8900000000000002e-05]
+- links: [left_ankle_roll_link, right_ankle_roll_link]
+  mass: 0.608
+  principal_moments: [0.0002176209999999999, 0.0016160999999999992, 0.0016721799999999992]
+- links: [waist_yaw_link]
+  mass: 0.214
+  principal_moments: [0.00010220500000000004, 0.00010771400000000003, 0.00016353100000000004]
+- links: [waist_roll_link]
+  mass: 0.086
+  principal_moments: [6.339e-06, 7.079e-06, 8.245e-06]
+- links: [torso_link]
+  mass: 7.818
+  principal_moments: [0.027373499999999988, 0.109825, 0.12184700000000001]
+- links: [left_shoulder_pitch_link, right_shoulder_pitch_link]
+  mass: 0.718
+  principal_moments: [0.000406394, 0.0004328420000000003, 0.0004658640000000003]
+- links: [left_shoulder_roll_link, right_shoulder_roll_link]
+  mass: 0.643
+  principal_moments: [0.00038897699999999993, 0.0006180110000000002, 0.000691311]
+- links: [left_shoulder_yaw_link, right_shoulder_yaw_link]
+  mass: 0.734
+  principal_moments: [0.00040066100000000045, 0.0010321700000000013, 0.0010618700000000012]
+- links: [left_elbow_link, right_elbow_link]
+  mass: 0.6
+  principal_moments: [0.0002593530000000001, 0.0004216120000000001, 0.00044303500000000026]
+- links: [left_wrist_roll_link, right_wrist_roll_link]
+  mass: 0.085445
+  principal_moments: [3.5779800000000074e-05, 4.9664600000000067e-05, 5.482110000000007e-05]
+- links: [left_wrist_pitch_link, right_wrist_pitch_link]
+  mass: 0.48405
+  principal_moments: [0.0001646480000000002, 0.00042987300000000054, 0.00043035300000000056]
+- links: [left_wrist_yaw_link, right_wrist_yaw_link]
+  mass: 0.254576
+  principal_moments: [0.00014756600000000015, 0.000559993, 0.0006461130000000007]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
+        25, 26, 27, 28]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      pelvis: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_hip_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hip_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hip_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_knee_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_ankle_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_ankle_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_knee_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      right_ankle_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_ankle_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      waist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      waist_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      torso_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_shoulder_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      left_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      left_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_wrist_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_wrist_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_wrist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_shoulder_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      right_wrist_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_wrist_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_wrist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+    branch_permutations:
+      b1: [0, 1]
+      b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 22, 23, 24, 25, 26, 27, 28, 15, 16, 17,
+        18, 19, 20, 21]
+      sign: [1, -1, -1, 1, 1, -1, 1, -1, -1, 1, 1, -1, -1, -1, 1, 1, -1, -1, 1, -1, 1, -1, 1, -1, -1,
+        1, -1, 1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.000752
+      momentum_linear: 0.00168
+      momentum_angular: 0.000965
+      composite_inertia: 0.000554
+      gravity_torque: 0.000296
+      com: 0.00021
+      parameters: 0.0347
+    diagnosis:
+    - source_link: torso_link
+      image_link: torso_link
+      quantity: CoM
+      source_value: '[0.002032, -0.0003397, 0.1846] m'
+      image_value: '[0.002032, 0.0003397, 0.1846] m'
+      relative: 0.0036806147208653804
+      scaled: 0.000867905
+      scale: L
+      test: momentum_linear
+      contribution: 0.975
+    link_residuals:
+      pelvis: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_hip_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hip_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hip_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_knee_link: [0.0, 0.0, 0.0, 0.0, 1.14533e-06, 1.1162e-06, 2.24686e-07, 4.50413e-06, 0.00558122,
+        4.95552e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_ankle_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_ankle_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_knee_link: [0.0, 0.0, 0.0, 0.0, 1.14533e-06, 1.11619e-06, 2.24686e-07, 4.50412e-06, 0.00558121,
+        4.95552e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      right_ankle_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_ankle_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      waist_yaw_link: [0.0, 0.0, 0.0253663, 0.0, 0.0, 0.0, 0.0, 0.0244725, 0.0, 0.00181992, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      waist_roll_link: [0.0, 0.0, 0.0058766, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      torso_link: [0.0, 0.0, 0.00368061, 0.0, 0.0, 0.0, 0.0, 0.000374122, 0.0, 0.000186493, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      left_shoulder_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.74098e-05, 0.0,
+        0.0, 0.0, 0.0]
+      left_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      left_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_wrist_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_wrist_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_wrist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_shoulder_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.74103e-05,
+        0.0, 0.0, 0.0, 0.0]
+      right_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      right_wrist_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_wrist_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_wrist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+    branch_permutations:
+      b1: [1, 0]
+      b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00168
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: torso_link CoM (s_xz)
+rejected:
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of left_hip_yaw_joint to [-0.0462, 0.1165, -0.251] m; nearest
+    joint of the same type is left_hip_yaw_joint at [-0.0074, 0.1165, -0.2579] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of left_hip_yaw_joint to [-0.0462, -0.1165, -0.251] m; nearest
+    joint of the same type is right_hip_yaw_joint at [-0.0074, -0.1165, -0.2579] m'
+  residuals: {}
+  diagnosis: []
+artifacts:
+  representations: {file: g1.symmetry.npz, sha256: 723702d58cd03352c61fad8706c1370d40a450930a74f51139291350af4257e7}

@@ -1,0 +1,619 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: go2
+  source: mujoco_menagerie:unitree_go2/go2.xml
+  sha256: fb884943f0c676ce41c5089658ebda3a9089d67382effee6ecea1b144734c3d8
+  base: floating
+  length_scale: 0.4306710891224777
+  mass: 15.206408
+  format: mjcf
+joints:
+- {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: FL_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: FR_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: RL_calf_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_hip_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
+- {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
+identification:
+  tol: 0.07
+  samples: 128
+  kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
+  warnings: []
+branches:
+- label: b1
+  dof: 3
+  instances: [FL_hip_joint, FR_hip_joint, RL_hip_joint, RR_hip_joint]
+body_classes:
+- links: [base]
+  mass: 6.921
+  principal_moments: [0.024453100000000005, 0.09807710000000006, 0.10702700000000002]
+- links: [FL_hip, FR_hip, RL_hip, RR_hip]
+  mass: 0.678
+  principal_moments: [0.0004799670000000001, 0.0005960030000000004, 0.0008840300000000002]
+- links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
+  mass: 1.152
+  principal_moments: [0.0008787870000000006, 0.005841490000000001, 0.005949730000000001]
+- links: [FL_calf, FR_calf, RL_calf, RR_calf]
+  mass: 0.241352
+  principal_moments: [5.313969999999977e-05, 0.0014635599999999994, 0.0014900999999999998]
+group:
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [0, 1, 2, 3]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.000563
+      gravity_torque: 0.0
+      com: 0.0
+      parameters: 0.00241
+    diagnosis:
+    - source_link: base
+      image_link: base
+      quantity: rotational inertia
+      source_value: ixy -0.0001217 kg m^2
+      image_value: ixy 0.0001217 kg m^2
+      relative: 0.0024131032523023715
+      scaled: 0.00332001
+      scale: its largest entry
+      test: composite_inertia
+      contribution: 1.0
+    link_residuals:
+      base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00165283, 0.0, 0.00042388, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.000563
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: base rotational inertia (s_xz)
+rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.63, FR_calf_joint by 2.63, RL_calf_joint
+    by 2.63 (+5 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0253
+    momentum_linear: 0.0797
+    momentum_angular: 0.0695
+    composite_inertia: 0.0229
+    gravity_torque: 0.0124
+    com: 0.0134
+    parameters: 0.493
+  diagnosis:
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_linear
+    contribution: 0.142
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_linear
+    contribution: 0.112
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_linear
+    contribution: 0.105
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_linear
+    contribution: 0.103
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[0.02111, 0, 0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 0.49267185226913346
+    scaled: 0.0249192
+    scale: L
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081062
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081062
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.0767899639908106
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.0767899639908106
+    scaled: 0.107677
+    scale: its largest entry
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.63, FR_calf_joint by 2.63, RL_calf_joint
+    by 2.63 (+5 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0253
+    momentum_linear: 0.0797
+    momentum_angular: 0.0695
+    composite_inertia: 0.0229
+    gravity_torque: 0.0124
+    com: 0.0134
+    parameters: 0.493
+  diagnosis:
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_linear
+    contribution: 0.271
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_linear
+    contribution: 0.271
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[0.02111, 0, 0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 0.49267185226913346
+    scaled: 0.0249192
+    scale: L
+  - source_link: FR_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+  - source_link: RR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081062
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: FR_calf
+    image_link: FL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081062
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081062
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: RR_calf
+    image_link: RL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081062
+    scaled: 0.107677
+    scale: its largest entry
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.09, RR_thigh_joint by 2.09,
+    FL_thigh_joint by 2.09 (+1 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.00104
+    momentum_angular: 0.0837
+    composite_inertia: 0.0264
+    gravity_torque: 0.0461
+    com: 0.0461
+    parameters: 2.0
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[-0.02111, 0, 0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 2.0
+    scaled: 0.10116
+    scale: L
+    test: momentum_angular
+    contribution: 0.988
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
+    FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0253
+    momentum_linear: 0.0801
+    momentum_angular: 0.116
+    composite_inertia: 0.0309
+    gravity_torque: 0.0484
+    com: 0.0496
+    parameters: 1.94
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[-0.02111, 0, -0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 1.9383690169783723
+    scaled: 0.0980423
+    scale: L
+    test: momentum_angular
+    contribution: 0.393
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_angular
+    contribution: 0.117
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_angular
+    contribution: 0.097
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260359
+    scaled: 0.146201
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0546
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260368
+    scaled: 0.146201
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0522
+  - source_link: RL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+  - source_link: RR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+  - source_link: FL_calf
+    image_link: RL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081031
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: FR_calf
+    image_link: RR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081031
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: RL_calf
+    image_link: FL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081031
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: RR_calf
+    image_link: FR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081031
+    scaled: 0.107677
+    scale: its largest entry
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
+    FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0253
+    momentum_linear: 0.0801
+    momentum_angular: 0.116
+    composite_inertia: 0.0309
+    gravity_torque: 0.0484
+    com: 0.0496
+    parameters: 1.94
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[-0.02111, 0, -0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 1.9383690169783723
+    scaled: 0.0980423
+    scale: L
+    test: momentum_angular
+    contribution: 0.393
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_angular
+    contribution: 0.113
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+    test: momentum_angular
+    contribution: 0.101
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260365
+    scaled: 0.146201
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0541
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260365
+    scaled: 0.146201
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0527
+  - source_link: RL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0223, -0.0327] m'
+    image_value: '[-0.00374, 0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+  - source_link: RR_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0223, -0.0327] m'
+    image_value: '[-0.00374, -0.0223, -0.0327] m'
+    relative: 0.18814603062647897
+    scaled: 0.0173682
+    scale: L
+  - source_link: FL_calf
+    image_link: RR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081031
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: FR_calf
+    image_link: RL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081031
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: RL_calf
+    image_link: FR_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081031
+    scaled: 0.107677
+    scale: its largest entry
+  - source_link: RR_calf
+    image_link: FL_calf
+    quantity: rotational inertia
+    source_value: ixz 0.000119 kg m^2
+    image_value: ixz 5.967e-06 kg m^2
+    relative: 0.07678996399081031
+    scaled: 0.107677
+    scale: its largest entry
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.09, RR_thigh_joint by 2.09,
+    FL_thigh_joint by 2.09 (+1 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.00104
+    momentum_angular: 0.0837
+    composite_inertia: 0.0263
+    gravity_torque: 0.0461
+    com: 0.0461
+    parameters: 2.0
+  diagnosis:
+  - source_link: base
+    image_link: base
+    quantity: CoM
+    source_value: '[-0.02111, 0, 0.005366] m'
+    image_value: '[0.02111, 0, -0.005366] m'
+    relative: 2.0
+    scaled: 0.10116
+    scale: L
+    test: momentum_angular
+    contribution: 0.988
+artifacts:
+  representations: {file: go2.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

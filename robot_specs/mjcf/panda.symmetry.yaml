@@ -1,0 +1,144 @@
+schema_version: 1
+generator: morphoid 0.1.0
+robot:
+  name: panda
+  source: mujoco_menagerie:franka_emika_panda/panda.xml
+  sha256: 8f636d2bb204f8df4b39206025d3d796b01d30ca7e90d77b42d5a097ab9e53ba
+  base: fixed
+  length_scale: 1.036741529987102
+  mass: 17.451901
+  format: mjcf
+joints:
+- {name: joint1, type: revolute, nq: 1, nv: 1}
+- {name: joint2, type: revolute, nq: 1, nv: 1}
+- {name: joint3, type: revolute, nq: 1, nv: 1}
+- {name: joint4, type: revolute, nq: 1, nv: 1}
+- {name: joint5, type: revolute, nq: 1, nv: 1}
+- {name: joint6, type: revolute, nq: 1, nv: 1}
+- {name: joint7, type: revolute, nq: 1, nv: 1}
+- {name: finger_joint1, type: prismatic, nq: 1, nv: 1}
+- {name: finger_joint2, type: prismatic, nq: 1, nv: 1}
+identification:
+  tol: 0.07
+  samples: 128
+  kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
+  warnings: ['equality joint (line 270): couples "finger_joint1" and "finger_joint2"; morphoid treats
+      coupled joints as independent, as mimic joints in a URDF']
+branches:
+- label: b1
+  dof: 9
+  instances: [joint1]
+body_classes:
+- links: [link0]
+  mass: 0.629769
+  principal_moments: [0.0031305107846664603, 0.0038798390919025424, 0.004304650123430997]
+- links: [link1]
+  mass: 4.970684
+  principal_moments: [0.008524556277543014, 0.7034354292338563, 0.7071370144886007]
+- links: [link2]
+  mass: 0.646926
+  principal_moments: [0.002734250497989515, 0.028300106936833828, 0.031032642565176634]
+- links: [link3]
+  mass: 3.228604
+  principal_moments: [0.001246354440723826, 0.04147925727066558, 0.04150138828861051]
+- links: [link4]
+  mass: 3.587895
+  principal_moments: [0.010620083333833154, 0.028148276242039725, 0.03495964042412695]
+- links: [link5]
+  mass: 1.225946
+  principal_moments: [0.008034370472607936, 0.02885309126066138, 0.03676253826673041]
+- links: [link6]
+  mass: 1.666555
+  principal_moments: [0.001597865069234997, 0.004310373704197198, 0.005842761226567695]
+- links: [link7]
+  mass: 1.465522
+  principal_moments: [0.0064837231042755555, 0.014023429661302574, 0.016537599606794948]
+- links: [left_finger, right_finger]
+  mass: 0.015
+  principal_moments: [7.499999999999841e-07, 2.3749999999999506e-06, 2.375e-06]
+group:
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
+  elements:
+  - name: e
+    description: identity
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8]
+      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      link0: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link6: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link7: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_finger: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      right_finger: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: s_n[0.473,-0.881,0]
+  description: reflection through the plane with normal [0.473,-0.881,0]
+  R: [[0.5523085532207745, 0.8336397675490146, 0.0], [0.8336397675490146, -0.5523085532207744, 0.0], [
+      0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of finger_joint1 to [0.0486, 0.0734, 0.8676] m; nearest joint
+    of the same type is finger_joint1 at [0.0486, 0.0734, 1.1984] m'
+  residuals: {}
+  diagnosis: []
+- name: s_n[0.881,0.473,0]
+  description: reflection through the plane with normal [0.881,0.473,0]
+  R: [[-0.5523085532207745, -0.8336397675490146, 0.0], [-0.8336397675490146, 0.5523085532207744, 0.0],
+    [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the origin of finger_joint1 to [-0.0486, -0.0734, 0.8676] m; nearest joint
+    of the same type is finger_joint1 at [-0.0486, -0.0734, 1.1984] m'
+  residuals: {}
+  diagnosis: []
+artifacts:
+  representations: {file: panda.symmetry.npz, sha256: c68d2b81b05aab4da1e96ea6b70e95644e9e378bb72758730183def4d6848289}
