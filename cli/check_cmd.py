@@ -64,7 +64,7 @@ def check(
     specs: Annotated[Path | None, typer.Option("--specs", help="Folder of specs: ROBOT pairs with DIR/<name>.symmetry.yaml (urdf/solo12.urdf -> DIR/solo12.symmetry.yaml).")] = None,
     expect_group: Annotated[str | None, typer.Option("--expect-group", help="Group label every ROBOT must have, e.g. C2xC2.")] = None,
     min_order: Annotated[int | None, typer.Option("--min-order", help="Smallest group order accepted.")] = None,
-    tol: Annotated[float | None, typer.Option("--tol", help="Acceptance tolerance (default: the spec's, else 2e-2).")] = None,
+    tol: Annotated[float | None, typer.Option("--tol", help="Acceptance tolerance (default: the spec's, else 7e-2).")] = None,
     fmt: Annotated[str, typer.Option("--format", help=f"Output: {', '.join(FORMATS)}.")] = "text",
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Write the report to FILE instead of stdout.")] = None,
     xacro_arg: Annotated[list[str], typer.Option("--xacro-arg", help="xacro argument NAME:=VALUE (repeatable).")] = [],  # noqa: B006

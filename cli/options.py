@@ -12,7 +12,7 @@ from morphoid.spec import MAX_SAMPLES
 def check_tol(tol: float | None, option: str = "--tol") -> float | None:
     """A tolerance is a finite number > 0 (``nan`` and ``inf`` parse as floats)."""
     if tol is not None and not (math.isfinite(tol) and tol > 0):
-        raise UsageError(f"{option} {tol}: must be a finite number > 0, e.g. {option} 2e-2")
+        raise UsageError(f"{option} {tol}: must be a finite number > 0, e.g. {option} 7e-2")
     return tol
 
 

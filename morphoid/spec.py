@@ -164,7 +164,7 @@ def _check_consistency(doc: dict, where: str) -> None:
     ident = doc["identification"]
     if not ident["tol"] > 0:
         raise SpecError(f"{where}: identification/tol is {ident['tol']}; a tolerance must be a finite "
-                        f"number > 0 (the default is 2e-2); {regenerate}")
+                        f"number > 0 (the default is 7e-2); {regenerate}")
     if not 1 <= ident["samples"] <= MAX_SAMPLES:
         raise SpecError(f"{where}: identification/samples is {ident['samples']}; expected 1 to "
                         f"{MAX_SAMPLES}; {regenerate}")
@@ -492,7 +492,37 @@ def load_spec(path: Path) -> SymmetryGroup:
         fix = f"regenerate both with morphoid identify {group.robot.name} -o {path}"
         npz_path, data = artifact_bytes(path, entry, fix)
         _check_artifact_names(group, npz_path, data, fix)
+    _check_composition(group, str(path))
     return group
+
+
+COMPOSITION_TOL = 1e-6  # stored numbers are printed to 17 digits; an edit is far larger
+
+
+def _check_composition(group: SymmetryGroup, where: str) -> None:
+    """The elements compose as the Cayley table says: R_a R_b = R_ab and (g_a g_b).q = g_a.(g_b.q).
+
+    A schema-valid edit of one element (another R, a flipped sign) leaves every entry plausible
+    on its own; only the group law ties them together. Offsets of revolute angles compose modulo
+    a full turn, those of prismatic joints exactly.
+    """
+    if group.order == 1:
+        return
+    rep = group.rep("Q_js")
+    A, offsets, periodic = rep.matrices, np.asarray(rep.offsets), np.asarray(rep.periodic, dtype=bool)
+    R = np.array([e.R for e in group.elements], dtype=float)
+    for a in range(group.order):
+        for b in range(group.order):
+            c = int(group.cayley[a][b])
+            what = f"{group.names[a]} * {group.names[b]} is {group.names[c]} by group/cayley"
+            if np.abs(R[a] @ R[b] - R[c]).max() > COMPOSITION_TOL:
+                raise SpecError(f"{where}: group/elements: {what}, but their R do not compose to its R; "
+                                "an element was edited: regenerate the spec with morphoid identify")
+            d = A[a] @ offsets[b] + offsets[a] - offsets[c]
+            d = np.where(periodic, (d + np.pi) % (2 * np.pi) - np.pi, d)
+            if np.abs(A[a] @ A[b] - A[c]).max(initial=0) > COMPOSITION_TOL or np.abs(d).max(initial=0) > COMPOSITION_TOL:
+                raise SpecError(f"{where}: group/elements: {what}, but their joint_space maps do not compose "
+                                "to its map; an element was edited: regenerate the spec with morphoid identify")
 
 
 def _check_artifact_names(group: SymmetryGroup, npz_path: Path, data: bytes, fix: str) -> None:
@@ -504,6 +534,7 @@ def _check_artifact_names(group: SymmetryGroup, npz_path: Path, data: bytes, fix
         with np.load(io.BytesIO(data), allow_pickle=False) as archive:
             joints = [str(x) for x in archive["coordinates_TqQ_js"]]
             elements = [str(x) for x in archive["element_names"]]
+            stored = {name: archive[name] for name in ("R", "rep_TqQ_js") if name in archive.files}
     except (KeyError, ValueError, OSError, EOFError, zipfile.BadZipFile) as e:
         raise ArtifactError(f"{npz_path}: not an NPZ of plain arrays with the spec's names "
                             f"({type(e).__name__}: {e}); {fix}") from e
@@ -515,6 +546,18 @@ def _check_artifact_names(group: SymmetryGroup, npz_path: Path, data: bytes, fix
                             f"{(list(group.robot.joint_names)[k:k + 1] or ['none'])[0]!r} in the YAML); {fix}")
     if elements != list(group.names):
         raise ArtifactError(f"{npz_path}: its elements differ from the spec's; {fix}")
+    # The YAML is what consumers act with; the NPZ must hold the same maps (an edited R or sign in
+    # the YAML keeps both files well formed and their hashes right, but they no longer agree).
+    expected = {"R": np.array([e.R for e in group.elements], dtype=float),
+                "rep_TqQ_js": group.rep("TqQ_js").matrices}
+    for name, values in expected.items():
+        array = stored.get(name)
+        if array is None or array.shape != values.shape or not np.allclose(array, values, rtol=0,
+                                                                          atol=COMPOSITION_TOL):
+            k = next((i for i in range(group.order) if array is None or array.shape != values.shape
+                      or not np.allclose(array[i], values[i], rtol=0, atol=COMPOSITION_TOL)), 0)
+            raise ArtifactError(f"{npz_path}: its {name} of element {group.names[k]!r} differs from the "
+                                f"spec's; one of the two was edited; {fix}")
 
 
 def check_robot_matches(group: SymmetryGroup, joints, where: str) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from pathlib import Path
 import shutil
 import subprocess
 import sys
@@ -241,3 +242,56 @@ def test_check_still_writes_its_report_when_a_description_is_unreadable(tmp_path
 
     report = json.loads((tmp_path / "report.json").read_text())
     assert "bad.urdf" in json.dumps(report) and "good" in json.dumps(report)
+
+
+# ------------------------------------------------ an element edited consistently-looking
+SOLO12 = Path(__file__).resolve().parents[1] / "robot_specs" / "solo12.symmetry.yaml"
+
+
+def _solo12_edited(tmp_path, edit):
+    return _edited(SOLO12, tmp_path, edit)
+
+
+def _element(doc, name):
+    return next(e for e in doc["group"]["elements"] if e["name"] == name)
+
+
+def test_another_elements_rotation_in_the_yaml_is_refused(tmp_path):
+    """s_xz given s_yz's R: orthogonal, schema-valid, hash of the NPZ right, but not the NPZ's R."""
+    def edit(doc):
+        _element(doc, "s_xz")["R"] = [row[:] for row in _element(doc, "s_yz")["R"]]
+
+    with pytest.raises(SpecError, match="R of element 's_xz' differs"):
+        load_spec(_solo12_edited(tmp_path, edit))
+
+
+def test_a_flipped_sign_in_the_yaml_is_refused(tmp_path):
+    def edit(doc):
+        sign = _element(doc, "s_xz")["joint_space"]["sign"]
+        sign[0] = -sign[0]
+
+    with pytest.raises(SpecError, match="rep_TqQ_js of element 's_xz' differs"):
+        load_spec(_solo12_edited(tmp_path, edit))
+
+
+def test_elements_that_break_the_group_law_are_refused():
+    """A YAML whose NPZ was rebuilt from it would agree with it: the Cayley table still catches the edit."""
+    import yaml
+
+    from morphoid.spec import _check_composition, from_document
+
+    doc = yaml.safe_load(SOLO12.read_text())
+    _check_composition(from_document(doc, "as written"), "as written")
+    sign = _element(doc, "s_xz")["joint_space"]["sign"]
+    sign[0] = -sign[0]
+    with pytest.raises(SpecError, match="s_xz .* do not compose"):
+        _check_composition(from_document(doc, "edited"), "edited")
+    _element(doc, "s_xz")["joint_space"]["sign"][0] *= -1
+    _element(doc, "s_xz")["R"] = [row[:] for row in _element(doc, "s_yz")["R"]]
+    with pytest.raises(SpecError, match="R do not compose"):
+        _check_composition(from_document(doc, "edited"), "edited")
+
+
+def test_every_committed_spec_satisfies_the_group_law():
+    for path in sorted(SOLO12.parent.glob("**/*.symmetry.yaml")):
+        load_spec(path)
