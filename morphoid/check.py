@@ -44,7 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import MorphoidError, UsageError
+from .errors import MorphoidError, SpecError, UsageError
 from .geometry import length_scale, pose
 from .group import same_element
 from .identify import DEFAULT_SAMPLES, DEFAULT_TOL, find_symmetries
@@ -404,6 +404,11 @@ def check_robot(
     else:
         loaded = load_robot(robot, fixed_base=fixed_base, xacro_args=xacro_args,
                             package_dirs=package_dirs)
+    if expected is not None and expected.robot.format != loaded.source_format:
+        where = spec_path or "the spec"
+        raise SpecError(f"{where}: recorded from a {expected.robot.format.upper()} description, but "
+                        f"{_description_path(robot, loaded) or loaded.name} is {loaded.source_format.upper()}; "
+                        f"pass the spec recorded from this file (for MJCF files: --specs robot_specs/mjcf)")
     tol = tol if tol is not None else (expected.tol if expected is not None else DEFAULT_TOL)
     samples = samples or (expected.samples if expected is not None else DEFAULT_SAMPLES)
     kinematic_only = bool(expected.kinematic_only) if expected is not None else False

@@ -418,6 +418,18 @@ def test_check_pairs_mjcf_files_with_specs_by_stem(tmp_path):
     assert result.exit_code == 0, result.output
 
 
+def test_check_refuses_a_spec_recorded_from_the_other_format(tmp_path):
+    """Same stem, other format (robot_specs/go2 from the URDF beside robot_specs/mjcf/go2): exit 2, not a false alarm."""
+    urdf, mjcf = write_twin(tmp_path, "biped_ref")
+    specs = tmp_path / "specs"
+    specs.mkdir()
+    assert runner.invoke(app, ["identify", str(urdf), "-o",
+                               str(specs / "biped_ref.symmetry.yaml")]).exit_code == 0
+    result = runner.invoke(app, ["check", str(mjcf), "--specs", str(specs)])
+    assert result.exit_code == 2, result.output
+    assert "recorded from a URDF description" in result.output and "MJCF" in result.output
+
+
 def test_show_and_export_take_an_mjcf_spec(tmp_path):
     pytest.importorskip("matplotlib")
     _, mjcf = write_twin(tmp_path, "biped_ref")
