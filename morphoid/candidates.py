@@ -5,8 +5,10 @@ documented center: morphoid's isometries fix the base frame's origin, so a float
 by conjugation X_g X_B X_g^-1 with no translation). R must map the base's labelled features onto
 themselves:
 
-- the *anchors*, the origins of the joints attaching each kinematic branch to the base, labelled by
-  branch type (a front-left hip may only go to another hip of the same type);
+- the *anchors* of the joints attaching each kinematic branch to the base, labelled by branch type
+  (a front-left hip may only go to another hip of the same type). A joint is a line, so its anchor
+  is the point of its axis closest to the base origin (``geometry.joint_anchors``), with the axis
+  direction up to sign: a joint origin written anywhere along its own axis gives the same anchor;
 - the base's centre of mass and its rotational inertia, R I_B R^T = I_B.
 
 Anchor geometry, not the inertia, fixes the discrete rotations: a base whose principal moments are
@@ -27,7 +29,7 @@ import numpy as np
 
 from .assignment import linear_sum_assignment
 from .branches import subtree_signatures
-from .geometry import Pose
+from .geometry import Pose, joint_anchors
 from .robot import Robot
 
 PAIR_TOL = 0.05  # anchor matching tolerance, fraction of the robot's length scale L
@@ -59,11 +61,12 @@ def base_features(robot: Robot, p0: Pose, L: float) -> list[Feature]:
     """The anchors and branch axes of the base, labelled by branch type, plus the base CoM."""
     signatures = subtree_signatures(robot)
     labels = {sig: f"t{k}" for k, sig in enumerate(sorted(set(signatures)))}
+    anchors = joint_anchors(robot, p0)
     features = []
     for j in robot.children(-1):
         label = labels[signatures[j]]
-        if np.linalg.norm(p0.origins[j + 1]) > 1e-6 * L:
-            features.append(Feature(p0.origins[j + 1], label, False))
+        if np.linalg.norm(anchors[j + 1]) > 1e-6 * L:
+            features.append(Feature(anchors[j + 1], label, False))
         features.append(Feature(p0.axes[j + 1], label + "/axis", True))
     if np.linalg.norm(p0.coms[0]) > 1e-3 * L and p0.masses[0] > 0:
         features.append(Feature(p0.coms[0], "com", False))
@@ -84,10 +87,11 @@ def _principal_axes(inertia: np.ndarray) -> list[Feature]:
 def _gauge_direction(robot: Robot, p0: Pose, axis: np.ndarray, L: float) -> np.ndarray:
     """A direction normal to ``axis`` fixed by the first links (rank-one anchor sets)."""
     best, best_norm = None, 1e-6 * L
+    anchors = joint_anchors(robot, p0)
     for j in robot.children(-1):
-        points = [p0.coms[j + 1]] + [p0.origins[k + 1] for k in robot.children(j)]
+        points = [p0.coms[j + 1]] + [anchors[k + 1] for k in robot.children(j)]
         for x in points:
-            rel = x - p0.origins[j + 1]
+            rel = x - anchors[j + 1]
             perp = rel - axis * (rel @ axis)
             if np.linalg.norm(perp) > best_norm:
                 best, best_norm = perp, np.linalg.norm(perp)

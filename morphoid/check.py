@@ -10,8 +10,9 @@ tolerance and samples, then compared with the recorded group G:
   within tol (MORPHOID001);
 - the fingerprint: for every body pair (k, phi_g(k)), the vector f_k of absolute relative
   differences of :data:`morphoid.verify.FINGERPRINT_COMPONENTS` (mass; CoM x, y, z and the six
-  inertia entries in the image body's joint frame; joint origin and axis x, y, z in the base
-  frame) must not exceed the recorded one in any component: f_k,i > f_k,i,rec + FINGERPRINT_ATOL
+  inertia entries in the image body's joint frame; joint origin (its anchor on the axis line,
+  see :func:`morphoid.geometry.joint_anchors`) and axis x, y, z in the base frame) must not
+  exceed the recorded one in any component: f_k,i > f_k,i,rec + FINGERPRINT_ATOL
   + FINGERPRINT_RTOL f_k,i,rec is a regression (MORPHOID004) naming the links, the quantity whose
   component grew, both values and the quantity's recorded relative difference.
 

@@ -63,6 +63,23 @@ def pose(robot: Robot, q: np.ndarray, data: pin.Data | None = None) -> Pose:
     return Pose(masses, coms, inertias, origins, axes, rotations)
 
 
+def joint_anchors(robot: Robot, p: Pose) -> np.ndarray:
+    """(nb, 3) [m] a point on every joint's axis line that does not depend on where its origin is written.
+
+    A 1-dof joint is a line: sliding its origin along its own axis and moving the child frame back
+    describes the same robot, and real descriptions do this freely. The anchor of joint k is the
+    point of its line closest to its parent's anchor; the base's (index 0) is its frame origin.
+    Anchors are built from lines only, so an isometry R fixing the base origin maps anchors onto
+    anchors, and turning a joint about its axis turns every anchor below it with the bodies.
+    """
+    anchors = np.empty_like(p.origins)
+    anchors[0] = p.origins[0]
+    for k, joint in enumerate(robot.joints):
+        o, a = p.origins[k + 1], p.axes[k + 1]
+        anchors[k + 1] = o + a * (a @ (anchors[joint.parent + 1] - o))
+    return anchors
+
+
 def length_scale(robot: Robot, neutral_pose: Pose | None = None) -> float:
     """Characteristic size L [m]: the largest distance of a joint or CoM from the base origin."""
     p = neutral_pose if neutral_pose is not None else pose(robot, robot.neutral())

@@ -26,7 +26,7 @@ import numpy as np
 import pinocchio as pin
 
 from .assignment import linear_sum_assignment
-from .geometry import Pose, pose
+from .geometry import Pose, joint_anchors, pose
 from .joint_action import JointAction
 from .robot import Robot
 from .transform import act_q, random_configurations, velocity_rep
@@ -213,16 +213,21 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
 
     Each quantity is relative to its own scale: |m' - m| / max(m, MASS_FLOOR M); CoM and joint
     origin |c' - R c| / max(|R c|, LENGTH_FLOOR L); inertia ||I' - R I R^T||_F / max(||I||_F,
-    INERTIA_FLOOR max_k ||I_k||_F); joint axis 1 - |a' . R a|. The fingerprint splits the same
-    differences per component (the axis as |a' - s R a|, s = sign(a' . R a)). Where pinocchio merged
-    several URDF links into one body, the links are paired too, so a diagnosis names the link to fix
-    (a foot fixed to a shin), not only the body. ``L`` and ``total_mass`` set the floors (the
-    recorded ones in a check); ``p0`` is the pose at q0 if already computed.
+    INERTIA_FLOOR max_k ||I_k||_F); joint axis 1 - |a' . R a|. A joint origin is its anchor on the
+    axis line (``geometry.joint_anchors``), its lever taken from the parent's anchor. The
+    fingerprint splits the same differences per component (the axis as |a' - s R a|,
+    s = sign(a' . R a)). Where pinocchio merged several URDF links into one body, the links are
+    paired too, so a diagnosis names the link to fix (a foot fixed to a shin), not only the body.
+    ``L`` and ``total_mass`` set the floors (the recorded ones in a check); ``p0`` is the pose at
+    q0 if already computed.
     """
     if p0 is None:
         p0 = pose(robot, robot.neutral())
     p1 = pose(robot, act_q(robot, R, action, robot.neutral()))
     phi = [0] + [int(i) + 1 for i in action.joint_map]
+    # A joint is a line: its "origin" is compared as its anchor (geometry.joint_anchors), so an
+    # origin written elsewhere on the same axis is the same joint.
+    a0, a1 = joint_anchors(robot, p0), joint_anchors(robot, p1)
     inertia_ref = max(np.linalg.norm(p0.inertias, axis=(1, 2)).max(), 1e-12)
     floors = (MASS_FLOOR * total_mass, LENGTH_FLOOR * L, INERTIA_FLOOR * inertia_ref)
     out = []
@@ -231,8 +236,8 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
         causes = []
         if k > 0:
             joint = ("joint", robot.joints[m - 1].name)
-            lever_src = R @ (p0.origins[k] - p0.origins[robot.joints[k - 1].parent + 1])
-            lever_img = p1.origins[m] - p1.origins[robot.joints[m - 1].parent + 1]
+            lever_src = R @ (a0[k] - a0[robot.joints[k - 1].parent + 1])
+            lever_img = a1[m] - a1[robot.joints[m - 1].parent + 1]
             scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
             causes.append(Cause(Discrepancy(
                 src_key, img_key, "joint origin", fmt_vec(lever_src, "m"), fmt_vec(lever_img, "m"),
