@@ -227,5 +227,19 @@ def base_candidates(robot: Robot, p0: Pose, L: float) -> list[Candidate]:
         inertia_error = float(np.linalg.norm(R @ inertia @ R.T - inertia) / inertia_norm)
         member = com_error <= PAIR_TOL and inertia_error <= INERTIA_TOL
         out.append(Candidate(R, anchor_error, com_error, inertia_error, member))
-    out.sort(key=lambda c: (not np.allclose(c.R, np.eye(3)), c.anchor_error))
+    out.sort(key=lambda c: (not np.allclose(c.R, np.eye(3)), c.anchor_error, *_listing_key(robot, p0, c.R)))
     return out
+
+
+def _listing_key(robot: Robot, p0: Pose, R: np.ndarray) -> tuple[int, bool]:
+    """How candidates are listed, independent of how they were generated.
+
+    Where R sends the first branch (the base child whose origin is nearest R o_1), then
+    rotations before reflections.
+    """
+    kids = robot.children(-1)
+    if not kids:
+        return 0, bool(np.linalg.det(R) < 0)
+    target = R @ p0.origins[kids[0] + 1]
+    image = int(np.argmin([np.linalg.norm(p0.origins[k + 1] - target) for k in kids]))
+    return image, bool(np.linalg.det(R) < 0)

@@ -65,8 +65,9 @@ class Discrepancy:
 
 
 # A pair's fingerprint, one absolute relative difference per component, in this order (the
-# spec's ``link_residuals`` arrays): CoM and inertia in the image body's joint frame, joint origin
-# (the lever from the parent joint) and axis in the base frame at q0.
+# spec's ``link_residuals`` arrays): CoM (from the joint's anchor) and inertia in the image body's
+# joint frame, joint origin (the lever from the parent joint's anchor) and axis in the base frame
+# at q0.
 FINGERPRINT_COMPONENTS = (
     "mass", "com_x", "com_y", "com_z", "ixx", "iyy", "izz", "ixy", "ixz", "iyz",
     "origin_x", "origin_y", "origin_z", "axis_x", "axis_y", "axis_z",
@@ -259,7 +260,7 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
             rows, cols = linear_sum_assignment(cost)
             pairs = [(links_src[r], links_img[c]) for r, c in zip(rows, cols, strict=True)]
         for a, b in pairs:
-            causes += _compare_mass(a, b, R, p0.origins[k], p1.origins[m], p1.rotations[m], *floors)
+            causes += _compare_mass(a, b, R, a0[k], a1[m], p1.rotations[m], *floors)
         fingerprint = np.zeros(len(FINGERPRINT_COMPONENTS))
         for c in causes:
             at = component_indices(c.discrepancy.quantity)

@@ -127,3 +127,89 @@ def on_world(text: str) -> str:
     head, rest = text.split("\n", 1)
     return (head + '\n<link name="world"/>\n<joint name="anchor" type="fixed"><parent link="world"/>'
             f'<child link="{root}"/><origin xyz="0 0 0.5" rpy="0 0 0"/></joint>\n' + rest)
+
+
+def slide_along_axis(text: str, joint: str, distance: float) -> str:
+    """The same robot with ``joint``'s origin moved by ``distance`` [m] along its own axis.
+
+    The child's frame moves with the origin, so everything attached to the child (inertial,
+    child joint origins, visuals) is moved back by the same amount in the child frame. A
+    revolute, continuous or prismatic joint turns or slides along its axis, which commutes with
+    a shift along that axis: the robot is the same at every configuration (the test oracle).
+    """
+    from lxml import etree
+
+    root = etree.fromstring(text.encode())
+    el = next(j for j in root.findall("joint") if j.get("name") == joint)
+    origin = el.find("origin")
+    axis = np.array([float(x) for x in el.find("axis").get("xyz").split()])
+    axis = axis / np.linalg.norm(axis)
+    rpy = [float(x) for x in origin.get("rpy", "0 0 0").split()]
+    xyz = np.array([float(x) for x in origin.get("xyz", "0 0 0").split()])
+    cr, sr, cp, sp, cy, sy = (f(a) for a in rpy for f in (np.cos, np.sin))
+    rot = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                    [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                    [-sp, cp * sr, cp * cr]])
+    origin.set("xyz", " ".join(repr(float(v)) for v in xyz + distance * rot @ axis))
+    child = el.find("child").get("link")
+
+    def shift(node):
+        o = node.find("origin")
+        if o is None:
+            o = etree.SubElement(node, "origin")
+        p = np.array([float(x) for x in o.get("xyz", "0 0 0").split()]) - distance * axis
+        o.set("xyz", " ".join(repr(float(v)) for v in p))
+
+    link = next(lk for lk in root.findall("link") if lk.get("name") == child)
+    for tag in ("inertial", "visual", "collision"):
+        for node in link.findall(tag):
+            shift(node)
+    for j in root.findall("joint"):
+        if j.find("parent").get("link") == child:
+            shift(j)
+    return etree.tostring(root).decode()
+
+
+def _arm(prefix: str, parent: str, xyz, side: float, shoulder_axis=(0, 1, 0)) -> str:
+    """shoulder pitch (y) -> shoulder roll (x) -> elbow (y) -> forearm, mirrored by ``side``."""
+    s = _joint(f"{prefix}_shoulder_pitch", "revolute", parent, f"{prefix}_shoulder", xyz, axis=shoulder_axis)
+    s += _link(f"{prefix}_shoulder", 0.3, (0, 0.05 * side, 0), box_inertia(0.3, 0.06, 0.1, 0.06))
+    s += _joint(f"{prefix}_shoulder_roll", "revolute", f"{prefix}_shoulder", f"{prefix}_upper_arm",
+                (0, 0.1 * side, 0), axis=(1, 0, 0))
+    s += _link(f"{prefix}_upper_arm", 0.5, (0.01, 0.005 * side, -0.12), box_inertia(0.5, 0.05, 0.05, 0.25))
+    s += _joint(f"{prefix}_elbow", "revolute", f"{prefix}_upper_arm", f"{prefix}_forearm", (0, 0, -0.25),
+                axis=(0, 1, 0))
+    s += _link(f"{prefix}_forearm", 0.3, (0.0, 0.0, -0.1), box_inertia(0.3, 0.04, 0.04, 0.2))
+    return s
+
+
+def humanoid(*, shoulders_at_one_point: bool = False) -> str:
+    """A biped whose pelvis carries a torso on a pitch joint (axis y, in the sagittal plane), the
+    torso two mirrored arms: sagittal mirror s_xz by construction.
+
+    ``shoulders_at_one_point`` starts both shoulder chains at the same origin on the sagittal
+    plane with the same axis (the shoulders' lateral offset is in the first arm link), so the two
+    sibling chains are told apart only by what lies below their first joint.
+    """
+    s = '<robot name="humanoid">\n'
+    s += _link("pelvis", 3.0, (0, 0, 0.03), box_inertia(3.0, 0.15, 0.3, 0.1))
+    for side, y in (("left", 0.1), ("right", -0.1)):
+        s += _leg(side, "pelvis", (0.0, y, -0.05), 0.0, thigh_com_y=0.015 * np.sign(y), foot_mass=0.3)
+    s += _joint("torso_pitch", "revolute", "pelvis", "torso", (0.0, 0.0, 0.1), axis=(0, 1, 0))
+    s += _link("torso", 6.0, (0.0, 0.0, 0.2), box_inertia(6.0, 0.2, 0.3, 0.4))
+    for side, sgn in (("left", 1.0), ("right", -1.0)):
+        xyz = (0.0, 0.0, 0.35) if shoulders_at_one_point else (0.0, 0.12 * sgn, 0.35)
+        s += _arm(side, "torso", xyz, sgn)
+    return s + "</robot>\n"
+
+
+def differential_drive() -> str:
+    """A box base on two wheels sharing one axle (continuous, axis y through the base origin) and
+    a fixed caster: both wheel axes are the same line, the mirror s_xz swaps the wheels."""
+    s = '<robot name="diffdrive">\n'
+    s += _link("base", 4.0, (0.05, 0, 0.05), box_inertia(4.0, 0.4, 0.3, 0.1))
+    for side, sgn in (("left", 1.0), ("right", -1.0)):
+        s += _joint(f"{side}_wheel", "continuous", "base", f"{side}_wheel_link", (0.0, 0.18 * sgn, 0.0),
+                    axis=(0, 1, 0))
+        s += _link(f"{side}_wheel_link", 0.5, (0.0, 0.01 * sgn, 0.0), box_inertia(0.5, 0.1, 0.03, 0.1))
+    return s + "</robot>\n"
