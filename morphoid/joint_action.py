@@ -391,7 +391,8 @@ def derive_joint_action(robot: Robot, R: np.ndarray, p0: Pose, L: float):
     """Return (JointAction, None) realising R on the joint space, or (None, KinematicMismatch).
 
     The tree is walked from the base; where a joint has several kinematic solutions for its
-    offset, each is tried in turn until its whole subtree maps (depth first, backtracking).
+    offset, each is derived with its whole subtree (depth first); those whose subtree does not map
+    are dropped, and of the others the one placing the subtree's bodies best is kept.
     """
     n = robot.n_js
     state = _Walk(robot, R, p0, L)
@@ -459,10 +460,10 @@ class _Walk:
             )
         self.sign[i] = np.sign(cosine) * (1.0 if joint_i.type == PRISMATIC else self.det)
         options = _offset_options(robot, R, p0, self.a0, self.p_img, self.a_img, j, i, L)
-        first_problem = None
+        first_problem, found = None, []
         for attempt, (value, free) in enumerate(options):
             if attempt:
-                if self.trials >= MAX_TRIALS:
+                if self.trials >= MAX_TRIALS and found:
                     break
                 self._reset(j, i)
             self.trials += 1
@@ -471,10 +472,34 @@ class _Walk:
                 set_joint(robot, self.q_img, i, value)
                 self._refresh()
             problem = self._children(j, i)
-            if problem is None:
+            if problem is not None:
+                first_problem = first_problem or problem
+                continue
+            if len(options) == 1:
                 return None
-            first_problem = first_problem or problem
-        return first_problem
+            # Several kinematic solutions map the subtree: the one that places its bodies best
+            # wins (the mass distribution ranks solutions, it never moves one).
+            found.append((self._placement(j), attempt, self._snapshot()))
+        if not found:
+            return first_problem
+        _, _, best = min(found, key=lambda f: (round(f[0], 9), f[1]))
+        self._restore(best)
+        return None
+
+    def _placement(self, j: int) -> float:
+        """How far the bodies of j's subtree land from their images: sum of CoM distances / L."""
+        below = subtree(self.robot, j)
+        src = np.array([self.R @ self.p0.coms[k + 1] for k in below])
+        img = np.array([self.p_img.coms[self.phi[k] + 1] for k in below])
+        return float(np.linalg.norm(src - img, axis=1).sum() / self.L)
+
+    def _snapshot(self):
+        return self.phi.copy(), self.sign.copy(), self.offset.copy(), self.free.copy(), self.q_img.copy()
+
+    def _restore(self, snapshot) -> None:
+        phi, sign, offset, free, q_img = snapshot
+        self.phi[:], self.sign[:], self.offset[:], self.free[:], self.q_img[:] = phi, sign, offset, free, q_img
+        self._refresh()
 
     def _children(self, j: int, i: int) -> KinematicMismatch | None:
         robot = self.robot

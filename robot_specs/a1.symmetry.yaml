@@ -224,13 +224,13 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  reason: mass_matrix_js residual 0.0545 > tol 0.02
   residuals:
-    com: 0.0089
+    com: 0.0107
     inertia: 0.0158
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.00251
-    potential: 0.00429
+    mass_matrix_js: 0.0545
+    mass_matrix: 0.00281
+    potential: 0.00499
     parameters: 0.242
   diagnosis:
   - source_link: trunk
@@ -265,39 +265,39 @@ rejected:
     relative: 0.1826975077807986
   - source_link: FL_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901108
   - source_link: FR_calf
     image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901108
   - source_link: RL_calf
     image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901108
   - source_link: RR_calf
     image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901108
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  reason: mass_matrix_js residual 0.0545 > tol 0.02
   residuals:
-    com: 0.0161
+    com: 0.0172
     inertia: 0.0158
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.00512
-    potential: 0.0104
+    mass_matrix_js: 0.0545
+    mass_matrix: 0.00536
+    potential: 0.0106
     parameters: 2.0
   diagnosis:
   - source_link: trunk
@@ -332,39 +332,39 @@ rejected:
     relative: 0.1826975077807986
   - source_link: FL_calf
     image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901108
   - source_link: FR_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901108
   - source_link: RL_calf
     image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901108
   - source_link: RR_calf
     image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901108
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  reason: mass_matrix_js residual 0.0545 > tol 0.02
   residuals:
-    com: 0.00874
+    com: 0.0106
     inertia: 0.0158
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.00238
-    potential: 0.00458
+    mass_matrix_js: 0.0545
+    mass_matrix: 0.00272
+    potential: 0.00477
     parameters: 0.183
   diagnosis:
   - source_link: FL_thigh
@@ -393,39 +393,39 @@ rejected:
     relative: 0.1826975077807986
   - source_link: FL_calf
     image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901081
   - source_link: FR_calf
     image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901081
   - source_link: RL_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901081
   - source_link: RR_calf
     image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901081
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  reason: mass_matrix_js residual 0.0545 > tol 0.02
   residuals:
-    com: 0.0161
+    com: 0.0172
     inertia: 0.0158
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.00519
-    potential: 0.0108
+    mass_matrix_js: 0.0545
+    mass_matrix: 0.00543
+    potential: 0.011
     parameters: 1.99
   diagnosis:
   - source_link: trunk
@@ -460,27 +460,27 @@ rejected:
     relative: 0.1826975077807986
   - source_link: FL_calf
     image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901081
   - source_link: FR_calf
     image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901081
   - source_link: RL_calf
     image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901081
   - source_link: RR_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
+    quantity: CoM
+    source_value: '[-0.006435, 0, -0.1074] m'
+    image_value: '[0.006435, 0, -0.1074] m'
+    relative: 0.11963120220901081
 artifacts:
   representations: {file: a1.symmetry.npz, sha256: eceb3e259c5cff47bb14e4e40faa30c11cac67c177c1e3319f1eff977e1cfaed}

@@ -322,14 +322,165 @@ group:
     branch_permutations:
       b1: [0]
 rejected:
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_[0.975,0.224,0]
+  description: rotation by 180 deg about [0.975,0.224,0]
+  R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_[0.224,-0.975,0]
+  description: rotation by 180 deg about [0.224,-0.975,0]
+  R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [-0.0, -0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: s_n[0.224,-0.975,0]
+  description: reflection through the plane with normal [0.224,-0.975,0]
+  R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
+    [0.0, 0.0, 1.0]]
   stage: dynamics
   reason: mass_matrix_js residual 0.0379 > tol 0.02
   residuals:
-    com: 0.00437
+    com: 0.00422
     inertia: 0.0107
+    mass_matrix_js: 0.0379
+    mass_matrix: 0.0379
+    potential: 0.00663
+    parameters: 1.24
+  diagnosis:
+  - source_link: LeftPsyonicAbilityBaseLink
+    image_link: Right_thumb_base
+    quantity: CoM
+    source_value: '[0.02242, -0.000158, -0.02559] m'
+    image_value: '[0.04638, 0.003596, -0.05992] m'
+    relative: 1.2356877947368523
+  - source_link: RightPsyonicAbilityBaseLink
+    image_link: Left_thumb_base
+    quantity: CoM
+    source_value: '[-0.02242, 0.000158, -0.02559] m'
+    image_value: '[0.001715, -0.003651, -0.05596] m'
+    relative: 1.1458672252127866
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.01357, 0.007163] m'
+    image_value: '[0.03237, -0.01357, 0.007163] m'
+    relative: 0.7575231889750812
+  - source_link: Right_thumb_L1
+    image_link: Left_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.003116] m'
+    image_value: '[0.01461, -0.001891, -0.003116] m'
+    relative: 0.41392001534124767
+  - source_link: Left_thumb_L1
+    image_link: Right_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.003116] m'
+    image_value: '[0.01461, -0.001891, -0.003116] m'
+    relative: 0.4139200153412475
+  - source_link: Left_thumb_L2
+    image_link: Right_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.00415] m'
+    image_value: '[0.03002, 0.005595, -0.00415] m'
+    relative: 0.26935084761684314
+  - source_link: Right_thumb_L2
+    image_link: Left_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.00415] m'
+    image_value: '[0.03002, 0.005595, -0.00415] m'
+    relative: 0.2693508476163907
+  - source_link: LeftWristRollLink
+    image_link: RightWristRollLink
+    quantity: CoM
+    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+    relative: 0.17020735260134356
+  - source_link: RightWristRollLink
+    image_link: LeftWristRollLink
+    quantity: CoM
+    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+    relative: 0.14561708981589247
+  - source_link: RightElbowPitchLink
+    image_link: LeftElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0003922 kg m^2
+    image_value: izz 0.0004897 kg m^2
+    relative: 0.14412256404897336
+  - source_link: LeftElbowPitchLink
+    image_link: RightElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0004897 kg m^2
+    image_value: izz 0.0003922 kg m^2
+    relative: 0.12801913334347345
+  - source_link: NeckYawLink
+    image_link: NeckYawLink
+    quantity: CoM
+    source_value: '[0.007143, -0.006943, 0.1098] m'
+    image_value: '[0.007143, 0.006943, 0.1098] m'
+    relative: 0.12592288828152157
+  - source_link: Pelvis
+    image_link: Pelvis
+    quantity: rotational inertia
+    source_value: ixy -0.001955 kg m^2
+    image_value: ixy -0.000125 kg m^2
+    relative: 0.11782156129705063
+  - source_link: SpineYawLink
+    image_link: SpineYawLink
+    quantity: CoM
+    source_value: '[0.00785, -0.001802, 0.03065] m'
+    image_value: '[0.00785, 0.001802, 0.03065] m'
+    relative: 0.11371080201410966
+  - source_link: RightShoulderYawLink
+    image_link: LeftShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.0246 kg m^2
+    image_value: iyy 0.02655 kg m^2
+    relative: 0.10055921697615844
+  - source_link: LeftShoulderYawLink
+    image_link: RightShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.02655 kg m^2
+    image_value: iyy 0.0246 kg m^2
+    relative: 0.0931391685574198
+  - source_link: SpineRollLink
+    image_link: SpineRollLink
+    quantity: CoM
+    source_value: '[0.000674, -0.000626, 0.019] m'
+    image_value: '[0.000674, 0.000626, 0.019] m'
+    relative: 0.06583147346936802
+- name: s_n[0.975,0.224,0]
+  description: reflection through the plane with normal [0.975,0.224,0]
+  R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
+    [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0379 > tol 0.02
+  residuals:
+    com: 0.00945
+    inertia: 0.0128
     mass_matrix_js: 0.0379
     mass_matrix: 0.0379
     potential: 0.00663
@@ -365,42 +516,48 @@ rejected:
     source_value: '[0.01461, -0.001891, 0.003116] m'
     image_value: '[0.01461, -0.001891, -0.003116] m'
     relative: 0.4139200153412475
-  - source_link: Right_thumb_L2
-    image_link: Left_thumb_L2
+  - source_link: Pelvis
+    image_link: Pelvis
     quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.26935084761694733
+    source_value: '[0.009962, 0.003051, 0.05646] m'
+    image_value: '[-0.0103, -0.001599, 0.05646] m'
+    relative: 0.36201188473579987
   - source_link: Left_thumb_L2
     image_link: Right_thumb_L2
     quantity: CoM
     source_value: '[0.03002, 0.005595, 0.00415] m'
     image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.2693508476169473
+    relative: 0.2693508476168433
+  - source_link: Right_thumb_L2
+    image_link: Left_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.00415] m'
+    image_value: '[0.03002, 0.005595, -0.00415] m'
+    relative: 0.26935084761639083
   - source_link: LeftWristRollLink
     image_link: RightWristRollLink
     quantity: CoM
     source_value: '[4.053e-05, -0.01038, 0.0003553] m'
     image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.17020735260134418
+    relative: 0.17020735260134398
   - source_link: RightWristRollLink
     image_link: LeftWristRollLink
     quantity: CoM
     source_value: '[-4.81e-05, 0.01214, 0.000196] m'
     image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-    relative: 0.14561708981589544
+    relative: 0.14561708981589247
   - source_link: RightElbowPitchLink
     image_link: LeftElbowPitchLink
     quantity: rotational inertia
     source_value: izz 0.0003922 kg m^2
     image_value: izz 0.0004897 kg m^2
-    relative: 0.1441225640489734
+    relative: 0.14412256404897336
   - source_link: LeftElbowPitchLink
     image_link: RightElbowPitchLink
     quantity: rotational inertia
     source_value: izz 0.0004897 kg m^2
     image_value: izz 0.0003922 kg m^2
-    relative: 0.12801913334347365
+    relative: 0.12801913334347345
   - source_link: NeckYawLink
     image_link: NeckYawLink
     quantity: CoM
@@ -412,134 +569,13 @@ rejected:
     quantity: CoM
     source_value: '[0.00785, -0.001802, 0.03065] m'
     image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.1137108020141097
+    relative: 0.11371080201410971
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
     source_value: iyy 0.0246 kg m^2
     image_value: iyy 0.02655 kg m^2
-    relative: 0.10055921697615865
-  - source_link: LeftShoulderYawLink
-    image_link: RightShoulderYawLink
-    quantity: rotational inertia
-    source_value: iyy 0.02655 kg m^2
-    image_value: iyy 0.0246 kg m^2
-    relative: 0.09313916855741974
-  - source_link: SpineRollLink
-    image_link: SpineRollLink
-    quantity: CoM
-    source_value: '[0.000674, -0.000626, 0.019] m'
-    image_value: '[0.000674, 0.000626, 0.019] m'
-    relative: 0.06583147346936802
-  - source_link: Pelvis
-    image_link: Pelvis
-    quantity: CoM
-    source_value: '[-0.0103, 0.001599, 0.05646] m'
-    image_value: '[-0.0103, -0.001599, 0.05646] m'
-    relative: 0.05570338545127768
-- name: s_yz
-  description: reflection through the yz-plane
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0379 > tol 0.02
-  residuals:
-    com: 0.00938
-    inertia: 0.0107
-    mass_matrix_js: 0.0379
-    mass_matrix: 0.0379
-    potential: 0.00663
-    parameters: 1.24
-  diagnosis:
-  - source_link: LeftPsyonicAbilityBaseLink
-    image_link: Right_thumb_base
-    quantity: CoM
-    source_value: '[0.02242, -0.000158, -0.02559] m'
-    image_value: '[0.04638, 0.003596, -0.05992] m'
-    relative: 1.2356877947368523
-  - source_link: RightPsyonicAbilityBaseLink
-    image_link: Left_thumb_base
-    quantity: CoM
-    source_value: '[-0.02242, 0.000158, -0.02559] m'
-    image_value: '[0.001715, -0.003651, -0.05596] m'
-    relative: 1.1458672252127866
-  - source_link: Head
-    image_link: Head
-    quantity: CoM
-    source_value: '[0.03237, 0.01357, 0.007163] m'
-    image_value: '[0.03237, -0.01357, 0.007163] m'
-    relative: 0.7575231889750811
-  - source_link: Right_thumb_L1
-    image_link: Left_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412476
-  - source_link: Left_thumb_L1
-    image_link: Right_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412475
-  - source_link: Pelvis
-    image_link: Pelvis
-    quantity: CoM
-    source_value: '[0.0103, -0.001599, 0.05646] m'
-    image_value: '[-0.0103, -0.001599, 0.05646] m'
-    relative: 0.3586406211512844
-  - source_link: Left_thumb_L2
-    image_link: Right_thumb_L2
-    quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.2693508476169473
-  - source_link: Right_thumb_L2
-    image_link: Left_thumb_L2
-    quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.2693508476169473
-  - source_link: LeftWristRollLink
-    image_link: RightWristRollLink
-    quantity: CoM
-    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
-    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.1702073526013442
-  - source_link: RightWristRollLink
-    image_link: LeftWristRollLink
-    quantity: CoM
-    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
-    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-    relative: 0.14561708981589544
-  - source_link: RightElbowPitchLink
-    image_link: LeftElbowPitchLink
-    quantity: rotational inertia
-    source_value: izz 0.0003922 kg m^2
-    image_value: izz 0.0004897 kg m^2
-    relative: 0.14412256404897342
-  - source_link: LeftElbowPitchLink
-    image_link: RightElbowPitchLink
-    quantity: rotational inertia
-    source_value: izz 0.0004897 kg m^2
-    image_value: izz 0.0003922 kg m^2
-    relative: 0.12801913334347367
-  - source_link: NeckYawLink
-    image_link: NeckYawLink
-    quantity: CoM
-    source_value: '[0.007143, -0.006943, 0.1098] m'
-    image_value: '[0.007143, 0.006943, 0.1098] m'
-    relative: 0.12592288828152157
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: CoM
-    source_value: '[0.00785, -0.001802, 0.03065] m'
-    image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.11371080201410967
-  - source_link: RightShoulderYawLink
-    image_link: LeftShoulderYawLink
-    quantity: rotational inertia
-    source_value: iyy 0.0246 kg m^2
-    image_value: iyy 0.02655 kg m^2
-    relative: 0.10055921697615865
+    relative: 0.10055921697615837
   - source_link: LeftShoulderYawLink
     image_link: RightShoulderYawLink
     quantity: rotational inertia

@@ -96,7 +96,7 @@ group:
   label: C2xC2
   order: 4
   point_group: C2v
-  generators: [s_xz, r180_z]
+  generators: [r180_z, 's_n[0.224,-0.975,0]']
   cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
   elements:
   - name: e
@@ -155,155 +155,6 @@ group:
         0.0]
       RightGripperYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
-      RightSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RightSakeBaseFingerLink2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 14, 15, 16, 17, 18, 19, 20, 22, 21, 12, 13, 3, 4, 5, 6, 7, 8, 9, 11, 10]
-      sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    residuals:
-      com: 0.00401
-      inertia: 0.0107
-      mass_matrix_js: 0.00201
-      mass_matrix: 0.00201
-      potential: 0.000246
-      parameters: 0.758
-    diagnosis:
-    - source_link: Head
-      image_link: Head
-      quantity: CoM
-      source_value: '[0.03237, 0.01357, 0.007163] m'
-      image_value: '[0.03237, -0.01357, 0.007163] m'
-      relative: 0.7575231889750812
-    - source_link: LeftWristRollLink
-      image_link: RightWristRollLink
-      quantity: CoM
-      source_value: '[4.053e-05, -0.01038, 0.0003553] m'
-      image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-      relative: 0.17020735260134418
-    - source_link: RightWristRollLink
-      image_link: LeftWristRollLink
-      quantity: CoM
-      source_value: '[-4.81e-05, 0.01214, 0.000196] m'
-      image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-      relative: 0.14561708981589544
-    - source_link: RightElbowPitchLink
-      image_link: LeftElbowPitchLink
-      quantity: rotational inertia
-      source_value: izz 0.0003922 kg m^2
-      image_value: izz 0.0004897 kg m^2
-      relative: 0.1441225640489734
-    - source_link: LeftElbowPitchLink
-      image_link: RightElbowPitchLink
-      quantity: rotational inertia
-      source_value: izz 0.0004897 kg m^2
-      image_value: izz 0.0003922 kg m^2
-      relative: 0.12801913334347365
-    - source_link: NeckYawLink
-      image_link: NeckYawLink
-      quantity: CoM
-      source_value: '[0.007143, -0.006943, 0.1098] m'
-      image_value: '[0.007143, 0.006943, 0.1098] m'
-      relative: 0.1259228882815216
-    - source_link: SpineYawLink
-      image_link: SpineYawLink
-      quantity: CoM
-      source_value: '[0.00785, -0.001802, 0.03065] m'
-      image_value: '[0.00785, 0.001802, 0.03065] m'
-      relative: 0.1137108020141097
-    - source_link: RightShoulderYawLink
-      image_link: LeftShoulderYawLink
-      quantity: rotational inertia
-      source_value: iyy 0.0246 kg m^2
-      image_value: iyy 0.02655 kg m^2
-      relative: 0.10055921697615865
-    - source_link: LeftShoulderYawLink
-      image_link: RightShoulderYawLink
-      quantity: rotational inertia
-      source_value: iyy 0.02655 kg m^2
-      image_value: iyy 0.0246 kg m^2
-      relative: 0.09313916855741974
-    - source_link: LeftGripperYawLink
-      image_link: RightGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, 0.009761] m'
-      image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797674
-    - source_link: RightGripperYawLink
-      image_link: LeftGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, 0.009761] m'
-      image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797674
-    - source_link: SpineRollLink
-      image_link: SpineRollLink
-      quantity: CoM
-      source_value: '[0.000674, -0.000626, 0.019] m'
-      image_value: '[0.000674, 0.000626, 0.019] m'
-      relative: 0.06583147346936802
-    - source_link: Pelvis
-      image_link: Pelvis
-      quantity: CoM
-      source_value: '[-0.0103, 0.001599, 0.05646] m'
-      image_value: '[-0.0103, -0.001599, 0.05646] m'
-      relative: 0.05570338545127768
-    link_residuals:
-      Pelvis: [0.0, 0.0, 0.0557034, 0.0, 0.0, 0.0, 0.0, 0.0102075, 0.0, 0.0133082, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      SpineYawLink: [0.0, 0.0, 0.113711, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      SpineRollLink: [0.0, 0.0, 0.0658315, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      Torso: [0.0, 0.0, 0.000735977, 0.0, 0.0, 0.0, 0.0, 0.000488258, 0.0, 0.00198343, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      LeftShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00382705, 0.00353357, 0.00396206, 0.000933284, 0.000316964,
-        0.000792411, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderRollLink: [0.0, 0.000629596, 0.000244134, 3.38204e-05, 0.000120788, 0.00038652, 0.000265733,
-        0.000869671, 0.000314048, 0.000144945, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderYawLink: [0.0, 0.000626483, 0.0018583, 0.00228473, 0.0504624, 0.0515465, 0.00168032,
-        0.000266424, 0.041644, 4.74816e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftElbowPitchLink: [0.0, 0.0175902, 0.0654489, 0.0205264, 0.0816086, 0.0282423, 0.086865, 0.0143439,
-        0.00472189, 0.0215603, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristYawLink: [0.0, 0.000171413, 0.000332843, 4.7922e-05, 0.00111, 0.00123141, 0.000901878,
-        0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
-        0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      LeftSakeBaseFingerLink2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      NeckYawLink: [0.0, 0.0, 0.125923, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      Head: [0.0, 0.0, 0.757523, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0956966, 0.0,
-        0.0, 0.0, 0.0]
-      RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
-        0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderRollLink: [0.0, 0.000629754, 0.000244195, 3.38288e-05, 0.000120745, 0.000386383, 0.000265638,
-        0.000869362, 0.000313936, 0.000144894, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderYawLink: [0.0, 0.000625062, 0.00185409, 0.00227954, 0.0544825, 0.055653, 0.00181418,
-        0.000287649, 0.0449616, 5.12642e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightElbowPitchLink: [0.0, 0.0177461, 0.066029, 0.0207083, 0.0918741, 0.0317948, 0.0977917, 0.0161482,
-        0.00531586, 0.0242724, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristYawLink: [0.0, 0.000171406, 0.000332829, 4.792e-05, 0.00111206, 0.00123369, 0.000903548,
-        0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
-        0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
       RightSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       RightSakeBaseFingerLink2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -379,20 +230,21 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: s_yz
-    description: reflection through the yz-plane
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  - name: s_n[0.224,-0.975,0]
+    description: reflection through the plane with normal [0.224,-0.975,0]
+    R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
+      [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1, 2, 14, 15, 16, 17, 18, 19, 20, 22, 21, 12, 13, 3, 4, 5, 6, 7, 8, 9, 11, 10]
       sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+      offset: [0.45128977575042484, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
     feasible_limits: false
-    limit_mismatch: 1.4999964923557072
+    limit_mismatch: 0.21547449185944656
     residuals:
-      com: 0.00923
+      com: 0.00384
       inertia: 0.0107
       mass_matrix_js: 0.00201
       mass_matrix: 0.00201
@@ -404,73 +256,73 @@ group:
       quantity: CoM
       source_value: '[0.03237, 0.01357, 0.007163] m'
       image_value: '[0.03237, -0.01357, 0.007163] m'
-      relative: 0.7575231889750811
-    - source_link: Pelvis
-      image_link: Pelvis
-      quantity: CoM
-      source_value: '[0.0103, -0.001599, 0.05646] m'
-      image_value: '[-0.0103, -0.001599, 0.05646] m'
-      relative: 0.3586406211512844
+      relative: 0.7575231889750812
     - source_link: LeftWristRollLink
       image_link: RightWristRollLink
       quantity: CoM
       source_value: '[4.053e-05, -0.01038, 0.0003553] m'
       image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-      relative: 0.1702073526013442
+      relative: 0.17020735260134356
     - source_link: RightWristRollLink
       image_link: LeftWristRollLink
       quantity: CoM
       source_value: '[-4.81e-05, 0.01214, 0.000196] m'
       image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-      relative: 0.14561708981589544
+      relative: 0.14561708981589247
     - source_link: RightElbowPitchLink
       image_link: LeftElbowPitchLink
       quantity: rotational inertia
       source_value: izz 0.0003922 kg m^2
       image_value: izz 0.0004897 kg m^2
-      relative: 0.14412256404897342
+      relative: 0.14412256404897336
     - source_link: LeftElbowPitchLink
       image_link: RightElbowPitchLink
       quantity: rotational inertia
       source_value: izz 0.0004897 kg m^2
       image_value: izz 0.0003922 kg m^2
-      relative: 0.12801913334347367
+      relative: 0.12801913334347345
     - source_link: NeckYawLink
       image_link: NeckYawLink
       quantity: CoM
       source_value: '[0.007143, -0.006943, 0.1098] m'
       image_value: '[0.007143, 0.006943, 0.1098] m'
       relative: 0.12592288828152157
+    - source_link: Pelvis
+      image_link: Pelvis
+      quantity: rotational inertia
+      source_value: ixy -0.001955 kg m^2
+      image_value: ixy -0.000125 kg m^2
+      relative: 0.11782156129705063
     - source_link: SpineYawLink
       image_link: SpineYawLink
       quantity: CoM
       source_value: '[0.00785, -0.001802, 0.03065] m'
       image_value: '[0.00785, 0.001802, 0.03065] m'
-      relative: 0.11371080201410967
+      relative: 0.11371080201410966
     - source_link: RightShoulderYawLink
       image_link: LeftShoulderYawLink
       quantity: rotational inertia
       source_value: iyy 0.0246 kg m^2
       image_value: iyy 0.02655 kg m^2
-      relative: 0.10055921697615865
+      relative: 0.10055921697615844
     - source_link: LeftShoulderYawLink
       image_link: RightShoulderYawLink
       quantity: rotational inertia
       source_value: iyy 0.02655 kg m^2
       image_value: iyy 0.0246 kg m^2
-      relative: 0.09313916855741974
+      relative: 0.0931391685574198
     - source_link: LeftGripperYawLink
       image_link: RightGripperYawLink
       quantity: CoM
       source_value: '[-0.000217, 0.000349, 0.009761] m'
       image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797675
+      relative: 0.07144577167797864
     - source_link: RightGripperYawLink
       image_link: LeftGripperYawLink
       quantity: CoM
       source_value: '[-0.000217, 0.000349, 0.009761] m'
       image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797675
+      relative: 0.07144577167797864
     - source_link: SpineRollLink
       image_link: SpineRollLink
       quantity: CoM
@@ -478,8 +330,8 @@ group:
       image_value: '[0.000674, 0.000626, 0.019] m'
       relative: 0.06583147346936802
     link_residuals:
-      Pelvis: [0.0, 0.358641, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0102075, 0.0899513, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      Pelvis: [0.0, 0.00580573, 0.0252913, 0.0, 0.0362005, 0.0362005, 0.0, 0.0746947, 0.00160068, 0.006973,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       SpineYawLink: [0.0, 0.0, 0.113711, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       SpineRollLink: [0.0, 0.0, 0.0658315, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
@@ -506,8 +358,8 @@ group:
         0.0, 0.0]
       NeckYawLink: [0.0, 0.0, 0.125923, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      Head: [0.0, 0.0, 0.757523, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0956966, 0.0,
-        0.0, 0.0, 0.0]
+      Head: [0.0, 0.0, 0.757523, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
       RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
         0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RightShoulderRollLink: [0.0, 0.000629754, 0.000244195, 3.38288e-05, 0.000120745, 0.000386383, 0.000265638,
@@ -528,6 +380,190 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [0]
-rejected: []
+  - name: s_n[0.975,0.224,0]
+    description: reflection through the plane with normal [0.975,0.224,0]
+    R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
+      [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 14, 15, 16, 17, 18, 19, 20, 22, 21, 12, 13, 3, 4, 5, 6, 7, 8, 9, 11, 10]
+      sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1]
+      offset: [-2.6903028778393683, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.2845220004962608
+    residuals:
+      com: 0.0093
+      inertia: 0.0128
+      mass_matrix_js: 0.00201
+      mass_matrix: 0.00201
+      potential: 0.000246
+      parameters: 0.758
+    diagnosis:
+    - source_link: Head
+      image_link: Head
+      quantity: CoM
+      source_value: '[0.03237, 0.01357, 0.007163] m'
+      image_value: '[0.03237, -0.01357, 0.007163] m'
+      relative: 0.7575231889750812
+    - source_link: Pelvis
+      image_link: Pelvis
+      quantity: CoM
+      source_value: '[0.009962, 0.003051, 0.05646] m'
+      image_value: '[-0.0103, -0.001599, 0.05646] m'
+      relative: 0.36201188473579987
+    - source_link: LeftWristRollLink
+      image_link: RightWristRollLink
+      quantity: CoM
+      source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+      image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+      relative: 0.17020735260134398
+    - source_link: RightWristRollLink
+      image_link: LeftWristRollLink
+      quantity: CoM
+      source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+      image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+      relative: 0.14561708981589247
+    - source_link: RightElbowPitchLink
+      image_link: LeftElbowPitchLink
+      quantity: rotational inertia
+      source_value: izz 0.0003922 kg m^2
+      image_value: izz 0.0004897 kg m^2
+      relative: 0.14412256404897336
+    - source_link: LeftElbowPitchLink
+      image_link: RightElbowPitchLink
+      quantity: rotational inertia
+      source_value: izz 0.0004897 kg m^2
+      image_value: izz 0.0003922 kg m^2
+      relative: 0.12801913334347345
+    - source_link: NeckYawLink
+      image_link: NeckYawLink
+      quantity: CoM
+      source_value: '[0.007143, -0.006943, 0.1098] m'
+      image_value: '[0.007143, 0.006943, 0.1098] m'
+      relative: 0.1259228882815216
+    - source_link: SpineYawLink
+      image_link: SpineYawLink
+      quantity: CoM
+      source_value: '[0.00785, -0.001802, 0.03065] m'
+      image_value: '[0.00785, 0.001802, 0.03065] m'
+      relative: 0.11371080201410971
+    - source_link: RightShoulderYawLink
+      image_link: LeftShoulderYawLink
+      quantity: rotational inertia
+      source_value: iyy 0.0246 kg m^2
+      image_value: iyy 0.02655 kg m^2
+      relative: 0.10055921697615837
+    - source_link: LeftShoulderYawLink
+      image_link: RightShoulderYawLink
+      quantity: rotational inertia
+      source_value: iyy 0.02655 kg m^2
+      image_value: iyy 0.0246 kg m^2
+      relative: 0.09313916855741974
+    - source_link: LeftGripperYawLink
+      image_link: RightGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, 0.009761] m'
+      image_value: '[-0.000217, -0.000349, 0.009761] m'
+      relative: 0.07144577167797865
+    - source_link: RightGripperYawLink
+      image_link: LeftGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, 0.009761] m'
+      image_value: '[-0.000217, -0.000349, 0.009761] m'
+      relative: 0.07144577167797865
+    - source_link: SpineRollLink
+      image_link: SpineRollLink
+      quantity: CoM
+      source_value: '[0.000674, -0.000626, 0.019] m'
+      image_value: '[0.000674, 0.000626, 0.019] m'
+      relative: 0.06583147346936802
+    link_residuals:
+      Pelvis: [0.0, 0.352835, 0.0809947, 0.0, 0.0362005, 0.0362005, 0.0, 0.0746947, 0.0883506, 0.0202812,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      SpineYawLink: [0.0, 0.0, 0.113711, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      SpineRollLink: [0.0, 0.0, 0.0658315, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      Torso: [0.0, 0.0, 0.000735977, 0.0, 0.0, 0.0, 0.0, 0.000488258, 0.0, 0.00198343, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      LeftShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00382705, 0.00353357, 0.00396206, 0.000933284, 0.000316964,
+        0.000792411, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftShoulderRollLink: [0.0, 0.000629596, 0.000244134, 3.38204e-05, 0.000120788, 0.00038652, 0.000265733,
+        0.000869671, 0.000314048, 0.000144945, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftShoulderYawLink: [0.0, 0.000626483, 0.0018583, 0.00228473, 0.0504624, 0.0515465, 0.00168032,
+        0.000266424, 0.041644, 4.74816e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftElbowPitchLink: [0.0, 0.0175902, 0.0654489, 0.0205264, 0.0816086, 0.0282423, 0.086865, 0.0143439,
+        0.00472189, 0.0215603, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftWristYawLink: [0.0, 0.000171413, 0.000332843, 4.7922e-05, 0.00111, 0.00123141, 0.000901878,
+        0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
+        0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      LeftSakeBaseFingerLink2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      NeckYawLink: [0.0, 0.0, 0.125923, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      Head: [0.0, 0.0, 0.757523, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
+        0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightShoulderRollLink: [0.0, 0.000629754, 0.000244195, 3.38288e-05, 0.000120745, 0.000386383, 0.000265638,
+        0.000869362, 0.000313936, 0.000144894, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightShoulderYawLink: [0.0, 0.000625062, 0.00185409, 0.00227954, 0.0544825, 0.055653, 0.00181418,
+        0.000287649, 0.0449616, 5.12642e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightElbowPitchLink: [0.0, 0.0177461, 0.066029, 0.0207083, 0.0918741, 0.0317948, 0.0977917, 0.0161482,
+        0.00531586, 0.0242724, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightWristYawLink: [0.0, 0.000171406, 0.000332829, 4.792e-05, 0.00111206, 0.00123369, 0.000903548,
+        0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
+        0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      RightSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      RightSakeBaseFingerLink2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+    branch_permutations:
+      b1: [0]
+rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_[0.975,0.224,0]
+  description: rotation by 180 deg about [0.975,0.224,0]
+  R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_[0.224,-0.975,0]
+  description: rotation by 180 deg about [0.224,-0.975,0]
+  R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [-0.0, -0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
-  representations: {file: alex_sake_hands.symmetry.npz, sha256: 685c891ad2cf054be6a45afb25c2783fcbd23f0283a63d12d26d5933fa41a0af}
+  representations: {file: alex_sake_hands.symmetry.npz, sha256: 8415750db5925ca2790e4357e3e435f7368859b8f5480bff9600769acce52df3}

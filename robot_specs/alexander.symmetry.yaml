@@ -157,6 +157,22 @@ group:
     branch_permutations:
       b1: [1, 0]
       b2: [0]
-rejected: []
+rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LEFT_HIP_Z through [0.102, -0.1595, -0.015] m; nearest
+    joint of the same type is RIGHT_HIP_Z, its line through [-0.102, -0.1595, -0.015] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LEFT_HIP_Z through [0.102, 0.1595, -0.015] m; nearest
+    joint of the same type is LEFT_HIP_Z, its line through [-0.102, 0.1595, -0.015] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: alexander.symmetry.npz, sha256: 90deb5150244e511431c5886facbc0e8ebcecf258f08b068a8f83a2a7b1790e9}

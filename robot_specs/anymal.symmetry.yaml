@@ -230,13 +230,13 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.128 > tol 0.02
+  reason: mass_matrix_js residual 0.2 > tol 0.02
   residuals:
-    com: 0.128
+    com: 0.135
     inertia: 0.00959
-    mass_matrix_js: 0.0328
-    mass_matrix: 0.0655
-    potential: 0.0951
+    mass_matrix_js: 0.2
+    mass_matrix: 0.0688
+    potential: 0.0957
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -248,27 +248,27 @@ rejected:
   - source_link: LF_SHANK
     image_link: LF_SHANK
     quantity: CoM
-    source_value: '[-0.01544, -0.004617, -0.02669] m'
+    source_value: '[-0.03082, -0.004617, 0.0008931] m'
     image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141088483725
-  - source_link: RF_SHANK
-    image_link: RF_SHANK
-    quantity: CoM
-    source_value: '[-0.01544, 0.004617, -0.02669] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141088483725
+    relative: 1.9771106446320372
   - source_link: LH_SHANK
     image_link: LH_SHANK
     quantity: CoM
-    source_value: '[0.01544, -0.004617, -0.02669] m'
+    source_value: '[0.03082, -0.004617, 0.0008931] m'
     image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141038309476
+    relative: 1.9771106446320372
+  - source_link: RF_SHANK
+    image_link: RF_SHANK
+    quantity: CoM
+    source_value: '[-0.03082, 0.004617, 0.0008931] m'
+    image_value: '[0.03082, 0.004617, 0.0008931] m'
+    relative: 1.9771106446320372
   - source_link: RH_SHANK
     image_link: RH_SHANK
     quantity: CoM
-    source_value: '[0.01544, 0.004617, -0.02669] m'
+    source_value: '[0.03082, 0.004617, 0.0008931] m'
     image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141038309476
+    relative: 1.9771106446320372
   - source_link: LF_THIGH
     image_link: LF_THIGH
     quantity: rotational inertia
@@ -321,13 +321,13 @@ rejected:
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.128 > tol 0.02
+  reason: mass_matrix_js residual 0.2 > tol 0.02
   residuals:
-    com: 0.128
+    com: 0.135
     inertia: 0.00712
-    mass_matrix_js: 0.0328
-    mass_matrix: 0.0656
-    potential: 0.095
+    mass_matrix_js: 0.2
+    mass_matrix: 0.0689
+    potential: 0.0956
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -336,30 +336,30 @@ rejected:
     source_value: '[0.001961, -0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 1.9992093793769672
-  - source_link: LH_SHANK
-    image_link: LF_SHANK
-    quantity: CoM
-    source_value: '[-0.01544, -0.004617, -0.02669] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141063396608
-  - source_link: RH_SHANK
-    image_link: RF_SHANK
-    quantity: CoM
-    source_value: '[-0.01544, 0.004617, -0.02669] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141063396608
   - source_link: LF_SHANK
     image_link: LH_SHANK
     quantity: CoM
-    source_value: '[0.01544, -0.004617, -0.02669] m'
+    source_value: '[0.03082, -0.004617, 0.0008931] m'
     image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141063396606
+    relative: 1.9771106446320372
+  - source_link: LH_SHANK
+    image_link: LF_SHANK
+    quantity: CoM
+    source_value: '[-0.03082, -0.004617, 0.0008931] m'
+    image_value: '[0.03082, -0.004617, 0.0008931] m'
+    relative: 1.9771106446320372
   - source_link: RF_SHANK
     image_link: RH_SHANK
     quantity: CoM
-    source_value: '[0.01544, 0.004617, -0.02669] m'
+    source_value: '[0.03082, 0.004617, 0.0008931] m'
     image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141063396606
+    relative: 1.9771106446320372
+  - source_link: RH_SHANK
+    image_link: RF_SHANK
+    quantity: CoM
+    source_value: '[-0.03082, 0.004617, 0.0008931] m'
+    image_value: '[0.03082, 0.004617, 0.0008931] m'
+    relative: 1.9771106446320372
   - source_link: LH_THIGH
     image_link: LF_THIGH
     quantity: rotational inertia
@@ -412,13 +412,13 @@ rejected:
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.128 > tol 0.02
+  reason: mass_matrix_js residual 0.2 > tol 0.02
   residuals:
-    com: 0.128
+    com: 0.135
     inertia: 0.00901
-    mass_matrix_js: 0.0328
-    mass_matrix: 0.0655
-    potential: 0.0949
+    mass_matrix_js: 0.2
+    mass_matrix: 0.0689
+    potential: 0.0955
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -430,27 +430,27 @@ rejected:
   - source_link: LF_SHANK
     image_link: RF_SHANK
     quantity: CoM
-    source_value: '[-0.01544, 0.004617, -0.02669] m'
+    source_value: '[-0.03082, 0.004617, 0.0008931] m'
     image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141088483725
-  - source_link: RF_SHANK
-    image_link: LF_SHANK
-    quantity: CoM
-    source_value: '[-0.01544, -0.004617, -0.02669] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141088483725
+    relative: 1.9771106446320372
   - source_link: LH_SHANK
     image_link: RH_SHANK
     quantity: CoM
-    source_value: '[0.01544, 0.004617, -0.02669] m'
+    source_value: '[0.03082, 0.004617, 0.0008931] m'
     image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141038309476
+    relative: 1.9771106446320372
+  - source_link: RF_SHANK
+    image_link: LF_SHANK
+    quantity: CoM
+    source_value: '[-0.03082, -0.004617, 0.0008931] m'
+    image_value: '[0.03082, -0.004617, 0.0008931] m'
+    relative: 1.9771106446320372
   - source_link: RH_SHANK
     image_link: LH_SHANK
     quantity: CoM
-    source_value: '[0.01544, -0.004617, -0.02669] m'
+    source_value: '[0.03082, -0.004617, 0.0008931] m'
     image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141038309476
+    relative: 1.9771106446320372
   - source_link: LF_THIGH
     image_link: RF_THIGH
     quantity: rotational inertia
@@ -503,13 +503,13 @@ rejected:
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.128 > tol 0.02
+  reason: mass_matrix_js residual 0.2 > tol 0.02
   residuals:
-    com: 0.128
-    inertia: 0.00587
-    mass_matrix_js: 0.0328
-    mass_matrix: 0.0656
-    potential: 0.0948
+    com: 0.135
+    inertia: 0.00442
+    mass_matrix_js: 0.2
+    mass_matrix: 0.0689
+    potential: 0.0953
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -518,30 +518,30 @@ rejected:
     source_value: '[0.001961, 0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 2.0
-  - source_link: LH_SHANK
-    image_link: RF_SHANK
-    quantity: CoM
-    source_value: '[-0.01544, 0.004617, -0.02669] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141063396608
-  - source_link: RH_SHANK
-    image_link: LF_SHANK
-    quantity: CoM
-    source_value: '[-0.01544, -0.004617, -0.02669] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141063396608
   - source_link: LF_SHANK
     image_link: RH_SHANK
     quantity: CoM
-    source_value: '[0.01544, 0.004617, -0.02669] m'
+    source_value: '[0.03082, 0.004617, 0.0008931] m'
     image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141063396606
+    relative: 1.9771106446320372
+  - source_link: LH_SHANK
+    image_link: RF_SHANK
+    quantity: CoM
+    source_value: '[-0.03082, 0.004617, 0.0008931] m'
+    image_value: '[0.03082, 0.004617, 0.0008931] m'
+    relative: 1.9771106446320372
   - source_link: RF_SHANK
     image_link: LH_SHANK
     quantity: CoM
-    source_value: '[0.01544, -0.004617, -0.02669] m'
+    source_value: '[0.03082, -0.004617, 0.0008931] m'
     image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141063396606
+    relative: 1.9771106446320372
+  - source_link: RH_SHANK
+    image_link: LF_SHANK
+    quantity: CoM
+    source_value: '[-0.03082, -0.004617, 0.0008931] m'
+    image_value: '[0.03082, -0.004617, 0.0008931] m'
+    relative: 1.9771106446320372
   - source_link: LH_THIGH
     image_link: RF_THIGH
     quantity: rotational inertia

@@ -182,8 +182,8 @@ group:
       LF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      LH_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 1.19269e-12, 0.0,
+        0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -192,8 +192,8 @@ group:
       RF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      RH_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 1.19269e-12, 0.0,
+        0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -204,13 +204,13 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: inertia residual 0.0649 > tol 0.02
+  reason: mass_matrix_js residual 0.17 > tol 0.02
   residuals:
-    com: 0.0192
+    com: 0.0455
     inertia: 0.0649
-    mass_matrix_js: 0.0163
-    mass_matrix: 0.00993
-    potential: 0.0133
+    mass_matrix_js: 0.17
+    mass_matrix: 0.0155
+    potential: 0.0162
     parameters: 2.0
   diagnosis:
   - source_link: battery
@@ -219,30 +219,30 @@ rejected:
     source_value: '[-0.00067, -0.00023, 0.03362] m'
     image_value: '[-0.00067, -0.00023, -0.03362] m'
     relative: 1.9995561965601891
-  - source_link: LF_shank_fixed
-    image_link: LF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728508043
-  - source_link: RF_shank_fixed
-    image_link: RF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728508043
   - source_link: RH_shank_fixed
     image_link: RH_shank_fixed
     quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
+    source_value: '[0.00688, 0.03463, 0.00098] m'
     image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728448517
+    relative: 1.9609056246333976
   - source_link: LH_shank_fixed
     image_link: LH_shank_fixed
     quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
+    source_value: '[0.00688, -0.03463, 0.00098] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728442386
+    relative: 1.9609056246333871
+  - source_link: LF_shank_fixed
+    image_link: LF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.03463, 0.00098] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.9609056246295766
+  - source_link: RF_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.03463, 0.00098] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.9609056246295766
   - source_link: LH_HFE
     image_link: LH_HFE
     quantity: rotational inertia
@@ -314,13 +314,13 @@ rejected:
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.0445 > tol 0.02
+  reason: mass_matrix_js residual 0.17 > tol 0.02
   residuals:
-    com: 0.0445
-    inertia: 0.00331
-    mass_matrix_js: 0.0163
-    mass_matrix: 0.0229
-    potential: 0.0312
+    com: 0.0607
+    inertia: 0.002
+    mass_matrix_js: 0.17
+    mass_matrix: 0.0288
+    potential: 0.0341
     parameters: 9.69
   diagnosis:
   - source_link: docking_hatch_cover
@@ -329,30 +329,30 @@ rejected:
     source_value: 0.065 kg
     image_value: 0.695 kg
     relative: 9.69230769230769
-  - source_link: RH_shank_fixed
-    image_link: LF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728509393
-  - source_link: LH_shank_fixed
-    image_link: RF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.595213072850671
-  - source_link: LF_shank_fixed
-    image_link: RH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728447185
   - source_link: RF_shank_fixed
     image_link: LH_shank_fixed
     quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
+    source_value: '[0.00688, -0.03463, 0.00098] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728443723
+    relative: 1.9609056246333956
+  - source_link: LF_shank_fixed
+    image_link: RH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.03463, 0.00098] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.960905624633389
+  - source_link: RH_shank_fixed
+    image_link: LF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.03463, 0.00098] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.9609056246295848
+  - source_link: LH_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.03463, 0.00098] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.960905624629568
   - source_link: RF_HFE
     image_link: LH_HFE
     quantity: rotational inertia
@@ -405,13 +405,13 @@ rejected:
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.0445 > tol 0.02
+  reason: mass_matrix_js residual 0.17 > tol 0.02
   residuals:
-    com: 0.0445
+    com: 0.0607
     inertia: 0.0102
-    mass_matrix_js: 0.016
-    mass_matrix: 0.0229
-    potential: 0.0312
+    mass_matrix_js: 0.17
+    mass_matrix: 0.0288
+    potential: 0.034
     parameters: 9.69
   diagnosis:
   - source_link: docking_hatch_cover
@@ -420,30 +420,30 @@ rejected:
     source_value: 0.065 kg
     image_value: 0.695 kg
     relative: 9.69230769230769
-  - source_link: RH_shank_fixed
-    image_link: RF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728509393
-  - source_link: LH_shank_fixed
-    image_link: LF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.595213072850671
-  - source_link: RF_shank_fixed
-    image_link: RH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728447185
   - source_link: LF_shank_fixed
     image_link: LH_shank_fixed
     quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
+    source_value: '[0.00688, -0.03463, 0.00098] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728443723
+    relative: 1.9609056246333956
+  - source_link: RF_shank_fixed
+    image_link: RH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.03463, 0.00098] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.960905624633389
+  - source_link: RH_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.03463, 0.00098] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.9609056246295848
+  - source_link: LH_shank_fixed
+    image_link: LF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.03463, 0.00098] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.960905624629568
   - source_link: RF_hip_fixed
     image_link: RH_hip_fixed
     quantity: CoM
@@ -539,13 +539,13 @@ rejected:
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: inertia residual 0.0657 > tol 0.02
+  reason: mass_matrix_js residual 0.17 > tol 0.02
   residuals:
-    com: 0.0192
+    com: 0.0456
     inertia: 0.0657
-    mass_matrix_js: 0.016
-    mass_matrix: 0.00994
-    potential: 0.0132
+    mass_matrix_js: 0.17
+    mass_matrix: 0.0155
+    potential: 0.0163
     parameters: 2.0
   diagnosis:
   - source_link: battery
@@ -554,30 +554,30 @@ rejected:
     source_value: '[-0.00067, 0.00023, 0.03362] m'
     image_value: '[-0.00067, -0.00023, -0.03362] m'
     relative: 1.9996029871792476
-  - source_link: LF_shank_fixed
-    image_link: RF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728508043
-  - source_link: RF_shank_fixed
-    image_link: LF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728508043
-  - source_link: LH_shank_fixed
-    image_link: RH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728445848
   - source_link: RH_shank_fixed
     image_link: LH_shank_fixed
     quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
+    source_value: '[0.00688, -0.03463, 0.00098] m'
     image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728445066
+    relative: 1.960905624633404
+  - source_link: LH_shank_fixed
+    image_link: RH_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.03463, 0.00098] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.9609056246333805
+  - source_link: LF_shank_fixed
+    image_link: RF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, -0.03463, 0.00098] m'
+    image_value: '[0.00688, 0.03463, 0.00098] m'
+    relative: 1.9609056246295766
+  - source_link: RF_shank_fixed
+    image_link: LF_shank_fixed
+    quantity: CoM
+    source_value: '[0.00688, 0.03463, 0.00098] m'
+    image_value: '[0.00688, -0.03463, 0.00098] m'
+    relative: 1.9609056246295766
   - source_link: LF_hip_fixed
     image_link: RF_hip_fixed
     quantity: CoM

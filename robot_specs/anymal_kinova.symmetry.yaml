@@ -124,7 +124,7 @@ group:
     joint_space:
       perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 15, 16, 17]
       sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, -1, -1, -1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
     feasible_limits: true
@@ -132,9 +132,9 @@ group:
     residuals:
       com: 0.00279
       inertia: 0.00705
-      mass_matrix_js: 9.52e-10
+      mass_matrix_js: 0.000506
       mass_matrix: 0.00133
-      potential: 0.00194
+      potential: 0.00193
       parameters: 0.632
     diagnosis:
     - source_link: imu_link
@@ -143,6 +143,12 @@ group:
       source_value: '[0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.6317297234868291
+    - source_link: j2s6s200_link_finger_2
+      image_link: j2s6s200_link_finger_2
+      quantity: CoM
+      source_value: '[0.0025, -0.04847, -0.1281] m'
+      image_value: '[-0.0025, -0.04847, -0.1281] m'
+      relative: 0.03649442309439236
     link_residuals:
       base: [0.0, 0.0, 0.63173, 0.0, 0.0, 0.0, 0.0, 0.00288974, 0.0, 0.00300294, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
@@ -167,14 +173,31 @@ group:
         0.0]
       j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12,
         0.0]
-      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.85432e-11, 0.0, 0.0,
+        0.0, 0.0]
       j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
         0.0]
-      j2s6s200_link_6: [0.0, 3.99807e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      j2s6s200_link_6: [0.0, 0.0364944, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.29403e-12, 0.0,
+        0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
       b2: [0]
-rejected: []
+rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.3142, -0.0, -0.335] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [0.3142, 0.0, 0.335] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.3142, 0.0, -0.335] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [0.3142, 0.0, 0.335] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
-  representations: {file: anymal_kinova.symmetry.npz, sha256: c73fcddafd8f02c9e962795341643049309a4537048d6d9605f3f0be8e27e488}
+  representations: {file: anymal_kinova.symmetry.npz, sha256: df8d71d2b1b70b8d1ebb1a7885a70d2b2aa11562e06ea44028aad9218433049f}

@@ -60,8 +60,8 @@ group:
       b1: [0]
   - name: s_xz
     description: reflection through the xz-plane
-    R: [[0.9999987317275396, 0.0015926529164868293, -4.572891718787063e-16], [0.0015926529164868293, -0.9999987317275395,
-        -3.64151697557019e-19], [4.572891718787063e-16, 3.64151697557019e-19, 1.0]]
+    R: [[0.9999987317275396, 0.001592652916486829, 0.0], [0.001592652916486829, -0.9999987317275395, 0.0],
+      [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1]
       sign: [-1, -1]
@@ -84,6 +84,33 @@ group:
       Link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-rejected: []
+rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[0.9999987317275396, 0.001592652916486829, 0.0], [0.001592652916486829, -0.9999987317275395, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.922 > tol 0.02
+  residuals:
+    com: 0.922
+    inertia: 0.0
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.667
+    parameters: 0.0
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.922 > tol 0.02
+  residuals:
+    com: 0.922
+    inertia: 0.0
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.667
+    parameters: 0.0
+  diagnosis: []
 artifacts:
-  representations: {file: asr_twodof.symmetry.npz, sha256: 8fe12d853836512b17a5c6e49b2b8d4c0a5ca337b0db789baa712e525756906a}
+  representations: {file: asr_twodof.symmetry.npz, sha256: ebbb8c89892bbba5d135436dab72dbefac2f4b8fc2a885e82a1a76643db77cde}

@@ -237,11 +237,11 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.0686 > tol 0.02
   residuals:
-    com: 0.00577
+    com: 0.00683
     inertia: 0.0686
-    mass_matrix_js: 0.0167
-    mass_matrix: 0.00336
-    potential: 0.00403
+    mass_matrix_js: 0.0418
+    mass_matrix: 0.00403
+    potential: 0.00435
     parameters: 0.619
   diagnosis:
   - source_link: trunk
@@ -274,41 +274,41 @@ rejected:
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371945
-  - source_link: FL_foot
-    image_link: FL_foot
+  - source_link: FL_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: FR_foot
-    image_link: FR_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069973
+  - source_link: FR_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RL_foot
-    image_link: RL_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069973
+  - source_link: RL_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RR_foot
-    image_link: RR_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069973
+  - source_link: RR_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069973
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
   reason: inertia residual 0.0687 > tol 0.02
   residuals:
-    com: 0.00718
+    com: 0.00806
     inertia: 0.0687
-    mass_matrix_js: 0.0167
-    mass_matrix: 0.0041
-    potential: 0.00494
+    mass_matrix_js: 0.0418
+    mass_matrix: 0.00469
+    potential: 0.00539
     parameters: 0.771
   diagnosis:
   - source_link: trunk
@@ -341,41 +341,41 @@ rejected:
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371945
-  - source_link: FL_foot
-    image_link: FR_foot
+  - source_link: FL_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: FR_foot
-    image_link: FL_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069973
+  - source_link: FR_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RL_foot
-    image_link: RR_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069973
+  - source_link: RL_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RR_foot
-    image_link: RL_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069973
+  - source_link: RR_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[-1.72e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069973
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
   reason: inertia residual 0.0687 > tol 0.02
   residuals:
-    com: 0.0172
+    com: 0.0176
     inertia: 0.0687
-    mass_matrix_js: 0.0167
-    mass_matrix: 0.00947
-    potential: 0.0116
+    mass_matrix_js: 0.0418
+    mass_matrix: 0.00999
+    potential: 0.0119
     parameters: 1.85
   diagnosis:
   - source_link: trunk
@@ -408,41 +408,41 @@ rejected:
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371955
-  - source_link: FL_foot
-    image_link: RL_foot
+  - source_link: FL_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: FR_foot
-    image_link: RR_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069946
+  - source_link: FR_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RL_foot
-    image_link: FL_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069946
+  - source_link: RL_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RR_foot
-    image_link: FR_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069946
+  - source_link: RR_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069946
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
   reason: inertia residual 0.0686 > tol 0.02
   residuals:
-    com: 0.0177
+    com: 0.0181
     inertia: 0.0686
-    mass_matrix_js: 0.0167
-    mass_matrix: 0.00975
-    potential: 0.0118
+    mass_matrix_js: 0.0418
+    mass_matrix: 0.0103
+    potential: 0.0125
     parameters: 1.9
   diagnosis:
   - source_link: trunk
@@ -475,29 +475,29 @@ rejected:
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
     relative: 0.10179614091371955
-  - source_link: FL_foot
-    image_link: RR_foot
+  - source_link: FL_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: FR_foot
-    image_link: RL_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069946
+  - source_link: FR_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RL_foot
-    image_link: FR_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069946
+  - source_link: RL_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
-  - source_link: RR_foot
-    image_link: FL_foot
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069946
+  - source_link: RR_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01641, 0, -0.3496] m'
-    image_value: '[2.647e-17, 0, -0.35] m'
-    relative: 0.04690834563860666
+    source_value: '[-0.005237, 0, -0.2028] m'
+    image_value: '[0.005237, 0, -0.2028] m'
+    relative: 0.05162845894069946
 artifacts:
   representations: {file: b1.symmetry.npz, sha256: eceb3e259c5cff47bb14e4e40faa30c11cac67c177c1e3319f1eff977e1cfaed}

@@ -134,7 +134,7 @@ group:
       perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8, 12, 13, 14, 15, 16, 17, 18]
       sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, -1, -1, -1, -1, 1, -1, 1]
       offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 3.141592653589793,
-        0.5114850201088013, -0.5114850201088021, 0.0, 3.141592653589793, 0.0]
+        0.5114850201088013, -0.5114850201088013, 0.0, 3.141592653589793, 0.0]
     status: approximate
     preserves_gravity: true
     feasible_limits: false
@@ -163,8 +163,8 @@ group:
       image_link: link05
       quantity: CoM
       source_value: '[0.03122, -3.823e-18, -0.006463] m'
-      image_value: '[0.03122, 7.704e-34, 0.006463] m'
-      relative: 0.40550094961177385
+      image_value: '[0.03122, 1.541e-33, 0.006463] m'
+      relative: 0.4055009496117729
     - source_link: link03
       image_link: link03
       quantity: CoM
@@ -176,7 +176,7 @@ group:
       quantity: rotational inertia
       source_value: ixz -4.091e-05 kg m^2
       image_value: ixz 4.091e-05 kg m^2
-      relative: 0.08395598923671238
+      relative: 0.08395598923671299
     - source_link: link02
       image_link: link02
       quantity: CoM
@@ -219,6 +219,22 @@ group:
     branch_permutations:
       b1: [1, 0, 3, 2]
       b2: [0]
-rejected: []
+rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.35, 0.0, -0.1935] m; nearest joint
+    of the same type is joint2, its line through [0.35, 0.0, 0.1935] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.35, 0.0, -0.1935] m; nearest joint
+    of the same type is joint2, its line through [0.35, 0.0, 0.1935] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
-  representations: {file: b1_z1.symmetry.npz, sha256: ac44607a77c14cf32fb62219664dc608e374f1899b76636450b9098d3755d409}
+  representations: {file: b1_z1.symmetry.npz, sha256: 5cc793d7bcf31e47948485a428f1b1fa4b2b6db391fe2a953c9978aa20511836}

@@ -241,5 +241,21 @@ rejected:
     source_value: iyz -0.0007809 kg m^2
     image_value: iyz 0.0007809 kg m^2
     relative: 0.03163008422851531
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of left_s1 through [0.1128, -0.3078, -0.4] m; nearest joint
+    of the same type is right_s1, its line through [0.1128, -0.3078, 0.4] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of left_s1 through [0.1128, 0.3078, -0.4] m; nearest joint
+    of the same type is left_s1, its line through [0.1128, 0.3078, 0.4] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: baxter.symmetry.npz, sha256: 158593a12ffe101899edd1f6040c73a0322d3414210c4520469c1871f6a91611}

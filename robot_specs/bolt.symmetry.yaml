@@ -109,22 +109,104 @@ group:
     branch_permutations:
       b1: [1, 0]
 rejected:
-- name: s_xy
-  description: reflection through the xy-plane
-  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, 0.0781, 0.0386] m; nearest joint of the
-    same type is FL_HFE at [0.0, 0.0491, 0.0386] m'
-  residuals: {}
-  diagnosis: []
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, 0.0781, 0.0386] m; nearest joint of the
-    same type is FL_HFE at [0.0, 0.0491, 0.0386] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: mass_matrix_js residual 0.583 > tol 0.02
+  residuals:
+    com: 0.122
+    inertia: 0.00413
+    mass_matrix_js: 0.583
+    mass_matrix: 0.0275
+    potential: 0.0523
+    parameters: 1.7
+  diagnosis:
+  - source_link: FR_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004471, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.6993457003930865
+  - source_link: FL_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004469, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.6993445312159858
+  - source_link: FR_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, 0.01936, -0.1187] m'
+    image_value: '[-1.377e-05, -0.01936, -0.1187] m'
+    relative: 0.3219042266197048
+  - source_link: FL_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, -0.01936, -0.1187] m'
+    image_value: '[1.377e-05, 0.01936, -0.1187] m'
+    relative: 0.3219042266197046
+  - source_link: FR_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.008367, -0.1159] m'
+    image_value: '[0, -0.008367, -0.1159] m'
+    relative: 0.14398820228750908
+  - source_link: FL_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.008367, -0.1159] m'
+    image_value: '[0, 0.008367, -0.1159] m'
+    relative: 0.14398820228750883
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.583 > tol 0.02
+  residuals:
+    com: 0.114
+    inertia: 0.00413
+    mass_matrix_js: 0.583
+    mass_matrix: 0.026
+    potential: 0.0481
+    parameters: 0.43
+  diagnosis:
+  - source_link: FR_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[0.01708, -0.004471, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 0.4302791877151682
+  - source_link: FL_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[0.01708, 0.004469, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 0.4300870228340402
+  - source_link: FR_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, 0.01936, -0.1187] m'
+    image_value: '[-1.377e-05, -0.01936, -0.1187] m'
+    relative: 0.3219041451831022
+  - source_link: FL_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, -0.01936, -0.1187] m'
+    image_value: '[1.377e-05, 0.01936, -0.1187] m'
+    relative: 0.32190414518310195
+  - source_link: FR_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.008367, -0.1159] m'
+    image_value: '[0, -0.008367, -0.1159] m'
+    relative: 0.14398820228750908
+  - source_link: FL_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.008367, -0.1159] m'
+    image_value: '[0, 0.008367, -0.1159] m'
+    relative: 0.14398820228750883
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -153,11 +235,52 @@ rejected:
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, -0.0781, 0.0386] m; nearest joint of the
-    same type is FR_HFE at [0.0, -0.0491, 0.0386] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: mass_matrix_js residual 0.583 > tol 0.02
+  residuals:
+    com: 0.114
+    inertia: 0.00413
+    mass_matrix_js: 0.583
+    mass_matrix: 0.026
+    potential: 0.0481
+    parameters: 0.43
+  diagnosis:
+  - source_link: FL_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[0.01708, -0.004469, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 0.43018663101963406
+  - source_link: FR_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[0.01708, 0.004471, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 0.43017958158437186
+  - source_link: FL_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, 0.01936, -0.1187] m'
+    image_value: '[-1.377e-05, -0.01936, -0.1187] m'
+    relative: 0.3219042266197048
+  - source_link: FR_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, -0.01936, -0.1187] m'
+    image_value: '[1.377e-05, 0.01936, -0.1187] m'
+    relative: 0.3219042266197046
+  - source_link: FL_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.008367, -0.1159] m'
+    image_value: '[0, -0.008367, -0.1159] m'
+    relative: 0.14398820228750908
+  - source_link: FR_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.008367, -0.1159] m'
+    image_value: '[0, 0.008367, -0.1159] m'
+    relative: 0.14398820228750883
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -186,10 +309,51 @@ rejected:
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, -0.0781, 0.0386] m; nearest joint of the
-    same type is FR_HFE at [0.0, -0.0491, 0.0386] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: mass_matrix_js residual 0.583 > tol 0.02
+  residuals:
+    com: 0.122
+    inertia: 0.00413
+    mass_matrix_js: 0.583
+    mass_matrix: 0.0275
+    potential: 0.0523
+    parameters: 1.7
+  diagnosis:
+  - source_link: FL_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004469, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.699359036680474
+  - source_link: FR_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004471, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.699331189414536
+  - source_link: FL_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, 0.01936, -0.1187] m'
+    image_value: '[-1.377e-05, -0.01936, -0.1187] m'
+    relative: 0.3219041451831022
+  - source_link: FR_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, -0.01936, -0.1187] m'
+    image_value: '[1.377e-05, 0.01936, -0.1187] m'
+    relative: 0.32190414518310195
+  - source_link: FL_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.008367, -0.1159] m'
+    image_value: '[0, -0.008367, -0.1159] m'
+    relative: 0.14398820228750908
+  - source_link: FR_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.008367, -0.1159] m'
+    image_value: '[0, 0.008367, -0.1159] m'
+    relative: 0.14398820228750883
 artifacts:
   representations: {file: bolt.symmetry.npz, sha256: 29db9ec37e0bcda0d993090aa824c2a73f97584ac6ccc638e7e5dcc1fc826402}

@@ -65,10 +65,42 @@ group:
     branch_permutations:
       b1: [0]
 rejected:
+- name: r180_[0.787,0,-0.617]
+  description: rotation by 180 deg about [0.787,0,-0.617]
+  R: [[0.23820092789530145, -1.2663807122793053e-05, -0.9712158965901687], [-1.2663807122793067e-05, -0.9999999998704798,
+      9.933194614798772e-06], [-0.9712158965901688, 9.933194614798762e-06, -0.2382009280248216]]
+  stage: dynamics
+  reason: inertia residual 0.312 > tol 0.02
+  residuals:
+    com: 0.141
+    inertia: 0.312
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0344
+    potential: 0.0864
+    parameters: 1.58
+  diagnosis:
+  - source_link: borinot__base_link
+    image_link: borinot__base_link
+    quantity: CoM
+    source_value: '[-0.01962, -0.00244, -0.004812] m'
+    image_value: '[0, 0.00244, 0.0202] m'
+    relative: 1.5806036303070754
+  - source_link: flying_arm_2__link1
+    image_link: flying_arm_2__link1
+    quantity: CoM
+    source_value: '[-1.377e-05, -0.07871, 0.01936] m'
+    image_value: '[1.377e-05, -0.07871, -0.01936] m'
+    relative: 0.47767756535879413
+  - source_link: flying_arm_2__link2
+    image_link: flying_arm_2__link2
+    quantity: CoM
+    source_value: '[3.482e-17, -0.1149, 0.021] m'
+    image_value: '[-1.033e-17, -0.1149, -0.021] m'
+    relative: 0.3595788935013155
 - name: s_n[0.617,0,0.787]
   description: reflection through the plane with normal [0.617,0,0.787]
-  R: [[0.23820092800324089, 2.0290132898776843e-06, -0.9712158966441385], [2.0290132898583754e-06, 0.9999999999945959,
-      2.586784408207056e-06], [-0.9712158966441385, 2.5867844081919107e-06, -0.23820092799783663]]
+  R: [[0.23820092800324089, 2.029013289645879e-06, -0.9712158966441387], [2.029013289887231e-06, 0.999999999994596,
+      2.586784408239307e-06], [-0.9712158966441385, 2.5867844081647663e-06, -0.23820092799783674]]
   stage: dynamics
   reason: inertia residual 0.312 > tol 0.02
   residuals:
@@ -85,5 +117,36 @@ rejected:
     source_value: '[-0.01962, 0.00244, -0.004812] m'
     image_value: '[0, 0.00244, 0.0202] m'
     relative: 1.5623020642724132
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.109 > tol 0.02
+  residuals:
+    com: 0.109
+    inertia: 0.00239
+    mass_matrix_js: 0.0
+    mass_matrix: 0.00774
+    potential: 0.0179
+    parameters: 0.478
+  diagnosis:
+  - source_link: flying_arm_2__link1
+    image_link: flying_arm_2__link1
+    quantity: CoM
+    source_value: '[1.405e-05, -0.07871, 0.01936] m'
+    image_value: '[1.377e-05, -0.07871, -0.01936] m'
+    relative: 0.47768457580123747
+  - source_link: flying_arm_2__link2
+    image_link: flying_arm_2__link2
+    quantity: CoM
+    source_value: '[3.086e-07, -0.1149, 0.021] m'
+    image_value: '[-5.249e-18, -0.1149, -0.021] m'
+    relative: 0.3595861201904895
+  - source_link: borinot__base_link
+    image_link: borinot__base_link
+    quantity: CoM
+    source_value: '[0, -0.00244, 0.0202] m'
+    image_value: '[0, 0.00244, 0.0202] m'
+    relative: 0.23984076919415823
 artifacts:
   representations: {file: borinot.symmetry.npz, sha256: f9d77468f01e6777b6e94b96b82dc13b95942aadc270546d3cb15df434c907ef}

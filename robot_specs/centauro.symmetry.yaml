@@ -183,6 +183,22 @@ group:
       b1: [0, 1, 2, 3]
       b2: [0]
 rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of hip_pitch_1 through [0.25, 0.125, 0.1191] m; nearest
+    joint of the same type is hip_pitch_1, its line through [0.25, 0.125, -0.1191] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of hip_pitch_1 through [0.25, -0.125, 0.1191] m; nearest
+    joint of the same type is hip_pitch_2, its line through [0.25, -0.125, -0.1191] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -191,7 +207,7 @@ rejected:
   residuals:
     com: 0.00519
     inertia: 0.0458
-    mass_matrix_js: 0.000181
+    mass_matrix_js: 0.000182
     mass_matrix: 0.00309
     potential: 0.00243
     parameters: 1.0
@@ -208,17 +224,17 @@ rejected:
     source_value: ixy 9.43e-05 kg m^2
     image_value: ixy -9.43e-05 kg m^2
     relative: 0.17004180551725845
+  - source_link: velodyne_motor
+    image_link: velodyne_motor
+    quantity: rotational inertia
+    source_value: ixy 9.43e-05 kg m^2
+    image_value: ixy -9.43e-05 kg m^2
+    relative: 0.17004180551725845
   - source_link: pelvis
     image_link: pelvis
     quantity: CoM
     source_value: '[-0.001632, -0.002653, 0.07917] m'
     image_value: '[-0.001632, 0.002653, 0.07917] m'
     relative: 0.06698079504870977
-  - source_link: velodyne_motor
-    image_link: velodyne_motor
-    quantity: joint origin
-    source_value: '[0.08534, -0.006161, 0.4] m'
-    image_value: '[0.08534, 0.006161, 0.4] m'
-    relative: 0.030122250808741764
 artifacts:
   representations: {file: centauro.symmetry.npz, sha256: 89e046670bd9c9b60da8bdecafa328953e3084cdb705ddc70216cca5b41347f7}

@@ -89,6 +89,68 @@ group:
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-rejected: []
+rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.16 > tol 0.02
+  residuals:
+    com: 0.16
+    inertia: 0.032
+    mass_matrix_js: 3.4e-09
+    mass_matrix: 3.4e-09
+    potential: 6.97e-06
+    parameters: 0.465
+  diagnosis:
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.008611, -2.173e-06, 0.03601] m'
+    image_value: '[0.008611, 2.173e-06, 0.03601] m'
+    relative: 0.4651022339567341
+  - source_link: base_link
+    image_link: base_link
+    quantity: CoM
+    source_value: '[-0.00303, -2.628e-13, 0.02912] m'
+    image_value: '[0.00303, 2.628e-13, 0.02912] m'
+    relative: 0.20698014501219528
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[0.005011, -1.937e-10, 0.1009] m'
+    image_value: '[-0.005011, 1.937e-10, 0.1009] m'
+    relative: 0.09921749535484718
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.16 > tol 0.02
+  residuals:
+    com: 0.16
+    inertia: 0.032
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.0
+    parameters: 0.465
+  diagnosis:
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.008611, 2.173e-06, 0.03601] m'
+    image_value: '[0.008611, 2.173e-06, 0.03601] m'
+    relative: 0.46510221915062244
+  - source_link: base_link
+    image_link: base_link
+    quantity: CoM
+    source_value: '[-0.00303, 2.628e-13, 0.02912] m'
+    image_value: '[0.00303, 2.628e-13, 0.02912] m'
+    relative: 0.20698014501219528
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[0.005011, 1.937e-10, 0.1009] m'
+    image_value: '[-0.005011, 1.937e-10, 0.1009] m'
+    relative: 0.09921749535484711
 artifacts:
   representations: {file: double_pendulum_continuous.symmetry.npz, sha256: 5269a0181152365e1d5f58380bee76618be9fefe85690264b8d82270f6aeff4f}

@@ -33,7 +33,7 @@ group:
   label: C2xC2
   order: 4
   point_group: C2v
-  generators: [s_xz, r180_x]
+  generators: [r180_x, s_xz]
   cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
   elements:
   - name: e
@@ -42,31 +42,6 @@ group:
     joint_space:
       perm: [0, 1]
       sign: [1, 1]
-      offset: [0.0, 0.0]
-    status: exact
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    residuals:
-      com: 0.0
-      inertia: 0.0
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1]
-      sign: [-1, -1]
       offset: [0.0, 0.0]
     status: exact
     preserves_gravity: true
@@ -111,6 +86,31 @@ group:
       link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1]
+      sign: [-1, -1]
+      offset: [0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [0]
   - name: s_xy
     description: reflection through the xy-plane
     R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -136,6 +136,58 @@ group:
       link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-rejected: []
+rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.297 > tol 0.02
+  residuals:
+    com: 0.297
+    inertia: 0.0
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.297 > tol 0.02
+  residuals:
+    com: 0.297
+    inertia: 0.0
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.297 > tol 0.02
+  residuals:
+    com: 0.297
+    inertia: 0.0
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.297 > tol 0.02
+  residuals:
+    com: 0.297
+    inertia: 0.0
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.0
+    parameters: 0.0
+  diagnosis: []
 artifacts:
-  representations: {file: double_pendulum_simple.symmetry.npz, sha256: acadbd39c1453f156ba43c34d87561168c3e7b66a5732b478e99ff9292e8490e}
+  representations: {file: double_pendulum_simple.symmetry.npz, sha256: 8ac22479721c9c34aa57215a545b70a606f07c1571c82d9f95c0ead65c562d68}

@@ -162,13 +162,13 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0435 > tol 0.02
+  reason: mass_matrix_js residual 0.0679 > tol 0.02
   residuals:
-    com: 0.00805
+    com: 0.00944
     inertia: 0.00792
-    mass_matrix_js: 0.0435
-    mass_matrix: 0.00236
-    potential: 0.00393
+    mass_matrix_js: 0.0679
+    mass_matrix: 0.00262
+    potential: 0.0042
     parameters: 0.927
   diagnosis:
   - source_link: camera_rearDown
@@ -201,41 +201,41 @@ rejected:
     source_value: '[0.003342, 0.01805, -0.03345] m'
     image_value: '[-0.003342, 0.01805, -0.03345] m'
     relative: 0.17516326644981983
-  - source_link: FL_foot
-    image_link: FL_foot
+  - source_link: FL_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: FR_foot
-    image_link: FR_foot
+    source_value: '[-0.006197, 0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10605135353862225
+  - source_link: FR_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: RL_foot
-    image_link: RL_foot
+    source_value: '[-0.006197, 0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10605135353862225
+  - source_link: RL_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: RR_foot
-    image_link: RR_foot
+    source_value: '[-0.006197, 0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10605135353862225
+  - source_link: RR_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
+    source_value: '[-0.006197, 0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10605135353862225
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0439 > tol 0.02
+  reason: mass_matrix_js residual 0.0678 > tol 0.02
   residuals:
-    com: 0.00991
+    com: 0.0111
     inertia: 0.0103
-    mass_matrix_js: 0.0439
-    mass_matrix: 0.00318
-    potential: 0.00575
+    mass_matrix_js: 0.0678
+    mass_matrix: 0.00339
+    potential: 0.00583
     parameters: 1.95
   diagnosis:
   - source_link: imu_link
@@ -268,30 +268,30 @@ rejected:
     source_value: '[0.003342, -0.01805, -0.03345] m'
     image_value: '[-0.003342, -0.01805, -0.03345] m'
     relative: 0.17516326644981983
-  - source_link: FL_foot
-    image_link: FR_foot
+  - source_link: FL_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: FR_foot
-    image_link: FL_foot
+    source_value: '[-0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10875424835778333
+  - source_link: FR_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: RL_foot
-    image_link: RR_foot
+    source_value: '[-0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10875424835778333
+  - source_link: RL_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
-  - source_link: RR_foot
-    image_link: RL_foot
+    source_value: '[-0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10875424835778333
+  - source_link: RR_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[-1.287e-17, 0, -0.213] m'
-    relative: 0.0587805321713281
+    source_value: '[-0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10875424835778333
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -315,13 +315,13 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0642 > tol 0.02
+  reason: mass_matrix_js residual 0.0679 > tol 0.02
   residuals:
-    com: 0.0642
+    com: 0.0644
     inertia: 0.0103
-    mass_matrix_js: 0.0435
-    mass_matrix: 0.0225
-    potential: 0.0436
+    mass_matrix_js: 0.0679
+    mass_matrix: 0.0227
+    potential: 0.0437
     parameters: 2.39
   diagnosis:
   - source_link: ultraSound_left
@@ -354,41 +354,41 @@ rejected:
     source_value: '[0.003342, 0.01805, -0.03345] m'
     image_value: '[-0.003342, 0.01805, -0.03345] m'
     relative: 0.17516326644982055
-  - source_link: FL_foot
-    image_link: RL_foot
+  - source_link: FL_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: FR_foot
-    image_link: RR_foot
+    source_value: '[-0.006197, 0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10605135353862225
+  - source_link: FR_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: RL_foot
-    image_link: FL_foot
+    source_value: '[-0.006197, 0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10605135353862225
+  - source_link: RL_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: RR_foot
-    image_link: FR_foot
+    source_value: '[-0.006197, 0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10605135353862225
+  - source_link: RR_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
+    source_value: '[-0.006197, 0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10605135353862225
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0644 > tol 0.02
+  reason: mass_matrix_js residual 0.0678 > tol 0.02
   residuals:
-    com: 0.0644
+    com: 0.0646
     inertia: 0.00792
-    mass_matrix_js: 0.0439
-    mass_matrix: 0.0226
-    potential: 0.0433
+    mass_matrix_js: 0.0678
+    mass_matrix: 0.0228
+    potential: 0.0434
     parameters: 2.39
   diagnosis:
   - source_link: ultraSound_right
@@ -421,30 +421,30 @@ rejected:
     source_value: '[0.003342, -0.01805, -0.03345] m'
     image_value: '[-0.003342, -0.01805, -0.03345] m'
     relative: 0.17516326644982055
-  - source_link: FL_foot
-    image_link: RR_foot
+  - source_link: FL_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: FR_foot
-    image_link: RL_foot
+    source_value: '[-0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10875424835778333
+  - source_link: FR_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: RL_foot
-    image_link: FR_foot
+    source_value: '[-0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10875424835778333
+  - source_link: RL_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
-  - source_link: RR_foot
-    image_link: FL_foot
+    source_value: '[-0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10875424835778333
+  - source_link: RR_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01251, 0, -0.2126] m'
-    image_value: '[7.943e-19, 0, -0.213] m'
-    relative: 0.05878053217132774
+    source_value: '[-0.006197, -0.001408, -0.1167] m'
+    image_value: '[0.006197, 0.001408, -0.1167] m'
+    relative: 0.10875424835778333
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]

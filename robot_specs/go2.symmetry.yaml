@@ -125,13 +125,13 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0478 > tol 0.02
+  reason: mass_matrix_js residual 0.0647 > tol 0.02
   residuals:
-    com: 0.0185
+    com: 0.0191
     inertia: 0.0278
-    mass_matrix_js: 0.0478
-    mass_matrix: 0.00638
-    potential: 0.0111
+    mass_matrix_js: 0.0647
+    mass_matrix: 0.00632
+    potential: 0.0105
     parameters: 0.493
   diagnosis:
   - source_link: base
@@ -164,30 +164,30 @@ rejected:
     source_value: '[0.00374, 0.0223, -0.0327] m'
     image_value: '[-0.00374, 0.0223, -0.0327] m'
     relative: 0.18814603062647897
-  - source_link: FL_foot
-    image_link: FL_foot
+  - source_link: FL_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: FR_foot
-    image_link: FR_foot
+    source_value: '[-0.00548, -0.000975, -0.115] m'
+    image_value: '[0.00548, -0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: FR_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: RL_foot
-    image_link: RL_foot
+    source_value: '[-0.00548, 0.000975, -0.115] m'
+    image_value: '[0.00548, 0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: RL_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: RR_foot
-    image_link: RR_foot
+    source_value: '[-0.00548, -0.000975, -0.115] m'
+    image_value: '[0.00548, -0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: RR_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
+    source_value: '[-0.00548, 0.000975, -0.115] m'
+    image_value: '[0.00548, 0.000975, -0.115] m'
+    relative: 0.09519291308700538
   - source_link: FL_hip
     image_link: FL_hip
     quantity: CoM
@@ -216,13 +216,13 @@ rejected:
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0478 > tol 0.02
+  reason: mass_matrix_js residual 0.0647 > tol 0.02
   residuals:
-    com: 0.0185
+    com: 0.0191
     inertia: 0.0279
-    mass_matrix_js: 0.0478
-    mass_matrix: 0.00638
-    potential: 0.0111
+    mass_matrix_js: 0.0647
+    mass_matrix: 0.00632
+    potential: 0.0105
     parameters: 0.493
   diagnosis:
   - source_link: base
@@ -255,30 +255,30 @@ rejected:
     source_value: '[0.00374, -0.0223, -0.0327] m'
     image_value: '[-0.00374, -0.0223, -0.0327] m'
     relative: 0.18814603062647897
-  - source_link: FL_foot
-    image_link: FR_foot
+  - source_link: FL_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: FR_foot
-    image_link: FL_foot
+    source_value: '[-0.00548, 0.000975, -0.115] m'
+    image_value: '[0.00548, 0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: FR_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: RL_foot
-    image_link: RR_foot
+    source_value: '[-0.00548, -0.000975, -0.115] m'
+    image_value: '[0.00548, -0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: RL_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
-  - source_link: RR_foot
-    image_link: RL_foot
+    source_value: '[-0.00548, 0.000975, -0.115] m'
+    image_value: '[0.00548, 0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: RR_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[3.094e-18, 0, -0.213] m'
-    relative: 0.06431441435152908
+    source_value: '[-0.00548, -0.000975, -0.115] m'
+    image_value: '[0.00548, -0.000975, -0.115] m'
+    relative: 0.09519291308700538
   - source_link: FL_hip
     image_link: FR_hip
     quantity: CoM
@@ -350,13 +350,13 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0643 > tol 0.02
+  reason: mass_matrix_js residual 0.0647 > tol 0.02
   residuals:
-    com: 0.0643
+    com: 0.0644
     inertia: 0.0279
-    mass_matrix_js: 0.0478
-    mass_matrix: 0.0233
-    potential: 0.0454
+    mass_matrix_js: 0.0647
+    mass_matrix: 0.0235
+    potential: 0.0455
     parameters: 1.94
   diagnosis:
   - source_link: base
@@ -389,41 +389,41 @@ rejected:
     source_value: '[0.00374, 0.0223, -0.0327] m'
     image_value: '[-0.00374, 0.0223, -0.0327] m'
     relative: 0.18814603062647897
-  - source_link: FL_foot
-    image_link: RL_foot
+  - source_link: FL_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: FR_foot
-    image_link: RR_foot
+    source_value: '[-0.00548, -0.000975, -0.115] m'
+    image_value: '[0.00548, -0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: FR_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: RL_foot
-    image_link: FL_foot
+    source_value: '[-0.00548, 0.000975, -0.115] m'
+    image_value: '[0.00548, 0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: RL_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: RR_foot
-    image_link: FR_foot
+    source_value: '[-0.00548, -0.000975, -0.115] m'
+    image_value: '[0.00548, -0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: RR_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
+    source_value: '[-0.00548, 0.000975, -0.115] m'
+    image_value: '[0.00548, 0.000975, -0.115] m'
+    relative: 0.09519291308700538
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0643 > tol 0.02
+  reason: mass_matrix_js residual 0.0647 > tol 0.02
   residuals:
-    com: 0.0643
+    com: 0.0644
     inertia: 0.0278
-    mass_matrix_js: 0.0478
-    mass_matrix: 0.0233
-    potential: 0.0454
+    mass_matrix_js: 0.0647
+    mass_matrix: 0.0235
+    potential: 0.0455
     parameters: 1.94
   diagnosis:
   - source_link: base
@@ -456,30 +456,30 @@ rejected:
     source_value: '[0.00374, -0.0223, -0.0327] m'
     image_value: '[-0.00374, -0.0223, -0.0327] m'
     relative: 0.18814603062647897
-  - source_link: FL_foot
-    image_link: RR_foot
+  - source_link: FL_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: FR_foot
-    image_link: RL_foot
+    source_value: '[-0.00548, 0.000975, -0.115] m'
+    image_value: '[0.00548, 0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: FR_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: RL_foot
-    image_link: FR_foot
+    source_value: '[-0.00548, -0.000975, -0.115] m'
+    image_value: '[0.00548, -0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: RL_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
-  - source_link: RR_foot
-    image_link: FL_foot
+    source_value: '[-0.00548, 0.000975, -0.115] m'
+    image_value: '[0.00548, 0.000975, -0.115] m'
+    relative: 0.09519291308700538
+  - source_link: RR_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.01369, 0, -0.2126] m'
-    image_value: '[-9.241e-18, 0, -0.213] m'
-    relative: 0.06431441435152883
+    source_value: '[-0.00548, -0.000975, -0.115] m'
+    image_value: '[0.00548, -0.000975, -0.115] m'
+    relative: 0.09519291308700538
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]

@@ -22,7 +22,7 @@ group:
   label: C2xC2xC2
   order: 8
   point_group: D2h
-  generators: [s_xz, r180_z, r180_x]
+  generators: [r180_z, r180_x, s_xz]
   cayley: [[0, 1, 2, 3, 4, 5, 6, 7], [1, 0, 3, 2, 5, 4, 7, 6], [2, 3, 0, 1, 6, 7, 4, 5], [3, 2, 1, 0,
       7, 6, 5, 4], [4, 5, 6, 7, 0, 1, 2, 3], [5, 4, 7, 6, 1, 0, 3, 2], [6, 7, 4, 5, 2, 3, 0, 1], [7, 6,
       5, 4, 3, 2, 1, 0]]
@@ -30,28 +30,6 @@ group:
   - name: e
     description: identity
     R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: []
-      sign: []
-      offset: []
-    status: exact
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    residuals:
-      com: 0.0
-      inertia: 0.0
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations: {}
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: []
       sign: []
@@ -93,28 +71,6 @@ group:
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
-  - name: s_yz
-    description: reflection through the yz-plane
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: []
-      sign: []
-      offset: []
-    status: exact
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    residuals:
-      com: 0.0
-      inertia: 0.0
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations: {}
   - name: r180_x
     description: rotation by 180 deg about x
     R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -137,9 +93,9 @@ group:
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
-  - name: s_xy
-    description: reflection through the xy-plane
-    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  - name: r180_y
+    description: rotation by 180 deg about y
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
     joint_space:
       perm: []
       sign: []
@@ -159,9 +115,53 @@ group:
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
-  - name: r180_y
-    description: rotation by 180 deg about y
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations: {}
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations: {}
+  - name: s_xy
+    description: reflection through the xy-plane
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
     joint_space:
       perm: []
       sign: []
@@ -205,4 +205,4 @@ group:
     branch_permutations: {}
 rejected: []
 artifacts:
-  representations: {file: hector.symmetry.npz, sha256: a367044b50011d5aef6219396cba86f51d9fe278c67b58659091235d71d02089}
+  representations: {file: hector.symmetry.npz, sha256: dcf53831bfa8aef11d47ff1c7eff69f9b7d01c22ce12709b597560363e4c9448}

@@ -87,8 +87,9 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of flying_arm_5__j_link_3_link_4 to [0.0, -0.0119, -0.2586]
-    m; nearest joint of the same type is flying_arm_5__j_link_3_link_4 at [-0.0, 0.0119, -0.2586] m'
+  reason: 'joint origin: R maps the axis line of flying_arm_5__j_link_3_link_4 through [0.0, -0.0119,
+    -0.2586] m; nearest joint of the same type is flying_arm_5__j_link_3_link_4, its line through [-0.0,
+    0.0119, -0.2586] m'
   residuals: {}
   diagnosis: []
 - name: s_yz
@@ -120,8 +121,9 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of flying_arm_5__j_link_3_link_4 to [-0.0, -0.0119, -0.2586]
-    m; nearest joint of the same type is flying_arm_5__j_link_3_link_4 at [-0.0, 0.0119, -0.2586] m'
+  reason: 'joint origin: R maps the axis line of flying_arm_5__j_link_3_link_4 through [-0.0, -0.0119,
+    -0.2586] m; nearest joint of the same type is flying_arm_5__j_link_3_link_4, its line through [-0.0,
+    0.0119, -0.2586] m'
   residuals: {}
   diagnosis: []
 artifacts:

@@ -187,23 +187,273 @@ rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of left_shoulder_Z to [0.008, 0.324, 0.21] m; nearest joint
-    of the same type is left_shoulder_Z at [0.008, 0.474, 0.21] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: inertia residual 0.307 > tol 0.02
+  residuals:
+    com: 0.0193
+    inertia: 0.307
+    mass_matrix_js: 0.0645
+    mass_matrix: 0.0156
+    potential: 0.00875
+    parameters: 0.693
+  diagnosis:
+  - source_link: middle_thorax
+    image_link: middle_thorax
+    quantity: rotational inertia
+    source_value: ixy -0.02428 kg m^2
+    image_value: ixy 0.02428 kg m^2
+    relative: 0.6933730783270398
+  - source_link: left_clavicle
+    image_link: left_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.47332934035368496
+  - source_link: right_clavicle
+    image_link: right_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.47332934035368496
+  - source_link: left_hand
+    image_link: left_hand
+    quantity: rotational inertia
+    source_value: iyz 0.0006 kg m^2
+    image_value: iyz -0.0006 kg m^2
+    relative: 0.2520112225915213
+  - source_link: right_hand
+    image_link: right_hand
+    quantity: rotational inertia
+    source_value: iyz 0.0006 kg m^2
+    image_value: iyz -0.0006 kg m^2
+    relative: 0.2520112225915213
+  - source_link: middle_head
+    image_link: middle_head
+    quantity: CoM
+    source_value: '[0.015, 0.131, -1.837e-18] m'
+    image_value: '[-0.015, 0.131, 0] m'
+    relative: 0.22752096291443666
+  - source_link: left_upperarm_virtual
+    image_link: left_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.008, -0.075, 0] m'
+    image_value: '[-0.008, -0.075, 0] m'
+    relative: 0.21212996278441149
+  - source_link: right_upperarm_virtual
+    image_link: right_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.008, -0.075, 0] m'
+    image_value: '[-0.008, -0.075, 0] m'
+    relative: 0.21212996278441149
+  - source_link: left_lowerarm
+    image_link: left_lowerarm
+    quantity: rotational inertia
+    source_value: iyz 0.00067 kg m^2
+    image_value: iyz -0.00067 kg m^2
+    relative: 0.1668741922992408
+  - source_link: right_lowerarm
+    image_link: right_lowerarm
+    quantity: rotational inertia
+    source_value: iyz 0.00067 kg m^2
+    image_value: iyz -0.00067 kg m^2
+    relative: 0.1668741922992408
+  - source_link: left_upperleg
+    image_link: right_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.1478524986774226
+  - source_link: right_upperleg
+    image_link: left_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.1478524986774226
+  - source_link: left_foot
+    image_link: right_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.13636081902044722
+  - source_link: right_foot
+    image_link: left_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.13636081902044722
+  - source_link: left_upperarm
+    image_link: left_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.11173572234462747
+  - source_link: right_upperarm
+    image_link: right_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.11173572234462747
+  - source_link: left_lowerleg
+    image_link: right_lowerleg
+    quantity: rotational inertia
+    source_value: iyz -0.00174 kg m^2
+    image_value: iyz 0.00174 kg m^2
+    relative: 0.064119531329382
+  - source_link: right_lowerleg
+    image_link: left_lowerleg
+    quantity: rotational inertia
+    source_value: iyz -0.00174 kg m^2
+    image_value: iyz 0.00174 kg m^2
+    relative: 0.064119531329382
+  - source_link: middle_pelvis
+    image_link: middle_pelvis
+    quantity: CoM
+    source_value: '[0.03, -0.025, 0.001] m'
+    image_value: '[0.03, -0.025, -0.001] m'
+    relative: 0.05119796850491379
+  - source_link: middle_abdomen
+    image_link: middle_abdomen
+    quantity: rotational inertia
+    source_value: iyz 0.00097 kg m^2
+    image_value: iyz -0.00097 kg m^2
+    relative: 0.03520769630581755
 - name: s_n[0.975,0.224,0]
   description: reflection through the plane with normal [0.975,0.224,0]
-  R: [[-0.8995156235160033, -0.43688859340868075, 0.0], [-0.43688859340868086, 0.8995156235160032, 0.0],
+  R: [[-0.8995156235160033, -0.4368885934086808, 0.0], [-0.4368885934086808, 0.8995156235160034, 0.0],
     [0.0, 0.0, 1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of left_shoulder_Z to [-0.1487, 0.2879, -0.21] m; nearest joint
-    of the same type is left_shoulder_Z at [-0.2143, 0.4229, -0.21] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: inertia residual 0.307 > tol 0.02
+  residuals:
+    com: 0.0269
+    inertia: 0.307
+    mass_matrix_js: 0.0649
+    mass_matrix: 0.0227
+    potential: 0.0177
+    parameters: 1.21
+  diagnosis:
+  - source_link: middle_pelvis
+    image_link: middle_pelvis
+    quantity: CoM
+    source_value: '[-0.01606, -0.03559, -0.001] m'
+    image_value: '[0.03, -0.025, -0.001] m'
+    relative: 1.2099597094522925
+  - source_link: middle_abdomen
+    image_link: middle_abdomen
+    quantity: rotational inertia
+    source_value: ixy -0.01968 kg m^2
+    image_value: ixy 0.01968 kg m^2
+    relative: 0.6934592744786789
+  - source_link: middle_thorax
+    image_link: middle_thorax
+    quantity: rotational inertia
+    source_value: ixy -0.02428 kg m^2
+    image_value: ixy 0.02428 kg m^2
+    relative: 0.6933730783270395
+  - source_link: left_clavicle
+    image_link: left_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.4733293403536851
+  - source_link: right_clavicle
+    image_link: right_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.4733293403536851
+  - source_link: right_hand
+    image_link: right_hand
+    quantity: rotational inertia
+    source_value: iyz 0.0006 kg m^2
+    image_value: iyz -0.0006 kg m^2
+    relative: 0.25201122259152137
+  - source_link: left_hand
+    image_link: left_hand
+    quantity: rotational inertia
+    source_value: iyz 0.0006 kg m^2
+    image_value: iyz -0.0006 kg m^2
+    relative: 0.2520112225915213
+  - source_link: middle_head
+    image_link: middle_head
+    quantity: CoM
+    source_value: '[0.015, 0.131, 0] m'
+    image_value: '[-0.015, 0.131, 0] m'
+    relative: 0.22752096291443683
+  - source_link: left_upperarm_virtual
+    image_link: left_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.02557, -0.07096, 0] m'
+    image_value: '[0.03996, -0.06397, 0] m'
+    relative: 0.2121299627844112
+  - source_link: right_upperarm_virtual
+    image_link: right_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.02557, -0.07096, 0] m'
+    image_value: '[0.03996, -0.06397, 0] m'
+    relative: 0.2121299627844112
+  - source_link: left_lowerarm
+    image_link: left_lowerarm
+    quantity: rotational inertia
+    source_value: iyz 0.00067 kg m^2
+    image_value: iyz -0.00067 kg m^2
+    relative: 0.1668741922992408
+  - source_link: right_lowerarm
+    image_link: right_lowerarm
+    quantity: rotational inertia
+    source_value: iyz 0.00067 kg m^2
+    image_value: iyz -0.00067 kg m^2
+    relative: 0.1668741922992408
+  - source_link: left_upperleg
+    image_link: left_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.1478524986774226
+  - source_link: right_upperleg
+    image_link: right_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.1478524986774226
+  - source_link: right_foot
+    image_link: right_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.13636081902044722
+  - source_link: left_foot
+    image_link: left_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.13636081902044703
+  - source_link: left_upperarm
+    image_link: left_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.11173572234462747
+  - source_link: right_upperarm
+    image_link: right_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.11173572234462747
+  - source_link: left_lowerleg
+    image_link: left_lowerleg
+    quantity: rotational inertia
+    source_value: iyz -0.00174 kg m^2
+    image_value: iyz 0.00174 kg m^2
+    relative: 0.06411953132938199
+  - source_link: right_lowerleg
+    image_link: right_lowerleg
+    quantity: rotational inertia
+    source_value: iyz -0.00174 kg m^2
+    image_value: iyz 0.00174 kg m^2
+    relative: 0.06411953132938199
 - name: r180_[0.224,-0.975,0]
   description: rotation by 180 deg about [0.224,-0.975,0]
-  R: [[-0.8995156235160033, -0.43688859340868075, 0.0], [-0.43688859340868086, 0.8995156235160032, 0.0],
+  R: [[-0.8995156235160033, -0.4368885934086808, 0.0], [-0.4368885934086808, 0.8995156235160034, 0.0],
     [0.0, 0.0, -1.0]]
   stage: dynamics
   reason: inertia residual 0.249 > tol 0.02
@@ -220,12 +470,12 @@ rejected:
     quantity: CoM
     source_value: '[-0.01606, -0.03559, 0.001] m'
     image_value: '[0.03, -0.025, -0.001] m'
-    relative: 1.2110424148133323
+    relative: 1.211042414813332
   - source_link: middle_abdomen
     image_link: middle_abdomen
     quantity: rotational inertia
     source_value: ixy -0.01968 kg m^2
     image_value: ixy 0.01968 kg m^2
-    relative: 0.6942494745303361
+    relative: 0.6942494745303363
 artifacts:
   representations: {file: human.symmetry.npz, sha256: 4770fef53079ca1afa2b2a3dd2efc81fb986e4e25cfd091db73013ab6b470cea}

@@ -120,25 +120,6 @@ rejected:
     source_value: '[-0.056, -0.0215, -0.00358] m'
     image_value: '[0.056, 0.0215, 0.00358] m'
     relative: 2.0
-- name: s_xy
-  description: reflection through the xy-plane
-  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0456 > tol 0.02
-  residuals:
-    com: 0.00863
-    inertia: 0.0456
-    mass_matrix_js: 0.000903
-    mass_matrix: 0.00706
-    potential: 0.0072
-    parameters: 0.645
-  diagnosis:
-  - source_link: trunk_imu
-    image_link: trunk_imu
-    quantity: CoM
-    source_value: '[0.2902, 0.0001, -0.09882] m'
-    image_value: '[0.2902, 0.0001, 0.09882] m'
-    relative: 0.6447024275492993
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -196,6 +177,25 @@ rejected:
     source_value: '[-0.056, -0.0215, 0.00358] m'
     image_value: '[0.056, 0.0215, 0.00358] m'
     relative: 1.9964476443246448
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0456 > tol 0.02
+  residuals:
+    com: 0.00863
+    inertia: 0.0456
+    mass_matrix_js: 0.000903
+    mass_matrix: 0.00706
+    potential: 0.0072
+    parameters: 0.645
+  diagnosis:
+  - source_link: trunk_imu
+    image_link: trunk_imu
+    quantity: CoM
+    source_value: '[0.2902, 0.0001, -0.09882] m'
+    image_value: '[0.2902, 0.0001, 0.09882] m'
+    relative: 0.6447024275492993
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]

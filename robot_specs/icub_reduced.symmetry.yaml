@@ -188,11 +188,11 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.0616 > tol 0.02
   residuals:
-    com: 0.0142
+    com: 0.0138
     inertia: 0.0616
-    mass_matrix_js: 0.0421
-    mass_matrix: 0.00687
-    potential: 0.00785
+    mass_matrix_js: 0.0383
+    mass_matrix: 0.0065
+    potential: 0.00754
     parameters: 61.6
   diagnosis:
   - source_link: r_upper_leg
@@ -228,9 +228,9 @@ rejected:
   - source_link: chest
     image_link: chest
     quantity: joint origin
-    source_value: '[0.0055, -1.459e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
-    relative: 1.8837337191445134
+    source_value: '[0.0055, -1.46e-08, 4.041e-08] m'
+    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
+    relative: 1.8837739771244995
   - source_link: l_hip_1
     image_link: r_hip_1
     quantity: rotational inertia
@@ -276,15 +276,15 @@ rejected:
   - source_link: l_hand
     image_link: l_hand
     quantity: CoM
-    source_value: '[0.06822, -0.01851, 0.007001] m'
+    source_value: '[0.07023, 0.00805, 0.007001] m'
     image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.24762151025873183
+    relative: 0.30036092816042853
   - source_link: r_hand
     image_link: r_hand
     quantity: CoM
-    source_value: '[0.06822, -0.01851, -0.007001] m'
+    source_value: '[0.07023, 0.00805, -0.007001] m'
     image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.2476172499984378
+    relative: 0.3003574849896582
   - source_link: r_forearm
     image_link: r_forearm
     quantity: CoM
@@ -321,37 +321,37 @@ rejected:
     source_value: ixz -5.094e-05 kg m^2
     image_value: ixz 5.095e-05 kg m^2
     relative: 0.05205591548616689
-  - source_link: r_ankle_2
-    image_link: l_ankle_2
+  - source_link: l_foot
+    image_link: r_foot
     quantity: CoM
-    source_value: '[0.008, -0.002036, 0.05526] m'
-    image_value: '[0.008, -7.289e-19, 0.0553] m'
-    relative: 0.03644284124376119
-  - source_link: l_ankle_2
-    image_link: r_ankle_2
+    source_value: '[0.02407, -0.0006138, 0.008585] m'
+    image_value: '[0.02407, 0.0006139, 0.008585] m'
+    relative: 0.04803122827979346
+  - source_link: r_foot
+    image_link: l_foot
     quantity: CoM
-    source_value: '[0.008, 0.002015, 0.05526] m'
-    image_value: '[0.008, -1.674e-18, 0.0553] m'
-    relative: 0.03606870715006209
+    source_value: '[0.02407, 0.0006138, 0.008584] m'
+    image_value: '[0.02407, -0.0006139, 0.008585] m'
+    relative: 0.048031228192269966
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
   reason: inertia residual 0.0737 > tol 0.02
   residuals:
-    com: 0.0142
+    com: 0.0138
     inertia: 0.0737
-    mass_matrix_js: 0.0321
-    mass_matrix: 0.00685
-    potential: 0.00785
+    mass_matrix_js: 0.0301
+    mass_matrix: 0.00644
+    potential: 0.00754
     parameters: 1.88
   diagnosis:
   - source_link: chest
     image_link: chest
     quantity: joint origin
-    source_value: '[0.0055, 1.459e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
-    relative: 1.8837337191378811
+    source_value: '[0.0055, 1.46e-08, 4.041e-08] m'
+    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
+    relative: 1.8837739771178672
   - source_link: l_shoulder_2
     image_link: r_shoulder_2
     quantity: CoM
@@ -379,15 +379,15 @@ rejected:
   - source_link: r_hand
     image_link: l_hand
     quantity: CoM
-    source_value: '[0.06822, -0.01851, 0.007001] m'
+    source_value: '[0.07023, 0.00805, 0.007001] m'
     image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.24762367491770768
+    relative: 0.30036092813011084
   - source_link: l_hand
     image_link: r_hand
     quantity: CoM
-    source_value: '[0.06822, -0.01851, -0.007001] m'
+    source_value: '[0.07023, 0.00805, -0.007001] m'
     image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.24761508534594334
+    relative: 0.30035748502640086
   - source_link: l_ankle_1
     image_link: l_ankle_1
     quantity: CoM
@@ -424,6 +424,18 @@ rejected:
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
     relative: 0.1299029460826802
+  - source_link: r_foot
+    image_link: r_foot
+    quantity: CoM
+    source_value: '[0.02407, -0.0006139, 0.008584] m'
+    image_value: '[0.02407, 0.0006139, 0.008585] m'
+    relative: 0.048033728580372935
+  - source_link: l_foot
+    image_link: l_foot
+    quantity: CoM
+    source_value: '[0.02407, 0.0006138, 0.008585] m'
+    image_value: '[0.02407, -0.0006139, 0.008585] m'
+    relative: 0.04802873132698857
   - source_link: r_lower_leg
     image_link: r_lower_leg
     quantity: CoM
@@ -436,18 +448,6 @@ rejected:
     source_value: '[-0.1071, 0.001818, -0.00211] m'
     image_value: '[-0.1071, 0.00182, 0.00211] m'
     relative: 0.039389101104557345
-  - source_link: r_ankle_2
-    image_link: r_ankle_2
-    quantity: CoM
-    source_value: '[0.008001, 0.002026, 0.05526] m'
-    image_value: '[0.008, 6.777e-18, 0.0553] m'
-    relative: 0.03625774525453101
-  - source_link: l_ankle_2
-    image_link: l_ankle_2
-    quantity: CoM
-    source_value: '[0.007999, -0.002025, 0.05526] m'
-    image_value: '[0.008, 3.513e-18, 0.0553] m'
-    relative: 0.036253808032195516
   - source_link: l_hip_2
     image_link: l_hip_2
     quantity: rotational inertia
@@ -464,7 +464,7 @@ rejected:
     inertia: 0.0737
     mass_matrix_js: 0.034
     mass_matrix: 0.00114
-    potential: 4.2e-06
+    potential: 4.18e-06
     parameters: 61.6
   diagnosis:
   - source_link: r_upper_leg

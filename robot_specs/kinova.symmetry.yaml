@@ -95,11 +95,12 @@ group:
       mass_matrix_js: 0.0
       mass_matrix: 0.0
       potential: 0.0
-      parameters: 0.0
+      parameters: 2.35e-11
     diagnosis: []
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.35346e-11, 0.0, 0.0,
+        0.0, 0.0]
       j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -113,31 +114,39 @@ group:
     joint_space:
       perm: [0, 1, 2, 3, 4, 5]
       sign: [-1, -1, -1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
-    status: exact
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 5.570992621007869e-13
     residuals:
-      com: 2.0e-11
-      inertia: 9.43e-12
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 2.73e-11
-    diagnosis: []
+      com: 0.000325
+      inertia: 0.00147
+      mass_matrix_js: 0.00067
+      mass_matrix: 0.00067
+      potential: 0.00015
+      parameters: 0.0365
+    diagnosis:
+    - source_link: j2s6s200_link_finger_2
+      image_link: j2s6s200_link_finger_2
+      quantity: CoM
+      source_value: '[0.0025, -0.04847, -0.1281] m'
+      image_value: '[-0.0025, -0.04847, -0.1281] m'
+      relative: 0.03649442309439236
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.35346e-11, 0.0, 0.0,
+        0.0, 0.0]
       j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
         0.0]
       j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12,
         0.0]
-      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.85432e-11, 0.0, 0.0,
+        0.0, 0.0]
       j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
         0.0]
-      j2s6s200_link_6: [0.0, 3.99807e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.5617e-11, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_6: [0.0, 0.0364944, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13521e-11, 1.5617e-11, 0.0, 0.0, 1.55772e-11,
+        0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
   - name: s_yz
@@ -146,19 +155,25 @@ group:
     joint_space:
       perm: [0, 1, 2, 3, 4, 5]
       sign: [-1, -1, -1, -1, -1, -1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
-    status: exact
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 5.570992621007869e-13
     residuals:
-      com: 1.99e-11
-      inertia: 9.42e-12
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 2.73e-11
-    diagnosis: []
+      com: 0.000325
+      inertia: 0.00147
+      mass_matrix_js: 0.00067
+      mass_matrix: 0.00067
+      potential: 0.00015
+      parameters: 0.0365
+    diagnosis:
+    - source_link: j2s6s200_link_finger_2
+      image_link: j2s6s200_link_finger_2
+      quantity: CoM
+      source_value: '[0.0025, -0.04847, -0.1281] m'
+      image_value: '[-0.0025, -0.04847, -0.1281] m'
+      relative: 0.036494423094005496
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -166,13 +181,46 @@ group:
         0.0]
       j2s6s200_link_3: [0.0, 1.03396e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         9.79315e-12, 0.0]
-      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.8543e-11, 0.0, 0.0, 0.0,
+        0.0]
       j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02068e-11,
         0.0]
-      j2s6s200_link_6: [0.0, 3.61121e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.55973e-11, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_6: [0.0, 0.0364944, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13521e-11, 1.55973e-11, 0.0, 0.0, 1.55772e-11,
+        0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-rejected: []
+rejected:
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [-0.0, -0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [-0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.0, 0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.0, -0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [-0.0, 0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [-0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
-  representations: {file: kinova.symmetry.npz, sha256: a88ba1bb56aa5658c06076f9403e30b6732decc90d6f9a0796968504adf0d05e}
+  representations: {file: kinova.symmetry.npz, sha256: 2779c72344b00bb02df08d26149a7ecaf07f119b75de3b14bfab618d3190a779}

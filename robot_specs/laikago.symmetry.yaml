@@ -130,18 +130,17 @@ group:
     joint_space:
       perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5]
       sign: [1, -1, -1, 1, -1, -1, 1, -1, -1, 1, -1, -1]
-      offset: [0.0, 0.0, -0.023660054972666877, 0.0, 0.0, -0.023660054972666877, 0.0, 0.0, -0.023660054972666877,
-        0.0, 0.0, -0.023660054972666877]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
     feasible_limits: false
-    limit_mismatch: 1.3496421072025284
+    limit_mismatch: 1.3387096774204157
     residuals:
-      com: 0.00717
+      com: 0.00735
       inertia: 0.0151
-      mass_matrix_js: 0.0101
-      mass_matrix: 0.0031
-      potential: 0.00542
+      mass_matrix_js: 0.0199
+      mass_matrix: 0.00308
+      potential: 0.00543
       parameters: 0.181
     diagnosis:
     - source_link: trunk
@@ -174,53 +173,53 @@ group:
       source_value: ixz -0.0002504 kg m^2
       image_value: ixz 0.0002504 kg m^2
       relative: 0.051735870374965465
-    - source_link: FL_foot
-      image_link: RL_foot
+    - source_link: FL_calf
+      image_link: RL_calf
       quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: FR_foot
-      image_link: RR_foot
+      source_value: '[0.002196, -0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.03559153475310859
+    - source_link: FR_calf
+      image_link: RR_calf
       quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: RL_foot
-      image_link: FL_foot
+      source_value: '[0.002196, -0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.03559153475310859
+    - source_link: RL_calf
+      image_link: FL_calf
       quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: RR_foot
-      image_link: FR_foot
+      source_value: '[0.002196, -0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.03559153475310859
+    - source_link: RR_calf
+      image_link: FR_calf
       quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
+      source_value: '[0.002196, -0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.03559153475310859
     link_residuals:
       trunk: [0.0, 0.180779, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00166386, 0.0105203, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      FL_calf: [0.0, 0.0236578, 0.0, 0.000279886, 0.000376938, 0.0, 0.000376938, 4.02581e-05, 0.0159285,
-        4.76277e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FL_calf: [0.0, 0.0355915, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      FR_calf: [0.0, 0.0236578, 0.0, 0.000279886, 0.000376938, 0.0, 0.000376938, 4.02581e-05, 0.0159285,
-        4.76277e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_calf: [0.0, 0.0355915, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RL_calf: [0.0, 0.0236578, 0.0, 0.000279886, 0.000376938, 0.0, 0.000376938, 4.02581e-05, 0.0159285,
-        4.76277e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_calf: [0.0, 0.0355915, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RR_calf: [0.0, 0.0236578, 0.0, 0.000279886, 0.000376938, 0.0, 0.000376938, 4.02581e-05, 0.0159285,
-        4.76277e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_calf: [0.0, 0.0355915, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: r180_z
@@ -229,18 +228,17 @@ group:
     joint_space:
       perm: [9, 10, 11, 6, 7, 8, 3, 4, 5, 0, 1, 2]
       sign: [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1]
-      offset: [0.0, 0.0, -0.023660054972666877, 0.0, 0.0, -0.023660054972666877, 0.0, 0.0, -0.023660054972666877,
-        0.0, 0.0, -0.023660054972666877]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
     feasible_limits: false
-    limit_mismatch: 1.3496421072025284
+    limit_mismatch: 1.3387096774204157
     residuals:
-      com: 0.00718
+      com: 0.00736
       inertia: 0.0149
-      mass_matrix_js: 0.01
-      mass_matrix: 0.0031
-      potential: 0.00543
+      mass_matrix_js: 0.0198
+      mass_matrix: 0.00308
+      potential: 0.00544
       parameters: 0.181
     diagnosis:
     - source_link: trunk
@@ -273,53 +271,53 @@ group:
       source_value: ixz -0.0002504 kg m^2
       image_value: ixz 0.0002504 kg m^2
       relative: 0.051735870374965465
-    - source_link: FL_foot
-      image_link: RR_foot
+    - source_link: FL_calf
+      image_link: RR_calf
       quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: FR_foot
-      image_link: RL_foot
+      source_value: '[0.002196, 0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.036123238938605216
+    - source_link: FR_calf
+      image_link: RL_calf
       quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: RL_foot
-      image_link: FR_foot
+      source_value: '[0.002196, 0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.036123238938605216
+    - source_link: RL_calf
+      image_link: FR_calf
       quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
-    - source_link: RR_foot
-      image_link: FL_foot
+      source_value: '[0.002196, 0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.036123238938605216
+    - source_link: RR_calf
+      image_link: FL_calf
       quantity: CoM
-      source_value: '[-0.005914, 0, -0.2499] m'
-      image_value: '[7.057e-18, 0, -0.25] m'
-      relative: 0.02365950310751956
+      source_value: '[0.002196, 0.000381, -0.1234] m'
+      image_value: '[-0.002196, -0.000381, -0.1234] m'
+      relative: 0.036123238938605216
     link_residuals:
       trunk: [0.0, 0.180779, 0.00324515, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0105203, 0.000413534, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      FL_calf: [0.0, 0.0236578, 0.00617503, 0.000279886, 0.000376938, 0.0, 0.000376938, 1.38947e-05, 0.0159285,
-        0.00117447, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FL_calf: [0.0, 0.0355915, 0.00617503, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
       FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      FR_calf: [0.0, 0.0236578, 0.00617503, 0.000279886, 0.000376938, 0.0, 0.000376938, 1.38947e-05, 0.0159285,
-        0.00117447, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_calf: [0.0, 0.0355915, 0.00617503, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
       RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RL_calf: [0.0, 0.0236578, 0.00617503, 0.000279886, 0.000376938, 0.0, 0.000376938, 1.38947e-05, 0.0159285,
-        0.00117447, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_calf: [0.0, 0.0355915, 0.00617503, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
       RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RR_calf: [0.0, 0.0236578, 0.00617503, 0.000279886, 0.000376938, 0.0, 0.000376938, 1.38947e-05, 0.0159285,
-        0.00117447, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_calf: [0.0, 0.0355915, 0.00617503, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [3, 2, 1, 0]
 rejected:
@@ -331,7 +329,7 @@ rejected:
   residuals:
     com: 0.0783
     inertia: 0.0149
-    mass_matrix_js: 0.0101
+    mass_matrix_js: 0.0199
     mass_matrix: 0.0319
     potential: 0.0579
     parameters: 1.99
@@ -390,30 +388,30 @@ rejected:
     source_value: ixz -0.0002504 kg m^2
     image_value: ixz 0.0002504 kg m^2
     relative: 0.05173587037496557
-  - source_link: FL_foot
-    image_link: FL_foot
+  - source_link: FL_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: FR_foot
-    image_link: FR_foot
+    source_value: '[0.002196, -0.000381, -0.1234] m'
+    image_value: '[-0.002196, -0.000381, -0.1234] m'
+    relative: 0.03559153475310837
+  - source_link: FR_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: RL_foot
-    image_link: RL_foot
+    source_value: '[0.002196, -0.000381, -0.1234] m'
+    image_value: '[-0.002196, -0.000381, -0.1234] m'
+    relative: 0.03559153475310837
+  - source_link: RL_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: RR_foot
-    image_link: RR_foot
+    source_value: '[0.002196, -0.000381, -0.1234] m'
+    image_value: '[-0.002196, -0.000381, -0.1234] m'
+    relative: 0.03559153475310837
+  - source_link: RR_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
+    source_value: '[0.002196, -0.000381, -0.1234] m'
+    image_value: '[-0.002196, -0.000381, -0.1234] m'
+    relative: 0.03559153475310837
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -422,8 +420,8 @@ rejected:
   residuals:
     com: 0.0783
     inertia: 0.0151
-    mass_matrix_js: 0.01
-    mass_matrix: 0.0319
+    mass_matrix_js: 0.0198
+    mass_matrix: 0.032
     potential: 0.0579
     parameters: 1.99
   diagnosis:
@@ -481,30 +479,30 @@ rejected:
     source_value: ixz -0.0002504 kg m^2
     image_value: ixz 0.0002504 kg m^2
     relative: 0.05173587037496557
-  - source_link: FL_foot
-    image_link: FR_foot
+  - source_link: FL_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: FR_foot
-    image_link: FL_foot
+    source_value: '[0.002196, 0.000381, -0.1234] m'
+    image_value: '[-0.002196, -0.000381, -0.1234] m'
+    relative: 0.036123238938605
+  - source_link: FR_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: RL_foot
-    image_link: RR_foot
+    source_value: '[0.002196, 0.000381, -0.1234] m'
+    image_value: '[-0.002196, -0.000381, -0.1234] m'
+    relative: 0.036123238938605
+  - source_link: RL_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
-  - source_link: RR_foot
-    image_link: RL_foot
+    source_value: '[0.002196, 0.000381, -0.1234] m'
+    image_value: '[-0.002196, -0.000381, -0.1234] m'
+    relative: 0.036123238938605
+  - source_link: RR_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.005914, 0, -0.2499] m'
-    image_value: '[4.433e-18, 0, -0.25] m'
-    relative: 0.023659503107519228
+    source_value: '[0.002196, 0.000381, -0.1234] m'
+    image_value: '[-0.002196, -0.000381, -0.1234] m'
+    relative: 0.036123238938605
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -592,4 +590,4 @@ rejected:
     image_value: '[-0.001568, -0.008134, 0.000864] m'
     relative: 0.20747560707644974
 artifacts:
-  representations: {file: laikago.symmetry.npz, sha256: 6dde962efff307c6344bf6bb5daa0787fb2011d5c08bad7a25a3178a404a2404}
+  representations: {file: laikago.symmetry.npz, sha256: 154c811a2399bc45e88342ba1c758a48e7ce8d8588d88a6d9899846066eea2ce}

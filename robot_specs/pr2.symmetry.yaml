@@ -349,6 +349,24 @@ group:
         1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-rejected: []
+rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of laser_tilt_mount_joint through [0.0489, 0.0, -1.0177]
+    m; nearest joint of the same type is laser_tilt_mount_joint, its line through [0.0489, 0.0, 1.0177]
+    m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of laser_tilt_mount_joint through [0.0489, 0.0, -1.0177]
+    m; nearest joint of the same type is laser_tilt_mount_joint, its line through [0.0489, 0.0, 1.0177]
+    m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: pr2.symmetry.npz, sha256: 4add4d6d2c1680ea8350eea4508608748b7e5634f3fe7787d84f9051f7204728}

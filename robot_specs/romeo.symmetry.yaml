@@ -408,27 +408,28 @@ group:
         0.0, 0.0, 0.0]
       l_wrist: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0297986, 0.0107448, 0.00975841, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      LFinger21Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 8.74229e-08]
-      LFinger22Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64618e-08, 0.0, 0.0, 0.0,
+      LFinger21Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.49466e-09, 0.0, 0.0, 0.0,
+        8.74229e-08]
+      LFinger22Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64617e-08, 0.0, 0.0, 0.0,
         8.7423e-08]
-      LFinger23Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.41391e-08, 0.0, 0.0, 0.0,
+      LFinger23Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.4139e-08, 0.0, 0.0, 0.0,
         8.74228e-08]
-      LFinger31Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.33668e-07, 1.64125e-08,
-        7.46502e-08]
-      LFinger32Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.34103e-07, 1.64658e-08,
-        7.48925e-08]
+      LFinger31Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.56677e-08, 1.34367e-07, 1.94476e-08,
+        1.33668e-07, 1.64125e-08, 7.46502e-08]
+      LFinger32Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.68522e-08, 5.7528e-09, 8.568e-08,
+        1.34103e-07, 1.64658e-08, 7.48925e-08]
       LFinger33Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64658e-08, 1.34102e-07, 0.0,
         1.34103e-07, 1.64658e-08, 7.48924e-08]
-      LFinger11Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.33669e-07, 1.64123e-08,
-        7.46502e-08]
-      LFinger12Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.34103e-07, 1.64656e-08,
-        7.48925e-08]
-      LFinger13Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64656e-08, 1.34102e-07, 0.0,
+      LFinger11Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.86962e-08, 1.33966e-07, 1.77502e-08,
+        1.33669e-07, 1.64123e-08, 7.46502e-08]
+      LFinger12Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.07532e-08, 6.23174e-09, 9.26187e-08,
+        1.34103e-07, 1.64656e-08, 7.48925e-08]
+      LFinger13Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64657e-08, 1.34102e-07, 0.0,
         1.34103e-07, 1.64656e-08, 7.48924e-08]
-      LThumb1Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.21739e-07, 2.25283e-07,
-        7.6347e-08]
-      LThumb2Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.28807e-07, 3.70272e-07,
-        1.25483e-07]
+      LThumb1Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.31216e-07, 5.66609e-09, 1.11708e-07,
+        3.21739e-07, 2.25283e-07, 7.6347e-08]
+      LThumb2Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.98489e-07, 2.79023e-07, 1.24669e-06,
+        5.28807e-07, 3.70272e-07, 1.25483e-07]
       LThumb3Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.29908e-07, 4.71161e-07, 0.0, 5.28807e-07,
         3.70272e-07, 1.25483e-07]
       NeckYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.1323e-05, 0.0, 0.00209784, 0.0, 0.0, 0.0, 0.0,
@@ -453,27 +454,28 @@ group:
         0.0, 0.0, 0.0]
       r_wrist: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0298314, 0.0107566, 0.00976915, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RFinger21Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 8.74229e-08]
-      RFinger22Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64618e-08, 0.0, 0.0, 0.0,
+      RFinger21Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.49466e-09, 0.0, 0.0, 0.0,
+        8.74229e-08]
+      RFinger22Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64617e-08, 0.0, 0.0, 0.0,
         8.7423e-08]
-      RFinger23Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.41391e-08, 0.0, 0.0, 0.0,
+      RFinger23Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.4139e-08, 0.0, 0.0, 0.0,
         8.74228e-08]
-      RFinger31Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.33668e-07, 1.64125e-08,
-        7.46502e-08]
-      RFinger32Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.34103e-07, 1.64658e-08,
-        7.48925e-08]
+      RFinger31Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.56677e-08, 1.34367e-07, 1.94476e-08,
+        1.33668e-07, 1.64125e-08, 7.46502e-08]
+      RFinger32Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.68522e-08, 5.7528e-09, 8.568e-08,
+        1.34103e-07, 1.64658e-08, 7.48925e-08]
       RFinger33Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64658e-08, 1.34102e-07, 0.0,
         1.34103e-07, 1.64658e-08, 7.48924e-08]
-      RFinger11Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.33669e-07, 1.64123e-08,
-        7.46502e-08]
-      RFinger12Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.34103e-07, 1.64656e-08,
-        7.48925e-08]
-      RFinger13Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64656e-08, 1.34102e-07, 0.0,
+      RFinger11Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.86962e-08, 1.33966e-07, 1.77502e-08,
+        1.33669e-07, 1.64123e-08, 7.46502e-08]
+      RFinger12Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.07532e-08, 6.23174e-09, 9.26187e-08,
+        1.34103e-07, 1.64656e-08, 7.48925e-08]
+      RFinger13Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64657e-08, 1.34102e-07, 0.0,
         1.34103e-07, 1.64656e-08, 7.48924e-08]
-      RThumb1Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.21739e-07, 2.25283e-07,
-        7.6347e-08]
-      RThumb2Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.28807e-07, 3.70272e-07,
-        1.25483e-07]
+      RThumb1Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.31216e-07, 5.66609e-09, 1.11708e-07,
+        3.21739e-07, 2.25283e-07, 7.6347e-08]
+      RThumb2Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.98489e-07, 2.79024e-07, 1.2467e-06,
+        5.28807e-07, 3.70272e-07, 1.25483e-07]
       RThumb3Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.29908e-07, 4.71161e-07, 0.0, 5.28807e-07,
         3.70272e-07, 1.25483e-07]
     branch_permutations:
@@ -484,15 +486,27 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: inertia residual 0.0235 > tol 0.02
+  reason: mass_matrix_js residual 0.11 > tol 0.02
   residuals:
-    com: 0.0133
+    com: 0.0275
     inertia: 0.0235
-    mass_matrix_js: 0.0234
-    mass_matrix: 0.00772
-    potential: 0.00525
-    parameters: 0.83
+    mass_matrix_js: 0.11
+    mass_matrix: 0.017
+    potential: 0.0106
+    parameters: 0.994
   diagnosis:
+  - source_link: l_ankle
+    image_link: l_ankle
+    quantity: CoM
+    source_value: '[0.07856, -0.00603, 0.04513] m'
+    image_value: '[0.07856, -0.00603, -0.04513] m'
+    relative: 0.9940461477780229
+  - source_link: r_ankle
+    image_link: r_ankle
+    quantity: CoM
+    source_value: '[0.07856, 0.00603, 0.04513] m'
+    image_value: '[0.07856, 0.00603, -0.04513] m'
+    relative: 0.9940461477780229
   - source_link: RShoulderYawLink
     image_link: LShoulderYawLink
     quantity: rotational inertia
@@ -589,18 +603,6 @@ rejected:
     source_value: '[0.00293, 0.00027, -0.00011] m'
     image_value: '[0.00293, 0.00027, 0.00011] m'
     relative: 0.025478565494489437
-  - source_link: l_ankle
-    image_link: l_ankle
-    quantity: rotational inertia
-    source_value: iyz -0.0003743 kg m^2
-    image_value: iyz 7.411e-19 kg m^2
-    relative: 0.02472636041621704
-  - source_link: r_ankle
-    image_link: r_ankle
-    quantity: rotational inertia
-    source_value: iyz 0.0003743 kg m^2
-    image_value: iyz -4.455e-19 kg m^2
-    relative: 0.024726360416216626
   - source_link: HeadRollLink
     image_link: HeadRollLink
     quantity: rotational inertia
@@ -617,15 +619,27 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: inertia residual 0.0237 > tol 0.02
+  reason: mass_matrix_js residual 0.11 > tol 0.02
   residuals:
-    com: 0.0133
+    com: 0.0275
     inertia: 0.0237
-    mass_matrix_js: 0.0228
-    mass_matrix: 0.00772
-    potential: 0.00525
-    parameters: 0.128
+    mass_matrix_js: 0.11
+    mass_matrix: 0.017
+    potential: 0.0106
+    parameters: 0.994
   diagnosis:
+  - source_link: l_ankle
+    image_link: r_ankle
+    quantity: CoM
+    source_value: '[0.07856, 0.00603, 0.04513] m'
+    image_value: '[0.07856, 0.00603, -0.04513] m'
+    relative: 0.9940461477780229
+  - source_link: r_ankle
+    image_link: l_ankle
+    quantity: CoM
+    source_value: '[0.07856, -0.00603, 0.04513] m'
+    image_value: '[0.07856, -0.00603, -0.04513] m'
+    relative: 0.9940461477780229
   - source_link: LHipPitchLink
     image_link: RHipPitchLink
     quantity: CoM
@@ -680,17 +694,37 @@ rejected:
     source_value: '[0.00293, -0.00027, -0.00011] m'
     image_value: '[0.00293, -0.00027, 0.00011] m'
     relative: 0.025478565494489437
-  - source_link: r_ankle
-    image_link: l_ankle
-    quantity: rotational inertia
-    source_value: iyz -0.0003743 kg m^2
-    image_value: iyz 7.411e-19 kg m^2
-    relative: 0.02472636041621704
-  - source_link: l_ankle
-    image_link: r_ankle
-    quantity: rotational inertia
-    source_value: iyz 0.0003743 kg m^2
-    image_value: iyz -4.455e-19 kg m^2
-    relative: 0.024726360416216626
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LHipRoll through [0.0, 0.096, 0.2] m; nearest joint of
+    the same type is LHipRoll, its line through [0.0, 0.096, -0.2] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LHipRoll through [0.0, -0.096, 0.2] m; nearest joint
+    of the same type is RHipRoll, its line through [0.0, -0.096, -0.2] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LHipRoll through [0.0, 0.096, 0.2] m; nearest joint of
+    the same type is LHipRoll, its line through [0.0, 0.096, -0.2] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LHipRoll through [0.0, -0.096, 0.2] m; nearest joint
+    of the same type is RHipRoll, its line through [0.0, -0.096, -0.2] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: romeo.symmetry.npz, sha256: b223c43f8d7a60352806ec89d00d92b1806da29230feef3bc99668ddd938b659}

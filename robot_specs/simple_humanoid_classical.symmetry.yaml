@@ -212,15 +212,27 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.117 > tol 0.02
+  reason: com residual 0.139 > tol 0.02
   residuals:
-    com: 0.117
+    com: 0.139
     inertia: 0.0
-    mass_matrix_js: 0.0398
-    mass_matrix: 0.0676
-    potential: 0.0554
-    parameters: 0.805
+    mass_matrix_js: 0.0592
+    mass_matrix: 0.0746
+    potential: 0.0605
+    parameters: 1.16
   diagnosis:
+  - source_link: l_ankle
+    image_link: l_ankle
+    quantity: CoM
+    source_value: '[0.28, 0, 0.2] m'
+    image_value: '[0.28, 0, -0.2] m'
+    relative: 1.162476387438193
+  - source_link: r_ankle
+    image_link: r_ankle
+    quantity: CoM
+    source_value: '[0.28, 0, 0.2] m'
+    image_value: '[0.28, 0, -0.2] m'
+    relative: 1.162476387438193
   - source_link: WAIST_LINK2
     image_link: WAIST_LINK2
     quantity: CoM
@@ -231,15 +243,27 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.117 > tol 0.02
+  reason: com residual 0.139 > tol 0.02
   residuals:
-    com: 0.117
+    com: 0.139
     inertia: 0.0
-    mass_matrix_js: 0.0398
-    mass_matrix: 0.0676
-    potential: 0.0554
-    parameters: 0.805
+    mass_matrix_js: 0.0592
+    mass_matrix: 0.0746
+    potential: 0.0605
+    parameters: 1.16
   diagnosis:
+  - source_link: l_ankle
+    image_link: r_ankle
+    quantity: CoM
+    source_value: '[0.28, 0, 0.2] m'
+    image_value: '[0.28, 0, -0.2] m'
+    relative: 1.162476387438193
+  - source_link: r_ankle
+    image_link: l_ankle
+    quantity: CoM
+    source_value: '[0.28, 0, 0.2] m'
+    image_value: '[0.28, 0, -0.2] m'
+    relative: 1.162476387438193
   - source_link: WAIST_LINK2
     image_link: WAIST_LINK2
     quantity: CoM

@@ -119,5 +119,21 @@ rejected:
     source_value: '[-0.001617, -0.03035, -0.0004496] m'
     image_value: '[-0.001617, -0.03035, 0.0004496] m'
     relative: 0.029586086183278834
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift through [0.0, -0.0758, -0.119] m; nearest
+    joint of the same type is shoulder_lift, its line through [0.0, -0.0758, 0.119] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift through [0.0, -0.0758, -0.119] m; nearest
+    joint of the same type is shoulder_lift, its line through [0.0, -0.0758, 0.119] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: so100.symmetry.npz, sha256: 314630efc5927f31a86d2cf6c7765eab3e7d7c7c0fedc2d641b00d970abb734b}

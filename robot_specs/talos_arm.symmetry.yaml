@@ -100,9 +100,89 @@ group:
     branch_permutations:
       b1: [0]
 rejected:
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.518 > tol 0.02
+  residuals:
+    com: 0.0549
+    inertia: 0.518
+    mass_matrix_js: 0.029
+    mass_matrix: 0.029
+    potential: 0.0024
+    parameters: 1.52
+  diagnosis:
+  - source_link: arm_left_3_link
+    image_link: arm_left_3_link
+    quantity: joint origin
+    source_value: '[-0.00493, 0, 0] m'
+    image_value: '[0.00493, 0, 0] m'
+    relative: 1.5230035554256618
+  - source_link: gripper_left_motor_double_link
+    image_link: gripper_left_motor_double_link
+    quantity: CoM
+    source_value: '[-0.0227, 0.01781, -0.00977] m'
+    image_value: '[0.0227, 0.01781, -0.00977] m'
+    relative: 1.4903769970585317
+  - source_link: arm_left_4_link
+    image_link: arm_left_4_link
+    quantity: CoM
+    source_value: '[-0.00655, 0.02107, -0.02612] m'
+    image_value: '[-0.00655, -0.02107, -0.02612] m'
+    relative: 1.2324473254469144
+  - source_link: arm_left_2_link
+    image_link: arm_left_2_link
+    quantity: CoM
+    source_value: '[-0.02607, 0.00049, -0.05209] m'
+    image_value: '[0.02607, 0.00049, -0.05209] m'
+    relative: 0.8950821565675147
+  - source_link: arm_left_7_link
+    image_link: arm_left_7_link
+    quantity: CoM
+    source_value: '[-0.007525, 0.001378, -0.02463] m'
+    image_value: '[0.007525, 0.001378, -0.02463] m'
+    relative: 0.5835431529949106
+  - source_link: arm_left_1_link
+    image_link: arm_left_1_link
+    quantity: CoM
+    source_value: '[0.01346, 0.0913, 0.04812] m'
+    image_value: '[-0.01346, 0.0913, 0.04812] m'
+    relative: 0.25865018387290467
+- name: r180_[0,0.946,0.324]
+  description: rotation by 180 deg about [0,0.946,0.324]
+  R: [[-1.0, 0.0, 0.0], [0.0, 0.7901903449206715, 0.612861500499216], [0.0, 0.612861500499216, -0.7901903449206713]]
+  stage: dynamics
+  reason: inertia residual 0.518 > tol 0.02
+  residuals:
+    com: 0.0491
+    inertia: 0.518
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.00731
+    parameters: 1.52
+  diagnosis:
+  - source_link: arm_left_3_link
+    image_link: arm_left_3_link
+    quantity: joint origin
+    source_value: '[-0.00493, 0, 0] m'
+    image_value: '[0.00493, 0, 0] m'
+    relative: 1.5230035554256618
+  - source_link: arm_left_2_link
+    image_link: arm_left_2_link
+    quantity: CoM
+    source_value: '[-0.02607, -0.00049, -0.05209] m'
+    image_value: '[0.02607, 0.00049, -0.05209] m'
+    relative: 0.8952402466589378
+  - source_link: arm_left_1_link
+    image_link: arm_left_1_link
+    quantity: rotational inertia
+    source_value: iyz -0.001994 kg m^2
+    image_value: iyz -6e-05 kg m^2
+    relative: 0.4797085213615921
 - name: s_n[0,0.324,-0.946]
   description: reflection through the plane with normal [0,0.324,-0.946]
-  R: [[1.0, 0.0, 0.0], [0.0, 0.7901903449206714, 0.612861500499216], [0.0, 0.6128615004992158, -0.7901903449206713]]
+  R: [[1.0, 0.0, 0.0], [0.0, 0.7901903449206715, 0.612861500499216], [0.0, 0.612861500499216, -0.7901903449206713]]
   stage: dynamics
   reason: inertia residual 0.302 > tol 0.02
   residuals:
@@ -124,7 +204,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.00655, 0.02107, -0.02612] m'
     image_value: '[-0.00655, -0.02107, -0.02612] m'
-    relative: 1.2324473254469146
+    relative: 1.2324473254469148
   - source_link: arm_left_7_link
     image_link: arm_left_7_link
     quantity: CoM

@@ -211,18 +211,17 @@ group:
       sign: [-1, -1, 1, 1, 1, -1, -1, -1, 1, 1, 1, -1, -1, 1, -1, -1, -1, 1, -1, 1, -1, -1, -1, -1, -1,
         1, -1, 1, -1, -1, 1, -1]
       offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        3.141592653589793, 0.0, 0.0, -2.4738386881671977, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 0.0,
-        0.0, -2.4738386881671977, 0.0, -0.07851994749466273]
+        3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
     feasible_limits: false
-    limit_mismatch: 1.3623419337950011
+    limit_mismatch: 1.0
     residuals:
-      com: 0.0104
+      com: 0.0111
       inertia: 0.0071
-      mass_matrix_js: 0.00763
-      mass_matrix: 0.00297
-      potential: 0.0022
+      mass_matrix_js: 0.0107
+      mass_matrix: 0.00311
+      potential: 0.00221
       parameters: 1.23
     diagnosis:
     - source_link: arm_left_4_link
@@ -237,6 +236,18 @@ group:
       source_value: '[-0.00655, 0.02107, -0.02612] m'
       image_value: '[-0.00655, -0.02107, -0.02612] m'
       relative: 1.2324473254469128
+    - source_link: gripper_left_motor_double_link
+      image_link: gripper_right_motor_double_link
+      quantity: CoM
+      source_value: '[0.0227, -0.01781, -0.00977] m'
+      image_value: '[0.0227, 0.01781, -0.00977] m'
+      relative: 1.1693222166422064
+    - source_link: gripper_right_motor_double_link
+      image_link: gripper_left_motor_double_link
+      quantity: CoM
+      source_value: '[0.0227, -0.01781, -0.00977] m'
+      image_value: '[0.0227, 0.01781, -0.00977] m'
+      relative: 1.1693222166422061
     - source_link: arm_left_7_link
       image_link: arm_right_7_link
       quantity: CoM
@@ -249,18 +260,6 @@ group:
       source_value: '[-0.007525, 0.001378, -0.02463] m'
       image_value: '[0.007525, 0.001378, -0.02463] m'
       relative: 0.5835431529949106
-    - source_link: gripper_left_motor_double_link
-      image_link: gripper_right_motor_double_link
-      quantity: joint origin
-      source_value: '[0, -0.02025, -0.1225] m'
-      image_value: '[-1.983e-13, 0.02025, -0.1225] m'
-      relative: 0.3262504000959507
-    - source_link: gripper_right_motor_double_link
-      image_link: gripper_left_motor_double_link
-      quantity: joint origin
-      source_value: '[1.983e-13, 0.02025, -0.1225] m'
-      image_value: '[-2.602e-18, -0.02025, -0.1225] m'
-      relative: 0.3262504000959507
     - source_link: arm_left_3_link
       image_link: arm_right_3_link
       quantity: rotational inertia
@@ -321,12 +320,6 @@ group:
       source_value: iyz -7.8e-05 kg m^2
       image_value: iyz 7.8e-05 kg m^2
       relative: 0.030164449213028063
-    - source_link: rgbd_link
-      image_link: rgbd_link
-      quantity: CoM
-      source_value: '[0.0658, 0.005177, 0.1982] m'
-      image_value: '[0.066, -7.623e-19, 0.1982] m'
-      relative: 0.024801261686538185
     link_residuals:
       base_link: [0.0, 0.0, 0.152347, 0.0, 0.0, 0.0, 0.0, 0.00203152, 0.0, 0.0230065, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
@@ -366,8 +359,8 @@ group:
         0.0]
       arm_left_7_link: [0.0, 0.583543, 0.493574, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.00754801, 0.128316,
         0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      gripper_left_motor_double_link: [0.0, 5.72568e-12, 0.0730248, 0.210529, 0.0, 0.0329373, 0.0329373,
-        0.00402263, 0.0115972, 0.0417665, 1.59751e-12, 0.32625, 0.0, 0.0, 9.79315e-12, 0.0]
+      gripper_left_motor_double_link: [0.0, 5.72568e-12, 1.16932, 0.0, 0.0, 0.0, 0.0, 0.06629, 0.0, 0.050191,
+        1.59751e-12, 0.32625, 0.0, 0.0, 9.79315e-12, 0.0]
       arm_right_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.176537, 0.0, 0.01449, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       arm_right_2_link: [0.0, 0.0, 0.0168236, 0.0, 0.0, 0.0, 0.0, 0.00239453, 0.0, 0.00513115, 0.0, 0.0,
@@ -382,15 +375,31 @@ group:
         0.0, 0.0]
       arm_right_7_link: [0.0, 0.583543, 0.493574, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.00754801, 0.128316,
         0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      gripper_right_motor_double_link: [0.0, 5.72579e-12, 0.0730248, 0.210529, 0.0, 0.0329373, 0.0329373,
-        0.00402263, 0.0115972, 0.0417665, 1.59755e-12, 0.32625, 0.0, 0.0, 9.79315e-12, 0.0]
+      gripper_right_motor_double_link: [0.0, 5.72568e-12, 1.16932, 0.0, 0.0, 0.0, 0.0, 0.06629, 0.0, 0.050191,
+        1.59755e-12, 0.32625, 0.0, 0.0, 9.79315e-12, 0.0]
       head_1_link: [0.0, 0.0, 0.133446, 0.0, 0.0, 0.0, 0.0, 0.00432281, 0.0, 0.0443088, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      head_2_link: [0.0, 0.000973447, 0.0247822, 0.0, 0.00055746, 0.00055746, 0.0, 0.007085, 0.000223662,
-        0.00569402, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      head_2_link: [0.0, 0.0, 0.00535574, 0.0, 0.0, 0.0, 0.0, 0.00458767, 0.0, 0.0080743, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0]
       b2: [0]
-rejected: []
+rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of leg_left_2_joint through [-0.02, -0.085, 0.271] m; nearest
+    joint of the same type is leg_right_2_joint, its line through [-0.02, -0.085, -0.271] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of leg_left_2_joint through [-0.02, 0.085, 0.271] m; nearest
+    joint of the same type is leg_left_2_joint, its line through [-0.02, 0.085, -0.271] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
-  representations: {file: talos_box.symmetry.npz, sha256: 63ebe7cc47fc1e6c3df89e4f8141f768edde2f6f14f3dbfbdf7a8911230597fe}
+  representations: {file: talos_box.symmetry.npz, sha256: c4b4632b17220d0e33acdafa466b789a91bb5aea3ff56b1325f4444a88ce716d}

@@ -364,13 +364,13 @@ group:
         0.0, 0.0, 0.0, 0.0]
       gripper_left_inner_double_link: [0.0, 0.583823, 2.85799e-12, 0.0, 0.0, 0.0, 0.0, 0.00239165, 0.00324768,
         0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_left_fingertip_1_link: [0.0, 4.33367e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.21582e-12,
-        3.63683e-12, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_left_fingertip_2_link: [0.0, 4.33367e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.21582e-12,
-        3.63747e-12, 0.0, 0.0, 9.79328e-12, 0.0]
+      gripper_left_fingertip_1_link: [0.0, 4.33367e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.61756e-12,
+        0.0, 0.0, 0.0, 9.79328e-12, 0.0]
+      gripper_left_fingertip_2_link: [0.0, 4.33367e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.6176e-12,
+        0.0, 0.0, 0.0, 9.79328e-12, 0.0]
       gripper_left_inner_single_link: [0.0, 8.3253e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000429181, 0.000619175,
         0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_left_fingertip_3_link: [0.0, 4.51665e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.61763e-12,
+      gripper_left_fingertip_3_link: [0.0, 4.51665e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.85492e-12,
         0.0, 0.0, 0.0, 1.02069e-11, 0.0]
       gripper_left_motor_double_link: [0.0, 1.32874, 6.50521e-12, 0.0, 1.93724e-12, 1.93724e-12, 0.0,
         0.197812, 0.0985089, 0.0, 1.59753e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
@@ -386,13 +386,13 @@ group:
         0.0, 0.0, 0.0, 0.0]
       gripper_right_inner_double_link: [0.0, 0.583823, 2.85952e-12, 0.0, 0.0, 0.0, 0.0, 0.00239165, 0.00324768,
         0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_right_fingertip_1_link: [0.0, 4.33367e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.21582e-12,
-        3.63747e-12, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_right_fingertip_2_link: [0.0, 4.33367e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.21582e-12,
-        3.63683e-12, 0.0, 0.0, 9.79328e-12, 0.0]
+      gripper_right_fingertip_1_link: [0.0, 4.33367e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.6176e-12,
+        0.0, 0.0, 0.0, 9.79328e-12, 0.0]
+      gripper_right_fingertip_2_link: [0.0, 4.33367e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.61756e-12,
+        0.0, 0.0, 0.0, 9.79328e-12, 0.0]
       gripper_right_inner_single_link: [0.0, 8.3253e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000429181, 0.000619175,
         0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_right_fingertip_3_link: [0.0, 4.51665e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.61763e-12,
+      gripper_right_fingertip_3_link: [0.0, 4.51665e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.85492e-12,
         0.0, 0.0, 0.0, 1.02069e-11, 0.0]
       gripper_right_motor_double_link: [0.0, 1.32874, 6.50756e-12, 0.0, 1.93724e-12, 1.93724e-12, 0.0,
         0.197812, 0.0985089, 0.0, 1.59753e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
@@ -405,6 +405,22 @@ group:
     branch_permutations:
       b1: [1, 0]
       b2: [0]
-rejected: []
+rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of leg_left_2_joint through [-0.02, -0.085, 0.271] m; nearest
+    joint of the same type is leg_right_2_joint, its line through [-0.02, -0.085, -0.271] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of leg_left_2_joint through [-0.02, 0.085, 0.271] m; nearest
+    joint of the same type is leg_left_2_joint, its line through [-0.02, 0.085, -0.271] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: talos_full_box.symmetry.npz, sha256: 11129fd0b2a72c680b41205515153e74c7b2b39011309f76909973896751928a}

@@ -255,8 +255,9 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of hand_index_abd_joint to [0.1123, 0.9276, 0.733] m; nearest
-    joint of the same type is hand_little_abd_joint at [0.0738, 0.5794, 0.7385] m'
+  reason: 'joint origin: R maps the axis line of hand_index_abd_joint through [0.1081, 0.9276, 0.733]
+    m; nearest joint of the same type is hand_little_abd_joint, its line through [0.078, 0.5794, 0.7385]
+    m'
   residuals: {}
   diagnosis: []
 artifacts:

@@ -441,13 +441,322 @@ group:
       b2: [0, 1]
       b3: [0]
 rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of arm_left_2_joint through [-0.0364, 0.315, -0.6865] m;
+    nearest joint of the same type is arm_left_2_joint, its line through [-0.0364, 0.315, 0.6865] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of arm_left_2_joint through [-0.0364, -0.315, -0.6865] m;
+    nearest joint of the same type is arm_right_2_joint, its line through [-0.0364, -0.315, 0.6865] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of wheel_left_joint to [0.0, -0.2022, 0.0985] m; nearest joint
-    of the same type is wheel_left_joint at [0.0, 0.2022, 0.0985] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: com residual 0.056 > tol 0.02
+  residuals:
+    com: 0.056
+    inertia: 0.0132
+    mass_matrix_js: 0.000688
+    mass_matrix: 0.000688
+    potential: 5.07e-05
+    parameters: 1.1
+  diagnosis:
+  - source_link: arm_left_7_link
+    image_link: arm_right_7_link
+    quantity: CoM
+    source_value: '[-1e-05, 3e-06, 0.007774] m'
+    image_value: '[1e-05, -3e-06, -0.007774] m'
+    relative: 1.10348795979961
+  - source_link: arm_right_7_link
+    image_link: arm_left_7_link
+    quantity: CoM
+    source_value: '[-1e-05, 3e-06, 0.007774] m'
+    image_value: '[1e-05, -3e-06, -0.007774] m'
+    relative: 1.1034879597996097
+  - source_link: arm_left_1_link
+    image_link: arm_right_1_link
+    quantity: rotational inertia
+    source_value: ixy 0.001773 kg m^2
+    image_value: ixy -0.001773 kg m^2
+    relative: 0.6036983208429887
+  - source_link: arm_right_1_link
+    image_link: arm_left_1_link
+    quantity: rotational inertia
+    source_value: ixy -0.001773 kg m^2
+    image_value: ixy 0.001773 kg m^2
+    relative: 0.6036983208429887
+  - source_link: xtion_rgb_frame
+    image_link: xtion_depth_frame
+    quantity: CoM
+    source_value: '[0.0908, 0.08, 0.022] m'
+    image_value: '[0.0908, 0.08, -0.047] m'
+    relative: 0.5609822841831597
+  - source_link: hand_left_little_abd_link
+    image_link: hand_right_little_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 3.893e-17, -0.0028] m'
+    image_value: '[-0.0018, 3.687e-17, 0.0028] m'
+    relative: 0.3974483536286897
+  - source_link: hand_left_ring_abd_link
+    image_link: hand_right_ring_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 1.82e-17, -0.0028] m'
+    image_value: '[-0.0018, 1.636e-17, 0.0028] m'
+    relative: 0.3974483536286896
+  - source_link: hand_right_middle_abd_link
+    image_link: hand_left_middle_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 1.493e-18, -0.0028] m'
+    image_value: '[-0.0018, -1.294e-18, 0.0028] m'
+    relative: 0.3974483536286895
+  - source_link: hand_right_ring_abd_link
+    image_link: hand_left_ring_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 1.835e-17, -0.0028] m'
+    image_value: '[-0.0018, 1.558e-17, 0.0028] m'
+    relative: 0.3974483536286894
+  - source_link: hand_left_index_abd_link
+    image_link: hand_right_index_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, -3.59e-17, -0.0028] m'
+    image_value: '[-0.0018, -3.926e-17, 0.0028] m'
+    relative: 0.3974483536286892
+  - source_link: hand_left_middle_abd_link
+    image_link: hand_right_middle_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 1.525e-18, -0.0028] m'
+    image_value: '[-0.0018, -7.257e-19, 0.0028] m'
+    relative: 0.3974483536286892
+  - source_link: hand_right_index_abd_link
+    image_link: hand_left_index_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, -3.673e-17, -0.0028] m'
+    image_value: '[-0.0018, -3.836e-17, 0.0028] m'
+    relative: 0.397448353628689
+  - source_link: hand_right_little_abd_link
+    image_link: hand_left_little_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 3.857e-17, -0.0028] m'
+    image_value: '[-0.0018, 3.683e-17, 0.0028] m'
+    relative: 0.397448353628689
+  - source_link: arm_left_4_link
+    image_link: arm_right_4_link
+    quantity: rotational inertia
+    source_value: ixz 0.00115 kg m^2
+    image_value: ixz -0.00115 kg m^2
+    relative: 0.30949618635932724
+  - source_link: arm_right_4_link
+    image_link: arm_left_4_link
+    quantity: rotational inertia
+    source_value: ixz -0.00115 kg m^2
+    image_value: ixz 0.00115 kg m^2
+    relative: 0.3094961863593272
+  - source_link: wheel_left_link
+    image_link: wheel_left_link
+    quantity: CoM
+    source_value: '[0, -4.596e-19, -0.00207] m'
+    image_value: '[0, 4.596e-19, 0.00207] m'
+    relative: 0.29382789000406523
+  - source_link: wheel_right_link
+    image_link: wheel_right_link
+    quantity: CoM
+    source_value: '[0, 4.596e-19, 0.00207] m'
+    image_value: '[0, -4.596e-19, -0.00207] m'
+    relative: 0.29382789000406523
+  - source_link: hand_left_thumb_abd_link
+    image_link: hand_right_thumb_abd_link
+    quantity: CoM
+    source_value: '[-0.0132, 0.0037, 0.0017] m'
+    image_value: '[-0.0132, 0.0037, -0.0017] m'
+    relative: 0.24130792898884576
+  - source_link: hand_right_thumb_abd_link
+    image_link: hand_left_thumb_abd_link
+    quantity: CoM
+    source_value: '[-0.0132, 0.0037, 0.0017] m'
+    image_value: '[-0.0132, 0.0037, -0.0017] m'
+    relative: 0.2413079289888457
+  - source_link: hand_left_middle_flex_1_link
+    image_link: hand_right_middle_flex_1_link
+    quantity: joint origin
+    source_value: '[6.939e-18, -0.013, 0] m'
+    image_value: '[0.002923, -0.01267, 0] m'
+    relative: 0.2088072992420694
+  - source_link: hand_left_index_flex_1_link
+    image_link: hand_right_index_flex_1_link
+    quantity: joint origin
+    source_value: '[6.939e-18, -0.01126, -0.0065] m'
+    image_value: '[0.002923, -0.01097, -0.006334] m'
+    relative: 0.20880729924206828
+  - source_link: hand_left_ring_flex_1_link
+    image_link: hand_right_ring_flex_1_link
+    quantity: joint origin
+    source_value: '[6.939e-18, -0.01256, 0.003365] m'
+    image_value: '[0.002923, -0.01224, 0.003278] m'
+    relative: 0.20880729924206773
+  - source_link: hand_left_little_flex_1_link
+    image_link: hand_right_little_flex_1_link
+    quantity: joint origin
+    source_value: '[0, -0.01126, 0.0065] m'
+    image_value: '[0.002923, -0.01097, 0.006334] m'
+    relative: 0.20880729924206537
+  - source_link: hand_right_index_flex_1_link
+    image_link: hand_left_index_flex_1_link
+    quantity: joint origin
+    source_value: '[6.939e-18, 0.01126, -0.0065] m'
+    image_value: '[-0.002923, 0.01097, -0.006334] m'
+    relative: 0.2088072992420511
+  - source_link: hand_right_middle_flex_1_link
+    image_link: hand_left_middle_flex_1_link
+    quantity: joint origin
+    source_value: '[1.388e-17, 0.013, 0] m'
+    image_value: '[-0.002923, 0.01267, 0] m'
+    relative: 0.20880729924204983
+  - source_link: hand_right_little_flex_1_link
+    image_link: hand_left_little_flex_1_link
+    quantity: joint origin
+    source_value: '[1.388e-17, 0.01126, 0.0065] m'
+    image_value: '[-0.002923, 0.01097, 0.006334] m'
+    relative: 0.20880729924204922
+  - source_link: hand_right_ring_flex_1_link
+    image_link: hand_left_ring_flex_1_link
+    quantity: joint origin
+    source_value: '[1.388e-17, 0.01256, 0.003365] m'
+    image_value: '[-0.002923, 0.01224, 0.003278] m'
+    relative: 0.20880729924204672
+  - source_link: arm_left_3_link
+    image_link: arm_right_3_link
+    quantity: rotational inertia
+    source_value: ixz 0.001717 kg m^2
+    image_value: ixz -0.001717 kg m^2
+    relative: 0.17225346655594087
+  - source_link: arm_right_3_link
+    image_link: arm_left_3_link
+    quantity: rotational inertia
+    source_value: ixz 0.001717 kg m^2
+    image_value: ixz -0.001717 kg m^2
+    relative: 0.17225346655594082
+  - source_link: hand_left_middle_virtual_1_link
+    image_link: hand_right_middle_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, 0.001462, 1.443e-18] m'
+    image_value: '[0.0065, 4.013e-18, 4.943e-19] m'
+    relative: 0.10440364962103499
+  - source_link: hand_left_ring_virtual_1_link
+    image_link: hand_right_ring_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, 0.001462, 9.393e-18] m'
+    image_value: '[0.0065, 1.867e-17, -1.986e-17] m'
+    relative: 0.10440364962103219
+  - source_link: hand_left_index_virtual_1_link
+    image_link: hand_right_index_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, 0.001462, 2.149e-17] m'
+    image_value: '[0.0065, 1.044e-17, -2.183e-17] m'
+    relative: 0.10440364962103196
+  - source_link: hand_left_little_virtual_1_link
+    image_link: hand_right_little_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, 0.001462, -2.019e-17] m'
+    image_value: '[0.0065, 1.008e-17, 2.097e-17] m'
+    relative: 0.10440364962103099
+  - source_link: hand_right_middle_virtual_1_link
+    image_link: hand_left_middle_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, -0.001462, -3.608e-19] m'
+    image_value: '[0.0065, 2.759e-18, 5.129e-20] m'
+    relative: 0.10440364962102515
+  - source_link: hand_right_index_virtual_1_link
+    image_link: hand_left_index_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, -0.001462, -2.178e-17] m'
+    image_value: '[0.0065, -7.424e-18, 2.064e-17] m'
+    relative: 0.10440364962102507
+  - source_link: hand_right_little_virtual_1_link
+    image_link: hand_left_little_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, -0.001462, 2.098e-17] m'
+    image_value: '[0.0065, -3.743e-18, -2.099e-17] m'
+    relative: 0.10440364962102411
+  - source_link: hand_right_ring_virtual_1_link
+    image_link: hand_left_ring_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, -0.001462, -8.376e-18] m'
+    image_value: '[0.0065, -1.157e-17, 2.069e-17] m'
+    relative: 0.10440364962102237
+  - source_link: hand_left_thumb_flex_1_link
+    image_link: hand_right_thumb_flex_1_link
+    quantity: joint origin
+    source_value: '[-2.776e-17, -0.005494, -0.01178] m'
+    image_value: '[0.0005112, -0.00445, -0.0122] m'
+    relative: 0.08779364097848148
+  - source_link: hand_right_thumb_flex_1_link
+    image_link: hand_left_thumb_flex_1_link
+    quantity: joint origin
+    source_value: '[-8.327e-17, 0.005494, -0.01178] m'
+    image_value: '[-0.0005112, 0.006489, -0.01125] m'
+    relative: 0.08779364097847153
+  - source_link: head_1_link
+    image_link: head_1_link
+    quantity: CoM
+    source_value: '[-0.00508, -0.00237, 0.07229] m'
+    image_value: '[-0.00508, 0.00237, 0.07229] m'
+    relative: 0.06537298385202002
+  - source_link: torso_lift_link
+    image_link: torso_lift_link
+    quantity: rotational inertia
+    source_value: iyz -0.009042 kg m^2
+    image_value: iyz 0.009042 kg m^2
+    relative: 0.05834223170317241
+  - source_link: arm_left_5_link
+    image_link: arm_right_5_link
+    quantity: rotational inertia
+    source_value: ixz -0.000156 kg m^2
+    image_value: ixz 0.000156 kg m^2
+    relative: 0.05223829781545876
+  - source_link: arm_right_5_link
+    image_link: arm_left_5_link
+    quantity: rotational inertia
+    source_value: ixz -0.000156 kg m^2
+    image_value: ixz 0.000156 kg m^2
+    relative: 0.0522382978154585
+  - source_link: hand_left_thumb_virtual_1_link
+    image_link: hand_right_thumb_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006471, 0.0006178, -4.294e-18] m'
+    image_value: '[0.0065, -1.591e-17, 1.21e-17] m'
+    relative: 0.043896820489241165
+  - source_link: hand_right_thumb_virtual_1_link
+    image_link: hand_left_thumb_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006471, -0.0006178, 1.837e-18] m'
+    image_value: '[0.0065, -1.255e-17, -8.204e-18] m'
+    relative: 0.043896820489237
+  - source_link: arm_left_6_link
+    image_link: arm_right_6_link
+    quantity: CoM
+    source_value: '[0.000153, -0.003122, 0.000183] m'
+    image_value: '[-0.000153, -0.003122, 0.000183] m'
+    relative: 0.021717713608990392
+  - source_link: arm_right_6_link
+    image_link: arm_left_6_link
+    quantity: CoM
+    source_value: '[0.000153, -0.003122, 0.000183] m'
+    image_value: '[-0.000153, -0.003122, 0.000183] m'
+    relative: 0.021717713608990385
+  - source_link: torso_fixed_link
+    image_link: torso_fixed_link
+    quantity: CoM
+    source_value: '[-0.03765, 0.00464, 0.4505] m'
+    image_value: '[-0.03765, -0.00464, 0.4505] m'
+    relative: 0.020526688692044534
 artifacts:
   representations: {file: tiago_dual.symmetry.npz, sha256: ef7f68f6863106908e821ea1b0a3b1a00343128c4be8d8f3bd9409b2fc89f94c}

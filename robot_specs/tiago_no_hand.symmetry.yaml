@@ -138,6 +138,12 @@ rejected:
     source_value: '[-1.351e-12, 4.505e-13, -0.046] m'
     image_value: '[-1.631e-13, 6.228e-14, 0.06658] m'
     relative: 2.447282608695652
+  - source_link: arm_3_link
+    image_link: arm_3_link
+    quantity: joint origin
+    source_value: '[0.015, -1.469e-13, 3.647e-13] m'
+    image_value: '[-0.015, -1.469e-13, 3.647e-13] m'
+    relative: 1.9999999999999982
   - source_link: arm_6_link
     image_link: arm_6_link
     quantity: CoM
@@ -168,18 +174,6 @@ rejected:
     source_value: '[-0.09566, 0.01467, -0.01813] m'
     image_value: '[-0.09566, 0.01467, 0.01813] m'
     relative: 0.3683327240847234
-  - source_link: arm_5_link
-    image_link: arm_5_link
-    quantity: joint origin
-    source_value: '[0.027, 0.162, 0.02] m'
-    image_value: '[-0.027, 0.162, 0.02] m'
-    relative: 0.32638678106047847
-  - source_link: arm_3_link
-    image_link: arm_3_link
-    quantity: rotational inertia
-    source_value: iyz 0.000888 kg m^2
-    image_value: iyz -0.000888 kg m^2
-    relative: 0.09700799488231052
   - source_link: torso_lift_link
     image_link: torso_lift_link
     quantity: rotational inertia

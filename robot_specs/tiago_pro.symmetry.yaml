@@ -203,9 +203,126 @@ rejected:
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0571 > tol 0.02
+  residuals:
+    com: 0.00589
+    inertia: 0.0571
+    mass_matrix_js: 0.00629
+    mass_matrix: 0.00629
+    potential: 0.00108
+    parameters: 1.57
+  diagnosis:
+  - source_link: arm_right_6_link
+    image_link: arm_left_6_link
+    quantity: CoM
+    source_value: '[0.03177, -0.006515, 0.0408] m'
+    image_value: '[0.03177, -0.006515, -0.0408] m'
+    relative: 1.5657931688280513
+  - source_link: arm_left_6_link
+    image_link: arm_right_6_link
+    quantity: CoM
+    source_value: '[0.03177, -0.006515, 0.0408] m'
+    image_value: '[0.03177, -0.006515, -0.0408] m'
+    relative: 1.5657931688280509
+  - source_link: base_front_laser_link
+    image_link: base_front_laser_link
+    quantity: CoM
+    source_value: '[0.2574, 0.1645, 0.266] m'
+    image_value: '[0.2574, -0.1645, 0.266] m'
+    relative: 0.8121715876905145
+  - source_link: arm_left_5_link
+    image_link: arm_right_5_link
+    quantity: CoM
+    source_value: '[9.892e-05, 0.02759, 0.06785] m'
+    image_value: '[1.105e-05, -0.02759, 0.06785] m'
+    relative: 0.7533129875048874
+  - source_link: arm_right_5_link
+    image_link: arm_left_5_link
+    quantity: CoM
+    source_value: '[9.892e-05, 0.02759, 0.06785] m'
+    image_value: '[1.105e-05, -0.02759, 0.06785] m'
+    relative: 0.7533129875048866
+  - source_link: arm_right_2_link
+    image_link: arm_left_2_link
+    quantity: CoM
+    source_value: '[0.01786, -0.1196, 0.0321] m'
+    image_value: '[0.01786, -0.1196, -0.0321] m'
+    relative: 0.5132458899573061
+  - source_link: arm_left_2_link
+    image_link: arm_right_2_link
+    quantity: CoM
+    source_value: '[0.01786, -0.1196, 0.0321] m'
+    image_value: '[0.01786, -0.1196, -0.0321] m'
+    relative: 0.513245889957306
+  - source_link: arm_left_4_link
+    image_link: arm_right_4_link
+    quantity: CoM
+    source_value: '[-0.01786, 0.1196, 0.0321] m'
+    image_value: '[-0.01786, 0.1196, -0.0321] m'
+    relative: 0.5132414308133985
+  - source_link: arm_right_4_link
+    image_link: arm_left_4_link
+    quantity: CoM
+    source_value: '[-0.01786, 0.1196, 0.0321] m'
+    image_value: '[-0.01786, 0.1196, -0.0321] m'
+    relative: 0.5132414308133985
+  - source_link: arm_left_7_link
+    image_link: arm_right_7_link
+    quantity: CoM
+    source_value: '[-0.00174, -0.00223, 0.0083] m'
+    image_value: '[0.00174, -0.00223, 0.0083] m'
+    relative: 0.3094987965060909
+  - source_link: arm_right_7_link
+    image_link: arm_left_7_link
+    quantity: CoM
+    source_value: '[-0.00174, -0.00223, 0.0083] m'
+    image_value: '[0.00174, -0.00223, 0.0083] m'
+    relative: 0.3094987965060884
+  - source_link: head_2_link
+    image_link: head_2_link
+    quantity: rotational inertia
+    source_value: ixz 0.0005501 kg m^2
+    image_value: ixz -0.0005501 kg m^2
+    relative: 0.18455544173576355
+  - source_link: arm_left_3_link
+    image_link: arm_right_3_link
+    quantity: CoM
+    source_value: '[0.01618, 0.004392, 0.1356] m'
+    image_value: '[0.01618, -0.004392, 0.1357] m'
+    relative: 0.06426229448645666
+  - source_link: arm_right_3_link
+    image_link: arm_left_3_link
+    quantity: CoM
+    source_value: '[0.01618, 0.004392, 0.1356] m'
+    image_value: '[0.01618, -0.004392, 0.1357] m'
+    relative: 0.06426229448645664
+  - source_link: arm_right_1_link
+    image_link: arm_left_1_link
+    quantity: CoM
+    source_value: '[-0.004391, 0.01618, 0.1558] m'
+    image_value: '[0.004392, 0.01618, 0.1558] m'
+    relative: 0.056063141920536394
+  - source_link: arm_left_1_link
+    image_link: arm_right_1_link
+    quantity: CoM
+    source_value: '[-0.004391, 0.01618, 0.1558] m'
+    image_value: '[0.004392, 0.01618, 0.1558] m'
+    relative: 0.05606314192053638
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of arm_left_7_joint to [0.839, -0.4411, 0.3865] m; nearest
-    joint of the same type is arm_right_7_joint at [0.7508, -0.409, 0.4375] m'
+  reason: 'joint origin: R maps the axis line of arm_left_1_joint through [-0.2614, 0.2306, 0.6405] m;
+    nearest joint of the same type is arm_left_1_joint, its line through [0.2614, 0.2306, 0.6405] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of arm_left_1_joint through [-0.2614, -0.2306, 0.6405] m;
+    nearest joint of the same type is arm_right_1_joint, its line through [0.2614, -0.2306, 0.6405] m'
   residuals: {}
   diagnosis: []
 artifacts:

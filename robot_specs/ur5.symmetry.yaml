@@ -46,7 +46,7 @@ group:
   label: C2xC2
   order: 4
   point_group: C2v
-  generators: [s_yz, r180_z]
+  generators: [r180_z, s_xz]
   cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
   elements:
   - name: e
@@ -76,40 +76,6 @@ group:
       wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: s_yz
-    description: reflection through the yz-plane
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5]
-      sign: [-1, -1, -1, -1, -1, -1]
-      offset: [0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
-    status: exact
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    residuals:
-      com: 4.83e-12
-      inertia: 9.33e-12
-      mass_matrix_js: 7.78e-12
-      mass_matrix: 7.78e-12
-      potential: 3.29e-12
-      parameters: 1.96e-11
-    diagnosis: []
-    link_residuals:
-      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      upper_arm_link: [0.0, 9.79341e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.45673e-12, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      forearm_link: [0.0, 9.79339e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.34057e-12, 0.0, 0.0, 0.0, 9.42666e-12,
-        0.0, 0.0, 0.0]
-      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 0.0, 0.0, 9.79338e-12, 0.0,
-        0.0, 0.0]
-      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 0.0, 0.0, 0.0, 1.95868e-11,
-        0.0, 0.0]
-      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 1.95864e-11, 0.0, 0.0, 0.0,
-        0.0, 0.0]
     branch_permutations:
       b1: [0]
   - name: r180_z
@@ -165,7 +131,7 @@ group:
       shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       upper_arm_link: [0.0, 9.79341e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.45673e-12, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      forearm_link: [0.0, 9.79339e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.34057e-12, 0.0, 0.0, 0.0, 9.42666e-12,
+      forearm_link: [0.0, 9.79339e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.34057e-12, 0.0, 0.0, 0.0, 9.79341e-12,
         0.0, 0.0, 0.0]
       wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 0.0, 0.0, 9.79338e-12, 0.0,
         0.0, 0.0]
@@ -175,6 +141,72 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [0]
-rejected: []
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 4.83e-12
+      inertia: 9.33e-12
+      mass_matrix_js: 7.78e-12
+      mass_matrix: 7.78e-12
+      potential: 3.29e-12
+      parameters: 1.96e-11
+    diagnosis: []
+    link_residuals:
+      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      upper_arm_link: [0.0, 9.79341e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.45673e-12, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      forearm_link: [0.0, 9.79339e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.34057e-12, 0.0, 0.0, 0.0, 9.79341e-12,
+        0.0, 0.0, 0.0]
+      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 0.0, 0.0, 9.79338e-12, 0.0,
+        0.0, 0.0]
+      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 0.0, 0.0, 0.0, 1.95868e-11,
+        0.0, 0.0]
+      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 1.95864e-11, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+    branch_permutations:
+      b1: [0]
+rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
-  representations: {file: ur5.symmetry.npz, sha256: 9db47781e652e850096e52b081bef9e58ccfe86434fc0cf06dd3f156bb8fe2d3}
+  representations: {file: ur5.symmetry.npz, sha256: a3c7b10dfcc80edc50bdd08adddfed7d421238d61edaaadf4e08aedc1fac9550}

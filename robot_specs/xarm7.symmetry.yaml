@@ -106,23 +106,139 @@ rejected:
     source_value: '[0.02113, 0.00163, 0.05649] m'
     image_value: '[-0.02113, -0.00163, 0.05649] m'
     relative: 0.7025604423863767
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.267] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [-0.0, -0.0, 0.267] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_[0.00688,-1,0]
+  description: rotation by 180 deg about [0.00688,-1,0]
+  R: [[-0.9999052068120755, -0.013768710546038388, 0.0], [-0.013768710546038388, 0.9999052068120755, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [-0.0, 0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [-0.0, 0.0, 0.267] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_[1,0.00688,0]
+  description: rotation by 180 deg about [1,0.00688,0]
+  R: [[0.9999052068120755, 0.013768710546038388, 0.0], [0.013768710546038388, -0.9999052068120755, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [0.0, -0.0, 0.267] m'
+  residuals: {}
+  diagnosis: []
 - name: s_n[1,0.00688,0]
   description: reflection through the plane with normal [1,0.00688,0]
   R: [[-0.9999052068120755, -0.013768710546038388, 0.0], [-0.013768710546038388, 0.9999052068120755, 0.0],
     [0.0, 0.0, 1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of joint7 to [-0.206, -0.0028, 0.1205] m; nearest joint of
-    the same type is joint7 at [-0.206, -0.0028, 0.3145] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: inertia residual 0.411 > tol 0.02
+  residuals:
+    com: 0.0695
+    inertia: 0.411
+    mass_matrix_js: 0.286
+    mass_matrix: 0.286
+    potential: 0.0336
+    parameters: 1.7
+  diagnosis:
+  - source_link: link7
+    image_link: link7
+    quantity: CoM
+    source_value: '[-1.875e-18, -0.00677, 0.01098] m'
+    image_value: '[-2.069e-18, -0.00677, -0.01098] m'
+    relative: 1.7024148615040071
+  - source_link: link3
+    image_link: link3
+    quantity: CoM
+    source_value: '[0.0466, 0.02463, -0.00768] m'
+    image_value: '[0.0466, -0.02463, -0.00768] m'
+    relative: 0.9248068038420127
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06469, -0.03278, 0.02141] m'
+    image_value: '[0.06469, 0.03278, 0.02141] m'
+    relative: 0.8670131812257943
+  - source_link: world
+    image_link: world
+    quantity: CoM
+    source_value: '[0.02115, -0.001339, 0.05649] m'
+    image_value: '[-0.02113, -0.00163, 0.05649] m'
+    relative: 0.7008344508015157
+  - source_link: link4
+    image_link: link4
+    quantity: rotational inertia
+    source_value: iyz 0.001762 kg m^2
+    image_value: iyz -0.001762 kg m^2
+    relative: 0.5918753778143402
+  - source_link: link5
+    image_link: link5
+    quantity: CoM
+    source_value: '[0.00032, 0.01604, -0.026] m'
+    image_value: '[-0.00032, 0.01604, -0.026] m'
+    relative: 0.02094835402441379
 - name: s_n[0.00688,-1,0]
   description: reflection through the plane with normal [0.00688,-1,0]
   R: [[0.9999052068120755, 0.013768710546038388, 0.0], [0.013768710546038388, -0.9999052068120755, 0.0],
     [0.0, 0.0, 1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of joint7 to [0.206, 0.0028, 0.1205] m; nearest joint of the
-    same type is joint7 at [0.206, 0.0028, 0.3145] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: inertia residual 0.411 > tol 0.02
+  residuals:
+    com: 0.0662
+    inertia: 0.411
+    mass_matrix_js: 0.286
+    mass_matrix: 0.286
+    potential: 0.0336
+    parameters: 1.7
+  diagnosis:
+  - source_link: link7
+    image_link: link7
+    quantity: CoM
+    source_value: '[-2.697e-18, -0.00677, 0.01098] m'
+    image_value: '[-2.891e-18, -0.00677, -0.01098] m'
+    relative: 1.7024148615040071
+  - source_link: link3
+    image_link: link3
+    quantity: CoM
+    source_value: '[0.0466, 0.02463, -0.00768] m'
+    image_value: '[0.0466, -0.02463, -0.00768] m'
+    relative: 0.9248068038420124
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06469, -0.03278, 0.02141] m'
+    image_value: '[0.06469, 0.03278, 0.02141] m'
+    relative: 0.8670131812257943
+  - source_link: link4
+    image_link: link4
+    quantity: rotational inertia
+    source_value: iyz 0.001762 kg m^2
+    image_value: iyz -0.001762 kg m^2
+    relative: 0.5918753778143402
+  - source_link: world
+    image_link: world
+    quantity: rotational inertia
+    source_value: iyz -0.0002788 kg m^2
+    image_value: iyz 0.0002702 kg m^2
+    relative: 0.15996478331506417
+  - source_link: link5
+    image_link: link5
+    quantity: CoM
+    source_value: '[0.00032, 0.01604, -0.026] m'
+    image_value: '[-0.00032, 0.01604, -0.026] m'
+    relative: 0.02094835402441288
 artifacts:
   representations: {file: xarm7.symmetry.npz, sha256: 972c77f5cb0027f21ca7716d27b38d2434252e933dd4cac8a969e7851d55d3e1}

@@ -124,6 +124,40 @@ group:
     branch_permutations:
       b1: [0]
 rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_[0.0098,-1,0]
+  description: rotation by 180 deg about [0.0098,-1,0]
+  R: [[-0.9998078457337463, -0.01960284696786393, 0.0], [-0.01960284696786393, 0.9998078457337463, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_[1,0.0098,0]
+  description: rotation by 180 deg about [1,0.0098,0]
+  R: [[0.9998078457337463, 0.01960284696786393, 0.0], [0.01960284696786393, -0.9998078457337463, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
 - name: s_n[1,0.0098,0]
   description: reflection through the plane with normal [1,0.0098,0]
   R: [[-0.9998078457337463, -0.01960284696786393, 0.0], [-0.01960284696786393, 0.9998078457337463, 0.0],
