@@ -215,8 +215,8 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
         # Several kinematic solutions (a UR arm's mirror may turn the shoulder pan or not at
         # first sight: the axis lines below agree either way). They are all tried, in this order
         # (derive_joint_action backtracks when one fails deeper down). The mass distribution only
-        # orders them, it never creates one: the child body's CoM, the subtree below (deeper
-        # joints at zero), the child's inertia, then closeness to the frame's zero.
+        # orders them, it never creates one: the subtree below (deeper joints at zero), the child
+        # body's CoM, the child's inertia, then closeness to the frame's zero.
         mapped_com, mapped_inertia = R @ p0.coms[j + 1], R @ p0.inertias[j + 1] @ R.T
         inertia_scale = max(np.linalg.norm(mapped_inertia), 1e-12)
 
@@ -234,7 +234,7 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
         def deep(t):
             return _subtree_cost(robot, R, p0, a0, p_img, a_img, j, i, t, prismatic, L)
 
-        keys = {k: tuple(round(m(trials[k]) / 1e-4) for m in (child_com, deep, child_inertia)) for k in tied}
+        keys = {k: tuple(round(m(trials[k]) / 1e-4) for m in (deep, child_com, child_inertia)) for k in tied}
         free = len(set(keys.values())) == 1
         tied.sort(key=lambda k: (keys[k], _distance(trials[k], zero, prismatic)))
     else:
@@ -438,7 +438,7 @@ class _Walk:
             self.offset[k], self.free[k] = 0.0, False
         self._refresh()
 
-    def branch(self, j: int, i: int) -> KinematicMismatch | None:
+    def branch(self, j: int, i: int, explore: bool = True) -> KinematicMismatch | None:
         """Map the subtree of source joint j onto that of image joint i."""
         robot, R, p0, L = self.robot, self.R, self.p0, self.L
         self.phi[j] = i
@@ -460,31 +460,39 @@ class _Walk:
             )
         self.sign[i] = np.sign(cosine) * (1.0 if joint_i.type == PRISMATIC else self.det)
         options = _offset_options(robot, R, p0, self.a0, self.p_img, self.a_img, j, i, L)
-        first_problem, found = None, []
-        for attempt, (value, free) in enumerate(options):
-            if attempt:
-                if self.trials >= MAX_TRIALS and found:
-                    break
-                self._reset(j, i)
-            self.trials += 1
-            self.offset[i], self.free[i] = value, free
-            if value != 0.0:
-                set_joint(robot, self.q_img, i, value)
-                self._refresh()
-            problem = self._children(j, i)
-            if problem is not None:
-                first_problem = first_problem or problem
-                continue
-            if len(options) == 1:
+        dirty = False
+        if len(options) > 1 and explore:
+            # Several kinematic solutions: each is derived with its subtree (deeper ties taking
+            # their first solution that maps), and the one placing the subtree's bodies best is
+            # kept, then derived in full. The mass distribution ranks solutions, it never moves one.
+            ranked = []
+            for attempt, option in enumerate(options):
+                if self._try(j, i, option, attempt > 0, explore=False) is None:
+                    ranked.append((round(self._placement(j), 9), attempt))
+            if ranked:
+                options = [options[min(ranked)[1]]]
+            dirty = True
+        first_problem = None
+        for attempt, option in enumerate(options):
+            if attempt and self.trials >= MAX_TRIALS:
+                break
+            problem = self._try(j, i, option, dirty or attempt > 0, explore)
+            if problem is None:
                 return None
-            # Several kinematic solutions map the subtree: the one that places its bodies best
-            # wins (the mass distribution ranks solutions, it never moves one).
-            found.append((self._placement(j), attempt, self._snapshot()))
-        if not found:
-            return first_problem
-        _, _, best = min(found, key=lambda f: (round(f[0], 9), f[1]))
-        self._restore(best)
-        return None
+            first_problem = first_problem or problem
+        return first_problem
+
+    def _try(self, j: int, i: int, option: tuple[float, bool], reset: bool, explore: bool):
+        """Set image joint i to ``option`` and derive the subtree below it."""
+        if reset:
+            self._reset(j, i)
+        self.trials += 1
+        value, free = option
+        self.offset[i], self.free[i] = value, free
+        if value != 0.0:
+            set_joint(self.robot, self.q_img, i, value)
+            self._refresh()
+        return self._children(j, i, explore)
 
     def _placement(self, j: int) -> float:
         """How far the bodies of j's subtree land from their images: sum of CoM distances / L."""
@@ -493,22 +501,14 @@ class _Walk:
         img = np.array([self.p_img.coms[self.phi[k] + 1] for k in below])
         return float(np.linalg.norm(src - img, axis=1).sum() / self.L)
 
-    def _snapshot(self):
-        return self.phi.copy(), self.sign.copy(), self.offset.copy(), self.free.copy(), self.q_img.copy()
-
-    def _restore(self, snapshot) -> None:
-        phi, sign, offset, free, q_img = snapshot
-        self.phi[:], self.sign[:], self.offset[:], self.free[:], self.q_img[:] = phi, sign, offset, free, q_img
-        self._refresh()
-
-    def _children(self, j: int, i: int) -> KinematicMismatch | None:
+    def _children(self, j: int, i: int, explore: bool) -> KinematicMismatch | None:
         robot = self.robot
         mapping, problem = _pair(robot, self.R, self.p0, self.a0, self.p_img, self.a_img,
                                  robot.children(j), robot.children(i), self.L)
         if problem:
             return problem
         for k, k_img in mapping.items():
-            problem = self.branch(k, k_img)
+            problem = self.branch(k, k_img, explore)
             if problem:
                 return problem
         return None

@@ -155,20 +155,20 @@ group:
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.242109, 0.0, 0.0, 0.0, 0.00119305, 0.0, 0.000896418, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      FL_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      FL_hip: [0.0, 0.0, 0.0, 0.000349907, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      FR_hip: [0.0, 0.0, 0.0, 0.000349907, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      RL_hip: [0.0, 0.0, 0.0, 0.000349907, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      RR_hip: [0.0, 0.0, 0.0, 0.000349907, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
@@ -201,20 +201,20 @@ group:
       relative: 2.0
     link_residuals:
       base: [0.0, 0.0, 1.98529, 0.242109, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      FL_hip: [0.0, 0.0, 0.0, 0.000349907, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      FR_hip: [0.0, 0.0, 0.0, 0.000349907, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      RL_hip: [0.0, 0.0, 0.0, 0.000349907, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_hip: [0.0, 0.0, 0.0, 0.0154219, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      RR_hip: [0.0, 0.0, 0.0, 0.000349907, 0.0, 0.0, 0.0, 0.0, 0.00063017, 0.000858653, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
@@ -241,52 +241,52 @@ rejected:
     relative: 0.2421087506220795
   - source_link: FL_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
   - source_link: FR_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
   - source_link: RL_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
   - source_link: RR_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
   - source_link: FL_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901108
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.0943774865712185
   - source_link: FR_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901108
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.0943774865712185
   - source_link: RL_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901108
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.0943774865712185
   - source_link: RR_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901108
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.0943774865712185
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -308,52 +308,52 @@ rejected:
     relative: 2.0
   - source_link: FL_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
   - source_link: FR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
   - source_link: RL_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
   - source_link: RR_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
   - source_link: FL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901108
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.0943774865712185
   - source_link: FR_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901108
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.0943774865712185
   - source_link: RL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901108
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.0943774865712185
   - source_link: RR_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901108
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.0943774865712185
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -365,56 +365,56 @@ rejected:
     mass_matrix_js: 0.0545
     mass_matrix: 0.00272
     potential: 0.00477
-    parameters: 0.183
+    parameters: 0.127
   diagnosis:
   - source_link: FL_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
   - source_link: FR_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
   - source_link: RL_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
   - source_link: RR_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
   - source_link: FL_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901081
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.09437748657121829
   - source_link: FR_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901081
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.09437748657121829
   - source_link: RL_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901081
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.09437748657121829
   - source_link: RR_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901081
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.09437748657121829
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -436,51 +436,51 @@ rejected:
     relative: 1.985291755101052
   - source_link: FL_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
   - source_link: FR_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
   - source_link: RL_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
   - source_link: RR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
   - source_link: FL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901081
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.09437748657121829
   - source_link: FR_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901081
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.09437748657121829
   - source_link: RL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901081
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.09437748657121829
   - source_link: RR_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.006435, 0, -0.1074] m'
-    image_value: '[0.006435, 0, -0.1074] m'
-    relative: 0.11963120220901081
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.09437748657121829
 artifacts:
   representations: {file: a1.symmetry.npz, sha256: eceb3e259c5cff47bb14e4e40faa30c11cac67c177c1e3319f1eff977e1cfaed}

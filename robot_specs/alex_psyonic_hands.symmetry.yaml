@@ -368,50 +368,38 @@ rejected:
     mass_matrix_js: 0.0379
     mass_matrix: 0.0379
     potential: 0.00663
-    parameters: 1.24
+    parameters: 1.0
   diagnosis:
+  - source_link: RightPsyonicAbilityBaseLink
+    image_link: Left_thumb_base
+    quantity: mass
+    source_value: 0.2 kg
+    image_value: 0.4 kg
+    relative: 1.0
   - source_link: LeftPsyonicAbilityBaseLink
     image_link: Right_thumb_base
     quantity: CoM
-    source_value: '[0.02242, -0.000158, -0.02559] m'
-    image_value: '[0.04638, 0.003596, -0.05992] m'
-    relative: 1.2356877947368523
-  - source_link: RightPsyonicAbilityBaseLink
-    image_link: Left_thumb_base
-    quantity: CoM
-    source_value: '[-0.02242, 0.000158, -0.02559] m'
-    image_value: '[0.001715, -0.003651, -0.05596] m'
-    relative: 1.1458672252127866
-  - source_link: Head
-    image_link: Head
-    quantity: CoM
-    source_value: '[0.03237, 0.01357, 0.007163] m'
-    image_value: '[0.03237, -0.01357, 0.007163] m'
-    relative: 0.7575231889750812
-  - source_link: Right_thumb_L1
-    image_link: Left_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.41392001534124767
-  - source_link: Left_thumb_L1
-    image_link: Right_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412475
+    source_value: '[0.02242, -0.000158, -0.05659] m'
+    image_value: '[0.04638, 0.003596, -0.09092] m'
+    relative: 0.6906525513701013
   - source_link: Left_thumb_L2
     image_link: Right_thumb_L2
     quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.26935084761684314
+    source_value: '[0.03002, 0.005595, -0.02204] m'
+    image_value: '[0.03002, 0.005595, -0.03034] m'
+    relative: 0.22040190811834304
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.003568, 0.007163] m'
+    image_value: '[0.03237, -0.003568, 0.007163] m'
+    relative: 0.21400826749434415
   - source_link: Right_thumb_L2
     image_link: Left_thumb_L2
     quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.2693508476163907
+    source_value: '[0.03002, 0.005595, 0.03034] m'
+    image_value: '[0.03002, 0.005595, 0.02204] m'
+    relative: 0.1928179925659649
   - source_link: LeftWristRollLink
     image_link: RightWristRollLink
     quantity: CoM
@@ -436,24 +424,18 @@ rejected:
     source_value: izz 0.0004897 kg m^2
     image_value: izz 0.0003922 kg m^2
     relative: 0.12801913334347345
-  - source_link: NeckYawLink
-    image_link: NeckYawLink
-    quantity: CoM
-    source_value: '[0.007143, -0.006943, 0.1098] m'
-    image_value: '[0.007143, 0.006943, 0.1098] m'
-    relative: 0.12592288828152157
   - source_link: Pelvis
     image_link: Pelvis
     quantity: rotational inertia
     source_value: ixy -0.001955 kg m^2
     image_value: ixy -0.000125 kg m^2
     relative: 0.11782156129705063
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: CoM
-    source_value: '[0.00785, -0.001802, 0.03065] m'
-    image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.11371080201410966
+  - source_link: NeckYawLink
+    image_link: NeckYawLink
+    quantity: rotational inertia
+    source_value: iyz 0.0004369 kg m^2
+    image_value: iyz -0.0004369 kg m^2
+    relative: 0.11775504070792189
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
@@ -466,12 +448,30 @@ rejected:
     source_value: iyy 0.02655 kg m^2
     image_value: iyy 0.0246 kg m^2
     relative: 0.0931391685574198
+  - source_link: Right_thumb_L1
+    image_link: Left_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, -0.08334] m'
+    image_value: '[0.01461, -0.001891, -0.08957] m'
+    relative: 0.07362518004129101
+  - source_link: Left_thumb_L1
+    image_link: Right_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.08957] m'
+    image_value: '[0.01461, -0.001891, 0.08334] m'
+    relative: 0.06864317475262906
+  - source_link: SpineYawLink
+    image_link: SpineYawLink
+    quantity: rotational inertia
+    source_value: ixy -0.0002085 kg m^2
+    image_value: ixy 0.0002085 kg m^2
+    relative: 0.0588177593839181
   - source_link: SpineRollLink
     image_link: SpineRollLink
     quantity: CoM
-    source_value: '[0.000674, -0.000626, 0.019] m'
-    image_value: '[0.000674, 0.000626, 0.019] m'
-    relative: 0.06583147346936802
+    source_value: '[-0.01433, -0.000626, 0.019] m'
+    image_value: '[-0.01433, 0.000626, 0.019] m'
+    relative: 0.05260345550476306
 - name: s_n[0.975,0.224,0]
   description: reflection through the plane with normal [0.975,0.224,0]
   R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
@@ -484,38 +484,20 @@ rejected:
     mass_matrix_js: 0.0379
     mass_matrix: 0.0379
     potential: 0.00663
-    parameters: 1.24
+    parameters: 1.0
   diagnosis:
+  - source_link: RightPsyonicAbilityBaseLink
+    image_link: Left_thumb_base
+    quantity: mass
+    source_value: 0.2 kg
+    image_value: 0.4 kg
+    relative: 1.0
   - source_link: LeftPsyonicAbilityBaseLink
     image_link: Right_thumb_base
     quantity: CoM
-    source_value: '[0.02242, -0.000158, -0.02559] m'
-    image_value: '[0.04638, 0.003596, -0.05992] m'
-    relative: 1.2356877947368523
-  - source_link: RightPsyonicAbilityBaseLink
-    image_link: Left_thumb_base
-    quantity: CoM
-    source_value: '[-0.02242, 0.000158, -0.02559] m'
-    image_value: '[0.001715, -0.003651, -0.05596] m'
-    relative: 1.1458672252127866
-  - source_link: Head
-    image_link: Head
-    quantity: CoM
-    source_value: '[0.03237, 0.01357, 0.007163] m'
-    image_value: '[0.03237, -0.01357, 0.007163] m'
-    relative: 0.7575231889750812
-  - source_link: Right_thumb_L1
-    image_link: Left_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412476
-  - source_link: Left_thumb_L1
-    image_link: Right_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412475
+    source_value: '[0.02242, -0.000158, -0.05659] m'
+    image_value: '[0.04638, 0.003596, -0.09092] m'
+    relative: 0.6906525513701015
   - source_link: Pelvis
     image_link: Pelvis
     quantity: CoM
@@ -525,21 +507,27 @@ rejected:
   - source_link: Left_thumb_L2
     image_link: Right_thumb_L2
     quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.2693508476168433
+    source_value: '[0.03002, 0.005595, -0.02204] m'
+    image_value: '[0.03002, 0.005595, -0.03034] m'
+    relative: 0.22040190811834323
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.003568, 0.007163] m'
+    image_value: '[0.03237, -0.003568, 0.007163] m'
+    relative: 0.21400826749434432
   - source_link: Right_thumb_L2
     image_link: Left_thumb_L2
     quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.26935084761639083
+    source_value: '[0.03002, 0.005595, 0.03034] m'
+    image_value: '[0.03002, 0.005595, 0.02204] m'
+    relative: 0.1928179925659647
   - source_link: LeftWristRollLink
     image_link: RightWristRollLink
     quantity: CoM
     source_value: '[4.053e-05, -0.01038, 0.0003553] m'
     image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.17020735260134398
+    relative: 0.1702073526013446
   - source_link: RightWristRollLink
     image_link: LeftWristRollLink
     quantity: CoM
@@ -560,16 +548,10 @@ rejected:
     relative: 0.12801913334347345
   - source_link: NeckYawLink
     image_link: NeckYawLink
-    quantity: CoM
-    source_value: '[0.007143, -0.006943, 0.1098] m'
-    image_value: '[0.007143, 0.006943, 0.1098] m'
-    relative: 0.1259228882815216
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: CoM
-    source_value: '[0.00785, -0.001802, 0.03065] m'
-    image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.11371080201410971
+    quantity: rotational inertia
+    source_value: iyz 0.0004369 kg m^2
+    image_value: iyz -0.0004369 kg m^2
+    relative: 0.11775504070792189
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
@@ -582,11 +564,29 @@ rejected:
     source_value: iyy 0.02655 kg m^2
     image_value: iyy 0.0246 kg m^2
     relative: 0.09313916855741974
+  - source_link: Right_thumb_L1
+    image_link: Left_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, -0.08334] m'
+    image_value: '[0.01461, -0.001891, -0.08957] m'
+    relative: 0.07362518004129101
+  - source_link: Left_thumb_L1
+    image_link: Right_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.08957] m'
+    image_value: '[0.01461, -0.001891, 0.08334] m'
+    relative: 0.06864317475262906
+  - source_link: SpineYawLink
+    image_link: SpineYawLink
+    quantity: rotational inertia
+    source_value: ixy -0.0002085 kg m^2
+    image_value: ixy 0.0002085 kg m^2
+    relative: 0.05881775938391802
   - source_link: SpineRollLink
     image_link: SpineRollLink
     quantity: CoM
-    source_value: '[0.000674, -0.000626, 0.019] m'
-    image_value: '[0.000674, 0.000626, 0.019] m'
-    relative: 0.06583147346936802
+    source_value: '[-0.01433, -0.000626, 0.019] m'
+    image_value: '[-0.01433, 0.000626, 0.019] m'
+    relative: 0.05260345550476301
 artifacts:
   representations: {file: alex_psyonic_hands.symmetry.npz, sha256: 9461f0d5a411138bf4ab9ddc0b8daa38b6a80f26c7ec2f04d1e7c6174a252471}

@@ -249,14 +249,14 @@ group:
       mass_matrix_js: 0.00201
       mass_matrix: 0.00201
       potential: 0.000246
-      parameters: 0.758
+      parameters: 0.214
     diagnosis:
     - source_link: Head
       image_link: Head
       quantity: CoM
-      source_value: '[0.03237, 0.01357, 0.007163] m'
-      image_value: '[0.03237, -0.01357, 0.007163] m'
-      relative: 0.7575231889750812
+      source_value: '[0.03237, 0.003568, 0.007163] m'
+      image_value: '[0.03237, -0.003568, 0.007163] m'
+      relative: 0.21400826749434415
     - source_link: LeftWristRollLink
       image_link: RightWristRollLink
       quantity: CoM
@@ -281,24 +281,18 @@ group:
       source_value: izz 0.0004897 kg m^2
       image_value: izz 0.0003922 kg m^2
       relative: 0.12801913334347345
-    - source_link: NeckYawLink
-      image_link: NeckYawLink
-      quantity: CoM
-      source_value: '[0.007143, -0.006943, 0.1098] m'
-      image_value: '[0.007143, 0.006943, 0.1098] m'
-      relative: 0.12592288828152157
     - source_link: Pelvis
       image_link: Pelvis
       quantity: rotational inertia
       source_value: ixy -0.001955 kg m^2
       image_value: ixy -0.000125 kg m^2
       relative: 0.11782156129705063
-    - source_link: SpineYawLink
-      image_link: SpineYawLink
-      quantity: CoM
-      source_value: '[0.00785, -0.001802, 0.03065] m'
-      image_value: '[0.00785, 0.001802, 0.03065] m'
-      relative: 0.11371080201410966
+    - source_link: NeckYawLink
+      image_link: NeckYawLink
+      quantity: rotational inertia
+      source_value: iyz 0.0004369 kg m^2
+      image_value: iyz -0.0004369 kg m^2
+      relative: 0.11775504070792189
     - source_link: RightShoulderYawLink
       image_link: LeftShoulderYawLink
       quantity: rotational inertia
@@ -311,30 +305,36 @@ group:
       source_value: iyy 0.02655 kg m^2
       image_value: iyy 0.0246 kg m^2
       relative: 0.0931391685574198
-    - source_link: LeftGripperYawLink
-      image_link: RightGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, 0.009761] m'
-      image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797864
-    - source_link: RightGripperYawLink
-      image_link: LeftGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, 0.009761] m'
-      image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797864
+    - source_link: SpineYawLink
+      image_link: SpineYawLink
+      quantity: rotational inertia
+      source_value: ixy -0.0002085 kg m^2
+      image_value: ixy 0.0002085 kg m^2
+      relative: 0.0588177593839181
     - source_link: SpineRollLink
       image_link: SpineRollLink
       quantity: CoM
-      source_value: '[0.000674, -0.000626, 0.019] m'
-      image_value: '[0.000674, 0.000626, 0.019] m'
-      relative: 0.06583147346936802
+      source_value: '[-0.01433, -0.000626, 0.019] m'
+      image_value: '[-0.01433, 0.000626, 0.019] m'
+      relative: 0.05260345550476306
+    - source_link: LeftGripperYawLink
+      image_link: RightGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, -0.02124] m'
+      image_value: '[-0.000217, -0.000349, -0.02124] m'
+      relative: 0.03285792038654067
+    - source_link: RightGripperYawLink
+      image_link: LeftGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, -0.02124] m'
+      image_value: '[-0.000217, -0.000349, -0.02124] m'
+      relative: 0.03285792038654067
     link_residuals:
       Pelvis: [0.0, 0.00580573, 0.0252913, 0.0, 0.0362005, 0.0362005, 0.0, 0.0746947, 0.00160068, 0.006973,
         0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      SpineYawLink: [0.0, 0.0, 0.113711, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
+      SpineYawLink: [0.0, 0.0, 0.0266187, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      SpineRollLink: [0.0, 0.0, 0.0658315, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
+      SpineRollLink: [0.0, 0.0, 0.0526035, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       Torso: [0.0, 0.0, 0.000735977, 0.0, 0.0, 0.0, 0.0, 0.000488258, 0.0, 0.00198343, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
@@ -350,15 +350,15 @@ group:
         0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
         0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
+      LeftGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       LeftSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       LeftSakeBaseFingerLink2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      NeckYawLink: [0.0, 0.0, 0.125923, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      Head: [0.0, 0.0, 0.757523, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
+      NeckYawLink: [0.0, 0.0, 0.0332285, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      Head: [0.0, 0.0, 0.214008, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
       RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
         0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -372,7 +372,7 @@ group:
         0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
         0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
+      RightGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       RightSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
@@ -399,26 +399,26 @@ group:
       mass_matrix_js: 0.00201
       mass_matrix: 0.00201
       potential: 0.000246
-      parameters: 0.758
+      parameters: 0.362
     diagnosis:
-    - source_link: Head
-      image_link: Head
-      quantity: CoM
-      source_value: '[0.03237, 0.01357, 0.007163] m'
-      image_value: '[0.03237, -0.01357, 0.007163] m'
-      relative: 0.7575231889750812
     - source_link: Pelvis
       image_link: Pelvis
       quantity: CoM
       source_value: '[0.009962, 0.003051, 0.05646] m'
       image_value: '[-0.0103, -0.001599, 0.05646] m'
       relative: 0.36201188473579987
+    - source_link: Head
+      image_link: Head
+      quantity: CoM
+      source_value: '[0.03237, 0.003568, 0.007163] m'
+      image_value: '[0.03237, -0.003568, 0.007163] m'
+      relative: 0.21400826749434432
     - source_link: LeftWristRollLink
       image_link: RightWristRollLink
       quantity: CoM
       source_value: '[4.053e-05, -0.01038, 0.0003553] m'
       image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-      relative: 0.17020735260134398
+      relative: 0.1702073526013446
     - source_link: RightWristRollLink
       image_link: LeftWristRollLink
       quantity: CoM
@@ -439,16 +439,10 @@ group:
       relative: 0.12801913334347345
     - source_link: NeckYawLink
       image_link: NeckYawLink
-      quantity: CoM
-      source_value: '[0.007143, -0.006943, 0.1098] m'
-      image_value: '[0.007143, 0.006943, 0.1098] m'
-      relative: 0.1259228882815216
-    - source_link: SpineYawLink
-      image_link: SpineYawLink
-      quantity: CoM
-      source_value: '[0.00785, -0.001802, 0.03065] m'
-      image_value: '[0.00785, 0.001802, 0.03065] m'
-      relative: 0.11371080201410971
+      quantity: rotational inertia
+      source_value: iyz 0.0004369 kg m^2
+      image_value: iyz -0.0004369 kg m^2
+      relative: 0.11775504070792189
     - source_link: RightShoulderYawLink
       image_link: LeftShoulderYawLink
       quantity: rotational inertia
@@ -461,30 +455,36 @@ group:
       source_value: iyy 0.02655 kg m^2
       image_value: iyy 0.0246 kg m^2
       relative: 0.09313916855741974
-    - source_link: LeftGripperYawLink
-      image_link: RightGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, 0.009761] m'
-      image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797865
-    - source_link: RightGripperYawLink
-      image_link: LeftGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, 0.009761] m'
-      image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797865
+    - source_link: SpineYawLink
+      image_link: SpineYawLink
+      quantity: rotational inertia
+      source_value: ixy -0.0002085 kg m^2
+      image_value: ixy 0.0002085 kg m^2
+      relative: 0.05881775938391802
     - source_link: SpineRollLink
       image_link: SpineRollLink
       quantity: CoM
-      source_value: '[0.000674, -0.000626, 0.019] m'
-      image_value: '[0.000674, 0.000626, 0.019] m'
-      relative: 0.06583147346936802
+      source_value: '[-0.01433, -0.000626, 0.019] m'
+      image_value: '[-0.01433, 0.000626, 0.019] m'
+      relative: 0.05260345550476301
+    - source_link: LeftGripperYawLink
+      image_link: RightGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, -0.02124] m'
+      image_value: '[-0.000217, -0.000349, -0.02124] m'
+      relative: 0.03285792038654068
+    - source_link: RightGripperYawLink
+      image_link: LeftGripperYawLink
+      quantity: CoM
+      source_value: '[-0.000217, 0.000349, -0.02124] m'
+      image_value: '[-0.000217, -0.000349, -0.02124] m'
+      relative: 0.03285792038654068
     link_residuals:
       Pelvis: [0.0, 0.352835, 0.0809947, 0.0, 0.0362005, 0.0362005, 0.0, 0.0746947, 0.0883506, 0.0202812,
         0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      SpineYawLink: [0.0, 0.0, 0.113711, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
+      SpineYawLink: [0.0, 0.0, 0.0266187, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      SpineRollLink: [0.0, 0.0, 0.0658315, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
+      SpineRollLink: [0.0, 0.0, 0.0526035, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       Torso: [0.0, 0.0, 0.000735977, 0.0, 0.0, 0.0, 0.0, 0.000488258, 0.0, 0.00198343, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
@@ -500,15 +500,15 @@ group:
         0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
         0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
+      LeftGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       LeftSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       LeftSakeBaseFingerLink2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      NeckYawLink: [0.0, 0.0, 0.125923, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      Head: [0.0, 0.0, 0.757523, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
+      NeckYawLink: [0.0, 0.0, 0.0332285, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      Head: [0.0, 0.0, 0.214008, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
       RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
         0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -522,7 +522,7 @@ group:
         0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
         0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
+      RightGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       RightSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]

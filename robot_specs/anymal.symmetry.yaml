@@ -117,19 +117,19 @@ group:
         0.0, 0.0]
       LF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 6.54145e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
+      LF_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       LH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 6.54145e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
+      LH_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 6.54145e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
+      RF_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 6.54145e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
+      RH_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
@@ -163,19 +163,19 @@ group:
         0.0]
       LF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 0.0, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
+      LF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       LH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 0.0, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
+      LH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 0.0, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
+      RF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 0.0, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
+      RH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
@@ -209,19 +209,19 @@ group:
         0.0, 0.0]
       LF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 6.54145e-09, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
+      LF_SHANK: [0.0, 5.88541e-09, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       LH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 6.54145e-09, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
+      LH_SHANK: [0.0, 5.88541e-09, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       RF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 6.54145e-09, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
+      RF_SHANK: [0.0, 5.88541e-09, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       RH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 6.54145e-09, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
+      RH_SHANK: [0.0, 5.88541e-09, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [3, 2, 1, 0]
@@ -245,30 +245,30 @@ rejected:
     source_value: '[-0.001961, -0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 1.9976868672687422
-  - source_link: LF_SHANK
-    image_link: LF_SHANK
+  - source_link: LH_ADAPTER
+    image_link: LH_ADAPTER
     quantity: CoM
-    source_value: '[-0.03082, -0.004617, 0.0008931] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: LH_SHANK
-    image_link: LH_SHANK
+    source_value: '[0.1, 0.13, -0.2443] m'
+    image_value: '[-0.1, 0.13, -0.2443] m'
+    relative: 0.6796086614374606
+  - source_link: RH_ADAPTER
+    image_link: RH_ADAPTER
     quantity: CoM
-    source_value: '[0.03082, -0.004617, 0.0008931] m'
-    image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: RF_SHANK
-    image_link: RF_SHANK
+    source_value: '[0.1, -0.13, -0.2443] m'
+    image_value: '[-0.1, -0.13, -0.2443] m'
+    relative: 0.6796086584341665
+  - source_link: LF_ADAPTER
+    image_link: LF_ADAPTER
     quantity: CoM
-    source_value: '[-0.03082, 0.004617, 0.0008931] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: RH_SHANK
-    image_link: RH_SHANK
+    source_value: '[-0.1, 0.13, -0.2443] m'
+    image_value: '[0.1, 0.13, -0.2443] m'
+    relative: 0.6796086510257803
+  - source_link: RF_ADAPTER
+    image_link: RF_ADAPTER
     quantity: CoM
-    source_value: '[0.03082, 0.004617, 0.0008931] m'
-    image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
+    source_value: '[-0.1, -0.13, -0.2443] m'
+    image_value: '[0.1, -0.13, -0.2443] m'
+    relative: 0.6796086480224861
   - source_link: LF_THIGH
     image_link: LF_THIGH
     quantity: rotational inertia
@@ -336,30 +336,30 @@ rejected:
     source_value: '[0.001961, -0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 1.9992093793769672
-  - source_link: LF_SHANK
-    image_link: LH_SHANK
+  - source_link: LF_ADAPTER
+    image_link: LH_ADAPTER
     quantity: CoM
-    source_value: '[0.03082, -0.004617, 0.0008931] m'
-    image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: LH_SHANK
-    image_link: LF_SHANK
+    source_value: '[0.1, 0.13, -0.2443] m'
+    image_value: '[-0.1, 0.13, -0.2443] m'
+    relative: 0.679608656911191
+  - source_link: LH_ADAPTER
+    image_link: LF_ADAPTER
     quantity: CoM
-    source_value: '[-0.03082, -0.004617, 0.0008931] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: RF_SHANK
-    image_link: RH_SHANK
+    source_value: '[-0.1, 0.13, -0.2443] m'
+    image_value: '[0.1, 0.13, -0.2443] m'
+    relative: 0.6796086555520499
+  - source_link: RF_ADAPTER
+    image_link: RH_ADAPTER
     quantity: CoM
-    source_value: '[0.03082, 0.004617, 0.0008931] m'
-    image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: RH_SHANK
-    image_link: RF_SHANK
+    source_value: '[0.1, -0.13, -0.2443] m'
+    image_value: '[-0.1, -0.13, -0.2443] m'
+    relative: 0.6796086539078969
+  - source_link: RH_ADAPTER
+    image_link: RF_ADAPTER
     quantity: CoM
-    source_value: '[-0.03082, 0.004617, 0.0008931] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
+    source_value: '[-0.1, -0.13, -0.2443] m'
+    image_value: '[0.1, -0.13, -0.2443] m'
+    relative: 0.6796086525487557
   - source_link: LH_THIGH
     image_link: LF_THIGH
     quantity: rotational inertia
@@ -427,30 +427,30 @@ rejected:
     source_value: '[-0.001961, 0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 1.9984780902149424
-  - source_link: LF_SHANK
-    image_link: RF_SHANK
+  - source_link: LH_ADAPTER
+    image_link: RH_ADAPTER
     quantity: CoM
-    source_value: '[-0.03082, 0.004617, 0.0008931] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: LH_SHANK
-    image_link: RH_SHANK
+    source_value: '[0.1, -0.13, -0.2443] m'
+    image_value: '[-0.1, -0.13, -0.2443] m'
+    relative: 0.6796086614374607
+  - source_link: RH_ADAPTER
+    image_link: LH_ADAPTER
     quantity: CoM
-    source_value: '[0.03082, 0.004617, 0.0008931] m'
-    image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: RF_SHANK
-    image_link: LF_SHANK
+    source_value: '[0.1, 0.13, -0.2443] m'
+    image_value: '[-0.1, 0.13, -0.2443] m'
+    relative: 0.6796086584341666
+  - source_link: LF_ADAPTER
+    image_link: RF_ADAPTER
     quantity: CoM
-    source_value: '[-0.03082, -0.004617, 0.0008931] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: RH_SHANK
-    image_link: LH_SHANK
+    source_value: '[-0.1, -0.13, -0.2443] m'
+    image_value: '[0.1, -0.13, -0.2443] m'
+    relative: 0.6796086510257804
+  - source_link: RF_ADAPTER
+    image_link: LF_ADAPTER
     quantity: CoM
-    source_value: '[0.03082, -0.004617, 0.0008931] m'
-    image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
+    source_value: '[-0.1, 0.13, -0.2443] m'
+    image_value: '[0.1, 0.13, -0.2443] m'
+    relative: 0.6796086480224861
   - source_link: LF_THIGH
     image_link: RF_THIGH
     quantity: rotational inertia
@@ -518,30 +518,30 @@ rejected:
     source_value: '[0.001961, 0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
     relative: 2.0
-  - source_link: LF_SHANK
-    image_link: RH_SHANK
+  - source_link: LF_ADAPTER
+    image_link: RH_ADAPTER
     quantity: CoM
-    source_value: '[0.03082, 0.004617, 0.0008931] m'
-    image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: LH_SHANK
-    image_link: RF_SHANK
+    source_value: '[0.1, -0.13, -0.2443] m'
+    image_value: '[-0.1, -0.13, -0.2443] m'
+    relative: 0.6796086569111911
+  - source_link: LH_ADAPTER
+    image_link: RF_ADAPTER
     quantity: CoM
-    source_value: '[-0.03082, 0.004617, 0.0008931] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: RF_SHANK
-    image_link: LH_SHANK
+    source_value: '[-0.1, -0.13, -0.2443] m'
+    image_value: '[0.1, -0.13, -0.2443] m'
+    relative: 0.67960865555205
+  - source_link: RF_ADAPTER
+    image_link: LH_ADAPTER
     quantity: CoM
-    source_value: '[0.03082, -0.004617, 0.0008931] m'
-    image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
-  - source_link: RH_SHANK
-    image_link: LF_SHANK
+    source_value: '[0.1, 0.13, -0.2443] m'
+    image_value: '[-0.1, 0.13, -0.2443] m'
+    relative: 0.679608653907897
+  - source_link: RH_ADAPTER
+    image_link: LF_ADAPTER
     quantity: CoM
-    source_value: '[-0.03082, -0.004617, 0.0008931] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.9771106446320372
+    source_value: '[-0.1, 0.13, -0.2443] m'
+    image_value: '[0.1, 0.13, -0.2443] m'
+    relative: 0.6796086525487558
   - source_link: LH_THIGH
     image_link: RF_THIGH
     quantity: rotational inertia

@@ -177,25 +177,25 @@ group:
     link_residuals:
       base: [0.0, 0.0427413, 0.133038, 0.000270681, 3.21823e-12, 0.0625606, 0.0625606, 0.666667, 0.185107,
         0.666667, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+      LF_HIP: [0.0, 0.000388531, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      LF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      LF_THIGH: [0.0, 0.0, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 1.19269e-12, 0.0,
+      LH_HIP: [0.0, 0.00038838, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 1.19269e-12, 0.0,
         0.0, 0.0, 0.0]
-      LH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      LH_THIGH: [0.0, 1.28147e-12, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
       LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+      RF_HIP: [0.0, 0.00038838, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      RF_THIGH: [0.0, 0.0, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 1.19269e-12, 0.0,
-        0.0, 0.0, 0.0]
-      RH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      RH_HIP: [0.0, 0.000388531, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 1.19269e-12,
+        0.0, 0.0, 0.0, 0.0]
+      RH_THIGH: [0.0, 1.28147e-12, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
       RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
@@ -219,30 +219,30 @@ rejected:
     source_value: '[-0.00067, -0.00023, 0.03362] m'
     image_value: '[-0.00067, -0.00023, -0.03362] m'
     relative: 1.9995561965601891
-  - source_link: RH_shank_fixed
-    image_link: RH_shank_fixed
+  - source_link: LH_FOOT
+    image_link: LH_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.03463, 0.00098] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.9609056246333976
-  - source_link: LH_shank_fixed
-    image_link: LH_shank_fixed
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277460948
+  - source_link: RH_FOOT
+    image_link: RH_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.03463, 0.00098] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.9609056246333871
-  - source_link: LF_shank_fixed
-    image_link: LF_shank_fixed
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277459868
+  - source_link: LF_FOOT
+    image_link: LF_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.03463, 0.00098] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.9609056246295766
-  - source_link: RF_shank_fixed
-    image_link: RF_shank_fixed
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277387555
+  - source_link: RF_FOOT
+    image_link: RF_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.03463, 0.00098] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.9609056246295766
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277387555
   - source_link: LH_HFE
     image_link: LH_HFE
     quantity: rotational inertia
@@ -329,30 +329,30 @@ rejected:
     source_value: 0.065 kg
     image_value: 0.695 kg
     relative: 9.69230769230769
-  - source_link: RF_shank_fixed
-    image_link: LH_shank_fixed
+  - source_link: RF_FOOT
+    image_link: LH_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.03463, 0.00098] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.9609056246333956
-  - source_link: LF_shank_fixed
-    image_link: RH_shank_fixed
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.683562127745413
+  - source_link: LF_FOOT
+    image_link: RH_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.03463, 0.00098] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.960905624633389
-  - source_link: RH_shank_fixed
-    image_link: LF_shank_fixed
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277452378
+  - source_link: RH_FOOT
+    image_link: LF_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.03463, 0.00098] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.9609056246295848
-  - source_link: LH_shank_fixed
-    image_link: RF_shank_fixed
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277395043
+  - source_link: LH_FOOT
+    image_link: RF_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.03463, 0.00098] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.960905624629568
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277394371
   - source_link: RF_HFE
     image_link: LH_HFE
     quantity: rotational inertia
@@ -420,54 +420,54 @@ rejected:
     source_value: 0.065 kg
     image_value: 0.695 kg
     relative: 9.69230769230769
-  - source_link: LF_shank_fixed
-    image_link: LH_shank_fixed
+  - source_link: LF_FOOT
+    image_link: LH_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.03463, 0.00098] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.9609056246333956
-  - source_link: RF_shank_fixed
-    image_link: RH_shank_fixed
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.683562127745413
+  - source_link: RF_FOOT
+    image_link: RH_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.03463, 0.00098] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.960905624633389
-  - source_link: RH_shank_fixed
-    image_link: RF_shank_fixed
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277452378
+  - source_link: RH_FOOT
+    image_link: RF_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.03463, 0.00098] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.9609056246295848
-  - source_link: LH_shank_fixed
-    image_link: LF_shank_fixed
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277395043
+  - source_link: LH_FOOT
+    image_link: LF_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.03463, 0.00098] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.960905624629568
-  - source_link: RF_hip_fixed
-    image_link: RH_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, -0.005428, -0.006598] m'
-    image_value: '[0.048, -0.008428, -0.001402] m'
-    relative: 0.12306559606151275
-  - source_link: RH_hip_fixed
-    image_link: RF_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, 0.005428, -0.006598] m'
-    image_value: '[0.048, 0.008428, -0.001402] m'
-    relative: 0.12306559606151267
-  - source_link: LF_hip_fixed
-    image_link: LH_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, 0.005428, -0.006598] m'
-    image_value: '[0.048, 0.008428, -0.001402] m'
-    relative: 0.12306559606130914
-  - source_link: LH_hip_fixed
-    image_link: LF_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, -0.005428, -0.006598] m'
-    image_value: '[0.048, -0.008428, -0.001402] m'
-    relative: 0.12306559606130907
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277394371
+  - source_link: LF_HFE
+    image_link: LH_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305316378732
+  - source_link: LH_HFE
+    image_link: LF_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305316378727
+  - source_link: RF_HFE
+    image_link: RH_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305315943806
+  - source_link: RH_HFE
+    image_link: RF_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305315943805
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -554,53 +554,53 @@ rejected:
     source_value: '[-0.00067, 0.00023, 0.03362] m'
     image_value: '[-0.00067, -0.00023, -0.03362] m'
     relative: 1.9996029871792476
-  - source_link: RH_shank_fixed
-    image_link: LH_shank_fixed
+  - source_link: RH_FOOT
+    image_link: LH_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.03463, 0.00098] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.960905624633404
-  - source_link: LH_shank_fixed
-    image_link: RH_shank_fixed
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.683562127746162
+  - source_link: LH_FOOT
+    image_link: RH_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.03463, 0.00098] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.9609056246333805
-  - source_link: LF_shank_fixed
-    image_link: RF_shank_fixed
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277459195
+  - source_link: LF_FOOT
+    image_link: RF_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.03463, 0.00098] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.9609056246295766
-  - source_link: RF_shank_fixed
-    image_link: LF_shank_fixed
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277387555
+  - source_link: RF_FOOT
+    image_link: LF_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.03463, 0.00098] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.9609056246295766
-  - source_link: LF_hip_fixed
-    image_link: RF_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, 0.005428, -0.006598] m'
-    image_value: '[0.048, 0.008428, -0.001402] m'
-    relative: 0.12306559606141092
-  - source_link: RF_hip_fixed
-    image_link: LF_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, -0.005428, -0.006598] m'
-    image_value: '[0.048, -0.008428, -0.001402] m'
-    relative: 0.12306559606141092
-  - source_link: LH_hip_fixed
-    image_link: RH_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, -0.005428, -0.006598] m'
-    image_value: '[0.048, -0.008428, -0.001402] m'
-    relative: 0.1230655960614109
-  - source_link: RH_hip_fixed
-    image_link: LH_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, 0.005428, -0.006598] m'
-    image_value: '[0.048, 0.008428, -0.001402] m'
-    relative: 0.12306559606141089
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277387555
+  - source_link: RH_HFE
+    image_link: LH_HFE
+    quantity: rotational inertia
+    source_value: izz 0.001511 kg m^2
+    image_value: izz 0.001664 kg m^2
+    relative: 0.10253305316161877
+  - source_link: LH_HFE
+    image_link: RH_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305316161876
+  - source_link: RF_HFE
+    image_link: LF_HFE
+    quantity: rotational inertia
+    source_value: izz 0.001511 kg m^2
+    image_value: izz 0.001664 kg m^2
+    relative: 0.10253305316160662
+  - source_link: LF_HFE
+    image_link: RF_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305316160656
 artifacts:
   representations: {file: anymal_c.symmetry.npz, sha256: cc537f7b20a3b99bec0a284d742c1ddfcef801ea3ec098e9f8d9ad6c4ea89fbf}

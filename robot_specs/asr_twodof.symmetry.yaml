@@ -97,8 +97,20 @@ rejected:
     mass_matrix_js: 0.0
     mass_matrix: 0.0
     potential: 0.667
-    parameters: 0.0
-  diagnosis: []
+    parameters: 1.81
+  diagnosis:
+  - source_link: Link1
+    image_link: Link1
+    quantity: CoM
+    source_value: '[2.15e-20, 0.085, -0.18] m'
+    image_value: '[-5.606e-21, 0.085, 0.18] m'
+    relative: 1.8084972934919818
+  - source_link: Link2
+    image_link: Link2
+    quantity: CoM
+    source_value: '[-5.606e-21, 0.085, -0.18] m'
+    image_value: '[7.947e-21, 0.085, 0.18] m'
+    relative: 1.8084972934919818
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -110,7 +122,19 @@ rejected:
     mass_matrix_js: 0.0
     mass_matrix: 0.0
     potential: 0.667
-    parameters: 0.0
-  diagnosis: []
+    parameters: 1.81
+  diagnosis:
+  - source_link: Link1
+    image_link: Link1
+    quantity: CoM
+    source_value: '[-5.606e-21, 0.085, -0.18] m'
+    image_value: '[-5.606e-21, 0.085, 0.18] m'
+    relative: 1.8084972934919818
+  - source_link: Link2
+    image_link: Link2
+    quantity: CoM
+    source_value: '[7.947e-21, 0.085, -0.18] m'
+    image_value: '[7.947e-21, 0.085, 0.18] m'
+    relative: 1.8084972934919818
 artifacts:
   representations: {file: asr_twodof.symmetry.npz, sha256: ebbb8c89892bbba5d135436dab72dbefac2f4b8fc2a885e82a1a76643db77cde}

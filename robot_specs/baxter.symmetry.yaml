@@ -156,13 +156,13 @@ rejected:
     quantity: CoM
     source_value: '[0.02611, 0.00159, 0.01117] m'
     image_value: '[0.02611, 0.00159, -0.01117] m'
-    relative: 0.7854184469800874
+    relative: 0.7854184470001817
   - source_link: right_lower_elbow
     image_link: left_lower_elbow
     quantity: CoM
     source_value: '[0.02611, 0.00159, 0.01117] m'
     image_value: '[0.02611, 0.00159, -0.01117] m'
-    relative: 0.7854184469800867
+    relative: 0.7854184470001808
   - source_link: head
     image_link: head
     quantity: rotational inertia
@@ -174,25 +174,13 @@ rejected:
     quantity: CoM
     source_value: '[0.06041, 0.00697, -0.006] m'
     image_value: '[0.06041, 0.00697, 0.006] m'
-    relative: 0.19637990932707736
+    relative: 0.19637990932548952
   - source_link: left_lower_forearm
     image_link: right_lower_forearm
     quantity: CoM
     source_value: '[0.06041, 0.00697, -0.006] m'
     image_value: '[0.06041, 0.00697, 0.006] m'
-    relative: 0.19637990932707727
-  - source_link: left_hand_camera_link
-    image_link: right_hand_camera_axis_link
-    quantity: CoM
-    source_value: '[0.03825, -0.012, 0.1289] m'
-    image_value: '[0.03825, 0.012, 0.1289] m'
-    relative: 0.17778479411122464
-  - source_link: right_hand_camera_link
-    image_link: left_hand_camera_axis_link
-    quantity: CoM
-    source_value: '[0.03825, -0.012, 0.1289] m'
-    image_value: '[0.03825, 0.012, 0.1289] m'
-    relative: 0.1777847941112246
+    relative: 0.19637990932548943
   - source_link: left_lower_shoulder
     image_link: right_lower_shoulder
     quantity: rotational inertia
@@ -205,6 +193,18 @@ rejected:
     source_value: ixz -0.002077 kg m^2
     image_value: ixz 0.002077 kg m^2
     relative: 0.1601250746405131
+  - source_link: left_hand_camera_link
+    image_link: right_hand_camera_axis_link
+    quantity: CoM
+    source_value: '[0.03825, -0.012, 0.2449] m'
+    image_value: '[0.03825, 0.012, 0.2449] m'
+    relative: 0.09671973730413304
+  - source_link: right_hand_camera_link
+    image_link: left_hand_camera_axis_link
+    quantity: CoM
+    source_value: '[0.03825, -0.012, 0.2449] m'
+    image_value: '[0.03825, 0.012, 0.2449] m'
+    relative: 0.09671973730413297
   - source_link: left_upper_forearm
     image_link: right_upper_forearm
     quantity: rotational inertia

@@ -98,12 +98,12 @@ group:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [1.04968e-05, 1.10676e-05, 9.9608e-05, 7.69917e-06, 5.42406e-05, 5.42406e-05, 5.42406e-05,
         0.0, 0.0, 5.42406e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_UPPER_LEG: [0.0, 0.000228975, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000306923, 0.0, 0.0, 0.0, 0.0,
+      FL_UPPER_LEG: [0.0, 0.000223102, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000306923, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       FL_LOWER_LEG: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_SHOULDER: [1.04967e-05, 1.10674e-05, 9.96063e-05, 7.69904e-06, 5.42414e-05, 5.42414e-05, 5.42414e-05,
         0.0, 0.0, 5.42414e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_UPPER_LEG: [0.0, 0.000228975, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000306923, 0.0, 0.0, 0.0, 0.0,
+      FR_UPPER_LEG: [0.0, 0.000223102, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000306923, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       FR_LOWER_LEG: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
@@ -134,30 +134,30 @@ rejected:
     source_value: '[-0.01708, 0.004469, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
     relative: 1.6993445312159858
-  - source_link: FR_UPPER_LEG
-    image_link: FR_UPPER_LEG
-    quantity: CoM
-    source_value: '[1.377e-05, 0.01936, -0.1187] m'
-    image_value: '[-1.377e-05, -0.01936, -0.1187] m'
-    relative: 0.3219042266197048
-  - source_link: FL_UPPER_LEG
-    image_link: FL_UPPER_LEG
-    quantity: CoM
-    source_value: '[-1.377e-05, -0.01936, -0.1187] m'
-    image_value: '[1.377e-05, 0.01936, -0.1187] m'
-    relative: 0.3219042266197046
   - source_link: FR_LOWER_LEG
     image_link: FR_LOWER_LEG
     quantity: CoM
-    source_value: '[0, 0.008367, -0.1159] m'
-    image_value: '[0, -0.008367, -0.1159] m'
-    relative: 0.14398820228750908
+    source_value: '[0, 0.06027, -0.1159] m'
+    image_value: '[0, -0.06027, -0.1159] m'
+    relative: 0.9225779786436373
   - source_link: FL_LOWER_LEG
     image_link: FL_LOWER_LEG
     quantity: CoM
-    source_value: '[0, -0.008367, -0.1159] m'
-    image_value: '[0, 0.008367, -0.1159] m'
-    relative: 0.14398820228750883
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+  - source_link: FR_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, 0.03386, -0.1187] m'
+    image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    relative: 0.5485771054862482
+  - source_link: FL_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    image_value: '[1.377e-05, 0.03386, -0.1187] m'
+    relative: 0.5485771054862479
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -169,8 +169,32 @@ rejected:
     mass_matrix_js: 0.583
     mass_matrix: 0.026
     potential: 0.0481
-    parameters: 0.43
+    parameters: 0.923
   diagnosis:
+  - source_link: FR_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.06027, -0.1159] m'
+    image_value: '[0, -0.06027, -0.1159] m'
+    relative: 0.9225779786436373
+  - source_link: FL_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+  - source_link: FR_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, 0.03386, -0.1187] m'
+    image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    relative: 0.5485770601193265
+  - source_link: FL_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, -0.03386, -0.1187] m'
+    image_value: '[1.377e-05, 0.03386, -0.1187] m'
+    relative: 0.5485770601193262
   - source_link: FR_SHOULDER
     image_link: FR_SHOULDER
     quantity: CoM
@@ -183,30 +207,6 @@ rejected:
     source_value: '[0.01708, 0.004469, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
     relative: 0.4300870228340402
-  - source_link: FR_UPPER_LEG
-    image_link: FR_UPPER_LEG
-    quantity: CoM
-    source_value: '[-1.377e-05, 0.01936, -0.1187] m'
-    image_value: '[-1.377e-05, -0.01936, -0.1187] m'
-    relative: 0.3219041451831022
-  - source_link: FL_UPPER_LEG
-    image_link: FL_UPPER_LEG
-    quantity: CoM
-    source_value: '[1.377e-05, -0.01936, -0.1187] m'
-    image_value: '[1.377e-05, 0.01936, -0.1187] m'
-    relative: 0.32190414518310195
-  - source_link: FR_LOWER_LEG
-    image_link: FR_LOWER_LEG
-    quantity: CoM
-    source_value: '[0, 0.008367, -0.1159] m'
-    image_value: '[0, -0.008367, -0.1159] m'
-    relative: 0.14398820228750908
-  - source_link: FL_LOWER_LEG
-    image_link: FL_LOWER_LEG
-    quantity: CoM
-    source_value: '[0, -0.008367, -0.1159] m'
-    image_value: '[0, 0.008367, -0.1159] m'
-    relative: 0.14398820228750883
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -243,8 +243,32 @@ rejected:
     mass_matrix_js: 0.583
     mass_matrix: 0.026
     potential: 0.0481
-    parameters: 0.43
+    parameters: 0.923
   diagnosis:
+  - source_link: FL_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.06027, -0.1159] m'
+    image_value: '[0, -0.06027, -0.1159] m'
+    relative: 0.9225779786436373
+  - source_link: FR_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+  - source_link: FL_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, 0.03386, -0.1187] m'
+    image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    relative: 0.5485771054862482
+  - source_link: FR_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    image_value: '[1.377e-05, 0.03386, -0.1187] m'
+    relative: 0.5485771054862479
   - source_link: FL_SHOULDER
     image_link: FR_SHOULDER
     quantity: CoM
@@ -257,30 +281,6 @@ rejected:
     source_value: '[0.01708, 0.004471, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
     relative: 0.43017958158437186
-  - source_link: FL_UPPER_LEG
-    image_link: FR_UPPER_LEG
-    quantity: CoM
-    source_value: '[1.377e-05, 0.01936, -0.1187] m'
-    image_value: '[-1.377e-05, -0.01936, -0.1187] m'
-    relative: 0.3219042266197048
-  - source_link: FR_UPPER_LEG
-    image_link: FL_UPPER_LEG
-    quantity: CoM
-    source_value: '[-1.377e-05, -0.01936, -0.1187] m'
-    image_value: '[1.377e-05, 0.01936, -0.1187] m'
-    relative: 0.3219042266197046
-  - source_link: FL_LOWER_LEG
-    image_link: FR_LOWER_LEG
-    quantity: CoM
-    source_value: '[0, 0.008367, -0.1159] m'
-    image_value: '[0, -0.008367, -0.1159] m'
-    relative: 0.14398820228750908
-  - source_link: FR_LOWER_LEG
-    image_link: FL_LOWER_LEG
-    quantity: CoM
-    source_value: '[0, -0.008367, -0.1159] m'
-    image_value: '[0, 0.008367, -0.1159] m'
-    relative: 0.14398820228750883
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -331,29 +331,29 @@ rejected:
     source_value: '[-0.01708, 0.004471, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
     relative: 1.699331189414536
-  - source_link: FL_UPPER_LEG
-    image_link: FR_UPPER_LEG
-    quantity: CoM
-    source_value: '[-1.377e-05, 0.01936, -0.1187] m'
-    image_value: '[-1.377e-05, -0.01936, -0.1187] m'
-    relative: 0.3219041451831022
-  - source_link: FR_UPPER_LEG
-    image_link: FL_UPPER_LEG
-    quantity: CoM
-    source_value: '[1.377e-05, -0.01936, -0.1187] m'
-    image_value: '[1.377e-05, 0.01936, -0.1187] m'
-    relative: 0.32190414518310195
   - source_link: FL_LOWER_LEG
     image_link: FR_LOWER_LEG
     quantity: CoM
-    source_value: '[0, 0.008367, -0.1159] m'
-    image_value: '[0, -0.008367, -0.1159] m'
-    relative: 0.14398820228750908
+    source_value: '[0, 0.06027, -0.1159] m'
+    image_value: '[0, -0.06027, -0.1159] m'
+    relative: 0.9225779786436373
   - source_link: FR_LOWER_LEG
     image_link: FL_LOWER_LEG
     quantity: CoM
-    source_value: '[0, -0.008367, -0.1159] m'
-    image_value: '[0, 0.008367, -0.1159] m'
-    relative: 0.14398820228750883
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+  - source_link: FL_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, 0.03386, -0.1187] m'
+    image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    relative: 0.5485770601193265
+  - source_link: FR_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, -0.03386, -0.1187] m'
+    image_value: '[1.377e-05, 0.03386, -0.1187] m'
+    relative: 0.5485770601193262
 artifacts:
   representations: {file: bolt.symmetry.npz, sha256: 29db9ec37e0bcda0d993090aa824c2a73f97584ac6ccc638e7e5dcc1fc826402}

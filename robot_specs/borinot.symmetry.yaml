@@ -85,18 +85,18 @@ rejected:
     source_value: '[-0.01962, -0.00244, -0.004812] m'
     image_value: '[0, 0.00244, 0.0202] m'
     relative: 1.5806036303070754
-  - source_link: flying_arm_2__link1
-    image_link: flying_arm_2__link1
-    quantity: CoM
-    source_value: '[-1.377e-05, -0.07871, 0.01936] m'
-    image_value: '[1.377e-05, -0.07871, -0.01936] m'
-    relative: 0.47767756535879413
   - source_link: flying_arm_2__link2
     image_link: flying_arm_2__link2
     quantity: CoM
-    source_value: '[3.482e-17, -0.1149, 0.021] m'
-    image_value: '[-1.033e-17, -0.1149, -0.021] m'
-    relative: 0.3595788935013155
+    source_value: '[3.249e-17, -0.1149, 0.08033] m'
+    image_value: '[-7.804e-18, -0.1149, -0.08033] m'
+    relative: 1.1459319724495727
+  - source_link: flying_arm_2__link1
+    image_link: flying_arm_2__link1
+    quantity: CoM
+    source_value: '[-1.377e-05, -0.07871, 0.04153] m'
+    image_value: '[1.377e-05, -0.07871, -0.04153] m'
+    relative: 0.9334304939699596
 - name: s_n[0.617,0,0.787]
   description: reflection through the plane with normal [0.617,0,0.787]
   R: [[0.23820092800324089, 2.029013289645879e-06, -0.9712158966441387], [2.029013289887231e-06, 0.999999999994596,
@@ -128,20 +128,20 @@ rejected:
     mass_matrix_js: 0.0
     mass_matrix: 0.00774
     potential: 0.0179
-    parameters: 0.478
+    parameters: 1.15
   diagnosis:
-  - source_link: flying_arm_2__link1
-    image_link: flying_arm_2__link1
-    quantity: CoM
-    source_value: '[1.405e-05, -0.07871, 0.01936] m'
-    image_value: '[1.377e-05, -0.07871, -0.01936] m'
-    relative: 0.47768457580123747
   - source_link: flying_arm_2__link2
     image_link: flying_arm_2__link2
     quantity: CoM
-    source_value: '[3.086e-07, -0.1149, 0.021] m'
-    image_value: '[-5.249e-18, -0.1149, -0.021] m'
-    relative: 0.3595861201904895
+    source_value: '[1.18e-06, -0.1149, 0.08033] m'
+    image_value: '[-4.079e-18, -0.1149, -0.08033] m'
+    relative: 1.1459379933755316
+  - source_link: flying_arm_2__link1
+    image_link: flying_arm_2__link1
+    quantity: CoM
+    source_value: '[1.438e-05, -0.07871, 0.04154] m'
+    image_value: '[1.377e-05, -0.07871, -0.04153] m'
+    relative: 0.9334369375891344
   - source_link: borinot__base_link
     image_link: borinot__base_link
     quantity: CoM

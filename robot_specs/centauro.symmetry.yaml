@@ -210,22 +210,22 @@ rejected:
     mass_matrix_js: 0.000182
     mass_matrix: 0.00309
     potential: 0.00243
-    parameters: 1.0
+    parameters: 1.28
   diagnosis:
-  - source_link: D435_head_camera_link
-    image_link: D435_head_camera_link
+  - source_link: d435_head_motor
+    image_link: d435_head_motor
     quantity: CoM
-    source_value: '[0.03015, -0.0175, 0] m'
-    image_value: '[0.03015, 0.0175, 0] m'
-    relative: 1.003994211944975
-  - source_link: neck_1
-    image_link: neck_1
-    quantity: rotational inertia
-    source_value: ixy 9.43e-05 kg m^2
-    image_value: ixy -9.43e-05 kg m^2
-    relative: 0.17004180551725845
+    source_value: '[0, -0.006161, 0] m'
+    image_value: '[0, 0.006161, 0] m'
+    relative: 1.2801697298639814
   - source_link: velodyne_motor
     image_link: velodyne_motor
+    quantity: CoM
+    source_value: '[0, -0.006161, 0] m'
+    image_value: '[0, 0.006161, 0] m'
+    relative: 1.2801697298639814
+  - source_link: neck_1
+    image_link: neck_1
     quantity: rotational inertia
     source_value: ixy 9.43e-05 kg m^2
     image_value: ixy -9.43e-05 kg m^2

@@ -83,9 +83,9 @@ group:
     link_residuals:
       base_link: [0.0, 0.0, 1.79519e-11, 0.0, 0.0, 0.0, 0.0, 5.41175e-12, 0.0, 0.000250526, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
-      link1: [0.0, 0.0, 0.000117357, 0.0, 0.0, 0.0, 0.0, 4.48699e-06, 0.0, 0.000125469, 0.0, 0.0, 0.0,
+      link1: [0.0, 0.0, 0.000111719, 0.0, 0.0, 0.0, 0.0, 4.48699e-06, 0.0, 0.000125469, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      link2: [0.0, 0.0, 3.83568e-09, 0.0, 0.0, 0.0, 0.0, 4.65445e-10, 0.0, 6.32409e-09, 0.0, 0.0, 0.0,
+      link2: [0.0, 0.0, 3.73549e-09, 0.0, 0.0, 0.0, 0.0, 4.65445e-10, 0.0, 6.32409e-09, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
@@ -101,26 +101,26 @@ rejected:
     mass_matrix_js: 3.4e-09
     mass_matrix: 3.4e-09
     potential: 6.97e-06
-    parameters: 0.465
+    parameters: 0.756
   diagnosis:
   - source_link: link1
     image_link: link1
     quantity: CoM
-    source_value: '[-0.008611, -2.173e-06, 0.03601] m'
-    image_value: '[0.008611, 2.173e-06, 0.03601] m'
-    relative: 0.4651022339567341
+    source_value: '[-0.0147, -2.173e-06, 0.03601] m'
+    image_value: '[0.0147, 2.173e-06, 0.03601] m'
+    relative: 0.7557554125263112
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.02408, -1.937e-10, 0.1009] m'
+    image_value: '[0.02408, 1.937e-10, 0.1009] m'
+    relative: 0.46428945774644026
   - source_link: base_link
     image_link: base_link
     quantity: CoM
     source_value: '[-0.00303, -2.628e-13, 0.02912] m'
     image_value: '[0.00303, 2.628e-13, 0.02912] m'
     relative: 0.20698014501219528
-  - source_link: link2
-    image_link: link2
-    quantity: CoM
-    source_value: '[0.005011, -1.937e-10, 0.1009] m'
-    image_value: '[-0.005011, 1.937e-10, 0.1009] m'
-    relative: 0.09921749535484718
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -132,25 +132,25 @@ rejected:
     mass_matrix_js: 0.0
     mass_matrix: 0.0
     potential: 0.0
-    parameters: 0.465
+    parameters: 0.756
   diagnosis:
   - source_link: link1
     image_link: link1
     quantity: CoM
-    source_value: '[-0.008611, 2.173e-06, 0.03601] m'
-    image_value: '[0.008611, 2.173e-06, 0.03601] m'
-    relative: 0.46510221915062244
+    source_value: '[-0.0147, 2.173e-06, 0.03601] m'
+    image_value: '[0.0147, 2.173e-06, 0.03601] m'
+    relative: 0.7557554042689703
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.02408, 1.937e-10, 0.1009] m'
+    image_value: '[0.02408, 1.937e-10, 0.1009] m'
+    relative: 0.46428945774644026
   - source_link: base_link
     image_link: base_link
     quantity: CoM
     source_value: '[-0.00303, 2.628e-13, 0.02912] m'
     image_value: '[0.00303, 2.628e-13, 0.02912] m'
     relative: 0.20698014501219528
-  - source_link: link2
-    image_link: link2
-    quantity: CoM
-    source_value: '[0.005011, 1.937e-10, 0.1009] m'
-    image_value: '[-0.005011, 1.937e-10, 0.1009] m'
-    relative: 0.09921749535484711
 artifacts:
   representations: {file: double_pendulum.symmetry.npz, sha256: 866012a18908b69ee7f7614959aa3ce66b03bdd3cc70b73efe10e0cf1c33fee3}

@@ -148,8 +148,20 @@ rejected:
     mass_matrix_js: 0.0
     mass_matrix: 0.0
     potential: 0.0
-    parameters: 0.0
-  diagnosis: []
+    parameters: 0.894
+  diagnosis:
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, 0, 0.05] m'
+    image_value: '[0.025, 0, 0.05] m'
+    relative: 0.8944271909999159
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, 0, 0.1] m'
+    image_value: '[0.0375, 0, 0.1] m'
+    relative: 0.7022468831767834
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -161,8 +173,20 @@ rejected:
     mass_matrix_js: 0.0
     mass_matrix: 0.0
     potential: 0.0
-    parameters: 0.0
-  diagnosis: []
+    parameters: 0.894
+  diagnosis:
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, -6.123e-18, 0.05] m'
+    image_value: '[0.025, -3.176e-35, 0.05] m'
+    relative: 0.8944271909999159
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, -1.225e-17, 0.1] m'
+    image_value: '[0.0375, -6.352e-35, 0.1] m'
+    relative: 0.7022468831767834
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -174,8 +198,20 @@ rejected:
     mass_matrix_js: 0.0
     mass_matrix: 0.0
     potential: 0.0
-    parameters: 0.0
-  diagnosis: []
+    parameters: 0.894
+  diagnosis:
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, 0, 0.05] m'
+    image_value: '[0.025, 0, 0.05] m'
+    relative: 0.8944271909999159
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, 0, 0.1] m'
+    image_value: '[0.0375, 0, 0.1] m'
+    relative: 0.7022468831767834
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -187,7 +223,19 @@ rejected:
     mass_matrix_js: 0.0
     mass_matrix: 0.0
     potential: 0.0
-    parameters: 0.0
-  diagnosis: []
+    parameters: 0.894
+  diagnosis:
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, -6.123e-18, 0.05] m'
+    image_value: '[0.025, -3.176e-35, 0.05] m'
+    relative: 0.8944271909999159
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, -1.225e-17, 0.1] m'
+    image_value: '[0.0375, -6.352e-35, 0.1] m'
+    relative: 0.7022468831767834
 artifacts:
   representations: {file: double_pendulum_simple.symmetry.npz, sha256: 8ac22479721c9c34aa57215a545b70a606f07c1571c82d9f95c0ead65c562d68}

@@ -31,11 +31,11 @@ body_classes:
   mass: 0.0407
   principal_moments: [1.7239458061057937e-07, 0.00015819273236451707, 0.00015819846027846063]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -64,18 +64,45 @@ group:
       finger_lower_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2]
+      sign: [-1, -1, -1]
+      offset: [3.141592653589793, 3.141592653589793, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.0000000000031173
+    residuals:
+      com: 0.0
+      inertia: 0.0
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      finger_upper_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      finger_middle_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      finger_lower_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [0]
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.784 > tol 0.02
+  reason: com residual 0.292 > tol 0.02
   residuals:
-    com: 0.299
+    com: 0.292
     inertia: 0.23
-    mass_matrix_js: 0.784
-    mass_matrix: 0.784
-    potential: 0.0182
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0
+    potential: 0.0
     parameters: 2.0
   diagnosis:
   - source_link: finger_upper_link
@@ -84,55 +111,12 @@ rejected:
     source_value: '[0.079, 0, 0] m'
     image_value: '[-0.079, 0, 0] m'
     relative: 2.0
-  - source_link: finger_middle_link
-    image_link: finger_middle_link
-    quantity: CoM
-    source_value: '[0, 0.019, -0.079] m'
-    image_value: '[0, -0.019, -0.079] m'
-    relative: 0.46767681096596864
   - source_link: finger_base_link
     image_link: finger_base_link
     quantity: CoM
     source_value: '[0.1, 0, 0.683] m'
     image_value: '[-0.1, 0, 0.683] m'
     relative: 0.2897367311743901
-  - source_link: finger_lower_link
-    image_link: finger_lower_link
-    quantity: CoM
-    source_value: '[0, 0.009, -0.089] m'
-    image_value: '[0, -0.009, -0.089] m'
-    relative: 0.2012209669259577
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.784 > tol 0.02
-  residuals:
-    com: 0.0667
-    inertia: 0.000337
-    mass_matrix_js: 0.784
-    mass_matrix: 0.784
-    potential: 0.0182
-    parameters: 0.468
-  diagnosis:
-  - source_link: finger_middle_link
-    image_link: finger_middle_link
-    quantity: CoM
-    source_value: '[0, 0.019, -0.079] m'
-    image_value: '[0, -0.019, -0.079] m'
-    relative: 0.46767681096596864
-  - source_link: finger_upper_link
-    image_link: finger_upper_link
-    quantity: rotational inertia
-    source_value: ixy -5e-05 kg m^2
-    image_value: ixy 5e-05 kg m^2
-    relative: 0.2417900698615635
-  - source_link: finger_lower_link
-    image_link: finger_lower_link
-    quantity: CoM
-    source_value: '[0, 0.009, -0.089] m'
-    image_value: '[0, -0.009, -0.089] m'
-    relative: 0.2012209669259577
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -159,4 +143,4 @@ rejected:
     image_value: '[-0.1, 0, 0.683] m'
     relative: 0.2897367311743901
 artifacts:
-  representations: {file: finger_edu.symmetry.npz, sha256: 1819e6532809aa88edd54a5f152bf1e874f36b03a633da0b9db3ad90b49fe4af}
+  representations: {file: finger_edu.symmetry.npz, sha256: ad3ff30f69bae63edd9b7da7f50a5b46002dab299c008ec82502fb65c80c696f}

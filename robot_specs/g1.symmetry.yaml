@@ -102,11 +102,11 @@ body_classes:
   mass: 0.25457647
   principal_moments: [0.00014756636246160797, 0.0005599934297835062, 0.0006461126029648082]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -184,6 +184,94 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 22, 23, 24, 25, 26, 27, 28, 15, 16, 17,
+        18, 19, 20, 21]
+      sign: [1, -1, -1, 1, 1, -1, 1, -1, -1, 1, 1, -1, -1, -1, 1, 1, -1, -1, 1, -1, 1, -1, 1, -1, -1,
+        1, -1, 1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.000423
+      inertia: 0.000764
+      mass_matrix_js: 0.00105
+      mass_matrix: 0.00027
+      potential: 0.000209
+      parameters: 0.0347
+    diagnosis:
+    - source_link: waist_yaw_link
+      image_link: waist_yaw_link
+      quantity: rotational inertia
+      source_value: ixy -2.703e-06 kg m^2
+      image_value: ixy 2.703e-06 kg m^2
+      relative: 0.03470729863020087
+    link_residuals:
+      pelvis: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_hip_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hip_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hip_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_knee_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00558154, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_ankle_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_ankle_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_knee_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00558154, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_ankle_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_ankle_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      waist_yaw_link: [0.0, 0.0, 0.0253663, 0.0, 0.0, 0.0, 0.0, 0.0244742, 0.0, 0.00181995, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      waist_roll_link: [0.0, 0.0, 0.0058766, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      torso_link: [0.0, 0.0, 0.00458815, 0.0, 0.0, 0.0, 0.0, 0.000835064, 0.0, 0.0012172, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      left_shoulder_pitch_link: [0.0, 0.0, 4.78525e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.09802e-09,
+        3.60931e-06, 1.25844e-05, 0.0, 0.0, 0.0]
+      left_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.43238e-09, 4.54902e-05,
+        1.30469e-05, 0.0, 0.0, 0.0]
+      left_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_wrist_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_wrist_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_wrist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_shoulder_pitch_link: [0.0, 0.0, 4.78548e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.0979e-09,
+        3.60926e-06, 1.25843e-05, 0.0, 0.0, 0.0]
+      right_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.43282e-09, 4.54923e-05,
+        1.30475e-05, 0.0, 0.0, 0.0]
+      right_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      right_wrist_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_wrist_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_wrist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+    branch_permutations:
+      b1: [1, 0]
+      b2: [0]
 rejected:
 - name: s_yz
   description: reflection through the yz-plane
@@ -203,114 +291,5 @@ rejected:
     m'
   residuals: {}
   diagnosis: []
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0637 > tol 0.02
-  residuals:
-    com: 0.00658
-    inertia: 0.0637
-    mass_matrix_js: 0.0277
-    mass_matrix: 0.00495
-    potential: 0.0035
-    parameters: 0.371
-  diagnosis:
-  - source_link: left_wrist_roll_link
-    image_link: left_wrist_roll_link
-    quantity: joint origin
-    source_value: '[-1.877e-07, -0.001889, -0.01] m'
-    image_value: '[9.111e-07, 0.001887, -0.01] m'
-    relative: 0.37102780480667513
-  - source_link: right_wrist_roll_link
-    image_link: right_wrist_roll_link
-    quantity: joint origin
-    source_value: '[-1.877e-07, 0.001889, -0.01] m'
-    image_value: '[9.111e-07, -0.001887, -0.01] m'
-    relative: 0.37102780480667236
-  - source_link: left_elbow_link
-    image_link: left_elbow_link
-    quantity: rotational inertia
-    source_value: ixy -6.535e-05 kg m^2
-    image_value: ixy 6.53e-05 kg m^2
-    relative: 0.27915372213862893
-  - source_link: right_elbow_link
-    image_link: right_elbow_link
-    quantity: rotational inertia
-    source_value: ixy 6.535e-05 kg m^2
-    image_value: ixy -6.53e-05 kg m^2
-    relative: 0.2791537221386289
-  - source_link: logo_link
-    image_link: logo_link
-    quantity: CoM
-    source_value: '[-0.003964, -5.388e-18, -0.044] m'
-    image_value: '[0.003964, -6.323e-35, -0.044] m'
-    relative: 0.1794325746594326
-  - source_link: left_wrist_pitch_link
-    image_link: left_wrist_pitch_link
-    quantity: CoM
-    source_value: '[0.023, -0.001126, 0.001119] m'
-    image_value: '[0.023, -0.001117, -0.001117] m'
-    relative: 0.09697671277034475
-  - source_link: right_wrist_pitch_link
-    image_link: right_wrist_pitch_link
-    quantity: CoM
-    source_value: '[0.023, 0.001126, 0.001119] m'
-    image_value: '[0.023, 0.001117, -0.001117] m'
-    relative: 0.09697671277034474
-  - source_link: left_shoulder_yaw_link
-    image_link: left_shoulder_yaw_link
-    quantity: CoM
-    source_value: '[0.01076, 0.002953, -0.07201] m'
-    image_value: '[0.01077, -0.002949, -0.07201] m'
-    relative: 0.08099527906003975
-  - source_link: right_shoulder_yaw_link
-    image_link: right_shoulder_yaw_link
-    quantity: CoM
-    source_value: '[0.01076, -0.002953, -0.07201] m'
-    image_value: '[0.01077, 0.002949, -0.07201] m'
-    relative: 0.08099527906003975
-  - source_link: right_wrist_yaw_link
-    image_link: right_wrist_yaw_link
-    quantity: rotational inertia
-    source_value: ixz -4.458e-06 kg m^2
-    image_value: ixz 4.459e-06 kg m^2
-    relative: 0.07620995627937086
-  - source_link: left_wrist_yaw_link
-    image_link: left_wrist_yaw_link
-    quantity: rotational inertia
-    source_value: ixz -4.458e-06 kg m^2
-    image_value: ixz 4.459e-06 kg m^2
-    relative: 0.07620995627937084
-  - source_link: left_shoulder_pitch_link
-    image_link: left_shoulder_pitch_link
-    quantity: rotational inertia
-    source_value: ixy 9.19e-06 kg m^2
-    image_value: ixy -9.2e-06 kg m^2
-    relative: 0.041997827749466955
-  - source_link: right_shoulder_pitch_link
-    image_link: right_shoulder_pitch_link
-    quantity: rotational inertia
-    source_value: ixy -9.19e-06 kg m^2
-    image_value: ixy 9.2e-06 kg m^2
-    relative: 0.04199782774946695
-  - source_link: waist_yaw_link
-    image_link: waist_yaw_link
-    quantity: rotational inertia
-    source_value: ixy -2.703e-06 kg m^2
-    image_value: ixy 2.703e-06 kg m^2
-    relative: 0.03470729863020087
-  - source_link: left_shoulder_roll_link
-    image_link: left_shoulder_roll_link
-    quantity: rotational inertia
-    source_value: ixz -8.673e-06 kg m^2
-    image_value: ixz 8.7e-06 kg m^2
-    relative: 0.024590066971941174
-  - source_link: right_shoulder_roll_link
-    image_link: right_shoulder_roll_link
-    quantity: rotational inertia
-    source_value: ixz -8.673e-06 kg m^2
-    image_value: ixz 8.7e-06 kg m^2
-    relative: 0.024590066971941174
 artifacts:
-  representations: {file: g1.symmetry.npz, sha256: 1b40f74a24735daf06da929a9032a1ad798f84fa98e6089c0939052b4d79eda3}
+  representations: {file: g1.symmetry.npz, sha256: 723702d58cd03352c61fad8706c1370d40a450930a74f51139291350af4257e7}

@@ -307,18 +307,18 @@ rejected:
     source_value: ixy 6.535e-05 kg m^2
     image_value: ixy -6.53e-05 kg m^2
     relative: 0.2791537221386289
-  - source_link: right_hand_thumb_0_link
-    image_link: right_hand_thumb_0_link
-    quantity: CoM
-    source_value: '[0.0008875, 0.008634, 0.0009444] m'
-    image_value: '[-0.0008842, 0.008634, 0.0009443] m'
-    relative: 0.20293298168988338
   - source_link: left_hand_thumb_0_link
     image_link: left_hand_thumb_0_link
     quantity: CoM
-    source_value: '[0.0008875, -0.008634, 0.0009444] m'
-    image_value: '[-0.0008842, -0.008634, 0.0009443] m'
-    relative: 0.20293298168988333
+    source_value: '[0.0008863, -0.005634, 0.0009444] m'
+    image_value: '[-0.0008842, -0.005634, 0.0009443] m'
+    relative: 0.2261912341225713
+  - source_link: right_hand_thumb_0_link
+    image_link: right_hand_thumb_0_link
+    quantity: CoM
+    source_value: '[0.0008863, 0.005634, 0.0009444] m'
+    image_value: '[-0.0008842, 0.005634, 0.0009443] m'
+    relative: 0.2261912341225713
   - source_link: logo_link
     image_link: logo_link
     quantity: CoM
@@ -349,18 +349,6 @@ rejected:
     source_value: '[0.023, 0.001126, 0.001119] m'
     image_value: '[0.023, 0.001117, -0.001117] m'
     relative: 0.09697671277034474
-  - source_link: left_shoulder_yaw_link
-    image_link: left_shoulder_yaw_link
-    quantity: CoM
-    source_value: '[0.01076, 0.002953, -0.07201] m'
-    image_value: '[0.01077, -0.002949, -0.07201] m'
-    relative: 0.08099527906003975
-  - source_link: right_shoulder_yaw_link
-    image_link: right_shoulder_yaw_link
-    quantity: CoM
-    source_value: '[0.01076, -0.002953, -0.07201] m'
-    image_value: '[0.01077, 0.002949, -0.07201] m'
-    relative: 0.08099527906003975
   - source_link: left_wrist_yaw_link
     image_link: left_wrist_yaw_link
     quantity: rotational inertia
@@ -373,30 +361,6 @@ rejected:
     source_value: ixz -4.458e-06 kg m^2
     image_value: ixz 4.459e-06 kg m^2
     relative: 0.07620996281221154
-  - source_link: right_hand_index_0_link
-    image_link: right_hand_middle_0_link
-    quantity: CoM
-    source_value: '[0.03545, 0.001583, -0.000377] m'
-    image_value: '[0.03547, -0.0008279, 0.0003809] m'
-    relative: 0.07120939283895102
-  - source_link: left_hand_index_0_link
-    image_link: left_hand_middle_0_link
-    quantity: CoM
-    source_value: '[0.03545, -0.001583, -0.000377] m'
-    image_value: '[0.03547, 0.0008279, 0.0003809] m'
-    relative: 0.07120939283895027
-  - source_link: left_hand_middle_0_link
-    image_link: left_hand_index_0_link
-    quantity: CoM
-    source_value: '[0.03545, -0.001583, -0.000377] m'
-    image_value: '[0.03547, 0.0008279, 0.0003809] m'
-    relative: 0.07120939283895027
-  - source_link: right_hand_middle_0_link
-    image_link: right_hand_index_0_link
-    quantity: CoM
-    source_value: '[0.03545, 0.001583, -0.000377] m'
-    image_value: '[0.03547, -0.0008279, 0.0003809] m'
-    relative: 0.07120939283894953
   - source_link: right_hand_index_1_link
     image_link: right_hand_middle_1_link
     quantity: joint origin
@@ -421,6 +385,42 @@ rejected:
     source_value: '[0.0458, -8.775e-06, -2.517e-06] m'
     image_value: '[0.04569, 0.003101, 2.696e-06] m'
     relative: 0.06793496895353379
+  - source_link: left_hand_middle_0_link
+    image_link: left_hand_index_0_link
+    quantity: CoM
+    source_value: '[0.03545, -0.001582, 0.02812] m'
+    image_value: '[0.03547, 0.0008279, 0.02888] m'
+    relative: 0.05580979631244761
+  - source_link: right_hand_middle_0_link
+    image_link: right_hand_index_0_link
+    quantity: CoM
+    source_value: '[0.03545, 0.001582, 0.02812] m'
+    image_value: '[0.03547, -0.0008279, 0.02888] m'
+    relative: 0.055809796312446446
+  - source_link: right_hand_index_0_link
+    image_link: right_hand_middle_0_link
+    quantity: CoM
+    source_value: '[0.03545, 0.001583, -0.02888] m'
+    image_value: '[0.03547, -0.0008279, -0.02812] m'
+    relative: 0.05523534780503749
+  - source_link: left_hand_index_0_link
+    image_link: left_hand_middle_0_link
+    quantity: CoM
+    source_value: '[0.03545, -0.001583, -0.02888] m'
+    image_value: '[0.03547, 0.0008279, -0.02812] m'
+    relative: 0.055235347805036326
+  - source_link: left_shoulder_yaw_link
+    image_link: left_shoulder_yaw_link
+    quantity: rotational inertia
+    source_value: iyz 2.865e-05 kg m^2
+    image_value: iyz -2.86e-05 kg m^2
+    relative: 0.05475843944630918
+  - source_link: right_shoulder_yaw_link
+    image_link: right_shoulder_yaw_link
+    quantity: rotational inertia
+    source_value: iyz -2.865e-05 kg m^2
+    image_value: iyz 2.86e-05 kg m^2
+    relative: 0.05475843944630901
   - source_link: left_shoulder_pitch_link
     image_link: left_shoulder_pitch_link
     quantity: rotational inertia

@@ -112,48 +112,24 @@ group:
       source_value: '[-0.01592, 0.06659, -0.00617] m'
       image_value: '[-0.01592, -0.06659, -0.00617] m'
       relative: 1.9373315106905191
-    - source_link: FL_calf
-      image_link: FR_calf
-      quantity: CoM
-      source_value: '[0.006197, -0.001408, -0.1167] m'
-      image_value: '[0.006197, 0.001408, -0.1167] m'
-      relative: 0.02409557943882187
-    - source_link: FR_calf
-      image_link: FL_calf
-      quantity: CoM
-      source_value: '[0.006197, -0.001408, -0.1167] m'
-      image_value: '[0.006197, 0.001408, -0.1167] m'
-      relative: 0.02409557943882187
-    - source_link: RL_calf
-      image_link: RR_calf
-      quantity: CoM
-      source_value: '[0.006197, -0.001408, -0.1167] m'
-      image_value: '[0.006197, 0.001408, -0.1167] m'
-      relative: 0.02409557943882187
-    - source_link: RR_calf
-      image_link: RL_calf
-      quantity: CoM
-      source_value: '[0.006197, -0.001408, -0.1167] m'
-      image_value: '[0.006197, 0.001408, -0.1167] m'
-      relative: 0.02409557943882187
     link_residuals:
       base: [0.0, 0.267801, 1.93733, 0.0, 0.0, 0.0, 0.0, 0.0191124, 0.0, 0.0191124, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_calf: [0.0, 0.0, 0.0240956, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
+      FL_calf: [0.0, 0.0, 0.0197725, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_calf: [0.0, 0.0, 0.0240956, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
+      FR_calf: [0.0, 0.0, 0.0199959, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_calf: [0.0, 0.0, 0.0240956, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
+      RL_calf: [0.0, 0.0, 0.0197725, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_calf: [0.0, 0.0, 0.0240956, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
+      RR_calf: [0.0, 0.0, 0.0199959, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
@@ -179,52 +155,52 @@ rejected:
     relative: 0.927055527931677
   - source_link: FL_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
   - source_link: FR_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
   - source_link: RL_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
   - source_link: RR_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
-  - source_link: FL_calf
-    image_link: FL_calf
-    quantity: CoM
-    source_value: '[-0.006197, 0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10605135353862225
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
   - source_link: FR_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006197, 0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10605135353862225
-  - source_link: RL_calf
-    image_link: RL_calf
-    quantity: CoM
-    source_value: '[-0.006197, 0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10605135353862225
+    source_value: '[-0.006197, -0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.08800739492925075
   - source_link: RR_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.006197, 0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10605135353862225
+    source_value: '[-0.006197, -0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.08800739492925075
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.08702444043371775
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.08702444043371775
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -246,52 +222,52 @@ rejected:
     relative: 1.9456299629789884
   - source_link: FL_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
   - source_link: FR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
   - source_link: RL_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
   - source_link: RR_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
-  - source_link: FL_calf
-    image_link: FR_calf
-    quantity: CoM
-    source_value: '[-0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10875424835778333
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
   - source_link: FR_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10875424835778333
-  - source_link: RL_calf
-    image_link: RR_calf
-    quantity: CoM
-    source_value: '[-0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10875424835778333
+    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.09025040950534954
   - source_link: RR_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10875424835778333
+    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.09025040950534954
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -332,52 +308,52 @@ rejected:
     relative: 2.3868089255520624
   - source_link: FL_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
   - source_link: FR_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
   - source_link: RL_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
   - source_link: RR_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
-  - source_link: FL_calf
-    image_link: RL_calf
-    quantity: CoM
-    source_value: '[-0.006197, 0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10605135353862225
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
   - source_link: FR_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.006197, 0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10605135353862225
-  - source_link: RL_calf
-    image_link: FL_calf
-    quantity: CoM
-    source_value: '[-0.006197, 0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10605135353862225
+    source_value: '[-0.006197, -0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.08800739492925075
   - source_link: RR_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006197, 0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10605135353862225
+    source_value: '[-0.006197, -0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.08800739492925075
+  - source_link: FL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.08702444043371775
+  - source_link: RL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.08702444043371775
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -399,52 +375,52 @@ rejected:
     relative: 2.3868089255520624
   - source_link: FL_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
   - source_link: FR_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
   - source_link: RL_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
   - source_link: RR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
-  - source_link: FL_calf
-    image_link: RR_calf
-    quantity: CoM
-    source_value: '[-0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10875424835778333
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
   - source_link: FR_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10875424835778333
-  - source_link: RL_calf
-    image_link: FR_calf
-    quantity: CoM
-    source_value: '[-0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10875424835778333
+    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.09025040950534954
   - source_link: RR_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.10875424835778333
+    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.09025040950534954
+  - source_link: FL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
+  - source_link: RL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -464,29 +440,5 @@ rejected:
     source_value: '[0.0535, 0.0826, -0.00868] m'
     image_value: '[0.2522, 0.0125, -0.0436] m'
     relative: 2.1618302870628856
-  - source_link: FL_calf
-    image_link: RR_calf
-    quantity: CoM
-    source_value: '[0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.02409557943882187
-  - source_link: FR_calf
-    image_link: RL_calf
-    quantity: CoM
-    source_value: '[0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.02409557943882187
-  - source_link: RL_calf
-    image_link: FR_calf
-    quantity: CoM
-    source_value: '[0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.02409557943882187
-  - source_link: RR_calf
-    image_link: FL_calf
-    quantity: CoM
-    source_value: '[0.006197, -0.001408, -0.1167] m'
-    image_value: '[0.006197, 0.001408, -0.1167] m'
-    relative: 0.02409557943882187
 artifacts:
   representations: {file: go1.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

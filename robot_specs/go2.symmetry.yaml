@@ -142,76 +142,52 @@ rejected:
     relative: 0.49267185226913346
   - source_link: FL_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
   - source_link: FR_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
   - source_link: RL_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
   - source_link: RR_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
   - source_link: FL_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.000975, -0.115] m'
-    image_value: '[0.00548, -0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: FR_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.000975, -0.115] m'
-    image_value: '[0.00548, 0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: RL_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.000975, -0.115] m'
-    image_value: '[0.00548, -0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: RR_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.000975, -0.115] m'
-    image_value: '[0.00548, 0.000975, -0.115] m'
-    relative: 0.09519291308700538
-  - source_link: FL_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.0054, 0.00194, 0.000105] m'
-    image_value: '[-0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: FR_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.0054, -0.00194, 0.000105] m'
-    image_value: '[-0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RL_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.0054, 0.00194, 0.000105] m'
-    image_value: '[0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RR_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.0054, -0.00194, 0.000105] m'
-    image_value: '[0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -233,76 +209,52 @@ rejected:
     relative: 0.49267185226913346
   - source_link: FL_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
   - source_link: FR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
   - source_link: RL_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
   - source_link: RR_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
   - source_link: FL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.000975, -0.115] m'
-    image_value: '[0.00548, 0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: FR_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.000975, -0.115] m'
-    image_value: '[0.00548, -0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: RL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.000975, -0.115] m'
-    image_value: '[0.00548, 0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: RR_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.000975, -0.115] m'
-    image_value: '[0.00548, -0.000975, -0.115] m'
-    relative: 0.09519291308700538
-  - source_link: FL_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.0054, -0.00194, 0.000105] m'
-    image_value: '[-0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: FR_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.0054, 0.00194, 0.000105] m'
-    image_value: '[-0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RL_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.0054, -0.00194, 0.000105] m'
-    image_value: '[0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RR_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.0054, 0.00194, 0.000105] m'
-    image_value: '[0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -322,30 +274,6 @@ rejected:
     source_value: '[-0.02111, 0, 0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
     relative: 2.0
-  - source_link: FL_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.0054, 0.00194, 0.000105] m'
-    image_value: '[0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: FR_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.0054, -0.00194, 0.000105] m'
-    image_value: '[0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RL_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.0054, 0.00194, 0.000105] m'
-    image_value: '[-0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RR_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.0054, -0.00194, 0.000105] m'
-    image_value: '[-0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -367,52 +295,52 @@ rejected:
     relative: 1.9383690169783723
   - source_link: FL_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
   - source_link: FR_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
   - source_link: RL_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
   - source_link: RR_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
   - source_link: FL_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.000975, -0.115] m'
-    image_value: '[0.00548, -0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: FR_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.000975, -0.115] m'
-    image_value: '[0.00548, 0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: RL_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.000975, -0.115] m'
-    image_value: '[0.00548, -0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: RR_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.000975, -0.115] m'
-    image_value: '[0.00548, 0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -434,52 +362,52 @@ rejected:
     relative: 1.9383690169783723
   - source_link: FL_thigh
     image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
   - source_link: FR_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
   - source_link: RL_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
   - source_link: RR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
   - source_link: FL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.000975, -0.115] m'
-    image_value: '[0.00548, 0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: FR_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.000975, -0.115] m'
-    image_value: '[0.00548, -0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: RL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.000975, -0.115] m'
-    image_value: '[0.00548, 0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
   - source_link: RR_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.000975, -0.115] m'
-    image_value: '[0.00548, -0.000975, -0.115] m'
-    relative: 0.09519291308700538
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -499,29 +427,5 @@ rejected:
     source_value: '[-0.02111, 0, 0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
     relative: 2.0
-  - source_link: FL_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.0054, -0.00194, 0.000105] m'
-    image_value: '[0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: FR_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.0054, 0.00194, 0.000105] m'
-    image_value: '[0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RL_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.0054, -0.00194, 0.000105] m'
-    image_value: '[-0.0054, -0.00194, -0.000105] m'
-    relative: 0.03659257177111122
-  - source_link: RR_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.0054, 0.00194, 0.000105] m'
-    image_value: '[-0.0054, 0.00194, -0.000105] m'
-    relative: 0.03659257177111122
 artifacts:
   representations: {file: go2.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

@@ -116,7 +116,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0002082, -0.003122, -0.01197] m'
     image_value: '[0.0002083, -0.003122, -0.01197] m'
-    relative: 0.033675908890484385
+    relative: 0.033675908888650546
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]

@@ -190,11 +190,11 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.307 > tol 0.02
   residuals:
-    com: 0.0193
+    com: 0.0178
     inertia: 0.307
-    mass_matrix_js: 0.0645
-    mass_matrix: 0.0156
-    potential: 0.00875
+    mass_matrix_js: 0.0446
+    mass_matrix: 0.0132
+    potential: 0.00799
     parameters: 0.693
   diagnosis:
   - source_link: middle_thorax
@@ -227,12 +227,6 @@ rejected:
     source_value: iyz 0.0006 kg m^2
     image_value: iyz -0.0006 kg m^2
     relative: 0.2520112225915213
-  - source_link: middle_head
-    image_link: middle_head
-    quantity: CoM
-    source_value: '[0.015, 0.131, -1.837e-18] m'
-    image_value: '[-0.015, 0.131, 0] m'
-    relative: 0.22752096291443666
   - source_link: left_upperarm_virtual
     image_link: left_upperarm_virtual
     quantity: joint origin
@@ -324,11 +318,11 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.307 > tol 0.02
   residuals:
-    com: 0.0269
+    com: 0.0258
     inertia: 0.307
-    mass_matrix_js: 0.0649
-    mass_matrix: 0.0227
-    potential: 0.0177
+    mass_matrix_js: 0.0444
+    mass_matrix: 0.0208
+    potential: 0.0167
     parameters: 1.21
   diagnosis:
   - source_link: middle_pelvis
@@ -373,12 +367,6 @@ rejected:
     source_value: iyz 0.0006 kg m^2
     image_value: iyz -0.0006 kg m^2
     relative: 0.2520112225915213
-  - source_link: middle_head
-    image_link: middle_head
-    quantity: CoM
-    source_value: '[0.015, 0.131, 0] m'
-    image_value: '[-0.015, 0.131, 0] m'
-    relative: 0.22752096291443683
   - source_link: left_upperarm_virtual
     image_link: left_upperarm_virtual
     quantity: joint origin

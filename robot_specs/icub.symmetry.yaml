@@ -276,13 +276,13 @@ rejected:
     quantity: CoM
     source_value: '[9.406e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
-    relative: 0.7067478155054809
+    relative: 0.7067478156490107
   - source_link: l_shoulder_2
     image_link: l_shoulder_2
     quantity: CoM
     source_value: '[-9.394e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
-    relative: 0.7067477160904624
+    relative: 0.7067477162339914
   - source_link: l_hand
     image_link: l_hand
     quantity: CoM
@@ -300,25 +300,19 @@ rejected:
     quantity: CoM
     source_value: '[0.0003469, -0.066, 0.004759] m'
     image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423568104283646
+    relative: 0.14423556124783435
   - source_link: l_forearm
     image_link: l_forearm
     quantity: CoM
     source_value: '[-0.0003465, 0.066, -0.004759] m'
     image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14423529632422014
-  - source_link: l_shoulder_1
-    image_link: l_shoulder_1
-    quantity: CoM
-    source_value: '[5.088e-06, 0.0187, 0.00119] m'
-    image_value: '[-5e-06, 0.0187, -0.00119] m'
-    relative: 0.12701693899889513
+    relative: 0.14423517652921647
   - source_link: r_shoulder_1
     image_link: r_shoulder_1
-    quantity: CoM
-    source_value: '[-4.912e-06, 0.0187, -0.00119] m'
-    image_value: '[5e-06, 0.0187, 0.00119] m'
-    relative: 0.12701690710784613
+    quantity: rotational inertia
+    source_value: iyz -4.22e-06 kg m^2
+    image_value: iyz 4.22e-06 kg m^2
+    relative: 0.07066751396217458
   - source_link: torso_1
     image_link: torso_1
     quantity: rotational inertia
@@ -343,6 +337,12 @@ rejected:
     source_value: '[0.02407, 0.0006138, 0.008584] m'
     image_value: '[0.02407, -0.0006139, 0.008585] m'
     relative: 0.048031228192269966
+  - source_link: l_shoulder_1
+    image_link: l_shoulder_1
+    quantity: CoM
+    source_value: '[4.678e-06, -0.08916, 0.00119] m'
+    image_value: '[-5e-06, -0.08916, -0.00119] m'
+    relative: 0.02669083166942612
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -373,13 +373,13 @@ rejected:
     quantity: CoM
     source_value: '[-9.393e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
-    relative: 0.7066683623981715
+    relative: 0.706668362541723
   - source_link: r_shoulder_2
     image_link: l_shoulder_2
     quantity: CoM
     source_value: '[9.405e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
-    relative: 0.7066683623946829
+    relative: 0.7066683625382316
   - source_link: r_shoulder_1
     image_link: l_shoulder_1
     quantity: rotational inertia
@@ -415,25 +415,25 @@ rejected:
     quantity: CoM
     source_value: '[-0.0054, -0.00163, 0.0172] m'
     image_value: '[-0.0054, 0.00163, 0.0172] m'
-    relative: 0.1801045876272971
+    relative: 0.18010458786615044
   - source_link: r_ankle_1
     image_link: r_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, -0.0172] m'
     image_value: '[-0.0054, 0.00163, -0.0172] m'
-    relative: 0.18009954472705278
+    relative: 0.1800995444881955
   - source_link: l_forearm
     image_link: r_forearm
     quantity: CoM
     source_value: '[0.0003469, -0.066, 0.004759] m'
     image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423568102796602
+    relative: 0.14423556123296394
   - source_link: r_forearm
     image_link: l_forearm
     quantity: CoM
     source_value: '[-0.0003466, 0.066, -0.004759] m'
     image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14423529632590545
+    relative: 0.1442351765309018
   - source_link: r_foot
     image_link: r_foot
     quantity: CoM
@@ -451,13 +451,13 @@ rejected:
     quantity: CoM
     source_value: '[-0.1071, 0.001822, 0.00211] m'
     image_value: '[-0.1071, 0.00182, -0.00211] m'
-    relative: 0.039389191241462194
+    relative: 0.03938919128213266
   - source_link: l_lower_leg
     image_link: l_lower_leg
     quantity: CoM
     source_value: '[-0.1071, 0.001818, -0.00211] m'
     image_value: '[-0.1071, 0.00182, 0.00211] m'
-    relative: 0.039389101104557345
+    relative: 0.03938910106388752
   - source_link: l_hip_2
     image_link: l_hip_2
     quantity: rotational inertia

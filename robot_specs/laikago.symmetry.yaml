@@ -101,26 +101,26 @@ group:
       mass_matrix_js: 0.00123
       mass_matrix: 8.71e-05
       potential: 0.000147
-      parameters: 0.00618
+      parameters: 0.00592
     diagnosis: []
     link_residuals:
       trunk: [0.0, 0.0, 0.00324515, 0.0, 0.0, 0.0, 0.0, 0.00166386, 0.0, 0.000413534, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_calf: [0.0, 0.0, 0.00617503, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
+      FL_calf: [0.0, 0.0, 0.0059199, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_calf: [0.0, 0.0, 0.00617503, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
+      FR_calf: [0.0, 0.0, 0.00590986, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_calf: [0.0, 0.0, 0.00617503, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
+      RL_calf: [0.0, 0.0, 0.0059199, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_calf: [0.0, 0.0, 0.00617503, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
+      RR_calf: [0.0, 0.0, 0.00590986, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
@@ -176,49 +176,49 @@ group:
     - source_link: FL_calf
       image_link: RL_calf
       quantity: CoM
-      source_value: '[0.002196, -0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.03559153475310859
-    - source_link: FR_calf
-      image_link: RR_calf
-      quantity: CoM
-      source_value: '[0.002196, -0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.03559153475310859
+      source_value: '[0.002196, 0.03662, -0.1234] m'
+      image_value: '[-0.002196, 0.03662, -0.1234] m'
+      relative: 0.03412102527912229
     - source_link: RL_calf
       image_link: FL_calf
       quantity: CoM
-      source_value: '[0.002196, -0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.03559153475310859
+      source_value: '[0.002196, 0.03662, -0.1234] m'
+      image_value: '[-0.002196, 0.03662, -0.1234] m'
+      relative: 0.03412102527912229
+    - source_link: FR_calf
+      image_link: RR_calf
+      quantity: CoM
+      source_value: '[0.002196, -0.03738, -0.1234] m'
+      image_value: '[-0.002196, -0.03738, -0.1234] m'
+      relative: 0.034063110229269784
     - source_link: RR_calf
       image_link: FR_calf
       quantity: CoM
-      source_value: '[0.002196, -0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.03559153475310859
+      source_value: '[0.002196, -0.03738, -0.1234] m'
+      image_value: '[-0.002196, -0.03738, -0.1234] m'
+      relative: 0.034063110229269784
     link_residuals:
       trunk: [0.0, 0.180779, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00166386, 0.0105203, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
+      FL_thigh: [0.0, 0.0147453, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      FL_calf: [0.0, 0.0355915, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
+      FL_calf: [0.0, 0.034121, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
+      FR_thigh: [0.0, 0.0147453, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      FR_calf: [0.0, 0.0355915, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
+      FR_calf: [0.0, 0.0340631, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
+      RL_thigh: [0.0, 0.0147453, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RL_calf: [0.0, 0.0355915, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
+      RL_calf: [0.0, 0.034121, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
+      RR_thigh: [0.0, 0.0147453, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RR_calf: [0.0, 0.0355915, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
+      RR_calf: [0.0, 0.0340631, 0.0, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.000682051, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
@@ -274,49 +274,49 @@ group:
     - source_link: FL_calf
       image_link: RR_calf
       quantity: CoM
-      source_value: '[0.002196, 0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.036123238938605216
-    - source_link: FR_calf
-      image_link: RL_calf
-      quantity: CoM
-      source_value: '[0.002196, 0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.036123238938605216
+      source_value: '[0.002196, -0.03662, -0.1234] m'
+      image_value: '[-0.002196, -0.03738, -0.1234] m'
+      relative: 0.034630761430715494
     - source_link: RL_calf
       image_link: FR_calf
       quantity: CoM
-      source_value: '[0.002196, 0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.036123238938605216
+      source_value: '[0.002196, -0.03662, -0.1234] m'
+      image_value: '[-0.002196, -0.03738, -0.1234] m'
+      relative: 0.034630761430715494
+    - source_link: FR_calf
+      image_link: RL_calf
+      quantity: CoM
+      source_value: '[0.002196, 0.03738, -0.1234] m'
+      image_value: '[-0.002196, 0.03662, -0.1234] m'
+      relative: 0.03457198118427557
     - source_link: RR_calf
       image_link: FL_calf
       quantity: CoM
-      source_value: '[0.002196, 0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.036123238938605216
+      source_value: '[0.002196, 0.03738, -0.1234] m'
+      image_value: '[-0.002196, 0.03662, -0.1234] m'
+      relative: 0.03457198118427557
     link_residuals:
       trunk: [0.0, 0.180779, 0.00324515, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0105203, 0.000413534, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
+      FL_thigh: [0.0, 0.0147453, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      FL_calf: [0.0, 0.0355915, 0.00617503, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
+      FL_calf: [0.0, 0.034121, 0.0059199, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
+      FR_thigh: [0.0, 0.0147453, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      FR_calf: [0.0, 0.0355915, 0.00617503, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
+      FR_calf: [0.0, 0.0340631, 0.00590986, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
       RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
+      RL_thigh: [0.0, 0.0147453, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RL_calf: [0.0, 0.0355915, 0.00617503, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
+      RL_calf: [0.0, 0.034121, 0.0059199, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
       RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_thigh: [0.0, 0.0255426, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
+      RR_thigh: [0.0, 0.0147453, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00151619, 0.0365514, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RR_calf: [0.0, 0.0355915, 0.00617503, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
+      RR_calf: [0.0, 0.0340631, 0.00590986, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000682051, 0.001174, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [3, 2, 1, 0]
@@ -342,28 +342,28 @@ rejected:
     relative: 1.9918103691016797
   - source_link: FL_hip
     image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.001568, -0.008134, -0.000864] m'
-    image_value: '[-0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz 3.672e-05 kg m^2
+    image_value: ixz -3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: FR_hip
     image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.001568, 0.008134, -0.000864] m'
-    image_value: '[-0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz 3.672e-05 kg m^2
+    image_value: ixz -3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: RL_hip
     image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.001568, -0.008134, -0.000864] m'
-    image_value: '[0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz -3.672e-05 kg m^2
+    image_value: ixz 3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: RR_hip
     image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.001568, 0.008134, -0.000864] m'
-    image_value: '[0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz -3.672e-05 kg m^2
+    image_value: ixz 3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: FL_thigh
     image_link: FL_thigh
     quantity: rotational inertia
@@ -391,27 +391,27 @@ rejected:
   - source_link: FL_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[0.002196, -0.000381, -0.1234] m'
-    image_value: '[-0.002196, -0.000381, -0.1234] m'
-    relative: 0.03559153475310837
-  - source_link: FR_calf
-    image_link: FR_calf
-    quantity: CoM
-    source_value: '[0.002196, -0.000381, -0.1234] m'
-    image_value: '[-0.002196, -0.000381, -0.1234] m'
-    relative: 0.03559153475310837
+    source_value: '[0.002196, 0.03662, -0.1234] m'
+    image_value: '[-0.002196, 0.03662, -0.1234] m'
+    relative: 0.03412102527912207
   - source_link: RL_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[0.002196, -0.000381, -0.1234] m'
-    image_value: '[-0.002196, -0.000381, -0.1234] m'
-    relative: 0.03559153475310837
+    source_value: '[0.002196, 0.03662, -0.1234] m'
+    image_value: '[-0.002196, 0.03662, -0.1234] m'
+    relative: 0.03412102527912207
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[0.002196, -0.03738, -0.1234] m'
+    image_value: '[-0.002196, -0.03738, -0.1234] m'
+    relative: 0.03406311022926957
   - source_link: RR_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[0.002196, -0.000381, -0.1234] m'
-    image_value: '[-0.002196, -0.000381, -0.1234] m'
-    relative: 0.03559153475310837
+    source_value: '[0.002196, -0.03738, -0.1234] m'
+    image_value: '[-0.002196, -0.03738, -0.1234] m'
+    relative: 0.03406311022926957
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -433,28 +433,28 @@ rejected:
     relative: 1.9918130126761493
   - source_link: FL_hip
     image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.001568, 0.008134, -0.000864] m'
-    image_value: '[-0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz 3.672e-05 kg m^2
+    image_value: ixz -3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: FR_hip
     image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.001568, -0.008134, -0.000864] m'
-    image_value: '[-0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz 3.672e-05 kg m^2
+    image_value: ixz -3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: RL_hip
     image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.001568, 0.008134, -0.000864] m'
-    image_value: '[0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz -3.672e-05 kg m^2
+    image_value: ixz 3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: RR_hip
     image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.001568, -0.008134, -0.000864] m'
-    image_value: '[0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz -3.672e-05 kg m^2
+    image_value: ixz 3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: rotational inertia
@@ -482,27 +482,27 @@ rejected:
   - source_link: FL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[0.002196, 0.000381, -0.1234] m'
-    image_value: '[-0.002196, -0.000381, -0.1234] m'
-    relative: 0.036123238938605
-  - source_link: FR_calf
-    image_link: FL_calf
-    quantity: CoM
-    source_value: '[0.002196, 0.000381, -0.1234] m'
-    image_value: '[-0.002196, -0.000381, -0.1234] m'
-    relative: 0.036123238938605
+    source_value: '[0.002196, -0.03662, -0.1234] m'
+    image_value: '[-0.002196, -0.03738, -0.1234] m'
+    relative: 0.034630761430715286
   - source_link: RL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[0.002196, 0.000381, -0.1234] m'
-    image_value: '[-0.002196, -0.000381, -0.1234] m'
-    relative: 0.036123238938605
+    source_value: '[0.002196, -0.03662, -0.1234] m'
+    image_value: '[-0.002196, -0.03738, -0.1234] m'
+    relative: 0.034630761430715286
+  - source_link: FR_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[0.002196, 0.03738, -0.1234] m'
+    image_value: '[-0.002196, 0.03662, -0.1234] m'
+    relative: 0.03457198118427536
   - source_link: RR_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[0.002196, 0.000381, -0.1234] m'
-    image_value: '[-0.002196, -0.000381, -0.1234] m'
-    relative: 0.036123238938605
+    source_value: '[0.002196, 0.03738, -0.1234] m'
+    image_value: '[-0.002196, 0.03662, -0.1234] m'
+    relative: 0.03457198118427536
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -524,28 +524,28 @@ rejected:
     relative: 1.999997367247
   - source_link: FL_hip
     image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.001568, -0.008134, -0.000864] m'
-    image_value: '[0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz -3.672e-05 kg m^2
+    image_value: ixz 3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: FR_hip
     image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.001568, 0.008134, -0.000864] m'
-    image_value: '[0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz -3.672e-05 kg m^2
+    image_value: ixz 3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: RL_hip
     image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.001568, -0.008134, -0.000864] m'
-    image_value: '[-0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz 3.672e-05 kg m^2
+    image_value: ixz -3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: RR_hip
     image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.001568, 0.008134, -0.000864] m'
-    image_value: '[-0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz 3.672e-05 kg m^2
+    image_value: ixz -3.672e-05 kg m^2
+    relative: 0.0673341987804757
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -567,27 +567,27 @@ rejected:
     relative: 2.0
   - source_link: FL_hip
     image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.001568, 0.008134, -0.000864] m'
-    image_value: '[0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz -3.672e-05 kg m^2
+    image_value: ixz 3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: FR_hip
     image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.001568, -0.008134, -0.000864] m'
-    image_value: '[0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz -3.672e-05 kg m^2
+    image_value: ixz 3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: RL_hip
     image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.001568, 0.008134, -0.000864] m'
-    image_value: '[-0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz 3.672e-05 kg m^2
+    image_value: ixz -3.672e-05 kg m^2
+    relative: 0.0673341987804757
   - source_link: RR_hip
     image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.001568, -0.008134, -0.000864] m'
-    image_value: '[-0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
+    quantity: rotational inertia
+    source_value: ixz 3.672e-05 kg m^2
+    image_value: ixz -3.672e-05 kg m^2
+    relative: 0.0673341987804757
 artifacts:
   representations: {file: laikago.symmetry.npz, sha256: 154c811a2399bc45e88342ba1c758a48e7ce8d8588d88a6d9899846066eea2ce}

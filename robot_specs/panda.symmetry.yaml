@@ -181,26 +181,20 @@ rejected:
     mass_matrix_js: 0.112
     mass_matrix: 0.112
     potential: 0.00999
-    parameters: 1.43
+    parameters: 0.691
   diagnosis:
-  - source_link: panda_link5
-    image_link: panda_link5
-    quantity: CoM
-    source_value: '[-0.01195, -0.04107, -0.03844] m'
-    image_value: '[-0.01195, 0.04107, -0.03844] m'
-    relative: 1.4282697668244229
-  - source_link: panda_link3
-    image_link: panda_link3
-    quantity: CoM
-    source_value: '[0.02752, -0.03925, -0.0665] m'
-    image_value: '[0.02752, 0.03925, -0.0665] m'
-    relative: 0.9576168385583836
   - source_link: panda_link2
     image_link: panda_link2
     quantity: rotational inertia
     source_value: ixz -0.01025 kg m^2
     image_value: ixz 0.01025 kg m^2
     relative: 0.6907191526012564
+  - source_link: panda_link3
+    image_link: panda_link3
+    quantity: rotational inertia
+    source_value: iyz 0.0128 kg m^2
+    image_value: iyz -0.01281 kg m^2
+    relative: 0.6583880346885761
   - source_link: panda_link0
     image_link: panda_link0
     quantity: CoM
@@ -225,12 +219,18 @@ rejected:
     source_value: '[-0.004252, 0.01052, 0.0616] m'
     image_value: '[0.01052, -0.004252, 0.0616] m'
     relative: 0.3334753457643099
+  - source_link: panda_link5
+    image_link: panda_link5
+    quantity: CoM
+    source_value: '[-0.01195, -0.04107, 0.3456] m'
+    image_value: '[-0.01195, 0.04107, 0.3456] m'
+    relative: 0.2358704274697215
   - source_link: panda_link1
     image_link: panda_link1
-    quantity: CoM
-    source_value: '[0.003875, -0.002081, -0.04762] m'
-    image_value: '[0.003875, 0.002081, -0.04762] m'
-    relative: 0.08702980059365174
+    quantity: rotational inertia
+    source_value: iyz -0.01917 kg m^2
+    image_value: iyz 0.01917 kg m^2
+    relative: 0.05435732983525039
 - name: s_n[0.881,0.473,0]
   description: reflection through the plane with normal [0.881,0.473,0]
   R: [[-0.5523085532207745, -0.8336397675490146, 0.0], [-0.8336397675490146, 0.5523085532207744, 0.0],
@@ -243,32 +243,26 @@ rejected:
     mass_matrix_js: 0.112
     mass_matrix: 0.112
     potential: 0.00999
-    parameters: 1.43
+    parameters: 1.12
   diagnosis:
-  - source_link: panda_link5
-    image_link: panda_link5
-    quantity: CoM
-    source_value: '[-0.01195, -0.04106, -0.03844] m'
-    image_value: '[-0.01195, 0.04106, -0.03844] m'
-    relative: 1.4282697668244224
   - source_link: panda_link0
     image_link: panda_link0
     quantity: CoM
     source_value: '[0.02277, 0.03412, 0.04997] m'
     image_value: '[-0.04102, -0.00014, 0.04997] m'
     relative: 1.119930447599105
-  - source_link: panda_link3
-    image_link: panda_link3
-    quantity: CoM
-    source_value: '[0.02752, -0.03925, -0.0665] m'
-    image_value: '[0.02752, 0.03925, -0.0665] m'
-    relative: 0.9576168385583834
   - source_link: panda_link2
     image_link: panda_link2
     quantity: rotational inertia
     source_value: ixz -0.01025 kg m^2
     image_value: ixz 0.01025 kg m^2
     relative: 0.6907191526012563
+  - source_link: panda_link3
+    image_link: panda_link3
+    quantity: rotational inertia
+    source_value: iyz 0.01281 kg m^2
+    image_value: iyz -0.01281 kg m^2
+    relative: 0.6583880346885761
   - source_link: panda_link4
     image_link: panda_link4
     quantity: rotational inertia
@@ -287,11 +281,17 @@ rejected:
     source_value: '[-0.004252, 0.01052, 0.0616] m'
     image_value: '[0.01052, -0.004252, 0.0616] m'
     relative: 0.33347534576430987
+  - source_link: panda_link5
+    image_link: panda_link5
+    quantity: CoM
+    source_value: '[-0.01195, -0.04106, 0.3456] m'
+    image_value: '[-0.01195, 0.04106, 0.3456] m'
+    relative: 0.23587042746972142
   - source_link: panda_link1
     image_link: panda_link1
-    quantity: CoM
-    source_value: '[0.003875, -0.002081, -0.04762] m'
-    image_value: '[0.003875, 0.002081, -0.04762] m'
-    relative: 0.08702980059365173
+    quantity: rotational inertia
+    source_value: iyz -0.01917 kg m^2
+    image_value: iyz 0.01917 kg m^2
+    relative: 0.0543573298352504
 artifacts:
   representations: {file: panda.symmetry.npz, sha256: 8c1d7d628ce13255b07a65afad6d33bdc5fc2b338543b44f8b4ae12fdb743ff1}

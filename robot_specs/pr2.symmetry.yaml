@@ -230,12 +230,6 @@ group:
       source_value: '[0.0232, 0.109, 0.0995] m'
       image_value: '[0.0232, -0.109, 0.0995] m'
       relative: 1.4591984518848269
-    - source_link: imu_link
-      image_link: imu_link
-      quantity: CoM
-      source_value: '[-0.02977, 0.1497, 0.164] m'
-      image_value: '[-0.02977, -0.1497, 0.164] m'
-      relative: 1.3363895218612232
     - source_link: l_shoulder_lift_link
       image_link: r_shoulder_lift_link
       quantity: CoM
@@ -248,30 +242,36 @@ group:
       source_value: '[0.02195, 0.02664, -0.03127] m'
       image_value: '[0.02195, -0.02664, -0.03127] m'
       relative: 1.1439417420317397
-    - source_link: head_pan_link
-      image_link: head_pan_link
+    - source_link: imu_link
+      image_link: imu_link
       quantity: CoM
-      source_value: '[-0.005717, -0.01031, -0.02965] m'
-      image_value: '[-0.005717, 0.01031, -0.02965] m'
-      relative: 0.6463696537723532
+      source_value: '[-0.02977, 0.1497, 0.9547] m'
+      image_value: '[-0.02977, -0.1497, 0.9547] m'
+      relative: 0.3096816786096299
     - source_link: l_shoulder_pan_link
       image_link: r_shoulder_pan_link
-      quantity: CoM
-      source_value: '[-0.001201, -0.02451, -0.09823] m'
-      image_value: '[-0.001201, 0.02451, -0.09823] m'
-      relative: 0.4842051300826049
+      quantity: rotational inertia
+      source_value: ixy 0.06087 kg m^2
+      image_value: ixy -0.06087 kg m^2
+      relative: 0.18741203811016452
     - source_link: r_shoulder_pan_link
       image_link: l_shoulder_pan_link
-      quantity: CoM
-      source_value: '[-0.001201, -0.02451, -0.09823] m'
-      image_value: '[-0.001201, 0.02451, -0.09823] m'
-      relative: 0.4842051300826049
+      quantity: rotational inertia
+      source_value: ixy 0.06087 kg m^2
+      image_value: ixy -0.06087 kg m^2
+      relative: 0.18741203811016452
     - source_link: bl_caster_rotation_link
       image_link: br_caster_rotation_link
       quantity: rotational inertia
       source_value: ixy 0.0007117 kg m^2
       image_value: ixy -0.0007117 kg m^2
       relative: 0.08781356392615708
+    - source_link: head_pan_link
+      image_link: head_pan_link
+      quantity: rotational inertia
+      source_value: iyz 0.0003142 kg m^2
+      image_value: iyz -0.0003142 kg m^2
+      relative: 0.07994700357073088
     - source_link: l_elbow_flex_link
       image_link: r_elbow_flex_link
       quantity: CoM
@@ -287,13 +287,13 @@ group:
     link_residuals:
       base_footprint: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0620924, 0.0, 0.00163985, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      torso_lift_link: [0.0, 0.0, 1.33639, 0.0, 0.0, 0.0, 0.0, 0.00226502, 0.0, 0.0156822, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      head_pan_link: [0.0, 0.0, 0.64637, 0.0, 0.0, 0.0, 0.0, 0.0236427, 0.0, 0.0513496, 0.0, 0.0, 0.0,
+      torso_lift_link: [0.0, 0.0, 0.309682, 0.0, 0.0, 0.0, 0.0, 0.00226502, 0.0, 0.0156822, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      head_pan_link: [0.0, 0.0, 0.0180511, 0.0, 0.0, 0.0, 0.0, 0.0236427, 0.0, 0.0513496, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       head_tilt_link: [0.0, 0.0, 1.4592, 0.0, 0.0, 0.0, 0.0, 0.0478381, 0.0, 0.0231586, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      l_shoulder_pan_link: [0.0, 0.0, 0.484205, 0.0, 0.0, 0.0, 0.0, 0.0952572, 0.0, 0.0921287, 0.0, 0.0,
+      l_shoulder_pan_link: [0.0, 0.0, 0.070757, 0.0, 0.0, 0.0, 0.0, 0.0952572, 0.0, 0.0921287, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
       l_shoulder_lift_link: [0.0, 0.0, 1.14394, 0.0, 0.0, 0.0, 0.0, 0.270814, 0.0, 0.0602065, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
@@ -321,7 +321,7 @@ group:
         1.25989e-06, 4.91976e-05, 0.000120234, 4.9035e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       laser_tilt_mount_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
-      r_shoulder_pan_link: [0.0, 0.0, 0.484205, 0.0, 0.0, 0.0, 0.0, 0.0952572, 0.0, 0.0921287, 0.0, 0.0,
+      r_shoulder_pan_link: [0.0, 0.0, 0.070757, 0.0, 0.0, 0.0, 0.0, 0.0952572, 0.0, 0.0921287, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
       r_shoulder_lift_link: [0.0, 0.0, 1.14394, 0.0, 0.0, 0.0, 0.0, 0.270814, 0.0, 0.0602065, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]

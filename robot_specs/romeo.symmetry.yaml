@@ -408,30 +408,30 @@ group:
         0.0, 0.0, 0.0]
       l_wrist: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0297986, 0.0107448, 0.00975841, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      LFinger21Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.49466e-09, 0.0, 0.0, 0.0,
-        8.74229e-08]
-      LFinger22Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64617e-08, 0.0, 0.0, 0.0,
-        8.7423e-08]
-      LFinger23Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.4139e-08, 0.0, 0.0, 0.0,
-        8.74228e-08]
-      LFinger31Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.56677e-08, 1.34367e-07, 1.94476e-08,
-        1.33668e-07, 1.64125e-08, 7.46502e-08]
-      LFinger32Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.68522e-08, 5.7528e-09, 8.568e-08,
-        1.34103e-07, 1.64658e-08, 7.48925e-08]
-      LFinger33Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64658e-08, 1.34102e-07, 0.0,
-        1.34103e-07, 1.64658e-08, 7.48924e-08]
-      LFinger11Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.86962e-08, 1.33966e-07, 1.77502e-08,
-        1.33669e-07, 1.64123e-08, 7.46502e-08]
-      LFinger12Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.07532e-08, 6.23174e-09, 9.26187e-08,
-        1.34103e-07, 1.64656e-08, 7.48925e-08]
-      LFinger13Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64657e-08, 1.34102e-07, 0.0,
-        1.34103e-07, 1.64656e-08, 7.48924e-08]
-      LThumb1Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.31216e-07, 5.66609e-09, 1.11708e-07,
-        3.21739e-07, 2.25283e-07, 7.6347e-08]
-      LThumb2Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.98489e-07, 2.79023e-07, 1.24669e-06,
-        5.28807e-07, 3.70272e-07, 1.25483e-07]
-      LThumb3Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.29908e-07, 4.71161e-07, 0.0, 5.28807e-07,
-        3.70272e-07, 1.25483e-07]
+      LFinger21Link: [0.0, 0.0, 3.33106e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.49466e-09, 0.0,
+        0.0, 0.0, 8.74229e-08]
+      LFinger22Link: [0.0, 0.0, 3.33107e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64617e-08, 0.0,
+        0.0, 0.0, 8.7423e-08]
+      LFinger23Link: [0.0, 0.0, 3.33108e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.4139e-08, 0.0,
+        0.0, 0.0, 8.74228e-08]
+      LFinger31Link: [0.0, 1.96657e-07, 1.60165e-06, 1.20169e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.56677e-08,
+        1.34367e-07, 1.94476e-08, 1.33668e-07, 1.64125e-08, 7.46502e-08]
+      LFinger32Link: [0.0, 1.04657e-07, 1.60165e-06, 5.80127e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.68522e-08,
+        5.7528e-09, 8.568e-08, 1.34103e-07, 1.64658e-08, 7.48925e-08]
+      LFinger33Link: [0.0, 1.01478e-07, 1.60165e-06, 6.341e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64658e-08,
+        1.34102e-07, 0.0, 1.34103e-07, 1.64658e-08, 7.48924e-08]
+      LFinger11Link: [0.0, 2.15518e-07, 1.75526e-06, 8.63653e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.86962e-08,
+        1.33966e-07, 1.77502e-08, 1.33669e-07, 1.64123e-08, 7.46502e-08]
+      LFinger12Link: [0.0, 7.52172e-08, 1.75526e-06, 4.16936e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.07532e-08,
+        6.23174e-09, 9.26187e-08, 1.34103e-07, 1.64656e-08, 7.48925e-08]
+      LFinger13Link: [0.0, 7.29322e-08, 1.75526e-06, 4.55729e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64657e-08,
+        1.34102e-07, 0.0, 1.34103e-07, 1.64656e-08, 7.48924e-08]
+      LThumb1Link: [0.0, 2.19079e-07, 3.12878e-07, 4.00122e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.31216e-07,
+        5.66609e-09, 1.11708e-07, 3.21739e-07, 2.25283e-07, 7.6347e-08]
+      LThumb2Link: [0.0, 5.7518e-07, 3.81953e-07, 3.18828e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.98489e-07,
+        2.79023e-07, 1.24669e-06, 5.28807e-07, 3.70272e-07, 1.25483e-07]
+      LThumb3Link: [0.0, 5.57707e-07, 3.81953e-07, 3.48493e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.29908e-07,
+        4.71161e-07, 0.0, 5.28807e-07, 3.70272e-07, 1.25483e-07]
       NeckYawLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.1323e-05, 0.0, 0.00209784, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       NeckPitchLink: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00258155, 0.0, 0.0159151, 0.0, 0.0, 0.0, 0.0,
@@ -454,30 +454,30 @@ group:
         0.0, 0.0, 0.0]
       r_wrist: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0298314, 0.0107566, 0.00976915, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RFinger21Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.49466e-09, 0.0, 0.0, 0.0,
-        8.74229e-08]
-      RFinger22Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64617e-08, 0.0, 0.0, 0.0,
-        8.7423e-08]
-      RFinger23Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.4139e-08, 0.0, 0.0, 0.0,
-        8.74228e-08]
-      RFinger31Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.56677e-08, 1.34367e-07, 1.94476e-08,
-        1.33668e-07, 1.64125e-08, 7.46502e-08]
-      RFinger32Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.68522e-08, 5.7528e-09, 8.568e-08,
-        1.34103e-07, 1.64658e-08, 7.48925e-08]
-      RFinger33Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64658e-08, 1.34102e-07, 0.0,
-        1.34103e-07, 1.64658e-08, 7.48924e-08]
-      RFinger11Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.86962e-08, 1.33966e-07, 1.77502e-08,
-        1.33669e-07, 1.64123e-08, 7.46502e-08]
-      RFinger12Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.07532e-08, 6.23174e-09, 9.26187e-08,
-        1.34103e-07, 1.64656e-08, 7.48925e-08]
-      RFinger13Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64657e-08, 1.34102e-07, 0.0,
-        1.34103e-07, 1.64656e-08, 7.48924e-08]
-      RThumb1Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.31216e-07, 5.66609e-09, 1.11708e-07,
-        3.21739e-07, 2.25283e-07, 7.6347e-08]
-      RThumb2Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.98489e-07, 2.79024e-07, 1.2467e-06,
-        5.28807e-07, 3.70272e-07, 1.25483e-07]
-      RThumb3Link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.29908e-07, 4.71161e-07, 0.0, 5.28807e-07,
-        3.70272e-07, 1.25483e-07]
+      RFinger21Link: [0.0, 0.0, 3.33106e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.49466e-09, 0.0,
+        0.0, 0.0, 8.74229e-08]
+      RFinger22Link: [0.0, 0.0, 3.33107e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.64617e-08, 0.0,
+        0.0, 0.0, 8.7423e-08]
+      RFinger23Link: [0.0, 0.0, 3.33108e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.4139e-08, 0.0,
+        0.0, 0.0, 8.74228e-08]
+      RFinger31Link: [0.0, 1.96657e-07, 1.60165e-06, 1.20169e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.56677e-08,
+        1.34367e-07, 1.94476e-08, 1.33668e-07, 1.64125e-08, 7.46502e-08]
+      RFinger32Link: [0.0, 1.04658e-07, 1.60165e-06, 5.80127e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.68522e-08,
+        5.7528e-09, 8.568e-08, 1.34103e-07, 1.64658e-08, 7.48925e-08]
+      RFinger33Link: [0.0, 1.01478e-07, 1.60165e-06, 6.34103e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64658e-08,
+        1.34102e-07, 0.0, 1.34103e-07, 1.64658e-08, 7.48924e-08]
+      RFinger11Link: [0.0, 2.15518e-07, 1.75526e-06, 8.63652e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.86962e-08,
+        1.33966e-07, 1.77502e-08, 1.33669e-07, 1.64123e-08, 7.46502e-08]
+      RFinger12Link: [0.0, 7.5217e-08, 1.75526e-06, 4.16936e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.07532e-08,
+        6.23174e-09, 9.26187e-08, 1.34103e-07, 1.64656e-08, 7.48925e-08]
+      RFinger13Link: [0.0, 7.2932e-08, 1.75526e-06, 4.55726e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.64657e-08,
+        1.34102e-07, 0.0, 1.34103e-07, 1.64656e-08, 7.48924e-08]
+      RThumb1Link: [0.0, 2.19079e-07, 3.12878e-07, 4.00122e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.31216e-07,
+        5.66609e-09, 1.11708e-07, 3.21739e-07, 2.25283e-07, 7.6347e-08]
+      RThumb2Link: [0.0, 5.7518e-07, 3.81954e-07, 3.18828e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.98489e-07,
+        2.79024e-07, 1.2467e-06, 5.28807e-07, 3.70272e-07, 1.25483e-07]
+      RThumb3Link: [0.0, 5.57707e-07, 3.81954e-07, 3.48493e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.29908e-07,
+        4.71161e-07, 0.0, 5.28807e-07, 3.70272e-07, 1.25483e-07]
     branch_permutations:
       b1: [1, 0]
       b2: [0]
@@ -486,27 +486,15 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.11 > tol 0.02
+  reason: inertia residual 0.0235 > tol 0.02
   residuals:
-    com: 0.0275
+    com: 0.00779
     inertia: 0.0235
-    mass_matrix_js: 0.11
-    mass_matrix: 0.017
-    potential: 0.0106
-    parameters: 0.994
+    mass_matrix_js: 0.0123
+    mass_matrix: 0.00254
+    potential: 0.00223
+    parameters: 0.83
   diagnosis:
-  - source_link: l_ankle
-    image_link: l_ankle
-    quantity: CoM
-    source_value: '[0.07856, -0.00603, 0.04513] m'
-    image_value: '[0.07856, -0.00603, -0.04513] m'
-    relative: 0.9940461477780229
-  - source_link: r_ankle
-    image_link: r_ankle
-    quantity: CoM
-    source_value: '[0.07856, 0.00603, 0.04513] m'
-    image_value: '[0.07856, 0.00603, -0.04513] m'
-    relative: 0.9940461477780229
   - source_link: RShoulderYawLink
     image_link: LShoulderYawLink
     quantity: rotational inertia
@@ -531,48 +519,48 @@ rejected:
     source_value: izz 0.002111 kg m^2
     image_value: izz 0.0007355 kg m^2
     relative: 0.5177569413309031
-  - source_link: LHipPitchLink
-    image_link: LHipPitchLink
+  - source_link: l_ankle
+    image_link: l_ankle
     quantity: CoM
-    source_value: '[0.00971, 0.00135, -0.1508] m'
-    image_value: '[-0.00971, 0.00135, -0.1508] m'
-    relative: 0.12848312263376518
-  - source_link: RHipPitchLink
-    image_link: RHipPitchLink
+    source_value: '[0.07856, 0.00603, -0.04513] m'
+    image_value: '[0.07856, -0.00603, -0.04513] m'
+    relative: 0.1328184859539437
+  - source_link: r_ankle
+    image_link: r_ankle
     quantity: CoM
-    source_value: '[0.00971, -0.00135, -0.1508] m'
-    image_value: '[-0.00971, -0.00135, -0.1508] m'
-    relative: 0.12848312263376518
+    source_value: '[0.07856, -0.00603, -0.04513] m'
+    image_value: '[0.07856, 0.00603, -0.04513] m'
+    relative: 0.13281848595394352
   - source_link: LAnklePitchLink
     image_link: LAnklePitchLink
     quantity: CoM
-    source_value: '[0.00059, 0.00051, -0.00038] m'
+    source_value: '[0.00059, -0.00051, 0.00038] m'
     image_value: '[0.00059, 0.00051, 0.00038] m'
-    relative: 0.08801686261733883
+    relative: 0.11812789456536041
   - source_link: RAnklePitchLink
     image_link: RAnklePitchLink
     quantity: CoM
-    source_value: '[0.00059, -0.00051, -0.00038] m'
+    source_value: '[0.00059, 0.00051, 0.00038] m'
     image_value: '[0.00059, -0.00051, 0.00038] m'
-    relative: 0.08801686261733883
+    relative: 0.11812789456536041
   - source_link: base_link
     image_link: base_link
     quantity: CoM
     source_value: '[-0.00932, 0, -0.2119] m'
     image_value: '[0.00932, 0, -0.2119] m'
     relative: 0.08788105959310767
-  - source_link: LKneePitchLink
-    image_link: LKneePitchLink
+  - source_link: LHipRollLink
+    image_link: LHipRollLink
     quantity: CoM
-    source_value: '[0.00532, -0.00075, -0.1226] m'
-    image_value: '[-0.00532, -0.00075, -0.1226] m'
-    relative: 0.08671720426972149
-  - source_link: RKneePitchLink
-    image_link: RKneePitchLink
+    source_value: '[0.00293, 0.00027, 0.00011] m'
+    image_value: '[0.00293, -0.00027, 0.00011] m'
+    relative: 0.06253829712283976
+  - source_link: RHipRollLink
+    image_link: RHipRollLink
     quantity: CoM
-    source_value: '[0.00532, 0.00075, -0.1226] m'
-    image_value: '[-0.00532, 0.00075, -0.1226] m'
-    relative: 0.08671720426972149
+    source_value: '[0.00293, -0.00027, 0.00011] m'
+    image_value: '[0.00293, 0.00027, 0.00011] m'
+    relative: 0.06253829712283976
   - source_link: r_wrist
     image_link: l_wrist
     quantity: rotational inertia
@@ -591,18 +579,6 @@ rejected:
     source_value: iyz 0.002008 kg m^2
     image_value: iyz -0.002008 kg m^2
     relative: 0.02718219436337138
-  - source_link: LHipRollLink
-    image_link: LHipRollLink
-    quantity: CoM
-    source_value: '[0.00293, -0.00027, -0.00011] m'
-    image_value: '[0.00293, -0.00027, 0.00011] m'
-    relative: 0.025478565494489437
-  - source_link: RHipRollLink
-    image_link: RHipRollLink
-    quantity: CoM
-    source_value: '[0.00293, 0.00027, -0.00011] m'
-    image_value: '[0.00293, 0.00027, 0.00011] m'
-    relative: 0.025478565494489437
   - source_link: HeadRollLink
     image_link: HeadRollLink
     quantity: rotational inertia
@@ -619,81 +595,57 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.11 > tol 0.02
+  reason: inertia residual 0.0237 > tol 0.02
   residuals:
-    com: 0.0275
+    com: 0.00779
     inertia: 0.0237
-    mass_matrix_js: 0.11
-    mass_matrix: 0.017
-    potential: 0.0106
-    parameters: 0.994
+    mass_matrix_js: 0.0108
+    mass_matrix: 0.00253
+    potential: 0.00223
+    parameters: 0.133
   diagnosis:
-  - source_link: l_ankle
-    image_link: r_ankle
-    quantity: CoM
-    source_value: '[0.07856, 0.00603, 0.04513] m'
-    image_value: '[0.07856, 0.00603, -0.04513] m'
-    relative: 0.9940461477780229
   - source_link: r_ankle
     image_link: l_ankle
     quantity: CoM
-    source_value: '[0.07856, -0.00603, 0.04513] m'
+    source_value: '[0.07856, 0.00603, -0.04513] m'
     image_value: '[0.07856, -0.00603, -0.04513] m'
-    relative: 0.9940461477780229
-  - source_link: LHipPitchLink
-    image_link: RHipPitchLink
+    relative: 0.1328184859539437
+  - source_link: l_ankle
+    image_link: r_ankle
     quantity: CoM
-    source_value: '[0.00971, -0.00135, -0.1508] m'
-    image_value: '[-0.00971, -0.00135, -0.1508] m'
-    relative: 0.12848312263376518
-  - source_link: RHipPitchLink
-    image_link: LHipPitchLink
-    quantity: CoM
-    source_value: '[0.00971, 0.00135, -0.1508] m'
-    image_value: '[-0.00971, 0.00135, -0.1508] m'
-    relative: 0.12848312263376518
+    source_value: '[0.07856, -0.00603, -0.04513] m'
+    image_value: '[0.07856, 0.00603, -0.04513] m'
+    relative: 0.13281848595394352
   - source_link: LAnklePitchLink
     image_link: RAnklePitchLink
     quantity: CoM
-    source_value: '[0.00059, -0.00051, -0.00038] m'
+    source_value: '[0.00059, 0.00051, 0.00038] m'
     image_value: '[0.00059, -0.00051, 0.00038] m'
-    relative: 0.08801686261733883
+    relative: 0.11812789456536041
   - source_link: RAnklePitchLink
     image_link: LAnklePitchLink
     quantity: CoM
-    source_value: '[0.00059, 0.00051, -0.00038] m'
+    source_value: '[0.00059, -0.00051, 0.00038] m'
     image_value: '[0.00059, 0.00051, 0.00038] m'
-    relative: 0.08801686261733883
+    relative: 0.11812789456536041
   - source_link: base_link
     image_link: base_link
     quantity: CoM
     source_value: '[-0.00932, 0, -0.2119] m'
     image_value: '[0.00932, 0, -0.2119] m'
     relative: 0.08788105959310767
-  - source_link: LKneePitchLink
-    image_link: RKneePitchLink
-    quantity: CoM
-    source_value: '[0.00532, 0.00075, -0.1226] m'
-    image_value: '[-0.00532, 0.00075, -0.1226] m'
-    relative: 0.08671720426972149
-  - source_link: RKneePitchLink
-    image_link: LKneePitchLink
-    quantity: CoM
-    source_value: '[0.00532, -0.00075, -0.1226] m'
-    image_value: '[-0.00532, -0.00075, -0.1226] m'
-    relative: 0.08671720426972149
   - source_link: LHipRollLink
     image_link: RHipRollLink
     quantity: CoM
-    source_value: '[0.00293, 0.00027, -0.00011] m'
+    source_value: '[0.00293, -0.00027, 0.00011] m'
     image_value: '[0.00293, 0.00027, 0.00011] m'
-    relative: 0.025478565494489437
+    relative: 0.06253829712283976
   - source_link: RHipRollLink
     image_link: LHipRollLink
     quantity: CoM
-    source_value: '[0.00293, -0.00027, -0.00011] m'
+    source_value: '[0.00293, 0.00027, 0.00011] m'
     image_value: '[0.00293, -0.00027, 0.00011] m'
-    relative: 0.025478565494489437
+    relative: 0.06253829712283976
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]

@@ -212,63 +212,63 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.139 > tol 0.02
+  reason: com residual 0.119 > tol 0.02
   residuals:
-    com: 0.139
+    com: 0.119
     inertia: 0.0
-    mass_matrix_js: 0.0579
-    mass_matrix: 0.0729
-    potential: 0.0557
-    parameters: 1.16
+    mass_matrix_js: 0.0406
+    mass_matrix: 0.0686
+    potential: 0.0582
+    parameters: 0.805
   diagnosis:
-  - source_link: l_ankle
-    image_link: l_ankle
-    quantity: CoM
-    source_value: '[0.28, 0, 0.2] m'
-    image_value: '[0.28, 0, -0.2] m'
-    relative: 1.162476387438193
-  - source_link: r_ankle
-    image_link: r_ankle
-    quantity: CoM
-    source_value: '[0.28, 0, 0.2] m'
-    image_value: '[0.28, 0, -0.2] m'
-    relative: 1.162476387438193
   - source_link: WAIST_LINK2
     image_link: WAIST_LINK2
     quantity: CoM
     source_value: '[-0.11, 0, 0.25] m'
     image_value: '[0.11, 0, 0.25] m'
     relative: 0.8054772285320337
+  - source_link: LLEG_LINK3
+    image_link: LLEG_LINK3
+    quantity: CoM
+    source_value: '[4.899e-18, -0.04, -0.3535] m'
+    image_value: '[-1.636e-34, 0.04, -0.3535] m'
+    relative: 0.22487330015361437
+  - source_link: RLEG_LINK3
+    image_link: RLEG_LINK3
+    quantity: CoM
+    source_value: '[-4.899e-18, 0.04, -0.3535] m'
+    image_value: '[1.636e-34, -0.04, -0.3535] m'
+    relative: 0.22487330015361437
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.139 > tol 0.02
+  reason: com residual 0.119 > tol 0.02
   residuals:
-    com: 0.139
+    com: 0.119
     inertia: 0.0
-    mass_matrix_js: 0.0579
-    mass_matrix: 0.0729
-    potential: 0.0557
-    parameters: 1.16
+    mass_matrix_js: 0.0406
+    mass_matrix: 0.0686
+    potential: 0.0582
+    parameters: 0.805
   diagnosis:
-  - source_link: l_ankle
-    image_link: r_ankle
-    quantity: CoM
-    source_value: '[0.28, 0, 0.2] m'
-    image_value: '[0.28, 0, -0.2] m'
-    relative: 1.162476387438193
-  - source_link: r_ankle
-    image_link: l_ankle
-    quantity: CoM
-    source_value: '[0.28, 0, 0.2] m'
-    image_value: '[0.28, 0, -0.2] m'
-    relative: 1.162476387438193
   - source_link: WAIST_LINK2
     image_link: WAIST_LINK2
     quantity: CoM
     source_value: '[-0.11, 0, 0.25] m'
     image_value: '[0.11, 0, 0.25] m'
     relative: 0.8054772285320337
+  - source_link: LLEG_LINK3
+    image_link: RLEG_LINK3
+    quantity: CoM
+    source_value: '[-4.899e-18, 0.04, -0.3535] m'
+    image_value: '[1.636e-34, -0.04, -0.3535] m'
+    relative: 0.22487330015361437
+  - source_link: RLEG_LINK3
+    image_link: LLEG_LINK3
+    quantity: CoM
+    source_value: '[4.899e-18, -0.04, -0.3535] m'
+    image_value: '[-1.636e-34, 0.04, -0.3535] m'
+    relative: 0.22487330015361437
 artifacts:
   representations: {file: simple_humanoid.symmetry.npz, sha256: 4e8010873c60967c0fa519c80bd4bc486610a0c253cdc0e45cdad5c2ca52c025}

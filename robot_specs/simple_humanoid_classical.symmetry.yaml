@@ -212,27 +212,39 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.139 > tol 0.02
+  reason: com residual 0.127 > tol 0.02
   residuals:
-    com: 0.139
+    com: 0.127
     inertia: 0.0
-    mass_matrix_js: 0.0592
-    mass_matrix: 0.0746
-    potential: 0.0605
-    parameters: 1.16
+    mass_matrix_js: 0.0398
+    mass_matrix: 0.072
+    potential: 0.0589
+    parameters: 2.0
   diagnosis:
-  - source_link: l_ankle
-    image_link: l_ankle
+  - source_link: LLEG_LINK1
+    image_link: LLEG_LINK1
     quantity: CoM
-    source_value: '[0.28, 0, 0.2] m'
-    image_value: '[0.28, 0, -0.2] m'
-    relative: 1.162476387438193
-  - source_link: r_ankle
-    image_link: r_ankle
+    source_value: '[1.225e-17, -0.1, 0] m'
+    image_value: '[-6.352e-35, 0.1, 0] m'
+    relative: 2.0
+  - source_link: LLEG_LINK3
+    image_link: LLEG_LINK3
     quantity: CoM
-    source_value: '[0.28, 0, 0.2] m'
-    image_value: '[0.28, 0, -0.2] m'
-    relative: 1.162476387438193
+    source_value: '[4.899e-18, -0.04, 0] m'
+    image_value: '[-1.636e-34, 0.04, 0] m'
+    relative: 2.0
+  - source_link: RLEG_LINK1
+    image_link: RLEG_LINK1
+    quantity: CoM
+    source_value: '[-1.225e-17, 0.1, 0] m'
+    image_value: '[6.352e-35, -0.1, 0] m'
+    relative: 2.0
+  - source_link: RLEG_LINK3
+    image_link: RLEG_LINK3
+    quantity: CoM
+    source_value: '[-4.899e-18, 0.04, 0] m'
+    image_value: '[1.636e-34, -0.04, 0] m'
+    relative: 2.0
   - source_link: WAIST_LINK2
     image_link: WAIST_LINK2
     quantity: CoM
@@ -243,27 +255,39 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.139 > tol 0.02
+  reason: com residual 0.127 > tol 0.02
   residuals:
-    com: 0.139
+    com: 0.127
     inertia: 0.0
-    mass_matrix_js: 0.0592
-    mass_matrix: 0.0746
-    potential: 0.0605
-    parameters: 1.16
+    mass_matrix_js: 0.0398
+    mass_matrix: 0.072
+    potential: 0.0589
+    parameters: 2.0
   diagnosis:
-  - source_link: l_ankle
-    image_link: r_ankle
+  - source_link: LLEG_LINK1
+    image_link: RLEG_LINK1
     quantity: CoM
-    source_value: '[0.28, 0, 0.2] m'
-    image_value: '[0.28, 0, -0.2] m'
-    relative: 1.162476387438193
-  - source_link: r_ankle
-    image_link: l_ankle
+    source_value: '[-1.225e-17, 0.1, 0] m'
+    image_value: '[6.352e-35, -0.1, 0] m'
+    relative: 2.0
+  - source_link: LLEG_LINK3
+    image_link: RLEG_LINK3
     quantity: CoM
-    source_value: '[0.28, 0, 0.2] m'
-    image_value: '[0.28, 0, -0.2] m'
-    relative: 1.162476387438193
+    source_value: '[-4.899e-18, 0.04, 0] m'
+    image_value: '[1.636e-34, -0.04, 0] m'
+    relative: 2.0
+  - source_link: RLEG_LINK1
+    image_link: LLEG_LINK1
+    quantity: CoM
+    source_value: '[1.225e-17, -0.1, 0] m'
+    image_value: '[-6.352e-35, 0.1, 0] m'
+    relative: 2.0
+  - source_link: RLEG_LINK3
+    image_link: LLEG_LINK3
+    quantity: CoM
+    source_value: '[4.899e-18, -0.04, 0] m'
+    image_value: '[-1.636e-34, 0.04, 0] m'
+    relative: 2.0
   - source_link: WAIST_LINK2
     image_link: WAIST_LINK2
     quantity: CoM

@@ -107,18 +107,12 @@ rejected:
     source_value: '[0.003396, 0.001378, 0.0768] m'
     image_value: '[-0.003396, 0.001378, 0.0768] m'
     relative: 0.08833721096007062
-  - source_link: gripper
-    image_link: gripper
-    quantity: CoM
-    source_value: '[0.005524, -0.02802, -0.0004837] m'
-    image_value: '[0.005524, -0.02802, 0.0004836] m'
-    relative: 0.033866641833825456
   - source_link: jaw
     image_link: jaw
     quantity: CoM
-    source_value: '[-0.001617, -0.03035, -0.0004496] m'
-    image_value: '[-0.001617, -0.03035, 0.0004496] m'
-    relative: 0.029586086183278834
+    source_value: '[-0.001617, -0.03035, -0.0004493] m'
+    image_value: '[-0.001617, -0.03035, 0.0004494] m'
+    relative: 0.02956927042008579
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]

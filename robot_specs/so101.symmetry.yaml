@@ -102,38 +102,26 @@ rejected:
     mass_matrix_js: 0.0435
     mass_matrix: 0.0435
     potential: 0.000114
-    parameters: 1.18
+    parameters: 0.494
   diagnosis:
   - source_link: wrist_link
     image_link: wrist_link
     quantity: CoM
-    source_value: '[-0.0001035, -0.03861, -0.02812] m'
-    image_value: '[-0.0001033, -0.03861, 0.02812] m'
-    relative: 1.1772399796879185
-  - source_link: moving_jaw_so101_v1_link
-    image_link: moving_jaw_so101_v1_link
-    quantity: CoM
-    source_value: '[-0.001575, -0.03002, -0.01927] m'
-    image_value: '[-0.001575, -0.03002, 0.01928] m'
-    relative: 1.0794136020865097
-  - source_link: upper_arm_link
-    image_link: upper_arm_link
-    quantity: CoM
-    source_value: '[-0.08985, -0.008382, -0.01841] m'
-    image_value: '[-0.08985, -0.008382, 0.01841] m'
-    relative: 0.39977281975970214
-  - source_link: lower_arm_link
-    image_link: lower_arm_link
-    quantity: CoM
-    source_value: '[-0.09807, 0.003244, -0.01828] m'
-    image_value: '[-0.09807, 0.003244, 0.01828] m'
-    relative: 0.36636110773733205
+    source_value: '[-0.0001034, -0.03861, -0.009838] m'
+    image_value: '[-0.0001033, -0.03861, 0.009838] m'
+    relative: 0.493774223404258
   - source_link: gripper_link
     image_link: gripper_link
     quantity: joint origin
     source_value: '[1.782e-09, 0.0001781, -1.735e-07] m'
     image_value: '[1.782e-09, -0.0001781, -1.735e-07] m'
     relative: 0.08302052528505027
+  - source_link: moving_jaw_so101_v1_link
+    image_link: moving_jaw_so101_v1_link
+    quantity: rotational inertia
+    source_value: iyz 1.1e-07 kg m^2
+    image_value: iyz -1.099e-07 kg m^2
+    relative: 0.03585388739650325
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]

@@ -134,9 +134,9 @@ rejected:
   - source_link: arm_left_2_link
     image_link: arm_left_2_link
     quantity: CoM
-    source_value: '[-0.02607, 0.00049, -0.05209] m'
-    image_value: '[0.02607, 0.00049, -0.05209] m'
-    relative: 0.8950821565675147
+    source_value: '[-0.031, 0.00049, -0.05209] m'
+    image_value: '[0.031, 0.00049, -0.05209] m'
+    relative: 1.02278928494857
   - source_link: arm_left_7_link
     image_link: arm_left_7_link
     quantity: CoM
@@ -171,9 +171,9 @@ rejected:
   - source_link: arm_left_2_link
     image_link: arm_left_2_link
     quantity: CoM
-    source_value: '[-0.02607, -0.00049, -0.05209] m'
-    image_value: '[0.02607, 0.00049, -0.05209] m'
-    relative: 0.8952402466589378
+    source_value: '[-0.031, -0.00049, -0.05209] m'
+    image_value: '[0.031, 0.00049, -0.05209] m'
+    relative: 1.0229170458073542
   - source_link: arm_left_1_link
     image_link: arm_left_1_link
     quantity: rotational inertia
@@ -204,7 +204,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.00655, 0.02107, -0.02612] m'
     image_value: '[-0.00655, -0.02107, -0.02612] m'
-    relative: 1.2324473254469148
+    relative: 1.2324473254469146
   - source_link: arm_left_7_link
     image_link: arm_left_7_link
     quantity: CoM

@@ -465,11 +465,23 @@ rejected:
   residuals:
     com: 0.056
     inertia: 0.0132
-    mass_matrix_js: 0.000688
-    mass_matrix: 0.000688
-    potential: 5.07e-05
-    parameters: 1.1
+    mass_matrix_js: 0.000687
+    mass_matrix: 0.000687
+    potential: 5.06e-05
+    parameters: 2.0
   diagnosis:
+  - source_link: wheel_left_link
+    image_link: wheel_left_link
+    quantity: CoM
+    source_value: '[0, -8.699e-17, -0.2043] m'
+    image_value: '[0, 3.724e-18, 0.2043] m'
+    relative: 2.0
+  - source_link: wheel_right_link
+    image_link: wheel_right_link
+    quantity: CoM
+    source_value: '[0, 8.699e-17, 0.2043] m'
+    image_value: '[0, -3.724e-18, -0.2043] m'
+    relative: 2.0
   - source_link: arm_left_7_link
     image_link: arm_right_7_link
     quantity: CoM
@@ -499,55 +511,55 @@ rejected:
     quantity: CoM
     source_value: '[0.0908, 0.08, 0.022] m'
     image_value: '[0.0908, 0.08, -0.047] m'
-    relative: 0.5609822841831597
+    relative: 0.5609822841831562
   - source_link: hand_left_little_abd_link
     image_link: hand_right_little_abd_link
     quantity: CoM
-    source_value: '[-0.0018, 3.893e-17, -0.0028] m'
-    image_value: '[-0.0018, 3.687e-17, 0.0028] m'
-    relative: 0.3974483536286897
-  - source_link: hand_left_ring_abd_link
-    image_link: hand_right_ring_abd_link
-    quantity: CoM
-    source_value: '[-0.0018, 1.82e-17, -0.0028] m'
-    image_value: '[-0.0018, 1.636e-17, 0.0028] m'
-    relative: 0.3974483536286896
+    source_value: '[-0.0018, 3.742e-17, 0.0014] m'
+    image_value: '[-0.0018, 3.525e-17, 0.007] m'
+    relative: 0.39744835362868963
   - source_link: hand_right_middle_abd_link
     image_link: hand_left_middle_abd_link
     quantity: CoM
-    source_value: '[-0.0018, 1.493e-18, -0.0028] m'
-    image_value: '[-0.0018, -1.294e-18, 0.0028] m'
+    source_value: '[-0.0018, 3.584e-18, -0.007] m'
+    image_value: '[-0.0018, 7.967e-19, -0.0014] m'
     relative: 0.3974483536286895
-  - source_link: hand_right_ring_abd_link
-    image_link: hand_left_ring_abd_link
-    quantity: CoM
-    source_value: '[-0.0018, 1.835e-17, -0.0028] m'
-    image_value: '[-0.0018, 1.558e-17, 0.0028] m'
-    relative: 0.3974483536286894
-  - source_link: hand_left_index_abd_link
-    image_link: hand_right_index_abd_link
-    quantity: CoM
-    source_value: '[-0.0018, -3.59e-17, -0.0028] m'
-    image_value: '[-0.0018, -3.926e-17, 0.0028] m'
-    relative: 0.3974483536286892
-  - source_link: hand_left_middle_abd_link
-    image_link: hand_right_middle_abd_link
-    quantity: CoM
-    source_value: '[-0.0018, 1.525e-18, -0.0028] m'
-    image_value: '[-0.0018, -7.257e-19, 0.0028] m'
-    relative: 0.3974483536286892
-  - source_link: hand_right_index_abd_link
-    image_link: hand_left_index_abd_link
-    quantity: CoM
-    source_value: '[-0.0018, -3.673e-17, -0.0028] m'
-    image_value: '[-0.0018, -3.836e-17, 0.0028] m'
-    relative: 0.397448353628689
   - source_link: hand_right_little_abd_link
     image_link: hand_left_little_abd_link
     quantity: CoM
-    source_value: '[-0.0018, 3.857e-17, -0.0028] m'
-    image_value: '[-0.0018, 3.683e-17, 0.0028] m'
+    source_value: '[-0.0018, 3.976e-17, -0.007] m'
+    image_value: '[-0.0018, 3.813e-17, -0.0014] m'
     relative: 0.397448353628689
+  - source_link: hand_right_ring_abd_link
+    image_link: hand_left_ring_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 2.036e-17, -0.007] m'
+    image_value: '[-0.0018, 1.764e-17, -0.0014] m'
+    relative: 0.39744835362868897
+  - source_link: hand_left_index_abd_link
+    image_link: hand_right_index_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, -3.839e-17, 0.0014] m'
+    image_value: '[-0.0018, -4.175e-17, 0.007] m'
+    relative: 0.39744835362868874
+  - source_link: hand_left_middle_abd_link
+    image_link: hand_right_middle_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, -1.63e-19, 0.0014] m'
+    image_value: '[-0.0018, -2.414e-18, 0.007] m'
+    relative: 0.39744835362868874
+  - source_link: hand_left_ring_abd_link
+    image_link: hand_right_ring_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 1.684e-17, 0.0014] m'
+    image_value: '[-0.0018, 1.5e-17, 0.007] m'
+    relative: 0.39744835362868863
+  - source_link: hand_right_index_abd_link
+    image_link: hand_left_index_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, -3.543e-17, -0.007] m'
+    image_value: '[-0.0018, -3.706e-17, -0.0014] m'
+    relative: 0.397448353628688
   - source_link: arm_left_4_link
     image_link: arm_right_4_link
     quantity: rotational inertia
@@ -560,30 +572,6 @@ rejected:
     source_value: ixz -0.00115 kg m^2
     image_value: ixz 0.00115 kg m^2
     relative: 0.3094961863593272
-  - source_link: wheel_left_link
-    image_link: wheel_left_link
-    quantity: CoM
-    source_value: '[0, -4.596e-19, -0.00207] m'
-    image_value: '[0, 4.596e-19, 0.00207] m'
-    relative: 0.29382789000406523
-  - source_link: wheel_right_link
-    image_link: wheel_right_link
-    quantity: CoM
-    source_value: '[0, 4.596e-19, 0.00207] m'
-    image_value: '[0, -4.596e-19, -0.00207] m'
-    relative: 0.29382789000406523
-  - source_link: hand_left_thumb_abd_link
-    image_link: hand_right_thumb_abd_link
-    quantity: CoM
-    source_value: '[-0.0132, 0.0037, 0.0017] m'
-    image_value: '[-0.0132, 0.0037, -0.0017] m'
-    relative: 0.24130792898884576
-  - source_link: hand_right_thumb_abd_link
-    image_link: hand_left_thumb_abd_link
-    quantity: CoM
-    source_value: '[-0.0132, 0.0037, 0.0017] m'
-    image_value: '[-0.0132, 0.0037, -0.0017] m'
-    relative: 0.2413079289888457
   - source_link: hand_left_middle_flex_1_link
     image_link: hand_right_middle_flex_1_link
     quantity: joint origin
@@ -666,8 +654,8 @@ rejected:
     image_link: hand_right_little_virtual_1_link
     quantity: CoM
     source_value: '[0.006334, 0.001462, -2.019e-17] m'
-    image_value: '[0.0065, 1.008e-17, 2.097e-17] m'
-    relative: 0.10440364962103099
+    image_value: '[0.0065, -2.407e-18, 1.171e-16] m'
+    relative: 0.10440364962103144
   - source_link: hand_right_middle_virtual_1_link
     image_link: hand_left_middle_virtual_1_link
     quantity: CoM
@@ -683,9 +671,9 @@ rejected:
   - source_link: hand_right_little_virtual_1_link
     image_link: hand_left_little_virtual_1_link
     quantity: CoM
-    source_value: '[0.006334, -0.001462, 2.098e-17] m'
+    source_value: '[0.006334, -0.001462, -7.516e-17] m'
     image_value: '[0.0065, -3.743e-18, -2.099e-17] m'
-    relative: 0.10440364962102411
+    relative: 0.10440364962102365
   - source_link: hand_right_ring_virtual_1_link
     image_link: hand_left_ring_virtual_1_link
     quantity: CoM
@@ -704,12 +692,6 @@ rejected:
     source_value: '[-8.327e-17, 0.005494, -0.01178] m'
     image_value: '[-0.0005112, 0.006489, -0.01125] m'
     relative: 0.08779364097847153
-  - source_link: head_1_link
-    image_link: head_1_link
-    quantity: CoM
-    source_value: '[-0.00508, -0.00237, 0.07229] m'
-    image_value: '[-0.00508, 0.00237, 0.07229] m'
-    relative: 0.06537298385202002
   - source_link: torso_lift_link
     image_link: torso_lift_link
     quantity: rotational inertia
@@ -728,18 +710,18 @@ rejected:
     source_value: ixz -0.000156 kg m^2
     image_value: ixz 0.000156 kg m^2
     relative: 0.0522382978154585
-  - source_link: hand_left_thumb_virtual_1_link
-    image_link: hand_right_thumb_virtual_1_link
+  - source_link: hand_left_thumb_abd_link
+    image_link: hand_right_thumb_abd_link
     quantity: CoM
-    source_value: '[0.006471, 0.0006178, -4.294e-18] m'
-    image_value: '[0.0065, -1.591e-17, 1.21e-17] m'
-    relative: 0.043896820489241165
-  - source_link: hand_right_thumb_virtual_1_link
-    image_link: hand_left_thumb_virtual_1_link
+    source_value: '[-0.0132, 0.0037, -0.1242] m'
+    image_value: '[-0.0132, 0.0037, -0.1276] m'
+    relative: 0.027202104072857225
+  - source_link: hand_right_thumb_abd_link
+    image_link: hand_left_thumb_abd_link
     quantity: CoM
-    source_value: '[0.006471, -0.0006178, 1.837e-18] m'
-    image_value: '[0.0065, -1.255e-17, -8.204e-18] m'
-    relative: 0.043896820489237
+    source_value: '[-0.0132, 0.0037, 0.1276] m'
+    image_value: '[-0.0132, 0.0037, 0.1242] m'
+    relative: 0.026485864576343342
   - source_link: arm_left_6_link
     image_link: arm_right_6_link
     quantity: CoM

@@ -123,69 +123,57 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0245 > tol 0.02
+  reason: com residual 0.0224 > tol 0.02
   residuals:
-    com: 0.0245
+    com: 0.0224
     inertia: 0.0132
-    mass_matrix_js: 0.0084
-    mass_matrix: 0.0084
-    potential: 0.000645
-    parameters: 2.45
+    mass_matrix_js: 0.00657
+    mass_matrix: 0.00657
+    potential: 0.00013
+    parameters: 2.0
   diagnosis:
-  - source_link: arm_tool_link
-    image_link: wrist_ft_tool_link
-    quantity: CoM
-    source_value: '[-1.351e-12, 4.505e-13, -0.046] m'
-    image_value: '[-1.631e-13, 6.228e-14, 0.06658] m'
-    relative: 2.447282608695652
   - source_link: arm_3_link
     image_link: arm_3_link
     quantity: joint origin
     source_value: '[0.015, -1.469e-13, 3.647e-13] m'
     image_value: '[-0.015, -1.469e-13, 3.647e-13] m'
     relative: 1.9999999999999982
-  - source_link: arm_6_link
-    image_link: arm_6_link
-    quantity: CoM
-    source_value: '[-0.00531, -0.00021, -2e-05] m'
-    image_value: '[0.00531, 0.00021, 2e-05] m'
-    relative: 0.9998810078868814
-  - source_link: arm_1_link
-    image_link: arm_1_link
-    quantity: CoM
-    source_value: '[0.06399, -0.02255, -0.01461] m'
-    image_value: '[0.06399, 0.02255, -0.01461] m'
-    relative: 0.6497441481947881
   - source_link: xtion_rgb_optical_frame
     image_link: xtion_depth_optical_frame
     quantity: CoM
     source_value: '[0.0908, 0.08, 0.022] m'
     image_value: '[0.0908, 0.08, -0.047] m'
-    relative: 0.560982284189529
+    relative: 0.5609822841149235
+  - source_link: arm_1_link
+    image_link: arm_1_link
+    quantity: rotational inertia
+    source_value: ixy -0.002365 kg m^2
+    image_value: ixy 0.002365 kg m^2
+    relative: 0.500330174591716
   - source_link: arm_2_link
     image_link: arm_2_link
     quantity: CoM
-    source_value: '[0.03526, 0.000327, -0.008489] m'
-    image_value: '[0.03526, 0.000327, 0.008489] m'
-    relative: 0.4680635616361992
+    source_value: '[0.03526, 0.000327, 0.008011] m'
+    image_value: '[0.03526, 0.000327, -0.008011] m'
+    relative: 0.4430376386289081
   - source_link: arm_4_link
     image_link: arm_4_link
-    quantity: CoM
-    source_value: '[-0.09566, 0.01467, -0.01813] m'
-    image_value: '[-0.09566, 0.01467, 0.01813] m'
-    relative: 0.3683327240847234
+    quantity: rotational inertia
+    source_value: ixz 0.001457 kg m^2
+    image_value: ixz -0.001457 kg m^2
+    relative: 0.24205473288540771
   - source_link: torso_lift_link
     image_link: torso_lift_link
     quantity: rotational inertia
     source_value: iyz -0.008281 kg m^2
     image_value: iyz 0.008281 kg m^2
     relative: 0.06580659446023235
-  - source_link: head_1_link
-    image_link: head_1_link
+  - source_link: arm_7_link
+    image_link: arm_7_link
     quantity: CoM
-    source_value: '[-0.00508, -0.00237, 0.07229] m'
-    image_value: '[-0.00508, 0.00237, 0.07229] m'
-    relative: 0.06537298385202002
+    source_value: '[0.00011, 0.00034, 0.02405] m'
+    image_value: '[0.00011, -0.00034, 0.02405] m'
+    relative: 0.02827130756983077
   - source_link: torso_fixed_link
     image_link: torso_fixed_link
     quantity: CoM

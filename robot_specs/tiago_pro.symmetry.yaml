@@ -211,20 +211,8 @@ rejected:
     mass_matrix_js: 0.00629
     mass_matrix: 0.00629
     potential: 0.00108
-    parameters: 1.57
+    parameters: 0.812
   diagnosis:
-  - source_link: arm_right_6_link
-    image_link: arm_left_6_link
-    quantity: CoM
-    source_value: '[0.03177, -0.006515, 0.0408] m'
-    image_value: '[0.03177, -0.006515, -0.0408] m'
-    relative: 1.5657931688280513
-  - source_link: arm_left_6_link
-    image_link: arm_right_6_link
-    quantity: CoM
-    source_value: '[0.03177, -0.006515, 0.0408] m'
-    image_value: '[0.03177, -0.006515, -0.0408] m'
-    relative: 1.5657931688280509
   - source_link: base_front_laser_link
     image_link: base_front_laser_link
     quantity: CoM
@@ -233,82 +221,94 @@ rejected:
     relative: 0.8121715876905145
   - source_link: arm_left_5_link
     image_link: arm_right_5_link
-    quantity: CoM
-    source_value: '[9.892e-05, 0.02759, 0.06785] m'
-    image_value: '[1.105e-05, -0.02759, 0.06785] m'
-    relative: 0.7533129875048874
+    quantity: rotational inertia
+    source_value: iyz -0.0003277 kg m^2
+    image_value: iyz 0.0003277 kg m^2
+    relative: 0.4469710392297655
   - source_link: arm_right_5_link
     image_link: arm_left_5_link
-    quantity: CoM
-    source_value: '[9.892e-05, 0.02759, 0.06785] m'
-    image_value: '[1.105e-05, -0.02759, 0.06785] m'
-    relative: 0.7533129875048866
-  - source_link: arm_right_2_link
-    image_link: arm_left_2_link
-    quantity: CoM
-    source_value: '[0.01786, -0.1196, 0.0321] m'
-    image_value: '[0.01786, -0.1196, -0.0321] m'
-    relative: 0.5132458899573061
+    quantity: rotational inertia
+    source_value: iyz -0.0003277 kg m^2
+    image_value: iyz 0.0003277 kg m^2
+    relative: 0.44697103922976533
   - source_link: arm_left_2_link
     image_link: arm_right_2_link
-    quantity: CoM
-    source_value: '[0.01786, -0.1196, 0.0321] m'
-    image_value: '[0.01786, -0.1196, -0.0321] m'
-    relative: 0.513245889957306
+    quantity: rotational inertia
+    source_value: iyz 0.0001584 kg m^2
+    image_value: iyz -0.0001584 kg m^2
+    relative: 0.18855798675352672
+  - source_link: arm_right_2_link
+    image_link: arm_left_2_link
+    quantity: rotational inertia
+    source_value: iyz 0.0001584 kg m^2
+    image_value: iyz -0.0001584 kg m^2
+    relative: 0.18855798675352667
   - source_link: arm_left_4_link
     image_link: arm_right_4_link
-    quantity: CoM
-    source_value: '[-0.01786, 0.1196, 0.0321] m'
-    image_value: '[-0.01786, 0.1196, -0.0321] m'
-    relative: 0.5132414308133985
+    quantity: rotational inertia
+    source_value: iyz -0.0001584 kg m^2
+    image_value: iyz 0.0001584 kg m^2
+    relative: 0.18855597079191713
   - source_link: arm_right_4_link
     image_link: arm_left_4_link
-    quantity: CoM
-    source_value: '[-0.01786, 0.1196, 0.0321] m'
-    image_value: '[-0.01786, 0.1196, -0.0321] m'
-    relative: 0.5132414308133985
-  - source_link: arm_left_7_link
-    image_link: arm_right_7_link
-    quantity: CoM
-    source_value: '[-0.00174, -0.00223, 0.0083] m'
-    image_value: '[0.00174, -0.00223, 0.0083] m'
-    relative: 0.3094987965060909
-  - source_link: arm_right_7_link
-    image_link: arm_left_7_link
-    quantity: CoM
-    source_value: '[-0.00174, -0.00223, 0.0083] m'
-    image_value: '[0.00174, -0.00223, 0.0083] m'
-    relative: 0.3094987965060884
+    quantity: rotational inertia
+    source_value: iyz -0.0001584 kg m^2
+    image_value: iyz 0.0001584 kg m^2
+    relative: 0.18855597079191702
   - source_link: head_2_link
     image_link: head_2_link
     quantity: rotational inertia
     source_value: ixz 0.0005501 kg m^2
     image_value: ixz -0.0005501 kg m^2
     relative: 0.18455544173576355
-  - source_link: arm_left_3_link
-    image_link: arm_right_3_link
-    quantity: CoM
-    source_value: '[0.01618, 0.004392, 0.1356] m'
-    image_value: '[0.01618, -0.004392, 0.1357] m'
-    relative: 0.06426229448645666
-  - source_link: arm_right_3_link
-    image_link: arm_left_3_link
-    quantity: CoM
-    source_value: '[0.01618, 0.004392, 0.1356] m'
-    image_value: '[0.01618, -0.004392, 0.1357] m'
-    relative: 0.06426229448645664
-  - source_link: arm_right_1_link
-    image_link: arm_left_1_link
-    quantity: CoM
-    source_value: '[-0.004391, 0.01618, 0.1558] m'
-    image_value: '[0.004392, 0.01618, 0.1558] m'
-    relative: 0.056063141920536394
   - source_link: arm_left_1_link
     image_link: arm_right_1_link
     quantity: CoM
-    source_value: '[-0.004391, 0.01618, 0.1558] m'
-    image_value: '[0.004392, 0.01618, 0.1558] m'
-    relative: 0.05606314192053638
+    source_value: '[-0.004392, 0.01618, -0.08167] m'
+    image_value: '[0.004392, 0.01618, -0.08167] m'
+    relative: 0.10535310832255357
+  - source_link: arm_right_1_link
+    image_link: arm_left_1_link
+    quantity: CoM
+    source_value: '[-0.004392, 0.01618, -0.08167] m'
+    image_value: '[0.004392, 0.01618, -0.08167] m'
+    relative: 0.10535276510864919
+  - source_link: arm_right_6_link
+    image_link: arm_left_6_link
+    quantity: CoM
+    source_value: '[0.03177, -0.006515, -0.001394] m'
+    image_value: '[0.03177, -0.006515, 0.001394] m'
+    relative: 0.08591288107407197
+  - source_link: arm_left_6_link
+    image_link: arm_right_6_link
+    quantity: CoM
+    source_value: '[0.03177, -0.006515, -0.001394] m'
+    image_value: '[0.03177, -0.006515, 0.001394] m'
+    relative: 0.08591288107407107
+  - source_link: arm_left_7_link
+    image_link: arm_right_7_link
+    quantity: CoM
+    source_value: '[-0.00174, -0.00223, 0.0617] m'
+    image_value: '[0.00174, -0.00223, 0.0617] m'
+    relative: 0.05634277889520898
+  - source_link: arm_right_7_link
+    image_link: arm_left_7_link
+    quantity: CoM
+    source_value: '[-0.00174, -0.00223, 0.0617] m'
+    image_value: '[0.00174, -0.00223, 0.0617] m'
+    relative: 0.056342778895208445
+  - source_link: arm_left_3_link
+    image_link: arm_right_3_link
+    quantity: rotational inertia
+    source_value: iyz 6.208e-05 kg m^2
+    image_value: iyz -6.208e-05 kg m^2
+    relative: 0.05272098985136536
+  - source_link: arm_right_3_link
+    image_link: arm_left_3_link
+    quantity: rotational inertia
+    source_value: iyz 6.208e-05 kg m^2
+    image_value: iyz -6.208e-05 kg m^2
+    relative: 0.05272098985136531
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]

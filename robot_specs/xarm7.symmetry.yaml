@@ -147,31 +147,13 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.411 > tol 0.02
   residuals:
-    com: 0.0695
+    com: 0.0538
     inertia: 0.411
-    mass_matrix_js: 0.286
-    mass_matrix: 0.286
-    potential: 0.0336
-    parameters: 1.7
+    mass_matrix_js: 0.141
+    mass_matrix: 0.141
+    potential: 0.0208
+    parameters: 0.701
   diagnosis:
-  - source_link: link7
-    image_link: link7
-    quantity: CoM
-    source_value: '[-1.875e-18, -0.00677, 0.01098] m'
-    image_value: '[-2.069e-18, -0.00677, -0.01098] m'
-    relative: 1.7024148615040071
-  - source_link: link3
-    image_link: link3
-    quantity: CoM
-    source_value: '[0.0466, 0.02463, -0.00768] m'
-    image_value: '[0.0466, -0.02463, -0.00768] m'
-    relative: 0.9248068038420127
-  - source_link: link6
-    image_link: link6
-    quantity: CoM
-    source_value: '[0.06469, -0.03278, 0.02141] m'
-    image_value: '[0.06469, 0.03278, 0.02141] m'
-    relative: 0.8670131812257943
   - source_link: world
     image_link: world
     quantity: CoM
@@ -184,12 +166,30 @@ rejected:
     source_value: iyz 0.001762 kg m^2
     image_value: iyz -0.001762 kg m^2
     relative: 0.5918753778143402
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06469, 0.03278, -0.02141] m'
+    image_value: '[0.06469, 0.03278, 0.02141] m'
+    relative: 0.5662645251859421
+  - source_link: link3
+    image_link: link3
+    quantity: rotational inertia
+    source_value: iyz -0.0003389 kg m^2
+    image_value: iyz 0.0003389 kg m^2
+    relative: 0.2599424615573908
+  - source_link: link7
+    image_link: link7
+    quantity: CoM
+    source_value: '[2.977e-19, 0.006771, 0.08602] m'
+    image_value: '[8.457e-18, -0.00677, 0.08602] m'
+    relative: 0.15693466294047537
   - source_link: link5
     image_link: link5
     quantity: CoM
-    source_value: '[0.00032, 0.01604, -0.026] m'
-    image_value: '[-0.00032, 0.01604, -0.026] m'
-    relative: 0.02094835402441379
+    source_value: '[-0.00032, -0.01604, 0.3165] m'
+    image_value: '[-0.00032, 0.01604, 0.3165] m'
+    relative: 0.10121397008406828
 - name: s_n[0.00688,-1,0]
   description: reflection through the plane with normal [0.00688,-1,0]
   R: [[0.9999052068120755, 0.013768710546038388, 0.0], [0.013768710546038388, -0.9999052068120755, 0.0],
@@ -197,48 +197,48 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.411 > tol 0.02
   residuals:
-    com: 0.0662
+    com: 0.0496
     inertia: 0.411
-    mass_matrix_js: 0.286
-    mass_matrix: 0.286
-    potential: 0.0336
-    parameters: 1.7
+    mass_matrix_js: 0.141
+    mass_matrix: 0.141
+    potential: 0.0208
+    parameters: 0.592
   diagnosis:
-  - source_link: link7
-    image_link: link7
-    quantity: CoM
-    source_value: '[-2.697e-18, -0.00677, 0.01098] m'
-    image_value: '[-2.891e-18, -0.00677, -0.01098] m'
-    relative: 1.7024148615040071
-  - source_link: link3
-    image_link: link3
-    quantity: CoM
-    source_value: '[0.0466, 0.02463, -0.00768] m'
-    image_value: '[0.0466, -0.02463, -0.00768] m'
-    relative: 0.9248068038420124
-  - source_link: link6
-    image_link: link6
-    quantity: CoM
-    source_value: '[0.06469, -0.03278, 0.02141] m'
-    image_value: '[0.06469, 0.03278, 0.02141] m'
-    relative: 0.8670131812257943
   - source_link: link4
     image_link: link4
     quantity: rotational inertia
     source_value: iyz 0.001762 kg m^2
     image_value: iyz -0.001762 kg m^2
     relative: 0.5918753778143402
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06469, 0.03278, -0.02141] m'
+    image_value: '[0.06469, 0.03278, 0.02141] m'
+    relative: 0.5662645251859422
+  - source_link: link3
+    image_link: link3
+    quantity: rotational inertia
+    source_value: iyz -0.0003389 kg m^2
+    image_value: iyz 0.0003389 kg m^2
+    relative: 0.25994246155739076
   - source_link: world
     image_link: world
     quantity: rotational inertia
     source_value: iyz -0.0002788 kg m^2
     image_value: iyz 0.0002702 kg m^2
     relative: 0.15996478331506417
+  - source_link: link7
+    image_link: link7
+    quantity: CoM
+    source_value: '[-5.243e-19, 0.006771, 0.08602] m'
+    image_value: '[9.279e-18, -0.00677, 0.08602] m'
+    relative: 0.15693466294047537
   - source_link: link5
     image_link: link5
     quantity: CoM
-    source_value: '[0.00032, 0.01604, -0.026] m'
-    image_value: '[-0.00032, 0.01604, -0.026] m'
-    relative: 0.02094835402441288
+    source_value: '[-0.00032, -0.01604, 0.3165] m'
+    image_value: '[-0.00032, 0.01604, 0.3165] m'
+    relative: 0.10121397008406828
 artifacts:
   representations: {file: xarm7.symmetry.npz, sha256: 972c77f5cb0027f21ca7716d27b38d2434252e933dd4cac8a969e7851d55d3e1}

@@ -163,13 +163,57 @@ rejected:
   R: [[-0.9998078457337463, -0.01960284696786393, 0.0], [-0.01960284696786393, 0.9998078457337463, 0.0],
     [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
+  reason: inertia residual 0.0509 > tol 0.02
   residuals:
-    com: 0.0203
-    inertia: 0.00744
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.0359
-    potential: 0.00995
+    com: 0.0171
+    inertia: 0.0509
+    mass_matrix_js: 0.00796
+    mass_matrix: 0.00796
+    potential: 0.00112
+    parameters: 0.655
+  diagnosis:
+  - source_link: gripperMover
+    image_link: gripperMover
+    quantity: CoM
+    source_value: '[0.01321, -0.004767, 0.003805] m'
+    image_value: '[0.01321, 0.004767, 0.003805] m'
+    relative: 0.6554075686284397
+  - source_link: world
+    image_link: world
+    quantity: CoM
+    source_value: '[0.003352, -7.046e-05, 0.02496] m'
+    image_value: '[-0.00335, -0.0001362, 0.02496] m'
+    relative: 0.26613725337713123
+  - source_link: link04
+    image_link: link04
+    quantity: CoM
+    source_value: '[0.04367, -0.003647, -0.001702] m'
+    image_value: '[0.04367, 0.003647, -0.001702] m'
+    relative: 0.16634987222762654
+  - source_link: link03
+    image_link: link03
+    quantity: CoM
+    source_value: '[0.1061, 0.005418, 0.03476] m'
+    image_value: '[0.1061, -0.005418, 0.03476] m'
+    relative: 0.09694837396052419
+  - source_link: link02
+    image_link: link02
+    quantity: rotational inertia
+    source_value: ixy -0.0006236 kg m^2
+    image_value: ixy 0.0006236 kg m^2
+    relative: 0.05091073838461769
+- name: s_n[0.0098,-1,0]
+  description: reflection through the plane with normal [0.0098,-1,0]
+  R: [[0.9998078457337463, 0.01960284696786393, 0.0], [0.01960284696786393, -0.9998078457337463, 0.0],
+    [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0509 > tol 0.02
+  residuals:
+    com: 0.0162
+    inertia: 0.0509
+    mass_matrix_js: 0.00796
+    mass_matrix: 0.00796
+    potential: 0.00112
     parameters: 0.655
   diagnosis:
   - source_link: gripperMover
@@ -178,79 +222,23 @@ rejected:
     source_value: '[0.01321, -0.004767, 0.003805] m'
     image_value: '[0.01321, 0.004767, 0.003805] m'
     relative: 0.6554075686284402
-  - source_link: link05
-    image_link: link05
+  - source_link: link04
+    image_link: link04
     quantity: CoM
-    source_value: '[0.03122, 6.792e-18, -0.006463] m'
-    image_value: '[0.03122, -3.766e-20, 0.006463] m'
-    relative: 0.40550094961177197
-  - source_link: world
-    image_link: world
-    quantity: CoM
-    source_value: '[0.003352, -7.046e-05, 0.02496] m'
-    image_value: '[-0.00335, -0.0001362, 0.02496] m'
-    relative: 0.26613725337713123
+    source_value: '[0.04367, -0.003647, -0.001702] m'
+    image_value: '[0.04367, 0.003647, -0.001702] m'
+    relative: 0.16634987222762687
   - source_link: link03
     image_link: link03
     quantity: CoM
-    source_value: '[0.1095, -0.005418, 0.02161] m'
+    source_value: '[0.1061, 0.005418, 0.03476] m'
     image_value: '[0.1061, -0.005418, 0.03476] m'
-    relative: 0.12159727431529678
-  - source_link: link04
-    image_link: link04
-    quantity: rotational inertia
-    source_value: ixz -4.091e-05 kg m^2
-    image_value: ixz 4.091e-05 kg m^2
-    relative: 0.08395598923671294
+    relative: 0.09694837396052391
   - source_link: link02
     image_link: link02
-    quantity: CoM
-    source_value: '[-0.1101, 0.0024, -0.001583] m'
-    image_value: '[-0.1101, 0.0024, 0.001583] m'
-    relative: 0.028732919844301836
-- name: s_n[0.0098,-1,0]
-  description: reflection through the plane with normal [0.0098,-1,0]
-  R: [[0.9998078457337463, 0.01960284696786393, 0.0], [0.01960284696786393, -0.9998078457337463, 0.0],
-    [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0359 > tol 0.02
-  residuals:
-    com: 0.0195
-    inertia: 0.00744
-    mass_matrix_js: 0.0359
-    mass_matrix: 0.0359
-    potential: 0.00995
-    parameters: 0.655
-  diagnosis:
-  - source_link: gripperMover
-    image_link: gripperMover
-    quantity: CoM
-    source_value: '[0.01321, -0.004767, 0.003805] m'
-    image_value: '[0.01321, 0.004767, 0.003805] m'
-    relative: 0.65540756862844
-  - source_link: link05
-    image_link: link05
-    quantity: CoM
-    source_value: '[0.03122, -3.183e-18, -0.006463] m'
-    image_value: '[0.03122, -3.957e-20, 0.006463] m'
-    relative: 0.40550094961177197
-  - source_link: link03
-    image_link: link03
-    quantity: CoM
-    source_value: '[0.1095, -0.005418, 0.02161] m'
-    image_value: '[0.1061, -0.005418, 0.03476] m'
-    relative: 0.12159727431529682
-  - source_link: link04
-    image_link: link04
     quantity: rotational inertia
-    source_value: ixz -4.091e-05 kg m^2
-    image_value: ixz 4.091e-05 kg m^2
-    relative: 0.08395598923671294
-  - source_link: link02
-    image_link: link02
-    quantity: CoM
-    source_value: '[-0.1101, 0.0024, -0.001583] m'
-    image_value: '[-0.1101, 0.0024, 0.001583] m'
-    relative: 0.028732919844301836
+    source_value: ixy -0.0006236 kg m^2
+    image_value: ixy 0.0006236 kg m^2
+    relative: 0.05091073838461739
 artifacts:
   representations: {file: z1.symmetry.npz, sha256: f8140a4f56ef953d42ec353f9b6948085c46304d94b85381ed68b2943b7c9057}

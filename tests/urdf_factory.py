@@ -196,7 +196,7 @@ def humanoid(*, shoulders_at_one_point: bool = False) -> str:
     for side, y in (("left", 0.1), ("right", -0.1)):
         s += _leg(side, "pelvis", (0.0, y, -0.05), 0.0, thigh_com_y=0.015 * np.sign(y), foot_mass=0.3)
     s += _joint("torso_pitch", "revolute", "pelvis", "torso", (0.0, 0.0, 0.1), axis=(0, 1, 0))
-    s += _link("torso", 6.0, (0.0, 0.0, 0.2), box_inertia(6.0, 0.2, 0.3, 0.4))
+    s += _link("torso", 6.0, (0.05, 0.0, 0.2), box_inertia(6.0, 0.2, 0.3, 0.4))  # chest forward
     for side, sgn in (("left", 1.0), ("right", -1.0)):
         xyz = (0.0, 0.0, 0.35) if shoulders_at_one_point else (0.0, 0.12 * sgn, 0.35)
         s += _arm(side, "torso", xyz, sgn)
