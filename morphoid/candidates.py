@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .assignment import linear_sum_assignment
-from .branches import subtree_signatures
+from .branches import subtree, subtree_signatures
 from .geometry import Pose, joint_anchors
 from .robot import Robot
 
@@ -85,16 +85,26 @@ def _principal_axes(inertia: np.ndarray) -> list[Feature]:
 
 
 def _gauge_direction(robot: Robot, p0: Pose, axis: np.ndarray, L: float) -> np.ndarray:
-    """A direction normal to ``axis`` fixed by the first links (rank-one anchor sets)."""
-    best, best_norm = None, 1e-6 * L
+    """A direction normal to ``axis`` fixed by the first links (rank-one anchor sets).
+
+    Kinematics first: the first joint below the base whose anchor lies off the axis, or whose
+    axis is not parallel to it (a UR arm's shoulder lift, a torso's spine roll); then the first
+    bodies' CoMs; then the base's principal axes.
+    """
     anchors = joint_anchors(robot, p0)
     for j in robot.children(-1):
-        points = [p0.coms[j + 1]] + [anchors[k + 1] for k in robot.children(j)]
-        for x in points:
-            rel = x - anchors[j + 1]
-            perp = rel - axis * (rel @ axis)
-            if np.linalg.norm(perp) > best_norm:
-                best, best_norm = perp, np.linalg.norm(perp)
+        for k in subtree(robot, j)[1:]:
+            rel = anchors[k + 1] - anchors[j + 1]
+            for vector, floor in ((rel, 1e-6 * L), (p0.axes[k + 1], 1e-3)):
+                perp = vector - axis * (vector @ axis)
+                if np.linalg.norm(perp) > floor:
+                    return perp / np.linalg.norm(perp)
+    best, best_norm = None, 1e-6 * L
+    for j in robot.children(-1):
+        rel = p0.coms[j + 1] - anchors[j + 1]
+        perp = rel - axis * (rel @ axis)
+        if np.linalg.norm(perp) > best_norm:
+            best, best_norm = perp, np.linalg.norm(perp)
     if best is None:
         for f in _principal_axes(p0.inertias[0]):
             perp = f.vector - axis * (f.vector @ axis)

@@ -16,7 +16,7 @@ joint coordinates the action is (the spec's convention)
   reflection turns a hanging leg into a raised one), the image joint must sit at an angle theta for
   its subtree to coincide with the mapped one. theta is chosen from kinematics only: the child
   joints' lines, then the deeper joints'. Where they leave it free (a foot, a rotor), theta maps
-  the child frame's zero onto its image (``frame_offset``, typically 0) and is marked free, never
+  the child frame's zero onto its image (``frame_offsets``, typically 0) and is marked free, never
   fitted to a CoM or an inertia: what remains is the verification's to report.
 """
 
@@ -126,13 +126,13 @@ _GENERIC_ANGLES = (0.37, 1.91, -2.63)  # no symmetric feature sits at these angl
 _GENERIC_SHIFTS = (0.037, -0.191)  # [fraction of L] the same for prismatic joints
 
 
-def frame_offset(R: np.ndarray, frame_src: np.ndarray, frame_img: np.ndarray, axis: np.ndarray) -> float:
-    """The angle about ``axis`` that turns the image child frame onto the R-mapped source frame.
+def frame_offsets(R: np.ndarray, frame_src: np.ndarray, frame_img: np.ndarray, axis: np.ndarray) -> list[float]:
+    """The angles about ``axis`` that turn the image child frame onto the R-mapped source frame.
 
     R F_src is left-handed when R is a reflection; it is compared with the image frame F_img up to
     flipping frame axes (F_src S, S a diagonal of signs with det S = det R). For every S the best
-    angle solves max_t tr(Rot(a, t) F_img (R F_src S)^T) in closed form; among the exact fits the
-    smallest angle wins: two mirrored frames written alike give 0, not pi.
+    angle solves max_t tr(Rot(a, t) F_img (R F_src S)^T) in closed form. The exact fits are
+    returned smallest first: two mirrored frames written alike give 0, then pi.
     """
     skew = pin.skew(axis)
     normal = np.eye(3) - np.outer(axis, axis)
@@ -143,9 +143,9 @@ def frame_offset(R: np.ndarray, frame_src: np.ndarray, frame_img: np.ndarray, ax
             continue
         N = frame_img @ M.T
         t = float(np.arctan2(np.trace(skew @ N), np.trace(normal @ N)))
-        fits.append((float(np.linalg.norm(rotation_about(axis, t) @ frame_img - M)), _wrap(t)))
+        fits.append((float(np.linalg.norm(rotation_about(axis, t) @ frame_img - M)), _snap_angle(t)))
     best = min(r for r, _ in fits)
-    return min((t for r, t in fits if r <= best + 1e-6), key=lambda t: (round(abs(t), 9), -t))
+    return sorted({t for r, t in fits if r <= best + 1e-6}, key=lambda t: (round(abs(t), 9), -t))
 
 
 def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float, bool]]:
@@ -155,7 +155,7 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
     below i tells the solutions apart (its child joints sit on the axis, or there are none).
     Inertial parameters never produce an offset: a foot whose inertial is copied, not mirrored,
     would be rolled to absorb it. A continuum of solutions gives the offset that maps the child
-    frame's zero onto its image (``frame_offset``, typically 0); the mismatch left is the
+    frame's zero onto its image (``frame_offsets``, typically 0); the mismatch left is the
     verification's to report.
     """
     joint = robot.joints[i]
@@ -178,7 +178,8 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
         def moved(t):
             return [x + t * axis for x in img_points], img_axes
     else:
-        zero = frame_offset(R, p0.rotations[j + 1], p_img.rotations[i + 1], axis)
+        frames = frame_offsets(R, p0.rotations[j + 1], p_img.rotations[i + 1], axis)
+        zero = frames[0]
         trials = [zero, 0.0, np.pi / 2, np.pi, -np.pi / 2]
         for m in mapped:
             for x in img_points:
@@ -204,7 +205,11 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
     scored = [cost(t) for t in trials]
     best = min(scored)
     if all(cost(t) <= best + 1e-4 for t in generic):
-        return [(_finish(zero, prismatic), True)]  # a continuum: nothing below i fixes the angle
+        # A continuum: nothing below i fixes the angle. The frame decides, up to the axis flip a
+        # mirror leaves open (0 or pi for frames written alike); the child body ranks those.
+        if prismatic or len(frames) == 1:
+            return [(_finish(zero, prismatic), True)]
+        return [(t, True) for t in _rank_by_child(R, p0, p_img, j, i, anchor, axis, L, frames)]
     tied = [k for k, c in enumerate(scored) if c <= best + 1e-4]
     unique: dict[float, int] = {}
     for k in tied:
@@ -252,6 +257,20 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
             chosen = nice
         options.append((_finish(chosen, prismatic), free))
     return options
+
+
+def _rank_by_child(R, p0, p_img, j, i, anchor, axis, L, angles) -> list[float]:
+    """``angles`` ordered by how well the child body lands (CoM, then inertia); stable on ties."""
+    com, inertia = R @ p0.coms[j + 1], R @ p0.inertias[j + 1] @ R.T
+    scale = max(np.linalg.norm(inertia), 1e-12)
+
+    def key(t):
+        rot = rotation_about(axis, t)
+        c = anchor + rot @ (p_img.coms[i + 1] - anchor)
+        return (round(float(np.linalg.norm(com - c) / L) / 1e-4),
+                round(float(np.linalg.norm(inertia - rot @ p_img.inertias[i + 1] @ rot.T) / scale) / 1e-4))
+
+    return sorted(angles, key=key)
 
 
 def _distance(a: float, b: float, prismatic: bool) -> float:

@@ -344,7 +344,7 @@ rejected:
     [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
-    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+    of the same type is SpineRoll, its line through [-0.0, -0.0, 0.1573] m'
   residuals: {}
   diagnosis: []
 - name: r180_[0.224,-0.975,0]
@@ -353,7 +353,7 @@ rejected:
     [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
-    of the same type is SpineRoll, its line through [-0.0, -0.0, 0.1573] m'
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
   residuals: {}
   diagnosis: []
 - name: s_n[0.224,-0.975,0]

@@ -127,11 +127,11 @@ body_classes:
   mass: 0.08623657
   principal_moments: [1.4374107080864698e-05, 1.6005765721839085e-05, 1.654604632729622e-05]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -239,6 +239,123 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38,
+        39, 40, 41, 42, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28]
+      sign: [1, -1, -1, 1, 1, -1, 1, -1, -1, 1, 1, -1, -1, -1, 1, 1, -1, -1, 1, -1, 1, -1, -1, -1, -1,
+        -1, 1, -1, -1, 1, -1, -1, 1, -1, 1, -1, -1, -1, -1, -1, 1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 0.000417
+      inertia: 0.000764
+      mass_matrix_js: 0.0012
+      mass_matrix: 0.000262
+      potential: 0.000204
+      parameters: 0.0347
+    diagnosis:
+    - source_link: waist_yaw_link
+      image_link: waist_yaw_link
+      quantity: rotational inertia
+      source_value: ixy -2.703e-06 kg m^2
+      image_value: ixy 2.703e-06 kg m^2
+      relative: 0.03470729863020087
+    link_residuals:
+      pelvis: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_hip_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hip_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hip_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_knee_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00558154, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_ankle_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_ankle_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hip_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_knee_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00558154, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_ankle_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_ankle_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      waist_yaw_link: [0.0, 0.0, 0.0253663, 0.0, 0.0, 0.0, 0.0, 0.0244742, 0.0, 0.00181995, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      waist_roll_link: [0.0, 0.0, 0.0058766, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      torso_link: [0.0, 0.0, 0.00458815, 0.0, 0.0, 0.0, 0.0, 0.000835064, 0.0, 0.0012172, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      left_shoulder_pitch_link: [0.0, 0.0, 4.78525e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.09802e-09,
+        3.60931e-06, 1.25844e-05, 0.0, 0.0, 0.0]
+      left_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.43238e-09, 4.54902e-05,
+        1.30469e-05, 0.0, 0.0, 0.0]
+      left_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_wrist_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_wrist_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_wrist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hand_index_0_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hand_index_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hand_middle_0_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      left_hand_middle_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      left_hand_thumb_0_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hand_thumb_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      left_hand_thumb_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_shoulder_pitch_link: [0.0, 0.0, 4.78548e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.0979e-09,
+        3.60926e-06, 1.25843e-05, 0.0, 0.0, 0.0]
+      right_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.43282e-09, 4.54923e-05,
+        1.30475e-05, 0.0, 0.0, 0.0]
+      right_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      right_wrist_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_wrist_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_wrist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      right_hand_index_0_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_hand_index_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_hand_middle_0_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_hand_middle_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_hand_thumb_0_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_hand_thumb_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      right_hand_thumb_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+    branch_permutations:
+      b1: [1, 0]
+      b2: [0]
 rejected:
 - name: s_yz
   description: reflection through the yz-plane
@@ -258,198 +375,5 @@ rejected:
     m'
   residuals: {}
   diagnosis: []
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0637 > tol 0.02
-  residuals:
-    com: 0.00711
-    inertia: 0.0637
-    mass_matrix_js: 0.0259
-    mass_matrix: 0.00537
-    potential: 0.00374
-    parameters: 0.371
-  diagnosis:
-  - source_link: left_wrist_roll_link
-    image_link: left_wrist_roll_link
-    quantity: joint origin
-    source_value: '[-1.877e-07, -0.001889, -0.01] m'
-    image_value: '[9.111e-07, 0.001887, -0.01] m'
-    relative: 0.37102780480667513
-  - source_link: right_wrist_roll_link
-    image_link: right_wrist_roll_link
-    quantity: joint origin
-    source_value: '[-1.877e-07, 0.001889, -0.01] m'
-    image_value: '[9.111e-07, -0.001887, -0.01] m'
-    relative: 0.37102780480667236
-  - source_link: left_hand_thumb_1_link
-    image_link: left_hand_thumb_1_link
-    quantity: joint origin
-    source_value: '[-0.002503, 0.0163, -8.406e-07] m'
-    image_value: '[0.002503, 0.0163, -8.406e-07] m'
-    relative: 0.3035817262260926
-  - source_link: right_hand_thumb_1_link
-    image_link: right_hand_thumb_1_link
-    quantity: joint origin
-    source_value: '[-0.002503, -0.0163, -8.406e-07] m'
-    image_value: '[0.002503, -0.0163, -8.406e-07] m'
-    relative: 0.3035817262260926
-  - source_link: left_elbow_link
-    image_link: left_elbow_link
-    quantity: rotational inertia
-    source_value: ixy -6.535e-05 kg m^2
-    image_value: ixy 6.53e-05 kg m^2
-    relative: 0.27915372213862893
-  - source_link: right_elbow_link
-    image_link: right_elbow_link
-    quantity: rotational inertia
-    source_value: ixy 6.535e-05 kg m^2
-    image_value: ixy -6.53e-05 kg m^2
-    relative: 0.2791537221386289
-  - source_link: left_hand_thumb_0_link
-    image_link: left_hand_thumb_0_link
-    quantity: CoM
-    source_value: '[0.0008863, -0.005634, 0.0009444] m'
-    image_value: '[-0.0008842, -0.005634, 0.0009443] m'
-    relative: 0.2261912341225713
-  - source_link: right_hand_thumb_0_link
-    image_link: right_hand_thumb_0_link
-    quantity: CoM
-    source_value: '[0.0008863, 0.005634, 0.0009444] m'
-    image_value: '[-0.0008842, 0.005634, 0.0009443] m'
-    relative: 0.2261912341225713
-  - source_link: logo_link
-    image_link: logo_link
-    quantity: CoM
-    source_value: '[-0.003964, -5.388e-18, -0.044] m'
-    image_value: '[0.003964, -6.323e-35, -0.044] m'
-    relative: 0.1794325746594326
-  - source_link: right_hand_thumb_2_link
-    image_link: right_hand_thumb_2_link
-    quantity: CoM
-    source_value: '[0.001717, 0.02628, 0.000108] m'
-    image_value: '[-0.001717, 0.02628, 0.0001078] m'
-    relative: 0.13040728344692076
-  - source_link: left_hand_thumb_2_link
-    image_link: left_hand_thumb_2_link
-    quantity: CoM
-    source_value: '[0.001717, -0.02628, 0.000108] m'
-    image_value: '[-0.001717, -0.02628, 0.0001078] m'
-    relative: 0.13040728344692074
-  - source_link: left_wrist_pitch_link
-    image_link: left_wrist_pitch_link
-    quantity: CoM
-    source_value: '[0.023, -0.001126, 0.001119] m'
-    image_value: '[0.023, -0.001117, -0.001117] m'
-    relative: 0.09697671277034475
-  - source_link: right_wrist_pitch_link
-    image_link: right_wrist_pitch_link
-    quantity: CoM
-    source_value: '[0.023, 0.001126, 0.001119] m'
-    image_value: '[0.023, 0.001117, -0.001117] m'
-    relative: 0.09697671277034474
-  - source_link: left_wrist_yaw_link
-    image_link: left_wrist_yaw_link
-    quantity: rotational inertia
-    source_value: ixz -4.458e-06 kg m^2
-    image_value: ixz 4.459e-06 kg m^2
-    relative: 0.07620996281221154
-  - source_link: right_wrist_yaw_link
-    image_link: right_wrist_yaw_link
-    quantity: rotational inertia
-    source_value: ixz -4.458e-06 kg m^2
-    image_value: ixz 4.459e-06 kg m^2
-    relative: 0.07620996281221154
-  - source_link: right_hand_index_1_link
-    image_link: right_hand_middle_1_link
-    quantity: joint origin
-    source_value: '[0.0458, -8.775e-06, -2.517e-06] m'
-    image_value: '[0.04569, 0.003101, 2.696e-06] m'
-    relative: 0.06793496895353501
-  - source_link: left_hand_index_1_link
-    image_link: left_hand_middle_1_link
-    quantity: joint origin
-    source_value: '[0.0458, 8.775e-06, -2.517e-06] m'
-    image_value: '[0.04569, -0.003101, 2.696e-06] m'
-    relative: 0.0679349689535344
-  - source_link: left_hand_middle_1_link
-    image_link: left_hand_index_1_link
-    quantity: joint origin
-    source_value: '[0.0458, 8.775e-06, -2.517e-06] m'
-    image_value: '[0.04569, -0.003101, 2.696e-06] m'
-    relative: 0.0679349689535344
-  - source_link: right_hand_middle_1_link
-    image_link: right_hand_index_1_link
-    quantity: joint origin
-    source_value: '[0.0458, -8.775e-06, -2.517e-06] m'
-    image_value: '[0.04569, 0.003101, 2.696e-06] m'
-    relative: 0.06793496895353379
-  - source_link: left_hand_middle_0_link
-    image_link: left_hand_index_0_link
-    quantity: CoM
-    source_value: '[0.03545, -0.001582, 0.02812] m'
-    image_value: '[0.03547, 0.0008279, 0.02888] m'
-    relative: 0.05580979631244761
-  - source_link: right_hand_middle_0_link
-    image_link: right_hand_index_0_link
-    quantity: CoM
-    source_value: '[0.03545, 0.001582, 0.02812] m'
-    image_value: '[0.03547, -0.0008279, 0.02888] m'
-    relative: 0.055809796312446446
-  - source_link: right_hand_index_0_link
-    image_link: right_hand_middle_0_link
-    quantity: CoM
-    source_value: '[0.03545, 0.001583, -0.02888] m'
-    image_value: '[0.03547, -0.0008279, -0.02812] m'
-    relative: 0.05523534780503749
-  - source_link: left_hand_index_0_link
-    image_link: left_hand_middle_0_link
-    quantity: CoM
-    source_value: '[0.03545, -0.001583, -0.02888] m'
-    image_value: '[0.03547, 0.0008279, -0.02812] m'
-    relative: 0.055235347805036326
-  - source_link: left_shoulder_yaw_link
-    image_link: left_shoulder_yaw_link
-    quantity: rotational inertia
-    source_value: iyz 2.865e-05 kg m^2
-    image_value: iyz -2.86e-05 kg m^2
-    relative: 0.05475843944630918
-  - source_link: right_shoulder_yaw_link
-    image_link: right_shoulder_yaw_link
-    quantity: rotational inertia
-    source_value: iyz -2.865e-05 kg m^2
-    image_value: iyz 2.86e-05 kg m^2
-    relative: 0.05475843944630901
-  - source_link: left_shoulder_pitch_link
-    image_link: left_shoulder_pitch_link
-    quantity: rotational inertia
-    source_value: ixy 9.19e-06 kg m^2
-    image_value: ixy -9.2e-06 kg m^2
-    relative: 0.041997827749466955
-  - source_link: right_shoulder_pitch_link
-    image_link: right_shoulder_pitch_link
-    quantity: rotational inertia
-    source_value: ixy -9.19e-06 kg m^2
-    image_value: ixy 9.2e-06 kg m^2
-    relative: 0.04199782774946695
-  - source_link: waist_yaw_link
-    image_link: waist_yaw_link
-    quantity: rotational inertia
-    source_value: ixy -2.703e-06 kg m^2
-    image_value: ixy 2.703e-06 kg m^2
-    relative: 0.03470729863020087
-  - source_link: left_shoulder_roll_link
-    image_link: left_shoulder_roll_link
-    quantity: rotational inertia
-    source_value: ixz -8.673e-06 kg m^2
-    image_value: ixz 8.7e-06 kg m^2
-    relative: 0.024590066971941174
-  - source_link: right_shoulder_roll_link
-    image_link: right_shoulder_roll_link
-    quantity: rotational inertia
-    source_value: ixz -8.673e-06 kg m^2
-    image_value: ixz 8.7e-06 kg m^2
-    relative: 0.024590066971941174
 artifacts:
-  representations: {file: g1_with_hands.symmetry.npz, sha256: 1c4b1e5328e29c7c451904e5bb1d2539bba82ad105f9925cbbd99f54734b1f99}
+  representations: {file: g1_with_hands.symmetry.npz, sha256: edc887726a8339459d61fa28765affb9822475dccd69cd6ce969a308060e1da5}

@@ -318,11 +318,11 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.307 > tol 0.02
   residuals:
-    com: 0.0258
+    com: 0.025
     inertia: 0.307
-    mass_matrix_js: 0.0444
-    mass_matrix: 0.0208
-    potential: 0.0167
+    mass_matrix_js: 0.0446
+    mass_matrix: 0.0179
+    potential: 0.0142
     parameters: 1.21
   diagnosis:
   - source_link: middle_pelvis
@@ -331,66 +331,60 @@ rejected:
     source_value: '[-0.01606, -0.03559, -0.001] m'
     image_value: '[0.03, -0.025, -0.001] m'
     relative: 1.2099597094522925
-  - source_link: middle_abdomen
-    image_link: middle_abdomen
-    quantity: rotational inertia
-    source_value: ixy -0.01968 kg m^2
-    image_value: ixy 0.01968 kg m^2
-    relative: 0.6934592744786789
   - source_link: middle_thorax
     image_link: middle_thorax
     quantity: rotational inertia
     source_value: ixy -0.02428 kg m^2
     image_value: ixy 0.02428 kg m^2
-    relative: 0.6933730783270395
+    relative: 0.6933730783270396
   - source_link: left_clavicle
     image_link: left_clavicle
     quantity: rotational inertia
     source_value: ixz 6.283e-05 kg m^2
     image_value: ixz -6.283e-05 kg m^2
-    relative: 0.4733293403536851
+    relative: 0.4733293403536848
   - source_link: right_clavicle
     image_link: right_clavicle
     quantity: rotational inertia
     source_value: ixz 6.283e-05 kg m^2
     image_value: ixz -6.283e-05 kg m^2
-    relative: 0.4733293403536851
-  - source_link: right_hand
-    image_link: right_hand
-    quantity: rotational inertia
-    source_value: iyz 0.0006 kg m^2
-    image_value: iyz -0.0006 kg m^2
-    relative: 0.25201122259152137
+    relative: 0.4733293403536848
   - source_link: left_hand
     image_link: left_hand
     quantity: rotational inertia
     source_value: iyz 0.0006 kg m^2
     image_value: iyz -0.0006 kg m^2
-    relative: 0.2520112225915213
+    relative: 0.25201122259152126
+  - source_link: right_hand
+    image_link: right_hand
+    quantity: rotational inertia
+    source_value: iyz 0.0006 kg m^2
+    image_value: iyz -0.0006 kg m^2
+    relative: 0.25201122259152126
   - source_link: left_upperarm_virtual
     image_link: left_upperarm_virtual
     quantity: joint origin
     source_value: '[0.02557, -0.07096, 0] m'
-    image_value: '[0.03996, -0.06397, 0] m'
-    relative: 0.2121299627844112
+    image_value: '[0.03996, -0.06397, -4.886e-17] m'
+    relative: 0.21212996278441154
   - source_link: right_upperarm_virtual
     image_link: right_upperarm_virtual
     quantity: joint origin
     source_value: '[0.02557, -0.07096, 0] m'
-    image_value: '[0.03996, -0.06397, 0] m'
-    relative: 0.2121299627844112
+    image_value: '[0.03996, -0.06397, 6.216e-17] m'
+    relative: 0.21212996278441154
   - source_link: left_lowerarm
     image_link: left_lowerarm
     quantity: rotational inertia
     source_value: iyz 0.00067 kg m^2
     image_value: iyz -0.00067 kg m^2
-    relative: 0.1668741922992408
+    relative: 0.16687419229924075
   - source_link: right_lowerarm
     image_link: right_lowerarm
     quantity: rotational inertia
     source_value: iyz 0.00067 kg m^2
     image_value: iyz -0.00067 kg m^2
-    relative: 0.1668741922992408
+    relative: 0.16687419229924075
   - source_link: left_upperleg
     image_link: left_upperleg
     quantity: CoM
@@ -420,13 +414,13 @@ rejected:
     quantity: CoM
     source_value: '[0.005, -0.125, 0.007] m'
     image_value: '[0.005, -0.125, -0.007] m'
-    relative: 0.11173572234462747
+    relative: 0.11173572234462724
   - source_link: right_upperarm
     image_link: right_upperarm
     quantity: CoM
     source_value: '[0.005, -0.125, 0.007] m'
     image_value: '[0.005, -0.125, -0.007] m'
-    relative: 0.11173572234462747
+    relative: 0.11173572234462724
   - source_link: left_lowerleg
     image_link: left_lowerleg
     quantity: rotational inertia
@@ -439,18 +433,24 @@ rejected:
     source_value: iyz -0.00174 kg m^2
     image_value: iyz 0.00174 kg m^2
     relative: 0.06411953132938199
+  - source_link: middle_abdomen
+    image_link: middle_abdomen
+    quantity: rotational inertia
+    source_value: iyz 0.00097 kg m^2
+    image_value: iyz -0.00097 kg m^2
+    relative: 0.035207696305817535
 - name: r180_[0.224,-0.975,0]
   description: rotation by 180 deg about [0.224,-0.975,0]
   R: [[-0.8995156235160033, -0.4368885934086808, 0.0], [-0.4368885934086808, 0.8995156235160034, 0.0],
     [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: inertia residual 0.249 > tol 0.02
+  reason: inertia residual 0.0376 > tol 0.02
   residuals:
-    com: 0.0187
-    inertia: 0.249
-    mass_matrix_js: 0.00746
-    mass_matrix: 0.0107
-    potential: 0.00909
+    com: 0.0176
+    inertia: 0.0376
+    mass_matrix_js: 0.0
+    mass_matrix: 0.00762
+    potential: 0.00661
     parameters: 1.21
   diagnosis:
   - source_link: middle_pelvis
@@ -459,11 +459,5 @@ rejected:
     source_value: '[-0.01606, -0.03559, 0.001] m'
     image_value: '[0.03, -0.025, -0.001] m'
     relative: 1.211042414813332
-  - source_link: middle_abdomen
-    image_link: middle_abdomen
-    quantity: rotational inertia
-    source_value: ixy -0.01968 kg m^2
-    image_value: ixy 0.01968 kg m^2
-    relative: 0.6942494745303363
 artifacts:
   representations: {file: human.symmetry.npz, sha256: 4770fef53079ca1afa2b2a3dd2efc81fb986e4e25cfd091db73013ab6b470cea}

@@ -198,23 +198,23 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.096 > tol 0.02
   residuals:
-    com: 0.0138
+    com: 0.0122
     inertia: 0.096
-    mass_matrix_js: 0.035
-    mass_matrix: 0.00655
-    potential: 0.0072
+    mass_matrix_js: 0.0332
+    mass_matrix: 0.00624
+    potential: 0.00702
     parameters: 96.0
   diagnosis:
   - source_link: r_upper_leg
     image_link: l_upper_leg
     quantity: rotational inertia
-    source_value: ixx 1.402e-36 kg m^2
+    source_value: ixx 1.403e-36 kg m^2
     image_value: ixx 0.007591 kg m^2
-    relative: 95.96666447476447
+    relative: 95.96666447476446
   - source_link: r_lower_leg
     image_link: l_lower_leg
     quantity: rotational inertia
-    source_value: iyy 4.493e-27 kg m^2
+    source_value: iyy 4.497e-27 kg m^2
     image_value: iyy 0.004451 kg m^2
     relative: 55.17757757236755
   - source_link: r_ankle_1
@@ -222,19 +222,19 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 5.421e-20 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 8.779604715746148
+    relative: 8.779604715746144
   - source_link: r_hip_2
     image_link: l_hip_2
     quantity: rotational inertia
     source_value: iyy -5.421e-20 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 8.64333265795158
+    relative: 8.643332657951579
   - source_link: r_hip_1
     image_link: l_hip_1
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 6.894242529161511
+    relative: 6.894242529161512
   - source_link: chest
     image_link: chest
     quantity: joint origin
@@ -283,30 +283,6 @@ rejected:
     source_value: '[-9.394e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
     relative: 0.7067477162339914
-  - source_link: l_hand
-    image_link: l_hand
-    quantity: CoM
-    source_value: '[0.07023, 0.00805, 0.007001] m'
-    image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.30036092816042853
-  - source_link: r_hand
-    image_link: r_hand
-    quantity: CoM
-    source_value: '[0.07023, 0.00805, -0.007001] m'
-    image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.3003574849896582
-  - source_link: r_forearm
-    image_link: r_forearm
-    quantity: CoM
-    source_value: '[0.0003469, -0.066, 0.004759] m'
-    image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423556124783435
-  - source_link: l_forearm
-    image_link: l_forearm
-    quantity: CoM
-    source_value: '[-0.0003465, 0.066, -0.004759] m'
-    image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14423517652921647
   - source_link: r_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
@@ -336,7 +312,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02407, 0.0006138, 0.008584] m'
     image_value: '[0.02407, -0.0006139, 0.008585] m'
-    relative: 0.048031228192269966
+    relative: 0.04803122821061375
   - source_link: l_shoulder_1
     image_link: l_shoulder_1
     quantity: CoM
@@ -349,11 +325,11 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.115 > tol 0.02
   residuals:
-    com: 0.0138
+    com: 0.0122
     inertia: 0.115
-    mass_matrix_js: 0.0289
-    mass_matrix: 0.00652
-    potential: 0.0072
+    mass_matrix_js: 0.0277
+    mass_matrix: 0.00625
+    potential: 0.00702
     parameters: 1.88
   diagnosis:
   - source_link: chest
@@ -386,18 +362,6 @@ rejected:
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
     relative: 0.5408767501975992
-  - source_link: r_hand
-    image_link: l_hand
-    quantity: CoM
-    source_value: '[0.07023, 0.00805, 0.007001] m'
-    image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.30036092813011084
-  - source_link: l_hand
-    image_link: r_hand
-    quantity: CoM
-    source_value: '[0.07023, 0.00805, -0.007001] m'
-    image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.30035748502640086
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
@@ -415,25 +379,13 @@ rejected:
     quantity: CoM
     source_value: '[-0.0054, -0.00163, 0.0172] m'
     image_value: '[-0.0054, 0.00163, 0.0172] m'
-    relative: 0.18010458786615044
+    relative: 0.18010836272212585
   - source_link: r_ankle_1
     image_link: r_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, -0.0172] m'
     image_value: '[-0.0054, 0.00163, -0.0172] m'
     relative: 0.1800995444881955
-  - source_link: l_forearm
-    image_link: r_forearm
-    quantity: CoM
-    source_value: '[0.0003469, -0.066, 0.004759] m'
-    image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423556123296394
-  - source_link: r_forearm
-    image_link: l_forearm
-    quantity: CoM
-    source_value: '[-0.0003466, 0.066, -0.004759] m'
-    image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.1442351765309018
   - source_link: r_foot
     image_link: r_foot
     quantity: CoM
@@ -445,7 +397,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02407, 0.0006138, 0.008585] m'
     image_value: '[0.02407, -0.0006139, 0.008585] m'
-    relative: 0.04802873132698857
+    relative: 0.04802873132975975
   - source_link: r_lower_leg
     image_link: r_lower_leg
     quantity: CoM
@@ -455,26 +407,20 @@ rejected:
   - source_link: l_lower_leg
     image_link: l_lower_leg
     quantity: CoM
-    source_value: '[-0.1071, 0.001818, -0.00211] m'
+    source_value: '[-0.1071, 0.001818, -0.002109] m'
     image_value: '[-0.1071, 0.00182, 0.00211] m'
-    relative: 0.03938910106388752
-  - source_link: l_hip_2
-    image_link: l_hip_2
-    quantity: rotational inertia
-    source_value: ixz -1.084e-05 kg m^2
-    image_value: ixz 1.084e-05 kg m^2
-    relative: 0.03150112407470536
+    relative: 0.03937645175427297
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
   reason: inertia residual 0.115 > tol 0.02
   residuals:
-    com: 3.67e-05
+    com: 3.66e-05
     inertia: 0.115
     mass_matrix_js: 0.0319
     mass_matrix: 0.00114
-    potential: 4.48e-06
+    potential: 4.24e-06
     parameters: 96.0
   diagnosis:
   - source_link: r_upper_leg
@@ -488,25 +434,25 @@ rejected:
     quantity: rotational inertia
     source_value: iyy -1.588e-24 kg m^2
     image_value: iyy 0.004451 kg m^2
-    relative: 55.177577572367575
+    relative: 55.17757757236756
   - source_link: r_ankle_1
     image_link: l_ankle_1
     quantity: rotational inertia
     source_value: iyy 5.421e-20 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 8.779604715746144
+    relative: 8.779604715746146
   - source_link: r_hip_2
     image_link: l_hip_2
     quantity: rotational inertia
     source_value: iyy -5.421e-20 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 8.64333265795158
+    relative: 8.643332657951579
   - source_link: r_hip_1
     image_link: l_hip_1
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 6.894242529161511
+    relative: 6.894242529161512
   - source_link: l_hip_1
     image_link: r_hip_1
     quantity: rotational inertia
@@ -523,7 +469,7 @@ rejected:
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
-    image_value: ixx 4.655e-45 kg m^2
+    image_value: ixx -2.004e-45 kg m^2
     relative: 1.0
   - source_link: l_lower_leg
     image_link: r_lower_leg

@@ -188,23 +188,23 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.0616 > tol 0.02
   residuals:
-    com: 0.0138
+    com: 0.0122
     inertia: 0.0616
-    mass_matrix_js: 0.0383
-    mass_matrix: 0.0065
-    potential: 0.00754
+    mass_matrix_js: 0.0376
+    mass_matrix: 0.00628
+    potential: 0.00741
     parameters: 61.6
   diagnosis:
   - source_link: r_upper_leg
     image_link: l_upper_leg
     quantity: rotational inertia
-    source_value: ixx 1.402e-36 kg m^2
+    source_value: ixx 1.403e-36 kg m^2
     image_value: ixx 0.007591 kg m^2
-    relative: 61.64961941648665
+    relative: 61.64961941648664
   - source_link: r_lower_leg
     image_link: l_lower_leg
     quantity: rotational inertia
-    source_value: iyy 4.493e-27 kg m^2
+    source_value: iyy 4.497e-27 kg m^2
     image_value: iyy 0.004451 kg m^2
     relative: 35.44644045177415
   - source_link: r_ankle_1
@@ -212,19 +212,19 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 5.421e-20 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 5.640076085954532
+    relative: 5.640076085954529
   - source_link: r_hip_2
     image_link: l_hip_2
     quantity: rotational inertia
     source_value: iyy -5.421e-20 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 5.5525340155270895
+    relative: 5.552534015527089
   - source_link: r_hip_1
     image_link: l_hip_1
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 4.428906958619254
+    relative: 4.428906958619255
   - source_link: chest
     image_link: chest
     quantity: joint origin
@@ -273,30 +273,6 @@ rejected:
     source_value: '[-9.394e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
     relative: 0.7067477162339914
-  - source_link: l_hand
-    image_link: l_hand
-    quantity: CoM
-    source_value: '[0.07023, 0.00805, 0.007001] m'
-    image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.30036092816042853
-  - source_link: r_hand
-    image_link: r_hand
-    quantity: CoM
-    source_value: '[0.07023, 0.00805, -0.007001] m'
-    image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.3003574849896582
-  - source_link: r_forearm
-    image_link: r_forearm
-    quantity: CoM
-    source_value: '[0.0003469, -0.066, 0.004759] m'
-    image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423556124783435
-  - source_link: l_forearm
-    image_link: l_forearm
-    quantity: CoM
-    source_value: '[-0.0003465, 0.066, -0.004759] m'
-    image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14423517652921647
   - source_link: torso_1
     image_link: torso_1
     quantity: rotational inertia
@@ -326,7 +302,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02407, 0.0006138, 0.008584] m'
     image_value: '[0.02407, -0.0006139, 0.008585] m'
-    relative: 0.048031228192269966
+    relative: 0.04803122821061375
   - source_link: l_shoulder_1
     image_link: l_shoulder_1
     quantity: CoM
@@ -339,11 +315,11 @@ rejected:
   stage: dynamics
   reason: inertia residual 0.0737 > tol 0.02
   residuals:
-    com: 0.0138
+    com: 0.0122
     inertia: 0.0737
-    mass_matrix_js: 0.0301
-    mass_matrix: 0.00644
-    potential: 0.00754
+    mass_matrix_js: 0.027
+    mass_matrix: 0.00622
+    potential: 0.00741
     parameters: 1.88
   diagnosis:
   - source_link: chest
@@ -376,42 +352,18 @@ rejected:
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
     relative: 0.5213099889346684
-  - source_link: r_hand
-    image_link: l_hand
-    quantity: CoM
-    source_value: '[0.07023, 0.00805, 0.007001] m'
-    image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.30036092813011084
-  - source_link: l_hand
-    image_link: r_hand
-    quantity: CoM
-    source_value: '[0.07023, 0.00805, -0.007001] m'
-    image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.30035748502640086
   - source_link: l_ankle_1
     image_link: l_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, 0.0172] m'
     image_value: '[-0.0054, 0.00163, 0.0172] m'
-    relative: 0.18010458786615044
+    relative: 0.18010836272212585
   - source_link: r_ankle_1
     image_link: r_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, -0.0172] m'
     image_value: '[-0.0054, 0.00163, -0.0172] m'
     relative: 0.1800995444881955
-  - source_link: l_forearm
-    image_link: r_forearm
-    quantity: CoM
-    source_value: '[0.0003469, -0.066, 0.004759] m'
-    image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423556123296394
-  - source_link: r_forearm
-    image_link: l_forearm
-    quantity: CoM
-    source_value: '[-0.0003466, 0.066, -0.004759] m'
-    image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.1442351765309018
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
@@ -435,7 +387,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02407, 0.0006138, 0.008585] m'
     image_value: '[0.02407, -0.0006139, 0.008585] m'
-    relative: 0.04802873132698857
+    relative: 0.04802873132975975
   - source_link: r_lower_leg
     image_link: r_lower_leg
     quantity: CoM
@@ -445,26 +397,20 @@ rejected:
   - source_link: l_lower_leg
     image_link: l_lower_leg
     quantity: CoM
-    source_value: '[-0.1071, 0.001818, -0.00211] m'
+    source_value: '[-0.1071, 0.001818, -0.002109] m'
     image_value: '[-0.1071, 0.00182, 0.00211] m'
-    relative: 0.03938910106388752
-  - source_link: l_hip_2
-    image_link: l_hip_2
-    quantity: rotational inertia
-    source_value: ixz -1.084e-05 kg m^2
-    image_value: ixz 1.084e-05 kg m^2
-    relative: 0.03150112407470536
+    relative: 0.03937645175427297
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
   reason: inertia residual 0.0737 > tol 0.02
   residuals:
-    com: 3.67e-05
+    com: 3.66e-05
     inertia: 0.0737
     mass_matrix_js: 0.034
     mass_matrix: 0.00114
-    potential: 4.18e-06
+    potential: 3.91e-06
     parameters: 61.6
   diagnosis:
   - source_link: r_upper_leg
@@ -478,25 +424,25 @@ rejected:
     quantity: rotational inertia
     source_value: iyy -1.588e-24 kg m^2
     image_value: iyy 0.004451 kg m^2
-    relative: 35.446440451774166
+    relative: 35.44644045177416
   - source_link: r_ankle_1
     image_link: l_ankle_1
     quantity: rotational inertia
     source_value: iyy 5.421e-20 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 5.640076085954529
+    relative: 5.640076085954531
   - source_link: r_hip_2
     image_link: l_hip_2
     quantity: rotational inertia
     source_value: iyy -5.421e-20 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 5.5525340155270895
+    relative: 5.552534015527089
   - source_link: r_hip_1
     image_link: l_hip_1
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 4.428906958619254
+    relative: 4.428906958619255
   - source_link: l_hip_1
     image_link: r_hip_1
     quantity: rotational inertia
@@ -513,7 +459,7 @@ rejected:
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
-    image_value: ixx 4.655e-45 kg m^2
+    image_value: ixx -2.004e-45 kg m^2
     relative: 1.0
   - source_link: l_lower_leg
     image_link: r_lower_leg

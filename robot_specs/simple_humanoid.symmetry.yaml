@@ -212,21 +212,21 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.119 > tol 0.02
+  reason: com residual 0.0535 > tol 0.02
   residuals:
-    com: 0.119
+    com: 0.0535
     inertia: 0.0
-    mass_matrix_js: 0.0406
-    mass_matrix: 0.0686
-    potential: 0.0582
-    parameters: 0.805
+    mass_matrix_js: 0.00656
+    mass_matrix: 0.0164
+    potential: 0.0126
+    parameters: 2.0
   diagnosis:
-  - source_link: WAIST_LINK2
-    image_link: WAIST_LINK2
+  - source_link: WAIST_LINK1
+    image_link: WAIST_LINK1
     quantity: CoM
-    source_value: '[-0.11, 0, 0.25] m'
-    image_value: '[0.11, 0, 0.25] m'
-    relative: 0.8054772285320337
+    source_value: '[1.225e-17, 0, 0.1] m'
+    image_value: '[-3.463e-33, 0, -0.1] m'
+    relative: 2.0000000000000004
   - source_link: LLEG_LINK3
     image_link: LLEG_LINK3
     quantity: CoM
@@ -243,21 +243,21 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.119 > tol 0.02
+  reason: com residual 0.0535 > tol 0.02
   residuals:
-    com: 0.119
+    com: 0.0535
     inertia: 0.0
-    mass_matrix_js: 0.0406
-    mass_matrix: 0.0686
-    potential: 0.0582
-    parameters: 0.805
+    mass_matrix_js: 0.00656
+    mass_matrix: 0.0164
+    potential: 0.0126
+    parameters: 2.0
   diagnosis:
-  - source_link: WAIST_LINK2
-    image_link: WAIST_LINK2
+  - source_link: WAIST_LINK1
+    image_link: WAIST_LINK1
     quantity: CoM
-    source_value: '[-0.11, 0, 0.25] m'
-    image_value: '[0.11, 0, 0.25] m'
-    relative: 0.8054772285320337
+    source_value: '[1.225e-17, 0, 0.1] m'
+    image_value: '[-3.463e-33, 0, -0.1] m'
+    relative: 2.0000000000000004
   - source_link: LLEG_LINK3
     image_link: RLEG_LINK3
     quantity: CoM

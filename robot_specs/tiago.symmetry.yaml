@@ -255,8 +255,8 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the axis line of hand_index_abd_joint through [0.1081, 0.9276, 0.733]
-    m; nearest joint of the same type is hand_little_abd_joint, its line through [0.078, 0.5794, 0.7385]
+  reason: 'joint origin: R maps the axis line of hand_thumb_abd_joint through [0.1215, 0.777, 0.7977]
+    m; nearest joint of the same type is hand_thumb_abd_joint, its line through [0.0646, 0.805, 0.7977]
     m'
   residuals: {}
   diagnosis: []

@@ -467,7 +467,7 @@ rejected:
     inertia: 0.0132
     mass_matrix_js: 0.000687
     mass_matrix: 0.000687
-    potential: 5.06e-05
+    potential: 5.05e-05
     parameters: 2.0
   diagnosis:
   - source_link: wheel_left_link

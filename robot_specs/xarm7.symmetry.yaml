@@ -128,7 +128,7 @@ rejected:
     [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of joint2 through [-0.0, 0.0, -0.267] m; nearest joint of
-    the same type is joint2, its line through [-0.0, 0.0, 0.267] m'
+    the same type is joint2, its line through [0.0, -0.0, 0.267] m'
   residuals: {}
   diagnosis: []
 - name: r180_[1,0.00688,0]
@@ -137,7 +137,7 @@ rejected:
     [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.267] m; nearest joint of
-    the same type is joint2, its line through [0.0, -0.0, 0.267] m'
+    the same type is joint2, its line through [-0.0, 0.0, 0.267] m'
   residuals: {}
   diagnosis: []
 - name: s_n[1,0.00688,0]
