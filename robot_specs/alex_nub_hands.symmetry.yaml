@@ -89,7 +89,7 @@ group:
   label: C2xC2
   order: 4
   point_group: C2v
-  generators: [r180_z, 's_n[0.224,-0.975,0]']
+  generators: [r180_z, s_xz]
   cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
   elements:
   - name: e
@@ -207,25 +207,24 @@ group:
         0.0]
     branch_permutations:
       b1: [0]
-  - name: s_n[0.224,-0.975,0]
-    description: reflection through the plane with normal [0.224,-0.975,0]
-    R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
-      [0.0, 0.0, 1.0]]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1, 2, 12, 13, 14, 15, 16, 17, 18, 10, 11, 3, 4, 5, 6, 7, 8, 9]
       sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1]
-      offset: [0.45128977575042484, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 3.141592653589793]
     status: approximate
     preserves_gravity: true
     feasible_limits: false
-    limit_mismatch: 0.21547449185944656
+    limit_mismatch: 0.600000888771499
     residuals:
-      com: 0.00387
+      com: 0.00404
       inertia: 0.0107
-      mass_matrix_js: 0.00202
-      mass_matrix: 0.00202
-      potential: 0.000259
+      mass_matrix_js: 0.00196
+      mass_matrix: 0.00196
+      potential: 0.000263
       parameters: 0.214
     diagnosis:
     - source_link: Head
@@ -233,191 +232,43 @@ group:
       quantity: CoM
       source_value: '[0.03237, 0.003568, 0.007163] m'
       image_value: '[0.03237, -0.003568, 0.007163] m'
-      relative: 0.21400826749434415
+      relative: 0.214008267494344
     - source_link: LeftWristRollLink
       image_link: RightWristRollLink
       quantity: CoM
       source_value: '[4.053e-05, -0.01038, 0.0003553] m'
       image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-      relative: 0.17020735260134356
+      relative: 0.17020735260134418
     - source_link: RightWristRollLink
       image_link: LeftWristRollLink
       quantity: CoM
       source_value: '[-4.81e-05, 0.01214, 0.000196] m'
       image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-      relative: 0.14561708981589247
+      relative: 0.14561708981589544
     - source_link: RightElbowPitchLink
       image_link: LeftElbowPitchLink
       quantity: rotational inertia
       source_value: izz 0.0003922 kg m^2
       image_value: izz 0.0004897 kg m^2
-      relative: 0.14412256404897336
+      relative: 0.1441225640489734
     - source_link: LeftElbowPitchLink
       image_link: RightElbowPitchLink
       quantity: rotational inertia
       source_value: izz 0.0004897 kg m^2
       image_value: izz 0.0003922 kg m^2
-      relative: 0.12801913334347345
-    - source_link: Pelvis
-      image_link: Pelvis
-      quantity: rotational inertia
-      source_value: ixy -0.001955 kg m^2
-      image_value: ixy -0.000125 kg m^2
-      relative: 0.11782156129705063
+      relative: 0.12801913334347365
     - source_link: NeckYawLink
       image_link: NeckYawLink
       quantity: rotational inertia
       source_value: iyz 0.0004369 kg m^2
       image_value: iyz -0.0004369 kg m^2
-      relative: 0.11775504070792189
+      relative: 0.1177550407079219
     - source_link: RightShoulderYawLink
       image_link: LeftShoulderYawLink
       quantity: rotational inertia
       source_value: iyy 0.0246 kg m^2
       image_value: iyy 0.02655 kg m^2
-      relative: 0.10055921697615844
-    - source_link: LeftShoulderYawLink
-      image_link: RightShoulderYawLink
-      quantity: rotational inertia
-      source_value: iyy 0.02655 kg m^2
-      image_value: iyy 0.0246 kg m^2
-      relative: 0.0931391685574198
-    - source_link: SpineYawLink
-      image_link: SpineYawLink
-      quantity: rotational inertia
-      source_value: ixy -0.0002085 kg m^2
-      image_value: ixy 0.0002085 kg m^2
-      relative: 0.0588177593839181
-    - source_link: SpineRollLink
-      image_link: SpineRollLink
-      quantity: CoM
-      source_value: '[-0.01433, -0.000626, 0.019] m'
-      image_value: '[-0.01433, 0.000626, 0.019] m'
-      relative: 0.05260345550476306
-    - source_link: LeftGripperYawLink
-      image_link: RightGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, -0.02124] m'
-      image_value: '[-0.000217, -0.000349, -0.02124] m'
-      relative: 0.03285792038654067
-    - source_link: RightGripperYawLink
-      image_link: LeftGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, -0.02124] m'
-      image_value: '[-0.000217, -0.000349, -0.02124] m'
-      relative: 0.03285792038654067
-    link_residuals:
-      Pelvis: [0.0, 0.00580573, 0.0252913, 0.0, 0.0362005, 0.0362005, 0.0, 0.0746947, 0.00160068, 0.006973,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      SpineYawLink: [0.0, 0.0, 0.0266187, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      SpineRollLink: [0.0, 0.0, 0.0526035, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      Torso: [0.0, 0.0, 0.000735977, 0.0, 0.0, 0.0, 0.0, 0.000488258, 0.0, 0.00198343, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      LeftShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00382705, 0.00353357, 0.00396206, 0.000933284, 0.000316964,
-        0.000792411, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderRollLink: [0.0, 0.000629596, 0.000244134, 3.38204e-05, 0.000120788, 0.00038652, 0.000265733,
-        0.000869671, 0.000314048, 0.000144945, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftShoulderYawLink: [0.0, 0.000626483, 0.0018583, 0.00228473, 0.0504624, 0.0515465, 0.00168032,
-        0.000266424, 0.041644, 4.74816e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftElbowPitchLink: [0.0, 0.0175902, 0.0654489, 0.0205264, 0.0816086, 0.0282423, 0.086865, 0.0143439,
-        0.00472189, 0.0215603, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristYawLink: [0.0, 0.000171413, 0.000332843, 4.7922e-05, 0.00111, 0.00123141, 0.000901878,
-        0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
-        0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-      NeckYawLink: [0.0, 0.0, 0.0332285, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      Head: [0.0, 0.0, 0.214008, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
-        0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderRollLink: [0.0, 0.000629754, 0.000244195, 3.38288e-05, 0.000120745, 0.000386383, 0.000265638,
-        0.000869362, 0.000313936, 0.000144894, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightShoulderYawLink: [0.0, 0.000625062, 0.00185409, 0.00227954, 0.0544825, 0.055653, 0.00181418,
-        0.000287649, 0.0449616, 5.12642e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightElbowPitchLink: [0.0, 0.0177461, 0.066029, 0.0207083, 0.0918741, 0.0317948, 0.0977917, 0.0161482,
-        0.00531586, 0.0242724, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristYawLink: [0.0, 0.000171406, 0.000332829, 4.792e-05, 0.00111206, 0.00123369, 0.000903548,
-        0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
-        0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: s_n[0.975,0.224,0]
-    description: reflection through the plane with normal [0.975,0.224,0]
-    R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
-      [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 12, 13, 14, 15, 16, 17, 18, 10, 11, 3, 4, 5, 6, 7, 8, 9]
-      sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1]
-      offset: [-2.6903028778393683, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 1.2845220004962608
-    residuals:
-      com: 0.00938
-      inertia: 0.0128
-      mass_matrix_js: 0.00202
-      mass_matrix: 0.00202
-      potential: 0.000259
-      parameters: 0.362
-    diagnosis:
-    - source_link: Pelvis
-      image_link: Pelvis
-      quantity: CoM
-      source_value: '[0.009962, 0.003051, 0.05646] m'
-      image_value: '[-0.0103, -0.001599, 0.05646] m'
-      relative: 0.36201188473579987
-    - source_link: Head
-      image_link: Head
-      quantity: CoM
-      source_value: '[0.03237, 0.003568, 0.007163] m'
-      image_value: '[0.03237, -0.003568, 0.007163] m'
-      relative: 0.21400826749434432
-    - source_link: LeftWristRollLink
-      image_link: RightWristRollLink
-      quantity: CoM
-      source_value: '[4.053e-05, -0.01038, 0.0003553] m'
-      image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-      relative: 0.1702073526013446
-    - source_link: RightWristRollLink
-      image_link: LeftWristRollLink
-      quantity: CoM
-      source_value: '[-4.81e-05, 0.01214, 0.000196] m'
-      image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-      relative: 0.14561708981589247
-    - source_link: RightElbowPitchLink
-      image_link: LeftElbowPitchLink
-      quantity: rotational inertia
-      source_value: izz 0.0003922 kg m^2
-      image_value: izz 0.0004897 kg m^2
-      relative: 0.14412256404897336
-    - source_link: LeftElbowPitchLink
-      image_link: RightElbowPitchLink
-      quantity: rotational inertia
-      source_value: izz 0.0004897 kg m^2
-      image_value: izz 0.0003922 kg m^2
-      relative: 0.12801913334347345
-    - source_link: NeckYawLink
-      image_link: NeckYawLink
-      quantity: rotational inertia
-      source_value: iyz 0.0004369 kg m^2
-      image_value: iyz -0.0004369 kg m^2
-      relative: 0.11775504070792189
-    - source_link: RightShoulderYawLink
-      image_link: LeftShoulderYawLink
-      quantity: rotational inertia
-      source_value: iyy 0.0246 kg m^2
-      image_value: iyy 0.02655 kg m^2
-      relative: 0.10055921697615837
+      relative: 0.10055921697615865
     - source_link: LeftShoulderYawLink
       image_link: RightShoulderYawLink
       quantity: rotational inertia
@@ -429,28 +280,34 @@ group:
       quantity: rotational inertia
       source_value: ixy -0.0002085 kg m^2
       image_value: ixy 0.0002085 kg m^2
-      relative: 0.05881775938391802
+      relative: 0.05881775938391808
+    - source_link: Pelvis
+      image_link: Pelvis
+      quantity: CoM
+      source_value: '[-0.0103, 0.001599, 0.05646] m'
+      image_value: '[-0.0103, -0.001599, 0.05646] m'
+      relative: 0.05570338545127768
     - source_link: SpineRollLink
       image_link: SpineRollLink
       quantity: CoM
       source_value: '[-0.01433, -0.000626, 0.019] m'
       image_value: '[-0.01433, 0.000626, 0.019] m'
-      relative: 0.05260345550476301
+      relative: 0.05260345550476299
     - source_link: LeftGripperYawLink
       image_link: RightGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, -0.02124] m'
-      image_value: '[-0.000217, -0.000349, -0.02124] m'
-      relative: 0.03285792038654068
+      quantity: rotational inertia
+      source_value: ixz 3.7e-06 kg m^2
+      image_value: ixz -3.7e-06 kg m^2
+      relative: 0.03439734154234838
     - source_link: RightGripperYawLink
       image_link: LeftGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, -0.02124] m'
-      image_value: '[-0.000217, -0.000349, -0.02124] m'
-      relative: 0.03285792038654068
+      quantity: rotational inertia
+      source_value: ixz 3.7e-06 kg m^2
+      image_value: ixz -3.7e-06 kg m^2
+      relative: 0.03439734154234838
     link_residuals:
-      Pelvis: [0.0, 0.352835, 0.0809947, 0.0, 0.0362005, 0.0362005, 0.0, 0.0746947, 0.0883506, 0.0202812,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      Pelvis: [0.0, 0.0, 0.0557034, 0.0, 0.0, 0.0, 0.0, 0.0102075, 0.0, 0.0133082, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       SpineYawLink: [0.0, 0.0, 0.0266187, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       SpineRollLink: [0.0, 0.0, 0.0526035, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
@@ -469,8 +326,8 @@ group:
         0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
         0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftGripperYawLink: [0.0, 0.0204303, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0223247, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
       NeckYawLink: [0.0, 0.0, 0.0332285, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       Head: [0.0, 0.0, 0.214008, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
@@ -487,11 +344,168 @@ group:
         0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
         0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
+      RightGripperYawLink: [0.0, 0.0204303, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0223247, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [0]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 12, 13, 14, 15, 16, 17, 18, 10, 11, 3, 4, 5, 6, 7, 8, 9]
+      sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1]
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: false
+    limit_mismatch: 1.4999964923557072
+    residuals:
+      com: 0.00931
+      inertia: 0.0107
+      mass_matrix_js: 0.00196
+      mass_matrix: 0.00196
+      potential: 0.000263
+      parameters: 0.359
+    diagnosis:
+    - source_link: Pelvis
+      image_link: Pelvis
+      quantity: CoM
+      source_value: '[0.0103, -0.001599, 0.05646] m'
+      image_value: '[-0.0103, -0.001599, 0.05646] m'
+      relative: 0.3586406211512844
+    - source_link: Head
+      image_link: Head
+      quantity: CoM
+      source_value: '[0.03237, 0.003568, 0.007163] m'
+      image_value: '[0.03237, -0.003568, 0.007163] m'
+      relative: 0.21400826749434412
+    - source_link: LeftWristRollLink
+      image_link: RightWristRollLink
+      quantity: CoM
+      source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+      image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+      relative: 0.1702073526013442
+    - source_link: RightWristRollLink
+      image_link: LeftWristRollLink
+      quantity: CoM
+      source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+      image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+      relative: 0.14561708981589544
+    - source_link: RightElbowPitchLink
+      image_link: LeftElbowPitchLink
+      quantity: rotational inertia
+      source_value: izz 0.0003922 kg m^2
+      image_value: izz 0.0004897 kg m^2
+      relative: 0.14412256404897342
+    - source_link: LeftElbowPitchLink
+      image_link: RightElbowPitchLink
+      quantity: rotational inertia
+      source_value: izz 0.0004897 kg m^2
+      image_value: izz 0.0003922 kg m^2
+      relative: 0.12801913334347367
+    - source_link: NeckYawLink
+      image_link: NeckYawLink
+      quantity: rotational inertia
+      source_value: iyz 0.0004369 kg m^2
+      image_value: iyz -0.0004369 kg m^2
+      relative: 0.1177550407079219
+    - source_link: RightShoulderYawLink
+      image_link: LeftShoulderYawLink
+      quantity: rotational inertia
+      source_value: iyy 0.0246 kg m^2
+      image_value: iyy 0.02655 kg m^2
+      relative: 0.10055921697615865
+    - source_link: LeftShoulderYawLink
+      image_link: RightShoulderYawLink
+      quantity: rotational inertia
+      source_value: iyy 0.02655 kg m^2
+      image_value: iyy 0.0246 kg m^2
+      relative: 0.09313916855741974
+    - source_link: SpineYawLink
+      image_link: SpineYawLink
+      quantity: rotational inertia
+      source_value: ixy -0.0002085 kg m^2
+      image_value: ixy 0.0002085 kg m^2
+      relative: 0.058817759383918124
+    - source_link: SpineRollLink
+      image_link: SpineRollLink
+      quantity: CoM
+      source_value: '[-0.01433, -0.000626, 0.019] m'
+      image_value: '[-0.01433, 0.000626, 0.019] m'
+      relative: 0.05260345550476306
+    - source_link: LeftGripperYawLink
+      image_link: RightGripperYawLink
+      quantity: rotational inertia
+      source_value: ixz 3.7e-06 kg m^2
+      image_value: ixz -3.7e-06 kg m^2
+      relative: 0.03439734154234838
+    - source_link: RightGripperYawLink
+      image_link: LeftGripperYawLink
+      quantity: rotational inertia
+      source_value: ixz 3.7e-06 kg m^2
+      image_value: ixz -3.7e-06 kg m^2
+      relative: 0.03439734154234838
+    link_residuals:
+      Pelvis: [0.0, 0.358641, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0102075, 0.0899513, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      SpineYawLink: [0.0, 0.0, 0.0266187, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      SpineRollLink: [0.0, 0.0, 0.0526035, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      Torso: [0.0, 0.0, 0.000735977, 0.0, 0.0, 0.0, 0.0, 0.000488258, 0.0, 0.00198343, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      LeftShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00382705, 0.00353357, 0.00396206, 0.000933284, 0.000316964,
+        0.000792411, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftShoulderRollLink: [0.0, 0.000629596, 0.000244134, 3.38204e-05, 0.000120788, 0.00038652, 0.000265733,
+        0.000869671, 0.000314048, 0.000144945, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftShoulderYawLink: [0.0, 0.000626483, 0.0018583, 0.00228473, 0.0504624, 0.0515465, 0.00168032,
+        0.000266424, 0.041644, 4.74816e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftElbowPitchLink: [0.0, 0.0175902, 0.0654489, 0.0205264, 0.0816086, 0.0282423, 0.086865, 0.0143439,
+        0.00472189, 0.0215603, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftWristYawLink: [0.0, 0.000171413, 0.000332843, 4.7922e-05, 0.00111, 0.00123141, 0.000901878,
+        0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
+        0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      LeftGripperYawLink: [0.0, 0.0204303, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0223247, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      NeckYawLink: [0.0, 0.0, 0.0332285, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      Head: [0.0, 0.0, 0.214008, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
+        0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightShoulderRollLink: [0.0, 0.000629754, 0.000244195, 3.38288e-05, 0.000120745, 0.000386383, 0.000265638,
+        0.000869362, 0.000313936, 0.000144894, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightShoulderYawLink: [0.0, 0.000625062, 0.00185409, 0.00227954, 0.0544825, 0.055653, 0.00181418,
+        0.000287649, 0.0449616, 5.12642e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightElbowPitchLink: [0.0, 0.0177461, 0.066029, 0.0207083, 0.0918741, 0.0317948, 0.0977917, 0.0161482,
+        0.00531586, 0.0242724, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightWristYawLink: [0.0, 0.000171406, 0.000332829, 4.792e-05, 0.00111206, 0.00123369, 0.000903548,
+        0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
+        0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RightGripperYawLink: [0.0, 0.0204303, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0223247, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
 rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -508,23 +522,5 @@ rejected:
     of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
   residuals: {}
   diagnosis: []
-- name: r180_[0.975,0.224,0]
-  description: rotation by 180 deg about [0.975,0.224,0]
-  R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
-    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
-  residuals: {}
-  diagnosis: []
-- name: r180_[0.224,-0.975,0]
-  description: rotation by 180 deg about [0.224,-0.975,0]
-  R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
-    of the same type is SpineRoll, its line through [-0.0, -0.0, 0.1573] m'
-  residuals: {}
-  diagnosis: []
 artifacts:
-  representations: {file: alex_nub_hands.symmetry.npz, sha256: 84129d2abd477c02b9114d17ef95d37704cd65aa1e5797c77b695c0d3b0f5a1b}
+  representations: {file: alex_nub_hands.symmetry.npz, sha256: 408bab86f11d9fed6f7737e646db51630c87bb7b5c861368e871613dd3aabc9b}

@@ -322,48 +322,29 @@ group:
     branch_permutations:
       b1: [0]
 rejected:
-- name: s_xy
-  description: reflection through the xy-plane
-  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
     of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
   residuals: {}
   diagnosis: []
-- name: i
-  description: inversion through the base origin
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
     of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
   residuals: {}
   diagnosis: []
-- name: r180_[0.975,0.224,0]
-  description: rotation by 180 deg about [0.975,0.224,0]
-  R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
-    of the same type is SpineRoll, its line through [-0.0, -0.0, 0.1573] m'
-  residuals: {}
-  diagnosis: []
-- name: r180_[0.224,-0.975,0]
-  description: rotation by 180 deg about [0.224,-0.975,0]
-  R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
-    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
-  residuals: {}
-  diagnosis: []
-- name: s_n[0.224,-0.975,0]
-  description: reflection through the plane with normal [0.224,-0.975,0]
-  R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
-    [0.0, 0.0, 1.0]]
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
   reason: mass_matrix_js residual 0.0379 > tol 0.02
   residuals:
-    com: 0.00422
+    com: 0.00437
     inertia: 0.0107
     mass_matrix_js: 0.0379
     mass_matrix: 0.0379
@@ -387,177 +368,55 @@ rejected:
     quantity: CoM
     source_value: '[0.03002, 0.005595, -0.02204] m'
     image_value: '[0.03002, 0.005595, -0.03034] m'
-    relative: 0.22040190811834304
+    relative: 0.22040190811834326
   - source_link: Head
     image_link: Head
     quantity: CoM
     source_value: '[0.03237, 0.003568, 0.007163] m'
     image_value: '[0.03237, -0.003568, 0.007163] m'
-    relative: 0.21400826749434415
+    relative: 0.214008267494344
   - source_link: Right_thumb_L2
     image_link: Left_thumb_L2
     quantity: CoM
     source_value: '[0.03002, 0.005595, 0.03034] m'
     image_value: '[0.03002, 0.005595, 0.02204] m'
-    relative: 0.1928179925659649
+    relative: 0.19281799256596538
   - source_link: LeftWristRollLink
     image_link: RightWristRollLink
     quantity: CoM
     source_value: '[4.053e-05, -0.01038, 0.0003553] m'
     image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.17020735260134356
+    relative: 0.17020735260134418
   - source_link: RightWristRollLink
     image_link: LeftWristRollLink
     quantity: CoM
     source_value: '[-4.81e-05, 0.01214, 0.000196] m'
     image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-    relative: 0.14561708981589247
+    relative: 0.14561708981589544
   - source_link: RightElbowPitchLink
     image_link: LeftElbowPitchLink
     quantity: rotational inertia
     source_value: izz 0.0003922 kg m^2
     image_value: izz 0.0004897 kg m^2
-    relative: 0.14412256404897336
+    relative: 0.1441225640489734
   - source_link: LeftElbowPitchLink
     image_link: RightElbowPitchLink
     quantity: rotational inertia
     source_value: izz 0.0004897 kg m^2
     image_value: izz 0.0003922 kg m^2
-    relative: 0.12801913334347345
-  - source_link: Pelvis
-    image_link: Pelvis
-    quantity: rotational inertia
-    source_value: ixy -0.001955 kg m^2
-    image_value: ixy -0.000125 kg m^2
-    relative: 0.11782156129705063
+    relative: 0.12801913334347365
   - source_link: NeckYawLink
     image_link: NeckYawLink
     quantity: rotational inertia
     source_value: iyz 0.0004369 kg m^2
     image_value: iyz -0.0004369 kg m^2
-    relative: 0.11775504070792189
+    relative: 0.1177550407079219
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
     source_value: iyy 0.0246 kg m^2
     image_value: iyy 0.02655 kg m^2
-    relative: 0.10055921697615844
-  - source_link: LeftShoulderYawLink
-    image_link: RightShoulderYawLink
-    quantity: rotational inertia
-    source_value: iyy 0.02655 kg m^2
-    image_value: iyy 0.0246 kg m^2
-    relative: 0.0931391685574198
-  - source_link: Right_thumb_L1
-    image_link: Left_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, -0.08334] m'
-    image_value: '[0.01461, -0.001891, -0.08957] m'
-    relative: 0.07362518004129101
-  - source_link: Left_thumb_L1
-    image_link: Right_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.08957] m'
-    image_value: '[0.01461, -0.001891, 0.08334] m'
-    relative: 0.06864317475262906
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: rotational inertia
-    source_value: ixy -0.0002085 kg m^2
-    image_value: ixy 0.0002085 kg m^2
-    relative: 0.0588177593839181
-  - source_link: SpineRollLink
-    image_link: SpineRollLink
-    quantity: CoM
-    source_value: '[-0.01433, -0.000626, 0.019] m'
-    image_value: '[-0.01433, 0.000626, 0.019] m'
-    relative: 0.05260345550476306
-- name: s_n[0.975,0.224,0]
-  description: reflection through the plane with normal [0.975,0.224,0]
-  R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
-    [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0379 > tol 0.02
-  residuals:
-    com: 0.00945
-    inertia: 0.0128
-    mass_matrix_js: 0.0379
-    mass_matrix: 0.0379
-    potential: 0.00663
-    parameters: 1.0
-  diagnosis:
-  - source_link: RightPsyonicAbilityBaseLink
-    image_link: Left_thumb_base
-    quantity: mass
-    source_value: 0.2 kg
-    image_value: 0.4 kg
-    relative: 1.0
-  - source_link: LeftPsyonicAbilityBaseLink
-    image_link: Right_thumb_base
-    quantity: CoM
-    source_value: '[0.02242, -0.000158, -0.05659] m'
-    image_value: '[0.04638, 0.003596, -0.09092] m'
-    relative: 0.6906525513701015
-  - source_link: Pelvis
-    image_link: Pelvis
-    quantity: CoM
-    source_value: '[0.009962, 0.003051, 0.05646] m'
-    image_value: '[-0.0103, -0.001599, 0.05646] m'
-    relative: 0.36201188473579987
-  - source_link: Left_thumb_L2
-    image_link: Right_thumb_L2
-    quantity: CoM
-    source_value: '[0.03002, 0.005595, -0.02204] m'
-    image_value: '[0.03002, 0.005595, -0.03034] m'
-    relative: 0.22040190811834323
-  - source_link: Head
-    image_link: Head
-    quantity: CoM
-    source_value: '[0.03237, 0.003568, 0.007163] m'
-    image_value: '[0.03237, -0.003568, 0.007163] m'
-    relative: 0.21400826749434432
-  - source_link: Right_thumb_L2
-    image_link: Left_thumb_L2
-    quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.03034] m'
-    image_value: '[0.03002, 0.005595, 0.02204] m'
-    relative: 0.1928179925659647
-  - source_link: LeftWristRollLink
-    image_link: RightWristRollLink
-    quantity: CoM
-    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
-    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.1702073526013446
-  - source_link: RightWristRollLink
-    image_link: LeftWristRollLink
-    quantity: CoM
-    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
-    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-    relative: 0.14561708981589247
-  - source_link: RightElbowPitchLink
-    image_link: LeftElbowPitchLink
-    quantity: rotational inertia
-    source_value: izz 0.0003922 kg m^2
-    image_value: izz 0.0004897 kg m^2
-    relative: 0.14412256404897336
-  - source_link: LeftElbowPitchLink
-    image_link: RightElbowPitchLink
-    quantity: rotational inertia
-    source_value: izz 0.0004897 kg m^2
-    image_value: izz 0.0003922 kg m^2
-    relative: 0.12801913334347345
-  - source_link: NeckYawLink
-    image_link: NeckYawLink
-    quantity: rotational inertia
-    source_value: iyz 0.0004369 kg m^2
-    image_value: iyz -0.0004369 kg m^2
-    relative: 0.11775504070792189
-  - source_link: RightShoulderYawLink
-    image_link: LeftShoulderYawLink
-    quantity: rotational inertia
-    source_value: iyy 0.0246 kg m^2
-    image_value: iyy 0.02655 kg m^2
-    relative: 0.10055921697615837
+    relative: 0.10055921697615865
   - source_link: LeftShoulderYawLink
     image_link: RightShoulderYawLink
     quantity: rotational inertia
@@ -581,12 +440,149 @@ rejected:
     quantity: rotational inertia
     source_value: ixy -0.0002085 kg m^2
     image_value: ixy 0.0002085 kg m^2
-    relative: 0.05881775938391802
+    relative: 0.05881775938391808
+  - source_link: Pelvis
+    image_link: Pelvis
+    quantity: CoM
+    source_value: '[-0.0103, 0.001599, 0.05646] m'
+    image_value: '[-0.0103, -0.001599, 0.05646] m'
+    relative: 0.05570338545127768
   - source_link: SpineRollLink
     image_link: SpineRollLink
     quantity: CoM
     source_value: '[-0.01433, -0.000626, 0.019] m'
     image_value: '[-0.01433, 0.000626, 0.019] m'
-    relative: 0.05260345550476301
+    relative: 0.05260345550476299
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0379 > tol 0.02
+  residuals:
+    com: 0.00938
+    inertia: 0.0107
+    mass_matrix_js: 0.0379
+    mass_matrix: 0.0379
+    potential: 0.00663
+    parameters: 1.0
+  diagnosis:
+  - source_link: RightPsyonicAbilityBaseLink
+    image_link: Left_thumb_base
+    quantity: mass
+    source_value: 0.2 kg
+    image_value: 0.4 kg
+    relative: 1.0
+  - source_link: LeftPsyonicAbilityBaseLink
+    image_link: Right_thumb_base
+    quantity: CoM
+    source_value: '[0.02242, -0.000158, -0.05659] m'
+    image_value: '[0.04638, 0.003596, -0.09092] m'
+    relative: 0.6906525513701014
+  - source_link: Pelvis
+    image_link: Pelvis
+    quantity: CoM
+    source_value: '[0.0103, -0.001599, 0.05646] m'
+    image_value: '[-0.0103, -0.001599, 0.05646] m'
+    relative: 0.3586406211512844
+  - source_link: Left_thumb_L2
+    image_link: Right_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, -0.02204] m'
+    image_value: '[0.03002, 0.005595, -0.03034] m'
+    relative: 0.22040190811834326
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.003568, 0.007163] m'
+    image_value: '[0.03237, -0.003568, 0.007163] m'
+    relative: 0.21400826749434412
+  - source_link: Right_thumb_L2
+    image_link: Left_thumb_L2
+    quantity: CoM
+    source_value: '[0.03002, 0.005595, 0.03034] m'
+    image_value: '[0.03002, 0.005595, 0.02204] m'
+    relative: 0.19281799256596532
+  - source_link: LeftWristRollLink
+    image_link: RightWristRollLink
+    quantity: CoM
+    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+    relative: 0.1702073526013442
+  - source_link: RightWristRollLink
+    image_link: LeftWristRollLink
+    quantity: CoM
+    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+    relative: 0.14561708981589544
+  - source_link: RightElbowPitchLink
+    image_link: LeftElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0003922 kg m^2
+    image_value: izz 0.0004897 kg m^2
+    relative: 0.14412256404897342
+  - source_link: LeftElbowPitchLink
+    image_link: RightElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0004897 kg m^2
+    image_value: izz 0.0003922 kg m^2
+    relative: 0.12801913334347367
+  - source_link: NeckYawLink
+    image_link: NeckYawLink
+    quantity: rotational inertia
+    source_value: iyz 0.0004369 kg m^2
+    image_value: iyz -0.0004369 kg m^2
+    relative: 0.1177550407079219
+  - source_link: RightShoulderYawLink
+    image_link: LeftShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.0246 kg m^2
+    image_value: iyy 0.02655 kg m^2
+    relative: 0.10055921697615865
+  - source_link: LeftShoulderYawLink
+    image_link: RightShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.02655 kg m^2
+    image_value: iyy 0.0246 kg m^2
+    relative: 0.09313916855741974
+  - source_link: Right_thumb_L1
+    image_link: Left_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, -0.08334] m'
+    image_value: '[0.01461, -0.001891, -0.08957] m'
+    relative: 0.07362518004129101
+  - source_link: Left_thumb_L1
+    image_link: Right_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, 0.08957] m'
+    image_value: '[0.01461, -0.001891, 0.08334] m'
+    relative: 0.06864317475262906
+  - source_link: SpineYawLink
+    image_link: SpineYawLink
+    quantity: rotational inertia
+    source_value: ixy -0.0002085 kg m^2
+    image_value: ixy 0.0002085 kg m^2
+    relative: 0.058817759383918124
+  - source_link: SpineRollLink
+    image_link: SpineRollLink
+    quantity: CoM
+    source_value: '[-0.01433, -0.000626, 0.019] m'
+    image_value: '[-0.01433, 0.000626, 0.019] m'
+    relative: 0.05260345550476306
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: alex_psyonic_hands.symmetry.npz, sha256: 9461f0d5a411138bf4ab9ddc0b8daa38b6a80f26c7ec2f04d1e7c6174a252471}

@@ -96,7 +96,7 @@ group:
   label: C2xC2
   order: 4
   point_group: C2v
-  generators: [r180_z, 's_n[0.224,-0.975,0]']
+  generators: [r180_z, s_xz]
   cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
   elements:
   - name: e
@@ -230,21 +230,20 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: s_n[0.224,-0.975,0]
-    description: reflection through the plane with normal [0.224,-0.975,0]
-    R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
-      [0.0, 0.0, 1.0]]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1, 2, 14, 15, 16, 17, 18, 19, 20, 22, 21, 12, 13, 3, 4, 5, 6, 7, 8, 9, 11, 10]
       sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1]
-      offset: [0.45128977575042484, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.21547449185944656
+    feasible_limits: true
+    limit_mismatch: 0.0
     residuals:
-      com: 0.00384
+      com: 0.00401
       inertia: 0.0107
       mass_matrix_js: 0.00201
       mass_matrix: 0.00201
@@ -256,82 +255,82 @@ group:
       quantity: CoM
       source_value: '[0.03237, 0.003568, 0.007163] m'
       image_value: '[0.03237, -0.003568, 0.007163] m'
-      relative: 0.21400826749434415
+      relative: 0.214008267494344
     - source_link: LeftWristRollLink
       image_link: RightWristRollLink
       quantity: CoM
       source_value: '[4.053e-05, -0.01038, 0.0003553] m'
       image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-      relative: 0.17020735260134356
+      relative: 0.17020735260134418
     - source_link: RightWristRollLink
       image_link: LeftWristRollLink
       quantity: CoM
       source_value: '[-4.81e-05, 0.01214, 0.000196] m'
       image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-      relative: 0.14561708981589247
+      relative: 0.14561708981589544
     - source_link: RightElbowPitchLink
       image_link: LeftElbowPitchLink
       quantity: rotational inertia
       source_value: izz 0.0003922 kg m^2
       image_value: izz 0.0004897 kg m^2
-      relative: 0.14412256404897336
+      relative: 0.1441225640489734
     - source_link: LeftElbowPitchLink
       image_link: RightElbowPitchLink
       quantity: rotational inertia
       source_value: izz 0.0004897 kg m^2
       image_value: izz 0.0003922 kg m^2
-      relative: 0.12801913334347345
-    - source_link: Pelvis
-      image_link: Pelvis
-      quantity: rotational inertia
-      source_value: ixy -0.001955 kg m^2
-      image_value: ixy -0.000125 kg m^2
-      relative: 0.11782156129705063
+      relative: 0.12801913334347365
     - source_link: NeckYawLink
       image_link: NeckYawLink
       quantity: rotational inertia
       source_value: iyz 0.0004369 kg m^2
       image_value: iyz -0.0004369 kg m^2
-      relative: 0.11775504070792189
+      relative: 0.1177550407079219
     - source_link: RightShoulderYawLink
       image_link: LeftShoulderYawLink
       quantity: rotational inertia
       source_value: iyy 0.0246 kg m^2
       image_value: iyy 0.02655 kg m^2
-      relative: 0.10055921697615844
+      relative: 0.10055921697615865
     - source_link: LeftShoulderYawLink
       image_link: RightShoulderYawLink
       quantity: rotational inertia
       source_value: iyy 0.02655 kg m^2
       image_value: iyy 0.0246 kg m^2
-      relative: 0.0931391685574198
+      relative: 0.09313916855741974
     - source_link: SpineYawLink
       image_link: SpineYawLink
       quantity: rotational inertia
       source_value: ixy -0.0002085 kg m^2
       image_value: ixy 0.0002085 kg m^2
-      relative: 0.0588177593839181
+      relative: 0.05881775938391808
+    - source_link: Pelvis
+      image_link: Pelvis
+      quantity: CoM
+      source_value: '[-0.0103, 0.001599, 0.05646] m'
+      image_value: '[-0.0103, -0.001599, 0.05646] m'
+      relative: 0.05570338545127768
     - source_link: SpineRollLink
       image_link: SpineRollLink
       quantity: CoM
       source_value: '[-0.01433, -0.000626, 0.019] m'
       image_value: '[-0.01433, 0.000626, 0.019] m'
-      relative: 0.05260345550476306
+      relative: 0.05260345550476299
     - source_link: LeftGripperYawLink
       image_link: RightGripperYawLink
       quantity: CoM
       source_value: '[-0.000217, 0.000349, -0.02124] m'
       image_value: '[-0.000217, -0.000349, -0.02124] m'
-      relative: 0.03285792038654067
+      relative: 0.0328579203865398
     - source_link: RightGripperYawLink
       image_link: LeftGripperYawLink
       quantity: CoM
       source_value: '[-0.000217, 0.000349, -0.02124] m'
       image_value: '[-0.000217, -0.000349, -0.02124] m'
-      relative: 0.03285792038654067
+      relative: 0.0328579203865398
     link_residuals:
-      Pelvis: [0.0, 0.00580573, 0.0252913, 0.0, 0.0362005, 0.0362005, 0.0, 0.0746947, 0.00160068, 0.006973,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      Pelvis: [0.0, 0.0, 0.0557034, 0.0, 0.0, 0.0, 0.0, 0.0102075, 0.0, 0.0133082, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       SpineYawLink: [0.0, 0.0, 0.0266187, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       SpineRollLink: [0.0, 0.0, 0.0526035, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
@@ -380,75 +379,74 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: s_n[0.975,0.224,0]
-    description: reflection through the plane with normal [0.975,0.224,0]
-    R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
-      [0.0, 0.0, 1.0]]
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1, 2, 14, 15, 16, 17, 18, 19, 20, 22, 21, 12, 13, 3, 4, 5, 6, 7, 8, 9, 11, 10]
       sign: [-1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1]
-      offset: [-2.6903028778393683, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
     feasible_limits: false
-    limit_mismatch: 1.2845220004962608
+    limit_mismatch: 1.4999964923557072
     residuals:
-      com: 0.0093
-      inertia: 0.0128
+      com: 0.00923
+      inertia: 0.0107
       mass_matrix_js: 0.00201
       mass_matrix: 0.00201
       potential: 0.000246
-      parameters: 0.362
+      parameters: 0.359
     diagnosis:
     - source_link: Pelvis
       image_link: Pelvis
       quantity: CoM
-      source_value: '[0.009962, 0.003051, 0.05646] m'
+      source_value: '[0.0103, -0.001599, 0.05646] m'
       image_value: '[-0.0103, -0.001599, 0.05646] m'
-      relative: 0.36201188473579987
+      relative: 0.3586406211512844
     - source_link: Head
       image_link: Head
       quantity: CoM
       source_value: '[0.03237, 0.003568, 0.007163] m'
       image_value: '[0.03237, -0.003568, 0.007163] m'
-      relative: 0.21400826749434432
+      relative: 0.21400826749434412
     - source_link: LeftWristRollLink
       image_link: RightWristRollLink
       quantity: CoM
       source_value: '[4.053e-05, -0.01038, 0.0003553] m'
       image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-      relative: 0.1702073526013446
+      relative: 0.1702073526013442
     - source_link: RightWristRollLink
       image_link: LeftWristRollLink
       quantity: CoM
       source_value: '[-4.81e-05, 0.01214, 0.000196] m'
       image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-      relative: 0.14561708981589247
+      relative: 0.14561708981589544
     - source_link: RightElbowPitchLink
       image_link: LeftElbowPitchLink
       quantity: rotational inertia
       source_value: izz 0.0003922 kg m^2
       image_value: izz 0.0004897 kg m^2
-      relative: 0.14412256404897336
+      relative: 0.14412256404897342
     - source_link: LeftElbowPitchLink
       image_link: RightElbowPitchLink
       quantity: rotational inertia
       source_value: izz 0.0004897 kg m^2
       image_value: izz 0.0003922 kg m^2
-      relative: 0.12801913334347345
+      relative: 0.12801913334347367
     - source_link: NeckYawLink
       image_link: NeckYawLink
       quantity: rotational inertia
       source_value: iyz 0.0004369 kg m^2
       image_value: iyz -0.0004369 kg m^2
-      relative: 0.11775504070792189
+      relative: 0.1177550407079219
     - source_link: RightShoulderYawLink
       image_link: LeftShoulderYawLink
       quantity: rotational inertia
       source_value: iyy 0.0246 kg m^2
       image_value: iyy 0.02655 kg m^2
-      relative: 0.10055921697615837
+      relative: 0.10055921697615865
     - source_link: LeftShoulderYawLink
       image_link: RightShoulderYawLink
       quantity: rotational inertia
@@ -460,28 +458,28 @@ group:
       quantity: rotational inertia
       source_value: ixy -0.0002085 kg m^2
       image_value: ixy 0.0002085 kg m^2
-      relative: 0.05881775938391802
+      relative: 0.058817759383918124
     - source_link: SpineRollLink
       image_link: SpineRollLink
       quantity: CoM
       source_value: '[-0.01433, -0.000626, 0.019] m'
       image_value: '[-0.01433, 0.000626, 0.019] m'
-      relative: 0.05260345550476301
+      relative: 0.05260345550476306
     - source_link: LeftGripperYawLink
       image_link: RightGripperYawLink
       quantity: CoM
       source_value: '[-0.000217, 0.000349, -0.02124] m'
       image_value: '[-0.000217, -0.000349, -0.02124] m'
-      relative: 0.03285792038654068
+      relative: 0.0328579203865398
     - source_link: RightGripperYawLink
       image_link: LeftGripperYawLink
       quantity: CoM
       source_value: '[-0.000217, 0.000349, -0.02124] m'
       image_value: '[-0.000217, -0.000349, -0.02124] m'
-      relative: 0.03285792038654068
+      relative: 0.0328579203865398
     link_residuals:
-      Pelvis: [0.0, 0.352835, 0.0809947, 0.0, 0.0362005, 0.0362005, 0.0, 0.0746947, 0.0883506, 0.0202812,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      Pelvis: [0.0, 0.358641, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0102075, 0.0899513, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       SpineYawLink: [0.0, 0.0, 0.0266187, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       SpineRollLink: [0.0, 0.0, 0.0526035, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
@@ -531,6 +529,22 @@ group:
     branch_permutations:
       b1: [0]
 rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -547,23 +561,5 @@ rejected:
     of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
   residuals: {}
   diagnosis: []
-- name: r180_[0.975,0.224,0]
-  description: rotation by 180 deg about [0.975,0.224,0]
-  R: [[0.8998853455536038, 0.43612654683918406, 0.0], [0.43612654683918406, -0.8998853455536039, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
-    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
-  residuals: {}
-  diagnosis: []
-- name: r180_[0.224,-0.975,0]
-  description: rotation by 180 deg about [0.224,-0.975,0]
-  R: [[-0.8998853455536038, -0.43612654683918406, 0.0], [-0.43612654683918406, 0.8998853455536039, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
-    of the same type is SpineRoll, its line through [-0.0, -0.0, 0.1573] m'
-  residuals: {}
-  diagnosis: []
 artifacts:
-  representations: {file: alex_sake_hands.symmetry.npz, sha256: 8415750db5925ca2790e4357e3e435f7368859b8f5480bff9600769acce52df3}
+  representations: {file: alex_sake_hands.symmetry.npz, sha256: 848f7c90a4e5e77b40f7197209a55e76eca2715a62dd40d359474e0913bf3d93}

@@ -124,7 +124,7 @@ group:
     joint_space:
       perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 15, 16, 17]
       sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, -1, -1, -1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
     status: approximate
     preserves_gravity: true
     feasible_limits: true
@@ -132,9 +132,9 @@ group:
     residuals:
       com: 0.00279
       inertia: 0.00705
-      mass_matrix_js: 0.000506
+      mass_matrix_js: 9.52e-10
       mass_matrix: 0.00133
-      potential: 0.00193
+      potential: 0.00194
       parameters: 0.632
     diagnosis:
     - source_link: imu_link
@@ -143,12 +143,6 @@ group:
       source_value: '[0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
       relative: 0.6317297234868291
-    - source_link: j2s6s200_link_finger_2
-      image_link: j2s6s200_link_finger_2
-      quantity: CoM
-      source_value: '[0.0025, -0.04847, -0.2319] m'
-      image_value: '[-0.0025, -0.04847, -0.2319] m'
-      relative: 0.021106218918756043
     link_residuals:
       base: [0.0, 0.0, 0.63173, 0.0, 0.0, 0.0, 0.0, 0.00288974, 0.0, 0.00300294, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
@@ -177,7 +171,7 @@ group:
         0.0, 0.0]
       j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
         0.0]
-      j2s6s200_link_6: [0.0, 0.0211062, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.29403e-12, 0.0,
+      j2s6s200_link_6: [0.0, 2.49341e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.29403e-12, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
@@ -200,4 +194,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: anymal_kinova.symmetry.npz, sha256: df8d71d2b1b70b8d1ebb1a7885a70d2b2aa11562e06ea44028aad9218433049f}
+  representations: {file: anymal_kinova.symmetry.npz, sha256: c73fcddafd8f02c9e962795341643049309a4537048d6d9605f3f0be8e27e488}

@@ -207,7 +207,7 @@ rejected:
   residuals:
     com: 0.00519
     inertia: 0.0458
-    mass_matrix_js: 0.000182
+    mass_matrix_js: 0.000181
     mass_matrix: 0.00309
     potential: 0.00243
     parameters: 1.28

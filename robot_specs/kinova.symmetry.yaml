@@ -114,25 +114,19 @@ group:
     joint_space:
       perm: [0, 1, 2, 3, 4, 5]
       sign: [-1, -1, -1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    status: approximate
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+    status: exact
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 5.570992621007869e-13
     residuals:
-      com: 0.000325
-      inertia: 0.00147
-      mass_matrix_js: 0.00067
-      mass_matrix: 0.00067
-      potential: 0.00015
-      parameters: 0.0211
-    diagnosis:
-    - source_link: j2s6s200_link_finger_2
-      image_link: j2s6s200_link_finger_2
-      quantity: CoM
-      source_value: '[0.0025, -0.04847, -0.2319] m'
-      image_value: '[-0.0025, -0.04847, -0.2319] m'
-      relative: 0.021106218918756043
+      com: 2.0e-11
+      inertia: 9.43e-12
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 2.73e-11
+    diagnosis: []
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.35346e-11, 0.0, 0.0,
@@ -145,8 +139,8 @@ group:
         0.0, 0.0]
       j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
         0.0]
-      j2s6s200_link_6: [0.0, 0.0211062, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13521e-11, 1.5617e-11, 0.0, 0.0, 1.55772e-11,
-        0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_6: [0.0, 2.49341e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.5617e-11, 0.0, 0.0,
+        1.55772e-11, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
   - name: s_yz
@@ -155,25 +149,19 @@ group:
     joint_space:
       perm: [0, 1, 2, 3, 4, 5]
       sign: [-1, -1, -1, -1, -1, -1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
-    status: approximate
+      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+    status: exact
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 5.570992621007869e-13
     residuals:
-      com: 0.000325
-      inertia: 0.00147
-      mass_matrix_js: 0.00067
-      mass_matrix: 0.00067
-      potential: 0.00015
-      parameters: 0.0211
-    diagnosis:
-    - source_link: j2s6s200_link_finger_2
-      image_link: j2s6s200_link_finger_2
-      quantity: CoM
-      source_value: '[0.0025, -0.04847, -0.2319] m'
-      image_value: '[-0.0025, -0.04847, -0.2319] m'
-      relative: 0.021106218918351148
+      com: 1.99e-11
+      inertia: 9.42e-12
+      mass_matrix_js: 0.0
+      mass_matrix: 0.0
+      potential: 0.0
+      parameters: 2.73e-11
+    diagnosis: []
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -185,8 +173,8 @@ group:
         0.0]
       j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02068e-11,
         0.0]
-      j2s6s200_link_6: [0.0, 0.0211062, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13521e-11, 1.55973e-11, 0.0, 0.0, 1.55772e-11,
-        0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_6: [0.0, 2.08851e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.55973e-11, 0.0, 0.0,
+        1.55772e-11, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
 rejected:
@@ -223,4 +211,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: kinova.symmetry.npz, sha256: 2779c72344b00bb02df08d26149a7ecaf07f119b75de3b14bfab618d3190a779}
+  representations: {file: kinova.symmetry.npz, sha256: a88ba1bb56aa5658c06076f9403e30b6732decc90d6f9a0796968504adf0d05e}

@@ -135,6 +135,138 @@ group:
     branch_permutations:
       b1: [0]
 rejected:
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of panda_joint2 through [0.0, -0.0, -0.333] m; nearest joint
+    of the same type is panda_joint2, its line through [0.0, 0.0, 0.333] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of panda_joint2 through [0.0, 0.0, -0.333] m; nearest joint
+    of the same type is panda_joint2, its line through [0.0, -0.0, 0.333] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.112 > tol 0.02
+  residuals:
+    com: 0.0485
+    inertia: 0.0544
+    mass_matrix_js: 0.112
+    mass_matrix: 0.112
+    potential: 0.00999
+    parameters: 1.27
+  diagnosis:
+  - source_link: panda_link0
+    image_link: panda_link0
+    quantity: CoM
+    source_value: '[0.04102, -0.00014, 0.04997] m'
+    image_value: '[-0.04102, -0.00014, 0.04997] m'
+    relative: 1.2688833746072805
+  - source_link: panda_link2
+    image_link: panda_link2
+    quantity: rotational inertia
+    source_value: ixz -0.01025 kg m^2
+    image_value: ixz 0.01025 kg m^2
+    relative: 0.6907191526012564
+  - source_link: panda_link3
+    image_link: panda_link3
+    quantity: rotational inertia
+    source_value: iyz 0.0128 kg m^2
+    image_value: iyz -0.01281 kg m^2
+    relative: 0.6583880346885762
+  - source_link: panda_link4
+    image_link: panda_link4
+    quantity: rotational inertia
+    source_value: iyz -0.008641 kg m^2
+    image_value: iyz 0.008641 kg m^2
+    relative: 0.5361611203665452
+  - source_link: panda_link6
+    image_link: panda_link6
+    quantity: rotational inertia
+    source_value: ixz 0.001158 kg m^2
+    image_value: ixz -0.001158 kg m^2
+    relative: 0.4592669157790458
+  - source_link: panda_link7
+    image_link: panda_link7
+    quantity: CoM
+    source_value: '[-0.004252, 0.01052, 0.0616] m'
+    image_value: '[0.01052, -0.004252, 0.0616] m'
+    relative: 0.33347534576430976
+  - source_link: panda_link5
+    image_link: panda_link5
+    quantity: CoM
+    source_value: '[-0.01195, -0.04106, 0.3456] m'
+    image_value: '[-0.01195, 0.04106, 0.3456] m'
+    relative: 0.23587042746972148
+  - source_link: panda_link1
+    image_link: panda_link1
+    quantity: rotational inertia
+    source_value: iyz -0.01917 kg m^2
+    image_value: iyz 0.01917 kg m^2
+    relative: 0.054357329835250406
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.112 > tol 0.02
+  residuals:
+    com: 0.0461
+    inertia: 0.0544
+    mass_matrix_js: 0.112
+    mass_matrix: 0.112
+    potential: 0.00999
+    parameters: 0.691
+  diagnosis:
+  - source_link: panda_link2
+    image_link: panda_link2
+    quantity: rotational inertia
+    source_value: ixz -0.01025 kg m^2
+    image_value: ixz 0.01025 kg m^2
+    relative: 0.6907191526012565
+  - source_link: panda_link3
+    image_link: panda_link3
+    quantity: rotational inertia
+    source_value: iyz 0.01281 kg m^2
+    image_value: iyz -0.01281 kg m^2
+    relative: 0.6583880346885762
+  - source_link: panda_link4
+    image_link: panda_link4
+    quantity: rotational inertia
+    source_value: iyz -0.008641 kg m^2
+    image_value: iyz 0.008641 kg m^2
+    relative: 0.536161120366545
+  - source_link: panda_link6
+    image_link: panda_link6
+    quantity: rotational inertia
+    source_value: ixz 0.001158 kg m^2
+    image_value: ixz -0.001158 kg m^2
+    relative: 0.4592669157790457
+  - source_link: panda_link7
+    image_link: panda_link7
+    quantity: CoM
+    source_value: '[-0.004252, 0.01052, 0.0616] m'
+    image_value: '[0.01052, -0.004252, 0.0616] m'
+    relative: 0.3334753457643099
+  - source_link: panda_link5
+    image_link: panda_link5
+    quantity: CoM
+    source_value: '[-0.01195, -0.04106, 0.3456] m'
+    image_value: '[-0.01195, 0.04106, 0.3456] m'
+    relative: 0.23587042746972148
+  - source_link: panda_link1
+    image_link: panda_link1
+    quantity: rotational inertia
+    source_value: iyz -0.01917 kg m^2
+    image_value: iyz 0.01917 kg m^2
+    relative: 0.054357329835250406
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -151,147 +283,5 @@ rejected:
     of the same type is panda_joint2, its line through [0.0, 0.0, 0.333] m'
   residuals: {}
   diagnosis: []
-- name: r180_[0.881,0.473,0]
-  description: rotation by 180 deg about [0.881,0.473,0]
-  R: [[0.5523085532207745, 0.8336397675490146, 0.0], [0.8336397675490146, -0.5523085532207744, 0.0], [
-      0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of panda_joint2 through [-0.0, 0.0, -0.333] m; nearest joint
-    of the same type is panda_joint2, its line through [0.0, -0.0, 0.333] m'
-  residuals: {}
-  diagnosis: []
-- name: r180_[0.473,-0.881,0]
-  description: rotation by 180 deg about [0.473,-0.881,0]
-  R: [[-0.5523085532207745, -0.8336397675490146, 0.0], [-0.8336397675490146, 0.5523085532207744, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of panda_joint2 through [0.0, -0.0, -0.333] m; nearest joint
-    of the same type is panda_joint2, its line through [-0.0, 0.0, 0.333] m'
-  residuals: {}
-  diagnosis: []
-- name: s_n[0.473,-0.881,0]
-  description: reflection through the plane with normal [0.473,-0.881,0]
-  R: [[0.5523085532207745, 0.8336397675490146, 0.0], [0.8336397675490146, -0.5523085532207744, 0.0], [
-      0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.112 > tol 0.02
-  residuals:
-    com: 0.0466
-    inertia: 0.0544
-    mass_matrix_js: 0.112
-    mass_matrix: 0.112
-    potential: 0.00999
-    parameters: 0.691
-  diagnosis:
-  - source_link: panda_link2
-    image_link: panda_link2
-    quantity: rotational inertia
-    source_value: ixz -0.01025 kg m^2
-    image_value: ixz 0.01025 kg m^2
-    relative: 0.6907191526012564
-  - source_link: panda_link3
-    image_link: panda_link3
-    quantity: rotational inertia
-    source_value: iyz 0.0128 kg m^2
-    image_value: iyz -0.01281 kg m^2
-    relative: 0.6583880346885761
-  - source_link: panda_link0
-    image_link: panda_link0
-    quantity: CoM
-    source_value: '[-0.02277, -0.03412, 0.04997] m'
-    image_value: '[-0.04102, -0.00014, 0.04997] m'
-    relative: 0.5965228975823688
-  - source_link: panda_link4
-    image_link: panda_link4
-    quantity: rotational inertia
-    source_value: iyz -0.008641 kg m^2
-    image_value: iyz 0.008641 kg m^2
-    relative: 0.536161120366545
-  - source_link: panda_link6
-    image_link: panda_link6
-    quantity: rotational inertia
-    source_value: ixz 0.001158 kg m^2
-    image_value: ixz -0.001158 kg m^2
-    relative: 0.4592669157790458
-  - source_link: panda_link7
-    image_link: panda_link7
-    quantity: CoM
-    source_value: '[-0.004252, 0.01052, 0.0616] m'
-    image_value: '[0.01052, -0.004252, 0.0616] m'
-    relative: 0.3334753457643099
-  - source_link: panda_link5
-    image_link: panda_link5
-    quantity: CoM
-    source_value: '[-0.01195, -0.04107, 0.3456] m'
-    image_value: '[-0.01195, 0.04107, 0.3456] m'
-    relative: 0.2358704274697215
-  - source_link: panda_link1
-    image_link: panda_link1
-    quantity: rotational inertia
-    source_value: iyz -0.01917 kg m^2
-    image_value: iyz 0.01917 kg m^2
-    relative: 0.05435732983525039
-- name: s_n[0.881,0.473,0]
-  description: reflection through the plane with normal [0.881,0.473,0]
-  R: [[-0.5523085532207745, -0.8336397675490146, 0.0], [-0.8336397675490146, 0.5523085532207744, 0.0],
-    [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.112 > tol 0.02
-  residuals:
-    com: 0.048
-    inertia: 0.0544
-    mass_matrix_js: 0.112
-    mass_matrix: 0.112
-    potential: 0.00999
-    parameters: 1.12
-  diagnosis:
-  - source_link: panda_link0
-    image_link: panda_link0
-    quantity: CoM
-    source_value: '[0.02277, 0.03412, 0.04997] m'
-    image_value: '[-0.04102, -0.00014, 0.04997] m'
-    relative: 1.119930447599105
-  - source_link: panda_link2
-    image_link: panda_link2
-    quantity: rotational inertia
-    source_value: ixz -0.01025 kg m^2
-    image_value: ixz 0.01025 kg m^2
-    relative: 0.6907191526012563
-  - source_link: panda_link3
-    image_link: panda_link3
-    quantity: rotational inertia
-    source_value: iyz 0.01281 kg m^2
-    image_value: iyz -0.01281 kg m^2
-    relative: 0.6583880346885761
-  - source_link: panda_link4
-    image_link: panda_link4
-    quantity: rotational inertia
-    source_value: iyz -0.008641 kg m^2
-    image_value: iyz 0.008641 kg m^2
-    relative: 0.536161120366545
-  - source_link: panda_link6
-    image_link: panda_link6
-    quantity: rotational inertia
-    source_value: ixz 0.001158 kg m^2
-    image_value: ixz -0.001158 kg m^2
-    relative: 0.45926691577904577
-  - source_link: panda_link7
-    image_link: panda_link7
-    quantity: CoM
-    source_value: '[-0.004252, 0.01052, 0.0616] m'
-    image_value: '[0.01052, -0.004252, 0.0616] m'
-    relative: 0.33347534576430987
-  - source_link: panda_link5
-    image_link: panda_link5
-    quantity: CoM
-    source_value: '[-0.01195, -0.04106, 0.3456] m'
-    image_value: '[-0.01195, 0.04106, 0.3456] m'
-    relative: 0.23587042746972142
-  - source_link: panda_link1
-    image_link: panda_link1
-    quantity: rotational inertia
-    source_value: iyz -0.01917 kg m^2
-    image_value: iyz 0.01917 kg m^2
-    relative: 0.0543573298352504
 artifacts:
   representations: {file: panda_collision.symmetry.npz, sha256: 8c1d7d628ce13255b07a65afad6d33bdc5fc2b338543b44f8b4ae12fdb743ff1}

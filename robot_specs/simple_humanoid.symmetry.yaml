@@ -212,13 +212,13 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0535 > tol 0.02
+  reason: com residual 0.0474 > tol 0.02
   residuals:
-    com: 0.0535
+    com: 0.0474
     inertia: 0.0
-    mass_matrix_js: 0.00656
-    mass_matrix: 0.0164
-    potential: 0.0126
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0117
+    potential: 0.00993
     parameters: 2.0
   diagnosis:
   - source_link: WAIST_LINK1
@@ -227,29 +227,17 @@ rejected:
     source_value: '[1.225e-17, 0, 0.1] m'
     image_value: '[-3.463e-33, 0, -0.1] m'
     relative: 2.0000000000000004
-  - source_link: LLEG_LINK3
-    image_link: LLEG_LINK3
-    quantity: CoM
-    source_value: '[4.899e-18, -0.04, -0.3535] m'
-    image_value: '[-1.636e-34, 0.04, -0.3535] m'
-    relative: 0.22487330015361437
-  - source_link: RLEG_LINK3
-    image_link: RLEG_LINK3
-    quantity: CoM
-    source_value: '[-4.899e-18, 0.04, -0.3535] m'
-    image_value: '[1.636e-34, -0.04, -0.3535] m'
-    relative: 0.22487330015361437
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0535 > tol 0.02
+  reason: com residual 0.0474 > tol 0.02
   residuals:
-    com: 0.0535
+    com: 0.0474
     inertia: 0.0
-    mass_matrix_js: 0.00656
-    mass_matrix: 0.0164
-    potential: 0.0126
+    mass_matrix_js: 0.0
+    mass_matrix: 0.0117
+    potential: 0.00993
     parameters: 2.0
   diagnosis:
   - source_link: WAIST_LINK1
@@ -258,17 +246,5 @@ rejected:
     source_value: '[1.225e-17, 0, 0.1] m'
     image_value: '[-3.463e-33, 0, -0.1] m'
     relative: 2.0000000000000004
-  - source_link: LLEG_LINK3
-    image_link: RLEG_LINK3
-    quantity: CoM
-    source_value: '[-4.899e-18, 0.04, -0.3535] m'
-    image_value: '[1.636e-34, -0.04, -0.3535] m'
-    relative: 0.22487330015361437
-  - source_link: RLEG_LINK3
-    image_link: LLEG_LINK3
-    quantity: CoM
-    source_value: '[4.899e-18, -0.04, -0.3535] m'
-    image_value: '[-1.636e-34, 0.04, -0.3535] m'
-    relative: 0.22487330015361437
 artifacts:
   representations: {file: simple_humanoid.symmetry.npz, sha256: 4e8010873c60967c0fa519c80bd4bc486610a0c253cdc0e45cdad5c2ca52c025}

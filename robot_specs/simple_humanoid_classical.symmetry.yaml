@@ -212,13 +212,13 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0688 > tol 0.02
+  reason: com residual 0.0474 > tol 0.02
   residuals:
-    com: 0.0688
+    com: 0.0474
     inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.0215
-    potential: 0.0169
+    mass_matrix: 0.0118
+    potential: 0.00993
     parameters: 2.0
   diagnosis:
   - source_link: WAIST_LINK1
@@ -227,41 +227,17 @@ rejected:
     source_value: '[1.225e-17, 0, 0.1] m'
     image_value: '[-3.463e-33, 0, -0.1] m'
     relative: 2.0000000000000004
-  - source_link: LLEG_LINK1
-    image_link: LLEG_LINK1
-    quantity: CoM
-    source_value: '[1.225e-17, -0.1, 0] m'
-    image_value: '[-6.352e-35, 0.1, 0] m'
-    relative: 2.0
-  - source_link: LLEG_LINK3
-    image_link: LLEG_LINK3
-    quantity: CoM
-    source_value: '[4.899e-18, -0.04, 0] m'
-    image_value: '[-1.636e-34, 0.04, 0] m'
-    relative: 2.0
-  - source_link: RLEG_LINK1
-    image_link: RLEG_LINK1
-    quantity: CoM
-    source_value: '[-1.225e-17, 0.1, 0] m'
-    image_value: '[6.352e-35, -0.1, 0] m'
-    relative: 2.0
-  - source_link: RLEG_LINK3
-    image_link: RLEG_LINK3
-    quantity: CoM
-    source_value: '[-4.899e-18, 0.04, 0] m'
-    image_value: '[1.636e-34, -0.04, 0] m'
-    relative: 2.0
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.0688 > tol 0.02
+  reason: com residual 0.0474 > tol 0.02
   residuals:
-    com: 0.0688
+    com: 0.0474
     inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.0215
-    potential: 0.0169
+    mass_matrix: 0.0118
+    potential: 0.00993
     parameters: 2.0
   diagnosis:
   - source_link: WAIST_LINK1
@@ -270,29 +246,5 @@ rejected:
     source_value: '[1.225e-17, 0, 0.1] m'
     image_value: '[-3.463e-33, 0, -0.1] m'
     relative: 2.0000000000000004
-  - source_link: LLEG_LINK1
-    image_link: RLEG_LINK1
-    quantity: CoM
-    source_value: '[-1.225e-17, 0.1, 0] m'
-    image_value: '[6.352e-35, -0.1, 0] m'
-    relative: 2.0
-  - source_link: LLEG_LINK3
-    image_link: RLEG_LINK3
-    quantity: CoM
-    source_value: '[-4.899e-18, 0.04, 0] m'
-    image_value: '[1.636e-34, -0.04, 0] m'
-    relative: 2.0
-  - source_link: RLEG_LINK1
-    image_link: LLEG_LINK1
-    quantity: CoM
-    source_value: '[1.225e-17, -0.1, 0] m'
-    image_value: '[-6.352e-35, 0.1, 0] m'
-    relative: 2.0
-  - source_link: RLEG_LINK3
-    image_link: LLEG_LINK3
-    quantity: CoM
-    source_value: '[4.899e-18, -0.04, 0] m'
-    image_value: '[-1.636e-34, 0.04, 0] m'
-    relative: 2.0
 artifacts:
   representations: {file: simple_humanoid_classical.symmetry.npz, sha256: bcf7f43923f2544601559d1f1a765d1ae810e69b455d68de3acfb0b60ce63839}

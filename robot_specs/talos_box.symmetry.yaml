@@ -208,34 +208,23 @@ group:
     joint_space:
       perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 22, 23, 24, 25, 26, 27, 28, 29, 14, 15, 16,
         17, 18, 19, 20, 21, 30, 31]
-      sign: [-1, -1, 1, 1, 1, -1, -1, -1, 1, 1, 1, -1, -1, 1, -1, -1, -1, 1, -1, -1, 1, 1, -1, -1, -1,
-        1, -1, -1, 1, 1, 1, -1]
+      sign: [-1, -1, 1, 1, 1, -1, -1, -1, 1, 1, 1, -1, -1, 1, -1, -1, -1, 1, -1, 1, -1, -1, -1, -1, -1,
+        1, -1, 1, -1, -1, 1, -1]
       offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        3.141592653589793, 0.0, 0.0, 3.141592653589793, 0.0, 0.0, 0.0, 0.0, 3.141592653589793, 0.0, 0.0,
+        3.141592653589793, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
+    feasible_limits: false
+    limit_mismatch: 1.9999999999902531
     residuals:
-      com: 0.0106
+      com: 0.0105
       inertia: 0.0071
-      mass_matrix_js: 0.00909
-      mass_matrix: 0.00309
-      potential: 0.00231
-      parameters: 1.49
+      mass_matrix_js: 0.00737
+      mass_matrix: 0.00299
+      potential: 0.00221
+      parameters: 1.23
     diagnosis:
-    - source_link: gripper_left_motor_double_link
-      image_link: gripper_right_motor_double_link
-      quantity: CoM
-      source_value: '[-0.0227, 0.01781, -0.00977] m'
-      image_value: '[0.0227, 0.01781, -0.00977] m'
-      relative: 1.4903769970528045
-    - source_link: gripper_right_motor_double_link
-      image_link: gripper_left_motor_double_link
-      quantity: CoM
-      source_value: '[-0.0227, 0.01781, -0.00977] m'
-      image_value: '[0.0227, 0.01781, -0.00977] m'
-      relative: 1.490376997052804
     - source_link: arm_left_4_link
       image_link: arm_right_4_link
       quantity: CoM
@@ -248,30 +237,30 @@ group:
       source_value: '[-0.00655, 0.02107, -0.02612] m'
       image_value: '[-0.00655, -0.02107, -0.02612] m'
       relative: 1.2324473254469128
-    - source_link: gripper_left_motor_single_link
-      image_link: gripper_right_motor_single_link
+    - source_link: gripper_left_motor_double_link
+      image_link: gripper_right_motor_double_link
       quantity: CoM
-      source_value: '[0.02589, 0.03309, -0.1289] m'
-      image_value: '[-0.02589, 0.03309, -0.1289] m'
-      relative: 0.3819971486776476
-    - source_link: gripper_right_motor_single_link
-      image_link: gripper_left_motor_single_link
+      source_value: '[0.0227, 0.01781, 0.00977] m'
+      image_value: '[0.0227, 0.01781, -0.00977] m'
+      relative: 0.6414530071040458
+    - source_link: gripper_right_motor_double_link
+      image_link: gripper_left_motor_double_link
       quantity: CoM
-      source_value: '[-0.02589, -0.03309, -0.1289] m'
-      image_value: '[0.02589, -0.03309, -0.1289] m'
-      relative: 0.3819971486776476
-    - source_link: arm_left_6_link
-      image_link: arm_right_6_link
+      source_value: '[0.0227, 0.01781, 0.00977] m'
+      image_value: '[0.0227, 0.01781, -0.00977] m'
+      relative: 0.6414530071040456
+    - source_link: arm_left_7_link
+      image_link: arm_right_7_link
       quantity: CoM
-      source_value: '[2e-05, 0.00197, -0.00059] m'
-      image_value: '[2e-05, -0.00197, -0.00059] m'
-      relative: 0.3784022537560914
-    - source_link: arm_right_6_link
-      image_link: arm_left_6_link
+      source_value: '[-0.007525, 0.001378, -0.02463] m'
+      image_value: '[0.007525, 0.001378, -0.02463] m'
+      relative: 0.5835431529949106
+    - source_link: arm_right_7_link
+      image_link: arm_left_7_link
       quantity: CoM
-      source_value: '[2e-05, 0.00197, -0.00059] m'
-      image_value: '[2e-05, -0.00197, -0.00059] m'
-      relative: 0.3784022537560914
+      source_value: '[-0.007525, 0.001378, -0.02463] m'
+      image_value: '[0.007525, 0.001378, -0.02463] m'
+      relative: 0.5835431529949106
     - source_link: arm_left_3_link
       image_link: arm_right_3_link
       quantity: rotational inertia
@@ -320,18 +309,6 @@ group:
       source_value: ixy 0.000113 kg m^2
       image_value: ixy -0.000113 kg m^2
       relative: 0.04920705268363036
-    - source_link: arm_left_5_link
-      image_link: arm_right_5_link
-      quantity: rotational inertia
-      source_value: iyz -9.7e-05 kg m^2
-      image_value: iyz 9.7e-05 kg m^2
-      relative: 0.045801740584645534
-    - source_link: arm_right_5_link
-      image_link: arm_left_5_link
-      quantity: rotational inertia
-      source_value: iyz -9.7e-05 kg m^2
-      image_value: iyz 9.7e-05 kg m^2
-      relative: 0.045801740584645534
     - source_link: leg_left_1_link
       image_link: leg_right_1_link
       quantity: rotational inertia
@@ -377,14 +354,14 @@ group:
         0.0, 0.0, 0.0]
       arm_left_4_link: [0.0, 0.0, 1.23245, 0.0, 0.0, 0.0, 0.0, 0.0571337, 0.0, 0.222312, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      arm_left_5_link: [0.0, 0.0, 0.0353007, 0.0, 0.0, 0.0, 0.0, 0.00430202, 0.0, 0.0320997, 0.0, 0.0,
+      arm_left_5_link: [0.0, 0.000649707, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00430202, 0.00330925, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
-      arm_left_6_link: [0.0, 0.0, 0.378402, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+      arm_left_6_link: [0.0, 0.00384165, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
-      arm_left_7_link: [0.0, 0.381997, 0.10686, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.0943501, 0.045288, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
-      gripper_left_motor_double_link: [0.0, 1.49038, 7.29741e-12, 0.0, 0.0, 0.0, 0.0, 0.06629, 0.035986,
-        0.0, 1.59753e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
+      arm_left_7_link: [0.0, 0.583543, 0.493574, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.00754801, 0.128316,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_left_motor_double_link: [0.0, 5.72568e-12, 7.29832e-12, 0.641453, 0.0, 0.0, 0.0, 0.0, 0.035986,
+        0.050191, 1.59751e-12, 0.32625, 0.0, 0.0, 9.79315e-12, 0.0]
       arm_right_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.176537, 0.0, 0.01449, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       arm_right_2_link: [0.0, 0.0, 0.0161667, 0.0, 0.0, 0.0, 0.0, 0.00239453, 0.0, 0.00513115, 0.0, 0.0,
@@ -393,14 +370,14 @@ group:
         0.0, 0.0, 0.0]
       arm_right_4_link: [0.0, 0.0, 1.23245, 0.0, 0.0, 0.0, 0.0, 0.0571337, 0.0, 0.222312, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      arm_right_5_link: [0.0, 0.0, 0.0353007, 0.0, 0.0, 0.0, 0.0, 0.00430202, 0.0, 0.0320997, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      arm_right_6_link: [0.0, 0.0, 0.378402, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0]
-      arm_right_7_link: [0.0, 0.381997, 0.10686, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.0943501, 0.045288, 0.0,
+      arm_right_5_link: [0.0, 0.000649707, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00430202, 0.00330925, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
-      gripper_right_motor_double_link: [0.0, 1.49038, 7.29832e-12, 0.0, 0.0, 0.0, 0.0, 0.06629, 0.035986,
-        0.0, 1.59753e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
+      arm_right_6_link: [0.0, 0.00384165, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      arm_right_7_link: [0.0, 0.583543, 0.493574, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.00754801, 0.128316,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_right_motor_double_link: [0.0, 5.72568e-12, 7.29832e-12, 0.641453, 0.0, 0.0, 0.0, 0.0, 0.035986,
+        0.050191, 1.59755e-12, 0.32625, 0.0, 0.0, 9.79315e-12, 0.0]
       head_1_link: [0.0, 0.0, 0.133446, 0.0, 0.0, 0.0, 0.0, 0.00432281, 0.0, 0.0443088, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       head_2_link: [0.0, 0.0, 0.00535574, 0.0, 0.0, 0.0, 0.0, 0.00458767, 0.0, 0.0080743, 0.0, 0.0, 0.0,
@@ -426,4 +403,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: talos_box.symmetry.npz, sha256: 76dcc4eb981ae35ea42810998be9fd0c7e7c84b3f24502f71f99e5ff53d68b45}
+  representations: {file: talos_box.symmetry.npz, sha256: c7333da5f0760475c23c2dce100277ae28a4b44be3661f8be750179e91fb0aae}

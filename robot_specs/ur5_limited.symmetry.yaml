@@ -46,7 +46,7 @@ group:
   label: C2xC2
   order: 4
   point_group: C2v
-  generators: [r180_z, s_xz]
+  generators: [r180_z, s_yz]
   cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
   elements:
   - name: e
@@ -107,40 +107,6 @@ group:
       wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5]
-      sign: [-1, -1, -1, -1, -1, -1]
-      offset: [3.141592653589793, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
-    status: exact
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    residuals:
-      com: 4.83e-12
-      inertia: 9.33e-12
-      mass_matrix_js: 7.78e-12
-      mass_matrix: 7.78e-12
-      potential: 3.29e-12
-      parameters: 1.96e-11
-    diagnosis: []
-    link_residuals:
-      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      upper_arm_link: [0.0, 8.8111e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.45673e-12, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      forearm_link: [0.0, 9.77302e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.34057e-12, 0.0, 0.0, 0.0, 9.79341e-12,
-        0.0, 0.0, 0.0]
-      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 0.0, 0.0, 9.79338e-12, 0.0,
-        0.0, 0.0]
-      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 0.0, 0.0, 0.0, 1.95868e-11,
-        0.0, 0.0]
-      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 1.95864e-11, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-    branch_permutations:
-      b1: [0]
   - name: s_yz
     description: reflection through the yz-plane
     R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -175,18 +141,52 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5]
+      sign: [-1, -1, -1, -1, -1, -1]
+      offset: [3.141592653589793, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    residuals:
+      com: 4.83e-12
+      inertia: 9.33e-12
+      mass_matrix_js: 7.78e-12
+      mass_matrix: 7.78e-12
+      potential: 3.29e-12
+      parameters: 1.96e-11
+    diagnosis: []
+    link_residuals:
+      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      upper_arm_link: [0.0, 8.8111e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.45673e-12, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      forearm_link: [0.0, 9.77302e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.34057e-12, 0.0, 0.0, 0.0, 9.79341e-12,
+        0.0, 0.0, 0.0]
+      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 0.0, 0.0, 9.79338e-12, 0.0,
+        0.0, 0.0]
+      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 0.0, 0.0, 0.0, 1.95868e-11,
+        0.0, 0.0]
+      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.8546e-12, 0.0, 1.95864e-11, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+    branch_permutations:
+      b1: [0]
 rejected:
-- name: r180_x
-  description: rotation by 180 deg about x
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
     joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
   residuals: {}
   diagnosis: []
-- name: r180_y
-  description: rotation by 180 deg about y
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
     joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
@@ -209,4 +209,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: ur5_limited.symmetry.npz, sha256: a3c7b10dfcc80edc50bdd08adddfed7d421238d61edaaadf4e08aedc1fac9550}
+  representations: {file: ur5_limited.symmetry.npz, sha256: 93965e2c4fe9d49e421d900986f566bd1eefee70e70ca14be40436e9b224ee17}

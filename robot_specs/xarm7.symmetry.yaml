@@ -106,6 +106,108 @@ rejected:
     source_value: '[0.02113, 0.00163, 0.05649] m'
     image_value: '[-0.02113, -0.00163, 0.05649] m'
     relative: 0.7025604423863767
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [-0.0, -0.0, 0.267] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.267] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.411 > tol 0.02
+  residuals:
+    com: 0.0537
+    inertia: 0.411
+    mass_matrix_js: 0.142
+    mass_matrix: 0.142
+    potential: 0.0211
+    parameters: 0.7
+  diagnosis:
+  - source_link: world
+    image_link: world
+    quantity: CoM
+    source_value: '[0.02113, -0.00163, 0.05649] m'
+    image_value: '[-0.02113, -0.00163, 0.05649] m'
+    relative: 0.7004790112464359
+  - source_link: link4
+    image_link: link4
+    quantity: rotational inertia
+    source_value: iyz 0.001762 kg m^2
+    image_value: iyz -0.001762 kg m^2
+    relative: 0.5918753778143402
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06469, 0.03278, -0.02141] m'
+    image_value: '[0.06469, 0.03278, 0.02141] m'
+    relative: 0.5662645251859418
+  - source_link: link3
+    image_link: link3
+    quantity: rotational inertia
+    source_value: iyz -0.0003389 kg m^2
+    image_value: iyz 0.0003389 kg m^2
+    relative: 0.2599424615573908
+  - source_link: link5
+    image_link: link5
+    quantity: CoM
+    source_value: '[-0.00032, -0.01604, 0.3165] m'
+    image_value: '[-0.00032, 0.01604, 0.3165] m'
+    relative: 0.10121397008406828
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.411 > tol 0.02
+  residuals:
+    com: 0.0495
+    inertia: 0.411
+    mass_matrix_js: 0.142
+    mass_matrix: 0.142
+    potential: 0.0211
+    parameters: 0.592
+  diagnosis:
+  - source_link: link4
+    image_link: link4
+    quantity: rotational inertia
+    source_value: iyz 0.001762 kg m^2
+    image_value: iyz -0.001762 kg m^2
+    relative: 0.5918753778143402
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06469, 0.03278, -0.02141] m'
+    image_value: '[0.06469, 0.03278, 0.02141] m'
+    relative: 0.5662645251859418
+  - source_link: link3
+    image_link: link3
+    quantity: rotational inertia
+    source_value: iyz -0.0003389 kg m^2
+    image_value: iyz 0.0003389 kg m^2
+    relative: 0.25994246155739076
+  - source_link: world
+    image_link: world
+    quantity: rotational inertia
+    source_value: iyz -0.0002702 kg m^2
+    image_value: iyz 0.0002702 kg m^2
+    relative: 0.15680620975408488
+  - source_link: link5
+    image_link: link5
+    quantity: CoM
+    source_value: '[-0.00032, -0.01604, 0.3165] m'
+    image_value: '[-0.00032, 0.01604, 0.3165] m'
+    relative: 0.10121397008406828
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -122,123 +224,5 @@ rejected:
     the same type is joint2, its line through [-0.0, -0.0, 0.267] m'
   residuals: {}
   diagnosis: []
-- name: r180_[0.00688,-1,0]
-  description: rotation by 180 deg about [0.00688,-1,0]
-  R: [[-0.9999052068120755, -0.013768710546038388, 0.0], [-0.013768710546038388, 0.9999052068120755, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of joint2 through [-0.0, 0.0, -0.267] m; nearest joint of
-    the same type is joint2, its line through [0.0, -0.0, 0.267] m'
-  residuals: {}
-  diagnosis: []
-- name: r180_[1,0.00688,0]
-  description: rotation by 180 deg about [1,0.00688,0]
-  R: [[0.9999052068120755, 0.013768710546038388, 0.0], [0.013768710546038388, -0.9999052068120755, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.267] m; nearest joint of
-    the same type is joint2, its line through [-0.0, 0.0, 0.267] m'
-  residuals: {}
-  diagnosis: []
-- name: s_n[1,0.00688,0]
-  description: reflection through the plane with normal [1,0.00688,0]
-  R: [[-0.9999052068120755, -0.013768710546038388, 0.0], [-0.013768710546038388, 0.9999052068120755, 0.0],
-    [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.411 > tol 0.02
-  residuals:
-    com: 0.0538
-    inertia: 0.411
-    mass_matrix_js: 0.141
-    mass_matrix: 0.141
-    potential: 0.0208
-    parameters: 0.701
-  diagnosis:
-  - source_link: world
-    image_link: world
-    quantity: CoM
-    source_value: '[0.02115, -0.001339, 0.05649] m'
-    image_value: '[-0.02113, -0.00163, 0.05649] m'
-    relative: 0.7008344508015157
-  - source_link: link4
-    image_link: link4
-    quantity: rotational inertia
-    source_value: iyz 0.001762 kg m^2
-    image_value: iyz -0.001762 kg m^2
-    relative: 0.5918753778143402
-  - source_link: link6
-    image_link: link6
-    quantity: CoM
-    source_value: '[0.06469, 0.03278, -0.02141] m'
-    image_value: '[0.06469, 0.03278, 0.02141] m'
-    relative: 0.5662645251859421
-  - source_link: link3
-    image_link: link3
-    quantity: rotational inertia
-    source_value: iyz -0.0003389 kg m^2
-    image_value: iyz 0.0003389 kg m^2
-    relative: 0.2599424615573908
-  - source_link: link7
-    image_link: link7
-    quantity: CoM
-    source_value: '[2.977e-19, 0.006771, 0.08602] m'
-    image_value: '[8.457e-18, -0.00677, 0.08602] m'
-    relative: 0.15693466294047537
-  - source_link: link5
-    image_link: link5
-    quantity: CoM
-    source_value: '[-0.00032, -0.01604, 0.3165] m'
-    image_value: '[-0.00032, 0.01604, 0.3165] m'
-    relative: 0.10121397008406828
-- name: s_n[0.00688,-1,0]
-  description: reflection through the plane with normal [0.00688,-1,0]
-  R: [[0.9999052068120755, 0.013768710546038388, 0.0], [0.013768710546038388, -0.9999052068120755, 0.0],
-    [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.411 > tol 0.02
-  residuals:
-    com: 0.0496
-    inertia: 0.411
-    mass_matrix_js: 0.141
-    mass_matrix: 0.141
-    potential: 0.0208
-    parameters: 0.592
-  diagnosis:
-  - source_link: link4
-    image_link: link4
-    quantity: rotational inertia
-    source_value: iyz 0.001762 kg m^2
-    image_value: iyz -0.001762 kg m^2
-    relative: 0.5918753778143402
-  - source_link: link6
-    image_link: link6
-    quantity: CoM
-    source_value: '[0.06469, 0.03278, -0.02141] m'
-    image_value: '[0.06469, 0.03278, 0.02141] m'
-    relative: 0.5662645251859422
-  - source_link: link3
-    image_link: link3
-    quantity: rotational inertia
-    source_value: iyz -0.0003389 kg m^2
-    image_value: iyz 0.0003389 kg m^2
-    relative: 0.25994246155739076
-  - source_link: world
-    image_link: world
-    quantity: rotational inertia
-    source_value: iyz -0.0002788 kg m^2
-    image_value: iyz 0.0002702 kg m^2
-    relative: 0.15996478331506417
-  - source_link: link7
-    image_link: link7
-    quantity: CoM
-    source_value: '[-5.243e-19, 0.006771, 0.08602] m'
-    image_value: '[9.279e-18, -0.00677, 0.08602] m'
-    relative: 0.15693466294047537
-  - source_link: link5
-    image_link: link5
-    quantity: CoM
-    source_value: '[-0.00032, -0.01604, 0.3165] m'
-    image_value: '[-0.00032, 0.01604, 0.3165] m'
-    relative: 0.10121397008406828
 artifacts:
   representations: {file: xarm7.symmetry.npz, sha256: 972c77f5cb0027f21ca7716d27b38d2434252e933dd4cac8a969e7851d55d3e1}

@@ -124,6 +124,102 @@ group:
     branch_permutations:
       b1: [0]
 rejected:
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0509 > tol 0.02
+  residuals:
+    com: 0.0171
+    inertia: 0.0509
+    mass_matrix_js: 0.00796
+    mass_matrix: 0.00796
+    potential: 0.00112
+    parameters: 0.655
+  diagnosis:
+  - source_link: gripperMover
+    image_link: gripperMover
+    quantity: CoM
+    source_value: '[0.01321, -0.004767, 0.003805] m'
+    image_value: '[0.01321, 0.004767, 0.003805] m'
+    relative: 0.6554075686284399
+  - source_link: world
+    image_link: world
+    quantity: CoM
+    source_value: '[0.00335, -0.0001362, 0.02496] m'
+    image_value: '[-0.00335, -0.0001362, 0.02496] m'
+    relative: 0.26604404594985054
+  - source_link: link04
+    image_link: link04
+    quantity: CoM
+    source_value: '[0.04367, -0.003647, -0.001702] m'
+    image_value: '[0.04367, 0.003647, -0.001702] m'
+    relative: 0.16634987222762654
+  - source_link: link03
+    image_link: link03
+    quantity: CoM
+    source_value: '[0.1061, 0.005418, 0.03476] m'
+    image_value: '[0.1061, -0.005418, 0.03476] m'
+    relative: 0.09694837396052423
+  - source_link: link02
+    image_link: link02
+    quantity: rotational inertia
+    source_value: ixy -0.0006236 kg m^2
+    image_value: ixy 0.0006236 kg m^2
+    relative: 0.0509107383846177
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: inertia residual 0.0509 > tol 0.02
+  residuals:
+    com: 0.0162
+    inertia: 0.0509
+    mass_matrix_js: 0.00796
+    mass_matrix: 0.00796
+    potential: 0.00112
+    parameters: 0.655
+  diagnosis:
+  - source_link: gripperMover
+    image_link: gripperMover
+    quantity: CoM
+    source_value: '[0.01321, -0.004767, 0.003805] m'
+    image_value: '[0.01321, 0.004767, 0.003805] m'
+    relative: 0.6554075686284401
+  - source_link: link04
+    image_link: link04
+    quantity: CoM
+    source_value: '[0.04367, -0.003647, -0.001702] m'
+    image_value: '[0.04367, 0.003647, -0.001702] m'
+    relative: 0.16634987222762665
+  - source_link: link03
+    image_link: link03
+    quantity: CoM
+    source_value: '[0.1061, 0.005418, 0.03476] m'
+    image_value: '[0.1061, -0.005418, 0.03476] m'
+    relative: 0.09694837396052411
+  - source_link: link02
+    image_link: link02
+    quantity: rotational inertia
+    source_value: ixy -0.0006236 kg m^2
+    image_value: ixy 0.0006236 kg m^2
+    relative: 0.050910738384617585
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -140,105 +236,5 @@ rejected:
     the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
   residuals: {}
   diagnosis: []
-- name: r180_[0.0098,-1,0]
-  description: rotation by 180 deg about [0.0098,-1,0]
-  R: [[-0.9998078457337463, -0.01960284696786393, 0.0], [-0.01960284696786393, 0.9998078457337463, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
-    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
-  residuals: {}
-  diagnosis: []
-- name: r180_[1,0.0098,0]
-  description: rotation by 180 deg about [1,0.0098,0]
-  R: [[0.9998078457337463, 0.01960284696786393, 0.0], [0.01960284696786393, -0.9998078457337463, 0.0],
-    [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
-    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
-  residuals: {}
-  diagnosis: []
-- name: s_n[1,0.0098,0]
-  description: reflection through the plane with normal [1,0.0098,0]
-  R: [[-0.9998078457337463, -0.01960284696786393, 0.0], [-0.01960284696786393, 0.9998078457337463, 0.0],
-    [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0509 > tol 0.02
-  residuals:
-    com: 0.0171
-    inertia: 0.0509
-    mass_matrix_js: 0.00796
-    mass_matrix: 0.00796
-    potential: 0.00112
-    parameters: 0.655
-  diagnosis:
-  - source_link: gripperMover
-    image_link: gripperMover
-    quantity: CoM
-    source_value: '[0.01321, -0.004767, 0.003805] m'
-    image_value: '[0.01321, 0.004767, 0.003805] m'
-    relative: 0.6554075686284397
-  - source_link: world
-    image_link: world
-    quantity: CoM
-    source_value: '[0.003352, -7.046e-05, 0.02496] m'
-    image_value: '[-0.00335, -0.0001362, 0.02496] m'
-    relative: 0.26613725337713123
-  - source_link: link04
-    image_link: link04
-    quantity: CoM
-    source_value: '[0.04367, -0.003647, -0.001702] m'
-    image_value: '[0.04367, 0.003647, -0.001702] m'
-    relative: 0.16634987222762654
-  - source_link: link03
-    image_link: link03
-    quantity: CoM
-    source_value: '[0.1061, 0.005418, 0.03476] m'
-    image_value: '[0.1061, -0.005418, 0.03476] m'
-    relative: 0.09694837396052419
-  - source_link: link02
-    image_link: link02
-    quantity: rotational inertia
-    source_value: ixy -0.0006236 kg m^2
-    image_value: ixy 0.0006236 kg m^2
-    relative: 0.05091073838461769
-- name: s_n[0.0098,-1,0]
-  description: reflection through the plane with normal [0.0098,-1,0]
-  R: [[0.9998078457337463, 0.01960284696786393, 0.0], [0.01960284696786393, -0.9998078457337463, 0.0],
-    [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0509 > tol 0.02
-  residuals:
-    com: 0.0162
-    inertia: 0.0509
-    mass_matrix_js: 0.00796
-    mass_matrix: 0.00796
-    potential: 0.00112
-    parameters: 0.655
-  diagnosis:
-  - source_link: gripperMover
-    image_link: gripperMover
-    quantity: CoM
-    source_value: '[0.01321, -0.004767, 0.003805] m'
-    image_value: '[0.01321, 0.004767, 0.003805] m'
-    relative: 0.6554075686284402
-  - source_link: link04
-    image_link: link04
-    quantity: CoM
-    source_value: '[0.04367, -0.003647, -0.001702] m'
-    image_value: '[0.04367, 0.003647, -0.001702] m'
-    relative: 0.16634987222762687
-  - source_link: link03
-    image_link: link03
-    quantity: CoM
-    source_value: '[0.1061, 0.005418, 0.03476] m'
-    image_value: '[0.1061, -0.005418, 0.03476] m'
-    relative: 0.09694837396052391
-  - source_link: link02
-    image_link: link02
-    quantity: rotational inertia
-    source_value: ixy -0.0006236 kg m^2
-    image_value: ixy 0.0006236 kg m^2
-    relative: 0.05091073838461739
 artifacts:
   representations: {file: z1.symmetry.npz, sha256: f8140a4f56ef953d42ec353f9b6948085c46304d94b85381ed68b2943b7c9057}
