@@ -28,6 +28,7 @@ from .group import (
     SymmetryElement,
     cayley_table,
     closed_subset,
+    consistent_offsets,
     generators,
 )
 from .joint_action import derive_joint_action
@@ -122,6 +123,12 @@ def find_symmetries(
             continue
         accepted.append(SymmetryElement(name, words, cand.R, action, status, check))
 
+    def recheck(R, action):
+        check = verify(robot, R, action, p0, L, tol, draws)
+        status = _status(check.worst, tol)
+        return (status, check) if status != "broken" or kinematic_only else None
+
+    accepted = consistent_offsets(robot, accepted, recheck)
     kept, dropped = closed_subset(robot, accepted)
     for element in dropped:
         rejected.append(Rejection(

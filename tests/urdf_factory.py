@@ -213,3 +213,54 @@ def differential_drive() -> str:
                     axis=(0, 1, 0))
         s += _link(f"{side}_wheel_link", 0.5, (0.0, 0.01 * sgn, 0.0), box_inertia(0.5, 0.1, 0.03, 0.1))
     return s + "</robot>\n"
+
+
+def multirotor(n_rotors: int, *, radius: float = 0.25) -> str:
+    """A disc body (I_xx = I_yy) with ``n_rotors`` identical two-blade propellers on continuous
+    joints (axis z) every 360/n degrees, all rotor frames aligned with the body, and an IMU on a
+    fixed joint: point group C_nv by construction (the body's CoM is lifted, so no up/down mirror).
+    """
+    s = f'<robot name="multirotor{n_rotors}">\n'
+    m = 1.5
+    disc = np.diag([m * (3 * 0.1**2 + 0.04**2) / 12, m * (3 * 0.1**2 + 0.04**2) / 12, m * 0.1**2 / 2])
+    s += _link("body", m, (0, 0, 0.01), disc)
+    s += '<joint name="imu_joint" type="fixed"><parent link="body"/><child link="imu"/>' \
+         '<origin xyz="0 0 0.02" rpy="0 0 0"/></joint>\n'
+    s += _link("imu", 0.01, (0, 0, 0), box_inertia(0.01, 0.01, 0.01, 0.005))
+    blade = box_inertia(0.02, 0.2, 0.02, 0.004)  # a two-blade propeller along its x
+    for k in range(n_rotors):
+        a = 2 * np.pi * k / n_rotors
+        s += _joint(f"rotor{k}", "continuous", "body", f"prop{k}",
+                    (radius * np.cos(a), radius * np.sin(a), 0.04), axis=(0, 0, 1))
+        s += _link(f"prop{k}", 0.02, (0, 0, 0.005), blade)
+    return s + "</robot>\n"
+
+
+def star_with_feet(n_legs: int) -> str:
+    """``star(n)`` with a foot on a continuous joint (axis along the shin) at the end of every leg;
+    the foot is a box longer along the leg's radial direction, so it has a 180 deg symmetry about
+    its axis and nothing else."""
+    text = star(n_legs)
+    feet = ""
+    for k in range(n_legs):
+        feet += _joint(f"leg{k}_foot_joint", "continuous", f"leg{k}_shin", f"leg{k}_foot", (0, 0, -0.2),
+                       axis=(0, 0, 1))
+        feet += _link(f"leg{k}_foot", 0.05, (0, 0, -0.01), box_inertia(0.05, 0.08, 0.03, 0.02))
+    return text.replace("</robot>\n", feet + "</robot>\n")
+
+
+def biped_with_ankles(*, right_foot_com_error: float = 0.0) -> str:
+    """``biped()`` whose feet hang on ankle-roll joints (revolute, axis x) below the shins.
+
+    The foot is the last body of each chain: no joint below it fixes the ankle's offset. With
+    ``right_foot_com_error`` [m] the right foot's CoM is moved sideways (y), the copied-not-
+    mirrored inertial of real descriptions; the mirror stays approximate and names the foot.
+    """
+    s = '<robot name="biped_ankles">\n'
+    s += _link("pelvis", 3.0, (0, 0, 0.03), box_inertia(3.0, 0.15, 0.3, 0.1))
+    for side, y in (("left", 0.1), ("right", -0.1)):
+        s += _leg(side, "pelvis", (0.0, y, -0.05), 0.0, thigh_com_y=0.015 * np.sign(y))
+        s += _joint(f"{side}_ankle_roll", "revolute", f"{side}_shin", f"{side}_foot", (0, 0, -0.2), axis=(1, 0, 0))
+        dy = right_foot_com_error if side == "right" else 0.0
+        s += _link(f"{side}_foot", 0.3, (0.03, 0.01 * np.sign(y) + dy, -0.03), box_inertia(0.3, 0.15, 0.06, 0.03))
+    return s + "</robot>\n"
