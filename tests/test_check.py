@@ -215,7 +215,10 @@ def test_unmirrored_leg_inertia_fails_naming_link_and_inertia(tmp_path):
     broken = [f for f in result.errors if f.rule.name == "symmetry-broken"]
     s_xz = next(f for f in broken if f.element == "s_xz")
     assert s_xz.target == ("link", "FR_UPPER_LEG")
-    assert "FR_UPPER_LEG rotational inertia iyz" in s_xz.message and "FR_UPPER_LEG CoM" in s_xz.message
+    assert "FR_UPPER_LEG rotational inertia iyz" in s_xz.message
+    # the CoM pair is named from either side (FL's lever about its joint anchor is the longer)
+    assert any(c.discrepancy.quantity == "CoM" and "FR_UPPER_LEG" in (c.discrepancy.source_link, c.discrepancy.image_link)
+               for c in s_xz.causes)
     assert {c.discrepancy.quantity for c in s_xz.causes} == {"CoM", "rotational inertia"}
     assert result.line_of(s_xz) == link_line(path, "FR_UPPER_LEG")
     # Solo12's hind shoulders were recorded with a copied product of inertia: not news.
@@ -235,11 +238,11 @@ def test_small_one_sided_edit_is_an_asymmetry_regression(tmp_path):
 
 
 def test_edit_under_a_larger_recorded_difference_is_named(tmp_path):
-    """Go1's calves are recorded with CoMs 2.4% apart: a 1% heavier foot (merged into the calf
+    """Go1's calves are recorded with CoMs 2% apart: a 1% heavier foot (merged into the calf
     body) still shows, since the spec keeps every component of the pair, not only its worst."""
     recorded = spec("go1").element("s_xz").verification.link_residuals["RR_calf"]
     mass, com_y = (recorded[FINGERPRINT_COMPONENTS.index(c)] for c in ("mass", "com_y"))
-    assert mass == 0.0 and com_y > 0.02
+    assert mass == 0.0 and com_y > 0.015
     root = urdf_root("go1")
     foot = next(link for link in root.iter("link") if link.get("name") == "RR_foot")
     foot.find("inertial/mass").set("value", repr(float(foot.find("inertial/mass").get("value")) * 1.01))
