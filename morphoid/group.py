@@ -119,6 +119,9 @@ def _generated(table: np.ndarray, gens: tuple[int, ...]) -> frozenset[int] | Non
     return frozenset(span)
 
 
+_RANK = {"exact": 0, "approximate": 1, "broken": 2}
+
+
 def _rotation_order(R: np.ndarray, cap: int = 12) -> int:
     """Smallest k <= cap with R^k = I (cap + 1 if none): 4 for a quarter turn, 2 for a mirror."""
     M = np.eye(3)
@@ -162,7 +165,7 @@ def _agrees_where_fixed(product: tuple[np.ndarray, JointAction], element: Symmet
 
 def consistent_offsets(
     robot: Robot, elements: list[SymmetryElement],
-    recheck: Callable[[np.ndarray, JointAction], tuple[str, Verification] | None],
+    recheck: Callable[[np.ndarray, JointAction], tuple[str, Verification]],
 ) -> list[SymmetryElement]:
     """Choose the free offsets of accepted elements so that their joint actions compose.
 
@@ -171,7 +174,8 @@ def consistent_offsets(
     breaks closure (a quadrotor's quarter turn gives every rotor pi/2, its half turn 0 instead of
     pi). Elements are taken generators first (highest rotation order, rotations before
     reflections); an element that is the product of earlier ones up to its free offsets takes the
-    product's offsets, if ``recheck`` (verification against the dynamics) still accepts it.
+    product's offsets, if ``recheck`` (verification against the dynamics, returning the status and
+    the verification) rates it no worse.
     Nothing changes when the accepted elements are closed already.
     """
     if len(elements) < 3 or (_product_table(robot, elements) >= 0).all():
@@ -187,9 +191,8 @@ def consistent_offsets(
                     continue
                 candidate = JointAction(perm=action.perm, sign=action.sign, offset=action.offset,
                                         free=e.action.free)
-                result = recheck(e.R, candidate)
-                if result is not None:
-                    status, check = result
+                status, check = recheck(e.R, candidate)
+                if _RANK[status] <= _RANK[e.status]:
                     out[k] = replace(e, action=candidate, status=status, verification=check)
                 break
         fixed.append(out[k].as_pair)

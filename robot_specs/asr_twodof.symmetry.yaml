@@ -11,9 +11,11 @@ joints:
 - {name: J1, type: revolute, nq: 1, nv: 1}
 - {name: J2, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -44,12 +46,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -70,12 +74,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -84,19 +90,35 @@ group:
       Link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 1.27
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, r180_x, s_xz, s_xy]
+  keeps_gravity: false
+  broken_by: Link1 CoM (r180_x)
 rejected:
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[0.9999987317275396, 0.001592652916486829, 0.0], [0.001592652916486829, -0.9999987317275395, 0.0],
     [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.922 > tol 0.02
+  reason: com residual 1.27 > tol 0.07
   residuals:
-    com: 0.922
-    inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.0
-    potential: 0.667
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 1.27
     parameters: 1.81
   diagnosis:
   - source_link: Link1
@@ -105,23 +127,32 @@ rejected:
     source_value: '[2.15e-20, 0.085, -0.18] m'
     image_value: '[-5.606e-21, 0.085, 0.18] m'
     relative: 1.8084972934919818
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
   - source_link: Link2
     image_link: Link2
     quantity: CoM
     source_value: '[-5.606e-21, 0.085, -0.18] m'
     image_value: '[7.947e-21, 0.085, 0.18] m'
     relative: 1.8084972934919818
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: com residual 0.922 > tol 0.02
+  reason: com residual 1.27 > tol 0.07
   residuals:
-    com: 0.922
-    inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.0
-    potential: 0.667
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 1.27
     parameters: 1.81
   diagnosis:
   - source_link: Link1
@@ -130,11 +161,19 @@ rejected:
     source_value: '[-5.606e-21, 0.085, -0.18] m'
     image_value: '[-5.606e-21, 0.085, 0.18] m'
     relative: 1.8084972934919818
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
   - source_link: Link2
     image_link: Link2
     quantity: CoM
     source_value: '[7.947e-21, 0.085, -0.18] m'
     image_value: '[7.947e-21, 0.085, 0.18] m'
     relative: 1.8084972934919818
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
 artifacts:
   representations: {file: asr_twodof.symmetry.npz, sha256: ebbb8c89892bbba5d135436dab72dbefac2f4b8fc2a885e82a1a76643db77cde}

@@ -28,9 +28,11 @@ joints:
 - {name: joint6, type: revolute, nq: 1, nv: 1}
 - {name: jointGripper, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
       inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
       (1e-06 kg is under 0.01% of the robot''s 60.9 kg; errors start at 5%), so morphoid keeps it as written;
@@ -95,12 +97,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -139,12 +143,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.00476
-      inertia: 0.00247
-      mass_matrix_js: 0.00409
-      mass_matrix: 0.00216
-      potential: 0.00265
+      mass_matrix_js: 0.0296
+      momentum_linear: 0.00261
+      momentum_angular: 0.00656
+      composite_inertia: 0.00161
+      gravity_torque: 0.00272
+      com: 0.00272
       parameters: 0.655
     diagnosis:
     - source_link: gripperMover
@@ -153,30 +159,34 @@ group:
       source_value: '[0.01321, -0.004767, 0.003805] m'
       image_value: '[0.01321, 0.004767, 0.003805] m'
       relative: 0.6554075686284405
+      scaled: 0.0138054
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.247
     - source_link: trunk
       image_link: trunk
       quantity: CoM
       source_value: '[0.008987, -0.002243, 0.003013] m'
       image_value: '[0.008987, 0.002243, 0.003013] m'
       relative: 0.46055604718392784
+      scaled: 0.00649568
+      scale: L
     - source_link: link04
       image_link: link04
       quantity: CoM
       source_value: '[0.04367, -0.003647, -0.001702] m'
       image_value: '[0.04367, 0.003647, -0.001702] m'
       relative: 0.16634987222762654
+      scaled: 0.0105627
+      scale: L
     - source_link: link03
       image_link: link03
       quantity: CoM
       source_value: '[0.1061, 0.005418, 0.03476] m'
       image_value: '[0.1061, -0.005418, 0.03476] m'
       relative: 0.09694837396052411
-    - source_link: link02
-      image_link: link02
-      quantity: rotational inertia
-      source_value: ixy -0.0006236 kg m^2
-      image_value: ixy 0.0006236 kg m^2
-      relative: 0.050910738384617585
+      scaled: 0.0156908
+      scale: L
     link_residuals:
       base: [0.0, 0.0, 0.460556, 0.0, 0.0, 0.0, 0.0, 0.0024955, 0.0, 0.00162143, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
@@ -213,6 +223,21 @@ group:
     branch_permutations:
       b1: [1, 0, 3, 2]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.0296
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: gripperMover CoM (s_xz)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane

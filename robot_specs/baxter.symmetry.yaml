@@ -28,9 +28,11 @@ joints:
 - {name: r_gripper_l_finger_joint, type: prismatic, nq: 1, nv: 1}
 - {name: r_gripper_r_finger_joint, type: prismatic, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "l_gripper_r_finger_joint": mimics joint "l_gripper_l_finger_joint"; morphoid treats
       mimic joints as independent joints (pinocchio''s default), so the symmetries found hold for the
       unconstrained model', 'joint "r_gripper_r_finger_joint": mimics joint "r_gripper_l_finger_joint";
@@ -75,11 +77,11 @@ body_classes:
   mass: 0.03
   principal_moments: [0.02, 0.020086659016666668, 0.020086659016666668]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -93,12 +95,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -137,110 +141,204 @@ group:
     branch_permutations:
       b1: [0]
       b2: [0, 1]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 10, 11, 12, 13, 14, 15, 16, 18, 17, 1, 2, 3, 4, 5, 6, 7, 9, 8]
+      sign: [-1, -1, 1, -1, 1, -1, 1, -1, -1, -1, -1, 1, -1, 1, -1, 1, -1, -1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.6687884625595133e-11, -1.668796329184844e-11,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.668796329184585e-11, -1.6687884625597714e-11]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 8.010350650921106e-10
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0418
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.00176
+      com: 0.00271
+      parameters: 0.785
+    diagnosis:
+    - source_link: left_lower_forearm
+      image_link: right_lower_forearm
+      quantity: CoM
+      source_value: '[0.06041, 0.00697, -0.006] m'
+      image_value: '[0.06041, 0.00697, 0.006] m'
+      relative: 0.19637990932548943
+      scaled: 0.00861335
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.449
+    - source_link: left_upper_forearm
+      image_link: right_upper_forearm
+      quantity: CoM
+      source_value: '[-0.00168, -0.0046, 0.2431] m'
+      image_value: '[-0.00168, 0.0046, 0.2431] m'
+      relative: 0.037835276213435715
+      scaled: 0.00660357
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.322
+    - source_link: left_lower_elbow
+      image_link: right_lower_elbow
+      quantity: CoM
+      source_value: '[0.02611, 0.00159, 0.01117] m'
+      image_value: '[0.02611, 0.00159, -0.01117] m'
+      relative: 0.7854184470001817
+      scaled: 0.0160352
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.102
+    - source_link: right_lower_elbow
+      image_link: left_lower_elbow
+      quantity: CoM
+      source_value: '[0.02611, 0.00159, 0.01117] m'
+      image_value: '[0.02611, 0.00159, -0.01117] m'
+      relative: 0.7854184470001808
+      scaled: 0.0160352
+      scale: L
+    - source_link: head
+      image_link: head
+      quantity: rotational inertia
+      source_value: iyz 0.001324 kg m^2
+      image_value: iyz -0.001324 kg m^2
+      relative: 0.5459319023373773
+      scaled: 0.812701
+      scale: its largest entry
+    - source_link: right_lower_forearm
+      image_link: left_lower_forearm
+      quantity: CoM
+      source_value: '[0.06041, 0.00697, -0.006] m'
+      image_value: '[0.06041, 0.00697, 0.006] m'
+      relative: 0.19637990932548952
+      scaled: 0.00861335
+      scale: L
+    - source_link: left_lower_shoulder
+      image_link: right_lower_shoulder
+      quantity: rotational inertia
+      source_value: ixz -0.002077 kg m^2
+      image_value: ixz 0.002077 kg m^2
+      relative: 0.16012507464051312
+      scaled: 0.211505
+      scale: its largest entry
+    - source_link: right_lower_shoulder
+      image_link: left_lower_shoulder
+      quantity: rotational inertia
+      source_value: ixz -0.002077 kg m^2
+      image_value: ixz 0.002077 kg m^2
+      relative: 0.1601250746405131
+      scaled: 0.211505
+      scale: its largest entry
+    - source_link: left_hand_camera_link
+      image_link: right_hand_camera_axis_link
+      quantity: CoM
+      source_value: '[0.03825, -0.012, 0.2449] m'
+      image_value: '[0.03825, 0.012, 0.2449] m'
+      relative: 0.09671973730413304
+      scaled: 0.0172267
+      scale: L
+    - source_link: right_hand_camera_link
+      image_link: left_hand_camera_axis_link
+      quantity: CoM
+      source_value: '[0.03825, -0.012, 0.2449] m'
+      image_value: '[0.03825, 0.012, 0.2449] m'
+      relative: 0.09671973730413297
+      scaled: 0.0172267
+      scale: L
+    - source_link: left_upper_forearm
+      image_link: right_upper_forearm
+      quantity: rotational inertia
+      source_value: iyz 0.0006473 kg m^2
+      image_value: iyz -0.0006473 kg m^2
+      relative: 0.07945860586970635
+      scaled: 0.113609
+      scale: its largest entry
+    - source_link: right_upper_forearm
+      image_link: left_upper_forearm
+      quantity: rotational inertia
+      source_value: iyz 0.0006473 kg m^2
+      image_value: iyz -0.0006473 kg m^2
+      relative: 0.07945860586970635
+      scaled: 0.113609
+      scale: its largest entry
+    - source_link: left_upper_elbow
+      image_link: right_upper_elbow
+      quantity: rotational inertia
+      source_value: iyz -0.001084 kg m^2
+      image_value: iyz 0.001084 kg m^2
+      relative: 0.07686996040041445
+      scaled: 0.111643
+      scale: its largest entry
+    - source_link: right_upper_elbow
+      image_link: left_upper_elbow
+      quantity: rotational inertia
+      source_value: iyz -0.001084 kg m^2
+      image_value: iyz 0.001084 kg m^2
+      relative: 0.07686996040041437
+      scaled: 0.111643
+      scale: its largest entry
+    link_residuals:
+      base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      head: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0460281, 0.0, 0.383278, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      left_upper_shoulder: [0.0, 0.0, 0.00535172, 0.0, 0.0, 0.0, 0.0, 0.0036145, 0.0, 0.0220718, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      left_lower_shoulder: [0.0, 0.0, 0.0, 0.153988, 0.0, 0.0, 0.0, 0.0, 0.112763, 0.0102199, 6.82411e-12,
+        6.82408e-12, 0.0, 0.0, 0.0, 9.79328e-12]
+      left_upper_elbow: [0.0, 0.0, 0.00933269, 0.0, 0.0, 0.0, 0.0, 0.0141711, 0.0, 0.0524755, 1.48111e-10,
+        1.48107e-10, 0.0, 6.92491e-12, 6.92491e-12, 0.0]
+      left_lower_elbow: [0.0, 3.84545e-12, 7.69183e-12, 0.785418, 0.0, 0.0, 0.0, 0.0, 0.0844943, 0.0222729,
+        9.3806e-12, 9.38075e-12, 0.0, 6.92491e-12, 6.92491e-12, 1.95866e-11]
+      left_upper_forearm: [0.0, 0.0, 0.0378353, 0.0, 0.0, 0.0, 1.05859e-12, 0.015365, 0.0, 0.054044, 8.57857e-11,
+        8.57857e-11, 0.0, 1.38498e-11, 1.38498e-11, 0.0]
+      left_lower_forearm: [0.0, 1.92283e-12, 2.88481e-12, 0.19638, 0.0, 0.0, 0.0, 0.0, 0.0432854, 0.0314632,
+        1.43997e-11, 1.44e-11, 0.0, 1.38498e-11, 1.38498e-11, 2.93798e-11]
+      left_wrist: [0.0, 0.0251874, 0.0967197, 0.0541832, 0.0, 0.0, 0.0, 0.023947, 0.0, 0.0216372, 6.262e-11,
+        6.262e-11, 0.0, 2.07747e-11, 2.07747e-11, 0.0]
+      l_gripper_l_finger: [0.0, 4.06644e-12, 1.19783e-09, 4.06778e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.07753e-11,
+        2.07744e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+      l_gripper_r_finger: [0.0, 4.06644e-12, 1.19782e-09, 4.06802e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.07748e-11,
+        2.07744e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+      right_upper_shoulder: [0.0, 0.0, 0.00535172, 0.0, 0.0, 0.0, 0.0, 0.0036145, 0.0, 0.0220718, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      right_lower_shoulder: [0.0, 0.0, 0.0, 0.153988, 0.0, 0.0, 0.0, 0.0, 0.112763, 0.0102199, 6.82411e-12,
+        6.82408e-12, 0.0, 0.0, 0.0, 9.79328e-12]
+      right_upper_elbow: [0.0, 0.0, 0.00933269, 0.0, 0.0, 0.0, 0.0, 0.0141711, 0.0, 0.0524755, 1.48111e-10,
+        1.48107e-10, 0.0, 6.92491e-12, 6.92491e-12, 0.0]
+      right_lower_elbow: [0.0, 3.8463e-12, 7.69183e-12, 0.785418, 0.0, 0.0, 0.0, 0.0, 0.0844943, 0.0222729,
+        9.3806e-12, 9.38075e-12, 0.0, 6.92491e-12, 6.92491e-12, 1.95866e-11]
+      right_upper_forearm: [0.0, 0.0, 0.0378353, 0.0, 0.0, 0.0, 1.0585e-12, 0.015365, 0.0, 0.054044, 8.57857e-11,
+        8.57857e-11, 0.0, 1.38498e-11, 1.38498e-11, 0.0]
+      right_lower_forearm: [0.0, 1.92362e-12, 2.88481e-12, 0.19638, 0.0, 0.0, 0.0, 0.0, 0.0432854, 0.0314632,
+        1.43997e-11, 1.44e-11, 0.0, 1.38498e-11, 1.38498e-11, 2.93798e-11]
+      right_wrist: [0.0, 0.0251874, 0.0967197, 0.0541832, 0.0, 0.0, 0.0, 0.023947, 0.0, 0.0216372, 6.262e-11,
+        6.262e-11, 0.0, 2.07747e-11, 2.07747e-11, 0.0]
+      r_gripper_l_finger: [0.0, 4.06644e-12, 1.19783e-09, 4.06729e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.07753e-11,
+        2.07744e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+      r_gripper_r_finger: [0.0, 4.06644e-12, 1.19783e-09, 4.06766e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.07753e-11,
+        2.07744e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+    branch_permutations:
+      b1: [0]
+      b2: [1, 0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.0418
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: right_lower_forearm CoM (s_xz)
 rejected:
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0258 > tol 0.02
-  residuals:
-    com: 0.00374
-    inertia: 0.00104
-    mass_matrix_js: 0.0258
-    mass_matrix: 0.0258
-    potential: 0.00058
-    parameters: 0.785
-  diagnosis:
-  - source_link: left_lower_elbow
-    image_link: right_lower_elbow
-    quantity: CoM
-    source_value: '[0.02611, 0.00159, 0.01117] m'
-    image_value: '[0.02611, 0.00159, -0.01117] m'
-    relative: 0.7854184470001817
-  - source_link: right_lower_elbow
-    image_link: left_lower_elbow
-    quantity: CoM
-    source_value: '[0.02611, 0.00159, 0.01117] m'
-    image_value: '[0.02611, 0.00159, -0.01117] m'
-    relative: 0.7854184470001808
-  - source_link: head
-    image_link: head
-    quantity: rotational inertia
-    source_value: iyz 0.001324 kg m^2
-    image_value: iyz -0.001324 kg m^2
-    relative: 0.3166143235283184
-  - source_link: right_lower_forearm
-    image_link: left_lower_forearm
-    quantity: CoM
-    source_value: '[0.06041, 0.00697, -0.006] m'
-    image_value: '[0.06041, 0.00697, 0.006] m'
-    relative: 0.19637990932548952
-  - source_link: left_lower_forearm
-    image_link: right_lower_forearm
-    quantity: CoM
-    source_value: '[0.06041, 0.00697, -0.006] m'
-    image_value: '[0.06041, 0.00697, 0.006] m'
-    relative: 0.19637990932548943
-  - source_link: left_lower_shoulder
-    image_link: right_lower_shoulder
-    quantity: rotational inertia
-    source_value: ixz -0.002077 kg m^2
-    image_value: ixz 0.002077 kg m^2
-    relative: 0.16012507464051312
-  - source_link: right_lower_shoulder
-    image_link: left_lower_shoulder
-    quantity: rotational inertia
-    source_value: ixz -0.002077 kg m^2
-    image_value: ixz 0.002077 kg m^2
-    relative: 0.1601250746405131
-  - source_link: left_hand_camera_link
-    image_link: right_hand_camera_axis_link
-    quantity: CoM
-    source_value: '[0.03825, -0.012, 0.2449] m'
-    image_value: '[0.03825, 0.012, 0.2449] m'
-    relative: 0.09671973730413304
-  - source_link: right_hand_camera_link
-    image_link: left_hand_camera_axis_link
-    quantity: CoM
-    source_value: '[0.03825, -0.012, 0.2449] m'
-    image_value: '[0.03825, 0.012, 0.2449] m'
-    relative: 0.09671973730413297
-  - source_link: left_upper_forearm
-    image_link: right_upper_forearm
-    quantity: rotational inertia
-    source_value: iyz 0.0006473 kg m^2
-    image_value: iyz -0.0006473 kg m^2
-    relative: 0.07945860586970635
-  - source_link: right_upper_forearm
-    image_link: left_upper_forearm
-    quantity: rotational inertia
-    source_value: iyz 0.0006473 kg m^2
-    image_value: iyz -0.0006473 kg m^2
-    relative: 0.07945860586970635
-  - source_link: left_upper_elbow
-    image_link: right_upper_elbow
-    quantity: rotational inertia
-    source_value: iyz -0.001084 kg m^2
-    image_value: iyz 0.001084 kg m^2
-    relative: 0.07686996040041445
-  - source_link: right_upper_elbow
-    image_link: left_upper_elbow
-    quantity: rotational inertia
-    source_value: iyz -0.001084 kg m^2
-    image_value: iyz 0.001084 kg m^2
-    relative: 0.07686996040041437
-  - source_link: left_upper_shoulder
-    image_link: right_upper_shoulder
-    quantity: rotational inertia
-    source_value: iyz -0.0007809 kg m^2
-    image_value: iyz 0.0007809 kg m^2
-    relative: 0.03163008422851531
-  - source_link: right_upper_shoulder
-    image_link: left_upper_shoulder
-    quantity: rotational inertia
-    source_value: iyz -0.0007809 kg m^2
-    image_value: iyz 0.0007809 kg m^2
-    relative: 0.03163008422851531
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -258,4 +356,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: baxter.symmetry.npz, sha256: 158593a12ffe101899edd1f6040c73a0322d3414210c4520469c1871f6a91611}
+  representations: {file: baxter.symmetry.npz, sha256: ef3e42b632db849eb041dba0bb8bd0eaad9a9f89d64abaf6be4d721caa63e949}

@@ -15,9 +15,11 @@ joints:
 - {name: FR_HFE, type: revolute, nq: 1, nv: 1}
 - {name: FR_KFE, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "FL_FOOT": mass is 0 but its inertia is not zero; morphoid keeps the inertia as written,
       as pinocchio does; give the link its mass, or set the inertia to zero for a massless frame', 'link
       "FR_FOOT": mass is 0 but its inertia is not zero; morphoid keeps the inertia as written, as pinocchio
@@ -57,12 +59,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -86,14 +90,26 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 3.58e-05
-      inertia: 7.96e-06
-      mass_matrix_js: 0.000191
-      mass_matrix: 9.03e-06
-      potential: 1.65e-05
+      mass_matrix_js: 0.000239
+      momentum_linear: 0.00024
+      momentum_angular: 0.000215
+      composite_inertia: 5.25e-05
+      gravity_torque: 2.12e-05
+      com: 1.77e-05
       parameters: 0.000434
-    diagnosis: []
+    diagnosis:
+    - source_link: FL_UPPER_LEG
+      image_link: FR_UPPER_LEG
+      quantity: CoM
+      source_value: '[1.377e-05, -0.03386, -0.1187] m'
+      image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+      relative: 0.0002231020105670011
+      scaled: 7.33353e-05
+      scale: L
+      test: momentum_linear
+      contribution: 0.943
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [1.04968e-05, 1.10676e-05, 9.9608e-05, 7.69917e-06, 5.42406e-05, 5.42406e-05, 5.42406e-05,
@@ -108,67 +124,118 @@ group:
       FR_LOWER_LEG: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00024
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: FR_UPPER_LEG CoM (s_xz)
+- tol: 0.092
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, s_yz, r180_z, s_xz]
+  keeps_gravity: true
+  broken_by: FL_SHOULDER CoM (s_yz)
+- tol: 0.908
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  elements: [e, r180_y, s_xy, s_yz, r180_x, r180_z, s_xz, i]
+  keeps_gravity: false
+  broken_by: FR_LOWER_LEG CoM (i)
 rejected:
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.583 > tol 0.02
+  reason: mass_matrix_js residual 0.908 > tol 0.07
   residuals:
-    com: 0.122
-    inertia: 0.00413
-    mass_matrix_js: 0.583
-    mass_matrix: 0.0275
-    potential: 0.0523
+    mass_matrix_js: 0.908
+    momentum_linear: 0.55
+    momentum_angular: 0.729
+    composite_inertia: 0.155
+    gravity_torque: 0.0678
+    com: 0.0571
     parameters: 1.7
   diagnosis:
-  - source_link: FR_SHOULDER
-    image_link: FR_SHOULDER
-    quantity: CoM
-    source_value: '[-0.01708, -0.004471, -0.01096] m'
-    image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 1.6993457003930865
-  - source_link: FL_SHOULDER
-    image_link: FL_SHOULDER
-    quantity: CoM
-    source_value: '[-0.01708, 0.004469, -0.01096] m'
-    image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 1.6993445312159858
   - source_link: FR_LOWER_LEG
     image_link: FR_LOWER_LEG
     quantity: CoM
     source_value: '[0, 0.06027, -0.1159] m'
     image_value: '[0, -0.06027, -0.1159] m'
     relative: 0.9225779786436373
-  - source_link: FL_LOWER_LEG
-    image_link: FL_LOWER_LEG
-    quantity: CoM
-    source_value: '[0, -0.06027, -0.1159] m'
-    image_value: '[0, 0.06027, -0.1159] m'
-    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.169
   - source_link: FR_UPPER_LEG
     image_link: FR_UPPER_LEG
     quantity: CoM
     source_value: '[1.377e-05, 0.03386, -0.1187] m'
     image_value: '[-1.377e-05, -0.03386, -0.1187] m'
     relative: 0.5485771054862482
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.105
+  - source_link: FL_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0975
   - source_link: FL_UPPER_LEG
     image_link: FL_UPPER_LEG
     quantity: CoM
     source_value: '[-1.377e-05, -0.03386, -0.1187] m'
     image_value: '[1.377e-05, 0.03386, -0.1187] m'
     relative: 0.5485771054862479
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0888
+  - source_link: FR_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004471, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.6993457003930865
+    scaled: 0.0940404
+    scale: L
+  - source_link: FL_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004469, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.6993445312159858
+    scaled: 0.0940388
+    scale: L
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.583 > tol 0.02
+  reason: mass_matrix_js residual 0.908 > tol 0.07
   residuals:
-    com: 0.114
-    inertia: 0.00413
-    mass_matrix_js: 0.583
-    mass_matrix: 0.026
-    potential: 0.0481
+    mass_matrix_js: 0.908
+    momentum_linear: 0.55
+    momentum_angular: 0.723
+    composite_inertia: 0.148
+    gravity_torque: 0.0648
+    com: 0.0534
     parameters: 0.923
   diagnosis:
   - source_link: FR_LOWER_LEG
@@ -177,47 +244,68 @@ rejected:
     source_value: '[0, 0.06027, -0.1159] m'
     image_value: '[0, -0.06027, -0.1159] m'
     relative: 0.9225779786436373
-  - source_link: FL_LOWER_LEG
-    image_link: FL_LOWER_LEG
-    quantity: CoM
-    source_value: '[0, -0.06027, -0.1159] m'
-    image_value: '[0, 0.06027, -0.1159] m'
-    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.169
   - source_link: FR_UPPER_LEG
     image_link: FR_UPPER_LEG
     quantity: CoM
     source_value: '[-1.377e-05, 0.03386, -0.1187] m'
     image_value: '[-1.377e-05, -0.03386, -0.1187] m'
     relative: 0.5485770601193265
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.105
+  - source_link: FL_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0975
   - source_link: FL_UPPER_LEG
     image_link: FL_UPPER_LEG
     quantity: CoM
     source_value: '[1.377e-05, -0.03386, -0.1187] m'
     image_value: '[1.377e-05, 0.03386, -0.1187] m'
     relative: 0.5485770601193262
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0888
   - source_link: FR_SHOULDER
     image_link: FR_SHOULDER
     quantity: CoM
     source_value: '[0.01708, -0.004471, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
     relative: 0.4302791877151682
+    scaled: 0.0238113
+    scale: L
   - source_link: FL_SHOULDER
     image_link: FL_SHOULDER
     quantity: CoM
     source_value: '[0.01708, 0.004469, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
     relative: 0.4300870228340402
+    scaled: 0.0238003
+    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.043 > tol 0.02
+  reason: momentum_angular residual 0.092 > tol 0.07
   residuals:
-    com: 0.043
-    inertia: 0.00191
-    mass_matrix_js: 0.000191
-    mass_matrix: 0.00881
-    potential: 0.0203
+    mass_matrix_js: 0.000242
+    momentum_linear: 0.00024
+    momentum_angular: 0.092
+    composite_inertia: 0.0241
+    gravity_torque: 0.0203
+    com: 0.0203
     parameters: 1.64
   diagnosis:
   - source_link: FL_SHOULDER
@@ -226,23 +314,52 @@ rejected:
     source_value: '[-0.01708, -0.004469, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
     relative: 1.6440185487285204
+    scaled: 0.0909772
+    scale: L
+    test: momentum_angular
+    contribution: 0.425
   - source_link: FR_SHOULDER
     image_link: FR_SHOULDER
     quantity: CoM
     source_value: '[-0.01708, 0.004471, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
     relative: 1.6439694735802257
+    scaled: 0.0909759
+    scale: L
+    test: momentum_angular
+    contribution: 0.387
+  - source_link: FL_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: rotational inertia
+    source_value: ixz -2.154e-05 kg m^2
+    image_value: ixz 2.154e-05 kg m^2
+    relative: 0.3312365639365674
+    scaled: 0.441019
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0916
+  - source_link: FR_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: rotational inertia
+    source_value: ixz -2.154e-05 kg m^2
+    image_value: ixz 2.154e-05 kg m^2
+    relative: 0.3312412295195681
+    scaled: 0.440988
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0507
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.583 > tol 0.02
+  reason: mass_matrix_js residual 0.908 > tol 0.07
   residuals:
-    com: 0.114
-    inertia: 0.00413
-    mass_matrix_js: 0.583
-    mass_matrix: 0.026
-    potential: 0.0481
+    mass_matrix_js: 0.908
+    momentum_linear: 0.55
+    momentum_angular: 0.723
+    composite_inertia: 0.148
+    gravity_torque: 0.0648
+    com: 0.0534
     parameters: 0.923
   diagnosis:
   - source_link: FL_LOWER_LEG
@@ -251,47 +368,64 @@ rejected:
     source_value: '[0, 0.06027, -0.1159] m'
     image_value: '[0, -0.06027, -0.1159] m'
     relative: 0.9225779786436373
-  - source_link: FR_LOWER_LEG
-    image_link: FL_LOWER_LEG
-    quantity: CoM
-    source_value: '[0, -0.06027, -0.1159] m'
-    image_value: '[0, 0.06027, -0.1159] m'
-    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.446
   - source_link: FL_UPPER_LEG
     image_link: FR_UPPER_LEG
     quantity: CoM
     source_value: '[1.377e-05, 0.03386, -0.1187] m'
     image_value: '[-1.377e-05, -0.03386, -0.1187] m'
     relative: 0.5485771054862482
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.347
+  - source_link: FR_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
   - source_link: FR_UPPER_LEG
     image_link: FL_UPPER_LEG
     quantity: CoM
     source_value: '[-1.377e-05, -0.03386, -0.1187] m'
     image_value: '[1.377e-05, 0.03386, -0.1187] m'
     relative: 0.5485771054862479
+    scaled: 0.180322
+    scale: L
   - source_link: FL_SHOULDER
     image_link: FR_SHOULDER
     quantity: CoM
     source_value: '[0.01708, -0.004469, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
     relative: 0.43018663101963406
+    scaled: 0.0238058
+    scale: L
   - source_link: FR_SHOULDER
     image_link: FL_SHOULDER
     quantity: CoM
     source_value: '[0.01708, 0.004471, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
     relative: 0.43017958158437186
+    scaled: 0.0238058
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.043 > tol 0.02
+  reason: momentum_angular residual 0.092 > tol 0.07
   residuals:
-    com: 0.043
-    inertia: 0.00191
-    mass_matrix_js: 2.01e-06
-    mass_matrix: 0.00881
-    potential: 0.0203
+    mass_matrix_js: 5.73e-06
+    momentum_linear: 1.31e-05
+    momentum_angular: 0.092
+    composite_inertia: 0.0241
+    gravity_torque: 0.0203
+    com: 0.0203
     parameters: 1.64
   diagnosis:
   - source_link: FL_SHOULDER
@@ -300,60 +434,93 @@ rejected:
     source_value: '[-0.01708, 0.004469, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
     relative: 1.6440074842113954
+    scaled: 0.0909765
+    scale: L
+    test: momentum_angular
+    contribution: 0.792
+  - source_link: FL_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: rotational inertia
+    source_value: ixz -2.154e-05 kg m^2
+    image_value: ixz 2.154e-05 kg m^2
+    relative: 0.33123658614159984
+    scaled: 0.441019
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.148
   - source_link: FR_SHOULDER
     image_link: FL_SHOULDER
     quantity: CoM
     source_value: '[-0.01708, -0.004471, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
     relative: 1.643980543987094
+    scaled: 0.0909765
+    scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: mass_matrix_js residual 0.583 > tol 0.02
+  reason: mass_matrix_js residual 0.908 > tol 0.07
   residuals:
-    com: 0.122
-    inertia: 0.00413
-    mass_matrix_js: 0.583
-    mass_matrix: 0.0275
-    potential: 0.0523
+    mass_matrix_js: 0.908
+    momentum_linear: 0.55
+    momentum_angular: 0.729
+    composite_inertia: 0.155
+    gravity_torque: 0.0678
+    com: 0.0571
     parameters: 1.7
   diagnosis:
-  - source_link: FL_SHOULDER
-    image_link: FR_SHOULDER
-    quantity: CoM
-    source_value: '[-0.01708, -0.004469, -0.01096] m'
-    image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 1.699359036680474
-  - source_link: FR_SHOULDER
-    image_link: FL_SHOULDER
-    quantity: CoM
-    source_value: '[-0.01708, 0.004471, -0.01096] m'
-    image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 1.699331189414536
   - source_link: FL_LOWER_LEG
     image_link: FR_LOWER_LEG
     quantity: CoM
     source_value: '[0, 0.06027, -0.1159] m'
     image_value: '[0, -0.06027, -0.1159] m'
     relative: 0.9225779786436373
-  - source_link: FR_LOWER_LEG
-    image_link: FL_LOWER_LEG
-    quantity: CoM
-    source_value: '[0, -0.06027, -0.1159] m'
-    image_value: '[0, 0.06027, -0.1159] m'
-    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.446
   - source_link: FL_UPPER_LEG
     image_link: FR_UPPER_LEG
     quantity: CoM
     source_value: '[-1.377e-05, 0.03386, -0.1187] m'
     image_value: '[-1.377e-05, -0.03386, -0.1187] m'
     relative: 0.5485770601193265
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.347
+  - source_link: FL_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004469, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.699359036680474
+    scaled: 0.0940396
+    scale: L
+  - source_link: FR_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004471, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.699331189414536
+    scaled: 0.0940396
+    scale: L
+  - source_link: FR_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
   - source_link: FR_UPPER_LEG
     image_link: FL_UPPER_LEG
     quantity: CoM
     source_value: '[1.377e-05, -0.03386, -0.1187] m'
     image_value: '[1.377e-05, 0.03386, -0.1187] m'
     relative: 0.5485770601193262
+    scaled: 0.180322
+    scale: L
 artifacts:
   representations: {file: bolt.symmetry.npz, sha256: 29db9ec37e0bcda0d993090aa824c2a73f97584ac6ccc638e7e5dcc1fc826402}

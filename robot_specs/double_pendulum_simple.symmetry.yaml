@@ -11,9 +11,11 @@ joints:
 - {name: joint1, type: revolute, nq: 1, nv: 1}
 - {name: joint2, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -30,11 +32,11 @@ body_classes:
   mass: 0.3
   principal_moments: [0.001015625, 0.001015625, 0.002]
 group:
-  label: C2xC2
-  order: 4
-  point_group: C2v
-  generators: [r180_x, s_xz]
-  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -47,37 +49,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: r180_x
-    description: rotation by 180 deg about x
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [0, 1]
-      sign: [1, 1]
-      offset: [3.141592653589793, 0.0]
-    status: exact
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 3141592653.5897927
-    residuals:
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
       com: 0.0
-      inertia: 0.0
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -97,12 +76,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -111,131 +92,185 @@ group:
       link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: s_xy
-    description: reflection through the xy-plane
-    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-    joint_space:
-      perm: [0, 1]
-      sign: [-1, -1]
-      offset: [3.141592653589793, 0.0]
-    status: exact
-    preserves_gravity: false
-    feasible_limits: false
-    limit_mismatch: 3141592653.5897927
-    residuals:
-      com: 0.0
-      inertia: 0.0
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
+ladder:
+- tol: 0.0
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.319
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, r180_z, s_xz, s_yz]
+  keeps_gravity: true
+  broken_by: link2 CoM (r180_z)
 rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.319
+    parameters: 0.894
+  diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, -1.225e-17, 0.1] m'
+    image_value: '[0.0375, -6.352e-35, 0.1] m'
+    relative: 0.7022468831767834
+    scaled: 0.368577
+    scale: L
+    test: com
+    contribution: 0.692
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, -6.123e-18, 0.05] m'
+    image_value: '[0.025, -3.176e-35, 0.05] m'
+    relative: 0.8944271909999159
+    scaled: 0.245718
+    scale: L
+    test: com
+    contribution: 0.308
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.319
+    parameters: 0.894
+  diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, -1.225e-17, 0.1] m'
+    image_value: '[0.0375, -6.352e-35, 0.1] m'
+    relative: 0.7022468831767834
+    scaled: 0.368577
+    scale: L
+    test: com
+    contribution: 0.692
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, -6.123e-18, 0.05] m'
+    image_value: '[0.025, -3.176e-35, 0.05] m'
+    relative: 0.8944271909999159
+    scaled: 0.245718
+    scale: L
+    test: com
+    contribution: 0.308
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.297 > tol 0.02
+  reason: com residual 0.319 > tol 0.07
   residuals:
-    com: 0.297
-    inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.0
-    potential: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.319
     parameters: 0.894
   diagnosis:
-  - source_link: link1
-    image_link: link1
-    quantity: CoM
-    source_value: '[-0.025, 0, 0.05] m'
-    image_value: '[0.025, 0, 0.05] m'
-    relative: 0.8944271909999159
   - source_link: link2
     image_link: link2
     quantity: CoM
     source_value: '[-0.0375, 0, 0.1] m'
     image_value: '[0.0375, 0, 0.1] m'
     relative: 0.7022468831767834
-- name: r180_y
-  description: rotation by 180 deg about y
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.297 > tol 0.02
-  residuals:
-    com: 0.297
-    inertia: 0.0
-    mass_matrix_js: 0.0
-    mass_matrix: 0.0
-    potential: 0.0
-    parameters: 0.894
-  diagnosis:
+    scaled: 0.368577
+    scale: L
+    test: com
+    contribution: 0.692
   - source_link: link1
     image_link: link1
     quantity: CoM
-    source_value: '[-0.025, -6.123e-18, 0.05] m'
-    image_value: '[0.025, -3.176e-35, 0.05] m'
+    source_value: '[-0.025, 0, 0.05] m'
+    image_value: '[0.025, 0, 0.05] m'
     relative: 0.8944271909999159
-  - source_link: link2
-    image_link: link2
-    quantity: CoM
-    source_value: '[-0.0375, -1.225e-17, 0.1] m'
-    image_value: '[0.0375, -6.352e-35, 0.1] m'
-    relative: 0.7022468831767834
+    scaled: 0.245718
+    scale: L
+    test: com
+    contribution: 0.308
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: dynamics
-  reason: com residual 0.297 > tol 0.02
+  reason: com residual 0.319 > tol 0.07
   residuals:
-    com: 0.297
-    inertia: 0.0
     mass_matrix_js: 0.0
-    mass_matrix: 0.0
-    potential: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.319
     parameters: 0.894
   diagnosis:
-  - source_link: link1
-    image_link: link1
-    quantity: CoM
-    source_value: '[-0.025, 0, 0.05] m'
-    image_value: '[0.025, 0, 0.05] m'
-    relative: 0.8944271909999159
   - source_link: link2
     image_link: link2
     quantity: CoM
     source_value: '[-0.0375, 0, 0.1] m'
     image_value: '[0.0375, 0, 0.1] m'
     relative: 0.7022468831767834
-- name: i
-  description: inversion through the base origin
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.297 > tol 0.02
-  residuals:
-    com: 0.297
-    inertia: 0.0
-    mass_matrix_js: 0.0
-    mass_matrix: 0.0
-    potential: 0.0
-    parameters: 0.894
-  diagnosis:
+    scaled: 0.368577
+    scale: L
+    test: com
+    contribution: 0.692
   - source_link: link1
     image_link: link1
     quantity: CoM
-    source_value: '[-0.025, -6.123e-18, 0.05] m'
-    image_value: '[0.025, -3.176e-35, 0.05] m'
+    source_value: '[-0.025, 0, 0.05] m'
+    image_value: '[0.025, 0, 0.05] m'
     relative: 0.8944271909999159
-  - source_link: link2
-    image_link: link2
-    quantity: CoM
-    source_value: '[-0.0375, -1.225e-17, 0.1] m'
-    image_value: '[0.0375, -6.352e-35, 0.1] m'
-    relative: 0.7022468831767834
+    scaled: 0.245718
+    scale: L
+    test: com
+    contribution: 0.308
 artifacts:
-  representations: {file: double_pendulum_simple.symmetry.npz, sha256: 8ac22479721c9c34aa57215a545b70a606f07c1571c82d9f95c0ead65c562d68}
+  representations: {file: double_pendulum_simple.symmetry.npz, sha256: 866012a18908b69ee7f7614959aa3ce66b03bdd3cc70b73efe10e0cf1c33fee3}

@@ -21,9 +21,11 @@ joints:
 - {name: RR_thigh_joint, type: revolute, nq: 1, nv: 1}
 - {name: RR_calf_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
       inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
       (1e-06 kg is under 0.01% of the robot''s 13.1 kg; errors start at 5%), so morphoid keeps it as written;
@@ -63,12 +65,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -98,20 +102,44 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.00578
-      inertia: 0.00674
-      mass_matrix_js: 0.00575
-      mass_matrix: 0.00196
-      potential: 0.0039
+      mass_matrix_js: 0.00659
+      momentum_linear: 0.00391
+      momentum_angular: 0.00416
+      composite_inertia: 0.00243
+      gravity_torque: 0.00396
+      com: 0.00397
       parameters: 1.94
     diagnosis:
+    - source_link: RL_calf
+      image_link: RR_calf
+      quantity: CoM
+      source_value: '[0.006197, -0.08141, -0.1167] m'
+      image_value: '[0.006197, -0.07859, -0.1167] m'
+      relative: 0.019772537055135354
+      scaled: 0.0065944
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.185
+    - source_link: FL_calf
+      image_link: FR_calf
+      quantity: CoM
+      source_value: '[0.006197, -0.08141, -0.1167] m'
+      image_value: '[0.006197, -0.07859, -0.1167] m'
+      relative: 0.019772537055135354
+      scaled: 0.0065944
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.163
     - source_link: imu_link
       image_link: imu_link
       quantity: CoM
       source_value: '[-0.01592, 0.06659, -0.00617] m'
       image_value: '[-0.01592, -0.06659, -0.00617] m'
       relative: 1.9373315106905191
+      scaled: 0.311876
+      scale: L
     link_residuals:
       base: [0.0, 0.267801, 1.93733, 0.0, 0.0, 0.0, 0.0, 0.0191124, 0.0, 0.0191124, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
@@ -133,312 +161,563 @@ group:
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00659
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: RR_calf CoM (s_xz)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0679 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
+    by 2.58 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.00944
-    inertia: 0.00792
-    mass_matrix_js: 0.0679
-    mass_matrix: 0.00262
-    potential: 0.0042
+    mass_matrix_js: 0.0612
+    momentum_linear: 0.0985
+    momentum_angular: 0.0824
+    composite_inertia: 0.0233
+    gravity_torque: 0.00477
+    com: 0.00491
     parameters: 0.927
   diagnosis:
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236713
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.145
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236713
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.137
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, 0.06195, -0.03345] m'
+    relative: 0.09483527225236713
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.135
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, 0.06195, -0.03345] m'
+    relative: 0.09483527225236713
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.0844
   - source_link: camera_rearDown
     image_link: camera_rearDown
     quantity: CoM
     source_value: '[-0.0825, 0.0125, 0.04365] m'
     image_value: '[-0.0825, 0.0125, -0.04365] m'
     relative: 0.927055527931677
+    scaled: 0.204436
+    scale: L
   - source_link: FL_thigh
     image_link: FL_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: FR_thigh
     image_link: FR_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RL_thigh
     image_link: RL_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: RR_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: FR_calf
     image_link: FR_calf
     quantity: CoM
     source_value: '[-0.006197, -0.07859, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
     relative: 0.08800739492925075
+    scaled: 0.0290238
+    scale: L
   - source_link: RR_calf
     image_link: RR_calf
     quantity: CoM
     source_value: '[-0.006197, -0.07859, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
     relative: 0.08800739492925075
+    scaled: 0.0290238
+    scale: L
   - source_link: FL_calf
     image_link: FL_calf
     quantity: CoM
     source_value: '[-0.006197, 0.08141, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
     relative: 0.08702444043371775
+    scaled: 0.0290238
+    scale: L
   - source_link: RL_calf
     image_link: RL_calf
     quantity: CoM
     source_value: '[-0.006197, 0.08141, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
     relative: 0.08702444043371775
+    scaled: 0.0290238
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0678 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
+    by 2.58 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0111
-    inertia: 0.0103
-    mass_matrix_js: 0.0678
-    mass_matrix: 0.00339
-    potential: 0.00583
+    mass_matrix_js: 0.0617
+    momentum_linear: 0.0986
+    momentum_angular: 0.0826
+    composite_inertia: 0.023
+    gravity_torque: 0.00657
+    com: 0.00652
     parameters: 1.95
   diagnosis:
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236713
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.294
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236713
+    scaled: 0.0156523
+    scale: L
+    test: momentum_linear
+    contribution: 0.248
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
+    scaled: 0.0297635
+    scale: L
+    test: momentum_linear
+    contribution: 0.11
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
+    scaled: 0.0297635
+    scale: L
+    test: momentum_linear
+    contribution: 0.0808
   - source_link: imu_link
     image_link: imu_link
     quantity: CoM
     source_value: '[-0.01592, 0.06659, 0.00617] m'
     image_value: '[-0.01592, -0.06659, -0.00617] m'
     relative: 1.9456299629789884
+    scaled: 0.313212
+    scale: L
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: FR_thigh
     image_link: FL_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RL_thigh
     image_link: RR_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: RL_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: FR_calf
     image_link: FL_calf
     quantity: CoM
     source_value: '[-0.006197, 0.07859, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
     relative: 0.09025040950534954
+    scaled: 0.0297635
+    scale: L
   - source_link: RR_calf
     image_link: RL_calf
     quantity: CoM
     source_value: '[-0.006197, 0.07859, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
     relative: 0.09025040950534954
-  - source_link: FL_calf
-    image_link: FR_calf
-    quantity: CoM
-    source_value: '[-0.006197, -0.08141, -0.1167] m'
-    image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.0892424027825248
-  - source_link: RL_calf
-    image_link: RR_calf
-    quantity: CoM
-    source_value: '[-0.006197, -0.08141, -0.1167] m'
-    image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.0892424027825248
+    scaled: 0.0297635
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.0637 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0637
-    inertia: 0.00674
     mass_matrix_js: 0.0
-    mass_matrix: 0.0205
-    potential: 0.0414
+    momentum_linear: 0.00123
+    momentum_angular: 0.082
+    composite_inertia: 0.0241
+    gravity_torque: 0.0415
+    com: 0.0415
     parameters: 2.16
   diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.0223, 0.002, 0.0005] m'
+    image_value: '[0.0223, 0.002, -0.0005] m'
+    relative: 1.992008598718216
+    scaled: 0.104469
+    scale: L
+    test: momentum_angular
+    contribution: 0.985
   - source_link: ultraSound_left
     image_link: camera_chin
     quantity: CoM
     source_value: '[0.0535, 0.0826, -0.00868] m'
     image_value: '[0.2522, 0.0125, -0.0436] m'
     relative: 2.1618302870628856
+    scaled: 0.500146
+    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0679 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
+    by 2.58 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0644
-    inertia: 0.0103
-    mass_matrix_js: 0.0679
-    mass_matrix: 0.0227
-    potential: 0.0437
+    mass_matrix_js: 0.0612
+    momentum_linear: 0.0992
+    momentum_angular: 0.123
+    composite_inertia: 0.0282
+    gravity_torque: 0.0453
+    com: 0.046
     parameters: 2.39
   diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.0223, 0.002, -0.0005] m'
+    image_value: '[0.0223, 0.002, -0.0005] m'
+    relative: 1.991508071400356
+    scaled: 0.104443
+    scale: L
+    test: momentum_angular
+    contribution: 0.257
+  - source_link: FR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.08800739492925075
+    scaled: 0.0290238
+    scale: L
+    test: momentum_angular
+    contribution: 0.0959
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236753
+    scaled: 0.0156523
+    scale: L
+    test: momentum_angular
+    contribution: 0.0871
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, 0.06195, -0.03345] m'
+    relative: 0.09483527225236753
+    scaled: 0.0156523
+    scale: L
+    test: momentum_angular
+    contribution: 0.0745
   - source_link: ultraSound_left
     image_link: camera_face
     quantity: CoM
     source_value: '[0.0535, 0.0826, 0.00868] m'
     image_value: '[0.2785, 0.0125, 0.0167] m'
     relative: 2.3868089255520624
+    scaled: 0.552196
+    scale: L
   - source_link: FL_thigh
     image_link: RL_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RL_thigh
     image_link: FL_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FR_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846518
-  - source_link: FR_calf
-    image_link: RR_calf
-    quantity: CoM
-    source_value: '[-0.006197, -0.07859, -0.1167] m'
-    image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.08800739492925075
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RR_calf
     image_link: FR_calf
     quantity: CoM
     source_value: '[-0.006197, -0.07859, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
     relative: 0.08800739492925075
+    scaled: 0.0290238
+    scale: L
   - source_link: FL_calf
     image_link: RL_calf
     quantity: CoM
     source_value: '[-0.006197, 0.08141, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
     relative: 0.08702444043371775
+    scaled: 0.0290238
+    scale: L
   - source_link: RL_calf
     image_link: FL_calf
     quantity: CoM
     source_value: '[-0.006197, 0.08141, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
     relative: 0.08702444043371775
+    scaled: 0.0290238
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.0678 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
+    by 2.58 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0646
-    inertia: 0.00792
-    mass_matrix_js: 0.0678
-    mass_matrix: 0.0228
-    potential: 0.0434
+    mass_matrix_js: 0.0617
+    momentum_linear: 0.0993
+    momentum_angular: 0.124
+    composite_inertia: 0.0279
+    gravity_torque: 0.0453
+    com: 0.0462
     parameters: 2.39
   diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.0223, -0.002, -0.0005] m'
+    image_value: '[0.0223, 0.002, -0.0005] m'
+    relative: 1.9995014731391065
+    scaled: 0.104862
+    scale: L
+    test: momentum_angular
+    contribution: 0.263
+  - source_link: FR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.09025040950534954
+    scaled: 0.0297635
+    scale: L
+    test: momentum_angular
+    contribution: 0.0972
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, 0.06195, -0.03345] m'
+    relative: 0.09483527225236753
+    scaled: 0.0156523
+    scale: L
+    test: momentum_angular
+    contribution: 0.0903
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236753
+    scaled: 0.0156523
+    scale: L
+    test: momentum_angular
+    contribution: 0.0716
   - source_link: ultraSound_right
     image_link: camera_face
     quantity: CoM
     source_value: '[0.0535, 0.0826, 0.00868] m'
     image_value: '[0.2785, 0.0125, 0.0167] m'
     relative: 2.3868089255520624
+    scaled: 0.552196
+    scale: L
   - source_link: FL_thigh
     image_link: RR_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: FR_thigh
     image_link: RL_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RL_thigh
     image_link: FR_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FL_thigh
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
     relative: 0.09970404218846518
-  - source_link: FR_calf
-    image_link: RL_calf
-    quantity: CoM
-    source_value: '[-0.006197, 0.07859, -0.1167] m'
-    image_value: '[0.006197, 0.08141, -0.1167] m'
-    relative: 0.09025040950534954
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RR_calf
     image_link: FL_calf
     quantity: CoM
     source_value: '[-0.006197, 0.07859, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
     relative: 0.09025040950534954
+    scaled: 0.0297635
+    scale: L
   - source_link: FL_calf
     image_link: RR_calf
     quantity: CoM
     source_value: '[-0.006197, -0.08141, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
     relative: 0.0892424027825248
+    scaled: 0.0297635
+    scale: L
   - source_link: RL_calf
     image_link: FR_calf
     quantity: CoM
     source_value: '[-0.006197, -0.08141, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
     relative: 0.0892424027825248
+    scaled: 0.0297635
+    scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.064 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
+    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
   residuals:
-    com: 0.064
-    inertia: 9.78e-05
-    mass_matrix_js: 0.00575
-    mass_matrix: 0.0205
-    potential: 0.0412
+    mass_matrix_js: 0.00659
+    momentum_linear: 0.0041
+    momentum_angular: 0.0823
+    composite_inertia: 0.0241
+    gravity_torque: 0.0417
+    com: 0.0417
     parameters: 2.16
   diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.0223, -0.002, 0.0005] m'
+    image_value: '[0.0223, 0.002, -0.0005] m'
+    relative: 2.0
+    scaled: 0.104888
+    scale: L
+    test: momentum_angular
+    contribution: 0.924
   - source_link: ultraSound_right
     image_link: camera_chin
     quantity: CoM
     source_value: '[0.0535, 0.0826, -0.00868] m'
     image_value: '[0.2522, 0.0125, -0.0436] m'
     relative: 2.1618302870628856
+    scaled: 0.500146
+    scale: L
 artifacts:
   representations: {file: go1.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

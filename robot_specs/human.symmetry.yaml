@@ -45,9 +45,11 @@ joints:
 - {name: right_ankle_Z, type: revolute, nq: 1, nv: 1}
 - {name: right_ankle_X, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -117,12 +119,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -183,18 +187,28 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: inertia residual 0.307 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: middle_thoracic_Y by 3.14, middle_cervical_Y by
+    3.14, left_elbow_Y by 2.79 (+3 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0178
-    inertia: 0.307
-    mass_matrix_js: 0.0446
-    mass_matrix: 0.0132
-    potential: 0.00799
+    mass_matrix_js: 0.13
+    momentum_linear: 0.0539
+    momentum_angular: 0.0515
+    composite_inertia: 0.0443
+    gravity_torque: 0.0107
+    com: 0.00929
     parameters: 0.693
   diagnosis:
   - source_link: middle_thorax
@@ -203,126 +217,134 @@ rejected:
     source_value: ixy -0.02428 kg m^2
     image_value: ixy 0.02428 kg m^2
     relative: 0.6933730783270398
+    scaled: 1.16901
+    scale: its largest entry
   - source_link: left_clavicle
     image_link: left_clavicle
     quantity: rotational inertia
     source_value: ixz 6.283e-05 kg m^2
     image_value: ixz -6.283e-05 kg m^2
     relative: 0.47332934035368496
+    scaled: 0.6868
+    scale: its largest entry
   - source_link: right_clavicle
     image_link: right_clavicle
     quantity: rotational inertia
     source_value: ixz 6.283e-05 kg m^2
     image_value: ixz -6.283e-05 kg m^2
     relative: 0.47332934035368496
+    scaled: 0.6868
+    scale: its largest entry
   - source_link: left_hand
     image_link: left_hand
     quantity: rotational inertia
     source_value: iyz 0.0006 kg m^2
     image_value: iyz -0.0006 kg m^2
     relative: 0.2520112225915213
+    scaled: 0.349568
+    scale: its largest entry
   - source_link: right_hand
     image_link: right_hand
     quantity: rotational inertia
     source_value: iyz 0.0006 kg m^2
     image_value: iyz -0.0006 kg m^2
     relative: 0.2520112225915213
+    scaled: 0.349568
+    scale: its largest entry
   - source_link: left_upperarm_virtual
     image_link: left_upperarm_virtual
     quantity: joint origin
     source_value: '[0.008, -0.075, 0] m'
     image_value: '[-0.008, -0.075, 0] m'
     relative: 0.21212996278441149
+    scaled: 0.0157815
+    scale: L
   - source_link: right_upperarm_virtual
     image_link: right_upperarm_virtual
     quantity: joint origin
     source_value: '[0.008, -0.075, 0] m'
     image_value: '[-0.008, -0.075, 0] m'
     relative: 0.21212996278441149
+    scaled: 0.0157815
+    scale: L
   - source_link: left_lowerarm
     image_link: left_lowerarm
     quantity: rotational inertia
     source_value: iyz 0.00067 kg m^2
     image_value: iyz -0.00067 kg m^2
     relative: 0.1668741922992408
+    scaled: 0.230112
+    scale: its largest entry
   - source_link: right_lowerarm
     image_link: right_lowerarm
     quantity: rotational inertia
     source_value: iyz 0.00067 kg m^2
     image_value: iyz -0.00067 kg m^2
     relative: 0.1668741922992408
+    scaled: 0.230112
+    scale: its largest entry
   - source_link: left_upperleg
     image_link: right_upperleg
     quantity: CoM
     source_value: '[-0.018, -0.188, -0.014] m'
     image_value: '[-0.018, -0.188, 0.014] m'
     relative: 0.1478524986774226
+    scaled: 0.0276176
+    scale: L
   - source_link: right_upperleg
     image_link: left_upperleg
     quantity: CoM
     source_value: '[-0.018, -0.188, -0.014] m'
     image_value: '[-0.018, -0.188, 0.014] m'
     relative: 0.1478524986774226
+    scaled: 0.0276176
+    scale: L
   - source_link: left_foot
     image_link: right_foot
     quantity: CoM
     source_value: '[0.068, -0.027, -0.005] m'
     image_value: '[0.068, -0.027, 0.005] m'
     relative: 0.13636081902044722
+    scaled: 0.00986342
+    scale: L
   - source_link: right_foot
     image_link: left_foot
     quantity: CoM
     source_value: '[0.068, -0.027, -0.005] m'
     image_value: '[0.068, -0.027, 0.005] m'
     relative: 0.13636081902044722
+    scaled: 0.00986342
+    scale: L
   - source_link: left_upperarm
     image_link: left_upperarm
     quantity: CoM
     source_value: '[0.005, -0.125, 0.007] m'
     image_value: '[0.005, -0.125, -0.007] m'
     relative: 0.11173572234462747
+    scaled: 0.0138088
+    scale: L
   - source_link: right_upperarm
     image_link: right_upperarm
     quantity: CoM
     source_value: '[0.005, -0.125, 0.007] m'
     image_value: '[0.005, -0.125, -0.007] m'
     relative: 0.11173572234462747
-  - source_link: left_lowerleg
-    image_link: right_lowerleg
-    quantity: rotational inertia
-    source_value: iyz -0.00174 kg m^2
-    image_value: iyz 0.00174 kg m^2
-    relative: 0.064119531329382
-  - source_link: right_lowerleg
-    image_link: left_lowerleg
-    quantity: rotational inertia
-    source_value: iyz -0.00174 kg m^2
-    image_value: iyz 0.00174 kg m^2
-    relative: 0.064119531329382
-  - source_link: middle_pelvis
-    image_link: middle_pelvis
-    quantity: CoM
-    source_value: '[0.03, -0.025, 0.001] m'
-    image_value: '[0.03, -0.025, -0.001] m'
-    relative: 0.05119796850491379
-  - source_link: middle_abdomen
-    image_link: middle_abdomen
-    quantity: rotational inertia
-    source_value: iyz 0.00097 kg m^2
-    image_value: iyz -0.00097 kg m^2
-    relative: 0.03520769630581755
+    scaled: 0.0138088
+    scale: L
 - name: s_n[0.975,0.224,0]
   description: reflection through the plane with normal [0.975,0.224,0]
   R: [[-0.8995156235160033, -0.4368885934086808, 0.0], [-0.4368885934086808, 0.8995156235160034, 0.0],
     [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.307 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: middle_lumbar_X by 3.14, middle_thoracic_Y by 3.14,
+    middle_cervical_Y by 3.14 (+11 more); --ignore-limits keeps it'
   residuals:
-    com: 0.025
-    inertia: 0.307
-    mass_matrix_js: 0.0446
-    mass_matrix: 0.0179
-    potential: 0.0142
+    mass_matrix_js: 0.13
+    momentum_linear: 0.0539
+    momentum_angular: 0.0632
+    composite_inertia: 0.07
+    gravity_torque: 0.0147
+    com: 0.0144
     parameters: 1.21
   diagnosis:
   - source_link: middle_pelvis
@@ -331,126 +353,142 @@ rejected:
     source_value: '[-0.01606, -0.03559, -0.001] m'
     image_value: '[0.03, -0.025, -0.001] m'
     relative: 1.2099597094522925
+    scaled: 0.0466204
+    scale: L
   - source_link: middle_thorax
     image_link: middle_thorax
     quantity: rotational inertia
     source_value: ixy -0.02428 kg m^2
     image_value: ixy 0.02428 kg m^2
     relative: 0.6933730783270396
+    scaled: 1.16901
+    scale: its largest entry
   - source_link: left_clavicle
     image_link: left_clavicle
     quantity: rotational inertia
     source_value: ixz 6.283e-05 kg m^2
     image_value: ixz -6.283e-05 kg m^2
     relative: 0.4733293403536848
+    scaled: 0.6868
+    scale: its largest entry
   - source_link: right_clavicle
     image_link: right_clavicle
     quantity: rotational inertia
     source_value: ixz 6.283e-05 kg m^2
     image_value: ixz -6.283e-05 kg m^2
     relative: 0.4733293403536848
+    scaled: 0.6868
+    scale: its largest entry
   - source_link: left_hand
     image_link: left_hand
     quantity: rotational inertia
     source_value: iyz 0.0006 kg m^2
     image_value: iyz -0.0006 kg m^2
     relative: 0.25201122259152126
+    scaled: 0.349568
+    scale: its largest entry
   - source_link: right_hand
     image_link: right_hand
     quantity: rotational inertia
     source_value: iyz 0.0006 kg m^2
     image_value: iyz -0.0006 kg m^2
     relative: 0.25201122259152126
+    scaled: 0.349568
+    scale: its largest entry
   - source_link: left_upperarm_virtual
     image_link: left_upperarm_virtual
     quantity: joint origin
     source_value: '[0.02557, -0.07096, 0] m'
     image_value: '[0.03996, -0.06397, -4.886e-17] m'
     relative: 0.21212996278441154
+    scaled: 0.0157815
+    scale: L
   - source_link: right_upperarm_virtual
     image_link: right_upperarm_virtual
     quantity: joint origin
     source_value: '[0.02557, -0.07096, 0] m'
     image_value: '[0.03996, -0.06397, 6.216e-17] m'
     relative: 0.21212996278441154
+    scaled: 0.0157815
+    scale: L
   - source_link: left_lowerarm
     image_link: left_lowerarm
     quantity: rotational inertia
     source_value: iyz 0.00067 kg m^2
     image_value: iyz -0.00067 kg m^2
     relative: 0.16687419229924075
+    scaled: 0.230112
+    scale: its largest entry
   - source_link: right_lowerarm
     image_link: right_lowerarm
     quantity: rotational inertia
     source_value: iyz 0.00067 kg m^2
     image_value: iyz -0.00067 kg m^2
     relative: 0.16687419229924075
+    scaled: 0.230112
+    scale: its largest entry
   - source_link: left_upperleg
     image_link: left_upperleg
     quantity: CoM
     source_value: '[-0.018, -0.188, -0.014] m'
     image_value: '[-0.018, -0.188, 0.014] m'
     relative: 0.1478524986774226
+    scaled: 0.0276176
+    scale: L
   - source_link: right_upperleg
     image_link: right_upperleg
     quantity: CoM
     source_value: '[-0.018, -0.188, -0.014] m'
     image_value: '[-0.018, -0.188, 0.014] m'
     relative: 0.1478524986774226
+    scaled: 0.0276176
+    scale: L
   - source_link: right_foot
     image_link: right_foot
     quantity: CoM
     source_value: '[0.068, -0.027, -0.005] m'
     image_value: '[0.068, -0.027, 0.005] m'
     relative: 0.13636081902044722
+    scaled: 0.00986342
+    scale: L
   - source_link: left_foot
     image_link: left_foot
     quantity: CoM
     source_value: '[0.068, -0.027, -0.005] m'
     image_value: '[0.068, -0.027, 0.005] m'
     relative: 0.13636081902044703
+    scaled: 0.00986342
+    scale: L
   - source_link: left_upperarm
     image_link: left_upperarm
     quantity: CoM
     source_value: '[0.005, -0.125, 0.007] m'
     image_value: '[0.005, -0.125, -0.007] m'
     relative: 0.11173572234462724
+    scaled: 0.0138088
+    scale: L
   - source_link: right_upperarm
     image_link: right_upperarm
     quantity: CoM
     source_value: '[0.005, -0.125, 0.007] m'
     image_value: '[0.005, -0.125, -0.007] m'
     relative: 0.11173572234462724
-  - source_link: left_lowerleg
-    image_link: left_lowerleg
-    quantity: rotational inertia
-    source_value: iyz -0.00174 kg m^2
-    image_value: iyz 0.00174 kg m^2
-    relative: 0.06411953132938199
-  - source_link: right_lowerleg
-    image_link: right_lowerleg
-    quantity: rotational inertia
-    source_value: iyz -0.00174 kg m^2
-    image_value: iyz 0.00174 kg m^2
-    relative: 0.06411953132938199
-  - source_link: middle_abdomen
-    image_link: middle_abdomen
-    quantity: rotational inertia
-    source_value: iyz 0.00097 kg m^2
-    image_value: iyz -0.00097 kg m^2
-    relative: 0.035207696305817535
+    scaled: 0.0138088
+    scale: L
 - name: r180_[0.224,-0.975,0]
   description: rotation by 180 deg about [0.224,-0.975,0]
   R: [[-0.8995156235160033, -0.4368885934086808, 0.0], [-0.4368885934086808, 0.8995156235160034, 0.0],
     [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0376 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: middle_lumbar_X by 3.14, left_hip_Y by 2.62, right_hip_Y
+    by 2.62 (+5 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0176
-    inertia: 0.0376
     mass_matrix_js: 0.0
-    mass_matrix: 0.00762
-    potential: 0.00661
+    momentum_linear: 0.0
+    momentum_angular: 0.0264
+    composite_inertia: 0.0581
+    gravity_torque: 0.00665
+    com: 0.00665
     parameters: 1.21
   diagnosis:
   - source_link: middle_pelvis
@@ -459,5 +497,9 @@ rejected:
     source_value: '[-0.01606, -0.03559, 0.001] m'
     image_value: '[0.03, -0.025, -0.001] m'
     relative: 1.211042414813332
+    scaled: 0.0466621
+    scale: L
+    test: composite_inertia
+    contribution: 0.966
 artifacts:
   representations: {file: human.symmetry.npz, sha256: 4770fef53079ca1afa2b2a3dd2efc81fb986e4e25cfd091db73013ab6b470cea}

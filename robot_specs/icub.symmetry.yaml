@@ -41,9 +41,11 @@ joints:
 - {name: r_wrist_pitch, type: revolute, nq: 1, nv: 1}
 - {name: r_wrist_yaw, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -146,12 +148,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -191,145 +195,159 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.096 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
+    by 3.14 (+9 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0122
-    inertia: 0.096
-    mass_matrix_js: 0.0332
-    mass_matrix: 0.00624
-    potential: 0.00702
+    mass_matrix_js: 0.315
+    momentum_linear: 0.0448
+    momentum_angular: 0.0447
+    composite_inertia: 0.0246
+    gravity_torque: 0.0101
+    com: 0.00762
     parameters: 96.0
   diagnosis:
-  - source_link: r_upper_leg
-    image_link: l_upper_leg
-    quantity: rotational inertia
-    source_value: ixx 1.403e-36 kg m^2
-    image_value: ixx 0.007591 kg m^2
-    relative: 95.96666447476446
-  - source_link: r_lower_leg
-    image_link: l_lower_leg
-    quantity: rotational inertia
-    source_value: iyy 4.497e-27 kg m^2
-    image_value: iyy 0.004451 kg m^2
-    relative: 55.17757757236755
-  - source_link: r_ankle_1
-    image_link: l_ankle_1
-    quantity: rotational inertia
-    source_value: iyy 5.421e-20 kg m^2
-    image_value: iyy 0.0006878 kg m^2
-    relative: 8.779604715746144
-  - source_link: r_hip_2
-    image_link: l_hip_2
-    quantity: rotational inertia
-    source_value: iyy -5.421e-20 kg m^2
-    image_value: iyy 0.000738 kg m^2
-    relative: 8.643332657951579
-  - source_link: r_hip_1
-    image_link: l_hip_1
-    quantity: rotational inertia
-    source_value: izz 0 kg m^2
-    image_value: izz 0.0005103 kg m^2
-    relative: 6.894242529161512
-  - source_link: chest
-    image_link: chest
-    quantity: joint origin
-    source_value: '[0.0055, -1.46e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
-    relative: 1.8837739771244995
-  - source_link: l_hip_1
-    image_link: r_hip_1
-    quantity: rotational inertia
-    source_value: izz 0.0005103 kg m^2
-    image_value: izz 0 kg m^2
-    relative: 1.0
-  - source_link: l_hip_2
-    image_link: r_hip_2
-    quantity: rotational inertia
-    source_value: iyy 0.000738 kg m^2
-    image_value: iyy -5.421e-20 kg m^2
-    relative: 1.0
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
     image_value: ixx 4.673e-44 kg m^2
     relative: 1.0
+    scaled: 1.42322
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.645
   - source_link: l_lower_leg
     image_link: r_lower_leg
     quantity: rotational inertia
     source_value: iyy 0.004451 kg m^2
     image_value: iyy -4.675e-35 kg m^2
     relative: 1.0
+    scaled: 1.39574
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.543
+  - source_link: r_upper_leg
+    image_link: l_upper_leg
+    quantity: rotational inertia
+    source_value: ixx 1.403e-36 kg m^2
+    image_value: ixx 0.007591 kg m^2
+    relative: 95.96666447476446
+    scaled: 95.9667
+    scale: its largest entry
+  - source_link: r_lower_leg
+    image_link: l_lower_leg
+    quantity: rotational inertia
+    source_value: iyy 4.497e-27 kg m^2
+    image_value: iyy 0.004451 kg m^2
+    relative: 55.17757757236755
+    scaled: 55.1776
+    scale: its largest entry
+  - source_link: r_ankle_1
+    image_link: l_ankle_1
+    quantity: rotational inertia
+    source_value: iyy 5.421e-20 kg m^2
+    image_value: iyy 0.0006878 kg m^2
+    relative: 8.779604715746144
+    scaled: 8.7796
+    scale: its largest entry
+  - source_link: r_hip_2
+    image_link: l_hip_2
+    quantity: rotational inertia
+    source_value: iyy -5.421e-20 kg m^2
+    image_value: iyy 0.000738 kg m^2
+    relative: 8.643332657951579
+    scaled: 8.64333
+    scale: its largest entry
+  - source_link: r_hip_1
+    image_link: l_hip_1
+    quantity: rotational inertia
+    source_value: izz 0 kg m^2
+    image_value: izz 0.0005103 kg m^2
+    relative: 6.894242529161512
+    scaled: 6.89424
+    scale: its largest entry
+  - source_link: chest
+    image_link: chest
+    quantity: joint origin
+    source_value: '[0.0055, -1.46e-08, 4.041e-08] m'
+    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
+    relative: 1.8837739771244995
+    scaled: 0.0188377
+    scale: L
+  - source_link: l_hip_1
+    image_link: r_hip_1
+    quantity: rotational inertia
+    source_value: izz 0.0005103 kg m^2
+    image_value: izz 0 kg m^2
+    relative: 1.0
+    scaled: 1.52091
+    scale: its largest entry
+  - source_link: l_hip_2
+    image_link: r_hip_2
+    quantity: rotational inertia
+    source_value: iyy 0.000738 kg m^2
+    image_value: iyy -5.421e-20 kg m^2
+    relative: 1.0
+    scaled: 1.31841
+    scale: its largest entry
   - source_link: l_ankle_1
     image_link: r_ankle_1
     quantity: rotational inertia
     source_value: iyy 0.0006878 kg m^2
     image_value: iyy 5.421e-20 kg m^2
     relative: 1.0
+    scaled: 1.43712
+    scale: its largest entry
   - source_link: r_shoulder_2
     image_link: r_shoulder_2
     quantity: CoM
     source_value: '[9.406e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
     relative: 0.7067478156490107
+    scaled: 0.0214766
+    scale: L
   - source_link: l_shoulder_2
     image_link: l_shoulder_2
     quantity: CoM
     source_value: '[-9.394e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
     relative: 0.7067477162339914
+    scaled: 0.0214766
+    scale: L
   - source_link: r_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
     source_value: iyz -4.22e-06 kg m^2
     image_value: iyz 4.22e-06 kg m^2
     relative: 0.07066751396217458
-  - source_link: torso_1
-    image_link: torso_1
-    quantity: rotational inertia
-    source_value: ixy 4.263e-05 kg m^2
-    image_value: ixy -4.263e-05 kg m^2
-    relative: 0.06915853993592734
-  - source_link: torso_2
-    image_link: torso_2
-    quantity: rotational inertia
-    source_value: ixz -5.094e-05 kg m^2
-    image_value: ixz 5.095e-05 kg m^2
-    relative: 0.05205591548616689
-  - source_link: l_foot
-    image_link: r_foot
-    quantity: CoM
-    source_value: '[0.02407, -0.0006138, 0.008585] m'
-    image_value: '[0.02407, 0.0006139, 0.008585] m'
-    relative: 0.04803122827979346
-  - source_link: r_foot
-    image_link: l_foot
-    quantity: CoM
-    source_value: '[0.02407, 0.0006138, 0.008584] m'
-    image_value: '[0.02407, -0.0006139, 0.008585] m'
-    relative: 0.04803122821061375
-  - source_link: l_shoulder_1
-    image_link: l_shoulder_1
-    quantity: CoM
-    source_value: '[4.678e-06, -0.08916, 0.00119] m'
-    image_value: '[-5e-06, -0.08916, -0.00119] m'
-    relative: 0.02669083166942612
+    scaled: 0.0970416
+    scale: its largest entry
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.115 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
+    by 3.14 (+10 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0122
-    inertia: 0.115
-    mass_matrix_js: 0.0277
-    mass_matrix: 0.00625
-    potential: 0.00702
+    mass_matrix_js: 0.0132
+    momentum_linear: 0.0448
+    momentum_angular: 0.0351
+    composite_inertia: 0.0285
+    gravity_torque: 0.0101
+    com: 0.00762
     parameters: 1.88
   diagnosis:
   - source_link: chest
@@ -338,192 +356,212 @@ rejected:
     source_value: '[0.0055, 1.46e-08, 4.041e-08] m'
     image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
     relative: 1.8837739771178672
+    scaled: 0.0188377
+    scale: L
   - source_link: l_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
     source_value: ixx 5.442e-05 kg m^2
     image_value: ixx 0.000123 kg m^2
     relative: 0.8114955250312126
+    scaled: 0.811496
+    scale: its largest entry
   - source_link: l_shoulder_2
     image_link: r_shoulder_2
     quantity: CoM
     source_value: '[-9.393e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
     relative: 0.706668362541723
+    scaled: 0.0214742
+    scale: L
   - source_link: r_shoulder_2
     image_link: l_shoulder_2
     quantity: CoM
     source_value: '[9.405e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
     relative: 0.7066683625382316
+    scaled: 0.0214742
+    scale: L
   - source_link: r_shoulder_1
     image_link: l_shoulder_1
     quantity: rotational inertia
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
     relative: 0.5408767501975992
+    scaled: 0.742739
+    scale: its largest entry
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
     source_value: iyy 4.335e-05 kg m^2
     image_value: iyy 5.791e-05 kg m^2
     relative: 0.20221469807026812
+    scaled: 0.202215
+    scale: its largest entry
   - source_link: l_shoulder_3
     image_link: r_shoulder_3
     quantity: rotational inertia
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
     relative: 0.2022129667464934
+    scaled: 0.202213
+    scale: its largest entry
   - source_link: l_ankle_1
     image_link: l_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, 0.0172] m'
     image_value: '[-0.0054, 0.00163, 0.0172] m'
     relative: 0.18010836272212585
+    scaled: 0.00558304
+    scale: L
   - source_link: r_ankle_1
     image_link: r_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, -0.0172] m'
     image_value: '[-0.0054, 0.00163, -0.0172] m'
     relative: 0.1800995444881955
-  - source_link: r_foot
-    image_link: r_foot
-    quantity: CoM
-    source_value: '[0.02407, -0.0006139, 0.008584] m'
-    image_value: '[0.02407, 0.0006139, 0.008585] m'
-    relative: 0.048033728580372935
-  - source_link: l_foot
-    image_link: l_foot
-    quantity: CoM
-    source_value: '[0.02407, 0.0006138, 0.008585] m'
-    image_value: '[0.02407, -0.0006139, 0.008585] m'
-    relative: 0.04802873132975975
-  - source_link: r_lower_leg
-    image_link: r_lower_leg
-    quantity: CoM
-    source_value: '[-0.1071, 0.001822, 0.00211] m'
-    image_value: '[-0.1071, 0.00182, -0.00211] m'
-    relative: 0.03938919128213266
-  - source_link: l_lower_leg
-    image_link: l_lower_leg
-    quantity: CoM
-    source_value: '[-0.1071, 0.001818, -0.002109] m'
-    image_value: '[-0.1071, 0.00182, 0.00211] m'
-    relative: 0.03937645175427297
+    scaled: 0.00558276
+    scale: L
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.115 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: l_hip_pitch by 3.14, l_hip_yaw by 3.14, r_hip_pitch
+    by 3.14 (+4 more); --ignore-limits keeps it'
   residuals:
-    com: 3.66e-05
-    inertia: 0.115
-    mass_matrix_js: 0.0319
-    mass_matrix: 0.00114
-    potential: 4.24e-06
+    mass_matrix_js: 0.319
+    momentum_linear: 3.7e-05
+    momentum_angular: 0.0384
+    composite_inertia: 0.0149
+    gravity_torque: 6.18e-06
+    com: 4.97e-06
     parameters: 96.0
   diagnosis:
-  - source_link: r_upper_leg
-    image_link: l_upper_leg
-    quantity: rotational inertia
-    source_value: ixx 8.82e-28 kg m^2
-    image_value: ixx 0.007591 kg m^2
-    relative: 95.96666447476447
-  - source_link: r_lower_leg
-    image_link: l_lower_leg
-    quantity: rotational inertia
-    source_value: iyy -1.588e-24 kg m^2
-    image_value: iyy 0.004451 kg m^2
-    relative: 55.17757757236756
-  - source_link: r_ankle_1
-    image_link: l_ankle_1
-    quantity: rotational inertia
-    source_value: iyy 5.421e-20 kg m^2
-    image_value: iyy 0.0006878 kg m^2
-    relative: 8.779604715746146
-  - source_link: r_hip_2
-    image_link: l_hip_2
-    quantity: rotational inertia
-    source_value: iyy -5.421e-20 kg m^2
-    image_value: iyy 0.000738 kg m^2
-    relative: 8.643332657951579
-  - source_link: r_hip_1
-    image_link: l_hip_1
-    quantity: rotational inertia
-    source_value: izz 0 kg m^2
-    image_value: izz 0.0005103 kg m^2
-    relative: 6.894242529161512
-  - source_link: l_hip_1
-    image_link: r_hip_1
-    quantity: rotational inertia
-    source_value: izz 0.0005103 kg m^2
-    image_value: izz 0 kg m^2
-    relative: 1.0
-  - source_link: l_hip_2
-    image_link: r_hip_2
-    quantity: rotational inertia
-    source_value: iyy 0.000738 kg m^2
-    image_value: iyy -5.421e-20 kg m^2
-    relative: 1.0
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
     image_value: ixx -2.004e-45 kg m^2
     relative: 1.0
+    scaled: 1.42322
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.642
   - source_link: l_lower_leg
     image_link: r_lower_leg
     quantity: rotational inertia
     source_value: iyy 0.004451 kg m^2
     image_value: iyy -4.675e-35 kg m^2
     relative: 1.0
+    scaled: 1.39574
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.539
   - source_link: l_ankle_1
     image_link: r_ankle_1
     quantity: rotational inertia
     source_value: iyy 0.0006878 kg m^2
     image_value: iyy 5.421e-20 kg m^2
     relative: 1.0
+    scaled: 1.43712
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.388
+  - source_link: r_upper_leg
+    image_link: l_upper_leg
+    quantity: rotational inertia
+    source_value: ixx 8.82e-28 kg m^2
+    image_value: ixx 0.007591 kg m^2
+    relative: 95.96666447476447
+    scaled: 95.9667
+    scale: its largest entry
+  - source_link: r_lower_leg
+    image_link: l_lower_leg
+    quantity: rotational inertia
+    source_value: iyy -1.588e-24 kg m^2
+    image_value: iyy 0.004451 kg m^2
+    relative: 55.17757757236756
+    scaled: 55.1776
+    scale: its largest entry
+  - source_link: r_ankle_1
+    image_link: l_ankle_1
+    quantity: rotational inertia
+    source_value: iyy 5.421e-20 kg m^2
+    image_value: iyy 0.0006878 kg m^2
+    relative: 8.779604715746146
+    scaled: 8.7796
+    scale: its largest entry
+  - source_link: r_hip_2
+    image_link: l_hip_2
+    quantity: rotational inertia
+    source_value: iyy -5.421e-20 kg m^2
+    image_value: iyy 0.000738 kg m^2
+    relative: 8.643332657951579
+    scaled: 8.64333
+    scale: its largest entry
+  - source_link: r_hip_1
+    image_link: l_hip_1
+    quantity: rotational inertia
+    source_value: izz 0 kg m^2
+    image_value: izz 0.0005103 kg m^2
+    relative: 6.894242529161512
+    scaled: 6.89424
+    scale: its largest entry
+  - source_link: l_hip_1
+    image_link: r_hip_1
+    quantity: rotational inertia
+    source_value: izz 0.0005103 kg m^2
+    image_value: izz 0 kg m^2
+    relative: 1.0
+    scaled: 1.52091
+    scale: its largest entry
+  - source_link: l_hip_2
+    image_link: r_hip_2
+    quantity: rotational inertia
+    source_value: iyy 0.000738 kg m^2
+    image_value: iyy -5.421e-20 kg m^2
+    relative: 1.0
+    scaled: 1.31841
+    scale: its largest entry
   - source_link: l_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
     source_value: ixx 5.442e-05 kg m^2
     image_value: ixx 0.000123 kg m^2
     relative: 0.8114673958823263
+    scaled: 0.811467
+    scale: its largest entry
   - source_link: r_shoulder_1
     image_link: l_shoulder_1
     quantity: rotational inertia
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
     relative: 0.5408581040989605
+    scaled: 0.742714
+    scale: its largest entry
   - source_link: l_shoulder_3
     image_link: r_shoulder_3
     quantity: rotational inertia
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
     relative: 0.20221367237341423
+    scaled: 0.202214
+    scale: its largest entry
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
     source_value: iyy 4.335e-05 kg m^2
     image_value: iyy 5.791e-05 kg m^2
     relative: 0.20221367237341414
+    scaled: 0.202214
+    scale: its largest entry
   - source_link: chest
     image_link: chest
     quantity: rotational inertia
     source_value: iyz -0.004567 kg m^2
     image_value: iyz 0.004567 kg m^2
     relative: 0.11587050863034387
-  - source_link: torso_1
-    image_link: torso_1
-    quantity: rotational inertia
-    source_value: ixy 4.263e-05 kg m^2
-    image_value: ixy -4.263e-05 kg m^2
-    relative: 0.06915850693183248
-  - source_link: torso_2
-    image_link: torso_2
-    quantity: rotational inertia
-    source_value: ixz -5.094e-05 kg m^2
-    image_value: ixz 5.095e-05 kg m^2
-    relative: 0.0520916817958278
+    scaled: 0.158602
+    scale: its largest entry
 artifacts:
   representations: {file: icub.symmetry.npz, sha256: 060d0de86de0fa16ffc4332550b6de371531d25b8d14d75bf705d03864bdfdc3}

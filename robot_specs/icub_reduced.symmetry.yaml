@@ -38,9 +38,11 @@ joints:
 - {name: r_wrist_pitch, type: revolute, nq: 1, nv: 1}
 - {name: r_wrist_yaw, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -139,12 +141,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -181,145 +185,151 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0616 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
+    by 3.14 (+9 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0122
-    inertia: 0.0616
-    mass_matrix_js: 0.0376
-    mass_matrix: 0.00628
-    potential: 0.00741
+    mass_matrix_js: 0.331
+    momentum_linear: 0.0431
+    momentum_angular: 0.0401
+    composite_inertia: 0.0248
+    gravity_torque: 0.00999
+    com: 0.0077
     parameters: 61.6
   diagnosis:
-  - source_link: r_upper_leg
-    image_link: l_upper_leg
-    quantity: rotational inertia
-    source_value: ixx 1.403e-36 kg m^2
-    image_value: ixx 0.007591 kg m^2
-    relative: 61.64961941648664
-  - source_link: r_lower_leg
-    image_link: l_lower_leg
-    quantity: rotational inertia
-    source_value: iyy 4.497e-27 kg m^2
-    image_value: iyy 0.004451 kg m^2
-    relative: 35.44644045177415
-  - source_link: r_ankle_1
-    image_link: l_ankle_1
-    quantity: rotational inertia
-    source_value: iyy 5.421e-20 kg m^2
-    image_value: iyy 0.0006878 kg m^2
-    relative: 5.640076085954529
-  - source_link: r_hip_2
-    image_link: l_hip_2
-    quantity: rotational inertia
-    source_value: iyy -5.421e-20 kg m^2
-    image_value: iyy 0.000738 kg m^2
-    relative: 5.552534015527089
-  - source_link: r_hip_1
-    image_link: l_hip_1
-    quantity: rotational inertia
-    source_value: izz 0 kg m^2
-    image_value: izz 0.0005103 kg m^2
-    relative: 4.428906958619255
-  - source_link: chest
-    image_link: chest
-    quantity: joint origin
-    source_value: '[0.0055, -1.46e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
-    relative: 1.8837739771244995
-  - source_link: l_hip_1
-    image_link: r_hip_1
-    quantity: rotational inertia
-    source_value: izz 0.0005103 kg m^2
-    image_value: izz 0 kg m^2
-    relative: 1.0
-  - source_link: l_hip_2
-    image_link: r_hip_2
-    quantity: rotational inertia
-    source_value: iyy 0.000738 kg m^2
-    image_value: iyy -5.421e-20 kg m^2
-    relative: 1.0
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
     image_value: ixx 4.673e-44 kg m^2
     relative: 1.0
+    scaled: 1.42322
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.645
   - source_link: l_lower_leg
     image_link: r_lower_leg
     quantity: rotational inertia
     source_value: iyy 0.004451 kg m^2
     image_value: iyy -4.675e-35 kg m^2
     relative: 1.0
+    scaled: 1.39574
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.543
+  - source_link: r_upper_leg
+    image_link: l_upper_leg
+    quantity: rotational inertia
+    source_value: ixx 1.403e-36 kg m^2
+    image_value: ixx 0.007591 kg m^2
+    relative: 61.64961941648664
+    scaled: 61.6496
+    scale: its largest entry
+  - source_link: r_lower_leg
+    image_link: l_lower_leg
+    quantity: rotational inertia
+    source_value: iyy 4.497e-27 kg m^2
+    image_value: iyy 0.004451 kg m^2
+    relative: 35.44644045177415
+    scaled: 35.4464
+    scale: its largest entry
+  - source_link: r_ankle_1
+    image_link: l_ankle_1
+    quantity: rotational inertia
+    source_value: iyy 5.421e-20 kg m^2
+    image_value: iyy 0.0006878 kg m^2
+    relative: 5.640076085954529
+    scaled: 5.64008
+    scale: its largest entry
+  - source_link: r_hip_2
+    image_link: l_hip_2
+    quantity: rotational inertia
+    source_value: iyy -5.421e-20 kg m^2
+    image_value: iyy 0.000738 kg m^2
+    relative: 5.552534015527089
+    scaled: 5.55253
+    scale: its largest entry
+  - source_link: r_hip_1
+    image_link: l_hip_1
+    quantity: rotational inertia
+    source_value: izz 0 kg m^2
+    image_value: izz 0.0005103 kg m^2
+    relative: 4.428906958619255
+    scaled: 4.42891
+    scale: its largest entry
+  - source_link: chest
+    image_link: chest
+    quantity: joint origin
+    source_value: '[0.0055, -1.46e-08, 4.041e-08] m'
+    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
+    relative: 1.8837739771244995
+    scaled: 0.0188377
+    scale: L
+  - source_link: l_hip_1
+    image_link: r_hip_1
+    quantity: rotational inertia
+    source_value: izz 0.0005103 kg m^2
+    image_value: izz 0 kg m^2
+    relative: 1.0
+    scaled: 1.52091
+    scale: its largest entry
+  - source_link: l_hip_2
+    image_link: r_hip_2
+    quantity: rotational inertia
+    source_value: iyy 0.000738 kg m^2
+    image_value: iyy -5.421e-20 kg m^2
+    relative: 1.0
+    scaled: 1.31841
+    scale: its largest entry
   - source_link: l_ankle_1
     image_link: r_ankle_1
     quantity: rotational inertia
     source_value: iyy 0.0006878 kg m^2
     image_value: iyy 5.421e-20 kg m^2
     relative: 1.0
+    scaled: 1.43712
+    scale: its largest entry
   - source_link: r_shoulder_2
     image_link: r_shoulder_2
     quantity: CoM
     source_value: '[9.406e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
     relative: 0.7067478156490107
+    scaled: 0.0214766
+    scale: L
   - source_link: l_shoulder_2
     image_link: l_shoulder_2
     quantity: CoM
     source_value: '[-9.394e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
     relative: 0.7067477162339914
-  - source_link: torso_1
-    image_link: torso_1
-    quantity: rotational inertia
-    source_value: ixy 4.263e-05 kg m^2
-    image_value: ixy -4.263e-05 kg m^2
-    relative: 0.06915853993592734
-  - source_link: r_shoulder_1
-    image_link: r_shoulder_1
-    quantity: rotational inertia
-    source_value: iyz -4.22e-06 kg m^2
-    image_value: iyz 4.22e-06 kg m^2
-    relative: 0.06811104546128684
-  - source_link: torso_2
-    image_link: torso_2
-    quantity: rotational inertia
-    source_value: ixz -5.094e-05 kg m^2
-    image_value: ixz 5.095e-05 kg m^2
-    relative: 0.05205591548616689
-  - source_link: l_foot
-    image_link: r_foot
-    quantity: CoM
-    source_value: '[0.02407, -0.0006138, 0.008585] m'
-    image_value: '[0.02407, 0.0006139, 0.008585] m'
-    relative: 0.04803122827979346
-  - source_link: r_foot
-    image_link: l_foot
-    quantity: CoM
-    source_value: '[0.02407, 0.0006138, 0.008584] m'
-    image_value: '[0.02407, -0.0006139, 0.008585] m'
-    relative: 0.04803122821061375
-  - source_link: l_shoulder_1
-    image_link: l_shoulder_1
-    quantity: CoM
-    source_value: '[4.678e-06, -0.08916, 0.00119] m'
-    image_value: '[-5e-06, -0.08916, -0.00119] m'
-    relative: 0.02669083166942612
+    scaled: 0.0214766
+    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0737 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
+    by 3.14 (+9 more); --ignore-limits keeps it'
   residuals:
-    com: 0.0122
-    inertia: 0.0737
-    mass_matrix_js: 0.027
-    mass_matrix: 0.00622
-    potential: 0.00741
+    mass_matrix_js: 0.0127
+    momentum_linear: 0.0431
+    momentum_angular: 0.0309
+    composite_inertia: 0.026
+    gravity_torque: 0.00999
+    com: 0.0077
     parameters: 1.88
   diagnosis:
   - source_link: chest
@@ -328,192 +338,212 @@ rejected:
     source_value: '[0.0055, 1.46e-08, 4.041e-08] m'
     image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
     relative: 1.8837739771178672
+    scaled: 0.0188377
+    scale: L
   - source_link: l_shoulder_2
     image_link: r_shoulder_2
     quantity: CoM
     source_value: '[-9.393e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
     relative: 0.706668362541723
+    scaled: 0.0214742
+    scale: L
   - source_link: r_shoulder_2
     image_link: l_shoulder_2
     quantity: CoM
     source_value: '[9.405e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
     relative: 0.7066683625382316
+    scaled: 0.0214742
+    scale: L
   - source_link: l_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
     source_value: ixx 5.442e-05 kg m^2
     image_value: ixx 0.000123 kg m^2
     relative: 0.521310087728555
+    scaled: 0.52131
+    scale: its largest entry
   - source_link: r_shoulder_1
     image_link: l_shoulder_1
     quantity: rotational inertia
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
     relative: 0.5213099889346684
+    scaled: 0.52131
+    scale: its largest entry
   - source_link: l_ankle_1
     image_link: l_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, 0.0172] m'
     image_value: '[-0.0054, 0.00163, 0.0172] m'
     relative: 0.18010836272212585
+    scaled: 0.00558304
+    scale: L
   - source_link: r_ankle_1
     image_link: r_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, -0.0172] m'
     image_value: '[-0.0054, 0.00163, -0.0172] m'
     relative: 0.1800995444881955
+    scaled: 0.00558276
+    scale: L
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
     source_value: iyy 4.335e-05 kg m^2
     image_value: iyy 5.791e-05 kg m^2
     relative: 0.12990405829651383
+    scaled: 0.129904
+    scale: its largest entry
   - source_link: l_shoulder_3
     image_link: r_shoulder_3
     quantity: rotational inertia
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
     relative: 0.1299029460826802
-  - source_link: r_foot
-    image_link: r_foot
-    quantity: CoM
-    source_value: '[0.02407, -0.0006139, 0.008584] m'
-    image_value: '[0.02407, 0.0006139, 0.008585] m'
-    relative: 0.048033728580372935
-  - source_link: l_foot
-    image_link: l_foot
-    quantity: CoM
-    source_value: '[0.02407, 0.0006138, 0.008585] m'
-    image_value: '[0.02407, -0.0006139, 0.008585] m'
-    relative: 0.04802873132975975
-  - source_link: r_lower_leg
-    image_link: r_lower_leg
-    quantity: CoM
-    source_value: '[-0.1071, 0.001822, 0.00211] m'
-    image_value: '[-0.1071, 0.00182, -0.00211] m'
-    relative: 0.03938919128213266
-  - source_link: l_lower_leg
-    image_link: l_lower_leg
-    quantity: CoM
-    source_value: '[-0.1071, 0.001818, -0.002109] m'
-    image_value: '[-0.1071, 0.00182, 0.00211] m'
-    relative: 0.03937645175427297
+    scaled: 0.129903
+    scale: its largest entry
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0737 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: l_hip_pitch by 3.14, l_hip_yaw by 3.14, r_hip_pitch
+    by 3.14 (+3 more); --ignore-limits keeps it'
   residuals:
-    com: 3.66e-05
-    inertia: 0.0737
-    mass_matrix_js: 0.034
-    mass_matrix: 0.00114
-    potential: 3.91e-06
+    mass_matrix_js: 0.334
+    momentum_linear: 3.78e-05
+    momentum_angular: 0.0379
+    composite_inertia: 0.0129
+    gravity_torque: 6.65e-06
+    com: 4.97e-06
     parameters: 61.6
   diagnosis:
-  - source_link: r_upper_leg
-    image_link: l_upper_leg
-    quantity: rotational inertia
-    source_value: ixx 8.82e-28 kg m^2
-    image_value: ixx 0.007591 kg m^2
-    relative: 61.64961941648665
-  - source_link: r_lower_leg
-    image_link: l_lower_leg
-    quantity: rotational inertia
-    source_value: iyy -1.588e-24 kg m^2
-    image_value: iyy 0.004451 kg m^2
-    relative: 35.44644045177416
-  - source_link: r_ankle_1
-    image_link: l_ankle_1
-    quantity: rotational inertia
-    source_value: iyy 5.421e-20 kg m^2
-    image_value: iyy 0.0006878 kg m^2
-    relative: 5.640076085954531
-  - source_link: r_hip_2
-    image_link: l_hip_2
-    quantity: rotational inertia
-    source_value: iyy -5.421e-20 kg m^2
-    image_value: iyy 0.000738 kg m^2
-    relative: 5.552534015527089
-  - source_link: r_hip_1
-    image_link: l_hip_1
-    quantity: rotational inertia
-    source_value: izz 0 kg m^2
-    image_value: izz 0.0005103 kg m^2
-    relative: 4.428906958619255
-  - source_link: l_hip_1
-    image_link: r_hip_1
-    quantity: rotational inertia
-    source_value: izz 0.0005103 kg m^2
-    image_value: izz 0 kg m^2
-    relative: 1.0
-  - source_link: l_hip_2
-    image_link: r_hip_2
-    quantity: rotational inertia
-    source_value: iyy 0.000738 kg m^2
-    image_value: iyy -5.421e-20 kg m^2
-    relative: 1.0
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
     image_value: ixx -2.004e-45 kg m^2
     relative: 1.0
+    scaled: 1.42322
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.642
   - source_link: l_lower_leg
     image_link: r_lower_leg
     quantity: rotational inertia
     source_value: iyy 0.004451 kg m^2
     image_value: iyy -4.675e-35 kg m^2
     relative: 1.0
+    scaled: 1.39574
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.539
   - source_link: l_ankle_1
     image_link: r_ankle_1
     quantity: rotational inertia
     source_value: iyy 0.0006878 kg m^2
     image_value: iyy 5.421e-20 kg m^2
     relative: 1.0
+    scaled: 1.43712
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.388
+  - source_link: r_upper_leg
+    image_link: l_upper_leg
+    quantity: rotational inertia
+    source_value: ixx 8.82e-28 kg m^2
+    image_value: ixx 0.007591 kg m^2
+    relative: 61.64961941648665
+    scaled: 61.6496
+    scale: its largest entry
+  - source_link: r_lower_leg
+    image_link: l_lower_leg
+    quantity: rotational inertia
+    source_value: iyy -1.588e-24 kg m^2
+    image_value: iyy 0.004451 kg m^2
+    relative: 35.44644045177416
+    scaled: 35.4464
+    scale: its largest entry
+  - source_link: r_ankle_1
+    image_link: l_ankle_1
+    quantity: rotational inertia
+    source_value: iyy 5.421e-20 kg m^2
+    image_value: iyy 0.0006878 kg m^2
+    relative: 5.640076085954531
+    scaled: 5.64008
+    scale: its largest entry
+  - source_link: r_hip_2
+    image_link: l_hip_2
+    quantity: rotational inertia
+    source_value: iyy -5.421e-20 kg m^2
+    image_value: iyy 0.000738 kg m^2
+    relative: 5.552534015527089
+    scaled: 5.55253
+    scale: its largest entry
+  - source_link: r_hip_1
+    image_link: l_hip_1
+    quantity: rotational inertia
+    source_value: izz 0 kg m^2
+    image_value: izz 0.0005103 kg m^2
+    relative: 4.428906958619255
+    scaled: 4.42891
+    scale: its largest entry
+  - source_link: l_hip_1
+    image_link: r_hip_1
+    quantity: rotational inertia
+    source_value: izz 0.0005103 kg m^2
+    image_value: izz 0 kg m^2
+    relative: 1.0
+    scaled: 1.52091
+    scale: its largest entry
+  - source_link: l_hip_2
+    image_link: r_hip_2
+    quantity: rotational inertia
+    source_value: iyy 0.000738 kg m^2
+    image_value: iyy -5.421e-20 kg m^2
+    relative: 1.0
+    scaled: 1.31841
+    scale: its largest entry
   - source_link: l_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
     source_value: ixx 5.442e-05 kg m^2
     image_value: ixx 0.000123 kg m^2
     relative: 0.52129201737743
+    scaled: 0.521292
+    scale: its largest entry
   - source_link: r_shoulder_1
     image_link: l_shoulder_1
     quantity: rotational inertia
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
     relative: 0.52129201737743
+    scaled: 0.521292
+    scale: its largest entry
   - source_link: l_shoulder_3
     image_link: r_shoulder_3
     quantity: rotational inertia
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
     relative: 0.12990339938207698
+    scaled: 0.129903
+    scale: its largest entry
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
     source_value: iyy 4.335e-05 kg m^2
     image_value: iyy 5.791e-05 kg m^2
     relative: 0.12990339938207693
+    scaled: 0.129903
+    scale: its largest entry
   - source_link: chest
     image_link: chest
     quantity: rotational inertia
     source_value: iyz -0.004567 kg m^2
     image_value: iyz 0.004567 kg m^2
     relative: 0.11587050863034387
-  - source_link: torso_1
-    image_link: torso_1
-    quantity: rotational inertia
-    source_value: ixy 4.263e-05 kg m^2
-    image_value: ixy -4.263e-05 kg m^2
-    relative: 0.06915850693183248
-  - source_link: torso_2
-    image_link: torso_2
-    quantity: rotational inertia
-    source_value: ixz -5.094e-05 kg m^2
-    image_value: ixz 5.095e-05 kg m^2
-    relative: 0.0520916817958278
+    scaled: 0.158602
+    scale: its largest entry
 artifacts:
   representations: {file: icub_reduced.symmetry.npz, sha256: 0348d09cbd4c43b9e682969fcb3ac5def90bede8a00fb088906b4440c49b0fab}

@@ -18,9 +18,11 @@ joints:
 - {name: panda_finger_joint1, type: prismatic, nq: 1, nv: 1}
 - {name: panda_finger_joint2, type: prismatic, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "panda_finger_joint2": mimics joint "panda_finger_joint1"; morphoid treats mimic joints
       as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
       model']
@@ -57,11 +59,11 @@ body_classes:
   mass: 0.015
   principal_moments: [7.5e-07, 2.3749999999999997e-06, 2.3749999999999997e-06]
 group:
-  label: C2
-  order: 2
-  point_group: C2
-  generators: [r180_z]
-  cayley: [[0, 1], [1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -74,12 +76,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -95,46 +99,29 @@ group:
       panda_rightfinger: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5, 6, 7, 8]
-      sign: [1, 1, 1, 1, 1, 1, 1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -7.620413294872342e-18, 7.620413294872342e-18]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.5421586742121619
-    residuals:
-      com: 0.015
-      inertia: 0.000426
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 1.27
-    diagnosis:
-    - source_link: panda_link0
-      image_link: panda_link0
-      quantity: CoM
-      source_value: '[0.04102, 0.00014, 0.04997] m'
-      image_value: '[-0.04102, -0.00014, 0.04997] m'
-      relative: 1.268890765511199
-    link_residuals:
-      panda_link0: [0.0, 1.26888, 0.00433087, 0.0, 0.0, 0.0, 0.0, 0.0, 0.045547, 0.00249898, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0]
-      panda_link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link6: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_link7: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_leftfinger: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      panda_rightfinger: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: panda_joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -154,119 +141,152 @@ rejected:
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.112 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: panda_joint1 by 3.14, panda_joint7 by 1.57; --ignore-limits
+    keeps it'
   residuals:
-    com: 0.0485
-    inertia: 0.0544
-    mass_matrix_js: 0.112
-    mass_matrix: 0.112
-    potential: 0.00999
-    parameters: 1.27
+    mass_matrix_js: 0.182
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0124
+    com: 0.0124
+    parameters: 0.691
   diagnosis:
-  - source_link: panda_link0
-    image_link: panda_link0
+  - source_link: panda_link5
+    image_link: panda_link5
     quantity: CoM
-    source_value: '[0.04102, -0.00014, 0.04997] m'
-    image_value: '[-0.04102, -0.00014, 0.04997] m'
-    relative: 1.2688833746072805
+    source_value: '[-0.01195, -0.04106, 0.3456] m'
+    image_value: '[-0.01195, 0.04106, 0.3456] m'
+    relative: 0.23587042746972148
+    scaled: 0.0792194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.705
+  - source_link: panda_link6
+    image_link: panda_link6
+    quantity: CoM
+    source_value: '[0.06015, -0.01412, 0.01052] m'
+    image_value: '[0.06015, -0.01412, -0.01052] m'
+    relative: 0.3356195355619249
+    scaled: 0.0202886
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.265
   - source_link: panda_link2
     image_link: panda_link2
     quantity: rotational inertia
     source_value: ixz -0.01025 kg m^2
     image_value: ixz 0.01025 kg m^2
     relative: 0.6907191526012564
+    scaled: 1.03419
+    scale: its largest entry
   - source_link: panda_link3
     image_link: panda_link3
     quantity: rotational inertia
     source_value: iyz 0.0128 kg m^2
     image_value: iyz -0.01281 kg m^2
     relative: 0.6583880346885762
+    scaled: 1.03755
+    scale: its largest entry
   - source_link: panda_link4
     image_link: panda_link4
     quantity: rotational inertia
     source_value: iyz -0.008641 kg m^2
     image_value: iyz 0.008641 kg m^2
     relative: 0.5361611203665452
+    scaled: 0.873111
+    scale: its largest entry
   - source_link: panda_link6
     image_link: panda_link6
     quantity: rotational inertia
     source_value: ixz 0.001158 kg m^2
     image_value: ixz -0.001158 kg m^2
     relative: 0.4592669157790458
+    scaled: 0.628451
+    scale: its largest entry
   - source_link: panda_link7
     image_link: panda_link7
     quantity: CoM
     source_value: '[-0.004252, 0.01052, 0.0616] m'
     image_value: '[0.01052, -0.004252, 0.0616] m'
     relative: 0.33347534576430976
+    scaled: 0.0201463
+    scale: L
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: panda_joint7 by 1.57; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.182
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0124
+    com: 0.0124
+    parameters: 0.691
+  diagnosis:
   - source_link: panda_link5
     image_link: panda_link5
     quantity: CoM
     source_value: '[-0.01195, -0.04106, 0.3456] m'
     image_value: '[-0.01195, 0.04106, 0.3456] m'
     relative: 0.23587042746972148
-  - source_link: panda_link1
-    image_link: panda_link1
-    quantity: rotational inertia
-    source_value: iyz -0.01917 kg m^2
-    image_value: iyz 0.01917 kg m^2
-    relative: 0.054357329835250406
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.112 > tol 0.02
-  residuals:
-    com: 0.0461
-    inertia: 0.0544
-    mass_matrix_js: 0.112
-    mass_matrix: 0.112
-    potential: 0.00999
-    parameters: 0.691
-  diagnosis:
+    scaled: 0.0792194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.705
+  - source_link: panda_link6
+    image_link: panda_link6
+    quantity: CoM
+    source_value: '[0.06015, -0.01412, 0.01052] m'
+    image_value: '[0.06015, -0.01412, -0.01052] m'
+    relative: 0.33561953556192503
+    scaled: 0.0202886
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.265
   - source_link: panda_link2
     image_link: panda_link2
     quantity: rotational inertia
     source_value: ixz -0.01025 kg m^2
     image_value: ixz 0.01025 kg m^2
     relative: 0.6907191526012565
+    scaled: 1.03419
+    scale: its largest entry
   - source_link: panda_link3
     image_link: panda_link3
     quantity: rotational inertia
     source_value: iyz 0.01281 kg m^2
     image_value: iyz -0.01281 kg m^2
     relative: 0.6583880346885762
+    scaled: 1.03755
+    scale: its largest entry
   - source_link: panda_link4
     image_link: panda_link4
     quantity: rotational inertia
     source_value: iyz -0.008641 kg m^2
     image_value: iyz 0.008641 kg m^2
     relative: 0.536161120366545
+    scaled: 0.873111
+    scale: its largest entry
   - source_link: panda_link6
     image_link: panda_link6
     quantity: rotational inertia
     source_value: ixz 0.001158 kg m^2
     image_value: ixz -0.001158 kg m^2
     relative: 0.4592669157790457
+    scaled: 0.628451
+    scale: its largest entry
   - source_link: panda_link7
     image_link: panda_link7
     quantity: CoM
     source_value: '[-0.004252, 0.01052, 0.0616] m'
     image_value: '[0.01052, -0.004252, 0.0616] m'
     relative: 0.3334753457643099
-  - source_link: panda_link5
-    image_link: panda_link5
-    quantity: CoM
-    source_value: '[-0.01195, -0.04106, 0.3456] m'
-    image_value: '[-0.01195, 0.04106, 0.3456] m'
-    relative: 0.23587042746972148
-  - source_link: panda_link1
-    image_link: panda_link1
-    quantity: rotational inertia
-    source_value: iyz -0.01917 kg m^2
-    image_value: iyz 0.01917 kg m^2
-    relative: 0.054357329835250406
+    scaled: 0.0201463
+    scale: L
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -284,4 +304,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: panda_collision.symmetry.npz, sha256: 8c1d7d628ce13255b07a65afad6d33bdc5fc2b338543b44f8b4ae12fdb743ff1}
+  representations: {file: panda_collision.symmetry.npz, sha256: f0db67e60663221605002ecf2165dfe425770bc9e22005c450a6fa4ac9970ef2}

@@ -15,9 +15,11 @@ joints:
 - {name: wrist_roll, type: revolute, nq: 1, nv: 1}
 - {name: gripper, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -63,12 +65,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -82,6 +86,14 @@ group:
         0.0, 0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: r180_x
   description: rotation by 180 deg about x
@@ -91,37 +103,6 @@ rejected:
     joint of the same type is shoulder_lift, its line through [0.0692, 0.0, 0.1166] m'
   residuals: {}
   diagnosis: []
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0467 > tol 0.02
-  residuals:
-    com: 0.0162
-    inertia: 0.0467
-    mass_matrix_js: 0.0435
-    mass_matrix: 0.0435
-    potential: 0.000114
-    parameters: 0.494
-  diagnosis:
-  - source_link: wrist_link
-    image_link: wrist_link
-    quantity: CoM
-    source_value: '[-0.0001034, -0.03861, -0.009838] m'
-    image_value: '[-0.0001033, -0.03861, 0.009838] m'
-    relative: 0.493774223404258
-  - source_link: gripper_link
-    image_link: gripper_link
-    quantity: joint origin
-    source_value: '[1.782e-09, 0.0001781, -1.735e-07] m'
-    image_value: '[1.782e-09, -0.0001781, -1.735e-07] m'
-    relative: 0.08302052528505027
-  - source_link: moving_jaw_so101_v1_link
-    image_link: moving_jaw_so101_v1_link
-    quantity: rotational inertia
-    source_value: iyz 1.1e-07 kg m^2
-    image_value: iyz -1.099e-07 kg m^2
-    relative: 0.03585388739650325
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -130,5 +111,37 @@ rejected:
     joint of the same type is shoulder_lift, its line through [0.0692, 0.0, 0.1166] m'
   residuals: {}
   diagnosis: []
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0755 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0755
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00026
+    com: 0.00757
+    parameters: 0.494
+  diagnosis:
+  - source_link: wrist_link
+    image_link: wrist_link
+    quantity: CoM
+    source_value: '[-0.0001034, -0.03861, -0.009838] m'
+    image_value: '[-0.0001033, -0.03861, 0.009838] m'
+    relative: 0.493774223404258
+    scaled: 0.0458499
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.897
+  - source_link: gripper_link
+    image_link: gripper_link
+    quantity: joint origin
+    source_value: '[1.782e-09, 0.0001781, -1.735e-07] m'
+    image_value: '[1.782e-09, -0.0001781, -1.735e-07] m'
+    relative: 0.08302052528505027
+    scaled: 0.000830205
+    scale: L
 artifacts:
   representations: {file: so101.symmetry.npz, sha256: 314630efc5927f31a86d2cf6c7765eab3e7d7c7c0fedc2d641b00d970abb734b}

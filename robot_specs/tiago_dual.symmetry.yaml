@@ -110,9 +110,11 @@ joints:
 - {name: head_1_joint, type: revolute, nq: 1, nv: 1}
 - {name: head_2_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['link "base_antenna_left_link": inertia is not positive semi-definite (principal moments
       -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06 kg is under 0.01%
       of the robot''s 98 kg; errors start at 5%), so morphoid keeps it as written; fix the inertia tensor,
@@ -243,12 +245,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -440,6 +444,14 @@ group:
       b1: [0, 1, 2, 3]
       b2: [0, 1]
       b3: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
@@ -460,14 +472,16 @@ rejected:
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: com residual 0.056 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_left_7_joint by 3.14,
+    arm_right_5_joint by 3.14 (+37 more); --ignore-limits keeps it'
   residuals:
-    com: 0.056
-    inertia: 0.0132
-    mass_matrix_js: 0.000687
-    mass_matrix: 0.000687
-    potential: 5.05e-05
+    mass_matrix_js: 0.00362
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.000109
+    com: 0.000773
     parameters: 2.0
   diagnosis:
   - source_link: wheel_left_link
@@ -476,269 +490,295 @@ rejected:
     source_value: '[0, -8.699e-17, -0.2043] m'
     image_value: '[0, 3.724e-18, 0.2043] m'
     relative: 2.0
+    scaled: 0.289953
+    scale: L
   - source_link: wheel_right_link
     image_link: wheel_right_link
     quantity: CoM
     source_value: '[0, 8.699e-17, 0.2043] m'
     image_value: '[0, -3.724e-18, -0.2043] m'
     relative: 2.0
+    scaled: 0.289953
+    scale: L
   - source_link: arm_left_7_link
     image_link: arm_right_7_link
     quantity: CoM
     source_value: '[-1e-05, 3e-06, 0.007774] m'
     image_value: '[1e-05, -3e-06, -0.007774] m'
     relative: 1.10348795979961
+    scaled: 0.0110349
+    scale: L
   - source_link: arm_right_7_link
     image_link: arm_left_7_link
     quantity: CoM
     source_value: '[-1e-05, 3e-06, 0.007774] m'
     image_value: '[1e-05, -3e-06, -0.007774] m'
     relative: 1.1034879597996097
+    scaled: 0.0110349
+    scale: L
   - source_link: arm_left_1_link
     image_link: arm_right_1_link
     quantity: rotational inertia
     source_value: ixy 0.001773 kg m^2
     image_value: ixy -0.001773 kg m^2
     relative: 0.6036983208429887
+    scaled: 0.893677
+    scale: its largest entry
   - source_link: arm_right_1_link
     image_link: arm_left_1_link
     quantity: rotational inertia
     source_value: ixy -0.001773 kg m^2
     image_value: ixy 0.001773 kg m^2
     relative: 0.6036983208429887
+    scaled: 0.893677
+    scale: its largest entry
   - source_link: xtion_rgb_frame
     image_link: xtion_depth_frame
     quantity: CoM
     source_value: '[0.0908, 0.08, 0.022] m'
     image_value: '[0.0908, 0.08, -0.047] m'
     relative: 0.5609822841831562
+    scaled: 0.0489713
+    scale: L
   - source_link: hand_left_little_abd_link
     image_link: hand_right_little_abd_link
     quantity: CoM
     source_value: '[-0.0018, 3.742e-17, 0.0014] m'
     image_value: '[-0.0018, 3.525e-17, 0.007] m'
     relative: 0.39744835362868963
+    scaled: 0.00397448
+    scale: L
   - source_link: hand_right_middle_abd_link
     image_link: hand_left_middle_abd_link
     quantity: CoM
     source_value: '[-0.0018, 3.584e-18, -0.007] m'
     image_value: '[-0.0018, 7.967e-19, -0.0014] m'
     relative: 0.3974483536286895
+    scaled: 0.00397448
+    scale: L
   - source_link: hand_right_little_abd_link
     image_link: hand_left_little_abd_link
     quantity: CoM
     source_value: '[-0.0018, 3.976e-17, -0.007] m'
     image_value: '[-0.0018, 3.813e-17, -0.0014] m'
     relative: 0.397448353628689
+    scaled: 0.00397448
+    scale: L
   - source_link: hand_right_ring_abd_link
     image_link: hand_left_ring_abd_link
     quantity: CoM
     source_value: '[-0.0018, 2.036e-17, -0.007] m'
     image_value: '[-0.0018, 1.764e-17, -0.0014] m'
     relative: 0.39744835362868897
+    scaled: 0.00397448
+    scale: L
   - source_link: hand_left_index_abd_link
     image_link: hand_right_index_abd_link
     quantity: CoM
     source_value: '[-0.0018, -3.839e-17, 0.0014] m'
     image_value: '[-0.0018, -4.175e-17, 0.007] m'
     relative: 0.39744835362868874
+    scaled: 0.00397448
+    scale: L
   - source_link: hand_left_middle_abd_link
     image_link: hand_right_middle_abd_link
     quantity: CoM
     source_value: '[-0.0018, -1.63e-19, 0.0014] m'
     image_value: '[-0.0018, -2.414e-18, 0.007] m'
     relative: 0.39744835362868874
+    scaled: 0.00397448
+    scale: L
   - source_link: hand_left_ring_abd_link
     image_link: hand_right_ring_abd_link
     quantity: CoM
     source_value: '[-0.0018, 1.684e-17, 0.0014] m'
     image_value: '[-0.0018, 1.5e-17, 0.007] m'
     relative: 0.39744835362868863
+    scaled: 0.00397448
+    scale: L
   - source_link: hand_right_index_abd_link
     image_link: hand_left_index_abd_link
     quantity: CoM
     source_value: '[-0.0018, -3.543e-17, -0.007] m'
     image_value: '[-0.0018, -3.706e-17, -0.0014] m'
     relative: 0.397448353628688
+    scaled: 0.00397448
+    scale: L
   - source_link: arm_left_4_link
     image_link: arm_right_4_link
     quantity: rotational inertia
     source_value: ixz 0.00115 kg m^2
     image_value: ixz -0.00115 kg m^2
     relative: 0.30949618635932724
+    scaled: 0.442681
+    scale: its largest entry
   - source_link: arm_right_4_link
     image_link: arm_left_4_link
     quantity: rotational inertia
     source_value: ixz -0.00115 kg m^2
     image_value: ixz 0.00115 kg m^2
     relative: 0.3094961863593272
+    scaled: 0.442681
+    scale: its largest entry
   - source_link: hand_left_middle_flex_1_link
     image_link: hand_right_middle_flex_1_link
     quantity: joint origin
     source_value: '[6.939e-18, -0.013, 0] m'
     image_value: '[0.002923, -0.01267, 0] m'
     relative: 0.2088072992420694
+    scaled: 0.00208807
+    scale: L
   - source_link: hand_left_index_flex_1_link
     image_link: hand_right_index_flex_1_link
     quantity: joint origin
     source_value: '[6.939e-18, -0.01126, -0.0065] m'
     image_value: '[0.002923, -0.01097, -0.006334] m'
     relative: 0.20880729924206828
+    scaled: 0.00208807
+    scale: L
   - source_link: hand_left_ring_flex_1_link
     image_link: hand_right_ring_flex_1_link
     quantity: joint origin
     source_value: '[6.939e-18, -0.01256, 0.003365] m'
     image_value: '[0.002923, -0.01224, 0.003278] m'
     relative: 0.20880729924206773
+    scaled: 0.00208807
+    scale: L
   - source_link: hand_left_little_flex_1_link
     image_link: hand_right_little_flex_1_link
     quantity: joint origin
     source_value: '[0, -0.01126, 0.0065] m'
     image_value: '[0.002923, -0.01097, 0.006334] m'
     relative: 0.20880729924206537
+    scaled: 0.00208807
+    scale: L
   - source_link: hand_right_index_flex_1_link
     image_link: hand_left_index_flex_1_link
     quantity: joint origin
     source_value: '[6.939e-18, 0.01126, -0.0065] m'
     image_value: '[-0.002923, 0.01097, -0.006334] m'
     relative: 0.2088072992420511
+    scaled: 0.00208807
+    scale: L
   - source_link: hand_right_middle_flex_1_link
     image_link: hand_left_middle_flex_1_link
     quantity: joint origin
     source_value: '[1.388e-17, 0.013, 0] m'
     image_value: '[-0.002923, 0.01267, 0] m'
     relative: 0.20880729924204983
+    scaled: 0.00208807
+    scale: L
   - source_link: hand_right_little_flex_1_link
     image_link: hand_left_little_flex_1_link
     quantity: joint origin
     source_value: '[1.388e-17, 0.01126, 0.0065] m'
     image_value: '[-0.002923, 0.01097, 0.006334] m'
     relative: 0.20880729924204922
+    scaled: 0.00208807
+    scale: L
   - source_link: hand_right_ring_flex_1_link
     image_link: hand_left_ring_flex_1_link
     quantity: joint origin
     source_value: '[1.388e-17, 0.01256, 0.003365] m'
     image_value: '[-0.002923, 0.01224, 0.003278] m'
     relative: 0.20880729924204672
+    scaled: 0.00208807
+    scale: L
   - source_link: arm_left_3_link
     image_link: arm_right_3_link
     quantity: rotational inertia
     source_value: ixz 0.001717 kg m^2
     image_value: ixz -0.001717 kg m^2
     relative: 0.17225346655594087
+    scaled: 0.2436
+    scale: its largest entry
   - source_link: arm_right_3_link
     image_link: arm_left_3_link
     quantity: rotational inertia
     source_value: ixz 0.001717 kg m^2
     image_value: ixz -0.001717 kg m^2
     relative: 0.17225346655594082
+    scaled: 0.2436
+    scale: its largest entry
   - source_link: hand_left_middle_virtual_1_link
     image_link: hand_right_middle_virtual_1_link
     quantity: CoM
     source_value: '[0.006334, 0.001462, 1.443e-18] m'
     image_value: '[0.0065, 4.013e-18, 4.943e-19] m'
     relative: 0.10440364962103499
+    scaled: 0.00104404
+    scale: L
   - source_link: hand_left_ring_virtual_1_link
     image_link: hand_right_ring_virtual_1_link
     quantity: CoM
     source_value: '[0.006334, 0.001462, 9.393e-18] m'
     image_value: '[0.0065, 1.867e-17, -1.986e-17] m'
     relative: 0.10440364962103219
+    scaled: 0.00104404
+    scale: L
   - source_link: hand_left_index_virtual_1_link
     image_link: hand_right_index_virtual_1_link
     quantity: CoM
     source_value: '[0.006334, 0.001462, 2.149e-17] m'
     image_value: '[0.0065, 1.044e-17, -2.183e-17] m'
     relative: 0.10440364962103196
+    scaled: 0.00104404
+    scale: L
   - source_link: hand_left_little_virtual_1_link
     image_link: hand_right_little_virtual_1_link
     quantity: CoM
     source_value: '[0.006334, 0.001462, -2.019e-17] m'
     image_value: '[0.0065, -2.407e-18, 1.171e-16] m'
     relative: 0.10440364962103144
+    scaled: 0.00104404
+    scale: L
   - source_link: hand_right_middle_virtual_1_link
     image_link: hand_left_middle_virtual_1_link
     quantity: CoM
     source_value: '[0.006334, -0.001462, -3.608e-19] m'
     image_value: '[0.0065, 2.759e-18, 5.129e-20] m'
     relative: 0.10440364962102515
+    scaled: 0.00104404
+    scale: L
   - source_link: hand_right_index_virtual_1_link
     image_link: hand_left_index_virtual_1_link
     quantity: CoM
     source_value: '[0.006334, -0.001462, -2.178e-17] m'
     image_value: '[0.0065, -7.424e-18, 2.064e-17] m'
     relative: 0.10440364962102507
+    scaled: 0.00104404
+    scale: L
   - source_link: hand_right_little_virtual_1_link
     image_link: hand_left_little_virtual_1_link
     quantity: CoM
     source_value: '[0.006334, -0.001462, -7.516e-17] m'
     image_value: '[0.0065, -3.743e-18, -2.099e-17] m'
     relative: 0.10440364962102365
+    scaled: 0.00104404
+    scale: L
   - source_link: hand_right_ring_virtual_1_link
     image_link: hand_left_ring_virtual_1_link
     quantity: CoM
     source_value: '[0.006334, -0.001462, -8.376e-18] m'
     image_value: '[0.0065, -1.157e-17, 2.069e-17] m'
     relative: 0.10440364962102237
+    scaled: 0.00104404
+    scale: L
   - source_link: hand_left_thumb_flex_1_link
     image_link: hand_right_thumb_flex_1_link
     quantity: joint origin
     source_value: '[-2.776e-17, -0.005494, -0.01178] m'
     image_value: '[0.0005112, -0.00445, -0.0122] m'
     relative: 0.08779364097848148
+    scaled: 0.000877936
+    scale: L
   - source_link: hand_right_thumb_flex_1_link
     image_link: hand_left_thumb_flex_1_link
     quantity: joint origin
     source_value: '[-8.327e-17, 0.005494, -0.01178] m'
     image_value: '[-0.0005112, 0.006489, -0.01125] m'
     relative: 0.08779364097847153
-  - source_link: torso_lift_link
-    image_link: torso_lift_link
-    quantity: rotational inertia
-    source_value: iyz -0.009042 kg m^2
-    image_value: iyz 0.009042 kg m^2
-    relative: 0.05834223170317241
-  - source_link: arm_left_5_link
-    image_link: arm_right_5_link
-    quantity: rotational inertia
-    source_value: ixz -0.000156 kg m^2
-    image_value: ixz 0.000156 kg m^2
-    relative: 0.05223829781545876
-  - source_link: arm_right_5_link
-    image_link: arm_left_5_link
-    quantity: rotational inertia
-    source_value: ixz -0.000156 kg m^2
-    image_value: ixz 0.000156 kg m^2
-    relative: 0.0522382978154585
-  - source_link: hand_left_thumb_abd_link
-    image_link: hand_right_thumb_abd_link
-    quantity: CoM
-    source_value: '[-0.0132, 0.0037, -0.1242] m'
-    image_value: '[-0.0132, 0.0037, -0.1276] m'
-    relative: 0.027202104072857225
-  - source_link: hand_right_thumb_abd_link
-    image_link: hand_left_thumb_abd_link
-    quantity: CoM
-    source_value: '[-0.0132, 0.0037, 0.1276] m'
-    image_value: '[-0.0132, 0.0037, 0.1242] m'
-    relative: 0.026485864576343342
-  - source_link: arm_left_6_link
-    image_link: arm_right_6_link
-    quantity: CoM
-    source_value: '[0.000153, -0.003122, 0.000183] m'
-    image_value: '[-0.000153, -0.003122, 0.000183] m'
-    relative: 0.021717713608990392
-  - source_link: arm_right_6_link
-    image_link: arm_left_6_link
-    quantity: CoM
-    source_value: '[0.000153, -0.003122, 0.000183] m'
-    image_value: '[-0.000153, -0.003122, 0.000183] m'
-    relative: 0.021717713608990385
-  - source_link: torso_fixed_link
-    image_link: torso_fixed_link
-    quantity: CoM
-    source_value: '[-0.03765, 0.00464, 0.4505] m'
-    image_value: '[-0.03765, -0.00464, 0.4505] m'
-    relative: 0.020526688692044534
+    scaled: 0.000877936
+    scale: L
 artifacts:
   representations: {file: tiago_dual.symmetry.npz, sha256: ef7f68f6863106908e821ea1b0a3b1a00343128c4be8d8f3bd9409b2fc89f94c}

@@ -42,9 +42,11 @@ joints:
 - {name: head_1_joint, type: revolute, nq: 1, nv: 1}
 - {name: head_2_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: ['joint "gripper_left_inner_finger_left_joint": mimics joint "gripper_left_finger_joint";
       morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
       hold for the unconstrained model', 'joint "gripper_left_fingertip_left_joint": mimics joint "gripper_left_finger_joint";
@@ -137,12 +139,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -199,116 +203,130 @@ group:
     branch_permutations:
       b1: [0, 1, 2, 3]
       b2: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0571 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_left_7_joint by 3.14, arm_right_7_joint by
+    3.14; --ignore-limits keeps it'
   residuals:
-    com: 0.00589
-    inertia: 0.0571
-    mass_matrix_js: 0.00629
-    mass_matrix: 0.00629
-    potential: 0.00108
-    parameters: 0.812
+    mass_matrix_js: 0.0821
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00323
+    com: 0.00428
+    parameters: 0.447
   diagnosis:
-  - source_link: base_front_laser_link
-    image_link: base_front_laser_link
-    quantity: CoM
-    source_value: '[0.2574, 0.1645, 0.266] m'
-    image_value: '[0.2574, -0.1645, 0.266] m'
-    relative: 0.8121715876905145
   - source_link: arm_left_5_link
     image_link: arm_right_5_link
-    quantity: rotational inertia
-    source_value: iyz -0.0003277 kg m^2
-    image_value: iyz 0.0003277 kg m^2
-    relative: 0.4469710392297655
-  - source_link: arm_right_5_link
-    image_link: arm_left_5_link
-    quantity: rotational inertia
-    source_value: iyz -0.0003277 kg m^2
-    image_value: iyz 0.0003277 kg m^2
-    relative: 0.44697103922976533
-  - source_link: arm_left_2_link
-    image_link: arm_right_2_link
-    quantity: rotational inertia
-    source_value: iyz 0.0001584 kg m^2
-    image_value: iyz -0.0001584 kg m^2
-    relative: 0.18855798675352672
-  - source_link: arm_right_2_link
-    image_link: arm_left_2_link
-    quantity: rotational inertia
-    source_value: iyz 0.0001584 kg m^2
-    image_value: iyz -0.0001584 kg m^2
-    relative: 0.18855798675352667
-  - source_link: arm_left_4_link
-    image_link: arm_right_4_link
-    quantity: rotational inertia
-    source_value: iyz -0.0001584 kg m^2
-    image_value: iyz 0.0001584 kg m^2
-    relative: 0.18855597079191713
-  - source_link: arm_right_4_link
-    image_link: arm_left_4_link
-    quantity: rotational inertia
-    source_value: iyz -0.0001584 kg m^2
-    image_value: iyz 0.0001584 kg m^2
-    relative: 0.18855597079191702
-  - source_link: head_2_link
-    image_link: head_2_link
-    quantity: rotational inertia
-    source_value: ixz 0.0005501 kg m^2
-    image_value: ixz -0.0005501 kg m^2
-    relative: 0.18455544173576355
-  - source_link: arm_left_1_link
-    image_link: arm_right_1_link
     quantity: CoM
-    source_value: '[-0.004392, 0.01618, -0.08167] m'
-    image_value: '[0.004392, 0.01618, -0.08167] m'
-    relative: 0.10535310832255357
-  - source_link: arm_right_1_link
-    image_link: arm_left_1_link
-    quantity: CoM
-    source_value: '[-0.004392, 0.01618, -0.08167] m'
-    image_value: '[0.004392, 0.01618, -0.08167] m'
-    relative: 0.10535276510864919
-  - source_link: arm_right_6_link
-    image_link: arm_left_6_link
-    quantity: CoM
-    source_value: '[0.03177, -0.006515, -0.001394] m'
-    image_value: '[0.03177, -0.006515, 0.001394] m'
-    relative: 0.08591288107407197
+    source_value: '[9.892e-05, 0.02759, 0.238] m'
+    image_value: '[1.105e-05, -0.02759, 0.238] m'
+    relative: 0.23031480529798842
+    scaled: 0.0490677
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.668
   - source_link: arm_left_6_link
     image_link: arm_right_6_link
     quantity: CoM
     source_value: '[0.03177, -0.006515, -0.001394] m'
     image_value: '[0.03177, -0.006515, 0.001394] m'
     relative: 0.08591288107407107
-  - source_link: arm_left_7_link
-    image_link: arm_right_7_link
-    quantity: CoM
-    source_value: '[-0.00174, -0.00223, 0.0617] m'
-    image_value: '[0.00174, -0.00223, 0.0617] m'
-    relative: 0.05634277889520898
-  - source_link: arm_right_7_link
-    image_link: arm_left_7_link
-    quantity: CoM
-    source_value: '[-0.00174, -0.00223, 0.0617] m'
-    image_value: '[0.00174, -0.00223, 0.0617] m'
-    relative: 0.056342778895208445
-  - source_link: arm_left_3_link
-    image_link: arm_right_3_link
+    scaled: 0.00247993
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.204
+  - source_link: arm_left_5_link
+    image_link: arm_right_5_link
     quantity: rotational inertia
-    source_value: iyz 6.208e-05 kg m^2
-    image_value: iyz -6.208e-05 kg m^2
-    relative: 0.05272098985136536
-  - source_link: arm_right_3_link
-    image_link: arm_left_3_link
+    source_value: iyz -0.0003277 kg m^2
+    image_value: iyz 0.0003277 kg m^2
+    relative: 0.4469710392297655
+    scaled: 0.661392
+    scale: its largest entry
+  - source_link: arm_right_5_link
+    image_link: arm_left_5_link
     quantity: rotational inertia
-    source_value: iyz 6.208e-05 kg m^2
-    image_value: iyz -6.208e-05 kg m^2
-    relative: 0.05272098985136531
+    source_value: iyz -0.0003277 kg m^2
+    image_value: iyz 0.0003277 kg m^2
+    relative: 0.44697103922976533
+    scaled: 0.661392
+    scale: its largest entry
+  - source_link: arm_left_2_link
+    image_link: arm_right_2_link
+    quantity: rotational inertia
+    source_value: iyz 0.0001584 kg m^2
+    image_value: iyz -0.0001584 kg m^2
+    relative: 0.18855798675352672
+    scaled: 0.280338
+    scale: its largest entry
+  - source_link: arm_right_2_link
+    image_link: arm_left_2_link
+    quantity: rotational inertia
+    source_value: iyz 0.0001584 kg m^2
+    image_value: iyz -0.0001584 kg m^2
+    relative: 0.18855798675352667
+    scaled: 0.280338
+    scale: its largest entry
+  - source_link: arm_left_4_link
+    image_link: arm_right_4_link
+    quantity: rotational inertia
+    source_value: iyz -0.0001584 kg m^2
+    image_value: iyz 0.0001584 kg m^2
+    relative: 0.18855597079191713
+    scaled: 0.280335
+    scale: its largest entry
+  - source_link: arm_right_4_link
+    image_link: arm_left_4_link
+    quantity: rotational inertia
+    source_value: iyz -0.0001584 kg m^2
+    image_value: iyz 0.0001584 kg m^2
+    relative: 0.18855597079191702
+    scaled: 0.280335
+    scale: its largest entry
+  - source_link: head_2_link
+    image_link: head_2_link
+    quantity: rotational inertia
+    source_value: ixz 0.0005501 kg m^2
+    image_value: ixz -0.0005501 kg m^2
+    relative: 0.18455544173576355
+    scaled: 0.249425
+    scale: its largest entry
+  - source_link: arm_left_1_link
+    image_link: arm_right_1_link
+    quantity: CoM
+    source_value: '[-0.004392, 0.01618, -0.08167] m'
+    image_value: '[0.004392, 0.01618, -0.08167] m'
+    relative: 0.10535310832255357
+    scaled: 0.00781165
+    scale: L
+  - source_link: arm_right_1_link
+    image_link: arm_left_1_link
+    quantity: CoM
+    source_value: '[-0.004392, 0.01618, -0.08167] m'
+    image_value: '[0.004392, 0.01618, -0.08167] m'
+    relative: 0.10535276510864919
+    scaled: 0.00781165
+    scale: L
+  - source_link: arm_right_6_link
+    image_link: arm_left_6_link
+    quantity: CoM
+    source_value: '[0.03177, -0.006515, -0.001394] m'
+    image_value: '[0.03177, -0.006515, 0.001394] m'
+    relative: 0.08591288107407197
+    scaled: 0.00247993
+    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]

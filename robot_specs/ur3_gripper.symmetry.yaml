@@ -15,9 +15,11 @@ joints:
 - {name: wrist_2_joint, type: revolute, nq: 1, nv: 1}
 - {name: wrist_3_joint, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -43,11 +45,11 @@ body_classes:
   mass: 0.35
   principal_moments: [0.000912187135125, 0.000912187135125, 0.000984375]
 group:
-  label: C2xC2
-  order: 4
-  point_group: C2v
-  generators: [r180_z, s_yz]
-  cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
+  label: C1
+  order: 1
+  point_group: C1
+  generators: []
+  cayley: [[0]]
   elements:
   - name: e
     description: identity
@@ -60,12 +62,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -78,104 +82,30 @@ group:
       wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5]
-      sign: [1, 1, 1, 1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0]
-    status: exact
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.5000000005713333
-    residuals:
-      com: 0.0
-      inertia: 0.0
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      upper_arm_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      forearm_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: s_yz
-    description: reflection through the yz-plane
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5]
-      sign: [-1, -1, -1, -1, -1, -1]
-      offset: [0.0, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.5000000005713333
-    residuals:
-      com: 1.83e-09
-      inertia: 1.91e-09
-      mass_matrix_js: 2.69e-09
-      mass_matrix: 2.69e-09
-      potential: 1.16e-09
-      parameters: 7.18e-09
-    diagnosis: []
-    link_residuals:
-      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      upper_arm_link: [0.0, 2.55955e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.35009e-09, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      forearm_link: [0.0, 3.47761e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.08743e-09, 0.0, 0.0, 0.0, 3.58979e-09,
-        0.0, 0.0, 0.0]
-      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 0.0, 0.0, 3.58979e-09,
-        0.0, 0.0, 0.0]
-      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 0.0, 0.0, 0.0, 7.17959e-09,
-        0.0, 0.0]
-      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 7.17959e-09, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: [0, 1, 2, 3, 4, 5]
-      sign: [-1, -1, -1, -1, -1, -1]
-      offset: [3.141592653589793, 3.141592653589793, 0.0, 3.141592653589793, 0.0, 0.0]
-    status: approximate
-    preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.5000000005713333
-    residuals:
-      com: 1.83e-09
-      inertia: 1.91e-09
-      mass_matrix_js: 2.69e-09
-      mass_matrix: 2.69e-09
-      potential: 1.16e-09
-      parameters: 7.18e-09
-    diagnosis: []
-    link_residuals:
-      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      shoulder_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      upper_arm_link: [0.0, 2.55955e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.35009e-09, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      forearm_link: [0.0, 3.47761e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.08743e-09, 0.0, 0.0, 0.0, 3.58979e-09,
-        0.0, 0.0, 0.0]
-      wrist_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 0.0, 0.0, 3.58979e-09,
-        0.0, 0.0, 0.0]
-      wrist_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 0.0, 0.0, 0.0, 7.17959e-09,
-        0.0, 0.0]
-      wrist_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.19392e-10, 0.0, 7.17959e-09, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-    branch_permutations:
-      b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
 rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14; --ignore-limits keeps
+    it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -192,6 +122,76 @@ rejected:
     joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.1519] m'
   residuals: {}
   diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: shoulder_lift_joint by 3.14, wrist_1_joint by 3.14;
+    --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 3.04e-09
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 1.54e-09
+    com: 1.52e-09
+    parameters: 7.18e-09
+  diagnosis:
+  - source_link: forearm_link
+    image_link: forearm_link
+    quantity: CoM
+    source_value: '[3.828e-10, 0.0273, 0.1066] m'
+    image_value: '[3.663e-18, 0.0273, 0.1066] m'
+    relative: 3.4776147172436777e-09
+    scaled: 7.74159e-10
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.166
+  - source_link: upper_arm_link
+    image_link: upper_arm_link
+    quantity: CoM
+    source_value: '[4.373e-10, 0.1198, 0.1218] m'
+    image_value: '[6.989e-18, 0.1198, 0.1218] m'
+    relative: 2.5595507048553204e-09
+    scaled: 8.8452e-10
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.121
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14, shoulder_lift_joint
+    by 3.14, wrist_1_joint by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 3.04e-09
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 1.54e-09
+    com: 1.52e-09
+    parameters: 7.18e-09
+  diagnosis:
+  - source_link: forearm_link
+    image_link: forearm_link
+    quantity: CoM
+    source_value: '[3.828e-10, 0.0273, 0.1066] m'
+    image_value: '[3.663e-18, 0.0273, 0.1066] m'
+    relative: 3.477614717243688e-09
+    scaled: 7.74159e-10
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.166
+  - source_link: upper_arm_link
+    image_link: upper_arm_link
+    quantity: CoM
+    source_value: '[4.373e-10, 0.1198, 0.1218] m'
+    image_value: '[6.989e-18, 0.1198, 0.1218] m'
+    relative: 2.559550704855323e-09
+    scaled: 8.8452e-10
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.121
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -209,4 +209,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: ur3_gripper.symmetry.npz, sha256: 93965e2c4fe9d49e421d900986f566bd1eefee70e70ca14be40436e9b224ee17}
+  representations: {file: ur3_gripper.symmetry.npz, sha256: a5d3ab55af482a956534e818fa9568c24643f922d917be28e521e787ea21af31}

@@ -16,9 +16,11 @@ joints:
 - {name: joint6, type: revolute, nq: 1, nv: 1}
 - {name: jointGripper, type: revolute, nq: 1, nv: 1}
 identification:
-  tol: 0.02
+  tol: 0.07
   samples: 128
   kinematic_only: false
+  ignore_limits: false
+  keep_gravity: false
   warnings: []
 branches:
 - label: b1
@@ -52,8 +54,8 @@ body_classes:
 group:
   label: C2
   order: 2
-  point_group: C2
-  generators: [r180_z]
+  point_group: Cs
+  generators: [s_xz]
   cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
@@ -67,12 +69,14 @@ group:
     preserves_gravity: true
     feasible_limits: true
     limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.0
-      inertia: 0.0
       mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.0
+      com: 0.0
       parameters: 0.0
     diagnosis: []
     link_residuals:
@@ -86,44 +90,101 @@ group:
       gripperMover: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
-  - name: r180_z
-    description: rotation by 180 deg about z
-    R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1, 2, 3, 4, 5, 6]
-      sign: [1, 1, 1, 1, 1, 1, 1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      sign: [-1, 1, 1, 1, -1, -1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     status: approximate
     preserves_gravity: true
-    feasible_limits: false
-    limit_mismatch: 0.6000000000000001
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
     residuals:
-      com: 0.00553
-      inertia: 0.00085
-      mass_matrix_js: 0.0
-      mass_matrix: 0.0
-      potential: 0.0
-      parameters: 0.266
+      mass_matrix_js: 0.0452
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.00243
+      com: 0.00147
+      parameters: 0.655
     diagnosis:
-    - source_link: world
-      image_link: world
+    - source_link: gripperMover
+      image_link: gripperMover
       quantity: CoM
-      source_value: '[0.00335, 0.0001362, 0.02496] m'
-      image_value: '[-0.00335, -0.0001362, 0.02496] m'
-      relative: 0.2662636960816344
+      source_value: '[0.01321, -0.004767, 0.003805] m'
+      image_value: '[0.01321, 0.004767, 0.003805] m'
+      relative: 0.6554075686284401
+      scaled: 0.0261222
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.201
+    - source_link: link04
+      image_link: link04
+      quantity: CoM
+      source_value: '[0.04367, -0.003647, -0.001702] m'
+      image_value: '[0.04367, 0.003647, -0.001702] m'
+      relative: 0.16634987222762665
+      scaled: 0.0199866
+      scale: L
+    - source_link: link03
+      image_link: link03
+      quantity: CoM
+      source_value: '[0.1061, 0.005418, 0.03476] m'
+      image_value: '[0.1061, -0.005418, 0.03476] m'
+      relative: 0.09694837396052411
+      scaled: 0.0296899
+      scale: L
     link_residuals:
-      world: [0.0, 0.266044, 0.010813, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0268169, 0.00256014, 0.0, 0.0, 0.0,
+      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link01: [0.0, 0.0, 0.00617053, 0.0, 0.0, 0.0, 0.0, 7.08493e-05, 0.0, 0.000590411, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      link01: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link02: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link03: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link04: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link05: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link06: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      gripperMover: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link02: [0.0, 0.0, 0.0435769, 0.0, 0.0, 0.0, 0.0, 0.0359991, 0.0, 0.000121232, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      link03: [0.0, 0.0, 0.0969484, 0.0, 0.0, 0.0, 0.0, 0.0129406, 0.0, 0.00198833, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      link04: [0.0, 0.0, 0.16635, 0.0, 0.0, 0.0, 0.0, 0.116745, 0.0, 0.00855841, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      link05: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00100001, 0.0, 0.000325002, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      link06: [0.0, 0.0, 0.0048448, 0.0, 0.0, 0.0, 0.0, 0.00879877, 0.0, 0.00403779, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      gripperMover: [0.0, 0.0, 0.655408, 0.0, 0.0, 0.0, 0.0, 0.0698817, 0.0, 0.0108788, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+ladder:
+- tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.0452
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: gripperMover CoM (s_xz)
 rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -143,14 +204,15 @@ rejected:
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0509 > tol 0.02
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
   residuals:
-    com: 0.0171
-    inertia: 0.0509
-    mass_matrix_js: 0.00796
-    mass_matrix: 0.00796
-    potential: 0.00112
+    mass_matrix_js: 0.0452
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00243
+    com: 0.00147
     parameters: 0.655
   diagnosis:
   - source_link: gripperMover
@@ -159,67 +221,26 @@ rejected:
     source_value: '[0.01321, -0.004767, 0.003805] m'
     image_value: '[0.01321, 0.004767, 0.003805] m'
     relative: 0.6554075686284399
-  - source_link: world
-    image_link: world
-    quantity: CoM
-    source_value: '[0.00335, -0.0001362, 0.02496] m'
-    image_value: '[-0.00335, -0.0001362, 0.02496] m'
-    relative: 0.26604404594985054
+    scaled: 0.0261222
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.201
   - source_link: link04
     image_link: link04
     quantity: CoM
     source_value: '[0.04367, -0.003647, -0.001702] m'
     image_value: '[0.04367, 0.003647, -0.001702] m'
     relative: 0.16634987222762654
+    scaled: 0.0199866
+    scale: L
   - source_link: link03
     image_link: link03
     quantity: CoM
     source_value: '[0.1061, 0.005418, 0.03476] m'
     image_value: '[0.1061, -0.005418, 0.03476] m'
     relative: 0.09694837396052423
-  - source_link: link02
-    image_link: link02
-    quantity: rotational inertia
-    source_value: ixy -0.0006236 kg m^2
-    image_value: ixy 0.0006236 kg m^2
-    relative: 0.0509107383846177
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: inertia residual 0.0509 > tol 0.02
-  residuals:
-    com: 0.0162
-    inertia: 0.0509
-    mass_matrix_js: 0.00796
-    mass_matrix: 0.00796
-    potential: 0.00112
-    parameters: 0.655
-  diagnosis:
-  - source_link: gripperMover
-    image_link: gripperMover
-    quantity: CoM
-    source_value: '[0.01321, -0.004767, 0.003805] m'
-    image_value: '[0.01321, 0.004767, 0.003805] m'
-    relative: 0.6554075686284401
-  - source_link: link04
-    image_link: link04
-    quantity: CoM
-    source_value: '[0.04367, -0.003647, -0.001702] m'
-    image_value: '[0.04367, 0.003647, -0.001702] m'
-    relative: 0.16634987222762665
-  - source_link: link03
-    image_link: link03
-    quantity: CoM
-    source_value: '[0.1061, 0.005418, 0.03476] m'
-    image_value: '[0.1061, -0.005418, 0.03476] m'
-    relative: 0.09694837396052411
-  - source_link: link02
-    image_link: link02
-    quantity: rotational inertia
-    source_value: ixy -0.0006236 kg m^2
-    image_value: ixy 0.0006236 kg m^2
-    relative: 0.050910738384617585
+    scaled: 0.0296899
+    scale: L
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -237,4 +258,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: z1.symmetry.npz, sha256: f8140a4f56ef953d42ec353f9b6948085c46304d94b85381ed68b2943b7c9057}
+  representations: {file: z1.symmetry.npz, sha256: b2aef4b720fa6205e248f953f7a34076fecead655f3c228442a43bbd8a12718e}
