@@ -152,24 +152,24 @@ group:
       contribution: 0.0862
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_HIP: [0.0, 0.00173269, 0.0, 0.0, 8.65047e-07, 0.000217984, 0.000218309, 0.00256953, 0.0259633,
+      LF_HIP: [0.0, 0.000287687, 0.0, 0.0, 8.65047e-07, 0.000217984, 0.000218309, 0.00256953, 0.0259633,
         2.2933e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_THIGH: [0.0, 0.0, 0.00037557, 0.0, 1.09189e-06, 5.75007e-09, 7.23687e-08, 0.00207528, 3.07937e-07,
+      LF_THIGH: [0.0, 0.0, 0.000343019, 0.0, 1.09189e-06, 5.75007e-09, 7.23687e-08, 0.00207528, 3.07937e-07,
         0.00489628, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_HIP: [0.0, 0.00172982, 0.0, 0.0, 8.64797e-07, 0.000217921, 0.000218246, 0.00256878, 0.0259558,
+      RF_HIP: [0.0, 0.000287605, 0.0, 0.0, 8.64797e-07, 0.000217921, 0.000218246, 0.00256878, 0.0259558,
         2.29263e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_THIGH: [0.0, 0.0, 0.00037557, 0.0, 1.09189e-06, 5.75006e-09, 7.23685e-08, 0.00207527, 3.07936e-07,
+      RF_THIGH: [0.0, 0.0, 0.000343019, 0.0, 1.09189e-06, 5.75006e-09, 7.23685e-08, 0.00207527, 3.07936e-07,
         0.00489628, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_HIP: [0.0, 0.00172982, 0.0, 0.0, 8.64797e-07, 0.000217921, 0.000218246, 0.00256878, 0.0259558,
+      LH_HIP: [0.0, 0.000287605, 0.0, 0.0, 8.64797e-07, 0.000217921, 0.000218246, 0.00256878, 0.0259558,
         2.29263e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_THIGH: [0.0, 0.0, 0.00037557, 0.0, 1.09189e-06, 5.75006e-09, 7.23685e-08, 0.00207527, 3.07936e-07,
+      LH_THIGH: [0.0, 0.0, 0.000343019, 0.0, 1.09189e-06, 5.75006e-09, 7.23685e-08, 0.00207527, 3.07936e-07,
         0.00489628, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_HIP: [0.0, 0.00173269, 0.0, 0.0, 8.65047e-07, 0.000217984, 0.000218309, 0.00256953, 0.0259633,
+      RH_HIP: [0.0, 0.000287687, 0.0, 0.0, 8.65047e-07, 0.000217984, 0.000218309, 0.00256953, 0.0259633,
         2.2933e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_THIGH: [0.0, 0.0, 0.00037557, 0.0, 1.09189e-06, 5.75007e-09, 7.23687e-08, 0.00207528, 3.07937e-07,
+      RH_THIGH: [0.0, 0.0, 0.000343019, 0.0, 1.09189e-06, 5.75007e-09, 7.23687e-08, 0.00207528, 3.07937e-07,
         0.00489628, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
@@ -207,24 +207,24 @@ group:
       contribution: 0.813
     link_residuals:
       base: [0.0, 0.0994643, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_HIP: [0.0, 0.00173269, 0.0, 0.0, 8.65047e-07, 0.000217984, 0.000218309, 0.00256953, 0.0259633,
+      LF_HIP: [0.0, 0.000287687, 0.0, 0.0, 8.65047e-07, 0.000217984, 0.000218309, 0.00256953, 0.0259633,
         2.2933e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_THIGH: [0.0, 0.0, 0.00037557, 0.0, 1.09189e-06, 5.75008e-09, 7.23687e-08, 0.00207528, 3.07937e-07,
+      LF_THIGH: [0.0, 0.0, 0.000343019, 0.0, 1.09189e-06, 5.75008e-09, 7.23687e-08, 0.00207528, 3.07937e-07,
         0.00489628, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_HIP: [0.0, 0.00172982, 0.0, 0.0, 8.64797e-07, 0.000217921, 0.000218246, 0.00256878, 0.0259558,
+      RF_HIP: [0.0, 0.000287605, 0.0, 0.0, 8.64797e-07, 0.000217921, 0.000218246, 0.00256878, 0.0259558,
         2.29263e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_THIGH: [0.0, 0.0, 0.00037557, 0.0, 1.09189e-06, 5.75006e-09, 7.23685e-08, 0.00207527, 3.07936e-07,
+      RF_THIGH: [0.0, 0.0, 0.000343019, 0.0, 1.09189e-06, 5.75006e-09, 7.23685e-08, 0.00207527, 3.07936e-07,
         0.00489628, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_HIP: [0.0, 0.00172982, 0.0, 0.0, 8.64797e-07, 0.000217921, 0.000218246, 0.00256878, 0.0259558,
+      LH_HIP: [0.0, 0.000287605, 0.0, 0.0, 8.64797e-07, 0.000217921, 0.000218246, 0.00256878, 0.0259558,
         2.29263e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_THIGH: [0.0, 0.0, 0.00037557, 0.0, 1.09189e-06, 5.75007e-09, 7.23685e-08, 0.00207527, 3.07936e-07,
+      LH_THIGH: [0.0, 0.0, 0.000343019, 0.0, 1.09189e-06, 5.75007e-09, 7.23685e-08, 0.00207527, 3.07936e-07,
         0.00489628, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_HIP: [0.0, 0.00173269, 0.0, 0.0, 8.65047e-07, 0.000217984, 0.000218309, 0.00256953, 0.0259633,
+      RH_HIP: [0.0, 0.000287687, 0.0, 0.0, 8.65047e-07, 0.000217984, 0.000218309, 0.00256953, 0.0259633,
         2.2933e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_THIGH: [0.0, 0.0, 0.00037557, 0.0, 1.09189e-06, 5.75007e-09, 7.23687e-08, 0.00207528, 3.07937e-07,
+      RH_THIGH: [0.0, 0.0, 0.000343019, 0.0, 1.09189e-06, 5.75007e-09, 7.23687e-08, 0.00207528, 3.07937e-07,
         0.00489628, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
@@ -306,14 +306,54 @@ rejected:
   reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, RF_HAA by 0.23, LH_HAA by 0.23
     (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0287
-    momentum_linear: 0.00243
-    momentum_angular: 0.116
-    composite_inertia: 0.0602
-    gravity_torque: 0.0677
-    com: 0.0678
+    mass_matrix_js: 0.312
+    momentum_linear: 0.108
+    momentum_angular: 0.186
+    composite_inertia: 0.0734
+    gravity_torque: 0.0746
+    com: 0.0764
     parameters: 2.0
   diagnosis:
+  - source_link: RF_SHANK
+    image_link: RF_SHANK
+    quantity: CoM
+    source_value: '[0.1896, -0.06125, -0.08066] m'
+    image_value: '[0.1896, 0.06125, -0.08066] m'
+    relative: 0.5699756654975559
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.168
+  - source_link: LF_SHANK
+    image_link: LF_SHANK
+    quantity: CoM
+    source_value: '[0.1896, 0.06125, -0.08066] m'
+    image_value: '[0.1896, -0.06125, -0.08066] m'
+    relative: 0.5699756654975557
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.143
+  - source_link: LH_SHANK
+    image_link: LH_SHANK
+    quantity: CoM
+    source_value: '[0.1896, -0.06125, -0.08066] m'
+    image_value: '[0.1896, 0.06125, -0.08066] m'
+    relative: 0.5699756654975466
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.115
+  - source_link: RH_SHANK
+    image_link: RH_SHANK
+    quantity: CoM
+    source_value: '[0.1896, 0.06125, -0.08066] m'
+    image_value: '[0.1896, -0.06125, -0.08066] m'
+    relative: 0.5699756654975461
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.106
   - source_link: base
     image_link: base
     quantity: CoM
@@ -322,40 +362,6 @@ rejected:
     relative: 1.9975251831650105
     scaled: 0.159332
     scale: L
-    test: momentum_angular
-    contribution: 0.874
-  - source_link: LF_SHANK
-    image_link: LF_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933936
-    scaled: 0.837484
-    scale: its largest entry
-  - source_link: RF_SHANK
-    image_link: RF_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933936
-    scaled: 0.837484
-    scale: its largest entry
-  - source_link: LH_SHANK
-    image_link: LH_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933867
-    scaled: 0.837484
-    scale: its largest entry
-  - source_link: RH_SHANK
-    image_link: RH_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933865
-    scaled: 0.837484
-    scale: its largest entry
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -363,14 +369,34 @@ rejected:
   reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, RF_HAA by 0.23, LH_HAA by 0.23
     (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.029
-    momentum_linear: 0.0024
-    momentum_angular: 0.116
-    composite_inertia: 0.0602
-    gravity_torque: 0.0677
-    com: 0.0677
+    mass_matrix_js: 0.312
+    momentum_linear: 0.108
+    momentum_angular: 0.187
+    composite_inertia: 0.0733
+    gravity_torque: 0.0746
+    com: 0.0764
     parameters: 2.0
   diagnosis:
+  - source_link: LF_SHANK
+    image_link: RF_SHANK
+    quantity: CoM
+    source_value: '[0.1896, -0.06125, -0.08066] m'
+    image_value: '[0.1896, 0.06125, -0.08066] m'
+    relative: 0.5699756654975559
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.307
+  - source_link: LH_SHANK
+    image_link: RH_SHANK
+    quantity: CoM
+    source_value: '[0.1896, 0.06125, -0.08066] m'
+    image_value: '[0.1896, -0.06125, -0.08066] m'
+    relative: 0.5699756654975466
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.238
   - source_link: base
     image_link: base
     quantity: CoM
@@ -379,40 +405,22 @@ rejected:
     relative: 1.9975251831650105
     scaled: 0.159332
     scale: L
-    test: momentum_angular
-    contribution: 0.873
-  - source_link: LF_SHANK
-    image_link: RF_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933936
-    scaled: 0.837484
-    scale: its largest entry
   - source_link: RF_SHANK
     image_link: LF_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.617528666693393
-    scaled: 0.837484
-    scale: its largest entry
-  - source_link: LH_SHANK
-    image_link: RH_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933868
-    scaled: 0.837484
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.1896, 0.06125, -0.08066] m'
+    image_value: '[0.1896, -0.06125, -0.08066] m'
+    relative: 0.5699756654975559
+    scaled: 0.194385
+    scale: L
   - source_link: RH_SHANK
     image_link: LH_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933862
-    scaled: 0.837484
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.1896, -0.06125, -0.08066] m'
+    image_value: '[0.1896, 0.06125, -0.08066] m'
+    relative: 0.5699756654975462
+    scaled: 0.194385
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -420,14 +428,34 @@ rejected:
   reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, RF_HAA by 0.23, LH_HAA by 0.23
     (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.029
-    momentum_linear: 0.0024
-    momentum_angular: 0.116
-    composite_inertia: 0.0593
-    gravity_torque: 0.0678
-    com: 0.0678
+    mass_matrix_js: 0.312
+    momentum_linear: 0.108
+    momentum_angular: 0.186
+    composite_inertia: 0.0722
+    gravity_torque: 0.0747
+    com: 0.0765
     parameters: 2.0
   diagnosis:
+  - source_link: RF_SHANK
+    image_link: RH_SHANK
+    quantity: CoM
+    source_value: '[0.1896, 0.06125, -0.08066] m'
+    image_value: '[0.1896, -0.06125, -0.08066] m'
+    relative: 0.5699756654975521
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.244
+  - source_link: LF_SHANK
+    image_link: LH_SHANK
+    quantity: CoM
+    source_value: '[0.1896, -0.06125, -0.08066] m'
+    image_value: '[0.1896, 0.06125, -0.08066] m'
+    relative: 0.5699756654975521
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.231
   - source_link: base
     image_link: base
     quantity: CoM
@@ -436,40 +464,22 @@ rejected:
     relative: 2.0
     scaled: 0.159529
     scale: L
-    test: momentum_angular
-    contribution: 0.873
-  - source_link: LF_SHANK
-    image_link: LH_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933909
-    scaled: 0.837484
-    scale: its largest entry
-  - source_link: RF_SHANK
-    image_link: RH_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933906
-    scaled: 0.837484
-    scale: its largest entry
   - source_link: LH_SHANK
     image_link: LF_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933896
-    scaled: 0.837484
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.1896, 0.06125, -0.08066] m'
+    image_value: '[0.1896, -0.06125, -0.08066] m'
+    relative: 0.5699756654975504
+    scaled: 0.194385
+    scale: L
   - source_link: RH_SHANK
     image_link: RF_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933895
-    scaled: 0.837484
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.1896, -0.06125, -0.08066] m'
+    image_value: '[0.1896, 0.06125, -0.08066] m'
+    relative: 0.5699756654975499
+    scaled: 0.194385
+    scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -477,14 +487,34 @@ rejected:
   reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, RF_HAA by 0.23, LH_HAA by 0.23
     (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0287
-    momentum_linear: 0.00243
-    momentum_angular: 0.116
-    composite_inertia: 0.0593
-    gravity_torque: 0.0678
-    com: 0.0678
+    mass_matrix_js: 0.312
+    momentum_linear: 0.108
+    momentum_angular: 0.186
+    composite_inertia: 0.0723
+    gravity_torque: 0.0747
+    com: 0.0765
     parameters: 2.0
   diagnosis:
+  - source_link: LF_SHANK
+    image_link: RH_SHANK
+    quantity: CoM
+    source_value: '[0.1896, 0.06125, -0.08066] m'
+    image_value: '[0.1896, -0.06125, -0.08066] m'
+    relative: 0.569975665497552
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.273
+  - source_link: RF_SHANK
+    image_link: LH_SHANK
+    quantity: CoM
+    source_value: '[0.1896, -0.06125, -0.08066] m'
+    image_value: '[0.1896, 0.06125, -0.08066] m'
+    relative: 0.5699756654975521
+    scaled: 0.194385
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.26
   - source_link: base
     image_link: base
     quantity: CoM
@@ -493,41 +523,21 @@ rejected:
     relative: 2.0
     scaled: 0.159529
     scale: L
-    test: momentum_angular
-    contribution: 0.874
-  - source_link: RF_SHANK
-    image_link: LH_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933906
-    scaled: 0.837484
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0527
-  - source_link: LF_SHANK
-    image_link: RH_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933907
-    scaled: 0.837484
-    scale: its largest entry
   - source_link: LH_SHANK
     image_link: RF_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933896
-    scaled: 0.837484
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.1896, -0.06125, -0.08066] m'
+    image_value: '[0.1896, 0.06125, -0.08066] m'
+    relative: 0.5699756654975504
+    scaled: 0.194385
+    scale: L
   - source_link: RH_SHANK
     image_link: LF_SHANK
-    quantity: rotational inertia
-    source_value: iyy 0.003014 kg m^2
-    image_value: iyy 0.00881 kg m^2
-    relative: 0.6175286666933889
-    scaled: 0.837484
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.1896, 0.06125, -0.08066] m'
+    image_value: '[0.1896, -0.06125, -0.08066] m'
+    relative: 0.5699756654975499
+    scaled: 0.194385
+    scale: L
 artifacts:
   representations: {file: anymal_c.symmetry.npz, sha256: 3b5a33e8a0426ca6494d02ff19db9f8164f2ecbe40186a3a2c9577db7373b567}

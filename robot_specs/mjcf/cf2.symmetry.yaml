@@ -25,7 +25,7 @@ group:
   label: C2xC2xC2
   order: 8
   point_group: D2h
-  generators: [s_xz, r180_z, r180_x]
+  generators: [r180_z, r180_x, s_xz]
   cayley: [[0, 1, 2, 3, 4, 5, 6, 7], [1, 0, 3, 2, 5, 4, 7, 6], [2, 3, 0, 1, 6, 7, 4, 5], [3, 2, 1, 0,
       7, 6, 5, 4], [4, 5, 6, 7, 0, 1, 2, 3], [5, 4, 7, 6, 1, 0, 3, 2], [6, 7, 4, 5, 2, 3, 0, 1], [7, 6,
       5, 4, 3, 2, 1, 0]]
@@ -33,30 +33,6 @@ group:
   - name: e
     description: identity
     R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: []
-      sign: []
-      offset: []
-    status: exact
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    limit_violations: []
-    residuals:
-      mass_matrix_js: 0.0
-      momentum_linear: 0.0
-      momentum_angular: 0.0
-      composite_inertia: 0.0
-      gravity_torque: 1.4e-12
-      com: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      cf2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations: {}
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: []
       sign: []
@@ -102,30 +78,6 @@ group:
     link_residuals:
       cf2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
-  - name: s_yz
-    description: reflection through the yz-plane
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: []
-      sign: []
-      offset: []
-    status: exact
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    limit_violations: []
-    residuals:
-      mass_matrix_js: 0.0
-      momentum_linear: 0.0
-      momentum_angular: 0.0
-      composite_inertia: 0.0
-      gravity_torque: 1.4e-12
-      com: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      cf2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations: {}
   - name: r180_x
     description: rotation by 180 deg about x
     R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -150,9 +102,9 @@ group:
     link_residuals:
       cf2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
-  - name: s_xy
-    description: reflection through the xy-plane
-    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  - name: r180_y
+    description: rotation by 180 deg about y
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
     joint_space:
       perm: []
       sign: []
@@ -174,9 +126,57 @@ group:
     link_residuals:
       cf2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations: {}
-  - name: r180_y
-    description: rotation by 180 deg about y
-    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.4e-12
+      com: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      cf2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations: {}
+  - name: s_yz
+    description: reflection through the yz-plane
+    R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.4e-12
+      com: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      cf2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations: {}
+  - name: s_xy
+    description: reflection through the xy-plane
+    R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
     joint_space:
       perm: []
       sign: []
@@ -227,9 +227,9 @@ ladder:
   label: C2xC2xC2
   order: 8
   point_group: D2h
-  elements: [e, s_xz, r180_z, s_yz, r180_x, s_xy, r180_y, i]
+  elements: [e, r180_z, r180_x, r180_y, s_xz, s_yz, s_xy, i]
   keeps_gravity: false
   broken_by: ''
 rejected: []
 artifacts:
-  representations: {file: cf2.symmetry.npz, sha256: a367044b50011d5aef6219396cba86f51d9fe278c67b58659091235d71d02089}
+  representations: {file: cf2.symmetry.npz, sha256: dcf53831bfa8aef11d47ff1c7eff69f9b7d01c22ce12709b597560363e4c9448}

@@ -254,10 +254,10 @@ group:
         0.0]
       torso_link: [0.0, 0.0, 0.00368061, 0.0, 0.0, 0.0, 0.0, 0.000374122, 0.0, 0.000186493, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
-      left_shoulder_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.74098e-05, 0.0,
-        0.0, 0.0, 0.0]
-      left_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      left_shoulder_pitch_link: [0.0, 0.0, 4.78526e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.09801e-09,
+        3.60928e-06, 1.25844e-05, 0.0, 0.0, 0.0]
+      left_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.43239e-09, 4.54902e-05,
+        1.30469e-05, 0.0, 0.0, 0.0]
       left_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
       left_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -267,10 +267,10 @@ group:
         0.0]
       left_wrist_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
-      right_shoulder_pitch_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.74103e-05,
-        0.0, 0.0, 0.0, 0.0]
-      right_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
+      right_shoulder_pitch_link: [0.0, 0.0, 4.78549e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.09789e-09,
+        3.60924e-06, 1.25842e-05, 0.0, 0.0, 0.0]
+      right_shoulder_roll_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.43283e-09, 4.54924e-05,
+        1.30475e-05, 0.0, 0.0, 0.0]
       right_shoulder_yaw_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       right_elbow_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -303,16 +303,18 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of left_hip_yaw_joint to [-0.0462, 0.1165, -0.251] m; nearest
-    joint of the same type is left_hip_yaw_joint at [-0.0074, 0.1165, -0.2579] m'
+  reason: 'joint origin: R maps the axis line of left_hip_yaw_joint through [-0.0246, 0.1165, -0.1288]
+    m; nearest joint of the same type is left_hip_yaw_joint, its line through [0.0142, 0.1165, -0.1357]
+    m'
   residuals: {}
   diagnosis: []
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of left_hip_yaw_joint to [-0.0462, -0.1165, -0.251] m; nearest
-    joint of the same type is right_hip_yaw_joint at [-0.0074, -0.1165, -0.2579] m'
+  reason: 'joint origin: R maps the axis line of left_hip_yaw_joint through [-0.0246, -0.1165, -0.1288]
+    m; nearest joint of the same type is right_hip_yaw_joint, its line through [0.0142, -0.1165, -0.1357]
+    m'
   residuals: {}
   diagnosis: []
 artifacts:

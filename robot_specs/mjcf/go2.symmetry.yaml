@@ -157,57 +157,57 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.63, FR_calf_joint by 2.63, RL_calf_joint
-    by 2.63 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.72, FR_calf_joint by 2.72, RL_calf_joint
+    by 2.72 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0253
-    momentum_linear: 0.0797
-    momentum_angular: 0.0695
-    composite_inertia: 0.0229
-    gravity_torque: 0.0124
-    com: 0.0134
+    mass_matrix_js: 0.046
+    momentum_linear: 0.1
+    momentum_angular: 0.0934
+    composite_inertia: 0.0267
+    gravity_torque: 0.0127
+    com: 0.0133
     parameters: 0.493
   diagnosis:
-  - source_link: RR_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
-    test: momentum_linear
-    contribution: 0.142
   - source_link: FR_thigh
     image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.0173682
     scale: L
     test: momentum_linear
-    contribution: 0.112
+    contribution: 0.158
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
+    scaled: 0.0173682
+    scale: L
+    test: momentum_linear
+    contribution: 0.132
   - source_link: FL_thigh
     image_link: FL_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.0173682
     scale: L
     test: momentum_linear
-    contribution: 0.105
+    contribution: 0.0962
   - source_link: RL_thigh
     image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.0173682
     scale: L
     test: momentum_linear
-    contribution: 0.103
+    contribution: 0.0847
   - source_link: base
     image_link: base
     quantity: CoM
@@ -216,73 +216,125 @@ rejected:
     relative: 0.49267185226913346
     scaled: 0.0249192
     scale: L
-  - source_link: FR_calf
-    image_link: FR_calf
+  - source_link: FR_thigh
+    image_link: FR_thigh
     quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081062
-    scaled: 0.107677
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260359
+    scaled: 0.146201
     scale: its largest entry
-  - source_link: RR_calf
-    image_link: RR_calf
+  - source_link: RR_thigh
+    image_link: RR_thigh
     quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081062
-    scaled: 0.107677
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260359
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260351
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260351
+    scaled: 0.146201
     scale: its largest entry
   - source_link: FL_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.0767899639908106
-    scaled: 0.107677
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 0.07389096254324555
+    scaled: 0.0292379
+    scale: L
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 0.07389096254324555
+    scaled: 0.0292379
+    scale: L
   - source_link: RL_calf
     image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.0767899639908106
-    scaled: 0.107677
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 0.07389096254324555
+    scaled: 0.0292379
+    scale: L
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 0.07389096254324555
+    scaled: 0.0292379
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.63, FR_calf_joint by 2.63, RL_calf_joint
-    by 2.63 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.72, FR_calf_joint by 2.72, RL_calf_joint
+    by 2.72 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0253
-    momentum_linear: 0.0797
-    momentum_angular: 0.0695
-    composite_inertia: 0.0229
-    gravity_torque: 0.0124
-    com: 0.0134
+    mass_matrix_js: 0.046
+    momentum_linear: 0.1
+    momentum_angular: 0.0934
+    composite_inertia: 0.0268
+    gravity_torque: 0.0127
+    com: 0.0133
     parameters: 0.493
   diagnosis:
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
-    test: momentum_linear
-    contribution: 0.271
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.0173682
     scale: L
     test: momentum_linear
-    contribution: 0.271
+    contribution: 0.273
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
+    scaled: 0.0173682
+    scale: L
+    test: momentum_linear
+    contribution: 0.22
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 0.07389096254324555
+    scaled: 0.0292379
+    scale: L
+    test: momentum_linear
+    contribution: 0.128
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 0.07389096254324555
+    scaled: 0.0292379
+    scale: L
+    test: momentum_linear
+    contribution: 0.0942
   - source_link: base
     image_link: base
     quantity: CoM
@@ -291,54 +343,54 @@ rejected:
     relative: 0.49267185226913346
     scaled: 0.0249192
     scale: L
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260355
+    scaled: 0.146201
+    scale: its largest entry
   - source_link: FR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260355
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260355
+    scaled: 0.146201
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
-  - source_link: FL_calf
-    image_link: FR_calf
     quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081062
-    scaled: 0.107677
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260355
+    scaled: 0.146201
     scale: its largest entry
   - source_link: FR_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081062
-    scaled: 0.107677
-    scale: its largest entry
-  - source_link: RL_calf
-    image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081062
-    scaled: 0.107677
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 0.07389096254324555
+    scaled: 0.0292379
+    scale: L
   - source_link: RR_calf
     image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081062
-    scaled: 0.107677
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 0.07389096254324555
+    scaled: 0.0292379
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -371,12 +423,12 @@ rejected:
   reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
     FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0253
-    momentum_linear: 0.0801
-    momentum_angular: 0.116
-    composite_inertia: 0.0309
-    gravity_torque: 0.0484
-    com: 0.0496
+    mass_matrix_js: 0.046
+    momentum_linear: 0.101
+    momentum_angular: 0.129
+    composite_inertia: 0.0282
+    gravity_torque: 0.0495
+    com: 0.0501
     parameters: 1.94
   diagnosis:
   - source_link: base
@@ -388,37 +440,47 @@ rejected:
     scaled: 0.0980423
     scale: L
     test: momentum_angular
-    contribution: 0.393
+    contribution: 0.251
+  - source_link: FR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 0.07389096254324538
+    scaled: 0.0292379
+    scale: L
+    test: momentum_angular
+    contribution: 0.0951
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.0173682
     scale: L
     test: momentum_angular
-    contribution: 0.117
+    contribution: 0.0849
   - source_link: FL_thigh
     image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.0173682
     scale: L
     test: momentum_angular
-    contribution: 0.097
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260359
-    scaled: 0.146201
-    scale: its largest entry
+    contribution: 0.0768
+  - source_link: FL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 0.07389096254324538
+    scaled: 0.0292379
+    scale: L
     test: momentum_angular
-    contribution: 0.0546
+    contribution: 0.07
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: rotational inertia
@@ -427,56 +489,46 @@ rejected:
     relative: 0.10183650686260368
     scaled: 0.146201
     scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0522
-  - source_link: RL_thigh
-    image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
   - source_link: RR_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
-  - source_link: FL_calf
-    image_link: RL_calf
     quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081031
-    scaled: 0.107677
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260368
+    scaled: 0.146201
     scale: its largest entry
-  - source_link: FR_calf
-    image_link: RR_calf
+  - source_link: FL_thigh
+    image_link: RL_thigh
     quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081031
-    scaled: 0.107677
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260359
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260359
+    scaled: 0.146201
     scale: its largest entry
   - source_link: RL_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081031
-    scaled: 0.107677
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 0.07389096254324538
+    scaled: 0.0292379
+    scale: L
   - source_link: RR_calf
     image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081031
-    scaled: 0.107677
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 0.07389096254324538
+    scaled: 0.0292379
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -484,12 +536,12 @@ rejected:
   reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
     FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0253
-    momentum_linear: 0.0801
-    momentum_angular: 0.116
-    composite_inertia: 0.0309
-    gravity_torque: 0.0484
-    com: 0.0496
+    mass_matrix_js: 0.046
+    momentum_linear: 0.101
+    momentum_angular: 0.129
+    composite_inertia: 0.0282
+    gravity_torque: 0.0495
+    com: 0.0501
     parameters: 1.94
   diagnosis:
   - source_link: base
@@ -501,95 +553,95 @@ rejected:
     scaled: 0.0980423
     scale: L
     test: momentum_angular
-    contribution: 0.393
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
-    test: momentum_angular
-    contribution: 0.113
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
-    test: momentum_angular
-    contribution: 0.101
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260365
-    scaled: 0.146201
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0541
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260365
-    scaled: 0.146201
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0527
-  - source_link: RL_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
-  - source_link: RR_thigh
-    image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.0173682
-    scale: L
-  - source_link: FL_calf
-    image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081031
-    scaled: 0.107677
-    scale: its largest entry
+    contribution: 0.251
   - source_link: FR_calf
     image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 0.07389096254324538
+    scaled: 0.0292379
+    scale: L
+    test: momentum_angular
+    contribution: 0.0886
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
+    scaled: 0.0173682
+    scale: L
+    test: momentum_angular
+    contribution: 0.0813
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 0.09319819450250404
+    scaled: 0.0173682
+    scale: L
+    test: momentum_angular
+    contribution: 0.0807
+  - source_link: FL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 0.07389096254324538
+    scaled: 0.0292379
+    scale: L
+    test: momentum_angular
+    contribution: 0.0762
+  - source_link: FL_thigh
+    image_link: RR_thigh
     quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081031
-    scaled: 0.107677
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260365
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260365
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260365
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: RR_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183650686260365
+    scaled: 0.146201
     scale: its largest entry
   - source_link: RL_calf
     image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081031
-    scaled: 0.107677
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 0.07389096254324538
+    scaled: 0.0292379
+    scale: L
   - source_link: RR_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.000119 kg m^2
-    image_value: ixz 5.967e-06 kg m^2
-    relative: 0.07678996399081031
-    scaled: 0.107677
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 0.07389096254324538
+    scaled: 0.0292379
+    scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]

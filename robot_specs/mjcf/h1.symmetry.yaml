@@ -232,60 +232,34 @@ rejected:
   reason: 'maps the joint limits outside their ranges: left_hip_yaw by 3.14, left_hip_roll by 3.14, left_hip_pitch
     by 3.14 (+8 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0189
-    momentum_linear: 0.0555
-    momentum_angular: 0.0292
-    composite_inertia: 0.0135
-    gravity_torque: 0.00441
-    com: 0.004
-    parameters: 0.694
+    mass_matrix_js: 0.0897
+    momentum_linear: 0.0581
+    momentum_angular: 0.0712
+    composite_inertia: 0.025
+    gravity_torque: 0.005
+    com: 0.00435
+    parameters: 0.638
   diagnosis:
-  - source_link: torso_link
-    image_link: torso_link
-    quantity: CoM
-    source_value: '[0.000489, -0.002797, 0.2048] m'
-    image_value: '[0.000489, 0.002797, 0.2048] m'
-    relative: 0.02730649602353372
-    scaled: 0.00535488
-    scale: L
-    test: momentum_linear
-    contribution: 0.224
-  - source_link: left_hip_pitch_link
-    image_link: left_hip_pitch_link
-    quantity: CoM
-    source_value: '[-0.00746, -0.02346, -0.08193] m'
-    image_value: '[0.00746, -0.02346, -0.08193] m'
-    relative: 0.17440396627416763
-    scaled: 0.0142822
-    scale: L
-    test: momentum_linear
-    contribution: 0.175
-  - source_link: right_hip_pitch_link
-    image_link: right_hip_pitch_link
-    quantity: CoM
-    source_value: '[-0.00746, 0.02346, -0.08193] m'
-    image_value: '[0.00746, 0.02346, -0.08193] m'
-    relative: 0.17440396627416774
-    scaled: 0.0142822
-    scale: L
-    test: momentum_linear
-    contribution: 0.155
   - source_link: right_ankle_link
     image_link: right_ankle_link
-    quantity: rotational inertia
-    source_value: ixx 0.00167 kg m^2
-    image_value: ixx 0.0002567 kg m^2
-    relative: 0.6935979294666528
-    scaled: 0.97915
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.06722, -0.1155, 0.04497] m'
+    image_value: '[0.06722, -0.1155, -0.04497] m'
+    relative: 0.6378340125043891
+    scaled: 0.0860955
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.272
   - source_link: left_ankle_link
     image_link: left_ankle_link
-    quantity: rotational inertia
-    source_value: ixx 0.00167 kg m^2
-    image_value: ixx 0.0002567 kg m^2
-    relative: 0.6935979294666523
-    scaled: 0.97915
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.06722, 0.1155, 0.04497] m'
+    image_value: '[0.06722, 0.1155, -0.04497] m'
+    relative: 0.6378340125043891
+    scaled: 0.0860955
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.219
   - source_link: right_knee_link
     image_link: right_knee_link
     quantity: rotational inertia
@@ -302,6 +276,22 @@ rejected:
     relative: 0.17423058291411778
     scaled: 0.246089
     scale: its largest entry
+  - source_link: left_hip_pitch_link
+    image_link: left_hip_pitch_link
+    quantity: CoM
+    source_value: '[-0.00746, 0.0919, -0.08193] m'
+    image_value: '[0.00746, 0.0919, -0.08193] m'
+    relative: 0.12096233577960626
+    scaled: 0.0142822
+    scale: L
+  - source_link: right_hip_pitch_link
+    image_link: right_hip_pitch_link
+    quantity: CoM
+    source_value: '[-0.00746, -0.0919, -0.08193] m'
+    image_value: '[0.00746, -0.0919, -0.08193] m'
+    relative: 0.12096233577960608
+    scaled: 0.0142822
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -309,47 +299,31 @@ rejected:
   reason: 'maps the joint limits outside their ranges: left_hip_yaw by 3.14, left_hip_roll by 3.14, left_hip_pitch
     by 3.14 (+8 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0189
-    momentum_linear: 0.0439
-    momentum_angular: 0.027
-    composite_inertia: 0.0124
-    gravity_torque: 0.00271
-    com: 0.00226
-    parameters: 0.694
+    mass_matrix_js: 0.0897
+    momentum_linear: 0.0505
+    momentum_angular: 0.0681
+    composite_inertia: 0.024
+    gravity_torque: 0.00333
+    com: 0.0031
+    parameters: 0.638
   diagnosis:
-  - source_link: left_hip_pitch_link
-    image_link: right_hip_pitch_link
-    quantity: CoM
-    source_value: '[-0.00746, 0.02346, -0.08193] m'
-    image_value: '[0.00746, 0.02346, -0.08193] m'
-    relative: 0.17440396627416774
-    scaled: 0.0142822
-    scale: L
-    test: momentum_linear
-    contribution: 0.908
   - source_link: left_ankle_link
     image_link: right_ankle_link
-    quantity: rotational inertia
-    source_value: ixx 0.00167 kg m^2
-    image_value: ixx 0.0002567 kg m^2
-    relative: 0.6935979294666528
-    scaled: 0.97915
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.06722, -0.1155, 0.04497] m'
+    image_value: '[0.06722, -0.1155, -0.04497] m'
+    relative: 0.6378340125043891
+    scaled: 0.0860955
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.846
   - source_link: right_ankle_link
     image_link: left_ankle_link
-    quantity: rotational inertia
-    source_value: ixx 0.00167 kg m^2
-    image_value: ixx 0.0002567 kg m^2
-    relative: 0.6935979294666523
-    scaled: 0.97915
-    scale: its largest entry
-  - source_link: right_hip_pitch_link
-    image_link: left_hip_pitch_link
     quantity: CoM
-    source_value: '[-0.00746, -0.02346, -0.08193] m'
-    image_value: '[0.00746, -0.02346, -0.08193] m'
-    relative: 0.17440396627416763
-    scaled: 0.0142822
+    source_value: '[0.06722, 0.1155, 0.04497] m'
+    image_value: '[0.06722, 0.1155, -0.04497] m'
+    relative: 0.6378340125043891
+    scaled: 0.0860955
     scale: L
   - source_link: left_knee_link
     image_link: right_knee_link
@@ -367,5 +341,53 @@ rejected:
     relative: 0.17423058291411778
     scaled: 0.246089
     scale: its largest entry
+  - source_link: right_hip_pitch_link
+    image_link: left_hip_pitch_link
+    quantity: CoM
+    source_value: '[-0.00746, 0.0919, -0.08193] m'
+    image_value: '[0.00746, 0.0919, -0.08193] m'
+    relative: 0.12096233577960626
+    scaled: 0.0142822
+    scale: L
+  - source_link: left_hip_pitch_link
+    image_link: right_hip_pitch_link
+    quantity: CoM
+    source_value: '[-0.00746, -0.0919, -0.08193] m'
+    image_value: '[0.00746, -0.0919, -0.08193] m'
+    relative: 0.12096233577960608
+    scaled: 0.0142822
+    scale: L
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of left_hip_roll through [0.0, 0.0875, 0.1742] m; nearest
+    joint of the same type is left_hip_roll, its line through [0.0, 0.0875, -0.1742] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of left_hip_roll through [0.0, -0.0875, 0.1742] m; nearest
+    joint of the same type is right_hip_roll, its line through [0.0, -0.0875, -0.1742] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of left_hip_roll through [0.0, 0.0875, 0.1742] m; nearest
+    joint of the same type is left_hip_roll, its line through [0.0, 0.0875, -0.1742] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of left_hip_roll through [0.0, -0.0875, 0.1742] m; nearest
+    joint of the same type is right_hip_roll, its line through [0.0, -0.0875, -0.1742] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: h1.symmetry.npz, sha256: 75f5fa6fa5b213bc79e365560b5ffdbe4bf59477e8ef064198dc182779c60a25}

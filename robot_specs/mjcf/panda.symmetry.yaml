@@ -122,22 +122,205 @@ rejected:
     com: 0.0
     parameters: 0.0
   diagnosis: []
-- name: s_n[0.473,-0.881,0]
-  description: reflection through the plane with normal [0.473,-0.881,0]
-  R: [[0.5523085532207745, 0.8336397675490146, 0.0], [0.8336397675490146, -0.5523085532207744, 0.0], [
-      0.0, 0.0, 1.0]]
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of finger_joint1 to [0.0486, 0.0734, 0.8676] m; nearest joint
-    of the same type is finger_joint1 at [0.0486, 0.0734, 1.1984] m'
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.333] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.333] m'
   residuals: {}
   diagnosis: []
-- name: s_n[0.881,0.473,0]
-  description: reflection through the plane with normal [0.881,0.473,0]
-  R: [[-0.5523085532207745, -0.8336397675490146, 0.0], [-0.8336397675490146, 0.5523085532207744, 0.0],
-    [0.0, 0.0, 1.0]]
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of finger_joint1 to [-0.0486, -0.0734, 0.8676] m; nearest joint
-    of the same type is finger_joint1 at [-0.0486, -0.0734, 1.1984] m'
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.333] m; nearest joint of
+    the same type is joint2, its line through [0.0, -0.0, 0.333] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14, joint7 by 1.57; --ignore-limits
+    keeps it'
+  residuals:
+    mass_matrix_js: 0.11
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0124
+    com: 0.0124
+    parameters: 0.691
+  diagnosis:
+  - source_link: link5
+    image_link: link5
+    quantity: CoM
+    source_value: '[-0.01195, -0.04106, 0.3456] m'
+    image_value: '[-0.01195, 0.04106, 0.3456] m'
+    relative: 0.23587042746972317
+    scaled: 0.0792194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.674
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06015, -0.01412, 0.01052] m'
+    image_value: '[0.06015, -0.01412, -0.01052] m'
+    relative: 0.3356195355619213
+    scaled: 0.0202886
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.251
+  - source_link: link3
+    image_link: link3
+    quantity: CoM
+    source_value: '[0.02752, -0.03925, 0.2495] m'
+    image_value: '[0.02752, 0.03925, 0.2495] m'
+    relative: 0.30899613143111604
+    scaled: 0.0757219
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0937
+  - source_link: link2
+    image_link: link2
+    quantity: rotational inertia
+    source_value: ixz -0.01025 kg m^2
+    image_value: ixz 0.01025 kg m^2
+    relative: 0.6907191526012569
+    scaled: 1.03419
+    scale: its largest entry
+  - source_link: link3
+    image_link: link3
+    quantity: rotational inertia
+    source_value: iyz 0.0128 kg m^2
+    image_value: iyz -0.0128 kg m^2
+    relative: 0.6583880346885752
+    scaled: 1.03755
+    scale: its largest entry
+  - source_link: link4
+    image_link: link4
+    quantity: rotational inertia
+    source_value: iyz -0.008641 kg m^2
+    image_value: iyz 0.008641 kg m^2
+    relative: 0.5361611203665436
+    scaled: 0.873111
+    scale: its largest entry
+  - source_link: link6
+    image_link: link6
+    quantity: rotational inertia
+    source_value: ixz 0.001158 kg m^2
+    image_value: ixz -0.001158 kg m^2
+    relative: 0.4592669157790495
+    scaled: 0.628451
+    scale: its largest entry
+  - source_link: link7
+    image_link: link7
+    quantity: CoM
+    source_value: '[-0.004252, 0.01052, 0.0616] m'
+    image_value: '[0.01052, -0.004252, 0.0616] m'
+    relative: 0.3334753457643118
+    scaled: 0.0201463
+    scale: L
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint7 by 1.57; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.11
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0124
+    com: 0.0124
+    parameters: 0.691
+  diagnosis:
+  - source_link: link5
+    image_link: link5
+    quantity: CoM
+    source_value: '[-0.01195, -0.04106, 0.3456] m'
+    image_value: '[-0.01195, 0.04106, 0.3456] m'
+    relative: 0.23587042746972317
+    scaled: 0.0792194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.674
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06015, -0.01412, 0.01052] m'
+    image_value: '[0.06015, -0.01412, -0.01052] m'
+    relative: 0.3356195355619214
+    scaled: 0.0202886
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.251
+  - source_link: link3
+    image_link: link3
+    quantity: CoM
+    source_value: '[0.02752, -0.03925, 0.2495] m'
+    image_value: '[0.02752, 0.03925, 0.2495] m'
+    relative: 0.3089961314311161
+    scaled: 0.0757219
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0937
+  - source_link: link2
+    image_link: link2
+    quantity: rotational inertia
+    source_value: ixz -0.01025 kg m^2
+    image_value: ixz 0.01025 kg m^2
+    relative: 0.6907191526012568
+    scaled: 1.03419
+    scale: its largest entry
+  - source_link: link3
+    image_link: link3
+    quantity: rotational inertia
+    source_value: iyz 0.0128 kg m^2
+    image_value: iyz -0.0128 kg m^2
+    relative: 0.6583880346885752
+    scaled: 1.03755
+    scale: its largest entry
+  - source_link: link4
+    image_link: link4
+    quantity: rotational inertia
+    source_value: iyz -0.008641 kg m^2
+    image_value: iyz 0.008641 kg m^2
+    relative: 0.5361611203665437
+    scaled: 0.873111
+    scale: its largest entry
+  - source_link: link6
+    image_link: link6
+    quantity: rotational inertia
+    source_value: ixz 0.001158 kg m^2
+    image_value: ixz -0.001158 kg m^2
+    relative: 0.45926691577904943
+    scaled: 0.628451
+    scale: its largest entry
+  - source_link: link7
+    image_link: link7
+    quantity: CoM
+    source_value: '[-0.004252, 0.01052, 0.0616] m'
+    image_value: '[0.01052, -0.004252, 0.0616] m'
+    relative: 0.3334753457643118
+    scaled: 0.0201463
+    scale: L
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.333] m; nearest joint of
+    the same type is joint2, its line through [0.0, -0.0, 0.333] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.333] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.333] m'
   residuals: {}
   diagnosis: []
 artifacts:
