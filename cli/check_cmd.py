@@ -70,9 +70,16 @@ def check(
     xacro_arg: Annotated[list[str], typer.Option("--xacro-arg", help="xacro argument NAME:=VALUE (repeatable).")] = [],  # noqa: B006
     package_dir: Annotated[list[Path], typer.Option("--package-dir", help="Folder resolving package:// and $(find pkg) (repeatable).")] = [],  # noqa: B006
 ) -> None:
-    """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error)."""
+    """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error).
+
+    A description that cannot be read (or has no spec) gives one error line on stderr and exit
+    code 2, but the others are still checked and the report is still written (stdout or -o),
+    listing the errors beside the results.
+    """
     from cli.errors import report
+    from cli.options import check_tol
     from morphoid.check import check_morphosymm, check_robot
+    from morphoid.spec import check_output
     from morphoid.symmetry_group import SymmetryGroup
 
     if fmt not in FORMATS:
@@ -85,8 +92,9 @@ def check(
                          "--expect-group LABEL or --min-order N")
     if specs is not None and not specs.is_dir():
         raise UsageError(f"--specs {specs}: not a folder")
-    if tol is not None and tol <= 0:
-        raise UsageError(f"--tol must be positive, got {tol}")
+    check_tol(tol)
+    if output is not None:
+        check_output(output)
     xacro_args = _xacro_args(xacro_arg)
     morphosymm = _morphosymm_document(expect)
     if morphosymm is not None and (expect_group is not None or min_order is not None):

@@ -121,6 +121,7 @@ def read_mjcf(path: str | Path) -> MjcfDescription:
                else 'an MJCF file is one <mujoco model="..."> element')
         raise DescriptionError(str(path), [("mujoco", f"root element is <{root.tag}>, not "
                                                       f"<mujoco>; {fix}")])
+    _check_size(root, path)
     compiler: dict[str, str] = {}
     for el in root.iter("compiler"):
         compiler.update(el.attrib)
@@ -226,6 +227,18 @@ class _Reader:
             tensor = np.diag(diag) if diag is not None and len(diag) == 3 else None
             rot = orientation(el.attrib, self.angle_scale, self.compiler.get("eulerseq", "xyz"))
         return {"mass": mass, "inertial_pos": pos, "inertial_rot": rot, "inertia": tensor}
+
+
+def _check_size(root, path: Path) -> None:
+    """The URDF limits (``validation.MAX_JOINTS``), before the recursive body walk and pinocchio."""
+    from .validation import MAX_JOINTS, MAX_LINKS
+
+    n_joints = sum(1 for el in root.iter("joint", "freejoint") if el.getparent().tag != "default")
+    n_bodies = sum(1 for _ in root.iter("body"))
+    if n_joints > MAX_JOINTS or n_bodies > MAX_LINKS:
+        raise DescriptionError(str(path), [("mujoco", f"has {n_joints} joints and {n_bodies} bodies, over "
+                                                      f"morphoid's limit of {MAX_JOINTS} joints ({MAX_LINKS} "
+                                                      "bodies); split the model")])
 
 
 def orientation(attrs, angle_scale: float, eulerseq: str = "xyz") -> np.ndarray:

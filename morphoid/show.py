@@ -174,13 +174,9 @@ def robot_for(group, path: str | Path | None = None) -> Robot:
         robot = load_robot(source, fixed_base=group.robot.base == "fixed")
     except RobotNotFound as e:
         raise RobotNotFound(f"{e}; give the robot's URDF with --robot PATH") from e
-    joints = tuple((j.name, j.type, j.nq, j.nv) for j in robot.joints)
-    expected = tuple((n, t, int(a), int(b)) for n, t, a, b in group.robot.joints)
-    if joints != expected:
-        raise UsageError(
-            f"{source}: its joints differ from the spec's ({len(joints)} vs {len(expected)}, "
-            f"first {[j[0] for j in joints[:3]]}); pass the URDF the spec was made from with --robot"
-        )
+    from .spec import check_robot_matches
+
+    check_robot_matches(group, [(j.name, j.type, j.nq, j.nv) for j in robot.joints], source)
     return robot
 
 
@@ -218,27 +214,30 @@ def random_pose(robot: Robot, rng: np.random.Generator, length: float = 1.0) -> 
 
 def read_configuration(robot: Robot, path: Path) -> np.ndarray:
     """One configuration from .npy, .npz, .csv or .txt: full (nq) or joint space (nq_js)."""
+    from .datafile import DataError, check_input_file, load_arrays, load_npy
+
     usage = "--q takes random, neutral or a .npy/.npz/.csv/.txt file with one configuration"
-    if not path.is_file():
-        raise ConfigurationError(f"{path}: no such file; {usage}")
     suffix = path.suffix.lower()
     try:
+        check_input_file(path)
         if suffix == ".npy":
-            values = np.load(path, allow_pickle=False)
+            values = load_npy(path)
         elif suffix == ".npz":
-            with np.load(path, allow_pickle=False) as archive:
-                names = list(archive.files)
-                key = "q" if "q" in names else (names[0] if len(names) == 1 else None)
-                if key is None:
-                    raise ConfigurationError(f"{path}: holds arrays {', '.join(names)}; "
-                                             "name the configuration q")
-                values = archive[key]
+            arrays = load_arrays(path)
+            names = list(arrays)
+            key = "q" if "q" in names else (names[0] if len(names) == 1 else None)
+            if key is None:
+                raise ConfigurationError(f"{path}: holds arrays {', '.join(names)}; "
+                                         "name the configuration q")
+            values = arrays[key]
         elif suffix in (".csv", ".txt"):
             values = np.loadtxt(path, delimiter="," if suffix == ".csv" else None, ndmin=1)
         else:
             raise ConfigurationError(f"{path}: unknown file type {suffix or '(none)'}; {usage}")
         values = np.asarray(values, dtype=float)
-    except (ValueError, OSError) as e:
+    except DataError as e:
+        raise ConfigurationError(f"{e}; {usage}") from e
+    except (ValueError, TypeError, OSError, EOFError) as e:
         raise ConfigurationError(f"{path}: cannot read a configuration ({e}); {usage}") from e
     if values.ndim == 2 and 1 in values.shape:
         values = values.reshape(-1)

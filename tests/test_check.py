@@ -177,6 +177,7 @@ def permuted_spec(name: str, seed: int, tmp_path: Path) -> Path:
         js["perm"] = [int(new_of_old[js["perm"][k]]) for k in order]
         js["sign"] = [js["sign"][k] for k in order]
         js["offset"] = [js["offset"][k] for k in order]
+    doc.pop("artifacts", None)  # the NPZ (in the old joint order) is not copied: every read verifies it
     path = tmp_path / f"{name}.symmetry.yaml"
     path.write_text(yaml.safe_dump(doc, sort_keys=False))
     return path
@@ -485,8 +486,9 @@ def test_readme_workflow_command_runs(tmp_path):
     shutil.copy(bundled_robots()["bolt"].path, tmp_path / "urdf" / "bolt.urdf")
     spec_dir = tmp_path / command[command.index("--specs") + 1]
     spec_dir.mkdir()
-    for name in ("solo12", "bolt"):
+    for name in ("solo12", "bolt"):  # a spec is its YAML and the NPZ it references, committed together
         shutil.copy(SPECS / f"{name}.symmetry.yaml", spec_dir)
+        shutil.copy(SPECS / f"{name}.symmetry.npz", spec_dir)
     exe = shutil.which("morphoid", path=os.pathsep.join([str(Path(sys.executable).parent),
                                                          os.environ.get("PATH", "")]))
     assert exe, "the morphoid entry point is not installed (pip install -e .)"

@@ -276,3 +276,13 @@ def biped_with_ankles(*, right_foot_com_error: float = 0.0) -> str:
         dy = right_foot_com_error if side == "right" else 0.0
         s += _link(f"{side}_foot", 0.3, (0.03, 0.01 * np.sign(y) + dy, -0.03), box_inertia(0.3, 0.15, 0.06, 0.03))
     return s + "</robot>\n"
+
+
+def chain_text(n_joints: int, kind: str = "chain") -> str:
+    """A serial chain (or, ``kind="fan"``, a fan on one base link) of ``n_joints`` revolute joints."""
+    s = '<robot name="big">\n' + _link("l0", 1.0, (0, 0, 0), box_inertia(1, .1, .1, .1))
+    for k in range(1, n_joints + 1):
+        parent = f"l{k - 1}" if kind == "chain" else "l0"
+        s += _joint(f"j{k}", "revolute", parent, f"l{k}", (0.01, 0.001 * k, 0), axis=(0, 1, 0))
+        s += _link(f"l{k}", 0.1, (0.005, 0, 0), box_inertia(0.1, .01, .01, .01))
+    return s + "</robot>\n"
