@@ -5,8 +5,10 @@ documented center: morphoid's isometries fix the base frame's origin, so a float
 by conjugation X_g X_B X_g^-1 with no translation). R must map the base's labelled features onto
 themselves:
 
-- the *anchors*, the origins of the joints attaching each kinematic branch to the base, labelled by
-  branch type (a front-left hip may only go to another hip of the same type);
+- the *anchors* of the joints attaching each kinematic branch to the base, labelled by branch type
+  (a front-left hip may only go to another hip of the same type). A joint is a line, so its anchor
+  is the point of its axis closest to the base origin (``geometry.joint_anchors``), with the axis
+  direction up to sign: a joint origin written anywhere along its own axis gives the same anchor;
 - the base's centre of mass and its rotational inertia, R I_B R^T = I_B.
 
 Anchor geometry, not the inertia, fixes the discrete rotations: a base whose principal moments are
@@ -26,9 +28,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from .assignment import linear_sum_assignment
-from .branches import subtree_signatures
+from .branches import subtree, subtree_signatures
 from .errors import LimitError
-from .geometry import Pose
+from .geometry import Pose, joint_anchors
 from .robot import Robot
 
 PAIR_TOL = 0.05  # anchor matching tolerance, fraction of the robot's length scale L
@@ -62,11 +64,12 @@ def base_features(robot: Robot, p0: Pose, L: float) -> list[Feature]:
     signatures = subtree_signatures(robot)
     _check_identical_branches(robot, signatures)
     labels = {sig: f"t{k}" for k, sig in enumerate(sorted(set(signatures)))}
+    anchors = joint_anchors(robot, p0)
     features = []
     for j in robot.children(-1):
         label = labels[signatures[j]]
-        if np.linalg.norm(p0.origins[j + 1]) > 1e-6 * L:
-            features.append(Feature(p0.origins[j + 1], label, False))
+        if np.linalg.norm(anchors[j + 1]) > 1e-6 * L:
+            features.append(Feature(anchors[j + 1], label, False))
         features.append(Feature(p0.axes[j + 1], label + "/axis", True))
     if np.linalg.norm(p0.coms[0]) > 1e-3 * L and p0.masses[0] > 0:
         features.append(Feature(p0.coms[0], "com", False))
@@ -102,15 +105,26 @@ def _principal_axes(inertia: np.ndarray) -> list[Feature]:
 
 
 def _gauge_direction(robot: Robot, p0: Pose, axis: np.ndarray, L: float) -> np.ndarray:
-    """A direction normal to ``axis`` fixed by the first links (rank-one anchor sets)."""
+    """A direction normal to ``axis`` fixed by the first links (rank-one anchor sets).
+
+    Kinematics first: the first joint below the base whose anchor lies off the axis, or whose
+    axis is not parallel to it (a UR arm's shoulder lift, a torso's spine roll); then the first
+    bodies' CoMs; then the base's principal axes.
+    """
+    anchors = joint_anchors(robot, p0)
+    for j in robot.children(-1):
+        for k in subtree(robot, j)[1:]:
+            rel = anchors[k + 1] - anchors[j + 1]
+            for vector, floor in ((rel, 1e-6 * L), (p0.axes[k + 1], 1e-3)):
+                perp = vector - axis * (vector @ axis)
+                if np.linalg.norm(perp) > floor:
+                    return perp / np.linalg.norm(perp)
     best, best_norm = None, 1e-6 * L
     for j in robot.children(-1):
-        points = [p0.coms[j + 1]] + [p0.origins[k + 1] for k in robot.children(j)]
-        for x in points:
-            rel = x - p0.origins[j + 1]
-            perp = rel - axis * (rel @ axis)
-            if np.linalg.norm(perp) > best_norm:
-                best, best_norm = perp, np.linalg.norm(perp)
+        rel = p0.coms[j + 1] - anchors[j + 1]
+        perp = rel - axis * (rel @ axis)
+        if np.linalg.norm(perp) > best_norm:
+            best, best_norm = perp, np.linalg.norm(perp)
     if best is None:
         for f in _principal_axes(p0.inertias[0]):
             perp = f.vector - axis * (f.vector @ axis)
@@ -243,5 +257,19 @@ def base_candidates(robot: Robot, p0: Pose, L: float) -> list[Candidate]:
         inertia_error = float(np.linalg.norm(R @ inertia @ R.T - inertia) / inertia_norm)
         member = com_error <= PAIR_TOL and inertia_error <= INERTIA_TOL
         out.append(Candidate(R, anchor_error, com_error, inertia_error, member))
-    out.sort(key=lambda c: (not np.allclose(c.R, np.eye(3)), c.anchor_error))
+    out.sort(key=lambda c: (not np.allclose(c.R, np.eye(3)), c.anchor_error, *_listing_key(robot, p0, c.R)))
     return out
+
+
+def _listing_key(robot: Robot, p0: Pose, R: np.ndarray) -> tuple[int, bool]:
+    """How candidates are listed, independent of how they were generated.
+
+    Where R sends the first branch (the base child whose origin is nearest R o_1), then
+    rotations before reflections.
+    """
+    kids = robot.children(-1)
+    if not kids:
+        return 0, bool(np.linalg.det(R) < 0)
+    target = R @ p0.origins[kids[0] + 1]
+    image = int(np.argmin([np.linalg.norm(p0.origins[k + 1] - target) for k in kids]))
+    return image, bool(np.linalg.det(R) < 0)

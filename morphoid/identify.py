@@ -22,7 +22,7 @@ from .candidates import Candidate, base_candidates
 from .errors import MorphoidError
 from .finite_group import FiniteGroup, structure_label
 from .geometry import length_scale, pose
-from .group import EXACT_TOL, Rejection, SymmetryElement, cayley_table, generators
+from .group import EXACT_TOL, Rejection, SymmetryElement, cayley_table, consistent_offsets, generators
 from .joint_action import derive_joint_action
 from .point_group import describe, schoenflies
 from .robot import Robot
@@ -133,6 +133,11 @@ def find_symmetries(
         else:
             eligible.append(element)
 
+    def recheck(R, action):
+        check = verify(robot, R, action, p0, L, tol, draws)
+        return _status(check.worst, tol), check
+
+    eligible = consistent_offsets(robot, eligible, recheck)
     spans = subgroups(robot, eligible)
     chosen = choose(robot, eligible, None if kinematic_only else tol, spans)
     rungs = ladder(robot, eligible, spans)

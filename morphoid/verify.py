@@ -33,7 +33,7 @@ import numpy as np
 import pinocchio as pin
 
 from .assignment import linear_sum_assignment
-from .geometry import Pose, pose
+from .geometry import Pose, joint_anchors, pose
 from .joint_action import JointAction
 from .robot import Robot
 from .transform import act_q, random_configurations, velocity_rep
@@ -78,8 +78,9 @@ class Discrepancy:
 
 
 # A pair's fingerprint, one absolute relative difference per component, in this order (the
-# spec's ``link_residuals`` arrays): CoM and inertia in the image body's joint frame, joint origin
-# (the lever from the parent joint) and axis in the base frame at q0.
+# spec's ``link_residuals`` arrays): CoM (from the joint's anchor) and inertia in the image body's
+# joint frame, joint origin (the lever from the parent joint's anchor) and axis in the base frame
+# at q0.
 FINGERPRINT_COMPONENTS = (
     "mass", "com_x", "com_y", "com_z", "ixx", "iyy", "izz", "ixy", "ixz", "iyz",
     "origin_x", "origin_y", "origin_z", "axis_x", "axis_y", "axis_z",
@@ -229,17 +230,22 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
 
     Each quantity is relative to its own scale: |m' - m| / max(m, MASS_FLOOR M); CoM and joint
     origin |c' - R c| / max(|R c|, LENGTH_FLOOR L); inertia ||I' - R I R^T||_F / max(||I||_F,
-    INERTIA_FLOOR max_k ||I_k||_F); joint axis 1 - |a' . R a|. The fingerprint splits the same
-    differences per component (the axis as |a' - s R a|, s = sign(a' . R a)). Where pinocchio merged
-    several URDF links into one body, the links are paired too, so a diagnosis names the link to fix
-    (a foot fixed to a shin), not only the body. ``L`` and ``total_mass`` set the floors (the
-    recorded ones in a check); ``p0`` is the pose at q0 if already computed. A fixed base's own
-    mass, CoM and inertia are not compared (no dynamics sees them): its pair has no causes.
+    INERTIA_FLOOR max_k ||I_k||_F); joint axis 1 - |a' . R a|. A joint origin is its anchor on the
+    axis line (``geometry.joint_anchors``), its lever taken from the parent's anchor. The
+    fingerprint splits the same differences per component (the axis as |a' - s R a|,
+    s = sign(a' . R a)). Where pinocchio merged several URDF links into one body, the links are
+    paired too, so a diagnosis names the link to fix (a foot fixed to a shin), not only the body.
+    ``L`` and ``total_mass`` set the floors (the recorded ones in a check); ``p0`` is the pose at
+    q0 if already computed. A fixed base's own mass, CoM and inertia are not compared (no
+    dynamics sees them): its pair has no causes.
     """
     if p0 is None:
         p0 = pose(robot, robot.neutral())
     p1 = pose(robot, act_q(robot, R, action, robot.neutral()))
     phi = [0] + [int(i) + 1 for i in action.joint_map]
+    # A joint is a line: its "origin" is compared as its anchor (geometry.joint_anchors), so an
+    # origin written elsewhere on the same axis is the same joint.
+    a0, a1 = joint_anchors(robot, p0), joint_anchors(robot, p1)
     moving = 0 if robot.floating_base else 1  # a fixed base's own parameters enter nothing
     inertia_ref = max(np.linalg.norm(p0.inertias[moving:], axis=(1, 2)).max(initial=0.0), 1e-12)
     floors = (MASS_FLOOR * total_mass, LENGTH_FLOOR * L, INERTIA_FLOOR * inertia_ref)
@@ -249,8 +255,8 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
         causes = []
         if k > 0:
             joint = ("joint", robot.joints[m - 1].name)
-            lever_src = R @ (p0.origins[k] - p0.origins[robot.joints[k - 1].parent + 1])
-            lever_img = p1.origins[m] - p1.origins[robot.joints[m - 1].parent + 1]
+            lever_src = R @ (a0[k] - a0[robot.joints[k - 1].parent + 1])
+            lever_img = a1[m] - a1[robot.joints[m - 1].parent + 1]
             scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
             causes.append(Cause(Discrepancy(
                 src_key, img_key, "joint origin", fmt_vec(lever_src, "m"), fmt_vec(lever_img, "m"),
@@ -273,7 +279,7 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
             rows, cols = linear_sum_assignment(cost)
             pairs = [(links_src[r], links_img[c]) for r, c in zip(rows, cols, strict=True)]
         for a, b in pairs if k >= moving else ():
-            causes += _compare_mass(a, b, R, p0.origins[k], p1.origins[m], p1.rotations[m], *floors)
+            causes += _compare_mass(a, b, R, a0[k], a1[m], p1.rotations[m], *floors)
         fingerprint = np.zeros(len(FINGERPRINT_COMPONENTS))
         for c in causes:
             at = component_indices(c.discrepancy.quantity)
@@ -405,11 +411,15 @@ def draw_samples(robot: Robot, n: int, seed: int) -> Samples:
     return Samples(qs, coms, mjs, momentum, composite, taus, mass)
 
 
-def _relative(diff: np.ndarray, ref: np.ndarray) -> float:
-    """The worst over samples of ||diff_n||_F / ||ref_n||_F (0 where both vanish)."""
+def _relative(diff: np.ndarray, ref: np.ndarray, floor: float = 0.0) -> float:
+    """The worst over samples of ||diff_n||_F / max(||ref_n||_F, floor) (0 where both vanish).
+
+    ``floor`` keeps a quantity that vanishes by construction (the linear momentum of rotors
+    spinning about their own CoM) from comparing rounding noise with rounding noise.
+    """
     axes = tuple(range(1, diff.ndim))
     num = np.sqrt(np.sum(diff ** 2, axis=axes))
-    den = np.sqrt(np.sum(ref ** 2, axis=axes))
+    den = np.maximum(np.sqrt(np.sum(ref ** 2, axis=axes)), floor)
     with np.errstate(divide="ignore", invalid="ignore"):
         rel = np.where(den > 1e-300, num / np.maximum(den, 1e-300), np.where(num > 0, np.inf, 0.0))
     return float(rel.max(initial=0.0))
@@ -441,9 +451,11 @@ def dynamics_residuals(robot: Robot, R: np.ndarray, action: JointAction, L: floa
         res["mass_matrix_js"] = _relative((mjs - src) / scale, src / scale)
         if robot.floating_base:
             mapped = samples.momentum[:, :, perm] * sign
-            res["momentum_linear"] = _relative(momentum[:, :3] - R @ mapped[:, :3], mapped[:, :3])
+            noise = 1e-6 * samples.mass * L  # [kg m] per unit joint velocity: negligible momentum
+            res["momentum_linear"] = _relative(momentum[:, :3] - R @ mapped[:, :3], mapped[:, :3], noise)
             det = np.linalg.det(R)
-            res["momentum_angular"] = _relative(momentum[:, 3:] - det * R @ mapped[:, 3:], mapped[:, 3:])
+            res["momentum_angular"] = _relative(momentum[:, 3:] - det * R @ mapped[:, 3:], mapped[:, 3:],
+                                                noise * L)
     if robot.floating_base:
         res["composite_inertia"] = _relative(composite - R @ samples.composite @ R.T, samples.composite)
     rho = velocity_rep(robot, R, action)

@@ -156,67 +156,57 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.6, FR_calf_joint by 2.6, RL_calf_joint
-    by 2.6 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.67, FR_calf_joint by 2.67, RL_calf_joint
+    by 2.67 (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0414
-    momentum_linear: 0.0785
-    momentum_angular: 0.0822
-    composite_inertia: 0.0276
-    gravity_torque: 0.00458
-    com: 0.00506
+    mass_matrix_js: 0.0533
+    momentum_linear: 0.0986
+    momentum_angular: 0.0775
+    composite_inertia: 0.0263
+    gravity_torque: 0.00512
+    com: 0.00563
     parameters: 0.242
   diagnosis:
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
-    test: momentum_angular
-    contribution: 0.14
-  - source_link: FL_thigh
-    image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
-    test: momentum_angular
-    contribution: 0.0978
-  - source_link: RL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
-    test: momentum_angular
-    contribution: 0.0898
   - source_link: RR_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    source_value: '[0.003237, -0.06147, -0.02733] m'
+    image_value: '[-0.003237, -0.06147, -0.02733] m'
+    relative: 0.0961237078860237
     scaled: 0.0161034
     scale: L
-    test: momentum_angular
-    contribution: 0.0755
+    test: momentum_linear
+    contribution: 0.143
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[0.003237, -0.06147, -0.02733] m'
+    image_value: '[-0.003237, -0.06147, -0.02733] m'
+    relative: 0.0961237078860237
+    scaled: 0.0161034
+    scale: L
+    test: momentum_linear
+    contribution: 0.142
   - source_link: FL_thigh
     image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0003439 kg m^2
-    image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
-    scaled: 0.175926
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0602
+    quantity: CoM
+    source_value: '[0.003237, 0.06147, -0.02733] m'
+    image_value: '[-0.003237, 0.06147, -0.02733] m'
+    relative: 0.0961237078860237
+    scaled: 0.0161034
+    scale: L
+    test: momentum_linear
+    contribution: 0.118
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003237, 0.06147, -0.02733] m'
+    image_value: '[-0.003237, 0.06147, -0.02733] m'
+    relative: 0.0961237078860237
+    scaled: 0.0161034
+    scale: L
+    test: momentum_linear
+    contribution: 0.0834
   - source_link: trunk
     image_link: trunk
     quantity: CoM
@@ -225,93 +215,115 @@ rejected:
     relative: 0.2421087506220795
     scaled: 0.0024874
     scale: L
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
   - source_link: FL_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.0943774865712185
+    scaled: 0.0320128
+    scale: L
   - source_link: FR_calf
     image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.0943774865712185
+    scaled: 0.0320128
+    scale: L
   - source_link: RL_calf
     image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.0943774865712185
+    scaled: 0.0320128
+    scale: L
   - source_link: RR_calf
     image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.0943774865712185
+    scaled: 0.0320128
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.6, FR_calf_joint by 2.6, RL_calf_joint
-    by 2.6 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.67, FR_calf_joint by 2.67, RL_calf_joint
+    by 2.67 (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0414
-    momentum_linear: 0.0785
-    momentum_angular: 0.0859
-    composite_inertia: 0.0279
-    gravity_torque: 0.0106
-    com: 0.0109
+    mass_matrix_js: 0.0533
+    momentum_linear: 0.0986
+    momentum_angular: 0.0801
+    composite_inertia: 0.0266
+    gravity_torque: 0.0109
+    com: 0.0112
     parameters: 2.0
   diagnosis:
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
-    test: momentum_angular
-    contribution: 0.194
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    source_value: '[0.003237, -0.06147, -0.02733] m'
+    image_value: '[-0.003237, -0.06147, -0.02733] m'
+    relative: 0.0961237078860237
     scaled: 0.0161034
     scale: L
-    test: momentum_angular
-    contribution: 0.192
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0003439 kg m^2
-    image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
-    scaled: 0.175926
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0862
+    test: momentum_linear
+    contribution: 0.28
   - source_link: RL_thigh
     image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0003439 kg m^2
-    image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
-    scaled: 0.175926
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0593
+    quantity: CoM
+    source_value: '[0.003237, -0.06147, -0.02733] m'
+    image_value: '[-0.003237, -0.06147, -0.02733] m'
+    relative: 0.0961237078860237
+    scaled: 0.0161034
+    scale: L
+    test: momentum_linear
+    contribution: 0.244
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.0943774865712185
+    scaled: 0.0320128
+    scale: L
+    test: momentum_linear
+    contribution: 0.12
   - source_link: trunk
     image_link: trunk
     quantity: CoM
@@ -320,54 +332,62 @@ rejected:
     relative: 2.0
     scaled: 0.0205478
     scale: L
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
   - source_link: FR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
-  - source_link: FL_calf
-    image_link: FR_calf
     quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-    scaled: 0.231672
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.12653693835170057
+    scaled: 0.175926
     scale: its largest entry
   - source_link: FR_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.0943774865712185
+    scaled: 0.0320128
+    scale: L
   - source_link: RL_calf
     image_link: RR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.0943774865712185
+    scaled: 0.0320128
+    scale: L
   - source_link: RR_calf
     image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.16406819076608334
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.0943774865712185
+    scaled: 0.0320128
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -400,34 +420,54 @@ rejected:
   reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
     RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0414
-    momentum_linear: 0.0783
-    momentum_angular: 0.0823
-    composite_inertia: 0.0276
-    gravity_torque: 0.00489
-    com: 0.00466
-    parameters: 0.183
+    mass_matrix_js: 0.0533
+    momentum_linear: 0.0984
+    momentum_angular: 0.0774
+    composite_inertia: 0.0263
+    gravity_torque: 0.00528
+    com: 0.00543
+    parameters: 0.127
   diagnosis:
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
-    test: momentum_angular
-    contribution: 0.194
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    source_value: '[0.003237, -0.06147, -0.02733] m'
+    image_value: '[-0.003237, -0.06147, -0.02733] m'
+    relative: 0.0961237078860237
     scaled: 0.0161034
     scale: L
-    test: momentum_angular
-    contribution: 0.188
+    test: momentum_linear
+    contribution: 0.309
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[0.003237, 0.06147, -0.02733] m'
+    image_value: '[-0.003237, 0.06147, -0.02733] m'
+    relative: 0.0961237078860237
+    scaled: 0.0161034
+    scale: L
+    test: momentum_linear
+    contribution: 0.211
+  - source_link: FR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.09437748657121829
+    scaled: 0.0320128
+    scale: L
+    test: momentum_linear
+    contribution: 0.112
+  - source_link: FL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.09437748657121829
+    scaled: 0.0320128
+    scale: L
+    test: momentum_linear
+    contribution: 0.1
   - source_link: FL_thigh
     image_link: RL_thigh
     quantity: rotational inertia
@@ -436,58 +476,46 @@ rejected:
     relative: 0.1265369383517005
     scaled: 0.175926
     scale: its largest entry
-    test: momentum_angular
-    contribution: 0.117
-  - source_link: FR_calf
-    image_link: RR_calf
+  - source_link: FR_thigh
+    image_link: RR_thigh
     quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
-    scaled: 0.231672
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
     scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0575
   - source_link: RL_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
-  - source_link: FL_calf
-    image_link: RL_calf
     quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
-    scaled: 0.231672
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
     scale: its largest entry
   - source_link: RL_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.09437748657121829
+    scaled: 0.0320128
+    scale: L
   - source_link: RR_calf
     image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.09437748657121829
+    scaled: 0.0320128
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -495,54 +523,44 @@ rejected:
   reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
     RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0414
-    momentum_linear: 0.0783
-    momentum_angular: 0.086
-    composite_inertia: 0.0279
-    gravity_torque: 0.0107
-    com: 0.0109
+    mass_matrix_js: 0.0533
+    momentum_linear: 0.0984
+    momentum_angular: 0.08
+    composite_inertia: 0.0266
+    gravity_torque: 0.0111
+    com: 0.0114
     parameters: 1.99
   diagnosis:
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
-    test: momentum_angular
-    contribution: 0.247
   - source_link: FL_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
+    source_value: '[0.003237, -0.06147, -0.02733] m'
+    image_value: '[-0.003237, -0.06147, -0.02733] m'
+    relative: 0.0961237078860237
     scaled: 0.0161034
     scale: L
-    test: momentum_angular
-    contribution: 0.177
+    test: momentum_linear
+    contribution: 0.282
   - source_link: FR_thigh
     image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0003439 kg m^2
-    image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
-    scaled: 0.175926
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0796
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0003439 kg m^2
-    image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
-    scaled: 0.175926
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0636
+    quantity: CoM
+    source_value: '[0.003237, 0.06147, -0.02733] m'
+    image_value: '[-0.003237, 0.06147, -0.02733] m'
+    relative: 0.0961237078860237
+    scaled: 0.0161034
+    scale: L
+    test: momentum_linear
+    contribution: 0.241
+  - source_link: FL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.09437748657121829
+    scaled: 0.0320128
+    scale: L
+    test: momentum_linear
+    contribution: 0.116
   - source_link: trunk
     image_link: trunk
     quantity: CoM
@@ -551,54 +569,62 @@ rejected:
     relative: 1.985291755101052
     scaled: 0.0203967
     scale: L
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
+    scale: its largest entry
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
+    scale: its largest entry
   - source_link: RL_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003237, 0.02233, -0.02733] m'
-    image_value: '[-0.003237, 0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003237, -0.02233, -0.02733] m'
-    image_value: '[-0.003237, -0.02233, -0.02733] m'
-    relative: 0.1826975077807986
-    scaled: 0.0161034
-    scale: L
-  - source_link: FL_calf
-    image_link: RR_calf
     quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
-    scaled: 0.231672
+    source_value: ixz -0.0003439 kg m^2
+    image_value: ixz 0.0003439 kg m^2
+    relative: 0.1265369383517005
+    scaled: 0.175926
     scale: its largest entry
   - source_link: FR_calf
     image_link: RL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.09437748657121829
+    scaled: 0.0320128
+    scale: L
   - source_link: RL_calf
     image_link: FR_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, -0.0838, -0.1074] m'
+    image_value: '[0.006435, -0.0838, -0.1074] m'
+    relative: 0.09437748657121829
+    scaled: 0.0320128
+    scale: L
   - source_link: RR_calf
     image_link: FL_calf
-    quantity: rotational inertia
-    source_value: ixz 0.0003513 kg m^2
-    image_value: ixz -0.0001412 kg m^2
-    relative: 0.164068190766083
-    scaled: 0.231672
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[-0.006435, 0.0838, -0.1074] m'
+    image_value: '[0.006435, 0.0838, -0.1074] m'
+    relative: 0.09437748657121829
+    scaled: 0.0320128
+    scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]

@@ -159,28 +159,58 @@ ladder:
   keeps_gravity: true
   broken_by: ''
 rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LeftGripperYaw by 2.03, RightGripperYaw by 2.03;
+  reason: 'maps the joint limits outside their ranges: LeftGripperYaw by 3.14, RightGripperYaw by 3.14;
     --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0341
+    mass_matrix_js: 0.0261
     momentum_linear: 0.0
     momentum_angular: 0.0
     composite_inertia: 0.0
-    gravity_torque: 0.000435
-    com: 0.000613
-    parameters: 0.758
+    gravity_torque: 0.000436
+    com: 0.000614
+    parameters: 0.214
   diagnosis:
   - source_link: Head
     image_link: Head
     quantity: CoM
-    source_value: '[0.03237, 0.01357, 0.007163] m'
-    image_value: '[0.03237, -0.01357, 0.007163] m'
-    relative: 0.7575231889750812
-    scaled: 0.0379031
+    source_value: '[0.03237, 0.003568, 0.007163] m'
+    image_value: '[0.03237, -0.003568, 0.007163] m'
+    relative: 0.214008267494344
+    scaled: 0.00996743
     scale: L
   - source_link: LeftWristRollLink
     image_link: RightWristRollLink
@@ -190,22 +220,6 @@ rejected:
     relative: 0.17020735260134418
     scaled: 0.00247017
     scale: L
-  - source_link: leftNub
-    image_link: rightNub
-    quantity: rotational inertia
-    source_value: iyy 0.0004694 kg m^2
-    image_value: iyy 0.0003937 kg m^2
-    relative: 0.16148804590164134
-    scaled: 0.254568
-    scale: its largest entry
-  - source_link: rightNub
-    image_link: leftNub
-    quantity: rotational inertia
-    source_value: iyy 0.0004694 kg m^2
-    image_value: iyy 0.0003937 kg m^2
-    relative: 0.16148804590164134
-    scaled: 0.254568
-    scale: its largest entry
   - source_link: RightWristRollLink
     image_link: LeftWristRollLink
     quantity: CoM
@@ -232,20 +246,12 @@ rejected:
     scale: its largest entry
   - source_link: NeckYawLink
     image_link: NeckYawLink
-    quantity: CoM
-    source_value: '[0.007143, -0.006943, 0.1098] m'
-    image_value: '[0.007143, 0.006943, 0.1098] m'
-    relative: 0.1259228882815216
-    scaled: 0.0193957
-    scale: L
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: CoM
-    source_value: '[0.00785, -0.001802, 0.03065] m'
-    image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.1137108020141097
-    scaled: 0.005034
-    scale: L
+    quantity: rotational inertia
+    source_value: iyz 0.0004369 kg m^2
+    image_value: iyz -0.0004369 kg m^2
+    relative: 0.1177550407079219
+    scaled: 0.167779
+    scale: its largest entry
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
@@ -262,42 +268,28 @@ rejected:
     relative: 0.09313916855741974
     scaled: 0.131832
     scale: its largest entry
-- name: r180_z
-  description: rotation by 180 deg about z
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14; --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.0
-    com: 0.0
-    parameters: 0.0
-  diagnosis: []
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14, RightGripperYaw by 2.03, LeftGripperYaw
-    by 2.03; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14, LeftGripperYaw by 3.14, RightGripperYaw
+    by 3.14; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0341
+    mass_matrix_js: 0.0261
     momentum_linear: 0.0
     momentum_angular: 0.0
     composite_inertia: 0.0
-    gravity_torque: 0.000435
-    com: 0.000613
-    parameters: 0.758
+    gravity_torque: 0.000436
+    com: 0.000614
+    parameters: 0.214
   diagnosis:
   - source_link: Head
     image_link: Head
     quantity: CoM
-    source_value: '[0.03237, 0.01357, 0.007163] m'
-    image_value: '[0.03237, -0.01357, 0.007163] m'
-    relative: 0.7575231889750811
-    scaled: 0.0379031
+    source_value: '[0.03237, 0.003568, 0.007163] m'
+    image_value: '[0.03237, -0.003568, 0.007163] m'
+    relative: 0.21400826749434412
+    scaled: 0.00996743
     scale: L
   - source_link: LeftWristRollLink
     image_link: RightWristRollLink
@@ -307,22 +299,6 @@ rejected:
     relative: 0.1702073526013442
     scaled: 0.00247017
     scale: L
-  - source_link: rightNub
-    image_link: leftNub
-    quantity: rotational inertia
-    source_value: ixx 0.0004115 kg m^2
-    image_value: ixx 0.0004873 kg m^2
-    relative: 0.16148804590164914
-    scaled: 0.254568
-    scale: its largest entry
-  - source_link: leftNub
-    image_link: rightNub
-    quantity: rotational inertia
-    source_value: ixx 0.0004115 kg m^2
-    image_value: ixx 0.0004873 kg m^2
-    relative: 0.16148804590163365
-    scaled: 0.254568
-    scale: its largest entry
   - source_link: RightWristRollLink
     image_link: LeftWristRollLink
     quantity: CoM
@@ -349,20 +325,12 @@ rejected:
     scale: its largest entry
   - source_link: NeckYawLink
     image_link: NeckYawLink
-    quantity: CoM
-    source_value: '[0.007143, -0.006943, 0.1098] m'
-    image_value: '[0.007143, 0.006943, 0.1098] m'
-    relative: 0.12592288828152157
-    scaled: 0.0193957
-    scale: L
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: CoM
-    source_value: '[0.00785, -0.001802, 0.03065] m'
-    image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.11371080201410967
-    scaled: 0.005034
-    scale: L
+    quantity: rotational inertia
+    source_value: iyz 0.0004369 kg m^2
+    image_value: iyz -0.0004369 kg m^2
+    relative: 0.1177550407079219
+    scaled: 0.167779
+    scale: its largest entry
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
@@ -379,5 +347,21 @@ rejected:
     relative: 0.09313916855741974
     scaled: 0.131832
     scale: its largest entry
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: alex_nub_hands.symmetry.npz, sha256: 87dbd66434ae92f4e12af78b441c84d4bda4e2e2cb6f4d3e68e9abda2977b1a3}

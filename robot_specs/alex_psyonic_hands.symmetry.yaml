@@ -271,6 +271,22 @@ rejected:
     com: 0.0
     parameters: 0.0
   diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -283,7 +299,7 @@ rejected:
     composite_inertia: 0.0
     gravity_torque: 0.0118
     com: 0.0112
-    parameters: 1.24
+    parameters: 1.0
   diagnosis:
   - source_link: Left_thumb_base
     image_link: RightPsyonicAbilityBaseLink
@@ -298,59 +314,43 @@ rejected:
   - source_link: LeftPsyonicAbilityBaseLink
     image_link: Right_thumb_base
     quantity: CoM
-    source_value: '[0.02242, -0.000158, -0.02559] m'
-    image_value: '[0.04638, 0.003596, -0.05992] m'
-    relative: 1.2356877947368523
+    source_value: '[0.02242, -0.000158, -0.05659] m'
+    image_value: '[0.04638, 0.003596, -0.09092] m'
+    relative: 0.6906525513701014
     scaled: 0.0587171
     scale: L
     test: mass_matrix_js
     contribution: 0.0616
   - source_link: RightPsyonicAbilityBaseLink
     image_link: Left_thumb_base
+    quantity: mass
+    source_value: 0.2 kg
+    image_value: 0.4 kg
+    relative: 1.0
+    scaled: 1.0
+    scale: its mass
+  - source_link: Left_thumb_L2
+    image_link: Right_thumb_L2
     quantity: CoM
-    source_value: '[-0.02242, 0.000158, -0.02559] m'
-    image_value: '[0.001715, -0.003651, -0.05596] m'
-    relative: 1.1458672252127866
-    scaled: 0.0544491
+    source_value: '[0.03002, 0.005595, -0.02204] m'
+    image_value: '[0.03002, 0.005595, -0.03034] m'
+    relative: 0.22040190811834326
+    scaled: 0.0115945
     scale: L
   - source_link: Head
     image_link: Head
     quantity: CoM
-    source_value: '[0.03237, 0.01357, 0.007163] m'
-    image_value: '[0.03237, -0.01357, 0.007163] m'
-    relative: 0.7575231889750811
-    scaled: 0.0379031
-    scale: L
-  - source_link: Right_thumb_L1
-    image_link: Left_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412476
-    scaled: 0.00870344
-    scale: L
-  - source_link: Left_thumb_L1
-    image_link: Right_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412475
-    scaled: 0.00870344
-    scale: L
-  - source_link: Left_thumb_L2
-    image_link: Right_thumb_L2
-    quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.2693508476169473
-    scaled: 0.0115945
+    source_value: '[0.03237, 0.003568, 0.007163] m'
+    image_value: '[0.03237, -0.003568, 0.007163] m'
+    relative: 0.21400826749434412
+    scaled: 0.00996743
     scale: L
   - source_link: Right_thumb_L2
     image_link: Left_thumb_L2
     quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.2693508476169473
+    source_value: '[0.03002, 0.005595, 0.03034] m'
+    image_value: '[0.03002, 0.005595, 0.02204] m'
+    relative: 0.19281799256596532
     scaled: 0.0115945
     scale: L
   - source_link: LeftWristRollLink
@@ -387,20 +387,12 @@ rejected:
     scale: its largest entry
   - source_link: NeckYawLink
     image_link: NeckYawLink
-    quantity: CoM
-    source_value: '[0.007143, -0.006943, 0.1098] m'
-    image_value: '[0.007143, 0.006943, 0.1098] m'
-    relative: 0.12592288828152157
-    scaled: 0.0193957
-    scale: L
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: CoM
-    source_value: '[0.00785, -0.001802, 0.03065] m'
-    image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.11371080201410967
-    scaled: 0.005034
-    scale: L
+    quantity: rotational inertia
+    source_value: iyz 0.0004369 kg m^2
+    image_value: iyz -0.0004369 kg m^2
+    relative: 0.1177550407079219
+    scaled: 0.167779
+    scale: its largest entry
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
@@ -417,6 +409,30 @@ rejected:
     relative: 0.09313916855741974
     scaled: 0.131832
     scale: its largest entry
+  - source_link: Right_thumb_L1
+    image_link: Left_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, -0.08334] m'
+    image_value: '[0.01461, -0.001891, -0.08957] m'
+    relative: 0.07362518004129101
+    scaled: 0.00870344
+    scale: L
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -429,7 +445,7 @@ rejected:
     composite_inertia: 0.0
     gravity_torque: 0.0118
     com: 0.0112
-    parameters: 1.24
+    parameters: 1.0
   diagnosis:
   - source_link: Left_thumb_base
     image_link: RightPsyonicAbilityBaseLink
@@ -444,59 +460,43 @@ rejected:
   - source_link: LeftPsyonicAbilityBaseLink
     image_link: Right_thumb_base
     quantity: CoM
-    source_value: '[0.02242, -0.000158, -0.02559] m'
-    image_value: '[0.04638, 0.003596, -0.05992] m'
-    relative: 1.2356877947368523
+    source_value: '[0.02242, -0.000158, -0.05659] m'
+    image_value: '[0.04638, 0.003596, -0.09092] m'
+    relative: 0.6906525513701013
     scaled: 0.0587171
     scale: L
     test: mass_matrix_js
     contribution: 0.0616
   - source_link: RightPsyonicAbilityBaseLink
     image_link: Left_thumb_base
+    quantity: mass
+    source_value: 0.2 kg
+    image_value: 0.4 kg
+    relative: 1.0
+    scaled: 1.0
+    scale: its mass
+  - source_link: Left_thumb_L2
+    image_link: Right_thumb_L2
     quantity: CoM
-    source_value: '[-0.02242, 0.000158, -0.02559] m'
-    image_value: '[0.001715, -0.003651, -0.05596] m'
-    relative: 1.1458672252127866
-    scaled: 0.0544491
+    source_value: '[0.03002, 0.005595, -0.02204] m'
+    image_value: '[0.03002, 0.005595, -0.03034] m'
+    relative: 0.22040190811834326
+    scaled: 0.0115945
     scale: L
   - source_link: Head
     image_link: Head
     quantity: CoM
-    source_value: '[0.03237, 0.01357, 0.007163] m'
-    image_value: '[0.03237, -0.01357, 0.007163] m'
-    relative: 0.7575231889750812
-    scaled: 0.0379031
-    scale: L
-  - source_link: Right_thumb_L1
-    image_link: Left_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412476
-    scaled: 0.00870344
-    scale: L
-  - source_link: Left_thumb_L1
-    image_link: Right_thumb_L1
-    quantity: CoM
-    source_value: '[0.01461, -0.001891, 0.003116] m'
-    image_value: '[0.01461, -0.001891, -0.003116] m'
-    relative: 0.4139200153412475
-    scaled: 0.00870344
+    source_value: '[0.03237, 0.003568, 0.007163] m'
+    image_value: '[0.03237, -0.003568, 0.007163] m'
+    relative: 0.214008267494344
+    scaled: 0.00996743
     scale: L
   - source_link: Right_thumb_L2
     image_link: Left_thumb_L2
     quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.26935084761694733
-    scaled: 0.0115945
-    scale: L
-  - source_link: Left_thumb_L2
-    image_link: Right_thumb_L2
-    quantity: CoM
-    source_value: '[0.03002, 0.005595, 0.00415] m'
-    image_value: '[0.03002, 0.005595, -0.00415] m'
-    relative: 0.2693508476169473
+    source_value: '[0.03002, 0.005595, 0.03034] m'
+    image_value: '[0.03002, 0.005595, 0.02204] m'
+    relative: 0.19281799256596538
     scaled: 0.0115945
     scale: L
   - source_link: LeftWristRollLink
@@ -533,20 +533,12 @@ rejected:
     scale: its largest entry
   - source_link: NeckYawLink
     image_link: NeckYawLink
-    quantity: CoM
-    source_value: '[0.007143, -0.006943, 0.1098] m'
-    image_value: '[0.007143, 0.006943, 0.1098] m'
-    relative: 0.1259228882815216
-    scaled: 0.0193957
-    scale: L
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: CoM
-    source_value: '[0.00785, -0.001802, 0.03065] m'
-    image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.1137108020141097
-    scaled: 0.005034
-    scale: L
+    quantity: rotational inertia
+    source_value: iyz 0.0004369 kg m^2
+    image_value: iyz -0.0004369 kg m^2
+    relative: 0.1177550407079219
+    scaled: 0.167779
+    scale: its largest entry
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
@@ -563,5 +555,13 @@ rejected:
     relative: 0.09313916855741974
     scaled: 0.131832
     scale: its largest entry
+  - source_link: Right_thumb_L1
+    image_link: Left_thumb_L1
+    quantity: CoM
+    source_value: '[0.01461, -0.001891, -0.08334] m'
+    image_value: '[0.01461, -0.001891, -0.08957] m'
+    relative: 0.07362518004129101
+    scaled: 0.00870344
+    scale: L
 artifacts:
   representations: {file: alex_psyonic_hands.symmetry.npz, sha256: 646559af128bbda601cc83e9a4e8afd9499cd753eb0cbdfd5b1dbec19c2dbd8c}

@@ -185,7 +185,7 @@ group:
       composite_inertia: 0.0
       gravity_torque: 0.000452
       com: 0.000623
-      parameters: 0.758
+      parameters: 0.214
     diagnosis:
     - source_link: LeftShoulderYawLink
       image_link: RightShoulderYawLink
@@ -200,10 +200,10 @@ group:
     - source_link: Head
       image_link: Head
       quantity: CoM
-      source_value: '[0.03237, 0.01357, 0.007163] m'
-      image_value: '[0.03237, -0.01357, 0.007163] m'
-      relative: 0.7575231889750812
-      scaled: 0.0379031
+      source_value: '[0.03237, 0.003568, 0.007163] m'
+      image_value: '[0.03237, -0.003568, 0.007163] m'
+      relative: 0.214008267494344
+      scaled: 0.00996743
       scale: L
     - source_link: LeftWristRollLink
       image_link: RightWristRollLink
@@ -239,20 +239,12 @@ group:
       scale: its largest entry
     - source_link: NeckYawLink
       image_link: NeckYawLink
-      quantity: CoM
-      source_value: '[0.007143, -0.006943, 0.1098] m'
-      image_value: '[0.007143, 0.006943, 0.1098] m'
-      relative: 0.1259228882815216
-      scaled: 0.0193957
-      scale: L
-    - source_link: SpineYawLink
-      image_link: SpineYawLink
-      quantity: CoM
-      source_value: '[0.00785, -0.001802, 0.03065] m'
-      image_value: '[0.00785, 0.001802, 0.03065] m'
-      relative: 0.1137108020141097
-      scaled: 0.005034
-      scale: L
+      quantity: rotational inertia
+      source_value: iyz 0.0004369 kg m^2
+      image_value: iyz -0.0004369 kg m^2
+      relative: 0.1177550407079219
+      scaled: 0.167779
+      scale: its largest entry
     - source_link: RightShoulderYawLink
       image_link: LeftShoulderYawLink
       quantity: rotational inertia
@@ -261,27 +253,11 @@ group:
       relative: 0.10055921697615865
       scaled: 0.141973
       scale: its largest entry
-    - source_link: LeftGripperYawLink
-      image_link: RightGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, 0.009761] m'
-      image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797674
-      scaled: 0.000974953
-      scale: L
-    - source_link: RightGripperYawLink
-      image_link: LeftGripperYawLink
-      quantity: CoM
-      source_value: '[-0.000217, 0.000349, 0.009761] m'
-      image_value: '[-0.000217, -0.000349, 0.009761] m'
-      relative: 0.07144577167797674
-      scaled: 0.000974953
-      scale: L
     link_residuals:
       Pelvis: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      SpineYawLink: [0.0, 0.0, 0.113711, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
+      SpineYawLink: [0.0, 0.0, 0.0266187, 0.0, 0.0, 0.0, 0.0, 0.0362851, 0.0, 0.0203262, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      SpineRollLink: [0.0, 0.0, 0.0658315, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
+      SpineRollLink: [0.0, 0.0, 0.0526035, 0.0, 0.0, 0.0, 0.0, 0.000349954, 0.0, 0.014499, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       Torso: [0.0, 0.0, 0.000735977, 0.0, 0.0, 0.0, 0.0, 0.000488258, 0.0, 0.00198343, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
@@ -297,16 +273,16 @@ group:
         0.000242813, 3.46876e-05, 0.000416251, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LeftWristRollLink: [0.0, 0.00853023, 0.1693, 0.0153338, 0.0893936, 0.0767733, 0.0879914, 0.000233709,
         0.0156585, 0.000467418, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LeftGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
+      LeftGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       LeftSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       LeftSakeBaseFingerLink2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      NeckYawLink: [0.0, 0.0, 0.125923, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      Head: [0.0, 0.0, 0.757523, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0956966, 0.0,
+      NeckYawLink: [0.0, 0.0, 0.0332285, 0.0, 0.0, 0.0, 0.0, 0.014218, 0.0, 0.0820425, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
+      Head: [0.0, 0.0, 0.214008, 0.0, 0.0, 0.0, 0.0, 0.0320876, 0.0, 0.00691021, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
       RightShoulderPitchLink: [0.0, 0.0, 0.0, 0.0, 0.00385152, 0.00355616, 0.00398738, 0.00093925, 0.000318991,
         0.000797477, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RightShoulderRollLink: [0.0, 0.000629754, 0.000244195, 3.38288e-05, 0.000120745, 0.000386383, 0.000265638,
@@ -319,7 +295,7 @@ group:
         0.000243263, 3.47518e-05, 0.000417022, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RightWristRollLink: [0.0, 0.00729785, 0.144841, 0.0131185, 0.0779209, 0.0669203, 0.0766986, 0.000203715,
         0.0136489, 0.000407429, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RightGripperYawLink: [0.0, 0.0, 0.0714458, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
+      RightGripperYawLink: [0.0, 0.0, 0.0328579, 0.0, 0.0, 0.0, 0.0, 0.00965391, 0.0, 0.00241348, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       RightSakeBaseFingerLink1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
@@ -357,6 +333,22 @@ rejected:
     com: 0.0
     parameters: 0.0
   diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -369,7 +361,7 @@ rejected:
     composite_inertia: 0.0
     gravity_torque: 0.000452
     com: 0.000623
-    parameters: 0.758
+    parameters: 0.214
   diagnosis:
   - source_link: LeftShoulderYawLink
     image_link: RightShoulderYawLink
@@ -384,10 +376,10 @@ rejected:
   - source_link: Head
     image_link: Head
     quantity: CoM
-    source_value: '[0.03237, 0.01357, 0.007163] m'
-    image_value: '[0.03237, -0.01357, 0.007163] m'
-    relative: 0.7575231889750811
-    scaled: 0.0379031
+    source_value: '[0.03237, 0.003568, 0.007163] m'
+    image_value: '[0.03237, -0.003568, 0.007163] m'
+    relative: 0.21400826749434412
+    scaled: 0.00996743
     scale: L
   - source_link: LeftWristRollLink
     image_link: RightWristRollLink
@@ -423,20 +415,12 @@ rejected:
     scale: its largest entry
   - source_link: NeckYawLink
     image_link: NeckYawLink
-    quantity: CoM
-    source_value: '[0.007143, -0.006943, 0.1098] m'
-    image_value: '[0.007143, 0.006943, 0.1098] m'
-    relative: 0.12592288828152157
-    scaled: 0.0193957
-    scale: L
-  - source_link: SpineYawLink
-    image_link: SpineYawLink
-    quantity: CoM
-    source_value: '[0.00785, -0.001802, 0.03065] m'
-    image_value: '[0.00785, 0.001802, 0.03065] m'
-    relative: 0.11371080201410967
-    scaled: 0.005034
-    scale: L
+    quantity: rotational inertia
+    source_value: iyz 0.0004369 kg m^2
+    image_value: iyz -0.0004369 kg m^2
+    relative: 0.1177550407079219
+    scaled: 0.167779
+    scale: its largest entry
   - source_link: RightShoulderYawLink
     image_link: LeftShoulderYawLink
     quantity: rotational inertia
@@ -445,21 +429,21 @@ rejected:
     relative: 0.10055921697615865
     scaled: 0.141973
     scale: its largest entry
-  - source_link: LeftGripperYawLink
-    image_link: RightGripperYawLink
-    quantity: CoM
-    source_value: '[-0.000217, 0.000349, 0.009761] m'
-    image_value: '[-0.000217, -0.000349, 0.009761] m'
-    relative: 0.07144577167797675
-    scaled: 0.000974953
-    scale: L
-  - source_link: RightGripperYawLink
-    image_link: LeftGripperYawLink
-    quantity: CoM
-    source_value: '[-0.000217, 0.000349, 0.009761] m'
-    image_value: '[-0.000217, -0.000349, 0.009761] m'
-    relative: 0.07144577167797675
-    scaled: 0.000974953
-    scale: L
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of SpineRoll through [0.0, 0.0, -0.1573] m; nearest joint
+    of the same type is SpineRoll, its line through [0.0, 0.0, 0.1573] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: alex_sake_hands.symmetry.npz, sha256: b458aade783d03ec460ce9d7c96ce10549a77a4fd8a0df1bae30e808f2fe10ce}

@@ -135,19 +135,19 @@ group:
         0.0, 0.0]
       LF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 6.54145e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
+      LF_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       LH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 6.54145e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
+      LH_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 6.54145e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
+      RF_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 6.54145e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
+      RH_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
@@ -195,19 +195,19 @@ group:
         0.0]
       LF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 0.0, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
+      LF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       LH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 0.0, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
+      LH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 0.0, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
+      RF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 0.0, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
+      RH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
@@ -255,19 +255,19 @@ group:
         0.0, 0.0]
       LF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 6.54145e-09, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
+      LF_SHANK: [0.0, 5.88541e-09, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       LH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 6.54145e-09, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
+      LH_SHANK: [0.0, 5.88541e-09, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       RF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 6.54145e-09, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
+      RF_SHANK: [0.0, 5.88541e-09, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
       RH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 6.54145e-09, 1.1119e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
+      RH_SHANK: [0.0, 5.88541e-09, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 1.55251e-08, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [3, 2, 1, 0]
@@ -293,26 +293,26 @@ ladder:
   elements: [e, s_yz, s_xz, r180_z]
   keeps_gravity: true
   broken_by: base_inertia CoM (r180_z)
-- tol: 0.244
+- tol: 0.376
   label: C2xC2xC2
   order: 8
   point_group: D2h
   elements: [e, s_xy, r180_y, s_yz, r180_x, s_xz, r180_z, i]
   keeps_gravity: false
-  broken_by: base_inertia CoM (r180_y)
+  broken_by: base_inertia CoM (s_xy)
 rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: momentum_angular residual 0.244 > tol 0.07
+  reason: momentum_angular residual 0.376 > tol 0.07
   residuals:
-    mass_matrix_js: 0.0478
-    momentum_linear: 0.0363
-    momentum_angular: 0.244
-    composite_inertia: 0.0682
-    gravity_torque: 0.0967
-    com: 0.0968
+    mass_matrix_js: 0.285
+    momentum_linear: 0.152
+    momentum_angular: 0.376
+    composite_inertia: 0.0951
+    gravity_torque: 0.0994
+    com: 0.102
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -324,51 +324,57 @@ rejected:
     scaled: 0.170665
     scale: L
     test: momentum_angular
-    contribution: 0.786
-  - source_link: LF_SHANK
-    image_link: LF_SHANK
+    contribution: 0.432
+  - source_link: LH_ADAPTER
+    image_link: LH_ADAPTER
     quantity: CoM
-    source_value: '[-0.01544, -0.004617, -0.02669] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141088483725
-    scaled: 0.0915291
+    source_value: '[0.1, 0.13, -0.2443] m'
+    image_value: '[-0.1, 0.13, -0.2443] m'
+    relative: 0.6796086614374606
+    scaled: 0.339923
     scale: L
-  - source_link: RF_SHANK
-    image_link: RF_SHANK
+    test: momentum_angular
+    contribution: 0.207
+  - source_link: RH_ADAPTER
+    image_link: RH_ADAPTER
     quantity: CoM
-    source_value: '[-0.01544, 0.004617, -0.02669] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141088483725
-    scaled: 0.0915291
+    source_value: '[0.1, -0.13, -0.2443] m'
+    image_value: '[-0.1, -0.13, -0.2443] m'
+    relative: 0.6796086584341665
+    scaled: 0.339923
     scale: L
-  - source_link: LH_SHANK
-    image_link: LH_SHANK
+    test: momentum_angular
+    contribution: 0.0879
+  - source_link: RF_ADAPTER
+    image_link: RF_ADAPTER
     quantity: CoM
-    source_value: '[0.01544, -0.004617, -0.02669] m'
-    image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141038309476
-    scaled: 0.0915291
+    source_value: '[-0.1, -0.13, -0.2443] m'
+    image_value: '[0.1, -0.13, -0.2443] m'
+    relative: 0.6796086480224861
+    scaled: 0.339923
     scale: L
-  - source_link: RH_SHANK
-    image_link: RH_SHANK
+    test: momentum_angular
+    contribution: 0.0736
+  - source_link: LF_ADAPTER
+    image_link: LF_ADAPTER
     quantity: CoM
-    source_value: '[0.01544, 0.004617, -0.02669] m'
-    image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141038309476
-    scaled: 0.0915291
+    source_value: '[-0.1, 0.13, -0.2443] m'
+    image_value: '[0.1, 0.13, -0.2443] m'
+    relative: 0.6796086510257803
+    scaled: 0.339923
     scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: momentum_angular residual 0.244 > tol 0.07
+  reason: momentum_angular residual 0.375 > tol 0.07
   residuals:
-    mass_matrix_js: 0.0478
-    momentum_linear: 0.0363
-    momentum_angular: 0.244
-    composite_inertia: 0.0685
-    gravity_torque: 0.0969
-    com: 0.0969
+    mass_matrix_js: 0.285
+    momentum_linear: 0.152
+    momentum_angular: 0.375
+    composite_inertia: 0.0951
+    gravity_torque: 0.0997
+    com: 0.102
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -380,51 +386,55 @@ rejected:
     scaled: 0.170796
     scale: L
     test: momentum_angular
-    contribution: 0.786
-  - source_link: LH_SHANK
-    image_link: LF_SHANK
+    contribution: 0.43
+  - source_link: LF_ADAPTER
+    image_link: LH_ADAPTER
     quantity: CoM
-    source_value: '[-0.01544, -0.004617, -0.02669] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141063396608
-    scaled: 0.0915291
+    source_value: '[0.1, 0.13, -0.2443] m'
+    image_value: '[-0.1, 0.13, -0.2443] m'
+    relative: 0.679608656911191
+    scaled: 0.339923
     scale: L
-  - source_link: RH_SHANK
-    image_link: RF_SHANK
+    test: momentum_angular
+    contribution: 0.235
+  - source_link: RF_ADAPTER
+    image_link: RH_ADAPTER
     quantity: CoM
-    source_value: '[-0.01544, 0.004617, -0.02669] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141063396608
-    scaled: 0.0915291
+    source_value: '[0.1, -0.13, -0.2443] m'
+    image_value: '[-0.1, -0.13, -0.2443] m'
+    relative: 0.6796086539078969
+    scaled: 0.339923
     scale: L
-  - source_link: LF_SHANK
-    image_link: LH_SHANK
+    test: momentum_angular
+    contribution: 0.151
+  - source_link: LH_ADAPTER
+    image_link: LF_ADAPTER
     quantity: CoM
-    source_value: '[0.01544, -0.004617, -0.02669] m'
-    image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141063396606
-    scaled: 0.0915291
+    source_value: '[-0.1, 0.13, -0.2443] m'
+    image_value: '[0.1, 0.13, -0.2443] m'
+    relative: 0.6796086555520499
+    scaled: 0.339923
     scale: L
-  - source_link: RF_SHANK
-    image_link: RH_SHANK
+  - source_link: RH_ADAPTER
+    image_link: RF_ADAPTER
     quantity: CoM
-    source_value: '[0.01544, 0.004617, -0.02669] m'
-    image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141063396606
-    scaled: 0.0915291
+    source_value: '[-0.1, -0.13, -0.2443] m'
+    image_value: '[0.1, -0.13, -0.2443] m'
+    relative: 0.6796086525487557
+    scaled: 0.339923
     scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: momentum_angular residual 0.243 > tol 0.07
+  reason: momentum_angular residual 0.374 > tol 0.07
   residuals:
-    mass_matrix_js: 0.0478
-    momentum_linear: 0.0363
-    momentum_angular: 0.243
-    composite_inertia: 0.0685
-    gravity_torque: 0.0967
-    com: 0.0968
+    mass_matrix_js: 0.285
+    momentum_linear: 0.152
+    momentum_angular: 0.374
+    composite_inertia: 0.095
+    gravity_torque: 0.0999
+    com: 0.102
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -436,61 +446,65 @@ rejected:
     scaled: 0.170733
     scale: L
     test: momentum_angular
-    contribution: 0.785
+    contribution: 0.429
+  - source_link: LH_ADAPTER
+    image_link: RH_ADAPTER
+    quantity: CoM
+    source_value: '[0.1, -0.13, -0.2443] m'
+    image_value: '[-0.1, -0.13, -0.2443] m'
+    relative: 0.6796086614374607
+    scaled: 0.339923
+    scale: L
+    test: momentum_angular
+    contribution: 0.287
+  - source_link: LF_ADAPTER
+    image_link: RF_ADAPTER
+    quantity: CoM
+    source_value: '[-0.1, -0.13, -0.2443] m'
+    image_value: '[0.1, -0.13, -0.2443] m'
+    relative: 0.6796086510257804
+    scaled: 0.339923
+    scale: L
+    test: momentum_angular
+    contribution: 0.0877
   - source_link: LH_THIGH
     image_link: RH_THIGH
     quantity: CoM
-    source_value: '[-0.003898, -0.05423, -0.2146] m'
-    image_value: '[0.003898, -0.05423, -0.2146] m'
-    relative: 0.035217822722018274
+    source_value: '[-0.003898, -0.09523, -0.2146] m'
+    image_value: '[0.003898, -0.09523, -0.2146] m'
+    relative: 0.03320296958278054
     scaled: 0.0132501
     scale: L
     test: momentum_angular
-    contribution: 0.0516
-  - source_link: LF_SHANK
-    image_link: RF_SHANK
+    contribution: 0.0599
+  - source_link: RH_ADAPTER
+    image_link: LH_ADAPTER
     quantity: CoM
-    source_value: '[-0.01544, 0.004617, -0.02669] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141088483725
-    scaled: 0.0915291
+    source_value: '[0.1, 0.13, -0.2443] m'
+    image_value: '[-0.1, 0.13, -0.2443] m'
+    relative: 0.6796086584341666
+    scaled: 0.339923
     scale: L
-  - source_link: RF_SHANK
-    image_link: LF_SHANK
+  - source_link: RF_ADAPTER
+    image_link: LF_ADAPTER
     quantity: CoM
-    source_value: '[-0.01544, -0.004617, -0.02669] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141088483725
-    scaled: 0.0915291
-    scale: L
-  - source_link: LH_SHANK
-    image_link: RH_SHANK
-    quantity: CoM
-    source_value: '[0.01544, 0.004617, -0.02669] m'
-    image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141038309476
-    scaled: 0.0915291
-    scale: L
-  - source_link: RH_SHANK
-    image_link: LH_SHANK
-    quantity: CoM
-    source_value: '[0.01544, -0.004617, -0.02669] m'
-    image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141038309476
-    scaled: 0.0915291
+    source_value: '[-0.1, 0.13, -0.2443] m'
+    image_value: '[0.1, 0.13, -0.2443] m'
+    relative: 0.6796086480224861
+    scaled: 0.339923
     scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
-  reason: momentum_angular residual 0.243 > tol 0.07
+  reason: momentum_angular residual 0.374 > tol 0.07
   residuals:
-    mass_matrix_js: 0.0478
-    momentum_linear: 0.0363
-    momentum_angular: 0.243
-    composite_inertia: 0.0689
-    gravity_torque: 0.0969
-    com: 0.0969
+    mass_matrix_js: 0.285
+    momentum_linear: 0.152
+    momentum_angular: 0.374
+    composite_inertia: 0.095
+    gravity_torque: 0.1
+    com: 0.102
     parameters: 2.0
   diagnosis:
   - source_link: base_inertia
@@ -502,38 +516,42 @@ rejected:
     scaled: 0.170863
     scale: L
     test: momentum_angular
-    contribution: 0.785
-  - source_link: LH_SHANK
-    image_link: RF_SHANK
+    contribution: 0.428
+  - source_link: LH_ADAPTER
+    image_link: RF_ADAPTER
     quantity: CoM
-    source_value: '[-0.01544, 0.004617, -0.02669] m'
-    image_value: '[0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141063396608
-    scaled: 0.0915291
+    source_value: '[-0.1, -0.13, -0.2443] m'
+    image_value: '[0.1, -0.13, -0.2443] m'
+    relative: 0.67960865555205
+    scaled: 0.339923
     scale: L
-  - source_link: RH_SHANK
-    image_link: LF_SHANK
+    test: momentum_angular
+    contribution: 0.279
+  - source_link: LF_ADAPTER
+    image_link: RH_ADAPTER
     quantity: CoM
-    source_value: '[-0.01544, -0.004617, -0.02669] m'
-    image_value: '[0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141063396608
-    scaled: 0.0915291
+    source_value: '[0.1, -0.13, -0.2443] m'
+    image_value: '[-0.1, -0.13, -0.2443] m'
+    relative: 0.6796086569111911
+    scaled: 0.339923
     scale: L
-  - source_link: LF_SHANK
-    image_link: RH_SHANK
+    test: momentum_angular
+    contribution: 0.084
+  - source_link: RF_ADAPTER
+    image_link: LH_ADAPTER
     quantity: CoM
-    source_value: '[0.01544, 0.004617, -0.02669] m'
-    image_value: '[-0.03082, 0.004617, 0.0008931] m'
-    relative: 1.7275141063396606
-    scaled: 0.0915291
+    source_value: '[0.1, 0.13, -0.2443] m'
+    image_value: '[-0.1, 0.13, -0.2443] m'
+    relative: 0.679608653907897
+    scaled: 0.339923
     scale: L
-  - source_link: RF_SHANK
-    image_link: LH_SHANK
+  - source_link: RH_ADAPTER
+    image_link: LF_ADAPTER
     quantity: CoM
-    source_value: '[0.01544, -0.004617, -0.02669] m'
-    image_value: '[-0.03082, -0.004617, 0.0008931] m'
-    relative: 1.7275141063396606
-    scaled: 0.0915291
+    source_value: '[-0.1, 0.13, -0.2443] m'
+    image_value: '[0.1, 0.13, -0.2443] m'
+    relative: 0.6796086525487558
+    scaled: 0.339923
     scale: L
 artifacts:
   representations: {file: anymal.symmetry.npz, sha256: 0ae30b78bdab9346f632a89140abc30b17810bea9c45c481b37c3f6f3a6c4f06}

@@ -147,26 +147,30 @@ group:
     link_residuals:
       base: [0.735669, 1.9652, 0.133038, 0.0880301, 0.634517, 0.638743, 0.0629164, 0.0, 0.666667, 0.666667,
         0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_HIP: [0.0, 9.74968e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.481e-12, 1.0667e-12, 0.0, 0.0, 0.0, 0.0, 0.0,
+      LF_HIP: [0.0, 1.6544e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.481e-12, 1.0667e-12, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      LF_THIGH: [0.0, 0.0, 2.051e-12, 0.0, 0.0, 0.0, 0.0, 2.68196e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12,
-        0.0, 0.0]
-      LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12, 0.0, 0.0]
-      LH_HIP: [0.0, 9.71013e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.48779e-12, 1.07201e-12, 0.0, 0.0, 0.0, 0.0,
+      LF_THIGH: [0.0, 4.26832e-11, 9.76562e-12, 0.0, 0.0, 0.0, 0.0, 2.68196e-12, 0.0, 0.0, 2.22153e-12,
+        9.76548e-12, 0.0, 9.76557e-12, 0.0, 0.0]
+      LF_SHANK: [0.0, 1.94295e-11, 9.76533e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.34294e-12, 0.0, 0.0,
+        9.76557e-12, 0.0, 0.0]
+      LH_HIP: [0.0, 1.76957e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.48779e-12, 1.07201e-12, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      LH_THIGH: [0.0, 0.0, 2.24869e-12, 0.0, 0.0, 0.0, 0.0, 2.69049e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12,
-        0.0, 0.0]
-      LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12, 0.0, 0.0]
-      RF_HIP: [0.0, 9.71013e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.48779e-12, 1.07201e-12, 0.0, 0.0, 0.0, 0.0,
+      LH_THIGH: [0.0, 4.14017e-11, 9.82125e-12, 0.0, 0.0, 0.0, 0.0, 2.69049e-12, 0.0, 0.0, 2.34094e-12,
+        9.82091e-12, 0.0, 9.82099e-12, 0.0, 0.0]
+      LH_SHANK: [0.0, 1.88462e-11, 9.82081e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.54979e-12, 0.0, 0.0,
+        9.82099e-12, 0.0, 0.0]
+      RF_HIP: [0.0, 1.76957e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.48779e-12, 1.07201e-12, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      RF_THIGH: [0.0, 0.0, 2.24869e-12, 0.0, 0.0, 0.0, 0.0, 2.69049e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12,
+      RF_THIGH: [0.0, 4.14017e-11, 9.82125e-12, 0.0, 0.0, 0.0, 0.0, 2.69049e-12, 0.0, 0.0, 2.34094e-12,
+        9.82091e-12, 0.0, 9.82099e-12, 0.0, 0.0]
+      RF_SHANK: [0.0, 1.88462e-11, 9.82081e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.54979e-12, 0.0, 0.0,
+        9.82099e-12, 0.0, 0.0]
+      RH_HIP: [0.0, 1.6544e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.481e-12, 1.0667e-12, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12, 0.0, 0.0]
-      RH_HIP: [0.0, 9.74968e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 2.481e-12, 1.0667e-12, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RH_THIGH: [0.0, 0.0, 2.051e-12, 0.0, 0.0, 0.0, 0.0, 2.68196e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12,
-        0.0, 0.0]
-      RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12, 0.0, 0.0]
+      RH_THIGH: [0.0, 4.26832e-11, 9.76562e-12, 0.0, 0.0, 0.0, 0.0, 2.68196e-12, 0.0, 0.0, 2.22153e-12,
+        9.76548e-12, 0.0, 9.76557e-12, 0.0, 0.0]
+      RH_SHANK: [0.0, 1.94295e-11, 9.76533e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.34294e-12, 0.0, 0.0,
+        9.76557e-12, 0.0, 0.0]
     branch_permutations:
       b1: [3, 2, 1, 0]
   - name: s_yz
@@ -275,26 +279,30 @@ group:
     link_residuals:
       base: [0.735669, 1.9652, 0.00877236, 0.0880301, 0.634517, 0.638743, 0.0629164, 0.666667, 0.666667,
         0.185107, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+      LF_HIP: [0.0, 0.000388531, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      LF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+      LF_THIGH: [0.0, 4.14017e-11, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 2.34094e-12,
+        9.82091e-12, 0.0, 9.82099e-12, 0.0, 0.0]
+      LF_SHANK: [0.0, 1.88462e-11, 9.82081e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.54979e-12, 0.0, 0.0,
         9.82099e-12, 0.0, 0.0]
-      LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12, 0.0, 0.0]
-      LH_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+      LH_HIP: [0.0, 0.00038838, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      LH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+      LH_THIGH: [0.0, 4.14017e-11, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 2.34094e-12,
+        9.82091e-12, 0.0, 9.82099e-12, 0.0, 0.0]
+      LH_SHANK: [0.0, 1.88462e-11, 9.82081e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.54979e-12, 0.0, 0.0,
         9.82099e-12, 0.0, 0.0]
-      LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.82099e-12, 0.0, 0.0]
-      RF_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+      RF_HIP: [0.0, 0.00038838, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+      RF_THIGH: [0.0, 4.26832e-11, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 2.22153e-12,
+        9.76548e-12, 0.0, 9.76557e-12, 0.0, 0.0]
+      RF_SHANK: [0.0, 1.94295e-11, 9.76533e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.34294e-12, 0.0, 0.0,
         9.76557e-12, 0.0, 0.0]
-      RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12, 0.0, 0.0]
-      RH_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+      RH_HIP: [0.0, 0.000388531, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+      RH_THIGH: [0.0, 4.26832e-11, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 2.22153e-12,
+        9.76548e-12, 0.0, 9.76557e-12, 0.0, 0.0]
+      RH_SHANK: [0.0, 1.94295e-11, 9.76533e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.34294e-12, 0.0, 0.0,
         9.76557e-12, 0.0, 0.0]
-      RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.76557e-12, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: s_xz
@@ -403,25 +411,25 @@ group:
     link_residuals:
       base: [0.0, 0.0427413, 0.133038, 0.000270681, 3.21823e-12, 0.0625606, 0.0625606, 0.666667, 0.185107,
         0.666667, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+      LF_HIP: [0.0, 0.000388531, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      LF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      LF_THIGH: [0.0, 0.0, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       LF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      LH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
+      LH_HIP: [0.0, 0.00038838, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 1.19269e-12, 0.0,
         0.0, 0.0, 0.0]
+      LH_THIGH: [0.0, 1.28147e-12, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
       LH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_HIP: [0.0, 0.00220543, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
+      RF_HIP: [0.0, 0.00038838, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      RF_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      RF_THIGH: [0.0, 0.0, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       RF_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_HIP: [0.0, 0.00221003, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0]
-      RH_THIGH: [0.0, 0.0, 0.000487848, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      RH_HIP: [0.0, 0.000388531, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0075381, 0.079062, 0.0, 0.0, 1.19269e-12,
+        0.0, 0.0, 0.0, 0.0]
+      RH_THIGH: [0.0, 1.28147e-12, 0.00045272, 0.0, 0.0, 0.0, 0.0, 0.0330028, 0.0, 0.0722387, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
       RH_SHANK: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
@@ -455,34 +463,54 @@ rejected:
   reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, LH_HAA by 0.23, RF_HAA by 0.23
     (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.03
-    momentum_linear: 0.00248
-    momentum_angular: 0.0267
-    composite_inertia: 0.03
-    gravity_torque: 0.0134
-    com: 0.0134
+    mass_matrix_js: 0.325
+    momentum_linear: 0.109
+    momentum_angular: 0.139
+    composite_inertia: 0.0462
+    gravity_torque: 0.019
+    com: 0.02
     parameters: 2.0
   diagnosis:
+  - source_link: LF_FOOT
+    image_link: LF_FOOT
+    quantity: CoM
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277387555
+    scaled: 0.309194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.128
   - source_link: LH_FOOT
     image_link: LH_FOOT
-    quantity: rotational inertia
-    source_value: izz 0.002914 kg m^2
-    image_value: izz 8.319e-05 kg m^2
-    relative: 0.9262942893222805
-    scaled: 1.31081
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277460948
+    scaled: 0.309194
+    scale: L
     test: mass_matrix_js
-    contribution: 0.134
+    contribution: 0.111
+  - source_link: RF_FOOT
+    image_link: RF_FOOT
+    quantity: CoM
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277387555
+    scaled: 0.309194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0959
   - source_link: RH_FOOT
     image_link: RH_FOOT
-    quantity: rotational inertia
-    source_value: izz 0.002914 kg m^2
-    image_value: izz 8.319e-05 kg m^2
-    relative: 0.9262942893219548
-    scaled: 1.31081
-    scale: its largest entry
+    quantity: CoM
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277459868
+    scaled: 0.309194
+    scale: L
     test: mass_matrix_js
-    contribution: 0.133
+    contribution: 0.0951
   - source_link: battery
     image_link: battery
     quantity: CoM
@@ -490,38 +518,6 @@ rejected:
     image_value: '[-0.00067, -0.00023, -0.03362] m'
     relative: 1.9995561965601891
     scaled: 0.106693
-    scale: L
-  - source_link: LF_shank_fixed
-    image_link: LF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728508043
-    scaled: 0.0894031
-    scale: L
-  - source_link: RF_shank_fixed
-    image_link: RF_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728508043
-    scaled: 0.0894031
-    scale: L
-  - source_link: RH_shank_fixed
-    image_link: RH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728448517
-    scaled: 0.0894031
-    scale: L
-  - source_link: LH_shank_fixed
-    image_link: LH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728442386
-    scaled: 0.0894031
     scale: L
   - source_link: LH_HFE
     image_link: LH_HFE
@@ -594,34 +590,34 @@ rejected:
   reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, LH_HAA by 0.23, RF_HAA by 0.23
     (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.03
-    momentum_linear: 0.00248
-    momentum_angular: 0.0609
-    composite_inertia: 0.0211
-    gravity_torque: 0.0315
-    com: 0.0316
+    mass_matrix_js: 0.325
+    momentum_linear: 0.109
+    momentum_angular: 0.141
+    composite_inertia: 0.0414
+    gravity_torque: 0.038
+    com: 0.0394
     parameters: 9.69
   diagnosis:
-  - source_link: base_inertia
-    image_link: base_inertia
+  - source_link: LH_FOOT
+    image_link: RF_FOOT
     quantity: CoM
-    source_value: '[0.018, 0.002, -0.024] m'
-    image_value: '[-0.018, -0.002, 0.024] m'
-    relative: 2.0
-    scaled: 0.0954162
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277394371
+    scaled: 0.309194
     scale: L
-    test: momentum_angular
-    contribution: 0.679
+    test: mass_matrix_js
+    contribution: 0.241
   - source_link: LF_FOOT
     image_link: RH_FOOT
-    quantity: rotational inertia
-    source_value: izz 0.002914 kg m^2
-    image_value: izz 8.319e-05 kg m^2
-    relative: 0.926294289322024
-    scaled: 1.31081
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0629
+    quantity: CoM
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277452378
+    scaled: 0.309194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.231
   - source_link: docking_hatch_cover
     image_link: lidar
     quantity: mass
@@ -630,37 +626,21 @@ rejected:
     relative: 9.69230769230769
     scaled: 9.69231
     scale: its mass
-  - source_link: RH_shank_fixed
-    image_link: LF_shank_fixed
+  - source_link: RF_FOOT
+    image_link: LH_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728509393
-    scaled: 0.0894031
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.683562127745413
+    scaled: 0.309194
     scale: L
-  - source_link: LH_shank_fixed
-    image_link: RF_shank_fixed
+  - source_link: RH_FOOT
+    image_link: LF_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.595213072850671
-    scaled: 0.0894031
-    scale: L
-  - source_link: LF_shank_fixed
-    image_link: RH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728447185
-    scaled: 0.0894031
-    scale: L
-  - source_link: RF_shank_fixed
-    image_link: LH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728443723
-    scaled: 0.0894031
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277395043
+    scaled: 0.309194
     scale: L
   - source_link: RF_HFE
     image_link: LH_HFE
@@ -733,24 +713,34 @@ rejected:
   reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, LH_HAA by 0.23, RF_HAA by 0.23
     (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0294
-    momentum_linear: 0.0024
-    momentum_angular: 0.0609
-    composite_inertia: 0.0213
-    gravity_torque: 0.0315
-    com: 0.0315
+    mass_matrix_js: 0.325
+    momentum_linear: 0.108
+    momentum_angular: 0.141
+    composite_inertia: 0.0416
+    gravity_torque: 0.038
+    com: 0.0394
     parameters: 9.69
   diagnosis:
-  - source_link: base_inertia
-    image_link: base_inertia
+  - source_link: LF_FOOT
+    image_link: LH_FOOT
     quantity: CoM
-    source_value: '[0.018, -0.002, -0.024] m'
-    image_value: '[-0.018, -0.002, 0.024] m'
-    relative: 1.9955703157132179
-    scaled: 0.0952049
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.683562127745413
+    scaled: 0.309194
     scale: L
-    test: momentum_angular
-    contribution: 0.673
+    test: mass_matrix_js
+    contribution: 0.258
+  - source_link: RF_FOOT
+    image_link: RH_FOOT
+    quantity: CoM
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277452378
+    scaled: 0.309194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.208
   - source_link: docking_hatch_cover
     image_link: lidar
     quantity: mass
@@ -759,70 +749,54 @@ rejected:
     relative: 9.69230769230769
     scaled: 9.69231
     scale: its mass
-  - source_link: RH_shank_fixed
-    image_link: RF_shank_fixed
+  - source_link: RH_FOOT
+    image_link: RF_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728509393
-    scaled: 0.0894031
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277395043
+    scaled: 0.309194
     scale: L
-  - source_link: LH_shank_fixed
-    image_link: LF_shank_fixed
+  - source_link: LH_FOOT
+    image_link: LF_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.595213072850671
-    scaled: 0.0894031
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277394371
+    scaled: 0.309194
     scale: L
-  - source_link: RF_shank_fixed
-    image_link: RH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728447185
-    scaled: 0.0894031
-    scale: L
-  - source_link: LF_shank_fixed
-    image_link: LH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728443723
-    scaled: 0.0894031
-    scale: L
-  - source_link: RF_hip_fixed
-    image_link: RH_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, -0.005428, -0.006598] m'
-    image_value: '[0.048, -0.008428, -0.001402] m'
-    relative: 0.12306559606151275
-    scaled: 0.00952049
-    scale: L
-  - source_link: RH_hip_fixed
-    image_link: RF_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, 0.005428, -0.006598] m'
-    image_value: '[0.048, 0.008428, -0.001402] m'
-    relative: 0.12306559606151267
-    scaled: 0.00952049
-    scale: L
-  - source_link: LF_hip_fixed
-    image_link: LH_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, 0.005428, -0.006598] m'
-    image_value: '[0.048, 0.008428, -0.001402] m'
-    relative: 0.12306559606130914
-    scaled: 0.00952049
-    scale: L
-  - source_link: LH_hip_fixed
-    image_link: LF_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, -0.005428, -0.006598] m'
-    image_value: '[0.048, -0.008428, -0.001402] m'
-    relative: 0.12306559606130907
-    scaled: 0.00952049
-    scale: L
+  - source_link: LF_HFE
+    image_link: LH_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305316378732
+    scaled: 0.109464
+    scale: its largest entry
+  - source_link: LH_HFE
+    image_link: LF_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305316378727
+    scaled: 0.109464
+    scale: its largest entry
+  - source_link: RF_HFE
+    image_link: RH_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305315943806
+    scaled: 0.109464
+    scale: its largest entry
+  - source_link: RH_HFE
+    image_link: RF_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305315943805
+    scaled: 0.109464
+    scale: its largest entry
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -830,24 +804,34 @@ rejected:
   reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, LH_HAA by 0.23, RF_HAA by 0.23
     (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0294
-    momentum_linear: 0.0024
-    momentum_angular: 0.0266
-    composite_inertia: 0.0301
-    gravity_torque: 0.0134
-    com: 0.0134
+    mass_matrix_js: 0.325
+    momentum_linear: 0.108
+    momentum_angular: 0.139
+    composite_inertia: 0.046
+    gravity_torque: 0.019
+    com: 0.02
     parameters: 2.0
   diagnosis:
-  - source_link: base_inertia
-    image_link: base_inertia
-    quantity: rotational inertia
-    source_value: ixy -0.00388 kg m^2
-    image_value: ixy 0.00388 kg m^2
-    relative: 0.022368473200554774
-    scaled: 0.0315859
-    scale: its largest entry
-    test: composite_inertia
-    contribution: 0.759
+  - source_link: LF_FOOT
+    image_link: RF_FOOT
+    quantity: CoM
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.6835621277387555
+    scaled: 0.309194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.218
+  - source_link: LH_FOOT
+    image_link: RH_FOOT
+    quantity: CoM
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277459195
+    scaled: 0.309194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.187
   - source_link: battery
     image_link: battery
     quantity: CoM
@@ -856,71 +840,53 @@ rejected:
     relative: 1.9996029871792476
     scaled: 0.106695
     scale: L
-    test: composite_inertia
-    contribution: 0.102
-  - source_link: LF_shank_fixed
-    image_link: RF_shank_fixed
+  - source_link: RH_FOOT
+    image_link: LH_FOOT
     quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728508043
-    scaled: 0.0894031
+    source_value: '[0.1877, -0.09743, -0.1912] m'
+    image_value: '[0.1877, 0.09743, -0.1912] m'
+    relative: 0.683562127746162
+    scaled: 0.309194
     scale: L
-  - source_link: RF_shank_fixed
-    image_link: LF_shank_fixed
+  - source_link: RF_FOOT
+    image_link: LF_FOOT
     quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728508043
-    scaled: 0.0894031
+    source_value: '[0.1877, 0.09743, -0.1912] m'
+    image_value: '[0.1877, -0.09743, -0.1912] m'
+    relative: 0.6835621277387555
+    scaled: 0.309194
     scale: L
-  - source_link: LH_shank_fixed
-    image_link: RH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, 0.01024, -0.0331] m'
-    image_value: '[0.00688, -0.03463, 0.00098] m'
-    relative: 1.5952130728445848
-    scaled: 0.0894031
-    scale: L
-  - source_link: RH_shank_fixed
-    image_link: LH_shank_fixed
-    quantity: CoM
-    source_value: '[0.00688, -0.01024, -0.0331] m'
-    image_value: '[0.00688, 0.03463, 0.00098] m'
-    relative: 1.5952130728445066
-    scaled: 0.0894031
-    scale: L
-  - source_link: LF_hip_fixed
-    image_link: RF_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, 0.005428, -0.006598] m'
-    image_value: '[0.048, 0.008428, -0.001402] m'
-    relative: 0.12306559606141092
-    scaled: 0.00952049
-    scale: L
-  - source_link: RF_hip_fixed
-    image_link: LF_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, -0.005428, -0.006598] m'
-    image_value: '[0.048, -0.008428, -0.001402] m'
-    relative: 0.12306559606141092
-    scaled: 0.00952049
-    scale: L
-  - source_link: LH_hip_fixed
-    image_link: RH_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, -0.005428, -0.006598] m'
-    image_value: '[0.048, -0.008428, -0.001402] m'
-    relative: 0.1230655960614109
-    scaled: 0.00952049
-    scale: L
-  - source_link: RH_hip_fixed
-    image_link: LH_hip_fixed
-    quantity: CoM
-    source_value: '[0.048, 0.005428, -0.006598] m'
-    image_value: '[0.048, 0.008428, -0.001402] m'
-    relative: 0.12306559606141089
-    scaled: 0.00952049
-    scale: L
+  - source_link: RH_HFE
+    image_link: LH_HFE
+    quantity: rotational inertia
+    source_value: izz 0.001511 kg m^2
+    image_value: izz 0.001664 kg m^2
+    relative: 0.10253305316161877
+    scaled: 0.109464
+    scale: its largest entry
+  - source_link: LH_HFE
+    image_link: RH_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305316161876
+    scaled: 0.109464
+    scale: its largest entry
+  - source_link: RF_HFE
+    image_link: LF_HFE
+    quantity: rotational inertia
+    source_value: izz 0.001511 kg m^2
+    image_value: izz 0.001664 kg m^2
+    relative: 0.10253305316160662
+    scaled: 0.109464
+    scale: its largest entry
+  - source_link: LF_HFE
+    image_link: RF_HFE
+    quantity: rotational inertia
+    source_value: iyy 0.001308 kg m^2
+    image_value: iyy 0.001155 kg m^2
+    relative: 0.10253305316160656
+    scaled: 0.109464
+    scale: its largest entry
 artifacts:
   representations: {file: anymal_c.symmetry.npz, sha256: 9d683e22918e045570968a942b8ee9e72727c06b20f8dcd6304dc6915167be6f}

@@ -64,8 +64,8 @@ group:
       b1: [0]
   - name: s_xz
     description: reflection through the xz-plane
-    R: [[0.9999987317275396, 0.0015926529164868293, -4.572891718787063e-16], [0.0015926529164868293, -0.9999987317275395,
-        -3.64151697557019e-19], [4.572891718787063e-16, 3.64151697557019e-19, 1.0]]
+    R: [[0.9999987317275396, 0.001592652916486829, 0.0], [0.001592652916486829, -0.9999987317275395, 0.0],
+      [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1]
       sign: [-1, -1]
@@ -98,6 +98,82 @@ ladder:
   elements: [e, s_xz]
   keeps_gravity: true
   broken_by: ''
-rejected: []
+- tol: 1.27
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, r180_x, s_xz, s_xy]
+  keeps_gravity: false
+  broken_by: Link1 CoM (r180_x)
+rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[0.9999987317275396, 0.001592652916486829, 0.0], [0.001592652916486829, -0.9999987317275395, 0.0],
+    [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 1.27 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 1.27
+    parameters: 1.81
+  diagnosis:
+  - source_link: Link1
+    image_link: Link1
+    quantity: CoM
+    source_value: '[2.15e-20, 0.085, -0.18] m'
+    image_value: '[-5.606e-21, 0.085, 0.18] m'
+    relative: 1.8084972934919818
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
+  - source_link: Link2
+    image_link: Link2
+    quantity: CoM
+    source_value: '[-5.606e-21, 0.085, -0.18] m'
+    image_value: '[7.947e-21, 0.085, 0.18] m'
+    relative: 1.8084972934919818
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 1.27 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 1.27
+    parameters: 1.81
+  diagnosis:
+  - source_link: Link1
+    image_link: Link1
+    quantity: CoM
+    source_value: '[-5.606e-21, 0.085, -0.18] m'
+    image_value: '[-5.606e-21, 0.085, 0.18] m'
+    relative: 1.8084972934919818
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
+  - source_link: Link2
+    image_link: Link2
+    quantity: CoM
+    source_value: '[7.947e-21, 0.085, -0.18] m'
+    image_value: '[7.947e-21, 0.085, 0.18] m'
+    relative: 1.8084972934919818
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
 artifacts:
-  representations: {file: asr_twodof.symmetry.npz, sha256: 8fe12d853836512b17a5c6e49b2b8d4c0a5ca337b0db789baa712e525756906a}
+  representations: {file: asr_twodof.symmetry.npz, sha256: ebbb8c89892bbba5d135436dab72dbefac2f4b8fc2a885e82a1a76643db77cde}

@@ -163,37 +163,17 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.04, FR_calf_joint by 3.04, RL_calf_joint
-    by 3.04 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08, FR_calf_joint by 3.08, RL_calf_joint
+    by 3.08 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0195
-    momentum_linear: 0.0034
-    momentum_angular: 0.019
-    composite_inertia: 0.0148
-    gravity_torque: 0.0041
-    com: 0.00414
+    mass_matrix_js: 0.039
+    momentum_linear: 0.0199
+    momentum_angular: 0.0314
+    composite_inertia: 0.0162
+    gravity_torque: 0.00475
+    com: 0.00485
     parameters: 0.619
   diagnosis:
-  - source_link: RR_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
-    scale: its largest entry
-    test: mass_matrix_js
-    contribution: 0.169
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
-    scale: its largest entry
-    test: mass_matrix_js
-    contribution: 0.125
   - source_link: FL_thigh
     image_link: FL_thigh
     quantity: rotational inertia
@@ -203,7 +183,7 @@ rejected:
     scaled: 0.144265
     scale: its largest entry
     test: mass_matrix_js
-    contribution: 0.0867
+    contribution: 0.057
   - source_link: trunk
     image_link: trunk
     quantity: CoM
@@ -212,8 +192,24 @@ rejected:
     relative: 0.618660441446801
     scaled: 0.00872558
     scale: L
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+    scaled: 0.144265
+    scale: its largest entry
   - source_link: RL_thigh
     image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+    scaled: 0.144265
+    scale: its largest entry
+  - source_link: RR_thigh
+    image_link: RR_thigh
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
@@ -224,27 +220,37 @@ rejected:
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.04, FR_calf_joint by 3.04, RL_calf_joint
-    by 3.04 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08, FR_calf_joint by 3.08, RL_calf_joint
+    by 3.08 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0195
-    momentum_linear: 0.0034
-    momentum_angular: 0.0198
-    composite_inertia: 0.0148
-    gravity_torque: 0.00503
-    com: 0.0051
+    mass_matrix_js: 0.039
+    momentum_linear: 0.0199
+    momentum_angular: 0.0321
+    composite_inertia: 0.0162
+    gravity_torque: 0.00549
+    com: 0.00569
     parameters: 0.771
   diagnosis:
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.257
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.005237, -0.1267, -0.2028] m'
+    image_value: '[0.005237, -0.1267, -0.2028] m'
+    relative: 0.04378524680855288
+    scaled: 0.0151662
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.218
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.005237, -0.1267, -0.2028] m'
+    image_value: '[0.005237, -0.1267, -0.2028] m'
+    relative: 0.04378524680855288
+    scaled: 0.0151662
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.17
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: rotational inertia
@@ -253,8 +259,18 @@ rejected:
     relative: 0.10179614091371945
     scaled: 0.144265
     scale: its largest entry
-    test: momentum_angular
-    contribution: 0.195
+    test: mass_matrix_js
+    contribution: 0.122
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371945
+    scaled: 0.144265
+    scale: its largest entry
+    test: mass_matrix_js
+    contribution: 0.0564
   - source_link: trunk
     image_link: trunk
     quantity: CoM
@@ -263,8 +279,6 @@ rejected:
     relative: 0.7712668892211275
     scaled: 0.0108779
     scale: L
-    test: momentum_angular
-    contribution: 0.111
   - source_link: FR_thigh
     image_link: FL_thigh
     quantity: rotational inertia
@@ -310,17 +324,27 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.04, FR_calf_joint by 3.04, RL_calf_joint
-    by 3.04 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08, FR_calf_joint by 3.08, RL_calf_joint
+    by 3.08 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0195
-    momentum_linear: 0.00308
-    momentum_angular: 0.0318
-    composite_inertia: 0.0176
-    gravity_torque: 0.0118
-    com: 0.0119
+    mass_matrix_js: 0.039
+    momentum_linear: 0.0197
+    momentum_angular: 0.044
+    composite_inertia: 0.0199
+    gravity_torque: 0.0124
+    com: 0.0125
     parameters: 1.85
   diagnosis:
+  - source_link: FR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.005237, -0.1267, -0.2028] m'
+    image_value: '[0.005237, -0.1267, -0.2028] m'
+    relative: 0.04378524680855265
+    scaled: 0.0151662
+    scale: L
+    test: momentum_angular
+    contribution: 0.19
   - source_link: trunk
     image_link: trunk
     quantity: CoM
@@ -330,7 +354,17 @@ rejected:
     scaled: 0.0260262
     scale: L
     test: momentum_angular
-    contribution: 0.424
+    contribution: 0.189
+  - source_link: FL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.005237, 0.1267, -0.2028] m'
+    image_value: '[0.005237, 0.1267, -0.2028] m'
+    relative: 0.04378524680855265
+    scaled: 0.0151662
+    scale: L
+    test: momentum_angular
+    contribution: 0.119
   - source_link: FL_thigh
     image_link: RL_thigh
     quantity: rotational inertia
@@ -340,7 +374,7 @@ rejected:
     scaled: 0.144265
     scale: its largest entry
     test: momentum_angular
-    contribution: 0.103
+    contribution: 0.0983
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: rotational inertia
@@ -349,8 +383,6 @@ rejected:
     relative: 0.10179614091371955
     scaled: 0.144265
     scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0716
   - source_link: RL_thigh
     image_link: FL_thigh
     quantity: rotational inertia
@@ -371,15 +403,15 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.04, FR_calf_joint by 3.04, RL_calf_joint
-    by 3.04 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08, FR_calf_joint by 3.08, RL_calf_joint
+    by 3.08 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0195
-    momentum_linear: 0.00308
-    momentum_angular: 0.0318
-    composite_inertia: 0.0177
-    gravity_torque: 0.0121
-    com: 0.0122
+    mass_matrix_js: 0.039
+    momentum_linear: 0.0197
+    momentum_angular: 0.044
+    composite_inertia: 0.0201
+    gravity_torque: 0.0128
+    com: 0.0129
     parameters: 1.9
   diagnosis:
   - source_link: trunk
@@ -391,17 +423,27 @@ rejected:
     scaled: 0.0268245
     scale: L
     test: momentum_angular
-    contribution: 0.448
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
-    scaled: 0.144265
-    scale: its largest entry
+    contribution: 0.2
+  - source_link: FR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.005237, 0.1267, -0.2028] m'
+    image_value: '[0.005237, 0.1267, -0.2028] m'
+    relative: 0.04378524680855265
+    scaled: 0.0151662
+    scale: L
     test: momentum_angular
-    contribution: 0.135
+    contribution: 0.173
+  - source_link: FL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.005237, -0.1267, -0.2028] m'
+    image_value: '[0.005237, -0.1267, -0.2028] m'
+    relative: 0.04378524680855265
+    scaled: 0.0151662
+    scale: L
+    test: momentum_angular
+    contribution: 0.121
   - source_link: FL_thigh
     image_link: RR_thigh
     quantity: rotational inertia
@@ -411,7 +453,15 @@ rejected:
     scaled: 0.144265
     scale: its largest entry
     test: momentum_angular
-    contribution: 0.0811
+    contribution: 0.0888
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.002344 kg m^2
+    image_value: ixz -0.002344 kg m^2
+    relative: 0.10179614091371955
+    scaled: 0.144265
+    scale: its largest entry
   - source_link: RL_thigh
     image_link: FR_thigh
     quantity: rotational inertia

@@ -79,11 +79,11 @@ body_classes:
   mass: 0.27621302
   principal_moments: [0.00017237761845259838, 0.00027088818778116594, 0.00035904419376623574]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -131,6 +131,98 @@ group:
     branch_permutations:
       b1: [0, 1, 2, 3]
       b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [3, 4, 5, 0, 1, 2, 9, 10, 11, 6, 7, 8, 12, 13, 14, 15, 16, 17, 18]
+      sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, 1, -1, -1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0296
+      momentum_linear: 0.00261
+      momentum_angular: 0.00656
+      composite_inertia: 0.00161
+      gravity_torque: 0.00272
+      com: 0.00272
+      parameters: 0.655
+    diagnosis:
+    - source_link: gripperMover
+      image_link: gripperMover
+      quantity: CoM
+      source_value: '[0.01321, -0.004767, 0.003805] m'
+      image_value: '[0.01321, 0.004767, 0.003805] m'
+      relative: 0.6554075686284405
+      scaled: 0.0138054
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.247
+    - source_link: trunk
+      image_link: trunk
+      quantity: CoM
+      source_value: '[0.008987, -0.002243, 0.003013] m'
+      image_value: '[0.008987, 0.002243, 0.003013] m'
+      relative: 0.46055604718392784
+      scaled: 0.00649568
+      scale: L
+    - source_link: link04
+      image_link: link04
+      quantity: CoM
+      source_value: '[0.04367, -0.003647, -0.001702] m'
+      image_value: '[0.04367, 0.003647, -0.001702] m'
+      relative: 0.16634987222762654
+      scaled: 0.0105627
+      scale: L
+    - source_link: link03
+      image_link: link03
+      quantity: CoM
+      source_value: '[0.1061, 0.005418, 0.03476] m'
+      image_value: '[0.1061, -0.005418, 0.03476] m'
+      relative: 0.09694837396052411
+      scaled: 0.0156908
+      scale: L
+    link_residuals:
+      base: [0.0, 0.0, 0.460556, 0.0, 0.0, 0.0, 0.0, 0.0024955, 0.0, 0.00162143, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      FR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RL_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      RR_calf: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 4.87342e-06, 0.0, 4.32048e-05, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      link01: [0.0, 0.0, 0.0029356, 0.0, 0.0, 0.0, 0.0, 7.08493e-05, 0.0, 0.000590411, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      link02: [0.0, 0.0, 0.0435769, 0.0, 0.0, 0.0, 0.0, 0.0359991, 0.0, 0.000121232, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      link03: [0.0, 0.0, 0.0969484, 0.0, 0.0, 0.0, 0.0, 0.0129406, 0.0, 0.00198833, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      link04: [0.0, 0.0, 0.16635, 0.0, 0.0, 0.0, 0.0, 0.116745, 0.0, 0.00855841, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      link05: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000648573, 0.0, 0.000210786, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      link06: [0.0, 0.0, 0.0048448, 0.0, 0.0, 0.0, 0.0, 0.00582094, 0.0, 0.00338879, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      gripperMover: [0.0, 0.0, 0.655408, 0.0, 0.0, 0.0, 0.0, 0.0272887, 0.0, 0.00424815, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [1, 0, 3, 2]
+      b2: [0]
 ladder:
 - tol: 0.0
   label: C1
@@ -139,67 +231,29 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
+- tol: 0.0296
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: gripperMover CoM (s_xz)
 rejected:
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: joint1 by 3.14, joint6 by 3.14, joint3 by 2.89
-    (+2 more); --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.0328
-    momentum_linear: 0.0145
-    momentum_angular: 0.0209
-    composite_inertia: 0.00332
-    gravity_torque: 0.00291
-    com: 0.00306
-    parameters: 0.655
-  diagnosis:
-  - source_link: gripperMover
-    image_link: gripperMover
-    quantity: CoM
-    source_value: '[0.01321, -0.004767, 0.003805] m'
-    image_value: '[0.01321, 0.004767, 0.003805] m'
-    relative: 0.6554075686284405
-    scaled: 0.0138054
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.209
-  - source_link: link03
-    image_link: link03
-    quantity: CoM
-    source_value: '[0.1095, -0.005418, 0.02161] m'
-    image_value: '[0.1061, -0.005418, 0.03476] m'
-    relative: 0.12159727431529674
-    scaled: 0.0196802
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.132
-  - source_link: link05
-    image_link: link05
-    quantity: CoM
-    source_value: '[0.03122, -3.823e-18, -0.006463] m'
-    image_value: '[0.03122, 7.704e-34, 0.006463] m'
-    relative: 0.40550094961177385
-    scaled: 0.0187172
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.0747
-  - source_link: trunk
-    image_link: trunk
-    quantity: CoM
-    source_value: '[0.008987, -0.002243, 0.003013] m'
-    image_value: '[0.008987, 0.002243, 0.003013] m'
-    relative: 0.46055604718392784
-    scaled: 0.00649568
-    scale: L
-  - source_link: link04
-    image_link: link04
-    quantity: rotational inertia
-    source_value: ixz -4.091e-05 kg m^2
-    image_value: ixz 4.091e-05 kg m^2
-    relative: 0.08395598923671238
-    scaled: 0.094799
-    scale: its largest entry
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.35, 0.0, -0.1935] m; nearest joint
+    of the same type is joint2, its line through [0.35, 0.0, 0.1935] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.35, 0.0, -0.1935] m; nearest joint
+    of the same type is joint2, its line through [0.35, 0.0, 0.1935] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
-  representations: {file: b1_z1.symmetry.npz, sha256: 3a96e2372e4e9c8243020393db717fb3a92181efb8da29090715a3cc1d8c0322}
+  representations: {file: b1_z1.symmetry.npz, sha256: b27646dea84b728038fe46631b7d68f2f23625fdb60472b9a60b6c97f406efb3}

@@ -103,9 +103,9 @@ group:
     - source_link: FL_UPPER_LEG
       image_link: FR_UPPER_LEG
       quantity: CoM
-      source_value: '[1.377e-05, -0.01936, -0.1187] m'
-      image_value: '[-1.377e-05, -0.01936, -0.1187] m'
-      relative: 0.00022897503473514344
+      source_value: '[1.377e-05, -0.03386, -0.1187] m'
+      image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+      relative: 0.0002231020105670011
       scaled: 7.33353e-05
       scale: L
       test: momentum_linear
@@ -114,12 +114,12 @@ group:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_SHOULDER: [1.04968e-05, 1.10676e-05, 9.9608e-05, 7.69917e-06, 5.42406e-05, 5.42406e-05, 5.42406e-05,
         0.0, 0.0, 5.42406e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_UPPER_LEG: [0.0, 0.000228975, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000306923, 0.0, 0.0, 0.0, 0.0,
+      FL_UPPER_LEG: [0.0, 0.000223102, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000306923, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       FL_LOWER_LEG: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_SHOULDER: [1.04967e-05, 1.10674e-05, 9.96063e-05, 7.69904e-06, 5.42414e-05, 5.42414e-05, 5.42414e-05,
         0.0, 0.0, 5.42414e-05, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_UPPER_LEG: [0.0, 0.000228975, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000306923, 0.0, 0.0, 0.0, 0.0,
+      FR_UPPER_LEG: [0.0, 0.000223102, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000306923, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       FR_LOWER_LEG: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
@@ -143,42 +143,157 @@ ladder:
   label: C2xC2
   order: 4
   point_group: C2v
-  elements: [e, s_yz, s_xz, r180_z]
+  elements: [e, s_yz, r180_z, s_xz]
   keeps_gravity: true
   broken_by: FL_SHOULDER CoM (s_yz)
+- tol: 0.908
+  label: C2xC2xC2
+  order: 8
+  point_group: D2h
+  elements: [e, r180_y, s_xy, s_yz, r180_x, r180_z, s_xz, i]
+  keeps_gravity: false
+  broken_by: FR_LOWER_LEG CoM (i)
 rejected:
-- name: s_xy
-  description: reflection through the xy-plane
-  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, 0.0781, 0.0386] m; nearest joint of the
-    same type is FL_HFE at [0.0, 0.0491, 0.0386] m'
-  residuals: {}
-  diagnosis: []
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, 0.0781, 0.0386] m; nearest joint of the
-    same type is FL_HFE at [0.0, 0.0491, 0.0386] m'
-  residuals: {}
-  diagnosis: []
-- name: r180_x
-  description: rotation by 180 deg about x
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, -0.0781, 0.0386] m; nearest joint of the
-    same type is FR_HFE at [0.0, -0.0491, 0.0386] m'
-  residuals: {}
-  diagnosis: []
-- name: i
-  description: inversion through the base origin
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of FL_HFE to [0.0, -0.0781, 0.0386] m; nearest joint of the
-    same type is FR_HFE at [0.0, -0.0491, 0.0386] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: mass_matrix_js residual 0.908 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.908
+    momentum_linear: 0.55
+    momentum_angular: 0.729
+    composite_inertia: 0.155
+    gravity_torque: 0.0678
+    com: 0.0571
+    parameters: 1.7
+  diagnosis:
+  - source_link: FR_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.06027, -0.1159] m'
+    image_value: '[0, -0.06027, -0.1159] m'
+    relative: 0.9225779786436373
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.169
+  - source_link: FR_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, 0.03386, -0.1187] m'
+    image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    relative: 0.5485771054862482
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.105
+  - source_link: FL_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0975
+  - source_link: FL_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    image_value: '[1.377e-05, 0.03386, -0.1187] m'
+    relative: 0.5485771054862479
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0888
+  - source_link: FR_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004471, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.6993457003930865
+    scaled: 0.0940404
+    scale: L
+  - source_link: FL_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004469, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.6993445312159858
+    scaled: 0.0940388
+    scale: L
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.908 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.908
+    momentum_linear: 0.55
+    momentum_angular: 0.723
+    composite_inertia: 0.148
+    gravity_torque: 0.0648
+    com: 0.0534
+    parameters: 0.923
+  diagnosis:
+  - source_link: FR_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.06027, -0.1159] m'
+    image_value: '[0, -0.06027, -0.1159] m'
+    relative: 0.9225779786436373
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.169
+  - source_link: FR_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, 0.03386, -0.1187] m'
+    image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    relative: 0.5485770601193265
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.105
+  - source_link: FL_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0975
+  - source_link: FL_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, -0.03386, -0.1187] m'
+    image_value: '[1.377e-05, 0.03386, -0.1187] m'
+    relative: 0.5485770601193262
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0888
+  - source_link: FR_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[0.01708, -0.004471, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 0.4302791877151682
+    scaled: 0.0238113
+    scale: L
+  - source_link: FL_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[0.01708, 0.004469, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 0.4300870228340402
+    scaled: 0.0238003
+    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -233,6 +348,72 @@ rejected:
     scale: its largest entry
     test: momentum_angular
     contribution: 0.0507
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.908 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.908
+    momentum_linear: 0.55
+    momentum_angular: 0.723
+    composite_inertia: 0.148
+    gravity_torque: 0.0648
+    com: 0.0534
+    parameters: 0.923
+  diagnosis:
+  - source_link: FL_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.06027, -0.1159] m'
+    image_value: '[0, -0.06027, -0.1159] m'
+    relative: 0.9225779786436373
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.446
+  - source_link: FL_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, 0.03386, -0.1187] m'
+    image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    relative: 0.5485771054862482
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.347
+  - source_link: FR_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+  - source_link: FR_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    image_value: '[1.377e-05, 0.03386, -0.1187] m'
+    relative: 0.5485771054862479
+    scaled: 0.180322
+    scale: L
+  - source_link: FL_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[0.01708, -0.004469, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 0.43018663101963406
+    scaled: 0.0238058
+    scale: L
+  - source_link: FR_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[0.01708, 0.004471, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 0.43017958158437186
+    scaled: 0.0238058
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -274,6 +455,72 @@ rejected:
     image_value: '[0.01708, -0.004469, -0.01096] m'
     relative: 1.643980543987094
     scaled: 0.0909765
+    scale: L
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.908 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.908
+    momentum_linear: 0.55
+    momentum_angular: 0.729
+    composite_inertia: 0.155
+    gravity_torque: 0.0678
+    com: 0.0571
+    parameters: 1.7
+  diagnosis:
+  - source_link: FL_LOWER_LEG
+    image_link: FR_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, 0.06027, -0.1159] m'
+    image_value: '[0, -0.06027, -0.1159] m'
+    relative: 0.9225779786436373
+    scaled: 0.320967
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.446
+  - source_link: FL_UPPER_LEG
+    image_link: FR_UPPER_LEG
+    quantity: CoM
+    source_value: '[-1.377e-05, 0.03386, -0.1187] m'
+    image_value: '[-1.377e-05, -0.03386, -0.1187] m'
+    relative: 0.5485770601193265
+    scaled: 0.180322
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.347
+  - source_link: FL_SHOULDER
+    image_link: FR_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, -0.004469, -0.01096] m'
+    image_value: '[0.01708, 0.004471, -0.01096] m'
+    relative: 1.699359036680474
+    scaled: 0.0940396
+    scale: L
+  - source_link: FR_SHOULDER
+    image_link: FL_SHOULDER
+    quantity: CoM
+    source_value: '[-0.01708, 0.004471, -0.01096] m'
+    image_value: '[0.01708, -0.004469, -0.01096] m'
+    relative: 1.699331189414536
+    scaled: 0.0940396
+    scale: L
+  - source_link: FR_LOWER_LEG
+    image_link: FL_LOWER_LEG
+    quantity: CoM
+    source_value: '[0, -0.06027, -0.1159] m'
+    image_value: '[0, 0.06027, -0.1159] m'
+    relative: 0.922577978643637
+    scaled: 0.320967
+    scale: L
+  - source_link: FR_UPPER_LEG
+    image_link: FL_UPPER_LEG
+    quantity: CoM
+    source_value: '[1.377e-05, -0.03386, -0.1187] m'
+    image_value: '[1.377e-05, 0.03386, -0.1187] m'
+    relative: 0.5485770601193262
+    scaled: 0.180322
     scale: L
 artifacts:
   representations: {file: bolt.symmetry.npz, sha256: 29db9ec37e0bcda0d993090aa824c2a73f97584ac6ccc638e7e5dcc1fc826402}

@@ -76,11 +76,62 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
+- tol: 0.963
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: flying_arm_2__link2 CoM (s_xz)
 rejected:
+- name: r180_[0.787,0,-0.617]
+  description: rotation by 180 deg about [0.787,0,-0.617]
+  R: [[0.23820092789530145, -1.2663807122793053e-05, -0.9712158965901687], [-1.2663807122793067e-05, -0.9999999998704798,
+      9.933194614798772e-06], [-0.9712158965901688, 9.933194614798762e-06, -0.2382009280248216]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: flying_arm_2__j_bl_link1 by 1.81; --ignore-limits
+    keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.000119
+    momentum_angular: 0.966
+    composite_inertia: 0.296
+    gravity_torque: 0.0865
+    com: 0.0865
+    parameters: 1.58
+  diagnosis:
+  - source_link: flying_arm_2__link2
+    image_link: flying_arm_2__link2
+    quantity: CoM
+    source_value: '[3.249e-17, -0.1149, 0.08033] m'
+    image_value: '[-7.804e-18, -0.1149, -0.08033] m'
+    relative: 1.1459319724495727
+    scaled: 0.470303
+    scale: L
+    test: momentum_angular
+    contribution: 0.698
+  - source_link: flying_arm_2__link1
+    image_link: flying_arm_2__link1
+    quantity: CoM
+    source_value: '[-1.377e-05, -0.07871, 0.04153] m'
+    image_value: '[1.377e-05, -0.07871, -0.04153] m'
+    relative: 0.9334304939699596
+    scaled: 0.243183
+    scale: L
+    test: momentum_angular
+    contribution: 0.0961
+  - source_link: borinot__base_link
+    image_link: borinot__base_link
+    quantity: CoM
+    source_value: '[-0.01962, -0.00244, -0.004812] m'
+    image_value: '[0, 0.00244, 0.0202] m'
+    relative: 1.5806036303070754
+    scaled: 0.0941476
+    scale: L
 - name: s_n[0.617,0,0.787]
   description: reflection through the plane with normal [0.617,0,0.787]
-  R: [[0.23820092800324089, 2.0290132898776843e-06, -0.9712158966441385], [2.0290132898583754e-06, 0.9999999999945959,
-      2.586784408207056e-06], [-0.9712158966441385, 2.5867844081919107e-06, -0.23820092799783663]]
+  R: [[0.23820092800324089, 2.029013289645879e-06, -0.9712158966441387], [2.029013289887231e-06, 0.999999999994596,
+      2.586784408239307e-06], [-0.9712158966441385, 2.5867844081647663e-06, -0.23820092799783674]]
   stage: limits
   reason: 'maps the joint limits outside their ranges: flying_arm_2__j_bl_link1 by 1.81; --ignore-limits
     keeps it'
@@ -98,7 +149,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.02796 kg m^2
     image_value: izz 0.03981 kg m^2
-    relative: 0.31248410156243395
+    relative: 0.31248410156243406
     scaled: 0.441297
     scale: its largest entry
     test: composite_inertia
@@ -110,6 +161,48 @@ rejected:
     image_value: '[0, 0.00244, 0.0202] m'
     relative: 1.5623020642724132
     scaled: 0.0930575
+    scale: L
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: momentum_angular residual 0.963 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 1.63e-05
+    momentum_angular: 0.963
+    composite_inertia: 0.155
+    gravity_torque: 0.018
+    com: 0.018
+    parameters: 1.15
+  diagnosis:
+  - source_link: flying_arm_2__link2
+    image_link: flying_arm_2__link2
+    quantity: CoM
+    source_value: '[1.18e-06, -0.1149, 0.08033] m'
+    image_value: '[-4.079e-18, -0.1149, -0.08033] m'
+    relative: 1.1459379933755316
+    scaled: 0.470305
+    scale: L
+    test: momentum_angular
+    contribution: 0.765
+  - source_link: flying_arm_2__link1
+    image_link: flying_arm_2__link1
+    quantity: CoM
+    source_value: '[1.438e-05, -0.07871, 0.04154] m'
+    image_value: '[1.377e-05, -0.07871, -0.04153] m'
+    relative: 0.9334369375891344
+    scaled: 0.243184
+    scale: L
+    test: momentum_angular
+    contribution: 0.0987
+  - source_link: borinot__base_link
+    image_link: borinot__base_link
+    quantity: CoM
+    source_value: '[0, -0.00244, 0.0202] m'
+    image_value: '[0, 0.00244, 0.0202] m'
+    relative: 0.23984076919415823
+    scaled: 0.014286
     scale: L
 artifacts:
   representations: {file: borinot.symmetry.npz, sha256: f9d77468f01e6777b6e94b96b82dc13b95942aadc270546d3cb15df434c907ef}

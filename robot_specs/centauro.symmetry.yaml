@@ -195,6 +195,22 @@ ladder:
   keeps_gravity: true
   broken_by: ''
 rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of hip_pitch_1 through [0.25, 0.125, 0.1191] m; nearest
+    joint of the same type is hip_pitch_1, its line through [0.25, 0.125, -0.1191] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of hip_pitch_1 through [0.25, -0.125, 0.1191] m; nearest
+    joint of the same type is hip_pitch_2, its line through [0.25, -0.125, -0.1191] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -208,14 +224,14 @@ rejected:
     composite_inertia: 0.00623
     gravity_torque: 0.00288
     com: 0.00261
-    parameters: 1.0
+    parameters: 1.28
   diagnosis:
   - source_link: torso_2
     image_link: torso_2
     quantity: CoM
-    source_value: '[-0.0195, -0.004532, 0.1377] m'
-    image_value: '[-0.0195, 0.004532, 0.1377] m'
-    relative: 0.06514441334461496
+    source_value: '[-0.0195, -0.004532, 0.3937] m'
+    image_value: '[-0.0195, 0.004532, 0.3937] m'
+    relative: 0.022992806679257977
     scaled: 0.00941684
     scale: L
     test: momentum_linear
@@ -223,13 +239,29 @@ rejected:
   - source_link: D435_head_camera_link
     image_link: D435_head_camera_link
     quantity: CoM
-    source_value: '[0.03015, -0.0175, 0] m'
-    image_value: '[0.03015, 0.0175, 0] m'
-    relative: 1.003994211944975
-    scaled: 0.0363642
+    source_value: '[0.03015, -0.02366, 0] m'
+    image_value: '[0.03015, 0.02366, 0] m'
+    relative: 1.234721273773421
+    scaled: 0.0491659
     scale: L
     test: momentum_linear
     contribution: 0.202
+  - source_link: d435_head_motor
+    image_link: d435_head_motor
+    quantity: CoM
+    source_value: '[0, -0.006161, 0] m'
+    image_value: '[0, 0.006161, 0] m'
+    relative: 1.2801697298639814
+    scaled: 0.0128017
+    scale: L
+  - source_link: velodyne_motor
+    image_link: velodyne_motor
+    quantity: CoM
+    source_value: '[0, -0.006161, 0] m'
+    image_value: '[0, 0.006161, 0] m'
+    relative: 1.2801697298639814
+    scaled: 0.0128017
+    scale: L
   - source_link: neck_1
     image_link: neck_1
     quantity: rotational inertia

@@ -89,18 +89,18 @@ group:
     - source_link: link1
       image_link: link1
       quantity: CoM
-      source_value: '[0.008611, -2.173e-06, 0.03601] m'
-      image_value: '[0.008611, 2.173e-06, 0.03601] m'
-      relative: 0.0001173571941361977
+      source_value: '[0.0147, -2.173e-06, 0.03601] m'
+      image_value: '[0.0147, 2.173e-06, 0.03601] m'
+      relative: 0.0001117186650375354
       scaled: 1.83269e-05
       scale: L
       test: com
       contribution: 1.0
     link_residuals:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      link1: [0.0, 0.0, 0.000117357, 0.0, 0.0, 0.0, 0.0, 4.48699e-06, 0.0, 0.000125469, 0.0, 0.0, 0.0,
+      link1: [0.0, 0.0, 0.000111719, 0.0, 0.0, 0.0, 0.0, 4.48699e-06, 0.0, 0.000125469, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      link2: [0.0, 0.0, 3.83568e-09, 0.0, 0.0, 0.0, 0.0, 4.65445e-10, 0.0, 6.32409e-09, 0.0, 0.0, 0.0,
+      link2: [0.0, 0.0, 3.73549e-09, 0.0, 0.0, 0.0, 0.0, 4.65445e-10, 0.0, 6.32409e-09, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
@@ -119,6 +119,81 @@ ladder:
   elements: [e, s_xz]
   keeps_gravity: true
   broken_by: link1 CoM (s_xz)
-rejected: []
+- tol: 0.168
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, r180_z, s_xz, s_yz]
+  keeps_gravity: true
+  broken_by: link2 CoM (r180_z)
+rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.168 > tol 0.07
+  residuals:
+    mass_matrix_js: 3.52e-09
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 8.16e-06
+    com: 0.168
+    parameters: 0.756
+  diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.02408, -1.937e-10, 0.1009] m'
+    image_value: '[0.02408, 1.937e-10, 0.1009] m'
+    relative: 0.46428945774644026
+    scaled: 0.203087
+    scale: L
+    test: com
+    contribution: 0.671
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.0147, -2.173e-06, 0.03601] m'
+    image_value: '[0.0147, 2.173e-06, 0.03601] m'
+    relative: 0.7557554125263112
+    scaled: 0.123978
+    scale: L
+    test: com
+    contribution: 0.329
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.168 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.168
+    parameters: 0.756
+  diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.02408, 1.937e-10, 0.1009] m'
+    image_value: '[0.02408, 1.937e-10, 0.1009] m'
+    relative: 0.46428945774644026
+    scaled: 0.203087
+    scale: L
+    test: com
+    contribution: 0.671
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.0147, 2.173e-06, 0.03601] m'
+    image_value: '[0.0147, 2.173e-06, 0.03601] m'
+    relative: 0.7557554042689703
+    scaled: 0.123978
+    scale: L
+    test: com
+    contribution: 0.329
 artifacts:
   representations: {file: double_pendulum.symmetry.npz, sha256: 866012a18908b69ee7f7614959aa3ce66b03bdd3cc70b73efe10e0cf1c33fee3}

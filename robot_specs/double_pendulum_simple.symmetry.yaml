@@ -100,6 +100,13 @@ ladder:
   elements: [e, s_xz]
   keeps_gravity: true
   broken_by: ''
+- tol: 0.319
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, r180_z, s_xz, s_yz]
+  keeps_gravity: true
+  broken_by: link2 CoM (r180_z)
 rejected:
 - name: r180_x
   description: rotation by 180 deg about x
@@ -115,6 +122,40 @@ rejected:
     com: 0.0
     parameters: 0.0
   diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.319
+    parameters: 0.894
+  diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, -1.225e-17, 0.1] m'
+    image_value: '[0.0375, -6.352e-35, 0.1] m'
+    relative: 0.7022468831767834
+    scaled: 0.368577
+    scale: L
+    test: com
+    contribution: 0.692
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, -6.123e-18, 0.05] m'
+    image_value: '[0.025, -3.176e-35, 0.05] m'
+    relative: 0.8944271909999159
+    scaled: 0.245718
+    scale: L
+    test: com
+    contribution: 0.308
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -129,5 +170,107 @@ rejected:
     com: 0.0
     parameters: 0.0
   diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.319
+    parameters: 0.894
+  diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, -1.225e-17, 0.1] m'
+    image_value: '[0.0375, -6.352e-35, 0.1] m'
+    relative: 0.7022468831767834
+    scaled: 0.368577
+    scale: L
+    test: com
+    contribution: 0.692
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, -6.123e-18, 0.05] m'
+    image_value: '[0.025, -3.176e-35, 0.05] m'
+    relative: 0.8944271909999159
+    scaled: 0.245718
+    scale: L
+    test: com
+    contribution: 0.308
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.319 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.319
+    parameters: 0.894
+  diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, 0, 0.1] m'
+    image_value: '[0.0375, 0, 0.1] m'
+    relative: 0.7022468831767834
+    scaled: 0.368577
+    scale: L
+    test: com
+    contribution: 0.692
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, 0, 0.05] m'
+    image_value: '[0.025, 0, 0.05] m'
+    relative: 0.8944271909999159
+    scaled: 0.245718
+    scale: L
+    test: com
+    contribution: 0.308
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: com residual 0.319 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.319
+    parameters: 0.894
+  diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: CoM
+    source_value: '[-0.0375, 0, 0.1] m'
+    image_value: '[0.0375, 0, 0.1] m'
+    relative: 0.7022468831767834
+    scaled: 0.368577
+    scale: L
+    test: com
+    contribution: 0.692
+  - source_link: link1
+    image_link: link1
+    quantity: CoM
+    source_value: '[-0.025, 0, 0.05] m'
+    image_value: '[0.025, 0, 0.05] m'
+    relative: 0.8944271909999159
+    scaled: 0.245718
+    scale: L
+    test: com
+    contribution: 0.308
 artifacts:
   representations: {file: double_pendulum_simple.symmetry.npz, sha256: 866012a18908b69ee7f7614959aa3ce66b03bdd3cc70b73efe10e0cf1c33fee3}

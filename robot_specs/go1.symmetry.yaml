@@ -115,9 +115,9 @@ group:
     - source_link: RL_calf
       image_link: RR_calf
       quantity: CoM
-      source_value: '[0.006197, -0.001408, -0.1167] m'
-      image_value: '[0.006197, 0.001408, -0.1167] m'
-      relative: 0.02409557943882187
+      source_value: '[0.006197, -0.08141, -0.1167] m'
+      image_value: '[0.006197, -0.07859, -0.1167] m'
+      relative: 0.019772537055135354
       scaled: 0.0065944
       scale: L
       test: mass_matrix_js
@@ -125,9 +125,9 @@ group:
     - source_link: FL_calf
       image_link: FR_calf
       quantity: CoM
-      source_value: '[0.006197, -0.001408, -0.1167] m'
-      image_value: '[0.006197, 0.001408, -0.1167] m'
-      relative: 0.02409557943882187
+      source_value: '[0.006197, -0.08141, -0.1167] m'
+      image_value: '[0.006197, -0.07859, -0.1167] m'
+      relative: 0.019772537055135354
       scaled: 0.0065944
       scale: L
       test: mass_matrix_js
@@ -145,19 +145,19 @@ group:
         0.0, 0.0]
       FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_calf: [0.0, 0.0, 0.0240956, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
+      FL_calf: [0.0, 0.0, 0.0197725, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_calf: [0.0, 0.0, 0.0240956, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
+      FR_calf: [0.0, 0.0, 0.0199959, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_calf: [0.0, 0.0, 0.0240956, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
+      RL_calf: [0.0, 0.0, 0.0197725, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_calf: [0.0, 0.0, 0.0240956, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
+      RR_calf: [0.0, 0.0, 0.0199959, 0.0, 0.0, 0.0, 0.0, 0.000330277, 0.0, 0.00268334, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
@@ -181,57 +181,57 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.52, FR_calf_joint by 2.52, RL_calf_joint
-    by 2.52 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
+    by 2.58 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0387
-    momentum_linear: 0.0792
-    momentum_angular: 0.0707
-    composite_inertia: 0.0229
-    gravity_torque: 0.00408
-    com: 0.00448
+    mass_matrix_js: 0.0612
+    momentum_linear: 0.0985
+    momentum_angular: 0.0824
+    composite_inertia: 0.0233
+    gravity_torque: 0.00477
+    com: 0.00491
     parameters: 0.927
   diagnosis:
   - source_link: RR_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236713
     scaled: 0.0156523
     scale: L
     test: momentum_linear
-    contribution: 0.171
+    contribution: 0.145
   - source_link: FR_thigh
     image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236713
     scaled: 0.0156523
     scale: L
     test: momentum_linear
-    contribution: 0.148
+    contribution: 0.137
   - source_link: FL_thigh
     image_link: FL_thigh
     quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    source_value: '[0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, 0.06195, -0.03345] m'
+    relative: 0.09483527225236713
     scaled: 0.0156523
     scale: L
     test: momentum_linear
-    contribution: 0.134
+    contribution: 0.135
   - source_link: RL_thigh
     image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    source_value: '[0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, 0.06195, -0.03345] m'
+    relative: 0.09483527225236713
     scaled: 0.0156523
     scale: L
     test: momentum_linear
-    contribution: 0.0905
+    contribution: 0.0844
   - source_link: camera_rearDown
     image_link: camera_rearDown
     quantity: CoM
@@ -240,41 +240,125 @@ rejected:
     relative: 0.927055527931677
     scaled: 0.204436
     scale: L
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.08800739492925075
+    scaled: 0.0290238
+    scale: L
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.08800739492925075
+    scaled: 0.0290238
+    scale: L
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.08702444043371775
+    scaled: 0.0290238
+    scale: L
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.08702444043371775
+    scaled: 0.0290238
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.52, FR_calf_joint by 2.52, RL_calf_joint
-    by 2.52 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
+    by 2.58 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.039
-    momentum_linear: 0.0793
-    momentum_angular: 0.0702
-    composite_inertia: 0.0231
-    gravity_torque: 0.00629
-    com: 0.00619
+    mass_matrix_js: 0.0617
+    momentum_linear: 0.0986
+    momentum_angular: 0.0826
+    composite_inertia: 0.023
+    gravity_torque: 0.00657
+    com: 0.00652
     parameters: 1.95
   diagnosis:
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236713
     scaled: 0.0156523
     scale: L
     test: momentum_linear
-    contribution: 0.306
+    contribution: 0.294
   - source_link: RL_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644981983
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236713
     scaled: 0.0156523
     scale: L
     test: momentum_linear
-    contribution: 0.285
+    contribution: 0.248
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
+    scaled: 0.0297635
+    scale: L
+    test: momentum_linear
+    contribution: 0.11
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
+    scaled: 0.0297635
+    scale: L
+    test: momentum_linear
+    contribution: 0.0808
   - source_link: imu_link
     image_link: imu_link
     quantity: CoM
@@ -283,21 +367,53 @@ rejected:
     relative: 1.9456299629789884
     scaled: 0.313212
     scale: L
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: FR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
-    scaled: 0.0156523
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846507
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: FR_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644981983
-    scaled: 0.0156523
+    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.09025040950534954
+    scaled: 0.0297635
+    scale: L
+  - source_link: RR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.09025040950534954
+    scaled: 0.0297635
     scale: L
 - name: r180_y
   description: rotation by 180 deg about y
@@ -336,15 +452,15 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.52, FR_calf_joint by 2.52, RL_calf_joint
-    by 2.52 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
+    by 2.58 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0387
-    momentum_linear: 0.08
-    momentum_angular: 0.116
-    composite_inertia: 0.0299
-    gravity_torque: 0.0445
-    com: 0.0457
+    mass_matrix_js: 0.0612
+    momentum_linear: 0.0992
+    momentum_angular: 0.123
+    composite_inertia: 0.0282
+    gravity_torque: 0.0453
+    com: 0.046
     parameters: 2.39
   diagnosis:
   - source_link: trunk
@@ -356,37 +472,37 @@ rejected:
     scaled: 0.104443
     scale: L
     test: momentum_angular
-    contribution: 0.373
+    contribution: 0.257
+  - source_link: FR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.08800739492925075
+    scaled: 0.0290238
+    scale: L
+    test: momentum_angular
+    contribution: 0.0959
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236753
     scaled: 0.0156523
     scale: L
     test: momentum_angular
-    contribution: 0.105
+    contribution: 0.0871
   - source_link: FL_thigh
     image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    source_value: '[0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, 0.06195, -0.03345] m'
+    relative: 0.09483527225236753
     scaled: 0.0156523
     scale: L
     test: momentum_angular
-    contribution: 0.0898
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
-    scaled: 0.142439
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0526
+    contribution: 0.0745
   - source_link: ultraSound_left
     image_link: camera_face
     quantity: CoM
@@ -395,35 +511,75 @@ rejected:
     relative: 2.3868089255520624
     scaled: 0.552196
     scale: L
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RL_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
-    scaled: 0.0156523
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: RR_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
-    scaled: 0.0156523
+    source_value: '[-0.006197, -0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.08800739492925075
+    scaled: 0.0290238
+    scale: L
+  - source_link: FL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.08702444043371775
+    scaled: 0.0290238
+    scale: L
+  - source_link: RL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.08702444043371775
+    scaled: 0.0290238
     scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.52, FR_calf_joint by 2.52, RL_calf_joint
-    by 2.52 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
+    by 2.58 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.039
-    momentum_linear: 0.0801
-    momentum_angular: 0.116
-    composite_inertia: 0.0296
-    gravity_torque: 0.0446
-    com: 0.0459
+    mass_matrix_js: 0.0617
+    momentum_linear: 0.0993
+    momentum_angular: 0.124
+    composite_inertia: 0.0279
+    gravity_torque: 0.0453
+    com: 0.0462
     parameters: 2.39
   diagnosis:
   - source_link: trunk
@@ -435,37 +591,37 @@ rejected:
     scaled: 0.104862
     scale: L
     test: momentum_angular
-    contribution: 0.383
+    contribution: 0.263
+  - source_link: FR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.09025040950534954
+    scaled: 0.0297635
+    scale: L
+    test: momentum_angular
+    contribution: 0.0972
   - source_link: FR_thigh
     image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    source_value: '[0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, 0.06195, -0.03345] m'
+    relative: 0.09483527225236753
     scaled: 0.0156523
     scale: L
     test: momentum_angular
-    contribution: 0.109
+    contribution: 0.0903
   - source_link: FL_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
+    source_value: '[0.003342, -0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 0.09483527225236753
     scaled: 0.0156523
     scale: L
     test: momentum_angular
-    contribution: 0.0848
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
-    scaled: 0.142439
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0519
+    contribution: 0.0716
   - source_link: ultraSound_right
     image_link: camera_face
     quantity: CoM
@@ -474,21 +630,61 @@ rejected:
     relative: 2.3868089255520624
     scaled: 0.552196
     scale: L
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RL_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003342, 0.01805, -0.03345] m'
-    image_value: '[-0.003342, 0.01805, -0.03345] m'
-    relative: 0.17516326644982055
-    scaled: 0.0156523
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.0002185 kg m^2
+    image_value: ixz -0.0002185 kg m^2
+    relative: 0.09970404218846518
+    scaled: 0.142439
+    scale: its largest entry
+  - source_link: RR_calf
+    image_link: FL_calf
     quantity: CoM
-    source_value: '[0.003342, -0.01805, -0.03345] m'
-    image_value: '[-0.003342, -0.01805, -0.03345] m'
-    relative: 0.17516326644982055
-    scaled: 0.0156523
+    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 0.09025040950534954
+    scaled: 0.0297635
+    scale: L
+  - source_link: FL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
+    scaled: 0.0297635
+    scale: L
+  - source_link: RL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 0.0892424027825248
+    scaled: 0.0297635
     scale: L
 - name: i
   description: inversion through the base origin

@@ -156,33 +156,33 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.66, FR_calf_joint by 2.66, RL_calf_joint
-    by 2.66 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.72, FR_calf_joint by 2.72, RL_calf_joint
+    by 2.72 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0418
-    momentum_linear: 0.0842
-    momentum_angular: 0.0714
-    composite_inertia: 0.0215
-    gravity_torque: 0.0119
-    com: 0.0128
+    mass_matrix_js: 0.0589
+    momentum_linear: 0.0919
+    momentum_angular: 0.0804
+    composite_inertia: 0.0233
+    gravity_torque: 0.012
+    com: 0.0127
     parameters: 0.493
   diagnosis:
-  - source_link: RR_thigh
-    image_link: RR_thigh
+  - source_link: FR_thigh
+    image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.017616
     scale: L
     test: momentum_linear
-    contribution: 0.142
-  - source_link: RL_thigh
-    image_link: RL_thigh
+    contribution: 0.168
+  - source_link: RR_thigh
+    image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.017616
     scale: L
     test: momentum_linear
@@ -190,23 +190,23 @@ rejected:
   - source_link: FL_thigh
     image_link: FL_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.017616
     scale: L
     test: momentum_linear
-    contribution: 0.118
-  - source_link: FR_thigh
-    image_link: FR_thigh
+    contribution: 0.0999
+  - source_link: RL_thigh
+    image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.017616
     scale: L
     test: momentum_linear
-    contribution: 0.111
+    contribution: 0.0909
   - source_link: base
     image_link: base
     quantity: CoM
@@ -214,42 +214,106 @@ rejected:
     image_value: '[0.02111, 0, -0.005366] m'
     relative: 0.49267185226913346
     scaled: 0.0252747
+    scale: L
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
     scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.66, FR_calf_joint by 2.66, RL_calf_joint
-    by 2.66 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.72, FR_calf_joint by 2.72, RL_calf_joint
+    by 2.72 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0418
-    momentum_linear: 0.0842
-    momentum_angular: 0.0714
-    composite_inertia: 0.0216
-    gravity_torque: 0.0119
-    com: 0.0128
+    mass_matrix_js: 0.0589
+    momentum_linear: 0.0919
+    momentum_angular: 0.0804
+    composite_inertia: 0.0233
+    gravity_torque: 0.012
+    com: 0.0127
     parameters: 0.493
   diagnosis:
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.017616
-    scale: L
-    test: momentum_linear
-    contribution: 0.286
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.017616
     scale: L
     test: momentum_linear
-    contribution: 0.275
+    contribution: 0.29
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
+    scaled: 0.017616
+    scale: L
+    test: momentum_linear
+    contribution: 0.234
   - source_link: base
     image_link: base
     quantity: CoM
@@ -258,21 +322,69 @@ rejected:
     relative: 0.49267185226913346
     scaled: 0.0252747
     scale: L
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
+    scaled: 0.146201
+    scale: its largest entry
   - source_link: FR_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.017616
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
+    scaled: 0.146201
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985445
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: FL_calf
+    image_link: FR_calf
     quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.017616
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: FR_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: RR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
     scale: L
 - name: r180_y
   description: rotation by 180 deg about y
@@ -306,12 +418,12 @@ rejected:
   reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
     FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0418
-    momentum_linear: 0.0846
-    momentum_angular: 0.113
-    composite_inertia: 0.0272
-    gravity_torque: 0.0464
-    com: 0.0475
+    mass_matrix_js: 0.0589
+    momentum_linear: 0.0925
+    momentum_angular: 0.119
+    composite_inertia: 0.026
+    gravity_torque: 0.047
+    com: 0.0478
     parameters: 1.94
   diagnosis:
   - source_link: base
@@ -323,27 +435,27 @@ rejected:
     scaled: 0.0994408
     scale: L
     test: momentum_angular
-    contribution: 0.366
+    contribution: 0.295
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.017616
     scale: L
     test: momentum_angular
-    contribution: 0.127
+    contribution: 0.108
   - source_link: FL_thigh
     image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.017616
     scale: L
     test: momentum_angular
-    contribution: 0.107
+    contribution: 0.0956
   - source_link: FL_thigh
     image_link: RL_thigh
     quantity: rotational inertia
@@ -353,7 +465,7 @@ rejected:
     scaled: 0.146201
     scale: its largest entry
     test: momentum_angular
-    contribution: 0.0571
+    contribution: 0.0516
   - source_link: FR_thigh
     image_link: RR_thigh
     quantity: rotational inertia
@@ -362,23 +474,53 @@ rejected:
     relative: 0.10183633914985456
     scaled: 0.146201
     scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0561
   - source_link: RL_thigh
     image_link: FL_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.017616
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
+    scaled: 0.146201
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FR_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: FL_calf
+    image_link: RL_calf
     quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.017616
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: FR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: RL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: RR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
     scale: L
 - name: r180_z
   description: rotation by 180 deg about z
@@ -387,12 +529,12 @@ rejected:
   reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
     FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0418
-    momentum_linear: 0.0846
-    momentum_angular: 0.113
-    composite_inertia: 0.0273
-    gravity_torque: 0.0464
-    com: 0.0475
+    mass_matrix_js: 0.0589
+    momentum_linear: 0.0925
+    momentum_angular: 0.119
+    composite_inertia: 0.0261
+    gravity_torque: 0.047
+    com: 0.0478
     parameters: 1.94
   diagnosis:
   - source_link: base
@@ -404,27 +546,27 @@ rejected:
     scaled: 0.0994408
     scale: L
     test: momentum_angular
-    contribution: 0.366
+    contribution: 0.295
   - source_link: FR_thigh
     image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.017616
     scale: L
     test: momentum_angular
-    contribution: 0.122
+    contribution: 0.102
   - source_link: FL_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
+    source_value: '[0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 0.09319819450250404
     scaled: 0.017616
     scale: L
     test: momentum_angular
-    contribution: 0.112
+    contribution: 0.101
   - source_link: FR_thigh
     image_link: RL_thigh
     quantity: rotational inertia
@@ -434,7 +576,7 @@ rejected:
     scaled: 0.146201
     scale: its largest entry
     test: momentum_angular
-    contribution: 0.0571
+    contribution: 0.0506
   - source_link: FL_thigh
     image_link: RR_thigh
     quantity: rotational inertia
@@ -443,23 +585,53 @@ rejected:
     relative: 0.10183633914985456
     scaled: 0.146201
     scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0561
   - source_link: RL_thigh
     image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0223, -0.0327] m'
-    image_value: '[-0.00374, 0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.017616
-    scale: L
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
+    scaled: 0.146201
+    scale: its largest entry
   - source_link: RR_thigh
     image_link: FL_thigh
+    quantity: rotational inertia
+    source_value: ixz 0.000289 kg m^2
+    image_value: ixz -0.000289 kg m^2
+    relative: 0.10183633914985456
+    scaled: 0.146201
+    scale: its largest entry
+  - source_link: FL_calf
+    image_link: RR_calf
     quantity: CoM
-    source_value: '[0.00374, -0.0223, -0.0327] m'
-    image_value: '[-0.00374, -0.0223, -0.0327] m'
-    relative: 0.18814603062647897
-    scaled: 0.017616
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: FR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: RL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.00548, -0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
+    scale: L
+  - source_link: RR_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, 0.09453, -0.115] m'
+    relative: 0.07357526653767903
+    scaled: 0.0258117
     scale: L
 - name: i
   description: inversion through the base origin

@@ -199,34 +199,296 @@ rejected:
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of left_shoulder_Z to [0.008, 0.324, 0.21] m; nearest joint
-    of the same type is left_shoulder_Z at [0.008, 0.474, 0.21] m'
-  residuals: {}
-  diagnosis: []
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: middle_thoracic_Y by 3.14, middle_cervical_Y by
+    3.14, left_elbow_Y by 2.79 (+3 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.13
+    momentum_linear: 0.0539
+    momentum_angular: 0.0515
+    composite_inertia: 0.0443
+    gravity_torque: 0.0107
+    com: 0.00929
+    parameters: 0.693
+  diagnosis:
+  - source_link: middle_thorax
+    image_link: middle_thorax
+    quantity: rotational inertia
+    source_value: ixy -0.02428 kg m^2
+    image_value: ixy 0.02428 kg m^2
+    relative: 0.6933730783270398
+    scaled: 1.16901
+    scale: its largest entry
+  - source_link: left_clavicle
+    image_link: left_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.47332934035368496
+    scaled: 0.6868
+    scale: its largest entry
+  - source_link: right_clavicle
+    image_link: right_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.47332934035368496
+    scaled: 0.6868
+    scale: its largest entry
+  - source_link: left_hand
+    image_link: left_hand
+    quantity: rotational inertia
+    source_value: iyz 0.0006 kg m^2
+    image_value: iyz -0.0006 kg m^2
+    relative: 0.2520112225915213
+    scaled: 0.349568
+    scale: its largest entry
+  - source_link: right_hand
+    image_link: right_hand
+    quantity: rotational inertia
+    source_value: iyz 0.0006 kg m^2
+    image_value: iyz -0.0006 kg m^2
+    relative: 0.2520112225915213
+    scaled: 0.349568
+    scale: its largest entry
+  - source_link: left_upperarm_virtual
+    image_link: left_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.008, -0.075, 0] m'
+    image_value: '[-0.008, -0.075, 0] m'
+    relative: 0.21212996278441149
+    scaled: 0.0157815
+    scale: L
+  - source_link: right_upperarm_virtual
+    image_link: right_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.008, -0.075, 0] m'
+    image_value: '[-0.008, -0.075, 0] m'
+    relative: 0.21212996278441149
+    scaled: 0.0157815
+    scale: L
+  - source_link: left_lowerarm
+    image_link: left_lowerarm
+    quantity: rotational inertia
+    source_value: iyz 0.00067 kg m^2
+    image_value: iyz -0.00067 kg m^2
+    relative: 0.1668741922992408
+    scaled: 0.230112
+    scale: its largest entry
+  - source_link: right_lowerarm
+    image_link: right_lowerarm
+    quantity: rotational inertia
+    source_value: iyz 0.00067 kg m^2
+    image_value: iyz -0.00067 kg m^2
+    relative: 0.1668741922992408
+    scaled: 0.230112
+    scale: its largest entry
+  - source_link: left_upperleg
+    image_link: right_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.1478524986774226
+    scaled: 0.0276176
+    scale: L
+  - source_link: right_upperleg
+    image_link: left_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.1478524986774226
+    scaled: 0.0276176
+    scale: L
+  - source_link: left_foot
+    image_link: right_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.13636081902044722
+    scaled: 0.00986342
+    scale: L
+  - source_link: right_foot
+    image_link: left_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.13636081902044722
+    scaled: 0.00986342
+    scale: L
+  - source_link: left_upperarm
+    image_link: left_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.11173572234462747
+    scaled: 0.0138088
+    scale: L
+  - source_link: right_upperarm
+    image_link: right_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.11173572234462747
+    scaled: 0.0138088
+    scale: L
 - name: s_n[0.975,0.224,0]
   description: reflection through the plane with normal [0.975,0.224,0]
-  R: [[-0.8995156235160033, -0.43688859340868075, 0.0], [-0.43688859340868086, 0.8995156235160032, 0.0],
+  R: [[-0.8995156235160033, -0.4368885934086808, 0.0], [-0.4368885934086808, 0.8995156235160034, 0.0],
     [0.0, 0.0, 1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of left_shoulder_Z to [-0.1487, 0.2879, -0.21] m; nearest joint
-    of the same type is left_shoulder_Z at [-0.2143, 0.4229, -0.21] m'
-  residuals: {}
-  diagnosis: []
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: middle_lumbar_X by 3.14, middle_thoracic_Y by 3.14,
+    middle_cervical_Y by 3.14 (+11 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.13
+    momentum_linear: 0.0539
+    momentum_angular: 0.0632
+    composite_inertia: 0.07
+    gravity_torque: 0.0147
+    com: 0.0144
+    parameters: 1.21
+  diagnosis:
+  - source_link: middle_pelvis
+    image_link: middle_pelvis
+    quantity: CoM
+    source_value: '[-0.01606, -0.03559, -0.001] m'
+    image_value: '[0.03, -0.025, -0.001] m'
+    relative: 1.2099597094522925
+    scaled: 0.0466204
+    scale: L
+  - source_link: middle_thorax
+    image_link: middle_thorax
+    quantity: rotational inertia
+    source_value: ixy -0.02428 kg m^2
+    image_value: ixy 0.02428 kg m^2
+    relative: 0.6933730783270396
+    scaled: 1.16901
+    scale: its largest entry
+  - source_link: left_clavicle
+    image_link: left_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.4733293403536848
+    scaled: 0.6868
+    scale: its largest entry
+  - source_link: right_clavicle
+    image_link: right_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.4733293403536848
+    scaled: 0.6868
+    scale: its largest entry
+  - source_link: left_hand
+    image_link: left_hand
+    quantity: rotational inertia
+    source_value: iyz 0.0006 kg m^2
+    image_value: iyz -0.0006 kg m^2
+    relative: 0.25201122259152126
+    scaled: 0.349568
+    scale: its largest entry
+  - source_link: right_hand
+    image_link: right_hand
+    quantity: rotational inertia
+    source_value: iyz 0.0006 kg m^2
+    image_value: iyz -0.0006 kg m^2
+    relative: 0.25201122259152126
+    scaled: 0.349568
+    scale: its largest entry
+  - source_link: left_upperarm_virtual
+    image_link: left_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.02557, -0.07096, 0] m'
+    image_value: '[0.03996, -0.06397, -4.886e-17] m'
+    relative: 0.21212996278441154
+    scaled: 0.0157815
+    scale: L
+  - source_link: right_upperarm_virtual
+    image_link: right_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.02557, -0.07096, 0] m'
+    image_value: '[0.03996, -0.06397, 6.216e-17] m'
+    relative: 0.21212996278441154
+    scaled: 0.0157815
+    scale: L
+  - source_link: left_lowerarm
+    image_link: left_lowerarm
+    quantity: rotational inertia
+    source_value: iyz 0.00067 kg m^2
+    image_value: iyz -0.00067 kg m^2
+    relative: 0.16687419229924075
+    scaled: 0.230112
+    scale: its largest entry
+  - source_link: right_lowerarm
+    image_link: right_lowerarm
+    quantity: rotational inertia
+    source_value: iyz 0.00067 kg m^2
+    image_value: iyz -0.00067 kg m^2
+    relative: 0.16687419229924075
+    scaled: 0.230112
+    scale: its largest entry
+  - source_link: left_upperleg
+    image_link: left_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.1478524986774226
+    scaled: 0.0276176
+    scale: L
+  - source_link: right_upperleg
+    image_link: right_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.1478524986774226
+    scaled: 0.0276176
+    scale: L
+  - source_link: right_foot
+    image_link: right_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.13636081902044722
+    scaled: 0.00986342
+    scale: L
+  - source_link: left_foot
+    image_link: left_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.13636081902044703
+    scaled: 0.00986342
+    scale: L
+  - source_link: left_upperarm
+    image_link: left_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.11173572234462724
+    scaled: 0.0138088
+    scale: L
+  - source_link: right_upperarm
+    image_link: right_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.11173572234462724
+    scaled: 0.0138088
+    scale: L
 - name: r180_[0.224,-0.975,0]
   description: rotation by 180 deg about [0.224,-0.975,0]
-  R: [[-0.8995156235160033, -0.43688859340868075, 0.0], [-0.43688859340868086, 0.8995156235160032, 0.0],
+  R: [[-0.8995156235160033, -0.4368885934086808, 0.0], [-0.4368885934086808, 0.8995156235160034, 0.0],
     [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: middle_thoracic_Y by 3.14, middle_lumbar_Z by 2.81,
-    left_hip_Y by 2.62 (+6 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: middle_lumbar_X by 3.14, left_hip_Y by 2.62, right_hip_Y
+    by 2.62 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.00287
-    momentum_linear: 0.0156
-    momentum_angular: 0.0274
-    composite_inertia: 0.0569
-    gravity_torque: 0.00944
-    com: 0.00924
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0264
+    composite_inertia: 0.0581
+    gravity_torque: 0.00665
+    com: 0.00665
     parameters: 1.21
   diagnosis:
   - source_link: middle_pelvis
@@ -234,20 +496,10 @@ rejected:
     quantity: CoM
     source_value: '[-0.01606, -0.03559, 0.001] m'
     image_value: '[0.03, -0.025, -0.001] m'
-    relative: 1.2110424148133323
+    relative: 1.211042414813332
     scaled: 0.0466621
     scale: L
     test: composite_inertia
-    contribution: 0.739
-  - source_link: middle_abdomen
-    image_link: middle_abdomen
-    quantity: rotational inertia
-    source_value: ixy -0.01968 kg m^2
-    image_value: ixy 0.01968 kg m^2
-    relative: 0.6942494745303361
-    scaled: 1.17057
-    scale: its largest entry
-    test: composite_inertia
-    contribution: 0.109
+    contribution: 0.966
 artifacts:
   representations: {file: human.symmetry.npz, sha256: 4770fef53079ca1afa2b2a3dd2efc81fb986e4e25cfd091db73013ab6b470cea}

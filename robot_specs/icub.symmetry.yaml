@@ -209,14 +209,14 @@ rejected:
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
   reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
-    by 3.14 (+17 more); --ignore-limits keeps it'
+    by 3.14 (+9 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.345
-    momentum_linear: 0.0447
-    momentum_angular: 0.0465
-    composite_inertia: 0.0254
-    gravity_torque: 0.0111
-    com: 0.00825
+    mass_matrix_js: 0.315
+    momentum_linear: 0.0448
+    momentum_angular: 0.0447
+    composite_inertia: 0.0246
+    gravity_torque: 0.0101
+    com: 0.00762
     parameters: 96.0
   diagnosis:
   - source_link: l_upper_leg
@@ -228,7 +228,7 @@ rejected:
     scaled: 1.42322
     scale: its largest entry
     test: mass_matrix_js
-    contribution: 0.175
+    contribution: 0.645
   - source_link: l_lower_leg
     image_link: r_lower_leg
     quantity: rotational inertia
@@ -238,19 +238,19 @@ rejected:
     scaled: 1.39574
     scale: its largest entry
     test: mass_matrix_js
-    contribution: 0.165
+    contribution: 0.543
   - source_link: r_upper_leg
     image_link: l_upper_leg
     quantity: rotational inertia
-    source_value: ixx 1.402e-36 kg m^2
+    source_value: ixx 1.403e-36 kg m^2
     image_value: ixx 0.007591 kg m^2
-    relative: 95.96666447476447
+    relative: 95.96666447476446
     scaled: 95.9667
     scale: its largest entry
   - source_link: r_lower_leg
     image_link: l_lower_leg
     quantity: rotational inertia
-    source_value: iyy 4.493e-27 kg m^2
+    source_value: iyy 4.497e-27 kg m^2
     image_value: iyy 0.004451 kg m^2
     relative: 55.17757757236755
     scaled: 55.1776
@@ -260,7 +260,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 5.421e-20 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 8.779604715746148
+    relative: 8.779604715746144
     scaled: 8.7796
     scale: its largest entry
   - source_link: r_hip_2
@@ -268,7 +268,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy -5.421e-20 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 8.64333265795158
+    relative: 8.643332657951579
     scaled: 8.64333
     scale: its largest entry
   - source_link: r_hip_1
@@ -276,16 +276,16 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 6.894242529161511
+    relative: 6.894242529161512
     scaled: 6.89424
     scale: its largest entry
   - source_link: chest
     image_link: chest
     quantity: joint origin
-    source_value: '[0.0055, -1.459e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
-    relative: 1.8837337191445134
-    scaled: 0.0188373
+    source_value: '[0.0055, -1.46e-08, 4.041e-08] m'
+    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
+    relative: 1.8837739771244995
+    scaled: 0.0188377
     scale: L
   - source_link: l_hip_1
     image_link: r_hip_1
@@ -316,7 +316,7 @@ rejected:
     quantity: CoM
     source_value: '[9.406e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
-    relative: 0.7067478155054809
+    relative: 0.7067478156490107
     scaled: 0.0214766
     scale: L
   - source_link: l_shoulder_2
@@ -324,79 +324,39 @@ rejected:
     quantity: CoM
     source_value: '[-9.394e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
-    relative: 0.7067477160904624
+    relative: 0.7067477162339914
     scaled: 0.0214766
-    scale: L
-  - source_link: l_hand
-    image_link: l_hand
-    quantity: CoM
-    source_value: '[0.06822, -0.01851, 0.007001] m'
-    image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.24762151025873183
-    scaled: 0.0301225
-    scale: L
-  - source_link: r_hand
-    image_link: r_hand
-    quantity: CoM
-    source_value: '[0.06822, -0.01851, -0.007001] m'
-    image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.2476172499984378
-    scaled: 0.030122
-    scale: L
-  - source_link: r_forearm
-    image_link: r_forearm
-    quantity: CoM
-    source_value: '[0.0003469, -0.066, 0.004759] m'
-    image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423568104283646
-    scaled: 0.0163447
-    scale: L
-  - source_link: l_forearm
-    image_link: l_forearm
-    quantity: CoM
-    source_value: '[-0.0003465, 0.066, -0.004759] m'
-    image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14423529632422014
-    scaled: 0.0163446
-    scale: L
-  - source_link: l_shoulder_1
-    image_link: l_shoulder_1
-    quantity: CoM
-    source_value: '[5.088e-06, 0.0187, 0.00119] m'
-    image_value: '[-5e-06, 0.0187, -0.00119] m'
-    relative: 0.12701693899889513
-    scaled: 0.00407575
     scale: L
   - source_link: r_shoulder_1
     image_link: r_shoulder_1
-    quantity: CoM
-    source_value: '[-4.912e-06, 0.0187, -0.00119] m'
-    image_value: '[5e-06, 0.0187, 0.00119] m'
-    relative: 0.12701690710784613
-    scaled: 0.00407575
-    scale: L
+    quantity: rotational inertia
+    source_value: iyz -4.22e-06 kg m^2
+    image_value: iyz 4.22e-06 kg m^2
+    relative: 0.07066751396217458
+    scaled: 0.0970416
+    scale: its largest entry
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
   reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
-    by 3.14 (+18 more); --ignore-limits keeps it'
+    by 3.14 (+10 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.215
-    momentum_linear: 0.0447
-    momentum_angular: 0.0348
-    composite_inertia: 0.0281
-    gravity_torque: 0.0111
-    com: 0.00825
+    mass_matrix_js: 0.0132
+    momentum_linear: 0.0448
+    momentum_angular: 0.0351
+    composite_inertia: 0.0285
+    gravity_torque: 0.0101
+    com: 0.00762
     parameters: 1.88
   diagnosis:
   - source_link: chest
     image_link: chest
     quantity: joint origin
-    source_value: '[0.0055, 1.459e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
-    relative: 1.8837337191378811
-    scaled: 0.0188373
+    source_value: '[0.0055, 1.46e-08, 4.041e-08] m'
+    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
+    relative: 1.8837739771178672
+    scaled: 0.0188377
     scale: L
   - source_link: l_shoulder_1
     image_link: r_shoulder_1
@@ -411,7 +371,7 @@ rejected:
     quantity: CoM
     source_value: '[-9.393e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
-    relative: 0.7066683623981715
+    relative: 0.706668362541723
     scaled: 0.0214742
     scale: L
   - source_link: r_shoulder_2
@@ -419,7 +379,7 @@ rejected:
     quantity: CoM
     source_value: '[9.405e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
-    relative: 0.7066683623946829
+    relative: 0.7066683625382316
     scaled: 0.0214742
     scale: L
   - source_link: r_shoulder_1
@@ -430,22 +390,6 @@ rejected:
     relative: 0.5408767501975992
     scaled: 0.742739
     scale: its largest entry
-  - source_link: r_hand
-    image_link: l_hand
-    quantity: CoM
-    source_value: '[0.06822, -0.01851, 0.007001] m'
-    image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.24762367491770768
-    scaled: 0.0301228
-    scale: L
-  - source_link: l_hand
-    image_link: r_hand
-    quantity: CoM
-    source_value: '[0.06822, -0.01851, -0.007001] m'
-    image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.24761508534594334
-    scaled: 0.0301217
-    scale: L
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
@@ -467,52 +411,37 @@ rejected:
     quantity: CoM
     source_value: '[-0.0054, -0.00163, 0.0172] m'
     image_value: '[-0.0054, 0.00163, 0.0172] m'
-    relative: 0.1801045876272971
-    scaled: 0.00558292
+    relative: 0.18010836272212585
+    scaled: 0.00558304
     scale: L
   - source_link: r_ankle_1
     image_link: r_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, -0.0172] m'
     image_value: '[-0.0054, 0.00163, -0.0172] m'
-    relative: 0.18009954472705278
+    relative: 0.1800995444881955
     scaled: 0.00558276
-    scale: L
-  - source_link: l_forearm
-    image_link: r_forearm
-    quantity: CoM
-    source_value: '[0.0003469, -0.066, 0.004759] m'
-    image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423568102796602
-    scaled: 0.0163447
-    scale: L
-  - source_link: r_forearm
-    image_link: l_forearm
-    quantity: CoM
-    source_value: '[-0.0003466, 0.066, -0.004759] m'
-    image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14423529632590545
-    scaled: 0.0163446
     scale: L
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: neck_roll by 0.175; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: l_hip_pitch by 3.14, l_hip_yaw by 3.14, r_hip_pitch
+    by 3.14 (+4 more); --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.319
-    momentum_linear: 3.73e-05
+    momentum_linear: 3.7e-05
     momentum_angular: 0.0384
     composite_inertia: 0.0149
-    gravity_torque: 6.64e-06
-    com: 5.59e-06
+    gravity_torque: 6.18e-06
+    com: 4.97e-06
     parameters: 96.0
   diagnosis:
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
-    image_value: ixx 4.655e-45 kg m^2
+    image_value: ixx -2.004e-45 kg m^2
     relative: 1.0
     scaled: 1.42322
     scale: its largest entry
@@ -551,7 +480,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy -1.588e-24 kg m^2
     image_value: iyy 0.004451 kg m^2
-    relative: 55.177577572367575
+    relative: 55.17757757236756
     scaled: 55.1776
     scale: its largest entry
   - source_link: r_ankle_1
@@ -559,7 +488,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 5.421e-20 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 8.779604715746144
+    relative: 8.779604715746146
     scaled: 8.7796
     scale: its largest entry
   - source_link: r_hip_2
@@ -567,7 +496,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy -5.421e-20 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 8.64333265795158
+    relative: 8.643332657951579
     scaled: 8.64333
     scale: its largest entry
   - source_link: r_hip_1
@@ -575,7 +504,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 6.894242529161511
+    relative: 6.894242529161512
     scaled: 6.89424
     scale: its largest entry
   - source_link: l_hip_1

@@ -193,27 +193,20 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
-- tol: 0.334
-  label: C2
-  order: 2
-  point_group: Cs
-  elements: [e, s_xz]
-  keeps_gravity: true
-  broken_by: r_upper_leg rotational inertia (s_xz)
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
   reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
-    by 3.14 (+17 more); --ignore-limits keeps it'
+    by 3.14 (+9 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.363
-    momentum_linear: 0.0463
-    momentum_angular: 0.0423
-    composite_inertia: 0.0246
-    gravity_torque: 0.0104
-    com: 0.00831
+    mass_matrix_js: 0.331
+    momentum_linear: 0.0431
+    momentum_angular: 0.0401
+    composite_inertia: 0.0248
+    gravity_torque: 0.00999
+    com: 0.0077
     parameters: 61.6
   diagnosis:
   - source_link: l_upper_leg
@@ -225,7 +218,7 @@ rejected:
     scaled: 1.42322
     scale: its largest entry
     test: mass_matrix_js
-    contribution: 0.193
+    contribution: 0.645
   - source_link: l_lower_leg
     image_link: r_lower_leg
     quantity: rotational inertia
@@ -235,19 +228,19 @@ rejected:
     scaled: 1.39574
     scale: its largest entry
     test: mass_matrix_js
-    contribution: 0.178
+    contribution: 0.543
   - source_link: r_upper_leg
     image_link: l_upper_leg
     quantity: rotational inertia
-    source_value: ixx 1.402e-36 kg m^2
+    source_value: ixx 1.403e-36 kg m^2
     image_value: ixx 0.007591 kg m^2
-    relative: 61.64961941648665
+    relative: 61.64961941648664
     scaled: 61.6496
     scale: its largest entry
   - source_link: r_lower_leg
     image_link: l_lower_leg
     quantity: rotational inertia
-    source_value: iyy 4.493e-27 kg m^2
+    source_value: iyy 4.497e-27 kg m^2
     image_value: iyy 0.004451 kg m^2
     relative: 35.44644045177415
     scaled: 35.4464
@@ -257,7 +250,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 5.421e-20 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 5.640076085954532
+    relative: 5.640076085954529
     scaled: 5.64008
     scale: its largest entry
   - source_link: r_hip_2
@@ -265,7 +258,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy -5.421e-20 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 5.5525340155270895
+    relative: 5.552534015527089
     scaled: 5.55253
     scale: its largest entry
   - source_link: r_hip_1
@@ -273,16 +266,16 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 4.428906958619254
+    relative: 4.428906958619255
     scaled: 4.42891
     scale: its largest entry
   - source_link: chest
     image_link: chest
     quantity: joint origin
-    source_value: '[0.0055, -1.459e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
-    relative: 1.8837337191445134
-    scaled: 0.0188373
+    source_value: '[0.0055, -1.46e-08, 4.041e-08] m'
+    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
+    relative: 1.8837739771244995
+    scaled: 0.0188377
     scale: L
   - source_link: l_hip_1
     image_link: r_hip_1
@@ -313,7 +306,7 @@ rejected:
     quantity: CoM
     source_value: '[9.406e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
-    relative: 0.7067478155054809
+    relative: 0.7067478156490107
     scaled: 0.0214766
     scale: L
   - source_link: l_shoulder_2
@@ -321,96 +314,38 @@ rejected:
     quantity: CoM
     source_value: '[-9.394e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
-    relative: 0.7067477160904624
+    relative: 0.7067477162339914
     scaled: 0.0214766
-    scale: L
-  - source_link: l_hand
-    image_link: l_hand
-    quantity: CoM
-    source_value: '[0.06822, -0.01851, 0.007001] m'
-    image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.24762151025873183
-    scaled: 0.0301225
-    scale: L
-  - source_link: r_hand
-    image_link: r_hand
-    quantity: CoM
-    source_value: '[0.06822, -0.01851, -0.007001] m'
-    image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.2476172499984378
-    scaled: 0.030122
-    scale: L
-  - source_link: r_forearm
-    image_link: r_forearm
-    quantity: CoM
-    source_value: '[0.0003469, -0.066, 0.004759] m'
-    image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423568104283646
-    scaled: 0.0163447
-    scale: L
-  - source_link: l_forearm
-    image_link: l_forearm
-    quantity: CoM
-    source_value: '[-0.0003465, 0.066, -0.004759] m'
-    image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14423529632422014
-    scaled: 0.0163446
-    scale: L
-  - source_link: l_shoulder_1
-    image_link: l_shoulder_1
-    quantity: CoM
-    source_value: '[5.088e-06, 0.0187, 0.00119] m'
-    image_value: '[-5e-06, 0.0187, -0.00119] m'
-    relative: 0.12701693899889513
-    scaled: 0.00407575
-    scale: L
-  - source_link: r_shoulder_1
-    image_link: r_shoulder_1
-    quantity: CoM
-    source_value: '[-4.912e-06, 0.0187, -0.00119] m'
-    image_value: '[5e-06, 0.0187, 0.00119] m'
-    relative: 0.12701690710784613
-    scaled: 0.00407575
     scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
   reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
-    by 3.14 (+17 more); --ignore-limits keeps it'
+    by 3.14 (+9 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.236
-    momentum_linear: 0.0463
-    momentum_angular: 0.0319
-    composite_inertia: 0.0275
-    gravity_torque: 0.0104
-    com: 0.00831
+    mass_matrix_js: 0.0127
+    momentum_linear: 0.0431
+    momentum_angular: 0.0309
+    composite_inertia: 0.026
+    gravity_torque: 0.00999
+    com: 0.0077
     parameters: 1.88
   diagnosis:
-  - source_link: l_hand
-    image_link: r_hand
-    quantity: CoM
-    source_value: '[0.06822, -0.01851, -0.007001] m'
-    image_value: '[0.07023, -0.00805, 0.007] m'
-    relative: 0.24761508534594334
-    scaled: 0.0301217
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.181
   - source_link: chest
     image_link: chest
     quantity: joint origin
-    source_value: '[0.0055, 1.459e-08, 4.041e-08] m'
-    image_value: '[-0.0055, 1.459e-08, 4.041e-08] m'
-    relative: 1.8837337191378811
-    scaled: 0.0188373
+    source_value: '[0.0055, 1.46e-08, 4.041e-08] m'
+    image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
+    relative: 1.8837739771178672
+    scaled: 0.0188377
     scale: L
   - source_link: l_shoulder_2
     image_link: r_shoulder_2
     quantity: CoM
     source_value: '[-9.393e-05, 0.00627, -0.0166] m'
     image_value: '[-9.4e-05, -0.00627, -0.0166] m'
-    relative: 0.7066683623981715
+    relative: 0.706668362541723
     scaled: 0.0214742
     scale: L
   - source_link: r_shoulder_2
@@ -418,7 +353,7 @@ rejected:
     quantity: CoM
     source_value: '[9.405e-05, 0.00627, 0.0166] m'
     image_value: '[9.4e-05, -0.00627, 0.0166] m'
-    relative: 0.7066683623946829
+    relative: 0.7066683625382316
     scaled: 0.0214742
     scale: L
   - source_link: l_shoulder_1
@@ -437,45 +372,21 @@ rejected:
     relative: 0.5213099889346684
     scaled: 0.52131
     scale: its largest entry
-  - source_link: r_hand
-    image_link: l_hand
-    quantity: CoM
-    source_value: '[0.06822, -0.01851, 0.007001] m'
-    image_value: '[0.07023, -0.00805, -0.007] m'
-    relative: 0.24762367491770768
-    scaled: 0.0301228
-    scale: L
   - source_link: l_ankle_1
     image_link: l_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, 0.0172] m'
     image_value: '[-0.0054, 0.00163, 0.0172] m'
-    relative: 0.1801045876272971
-    scaled: 0.00558292
+    relative: 0.18010836272212585
+    scaled: 0.00558304
     scale: L
   - source_link: r_ankle_1
     image_link: r_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, -0.0172] m'
     image_value: '[-0.0054, 0.00163, -0.0172] m'
-    relative: 0.18009954472705278
+    relative: 0.1800995444881955
     scaled: 0.00558276
-    scale: L
-  - source_link: l_forearm
-    image_link: r_forearm
-    quantity: CoM
-    source_value: '[0.0003469, -0.066, 0.004759] m'
-    image_value: '[-0.000347, -0.066, -0.00476] m'
-    relative: 0.14423568102796602
-    scaled: 0.0163447
-    scale: L
-  - source_link: r_forearm
-    image_link: l_forearm
-    quantity: CoM
-    source_value: '[-0.0003466, 0.066, -0.004759] m'
-    image_value: '[0.000347, 0.066, 0.00476] m'
-    relative: 0.14423529632590545
-    scaled: 0.0163446
     scale: L
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
@@ -496,22 +407,23 @@ rejected:
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: dynamics
-  reason: mass_matrix_js residual 0.334 > tol 0.07
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: l_hip_pitch by 3.14, l_hip_yaw by 3.14, r_hip_pitch
+    by 3.14 (+3 more); --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.334
-    momentum_linear: 3.87e-05
+    momentum_linear: 3.78e-05
     momentum_angular: 0.0379
     composite_inertia: 0.0129
-    gravity_torque: 6.75e-06
-    com: 5.36e-06
+    gravity_torque: 6.65e-06
+    com: 4.97e-06
     parameters: 61.6
   diagnosis:
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
-    image_value: ixx 4.655e-45 kg m^2
+    image_value: ixx -2.004e-45 kg m^2
     relative: 1.0
     scaled: 1.42322
     scale: its largest entry
@@ -550,7 +462,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy -1.588e-24 kg m^2
     image_value: iyy 0.004451 kg m^2
-    relative: 35.446440451774166
+    relative: 35.44644045177416
     scaled: 35.4464
     scale: its largest entry
   - source_link: r_ankle_1
@@ -558,7 +470,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 5.421e-20 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 5.640076085954529
+    relative: 5.640076085954531
     scaled: 5.64008
     scale: its largest entry
   - source_link: r_hip_2
@@ -566,7 +478,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy -5.421e-20 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 5.5525340155270895
+    relative: 5.552534015527089
     scaled: 5.55253
     scale: its largest entry
   - source_link: r_hip_1
@@ -574,7 +486,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 4.428906958619254
+    relative: 4.428906958619255
     scaled: 4.42891
     scale: its largest entry
   - source_link: l_hip_1

@@ -24,36 +24,12 @@ group:
   label: C2xC2
   order: 4
   point_group: C2v
-  generators: [s_xz, r180_z]
+  generators: [r180_z, s_xz]
   cayley: [[0, 1, 2, 3], [1, 0, 3, 2], [2, 3, 0, 1], [3, 2, 1, 0]]
   elements:
   - name: e
     description: identity
     R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    joint_space:
-      perm: []
-      sign: []
-      offset: []
-    status: exact
-    preserves_gravity: true
-    feasible_limits: true
-    limit_mismatch: 0.0
-    limit_violations: []
-    residuals:
-      mass_matrix_js: 0.0
-      momentum_linear: 0.0
-      momentum_angular: 0.0
-      composite_inertia: 0.0
-      gravity_torque: 1.34e-12
-      com: 0.0
-      parameters: 0.0
-    diagnosis: []
-    link_residuals:
-      iris__base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-    branch_permutations: {}
-  - name: s_xz
-    description: reflection through the xz-plane
-    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: []
       sign: []
@@ -108,6 +84,30 @@ group:
       iris__base_link: [0.0, 0.0, 0.0834573, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
         0.0]
     branch_permutations: {}
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: []
+      sign: []
+      offset: []
+    status: exact
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 1.34e-12
+      com: 0.0
+      parameters: 0.0
+    diagnosis: []
+    link_residuals:
+      iris__base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    branch_permutations: {}
   - name: s_yz
     description: reflection through the yz-plane
     R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -146,14 +146,14 @@ ladder:
   label: C2xC2
   order: 4
   point_group: C2v
-  elements: [e, s_xz, r180_z, s_yz]
+  elements: [e, r180_z, s_xz, s_yz]
   keeps_gravity: true
   broken_by: ''
 - tol: 0.599
   label: C2xC2xC2
   order: 8
   point_group: D2h
-  elements: [e, s_xz, r180_z, s_yz, r180_x, s_xy, r180_y, i]
+  elements: [e, r180_z, r180_x, r180_y, s_xz, s_yz, s_xy, i]
   keeps_gravity: false
   broken_by: iris__rotor_2 CoM (r180_x)
 rejected:
@@ -189,38 +189,6 @@ rejected:
     relative: 0.1919518069148848
     scaled: 46.0
     scale: L
-- name: s_xy
-  description: reflection through the xy-plane
-  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 0.599 > tol 0.07
-  residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.599
-    com: 0.599
-    parameters: 0.192
-  diagnosis:
-  - source_link: iris__rotor_0
-    image_link: iris__rotor_0
-    quantity: CoM
-    source_value: '[0.13, -0.22, -0.023] m'
-    image_value: '[0.13, -0.22, 0.023] m'
-    relative: 0.17928716616679055
-    scaled: 46.0
-    scale: L
-    test: com
-    contribution: 1.0
-  - source_link: iris__rotor_1
-    image_link: iris__rotor_1
-    quantity: CoM
-    source_value: '[-0.13, 0.2, -0.023] m'
-    image_value: '[-0.13, 0.2, 0.023] m'
-    relative: 0.1919518069148848
-    scaled: 46.0
-    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -252,6 +220,38 @@ rejected:
     image_value: '[0.13, 0.22, 0.023] m'
     relative: 0.2093098619958432
     scaled: 50.1597
+    scale: L
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 0.599 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.599
+    com: 0.599
+    parameters: 0.192
+  diagnosis:
+  - source_link: iris__rotor_0
+    image_link: iris__rotor_0
+    quantity: CoM
+    source_value: '[0.13, -0.22, -0.023] m'
+    image_value: '[0.13, -0.22, 0.023] m'
+    relative: 0.17928716616679055
+    scaled: 46.0
+    scale: L
+    test: com
+    contribution: 1.0
+  - source_link: iris__rotor_1
+    image_link: iris__rotor_1
+    quantity: CoM
+    source_value: '[-0.13, 0.2, -0.023] m'
+    image_value: '[-0.13, 0.2, 0.023] m'
+    relative: 0.1919518069148848
+    scaled: 46.0
     scale: L
 - name: i
   description: inversion through the base origin
@@ -286,4 +286,4 @@ rejected:
     scaled: 50.1597
     scale: L
 artifacts:
-  representations: {file: iris.symmetry.npz, sha256: 6dd80ae3ea81ec9b7bf72bed194db4369e884a8b3e466268ca4dd30244bcf513}
+  representations: {file: iris.symmetry.npz, sha256: e0c00a60adf541adf3dd9e256bfd030da80f4fbfc098075e64885d80507cb954}

@@ -101,11 +101,12 @@ group:
       composite_inertia: 0.0
       gravity_torque: 0.0
       com: 0.0
-      parameters: 0.0
+      parameters: 2.35e-11
     diagnosis: []
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.35346e-11, 0.0, 0.0,
+        0.0, 0.0]
       j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -136,16 +137,18 @@ group:
     diagnosis: []
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.35346e-11, 0.0, 0.0,
+        0.0, 0.0]
       j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
         0.0]
       j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12,
         0.0]
-      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.85432e-11, 0.0, 0.0,
+        0.0, 0.0]
       j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
         0.0]
-      j2s6s200_link_6: [0.0, 3.99807e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.5617e-11, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_6: [0.0, 2.49341e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.5617e-11, 0.0, 0.0,
+        1.55772e-11, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
   - name: s_yz
@@ -174,13 +177,14 @@ group:
       j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02068e-11,
         0.0]
-      j2s6s200_link_3: [0.0, 1.03396e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        9.79315e-12, 0.0]
-      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.79315e-12,
+        0.0]
+      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.8543e-11, 0.0, 0.0, 0.0,
+        0.0]
       j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02068e-11,
         0.0]
-      j2s6s200_link_6: [0.0, 3.61121e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.55973e-11, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_6: [0.0, 2.08851e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.55973e-11, 0.0, 0.0,
+        1.55772e-11, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
 ladder:
@@ -191,6 +195,38 @@ ladder:
   elements: [e, r180_z, s_xz, s_yz]
   keeps_gravity: true
   broken_by: ''
-rejected: []
+rejected:
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [-0.0, -0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [-0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.0, 0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.0, -0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [-0.0, 0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [-0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: kinova.symmetry.npz, sha256: a88ba1bb56aa5658c06076f9403e30b6732decc90d6f9a0796968504adf0d05e}

@@ -107,14 +107,14 @@ group:
       composite_inertia: 0.00069
       gravity_torque: 0.000154
       com: 0.000154
-      parameters: 0.00618
+      parameters: 0.00592
     diagnosis:
     - source_link: FL_calf
       image_link: FR_calf
       quantity: CoM
-      source_value: '[-0.002196, 0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.00617503403503396
+      source_value: '[-0.002196, -0.03662, -0.1234] m'
+      image_value: '[-0.002196, -0.03738, -0.1234] m'
+      relative: 0.005919904659082781
       scaled: 0.00161231
       scale: L
       test: mass_matrix_js
@@ -122,9 +122,9 @@ group:
     - source_link: RL_calf
       image_link: RR_calf
       quantity: CoM
-      source_value: '[-0.002196, 0.000381, -0.1234] m'
-      image_value: '[-0.002196, -0.000381, -0.1234] m'
-      relative: 0.00617503403503396
+      source_value: '[-0.002196, -0.03662, -0.1234] m'
+      image_value: '[-0.002196, -0.03738, -0.1234] m'
+      relative: 0.005919904659082781
       scaled: 0.00161231
       scale: L
       test: mass_matrix_js
@@ -134,19 +134,19 @@ group:
         0.0, 0.0]
       FL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FL_calf: [0.0, 0.0, 0.00617503, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
+      FL_calf: [0.0, 0.0, 0.0059199, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       FR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       FR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      FR_calf: [0.0, 0.0, 0.00617503, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
+      FR_calf: [0.0, 0.0, 0.00590986, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       RL_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RL_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RL_calf: [0.0, 0.0, 0.00617503, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
+      RL_calf: [0.0, 0.0, 0.0059199, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
       RR_hip: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RR_thigh: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RR_calf: [0.0, 0.0, 0.00617503, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
+      RR_calf: [0.0, 0.0, 0.00590986, 0.0, 0.0, 0.0, 0.0, 5.41528e-05, 0.0, 0.001174, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
@@ -170,15 +170,15 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.92, FR_calf_joint by 2.92, RL_calf_joint
-    by 2.92 (+9 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9, FR_calf_joint by 2.9, RL_calf_joint
+    by 2.9 (+9 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0132
-    momentum_linear: 0.0225
-    momentum_angular: 0.0948
-    composite_inertia: 0.029
+    mass_matrix_js: 0.0197
+    momentum_linear: 0.0244
+    momentum_angular: 0.101
+    composite_inertia: 0.0305
     gravity_torque: 0.0584
-    com: 0.0585
+    com: 0.0586
     parameters: 1.99
   diagnosis:
   - source_link: trunk
@@ -190,52 +190,20 @@ rejected:
     scaled: 0.106493
     scale: L
     test: momentum_angular
-    contribution: 0.735
-  - source_link: FL_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.001568, -0.008134, -0.000864] m'
-    image_value: '[-0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: FR_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.001568, 0.008134, -0.000864] m'
-    image_value: '[-0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: RL_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.001568, -0.008134, -0.000864] m'
-    image_value: '[0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: RR_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.001568, 0.008134, -0.000864] m'
-    image_value: '[0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
+    contribution: 0.714
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.92, FR_calf_joint by 2.92, RL_calf_joint
-    by 2.92 (+9 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9, FR_calf_joint by 2.9, RL_calf_joint
+    by 2.9 (+9 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0129
-    momentum_linear: 0.0226
-    momentum_angular: 0.0949
-    composite_inertia: 0.029
+    mass_matrix_js: 0.0199
+    momentum_linear: 0.0244
+    momentum_angular: 0.102
+    composite_inertia: 0.0305
     gravity_torque: 0.0584
-    com: 0.0585
+    com: 0.0586
     parameters: 1.99
   diagnosis:
   - source_link: trunk
@@ -247,39 +215,7 @@ rejected:
     scaled: 0.106493
     scale: L
     test: momentum_angular
-    contribution: 0.735
-  - source_link: FL_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.001568, 0.008134, -0.000864] m'
-    image_value: '[-0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: FR_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.001568, -0.008134, -0.000864] m'
-    image_value: '[-0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: RL_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.001568, 0.008134, -0.000864] m'
-    image_value: '[0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: RR_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.001568, -0.008134, -0.000864] m'
-    image_value: '[0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
+    contribution: 0.716
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -305,83 +241,21 @@ rejected:
     scale: L
     test: momentum_angular
     contribution: 0.874
-  - source_link: FL_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.001568, -0.008134, -0.000864] m'
-    image_value: '[0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: FR_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.001568, 0.008134, -0.000864] m'
-    image_value: '[0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: RL_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.001568, -0.008134, -0.000864] m'
-    image_value: '[-0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: RR_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.001568, 0.008134, -0.000864] m'
-    image_value: '[-0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.92, FR_calf_joint by 2.92, RL_calf_joint
-    by 2.92 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9, FR_calf_joint by 2.9, RL_calf_joint
+    by 2.9 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0132
-    momentum_linear: 0.0126
-    momentum_angular: 0.0164
-    composite_inertia: 0.00557
-    gravity_torque: 0.00556
-    com: 0.00569
+    mass_matrix_js: 0.0197
+    momentum_linear: 0.0165
+    momentum_angular: 0.0216
+    composite_inertia: 0.00641
+    gravity_torque: 0.00537
+    com: 0.00564
     parameters: 0.181
   diagnosis:
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.051735870374965465
-    scaled: 0.0714924
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.14
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.000482, 0.02001, -0.032] m'
-    image_value: '[-0.000482, 0.02001, -0.032] m'
-    relative: 0.02554257299143899
-    scaled: 0.00203972
-    scale: L
-    test: momentum_angular
-    contribution: 0.136
-  - source_link: FR_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.051735870374965465
-    scaled: 0.0714924
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.12
   - source_link: trunk
     image_link: trunk
     quantity: CoM
@@ -391,20 +265,40 @@ rejected:
     scaled: 0.00966542
     scale: L
     test: momentum_angular
-    contribution: 0.119
+    contribution: 0.121
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0002504 kg m^2
+    image_value: ixz 0.0002504 kg m^2
+    relative: 0.051735870374965465
+    scaled: 0.0714924
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0977
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0002504 kg m^2
+    image_value: ixz 0.0002504 kg m^2
+    relative: 0.051735870374965465
+    scaled: 0.0714924
+    scale: its largest entry
+    test: momentum_angular
+    contribution: 0.0729
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.92, FR_calf_joint by 2.92, RL_calf_joint
-    by 2.92 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9, FR_calf_joint by 2.9, RL_calf_joint
+    by 2.9 (+5 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0129
-    momentum_linear: 0.0127
-    momentum_angular: 0.0166
-    composite_inertia: 0.00542
-    gravity_torque: 0.00556
-    com: 0.00569
+    mass_matrix_js: 0.0199
+    momentum_linear: 0.0165
+    momentum_angular: 0.0216
+    composite_inertia: 0.00633
+    gravity_torque: 0.00538
+    com: 0.00564
     parameters: 0.181
   diagnosis:
   - source_link: trunk
@@ -416,27 +310,7 @@ rejected:
     scaled: 0.00966697
     scale: L
     test: momentum_angular
-    contribution: 0.12
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz -0.0002504 kg m^2
-    image_value: ixz 0.0002504 kg m^2
-    relative: 0.051735870374965465
-    scaled: 0.0714924
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0797
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.000482, -0.02001, -0.032] m'
-    image_value: '[-0.000482, -0.02001, -0.032] m'
-    relative: 0.02554257299143899
-    scaled: 0.00203972
-    scale: L
-    test: momentum_angular
-    contribution: 0.0651
+    contribution: 0.124
   - source_link: FR_thigh
     image_link: RL_thigh
     quantity: rotational inertia
@@ -446,17 +320,17 @@ rejected:
     scaled: 0.0714924
     scale: its largest entry
     test: momentum_angular
-    contribution: 0.0586
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.000482, 0.02001, -0.032] m'
-    image_value: '[-0.000482, 0.02001, -0.032] m'
-    relative: 0.02554257299143899
-    scaled: 0.00203972
-    scale: L
+    contribution: 0.0829
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: rotational inertia
+    source_value: ixz -0.0002504 kg m^2
+    image_value: ixz 0.0002504 kg m^2
+    relative: 0.051735870374965465
+    scaled: 0.0714924
+    scale: its largest entry
     test: momentum_angular
-    contribution: 0.0571
+    contribution: 0.0807
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -482,37 +356,5 @@ rejected:
     scale: L
     test: momentum_angular
     contribution: 0.874
-  - source_link: FL_hip
-    image_link: RR_hip
-    quantity: CoM
-    source_value: '[0.001568, 0.008134, -0.000864] m'
-    image_value: '[0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: FR_hip
-    image_link: RL_hip
-    quantity: CoM
-    source_value: '[0.001568, -0.008134, -0.000864] m'
-    image_value: '[0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: RL_hip
-    image_link: FR_hip
-    quantity: CoM
-    source_value: '[-0.001568, 0.008134, -0.000864] m'
-    image_value: '[-0.001568, 0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
-  - source_link: RR_hip
-    image_link: FL_hip
-    quantity: CoM
-    source_value: '[-0.001568, -0.008134, -0.000864] m'
-    image_value: '[-0.001568, -0.008134, 0.000864] m'
-    relative: 0.20747560707644974
-    scaled: 0.00365627
-    scale: L
 artifacts:
   representations: {file: laikago.symmetry.npz, sha256: e95ad1cdc4a07001fe729047e636c79aae354537eb7b26cc50c686ec9c068d2c}

@@ -122,22 +122,185 @@ rejected:
     com: 0.0
     parameters: 0.0
   diagnosis: []
-- name: s_n[0.473,-0.881,0]
-  description: reflection through the plane with normal [0.473,-0.881,0]
-  R: [[0.5523085532207745, 0.8336397675490146, 0.0], [0.8336397675490146, -0.5523085532207744, 0.0], [
-      0.0, 0.0, 1.0]]
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of panda_finger_joint1 to [0.0486, 0.0734, 0.8676] m; nearest
-    joint of the same type is panda_finger_joint1 at [0.0486, 0.0734, 1.1984] m'
+  reason: 'joint origin: R maps the axis line of panda_joint2 through [0.0, -0.0, -0.333] m; nearest joint
+    of the same type is panda_joint2, its line through [0.0, 0.0, 0.333] m'
   residuals: {}
   diagnosis: []
-- name: s_n[0.881,0.473,0]
-  description: reflection through the plane with normal [0.881,0.473,0]
-  R: [[-0.5523085532207745, -0.8336397675490146, 0.0], [-0.8336397675490146, 0.5523085532207744, 0.0],
-    [0.0, 0.0, 1.0]]
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of panda_finger_joint1 to [-0.0486, -0.0734, 0.8676] m; nearest
-    joint of the same type is panda_finger_joint1 at [-0.0486, -0.0734, 1.1984] m'
+  reason: 'joint origin: R maps the axis line of panda_joint2 through [0.0, 0.0, -0.333] m; nearest joint
+    of the same type is panda_joint2, its line through [0.0, -0.0, 0.333] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: panda_joint1 by 3.14, panda_joint7 by 1.57; --ignore-limits
+    keeps it'
+  residuals:
+    mass_matrix_js: 0.182
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0124
+    com: 0.0124
+    parameters: 0.691
+  diagnosis:
+  - source_link: panda_link5
+    image_link: panda_link5
+    quantity: CoM
+    source_value: '[-0.01195, -0.04106, 0.3456] m'
+    image_value: '[-0.01195, 0.04106, 0.3456] m'
+    relative: 0.23587042746972148
+    scaled: 0.0792194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.705
+  - source_link: panda_link6
+    image_link: panda_link6
+    quantity: CoM
+    source_value: '[0.06015, -0.01412, 0.01052] m'
+    image_value: '[0.06015, -0.01412, -0.01052] m'
+    relative: 0.3356195355619249
+    scaled: 0.0202886
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.265
+  - source_link: panda_link2
+    image_link: panda_link2
+    quantity: rotational inertia
+    source_value: ixz -0.01025 kg m^2
+    image_value: ixz 0.01025 kg m^2
+    relative: 0.6907191526012564
+    scaled: 1.03419
+    scale: its largest entry
+  - source_link: panda_link3
+    image_link: panda_link3
+    quantity: rotational inertia
+    source_value: iyz 0.0128 kg m^2
+    image_value: iyz -0.01281 kg m^2
+    relative: 0.6583880346885762
+    scaled: 1.03755
+    scale: its largest entry
+  - source_link: panda_link4
+    image_link: panda_link4
+    quantity: rotational inertia
+    source_value: iyz -0.008641 kg m^2
+    image_value: iyz 0.008641 kg m^2
+    relative: 0.5361611203665452
+    scaled: 0.873111
+    scale: its largest entry
+  - source_link: panda_link6
+    image_link: panda_link6
+    quantity: rotational inertia
+    source_value: ixz 0.001158 kg m^2
+    image_value: ixz -0.001158 kg m^2
+    relative: 0.4592669157790458
+    scaled: 0.628451
+    scale: its largest entry
+  - source_link: panda_link7
+    image_link: panda_link7
+    quantity: CoM
+    source_value: '[-0.004252, 0.01052, 0.0616] m'
+    image_value: '[0.01052, -0.004252, 0.0616] m'
+    relative: 0.33347534576430976
+    scaled: 0.0201463
+    scale: L
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: panda_joint7 by 1.57; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.182
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0124
+    com: 0.0124
+    parameters: 0.691
+  diagnosis:
+  - source_link: panda_link5
+    image_link: panda_link5
+    quantity: CoM
+    source_value: '[-0.01195, -0.04106, 0.3456] m'
+    image_value: '[-0.01195, 0.04106, 0.3456] m'
+    relative: 0.23587042746972148
+    scaled: 0.0792194
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.705
+  - source_link: panda_link6
+    image_link: panda_link6
+    quantity: CoM
+    source_value: '[0.06015, -0.01412, 0.01052] m'
+    image_value: '[0.06015, -0.01412, -0.01052] m'
+    relative: 0.33561953556192503
+    scaled: 0.0202886
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.265
+  - source_link: panda_link2
+    image_link: panda_link2
+    quantity: rotational inertia
+    source_value: ixz -0.01025 kg m^2
+    image_value: ixz 0.01025 kg m^2
+    relative: 0.6907191526012565
+    scaled: 1.03419
+    scale: its largest entry
+  - source_link: panda_link3
+    image_link: panda_link3
+    quantity: rotational inertia
+    source_value: iyz 0.01281 kg m^2
+    image_value: iyz -0.01281 kg m^2
+    relative: 0.6583880346885762
+    scaled: 1.03755
+    scale: its largest entry
+  - source_link: panda_link4
+    image_link: panda_link4
+    quantity: rotational inertia
+    source_value: iyz -0.008641 kg m^2
+    image_value: iyz 0.008641 kg m^2
+    relative: 0.536161120366545
+    scaled: 0.873111
+    scale: its largest entry
+  - source_link: panda_link6
+    image_link: panda_link6
+    quantity: rotational inertia
+    source_value: ixz 0.001158 kg m^2
+    image_value: ixz -0.001158 kg m^2
+    relative: 0.4592669157790457
+    scaled: 0.628451
+    scale: its largest entry
+  - source_link: panda_link7
+    image_link: panda_link7
+    quantity: CoM
+    source_value: '[-0.004252, 0.01052, 0.0616] m'
+    image_value: '[0.01052, -0.004252, 0.0616] m'
+    relative: 0.3334753457643099
+    scaled: 0.0201463
+    scale: L
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of panda_joint2 through [0.0, -0.0, -0.333] m; nearest joint
+    of the same type is panda_joint2, its line through [0.0, -0.0, 0.333] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of panda_joint2 through [0.0, 0.0, -0.333] m; nearest joint
+    of the same type is panda_joint2, its line through [0.0, 0.0, 0.333] m'
   residuals: {}
   diagnosis: []
 artifacts:

@@ -222,6 +222,24 @@ ladder:
   keeps_gravity: true
   broken_by: r_shoulder_pan_link CoM (s_xz)
 rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of laser_tilt_mount_joint through [0.0489, 0.0, -1.0177]
+    m; nearest joint of the same type is laser_tilt_mount_joint, its line through [0.0489, 0.0, 1.0177]
+    m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of laser_tilt_mount_joint through [0.0489, 0.0, -1.0177]
+    m; nearest joint of the same type is laser_tilt_mount_joint, its line through [0.0489, 0.0, 1.0177]
+    m'
+  residuals: {}
+  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -239,9 +257,9 @@ rejected:
   - source_link: l_shoulder_pan_link
     image_link: r_shoulder_pan_link
     quantity: CoM
-    source_value: '[-0.001201, -0.02451, -0.09823] m'
-    image_value: '[-0.001201, 0.02451, -0.09823] m'
-    relative: 0.4842051300826049
+    source_value: '[-0.001201, -0.02451, 0.6924] m'
+    image_value: '[-0.001201, 0.02451, 0.6924] m'
+    relative: 0.07075696420280662
     scaled: 0.0392808
     scale: L
     test: momentum_angular
@@ -253,14 +271,6 @@ rejected:
     image_value: '[0.0232, -0.109, 0.0995] m'
     relative: 1.4591984518848269
     scaled: 0.174667
-    scale: L
-  - source_link: imu_link
-    image_link: imu_link
-    quantity: CoM
-    source_value: '[-0.02977, 0.1497, 0.164] m'
-    image_value: '[-0.02977, -0.1497, 0.164] m'
-    relative: 1.3363895218612232
-    scaled: 0.239887
     scale: L
   - source_link: l_shoulder_lift_link
     image_link: r_shoulder_lift_link
@@ -278,22 +288,30 @@ rejected:
     relative: 1.1439417420317397
     scaled: 0.0426892
     scale: L
-  - source_link: head_pan_link
-    image_link: head_pan_link
+  - source_link: imu_link
+    image_link: imu_link
     quantity: CoM
-    source_value: '[-0.005717, -0.01031, -0.02965] m'
-    image_value: '[-0.005717, 0.01031, -0.02965] m'
-    relative: 0.6463696537723532
-    scaled: 0.0165245
+    source_value: '[-0.02977, 0.1497, 0.9547] m'
+    image_value: '[-0.02977, -0.1497, 0.9547] m'
+    relative: 0.3096816786096299
+    scaled: 0.239887
     scale: L
+  - source_link: l_shoulder_pan_link
+    image_link: r_shoulder_pan_link
+    quantity: rotational inertia
+    source_value: ixy 0.06087 kg m^2
+    image_value: ixy -0.06087 kg m^2
+    relative: 0.18741203811016452
+    scaled: 0.273955
+    scale: its largest entry
   - source_link: r_shoulder_pan_link
     image_link: l_shoulder_pan_link
-    quantity: CoM
-    source_value: '[-0.001201, -0.02451, -0.09823] m'
-    image_value: '[-0.001201, 0.02451, -0.09823] m'
-    relative: 0.4842051300826049
-    scaled: 0.0392808
-    scale: L
+    quantity: rotational inertia
+    source_value: ixy 0.06087 kg m^2
+    image_value: ixy -0.06087 kg m^2
+    relative: 0.18741203811016452
+    scaled: 0.273955
+    scale: its largest entry
   - source_link: bl_caster_rotation_link
     image_link: br_caster_rotation_link
     quantity: rotational inertia
@@ -301,6 +319,14 @@ rejected:
     image_value: ixy -0.0007117 kg m^2
     relative: 0.08781356392615708
     scaled: 0.132284
+    scale: its largest entry
+  - source_link: head_pan_link
+    image_link: head_pan_link
+    quantity: rotational inertia
+    source_value: iyz 0.0003142 kg m^2
+    image_value: iyz -0.0003142 kg m^2
+    relative: 0.07994700357073088
+    scaled: 0.079947
     scale: its largest entry
 artifacts:
   representations: {file: pr2.symmetry.npz, sha256: 8cefd6a36e8cda8c23f561d7d8444bb6c8abf6c829dca1f8c64a05d990b16be1}

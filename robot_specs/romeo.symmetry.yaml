@@ -324,16 +324,36 @@ rejected:
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
   reason: 'maps the joint limits outside their ranges: LHipYaw by 3.14, RHipYaw by 3.14, TrunkYaw by 3.14
-    (+10 more); --ignore-limits keeps it'
+    (+2 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.152
-    momentum_linear: 0.04
-    momentum_angular: 0.0227
-    composite_inertia: 0.0138
-    gravity_torque: 0.0075
-    com: 0.00615
+    mass_matrix_js: 0.155
+    momentum_linear: 0.00519
+    momentum_angular: 0.0115
+    composite_inertia: 0.00788
+    gravity_torque: 0.00242
+    com: 0.00244
     parameters: 0.83
   diagnosis:
+  - source_link: l_ankle
+    image_link: l_ankle
+    quantity: CoM
+    source_value: '[0.07856, 0.00603, -0.04513] m'
+    image_value: '[0.07856, -0.00603, -0.04513] m'
+    relative: 0.1328184859539437
+    scaled: 0.0139669
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0837
+  - source_link: r_ankle
+    image_link: r_ankle
+    quantity: CoM
+    source_value: '[0.07856, -0.00603, -0.04513] m'
+    image_value: '[0.07856, 0.00603, -0.04513] m'
+    relative: 0.13281848595394352
+    scaled: 0.0139669
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0668
   - source_link: RShoulderYawLink
     image_link: LShoulderYawLink
     quantity: rotational inertia
@@ -366,37 +386,21 @@ rejected:
     relative: 0.5177569413309031
     scaled: 0.739821
     scale: its largest entry
-  - source_link: LHipPitchLink
-    image_link: LHipPitchLink
-    quantity: CoM
-    source_value: '[0.00971, 0.00135, -0.1508] m'
-    image_value: '[-0.00971, 0.00135, -0.1508] m'
-    relative: 0.12848312263376518
-    scaled: 0.0224906
-    scale: L
-  - source_link: RHipPitchLink
-    image_link: RHipPitchLink
-    quantity: CoM
-    source_value: '[0.00971, -0.00135, -0.1508] m'
-    image_value: '[-0.00971, -0.00135, -0.1508] m'
-    relative: 0.12848312263376518
-    scaled: 0.0224906
-    scale: L
   - source_link: LAnklePitchLink
     image_link: LAnklePitchLink
     quantity: CoM
-    source_value: '[0.00059, 0.00051, -0.00038] m'
+    source_value: '[0.00059, -0.00051, 0.00038] m'
     image_value: '[0.00059, 0.00051, 0.00038] m'
-    relative: 0.08801686261733883
-    scaled: 0.000880169
+    relative: 0.11812789456536041
+    scaled: 0.00118128
     scale: L
   - source_link: RAnklePitchLink
     image_link: RAnklePitchLink
     quantity: CoM
-    source_value: '[0.00059, -0.00051, -0.00038] m'
+    source_value: '[0.00059, 0.00051, 0.00038] m'
     image_value: '[0.00059, -0.00051, 0.00038] m'
-    relative: 0.08801686261733883
-    scaled: 0.000880169
+    relative: 0.11812789456536041
+    scaled: 0.00118128
     scale: L
   - source_link: base_link
     image_link: base_link
@@ -405,71 +409,55 @@ rejected:
     image_value: '[0.00932, 0, -0.2119] m'
     relative: 0.08788105959310767
     scaled: 0.0215873
-    scale: L
-  - source_link: LKneePitchLink
-    image_link: LKneePitchLink
-    quantity: CoM
-    source_value: '[0.00532, -0.00075, -0.1226] m'
-    image_value: '[-0.00532, -0.00075, -0.1226] m'
-    relative: 0.08671720426972149
-    scaled: 0.0123224
-    scale: L
-  - source_link: RKneePitchLink
-    image_link: RKneePitchLink
-    quantity: CoM
-    source_value: '[0.00532, 0.00075, -0.1226] m'
-    image_value: '[-0.00532, 0.00075, -0.1226] m'
-    relative: 0.08671720426972149
-    scaled: 0.0123224
     scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
   reason: 'maps the joint limits outside their ranges: LHipYaw by 3.14, RHipYaw by 3.14, TrunkYaw by 3.14
-    (+10 more); --ignore-limits keeps it'
+    (+2 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0307
-    momentum_linear: 0.04
-    momentum_angular: 0.0224
-    composite_inertia: 0.014
-    gravity_torque: 0.0075
-    com: 0.00615
-    parameters: 0.128
+    mass_matrix_js: 0.0416
+    momentum_linear: 0.00519
+    momentum_angular: 0.0103
+    composite_inertia: 0.00721
+    gravity_torque: 0.00242
+    com: 0.00244
+    parameters: 0.133
   diagnosis:
-  - source_link: LHipPitchLink
-    image_link: RHipPitchLink
+  - source_link: l_ankle
+    image_link: r_ankle
     quantity: CoM
-    source_value: '[0.00971, -0.00135, -0.1508] m'
-    image_value: '[-0.00971, -0.00135, -0.1508] m'
-    relative: 0.12848312263376518
-    scaled: 0.0224906
+    source_value: '[0.07856, -0.00603, -0.04513] m'
+    image_value: '[0.07856, 0.00603, -0.04513] m'
+    relative: 0.13281848595394352
+    scaled: 0.0139669
     scale: L
-    test: momentum_linear
-    contribution: 0.587
-  - source_link: RHipPitchLink
-    image_link: LHipPitchLink
+    test: mass_matrix_js
+    contribution: 0.983
+  - source_link: r_ankle
+    image_link: l_ankle
     quantity: CoM
-    source_value: '[0.00971, 0.00135, -0.1508] m'
-    image_value: '[-0.00971, 0.00135, -0.1508] m'
-    relative: 0.12848312263376518
-    scaled: 0.0224906
+    source_value: '[0.07856, 0.00603, -0.04513] m'
+    image_value: '[0.07856, -0.00603, -0.04513] m'
+    relative: 0.1328184859539437
+    scaled: 0.0139669
     scale: L
   - source_link: LAnklePitchLink
     image_link: RAnklePitchLink
     quantity: CoM
-    source_value: '[0.00059, -0.00051, -0.00038] m'
+    source_value: '[0.00059, 0.00051, 0.00038] m'
     image_value: '[0.00059, -0.00051, 0.00038] m'
-    relative: 0.08801686261733883
-    scaled: 0.000880169
+    relative: 0.11812789456536041
+    scaled: 0.00118128
     scale: L
   - source_link: RAnklePitchLink
     image_link: LAnklePitchLink
     quantity: CoM
-    source_value: '[0.00059, 0.00051, -0.00038] m'
+    source_value: '[0.00059, -0.00051, 0.00038] m'
     image_value: '[0.00059, 0.00051, 0.00038] m'
-    relative: 0.08801686261733883
-    scaled: 0.000880169
+    relative: 0.11812789456536041
+    scaled: 0.00118128
     scale: L
   - source_link: base_link
     image_link: base_link
@@ -479,22 +467,38 @@ rejected:
     relative: 0.08788105959310767
     scaled: 0.0215873
     scale: L
-  - source_link: LKneePitchLink
-    image_link: RKneePitchLink
-    quantity: CoM
-    source_value: '[0.00532, 0.00075, -0.1226] m'
-    image_value: '[-0.00532, 0.00075, -0.1226] m'
-    relative: 0.08671720426972149
-    scaled: 0.0123224
-    scale: L
-  - source_link: RKneePitchLink
-    image_link: LKneePitchLink
-    quantity: CoM
-    source_value: '[0.00532, -0.00075, -0.1226] m'
-    image_value: '[-0.00532, -0.00075, -0.1226] m'
-    relative: 0.08671720426972149
-    scaled: 0.0123224
-    scale: L
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LHipRoll through [0.0, 0.096, 0.2] m; nearest joint of
+    the same type is LHipRoll, its line through [0.0, 0.096, -0.2] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LHipRoll through [0.0, -0.096, 0.2] m; nearest joint
+    of the same type is RHipRoll, its line through [0.0, -0.096, -0.2] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LHipRoll through [0.0, 0.096, 0.2] m; nearest joint of
+    the same type is LHipRoll, its line through [0.0, 0.096, -0.2] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of LHipRoll through [0.0, -0.096, 0.2] m; nearest joint
+    of the same type is RHipRoll, its line through [0.0, -0.096, -0.2] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]

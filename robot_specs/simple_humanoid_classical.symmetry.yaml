@@ -168,24 +168,24 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: CHEST by 3.14, LARM_SHOULDER_R by 2.88, RARM_SHOULDER_R
-    by 2.88 (+14 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: WAIST_P by 3.14, WAIST_R by 3.14, LARM_SHOULDER_R
+    by 2.88 (+15 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0153
-    momentum_linear: 0.314
-    momentum_angular: 0.0469
-    composite_inertia: 0.0568
-    gravity_torque: 0.0776
-    com: 0.0559
-    parameters: 0.805
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0571
+    momentum_angular: 0.00881
+    composite_inertia: 0.00862
+    gravity_torque: 0.0143
+    com: 0.0102
+    parameters: 2.0
   diagnosis:
-  - source_link: WAIST_LINK2
-    image_link: WAIST_LINK2
+  - source_link: WAIST_LINK1
+    image_link: WAIST_LINK1
     quantity: CoM
-    source_value: '[-0.11, 0, 0.25] m'
-    image_value: '[0.11, 0, 0.25] m'
-    relative: 0.8054772285320337
-    scaled: 0.243699
+    source_value: '[1.225e-17, 0, 0.1] m'
+    image_value: '[-3.463e-33, 0, -0.1] m'
+    relative: 2.0000000000000004
+    scaled: 0.221545
     scale: L
     test: momentum_linear
     contribution: 1.0
@@ -193,24 +193,24 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LLEG_ANKLE_R by 3.14, RLEG_ANKLE_R by 3.14, CHEST
-    by 3.14 (+7 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LLEG_ANKLE_R by 3.14, RLEG_ANKLE_R by 3.14, WAIST_P
+    by 3.14 (+8 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0153
-    momentum_linear: 0.314
-    momentum_angular: 0.0469
-    composite_inertia: 0.0568
-    gravity_torque: 0.0776
-    com: 0.0559
-    parameters: 0.805
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0571
+    momentum_angular: 0.00881
+    composite_inertia: 0.00862
+    gravity_torque: 0.0143
+    com: 0.0102
+    parameters: 2.0
   diagnosis:
-  - source_link: WAIST_LINK2
-    image_link: WAIST_LINK2
+  - source_link: WAIST_LINK1
+    image_link: WAIST_LINK1
     quantity: CoM
-    source_value: '[-0.11, 0, 0.25] m'
-    image_value: '[0.11, 0, 0.25] m'
-    relative: 0.8054772285320337
-    scaled: 0.243699
+    source_value: '[1.225e-17, 0, 0.1] m'
+    image_value: '[-3.463e-33, 0, -0.1] m'
+    relative: 2.0000000000000004
+    scaled: 0.221545
     scale: L
     test: momentum_linear
     contribution: 1.0

@@ -101,6 +101,22 @@ ladder:
   keeps_gravity: true
   broken_by: wrist CoM (s_yz)
 rejected:
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift through [0.0, -0.0758, -0.119] m; nearest
+    joint of the same type is shoulder_lift, its line through [0.0, -0.0758, 0.119] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift through [0.0, -0.0758, -0.119] m; nearest
+    joint of the same type is shoulder_lift, its line through [0.0, -0.0758, 0.119] m'
+  residuals: {}
+  diagnosis: []
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]

@@ -95,13 +95,53 @@ ladder:
   keeps_gravity: true
   broken_by: ''
 rejected:
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift through [0.0692, -0.0, -0.1166] m; nearest
+    joint of the same type is shoulder_lift, its line through [0.0692, 0.0, 0.1166] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift through [0.0692, 0.0, -0.1166] m; nearest
+    joint of the same type is shoulder_lift, its line through [0.0692, 0.0, 0.1166] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of shoulder_lift to [0.0692, 0.0183, 0.1166] m; nearest joint
-    of the same type is shoulder_lift at [0.0692, -0.0183, 0.1166] m'
-  residuals: {}
-  diagnosis: []
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0755 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0755
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00026
+    com: 0.00757
+    parameters: 0.494
+  diagnosis:
+  - source_link: wrist_link
+    image_link: wrist_link
+    quantity: CoM
+    source_value: '[-0.0001034, -0.03861, -0.009838] m'
+    image_value: '[-0.0001033, -0.03861, 0.009838] m'
+    relative: 0.493774223404258
+    scaled: 0.0458499
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.897
+  - source_link: gripper_link
+    image_link: gripper_link
+    quantity: joint origin
+    source_value: '[1.782e-09, 0.0001781, -1.735e-07] m'
+    image_value: '[1.782e-09, -0.0001781, -1.735e-07] m'
+    relative: 0.08302052528505027
+    scaled: 0.000830205
+    scale: L
 artifacts:
   representations: {file: so101.symmetry.npz, sha256: 314630efc5927f31a86d2cf6c7765eab3e7d7c7c0fedc2d641b00d970abb734b}

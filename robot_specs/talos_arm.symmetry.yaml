@@ -112,9 +112,117 @@ ladder:
   keeps_gravity: true
   broken_by: ''
 rejected:
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_left_3_joint by 3.14;
+    --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0926
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00451
+    com: 0.0352
+    parameters: 1.52
+  diagnosis:
+  - source_link: gripper_left_motor_single_link
+    image_link: gripper_left_motor_single_link
+    quantity: CoM
+    source_value: '[-0.02589, -0.03309, -0.1289] m'
+    image_value: '[0.02589, -0.03309, -0.1289] m'
+    relative: 0.38199714867525686
+    scaled: 0.0799809
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.391
+  - source_link: arm_left_5_link
+    image_link: arm_left_5_link
+    quantity: CoM
+    source_value: '[6e-05, 0.00326, -0.1847] m'
+    image_value: '[-6e-05, 0.00326, -0.1847] m'
+    relative: 0.0006497065040269242
+    scaled: 0.000185355
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.102
+  - source_link: arm_left_3_link
+    image_link: arm_left_3_link
+    quantity: joint origin
+    source_value: '[-0.00493, 0, 0] m'
+    image_value: '[0.00493, 0, 0] m'
+    relative: 1.5230035554256618
+    scaled: 0.01523
+    scale: L
+  - source_link: gripper_left_motor_double_link
+    image_link: gripper_left_motor_double_link
+    quantity: CoM
+    source_value: '[-0.0227, 0.01781, -0.00977] m'
+    image_value: '[0.0227, 0.01781, -0.00977] m'
+    relative: 1.4903769970585317
+    scaled: 0.0701261
+    scale: L
+  - source_link: arm_left_4_link
+    image_link: arm_left_4_link
+    quantity: CoM
+    source_value: '[-0.00655, 0.02107, -0.02612] m'
+    image_value: '[-0.00655, -0.02107, -0.02612] m'
+    relative: 1.2324473254469144
+    scaled: 0.0650906
+    scale: L
+  - source_link: arm_left_2_link
+    image_link: arm_left_2_link
+    quantity: CoM
+    source_value: '[-0.031, 0.00049, -0.05209] m'
+    image_value: '[0.031, 0.00049, -0.05209] m'
+    relative: 1.02278928494857
+    scaled: 0.095767
+    scale: L
+  - source_link: arm_left_7_link
+    image_link: arm_left_7_link
+    quantity: CoM
+    source_value: '[-0.007525, 0.001378, -0.02463] m'
+    image_value: '[0.007525, 0.001378, -0.02463] m'
+    relative: 0.5835431529949106
+    scaled: 0.0232467
+    scale: L
+- name: r180_[0,0.946,0.324]
+  description: rotation by 180 deg about [0,0.946,0.324]
+  R: [[-1.0, 0.0, 0.0], [0.0, 0.7901903449206715, 0.612861500499216], [0.0, 0.612861500499216, -0.7901903449206713]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_left_3_joint by 3.14, arm_left_2_joint by 0.921;
+    --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.000316
+    com: 0.0321
+    parameters: 1.52
+  diagnosis:
+  - source_link: arm_left_2_link
+    image_link: arm_left_2_link
+    quantity: CoM
+    source_value: '[-0.031, -0.00049, -0.05209] m'
+    image_value: '[0.031, 0.00049, -0.05209] m'
+    relative: 1.0229170458073542
+    scaled: 0.0957789
+    scale: L
+    test: com
+    contribution: 0.624
+  - source_link: arm_left_3_link
+    image_link: arm_left_3_link
+    quantity: joint origin
+    source_value: '[-0.00493, 0, 0] m'
+    image_value: '[0.00493, 0, 0] m'
+    relative: 1.5230035554256618
+    scaled: 0.01523
+    scale: L
 - name: s_n[0,0.324,-0.946]
   description: reflection through the plane with normal [0,0.324,-0.946]
-  R: [[1.0, 0.0, 0.0], [0.0, 0.7901903449206714, 0.612861500499216], [0.0, 0.6128615004992158, -0.7901903449206713]]
+  R: [[1.0, 0.0, 0.0], [0.0, 0.7901903449206715, 0.612861500499216], [0.0, 0.612861500499216, -0.7901903449206713]]
   stage: limits
   reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_left_2_joint by 0.921;
     --ignore-limits keeps it'

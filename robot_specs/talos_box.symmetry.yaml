@@ -220,14 +220,14 @@ rejected:
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
   reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_right_5_joint by
-    3.14, gripper_left_joint by 1.43 (+2 more); --ignore-limits keeps it'
+    3.14, gripper_left_joint by 2.09 (+1 more); --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.053
-    momentum_linear: 0.00415
-    momentum_angular: 0.00733
-    composite_inertia: 0.00462
-    gravity_torque: 0.00244
-    com: 0.0025
+    mass_matrix_js: 0.0569
+    momentum_linear: 0.00413
+    momentum_angular: 0.00679
+    composite_inertia: 0.00452
+    gravity_torque: 0.00242
+    com: 0.00252
     parameters: 1.23
   diagnosis:
   - source_link: gripper_left_motor_single_link
@@ -239,7 +239,7 @@ rejected:
     scaled: 0.0635601
     scale: L
     test: mass_matrix_js
-    contribution: 0.182
+    contribution: 0.0987
   - source_link: arm_left_4_link
     image_link: arm_right_4_link
     quantity: CoM
@@ -256,6 +256,22 @@ rejected:
     relative: 1.2324473254469128
     scaled: 0.0404718
     scale: L
+  - source_link: gripper_left_motor_double_link
+    image_link: gripper_right_motor_double_link
+    quantity: CoM
+    source_value: '[0.0227, 0.01781, 0.00977] m'
+    image_value: '[0.0227, 0.01781, -0.00977] m'
+    relative: 0.6414530071040458
+    scaled: 0.0187664
+    scale: L
+  - source_link: gripper_right_motor_double_link
+    image_link: gripper_left_motor_double_link
+    quantity: CoM
+    source_value: '[0.0227, 0.01781, 0.00977] m'
+    image_value: '[0.0227, 0.01781, -0.00977] m'
+    relative: 0.6414530071040456
+    scaled: 0.0187664
+    scale: L
   - source_link: arm_left_7_link
     image_link: arm_right_7_link
     quantity: CoM
@@ -271,22 +287,6 @@ rejected:
     image_value: '[0.007525, 0.001378, -0.02463] m'
     relative: 0.5835431529949106
     scaled: 0.0144542
-    scale: L
-  - source_link: gripper_left_motor_double_link
-    image_link: gripper_right_motor_double_link
-    quantity: joint origin
-    source_value: '[0, -0.02025, -0.1225] m'
-    image_value: '[-1.983e-13, 0.02025, -0.1225] m'
-    relative: 0.3262504000959507
-    scaled: 0.0388967
-    scale: L
-  - source_link: gripper_right_motor_double_link
-    image_link: gripper_left_motor_double_link
-    quantity: joint origin
-    source_value: '[1.983e-13, 0.02025, -0.1225] m'
-    image_value: '[-2.602e-18, -0.02025, -0.1225] m'
-    relative: 0.3262504000959507
-    scaled: 0.0388967
     scale: L
   - source_link: arm_left_3_link
     image_link: arm_right_3_link
@@ -336,5 +336,21 @@ rejected:
     relative: 0.1334458638836639
     scaled: 0.00278519
     scale: L
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of leg_left_2_joint through [-0.02, -0.085, 0.271] m; nearest
+    joint of the same type is leg_right_2_joint, its line through [-0.02, -0.085, -0.271] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of leg_left_2_joint through [-0.02, 0.085, 0.271] m; nearest
+    joint of the same type is leg_left_2_joint, its line through [-0.02, 0.085, -0.271] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: talos_box.symmetry.npz, sha256: 285afc7c90c521723dfda60609171c7fe273c5536c0638f9ee3eab708a77ce3d}

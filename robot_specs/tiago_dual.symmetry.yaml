@@ -453,13 +453,332 @@ ladder:
   keeps_gravity: true
   broken_by: ''
 rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of arm_left_2_joint through [-0.0364, 0.315, -0.6865] m;
+    nearest joint of the same type is arm_left_2_joint, its line through [-0.0364, 0.315, 0.6865] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of arm_left_2_joint through [-0.0364, -0.315, -0.6865] m;
+    nearest joint of the same type is arm_right_2_joint, its line through [-0.0364, -0.315, 0.6865] m'
+  residuals: {}
+  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the origin of wheel_left_joint to [0.0, -0.2022, 0.0985] m; nearest joint
-    of the same type is wheel_left_joint at [0.0, 0.2022, 0.0985] m'
-  residuals: {}
-  diagnosis: []
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_left_7_joint by 3.14,
+    arm_right_5_joint by 3.14 (+37 more); --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.00362
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.000109
+    com: 0.000773
+    parameters: 2.0
+  diagnosis:
+  - source_link: wheel_left_link
+    image_link: wheel_left_link
+    quantity: CoM
+    source_value: '[0, -8.699e-17, -0.2043] m'
+    image_value: '[0, 3.724e-18, 0.2043] m'
+    relative: 2.0
+    scaled: 0.289953
+    scale: L
+  - source_link: wheel_right_link
+    image_link: wheel_right_link
+    quantity: CoM
+    source_value: '[0, 8.699e-17, 0.2043] m'
+    image_value: '[0, -3.724e-18, -0.2043] m'
+    relative: 2.0
+    scaled: 0.289953
+    scale: L
+  - source_link: arm_left_7_link
+    image_link: arm_right_7_link
+    quantity: CoM
+    source_value: '[-1e-05, 3e-06, 0.007774] m'
+    image_value: '[1e-05, -3e-06, -0.007774] m'
+    relative: 1.10348795979961
+    scaled: 0.0110349
+    scale: L
+  - source_link: arm_right_7_link
+    image_link: arm_left_7_link
+    quantity: CoM
+    source_value: '[-1e-05, 3e-06, 0.007774] m'
+    image_value: '[1e-05, -3e-06, -0.007774] m'
+    relative: 1.1034879597996097
+    scaled: 0.0110349
+    scale: L
+  - source_link: arm_left_1_link
+    image_link: arm_right_1_link
+    quantity: rotational inertia
+    source_value: ixy 0.001773 kg m^2
+    image_value: ixy -0.001773 kg m^2
+    relative: 0.6036983208429887
+    scaled: 0.893677
+    scale: its largest entry
+  - source_link: arm_right_1_link
+    image_link: arm_left_1_link
+    quantity: rotational inertia
+    source_value: ixy -0.001773 kg m^2
+    image_value: ixy 0.001773 kg m^2
+    relative: 0.6036983208429887
+    scaled: 0.893677
+    scale: its largest entry
+  - source_link: xtion_rgb_frame
+    image_link: xtion_depth_frame
+    quantity: CoM
+    source_value: '[0.0908, 0.08, 0.022] m'
+    image_value: '[0.0908, 0.08, -0.047] m'
+    relative: 0.5609822841831562
+    scaled: 0.0489713
+    scale: L
+  - source_link: hand_left_little_abd_link
+    image_link: hand_right_little_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 3.742e-17, 0.0014] m'
+    image_value: '[-0.0018, 3.525e-17, 0.007] m'
+    relative: 0.39744835362868963
+    scaled: 0.00397448
+    scale: L
+  - source_link: hand_right_middle_abd_link
+    image_link: hand_left_middle_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 3.584e-18, -0.007] m'
+    image_value: '[-0.0018, 7.967e-19, -0.0014] m'
+    relative: 0.3974483536286895
+    scaled: 0.00397448
+    scale: L
+  - source_link: hand_right_little_abd_link
+    image_link: hand_left_little_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 3.976e-17, -0.007] m'
+    image_value: '[-0.0018, 3.813e-17, -0.0014] m'
+    relative: 0.397448353628689
+    scaled: 0.00397448
+    scale: L
+  - source_link: hand_right_ring_abd_link
+    image_link: hand_left_ring_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 2.036e-17, -0.007] m'
+    image_value: '[-0.0018, 1.764e-17, -0.0014] m'
+    relative: 0.39744835362868897
+    scaled: 0.00397448
+    scale: L
+  - source_link: hand_left_index_abd_link
+    image_link: hand_right_index_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, -3.839e-17, 0.0014] m'
+    image_value: '[-0.0018, -4.175e-17, 0.007] m'
+    relative: 0.39744835362868874
+    scaled: 0.00397448
+    scale: L
+  - source_link: hand_left_middle_abd_link
+    image_link: hand_right_middle_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, -1.63e-19, 0.0014] m'
+    image_value: '[-0.0018, -2.414e-18, 0.007] m'
+    relative: 0.39744835362868874
+    scaled: 0.00397448
+    scale: L
+  - source_link: hand_left_ring_abd_link
+    image_link: hand_right_ring_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, 1.684e-17, 0.0014] m'
+    image_value: '[-0.0018, 1.5e-17, 0.007] m'
+    relative: 0.39744835362868863
+    scaled: 0.00397448
+    scale: L
+  - source_link: hand_right_index_abd_link
+    image_link: hand_left_index_abd_link
+    quantity: CoM
+    source_value: '[-0.0018, -3.543e-17, -0.007] m'
+    image_value: '[-0.0018, -3.706e-17, -0.0014] m'
+    relative: 0.397448353628688
+    scaled: 0.00397448
+    scale: L
+  - source_link: arm_left_4_link
+    image_link: arm_right_4_link
+    quantity: rotational inertia
+    source_value: ixz 0.00115 kg m^2
+    image_value: ixz -0.00115 kg m^2
+    relative: 0.30949618635932724
+    scaled: 0.442681
+    scale: its largest entry
+  - source_link: arm_right_4_link
+    image_link: arm_left_4_link
+    quantity: rotational inertia
+    source_value: ixz -0.00115 kg m^2
+    image_value: ixz 0.00115 kg m^2
+    relative: 0.3094961863593272
+    scaled: 0.442681
+    scale: its largest entry
+  - source_link: hand_left_middle_flex_1_link
+    image_link: hand_right_middle_flex_1_link
+    quantity: joint origin
+    source_value: '[6.939e-18, -0.013, 0] m'
+    image_value: '[0.002923, -0.01267, 0] m'
+    relative: 0.2088072992420694
+    scaled: 0.00208807
+    scale: L
+  - source_link: hand_left_index_flex_1_link
+    image_link: hand_right_index_flex_1_link
+    quantity: joint origin
+    source_value: '[6.939e-18, -0.01126, -0.0065] m'
+    image_value: '[0.002923, -0.01097, -0.006334] m'
+    relative: 0.20880729924206828
+    scaled: 0.00208807
+    scale: L
+  - source_link: hand_left_ring_flex_1_link
+    image_link: hand_right_ring_flex_1_link
+    quantity: joint origin
+    source_value: '[6.939e-18, -0.01256, 0.003365] m'
+    image_value: '[0.002923, -0.01224, 0.003278] m'
+    relative: 0.20880729924206773
+    scaled: 0.00208807
+    scale: L
+  - source_link: hand_left_little_flex_1_link
+    image_link: hand_right_little_flex_1_link
+    quantity: joint origin
+    source_value: '[0, -0.01126, 0.0065] m'
+    image_value: '[0.002923, -0.01097, 0.006334] m'
+    relative: 0.20880729924206537
+    scaled: 0.00208807
+    scale: L
+  - source_link: hand_right_index_flex_1_link
+    image_link: hand_left_index_flex_1_link
+    quantity: joint origin
+    source_value: '[6.939e-18, 0.01126, -0.0065] m'
+    image_value: '[-0.002923, 0.01097, -0.006334] m'
+    relative: 0.2088072992420511
+    scaled: 0.00208807
+    scale: L
+  - source_link: hand_right_middle_flex_1_link
+    image_link: hand_left_middle_flex_1_link
+    quantity: joint origin
+    source_value: '[1.388e-17, 0.013, 0] m'
+    image_value: '[-0.002923, 0.01267, 0] m'
+    relative: 0.20880729924204983
+    scaled: 0.00208807
+    scale: L
+  - source_link: hand_right_little_flex_1_link
+    image_link: hand_left_little_flex_1_link
+    quantity: joint origin
+    source_value: '[1.388e-17, 0.01126, 0.0065] m'
+    image_value: '[-0.002923, 0.01097, 0.006334] m'
+    relative: 0.20880729924204922
+    scaled: 0.00208807
+    scale: L
+  - source_link: hand_right_ring_flex_1_link
+    image_link: hand_left_ring_flex_1_link
+    quantity: joint origin
+    source_value: '[1.388e-17, 0.01256, 0.003365] m'
+    image_value: '[-0.002923, 0.01224, 0.003278] m'
+    relative: 0.20880729924204672
+    scaled: 0.00208807
+    scale: L
+  - source_link: arm_left_3_link
+    image_link: arm_right_3_link
+    quantity: rotational inertia
+    source_value: ixz 0.001717 kg m^2
+    image_value: ixz -0.001717 kg m^2
+    relative: 0.17225346655594087
+    scaled: 0.2436
+    scale: its largest entry
+  - source_link: arm_right_3_link
+    image_link: arm_left_3_link
+    quantity: rotational inertia
+    source_value: ixz 0.001717 kg m^2
+    image_value: ixz -0.001717 kg m^2
+    relative: 0.17225346655594082
+    scaled: 0.2436
+    scale: its largest entry
+  - source_link: hand_left_middle_virtual_1_link
+    image_link: hand_right_middle_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, 0.001462, 1.443e-18] m'
+    image_value: '[0.0065, 4.013e-18, 4.943e-19] m'
+    relative: 0.10440364962103499
+    scaled: 0.00104404
+    scale: L
+  - source_link: hand_left_ring_virtual_1_link
+    image_link: hand_right_ring_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, 0.001462, 9.393e-18] m'
+    image_value: '[0.0065, 1.867e-17, -1.986e-17] m'
+    relative: 0.10440364962103219
+    scaled: 0.00104404
+    scale: L
+  - source_link: hand_left_index_virtual_1_link
+    image_link: hand_right_index_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, 0.001462, 2.149e-17] m'
+    image_value: '[0.0065, 1.044e-17, -2.183e-17] m'
+    relative: 0.10440364962103196
+    scaled: 0.00104404
+    scale: L
+  - source_link: hand_left_little_virtual_1_link
+    image_link: hand_right_little_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, 0.001462, -2.019e-17] m'
+    image_value: '[0.0065, -2.407e-18, 1.171e-16] m'
+    relative: 0.10440364962103144
+    scaled: 0.00104404
+    scale: L
+  - source_link: hand_right_middle_virtual_1_link
+    image_link: hand_left_middle_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, -0.001462, -3.608e-19] m'
+    image_value: '[0.0065, 2.759e-18, 5.129e-20] m'
+    relative: 0.10440364962102515
+    scaled: 0.00104404
+    scale: L
+  - source_link: hand_right_index_virtual_1_link
+    image_link: hand_left_index_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, -0.001462, -2.178e-17] m'
+    image_value: '[0.0065, -7.424e-18, 2.064e-17] m'
+    relative: 0.10440364962102507
+    scaled: 0.00104404
+    scale: L
+  - source_link: hand_right_little_virtual_1_link
+    image_link: hand_left_little_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, -0.001462, -7.516e-17] m'
+    image_value: '[0.0065, -3.743e-18, -2.099e-17] m'
+    relative: 0.10440364962102365
+    scaled: 0.00104404
+    scale: L
+  - source_link: hand_right_ring_virtual_1_link
+    image_link: hand_left_ring_virtual_1_link
+    quantity: CoM
+    source_value: '[0.006334, -0.001462, -8.376e-18] m'
+    image_value: '[0.0065, -1.157e-17, 2.069e-17] m'
+    relative: 0.10440364962102237
+    scaled: 0.00104404
+    scale: L
+  - source_link: hand_left_thumb_flex_1_link
+    image_link: hand_right_thumb_flex_1_link
+    quantity: joint origin
+    source_value: '[-2.776e-17, -0.005494, -0.01178] m'
+    image_value: '[0.0005112, -0.00445, -0.0122] m'
+    relative: 0.08779364097848148
+    scaled: 0.000877936
+    scale: L
+  - source_link: hand_right_thumb_flex_1_link
+    image_link: hand_left_thumb_flex_1_link
+    quantity: joint origin
+    source_value: '[-8.327e-17, 0.005494, -0.01178] m'
+    image_value: '[-0.0005112, 0.006489, -0.01125] m'
+    relative: 0.08779364097847153
+    scaled: 0.000877936
+    scale: L
 artifacts:
   representations: {file: tiago_dual.symmetry.npz, sha256: ef7f68f6863106908e821ea1b0a3b1a00343128c4be8d8f3bd9409b2fc89f94c}

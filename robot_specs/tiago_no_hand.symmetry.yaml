@@ -135,80 +135,56 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: arm_5_joint by 3.14, arm_6_joint by 3.14, arm_3_joint
-    by 1.96 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: arm_5_joint by 3.14, arm_3_joint by 1.96, arm_1_joint
+    by 0.393; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.45
+    mass_matrix_js: 0.0913
     momentum_linear: 0.0
     momentum_angular: 0.0
     composite_inertia: 0.0
-    gravity_torque: 0.00289
-    com: 0.0258
-    parameters: 2.45
+    gravity_torque: 0.000412
+    com: 0.0245
+    parameters: 2.0
   diagnosis:
-  - source_link: arm_tool_link
-    image_link: wrist_ft_tool_link
-    quantity: CoM
-    source_value: '[-1.351e-12, 4.505e-13, -0.046] m'
-    image_value: '[-1.631e-13, 6.228e-14, 0.06658] m'
-    relative: 2.447282608695652
-    scaled: 0.105907
-    scale: L
-  - source_link: arm_6_link
-    image_link: arm_6_link
-    quantity: CoM
-    source_value: '[-0.00531, -0.00021, -2e-05] m'
-    image_value: '[0.00531, 0.00021, 2e-05] m'
-    relative: 0.9998810078868814
-    scaled: 0.00999881
-    scale: L
-  - source_link: arm_1_link
-    image_link: arm_1_link
-    quantity: CoM
-    source_value: '[0.06399, -0.02255, -0.01461] m'
-    image_value: '[0.06399, 0.02255, -0.01461] m'
-    relative: 0.6497441481947881
-    scaled: 0.042421
+  - source_link: arm_3_link
+    image_link: arm_3_link
+    quantity: joint origin
+    source_value: '[0.015, -1.469e-13, 3.647e-13] m'
+    image_value: '[-0.015, -1.469e-13, 3.647e-13] m'
+    relative: 1.9999999999999982
+    scaled: 0.028223
     scale: L
   - source_link: xtion_rgb_optical_frame
     image_link: xtion_depth_optical_frame
     quantity: CoM
     source_value: '[0.0908, 0.08, 0.022] m'
     image_value: '[0.0908, 0.08, -0.047] m'
-    relative: 0.560982284189529
+    relative: 0.5609822841149235
     scaled: 0.0649128
     scale: L
+  - source_link: arm_1_link
+    image_link: arm_1_link
+    quantity: rotational inertia
+    source_value: ixy -0.002365 kg m^2
+    image_value: ixy 0.002365 kg m^2
+    relative: 0.500330174591716
+    scaled: 0.732774
+    scale: its largest entry
   - source_link: arm_2_link
     image_link: arm_2_link
     quantity: CoM
-    source_value: '[0.03526, 0.000327, -0.008489] m'
-    image_value: '[0.03526, 0.000327, 0.008489] m'
-    relative: 0.4680635616361992
-    scaled: 0.0159723
+    source_value: '[0.03526, 0.000327, 0.008011] m'
+    image_value: '[0.03526, 0.000327, -0.008011] m'
+    relative: 0.4430376386289081
+    scaled: 0.0150729
     scale: L
   - source_link: arm_4_link
     image_link: arm_4_link
-    quantity: CoM
-    source_value: '[-0.09566, 0.01467, -0.01813] m'
-    image_value: '[-0.09566, 0.01467, 0.01813] m'
-    relative: 0.3683327240847234
-    scaled: 0.0341178
-    scale: L
-  - source_link: arm_5_link
-    image_link: arm_5_link
-    quantity: joint origin
-    source_value: '[0.027, 0.162, 0.02] m'
-    image_value: '[-0.027, 0.162, 0.02] m'
-    relative: 0.32638678106047847
-    scaled: 0.0508013
-    scale: L
-  - source_link: arm_3_link
-    image_link: arm_3_link
     quantity: rotational inertia
-    source_value: iyz 0.000888 kg m^2
-    image_value: iyz -0.000888 kg m^2
-    relative: 0.09700799488231052
-    scaled: 0.137128
+    source_value: ixz 0.001457 kg m^2
+    image_value: ixz -0.001457 kg m^2
+    relative: 0.24205473288540771
+    scaled: 0.345962
     scale: its largest entry
 artifacts:
   representations: {file: tiago_no_hand.symmetry.npz, sha256: c805b2a5d41380ab9d29a7b9c1a339f741053c39e1c4d5ba1469c0ba4894ebdb}

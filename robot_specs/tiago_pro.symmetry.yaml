@@ -215,9 +215,132 @@ rejected:
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_left_7_joint by 3.14, arm_right_7_joint by
+    3.14; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0821
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00323
+    com: 0.00428
+    parameters: 0.447
+  diagnosis:
+  - source_link: arm_left_5_link
+    image_link: arm_right_5_link
+    quantity: CoM
+    source_value: '[9.892e-05, 0.02759, 0.238] m'
+    image_value: '[1.105e-05, -0.02759, 0.238] m'
+    relative: 0.23031480529798842
+    scaled: 0.0490677
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.668
+  - source_link: arm_left_6_link
+    image_link: arm_right_6_link
+    quantity: CoM
+    source_value: '[0.03177, -0.006515, -0.001394] m'
+    image_value: '[0.03177, -0.006515, 0.001394] m'
+    relative: 0.08591288107407107
+    scaled: 0.00247993
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.204
+  - source_link: arm_left_5_link
+    image_link: arm_right_5_link
+    quantity: rotational inertia
+    source_value: iyz -0.0003277 kg m^2
+    image_value: iyz 0.0003277 kg m^2
+    relative: 0.4469710392297655
+    scaled: 0.661392
+    scale: its largest entry
+  - source_link: arm_right_5_link
+    image_link: arm_left_5_link
+    quantity: rotational inertia
+    source_value: iyz -0.0003277 kg m^2
+    image_value: iyz 0.0003277 kg m^2
+    relative: 0.44697103922976533
+    scaled: 0.661392
+    scale: its largest entry
+  - source_link: arm_left_2_link
+    image_link: arm_right_2_link
+    quantity: rotational inertia
+    source_value: iyz 0.0001584 kg m^2
+    image_value: iyz -0.0001584 kg m^2
+    relative: 0.18855798675352672
+    scaled: 0.280338
+    scale: its largest entry
+  - source_link: arm_right_2_link
+    image_link: arm_left_2_link
+    quantity: rotational inertia
+    source_value: iyz 0.0001584 kg m^2
+    image_value: iyz -0.0001584 kg m^2
+    relative: 0.18855798675352667
+    scaled: 0.280338
+    scale: its largest entry
+  - source_link: arm_left_4_link
+    image_link: arm_right_4_link
+    quantity: rotational inertia
+    source_value: iyz -0.0001584 kg m^2
+    image_value: iyz 0.0001584 kg m^2
+    relative: 0.18855597079191713
+    scaled: 0.280335
+    scale: its largest entry
+  - source_link: arm_right_4_link
+    image_link: arm_left_4_link
+    quantity: rotational inertia
+    source_value: iyz -0.0001584 kg m^2
+    image_value: iyz 0.0001584 kg m^2
+    relative: 0.18855597079191702
+    scaled: 0.280335
+    scale: its largest entry
+  - source_link: head_2_link
+    image_link: head_2_link
+    quantity: rotational inertia
+    source_value: ixz 0.0005501 kg m^2
+    image_value: ixz -0.0005501 kg m^2
+    relative: 0.18455544173576355
+    scaled: 0.249425
+    scale: its largest entry
+  - source_link: arm_left_1_link
+    image_link: arm_right_1_link
+    quantity: CoM
+    source_value: '[-0.004392, 0.01618, -0.08167] m'
+    image_value: '[0.004392, 0.01618, -0.08167] m'
+    relative: 0.10535310832255357
+    scaled: 0.00781165
+    scale: L
+  - source_link: arm_right_1_link
+    image_link: arm_left_1_link
+    quantity: CoM
+    source_value: '[-0.004392, 0.01618, -0.08167] m'
+    image_value: '[0.004392, 0.01618, -0.08167] m'
+    relative: 0.10535276510864919
+    scaled: 0.00781165
+    scale: L
+  - source_link: arm_right_6_link
+    image_link: arm_left_6_link
+    quantity: CoM
+    source_value: '[0.03177, -0.006515, -0.001394] m'
+    image_value: '[0.03177, -0.006515, 0.001394] m'
+    relative: 0.08591288107407197
+    scaled: 0.00247993
+    scale: L
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of arm_left_7_joint to [0.839, -0.4411, 0.3865] m; nearest
-    joint of the same type is arm_right_7_joint at [0.7508, -0.409, 0.4375] m'
+  reason: 'joint origin: R maps the axis line of arm_left_1_joint through [-0.2614, 0.2306, 0.6405] m;
+    nearest joint of the same type is arm_left_1_joint, its line through [0.2614, 0.2306, 0.6405] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of arm_left_1_joint through [-0.2614, -0.2306, 0.6405] m;
+    nearest joint of the same type is arm_right_1_joint, its line through [0.2614, -0.2306, 0.6405] m'
   residuals: {}
   diagnosis: []
 artifacts:

@@ -91,6 +91,37 @@ ladder:
   keeps_gravity: true
   broken_by: ''
 rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14; --ignore-limits keeps
+    it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.1519] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.1519] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.1519] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.1519] m'
+  residuals: {}
+  diagnosis: []
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -109,9 +140,9 @@ rejected:
   - source_link: forearm_link
     image_link: forearm_link
     quantity: CoM
-    source_value: '[3.828e-10, 0, 0.1066] m'
-    image_value: '[3.663e-18, 0, 0.1066] m'
-    relative: 3.5897933056515458e-09
+    source_value: '[3.828e-10, 0.0273, 0.1066] m'
+    image_value: '[3.663e-18, 0.0273, 0.1066] m'
+    relative: 3.4776147172436777e-09
     scaled: 7.74159e-10
     scale: L
     test: mass_matrix_js
@@ -119,28 +150,13 @@ rejected:
   - source_link: upper_arm_link
     image_link: upper_arm_link
     quantity: CoM
-    source_value: '[4.373e-10, 0, 0.1218] m'
-    image_value: '[6.989e-18, 0, 0.1218] m'
-    relative: 3.5897932596044715e-09
+    source_value: '[4.373e-10, 0.1198, 0.1218] m'
+    image_value: '[6.989e-18, 0.1198, 0.1218] m'
+    relative: 2.5595507048553204e-09
     scaled: 8.8452e-10
     scale: L
     test: mass_matrix_js
     contribution: 0.121
-- name: r180_z
-  description: rotation by 180 deg about z
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14; --ignore-limits keeps
-    it'
-  residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.0
-    com: 0.0
-    parameters: 0.0
-  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -159,9 +175,9 @@ rejected:
   - source_link: forearm_link
     image_link: forearm_link
     quantity: CoM
-    source_value: '[3.828e-10, -1.306e-17, 0.1066] m'
-    image_value: '[3.663e-18, 8.2e-19, 0.1066] m'
-    relative: 3.5897933056515574e-09
+    source_value: '[3.828e-10, 0.0273, 0.1066] m'
+    image_value: '[3.663e-18, 0.0273, 0.1066] m'
+    relative: 3.477614717243688e-09
     scaled: 7.74159e-10
     scale: L
     test: mass_matrix_js
@@ -169,12 +185,28 @@ rejected:
   - source_link: upper_arm_link
     image_link: upper_arm_link
     quantity: CoM
-    source_value: '[4.373e-10, -1.492e-17, 0.1218] m'
-    image_value: '[6.989e-18, -1.041e-18, 0.1218] m'
-    relative: 3.589793259604473e-09
+    source_value: '[4.373e-10, 0.1198, 0.1218] m'
+    image_value: '[6.989e-18, 0.1198, 0.1218] m'
+    relative: 2.559550704855323e-09
     scaled: 8.8452e-10
     scale: L
     test: mass_matrix_js
     contribution: 0.121
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.1519] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.1519] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.1519] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.1519] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: ur3_gripper.symmetry.npz, sha256: a5d3ab55af482a956534e818fa9568c24643f922d917be28e521e787ea21af31}

@@ -91,6 +91,37 @@ ladder:
   keeps_gravity: true
   broken_by: ''
 rejected:
+- name: r180_z
+  description: rotation by 180 deg about z
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14; --ignore-limits keeps
+    it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 0.0
+    parameters: 0.0
+  diagnosis: []
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
+  residuals: {}
+  diagnosis: []
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -109,9 +140,9 @@ rejected:
   - source_link: upper_arm_link
     image_link: upper_arm_link
     quantity: CoM
-    source_value: '[1.005e-09, 0, 0.28] m'
-    image_value: '[4.314e-18, 0, 0.28] m'
-    relative: 3.5897932444089213e-09
+    source_value: '[1.005e-09, 0.1358, 0.28] m'
+    image_value: '[4.314e-18, 0.1358, 0.28] m'
+    relative: 3.2297279782791184e-09
     scaled: 1.21202e-09
     scale: L
     test: mass_matrix_js
@@ -119,28 +150,13 @@ rejected:
   - source_link: forearm_link
     image_link: forearm_link
     quantity: CoM
-    source_value: '[8.974e-10, 0, 0.25] m'
-    image_value: '[2.861e-18, 0, 0.25] m'
-    relative: 3.58979324044384e-09
+    source_value: '[8.974e-10, 0.01615, 0.25] m'
+    image_value: '[2.861e-18, 0.01615, 0.25] m'
+    relative: 3.5823262123807166e-09
     scaled: 1.08216e-09
     scale: L
     test: mass_matrix_js
     contribution: 0.0599
-- name: r180_z
-  description: rotation by 180 deg about z
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14; --ignore-limits keeps
-    it'
-  residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.0
-    com: 0.0
-    parameters: 0.0
-  diagnosis: []
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -159,9 +175,9 @@ rejected:
   - source_link: upper_arm_link
     image_link: upper_arm_link
     quantity: CoM
-    source_value: '[1.005e-09, -3.429e-17, 0.28] m'
-    image_value: '[4.314e-18, -6.535e-18, 0.28] m'
-    relative: 3.5897932444089225e-09
+    source_value: '[1.005e-09, 0.1358, 0.28] m'
+    image_value: '[4.314e-18, 0.1358, 0.28] m'
+    relative: 3.22972797827912e-09
     scaled: 1.21202e-09
     scale: L
     test: mass_matrix_js
@@ -169,12 +185,28 @@ rejected:
   - source_link: forearm_link
     image_link: forearm_link
     quantity: CoM
-    source_value: '[8.974e-10, -3.062e-17, 0.25] m'
-    image_value: '[2.861e-18, 6.089e-19, 0.25] m'
-    relative: 3.589793240443842e-09
+    source_value: '[8.974e-10, 0.01615, 0.25] m'
+    image_value: '[2.861e-18, 0.01615, 0.25] m'
+    relative: 3.582326212380719e-09
     scaled: 1.08216e-09
     scale: L
     test: mass_matrix_js
     contribution: 0.0599
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of shoulder_lift_joint through [0.0, 0.0, -0.0892] m; nearest
+    joint of the same type is shoulder_lift_joint, its line through [0.0, 0.0, 0.0892] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
   representations: {file: ur5_gripper.symmetry.npz, sha256: a5d3ab55af482a956534e818fa9568c24643f922d917be28e521e787ea21af31}

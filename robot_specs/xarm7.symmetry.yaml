@@ -130,24 +130,137 @@ ladder:
   elements: [e, r180_z]
   keeps_gravity: true
   broken_by: ''
+- tol: 0.252
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, r180_z, s_yz, s_xz]
+  keeps_gravity: true
+  broken_by: link4 rotational inertia (s_yz)
 rejected:
-- name: s_n[1,0.00688,0]
-  description: reflection through the plane with normal [1,0.00688,0]
-  R: [[-0.9999052068120755, -0.013768710546038388, 0.0], [-0.013768710546038388, 0.9999052068120755, 0.0],
-    [0.0, 0.0, 1.0]]
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of joint7 to [-0.206, -0.0028, 0.1205] m; nearest joint of
-    the same type is joint7 at [-0.206, -0.0028, 0.3145] m'
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [-0.0, -0.0, 0.267] m'
   residuals: {}
   diagnosis: []
-- name: s_n[0.00688,-1,0]
-  description: reflection through the plane with normal [0.00688,-1,0]
-  R: [[0.9999052068120755, 0.013768710546038388, 0.0], [0.013768710546038388, -0.9999052068120755, 0.0],
-    [0.0, 0.0, 1.0]]
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the origin of joint7 to [0.206, 0.0028, 0.1205] m; nearest joint of the
-    same type is joint7 at [0.206, 0.0028, 0.3145] m'
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.267] m'
   residuals: {}
   diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.267] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.267] m; nearest joint of
+    the same type is joint2, its line through [-0.0, -0.0, 0.267] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.252 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.252
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0227
+    com: 0.0234
+    parameters: 0.592
+  diagnosis:
+  - source_link: link4
+    image_link: link4
+    quantity: rotational inertia
+    source_value: iyz 0.001762 kg m^2
+    image_value: iyz -0.001762 kg m^2
+    relative: 0.5918753778143402
+    scaled: 0.946322
+    scale: its largest entry
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06469, 0.03278, -0.02141] m'
+    image_value: '[0.06469, 0.03278, 0.02141] m'
+    relative: 0.5662645251859418
+    scaled: 0.0761273
+    scale: L
+  - source_link: link3
+    image_link: link3
+    quantity: rotational inertia
+    source_value: iyz -0.0003389 kg m^2
+    image_value: iyz 0.0003389 kg m^2
+    relative: 0.2599424615573908
+    scaled: 0.416769
+    scale: its largest entry
+  - source_link: link5
+    image_link: link5
+    quantity: CoM
+    source_value: '[-0.00032, -0.01604, 0.3165] m'
+    image_value: '[-0.00032, 0.01604, 0.3165] m'
+    relative: 0.10121397008406828
+    scaled: 0.0570273
+    scale: L
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.252 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.252
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0227
+    com: 0.0234
+    parameters: 0.592
+  diagnosis:
+  - source_link: link4
+    image_link: link4
+    quantity: rotational inertia
+    source_value: iyz 0.001762 kg m^2
+    image_value: iyz -0.001762 kg m^2
+    relative: 0.5918753778143402
+    scaled: 0.946322
+    scale: its largest entry
+  - source_link: link6
+    image_link: link6
+    quantity: CoM
+    source_value: '[0.06469, 0.03278, -0.02141] m'
+    image_value: '[0.06469, 0.03278, 0.02141] m'
+    relative: 0.5662645251859418
+    scaled: 0.0761273
+    scale: L
+  - source_link: link3
+    image_link: link3
+    quantity: rotational inertia
+    source_value: iyz -0.0003389 kg m^2
+    image_value: iyz 0.0003389 kg m^2
+    relative: 0.25994246155739076
+    scaled: 0.416769
+    scale: its largest entry
+  - source_link: link5
+    image_link: link5
+    quantity: CoM
+    source_value: '[-0.00032, -0.01604, 0.3165] m'
+    image_value: '[-0.00032, 0.01604, 0.3165] m'
+    relative: 0.10121397008406828
+    scaled: 0.0570273
+    scale: L
 artifacts:
   representations: {file: xarm7.symmetry.npz, sha256: c16def0eb43b055b71947286d9cf5c434e8ddaecc6ea33ea712ea9030d01681d}

@@ -52,11 +52,11 @@ body_classes:
   mass: 0.27621302
   principal_moments: [0.00017237761845259838, 0.00027088818778116594, 0.00035904419376623574]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -90,6 +90,71 @@ group:
       gripperMover: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [0, 1, 2, 3, 4, 5, 6]
+      sign: [-1, 1, 1, 1, -1, -1, 1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.0452
+      momentum_linear: 0.0
+      momentum_angular: 0.0
+      composite_inertia: 0.0
+      gravity_torque: 0.00243
+      com: 0.00147
+      parameters: 0.655
+    diagnosis:
+    - source_link: gripperMover
+      image_link: gripperMover
+      quantity: CoM
+      source_value: '[0.01321, -0.004767, 0.003805] m'
+      image_value: '[0.01321, 0.004767, 0.003805] m'
+      relative: 0.6554075686284401
+      scaled: 0.0261222
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.201
+    - source_link: link04
+      image_link: link04
+      quantity: CoM
+      source_value: '[0.04367, -0.003647, -0.001702] m'
+      image_value: '[0.04367, 0.003647, -0.001702] m'
+      relative: 0.16634987222762665
+      scaled: 0.0199866
+      scale: L
+    - source_link: link03
+      image_link: link03
+      quantity: CoM
+      source_value: '[0.1061, 0.005418, 0.03476] m'
+      image_value: '[0.1061, -0.005418, 0.03476] m'
+      relative: 0.09694837396052411
+      scaled: 0.0296899
+      scale: L
+    link_residuals:
+      world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      link01: [0.0, 0.0, 0.00617053, 0.0, 0.0, 0.0, 0.0, 7.08493e-05, 0.0, 0.000590411, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      link02: [0.0, 0.0, 0.0435769, 0.0, 0.0, 0.0, 0.0, 0.0359991, 0.0, 0.000121232, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      link03: [0.0, 0.0, 0.0969484, 0.0, 0.0, 0.0, 0.0, 0.0129406, 0.0, 0.00198833, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      link04: [0.0, 0.0, 0.16635, 0.0, 0.0, 0.0, 0.0, 0.116745, 0.0, 0.00855841, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      link05: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00100001, 0.0, 0.000325002, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      link06: [0.0, 0.0, 0.0048448, 0.0, 0.0, 0.0, 0.0, 0.00879877, 0.0, 0.00403779, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      gripperMover: [0.0, 0.0, 0.655408, 0.0, 0.0, 0.0, 0.0, 0.0698817, 0.0, 0.0108788, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [0]
 ladder:
 - tol: 0.0
   label: C1
@@ -98,6 +163,13 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
+- tol: 0.0452
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: gripperMover CoM (s_xz)
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
@@ -113,20 +185,34 @@ rejected:
     com: 0.0
     parameters: 0.0
   diagnosis: []
-- name: s_n[1,0.0098,0]
-  description: reflection through the plane with normal [1,0.0098,0]
-  R: [[-0.9998078457337463, -0.01960284696786393, 0.0], [-0.01960284696786393, 0.9998078457337463, 0.0],
-    [0.0, 0.0, 1.0]]
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint6 by 3.14, joint3 by 2.89, joint4 by 0.511
-    (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0493
+    mass_matrix_js: 0.0452
     momentum_linear: 0.0
     momentum_angular: 0.0
     composite_inertia: 0.0
-    gravity_torque: 0.0147
-    com: 0.0116
+    gravity_torque: 0.00243
+    com: 0.00147
     parameters: 0.655
   diagnosis:
   - source_link: gripperMover
@@ -134,88 +220,42 @@ rejected:
     quantity: CoM
     source_value: '[0.01321, -0.004767, 0.003805] m'
     image_value: '[0.01321, 0.004767, 0.003805] m'
-    relative: 0.6554075686284402
+    relative: 0.6554075686284399
     scaled: 0.0261222
     scale: L
     test: mass_matrix_js
-    contribution: 0.228
+    contribution: 0.201
+  - source_link: link04
+    image_link: link04
+    quantity: CoM
+    source_value: '[0.04367, -0.003647, -0.001702] m'
+    image_value: '[0.04367, 0.003647, -0.001702] m'
+    relative: 0.16634987222762654
+    scaled: 0.0199866
+    scale: L
   - source_link: link03
     image_link: link03
     quantity: CoM
-    source_value: '[0.1095, -0.005418, 0.02161] m'
+    source_value: '[0.1061, 0.005418, 0.03476] m'
     image_value: '[0.1061, -0.005418, 0.03476] m'
-    relative: 0.12159727431529678
-    scaled: 0.0372385
+    relative: 0.09694837396052423
+    scaled: 0.0296899
     scale: L
-    test: mass_matrix_js
-    contribution: 0.0783
-  - source_link: link05
-    image_link: link05
-    quantity: CoM
-    source_value: '[0.03122, 6.792e-18, -0.006463] m'
-    image_value: '[0.03122, -3.766e-20, 0.006463] m'
-    relative: 0.40550094961177197
-    scaled: 0.0354163
-    scale: L
-  - source_link: link04
-    image_link: link04
-    quantity: rotational inertia
-    source_value: ixz -4.091e-05 kg m^2
-    image_value: ixz 4.091e-05 kg m^2
-    relative: 0.08395598923671294
-    scaled: 0.119426
-    scale: its largest entry
-- name: s_n[0.0098,-1,0]
-  description: reflection through the plane with normal [0.0098,-1,0]
-  R: [[0.9998078457337463, 0.01960284696786393, 0.0], [0.01960284696786393, -0.9998078457337463, 0.0],
-    [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: joint6 by 3.14, joint1 by 3.12, joint3 by 2.89
-    (+2 more); --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.0493
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.0147
-    com: 0.0116
-    parameters: 0.655
-  diagnosis:
-  - source_link: gripperMover
-    image_link: gripperMover
-    quantity: CoM
-    source_value: '[0.01321, -0.004767, 0.003805] m'
-    image_value: '[0.01321, 0.004767, 0.003805] m'
-    relative: 0.65540756862844
-    scaled: 0.0261222
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.228
-  - source_link: link03
-    image_link: link03
-    quantity: CoM
-    source_value: '[0.1095, -0.005418, 0.02161] m'
-    image_value: '[0.1061, -0.005418, 0.03476] m'
-    relative: 0.12159727431529682
-    scaled: 0.0372385
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.0783
-  - source_link: link05
-    image_link: link05
-    quantity: CoM
-    source_value: '[0.03122, -3.183e-18, -0.006463] m'
-    image_value: '[0.03122, -3.957e-20, 0.006463] m'
-    relative: 0.40550094961177197
-    scaled: 0.0354163
-    scale: L
-  - source_link: link04
-    image_link: link04
-    quantity: rotational inertia
-    source_value: ixz -4.091e-05 kg m^2
-    image_value: ixz 4.091e-05 kg m^2
-    relative: 0.08395598923671294
-    scaled: 0.119426
-    scale: its largest entry
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.1035] m; nearest joint of
+    the same type is joint2, its line through [0.0, 0.0, 0.1035] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
-  representations: {file: z1.symmetry.npz, sha256: 3e61232b57c09d7f54da0b5eb8f90ee5cb060a71fcdac419c1e870bb41844658}
+  representations: {file: z1.symmetry.npz, sha256: b2aef4b720fa6205e248f953f7a34076fecead655f3c228442a43bbd8a12718e}

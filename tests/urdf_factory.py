@@ -141,6 +141,143 @@ def on_world(text: str) -> str:
             f'<child link="{root}"/><origin xyz="0 0 0.5" rpy="0 0 0"/></joint>\n' + rest)
 
 
+def slide_along_axis(text: str, joint: str, distance: float) -> str:
+    """The same robot with ``joint``'s origin moved by ``distance`` [m] along its own axis.
+
+    The child's frame moves with the origin, so everything attached to the child (inertial,
+    child joint origins, visuals) is moved back by the same amount in the child frame. A
+    revolute, continuous or prismatic joint turns or slides along its axis, which commutes with
+    a shift along that axis: the robot is the same at every configuration (the test oracle).
+    """
+    from lxml import etree
+
+    root = etree.fromstring(text.encode())
+    el = next(j for j in root.findall("joint") if j.get("name") == joint)
+    origin = el.find("origin")
+    axis = np.array([float(x) for x in el.find("axis").get("xyz").split()])
+    axis = axis / np.linalg.norm(axis)
+    rpy = [float(x) for x in origin.get("rpy", "0 0 0").split()]
+    xyz = np.array([float(x) for x in origin.get("xyz", "0 0 0").split()])
+    cr, sr, cp, sp, cy, sy = (f(a) for a in rpy for f in (np.cos, np.sin))
+    rot = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                    [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                    [-sp, cp * sr, cp * cr]])
+    origin.set("xyz", " ".join(repr(float(v)) for v in xyz + distance * rot @ axis))
+    child = el.find("child").get("link")
+
+    def shift(node):
+        o = node.find("origin")
+        if o is None:
+            o = etree.SubElement(node, "origin")
+        p = np.array([float(x) for x in o.get("xyz", "0 0 0").split()]) - distance * axis
+        o.set("xyz", " ".join(repr(float(v)) for v in p))
+
+    link = next(lk for lk in root.findall("link") if lk.get("name") == child)
+    for tag in ("inertial", "visual", "collision"):
+        for node in link.findall(tag):
+            shift(node)
+    for j in root.findall("joint"):
+        if j.find("parent").get("link") == child:
+            shift(j)
+    return etree.tostring(root).decode()
+
+
+def _arm(prefix: str, parent: str, xyz, side: float, shoulder_axis=(0, 1, 0)) -> str:
+    """shoulder pitch (y) -> shoulder roll (x) -> elbow (y) -> forearm, mirrored by ``side``."""
+    s = _joint(f"{prefix}_shoulder_pitch", "revolute", parent, f"{prefix}_shoulder", xyz, axis=shoulder_axis)
+    s += _link(f"{prefix}_shoulder", 0.3, (0, 0.05 * side, 0), box_inertia(0.3, 0.06, 0.1, 0.06))
+    s += _joint(f"{prefix}_shoulder_roll", "revolute", f"{prefix}_shoulder", f"{prefix}_upper_arm",
+                (0, 0.1 * side, 0), axis=(1, 0, 0))
+    s += _link(f"{prefix}_upper_arm", 0.5, (0.01, 0.005 * side, -0.12), box_inertia(0.5, 0.05, 0.05, 0.25))
+    s += _joint(f"{prefix}_elbow", "revolute", f"{prefix}_upper_arm", f"{prefix}_forearm", (0, 0, -0.25),
+                axis=(0, 1, 0))
+    s += _link(f"{prefix}_forearm", 0.3, (0.0, 0.0, -0.1), box_inertia(0.3, 0.04, 0.04, 0.2))
+    return s
+
+
+def humanoid(*, shoulders_at_one_point: bool = False) -> str:
+    """A biped whose pelvis carries a torso on a pitch joint (axis y, in the sagittal plane), the
+    torso two mirrored arms: sagittal mirror s_xz by construction.
+
+    ``shoulders_at_one_point`` starts both shoulder chains at the same origin on the sagittal
+    plane with the same axis (the shoulders' lateral offset is in the first arm link), so the two
+    sibling chains are told apart only by what lies below their first joint.
+    """
+    s = '<robot name="humanoid">\n'
+    s += _link("pelvis", 3.0, (0, 0, 0.03), box_inertia(3.0, 0.15, 0.3, 0.1))
+    for side, y in (("left", 0.1), ("right", -0.1)):
+        s += _leg(side, "pelvis", (0.0, y, -0.05), 0.0, thigh_com_y=0.015 * np.sign(y), foot_mass=0.3)
+    s += _joint("torso_pitch", "revolute", "pelvis", "torso", (0.0, 0.0, 0.1), axis=(0, 1, 0))
+    s += _link("torso", 6.0, (0.05, 0.0, 0.2), box_inertia(6.0, 0.2, 0.3, 0.4))  # chest forward
+    for side, sgn in (("left", 1.0), ("right", -1.0)):
+        xyz = (0.0, 0.0, 0.35) if shoulders_at_one_point else (0.0, 0.12 * sgn, 0.35)
+        s += _arm(side, "torso", xyz, sgn)
+    return s + "</robot>\n"
+
+
+def differential_drive() -> str:
+    """A box base on two wheels sharing one axle (continuous, axis y through the base origin) and
+    a fixed caster: both wheel axes are the same line, the mirror s_xz swaps the wheels."""
+    s = '<robot name="diffdrive">\n'
+    s += _link("base", 4.0, (0.05, 0, 0.05), box_inertia(4.0, 0.4, 0.3, 0.1))
+    for side, sgn in (("left", 1.0), ("right", -1.0)):
+        s += _joint(f"{side}_wheel", "continuous", "base", f"{side}_wheel_link", (0.0, 0.18 * sgn, 0.0),
+                    axis=(0, 1, 0))
+        s += _link(f"{side}_wheel_link", 0.5, (0.0, 0.01 * sgn, 0.0), box_inertia(0.5, 0.1, 0.03, 0.1))
+    return s + "</robot>\n"
+
+
+def multirotor(n_rotors: int, *, radius: float = 0.25) -> str:
+    """A disc body (I_xx = I_yy) with ``n_rotors`` identical two-blade propellers on continuous
+    joints (axis z) every 360/n degrees, all rotor frames aligned with the body, and an IMU on a
+    fixed joint: point group C_nv by construction (the body's CoM is lifted, so no up/down mirror).
+    """
+    s = f'<robot name="multirotor{n_rotors}">\n'
+    m = 1.5
+    disc = np.diag([m * (3 * 0.1**2 + 0.04**2) / 12, m * (3 * 0.1**2 + 0.04**2) / 12, m * 0.1**2 / 2])
+    s += _link("body", m, (0, 0, 0.01), disc)
+    s += '<joint name="imu_joint" type="fixed"><parent link="body"/><child link="imu"/>' \
+         '<origin xyz="0 0 0.02" rpy="0 0 0"/></joint>\n'
+    s += _link("imu", 0.01, (0, 0, 0), box_inertia(0.01, 0.01, 0.01, 0.005))
+    blade = box_inertia(0.02, 0.2, 0.02, 0.004)  # a two-blade propeller along its x
+    for k in range(n_rotors):
+        a = 2 * np.pi * k / n_rotors
+        s += _joint(f"rotor{k}", "continuous", "body", f"prop{k}",
+                    (radius * np.cos(a), radius * np.sin(a), 0.04), axis=(0, 0, 1))
+        s += _link(f"prop{k}", 0.02, (0, 0, 0.005), blade)
+    return s + "</robot>\n"
+
+
+def star_with_feet(n_legs: int) -> str:
+    """``star(n)`` with a foot on a continuous joint (axis along the shin) at the end of every leg;
+    the foot is a box longer along the leg's radial direction, so it has a 180 deg symmetry about
+    its axis and nothing else."""
+    text = star(n_legs)
+    feet = ""
+    for k in range(n_legs):
+        feet += _joint(f"leg{k}_foot_joint", "continuous", f"leg{k}_shin", f"leg{k}_foot", (0, 0, -0.2),
+                       axis=(0, 0, 1))
+        feet += _link(f"leg{k}_foot", 0.05, (0, 0, -0.01), box_inertia(0.05, 0.08, 0.03, 0.02))
+    return text.replace("</robot>\n", feet + "</robot>\n")
+
+
+def biped_with_ankles(*, right_foot_com_error: float = 0.0) -> str:
+    """``biped()`` whose feet hang on ankle-roll joints (revolute, axis x) below the shins.
+
+    The foot is the last body of each chain: no joint below it fixes the ankle's offset. With
+    ``right_foot_com_error`` [m] the right foot's CoM is moved sideways (y), the copied-not-
+    mirrored inertial of real descriptions; the mirror stays approximate and names the foot.
+    """
+    s = '<robot name="biped_ankles">\n'
+    s += _link("pelvis", 3.0, (0, 0, 0.03), box_inertia(3.0, 0.15, 0.3, 0.1))
+    for side, y in (("left", 0.1), ("right", -0.1)):
+        s += _leg(side, "pelvis", (0.0, y, -0.05), 0.0, thigh_com_y=0.015 * np.sign(y))
+        s += _joint(f"{side}_ankle_roll", "revolute", f"{side}_shin", f"{side}_foot", (0, 0, -0.2), axis=(1, 0, 0))
+        dy = right_foot_com_error if side == "right" else 0.0
+        s += _link(f"{side}_foot", 0.3, (0.03, 0.01 * np.sign(y) + dy, -0.03), box_inertia(0.3, 0.15, 0.06, 0.03))
+    return s + "</robot>\n"
+
+
 def chain_text(n_joints: int, kind: str = "chain") -> str:
     """A serial chain (or, ``kind="fan"``, a fan on one base link) of ``n_joints`` revolute joints."""
     s = '<robot name="big">\n' + _link("l0", 1.0, (0, 0, 0), box_inertia(1, .1, .1, .1))
