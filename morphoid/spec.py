@@ -508,8 +508,12 @@ def _check_composition(group: SymmetryGroup, where: str) -> None:
     """
     if group.order == 1:
         return
-    rep = group.rep("Q_js")
-    A, offsets, periodic = rep.matrices, np.asarray(rep.offsets), np.asarray(rep.periodic, dtype=bool)
+    from .representations import joint_space_affine
+
+    joints = group.robot.joints
+    pairs = [joint_space_affine(joints, e.action) for e in group.elements]
+    A, offsets = [a for a, _ in pairs], [b for _, b in pairs]
+    periodic = np.array([kind == "revolute" for _, kind, nq, _ in joints for _ in range(int(nq))], dtype=bool)
     R = np.array([e.R for e in group.elements], dtype=float)
     for a in range(group.order):
         for b in range(group.order):
@@ -548,8 +552,11 @@ def _check_artifact_names(group: SymmetryGroup, npz_path: Path, data: bytes, fix
         raise ArtifactError(f"{npz_path}: its elements differ from the spec's; {fix}")
     # The YAML is what consumers act with; the NPZ must hold the same maps (an edited R or sign in
     # the YAML keeps both files well formed and their hashes right, but they no longer agree).
+    n = len(group.robot.joints)
     expected = {"R": np.array([e.R for e in group.elements], dtype=float),
-                "rep_TqQ_js": group.rep("TqQ_js").matrices}
+                "rep_TqQ_js": np.zeros((group.order, n, n))}
+    for k, e in enumerate(group.elements):  # (rho v)_i = sign_i v[perm_i]
+        expected["rep_TqQ_js"][k, np.arange(n), np.asarray(e.action.perm, dtype=int)] = e.action.sign
     for name, values in expected.items():
         array = stored.get(name)
         if array is None or array.shape != values.shape or not np.allclose(array, values, rtol=0,
