@@ -80,7 +80,7 @@ def read_description(
         raise DescriptionError(str(path), [("robot", f"the file is {path.stat().st_size >> 20} MB, over the "
                                                      f"{MAX_DESCRIPTION_BYTES >> 20} MB limit of a description; "
                                                      "remove what the dynamics does not need")])
-    package_dirs = tuple(Path(d) for d in package_dirs)
+    package_dirs = tuple(Path(d).expanduser().absolute() for d in package_dirs)
     if path.suffix == ".xacro":
         xml = _expand_xacro(path, dict(xacro_args or {}), package_dirs)
         root = _root_or_raise(xml, path)
@@ -397,8 +397,14 @@ def _xacro_message(error: Exception, path: Path, current: str | None) -> str:
     elif isinstance(error, ExpatError):
         text = f"not well-formed XML: {text}; fix the XML syntax"
     elif isinstance(cause, OSError):
-        text = (f"cannot read {cause.filename}: {cause.strerror}; fix the include filename "
-                "(use $(find pkg)/... for files of other packages)")
+        package = _enclosing_package(cause.filename)
+        if package is not None:  # the package was found: the path inside it is wrong
+            name = _package_xml_name(package) or package.name
+            text = (f"cannot read {cause.filename}: {cause.strerror}; package {name} (at "
+                    f"{package}) has no such file; fix the include's path inside the package")
+        else:
+            text = (f"cannot read {cause.filename}: {cause.strerror}; fix the include filename "
+                    "(use $(find pkg)/... for files of other packages)")
     elif isinstance(cause, NameError):
         text += '; define it with <xacro:property name="..." value="..."/> or fix the typo'
     elif "unknown macro" in text:
@@ -408,6 +414,16 @@ def _xacro_message(error: Exception, path: Path, current: str | None) -> str:
     if current and Path(current).resolve() != path.resolve():
         text += f" (in {current})"
     return text
+
+
+def _enclosing_package(filename) -> Path | None:
+    """The nearest folder above ``filename`` holding a package.xml, if any."""
+    if not filename:
+        return None
+    for parent in Path(str(filename)).absolute().parents:
+        if (parent / "package.xml").is_file():
+            return parent
+    return None
 
 
 def _xacro_source_lines(path: Path, expanded) -> dict[tuple[str, str], int]:

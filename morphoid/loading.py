@@ -10,7 +10,7 @@ from .description import read_description
 from .errors import RobotNotFound, UsageError
 from .mjcf import build_mjcf_robot, is_mjcf, read_mjcf
 from .mjcf_validation import raise_if_invalid_mjcf
-from .robot import Robot, build_robot, robot_from_model
+from .robot import Robot, build_robot, freeze_zero_range_joints, robot_from_model
 from .robots import bundled_robots, resolve_robot, robots_dir
 from .validation import raise_if_invalid
 
@@ -37,16 +37,19 @@ def load_robot(
     path, bundled = _resolve(str(robot))
     if is_mjcf(path):
         return _load_mjcf(path, fixed_base=fixed_base, xacro_args=xacro_args)
-    dirs = [Path(d) for d in package_dirs]
+    # like every path on a command line, a relative package folder is taken from the working
+    # directory (xacro would read it from the including file's folder)
+    dirs = [Path(d).expanduser().absolute() for d in package_dirs]
     if bundled is not None:
         dirs.append(bundled.package_root)
         if fixed_base is None and not bundled.floating_base:
             fixed_base = True
     description = read_description(path, xacro_args=xacro_args, package_dirs=dirs)
-    warnings = raise_if_invalid(description.xml, str(path), kinematic_only=kinematic_only)
+    xml, frozen = freeze_zero_range_joints(description.xml)
+    warnings = [*frozen, *raise_if_invalid(xml, str(path), kinematic_only=kinematic_only)]
     name = bundled.name if bundled is not None else (description.name or path.stem)
     robot = build_robot(
-        description.xml, name=name, source=portable_source(path), sha256=description.sha256,
+        xml, name=name, source=portable_source(path), sha256=description.sha256,
         fixed_base=fixed_base, source_lines=description.source_lines,
     )
     return dataclasses.replace(robot, warnings=(*robot.warnings, *warnings))

@@ -138,6 +138,54 @@ def _urdf_inertials(root: etree._Element) -> dict[str, tuple[float, pin.SE3, np.
     return out
 
 
+def freeze_zero_range_joints(xml: str) -> tuple[str, list[str]]:
+    """Turn revolute and prismatic joints with lower == upper into fixed joints at that position.
+
+    A joint that cannot move (a common way to attach an IMU) is no joint of the joint space: kept,
+    it becomes a one-joint branch without an image and silently breaks symmetries. Its child is
+    fixed where the limits hold it, q = lower (the origin turned about, or moved along, the
+    axis). Returns the new XML and one warning per frozen joint, naming it.
+    """
+    try:
+        root = etree.fromstring(xml.encode())
+    except etree.XMLSyntaxError:
+        return xml, []
+    warnings = []
+    for joint in root.findall("joint"):
+        kind, limit = joint.get("type"), joint.find("limit")
+        if kind not in (REVOLUTE, PRISMATIC) or limit is None:
+            continue
+        try:
+            lower, upper = float(limit.get("lower", "0")), float(limit.get("upper", "0"))
+        except ValueError:
+            continue
+        if lower != upper:
+            continue
+        origin = joint.find("origin")
+        if origin is None:
+            origin = etree.SubElement(joint, "origin")
+        axis_el = joint.find("axis")
+        axis = _floats(axis_el.get("xyz") if axis_el is not None else "1 0 0", 3)
+        axis = axis / np.linalg.norm(axis)
+        rot, xyz = _rpy(origin.get("rpy")), _floats(origin.get("xyz"), 3)
+        if kind == REVOLUTE:
+            rot = rot @ pin.AngleAxis(lower, axis).matrix()
+        else:
+            xyz = xyz + rot @ axis * lower
+        origin.set("xyz", " ".join(repr(float(v)) for v in xyz))
+        origin.set("rpy", " ".join(repr(float(v)) for v in pin.rpy.matrixToRpy(rot)))
+        joint.set("type", "fixed")
+        for tag in ("axis", "limit", "dynamics", "safety_controller", "mimic", "calibration"):
+            for el in joint.findall(tag):
+                joint.remove(el)
+        where = f"at {lower:g} rad" if kind == REVOLUTE else f"at {lower:g} m"
+        warnings.append(f'joint "{joint.get("name")}": {kind} with lower == upper cannot move; '
+                        f"treated as fixed {where} (write type=\"fixed\" to silence this)")
+    if not warnings:
+        return xml, []
+    return etree.tostring(root, encoding="unicode"), warnings
+
+
 def _has_world_root(root: etree._Element) -> bool:
     """True when the URDF's root link is a massless ``world`` fixed to the robot."""
     children = {j.find("child").get("link") for j in root.iter("joint") if j.find("child") is not None}
