@@ -153,10 +153,11 @@ def freeze_zero_range_joints(xml: str) -> tuple[str, list[str]]:
     warnings = []
     for joint in root.findall("joint"):
         kind, limit = joint.get("type"), joint.find("limit")
-        if kind not in (REVOLUTE, PRISMATIC) or limit is None:
+        # both bounds written out: a <limit> without them (URDF's default 0, 0) means "not given"
+        if kind not in (REVOLUTE, PRISMATIC) or limit is None or None in (limit.get("lower"), limit.get("upper")):
             continue
         try:
-            lower, upper = float(limit.get("lower", "0")), float(limit.get("upper", "0"))
+            lower, upper = float(limit.get("lower")), float(limit.get("upper"))
         except ValueError:
             continue
         if lower != upper:
