@@ -138,6 +138,18 @@ def _urdf_inertials(root: etree._Element) -> dict[str, tuple[float, pin.SE3, np.
     return out
 
 
+def _placeholder_limit(limit) -> bool:
+    """Whether a <limit> is the all-zero placeholder exporters write for a passive joint.
+
+    lower = upper = effort = velocity = 0 (example-robot-data's pendulums) means "no limits
+    given", not a joint held in place.
+    """
+    try:
+        return all(float(limit.get(k, "0")) == 0.0 for k in ("lower", "upper", "effort", "velocity"))
+    except ValueError:
+        return False
+
+
 def freeze_zero_range_joints(xml: str) -> tuple[str, list[str]]:
     """Turn revolute and prismatic joints with lower == upper into fixed joints at that position.
 
@@ -160,7 +172,7 @@ def freeze_zero_range_joints(xml: str) -> tuple[str, list[str]]:
             lower, upper = float(limit.get("lower")), float(limit.get("upper"))
         except ValueError:
             continue
-        if lower != upper:
+        if lower != upper or _placeholder_limit(limit):
             continue
         origin = joint.find("origin")
         if origin is None:

@@ -5,29 +5,33 @@ robot:
   source: example-robot-data:centauro_description/urdf/centauro.urdf
   sha256: f16aed127c510580f546ad254fefb2c36c83b12c86403738bb8cdc8d835ec421
   base: floating
-  length_scale: 0.9345631451377897
-  mass: 117.11808198000001
+  length_scale: 0.9624852011857176
+  mass: 117.11808198
 joints:
 - {name: hip_yaw_1, type: revolute, nq: 1, nv: 1}
 - {name: hip_pitch_1, type: revolute, nq: 1, nv: 1}
 - {name: knee_pitch_1, type: revolute, nq: 1, nv: 1}
 - {name: ankle_pitch_1, type: revolute, nq: 1, nv: 1}
 - {name: ankle_yaw_1, type: revolute, nq: 1, nv: 1}
+- {name: j_wheel_1, type: revolute, nq: 1, nv: 1}
 - {name: hip_yaw_2, type: revolute, nq: 1, nv: 1}
 - {name: hip_pitch_2, type: revolute, nq: 1, nv: 1}
 - {name: knee_pitch_2, type: revolute, nq: 1, nv: 1}
 - {name: ankle_pitch_2, type: revolute, nq: 1, nv: 1}
 - {name: ankle_yaw_2, type: revolute, nq: 1, nv: 1}
+- {name: j_wheel_2, type: revolute, nq: 1, nv: 1}
 - {name: hip_yaw_3, type: revolute, nq: 1, nv: 1}
 - {name: hip_pitch_3, type: revolute, nq: 1, nv: 1}
 - {name: knee_pitch_3, type: revolute, nq: 1, nv: 1}
 - {name: ankle_pitch_3, type: revolute, nq: 1, nv: 1}
 - {name: ankle_yaw_3, type: revolute, nq: 1, nv: 1}
+- {name: j_wheel_3, type: revolute, nq: 1, nv: 1}
 - {name: hip_yaw_4, type: revolute, nq: 1, nv: 1}
 - {name: hip_pitch_4, type: revolute, nq: 1, nv: 1}
 - {name: knee_pitch_4, type: revolute, nq: 1, nv: 1}
 - {name: ankle_pitch_4, type: revolute, nq: 1, nv: 1}
 - {name: ankle_yaw_4, type: revolute, nq: 1, nv: 1}
+- {name: j_wheel_4, type: revolute, nq: 1, nv: 1}
 - {name: torso_yaw, type: revolute, nq: 1, nv: 1}
 - {name: j_arm1_1, type: revolute, nq: 1, nv: 1}
 - {name: j_arm1_2, type: revolute, nq: 1, nv: 1}
@@ -49,15 +53,10 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['joint "j_wheel_1": revolute with lower == upper cannot move; treated as fixed at 0 rad (write
-      type="fixed" to silence this)', 'joint "j_wheel_2": revolute with lower == upper cannot move; treated
-      as fixed at 0 rad (write type="fixed" to silence this)', 'joint "j_wheel_3": revolute with lower
-      == upper cannot move; treated as fixed at 0 rad (write type="fixed" to silence this)', 'joint "j_wheel_4":
-      revolute with lower == upper cannot move; treated as fixed at 0 rad (write type="fixed" to silence
-      this)']
+  warnings: []
 branches:
 - label: b1
-  dof: 5
+  dof: 6
   instances: [hip_yaw_1, hip_yaw_2, hip_yaw_3, hip_yaw_4]
 - label: b2
   dof: 15
@@ -79,8 +78,11 @@ body_classes:
   mass: 1.4023368
   principal_moments: [0.0016974312549971414, 0.004928948217377919, 0.0049992826276249415]
 - links: [ankle2_1, ankle2_2, ankle2_3, ankle2_4]
-  mass: 4.297867800000001
-  principal_moments: [0.016712750584570595, 0.029316184945129123, 0.033606681919636054]
+  mass: 2.440929
+  principal_moments: [0.008056700476914308, 0.014281460775435734, 0.01771157844764995]
+- links: [wheel_1, wheel_2, wheel_3, wheel_4]
+  mass: 1.8569388
+  principal_moments: [0.008637359099999999, 0.0086373644, 0.016376551]
 - links: [torso_2]
   mass: 12.892517860000002
   principal_moments: [0.027294860721354654, 0.04803341327670896, 0.06422043801836207]
@@ -120,11 +122,12 @@ group:
     R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24,
-        25, 26, 27, 28, 29, 30, 31, 32, 33, 34]
+        25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38]
       sign: [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
-        1, 1, 1, 1, 1]
+        1, 1, 1, 1, 1, 1, 1, 1, 1]
       offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
     status: exact
     preserves_gravity: true
     feasible_limits: true
@@ -146,21 +149,25 @@ group:
       knee_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       ankle1_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       ankle2_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      wheel_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       hip1_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       hip2_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       knee_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       ankle1_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       ankle2_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      wheel_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       hip1_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       hip2_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       knee_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       ankle1_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       ankle2_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      wheel_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       hip1_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       hip2_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       knee_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       ankle1_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       ankle2_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      wheel_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       torso_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       arm1_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       arm1_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -211,13 +218,13 @@ rejected:
   reason: 'maps the joint limits outside their ranges: velodyne_joint by 3.14, ankle_pitch_4 by 0.104,
     ankle_yaw_3 by 0.0592; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.00308
-    momentum_linear: 0.0144
-    momentum_angular: 0.0114
-    composite_inertia: 0.00594
-    gravity_torque: 0.00298
-    com: 0.00269
-    parameters: 1.32
+    mass_matrix_js: 0.00251
+    momentum_linear: 0.016
+    momentum_angular: 0.0137
+    composite_inertia: 0.00623
+    gravity_torque: 0.00288
+    com: 0.00261
+    parameters: 1.28
   diagnosis:
   - source_link: torso_2
     image_link: torso_2
@@ -225,7 +232,7 @@ rejected:
     source_value: '[-0.0195, -0.004532, 0.3937] m'
     image_value: '[-0.0195, 0.004532, 0.3937] m'
     relative: 0.022992806679257977
-    scaled: 0.00969819
+    scaled: 0.00941684
     scale: L
     test: momentum_linear
     contribution: 0.771
@@ -235,7 +242,7 @@ rejected:
     source_value: '[0.03015, -0.02366, 0] m'
     image_value: '[0.03015, 0.02366, 0] m'
     relative: 1.234721273773421
-    scaled: 0.0506348
+    scaled: 0.0491659
     scale: L
     test: momentum_linear
     contribution: 0.202
@@ -244,16 +251,16 @@ rejected:
     quantity: CoM
     source_value: '[0, -0.006161, 0] m'
     image_value: '[0, 0.006161, 0] m'
-    relative: 1.3184175156172413
-    scaled: 0.0131842
+    relative: 1.2801697298639814
+    scaled: 0.0128017
     scale: L
   - source_link: velodyne_motor
     image_link: velodyne_motor
     quantity: CoM
     source_value: '[0, -0.006161, 0] m'
     image_value: '[0, 0.006161, 0] m'
-    relative: 1.3184175156172413
-    scaled: 0.0131842
+    relative: 1.2801697298639814
+    scaled: 0.0128017
     scale: L
   - source_link: neck_1
     image_link: neck_1
@@ -264,4 +271,4 @@ rejected:
     scaled: 0.170042
     scale: its largest entry
 artifacts:
-  representations: {file: centauro.symmetry.npz, sha256: 757b03b04a4d317d1c7f05aab018c50b6c4b38ae296f516a6d290a9b6fb33f72}
+  representations: {file: centauro.symmetry.npz, sha256: 89e046670bd9c9b60da8bdecafa328953e3084cdb705ddc70216cca5b41347f7}
