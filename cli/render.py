@@ -97,6 +97,8 @@ def render_identify(console: Console, group: SymmetryGroup, analysis: Analysis |
         )
     console.print(table)
     console.print("  " + gravity_summary(group))
+    if group.continuous is not None:
+        console.print("  " + group.continuous.summary())
     if group.ladder and len(group.ladder) > 1:
         console.print("  ladder (--tol: largest subgroup): " + "; ".join(r.short() for r in group.ladder))
     for e in group.elements:

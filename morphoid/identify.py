@@ -19,6 +19,7 @@ import pinocchio as pin
 
 from .branches import BranchType, branch_permutation, branch_types
 from .candidates import Candidate, base_candidates
+from .continuous import continuous_symmetry
 from .errors import MorphoidError
 from .finite_group import FiniteGroup, structure_label
 from .geometry import length_scale, pose
@@ -174,6 +175,7 @@ def find_symmetries(
         branches=tuple(types), branch_permutations=perms, body_classes=classes,
         warnings=robot.warnings, pinocchio_robot=robot, ladder=rungs,
         ignore_limits=ignore_limits, keep_gravity=keep_gravity,
+        continuous=continuous_symmetry(robot, kept, L),
     )
     return group, Analysis(classes, tuple(candidates), types, perms)
 

@@ -78,6 +78,11 @@ def _rung(r) -> dict:
             "keeps_gravity": bool(r.keeps_gravity), "broken_by": r.broken_by}
 
 
+def _continuous(c) -> dict:
+    return {"group": c.group, "joint": c.joint, "axis": [_float(x) for x in c.axis],
+            "keeps_gravity": c.keeps_gravity, "keeps_limits": c.keeps_limits, "members": list(c.members)}
+
+
 def _residuals(res: dict[str, float]) -> dict[str, float]:
     """Residuals to 3 significant digits, floating-point noise (< 1e-12) as 0.
 
@@ -137,6 +142,7 @@ def to_document(group: SymmetryGroup) -> dict:
                   "cayley": [[int(x) for x in row] for row in group.cayley],
                   "elements": elements},
         "ladder": [_rung(r) for r in group.ladder],
+        **({"continuous_symmetry": _continuous(group.continuous)} if group.continuous is not None else {}),
         "rejected": [{"name": x.name, "description": x.words, "R": _matrix(x.R), "stage": x.stage,
                       "reason": x.reason, "residuals": _residuals(x.residuals),
                       "diagnosis": [_discrepancy(d) for d in x.discrepancies]}
@@ -325,9 +331,19 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
                            for c in doc.get("body_classes", [])),
         warnings=tuple(ident.get("warnings", [])),
         ladder=tuple(Rung(**r) for r in doc.get("ladder", [])),
+        continuous=_continuous_from(doc.get("continuous_symmetry")),
         ignore_limits=ident.get("ignore_limits", False), keep_gravity=ident.get("keep_gravity", False),
         artifacts={k: dict(v) for k, v in doc.get("artifacts", {}).items()},
     )
+
+
+def _continuous_from(entry: dict | None):
+    if entry is None:
+        return None
+    from .continuous import ContinuousSymmetry
+
+    return ContinuousSymmetry(entry["group"], entry["joint"], tuple(float(x) for x in entry["axis"]),
+                              bool(entry["keeps_gravity"]), bool(entry["keeps_limits"]), tuple(entry["members"]))
 
 
 def dump_yaml(doc: dict) -> str:
@@ -524,7 +540,8 @@ def _check_composition(group: SymmetryGroup, where: str) -> None:
                                 "an element was edited: regenerate the spec with morphoid identify")
             d = A[a] @ offsets[b] + offsets[a] - offsets[c]
             d = np.where(periodic, (d + np.pi) % (2 * np.pi) - np.pi, d)
-            if np.abs(A[a] @ A[b] - A[c]).max(initial=0) > COMPOSITION_TOL or np.abs(d).max(initial=0) > COMPOSITION_TOL:
+            moved = np.abs(A[a] @ A[b] - A[c]).max(initial=0)
+            if moved > COMPOSITION_TOL or np.abs(d).max(initial=0) > COMPOSITION_TOL:
                 raise SpecError(f"{where}: group/elements: {what}, but their joint_space maps do not compose "
                                 "to its map; an element was edited: regenerate the spec with morphoid identify")
 

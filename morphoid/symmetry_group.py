@@ -13,6 +13,7 @@ from .branches import BranchType
 from .group import Rejection, SymmetryElement
 
 if TYPE_CHECKING:
+    from .continuous import ContinuousSymmetry
     from .finite_group import FiniteGroup, Irrep
     from .representations import Representation
     from .robot import Robot
@@ -73,6 +74,7 @@ class SymmetryGroup:
     ladder: tuple[Rung, ...] = ()  # the reported subgroup at every tolerance where it changes
     ignore_limits: bool = False
     keep_gravity: bool = False
+    continuous: ContinuousSymmetry | None = None  # SO(2) of a fixed base turning about its first joint
 
     @property
     def order(self) -> int:

@@ -256,6 +256,13 @@ ladder:
   elements: [e, s_xz]
   keeps_gravity: true
   broken_by: RightPsyonicAbilityBaseLink mass (s_xz)
+continuous_symmetry:
+  group: SO(2)
+  joint: SpineYaw
+  axis: [0.0, 0.0, 1.0]
+  keeps_gravity: true
+  keeps_limits: false
+  members: []
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z

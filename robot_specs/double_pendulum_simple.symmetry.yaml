@@ -107,6 +107,13 @@ ladder:
   elements: [e, r180_z, s_xz, s_yz]
   keeps_gravity: true
   broken_by: link2 CoM (r180_z)
+continuous_symmetry:
+  group: SO(2)
+  joint: joint1
+  axis: [1.0, 0.0, 0.0]
+  keeps_gravity: false
+  keeps_limits: false
+  members: []
 rejected:
 - name: r180_x
   description: rotation by 180 deg about x

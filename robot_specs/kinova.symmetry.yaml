@@ -195,6 +195,13 @@ ladder:
   elements: [e, r180_z, s_xz, s_yz]
   keeps_gravity: true
   broken_by: ''
+continuous_symmetry:
+  group: SO(2)
+  joint: j2s6s200_joint_1
+  axis: [0.0, 0.0, 1.0]
+  keeps_gravity: true
+  keeps_limits: true
+  members: [r180_z]
 rejected:
 - name: i
   description: inversion through the base origin

@@ -107,6 +107,13 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
+continuous_symmetry:
+  group: SO(2)
+  joint: panda_joint1
+  axis: [0.0, 0.0, 1.0]
+  keeps_gravity: true
+  keeps_limits: false
+  members: []
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z

@@ -193,6 +193,13 @@ ladder:
   elements: [e, r180_z, s_yz, s_xz]
   keeps_gravity: true
   broken_by: ''
+continuous_symmetry:
+  group: SO(2)
+  joint: shoulder_pan_joint
+  axis: [0.0, 0.0, 1.0]
+  keeps_gravity: true
+  keeps_limits: true
+  members: [r180_z]
 rejected:
 - name: r180_y
   description: rotation by 180 deg about y

@@ -170,6 +170,13 @@ ladder:
   elements: [e, s_xz]
   keeps_gravity: true
   broken_by: gripperMover CoM (s_xz)
+continuous_symmetry:
+  group: SO(2)
+  joint: joint1
+  axis: [0.0, 0.0, 1.0]
+  keeps_gravity: true
+  keeps_limits: false
+  members: []
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z

@@ -3,16 +3,16 @@
 from __future__ import annotations
 
 import os
-from pathlib import Path
 import shutil
 import subprocess
 import sys
 import tracemalloc
+from pathlib import Path
 
 import numpy as np
 import pytest
-
 import urdf_factory
+
 from morphoid.datafile import DataError, load_arrays, npy_header
 from morphoid.errors import DescriptionError, LimitError, OutputError, SpecError, shorten
 from morphoid.spec import atomic_open, atomic_write, check_output, load_spec
