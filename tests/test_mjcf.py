@@ -408,24 +408,25 @@ def test_without_the_shared_folder_nothing_mjcf_is_generated_or_checked(tmp_path
     assert tool.write_mjcf_only() == 1
 
 
-def test_check_pairs_mjcf_files_with_specs_by_stem(tmp_path):
-    _, mjcf = write_twin(tmp_path, "biped_ref")
+def _check_mjcf_against_spec_of(tmp_path, recorded_from: str):
+    """Record the biped twin's spec from its URDF or MJCF file, then check the MJCF file by stem."""
+    urdf, mjcf = write_twin(tmp_path, "biped_ref")
     specs = tmp_path / "specs"
     specs.mkdir()
-    assert runner.invoke(app, ["identify", str(mjcf), "-o",
+    source = {"urdf": urdf, "mjcf": mjcf}[recorded_from]
+    assert runner.invoke(app, ["identify", str(source), "-o",
                                str(specs / "biped_ref.symmetry.yaml")]).exit_code == 0
-    result = runner.invoke(app, ["check", str(mjcf), "--specs", str(specs)])
+    return runner.invoke(app, ["check", str(mjcf), "--specs", str(specs)])
+
+
+def test_check_pairs_mjcf_files_with_specs_by_stem(tmp_path):
+    result = _check_mjcf_against_spec_of(tmp_path, "mjcf")
     assert result.exit_code == 0, result.output
 
 
 def test_check_refuses_a_spec_recorded_from_the_other_format(tmp_path):
     """Same stem, other format (robot_specs/go2 from the URDF beside robot_specs/mjcf/go2): exit 2, not a false alarm."""
-    urdf, mjcf = write_twin(tmp_path, "biped_ref")
-    specs = tmp_path / "specs"
-    specs.mkdir()
-    assert runner.invoke(app, ["identify", str(urdf), "-o",
-                               str(specs / "biped_ref.symmetry.yaml")]).exit_code == 0
-    result = runner.invoke(app, ["check", str(mjcf), "--specs", str(specs)])
+    result = _check_mjcf_against_spec_of(tmp_path, "urdf")
     assert result.exit_code == 2, result.output
     assert "recorded from a URDF description" in result.output and "MJCF" in result.output
 

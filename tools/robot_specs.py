@@ -167,6 +167,14 @@ def _write_mjcf() -> str:
             "|---|---|---|---|---|---|---|\n" + "\n".join(rows) + "\n")
 
 
+def _report_drift(label: str, path: Path, fresh: dict) -> int:
+    """Print the first difference between a committed spec and a fresh run; 1 if there is one."""
+    problems = drift(yaml.safe_load(path.read_text()), fresh)
+    if problems:
+        print(f"{label}: {len(problems)} difference(s), first: {problems[0]}")
+    return 1 if problems else 0
+
+
 def check_all() -> int:
     """Compare every committed spec against a fresh run; print the drift; 0 if none."""
     from morphoid.robots import bundled_robots
@@ -178,20 +186,14 @@ def check_all() -> int:
             print(f"{name}: no committed spec {path}")
             failures += 1
             continue
-        problems = drift(yaml.safe_load(path.read_text()), fresh_document(name))
-        if problems:
-            failures += 1
-            print(f"{name}: {len(problems)} difference(s), first: {problems[0]}")
+        failures += _report_drift(name, path, fresh_document(name))
     for path in sorted(MJCF_SPECS.glob("*.symmetry.yaml")) if mjcf_files() else ():
         name = path.name.removesuffix(".symmetry.yaml")
         if name not in mjcf_files():
             print(f"{name}: committed MJCF spec {path} has no file in {shared_mjcf_dir()}")
             failures += 1
             continue
-        problems = drift(yaml.safe_load(path.read_text()), fresh_mjcf_document(name))
-        if problems:
-            failures += 1
-            print(f"{name} (MJCF): {len(problems)} difference(s), first: {problems[0]}")
+        failures += _report_drift(f"{name} (MJCF)", path, fresh_mjcf_document(name))
     return 1 if failures else 0
 
 
