@@ -25,7 +25,7 @@ PROGRESS_MIN_SAMPLES = 100_000  # a progress bar below this would only flicker
 @handle_errors
 def decompose(
     traj: Annotated[Path, typer.Argument(help="Trajectory .npz (no pickles) or .csv with a header: q (T x nq or T x nq_js), v (T x nv or T x nv_js), optional tau, t or dt. Pinocchio joint order, radians.")],
-    symmetry: Annotated[Path | None, typer.Option("--symmetry", help="Spec YAML written by `morphoid identify` [default: identify --robot first].")] = None,
+    symmetry: Annotated[Path | None, typer.Option("--symmetry", "-s", help="Spec YAML written by `morphoid identify` [default: identify --robot first].")] = None,
     robot: Annotated[str | None, typer.Option("--robot", help="URDF/xacro/MJCF file or bundled robot name [default: the spec's source].")] = None,
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Write every array (projections, energies, powers) to this .npz.")] = None,
     plot: Annotated[Path | None, typer.Option("--plot", help="Draw the energy share per subspace over time and the totals (.png or .svg).")] = None,

@@ -195,3 +195,10 @@ def test_installed_entry_point(traj):
     assert json.loads(done.stdout)["samples"] == 200
     bad = subprocess.run([*exe, "--q-key", "nope"], capture_output=True, text=True, timeout=120, cwd=ROOT)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "Traceback" not in bad.stderr
+
+
+
+def test_spec_beside_data_is_dash_s_as_in_augment(traj):
+    long, short = _run(traj, "--symmetry", SOLO, "--json"), _run(traj, "-s", SOLO, "--json")
+    assert short.exit_code == 0, short.output
+    assert json.loads(short.stdout) == json.loads(long.stdout)
