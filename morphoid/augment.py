@@ -273,8 +273,7 @@ def gravity_elements(group: SymmetryGroup) -> list[int]:
     Data recorded under gravity stays physical only under those: the others (Solo's up/down
     mirror) turn the robot upside down under the same gravity.
     """
-    return [k for k, e in enumerate(group.elements)
-            if e.verification is None or e.verification.preserves_gravity]
+    return [k for k, e in enumerate(group.elements) if e.keeps_gravity]
 
 
 def _chosen_elements(group: SymmetryGroup, elements) -> list[int]:

@@ -15,7 +15,7 @@ import numpy as np
 
 from .joint_action import JointAction
 from .robot import PRISMATIC, Robot
-from .verify import Discrepancy, Verification
+from .verify import Discrepancy, Verification, preserves_gravity
 
 EXACT_TOL = 1e-9  # residuals below this are floating-point noise: the element is exact
 
@@ -64,6 +64,13 @@ class SymmetryElement:
     def as_pair(self) -> tuple[np.ndarray, JointAction]:
         """(R, action), the form ``compose`` takes."""
         return self.R, self.action
+
+    @property
+    def keeps_gravity(self) -> bool:
+        """R g = g: the verification's flag, or from R for an element that was not verified."""
+        if self.verification is not None:
+            return bool(self.verification.preserves_gravity)
+        return preserves_gravity(np.asarray(self.R, dtype=float))
 
 
 @dataclass(frozen=True)

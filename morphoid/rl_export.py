@@ -116,21 +116,13 @@ class RLMaps:
 
 
 # ----------------------------------------------------------------------------- elements
-def keeps_gravity(element) -> bool:
-    """Whether ``R_g`` keeps the gravity direction ``-e_z``: the spec's flag, else from R_g."""
-    flag = getattr(getattr(element, "verification", None), "preserves_gravity", None)
-    if flag is not None:
-        return bool(flag)
-    return bool(np.allclose(np.asarray(element.R) @ [0.0, 0.0, 1.0], [0.0, 0.0, 1.0], atol=AXIS_TOL))
-
-
 def choose_elements(group: SymmetryGroup, elements: str | None) -> SymmetryGroup:
     """The subgroup to export: ``gravity`` (default), ``all`` or comma-separated names (closed)."""
     choice = (elements or "gravity").strip()
     if choice == "all":
         return group
     if choice == "gravity":
-        names = [e.name for e in group.elements if keeps_gravity(e)]
+        names = group.gravity_keeping
     else:
         names = [n.strip() for n in choice.split(",") if n.strip()]
     return restrict(group, [group.names[0], *names])

@@ -96,7 +96,7 @@ class SymmetryGroup:
     @property
     def gravity_keeping(self) -> list[str]:
         """Elements that map gravity onto itself (what augmenting data recorded under gravity may use)."""
-        return [e.name for e in self.elements if e.verification is None or e.verification.preserves_gravity]
+        return [e.name for e in self.elements if e.keeps_gravity]
 
     @cached_property
     def finite_group(self) -> FiniteGroup:

@@ -25,7 +25,7 @@ from cli.app import app
 from morphoid import SymmetryGroup, identify
 from morphoid.augment import augment
 from morphoid.representations import main_branch
-from morphoid.rl_export import build_maps, keeps_gravity
+from morphoid.rl_export import build_maps
 from morphoid.rl_layout import parse_layout
 
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
@@ -246,7 +246,7 @@ def symmetric_pose(group: SymmetryGroup, seed: int) -> np.ndarray:
     """q0 = mean of g.q over the elements keeping gravity (a fixed point of each of them)."""
     q = np.random.default_rng(seed).uniform(-0.5, 0.5, len(group.robot.joints))
     rep = group.rep("Q_js")
-    return np.mean([rep.act(g, q) for g, e in enumerate(group.elements) if keeps_gravity(e)], axis=0)
+    return np.mean([rep.act(g, q) for g, e in enumerate(group.elements) if e.keeps_gravity], axis=0)
 
 
 def test_relative_joint_positions_equal_augment_of_the_absolute_ones(tmp_path):
@@ -305,7 +305,7 @@ def test_composition_and_involutions(robot, synthetic, tmp_path):
     if robot != "tripod":  # a 120 degree turn does not map a square grid onto itself
         layout["groups"]["policy"].append({"term": "scan", "rep": "grid", "shape": [9, 9], "axes": ["x", "y"]})
     module = exported(tmp_path, spec, layout)
-    assert all(keeps_gravity(group.element(n)) for n in module.ELEMENTS)
+    assert all(group.element(n).keeps_gravity for n in module.ELEMENTS)
     assert_homomorphism(module, group, robot)
 
 
@@ -516,7 +516,7 @@ def test_every_bundled_legged_robot_exports(robot, tmp_path):
         {"term": "height_scan", "rep": "grid", "shape": [11, 17], "axes": ["y", "x"]}]},
         "actions": {"rep": "TqQ_js"}}
     module = exported(tmp_path, spec, layout)
-    assert module.ELEMENTS == tuple(e.name for e in group.elements if keeps_gravity(e))
+    assert module.ELEMENTS == tuple(e.name for e in group.elements if e.keeps_gravity)
     maps = build_maps(group, parse_layout(layout), spec)
     x = np.random.default_rng(14).standard_normal((4, maps.observations["policy"].dim))
     np.testing.assert_array_equal(blocks(module, x).reshape(-1, x.shape[1]), maps.observations["policy"].apply(x))
