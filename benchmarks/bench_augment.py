@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from morphoid.augment import _blocks, plan_augmentation, write_augmented  # noqa: E402
-from morphoid.symmetry_group import SymmetryGroup  # noqa: E402
+from morphoid.symmetry.group import SymmetryGroup  # noqa: E402
 
 BUDGET_MB_S = 100.0
 FIELDS = {"scalars": "invariant"}

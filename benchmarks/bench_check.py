@@ -20,14 +20,14 @@ BUDGET = 30.0  # [s]
 
 
 def main() -> None:
-    from morphoid.robots import bundled_robots
+    from morphoid.robot.bundled import bundled_robots
 
     names = sorted(bundled_robots())
     with tempfile.TemporaryDirectory() as tmp:
         report = Path(tmp) / "check.json"
         start = time.perf_counter()
         done = subprocess.run(
-            [sys.executable, "-m", "cli.app", "check", *names, "--specs", str(ROOT / "robot_specs"),
+            [sys.executable, "-m", "morphoid.cli.app", "check", *names, "--specs", str(ROOT / "robot_specs"),
              "--format", "json", "-o", str(report)],
             cwd=ROOT, capture_output=True, text=True)
         wall = time.perf_counter() - start
@@ -37,7 +37,7 @@ def main() -> None:
     print(f"check {len(names)} bundled robots against robot_specs/ in one call: {wall:.2f} s, "
           f"budget {BUDGET:.0f} s, ratio {wall / BUDGET:.2f} ({document.get('summary', '?')})")
 
-    from morphoid.check import check_robot
+    from morphoid.check.gate import check_robot
 
     times = []
     for name in names:

@@ -21,10 +21,10 @@ import pinocchio as pin
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from morphoid.harmonic import decompose_trajectory  # noqa: E402
-from morphoid.joint_inertia import JointSpaceInertia  # noqa: E402
-from morphoid.loading import load_robot  # noqa: E402
-from morphoid.symmetry_group import SymmetryGroup  # noqa: E402
+from morphoid.harmonic.decompose import decompose_trajectory  # noqa: E402
+from morphoid.harmonic.inertia import JointSpaceInertia  # noqa: E402
+from morphoid.robot.load import load_robot  # noqa: E402
+from morphoid.symmetry.group import SymmetryGroup  # noqa: E402
 
 SAMPLES = 1_000_000
 LOOP_SAMPLES = 20_000

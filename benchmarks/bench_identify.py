@@ -21,7 +21,7 @@ BUDGETS = {"solo12": 1.5, "talos_full": 3.0}
 def process_time(robot: str) -> float:
     with tempfile.TemporaryDirectory() as tmp:
         start = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "cli.app", "identify", robot, "-o", str(Path(tmp) / "s.yaml")],
+        subprocess.run([sys.executable, "-m", "morphoid.cli.app", "identify", robot, "-o", str(Path(tmp) / "s.yaml")],
                        check=True, capture_output=True)
         return time.perf_counter() - start
 
@@ -29,16 +29,16 @@ def process_time(robot: str) -> float:
 def stages(robot: str) -> dict[str, float]:
     out = {}
     start = time.perf_counter()
-    code = ("import time; t=time.perf_counter(); import cli.app, morphoid.identify, morphoid.spec; "
-            "print(time.perf_counter()-t)")
+    code = ("import time; t=time.perf_counter(); "
+            "import morphoid.cli.app, morphoid.symmetry.identify, morphoid.io.spec; print(time.perf_counter()-t)")
     out["imports (fresh process)"] = float(subprocess.run([sys.executable, "-c", code], capture_output=True,
                                                           text=True, check=True).stdout)
-    from morphoid.candidates import base_candidates
-    from morphoid.geometry import length_scale, pose
-    from morphoid.identify import find_symmetries
-    from morphoid.joint_action import derive_joint_action
-    from morphoid.loading import load_robot
-    from morphoid.verify import draw_samples
+    from morphoid.robot.kinematics import length_scale, pose
+    from morphoid.robot.load import load_robot
+    from morphoid.symmetry.candidates import base_candidates
+    from morphoid.symmetry.identify import find_symmetries
+    from morphoid.symmetry.joint_action import derive_joint_action
+    from morphoid.symmetry.verify import draw_samples
 
     t = time.perf_counter()
     loaded = load_robot(robot)
@@ -59,7 +59,7 @@ def stages(robot: str) -> dict[str, float]:
     t = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         try:
-            from morphoid.artifacts import write_artifacts
+            from morphoid.io.artifacts import write_artifacts
 
             write_artifacts(group, Path(tmp) / "s.yaml")
         except ImportError:

@@ -17,8 +17,8 @@ from scipy.stats import ortho_group
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from morphoid.finite_group import FiniteGroup, real_irreps  # noqa: E402
-from morphoid.isotypic import isotypic_decomposition, validate_decomposition  # noqa: E402
+from morphoid.algebra.finite_group import FiniteGroup, real_irreps  # noqa: E402
+from morphoid.algebra.isotypic import isotypic_decomposition, validate_decomposition  # noqa: E402
 
 BUDGET_S = 0.050
 REPEATS = 30

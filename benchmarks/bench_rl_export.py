@@ -23,10 +23,10 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from morphoid.rl_export import build_maps  # noqa: E402
-from morphoid.rl_isaaclab import write_rl_export  # noqa: E402
-from morphoid.rl_layout import load_layout  # noqa: E402
-from morphoid.symmetry_group import SymmetryGroup  # noqa: E402
+from morphoid.rl.export import build_maps  # noqa: E402
+from morphoid.rl.isaaclab import write_rl_export  # noqa: E402
+from morphoid.rl.layout import load_layout  # noqa: E402
+from morphoid.symmetry.group import SymmetryGroup  # noqa: E402
 
 BUDGET_MS = 5.0
 LAYOUT = """\

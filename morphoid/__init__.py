@@ -9,21 +9,21 @@
 [3, 3, 3, 3]
 """
 
-from .errors import DescriptionError, MorphoidError, RobotNotFound, SpecError, UnsupportedDescription
-from .identify import DEFAULT_TOL, find_symmetries, identify
-from .loading import load_robot
-from .symmetry_group import SymmetryGroup
+from morphoid.errors import DescriptionError, MorphoidError, RobotNotFound, SpecError, UnsupportedDescription
+from morphoid.robot.load import load_robot
+from morphoid.symmetry.group import SymmetryGroup
+from morphoid.symmetry.identify import DEFAULT_TOL, find_symmetries, identify
 
 # Loaded on first use (PEP 562): the library's identification needs none of them.
 _LAZY = {
-    "Representation": "representations",
-    "representation": "representations",
-    "IsotypicBasis": "isotypic",
+    "Representation": "reps.representations",
+    "representation": "reps.representations",
+    "IsotypicBasis": "algebra.isotypic",
     "augment": "augment",
     "orbit": "augment",
-    "check_robot": "check",
-    "decompose_trajectory": "harmonic",
-    "describe_modes": "modes",
+    "check_robot": "check.gate",
+    "decompose_trajectory": "harmonic.decompose",
+    "describe_modes": "reps.modes",
 }
 
 __all__ = [
@@ -52,11 +52,11 @@ __version__ = "0.1.0"
 
 
 def isotypic_decomposition(rep, group=None):
-    """Isotypic basis of a :class:`~morphoid.representations.Representation`.
+    """Isotypic basis of a :class:`~morphoid.reps.representations.Representation`.
 
     Or of plain matrices ``rep`` (|G|, d, d) of ``group``, a SymmetryGroup or a FiniteGroup.
     """
-    from .isotypic import isotypic_decomposition as decompose
+    from morphoid.algebra.isotypic import isotypic_decomposition as decompose
 
     if group is None:
         return rep.isotypic_decomposition()

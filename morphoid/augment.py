@@ -2,7 +2,7 @@
 
 Paper, section "Data augmentation": a robot with symmetry group G turns every recorded sample
 (x, y) into |G| physically valid samples (g.x, g.y), each field transformed by its own
-representation, ``g.x = rho(g) x + b_g`` (see :mod:`morphoid.representations`). A field is named
+representation, ``g.x = rho(g) x + b_g`` (see :mod:`morphoid.reps.representations`). A field is named
 ``NAME=REP`` with REP any representation of the group (``Q_js``, ``TqQ_js``, ``R3``, ``R3_pseudo``,
 ``legs*R3``, sums with ``+``, ...) or one of:
 
@@ -36,12 +36,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .errors import MorphoidError
-from .representations import Representation, UnknownRepresentation, valid_names
-from .spec import atomic_open
+from morphoid.errors import MorphoidError
+from morphoid.io.spec import atomic_open
+from morphoid.reps.representations import Representation, UnknownRepresentation, valid_names
 
 if TYPE_CHECKING:
-    from .symmetry_group import SymmetryGroup
+    from morphoid.symmetry.group import SymmetryGroup
 
 # Names that need no --field: the paper's proprioceptive measurements, in the base frame.
 DEFAULT_FIELDS = {

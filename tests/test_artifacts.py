@@ -18,8 +18,9 @@ import yaml
 from typer.testing import CliRunner
 
 import morphoid
-from cli.app import app
-from morphoid.artifacts import (
+from morphoid.cli.app import app
+from morphoid.errors import MorphoidError
+from morphoid.io.artifacts import (
     ARTIFACT_KEY,
     ArtifactError,
     artifact_arrays,
@@ -27,7 +28,6 @@ from morphoid.artifacts import (
     npz_bytes,
     write_artifacts,
 )
-from morphoid.errors import MorphoidError
 
 DECOMPOSITION_TOL = 1e-10
 EXACT = 1e-12
@@ -149,7 +149,7 @@ def test_missing_npz_or_entry_is_a_clear_error(solo_spec, solo12_group, tmp_path
 
 
 def test_a_failed_yaml_write_leaves_no_temporary_files(solo12_group, tmp_path, monkeypatch):
-    import morphoid.artifacts as artifacts
+    import morphoid.io.artifacts as artifacts
 
     write = artifacts.atomic_write
 
@@ -166,7 +166,7 @@ def test_a_failed_yaml_write_leaves_no_temporary_files(solo12_group, tmp_path, m
 
 
 def test_an_invalid_spec_writes_neither_file(solo12_group, tmp_path, monkeypatch):
-    import morphoid.artifacts as artifacts
+    import morphoid.io.artifacts as artifacts
     from morphoid.errors import SpecError
 
     def invalid(group, path):

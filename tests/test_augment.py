@@ -35,10 +35,10 @@ from morphoid.augment import (
     plan_augmentation,
     write_augmented,
 )
-from morphoid.datafile import DataError, load_arrays
-from morphoid.loading import load_robot
-from morphoid.representations import main_branch
-from morphoid.transform import act_q, random_configurations
+from morphoid.io.arrays import DataError, load_arrays
+from morphoid.reps.representations import main_branch
+from morphoid.robot.load import load_robot
+from morphoid.symmetry.action import act_q, random_configurations
 
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
 EXACT_REL = 1e-9  # pinocchio vs augmented label, relative to the label's largest magnitude

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from cli.app import app
 from morphoid import SymmetryGroup
-from morphoid.datafile import load_arrays
+from morphoid.cli.app import app
+from morphoid.io.arrays import load_arrays
 
 runner = CliRunner()
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
@@ -126,7 +126,7 @@ def test_nan_is_carried_not_a_crash(tmp_path):
 
 def test_installed_entry_point_augments(dataset, tmp_path):
     script = Path(sys.executable).with_name("morphoid")
-    exe = [str(script)] if script.exists() else [sys.executable, "-m", "cli.app"]
+    exe = [str(script)] if script.exists() else [sys.executable, "-m", "morphoid.cli.app"]
     out = tmp_path / "aug.npz"
     done = subprocess.run([*exe, "augment", str(dataset), "--symmetry", SOLO12, "--field", "base_quat=quat",
                            "--field", "energy=invariant", "--chunk", "3", "--elements", "all", "-o", str(out)],

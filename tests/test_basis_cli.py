@@ -20,9 +20,9 @@ import yaml
 from typer.testing import CliRunner
 
 import morphoid
-from cli.app import app
-from morphoid.morphosymm import ExportError, joint_fixed_point, morphosymm_label, morphosymm_name
-from morphoid.representations import UnknownRepresentation, joint_space_affine
+from morphoid.cli.app import app
+from morphoid.io.morphosymm import ExportError, joint_fixed_point, morphosymm_label, morphosymm_name
+from morphoid.reps.representations import UnknownRepresentation, joint_space_affine
 
 runner = CliRunner()
 EXACT = 1e-12
@@ -81,7 +81,7 @@ def test_basis_errors_are_library_errors(specs):
 
 def entry_point() -> list[str]:
     installed = Path(sys.executable).with_name("morphoid")
-    return [str(installed)] if installed.exists() else [sys.executable, "-m", "cli.app"]
+    return [str(installed)] if installed.exists() else [sys.executable, "-m", "morphoid.cli.app"]
 
 
 def test_installed_entry_point_maps_errors_to_exit_2(specs):

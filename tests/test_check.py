@@ -16,8 +16,7 @@ import yaml
 from lxml import etree
 from typer.testing import CliRunner
 
-from cli.app import app
-from morphoid.check import (
+from morphoid.check.gate import (
     FINGERPRINT_ATOL,
     RULES,
     check_robot,
@@ -25,12 +24,13 @@ from morphoid.check import (
     increased,
     translate_action,
 )
+from morphoid.cli.app import app
 from morphoid.errors import SpecError, UsageError
-from morphoid.joint_action import JointAction
-from morphoid.loading import load_robot
-from morphoid.robots import bundled_robots
-from morphoid.symmetry_group import SymmetryGroup
-from morphoid.verify import FINGERPRINT_COMPONENTS, compare_pairs, quantity_relative
+from morphoid.robot.bundled import bundled_robots
+from morphoid.robot.load import load_robot
+from morphoid.symmetry.group import SymmetryGroup
+from morphoid.symmetry.joint_action import JointAction
+from morphoid.symmetry.verify import FINGERPRINT_COMPONENTS, compare_pairs, quantity_relative
 
 ROOT = Path(__file__).resolve().parents[1]
 SPECS = ROOT / "robot_specs"
@@ -133,7 +133,7 @@ def test_bundled_robots_hold_against_their_specs(name):
 
 def test_compare_pairs_is_the_verification_fingerprint():
     """verify() files compare_pairs' components; each quantity's relative is their norm."""
-    from morphoid.identify import find_symmetries
+    from morphoid.symmetry.identify import find_symmetries
 
     for name in ("solo12", "talos", "pr2"):
         robot = load_robot(name)
@@ -153,7 +153,7 @@ def test_compare_pairs_is_the_verification_fingerprint():
 
 
 def test_schema_documents_the_fingerprint_components():
-    from morphoid.spec import schema
+    from morphoid.io.spec import schema
 
     entry = schema()["$defs"]["element"]["properties"]["link_residuals"]
     items = entry["additionalProperties"]
@@ -394,7 +394,7 @@ def test_github_format_annotations_and_step_summary(tmp_path):
 
 
 def test_github_escapes_workflow_command_data():
-    from cli.check_formats import _escape_data, _escape_property
+    from morphoid.check.report import _escape_data, _escape_property
 
     assert _escape_data("50%\nnext") == "50%25%0Anext"
     assert _escape_property("a,b:c") == "a%2Cb%3Ac"

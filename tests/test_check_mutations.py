@@ -28,10 +28,10 @@ import numpy as np
 import pytest
 from lxml import etree
 
-from morphoid.check import check_robot, translate_action
-from morphoid.loading import load_robot
-from morphoid.robots import bundled_robots
-from morphoid.symmetry_group import SymmetryGroup
+from morphoid.check.gate import check_robot, translate_action
+from morphoid.robot.bundled import bundled_robots
+from morphoid.robot.load import load_robot
+from morphoid.symmetry.group import SymmetryGroup
 
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
 SEED = 20240605

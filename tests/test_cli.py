@@ -8,7 +8,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from cli.app import app
+from morphoid.cli.app import app
 
 runner = CliRunner()
 
@@ -117,7 +117,7 @@ def test_bad_xacro_arg_and_tol(tmp_path):
 
 
 def test_installed_entry_point_runs(tmp_path):
-    exe = [sys.executable, "-m", "cli.app"]
+    exe = [sys.executable, "-m", "morphoid.cli.app"]
     done = subprocess.run([*exe, "identify", "solo12", "-o", str(tmp_path / "s.yaml")], capture_output=True,
                           text=True, timeout=120)
     assert done.returncode == 0, done.stderr

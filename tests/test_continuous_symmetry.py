@@ -13,9 +13,9 @@ import urdf_factory
 from typer.testing import CliRunner
 from urdf_factory import _joint, _link, box_inertia
 
-from cli.app import app
 from morphoid import identify
-from morphoid.symmetry_group import SymmetryGroup
+from morphoid.cli.app import app
+from morphoid.symmetry.group import SymmetryGroup
 
 runner = CliRunner()
 RNG_SEED = 11

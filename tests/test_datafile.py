@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from morphoid.datafile import DataError, finite_rows, load_arrays, require, save_arrays
+from morphoid.io.arrays import DataError, finite_rows, load_arrays, require, save_arrays
 
 
 def test_npz_round_trip(tmp_path):

@@ -12,12 +12,12 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from cli.app import app
-from morphoid.artifacts import load_artifacts
-from morphoid.harmonic import decompose_trajectory, saved_basis
-from morphoid.loading import load_robot
-from morphoid.robots import bundled_robots
-from morphoid.symmetry_group import SymmetryGroup
+from morphoid.cli.app import app
+from morphoid.harmonic.decompose import decompose_trajectory, saved_basis
+from morphoid.io.artifacts import load_artifacts
+from morphoid.robot.bundled import bundled_robots
+from morphoid.robot.load import load_robot
+from morphoid.symmetry.group import SymmetryGroup
 
 runner = CliRunner()
 ROOT = Path(__file__).resolve().parents[1]
@@ -189,7 +189,7 @@ def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, edited_solo_urdf, 
 
 
 def test_installed_entry_point(traj):
-    exe = [sys.executable, "-m", "cli.app", "decompose", str(traj), "--symmetry", str(SOLO)]
+    exe = [sys.executable, "-m", "morphoid.cli.app", "decompose", str(traj), "--symmetry", str(SOLO)]
     done = subprocess.run([*exe, "--json"], capture_output=True, text=True, timeout=120, cwd=ROOT)
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["samples"] == 200

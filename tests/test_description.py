@@ -10,15 +10,15 @@ import pytest
 import xacro
 import xacro.substitution_args
 
-from morphoid.description import (
+from morphoid.errors import DescriptionError, RobotNotFound, UnsupportedDescription
+from morphoid.robot.description import (
     Problem,
     find_package,
     raise_if_invalid,
     read_description,
     validate_urdf,
 )
-from morphoid.errors import DescriptionError, RobotNotFound, UnsupportedDescription
-from morphoid.validation import ERROR, SIGNIFICANT_MASS_SHARE, UNSUPPORTED, WARNING
+from morphoid.robot.validation import ERROR, SIGNIFICANT_MASS_SHARE, UNSUPPORTED, WARNING
 
 INERTIAL = (
     '<inertial><mass value="1"/>'

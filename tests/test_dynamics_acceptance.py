@@ -14,7 +14,7 @@ import urdf_factory as factory
 from test_equivariance import _act, _random_q, _rho
 
 from morphoid import identify
-from morphoid.spec import to_document
+from morphoid.io.spec import to_document
 
 ACCEPTANCE = ("mass_matrix_js", "momentum_linear", "momentum_angular", "composite_inertia", "gravity_torque", "com")
 EXACT = 1e-9

@@ -13,7 +13,7 @@ import pytest
 import urdf_factory as factory
 
 from morphoid import identify
-from morphoid.spec import to_document
+from morphoid.io.spec import to_document
 
 ROBOTS = ["solo12", "solo8", "bolt", "anymal", "talos", "double_pendulum_continuous", "ur5", "kinova", "go1"]
 

@@ -16,9 +16,8 @@ import pytest
 from group_builders import MATRIX_ATOL, close_under_products, permutation, quaternion, rotation
 from scipy.linalg import block_diag, null_space
 
-import morphoid.finite_group as finite_group
-from morphoid.errors import MorphoidError
-from morphoid.finite_group import (
+import morphoid.algebra.finite_group as finite_group
+from morphoid.algebra.finite_group import (
     FiniteGroup,
     GroupTableError,
     character_table,
@@ -27,6 +26,7 @@ from morphoid.finite_group import (
     real_irreps,
     structure_label,
 )
+from morphoid.errors import MorphoidError
 
 EXACT = 1e-12  # residual of identities that hold exactly up to rounding
 

@@ -1,6 +1,6 @@
 """The error contract on hostile input: a seeded fuzz run over every command (issue 14).
 
-Every case of :mod:`fuzz_cases` runs the real entry point (``cli.app.main``) in a fresh copy of
+Every case of :mod:`fuzz_cases` runs the real entry point (``morphoid.cli.app.main``) in a fresh copy of
 a base folder. Bad input must end with exit code 2 and one stderr line ``morphoid: error: ...``
 naming the culprit, and leave the folder exactly as it was (no new or temporary file, nothing
 replaced, FIFOs and folders still what they were); valid input must exit 0. ``FUZZ_SEED`` and
@@ -33,7 +33,7 @@ MAX_LINE = 2000  # characters of the one error line
 
 def run(argv: list[str], cwd: Path) -> tuple[int, str, str]:
     """Run ``morphoid ARGV`` in-process in ``cwd``: (exit code, stdout, stderr)."""
-    from cli.app import main
+    from morphoid.cli.app import main
 
     out, err = io.StringIO(), io.StringIO()
     old_argv, old_cwd = sys.argv, os.getcwd()
@@ -130,7 +130,7 @@ def base(tmp_path_factory, monkeypatch_module):
 @pytest.fixture(scope="module")
 def monkeypatch_module():
     with pytest.MonkeyPatch.context() as mp:
-        import morphoid.description as description
+        import morphoid.robot.description as description
 
         mp.setattr(description, "XACRO_TIME_LIMIT", 3.0)  # the runaway cases, quickly
         mp.setenv("COLUMNS", "160")
@@ -168,7 +168,7 @@ def main() -> None:
     """Print, per category, how many cases meet the contract, and list the others."""
     import time
 
-    import morphoid.description as description
+    import morphoid.robot.description as description
 
     description.XACRO_TIME_LIMIT = 3.0
     seed = int(os.environ.get("FUZZ_SEED", "14"))

@@ -1,4 +1,4 @@
-"""Dynamics' Harmonic Analysis (``morphoid.harmonic``) checked against pinocchio and the group action.
+"""Dynamics' Harmonic Analysis (``morphoid.harmonic.decompose``) checked against pinocchio and the group action.
 
 Oracles: pinocchio's ``crba`` and ``computeKineticEnergy`` at each sample (never the code's own
 output), trajectories built from the group action ``rho(g)`` itself, and Solo12 gaits built from
@@ -22,11 +22,11 @@ import pytest
 from urdf_factory import _joint, _link, box_inertia, slider_pair, star
 
 import morphoid
-from morphoid.datafile import DataError
-from morphoid.harmonic import RobotMismatch, check_robot, decompose_trajectory, saved_basis
-from morphoid.joint_inertia import JointSpaceInertia, coupled_blocks
-from morphoid.morphosymm import joint_fixed_point
-from morphoid.trajectory import trajectory_from_arrays
+from morphoid.harmonic.decompose import RobotMismatch, check_robot, decompose_trajectory, saved_basis
+from morphoid.harmonic.inertia import JointSpaceInertia, coupled_blocks
+from morphoid.io.arrays import DataError
+from morphoid.io.morphosymm import joint_fixed_point
+from morphoid.io.trajectory import trajectory_from_arrays
 
 SHARE_MIN = 0.9999  # the issue's acceptance: at least 99.99% of the kinetic energy in the subspace
 SUM_RTOL = 1e-9  # parts + cross terms vs the total, relative
@@ -416,7 +416,7 @@ def _foot(amplitude):
 def _predicted(group, characters: dict[str, float]) -> str:
     """The subspace whose irrep has the given characters on the upright elements, by description."""
     rep, basis = _basis(group)
-    from morphoid.modes import describe_modes
+    from morphoid.reps.modes import describe_modes
 
     descriptions = [m.summary for m in describe_modes(group, rep, basis)]
     irreps = {i.name: i for i in group.irreps}
@@ -554,7 +554,7 @@ def test_spec_of_another_robot_is_refused(groups):
 def test_saved_basis_is_the_groups_basis():
     from pathlib import Path
 
-    from morphoid.artifacts import load_artifacts
+    from morphoid.io.artifacts import load_artifacts
 
     spec = Path(__file__).resolve().parents[1] / "robot_specs" / "solo12.symmetry.yaml"
     basis, descriptions = saved_basis(load_artifacts(spec))
@@ -568,7 +568,7 @@ def test_saved_basis_is_the_groups_basis():
 
 def test_energy_plot_is_labelled_with_the_modes(groups, tmp_path):
     pytest.importorskip("matplotlib")
-    from morphoid.harmonic_plot import energy_figure, write_energy_plot
+    from morphoid.harmonic.plot import energy_figure, write_energy_plot
 
     group = groups["solo12"]
     robot = group.pinocchio_robot

@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 import urdf_factory
 
-from morphoid.datafile import DataError, load_arrays, npy_header
 from morphoid.errors import DescriptionError, LimitError, OutputError, SpecError, shorten
-from morphoid.spec import atomic_open, atomic_write, check_output, load_spec
+from morphoid.io.arrays import DataError, load_arrays, npy_header
+from morphoid.io.spec import atomic_open, atomic_write, check_output, load_spec
 
 
 # --------------------------------------------------------------------------- output paths
@@ -61,13 +61,13 @@ def test_echoed_names_are_cut_and_messages_are_one_line():
 # --------------------------------------------------------------------------- specs
 @pytest.fixture(scope="module")
 def spec(tmp_path_factory):
-    from morphoid.identify import find_symmetries
-    from morphoid.loading import load_robot
+    from morphoid.robot.load import load_robot
+    from morphoid.symmetry.identify import find_symmetries
 
     folder = tmp_path_factory.mktemp("spec")
     urdf = urdf_factory.write(folder, "biped", urdf_factory.biped())
     group, _ = find_symmetries(load_robot(urdf), samples=8)
-    from morphoid.artifacts import write_artifacts
+    from morphoid.io.artifacts import write_artifacts
 
     write_artifacts(group, folder / "biped.symmetry.yaml")
     return folder / "biped.symmetry.yaml"
@@ -147,7 +147,7 @@ def test_csv_problems_name_the_file(tmp_path, content, words):
 
 
 def test_arrays_must_be_non_empty_real_numbers(tmp_path):
-    from morphoid.datafile import require
+    from morphoid.io.arrays import require
 
     for arrays, words in [({"q": np.array(["a", "b"])}, "strings"), ({"q": np.zeros((0, 3))}, "empty"),
                           ({"q": np.zeros(3, dtype=complex)}, "complex"), ({}, "holds no arrays")]:
@@ -157,7 +157,7 @@ def test_arrays_must_be_non_empty_real_numbers(tmp_path):
 
 
 def test_dt_must_be_one_positive_number():
-    from morphoid.trajectory import _time_step
+    from morphoid.io.trajectory import _time_step
 
     assert _time_step(np.array(0.01), "dt", "t.npz") == 0.01
     for bad in (np.full(50, 0.01), np.array(-1.0), np.array(np.nan), np.zeros(0)):
@@ -167,7 +167,7 @@ def test_dt_must_be_one_positive_number():
 
 # --------------------------------------------------------------------------- size and time limits
 def test_descriptions_over_the_joint_limit_are_refused_before_pinocchio():
-    from morphoid.validation import MAX_JOINTS, validate_urdf
+    from morphoid.robot.validation import MAX_JOINTS, validate_urdf
 
     text = urdf_factory.chain_text(MAX_JOINTS + 1)
     problems = validate_urdf(text, "big.urdf")
@@ -175,9 +175,9 @@ def test_descriptions_over_the_joint_limit_are_refused_before_pinocchio():
 
 
 def test_a_ring_of_64_identical_legs_is_refused_with_the_limit(tmp_path):
-    from morphoid.candidates import MAX_IDENTICAL_BRANCHES
-    from morphoid.identify import find_symmetries
-    from morphoid.loading import load_robot
+    from morphoid.robot.load import load_robot
+    from morphoid.symmetry.candidates import MAX_IDENTICAL_BRANCHES
+    from morphoid.symmetry.identify import find_symmetries
 
     robot = load_robot(urdf_factory.write(tmp_path, "ring", urdf_factory.star(64, radius=0.5)))
     with pytest.raises(LimitError, match=f"64 identical branches.*limit of {MAX_IDENTICAL_BRANCHES}"):
@@ -185,8 +185,8 @@ def test_a_ring_of_64_identical_legs_is_refused_with_the_limit(tmp_path):
 
 
 def test_runaway_xacro_is_stopped_at_the_time_limit(tmp_path, monkeypatch):
-    import morphoid.description as description
-    from morphoid.loading import load_robot
+    import morphoid.robot.description as description
+    from morphoid.robot.load import load_robot
 
     monkeypatch.setattr(description, "XACRO_TIME_LIMIT", 1.0)
     path = tmp_path / "bomb.urdf.xacro"
@@ -197,8 +197,8 @@ def test_runaway_xacro_is_stopped_at_the_time_limit(tmp_path, monkeypatch):
 
 
 def test_runaway_xacro_output_is_stopped_at_the_size_limit(tmp_path, monkeypatch):
-    import morphoid.description as description
-    from morphoid.loading import load_robot
+    import morphoid.robot.description as description
+    from morphoid.robot.load import load_robot
 
     monkeypatch.setattr(description, "XACRO_OUTPUT_LIMIT", 100_000)
     path = tmp_path / "big.urdf.xacro"
@@ -213,7 +213,7 @@ def test_runaway_xacro_output_is_stopped_at_the_size_limit(tmp_path, monkeypatch
 # --------------------------------------------------------------------------- the installed entry point
 def _morphoid(*args, cwd):
     exe = shutil.which("morphoid")
-    command = [exe] if exe else [sys.executable, "-m", "cli.app"]
+    command = [exe] if exe else [sys.executable, "-m", "morphoid.cli.app"]
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
     return subprocess.run([*command, *args], cwd=cwd, capture_output=True, text=True, timeout=300, env=env)
 
@@ -278,7 +278,7 @@ def test_elements_that_break_the_group_law_are_refused():
     """A YAML whose NPZ was rebuilt from it would agree with it: the Cayley table still catches the edit."""
     import yaml
 
-    from morphoid.spec import _check_composition, from_document
+    from morphoid.io.spec import _check_composition, from_document
 
     doc = yaml.safe_load(SOLO12.read_text())
     _check_composition(from_document(doc, "as written"), "as written")

@@ -159,9 +159,9 @@ def test_continuous_joint_never_pairs_with_a_revolute_one(tmp_path):
 def test_limits_map_modulo_a_full_turn(tmp_path):
     # wheels limited to a full turn [-pi, pi] map their limits onto themselves whatever the offset;
     # a half-turn range [0, pi] shifted by 2 pi is the same range, shifted by pi it is not
-    from morphoid.joint_action import JointAction
-    from morphoid.loading import load_robot
-    from morphoid.verify import limit_violations
+    from morphoid.robot.load import load_robot
+    from morphoid.symmetry.joint_action import JointAction
+    from morphoid.symmetry.verify import limit_violations
 
     def _limits_feasible(robot, action):
         return (not limit_violations(robot, action)[1],)

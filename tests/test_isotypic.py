@@ -18,15 +18,15 @@ from hypothesis import strategies as st
 from scipy.linalg import block_diag
 from scipy.stats import ortho_group
 
-import morphoid.finite_group as finite_group
-from morphoid.errors import MorphoidError
-from morphoid.finite_group import FiniteGroup, real_irreps
-from morphoid.isotypic import (
+import morphoid.algebra.finite_group as finite_group
+from morphoid.algebra.finite_group import FiniteGroup, real_irreps
+from morphoid.algebra.isotypic import (
     IsotypicBasis,
     RepresentationError,
     isotypic_decomposition,
     validate_decomposition,
 )
+from morphoid.errors import MorphoidError
 
 DECOMPOSITION_TOL = 1e-10  # every validation residual of an isotypic basis
 EXACT = 1e-12  # identities that hold up to rounding

@@ -12,8 +12,8 @@ import pytest
 import urdf_factory as factory
 
 from morphoid import identify
-from morphoid.check import check_robot
-from morphoid.robots import resolve_robot
+from morphoid.check.gate import check_robot
+from morphoid.robot.bundled import resolve_robot
 
 EXACT = 1e-9
 

@@ -7,8 +7,8 @@ import urdf_factory as factory
 
 from morphoid import identify
 from morphoid.errors import DescriptionError
-from morphoid.loading import load_robot
-from morphoid.robot import freeze_zero_range_joints
+from morphoid.robot.load import load_robot
+from morphoid.robot.model import freeze_zero_range_joints
 
 
 def _imu(kind: str, value: float) -> str:

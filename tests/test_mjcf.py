@@ -17,11 +17,11 @@ import urdf_factory
 import yaml
 from typer.testing import CliRunner
 
-from cli.app import app
 from morphoid import identify
+from morphoid.cli.app import app
 from morphoid.errors import DescriptionError, UnsupportedDescription
-from morphoid.loading import load_robot
-from morphoid.symmetry_group import SymmetryGroup
+from morphoid.robot.load import load_robot
+from morphoid.symmetry.group import SymmetryGroup
 
 runner = CliRunner()
 ROOT = Path(__file__).resolve().parents[1]
@@ -351,7 +351,7 @@ def test_menagerie_robot_is_identified_or_refused(relative):
                                                    ("anybotics_anymal_c/anymal_c.xml", "anymal_c")])
 def test_menagerie_quadruped_and_its_urdf_twin(relative, bundled):
     """The sagittal mirror of both, the same joint map, and the same group."""
-    from morphoid.robots import bundled_robots
+    from morphoid.robot.bundled import bundled_robots
 
     if bundled not in bundled_robots():
         pytest.skip("example-robot-data is not installed")

@@ -15,8 +15,8 @@ import pytest
 from urdf_factory import star
 
 import morphoid
-from morphoid.modes import ModeDescription, describe_modes
-from morphoid.representations import restrict
+from morphoid.reps.modes import ModeDescription, describe_modes
+from morphoid.reps.representations import restrict
 
 K4 = ["e", "s_xz", "s_yz", "r180_z"]
 PAPER_K4 = {  # element acting trivially besides e -> the paper's words

@@ -1,6 +1,6 @@
 """MorphoSymm interop, checked the way MorphoSymm uses a config (no MorphoSymm install needed).
 
-The oracle is independent of morphoid.morphosymm: MorphoSymm's fixed generator isometries per
+The oracle is independent of morphoid.io.morphosymm: MorphoSymm's fixed generator isometries per
 ``group_label`` are written out below from its source (morpho-symm 0.1.10,
 ``utils/robot_utils.py``: ``generate_euclidean_space_representations`` on escnn's
 ``G.generators``), the joint action is MorphoSymm's (``center_state``: ``c = q_zero (-) q`` with
@@ -23,10 +23,10 @@ import yaml
 from typer.testing import CliRunner
 
 import morphoid
-from cli.app import app
+from morphoid.cli.app import app
 from morphoid.errors import MorphoidError
-from morphoid.loading import load_robot
-from morphoid.morphosymm import CONVENTIONS, ExportError, convention, morphosymm_config
+from morphoid.io.morphosymm import CONVENTIONS, ExportError, convention, morphosymm_config
+from morphoid.robot.load import load_robot
 
 runner = CliRunner()
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
@@ -294,7 +294,7 @@ def test_subgroup_options_pick_what_is_exported(tmp_path):
     assert config["group_label"] == "C2" and config["name"] == "solo_c2"
     result = runner.invoke(app, ["export", str(_a1_limits_ignored(tmp_path)), "--to", "morphosymm",
                                  "-o", str(out), "--subgroup", "e,s_xz,r180_y,i"])
-    # the library error; cli.app.main prints it as one line with exit code 2
+    # the library error; morphoid.cli.app.main prints it as one line with exit code 2
     assert isinstance(result.exception, ExportError)
     assert "the largest it can is C2: --subgroup e,s_xz" in str(result.exception)
 
@@ -317,7 +317,7 @@ def test_refusal_is_one_line_and_exit_2_from_the_command_line(tmp_path):
     import sys
 
     out = tmp_path / "panda.yaml"
-    done = subprocess.run([sys.executable, "-m", "cli.app", "export", str(SPECS / "panda.symmetry.yaml"),
+    done = subprocess.run([sys.executable, "-m", "morphoid.cli.app", "export", str(SPECS / "panda.symmetry.yaml"),
                            "--to", "morphosymm", "-o", str(out)], capture_output=True, text=True,
                           cwd=Path(__file__).resolve().parents[1])
     assert done.returncode == 2 and not out.exists()
@@ -327,7 +327,7 @@ def test_refusal_is_one_line_and_exit_2_from_the_command_line(tmp_path):
 @pytest.mark.parametrize("name", ["solo12", "anymal", "bolt", "kinova"])
 def test_npz_offsets_and_q_zero_agree_to_the_digit(name, tmp_path):
     """offset_Q_js[g] = (I - rep_Q_js[g]) q_zero exactly, not modulo 2 pi (Solo's hind hips)."""
-    from morphoid.artifacts import load_artifacts, write_artifacts
+    from morphoid.io.artifacts import load_artifacts, write_artifacts
 
     group = morphoid.SymmetryGroup.load(SPECS / f"{name}.symmetry.yaml")
     spec = tmp_path / f"{name}.symmetry.yaml"

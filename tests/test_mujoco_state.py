@@ -9,10 +9,10 @@ import pytest
 import urdf_factory
 from typer.testing import CliRunner
 
-from cli.app import app
+from morphoid.cli.app import app
 from morphoid.errors import UsageError
-from morphoid.loading import load_robot
-from morphoid.mujoco_state import from_mujoco, to_mujoco
+from morphoid.io.mujoco_state import from_mujoco, to_mujoco
+from morphoid.robot.load import load_robot
 
 runner = CliRunner()
 
@@ -116,7 +116,7 @@ def test_augment_mujoco_states_with_quat_wxyz(robot):
     """
     from morphoid import identify
     from morphoid.augment import augment
-    from morphoid.transform import act_q, act_v
+    from morphoid.symmetry.action import act_q, act_v
 
     group = identify(robot)
     qs, vs, _ = pinocchio_states(robot, 8)

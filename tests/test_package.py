@@ -11,7 +11,7 @@ def test_package_docstring_examples_run():
 
 
 def test_identify_does_not_import_the_heavy_optional_modules():
-    code = "import sys, morphoid; morphoid.identify; print('scipy.linalg' in sys.modules, 'matplotlib' in sys.modules)"
+    code = "import sys, morphoid; morphoid.symmetry.identify; print('scipy.linalg' in sys.modules, 'matplotlib' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["False", "False"]
 

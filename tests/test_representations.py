@@ -1,7 +1,7 @@
 """Named representations: homomorphisms, the spec's conventions, and their isotypic bases.
 
 Oracles: the group axioms (rho(g h) = rho(g) rho(h), for Q_js as affine maps on random angle
-vectors modulo 2 pi), the pinocchio-side code in morphoid.transform (q_js_affine,
+vectors modulo 2 pi), the pinocchio-side code in morphoid.symmetry.action (q_js_affine,
 velocity_rep), the definitions R3_pseudo = det(R) R and P (x) R, the character inner products
 of the regular representation, and validate_decomposition's residuals (T T^T = I, block
 diagonal, character projectors) on every robot and every named representation.
@@ -16,10 +16,10 @@ import pytest
 from urdf_factory import star
 
 import morphoid
+from morphoid.algebra.finite_group import real_irreps
+from morphoid.algebra.isotypic import validate_decomposition
 from morphoid.errors import MorphoidError
-from morphoid.finite_group import real_irreps
-from morphoid.isotypic import validate_decomposition
-from morphoid.representations import (
+from morphoid.reps.representations import (
     Representation,
     SubgroupError,
     UnknownRepresentation,
@@ -29,7 +29,7 @@ from morphoid.representations import (
     representation,
     restrict,
 )
-from morphoid.transform import q_js_affine, signed_permutation, velocity_rep
+from morphoid.symmetry.action import q_js_affine, signed_permutation, velocity_rep
 
 DECOMPOSITION_TOL = 1e-10  # every validation residual of an isotypic basis (the issue's 1e-10)
 HOMOMORPHISM_TOL = 1e-10  # max |rho(g h) - rho(g) rho(h)|
@@ -122,7 +122,7 @@ def test_solo12_q_js_carries_the_pi_offsets_of_the_up_down_reflection(groups):
 # ----------------------------------------------------------------------------- conventions
 @pytest.mark.parametrize("robot", ["solo12", "bolt", "kinova", "double_pendulum"])
 def test_joint_space_matches_the_pinocchio_side_transforms(groups, robot):
-    """Oracle: morphoid.transform builds the same matrices from the pinocchio Robot."""
+    """Oracle: morphoid.symmetry.action builds the same matrices from the pinocchio Robot."""
     group = groups[robot]
     robot_model = group.pinocchio_robot
     q_js, tq_js = group.rep("Q_js"), group.rep("TqQ_js")

@@ -21,12 +21,12 @@ import urdf_factory as factory
 import yaml
 from typer.testing import CliRunner
 
-from cli.app import app
 from morphoid import SymmetryGroup, identify
 from morphoid.augment import augment
-from morphoid.representations import main_branch
-from morphoid.rl_export import build_maps
-from morphoid.rl_layout import parse_layout
+from morphoid.cli.app import app
+from morphoid.reps.representations import main_branch
+from morphoid.rl.export import build_maps
+from morphoid.rl.layout import parse_layout
 
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
 runner = CliRunner()
@@ -683,7 +683,7 @@ def test_entry_point_exports_and_refuses(tmp_path):
 
     spec, layout = SPECS / "anymal.symmetry.yaml", tmp_path / "layout.yaml"
     layout.write_text(ISSUE_LAYOUT)
-    exe = [sys.executable, "-m", "cli.app", "export", str(spec), "--layout", str(layout)]
+    exe = [sys.executable, "-m", "morphoid.cli.app", "export", str(spec), "--layout", str(layout)]
     done = subprocess.run([*exe, "--to", "isaaclab", "-o", str(tmp_path / "s.py")], capture_output=True,
                           text=True, timeout=120)
     assert done.returncode == 0 and "elements e, s_yz, s_xz, r180_z; policy 235, actions 12" in done.stdout

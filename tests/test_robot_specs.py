@@ -6,8 +6,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from morphoid.robots import bundled_robots
-from morphoid.symmetry_group import SymmetryGroup
+from morphoid.robot.bundled import bundled_robots
+from morphoid.symmetry.group import SymmetryGroup
 
 ROOT = Path(__file__).resolve().parents[1]
 _spec = importlib.util.spec_from_file_location("robot_specs_tool", ROOT / "tools" / "robot_specs.py")

@@ -9,11 +9,11 @@ import pinocchio as pin
 import pytest
 from lxml import etree
 
-from morphoid.description import raise_if_invalid, read_description, validate_urdf
 from morphoid.errors import RobotNotFound
-from morphoid.loading import load_robot
-from morphoid.robots import CATALOGUE, BundledRobot, bundled_robots, resolve_robot, robots_dir
-from morphoid.validation import WARNING
+from morphoid.robot.bundled import CATALOGUE, BundledRobot, bundled_robots, resolve_robot, robots_dir
+from morphoid.robot.description import raise_if_invalid, read_description, validate_urdf
+from morphoid.robot.load import load_robot
+from morphoid.robot.validation import WARNING
 
 ROBOTS = bundled_robots()
 ERD_VERSION = tuple(int(p) for p in importlib.metadata.version("example-robot-data").split(".")[:2])

@@ -17,11 +17,11 @@ import pinocchio as pin
 import pytest
 from typer.testing import CliRunner
 
-from cli.app import app
-from morphoid import show
+from morphoid.cli.app import app
 from morphoid.errors import SpecError, UsageError
-from morphoid.symmetry_group import SymmetryGroup
-from morphoid.transform import act_q
+from morphoid.show import scene as show
+from morphoid.symmetry.action import act_q
+from morphoid.symmetry.group import SymmetryGroup
 
 ROOT = Path(__file__).resolve().parents[1]
 SPECS = ROOT / "robot_specs"
@@ -389,7 +389,7 @@ def test_show_missing_spec(tmp_path):
 
 def test_installed_entry_point_draws(tmp_path):
     out = tmp_path / "bolt.svg"
-    exe = [sys.executable, "-m", "cli.app", "show", str(SPECS / "bolt.symmetry.yaml")]
+    exe = [sys.executable, "-m", "morphoid.cli.app", "show", str(SPECS / "bolt.symmetry.yaml")]
     done = subprocess.run([*exe, "-o", str(out)], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert ET.parse(out).getroot().tag.endswith("svg")

@@ -31,8 +31,8 @@ COMMAND = "morphoid show robot_specs/solo12.symmetry.yaml -o docs/solo12_symmetr
 
 def readme_picture():
     """The Picture the README shows: every element of Solo12's group at a seeded random q."""
-    from morphoid import show
-    from morphoid.symmetry_group import SymmetryGroup
+    from morphoid.show import scene as show
+    from morphoid.symmetry.group import SymmetryGroup
 
     group = SymmetryGroup.load(SPEC)
     robot = show.robot_for(group)
@@ -76,7 +76,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="exit 1 if the picture is stale")
     args = parser.parse_args()
-    from morphoid import show
+    from morphoid.show import scene as show
 
     picture = readme_picture()
     digest = geometry_digest(picture)

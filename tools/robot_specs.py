@@ -32,7 +32,7 @@ RESIDUAL_RTOL = 5e-2  # residuals are stored to 3 digits; BLAS rounding may move
 def fresh_document(name: str) -> dict:
     """Identify a bundled robot with the defaults and return its spec document."""
     from morphoid import identify
-    from morphoid.spec import to_document
+    from morphoid.io.spec import to_document
 
     return to_document(identify(name))
 
@@ -62,8 +62,8 @@ def mjcf_group(path: Path):
     """Identify a shared MJCF file, its source recorded portably (the shared folder's path)."""
     import dataclasses
 
-    from morphoid.identify import find_symmetries
-    from morphoid.loading import load_robot
+    from morphoid.robot.load import load_robot
+    from morphoid.symmetry.identify import find_symmetries
 
     robot = load_robot(path)
     relative = path.resolve().relative_to(shared_mjcf_dir().resolve()).as_posix()
@@ -73,7 +73,7 @@ def mjcf_group(path: Path):
 
 def fresh_mjcf_document(name: str) -> dict:
     """The spec document of a fresh identification of shared MJCF file ``name``."""
-    from morphoid.spec import to_document
+    from morphoid.io.spec import to_document
 
     return to_document(mjcf_group(mjcf_files()[name]))
 
@@ -107,8 +107,8 @@ def drift(committed, fresh, path: str = "") -> list[str]:
 def write_all() -> None:
     """Regenerate every spec (YAML and, when available, NPZ) and the README table."""
     from morphoid import identify
-    from morphoid.artifacts import write_artifacts
-    from morphoid.robots import bundled_robots
+    from morphoid.io.artifacts import write_artifacts
+    from morphoid.robot.bundled import bundled_robots
 
     SPECS.mkdir(exist_ok=True)
     rows = []
@@ -139,8 +139,8 @@ def write_all() -> None:
 
 def _write_mjcf() -> str:
     """Write the shared MJCF robots' specs; return their README section."""
-    from morphoid.artifacts import write_artifacts
     from morphoid.errors import MorphoidError
+    from morphoid.io.artifacts import write_artifacts
 
     MJCF_SPECS.mkdir(exist_ok=True)
     rows = []
@@ -177,7 +177,7 @@ def _report_drift(label: str, path: Path, fresh: dict) -> int:
 
 def check_all() -> int:
     """Compare every committed spec against a fresh run; print the drift; 0 if none."""
-    from morphoid.robots import bundled_robots
+    from morphoid.robot.bundled import bundled_robots
 
     failures = 0
     for name in sorted(bundled_robots()):

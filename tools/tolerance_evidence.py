@@ -19,9 +19,9 @@ from pathlib import Path
 import numpy as np
 
 from morphoid import find_symmetries, load_robot
-from morphoid.identify import DEFAULT_TOL
-from morphoid.robots import bundled_robots
-from morphoid.verify import ACCEPTANCE_TESTS
+from morphoid.robot.bundled import bundled_robots
+from morphoid.symmetry.identify import DEFAULT_TOL
+from morphoid.symmetry.verify import ACCEPTANCE_TESTS
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "tolerance.md"
 GAP_LOW, GAP_HIGH = 1e-2, 1.5e-1  # below: CAD rounding everywhere; above: defects nobody calls noise

@@ -1,0 +1,5 @@
+"""``python -m morphoid``: the command line."""
+
+from morphoid.cli.app import main
+
+main()

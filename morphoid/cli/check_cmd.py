@@ -1,0 +1,195 @@
+"""``morphoid check``: the CI gate.
+
+Exit 0 when every description holds, 1 when one is broken, 2 on usage or input errors (a robot
+that cannot be read or has no spec is reported, and the others are still checked).
+"""
+
+from __future__ import annotations
+
+import glob
+import io
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+
+from morphoid.check.report import (
+    FORMATS,
+    github_annotations,
+    render_text,
+    to_json,
+    to_junit,
+    to_sarif,
+    write_step_summary,
+)
+from morphoid.errors import MorphoidError, UsageError
+
+SPEC_SUFFIX = ".symmetry.yaml"
+_GLOB_CHARS = set("*?[")
+
+
+def expand_robots(arguments: list[str]) -> list[str]:
+    """Files, bundled names and globs (``**`` recursive, expanded here, sorted) in order."""
+    out: list[str] = []
+    for arg in arguments:
+        if _GLOB_CHARS & set(arg) and not Path(arg).exists():
+            matches = sorted(p for p in glob.glob(arg, recursive=True) if Path(p).is_file())
+            if not matches:
+                raise UsageError(f"{arg}: no file matches this pattern")
+            out += matches
+        else:
+            out.append(arg)
+    return list(dict.fromkeys(out))
+
+
+def spec_name(robot: str) -> str:
+    """The name a description pairs by under --specs: ``urdf/solo12.urdf.xacro`` -> ``solo12``."""
+    name = Path(robot.split(":", 1)[1] if robot.startswith("example-robot-data:") else robot).name
+    for suffix in (".xacro", ".xml", ".mjcf", ".urdf"):  # MJCF: go2.xml -> go2
+        name = name.removesuffix(suffix)
+    return name
+
+
+def _xacro_args(items: list[str]) -> dict[str, str]:
+    from morphoid.cli.app import _xacro_args as parse
+
+    return parse(items)
+
+
+def check(
+    robots: Annotated[list[str], typer.Argument(help="Descriptions: .urdf/.xacro files, globs such as 'urdf/**/*.urdf' (quoted; expanded by morphoid), or bundled robot names.")],
+    expect: Annotated[Path | None, typer.Option("--expect", help="Spec every ROBOT must match (written by morphoid identify), or a MorphoSymm robot config to audit.")] = None,
+    specs: Annotated[Path | None, typer.Option("--specs", help="Folder of specs: ROBOT pairs with DIR/<name>.symmetry.yaml (urdf/solo12.urdf -> DIR/solo12.symmetry.yaml).")] = None,
+    expect_group: Annotated[str | None, typer.Option("--expect-group", help="Group label every ROBOT must have, e.g. C2xC2.")] = None,
+    min_order: Annotated[int | None, typer.Option("--min-order", help="Smallest group order accepted.")] = None,
+    tol: Annotated[float | None, typer.Option("--tol", help="Acceptance tolerance (default: the spec's, else 7e-2).")] = None,
+    fmt: Annotated[str, typer.Option("--format", help=f"Output: {', '.join(FORMATS)}.")] = "text",
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="Write the report to FILE instead of stdout.")] = None,
+    xacro_arg: Annotated[list[str], typer.Option("--xacro-arg", help="xacro argument NAME:=VALUE (repeatable).")] = [],  # noqa: B006
+    package_dir: Annotated[list[Path], typer.Option("--package-dir", help="Folder resolving package:// and $(find pkg) (repeatable).")] = [],  # noqa: B006
+) -> None:
+    """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error).
+
+    A description that cannot be read (or has no spec) gives one error line on stderr and exit
+    code 2, but the others are still checked and the report is still written (stdout or -o),
+    listing the errors beside the results.
+    """
+    from morphoid.check.gate import check_morphosymm, check_robot
+    from morphoid.cli.errors import report
+    from morphoid.cli.options import check_tol
+    from morphoid.io.spec import check_output
+    from morphoid.symmetry.group import SymmetryGroup
+
+    if fmt not in FORMATS:
+        raise UsageError(f"--format {fmt}: unknown format; valid formats: {', '.join(FORMATS)}")
+    if expect is not None and specs is not None:
+        raise UsageError("--expect and --specs are alternatives: give one spec for every robot, "
+                         "or a folder to pair them by name")
+    if expect is None and specs is None and expect_group is None and min_order is None:
+        raise UsageError("nothing to check against: pass --expect SPEC.yaml, --specs DIR, "
+                         "--expect-group LABEL or --min-order N")
+    if specs is not None and not specs.is_dir():
+        raise UsageError(f"--specs {specs}: not a folder")
+    check_tol(tol)
+    if output is not None:
+        check_output(output)
+    xacro_args = _xacro_args(xacro_arg)
+    morphosymm = _morphosymm_document(expect)
+    if morphosymm is not None and (expect_group is not None or min_order is not None):
+        raise UsageError("--expect with a MorphoSymm config checks its own group_label; "
+                         "drop --expect-group / --min-order")
+    expected = SymmetryGroup.load(expect) if expect is not None and morphosymm is None else None
+
+    results, errors = [], []
+    for robot in expand_robots(robots):
+        try:
+            spec = expect
+            if specs is not None:
+                spec = specs / f"{spec_name(robot)}{SPEC_SUFFIX}"
+                if not spec.is_file():
+                    raise UsageError(f"no spec {spec} for {robot}; record one with: morphoid "
+                                     f"identify {robot} -o {spec}")
+                expected = SymmetryGroup.load(spec)
+            if morphosymm is not None:
+                result = check_morphosymm(robot, expect, document=morphosymm, tol=tol,
+                                          xacro_args=xacro_args, package_dirs=package_dir)
+            else:
+                result = check_robot(robot, expected, expect_group=expect_group,
+                                     min_order=min_order, tol=tol, xacro_args=xacro_args,
+                                     package_dirs=package_dir)
+            if spec is not None:
+                result = _with_spec(result, str(spec))
+            results.append(result)
+        except MorphoidError as e:
+            errors.append((robot, str(e)))
+            report(e)
+    code = 2 if errors else (1 if any(not r.holds for r in results) else 0)
+
+    if fmt == "text":
+        if output is None:
+            render_text(_console(), results, errors)
+        else:
+            buffer = io.StringIO()
+            render_text(Console(file=buffer, width=140, force_terminal=False, no_color=True,
+                                highlight=False, soft_wrap=True), results, errors)
+            _write(output, buffer.getvalue())
+    else:
+        if fmt == "github":
+            write_step_summary(results, errors)
+        text = {"json": lambda: to_json(results, errors, code),
+                "github": lambda: github_annotations(results, errors),
+                "sarif": lambda: to_sarif(results, errors),
+                "junit": lambda: to_junit(results, errors)}[fmt]()
+        if output is None:
+            sys.stdout.write(text)
+        else:
+            _write(output, text)
+    raise typer.Exit(code)
+
+
+def _morphosymm_document(expect: Path | None) -> dict | None:
+    """The YAML of --expect when it is a MorphoSymm robot config (recognised by its keys)."""
+    from morphoid.io.morphosymm import is_morphosymm_config, read_config_document
+
+    if expect is None or not expect.is_file():
+        return None
+    try:
+        document = read_config_document(expect)
+    except MorphoidError:
+        return None  # not ours to report: the spec reader names the problem
+    return document if is_morphosymm_config(document) else None
+
+
+def _console() -> Console:
+    """Rich console on stdout, one finding per line (no wrapping), so CI logs stay greppable.
+
+    Colour follows NO_COLOR / FORCE_COLOR and is off when piped (rich decides).
+    """
+    from morphoid.cli.app import console
+
+    base = console()
+    return Console(width=base.width, highlight=False, soft_wrap=True)
+
+
+def _with_spec(result, spec: str):
+    import dataclasses
+
+    return dataclasses.replace(result, spec=spec)
+
+
+def _write(path: Path, text: str) -> None:
+    from morphoid.io.spec import atomic_write
+
+    try:
+        atomic_write(path, text)
+    except OSError as e:
+        raise UsageError(f"-o {path}: cannot write the report: {e.strerror}") from e
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``check`` to the ``morphoid`` app, its library errors handled like every command's."""
+    from morphoid.cli.errors import handle_errors
+
+    app.command("check")(handle_errors(check))

@@ -1,0 +1,182 @@
+"""``morphoid decompose``: Dynamics' Harmonic Analysis of a recorded trajectory.
+
+Reads TRAJ, projects it on the isotypic subspaces of the spec's ``TqQ_js`` and prints each
+subspace's share of the kinetic energy. Bad input is one line and exit code 2 (``handle_errors``),
+found before anything is written; outputs are written atomically.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from morphoid.cli.errors import handle_errors
+from morphoid.errors import RobotNotFound, UsageError
+
+PROGRESS_MIN_SAMPLES = 100_000  # a progress bar below this would only flicker
+
+
+@handle_errors
+def decompose(
+    traj: Annotated[Path, typer.Argument(help="Trajectory .npz (no pickles) or .csv with a header: q (T x nq or T x nq_js), v (T x nv or T x nv_js), optional tau, t or dt. Pinocchio joint order, radians.")],
+    symmetry: Annotated[Path | None, typer.Option("--symmetry", "-s", help="Spec YAML written by `morphoid identify` [default: identify --robot first].")] = None,
+    robot: Annotated[str | None, typer.Option("--robot", help="URDF/xacro/MJCF file or bundled robot name [default: the spec's source].")] = None,
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="Write every array (projections, energies, powers) to this .npz.")] = None,
+    plot: Annotated[Path | None, typer.Option("--plot", help="Draw the energy share per subspace over time and the totals (.png or .svg).")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the summary as JSON instead of a table.")] = False,
+    q_key: Annotated[str | None, typer.Option("--q-key", help="Name of the configuration array [default: q].")] = None,
+    v_key: Annotated[str | None, typer.Option("--v-key", help="Name of the velocity array [default: v].")] = None,
+    tau_key: Annotated[str | None, typer.Option("--tau-key", help="Name of the torque array [default: tau].")] = None,
+    t_key: Annotated[str | None, typer.Option("--t-key", help="Name of the time stamps [s] [default: t].")] = None,
+    dt_key: Annotated[str | None, typer.Option("--dt-key", help="Name of the time step [s] [default: dt].")] = None,
+    drop_nan: Annotated[bool, typer.Option("--drop-nan", help="Drop samples with NaN or inf instead of refusing the file.")] = False,
+    qpos_order: Annotated[str, typer.Option("--qpos-order", help="pinocchio, or mujoco for data recorded from MuJoCo (MJCF robots): base quaternion w x y z, free-joint qvel and qfrc linear part in the world frame; converted.")] = "pinocchio",
+) -> None:
+    """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
+    from morphoid.cli.app import console
+    from morphoid.harmonic.decompose import check_robot, harmonic_analysis
+    from morphoid.harmonic.plot import check_plot_path, require_matplotlib, write_energy_plot
+    from morphoid.io.spec import check_output
+    from morphoid.io.trajectory import TrajectoryKeys, read_trajectory
+
+    if output is not None and output.suffix.lower() != ".npz":
+        raise UsageError(f"-o {output}: the arrays are written as .npz; use -o OUT.npz")
+    if output is not None:
+        check_output(output)
+    from morphoid.io.mujoco_state import QPOS_ORDERS, trajectory_from_mujoco
+
+    if qpos_order not in QPOS_ORDERS:
+        raise UsageError(f"--qpos-order {qpos_order}: expected one of {', '.join(QPOS_ORDERS)}")
+    if plot is not None:
+        check_plot_path(plot)
+        check_output(plot, "--plot")
+        require_matplotlib()
+    group, loaded, basis, descriptions = _group_and_robot(symmetry, robot)
+    check_robot(group, loaded)
+    named = {"q": q_key, "v": v_key, "tau": tau_key, "t": t_key, "dt": dt_key}
+    keys = TrajectoryKeys(**{role: key for role, key in named.items() if key is not None})
+    required = tuple(role for role, key in named.items() if key is not None and role != "q")
+    trajectory = read_trajectory(traj, loaded, keys, required=required, drop_nan=drop_nan)
+    if qpos_order == "mujoco":
+        trajectory = trajectory_from_mujoco(loaded, trajectory)
+    with _progress(trajectory.samples) as progress:
+        analysis = harmonic_analysis(group, loaded, trajectory, basis=basis, descriptions=descriptions,
+                                     progress=progress)
+    written = []
+    if output is not None:
+        from morphoid.io.arrays import save_arrays
+
+        save_arrays(output, analysis.arrays())
+        written.append(str(output))
+    if plot is not None:
+        write_energy_plot(analysis, plot)
+        written.append(str(plot))
+    summary = analysis.summary()
+    if as_json:
+        summary["trajectory"] = str(traj)
+        summary["spec"] = str(symmetry) if symmetry is not None else None
+        sys.stdout.write(json.dumps(summary, indent=2) + "\n")
+        return
+    _render(console(), analysis, summary, traj, written)
+    turning = [e.name for e in group.elements
+               if e.verification is not None and not e.verification.preserves_gravity]
+    if turning:
+        console().print(f"note: the decomposition uses every element of {group.title}, "
+                        f"{', '.join(turning)} included: kinetic energy does not see gravity")
+
+
+def _group_and_robot(symmetry: Path | None, robot: str | None):
+    """(group, robot, basis, descriptions): from the spec (and its NPZ), or identify ``robot``."""
+    from morphoid.harmonic.decompose import saved_basis
+    from morphoid.io.artifacts import ARTIFACT_KEY, load_artifacts
+    from morphoid.robot.load import load_robot
+    from morphoid.symmetry.group import SymmetryGroup
+
+    if symmetry is None:
+        if robot is None:
+            raise UsageError("give the symmetry spec with --symmetry SPEC.yaml, or the robot with --robot ROBOT "
+                             "to identify its symmetries first")
+        from morphoid.symmetry.identify import find_symmetries
+
+        loaded = load_robot(robot)
+        group, _ = find_symmetries(loaded)
+        return group, loaded, None, None
+    group = SymmetryGroup.load(symmetry)
+    source = robot if robot is not None else group.robot.source
+    try:
+        loaded = load_robot(source, fixed_base=True if group.robot.base == "fixed" else None)
+    except RobotNotFound as e:
+        raise RobotNotFound(f"{e}; give the robot the spec was made from with --robot ROBOT") from e
+    if ARTIFACT_KEY not in group.artifacts:
+        return group, loaded, None, None
+    basis, descriptions = saved_basis(load_artifacts(symmetry))
+    return group, loaded, basis, descriptions
+
+
+class _progress:
+    """A rich progress bar on stderr for long trajectories on a terminal; the callback for the library."""
+
+    def __init__(self, samples: int):
+        self.bar = None
+        console = Console(stderr=True)
+        if samples >= PROGRESS_MIN_SAMPLES and console.is_terminal:
+            from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+            self.bar = Progress(TextColumn("decomposing"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+                                TimeRemainingColumn(), console=console, transient=True)
+            self.task = self.bar.add_task("decompose", total=samples)
+
+    def __enter__(self):
+        if self.bar is None:
+            return None
+        self.bar.start()
+        return lambda done, total: self.bar.update(self.task, completed=done)
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.stop()
+        return False
+
+
+def _render(out, analysis, summary: dict, traj: Path, written: list[str]) -> None:
+    timed = analysis.t is not None or analysis.dt is not None
+    energy_unit, work_unit = ("J s", "J") if timed else ("J, summed", "W, summed")
+    has_work = analysis.power is not None
+    table = Table(title=f"{analysis.robot}: kinetic energy of {traj.name} ({summary['samples']} samples) "
+                        f"per isotypic subspace of TqQ_js under {analysis.group}")
+    for column in ("#", "irrep", "dim", "description", "share", f"kinetic energy [{energy_unit}]",
+                   *([f"work [{work_unit}]"] if has_work else [])):
+        table.add_column(column, justify="left" if column in ("irrep", "description") else "right")
+
+    def row(index, irrep, dim, description, part, work=None):
+        share = "-" if part.get("kinetic_energy_share") is None else f"{100 * part['kinetic_energy_share']:.2f}%"
+        table.add_row(index, irrep, dim, description, share, f"{part['kinetic_energy']:.6g}",
+                      *([("-" if work is None else f"{work:.6g}")] if has_work else []))
+
+    for s in summary["subspaces"]:
+        row(str(s["index"]), s["irrep"], str(s["dim"]), s["description"], s, s["power"])
+    if "floating_base" in summary:
+        base = summary["floating_base"]
+        row("", "", "6", "floating base (base twist, joints at rest)", base, base["power"])
+    row("", "", "", "cross terms (couplings between the parts)", summary["cross_terms"])
+    total = {"kinetic_energy": summary["total_kinetic_energy"], "kinetic_energy_share": 1.0}
+    work = None if not has_work else sum(s["power"] for s in summary["subspaces"]) + (
+        summary.get("floating_base", {}).get("power") or 0.0)
+    row("", "", "", "total", total, work)
+    out.print(table)
+    out.print(f"integrated by {analysis.integration}; shares of the total kinetic energy")
+    for note in summary["notes"]:
+        out.print(f"note: {note}")
+    for path in written:
+        out.print(f"wrote {path}")
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``decompose`` to the ``morphoid`` app."""
+    app.command("decompose")(decompose)

@@ -1,0 +1,1 @@
+"""Dynamics' harmonic analysis: decompose trajectories into the isotypic subspaces."""

@@ -1,0 +1,1 @@
+"""Files: symmetry specs and their arrays, data files, trajectories, MorphoSymm configs."""

@@ -1,0 +1,778 @@
+"""MorphoSymm robot configs: export a spec as one MorphoSymm pairs right, and read one back.
+
+MorphoSymm (PyPI ``morpho-symm``) builds each representation from one signed permutation per
+generator of a *fixed* group: ``group_label`` selects an escnn group whose generators carry
+hard-coded isometries (:data:`CONVENTION_SOURCE`, table :func:`convention`), and the i-th
+``permutation_X`` / ``reflection_X`` entry is paired with the i-th generator, whatever element
+of the robot it was meant for. The matrix convention ``rho(g)[i, perm[i]] = reflection[i]`` is
+the spec's own ``(g.x)_i = sign_i x[perm_i]``. So the export picks a label whose isometries
+are all symmetries of the robot and writes, for each of the label's generators in its order, the
+robot's element with that very R (:func:`plan_export`); a group no label expresses is exported
+as the largest subgroup one does, or refused.
+
+Joint positions are measured from a zero configuration ``q_zero`` (base position, base
+quaternion xyzw, then the joints; MorphoSymm's ``center_state`` takes ``q_zero - q``), on which
+the action must be linear. morphoid's affine action ``(g.q)_i = s_i q[p_i] + o_i`` becomes
+linear about a common fixed point ``q*`` (``q*_i = s_i q*[p_i] + o_i`` modulo 2 pi for every g),
+so ``q_zero`` holds ``q*``: for Solo's up/down reflection ``q -> pi - q`` of the hip flexion,
+``q* = pi/2``. A continuous joint may instead keep a half turn about ``q*`` (``t -> t + pi``
+flips both ``cos`` and ``sin``, still a signed permutation). Offsets that no ``q*`` absorbs (a
+revolute joint turned by a quarter turn, say) raise ExportError. :func:`fixed_point_offsets`
+gives the offsets ``(I - rho) q*`` that go with ``q*`` to the digit (the spec's modulo 2 pi).
+
+Where MorphoSymm looks: ``load_symmetric_system(robot_name=NAME)`` reads
+``<morpho_symm package>/cfg/robot/NAME.yaml`` and resolves ``defaults: [base_robot]`` from that
+folder; a config elsewhere loads with ``load_symmetric_system(robot_cfg=OmegaConf.load(PATH))``
+(the exported file carries every key that function reads). ``name`` is the robot_descriptions
+module ``<name>_description`` MorphoSymm loads the URDF from (:data:`MORPHOSYMM_NAMES`).
+"""
+
+from __future__ import annotations
+
+import ast
+import importlib.util
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from morphoid.algebra.point_group import describe
+from morphoid.errors import MorphoidError
+from morphoid.io.spec import atomic_write, dump_yaml
+from morphoid.reps.representations import main_branch, restrict
+from morphoid.symmetry.group import SymmetryGroup
+
+FIXED_POINT_TOL = 1e-9  # [rad] or [m]: residual of the centred action accepted as exact
+R_ATOL = 1e-6  # two isometries are the same when their matrices agree to this
+
+CONVENTION_SOURCE = (
+    "morpho-symm 0.1.10, morpho_symm/utils/robot_utils.py: get_escnn_group (label -> escnn "
+    "group) and generate_euclidean_space_representations (rep_R3 on G.generators); generator "
+    "order from escnn 1.0.11 (CyclicGroup: [element(1)]; DihedralGroup: [rotation (0, 1), "
+    "reflection (1, 0)]; DirectProductGroup: G1's generators, then G2's)"
+)
+
+_S_XZ = np.diag([1.0, -1.0, 1.0])
+_S_YZ = np.diag([-1.0, 1.0, 1.0])
+_S_XY = np.diag([1.0, 1.0, -1.0])
+_R180_Z = np.diag([-1.0, -1.0, 1.0])
+
+
+@dataclass(frozen=True)
+class Convention:
+    """A MorphoSymm group label: the isometry R of each of its generators, in its order."""
+
+    label: str
+    generators: tuple[np.ndarray, ...]
+    source: str  # how MorphoSymm builds it (see CONVENTION_SOURCE)
+
+    @property
+    def names(self) -> list[str]:
+        """Names (morphoid's) of the generator isometries, e.g. ['s_xz', 's_yz']."""
+        return [describe(R)[0] for R in self.generators]
+
+    @property
+    def rotations(self) -> list[np.ndarray]:
+        """Every R of the group the generators generate, identity first."""
+        return _closure(self.generators)
+
+    @property
+    def order(self) -> int:
+        """|G|."""
+        return len(self.rotations)
+
+
+# The convention table, as data. Every label MorphoSymm's get_escnn_group accepts and whose rep_R3
+# is a faithful representation of the group is here; the others are UNEXPRESSIBLE.
+CONVENTIONS: dict[str, Convention] = {
+    "C2": Convention("C2", (_S_XZ,), "CyclicGroup(2); rep_R3 = irrep(0) + irrep(1) + trivial "
+                     "= diag(1, -1, 1): the sagittal reflection, never a rotation"),
+    "K4": Convention("K4", (_S_XZ, _S_YZ), "Klein4 = C2 x C2; rep_R3 = 'rectangle' + trivial "
+                     "with x and y swapped: generators diag(1, -1, 1), diag(-1, 1, 1)"),
+    "D4": Convention("D4", (_R180_Z, _S_XZ), "DihedralGroup(2) (dihedralOnR3(n=2)); rep_R3 = "
+                     "irrep(0, 1) + irrep(1, 1) + trivial: rotation diag(-1, -1, 1), reflection "
+                     "diag(1, -1, 1)"),
+    "DH2": Convention("DH2", (_S_XZ, _S_YZ, _S_XY), "FullCylindricalDiscrete(2) = C2 x D2; "
+                      "rep_R3 hard-coded on the generators as [hy, hx, hz] = diag(1, -1, 1), "
+                      "diag(-1, 1, 1), diag(1, 1, -1)"),
+}
+UNEXPRESSIBLE = (
+    "C1 (MorphoSymm asserts a cyclic order >= 2); D<2n> for n != 2 (rep_R3 uses irrep(0, 1), "
+    "which escnn's DihedralGroup has only for rotation order 2); DH<n> for n != 2 (three "
+    "reflections hard-coded as generators of a group that needs a rotation)"
+)
+_TIE_ORDER = ("DH2", "K4", "D4", "C2")  # among labels of equal order: MorphoSymm's own configs use K4
+
+# morphoid's bundled name -> the robot_descriptions module <name>_description MorphoSymm loads
+# (robot_descriptions 2.0.0; MorphoSymm's cfg/robot/*.yaml use solo, anymal_b, bolt, a1, ...).
+MORPHOSYMM_NAMES = {
+    "solo12": "solo", "anymal": "anymal_b", "anymal_c": "anymal_c", "bolt": "bolt", "a1": "a1",
+    "b1": "b1", "go1": "go1", "go2": "go2", "hyq": "hyq", "ur3": "ur3", "ur5": "ur5",
+    "ur10": "ur10", "baxter": "baxter", "g1": "g1", "z1": "z1", "panda": "panda",
+    "tiago": "tiago", "kinova": "gen2", "finger_edu": "finger_edu", "talos_full": "talos",
+    "double_pendulum": "double_pendulum", "icub": "icub", "romeo": "romeo", "pr2": "pr2",
+    "xarm7": "xarm7", "simple_humanoid": "simple_humanoid", "so100": "so_arm100",
+    "so101": "so_arm101",
+}
+MORPHOSYMM_KEYS = ("group_label", "permutation_Q_js", "reflection_Q_js")  # how a config is recognised
+
+
+class ExportError(MorphoidError):
+    """The spec cannot be expressed in the target format (the message says why)."""
+
+
+class ConfigError(MorphoidError):
+    """A MorphoSymm config that cannot be read or paired with the robot (the message says why)."""
+
+
+def convention(label: str) -> Convention | None:
+    """MorphoSymm's generator isometries for ``label`` (C<n> is the rotation by 2 pi / n about z)."""
+    if label in CONVENTIONS:
+        return CONVENTIONS[label]
+    match = re.fullmatch(r"C(\d+)", str(label))
+    if match and int(match.group(1)) >= 3:
+        n = int(match.group(1))
+        return Convention(label, (_rot_z(2 * np.pi / n),), f"CyclicGroup({n}); rep_R3 = irrep(1) + "
+                          f"trivial: generator element(1), the rotation by 360/{n} deg about z")
+    return None
+
+
+def convention_table() -> list[dict]:
+    """The table as data for the README and ``--json``: label, order, generator names, source."""
+    rows = [{"label": c.label, "order": c.order, "generators": c.names, "source": c.source}
+            for c in CONVENTIONS.values()]
+    c3 = convention("C3")
+    rows.append({"label": "C<n>, n >= 3", "order": "n", "generators": ["r<360/n>_z"],
+                 "source": c3.source.replace("3", "n")})
+    return rows
+
+
+def morphosymm_label(label: str) -> str | None:
+    """MorphoSymm's label for a morphoid structure label, if the abstract groups match.
+
+    Abstract only: whether the robot's isometries are MorphoSymm's is :func:`plan_export`'s job.
+    """
+    if label == "C2xC2":
+        return "K4"
+    if label == "C2xC2xC2":
+        return "DH2"
+    if re.fullmatch(r"C\d+", label) and label != "C1":
+        return label
+    if label == "D2":
+        return "D4"
+    return None
+
+
+def morphosymm_name(robot_name: str) -> str | None:
+    """MorphoSymm's (robot_descriptions') name for a bundled robot, None if it has none known."""
+    return MORPHOSYMM_NAMES.get(robot_name)
+
+
+def morphosymm_config_dir() -> Path | None:
+    """``<morpho_symm>/cfg/robot`` when MorphoSymm is installed (found without importing it)."""
+    spec = importlib.util.find_spec("morpho_symm")
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    return Path(next(iter(spec.submodule_search_locations))) / "cfg" / "robot"
+
+
+# ----------------------------------------------------------------------------- export
+@dataclass(frozen=True)
+class ExportPlan:
+    """What is exported: the label, the subgroup it expresses, the element per generator."""
+
+    label: str
+    group: SymmetryGroup  # the exported (sub)group
+    generators: tuple[str, ...]  # the robot's element paired with each of the label's generators
+    left_out: tuple[str, ...]  # elements of the input group not exported
+    obstacles: tuple[str, ...] = ()  # why larger expressible subgroups were not taken
+
+
+def _expressible(group: SymmetryGroup) -> list[tuple[Convention, list[int], list[int]]]:
+    """(convention, element indices of its closure, element index per generator) that fit."""
+    labels = list(_TIE_ORDER)
+    for e in group.elements:
+        n = _z_rotation_order(e.R)
+        if n is not None and n >= 3:
+            labels.append(f"C{n}")
+    out = []
+    for label in dict.fromkeys(labels):
+        conv = convention(label)
+        members = [_element_with(group, R) for R in conv.rotations]
+        if any(m is None for m in members):
+            continue
+        out.append((conv, sorted(set(members)), [_element_with(group, R) for R in conv.generators]))
+    rank = {label: i for i, label in enumerate(_TIE_ORDER)}
+    out.sort(key=lambda x: (-x[0].order, rank.get(x[0].label, len(rank))))
+    return out
+
+
+def plan_export(group: SymmetryGroup, subgroup: list[str] | None = None) -> ExportPlan:
+    """The label and subgroup to export; ExportError (exit 2) when MorphoSymm cannot express it.
+
+    Without ``subgroup``: the largest subgroup a MorphoSymm label expresses whose offsets a
+    ``q_zero`` absorbs (``left_out`` says what is dropped). With it: exactly that subgroup, or
+    ExportError naming the largest one that would do.
+    """
+    robot = group.robot.name
+    if not group.robot.joints:
+        raise ExportError(f"{robot} has no joints: a MorphoSymm config is a joint-space "
+                          "representation (permutation_Q_js per generator), so there is nothing "
+                          "to export")
+    target = restrict(group, subgroup) if subgroup is not None else group
+    obstacles = []
+    for conv, members, gens in _expressible(target):
+        if conv.order == 1:
+            continue
+        names = [target.names[i] for i in members]
+        candidate = restrict(target, names)
+        try:
+            joint_fixed_point(candidate)
+        except ExportError as e:
+            obstacles.append(f"{conv.label} {{{', '.join(names)}}}: {e}")
+            continue
+        if subgroup is not None and len(members) < target.order:
+            raise ExportError(
+                f"--subgroup {','.join(target.names)} of {robot} ({_title(target)}) is not a group "
+                f"MorphoSymm can express ({_labels_text()}); the largest it can is {conv.label}: "
+                f"--subgroup {','.join(names)}")
+        left_out = tuple(n for n in group.names if n not in names)
+        return ExportPlan(conv.label, candidate, tuple(target.names[i] for i in gens), left_out,
+                          tuple(obstacles))
+    why = obstacles[0] if obstacles else (
+        f"MorphoSymm's labels fix the isometries ({_labels_text()}) and none is a subgroup of "
+        f"{{{', '.join(target.names)}}}{_near_misses(target)}")
+    raise ExportError(f"{robot}: MorphoSymm cannot express any symmetry of {_title(target)}: {why}")
+
+
+def _near_misses(group: SymmetryGroup) -> str:
+    """'; s_xz is 1.6e-03 from MorphoSymm's s_xz (a tilted plane or axis)' for near-equal R."""
+    fixed = {describe(R)[0]: R for c in CONVENTIONS.values() for R in c.generators}
+    out = []
+    for e in group.elements[1:]:
+        R = fixed.get(e.name)
+        if R is not None and not np.allclose(R, e.R, atol=R_ATOL):
+            out.append(f"{e.name} is {np.abs(R - e.R).max():.1e} from MorphoSymm's {e.name} "
+                       f"(a tilted plane or axis)")
+    return "; " + "; ".join(out) if out else ""
+
+
+def morphosymm_config(group: SymmetryGroup, *, subgroup: list[str] | None = None,
+                      name: str | None = None) -> MorphoSymmConfig:
+    """The MorphoSymm config of ``group``, one permutation and reflection list per generator.
+
+    The generators are the label's fixed ones, in the label's order (see :func:`plan_export`).
+    """
+    plan = plan_export(group, subgroup)
+    sub = plan.group
+    joints = sub.robot.joints
+    starts = np.cumsum([0] + [int(j[2]) for j in joints])
+    q_star = joint_fixed_point(sub)
+    generators = [sub.element(n) for n in plan.generators]
+    perm_q, refl_q, perm_v, refl_v = [], [], [], []
+    for e in generators:
+        perm, refl = [0] * int(starts[-1]), [0] * int(starts[-1])
+        for i, (_, kind, _, _) in enumerate(joints):
+            p, s = int(e.action.perm[i]), int(e.action.sign[i])
+            r, c = int(starts[i]), int(starts[p])
+            if kind == "continuous":  # (cos, sin) -> (cos, s sin), times -1 for a half turn
+                turned = _residual(kind, _centred_offset(q_star, e.action, i)) == np.pi
+                half = -1 if turned else 1
+                perm[r:r + 2], refl[r:r + 2] = [c, c + 1], [half, half * s]
+            else:
+                perm[r], refl[r] = c, s
+        perm_q.append(perm)
+        refl_q.append(refl)
+        perm_v.append([int(p) for p in e.action.perm])
+        refl_v.append([int(s) for s in e.action.sign])
+
+    conv = convention(plan.label)
+    notes = [f"group_label {plan.label}: generator {k + 1} is MorphoSymm's {r} = the robot's "
+             f"element {n}" for k, (r, n) in enumerate(zip(conv.names, plan.generators, strict=True))]
+    if plan.left_out:
+        why = f" ({plan.obstacles[0]})" if plan.obstacles else ""
+        notes.insert(0, f"MorphoSymm cannot express {_title(group)}{why}; exported its subgroup "
+                        f"{plan.label} {{{', '.join(sub.names)}}}, left out "
+                        f"{', '.join(plan.left_out)}")
+    ms_name = name or morphosymm_name(group.robot.name)
+    if ms_name is None:
+        ms_name = group.robot.name
+        notes.append(f"no robot_descriptions module is known for {group.robot.name}: MorphoSymm "
+                     f"loads the URDF of {ms_name}_description; pass --name to set another")
+    q_zero = [0.0] * 6 + [1.0]  # base position, identity quaternion (xyzw)
+    for i, (_, kind, _, _) in enumerate(joints):
+        t = float(q_star[i])
+        q_zero += [float(np.cos(t)), float(np.sin(t))] if kind == "continuous" else [t]
+    document = {
+        "defaults": ["base_robot", "_self_"],
+        "name": ms_name,
+        "group_label": plan.label,
+        "morphoid_generators": list(plan.generators),
+        "morphoid_robot": group.robot.name,
+        "fix_base": sub.robot.base == "fixed",
+        "rep_fields": "real",
+        "hip_height": 1.0,
+        "endeff_names": None,
+        "init_q": None,
+        "q_zero": [_clean(x) for x in q_zero],
+        "permutation_Q_js": perm_q, "reflection_Q_js": refl_q,
+        "permutation_TqQ_js": perm_v, "reflection_TqQ_js": refl_v,
+    }
+    legs = main_branch(sub)
+    if legs is not None and len(legs.instances) > 1:
+        # MorphoSymm's rows take their entry from perm[b]: the instance that goes to b.
+        document["permutation_kin_chain"] = [
+            [int(a) for a in np.argsort(sub.branch_permutations[e.name][legs.label])]
+            for e in generators
+        ]
+        document["reflection_kin_chain"] = [[1] * len(legs.instances) for _ in generators]
+    return MorphoSymmConfig(document, tuple(notes), plan)
+
+
+@dataclass(frozen=True)
+class MorphoSymmConfig:
+    """The config document, notes for the user (subgroup, generator pairing), and the plan."""
+
+    document: dict
+    notes: tuple[str, ...]
+    plan: ExportPlan | None = None
+
+
+def loading_instructions(path: str | Path, name: str) -> list[str]:
+    """Where MorphoSymm looks for configs and how to load this one (printed and in the header)."""
+    folder = morphosymm_config_dir()
+    where = str(folder) if folder is not None else "<site-packages>/morpho_symm/cfg/robot"
+    return [
+        f"MorphoSymm reads configs by name from {where}/<name>.yaml (defaults: base_robot "
+        f"resolved from that folder): copy this file there as {name}.yaml and load it with "
+        f"load_symmetric_system(robot_name={name!r})",
+        f"or load it where it is: load_symmetric_system(robot_cfg=OmegaConf.load({str(path)!r}))",
+    ]
+
+
+def write_morphosymm(group: SymmetryGroup, path: str | Path, *, subgroup: list[str] | None = None,
+                     name: str | None = None) -> MorphoSymmConfig:
+    """Write the MorphoSymm config YAML atomically; return it with its notes."""
+    config = morphosymm_config(group, subgroup=subgroup, name=name)
+    plan = config.plan
+    ms_name = config.document["name"]
+    header = [
+        f"MorphoSymm robot config exported by morphoid from the spec of {group.robot.name}.",
+        f"group_label {plan.label} = {{{', '.join(plan.group.names)}}}; generator k is "
+        f"MorphoSymm's fixed isometry k ({', '.join(convention(plan.label).names)}), here the "
+        f"robot's {', '.join(plan.generators)}.",
+        "rho(g)[i, perm[i]] = reflection[i]; q_zero = base (7) + joints, the point about which "
+        "the joint-space action is linear.",
+        *loading_instructions(path, ms_name),
+    ]
+    if plan.left_out:
+        header.insert(1, f"Left out (MorphoSymm cannot express them with {plan.label}): "
+                         f"{', '.join(plan.left_out)}.")
+    text = "".join(f"# {line}\n" for line in header) + dump_yaml(config.document)
+    atomic_write(Path(path), text)
+    return config
+
+
+def fixed_point_offsets(group: SymmetryGroup, q_star: np.ndarray | None = None) -> np.ndarray:
+    """``(|G|, n)`` offsets ``q*_i - s_i q*[p_i]``: the spec's, to the digit consistent with ``q*``.
+
+    They equal the spec's offsets modulo 2 pi (checked; ExportError otherwise) and are what
+    MorphoSymm's centred action ``q_zero - rho (q_zero - q)`` adds. Continuous joints keep the
+    spec's offset (their half turns are in the signed permutation instead).
+    """
+    q_star = joint_fixed_point(group) if q_star is None else q_star
+    joints = group.robot.joints
+    out = np.zeros((group.order, len(joints)))
+    for g, e in enumerate(group.elements):
+        a = e.action
+        exact = q_star - a.sign * q_star[a.perm]
+        for i, (name, kind, _, _) in enumerate(joints):
+            if kind == "continuous":
+                out[g, i] = a.offset[i]
+                continue
+            d = exact[i] - a.offset[i]
+            turns = 0.0 if kind == "prismatic" else 2 * np.pi * np.round(d / (2 * np.pi))
+            if abs(d - turns) > FIXED_POINT_TOL:
+                raise ExportError(f"joint {name}: element {e.name}'s offset {a.offset[i]:.6g} is "
+                                  f"not q*_i - s_i q*[p_i] = {exact[i]:.6g} modulo 2 pi")
+            out[g, i] = a.offset[i] + turns
+    return np.where(np.abs(out) < 1e-15, 0.0, out)
+
+
+def joint_fixed_point(group: SymmetryGroup) -> np.ndarray:
+    """Joint values ``q*`` [rad or m] about which every element acts linearly (see above).
+
+    Per orbit of joints: the representative j takes the first candidate angle its stabiliser
+    allows (0, else ``o/2`` or ``o/2 + pi`` for an element reflecting j with offset o); the
+    orbit follows from ``q*_i = s_i q*_j + o_i``. Raises ExportError naming the joint and the
+    element when no candidate works.
+    """
+    joints = group.robot.joints
+    n = len(joints)
+    actions = [e.action for e in group.elements]
+    fixed = np.zeros(n)
+    done = np.zeros(n, dtype=bool)
+    for j in range(n):
+        if done[j]:
+            continue
+        carriers = {}  # image joint i -> first element carrying j onto i
+        for g, a in enumerate(actions):
+            i = int(np.argsort(a.perm)[j])
+            carriers.setdefault(i, g)
+        orbit = sorted(carriers)
+        best, best_score = None, None
+        for x in _candidates(joints[j][1], j, actions):
+            trial = fixed.copy()
+            for i, g in carriers.items():
+                trial[i] = actions[g].sign[i] * x + actions[g].offset[i]
+            residuals = [_residual(joints[i][1], r) for i in orbit
+                         for r in (_centred_offset(trial, a, i) for a in actions)]
+            if any(r is None for r in residuals):
+                continue
+            score = sum(r != 0.0 for r in residuals)  # half turns kept by continuous joints
+            if best_score is None or score < best_score:
+                best, best_score = trial, score
+        if best is None:
+            g, i = _first_obstruction(joints, actions, j, orbit)
+            raise ExportError(
+                f"joint {joints[i][0]}: element {group.names[g]} maps it with sign "
+                f"{actions[g].sign[i]:+.0f} and offset {actions[g].offset[i]:.4g}, which no "
+                f"zero configuration q_zero makes linear; MorphoSymm cannot represent it"
+            )
+        fixed[orbit] = best[orbit]
+        done[orbit] = True
+    angles = np.array([kind != "prismatic" for _, kind, _, _ in joints], dtype=bool)
+    wrapped = np.pi - (np.pi - fixed) % (2 * np.pi)  # into (-pi, pi]
+    fixed = np.where(angles, wrapped, fixed)
+    return np.where(np.abs(fixed) < FIXED_POINT_TOL, 0.0, fixed)
+
+
+# ----------------------------------------------------------------------------- reading configs
+@dataclass(frozen=True)
+class ConfigEntry:
+    """Generator k of a MorphoSymm config: MorphoSymm's isometry and the joint map written for it."""
+
+    index: int
+    name: str  # morphoid's name of R, e.g. s_xz
+    R: np.ndarray
+    perm: np.ndarray  # velocity coordinates (TqQ_js), one per joint
+    sign: np.ndarray
+    half_turn: np.ndarray  # bool per joint: Q_js's (cos, sin) block negated (continuous joints)
+
+
+@dataclass(frozen=True)
+class ReadConfig:
+    """A MorphoSymm robot config, read and checked against the robot's joints."""
+
+    path: str
+    label: str
+    convention: Convention
+    name: str
+    fix_base: bool
+    q_zero_js: np.ndarray  # joint angles [rad] / positions [m], one per joint (continuous: the angle)
+    entries: tuple[ConfigEntry, ...]
+    notes: tuple[str, ...]
+
+
+def is_morphosymm_config(document) -> bool:
+    """A MorphoSymm robot config (its keys), not a morphoid spec."""
+    return (isinstance(document, dict) and "schema_version" not in document
+            and any(k in document for k in (*MORPHOSYMM_KEYS, "permutation_TqQ_js")))
+
+
+def read_config_document(path: str | Path, _depth: int = 0) -> dict:
+    """The YAML mapping of a config, its ``defaults`` merged in as MorphoSymm does.
+
+    MorphoSymm's ``load_config_hierarchy`` loads each parent named in ``defaults`` from the
+    config's own folder and lets the child override it; a parent that is not there (an exported
+    config outside MorphoSymm's folder names ``base_robot``) is skipped here. ConfigError names
+    the file for anything unreadable.
+    """
+    path = Path(path)
+    document = _read_yaml_mapping(path)
+    parents = document.get("defaults") or []
+    if not isinstance(parents, list) or _depth > 8:
+        raise ConfigError(f"{path}: defaults: expected a list of config names (no cycles)")
+    merged: dict = {}
+    for parent in parents:
+        parent_path = path.parent / f"{parent}.yaml"
+        if isinstance(parent, str) and parent != "_self_" and parent_path.is_file():
+            merged.update(read_config_document(parent_path, _depth + 1))
+    merged.update(document)
+    return merged
+
+
+def _read_yaml_mapping(path: Path) -> dict:
+    import yaml
+
+    try:
+        document = yaml.safe_load(path.read_text())
+    except FileNotFoundError as e:
+        raise ConfigError(f"{path}: no such file") from e
+    except OSError as e:
+        raise ConfigError(f"{path}: cannot read it: {e.strerror}") from e
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        raise ConfigError(f"{path}:{f' line {mark.line + 1}' if mark else ''}: not valid YAML") from e
+    except (ValueError, RecursionError) as e:  # not UTF-8 text; nesting deeper than Python's stack
+        raise ConfigError(f"{path}: not a YAML text file ({type(e).__name__})") from e
+    if not isinstance(document, dict):
+        raise ConfigError(f"{path}: not a MorphoSymm robot config (expected a mapping with "
+                          f"{', '.join(MORPHOSYMM_KEYS)})")
+    return document
+
+
+def read_config(document: dict, path: str | Path, joints) -> ReadConfig:
+    """Pair a config's entries with MorphoSymm's generators for its label, on ``joints``.
+
+    ``joints`` are the robot's ``(name, type, nq, nv)`` in pinocchio order (MorphoSymm's joint
+    order). Raises ConfigError (one line: file, key, fix) for anything MorphoSymm would reject or
+    misread.
+    """
+    path = str(path)
+    missing = [k for k in MORPHOSYMM_KEYS if k not in document]
+    if missing:
+        raise ConfigError(f"{path}: not a MorphoSymm robot config: no {', '.join(missing)}")
+    label = str(document["group_label"])
+    conv = convention(label)
+    if conv is None:
+        raise ConfigError(f"{path}: group_label {label}: not a group MorphoSymm builds with faithful "
+                          f"isometries; use one of {_labels_text()} (unexpressible: {UNEXPRESSIBLE})")
+    n = len(joints)
+    starts = np.cumsum([0] + [int(j[2]) for j in joints])
+    nq = int(starts[-1])
+    if n == 0:
+        raise ConfigError(f"{path}: the robot has no joints; a MorphoSymm config needs a joint space")
+    k = len(conv.generators)
+    perm_q = _entry_lists(document, "permutation_Q_js", path, k, nq)
+    refl_q = _entry_lists(document, "reflection_Q_js", path, k, nq)
+    notes = []
+    count = len(document["permutation_Q_js"] or [])
+    if count > k:
+        notes.append(f"{count - k} entries beyond {label}'s {k} generator(s) are ignored by MorphoSymm")
+    if _given(document, "permutation_TqQ_js"):
+        perm_v = _entry_lists(document, "permutation_TqQ_js", path, k, n)
+        refl_v = _entry_lists(document, "reflection_TqQ_js", path, k, n)
+    elif nq == n:  # base_robot: permutation_TqQ_js: ${.permutation_Q_js}
+        perm_v, refl_v = perm_q, refl_q
+    else:
+        raise ConfigError(f"{path}: permutation_TqQ_js: needed, since the robot has continuous "
+                          f"joints (dim Q_js {nq} != dim TqQ_js {n})")
+    entries = []
+    for g in range(k):
+        perm = np.array(perm_v[g], dtype=int)
+        sign = np.array(refl_v[g], dtype=float)
+        _check_signed_permutation(path, "TqQ_js", g, perm, sign)
+        half = np.zeros(n, dtype=bool)
+        for i, (jname, kind, _, _) in enumerate(joints):
+            r, c = int(starts[i]), int(starts[int(perm[i])])
+            rows_p, rows_s = list(perm_q[g][r:r + int(joints[i][2])]), list(refl_q[g][r:r + int(joints[i][2])])
+            if kind == "continuous":
+                ok = rows_p == [c, c + 1] and abs(rows_s[0]) == 1 and rows_s[1] == rows_s[0] * sign[i]
+                half[i] = ok and rows_s[0] < 0
+            else:
+                ok = rows_p == [c] and rows_s == [sign[i]]
+            if not ok:
+                raise ConfigError(
+                    f"{path}: permutation_Q_js[{g}] / reflection_Q_js[{g}] at joint {jname}: "
+                    f"{rows_p} / {rows_s} is not the position map of TqQ_js's {int(perm[i])} / "
+                    f"{sign[i]:+.0f}; write {_q_rows(joints, starts, i, perm, sign, half[i])}")
+        entries.append(ConfigEntry(g, conv.names[g], conv.generators[g], perm, sign, half))
+    q_zero = _q_zero(document.get("q_zero"), path, joints, starts)
+    return ReadConfig(path, label, conv, str(document.get("name", "")), bool(document.get("fix_base", False)),
+                      q_zero, tuple(entries), tuple(notes))
+
+
+def entry_action(config: ReadConfig, entry: ConfigEntry, joints):
+    """The spec-convention JointAction MorphoSymm applies for ``entry``.
+
+    MorphoSymm centres ``c = q_zero - q``, maps ``c -> rho c`` and uncentres, so
+    ``q_i -> s_i q[p_i] + q0_i - s_i q0[p_i]`` (plus a half turn where Q_js negates a
+    continuous joint's (cos, sin)).
+    """
+    from morphoid.symmetry.joint_action import JointAction
+
+    q0 = config.q_zero_js
+    offset = q0 - entry.sign * q0[entry.perm] + np.where(entry.half_turn, np.pi, 0.0)
+    for i, (_, kind, _, _) in enumerate(joints):
+        if kind != "prismatic":
+            w = (offset[i] + np.pi) % (2 * np.pi) - np.pi
+            offset[i] = np.pi if abs(w + np.pi) < 1e-12 else w
+    offset = np.where(np.abs(offset) < 1e-12, 0.0, offset)
+    return JointAction(perm=entry.perm.copy(), sign=entry.sign.copy(), offset=offset)
+
+
+def _given(document: dict, key: str) -> bool:
+    value = document.get(key)
+    return value is not None and not (isinstance(value, str) and value.startswith("${"))
+
+
+def _entry_lists(document: dict, key: str, path: str, k: int, dim: int) -> list[list]:
+    value = document.get(key)
+    if not isinstance(value, list) or len(value) < k:
+        have = len(value) if isinstance(value, list) else 0
+        raise ConfigError(f"{path}: {key}: {k} list(s) needed, one per generator of "
+                          f"{document['group_label']}, found {have}")
+    for g, row in enumerate(value[:k]):
+        if not isinstance(row, list) or len(row) != dim or not all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) for x in row):
+            size = len(row) if isinstance(row, list) else "no list"
+            raise ConfigError(f"{path}: {key}[{g}]: expected {dim} numbers (the robot's joint "
+                              f"space), found {size}")
+    return [list(row) for row in value[:k]]
+
+
+def _check_signed_permutation(path, rep, g, perm, sign):
+    n = len(perm)
+    if sorted(perm.tolist()) != list(range(n)):
+        raise ConfigError(f"{path}: permutation_{rep}[{g}]: not a permutation of 0..{n - 1}")
+    if not np.all(np.abs(sign) == 1):
+        raise ConfigError(f"{path}: reflection_{rep}[{g}]: entries must be 1 or -1")
+
+
+def _q_rows(joints, starts, i, perm, sign, half) -> str:
+    c = int(starts[int(perm[i])])
+    if joints[i][1] == "continuous":
+        h = -1 if half else 1
+        return f"[{c}, {c + 1}] / [{h}, {int(h * sign[i])}]"
+    return f"[{c}] / [{int(sign[i])}]"
+
+
+_SAFE_NAMES = {"pi": math.pi, "np.pi": math.pi, "math.pi": math.pi}
+
+
+def _number(value, path: str, index: int) -> float:
+    """A q_zero entry: a number or an arithmetic expression of pi (MorphoSymm eval()s them)."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return float(value)
+
+    def ev(node):
+        if isinstance(node, ast.Expression):
+            return ev(node.body)
+        if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)):
+            return float(node.value)
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+            return -ev(node.operand) if isinstance(node.op, ast.USub) else ev(node.operand)
+        if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub, ast.Mult, ast.Div)):
+            a, b = ev(node.left), ev(node.right)
+            return {ast.Add: a + b, ast.Sub: a - b, ast.Mult: a * b,
+                    ast.Div: a / b if b else math.nan}[type(node.op)]
+        text = ast.unparse(node)
+        if text in _SAFE_NAMES:
+            return _SAFE_NAMES[text]
+        raise ValueError(text)
+
+    try:
+        out = ev(ast.parse(str(value), mode="eval"))
+    except (SyntaxError, ValueError, RecursionError):
+        out = math.nan
+    if not math.isfinite(out):
+        raise ConfigError(f"{path}: q_zero[{index}] = {value!r}: not a number or an expression of "
+                          "np.pi such as -np.pi/2")
+    return out
+
+
+def _q_zero(value, path: str, joints, starts) -> np.ndarray:
+    n, nq = len(joints), int(starts[-1])
+    if value is None:
+        return np.zeros(n)  # pinocchio's neutral configuration
+    if not isinstance(value, list) or len(value) != 7 + nq:
+        size = len(value) if isinstance(value, list) else "no list"
+        raise ConfigError(f"{path}: q_zero: expected 7 + {nq} entries (base position, base "
+                          f"quaternion, then the joints), found {size}")
+    numbers = np.array([_number(v, path, i) for i, v in enumerate(value)])[7:]
+    out = np.zeros(n)
+    for i, (_, kind, _, _) in enumerate(joints):
+        r = int(starts[i])
+        out[i] = math.atan2(numbers[r + 1], numbers[r]) if kind == "continuous" else numbers[r]
+    return out
+
+
+# ----------------------------------------------------------------------------- small helpers
+def _rot_z(theta: float) -> np.ndarray:
+    c, s = math.cos(theta), math.sin(theta)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _closure(generators) -> list[np.ndarray]:
+    out = [np.eye(3)]
+    frontier = [np.eye(3)]
+    while frontier:
+        a = frontier.pop()
+        for g in generators:
+            b = a @ g
+            if not any(np.allclose(b, c, atol=R_ATOL) for c in out):
+                out.append(b)
+                frontier.append(b)
+    return out
+
+
+def _z_rotation_order(R: np.ndarray) -> int | None:
+    """The order n when R is the rotation by +2 pi / n about z, else None."""
+    if not np.allclose(R[2], [0, 0, 1], atol=R_ATOL) or np.linalg.det(R) < 0:
+        return None
+    theta = math.atan2(R[1, 0], R[0, 0])
+    if theta <= R_ATOL:
+        return None
+    n = round(2 * math.pi / theta)
+    return n if n >= 2 and np.allclose(R, _rot_z(2 * math.pi / n), atol=R_ATOL) else None
+
+
+def _element_with(group: SymmetryGroup, R: np.ndarray) -> int | None:
+    return next((i for i, e in enumerate(group.elements) if np.allclose(e.R, R, atol=R_ATOL)), None)
+
+
+def _title(group: SymmetryGroup) -> str:
+    return f"{group.label} {{{', '.join(group.names)}}}"
+
+
+def _labels_text() -> str:
+    parts = [f"{c.label} = [{', '.join(c.names)}]" for c in CONVENTIONS.values()]
+    return "; ".join(parts + ["C<n> (n >= 3) = [r<360/n>_z]"])
+
+
+# ----------------------------------------------------------------------------- fixed point helpers
+def _candidates(kind: str, j: int, actions) -> list[float]:
+    """Values of q*_j its stabiliser allows: 0, then the midpoints of reflections."""
+    values = [0.0]
+    for a in actions:
+        if int(a.perm[j]) == j and a.sign[j] < 0:
+            half = a.offset[j] / 2.0
+            values += [half] if kind == "prismatic" else [half, half + np.pi]
+    return list(dict.fromkeys(values))
+
+
+def _centred_offset(q_star: np.ndarray, action, i: int) -> float:
+    """``q*_i - s_i q*[p_i] - o_i``: the offset left once coordinates are measured from q*."""
+    return float(q_star[i] - action.sign[i] * q_star[int(action.perm[i])] - action.offset[i])
+
+
+def _residual(kind: str, offset: float) -> float | None:
+    """0 if the offset vanishes (modulo 2 pi for angles), pi for a continuous half turn.
+
+    None if the centred action is not a signed permutation.
+    """
+    if kind == "prismatic":
+        return 0.0 if abs(offset) < FIXED_POINT_TOL else None
+    wrapped = (offset + np.pi) % (2 * np.pi) - np.pi
+    if abs(wrapped) < FIXED_POINT_TOL:
+        return 0.0
+    if kind == "continuous" and abs(abs(wrapped) - np.pi) < FIXED_POINT_TOL:
+        return np.pi
+    return None
+
+
+def _first_obstruction(joints, actions, j: int, orbit: list[int]) -> tuple[int, int]:
+    """(element, joint) of the first non-zero offset in j's orbit, for the error message."""
+    for g, a in enumerate(actions):
+        for i in orbit:
+            if abs(a.offset[i]) > FIXED_POINT_TOL:
+                return g, i
+    return 0, j
+
+
+def _clean(x: float) -> float:
+    return 0.0 if abs(x) < 1e-15 else float(x)
+

@@ -1,0 +1,86 @@
+"""MuJoCo's ``qpos``/``qvel``/``qfrc`` conventions and pinocchio's, for a robot read from MJCF.
+
+Joint order: pinocchio reads an MJCF file's bodies depth first in document order, as MuJoCo does,
+so the hinge and slide coordinates agree one for one. They differ on the free joint only:
+
+- ``qpos[3:7]`` is the base quaternion ``w x y z``; pinocchio's ``q[3:7]`` is ``x y z w``;
+- ``qvel[0:3]`` is the base origin's linear velocity in the world frame, ``qvel[3:6]`` the angular
+  velocity in the base frame; pinocchio's ``v[0:6]`` is the base twist in the base frame, so
+  ``v[0:3] = R^T qvel[0:3]`` (``R`` the base orientation) and ``v[3:6] = qvel[3:6]``;
+- generalized forces are dual to velocities (``qfrc . qvel`` is the power): ``tau[0:3] = R^T
+  qfrc[0:3]``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from morphoid.errors import UsageError
+from morphoid.robot.model import Robot
+
+__all__ = ["QPOS_ORDERS", "from_mujoco", "to_mujoco", "trajectory_from_mujoco"]
+
+QPOS_ORDERS = ("pinocchio", "mujoco")
+
+
+def _rotations(quat_xyzw: np.ndarray) -> np.ndarray:
+    """(N, 3, 3) rotation matrices of unit quaternions x y z w (normalized here)."""
+    q = quat_xyzw / np.linalg.norm(quat_xyzw, axis=1, keepdims=True)
+    x, y, z, w = q.T
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
+    ], -2)
+
+
+def _check(robot: Robot) -> None:
+    if robot.source_format != "mjcf":
+        raise UsageError(f"{robot.source}: --qpos-order mujoco needs the robot's MJCF file (MuJoCo's "
+                         "joint order is the MJCF file's); pass --robot ROBOT.xml")
+
+
+def from_mujoco(robot: Robot, q, v=None, tau=None):
+    """(q, v, tau) in pinocchio's conventions from MuJoCo's (N x nq, N x nv; None passes through).
+
+    Only full vectors of a floating-base robot change; joint-space ones are the same in both.
+    """
+    return _convert(robot, q, v, tau, to_pinocchio=True)
+
+
+def to_mujoco(robot: Robot, q, v=None, tau=None):
+    """The inverse of :func:`from_mujoco`."""
+    return _convert(robot, q, v, tau, to_pinocchio=False)
+
+
+def _convert(robot: Robot, q, v, tau, *, to_pinocchio: bool):
+    _check(robot)
+    q = np.array(q, dtype=float, ndmin=2)
+    v = None if v is None else np.array(v, dtype=float, ndmin=2)
+    tau = None if tau is None else np.array(tau, dtype=float, ndmin=2)
+    model = robot.model
+    if not robot.floating_base:
+        return q, v, tau
+    q_full = q.shape[1] == model.nq
+    base_rows = [x for x in (v, tau) if x is not None and x.shape[1] == model.nv]
+    if base_rows and not q_full:
+        raise UsageError("--qpos-order mujoco: the free joint's velocity or force is in MuJoCo's "
+                         "world frame; give the full qpos (with the base quaternion) to convert it")
+    if not q_full:
+        return q, v, tau
+    if to_pinocchio:
+        q[:, 3:7] = q[:, [4, 5, 6, 3]]
+    rot = _rotations(q[:, 3:7])
+    for x in base_rows:  # world -> base frame (R^T), or back (R)
+        x[:, 0:3] = np.einsum("nji,nj->ni" if to_pinocchio else "nij,nj->ni", rot, x[:, 0:3])
+    if not to_pinocchio:
+        q[:, 3:7] = q[:, [6, 3, 4, 5]]
+    return q, v, tau
+
+
+def trajectory_from_mujoco(robot: Robot, trajectory):
+    """A :class:`~morphoid.io.trajectory.Trajectory` read in MuJoCo's conventions, in pinocchio's."""
+    q, v, tau = from_mujoco(robot, trajectory.q, trajectory.v, trajectory.tau)
+    return dataclasses.replace(trajectory, q=q, v=v, tau=tau)

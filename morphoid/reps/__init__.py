@@ -1,0 +1,1 @@
+"""Representations of a symmetry group on the robot's spaces, and the modes of its isotypic basis."""

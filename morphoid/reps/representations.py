@@ -1,0 +1,379 @@
+"""Named group representations of a robot's symmetry group, as matrices per element.
+
+Paper, section "Background" (group representations, direct sums) and the applications' data
+augmentation: every quantity a user transforms has a representation ``rho: G -> O(d)``, one
+``(d, d)`` matrix per element in the order of ``group.elements``, with
+``rho(g h) = rho(g) rho(h)``. The names, and the conventions of the spec (``X_g = (R_g, 0)``):
+
+- ``Q_js``: joint positions, the *affine* action ``g.q = A_g q + b_g`` with
+  ``(g.q)_i = sign_i q[perm_i] + offset_i``; a continuous joint stored as ``(cos t, sin t)`` gets
+  the block ``[[cos o, -s sin o], [sin o, s cos o]]`` and no offset. Revolute angles compare
+  modulo 2 pi (``periodic``); the isotypic decomposition is that of the linear part ``A_g``.
+- ``TqQ_js``: joint velocities, accelerations and torques, ``(g.v)_i = sign_i v[perm_i]``.
+- ``R3``: vectors, ``R_g``; ``R3_pseudo``: pseudo-vectors (angular velocity and momentum),
+  ``det(R_g) R_g``; ``E3``: homogeneous points ``[p; 1]``, ``diag(R_g, 1)``.
+- ``base_twist``: the base twist ``(v, w)`` in the base frame, ``diag(R_g, det(R_g) R_g)``. The base
+  pose itself is acted on by conjugation, see :func:`act_base_pose`.
+- each branch label (``b1``, ...) and ``legs`` (the branch type with the most instances): the
+  permutation of the branch instances, ``P_g e_a = e_b`` when instance a goes to b (per-leg
+  contact states); ``legs*R3`` and ``legs*R3_pseudo``: per-foot positions and forces,
+  ``P_g (x) R_g`` with the instances' 3-vectors stacked one after the other.
+- ``regular``: ``L_g e_h = e_(g h)``; each real irrep by its name (``A``, ``A1``, ``E``, ...);
+  ``trivial`` and ``invariant``: the 1-dimensional trivial representation.
+- ``a+b`` is the direct sum (block diagonal) and ``a*b`` the tensor (Kronecker) product of linear
+  representations, e.g. ``TqQ_js+TqQ_js+R3+R3_pseudo``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from morphoid.algebra.finite_group import FiniteGroup, structure_label
+from morphoid.algebra.isotypic import IsotypicBasis, isotypic_decomposition
+from morphoid.algebra.point_group import schoenflies
+from morphoid.errors import MorphoidError
+from morphoid.symmetry.action import signed_permutation
+
+if TYPE_CHECKING:
+    from morphoid.symmetry.group import SymmetryGroup
+    from morphoid.symmetry.joint_action import JointAction
+
+SNAP_TOL = 1e-12  # matrix entries this close to -1, 0 or 1 are set to it (cos(pi) leaves 1e-16)
+BASIC_NAMES = ("Q_js", "TqQ_js", "R3", "R3_pseudo", "E3", "base_twist", "regular", "trivial",
+               "invariant")
+
+
+class UnknownRepresentation(MorphoidError, ValueError):
+    """A representation name that is not one of the group's named representations.
+
+    The message lists the valid names; combine them with ``+`` (direct sum) or ``*`` (tensor).
+    """
+
+
+class SubgroupError(MorphoidError, ValueError):
+    """Element names that do not form a subgroup (unknown names, or not closed)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Representation:
+    """``g.x = matrices[g] @ x + offsets[g]`` for each element g (index in ``group.elements``).
+
+    ``matrices`` is ``(|G|, d, d)``, orthogonal, with ``matrices[g h] = matrices[g] matrices[h]``;
+    ``offsets`` is ``(|G|, d)`` and zero except for ``Q_js``, whose coordinates flagged in
+    ``periodic`` are angles [rad] compared modulo 2 pi. ``coordinates`` names each coordinate
+    (a joint, ``FL_HAA.x``, ...), ``owners`` the branch instance (its root joint's name) each
+    coordinate belongs to, or "" when it belongs to none.
+    """
+
+    name: str
+    matrices: np.ndarray
+    offsets: np.ndarray
+    periodic: np.ndarray
+    coordinates: tuple[str, ...]
+    owners: tuple[str, ...]
+    group: FiniteGroup = field(repr=False)
+
+    @property
+    def dim(self) -> int:
+        """d, the dimension of the represented space."""
+        return self.matrices.shape[1]
+
+    @property
+    def is_affine(self) -> bool:
+        """Whether some element has a non-zero offset (only ``Q_js`` can)."""
+        return bool(np.any(self.offsets))
+
+    def act(self, element: int, x: np.ndarray) -> np.ndarray:
+        """``g.x`` for ``x`` of shape ``(d,)`` or ``(N, d)`` (angles are not wrapped)."""
+        x = np.asarray(x, dtype=float)
+        return x @ self.matrices[element].T + self.offsets[element]
+
+    def isotypic_decomposition(self) -> IsotypicBasis:
+        """Isotypic basis of the (linear part of the) representation, see morphoid.algebra.isotypic."""
+        return isotypic_decomposition(self.group, self.matrices)
+
+    def __add__(self, other: Representation) -> Representation:
+        return direct_sum([self, other])
+
+
+def act_base_pose(R: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """The base pose after the symmetry: ``X_g X_B X_g^-1`` with ``X_g = (R, 0)``.
+
+    ``X`` is a ``(4, 4)`` homogeneous pose (or a ``(N, 4, 4)`` stack): the position maps to
+    ``R p`` and the orientation to ``R R_B R^T``, a proper rotation even when ``det R = -1``.
+    """
+    X_g = np.eye(4)
+    X_g[:3, :3] = R
+    X_g_inverse = np.eye(4)
+    X_g_inverse[:3, :3] = np.asarray(R).T
+    return X_g @ np.asarray(X, dtype=float) @ X_g_inverse
+
+
+def joint_space_affine(joints, action: JointAction) -> tuple[np.ndarray, np.ndarray]:
+    """``(A, b)`` with ``g.q_js = A q_js + b`` from the spec's joints ``(name, type, nq, nv)``.
+
+    Like :func:`morphoid.symmetry.action.q_js_affine` but needs no pinocchio model.
+    """
+    starts = np.cumsum([0] + [int(j[2]) for j in joints])
+    A, b = np.zeros((starts[-1], starts[-1])), np.zeros(starts[-1])
+    for i, (_, kind, _, _) in enumerate(joints):
+        src, s, o = int(action.perm[i]), float(action.sign[i]), float(action.offset[i])
+        r, c = starts[i], starts[src]
+        if kind == "continuous":
+            A[r:r + 2, c:c + 2] = [[np.cos(o), -s * np.sin(o)], [np.sin(o), s * np.cos(o)]]
+        else:
+            A[r, c], b[r] = s, o
+    return _snap(A), b
+
+
+def block_diag(*blocks) -> np.ndarray:
+    """The block-diagonal matrix of square blocks (scalars count as 1x1).
+
+    scipy.linalg's would cost 0.2 s of import on every ``morphoid identify``.
+    """
+    blocks = [np.atleast_2d(np.asarray(b, dtype=float)) for b in blocks]
+    n = sum(b.shape[0] for b in blocks)
+    out, k = np.zeros((n, n)), 0
+    for b in blocks:
+        out[k:k + b.shape[0], k:k + b.shape[1]] = b
+        k += b.shape[0]
+    return out
+
+
+def valid_names(group: SymmetryGroup) -> list[str]:
+    """Every single name ``representation`` accepts (combine them with ``+`` and ``*``)."""
+    branches = [b.label for b in group.branches]
+    products = [f"{b}*{v}" for b in (["legs"] if branches else []) for v in ("R3", "R3_pseudo")]
+    return [*BASIC_NAMES, *branches, *(["legs"] if branches else []), *products,
+            *(irrep.name for irrep in group.irreps)]
+
+
+MAX_TERMS = 256  # terms of a direct sum named on the command line
+MAX_DIM = 4096  # dimension of a named representation (|G| x dim x dim matrices are built)
+
+
+def representation(group: SymmetryGroup, name: str) -> Representation:
+    """The named representation (see the module docstring), e.g. ``"TqQ_js+R3"``.
+
+    Raises UnknownRepresentation listing the valid names.
+    """
+    terms = [term.strip() for term in str(name).split("+")]
+    if len(terms) > MAX_TERMS:
+        raise UnknownRepresentation(f"representation {str(name)[:60]}...: {len(terms)} terms, over the "
+                                    f"limit of {MAX_TERMS}; use a product such as legs*R3")
+    reps = [_product(group, term, name) for term in terms]
+    dim = sum(r.dim for r in reps)
+    if dim > MAX_DIM:
+        raise UnknownRepresentation(f"representation {str(name)[:60]}: {dim} dimensions, over the limit "
+                                    f"of {MAX_DIM} (its matrices take |G| x dim^2 numbers); use fewer terms")
+    rep = reps[0] if len(reps) == 1 else direct_sum(reps)
+    return dataclasses.replace(rep, name="+".join(terms))
+
+
+def direct_sum(reps: list[Representation]) -> Representation:
+    """``rho_1 (+) rho_2 (+) ...``: block-diagonal matrices, concatenated offsets."""
+    group = reps[0].group
+    if any(r.group != group for r in reps):
+        raise UnknownRepresentation("direct sum of representations of different groups")
+    matrices = np.array([block_diag(*(r.matrices[g] for r in reps)) for g in range(group.order)])
+    return Representation(
+        name="+".join(r.name for r in reps),
+        matrices=matrices,
+        offsets=np.concatenate([r.offsets for r in reps], axis=1),
+        periodic=np.concatenate([r.periodic for r in reps]),
+        coordinates=sum((r.coordinates for r in reps), ()),
+        owners=sum((r.owners for r in reps), ()),
+        group=group,
+    )
+
+
+def tensor_product(a: Representation, b: Representation) -> Representation:
+    """``rho_a (x) rho_b`` (Kronecker product per element) of two linear representations."""
+    for rep in (a, b):
+        if rep.is_affine:
+            raise UnknownRepresentation(
+                f"{rep.name} is affine (joint offsets), so it has no tensor product: "
+                f"use TqQ_js, or centre the joint positions first"
+            )
+    matrices = np.einsum("gij,gkl->gikjl", a.matrices, b.matrices)
+    d = a.dim * b.dim
+    return Representation(
+        name=f"{a.name}*{b.name}",
+        matrices=matrices.reshape(a.group.order, d, d),
+        offsets=np.zeros((a.group.order, d)),
+        periodic=np.zeros(d, dtype=bool),
+        coordinates=tuple(f"{x}.{y}" for x in a.coordinates for y in b.coordinates),
+        owners=tuple(
+            p if not q else (q if not p else "") for p in a.owners for q in b.owners
+        ),
+        group=a.group,
+    )
+
+
+def restrict(group: SymmetryGroup, element_names) -> SymmetryGroup:
+    """The subgroup on ``element_names`` as a SymmetryGroup of its own (identity first).
+
+    Elements keep their names and actions; the Cayley table, generators, structure label and
+    point group are recomputed, and the artifacts dropped. Raises SubgroupError if a name is
+    unknown or the elements are not closed under composition.
+    """
+    names = list(dict.fromkeys(str(n) for n in element_names))
+    unknown = [n for n in names if n not in group.names]
+    if unknown:
+        raise SubgroupError(
+            f"no element {', '.join(unknown)} in {group.robot.name}'s group; "
+            f"elements: {', '.join(group.names)}"
+        )
+    full = group.finite_group
+    members = sorted({0, *(group.names.index(n) for n in names)})
+    closure = full.subgroup_generated(members)
+    if len(closure) != len(members):
+        missing = [group.names[i] for i in closure if i not in members]
+        raise SubgroupError(
+            f"elements {', '.join(group.names[i] for i in members)} are not closed under "
+            f"composition: add {', '.join(missing)}"
+        )
+    position = np.full(group.order, -1)
+    position[members] = np.arange(len(members))
+    cayley = position[group.cayley[np.ix_(members, members)]]
+    sub = FiniteGroup(cayley, tuple(group.names[i] for i in members))
+    elements = tuple(group.elements[i] for i in members)
+    return dataclasses.replace(
+        group,
+        elements=elements,
+        cayley=cayley,
+        generators=tuple(sub.names[i] for i in sub.generators),
+        label=structure_label(sub),
+        point_group=schoenflies([e.R for e in elements]),
+        branch_permutations={e.name: group.branch_permutations.get(e.name, {}) for e in elements},
+        artifacts={},
+    )
+
+
+def main_branch(group: SymmetryGroup):
+    """The branch type called ``legs``: the one with the most instances (first on ties)."""
+    if not group.branches:
+        return None
+    return max(group.branches, key=lambda b: (len(b.instances), -group.branches.index(b)))
+
+
+# ----------------------------------------------------------------------------- builders
+def _product(group: SymmetryGroup, term: str, full_name: str) -> Representation:
+    factors = [factor.strip() for factor in term.split("*")]
+    if not all(factors):
+        raise UnknownRepresentation(
+            f"representation {full_name!r}: empty name around '+' or '*'; "
+            f"valid names: {', '.join(valid_names(group))}"
+        )
+    rep = _named(group, factors[0], full_name)
+    for factor in factors[1:]:
+        rep = tensor_product(rep, _named(group, factor, full_name))
+    return rep
+
+
+def _named(group: SymmetryGroup, key: str, full_name: str) -> Representation:
+    fg = group.finite_group
+    rotations = np.array([e.R for e in group.elements], dtype=float)
+    dets = np.sign(np.linalg.det(rotations))[:, None, None]
+    xyz = ("x", "y", "z")
+    if key == "Q_js":
+        return _joint_space_positions(group)
+    if key == "TqQ_js":
+        joints = group.robot.joints
+        matrices = np.array([signed_permutation(e.action) for e in group.elements])
+        matrices = matrices.reshape(fg.order, len(joints), len(joints))
+        return _linear(key, fg, matrices, tuple(j[0] for j in joints), _joint_owners(group))
+    if key == "R3":
+        return _linear(key, fg, rotations, xyz)
+    if key == "R3_pseudo":
+        return _linear(key, fg, dets * rotations, xyz)
+    if key == "E3":
+        matrices = np.array([block_diag(R, 1.0) for R in rotations])
+        return _linear(key, fg, matrices, (*xyz, "w"))
+    if key == "base_twist":
+        matrices = np.array([block_diag(R, d * R) for R, d in zip(rotations, dets[:, 0, 0])])
+        return _linear(key, fg, matrices, ("vx", "vy", "vz", "wx", "wy", "wz"))
+    if key == "regular":
+        matrices = np.zeros((fg.order, fg.order, fg.order))
+        for g in range(fg.order):
+            matrices[g, fg.cayley[g], np.arange(fg.order)] = 1.0
+        return _linear(key, fg, matrices, fg.names)
+    if key in ("trivial", "invariant"):
+        return _linear(key, fg, np.ones((fg.order, 1, 1)), (key,))
+    branch = main_branch(group) if key == "legs" else next(
+        (b for b in group.branches if b.label == key), None
+    )
+    if branch is not None:
+        matrices = np.zeros((fg.order, len(branch.instances), len(branch.instances)))
+        for g, e in enumerate(group.elements):
+            goes_to = group.branch_permutations[e.name][branch.label]
+            matrices[g, goes_to, np.arange(len(goes_to))] = 1.0
+        names = tuple(branch.instance_names)
+        return _linear(key, fg, matrices, names, names)
+    for irrep in group.irreps:
+        if irrep.name == key:
+            return _linear(key, fg, np.array(irrep.matrices, dtype=float),
+                           tuple(f"{key}[{k}]" for k in range(irrep.dim)))
+    raise UnknownRepresentation(
+        f"unknown representation {key!r} in {full_name!r}; valid names: "
+        f"{', '.join(valid_names(group))} (combine with + and *, e.g. TqQ_js+R3, legs*R3)"
+    )
+
+
+def _linear(name, fg, matrices, coordinates, owners=None) -> Representation:
+    d = matrices.shape[1]
+    return Representation(
+        name=name,
+        matrices=_snap(np.asarray(matrices, dtype=float)),
+        offsets=np.zeros((fg.order, d)),
+        periodic=np.zeros(d, dtype=bool),
+        coordinates=tuple(coordinates),
+        owners=tuple(owners) if owners is not None else ("",) * d,
+        group=fg,
+    )
+
+
+def _joint_space_positions(group: SymmetryGroup) -> Representation:
+    joints = group.robot.joints
+    pairs = [joint_space_affine(joints, e.action) for e in group.elements]
+    coordinates, periodic, owners = [], [], []
+    for (name, kind, nq, _), owner in zip(joints, _joint_owners(group)):
+        names = [f"{name}.cos", f"{name}.sin"] if kind == "continuous" else [name]
+        coordinates += names
+        periodic += [kind == "revolute"] * int(nq)
+        owners += [owner] * int(nq)
+    d = len(periodic)
+    return Representation(
+        name="Q_js",
+        matrices=np.array([A for A, _ in pairs]).reshape(group.order, d, d),
+        offsets=np.array([b for _, b in pairs]).reshape(group.order, d),
+        periodic=np.array(periodic, dtype=bool),
+        coordinates=tuple(coordinates),
+        owners=tuple(owners),
+        group=group.finite_group,
+    )
+
+
+def _joint_owners(group: SymmetryGroup) -> tuple[str, ...]:
+    """Root-joint name of the branch instance of each joint.
+
+    Pinocchio numbers joints depth first, so an instance rooted at joint r with ``dof`` joints
+    holds joints ``r .. r + dof - 1``.
+    """
+    owners = [""] * len(group.robot.joints)
+    for branch in group.branches:
+        for root, name in zip(branch.instances, branch.instance_names):
+            for j in range(root, root + branch.dof):
+                owners[j] = name
+    return tuple(owners)
+
+
+def _snap(values: np.ndarray) -> np.ndarray:
+    nearest = np.round(values)
+    snapped = np.where((np.abs(values - nearest) < SNAP_TOL) & (np.abs(nearest) <= 1), nearest,
+                       values)
+    return snapped + 0.0

@@ -1,0 +1,1 @@
+"""Export a symmetry group for reinforcement learning (index maps, Isaac Lab)."""

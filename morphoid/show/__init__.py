@@ -1,0 +1,1 @@
+"""Pictures of a robot's symmetries and modes."""

@@ -1,0 +1,1 @@
+"""Identification: unique bodies, candidate isometries, branches, joint actions, verification, the group."""

@@ -1,0 +1,101 @@
+"""How a symmetry element g = (R, joint action) acts on configurations, velocities and matrices.
+
+Joint space (spec convention): (g.q)_i = sign_i q[perm_i] + offset_i and (g.v)_i = sign_i v[perm_i].
+A continuous joint is stored by pinocchio as (cos t, sin t); the action t -> s t + o is then the
+2x2 block [[cos o, -s sin o], [sin o, s cos o]] applied to the (cos, sin) pair of the source joint.
+
+Floating base (X_B -> X_g X_B X_g^-1 with X_g = (R, 0)): position p -> R p, orientation
+R_B -> R R_B R^T, and in the base frame the linear velocity maps by R and the angular velocity,
+a pseudo-vector, by det(R) R. The environment (gravity) is transformed with the robot.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from morphoid.robot.model import CONTINUOUS, Robot
+from morphoid.symmetry.joint_action import JointAction
+
+
+def signed_permutation(action: JointAction) -> np.ndarray:
+    """rho_TqQ(g): the (n, n) matrix with (rho v)_i = sign_i v[perm_i]."""
+    n = len(action.perm)
+    rho = np.zeros((n, n))
+    rho[np.arange(n), action.perm] = action.sign
+    return rho
+
+
+def q_js_affine(robot: Robot, action: JointAction) -> tuple[np.ndarray, np.ndarray]:
+    """(A, b) with g.q_js = A q_js + b on pinocchio's joint-space coordinates (nq_js)."""
+    starts = np.cumsum([0] + [j.nq for j in robot.joints])
+    A, b = np.zeros((starts[-1], starts[-1])), np.zeros(starts[-1])
+    for i, joint in enumerate(robot.joints):
+        src, s, o = int(action.perm[i]), action.sign[i], action.offset[i]
+        r, c = starts[i], starts[src]
+        if joint.type == CONTINUOUS:
+            A[r:r + 2, c:c + 2] = [[np.cos(o), -s * np.sin(o)], [np.sin(o), s * np.cos(o)]]
+        else:
+            A[r, c], b[r] = s, o
+    return A, b
+
+
+def velocity_rep(robot: Robot, R: np.ndarray, action: JointAction) -> np.ndarray:
+    """rho(g) on the full generalized velocity (nv): base twist in the base frame, then joints."""
+    rho_js = signed_permutation(action)
+    if not robot.floating_base:
+        return rho_js
+    n = len(rho_js)
+    rho = np.zeros((6 + n, 6 + n))
+    rho[:3, :3], rho[3:6, 3:6], rho[6:, 6:] = R, np.linalg.det(R) * R, rho_js
+    return rho
+
+
+def act_q(robot: Robot, R: np.ndarray, action: JointAction, q: np.ndarray) -> np.ndarray:
+    """g.q on full configurations; ``q`` is (nq,) or (N, nq)."""
+    q = np.asarray(q, dtype=float)
+    single = q.ndim == 1
+    q = np.atleast_2d(q)
+    out = np.empty_like(q)
+    start = robot.q_js_offset()
+    A, b = q_js_affine(robot, action)
+    out[:, start:] = q[:, start:] @ A.T + b
+    if robot.floating_base:
+        out[:, :3] = q[:, :3] @ R.T
+        for n in range(len(q)):
+            rot = pin.Quaternion(q[n, 6], *q[n, 3:6]).normalized().matrix()
+            quat = pin.Quaternion(R @ rot @ R.T)
+            out[n, 3:7] = [quat.x, quat.y, quat.z, quat.w]
+    return out[0] if single else out
+
+
+def act_v(robot: Robot, R: np.ndarray, action: JointAction, v: np.ndarray) -> np.ndarray:
+    """g.v on full generalized velocities (or accelerations, torques); (nv,) or (N, nv)."""
+    return np.asarray(v) @ velocity_rep(robot, R, action).T
+
+
+def random_configurations(robot: Robot, n: int, rng: np.random.Generator) -> np.ndarray:
+    """N random full configurations: joints uniform within limits (|angle| <= pi), random base."""
+    model = robot.model
+    qs = np.tile(pin.neutral(model), (n, 1))
+    for joint in robot.joints:
+        if joint.type == CONTINUOUS:
+            t = rng.uniform(-np.pi, np.pi, n)
+            qs[:, joint.idx_q], qs[:, joint.idx_q + 1] = np.cos(t), np.sin(t)
+            continue
+        lo, hi = joint.lower, joint.upper
+        if not (np.isfinite(lo) and np.isfinite(hi)) or hi <= lo:
+            lo, hi = -np.pi, np.pi
+        if joint.type != "prismatic":
+            lo, hi = max(lo, -np.pi), min(hi, np.pi)
+        qs[:, joint.idx_q] = rng.uniform(lo, hi, n)
+    if robot.floating_base:
+        qs[:, :3] = rng.normal(0.0, 1.0, (n, 3))
+        quats = rng.normal(size=(n, 4))
+        qs[:, 3:7] = quats / np.linalg.norm(quats, axis=1, keepdims=True)
+    return qs
+
+
+def velocity_reps_block(robot: Robot, rotations, actions) -> np.ndarray:
+    """Stack of velocity_rep over several elements, (|G|, nv, nv)."""
+    return np.array([velocity_rep(robot, R, a) for R, a in zip(rotations, actions)])

@@ -1,0 +1,213 @@
+"""``identify``: the paper's algorithm for a robot's morphological symmetry group, verified.
+
+1. Bodies and unique bodies (mass and principal moments equal within ``BODY_TOL``).
+2. Candidate isometries G_B from the base body (:mod:`morphoid.symmetry.candidates`).
+3. Kinematic branches, their types and instances (:mod:`morphoid.symmetry.branches`).
+4. The joint-space action of each candidate (:mod:`morphoid.symmetry.joint_action`).
+5. Verification at random configurations against pinocchio (:mod:`morphoid.symmetry.verify`).
+6. Classification: exact (every residual < 1e-9), approximate (<= tol) or broken, with diagnosis.
+7. Closure, Cayley table, generators, abstract structure and point group (:mod:`morphoid.symmetry.elements`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from morphoid.algebra.finite_group import FiniteGroup, structure_label
+from morphoid.algebra.point_group import describe, schoenflies
+from morphoid.errors import MorphoidError
+from morphoid.robot.kinematics import length_scale, pose
+from morphoid.robot.model import Robot
+from morphoid.symmetry.branches import BranchType, branch_permutation, branch_types
+from morphoid.symmetry.candidates import Candidate, base_candidates
+from morphoid.symmetry.continuous import continuous_symmetry
+from morphoid.symmetry.elements import (
+    EXACT_TOL,
+    Rejection,
+    SymmetryElement,
+    cayley_table,
+    consistent_offsets,
+    generators,
+)
+from morphoid.symmetry.group import BodyClass, RobotInfo, SymmetryGroup
+from morphoid.symmetry.joint_action import derive_joint_action
+from morphoid.symmetry.selection import choose, ladder, subgroups
+from morphoid.symmetry.verify import ACCEPTANCE_TESTS, draw_samples, verify
+
+# Evidence for the default: docs/tolerance.md (regenerate with tools/tolerance_evidence.py).
+# Over the 64 bundled robots, sagittal mirrors broken only by CAD rounding, sensor placement or an
+# unmirrored link reach 1.96e-2 (pr2; romeo 1.7e-2; a1's off-centre trunk 1.35e-2; Talos's copied
+# forearm 1.04e-2); the nearest rejected candidates are romeo's front/back mirror (2.35e-2) and
+# tiago_no_hand's (2.45e-2), and mirrors wrong by construction start at 3.6e-2.
+DEFAULT_TOL = 7e-2
+BODY_TOL = 1e-2
+DEFAULT_SAMPLES = 128
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """The intermediate results of every stage, for ``--verbose`` and for tests."""
+
+    body_classes: tuple[BodyClass, ...]
+    candidates: tuple[Candidate, ...]
+    branch_types: tuple[BranchType, ...]
+    branch_permutations: dict[str, dict[str, list[int]]]  # element name -> branch label -> perm
+
+
+def body_classes(robot: Robot, masses, inertias) -> tuple[BodyClass, ...]:
+    """Group bodies whose mass and principal moments agree within BODY_TOL (relative)."""
+    names = [robot.base_links[0] if robot.base_links else "base"] + [
+        j.links[0] if j.links else j.name for j in robot.joints
+    ]
+    moments = [np.sort(np.linalg.eigvalsh(inertia)) for inertia in inertias]
+    classes: list[list[int]] = []
+    for k in range(len(masses)):
+        for members in classes:
+            r = members[0]
+            scale_m = max(masses[r], masses[k], 1e-12)
+            scale_i = max(np.abs(moments[r]).max(), np.abs(moments[k]).max(), 1e-12)
+            if (abs(masses[r] - masses[k]) <= BODY_TOL * scale_m
+                    and np.abs(moments[r] - moments[k]).max() <= BODY_TOL * scale_i):
+                members.append(k)
+                break
+        else:
+            classes.append([k])
+    return tuple(
+        BodyClass(
+            links=tuple(names[k] for k in members), mass=float(masses[members[0]]),
+            principal_moments=tuple(float(x) for x in moments[members[0]]),
+        )
+        for members in classes
+    )
+
+
+def _status(worst: float, tol: float) -> str:
+    if worst < EXACT_TOL:
+        return "exact"
+    return "approximate" if worst <= tol else "broken"
+
+
+def _limit_reason(check) -> str:
+    parts = [f"{joint} by {amount:.3g}" for joint, amount in check.limit_violations[:3]]
+    more = len(check.limit_violations) - 3
+    return ("maps the joint limits outside their ranges: " + ", ".join(parts)
+            + (f" (+{more} more)" if more > 0 else "") + "; --ignore-limits keeps it")
+
+
+def find_symmetries(
+    robot: Robot, *, tol: float = DEFAULT_TOL, kinematic_only: bool = False,
+    samples: int = DEFAULT_SAMPLES, seed: int = 0, ignore_limits: bool = False,
+    keep_gravity: bool = False,
+) -> tuple[SymmetryGroup, Analysis]:
+    """Run the identification algorithm on a loaded robot.
+
+    An element enters the group when its worst acceptance residual is within ``tol`` (any, with
+    ``kinematic_only``), its image of the joint-limit box stays in the box (unless
+    ``ignore_limits``) and, with ``keep_gravity``, it maps gravity onto itself. The group is the
+    largest closed subgroup of those (:mod:`morphoid.symmetry.selection`); the ladder lists it at every
+    tolerance where it changes.
+    """
+    if tol <= 0:
+        raise MorphoidError(f"--tol must be positive, got {tol}")
+    p0 = pose(robot, robot.neutral())
+    L = length_scale(robot, p0)
+    classes = body_classes(robot, p0.masses, p0.inertias)
+    candidates = base_candidates(robot, p0, L)
+    types = branch_types(robot)
+
+    draws = draw_samples(robot, samples, seed)
+    eligible: list[SymmetryElement] = []
+    rejected: list[Rejection] = []
+    for cand in candidates:
+        name, words, _ = describe(cand.R)
+        action, mismatch = derive_joint_action(robot, cand.R, p0, L)
+        if mismatch is not None:
+            rejected.append(Rejection(name, words, cand.R, "kinematics",
+                                      f"{mismatch.quantity}: {mismatch.detail}"))
+            continue
+        check = verify(robot, cand.R, action, p0, L, tol, draws)
+        element = SymmetryElement(name, words, cand.R, action, _status(check.worst, tol), check)
+        if check.limit_violations and not ignore_limits:
+            rejected.append(Rejection(name, words, cand.R, "limits", _limit_reason(check),
+                                      dict(check.residuals), check.discrepancies))
+        elif keep_gravity and not check.preserves_gravity:
+            rejected.append(Rejection(name, words, cand.R, "gravity",
+                                      "turns gravity (--keep-gravity keeps only elements that keep it)",
+                                      dict(check.residuals), check.discrepancies))
+        else:
+            eligible.append(element)
+
+    def recheck(R, action):
+        check = verify(robot, R, action, p0, L, tol, draws)
+        return _status(check.worst, tol), check
+
+    eligible = consistent_offsets(robot, eligible, recheck)
+    spans = subgroups(robot, eligible)
+    chosen = choose(robot, eligible, None if kinematic_only else tol, spans)
+    rungs = ladder(robot, eligible, spans)
+    kept = [e for k, e in enumerate(eligible) if k in chosen]
+    for k, element in enumerate(eligible):
+        if k in chosen:
+            continue
+        v = element.verification
+        if element.status == "broken" and not kinematic_only:
+            worst_test = max(ACCEPTANCE_TESTS, key=lambda t: v.residuals[t])
+            stage, reason = "dynamics", f"{worst_test} residual {v.residuals[worst_test]:.3g} > tol {tol:g}"
+        else:
+            stage, reason = "closure", "its products with the other elements are not symmetries"
+        rejected.append(Rejection(element.name, element.words, element.R, stage, reason,
+                                  dict(v.residuals), v.discrepancies))
+    cayley = cayley_table(robot, kept)
+    abstract = FiniteGroup(cayley=cayley, names=tuple(e.name for e in kept))
+    abstract.check_axioms()
+    perms = {
+        e.name: {b.label: branch_permutation(b, list(e.action.joint_map)) for b in types}
+        for e in kept
+    }
+    info = RobotInfo(
+        name=robot.name, source=robot.source, sha256=robot.sha256,
+        base="floating" if robot.floating_base else "fixed",
+        joints=tuple((j.name, j.type, j.nq, j.nv) for j in robot.joints),
+        length_scale=L, mass=float(p0.masses.sum()), format=robot.source_format,
+    )
+    group = SymmetryGroup(
+        robot=info, elements=tuple(kept), rejected=tuple(rejected), cayley=cayley,
+        generators=tuple(kept[g].name for g in generators(cayley)),
+        label=structure_label(abstract), point_group=schoenflies([e.R for e in kept]),
+        tol=tol, kinematic_only=kinematic_only, samples=samples,
+        branches=tuple(types), branch_permutations=perms, body_classes=classes,
+        warnings=robot.warnings, pinocchio_robot=robot, ladder=rungs,
+        ignore_limits=ignore_limits, keep_gravity=keep_gravity,
+        continuous=continuous_symmetry(robot, kept, L),
+    )
+    return group, Analysis(classes, tuple(candidates), types, perms)
+
+
+def identify(
+    robot: str | Path | Robot | pin.Model, *, fixed_base: bool | None = None,
+    tol: float = DEFAULT_TOL, kinematic_only: bool = False, samples: int = DEFAULT_SAMPLES,
+    xacro_args: dict[str, str] | None = None, package_dirs=(), seed: int = 0,
+    ignore_limits: bool = False, keep_gravity: bool = False,
+) -> SymmetryGroup:
+    """Identify the morphological symmetry group of a robot.
+
+    ``robot`` is a URDF/xacro path, a bundled example-robot-data name, a loaded :class:`Robot`,
+    or a pinocchio model (taken as is: its root joint decides floating or fixed base).
+    """
+    from morphoid.robot.load import load_robot, robot_from_model
+
+    if isinstance(robot, Robot):
+        loaded = robot
+    elif isinstance(robot, pin.Model):
+        loaded = robot_from_model(robot)
+    else:
+        loaded = load_robot(robot, fixed_base=fixed_base, xacro_args=xacro_args,
+                            package_dirs=package_dirs, kinematic_only=kinematic_only)
+    group, _ = find_symmetries(loaded, tol=tol, kinematic_only=kinematic_only,
+                               samples=samples, seed=seed, ignore_limits=ignore_limits,
+                               keep_gravity=keep_gravity)
+    return group
