@@ -38,7 +38,8 @@ from morphoid.augment import (
 from morphoid.io.arrays import DataError, load_arrays
 from morphoid.reps.representations import main_branch
 from morphoid.robot.load import load_robot
-from morphoid.symmetry.action import act_q, random_configurations
+from morphoid.robot.sampling import random_configurations
+from morphoid.symmetry.action import act_q
 
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
 EXACT_REL = 1e-9  # pinocchio vs augmented label, relative to the label's largest magnitude

@@ -12,7 +12,8 @@ import pytest
 import urdf_factory as factory
 
 from morphoid import identify
-from morphoid.symmetry.action import act_q, random_configurations, velocity_rep
+from morphoid.robot.sampling import random_configurations
+from morphoid.symmetry.action import act_q, velocity_rep
 from morphoid.symmetry.elements import compose, same_element
 
 EXACT = 1e-9

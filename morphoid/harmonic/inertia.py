@@ -43,6 +43,7 @@ import numpy as np
 import pinocchio as pin
 
 from morphoid.robot.model import CONTINUOUS, PRISMATIC, REVOLUTE, Robot
+from morphoid.robot.sampling import FULL_PERIOD, random_configurations
 
 MAX_BASIS = 625  # functions per block (four non-root revolute joints); larger blocks use RNEA
 FIT_TOL = 1e-10  # max |phi C - crba| / max |M_block| at the check configurations
@@ -89,7 +90,7 @@ class JointSpaceInertia:
         self.exact_form = all(b.coefficients is not None for b in self.blocks)
         self.base_form = self.exact_form and self.base_inertia is not None
         if self.base_form:  # the assembled base rows against crba, away from the fit
-            q = _random_configurations(robot, CHECK_SAMPLES, rng)
+            q = random_configurations(robot, CHECK_SAMPLES, rng, FULL_PERIOD)
             expected = _crba(robot, q)[:, :6]
             error = np.abs(self.mass_matrix(q)[:, :6] - expected).max() / np.abs(expected).max()
             self.base_form = bool(error <= FIT_TOL)
@@ -237,7 +238,7 @@ def _fit_blocks(robot: Robot, rng: np.random.Generator) -> tuple[tuple[InertiaBl
     if any(size > MAX_BASIS for _, _, size in plan) or not plan:
         return tuple(InertiaBlock(j, v, None) for j, v, _ in plan), None
     n_fit = FIT_OVERSAMPLING * largest + FIT_EXTRA
-    q = _random_configurations(robot, n_fit + CHECK_SAMPLES, rng)
+    q = random_configurations(robot, n_fit + CHECK_SAMPLES, rng, FULL_PERIOD)
     M = _crba(robot, q)
     v0 = robot.v_js_offset()
     base = v0 > 0 and all(robot.model.parents[robot.joints[j[0]].pin_id] == robot.base_pin_id for j, _, _ in plan) \
@@ -330,19 +331,6 @@ def _basis(q: np.ndarray, offsets: list[int], kinds: list[str]) -> np.ndarray:
             factors[4] = 2.0 * c * s
         out = factors if out is None else (out[:, None, :] * factors[None, :, :]).reshape(-1, n)
     return np.ones((1, n)) if out is None else out
-
-
-def _random_configurations(robot: Robot, n: int, rng: np.random.Generator) -> np.ndarray:
-    q = np.tile(robot.neutral(), (n, 1))
-    for joint in robot.joints:
-        if joint.type == PRISMATIC:
-            q[:, joint.idx_q] = rng.uniform(-1.0, 1.0, n)
-        elif joint.type == "continuous":
-            angle = rng.uniform(-np.pi, np.pi, n)
-            q[:, joint.idx_q], q[:, joint.idx_q + 1] = np.cos(angle), np.sin(angle)
-        else:
-            q[:, joint.idx_q] = rng.uniform(-np.pi, np.pi, n)
-    return q
 
 
 def _crba(robot: Robot, q: np.ndarray) -> np.ndarray:

@@ -31,6 +31,7 @@ from morphoid.errors import MorphoidError, RobotNotFound, UsageError
 from morphoid.io.spec import atomic_write
 from morphoid.robot.kinematics import length_scale
 from morphoid.robot.model import CONTINUOUS, PRISMATIC, Robot
+from morphoid.robot.sampling import NearNeutral, random_configurations
 from morphoid.symmetry.action import act_q
 from morphoid.symmetry.branches import branch_types, subtree
 
@@ -191,25 +192,9 @@ def configuration(robot: Robot, q: str | Path = "random", seed: int = 0) -> np.n
         return robot.neutral()
     if str(q) == "random":
         prismatic = any(j.type == PRISMATIC for j in robot.joints)
-        return random_pose(robot, np.random.default_rng(seed),
-                           length_scale(robot) if prismatic else 1.0)
+        mode = NearNeutral(RANDOM_AMPLITUDE, length_scale(robot) if prismatic else 1.0)
+        return random_configurations(robot, 1, np.random.default_rng(seed), mode)[0]
     return read_configuration(robot, Path(q))
-
-
-def random_pose(robot: Robot, rng: np.random.Generator, length: float = 1.0) -> np.ndarray:
-    """Joints uniform in [-A, A] intersected with their limits; the base at the neutral pose."""
-    q = robot.neutral()
-    for joint in robot.joints:
-        a = RANDOM_AMPLITUDE * (length if joint.type == PRISMATIC else 1.0)
-        lo, hi = max(joint.lower, -a), min(joint.upper, a)
-        if lo > hi:
-            lo = hi = float(np.clip(0.0, joint.lower, joint.upper))
-        t = rng.uniform(lo, hi)
-        if joint.type == CONTINUOUS:
-            q[joint.idx_q:joint.idx_q + 2] = np.cos(t), np.sin(t)
-        else:
-            q[joint.idx_q] = t
-    return q
 
 
 def read_configuration(robot: Robot, path: Path) -> np.ndarray:

@@ -74,28 +74,6 @@ def act_v(robot: Robot, R: np.ndarray, action: JointAction, v: np.ndarray) -> np
     return np.asarray(v) @ velocity_rep(robot, R, action).T
 
 
-def random_configurations(robot: Robot, n: int, rng: np.random.Generator) -> np.ndarray:
-    """N random full configurations: joints uniform within limits (|angle| <= pi), random base."""
-    model = robot.model
-    qs = np.tile(pin.neutral(model), (n, 1))
-    for joint in robot.joints:
-        if joint.type == CONTINUOUS:
-            t = rng.uniform(-np.pi, np.pi, n)
-            qs[:, joint.idx_q], qs[:, joint.idx_q + 1] = np.cos(t), np.sin(t)
-            continue
-        lo, hi = joint.lower, joint.upper
-        if not (np.isfinite(lo) and np.isfinite(hi)) or hi <= lo:
-            lo, hi = -np.pi, np.pi
-        if joint.type != "prismatic":
-            lo, hi = max(lo, -np.pi), min(hi, np.pi)
-        qs[:, joint.idx_q] = rng.uniform(lo, hi, n)
-    if robot.floating_base:
-        qs[:, :3] = rng.normal(0.0, 1.0, (n, 3))
-        quats = rng.normal(size=(n, 4))
-        qs[:, 3:7] = quats / np.linalg.norm(quats, axis=1, keepdims=True)
-    return qs
-
-
 def velocity_reps_block(robot: Robot, rotations, actions) -> np.ndarray:
     """Stack of velocity_rep over several elements, (|G|, nv, nv)."""
     return np.array([velocity_rep(robot, R, a) for R, a in zip(rotations, actions)])

@@ -35,7 +35,8 @@ import pinocchio as pin
 from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.robot.kinematics import Pose, joint_anchors, pose
 from morphoid.robot.model import Robot
-from morphoid.symmetry.action import act_q, random_configurations, velocity_rep
+from morphoid.robot.sampling import random_configurations
+from morphoid.symmetry.action import act_q, velocity_rep
 from morphoid.symmetry.joint_action import JointAction
 
 MASS_FLOOR = 1e-3
@@ -403,7 +404,7 @@ def _dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None):
 
 
 def draw_samples(robot: Robot, n: int, seed: int) -> Samples:
-    """``n`` random configurations (see ``random_configurations``) and their source quantities."""
+    """``n`` random configurations (``random_configurations``, within limits) and their source quantities."""
     qs = random_configurations(robot, n, np.random.default_rng(seed))
     coms, mjs, momentum, composite, taus = _dynamics(robot, qs, GRAVITY)
     model = robot.model
