@@ -36,9 +36,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from morphoid.errors import MorphoidError
+from morphoid.errors import FieldError, UnknownRepresentation
 from morphoid.io.spec import atomic_open
-from morphoid.reps.representations import Representation, UnknownRepresentation, valid_names
+from morphoid.reps.representations import Representation, valid_names
 
 if TYPE_CHECKING:
     from morphoid.symmetry.group import SymmetryGroup
@@ -58,14 +58,6 @@ INVARIANT = "invariant"
 RESERVED = ("element", "element_names")
 CHUNK_VALUES = 1 << 21  # values per block: 16 MB of float64, enough to amortize the Python loop
 _FIELD_SYNTAX = "--field NAME=REP (e.g. --field imu_acc=R3, --field energy=invariant)"
-
-
-class FieldError(MorphoidError, ValueError):
-    """Dataset fields that cannot be augmented as given; ``problems`` lists every one."""
-
-    def __init__(self, problems: list[str]):
-        self.problems = list(problems)
-        super().__init__("; ".join(self.problems))
 
 
 @dataclass(frozen=True, eq=False)

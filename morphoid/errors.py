@@ -1,7 +1,9 @@
 """Exceptions raised by morphoid.
 
 Every error a user can cause derives from :class:`MorphoidError`; the CLI turns each into one line
-on stderr and exit code 2. Messages name the file, the element and the fix.
+on stderr and exit code 2. Messages name the file, the element and the fix. Every exception class
+of the package is defined here, grouped by the stage that raises it: input (robot, description,
+arrays), algebra, symmetry spec and representations, applications, output.
 """
 
 from __future__ import annotations
@@ -82,3 +84,92 @@ class OutputError(MorphoidError):
 
 class LimitError(MorphoidError):
     """An input beyond a documented size or time limit (joints, xacro time and output, samples)."""
+
+
+class DataError(MorphoidError):
+    """An array file that cannot be used as given."""
+
+
+class GroupTableError(MorphoidError, ValueError):
+    """A Cayley table, or a set of matrices, that is not a finite group.
+
+    ``problems`` lists every violated axiom found in one pass; fix the table (or the matrices it
+    was built from) so that products close, element 0 is the identity and inverses exist.
+    """
+
+    def __init__(self, problems: list[str]):
+        self.problems = list(problems)
+        super().__init__("not a group: " + _first_of(self.problems))
+
+
+class RepresentationError(MorphoidError, ValueError):
+    """Matrices that are not an orthogonal representation of the group (or of the irreps given).
+
+    ``problems`` lists every failed check; build ``rep[i]`` as the matrix of element ``g_i`` in
+    the group's Cayley-table order, with ``rep[cayley[i, j]] = rep[i] @ rep[j]``.
+    """
+
+    def __init__(self, problems: list[str]):
+        self.problems = list(problems)
+        super().__init__("not a representation: " + _first_of(self.problems))
+
+
+class UnknownRepresentation(MorphoidError, ValueError):
+    """A representation name that is not one of the group's named representations.
+
+    The message lists the valid names; combine them with ``+`` (direct sum) or ``*`` (tensor).
+    """
+
+
+class SubgroupError(MorphoidError, ValueError):
+    """Element names that do not form a subgroup (unknown names, or not closed)."""
+
+
+class RobotMismatch(MorphoidError):
+    """The robot is not the one the symmetry spec was made from (joints or URDF hash differ)."""
+
+
+class FieldError(MorphoidError, ValueError):
+    """Dataset fields that cannot be augmented as given; ``problems`` lists every one."""
+
+    def __init__(self, problems: list[str]):
+        self.problems = list(problems)
+        super().__init__("; ".join(self.problems))
+
+
+class ConfigurationError(MorphoidError):
+    """A robot configuration to draw that is not ``random``, ``neutral`` or a file with one."""
+
+
+class MissingPlotDependency(MorphoidError):
+    """matplotlib is not installed; the message says what needed it and gives the ``pip install`` line."""
+
+    def __init__(self, drawing: str):
+        super().__init__(f'{drawing} is drawn with matplotlib, which is not installed: '
+                         'pip install "morphoid[plot]"')
+
+
+class LayoutError(MorphoidError, ValueError):
+    """A layout file that cannot be used; ``problems`` lists every problem found."""
+
+    def __init__(self, path: str, problems: list[str]):
+        self.path = path
+        self.problems = list(problems)
+        super().__init__(f"{path}: " + "; ".join(self.problems))
+
+
+class ExportError(MorphoidError):
+    """A group that the target format cannot express (a MorphoSymm config, an RL layout's maps).
+
+    The message says which element or joint and why.
+    """
+
+
+class ConfigError(MorphoidError):
+    """A MorphoSymm config that cannot be read or paired with the robot (the message says why)."""
+
+
+def _first_of(problems: list[str]) -> str:
+    """The first problem, and how many more there are."""
+    more = len(problems) - 1
+    return problems[0] + (f" (and {more} more)" if more else "")

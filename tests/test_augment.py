@@ -27,7 +27,6 @@ import morphoid.augment as augment_module
 from morphoid import SymmetryGroup, identify
 from morphoid.augment import (
     DEFAULT_FIELDS,
-    FieldError,
     augment,
     field_representation,
     orbit,
@@ -35,7 +34,8 @@ from morphoid.augment import (
     plan_augmentation,
     write_augmented,
 )
-from morphoid.io.arrays import DataError, load_arrays
+from morphoid.errors import DataError, FieldError
+from morphoid.io.arrays import load_arrays
 from morphoid.reps.representations import main_branch
 from morphoid.robot.load import load_robot
 from morphoid.robot.sampling import random_configurations

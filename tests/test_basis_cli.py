@@ -21,8 +21,9 @@ from typer.testing import CliRunner
 
 import morphoid
 from morphoid.cli.app import app
-from morphoid.io.morphosymm import ExportError, joint_fixed_point, morphosymm_label, morphosymm_name
-from morphoid.reps.representations import UnknownRepresentation, joint_space_affine
+from morphoid.errors import ExportError, UnknownRepresentation
+from morphoid.io.morphosymm import joint_fixed_point, morphosymm_label, morphosymm_name
+from morphoid.reps.representations import joint_space_affine
 
 runner = CliRunner()
 EXACT = 1e-12

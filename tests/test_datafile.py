@@ -1,7 +1,8 @@
 import numpy as np
 import pytest
 
-from morphoid.io.arrays import DataError, finite_rows, load_arrays, require, save_arrays
+from morphoid.errors import DataError
+from morphoid.io.arrays import finite_rows, load_arrays, require, save_arrays
 
 
 def test_npz_round_trip(tmp_path):

@@ -19,14 +19,13 @@ from scipy.linalg import block_diag, null_space
 import morphoid.algebra.finite_group as finite_group
 from morphoid.algebra.finite_group import (
     FiniteGroup,
-    GroupTableError,
     character_table,
     describe_structure,
     invariant_factors,
     real_irreps,
     structure_label,
 )
-from morphoid.errors import MorphoidError
+from morphoid.errors import GroupTableError, MorphoidError
 
 EXACT = 1e-12  # residual of identities that hold exactly up to rounding
 

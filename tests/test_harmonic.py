@@ -22,9 +22,9 @@ import pytest
 from urdf_factory import _joint, _link, box_inertia, slider_pair, star
 
 import morphoid
-from morphoid.harmonic.decompose import RobotMismatch, check_robot, decompose_trajectory, saved_basis
+from morphoid.errors import DataError, RobotMismatch
+from morphoid.harmonic.decompose import check_robot, decompose_trajectory, saved_basis
 from morphoid.harmonic.inertia import JointSpaceInertia, coupled_blocks
-from morphoid.io.arrays import DataError
 from morphoid.io.morphosymm import joint_fixed_point
 from morphoid.io.trajectory import trajectory_from_arrays
 

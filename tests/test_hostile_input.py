@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 import urdf_factory
 
-from morphoid.errors import DescriptionError, LimitError, OutputError, SpecError, shorten
-from morphoid.io.arrays import DataError, load_arrays, npy_header
+from morphoid.errors import DataError, DescriptionError, LimitError, OutputError, SpecError, shorten
+from morphoid.io.arrays import load_arrays, npy_header
 from morphoid.io.spec import atomic_open, atomic_write, check_output, load_spec
 
 

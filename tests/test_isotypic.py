@@ -20,13 +20,8 @@ from scipy.stats import ortho_group
 
 import morphoid.algebra.finite_group as finite_group
 from morphoid.algebra.finite_group import FiniteGroup, real_irreps
-from morphoid.algebra.isotypic import (
-    IsotypicBasis,
-    RepresentationError,
-    isotypic_decomposition,
-    validate_decomposition,
-)
-from morphoid.errors import MorphoidError
+from morphoid.algebra.isotypic import IsotypicBasis, isotypic_decomposition, validate_decomposition
+from morphoid.errors import MorphoidError, RepresentationError
 
 DECOMPOSITION_TOL = 1e-10  # every validation residual of an isotypic basis
 EXACT = 1e-12  # identities that hold up to rounding

@@ -24,8 +24,8 @@ from typer.testing import CliRunner
 
 import morphoid
 from morphoid.cli.app import app
-from morphoid.errors import MorphoidError
-from morphoid.io.morphosymm import CONVENTIONS, ExportError, convention, morphosymm_config
+from morphoid.errors import ExportError, MorphoidError
+from morphoid.io.morphosymm import CONVENTIONS, convention, morphosymm_config
 from morphoid.robot.load import load_robot
 
 runner = CliRunner()

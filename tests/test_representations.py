@@ -18,11 +18,9 @@ from urdf_factory import star
 import morphoid
 from morphoid.algebra.finite_group import real_irreps
 from morphoid.algebra.isotypic import validate_decomposition
-from morphoid.errors import MorphoidError
+from morphoid.errors import MorphoidError, SubgroupError, UnknownRepresentation
 from morphoid.reps.representations import (
     Representation,
-    SubgroupError,
-    UnknownRepresentation,
     act_base_pose,
     joint_space_affine,
     main_branch,

@@ -18,7 +18,7 @@ import pytest
 from typer.testing import CliRunner
 
 from morphoid.cli.app import app
-from morphoid.errors import SpecError, UsageError
+from morphoid.errors import ConfigurationError, MissingPlotDependency, SpecError, UsageError
 from morphoid.show import scene as show
 from morphoid.symmetry.action import act_q
 from morphoid.symmetry.group import SymmetryGroup
@@ -278,7 +278,7 @@ def test_missing_matplotlib_says_how_to_install(loaded, tmp_path, monkeypatch):
     for module in ("matplotlib", "matplotlib.figure", "matplotlib.lines",
                    "matplotlib.backends.backend_agg", "mpl_toolkits.mplot3d.art3d"):
         monkeypatch.setitem(sys.modules, module, None)
-    with pytest.raises(show.MissingPlotDependency, match=r'pip install "morphoid\[plot\]"'):
+    with pytest.raises(MissingPlotDependency, match=r'pip install "morphoid\[plot\]"'):
         show.render(picture, tmp_path / "x.png")
     assert not list(tmp_path.iterdir())
 
@@ -323,12 +323,12 @@ def test_bad_configuration_files(loaded, tmp_path, content, message):
     _, robot = loaded("solo12")
     path = tmp_path / "q.txt"
     path.write_text(content)
-    with pytest.raises(show.ConfigurationError, match=message.replace("(", r"\(").replace(")", r"\)")):
+    with pytest.raises(ConfigurationError, match=message.replace("(", r"\(").replace(")", r"\)")):
         show.configuration(robot, path)
-    with pytest.raises(show.ConfigurationError, match="no such file"):
+    with pytest.raises(ConfigurationError, match="no such file"):
         show.configuration(robot, tmp_path / "missing.npy")
     (tmp_path / "q.json").write_text("[]")
-    with pytest.raises(show.ConfigurationError, match="unknown file type .json"):
+    with pytest.raises(ConfigurationError, match="unknown file type .json"):
         show.configuration(robot, tmp_path / "q.json")
 
 

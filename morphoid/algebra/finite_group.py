@@ -23,7 +23,7 @@ from functools import cached_property
 
 import numpy as np
 
-from morphoid.errors import MorphoidError
+from morphoid.errors import GroupTableError
 
 MATRIX_ATOL = 1e-9  # entrywise distance below which two matrices are the same group element
 EIGENVALUE_GAP = 1e-4  # relative gap separating commutant eigenspaces; closer ones are re-split
@@ -32,21 +32,6 @@ INDEPENDENCE_TOL = 1e-3  # Gram-Schmidt residual norm above which an orbit vecto
 IRREP_SEED = 20240521  # seed of the random commutant elements, so real_irreps is deterministic
 KINDS = {(1, 1): "real", (2, 0): "complex", (4, -2): "quaternionic"}  # (<chi,chi>, FS sum)
 CHARACTER_NORMS = {kind: norm for (norm, _), kind in KINDS.items()}
-
-
-class GroupTableError(MorphoidError, ValueError):
-    """A Cayley table, or a set of matrices, that is not a finite group.
-
-    ``problems`` lists every violated axiom found in one pass; fix the table (or the matrices it
-    was built from) so that products close, element 0 is the identity and inverses exist.
-    """
-
-    def __init__(self, problems: list[str]):
-        self.problems = list(problems)
-        more = len(self.problems) - 1
-        super().__init__(
-            "not a group: " + self.problems[0] + (f" (and {more} more)" if more else "")
-        )
 
 
 def group_axiom_problems(cayley: np.ndarray) -> list[str]:

@@ -26,26 +26,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from morphoid.algebra.finite_group import INTEGRALITY_TOL, FiniteGroup, Irrep, real_irreps
-from morphoid.errors import MorphoidError
+from morphoid.errors import RepresentationError
 
 REPRESENTATION_ATOL = 1e-10  # max residual of rho(g s) = rho(g) rho(s) and rho(s) rho(s)^T = I
 COPY_TOL = 1e-3  # least |Phi e_1| of an accepted intertwiner (smaller ones lose digits)
 SIGN_TIE_TOL = 1e-9  # entries this close to the largest magnitude tie for the sign convention
-
-
-class RepresentationError(MorphoidError, ValueError):
-    """Matrices that are not an orthogonal representation of the group (or of the irreps given).
-
-    ``problems`` lists every failed check; build ``rep[i]`` as the matrix of element ``g_i`` in
-    the group's Cayley-table order, with ``rep[cayley[i, j]] = rep[i] @ rep[j]``.
-    """
-
-    def __init__(self, problems: list[str]):
-        self.problems = list(problems)
-        more = len(self.problems) - 1
-        super().__init__(
-            "not a representation: " + self.problems[0] + (f" (and {more} more)" if more else "")
-        )
 
 
 @dataclass(frozen=True)

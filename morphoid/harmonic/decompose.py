@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from morphoid.algebra.isotypic import IsotypicBasis, IsotypicSubspace
-from morphoid.errors import MorphoidError
+from morphoid.errors import RobotMismatch
 from morphoid.harmonic.inertia import JointSpaceInertia
 from morphoid.io.trajectory import (
     Trajectory,
@@ -41,10 +41,6 @@ from morphoid.io.trajectory import (
 from morphoid.robot.model import Robot
 
 DEFAULT_CHUNK = 8192  # samples per batch: its arrays stay in cache, and memory stays flat
-
-
-class RobotMismatch(MorphoidError):
-    """The robot is not the one the symmetry spec was made from (joints or URDF hash differ)."""
 
 
 @dataclass(frozen=True, eq=False)

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from morphoid.errors import MorphoidError, UsageError
+from morphoid.errors import MissingPlotDependency, UsageError
 from morphoid.harmonic.decompose import HarmonicAnalysis
 from morphoid.io.spec import atomic_write
 
@@ -24,17 +24,12 @@ MAX_BINS = 1000  # time bins of the area plot (long trajectories are averaged pe
 LABEL_WIDTH = 34  # characters per line of a legend entry
 
 
-class MissingPlotDependency(MorphoidError):
-    """matplotlib is not installed; the message gives the ``pip install`` line."""
-
-
 def require_matplotlib() -> None:
     """Raise MissingPlotDependency now rather than after a long decomposition."""
     try:
         import matplotlib  # noqa: F401
     except ImportError as e:
-        raise MissingPlotDependency('decompose --plot draws with matplotlib, which is not installed: '
-                                    'pip install "morphoid[plot]"') from e
+        raise MissingPlotDependency("the energy plot") from e
 
 
 def check_plot_path(path: str | Path) -> Path:

@@ -18,14 +18,10 @@ from pathlib import Path
 
 import numpy as np
 
-from morphoid.errors import MorphoidError
+from morphoid.errors import DataError
 from morphoid.io.spec import atomic_write
 
 _COLUMN = re.compile(r"^(?P<name>.+?)(?:[_\[](?P<index>\d+)\]?)$")
-
-
-class DataError(MorphoidError):
-    """An array file that cannot be used as given."""
 
 
 MAX_CSV_FIELD = 1 << 20  # characters of one CSV field (Python's csv module stops at 128 KiB)

@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from morphoid.algebra.point_group import describe
-from morphoid.errors import MorphoidError
+from morphoid.errors import ConfigError, ExportError
 from morphoid.io.spec import atomic_write, dump_yaml
 from morphoid.reps.representations import main_branch, restrict
 from morphoid.symmetry.group import SymmetryGroup
@@ -117,14 +117,6 @@ MORPHOSYMM_NAMES = {
     "so101": "so_arm101",
 }
 MORPHOSYMM_KEYS = ("group_label", "permutation_Q_js", "reflection_Q_js")  # how a config is recognised
-
-
-class ExportError(MorphoidError):
-    """The spec cannot be expressed in the target format (the message says why)."""
-
-
-class ConfigError(MorphoidError):
-    """A MorphoSymm config that cannot be read or paired with the robot (the message says why)."""
 
 
 def convention(label: str) -> Convention | None:

@@ -14,7 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from morphoid.io.arrays import DataError, finite_rows, load_arrays, require
+from morphoid.errors import DataError
+from morphoid.io.arrays import finite_rows, load_arrays, require
 from morphoid.robot.model import PRISMATIC, Robot
 
 QUATERNION_TOL = 1e-3  # |‖quat‖ - 1| beyond this: the columns are not a unit quaternion

@@ -35,7 +35,7 @@ import numpy as np
 from morphoid.algebra.finite_group import FiniteGroup, structure_label
 from morphoid.algebra.isotypic import IsotypicBasis, isotypic_decomposition
 from morphoid.algebra.point_group import schoenflies
-from morphoid.errors import MorphoidError
+from morphoid.errors import SubgroupError, UnknownRepresentation
 from morphoid.symmetry.action import signed_permutation
 
 if TYPE_CHECKING:
@@ -45,17 +45,6 @@ if TYPE_CHECKING:
 SNAP_TOL = 1e-12  # matrix entries this close to -1, 0 or 1 are set to it (cos(pi) leaves 1e-16)
 BASIC_NAMES = ("Q_js", "TqQ_js", "R3", "R3_pseudo", "E3", "base_twist", "regular", "trivial",
                "invariant")
-
-
-class UnknownRepresentation(MorphoidError, ValueError):
-    """A representation name that is not one of the group's named representations.
-
-    The message lists the valid names; combine them with ``+`` (direct sum) or ``*`` (tensor).
-    """
-
-
-class SubgroupError(MorphoidError, ValueError):
-    """Element names that do not form a subgroup (unknown names, or not closed)."""
 
 
 @dataclass(frozen=True, eq=False)

@@ -31,8 +31,8 @@ from pathlib import Path
 import numpy as np
 
 from morphoid.augment import field_representation
-from morphoid.errors import MorphoidError
-from morphoid.reps.representations import UnknownRepresentation, main_branch, restrict
+from morphoid.errors import ExportError, UnknownRepresentation
+from morphoid.reps.representations import main_branch, restrict
 from morphoid.rl.layout import Layout, LayoutTerm
 from morphoid.symmetry.group import SymmetryGroup
 
@@ -40,10 +40,6 @@ POSE_TOL = 1e-9  # [rad, m]: g.q0 - q0 below this is a symmetric default pose
 AXIS_TOL = 1e-9  # entries of R_g this close to 0 or +-1 are exactly that
 JOINT_REPS = ("Q_js", "TqQ_js")
 PLANAR_COMMAND = ("vx", "vy", "wz")
-
-
-class ExportError(MorphoidError):
-    """The layout cannot be mapped by the chosen elements (the message says which and why)."""
 
 
 @dataclass(frozen=True)

@@ -32,20 +32,11 @@ from pathlib import Path
 
 import yaml
 
-from morphoid.errors import MorphoidError
+from morphoid.errors import LayoutError
 
 TOP_KEYS = ("joint_order", "default_joint_pos", "leg_order", "groups", "actions")
 TERM_KEYS = ("term", "rep", "history", "shape", "axes", "size", "joints", "relative")
 GRID_AXES = ("x", "y")
-
-
-class LayoutError(MorphoidError, ValueError):
-    """A layout file that cannot be used; ``problems`` lists every problem found."""
-
-    def __init__(self, path: str, problems: list[str]):
-        self.path = path
-        self.problems = list(problems)
-        super().__init__(f"{path}: " + "; ".join(self.problems))
 
 
 @dataclass(frozen=True)

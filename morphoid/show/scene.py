@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from morphoid.errors import MorphoidError, RobotNotFound, UsageError
+from morphoid.errors import ConfigurationError, DataError, MissingPlotDependency, RobotNotFound, UsageError
 from morphoid.io.spec import atomic_write
 from morphoid.robot.kinematics import length_scale
 from morphoid.robot.model import CONTINUOUS, PRISMATIC, Robot
@@ -49,14 +49,6 @@ DPI = 100  # with the sizes above, whole pixels: 360 x 380 per panel
 MAX_COLUMNS = 4
 ELEVATION, AZIMUTH = 22.0, -58.0  # [deg] the fixed camera
 FORMATS = ("png", "svg")
-
-
-class ConfigurationError(MorphoidError):
-    """A ``--q`` value that is not ``random``, ``neutral`` or a readable file with one configuration."""
-
-
-class MissingPlotDependency(MorphoidError):
-    """matplotlib is not installed; the message gives the ``pip install`` line."""
 
 
 @dataclass(frozen=True)
@@ -199,7 +191,7 @@ def configuration(robot: Robot, q: str | Path = "random", seed: int = 0) -> np.n
 
 def read_configuration(robot: Robot, path: Path) -> np.ndarray:
     """One configuration from .npy, .npz, .csv or .txt: full (nq) or joint space (nq_js)."""
-    from morphoid.io.arrays import DataError, check_input_file, load_arrays, load_npy
+    from morphoid.io.arrays import check_input_file, load_arrays, load_npy
 
     usage = "--q takes random, neutral or a .npy/.npz/.csv/.txt file with one configuration"
     suffix = path.suffix.lower()
@@ -464,8 +456,7 @@ def draw(picture: Picture):
         from matplotlib.lines import Line2D
         from mpl_toolkits.mplot3d.art3d import Poly3DCollection
     except ImportError as e:
-        raise MissingPlotDependency('morphoid show draws with matplotlib, which is not installed: '
-                                    'pip install "morphoid[plot]"') from e
+        raise MissingPlotDependency("the robot's picture") from e
     colours = [c for k, c in enumerate(_TAB10) if k != 7]
     colour = lambda k: colours[k % len(colours)]  # noqa: E731
     width, height = picture.inches
