@@ -45,6 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
+from morphoid._numerics import wrap_angle
 from morphoid.errors import MorphoidError, SpecError, UsageError
 from morphoid.robot.kinematics import length_scale, pose
 from morphoid.robot.model import Robot
@@ -632,7 +633,7 @@ def _config_finding(config, entry, action, current, names, test, worst, tol) -> 
         fixes = [f"{key}[{k}] = {exported[key][j]}" for key in keys]
         if not wrong_perm and not wrong_sign:  # the signed permutation is right: q_zero is not
             bad = [names[i] for i in range(len(names))
-                   if abs(_angle(exported["offsets"][j][i] - action.offset[i])) > 1e-6]
+                   if abs(wrap_angle(exported["offsets"][j][i] - action.offset[i])) > 1e-6]
             parts.append(f"q_zero gives the wrong offsets at: {', '.join(bad) or '(none)'}")
             fixes.append(f"q_zero = {exported['q_zero']}")
     else:
@@ -671,6 +672,3 @@ def _exported_entries(current: SymmetryGroup, config) -> dict | None:
     doc["offsets"] = [offsets[sub.names.index(n)] for n in doc["morphoid_generators"]]
     return doc
 
-
-def _angle(x: float) -> float:
-    return (x + np.pi) % (2 * np.pi) - np.pi

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from morphoid._numerics import wrap_angle_upper
 from morphoid.algebra.isotypic import IsotypicBasis, IsotypicSubspace
 from morphoid.errors import RobotMismatch
 from morphoid.harmonic.inertia import JointSpaceInertia
@@ -245,7 +246,7 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
         q = full_configuration(robot, trajectory.q[s], trajectory.q_full)
         delta = joint_angles(robot, joint_positions(robot, q, True)) - q_ref
         if np.any(np.abs(delta[:, periodic]) > np.pi):
-            delta = np.where(periodic, np.pi - (np.pi - delta) % (2 * np.pi), delta)  # into (-pi, pi]
+            delta = np.where(periodic, wrap_angle_upper(delta), delta)  # into (-pi, pi]
         q_iso[s] = delta @ T.T
         v = trajectory.v[s]
         v_js = v[:, v0:] if trajectory.v_full else v

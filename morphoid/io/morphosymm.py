@@ -38,6 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
+from morphoid._numerics import wrap_angle, wrap_angle_upper, wrap_offsets
 from morphoid.algebra.point_group import describe
 from morphoid.errors import ConfigError, ExportError
 from morphoid.io.spec import atomic_write, dump_yaml
@@ -436,8 +437,7 @@ def joint_fixed_point(group: SymmetryGroup) -> np.ndarray:
         fixed[orbit] = best[orbit]
         done[orbit] = True
     angles = np.array([kind != "prismatic" for _, kind, _, _ in joints], dtype=bool)
-    wrapped = np.pi - (np.pi - fixed) % (2 * np.pi)  # into (-pi, pi]
-    fixed = np.where(angles, wrapped, fixed)
+    fixed = np.where(angles, wrap_angle_upper(fixed), fixed)
     return np.where(np.abs(fixed) < FIXED_POINT_TOL, 0.0, fixed)
 
 
@@ -588,11 +588,7 @@ def entry_action(config: ReadConfig, entry: ConfigEntry, joints):
 
     q0 = config.q_zero_js
     offset = q0 - entry.sign * q0[entry.perm] + np.where(entry.half_turn, np.pi, 0.0)
-    for i, (_, kind, _, _) in enumerate(joints):
-        if kind != "prismatic":
-            w = (offset[i] + np.pi) % (2 * np.pi) - np.pi
-            offset[i] = np.pi if abs(w + np.pi) < 1e-12 else w
-    offset = np.where(np.abs(offset) < 1e-12, 0.0, offset)
+    offset = wrap_offsets(offset, [kind != "prismatic" for _, kind, _, _ in joints], snap=1e-12)
     return JointAction(perm=entry.perm.copy(), sign=entry.sign.copy(), offset=offset)
 
 
@@ -748,7 +744,7 @@ def _residual(kind: str, offset: float) -> float | None:
     """
     if kind == "prismatic":
         return 0.0 if abs(offset) < FIXED_POINT_TOL else None
-    wrapped = (offset + np.pi) % (2 * np.pi) - np.pi
+    wrapped = wrap_angle(offset)
     if abs(wrapped) < FIXED_POINT_TOL:
         return 0.0
     if kind == "continuous" and abs(abs(wrapped) - np.pi) < FIXED_POINT_TOL:

@@ -22,6 +22,7 @@ import jsonschema
 import numpy as np
 import yaml
 
+from morphoid._numerics import wrap_angle
 from morphoid.errors import ArtifactError, OutputError, SpecError
 from morphoid.symmetry.branches import BranchType
 from morphoid.symmetry.elements import Rejection, SymmetryElement
@@ -539,7 +540,7 @@ def _check_composition(group: SymmetryGroup, where: str) -> None:
                 raise SpecError(f"{where}: group/elements: {what}, but their R do not compose to its R; "
                                 "an element was edited: regenerate the spec with morphoid identify")
             d = A[a] @ offsets[b] + offsets[a] - offsets[c]
-            d = np.where(periodic, (d + np.pi) % (2 * np.pi) - np.pi, d)
+            d = np.where(periodic, wrap_angle(d), d)
             moved = np.abs(A[a] @ A[b] - A[c]).max(initial=0)
             if moved > COMPOSITION_TOL or np.abs(d).max(initial=0) > COMPOSITION_TOL:
                 raise SpecError(f"{where}: group/elements: {what}, but their joint_space maps do not compose "

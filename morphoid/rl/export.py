@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
+from morphoid._numerics import wrap_angle
 from morphoid.augment import field_representation
 from morphoid.errors import ExportError, UnknownRepresentation
 from morphoid.reps.representations import main_branch, restrict
@@ -265,7 +266,7 @@ class _Builder:
                 image = float(a.sign[i]) * default[source] + float(a.offset[i])
                 gap = image - default[name]
                 if self.kinds[name] != "prismatic":
-                    gap = (gap + np.pi) % (2 * np.pi) - np.pi
+                    gap = wrap_angle(gap)
                 if abs(gap) > POSE_TOL:
                     asymmetric.append(f"{name} is {default[name]:g} but {source} maps to {image:g}")
             if asymmetric:

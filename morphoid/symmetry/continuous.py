@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from morphoid._numerics import wrap_angle
 from morphoid.robot.model import CONTINUOUS, REVOLUTE, Robot
 
 __all__ = ["ContinuousSymmetry", "continuous_symmetry"]
@@ -93,4 +94,4 @@ def _is_member(element, axis: np.ndarray, first: int) -> bool:
     u = np.cross(axis, [1.0, 0.0, 0.0] if abs(axis[0]) < 0.9 else [0.0, 1.0, 0.0])
     u /= np.linalg.norm(u)
     angle = np.arctan2(np.cross(u, R @ u) @ axis, u @ (R @ u))
-    return bool(abs((offsets[first] - angle + np.pi) % (2 * np.pi) - np.pi) <= 1e-6)
+    return bool(abs(wrap_angle(offsets[first] - angle)) <= 1e-6)

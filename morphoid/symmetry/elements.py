@@ -13,6 +13,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from morphoid._numerics import wrap_angle, wrap_offsets
 from morphoid.robot.model import PRISMATIC, Robot
 from morphoid.symmetry.joint_action import JointAction
 from morphoid.symmetry.verify import Discrepancy, Verification, preserves_gravity
@@ -26,16 +27,12 @@ def compose(robot: Robot, g: tuple[np.ndarray, JointAction], h: tuple[np.ndarray
     perm = ah.perm[ag.perm]
     sign = ag.sign * ah.sign[ag.perm]
     offset = ag.sign * ah.offset[ag.perm] + ag.offset
-    return Rg @ Rh, JointAction(perm=perm, sign=sign, offset=_wrap_offsets(robot, offset))
+    return Rg @ Rh, JointAction(perm=perm, sign=sign, offset=wrap_offsets(offset, _angular(robot), snap=1e-9))
 
 
-def _wrap_offsets(robot: Robot, offset: np.ndarray) -> np.ndarray:
-    out = offset.copy()
-    for i, joint in enumerate(robot.joints):
-        if joint.type != PRISMATIC:
-            w = (out[i] + np.pi) % (2 * np.pi) - np.pi
-            out[i] = np.pi if abs(w + np.pi) < 1e-9 else w
-    return np.where(np.abs(out) < 1e-12, 0.0, out)
+def _angular(robot: Robot) -> np.ndarray:
+    """Which joints' offsets are angles (modulo 2 pi): all but the prismatic ones."""
+    return np.array([joint.type != PRISMATIC for joint in robot.joints], dtype=bool)
 
 
 def same_element(a: tuple[np.ndarray, JointAction], b: tuple[np.ndarray, JointAction], atol=1e-6) -> bool:
@@ -164,8 +161,7 @@ def _agrees_where_fixed(product: tuple[np.ndarray, JointAction], element: Symmet
         return False
     if not np.array_equal(a.sign, b.sign):
         return False
-    d = np.abs(a.offset - b.offset) % (2 * np.pi)
-    d = np.minimum(d, 2 * np.pi - d)
+    d = np.abs(wrap_angle(a.offset - b.offset))
     fixed = ~b.free if b.free is not None else np.ones(len(d), dtype=bool)
     return bool(np.all(d[fixed] < 1e-6))
 

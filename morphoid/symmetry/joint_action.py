@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
+from morphoid._numerics import wrap_angle
 from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.robot.kinematics import Pose, joint_anchors, pose, rotation_about
 from morphoid.robot.model import CONTINUOUS, PRISMATIC, Robot
@@ -79,7 +80,7 @@ def set_joint(robot: Robot, q: np.ndarray, index: int, value: float) -> None:
 
 
 def _wrap(angle: float) -> float:
-    wrapped = (angle + np.pi) % (2 * np.pi) - np.pi
+    wrapped = wrap_angle(angle)
     return float(np.pi if np.isclose(wrapped, -np.pi, atol=1e-12) else wrapped)
 
 
