@@ -20,6 +20,7 @@ from morphoid.algebra.finite_group import real_irreps
 from morphoid.algebra.isotypic import validate_decomposition
 from morphoid.errors import MorphoidError, SubgroupError, UnknownRepresentation
 from morphoid.reps.representations import (
+    REPRESENTATIONS,
     Representation,
     act_base_pose,
     joint_space_affine,
@@ -59,7 +60,8 @@ def groups(tmp_path_factory, solo12_group):
 
 
 def every_name(group) -> list[str]:
-    return NAMES + [irrep.name for irrep in group.irreps]
+    """Every registered name (so a new one is tested here), the examples and the irreps."""
+    return list(dict.fromkeys([*REPRESENTATIONS, *NAMES, *(irrep.name for irrep in group.irreps)]))
 
 
 def random_q_js(group, rng, n=16) -> np.ndarray:

@@ -22,11 +22,16 @@ augmentation: every quantity a user transforms has a representation ``rho: G -> 
   ``trivial`` and ``invariant``: the 1-dimensional trivial representation.
 - ``a+b`` is the direct sum (block diagonal) and ``a*b`` the tensor (Kronecker) product of linear
   representations, e.g. ``TqQ_js+TqQ_js+R3+R3_pseudo``.
+
+The fixed names live in the REPRESENTATIONS registry (one decorated builder each); the names
+that come from the group (``legs``, branch labels, irreps) are looked up after them.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import functools
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -43,8 +48,6 @@ if TYPE_CHECKING:
     from morphoid.symmetry.joint_action import JointAction
 
 SNAP_TOL = 1e-12  # matrix entries this close to -1, 0 or 1 are set to it (cos(pi) leaves 1e-16)
-BASIC_NAMES = ("Q_js", "TqQ_js", "R3", "R3_pseudo", "E3", "base_twist", "regular", "trivial",
-               "invariant")
 
 
 @dataclass(frozen=True, eq=False)
@@ -137,7 +140,7 @@ def valid_names(group: SymmetryGroup) -> list[str]:
     """Every single name ``representation`` accepts (combine them with ``+`` and ``*``)."""
     branches = [b.label for b in group.branches]
     products = [f"{b}*{v}" for b in (["legs"] if branches else []) for v in ("R3", "R3_pseudo")]
-    return [*BASIC_NAMES, *branches, *(["legs"] if branches else []), *products,
+    return [*REPRESENTATIONS, *branches, *(["legs"] if branches else []), *products,
             *(irrep.name for irrep in group.irreps)]
 
 
@@ -250,6 +253,91 @@ def main_branch(group: SymmetryGroup):
     return max(group.branches, key=lambda b: (len(b.instances), -group.branches.index(b)))
 
 
+# ----------------------------------------------------------------------------- registry
+Builder = Callable[["SymmetryGroup", str], Representation]
+REPRESENTATIONS: dict[str, Builder] = {}
+"""The fixed representation names, each with its builder ``(group, name) -> Representation``.
+
+Adding a representation is adding one function decorated with :func:`named`; the names that
+depend on the group (``legs``, branch labels, irreps) come from :func:`_group_representations`.
+The order here is the order of the valid names in error messages.
+"""
+
+
+def named(*names: str) -> Callable[[Builder], Builder]:
+    """Register the decorated builder in REPRESENTATIONS under each of ``names``."""
+    def register(builder: Builder) -> Builder:
+        for name in names:
+            if name in REPRESENTATIONS:
+                raise ValueError(f"representation {name!r} registered twice")
+            REPRESENTATIONS[name] = builder
+        return builder
+    return register
+
+
+@named("Q_js")
+def _joint_positions(group: SymmetryGroup, name: str) -> Representation:
+    return _joint_space_positions(group)
+
+
+@named("TqQ_js")
+def _joint_velocities(group: SymmetryGroup, name: str) -> Representation:
+    fg, joints = group.finite_group, group.robot.joints
+    matrices = np.array([signed_permutation(e.action) for e in group.elements])
+    matrices = matrices.reshape(fg.order, len(joints), len(joints))
+    return _linear(name, fg, matrices, tuple(j[0] for j in joints), _joint_owners(group))
+
+
+@named("R3")
+def _vectors(group: SymmetryGroup, name: str) -> Representation:
+    return _linear(name, group.finite_group, _rotations(group), _XYZ)
+
+
+@named("R3_pseudo")
+def _pseudo_vectors(group: SymmetryGroup, name: str) -> Representation:
+    rotations = _rotations(group)
+    return _linear(name, group.finite_group, _dets(rotations)[:, None, None] * rotations, _XYZ)
+
+
+@named("E3")
+def _homogeneous_points(group: SymmetryGroup, name: str) -> Representation:
+    matrices = np.array([block_diag(R, 1.0) for R in _rotations(group)])
+    return _linear(name, group.finite_group, matrices, (*_XYZ, "w"))
+
+
+@named("base_twist")
+def _base_twist(group: SymmetryGroup, name: str) -> Representation:
+    rotations = _rotations(group)
+    matrices = np.array([block_diag(R, d * R) for R, d in zip(rotations, _dets(rotations))])
+    return _linear(name, group.finite_group, matrices, ("vx", "vy", "vz", "wx", "wy", "wz"))
+
+
+@named("regular")
+def _regular(group: SymmetryGroup, name: str) -> Representation:
+    fg = group.finite_group
+    matrices = np.zeros((fg.order, fg.order, fg.order))
+    for g in range(fg.order):
+        matrices[g, fg.cayley[g], np.arange(fg.order)] = 1.0
+    return _linear(name, fg, matrices, fg.names)
+
+
+@named("trivial", "invariant")
+def _trivial(group: SymmetryGroup, name: str) -> Representation:
+    return _linear(name, group.finite_group, np.ones((group.order, 1, 1)), (name,))
+
+
+_XYZ = ("x", "y", "z")
+
+
+def _rotations(group: SymmetryGroup) -> np.ndarray:
+    return np.array([e.R for e in group.elements], dtype=float)
+
+
+def _dets(rotations: np.ndarray) -> np.ndarray:
+    """``det(R_g)`` as exactly +-1 per element (pseudo-vectors flip under reflections)."""
+    return np.sign(np.linalg.det(rotations))
+
+
 # ----------------------------------------------------------------------------- builders
 def _product(group: SymmetryGroup, term: str, full_name: str) -> Representation:
     factors = [factor.strip() for factor in term.split("*")]
@@ -265,52 +353,45 @@ def _product(group: SymmetryGroup, term: str, full_name: str) -> Representation:
 
 
 def _named(group: SymmetryGroup, key: str, full_name: str) -> Representation:
-    fg = group.finite_group
-    rotations = np.array([e.R for e in group.elements], dtype=float)
-    dets = np.sign(np.linalg.det(rotations))[:, None, None]
-    xyz = ("x", "y", "z")
-    if key == "Q_js":
-        return _joint_space_positions(group)
-    if key == "TqQ_js":
-        joints = group.robot.joints
-        matrices = np.array([signed_permutation(e.action) for e in group.elements])
-        matrices = matrices.reshape(fg.order, len(joints), len(joints))
-        return _linear(key, fg, matrices, tuple(j[0] for j in joints), _joint_owners(group))
-    if key == "R3":
-        return _linear(key, fg, rotations, xyz)
-    if key == "R3_pseudo":
-        return _linear(key, fg, dets * rotations, xyz)
-    if key == "E3":
-        matrices = np.array([block_diag(R, 1.0) for R in rotations])
-        return _linear(key, fg, matrices, (*xyz, "w"))
-    if key == "base_twist":
-        matrices = np.array([block_diag(R, d * R) for R, d in zip(rotations, dets[:, 0, 0])])
-        return _linear(key, fg, matrices, ("vx", "vy", "vz", "wx", "wy", "wz"))
-    if key == "regular":
-        matrices = np.zeros((fg.order, fg.order, fg.order))
-        for g in range(fg.order):
-            matrices[g, fg.cayley[g], np.arange(fg.order)] = 1.0
-        return _linear(key, fg, matrices, fg.names)
-    if key in ("trivial", "invariant"):
-        return _linear(key, fg, np.ones((fg.order, 1, 1)), (key,))
-    branch = main_branch(group) if key == "legs" else next(
-        (b for b in group.branches if b.label == key), None
-    )
+    builder = REPRESENTATIONS.get(key) or _group_representations(group).get(key)
+    if builder is None:
+        raise UnknownRepresentation(
+            f"unknown representation {key!r} in {full_name!r}; valid names: "
+            f"{', '.join(valid_names(group))} (combine with + and *, e.g. TqQ_js+R3, legs*R3)"
+        )
+    return builder(group, key)
+
+
+def _group_representations(group: SymmetryGroup) -> dict[str, Builder]:
+    """The names that depend on the group: ``legs``, each branch label, each real irrep.
+
+    Checked after REPRESENTATIONS, in this order (``legs`` before the branch labels, the
+    branches before the irreps), so a fixed name always means the same thing.
+    """
+    builders: dict[str, Builder] = {}
+    branch = main_branch(group)
     if branch is not None:
-        matrices = np.zeros((fg.order, len(branch.instances), len(branch.instances)))
-        for g, e in enumerate(group.elements):
-            goes_to = group.branch_permutations[e.name][branch.label]
-            matrices[g, goes_to, np.arange(len(goes_to))] = 1.0
-        names = tuple(branch.instance_names)
-        return _linear(key, fg, matrices, names, names)
+        builders["legs"] = functools.partial(_branch_permutation, branch=branch)
+    for branch in group.branches:
+        builders.setdefault(branch.label, functools.partial(_branch_permutation, branch=branch))
     for irrep in group.irreps:
-        if irrep.name == key:
-            return _linear(key, fg, np.array(irrep.matrices, dtype=float),
-                           tuple(f"{key}[{k}]" for k in range(irrep.dim)))
-    raise UnknownRepresentation(
-        f"unknown representation {key!r} in {full_name!r}; valid names: "
-        f"{', '.join(valid_names(group))} (combine with + and *, e.g. TqQ_js+R3, legs*R3)"
-    )
+        builders.setdefault(irrep.name, functools.partial(_irrep, irrep=irrep))
+    return builders
+
+
+def _branch_permutation(group: SymmetryGroup, key: str, branch) -> Representation:
+    fg = group.finite_group
+    matrices = np.zeros((fg.order, len(branch.instances), len(branch.instances)))
+    for g, e in enumerate(group.elements):
+        goes_to = group.branch_permutations[e.name][branch.label]
+        matrices[g, goes_to, np.arange(len(goes_to))] = 1.0
+    names = tuple(branch.instance_names)
+    return _linear(key, fg, matrices, names, names)
+
+
+def _irrep(group: SymmetryGroup, key: str, irrep) -> Representation:
+    return _linear(key, group.finite_group, np.array(irrep.matrices, dtype=float),
+                   tuple(f"{key}[{k}]" for k in range(irrep.dim)))
 
 
 def _linear(name, fg, matrices, coordinates, owners=None) -> Representation:
