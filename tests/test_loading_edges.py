@@ -6,7 +6,7 @@ import pytest
 import urdf_factory as factory
 
 from morphoid import identify
-from morphoid.errors import DescriptionError
+from morphoid.errors import DescriptionError, RobotNotFound
 from morphoid.robot.load import load_robot
 from morphoid.robot.model import freeze_zero_range_joints
 
@@ -108,3 +108,40 @@ def test_a_missing_file_inside_a_found_package_gets_the_right_advice(tmp_path, m
     text = str(err.value)
     assert "$(find pkg)" not in text and "missing.xacro" in text
     assert "package legs" in text and str(pkg.resolve()) in text
+
+
+# ----------------------------------------------------------------------------- readers by suffix
+def test_a_file_goes_to_the_reader_of_its_longest_suffix(tmp_path, monkeypatch):
+    """READERS alone decides: a new suffix registered there is read, an unknown one refused."""
+    from morphoid.robot import load
+
+    calls = []
+    monkeypatch.setitem(load.READERS, ".star", lambda path, bundled, options: calls.append(
+        (path.name, bundled, options.fixed_base)) or "robot")
+    path = tmp_path / "four.star"
+    path.write_text(factory.star(4))
+    assert load_robot(path, fixed_base=True) == "robot"
+    assert calls == [("four.star", None, True)]
+    monkeypatch.delitem(load.READERS, ".star")
+    with pytest.raises(RobotNotFound, match=r"four.star: not a robot description; morphoid reads "
+                                             r"\.urdf, .*\.mjcf files$"):
+        load_robot(path)
+
+
+@pytest.mark.parametrize("name, stem", [
+    ("solo12.urdf.xacro", "solo12"), ("go2.xml", "go2"), ("a.mjcf", "a"), ("x.xacro", "x"),
+    ("b.xacro.urdf", "b.xacro"), ("notes.txt", "notes.txt"),
+])
+def test_description_stem_drops_the_reader_suffix(name, stem):
+    from morphoid.robot.load import description_stem
+
+    assert description_stem(name) == stem
+
+
+def test_urdf_and_xacro_of_one_robot_load_alike(tmp_path):
+    text = factory.star(3)
+    urdf = factory.write(tmp_path, "star", text)
+    xacro = tmp_path / "star.urdf.xacro"
+    xacro.write_text(text.replace("<robot ", '<robot xmlns:xacro="http://www.ros.org/wiki/xacro" ', 1))
+    a, b = load_robot(urdf), load_robot(xacro)
+    assert [j.name for j in a.joints] == [j.name for j in b.joints] and a.model.nq == b.model.nq == 16

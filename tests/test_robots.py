@@ -156,15 +156,16 @@ def test_resolve_a_file(tmp_path):
 
 
 @pytest.mark.parametrize(("arg", "fragment"), [
-    ("robot.sdf", "not a .urdf, .xacro, .urdf.xacro or MJCF .xml file"),
+    ("robot.sdf", "robot.sdf: not a robot description; morphoid reads .urdf, .urdf.xacro, .xacro, .xml and .mjcf files"),
     ("missing/robot.urdf", "no such file"),
+    ("missing.sdf", "no such file"),
     (".", "is a folder"),
 ])
-def test_resolve_rejects_what_is_not_a_description(tmp_path, monkeypatch, arg, fragment):
+def test_load_rejects_what_is_not_a_description(tmp_path, monkeypatch, arg, fragment):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "robot.sdf").write_text("<sdf/>")
     with pytest.raises(RobotNotFound, match=fragment):
-        resolve_robot(arg)
+        load_robot(arg)
 
 
 @requires_erd

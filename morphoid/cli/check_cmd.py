@@ -46,10 +46,9 @@ def expand_robots(arguments: list[str]) -> list[str]:
 
 def spec_name(robot: str) -> str:
     """The name a description pairs by under --specs: ``urdf/solo12.urdf.xacro`` -> ``solo12``."""
-    name = Path(robot.split(":", 1)[1] if robot.startswith("example-robot-data:") else robot).name
-    for suffix in (".xacro", ".xml", ".mjcf", ".urdf"):  # MJCF: go2.xml -> go2
-        name = name.removesuffix(suffix)
-    return name
+    from morphoid.robot.load import description_stem
+
+    return description_stem(Path(robot.split(":", 1)[1] if robot.startswith("example-robot-data:") else robot).name)
 
 
 def _xacro_args(items: list[str]) -> dict[str, str]:

@@ -18,8 +18,6 @@ from morphoid.errors import RobotNotFound
 
 __all__ = ["BundledRobot", "bundled_robots", "resolve_robot", "robots_dir"]
 
-DESCRIPTION_SUFFIXES = (".urdf", ".xacro", ".xml", ".mjcf")  # .urdf.xacro ends with .xacro
-
 # name -> (URDF path under example-robot-data's robots/ folder, floating base).
 # Names and files follow example_robot_data.robots_loader.ROBOTS (6.0). Floating base is its
 # free_flyer, except for so100/so101: desk arms that its loader gives a free flyer.
@@ -128,7 +126,10 @@ def bundled_robots() -> dict[str, BundledRobot]:
 
 
 def resolve_robot(arg: str) -> tuple[Path, BundledRobot | None]:
-    """Find the description named by a command-line argument: a file path or a bundled name."""
+    """Find the description named by a command-line argument: a file path or a bundled name.
+
+    Any existing file is returned: whether morphoid can read it is morphoid.robot.load.READERS' call.
+    """
     path = Path(arg).expanduser()
     try:
         path.stat()
@@ -138,9 +139,6 @@ def resolve_robot(arg: str) -> tuple[Path, BundledRobot | None]:
         raise RobotNotFound(f"{arg}: not a readable file ({e.strerror}); pass the robot's URDF or xacro, "
                             "or a bundled name") from e
     if path.is_file():
-        if not path.name.endswith(DESCRIPTION_SUFFIXES):
-            raise RobotNotFound(f"{arg}: not a .urdf, .xacro, .urdf.xacro or MJCF .xml file; "
-                                "pass the robot's URDF, xacro or MuJoCo description")
         return path, None
     if path.is_dir():
         raise RobotNotFound(f"{arg}: is a folder; pass the .urdf, .xacro or .xml file inside it")
@@ -148,7 +146,7 @@ def resolve_robot(arg: str) -> tuple[Path, BundledRobot | None]:
     key = arg.strip().lower().replace("-", "_")
     if key in robots:
         return robots[key].path, robots[key]
-    if os.sep in arg or arg.endswith(DESCRIPTION_SUFFIXES):
+    if os.sep in arg or path.suffix:  # bundled names have no suffix: this was meant as a file
         raise RobotNotFound(f"{arg}: no such file")
     if not robots:
         raise RobotNotFound(f'"{arg}" is not a file, and no bundled robots are available because '

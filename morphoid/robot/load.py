@@ -1,22 +1,40 @@
-"""``load_robot``: from a path or a bundled robot name to a validated :class:`Robot`."""
+"""``load_robot``: from a path or a bundled robot name to a validated :class:`Robot`.
+
+Which reader a file goes to is decided by its suffix alone, in :data:`READERS`: adding an input
+format is adding one reader function and its suffixes there.
+"""
 
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from morphoid.errors import RobotNotFound, UsageError
-from morphoid.robot.bundled import bundled_robots, resolve_robot, robots_dir
+from morphoid.robot.bundled import BundledRobot, bundled_robots, resolve_robot, robots_dir
 from morphoid.robot.description import read_description
-from morphoid.robot.mjcf import build_mjcf_robot, is_mjcf, read_mjcf
+from morphoid.robot.mjcf import build_mjcf_robot, read_mjcf
 from morphoid.robot.mjcf_validation import raise_if_invalid_mjcf
 from morphoid.robot.model import Robot, build_robot, freeze_zero_range_joints, robot_from_model
 from morphoid.robot.validation import raise_if_invalid
 
 BUNDLED_PREFIX = "example-robot-data:"
 
-__all__ = ["load_robot", "robot_from_model"]
+__all__ = ["READERS", "LoadOptions", "description_stem", "load_robot", "robot_from_model"]
+
+
+@dataclass(frozen=True)
+class LoadOptions:
+    """What a caller of :func:`load_robot` may ask of every reader (each uses what applies)."""
+
+    fixed_base: bool | None = None
+    xacro_args: Mapping[str, str] | None = None
+    package_dirs: tuple[Path, ...] = ()
+    kinematic_only: bool = False
+
+
+Reader = Callable[[Path, "BundledRobot | None", LoadOptions], Robot]
 
 
 def load_robot(
@@ -35,18 +53,23 @@ def load_robot(
     up in ``Robot.warnings``. With ``kinematic_only`` physically impossible inertias are warnings.
     """
     path, bundled = _resolve(str(robot))
-    if is_mjcf(path):
-        return _load_mjcf(path, fixed_base=fixed_base, xacro_args=xacro_args)
     # like every path on a command line, a relative package folder is taken from the working
     # directory (xacro would read it from the including file's folder)
-    dirs = [Path(d).expanduser().absolute() for d in package_dirs]
+    options = LoadOptions(fixed_base=fixed_base, xacro_args=xacro_args, kinematic_only=kinematic_only,
+                          package_dirs=tuple(Path(d).expanduser().absolute() for d in package_dirs))
+    return READERS[_suffix(path)](path, bundled, options)
+
+
+def _load_urdf(path: Path, bundled: BundledRobot | None, options: LoadOptions) -> Robot:
+    """URDF, and xacro expanded to URDF (read_description tells them apart)."""
+    dirs, fixed_base = list(options.package_dirs), options.fixed_base
     if bundled is not None:
         dirs.append(bundled.package_root)
         if fixed_base is None and not bundled.floating_base:
             fixed_base = True
-    description = read_description(path, xacro_args=xacro_args, package_dirs=dirs)
+    description = read_description(path, xacro_args=options.xacro_args, package_dirs=dirs)
     xml, frozen = freeze_zero_range_joints(description.xml)
-    warnings = [*frozen, *raise_if_invalid(xml, str(path), kinematic_only=kinematic_only)]
+    warnings = [*frozen, *raise_if_invalid(xml, str(path), kinematic_only=options.kinematic_only)]
     name = bundled.name if bundled is not None else (description.name or path.stem)
     robot = build_robot(
         xml, name=name, source=portable_source(path), sha256=description.sha256,
@@ -55,14 +78,43 @@ def load_robot(
     return dataclasses.replace(robot, warnings=(*robot.warnings, *warnings))
 
 
-def _load_mjcf(path: Path, *, fixed_base: bool | None, xacro_args) -> Robot:
-    if xacro_args:
+def _load_mjcf(path: Path, bundled: BundledRobot | None, options: LoadOptions) -> Robot:
+    """MuJoCo's MJCF, read by pinocchio (see morphoid.robot.mjcf)."""
+    if options.xacro_args:
         raise UsageError(f"{path}: --xacro-arg applies to xacro files, not to MJCF")
     description = read_mjcf(path)
     warnings = raise_if_invalid_mjcf(description)
     robot = build_mjcf_robot(description, name=description.name or path.stem,
-                             source=portable_source(path), fixed_base=fixed_base)
+                             source=portable_source(path), fixed_base=options.fixed_base)
     return dataclasses.replace(robot, warnings=(*robot.warnings, *warnings))
+
+
+READERS: dict[str, Reader] = {
+    ".urdf": _load_urdf,
+    ".urdf.xacro": _load_urdf,
+    ".xacro": _load_urdf,
+    ".xml": _load_mjcf,
+    ".mjcf": _load_mjcf,
+}
+"""Description readers by file suffix (case-sensitive; the longest matching suffix wins)."""
+
+
+def _suffix(path: Path) -> str:
+    """The READERS key of ``path``; RobotNotFound naming the readable suffixes if none."""
+    for suffix in sorted(READERS, key=len, reverse=True):
+        if path.name.endswith(suffix):
+            return suffix
+    *others, last = READERS
+    raise RobotNotFound(f"{path}: not a robot description; morphoid reads {', '.join(others)} and "
+                        f"{last} files")
+
+
+def description_stem(name: str) -> str:
+    """The file name without its description suffix: ``solo12.urdf.xacro`` -> ``solo12``."""
+    for suffix in sorted(READERS, key=len, reverse=True):
+        if name.endswith(suffix):
+            return name.removesuffix(suffix)
+    return name
 
 
 def portable_source(path: Path) -> str:

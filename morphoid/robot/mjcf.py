@@ -31,16 +31,13 @@ from morphoid.errors import DescriptionError, RobotNotFound, UnsupportedDescript
 from morphoid.robot.model import LinkInertial, Robot, robot_from_model
 
 __all__ = [
-    "MJCF_SUFFIXES",
     "MjcfBody",
     "MjcfDescription",
     "MjcfJoint",
     "build_mjcf_robot",
-    "is_mjcf",
     "read_mjcf",
 ]
 
-MJCF_SUFFIXES = (".xml", ".mjcf")
 MJCF_JOINT_TYPES = ("hinge", "slide", "ball", "free")
 
 
@@ -91,11 +88,6 @@ class MjcfDescription:
     def free_joint(self) -> MjcfJoint | None:
         """The free joint of the file, if any (validation allows one, on a top-level body)."""
         return next((j for b in self.bodies for j in b.joints if j.type == "free"), None)
-
-
-def is_mjcf(path: str | Path) -> bool:
-    """True for a path the MJCF reader takes (by suffix)."""
-    return Path(path).suffix.lower() in MJCF_SUFFIXES
 
 
 def read_mjcf(path: str | Path) -> MjcfDescription:
