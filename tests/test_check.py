@@ -516,3 +516,24 @@ def test_pre_commit_hook_definition(monkeypatch):
     monkeypatch.chdir(ROOT)  # the hook's default spec folder is this repository's robot_specs/
     result = invoke(*hook.get("args", []), "solo12")
     assert result.exit_code == 0, result.stderr
+
+
+def test_every_format_is_a_library_call_the_cli_writes_unchanged(tmp_path):
+    """A Python caller gets each REPORTERS format from render(); --format offers exactly those."""
+    import dataclasses
+
+    from morphoid.check.report import REPORTERS, exit_code, render
+
+    path = unmirrored_solo12(tmp_path / "solo12.urdf")
+    expected = SPECS / "solo12.symmetry.yaml"
+    result = dataclasses.replace(check_robot(path, SymmetryGroup.load(expected)), spec=str(expected))
+    assert exit_code([result], []) == 1 and exit_code([result], [("x", "unreadable")]) == 2
+    assert list(REPORTERS) == ["text", "json", "github", "sarif", "junit"]
+    for fmt in REPORTERS:
+        out = tmp_path / f"report.{fmt}"
+        cli = invoke(path, "--expect", expected, "--format", fmt, "-o", out, env={"GITHUB_ACTIONS": ""})
+        assert cli.exit_code == 1, (fmt, cli.stderr)
+        assert out.read_text() == render(fmt, [result]), fmt
+    assert "BROKEN solo" in render("text", [result]) and "\x1b[" not in render("text", [result])
+    with pytest.raises(ValueError, match="formats: text, json, github, sarif, junit"):
+        render("xml", [result])

@@ -2,13 +2,17 @@
 
 Every format renders the same :class:`morphoid.check.gate.CheckResult` list plus the input errors
 (robots that could not be checked, as ``(robot, message)``); the library prints nothing.
+:data:`REPORTERS` maps each format name to its renderer, so a Python caller gets every format
+with :func:`render` and the CLI offers exactly these names; adding a format is adding one entry.
 """
 
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import os
+from collections.abc import Callable
 from pathlib import Path
 from xml.etree import ElementTree as ET
 
@@ -18,11 +22,16 @@ from rich.text import Text
 from morphoid import __version__
 from morphoid.check.gate import RULES, CheckResult, Finding
 
-FORMATS = ("text", "json", "github", "sarif", "junit")
 SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
 _LEVEL_STYLE = {"error": "bold red", "note": "cyan"}
 
 InputError = tuple[str, str]  # (robot argument, one-line message)
+TEXT_WIDTH = 140  # columns of the plain-text report written to a file
+
+
+def exit_code(results: list[CheckResult], errors: list[InputError]) -> int:
+    """``morphoid check``'s exit status: 2 if a robot could not be checked, 1 if one is broken, else 0."""
+    return 2 if errors else (1 if any(not r.holds for r in results) else 0)
 
 
 def display_path(path: str) -> str:
@@ -81,6 +90,14 @@ def render_text(console: Console, results: list[CheckResult], errors: list[Input
     console.print(Text(summary_line(results, errors), style="bold"))
 
 
+def to_text(results: list[CheckResult], errors: list[InputError]) -> str:
+    """:func:`render_text` as plain text (no colour, no wrapping), as written to a file."""
+    buffer = io.StringIO()
+    render_text(Console(file=buffer, width=TEXT_WIDTH, force_terminal=False, no_color=True,
+                        highlight=False, soft_wrap=True), results, errors)
+    return buffer.getvalue()
+
+
 # --- json ------------------------------------------------------------------------------------
 
 
@@ -98,10 +115,11 @@ def _finding_data(result: CheckResult, f: Finding) -> dict:
     }
 
 
-def to_json(results: list[CheckResult], errors: list[InputError], exit_code: int) -> str:
+def to_json(results: list[CheckResult], errors: list[InputError]) -> str:
     """The whole check as one JSON document, for scripts."""
+    code = exit_code(results, errors)
     document = {
-        "generator": f"morphoid {__version__}", "holds": exit_code == 0, "exit_code": exit_code,
+        "generator": f"morphoid {__version__}", "holds": code == 0, "exit_code": code,
         "summary": summary_line(results, errors),
         "results": [{
             "robot": r.robot, "file": display_path(r.path),
@@ -275,3 +293,22 @@ def to_junit(results: list[CheckResult], errors: list[InputError]) -> str:
     suites.set("errors", str(n_errors))
     ET.indent(suites)
     return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(suites, encoding="unicode") + "\n"
+
+
+# --- registry --------------------------------------------------------------------------------
+Reporter = Callable[[list[CheckResult], list[InputError]], str]
+REPORTERS: dict[str, Reporter] = {
+    "text": to_text,
+    "json": to_json,
+    "github": github_annotations,
+    "sarif": to_sarif,
+    "junit": to_junit,
+}
+"""Every output format of the check by name, in the order ``--format`` lists them."""
+
+
+def render(fmt: str, results: list[CheckResult], errors: list[InputError] = ()) -> str:
+    """The report in format ``fmt`` (a key of REPORTERS); ValueError naming the formats if unknown."""
+    if fmt not in REPORTERS:
+        raise ValueError(f"unknown check format {fmt!r}; formats: {', '.join(REPORTERS)}")
+    return REPORTERS[fmt](list(results), list(errors))

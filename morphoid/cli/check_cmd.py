@@ -7,7 +7,6 @@ that cannot be read or has no spec is reported, and the others are still checked
 from __future__ import annotations
 
 import glob
-import io
 import sys
 from pathlib import Path
 from typing import Annotated
@@ -15,15 +14,7 @@ from typing import Annotated
 import typer
 from rich.console import Console
 
-from morphoid.check.report import (
-    FORMATS,
-    github_annotations,
-    render_text,
-    to_json,
-    to_junit,
-    to_sarif,
-    write_step_summary,
-)
+from morphoid.check.report import REPORTERS, exit_code, render, render_text, write_step_summary
 from morphoid.errors import MorphoidError, UsageError
 
 SPEC_SUFFIX = ".symmetry.yaml"
@@ -64,7 +55,7 @@ def check(
     expect_group: Annotated[str | None, typer.Option("--expect-group", help="Group label every ROBOT must have, e.g. C2xC2.")] = None,
     min_order: Annotated[int | None, typer.Option("--min-order", help="Smallest group order accepted.")] = None,
     tol: Annotated[float | None, typer.Option("--tol", help="Acceptance tolerance (default: the spec's, else 7e-2).")] = None,
-    fmt: Annotated[str, typer.Option("--format", help=f"Output: {', '.join(FORMATS)}.")] = "text",
+    fmt: Annotated[str, typer.Option("--format", help=f"Output: {', '.join(REPORTERS)}.")] = "text",
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Write the report to FILE instead of stdout.")] = None,
     xacro_arg: Annotated[list[str], typer.Option("--xacro-arg", help="xacro argument NAME:=VALUE (repeatable).")] = [],  # noqa: B006
     package_dir: Annotated[list[Path], typer.Option("--package-dir", help="Folder resolving package:// and $(find pkg) (repeatable).")] = [],  # noqa: B006
@@ -81,8 +72,8 @@ def check(
     from morphoid.io.spec import check_output
     from morphoid.symmetry.group import SymmetryGroup
 
-    if fmt not in FORMATS:
-        raise UsageError(f"--format {fmt}: unknown format; valid formats: {', '.join(FORMATS)}")
+    if fmt not in REPORTERS:
+        raise UsageError(f"--format {fmt}: unknown format; valid formats: {', '.join(REPORTERS)}")
     if expect is not None and specs is not None:
         raise UsageError("--expect and --specs are alternatives: give one spec for every robot, "
                          "or a folder to pair them by name")
@@ -124,28 +115,15 @@ def check(
         except MorphoidError as e:
             errors.append((robot, str(e)))
             report(e)
-    code = 2 if errors else (1 if any(not r.holds for r in results) else 0)
-
-    if fmt == "text":
-        if output is None:
-            render_text(_console(), results, errors)
-        else:
-            buffer = io.StringIO()
-            render_text(Console(file=buffer, width=140, force_terminal=False, no_color=True,
-                                highlight=False, soft_wrap=True), results, errors)
-            _write(output, buffer.getvalue())
+    if fmt == "github":
+        write_step_summary(results, errors)
+    if fmt == "text" and output is None:
+        render_text(_console(), results, errors)  # rich: colour on a terminal, plain when piped
+    elif output is None:
+        sys.stdout.write(render(fmt, results, errors))
     else:
-        if fmt == "github":
-            write_step_summary(results, errors)
-        text = {"json": lambda: to_json(results, errors, code),
-                "github": lambda: github_annotations(results, errors),
-                "sarif": lambda: to_sarif(results, errors),
-                "junit": lambda: to_junit(results, errors)}[fmt]()
-        if output is None:
-            sys.stdout.write(text)
-        else:
-            _write(output, text)
-    raise typer.Exit(code)
+        _write(output, render(fmt, results, errors))
+    raise typer.Exit(exit_code(results, errors))
 
 
 def _morphosymm_document(expect: Path | None) -> dict | None:
