@@ -1,7 +1,7 @@
 """Acceptance by whole-body dynamics, each quantity at its own scale, against pinocchio.
 
 The oracle recomputes, at fresh configurations and through the spec's documented action (the
-helpers of test_equivariance, not morphoid's transform code), the centroidal momentum matrix
+helpers of tests/oracles.py, not morphoid's action code), the centroidal momentum matrix
 A_G (``ccrba``), the generalized gravity with gravity transformed, and the Jacobi-scaled
 joint-space mass matrix. Synthetic robots where one quantity alone breaks a symmetry are
 classified by the test that measures that quantity.
@@ -11,7 +11,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 import urdf_factory as factory
-from test_equivariance import _act, _random_q, _rho
+from oracles import act_q, random_q, velocity_rep
 
 from morphoid import identify
 from morphoid.io.spec import to_document
@@ -24,8 +24,8 @@ GRAVITY = np.array([0.0, 0.0, -9.81])
 def _oracle(model, floating, element, q, L, mass):
     """The acceptance residuals of one element at one configuration, from pinocchio alone."""
     R = np.array(element["R"])
-    gq = _act(model, floating, element, q)
-    rho = _rho(model, floating, element)
+    gq = act_q(model, floating, element, q)
+    rho = velocity_rep(model, floating, element)
     n0 = 6 if floating else 0
     P = rho[n0:, n0:]
     data_a, data_b = model.createData(), model.createData()
@@ -66,12 +66,11 @@ def test_acceptance_residuals_hold_at_fresh_configurations(name, fixed):
     model, floating = robot.model, robot.floating_base
     mass = sum(model.inertias[j].mass for j in range(1, model.njoints))
     rng = np.random.default_rng(2024)
-    pin.seed(2024)
     doc = to_document(group)
     for element, e in zip(doc["group"]["elements"], group.elements, strict=True):
         worst = {t: 0.0 for t in ACCEPTANCE}
         for _ in range(12):
-            res = _oracle(model, floating, element, _random_q(model, floating, rng), group.robot.length_scale, mass)
+            res = _oracle(model, floating, element, random_q(model, floating, rng), group.robot.length_scale, mass)
             for t, x in res.items():
                 worst[t] = max(worst[t], x)
         for t in ACCEPTANCE:
