@@ -23,7 +23,7 @@ import morphoid
 from morphoid.cli.app import app
 from morphoid.errors import ExportError, UnknownRepresentation
 from morphoid.io.morphosymm import joint_fixed_point, morphosymm_label, morphosymm_name
-from morphoid.reps.representations import joint_space_affine
+from morphoid.symmetry.action import joint_space_affine
 
 runner = CliRunner()
 EXACT = 1e-12

@@ -1,8 +1,8 @@
 """Named representations: homomorphisms, the spec's conventions, and their isotypic bases.
 
 Oracles: the group axioms (rho(g h) = rho(g) rho(h), for Q_js as affine maps on random angle
-vectors modulo 2 pi), the pinocchio-side code in morphoid.symmetry.action (q_js_affine,
-velocity_rep), the definitions R3_pseudo = det(R) R and P (x) R, the character inner products
+vectors modulo 2 pi), pinocchio's integrate for the action on configurations, the
+pinocchio-side code in morphoid.symmetry.action (velocity_rep), the definitions R3_pseudo = det(R) R and P (x) R, the character inner products
 of the regular representation, and validate_decomposition's residuals (T T^T = I, block
 diagonal, character projectors) on every robot and every named representation.
 """
@@ -12,6 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pinocchio as pin
 import pytest
 from urdf_factory import star
 
@@ -23,12 +24,13 @@ from morphoid.reps.representations import (
     REPRESENTATIONS,
     Representation,
     act_base_pose,
-    joint_space_affine,
     main_branch,
     representation,
     restrict,
 )
-from morphoid.symmetry.action import q_js_affine, signed_permutation, velocity_rep
+from morphoid.robot.load import load_robot
+from morphoid.symmetry.action import act_q, joint_space_affine, signed_permutation, velocity_rep
+from morphoid.symmetry.joint_action import JointAction
 
 DECOMPOSITION_TOL = 1e-10  # every validation residual of an isotypic basis (the issue's 1e-10)
 HOMOMORPHISM_TOL = 1e-10  # max |rho(g h) - rho(g) rho(h)|
@@ -120,15 +122,61 @@ def test_solo12_q_js_carries_the_pi_offsets_of_the_up_down_reflection(groups):
 
 
 # ----------------------------------------------------------------------------- conventions
+def _joint_action_oracle(robot, action, rng, n=5):
+    """Configurations q and g.q built by pinocchio from joint angles t and sign * t[perm] + offset.
+
+    pinocchio's integrate from q0 writes each joint's angle in its own parametrization (cos t,
+    sin t for a continuous joint), so this does not share the affine map's 2x2 blocks.
+    """
+    model, zeros = robot.model, np.zeros(robot.v_js_offset())
+    for _ in range(n):
+        t = rng.uniform(-np.pi, np.pi, robot.n_js)
+        image = action.sign * t[action.perm] + action.offset
+        yield (pin.integrate(model, pin.neutral(model), np.r_[zeros, t]),
+               pin.integrate(model, pin.neutral(model), np.r_[zeros, image]))
+
+
 @pytest.mark.parametrize("robot", ["solo12", "bolt", "kinova", "double_pendulum"])
-def test_joint_space_matches_the_pinocchio_side_transforms(groups, robot):
-    """Oracle: morphoid.symmetry.action builds the same matrices from the pinocchio Robot."""
+def test_joint_space_affine_is_the_joint_action_on_configurations(groups, robot, tmp_path):
+    """g.q_js = A q_js + b agrees with pinocchio, from the Robot's joints and from a spec's.
+
+    The spec is saved and loaded back, so its joints come without a pinocchio model; the Q_js
+    representation and act_q (on full configurations) are checked against the same oracle.
+    """
+    group = groups[robot]
+    pr = group.pinocchio_robot
+    group.save(tmp_path / "spec.yaml")
+    loaded = morphoid.SymmetryGroup.load(tmp_path / "spec.yaml")
+    assert loaded.pinocchio_robot is None
+    q_js, start, rng = group.rep("Q_js"), pr.q_js_offset(), np.random.default_rng(11)
+    for g, e in enumerate(group.elements):
+        maps = [joint_space_affine(pr.joints, e.action), (q_js.matrices[g], q_js.offsets[g]),
+                joint_space_affine(loaded.robot.joints, loaded.elements[g].action)]
+        for q, expected in _joint_action_oracle(pr, e.action, rng):
+            for A, b in maps:
+                assert np.abs(A @ q[start:] + b - expected[start:]).max() < EXACT, e.name
+            assert np.abs(act_q(pr, e.R, e.action, q)[start:] - expected[start:]).max() < EXACT, e.name
+
+
+@pytest.mark.parametrize("name, perm", [("kinova", None), ("double_pendulum_continuous", [1, 0])])
+def test_joint_space_affine_on_any_signed_permutation_with_offsets(name, perm):
+    """Not only the symmetries: offsets off 0 and pi turn a continuous joint's (cos, sin) pair."""
+    robot, rng = load_robot(name), np.random.default_rng(3)
+    n = robot.n_js
+    action = JointAction(perm=np.array(perm if perm is not None else range(n)),
+                         sign=rng.choice([-1.0, 1.0], n), offset=rng.uniform(-np.pi, np.pi, n))
+    A, b = joint_space_affine(robot.joints, action)
+    for q, expected in _joint_action_oracle(robot, action, rng):
+        assert np.abs(A @ q + b - expected).max() < EXACT
+
+
+@pytest.mark.parametrize("robot", ["solo12", "bolt", "kinova", "double_pendulum"])
+def test_joint_space_velocities_match_the_pinocchio_side_transforms(groups, robot):
+    """TqQ_js and base_twist against morphoid.symmetry.action's matrices on the pinocchio Robot."""
     group = groups[robot]
     robot_model = group.pinocchio_robot
-    q_js, tq_js = group.rep("Q_js"), group.rep("TqQ_js")
+    tq_js = group.rep("TqQ_js")
     for g, e in enumerate(group.elements):
-        A, b = q_js_affine(robot_model, e.action)
-        assert np.abs(q_js.matrices[g] - A).max() < EXACT and np.abs(q_js.offsets[g] - b).max() < EXACT
         assert np.array_equal(tq_js.matrices[g], signed_permutation(e.action))
         if robot_model.floating_base:
             full = velocity_rep(robot_model, e.R, e.action)
@@ -299,13 +347,4 @@ def test_restrict_makes_the_subgroup_a_group_of_its_own(groups):
     with pytest.raises(SubgroupError, match="no element s_zz"):
         restrict(groups["solo12"], ["e", "s_zz"])
 
-
-def test_joint_space_affine_needs_no_pinocchio_model(groups, tmp_path):
-    groups["kinova"].save(tmp_path / "kinova.yaml")
-    group = morphoid.SymmetryGroup.load(tmp_path / "kinova.yaml")
-    assert group.pinocchio_robot is None
-    for g, e in enumerate(groups["kinova"].elements):
-        A, b = joint_space_affine(group.robot.joints, group.elements[g].action)
-        A_ref, b_ref = q_js_affine(groups["kinova"].pinocchio_robot, e.action)
-        assert np.abs(A - A_ref).max() < EXACT and np.abs(b - b_ref).max() < EXACT
 

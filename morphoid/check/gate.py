@@ -526,7 +526,7 @@ def check_morphosymm(
     fixed_base = bool(document.get("fix_base", False))
     loaded = robot if isinstance(robot, Robot) else load_robot(
         robot, fixed_base=fixed_base or None, xacro_args=xacro_args, package_dirs=package_dirs)
-    joints = tuple((j.name, j.type, j.nq, j.nv) for j in loaded.joints)
+    joints = loaded.joint_infos
     config = read_config(document, config_path, joints)
     tol = DEFAULT_TOL if tol is None else tol
     samples = samples or DEFAULT_SAMPLES

@@ -155,7 +155,7 @@ class HarmonicAnalysis:
 def check_robot(group, robot: Robot) -> None:
     """Raise RobotMismatch unless ``robot`` has the spec's joints and (when both are known) URDF hash."""
     spec = group.robot
-    joints = tuple((j.name, j.type, j.nq, j.nv) for j in robot.joints)
+    joints = robot.joint_infos
     expected = tuple((n, t, int(a), int(b)) for n, t, a, b in spec.joints)
     fix = (f"pass the robot the spec was made from with --robot, or make a spec for this one with "
            f"morphoid identify {robot.source}")

@@ -24,6 +24,8 @@ import yaml
 
 from morphoid._numerics import wrap_angle
 from morphoid.errors import ArtifactError, OutputError, SpecError
+from morphoid.robot.model import JointInfo
+from morphoid.symmetry.action import joint_space_affine
 from morphoid.symmetry.branches import BranchType
 from morphoid.symmetry.elements import Rejection, SymmetryElement
 from morphoid.symmetry.group import BodyClass, RobotInfo, SymmetryGroup
@@ -288,7 +290,7 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
     r = doc["robot"]
     info = RobotInfo(
         name=r["name"], source=r["source"], sha256=r["sha256"], base=r["base"],
-        joints=tuple((j["name"], j["type"], j["nq"], j["nv"]) for j in doc["joints"]),
+        joints=tuple(JointInfo(j["name"], j["type"], j["nq"], j["nv"]) for j in doc["joints"]),
         length_scale=r["length_scale"], mass=r["mass"], format=r.get("format", "urdf"),
     )
 
@@ -525,8 +527,6 @@ def _check_composition(group: SymmetryGroup, where: str) -> None:
     """
     if group.order == 1:
         return
-    from morphoid.reps.representations import joint_space_affine
-
     joints = group.robot.joints
     pairs = [joint_space_affine(joints, e.action) for e in group.elements]
     A, offsets = [a for a, _ in pairs], [b for _, b in pairs]

@@ -41,11 +41,10 @@ from morphoid.algebra.finite_group import FiniteGroup, structure_label
 from morphoid.algebra.isotypic import IsotypicBasis, isotypic_decomposition
 from morphoid.algebra.point_group import schoenflies
 from morphoid.errors import SubgroupError, UnknownRepresentation
-from morphoid.symmetry.action import signed_permutation
+from morphoid.symmetry.action import joint_space_affine, signed_permutation
 
 if TYPE_CHECKING:
     from morphoid.symmetry.group import SymmetryGroup
-    from morphoid.symmetry.joint_action import JointAction
 
 SNAP_TOL = 1e-12  # matrix entries this close to -1, 0 or 1 are set to it (cos(pi) leaves 1e-16)
 
@@ -103,23 +102,6 @@ def act_base_pose(R: np.ndarray, X: np.ndarray) -> np.ndarray:
     X_g_inverse = np.eye(4)
     X_g_inverse[:3, :3] = np.asarray(R).T
     return X_g @ np.asarray(X, dtype=float) @ X_g_inverse
-
-
-def joint_space_affine(joints, action: JointAction) -> tuple[np.ndarray, np.ndarray]:
-    """``(A, b)`` with ``g.q_js = A q_js + b`` from the spec's joints ``(name, type, nq, nv)``.
-
-    Like :func:`morphoid.symmetry.action.q_js_affine` but needs no pinocchio model.
-    """
-    starts = np.cumsum([0] + [int(j[2]) for j in joints])
-    A, b = np.zeros((starts[-1], starts[-1])), np.zeros(starts[-1])
-    for i, (_, kind, _, _) in enumerate(joints):
-        src, s, o = int(action.perm[i]), float(action.sign[i]), float(action.offset[i])
-        r, c = starts[i], starts[src]
-        if kind == "continuous":
-            A[r:r + 2, c:c + 2] = [[np.cos(o), -s * np.sin(o)], [np.sin(o), s * np.cos(o)]]
-        else:
-            A[r, c], b[r] = s, o
-    return _snap(A), b
 
 
 def block_diag(*blocks) -> np.ndarray:
@@ -410,6 +392,7 @@ def _linear(name, fg, matrices, coordinates, owners=None) -> Representation:
 def _joint_space_positions(group: SymmetryGroup) -> Representation:
     joints = group.robot.joints
     pairs = [joint_space_affine(joints, e.action) for e in group.elements]
+    pairs = [(_snap(A), b) for A, b in pairs]
     coordinates, periodic, owners = [], [], []
     for (name, kind, nq, _), owner in zip(joints, _joint_owners(group)):
         names = [f"{name}.cos", f"{name}.sin"] if kind == "continuous" else [name]

@@ -13,6 +13,7 @@ joint angle zero), which is also the world frame: the base pose is the identity.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -58,6 +59,19 @@ class Joint:
     links: tuple[str, ...]  # URDF links moved rigidly by this joint (first: the child link)
 
 
+class JointInfo(NamedTuple):
+    """What a spec records about a joint: enough to act on q and v without the pinocchio model.
+
+    A :class:`Joint` has the same four attributes, so code that reads only these (the joint-space
+    affine map, the spec's checks) takes either.
+    """
+
+    name: str
+    type: str  # revolute | continuous | prismatic
+    nq: int
+    nv: int
+
+
 @dataclass(frozen=True, eq=False)
 class Robot:
     """A loaded robot: the pinocchio model and the tree of its actuated joints."""
@@ -88,6 +102,11 @@ class Robot:
     def nq_js(self) -> int:
         """Dimension of the joint-space configuration vector (continuous joints count twice)."""
         return sum(j.nq for j in self.joints)
+
+    @property
+    def joint_infos(self) -> tuple[JointInfo, ...]:
+        """The joints as a spec records them (``RobotInfo.joints``), in pinocchio order."""
+        return tuple(JointInfo(j.name, j.type, j.nq, j.nv) for j in self.joints)
 
     def children(self, parent: int) -> list[int]:
         """Indices of the joints whose parent is ``parent`` (-1 for the base)."""

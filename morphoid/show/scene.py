@@ -169,7 +169,7 @@ def robot_for(group, path: str | Path | None = None) -> Robot:
         raise RobotNotFound(f"{e}; give the robot's URDF with --robot PATH") from e
     from morphoid.io.spec import check_robot_matches
 
-    check_robot_matches(group, [(j.name, j.type, j.nq, j.nv) for j in robot.joints], source)
+    check_robot_matches(group, robot.joint_infos, source)
     return robot
 
 

@@ -11,10 +11,12 @@ a pseudo-vector, by det(R) R. The environment (gravity) is transformed with the 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import pinocchio as pin
 
-from morphoid.robot.model import CONTINUOUS, Robot
+from morphoid.robot.model import CONTINUOUS, Joint, JointInfo, Robot
 from morphoid.symmetry.joint_action import JointAction
 
 
@@ -26,12 +28,16 @@ def signed_permutation(action: JointAction) -> np.ndarray:
     return rho
 
 
-def q_js_affine(robot: Robot, action: JointAction) -> tuple[np.ndarray, np.ndarray]:
-    """(A, b) with g.q_js = A q_js + b on pinocchio's joint-space coordinates (nq_js)."""
-    starts = np.cumsum([0] + [j.nq for j in robot.joints])
+def joint_space_affine(joints: Sequence[Joint | JointInfo], action: JointAction) -> tuple[np.ndarray, np.ndarray]:
+    """(A, b) with g.q_js = A q_js + b on pinocchio's joint-space coordinates (nq_js).
+
+    ``joints`` in pinocchio order: a Robot's ``joints`` or a spec's ``RobotInfo.joints`` (only
+    ``type`` and ``nq`` are read), so a spec loaded without its robot acts on q too.
+    """
+    starts = np.cumsum([0] + [int(j.nq) for j in joints])
     A, b = np.zeros((starts[-1], starts[-1])), np.zeros(starts[-1])
-    for i, joint in enumerate(robot.joints):
-        src, s, o = int(action.perm[i]), action.sign[i], action.offset[i]
+    for i, joint in enumerate(joints):
+        src, s, o = int(action.perm[i]), float(action.sign[i]), float(action.offset[i])
         r, c = starts[i], starts[src]
         if joint.type == CONTINUOUS:
             A[r:r + 2, c:c + 2] = [[np.cos(o), -s * np.sin(o)], [np.sin(o), s * np.cos(o)]]
@@ -58,7 +64,7 @@ def act_q(robot: Robot, R: np.ndarray, action: JointAction, q: np.ndarray) -> np
     q = np.atleast_2d(q)
     out = np.empty_like(q)
     start = robot.q_js_offset()
-    A, b = q_js_affine(robot, action)
+    A, b = joint_space_affine(robot.joints, action)
     out[:, start:] = q[:, start:] @ A.T + b
     if robot.floating_base:
         out[:, :3] = q[:, :3] @ R.T

@@ -15,7 +15,7 @@ from morphoid.symmetry.elements import Rejection, SymmetryElement
 if TYPE_CHECKING:
     from morphoid.algebra.finite_group import FiniteGroup, Irrep
     from morphoid.reps.representations import Representation
-    from morphoid.robot.model import Robot
+    from morphoid.robot.model import JointInfo, Robot
     from morphoid.symmetry.continuous import ContinuousSymmetry
     from morphoid.symmetry.selection import Rung
 
@@ -28,7 +28,7 @@ class RobotInfo:
     source: str
     sha256: str  # of the expanded URDF text
     base: str  # floating | fixed
-    joints: tuple[tuple[str, str, int, int], ...]  # (name, type, nq, nv) in pinocchio order
+    joints: tuple[JointInfo, ...]  # (name, type, nq, nv) in pinocchio order
     length_scale: float  # L [m]
     mass: float  # [kg]
     format: str = "urdf"  # of the description: urdf (also from xacro) | mjcf

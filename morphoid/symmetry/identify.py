@@ -171,7 +171,7 @@ def find_symmetries(
     info = RobotInfo(
         name=robot.name, source=robot.source, sha256=robot.sha256,
         base="floating" if robot.floating_base else "fixed",
-        joints=tuple((j.name, j.type, j.nq, j.nv) for j in robot.joints),
+        joints=robot.joint_infos,
         length_scale=L, mass=float(p0.masses.sum()), format=robot.source_format,
     )
     group = SymmetryGroup(
