@@ -204,6 +204,24 @@ def test_group_invariants_agree_with_the_matrices(label):
     assert len(generated) == n
 
 
+
+def minimum_generating_set_size(group: FiniteGroup) -> int:
+    """Brute force: the fewest elements whose generated subgroup is the whole group."""
+    for size in range(group.order):
+        for subset in itertools.combinations(range(1, group.order), size):
+            if len(group.subgroup_generated(subset)) == group.order:
+                return size
+    raise AssertionError("no generating set")
+
+
+@pytest.mark.parametrize("label", ALL_LABELS)
+def test_generators_are_a_smallest_generating_set(label):
+    """The spec's generators: as few as any generating set (D4 two, not three), found greedily."""
+    group = group_of(label)
+    assert len(group.subgroup_generated(group.generators)) == group.order
+    assert len(group.generators) == minimum_generating_set_size(group)
+
+
 @pytest.mark.parametrize(
     ("label", "classes"),
     [("D3", 3), ("D4", 5), ("Q8", 5), ("A4", 4), ("S4", 5), ("A5", 5), ("S4xC2", 10), ("C6", 6)],

@@ -207,9 +207,11 @@ class FiniteGroup:
 
     @cached_property
     def generators(self) -> tuple[int, ...]:
-        """A small generating set, chosen greedily and deterministically.
+        """A small generating set, chosen greedily and deterministically (the spec's generators).
 
-        Each step adds the lowest-index element that enlarges the generated subgroup the most.
+        Each step adds the lowest-index element that enlarges the generated subgroup the most, so
+        a cyclic group gets one generator and a dihedral group D_n a rotation of order n and a
+        reflection (adding elements in index order instead would give D4 three).
         """
         gens, size = [], 1
         while size < self.order:

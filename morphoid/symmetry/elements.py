@@ -229,26 +229,3 @@ def closed_subset(robot: Robot, elements: list[SymmetryElement]) -> tuple[list[S
     kept = [e for k, e in enumerate(elements) if k in best]
     dropped = [e for k, e in enumerate(elements) if k not in best]
     return kept, dropped
-
-
-def generators(cayley: np.ndarray) -> list[int]:
-    """A small generating set, chosen greedily in element order (deterministic)."""
-    n = len(cayley)
-    span = {0}
-    gens: list[int] = []
-    for candidate in range(1, n):
-        if candidate in span:
-            continue
-        gens.append(candidate)
-        span = {0}
-        frontier = [0]
-        while frontier:
-            a = frontier.pop()
-            for g in gens:
-                b = int(cayley[a, g])
-                if b not in span:
-                    span.add(b)
-                    frontier.append(b)
-        if len(span) == n:
-            break
-    return gens

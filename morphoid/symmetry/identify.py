@@ -6,7 +6,8 @@
 4. The joint-space action of each candidate (:mod:`morphoid.symmetry.joint_action`).
 5. Verification at random configurations against pinocchio (:mod:`morphoid.symmetry.verify`).
 6. Classification: exact (every residual < 1e-9), approximate (<= tol) or broken, with diagnosis.
-7. Closure, Cayley table, generators, abstract structure and point group (:mod:`morphoid.symmetry.elements`).
+7. Closure and Cayley table (:mod:`morphoid.symmetry.elements`), generators and abstract structure
+   (:mod:`morphoid.algebra.finite_group`), point group (:mod:`morphoid.algebra.point_group`).
 """
 
 from __future__ import annotations
@@ -31,7 +32,6 @@ from morphoid.symmetry.elements import (
     SymmetryElement,
     cayley_table,
     consistent_offsets,
-    generators,
 )
 from morphoid.symmetry.group import BodyClass, RobotInfo, SymmetryGroup
 from morphoid.symmetry.joint_action import derive_joint_action
@@ -176,7 +176,7 @@ def find_symmetries(
     )
     group = SymmetryGroup(
         robot=info, elements=tuple(kept), rejected=tuple(rejected), cayley=cayley,
-        generators=tuple(kept[g].name for g in generators(cayley)),
+        generators=tuple(kept[g].name for g in abstract.generators),
         label=structure_label(abstract), point_group=schoenflies([e.R for e in kept]),
         tol=tol, kinematic_only=kinematic_only, samples=samples,
         branches=tuple(types), branch_permutations=perms, body_classes=classes,
