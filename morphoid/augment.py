@@ -37,7 +37,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from morphoid.errors import FieldError, UnknownRepresentation
-from morphoid.io.spec import atomic_open
+from morphoid.io.atomic import atomic_open
 from morphoid.reps.representations import Representation, valid_names
 
 if TYPE_CHECKING:

@@ -15,7 +15,8 @@ import urdf_factory
 
 from morphoid.errors import DataError, DescriptionError, LimitError, OutputError, SpecError, shorten
 from morphoid.io.arrays import load_arrays, npy_header
-from morphoid.io.spec import atomic_open, atomic_write, check_output, load_spec
+from morphoid.io.atomic import atomic_open, atomic_write, check_output
+from morphoid.io.spec import load_spec
 
 
 # --------------------------------------------------------------------------- output paths

@@ -93,11 +93,11 @@ def identify(
 def _check_spec_output(out: Path) -> None:
     """Refuse -o before any work: SPEC.yaml and the SPEC.npz beside it must both be writable."""
     from morphoid.io.artifacts import npz_path_for
-    from morphoid.io.spec import check_output
+    from morphoid.io.atomic import check_output
 
     if out.suffix.lower() == ".npz":
         raise UsageError(f"-o {out}: the spec is YAML; SPEC.npz is written beside it (use -o {out.with_suffix('.yaml')})")
-    check_output(out)
+    check_output(out, "-o")
     check_output(npz_path_for(out), f"-o {out} (its NPZ)")
 
 

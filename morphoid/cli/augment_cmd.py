@@ -29,11 +29,11 @@ def augment(
     from morphoid.augment import FieldError, parse_fields, write_augmented
     from morphoid.cli.app import console
     from morphoid.io.arrays import load_arrays
-    from morphoid.io.spec import check_output
+    from morphoid.io.atomic import check_output
     from morphoid.symmetry.group import SymmetryGroup
 
     out_path = output if output is not None else data.with_name(f"{data.stem}.augmented.npz")
-    check_output(out_path)
+    check_output(out_path, "-o")
     group = SymmetryGroup.load(symmetry)
     fields = parse_fields(field)
     arrays = load_arrays(data)

@@ -69,7 +69,7 @@ def check(
     from morphoid.check.gate import check_morphosymm, check_robot
     from morphoid.cli.errors import report
     from morphoid.cli.options import check_tol
-    from morphoid.io.spec import check_output
+    from morphoid.io.atomic import check_output
     from morphoid.symmetry.group import SymmetryGroup
 
     if fmt not in REPORTERS:
@@ -84,7 +84,7 @@ def check(
         raise UsageError(f"--specs {specs}: not a folder")
     check_tol(tol)
     if output is not None:
-        check_output(output)
+        check_output(output, "-o")
     xacro_args = _xacro_args(xacro_arg)
     morphosymm = _morphosymm_document(expect)
     if morphosymm is not None and (expect_group is not None or min_order is not None):
@@ -157,10 +157,10 @@ def _with_spec(result, spec: str):
 
 
 def _write(path: Path, text: str) -> None:
-    from morphoid.io.spec import atomic_write
+    from morphoid.io.atomic import atomic_write
 
     try:
-        atomic_write(path, text)
+        atomic_write(path, text, "-o")
     except OSError as e:
         raise UsageError(f"-o {path}: cannot write the report: {e.strerror}") from e
 

@@ -42,13 +42,13 @@ def decompose(
     from morphoid.cli.app import console
     from morphoid.harmonic.decompose import check_robot, harmonic_analysis
     from morphoid.harmonic.plot import check_plot_path, require_matplotlib, write_energy_plot
-    from morphoid.io.spec import check_output
+    from morphoid.io.atomic import check_output
     from morphoid.io.trajectory import TrajectoryKeys, read_trajectory
 
     if output is not None and output.suffix.lower() != ".npz":
         raise UsageError(f"-o {output}: the arrays are written as .npz; use -o OUT.npz")
     if output is not None:
-        check_output(output)
+        check_output(output, "-o")
     from morphoid.io.mujoco_state import QPOS_ORDERS, trajectory_from_mujoco
 
     if qpos_order not in QPOS_ORDERS:

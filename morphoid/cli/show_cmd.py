@@ -26,10 +26,10 @@ def show(
     seed: Annotated[int, typer.Option("--seed", help="Seed of --q random.")] = 0,
 ) -> None:
     """Draw the robot in the configuration g.q for every symmetry g, or its normal modes."""
-    from morphoid.show import scene as pictures
     from morphoid.cli.app import console
     from morphoid.cli.options import safe_stem
-    from morphoid.io.spec import check_output
+    from morphoid.io.atomic import check_output
+    from morphoid.show import scene as pictures
     from morphoid.symmetry.group import SymmetryGroup
 
     names = [n.strip() for item in element for n in item.split(",") if n.strip()]
@@ -41,7 +41,7 @@ def show(
         f"{safe_stem(group.robot.name)}.{'modes' if modes else 'symmetries'}.png")
     if out.suffix.lower().lstrip(".") not in pictures.FORMATS:
         raise UsageError(f"-o {out}: use a .png or .svg file name")
-    check_output(out)
+    check_output(out, "-o")
     loaded = pictures.robot_for(group, robot)
     if modes:
         picture = pictures.mode_picture(group, loaded)

@@ -17,7 +17,7 @@ import numpy as np
 
 from morphoid.errors import MissingPlotDependency, UsageError
 from morphoid.harmonic.decompose import HarmonicAnalysis
-from morphoid.io.spec import atomic_write
+from morphoid.io.atomic import atomic_write
 
 FORMATS = ("png", "svg")
 MAX_BINS = 1000  # time bins of the area plot (long trajectories are averaged per bin)

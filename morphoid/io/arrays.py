@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from morphoid.errors import DataError
-from morphoid.io.spec import atomic_write
+from morphoid.io.atomic import atomic_write
 
 _COLUMN = re.compile(r"^(?P<name>.+?)(?:[_\[](?P<index>\d+)\]?)$")
 

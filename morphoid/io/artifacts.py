@@ -32,7 +32,8 @@ import numpy as np
 
 from morphoid.errors import ArtifactError
 from morphoid.io.arrays import npz_bytes
-from morphoid.io.spec import artifact_bytes, atomic_write, spec_text
+from morphoid.io.atomic import atomic_write
+from morphoid.io.spec import artifact_bytes, spec_text
 from morphoid.reps.modes import describe_modes
 from morphoid.reps.representations import main_branch
 from morphoid.symmetry.group import SymmetryGroup

@@ -41,7 +41,8 @@ import numpy as np
 from morphoid._numerics import wrap_angle, wrap_angle_upper, wrap_offsets
 from morphoid.algebra.point_group import describe
 from morphoid.errors import ConfigError, ExportError
-from morphoid.io.spec import atomic_write, dump_yaml
+from morphoid.io.atomic import atomic_write
+from morphoid.io.spec import dump_yaml
 from morphoid.reps.representations import main_branch, restrict
 from morphoid.symmetry.group import SymmetryGroup
 

@@ -1,19 +1,15 @@
 """The symmetry spec file: ``SymmetryGroup`` <-> YAML, validated against the shipped JSON Schema.
 
-Schema: ``morphoid/schema/symmetry_spec.schema.json`` (``schema_version: 1``). Every file written
+Schema: ``morphoid/io/schema/symmetry_spec.schema.json`` (``schema_version: 1``). Every file written
 or read is validated; writes go to a temporary file that is renamed into place, so a failure never
 leaves a half-written spec.
 """
 
 from __future__ import annotations
 
-import contextlib
-import errno
 import hashlib
 import json
-import os
 import stat
-import tempfile
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -23,7 +19,8 @@ import numpy as np
 import yaml
 
 from morphoid._numerics import wrap_angle
-from morphoid.errors import ArtifactError, OutputError, SpecError
+from morphoid.errors import ArtifactError, SpecError
+from morphoid.io.atomic import atomic_write
 from morphoid.robot.model import JointInfo
 from morphoid.symmetry.action import joint_space_affine
 from morphoid.symmetry.branches import BranchType
@@ -368,88 +365,6 @@ def dump_yaml(doc: dict) -> str:
     Dumper.add_representer(list, represent_list)
     Dumper.add_representer(dict, represent_dict)
     return yaml.dump(doc, Dumper=Dumper, sort_keys=False, width=100, allow_unicode=True)
-
-
-# Where morphoid never writes: kernel and device file systems, whose "files" are not data.
-_SPECIAL_ROOTS = (Path("/proc"), Path("/sys"), Path("/dev"))
-
-
-def check_output(path: str | Path, option: str = "-o") -> Path:
-    """Refuse an output path that is not a regular file or absent; return it as a Path.
-
-    A folder, a device node (``/dev/full``), a FIFO, a socket, or anything under ``/proc``,
-    ``/sys`` or ``/dev`` raises :class:`OutputError`, so the atomic rename can never replace a
-    non-regular file. Missing folders are not an error: :func:`atomic_open` creates them (every
-    morphoid output does so).
-    """
-    text = str(path)
-    path = Path(path)
-    fix = f"name a regular file, e.g. {option} out/{path.name or 'out'}"
-    if text.endswith(("/", os.sep)) or path.is_dir():
-        raise OutputError(f"{option} {path}: is a folder; {fix}")
-    try:
-        mode = path.stat().st_mode
-    except FileNotFoundError:
-        mode = None
-    except OSError as e:
-        raise OutputError(f"{option} {path}: cannot be written ({e.strerror}); {fix}") from e
-    if mode is not None and not stat.S_ISREG(mode):
-        kind = ("a FIFO" if stat.S_ISFIFO(mode) else "a socket" if stat.S_ISSOCK(mode)
-                else "a device node" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "not a regular file")
-        raise OutputError(f"{option} {path}: is {kind}, which morphoid never replaces; {fix}")
-    resolved = Path(os.path.realpath(path))
-    for root in _SPECIAL_ROOTS:
-        if resolved == root or root in resolved.parents:
-            raise OutputError(f"{option} {path}: is under {root}, a system file system; {fix}")
-    for parent in resolved.parents:
-        if parent.exists():
-            if not parent.is_dir():
-                raise OutputError(f"{option} {path}: {parent} is not a folder; {fix}")
-            break
-    return path
-
-
-@contextlib.contextmanager
-def atomic_open(path: Path, option: str = "-o"):
-    """A binary file handle whose content appears at ``path`` only when the block succeeds.
-
-    ``path`` is checked first (:func:`check_output`); missing folders are created. It writes to
-    a temporary file beside ``path`` and renames it into place; on any error, or Ctrl-C, the
-    temporary file is removed and ``path`` is untouched.
-    """
-    path = check_output(path, option)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name[:100]}.", suffix=".tmp")
-    except OSError as e:
-        raise OutputError(f"{option} {path}: cannot be written ({e.strerror}); choose another "
-                          "path") from e
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            yield handle
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a spec is an ordinary shared file
-        os.replace(tmp, path)
-    except OSError as e:
-        Path(tmp).unlink(missing_ok=True)
-        if e.errno in _WRITE_ERRNOS:
-            raise OutputError(f"{option} {path}: cannot be written ({e.strerror}); "
-                              f"free space or choose another path") from e
-        raise
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-_WRITE_ERRNOS = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO, errno.EROFS, errno.EACCES,
-                 errno.EPERM, errno.EISDIR, errno.ENOTDIR, errno.EXDEV}
-
-
-def atomic_write(path: Path, data: str | bytes) -> None:
-    """Write to a temporary file beside ``path`` and rename it into place."""
-    with atomic_open(path) as handle:
-        handle.write(data.encode() if isinstance(data, str) else data)
 
 
 def spec_text(group: SymmetryGroup, path: Path) -> str:

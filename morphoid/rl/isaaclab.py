@@ -17,7 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from morphoid.io.spec import GENERATOR, atomic_write
+from morphoid.io.atomic import atomic_write
+from morphoid.io.spec import GENERATOR
 from morphoid.rl.export import GroupMap, RLMaps
 
 FORMATS = ("isaaclab", "index-map")

@@ -28,7 +28,7 @@ import numpy as np
 import pinocchio as pin
 
 from morphoid.errors import ConfigurationError, DataError, MissingPlotDependency, RobotNotFound, UsageError
-from morphoid.io.spec import atomic_write
+from morphoid.io.atomic import atomic_write
 from morphoid.robot.kinematics import length_scale
 from morphoid.robot.model import CONTINUOUS, PRISMATIC, Robot
 from morphoid.robot.sampling import NearNeutral, random_configurations
