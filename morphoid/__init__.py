@@ -9,6 +9,7 @@
 [3, 3, 3, 3]
 """
 
+from morphoid._version import VERSION
 from morphoid.errors import DescriptionError, MorphoidError, RobotNotFound, SpecError, UnsupportedDescription
 from morphoid.robot.load import load_robot
 from morphoid.symmetry.group import SymmetryGroup
@@ -48,7 +49,7 @@ __all__ = [
     "representation",
 ]
 
-__version__ = "0.1.0"
+__version__ = VERSION
 
 
 def isotypic_decomposition(rep, group=None):

@@ -19,7 +19,7 @@ from xml.etree import ElementTree as ET
 from rich.console import Console
 from rich.text import Text
 
-from morphoid import __version__
+from morphoid._version import GENERATOR, VERSION
 from morphoid.check.gate import RULES, CheckResult, Finding
 
 SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
@@ -119,7 +119,7 @@ def to_json(results: list[CheckResult], errors: list[InputError]) -> str:
     """The whole check as one JSON document, for scripts."""
     code = exit_code(results, errors)
     document = {
-        "generator": f"morphoid {__version__}", "holds": code == 0, "exit_code": code,
+        "generator": GENERATOR, "holds": code == 0, "exit_code": code,
         "summary": summary_line(results, errors),
         "results": [{
             "robot": r.robot, "file": display_path(r.path),
@@ -240,8 +240,8 @@ def to_sarif(results: list[CheckResult], errors: list[InputError]) -> str:
     document = {
         "$schema": SARIF_SCHEMA, "version": "2.1.0",
         "runs": [{
-            "tool": {"driver": {"name": "morphoid", "version": __version__,
-                                "semanticVersion": __version__, "rules": rules}},
+            "tool": {"driver": {"name": "morphoid", "version": VERSION,
+                                "semanticVersion": VERSION, "rules": rules}},
             "invocations": [{"executionSuccessful": not errors,
                              "toolExecutionNotifications": notifications}],
             "results": sarif_results,

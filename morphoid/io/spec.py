@@ -19,6 +19,7 @@ import numpy as np
 import yaml
 
 from morphoid._numerics import wrap_angle
+from morphoid._version import GENERATOR
 from morphoid.errors import ArtifactError, SpecError
 from morphoid.io.atomic import atomic_write
 from morphoid.robot.model import JointInfo
@@ -31,7 +32,6 @@ from morphoid.symmetry.selection import Rung
 from morphoid.symmetry.verify import Discrepancy, Verification
 
 SCHEMA_VERSION = 1
-GENERATOR = "morphoid 0.1.0"
 
 
 @lru_cache(maxsize=1)

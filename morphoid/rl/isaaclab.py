@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
+from morphoid._version import GENERATOR
 from morphoid.io.atomic import atomic_write
-from morphoid.io.spec import GENERATOR
 from morphoid.rl.export import GroupMap, RLMaps
 
 FORMATS = ("isaaclab", "index-map")
