@@ -23,9 +23,10 @@ from urdf_factory import _joint, _link, box_inertia, slider_pair, star
 
 import morphoid
 from morphoid.errors import DataError, RobotMismatch
-from morphoid.harmonic.decompose import check_robot, decompose_trajectory, saved_basis
+from morphoid.harmonic.decompose import decompose_trajectory, saved_basis
 from morphoid.harmonic.inertia import JointSpaceInertia, coupled_blocks
 from morphoid.io.morphosymm import joint_fixed_point
+from morphoid.io.spec import matching_robot
 from morphoid.io.trajectory import trajectory_from_arrays
 
 SHARE_MIN = 0.9999  # the acceptance: at least 99.99% of the kinetic energy in the subspace
@@ -545,10 +546,15 @@ def test_nan_rows_refused_or_dropped(groups):
 
 def test_spec_of_another_robot_is_refused(groups):
     with pytest.raises(RobotMismatch, match="the spec of bolt has 6"):
-        check_robot(groups["bolt"], groups["solo12"].pinocchio_robot)
+        matching_robot(groups["bolt"], groups["solo12"].pinocchio_robot)
     edited = dataclasses.replace(groups["solo12"].pinocchio_robot, sha256="0" * 64)
     with pytest.raises(RobotMismatch, match="URDF sha256 000000000000... differs"):
         decompose_trajectory(groups["solo12"], edited, np.zeros((2, 12)), np.zeros((2, 12)))
+    bolted = morphoid.load_robot("solo12", fixed_base=True)  # same joints and URDF, base welded
+    with pytest.raises(RobotMismatch, match="a fixed-base robot, the spec of solo12 records a floating base"):
+        matching_robot(groups["solo12"], bolted)
+    assert matching_robot(groups["solo12"]) is groups["solo12"].pinocchio_robot
+    assert matching_robot(groups["solo12"], "solo12").sha256 == groups["solo12"].robot.sha256
 
 
 def test_saved_basis_is_the_groups_basis():

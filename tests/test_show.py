@@ -18,7 +18,8 @@ import pytest
 from typer.testing import CliRunner
 
 from morphoid.cli.app import app
-from morphoid.errors import ConfigurationError, MissingPlotDependency, SpecError, UsageError
+from morphoid.errors import ConfigurationError, MissingPlotDependency, RobotMismatch, UsageError
+from morphoid.io.spec import matching_robot
 from morphoid.show import scene as show
 from morphoid.symmetry.action import act_q
 from morphoid.symmetry.group import SymmetryGroup
@@ -54,7 +55,7 @@ def loaded():
     def get(name):
         if name not in cache:
             group = SymmetryGroup.load(SPECS / f"{name}.symmetry.yaml")
-            cache[name] = group, show.robot_for(group)
+            cache[name] = group, matching_robot(group)
         return cache[name]
 
     return get
@@ -334,8 +335,8 @@ def test_bad_configuration_files(loaded, tmp_path, content, message):
 
 def test_robot_must_match_the_spec(loaded):
     group, _ = loaded("solo12")
-    with pytest.raises(SpecError, match="joints differ from the spec"):
-        show.robot_for(group, "example-robot-data:bolt_description/robots/bolt.urdf")
+    with pytest.raises(RobotMismatch, match="6 joints, the spec of solo12 has 12"):
+        matching_robot(group, "example-robot-data:bolt_description/robots/bolt.urdf")
 
 
 # ----------------------------------------------------------------------------- command line

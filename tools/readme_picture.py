@@ -31,11 +31,12 @@ COMMAND = "morphoid show robot_specs/solo12.symmetry.yaml -o docs/solo12_symmetr
 
 def readme_picture():
     """The Picture the README shows: every element of Solo12's group at a seeded random q."""
+    from morphoid.io.spec import matching_robot
     from morphoid.show import scene as show
     from morphoid.symmetry.group import SymmetryGroup
 
     group = SymmetryGroup.load(SPEC)
-    robot = show.robot_for(group)
+    robot = matching_robot(group)
     q = show.configuration(robot, "random", seed=0)
     return show.symmetry_picture(group, robot, q, caption="q random (seed 0)")
 

@@ -17,7 +17,7 @@ from rich.console import Console
 from rich.table import Table
 
 from morphoid.cli.errors import handle_errors
-from morphoid.errors import RobotNotFound, UsageError
+from morphoid.errors import UsageError
 
 PROGRESS_MIN_SAMPLES = 100_000  # a progress bar below this would only flicker
 
@@ -40,7 +40,7 @@ def decompose(
 ) -> None:
     """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
     from morphoid.cli.app import console
-    from morphoid.harmonic.decompose import check_robot, harmonic_analysis
+    from morphoid.harmonic.decompose import harmonic_analysis
     from morphoid.harmonic.plot import check_plot_path, require_matplotlib, write_energy_plot
     from morphoid.io.atomic import check_output
     from morphoid.io.trajectory import TrajectoryKeys, read_trajectory
@@ -58,7 +58,6 @@ def decompose(
         check_output(plot, "--plot")
         require_matplotlib()
     group, loaded, basis, descriptions = _group_and_robot(symmetry, robot)
-    check_robot(group, loaded)
     named = {"q": q_key, "v": v_key, "tau": tau_key, "t": t_key, "dt": dt_key}
     keys = TrajectoryKeys(**{role: key for role, key in named.items() if key is not None})
     required = tuple(role for role, key in named.items() if key is not None and role != "q")
@@ -95,6 +94,7 @@ def _group_and_robot(symmetry: Path | None, robot: str | None):
     """(group, robot, basis, descriptions): from the spec (and its NPZ), or identify ``robot``."""
     from morphoid.harmonic.decompose import saved_basis
     from morphoid.io.artifacts import ARTIFACT_KEY, load_artifacts
+    from morphoid.io.spec import matching_robot
     from morphoid.robot.load import load_robot
     from morphoid.symmetry.group import SymmetryGroup
 
@@ -108,11 +108,7 @@ def _group_and_robot(symmetry: Path | None, robot: str | None):
         group, _ = find_symmetries(loaded)
         return group, loaded, None, None
     group = SymmetryGroup.load(symmetry)
-    source = robot if robot is not None else group.robot.source
-    try:
-        loaded = load_robot(source, fixed_base=True if group.robot.base == "fixed" else None)
-    except RobotNotFound as e:
-        raise RobotNotFound(f"{e}; give the robot the spec was made from with --robot ROBOT") from e
+    loaded = matching_robot(group, robot)
     if ARTIFACT_KEY not in group.artifacts:
         return group, loaded, None, None
     basis, descriptions = saved_basis(load_artifacts(symmetry))

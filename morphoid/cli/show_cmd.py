@@ -29,6 +29,7 @@ def show(
     from morphoid.cli.app import console
     from morphoid.cli.options import safe_stem
     from morphoid.io.atomic import check_output
+    from morphoid.io.spec import matching_robot
     from morphoid.show import scene as pictures
     from morphoid.symmetry.group import SymmetryGroup
 
@@ -42,7 +43,7 @@ def show(
     if out.suffix.lower().lstrip(".") not in pictures.FORMATS:
         raise UsageError(f"-o {out}: use a .png or .svg file name")
     check_output(out, "-o")
-    loaded = pictures.robot_for(group, robot)
+    loaded = matching_robot(group, robot)
     if modes:
         picture = pictures.mode_picture(group, loaded)
     else:

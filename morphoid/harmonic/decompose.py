@@ -29,8 +29,8 @@ import numpy as np
 
 from morphoid._numerics import wrap_angle_upper
 from morphoid.algebra.isotypic import IsotypicBasis, IsotypicSubspace
-from morphoid.errors import RobotMismatch
 from morphoid.harmonic.inertia import JointSpaceInertia
+from morphoid.io.spec import matching_robot
 from morphoid.io.trajectory import (
     Trajectory,
     full_configuration,
@@ -152,46 +152,17 @@ class HarmonicAnalysis:
         return out
 
 
-def check_robot(group, robot: Robot) -> None:
-    """Raise RobotMismatch unless ``robot`` has the spec's joints and (when both are known) URDF hash."""
-    spec = group.robot
-    joints = robot.joint_infos
-    expected = tuple((n, t, int(a), int(b)) for n, t, a, b in spec.joints)
-    fix = (f"pass the robot the spec was made from with --robot, or make a spec for this one with "
-           f"morphoid identify {robot.source}")
-    if joints != expected:
-        differ = next((i for i, (a, b) in enumerate(zip(joints, expected)) if a != b), min(len(joints), len(expected)))
-        if differ >= len(expected):
-            where = f"joint {differ} ({joints[differ][0]}) is not in the spec"
-        elif differ >= len(joints):
-            where = f"the spec's joint {differ} ({expected[differ][0]}) is missing here"
-        else:
-            where = f"joint {differ} is {joints[differ][0]} ({joints[differ][1]}) here, {expected[differ][0]} " \
-                    f"({expected[differ][1]}) in the spec"
-        raise RobotMismatch(f"{robot.source}: {len(joints)} joints, the spec of {spec.name} has {len(expected)}; "
-                            f"{where}; {fix}")
-    if spec.sha256 and robot.sha256 and spec.sha256 != robot.sha256:
-        raise RobotMismatch(f"{robot.source}: URDF sha256 {robot.sha256[:12]}... differs from {spec.sha256[:12]}... "
-                            f"recorded in the spec of {spec.name} (another robot, or an edited URDF); {fix}")
-
-
 def decompose_trajectory(
-    group, robot: Robot | None = None, q=None, v=None, tau=None, t=None, dt=None, *, drop_nan: bool = False,
+    group, robot: Robot | str | None = None, q=None, v=None, tau=None, t=None, dt=None, *, drop_nan: bool = False,
     **options,
 ) -> HarmonicAnalysis:
     """:func:`harmonic_analysis` of arrays, checked by :func:`~morphoid.io.trajectory.trajectory_from_arrays`.
 
     ``q`` is (N, nq) or (N, nq_js), ``v`` and ``tau`` (N, nv) or (N, nv_js), ``t`` (N,) [s], ``dt``
-    [s]; ``options`` go to :func:`harmonic_analysis`. ``robot`` defaults to the group's own
-    (identify's), else the one at the spec's source.
+    [s]; ``options`` go to :func:`harmonic_analysis`. ``robot`` (a Robot, a description,
+    or None: the group's own, else the spec's source) must match the spec (:func:`matching_robot`).
     """
-    if robot is None:
-        robot = group.pinocchio_robot
-        if robot is None:
-            from morphoid.robot.load import load_robot
-
-            robot = load_robot(group.robot.source, fixed_base=True if group.robot.base == "fixed" else None)
-    check_robot(group, robot)
+    robot = matching_robot(group, robot)
     trajectory = trajectory_from_arrays(robot, q, v, tau, t, dt, drop_nan=drop_nan)
     return harmonic_analysis(group, robot, trajectory, **options)
 
@@ -207,9 +178,9 @@ def harmonic_analysis(
     ``basis`` and ``descriptions`` default to the group's (``describe_modes``); pass the spec's
     saved ones with :func:`saved_basis`. Samples are processed ``chunk`` at a time, on ``threads``
     threads (default: the usable cores) where no RNEA runs, and ``progress(done, total)`` is called
-    after each chunk, in order. Raises RobotMismatch.
+    after each chunk, in order. Raises RobotMismatch (:func:`~morphoid.io.spec.matching_robot`).
     """
-    check_robot(group, robot)
+    matching_robot(group, robot)
     if basis is None or descriptions is None:
         from morphoid.reps.modes import describe_modes
 

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from morphoid.errors import ConfigurationError, DataError, MissingPlotDependency, RobotNotFound, UsageError
+from morphoid.errors import ConfigurationError, DataError, MissingPlotDependency, UsageError
 from morphoid.io.atomic import atomic_write
 from morphoid.robot.kinematics import length_scale
 from morphoid.robot.model import CONTINUOUS, PRISMATIC, Robot
@@ -155,24 +155,7 @@ class Picture:
         return tuple(int(round(x * self.dpi)) for x in self.inches)
 
 
-# ----------------------------------------------------------------------------- robot and q
-def robot_for(group, path: str | Path | None = None) -> Robot:
-    """The robot a spec was made from (or the URDF at ``path``), checked against the spec's joints."""
-    if path is None and group.pinocchio_robot is not None:
-        return group.pinocchio_robot
-    from morphoid.robot.load import load_robot
-
-    source = str(path) if path is not None else group.robot.source
-    try:
-        robot = load_robot(source, fixed_base=group.robot.base == "fixed")
-    except RobotNotFound as e:
-        raise RobotNotFound(f"{e}; give the robot's URDF with --robot PATH") from e
-    from morphoid.io.spec import check_robot_matches
-
-    check_robot_matches(group, robot.joint_infos, source)
-    return robot
-
-
+# ----------------------------------------------------------------------------- configurations
 def configuration(robot: Robot, q: str | Path = "random", seed: int = 0) -> np.ndarray:
     """The full configuration for ``--q``: ``random`` (seeded), ``neutral`` or a file.
 
