@@ -116,7 +116,7 @@ def test_augment_mujoco_states_with_quat_wxyz(robot):
     """
     from morphoid import identify
     from morphoid.augment import augment
-    from morphoid.symmetry.action import act_q, act_v
+    from morphoid.symmetry.action import act_q, velocity_rep
 
     group = identify(robot)
     qs, vs, _ = pinocchio_states(robot, 8)
@@ -131,7 +131,7 @@ def test_augment_mujoco_states_with_quat_wxyz(robot):
         flip = np.sign(np.sum(q[:, 3:7] * expected[:, 3:7], axis=1))  # q and -q: one rotation
         expected[:, 3:7] *= flip[:, None]
         assert np.allclose(q, expected, atol=1e-12)
-        assert np.allclose(v, act_v(robot, element.R, element.action, vs), atol=1e-12)
+        assert np.allclose(v, vs @ velocity_rep(robot, element.R, element.action).T, atol=1e-12)
         for n in range(len(qs)):
             energy = 0.5 * v[n] @ pin.crba(model, data, q[n]) @ v[n]
             M = pin.crba(model, data, qs[n])

@@ -74,12 +74,3 @@ def act_q(robot: Robot, R: np.ndarray, action: JointAction, q: np.ndarray) -> np
             out[n, 3:7] = [quat.x, quat.y, quat.z, quat.w]
     return out[0] if single else out
 
-
-def act_v(robot: Robot, R: np.ndarray, action: JointAction, v: np.ndarray) -> np.ndarray:
-    """g.v on full generalized velocities (or accelerations, torques); (nv,) or (N, nv)."""
-    return np.asarray(v) @ velocity_rep(robot, R, action).T
-
-
-def velocity_reps_block(robot: Robot, rotations, actions) -> np.ndarray:
-    """Stack of velocity_rep over several elements, (|G|, nv, nv)."""
-    return np.array([velocity_rep(robot, R, a) for R, a in zip(rotations, actions)])

@@ -289,12 +289,6 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
     return out
 
 
-def parameter_discrepancies(robot: Robot, R, action: JointAction, p0: Pose, L: float) -> list[Discrepancy]:
-    """The worst quantity of every body pair (see ``compare_pairs``), the robot's own floors."""
-    pairs = compare_pairs(robot, R, action, L, float(p0.masses.sum()), p0)
-    return [pair.worst.discrepancy for pair in pairs if pair.causes]
-
-
 @dataclass(frozen=True)
 class Verification:
     """Worst relative residual of each test, and what breaks the element."""
