@@ -69,5 +69,9 @@ def __getattr__(name: str):
     if name in _LAZY:
         import importlib
 
-        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        # Bound here once loaded: importing the submodule morphoid.augment sets the package's
+        # attribute ``augment`` to that module, which would shadow the function from then on.
+        globals()[name] = value
+        return value
     raise AttributeError(f"module 'morphoid' has no attribute {name!r}")

@@ -1,5 +1,6 @@
 import doctest
 import importlib.metadata
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -9,6 +10,39 @@ import pytest
 import morphoid
 from morphoid import _version
 
+# What ``import morphoid`` offers, each as the object of the module that defines it (the README's
+# Python API and the package docstring use these names). Written out here, not read from
+# morphoid/__init__.py, so an export bound to the wrong object fails.
+EXPORTS = {
+    "DescriptionError": "morphoid.errors",
+    "IsotypicBasis": "morphoid.algebra.isotypic",
+    "MorphoidError": "morphoid.errors",
+    "Representation": "morphoid.reps.representations",
+    "RobotNotFound": "morphoid.errors",
+    "SpecError": "morphoid.errors",
+    "SymmetryGroup": "morphoid.symmetry.group",
+    "UnsupportedDescription": "morphoid.errors",
+    "augment": "morphoid.augment",
+    "check_robot": "morphoid.check.gate",
+    "decompose_trajectory": "morphoid.harmonic.decompose",
+    "describe_modes": "morphoid.reps.modes",
+    "find_symmetries": "morphoid.symmetry.identify",
+    "identify": "morphoid.symmetry.identify",
+    "isotypic_decomposition": "morphoid",  # a wrapper taking a Representation or plain matrices
+    "load_robot": "morphoid.robot.load",
+    "orbit": "morphoid.augment",
+    "representation": "morphoid.reps.representations",
+}
+# Loaded on first use: identification needs none of them (PEP 562 in morphoid/__init__.py).
+LAZY_MODULES = ("morphoid.reps.representations", "morphoid.algebra.isotypic", "morphoid.augment",
+                "morphoid.check.gate", "morphoid.harmonic.decompose", "morphoid.reps.modes")
+
+
+def _python(code: str) -> object:
+    """Run ``code`` in a fresh interpreter; it prints one JSON value, returned here."""
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    return json.loads(out.splitlines()[-1])
+
 
 def test_package_docstring_examples_run():
     result = doctest.testmod(morphoid)
@@ -16,14 +50,33 @@ def test_package_docstring_examples_run():
 
 
 def test_identify_does_not_import_the_heavy_optional_modules():
-    code = "import sys, morphoid; morphoid.symmetry.identify; print('scipy.linalg' in sys.modules, 'matplotlib' in sys.modules)"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.split() == ["False", "False"]
+    """A whole identification (pinocchio, verification, group) without scipy.linalg or matplotlib."""
+    code = ("import json, sys, morphoid; group = morphoid.identify('solo12'); "
+            "print(json.dumps([group.label, 'scipy.linalg' in sys.modules, 'matplotlib' in sys.modules]))")
+    assert _python(code) == ["C2xC2xC2", False, False]
 
 
-def test_lazy_exports_resolve():
-    for name in morphoid.__all__:
-        assert getattr(morphoid, name) is not None
+def test_importing_morphoid_leaves_the_lazy_modules_unloaded():
+    code = f"import json, sys, morphoid; print(json.dumps([m for m in {LAZY_MODULES!r} if m in sys.modules]))"
+    assert _python(code) == []
+
+
+def test_exports_are_the_documented_objects():
+    """In a fresh interpreter, each export twice: ``morphoid.augment`` stays the function after its
+    first use imported the submodule of the same name."""
+    code = ("import json, morphoid; print(json.dumps([[n, getattr(getattr(morphoid, n), '__module__', None), "
+            "getattr(getattr(morphoid, n), '__qualname__', None)] for n in 2 * morphoid.__all__]))")
+    expected = [[name, EXPORTS.get(name), name if name in EXPORTS else None] for name in morphoid.__all__]
+    assert _python(code) == 2 * expected
+    assert sorted(morphoid.__all__) == morphoid.__all__ == sorted([*EXPORTS, "DEFAULT_TOL"])
+    assert morphoid.DEFAULT_TOL == 7e-2  # the default tolerance the README and --help name
+    for error in ("DescriptionError", "RobotNotFound", "SpecError", "UnsupportedDescription"):
+        assert issubclass(getattr(morphoid, error), morphoid.MorphoidError)
+
+
+def test_unknown_attribute_is_an_attribute_error():
+    with pytest.raises(AttributeError, match="no_such_export"):
+        morphoid.no_such_export  # noqa: B018
 
 
 def test_one_version_from_the_metadata_or_the_source_tree(monkeypatch):
