@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import urdf_factory
 import yaml
 from lxml import etree
 from typer.testing import CliRunner
@@ -29,6 +30,7 @@ from morphoid.errors import SpecError, UsageError
 from morphoid.robot.bundled import bundled_robots
 from morphoid.robot.load import load_robot
 from morphoid.symmetry.group import SymmetryGroup
+from morphoid.symmetry.identify import find_symmetries, identify
 from morphoid.symmetry.joint_action import JointAction
 from morphoid.symmetry.verify import FINGERPRINT_COMPONENTS, compare_pairs, quantity_relative
 
@@ -131,25 +133,94 @@ def test_bundled_robots_hold_against_their_specs(name):
     assert (result.label, result.order) == (spec(name).label, spec(name).order)
 
 
-def test_compare_pairs_is_the_verification_fingerprint():
-    """verify() files compare_pairs' components; each quantity's relative is their norm."""
-    from morphoid.symmetry.identify import find_symmetries
+# --- the fingerprint, computed by hand ---------------------------------------------------------
+# A biped (tests/urdf_factory.py) made approximate in two known ways: the pelvis CoM moved off the
+# sagittal plane by DELTA [m], the right thigh alone given a product of inertia EPS [kg m^2].
+DELTA, EPS = 0.001, 1e-5
+PELVIS_COM_Z = 0.03  # [m] urdf_factory.biped's pelvis CoM height
+THIGH = urdf_factory.box_inertia(0.4, 0.04, 0.04, 0.2)  # [kg m^2] urdf_factory._leg's thigh, ixy 0
 
-    for name in ("solo12", "talos", "pr2"):
-        robot = load_robot(name)
-        group, _ = find_symmetries(robot)
-        for element in group.elements[1:]:
-            pairs = compare_pairs(robot, element.R, element.action, group.robot.length_scale,
-                                  group.robot.mass)
-            assert {p.key: p.fingerprint for p in pairs} == element.verification.link_residuals
-            worst = max(p.worst.discrepancy.relative for p in pairs)
-            assert worst == element.verification.residuals["parameters"]
-            for pair in pairs:
-                assert len(pair.fingerprint) == len(FINGERPRINT_COMPONENTS)
-                for c in pair.causes:
-                    q = c.discrepancy.quantity
-                    assert np.isclose(quantity_relative(q, c.components), c.discrepancy.relative,
-                                      rtol=1e-9, atol=1e-12), (name, element.name, pair.key, q)
+
+def _tilted_biped(tmp_path, com_y=DELTA, ixy=EPS) -> Path:
+    return urdf_factory.write(tmp_path, "biped", urdf_factory.biped(pelvis_com_y=com_y, right_thigh_ixy=ixy))
+
+
+def _hand_fingerprint(com_y=DELTA, ixy=EPS) -> dict[str, dict[str, float]]:
+    """s_xz's non-zero fingerprint components, from the definition in morphoid/check/gate.py.
+
+    R = diag(1, -1, 1). At q0 every frame is aligned with the base and every joint anchor is its
+    joint's origin (each axis passes through its parent's anchor's line), so components are plain
+    differences over the pair's own scale:
+    - pelvis -> pelvis: c = (0, com_y, 0.03) from the base origin, R c = (0, -com_y, 0.03):
+      com_y = |com_y + com_y| / |c|;
+    - left_thigh -> right_thigh: ixy = |ixy - 0| / ||I_left||_F (mirrored, 0 stays 0);
+    - right_thigh -> left_thigh: R I_right R^T has -ixy: ixy = |0 + ixy| / ||I_right||_F,
+      ||I_right||_F^2 = ||I_left||_F^2 + 2 ixy^2.
+    Every other pair (hips, shins with their fixed feet) is an exact mirror image: all zero.
+    """
+    left = float(np.linalg.norm(THIGH))
+    return {"pelvis": {"com_y": 2 * com_y / np.hypot(com_y, PELVIS_COM_Z)},
+            "left_hip_link": {}, "left_thigh": {"ixy": ixy / left}, "left_shin": {},
+            "right_hip_link": {}, "right_thigh": {"ixy": ixy / np.sqrt(left**2 + 2 * ixy**2)}, "right_shin": {}}
+
+
+def _as_vectors(hand: dict[str, dict[str, float]]) -> dict[str, list[float]]:
+    return {key: [nonzero.get(c, 0.0) for c in FINGERPRINT_COMPONENTS] for key, nonzero in hand.items()}
+
+
+def test_fingerprint_matches_the_hand_computed_one(tmp_path):
+    group = identify(_tilted_biped(tmp_path))
+    s_xz = group.element("s_xz")
+    assert group.label == "C2" and s_xz.status == "approximate"
+    expected = _as_vectors(_hand_fingerprint())
+    assert sorted(s_xz.verification.link_residuals) == sorted(expected)
+    for key, components in expected.items():
+        assert np.allclose(s_xz.verification.link_residuals[key], components, rtol=1e-9, atol=1e-12), key
+    # the spec stores each component to 6 significant digits
+    loaded = SymmetryGroup.load(group.save(tmp_path / "biped.symmetry.yaml")).element("s_xz")
+    assert loaded.verification.link_residuals == {k: tuple(float(f"{x:.6g}") for x in v) for k, v in expected.items()}
+
+
+def test_quantity_relatives_are_the_hand_computed_norms(tmp_path):
+    """A CoM's relative difference is the norm of its components; an inertia's the Frobenius norm
+    of the symmetric difference, which holds ixy twice."""
+    robot = load_robot(_tilted_biped(tmp_path))
+    s_xz = find_symmetries(robot)[0].element("s_xz")
+    pairs = {p.key: p for p in compare_pairs(robot, s_xz.R, s_xz.action, 1.0, 1.0)}
+    hand = _hand_fingerprint()
+    (com,) = [c for c in pairs["pelvis"].causes if c.discrepancy.quantity == "CoM"]
+    assert np.isclose(com.discrepancy.relative, hand["pelvis"]["com_y"], rtol=1e-9)
+    (inertia,) = [c for c in pairs["left_thigh"].causes if c.discrepancy.quantity == "rotational inertia"]
+    assert np.isclose(inertia.discrepancy.relative, np.sqrt(2) * hand["left_thigh"]["ixy"], rtol=1e-9)
+    for quantity, cause in (("CoM", com), ("rotational inertia", inertia)):
+        assert np.isclose(quantity_relative(quantity, cause.components), cause.discrepancy.relative, rtol=1e-9)
+
+
+def _percentages(message: str) -> tuple[str, float, float]:
+    """(component, now, recorded) [%] from a MORPHOID004 message's 'fingerprint X a%, recorded b%'."""
+    match = re.search(r"; fingerprint (\w+) ([\d.e+-]+)%, recorded ([\d.e+-]+)%$", message)
+    assert match, message
+    name, now, recorded = match.groups()
+    return name, float(now), float(recorded)
+
+
+@pytest.mark.parametrize("com_y, ixy, component", [
+    (1.05 * DELTA, EPS, "com_y"),   # the CoM's own percentage (of L) is 0.48%, below the 6.66% recorded
+    (DELTA, 1.05 * EPS, "ixy"),
+    (DELTA, 1.0002 * EPS, "ixy"),   # 0.5093% vs 0.5092%: alike at 3 digits
+])
+def test_asymmetry_increase_prints_the_grown_component_against_its_record(tmp_path, com_y, ixy, component):
+    group = identify(_tilted_biped(tmp_path))
+    spec_path = group.save(tmp_path / "biped.symmetry.yaml")
+    result = check_robot(_tilted_biped(tmp_path, com_y, ixy), spec_path)
+    (finding,) = result.findings
+    assert finding.rule.id == "MORPHOID004"
+    name, now, recorded = _percentages(finding.message)
+    assert name == component and now > recorded
+    before, after = _hand_fingerprint(), _hand_fingerprint(com_y, ixy)
+    key = {"com_y": "pelvis", "ixy": "left_thigh"}[component]
+    assert np.isclose(recorded, 100 * before[key][component], rtol=1e-3)
+    assert np.isclose(now, 100 * after[key][component], rtol=1e-3)
 
 
 def test_schema_documents_the_fingerprint_components():
@@ -251,7 +322,7 @@ def test_edit_under_a_larger_recorded_difference_is_named(tmp_path):
     (finding,) = result.errors
     assert finding.rule.name == "asymmetry-increased" and finding.target == ("link", "RR_foot")
     assert [c.discrepancy.quantity for c in finding.causes] == ["mass"]
-    assert re.search(r"RR_foot mass \S+ kg vs RL_foot \S+ kg mapped \(1% of its mass\), recorded 0%$", finding.message)
+    assert re.search(r"RR_foot mass \S+ kg vs RL_foot \S+ kg mapped \(1% of its mass\); fingerprint mass 1%, recorded 0%$", finding.message)
 
 
 def test_symmetric_edit_keeps_the_symmetry(tmp_path):

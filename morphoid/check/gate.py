@@ -14,7 +14,8 @@ tolerance and samples, then compared with the recorded group G:
   see :func:`morphoid.robot.kinematics.joint_anchors`) and axis x, y, z in the base frame) must not
   exceed the recorded one in any component: f_k,i > f_k,i,rec + FINGERPRINT_ATOL
   + FINGERPRINT_RTOL f_k,i,rec is a regression (MORPHOID004) naming the links, the quantity whose
-  component grew, both values and the quantity's recorded relative difference.
+  component grew, both values, and that component now and as recorded (one measure, printed with
+  the digits that tell them apart).
 
 Why those thresholds: f_k is computed at the neutral pose without random samples, and the spec
 stores it to 6 significant digits. Harmless edits (reordered elements, visuals, meshes, comments)
@@ -55,6 +56,7 @@ from morphoid.symmetry.identify import DEFAULT_SAMPLES, DEFAULT_TOL, find_symmet
 from morphoid.symmetry.joint_action import JointAction
 from morphoid.symmetry.verify import (
     ACCEPTANCE_TESTS,
+    QUANTITY_COMPONENTS,
     TESTS,
     Cause,
     compare_pairs,
@@ -236,13 +238,22 @@ def _joint_map_changes(robot: Robot, recorded: JointAction, current: JointAction
 
 
 def _grown_causes(causes: Sequence[Cause], recorded: Sequence[float]) -> list[Cause]:
-    """The causes with a component grown beyond ``recorded``, each with its quantity's recorded value."""
+    """The causes with a component grown beyond ``recorded``.
+
+    Each carries its quantity's recorded value and the component that grew most, as the spec
+    stores both numbers (6 digits), which the message prints side by side.
+    """
     out = []
     for c in causes:
-        at = component_indices(c.discrepancy.quantity)
-        if any(increased(recorded[i], fingerprint(x)) for i, x in zip(at, c.components, strict=True)):
-            was = quantity_relative(c.discrepancy.quantity, [recorded[i] for i in at])
-            out.append(replace(c, recorded=fingerprint(was)))
+        quantity = c.discrepancy.quantity
+        at = component_indices(quantity)
+        grown = [(fingerprint(x) - recorded[i], name, fingerprint(x), recorded[i])
+                 for name, i, x in zip(QUANTITY_COMPONENTS[quantity], at, c.components, strict=True)
+                 if increased(recorded[i], fingerprint(x))]
+        if grown:
+            was = quantity_relative(quantity, [recorded[i] for i in at])
+            _, name, now, before = max(grown)
+            out.append(replace(c, recorded=fingerprint(was), grown=(name, now, before)))
     return out
 
 
