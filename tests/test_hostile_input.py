@@ -211,6 +211,33 @@ def test_runaway_xacro_output_is_stopped_at_the_size_limit(tmp_path, monkeypatch
         load_robot(path)
 
 
+# --------------------------------------------------------------------------- a robot without mass
+MASSLESS_ON_WORLD = ('<robot name="massless"><link name="world"/><joint name="fix" type="fixed">'
+                     '<parent link="world"/><child link="base"/></joint><link name="base"/></robot>')
+
+
+def test_a_massless_fixed_robot_has_finite_residuals_and_no_warning(tmp_path):
+    """No body carries mass: nothing moves and there is no CoM (pinocchio's centerOfMass divides
+    by the zero mass), so every residual is 0, not NaN, and identify writes its spec."""
+    import warnings
+
+    from typer.testing import CliRunner
+
+    from morphoid.cli.app import app
+    from morphoid.symmetry.identify import identify
+
+    path = tmp_path / "massless.urdf"
+    path.write_text(MASSLESS_ON_WORLD)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        group = identify(path)
+    assert [e.verification.residuals["com"] for e in group.elements] == [0.0] * group.order
+    assert all(np.isfinite(list(e.verification.residuals.values())).all() for e in group.elements)
+    result = CliRunner().invoke(app, ["identify", str(path), "-o", str(tmp_path / "massless.symmetry.yaml")])
+    assert result.exit_code == 0, result.output
+    assert load_spec(tmp_path / "massless.symmetry.yaml").order == group.order
+
+
 # --------------------------------------------------------------------------- the installed entry point
 def _morphoid(*args, cwd):
     exe = shutil.which("morphoid")

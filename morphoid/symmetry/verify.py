@@ -388,9 +388,11 @@ def _dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None):
     """(CoM, M_js, A_G joint columns, I_G, tau_g) at every configuration of ``qs``.
 
     ``tau_g`` is pinocchio's generalized gravity with ``gravity`` [m/s^2] (the model's own gravity
-    is restored afterwards); a fixed base has no A_G and I_G (zeros).
+    is restored afterwards); a fixed base has no A_G and I_G (zeros). Bodies without mass have no
+    CoM (zeros): pinocchio's ``centerOfMass`` divides by the mass and would give NaN.
     """
     model = robot.model
+    has_mass = moving_mass(robot) > 0
     data = data if data is not None else model.createData()
     js = slice(robot.v_js_offset(), model.nv)
     N = len(qs)
@@ -410,7 +412,7 @@ def _dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None):
                 momentum[k] = Ag[:, js]
                 composite[k] = data.Ig.inertia
                 coms[k] = data.com[0]
-            else:
+            elif has_mass:
                 coms[k] = pin.centerOfMass(model, data, q, False)
     finally:
         model.gravity = saved
@@ -421,9 +423,13 @@ def draw_samples(robot: Robot, n: int, seed: int) -> Samples:
     """``n`` random configurations (``random_configurations``, within limits) and their source quantities."""
     qs = random_configurations(robot, n, np.random.default_rng(seed))
     coms, mjs, momentum, composite, taus = _dynamics(robot, qs, GRAVITY)
+    return Samples(qs, coms, mjs, momentum, composite, taus, moving_mass(robot))
+
+
+def moving_mass(robot: Robot) -> float:
+    """[kg] of the bodies that move (pinocchio keeps a fixed base's own inertia on the universe)."""
     model = robot.model
-    mass = float(sum(model.inertias[j].mass for j in range(1, model.njoints)))
-    return Samples(qs, coms, mjs, momentum, composite, taus, mass)
+    return float(sum(model.inertias[j].mass for j in range(1, model.njoints)))
 
 
 def _relative(diff: np.ndarray, ref: np.ndarray, floor: float = 0.0) -> float:
