@@ -420,6 +420,39 @@ def test_cli_checks_every_robot_even_when_one_has_no_spec(tmp_path):
     assert "2 hold, 0 broken, 1 could not be checked" in result.stdout
 
 
+def _suggested_command(stderr: str) -> list[str]:
+    (line,) = stderr.splitlines()
+    assert "record one with: " in line, line
+    return shlex.split(line.split("record one with: ", 1)[1])
+
+
+def test_no_spec_hint_is_a_command_that_works(tmp_path, monkeypatch):
+    """The suggested identify carries the robot options the check was given, and runs."""
+    text = urdf_factory.biped().replace('<robot name="biped">',
+                                        '<robot name="biped" xmlns:xacro="http://www.ros.org/wiki/xacro">', 1)
+    (tmp_path / "legs.urdf.xacro").write_text(text.replace('<mass value="3.0"/>', '<mass value="$(arg pelvis_mass)"/>', 1))
+    (tmp_path / "my specs").mkdir()
+    monkeypatch.chdir(tmp_path)
+    check = ("legs.urdf.xacro", "--specs", "my specs", "--xacro-arg", "pelvis_mass:=3.0", "--min-order", "2")
+    result = invoke(*check)
+    assert result.exit_code == 2
+    command = _suggested_command(result.stderr)
+    assert command[:3] == ["morphoid", "identify", "legs.urdf.xacro"] and "pelvis_mass:=3.0" in command
+    assert runner.invoke(app, command[1:]).exit_code == 0
+    assert invoke(*check).exit_code == 0
+
+
+def test_no_spec_for_a_refused_description_gives_the_refusal_not_a_command(tmp_path):
+    """identify refuses a physically impossible inertia: the check says so instead of suggesting it."""
+    bad = urdf_factory.write(tmp_path, "bad", urdf_factory.biped(pelvis_ixy=1.0))
+    result = invoke(bad, "--specs", tmp_path)
+    assert result.exit_code == 2 and result.stderr.count("\n") == 1, result.stderr
+    assert "record one with" not in result.stderr and "identify cannot record one" in result.stderr
+    assert "pelvis" in result.stderr
+    identify_run = runner.invoke(app, ["identify", str(bad), "-o", str(tmp_path / "bad.symmetry.yaml")])
+    assert identify_run.exit_code == 2
+
+
 def test_cli_globs_pair_by_name(tmp_path, monkeypatch):
     (tmp_path / "urdf" / "legged").mkdir(parents=True)
     shutil.copy(bundled_robots()["solo12"].path, tmp_path / "urdf" / "legged" / "solo12.urdf")

@@ -7,6 +7,7 @@ that cannot be read or has no spec is reported, and the others are still checked
 from __future__ import annotations
 
 import glob
+import shlex
 import sys
 from pathlib import Path
 from typing import Annotated
@@ -99,8 +100,7 @@ def check(
             if specs is not None:
                 spec = specs / f"{spec_name(robot)}{SPEC_SUFFIX}"
                 if not spec.is_file():
-                    raise UsageError(f"no spec {spec} for {robot}; record one with: morphoid "
-                                     f"identify {robot} -o {spec}")
+                    raise UsageError(_no_spec(robot, spec, xacro_arg, package_dir))
                 expected = SymmetryGroup.load(spec)
             if morphosymm is not None:
                 result = check_morphosymm(robot, expect, document=morphosymm, tol=tol,
@@ -124,6 +124,24 @@ def check(
     else:
         _write(output, render(fmt, results, errors))
     raise typer.Exit(exit_code(results, errors))
+
+
+def _no_spec(robot: str, spec: Path, xacro_arg: list[str], package_dir: list[Path]) -> str:
+    """Why ``robot`` cannot be checked under --specs, and the command that records its spec.
+
+    The command (with the same robot options) is suggested only if the description loads: one
+    that identify refuses (an impossible inertia, an unsupported joint) gets that refusal instead.
+    """
+    from morphoid.robot.load import load_robot
+
+    try:
+        load_robot(robot, xacro_args=_xacro_args(xacro_arg), package_dirs=package_dir)
+    except MorphoidError as e:
+        return f"no spec {spec} for {robot}, and identify cannot record one: {e}"
+    options = [x for a in xacro_arg for x in ("--xacro-arg", a)]
+    options += [x for d in package_dir for x in ("--package-dir", str(d))]
+    return f"no spec {spec} for {robot}; record one with: " + shlex.join(
+        ["morphoid", "identify", robot, *options, "-o", str(spec)])
 
 
 def _morphosymm_document(expect: Path | None) -> dict | None:
