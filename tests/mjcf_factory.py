@@ -141,3 +141,57 @@ def _quat(rot: np.ndarray) -> list[float]:
 
     q = pin.Quaternion(rot)
     return [q.w, q.x, q.y, q.z]
+
+
+# --- robots with ball joints (no URDF twin: URDF has no ball joint) ---------------------------
+
+_HIP_COM = np.array([0.012, 0.021, -0.18])  # the front-left thigh, base axes [m]
+_HIP_INERTIA = np.array([[0.020, 0.001, 0.002], [0.001, 0.021, -0.003], [0.002, -0.003, 0.005]])
+_SHIN_COM = np.array([0.006, -0.004, -0.19])
+_SHIN_INERTIA = np.array([[0.010, 0.0005, 0.001], [0.0005, 0.011, 0.0002], [0.001, 0.0002, 0.002]])
+
+
+def ball_legged(legs: int = 2, *, tilted: bool = True, loops: str = "") -> str:
+    """A floating base with 2 (left/right: C2) or 4 (K4 = C2xC2) legs, each a ball hip and a knee.
+
+    Leg k is the front-left leg reflected by S_k = diag(sx, sy, 1): hip at (sx a, sy b, 0), CoMs
+    S c and inertias S I S. With ``tilted`` each thigh frame is turned (the front-left one by
+    (0.3, -0.2, 0.5) rad, leg k's by S_k Q S_k), so the ball rotations B = det(R) F_i^T R F_j of
+    the mirrors are not diagonal. ``loops`` is written into an ``<equality>`` as it is.
+    """
+    import pinocchio as pin
+
+    signs = [(1, 1), (1, -1)] if legs == 2 else [(1, 1), (1, -1), (-1, 1), (-1, -1)]
+    names = {(1, 1): "fl", (1, -1): "fr", (-1, 1): "hl", (-1, -1): "hr"}
+    q0 = pin.exp3(np.array([0.3, -0.2, 0.5])) if tilted else np.eye(3)
+    bodies = []
+    for sx, sy in signs:
+        S = np.diag([sx, sy, 1.0])
+        F = S @ q0 @ S  # proper: a rotation conjugated by a reflection
+        n = names[(sx, sy)] if legs == 4 else {1: "l", -1: "r"}[sy]
+        hip = S @ np.array([0.15 if legs == 4 else 0.0, 0.1, -0.05])
+
+        def local(x, F=F, S=S):
+            return F.T @ (S @ x)
+
+        def tensor(inertia, F=F, S=S):
+            t = F.T @ S @ inertia @ S @ F
+            return [t[0, 0], t[1, 1], t[2, 2], t[0, 1], t[0, 2], t[1, 2]]
+
+        knee_pos = local(np.array([0.0, 0.02, -0.4]))
+        bodies.append(
+            f'      <body name="{n}_thigh" pos="{_fmt(hip)}" quat="{_fmt(_quat(F))}">\n'
+            f'        <joint name="{n}_hip" type="ball"/>\n'
+            f'        <inertial pos="{_fmt(local(_HIP_COM))}" mass="1.5" '
+            f'fullinertia="{_fmt(tensor(_HIP_INERTIA))}"/>\n'
+            f'        <body name="{n}_shin" pos="{_fmt(knee_pos)}">\n'
+            f'          <joint name="{n}_knee" type="hinge" axis="{_fmt(local(np.array([0.0, 1.0, 0.0])))}" '
+            f'range="-1 1"/>\n'
+            f'          <inertial pos="{_fmt(local(_SHIN_COM))}" mass="0.8" '
+            f'fullinertia="{_fmt(tensor(_SHIN_INERTIA))}"/>\n'
+            f"        </body>\n      </body>")
+    equality = f"  <equality>\n{loops}\n  </equality>\n" if loops else ""
+    return (f'<mujoco model="ball{legs}">\n  <compiler angle="radian" autolimits="true"/>\n'
+            '  <worldbody>\n    <body name="pelvis" pos="0 0 1">\n      <freejoint/>\n'
+            '      <inertial pos="0 0 0" mass="5" diaginertia="0.1 0.08 0.05"/>\n'
+            + "\n".join(bodies) + f"\n    </body>\n  </worldbody>\n{equality}</mujoco>\n")

@@ -219,6 +219,7 @@ def test_closed_loops_and_couplings_are_reported(tmp_path):
     _, mjcf = write_twin(tmp_path, "biped_ref")
     text = mjcf.read_text().replace("</mujoco>", (
         '  <equality>\n    <connect body1="left_foot" body2="pelvis" anchor="0 0 0"/>\n'
+        '    <connect body1="right_foot" body2="pelvis" anchor="0 0 0"/>\n'
         '    <joint joint1="left_hip" joint2="right_hip"/>\n  </equality>\n</mujoco>'))
     mjcf.write_text(text)
     group = identify(mjcf)
@@ -228,19 +229,6 @@ def test_closed_loops_and_couplings_are_reported(tmp_path):
     assert any(w.startswith("equality joint") and "independent" in w for w in group.warnings)
 
 
-BALL = """<mujoco model="ball">
-  <worldbody>
-    <body name="base"><freejoint/><inertial pos="0 0 0" mass="2" diaginertia="0.1 0.1 0.1"/>
-      <body name="arm" pos="0.2 0 0">
-        <joint name="shoulder" type="ball"/>
-        <inertial pos="0.1 0 0" mass="0.5" diaginertia="0.01 0.01 0.01"/>
-      </body>
-    </body>
-  </worldbody>
-</mujoco>
-"""
-
-
 def _bad(body: str, extra: str = "") -> str:
     return (f'<mujoco model="bad">{extra}<worldbody><body name="base"><freejoint/>'
             '<inertial pos="0 0 0" mass="2" diaginertia="0.1 0.1 0.1"/>'
@@ -248,7 +236,6 @@ def _bad(body: str, extra: str = "") -> str:
 
 
 INVALID = {
-    "ball": (BALL, 'joint "shoulder" (line 5): is a ball (spherical) joint'),
     "negative mass": (_bad('<body name="leg"><joint name="j"/><inertial pos="0 0 0" mass="-1" '
                            'diaginertia="0.1 0.1 0.1"/></body>'),
                       'body "leg" (line 2): mass is -1 kg'),
@@ -301,8 +288,9 @@ def test_invalid_mjcf_is_one_line_naming_file_and_element(tmp_path, case):
 
 
 def test_unsupported_features_are_their_own_class(tmp_path):
-    path = tmp_path / "ball.xml"
-    path.write_text(BALL)
+    path = tmp_path / "two_joints.xml"
+    path.write_text(_bad('<body name="leg"><joint name="a"/><joint name="b" axis="1 0 0"/>'
+                         '<geom size="0.1"/></body>'))
     with pytest.raises(UnsupportedDescription):
         load_robot(path)
 
@@ -322,7 +310,7 @@ MENAGERIE = {  # file -> (group label, an element it must contain), or the refus
     "unitree_g1/g1.xml": ("C2", "s_xz"),
     "franka_emika_panda/panda.xml": ("C1", "e"),  # r180_z maps joint1's limits outside
     "bitcraze_crazyflie_2/cf2.xml": ("C2xC2xC2", "s_xz"),
-    "agility_cassie/cassie.xml": "ball (spherical) joint",
+    "agility_cassie/cassie.xml": ("C2", "s_xz"),  # ball joints, closed loops mapped onto each other
 }
 requires_menagerie = pytest.mark.skipif(shared_mjcf_dir() is None,
                                         reason="../shared/robots/mjcf is absent")

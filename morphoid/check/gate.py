@@ -211,8 +211,9 @@ def translate_action(action: JointAction, recorded_names: Sequence[str],
     current_index = {name: i for i, name in enumerate(current_names)}
     rows = [index[name] for name in current_names]
     perm = np.array([current_index[recorded_names[int(action.perm[i])]] for i in rows], dtype=int)
+    balls = {current_index[recorded_names[k]]: B for k, B in action.balls.items()}
     return JointAction(perm=perm, sign=np.asarray(action.sign, dtype=float)[rows],
-                       offset=np.asarray(action.offset, dtype=float)[rows])
+                       offset=np.asarray(action.offset, dtype=float)[rows], balls=balls)
 
 
 def _worst(residuals: dict[str, float]) -> tuple[str, float]:
@@ -227,6 +228,9 @@ def _joint_map_changes(robot: Robot, recorded: JointAction, current: JointAction
     def term(action, i):
         sign = "+" if action.sign[i] > 0 else "-"
         offset = action.offset[i]
+        if i in action.balls:  # a ball joint: its rotation B instead of a sign
+            rows = "; ".join(" ".join(f"{x:.3g}" for x in row) for row in action.balls[i] + 0.0)
+            return f"B[{rows}] {names[int(action.perm[i])]}"
         return f"{sign}{names[int(action.perm[i])]}" + (f"{offset:+.4g}" if abs(offset) > 1e-9 else "")
 
     changes = []

@@ -12,7 +12,8 @@ Arrays (``|G|`` elements in the order of ``group.elements``, n joints, nq positi
   ``(I - rep_Q_js[g]) q*`` to the digit where a common fixed point q* exists, see
   :func:`fixed_point_consistent_offsets`), ``periodic_Q_js`` (nq, angles modulo 2 pi),
   ``coordinates_Q_js``
-- ``rep_TqQ_js`` (|G| x n x n), ``coordinates_TqQ_js`` (joint names)
+- ``rep_TqQ_js`` (|G| x n x n, n joint velocities: 3 per ball joint), ``coordinates_TqQ_js``
+  (joint names; ``<joint>.wx|wy|wz`` for a ball joint)
 - for X in Q_js, TqQ_js: ``T_X`` (orthogonal, rows grouped by subspace, ``x_iso = T_X @ x``),
   ``dims_X``, ``irreps_X``, ``kinds_X``, ``multiplicities_X``, ``descriptions_X``
 - ``rep_R3``, ``rep_R3_pseudo``, and when the robot has branches ``rep_legs``, ``legs``
@@ -156,7 +157,7 @@ def load_artifacts(yaml_path: str | Path) -> dict[str, np.ndarray]:
 
 def _check_arrays(arrays: dict[str, np.ndarray], group: SymmetryGroup, where: str, fix: str) -> None:
     """The NPZ's arrays belong to this spec: its elements, its joints, finite numbers."""
-    order, n = group.order, len(group.robot.joints)
+    order, n = group.order, len(group.robot.velocity_coordinates)
     expected = {"element_names": (order,), "R": (order, 3, 3), "rep_TqQ_js": (order, n, n),
                 "T_TqQ_js": (n, n), "cayley": (order, order)}
     for name, shape in expected.items():

@@ -215,6 +215,11 @@ def plan_export(group: SymmetryGroup, subgroup: list[str] | None = None) -> Expo
         raise ExportError(f"{robot} has no joints: a MorphoSymm config is a joint-space "
                           "representation (permutation_Q_js per generator), so there is nothing "
                           "to export")
+    balls = [n for n, kind, _, _ in group.robot.joints if kind == "ball"]
+    if balls:
+        raise ExportError(f"{robot} has ball joints ({', '.join(balls)}): a MorphoSymm config maps "
+                          "each joint coordinate by a sign, while a ball joint's quaternion and "
+                          "angular velocity turn by a 3x3 rotation, so it cannot be written")
     target = restrict(group, subgroup) if subgroup is not None else group
     obstacles = []
     for conv, members, gens in _expressible(target):

@@ -23,7 +23,7 @@ from morphoid._version import GENERATOR
 from morphoid.errors import ArtifactError, RobotMismatch, RobotNotFound, SpecError
 from morphoid.io.atomic import atomic_write
 from morphoid.robot.model import JointInfo
-from morphoid.symmetry.action import joint_space_affine
+from morphoid.symmetry.action import joint_space_affine, signed_permutation
 from morphoid.symmetry.branches import BranchType
 from morphoid.symmetry.elements import Rejection, SymmetryElement
 from morphoid.symmetry.group import BodyClass, RobotInfo, SymmetryGroup
@@ -99,6 +99,35 @@ def _fingerprint(components) -> list[float]:
     return [0.0 if x < 1e-12 else float(f"{min(float(x), 1e300):.6g}") for x in components]
 
 
+def _joint_space(action: JointAction, joint_names: list[str]) -> dict:
+    """An element's joint-space map; ``ball`` (only with ball joints): image joint -> its B.
+
+    (g.v)_i = B_i v[perm_i] and (g.Q)_i = B_i Q[perm_i] B_i^T for a ball joint i, whose sign is
+    1 and offset 0 (:mod:`morphoid.symmetry.joint_action`).
+    """
+    out = {"perm": [int(p) for p in action.perm], "sign": [int(s) for s in action.sign],
+           "offset": [_float(o) for o in action.offset]}
+    if action.balls:
+        out["ball"] = {joint_names[i]: _matrix(B) for i, B in sorted(action.balls.items())}
+    return out
+
+
+def _balls(joint_space: dict, joint_names: list[str], where: str) -> dict[int, np.ndarray]:
+    """The ``ball`` record back to image joint index -> B, each a rotation, one per ball joint."""
+    out = {}
+    for name, B in joint_space.get("ball", {}).items():
+        if name not in joint_names:
+            raise SpecError(f"{where}/ball: joint {name!r} is not in joints; regenerate it with "
+                            "morphoid identify")
+        B = np.array(B, dtype=float)
+        _check_isometry(B, f"{where}/ball/{name}")
+        if np.linalg.det(B) < 0:
+            raise SpecError(f"{where}/ball/{name} is a reflection; a ball joint's rotation maps by a "
+                            "proper rotation: regenerate the spec with morphoid identify")
+        out[joint_names.index(name)] = B
+    return out
+
+
 def to_document(group: SymmetryGroup) -> dict:
     """The spec as plain data (what YAML and ``--json`` print)."""
     r = group.robot
@@ -107,9 +136,7 @@ def to_document(group: SymmetryGroup) -> dict:
         v = e.verification
         elements.append({
             "name": e.name, "description": e.words, "R": _matrix(e.R),
-            "joint_space": {"perm": [int(p) for p in e.action.perm],
-                            "sign": [int(s) for s in e.action.sign],
-                            "offset": [_float(o) for o in e.action.offset]},
+            "joint_space": _joint_space(e.action, r.joint_names),
             "status": e.status,
             "preserves_gravity": bool(v.preserves_gravity),
             "feasible_limits": bool(v.feasible_limits),
@@ -179,6 +206,12 @@ def _check_consistency(doc: dict, where: str) -> None:
     if twice:
         raise SpecError(f"{where}: joints: joint {twice[0]!r} is listed twice; {regenerate}")
     n_js = len(doc["joints"])
+    for j in doc["joints"]:
+        sizes = (j["nq"], j["nv"])
+        if sizes != (4, 3) if j["type"] == "ball" else sizes not in ((1, 1), (2, 1)):
+            raise SpecError(f"{where}: joints: joint {j['name']!r} is {j['type']} with nq {j['nq']} and "
+                            f"nv {j['nv']}; a ball joint has nq 4 and nv 3, every other joint nq 1 or 2 "
+                            f"and nv 1; {regenerate}")
     g = doc["group"]
     order = g["order"]
     if len(g["elements"]) != order or len(g["cayley"]) != order:
@@ -201,6 +234,12 @@ def _check_consistency(doc: dict, where: str) -> None:
         if sorted(js["perm"]) != list(range(n_js)):
             raise SpecError(f"{where}: group/elements/{e['name']}/joint_space/perm is not a "
                             f"permutation of 0..{n_js - 1}; {regenerate}")
+        kinds = [j["type"] for j in doc["joints"]]
+        balls = sorted(js.get("ball", {}))
+        if balls != sorted(n for n, k in zip(names, kinds) if k == "ball") or any(
+                (kinds[p] == "ball") != (kinds[i] == "ball") for i, p in enumerate(js["perm"])):
+            raise SpecError(f"{where}: group/elements/{e['name']}/joint_space: its perm or its ball "
+                            f"record does not map each ball joint onto a ball joint; {regenerate}")
     for b in doc.get("branches", []):
         unknown = [n for n in b["instances"] if n not in names]
         if unknown:
@@ -298,7 +337,8 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
     for e in doc["group"]["elements"]:
         js = e["joint_space"]
         action = JointAction(perm=np.array(js["perm"], dtype=int), sign=np.array(js["sign"], dtype=float),
-                             offset=np.array(js["offset"], dtype=float))
+                             offset=np.array(js["offset"], dtype=float),
+                             balls=_balls(js, info.joint_names, f"{where}: group/elements/{e['name']}/joint_space"))
         check = Verification(
             residuals=dict(e["residuals"]), preserves_gravity=e["preserves_gravity"],
             feasible_limits=e["feasible_limits"], limit_mismatch=e.get("limit_mismatch", 0.0),
@@ -469,27 +509,26 @@ def _check_artifact_names(group: SymmetryGroup, npz_path: Path, data: bytes, fix
 
     try:
         with np.load(io.BytesIO(data), allow_pickle=False) as archive:
-            joints = [str(x) for x in archive["coordinates_TqQ_js"]]
+            coordinates = [str(x) for x in archive["coordinates_TqQ_js"]]
             elements = [str(x) for x in archive["element_names"]]
             stored = {name: archive[name] for name in ("R", "rep_TqQ_js") if name in archive.files}
     except (KeyError, ValueError, OSError, EOFError, zipfile.BadZipFile) as e:
         raise ArtifactError(f"{npz_path}: not an NPZ of plain arrays with the spec's names "
                             f"({type(e).__name__}: {e}); {fix}") from e
-    if joints != list(group.robot.joint_names):
-        k = next((i for i, (a, b) in enumerate(zip(joints, group.robot.joint_names)) if a != b),
-                 min(len(joints), len(group.robot.joint_names)))
+    expected_coordinates = group.robot.velocity_coordinates
+    if coordinates != expected_coordinates:
+        k = next((i for i, (a, b) in enumerate(zip(coordinates, expected_coordinates)) if a != b),
+                 min(len(coordinates), len(expected_coordinates)))
         raise ArtifactError(f"{npz_path}: its joints differ from the spec's (joint {k}: "
-                            f"{(joints[k:k + 1] or ['none'])[0]!r} in the NPZ, "
-                            f"{(list(group.robot.joint_names)[k:k + 1] or ['none'])[0]!r} in the YAML); {fix}")
+                            f"{(coordinates[k:k + 1] or ['none'])[0]!r} in the NPZ, "
+                            f"{(expected_coordinates[k:k + 1] or ['none'])[0]!r} in the YAML); {fix}")
     if elements != list(group.names):
         raise ArtifactError(f"{npz_path}: its elements differ from the spec's; {fix}")
     # The YAML is what consumers act with; the NPZ must hold the same maps (an edited R or sign in
     # the YAML keeps both files well formed and their hashes right, but they no longer agree).
-    n = len(group.robot.joints)
     expected = {"R": np.array([e.R for e in group.elements], dtype=float),
-                "rep_TqQ_js": np.zeros((group.order, n, n))}
-    for k, e in enumerate(group.elements):  # (rho v)_i = sign_i v[perm_i]
-        expected["rep_TqQ_js"][k, np.arange(n), np.asarray(e.action.perm, dtype=int)] = e.action.sign
+                "rep_TqQ_js": np.array([signed_permutation(e.action) for e in group.elements]).reshape(
+                    group.order, len(expected_coordinates), len(expected_coordinates))}
     for name, values in expected.items():
         array = stored.get(name)
         if array is None or array.shape != values.shape or not np.allclose(array, values, rtol=0,

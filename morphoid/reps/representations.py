@@ -9,7 +9,10 @@ augmentation: every quantity a user transforms has a representation ``rho: G -> 
   ``(g.q)_i = sign_i q[perm_i] + offset_i``; a continuous joint stored as ``(cos t, sin t)`` gets
   the block ``[[cos o, -s sin o], [sin o, s cos o]]`` and no offset. Revolute angles compare
   modulo 2 pi (``periodic``); the isotypic decomposition is that of the linear part ``A_g``.
-- ``TqQ_js``: joint velocities, accelerations and torques, ``(g.v)_i = sign_i v[perm_i]``.
+  A ball joint's quaternion ``(x, y, z, w)`` gets the block ``diag(B, 1)`` (its rotation Q maps
+  to ``B Q B^T``, :mod:`morphoid.symmetry.joint_action`).
+- ``TqQ_js``: joint velocities, accelerations and torques, ``(g.v)_i = sign_i v[perm_i]``; a
+  ball joint's angular velocity (3 coordinates) gets the block ``B``.
 - ``R3``: vectors, ``R_g``; ``R3_pseudo``: pseudo-vectors (angular velocity and momentum),
   ``det(R_g) R_g``; ``E3``: homogeneous points ``[p; 1]``, ``diag(R_g, 1)``.
 - ``base_twist``: the base twist ``(v, w)`` in the base frame, ``diag(R_g, det(R_g) R_g)``. The base
@@ -265,9 +268,11 @@ def _joint_positions(group: SymmetryGroup, name: str) -> Representation:
 @named("TqQ_js")
 def _joint_velocities(group: SymmetryGroup, name: str) -> Representation:
     fg, joints = group.finite_group, group.robot.joints
+    nv = sum(int(j[3]) for j in joints)  # a ball joint has three velocity coordinates
     matrices = np.array([signed_permutation(e.action) for e in group.elements])
-    matrices = matrices.reshape(fg.order, len(joints), len(joints))
-    return _linear(name, fg, matrices, tuple(j[0] for j in joints), _joint_owners(group))
+    matrices = matrices.reshape(fg.order, nv, nv)
+    owners = [o for j, o in zip(joints, _joint_owners(group)) for _ in range(int(j[3]))]
+    return _linear(name, fg, matrices, tuple(group.robot.velocity_coordinates), owners)
 
 
 @named("R3")
@@ -395,7 +400,8 @@ def _joint_space_positions(group: SymmetryGroup) -> Representation:
     pairs = [(_snap(A), b) for A, b in pairs]
     coordinates, periodic, owners = [], [], []
     for (name, kind, nq, _), owner in zip(joints, _joint_owners(group)):
-        names = [f"{name}.cos", f"{name}.sin"] if kind == "continuous" else [name]
+        names = ([f"{name}.cos", f"{name}.sin"] if kind == "continuous" else
+                 [f"{name}.q{c}" for c in "xyzw"] if kind == "ball" else [name])
         coordinates += names
         periodic += [kind == "revolute"] * int(nq)
         owners += [owner] * int(nq)

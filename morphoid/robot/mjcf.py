@@ -28,13 +28,14 @@ import pinocchio as pin
 from lxml import etree
 
 from morphoid.errors import DescriptionError, RobotNotFound, UnsupportedDescription
-from morphoid.robot.model import LinkInertial, Robot, robot_from_model
+from morphoid.robot.model import LinkInertial, LoopConstraint, Robot, robot_from_model
 
 __all__ = [
     "MjcfBody",
     "MjcfDescription",
     "MjcfJoint",
     "build_mjcf_robot",
+    "loop_constraints",
     "read_mjcf",
 ]
 
@@ -301,7 +302,20 @@ def build_mjcf_robot(description: MjcfDescription, *, name: str, source: str,
     robot = robot_from_model(model, name=name, source=source, sha256=description.sha256,
                              floating=floating, source_lines=description.source_lines)
     return dataclasses.replace(robot, link_inertials=_body_inertials(model, description),
-                               source_format="mjcf")
+                               source_format="mjcf", loops=loop_constraints(description))
+
+
+def loop_constraints(description: MjcfDescription) -> tuple[LoopConstraint, ...]:
+    """The ``<equality connect|weld>`` between bodies (site-based ones, and those whose body1 is
+    the world, are not read); body2 "world" or absent is the world ("")."""
+    out = []
+    for tag, attrs, line in description.equalities:
+        if tag in ("connect", "weld") and attrs.get("body1", "world") != "world":
+            anchor = (_floats(attrs.get("anchor")) or (0.0, 0.0, 0.0)) if tag == "connect" else ()
+            body2 = attrs.get("body2", "world")
+            out.append(LoopConstraint(tag, attrs["body1"], "" if body2 == "world" else body2,
+                                      tuple(float(x) for x in (*anchor, 0.0, 0.0, 0.0)[:3]), line))
+    return tuple(out)
 
 
 def _set_limits(model: pin.Model, description: MjcfDescription) -> None:

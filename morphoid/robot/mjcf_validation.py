@@ -7,12 +7,16 @@ there), each naming the MJCF element and its line:
   negative masses, an impossible inertia on a significant body, a joint that moves no mass, and
   a body whose inertia MuJoCo would compute from a mesh (pinocchio reads no mesh and silently
   gives such a body 1 kg and a unit inertia);
-- ``unsupported``: ball joints, several joints in one body, a free joint below the root body,
+- ``unsupported``: several joints in one body, a free joint below the root body,
   several free bodies, ``<include>``/``<frame>``/``<replicate>``/``<attach>``;
 - ``warning``: closed kinematic loops (``<equality connect|weld>``: morphoid analyses the tree
-  with the loops cut and does not check that an element maps one constraint onto another) and
-  joint couplings (``<equality joint|tendon>``, treated as independent joints, as mimic joints
-  in a URDF).
+  with the loops cut; :mod:`morphoid.symmetry.loops` then checks which elements map the
+  ``connect`` constraints onto each other), joint couplings (``<equality joint|tendon>``,
+  treated as independent joints, as mimic joints in a URDF) and the range of a limited ball
+  joint (a cone about its reference, not compared between a joint and its image).
+
+Ball joints are supported (:mod:`morphoid.symmetry.joint_action`): pinocchio reads them as
+spherical joints, a unit quaternion and an angular velocity.
 """
 
 from __future__ import annotations
@@ -96,9 +100,9 @@ def _check_body(body: MjcfBody, description: MjcfDescription, total: float, prob
                                         'one of hinge, slide, ball, free'))
             continue
         if joint.type == "ball":
-            problems.append(Problem(jl, "is a ball (spherical) joint, which morphoid does not "
-                                        "support yet (hinge and slide joints below one free "
-                                        "joint)", UNSUPPORTED))
+            if joint.limited:
+                problems.append(Problem(jl, "is a limited ball joint; morphoid does not compare "
+                                            "its range (a cone) with its image's", WARNING))
             continue
         if joint.type == "free":
             continue
@@ -252,14 +256,20 @@ def _check_moving_mass(bodies, masses: dict[str, float | None], problems) -> Non
 
 
 def _check_equalities(description: MjcfDescription, problems) -> None:
+    bodies = {b.name for b in description.bodies} | {"world"}
     for tag, attrs, line in description.equalities:
-        if tag in ("connect", "weld"):
+        unknown = [attrs[k] for k in ("body1", "body2") if k in attrs and attrs[k] not in bodies]
+        if tag in ("connect", "weld") and unknown:
+            problems.append(Problem(f"equality {tag} (line {line})",
+                                    f'names body "{unknown[0]}", which the file does not have; '
+                                    "name a <body> of the file"))
+        elif tag in ("connect", "weld"):
             pair = " and ".join(f'"{attrs[k]}"' for k in ("body1", "body2", "site1", "site2")
                                 if k in attrs)
             problems.append(Problem(f"equality {tag} (line {line})",
                                     f"closes a kinematic loop between {pair or 'two bodies'}; "
-                                    "morphoid analyses the kinematic tree with the loop cut and "
-                                    "does not check that a symmetry maps the loop constraints "
+                                    "morphoid analyses the kinematic tree with the loop cut, and "
+                                    "checks that each symmetry maps the loop constraints "
                                     "onto each other", WARNING))
         elif tag in ("joint", "tendon"):
             pair = " and ".join(f'"{attrs[k]}"' for k in ("joint1", "joint2", "tendon1",

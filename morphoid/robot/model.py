@@ -22,12 +22,14 @@ from lxml import etree
 from morphoid.errors import UnsupportedDescription
 
 REVOLUTE, CONTINUOUS, PRISMATIC = "revolute", "continuous", "prismatic"
+BALL = "ball"  # spherical: q a unit quaternion (x, y, z, w), v the angular velocity in the child frame
 
 _PIN_TYPES = {
     "RX": REVOLUTE, "RY": REVOLUTE, "RZ": REVOLUTE, "RevoluteUnaligned": REVOLUTE,
     "RUBX": CONTINUOUS, "RUBY": CONTINUOUS, "RUBZ": CONTINUOUS,
     "RevoluteUnboundedUnaligned": CONTINUOUS,
     "PX": PRISMATIC, "PY": PRISMATIC, "PZ": PRISMATIC, "PrismaticUnaligned": PRISMATIC,
+    "Spherical": BALL,
 }
 
 
@@ -43,20 +45,40 @@ class LinkInertial:
 
 @dataclass(frozen=True)
 class Joint:
-    """An actuated 1-dof joint, in pinocchio's joint-space order."""
+    """An actuated joint, in pinocchio's joint-space order: 1 dof, or 3 for a ball joint."""
 
     name: str
-    type: str  # revolute | continuous | prismatic
+    type: str  # revolute | continuous | prismatic | ball
     pin_id: int
     idx_q: int  # index in the full configuration vector
     idx_v: int  # index in the full velocity vector
-    nq: int  # 1, or 2 for continuous joints stored as (cos, sin)
-    nv: int
+    nq: int  # 1, 2 for continuous joints stored as (cos, sin), 4 for a ball's quaternion
+    nv: int  # 1, or 3 for a ball joint
     parent: int  # index of the parent joint in Robot.joints, -1 for the base
-    axis_local: np.ndarray  # (3,) unit axis in the joint frame
+    axis_local: np.ndarray  # (3,) unit axis in the joint frame; zero for a ball joint (a point)
     lower: float
     upper: float
     links: tuple[str, ...]  # URDF links moved rigidly by this joint (first: the child link)
+
+
+@dataclass(frozen=True)
+class LoopConstraint:
+    """A constraint closing a kinematic loop (MJCF ``<equality connect|weld>``), cut from the tree.
+
+    ``body2`` is "" for the world. ``anchor`` [m] is the connect point in ``body1``'s frame (zero
+    for a weld, whose relative pose is not compared).
+    """
+
+    kind: str  # connect | weld
+    body1: str
+    body2: str
+    anchor: tuple[float, float, float]
+    line: int
+
+    @property
+    def label(self) -> str:
+        """How messages name it: 'equality connect (line 12) "a"-"b"'."""
+        return f'equality {self.kind} (line {self.line}) "{self.body1}"-"{self.body2 or "world"}"'
 
 
 class JointInfo(NamedTuple):
@@ -67,7 +89,7 @@ class JointInfo(NamedTuple):
     """
 
     name: str
-    type: str  # revolute | continuous | prismatic
+    type: str  # revolute | continuous | prismatic | ball
     nq: int
     nv: int
 
@@ -87,6 +109,7 @@ class Robot:
     source_lines: dict[tuple[str, str], int] = field(default_factory=dict, repr=False)
     warnings: tuple[str, ...] = ()
     source_format: str = "urdf"  # urdf (also from xacro) | mjcf
+    loops: tuple[LoopConstraint, ...] = ()  # closed loops the tree leaves out (MJCF equalities)
 
     @property
     def base_pin_id(self) -> int:
@@ -95,8 +118,18 @@ class Robot:
 
     @property
     def n_js(self) -> int:
-        """Number of actuated joints (the dimension of the joint-space velocity, nv_js)."""
+        """Number of actuated joints (nv_js too, unless there are ball joints)."""
         return len(self.joints)
+
+    @property
+    def nv_js(self) -> int:
+        """Dimension of the joint-space velocity vector (a ball joint counts three times)."""
+        return sum(j.nv for j in self.joints)
+
+    @property
+    def has_ball_joints(self) -> bool:
+        """Whether some joint is a ball (spherical) joint, read from an MJCF file."""
+        return any(j.type == BALL for j in self.joints)
 
     @property
     def nq_js(self) -> int:
@@ -303,7 +336,8 @@ def robot_from_model(
         if jtype is None:
             raise UnsupportedDescription(
                 source, [(f'joint "{model.names[jid]}"', f"joint type {short} is not supported "
-                          "(morphoid handles revolute, continuous and prismatic joints)")]
+                          "(morphoid handles revolute, continuous and prismatic joints, and "
+                          "ball joints from MJCF)")]
             )
         parent = model.parents[jid]
         if parent not in index_of_pin:
@@ -312,11 +346,12 @@ def robot_from_model(
             )
         motion = np.asarray(data.joints[jid].S).reshape(6, -1)[:, 0]
         axis = motion[3:] if jtype != PRISMATIC else motion[:3]
+        axis = np.zeros(3) if jtype == BALL else axis / np.linalg.norm(axis)
         lo = float(model.lowerPositionLimit[jm.idx_q]) if jm.nq == 1 else -np.inf
         hi = float(model.upperPositionLimit[jm.idx_q]) if jm.nq == 1 else np.inf
         joints.append(Joint(
             name=model.names[jid], type=jtype, pin_id=jid, idx_q=jm.idx_q, idx_v=jm.idx_v,
-            nq=jm.nq, nv=jm.nv, parent=index_of_pin[parent], axis_local=axis / np.linalg.norm(axis),
+            nq=jm.nq, nv=jm.nv, parent=index_of_pin[parent], axis_local=axis,
             lower=lo, upper=hi, links=tuple(links_of.get(jid, ())),
         ))
         index_of_pin[jid] = len(joints) - 1

@@ -3,6 +3,9 @@
 Joint space (spec convention): (g.q)_i = sign_i q[perm_i] + offset_i and (g.v)_i = sign_i v[perm_i].
 A continuous joint is stored by pinocchio as (cos t, sin t); the action t -> s t + o is then the
 2x2 block [[cos o, -s sin o], [sin o, s cos o]] applied to the (cos, sin) pair of the source joint.
+A ball joint i carries a rotation B_i instead of a sign (``JointAction.balls``): its angular
+velocity maps by B_i (a 3x3 block of rho), its rotation Q by B_i Q B_i^T, which on the quaternion
+(x, y, z, w) is linear: the vector part turns by B_i, w stays (the 4x4 block diag(B_i, 1)).
 
 Floating base (X_B -> X_g X_B X_g^-1 with X_g = (R, 0)): position p -> R p, orientation
 R_B -> R R_B R^T, and in the base frame the linear velocity maps by R and the angular velocity,
@@ -16,15 +19,28 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
-from morphoid.robot.model import CONTINUOUS, Joint, JointInfo, Robot
+from morphoid.robot.model import BALL, CONTINUOUS, Joint, JointInfo, Robot
 from morphoid.symmetry.joint_action import JointAction
 
 
 def signed_permutation(action: JointAction) -> np.ndarray:
-    """rho_TqQ(g): the (n, n) matrix with (rho v)_i = sign_i v[perm_i]."""
+    """rho_TqQ(g): the (nv_js, nv_js) matrix with (rho v)_i = sign_i v[perm_i].
+
+    A ball joint i (in ``action.balls``) has three velocity coordinates and the block B_i.
+    """
     n = len(action.perm)
-    rho = np.zeros((n, n))
-    rho[np.arange(n), action.perm] = action.sign
+    if not action.balls:
+        rho = np.zeros((n, n))
+        rho[np.arange(n), action.perm] = action.sign
+        return rho
+    starts = np.cumsum([0] + [3 if i in action.balls else 1 for i in range(n)])
+    rho = np.zeros((starts[-1], starts[-1]))
+    for i in range(n):
+        r, c = starts[i], starts[int(action.perm[i])]
+        if i in action.balls:
+            rho[r:r + 3, c:c + 3] = action.balls[i]
+        else:
+            rho[r, c] = action.sign[i]
     return rho
 
 
@@ -39,7 +55,9 @@ def joint_space_affine(joints: Sequence[Joint | JointInfo], action: JointAction)
     for i, joint in enumerate(joints):
         src, s, o = int(action.perm[i]), float(action.sign[i]), float(action.offset[i])
         r, c = starts[i], starts[src]
-        if joint.type == CONTINUOUS:
+        if joint.type == BALL:
+            A[r:r + 3, c:c + 3], A[r + 3, c + 3] = action.balls[i], 1.0
+        elif joint.type == CONTINUOUS:
             A[r:r + 2, c:c + 2] = [[np.cos(o), -s * np.sin(o)], [np.sin(o), s * np.cos(o)]]
         else:
             A[r, c], b[r] = s, o

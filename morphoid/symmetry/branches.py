@@ -2,7 +2,7 @@
 
 A *branch* is the subtree of joints rooted at a child joint of the base. Two subtrees have the same
 *type* when their trees are isomorphic joint by joint: same joint kinds (revolute and continuous
-count as one kind, rotations; prismatic is another) and recursively the same children. Types are
+count as one kind, rotations; prismatic is another; ball joints a third) and recursively the same children. Types are
 purely structural; whether instances really are copies of each other (masses, lengths, inertias)
 is what verification decides, so a wrong inertia on one leg is reported, not silently re-typed.
 """
@@ -12,12 +12,12 @@ from __future__ import annotations
 import weakref
 from dataclasses import dataclass
 
-from morphoid.robot.model import PRISMATIC, Robot
+from morphoid.robot.model import BALL, PRISMATIC, Robot
 
 
 def joint_kind(joint_type: str) -> str:
-    """Kind used for structural matching: 'R' (revolute or continuous) or 'P' (prismatic)."""
-    return "P" if joint_type == PRISMATIC else "R"
+    """Kind used for structural matching: 'R' (revolute or continuous), 'P' (prismatic), 'S' (ball)."""
+    return {PRISMATIC: "P", BALL: "S"}.get(joint_type, "R")
 
 
 def subtree_signatures(robot: Robot) -> tuple[tuple, ...]:

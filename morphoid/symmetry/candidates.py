@@ -30,7 +30,7 @@ import numpy as np
 from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.errors import LimitError
 from morphoid.robot.kinematics import Pose, joint_anchors
-from morphoid.robot.model import Robot
+from morphoid.robot.model import BALL, Robot
 from morphoid.symmetry.branches import subtree, subtree_signatures
 
 PAIR_TOL = 0.05  # anchor matching tolerance, fraction of the robot's length scale L
@@ -70,7 +70,8 @@ def base_features(robot: Robot, p0: Pose, L: float) -> list[Feature]:
         label = labels[signatures[j]]
         if np.linalg.norm(anchors[j + 1]) > 1e-6 * L:
             features.append(Feature(anchors[j + 1], label, False))
-        features.append(Feature(p0.axes[j + 1], label + "/axis", True))
+        if robot.joints[j].type != BALL:  # a ball joint is a point: it has no axis
+            features.append(Feature(p0.axes[j + 1], label + "/axis", True))
     if np.linalg.norm(p0.coms[0]) > 1e-3 * L and p0.masses[0] > 0:
         features.append(Feature(p0.coms[0], "com", False))
     return features

@@ -2,7 +2,8 @@
 
 An element g is a pair (R_g, joint action). Composition (g h).q = g.(h.q) gives, for the joint
 part, perm = perm_h[perm_g], sign = sign_g * sign_h[perm_g], offset = sign_g * offset_h[perm_g] +
-offset_g, with offsets of revolute joints compared modulo 2 pi.
+offset_g, with offsets of revolute joints compared modulo 2 pi; a ball joint's rotation composes
+like its sign, B = B_g B_h[perm_g].
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from morphoid._numerics import wrap_angle, wrap_offsets
-from morphoid.robot.model import PRISMATIC, Robot
+from morphoid.robot.model import BALL, PRISMATIC, Robot
 from morphoid.symmetry.joint_action import JointAction
 from morphoid.symmetry.verify import Discrepancy, Verification, preserves_gravity
 
@@ -27,7 +28,16 @@ def compose(robot: Robot, g: tuple[np.ndarray, JointAction], h: tuple[np.ndarray
     perm = ah.perm[ag.perm]
     sign = ag.sign * ah.sign[ag.perm]
     offset = ag.sign * ah.offset[ag.perm] + ag.offset
-    return Rg @ Rh, JointAction(perm=perm, sign=sign, offset=wrap_offsets(offset, _angular(robot), snap=1e-9))
+    eye = np.eye(3)  # a joint action built without its ball rotations acts by the identity
+    balls = {i: ag.balls.get(i, eye) @ ah.balls.get(int(ag.perm[i]), eye)
+             for i, joint in enumerate(robot.joints) if joint.type == BALL}
+    return Rg @ Rh, JointAction(perm=perm, sign=sign, offset=wrap_offsets(offset, _angular(robot), snap=1e-9), balls=balls)
+
+
+def same_balls(a: JointAction, b: JointAction, atol: float = 1e-6) -> bool:
+    """Equal ball-joint rotations (both empty without ball joints)."""
+    return a.balls.keys() == b.balls.keys() and all(
+        np.allclose(B, b.balls[i], atol=atol) for i, B in a.balls.items())
 
 
 def _angular(robot: Robot) -> np.ndarray:
@@ -40,7 +50,7 @@ def same_element(a: tuple[np.ndarray, JointAction], b: tuple[np.ndarray, JointAc
     (Ra, aa), (Rb, ab) = a, b
     if not np.allclose(Ra, Rb, atol=atol) or not np.array_equal(aa.perm, ab.perm):
         return False
-    if not np.array_equal(aa.sign, ab.sign):
+    if not np.array_equal(aa.sign, ab.sign) or not same_balls(aa, ab, atol):
         return False
     d = np.abs(aa.offset - ab.offset)
     return bool(np.all(np.minimum(d, np.abs(d - 2 * np.pi)) < atol))
@@ -77,7 +87,7 @@ class Rejection:
     name: str
     words: str
     R: np.ndarray
-    stage: str  # "kinematics" | "dynamics" | "closure"
+    stage: str  # "kinematics" | "limits" | "gravity" | "dynamics" | "closure" | "loops"
     reason: str
     residuals: dict[str, float] = field(default_factory=dict)
     discrepancies: tuple[Discrepancy, ...] = ()
@@ -159,7 +169,7 @@ def _agrees_where_fixed(product: tuple[np.ndarray, JointAction], element: Symmet
     (R, a), b = product, element.action
     if not np.allclose(R, element.R, atol=1e-6) or not np.array_equal(a.perm, b.perm):
         return False
-    if not np.array_equal(a.sign, b.sign):
+    if not np.array_equal(a.sign, b.sign) or not same_balls(a, b):
         return False
     d = np.abs(wrap_angle(a.offset - b.offset))
     fixed = ~b.free if b.free is not None else np.ones(len(d), dtype=bool)
@@ -193,7 +203,7 @@ def consistent_offsets(
                 if not _agrees_where_fixed((R, action), e) or same_element((R, action), e.as_pair):
                     continue
                 candidate = JointAction(perm=action.perm, sign=action.sign, offset=action.offset,
-                                        free=e.action.free)
+                                        free=e.action.free, balls=action.balls)
                 status, check = recheck(e.R, candidate)
                 if _RANK[status] <= _RANK[e.status]:
                     out[k] = replace(e, action=candidate, status=status, verification=check)

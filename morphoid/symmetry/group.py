@@ -38,6 +38,12 @@ class RobotInfo:
         """Joint names in the joint-space order."""
         return [j[0] for j in self.joints]
 
+    @property
+    def velocity_coordinates(self) -> list[str]:
+        """One name per joint velocity: the joint's, or ``<joint>.wx|wy|wz`` for a ball joint."""
+        return [f"{name}.{w}" if kind == "ball" else name for name, kind, _, _ in self.joints
+                for w in (("wx", "wy", "wz") if kind == "ball" else ("",))]
+
 
 @dataclass(frozen=True)
 class BodyClass:

@@ -4,7 +4,9 @@
 2. Candidate isometries G_B from the base body (:mod:`morphoid.symmetry.candidates`).
 3. Kinematic branches, their types and instances (:mod:`morphoid.symmetry.branches`).
 4. The joint-space action of each candidate (:mod:`morphoid.symmetry.joint_action`).
-5. Verification at random configurations against pinocchio (:mod:`morphoid.symmetry.verify`).
+5. Verification at random configurations against pinocchio (:mod:`morphoid.symmetry.verify`);
+   an element must also map the closed loops the tree leaves out onto each other
+   (:mod:`morphoid.symmetry.loops`).
 6. Classification: exact (every residual < 1e-9), approximate (<= tol) or broken, with diagnosis.
 7. Closure and Cayley table (:mod:`morphoid.symmetry.elements`), generators and abstract structure
    (:mod:`morphoid.algebra.finite_group`), point group (:mod:`morphoid.algebra.point_group`).
@@ -35,6 +37,7 @@ from morphoid.symmetry.elements import (
 )
 from morphoid.symmetry.group import BodyClass, RobotInfo, SymmetryGroup
 from morphoid.symmetry.joint_action import derive_joint_action
+from morphoid.symmetry.loops import unmapped_loops
 from morphoid.symmetry.selection import choose, ladder, subgroups
 from morphoid.symmetry.verify import ACCEPTANCE_TESTS, draw_samples, verify
 
@@ -122,6 +125,7 @@ def find_symmetries(
     draws = draw_samples(robot, samples, seed)
     eligible: list[SymmetryElement] = []
     rejected: list[Rejection] = []
+    loop_warnings: list[str] = []
     for cand in candidates:
         name, words, _ = describe(cand.R)
         action, mismatch = derive_joint_action(robot, cand.R, p0, L)
@@ -138,6 +142,10 @@ def find_symmetries(
             rejected.append(Rejection(name, words, cand.R, "gravity",
                                       "turns gravity (--keep-gravity keeps only elements that keep it)",
                                       dict(check.residuals), check.discrepancies))
+        elif loose_loops := unmapped_loops(robot, cand.R, action, L):
+            rejected.append(Rejection(name, words, cand.R, "loops", "; ".join(loose_loops),
+                                      dict(check.residuals), check.discrepancies))
+            loop_warnings += [f"{problem}; {name} is left out of the group" for problem in loose_loops]
         else:
             eligible.append(element)
 
@@ -180,7 +188,7 @@ def find_symmetries(
         label=structure_label(abstract), point_group=schoenflies([e.R for e in kept]),
         tol=tol, kinematic_only=kinematic_only, samples=samples,
         branches=tuple(types), branch_permutations=perms, body_classes=classes,
-        warnings=robot.warnings, pinocchio_robot=robot, ladder=rungs,
+        warnings=(*robot.warnings, *loop_warnings), pinocchio_robot=robot, ladder=rungs,
         ignore_limits=ignore_limits, keep_gravity=keep_gravity,
         continuous=continuous_symmetry(robot, kept, L),
     )

@@ -18,6 +18,15 @@ joint coordinates the action is (the spec's convention)
   joints' lines, then the deeper joints'. Where they leave it free (a foot, a rotor), theta maps
   the child frame's zero onto its image (``frame_offsets``, typically 0) and is marked free, never
   fitted to a CoM or an inertia: what remains is the verification's to report.
+- Ball joints (MJCF ``type="ball"``, pinocchio's spherical joint) are points, not lines: paired
+  by their origins only, and acted on by a rotation instead of a sign. With F_j and F_i the
+  joint frames (world axes) of the source at q0 and of the image at g.q0, C = F_i^T R F_j is R
+  written in those frames; a joint rotation Q_j appears as C Q_j C^T (proper even for an
+  improper R: a reflection S maps a rotation Q onto S Q S^T), and the child-frame angular
+  velocity, a pseudo-vector, as det(R) C w. Both use B = det(R) C, a proper rotation (conjugating
+  by B or C is the same): (g.Q)_i = B_i Q[perm_i] B_i^T and (g.v)_i = B_i v[perm_i], kept in
+  ``JointAction.balls`` (the joint's sign is 1 and its offset 0: the neutral rotation maps onto
+  the neutral rotation, and the kinematics below the joint must agree there).
 """
 
 from __future__ import annotations
@@ -31,7 +40,7 @@ import pinocchio as pin
 from morphoid._numerics import wrap_angle
 from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.robot.kinematics import Pose, joint_anchors, pose, rotation_about
-from morphoid.robot.model import CONTINUOUS, PRISMATIC, Robot
+from morphoid.robot.model import BALL, CONTINUOUS, PRISMATIC, Robot
 from morphoid.symmetry.branches import subtree, subtree_signatures
 
 AXIS_TOL = 0.05  # 1 - |cos| allowed between mapped and image joint axes when pairing
@@ -52,6 +61,9 @@ class JointAction:
     # (n,) bool or None: offsets the kinematics leaves free (set by derive_joint_action), which
     # the group may change to make elements compose (``group.consistent_offsets``).
     free: np.ndarray | None = field(default=None, compare=False, repr=False)
+    # Ball joints: image joint i -> the (3, 3) proper rotation B_i acting on its rotation and its
+    # angular velocity (module docstring); empty when the robot has no ball joint.
+    balls: dict[int, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
 
     @property
     def joint_map(self) -> np.ndarray:
@@ -71,9 +83,14 @@ class KinematicMismatch:
 
 
 def set_joint(robot: Robot, q: np.ndarray, index: int, value: float) -> None:
-    """Write the angle (or displacement) ``value`` of joint ``index`` into the full vector q."""
+    """Write the angle (or displacement) ``value`` of joint ``index`` into the full vector q.
+
+    A ball joint is set to its neutral rotation (its offset is always 0).
+    """
     joint = robot.joints[index]
-    if joint.type == CONTINUOUS:
+    if joint.type == BALL:
+        q[joint.idx_q:joint.idx_q + 4] = (0.0, 0.0, 0.0, 1.0)
+    elif joint.type == CONTINUOUS:
         q[joint.idx_q], q[joint.idx_q + 1] = np.cos(value), np.sin(value)
     else:
         q[joint.idx_q] = value
@@ -404,6 +421,14 @@ def _pair(robot, R, p0, a0, p_img, a_img, sources, images, L):
     return {sources[r]: images[c] for r, c in assignment.items()}, None
 
 
+def _orthonormal(B: np.ndarray) -> np.ndarray:
+    """The nearest rotation to B, entries within 1e-12 of -1, 0, 1 set to them (as R's are)."""
+    u, _, vt = np.linalg.svd(B)
+    B = u @ vt
+    nearest = np.round(B)
+    return np.where(np.abs(B - nearest) < 1e-12, nearest, B) + 0.0
+
+
 MAX_TRIALS = 256  # subtree derivations one candidate may try before giving up on alternatives
 
 
@@ -426,7 +451,8 @@ def derive_joint_action(robot: Robot, R: np.ndarray, p0: Pose, L: float):
             return None, problem
     phi = state.phi
     assert (phi >= 0).all() and len(set(phi.tolist())) == n
-    return JointAction(perm=np.argsort(phi), sign=state.sign, offset=state.offset, free=state.free), None
+    return JointAction(perm=np.argsort(phi), sign=state.sign, offset=state.offset, free=state.free,
+                       balls=dict(sorted(state.balls.items()))), None
 
 
 class _Walk:
@@ -438,6 +464,7 @@ class _Walk:
         self.det = float(np.sign(np.linalg.det(R)))
         self.phi = np.full(n, -1)
         self.sign, self.offset, self.free = np.zeros(n), np.zeros(n), np.zeros(n, dtype=bool)
+        self.balls: dict[int, np.ndarray] = {}
         self.q_img = robot.neutral()
         self.data = robot.model.createData()
         self.a0 = joint_anchors(robot, p0)
@@ -456,6 +483,7 @@ class _Walk:
         for k in subtree(robot, i):
             set_joint(robot, self.q_img, k, 0.0)
             self.offset[k], self.free[k] = 0.0, False
+            self.balls.pop(k, None)
         self._refresh()
 
     def branch(self, j: int, i: int, explore: bool = True) -> KinematicMismatch | None:
@@ -470,6 +498,8 @@ class _Walk:
                 f"{joint_j.type} joint {joint_j.name} maps onto {joint_i.type} joint {joint_i.name}; "
                 f"give mirrored joints the same type", 1.0,
             )
+        if joint_i.type == BALL:
+            return self._ball(j, i, explore)
         cosine = float((R @ p0.axes[j + 1]) @ self.p_img.axes[i + 1])
         if 1.0 - abs(cosine) > AXIS_TOL:
             return KinematicMismatch(
@@ -501,6 +531,13 @@ class _Walk:
                 return None
             first_problem = first_problem or problem
         return first_problem
+
+    def _ball(self, j: int, i: int, explore: bool) -> KinematicMismatch | None:
+        """Map ball joint j onto ball joint i: B = det(R) F_i^T R F_j (module docstring)."""
+        F_j, F_i = self.p0.rotations[j + 1], self.p_img.rotations[i + 1]
+        self.sign[i], self.offset[i], self.free[i] = 1.0, 0.0, False
+        self.balls[i] = _orthonormal(self.det * F_i.T @ self.R @ F_j)
+        return self._children(j, i, explore)
 
     def _try(self, j: int, i: int, option: tuple[float, bool], reset: bool, explore: bool):
         """Set image joint i to ``option`` and derive the subtree below it."""

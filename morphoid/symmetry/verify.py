@@ -34,9 +34,9 @@ import pinocchio as pin
 
 from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.robot.kinematics import Pose, joint_anchors, pose
-from morphoid.robot.model import Robot
+from morphoid.robot.model import BALL, Robot
 from morphoid.robot.sampling import random_configurations
-from morphoid.symmetry.action import act_q, velocity_rep
+from morphoid.symmetry.action import act_q, signed_permutation, velocity_rep
 from morphoid.symmetry.joint_action import JointAction
 
 MASS_FLOOR = 1e-3
@@ -285,7 +285,8 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
                 _rel(np.linalg.norm(lever_img - lever_src), L), "L"),
                 joint, _rel_components(lever_img - lever_src, scale)))
             axis_src, axis_img = R @ p0.axes[k], p1.axes[m]
-            cosine = float(axis_src @ axis_img)
+            # a ball joint is a point: no axis, nothing to compare (its cosine would read 0)
+            cosine = 1.0 if robot.joints[m - 1].type == BALL else float(axis_src @ axis_img)
             causes.append(Cause(Discrepancy(
                 src_key, img_key, "joint axis", fmt_vec(axis_src, ""), fmt_vec(axis_img, ""),
                 1.0 - min(abs(cosine), 1.0)),
@@ -450,7 +451,8 @@ def dynamics_residuals(robot: Robot, R: np.ndarray, action: JointAction, L: floa
                        samples: Samples) -> dict[str, float]:
     """The acceptance residuals of g = (R, action), worst over ``samples`` (see the module doc).
 
-    With P the signed joint permutation, (P X P^T)_ij = s_i s_j X[perm_i, perm_j]:
+    With P the signed joint permutation, (P X P^T)_ij = s_i s_j X[perm_i, perm_j] (ball joints:
+    3x3 blocks B_i instead of signs, ``action.signed_permutation``):
 
     - ``mass_matrix_js``: ||D^-1/2 (M_js(g.q) - P M_js(q) P^T) D^-1/2|| / ||D^-1/2 P M_js P^T D^-1/2||,
       D = diag(P M_js(q) P^T), so a light distal chain is measured against its own inertia;
@@ -466,12 +468,17 @@ def dynamics_residuals(robot: Robot, R: np.ndarray, action: JointAction, L: floa
     res = dict.fromkeys(TESTS, 0.0)
     res["com"] = float(np.linalg.norm(coms - samples.coms @ R.T, axis=1).max(initial=0.0) / L)
     if len(perm):
-        src = samples.mass_matrices[:, perm][:, :, perm] * sign[:, None] * sign[None, :]
+        if action.balls:
+            P = signed_permutation(action)
+            src = P @ samples.mass_matrices @ P.T
+            mapped = samples.momentum @ P.T
+        else:  # the same, by indexing: the historic residuals to the last bit
+            src = samples.mass_matrices[:, perm][:, :, perm] * sign[:, None] * sign[None, :]
+            mapped = samples.momentum[:, :, perm] * sign
         d = np.sqrt(np.maximum(np.einsum("nii->ni", src), 1e-300))
         scale = d[:, :, None] * d[:, None, :]
         res["mass_matrix_js"] = _relative((mjs - src) / scale, src / scale)
         if robot.floating_base:
-            mapped = samples.momentum[:, :, perm] * sign
             noise = 1e-6 * samples.mass * L  # [kg m] per unit joint velocity: negligible momentum
             res["momentum_linear"] = _relative(momentum[:, :3] - R @ mapped[:, :3], mapped[:, :3], noise)
             det = np.linalg.det(R)

@@ -1,0 +1,195 @@
+"""Ball (spherical) joints from MJCF: their action, checked against pinocchio, and their spec.
+
+The oracles are pinocchio's forward kinematics, mass matrix and Lie-group difference at random
+configurations (random unit quaternions for the base and every ball joint), never morphoid's own
+verification: a body frame of g.q is R applied to the mapped body frame of q (up to a constant
+frame change), M(g.q) = rho M(q) rho^T, and rho maps velocities as g maps configurations.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+import pytest
+import yaml
+from mjcf_factory import ball_legged
+
+from morphoid.cli.app import app
+from morphoid.errors import SpecError
+from morphoid.io.morphosymm import ExportError, plan_export
+from morphoid.io.spec import from_document, load_spec, to_document
+from morphoid.robot.load import load_robot
+from morphoid.symmetry.action import act_q, velocity_rep
+from morphoid.symmetry.identify import identify
+
+FK_TOL = 1e-9  # [m] and [-] positions and rotation entries of pinocchio's forward kinematics
+DYN_TOL = 1e-9  # relative, mass matrices
+FD_STEP, FD_TOL = 1e-6, 1e-5  # finite differences of the configuration action
+N_SAMPLES = 8
+
+ROBOTS = {"biped": (2, True, "C2"), "biped_aligned": (2, False, "C2"),
+          "quadruped": (4, True, "C2xC2"), "quadruped_aligned": (4, False, "C2xC2")}
+
+
+@pytest.fixture(scope="module", params=sorted(ROBOTS))
+def ball_robot(request, tmp_path_factory):
+    legs, tilted, label = ROBOTS[request.param]
+    path = tmp_path_factory.mktemp("ball") / f"{request.param}.xml"
+    path.write_text(ball_legged(legs, tilted=tilted))
+    robot = load_robot(path)
+    return robot, identify(robot), label, path
+
+
+def _random_q(robot, rng):
+    """A configuration from pinocchio's own sampler (knees within limits, unit quaternions)."""
+    model = robot.model
+    q = pin.randomConfiguration(model, np.clip(model.lowerPositionLimit, -2, 2),
+                                np.clip(model.upperPositionLimit, -2, 2))
+    q[:3] = rng.normal(size=3)
+    for joint in (j for j in robot.joints if j.type == "ball"):
+        quat = rng.normal(size=4)
+        q[joint.idx_q:joint.idx_q + 4] = quat / np.linalg.norm(quat)
+    quat = rng.normal(size=4)
+    q[3:7] = quat / np.linalg.norm(quat)
+    return q
+
+
+def test_ball_robots_are_identified_with_their_group(ball_robot):
+    robot, group, label, _ = ball_robot
+    assert [j.type for j in robot.joints].count("ball") in (2, 4)
+    assert group.label == label
+    assert all(e.status == "exact" for e in group.elements)
+    mirror = group.element("s_xz")
+    names = [j.name for j in robot.joints]
+    hips = {names[p]: names[i] for i, p in enumerate(mirror.action.perm) if names[i].endswith("hip")}
+    swap = {"l": "r", "r": "l"}
+    assert hips == {n: n[:-5] + swap[n[-5]] + "_hip" for n in hips}  # fl_hip <-> fr_hip, l_hip <-> r_hip
+    assert sorted(mirror.action.balls) == [i for i, j in enumerate(robot.joints) if j.type == "ball"]
+    for B in mirror.action.balls.values():
+        assert np.allclose(B @ B.T, np.eye(3)) and np.isclose(np.linalg.det(B), 1.0)
+
+
+def test_forward_kinematics_of_g_q_is_R_applied_to_q(ball_robot):
+    robot, group, _, _ = ball_robot
+    model = robot.model
+    data, image = model.createData(), model.createData()
+    rng = np.random.default_rng(1)
+    ids = [1] + [j.pin_id for j in robot.joints]
+    for e in group.elements:
+        phi = [0] + [int(i) + 1 for i in e.action.joint_map]
+        frame_change = None
+        for _ in range(N_SAMPLES):
+            q = _random_q(robot, rng)
+            pin.forwardKinematics(model, data, q)
+            pin.forwardKinematics(model, image, act_q(robot, e.R, e.action, q))
+            change = []
+            for k, m in enumerate(phi):
+                src, img = data.oMi[ids[k]], image.oMi[ids[m]]
+                assert np.allclose(img.translation, e.R @ src.translation, atol=FK_TOL)
+                change.append(img.rotation.T @ e.R @ src.rotation)
+            if frame_change is None:
+                frame_change = change
+            assert np.allclose(change, frame_change, atol=FK_TOL), e.name  # constant: rigid
+
+
+def test_mass_matrix_is_equivariant(ball_robot):
+    robot, group, _, _ = ball_robot
+    model = robot.model
+    data = model.createData()
+    rng = np.random.default_rng(2)
+    for e in group.elements:
+        rho = velocity_rep(robot, e.R, e.action)
+        assert rho.shape == (model.nv, model.nv)
+        for _ in range(N_SAMPLES):
+            q = _random_q(robot, rng)
+            M = pin.crba(model, data, q).copy()
+            M = np.triu(M) + np.triu(M, 1).T
+            Mg = pin.crba(model, data, act_q(robot, e.R, e.action, q)).copy()
+            Mg = np.triu(Mg) + np.triu(Mg, 1).T
+            assert np.linalg.norm(Mg - rho @ M @ rho.T) <= DYN_TOL * np.linalg.norm(M)
+
+
+def test_velocity_action_is_the_derivative_of_the_configuration_action(ball_robot):
+    robot, group, _, _ = ball_robot
+    model = robot.model
+    rng = np.random.default_rng(3)
+    for e in group.elements:
+        rho = velocity_rep(robot, e.R, e.action)
+        q, v = _random_q(robot, rng), rng.normal(size=model.nv)
+        moved = pin.integrate(model, q, FD_STEP * v)
+        gq, gmoved = act_q(robot, e.R, e.action, q), act_q(robot, e.R, e.action, moved)
+        derivative = pin.difference(model, gq, gmoved) / FD_STEP
+        assert np.allclose(derivative, rho @ v, atol=FD_TOL), e.name
+
+
+@pytest.mark.parametrize("name", ["Q_js", "TqQ_js"])
+def test_representations_are_homomorphisms(ball_robot, name):
+    _, group, _, _ = ball_robot
+    rep = group.rep(name)
+    n_balls = sum(kind == "ball" for _, kind, _, _ in group.robot.joints)
+    per_ball = 4 if name == "Q_js" else 3
+    assert rep.dim == sum(int(j[2] if name == "Q_js" else j[3]) for j in group.robot.joints)
+    assert sum(c.endswith((".qw", ".wz")) for c in rep.coordinates) == n_balls
+    assert per_ball * n_balls <= rep.dim
+    for a in range(group.order):
+        assert np.allclose(rep.matrices[a] @ rep.matrices[a].T, np.eye(rep.dim))
+        for b in range(group.order):
+            c = int(group.cayley[a][b])
+            assert np.allclose(rep.matrices[a] @ rep.matrices[b], rep.matrices[c])
+
+
+def test_spec_round_trip_keeps_the_ball_rotations(ball_robot, tmp_path):
+    _, group, _, path = ball_robot
+    out = tmp_path / "ball.symmetry.yaml"
+    from morphoid.io.artifacts import write_artifacts
+
+    write_artifacts(group, out)
+    loaded = load_spec(out)
+    for a, b in zip(group.elements, loaded.elements):
+        assert a.action.balls.keys() == b.action.balls.keys()
+        assert all(np.allclose(a.action.balls[i], b.action.balls[i]) for i in a.action.balls)
+    assert [j for j in loaded.robot.joints if j[1] == "ball"] == [
+        j for j in group.robot.joints if j[1] == "ball"]
+    assert np.allclose(loaded.rep("TqQ_js").matrices, group.rep("TqQ_js").matrices)
+
+
+def test_spec_with_a_reflected_ball_block_is_refused(ball_robot):
+    _, group, _, _ = ball_robot
+    doc = to_document(group)
+    record = doc["group"]["elements"][1]["joint_space"]["ball"]
+    joint = sorted(record)[0]
+    record[joint] = (-np.array(record[joint])).tolist()
+    with pytest.raises(SpecError, match=f"ball/{joint} is a reflection") as raised:
+        from_document(yaml.safe_load(yaml.safe_dump(doc)), "x.yaml")
+    assert "\n" not in str(raised.value)
+
+
+def test_spec_without_the_ball_record_is_refused(ball_robot):
+    _, group, _, _ = ball_robot
+    doc = to_document(group)
+    del doc["group"]["elements"][0]["joint_space"]["ball"]
+    with pytest.raises(SpecError, match="ball joint onto a ball joint"):
+        from_document(doc, "x.yaml")
+
+
+def test_morphosymm_export_refuses_ball_joints(ball_robot):
+    _, group, _, _ = ball_robot
+    with pytest.raises(ExportError, match="has ball joints") as raised:
+        plan_export(group)
+    assert "\n" not in str(raised.value)
+
+
+def test_cli_identify_then_check_holds(ball_robot, tmp_path):
+    from typer.testing import CliRunner
+
+    _, _, label, path = ball_robot
+    runner = CliRunner()
+    spec = tmp_path / "spec.yaml"
+    result = runner.invoke(app, ["identify", str(path), "-o", str(spec)])
+    assert result.exit_code == 0, result.output
+    assert label in result.output
+    result = runner.invoke(app, ["check", str(path), "--expect", str(spec)])
+    assert result.exit_code == 0, result.output
+    result = runner.invoke(app, ["export", str(spec), "--to", "morphosymm", "-o", str(tmp_path / "m.yaml")])
+    # the library error; morphoid.cli.app.main prints it as one line with exit code 2
+    assert isinstance(result.exception, ExportError) and "has ball joints" in str(result.exception)
