@@ -193,3 +193,46 @@ def test_cli_identify_then_check_holds(ball_robot, tmp_path):
     result = runner.invoke(app, ["export", str(spec), "--to", "morphosymm", "-o", str(tmp_path / "m.yaml")])
     # the library error; morphoid.cli.app.main prints it as one line with exit code 2
     assert isinstance(result.exception, ExportError) and "has ball joints" in str(result.exception)
+
+
+def test_mujoco_ball_quaternions_are_reordered(tmp_path):
+    from morphoid.io.mujoco_state import from_mujoco, to_mujoco
+
+    path = tmp_path / "biped.xml"
+    path.write_text(ball_legged(2, tilted=False))
+    robot = load_robot(path)
+    hip = robot.joints[0]
+    assert hip.type == "ball"
+    qpos = np.zeros(robot.model.nq)
+    qpos[3] = 1.0  # base quaternion w x y z: identity
+    half = np.pi / 4  # MuJoCo's quaternion of a quarter turn about z: (cos 45, 0, 0, sin 45)
+    qpos[hip.idx_q:hip.idx_q + 4] = (np.cos(half), 0.0, 0.0, np.sin(half))
+    qpos[robot.joints[2].idx_q:robot.joints[2].idx_q + 4] = (1.0, 0.0, 0.0, 0.0)
+    (q,), _, _ = from_mujoco(robot, qpos[None].copy())
+    data = robot.model.createData()
+    pin.forwardKinematics(robot.model, data, q)
+    turn = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    assert np.allclose(data.liMi[hip.pin_id].rotation, turn, atol=1e-12)
+    (joint_space,), _, _ = from_mujoco(robot, qpos[None, 7:].copy())
+    assert np.allclose(joint_space, q[7:])
+    assert np.allclose(to_mujoco(robot, q[None].copy())[0][0], qpos)
+
+
+def test_harmonic_analysis_refuses_ball_joints_in_one_line(ball_robot):
+    from morphoid.errors import UnsupportedDescription
+    from morphoid.harmonic.decompose import decompose_trajectory
+
+    robot, group, _, _ = ball_robot
+    with pytest.raises(UnsupportedDescription, match="is a ball joint; the harmonic analysis") as raised:
+        decompose_trajectory(group, robot, q=np.tile(robot.neutral(), (4, 1)))
+    assert "\n" not in str(raised.value)
+
+
+def test_rl_export_refuses_ball_joints_in_one_line(ball_robot):
+    from morphoid.rl.export import ExportError as RLExportError
+    from morphoid.rl.export import build_maps
+
+    _, group, _, _ = ball_robot
+    with pytest.raises(RLExportError, match="has ball joints") as raised:
+        build_maps(group, layout=None)
+    assert "\n" not in str(raised.value)

@@ -29,6 +29,7 @@ import numpy as np
 
 from morphoid._numerics import wrap_angle_upper
 from morphoid.algebra.isotypic import IsotypicBasis, IsotypicSubspace
+from morphoid.errors import UnsupportedDescription
 from morphoid.harmonic.inertia import JointSpaceInertia
 from morphoid.io.spec import matching_robot
 from morphoid.io.trajectory import (
@@ -152,6 +153,19 @@ class HarmonicAnalysis:
         return out
 
 
+def refuse_ball_joints(robot: Robot) -> None:
+    """Raise UnsupportedDescription for a robot with ball joints, naming the first one.
+
+    The analysis reads one angle per joint (``joint_angles``), and a ball joint's rotation is not
+    one.
+    """
+    balls = [j.name for j in robot.joints if j.type == "ball"]
+    if balls:
+        raise UnsupportedDescription(robot.source, [(
+            f'joint "{balls[0]}"', "is a ball joint; the harmonic analysis reads one angle per joint, "
+            "so it does not take ball joints yet (identify, check and augment do)")])
+
+
 def decompose_trajectory(
     group, robot: Robot | str | None = None, q=None, v=None, tau=None, t=None, dt=None, *, drop_nan: bool = False,
     **options,
@@ -163,6 +177,7 @@ def decompose_trajectory(
     or None: the group's own, else the spec's source) must match the spec (:func:`matching_robot`).
     """
     robot = matching_robot(group, robot)
+    refuse_ball_joints(robot)
     trajectory = trajectory_from_arrays(robot, q, v, tau, t, dt, drop_nan=drop_nan)
     return harmonic_analysis(group, robot, trajectory, **options)
 
@@ -181,6 +196,7 @@ def harmonic_analysis(
     after each chunk, in order. Raises RobotMismatch (:func:`~morphoid.io.spec.matching_robot`).
     """
     matching_robot(group, robot)
+    refuse_ball_joints(robot)
     if basis is None or descriptions is None:
         from morphoid.reps.modes import describe_modes
 

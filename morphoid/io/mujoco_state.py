@@ -9,6 +9,9 @@ so the hinge and slide coordinates agree one for one. They differ on the free jo
   ``v[0:3] = R^T qvel[0:3]`` (``R`` the base orientation) and ``v[3:6] = qvel[3:6]``;
 - generalized forces are dual to velocities (``qfrc . qvel`` is the power): ``tau[0:3] = R^T
   qfrc[0:3]``.
+
+A ball joint's quaternion is ``w x y z`` in qpos and ``x y z w`` in q, in full and in joint-space
+vectors alike; its velocity is the angular velocity in the child frame in both.
 """
 
 from __future__ import annotations
@@ -61,6 +64,7 @@ def _convert(robot: Robot, q, v, tau, *, to_pinocchio: bool):
     v = None if v is None else np.array(v, dtype=float, ndmin=2)
     tau = None if tau is None else np.array(tau, dtype=float, ndmin=2)
     model = robot.model
+    _reorder_balls(robot, q, to_pinocchio)
     if not robot.floating_base:
         return q, v, tau
     q_full = q.shape[1] == model.nq
@@ -78,6 +82,18 @@ def _convert(robot: Robot, q, v, tau, *, to_pinocchio: bool):
     if not to_pinocchio:
         q[:, 3:7] = q[:, [6, 3, 4, 5]]
     return q, v, tau
+
+
+def _reorder_balls(robot: Robot, q: np.ndarray, to_pinocchio: bool) -> None:
+    """Ball-joint quaternions w x y z -> x y z w (or back), in place, in full or joint-space q."""
+    if q.shape[1] not in (robot.model.nq, robot.nq_js):
+        return  # not a configuration of this robot: the reader says what fits
+    shift = 0 if q.shape[1] == robot.model.nq else robot.q_js_offset()
+    order = [1, 2, 3, 0] if to_pinocchio else [3, 0, 1, 2]
+    for joint in robot.joints:
+        if joint.type == "ball":
+            at = joint.idx_q - shift + np.array(order)
+            q[:, joint.idx_q - shift:joint.idx_q - shift + 4] = q[:, at]
 
 
 def trajectory_from_mujoco(robot: Robot, trajectory):

@@ -130,6 +130,11 @@ def build_maps(group: SymmetryGroup, layout: Layout, spec_path: str | Path = "<s
                elements: str | None = None) -> RLMaps:
     """Every group's maps under the chosen elements; ExportError/LayoutError on what cannot map."""
     spec_path = Path(spec_path)
+    balls = [n for n, kind, _, _ in group.robot.joints if kind == "ball"]
+    if balls:
+        raise ExportError(f"{group.robot.name} has ball joints ({', '.join(balls)}): the RL maps take one "
+                          "coordinate per joint, mapped by a sign, and a ball joint's quaternion and angular "
+                          "velocity turn by a 3x3 rotation")
     sha = hashlib.sha256(spec_path.read_bytes()).hexdigest() if spec_path.is_file() else ""
     sub = choose_elements(group, elements)
     _check_joint_order(group, layout)

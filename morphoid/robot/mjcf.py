@@ -306,8 +306,10 @@ def build_mjcf_robot(description: MjcfDescription, *, name: str, source: str,
 
 
 def loop_constraints(description: MjcfDescription) -> tuple[LoopConstraint, ...]:
-    """The ``<equality connect|weld>`` between bodies (site-based ones, and those whose body1 is
-    the world, are not read); body2 "world" or absent is the world ("")."""
+    """The ``<equality connect|weld>`` between bodies, body2 "world" or absent as "".
+
+    Site-based constraints, and those whose body1 is the world, are not read.
+    """
     out = []
     for tag, attrs, line in description.equalities:
         if tag in ("connect", "weld") and attrs.get("body1", "world") != "world":

@@ -1,4 +1,4 @@
-"""Closed kinematic loops under a symmetry: does g map the set of loop constraints onto itself?
+"""Closed kinematic loops under a symmetry: g must map the set of loop constraints onto itself.
 
 morphoid analyses the kinematic tree; an MJCF ``<equality connect>`` (cassie's achilles and
 plantar rods) closes a loop the tree leaves out (``Robot.loops``). The tree's dynamics can be
@@ -67,19 +67,22 @@ def unmapped_loops(robot: Robot, R: np.ndarray, action: JointAction, L: float) -
     for c, (b1, b2) in zip(loops, bodies):
         mapped = R @ _anchor_world(robot, data0, c)
         image = (phi[b1], phi[b2])
-
-        def is_image(d: LoopConstraint, pair: tuple[int, int]) -> bool:
-            if d.kind != c.kind or image not in (pair, pair[::-1]):
-                return False
-            if pair != image or c.kind != "connect":
-                return True  # swapped bodies, or a weld: the bodies only (module docstring)
-            return bool(np.linalg.norm(_anchor_world(robot, data1, d) - mapped) <= LOOP_TOL * L)
-
-        if not any(is_image(d, pair) for d, pair in zip(loops, bodies)):
+        if not any(_is_image(robot, data1, c.kind, image, mapped, d, pair, L)
+                   for d, pair in zip(loops, bodies)):
             where = np.round(mapped, 4).tolist()
             problems.append(f'{c.label} maps onto bodies "{_name(robot, image[0])}" and '
                             f'"{_name(robot, image[1])}" (anchor at {where} m), which no constraint joins')
     return problems
+
+
+def _is_image(robot: Robot, data1: pin.Data, kind: str, image: tuple[int, int], mapped: np.ndarray,
+              d: LoopConstraint, pair: tuple[int, int], L: float) -> bool:
+    """Whether constraint d (on bodies ``pair``) is the image: its bodies, and at g.q0 its anchor."""
+    if d.kind != kind or image not in (pair, pair[::-1]):
+        return False
+    if pair != image or kind != "connect":
+        return True  # swapped bodies, or a weld: the bodies only (module docstring)
+    return bool(np.linalg.norm(_anchor_world(robot, data1, d) - mapped) <= LOOP_TOL * L)
 
 
 def _name(robot: Robot, index: int) -> str:
