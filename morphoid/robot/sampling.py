@@ -2,7 +2,10 @@
 
 The sampler draws, joint by joint in pinocchio's order, ``n`` values uniform in the interval the
 mode gives that joint (an angle [rad] or a displacement [m]), then, if the mode moves the base, the
-floating base's position and orientation. A continuous joint is written as (cos t, sin t).
+floating base's position and orientation. A continuous joint is written as (cos t, sin t). A ball
+joint draws its unit quaternion (x, y, z, w) in its place in that order: uniform on SO(3)
+(a normalised Gaussian quaternion), or in :class:`NearNeutral` a rotation vector uniform in
+[-a, a]^3; robots without ball joints keep their stream of numbers.
 
 The draw order is part of the contract: the verification's residuals are stored in the committed
 specs, so for a given seed the stream of numbers must never change.
@@ -30,7 +33,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from morphoid.robot.model import CONTINUOUS, PRISMATIC, Joint, Robot
+from morphoid.robot.model import BALL, CONTINUOUS, PRISMATIC, Joint, Robot
 
 
 @dataclass(frozen=True)
@@ -93,6 +96,9 @@ def random_configurations(
     """``n`` random full configurations (n, nq), drawn as the module docstring says."""
     qs = np.tile(robot.neutral(), (n, 1))
     for joint in robot.joints:
+        if joint.type == BALL:
+            qs[:, joint.idx_q:joint.idx_q + 4] = _ball_quaternions(mode, n, rng)
+            continue
         t = rng.uniform(*mode.interval(joint), n)
         if joint.type == CONTINUOUS:
             qs[:, joint.idx_q], qs[:, joint.idx_q + 1] = np.cos(t), np.sin(t)
@@ -103,3 +109,14 @@ def random_configurations(
         quats = rng.normal(size=(n, 4))  # a normalised Gaussian quaternion is uniform on SO(3)
         qs[:, 3:7] = quats / np.linalg.norm(quats, axis=1, keepdims=True)
     return qs
+
+
+def _ball_quaternions(mode: SamplingMode, n: int, rng: np.random.Generator) -> np.ndarray:
+    """(n, 4) unit quaternions x y z w of a ball joint under ``mode`` (module docstring)."""
+    if isinstance(mode, NearNeutral):
+        w = rng.uniform(-mode.amplitude, mode.amplitude, (n, 3))  # rotation vectors [rad]
+        angle = np.linalg.norm(w, axis=1, keepdims=True)
+        axis = np.divide(w, angle, out=np.zeros_like(w), where=angle > 0)
+        return np.hstack([axis * np.sin(angle / 2), np.cos(angle / 2)])
+    quats = rng.normal(size=(n, 4))
+    return quats / np.linalg.norm(quats, axis=1, keepdims=True)

@@ -31,7 +31,8 @@ def compose(robot: Robot, g: tuple[np.ndarray, JointAction], h: tuple[np.ndarray
     eye = np.eye(3)  # a joint action built without its ball rotations acts by the identity
     balls = {i: ag.balls.get(i, eye) @ ah.balls.get(int(ag.perm[i]), eye)
              for i, joint in enumerate(robot.joints) if joint.type == BALL}
-    return Rg @ Rh, JointAction(perm=perm, sign=sign, offset=wrap_offsets(offset, _angular(robot), snap=1e-9), balls=balls)
+    offset = wrap_offsets(offset, _angular(robot), snap=1e-9)
+    return Rg @ Rh, JointAction(perm=perm, sign=sign, offset=offset, balls=balls)
 
 
 def same_balls(a: JointAction, b: JointAction, atol: float = 1e-6) -> bool:
