@@ -379,6 +379,10 @@ def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
     np.testing.assert_array_equal(mapped["policy"], module.compute_symmetric_states(None, obs=x)[0])
     critic, _ = module.compute_symmetric_states(None, obs=x, obs_type="critic")  # Isaac Lab: critic = policy
     np.testing.assert_array_equal(critic, mapped["policy"])
+    # older rsl_rl calls with keywords only and names the group by is_critic
+    for is_critic in (False, True):
+        older, _ = module.compute_symmetric_states(obs=x, actions=None, env=None, is_critic=is_critic)
+        np.testing.assert_array_equal(older, mapped["policy"])
     with pytest.raises(ValueError, match="'privileged' is not in the layout"):
         module.compute_symmetric_states(None, obs={"privileged": x})
     with pytest.raises(ValueError, match=r"shape \(N, 235\)"):
@@ -412,6 +416,8 @@ def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
     np.testing.assert_array_equal(checked, mapped["policy"])
     with pytest.raises(ValueError, match="'critic' is not in the layout"):  # the env has a critic group of its own
         module.compute_symmetric_states(FlatEnv(), obs=x, obs_type="critic")
+    with pytest.raises(ValueError, match="'critic' is not in the layout"):  # is_critic=True is that group
+        module.compute_symmetric_states(obs=x, env=FlatEnv(), is_critic=True)
 
 
 # ----------------------------------------------------------------------------- refusals

@@ -1,11 +1,11 @@
 """Write RL maps as an Isaac Lab / rsl_rl symmetry module or as a JSON index map.
 
 The module is standalone (numpy; torch only inside the function, when given tensors) and defines
-``compute_symmetric_states(env, obs=None, actions=None, obs_type="policy")``, the
-``data_augmentation_func`` of ``RslRlSymmetryCfg``: it returns the batch stacked once per element,
-the original first. Its maps are index, sign and offset tables built at import, applied to a
-whole batch at once. The JSON holds the same tables: ``out[i] = sign[i] * x[index[i]]``, then the
-dense blocks, then ``+ offset[i]``.
+``compute_symmetric_states(env, obs=None, actions=None, obs_type="policy")`` (older rsl_rl's
+``is_critic=`` accepted too), the ``data_augmentation_func`` of ``RslRlSymmetryCfg``: it returns
+the batch stacked once per element, the original first. Its maps are index, sign and offset
+tables built at import, applied to a whole batch at once. The JSON holds the same tables:
+``out[i] = sign[i] * x[index[i]]``, then the dense blocks, then ``+ offset[i]``.
 """
 
 from __future__ import annotations
@@ -298,12 +298,16 @@ def _check_env(env):
     _CHECKED.add(id(env))  # only once it passed: a failed check fails again on the next call
 
 
-def compute_symmetric_states(env, obs=None, actions=None, obs_type="policy"):
+def compute_symmetric_states(env=None, obs=None, actions=None, obs_type="policy", is_critic=None):
     """``(obs_aug, actions_aug)``: each batch stacked once per element of ELEMENTS, original first.
 
     ``obs`` is an (N, D) array or tensor of group ``obs_type``, or a mapping (TensorDict) of
     groups; ``actions`` (N, A). ``env`` may be None (no checks against the simulator).
+    ``is_critic`` is older rsl_rl's spelling of the group (``is_critic=True`` for the critic's
+    batch): True means ``obs_type="critic"``, False ``obs_type="policy"``.
     """
+    if is_critic is not None:
+        obs_type = "critic" if is_critic else "policy"
     _check_env(env)
     obs_aug = None
     if obs is not None:
