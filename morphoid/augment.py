@@ -38,7 +38,8 @@ import numpy as np
 
 from morphoid.errors import FieldError, UnknownRepresentation
 from morphoid.io.atomic import atomic_open
-from morphoid.reps.representations import Representation, valid_names
+from morphoid.reps.fields import field_representation
+from morphoid.reps.representations import Representation
 
 if TYPE_CHECKING:
     from morphoid.symmetry.group import SymmetryGroup
@@ -53,7 +54,6 @@ DEFAULT_FIELDS = {
     "feet_pos": "legs*R3",  # per-foot positions in the base frame, legs in branch-instance order [m]
     "contact": "legs",  # per-leg contact states
 }
-ORIENTATIONS = {"quat": "R3_pseudo+trivial", "quat_wxyz": "trivial+R3_pseudo", "rotmat": "R3*R3"}
 INVARIANT = "invariant"
 RESERVED = ("element", "element_names")
 CHUNK_VALUES = 1 << 21  # values per block: 16 MB of float64, enough to amortize the Python loop
@@ -153,59 +153,6 @@ def parse_fields(items: Iterable[str]) -> dict[str, str]:
     if problems:
         raise FieldError(problems)
     return out
-
-
-def field_representation(group: SymmetryGroup, spec: str) -> Representation:
-    """The representation a field spec names, e.g. ``R3+quat+Q_js``.
-
-    A group representation, ``quat``, ``quat_wxyz``, ``rotmat`` or a direct sum of them
-    (``R3+quat+Q_js`` is pinocchio's full floating-base configuration). Raises
-    UnknownRepresentation listing the valid names.
-    """
-    terms = [t.strip() for t in str(spec).split("+")]
-    expanded = []
-    for term in terms:
-        factors = [f.strip() for f in term.split("*")]
-        if len(factors) > 1 and any(f in ORIENTATIONS for f in factors):
-            raise UnknownRepresentation(
-                f"representation {spec!r}: an orientation ({', '.join(ORIENTATIONS)}) cannot be in a "
-                "product; give one field per orientation")
-        expanded.append(ORIENTATIONS.get(term, term))
-    try:
-        rep = group.rep("+".join(expanded))
-    except UnknownRepresentation as e:
-        bad = next((f.strip() for t in terms for f in t.split("*") if _unknown(group, f.strip())), None)
-        if bad is None:  # known names that do not combine (an affine Q_js in a product)
-            raise UnknownRepresentation(f"representation {spec!r}: {e}") from e
-        names = ", ".join([*valid_names(group), *ORIENTATIONS])
-        raise UnknownRepresentation(
-            f"unknown representation {bad!r}" + (f" in {spec!r}" if bad != spec else "")
-            + f"; valid names: {names} (combine with + and *, e.g. R3+quat+Q_js, legs*R3)") from e
-    coordinates = []
-    for term in terms:
-        if term in ORIENTATIONS:
-            coordinates += _orientation_coordinates(term)
-        else:
-            coordinates += group.rep(term).coordinates
-    return dataclasses.replace(rep, name="+".join(terms), coordinates=tuple(coordinates))
-
-
-def _orientation_coordinates(term: str) -> list[str]:
-    if term == "rotmat":
-        return [f"R{i}{j}" for i in range(3) for j in range(3)]
-    return ["qx", "qy", "qz", "qw"] if term == "quat" else ["qw", "qx", "qy", "qz"]
-
-
-def _unknown(group: SymmetryGroup, name: str) -> bool:
-    if not name:
-        return True
-    if name in ORIENTATIONS:
-        return False
-    try:
-        group.rep(name)
-    except UnknownRepresentation:
-        return True
-    return False
 
 
 # ----------------------------------------------------------------------------- planning

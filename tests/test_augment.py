@@ -28,7 +28,6 @@ from morphoid import SymmetryGroup, identify
 from morphoid.augment import (
     DEFAULT_FIELDS,
     augment,
-    field_representation,
     orbit,
     parse_fields,
     plan_augmentation,
@@ -36,6 +35,7 @@ from morphoid.augment import (
 )
 from morphoid.errors import DataError, FieldError
 from morphoid.io.arrays import load_arrays
+from morphoid.reps.fields import field_representation
 from morphoid.reps.representations import main_branch
 from morphoid.robot.load import load_robot
 from morphoid.robot.sampling import random_configurations

@@ -14,7 +14,7 @@ is not a signed permutation, e.g. a 120 degree rotation), built term by term fro
   ``wz`` is a pseudo-vector component, ``det(R_g) R_zz``; R_g must keep the vertical axis.
 - ``grid``: a height scan on a centred regular grid, ``h'(p) = h(R_g^T p)`` cell by cell; R_g
   must keep ``+e_z`` and map the grid onto itself (a 90 degree turn needs a square grid).
-- anything :func:`morphoid.augment.field_representation` knows (``R3``, ``R3_pseudo``, ``legs``,
+- anything :func:`morphoid.reps.fields.field_representation` knows (``R3``, ``R3_pseudo``, ``legs``,
   ``legs*R3``, ``quat``, irreps, sums with ``+``), with ``legs`` in ``leg_order``; ``invariant``
   of any ``size``.
 
@@ -31,8 +31,8 @@ from pathlib import Path
 import numpy as np
 
 from morphoid._numerics import wrap_angle
-from morphoid.augment import field_representation
 from morphoid.errors import ExportError, UnknownRepresentation
+from morphoid.reps.fields import field_representation
 from morphoid.reps.representations import main_branch, restrict
 from morphoid.rl.layout import Layout, LayoutTerm
 from morphoid.symmetry.group import SymmetryGroup

@@ -1,0 +1,203 @@
+"""The layer rule of the package, read from every module's imports (issue 10).
+
+The pipeline is a stack: each layer may import only itself and the layers below it.
+
+    errors, _numerics      nothing in morphoid
+    algebra                robot-free group theory
+    robot                  reading descriptions, the model, its kinematics
+    symmetry               identification (robot, algebra)
+    reps                   representations of the group (symmetry)
+    io                     files of the core (algebra, robot, symmetry, reps)
+    applications           augment, harmonic, check, show, rl: the core and io, not each other
+    cli                    anything; imported by morphoid/__main__.py only
+    morphoid (the package) the public facade: imported by the cli only
+
+Every import counts: at the top of a module, inside a function (lazy), under TYPE_CHECKING.
+The exceptions are the documented conveniences in ALLOWED, each with its reason; they are also
+the only import cycles allowed (an edge in ALLOWED is left out of the cycle search).
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "morphoid"
+BASE = {"errors", "_numerics"}
+CORE = ("algebra", "robot", "symmetry", "reps")
+APPLICATIONS = {"augment", "harmonic", "check", "show", "rl"}
+
+# layer -> the layers it may import (besides itself)
+MAY_IMPORT: dict[str, set[str]] = {
+    "errors": set(),
+    "_numerics": set(),
+    "algebra": BASE,
+    "robot": BASE | {"algebra"},
+    "symmetry": BASE | {"algebra", "robot"},
+    "reps": BASE | {"algebra", "robot", "symmetry"},
+    "io": BASE | set(CORE),
+    **{app: BASE | set(CORE) | {"io"} for app in APPLICATIONS},
+    "cli": BASE | set(CORE) | {"io"} | APPLICATIONS | {"morphoid"},
+    "__main__": {"cli"},
+    "morphoid": BASE | set(CORE) | {"io"} | APPLICATIONS,
+}
+
+# (importer, imported): why this upward import is a documented convenience
+ALLOWED: dict[tuple[str, str], str] = {
+    ("morphoid.symmetry.group", "morphoid.reps.representations"):
+        "SymmetryGroup.rep(name) builds a representation (lazy import; type hint)",
+    ("morphoid.symmetry.group", "morphoid.io.spec"):
+        "SymmetryGroup.save/load read and write the spec (lazy imports)",
+}
+
+# Violations that other engineers are removing (issue 10); each must still be present (strict).
+PENDING: dict[tuple[str, str], str] = {
+}
+
+
+def module_name(path: Path) -> str:
+    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+MODULES = {module_name(p): p for p in sorted(PACKAGE.rglob("*.py"))}
+
+
+def layer(module: str) -> str:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else "morphoid"
+
+
+def imports(module: str) -> set[str]:
+    """The morphoid modules ``module`` imports anywhere in its source (relative ones resolved)."""
+    path = MODULES[module]
+    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            found |= {a.name for a in node.names if a.name.split(".")[0] == "morphoid"}
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join([*anchor, *([base] if base else [])])
+            if base.split(".")[0] != "morphoid":
+                continue
+            # ``from morphoid.show import scene`` imports the module morphoid.show.scene
+            subs = {f"{base}.{a.name}" for a in node.names if f"{base}.{a.name}" in MODULES}
+            found |= subs or {base}
+            if any(f"{base}.{a.name}" not in MODULES for a in node.names):
+                found.add(base)
+    found.discard(module)
+    return found
+
+
+GRAPH = {module: imports(module) for module in MODULES}
+
+
+def layer_violations(graph: dict[str, set[str]]) -> set[tuple[str, str]]:
+    """(importer, imported) pairs that break MAY_IMPORT, ALLOWED left out."""
+    out = set()
+    for module, targets in graph.items():
+        for target in targets:
+            if target not in MODULES:
+                out.add((module, target))  # an import of something that does not exist
+                continue
+            a, b = layer(module), layer(target)
+            if a != b and b not in MAY_IMPORT[a] and (module, target) not in ALLOWED:
+                out.add((module, target))
+    return out
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components with more than one module (Tarjan), sorted."""
+    index, low, stack, on_stack, out = {}, {}, [], set(), []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(graph.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                out.append(sorted(component))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return sorted(out)
+
+
+def without(graph: dict[str, set[str]], edges) -> dict[str, set[str]]:
+    return {v: {w for w in ws if (v, w) not in edges} for v, ws in graph.items()}
+
+
+# ----------------------------------------------------------------------------- the rule itself
+def test_every_module_has_a_layer():
+    assert {layer(m) for m in MODULES} <= set(MAY_IMPORT), sorted({layer(m) for m in MODULES} - set(MAY_IMPORT))
+
+
+def test_the_import_reader_sees_lazy_relative_and_type_checking_imports(tmp_path, monkeypatch):
+    source = ("from __future__ import annotations\nfrom typing import TYPE_CHECKING\n"
+              "import morphoid.errors\nif TYPE_CHECKING:\n    from morphoid.io.spec import load_spec\n"
+              "def f():\n    from ..cli import app\n    from . import verify\n")
+    fake = tmp_path / "morphoid" / "symmetry" / "fake.py"
+    fake.parent.mkdir(parents=True)
+    fake.write_text(source)
+    monkeypatch.setitem(MODULES, "morphoid.symmetry.fake", fake)
+    assert imports("morphoid.symmetry.fake") == {"morphoid.errors", "morphoid.io.spec", "morphoid.cli.app",
+                                                  "morphoid.symmetry.verify"}
+
+
+def test_the_rule_catches_an_upward_import_and_a_cycle():
+    """The checks below fail when a violation is introduced (proved here on a copy of the graph)."""
+    upward = {**GRAPH, "morphoid.algebra.isotypic": GRAPH["morphoid.algebra.isotypic"] | {"morphoid.robot.model"}}
+    assert ("morphoid.algebra.isotypic", "morphoid.robot.model") in layer_violations(upward)
+    assert ("morphoid.algebra.isotypic", "morphoid.robot.model") not in layer_violations(GRAPH)
+    looped = {**GRAPH, "morphoid.robot.model": GRAPH["morphoid.robot.model"] | {"morphoid.robot.load"}}
+    assert ["morphoid.robot.load", "morphoid.robot.model"] in cycles(looped)
+
+
+# ----------------------------------------------------------------------------- the package
+def test_layers_import_only_downwards():
+    found = layer_violations(GRAPH)
+    unexpected = sorted(found - set(PENDING))
+    assert not unexpected, "imports against the layer rule (see this file's docstring):\n" + "\n".join(
+        f"  {a} -> {b}" for a, b in unexpected)
+
+
+@pytest.mark.parametrize("edge", sorted(PENDING), ids=[f"{a}->{b}" for a, b in sorted(PENDING)])
+def test_pending_violations_are_still_there(edge):
+    """Remove an entry of PENDING when its fix lands (this fails to say so)."""
+    assert edge in layer_violations(GRAPH) or any(edge[0] in c and edge[1] in c for c in cycles(GRAPH)), (
+        f"{edge} is fixed: remove it from PENDING ({PENDING[edge]})")
+
+
+def test_no_import_cycles_but_the_allowed_conveniences():
+    found = cycles(without(GRAPH, set(ALLOWED) | set(PENDING)))
+    assert not found, "import cycles:\n" + "\n".join("  " + " <-> ".join(c) for c in found)
+
+
+def test_the_allowed_conveniences_are_still_used():
+    stale = [edge for edge in ALLOWED if edge[1] not in GRAPH.get(edge[0], set())]
+    assert not stale, f"ALLOWED entries no longer needed: {stale}"
+
+
+def test_only_the_entry_point_imports_the_cli():
+    importers = sorted(m for m, targets in GRAPH.items() if layer(m) != "cli"
+                       and any(layer(t) == "cli" for t in targets))
+    assert importers == ["morphoid.__main__"]
