@@ -22,16 +22,10 @@ import pinocchio as pin
 
 from morphoid.robot.kinematics import Pose, pose
 from morphoid.robot.model import Robot
+from morphoid.symmetry.acceptance import ACCEPTANCE_TESTS, GRAVITY, Samples, dynamics, dynamics_residuals
 from morphoid.symmetry.action import act_q
+from morphoid.symmetry.comparison import Discrepancy, PairComparison
 from morphoid.symmetry.joint_action import JointAction
-from morphoid.symmetry.verify import (
-    ACCEPTANCE_TESTS,
-    Discrepancy,
-    PairComparison,
-    Samples,
-    _dynamics,
-    dynamics_residuals,
-)
 
 EXACT = 1e-9
 RANK_SAMPLES = 24
@@ -40,10 +34,9 @@ MIN_CONTRIBUTION = 0.05  # causes that remove less of the residual are not named
 QUANTITIES = ("mass", "CoM", "rotational inertia")
 
 
-def _subset(robot: Robot, samples: Samples, n: int) -> Samples:
-    qs = samples.qs[:n]
-    coms, mjs, momentum, composite, taus = _dynamics(robot, qs, np.array([0.0, 0.0, -9.81]))
-    return Samples(qs, coms, mjs, momentum, composite, taus, samples.mass)
+def _resampled(robot: Robot, samples: Samples) -> Samples:
+    """``samples``' configurations with the source quantities of ``robot`` (an edited model)."""
+    return Samples(samples.qs, dynamics(robot, samples.qs, GRAVITY), samples.mass)
 
 
 def _mirrored(robot: Robot, R: np.ndarray, k: int, m: int, p0: Pose, p1: Pose, quantity: str) -> pin.Inertia:
@@ -115,8 +108,7 @@ def rank_causes(robot: Robot, R: np.ndarray, action: JointAction, L: float, samp
     if not suspects:
         return []
     n = min(RANK_SAMPLES, len(samples.qs))
-    subset = Samples(samples.qs[:n], samples.coms[:n], samples.mass_matrices[:n], samples.momentum[:n],
-                     samples.composite[:n], samples.gravity_torques[:n], samples.mass)
+    subset = samples.first(n)
     before = dynamics_residuals(robot, R, action, L, subset)[test]
     if before < EXACT:
         return []
@@ -126,7 +118,7 @@ def rank_causes(robot: Robot, R: np.ndarray, action: JointAction, L: float, samp
         model = pin.Model(robot.model)
         model.inertias[ids[m]] = _mirrored(robot, R, k, m, p0, p1, quantity)
         fixed = replace(robot, model=model)
-        after = dynamics_residuals(fixed, R, action, L, _subset(fixed, subset, n))[test]
+        after = dynamics_residuals(fixed, R, action, L, _resampled(fixed, subset))[test]
         share = (before - after) / before
         cause = _cause_of(robot, pairs[k], quantity)
         if share >= MIN_CONTRIBUTION and cause is not None:

@@ -1,28 +1,17 @@
 """Verification of a candidate symmetry against the robot's own dynamics, and its diagnosis.
 
-For an element g = (R, joint action) and random configurations q (never the ones used to derive
-g), morphoid checks with pinocchio the whole-body dynamics, each quantity relative to its own
-scale (worst over samples; see ``dynamics_residuals``). These decide acceptance:
+For an element g = (R, joint action), :func:`verify` gathers what decides and what explains:
 
-- ``mass_matrix_js``: M_js(g.q) = rho M_js(q) rho^T, Jacobi-scaled by D = diag M_js     (/ ||D^-1/2 M D^-1/2||)
-- ``momentum_linear``, ``momentum_angular``: the joint columns of the centroidal momentum
-  matrix A_G (``ccrba``), linear rows by R, angular rows by det(R) R            (each / its own norm)
-- ``composite_inertia``: I_G(g.q) = R I_G(q) R^T                                   (/ ||I_G||)
-- ``gravity_torque``: tau_g(g.q; R g) = rho tau_g(q; g), gravity transformed       (/ m g L)
-- ``com``: the whole-body CoM, c(g.q) = R c(q)                                      (/ L)
+- the acceptance residuals, the whole-body dynamics at random configurations, each relative to
+  its own scale (:mod:`morphoid.symmetry.acceptance`, the ACCEPTANCE registry): these are
+  compared with ``--tol``;
+- the per-body comparison at q0 and g.q0 (:mod:`morphoid.symmetry.comparison`), which names the
+  links, is the spec's ``parameters`` residual and each pair's fingerprint
+  (``Verification.link_residuals``) that ``morphoid check`` compares;
+- which parameter produces the deciding residual, measured (:mod:`morphoid.symmetry.diagnosis`);
+- whether the joint limits map onto themselves.
 
-A_G and I_G exist on a floating base only. On a fixed base the base's own mass, CoM and inertia
-enter nothing: pinocchio keeps them on the universe, which no dynamics sees, and the per-body
-comparison skips them.
-
-``parameters`` is not an acceptance test: the paired bodies' masses, CoMs, inertias, joint origins
-and axes at q0 and g.q0, each relative to its own scale (the paper's constraints on kinematic and
-dynamic parameters), name the links, and, split into ``FINGERPRINT_COMPONENTS``, are each pair's
-fingerprint (``Verification.link_residuals``), which ``morphoid check`` compares with the spec.
-Which parameter produces a residual is measured, not guessed (:mod:`morphoid.symmetry.diagnosis`).
-
-Floors keep tiny bodies from dominating: masses below ``MASS_FLOOR`` x total mass and inertias below
-``INERTIA_FLOOR`` x the largest body inertia are compared against those floors.
+The names of the two modules above are re-exported here: this is the stage's entry point.
 """
 
 from __future__ import annotations
@@ -30,284 +19,73 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import pinocchio as pin
 
-from morphoid.algebra.assignment import linear_sum_assignment
-from morphoid.robot.kinematics import Pose, joint_anchors, pose
-from morphoid.robot.model import BALL, Robot
-from morphoid.robot.sampling import random_configurations
-from morphoid.symmetry.action import act_q, signed_permutation, velocity_rep
+from morphoid.robot.kinematics import Pose
+from morphoid.robot.model import Robot
+from morphoid.symmetry.acceptance import (
+    ACCEPTANCE,
+    ACCEPTANCE_TESTS,
+    GRAVITY,
+    TESTS,
+    Dynamics,
+    Samples,
+    acceptance_test,
+    draw_samples,
+    dynamics,
+    dynamics_residuals,
+    preserves_gravity,
+)
+from morphoid.symmetry.comparison import (
+    FINGERPRINT_COMPONENTS,
+    INERTIA_FLOOR,
+    LENGTH_FLOOR,
+    MASS_FLOOR,
+    QUANTITY_COMPONENTS,
+    Cause,
+    Discrepancy,
+    PairComparison,
+    compare_pairs,
+    component_indices,
+    fmt_vec,
+    quantity_relative,
+)
+from morphoid.symmetry.diagnosis import rank_causes
 from morphoid.symmetry.joint_action import JointAction
 
-MASS_FLOOR = 1e-3
-INERTIA_FLOOR = 1e-3
-LENGTH_FLOOR = 1e-2  # fraction of L under which a lever arm is compared against 0.01 L
-GRAVITY = np.array([0.0, 0.0, -9.81])
+__all__ = [
+    "ACCEPTANCE",
+    "ACCEPTANCE_TESTS",
+    "FINGERPRINT_COMPONENTS",
+    "GRAVITY",
+    "INERTIA_FLOOR",
+    "LENGTH_FLOOR",
+    "LIMIT_MARGIN_ABS",
+    "LIMIT_MARGIN_REL",
+    "MASS_FLOOR",
+    "QUANTITY_COMPONENTS",
+    "TESTS",
+    "Cause",
+    "Discrepancy",
+    "Dynamics",
+    "PairComparison",
+    "Samples",
+    "Verification",
+    "acceptance_test",
+    "compare_pairs",
+    "component_indices",
+    "draw_samples",
+    "dynamics",
+    "dynamics_residuals",
+    "fmt_vec",
+    "limit_margin",
+    "limit_violations",
+    "preserves_gravity",
+    "quantity_relative",
+    "verify",
+]
+
 LIMIT_MARGIN_ABS = 1e-3  # [rad | m] an image of the limit box may leave it by max(this, ...)
 LIMIT_MARGIN_REL = 1e-2  # ... this fraction of the joint's range
-# The tests that decide acceptance against --tol: the whole-body dynamics, each at its own scale.
-ACCEPTANCE_TESTS = ("mass_matrix_js", "momentum_linear", "momentum_angular", "composite_inertia",
-                    "gravity_torque", "com")
-TESTS = (*ACCEPTANCE_TESTS, "parameters")
-
-
-@dataclass(frozen=True)
-class Discrepancy:
-    """One quantity of a pair of links that differs under an element."""
-
-    source_link: str
-    image_link: str
-    quantity: str  # mass | CoM | rotational inertia | joint origin | joint axis
-    source_value: str
-    image_value: str
-    relative: float  # against the pair's own scale (see compare_pairs): the fingerprint's measure
-    scaled: float | None = None  # the difference against the scale that matters (``scale``)
-    scale: str = ""  # "L", "its mass", "its largest entry"
-    test: str = ""  # the acceptance test this parameter was measured against (diagnosis)
-    contribution: float | None = None  # how much of that test's residual mirroring it removes
-
-    def __str__(self) -> str:
-        shown = self.relative if self.scaled is None else self.scaled
-        amount = f"{100 * shown:.3g}%" + (f" of {self.scale}" if self.scale else "")
-        if self.contribution is not None:
-            amount += f"; {self.contribution:.2g} of the {self.test} residual"
-        if self.source_link == self.image_link:
-            return (f"{self.source_link} {self.quantity} is not invariant: {self.image_value}, "
-                    f"mapped {self.source_value} ({amount})")
-        return (f"{self.image_link} {self.quantity} {self.image_value} vs {self.source_link} "
-                f"{self.source_value} mapped ({amount})")
-
-
-# A pair's fingerprint, one absolute relative difference per component, in this order (the
-# spec's ``link_residuals`` arrays): CoM (from the joint's anchor) and inertia in the image body's
-# joint frame, joint origin (the lever from the parent joint's anchor) and axis in the base frame
-# at q0.
-FINGERPRINT_COMPONENTS = (
-    "mass", "com_x", "com_y", "com_z", "ixx", "iyy", "izz", "ixy", "ixz", "iyz",
-    "origin_x", "origin_y", "origin_z", "axis_x", "axis_y", "axis_z",
-)
-QUANTITY_COMPONENTS = {
-    "mass": FINGERPRINT_COMPONENTS[0:1],
-    "CoM": FINGERPRINT_COMPONENTS[1:4],
-    "rotational inertia": FINGERPRINT_COMPONENTS[4:10],
-    "joint origin": FINGERPRINT_COMPONENTS[10:13],
-    "joint axis": FINGERPRINT_COMPONENTS[13:16],
-}
-_INERTIA_ENTRIES = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))  # ixx, iyy, izz, ixy, ixz, iyz
-
-
-def component_indices(quantity: str) -> list[int]:
-    """Positions of a quantity's components in ``FINGERPRINT_COMPONENTS``."""
-    return [FINGERPRINT_COMPONENTS.index(c) for c in QUANTITY_COMPONENTS[quantity]]
-
-
-def quantity_relative(quantity: str, components) -> float:
-    """A quantity's ``Discrepancy.relative`` rebuilt from its fingerprint components.
-
-    mass: the component; CoM and joint origin: the Euclidean norm; rotational inertia: the
-    Frobenius norm of the symmetric difference; joint axis: 1 - |cos| = ||b - s a||^2 / 2 (unit
-    axes, s the sign aligning them).
-    """
-    x = np.asarray(components, dtype=float)
-    if quantity == "rotational inertia":
-        return float(np.sqrt(x[:3] @ x[:3] + 2 * x[3:] @ x[3:]))
-    if quantity == "joint axis":
-        return float(x @ x / 2)
-    return float(np.linalg.norm(x))
-
-
-@dataclass(frozen=True)
-class Cause:
-    """One compared quantity of a pair of links, and where a fix goes.
-
-    ``components`` are the quantity's fingerprint components (``QUANTITY_COMPONENTS``);
-    ``recorded`` is the spec's relative difference of that quantity and ``grown`` the component
-    that grew most (name, now, recorded), both set by ``morphoid check``. The message prints
-    ``grown``: the check compares components, each against its own recorded value in the same
-    measure, so the printed pair always shows the increase (the quantity's own percentage is
-    against another scale, and its norm can shrink while one component grows).
-    """
-
-    discrepancy: Discrepancy
-    target: tuple[str, str]  # ("link" | "joint", name) of the image side, where a fix goes
-    components: tuple[float, ...] = ()
-    recorded: float | None = None
-    grown: tuple[str, float, float] | None = None
-
-    def __str__(self) -> str:
-        text = str(self.discrepancy)
-        if self.target[0] == "joint":
-            text = f"joint {self.target[1]}: {text}"
-        if self.grown is not None:
-            name, now, was = self.grown
-            now_text, was_text = distinct_percentages(now, was)
-            text += f"; fingerprint {name} {now_text}, recorded {was_text}"
-        return text
-
-
-def distinct_percentages(a: float, b: float, digits: int = 3, most: int = 6) -> tuple[str, str]:
-    """``a`` and ``b`` as percentages, with more significant digits (up to ``most``) until they differ.
-
-    Two different numbers rounded to 3 digits can print alike (0.509% and 0.509%); a grown
-    component must not print equal to, or below, the value it grew from.
-    """
-    for d in range(digits, most + 1):
-        pair = f"{100 * a:.{d}g}%", f"{100 * b:.{d}g}%"
-        if pair[0] != pair[1]:
-            return pair
-    return pair
-
-
-@dataclass(frozen=True)
-class PairComparison:
-    """Body k and its image phi_g(k), every parameter compared at q0 and g.q0."""
-
-    key: str  # the source body's first link, under which ``Verification.link_residuals`` files it
-    causes: tuple[Cause, ...]  # joint origin and axis (k > 0), then mass, CoM, inertia per link pair
-    fingerprint: tuple[float, ...]  # per FINGERPRINT_COMPONENTS, the largest over the link pairs
-
-    @property
-    def worst(self) -> Cause:
-        """The quantity that differs most (relative to its own scale)."""
-        return max(self.causes, key=lambda c: c.discrepancy.relative)
-
-
-def fmt_vec(x: np.ndarray, unit: str) -> str:
-    """'[0.1, -0.2, 0] m': a vector as diagnoses print it."""
-    return "[" + ", ".join(f"{v:.4g}" for v in x) + f"] {unit}"
-
-
-def _rel(diff: float, scale: float) -> float:
-    return float(diff / scale) if scale > 0 else (0.0 if diff == 0 else np.inf)
-
-
-def _rel_components(diff: np.ndarray, scale: float) -> tuple[float, ...]:
-    return tuple(_rel(abs(float(d)), scale) for d in diff)
-
-
-def _body_link(robot: Robot, k: int) -> str:
-    links = robot.base_links if k == 0 else robot.joints[k - 1].links
-    return links[0] if links else (robot.joints[k - 1].name if k else "base")
-
-
-@dataclass(frozen=True)
-class _MassPoint:
-    """A body or link at a configuration: mass, CoM and inertia in world axes."""
-
-    name: str
-    mass: float
-    com: np.ndarray
-    inertia: np.ndarray
-
-
-def _links_of(robot: Robot, k: int, p: Pose) -> list[_MassPoint]:
-    links = robot.base_links if k == 0 else robot.joints[k - 1].links
-    rot, origin = p.rotations[k], p.origins[k]
-    out = []
-    for name in links:
-        li = robot.link_inertials.get(name)
-        if li is not None and li.mass > 0:
-            out.append(_MassPoint(name, li.mass, origin + rot @ li.com, rot @ li.inertia @ rot.T))
-    return out
-
-
-def _compare_mass(src: _MassPoint, img: _MassPoint, R, origin_src, origin_img, frame_img,
-                  mass_floor: float, length_floor: float, inertia_floor: float) -> list[Cause]:
-    """Mass, CoM and inertia of a pair of links, the image link the target.
-
-    Values are written in the image body's joint frame, where a maintainer fixes the URDF.
-    """
-    target = ("link", img.name)
-    mass_scale = max(src.mass, mass_floor)
-    mass_rel = _rel(abs(img.mass - src.mass), mass_scale)
-    out = [Cause(Discrepancy(src.name, img.name, "mass", f"{src.mass:.4g} kg", f"{img.mass:.4g} kg",
-                             mass_rel, mass_rel, "its mass"), target, (mass_rel,))]
-    com_src = frame_img.T @ (R @ (src.com - origin_src))
-    com_img = frame_img.T @ (img.com - origin_img)
-    com_scale = max(np.linalg.norm(com_src), length_floor)
-    out.append(Cause(Discrepancy(src.name, img.name, "CoM", fmt_vec(com_src, "m"), fmt_vec(com_img, "m"),
-                                 _rel(np.linalg.norm(com_img - com_src), com_scale),
-                                 _rel(np.linalg.norm(com_img - com_src), length_floor / LENGTH_FLOOR), "L"),
-                     target, _rel_components(com_img - com_src, com_scale)))
-    inertia_src = frame_img.T @ (R @ src.inertia @ R.T) @ frame_img
-    inertia_img = frame_img.T @ img.inertia @ frame_img
-    diff = inertia_img - inertia_src
-    inertia_scale = max(np.linalg.norm(inertia_src), inertia_floor)
-    k = max(range(len(_INERTIA_ENTRIES)), key=lambda i: abs(diff[_INERTIA_ENTRIES[i]]))
-    label, entry = QUANTITY_COMPONENTS["rotational inertia"][k], _INERTIA_ENTRIES[k]
-    out.append(Cause(Discrepancy(src.name, img.name, "rotational inertia",
-                                 f"{label} {inertia_src[entry]:.4g} kg m^2",
-                                 f"{label} {inertia_img[entry]:.4g} kg m^2",
-                                 _rel(np.linalg.norm(diff), inertia_scale),
-                                 _rel(np.linalg.norm(diff), max(np.abs(inertia_src).max(), inertia_floor)),
-                                 "its largest entry"),
-                     target, _rel_components(np.array([diff[e] for e in _INERTIA_ENTRIES]), inertia_scale)))
-    return out
-
-
-def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, total_mass: float,
-                  p0: Pose | None = None) -> list[PairComparison]:
-    """Compare every body pair (k, phi(k)) at q0 and g.q0 (the paper's parameter constraints).
-
-    Each quantity is relative to its own scale: |m' - m| / max(m, MASS_FLOOR M); CoM and joint
-    origin |c' - R c| / max(|R c|, LENGTH_FLOOR L); inertia ||I' - R I R^T||_F / max(||I||_F,
-    INERTIA_FLOOR max_k ||I_k||_F); joint axis 1 - |a' . R a|. A joint origin is its anchor on the
-    axis line (``geometry.joint_anchors``), its lever taken from the parent's anchor. The
-    fingerprint splits the same differences per component (the axis as |a' - s R a|,
-    s = sign(a' . R a)). Where pinocchio merged several URDF links into one body, the links are
-    paired too, so a diagnosis names the link to fix (a foot fixed to a shin), not only the body.
-    ``L`` and ``total_mass`` set the floors (the recorded ones in a check); ``p0`` is the pose at
-    q0 if already computed. A fixed base's own mass, CoM and inertia are not compared (no
-    dynamics sees them): its pair has no causes.
-    """
-    if p0 is None:
-        p0 = pose(robot, robot.neutral())
-    p1 = pose(robot, act_q(robot, R, action, robot.neutral()))
-    phi = [0] + [int(i) + 1 for i in action.joint_map]
-    # A joint is a line: its "origin" is compared as its anchor (geometry.joint_anchors), so an
-    # origin written elsewhere on the same axis is the same joint.
-    a0, a1 = joint_anchors(robot, p0), joint_anchors(robot, p1)
-    moving = 0 if robot.floating_base else 1  # a fixed base's own parameters enter nothing
-    inertia_ref = max(np.linalg.norm(p0.inertias[moving:], axis=(1, 2)).max(initial=0.0), 1e-12)
-    floors = (MASS_FLOOR * total_mass, LENGTH_FLOOR * L, INERTIA_FLOOR * inertia_ref)
-    out = []
-    for k, m in enumerate(phi):
-        src_key, img_key = _body_link(robot, k), _body_link(robot, m)
-        causes = []
-        if k > 0:
-            joint = ("joint", robot.joints[m - 1].name)
-            lever_src = R @ (a0[k] - a0[robot.joints[k - 1].parent + 1])
-            lever_img = a1[m] - a1[robot.joints[m - 1].parent + 1]
-            scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
-            causes.append(Cause(Discrepancy(
-                src_key, img_key, "joint origin", fmt_vec(lever_src, "m"), fmt_vec(lever_img, "m"),
-                _rel(np.linalg.norm(lever_img - lever_src), scale),
-                _rel(np.linalg.norm(lever_img - lever_src), L), "L"),
-                joint, _rel_components(lever_img - lever_src, scale)))
-            axis_src, axis_img = R @ p0.axes[k], p1.axes[m]
-            # a ball joint is a point: no axis, nothing to compare (its cosine would read 0)
-            cosine = 1.0 if robot.joints[m - 1].type == BALL else float(axis_src @ axis_img)
-            causes.append(Cause(Discrepancy(
-                src_key, img_key, "joint axis", fmt_vec(axis_src, ""), fmt_vec(axis_img, ""),
-                1.0 - min(abs(cosine), 1.0)),
-                joint, tuple(float(x) for x in np.abs(axis_img - np.copysign(1.0, cosine) * axis_src))))
-        pairs = [(_MassPoint(src_key, p0.masses[k], p0.coms[k], p0.inertias[k]),
-                  _MassPoint(img_key, p1.masses[m], p1.coms[m], p1.inertias[m]))]
-        links_src, links_img = _links_of(robot, k, p0), _links_of(robot, m, p1)
-        if len(links_src) > 1 and len(links_src) == len(links_img):
-            cost = np.array([[np.linalg.norm(R @ a.com - b.com) / L
-                              + abs(a.mass - b.mass) / max(a.mass, b.mass) for b in links_img]
-                             for a in links_src])
-            rows, cols = linear_sum_assignment(cost)
-            pairs = [(links_src[r], links_img[c]) for r, c in zip(rows, cols, strict=True)]
-        for a, b in pairs if k >= moving else ():
-            causes += _compare_mass(a, b, R, a0[k], a1[m], p1.rotations[m], *floors)
-        fingerprint = np.zeros(len(FINGERPRINT_COMPONENTS))
-        for c in causes:
-            at = component_indices(c.discrepancy.quantity)
-            fingerprint[at] = np.maximum(fingerprint[at], c.components)
-        out.append(PairComparison(src_key, tuple(causes), tuple(float(x) for x in fingerprint)))
-    return out
 
 
 @dataclass(frozen=True)
@@ -364,140 +142,6 @@ def limit_violations(robot: Robot, action: JointAction) -> tuple[float, tuple[tu
     return float(worst), tuple(sorted(out, key=lambda x: -x[1]))
 
 
-@dataclass(frozen=True)
-class Samples:
-    """Random configurations with the source side of every dynamics test, computed once.
-
-    Joint-space quantities are over the joints only (``n`` = nv_js); on a fixed base the CoM and
-    the mass are those of the moving bodies (the base's own parameters enter no dynamics).
-    """
-
-    qs: np.ndarray  # (N, nq)
-    coms: np.ndarray  # (N, 3) [m] whole-body CoM
-    mass_matrices: np.ndarray  # (N, n, n) M_js
-    momentum: np.ndarray  # (N, 6, n) joint columns of A_G (linear rows, then angular), world axes
-    composite: np.ndarray  # (N, 3, 3) [kg m^2] I_G, the composite rotational inertia about the CoM
-    gravity_torques: np.ndarray  # (N, nv) [N m | N] tau_g(q) with gravity GRAVITY
-    mass: float  # [kg] of the bodies that move
-
-
-def _full(M: np.ndarray) -> np.ndarray:
-    return np.triu(M) + np.triu(M, 1).T
-
-
-def _dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None):
-    """(CoM, M_js, A_G joint columns, I_G, tau_g) at every configuration of ``qs``.
-
-    ``tau_g`` is pinocchio's generalized gravity with ``gravity`` [m/s^2] (the model's own gravity
-    is restored afterwards); a fixed base has no A_G and I_G (zeros). Bodies without mass have no
-    CoM (zeros): pinocchio's ``centerOfMass`` divides by the mass and would give NaN.
-    """
-    model = robot.model
-    has_mass = moving_mass(robot) > 0
-    data = data if data is not None else model.createData()
-    js = slice(robot.v_js_offset(), model.nv)
-    N = len(qs)
-    n = model.nv - robot.v_js_offset()
-    coms, mjs = np.zeros((N, 3)), np.zeros((N, n, n))
-    momentum, composite, taus = np.zeros((N, 6, n)), np.zeros((N, 3, 3)), np.zeros((N, model.nv))
-    zero_v = np.zeros(model.nv)
-    saved = model.gravity.copy()
-    model.gravity = pin.Motion(np.asarray(gravity, dtype=float), np.zeros(3))
-    try:
-        for k, q in enumerate(qs):
-            M = pin.crba(model, data, q)
-            mjs[k] = _full(M[js, js])
-            taus[k] = pin.computeGeneralizedGravity(model, data, q)
-            if robot.floating_base:
-                Ag = pin.ccrba(model, data, q, zero_v)
-                momentum[k] = Ag[:, js]
-                composite[k] = data.Ig.inertia
-                coms[k] = data.com[0]
-            elif has_mass:
-                coms[k] = pin.centerOfMass(model, data, q, False)
-    finally:
-        model.gravity = saved
-    return coms, mjs, momentum, composite, taus
-
-
-def draw_samples(robot: Robot, n: int, seed: int) -> Samples:
-    """``n`` random configurations (``random_configurations``, within limits) and their source quantities."""
-    qs = random_configurations(robot, n, np.random.default_rng(seed))
-    coms, mjs, momentum, composite, taus = _dynamics(robot, qs, GRAVITY)
-    return Samples(qs, coms, mjs, momentum, composite, taus, moving_mass(robot))
-
-
-def moving_mass(robot: Robot) -> float:
-    """[kg] of the bodies that move (pinocchio keeps a fixed base's own inertia on the universe)."""
-    model = robot.model
-    return float(sum(model.inertias[j].mass for j in range(1, model.njoints)))
-
-
-def _relative(diff: np.ndarray, ref: np.ndarray, floor: float = 0.0) -> float:
-    """The worst over samples of ||diff_n||_F / max(||ref_n||_F, floor) (0 where both vanish).
-
-    ``floor`` keeps a quantity that vanishes by construction (the linear momentum of rotors
-    spinning about their own CoM) from comparing rounding noise with rounding noise.
-    """
-    axes = tuple(range(1, diff.ndim))
-    num = np.sqrt(np.sum(diff ** 2, axis=axes))
-    den = np.maximum(np.sqrt(np.sum(ref ** 2, axis=axes)), floor)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        rel = np.where(den > 1e-300, num / np.maximum(den, 1e-300), np.where(num > 0, np.inf, 0.0))
-    return float(rel.max(initial=0.0))
-
-
-def dynamics_residuals(robot: Robot, R: np.ndarray, action: JointAction, L: float,
-                       samples: Samples) -> dict[str, float]:
-    """The acceptance residuals of g = (R, action), worst over ``samples`` (see the module doc).
-
-    With P the signed joint permutation, (P X P^T)_ij = s_i s_j X[perm_i, perm_j] (ball joints:
-    3x3 blocks B_i instead of signs, ``action.signed_permutation``):
-
-    - ``mass_matrix_js``: ||D^-1/2 (M_js(g.q) - P M_js(q) P^T) D^-1/2|| / ||D^-1/2 P M_js P^T D^-1/2||,
-      D = diag(P M_js(q) P^T), so a light distal chain is measured against its own inertia;
-    - ``momentum_linear`` / ``momentum_angular``: the joint columns of A_G, A(g.q) P = S A(q) with
-      S = R on the linear rows and det(R) R on the angular rows (a pseudo-vector), each relative
-      to its own norm; ``composite_inertia``: I_G(g.q) = R I_G(q) R^T (floating base only);
-    - ``gravity_torque``: tau_g(g.q; R g) = rho(g) tau_g(q; g), / (m g L);
-    - ``com``: c(g.q) = R c(q), / L.
-    """
-    gqs = act_q(robot, R, action, samples.qs)
-    coms, mjs, momentum, composite, taus = _dynamics(robot, gqs, R @ GRAVITY)
-    perm, sign = np.asarray(action.perm, dtype=int), np.asarray(action.sign, dtype=float)
-    res = dict.fromkeys(TESTS, 0.0)
-    res["com"] = float(np.linalg.norm(coms - samples.coms @ R.T, axis=1).max(initial=0.0) / L)
-    if len(perm):
-        if action.balls:
-            P = signed_permutation(action)
-            src = P @ samples.mass_matrices @ P.T
-            mapped = samples.momentum @ P.T
-        else:  # the same, by indexing: the historic residuals to the last bit
-            src = samples.mass_matrices[:, perm][:, :, perm] * sign[:, None] * sign[None, :]
-            mapped = samples.momentum[:, :, perm] * sign
-        d = np.sqrt(np.maximum(np.einsum("nii->ni", src), 1e-300))
-        scale = d[:, :, None] * d[:, None, :]
-        res["mass_matrix_js"] = _relative((mjs - src) / scale, src / scale)
-        if robot.floating_base:
-            noise = 1e-6 * samples.mass * L  # [kg m] per unit joint velocity: negligible momentum
-            res["momentum_linear"] = _relative(momentum[:, :3] - R @ mapped[:, :3], mapped[:, :3], noise)
-            det = np.linalg.det(R)
-            res["momentum_angular"] = _relative(momentum[:, 3:] - det * R @ mapped[:, 3:], mapped[:, 3:],
-                                                noise * L)
-    if robot.floating_base:
-        res["composite_inertia"] = _relative(composite - R @ samples.composite @ R.T, samples.composite)
-    rho = velocity_rep(robot, R, action)
-    gravity_scale = max(samples.mass * float(np.linalg.norm(GRAVITY)) * L, 1e-300)
-    res["gravity_torque"] = float(np.linalg.norm(taus - samples.gravity_torques @ rho.T, axis=1)
-                                  .max(initial=0.0) / gravity_scale)
-    return res
-
-
-def preserves_gravity(R: np.ndarray) -> bool:
-    """R g = g: the element maps the robot under gravity to the robot under the same gravity."""
-    return bool(np.allclose(R @ GRAVITY, GRAVITY, atol=1e-9))
-
-
 def verify(
     robot: Robot, R: np.ndarray, action: JointAction, p0: Pose, L: float, tol: float,
     samples: Samples,
@@ -509,8 +153,6 @@ def verify(
     the parameters by how much of the deciding residual each one produces
     (:func:`morphoid.symmetry.diagnosis.rank_causes`).
     """
-    from morphoid.symmetry.diagnosis import rank_causes
-
     res = dynamics_residuals(robot, R, action, L, samples)
     pairs = compare_pairs(robot, R, action, L, float(p0.masses.sum()), p0)
     worst_pairs = [pair.worst.discrepancy for pair in pairs if pair.causes]
