@@ -14,7 +14,11 @@ The pipeline is a stack: each layer may import only itself and the layers below 
 
 Every import counts: at the top of a module, inside a function (lazy), under TYPE_CHECKING.
 The exceptions are the documented conveniences in ALLOWED, each with its reason; they are also
-the only import cycles allowed (an edge in ALLOWED is left out of the cycle search).
+the only import cycles allowed (an edge in ALLOWED is left out of the cycle search). A module's
+private names (``_name``) are its own: no other module imports them.
+
+PENDING lists the violations other changes of issue 10 are removing: each must still be there
+(a test fails when one is fixed, so the entry is removed then), and no other may appear.
 """
 
 from __future__ import annotations
@@ -52,8 +56,22 @@ ALLOWED: dict[tuple[str, str], str] = {
         "SymmetryGroup.save/load read and write the spec (lazy imports)",
 }
 
-# Violations that other engineers are removing (issue 10); each must still be present (strict).
+# Violations being removed by other changes of issue 10: (importer, imported) -> who and how.
+_COMMAND_CYCLE = "h3: the commands import the console and shared helpers from a module of their own, not app"
 PENDING: dict[tuple[str, str], str] = {
+    ("morphoid.check.report", "morphoid"): "h2: one version source (importlib.metadata), not the facade",
+    **{(f"morphoid.cli.{c}_cmd", "morphoid.cli.app"): _COMMAND_CYCLE
+       for c in ("augment", "basis", "check", "decompose", "rl_export", "show")},
+}
+# (importer, imported module, private name) -> who and how
+PENDING_PRIVATE: dict[tuple[str, str, str], str] = {
+    ("morphoid.check.gate", "morphoid.robot.load", "_resolve"): "h2: a public resolver in robot.load",
+    **{("morphoid.robot.description", "morphoid.robot.validation", name): "h2: public or moved helpers"
+       for name in ("_children", "_local", "_parse")},
+    ("morphoid.cli.check_cmd", "morphoid.cli.app", "_xacro_args"): "h3: shared CLI options module",
+    **{("morphoid.symmetry.selection", "morphoid.symmetry.elements", name):
+       "h1 (one generator algorithm): the partial product table and its span, public or merged"
+       for name in ("_generated", "_product_table")},
 }
 
 
@@ -95,6 +113,17 @@ def imports(module: str) -> set[str]:
 
 
 GRAPH = {module: imports(module) for module in MODULES}
+
+
+def private_imports() -> set[tuple[str, str, str]]:
+    """(importer, module, name) for every ``from morphoid.x import _name`` across modules."""
+    out = set()
+    for module, path in MODULES.items():
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").split(".")[0] == "morphoid":
+                out |= {(module, node.module, a.name) for a in node.names
+                        if a.name.startswith("_") and not a.name.startswith("__") and node.module != module}
+    return out
 
 
 def layer_violations(graph: dict[str, set[str]]) -> set[tuple[str, str]]:
@@ -167,9 +196,8 @@ def test_the_rule_catches_an_upward_import_and_a_cycle():
     """The checks below fail when a violation is introduced (proved here on a copy of the graph)."""
     upward = {**GRAPH, "morphoid.algebra.isotypic": GRAPH["morphoid.algebra.isotypic"] | {"morphoid.robot.model"}}
     assert ("morphoid.algebra.isotypic", "morphoid.robot.model") in layer_violations(upward)
-    assert ("morphoid.algebra.isotypic", "morphoid.robot.model") not in layer_violations(GRAPH)
     looped = {**GRAPH, "morphoid.robot.model": GRAPH["morphoid.robot.model"] | {"morphoid.robot.load"}}
-    assert ["morphoid.robot.load", "morphoid.robot.model"] in cycles(looped)
+    assert any({"morphoid.robot.load", "morphoid.robot.model"} <= set(c) for c in cycles(looped))
 
 
 # ----------------------------------------------------------------------------- the package
@@ -190,6 +218,18 @@ def test_pending_violations_are_still_there(edge):
 def test_no_import_cycles_but_the_allowed_conveniences():
     found = cycles(without(GRAPH, set(ALLOWED) | set(PENDING)))
     assert not found, "import cycles:\n" + "\n".join("  " + " <-> ".join(c) for c in found)
+
+
+def test_no_module_imports_another_modules_private_names():
+    unexpected = sorted(private_imports() - set(PENDING_PRIVATE))
+    assert not unexpected, "private names imported from another module (make them public, or move them):\n" + (
+        "\n".join(f"  {a}: from {b} import {c}" for a, b, c in unexpected))
+
+
+@pytest.mark.parametrize("item", sorted(PENDING_PRIVATE), ids=[f"{a}:{c}" for a, _, c in sorted(PENDING_PRIVATE)])
+def test_pending_private_imports_are_still_there(item):
+    """Remove an entry of PENDING_PRIVATE when its fix lands (this fails to say so)."""
+    assert item in private_imports(), f"{item} is fixed: remove it from PENDING_PRIVATE ({PENDING_PRIVATE[item]})"
 
 
 def test_the_allowed_conveniences_are_still_used():
