@@ -2,15 +2,15 @@
 
 The pipeline is a stack: each layer may import only itself and the layers below it.
 
-    errors, _numerics      nothing in morphoid
-    algebra                robot-free group theory
-    robot                  reading descriptions, the model, its kinematics
-    symmetry               identification (robot, algebra)
-    reps                   representations of the group (symmetry)
-    io                     files of the core (algebra, robot, symmetry, reps)
-    applications           augment, harmonic, check, show, rl: the core and io, not each other
-    cli                    anything; imported by morphoid/__main__.py only
-    morphoid (the package) the public facade: imported by the cli only
+    errors, _numerics, _version   nothing in morphoid
+    algebra                       robot-free group theory
+    robot                         reading descriptions, the model, its kinematics
+    symmetry                      identification (robot, algebra)
+    reps                          representations of the group (symmetry)
+    io                            files of the core (algebra, robot, symmetry, reps)
+    applications                  augment, harmonic, check, show, rl: the core and io, not each other
+    cli                           anything; imported by morphoid/__main__.py only
+    morphoid (the package)        the public facade: imported by the cli only
 
 Every import counts: at the top of a module, inside a function (lazy), under TYPE_CHECKING.
 The exceptions are the documented conveniences in ALLOWED, each with its reason; they are also
@@ -29,7 +29,7 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "morphoid"
-BASE = {"errors", "_numerics"}
+BASE = {"errors", "_numerics", "_version"}
 CORE = ("algebra", "robot", "symmetry", "reps")
 APPLICATIONS = {"augment", "harmonic", "check", "show", "rl"}
 
@@ -37,6 +37,7 @@ APPLICATIONS = {"augment", "harmonic", "check", "show", "rl"}
 MAY_IMPORT: dict[str, set[str]] = {
     "errors": set(),
     "_numerics": set(),
+    "_version": set(),
     "algebra": BASE,
     "robot": BASE | {"algebra"},
     "symmetry": BASE | {"algebra", "robot"},
@@ -59,7 +60,6 @@ ALLOWED: dict[tuple[str, str], str] = {
 # Violations being removed by other changes of issue 10: (importer, imported) -> who and how.
 _COMMAND_CYCLE = "h3: the commands import the console and shared helpers from a module of their own, not app"
 PENDING: dict[tuple[str, str], str] = {
-    ("morphoid.check.report", "morphoid"): "h2: one version source (importlib.metadata), not the facade",
     **{(f"morphoid.cli.{c}_cmd", "morphoid.cli.app"): _COMMAND_CYCLE
        for c in ("augment", "basis", "check", "decompose", "rl_export", "show")},
 }
