@@ -24,6 +24,7 @@ PENDING lists the violations other changes of issue 10 are removing: each must s
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -241,3 +242,14 @@ def test_only_the_entry_point_imports_the_cli():
     importers = sorted(m for m, targets in GRAPH.items() if layer(m) != "cli"
                        and any(layer(t) == "cli" for t in targets))
     assert importers == ["morphoid.__main__"]
+
+
+def test_the_readme_layout_names_every_module():
+    """The README's Layout section lists the modules of every layer but the CLI's (no drift)."""
+    readme = (PACKAGE.parent / "README.md").read_text()
+    section = readme.split("### Layout", 1)[1].split("\n### ", 1)[0]
+    named = {name.strip("/").removesuffix(".py") for name in re.findall(r"`([^`]+)`", section)}
+    modules = {m.rsplit(".", 1)[-1] for m in MODULES
+               if layer(m) not in ("cli", "morphoid", "__main__") and m.count(".") > 1 or layer(m) in BASE}
+    packages = {layer(m) for m in MODULES if layer(m) in APPLICATIONS | set(CORE) | {"io"}}
+    assert not (modules | packages) - named, sorted((modules | packages) - named)
