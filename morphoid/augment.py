@@ -38,7 +38,7 @@ import numpy as np
 
 from morphoid.errors import FieldError, UnknownRepresentation
 from morphoid.io.atomic import atomic_open
-from morphoid.reps.fields import field_representation
+from morphoid.reps.fields import QPOS_ORDERS, field_representation, mujoco_quaternions
 from morphoid.reps.representations import Representation
 
 if TYPE_CHECKING:
@@ -161,6 +161,7 @@ def plan_augmentation(
     group: SymmetryGroup,
     fields: Mapping[str, str] | Iterable[str] | None = None,
     elements: Iterable[str] | str | None = None,
+    qpos_order: str = "pinocchio",
 ) -> AugmentationPlan:
     """Check every array against its representation and choose the elements, before any work.
 
@@ -169,8 +170,11 @@ def plan_augmentation(
     group, ``"gravity"`` for the elements that keep gravity (``gravity_elements``), or element
     names (the identity is always included, first). Every problem (unmapped
     array, unknown representation, dimension mismatch, different sample counts) is collected into
-    one :class:`FieldError`.
+    one :class:`FieldError`. ``qpos_order="mujoco"``: every quaternion of the data is w x y z
+    (:func:`mujoco_quaternions`).
     """
+    if qpos_order not in QPOS_ORDERS:
+        raise FieldError([f"qpos order {qpos_order!r}: expected one of {', '.join(QPOS_ORDERS)}"])
     explicit = dict(fields) if isinstance(fields, Mapping) else parse_fields(fields or ())
     chosen = _chosen_elements(group, elements)
     problems: list[str] = []
@@ -197,7 +201,8 @@ def plan_augmentation(
         spec = explicit.get(name, DEFAULT_FIELDS.get(name))
         if spec is None or name in RESERVED:
             continue
-        action = _field_action(group, name, spec, np.asarray(array), name not in explicit, chosen, problems)
+        action = _field_action(group, name, spec, np.asarray(array), name not in explicit, chosen, problems,
+                               qpos_order)
         if action is not None:
             actions.append(action)
     if problems:
@@ -230,7 +235,8 @@ def _chosen_elements(group: SymmetryGroup, elements) -> list[int]:
     return list(dict.fromkeys([0, *(group.names.index(n) for n in names)]))
 
 
-def _field_action(group, name, spec, array, default, chosen, problems) -> FieldAction | None:
+def _field_action(group, name, spec, array, default, chosen, problems,
+                  qpos_order: str = "pinocchio") -> FieldAction | None:
     spec = str(spec).strip()
     where = f"field {name}={spec}" + (" (default)" if default else "")
     if not (np.issubdtype(array.dtype, np.number) or array.dtype == bool):
@@ -255,6 +261,8 @@ def _field_action(group, name, spec, array, default, chosen, problems) -> FieldA
     except UnknownRepresentation as e:
         problems.append(f"{where}: {e}")
         return None
+    if qpos_order == "mujoco":
+        rep = mujoco_quaternions(rep)
     d = _frame_size(spec, sample_shape)
     if d != rep.dim:
         per = "frame" if array.ndim > 2 else "sample"
@@ -301,15 +309,16 @@ def augment(
     fields: Mapping[str, str] | Iterable[str] | None = None,
     elements: Iterable[str] | str | None = None,
     chunk: int | None = None,
+    qpos_order: str = "pinocchio",
 ) -> dict[str, np.ndarray]:
     """The augmented dataset in memory, ``{name: array, "element": ..., "element_names": ...}``.
 
     Every array once per element, ``element`` the index into ``group.elements`` of the element
     that made each sample and ``element_names`` the group's names. See the module docstring for the
-    layout and :func:`plan_augmentation` for ``fields`` and ``elements``; ``chunk`` is the number
-    of samples transformed per block (memory of the temporaries).
+    layout and :func:`plan_augmentation` for ``fields``, ``elements`` and ``qpos_order``; ``chunk``
+    is the number of samples transformed per block (memory of the temporaries).
     """
-    plan = plan_augmentation(arrays, group, fields, elements)
+    plan = plan_augmentation(arrays, group, fields, elements, qpos_order)
     out = {}
     for action in plan.fields:
         result = np.empty(plan.output_shape(action), dtype=action.dtype)
@@ -371,6 +380,7 @@ def write_augmented(
     fields: Mapping[str, str] | Iterable[str] | None = None,
     elements: Iterable[str] | str | None = None,
     chunk: int | None = None,
+    qpos_order: str = "pinocchio",
 ) -> AugmentationPlan:
     """Augment and write an ``.npz`` (what :func:`augment` returns), streaming block by block.
 
@@ -381,7 +391,7 @@ def write_augmented(
     path = Path(path)
     if path.suffix.lower() != ".npz":
         raise FieldError([f"-o {path}: the output is an .npz file; name it {path.with_suffix('.npz').name}"])
-    plan = plan_augmentation(arrays, group, fields, elements)
+    plan = plan_augmentation(arrays, group, fields, elements, qpos_order)
     with atomic_open(path) as handle, zipfile.ZipFile(handle, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
         for action in plan.fields:
             blocks = _blocks(plan, action, np.asarray(arrays[action.name]), chunk)

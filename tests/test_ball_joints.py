@@ -236,3 +236,49 @@ def test_rl_export_refuses_ball_joints_in_one_line(ball_robot):
     with pytest.raises(RLExportError, match="has ball joints") as raised:
         build_maps(group, layout=None)
     assert "\n" not in str(raised.value)
+
+
+def _w_first(q: np.ndarray, robot) -> np.ndarray:
+    """MuJoCo's qpos of pinocchio's q, written out: every quaternion x y z w -> w x y z."""
+    out = q.copy()
+    starts = [3] + [j.idx_q for j in robot.joints if j.type == "ball"]
+    for k in starts:
+        out[..., k:k + 4] = q[..., [k + 3, k, k + 1, k + 2]]
+    return out
+
+
+def test_augment_mujoco_qpos_of_a_ball_robot(ball_robot, tmp_path):
+    from typer.testing import CliRunner
+
+    from morphoid.augment import augment
+
+    robot, group, _, path = ball_robot
+    rng = np.random.default_rng(4)
+    qs = np.array([_random_q(robot, rng) for _ in range(5)])
+    vs = rng.normal(size=(5, robot.model.nv))
+    fields = {"qpos": "R3+quat+Q_js", "qvel": "R3+R3_pseudo+TqQ_js"}
+    out = augment({"qpos": _w_first(qs, robot), "qvel": vs}, group, fields, "all", qpos_order="mujoco")
+    pinocchio_order = augment({"qpos": qs, "qvel": vs}, group, fields, "all")
+    for k, e in enumerate(group.elements):
+        rows = slice(5 * k, 5 * k + 5)
+        expected = act_q(robot, e.R, e.action, qs)
+        # act_q rebuilds the base quaternion from its matrix: equal up to the quaternion's sign
+        expected[:, 3:7] *= np.sign(np.sum(expected[:, 3:7] * pinocchio_order["qpos"][rows, 3:7], axis=1))[:, None]
+        assert np.allclose(out["qpos"][rows], _w_first(expected, robot), atol=1e-12)
+        assert np.allclose(pinocchio_order["qpos"][rows], expected, atol=1e-12)
+        assert np.allclose(out["qvel"][rows], vs @ velocity_rep(robot, e.R, e.action).T, atol=1e-12)
+    data = tmp_path / "mj.npz"
+    np.savez(data, qpos=_w_first(qs, robot))
+    spec = tmp_path / "spec.yaml"
+    from morphoid.io.artifacts import write_artifacts
+
+    write_artifacts(group, spec)
+    runner = CliRunner()
+    result = runner.invoke(app, ["augment", str(data), "-s", str(spec), "--field", "qpos=R3+quat+Q_js",
+                                 "--qpos-order", "mujoco", "-e", "all", "-o", str(tmp_path / "out.npz")])
+    assert result.exit_code == 0, result.output
+    with np.load(tmp_path / "out.npz", allow_pickle=False) as written:
+        assert np.allclose(written["qpos"], out["qpos"])
+    result = runner.invoke(app, ["augment", str(data), "-s", str(spec), "--qpos-order", "mjc"])
+    assert result.exit_code == 2
+    assert "--qpos-order mjc: expected one of pinocchio, mujoco" in result.stderr

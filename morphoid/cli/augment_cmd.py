@@ -22,23 +22,27 @@ def augment(
     elements: Annotated[str, typer.Option("--elements", "-e", help="gravity (the elements that keep gravity), all, or comma-separated element names (the identity is always kept, first).")] = "gravity",
     output: Annotated[Path | None, typer.Option("-o", "--output", help="The augmented .npz [default: <DATA>.augmented.npz].")] = None,
     chunk: Annotated[int | None, typer.Option("--chunk", min=1, help="Samples transformed and written per block (bounds memory).")] = None,
+    qpos_order: Annotated[str, typer.Option("--qpos-order", help="pinocchio, or mujoco for data recorded from MuJoCo: every quaternion (quat, ball joints in Q_js) is w x y z.")] = "pinocchio",
 ) -> None:
     """Augment a dataset with the robot's symmetries: every sample x becomes g.x for each g."""
     from rich.table import Table
 
-    from morphoid.augment import FieldError, parse_fields, write_augmented
+    from morphoid.augment import QPOS_ORDERS, FieldError, parse_fields, write_augmented
     from morphoid.cli.app import console
+    from morphoid.errors import UsageError
     from morphoid.io.arrays import load_arrays
     from morphoid.io.atomic import check_output
     from morphoid.symmetry.group import SymmetryGroup
 
+    if qpos_order not in QPOS_ORDERS:
+        raise UsageError(f"--qpos-order {qpos_order}: expected one of {', '.join(QPOS_ORDERS)}")
     out_path = output if output is not None else data.with_name(f"{data.stem}.augmented.npz")
     check_output(out_path, "-o")
     group = SymmetryGroup.load(symmetry)
     fields = parse_fields(field)
     arrays = load_arrays(data)
     try:
-        plan = write_augmented(out_path, arrays, group, fields, elements, chunk=chunk)
+        plan = write_augmented(out_path, arrays, group, fields, elements, chunk=chunk, qpos_order=qpos_order)
     except FieldError as e:  # name the dataset: the problems are about its arrays
         raise FieldError([f"{data}: {e.problems[0]}", *e.problems[1:]]) from e
     table = Table(title=f"{group.robot.name}: {plan.n_samples} samples x {len(plan.elements)} elements "
