@@ -22,7 +22,8 @@ from typer.testing import CliRunner
 import morphoid
 from morphoid.cli.app import app
 from morphoid.errors import ExportError, UnknownRepresentation
-from morphoid.io.morphosymm import joint_fixed_point, morphosymm_label, morphosymm_name
+from morphoid.io.morphosymm import morphosymm_label, morphosymm_name
+from morphoid.reps.fixed_point import joint_fixed_point
 from morphoid.symmetry.action import joint_space_affine
 
 runner = CliRunner()

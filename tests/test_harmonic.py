@@ -25,9 +25,9 @@ import morphoid
 from morphoid.errors import DataError, RobotMismatch
 from morphoid.harmonic.decompose import decompose_trajectory, saved_basis
 from morphoid.harmonic.inertia import JointSpaceInertia, coupled_blocks
-from morphoid.io.morphosymm import joint_fixed_point
 from morphoid.io.spec import matching_robot
 from morphoid.io.trajectory import trajectory_from_arrays
+from morphoid.reps.fixed_point import joint_fixed_point
 
 SHARE_MIN = 0.9999  # the acceptance: at least 99.99% of the kinetic energy in the subspace
 SUM_RTOL = 1e-9  # parts + cross terms vs the total, relative

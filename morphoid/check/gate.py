@@ -670,7 +670,8 @@ def verify_corrected(current: SymmetryGroup, element) -> float:
 
 def _exported_entries(current: SymmetryGroup, config) -> dict | None:
     """What ``morphoid export`` writes for the config's label (None if it cannot), with offsets."""
-    from morphoid.io.morphosymm import fixed_point_offsets, joint_fixed_point, morphosymm_config
+    from morphoid.io.morphosymm import morphosymm_config
+    from morphoid.reps.fixed_point import fixed_point_offsets, joint_fixed_point
     from morphoid.reps.representations import restrict
 
     names = [e.name for e in current.elements

@@ -9,7 +9,7 @@ with the isotypic basis ``T`` of ``TqQ_js`` (rows ``T_k`` spanning subspace k, `
     KE_k = 1/2 v_k^T M_js(q) v_k  with  v_k = P_k v_js,     W_k = tau_k^T v_k,
 
 ``q*`` the symmetric reference configuration about which every element acts linearly
-(:func:`morphoid.io.morphosymm.joint_fixed_point`; Solo's hip flexions at +-pi/2), angles wrapped
+(:func:`morphoid.reps.fixed_point.joint_fixed_point`; Solo's hip flexions at +-pi/2), angles wrapped
 into (-pi, pi]. The work splits exactly, ``tau_js^T v_js = sum_k W_k`` (T is orthogonal); the
 kinetic energy splits exactly only where ``M_js(q)`` commutes with every ``rho(g)``, i.e. where q is
 fixed by the group: elsewhere the remainder ``KE_cross = KE - sum_k KE_k (- KE_base)`` holds the
@@ -29,7 +29,7 @@ import numpy as np
 
 from morphoid._numerics import wrap_angle_upper
 from morphoid.algebra.isotypic import IsotypicBasis, IsotypicSubspace
-from morphoid.errors import UnsupportedDescription
+from morphoid.errors import ExportError, UnsupportedDescription
 from morphoid.harmonic.inertia import JointSpaceInertia
 from morphoid.io.spec import matching_robot
 from morphoid.io.trajectory import (
@@ -40,6 +40,7 @@ from morphoid.io.trajectory import (
     periodic_joints,
     trajectory_from_arrays,
 )
+from morphoid.reps.fixed_point import joint_fixed_point
 from morphoid.robot.model import Robot
 
 DEFAULT_CHUNK = 8192  # samples per batch: its arrays stay in cache, and memory stays flat
@@ -281,8 +282,6 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
 
 def _reference(group, trajectory: Trajectory) -> tuple[np.ndarray, list[str]]:
     """``q*`` (one value per joint) and the trajectory's notes, plus one if no ``q*`` exists."""
-    from morphoid.io.morphosymm import ExportError, joint_fixed_point
-
     notes = list(trajectory.notes)
     try:
         return joint_fixed_point(group), notes

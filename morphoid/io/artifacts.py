@@ -31,10 +31,11 @@ from pathlib import Path
 
 import numpy as np
 
-from morphoid.errors import ArtifactError
+from morphoid.errors import ArtifactError, ExportError
 from morphoid.io.arrays import npz_bytes
 from morphoid.io.atomic import atomic_write
 from morphoid.io.spec import artifact_bytes, spec_text
+from morphoid.reps.fixed_point import fixed_point_offsets, joint_fixed_point
 from morphoid.reps.modes import describe_modes
 from morphoid.reps.representations import main_branch
 from morphoid.symmetry.group import SymmetryGroup
@@ -97,8 +98,6 @@ def fixed_point_consistent_offsets(group: SymmetryGroup, offsets: np.ndarray) ->
     modulo 2 pi (Solo's hind hip flexions read -pi, their front ones pi). Without such a point
     (a joint turned by a quarter turn) the spec's offsets are kept.
     """
-    from morphoid.io.morphosymm import ExportError, fixed_point_offsets, joint_fixed_point
-
     try:
         exact = fixed_point_offsets(group, joint_fixed_point(group))
     except ExportError:
