@@ -11,14 +11,16 @@ import xacro
 import xacro.substitution_args
 
 from morphoid.errors import DescriptionError, RobotNotFound, UnsupportedDescription
-from morphoid.robot.description import (
+from morphoid.robot.description import find_package, read_description
+from morphoid.robot.validation import (
+    ERROR,
+    SIGNIFICANT_MASS_SHARE,
+    UNSUPPORTED,
+    WARNING,
     Problem,
-    find_package,
     raise_if_invalid,
-    read_description,
     validate_urdf,
 )
-from morphoid.robot.validation import ERROR, SIGNIFICANT_MASS_SHARE, UNSUPPORTED, WARNING
 
 INERTIAL = (
     '<inertial><mass value="1"/>'

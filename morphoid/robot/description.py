@@ -1,8 +1,8 @@
 """Read a URDF or xacro description: expand xacro, find packages, locate elements in the source.
 
 :func:`read_description` expands xacro and returns the URDF text with where each link and joint is
-written. Checking that text is :mod:`morphoid.robot.validation`'s job; :func:`validate_urdf`,
-:func:`raise_if_invalid` and :class:`Problem` are re-exported here.
+written. Checking that text is :mod:`morphoid.robot.validation`'s job (a file that is not XML is
+reported through its :func:`~morphoid.robot.validation.validate_urdf`, so the message is the same).
 
 Meshes are never loaded: symmetries are found from kinematics and inertias only.
 """
@@ -26,23 +26,10 @@ from pathlib import Path
 from lxml import etree
 
 from morphoid.errors import DescriptionError, RobotNotFound
-from morphoid.robot.validation import (
-    Problem,
-    _children,
-    _local,
-    _parse,
-    raise_if_invalid,
-    validate_urdf,
-)
+from morphoid.robot.urdf_xml import local_name, parse_urdf, xml_children
+from morphoid.robot.validation import validate_urdf
 
-__all__ = [
-    "Description",
-    "Problem",
-    "find_package",
-    "raise_if_invalid",
-    "read_description",
-    "validate_urdf",
-]
+__all__ = ["Description", "find_package", "read_description"]
 
 
 @dataclass(frozen=True)
@@ -109,7 +96,7 @@ def read_description(
 
 def _root_or_raise(xml: str, path: Path) -> etree._Element:
     try:
-        return _parse(xml, str(path))
+        return parse_urdf(xml, str(path))
     except etree.XMLSyntaxError:
         problems = validate_urdf(xml, str(path))
         raise DescriptionError(str(path), [(p.element, p.message) for p in problems]) from None
@@ -118,7 +105,7 @@ def _root_or_raise(xml: str, path: Path) -> etree._Element:
 def _robot_elements(root) -> dict[tuple[str, str], etree._Element]:
     found: dict[tuple[str, str], etree._Element] = {}
     for tag in ("link", "joint"):
-        for el in _children(root, tag):
+        for el in xml_children(root, tag):
             if el.get("name"):
                 found.setdefault((tag, el.get("name")), el)
     return found
@@ -126,7 +113,7 @@ def _robot_elements(root) -> dict[tuple[str, str], etree._Element]:
 
 def _mesh_uris(root) -> Iterator[str]:
     for el in root.iter(etree.Element):
-        uri = el.get("filename", "") if _local(el) == "mesh" else ""
+        uri = el.get("filename", "") if local_name(el) == "mesh" else ""
         if uri.startswith("package://"):
             yield uri
 
@@ -434,9 +421,9 @@ def _xacro_source_lines(path: Path, expanded) -> dict[tuple[str, str], int]:
         return {}
     lines: dict[tuple[str, str], int] = {}
     for el in source.iter(etree.Element):
-        tag, name = _local(el), el.get("name", "")
+        tag, name = local_name(el), el.get("name", "")
         parent = el.getparent()
         if tag in ("link", "joint") and (tag, name) in expanded and parent is not None \
-                and _local(parent) not in ("transmission", "gazebo"):
+                and local_name(parent) not in ("transmission", "gazebo"):
             lines.setdefault((tag, name), el.sourceline)
     return lines

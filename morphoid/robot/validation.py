@@ -26,13 +26,14 @@ import difflib
 import functools
 import math
 import re
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from lxml import etree
 
 from morphoid.errors import DescriptionError, UnsupportedDescription
+from morphoid.robot.urdf_xml import local_name, parse_urdf, xml_child, xml_children
 
 __all__ = [
     "ERROR",
@@ -126,13 +127,13 @@ def validate_urdf(xml: str, path: str) -> list[Problem]:
     weigh more than 0 kg, or the joint-space mass matrix is singular.
     """
     try:
-        root = _parse(xml, path)
+        root = parse_urdf(xml, path)
     except etree.XMLSyntaxError as e:
         line, column = e.position
         return [Problem("robot", f"not well-formed XML at line {line}, column {column}: "
                                  f"{e.msg}; fix the XML syntax")]
-    if _local(root) != "robot":
-        return [Problem("robot", f"root element is <{_local(root)}>, not <robot>; "
+    if local_name(root) != "robot":
+        return [Problem("robot", f"root element is <{local_name(root)}>, not <robot>; "
                                  'a URDF file is one <robot name="..."> element')]
     early = _check_document(xml, root)
     if early:
@@ -177,8 +178,8 @@ _ENCODING = re.compile(r"""^\s*<\?xml[^>]*?encoding\s*=\s*["']([^"']*)["']""")
 def _check_document(xml: str, root) -> list[Problem]:
     """What refuses the whole file before any element is read: size, entities, encoding."""
     problems = []
-    n_joints = sum(1 for _ in _children(root, "joint"))
-    n_links = sum(1 for _ in _children(root, "link"))
+    n_joints = sum(1 for _ in xml_children(root, "joint"))
+    n_links = sum(1 for _ in xml_children(root, "link"))
     if n_joints > MAX_JOINTS or n_links > MAX_LINKS:
         problems.append(Problem("robot", f"has {n_joints} joints and {n_links} links, over morphoid's "
                                          f"limit of {MAX_JOINTS} joints ({MAX_LINKS} links); split the "
@@ -204,7 +205,7 @@ def _check_document(xml: str, root) -> list[Problem]:
 def _check_magnitudes(el, label: str, problems) -> None:
     """Numbers that parse but break the arithmetic: huge lengths and masses, degenerate axes."""
     for node in el.iter(etree.Element):
-        tag = _local(node)
+        tag = local_name(node)
         bounds = {"origin": {"xyz": (MAX_LENGTH, "m"), "rpy": (MAX_LENGTH, "rad")},
                   "mass": {"value": (MAX_INERTIAL, "kg")},
                   "inertia": {k: (MAX_INERTIAL, "kg m^2") for k in _INERTIA_KEYS}}.get(tag, {})
@@ -213,7 +214,7 @@ def _check_magnitudes(el, label: str, problems) -> None:
             if values is not None and np.abs(values).max() > bound:
                 problems.append(Problem(label, f'{_where(node, el)} {attr}="{node.get(attr)}" exceeds '
                                                f"{bound:g} {unit}; fix the number (SI units)"))
-        if tag == "axis" and _local(el) == "joint":
+        if tag == "axis" and local_name(el) == "joint":
             xyz = _numbers(node.get("xyz"), 3)
             if node.get("xyz") is None:
                 problems.append(Problem(label, '<axis> has no xyz; write <axis xyz="0 0 1"/>, or omit '
@@ -237,7 +238,7 @@ def _named_children(root, tag: str, problems) -> dict[str, etree._Element]:
     """Map labels to the ``<tag>`` children of ``root``, reporting unnamed and duplicates."""
     found: dict[str, etree._Element] = {}
     count: dict[str, int] = {}
-    for i, el in enumerate(_children(root, tag), start=1):
+    for i, el in enumerate(xml_children(root, tag), start=1):
         name = el.get("name")
         if not name:
             problems.append(Problem(f"{tag} #{i}", f'has no name attribute; write <{tag} '
@@ -289,7 +290,7 @@ def _numbers(raw: str | None, count: int) -> np.ndarray | None:
 
 def _check_numbers(top, label: str, problems) -> None:
     for el in top.iter(etree.Element):
-        for attr, count in _NUMERIC.get(_local(el), {}).items():
+        for attr, count in _NUMERIC.get(local_name(el), {}).items():
             raw = el.get(attr)
             if raw is None or _numbers(raw, count) is not None:
                 continue
@@ -307,19 +308,19 @@ def _check_numbers(top, label: str, problems) -> None:
 
 def _link_mass(link) -> float | None:
     """Return the mass of a link in kg (0 without ``<inertial>``), None if unreadable or < 0."""
-    inertial = _child(link, "inertial")
+    inertial = xml_child(link, "inertial")
     if inertial is None:
         return 0.0
-    mass_el = _child(inertial, "mass")
+    mass_el = xml_child(inertial, "mass")
     mass = None if mass_el is None else _numbers(mass_el.get("value"), 1)
     return None if mass is None or mass[0] < 0 else float(mass[0])
 
 
 def _check_inertial(link, label: str, total_mass: float, problems) -> None:
-    inertial = _child(link, "inertial")
+    inertial = xml_child(link, "inertial")
     if inertial is None:
         return  # a massless frame
-    mass_el, inertia_el = _child(inertial, "mass"), _child(inertial, "inertia")
+    mass_el, inertia_el = xml_child(inertial, "mass"), xml_child(inertial, "inertia")
     if mass_el is None or mass_el.get("value") is None:
         problems.append(Problem(label, '<inertial> has no <mass value="..."/>; add the mass in '
                                        "kg, or remove <inertial> for a massless frame"))
@@ -397,13 +398,13 @@ def _check_joint(joint, label: str, links: list[str], joints: list[str], problem
     if parent is not None and parent == child:
         problems.append(Problem(label, f'connects link "{parent}" to itself; '
                                        "a joint needs two different links"))
-    axis = _child(joint, "axis")
+    axis = xml_child(joint, "axis")
     xyz = None if axis is None else _numbers(axis.get("xyz"), 3)
     if kind in ("revolute", "continuous", "prismatic", "planar") and xyz is not None \
             and not xyz.any():
         problems.append(Problem(label, 'axis is zero (xyz="0 0 0"); give a direction such as '
                                        'xyz="0 0 1", or omit <axis> for the default 1 0 0'))
-    limit = _child(joint, "limit")
+    limit = xml_child(joint, "limit")
     if kind in ("revolute", "prismatic") and limit is None:
         problems.append(Problem(label, f"is {kind} but has no <limit>; add <limit lower=... "
                                        'upper=... effort=... velocity=...> (or use '
@@ -418,7 +419,7 @@ def _check_joint(joint, label: str, links: list[str], joints: list[str], problem
                 and lower[0] > upper[0]:
             problems.append(Problem(label, f"limit lower {lower[0]:g} is above upper "
                                            f"{upper[0]:g}; swap them"))
-    mimic = _child(joint, "mimic")
+    mimic = xml_child(joint, "mimic")
     if mimic is not None:
         leader = mimic.get("joint")
         if leader is None:  # urdfdom rejects the whole file
@@ -443,7 +444,7 @@ def _check_joint(joint, label: str, links: list[str], joints: list[str], problem
 def _check_tree(root, links: list[str], problems) -> None:
     """Check the links form one tree: one root, every other link the child of one joint."""
     parent_of: dict[str, tuple[str, str]] = {}  # child link -> (joint, parent link)
-    for joint in _children(root, "joint"):
+    for joint in xml_children(root, "joint"):
         parent, child = _link_ref(joint, "parent"), _link_ref(joint, "child")
         if parent not in links or child not in links or parent == child:
             continue  # already reported
@@ -460,7 +461,7 @@ def _check_tree(root, links: list[str], problems) -> None:
         problems.append(Problem("robot", f"has {len(roots)} root links ({_listing(roots)}); "
                                          "connect them with joints so that exactly one link has "
                                          "no parent"))
-    for joint in _children(root, "joint"):
+    for joint in xml_children(root, "joint"):
         parent = _link_ref(joint, "parent")
         if joint.get("type") == "floating" and parent in parent_of:
             problems.append(Problem(f'joint "{joint.get("name")}"',
@@ -511,7 +512,7 @@ def _check_moving_mass(joints: dict[str, etree._Element], masses: dict[str, floa
     seen: set[str] = set()
     for label, joint in joints.items():
         parent, child = _link_ref(joint, "parent"), _link_ref(joint, "child")
-        mimic = _child(joint, "mimic")
+        mimic = xml_child(joint, "mimic")
         if mimic is not None and f'joint "{mimic.get("joint")}"' in joints:
             mimic_group.update((_name_of(label), mimic.get("joint")))
         if parent not in masses or child not in masses or parent == child or child in seen:
@@ -563,28 +564,8 @@ def _check_moving_mass(joints: dict[str, etree._Element], masses: dict[str, floa
 
 
 @functools.lru_cache(maxsize=4)
-def _parse(xml: str, path: str = "") -> etree._Element:
-    """Parse URDF text once; callers share the tree and must not modify it."""
-    # The declaration may name another encoding; the text is already decoded, so force UTF-8.
-    parser = etree.XMLParser(encoding="utf-8", resolve_entities=False, no_network=True,
-                             huge_tree=True)
-    return etree.fromstring(xml.encode("utf-8"), parser, base_url=path or None)
-
-
-def _local(el) -> str:
-    return etree.QName(el).localname if isinstance(el.tag, str) else ""
-
-
-def _children(el, tag: str) -> Iterator[etree._Element]:
-    return (c for c in el if isinstance(c.tag, str) and _local(c) == tag)
-
-
-def _child(el, tag: str):
-    return next(_children(el, tag), None)
-
-
 def _link_ref(joint, role: str) -> str | None:
-    el = _child(joint, role)
+    el = xml_child(joint, role)
     return None if el is None else el.get("link")
 
 
@@ -595,7 +576,7 @@ def _name_of(label: str) -> str:
 def _where(el, top) -> str:
     steps = []
     while el is not top and el is not None:
-        steps.append(_local(el))
+        steps.append(local_name(el))
         el = el.getparent()
     return "/".join(reversed(steps))
 
