@@ -10,10 +10,18 @@ import pytest
 from lxml import etree
 
 from morphoid.errors import RobotNotFound
-from morphoid.robot.bundled import CATALOGUE, BundledRobot, bundled_robots, resolve_robot, robots_dir
-from morphoid.robot.description import raise_if_invalid, read_description, validate_urdf
+from morphoid.robot.bundled import (
+    BUNDLED_PREFIX,
+    CATALOGUE,
+    BundledRobot,
+    bundled_robots,
+    portable_source,
+    resolve_robot,
+    robots_dir,
+)
+from morphoid.robot.description import read_description
 from morphoid.robot.load import load_robot
-from morphoid.robot.validation import WARNING
+from morphoid.robot.validation import WARNING, raise_if_invalid, validate_urdf
 
 ROBOTS = bundled_robots()
 ERD_VERSION = tuple(int(p) for p in importlib.metadata.version("example-robot-data").split(".")[:2])
@@ -166,6 +174,15 @@ def test_load_rejects_what_is_not_a_description(tmp_path, monkeypatch, arg, frag
     (tmp_path / "robot.sdf").write_text("<sdf/>")
     with pytest.raises(RobotNotFound, match=fragment):
         load_robot(arg)
+
+
+@requires_erd
+def test_a_specs_source_resolves_back_to_its_bundled_robot():
+    for name, bundled in bundled_robots().items():
+        source = portable_source(bundled.path)
+        assert source.startswith(BUNDLED_PREFIX) and resolve_robot(source) == (bundled.path, bundled), name
+    with pytest.raises(RobotNotFound, match="not in the installed example-robot-data"):
+        resolve_robot(BUNDLED_PREFIX + "nothing/here.urdf")
 
 
 @requires_erd

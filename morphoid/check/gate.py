@@ -507,9 +507,9 @@ def _description_path(robot, loaded: Robot) -> str:
     path = Path(str(robot))
     if path.is_file():
         return str(path)
-    from morphoid.robot.load import _resolve
+    from morphoid.robot.bundled import resolve_robot
 
-    return str(_resolve(str(robot))[0])
+    return str(resolve_robot(str(robot))[0])
 
 
 # ----------------------------------------------------------------------------- MorphoSymm configs

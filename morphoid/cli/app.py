@@ -114,8 +114,7 @@ def _write_outputs(group, out: Path):
 @handle_errors
 def robots() -> None:
     """List the robots bundled in example-robot-data that morphoid can load by name."""
-    from morphoid.robot.bundled import bundled_robots
-    from morphoid.robot.load import portable_source
+    from morphoid.robot.bundled import bundled_robots, portable_source
 
     found = bundled_robots()
     if not found:

@@ -1,7 +1,8 @@
 """The robots bundled in example-robot-data, under the names of its own loader.
 
-``morphoid identify go1`` and ``morphoid identify path/to/robot.urdf`` both go through
-:func:`resolve_robot`.
+``morphoid identify go1``, ``morphoid identify path/to/robot.urdf`` and a spec's recorded source
+``example-robot-data:go1_description/urdf/go1.urdf`` all go through :func:`resolve_robot`;
+:func:`portable_source` writes that last form.
 """
 
 from __future__ import annotations
@@ -16,7 +17,9 @@ from pathlib import Path
 
 from morphoid.errors import RobotNotFound
 
-__all__ = ["BundledRobot", "bundled_robots", "resolve_robot", "robots_dir"]
+__all__ = ["BUNDLED_PREFIX", "BundledRobot", "bundled_robots", "portable_source", "resolve_robot", "robots_dir"]
+
+BUNDLED_PREFIX = "example-robot-data:"  # how a spec's source names a file of example-robot-data
 
 # name -> (URDF path under example-robot-data's robots/ folder, floating base).
 # Names and files follow example_robot_data.robots_loader.ROBOTS (6.0). Floating base is its
@@ -126,10 +129,14 @@ def bundled_robots() -> dict[str, BundledRobot]:
 
 
 def resolve_robot(arg: str) -> tuple[Path, BundledRobot | None]:
-    """Find the description named by a command-line argument: a file path or a bundled name.
+    """Find the description named by a robot argument: a file path, a bundled name, or a source.
 
-    Any existing file is returned: whether morphoid can read it is morphoid.robot.load.READERS' call.
+    A source is how a spec records a bundled file (``example-robot-data:<path in robots/>``,
+    :func:`portable_source`). Any existing file is returned: whether morphoid can read it is
+    morphoid.robot.load.READERS' call.
     """
+    if arg.startswith(BUNDLED_PREFIX):
+        return _from_portable_source(arg)
     path = Path(arg).expanduser()
     try:
         path.stat()
@@ -155,6 +162,30 @@ def resolve_robot(arg: str) -> tuple[Path, BundledRobot | None]:
     hint = f"did you mean {', '.join(close)}? " if close else ""
     raise RobotNotFound(f'"{arg}" is neither a file nor a bundled robot; {hint}'
                         "`morphoid robots` lists them all")
+
+
+def portable_source(path: Path) -> str:
+    """How a spec records where the robot came from: bundled files by their place in the data."""
+    root = robots_dir()
+    if root is not None:
+        try:
+            return BUNDLED_PREFIX + path.resolve().relative_to(root.resolve()).as_posix()
+        except ValueError:
+            pass
+    return str(path)
+
+
+def _from_portable_source(arg: str) -> tuple[Path, BundledRobot | None]:
+    """The file a spec's ``example-robot-data:...`` source names, and its catalogue entry if any."""
+    root = robots_dir()
+    relative = arg[len(BUNDLED_PREFIX):]
+    if root is None or not (root / relative).is_file():
+        raise RobotNotFound(f"{arg}: not in the installed example-robot-data "
+                            "(pip install example-robot-data, or pass the description file itself)")
+    for bundled in bundled_robots().values():
+        if bundled.path.resolve() == (root / relative).resolve():
+            return bundled.path, bundled
+    return root / relative, None
 
 
 @functools.cache

@@ -12,14 +12,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from morphoid.errors import RobotNotFound, UsageError
-from morphoid.robot.bundled import BundledRobot, bundled_robots, resolve_robot, robots_dir
+from morphoid.robot.bundled import BundledRobot, portable_source, resolve_robot
 from morphoid.robot.description import read_description
 from morphoid.robot.mjcf import build_mjcf_robot, read_mjcf
 from morphoid.robot.mjcf_validation import raise_if_invalid_mjcf
 from morphoid.robot.model import Robot, build_robot, freeze_zero_range_joints, robot_from_model
 from morphoid.robot.validation import raise_if_invalid
-
-BUNDLED_PREFIX = "example-robot-data:"
 
 __all__ = ["READERS", "LoadOptions", "description_stem", "load_robot", "robot_from_model"]
 
@@ -52,7 +50,7 @@ def load_robot(
     :class:`~morphoid.errors.DescriptionError`; its warnings (see :mod:`morphoid.robot.validation`) end
     up in ``Robot.warnings``. With ``kinematic_only`` physically impossible inertias are warnings.
     """
-    path, bundled = _resolve(str(robot))
+    path, bundled = resolve_robot(str(robot))
     # like every path on a command line, a relative package folder is taken from the working
     # directory (xacro would read it from the including file's folder)
     options = LoadOptions(fixed_base=fixed_base, xacro_args=xacro_args, kinematic_only=kinematic_only,
@@ -115,28 +113,3 @@ def description_stem(name: str) -> str:
         if name.endswith(suffix):
             return name.removesuffix(suffix)
     return name
-
-
-def portable_source(path: Path) -> str:
-    """How a spec records where the robot came from: bundled files by their place in the data."""
-    root = robots_dir()
-    if root is not None:
-        try:
-            return BUNDLED_PREFIX + path.resolve().relative_to(root.resolve()).as_posix()
-        except ValueError:
-            pass
-    return str(path)
-
-
-def _resolve(arg: str):
-    if arg.startswith(BUNDLED_PREFIX):
-        root = robots_dir()
-        relative = arg[len(BUNDLED_PREFIX):]
-        if root is None or not (root / relative).is_file():
-            raise RobotNotFound(f"{arg}: not in the installed example-robot-data "
-                                "(pip install example-robot-data, or pass --robot FILE)")
-        for bundled in bundled_robots().values():
-            if bundled.path.resolve() == (root / relative).resolve():
-                return bundled.path, bundled
-        return root / relative, None
-    return resolve_robot(arg)
