@@ -36,12 +36,12 @@ def test_bad_csv(tmp_path, text, message):
 
 
 def test_missing_key_and_nan_rows(tmp_path):
-    with pytest.raises(DataError, match="no array 'v'.*--v-key"):
-        require({"q": np.zeros(2)}, "v", "f.npz", "--v-key")
+    with pytest.raises(DataError, match=r"no array 'v'.*name yours with TrajectoryKeys\(v=NAME\)$"):
+        require({"q": np.zeros(2)}, "v", "f.npz", "TrajectoryKeys(v=NAME)")
     x = np.ones((5, 2))
     x[1, 0] = np.nan
     x[3, 1] = np.inf
-    with pytest.raises(DataError, match="2 row.*first: 1, 3.*--drop-nan"):
+    with pytest.raises(DataError, match="2 row.*first: 1, 3.*pass drop_nan=True"):
         finite_rows(x, "q", "f.npz", drop=False)
     assert finite_rows(x, "q", "f.npz", drop=True).tolist() == [True, False, True, False, True]
 

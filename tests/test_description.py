@@ -507,7 +507,7 @@ def test_unknown_package_is_a_clear_error(tmp_path, mypkg):
         read_description(path, package_dirs=[mypkg.parent])
     message = str(raised.value)
     assert message.startswith(f"{path}: xacro: $(find nopkg): package \"nopkg\" not found")
-    assert "pass --package-dir DIR" in message
+    assert "pass package_dirs=[DIR]" in message  # the CLI words it --package-dir DIR
     assert "\n" not in message
     # the patched lookup is restored, even after an error
     assert xacro.substitution_args._eval_dict["find"] is xacro.substitution_args._eval_find
@@ -522,7 +522,7 @@ def test_unknown_package_is_a_clear_error(tmp_path, mypkg):
     ('<robot name="b" xmlns:xacro="http://www.ros.org/wiki/xacro">\n<link name="${lenght}"/>\n'
      "</robot>", ["xacro: name 'lenght' is not defined", '<xacro:property name="..."']),
     ('<robot name="b" xmlns:xacro="http://www.ros.org/wiki/xacro">\n<link name="$(arg side)"/>\n'
-     "</robot>", ["xacro: Undefined substitution argument side", "--xacro-arg side:=value"]),
+     "</robot>", ["xacro: Undefined substitution argument side", "xacro_args={'side': 'value'}"]),
     ('<robot name="b" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
      '<xacro:include filename="missing.xacro"/>\n</robot>',
      ["xacro: cannot read", "missing.xacro: No such file or directory"]),

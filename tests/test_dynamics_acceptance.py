@@ -147,7 +147,7 @@ def test_kinematic_only_runs_whatever_the_inertias(tmp_path):
         i1 = text.index("/>", i0) + 2
         text = text[:i0] + '<inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.005"/>' + text[i1:]
     path = factory.write(tmp_path, "impossible", text)
-    with pytest.raises(DescriptionError, match="left_thigh.*--kinematic-only analyses the kinematics anyway"):
+    with pytest.raises(DescriptionError, match="left_thigh.*kinematic_only=True analyses the kinematics anyway"):
         identify(path)
     g = identify(path, kinematic_only=True, samples=16)
     assert "s_xz" in g.names and any("triangle inequality" in w for w in g.warnings)

@@ -410,10 +410,10 @@ def check_robot(
         spec_path = str(expected)
         expected = SymmetryGroup.load(expected)
     if expected is None and expect_group is None and min_order is None:
-        raise UsageError("nothing to check against: pass --expect SPEC.yaml, --specs DIR, "
-                         "--expect-group LABEL or --min-order N")
+        raise UsageError("nothing to check against: pass expected=SPEC, expect_group=LABEL or "
+                         "min_order=N")
     if min_order is not None and min_order < 1:
-        raise UsageError(f"--min-order must be at least 1, got {min_order}")
+        raise UsageError(f"min_order=N must be at least 1, got {min_order}")
     if fixed_base is None and expected is not None:
         fixed_base = expected.robot.base == "fixed"
     if isinstance(robot, Robot):
@@ -425,7 +425,7 @@ def check_robot(
         where = spec_path or "the spec"
         raise SpecError(f"{where}: recorded from a {expected.robot.format.upper()} description, but "
                         f"{_description_path(robot, loaded) or loaded.name} is {loaded.source_format.upper()}; "
-                        f"pass the spec recorded from this file (for MJCF files: --specs robot_specs/mjcf)")
+                        f"pass the spec recorded from this file (for MJCF files: the one under robot_specs/mjcf)")
     tol = tol if tol is not None else (expected.tol if expected is not None else DEFAULT_TOL)
     samples = samples or (expected.samples if expected is not None else DEFAULT_SAMPLES)
     kinematic_only = bool(expected.kinematic_only) if expected is not None else False

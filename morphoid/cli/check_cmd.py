@@ -70,6 +70,7 @@ def check(
     from morphoid.check.gate import check_morphosymm, check_robot
     from morphoid.cli.errors import report
     from morphoid.cli.options import check_tol
+    from morphoid.cli.wording import cli_wording
     from morphoid.io.atomic import check_output
     from morphoid.symmetry.group import SymmetryGroup
 
@@ -113,7 +114,7 @@ def check(
                 result = _with_spec(result, str(spec))
             results.append(result)
         except MorphoidError as e:
-            errors.append((robot, str(e)))
+            errors.append((robot, cli_wording(str(e))))
             report(e)
     if fmt == "github":
         write_step_summary(results, errors)

@@ -7,12 +7,13 @@ import sys
 
 import typer
 
+from morphoid.cli.wording import cli_wording
 from morphoid.errors import MorphoidError
 
 
 def report(error: MorphoidError) -> None:
-    """Print ``morphoid: error: ...`` on stderr (no traceback, no markup)."""
-    sys.stderr.write(f"morphoid: error: {error}\n")
+    """Print ``morphoid: error: ...`` on stderr (no traceback, no markup), in the flags' wording."""
+    sys.stderr.write(f"morphoid: error: {cli_wording(str(error))}\n")
 
 
 def handle_errors(command):

@@ -36,7 +36,7 @@ def check_plot_path(path: str | Path) -> Path:
     """``path`` if it ends in .png or .svg, else a UsageError."""
     path = Path(path)
     if path.suffix.lower().lstrip(".") not in FORMATS:
-        raise UsageError(f"--plot {path}: use a .png or .svg file name")
+        raise UsageError(f"{path}: use a .png or .svg file name")
     return path
 
 

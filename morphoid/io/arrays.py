@@ -185,10 +185,14 @@ def _is_number(text: str) -> bool:
 
 
 def require(arrays: Mapping[str, np.ndarray], key: str, path: str | Path, option: str) -> np.ndarray:
-    """arrays[key] or a DataError saying which keys exist and how to name another."""
+    """arrays[key] or a DataError saying which keys exist and how to name another.
+
+    ``option`` is how the caller names the key, with NAME for the user's array name (e.g.
+    ``TrajectoryKeys(v=NAME)``).
+    """
     if key not in arrays:
         available = ", ".join(sorted(arrays)) or "none"
-        raise DataError(f"{path}: no array '{key}' (arrays: {available}); name yours with {option} NAME")
+        raise DataError(f"{path}: no array '{key}' (arrays: {available}); name yours with {option}")
     check_numeric(np.asarray(arrays[key]), key, path)
     return np.asarray(arrays[key], dtype=float)
 
@@ -201,7 +205,7 @@ def finite_rows(x: np.ndarray, name: str, path: str | Path, drop: bool) -> np.nd
         rows = np.flatnonzero(bad)
         first = ", ".join(str(r) for r in rows[:5])
         raise DataError(f"{path}: '{name}' has {len(rows)} row(s) with NaN or inf (first: {first}); "
-                        "clean them, or pass --drop-nan to drop them")
+                        "clean them, or pass drop_nan=True to drop them")
     return ~bad
 
 

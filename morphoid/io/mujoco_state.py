@@ -41,8 +41,8 @@ def _rotations(quat_xyzw: np.ndarray) -> np.ndarray:
 
 def _check(robot: Robot) -> None:
     if robot.source_format != "mjcf":
-        raise UsageError(f"{robot.source}: --qpos-order mujoco needs the robot's MJCF file (MuJoCo's "
-                         "joint order is the MJCF file's); pass --robot ROBOT.xml")
+        raise UsageError(f"{robot.source}: data in MuJoCo's order needs the robot's MJCF file (MuJoCo's "
+                         "joint order is the MJCF file's); load the robot from its .xml")
 
 
 def from_mujoco(robot: Robot, q, v=None, tau=None):
@@ -70,7 +70,7 @@ def _convert(robot: Robot, q, v, tau, *, to_pinocchio: bool):
     q_full = q.shape[1] == model.nq
     base_rows = [x for x in (v, tau) if x is not None and x.shape[1] == model.nv]
     if base_rows and not q_full:
-        raise UsageError("--qpos-order mujoco: the free joint's velocity or force is in MuJoCo's "
+        raise UsageError("data in MuJoCo's order: the free joint's velocity or force is in MuJoCo's "
                          "world frame; give the full qpos (with the base quaternion) to convert it")
     if not q_full:
         return q, v, tau

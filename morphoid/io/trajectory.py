@@ -66,12 +66,11 @@ def read_trajectory(path: str | Path, robot: Robot, keys: TrajectoryKeys = Traje
     one is an error rather than an absent optional array.
     """
     arrays = load_arrays(path)
-    options = {"q": "--q-key", "v": "--v-key", "tau": "--tau-key", "t": "--t-key", "dt": "--dt-key"}
     found = {}
-    for role, option in options.items():
+    for role in ("q", "v", "tau", "t", "dt"):
         key = getattr(keys, role)
         if role == "q" or role in required or key in arrays:
-            found[role] = require(arrays, key, path, option)
+            found[role] = require(arrays, key, path, f"TrajectoryKeys({role}=NAME)")
     return trajectory_from_arrays(robot, **found, source=str(path), keys=keys, drop_nan=drop_nan)
 
 
@@ -126,7 +125,8 @@ def trajectory_from_arrays(robot: Robot, q, v=None, tau=None, t=None, dt=None, *
     if v is None:
         if t is None and dt is None:
             raise DataError(f"{source}: no velocities '{keys.v}' and no time stamps ('{keys.t}' or '{keys.dt}'); "
-                            "the kinetic energy needs v: add it (--v-key NAME), or time stamps to derive v from q")
+                            "the kinetic energy needs v: add it (TrajectoryKeys(v=NAME)), or time stamps to "
+                            "derive v from q")
         if len(q) < 2:
             raise DataError(f"{source}: one sample, no '{keys.v}': deriving v from q needs at least two samples")
         angles = np.unwrap(joint_angles(robot, joint_positions(robot, q, q_full)), axis=0)

@@ -375,11 +375,11 @@ def _xacro_message(error: Exception, path: Path, current: str | None) -> str:
         cause = cause.exc
     text = " ".join(str(error).split())
     if isinstance(cause, _PackageNotFound):
-        text = (f'$(find {cause.package}): package "{cause.package}" not found in --package-dir, '
-                "ROS_PACKAGE_PATH or the folders above the file; pass --package-dir DIR "
+        text = (f'$(find {cause.package}): package "{cause.package}" not found in package_dirs, '
+                "ROS_PACKAGE_PATH or the folders above the file; pass package_dirs=[DIR] "
                 "(the package folder or the folder holding it)")
     elif isinstance(cause, ArgException):
-        text += f"; pass --xacro-arg {cause}:=value or declare <xacro:arg name=\"{cause}\" " \
+        text += f"; pass xacro_args={{'{cause}': 'value'}} or declare <xacro:arg name=\"{cause}\" " \
                 "default=\"...\"/>"
     elif isinstance(error, ExpatError):
         text = f"not well-formed XML: {text}; fix the XML syntax"

@@ -79,7 +79,7 @@ def _load_urdf(path: Path, bundled: BundledRobot | None, options: LoadOptions) -
 def _load_mjcf(path: Path, bundled: BundledRobot | None, options: LoadOptions) -> Robot:
     """MuJoCo's MJCF, read by pinocchio (see morphoid.robot.mjcf)."""
     if options.xacro_args:
-        raise UsageError(f"{path}: --xacro-arg applies to xacro files, not to MJCF")
+        raise UsageError(f"{path}: xacro_args=... applies to xacro files, not to MJCF")
     description = read_mjcf(path)
     warnings = raise_if_invalid_mjcf(description)
     robot = build_mjcf_robot(description, name=description.name or path.stem,

@@ -86,7 +86,7 @@ class Problem:
 
 
 IMPOSSIBLE_INERTIA = ("violate the triangle inequality", "is not positive semi-definite")
-KINEMATIC_ONLY_HINT = "; --kinematic-only analyses the kinematics anyway"
+KINEMATIC_ONLY_HINT = "; kinematic_only=True analyses the kinematics anyway"
 
 
 def raise_if_invalid(xml: str, path: str, *, kinematic_only: bool = False) -> list[str]:

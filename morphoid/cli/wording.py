@@ -1,0 +1,32 @@
+"""How the command line words a library message: the library names a parameter, the user typed a flag.
+
+Library messages name what a Python caller can pass (``drop_nan=True``, ``package_dirs=[DIR]``,
+``TrajectoryKeys(q=NAME)``); on the command line the same advice is a flag. :data:`FLAG_WORDING`
+is the one table from the first to the second, applied to every error line the CLI prints.
+"""
+
+from __future__ import annotations
+
+import re
+
+FLAG_WORDING: tuple[tuple[re.Pattern, str], ...] = (
+    (re.compile(r"\bdrop_nan=True\b"), "--drop-nan"),
+    (re.compile(r"\bTrajectoryKeys\((q|v|tau|t|dt)=NAME\)"), r"--\1-key NAME"),
+    (re.compile(r"\bpackage_dirs=\[DIR\]"), "--package-dir DIR"),
+    (re.compile(r"\bpackage_dirs\b"), "--package-dir"),
+    (re.compile(r"\bxacro_args=\{'([^']*)': 'value'\}"), r"--xacro-arg \1:=value"),
+    (re.compile(r"\bxacro_args=\.\.\. applies"), "--xacro-arg applies"),
+    (re.compile(r"\bkinematic_only=True\b"), "--kinematic-only"),
+    (re.compile(r"\bexpected=SPEC, expect_group=LABEL or min_order=N\b"),
+     "--expect SPEC.yaml, --specs DIR, --expect-group LABEL or --min-order N"),
+    (re.compile(r"\bmin_order=N must\b"), "--min-order must"),
+    (re.compile(r"\bdata in MuJoCo's order\b"), "--qpos-order mujoco"),
+    (re.compile(r"\bload the robot from its \.xml\b"), "pass --robot ROBOT.xml"),
+)
+
+
+def cli_wording(message: str) -> str:
+    """``message`` with each parameter the library names replaced by the flag that sets it."""
+    for pattern, flag in FLAG_WORDING:
+        message = pattern.sub(flag, message)
+    return message

@@ -1,0 +1,61 @@
+"""Library errors name parameters a Python caller can pass; the CLI prints the flags that set them."""
+
+import re
+
+import numpy as np
+import pytest
+
+from morphoid.check.gate import check_robot
+from morphoid.cli.wording import cli_wording
+from morphoid.errors import DataError, DescriptionError, MorphoidError, UsageError
+from morphoid.io.arrays import finite_rows
+from morphoid.io.trajectory import read_trajectory
+from morphoid.robot.description import read_description
+from morphoid.robot.load import load_robot
+
+FLAG = re.compile(r"(?<![\w-])--?[a-z][\w-]*")  # -o, --drop-nan, ...
+
+
+def _message(error: type[MorphoidError], call) -> str:
+    with pytest.raises(error) as raised:
+        call()
+    return str(raised.value)
+
+
+def _xacro(tmp_path, text: str):
+    path = tmp_path / "bot.xacro"
+    path.write_text(f'<robot name="b" xmlns:xacro="http://www.ros.org/wiki/xacro">{text}</robot>')
+    return path
+
+
+def test_library_messages_name_parameters_and_the_cli_names_flags(tmp_path, monkeypatch):
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    monkeypatch.delenv("AMENT_PREFIX_PATH", raising=False)
+    solo = load_robot("solo12")
+    np.savez(tmp_path / "traj.npz", pos=np.zeros((3, 19)))
+    bad = np.ones((3, 2))
+    bad[1, 0] = np.nan
+    cases = [
+        (DataError, lambda: finite_rows(bad, "q", "f.npz", drop=False), "drop_nan=True", "--drop-nan"),
+        (DataError, lambda: read_trajectory(tmp_path / "traj.npz", solo), "TrajectoryKeys(q=NAME)",
+         "--q-key NAME"),
+        (DescriptionError, lambda: read_description(_xacro(tmp_path, '<link name="$(arg side)"/>')),
+         "xacro_args={'side': 'value'}", "--xacro-arg side:=value"),
+        (DescriptionError, lambda: read_description(_xacro(tmp_path, '<xacro:include filename="$(find nopkg)/a.xacro"/>')),
+         "pass package_dirs=[DIR]", "pass --package-dir DIR"),
+        (UsageError, lambda: check_robot("solo12"), "expected=SPEC, expect_group=LABEL or min_order=N",
+         "--expect SPEC.yaml, --specs DIR, --expect-group LABEL or --min-order N"),
+        (UsageError, lambda: check_robot("solo12", min_order=0), "min_order=N must be at least 1",
+         "--min-order must be at least 1"),
+    ]
+    for error, call, parameter, flag in cases:
+        message = _message(error, call)
+        assert parameter in message and not FLAG.findall(message), message
+        assert flag in cli_wording(message), cli_wording(message)
+
+
+def test_cli_wording_leaves_other_text_alone():
+    text = "robot.urdf: joint j: the drop_nan column, package_dirs_x and min_order are names here"
+    assert cli_wording(text) == text
+    assert cli_wording("a; kinematic_only=True analyses the kinematics anyway") == \
+        "a; --kinematic-only analyses the kinematics anyway"
