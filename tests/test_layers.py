@@ -66,9 +66,6 @@ PENDING: dict[tuple[str, str], str] = {
 }
 # (importer, imported module, private name) -> who and how
 PENDING_PRIVATE: dict[tuple[str, str, str], str] = {
-    ("morphoid.check.gate", "morphoid.robot.load", "_resolve"): "h2: a public resolver in robot.load",
-    **{("morphoid.robot.description", "morphoid.robot.validation", name): "h2: public or moved helpers"
-       for name in ("_children", "_local", "_parse")},
     ("morphoid.cli.check_cmd", "morphoid.cli.app", "_xacro_args"): "h3: shared CLI options module",
     **{("morphoid.symmetry.selection", "morphoid.symmetry.elements", name):
        "h1 (one generator algorithm): the partial product table and its span, public or merged"
@@ -252,4 +249,5 @@ def test_the_readme_layout_names_every_module():
     modules = {m.rsplit(".", 1)[-1] for m in MODULES
                if layer(m) not in ("cli", "morphoid", "__main__") and m.count(".") > 1 or layer(m) in BASE}
     packages = {layer(m) for m in MODULES if layer(m) in APPLICATIONS | set(CORE) | {"io"}}
-    assert not (modules | packages) - named, sorted((modules | packages) - named)
+    missing = sorted((modules | packages) - named)
+    assert not missing, f"add {', '.join(missing)} to the README's Layout section (Development)"

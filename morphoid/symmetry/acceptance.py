@@ -80,9 +80,11 @@ def dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None) -> Dy
     """CoM, M_js, A_G joint columns, I_G and tau_g at every configuration of ``qs``.
 
     ``tau_g`` is pinocchio's generalized gravity with ``gravity`` [m/s^2] (the model's own gravity
-    is restored afterwards); a fixed base has no A_G and I_G (zeros).
+    is restored afterwards); a fixed base has no A_G and I_G (zeros). Bodies without mass have no
+    CoM (zeros): pinocchio's ``centerOfMass`` divides by the mass and would give NaN.
     """
     model = robot.model
+    has_mass = moving_mass(robot) > 0
     data = data if data is not None else model.createData()
     js = slice(robot.v_js_offset(), model.nv)
     N = len(qs)
@@ -102,7 +104,7 @@ def dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None) -> Dy
                 momentum[k] = Ag[:, js]
                 composite[k] = data.Ig.inertia
                 coms[k] = data.com[0]
-            else:
+            elif has_mass:
                 coms[k] = pin.centerOfMass(model, data, q, False)
     finally:
         model.gravity = saved
@@ -112,9 +114,13 @@ def dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None) -> Dy
 def draw_samples(robot: Robot, n: int, seed: int) -> Samples:
     """``n`` random configurations (``random_configurations``, within limits) and their source quantities."""
     qs = random_configurations(robot, n, np.random.default_rng(seed))
+    return Samples(qs, dynamics(robot, qs, GRAVITY), moving_mass(robot))
+
+
+def moving_mass(robot: Robot) -> float:
+    """[kg] of the bodies that move (pinocchio keeps a fixed base's own inertia on the universe)."""
     model = robot.model
-    mass = float(sum(model.inertias[j].mass for j in range(1, model.njoints)))
-    return Samples(qs, dynamics(robot, qs, GRAVITY), mass)
+    return float(sum(model.inertias[j].mass for j in range(1, model.njoints)))
 
 
 # ----------------------------------------------------------------------------- the registry

@@ -99,21 +99,41 @@ class Cause:
     """One compared quantity of a pair of links, and where a fix goes.
 
     ``components`` are the quantity's fingerprint components (``QUANTITY_COMPONENTS``);
-    ``recorded`` is the spec's relative difference of that quantity, set by ``morphoid check``.
+    ``recorded`` is the spec's relative difference of that quantity and ``grown`` the component
+    that grew most (name, now, recorded), both set by ``morphoid check``. The message prints
+    ``grown``: the check compares components, each against its own recorded value in the same
+    measure, so the printed pair always shows the increase (the quantity's own percentage is
+    against another scale, and its norm can shrink while one component grows).
     """
 
     discrepancy: Discrepancy
     target: tuple[str, str]  # ("link" | "joint", name) of the image side, where a fix goes
     components: tuple[float, ...] = ()
     recorded: float | None = None
+    grown: tuple[str, float, float] | None = None
 
     def __str__(self) -> str:
         text = str(self.discrepancy)
         if self.target[0] == "joint":
             text = f"joint {self.target[1]}: {text}"
-        if self.recorded is not None:
-            text += f", recorded {100 * self.recorded:.3g}%"
+        if self.grown is not None:
+            name, now, was = self.grown
+            now_text, was_text = distinct_percentages(now, was)
+            text += f"; fingerprint {name} {now_text}, recorded {was_text}"
         return text
+
+
+def distinct_percentages(a: float, b: float, digits: int = 3, most: int = 6) -> tuple[str, str]:
+    """``a`` and ``b`` as percentages, with more significant digits (up to ``most``) until they differ.
+
+    Two different numbers rounded to 3 digits can print alike (0.509% and 0.509%); a grown
+    component must not print equal to, or below, the value it grew from.
+    """
+    for d in range(digits, most + 1):
+        pair = f"{100 * a:.{d}g}%", f"{100 * b:.{d}g}%"
+        if pair[0] != pair[1]:
+            return pair
+    return pair
 
 
 @dataclass(frozen=True)

@@ -33,6 +33,7 @@ from morphoid.symmetry.acceptance import (
     draw_samples,
     dynamics,
     dynamics_residuals,
+    moving_mass,
     preserves_gravity,
 )
 from morphoid.symmetry.comparison import (
@@ -46,6 +47,7 @@ from morphoid.symmetry.comparison import (
     PairComparison,
     compare_pairs,
     component_indices,
+    distinct_percentages,
     fmt_vec,
     quantity_relative,
 )
@@ -73,12 +75,14 @@ __all__ = [
     "acceptance_test",
     "compare_pairs",
     "component_indices",
+    "distinct_percentages",
     "draw_samples",
     "dynamics",
     "dynamics_residuals",
     "fmt_vec",
     "limit_margin",
     "limit_violations",
+    "moving_mass",
     "preserves_gravity",
     "quantity_relative",
     "verify",
