@@ -282,3 +282,50 @@ def test_augment_mujoco_qpos_of_a_ball_robot(ball_robot, tmp_path):
     result = runner.invoke(app, ["augment", str(data), "-s", str(spec), "--qpos-order", "mjc"])
     assert result.exit_code == 2
     assert "--qpos-order mjc: expected one of pinocchio, mujoco" in result.stderr
+
+
+def test_show_draws_the_modes_of_a_ball_robot(ball_robot):
+    from morphoid.show.scene import mode_picture
+
+    robot, group, _, _ = ball_robot
+    picture = mode_picture(group, robot)
+    assert len(picture.panels) == len(group.rep("TqQ_js").isotypic_decomposition().subspaces)
+    for panel in picture.panels:  # each mode moves the robot away from q0, with unit quaternions
+        q = panel.q
+        assert not np.allclose(q, robot.neutral())
+        for joint in (j for j in robot.joints if j.type == "ball"):
+            assert np.isclose(np.linalg.norm(q[joint.idx_q:joint.idx_q + 4]), 1.0)
+
+
+def _cassie():
+    from test_mjcf import shared_mjcf_dir
+
+    folder = shared_mjcf_dir()
+    path = folder / "agility_cassie" / "cassie.xml" if folder is not None else None
+    if path is None or not path.is_file():
+        pytest.skip("../shared/robots/mjcf/agility_cassie is absent")
+    return path
+
+
+CASSIE_FK_TOL = 1e-4  # [m] the file's mirrored numbers agree to its 5 written digits
+
+
+def test_cassie_mirror_maps_its_ball_joints_and_frames():
+    robot = load_robot(_cassie())
+    group = identify(robot)
+    mirror = group.element("s_xz")
+    names = [j.name for j in robot.joints]
+    balls = {names[mirror.action.perm[i]]: names[i] for i in mirror.action.balls}
+    assert balls == {"left-achilles-rod": "right-achilles-rod", "right-achilles-rod": "left-achilles-rod"}
+    model = robot.model
+    data, image = model.createData(), model.createData()
+    rng = np.random.default_rng(5)
+    phi = [0] + [int(i) + 1 for i in mirror.action.joint_map]
+    ids = [1] + [j.pin_id for j in robot.joints]
+    for _ in range(N_SAMPLES):
+        q = _random_q(robot, rng)
+        pin.forwardKinematics(model, data, q)
+        pin.forwardKinematics(model, image, act_q(robot, mirror.R, mirror.action, q))
+        for k, m in enumerate(phi):
+            assert np.allclose(image.oMi[ids[m]].translation, mirror.R @ data.oMi[ids[k]].translation,
+                               atol=CASSIE_FK_TOL), names[k - 1] if k else "base"

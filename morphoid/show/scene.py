@@ -399,7 +399,7 @@ def mode_picture(group, robot: Robot, amplitude: float = MODE_AMPLITUDE) -> Pict
     length = group.robot.length_scale
     q0 = robot.neutral()
     ghost = stick_figure(robot, q0)
-    scale = np.array([length if j.type == PRISMATIC else 1.0 for j in robot.joints])
+    scale = np.array([length if j.type == PRISMATIC else 1.0 for j in robot.joints for _ in range(j.nv)])
     shown = []
     for k, subspace in enumerate(basis.subspaces):
         u = basis.rows(k).sum(axis=0)
