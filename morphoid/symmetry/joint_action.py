@@ -387,10 +387,12 @@ def _pair(robot, R, p0, a0, p_img, a_img, sources, images, L):
         if not same_type[r, c] or cost[r, c] > PAIR_TOL:
             j = sources[r]
             nearest = images[int(np.argmin(np.where(same_type[r], cost[r], 1e6)))]
+            # a ball joint is a point, every other joint a line (module docstring)
+            line, at = ("centre", "at") if robot.joints[j].type == BALL else ("axis line", "through")
             return None, KinematicMismatch(
                 "joint origin", robot.joints[j].name, robot.joints[nearest].name,
-                f"R maps the axis line of {robot.joints[j].name} through {np.round(mapped[r], 4).tolist()} m; "
-                f"nearest joint of the same type is {robot.joints[nearest].name}, its line through "
+                f"R maps the {line} of {robot.joints[j].name} {at} {np.round(mapped[r], 4).tolist()} m; "
+                f"nearest joint of the same type is {robot.joints[nearest].name}, its {line.split()[-1]} {at} "
                 f"{np.round(a_img[nearest + 1], 4).tolist()} m",
                 float(cost[r].min()),
             )

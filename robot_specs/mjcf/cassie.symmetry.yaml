@@ -250,8 +250,8 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the axis line of left-achilles-rod through [-0.049, 0.09, 0.09] m; nearest
-    joint of the same type is left-achilles-rod, its line through [-0.049, 0.18, 0.09] m'
+  reason: 'joint origin: R maps the centre of left-achilles-rod at [-0.049, 0.09, 0.09] m; nearest joint
+    of the same type is left-achilles-rod, its centre at [-0.049, 0.18, 0.09] m'
   residuals: {}
   diagnosis: []
 - name: s_yz
@@ -266,8 +266,8 @@ rejected:
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the axis line of left-achilles-rod through [-0.049, -0.09, 0.09] m; nearest
-    joint of the same type is right-achilles-rod, its line through [-0.049, -0.18, 0.09] m'
+  reason: 'joint origin: R maps the centre of left-achilles-rod at [-0.049, -0.09, 0.09] m; nearest joint
+    of the same type is right-achilles-rod, its centre at [-0.049, -0.18, 0.09] m'
   residuals: {}
   diagnosis: []
 - name: r180_z
