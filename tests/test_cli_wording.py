@@ -59,3 +59,6 @@ def test_cli_wording_leaves_other_text_alone():
     assert cli_wording(text) == text
     assert cli_wording("a; kinematic_only=True analyses the kinematics anyway") == \
         "a; --kinematic-only analyses the kinematics anyway"
+    assert cli_wording("tol must be positive, got 0") == "--tol must be positive, got 0"
+    assert cli_wording("a.xml: joint: the base floats; drop fixed_base=True, or") == \
+        "a.xml: joint: the base floats; drop --fixed-base, or"

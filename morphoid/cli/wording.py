@@ -17,6 +17,8 @@ FLAG_WORDING: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(r"\bxacro_args=\{'([^']*)': 'value'\}"), r"--xacro-arg \1:=value"),
     (re.compile(r"\bxacro_args=\.\.\. applies"), "--xacro-arg applies"),
     (re.compile(r"\bkinematic_only=True\b"), "--kinematic-only"),
+    (re.compile(r"\bdrop fixed_base=True\b"), "drop --fixed-base"),
+    (re.compile(r"^tol must be positive\b"), "--tol must be positive"),
     (re.compile(r"\bexpected=SPEC, expect_group=LABEL or min_order=N\b"),
      "--expect SPEC.yaml, --specs DIR, --expect-group LABEL or --min-order N"),
     (re.compile(r"\bmin_order=N must\b"), "--min-order must"),

@@ -286,7 +286,7 @@ def build_mjcf_robot(description: MjcfDescription, *, name: str, source: str,
         if free is not None:
             raise UnsupportedDescription(str(path), [(
                 f'joint "{free.name}" (line {free.line})',
-                "is a free joint, so the base floats; drop --fixed-base, or remove the free joint "
+                "is a free joint, so the base floats; drop fixed_base=True, or remove the free joint "
                 "to analyse the robot with its base fixed")])
         raise UnsupportedDescription(str(path), [(
             "worldbody", "has no free joint, so MuJoCo fixes the base to the world; add "

@@ -115,7 +115,7 @@ def find_symmetries(
     tolerance where it changes.
     """
     if tol <= 0:
-        raise MorphoidError(f"--tol must be positive, got {tol}")
+        raise MorphoidError(f"tol must be positive, got {tol}")
     p0 = pose(robot, robot.neutral())
     L = length_scale(robot, p0)
     classes = body_classes(robot, p0.masses, p0.inertias)
