@@ -639,5 +639,5 @@ def test_every_format_is_a_library_call_the_cli_writes_unchanged(tmp_path):
         assert cli.exit_code == 1, (fmt, cli.stderr)
         assert out.read_text() == render(fmt, [result]), fmt
     assert "BROKEN solo" in render("text", [result]) and "\x1b[" not in render("text", [result])
-    with pytest.raises(ValueError, match="formats: text, json, github, sarif, junit"):
+    with pytest.raises(UsageError, match="formats: text, json, github, sarif, junit"):
         render("xml", [result])

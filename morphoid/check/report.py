@@ -21,6 +21,7 @@ from rich.text import Text
 
 from morphoid._version import GENERATOR, VERSION
 from morphoid.check.gate import RULES, CheckResult, Finding
+from morphoid.errors import UsageError
 
 SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
 _LEVEL_STYLE = {"error": "bold red", "note": "cyan"}
@@ -308,7 +309,7 @@ REPORTERS: dict[str, Reporter] = {
 
 
 def render(fmt: str, results: list[CheckResult], errors: list[InputError] = ()) -> str:
-    """The report in format ``fmt`` (a key of REPORTERS); ValueError naming the formats if unknown."""
+    """The report in format ``fmt`` (a key of REPORTERS); UsageError naming the formats if unknown."""
     if fmt not in REPORTERS:
-        raise ValueError(f"unknown check format {fmt!r}; formats: {', '.join(REPORTERS)}")
+        raise UsageError(f"unknown check format {fmt!r}; formats: {', '.join(REPORTERS)}")
     return REPORTERS[fmt](list(results), list(errors))
