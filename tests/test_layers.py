@@ -67,9 +67,6 @@ PENDING: dict[tuple[str, str], str] = {
 # (importer, imported module, private name) -> who and how
 PENDING_PRIVATE: dict[tuple[str, str, str], str] = {
     ("morphoid.cli.check_cmd", "morphoid.cli.app", "_xacro_args"): "h3: shared CLI options module",
-    **{("morphoid.symmetry.selection", "morphoid.symmetry.elements", name):
-       "h1 (one generator algorithm): the partial product table and its span, public or merged"
-       for name in ("_generated", "_product_table")},
 }
 
 
