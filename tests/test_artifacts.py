@@ -188,6 +188,7 @@ def test_identify_writes_the_npz(tmp_path):
                                                    "left and right legs in anti-phase"]
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not WITH_NPZ, reason="no robot_specs/*.symmetry.npz yet")
 @pytest.mark.parametrize("path", WITH_NPZ, ids=[p.name.split(".")[0] for p in WITH_NPZ])
 def test_every_committed_npz_matches_its_spec(path):

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from markers import slow_after
 from typer.testing import CliRunner
 
 from morphoid import SymmetryGroup
@@ -84,14 +85,14 @@ def test_augment_a_subset_from_csv(tmp_path):
     np.testing.assert_array_equal(out["label"], np.tile(np.arange(5) % 2, 2))
 
 
-@pytest.mark.parametrize(("args", "message"), [
+@pytest.mark.parametrize(("args", "message"), slow_after([
     ([], "no representation for base_quat (16, 4), energy (16,): map each with --field NAME=REP"),
     (["-f", "base_quat=quaternion", "-f", "energy=invariant"], "unknown representation 'quaternion'"),
     (["-f", "base_quat=R3", "-f", "energy=invariant"], "4 values per sample (shape (16, 4)) but R3 has dimension 3"),
     (["-f", "base_quat", "-f", "energy=invariant"], "expected NAME=REP"),
     (["-f", "base_quat=quat", "-f", "energy=invariant", "--elements", "s_zz"], "no element s_zz"),
     (["-f", "base_quat=quat", "-f", "energy=invariant", "-o", "{tmp}/out.h5"], "name it out.npz"),
-])
+], fast=3))
 def test_bad_input_is_one_line_and_no_file(dataset, tmp_path, args, message):
     args = [a.format(tmp=tmp_path) for a in args]
     out = [] if "-o" in args else ["-o", str(tmp_path / "out.npz")]
@@ -124,6 +125,7 @@ def test_nan_is_carried_not_a_crash(tmp_path):
     assert np.isnan(load_arrays(tmp_path / "out.npz")["v_js"]).sum() == 8
 
 
+@pytest.mark.slow
 def test_installed_entry_point_augments(dataset, tmp_path):
     script = Path(sys.executable).with_name("morphoid")
     exe = [str(script)] if script.exists() else [sys.executable, "-m", "morphoid.cli.app"]

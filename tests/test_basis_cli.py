@@ -86,6 +86,7 @@ def entry_point() -> list[str]:
     return [str(installed)] if installed.exists() else [sys.executable, "-m", "morphoid.cli.app"]
 
 
+@pytest.mark.slow
 def test_installed_entry_point_maps_errors_to_exit_2(specs):
     ok = subprocess.run([*entry_point(), "basis", str(specs["bolt"]), "--json"],
                         capture_output=True, text=True, check=False)

@@ -15,6 +15,7 @@ import pytest
 import urdf_factory
 import yaml
 from lxml import etree
+from markers import slow_after
 from typer.testing import CliRunner
 
 from morphoid.check.gate import (
@@ -104,8 +105,8 @@ HARMLESS = {"reversed": reversed_elements, "visuals": renamed_visuals, "meshes":
             "comments": added_comments}
 
 
-@pytest.mark.parametrize("edit", sorted(HARMLESS))
-@pytest.mark.parametrize("name", HARMLESS_ROBOTS)
+@pytest.mark.parametrize("edit", slow_after(sorted(HARMLESS)))
+@pytest.mark.parametrize("name", slow_after(HARMLESS_ROBOTS))
 def test_harmless_edits_raise_no_alarm(name, edit, tmp_path):
     root = urdf_root(name)
     HARMLESS[edit](root)
@@ -125,6 +126,7 @@ def test_harmless_edits_raise_no_alarm(name, edit, tmp_path):
         assert now == element.verification.link_residuals
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["solo12", "anymal", "talos", "ur5", "a1", "hyq", "bolt"])
 def test_bundled_robots_hold_against_their_specs(name):
     result = check_robot(name, SPECS / f"{name}.symmetry.yaml")
@@ -453,6 +455,7 @@ def test_no_spec_for_a_refused_description_gives_the_refusal_not_a_command(tmp_p
     assert identify_run.exit_code == 2
 
 
+@pytest.mark.slow
 def test_cli_globs_pair_by_name(tmp_path, monkeypatch):
     (tmp_path / "urdf" / "legged").mkdir(parents=True)
     shutil.copy(bundled_robots()["solo12"].path, tmp_path / "urdf" / "legged" / "solo12.urdf")
@@ -465,6 +468,7 @@ def test_cli_globs_pair_by_name(tmp_path, monkeypatch):
     assert [Path(r["spec"]).name for r in doc["results"]] == ["bolt.symmetry.yaml", "solo12.symmetry.yaml"]
 
 
+@pytest.mark.slow
 def test_json_format(tmp_path):
     path = unmirrored_solo12(tmp_path / "solo12.urdf")
     result = invoke(path, "anymal", "--specs", SPECS, "--format", "json")
@@ -480,6 +484,7 @@ def test_json_format(tmp_path):
     assert {c["quantity"] for c in finding["causes"]} == {"CoM", "rotational inertia"}
 
 
+@pytest.mark.slow
 def test_github_format_annotations_and_step_summary(tmp_path):
     path = unmirrored_solo12(tmp_path / "solo12.urdf")
     summary = tmp_path / "summary.md"
@@ -504,6 +509,7 @@ def test_github_escapes_workflow_command_data():
     assert _escape_property("a,b:c") == "a%2Cb%3Ac"
 
 
+@pytest.mark.slow
 def test_sarif_format(tmp_path):
     path = unmirrored_solo12(tmp_path / "solo12.urdf")
     out = tmp_path / "check.sarif"
@@ -530,6 +536,7 @@ def test_sarif_format(tmp_path):
     assert len(set(fingerprints)) == len(fingerprints)
 
 
+@pytest.mark.slow
 def test_junit_format(tmp_path):
     path = unmirrored_solo12(tmp_path / "solo12.urdf")
     result = invoke(path, "talos_full", "--specs", SPECS, "--format", "junit")
@@ -546,6 +553,7 @@ def test_junit_format(tmp_path):
     assert int(root.get("tests")) == 10 and int(root.get("failures")) == int(solo.get("failures"))
 
 
+@pytest.mark.slow
 def test_text_output_is_plain_when_piped_and_honours_force_color(tmp_path):
     path = unmirrored_solo12(tmp_path / "solo12.urdf")
     plain = invoke(path, "--specs", SPECS)
@@ -583,6 +591,7 @@ def readme_check_command() -> str:
     return command
 
 
+@pytest.mark.slow
 def test_readme_workflow_command_runs(tmp_path):
     command = shlex.split(readme_check_command())
     (tmp_path / "urdf" / "quadrupeds").mkdir(parents=True)
@@ -622,6 +631,7 @@ def test_pre_commit_hook_definition(monkeypatch):
     assert result.exit_code == 0, result.stderr
 
 
+@pytest.mark.slow
 def test_every_format_is_a_library_call_the_cli_writes_unchanged(tmp_path):
     """A Python caller gets each REPORTERS format from render(); --format offers exactly those."""
     import dataclasses

@@ -33,6 +33,8 @@ from morphoid.robot.bundled import bundled_robots
 from morphoid.robot.load import load_robot
 from morphoid.symmetry.group import SymmetryGroup
 
+pytestmark = pytest.mark.slow  # the mutation suite: every mutation identified and checked
+
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
 SEED = 20240605
 LEVELS = (1e-2, 1e-3)

@@ -116,6 +116,7 @@ def test_bad_xacro_arg_and_tol(tmp_path):
     assert not (tmp_path / "x.yaml").exists()
 
 
+@pytest.mark.slow
 def test_installed_entry_point_runs(tmp_path):
     exe = [sys.executable, "-m", "morphoid.cli.app"]
     done = subprocess.run([*exe, "identify", "solo12", "-o", str(tmp_path / "s.yaml")], capture_output=True,

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from markers import slow_after
 from typer.testing import CliRunner
 
 from morphoid.cli.app import app
@@ -175,7 +176,7 @@ CASES = ("dims", "nan", "keys", "named key", "pickle", "other robot", "edited ur
          "--plot suffix")
 
 
-@pytest.mark.parametrize("case", range(len(CASES)), ids=CASES)
+@pytest.mark.parametrize("case", slow_after(range(len(CASES)), fast=3), ids=CASES)
 def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, edited_solo_urdf, case):
     args, words = _bad_inputs(tmp_path, edited_solo_urdf)[case]
     before = sorted(p.name for p in tmp_path.iterdir())
@@ -188,6 +189,7 @@ def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, edited_solo_urdf, 
     assert sorted(p.name for p in tmp_path.iterdir()) == before
 
 
+@pytest.mark.slow
 def test_installed_entry_point(traj):
     exe = [sys.executable, "-m", "morphoid.cli.app", "decompose", str(traj), "--symmetry", str(SOLO)]
     done = subprocess.run([*exe, "--json"], capture_output=True, text=True, timeout=120, cwd=ROOT)

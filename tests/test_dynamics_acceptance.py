@@ -11,6 +11,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 import urdf_factory as factory
+from markers import slow_after
 from oracles import act_q, random_q, velocity_rep
 
 from morphoid import identify
@@ -58,8 +59,8 @@ def _oracle(model, floating, element, q, L, mass):
     return out
 
 
-@pytest.mark.parametrize("name, fixed", [("solo12", False), ("anymal", False), ("bolt", False),
-                                         ("ur5", True), ("hyq", True)])
+@pytest.mark.parametrize("name, fixed", slow_after([("solo12", False), ("ur5", True), ("anymal", False),
+                                                    ("bolt", False), ("hyq", True)], fast=2))
 def test_acceptance_residuals_hold_at_fresh_configurations(name, fixed):
     group = identify(name, fixed_base=fixed or None, seed=3)
     robot = group.pinocchio_robot

@@ -11,12 +11,14 @@ import numpy as np
 import pinocchio as pin
 import pytest
 import urdf_factory as factory
+from markers import slow_after
 from oracles import act_q, random_q, velocity_rep
 
 from morphoid import identify
 from morphoid.io.spec import to_document
 
-ROBOTS = ["solo12", "solo8", "bolt", "anymal", "talos", "double_pendulum_continuous", "ur5", "kinova", "go1"]
+# first the fast run's two: a floating base with offsets, a fixed base with continuous joints
+ROBOTS = ["solo12", "kinova", "solo8", "bolt", "anymal", "talos", "double_pendulum_continuous", "ur5", "go1"]
 
 
 def _model(group):
@@ -24,7 +26,7 @@ def _model(group):
     return robot.model, robot.floating_base
 
 
-@pytest.fixture(scope="module", params=ROBOTS)
+@pytest.fixture(scope="module", params=slow_after(ROBOTS, fast=2))
 def group(request):
     return identify(request.param, seed=7)
 

@@ -163,6 +163,7 @@ EXPECTED_IRREPS = {
     "pauli": [(1, R)] * 8 + [(4, C)],
 }
 ALL_LABELS = list(GENERATORS) + list(UNNAMED)
+ORDER_24_OR_MORE = {"C2xC12", "D3xC2xC2", "S4", "S4xC2", "A4xC2", "A5", "SL(2,3)"}  # seconds each for their irreps
 
 
 # ----------------------------------------------------------------------------- axioms
@@ -314,7 +315,8 @@ def test_real_irreps_have_the_expected_dimensions_and_kinds(label):
     assert sum(i.dim**2 // i.character_norm for i in irreps) == group.order
 
 
-@pytest.mark.parametrize("label", ALL_LABELS)
+@pytest.mark.parametrize("label", [pytest.param(x, marks=pytest.mark.slow if x in ORDER_24_OR_MORE else ())
+                                   for x in ALL_LABELS])
 def test_real_irreps_are_orthogonal_inequivalent_irreducible_representations(label):
     group = group_of(label)
     irreps = real_irreps(group)

@@ -27,6 +27,8 @@ sys.path.insert(0, str(Path(__file__).parent))
 import fuzz_cases  # noqa: E402
 from fuzz_cases import CATEGORIES, Case  # noqa: E402
 
+pytestmark = pytest.mark.slow  # the seeded fuzz run over every command
+
 CASE_TIME_LIMIT = 120  # [s] per case: a hang is a failure, not a stuck suite
 MAX_LINE = 2000  # characters of the one error line
 

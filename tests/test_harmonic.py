@@ -19,6 +19,7 @@ import dataclasses
 import numpy as np
 import pinocchio as pin
 import pytest
+from markers import slow_after
 from urdf_factory import _joint, _link, box_inertia, slider_pair, star
 
 import morphoid
@@ -72,7 +73,7 @@ def _about_reference(group, displacement):
 
 
 # ----------------------------------------------------------------------------- the mass matrix
-@pytest.mark.parametrize("name", ["solo12", "anymal"])
+@pytest.mark.parametrize("name", slow_after(["solo12", "anymal"]))
 def test_joint_space_block_of_the_mass_matrix_ignores_the_base_pose(groups, name):
     """M_js (joints x joints) is the same at any base pose, so a joint-space q suffices for it.
 

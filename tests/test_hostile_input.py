@@ -175,6 +175,7 @@ def test_descriptions_over_the_joint_limit_are_refused_before_pinocchio():
     assert len(problems) == 1 and f"limit of {MAX_JOINTS} joints" in problems[0].message
 
 
+@pytest.mark.slow
 def test_a_ring_of_64_identical_legs_is_refused_with_the_limit(tmp_path):
     from morphoid.robot.load import load_robot
     from morphoid.symmetry.candidates import MAX_IDENTICAL_BRANCHES
@@ -246,6 +247,7 @@ def _morphoid(*args, cwd):
     return subprocess.run([*command, *args], cwd=cwd, capture_output=True, text=True, timeout=300, env=env)
 
 
+@pytest.mark.slow
 def test_a_5000_link_chain_is_refused_not_a_crash(tmp_path):
     (tmp_path / "chain.urdf").write_text(urdf_factory.chain_text(4999))
     result = _morphoid("identify", "chain.urdf", "-o", "out.yaml", cwd=tmp_path)
@@ -254,12 +256,14 @@ def test_a_5000_link_chain_is_refused_not_a_crash(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["chain.urdf"]
 
 
+@pytest.mark.slow
 def test_usage_errors_are_one_line_with_exit_code_2(tmp_path):
     result = _morphoid("identify", "robot.urdf", "--tol", "abc", cwd=tmp_path)
     assert result.returncode == 2 and result.stderr.count("\n") == 1
     assert result.stderr.startswith("morphoid: error: ") and "--tol" in result.stderr
 
 
+@pytest.mark.slow
 def test_check_still_writes_its_report_when_a_description_is_unreadable(tmp_path):
     urdf_factory.write(tmp_path, "good", urdf_factory.biped())
     (tmp_path / "bad.urdf").write_text("<robot")
@@ -320,6 +324,7 @@ def test_elements_that_break_the_group_law_are_refused():
         _check_composition(from_document(doc, "edited"), "edited")
 
 
+@pytest.mark.slow
 def test_every_committed_spec_satisfies_the_group_law():
     for path in sorted(SOLO12.parent.glob("**/*.symmetry.yaml")):
         load_spec(path)

@@ -5,6 +5,8 @@ import pytest
 
 from morphoid import identify
 
+pytestmark = pytest.mark.slow  # per-robot identification of example-robot-data robots
+
 
 def test_solo12_has_order_8(solo12_group):
     # Solo's base is a box with four identical legs at its corners: the sagittal (xz) and

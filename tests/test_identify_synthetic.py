@@ -45,6 +45,7 @@ def test_mirror_symmetric_tripod_is_d3(tmp_path):
         assert -1 in m.action.sign
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("chiral, label, order, point_group", [(0.02, "C4", 4, "C4"), (0.0, "D4", 8, "C4v")])
 def test_four_fold_star(tmp_path, chiral, label, order, point_group):
     g = _group(tmp_path, f"star4_{chiral}", factory.star(4, chiral=chiral))

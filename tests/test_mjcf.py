@@ -75,6 +75,7 @@ def joint_maps(group):
                      for i, p in enumerate(e.action.perm)} for e in group.elements}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(TWINS))
 def test_mjcf_twin_has_the_urdf_group_and_joint_maps(tmp_path, name):
     urdf, mjcf = write_twin(tmp_path, name)
@@ -316,6 +317,7 @@ requires_menagerie = pytest.mark.skipif(shared_mjcf_dir() is None,
                                         reason="../shared/robots/mjcf is absent")
 
 
+@pytest.mark.slow
 @requires_menagerie
 @pytest.mark.parametrize("relative", sorted(MENAGERIE))
 def test_menagerie_robot_is_identified_or_refused(relative):
@@ -334,6 +336,7 @@ def test_menagerie_robot_is_identified_or_refused(relative):
     assert group.robot.base == ("floating" if model.nq > model.nv else "fixed")
 
 
+@pytest.mark.slow
 @requires_menagerie
 @pytest.mark.parametrize(("relative", "bundled"), [("unitree_go2/go2.xml", "go2"),
                                                    ("anybotics_anymal_c/anymal_c.xml", "anymal_c")])
@@ -373,6 +376,7 @@ _tool_spec.loader.exec_module(tool)
 MJCF_SPECS = sorted((ROOT / "robot_specs" / "mjcf").glob("*.symmetry.yaml"))
 
 
+@pytest.mark.slow
 @requires_menagerie
 @pytest.mark.parametrize("path", MJCF_SPECS, ids=lambda p: p.stem)
 def test_committed_mjcf_spec_matches_a_fresh_run(path):
@@ -382,6 +386,7 @@ def test_committed_mjcf_spec_matches_a_fresh_run(path):
     assert not problems, f"{name} drifted: {problems[:3]}; run python tools/robot_specs.py --mjcf-only"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("path", MJCF_SPECS, ids=lambda p: p.stem)
 def test_committed_mjcf_spec_loads_and_round_trips(path, tmp_path):
     group = SymmetryGroup.load(path)

@@ -144,6 +144,7 @@ def test_representations_without_branches_get_their_symmetry_pattern(k4):
     assert "unchanged by s_xz; sign flipped by s_yz, r180_z" in [m.summary for m in modes]
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not SPECS, reason="no robot_specs/*.symmetry.yaml yet")
 @pytest.mark.parametrize("path", SPECS, ids=[p.name.split(".")[0] for p in SPECS])
 def test_every_committed_spec_has_descriptions(path):

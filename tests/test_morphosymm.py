@@ -20,6 +20,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 import yaml
+from markers import slow_after
 from typer.testing import CliRunner
 
 import morphoid
@@ -141,6 +142,7 @@ def test_morphoid_order_would_mispair_solo12_feet():
     assert right < 1e-9 and wrong > 0.1  # [m]: the feet land tens of centimetres off
 
 
+@pytest.mark.slow
 def test_every_bundled_robot_exports_fully_a_subgroup_or_is_refused():
     full, partial, refused = [], [], []
     for path in sorted(glob.glob(str(SPECS / "*.symmetry.yaml"))):
@@ -175,7 +177,7 @@ def export(spec: Path, out: Path, *extra: str):
     return yaml.safe_load(out.read_text())
 
 
-@pytest.mark.parametrize("name", ["solo12", "anymal", "bolt", "a1"])
+@pytest.mark.parametrize("name", slow_after(["solo12", "anymal", "bolt", "a1"]))
 def test_round_trip_export_then_audit_holds(name, tmp_path):
     out = tmp_path / f"{name}.yaml"
     export(SPECS / f"{name}.symmetry.yaml", out)
@@ -258,14 +260,14 @@ def test_wheeled_biped_config_keeping_the_wheel_sign_is_corrected(tmp_path):
     assert result.exit_code == 0, result.output
 
 
-@pytest.mark.parametrize("edit, message", [
+@pytest.mark.parametrize("edit, message", slow_after([
     (lambda c: c.update(group_label="D8"), "group_label D8: not a group MorphoSymm builds"),
     (lambda c: c.update(permutation_TqQ_js=[[0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]]), "not a permutation"),
     (lambda c: c["reflection_TqQ_js"][0].__setitem__(0, 2), "entries must be 1 or -1"),
     (lambda c: c.update(q_zero=[0.0] * 5), "q_zero: expected 7 + 12 entries"),
     (lambda c: c["q_zero"].__setitem__(8, "__import__('os')"), "q_zero[8]"),
     (lambda c: c.update(permutation_Q_js=[[1, 2]]), "permutation_Q_js[0]: expected 12 numbers"),
-])
+], fast=3))
 def test_bad_configs_are_one_line_exit_2(edit, message, tmp_path):
     out = tmp_path / "bolt.yaml"
     config = export(SPECS / "solo12.symmetry.yaml", tmp_path / "solo.yaml")
@@ -312,6 +314,7 @@ def test_export_notes_what_was_left_out_and_refuses_without_joints(tmp_path):
     assert "hector has no joints" in str(result.exception)
 
 
+@pytest.mark.slow
 def test_refusal_is_one_line_and_exit_2_from_the_command_line(tmp_path):
     import subprocess
     import sys
@@ -324,7 +327,7 @@ def test_refusal_is_one_line_and_exit_2_from_the_command_line(tmp_path):
     assert done.stderr.count("\n") == 1 and "r180_z" in done.stderr
 
 
-@pytest.mark.parametrize("name", ["solo12", "anymal", "bolt", "kinova"])
+@pytest.mark.parametrize("name", slow_after(["solo12", "anymal", "bolt", "kinova"]))
 def test_npz_offsets_and_q_zero_agree_to_the_digit(name, tmp_path):
     """offset_Q_js[g] = (I - rep_Q_js[g]) q_zero exactly, not modulo 2 pi (Solo's hind hips)."""
     from morphoid.io.artifacts import load_artifacts, write_artifacts

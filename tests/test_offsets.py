@@ -55,6 +55,7 @@ def test_image_frames_are_the_mirrored_frames(tmp_path):
         assert np.allclose(s.R @ src[s.action.perm[i]] @ flips, data.oMi[joint.pin_id].rotation, atol=1e-9)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("text, label, order, point_group", [
     (factory.multirotor(4), "D4", 8, "C4v"),
     (factory.multirotor(6), "D6", 12, "C6v"),

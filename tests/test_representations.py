@@ -283,6 +283,7 @@ def test_every_decomposition_validates(groups, robot):
         assert basis.subspaces[0].irrep == "A" or "A" not in [s.irrep for s in basis.subspaces]
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not SPECS, reason="no robot_specs/*.symmetry.yaml yet")
 @pytest.mark.parametrize("path", SPECS, ids=[p.name.split(".")[0] for p in SPECS])
 def test_every_committed_spec_decomposes(path):

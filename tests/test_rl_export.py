@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 import urdf_factory as factory
 import yaml
+from markers import slow_after
 from typer.testing import CliRunner
 
 from morphoid import SymmetryGroup, identify
@@ -209,7 +210,7 @@ AUGMENTED = {"base_lin_vel": "R3", "base_ang_vel": "R3_pseudo", "base_quat": "qu
              "joint_vel": "TqQ_js", "lin_ang": "R3+R3_pseudo", "feet_pos": "legs*R3", "contact": "legs"}
 
 
-@pytest.mark.parametrize("robot", ["anymal", "solo12", "talos", "tripod"])
+@pytest.mark.parametrize("robot", slow_after(["anymal", "solo12", "talos", "tripod"]))
 def test_equals_augment_field_by_field(robot, synthetic, tmp_path):
     """Every element (gravity-flipping ones too), random data, the simulator's joints shuffled."""
     spec = synthetic[robot] if robot in synthetic else SPECS / f"{robot}.symmetry.yaml"
@@ -295,7 +296,7 @@ def test_continuous_joints_map_as_one_angle(synthetic, tmp_path):
 
 
 # ----------------------------------------------------------------------------- group structure
-@pytest.mark.parametrize("robot", ["anymal", "solo12", "tripod", "star4"])
+@pytest.mark.parametrize("robot", slow_after(["anymal", "solo12", "tripod", "star4"], fast=2))
 def test_composition_and_involutions(robot, synthetic, tmp_path):
     """Applying a, then b, equals applying b.a (the Cayley table); an involution applied twice is e."""
     spec = synthetic[robot] if robot in synthetic else SPECS / f"{robot}.symmetry.yaml"
@@ -454,7 +455,7 @@ def test_an_asymmetric_default_pose_is_refused_naming_the_joints(tmp_path):
                                                                        no_joint_pos)
 
 
-@pytest.mark.parametrize(("robot", "change", "elements", "message"), [
+@pytest.mark.parametrize(("robot", "change", "elements", "message"), slow_after([
     ("anymal", ("rep: R3}", "rep: R4}"), (), "unknown representation 'R4'"),
     ("anymal", ("shape: [11, 17], ", ""), (), "a grid needs shape"),
     ("anymal", ("rep: planar_command}", "rep: invariant}"), (), "needs size"),
@@ -462,7 +463,7 @@ def test_an_asymmetric_default_pose_is_refused_naming_the_joints(tmp_path):
     ("solo12", ("", ""), ("--elements", "all"), "turns the ground over"),
     ("solo12", ("", ""), ("--elements", "s_xz,s_yz"), "not closed"),
     ("tripod", ("", ""), (), "does not map the 11x17 grid onto itself"),
-])
+], fast=3))
 def test_refusals_are_one_line(robot, change, elements, message, synthetic, tmp_path):
     spec = synthetic[robot] if robot in synthetic else SPECS / f"{robot}.symmetry.yaml"
     if robot == "anymal":
@@ -507,6 +508,7 @@ def test_the_bundled_legged_robots_are_many():
     assert len(LEGGED) >= 25 and {"anymal", "solo12", "go2", "g1", "talos", "bolt"} <= set(LEGGED)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("robot", LEGGED)
 def test_every_bundled_legged_robot_exports(robot, tmp_path):
     """A layout from the robot's joints (sorted by name, a symmetric default pose), Isaac Lab's terms."""
@@ -684,6 +686,7 @@ def test_the_torch_branch_equals_the_numpy_one(robot, synthetic, tmp_path, monke
     np.testing.assert_allclose(act_t.a, act_np, atol=EXACT)
 
 
+@pytest.mark.slow
 def test_entry_point_exports_and_refuses(tmp_path):
     import subprocess
 

@@ -9,6 +9,8 @@ import yaml
 from morphoid.robot.bundled import bundled_robots
 from morphoid.symmetry.group import SymmetryGroup
 
+pytestmark = pytest.mark.slow  # identifies every bundled robot afresh
+
 ROOT = Path(__file__).resolve().parents[1]
 _spec = importlib.util.spec_from_file_location("robot_specs_tool", ROOT / "tools" / "robot_specs.py")
 tool = importlib.util.module_from_spec(_spec)

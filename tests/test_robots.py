@@ -195,6 +195,7 @@ def test_unknown_name_suggests_close_names():
     assert message.endswith("`morphoid robots` lists them all")
 
 
+@pytest.mark.slow
 @requires_erd
 @pytest.mark.parametrize("name", sorted(ROBOTS))
 def test_bundled_robot_reads_validates_and_loads(name):

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 import pytest
+from markers import slow_after
 from typer.testing import CliRunner
 
 from morphoid.cli.app import app
@@ -245,6 +246,7 @@ def test_invariant_mode_is_symmetric(loaded):
 
 
 # ----------------------------------------------------------------------------- files
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ROBOTS)
 def test_png_and_svg_have_the_expected_size(loaded, name, tmp_path):
     group, robot = loaded(name)
@@ -266,6 +268,7 @@ def test_mode_picture_renders(loaded, tmp_path):
     assert png_size(png) == (720, 470)
 
 
+@pytest.mark.slow
 def test_readme_picture_is_current():
     done = subprocess.run([sys.executable, str(ROOT / "tools" / "readme_picture.py"), "--check"],
                           capture_output=True, text=True, timeout=120)
@@ -340,6 +343,7 @@ def test_robot_must_match_the_spec(loaded):
 
 
 # ----------------------------------------------------------------------------- command line
+@pytest.mark.slow
 def test_show_command_writes_the_picture(tmp_path):
     out = tmp_path / "solo.png"
     result = runner.invoke(app, ["show", str(SPECS / "solo12.symmetry.yaml"), "-o", str(out)])
@@ -365,13 +369,13 @@ def test_show_default_output_name(tmp_path, monkeypatch):
     assert png_size(tmp_path / "bolt.symmetries.png") == (720, 470)
 
 
-@pytest.mark.parametrize(("args", "message"), [
+@pytest.mark.parametrize(("args", "message"), slow_after([
     (["--element", "s_zz"], "no element s_zz in solo12's group; elements: e, s_xy, r180_x"),
     (["--q", "{tmp}/missing.npy"], "missing.npy: no such file"),
     (["--q", "{tmp}/bad.csv"], "bad.csv: 2 values, expected 19"),
     (["--modes", "--q", "neutral"], "--modes draws every isotypic subspace"),
     (["-o", "{tmp}/out.jpg"], "use a .png or .svg file name"),
-])
+], fast=2))
 def test_show_bad_input_is_one_line_and_no_file(tmp_path, args, message):
     (tmp_path / "bad.csv").write_text("1,2\n")
     args = [a.format(tmp=tmp_path) for a in args]
@@ -388,6 +392,7 @@ def test_show_missing_spec(tmp_path):
     assert not list(tmp_path.iterdir())
 
 
+@pytest.mark.slow
 def test_installed_entry_point_draws(tmp_path):
     out = tmp_path / "bolt.svg"
     exe = [sys.executable, "-m", "morphoid.cli.app", "show", str(SPECS / "bolt.symmetry.yaml")]
