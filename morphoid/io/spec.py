@@ -32,6 +32,8 @@ from morphoid.symmetry.selection import Rung
 from morphoid.symmetry.verify import Discrepancy, Verification
 
 SCHEMA_VERSION = 1
+# libyaml's reader when it is there (5x faster on a spec), the same safe constructors either way
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 @lru_cache(maxsize=1)
@@ -450,7 +452,7 @@ def load_spec(path: Path) -> SymmetryGroup:
         raise SpecError(f"{path}: not a text file (byte {e.start} is not UTF-8); pass the spec "
                         "YAML written by morphoid identify") from e
     try:
-        doc = yaml.safe_load(text)
+        doc = yaml.load(text, Loader=_YAML_LOADER)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         line = f" line {mark.line + 1}" if mark else ""
