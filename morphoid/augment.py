@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import dataclasses
 import zipfile
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -40,6 +40,7 @@ from morphoid.errors import FieldError, UnknownRepresentation
 from morphoid.io.atomic import atomic_open
 from morphoid.reps.fields import QPOS_ORDERS, field_representation, mujoco_quaternions
 from morphoid.reps.representations import Representation
+from morphoid.symmetry.subgroup import ALL, select_elements
 
 if TYPE_CHECKING:
     from morphoid.symmetry.group import SymmetryGroup
@@ -167,8 +168,9 @@ def plan_augmentation(
 
     ``fields`` maps array names to representations (or is a list of ``NAME=REP`` strings); the
     names of :data:`DEFAULT_FIELDS` need no entry. ``elements`` is None or ``"all"`` for the whole
-    group, ``"gravity"`` for the elements that keep gravity (``gravity_elements``), or element
-    names (the identity is always included, first). Every problem (unmapped
+    group, ``"gravity"`` for the elements that keep gravity, or element names (the identity is
+    always included, first; see :func:`~morphoid.symmetry.subgroup.select_elements`, which raises
+    UnknownElement for a name the group lacks). Every problem (unmapped
     array, unknown representation, dimension mismatch, different sample counts) is collected into
     one :class:`FieldError`. ``qpos_order="mujoco"``: every quaternion of the data is w x y z
     (:func:`mujoco_quaternions`).
@@ -176,7 +178,7 @@ def plan_augmentation(
     if qpos_order not in QPOS_ORDERS:
         raise FieldError([f"qpos order {qpos_order!r}: expected one of {', '.join(QPOS_ORDERS)}"])
     explicit = dict(fields) if isinstance(fields, Mapping) else parse_fields(fields or ())
-    chosen = _chosen_elements(group, elements)
+    chosen = select_elements(group, elements, default=ALL)
     problems: list[str] = []
     if not arrays:
         problems.append("the data holds no arrays")
@@ -209,30 +211,6 @@ def plan_augmentation(
         raise FieldError(problems)
     n = next(iter(lengths.values()), 0)
     return AugmentationPlan(tuple(actions), tuple(chosen), tuple(group.names), int(n))
-
-
-def gravity_elements(group: SymmetryGroup) -> list[int]:
-    """Indices of the elements that map gravity onto itself (R g = g), the identity first.
-
-    Data recorded under gravity stays physical only under those: the others (Solo's up/down
-    mirror) turn the robot upside down under the same gravity.
-    """
-    return [k for k, e in enumerate(group.elements) if e.keeps_gravity]
-
-
-def _chosen_elements(group: SymmetryGroup, elements) -> list[int]:
-    if elements is None or (isinstance(elements, str) and elements.strip() == "all"):
-        return list(range(group.order))
-    if isinstance(elements, str) and elements.strip() == "gravity":
-        return gravity_elements(group)
-    if isinstance(elements, str):
-        elements = elements.split(",")
-    names = [str(n).strip() for n in elements if str(n).strip()]
-    unknown = [n for n in dict.fromkeys(names) if n not in group.names]
-    if unknown:
-        raise FieldError([f"no element {', '.join(unknown)} in {group.robot.name}'s group; elements: "
-                          f"{', '.join(group.names)} (or all)"])
-    return list(dict.fromkeys([0, *(group.names.index(n) for n in names)]))
 
 
 def _field_action(group, name, spec, array, default, chosen, problems,
@@ -381,27 +359,43 @@ def write_augmented(
     elements: Iterable[str] | str | None = None,
     chunk: int | None = None,
     qpos_order: str = "pinocchio",
+    progress: Callable[[int, int], None] | None = None,
 ) -> AugmentationPlan:
     """Augment and write an ``.npz`` (what :func:`augment` returns), streaming block by block.
 
     ``np.savez`` needs every array in memory; here each array's ``.npy`` member is written into
     the (uncompressed) zip as it is computed, so memory stays at one block of ``chunk`` samples
     whatever |G| N. The file appears only when complete (temporary file, then rename).
+    ``progress(done, total)``, if given, is called after each block with the rows written so far
+    over every array (total: arrays times |G| N).
     """
     path = Path(path)
     if path.suffix.lower() != ".npz":
         raise FieldError([f"-o {path}: the output is an .npz file; name it {path.with_suffix('.npz').name}"])
     plan = plan_augmentation(arrays, group, fields, elements, qpos_order)
+    total, done = len(plan.fields) * plan.n_out, 0
     with atomic_open(path) as handle, zipfile.ZipFile(handle, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
         for action in plan.fields:
             blocks = _blocks(plan, action, np.asarray(arrays[action.name]), chunk)
+            if progress is not None:
+                blocks = _reporting(blocks, progress, done, total)
             _write_member(zf, action.name, plan.output_shape(action), action.dtype, blocks)
+            done += plan.n_out
         index = np.asarray(plan.elements, dtype=np.int64)
         _write_member(zf, "element", (plan.n_out,), index.dtype,
                       (np.full(plan.n_samples, g, dtype=np.int64) for g in index))
         names = np.array(plan.element_names)
         _write_member(zf, "element_names", names.shape, names.dtype, iter([names]))
     return plan
+
+
+def _reporting(blocks: Iterator[np.ndarray], progress: Callable[[int, int], None], done: int,
+               total: int) -> Iterator[np.ndarray]:
+    """``blocks`` unchanged, calling ``progress(rows so far, total)`` after each one is consumed."""
+    for block in blocks:
+        yield block
+        done += len(block)
+        progress(done, total)
 
 
 def _write_member(zf: zipfile.ZipFile, name: str, shape, dtype, blocks: Iterator[np.ndarray]) -> None:

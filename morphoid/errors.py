@@ -122,7 +122,7 @@ class UnknownRepresentation(MorphoidError, ValueError):
 
 
 class SubgroupError(MorphoidError, ValueError):
-    """Element names that do not form a subgroup (unknown names, or not closed)."""
+    """Elements that do not form a subgroup (not closed under composition); the message says what to add."""
 
 
 class RobotMismatch(MorphoidError):
@@ -173,3 +173,16 @@ def _first_of(problems: list[str]) -> str:
     """The first problem, and how many more there are."""
     more = len(problems) - 1
     return problems[0] + (f" (and {more} more)" if more else "")
+
+
+class UnknownElement(MorphoidError):
+    """A selection names elements the group does not have; ``str()`` lists the valid names.
+
+    ``unknown`` holds the names not found, ``valid`` the group's element names (the selection may
+    also say ``all`` or ``gravity``, see :func:`morphoid.symmetry.subgroup.select_elements`).
+    """
+
+    def __init__(self, robot: str, unknown: list[str], valid: list[str]):
+        self.unknown, self.valid = list(unknown), list(valid)
+        super().__init__(f"no element {', '.join(self.unknown)} in {robot}'s group; elements: "
+                         f"{', '.join(self.valid)} (or all, or gravity)")

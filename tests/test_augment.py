@@ -33,7 +33,7 @@ from morphoid.augment import (
     plan_augmentation,
     write_augmented,
 )
-from morphoid.errors import DataError, FieldError
+from morphoid.errors import DataError, FieldError, UnknownElement
 from morphoid.io.arrays import load_arrays
 from morphoid.reps.fields import field_representation
 from morphoid.reps.representations import main_branch
@@ -355,7 +355,7 @@ def test_field_syntax(items, message):
 
 
 def test_unknown_elements(solo12_group):
-    with pytest.raises(FieldError, match="no element s_zz in solo12's group; elements: e, s_xy"):
+    with pytest.raises(UnknownElement, match="no element s_zz in solo12's group; elements: e, s_xy"):
         augment({"v_js": np.zeros((1, 12))}, solo12_group, elements=["s_xz", "s_zz"])
 
 

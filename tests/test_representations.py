@@ -19,7 +19,7 @@ from urdf_factory import star
 import morphoid
 from morphoid.algebra.finite_group import real_irreps
 from morphoid.algebra.isotypic import validate_decomposition
-from morphoid.errors import MorphoidError, SubgroupError, UnknownRepresentation
+from morphoid.errors import MorphoidError, SubgroupError, UnknownElement, UnknownRepresentation
 from morphoid.reps.representations import (
     REPRESENTATIONS,
     Representation,
@@ -345,7 +345,7 @@ def test_restrict_makes_the_subgroup_a_group_of_its_own(groups):
     assert k4.finite_group.order == 4
     with pytest.raises(SubgroupError, match="add r180_z"):
         restrict(groups["solo12"], ["e", "s_xz", "s_yz"])
-    with pytest.raises(SubgroupError, match="no element s_zz"):
+    with pytest.raises(UnknownElement, match="no element s_zz"):
         restrict(groups["solo12"], ["e", "s_zz"])
 
 

@@ -19,7 +19,7 @@ from markers import slow_after
 from typer.testing import CliRunner
 
 from morphoid.cli.app import app
-from morphoid.errors import ConfigurationError, MissingPlotDependency, RobotMismatch, UsageError
+from morphoid.errors import ConfigurationError, MissingPlotDependency, RobotMismatch, UnknownElement, UsageError
 from morphoid.io.spec import matching_robot
 from morphoid.show import scene as show
 from morphoid.symmetry.action import act_q
@@ -206,7 +206,7 @@ def test_element_subset_keeps_the_identity(loaded):
     group, robot = loaded("solo12")
     picture = show.symmetry_picture(group, robot, robot.neutral(), ["r180_z", "s_xz"])
     assert [p.title for p in picture.panels] == ["e", "s_xz", "r180_z"]
-    with pytest.raises(UsageError, match="elements: e, s_xy"):
+    with pytest.raises(UnknownElement, match="elements: e, s_xy"):
         show.symmetry_picture(group, robot, robot.neutral(), ["s_zz"])
 
 

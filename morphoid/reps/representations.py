@@ -45,6 +45,7 @@ from morphoid.algebra.isotypic import IsotypicBasis, isotypic_decomposition
 from morphoid.algebra.point_group import schoenflies
 from morphoid.errors import SubgroupError, UnknownRepresentation
 from morphoid.symmetry.action import joint_space_affine, signed_permutation
+from morphoid.symmetry.subgroup import element_names, select_elements
 
 if TYPE_CHECKING:
     from morphoid.symmetry.group import SymmetryGroup
@@ -191,22 +192,18 @@ def tensor_product(a: Representation, b: Representation) -> Representation:
     )
 
 
-def restrict(group: SymmetryGroup, element_names) -> SymmetryGroup:
-    """The subgroup on ``element_names`` as a SymmetryGroup of its own (identity first).
+def restrict(group: SymmetryGroup, selection) -> SymmetryGroup:
+    """The subgroup on the selected elements as a SymmetryGroup of its own (identity first).
 
-    Elements keep their names and actions; the Cayley table, generators, structure label and
-    point group are recomputed, and the artifacts dropped. Raises SubgroupError if a name is
-    unknown or the elements are not closed under composition.
+    ``selection`` is read by :func:`~morphoid.symmetry.subgroup.select_elements` (names, ``all``
+    or ``gravity``; an empty one is the trivial group). Elements keep their names and actions; the
+    Cayley table, generators, structure label and point group are recomputed, and the artifacts
+    dropped. Raises UnknownElement for a name the group lacks, SubgroupError if the elements are
+    not closed under composition.
     """
-    names = list(dict.fromkeys(str(n) for n in element_names))
-    unknown = [n for n in names if n not in group.names]
-    if unknown:
-        raise SubgroupError(
-            f"no element {', '.join(unknown)} in {group.robot.name}'s group; "
-            f"elements: {', '.join(group.names)}"
-        )
+    names = element_names(selection, group.names)
     full = group.finite_group
-    members = sorted({0, *(group.names.index(n) for n in names)})
+    members = sorted(set(select_elements(group, names))) if names else [0]
     closure = full.subgroup_generated(members)
     if len(closure) != len(members):
         missing = [group.names[i] for i in closure if i not in members]

@@ -25,6 +25,7 @@ By default only the elements that keep gravity (``R_g e_z = e_z``: the spec's
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -36,6 +37,7 @@ from morphoid.reps.fields import field_representation
 from morphoid.reps.representations import main_branch, restrict
 from morphoid.rl.layout import Layout, LayoutTerm
 from morphoid.symmetry.group import SymmetryGroup
+from morphoid.symmetry.subgroup import ALL, GRAVITY, element_names, selected_names
 
 POSE_TOL = 1e-9  # [rad, m]: g.q0 - q0 below this is a symmetric default pose
 AXIS_TOL = 1e-9  # entries of R_g this close to 0 or +-1 are exactly that
@@ -113,21 +115,16 @@ class RLMaps:
 
 
 # ----------------------------------------------------------------------------- elements
-def choose_elements(group: SymmetryGroup, elements: str | None) -> SymmetryGroup:
-    """The subgroup to export: ``gravity`` (default), ``all`` or comma-separated names (closed)."""
-    choice = (elements or "gravity").strip()
-    if choice == "all":
+def choose_elements(group: SymmetryGroup, elements: str | Iterable[str] | None) -> SymmetryGroup:
+    """The subgroup to export: ``gravity`` (default), ``all`` (the group as it is) or element names (closed)."""
+    if element_names(elements) == [ALL]:
         return group
-    if choice == "gravity":
-        names = group.gravity_keeping
-    else:
-        names = [n.strip() for n in choice.split(",") if n.strip()]
-    return restrict(group, [group.names[0], *names])
+    return restrict(group, selected_names(group, elements, default=GRAVITY))
 
 
 # ----------------------------------------------------------------------------- building
 def build_maps(group: SymmetryGroup, layout: Layout, spec_path: str | Path = "<spec>",
-               elements: str | None = None) -> RLMaps:
+               elements: str | Iterable[str] | None = None) -> RLMaps:
     """Every group's maps under the chosen elements; ExportError/LayoutError on what cannot map."""
     spec_path = Path(spec_path)
     balls = [n for n, kind, _, _ in group.robot.joints if kind == "ball"]

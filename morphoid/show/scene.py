@@ -34,6 +34,7 @@ from morphoid.robot.model import CONTINUOUS, PRISMATIC, Robot
 from morphoid.robot.sampling import NearNeutral, random_configurations
 from morphoid.symmetry.action import act_q
 from morphoid.symmetry.branches import branch_types, subtree
+from morphoid.symmetry.subgroup import select_elements
 
 RANDOM_AMPLITUDE = 0.6  # [rad] (or [L] for prismatic joints): --q random stays legible
 MODE_AMPLITUDE = 0.5  # [rad] (or [L]) of the largest joint displacement in a mode panel
@@ -367,14 +368,13 @@ def _null_vector(M: np.ndarray) -> np.ndarray:
 
 # ----------------------------------------------------------------------------- pictures
 def symmetry_picture(group, robot: Robot, q: np.ndarray, elements=None, caption: str = "") -> Picture:
-    """One panel per element (all, or those named in ``elements``, with the identity first)."""
-    wanted = set(elements or group.names)
-    unknown = [n for n in dict.fromkeys(elements or ()) if n not in group.names]
-    if unknown:
-        raise UsageError(f"no element {', '.join(unknown)} in {group.robot.name}'s group; "
-                         f"elements: {', '.join(group.names)}")
+    """One panel per element chosen by ``elements`` (all by default), in the group's order.
+
+    ``elements`` is read by :func:`~morphoid.symmetry.subgroup.select_elements` (names, ``all``,
+    ``gravity``); the identity is always drawn, first.
+    """
     length = group.robot.length_scale
-    chosen = [e for k, e in enumerate(group.elements) if k == 0 or e.name in wanted]
+    chosen = [group.elements[k] for k in sorted(select_elements(group, elements))]
     base_env = environment(stick_figure(robot, q), length)
     panels = []
     for element in chosen:

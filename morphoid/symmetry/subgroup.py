@@ -1,0 +1,63 @@
+"""Choosing elements of a symmetry group by name: the one reader of a user's element selection.
+
+Every command that works on part of a group (``basis``, ``show``, ``augment``, ``export``) reads
+the same selection: ``all``, ``gravity`` (the elements that map gravity onto itself, R g = g), or
+element names, comma-separated in one string and/or as several strings (a repeated option). The
+identity is always chosen, first; names the group does not have raise
+:class:`~morphoid.errors.UnknownElement`, which lists the valid ones.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
+from morphoid.errors import UnknownElement
+
+if TYPE_CHECKING:
+    from morphoid.symmetry.group import SymmetryGroup
+
+ALL = "all"
+GRAVITY = "gravity"
+KEYWORDS = (ALL, GRAVITY)
+
+
+def element_names(selection: str | Iterable[str] | None, known: Iterable[str] = ()) -> list[str]:
+    """The names of a selection, in order, without repeats: ``"e,s_xz"`` and ``["e", "s_xz"]`` alike.
+
+    Each string may hold several comma-separated names (``--elements a,b --elements c``); a string
+    that is one of the ``known`` names is kept whole, as some names hold commas (``s_n[0.7, 0.7, 0]``).
+    """
+    if selection is None:
+        return []
+    known = set(known)
+    names = []
+    for item in [selection] if isinstance(selection, str) else selection:
+        item = str(item).strip()
+        names += [item] if item in known else [name.strip() for name in item.split(",")]
+    return list(dict.fromkeys(name for name in names if name))
+
+
+def select_elements(group: SymmetryGroup, selection: str | Iterable[str] | None,
+                    default: str = ALL) -> list[int]:
+    """Indices into ``group.elements`` of the selection, the identity first, then in the order given.
+
+    ``selection`` is ``all``, ``gravity`` or element names (see :func:`element_names`); ``None`` or
+    an empty selection means ``default`` (``all`` or ``gravity``). The indices need not form a
+    subgroup: :func:`morphoid.reps.representations.restrict` checks closure where one is needed.
+    """
+    names = element_names(selection, group.names) or [default]
+    if names == [ALL]:
+        return list(range(group.order))
+    if names == [GRAVITY]:
+        keep = set(group.gravity_keeping)  # the identity keeps gravity
+        return [k for k, name in enumerate(group.names) if name in keep]
+    unknown = [n for n in names if n not in group.names]
+    if unknown:
+        raise UnknownElement(group.robot.name, unknown, group.names)
+    return list(dict.fromkeys([0, *(group.names.index(n) for n in names)]))
+
+
+def selected_names(group: SymmetryGroup, selection: str | Iterable[str] | None, default: str = ALL) -> list[str]:
+    """:func:`select_elements` as element names."""
+    return [group.names[k] for k in select_elements(group, selection, default)]
