@@ -25,6 +25,7 @@ from morphoid.errors import ExportError, UnknownRepresentation
 from morphoid.io.morphosymm import morphosymm_label, morphosymm_name
 from morphoid.reps.fixed_point import joint_fixed_point
 from morphoid.symmetry.action import joint_space_affine
+from morphoid.symmetry.group import SymmetryGroup
 
 runner = CliRunner()
 EXACT = 1e-12
@@ -74,11 +75,20 @@ def test_basis_of_other_representations(specs, rep):
     assert doc["affine"] == (rep == "Q_js")
 
 
-def test_basis_errors_are_library_errors(specs):
+def one_error_line(result) -> str:
+    """The single stderr line of a refused command (exit 2, in-process as from the console script)."""
+    lines = result.stderr.splitlines()
+    assert result.exit_code == 2 and len(lines) == 1 and lines[0].startswith("morphoid: error: "), result.output
+    return lines[0]
+
+
+def test_basis_errors_are_one_line_and_exit_2(specs):
     result = runner.invoke(app, ["basis", str(specs["solo12"]), "--rep", "torques"])
-    assert isinstance(result.exception, UnknownRepresentation)
+    with pytest.raises(UnknownRepresentation) as library:
+        SymmetryGroup.load(specs["solo12"]).rep("torques")
+    assert one_error_line(result) == f"morphoid: error: {library.value}"
     result = runner.invoke(app, ["basis", str(specs["solo12"]), "--subgroup", "e,s_xz,s_yz"])
-    assert "add r180_z" in str(result.exception)
+    assert "add r180_z" in one_error_line(result)
 
 
 def entry_point() -> list[str]:
@@ -196,7 +206,7 @@ def test_export_default_output_and_unknown_format(specs):
     assert specs["bolt"].with_name("bolt.yaml").is_file()  # the name MorphoSymm loads it by
     assert "load_symmetric_system(robot_name='bolt')" in " ".join(result.output.split())
     result = runner.invoke(app, ["export", str(specs["bolt"]), "--to", "escnn"])
-    assert "valid formats: morphosymm" in str(result.exception)
+    assert "valid formats: morphosymm" in one_error_line(result)
 
 
 def test_offsets_no_zero_configuration_absorbs_are_refused():

@@ -166,7 +166,7 @@ def _bad_inputs(tmp_path, edited_solo_urdf):
                   "12 joints, the spec of bolt has 6; joint 6 (HL_HAA) is not in the spec"))
     cases.append(([traj, "--symmetry", SOLO, "--robot", edited_solo_urdf],
                   "differs from d200b04281c3... recorded in the spec of solo12"))
-    cases.append(([traj], "give the symmetry spec with --symmetry SPEC.yaml, or the robot with --robot ROBOT"))
+    cases.append(([traj], "give the symmetry spec with --spec SPEC.yaml, or the robot with --robot ROBOT"))
     cases.append(([traj, "--symmetry", SOLO, "-o", tmp_path / "out.csv"], "use -o OUT.npz"))
     cases.append(([traj, "--symmetry", SOLO, "--plot", tmp_path / "out.jpg"], "use a .png or .svg file name"))
     return cases

@@ -25,7 +25,7 @@ from typer.testing import CliRunner
 
 import morphoid
 from morphoid.cli.app import app
-from morphoid.errors import ExportError, MorphoidError
+from morphoid.errors import MorphoidError
 from morphoid.io.morphosymm import CONVENTIONS, convention, morphosymm_config
 from morphoid.robot.load import load_robot
 
@@ -296,9 +296,9 @@ def test_subgroup_options_pick_what_is_exported(tmp_path):
     assert config["group_label"] == "C2" and config["name"] == "solo_c2"
     result = runner.invoke(app, ["export", str(_a1_limits_ignored(tmp_path)), "--to", "morphosymm",
                                  "-o", str(out), "--subgroup", "e,s_xz,r180_y,i"])
-    # the library error; morphoid.cli.app.main prints it as one line with exit code 2
-    assert isinstance(result.exception, ExportError)
-    assert "the largest it can is C2: --subgroup e,s_xz" in str(result.exception)
+    # the library error (ExportError), one line with exit code 2 in-process as from the console script
+    assert result.exit_code == 2 and result.stderr.count("\n") == 1
+    assert "the largest it can is C2: --subgroup e,s_xz" in result.stderr
 
 
 def test_export_notes_what_was_left_out_and_refuses_without_joints(tmp_path):
@@ -310,8 +310,8 @@ def test_export_notes_what_was_left_out_and_refuses_without_joints(tmp_path):
     out = tmp_path / "hector.yaml"
     result = runner.invoke(app, ["export", str(SPECS / "hector.symmetry.yaml"), "--to", "morphosymm",
                                  "-o", str(out)])
-    assert isinstance(result.exception, ExportError) and not out.exists()
-    assert "hector has no joints" in str(result.exception)
+    assert result.exit_code == 2 and not out.exists()
+    assert "hector has no joints" in result.stderr
 
 
 @pytest.mark.slow

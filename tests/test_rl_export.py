@@ -480,7 +480,7 @@ def test_usage_refusals(tmp_path):
     result = runner.invoke(app, ["export", str(spec), "--to", "isaaclab"])
     assert result.exit_code == 2 and "needs --layout" in result.stderr
     result = runner.invoke(app, ["export", str(spec), "--to", "morphosymm", "--layout", "x.yaml"])
-    assert "--layout is for --to isaaclab or index-map" in str(result.exception)
+    assert result.exit_code == 2 and "--layout is for --to isaaclab or index-map" in result.stderr
     (tmp_path / "layout.yaml").write_text(ISSUE_LAYOUT)
     result = runner.invoke(app, ["export", str(spec), "--to", "isaaclab", "--layout", str(tmp_path / "layout.yaml"),
                                  "-o", str(tmp_path / "x.json")])

@@ -1,7 +1,8 @@
 """``morphoid check``: the CI gate.
 
 Exit 0 when every description holds, 1 when one is broken, 2 on usage or input errors (a robot
-that cannot be read or has no spec is reported, and the others are still checked).
+that cannot be read or has no spec is reported, and the others are still checked). On a terminal a
+progress bar counts the descriptions checked.
 """
 
 from __future__ import annotations
@@ -16,6 +17,19 @@ import typer
 from rich.console import Console
 
 from morphoid.check.report import REPORTERS, exit_code, render, render_text, write_step_summary
+from morphoid.cli.console import console, progress_bar
+from morphoid.cli.options import (
+    Command,
+    FixedBase,
+    PackageDirs,
+    XacroArgs,
+    check_fixed_base,
+    hidden_path,
+    one_of,
+    robot_options,
+    spec_option,
+    xacro_args,
+)
 from morphoid.errors import MorphoidError, UsageError
 
 SPEC_SUFFIX = ".symmetry.yaml"
@@ -43,23 +57,19 @@ def spec_name(robot: str) -> str:
     return description_stem(Path(robot.split(":", 1)[1] if robot.startswith("example-robot-data:") else robot).name)
 
 
-def _xacro_args(items: list[str]) -> dict[str, str]:
-    from morphoid.cli.app import _xacro_args as parse
-
-    return parse(items)
-
-
 def check(
-    robots: Annotated[list[str], typer.Argument(help="Descriptions: .urdf/.xacro files, globs such as 'urdf/**/*.urdf' (quoted; expanded by morphoid), or bundled robot names.")],
-    expect: Annotated[Path | None, typer.Option("--expect", help="Spec every ROBOT must match (written by morphoid identify), or a MorphoSymm robot config to audit.")] = None,
-    specs: Annotated[Path | None, typer.Option("--specs", help="Folder of specs: ROBOT pairs with DIR/<name>.symmetry.yaml (urdf/solo12.urdf -> DIR/solo12.symmetry.yaml).")] = None,
-    expect_group: Annotated[str | None, typer.Option("--expect-group", help="Group label every ROBOT must have, e.g. C2xC2.")] = None,
-    min_order: Annotated[int | None, typer.Option("--min-order", help="Smallest group order accepted.")] = None,
-    tol: Annotated[float | None, typer.Option("--tol", help="Acceptance tolerance (default: the spec's, else 7e-2).")] = None,
-    fmt: Annotated[str, typer.Option("--format", help=f"Output: {', '.join(REPORTERS)}.")] = "text",
-    output: Annotated[Path | None, typer.Option("-o", "--output", help="Write the report to FILE instead of stdout.")] = None,
-    xacro_arg: Annotated[list[str], typer.Option("--xacro-arg", help="xacro argument NAME:=VALUE (repeatable).")] = [],  # noqa: B006
-    package_dir: Annotated[list[Path], typer.Option("--package-dir", help="Folder resolving package:// and $(find pkg) (repeatable).")] = [],  # noqa: B006
+    robots: Annotated[list[str], typer.Argument(metavar="ROBOT", show_default=False, help="Descriptions: .urdf/.xacro/MJCF files, globs such as 'urdf/**/*.urdf' (quoted; expanded by morphoid), or bundled robot names.")],
+    spec: spec_option("Spec every ROBOT must match (written by morphoid identify), or a MorphoSymm robot config to audit.") = None,
+    expect: hidden_path("--expect") = None,
+    specs: Annotated[Path | None, typer.Option("--specs", metavar="DIR", help="Folder of specs: ROBOT pairs with DIR/<name>.symmetry.yaml (urdf/solo12.urdf -> DIR/solo12.symmetry.yaml).")] = None,
+    expect_group: Annotated[str | None, typer.Option("--expect-group", metavar="LABEL", help="Group label every ROBOT must have, e.g. C2xC2.")] = None,
+    min_order: Annotated[int | None, typer.Option("--min-order", metavar="N", help="Smallest group order accepted.")] = None,
+    tol: Annotated[float | None, typer.Option("--tol", metavar="TOL", help="Acceptance tolerance (default: the spec's, else 7e-2).")] = None,
+    fmt: Annotated[str, typer.Option("--format", metavar="FORMAT", help=f"Output: {', '.join(REPORTERS)}.")] = "text",
+    output: Annotated[Path | None, typer.Option("-o", "--output", metavar="FILE", help="Write the report to FILE instead of stdout.")] = None,
+    xacro_arg: XacroArgs = [],  # noqa: B006
+    package_dir: PackageDirs = [],  # noqa: B006
+    fixed_base: FixedBase = False,
 ) -> None:
     """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error).
 
@@ -76,46 +86,58 @@ def check(
 
     if fmt not in REPORTERS:
         raise UsageError(f"--format {fmt}: unknown format; valid formats: {', '.join(REPORTERS)}")
+    expect = one_of(spec, expect, "--spec", "--expect")
     if expect is not None and specs is not None:
-        raise UsageError("--expect and --specs are alternatives: give one spec for every robot, "
+        raise UsageError("--spec and --specs are alternatives: give one spec for every robot, "
                          "or a folder to pair them by name")
     if expect is None and specs is None and expect_group is None and min_order is None:
-        raise UsageError("nothing to check against: pass --expect SPEC.yaml, --specs DIR, "
+        raise UsageError("nothing to check against: pass --spec SPEC.yaml, --specs DIR, "
                          "--expect-group LABEL or --min-order N")
     if specs is not None and not specs.is_dir():
         raise UsageError(f"--specs {specs}: not a folder")
     check_tol(tol)
     if output is not None:
         check_output(output, "-o")
-    xacro_args = _xacro_args(xacro_arg)
+    options = robot_options(xacro_arg, package_dir, fixed_base)
     morphosymm = _morphosymm_document(expect)
     if morphosymm is not None and (expect_group is not None or min_order is not None):
-        raise UsageError("--expect with a MorphoSymm config checks its own group_label; "
+        raise UsageError("--spec with a MorphoSymm config checks its own group_label; "
                          "drop --expect-group / --min-order")
+    if morphosymm is not None and fixed_base:
+        raise UsageError("--fixed-base: a MorphoSymm config says its base itself (fix_base); drop --fixed-base")
     expected = SymmetryGroup.load(expect) if expect is not None and morphosymm is None else None
+    if expected is not None:
+        check_fixed_base(expected, fixed_base)
 
     results, errors = [], []
-    for robot in expand_robots(robots):
-        try:
-            spec = expect
-            if specs is not None:
-                spec = specs / f"{spec_name(robot)}{SPEC_SUFFIX}"
-                if not spec.is_file():
-                    raise UsageError(_no_spec(robot, spec, xacro_arg, package_dir))
-                expected = SymmetryGroup.load(spec)
-            if morphosymm is not None:
-                result = check_morphosymm(robot, expect, document=morphosymm, tol=tol,
-                                          xacro_args=xacro_args, package_dirs=package_dir)
-            else:
-                result = check_robot(robot, expected, expect_group=expect_group,
-                                     min_order=min_order, tol=tol, xacro_args=xacro_args,
-                                     package_dirs=package_dir)
-            if spec is not None:
-                result = _with_spec(result, str(spec))
-            results.append(result)
-        except MorphoidError as e:
-            errors.append((robot, cli_wording(str(e))))
-            report(e)
+    described = expand_robots(robots)
+    with progress_bar("checking", minimum=2) as progress:
+        if progress is not None:
+            progress(0, len(described))
+        for done, robot in enumerate(described, 1):
+            try:
+                spec = expect
+                if specs is not None:
+                    spec = specs / f"{spec_name(robot)}{SPEC_SUFFIX}"
+                    if not spec.is_file():
+                        raise UsageError(_no_spec(robot, spec, xacro_arg, package_dir))
+                    expected = SymmetryGroup.load(spec)
+                if morphosymm is not None:
+                    result = check_morphosymm(robot, expect, document=morphosymm, tol=tol,
+                                              xacro_args=options["xacro_args"], package_dirs=package_dir)
+                else:
+                    if specs is not None:
+                        check_fixed_base(expected, fixed_base)
+                    result = check_robot(robot, expected, expect_group=expect_group,
+                                         min_order=min_order, tol=tol, **options)
+                if spec is not None:
+                    result = _with_spec(result, str(spec))
+                results.append(result)
+            except MorphoidError as e:
+                errors.append((robot, cli_wording(str(e))))
+                report(e)
+            if progress is not None:
+                progress(done, len(described))
     if fmt == "github":
         write_step_summary(results, errors)
     if fmt == "text" and output is None:
@@ -136,7 +158,7 @@ def _no_spec(robot: str, spec: Path, xacro_arg: list[str], package_dir: list[Pat
     from morphoid.robot.load import load_robot
 
     try:
-        load_robot(robot, xacro_args=_xacro_args(xacro_arg), package_dirs=package_dir)
+        load_robot(robot, xacro_args=xacro_args(xacro_arg), package_dirs=package_dir)
     except MorphoidError as e:
         return f"no spec {spec} for {robot}, and identify cannot record one: {e}"
     options = [x for a in xacro_arg for x in ("--xacro-arg", a)]
@@ -163,8 +185,6 @@ def _console() -> Console:
 
     Colour follows NO_COLOR / FORCE_COLOR and is off when piped (rich decides).
     """
-    from morphoid.cli.app import console
-
     base = console()
     return Console(width=base.width, highlight=False, soft_wrap=True)
 
@@ -185,7 +205,5 @@ def _write(path: Path, text: str) -> None:
 
 
 def register(app: typer.Typer) -> None:
-    """Add ``check`` to the ``morphoid`` app, its library errors handled like every command's."""
-    from morphoid.cli.errors import handle_errors
-
-    app.command("check")(handle_errors(check))
+    """Add ``check`` to the ``morphoid`` app."""
+    app.command("check", cls=Command)(check)

@@ -1,8 +1,8 @@
 """``morphoid decompose``: Dynamics' Harmonic Analysis of a recorded trajectory.
 
 Reads TRAJ, projects it on the isotypic subspaces of the spec's ``TqQ_js`` and prints each
-subspace's share of the kinetic energy. Bad input is one line and exit code 2 (``handle_errors``),
-found before anything is written; outputs are written atomically.
+subspace's share of the kinetic energy. Bad input is found before anything is written; outputs are
+written atomically; on a terminal a progress bar follows long trajectories.
 """
 
 from __future__ import annotations
@@ -13,33 +13,45 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from rich.console import Console
 from rich.table import Table
 
-from morphoid.cli.errors import handle_errors
+from morphoid.cli.console import console, progress_bar
+from morphoid.cli.options import (
+    Command,
+    FixedBase,
+    PackageDirs,
+    XacroArgs,
+    check_fixed_base,
+    hidden_path,
+    one_of,
+    robot_options,
+    spec_option,
+)
 from morphoid.errors import UsageError
 
 PROGRESS_MIN_SAMPLES = 100_000  # a progress bar below this would only flicker
 
 
-@handle_errors
 def decompose(
-    traj: Annotated[Path, typer.Argument(help="Trajectory .npz (no pickles) or .csv with a header: q (T x nq or T x nq_js), v (T x nv or T x nv_js), optional tau, t or dt. Pinocchio joint order, radians.")],
-    symmetry: Annotated[Path | None, typer.Option("--symmetry", "-s", help="Spec YAML written by `morphoid identify` [default: identify --robot first].")] = None,
-    robot: Annotated[str | None, typer.Option("--robot", help="URDF/xacro/MJCF file or bundled robot name [default: the spec's source].")] = None,
-    output: Annotated[Path | None, typer.Option("-o", "--output", help="Write every array (projections, energies, powers) to this .npz.")] = None,
-    plot: Annotated[Path | None, typer.Option("--plot", help="Draw the energy share per subspace over time and the totals (.png or .svg).")] = None,
+    traj: Annotated[Path, typer.Argument(metavar="TRAJ", show_default=False, help="Trajectory .npz (no pickles) or .csv with a header: q (T x nq or T x nq_js), v (T x nv or T x nv_js), optional tau, t or dt. Pinocchio joint order, radians.")],
+    spec: spec_option("Spec YAML written by `morphoid identify` [default: identify --robot first].") = None,
+    symmetry: hidden_path("--symmetry") = None,
+    robot: Annotated[str | None, typer.Option("--robot", metavar="ROBOT", help="URDF/xacro/MJCF file or bundled robot name [default: the spec's source].")] = None,
+    xacro_arg: XacroArgs = [],  # noqa: B006
+    package_dir: PackageDirs = [],  # noqa: B006
+    fixed_base: FixedBase = False,
+    output: Annotated[Path | None, typer.Option("-o", "--output", metavar="FILE", help="Write every array (projections, energies, powers) to this .npz.")] = None,
+    plot: Annotated[Path | None, typer.Option("--plot", metavar="FILE", help="Draw the energy share per subspace over time and the totals (.png or .svg).")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the summary as JSON instead of a table.")] = False,
-    q_key: Annotated[str | None, typer.Option("--q-key", help="Name of the configuration array [default: q].")] = None,
-    v_key: Annotated[str | None, typer.Option("--v-key", help="Name of the velocity array [default: v].")] = None,
-    tau_key: Annotated[str | None, typer.Option("--tau-key", help="Name of the torque array [default: tau].")] = None,
-    t_key: Annotated[str | None, typer.Option("--t-key", help="Name of the time stamps [s] [default: t].")] = None,
-    dt_key: Annotated[str | None, typer.Option("--dt-key", help="Name of the time step [s] [default: dt].")] = None,
+    q_key: Annotated[str | None, typer.Option("--q-key", metavar="NAME", help="Name of the configuration array [default: q].")] = None,
+    v_key: Annotated[str | None, typer.Option("--v-key", metavar="NAME", help="Name of the velocity array [default: v].")] = None,
+    tau_key: Annotated[str | None, typer.Option("--tau-key", metavar="NAME", help="Name of the torque array [default: tau].")] = None,
+    t_key: Annotated[str | None, typer.Option("--t-key", metavar="NAME", help="Name of the time stamps [s] [default: t].")] = None,
+    dt_key: Annotated[str | None, typer.Option("--dt-key", metavar="NAME", help="Name of the time step [s] [default: dt].")] = None,
     drop_nan: Annotated[bool, typer.Option("--drop-nan", help="Drop samples with NaN or inf instead of refusing the file.")] = False,
-    qpos_order: Annotated[str, typer.Option("--qpos-order", help="pinocchio, or mujoco for data recorded from MuJoCo (MJCF robots): base quaternion w x y z, free-joint qvel and qfrc linear part in the world frame; converted.")] = "pinocchio",
+    qpos_order: Annotated[str, typer.Option("--qpos-order", metavar="ORDER", help="pinocchio, or mujoco for data recorded from MuJoCo (MJCF robots): base quaternion w x y z, free-joint qvel and qfrc linear part in the world frame; converted.")] = "pinocchio",
 ) -> None:
     """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
-    from morphoid.cli.app import console
     from morphoid.harmonic.decompose import harmonic_analysis
     from morphoid.harmonic.plot import check_plot_path, require_matplotlib, write_energy_plot
     from morphoid.io.atomic import check_output
@@ -57,14 +69,15 @@ def decompose(
         check_plot_path(plot)
         check_output(plot, "--plot")
         require_matplotlib()
-    group, loaded, basis, descriptions = _group_and_robot(symmetry, robot)
+    spec = one_of(spec, symmetry, "--spec", "--symmetry")
+    group, loaded, basis, descriptions = _group_and_robot(spec, robot, robot_options(xacro_arg, package_dir, fixed_base))
     named = {"q": q_key, "v": v_key, "tau": tau_key, "t": t_key, "dt": dt_key}
     keys = TrajectoryKeys(**{role: key for role, key in named.items() if key is not None})
     required = tuple(role for role, key in named.items() if key is not None and role != "q")
     trajectory = read_trajectory(traj, loaded, keys, required=required, drop_nan=drop_nan)
     if qpos_order == "mujoco":
         trajectory = trajectory_from_mujoco(loaded, trajectory)
-    with _progress(trajectory.samples) as progress:
+    with progress_bar("decomposing", PROGRESS_MIN_SAMPLES) as progress:
         analysis = harmonic_analysis(group, loaded, trajectory, basis=basis, descriptions=descriptions,
                                      progress=progress)
     written = []
@@ -79,7 +92,7 @@ def decompose(
     summary = analysis.summary()
     if as_json:
         summary["trajectory"] = str(traj)
-        summary["spec"] = str(symmetry) if symmetry is not None else None
+        summary["spec"] = str(spec) if spec is not None else None
         sys.stdout.write(json.dumps(summary, indent=2) + "\n")
         return
     _render(console(), analysis, summary, traj, written)
@@ -90,54 +103,34 @@ def decompose(
                         f"{', '.join(turning)} included: kinetic energy does not see gravity")
 
 
-def _group_and_robot(symmetry: Path | None, robot: str | None):
-    """(group, robot, basis, descriptions): from the spec (and its NPZ), or identify ``robot``."""
+def _group_and_robot(spec: Path | None, robot: str | None, options: dict):
+    """(group, robot, basis, descriptions): from the spec (and its NPZ), or identify ``robot``.
+
+    ``options`` are the robot options (:func:`~morphoid.cli.options.robot_options`); beside a spec
+    the base is the spec's.
+    """
     from morphoid.harmonic.decompose import saved_basis
     from morphoid.io.artifacts import ARTIFACT_KEY, load_artifacts
     from morphoid.io.spec import matching_robot
     from morphoid.robot.load import load_robot
     from morphoid.symmetry.group import SymmetryGroup
 
-    if symmetry is None:
+    if spec is None:
         if robot is None:
-            raise UsageError("give the symmetry spec with --symmetry SPEC.yaml, or the robot with --robot ROBOT "
+            raise UsageError("give the symmetry spec with --spec SPEC.yaml, or the robot with --robot ROBOT "
                              "to identify its symmetries first")
         from morphoid.symmetry.identify import find_symmetries
 
-        loaded = load_robot(robot)
+        loaded = load_robot(robot, **options)
         group, _ = find_symmetries(loaded)
         return group, loaded, None, None
-    group = SymmetryGroup.load(symmetry)
-    loaded = matching_robot(group, robot)
+    group = SymmetryGroup.load(spec)
+    check_fixed_base(group, options["fixed_base"] is True)
+    loaded = matching_robot(group, robot, xacro_args=options["xacro_args"], package_dirs=options["package_dirs"])
     if ARTIFACT_KEY not in group.artifacts:
         return group, loaded, None, None
-    basis, descriptions = saved_basis(load_artifacts(symmetry))
+    basis, descriptions = saved_basis(load_artifacts(spec))
     return group, loaded, basis, descriptions
-
-
-class _progress:
-    """A rich progress bar on stderr for long trajectories on a terminal; the callback for the library."""
-
-    def __init__(self, samples: int):
-        self.bar = None
-        console = Console(stderr=True)
-        if samples >= PROGRESS_MIN_SAMPLES and console.is_terminal:
-            from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
-
-            self.bar = Progress(TextColumn("decomposing"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                                TimeRemainingColumn(), console=console, transient=True)
-            self.task = self.bar.add_task("decompose", total=samples)
-
-    def __enter__(self):
-        if self.bar is None:
-            return None
-        self.bar.start()
-        return lambda done, total: self.bar.update(self.task, completed=done)
-
-    def __exit__(self, *exc):
-        if self.bar is not None:
-            self.bar.stop()
-        return False
 
 
 def _render(out, analysis, summary: dict, traj: Path, written: list[str]) -> None:
@@ -175,4 +168,4 @@ def _render(out, analysis, summary: dict, traj: Path, written: list[str]) -> Non
 
 def register(app: typer.Typer) -> None:
     """Add ``decompose`` to the ``morphoid`` app."""
-    app.command("decompose")(decompose)
+    app.command("decompose", cls=Command)(decompose)

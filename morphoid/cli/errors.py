@@ -1,14 +1,24 @@
-"""One place that turns library errors into a one-line message and an exit code."""
+"""The one map from what a command raised to a line on stderr and an exit code.
+
+0 success, 1 a check that found something broken, 2 a library error (:class:`MorphoidError`) or a
+usage error (one line, no traceback), 130 Ctrl-C, 1 an internal error (one line, asking for a
+report; ``MORPHOID_DEBUG=1`` re-raises it). :func:`exit_code` is used by the app's ``main`` for
+the console script, ``python -m morphoid``, ``app()`` and typer's ``CliRunner`` alike.
+"""
 
 from __future__ import annotations
 
-import functools
+import os
 import sys
+from collections.abc import Callable
 
 import typer
+from typer._click import exceptions as click_errors  # typer's vendored click
 
 from morphoid.cli.wording import cli_wording
-from morphoid.errors import MorphoidError
+from morphoid.errors import MorphoidError, UsageError, shorten
+
+OUTPUT_OPTIONS = ("-o", "--output", "--plot")
 
 
 def report(error: MorphoidError) -> None:
@@ -16,15 +26,56 @@ def report(error: MorphoidError) -> None:
     sys.stderr.write(f"morphoid: error: {cli_wording(str(error))}\n")
 
 
-def handle_errors(command):
-    """Decorate a typer command: a MorphoidError becomes one line on stderr and exit code 2."""
+def exit_code(invoke: Callable[[], object], argv: list[str]) -> int:
+    """Run ``invoke`` (click in non-standalone mode) on ``argv``; print errors as one line; the exit code."""
+    try:
+        refuse_folder_outputs(argv)
+        code = invoke()  # non-standalone click returns Exit codes instead of raising
+        return code if isinstance(code, int) else 0
+    except MorphoidError as e:
+        report(e)
+        return e.exit_code
+    except (typer.Exit, SystemExit) as e:
+        code = getattr(e, "exit_code", getattr(e, "code", 0))
+        return code if isinstance(code, int) else 0
+    except typer.Abort as e:
+        # click turns EOFError into Abort as well as Ctrl-C; only Ctrl-C is an interruption
+        if isinstance(e.__cause__, EOFError):
+            report(MorphoidError(f"an input ended unexpectedly ({e.__cause__ or 'EOFError'}); "
+                                 "check that the files given are complete"))
+            return 2
+        sys.stderr.write("morphoid: interrupted\n")
+        return 130
+    except click_errors.NoArgsIsHelpError as e:
+        sys.stderr.write(e.ctx.get_help() + "\n" if e.ctx is not None else str(e) + "\n")
+        return 2
+    except click_errors.ClickException as e:
+        report(MorphoidError(usage_message(e)))
+        return 2
+    except Exception as e:
+        if os.environ.get("MORPHOID_DEBUG"):
+            raise
+        message = shorten(f"{type(e).__name__}: {e}")
+        sys.stderr.write(f"morphoid: internal error: {message} "
+                         "(set MORPHOID_DEBUG=1 for the traceback and please report it)\n")
+        return 1
 
-    @functools.wraps(command)
-    def wrapper(*args, **kwargs):
-        try:
-            return command(*args, **kwargs)
-        except MorphoidError as e:
-            report(e)
-            raise typer.Exit(e.exit_code) from None
 
-    return wrapper
+def refuse_folder_outputs(argv: list[str]) -> None:
+    """Refuse ``-o DIR/``: click turns it into Path("DIR"), a file, before any check sees the slash."""
+    for k, arg in enumerate(argv):
+        option, _, value = arg.partition("=")
+        if option in OUTPUT_OPTIONS and not value and k + 1 < len(argv):
+            value = argv[k + 1]
+        elif option not in OUTPUT_OPTIONS or not value:
+            continue
+        if value.endswith(("/", os.sep)):
+            raise UsageError(f"{option} {value}: names a folder; name a file in it, e.g. {option} "
+                             f"{value}out.yaml")
+
+
+def usage_message(error: click_errors.ClickException) -> str:
+    """A click usage error on one line: the command, what is wrong, where to read the usage."""
+    ctx = getattr(error, "ctx", None)
+    command = ctx.command_path if ctx is not None else "morphoid"
+    return f"{command}: {error.format_message().rstrip('.')}; see {command} --help"

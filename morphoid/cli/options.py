@@ -1,12 +1,99 @@
-"""Checks of numeric options, each failing with one line and exit code 2 (a UsageError)."""
+"""Options shared by the commands, and the checks of their values (each failing with one line, exit 2).
+
+The CLI convention, in one place:
+
+- a spec that is the command's main input is an argument (``basis SPEC``); a spec beside data is
+  ``--spec/-s`` (``augment DATA -s SPEC``);
+- element selections are ``--elements/-e NAMES`` (comma-separated or repeated; ``all``,
+  ``gravity``);
+- wherever a robot is loaded: ``--xacro-arg``, ``--package-dir``, ``--fixed-base``;
+- metavars say what to type (FILE, NAMES, N), not Python types;
+- old spellings (``--symmetry``, ``--expect``, ``--element``, ``--subgroup``) stay as hidden
+  aliases (:func:`hidden_path`, :func:`hidden_list`; a file given twice is refused by :func:`one_of`).
+"""
 
 from __future__ import annotations
 
 import math
 import re
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from typer.core import TyperArgument, TyperCommand
 
 from morphoid.errors import UsageError
 from morphoid.io.spec import MAX_SAMPLES
+
+
+class Command(TyperCommand):
+    """A morphoid command: its arguments show their metavar in --help (``SPEC``), not a Python type."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        for param in self.params:
+            if isinstance(param, TyperArgument) and param.metavar is not None:
+                param.display_type_rich = _no_type  # typer would add "<path>", "<list[str]>"
+
+
+def _no_type(ctx) -> None:
+    return None
+
+
+SpecArgument = Annotated[Path, typer.Argument(metavar="SPEC", show_default=False,
+                                              help="A spec YAML written by `morphoid identify`.")]
+XacroArgs = Annotated[list[str], typer.Option("--xacro-arg", metavar="NAME:=VALUE", show_default=False,
+                                              help="xacro argument (repeatable).")]
+PackageDirs = Annotated[list[Path], typer.Option("--package-dir", metavar="DIR", show_default=False,
+                                                 help="Folder resolving package:// and $(find pkg) (repeatable).")]
+FixedBase = Annotated[bool, typer.Option("--fixed-base", help="Treat the root link as fixed to the world.")]
+
+
+def spec_option(help: str):
+    """``--spec/-s FILE``: a spec beside the command's data."""
+    return Annotated[Path | None, typer.Option("--spec", "-s", metavar="FILE", show_default=False, help=help)]
+
+
+def elements_option(help: str):
+    """``--elements/-e NAMES``: comma-separated or repeated element names, ``all`` or ``gravity``."""
+    return Annotated[list[str], typer.Option("--elements", "-e", metavar="NAMES", show_default=False, help=help)]
+
+
+def hidden_path(name: str):
+    """A file option kept for an old spelling (``--symmetry``, ``--expect``), not in --help."""
+    return Annotated[Path | None, typer.Option(name, metavar="FILE", hidden=True)]
+
+
+def hidden_list(name: str):
+    """A repeatable option kept for an old spelling (``--element``, ``--subgroup``), not in --help."""
+    return Annotated[list[str], typer.Option(name, metavar="NAMES", hidden=True)]
+
+
+def one_of(value, alias_value, option: str, alias: str):
+    """The value of ``option`` or of its hidden old spelling ``alias``; both given is a usage error."""
+    if value is not None and alias_value is not None:
+        raise UsageError(f"{option} and {alias} are the same option; give it once")
+    return value if value is not None else alias_value
+
+
+def xacro_args(items: list[str]) -> dict[str, str]:
+    """``--xacro-arg NAME:=VALUE`` items as a mapping for :func:`morphoid.robot.load.load_robot`."""
+    out = {}
+    for item in items:
+        if ":=" not in item:
+            raise UsageError(f"--xacro-arg {item!r}: expected NAME:=VALUE, e.g. --xacro-arg prefix:=left_")
+        key, value = item.split(":=", 1)
+        out[key] = value
+    return out
+
+
+def robot_options(xacro_arg: list[str], package_dir: list[Path], fixed_base: bool) -> dict:
+    """The robot options of a command as keyword arguments of :func:`~morphoid.robot.load.load_robot`.
+
+    Without ``--fixed-base`` the base is left to the description (None), not forced floating.
+    """
+    return {"xacro_args": xacro_args(xacro_arg), "package_dirs": list(package_dir),
+            "fixed_base": True if fixed_base else None}
 
 
 def check_tol(tol: float | None, option: str = "--tol") -> float | None:
@@ -28,3 +115,10 @@ def safe_stem(name: str, fallback: str = "robot") -> str:
     """A robot name usable as a default file name: no folders, no odd characters, short."""
     stem = re.sub(r"[^A-Za-z0-9_.+-]", "_", str(name)).strip(".")[:100]
     return stem or fallback
+
+
+def check_fixed_base(group, fixed_base: bool) -> None:
+    """``--fixed-base`` beside a spec must agree with the base the spec records."""
+    if fixed_base and group.robot.base != "fixed":
+        raise UsageError(f"--fixed-base: the spec of {group.robot.name} records a floating base; drop "
+                         "--fixed-base, or make a spec with morphoid identify ROBOT --fixed-base")

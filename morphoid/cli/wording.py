@@ -20,7 +20,7 @@ FLAG_WORDING: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(r"\bdrop fixed_base=True\b"), "drop --fixed-base"),
     (re.compile(r"^tol must be positive\b"), "--tol must be positive"),
     (re.compile(r"\bexpected=SPEC, expect_group=LABEL or min_order=N\b"),
-     "--expect SPEC.yaml, --specs DIR, --expect-group LABEL or --min-order N"),
+     "--spec SPEC.yaml, --specs DIR, --expect-group LABEL or --min-order N"),
     (re.compile(r"\bmin_order=N must\b"), "--min-order must"),
     (re.compile(r"\bdata in MuJoCo's order\b"), "--qpos-order mujoco"),
     (re.compile(r"\bload the robot from its \.xml\b"), "pass --robot ROBOT.xml"),

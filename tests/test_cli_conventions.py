@@ -1,0 +1,215 @@
+"""The CLI convention (issue 10): spellings, aliases, -h, --version, metavars, one error map.
+
+Every command is run in-process with typer's CliRunner; one subprocess per case checks that the
+console script (``python -m morphoid``) gives the same exit code and error line.
+"""
+
+from __future__ import annotations
+
+import importlib.metadata
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from morphoid.cli import app as app_module
+from morphoid.cli.app import app
+from morphoid.cli.console import progress_bar
+from morphoid.io.arrays import load_arrays
+
+runner = CliRunner()
+SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
+SOLO12 = str(SPECS / "solo12.symmetry.yaml")
+COMMANDS = ("identify", "robots", "basis", "export", "show", "augment", "check", "decompose")
+PYTHON_TYPES = re.compile(r"<(list\[|int|str|path|float|bool|text)|int range")
+
+
+def console_script(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "morphoid", *args], capture_output=True, text=True, timeout=120)
+
+
+@pytest.fixture()
+def dataset(tmp_path) -> Path:
+    rng = np.random.default_rng(1)
+    path = tmp_path / "walk.npz"
+    np.savez(path, q_js=rng.uniform(-1, 1, (8, 12)), v_js=rng.normal(size=(8, 12)))
+    return path
+
+
+def test_every_command_is_registered():
+    assert sorted(c.name for c in app.registered_commands) == sorted(COMMANDS)
+
+
+@pytest.mark.parametrize("command", ["", *COMMANDS])
+def test_dash_h_is_help_and_metavars_are_readable(command):
+    args = [command] if command else []
+    short, long = runner.invoke(app, [*args, "-h"]), runner.invoke(app, [*args, "--help"])
+    assert short.exit_code == 0 and long.exit_code == 0, short.output
+    assert short.stdout == long.stdout and "Usage:" in short.stdout
+    assert not PYTHON_TYPES.search(short.stdout), short.stdout
+
+
+def test_hidden_aliases_are_not_in_help():
+    helps = {c: runner.invoke(app, [c, "--help"]).stdout for c in COMMANDS}
+    for command, alias in (("augment", "--symmetry"), ("decompose", "--symmetry"), ("check", "--expect "),
+                           ("show", "--element "), ("basis", "--subgroup"), ("export", "--subgroup")):
+        assert alias not in helps[command], command
+    for command in ("augment", "decompose", "check"):
+        assert "-s, --spec FILE" in helps[command]
+    for command in ("augment", "basis", "export", "show"):
+        assert "-e, --elements NAMES" in helps[command]
+    for command in ("identify", "check", "show", "decompose"):
+        for option in ("--xacro-arg NAME:=VALUE", "--package-dir DIR", "--fixed-base"):
+            assert option in helps[command], (command, option)
+
+
+def test_version_is_the_distribution_version():
+    result = runner.invoke(app, ["--version"])
+    assert result.exit_code == 0
+    assert result.stdout == f"morphoid {importlib.metadata.version('morphoid')}\n"
+
+
+@pytest.mark.parametrize("spelling", [["--spec"], ["-s"], ["--symmetry"]])
+def test_augment_spec_spellings_write_the_same_file(dataset, tmp_path, spelling):
+    out = tmp_path / f"aug{spelling[0]}.npz"
+    result = runner.invoke(app, ["augment", str(dataset), *spelling, SOLO12, "-e", "e,s_xz", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    assert load_arrays(out)["element"].tolist() == [0] * 8 + [3] * 8  # e, s_xz in the group's indexing
+
+
+def test_an_option_and_its_alias_together_are_refused(dataset, tmp_path):
+    result = runner.invoke(app, ["augment", str(dataset), "--spec", SOLO12, "--symmetry", SOLO12])
+    assert result.exit_code == 2
+    assert result.stderr == "morphoid: error: --spec and --symmetry are the same option; give it once\n"
+
+
+def test_augment_without_a_spec_is_one_line():
+    result = runner.invoke(app, ["augment", "walk.npz"])
+    assert result.exit_code == 2 and result.stderr.startswith("morphoid: error: augment needs the spec")
+
+
+@pytest.mark.parametrize("spelling", [["-e", "s_xz,r180_z"], ["--elements", "s_xz", "--elements", "r180_z"],
+                                      ["--subgroup", "s_xz,r180_z"], ["-e", "s_xz", "--subgroup", "r180_z"]])
+def test_basis_elements_spellings(spelling):
+    result = runner.invoke(app, ["basis", SOLO12, *spelling, "--json"])
+    assert result.exit_code == 2  # {e, s_xz, r180_z} is not closed: s_xz r180_z = s_yz
+    assert "add s_yz" in result.stderr
+    closed = runner.invoke(app, ["basis", SOLO12, *[a.replace("r180_z", "s_yz,r180_z") for a in spelling], "--json"])
+    assert closed.exit_code == 0, closed.output
+    assert yaml.safe_load(closed.stdout)["elements"] == ["e", "s_xz", "s_yz", "r180_z"]
+
+
+def test_export_elements_and_subgroup_agree(tmp_path):
+    written = []
+    for k, spelling in enumerate((["-e", "e,s_xz"], ["--subgroup", "e,s_xz"], ["--elements", "s_xz"])):
+        out = tmp_path / f"c2_{k}.yaml"
+        result = runner.invoke(app, ["export", SOLO12, "--to", "morphosymm", *spelling, "-o", str(out)])
+        assert result.exit_code == 0, result.output
+        written.append(yaml.safe_load(out.read_text()))
+    assert written[0]["group_label"] == "C2" and written[0] == written[1] == written[2]
+
+
+@pytest.mark.parametrize("command", [
+    ["basis", SOLO12, "-e", "s_zz"],
+    ["export", SOLO12, "--to", "morphosymm", "-e", "s_zz", "-o", "x.yaml"],
+    ["show", SOLO12, "-e", "s_zz", "-o", "x.png"],
+    ["augment", "{data}", "-s", SOLO12, "-e", "s_zz", "-o", "x.npz"],
+])
+def test_one_unknown_element_error_everywhere(command, dataset, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, [a.replace("{data}", str(dataset)) for a in command])
+    assert result.exit_code == 2, result.output
+    assert result.stderr == ("morphoid: error: no element s_zz in solo12's group; elements: e, s_xy, r180_x, "
+                             "s_xz, r180_y, s_yz, r180_z, i (or all, or gravity)\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["walk.npz"]
+
+
+@pytest.mark.parametrize("args", [
+    ["basis", SOLO12, "--rep", "torques"],  # a library error in a command that had no wrapper
+    ["export", SOLO12, "--to", "escnn"],
+    ["identify", "no_such_robot.urdf"],
+    ["basis", SOLO12, "--no-such-option"],  # a click usage error
+    ["identify", "solo12", "-o", "folder/"],
+    ["check", "solo12"],  # nothing to check against
+])
+def test_exit_codes_and_lines_are_the_same_in_process(args, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    inside = runner.invoke(app, args, prog_name="python -m morphoid")
+    outside = console_script(*args)
+    assert inside.exit_code == outside.returncode == 2, (inside.output, outside.stderr)
+    assert inside.stderr == outside.stderr and inside.stderr.count("\n") == 1
+    assert inside.stderr.startswith("morphoid: error: ") and "Traceback" not in inside.output
+    assert inside.stdout == "" and not list(tmp_path.iterdir())
+
+
+def test_python_dash_m_morphoid_runs():
+    done = console_script("--version")
+    assert done.returncode == 0 and done.stdout.startswith("morphoid ")
+
+
+def test_commands_never_import_the_app():
+    for path in Path(app_module.__file__).parent.glob("*.py"):
+        if path.name != "app.py":
+            assert "morphoid.cli.app" not in path.read_text(), path.name
+
+
+def test_progress_bar_draws_nothing_when_piped():
+    # pytest captures stdout/stderr, as a pipe does
+    with progress_bar("working") as progress:
+        assert progress is None
+
+
+class FakeBar:
+    """Stands in for rich's Progress: records what the CLI asks of it."""
+
+    made: list = []
+
+    def __init__(self, *columns, **options):
+        self.calls = []
+        FakeBar.made.append(self)
+
+    def start(self):
+        self.calls.append("start")
+
+    def stop(self):
+        self.calls.append("stop")
+
+    def add_task(self, label, total):
+        self.calls.append(("task", total))
+        return 0
+
+    def update(self, task, completed, total):
+        self.calls.append((completed, total))
+
+
+def test_progress_bar_appears_on_a_terminal_for_long_work_only(monkeypatch):
+    monkeypatch.setattr("morphoid.cli.console.on_terminal", lambda: True)
+    monkeypatch.setattr("rich.progress.Progress", FakeBar)
+    FakeBar.made = []
+    with progress_bar("working", minimum=10) as progress:
+        progress(0, 5)
+        progress(5, 5)
+    with progress_bar("working", minimum=10) as progress:
+        progress(0, 20)
+        progress(20, 20)
+    short, long = FakeBar.made
+    assert short.calls == ["stop"]  # never started: a short task draws nothing
+    assert long.calls == ["start", ("task", 20), (0, 20), (20, 20), "stop"]
+
+
+def test_augment_reports_progress_block_by_block(dataset, tmp_path):
+    from morphoid.augment import write_augmented
+    from morphoid.symmetry.group import SymmetryGroup
+
+    calls = []
+    plan = write_augmented(tmp_path / "out.npz", dict(np.load(dataset)), SymmetryGroup.load(SOLO12),
+                           elements="all", chunk=3, progress=lambda done, total: calls.append((done, total)))
+    total = 2 * 8 * 8  # two arrays, 8 elements x 8 samples
+    assert plan.n_out == 64 and {t for _, t in calls} == {total}
+    done = [d for d, _ in calls]
+    assert done == sorted(done) and done[-1] == total and len(done) == 2 * 8 * 3  # blocks of 3, 3, 2 samples
