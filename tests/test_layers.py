@@ -59,14 +59,9 @@ ALLOWED: dict[tuple[str, str], str] = {
 }
 
 # Violations being removed by other changes of issue 10: (importer, imported) -> who and how.
-_COMMAND_CYCLE = "h3: the commands import the console and shared helpers from a module of their own, not app"
-PENDING: dict[tuple[str, str], str] = {
-    **{(f"morphoid.cli.{c}_cmd", "morphoid.cli.app"): _COMMAND_CYCLE
-       for c in ("augment", "basis", "check", "decompose", "rl_export", "show")},
-}
+PENDING: dict[tuple[str, str], str] = {}
 # (importer, imported module, private name) -> who and how
 PENDING_PRIVATE: dict[tuple[str, str, str], str] = {
-    ("morphoid.cli.check_cmd", "morphoid.cli.app", "_xacro_args"): "h3: shared CLI options module",
 }
 
 
