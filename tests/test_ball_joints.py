@@ -191,8 +191,8 @@ def test_cli_identify_then_check_holds(ball_robot, tmp_path):
     result = runner.invoke(app, ["check", str(path), "--expect", str(spec)])
     assert result.exit_code == 0, result.output
     result = runner.invoke(app, ["export", str(spec), "--to", "morphosymm", "-o", str(tmp_path / "m.yaml")])
-    # the library error; morphoid.cli.app.main prints it as one line with exit code 2
-    assert isinstance(result.exception, ExportError) and "has ball joints" in str(result.exception)
+    # the library error (ExportError), one line with exit code 2 in-process as from the console script
+    assert result.exit_code == 2 and "has ball joints" in result.stderr
 
 
 def test_mujoco_ball_quaternions_are_reordered(tmp_path):
