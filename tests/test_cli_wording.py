@@ -44,7 +44,7 @@ def test_library_messages_name_parameters_and_the_cli_names_flags(tmp_path, monk
         (DescriptionError, lambda: read_description(_xacro(tmp_path, '<xacro:include filename="$(find nopkg)/a.xacro"/>')),
          "pass package_dirs=[DIR]", "pass --package-dir DIR"),
         (UsageError, lambda: check_robot("solo12"), "expected=SPEC, expect_group=LABEL or min_order=N",
-         "--expect SPEC.yaml, --specs DIR, --expect-group LABEL or --min-order N"),
+         "--spec SPEC.yaml, --specs DIR, --expect-group LABEL or --min-order N"),
         (UsageError, lambda: check_robot("solo12", min_order=0), "min_order=N must be at least 1",
          "--min-order must be at least 1"),
     ]
