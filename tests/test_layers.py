@@ -61,8 +61,7 @@ ALLOWED: dict[tuple[str, str], str] = {
 # Violations being removed by other changes of issue 10: (importer, imported) -> who and how.
 PENDING: dict[tuple[str, str], str] = {}
 # (importer, imported module, private name) -> who and how
-PENDING_PRIVATE: dict[tuple[str, str, str], str] = {
-}
+PENDING_PRIVATE: dict[tuple[str, str, str], str] = {}
 
 
 def module_name(path: Path) -> str:
