@@ -21,7 +21,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from morphoid.augment import _blocks, plan_augmentation, write_augmented  # noqa: E402
+from morphoid.augmentation import _blocks, plan_augmentation, write_augmented  # noqa: E402
 from morphoid.symmetry.group import SymmetryGroup  # noqa: E402
 
 BUDGET_MB_S = 100.0

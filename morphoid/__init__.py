@@ -20,8 +20,8 @@ _LAZY = {
     "Representation": "reps.representations",
     "representation": "reps.representations",
     "IsotypicBasis": "algebra.isotypic",
-    "augment": "augment",
-    "orbit": "augment",
+    "augment": "augmentation",
+    "orbit": "augmentation",
     "check_robot": "check.gate",
     "decompose_trajectory": "harmonic.decompose",
     "describe_modes": "reps.modes",
@@ -70,8 +70,6 @@ def __getattr__(name: str):
         import importlib
 
         value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
-        # Bound here once loaded: importing the submodule morphoid.augment sets the package's
-        # attribute ``augment`` to that module, which would shadow the function from then on.
-        globals()[name] = value
+        globals()[name] = value  # looked up once
         return value
     raise AttributeError(f"module 'morphoid' has no attribute {name!r}")

@@ -1,4 +1,4 @@
-"""Data augmentation (morphoid.augment) against pinocchio, the independent oracle.
+"""Data augmentation (morphoid.augmentation) against pinocchio, the independent oracle.
 
 Physical consistency: random states (q, v) of several robots, labelled by pinocchio with the
 centroidal momentum, the feet positions in the base frame and the kinetic energy. After
@@ -23,9 +23,9 @@ import pinocchio as pin
 import pytest
 import urdf_factory as factory
 
-import morphoid.augment as augment_module
+import morphoid.augmentation as augment_module
 from morphoid import SymmetryGroup, identify
-from morphoid.augment import (
+from morphoid.augmentation import (
     DEFAULT_FIELDS,
     augment,
     orbit,

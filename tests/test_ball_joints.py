@@ -250,7 +250,7 @@ def _w_first(q: np.ndarray, robot) -> np.ndarray:
 def test_augment_mujoco_qpos_of_a_ball_robot(ball_robot, tmp_path):
     from typer.testing import CliRunner
 
-    from morphoid.augment import augment
+    from morphoid.augmentation import augment
 
     robot, group, _, path = ball_robot
     rng = np.random.default_rng(4)

@@ -203,7 +203,7 @@ def test_progress_bar_appears_on_a_terminal_for_long_work_only(monkeypatch):
 
 
 def test_augment_reports_progress_block_by_block(dataset, tmp_path):
-    from morphoid.augment import write_augmented
+    from morphoid.augmentation import write_augmented
     from morphoid.symmetry.group import SymmetryGroup
 
     calls = []

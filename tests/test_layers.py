@@ -32,7 +32,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "morphoid"
 BASE = {"errors", "_numerics", "_version"}
 CORE = ("algebra", "robot", "symmetry", "reps")
-APPLICATIONS = {"augment", "harmonic", "check", "show", "rl"}
+APPLICATIONS = {"augmentation", "harmonic", "check", "show", "rl"}
 
 # layer -> the layers it may import (besides itself)
 MAY_IMPORT: dict[str, set[str]] = {

@@ -115,7 +115,7 @@ def test_augment_mujoco_states_with_quat_wxyz(robot):
     kinetic energy of each image (an exact symmetry keeps it).
     """
     from morphoid import identify
-    from morphoid.augment import augment
+    from morphoid.augmentation import augment
     from morphoid.symmetry.action import act_q, velocity_rep
 
     group = identify(robot)

@@ -22,7 +22,7 @@ EXPORTS = {
     "SpecError": "morphoid.errors",
     "SymmetryGroup": "morphoid.symmetry.group",
     "UnsupportedDescription": "morphoid.errors",
-    "augment": "morphoid.augment",
+    "augment": "morphoid.augmentation",
     "check_robot": "morphoid.check.gate",
     "decompose_trajectory": "morphoid.harmonic.decompose",
     "describe_modes": "morphoid.reps.modes",
@@ -30,11 +30,11 @@ EXPORTS = {
     "identify": "morphoid.symmetry.identify",
     "isotypic_decomposition": "morphoid",  # a wrapper taking a Representation or plain matrices
     "load_robot": "morphoid.robot.load",
-    "orbit": "morphoid.augment",
+    "orbit": "morphoid.augmentation",
     "representation": "morphoid.reps.representations",
 }
 # Loaded on first use: identification needs none of them (PEP 562 in morphoid/__init__.py).
-LAZY_MODULES = ("morphoid.reps.representations", "morphoid.algebra.isotypic", "morphoid.augment",
+LAZY_MODULES = ("morphoid.reps.representations", "morphoid.algebra.isotypic", "morphoid.augmentation",
                 "morphoid.check.gate", "morphoid.harmonic.decompose", "morphoid.reps.modes")
 
 
@@ -62,7 +62,7 @@ def test_importing_morphoid_leaves_the_lazy_modules_unloaded():
 
 
 def test_exports_are_the_documented_objects():
-    """In a fresh interpreter, each export twice: ``morphoid.augment`` stays the function after its
+    """In a fresh interpreter, each export twice: ``morphoid.augmentation`` stays the function after its
     first use imported the submodule of the same name."""
     code = ("import json, morphoid; print(json.dumps([[n, getattr(getattr(morphoid, n), '__module__', None), "
             "getattr(getattr(morphoid, n), '__qualname__', None)] for n in 2 * morphoid.__all__]))")
@@ -92,3 +92,11 @@ def test_one_version_from_the_metadata_or_the_source_tree(monkeypatch):
     assert _version.installed_version() == project["version"]  # a checkout without metadata
     monkeypatch.setattr(_version, "__file__", "/nonexistent/morphoid/_version.py")
     assert _version.installed_version() == _version.UNKNOWN
+
+
+def test_the_augment_function_is_not_shadowed_by_a_submodule():
+    """Importing the application's module first (as the CLI does) leaves ``morphoid.augment`` the function."""
+    code = ("import json, morphoid.augmentation, morphoid.check.gate, morphoid.harmonic.decompose, morphoid; "
+            "print(json.dumps([type(getattr(morphoid, n)).__name__ for n in ('augment', 'check_robot', "
+            "'decompose_trajectory')]))")
+    assert _python(code) == ["function", "function", "function"]

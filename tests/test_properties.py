@@ -25,7 +25,7 @@ from hypothesis.extra import numpy as hnp
 from oracles import act_q, random_q, same_configuration
 
 from morphoid.algebra.assignment import linear_sum_assignment
-from morphoid.augment import augment, field_representation
+from morphoid.augmentation import augment, field_representation
 from morphoid.io.spec import to_document
 from morphoid.reps.representations import UnknownRepresentation
 from morphoid.robot.load import load_robot

@@ -23,7 +23,7 @@ from markers import slow_after
 from typer.testing import CliRunner
 
 from morphoid import SymmetryGroup, identify
-from morphoid.augment import augment
+from morphoid.augmentation import augment
 from morphoid.cli.app import app
 from morphoid.reps.representations import main_branch
 from morphoid.rl.export import build_maps

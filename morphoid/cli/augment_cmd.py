@@ -31,7 +31,7 @@ def augment(
     """Augment a dataset with the robot's symmetries: every sample x becomes g.x for each g."""
     from rich.table import Table
 
-    from morphoid.augment import QPOS_ORDERS, FieldError, parse_fields, write_augmented
+    from morphoid.augmentation import QPOS_ORDERS, FieldError, parse_fields, write_augmented
     from morphoid.io.arrays import load_arrays
     from morphoid.io.atomic import check_output
     from morphoid.symmetry.group import SymmetryGroup

@@ -2,7 +2,7 @@
 
 A field is a group representation (``Q_js``, ``R3``, ``legs*R3``, sums with ``+``; see
 :mod:`morphoid.reps.representations`) or one of the orientation encodings in ORIENTATIONS, each
-a sum of named representations (the reasoning is in :mod:`morphoid.augment`'s docstring):
+a sum of named representations (the reasoning is in :mod:`morphoid.augmentation`'s docstring):
 ``quat`` ``(x, y, z, w)`` is ``R3_pseudo+trivial``, ``quat_wxyz`` ``trivial+R3_pseudo`` and
 ``rotmat`` (row-major) ``R3*R3``. Augmentation and the RL export read fields through here.
 Data recorded from MuJoCo writes its quaternions w first: :func:`mujoco_quaternions`.
