@@ -133,16 +133,6 @@ def convention(label: str) -> Convention | None:
     return None
 
 
-def convention_table() -> list[dict]:
-    """The table as data for the README and ``--json``: label, order, generator names, source."""
-    rows = [{"label": c.label, "order": c.order, "generators": c.names, "source": c.source}
-            for c in CONVENTIONS.values()]
-    c3 = convention("C3")
-    rows.append({"label": "C<n>, n >= 3", "order": "n", "generators": ["r<360/n>_z"],
-                 "source": c3.source.replace("3", "n")})
-    return rows
-
-
 def morphosymm_label(label: str) -> str | None:
     """MorphoSymm's label for a morphoid structure label, if the abstract groups match.
 

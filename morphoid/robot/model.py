@@ -127,11 +127,6 @@ class Robot:
         return sum(j.nv for j in self.joints)
 
     @property
-    def has_ball_joints(self) -> bool:
-        """Whether some joint is a ball (spherical) joint, read from an MJCF file."""
-        return any(j.type == BALL for j in self.joints)
-
-    @property
     def nq_js(self) -> int:
         """Dimension of the joint-space configuration vector (continuous joints count twice)."""
         return sum(j.nq for j in self.joints)
