@@ -10,7 +10,14 @@
 """
 
 from morphoid._version import VERSION
-from morphoid.errors import DescriptionError, MorphoidError, RobotNotFound, SpecError, UnsupportedDescription
+from morphoid.errors import (
+    DescriptionError,
+    MorphoidError,
+    RobotNotFound,
+    SpecError,
+    UnsupportedDescription,
+    UsageError,
+)
 from morphoid.robot.load import load_robot
 from morphoid.symmetry.group import SymmetryGroup
 from morphoid.symmetry.identify import DEFAULT_TOL, find_symmetries, identify
@@ -53,14 +60,23 @@ __version__ = VERSION
 
 
 def isotypic_decomposition(rep, group=None):
-    """Isotypic basis of a :class:`~morphoid.reps.representations.Representation`.
+    """Isotypic basis of a representation.
 
-    Or of plain matrices ``rep`` (|G|, d, d) of ``group``, a SymmetryGroup or a FiniteGroup.
+    ``rep`` is a :class:`~morphoid.reps.representations.Representation` (``group`` may be omitted),
+    a representation's name with its SymmetryGroup (``"TqQ_js"``), or plain matrices (|G|, d, d)
+    of ``group``, a SymmetryGroup or a FiniteGroup.
     """
     from morphoid.algebra.isotypic import isotypic_decomposition as decompose
 
-    if group is None:
+    if hasattr(rep, "isotypic_decomposition"):  # a Representation: it knows its group
         return rep.isotypic_decomposition()
+    if group is None:
+        raise UsageError("isotypic_decomposition: pass a Representation, or a name or matrices with their group")
+    if isinstance(rep, str):
+        if not hasattr(group, "rep"):
+            raise UsageError(f"isotypic_decomposition: a name ({rep!r}) needs a SymmetryGroup, "
+                             f"not a {type(group).__name__}")
+        return group.rep(rep).isotypic_decomposition()
     finite = getattr(group, "finite_group", group)
     return decompose(finite, rep)
 

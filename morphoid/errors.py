@@ -182,7 +182,8 @@ class UnknownElement(MorphoidError):
     also say ``all`` or ``gravity``, see :func:`morphoid.symmetry.subgroup.select_elements`).
     """
 
-    def __init__(self, robot: str, unknown: list[str], valid: list[str]):
+    def __init__(self, robot: str, unknown: list[str], valid: list[str], selection: bool = True):
         self.unknown, self.valid = list(unknown), list(valid)
+        extra = " (or all, or gravity)" if selection else ""  # words of a selection, not of one name
         super().__init__(f"no element {', '.join(self.unknown)} in {robot}'s group; elements: "
-                         f"{', '.join(self.valid)} (or all, or gravity)")
+                         f"{', '.join(self.valid)}{extra}")

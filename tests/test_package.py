@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import morphoid
@@ -100,3 +101,31 @@ def test_the_augment_function_is_not_shadowed_by_a_submodule():
             "print(json.dumps([type(getattr(morphoid, n)).__name__ for n in ('augment', 'check_robot', "
             "'decompose_trajectory')]))")
     assert _python(code) == ["function", "function", "function"]
+
+
+def test_isotypic_decomposition_takes_a_representation_a_name_or_matrices():
+    group = morphoid.SymmetryGroup.load(Path(__file__).resolve().parents[1] / "robot_specs" / "solo12.symmetry.yaml")
+    rep = group.rep("TqQ_js")
+    bases = [morphoid.isotypic_decomposition(rep), morphoid.isotypic_decomposition(rep, group),
+             morphoid.isotypic_decomposition("TqQ_js", group), morphoid.isotypic_decomposition(rep.matrices, group),
+             morphoid.isotypic_decomposition(rep.matrices, group.finite_group)]
+    for basis in bases:
+        T = basis.T
+        assert np.allclose(T @ T.T, np.eye(12), atol=1e-12)
+        assert np.array_equal(T, bases[0].T)
+        blocks = np.cumsum([0] + [s.dim for s in basis.subspaces])
+        for matrix in rep.matrices:  # block diagonal in the basis: nothing couples two subspaces
+            A = T @ matrix @ T.T
+            for a, b in zip(blocks[:-1], blocks[1:]):
+                assert np.allclose(np.delete(A[a:b], np.s_[a:b], axis=1), 0, atol=1e-12)
+    with pytest.raises(morphoid.MorphoidError, match="with their group"):
+        morphoid.isotypic_decomposition("TqQ_js")
+    with pytest.raises(morphoid.MorphoidError, match="needs a SymmetryGroup"):
+        morphoid.isotypic_decomposition("TqQ_js", group.finite_group)
+
+
+def test_an_unknown_element_name_is_a_morphoid_error_listing_the_names():
+    group = morphoid.SymmetryGroup.load(Path(__file__).resolve().parents[1] / "robot_specs" / "solo12.symmetry.yaml")
+    with pytest.raises(morphoid.MorphoidError, match=r"no element bad in solo12's group; elements: e, s_xy") as info:
+        group.element("bad")
+    assert "gravity" not in str(info.value)  # one name, not a selection

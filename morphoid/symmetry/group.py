@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from morphoid.errors import UnknownElement
 from morphoid.symmetry.branches import BranchType
 from morphoid.symmetry.elements import Rejection, SymmetryElement
 
@@ -97,7 +98,7 @@ class SymmetryGroup:
         for e in self.elements:
             if e.name == name:
                 return e
-        raise KeyError(f"no element {name!r}; elements: {', '.join(self.names)}")
+        raise UnknownElement(self.robot.name, [name], self.names, selection=False)
 
     @property
     def gravity_keeping(self) -> list[str]:
