@@ -58,7 +58,7 @@ DEFAULT_FIELDS = {
 INVARIANT = "invariant"
 RESERVED = ("element", "element_names")
 CHUNK_VALUES = 1 << 21  # values per block: 16 MB of float64, enough to amortize the Python loop
-_FIELD_SYNTAX = "--field NAME=REP (e.g. --field imu_acc=R3, --field energy=invariant)"
+_FIELD_SYNTAX = "fields={'NAME': 'REP'} (e.g. {'imu_acc': 'R3', 'energy': 'invariant'})"
 
 
 @dataclass(frozen=True, eq=False)
@@ -146,7 +146,7 @@ def parse_fields(items: Iterable[str]) -> dict[str, str]:
         name, sep, rep = str(item).partition("=")
         name, rep = name.strip(), rep.strip()
         if not sep or not name or not rep:
-            problems.append(f"field {item!r}: expected NAME=REP, e.g. --field imu_acc=R3")
+            problems.append(f"field {item!r}: expected NAME=REP, e.g. 'imu_acc=R3'")
         elif name in out and out[name] != rep:
             problems.append(f"field {name!r} mapped twice ({out[name]} and {rep}); keep one")
         else:
@@ -264,9 +264,9 @@ def _hint(group, spec: str, d: int, dim: int) -> str:
     if group.robot.base != "floating":
         return ""
     if spec == "Q_js" and d == dim + 7:
-        return "; a full pinocchio configuration? map it with --field NAME=R3+quat+Q_js"
+        return "; a full pinocchio configuration? map it with fields={'NAME': 'R3+quat+Q_js'}"
     if spec == "TqQ_js" and d == dim + 6:
-        return "; a full pinocchio velocity? map it with --field NAME=R3+R3_pseudo+TqQ_js"
+        return "; a full pinocchio velocity? map it with fields={'NAME': 'R3+R3_pseudo+TqQ_js'}"
     return ""
 
 

@@ -306,7 +306,7 @@ def test_unmapped_fields_are_refused_with_the_syntax(solo12_group):
     with pytest.raises(FieldError) as info:
         augment({"q_js": np.zeros((2, 12)), "imu": np.zeros((2, 3)), "score": np.zeros(2)}, solo12_group)
     message = str(info.value)
-    assert "imu (2, 3), score (2,)" in message and "--field NAME=REP" in message and "q_js" in message
+    assert "imu (2, 3), score (2,)" in message and "fields={'NAME': 'REP'}" in message and "q_js" in message
 
 
 def test_unknown_representation_lists_the_valid_names(solo12_group):
@@ -320,8 +320,8 @@ def test_unknown_representation_lists_the_valid_names(solo12_group):
 
 @pytest.mark.parametrize(("arrays", "fields", "message"), [
     ({"q_js": np.zeros((2, 11))}, {}, "11 values per sample (shape (2, 11)) but Q_js has dimension 12"),
-    ({"q_js": np.zeros((2, 19))}, {}, "map it with --field NAME=R3+quat+Q_js"),
-    ({"v": np.zeros((2, 18))}, {"v": "TqQ_js"}, "map it with --field NAME=R3+R3_pseudo+TqQ_js"),
+    ({"q_js": np.zeros((2, 19))}, {}, "map it with fields={'NAME': 'R3+quat+Q_js'}"),
+    ({"v": np.zeros((2, 18))}, {"v": "TqQ_js"}, "map it with fields={'NAME': 'R3+R3_pseudo+TqQ_js'}"),
     ({"feet_pos": np.zeros((2, 7, 3))}, {}, "3 values per frame (shape (2, 7, 3)) but legs*R3 has dimension 12"),
     ({"o": np.zeros((2, 3, 4))}, {"o": "rotmat"}, "but rotmat has dimension 9"),
     ({"e": np.zeros(2)}, {"e": "R3"}, "1 value per sample (shape (2,)) but R3 has dimension 3"),

@@ -1,18 +1,22 @@
 """Library errors name parameters a Python caller can pass; the CLI prints the flags that set them."""
 
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from morphoid.augmentation import augment
 from morphoid.check.gate import check_robot
 from morphoid.cli.wording import cli_wording
-from morphoid.errors import DataError, DescriptionError, MorphoidError, UsageError
+from morphoid.errors import DataError, DescriptionError, FieldError, MorphoidError, UsageError
 from morphoid.io.arrays import finite_rows
 from morphoid.io.trajectory import read_trajectory
 from morphoid.robot.description import read_description
 from morphoid.robot.load import load_robot
+from morphoid.symmetry.group import SymmetryGroup
 
+SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
 FLAG = re.compile(r"(?<![\w-])--?[a-z][\w-]*")  # -o, --drop-nan, ...
 
 
@@ -32,6 +36,7 @@ def test_library_messages_name_parameters_and_the_cli_names_flags(tmp_path, monk
     monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
     monkeypatch.delenv("AMENT_PREFIX_PATH", raising=False)
     solo = load_robot("solo12")
+    group = SymmetryGroup.load(SPECS / "solo12.symmetry.yaml")
     np.savez(tmp_path / "traj.npz", pos=np.zeros((3, 19)))
     bad = np.ones((3, 2))
     bad[1, 0] = np.nan
@@ -47,6 +52,12 @@ def test_library_messages_name_parameters_and_the_cli_names_flags(tmp_path, monk
          "--spec SPEC.yaml, --specs DIR, --expect-group LABEL or --min-order N"),
         (UsageError, lambda: check_robot("solo12", min_order=0), "min_order=N must be at least 1",
          "--min-order must be at least 1"),
+        (FieldError, lambda: augment({"imu": np.zeros((2, 3))}, group), "fields={'NAME': 'REP'}",
+         "--field NAME=REP (e.g. --field imu_acc=R3, --field energy=invariant)"),
+        (FieldError, lambda: augment({"imu": np.zeros((2, 3))}, group, ["imu"]), "e.g. 'imu_acc=R3'",
+         "e.g. --field imu_acc=R3"),
+        (FieldError, lambda: augment({"q_js": np.zeros((2, 19))}, group), "fields={'NAME': 'R3+quat+Q_js'}",
+         "--field NAME=R3+quat+Q_js"),
     ]
     for error, call, parameter, flag in cases:
         message = _message(error, call)
@@ -62,3 +73,24 @@ def test_cli_wording_leaves_other_text_alone():
     assert cli_wording("tol must be positive, got 0") == "--tol must be positive, got 0"
     assert cli_wording("a.xml: joint: the base floats; drop fixed_base=True, or") == \
         "a.xml: joint: the base floats; drop --fixed-base, or"
+
+
+def test_a_xacro_reloaded_with_other_arguments_names_the_xacro_arguments(tmp_path):
+    """A spec does not record xacro arguments: reloading its .xacro with the defaults is refused, and
+    the message says which argument to pass (the library's parameter, the CLI's flag)."""
+    from morphoid import identify
+    from morphoid.errors import RobotMismatch
+    from morphoid.io.spec import matching_robot
+
+    leg = ('<joint name="{s}_hip" type="revolute"><parent link="base"/><child link="{s}_leg"/>'
+           '<origin xyz="0 {y} 0"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+           '<link name="{s}_leg"><inertial><mass value="$(arg m)"/><origin xyz="0 0 -0.2"/>'
+           '<inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>')
+    path = _xacro(tmp_path, '<xacro:arg name="m" default="1.0"/><link name="base"><inertial><mass value="5"/>'
+                  '<inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>'
+                  + leg.format(s="left", y=0.2) + leg.format(s="right", y=-0.2))
+    group = identify(str(path), xacro_args={"m": "2.0"})
+    assert matching_robot(group, str(path), xacro_args={"m": "2.0"}).sha256 == group.robot.sha256
+    message = _message(RobotMismatch, lambda: matching_robot(group, str(path)))
+    assert "other xacro arguments than it was identified with: pass the same xacro_args" in message
+    assert "pass the same --xacro-arg NAME:=VALUE, with --robot FILE" in cli_wording(message)

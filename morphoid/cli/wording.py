@@ -24,6 +24,11 @@ FLAG_WORDING: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(r"\bmin_order=N must\b"), "--min-order must"),
     (re.compile(r"\bdata in MuJoCo's order\b"), "--qpos-order mujoco"),
     (re.compile(r"\bload the robot from its \.xml\b"), "pass --robot ROBOT.xml"),
+    (re.compile(r"\bfields=\{'NAME': 'REP'\} \(e\.g\. \{'imu_acc': 'R3', 'energy': 'invariant'\}\)"),
+     "--field NAME=REP (e.g. --field imu_acc=R3, --field energy=invariant)"),
+    (re.compile(r"\bfields=\{'NAME': '([^']+)'\}"), r"--field NAME=\1"),
+    (re.compile(r"\bexpected NAME=REP, e\.g\. 'imu_acc=R3'"), "expected NAME=REP, e.g. --field imu_acc=R3"),
+    (re.compile(r"\bpass the same xacro_args\b"), "pass the same --xacro-arg NAME:=VALUE, with --robot FILE"),
 )
 
 

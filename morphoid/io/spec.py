@@ -595,6 +595,11 @@ def _robot_difference(spec: RobotInfo, robot) -> str | None:
         return (f"a {robot.source_format.upper()} description, the spec of {spec.name} was made from "
                 f"a {spec.format.upper()} one")
     if spec.sha256 and robot.sha256 and spec.sha256 != robot.sha256:
+        # a spec does not record the xacro arguments it was identified with: other values expand
+        # to another URDF, which is the likely cause when the same .xacro is reloaded
+        why = ("another robot, an edited description, or other xacro arguments than it was identified "
+               "with: pass the same xacro_args" if ".xacro" in str(robot.source) else
+               "another robot, or an edited description")
         return (f"{spec.format.upper()} sha256 {robot.sha256[:12]}... differs from {spec.sha256[:12]}... "
-                f"recorded in the spec of {spec.name} (another robot, or an edited description)")
+                f"recorded in the spec of {spec.name} ({why})")
     return None
