@@ -12,13 +12,12 @@ The pipeline is a stack: each layer may import only itself and the layers below 
     cli                           anything; imported by morphoid/__main__.py only
     morphoid (the package)        the public facade: imported by the cli only
 
-Every import counts: at the top of a module, inside a function (lazy), under TYPE_CHECKING.
+Every import counts: at the top of a module, inside a function (lazy), under TYPE_CHECKING, and
+``importlib.import_module`` with a literal name; the package facade's lazy table (``_LAZY``) is
+read as imports of the package, and any other import_module of a computed name is refused.
 The exceptions are the documented conveniences in ALLOWED, each with its reason; they are also
 the only import cycles allowed (an edge in ALLOWED is left out of the cycle search). A module's
 private names (``_name``) are its own: no other module imports them.
-
-PENDING lists the violations other changes of issue 10 are removing: each must still be there
-(a test fails when one is fixed, so the entry is removed then), and no other may appear.
 """
 
 from __future__ import annotations
@@ -26,8 +25,6 @@ from __future__ import annotations
 import ast
 import re
 from pathlib import Path
-
-import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "morphoid"
 BASE = {"errors", "_numerics", "_version"}
@@ -57,11 +54,6 @@ ALLOWED: dict[tuple[str, str], str] = {
     ("morphoid.symmetry.group", "morphoid.io.spec"):
         "SymmetryGroup.save/load read and write the spec (lazy imports)",
 }
-
-# Violations being removed by other changes of issue 10: (importer, imported) -> who and how.
-PENDING: dict[tuple[str, str], str] = {}
-# (importer, imported module, private name) -> who and how
-PENDING_PRIVATE: dict[tuple[str, str, str], str] = {}
 
 
 def module_name(path: Path) -> str:
@@ -97,8 +89,30 @@ def imports(module: str) -> set[str]:
             found |= subs or {base}
             if any(f"{base}.{a.name}" not in MODULES for a in node.names):
                 found.add(base)
+        elif isinstance(node, ast.Call) and _is_import_module(node.func):
+            found.add(_dynamic_target(module, package, node))
+        elif module == "morphoid" and isinstance(node, ast.Assign) and \
+                any(isinstance(x, ast.Name) and x.id == "_LAZY" for x in node.targets):
+            found |= {f"morphoid.{v.value}" for v in node.value.values}  # name -> module, loaded on use
     found.discard(module)
     return found
+
+
+def _is_import_module(func: ast.expr) -> bool:
+    return (isinstance(func, ast.Attribute) and func.attr == "import_module") or (
+        isinstance(func, ast.Name) and func.id == "import_module")
+
+
+def _dynamic_target(module: str, package: str, call: ast.Call) -> str:
+    """The module an ``import_module`` call names, resolved like a relative import when it starts with '.'."""
+    name = call.args[0] if call.args else None
+    if isinstance(name, ast.Constant) and isinstance(name.value, str):
+        if name.value.startswith("."):
+            return f"{package}{name.value}"
+        return name.value
+    if module == "morphoid":
+        return "morphoid"  # the facade's f".{_LAZY[name]}": its targets are read from _LAZY itself
+    return f"<computed import_module in {module}>"  # not in MODULES, so a violation naming it
 
 
 GRAPH = {module: imports(module) for module in MODULES}
@@ -172,13 +186,18 @@ def test_every_module_has_a_layer():
 def test_the_import_reader_sees_lazy_relative_and_type_checking_imports(tmp_path, monkeypatch):
     source = ("from __future__ import annotations\nfrom typing import TYPE_CHECKING\n"
               "import morphoid.errors\nif TYPE_CHECKING:\n    from morphoid.io.spec import load_spec\n"
-              "def f():\n    from ..cli import app\n    from . import verify\n")
+              "def f():\n    from ..cli import app\n    from . import verify\n"
+              "    import importlib\n    importlib.import_module('morphoid.io.artifacts')\n"
+              "    importlib.import_module('.elements', __package__)\n    importlib.import_module(name)\n")
     fake = tmp_path / "morphoid" / "symmetry" / "fake.py"
     fake.parent.mkdir(parents=True)
     fake.write_text(source)
     monkeypatch.setitem(MODULES, "morphoid.symmetry.fake", fake)
     assert imports("morphoid.symmetry.fake") == {"morphoid.errors", "morphoid.io.spec", "morphoid.cli.app",
-                                                  "morphoid.symmetry.verify"}
+                                                  "morphoid.symmetry.verify", "morphoid.io.artifacts",
+                                                  "morphoid.symmetry.elements",
+                                                  "<computed import_module in morphoid.symmetry.fake>"}
+    assert imports("morphoid") >= {"morphoid.augmentation", "morphoid.check.gate", "morphoid.reps.modes"}
 
 
 def test_the_rule_catches_an_upward_import_and_a_cycle():
@@ -192,33 +211,20 @@ def test_the_rule_catches_an_upward_import_and_a_cycle():
 # ----------------------------------------------------------------------------- the package
 def test_layers_import_only_downwards():
     found = layer_violations(GRAPH)
-    unexpected = sorted(found - set(PENDING))
+    unexpected = sorted(found)
     assert not unexpected, "imports against the layer rule (see this file's docstring):\n" + "\n".join(
         f"  {a} -> {b}" for a, b in unexpected)
 
 
-@pytest.mark.parametrize("edge", sorted(PENDING), ids=[f"{a}->{b}" for a, b in sorted(PENDING)])
-def test_pending_violations_are_still_there(edge):
-    """Remove an entry of PENDING when its fix lands (this fails to say so)."""
-    assert edge in layer_violations(GRAPH) or any(edge[0] in c and edge[1] in c for c in cycles(GRAPH)), (
-        f"{edge} is fixed: remove it from PENDING ({PENDING[edge]})")
-
-
 def test_no_import_cycles_but_the_allowed_conveniences():
-    found = cycles(without(GRAPH, set(ALLOWED) | set(PENDING)))
+    found = cycles(without(GRAPH, set(ALLOWED)))
     assert not found, "import cycles:\n" + "\n".join("  " + " <-> ".join(c) for c in found)
 
 
 def test_no_module_imports_another_modules_private_names():
-    unexpected = sorted(private_imports() - set(PENDING_PRIVATE))
+    unexpected = sorted(private_imports())
     assert not unexpected, "private names imported from another module (make them public, or move them):\n" + (
         "\n".join(f"  {a}: from {b} import {c}" for a, b, c in unexpected))
-
-
-@pytest.mark.parametrize("item", sorted(PENDING_PRIVATE), ids=[f"{a}:{c}" for a, _, c in sorted(PENDING_PRIVATE)])
-def test_pending_private_imports_are_still_there(item):
-    """Remove an entry of PENDING_PRIVATE when its fix lands (this fails to say so)."""
-    assert item in private_imports(), f"{item} is fixed: remove it from PENDING_PRIVATE ({PENDING_PRIVATE[item]})"
 
 
 def test_the_allowed_conveniences_are_still_used():
