@@ -14,19 +14,25 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import typer
 import yaml
 from typer.testing import CliRunner
 
 from morphoid.cli import app as app_module
 from morphoid.cli.app import app
 from morphoid.cli.console import progress_bar
+from morphoid.cli.options import range_text
+from morphoid.errors import UsageError
 from morphoid.io.arrays import load_arrays
+from morphoid.symmetry.subgroup import element_names
 
 runner = CliRunner()
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
 SOLO12 = str(SPECS / "solo12.symmetry.yaml")
 COMMANDS = ("identify", "robots", "basis", "export", "show", "augment", "check", "decompose")
-PYTHON_TYPES = re.compile(r"<(list\[|int|str|path|float|bool|text)|int range")
+# what Python or typer would show instead of plain words: types, range formulas, typer's {ARG}
+PYTHON_TYPES = re.compile(r"<(list\[|int|str|path|float|bool|text)|int range|list\[|\bx[<>]=|<=x|[{}]")
+ROOT = SPECS.parent
 
 
 def console_script(*args: str) -> subprocess.CompletedProcess:
@@ -52,6 +58,46 @@ def test_dash_h_is_help_and_metavars_are_readable(command):
     assert short.exit_code == 0 and long.exit_code == 0, short.output
     assert short.stdout == long.stdout and "Usage:" in short.stdout
     assert not PYTHON_TYPES.search(short.stdout), short.stdout
+
+
+@pytest.mark.parametrize(("command", "arguments"), [
+    ("identify", "ROBOT"), ("basis", "SPEC"), ("export", "SPEC"), ("show", "SPEC"), ("augment", "DATA"),
+    ("check", "ROBOT..."), ("decompose", "TRAJ"), ("robots", ""),
+])
+def test_usage_lines_name_arguments_as_click_does(command, arguments):
+    usage = runner.invoke(app, [command, "-h"], prog_name="morphoid").stdout.splitlines()[0]
+    assert usage == f"Usage: morphoid {command} [OPTIONS] {arguments}".rstrip()
+
+
+def test_number_ranges_read_as_words():
+    assert "memory).  [at least 1]" in runner.invoke(app, ["augment", "-h"]).stdout
+    assert (range_text(1, None), range_text(None, 2.5), range_text(1, 9), range_text(None, None)) == (
+        "at least 1", "at most 2.5", "between 1 and 9", None)
+
+
+def _click_command(name: str):
+    return typer.main.get_command(app).commands[name]
+
+
+@pytest.mark.parametrize("command", ["augment", "basis", "export", "show"])
+def test_elements_help_names_both_keywords(command):
+    (option,) = [p for p in _click_command(command).params if p.name == "elements"]
+    assert re.search(r"\ball\b", option.help) and re.search(r"\bgravity\b", option.help), option.help
+
+
+def test_readme_says_which_command_keeps_which_old_spelling():
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    sentence = readme[readme.index("The earlier spellings"):].split(". ")[0]
+    claimed = {}
+    for alias, commands in re.findall(r"`(--[a-z-]+)` on ((?:`[a-z]+`(?: and |, )?)+)", sentence):
+        claimed[alias] = sorted(re.findall(r"`([a-z]+)`", commands))
+    hidden = {}
+    for command in COMMANDS:
+        for param in _click_command(command).params:
+            if getattr(param, "hidden", False):
+                for alias in param.opts:
+                    hidden.setdefault(alias, []).append(command)
+    assert claimed == {alias: sorted(commands) for alias, commands in hidden.items()}, sentence
 
 
 def test_hidden_aliases_are_not_in_help():
@@ -127,6 +173,65 @@ def test_one_unknown_element_error_everywhere(command, dataset, tmp_path, monkey
     assert result.stderr == ("morphoid: error: no element s_zz in solo12's group; elements: e, s_xy, r180_x, "
                              "s_xz, r180_y, s_yz, r180_z, i (or all, or gravity)\n")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["walk.npz"]
+
+
+@pytest.mark.parametrize(("command", "folder"), [
+    (["identify", "solo12"], "adir"),
+    (["export", SOLO12, "--to", "morphosymm"], "adir.yaml"),
+    (["show", SOLO12], "adir.png"),
+    (["augment", "{data}", "-s", SOLO12], "adir.npz"),
+    (["decompose", "{data}", "-s", SOLO12], "adir.npz"),
+    (["check", "solo12", "-s", SOLO12], "adir"),
+])
+def test_a_folder_output_is_named_by_its_option(command, folder, dataset, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / folder).mkdir()
+    result = runner.invoke(app, [*(a.replace("{data}", str(dataset)) for a in command), "-o", folder])
+    assert result.exit_code == 2, result.output
+    assert result.stderr.startswith(f"morphoid: error: -o {folder}: is a folder; ") and result.stderr.count("\n") == 1
+
+
+EMPTY = "morphoid: error: the element selection {} names no element; give element names (e.g. e,s_xz), all or gravity\n"
+
+
+@pytest.mark.parametrize(("command", "selection"), [
+    (["basis", SOLO12, "-e"], ""),
+    (["basis", SOLO12, "-e"], ","),
+    (["basis", SOLO12, "--subgroup"], " "),
+    (["export", SOLO12, "--to", "morphosymm", "-o", "x.yaml", "-e"], ""),
+    (["show", SOLO12, "-o", "x.png", "-e"], ""),
+    (["augment", "{data}", "-s", SOLO12, "-o", "x.npz", "-e"], ""),
+])
+def test_an_empty_element_selection_is_refused(command, selection, dataset, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, [*(a.replace("{data}", str(dataset)) for a in command), selection])
+    assert result.exit_code == 2, result.output
+    assert result.stderr == EMPTY.format(repr(selection)) and result.stdout == ""
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["walk.npz"]
+
+
+def test_no_selection_is_not_an_empty_one():
+    assert element_names(None) == element_names([]) == []
+    assert element_names(["", "s_xz,"]) == ["s_xz"]  # a stray empty item beside names is harmless
+    with pytest.raises(UsageError, match="names no element"):
+        element_names(["", ","])
+
+
+ENTRY_POINT = ("import sys; from importlib.metadata import entry_points; "
+               "(script,) = entry_points(group='console_scripts', name='morphoid'); "
+               "sys.argv = ['morphoid']; script.load()()")
+
+
+def test_no_arguments_prints_help_and_exits_0():
+    inside = runner.invoke(app, [], prog_name="morphoid")
+    module = console_script()
+    script = subprocess.run([sys.executable, "-c", ENTRY_POINT], capture_output=True, text=True, timeout=120)
+    assert inside.exit_code == module.returncode == script.returncode == 0, (module.stderr, script.stderr)
+    assert inside.stderr == module.stderr == script.stderr == ""
+    assert inside.stdout == runner.invoke(app, ["-h"], prog_name="morphoid").stdout
+    assert script.stdout.startswith("Usage: morphoid [OPTIONS] COMMAND [ARGS]...")
+    assert module.stdout.startswith("Usage: python -m morphoid [OPTIONS] COMMAND [ARGS]...")
+    assert "Commands:" in module.stdout and "Commands:" in script.stdout
 
 
 @pytest.mark.parametrize("args", [

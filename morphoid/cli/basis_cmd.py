@@ -16,7 +16,7 @@ from morphoid.cli.options import Command, SpecArgument, elements_option, hidden_
 def basis(
     spec: SpecArgument,
     rep: Annotated[str, typer.Option("--rep", metavar="REP", help="Representation to decompose, e.g. TqQ_js, Q_js, legs, legs*R3, TqQ_js+R3.")] = "TqQ_js",
-    elements: elements_option("The elements of a subgroup to use instead of the whole group, comma-separated or repeated, e.g. e,s_xz,s_yz,r180_z, or gravity (the elements keeping gravity).") = [],  # noqa: B006
+    elements: elements_option("The elements of a subgroup to use instead of the whole group, comma-separated or repeated, e.g. e,s_xz,s_yz,r180_z, gravity (the elements keeping gravity) or all.  [default: all]") = [],  # noqa: B006
     subgroup: hidden_list("--subgroup") = [],  # noqa: B006
     as_json: Annotated[bool, typer.Option("--json", help="Print the subspaces as JSON instead of a table.")] = False,
 ) -> None:

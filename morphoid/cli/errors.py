@@ -47,8 +47,9 @@ def exit_code(invoke: Callable[[], object], argv: list[str]) -> int:
         sys.stderr.write("morphoid: interrupted\n")
         return 130
     except click_errors.NoArgsIsHelpError as e:
-        sys.stderr.write(e.ctx.get_help() + "\n" if e.ctx is not None else str(e) + "\n")
-        return 2
+        # `morphoid` alone asks for help, as `morphoid -h` does: help on stdout, exit 0 (click 8.2+ would exit 2)
+        sys.stdout.write(e.ctx.get_help() + "\n" if e.ctx is not None else str(e) + "\n")
+        return 0
     except click_errors.ClickException as e:
         report(MorphoidError(usage_message(e)))
         return 2

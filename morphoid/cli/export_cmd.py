@@ -31,8 +31,12 @@ def export(
     name: Annotated[str | None, typer.Option("--name", metavar="NAME", help="morphosymm: MorphoSymm's robot name (robot_descriptions module <name>_description) [default: from a table of bundled robots, else the spec's].")] = None,
 ) -> None:
     """Export a spec to another project's format (MorphoSymm config, Isaac Lab symmetry module)."""
+    from morphoid.io.atomic import check_output
+
     if to not in EXPORT_FORMATS:
         raise UsageError(f"--to {to}: unknown format; valid formats: {', '.join(EXPORT_FORMATS)}")
+    if output is not None:
+        check_output(output, "-o")  # the writers name a refused path by itself, not by its option
     selection = [*elements, *subgroup] or None
     if to in RL_SUFFIX:
         _export_rl(spec, to, layout, output, selection)

@@ -14,30 +14,58 @@ The CLI convention, in one place:
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from pathlib import Path
 from typing import Annotated
 
 import typer
-from typer.core import TyperArgument, TyperCommand
+from typer.core import TyperArgument, TyperCommand, TyperOption
 
 from morphoid.errors import UsageError
 from morphoid.io.spec import MAX_SAMPLES
 
 
 class Command(TyperCommand):
-    """A morphoid command: its arguments show their metavar in --help (``SPEC``), not a Python type."""
+    """A morphoid command whose --help reads as plain words, not Python.
+
+    Arguments show their metavar (``SPEC``), not a type (typer adds ``<path>``, ``<list[str]>``),
+    and appear in the usage line as click writes them (``check [OPTIONS] ROBOT...``; typer writes
+    ``{ROBOT}...``); number ranges read ``[at least 1]``, not ``[x>=1]``.
+    """
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         for param in self.params:
-            if isinstance(param, TyperArgument) and param.metavar is not None:
-                param.display_type_rich = _no_type  # typer would add "<path>", "<list[str]>"
+            if isinstance(param, TyperArgument):
+                param._usage_display_name = functools.partial(usage_name, param)
+                if param.metavar is not None:
+                    param.display_type_rich = _no_type
+            elif isinstance(param, TyperOption):
+                param._get_number_range_help_str = functools.partial(range_text, param.min, param.max)
 
 
 def _no_type(ctx) -> None:
     return None
+
+
+def usage_name(argument: TyperArgument) -> str:
+    """An argument in the usage line: ``SPEC``, ``[SPEC]`` if optional, ``ROBOT...`` if repeatable."""
+    name = argument.metavar or argument.name.upper()
+    name = name if argument.required else f"[{name}]"
+    return name + ("..." if argument.nargs != 1 else "")
+
+
+def range_text(low: float | None, high: float | None) -> str | None:
+    """The allowed values of a number option in words: ``at least 1``, ``between 1 and 9``."""
+    if low is None and high is None:
+        return None
+    if high is None:
+        return f"at least {low}"
+    if low is None:
+        return f"at most {high}"
+    return f"between {low} and {high}"
 
 
 SpecArgument = Annotated[Path, typer.Argument(metavar="SPEC", show_default=False,

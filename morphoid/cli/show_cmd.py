@@ -30,7 +30,7 @@ def show(
     spec: SpecArgument,
     q: Annotated[str | None, typer.Option("--q", metavar="Q", help="Configuration: random (seeded), neutral, or a .npy/.npz/.csv/.txt file with one configuration (nq, or nq_js joint values) [default: random].")] = None,
     output: Annotated[Path | None, typer.Option("-o", "--output", metavar="FILE", help="Image to write, .png or .svg [default: <robot>.symmetries.png, or <robot>.modes.png].")] = None,
-    elements: elements_option("Only these elements, beside the identity: names, comma-separated or repeated, or gravity (the elements keeping gravity).") = [],  # noqa: B006
+    elements: elements_option("Only these elements, beside the identity: names, comma-separated or repeated, gravity (the elements keeping gravity) or all.  [default: all]") = [],  # noqa: B006
     element: hidden_list("--element") = [],  # noqa: B006
     modes: Annotated[bool, typer.Option("--modes", help="One panel per isotypic subspace of TqQ_js instead: the robot displaced from neutral along it.")] = False,
     robot: Annotated[str | None, typer.Option("--robot", metavar="ROBOT", help="The robot's URDF, xacro or MJCF file, or a bundled name, when the spec's source is not at hand.")] = None,

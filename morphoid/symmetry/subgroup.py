@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
-from morphoid.errors import UnknownElement
+from morphoid.errors import UnknownElement, UsageError
 
 if TYPE_CHECKING:
     from morphoid.symmetry.group import SymmetryGroup
@@ -27,15 +27,22 @@ def element_names(selection: str | Iterable[str] | None, known: Iterable[str] = 
 
     Each string may hold several comma-separated names (``--elements a,b --elements c``); a string
     that is one of the ``known`` names is kept whole, as some names hold commas (``s_n[0.7, 0.7, 0]``).
+    No selection (``None``, ``[]``) gives ``[]``; strings that name nothing (``""``, ``","``) raise
+    :class:`~morphoid.errors.UsageError`, so a mistyped ``--elements ''`` never means a default.
     """
     if selection is None:
         return []
     known = set(known)
+    items = [selection] if isinstance(selection, str) else [str(item) for item in selection]
     names = []
-    for item in [selection] if isinstance(selection, str) else selection:
-        item = str(item).strip()
+    for item in items:
+        item = item.strip()
         names += [item] if item in known else [name.strip() for name in item.split(",")]
-    return list(dict.fromkeys(name for name in names if name))
+    names = list(dict.fromkeys(name for name in names if name))
+    if items and not names:
+        raise UsageError(f"the element selection {', '.join(map(repr, items))} names no element; give "
+                         "element names (e.g. e,s_xz), all or gravity")
+    return names
 
 
 def select_elements(group: SymmetryGroup, selection: str | Iterable[str] | None,
