@@ -371,7 +371,7 @@ def write_augmented(
     """
     path = Path(path)
     if path.suffix.lower() != ".npz":
-        raise FieldError([f"-o {path}: the output is an .npz file; name it {path.with_suffix('.npz').name}"])
+        raise FieldError([f"{path}: the output is an .npz file; name it {path.with_suffix('.npz').name}"])
     plan = plan_augmentation(arrays, group, fields, elements, qpos_order)
     total, done = len(plan.fields) * plan.n_out, 0
     with atomic_open(path) as handle, zipfile.ZipFile(handle, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:

@@ -17,7 +17,7 @@ from morphoid.robot.load import load_robot
 from morphoid.symmetry.group import SymmetryGroup
 
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
-FLAG = re.compile(r"(?<![\w-])--?[a-z][\w-]*")  # -o, --drop-nan, ...
+FLAG = re.compile(r"(?<![\w-])(--[a-z][\w-]*|-[a-zA-Z](?=\s|$))")  # -o, --drop-nan, ... (not -np.pi)
 
 
 def _message(error: type[MorphoidError], call) -> str:
@@ -94,3 +94,35 @@ def test_a_xacro_reloaded_with_other_arguments_names_the_xacro_arguments(tmp_pat
     message = _message(RobotMismatch, lambda: matching_robot(group, str(path)))
     assert "other xacro arguments than it was identified with: pass the same xacro_args" in message
     assert "pass the same --xacro-arg NAME:=VALUE, with --robot FILE" in cli_wording(message)
+
+
+def test_library_error_messages_name_no_flags():
+    """No ``raise`` in the library words its message with a command-line flag (the CLI adds them).
+
+    Left as they are, with reasons: identify's rejection reasons are stored in committed specs
+    (rewording them changes the specs' bytes), and the check's findings are a CI report whose
+    reader is at the command line.
+    """
+    import ast
+
+    package = Path(__file__).resolve().parents[1] / "morphoid"
+    exempt = {"symmetry/identify.py", "check/gate.py"}
+    found = []
+    for path in sorted(package.rglob("*.py")):
+        where = path.relative_to(package).as_posix()
+        if where.startswith("cli/") or where in exempt:
+            continue
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Raise) and node.exc is not None:
+                for part in ast.walk(node.exc):
+                    if isinstance(part, ast.Constant) and isinstance(part.value, str) and FLAG.search(part.value):
+                        found.append(f"{where}:{part.lineno}: {part.value!r}")
+    assert not found, "\n".join(found)
+
+
+def test_the_cli_words_export_and_picture_advice_as_flags():
+    assert cli_wording("the largest it can is C2: subgroup=['e', 's_xz']") == "the largest it can is C2: --elements e,s_xz"
+    assert cli_wording("q.npy: 3 values; the configuration q is random, neutral or a file") == \
+        "q.npy: 3 values; --q takes random, neutral or a file"
+    assert cli_wording("no subspaces to draw; draw its symmetries instead (symmetry_picture)").endswith("drop --modes")
+    assert cli_wording("leave it out with elements=...") == "leave it out with --elements"

@@ -298,7 +298,7 @@ def test_subgroup_options_pick_what_is_exported(tmp_path):
                                  "-o", str(out), "--subgroup", "e,s_xz,r180_y,i"])
     # the library error (ExportError), one line with exit code 2 in-process as from the console script
     assert result.exit_code == 2 and result.stderr.count("\n") == 1
-    assert "the largest it can is C2: --subgroup e,s_xz" in result.stderr
+    assert "the largest it can is C2: --elements e,s_xz" in result.stderr
 
 
 def test_export_notes_what_was_left_out_and_refuses_without_joints(tmp_path):

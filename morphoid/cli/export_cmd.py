@@ -15,6 +15,7 @@ import typer
 
 from morphoid.cli.console import console
 from morphoid.cli.options import Command, SpecArgument, elements_option, hidden_list
+from morphoid.cli.wording import cli_wording
 from morphoid.errors import UsageError
 
 EXPORT_FORMATS = ("morphosymm", "isaaclab", "index-map")
@@ -90,7 +91,7 @@ def _export_morphosymm(spec: Path, output: Path | None, selection: list[str] | N
     out.print(f"wrote {output} (MorphoSymm config, name {config.document['name']}, group_label "
               f"{plan.label}, order {plan.group.order})")
     for note in config.notes:
-        out.print(f"note: {note}")
+        out.print(f"note: {cli_wording(note)}")
     for line in loading_instructions(output, config.document["name"]):
         out.print(line)
 

@@ -8,8 +8,9 @@ is the one table from the first to the second, applied to every error line the C
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
-FLAG_WORDING: tuple[tuple[re.Pattern, str], ...] = (
+FLAG_WORDING: tuple[tuple[re.Pattern, str | Callable[[re.Match], str]], ...] = (
     (re.compile(r"\bdrop_nan=True\b"), "--drop-nan"),
     (re.compile(r"\bTrajectoryKeys\((q|v|tau|t|dt)=NAME\)"), r"--\1-key NAME"),
     (re.compile(r"\bpackage_dirs=\[DIR\]"), "--package-dir DIR"),
@@ -29,6 +30,12 @@ FLAG_WORDING: tuple[tuple[re.Pattern, str], ...] = (
     (re.compile(r"\bfields=\{'NAME': '([^']+)'\}"), r"--field NAME=\1"),
     (re.compile(r"\bexpected NAME=REP, e\.g\. 'imu_acc=R3'"), "expected NAME=REP, e.g. --field imu_acc=R3"),
     (re.compile(r"\bpass the same xacro_args\b"), "pass the same --xacro-arg NAME:=VALUE, with --robot FILE"),
+    (re.compile(r"\bthe configuration q is random, neutral\b"), "--q takes random, neutral"),
+    (re.compile(r"\bdraw its symmetries instead \(symmetry_picture\)"), "drop --modes"),
+    (re.compile(r"\bsubgroup=\[([^\]]*)\]"), lambda m: "--elements " + m[1].replace("'", "").replace(", ", ",")),
+    (re.compile(r"\bpass name='\.\.\.' to set another\b"), "pass --name to set another"),
+    (re.compile(r"\bwith elements=\.\.\."), "with --elements"),
+    (re.compile(r"\bidentify\(ROBOT\)\.save\('([^']*)'\)"), r"morphoid identify ROBOT -o \1"),
 )
 
 

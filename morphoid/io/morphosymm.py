@@ -193,6 +193,10 @@ def _expressible(group: SymmetryGroup) -> list[tuple[Convention, list[int], list
     return out
 
 
+def _quoted(names) -> str:
+    return ", ".join(repr(n) for n in names)
+
+
 def plan_export(group: SymmetryGroup, subgroup: list[str] | None = None) -> ExportPlan:
     """The label and subgroup to export; ExportError (exit 2) when MorphoSymm cannot express it.
 
@@ -224,9 +228,9 @@ def plan_export(group: SymmetryGroup, subgroup: list[str] | None = None) -> Expo
             continue
         if subgroup is not None and len(members) < target.order:
             raise ExportError(
-                f"--subgroup {','.join(target.names)} of {robot} ({_title(target)}) is not a group "
+                f"subgroup=[{_quoted(target.names)}] of {robot} ({_title(target)}) is not a group "
                 f"MorphoSymm can express ({_labels_text()}); the largest it can is {conv.label}: "
-                f"--subgroup {','.join(names)}")
+                f"subgroup=[{_quoted(names)}]")
         left_out = tuple(n for n in group.names if n not in names)
         return ExportPlan(conv.label, candidate, tuple(target.names[i] for i in gens), left_out,
                           tuple(obstacles))
@@ -288,7 +292,7 @@ def morphosymm_config(group: SymmetryGroup, *, subgroup: list[str] | None = None
     if ms_name is None:
         ms_name = group.robot.name
         notes.append(f"no robot_descriptions module is known for {group.robot.name}: MorphoSymm "
-                     f"loads the URDF of {ms_name}_description; pass --name to set another")
+                     f"loads the URDF of {ms_name}_description; pass name='...' to set another")
     q_zero = [0.0] * 6 + [1.0]  # base position, identity quaternion (xyzw)
     for i, (_, kind, _, _) in enumerate(joints):
         t = float(q_star[i])

@@ -443,7 +443,7 @@ def load_spec(path: Path) -> SymmetryGroup:
                             "a spec; pass the spec file written by morphoid identify")
         raw = path.read_bytes()
     except FileNotFoundError as e:
-        raise SpecError(f"{path}: no such spec file; create it with morphoid identify ROBOT -o {path}") from e
+        raise SpecError(f"{path}: no such spec file; create it with identify(ROBOT).save('{path}')") from e
     except OSError as e:
         raise SpecError(f"{path}: cannot read the spec: {e.strerror}") from e
     try:

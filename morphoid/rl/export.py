@@ -274,7 +274,7 @@ class _Builder:
             if asymmetric:
                 self.problems.append(
                     f"default_joint_pos is not symmetric under {element.name}: {', '.join(asymmetric)}; "
-                    f"make it symmetric (g.q0 = q0) or leave {element.name} out with --elements")
+                    f"make it symmetric (g.q0 = q0) or leave {element.name} out with elements=...")
 
     def planar_command(self, term: LayoutTerm):
         order = self.group.order
@@ -282,7 +282,7 @@ class _Builder:
         for g, (element, R) in enumerate(zip(self.group.elements, self.rotations)):
             if not _keeps_vertical(R):
                 self.problems.append(f"{term.where}: element {element.name} ({element.words}) tilts the "
-                                     "vertical axis, so (vx, vy, wz) has no image; leave it out with --elements")
+                                     "vertical axis, so (vx, vy, wz) has no image; leave it out with elements=...")
                 return None
             matrices[g, :2, :2] = R[:2, :2]
             matrices[g, 2, 2] = np.sign(np.linalg.det(R)) * R[2, 2]
@@ -301,7 +301,7 @@ class _Builder:
         for g, (element, R) in enumerate(zip(self.group.elements, self.rotations)):
             if not (_keeps_vertical(R) and R[2, 2] > 0):
                 self.problems.append(f"{term.where}: element {element.name} ({element.words}) turns the "
-                                     "ground over, so a height scan has no image; leave it out with --elements")
+                                     "ground over, so a height scan has no image; leave it out with elements=...")
                 return None
             source_xy = xy @ _snap(R[:2, :2])  # R^T p, row by row
             source = np.empty_like(source_xy)
@@ -311,7 +311,7 @@ class _Builder:
             if not (np.allclose(source, rounded, atol=1e-9) and (rounded >= 0).all()
                     and (rounded < shape).all()):
                 self.problems.append(f"{term.where}: element {element.name} ({element.words}) does not map "
-                                     f"the {shape[0]}x{shape[1]} grid onto itself; leave it out with --elements")
+                                     f"the {shape[0]}x{shape[1]} grid onto itself; leave it out with elements=...")
                 return None
             flat = np.ravel_multi_index(rounded.astype(int).T, tuple(shape))
             matrices[g, np.arange(d), flat] = 1.0

@@ -177,7 +177,7 @@ def read_configuration(robot: Robot, path: Path) -> np.ndarray:
     """One configuration from .npy, .npz, .csv or .txt: full (nq) or joint space (nq_js)."""
     from morphoid.io.arrays import check_input_file, load_arrays, load_npy
 
-    usage = "--q takes random, neutral or a .npy/.npz/.csv/.txt file with one configuration"
+    usage = "the configuration q is random, neutral or a .npy/.npz/.csv/.txt file with one configuration"
     suffix = path.suffix.lower()
     try:
         check_input_file(path)
@@ -392,7 +392,7 @@ def mode_picture(group, robot: Robot, amplitude: float = MODE_AMPLITUDE) -> Pict
 
     if robot.n_js == 0:
         raise UsageError(f"{group.robot.name} has no joints, so TqQ_js has no isotypic subspaces "
-                         "to draw; drop --modes")
+                         "to draw; draw its symmetries instead (symmetry_picture)")
     rep = group.rep("TqQ_js")
     basis = rep.isotypic_decomposition()
     modes = describe_modes(group, rep, basis)
@@ -517,7 +517,7 @@ def render(picture: Picture, path: str | Path, metadata: dict[str, str] | None =
     kind = path.suffix.lower().lstrip(".")
     if kind not in FORMATS:
         raise UsageError(f"{path}: cannot write {kind or 'a file without suffix'}; "
-                         f"use -o OUT.png or -o OUT.svg")
+                         "name a .png or .svg file")
     fig = draw(picture)
     buffer = io.BytesIO()
     info = {"Software": None} if kind == "png" else {"Date": None, "Creator": None}
