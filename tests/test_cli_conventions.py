@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 import typer
 import yaml
+from markers import slow_after
 from typer.testing import CliRunner
 
 from morphoid.cli import app as app_module
@@ -234,14 +235,14 @@ def test_no_arguments_prints_help_and_exits_0():
     assert "Commands:" in module.stdout and "Commands:" in script.stdout
 
 
-@pytest.mark.parametrize("args", [
-    ["basis", SOLO12, "--rep", "torques"],  # a library error in a command that had no wrapper
-    ["export", SOLO12, "--to", "escnn"],
-    ["identify", "no_such_robot.urdf"],
-    ["basis", SOLO12, "--no-such-option"],  # a click usage error
-    ["identify", "solo12", "-o", "folder/"],
-    ["check", "solo12"],  # nothing to check against
-])
+@pytest.mark.parametrize("args", slow_after([
+    (["basis", SOLO12, "--rep", "torques"],),  # a library error in a command that had no wrapper
+    (["basis", SOLO12, "--no-such-option"],),  # a click usage error
+    (["export", SOLO12, "--to", "escnn"],),
+    (["identify", "no_such_robot.urdf"],),
+    (["identify", "solo12", "-o", "folder/"],),
+    (["check", "solo12"],),  # nothing to check against
+], fast=2))
 def test_exit_codes_and_lines_are_the_same_in_process(args, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     inside = runner.invoke(app, args, prog_name="python -m morphoid")
