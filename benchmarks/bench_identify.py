@@ -35,10 +35,10 @@ def stages(robot: str) -> dict[str, float]:
                                                           text=True, check=True).stdout)
     from morphoid.robot.kinematics import length_scale, pose
     from morphoid.robot.load import load_robot
+    from morphoid.symmetry.acceptance import draw_samples
     from morphoid.symmetry.candidates import base_candidates
     from morphoid.symmetry.identify import find_symmetries
     from morphoid.symmetry.joint_action import derive_joint_action
-    from morphoid.symmetry.verify import draw_samples
 
     t = time.perf_counter()
     loaded = load_robot(robot)
@@ -58,12 +58,7 @@ def stages(robot: str) -> dict[str, float]:
     out["find_symmetries total (incl. the above)"] = time.perf_counter() - t
     t = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
-        try:
-            from morphoid.io.artifacts import write_artifacts
-
-            write_artifacts(group, Path(tmp) / "s.yaml")
-        except ImportError:
-            group.save(Path(tmp) / "s.yaml")
+        group.save(Path(tmp) / "s.yaml")  # NPZ and YAML
     out["write spec"] = time.perf_counter() - t
     out["(elapsed for this breakdown)"] = time.perf_counter() - start
     return out

@@ -19,8 +19,31 @@ from morphoid.errors import (
     UsageError,
 )
 from morphoid.robot.load import load_robot
-from morphoid.symmetry.group import SymmetryGroup
+from morphoid.symmetry.group import SymmetryGroup, provide
 from morphoid.symmetry.identify import DEFAULT_TOL, find_symmetries, identify
+
+
+def _save(group: SymmetryGroup, path):
+    from morphoid.io.spec import save_spec
+
+    return save_spec(group, path)
+
+
+def _load(path) -> SymmetryGroup:
+    from morphoid.io.spec import load_spec
+
+    return load_spec(path)
+
+
+def _rep(group: SymmetryGroup, name: str):
+    from morphoid.reps.representations import representation
+
+    return representation(group, name)
+
+
+# SymmetryGroup.save/load/rep: the value types sit below io and reps, so the facade wires them
+# (lazily: identification needs neither).
+provide(save=_save, load=_load, rep=_rep)
 
 # Loaded on first use (PEP 562): the library's identification needs none of them.
 _LAZY = {

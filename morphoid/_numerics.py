@@ -9,6 +9,13 @@
 
 The two formulas are not interchangeable bit for bit: keep each caller's, since wrapped offsets are
 written to the committed specs.
+
+Round-off never reaches a spec or a message: :func:`denoise` writes a value below ``NOISE_RTOL``
+times its scale as exactly 0 (a dummy link's principal moments -2e-22, 3e-23 next to 3e-6 kg m^2
+are 0, 0), and :func:`significant` keeps ``SIGNIFICANT_DIGITS`` of a computed measure, so that
+the same robot gives the same bytes on every CPU and BLAS kernel. Sorting by a measure uses the
+same rounding (:func:`rank_key`), with names breaking ties, so that mirror-image links whose
+measures differ in the last bits are listed in one order everywhere.
 """
 
 from __future__ import annotations
@@ -17,6 +24,13 @@ import numpy as np
 
 TWO_PI = 2 * np.pi
 ZERO_OFFSET = 1e-12  # [rad] or [m]: an offset this small is written as exactly 0
+# Double-precision round-off is ~1e-16 of a value's scale; chains of products (forward kinematics,
+# eigenvalues) grow it to ~1e-14. A computed value below 1e-9 of its scale is taken as that
+# round-off, five orders of magnitude above it and below anything a URDF or MJCF writes on purpose.
+NOISE_RTOL = 1e-9
+# Significant digits of a computed measure written to a spec (principal moments, relative
+# differences): enough to see a 1e-4 relative edit; a BLAS kernel moves the 15th or 16th.
+SIGNIFICANT_DIGITS = 6
 
 
 def wrap_angle(angle):
@@ -41,3 +55,54 @@ def wrap_offsets(offsets: np.ndarray, periodic, snap: float) -> np.ndarray:
         w = wrap_angle(out[i])
         out[i] = np.pi if abs(w + np.pi) < snap else w
     return np.where(np.abs(out) < ZERO_OFFSET, 0.0, out)
+
+
+def denoise(values, scale: float | None = None) -> np.ndarray:
+    """``values`` with every entry of magnitude at most ``NOISE_RTOL * scale`` written as 0.
+
+    ``scale`` defaults to the largest magnitude among ``values`` (the principal moments of one
+    body); pass the quantity's own scale where all of ``values`` may be noise (a CoM against the
+    robot's length).
+    """
+    out = np.array(values, dtype=float)
+    scale = float(np.max(np.abs(out), initial=0.0)) if scale is None else float(scale)
+    return np.where(np.abs(out) <= NOISE_RTOL * scale, 0.0, out) + 0.0  # + 0.0: no -0.0
+
+
+def significant(x: float, digits: int = SIGNIFICANT_DIGITS) -> float:
+    """``x`` rounded to ``digits`` significant digits (a spec's or a sort's view of a measure)."""
+    return float(f"{float(x):.{digits}g}") + 0.0
+
+
+def rank_key(x: float, scale: float = 1.0) -> float:
+    """A measure as sorting compares it, so that round-off cannot reorder ties.
+
+    Round-off against ``scale`` (1 for the relative differences, fractions and residuals most
+    sorts compare) is 0, the rest :func:`significant`.
+    """
+    return significant(denoise([x], scale)[0])
+
+
+def stored_measure(x: float, digits: int) -> float:
+    """A relative measure (a residual, a fingerprint component, >= 0) as a spec stores it.
+
+    Round-off (at most ``NOISE_RTOL``) is 0, the rest keeps ``digits`` significant digits.
+    """
+    return 0.0 if x <= NOISE_RTOL else significant(min(float(x), 1e300), digits)
+
+
+ROTATION_DECIMALS = 10  # a rotation's entries as written: orthogonal to 1e-10
+_NICE_ENTRIES = tuple(float(s * x) for x in (0.0, 0.5, 1.0, 0.5 ** 0.5, 3 ** 0.5 / 2) for s in (1, -1))
+
+
+def rotation_entry(v: float) -> float:
+    """Within 1e-12 of 0, +-1/2, +-sqrt(2)/2, +-sqrt(3)/2 or +-1: that value; else ``ROTATION_DECIMALS``.
+
+    An approximate element's R comes from noisy CAD anchors through an SVD, whose last digits vary
+    with the BLAS kernel: the spec's YAML and its NPZ both hold R as written here.
+    """
+    for nice in _NICE_ENTRIES:
+        if abs(v - nice) <= 1e-12:
+            return nice + 0.0
+    return round(v, ROTATION_DECIMALS) + 0.0
+

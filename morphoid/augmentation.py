@@ -28,6 +28,7 @@ boolean arrays (contact flags) keep theirs under pure permutations and become fl
 from __future__ import annotations
 
 import dataclasses
+import warnings
 import zipfile
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
@@ -36,13 +37,15 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from morphoid.errors import FieldError, UnknownRepresentation
+from morphoid.errors import FieldError, GravityWarning, UnknownRepresentation
 from morphoid.io.atomic import atomic_open
-from morphoid.reps.fields import QPOS_ORDERS, field_representation, mujoco_quaternions
+from morphoid.io.mujoco_state import QPOS_ORDERS, mujoco_quaternions
+from morphoid.reps.fields import field_representation
 from morphoid.reps.representations import Representation
-from morphoid.symmetry.subgroup import ALL, select_elements
+from morphoid.symmetry.element_selection import GRAVITY_KEEPING, gravity_turning, gravity_warning, select_elements
 
 if TYPE_CHECKING:
+    from morphoid.io.rosbag import JointStates
     from morphoid.symmetry.group import SymmetryGroup
 
 # Names that need no --field: the paper's proprioceptive measurements, in the base frame.
@@ -95,6 +98,7 @@ class AugmentationPlan:
     elements: tuple[int, ...]
     element_names: tuple[str, ...]  # all of the group's elements, in the spec's order
     n_samples: int
+    metadata: tuple[str, ...] = ()  # per-file arrays copied unchanged: scalars (dt), strings (joint_names)
 
     @property
     def n_out(self) -> int:
@@ -167,10 +171,11 @@ def plan_augmentation(
     """Check every array against its representation and choose the elements, before any work.
 
     ``fields`` maps array names to representations (or is a list of ``NAME=REP`` strings); the
-    names of :data:`DEFAULT_FIELDS` need no entry. ``elements`` is None or ``"all"`` for the whole
-    group, ``"gravity"`` for the elements that keep gravity, or element names (the identity is
-    always included, first; see :func:`~morphoid.symmetry.subgroup.select_elements`, which raises
-    UnknownElement for a name the group lacks). Every problem (unmapped
+    names of :data:`DEFAULT_FIELDS` need no entry. ``elements`` is None or ``"gravity"`` for the
+    elements that keep gravity (data recorded under gravity stays physical only under those),
+    ``"all"`` for the whole group, or element names (the identity is always included, first; see
+    :func:`~morphoid.symmetry.element_selection.select_elements`, which raises UnknownElement for a name the
+    group lacks); a selection with elements that turn gravity warns (:class:`GravityWarning`). Every problem (unmapped
     array, unknown representation, dimension mismatch, different sample counts) is collected into
     one :class:`FieldError`. ``qpos_order="mujoco"``: every quaternion of the data is w x y z
     (:func:`mujoco_quaternions`).
@@ -178,7 +183,7 @@ def plan_augmentation(
     if qpos_order not in QPOS_ORDERS:
         raise FieldError([f"qpos order {qpos_order!r}: expected one of {', '.join(QPOS_ORDERS)}"])
     explicit = dict(fields) if isinstance(fields, Mapping) else parse_fields(fields or ())
-    chosen = select_elements(group, elements, default=ALL)
+    chosen = select_elements(group, elements, default=GRAVITY_KEEPING)
     problems: list[str] = []
     if not arrays:
         problems.append("the data holds no arrays")
@@ -189,12 +194,15 @@ def plan_augmentation(
     for name in RESERVED:
         if name in arrays:
             problems.append(f"array {name!r}: the name is reserved for the output's element index; rename it")
-    unmapped = [n for n in arrays if n not in explicit and n not in DEFAULT_FIELDS and n not in RESERVED]
+    metadata = tuple(n for n in arrays if n not in explicit and n not in DEFAULT_FIELDS and n not in RESERVED
+                     and is_metadata(arrays[n]))
+    unmapped = [n for n in arrays if n not in explicit and n not in DEFAULT_FIELDS and n not in RESERVED
+                and n not in metadata]
     if unmapped:
         listing = ", ".join(f"{n} {tuple(np.shape(arrays[n]))}" for n in unmapped)
         problems.append(f"no representation for {listing}: map each with {_FIELD_SYNTAX}; guessing would "
                         f"corrupt data (default names: {', '.join(DEFAULT_FIELDS)})")
-    lengths = {n: np.shape(a)[0] for n, a in arrays.items() if np.ndim(a) > 0}
+    lengths = {n: np.shape(a)[0] for n, a in arrays.items() if np.ndim(a) > 0 and n not in metadata}
     if len(set(lengths.values())) > 1:
         listing = ", ".join(f"{n} {v}" for n, v in lengths.items())
         problems.append(f"arrays have different numbers of samples ({listing}); every array needs one row per sample")
@@ -209,8 +217,49 @@ def plan_augmentation(
             actions.append(action)
     if problems:
         raise FieldError(problems)
+    turning = gravity_turning(group, [group.names[g] for g in chosen])
+    if turning:
+        warnings.warn(gravity_warning(turning), GravityWarning, stacklevel=3)
     n = next(iter(lengths.values()), 0)
-    return AugmentationPlan(tuple(actions), tuple(chosen), tuple(group.names), int(n))
+    return AugmentationPlan(tuple(actions), tuple(chosen), tuple(group.names), int(n), metadata)
+
+
+def is_metadata(array) -> bool:
+    """A per-file array rather than one row per sample: a scalar (``dt``) or strings (``joint_names``)."""
+    array = np.asarray(array)
+    return array.ndim == 0 or array.dtype.kind in "US"
+
+
+JOINT_FIELDS = ("q_js", "v_js", "tau")  # the default fields with one column per joint
+
+
+def joints_by_name(arrays: Mapping[str, np.ndarray], group: SymmetryGroup,
+                   where: str = "the data") -> dict[str, np.ndarray]:
+    """``arrays`` with q_js, v_js and tau in the spec's joint order when a ``joint_names`` array names theirs.
+
+    The names are mapped by :func:`~morphoid.io.arrays.joint_columns` (a missing or unknown name
+    is a DataError) and ``joint_names`` becomes the spec's order, the order of the output's
+    columns. Without ``joint_names``, or with the spec's order, ``arrays`` are returned as given.
+    """
+    from morphoid.errors import DataError
+    from morphoid.io.arrays import joint_columns
+
+    if "joint_names" not in arrays:
+        return dict(arrays)
+    names = [str(x) for x in np.asarray(arrays["joint_names"]).ravel()]
+    joints = [j[0] for j in group.robot.joints]
+    if names == joints:
+        return dict(arrays)
+    index = joint_columns(names, joints, where)
+    if any(int(j[2]) != 1 or int(j[3]) != 1 for j in group.robot.joints):
+        raise DataError(f"{where}: joint_names is in another order than the spec's and the robot has continuous "
+                        "or ball joints; write q_js, v_js and tau in the spec's joint order")
+    out = dict(arrays)
+    for name in JOINT_FIELDS:
+        if name in out and np.ndim(out[name]) == 2 and np.shape(out[name])[1] == len(joints):
+            out[name] = np.asarray(out[name])[:, index]
+    out["joint_names"] = np.array(joints)
+    return out
 
 
 def _field_action(group, name, spec, array, default, chosen, problems,
@@ -296,6 +345,7 @@ def augment(
     layout and :func:`plan_augmentation` for ``fields``, ``elements`` and ``qpos_order``; ``chunk``
     is the number of samples transformed per block (memory of the temporaries).
     """
+    arrays = joints_by_name(arrays, group)
     plan = plan_augmentation(arrays, group, fields, elements, qpos_order)
     out = {}
     for action in plan.fields:
@@ -307,6 +357,7 @@ def augment(
             flat[start:start + len(block)] = block.reshape(len(block), values)
             start += len(block)
         out[action.name] = result
+    out.update({name: np.asarray(arrays[name]) for name in plan.metadata})
     out["element"] = element_index(plan)
     out["element_names"] = np.array(plan.element_names)
     return out
@@ -366,19 +417,21 @@ def write_augmented(
     ``np.savez`` needs every array in memory; here each array's ``.npy`` member is written into
     the (uncompressed) zip as it is computed, so memory stays at one block of ``chunk`` samples
     whatever |G| N. The file appears only when complete (temporary file, then rename).
-    ``progress(done, total)``, if given, is called after each block with the rows written so far
-    over every array (total: arrays times |G| N).
+    ``progress(done, total)``, if given, is called after each block with the output samples
+    written so far (total: |G| N, the samples of the summary; the arrays are written one after
+    the other, so a sample counts as the share of its arrays written).
     """
     path = Path(path)
     if path.suffix.lower() != ".npz":
         raise FieldError([f"{path}: the output is an .npz file; name it {path.with_suffix('.npz').name}"])
+    arrays = joints_by_name(arrays, group, str(path))
     plan = plan_augmentation(arrays, group, fields, elements, qpos_order)
-    total, done = len(plan.fields) * plan.n_out, 0
+    total, done = plan.n_out, 0
     with atomic_open(path) as handle, zipfile.ZipFile(handle, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
         for action in plan.fields:
             blocks = _blocks(plan, action, np.asarray(arrays[action.name]), chunk)
             if progress is not None:
-                blocks = _reporting(blocks, progress, done, total)
+                blocks = _reporting(blocks, progress, done, total, len(plan.fields))
             _write_member(zf, action.name, plan.output_shape(action), action.dtype, blocks)
             done += plan.n_out
         index = np.asarray(plan.elements, dtype=np.int64)
@@ -386,16 +439,22 @@ def write_augmented(
                       (np.full(plan.n_samples, g, dtype=np.int64) for g in index))
         names = np.array(plan.element_names)
         _write_member(zf, "element_names", names.shape, names.dtype, iter([names]))
+        for name in plan.metadata:
+            value = np.asarray(arrays[name])
+            _write_member(zf, name, value.shape, value.dtype, iter([value]))
     return plan
 
 
 def _reporting(blocks: Iterator[np.ndarray], progress: Callable[[int, int], None], done: int,
-               total: int) -> Iterator[np.ndarray]:
-    """``blocks`` unchanged, calling ``progress(rows so far, total)`` after each one is consumed."""
+               total: int, arrays: int) -> Iterator[np.ndarray]:
+    """``blocks`` unchanged, calling ``progress(samples so far, total samples)`` after each one.
+
+    ``done`` counts rows over every array written so far; ``arrays`` rows make one output sample.
+    """
     for block in blocks:
         yield block
         done += len(block)
-        progress(done, total)
+        progress(done // arrays, total)
 
 
 def _write_member(zf: zipfile.ZipFile, name: str, shape, dtype, blocks: Iterator[np.ndarray]) -> None:
@@ -409,3 +468,126 @@ def _write_member(zf: zipfile.ZipFile, name: str, shape, dtype, blocks: Iterator
             np.lib.format.write_array_header_2_0(member, header)
         for block in blocks:
             member.write(np.ascontiguousarray(block, dtype=dtype).reshape(-1).view(np.uint8))
+
+
+# ----------------------------------------------------------------------------- recordings
+def augment_bag(
+    source: str | Path,
+    group: SymmetryGroup,
+    output: str | Path,
+    topic: str | None = None,
+    elements: Iterable[str] | str | None = "gravity",
+) -> tuple[AugmentationPlan, JointStates]:
+    """A ROS bag's JointState topic under every selected element, written as a bag of the same kind.
+
+    The joints are mapped by name (:func:`morphoid.io.rosbag.joint_space_arrays`); positions,
+    velocities and efforts are the fields ``Q_js``, ``TqQ_js`` and ``TqQ_js``. The output holds
+    the original topic and, for every other element g, ``<topic>/morphoid/<g>`` with the same
+    stamps, joint names and name order (:func:`morphoid.io.rosbag.write_joint_states`). Only the
+    joint states are written: other topics of the source would be unmirrored beside mirrored joints.
+    """
+    from morphoid.io.rosbag import joint_space_arrays, read_joint_states, write_joint_states
+
+    states = read_joint_states(source, topic)
+    arrays = joint_space_arrays(states, group.robot.joints)
+    plan = plan_augmentation(arrays, group, None, elements)
+    out = augment(arrays, group, None, elements)
+    n = plan.n_samples
+    copies = {plan.element_names[g]: {name: out[name][k * n:(k + 1) * n] for name in arrays}
+              for k, g in enumerate(plan.elements)}
+    write_joint_states(output, states, copies, group.robot.joints)
+    return plan, states
+
+
+def augment_dataset(
+    source: str | Path,
+    group: SymmetryGroup,
+    output: str | Path,
+    elements: Iterable[str] | str | None = "gravity",
+    invariant: Iterable[str] = (),
+    cameras: str | None = None,
+):
+    """A LeRobot dataset with one copy of every episode per selected element, as a new dataset.
+
+    Numeric features are mapped to the spec's joints by name (:mod:`morphoid.io.lerobot`); the
+    output keeps the source's layout and version, episodes appended (element k's copy of episode e
+    is ``k E + e``), statistics recomputed. Returns ``(dataset, element indices)``.
+    """
+    from morphoid.io.lerobot import read_dataset, write_augmented_dataset
+
+    dataset = read_dataset(source)
+    chosen = select_elements(group, elements, default=GRAVITY_KEEPING)
+    turning = gravity_turning(group, [group.names[g] for g in chosen])
+    if turning:
+        warnings.warn(gravity_warning(turning), GravityWarning, stacklevel=2)
+    write_augmented_dataset(dataset, output, group, chosen, invariant=invariant, cameras=cameras)
+    return dataset, tuple(chosen)
+
+
+def augment_one(source: Path, spec: str | Path, output: Path, fields: Mapping[str, str] | None = None,
+                elements: Iterable[str] | str | None = "gravity", **options) -> tuple[str, str, int, int]:
+    """Augment one recording into ``output``: ``(source, output, samples in, samples out)``.
+
+    The unit of :func:`augment_recordings`: it loads the spec itself, so it pickles to a worker
+    as a path. Array files give an ``.npz``, bags a bag, LeRobot datasets a dataset.
+    """
+    from morphoid.io.arrays import load_arrays
+    from morphoid.io.lerobot import is_dataset
+    from morphoid.io.rosbag import is_bag
+    from morphoid.symmetry.group import SymmetryGroup
+
+    group = SymmetryGroup.load(spec)
+    source, output = Path(source), Path(output)
+    if is_bag(source):
+        plan, _ = augment_bag(source, group, output, options.get("topic"), elements)
+        return str(source), str(output), plan.n_samples, plan.n_out
+    if is_dataset(source):
+        dataset, chosen = augment_dataset(source, group, output, elements, invariant=list(fields or {}),
+                                          cameras=options.get("cameras"))
+        return str(source), str(output), dataset.frames.num_rows, dataset.frames.num_rows * len(chosen)
+    plan = write_augmented(output, load_arrays(source), group, fields, elements, chunk=options.get("chunk"),
+                           qpos_order=options.get("qpos_order", "pinocchio"))
+    return str(source), str(output), plan.n_samples, plan.n_out
+
+
+def augmented_name(source: Path) -> str:
+    """The output name of one recording in a batch: ``walk.npz`` -> ``walk.augmented.npz``."""
+    from morphoid.io.lerobot import is_dataset
+    from morphoid.io.rosbag import is_bag
+
+    if is_dataset(source) or (is_bag(source) and source.is_dir()):
+        return f"{source.name}_augmented"
+    if is_bag(source):
+        return f"{source.stem}.augmented.bag"
+    return f"{source.stem}.augmented.npz"
+
+
+def augment_recordings(sources: Iterable[Path], spec: str | Path, folder: str | Path,
+                       fields: Mapping[str, str] | None = None, elements: Iterable[str] | str | None = "gravity",
+                       engine: str = "serial", workers: int | None = None,
+                       progress: Callable[[int, int], None] | None = None, **options) -> list[tuple]:
+    """Augment every recording into ``folder``, file by file (bounded memory), on ``engine``.
+
+    One output per input (:func:`augmented_name`), written atomically; the results, one tuple
+    per file in the sources' order, are the same whichever engine ran them
+    (:func:`morphoid.io.engines.map_files`).
+    """
+    import functools
+
+    from morphoid.io.engines import map_files
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    sources = [Path(s) for s in sources]
+    names = [augmented_name(s) for s in sources]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise FieldError([f"{folder}: several recordings would be written as {', '.join(twice)}; rename them"])
+    work = functools.partial(_augment_pair, spec=str(spec), fields=dict(fields or {}), elements=elements,
+                             options=options)
+    pairs = [(s, folder / n) for s, n in zip(sources, names)]
+    return map_files(work, pairs, engine, workers, progress)
+
+
+def _augment_pair(pair, spec, fields, elements, options):
+    return augment_one(pair[0], spec, pair[1], fields, elements, **options)

@@ -149,6 +149,13 @@ class MissingPlotDependency(MorphoidError):
                          'pip install "morphoid[plot]"')
 
 
+class MissingDependency(MorphoidError):
+    """An optional extra is not installed; the message names what needed it and the ``pip install`` line."""
+
+    def __init__(self, what: str, extra: str, package: str):
+        super().__init__(f'{what} needs {package}, which is not installed: pip install "morphoid[{extra}]"')
+
+
 class LayoutError(MorphoidError, ValueError):
     """A layout file that cannot be used; ``problems`` lists every problem found."""
 
@@ -179,7 +186,7 @@ class UnknownElement(MorphoidError):
     """A selection names elements the group does not have; ``str()`` lists the valid names.
 
     ``unknown`` holds the names not found, ``valid`` the group's element names (the selection may
-    also say ``all`` or ``gravity``, see :func:`morphoid.symmetry.subgroup.select_elements`).
+    also say ``all`` or ``gravity``, see :func:`morphoid.symmetry.element_selection.select_elements`).
     """
 
     def __init__(self, robot: str, unknown: list[str], valid: list[str], selection: bool = True):
@@ -187,3 +194,12 @@ class UnknownElement(MorphoidError):
         extra = " (or all, or gravity)" if selection else ""  # words of a selection, not of one name
         super().__init__(f"no element {', '.join(self.unknown)} in {robot}'s group; elements: "
                          f"{', '.join(self.valid)}{extra}")
+
+
+class GravityWarning(UserWarning):
+    """A selection includes elements that turn gravity (R g != g): warned, not refused.
+
+    ``augment`` and the exports default to the elements that keep gravity; a caller who asks for
+    others gets this warning (the CLI prints it as ``warning: ...``), with the same text everywhere
+    (:func:`morphoid.symmetry.element_selection.gravity_warning`).
+    """

@@ -34,16 +34,16 @@ branches:
 body_classes:
 - links: [base]
   mass: 6.001
-  principal_moments: [0.015953130561191575, 0.037899865731704924, 0.04575443782141782]
+  principal_moments: [0.0159531, 0.0378999, 0.0457544]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 0.696
-  principal_moments: [0.0004689829704920984, 0.0005529296825763602, 0.0008077523469315413]
+  principal_moments: [0.000468983, 0.00055293, 0.000807752]
 - links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
   mass: 1.013
-  principal_moments: [0.0013394365468567648, 0.005139360461926249, 0.005557394991216984]
+  principal_moments: [0.00133944, 0.00513936, 0.00555739]
 - links: [FL_calf, FR_calf, RL_calf, RR_calf]
   mass: 0.226
-  principal_moments: [3.5483408034502235e-05, 0.003393933981431161, 0.003403441389465664]
+  principal_moments: [3.54834e-05, 0.00339393, 0.00340344]
 group:
   label: C2
   order: 2
@@ -114,7 +114,7 @@ group:
       quantity: CoM
       source_value: '[0, -0.0041, -0.0005] m'
       image_value: '[0, 0.0041, -0.0005] m'
-      relative: 1.985291755101052
+      relative: 1.98529
       scaled: 0.0203967
       scale: L
       test: momentum_angular
@@ -156,8 +156,9 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.67, FR_calf_joint by 2.67, RL_calf_joint
-    by 2.67 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.67 (150% of its range), FR_calf_joint
+    by 2.67 (150% of its range), RL_calf_joint by 2.67 (150% of its range) (+1 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0533
     momentum_linear: 0.0986
@@ -172,7 +173,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, -0.06147, -0.02733] m'
     image_value: '[-0.003237, -0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -182,7 +183,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, -0.06147, -0.02733] m'
     image_value: '[-0.003237, -0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -192,7 +193,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, 0.06147, -0.02733] m'
     image_value: '[-0.003237, 0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -202,7 +203,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, 0.06147, -0.02733] m'
     image_value: '[-0.003237, 0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -212,7 +213,7 @@ rejected:
     quantity: CoM
     source_value: '[0, 0.0041, 0.0005] m'
     image_value: '[0, 0.0041, -0.0005] m'
-    relative: 0.2421087506220795
+    relative: 0.242109
     scaled: 0.0024874
     scale: L
   - source_link: FL_thigh
@@ -220,7 +221,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: FR_thigh
@@ -228,7 +229,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: RL_thigh
@@ -236,7 +237,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: RR_thigh
@@ -244,7 +245,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: FL_calf
@@ -252,7 +253,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, 0.0838, -0.1074] m'
     image_value: '[0.006435, 0.0838, -0.1074] m'
-    relative: 0.0943774865712185
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
   - source_link: FR_calf
@@ -260,7 +261,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, -0.0838, -0.1074] m'
     image_value: '[0.006435, -0.0838, -0.1074] m'
-    relative: 0.0943774865712185
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
   - source_link: RL_calf
@@ -268,7 +269,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, 0.0838, -0.1074] m'
     image_value: '[0.006435, 0.0838, -0.1074] m'
-    relative: 0.0943774865712185
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
   - source_link: RR_calf
@@ -276,15 +277,16 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, -0.0838, -0.1074] m'
     image_value: '[0.006435, -0.0838, -0.1074] m'
-    relative: 0.0943774865712185
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.67, FR_calf_joint by 2.67, RL_calf_joint
-    by 2.67 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.67 (150% of its range), FR_calf_joint
+    by 2.67 (150% of its range), RL_calf_joint by 2.67 (150% of its range) (+1 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0533
     momentum_linear: 0.0986
@@ -299,7 +301,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, -0.06147, -0.02733] m'
     image_value: '[-0.003237, -0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -309,7 +311,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, -0.06147, -0.02733] m'
     image_value: '[-0.003237, -0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -319,7 +321,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, -0.0838, -0.1074] m'
     image_value: '[0.006435, -0.0838, -0.1074] m'
-    relative: 0.0943774865712185
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
     test: momentum_linear
@@ -337,7 +339,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: FR_thigh
@@ -345,7 +347,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: RL_thigh
@@ -353,7 +355,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: RR_thigh
@@ -361,7 +363,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.12653693835170057
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: FR_calf
@@ -369,7 +371,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, 0.0838, -0.1074] m'
     image_value: '[0.006435, 0.0838, -0.1074] m'
-    relative: 0.0943774865712185
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
   - source_link: RL_calf
@@ -377,7 +379,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, -0.0838, -0.1074] m'
     image_value: '[0.006435, -0.0838, -0.1074] m'
-    relative: 0.0943774865712185
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
   - source_link: RR_calf
@@ -385,15 +387,16 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, 0.0838, -0.1074] m'
     image_value: '[0.006435, 0.0838, -0.1074] m'
-    relative: 0.0943774865712185
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14 (60% of its range), FR_thigh_joint
+    by 3.14 (60% of its range), RL_thigh_joint by 3.14 (60% of its range) (+1 more); limit residual 0.6
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.000404
@@ -408,7 +411,7 @@ rejected:
     quantity: CoM
     source_value: '[0, 0.0041, 0.0005] m'
     image_value: '[0, 0.0041, -0.0005] m'
-    relative: 0.2421087506220795
+    relative: 0.242109
     scaled: 0.0024874
     scale: L
     test: momentum_angular
@@ -417,8 +420,9 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.67 (150% of its range), FR_calf_joint
+    by 2.67 (150% of its range), RL_calf_joint by 2.67 (150% of its range) (+5 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0533
     momentum_linear: 0.0984
@@ -433,7 +437,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, -0.06147, -0.02733] m'
     image_value: '[-0.003237, -0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -443,7 +447,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, 0.06147, -0.02733] m'
     image_value: '[-0.003237, 0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -453,7 +457,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, -0.0838, -0.1074] m'
     image_value: '[0.006435, -0.0838, -0.1074] m'
-    relative: 0.09437748657121829
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
     test: momentum_linear
@@ -463,7 +467,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, 0.0838, -0.1074] m'
     image_value: '[0.006435, 0.0838, -0.1074] m'
-    relative: 0.09437748657121829
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
     test: momentum_linear
@@ -473,7 +477,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: FR_thigh
@@ -481,7 +485,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: RL_thigh
@@ -489,7 +493,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: RR_thigh
@@ -497,7 +501,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: RL_calf
@@ -505,7 +509,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, 0.0838, -0.1074] m'
     image_value: '[0.006435, 0.0838, -0.1074] m'
-    relative: 0.09437748657121829
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
   - source_link: RR_calf
@@ -513,15 +517,16 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, -0.0838, -0.1074] m'
     image_value: '[0.006435, -0.0838, -0.1074] m'
-    relative: 0.09437748657121829
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.67 (150% of its range), FR_calf_joint
+    by 2.67 (150% of its range), RL_calf_joint by 2.67 (150% of its range) (+5 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0533
     momentum_linear: 0.0984
@@ -536,7 +541,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, -0.06147, -0.02733] m'
     image_value: '[-0.003237, -0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -546,7 +551,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003237, 0.06147, -0.02733] m'
     image_value: '[-0.003237, 0.06147, -0.02733] m'
-    relative: 0.0961237078860237
+    relative: 0.0961237
     scaled: 0.0161034
     scale: L
     test: momentum_linear
@@ -556,7 +561,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, -0.0838, -0.1074] m'
     image_value: '[0.006435, -0.0838, -0.1074] m'
-    relative: 0.09437748657121829
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
     test: momentum_linear
@@ -566,7 +571,7 @@ rejected:
     quantity: CoM
     source_value: '[0, -0.0041, -0.0005] m'
     image_value: '[0, 0.0041, -0.0005] m'
-    relative: 1.985291755101052
+    relative: 1.98529
     scaled: 0.0203967
     scale: L
   - source_link: FL_thigh
@@ -574,7 +579,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: FR_thigh
@@ -582,7 +587,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: RL_thigh
@@ -590,7 +595,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: RR_thigh
@@ -598,7 +603,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0003439 kg m^2
     image_value: ixz 0.0003439 kg m^2
-    relative: 0.1265369383517005
+    relative: 0.126537
     scaled: 0.175926
     scale: its largest entry
   - source_link: FR_calf
@@ -606,7 +611,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, 0.0838, -0.1074] m'
     image_value: '[0.006435, 0.0838, -0.1074] m'
-    relative: 0.09437748657121829
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
   - source_link: RL_calf
@@ -614,7 +619,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, -0.0838, -0.1074] m'
     image_value: '[0.006435, -0.0838, -0.1074] m'
-    relative: 0.09437748657121829
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
   - source_link: RR_calf
@@ -622,15 +627,16 @@ rejected:
     quantity: CoM
     source_value: '[-0.006435, 0.0838, -0.1074] m'
     image_value: '[0.006435, 0.0838, -0.1074] m'
-    relative: 0.09437748657121829
+    relative: 0.0943775
     scaled: 0.0320128
     scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14 (60% of its range), FR_thigh_joint
+    by 3.14 (60% of its range), RL_thigh_joint by 3.14 (60% of its range) (+1 more); limit residual 0.6
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.000404

@@ -41,52 +41,52 @@ branches:
 body_classes:
 - links: [Pelvis]
   mass: 4.074
-  principal_moments: [0.01001260239607575, 0.015378702960860614, 0.016222944643063626]
+  principal_moments: [0.0100126, 0.0153787, 0.0162229]
 - links: [SpineYawLink]
   mass: 1.839
-  principal_moments: [0.004789681943767764, 0.007162111980797522, 0.00760718507543471]
+  principal_moments: [0.00478968, 0.00716211, 0.00760719]
 - links: [SpineRollLink]
   mass: 0.235
-  principal_moments: [0.00014802898132273452, 0.0001876533155188447, 0.00019589670315842093]
+  principal_moments: [0.000148029, 0.000187653, 0.000195897]
 - links: [Torso]
   mass: 17.574
-  principal_moments: [0.15345802020297453, 0.15870076734416097, 0.24726173045286437]
+  principal_moments: [0.153458, 0.158701, 0.247262]
 - links: [LeftShoulderPitchLink, RightShoulderPitchLink]
   mass: 2.99
-  principal_moments: [0.005026569297603343, 0.011118463325750927, 0.011889467376645733]
+  principal_moments: [0.00502657, 0.0111185, 0.0118895]
 - links: [LeftShoulderRollLink, RightShoulderRollLink]
   mass: 0.972
-  principal_moments: [0.0011266780085743883, 0.0025964226543925325, 0.0030206993370330824]
+  principal_moments: [0.00112668, 0.00259642, 0.0030207]
 - links: [LeftShoulderYawLink]
   mass: 2.91
-  principal_moments: [0.002936350755303602, 0.026558635989557555, 0.026891313255138875]
+  principal_moments: [0.00293635, 0.0265586, 0.0268913]
 - links: [LeftElbowPitchLink]
   mass: 0.45
-  principal_moments: [0.0004003291705504046, 0.0007184997207015404, 0.0007637711087480565]
+  principal_moments: [0.000400329, 0.0007185, 0.000763771]
 - links: [LeftWristYawLink, RightWristYawLink]
   mass: 1.547
-  principal_moments: [0.0015166907048181839, 0.003786140010013884, 0.004075369285167935]
+  principal_moments: [0.00151669, 0.00378614, 0.00407537]
 - links: [LeftWristRollLink]
   mass: 0.909
-  principal_moments: [0.00047133063920424525, 0.0004934306460988927, 0.0005164387146968626]
+  principal_moments: [0.000471331, 0.000493431, 0.000516439]
 - links: [LeftGripperYawLink, RightGripperYawLink]
   mass: 0.351
-  principal_moments: [0.0004263382471991593, 0.0006181009707913112, 0.0007092785830129489]
+  principal_moments: [0.000426338, 0.000618101, 0.000709279]
 - links: [NeckYawLink]
   mass: 1.141
-  principal_moments: [0.0009763300526939752, 0.007433139793453339, 0.007566696153852689]
+  principal_moments: [0.00097633, 0.00743314, 0.0075667]
 - links: [Head]
   mass: 1.677
-  principal_moments: [0.0044079231390487155, 0.007950637836617322, 0.008298791024333965]
+  principal_moments: [0.00440792, 0.00795064, 0.00829879]
 - links: [RightShoulderYawLink]
   mass: 2.91
-  principal_moments: [0.0029791433780065523, 0.024604825039679104, 0.024871531582314373]
+  principal_moments: [0.00297914, 0.0246048, 0.0248715]
 - links: [RightElbowPitchLink]
   mass: 0.45
-  principal_moments: [0.00033344785934373073, 0.0006469151273348183, 0.0006814370133214515]
+  principal_moments: [0.000333448, 0.000646915, 0.000681437]
 - links: [RightWristRollLink]
   mass: 0.909
-  principal_moments: [0.0005386314978599615, 0.0005593036615412819, 0.0006007648405987572]
+  principal_moments: [0.000538631, 0.000559304, 0.000600765]
 group:
   label: C1
   order: 1
@@ -170,7 +170,8 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14 (150% of its range); limit residual
+    1.5 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -200,7 +201,87 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LeftGripperYaw by 3.14, RightGripperYaw by 3.14;
+  reason: 'maps the joint limits outside their ranges: LeftGripperYaw by 3.14 (60% of its range), RightGripperYaw
+    by 3.14 (60% of its range); limit residual 0.6 > 0.1; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0261
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.000436
+    com: 0.000614
+    parameters: 0.214
+  diagnosis:
+  - source_link: Head
+    image_link: Head
+    quantity: CoM
+    source_value: '[0.03237, 0.003568, 0.007163] m'
+    image_value: '[0.03237, -0.003568, 0.007163] m'
+    relative: 0.214008
+    scaled: 0.00996743
+    scale: L
+  - source_link: LeftWristRollLink
+    image_link: RightWristRollLink
+    quantity: CoM
+    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
+    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
+    relative: 0.170207
+    scaled: 0.00247017
+    scale: L
+  - source_link: RightWristRollLink
+    image_link: LeftWristRollLink
+    quantity: CoM
+    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
+    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
+    relative: 0.145617
+    scaled: 0.00247017
+    scale: L
+  - source_link: RightElbowPitchLink
+    image_link: LeftElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0003922 kg m^2
+    image_value: izz 0.0004897 kg m^2
+    relative: 0.144123
+    scaled: 0.222918
+    scale: its largest entry
+  - source_link: LeftElbowPitchLink
+    image_link: RightElbowPitchLink
+    quantity: rotational inertia
+    source_value: izz 0.0004897 kg m^2
+    image_value: izz 0.0003922 kg m^2
+    relative: 0.128019
+    scaled: 0.195182
+    scale: its largest entry
+  - source_link: NeckYawLink
+    image_link: NeckYawLink
+    quantity: rotational inertia
+    source_value: iyz 0.0004369 kg m^2
+    image_value: iyz -0.0004369 kg m^2
+    relative: 0.117755
+    scaled: 0.167779
+    scale: its largest entry
+  - source_link: RightShoulderYawLink
+    image_link: LeftShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.0246 kg m^2
+    image_value: iyy 0.02655 kg m^2
+    relative: 0.100559
+    scaled: 0.141973
+    scale: its largest entry
+  - source_link: LeftShoulderYawLink
+    image_link: RightShoulderYawLink
+    quantity: rotational inertia
+    source_value: iyy 0.02655 kg m^2
+    image_value: iyy 0.0246 kg m^2
+    relative: 0.0931392
+    scaled: 0.131832
+    scale: its largest entry
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14 (150% of its range), LeftGripperYaw
+    by 3.14 (60% of its range), RightGripperYaw by 3.14 (60% of its range); limit residual 1.5 > 0.1;
     --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0261
@@ -216,7 +297,7 @@ rejected:
     quantity: CoM
     source_value: '[0.03237, 0.003568, 0.007163] m'
     image_value: '[0.03237, -0.003568, 0.007163] m'
-    relative: 0.214008267494344
+    relative: 0.214008
     scaled: 0.00996743
     scale: L
   - source_link: LeftWristRollLink
@@ -224,7 +305,7 @@ rejected:
     quantity: CoM
     source_value: '[4.053e-05, -0.01038, 0.0003553] m'
     image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.17020735260134418
+    relative: 0.170207
     scaled: 0.00247017
     scale: L
   - source_link: RightWristRollLink
@@ -232,7 +313,7 @@ rejected:
     quantity: CoM
     source_value: '[-4.81e-05, 0.01214, 0.000196] m'
     image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-    relative: 0.14561708981589544
+    relative: 0.145617
     scaled: 0.00247017
     scale: L
   - source_link: RightElbowPitchLink
@@ -240,7 +321,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.0003922 kg m^2
     image_value: izz 0.0004897 kg m^2
-    relative: 0.1441225640489734
+    relative: 0.144123
     scaled: 0.222918
     scale: its largest entry
   - source_link: LeftElbowPitchLink
@@ -248,7 +329,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.0004897 kg m^2
     image_value: izz 0.0003922 kg m^2
-    relative: 0.12801913334347365
+    relative: 0.128019
     scaled: 0.195182
     scale: its largest entry
   - source_link: NeckYawLink
@@ -256,7 +337,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz 0.0004369 kg m^2
     image_value: iyz -0.0004369 kg m^2
-    relative: 0.1177550407079219
+    relative: 0.117755
     scaled: 0.167779
     scale: its largest entry
   - source_link: RightShoulderYawLink
@@ -264,7 +345,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 0.0246 kg m^2
     image_value: iyy 0.02655 kg m^2
-    relative: 0.10055921697615865
+    relative: 0.100559
     scaled: 0.141973
     scale: its largest entry
   - source_link: LeftShoulderYawLink
@@ -272,86 +353,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 0.02655 kg m^2
     image_value: iyy 0.0246 kg m^2
-    relative: 0.09313916855741974
-    scaled: 0.131832
-    scale: its largest entry
-- name: s_yz
-  description: reflection through the yz-plane
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14, LeftGripperYaw by 3.14, RightGripperYaw
-    by 3.14; --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.0261
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.000436
-    com: 0.000614
-    parameters: 0.214
-  diagnosis:
-  - source_link: Head
-    image_link: Head
-    quantity: CoM
-    source_value: '[0.03237, 0.003568, 0.007163] m'
-    image_value: '[0.03237, -0.003568, 0.007163] m'
-    relative: 0.21400826749434412
-    scaled: 0.00996743
-    scale: L
-  - source_link: LeftWristRollLink
-    image_link: RightWristRollLink
-    quantity: CoM
-    source_value: '[4.053e-05, -0.01038, 0.0003553] m'
-    image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.1702073526013442
-    scaled: 0.00247017
-    scale: L
-  - source_link: RightWristRollLink
-    image_link: LeftWristRollLink
-    quantity: CoM
-    source_value: '[-4.81e-05, 0.01214, 0.000196] m'
-    image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-    relative: 0.14561708981589544
-    scaled: 0.00247017
-    scale: L
-  - source_link: RightElbowPitchLink
-    image_link: LeftElbowPitchLink
-    quantity: rotational inertia
-    source_value: izz 0.0003922 kg m^2
-    image_value: izz 0.0004897 kg m^2
-    relative: 0.14412256404897342
-    scaled: 0.222918
-    scale: its largest entry
-  - source_link: LeftElbowPitchLink
-    image_link: RightElbowPitchLink
-    quantity: rotational inertia
-    source_value: izz 0.0004897 kg m^2
-    image_value: izz 0.0003922 kg m^2
-    relative: 0.12801913334347367
-    scaled: 0.195182
-    scale: its largest entry
-  - source_link: NeckYawLink
-    image_link: NeckYawLink
-    quantity: rotational inertia
-    source_value: iyz 0.0004369 kg m^2
-    image_value: iyz -0.0004369 kg m^2
-    relative: 0.1177550407079219
-    scaled: 0.167779
-    scale: its largest entry
-  - source_link: RightShoulderYawLink
-    image_link: LeftShoulderYawLink
-    quantity: rotational inertia
-    source_value: iyy 0.0246 kg m^2
-    image_value: iyy 0.02655 kg m^2
-    relative: 0.10055921697615865
-    scaled: 0.141973
-    scale: its largest entry
-  - source_link: LeftShoulderYawLink
-    image_link: RightShoulderYawLink
-    quantity: rotational inertia
-    source_value: iyy 0.02655 kg m^2
-    image_value: iyy 0.0246 kg m^2
-    relative: 0.09313916855741974
+    relative: 0.0931392
     scaled: 0.131832
     scale: its largest entry
 - name: s_xy

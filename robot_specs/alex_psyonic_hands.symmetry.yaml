@@ -53,38 +53,24 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "LeftPsyonicAbilityBaseLink": principal moments 0.000266232, 0.00101148, 0.00140154
-      kg m^2 violate the triangle inequality I1 + I2 >= I3 (0.00127772 < 0.00140154), which every rigid
-      body satisfies; the body is negligible (0.2 kg is 0.42% of the robot''s 47.7 kg; errors start at
-      5%), so morphoid keeps it as written; recompute the inertia tensor', 'link "Left_thumb_base": principal
-      moments 0.000266232, 0.00101148, 0.00140154 kg m^2 violate the triangle inequality I1 + I2 >= I3
-      (0.00127772 < 0.00140154), which every rigid body satisfies; the body is negligible (0.4 kg is 0.84%
-      of the robot''s 47.7 kg; errors start at 5%), so morphoid keeps it as written; recompute the inertia
-      tensor', 'link "RightPsyonicAbilityBaseLink": principal moments 0.000266232, 0.00101148, 0.00140154
-      kg m^2 violate the triangle inequality I1 + I2 >= I3 (0.00127772 < 0.00140154), which every rigid
-      body satisfies; the body is negligible (0.2 kg is 0.42% of the robot''s 47.7 kg; errors start at
-      5%), so morphoid keeps it as written; recompute the inertia tensor', 'link "Right_thumb_base": principal
+  warnings: ['3 links (LeftPsyonicAbilityBaseLink, RightPsyonicAbilityBaseLink, Right_thumb_base): principal
       moments 0.000266232, 0.00101148, 0.00140154 kg m^2 violate the triangle inequality I1 + I2 >= I3
       (0.00127772 < 0.00140154), which every rigid body satisfies; the body is negligible (0.2 kg is 0.42%
       of the robot''s 47.7 kg; errors start at 5%), so morphoid keeps it as written; recompute the inertia
-      tensor', 'joint "Left_index_q2": <mimic> names joint "index_q1" which does not exist (did you mean
-      "Left_index_q1" or "Right_index_q1" or "Left_index_q2"); pinocchio ignores the mimic, and so does
-      morphoid; fix the mimic joint', 'joint "Left_middle_q2": <mimic> names joint "middle_q1" which does
-      not exist (did you mean "Left_middle_q1" or "Right_middle_q1" or "Left_middle_q2"); pinocchio ignores
-      the mimic, and so does morphoid; fix the mimic joint', 'joint "Left_ring_q2": <mimic> names joint
+      tensor', 'link "Left_thumb_base": principal moments 0.000266232, 0.00101148, 0.00140154 kg m^2 violate
+      the triangle inequality I1 + I2 >= I3 (0.00127772 < 0.00140154), which every rigid body satisfies;
+      the body is negligible (0.4 kg is 0.84% of the robot''s 47.7 kg; errors start at 5%), so morphoid
+      keeps it as written; recompute the inertia tensor', '2 joints (Left_index_q2, Right_index_q2): <mimic>
+      names joint "index_q1" which does not exist (did you mean "Left_index_q1" or "Right_index_q1" or
+      "Left_index_q2"); pinocchio ignores the mimic, and so does morphoid; fix the mimic joint', '2 joints
+      (Left_middle_q2, Right_middle_q2): <mimic> names joint "middle_q1" which does not exist (did you
+      mean "Left_middle_q1" or "Right_middle_q1" or "Left_middle_q2"); pinocchio ignores the mimic, and
+      so does morphoid; fix the mimic joint', '2 joints (Left_ring_q2, Right_ring_q2): <mimic> names joint
       "ring_q1" which does not exist (did you mean "Left_ring_q1" or "Right_ring_q1" or "Left_ring_q2");
-      pinocchio ignores the mimic, and so does morphoid; fix the mimic joint', 'joint "Left_pinky_q2":
-      <mimic> names joint "pinky_q1" which does not exist (did you mean "Left_pinky_q1" or "Right_pinky_q1"
-      or "Left_pinky_q2"); pinocchio ignores the mimic, and so does morphoid; fix the mimic joint', 'joint
-      "Right_index_q2": <mimic> names joint "index_q1" which does not exist (did you mean "Left_index_q1"
-      or "Right_index_q1" or "Left_index_q2"); pinocchio ignores the mimic, and so does morphoid; fix
-      the mimic joint', 'joint "Right_middle_q2": <mimic> names joint "middle_q1" which does not exist
-      (did you mean "Left_middle_q1" or "Right_middle_q1" or "Left_middle_q2"); pinocchio ignores the
-      mimic, and so does morphoid; fix the mimic joint', 'joint "Right_ring_q2": <mimic> names joint "ring_q1"
-      which does not exist (did you mean "Left_ring_q1" or "Right_ring_q1" or "Left_ring_q2"); pinocchio
-      ignores the mimic, and so does morphoid; fix the mimic joint', 'joint "Right_pinky_q2": <mimic>
-      names joint "pinky_q1" which does not exist (did you mean "Left_pinky_q1" or "Right_pinky_q1" or
-      "Left_pinky_q2"); pinocchio ignores the mimic, and so does morphoid; fix the mimic joint']
+      pinocchio ignores the mimic, and so does morphoid; fix the mimic joint', '2 joints (Left_pinky_q2,
+      Right_pinky_q2): <mimic> names joint "pinky_q1" which does not exist (did you mean "Left_pinky_q1"
+      or "Right_pinky_q1" or "Left_pinky_q2"); pinocchio ignores the mimic, and so does morphoid; fix
+      the mimic joint']
 branches:
 - label: b1
   dof: 39
@@ -92,69 +78,69 @@ branches:
 body_classes:
 - links: [Pelvis]
   mass: 4.074
-  principal_moments: [0.01001260239607575, 0.015378702960860614, 0.016222944643063626]
+  principal_moments: [0.0100126, 0.0153787, 0.0162229]
 - links: [SpineYawLink]
   mass: 1.839
-  principal_moments: [0.004789681943767764, 0.007162111980797522, 0.00760718507543471]
+  principal_moments: [0.00478968, 0.00716211, 0.00760719]
 - links: [SpineRollLink]
   mass: 0.235
-  principal_moments: [0.00014802898132273452, 0.0001876533155188447, 0.00019589670315842093]
+  principal_moments: [0.000148029, 0.000187653, 0.000195897]
 - links: [Torso]
   mass: 17.574
-  principal_moments: [0.15345802020297453, 0.15870076734416097, 0.24726173045286437]
+  principal_moments: [0.153458, 0.158701, 0.247262]
 - links: [LeftShoulderPitchLink, RightShoulderPitchLink]
   mass: 2.99
-  principal_moments: [0.005026569297603343, 0.011118463325750927, 0.011889467376645733]
+  principal_moments: [0.00502657, 0.0111185, 0.0118895]
 - links: [LeftShoulderRollLink, RightShoulderRollLink]
   mass: 0.972
-  principal_moments: [0.0011266780085743883, 0.0025964226543925325, 0.0030206993370330824]
+  principal_moments: [0.00112668, 0.00259642, 0.0030207]
 - links: [LeftShoulderYawLink]
   mass: 2.91
-  principal_moments: [0.002936350755303602, 0.026558635989557555, 0.026891313255138875]
+  principal_moments: [0.00293635, 0.0265586, 0.0268913]
 - links: [LeftElbowPitchLink]
   mass: 0.45
-  principal_moments: [0.0004003291705504046, 0.0007184997207015404, 0.0007637711087480565]
+  principal_moments: [0.000400329, 0.0007185, 0.000763771]
 - links: [LeftWristYawLink, RightWristYawLink]
   mass: 1.547
-  principal_moments: [0.0015166907048181839, 0.003786140010013884, 0.004075369285167935]
+  principal_moments: [0.00151669, 0.00378614, 0.00407537]
 - links: [LeftWristRollLink]
   mass: 0.909
-  principal_moments: [0.00047133063920424525, 0.0004934306460988927, 0.0005164387146968626]
+  principal_moments: [0.000471331, 0.000493431, 0.000516439]
 - links: [LeftGripperYawLink]
   mass: 0.851
-  principal_moments: [0.0008189013531368964, 0.002899250380015052, 0.0033070102000921356]
+  principal_moments: [0.000818901, 0.00289925, 0.00330701]
 - links: [Left_index_L1, Left_middle_L1, Left_pinky_L1, Left_ring_L1, Right_index_L1, Right_middle_L1,
     Right_pinky_L1, Right_ring_L1]
   mass: 0.00635888
-  principal_moments: [2.9643184512483866e-07, 3.6960129905070815e-06, 3.817645464368084e-06]
+  principal_moments: [2.96432e-07, 3.69601e-06, 3.81765e-06]
 - links: [Left_index_L2, Left_middle_L2, Left_pinky_L2, Left_ring_L2, Right_index_L2, Right_middle_L2,
     Right_pinky_L2, Right_ring_L2]
   mass: 0.00645
-  principal_moments: [1.7139139886839606e-07, 2.635526467608146e-06, 2.6464521335234624e-06]
+  principal_moments: [1.71391e-07, 2.63553e-06, 2.64645e-06]
 - links: [Left_thumb_L1, Right_thumb_L1]
   mass: 0.00268342
-  principal_moments: [1.1440863996043884e-07, 7.427177191894852e-07, 8.147951808500764e-07]
+  principal_moments: [1.14409e-07, 7.42718e-07, 8.14795e-07]
 - links: [Left_thumb_L2, Right_thumb_L2]
   mass: 0.0055
-  principal_moments: [2.8785503972911166e-06, 1.7089164018176497e-05, 1.8020743784532425e-05]
+  principal_moments: [2.87855e-06, 1.70892e-05, 1.80207e-05]
 - links: [NeckYawLink]
   mass: 1.141
-  principal_moments: [0.0009763300526939752, 0.007433139793453339, 0.007566696153852689]
+  principal_moments: [0.00097633, 0.00743314, 0.0075667]
 - links: [Head]
   mass: 1.677
-  principal_moments: [0.0044079231390487155, 0.007950637836617322, 0.008298791024333965]
+  principal_moments: [0.00440792, 0.00795064, 0.00829879]
 - links: [RightShoulderYawLink]
   mass: 2.91
-  principal_moments: [0.0029791433780065523, 0.024604825039679104, 0.024871531582314373]
+  principal_moments: [0.00297914, 0.0246048, 0.0248715]
 - links: [RightElbowPitchLink]
   mass: 0.45
-  principal_moments: [0.00033344785934373073, 0.0006469151273348183, 0.0006814370133214515]
+  principal_moments: [0.000333448, 0.000646915, 0.000681437]
 - links: [RightWristRollLink]
   mass: 0.909
-  principal_moments: [0.0005386314978599615, 0.0005593036615412819, 0.0006007648405987572]
+  principal_moments: [0.000538631, 0.000559304, 0.000600765]
 - links: [RightGripperYawLink]
   mass: 0.651
-  principal_moments: [0.0008945335819482376, 0.0031226693920247905, 0.003603737432367927]
+  principal_moments: [0.000894534, 0.00312267, 0.00360374]
 group:
   label: C1
   order: 1
@@ -249,13 +235,6 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
-- tol: 0.177
-  label: C2
-  order: 2
-  point_group: Cs
-  elements: [e, s_xz]
-  keeps_gravity: true
-  broken_by: RightPsyonicAbilityBaseLink mass (s_xz)
 continuous_symmetry:
   group: SO(2)
   joint: SpineYaw
@@ -268,7 +247,8 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14 (150% of its range); limit residual
+    1.5 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -298,7 +278,8 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: SpineYaw by 3.14 (150% of its range); limit residual
+    1.5 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.177
     momentum_linear: 0.0
@@ -323,7 +304,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02242, -0.000158, -0.05659] m'
     image_value: '[0.04638, 0.003596, -0.09092] m'
-    relative: 0.6906525513701014
+    relative: 0.690653
     scaled: 0.0587171
     scale: L
     test: mass_matrix_js
@@ -341,7 +322,7 @@ rejected:
     quantity: CoM
     source_value: '[0.03002, 0.005595, -0.02204] m'
     image_value: '[0.03002, 0.005595, -0.03034] m'
-    relative: 0.22040190811834326
+    relative: 0.220402
     scaled: 0.0115945
     scale: L
   - source_link: Head
@@ -349,7 +330,7 @@ rejected:
     quantity: CoM
     source_value: '[0.03237, 0.003568, 0.007163] m'
     image_value: '[0.03237, -0.003568, 0.007163] m'
-    relative: 0.21400826749434412
+    relative: 0.214008
     scaled: 0.00996743
     scale: L
   - source_link: Right_thumb_L2
@@ -357,7 +338,7 @@ rejected:
     quantity: CoM
     source_value: '[0.03002, 0.005595, 0.03034] m'
     image_value: '[0.03002, 0.005595, 0.02204] m'
-    relative: 0.19281799256596532
+    relative: 0.192818
     scaled: 0.0115945
     scale: L
   - source_link: LeftWristRollLink
@@ -365,7 +346,7 @@ rejected:
     quantity: CoM
     source_value: '[4.053e-05, -0.01038, 0.0003553] m'
     image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.1702073526013442
+    relative: 0.170207
     scaled: 0.00247017
     scale: L
   - source_link: RightWristRollLink
@@ -373,7 +354,7 @@ rejected:
     quantity: CoM
     source_value: '[-4.81e-05, 0.01214, 0.000196] m'
     image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-    relative: 0.14561708981589544
+    relative: 0.145617
     scaled: 0.00247017
     scale: L
   - source_link: RightElbowPitchLink
@@ -381,7 +362,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.0003922 kg m^2
     image_value: izz 0.0004897 kg m^2
-    relative: 0.14412256404897342
+    relative: 0.144123
     scaled: 0.222918
     scale: its largest entry
   - source_link: LeftElbowPitchLink
@@ -389,7 +370,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.0004897 kg m^2
     image_value: izz 0.0003922 kg m^2
-    relative: 0.12801913334347367
+    relative: 0.128019
     scaled: 0.195182
     scale: its largest entry
   - source_link: NeckYawLink
@@ -397,7 +378,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz 0.0004369 kg m^2
     image_value: iyz -0.0004369 kg m^2
-    relative: 0.1177550407079219
+    relative: 0.117755
     scaled: 0.167779
     scale: its largest entry
   - source_link: RightShoulderYawLink
@@ -405,7 +386,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 0.0246 kg m^2
     image_value: iyy 0.02655 kg m^2
-    relative: 0.10055921697615865
+    relative: 0.100559
     scaled: 0.141973
     scale: its largest entry
   - source_link: LeftShoulderYawLink
@@ -413,7 +394,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 0.02655 kg m^2
     image_value: iyy 0.0246 kg m^2
-    relative: 0.09313916855741974
+    relative: 0.0931392
     scaled: 0.131832
     scale: its largest entry
   - source_link: Right_thumb_L1
@@ -421,7 +402,7 @@ rejected:
     quantity: CoM
     source_value: '[0.01461, -0.001891, -0.08334] m'
     image_value: '[0.01461, -0.001891, -0.08957] m'
-    relative: 0.07362518004129101
+    relative: 0.0736252
     scaled: 0.00870344
     scale: L
 - name: s_xy
@@ -469,7 +450,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02242, -0.000158, -0.05659] m'
     image_value: '[0.04638, 0.003596, -0.09092] m'
-    relative: 0.6906525513701013
+    relative: 0.690653
     scaled: 0.0587171
     scale: L
     test: mass_matrix_js
@@ -487,7 +468,7 @@ rejected:
     quantity: CoM
     source_value: '[0.03002, 0.005595, -0.02204] m'
     image_value: '[0.03002, 0.005595, -0.03034] m'
-    relative: 0.22040190811834326
+    relative: 0.220402
     scaled: 0.0115945
     scale: L
   - source_link: Head
@@ -495,7 +476,7 @@ rejected:
     quantity: CoM
     source_value: '[0.03237, 0.003568, 0.007163] m'
     image_value: '[0.03237, -0.003568, 0.007163] m'
-    relative: 0.214008267494344
+    relative: 0.214008
     scaled: 0.00996743
     scale: L
   - source_link: Right_thumb_L2
@@ -503,7 +484,7 @@ rejected:
     quantity: CoM
     source_value: '[0.03002, 0.005595, 0.03034] m'
     image_value: '[0.03002, 0.005595, 0.02204] m'
-    relative: 0.19281799256596538
+    relative: 0.192818
     scaled: 0.0115945
     scale: L
   - source_link: LeftWristRollLink
@@ -511,7 +492,7 @@ rejected:
     quantity: CoM
     source_value: '[4.053e-05, -0.01038, 0.0003553] m'
     image_value: '[-4.81e-05, -0.01214, 0.000196] m'
-    relative: 0.17020735260134418
+    relative: 0.170207
     scaled: 0.00247017
     scale: L
   - source_link: RightWristRollLink
@@ -519,7 +500,7 @@ rejected:
     quantity: CoM
     source_value: '[-4.81e-05, 0.01214, 0.000196] m'
     image_value: '[4.053e-05, 0.01038, 0.0003553] m'
-    relative: 0.14561708981589544
+    relative: 0.145617
     scaled: 0.00247017
     scale: L
   - source_link: RightElbowPitchLink
@@ -527,7 +508,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.0003922 kg m^2
     image_value: izz 0.0004897 kg m^2
-    relative: 0.1441225640489734
+    relative: 0.144123
     scaled: 0.222918
     scale: its largest entry
   - source_link: LeftElbowPitchLink
@@ -535,7 +516,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.0004897 kg m^2
     image_value: izz 0.0003922 kg m^2
-    relative: 0.12801913334347365
+    relative: 0.128019
     scaled: 0.195182
     scale: its largest entry
   - source_link: NeckYawLink
@@ -543,7 +524,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz 0.0004369 kg m^2
     image_value: iyz -0.0004369 kg m^2
-    relative: 0.1177550407079219
+    relative: 0.117755
     scaled: 0.167779
     scale: its largest entry
   - source_link: RightShoulderYawLink
@@ -551,7 +532,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 0.0246 kg m^2
     image_value: iyy 0.02655 kg m^2
-    relative: 0.10055921697615865
+    relative: 0.100559
     scaled: 0.141973
     scale: its largest entry
   - source_link: LeftShoulderYawLink
@@ -559,7 +540,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 0.02655 kg m^2
     image_value: iyy 0.0246 kg m^2
-    relative: 0.09313916855741974
+    relative: 0.0931392
     scaled: 0.131832
     scale: its largest entry
   - source_link: Right_thumb_L1
@@ -567,7 +548,7 @@ rejected:
     quantity: CoM
     source_value: '[0.01461, -0.001891, -0.08334] m'
     image_value: '[0.01461, -0.001891, -0.08957] m'
-    relative: 0.07362518004129101
+    relative: 0.0736252
     scaled: 0.00870344
     scale: L
 artifacts:

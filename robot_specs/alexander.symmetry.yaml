@@ -38,31 +38,31 @@ branches:
 body_classes:
 - links: [PELVIS_LINK]
   mass: 7.7
-  principal_moments: [0.02778716660383687, 0.04197203539738255, 0.048643932578780594]
+  principal_moments: [0.0277872, 0.041972, 0.0486439]
 - links: [LEFT_HIP_X_LINK, RIGHT_HIP_X_LINK]
   mass: 1.933
-  principal_moments: [0.0034632764455064255, 0.004381747100683366, 0.004908913882810209]
+  principal_moments: [0.00346328, 0.00438175, 0.00490891]
 - links: [LEFT_HIP_Z_LINK, RIGHT_HIP_Z_LINK]
   mass: 0.777
-  principal_moments: [0.002279103099830487, 0.003343293046327139, 0.0041911379628423754]
+  principal_moments: [0.0022791, 0.00334329, 0.00419114]
 - links: [LEFT_THIGH, RIGHT_THIGH]
   mass: 8.2
-  principal_moments: [0.028033620046533328, 0.0993546965301038, 0.1032796725633629]
+  principal_moments: [0.0280336, 0.0993547, 0.10328]
 - links: [LEFT_SHIN]
   mass: 7.4
-  principal_moments: [0.020377980664615405, 0.11931519456120916, 0.12342409057417554]
+  principal_moments: [0.020378, 0.119315, 0.123424]
 - links: [LEFT_ANKLE_Y_LINK, RIGHT_ANKLE_Y_LINK]
   mass: 0.04972436486
-  principal_moments: [7.036422095614909e-06, 1.7078598731127348e-05, 1.824148083325774e-05]
+  principal_moments: [7.03642e-06, 1.70786e-05, 1.82415e-05]
 - links: [LEFT_FOOT, RIGHT_FOOT]
   mass: 1.264275635
-  principal_moments: [0.0012478951792436546, 0.003796901673522954, 0.004050468556233388]
+  principal_moments: [0.0012479, 0.0037969, 0.00405047]
 - links: [RIGHT_SHIN]
   mass: 7.4
-  principal_moments: [0.020057975317024, 0.11783009852343512, 0.12155357163954086]
+  principal_moments: [0.020058, 0.11783, 0.121554]
 - links: [TORSO_LINK]
   mass: 2.13269743
-  principal_moments: [0.016010460878089234, 0.034463961660965596, 0.03973948966094516]
+  principal_moments: [0.0160105, 0.034464, 0.0397395]
 group:
   label: C2
   order: 2
@@ -136,7 +136,7 @@ group:
       quantity: rotational inertia
       source_value: iyy 0.1233 kg m^2
       image_value: iyy 0.1214 kg m^2
-      relative: 0.015352119245358876
+      relative: 0.0153521
       scaled: 0.0215266
       scale: its largest entry
       test: mass_matrix_js

@@ -30,20 +30,14 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "link_11.0": principal moments 2.30064e-06, 3.48527e-06, 7.2659e-06 kg m^2 violate
-      the triangle inequality I1 + I2 >= I3 (5.78591e-06 < 7.2659e-06), which every rigid body satisfies;
-      the body is negligible (0.0096 kg is 1% of the robot''s 0.955 kg; errors start at 5%), so morphoid
-      keeps it as written; recompute the inertia tensor', 'link "link_7.0": principal moments 2.30064e-06,
-      3.48527e-06, 7.2659e-06 kg m^2 violate the triangle inequality I1 + I2 >= I3 (5.78591e-06 < 7.2659e-06),
-      which every rigid body satisfies; the body is negligible (0.0096 kg is 1% of the robot''s 0.955
-      kg; errors start at 5%), so morphoid keeps it as written; recompute the inertia tensor', 'link "link_3.0":
-      principal moments 2.30064e-06, 3.48527e-06, 7.2659e-06 kg m^2 violate the triangle inequality I1
-      + I2 >= I3 (5.78591e-06 < 7.2659e-06), which every rigid body satisfies; the body is negligible
-      (0.0096 kg is 1% of the robot''s 0.955 kg; errors start at 5%), so morphoid keeps it as written;
-      recompute the inertia tensor', 'link "link_15.0": principal moments 8.23673e-06, 2.78621e-05, 4.44951e-05
-      kg m^2 violate the triangle inequality I1 + I2 >= I3 (3.60988e-05 < 4.44951e-05), which every rigid
-      body satisfies; the body is negligible (0.0388 kg is 4.1% of the robot''s 0.955 kg; errors start
-      at 5%), so morphoid keeps it as written; recompute the inertia tensor']
+  warnings: ['3 links (link_11.0, link_7.0, link_3.0): principal moments 2.30064e-06, 3.48527e-06, 7.2659e-06
+      kg m^2 violate the triangle inequality I1 + I2 >= I3 (5.78591e-06 < 7.2659e-06), which every rigid
+      body satisfies; the body is negligible (0.0096 kg is 1% of the robot''s 0.955 kg; errors start at
+      5%), so morphoid keeps it as written; recompute the inertia tensor', 'link "link_15.0": principal
+      moments 8.23673e-06, 2.78621e-05, 4.44951e-05 kg m^2 violate the triangle inequality I1 + I2 >=
+      I3 (3.60988e-05 < 4.44951e-05), which every rigid body satisfies; the body is negligible (0.0388
+      kg is 4.1% of the robot''s 0.955 kg; errors start at 5%), so morphoid keeps it as written; recompute
+      the inertia tensor']
 branches:
 - label: b1
   dof: 4
@@ -54,28 +48,28 @@ body_classes:
   principal_moments: [0.0001, 0.0001, 0.0001]
 - links: [link_0.0, link_4.0, link_8.0]
   mass: 0.0119
-  principal_moments: [6.476773333330001e-07, 1.0166665833299998e-06, 1.01666658333e-06]
+  principal_moments: [6.47677e-07, 1.01667e-06, 1.01667e-06]
 - links: [link_1.0, link_5.0, link_9.0]
   mass: 0.065
-  principal_moments: [1.8228449393393892e-05, 7.632537251517196e-05, 9.455382090856594e-05]
+  principal_moments: [1.82284e-05, 7.63254e-05, 9.45538e-05]
 - links: [link_2.0, link_6.0, link_10.0]
   mass: 0.0355
-  principal_moments: [1.0156913070659397e-05, 2.419772369286205e-05, 3.4354635763521455e-05]
+  principal_moments: [1.01569e-05, 2.41977e-05, 3.43546e-05]
 - links: [link_3.0, link_7.0, link_11.0]
   mass: 0.0264
-  principal_moments: [4.8041344116711015e-06, 8.269956246640607e-06, 1.1591936978051922e-05]
+  principal_moments: [4.80413e-06, 8.26996e-06, 1.15919e-05]
 - links: [link_12.0]
   mass: 0.0176
-  principal_moments: [1.106992092901398e-05, 1.6436264301134015e-05, 2.7506184230148e-05]
+  principal_moments: [1.10699e-05, 1.64363e-05, 2.75062e-05]
 - links: [link_13.0]
   mass: 0.0119
-  principal_moments: [2.9293508311875326e-06, 3.762006592162533e-06, 6.6913564233500745e-06]
+  principal_moments: [2.92935e-06, 3.76201e-06, 6.69136e-06]
 - links: [link_14.0]
   mass: 0.038
-  principal_moments: [1.068532568529379e-05, 4.108973454798479e-05, 5.177505923327853e-05]
+  principal_moments: [1.06853e-05, 4.10897e-05, 5.17751e-05]
 - links: [link_15.0]
   mass: 0.0556
-  principal_moments: [2.3849053744612545e-05, 4.046357174460017e-05, 6.113965693761249e-05]
+  principal_moments: [2.38491e-05, 4.04636e-05, 6.11397e-05]
 group:
   label: C1
   order: 1

@@ -26,10 +26,10 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
-      inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
-      (1e-06 kg is under 0.01% of the robot''s 30.5 kg; errors start at 5%), so morphoid keeps it as written;
-      recompute the inertia tensor']
+  warnings: ['link "base": principal moments 0, 0, 3e-06 kg m^2 (an inertia about one axis only) violate
+      the triangle inequality I1 + I2 >= I3 (0 < 3e-06), which every rigid body satisfies; the body is
+      negligible (1e-06 kg is under 0.01% of the robot''s 30.5 kg; errors start at 5%), so morphoid keeps
+      it as written; recompute the inertia tensor']
 branches:
 - label: b1
   dof: 3
@@ -37,16 +37,16 @@ branches:
 body_classes:
 - links: [base]
   mass: 16.843508758000002
-  principal_moments: [0.2184787555617908, 0.6242574097378104, 0.6406339603404176]
+  principal_moments: [0.218479, 0.624257, 0.640634]
 - links: [LF_HIP, LH_HIP, RF_HIP, RH_HIP]
   mass: 1.42462064
-  principal_moments: [0.001977582982614994, 0.0023024880410333036, 0.0024334107857217034]
+  principal_moments: [0.00197758, 0.00230249, 0.00243341]
 - links: [LF_THIGH, LH_THIGH, RF_THIGH, RH_THIGH]
   mass: 1.634976467
-  principal_moments: [0.0022830178320809333, 0.012042684679451169, 0.012269681468077895]
+  principal_moments: [0.00228302, 0.0120427, 0.0122697]
 - links: [LF_SHANK, LH_SHANK, RF_SHANK, RH_SHANK]
   mass: 0.34837506900000004
-  principal_moments: [0.0006750260343047621, 0.007237827583719599, 0.00777338916897517]
+  principal_moments: [0.000675026, 0.00723783, 0.00777339]
 group:
   label: C2xC2
   order: 4
@@ -105,7 +105,7 @@ group:
     limit_violations: []
     residuals:
       mass_matrix_js: 2.97e-09
-      momentum_linear: 8.08e-10
+      momentum_linear: 0.0
       momentum_angular: 0.00784
       composite_inertia: 0.00359
       gravity_torque: 0.00346
@@ -117,7 +117,7 @@ group:
       quantity: CoM
       source_value: '[0.001961, -0.001413, 0.05021] m'
       image_value: '[-0.001961, -0.001413, 0.05021] m'
-      relative: 0.07800847986492733
+      relative: 0.0780085
       scaled: 0.00666438
       scale: L
       test: momentum_angular
@@ -127,7 +127,7 @@ group:
       quantity: CoM
       source_value: '[-0.038, 0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
-      relative: 0.3843991912329785
+      relative: 0.384399
       scaled: 0.129171
       scale: L
     link_residuals:
@@ -135,20 +135,20 @@ group:
         0.0, 0.0]
       LF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      LF_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       LH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      LH_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       RF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      RF_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       RH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 9.18441e-09, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      RH_SHANK: [0.0, 5.88541e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.18441e-09, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
     branch_permutations:
       b1: [1, 0, 3, 2]
   - name: s_xz
@@ -165,7 +165,7 @@ group:
     limit_violations: []
     residuals:
       mass_matrix_js: 2.84e-09
-      momentum_linear: 8.51e-10
+      momentum_linear: 0.0
       momentum_angular: 0.00501
       composite_inertia: 0.00271
       gravity_torque: 0.0023
@@ -177,7 +177,7 @@ group:
       quantity: CoM
       source_value: '[-0.001961, 0.001413, 0.05021] m'
       image_value: '[-0.001961, -0.001413, 0.05021] m'
-      relative: 0.056230395794110696
+      relative: 0.0562304
       scaled: 0.00480385
       scale: L
       test: momentum_angular
@@ -187,7 +187,7 @@ group:
       quantity: CoM
       source_value: '[0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
-      relative: 0.6317297234868291
+      relative: 0.63173
       scaled: 0.212282
       scale: L
     link_residuals:
@@ -195,20 +195,20 @@ group:
         0.0]
       LF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      LF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.55251e-08, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       LH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      LH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.55251e-08, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       RF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      RF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.55251e-08, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       RH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      RH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.55251e-08, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
   - name: r180_z
@@ -237,7 +237,7 @@ group:
       quantity: CoM
       source_value: '[0.001961, 0.001413, 0.05021] m'
       image_value: '[-0.001961, -0.001413, 0.05021] m'
-      relative: 0.09616226048715326
+      relative: 0.0961623
       scaled: 0.00821529
       scale: L
       test: momentum_angular
@@ -247,7 +247,7 @@ group:
       quantity: CoM
       source_value: '[-0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
-      relative: 0.7394898118008886
+      relative: 0.73949
       scaled: 0.248493
       scale: L
     link_residuals:
@@ -320,7 +320,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.001961, -0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
-    relative: 1.9976868672687422
+    relative: 1.99769
     scaled: 0.170665
     scale: L
     test: momentum_angular
@@ -330,7 +330,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1, 0.13, -0.2443] m'
     image_value: '[-0.1, 0.13, -0.2443] m'
-    relative: 0.6796086614374606
+    relative: 0.679609
     scaled: 0.339923
     scale: L
     test: momentum_angular
@@ -340,7 +340,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1, -0.13, -0.2443] m'
     image_value: '[-0.1, -0.13, -0.2443] m'
-    relative: 0.6796086584341665
+    relative: 0.679609
     scaled: 0.339923
     scale: L
     test: momentum_angular
@@ -350,7 +350,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.1, -0.13, -0.2443] m'
     image_value: '[0.1, -0.13, -0.2443] m'
-    relative: 0.6796086480224861
+    relative: 0.679609
     scaled: 0.339923
     scale: L
     test: momentum_angular
@@ -360,7 +360,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.1, 0.13, -0.2443] m'
     image_value: '[0.1, 0.13, -0.2443] m'
-    relative: 0.6796086510257803
+    relative: 0.679609
     scaled: 0.339923
     scale: L
 - name: r180_y
@@ -382,7 +382,7 @@ rejected:
     quantity: CoM
     source_value: '[0.001961, -0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
-    relative: 1.9992093793769672
+    relative: 1.99921
     scaled: 0.170796
     scale: L
     test: momentum_angular
@@ -392,7 +392,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1, 0.13, -0.2443] m'
     image_value: '[-0.1, 0.13, -0.2443] m'
-    relative: 0.679608656911191
+    relative: 0.679609
     scaled: 0.339923
     scale: L
     test: momentum_angular
@@ -402,7 +402,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1, -0.13, -0.2443] m'
     image_value: '[-0.1, -0.13, -0.2443] m'
-    relative: 0.6796086539078969
+    relative: 0.679609
     scaled: 0.339923
     scale: L
     test: momentum_angular
@@ -412,7 +412,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.1, 0.13, -0.2443] m'
     image_value: '[0.1, 0.13, -0.2443] m'
-    relative: 0.6796086555520499
+    relative: 0.679609
     scaled: 0.339923
     scale: L
   - source_link: RH_ADAPTER
@@ -420,7 +420,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.1, -0.13, -0.2443] m'
     image_value: '[0.1, -0.13, -0.2443] m'
-    relative: 0.6796086525487557
+    relative: 0.679609
     scaled: 0.339923
     scale: L
 - name: r180_x
@@ -442,7 +442,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.001961, 0.001413, -0.05021] m'
     image_value: '[-0.001961, -0.001413, 0.05021] m'
-    relative: 1.9984780902149424
+    relative: 1.99848
     scaled: 0.170733
     scale: L
     test: momentum_angular
@@ -452,7 +452,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1, -0.13, -0.2443] m'
     image_value: '[-0.1, -0.13, -0.2443] m'
-    relative: 0.6796086614374607
+    relative: 0.679609
     scaled: 0.339923
     scale: L
     test: momentum_angular
@@ -462,7 +462,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.1, -0.13, -0.2443] m'
     image_value: '[0.1, -0.13, -0.2443] m'
-    relative: 0.6796086510257804
+    relative: 0.679609
     scaled: 0.339923
     scale: L
     test: momentum_angular
@@ -472,25 +472,25 @@ rejected:
     quantity: CoM
     source_value: '[-0.003898, -0.09523, -0.2146] m'
     image_value: '[0.003898, -0.09523, -0.2146] m'
-    relative: 0.03320296958278054
+    relative: 0.033203
     scaled: 0.0132501
     scale: L
     test: momentum_angular
     contribution: 0.0599
-  - source_link: RH_ADAPTER
-    image_link: LH_ADAPTER
-    quantity: CoM
-    source_value: '[0.1, 0.13, -0.2443] m'
-    image_value: '[-0.1, 0.13, -0.2443] m'
-    relative: 0.6796086584341666
-    scaled: 0.339923
-    scale: L
   - source_link: RF_ADAPTER
     image_link: LF_ADAPTER
     quantity: CoM
     source_value: '[-0.1, 0.13, -0.2443] m'
     image_value: '[0.1, 0.13, -0.2443] m'
-    relative: 0.6796086480224861
+    relative: 0.679609
+    scaled: 0.339923
+    scale: L
+  - source_link: RH_ADAPTER
+    image_link: LH_ADAPTER
+    quantity: CoM
+    source_value: '[0.1, 0.13, -0.2443] m'
+    image_value: '[-0.1, 0.13, -0.2443] m'
+    relative: 0.679609
     scaled: 0.339923
     scale: L
 - name: i
@@ -522,7 +522,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.1, -0.13, -0.2443] m'
     image_value: '[0.1, -0.13, -0.2443] m'
-    relative: 0.67960865555205
+    relative: 0.679609
     scaled: 0.339923
     scale: L
     test: momentum_angular
@@ -532,7 +532,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1, -0.13, -0.2443] m'
     image_value: '[-0.1, -0.13, -0.2443] m'
-    relative: 0.6796086569111911
+    relative: 0.679609
     scaled: 0.339923
     scale: L
     test: momentum_angular
@@ -542,7 +542,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1, 0.13, -0.2443] m'
     image_value: '[-0.1, 0.13, -0.2443] m'
-    relative: 0.679608653907897
+    relative: 0.679609
     scaled: 0.339923
     scale: L
   - source_link: RH_ADAPTER
@@ -550,7 +550,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.1, 0.13, -0.2443] m'
     image_value: '[0.1, 0.13, -0.2443] m'
-    relative: 0.6796086525487558
+    relative: 0.679609
     scaled: 0.339923
     scale: L
 artifacts:

@@ -32,10 +32,10 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
-      inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
-      (1e-06 kg is under 0.01% of the robot''s 35.7 kg; errors start at 5%), so morphoid keeps it as written;
-      recompute the inertia tensor']
+  warnings: ['link "base": principal moments 0, 0, 3e-06 kg m^2 (an inertia about one axis only) violate
+      the triangle inequality I1 + I2 >= I3 (0 < 3e-06), which every rigid body satisfies; the body is
+      negligible (1e-06 kg is under 0.01% of the robot''s 35.7 kg; errors start at 5%), so morphoid keeps
+      it as written; recompute the inertia tensor']
 branches:
 - label: b1
   dof: 3
@@ -46,31 +46,31 @@ branches:
 body_classes:
 - links: [base]
   mass: 17.690448758
-  principal_moments: [0.22660599956063351, 0.7011859859991066, 0.7251875822605448]
+  principal_moments: [0.226606, 0.701186, 0.725188]
 - links: [LF_HIP, LH_HIP, RF_HIP, RH_HIP]
   mass: 1.42462064
-  principal_moments: [0.001977582982614994, 0.0023024880410333036, 0.0024334107857217034]
+  principal_moments: [0.00197758, 0.00230249, 0.00243341]
 - links: [LF_THIGH, LH_THIGH, RF_THIGH, RH_THIGH]
   mass: 1.634976467
-  principal_moments: [0.0022830178320809333, 0.012042684679451169, 0.012269681468077895]
+  principal_moments: [0.00228302, 0.0120427, 0.0122697]
 - links: [LF_SHANK, LH_SHANK, RF_SHANK, RH_SHANK]
   mass: 0.34837506900000004
-  principal_moments: [0.0006750260343047621, 0.007237827583719599, 0.00777338916897517]
+  principal_moments: [0.000675026, 0.00723783, 0.00777339]
 - links: [j2s6s200_link_1]
   mass: 0.7477
-  principal_moments: [0.0005981599999999997, 0.00152031725204, 0.0015203172520400002]
+  principal_moments: [0.00059816, 0.00152032, 0.00152032]
 - links: [j2s6s200_link_2]
   mass: 0.99
-  principal_moments: [0.0007919999999999993, 0.010502207990999999, 0.010502207991]
+  principal_moments: [0.000792, 0.0105022, 0.0105022]
 - links: [j2s6s200_link_3]
   mass: 0.6763
-  principal_moments: [0.000304335, 0.00142022431908, 0.00142022431908]
+  principal_moments: [0.000304335, 0.00142022, 0.00142022]
 - links: [j2s6s200_link_4, j2s6s200_link_5]
   mass: 0.463
-  principal_moments: [9.259999999999997e-05, 0.0004321316048, 0.00043213160480000005]
+  principal_moments: [9.26e-05, 0.000432132, 0.000432132]
 - links: [j2s6s200_link_6]
   mass: 1.031
-  principal_moments: [0.0006119140725920365, 0.0007758125877743325, 0.0008037802384423361]
+  principal_moments: [0.000611914, 0.000775813, 0.00080378]
 group:
   label: C2
   order: 2
@@ -128,7 +128,8 @@ group:
     joint_space:
       perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 15, 16, 17]
       sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, -1, -1, -1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.283185307179586, 6.283185307179586,
+        0.0, 6.283185307179586, -3.141592653589586]
     status: approximate
     preserves_gravity: true
     feasible_limits: true
@@ -136,7 +137,7 @@ group:
     limit_violations: []
     residuals:
       mass_matrix_js: 2.27e-09
-      momentum_linear: 5.28e-10
+      momentum_linear: 0.0
       momentum_angular: 0.00357
       composite_inertia: 0.00255
       gravity_torque: 0.00196
@@ -148,7 +149,7 @@ group:
       quantity: CoM
       source_value: '[-0.001961, 0.001413, 0.05021] m'
       image_value: '[-0.001961, -0.001413, 0.05021] m'
-      relative: 0.056230395794110696
+      relative: 0.0562304
       scaled: 0.00480385
       scale: L
       test: momentum_angular
@@ -158,7 +159,7 @@ group:
       quantity: CoM
       source_value: '[0.038, -0.06245, 0.1837] m'
       image_value: '[0.038, 0.06245, 0.1837] m'
-      relative: 0.6317297234868291
+      relative: 0.63173
       scaled: 0.212282
       scale: L
     link_residuals:
@@ -166,31 +167,26 @@ group:
         0.0]
       LF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      LF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.55251e-08, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       LH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       LH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      LH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      LH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.55251e-08, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       RF_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RF_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      RF_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.55251e-08, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       RH_HIP: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       RH_THIGH: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      RH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 8.23856e-10, 0.0, 1.55251e-08, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
-      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
-        0.0]
-      j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12,
-        0.0]
-      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.85432e-11, 0.0, 0.0,
+      RH_SHANK: [0.0, 0.0, 1.00038e-08, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.55251e-08, 0.0, 0.0, 0.0, 0.0,
         0.0, 0.0]
-      j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
-        0.0]
-      j2s6s200_link_6: [0.0, 2.49341e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 7.29403e-12, 0.0,
-        0.0, 0.0, 0.0]
+      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_6: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
       b2: [0]
@@ -210,14 +206,6 @@ ladder:
   keeps_gravity: true
   broken_by: base_inertia CoM (s_xz)
 rejected:
-- name: r180_x
-  description: rotation by 180 deg about x
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.3142, -0.0, -0.335] m; nearest
-    joint of the same type is j2s6s200_joint_2, its line through [0.3142, 0.0, 0.335] m'
-  residuals: {}
-  diagnosis: []
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -226,5 +214,13 @@ rejected:
     joint of the same type is j2s6s200_joint_2, its line through [0.3142, 0.0, 0.335] m'
   residuals: {}
   diagnosis: []
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.3142, -0.0, -0.335] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [0.3142, 0.0, 0.335] m'
+  residuals: {}
+  diagnosis: []
 artifacts:
-  representations: {file: anymal_kinova.symmetry.npz, sha256: c73fcddafd8f02c9e962795341643049309a4537048d6d9605f3f0be8e27e488}
+  representations: {file: anymal_kinova.symmetry.npz, sha256: 8923e1cad153da08bdaf93720625cc5a39aec7bb7ca47e03ca409a728486fc81}

@@ -27,7 +27,7 @@ body_classes:
   principal_moments: [0.1, 0.1, 0.1]
 - links: [Link1, Link2]
   mass: 0.55
-  principal_moments: [0.001, 0.0010000000000000002, 0.0010000000000000002]
+  principal_moments: [0.001, 0.001, 0.001]
 group:
   label: C2
   order: 2
@@ -64,8 +64,7 @@ group:
       b1: [0]
   - name: s_xz
     description: reflection through the xz-plane
-    R: [[0.9999987317275396, 0.001592652916486829, 0.0], [0.001592652916486829, -0.9999987317275395, 0.0],
-      [0.0, 0.0, 1.0]]
+    R: [[0.9999987317, 0.0015926529, 0.0], [0.0015926529, -0.9999987317, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1]
       sign: [-1, -1]
@@ -108,8 +107,7 @@ ladder:
 rejected:
 - name: r180_x
   description: rotation by 180 deg about x
-  R: [[0.9999987317275396, 0.001592652916486829, 0.0], [0.001592652916486829, -0.9999987317275395, 0.0],
-    [0.0, 0.0, -1.0]]
+  R: [[0.9999987317, 0.0015926529, 0.0], [0.0015926529, -0.9999987317, 0.0], [0.0, 0.0, -1.0]]
   stage: dynamics
   reason: com residual 1.27 > tol 0.07
   residuals:
@@ -124,9 +122,9 @@ rejected:
   - source_link: Link1
     image_link: Link1
     quantity: CoM
-    source_value: '[2.15e-20, 0.085, -0.18] m'
-    image_value: '[-5.606e-21, 0.085, 0.18] m'
-    relative: 1.8084972934919818
+    source_value: '[0, 0.085, -0.18] m'
+    image_value: '[0, 0.085, 0.18] m'
+    relative: 1.8085
     scaled: 1.2734
     scale: L
     test: com
@@ -134,9 +132,9 @@ rejected:
   - source_link: Link2
     image_link: Link2
     quantity: CoM
-    source_value: '[-5.606e-21, 0.085, -0.18] m'
-    image_value: '[7.947e-21, 0.085, 0.18] m'
-    relative: 1.8084972934919818
+    source_value: '[0, 0.085, -0.18] m'
+    image_value: '[0, 0.085, 0.18] m'
+    relative: 1.8085
     scaled: 1.2734
     scale: L
     test: com
@@ -158,9 +156,9 @@ rejected:
   - source_link: Link1
     image_link: Link1
     quantity: CoM
-    source_value: '[-5.606e-21, 0.085, -0.18] m'
-    image_value: '[-5.606e-21, 0.085, 0.18] m'
-    relative: 1.8084972934919818
+    source_value: '[0, 0.085, -0.18] m'
+    image_value: '[0, 0.085, 0.18] m'
+    relative: 1.8085
     scaled: 1.2734
     scale: L
     test: com
@@ -168,12 +166,12 @@ rejected:
   - source_link: Link2
     image_link: Link2
     quantity: CoM
-    source_value: '[7.947e-21, 0.085, -0.18] m'
-    image_value: '[7.947e-21, 0.085, 0.18] m'
-    relative: 1.8084972934919818
+    source_value: '[0, 0.085, -0.18] m'
+    image_value: '[0, 0.085, 0.18] m'
+    relative: 1.8085
     scaled: 1.2734
     scale: L
     test: com
     contribution: 0.5
 artifacts:
-  representations: {file: asr_twodof.symmetry.npz, sha256: ebbb8c89892bbba5d135436dab72dbefac2f4b8fc2a885e82a1a76643db77cde}
+  representations: {file: asr_twodof.symmetry.npz, sha256: 8375d36cfc2f8e50284dba004e962b1e01d88c7f4db59a562d4fd6ee55ffe035}

@@ -26,10 +26,10 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
-      inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
-      (1e-06 kg is under 0.01% of the robot''s 55.7 kg; errors start at 5%), so morphoid keeps it as written;
-      recompute the inertia tensor']
+  warnings: ['link "base": principal moments 0, 0, 3e-06 kg m^2 (an inertia about one axis only) violate
+      the triangle inequality I1 + I2 >= I3 (0 < 3e-06), which every rigid body satisfies; the body is
+      negligible (1e-06 kg is under 0.01% of the robot''s 55.7 kg; errors start at 5%), so morphoid keeps
+      it as written; recompute the inertia tensor']
 branches:
 - label: b1
   dof: 3
@@ -37,16 +37,16 @@ branches:
 body_classes:
 - links: [base]
   mass: 25.79700100000001
-  principal_moments: [0.18770823300386755, 0.7877013296146023, 0.8206131546236569]
+  principal_moments: [0.187708, 0.787701, 0.820613]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 2.366
-  principal_moments: [0.004536195023704268, 0.006643322768708157, 0.009806963589186403]
+  principal_moments: [0.0045362, 0.00664332, 0.00980696]
 - links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
   mass: 4.2
-  principal_moments: [0.008148019010447798, 0.0459333743376726, 0.04871770683880419]
+  principal_moments: [0.00814802, 0.0459334, 0.0487177]
 - links: [FL_calf, FR_calf, RL_calf, RR_calf]
   mass: 0.907
-  principal_moments: [0.0004061306678647752, 0.01606951554170395, 0.016216356282631714]
+  principal_moments: [0.000406131, 0.0160695, 0.0162164]
 group:
   label: C2
   order: 2
@@ -117,7 +117,7 @@ group:
       quantity: CoM
       source_value: '[0.008987, -0.002243, 0.003013] m'
       image_value: '[0.008987, 0.002243, 0.003013] m'
-      relative: 0.46055604718392784
+      relative: 0.460556
       scaled: 0.00649568
       scale: L
       test: momentum_angular
@@ -163,144 +163,313 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08, FR_calf_joint by 3.08, RL_calf_joint
-    by 3.08 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (209% of its range), FR_hip_joint
+    by 3.14 (209% of its range), RL_hip_joint by 3.14 (209% of its range) (+1 more); limit residual 2.09
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.039
-    momentum_linear: 0.0199
-    momentum_angular: 0.0314
-    composite_inertia: 0.0162
-    gravity_torque: 0.00475
-    com: 0.00485
-    parameters: 0.619
+    mass_matrix_js: 0.684
+    momentum_linear: 1.42
+    momentum_angular: 1.3
+    composite_inertia: 0.196
+    gravity_torque: 0.0563
+    com: 0.0552
+    parameters: 2.0
   diagnosis:
   - source_link: FL_thigh
     image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
-    scale: its largest entry
-    test: mass_matrix_js
-    contribution: 0.057
+    quantity: CoM
+    source_value: '[-0.000235, -0.09805, -0.05417] m'
+    image_value: '[-0.000235, 0.09805, -0.05417] m'
+    relative: 1.75059
+    scaled: 0.283939
+    scale: L
+    test: momentum_linear
+    contribution: 0.0689
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[-0.000235, 0.09805, -0.05417] m'
+    image_value: '[-0.000235, -0.09805, -0.05417] m'
+    relative: 1.75059
+    scaled: 0.283939
+    scale: L
+    test: momentum_linear
+    contribution: 0.0689
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[-0.000235, -0.09805, -0.05417] m'
+    image_value: '[-0.000235, 0.09805, -0.05417] m'
+    relative: 1.75059
+    scaled: 0.283939
+    scale: L
+    test: momentum_linear
+    contribution: 0.0689
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.000235, 0.09805, -0.05417] m'
+    image_value: '[-0.000235, -0.09805, -0.05417] m'
+    relative: 1.75059
+    scaled: 0.283939
+    scale: L
+    test: momentum_linear
+    contribution: 0.0689
+  - source_link: FL_calf_rotor
+    image_link: FL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.07485, 0] m'
+    image_value: '[0, 0.07485, 0] m'
+    relative: 2.0
+    scaled: 0.216764
+    scale: L
+  - source_link: FR_calf_rotor
+    image_link: FR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.07485, 0] m'
+    image_value: '[0, -0.07485, 0] m'
+    relative: 2.0
+    scaled: 0.216764
+    scale: L
+  - source_link: RL_calf_rotor
+    image_link: RL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.07485, 0] m'
+    image_value: '[0, 0.07485, 0] m'
+    relative: 2.0
+    scaled: 0.216764
+    scale: L
+  - source_link: RR_calf_rotor
+    image_link: RR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.07485, 0] m'
+    image_value: '[0, -0.07485, 0] m'
+    relative: 2.0
+    scaled: 0.216764
+    scale: L
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[0.005237, -0.1267, -0.2028] m'
+    image_value: '[0.005237, 0.1268, -0.2028] m'
+    relative: 1.05973
+    scaled: 0.367065
+    scale: L
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[0.005237, 0.1268, -0.2028] m'
+    image_value: '[0.005237, -0.1267, -0.2028] m'
+    relative: 1.05973
+    scaled: 0.367065
+    scale: L
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[0.005237, -0.1267, -0.2028] m'
+    image_value: '[0.005237, 0.1268, -0.2028] m'
+    relative: 1.05973
+    scaled: 0.367065
+    scale: L
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[0.005237, 0.1268, -0.2028] m'
+    image_value: '[0.005237, -0.1267, -0.2028] m'
+    relative: 1.05973
+    scaled: 0.367065
+    scale: L
   - source_link: trunk
     image_link: trunk
     quantity: CoM
     source_value: '[0.008987, 0.002243, -0.003013] m'
     image_value: '[0.008987, 0.002243, 0.003013] m'
-    relative: 0.618660441446801
+    relative: 0.61866
     scaled: 0.00872558
     scale: L
-  - source_link: FR_thigh
-    image_link: FR_thigh
+  - source_link: FL_hip
+    image_link: FL_hip
     quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
+    source_value: ixy 0.0002881 kg m^2
+    image_value: ixy -0.0002881 kg m^2
+    relative: 0.0713446
+    scaled: 0.0928524
     scale: its largest entry
-  - source_link: RL_thigh
-    image_link: RL_thigh
+  - source_link: FR_hip
+    image_link: FR_hip
     quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
+    source_value: ixy -0.0002881 kg m^2
+    image_value: ixy 0.0002881 kg m^2
+    relative: 0.0713446
+    scaled: 0.0928524
     scale: its largest entry
-  - source_link: RR_thigh
-    image_link: RR_thigh
+  - source_link: RL_hip
+    image_link: RL_hip
     quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
+    source_value: ixy -0.0002881 kg m^2
+    image_value: ixy 0.0002881 kg m^2
+    relative: 0.0713446
+    scaled: 0.0928524
+    scale: its largest entry
+  - source_link: RR_hip
+    image_link: RR_hip
+    quantity: rotational inertia
+    source_value: ixy 0.0002881 kg m^2
+    image_value: ixy -0.0002881 kg m^2
+    relative: 0.0713446
+    scaled: 0.0928524
     scale: its largest entry
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08, FR_calf_joint by 3.08, RL_calf_joint
-    by 3.08 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (209% of its range), FR_hip_joint
+    by 3.14 (209% of its range), RL_hip_joint by 3.14 (209% of its range) (+1 more); limit residual 2.09
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.039
-    momentum_linear: 0.0199
-    momentum_angular: 0.0321
-    composite_inertia: 0.0162
-    gravity_torque: 0.00549
-    com: 0.00569
-    parameters: 0.771
+    mass_matrix_js: 0.684
+    momentum_linear: 1.42
+    momentum_angular: 1.3
+    composite_inertia: 0.196
+    gravity_torque: 0.0573
+    com: 0.0555
+    parameters: 2.0
   diagnosis:
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[-0.000235, 0.09805, -0.05417] m'
+    image_value: '[-0.000235, -0.09805, -0.05417] m'
+    relative: 1.75059
+    scaled: 0.283939
+    scale: L
+    test: momentum_linear
+    contribution: 0.234
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.000235, 0.09805, -0.05417] m'
+    image_value: '[-0.000235, -0.09805, -0.05417] m'
+    relative: 1.75059
+    scaled: 0.283939
+    scale: L
+    test: momentum_linear
+    contribution: 0.234
   - source_link: FL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.005237, -0.1267, -0.2028] m'
+    source_value: '[0.005237, 0.1268, -0.2028] m'
     image_value: '[0.005237, -0.1267, -0.2028] m'
-    relative: 0.04378524680855288
-    scaled: 0.0151662
+    relative: 1.05973
+    scaled: 0.367065
     scale: L
-    test: mass_matrix_js
-    contribution: 0.218
+    test: momentum_linear
+    contribution: 0.0597
   - source_link: RL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.005237, -0.1267, -0.2028] m'
+    source_value: '[0.005237, 0.1268, -0.2028] m'
     image_value: '[0.005237, -0.1267, -0.2028] m'
-    relative: 0.04378524680855288
-    scaled: 0.0151662
+    relative: 1.05973
+    scaled: 0.367065
     scale: L
-    test: mass_matrix_js
-    contribution: 0.17
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
-    scale: its largest entry
-    test: mass_matrix_js
-    contribution: 0.122
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
-    scale: its largest entry
-    test: mass_matrix_js
-    contribution: 0.0564
+    test: momentum_linear
+    contribution: 0.0597
+  - source_link: FL_calf_rotor
+    image_link: FR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.07485, 0] m'
+    image_value: '[0, -0.07485, 0] m'
+    relative: 2.0
+    scaled: 0.216764
+    scale: L
+  - source_link: FR_calf_rotor
+    image_link: FL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.07485, 0] m'
+    image_value: '[0, 0.07485, 0] m'
+    relative: 2.0
+    scaled: 0.216764
+    scale: L
+  - source_link: RL_calf_rotor
+    image_link: RR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.07485, 0] m'
+    image_value: '[0, -0.07485, 0] m'
+    relative: 2.0
+    scaled: 0.216764
+    scale: L
+  - source_link: RR_calf_rotor
+    image_link: RL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.07485, 0] m'
+    image_value: '[0, 0.07485, 0] m'
+    relative: 2.0
+    scaled: 0.216764
+    scale: L
+  - source_link: FR_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[0.005237, -0.1267, -0.2028] m'
+    image_value: '[0.005237, 0.1268, -0.2028] m'
+    relative: 1.05973
+    scaled: 0.367065
+    scale: L
+  - source_link: RR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[0.005237, -0.1267, -0.2028] m'
+    image_value: '[0.005237, 0.1268, -0.2028] m'
+    relative: 1.05973
+    scaled: 0.367065
+    scale: L
   - source_link: trunk
     image_link: trunk
     quantity: CoM
     source_value: '[0.008987, -0.002243, -0.003013] m'
     image_value: '[0.008987, 0.002243, 0.003013] m'
-    relative: 0.7712668892211275
+    relative: 0.771267
     scaled: 0.0108779
     scale: L
-  - source_link: FR_thigh
-    image_link: FL_thigh
+  - source_link: FL_hip
+    image_link: FR_hip
     quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
+    source_value: ixy -0.0002881 kg m^2
+    image_value: ixy 0.0002881 kg m^2
+    relative: 0.0713446
+    scaled: 0.0928524
     scale: its largest entry
-  - source_link: RR_thigh
-    image_link: RL_thigh
+  - source_link: FR_hip
+    image_link: FL_hip
     quantity: rotational inertia
-    source_value: ixz 0.002344 kg m^2
-    image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371945
-    scaled: 0.144265
+    source_value: ixy 0.0002881 kg m^2
+    image_value: ixy -0.0002881 kg m^2
+    relative: 0.0713446
+    scaled: 0.0928524
+    scale: its largest entry
+  - source_link: RL_hip
+    image_link: RR_hip
+    quantity: rotational inertia
+    source_value: ixy 0.0002881 kg m^2
+    image_value: ixy -0.0002881 kg m^2
+    relative: 0.0713446
+    scaled: 0.0928524
+    scale: its largest entry
+  - source_link: RR_hip
+    image_link: RL_hip
+    quantity: rotational inertia
+    source_value: ixy -0.0002881 kg m^2
+    image_value: ixy 0.0002881 kg m^2
+    relative: 0.0713446
+    scaled: 0.0928524
     scale: its largest entry
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14 (70% of its range), FR_thigh_joint
+    by 3.14 (70% of its range), RL_thigh_joint by 3.14 (70% of its range) (+1 more); limit residual 0.698
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0006
@@ -315,7 +484,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.008987, 0.002243, -0.003013] m'
     image_value: '[0.008987, 0.002243, 0.003013] m'
-    relative: 1.946249759769366
+    relative: 1.94625
     scaled: 0.0274499
     scale: L
     test: momentum_angular
@@ -324,8 +493,9 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08, FR_calf_joint by 3.08, RL_calf_joint
-    by 3.08 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08 (154% of its range), FR_calf_joint
+    by 3.08 (154% of its range), RL_calf_joint by 3.08 (154% of its range) (+5 more); limit residual 1.54
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.039
     momentum_linear: 0.0197
@@ -340,7 +510,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.005237, -0.1267, -0.2028] m'
     image_value: '[0.005237, -0.1267, -0.2028] m'
-    relative: 0.04378524680855265
+    relative: 0.0437852
     scaled: 0.0151662
     scale: L
     test: momentum_angular
@@ -350,7 +520,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.008987, 0.002243, 0.003013] m'
     image_value: '[0.008987, 0.002243, 0.003013] m'
-    relative: 1.8453041444681049
+    relative: 1.8453
     scaled: 0.0260262
     scale: L
     test: momentum_angular
@@ -360,7 +530,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.005237, 0.1267, -0.2028] m'
     image_value: '[0.005237, 0.1267, -0.2028] m'
-    relative: 0.04378524680855265
+    relative: 0.0437852
     scaled: 0.0151662
     scale: L
     test: momentum_angular
@@ -370,7 +540,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
+    relative: 0.101796
     scaled: 0.144265
     scale: its largest entry
     test: momentum_angular
@@ -380,7 +550,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
+    relative: 0.101796
     scaled: 0.144265
     scale: its largest entry
   - source_link: RL_thigh
@@ -388,7 +558,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
+    relative: 0.101796
     scaled: 0.144265
     scale: its largest entry
   - source_link: RR_thigh
@@ -396,15 +566,16 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
+    relative: 0.101796
     scaled: 0.144265
     scale: its largest entry
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08, FR_calf_joint by 3.08, RL_calf_joint
-    by 3.08 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 3.08 (154% of its range), FR_calf_joint
+    by 3.08 (154% of its range), RL_calf_joint by 3.08 (154% of its range) (+5 more); limit residual 1.54
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.039
     momentum_linear: 0.0197
@@ -419,7 +590,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.008987, -0.002243, 0.003013] m'
     image_value: '[0.008987, 0.002243, 0.003013] m'
-    relative: 1.9019093717075086
+    relative: 1.90191
     scaled: 0.0268245
     scale: L
     test: momentum_angular
@@ -429,7 +600,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.005237, 0.1267, -0.2028] m'
     image_value: '[0.005237, 0.1267, -0.2028] m'
-    relative: 0.04378524680855265
+    relative: 0.0437852
     scaled: 0.0151662
     scale: L
     test: momentum_angular
@@ -439,7 +610,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.005237, -0.1267, -0.2028] m'
     image_value: '[0.005237, -0.1267, -0.2028] m'
-    relative: 0.04378524680855265
+    relative: 0.0437852
     scaled: 0.0151662
     scale: L
     test: momentum_angular
@@ -449,7 +620,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
+    relative: 0.101796
     scaled: 0.144265
     scale: its largest entry
     test: momentum_angular
@@ -459,7 +630,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
+    relative: 0.101796
     scaled: 0.144265
     scale: its largest entry
   - source_link: RL_thigh
@@ -467,7 +638,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
+    relative: 0.101796
     scaled: 0.144265
     scale: its largest entry
   - source_link: RR_thigh
@@ -475,15 +646,16 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.002344 kg m^2
     image_value: ixz -0.002344 kg m^2
-    relative: 0.10179614091371955
+    relative: 0.101796
     scaled: 0.144265
     scale: its largest entry
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14 (70% of its range), FR_thigh_joint
+    by 3.14 (70% of its range), RL_thigh_joint by 3.14 (70% of its range) (+1 more); limit residual 0.698
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 8.67e-06
     momentum_linear: 0.0006

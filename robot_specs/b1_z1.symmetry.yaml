@@ -33,10 +33,10 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
-      inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
-      (1e-06 kg is under 0.01% of the robot''s 60.9 kg; errors start at 5%), so morphoid keeps it as written;
-      recompute the inertia tensor']
+  warnings: ['link "base": principal moments 0, 0, 3e-06 kg m^2 (an inertia about one axis only) violate
+      the triangle inequality I1 + I2 >= I3 (0 < 3e-06), which every rigid body satisfies; the body is
+      negligible (1e-06 kg is under 0.01% of the robot''s 60.9 kg; errors start at 5%), so morphoid keeps
+      it as written; recompute the inertia tensor']
 branches:
 - label: b1
   dof: 3
@@ -47,37 +47,37 @@ branches:
 body_classes:
 - links: [base]
   mass: 26.26947581000001
-  principal_moments: [0.1921067447928216, 0.8469240838189536, 0.8759464006994472]
+  principal_moments: [0.192107, 0.846924, 0.875946]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 2.366
-  principal_moments: [0.004536195023704268, 0.006643322768708157, 0.009806963589186403]
+  principal_moments: [0.0045362, 0.00664332, 0.00980696]
 - links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
   mass: 4.2
-  principal_moments: [0.008148019010447798, 0.0459333743376726, 0.04871770683880419]
+  principal_moments: [0.00814802, 0.0459334, 0.0487177]
 - links: [FL_calf, FR_calf, RL_calf, RR_calf]
   mass: 0.907
-  principal_moments: [0.0004061306678647752, 0.01606951554170395, 0.016216356282631714]
+  principal_moments: [0.000406131, 0.0160695, 0.0162164]
 - links: [link01]
   mass: 0.67332551
-  principal_moments: [0.0007193079115368317, 0.0008393617215586214, 0.001283280366904547]
+  principal_moments: [0.000719308, 0.000839362, 0.00128328]
 - links: [link02]
   mass: 1.19132258
-  principal_moments: [0.0010046826887863405, 0.02431125517369491, 0.024661152137518738]
+  principal_moments: [0.00100468, 0.0243113, 0.0246612]
 - links: [link03]
   mass: 0.83940874
-  principal_moments: [0.0005584319847385675, 0.009387114176283283, 0.00954365383897814]
+  principal_moments: [0.000558432, 0.00938711, 0.00954365]
 - links: [link04]
   mass: 0.56404563
-  principal_moments: [0.000302654756848166, 0.0009405295884601545, 0.0009816556546916797]
+  principal_moments: [0.000302655, 0.00094053, 0.000981656]
 - links: [link05]
   mass: 0.38938492
-  principal_moments: [0.00016733219779236638, 0.0005473169661462473, 0.0005589608360613863]
+  principal_moments: [0.000167332, 0.000547317, 0.000558961]
 - links: [link06]
   mass: 0.81479462
-  principal_moments: [0.0005637438140246148, 0.001850406780843349, 0.0018684538070926344]
+  principal_moments: [0.000563744, 0.00185041, 0.00186845]
 - links: [gripperMover]
   mass: 0.27621302
-  principal_moments: [0.00017237761845259838, 0.00027088818778116594, 0.00035904419376623574]
+  principal_moments: [0.000172378, 0.000270888, 0.000359044]
 group:
   label: C2
   order: 2
@@ -158,7 +158,7 @@ group:
       quantity: CoM
       source_value: '[0.01321, -0.004767, 0.003805] m'
       image_value: '[0.01321, 0.004767, 0.003805] m'
-      relative: 0.6554075686284405
+      relative: 0.655408
       scaled: 0.0138054
       scale: L
       test: mass_matrix_js
@@ -168,7 +168,7 @@ group:
       quantity: CoM
       source_value: '[0.008987, -0.002243, 0.003013] m'
       image_value: '[0.008987, 0.002243, 0.003013] m'
-      relative: 0.46055604718392784
+      relative: 0.460556
       scaled: 0.00649568
       scale: L
     - source_link: link04
@@ -176,7 +176,7 @@ group:
       quantity: CoM
       source_value: '[0.04367, -0.003647, -0.001702] m'
       image_value: '[0.04367, 0.003647, -0.001702] m'
-      relative: 0.16634987222762654
+      relative: 0.16635
       scaled: 0.0105627
       scale: L
     - source_link: link03
@@ -184,7 +184,7 @@ group:
       quantity: CoM
       source_value: '[0.1061, 0.005418, 0.03476] m'
       image_value: '[0.1061, -0.005418, 0.03476] m'
-      relative: 0.09694837396052411
+      relative: 0.0969484
       scaled: 0.0156908
       scale: L
     link_residuals:

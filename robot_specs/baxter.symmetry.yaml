@@ -48,34 +48,34 @@ branches:
 body_classes:
 - links: [base]
   mass: 96.20113244000001
-  principal_moments: [5.472795640098379, 7.204340565020682, 7.749798858985912]
+  principal_moments: [5.4728, 7.20434, 7.7498]
 - links: [head]
   mass: 0.988238
-  principal_moments: [0.006109344639069523, 0.009262619165390515, 0.011646156502684066]
+  principal_moments: [0.00610934, 0.00926262, 0.0116462]
 - links: [left_upper_shoulder, right_upper_shoulder]
   mass: 5.70044
-  principal_moments: [0.033135098491643644, 0.03775113773970846, 0.049834435718647874]
+  principal_moments: [0.0331351, 0.0377511, 0.0498344]
 - links: [left_lower_shoulder, right_lower_shoulder]
   mass: 3.2270800000000004
-  principal_moments: [0.01129376430830057, 0.021232862951506313, 0.02789926936530462]
+  principal_moments: [0.0112938, 0.0212329, 0.0278993]
 - links: [left_upper_elbow, right_upper_elbow]
   mass: 4.31272
-  principal_moments: [0.011408995533104144, 0.02736250947386493, 0.02876946585303092]
+  principal_moments: [0.011409, 0.0273625, 0.0287695]
 - links: [left_lower_elbow, right_lower_elbow]
   mass: 2.0721600000000002
-  principal_moments: [0.006857065982335318, 0.009500344543945105, 0.013210037229341083]
+  principal_moments: [0.00685707, 0.00950034, 0.01321]
 - links: [left_upper_forearm, right_upper_forearm]
   mass: 2.24675
-  principal_moments: [0.0037115461194154632, 0.01655125557549914, 0.01691622214931339]
+  principal_moments: [0.00371155, 0.0165513, 0.0169162]
 - links: [left_lower_forearm, right_lower_forearm]
   mass: 1.60979
-  principal_moments: [0.003793832796008904, 0.005526893583606043, 0.007088276680385052]
+  principal_moments: [0.00379383, 0.00552689, 0.00708828]
 - links: [left_wrist, right_wrist]
   mass: 0.8426799999999999
-  principal_moments: [0.0005601313138796747, 0.0028500553789630833, 0.0029183655842189003]
+  principal_moments: [0.000560131, 0.00285006, 0.00291837]
 - links: [l_gripper_l_finger, l_gripper_r_finger, r_gripper_l_finger, r_gripper_r_finger]
   mass: 0.03
-  principal_moments: [0.02, 0.020086659016666668, 0.020086659016666668]
+  principal_moments: [0.02, 0.0200867, 0.0200867]
 group:
   label: C2
   order: 2
@@ -147,8 +147,8 @@ group:
     joint_space:
       perm: [0, 10, 11, 12, 13, 14, 15, 16, 18, 17, 1, 2, 3, 4, 5, 6, 7, 9, 8]
       sign: [-1, -1, 1, -1, 1, -1, 1, -1, -1, -1, -1, 1, -1, 1, -1, 1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.6687884625595133e-11, -1.668796329184844e-11,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.668796329184585e-11, -1.6687884625597714e-11]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.668788462559513e-11, -1.668796329184844e-11,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.6687963291845854e-11, -1.6687884625597714e-11]
     status: approximate
     preserves_gravity: true
     feasible_limits: true
@@ -168,7 +168,7 @@ group:
       quantity: CoM
       source_value: '[0.06041, 0.00697, -0.006] m'
       image_value: '[0.06041, 0.00697, 0.006] m'
-      relative: 0.19637990932548943
+      relative: 0.19638
       scaled: 0.00861335
       scale: L
       test: mass_matrix_js
@@ -178,7 +178,7 @@ group:
       quantity: CoM
       source_value: '[-0.00168, -0.0046, 0.2431] m'
       image_value: '[-0.00168, 0.0046, 0.2431] m'
-      relative: 0.037835276213435715
+      relative: 0.0378353
       scaled: 0.00660357
       scale: L
       test: mass_matrix_js
@@ -188,7 +188,7 @@ group:
       quantity: CoM
       source_value: '[0.02611, 0.00159, 0.01117] m'
       image_value: '[0.02611, 0.00159, -0.01117] m'
-      relative: 0.7854184470001817
+      relative: 0.785418
       scaled: 0.0160352
       scale: L
       test: mass_matrix_js
@@ -198,7 +198,7 @@ group:
       quantity: CoM
       source_value: '[0.02611, 0.00159, 0.01117] m'
       image_value: '[0.02611, 0.00159, -0.01117] m'
-      relative: 0.7854184470001808
+      relative: 0.785418
       scaled: 0.0160352
       scale: L
     - source_link: head
@@ -206,7 +206,7 @@ group:
       quantity: rotational inertia
       source_value: iyz 0.001324 kg m^2
       image_value: iyz -0.001324 kg m^2
-      relative: 0.5459319023373773
+      relative: 0.545932
       scaled: 0.812701
       scale: its largest entry
     - source_link: right_lower_forearm
@@ -214,7 +214,7 @@ group:
       quantity: CoM
       source_value: '[0.06041, 0.00697, -0.006] m'
       image_value: '[0.06041, 0.00697, 0.006] m'
-      relative: 0.19637990932548952
+      relative: 0.19638
       scaled: 0.00861335
       scale: L
     - source_link: left_lower_shoulder
@@ -222,7 +222,7 @@ group:
       quantity: rotational inertia
       source_value: ixz -0.002077 kg m^2
       image_value: ixz 0.002077 kg m^2
-      relative: 0.16012507464051312
+      relative: 0.160125
       scaled: 0.211505
       scale: its largest entry
     - source_link: right_lower_shoulder
@@ -230,7 +230,7 @@ group:
       quantity: rotational inertia
       source_value: ixz -0.002077 kg m^2
       image_value: ixz 0.002077 kg m^2
-      relative: 0.1601250746405131
+      relative: 0.160125
       scaled: 0.211505
       scale: its largest entry
     - source_link: left_hand_camera_link
@@ -238,7 +238,7 @@ group:
       quantity: CoM
       source_value: '[0.03825, -0.012, 0.2449] m'
       image_value: '[0.03825, 0.012, 0.2449] m'
-      relative: 0.09671973730413304
+      relative: 0.0967197
       scaled: 0.0172267
       scale: L
     - source_link: right_hand_camera_link
@@ -246,7 +246,7 @@ group:
       quantity: CoM
       source_value: '[0.03825, -0.012, 0.2449] m'
       image_value: '[0.03825, 0.012, 0.2449] m'
-      relative: 0.09671973730413297
+      relative: 0.0967197
       scaled: 0.0172267
       scale: L
     - source_link: left_upper_forearm
@@ -254,7 +254,7 @@ group:
       quantity: rotational inertia
       source_value: iyz 0.0006473 kg m^2
       image_value: iyz -0.0006473 kg m^2
-      relative: 0.07945860586970635
+      relative: 0.0794586
       scaled: 0.113609
       scale: its largest entry
     - source_link: right_upper_forearm
@@ -262,7 +262,7 @@ group:
       quantity: rotational inertia
       source_value: iyz 0.0006473 kg m^2
       image_value: iyz -0.0006473 kg m^2
-      relative: 0.07945860586970635
+      relative: 0.0794586
       scaled: 0.113609
       scale: its largest entry
     - source_link: left_upper_elbow
@@ -270,7 +270,7 @@ group:
       quantity: rotational inertia
       source_value: iyz -0.001084 kg m^2
       image_value: iyz 0.001084 kg m^2
-      relative: 0.07686996040041445
+      relative: 0.07687
       scaled: 0.111643
       scale: its largest entry
     - source_link: right_upper_elbow
@@ -278,7 +278,7 @@ group:
       quantity: rotational inertia
       source_value: iyz -0.001084 kg m^2
       image_value: iyz 0.001084 kg m^2
-      relative: 0.07686996040041437
+      relative: 0.07687
       scaled: 0.111643
       scale: its largest entry
     link_residuals:
@@ -286,40 +286,40 @@ group:
       head: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0460281, 0.0, 0.383278, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       left_upper_shoulder: [0.0, 0.0, 0.00535172, 0.0, 0.0, 0.0, 0.0, 0.0036145, 0.0, 0.0220718, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
-      left_lower_shoulder: [0.0, 0.0, 0.0, 0.153988, 0.0, 0.0, 0.0, 0.0, 0.112763, 0.0102199, 6.82411e-12,
-        6.82408e-12, 0.0, 0.0, 0.0, 9.79328e-12]
-      left_upper_elbow: [0.0, 0.0, 0.00933269, 0.0, 0.0, 0.0, 0.0, 0.0141711, 0.0, 0.0524755, 1.48111e-10,
-        1.48107e-10, 0.0, 6.92491e-12, 6.92491e-12, 0.0]
-      left_lower_elbow: [0.0, 3.84545e-12, 7.69183e-12, 0.785418, 0.0, 0.0, 0.0, 0.0, 0.0844943, 0.0222729,
-        9.3806e-12, 9.38075e-12, 0.0, 6.92491e-12, 6.92491e-12, 1.95866e-11]
-      left_upper_forearm: [0.0, 0.0, 0.0378353, 0.0, 0.0, 0.0, 1.05859e-12, 0.015365, 0.0, 0.054044, 8.57857e-11,
-        8.57857e-11, 0.0, 1.38498e-11, 1.38498e-11, 0.0]
-      left_lower_forearm: [0.0, 1.92283e-12, 2.88481e-12, 0.19638, 0.0, 0.0, 0.0, 0.0, 0.0432854, 0.0314632,
-        1.43997e-11, 1.44e-11, 0.0, 1.38498e-11, 1.38498e-11, 2.93798e-11]
-      left_wrist: [0.0, 0.0251874, 0.0967197, 0.0541832, 0.0, 0.0, 0.0, 0.023947, 0.0, 0.0216372, 6.262e-11,
-        6.262e-11, 0.0, 2.07747e-11, 2.07747e-11, 0.0]
-      l_gripper_l_finger: [0.0, 4.06644e-12, 1.19783e-09, 4.06778e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.07753e-11,
-        2.07744e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
-      l_gripper_r_finger: [0.0, 4.06644e-12, 1.19782e-09, 4.06802e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.07748e-11,
-        2.07744e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+      left_lower_shoulder: [0.0, 0.0, 0.0, 0.153988, 0.0, 0.0, 0.0, 0.0, 0.112763, 0.0102199, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      left_upper_elbow: [0.0, 0.0, 0.00933269, 0.0, 0.0, 0.0, 0.0, 0.0141711, 0.0, 0.0524755, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      left_lower_elbow: [0.0, 0.0, 0.0, 0.785418, 0.0, 0.0, 0.0, 0.0, 0.0844943, 0.0222729, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      left_upper_forearm: [0.0, 0.0, 0.0378353, 0.0, 0.0, 0.0, 0.0, 0.015365, 0.0, 0.054044, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      left_lower_forearm: [0.0, 0.0, 0.0, 0.19638, 0.0, 0.0, 0.0, 0.0, 0.0432854, 0.0314632, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      left_wrist: [0.0, 0.0251874, 0.0967197, 0.0541832, 0.0, 0.0, 0.0, 0.023947, 0.0, 0.0216372, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      l_gripper_l_finger: [0.0, 0.0, 1.19783e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      l_gripper_r_finger: [0.0, 0.0, 1.19782e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
       right_upper_shoulder: [0.0, 0.0, 0.00535172, 0.0, 0.0, 0.0, 0.0, 0.0036145, 0.0, 0.0220718, 0.0,
         0.0, 0.0, 0.0, 0.0, 0.0]
-      right_lower_shoulder: [0.0, 0.0, 0.0, 0.153988, 0.0, 0.0, 0.0, 0.0, 0.112763, 0.0102199, 6.82411e-12,
-        6.82408e-12, 0.0, 0.0, 0.0, 9.79328e-12]
-      right_upper_elbow: [0.0, 0.0, 0.00933269, 0.0, 0.0, 0.0, 0.0, 0.0141711, 0.0, 0.0524755, 1.48111e-10,
-        1.48107e-10, 0.0, 6.92491e-12, 6.92491e-12, 0.0]
-      right_lower_elbow: [0.0, 3.8463e-12, 7.69183e-12, 0.785418, 0.0, 0.0, 0.0, 0.0, 0.0844943, 0.0222729,
-        9.3806e-12, 9.38075e-12, 0.0, 6.92491e-12, 6.92491e-12, 1.95866e-11]
-      right_upper_forearm: [0.0, 0.0, 0.0378353, 0.0, 0.0, 0.0, 1.0585e-12, 0.015365, 0.0, 0.054044, 8.57857e-11,
-        8.57857e-11, 0.0, 1.38498e-11, 1.38498e-11, 0.0]
-      right_lower_forearm: [0.0, 1.92362e-12, 2.88481e-12, 0.19638, 0.0, 0.0, 0.0, 0.0, 0.0432854, 0.0314632,
-        1.43997e-11, 1.44e-11, 0.0, 1.38498e-11, 1.38498e-11, 2.93798e-11]
-      right_wrist: [0.0, 0.0251874, 0.0967197, 0.0541832, 0.0, 0.0, 0.0, 0.023947, 0.0, 0.0216372, 6.262e-11,
-        6.262e-11, 0.0, 2.07747e-11, 2.07747e-11, 0.0]
-      r_gripper_l_finger: [0.0, 4.06644e-12, 1.19783e-09, 4.06729e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.07753e-11,
-        2.07744e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
-      r_gripper_r_finger: [0.0, 4.06644e-12, 1.19783e-09, 4.06766e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.07753e-11,
-        2.07744e-11, 0.0, 2.07747e-11, 2.07747e-11, 2.93799e-11]
+      right_lower_shoulder: [0.0, 0.0, 0.0, 0.153988, 0.0, 0.0, 0.0, 0.0, 0.112763, 0.0102199, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      right_upper_elbow: [0.0, 0.0, 0.00933269, 0.0, 0.0, 0.0, 0.0, 0.0141711, 0.0, 0.0524755, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      right_lower_elbow: [0.0, 0.0, 0.0, 0.785418, 0.0, 0.0, 0.0, 0.0, 0.0844943, 0.0222729, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      right_upper_forearm: [0.0, 0.0, 0.0378353, 0.0, 0.0, 0.0, 0.0, 0.015365, 0.0, 0.054044, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      right_lower_forearm: [0.0, 0.0, 0.0, 0.19638, 0.0, 0.0, 0.0, 0.0, 0.0432854, 0.0314632, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      right_wrist: [0.0, 0.0251874, 0.0967197, 0.0541832, 0.0, 0.0, 0.0, 0.023947, 0.0, 0.0216372, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      r_gripper_l_finger: [0.0, 0.0, 1.19783e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      r_gripper_r_finger: [0.0, 0.0, 1.19783e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
     branch_permutations:
       b1: [0]
       b2: [1, 0]
@@ -356,4 +356,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: baxter.symmetry.npz, sha256: ef3e42b632db849eb041dba0bb8bd0eaad9a9f89d64abaf6be4d721caa63e949}
+  representations: {file: baxter.symmetry.npz, sha256: 589457f0d6311fb07d0696bbd1cdc3ac76811bfb82879b2f0a75f0e77aa7f3bd}

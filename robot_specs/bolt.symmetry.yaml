@@ -20,10 +20,9 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "FL_FOOT": mass is 0 but its inertia is not zero; morphoid keeps the inertia as written,
-      as pinocchio does; give the link its mass, or set the inertia to zero for a massless frame', 'link
-      "FR_FOOT": mass is 0 but its inertia is not zero; morphoid keeps the inertia as written, as pinocchio
-      does; give the link its mass, or set the inertia to zero for a massless frame']
+  warnings: ['2 links (FL_FOOT, FR_FOOT): mass is 0 but its inertia is not zero; morphoid keeps the inertia
+      as written, as pinocchio does; give the link its mass, or set the inertia to zero for a massless
+      frame']
 branches:
 - label: b1
   dof: 3
@@ -31,16 +30,16 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 0.61436936
-  principal_moments: [0.005785740000000001, 0.01938108, 0.02476124]
+  principal_moments: [0.00578574, 0.0193811, 0.0247612]
 - links: [FL_SHOULDER, FR_SHOULDER]
   mass: 0.14004265
-  principal_moments: [5.859974972213692e-05, 0.00010332119756085425, 0.00014099905271700887]
+  principal_moments: [5.85997e-05, 0.000103321, 0.000140999]
 - links: [FL_UPPER_LEG, FR_UPPER_LEG]
   mass: 0.14853845
-  principal_moments: [2.460689373106985e-05, 0.0004110700027760233, 0.000417563103492907]
+  principal_moments: [2.46069e-05, 0.00041107, 0.000417563]
 - links: [FL_LOWER_LEG, FR_LOWER_LEG]
   mass: 0.03117243
-  principal_moments: [2.6982502687202987e-06, 0.00011544, 0.0001164317497312797]
+  principal_moments: [2.69825e-06, 0.00011544, 0.000116432]
 group:
   label: C2
   order: 2
@@ -105,7 +104,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.03386, -0.1187] m'
       image_value: '[-1.377e-05, -0.03386, -0.1187] m'
-      relative: 0.0002231020105670011
+      relative: 0.000223102
       scaled: 7.33353e-05
       scale: L
       test: momentum_linear
@@ -152,7 +151,7 @@ ladder:
   point_group: D2h
   elements: [e, r180_y, s_xy, s_yz, r180_x, r180_z, s_xz, i]
   keeps_gravity: false
-  broken_by: FR_LOWER_LEG CoM (i)
+  broken_by: FR_LOWER_LEG CoM (s_xy)
 rejected:
 - name: r180_y
   description: rotation by 180 deg about y
@@ -173,7 +172,7 @@ rejected:
     quantity: CoM
     source_value: '[0, 0.06027, -0.1159] m'
     image_value: '[0, -0.06027, -0.1159] m'
-    relative: 0.9225779786436373
+    relative: 0.922578
     scaled: 0.320967
     scale: L
     test: mass_matrix_js
@@ -183,7 +182,7 @@ rejected:
     quantity: CoM
     source_value: '[1.377e-05, 0.03386, -0.1187] m'
     image_value: '[-1.377e-05, -0.03386, -0.1187] m'
-    relative: 0.5485771054862482
+    relative: 0.548577
     scaled: 0.180322
     scale: L
     test: mass_matrix_js
@@ -193,7 +192,7 @@ rejected:
     quantity: CoM
     source_value: '[0, -0.06027, -0.1159] m'
     image_value: '[0, 0.06027, -0.1159] m'
-    relative: 0.922577978643637
+    relative: 0.922578
     scaled: 0.320967
     scale: L
     test: mass_matrix_js
@@ -203,7 +202,7 @@ rejected:
     quantity: CoM
     source_value: '[-1.377e-05, -0.03386, -0.1187] m'
     image_value: '[1.377e-05, 0.03386, -0.1187] m'
-    relative: 0.5485771054862479
+    relative: 0.548577
     scaled: 0.180322
     scale: L
     test: mass_matrix_js
@@ -213,7 +212,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01708, -0.004471, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 1.6993457003930865
+    relative: 1.69935
     scaled: 0.0940404
     scale: L
   - source_link: FL_SHOULDER
@@ -221,7 +220,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01708, 0.004469, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 1.6993445312159858
+    relative: 1.69934
     scaled: 0.0940388
     scale: L
 - name: s_xy
@@ -243,7 +242,7 @@ rejected:
     quantity: CoM
     source_value: '[0, 0.06027, -0.1159] m'
     image_value: '[0, -0.06027, -0.1159] m'
-    relative: 0.9225779786436373
+    relative: 0.922578
     scaled: 0.320967
     scale: L
     test: mass_matrix_js
@@ -253,7 +252,7 @@ rejected:
     quantity: CoM
     source_value: '[-1.377e-05, 0.03386, -0.1187] m'
     image_value: '[-1.377e-05, -0.03386, -0.1187] m'
-    relative: 0.5485770601193265
+    relative: 0.548577
     scaled: 0.180322
     scale: L
     test: mass_matrix_js
@@ -263,7 +262,7 @@ rejected:
     quantity: CoM
     source_value: '[0, -0.06027, -0.1159] m'
     image_value: '[0, 0.06027, -0.1159] m'
-    relative: 0.922577978643637
+    relative: 0.922578
     scaled: 0.320967
     scale: L
     test: mass_matrix_js
@@ -273,7 +272,7 @@ rejected:
     quantity: CoM
     source_value: '[1.377e-05, -0.03386, -0.1187] m'
     image_value: '[1.377e-05, 0.03386, -0.1187] m'
-    relative: 0.5485770601193262
+    relative: 0.548577
     scaled: 0.180322
     scale: L
     test: mass_matrix_js
@@ -283,7 +282,7 @@ rejected:
     quantity: CoM
     source_value: '[0.01708, -0.004471, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 0.4302791877151682
+    relative: 0.430279
     scaled: 0.0238113
     scale: L
   - source_link: FL_SHOULDER
@@ -291,7 +290,7 @@ rejected:
     quantity: CoM
     source_value: '[0.01708, 0.004469, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 0.4300870228340402
+    relative: 0.430087
     scaled: 0.0238003
     scale: L
 - name: s_yz
@@ -313,7 +312,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01708, -0.004469, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 1.6440185487285204
+    relative: 1.64402
     scaled: 0.0909772
     scale: L
     test: momentum_angular
@@ -323,7 +322,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01708, 0.004471, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 1.6439694735802257
+    relative: 1.64397
     scaled: 0.0909759
     scale: L
     test: momentum_angular
@@ -333,7 +332,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -2.154e-05 kg m^2
     image_value: ixz 2.154e-05 kg m^2
-    relative: 0.3312365639365674
+    relative: 0.331237
     scaled: 0.441019
     scale: its largest entry
     test: momentum_angular
@@ -343,7 +342,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -2.154e-05 kg m^2
     image_value: ixz 2.154e-05 kg m^2
-    relative: 0.3312412295195681
+    relative: 0.331241
     scaled: 0.440988
     scale: its largest entry
     test: momentum_angular
@@ -367,7 +366,7 @@ rejected:
     quantity: CoM
     source_value: '[0, 0.06027, -0.1159] m'
     image_value: '[0, -0.06027, -0.1159] m'
-    relative: 0.9225779786436373
+    relative: 0.922578
     scaled: 0.320967
     scale: L
     test: mass_matrix_js
@@ -377,7 +376,7 @@ rejected:
     quantity: CoM
     source_value: '[1.377e-05, 0.03386, -0.1187] m'
     image_value: '[-1.377e-05, -0.03386, -0.1187] m'
-    relative: 0.5485771054862482
+    relative: 0.548577
     scaled: 0.180322
     scale: L
     test: mass_matrix_js
@@ -387,7 +386,7 @@ rejected:
     quantity: CoM
     source_value: '[0, -0.06027, -0.1159] m'
     image_value: '[0, 0.06027, -0.1159] m'
-    relative: 0.922577978643637
+    relative: 0.922578
     scaled: 0.320967
     scale: L
   - source_link: FR_UPPER_LEG
@@ -395,7 +394,7 @@ rejected:
     quantity: CoM
     source_value: '[-1.377e-05, -0.03386, -0.1187] m'
     image_value: '[1.377e-05, 0.03386, -0.1187] m'
-    relative: 0.5485771054862479
+    relative: 0.548577
     scaled: 0.180322
     scale: L
   - source_link: FL_SHOULDER
@@ -403,7 +402,7 @@ rejected:
     quantity: CoM
     source_value: '[0.01708, -0.004469, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 0.43018663101963406
+    relative: 0.430187
     scaled: 0.0238058
     scale: L
   - source_link: FR_SHOULDER
@@ -411,7 +410,7 @@ rejected:
     quantity: CoM
     source_value: '[0.01708, 0.004471, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 0.43017958158437186
+    relative: 0.43018
     scaled: 0.0238058
     scale: L
 - name: r180_z
@@ -433,7 +432,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01708, 0.004469, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 1.6440074842113954
+    relative: 1.64401
     scaled: 0.0909765
     scale: L
     test: momentum_angular
@@ -443,7 +442,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -2.154e-05 kg m^2
     image_value: ixz 2.154e-05 kg m^2
-    relative: 0.33123658614159984
+    relative: 0.331237
     scaled: 0.441019
     scale: its largest entry
     test: momentum_angular
@@ -453,7 +452,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01708, -0.004471, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 1.643980543987094
+    relative: 1.64398
     scaled: 0.0909765
     scale: L
 - name: i
@@ -475,7 +474,7 @@ rejected:
     quantity: CoM
     source_value: '[0, 0.06027, -0.1159] m'
     image_value: '[0, -0.06027, -0.1159] m'
-    relative: 0.9225779786436373
+    relative: 0.922578
     scaled: 0.320967
     scale: L
     test: mass_matrix_js
@@ -485,7 +484,7 @@ rejected:
     quantity: CoM
     source_value: '[-1.377e-05, 0.03386, -0.1187] m'
     image_value: '[-1.377e-05, -0.03386, -0.1187] m'
-    relative: 0.5485770601193265
+    relative: 0.548577
     scaled: 0.180322
     scale: L
     test: mass_matrix_js
@@ -495,7 +494,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01708, -0.004469, -0.01096] m'
     image_value: '[0.01708, 0.004471, -0.01096] m'
-    relative: 1.699359036680474
+    relative: 1.69936
     scaled: 0.0940396
     scale: L
   - source_link: FR_SHOULDER
@@ -503,7 +502,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01708, 0.004471, -0.01096] m'
     image_value: '[0.01708, -0.004469, -0.01096] m'
-    relative: 1.699331189414536
+    relative: 1.69933
     scaled: 0.0940396
     scale: L
   - source_link: FR_LOWER_LEG
@@ -511,7 +510,7 @@ rejected:
     quantity: CoM
     source_value: '[0, -0.06027, -0.1159] m'
     image_value: '[0, 0.06027, -0.1159] m'
-    relative: 0.922577978643637
+    relative: 0.922578
     scaled: 0.320967
     scale: L
   - source_link: FR_UPPER_LEG
@@ -519,7 +518,7 @@ rejected:
     quantity: CoM
     source_value: '[1.377e-05, -0.03386, -0.1187] m'
     image_value: '[1.377e-05, 0.03386, -0.1187] m'
-    relative: 0.5485770601193262
+    relative: 0.548577
     scaled: 0.180322
     scale: L
 artifacts:

@@ -24,13 +24,13 @@ branches:
 body_classes:
 - links: [borinot__base_link]
   mass: 2.647
-  principal_moments: [0.026854677520396303, 0.027246422051605018, 0.039807168462897884]
+  principal_moments: [0.0268547, 0.0272464, 0.0398072]
 - links: [flying_arm_2__link1]
   mass: 0.14853845
-  principal_moments: [2.460691438992489e-05, 0.00041106999999999987, 0.00041756308561007505]
+  principal_moments: [2.46069e-05, 0.00041107, 0.000417563]
 - links: [flying_arm_2__link2]
   mass: 0.115
-  principal_moments: [1.972000000000001e-05, 0.0001755399999999999, 0.00017938000000000006]
+  principal_moments: [1.972e-05, 0.00017554, 0.00017938]
 group:
   label: C1
   order: 1
@@ -86,11 +86,11 @@ ladder:
 rejected:
 - name: r180_[0.787,0,-0.617]
   description: rotation by 180 deg about [0.787,0,-0.617]
-  R: [[0.23820092789530145, -1.2663807122793053e-05, -0.9712158965901687], [-1.2663807122793067e-05, -0.9999999998704798,
-      9.933194614798772e-06], [-0.9712158965901688, 9.933194614798762e-06, -0.2382009280248216]]
+  R: [[0.2382009279, -1.26638e-05, -0.9712158966], [-1.26638e-05, -0.9999999999, 9.9332e-06], [-0.9712158966,
+      9.9332e-06, -0.238200928]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: flying_arm_2__j_bl_link1 by 1.81; --ignore-limits
-    keeps it'
+  reason: 'maps the joint limits outside their ranges: flying_arm_2__j_bl_link1 by 1.81 (54% of its range);
+    limit residual 0.542 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.000119
@@ -103,9 +103,9 @@ rejected:
   - source_link: flying_arm_2__link2
     image_link: flying_arm_2__link2
     quantity: CoM
-    source_value: '[3.249e-17, -0.1149, 0.08033] m'
-    image_value: '[-7.804e-18, -0.1149, -0.08033] m'
-    relative: 1.1459319724495727
+    source_value: '[0, -0.1149, 0.08033] m'
+    image_value: '[0, -0.1149, -0.08033] m'
+    relative: 1.14593
     scaled: 0.470303
     scale: L
     test: momentum_angular
@@ -115,7 +115,7 @@ rejected:
     quantity: CoM
     source_value: '[-1.377e-05, -0.07871, 0.04153] m'
     image_value: '[1.377e-05, -0.07871, -0.04153] m'
-    relative: 0.9334304939699596
+    relative: 0.93343
     scaled: 0.243183
     scale: L
     test: momentum_angular
@@ -125,16 +125,16 @@ rejected:
     quantity: CoM
     source_value: '[-0.01962, -0.00244, -0.004812] m'
     image_value: '[0, 0.00244, 0.0202] m'
-    relative: 1.5806036303070754
+    relative: 1.5806
     scaled: 0.0941476
     scale: L
 - name: s_n[0.617,0,0.787]
   description: reflection through the plane with normal [0.617,0,0.787]
-  R: [[0.23820092800324089, 2.029013289645879e-06, -0.9712158966441387], [2.029013289887231e-06, 0.999999999994596,
-      2.586784408239307e-06], [-0.9712158966441385, 2.5867844081647663e-06, -0.23820092799783674]]
+  R: [[0.238200928, 2.029e-06, -0.9712158966], [2.029e-06, 1.0, 2.5868e-06], [-0.9712158966, 2.5868e-06,
+      -0.238200928]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: flying_arm_2__j_bl_link1 by 1.81; --ignore-limits
-    keeps it'
+  reason: 'maps the joint limits outside their ranges: flying_arm_2__j_bl_link1 by 1.81 (54% of its range);
+    limit residual 0.542 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.000119
@@ -149,7 +149,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.02796 kg m^2
     image_value: izz 0.03981 kg m^2
-    relative: 0.31248410156243406
+    relative: 0.312484
     scaled: 0.441297
     scale: its largest entry
     test: composite_inertia
@@ -159,7 +159,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01962, 0.00244, -0.004812] m'
     image_value: '[0, 0.00244, 0.0202] m'
-    relative: 1.5623020642724132
+    relative: 1.5623
     scaled: 0.0930575
     scale: L
 - name: s_xz
@@ -180,8 +180,8 @@ rejected:
     image_link: flying_arm_2__link2
     quantity: CoM
     source_value: '[1.18e-06, -0.1149, 0.08033] m'
-    image_value: '[-4.079e-18, -0.1149, -0.08033] m'
-    relative: 1.1459379933755316
+    image_value: '[0, -0.1149, -0.08033] m'
+    relative: 1.14594
     scaled: 0.470305
     scale: L
     test: momentum_angular
@@ -191,7 +191,7 @@ rejected:
     quantity: CoM
     source_value: '[1.438e-05, -0.07871, 0.04154] m'
     image_value: '[1.377e-05, -0.07871, -0.04153] m'
-    relative: 0.9334369375891344
+    relative: 0.933437
     scaled: 0.243184
     scale: L
     test: momentum_angular
@@ -201,7 +201,7 @@ rejected:
     quantity: CoM
     source_value: '[0, -0.00244, 0.0202] m'
     image_value: '[0, 0.00244, 0.0202] m'
-    relative: 0.23984076919415823
+    relative: 0.239841
     scaled: 0.014286
     scale: L
 artifacts:

@@ -64,52 +64,52 @@ branches:
 body_classes:
 - links: [pelvis]
   mass: 27.148529
-  principal_moments: [0.39548660699079136, 1.0525821099213313, 1.1233986958383064]
+  principal_moments: [0.395487, 1.05258, 1.1234]
 - links: [hip1_1, hip1_2, hip1_3, hip1_4]
   mass: 2.3349153
-  principal_moments: [0.002620075255161313, 0.006684816042117844, 0.006855163002720844]
+  principal_moments: [0.00262008, 0.00668482, 0.00685516]
 - links: [hip2_1, hip2_2, hip2_3, hip2_4]
   mass: 3.4572118
-  principal_moments: [0.007307485936007769, 0.04908784310777057, 0.05046992995622165]
+  principal_moments: [0.00730749, 0.0490878, 0.0504699]
 - links: [knee_1, knee_2, knee_3, knee_4]
   mass: 2.1199315
-  principal_moments: [0.004253492216321826, 0.01829960607771999, 0.018435588205958177]
+  principal_moments: [0.00425349, 0.0182996, 0.0184356]
 - links: [ankle1_1, ankle1_2, ankle1_3, ankle1_4]
   mass: 1.4023368
-  principal_moments: [0.0016974312549971414, 0.004928948217377919, 0.0049992826276249415]
+  principal_moments: [0.00169743, 0.00492895, 0.00499928]
 - links: [ankle2_1, ankle2_2, ankle2_3, ankle2_4]
   mass: 2.440929
-  principal_moments: [0.008056700476914308, 0.014281460775435734, 0.01771157844764995]
+  principal_moments: [0.0080567, 0.0142815, 0.0177116]
 - links: [wheel_1, wheel_2, wheel_3, wheel_4]
   mass: 1.8569388
-  principal_moments: [0.008637359099999999, 0.0086373644, 0.016376551]
+  principal_moments: [0.00863736, 0.00863736, 0.0163766]
 - links: [torso_2]
   mass: 12.892517860000002
-  principal_moments: [0.027294860721354654, 0.04803341327670896, 0.06422043801836207]
+  principal_moments: [0.0272949, 0.0480334, 0.0642204]
 - links: [arm1_1, arm2_1]
   mass: 1.9628675
-  principal_moments: [0.0033261290935164118, 0.005419798822925815, 0.006893317883557773]
+  principal_moments: [0.00332613, 0.0054198, 0.00689332]
 - links: [arm1_2, arm2_2]
   mass: 1.8595811
-  principal_moments: [0.003278570611106245, 0.015127894871290851, 0.0156794072176029]
+  principal_moments: [0.00327857, 0.0151279, 0.0156794]
 - links: [arm1_3, arm2_3]
   mass: 1.6678109
-  principal_moments: [0.003208601699334466, 0.006880186316657442, 0.00737030798400809]
+  principal_moments: [0.0032086, 0.00688019, 0.00737031]
 - links: [arm1_4, arm2_4]
   mass: 1.3157289
-  principal_moments: [0.001426363413336125, 0.004120195900108926, 0.004397295486554949]
+  principal_moments: [0.00142636, 0.0041202, 0.0043973]
 - links: [arm1_5, arm2_5]
   mass: 1.4908547
-  principal_moments: [0.002722622172886643, 0.0077665725800760395, 0.008569626047037314]
+  principal_moments: [0.00272262, 0.00776657, 0.00856963]
 - links: [arm1_6, arm2_6]
   mass: 2.3963612000000003
-  principal_moments: [0.0042036708386519635, 0.007472323801068574, 0.007721031394866988]
+  principal_moments: [0.00420367, 0.00747232, 0.00772103]
 - links: [d435_head_motor]
   mass: 0.90278686
-  principal_moments: [0.0008676498307273403, 0.004327854054507593, 0.0046412525219963014]
+  principal_moments: [0.00086765, 0.00432785, 0.00464125]
 - links: [velodyne_motor]
   mass: 0.33878686
-  principal_moments: [0.00014702998981944005, 0.00040767568489719503, 0.0005081833252833651]
+  principal_moments: [0.00014703, 0.000407676, 0.000508183]
 group:
   label: C1
   order: 1
@@ -215,8 +215,9 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: velodyne_joint by 3.14, ankle_pitch_4 by 0.104,
-    ankle_yaw_3 by 0.0592; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: velodyne_joint by 3.14 (143% of its range), ankle_pitch_4
+    by 0.104 (2% of its range), ankle_yaw_3 by 0.0592 (1% of its range) (+23 more); limit residual 1.43
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.00251
     momentum_linear: 0.016
@@ -231,7 +232,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0195, -0.004532, 0.3937] m'
     image_value: '[-0.0195, 0.004532, 0.3937] m'
-    relative: 0.022992806679257977
+    relative: 0.0229928
     scaled: 0.00941684
     scale: L
     test: momentum_linear
@@ -241,7 +242,7 @@ rejected:
     quantity: CoM
     source_value: '[0.03015, -0.02366, 0] m'
     image_value: '[0.03015, 0.02366, 0] m'
-    relative: 1.234721273773421
+    relative: 1.23472
     scaled: 0.0491659
     scale: L
     test: momentum_linear
@@ -251,7 +252,7 @@ rejected:
     quantity: CoM
     source_value: '[0, -0.006161, 0] m'
     image_value: '[0, 0.006161, 0] m'
-    relative: 1.2801697298639814
+    relative: 1.28017
     scaled: 0.0128017
     scale: L
   - source_link: velodyne_motor
@@ -259,7 +260,7 @@ rejected:
     quantity: CoM
     source_value: '[0, -0.006161, 0] m'
     image_value: '[0, 0.006161, 0] m'
-    relative: 1.2801697298639814
+    relative: 1.28017
     scaled: 0.0128017
     scale: L
   - source_link: neck_1
@@ -267,7 +268,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixy 9.43e-05 kg m^2
     image_value: ixy -9.43e-05 kg m^2
-    relative: 0.17004180551725845
+    relative: 0.170042
     scaled: 0.170042
     scale: its largest entry
 artifacts:

@@ -24,13 +24,13 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 0.10159
-  principal_moments: [1.8041691090491592e-05, 1.8106972280767483e-05, 2.704833662874093e-05]
+  principal_moments: [1.80417e-05, 1.8107e-05, 2.70483e-05]
 - links: [link1]
   mass: 0.26703
-  principal_moments: [3.547914757598866e-05, 0.00038791000310733556, 0.0004092118493166759]
+  principal_moments: [3.54791e-05, 0.00038791, 0.000409212]
 - links: [link2]
   mass: 0.33238
-  principal_moments: [1.4552999260196677e-05, 0.0011665999999999998, 0.0011753000007398034]
+  principal_moments: [1.4553e-05, 0.0011666, 0.0011753]
 group:
   label: C2
   order: 2
@@ -91,7 +91,7 @@ group:
       quantity: CoM
       source_value: '[0.0147, -2.173e-06, 0.03601] m'
       image_value: '[0.0147, 2.173e-06, 0.03601] m'
-      relative: 0.0001117186650375354
+      relative: 0.000111719
       scaled: 1.83269e-05
       scale: L
       test: com
@@ -100,8 +100,8 @@ group:
       base_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       link1: [0.0, 0.0, 0.000111719, 0.0, 0.0, 0.0, 0.0, 4.48699e-06, 0.0, 0.000125469, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      link2: [0.0, 0.0, 3.73549e-09, 0.0, 0.0, 0.0, 0.0, 4.65445e-10, 0.0, 6.32409e-09, 0.0, 0.0, 0.0,
-        0.0, 0.0, 0.0]
+      link2: [0.0, 0.0, 3.73549e-09, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.32409e-09, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
     branch_permutations:
       b1: [0]
 ladder:
@@ -144,9 +144,9 @@ rejected:
   - source_link: link2
     image_link: link2
     quantity: CoM
-    source_value: '[-0.02408, -1.937e-10, 0.1009] m'
-    image_value: '[0.02408, 1.937e-10, 0.1009] m'
-    relative: 0.46428945774644026
+    source_value: '[-0.02408, 0, 0.1009] m'
+    image_value: '[0.02408, 0, 0.1009] m'
+    relative: 0.464289
     scaled: 0.203087
     scale: L
     test: com
@@ -156,7 +156,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0147, -2.173e-06, 0.03601] m'
     image_value: '[0.0147, 2.173e-06, 0.03601] m'
-    relative: 0.7557554125263112
+    relative: 0.755755
     scaled: 0.123978
     scale: L
     test: com
@@ -178,9 +178,9 @@ rejected:
   - source_link: link2
     image_link: link2
     quantity: CoM
-    source_value: '[-0.02408, 1.937e-10, 0.1009] m'
-    image_value: '[0.02408, 1.937e-10, 0.1009] m'
-    relative: 0.46428945774644026
+    source_value: '[-0.02408, 0, 0.1009] m'
+    image_value: '[0.02408, 0, 0.1009] m'
+    relative: 0.464289
     scaled: 0.203087
     scale: L
     test: com
@@ -190,7 +190,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0147, 2.173e-06, 0.03601] m'
     image_value: '[0.0147, 2.173e-06, 0.03601] m'
-    relative: 0.7557554042689703
+    relative: 0.755755
     scaled: 0.123978
     scale: L
     test: com

@@ -30,7 +30,7 @@ body_classes:
   principal_moments: [2.0833e-05, 0.000177083, 0.000177083]
 - links: [link2]
   mass: 0.3
-  principal_moments: [0.001015625, 0.001015625, 0.002]
+  principal_moments: [0.00101563, 0.00101563, 0.002]
 group:
   label: C2
   order: 2
@@ -119,7 +119,8 @@ rejected:
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14 (its range is one value); limit
+    residual 3.14e+03 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -133,7 +134,8 @@ rejected:
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14 (its range is one value); limit
+    residual 3.14e+03 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -146,9 +148,9 @@ rejected:
   - source_link: link2
     image_link: link2
     quantity: CoM
-    source_value: '[-0.0375, -1.225e-17, 0.1] m'
-    image_value: '[0.0375, -6.352e-35, 0.1] m'
-    relative: 0.7022468831767834
+    source_value: '[-0.0375, 0, 0.1] m'
+    image_value: '[0.0375, 0, 0.1] m'
+    relative: 0.702247
     scaled: 0.368577
     scale: L
     test: com
@@ -156,9 +158,9 @@ rejected:
   - source_link: link1
     image_link: link1
     quantity: CoM
-    source_value: '[-0.025, -6.123e-18, 0.05] m'
-    image_value: '[0.025, -3.176e-35, 0.05] m'
-    relative: 0.8944271909999159
+    source_value: '[-0.025, 0, 0.05] m'
+    image_value: '[0.025, 0, 0.05] m'
+    relative: 0.894427
     scaled: 0.245718
     scale: L
     test: com
@@ -167,7 +169,8 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14 (its range is one value); limit
+    residual 3.14e+03 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -181,7 +184,8 @@ rejected:
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14 (its range is one value); limit
+    residual 3.14e+03 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -194,9 +198,9 @@ rejected:
   - source_link: link2
     image_link: link2
     quantity: CoM
-    source_value: '[-0.0375, -1.225e-17, 0.1] m'
-    image_value: '[0.0375, -6.352e-35, 0.1] m'
-    relative: 0.7022468831767834
+    source_value: '[-0.0375, 0, 0.1] m'
+    image_value: '[0.0375, 0, 0.1] m'
+    relative: 0.702247
     scaled: 0.368577
     scale: L
     test: com
@@ -204,9 +208,9 @@ rejected:
   - source_link: link1
     image_link: link1
     quantity: CoM
-    source_value: '[-0.025, -6.123e-18, 0.05] m'
-    image_value: '[0.025, -3.176e-35, 0.05] m'
-    relative: 0.8944271909999159
+    source_value: '[-0.025, 0, 0.05] m'
+    image_value: '[0.025, 0, 0.05] m'
+    relative: 0.894427
     scaled: 0.245718
     scale: L
     test: com
@@ -230,7 +234,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0375, 0, 0.1] m'
     image_value: '[0.0375, 0, 0.1] m'
-    relative: 0.7022468831767834
+    relative: 0.702247
     scaled: 0.368577
     scale: L
     test: com
@@ -240,7 +244,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.025, 0, 0.05] m'
     image_value: '[0.025, 0, 0.05] m'
-    relative: 0.8944271909999159
+    relative: 0.894427
     scaled: 0.245718
     scale: L
     test: com
@@ -264,7 +268,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0375, 0, 0.1] m'
     image_value: '[0.0375, 0, 0.1] m'
-    relative: 0.7022468831767834
+    relative: 0.702247
     scaled: 0.368577
     scale: L
     test: com
@@ -274,7 +278,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.025, 0, 0.05] m'
     image_value: '[0.025, 0, 0.05] m'
-    relative: 0.8944271909999159
+    relative: 0.894427
     scaled: 0.245718
     scale: L
     test: com

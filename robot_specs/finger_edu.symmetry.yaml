@@ -25,13 +25,13 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 2.0
-  principal_moments: [0.011707444800146183, 0.2949153333333667, 0.29821205519978716]
+  principal_moments: [0.0117074, 0.294915, 0.298212]
 - links: [finger_upper_link, finger_middle_link]
   mass: 0.14854
-  principal_moments: [2.353117295611502e-05, 0.00041, 0.000416468827043885]
+  principal_moments: [2.35312e-05, 0.00041, 0.000416469]
 - links: [finger_lower_link]
   mass: 0.0407
-  principal_moments: [1.7239458061057937e-07, 0.00015819273236451707, 0.00015819846027846063]
+  principal_moments: [1.72395e-07, 0.000158193, 0.000158198]
 group:
   label: C1
   order: 1
@@ -83,22 +83,38 @@ ladder:
   elements: [e, s_yz]
   keeps_gravity: true
   broken_by: finger_upper_link CoM (s_yz)
+- tol: 1.09
+  label: C2xC2
+  order: 4
+  point_group: C2v
+  elements: [e, r180_z, s_xz, s_yz]
+  keeps_gravity: true
+  broken_by: finger_lower_link CoM (r180_z)
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: finger_base_to_upper_joint by 3.14, finger_upper_to_middle_joint
-    by 3.14; --ignore-limits keeps it'
+  stage: dynamics
+  reason: mass_matrix_js residual 1.09 > tol 0.07
   residuals:
-    mass_matrix_js: 0.0
+    mass_matrix_js: 1.09
     momentum_linear: 0.0
     momentum_angular: 0.0
     composite_inertia: 0.0
-    gravity_torque: 0.0
-    com: 0.201
+    gravity_torque: 0.126
+    com: 0.238
     parameters: 2.0
   diagnosis:
+  - source_link: finger_lower_link
+    image_link: finger_lower_link
+    quantity: CoM
+    source_value: '[0, 0.06045, -0.089] m'
+    image_value: '[0, -0.06045, -0.089] m'
+    relative: 1.12373
+    scaled: 0.350292
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.254
   - source_link: finger_upper_link
     image_link: finger_upper_link
     quantity: CoM
@@ -107,23 +123,54 @@ rejected:
     relative: 2.0
     scaled: 0.457784
     scale: L
-    test: com
-    contribution: 1.0
+  - source_link: finger_middle_link
+    image_link: finger_middle_link
+    quantity: CoM
+    source_value: '[0, 0.033, -0.079] m'
+    image_value: '[0, -0.033, -0.079] m'
+    relative: 0.770889
+    scaled: 0.191226
+    scale: L
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: finger_base_to_upper_joint by 3.14, finger_upper_to_middle_joint
-    by 3.14; --ignore-limits keeps it'
+  stage: dynamics
+  reason: mass_matrix_js residual 1.09 > tol 0.07
   residuals:
-    mass_matrix_js: 0.0
+    mass_matrix_js: 1.09
     momentum_linear: 0.0
     momentum_angular: 0.0
     composite_inertia: 0.0
-    gravity_torque: 0.0
-    com: 0.0
-    parameters: 0.0
-  diagnosis: []
+    gravity_torque: 0.126
+    com: 0.126
+    parameters: 1.12
+  diagnosis:
+  - source_link: finger_lower_link
+    image_link: finger_lower_link
+    quantity: CoM
+    source_value: '[0, 0.06045, -0.089] m'
+    image_value: '[0, -0.06045, -0.089] m'
+    relative: 1.12373
+    scaled: 0.350292
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.254
+  - source_link: finger_middle_link
+    image_link: finger_middle_link
+    quantity: CoM
+    source_value: '[0, 0.033, -0.079] m'
+    image_value: '[0, -0.033, -0.079] m'
+    relative: 0.770889
+    scaled: 0.191226
+    scale: L
+  - source_link: finger_upper_link
+    image_link: finger_upper_link
+    quantity: rotational inertia
+    source_value: ixy -5e-05 kg m^2
+    image_value: ixy 5e-05 kg m^2
+    relative: 0.24179
+    scaled: 0.34493
+    scale: its largest entry
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]

@@ -54,55 +54,55 @@ branches:
 body_classes:
 - links: [pelvis]
   mass: 3.814
-  principal_moments: [0.007918498327254149, 0.00931478208608613, 0.010554883758831981]
+  principal_moments: [0.0079185, 0.00931478, 0.0105549]
 - links: [left_hip_pitch_link, right_hip_pitch_link]
   mass: 1.35
-  principal_moments: [0.0011621179514989645, 0.001534216928073759, 0.0018151651204272759]
+  principal_moments: [0.00116212, 0.00153422, 0.00181517]
 - links: [left_hip_roll_link, right_hip_roll_link]
   mass: 1.52
-  principal_moments: [0.0014875486226773693, 0.002411691789435043, 0.00254985958788759]
+  principal_moments: [0.00148755, 0.00241169, 0.00254986]
 - links: [left_hip_yaw_link, right_hip_yaw_link]
   mass: 1.702
-  principal_moments: [0.0016013936032850506, 0.007175748170198404, 0.007761658226516547]
+  principal_moments: [0.00160139, 0.00717575, 0.00776166]
 - links: [left_knee_link, right_knee_link]
   mass: 1.932
-  principal_moments: [0.0014645847937006242, 0.011277774014863006, 0.01138044119143637]
+  principal_moments: [0.00146458, 0.0112778, 0.0113804]
 - links: [left_ankle_pitch_link, right_ankle_pitch_link]
   mass: 0.074
-  principal_moments: [6.919497242006367e-06, 1.4080502757993634e-05, 1.89e-05]
+  principal_moments: [6.9195e-06, 1.40805e-05, 1.89e-05]
 - links: [left_ankle_roll_link, right_ankle_roll_link]
   mass: 0.608
-  principal_moments: [0.00021762144673794612, 0.0016160998936305907, 0.0016721786596314641]
+  principal_moments: [0.000217621, 0.0016161, 0.00167218]
 - links: [waist_yaw_link]
   mass: 0.214
-  principal_moments: [0.00010220501679036798, 0.0001077144020367013, 0.00016353058117293064]
+  principal_moments: [0.000102205, 0.000107714, 0.000163531]
 - links: [waist_roll_link]
   mass: 0.086
   principal_moments: [6.339e-06, 7.079e-06, 8.245e-06]
 - links: [torso_link]
   mass: 7.817000000000001
-  principal_moments: [0.02737332014163791, 0.1097725037265855, 0.12179520004705935]
+  principal_moments: [0.0273733, 0.109773, 0.121795]
 - links: [left_shoulder_pitch_link, right_shoulder_pitch_link]
   mass: 0.718
-  principal_moments: [0.0004063939098039868, 0.00043284241524135444, 0.00046586367495465863]
+  principal_moments: [0.000406394, 0.000432842, 0.000465864]
 - links: [left_shoulder_roll_link, right_shoulder_roll_link]
   mass: 0.643
-  principal_moments: [0.00038897745826655354, 0.0006180113880918407, 0.0006913111536416061]
+  principal_moments: [0.000388977, 0.000618011, 0.000691311]
 - links: [left_shoulder_yaw_link, right_shoulder_yaw_link]
   mass: 0.734
-  principal_moments: [0.0004006607660962022, 0.0010321659314327738, 0.0010618733024710244]
+  principal_moments: [0.000400661, 0.00103217, 0.00106187]
 - links: [left_elbow_link, right_elbow_link]
   mass: 0.6
-  principal_moments: [0.0002593534538024239, 0.0004216115721354626, 0.00044303497406211366]
+  principal_moments: [0.000259353, 0.000421612, 0.000443035]
 - links: [left_wrist_roll_link, right_wrist_roll_link]
   mass: 0.08544498
-  principal_moments: [3.577984725796466e-05, 4.9664578582795495e-05, 5.482107072923988e-05]
+  principal_moments: [3.57798e-05, 4.96646e-05, 5.48211e-05]
 - links: [left_wrist_pitch_link, right_wrist_pitch_link]
   mass: 0.48404956
-  principal_moments: [0.00016464795036121407, 0.000429873105411204, 0.0004303529575975818]
+  principal_moments: [0.000164648, 0.000429873, 0.000430353]
 - links: [left_wrist_yaw_link, right_wrist_yaw_link]
   mass: 0.25457647
-  principal_moments: [0.00014756636246160797, 0.0005599934297835062, 0.0006461126029648082]
+  principal_moments: [0.000147566, 0.000559993, 0.000646113]
 group:
   label: C2
   order: 2
@@ -217,7 +217,7 @@ group:
       quantity: CoM
       source_value: '[0.000931, -0.000346, 0.1508] m'
       image_value: '[0.000931, 0.000346, 0.1508] m'
-      relative: 0.004588151406779737
+      relative: 0.00458815
       scaled: 0.000884045
       scale: L
       test: momentum_linear

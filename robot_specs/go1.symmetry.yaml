@@ -26,10 +26,10 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "base": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle
-      inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible
-      (1e-06 kg is under 0.01% of the robot''s 13.1 kg; errors start at 5%), so morphoid keeps it as written;
-      recompute the inertia tensor']
+  warnings: ['link "base": principal moments 0, 0, 3e-06 kg m^2 (an inertia about one axis only) violate
+      the triangle inequality I1 + I2 >= I3 (0 < 3e-06), which every rigid body satisfies; the body is
+      negligible (1e-06 kg is under 0.01% of the robot''s 13.1 kg; errors start at 5%), so morphoid keeps
+      it as written; recompute the inertia tensor']
 branches:
 - label: b1
   dof: 3
@@ -37,16 +37,16 @@ branches:
 body_classes:
 - links: [base]
   mass: 5.561080999999999
-  principal_moments: [0.018151106418778273, 0.06800522831019007, 0.07743511703287675]
+  principal_moments: [0.0181511, 0.0680052, 0.0774351]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 0.6799999999999999
-  principal_moments: [0.000398718978197274, 0.00046843815338634714, 0.000734064137097976]
+  principal_moments: [0.000398719, 0.000468438, 0.000734064]
 - links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
   mass: 1.0090000000000001
-  principal_moments: [0.000709268137285377, 0.0046090286889462284, 0.00478717155405735]
+  principal_moments: [0.000709268, 0.00460903, 0.00478717]
 - links: [FL_calf, FR_calf, RL_calf, RR_calf]
   mass: 0.195862
-  principal_moments: [3.5842755845174034e-05, 0.0014846752249315066, 0.0014976696916673418]
+  principal_moments: [3.58428e-05, 0.00148468, 0.00149767]
 group:
   label: C2
   order: 2
@@ -117,7 +117,7 @@ group:
       quantity: CoM
       source_value: '[0.006197, -0.08141, -0.1167] m'
       image_value: '[0.006197, -0.07859, -0.1167] m'
-      relative: 0.019772537055135354
+      relative: 0.0197725
       scaled: 0.0065944
       scale: L
       test: mass_matrix_js
@@ -127,7 +127,7 @@ group:
       quantity: CoM
       source_value: '[0.006197, -0.08141, -0.1167] m'
       image_value: '[0.006197, -0.07859, -0.1167] m'
-      relative: 0.019772537055135354
+      relative: 0.0197725
       scaled: 0.0065944
       scale: L
       test: mass_matrix_js
@@ -137,7 +137,7 @@ group:
       quantity: CoM
       source_value: '[-0.01592, 0.06659, -0.00617] m'
       image_value: '[-0.01592, -0.06659, -0.00617] m'
-      relative: 1.9373315106905191
+      relative: 1.93733
       scaled: 0.311876
       scale: L
     link_residuals:
@@ -181,246 +181,313 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
-    by 2.58 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (182% of its range), FR_hip_joint
+    by 3.14 (182% of its range), RL_hip_joint by 3.14 (182% of its range) (+1 more); limit residual 1.82
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0612
-    momentum_linear: 0.0985
-    momentum_angular: 0.0824
-    composite_inertia: 0.0233
-    gravity_torque: 0.00477
-    com: 0.00491
-    parameters: 0.927
+    mass_matrix_js: 0.679
+    momentum_linear: 1.47
+    momentum_angular: 1.19
+    composite_inertia: 0.191
+    gravity_torque: 0.0586
+    com: 0.0613
+    parameters: 2.0
   diagnosis:
-  - source_link: RR_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.06195, -0.03345] m'
-    image_value: '[-0.003342, -0.06195, -0.03345] m'
-    relative: 0.09483527225236713
-    scaled: 0.0156523
-    scale: L
-    test: momentum_linear
-    contribution: 0.145
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.003342, -0.06195, -0.03345] m'
-    image_value: '[-0.003342, -0.06195, -0.03345] m'
-    relative: 0.09483527225236713
-    scaled: 0.0156523
-    scale: L
-    test: momentum_linear
-    contribution: 0.137
   - source_link: FL_thigh
     image_link: FL_thigh
     quantity: CoM
-    source_value: '[0.003342, 0.06195, -0.03345] m'
+    source_value: '[-0.003342, -0.06195, -0.03345] m'
     image_value: '[-0.003342, 0.06195, -0.03345] m'
-    relative: 0.09483527225236713
-    scaled: 0.0156523
+    relative: 1.75783
+    scaled: 0.290126
     scale: L
     test: momentum_linear
-    contribution: 0.135
+    contribution: 0.0678
   - source_link: RL_thigh
     image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.003342, 0.06195, -0.03345] m'
+    source_value: '[-0.003342, -0.06195, -0.03345] m'
     image_value: '[-0.003342, 0.06195, -0.03345] m'
-    relative: 0.09483527225236713
-    scaled: 0.0156523
+    relative: 1.75783
+    scaled: 0.290126
     scale: L
     test: momentum_linear
-    contribution: 0.0844
+    contribution: 0.0678
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[-0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 1.75783
+    scaled: 0.290126
+    scale: L
+    test: momentum_linear
+    contribution: 0.0671
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.003342, 0.06195, -0.03345] m'
+    image_value: '[-0.003342, -0.06195, -0.03345] m'
+    relative: 1.75783
+    scaled: 0.290126
+    scale: L
+    test: momentum_linear
+    contribution: 0.0671
+  - source_link: FL_calf_rotor
+    image_link: FL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.04765, 0] m'
+    image_value: '[0, 0.04765, 0] m'
+    relative: 2.0
+    scaled: 0.22317
+    scale: L
+  - source_link: FR_calf_rotor
+    image_link: FR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.04765, 0] m'
+    image_value: '[0, -0.04765, 0] m'
+    relative: 2.0
+    scaled: 0.22317
+    scale: L
+  - source_link: RL_calf_rotor
+    image_link: RL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.04765, 0] m'
+    image_value: '[0, 0.04765, 0] m'
+    relative: 2.0
+    scaled: 0.22317
+    scale: L
+  - source_link: RR_calf_rotor
+    image_link: RR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.04765, 0] m'
+    image_value: '[0, -0.04765, 0] m'
+    relative: 2.0
+    scaled: 0.22317
+    scale: L
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 1.14321
+    scaled: 0.381276
+    scale: L
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[0.006197, -0.08141, -0.1167] m'
+    image_value: '[0.006197, 0.08141, -0.1167] m'
+    relative: 1.14321
+    scaled: 0.381276
+    scale: L
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 1.11613
+    scaled: 0.368087
+    scale: L
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[0.006197, 0.07859, -0.1167] m'
+    image_value: '[0.006197, -0.07859, -0.1167] m'
+    relative: 1.11613
+    scaled: 0.368087
+    scale: L
   - source_link: camera_rearDown
     image_link: camera_rearDown
     quantity: CoM
     source_value: '[-0.0825, 0.0125, 0.04365] m'
     image_value: '[-0.0825, 0.0125, -0.04365] m'
-    relative: 0.927055527931677
+    relative: 0.927056
     scaled: 0.204436
     scale: L
-  - source_link: FL_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846507
-    scaled: 0.142439
-    scale: its largest entry
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846507
-    scaled: 0.142439
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846507
-    scaled: 0.142439
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846507
-    scaled: 0.142439
-    scale: its largest entry
-  - source_link: FR_calf
-    image_link: FR_calf
+  - source_link: FL_hip
+    image_link: FL_hip
     quantity: CoM
-    source_value: '[-0.006197, -0.07859, -0.1167] m'
-    image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.08800739492925075
-    scaled: 0.0290238
+    source_value: '[0.1824, 0.008752, -0.000102] m'
+    image_value: '[0.1824, -0.008752, -0.000102] m'
+    relative: 0.0958321
+    scaled: 0.0409902
     scale: L
-  - source_link: RR_calf
-    image_link: RR_calf
+  - source_link: FR_hip
+    image_link: FR_hip
     quantity: CoM
-    source_value: '[-0.006197, -0.07859, -0.1167] m'
-    image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.08800739492925075
-    scaled: 0.0290238
+    source_value: '[0.1824, -0.008752, -0.000102] m'
+    image_value: '[0.1824, 0.008752, -0.000102] m'
+    relative: 0.0958321
+    scaled: 0.0409902
     scale: L
-  - source_link: FL_calf
-    image_link: FL_calf
+  - source_link: RL_hip
+    image_link: RL_hip
     quantity: CoM
-    source_value: '[-0.006197, 0.08141, -0.1167] m'
-    image_value: '[0.006197, 0.08141, -0.1167] m'
-    relative: 0.08702444043371775
-    scaled: 0.0290238
+    source_value: '[-0.1824, 0.008752, -0.000102] m'
+    image_value: '[-0.1824, -0.008752, -0.000102] m'
+    relative: 0.0958321
+    scaled: 0.0409902
     scale: L
-  - source_link: RL_calf
-    image_link: RL_calf
+  - source_link: RR_hip
+    image_link: RR_hip
     quantity: CoM
-    source_value: '[-0.006197, 0.08141, -0.1167] m'
-    image_value: '[0.006197, 0.08141, -0.1167] m'
-    relative: 0.08702444043371775
-    scaled: 0.0290238
+    source_value: '[-0.1824, -0.008752, -0.000102] m'
+    image_value: '[-0.1824, 0.008752, -0.000102] m'
+    relative: 0.0958321
+    scaled: 0.0409902
     scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
-    by 2.58 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (182% of its range), FR_hip_joint
+    by 3.14 (182% of its range), RL_hip_joint by 3.14 (182% of its range) (+1 more); limit residual 1.82
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0617
-    momentum_linear: 0.0986
-    momentum_angular: 0.0826
-    composite_inertia: 0.023
-    gravity_torque: 0.00657
-    com: 0.00652
-    parameters: 1.95
+    mass_matrix_js: 0.679
+    momentum_linear: 1.47
+    momentum_angular: 1.19
+    composite_inertia: 0.191
+    gravity_torque: 0.0598
+    com: 0.0619
+    parameters: 2.0
   diagnosis:
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.003342, -0.06195, -0.03345] m'
+    source_value: '[-0.003342, 0.06195, -0.03345] m'
     image_value: '[-0.003342, -0.06195, -0.03345] m'
-    relative: 0.09483527225236713
-    scaled: 0.0156523
+    relative: 1.75783
+    scaled: 0.290126
     scale: L
     test: momentum_linear
-    contribution: 0.294
+    contribution: 0.261
   - source_link: RL_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.003342, -0.06195, -0.03345] m'
+    source_value: '[-0.003342, 0.06195, -0.03345] m'
     image_value: '[-0.003342, -0.06195, -0.03345] m'
-    relative: 0.09483527225236713
-    scaled: 0.0156523
+    relative: 1.75783
+    scaled: 0.290126
     scale: L
     test: momentum_linear
-    contribution: 0.248
+    contribution: 0.261
   - source_link: FL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    source_value: '[0.006197, 0.08141, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.0892424027825248
-    scaled: 0.0297635
+    relative: 1.12344
+    scaled: 0.374682
     scale: L
     test: momentum_linear
-    contribution: 0.11
+    contribution: 0.0585
   - source_link: RL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.006197, -0.08141, -0.1167] m'
+    source_value: '[0.006197, 0.08141, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.0892424027825248
-    scaled: 0.0297635
+    relative: 1.12344
+    scaled: 0.374682
     scale: L
     test: momentum_linear
-    contribution: 0.0808
+    contribution: 0.0585
+  - source_link: FL_calf_rotor
+    image_link: FR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.04765, 0] m'
+    image_value: '[0, -0.04765, 0] m'
+    relative: 2.0
+    scaled: 0.22317
+    scale: L
+  - source_link: FR_calf_rotor
+    image_link: FL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.04765, 0] m'
+    image_value: '[0, 0.04765, 0] m'
+    relative: 2.0
+    scaled: 0.22317
+    scale: L
+  - source_link: RL_calf_rotor
+    image_link: RR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.04765, 0] m'
+    image_value: '[0, -0.04765, 0] m'
+    relative: 2.0
+    scaled: 0.22317
+    scale: L
+  - source_link: RR_calf_rotor
+    image_link: RL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.04765, 0] m'
+    image_value: '[0, 0.04765, 0] m'
+    relative: 2.0
+    scaled: 0.22317
+    scale: L
   - source_link: imu_link
     image_link: imu_link
     quantity: CoM
     source_value: '[-0.01592, 0.06659, 0.00617] m'
     image_value: '[-0.01592, -0.06659, -0.00617] m'
-    relative: 1.9456299629789884
+    relative: 1.94563
     scaled: 0.313212
     scale: L
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846507
-    scaled: 0.142439
-    scale: its largest entry
-  - source_link: FR_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846507
-    scaled: 0.142439
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846507
-    scaled: 0.142439
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.0002185 kg m^2
-    image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846507
-    scaled: 0.142439
-    scale: its largest entry
   - source_link: FR_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    source_value: '[0.006197, -0.07859, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
-    relative: 0.09025040950534954
-    scaled: 0.0297635
+    relative: 1.13613
+    scaled: 0.374682
     scale: L
   - source_link: RR_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.006197, 0.07859, -0.1167] m'
+    source_value: '[0.006197, -0.07859, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
-    relative: 0.09025040950534954
-    scaled: 0.0297635
+    relative: 1.13613
+    scaled: 0.374682
+    scale: L
+  - source_link: FL_hip
+    image_link: FR_hip
+    quantity: CoM
+    source_value: '[0.1824, -0.008752, -0.000102] m'
+    image_value: '[0.1824, 0.008752, -0.000102] m'
+    relative: 0.0958321
+    scaled: 0.0409902
+    scale: L
+  - source_link: FR_hip
+    image_link: FL_hip
+    quantity: CoM
+    source_value: '[0.1824, 0.008752, -0.000102] m'
+    image_value: '[0.1824, -0.008752, -0.000102] m'
+    relative: 0.0958321
+    scaled: 0.0409902
+    scale: L
+  - source_link: RL_hip
+    image_link: RR_hip
+    quantity: CoM
+    source_value: '[-0.1824, -0.008752, -0.000102] m'
+    image_value: '[-0.1824, 0.008752, -0.000102] m'
+    relative: 0.0958321
+    scaled: 0.0409902
+    scale: L
+  - source_link: RR_hip
+    image_link: RL_hip
+    quantity: CoM
+    source_value: '[-0.1824, 0.008752, -0.000102] m'
+    image_value: '[-0.1824, -0.008752, -0.000102] m'
+    relative: 0.0958321
+    scaled: 0.0409902
     scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14 (61% of its range), FR_thigh_joint
+    by 3.14 (61% of its range), RL_thigh_joint by 3.14 (61% of its range) (+1 more); limit residual 0.606
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.00123
@@ -435,7 +502,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0223, 0.002, 0.0005] m'
     image_value: '[0.0223, 0.002, -0.0005] m'
-    relative: 1.992008598718216
+    relative: 1.99201
     scaled: 0.104469
     scale: L
     test: momentum_angular
@@ -445,15 +512,16 @@ rejected:
     quantity: CoM
     source_value: '[0.0535, 0.0826, -0.00868] m'
     image_value: '[0.2522, 0.0125, -0.0436] m'
-    relative: 2.1618302870628856
+    relative: 2.16183
     scaled: 0.500146
     scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
-    by 2.58 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58 (134% of its range), FR_calf_joint
+    by 2.58 (134% of its range), RL_calf_joint by 2.58 (134% of its range) (+5 more); limit residual 1.34
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0612
     momentum_linear: 0.0992
@@ -468,7 +536,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0223, 0.002, -0.0005] m'
     image_value: '[0.0223, 0.002, -0.0005] m'
-    relative: 1.991508071400356
+    relative: 1.99151
     scaled: 0.104443
     scale: L
     test: momentum_angular
@@ -478,7 +546,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006197, -0.07859, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.08800739492925075
+    relative: 0.0880074
     scaled: 0.0290238
     scale: L
     test: momentum_angular
@@ -488,7 +556,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003342, -0.06195, -0.03345] m'
     image_value: '[-0.003342, -0.06195, -0.03345] m'
-    relative: 0.09483527225236753
+    relative: 0.0948353
     scaled: 0.0156523
     scale: L
     test: momentum_angular
@@ -498,7 +566,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003342, 0.06195, -0.03345] m'
     image_value: '[-0.003342, 0.06195, -0.03345] m'
-    relative: 0.09483527225236753
+    relative: 0.0948353
     scaled: 0.0156523
     scale: L
     test: momentum_angular
@@ -508,7 +576,7 @@ rejected:
     quantity: CoM
     source_value: '[0.0535, 0.0826, 0.00868] m'
     image_value: '[0.2785, 0.0125, 0.0167] m'
-    relative: 2.3868089255520624
+    relative: 2.38681
     scaled: 0.552196
     scale: L
   - source_link: FL_thigh
@@ -516,7 +584,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
+    relative: 0.099704
     scaled: 0.142439
     scale: its largest entry
   - source_link: FR_thigh
@@ -524,7 +592,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
+    relative: 0.099704
     scaled: 0.142439
     scale: its largest entry
   - source_link: RL_thigh
@@ -532,7 +600,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
+    relative: 0.099704
     scaled: 0.142439
     scale: its largest entry
   - source_link: RR_thigh
@@ -540,7 +608,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
+    relative: 0.099704
     scaled: 0.142439
     scale: its largest entry
   - source_link: RR_calf
@@ -548,7 +616,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006197, -0.07859, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.08800739492925075
+    relative: 0.0880074
     scaled: 0.0290238
     scale: L
   - source_link: FL_calf
@@ -556,7 +624,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006197, 0.08141, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
-    relative: 0.08702444043371775
+    relative: 0.0870244
     scaled: 0.0290238
     scale: L
   - source_link: RL_calf
@@ -564,15 +632,16 @@ rejected:
     quantity: CoM
     source_value: '[-0.006197, 0.08141, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
-    relative: 0.08702444043371775
+    relative: 0.0870244
     scaled: 0.0290238
     scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58, FR_calf_joint by 2.58, RL_calf_joint
-    by 2.58 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.58 (134% of its range), FR_calf_joint
+    by 2.58 (134% of its range), RL_calf_joint by 2.58 (134% of its range) (+5 more); limit residual 1.34
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0617
     momentum_linear: 0.0993
@@ -587,7 +656,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0223, -0.002, -0.0005] m'
     image_value: '[0.0223, 0.002, -0.0005] m'
-    relative: 1.9995014731391065
+    relative: 1.9995
     scaled: 0.104862
     scale: L
     test: momentum_angular
@@ -597,7 +666,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006197, 0.07859, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
-    relative: 0.09025040950534954
+    relative: 0.0902504
     scaled: 0.0297635
     scale: L
     test: momentum_angular
@@ -607,7 +676,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003342, 0.06195, -0.03345] m'
     image_value: '[-0.003342, 0.06195, -0.03345] m'
-    relative: 0.09483527225236753
+    relative: 0.0948353
     scaled: 0.0156523
     scale: L
     test: momentum_angular
@@ -617,7 +686,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003342, -0.06195, -0.03345] m'
     image_value: '[-0.003342, -0.06195, -0.03345] m'
-    relative: 0.09483527225236753
+    relative: 0.0948353
     scaled: 0.0156523
     scale: L
     test: momentum_angular
@@ -627,7 +696,7 @@ rejected:
     quantity: CoM
     source_value: '[0.0535, 0.0826, 0.00868] m'
     image_value: '[0.2785, 0.0125, 0.0167] m'
-    relative: 2.3868089255520624
+    relative: 2.38681
     scaled: 0.552196
     scale: L
   - source_link: FL_thigh
@@ -635,7 +704,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
+    relative: 0.099704
     scaled: 0.142439
     scale: its largest entry
   - source_link: FR_thigh
@@ -643,7 +712,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
+    relative: 0.099704
     scaled: 0.142439
     scale: its largest entry
   - source_link: RL_thigh
@@ -651,7 +720,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
+    relative: 0.099704
     scaled: 0.142439
     scale: its largest entry
   - source_link: RR_thigh
@@ -659,7 +728,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.0002185 kg m^2
     image_value: ixz -0.0002185 kg m^2
-    relative: 0.09970404218846518
+    relative: 0.099704
     scaled: 0.142439
     scale: its largest entry
   - source_link: RR_calf
@@ -667,7 +736,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006197, 0.07859, -0.1167] m'
     image_value: '[0.006197, 0.08141, -0.1167] m'
-    relative: 0.09025040950534954
+    relative: 0.0902504
     scaled: 0.0297635
     scale: L
   - source_link: FL_calf
@@ -675,7 +744,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.006197, -0.08141, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.0892424027825248
+    relative: 0.0892424
     scaled: 0.0297635
     scale: L
   - source_link: RL_calf
@@ -683,15 +752,16 @@ rejected:
     quantity: CoM
     source_value: '[-0.006197, -0.08141, -0.1167] m'
     image_value: '[0.006197, -0.07859, -0.1167] m'
-    relative: 0.0892424027825248
+    relative: 0.0892424
     scaled: 0.0297635
     scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14 (61% of its range), FR_thigh_joint
+    by 3.14 (61% of its range), RL_thigh_joint by 3.14 (61% of its range) (+1 more); limit residual 0.606
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.00659
     momentum_linear: 0.0041
@@ -716,7 +786,7 @@ rejected:
     quantity: CoM
     source_value: '[0.0535, 0.0826, -0.00868] m'
     image_value: '[0.2522, 0.0125, -0.0436] m'
-    relative: 2.1618302870628856
+    relative: 2.16183
     scaled: 0.500146
     scale: L
 artifacts:

@@ -34,16 +34,16 @@ branches:
 body_classes:
 - links: [base]
   mass: 7.277000000000002
-  principal_moments: [0.025688300658202105, 0.10295398959021439, 0.11267196482810346]
+  principal_moments: [0.0256883, 0.102954, 0.112672]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 0.767
-  principal_moments: [0.0005399722113588496, 0.0006582883948752607, 0.0009981526242241689]
+  principal_moments: [0.000539972, 0.000658288, 0.000998153]
 - links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
   mass: 1.2409999999999999
-  principal_moments: [0.0009417799990144606, 0.006003506400018487, 0.006151533517313224]
+  principal_moments: [0.00094178, 0.00600351, 0.00615153]
 - links: [FL_calf, FR_calf, RL_calf, RR_calf]
   mass: 0.194
-  principal_moments: [4.339042139717379e-05, 0.0013945695425377732, 0.001415610996003197]
+  principal_moments: [4.33904e-05, 0.00139457, 0.00141561]
 group:
   label: C2
   order: 2
@@ -114,7 +114,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -0.0001217 kg m^2
       image_value: ixy 0.0001217 kg m^2
-      relative: 0.0024131066757626133
+      relative: 0.00241311
       scaled: 0.00332002
       scale: its largest entry
       test: composite_inertia
@@ -156,242 +156,205 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.72, FR_calf_joint by 2.72, RL_calf_joint
-    by 2.72 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (150% of its range), FR_hip_joint
+    by 3.14 (150% of its range), RL_hip_joint by 3.14 (150% of its range) (+1 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0589
-    momentum_linear: 0.0919
-    momentum_angular: 0.0804
-    composite_inertia: 0.0233
-    gravity_torque: 0.012
-    com: 0.0127
-    parameters: 0.493
+    mass_matrix_js: 0.689
+    momentum_linear: 1.65
+    momentum_angular: 1.32
+    composite_inertia: 0.248
+    gravity_torque: 0.0918
+    com: 0.0992
+    parameters: 2.0
   diagnosis:
-  - source_link: FR_thigh
-    image_link: FR_thigh
+  - source_link: FL_calf_rotor
+    image_link: FL_calf_rotor
     quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
-    image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
+    source_value: '[0, -0.06315, 0] m'
+    image_value: '[0, 0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
     scale: L
-    test: momentum_linear
-    contribution: 0.168
-  - source_link: RR_thigh
-    image_link: RR_thigh
+  - source_link: FR_calf_rotor
+    image_link: FR_calf_rotor
     quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
-    image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
+    source_value: '[0, 0.06315, 0] m'
+    image_value: '[0, -0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
     scale: L
-    test: momentum_linear
-    contribution: 0.131
-  - source_link: FL_thigh
-    image_link: FL_thigh
+  - source_link: RL_calf_rotor
+    image_link: RL_calf_rotor
     quantity: CoM
-    source_value: '[0.00374, 0.0732, -0.0327] m'
-    image_value: '[-0.00374, 0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
+    source_value: '[0, -0.06315, 0] m'
+    image_value: '[0, 0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
     scale: L
-    test: momentum_linear
-    contribution: 0.0999
-  - source_link: RL_thigh
-    image_link: RL_thigh
+  - source_link: RR_calf_rotor
+    image_link: RR_calf_rotor
     quantity: CoM
-    source_value: '[0.00374, 0.0732, -0.0327] m'
-    image_value: '[-0.00374, 0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
+    source_value: '[0, 0.06315, 0] m'
+    image_value: '[0, -0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
     scale: L
-    test: momentum_linear
-    contribution: 0.0909
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[0.00548, -0.09452, -0.115] m'
+    image_value: '[0.00548, 0.09452, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
+    scale: L
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
+    scale: L
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[0.00548, -0.09452, -0.115] m'
+    image_value: '[0.00548, 0.09452, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
+    scale: L
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
+    scale: L
   - source_link: base
     image_link: base
     quantity: CoM
     source_value: '[0.02111, 0, 0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
-    relative: 0.49267185226913346
+    relative: 0.492672
     scaled: 0.0252747
-    scale: L
-  - source_link: FL_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985445
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985445
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985445
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985445
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FL_calf
-    image_link: FL_calf
-    quantity: CoM
-    source_value: '[-0.00548, 0.09453, -0.115] m'
-    image_value: '[0.00548, 0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
-    scale: L
-  - source_link: FR_calf
-    image_link: FR_calf
-    quantity: CoM
-    source_value: '[-0.00548, -0.09453, -0.115] m'
-    image_value: '[0.00548, -0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
-    scale: L
-  - source_link: RL_calf
-    image_link: RL_calf
-    quantity: CoM
-    source_value: '[-0.00548, 0.09453, -0.115] m'
-    image_value: '[0.00548, 0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
-    scale: L
-  - source_link: RR_calf
-    image_link: RR_calf
-    quantity: CoM
-    source_value: '[-0.00548, -0.09453, -0.115] m'
-    image_value: '[0.00548, -0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
     scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.72, FR_calf_joint by 2.72, RL_calf_joint
-    by 2.72 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (150% of its range), FR_hip_joint
+    by 3.14 (150% of its range), RL_hip_joint by 3.14 (150% of its range) (+1 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0589
-    momentum_linear: 0.0919
-    momentum_angular: 0.0804
-    composite_inertia: 0.0233
-    gravity_torque: 0.012
-    com: 0.0127
-    parameters: 0.493
+    mass_matrix_js: 0.689
+    momentum_linear: 1.65
+    momentum_angular: 1.32
+    composite_inertia: 0.248
+    gravity_torque: 0.0918
+    com: 0.0992
+    parameters: 2.0
   diagnosis:
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
     image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
+    relative: 1.82409
+    scaled: 0.344783
     scale: L
     test: momentum_linear
-    contribution: 0.29
+    contribution: 0.243
   - source_link: RL_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
     image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
+    relative: 1.82409
+    scaled: 0.344783
     scale: L
     test: momentum_linear
-    contribution: 0.234
+    contribution: 0.243
+  - source_link: FL_calf_rotor
+    image_link: FR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.06315, 0] m'
+    image_value: '[0, -0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: FR_calf_rotor
+    image_link: FL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.06315, 0] m'
+    image_value: '[0, 0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: RL_calf_rotor
+    image_link: RR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.06315, 0] m'
+    image_value: '[0, -0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: RR_calf_rotor
+    image_link: RL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.06315, 0] m'
+    image_value: '[0, 0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
+    scale: L
+  - source_link: FR_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[0.00548, -0.09452, -0.115] m'
+    image_value: '[0.00548, 0.09452, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
+    scale: L
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[0.00548, 0.09453, -0.115] m'
+    image_value: '[0.00548, -0.09453, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
+    scale: L
+  - source_link: RR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[0.00548, -0.09452, -0.115] m'
+    image_value: '[0.00548, 0.09452, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
+    scale: L
   - source_link: base
     image_link: base
     quantity: CoM
     source_value: '[0.02111, 0, 0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
-    relative: 0.49267185226913346
+    relative: 0.492672
     scaled: 0.0252747
-    scale: L
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985445
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FR_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985445
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985445
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985445
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FL_calf
-    image_link: FR_calf
-    quantity: CoM
-    source_value: '[-0.00548, -0.09453, -0.115] m'
-    image_value: '[0.00548, -0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
-    scale: L
-  - source_link: FR_calf
-    image_link: FL_calf
-    quantity: CoM
-    source_value: '[-0.00548, 0.09453, -0.115] m'
-    image_value: '[0.00548, 0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
-    scale: L
-  - source_link: RL_calf
-    image_link: RR_calf
-    quantity: CoM
-    source_value: '[-0.00548, -0.09453, -0.115] m'
-    image_value: '[0.00548, -0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
-    scale: L
-  - source_link: RR_calf
-    image_link: RL_calf
-    quantity: CoM
-    source_value: '[-0.00548, 0.09453, -0.115] m'
-    image_value: '[0.00548, 0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
     scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.09, RR_thigh_joint by 2.09,
-    FL_thigh_joint by 2.09 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 2.09 (41% of its range), FR_thigh_joint
+    by 2.09 (41% of its range), RL_thigh_joint by 2.09 (41% of its range) (+1 more); limit residual 0.414
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.00107
@@ -415,230 +378,225 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
-    FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (150% of its range), FR_hip_joint
+    by 3.14 (150% of its range), RL_hip_joint by 3.14 (150% of its range) (+5 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0589
-    momentum_linear: 0.0925
-    momentum_angular: 0.119
-    composite_inertia: 0.026
-    gravity_torque: 0.047
-    com: 0.0478
-    parameters: 1.94
+    mass_matrix_js: 0.689
+    momentum_linear: 1.65
+    momentum_angular: 1.31
+    composite_inertia: 0.251
+    gravity_torque: 0.0967
+    com: 0.0983
+    parameters: 2.0
   diagnosis:
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.344783
+    scale: L
+    test: momentum_linear
+    contribution: 0.243
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.344783
+    scale: L
+    test: momentum_linear
+    contribution: 0.243
+  - source_link: FL_calf_rotor
+    image_link: RL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.06315, 0] m'
+    image_value: '[0, 0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: FR_calf_rotor
+    image_link: RR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.06315, 0] m'
+    image_value: '[0, -0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: RL_calf_rotor
+    image_link: FL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.06315, 0] m'
+    image_value: '[0, 0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: RR_calf_rotor
+    image_link: FR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.06315, 0] m'
+    image_value: '[0, -0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
   - source_link: base
     image_link: base
     quantity: CoM
     source_value: '[-0.02111, 0, -0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
-    relative: 1.9383690169783723
+    relative: 1.93837
     scaled: 0.0994408
     scale: L
-    test: momentum_angular
-    contribution: 0.295
-  - source_link: FR_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
-    image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
-    scale: L
-    test: momentum_angular
-    contribution: 0.108
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0732, -0.0327] m'
-    image_value: '[-0.00374, 0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
-    scale: L
-    test: momentum_angular
-    contribution: 0.0956
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985456
-    scaled: 0.146201
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0516
-  - source_link: FR_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985456
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985456
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985456
-    scaled: 0.146201
-    scale: its largest entry
   - source_link: FL_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.09453, -0.115] m'
+    source_value: '[0.00548, -0.09453, -0.115] m'
     image_value: '[0.00548, 0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
+    relative: 1.26911
+    scaled: 0.445227
     scale: L
   - source_link: FR_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.09453, -0.115] m'
-    image_value: '[0.00548, -0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
+    source_value: '[0.00548, 0.09452, -0.115] m'
+    image_value: '[0.00548, -0.09452, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
     scale: L
   - source_link: RL_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.09453, -0.115] m'
+    source_value: '[0.00548, -0.09453, -0.115] m'
     image_value: '[0.00548, 0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
+    relative: 1.26911
+    scaled: 0.445227
     scale: L
   - source_link: RR_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.09453, -0.115] m'
-    image_value: '[0.00548, -0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
+    source_value: '[0.00548, 0.09452, -0.115] m'
+    image_value: '[0.00548, -0.09452, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
     scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
-    FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (150% of its range), FR_hip_joint
+    by 3.14 (150% of its range), RL_hip_joint by 3.14 (150% of its range) (+5 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0589
-    momentum_linear: 0.0925
-    momentum_angular: 0.119
-    composite_inertia: 0.0261
-    gravity_torque: 0.047
-    com: 0.0478
-    parameters: 1.94
+    mass_matrix_js: 0.689
+    momentum_linear: 1.65
+    momentum_angular: 1.31
+    composite_inertia: 0.251
+    gravity_torque: 0.0967
+    com: 0.0983
+    parameters: 2.0
   diagnosis:
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.344783
+    scale: L
+    test: momentum_linear
+    contribution: 0.243
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.344783
+    scale: L
+    test: momentum_linear
+    contribution: 0.243
+  - source_link: FL_calf_rotor
+    image_link: RR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.06315, 0] m'
+    image_value: '[0, -0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: FR_calf_rotor
+    image_link: RL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.06315, 0] m'
+    image_value: '[0, 0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: RL_calf_rotor
+    image_link: FR_calf_rotor
+    quantity: CoM
+    source_value: '[0, 0.06315, 0] m'
+    image_value: '[0, -0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
+  - source_link: RR_calf_rotor
+    image_link: FL_calf_rotor
+    quantity: CoM
+    source_value: '[0, -0.06315, 0] m'
+    image_value: '[0, 0.06315, 0] m'
+    relative: 2.0
+    scaled: 0.297446
+    scale: L
   - source_link: base
     image_link: base
     quantity: CoM
     source_value: '[-0.02111, 0, -0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
-    relative: 1.9383690169783723
+    relative: 1.93837
     scaled: 0.0994408
     scale: L
-    test: momentum_angular
-    contribution: 0.295
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0732, -0.0327] m'
-    image_value: '[-0.00374, 0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
-    scale: L
-    test: momentum_angular
-    contribution: 0.102
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
-    image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.017616
-    scale: L
-    test: momentum_angular
-    contribution: 0.101
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985456
-    scaled: 0.146201
-    scale: its largest entry
-    test: momentum_angular
-    contribution: 0.0506
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985456
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985456
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183633914985456
-    scaled: 0.146201
-    scale: its largest entry
   - source_link: FL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.09453, -0.115] m'
-    image_value: '[0.00548, -0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
+    source_value: '[0.00548, 0.09452, -0.115] m'
+    image_value: '[0.00548, -0.09452, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
     scale: L
   - source_link: FR_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.09453, -0.115] m'
+    source_value: '[0.00548, -0.09453, -0.115] m'
     image_value: '[0.00548, 0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
+    relative: 1.26911
+    scaled: 0.445227
     scale: L
   - source_link: RL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.00548, -0.09453, -0.115] m'
-    image_value: '[0.00548, -0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
+    source_value: '[0.00548, 0.09452, -0.115] m'
+    image_value: '[0.00548, -0.09452, -0.115] m'
+    relative: 1.26911
+    scaled: 0.445227
     scale: L
   - source_link: RR_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.00548, 0.09453, -0.115] m'
+    source_value: '[0.00548, -0.09453, -0.115] m'
     image_value: '[0.00548, 0.09453, -0.115] m'
-    relative: 0.07357526653767903
-    scaled: 0.0258117
+    relative: 1.26911
+    scaled: 0.445227
     scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.09, RR_thigh_joint by 2.09,
-    FL_thigh_joint by 2.09 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 2.09 (41% of its range), FR_thigh_joint
+    by 2.09 (41% of its range), RL_thigh_joint by 2.09 (41% of its range) (+1 more); limit residual 0.414
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.00107

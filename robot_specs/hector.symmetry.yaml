@@ -46,7 +46,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.35e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -70,7 +70,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.35e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -94,7 +94,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.35e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -118,7 +118,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.35e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -142,7 +142,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.35e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -166,7 +166,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.35e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -190,7 +190,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.35e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -214,7 +214,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.35e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []

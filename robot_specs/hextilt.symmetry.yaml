@@ -27,22 +27,22 @@ branches:
 body_classes:
 - links: [hextilt__base_link]
   mass: 1.2991300000000001
-  principal_moments: [0.0020009032877397826, 0.0020139000342162586, 0.0030321000444016744]
+  principal_moments: [0.0020009, 0.0020139, 0.0030321]
 - links: [flying_arm_5__link_1]
   mass: 0.12284
-  principal_moments: [2.3787427107280662e-05, 0.00021634999999999997, 0.0002362985728927195]
+  principal_moments: [2.37874e-05, 0.00021635, 0.000236299]
 - links: [flying_arm_5__link_2]
   mass: 0.11474
-  principal_moments: [1.1636772867886902e-05, 4.7746944527041114e-05, 5.244728260507198e-05]
+  principal_moments: [1.16368e-05, 4.77469e-05, 5.24473e-05]
 - links: [flying_arm_5__link_3]
   mass: 0.068772
-  principal_moments: [6.825019403828918e-06, 7.102487359791589e-06, 7.249293236379496e-06]
+  principal_moments: [6.82502e-06, 7.10249e-06, 7.24929e-06]
 - links: [flying_arm_5__link_4]
   mass: 0.05914
-  principal_moments: [1.0443996979275844e-05, 2.2712002247461686e-05, 2.472000077326249e-05]
+  principal_moments: [1.0444e-05, 2.2712e-05, 2.472e-05]
 - links: [flying_arm_5__link_5]
   mass: 0.021791
-  principal_moments: [7.910700000000004e-06, 1.0818000000000002e-05, 1.5446000000000018e-05]
+  principal_moments: [7.9107e-06, 1.0818e-05, 1.5446e-05]
 group:
   label: C1
   order: 1
@@ -94,6 +94,13 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
+- tol: 0.148
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_yz]
+  keeps_gravity: true
+  broken_by: flying_arm_5__link_3 CoM (s_yz)
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
@@ -104,31 +111,6 @@ rejected:
     0.0119, -0.2586] m'
   residuals: {}
   diagnosis: []
-- name: s_yz
-  description: reflection through the yz-plane
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: flying_arm_5__j_link_2_link_3 by 3.14, flying_arm_5__j_link_3_link_4
-    by 3.14; --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.00695
-    momentum_linear: 0.00117
-    momentum_angular: 0.0544
-    composite_inertia: 0.08
-    gravity_torque: 0.0206
-    com: 0.0206
-    parameters: 0.986
-  diagnosis:
-  - source_link: hextilt__base_link
-    image_link: hextilt__base_link
-    quantity: CoM
-    source_value: '[0.005441, 0.003948, -0.008755] m'
-    image_value: '[-0.005441, 0.003948, -0.008755] m'
-    relative: 0.9858437821900571
-    scaled: 0.0341526
-    scale: L
-    test: composite_inertia
-    contribution: 0.875
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -138,5 +120,55 @@ rejected:
     0.0119, -0.2586] m'
   residuals: {}
   diagnosis: []
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.148 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.148
+    momentum_linear: 0.0214
+    momentum_angular: 0.0802
+    composite_inertia: 0.0956
+    gravity_torque: 0.0217
+    com: 0.0217
+    parameters: 0.986
+  diagnosis:
+  - source_link: flying_arm_5__link_3
+    image_link: flying_arm_5__link_3
+    quantity: CoM
+    source_value: '[0.0002082, 0.003122, -0.01197] m'
+    image_value: '[0.0002083, -0.003122, -0.01197] m'
+    relative: 0.504876
+    scaled: 0.0195974
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.639
+  - source_link: flying_arm_5__link_4
+    image_link: flying_arm_5__link_4
+    quantity: CoM
+    source_value: '[0.02612, -2.182e-08, -0.001688] m'
+    image_value: '[0.02613, 2.972e-09, 0.001688] m'
+    relative: 0.128929
+    scaled: 0.0105928
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.339
+  - source_link: hextilt__base_link
+    image_link: hextilt__base_link
+    quantity: CoM
+    source_value: '[0.005441, 0.003948, -0.008755] m'
+    image_value: '[-0.005441, 0.003948, -0.008755] m'
+    relative: 0.985844
+    scaled: 0.0341526
+    scale: L
+  - source_link: flying_arm_5__link_5
+    image_link: flying_arm_5__link_5
+    quantity: joint origin
+    source_value: '[-0.0002498, 1.231e-07, 0] m'
+    image_value: '[0.0002498, 1.231e-07, 0] m'
+    relative: 0.156811
+    scaled: 0.00156811
+    scale: L
 artifacts:
   representations: {file: hextilt.symmetry.npz, sha256: 9cdb8d46ff16f227d0f539ab9b14099ef582f7fe91de73fccdb5dd0091629edc}

@@ -61,7 +61,7 @@ branches:
 body_classes:
 - links: [middle_pelvis]
   mass: 10.65
-  principal_moments: [0.07917940765513932, 0.0874242504816128, 0.10146634186324788]
+  principal_moments: [0.0791794, 0.0874243, 0.101466]
 - links: [left_upperleg_virtual, left_upperleg_virtual_2, left_foot_virtual, middle_abdomen_virtual, middle_thorax_virtual,
     middle_thorax_virtual_2, left_upperarm_virtual, left_upperarm_virtual_2, left_lowerarm_virtual, left_hand_virtual,
     middle_head_virtual, middle_head_virtual_2, right_upperarm_virtual, right_upperarm_virtual_2, right_lowerarm_virtual,
@@ -70,34 +70,34 @@ body_classes:
   principal_moments: [0.0, 0.0, 0.0]
 - links: [left_upperleg, right_upperleg]
   mass: 9.22
-  principal_moments: [0.03874657515825183, 0.15020674268559558, 0.16099668215615257]
+  principal_moments: [0.0387466, 0.150207, 0.160997]
 - links: [left_lowerleg, right_lowerleg]
   mass: 3.6
-  principal_moments: [0.006890928341716464, 0.05443350712342444, 0.05507556453485908]
+  principal_moments: [0.00689093, 0.0544335, 0.0550756]
 - links: [left_foot, right_foot]
   mass: 0.9
-  principal_moments: [0.0007251528869644175, 0.0036481416524609092, 0.0039267054605746764]
+  principal_moments: [0.000725153, 0.00364814, 0.00392671]
 - links: [middle_abdomen]
   mass: 12.25
-  principal_moments: [0.021170866280956987, 0.04757392675335503, 0.06109520696568797]
+  principal_moments: [0.0211709, 0.0475739, 0.0610952]
 - links: [middle_thorax]
   mass: 11.97
-  principal_moments: [0.026122930241569416, 0.058704875592705735, 0.07538219416572485]
+  principal_moments: [0.0261229, 0.0587049, 0.0753822]
 - links: [left_clavicle, right_clavicle]
   mass: 0.156
-  principal_moments: [2.9698470454419168e-05, 0.00024973459723158953, 0.00027943306668600843]
+  principal_moments: [2.96985e-05, 0.000249735, 0.000279433]
 - links: [left_upperarm, right_upperarm]
   mass: 1.8
-  principal_moments: [0.0026569936060786815, 0.013040981782421055, 0.014122024611500266]
+  principal_moments: [0.00265699, 0.013041, 0.014122]
 - links: [left_lowerarm, right_lowerarm]
   mass: 1.28
-  principal_moments: [0.0011993679663914471, 0.0077375757754176945, 0.00825305625819086]
+  principal_moments: [0.00119937, 0.00773758, 0.00825306]
 - links: [left_hand, right_hand]
   mass: 0.45
-  principal_moments: [0.0018586373783874381, 0.004804960387522473, 0.005776402234090087]
+  principal_moments: [0.00185864, 0.00480496, 0.0057764]
 - links: [middle_head]
   mass: 5.03
-  principal_moments: [0.01695696905433135, 0.02739082968709718, 0.030472201258571478]
+  principal_moments: [0.016957, 0.0273908, 0.0304722]
 group:
   label: C1
   order: 1
@@ -196,155 +196,20 @@ ladder:
   keeps_gravity: true
   broken_by: ''
 rejected:
-- name: s_xy
-  description: reflection through the xy-plane
-  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: middle_thoracic_Y by 3.14, middle_cervical_Y by
-    3.14, left_elbow_Y by 2.79 (+3 more); --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.13
-    momentum_linear: 0.0539
-    momentum_angular: 0.0515
-    composite_inertia: 0.0443
-    gravity_torque: 0.0107
-    com: 0.00929
-    parameters: 0.693
-  diagnosis:
-  - source_link: middle_thorax
-    image_link: middle_thorax
-    quantity: rotational inertia
-    source_value: ixy -0.02428 kg m^2
-    image_value: ixy 0.02428 kg m^2
-    relative: 0.6933730783270398
-    scaled: 1.16901
-    scale: its largest entry
-  - source_link: left_clavicle
-    image_link: left_clavicle
-    quantity: rotational inertia
-    source_value: ixz 6.283e-05 kg m^2
-    image_value: ixz -6.283e-05 kg m^2
-    relative: 0.47332934035368496
-    scaled: 0.6868
-    scale: its largest entry
-  - source_link: right_clavicle
-    image_link: right_clavicle
-    quantity: rotational inertia
-    source_value: ixz 6.283e-05 kg m^2
-    image_value: ixz -6.283e-05 kg m^2
-    relative: 0.47332934035368496
-    scaled: 0.6868
-    scale: its largest entry
-  - source_link: left_hand
-    image_link: left_hand
-    quantity: rotational inertia
-    source_value: iyz 0.0006 kg m^2
-    image_value: iyz -0.0006 kg m^2
-    relative: 0.2520112225915213
-    scaled: 0.349568
-    scale: its largest entry
-  - source_link: right_hand
-    image_link: right_hand
-    quantity: rotational inertia
-    source_value: iyz 0.0006 kg m^2
-    image_value: iyz -0.0006 kg m^2
-    relative: 0.2520112225915213
-    scaled: 0.349568
-    scale: its largest entry
-  - source_link: left_upperarm_virtual
-    image_link: left_upperarm_virtual
-    quantity: joint origin
-    source_value: '[0.008, -0.075, 0] m'
-    image_value: '[-0.008, -0.075, 0] m'
-    relative: 0.21212996278441149
-    scaled: 0.0157815
-    scale: L
-  - source_link: right_upperarm_virtual
-    image_link: right_upperarm_virtual
-    quantity: joint origin
-    source_value: '[0.008, -0.075, 0] m'
-    image_value: '[-0.008, -0.075, 0] m'
-    relative: 0.21212996278441149
-    scaled: 0.0157815
-    scale: L
-  - source_link: left_lowerarm
-    image_link: left_lowerarm
-    quantity: rotational inertia
-    source_value: iyz 0.00067 kg m^2
-    image_value: iyz -0.00067 kg m^2
-    relative: 0.1668741922992408
-    scaled: 0.230112
-    scale: its largest entry
-  - source_link: right_lowerarm
-    image_link: right_lowerarm
-    quantity: rotational inertia
-    source_value: iyz 0.00067 kg m^2
-    image_value: iyz -0.00067 kg m^2
-    relative: 0.1668741922992408
-    scaled: 0.230112
-    scale: its largest entry
-  - source_link: left_upperleg
-    image_link: right_upperleg
-    quantity: CoM
-    source_value: '[-0.018, -0.188, -0.014] m'
-    image_value: '[-0.018, -0.188, 0.014] m'
-    relative: 0.1478524986774226
-    scaled: 0.0276176
-    scale: L
-  - source_link: right_upperleg
-    image_link: left_upperleg
-    quantity: CoM
-    source_value: '[-0.018, -0.188, -0.014] m'
-    image_value: '[-0.018, -0.188, 0.014] m'
-    relative: 0.1478524986774226
-    scaled: 0.0276176
-    scale: L
-  - source_link: left_foot
-    image_link: right_foot
-    quantity: CoM
-    source_value: '[0.068, -0.027, -0.005] m'
-    image_value: '[0.068, -0.027, 0.005] m'
-    relative: 0.13636081902044722
-    scaled: 0.00986342
-    scale: L
-  - source_link: right_foot
-    image_link: left_foot
-    quantity: CoM
-    source_value: '[0.068, -0.027, -0.005] m'
-    image_value: '[0.068, -0.027, 0.005] m'
-    relative: 0.13636081902044722
-    scaled: 0.00986342
-    scale: L
-  - source_link: left_upperarm
-    image_link: left_upperarm
-    quantity: CoM
-    source_value: '[0.005, -0.125, 0.007] m'
-    image_value: '[0.005, -0.125, -0.007] m'
-    relative: 0.11173572234462747
-    scaled: 0.0138088
-    scale: L
-  - source_link: right_upperarm
-    image_link: right_upperarm
-    quantity: CoM
-    source_value: '[0.005, -0.125, 0.007] m'
-    image_value: '[0.005, -0.125, -0.007] m'
-    relative: 0.11173572234462747
-    scaled: 0.0138088
-    scale: L
 - name: s_n[0.975,0.224,0]
   description: reflection through the plane with normal [0.975,0.224,0]
-  R: [[-0.8995156235160033, -0.4368885934086808, 0.0], [-0.4368885934086808, 0.8995156235160034, 0.0],
-    [0.0, 0.0, 1.0]]
+  R: [[-0.8995156235, -0.4368885934, 0.0], [-0.4368885934, 0.8995156235, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: middle_lumbar_X by 3.14, middle_thoracic_Y by 3.14,
-    middle_cervical_Y by 3.14 (+11 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: left_hip_X by 2.62 (100% of its range), right_hip_Y
+    by 2.62 (100% of its range), middle_cervical_Y by 3.14 (100% of its range) (+13 more); limit residual
+    1 > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.13
-    momentum_linear: 0.0539
-    momentum_angular: 0.0632
-    composite_inertia: 0.07
-    gravity_torque: 0.0147
-    com: 0.0144
+    mass_matrix_js: 0.205
+    momentum_linear: 0.0559
+    momentum_angular: 0.0705
+    composite_inertia: 0.0739
+    gravity_torque: 0.0154
+    com: 0.0164
     parameters: 1.21
   diagnosis:
   - source_link: middle_pelvis
@@ -352,15 +217,23 @@ rejected:
     quantity: CoM
     source_value: '[-0.01606, -0.03559, -0.001] m'
     image_value: '[0.03, -0.025, -0.001] m'
-    relative: 1.2099597094522925
+    relative: 1.20996
     scaled: 0.0466204
     scale: L
+  - source_link: middle_abdomen
+    image_link: middle_abdomen
+    quantity: rotational inertia
+    source_value: ixy -0.01968 kg m^2
+    image_value: ixy 0.01968 kg m^2
+    relative: 0.693459
+    scaled: 1.16924
+    scale: its largest entry
   - source_link: middle_thorax
     image_link: middle_thorax
     quantity: rotational inertia
     source_value: ixy -0.02428 kg m^2
     image_value: ixy 0.02428 kg m^2
-    relative: 0.6933730783270396
+    relative: 0.693373
     scaled: 1.16901
     scale: its largest entry
   - source_link: left_clavicle
@@ -368,7 +241,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 6.283e-05 kg m^2
     image_value: ixz -6.283e-05 kg m^2
-    relative: 0.4733293403536848
+    relative: 0.473329
     scaled: 0.6868
     scale: its largest entry
   - source_link: right_clavicle
@@ -376,63 +249,47 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 6.283e-05 kg m^2
     image_value: ixz -6.283e-05 kg m^2
-    relative: 0.4733293403536848
+    relative: 0.473329
     scaled: 0.6868
     scale: its largest entry
   - source_link: left_hand
     image_link: left_hand
     quantity: rotational inertia
-    source_value: iyz 0.0006 kg m^2
-    image_value: iyz -0.0006 kg m^2
-    relative: 0.25201122259152126
-    scaled: 0.349568
+    source_value: ixy -0.00073 kg m^2
+    image_value: ixy 0.00073 kg m^2
+    relative: 0.294275
+    scaled: 0.408193
     scale: its largest entry
   - source_link: right_hand
     image_link: right_hand
     quantity: rotational inertia
-    source_value: iyz 0.0006 kg m^2
-    image_value: iyz -0.0006 kg m^2
-    relative: 0.25201122259152126
-    scaled: 0.349568
+    source_value: ixy -0.00073 kg m^2
+    image_value: ixy 0.00073 kg m^2
+    relative: 0.294275
+    scaled: 0.408193
     scale: its largest entry
   - source_link: left_upperarm_virtual
     image_link: left_upperarm_virtual
     quantity: joint origin
     source_value: '[0.02557, -0.07096, 0] m'
-    image_value: '[0.03996, -0.06397, -4.886e-17] m'
-    relative: 0.21212996278441154
+    image_value: '[0.03996, -0.06397, 0] m'
+    relative: 0.21213
     scaled: 0.0157815
     scale: L
   - source_link: right_upperarm_virtual
     image_link: right_upperarm_virtual
     quantity: joint origin
     source_value: '[0.02557, -0.07096, 0] m'
-    image_value: '[0.03996, -0.06397, 6.216e-17] m'
-    relative: 0.21212996278441154
+    image_value: '[0.03996, -0.06397, 0] m'
+    relative: 0.21213
     scaled: 0.0157815
     scale: L
-  - source_link: left_lowerarm
-    image_link: left_lowerarm
-    quantity: rotational inertia
-    source_value: iyz 0.00067 kg m^2
-    image_value: iyz -0.00067 kg m^2
-    relative: 0.16687419229924075
-    scaled: 0.230112
-    scale: its largest entry
-  - source_link: right_lowerarm
-    image_link: right_lowerarm
-    quantity: rotational inertia
-    source_value: iyz 0.00067 kg m^2
-    image_value: iyz -0.00067 kg m^2
-    relative: 0.16687419229924075
-    scaled: 0.230112
-    scale: its largest entry
   - source_link: left_upperleg
     image_link: left_upperleg
     quantity: CoM
     source_value: '[-0.018, -0.188, -0.014] m'
     image_value: '[-0.018, -0.188, 0.014] m'
-    relative: 0.1478524986774226
+    relative: 0.147852
     scaled: 0.0276176
     scale: L
   - source_link: right_upperleg
@@ -440,23 +297,23 @@ rejected:
     quantity: CoM
     source_value: '[-0.018, -0.188, -0.014] m'
     image_value: '[-0.018, -0.188, 0.014] m'
-    relative: 0.1478524986774226
+    relative: 0.147852
     scaled: 0.0276176
-    scale: L
-  - source_link: right_foot
-    image_link: right_foot
-    quantity: CoM
-    source_value: '[0.068, -0.027, -0.005] m'
-    image_value: '[0.068, -0.027, 0.005] m'
-    relative: 0.13636081902044722
-    scaled: 0.00986342
     scale: L
   - source_link: left_foot
     image_link: left_foot
     quantity: CoM
     source_value: '[0.068, -0.027, -0.005] m'
     image_value: '[0.068, -0.027, 0.005] m'
-    relative: 0.13636081902044703
+    relative: 0.136361
+    scaled: 0.00986342
+    scale: L
+  - source_link: right_foot
+    image_link: right_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.136361
     scaled: 0.00986342
     scale: L
   - source_link: left_upperarm
@@ -464,7 +321,7 @@ rejected:
     quantity: CoM
     source_value: '[0.005, -0.125, 0.007] m'
     image_value: '[0.005, -0.125, -0.007] m'
-    relative: 0.11173572234462724
+    relative: 0.111736
     scaled: 0.0138088
     scale: L
   - source_link: right_upperarm
@@ -472,16 +329,16 @@ rejected:
     quantity: CoM
     source_value: '[0.005, -0.125, 0.007] m'
     image_value: '[0.005, -0.125, -0.007] m'
-    relative: 0.11173572234462724
+    relative: 0.111736
     scaled: 0.0138088
     scale: L
 - name: r180_[0.224,-0.975,0]
   description: rotation by 180 deg about [0.224,-0.975,0]
-  R: [[-0.8995156235160033, -0.4368885934086808, 0.0], [-0.4368885934086808, 0.8995156235160034, 0.0],
-    [0.0, 0.0, -1.0]]
+  R: [[-0.8995156235, -0.4368885934, 0.0], [-0.4368885934, 0.8995156235, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: middle_lumbar_X by 3.14, left_hip_Y by 2.62, right_hip_Y
-    by 2.62 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: middle_lumbar_X by 3.14 (200% of its range), left_hip_Y
+    by 2.62 (100% of its range), right_hip_X by 2.62 (100% of its range) (+6 more); limit residual 2 >
+    0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -496,10 +353,140 @@ rejected:
     quantity: CoM
     source_value: '[-0.01606, -0.03559, 0.001] m'
     image_value: '[0.03, -0.025, -0.001] m'
-    relative: 1.211042414813332
+    relative: 1.21104
     scaled: 0.0466621
     scale: L
     test: composite_inertia
     contribution: 0.966
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: middle_thoracic_Y by 3.14 (150% of its range),
+    middle_cervical_Y by 3.14 (100% of its range), right_shoulder_Z by 3.14 (50% of its range) (+5 more);
+    limit residual 1.5 > 0.1; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.205
+    momentum_linear: 0.0523
+    momentum_angular: 0.0573
+    composite_inertia: 0.0462
+    gravity_torque: 0.0106
+    com: 0.00912
+    parameters: 0.693
+  diagnosis:
+  - source_link: left_lowerarm
+    image_link: left_lowerarm
+    quantity: CoM
+    source_value: '[-0.003, -0.12, 0.004] m'
+    image_value: '[0.003, -0.12, 0.004] m'
+    relative: 0.0499567
+    scaled: 0.00591805
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.0882
+  - source_link: middle_thorax
+    image_link: middle_thorax
+    quantity: rotational inertia
+    source_value: ixy -0.02428 kg m^2
+    image_value: ixy 0.02428 kg m^2
+    relative: 0.693373
+    scaled: 1.16901
+    scale: its largest entry
+  - source_link: left_clavicle
+    image_link: left_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.473329
+    scaled: 0.6868
+    scale: its largest entry
+  - source_link: right_clavicle
+    image_link: right_clavicle
+    quantity: rotational inertia
+    source_value: ixz 6.283e-05 kg m^2
+    image_value: ixz -6.283e-05 kg m^2
+    relative: 0.473329
+    scaled: 0.6868
+    scale: its largest entry
+  - source_link: left_hand
+    image_link: left_hand
+    quantity: rotational inertia
+    source_value: ixy -0.00073 kg m^2
+    image_value: ixy 0.00073 kg m^2
+    relative: 0.294275
+    scaled: 0.408193
+    scale: its largest entry
+  - source_link: right_hand
+    image_link: right_hand
+    quantity: rotational inertia
+    source_value: ixy -0.00073 kg m^2
+    image_value: ixy 0.00073 kg m^2
+    relative: 0.294275
+    scaled: 0.408193
+    scale: its largest entry
+  - source_link: left_upperarm_virtual
+    image_link: left_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.008, -0.075, 0] m'
+    image_value: '[-0.008, -0.075, 0] m'
+    relative: 0.21213
+    scaled: 0.0157815
+    scale: L
+  - source_link: right_upperarm_virtual
+    image_link: right_upperarm_virtual
+    quantity: joint origin
+    source_value: '[0.008, -0.075, 0] m'
+    image_value: '[-0.008, -0.075, 0] m'
+    relative: 0.21213
+    scaled: 0.0157815
+    scale: L
+  - source_link: left_upperleg
+    image_link: right_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.147852
+    scaled: 0.0276176
+    scale: L
+  - source_link: right_upperleg
+    image_link: left_upperleg
+    quantity: CoM
+    source_value: '[-0.018, -0.188, -0.014] m'
+    image_value: '[-0.018, -0.188, 0.014] m'
+    relative: 0.147852
+    scaled: 0.0276176
+    scale: L
+  - source_link: left_foot
+    image_link: right_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.136361
+    scaled: 0.00986342
+    scale: L
+  - source_link: right_foot
+    image_link: left_foot
+    quantity: CoM
+    source_value: '[0.068, -0.027, -0.005] m'
+    image_value: '[0.068, -0.027, 0.005] m'
+    relative: 0.136361
+    scaled: 0.00986342
+    scale: L
+  - source_link: left_upperarm
+    image_link: left_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.111736
+    scaled: 0.0138088
+    scale: L
+  - source_link: right_upperarm
+    image_link: right_upperarm
+    quantity: CoM
+    source_value: '[0.005, -0.125, 0.007] m'
+    image_value: '[0.005, -0.125, -0.007] m'
+    relative: 0.111736
+    scaled: 0.0138088
+    scale: L
 artifacts:
   representations: {file: human.symmetry.npz, sha256: 4770fef53079ca1afa2b2a3dd2efc81fb986e4e25cfd091db73013ab6b470cea}

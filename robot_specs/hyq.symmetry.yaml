@@ -26,23 +26,10 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "base_link": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the
-      triangle inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the
-      body is negligible (1e-06 kg is under 0.01% of the robot''s 86.8 kg; errors start at 5%), so morphoid
-      keeps it as written; recompute the inertia tensor', 'link "lf_foot": principal moments -1.99283e-22,
-      8.51804e-23, 3e-06 kg m^2 violate the triangle inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06),
+  warnings: ['5 links (base_link, lf_foot, rf_foot, lh_foot, rh_foot): principal moments 0, 0, 3e-06 kg
+      m^2 (an inertia about one axis only) violate the triangle inequality I1 + I2 >= I3 (0 < 3e-06),
       which every rigid body satisfies; the body is negligible (1e-06 kg is under 0.01% of the robot''s
-      86.8 kg; errors start at 5%), so morphoid keeps it as written; recompute the inertia tensor', 'link
-      "rf_foot": principal moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle inequality
-      I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body satisfies; the body is negligible (1e-06
-      kg is under 0.01% of the robot''s 86.8 kg; errors start at 5%), so morphoid keeps it as written;
-      recompute the inertia tensor', 'link "lh_foot": principal moments -1.99283e-22, 8.51804e-23, 3e-06
-      kg m^2 violate the triangle inequality I1 + I2 >= I3 (-1.14103e-22 < 3e-06), which every rigid body
-      satisfies; the body is negligible (1e-06 kg is under 0.01% of the robot''s 86.8 kg; errors start
-      at 5%), so morphoid keeps it as written; recompute the inertia tensor', 'link "rh_foot": principal
-      moments -1.99283e-22, 8.51804e-23, 3e-06 kg m^2 violate the triangle inequality I1 + I2 >= I3 (-1.14103e-22
-      < 3e-06), which every rigid body satisfies; the body is negligible (1e-06 kg is under 0.01% of the
-      robot''s 86.8 kg; errors start at 5%), so morphoid keeps it as written; recompute the inertia tensor']
+      86.8 kg; errors start at 5%), so morphoid keeps it as written; recompute the inertia tensor']
 branches:
 - label: b1
   dof: 3
@@ -50,16 +37,16 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 60.978001
-  principal_moments: [1.567220121843695, 8.502821411448409, 9.201956016682608]
+  principal_moments: [1.56722, 8.50282, 9.20196]
 - links: [lf_hipassembly, lh_hipassembly, rf_hipassembly, rh_hipassembly]
   mass: 2.93
-  principal_moments: [0.005653836313974763, 0.050765753410483755, 0.05486041027554147]
+  principal_moments: [0.00565384, 0.0507658, 0.0548604]
 - links: [lf_upperleg, lh_upperleg, rf_upperleg, rh_upperleg]
   mass: 2.638
-  principal_moments: [0.003297844351623358, 0.027571639698225483, 0.028110515950151144]
+  principal_moments: [0.00329784, 0.0275716, 0.0281105]
 - links: [lf_lowerleg, lh_lowerleg, rf_lowerleg, rh_lowerleg]
   mass: 0.881001
-  principal_moments: [0.00047068204150475644, 0.012331054019447495, 0.012561361267680477]
+  principal_moments: [0.000470682, 0.0123311, 0.0125614]
 group:
   label: C2
   order: 2
@@ -130,7 +117,7 @@ group:
       quantity: CoM
       source_value: '[0.056, -0.0215, 0.00358] m'
       image_value: '[0.056, 0.0215, 0.00358] m'
-      relative: 0.7155676830586527
+      relative: 0.715568
       scaled: 0.0613765
       scale: L
       test: momentum_angular
@@ -138,30 +125,30 @@ group:
     link_residuals:
       base_link: [0.0, 0.0, 0.715568, 0.0, 0.0, 0.0, 0.0, 0.00449504, 0.0, 0.00070685, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
-      lf_hipassembly: [0.0, 9.58653e-12, 0.0, 1.79633e-12, 0.0, 0.0, 0.0, 0.00106726, 5.87925e-12, 0.00133407,
-        0.0, 0.0, 1.76705e-11, 0.0, 0.0, 9.79328e-12]
-      lf_upperleg: [0.0, 1.68012e-12, 9.64788e-12, 0.0, 1.49699e-12, 1.49673e-12, 0.0, 5.82644e-12, 0.00506163,
-        0.00101233, 1.93911e-12, 0.0, 9.5761e-12, 0.0, 0.0, 0.0]
-      lf_lowerleg: [0.0, 0.0, 9.79323e-12, 0.0015949, 0.0, 0.0, 0.0, 6.72471e-12, 0.0011359, 0.000158396,
-        9.79312e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
-      lh_hipassembly: [0.0, 9.58653e-12, 0.0, 1.79633e-12, 0.0, 0.0, 0.0, 0.00106726, 5.87903e-12, 0.00133407,
-        0.0, 0.0, 1.76705e-11, 0.0, 0.0, 9.79328e-12]
-      lh_upperleg: [0.0, 1.68012e-12, 9.64824e-12, 0.0, 1.49699e-12, 1.49708e-12, 0.0, 5.8275e-12, 0.00506163,
-        0.00101233, 1.93911e-12, 0.0, 9.5761e-12, 0.0, 0.0, 0.0]
-      lh_lowerleg: [0.0, 0.0, 9.7934e-12, 0.0015949, 0.0, 0.0, 0.0, 6.72448e-12, 0.0011359, 0.000158396,
-        9.79312e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
-      rf_hipassembly: [0.0, 9.58653e-12, 0.0, 1.79633e-12, 0.0, 0.0, 0.0, 0.00106726, 5.87903e-12, 0.00133407,
-        0.0, 0.0, 1.76705e-11, 0.0, 0.0, 9.79328e-12]
-      rf_upperleg: [0.0, 1.68012e-12, 9.64788e-12, 0.0, 1.49699e-12, 1.49708e-12, 0.0, 5.8275e-12, 0.00506163,
-        0.00101233, 1.93911e-12, 0.0, 9.5761e-12, 0.0, 0.0, 0.0]
-      rf_lowerleg: [0.0, 0.0, 9.79323e-12, 0.0015949, 0.0, 0.0, 0.0, 6.72448e-12, 0.0011359, 0.000158396,
-        9.79312e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
-      rh_hipassembly: [0.0, 9.58653e-12, 0.0, 1.79633e-12, 0.0, 0.0, 0.0, 0.00106726, 5.87925e-12, 0.00133407,
-        0.0, 0.0, 1.76705e-11, 0.0, 0.0, 9.79328e-12]
-      rh_upperleg: [0.0, 1.68012e-12, 9.64824e-12, 0.0, 1.49699e-12, 1.49673e-12, 0.0, 5.82644e-12, 0.00506163,
-        0.00101233, 1.93911e-12, 0.0, 9.5761e-12, 0.0, 0.0, 0.0]
-      rh_lowerleg: [0.0, 0.0, 9.79323e-12, 0.0015949, 0.0, 0.0, 0.0, 6.72471e-12, 0.0011359, 0.000158396,
-        9.79312e-12, 0.0, 0.0, 0.0, 0.0, 0.0]
+      lf_hipassembly: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00106726, 0.0, 0.00133407, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      lf_upperleg: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00506163, 0.00101233, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      lf_lowerleg: [0.0, 0.0, 0.0, 0.0015949, 0.0, 0.0, 0.0, 0.0, 0.0011359, 0.000158396, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      lh_hipassembly: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00106726, 0.0, 0.00133407, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      lh_upperleg: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00506163, 0.00101233, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      lh_lowerleg: [0.0, 0.0, 0.0, 0.0015949, 0.0, 0.0, 0.0, 0.0, 0.0011359, 0.000158396, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      rf_hipassembly: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00106726, 0.0, 0.00133407, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      rf_upperleg: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00506163, 0.00101233, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      rf_lowerleg: [0.0, 0.0, 0.0, 0.0015949, 0.0, 0.0, 0.0, 0.0, 0.0011359, 0.000158396, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      rh_hipassembly: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00106726, 0.0, 0.00133407, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      rh_upperleg: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00506163, 0.00101233, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      rh_lowerleg: [0.0, 0.0, 0.0, 0.0015949, 0.0, 0.0, 0.0, 0.0, 0.0011359, 0.000158396, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
     branch_permutations:
       b1: [2, 3, 0, 1]
 ladder:
@@ -183,16 +170,111 @@ ladder:
   label: C2xC2
   order: 4
   point_group: C2v
-  elements: [e, s_yz, r180_z, s_xz]
+  elements: [e, s_yz, s_xz, r180_z]
   keeps_gravity: true
   broken_by: trunk CoM (r180_z)
 rejected:
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36 (142% of its range), lh_haa_joint
+    by 2.36 (142% of its range), rf_haa_joint by 2.36 (142% of its range) (+1 more); limit residual 1.42
+    > 0.1; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.000824
+    momentum_linear: 0.000156
+    momentum_angular: 0.0124
+    composite_inertia: 0.0338
+    gravity_torque: 0.00724
+    com: 0.00724
+    parameters: 0.645
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: rotational inertia
+    source_value: ixz 0.2031 kg m^2
+    image_value: ixz -0.2031 kg m^2
+    relative: 0.0455209
+    scaled: 0.0624983
+    scale: its largest entry
+    test: composite_inertia
+    contribution: 0.899
+  - source_link: trunk_imu
+    image_link: trunk_imu
+    quantity: CoM
+    source_value: '[0.2902, 0.0001, -0.09882] m'
+    image_value: '[0.2902, 0.0001, 0.09882] m'
+    relative: 0.644702
+    scaled: 0.282107
+    scale: L
+- name: r180_y
+  description: rotation by 180 deg about y
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36 (142% of its range), lh_haa_joint
+    by 2.36 (142% of its range), rf_haa_joint by 2.36 (142% of its range) (+1 more); limit residual 1.42
+    > 0.1; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 2.12e-05
+    momentum_linear: 0.0
+    momentum_angular: 0.188
+    composite_inertia: 0.0303
+    gravity_torque: 0.113
+    com: 0.113
+    parameters: 2.0
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[-0.056, 0.0215, -0.00358] m'
+    image_value: '[0.056, 0.0215, 0.00358] m'
+    relative: 1.86761
+    scaled: 0.160191
+    scale: L
+    test: momentum_angular
+    contribution: 1.0
+  - source_link: trunk_imu
+    image_link: trunk_imu
+    quantity: CoM
+    source_value: '[-0.2902, 0.0001, -0.09882] m'
+    image_value: '[0.2902, 0.0001, 0.09882] m'
+    relative: 2.0
+    scaled: 0.875155
+    scale: L
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36 (142% of its range), lh_haa_joint
+    by 2.36 (142% of its range), rf_haa_joint by 2.36 (142% of its range) (+1 more); limit residual 1.42
+    > 0.1; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0
+    momentum_linear: 0.0
+    momentum_angular: 0.059
+    composite_inertia: 0.0357
+    gravity_torque: 0.0437
+    com: 0.0437
+    parameters: 0.725
+  diagnosis:
+  - source_link: trunk
+    image_link: trunk
+    quantity: CoM
+    source_value: '[0.056, -0.0215, -0.00358] m'
+    image_value: '[0.056, 0.0215, 0.00358] m'
+    relative: 0.72542
+    scaled: 0.0622215
+    scale: L
+    test: momentum_angular
+    contribution: 1.0
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36, lh_haa_joint by 2.36, rf_haa_joint
-    by 2.36 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36 (142% of its range), lh_haa_joint
+    by 2.36 (142% of its range), rf_haa_joint by 2.36 (142% of its range) (+1 more); limit residual 1.42
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.000824
     momentum_linear: 0.000156
@@ -212,97 +294,6 @@ rejected:
     scale: L
     test: momentum_angular
     contribution: 0.996
-- name: r180_x
-  description: rotation by 180 deg about x
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36, lh_haa_joint by 2.36, rf_haa_joint
-    by 2.36 (+1 more); --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 1.04e-11
-    momentum_linear: 6.39e-12
-    momentum_angular: 0.059
-    composite_inertia: 0.0357
-    gravity_torque: 0.0437
-    com: 0.0437
-    parameters: 0.725
-  diagnosis:
-  - source_link: trunk
-    image_link: trunk
-    quantity: CoM
-    source_value: '[0.056, -0.0215, -0.00358] m'
-    image_value: '[0.056, 0.0215, 0.00358] m'
-    relative: 0.7254198181112123
-    scaled: 0.0622215
-    scale: L
-    test: momentum_angular
-    contribution: 1.0
-- name: s_xy
-  description: reflection through the xy-plane
-  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36, lh_haa_joint by 2.36, rf_haa_joint
-    by 2.36 (+1 more); --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.000824
-    momentum_linear: 0.000156
-    momentum_angular: 0.0124
-    composite_inertia: 0.0338
-    gravity_torque: 0.00724
-    com: 0.00724
-    parameters: 0.645
-  diagnosis:
-  - source_link: trunk
-    image_link: trunk
-    quantity: rotational inertia
-    source_value: ixz 0.2031 kg m^2
-    image_value: ixz -0.2031 kg m^2
-    relative: 0.04552087967686275
-    scaled: 0.0624983
-    scale: its largest entry
-    test: composite_inertia
-    contribution: 0.899
-  - source_link: trunk_imu
-    image_link: trunk_imu
-    quantity: CoM
-    source_value: '[0.2902, 0.0001, -0.09882] m'
-    image_value: '[0.2902, 0.0001, 0.09882] m'
-    relative: 0.6447024275492993
-    scaled: 0.282107
-    scale: L
-- name: r180_y
-  description: rotation by 180 deg about y
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: lf_haa_joint by 2.36, lh_haa_joint by 2.36, rf_haa_joint
-    by 2.36 (+1 more); --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 2.12e-05
-    momentum_linear: 0.0
-    momentum_angular: 0.188
-    composite_inertia: 0.0303
-    gravity_torque: 0.113
-    com: 0.113
-    parameters: 2.0
-  diagnosis:
-  - source_link: trunk
-    image_link: trunk
-    quantity: CoM
-    source_value: '[-0.056, 0.0215, -0.00358] m'
-    image_value: '[0.056, 0.0215, 0.00358] m'
-    relative: 1.8676088699088123
-    scaled: 0.160191
-    scale: L
-    test: momentum_angular
-    contribution: 1.0
-  - source_link: trunk_imu
-    image_link: trunk_imu
-    quantity: CoM
-    source_value: '[-0.2902, 0.0001, -0.09882] m'
-    image_value: '[0.2902, 0.0001, 0.09882] m'
-    relative: 1.9999998935963255
-    scaled: 0.875155
-    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -322,7 +313,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.056, 0.0215, 0.00358] m'
     image_value: '[0.056, 0.0215, 0.00358] m'
-    relative: 1.8638041977341653
+    relative: 1.8638
     scaled: 0.159864
     scale: L
     test: momentum_angular
@@ -332,7 +323,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.2902, 0.0001, 0.09882] m'
     image_value: '[0.2902, 0.0001, 0.09882] m'
-    relative: 1.8932401734321385
+    relative: 1.89324
     scaled: 0.82844
     scale: L
 - name: r180_z
@@ -342,7 +333,7 @@ rejected:
   reason: momentum_angular residual 0.19 > tol 0.07
   residuals:
     mass_matrix_js: 2.12e-05
-    momentum_linear: 6.42e-12
+    momentum_linear: 0.0
     momentum_angular: 0.19
     composite_inertia: 0.0611
     gravity_torque: 0.12
@@ -354,7 +345,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.056, -0.0215, 0.00358] m'
     image_value: '[0.056, 0.0215, 0.00358] m'
-    relative: 1.9964476443246448
+    relative: 1.99645
     scaled: 0.171242
     scale: L
     test: momentum_angular

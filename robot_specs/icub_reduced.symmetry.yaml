@@ -54,73 +54,73 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 4.720001
-  principal_moments: [1.0000003333333286e-06, 1.00000033333333e-06, 1.9999996666666613e-06]
+  principal_moments: [1.0e-06, 1.0e-06, 2.0e-06]
 - links: [l_hip_1]
   mass: 0.754
-  principal_moments: [0.00034642986959458524, 0.00047105452762061576, 0.0005103846027847997]
+  principal_moments: [0.00034643, 0.000471055, 0.000510385]
 - links: [l_hip_2]
   mass: 0.526
-  principal_moments: [0.0002936807829317327, 0.0005620211760471748, 0.0007380490410210951]
+  principal_moments: [0.000293681, 0.000562021, 0.000738049]
 - links: [l_upper_leg]
   mass: 2.175
-  principal_moments: [0.001422070621755479, 0.007553973558394672, 0.007591895819849879]
+  principal_moments: [0.00142207, 0.00755397, 0.0075919]
 - links: [l_lower_leg]
   mass: 1.264
-  principal_moments: [0.0009877547567914385, 0.004208824215627774, 0.0044605710275808135]
+  principal_moments: [0.000987755, 0.00420882, 0.00446057]
 - links: [l_ankle_1]
   mass: 0.746
-  principal_moments: [0.0003073910761307915, 0.0006381377680513914, 0.0006893581558178222]
+  principal_moments: [0.000307391, 0.000638138, 0.000689358]
 - links: [l_ankle_2, r_ankle_2]
   mass: 0.861
-  principal_moments: [0.0015196536227706516, 0.003594143370510034, 0.004566223124264019]
+  principal_moments: [0.00151965, 0.00359414, 0.00456622]
 - links: [r_hip_1]
   mass: 0.754
   principal_moments: [0.0, 0.0, 0.0]
 - links: [r_hip_2]
   mass: 0.526
-  principal_moments: [-5.4210100000000033e-20, -5.421009999999999e-20, -1.3541694921472752e-35]
+  principal_moments: [0.0, 0.0, 0.0]
 - links: [r_upper_leg]
   mass: 2.175
-  principal_moments: [-1.8024248725622485e-22, 1.3452465257518244e-43, 4.076100242487263e-18]
+  principal_moments: [0.0, 0.0, 0.0]
 - links: [r_lower_leg]
   mass: 1.264
-  principal_moments: [-6.114881714629028e-21, 8.470329999999425e-22, 1.114877848714631e-18]
+  principal_moments: [0.0, 0.0, 0.0]
 - links: [r_ankle_1]
   mass: 0.746
-  principal_moments: [4.888015614554497e-21, 3.547495240898708e-20, 5.45047319764586e-20]
+  principal_moments: [0.0, 0.0, 0.0]
 - links: [torso_1]
   mass: 0.1
-  principal_moments: [0.00045176328869398613, 0.0011436367093224209, 0.001236000001983595]
+  principal_moments: [0.000451763, 0.00114364, 0.001236]
 - links: [torso_2]
   mass: 0.1
-  principal_moments: [0.0005287603607546586, 0.001805036278525183, 0.002031003360720161]
+  principal_moments: [0.00052876, 0.00180504, 0.002031]
 - links: [chest]
   mass: 6.446869999999999
-  principal_moments: [0.07213308758047589, 0.08366496936681947, 0.13604324032074322]
+  principal_moments: [0.0721331, 0.083665, 0.136043]
 - links: [l_shoulder_1]
   mass: 0.189
-  principal_moments: [9.330991856270473e-06, 5.442100179638108e-05, 5.486200634734851e-05]
+  principal_moments: [9.33099e-06, 5.4421e-05, 5.4862e-05]
 - links: [l_shoulder_2, r_shoulder_2]
   mass: 0.179
-  principal_moments: [6.900374354339808e-05, 0.00011319207427847195, 0.00013720518217813003]
+  principal_moments: [6.90037e-05, 0.000113192, 0.000137205]
 - links: [l_shoulder_3, r_shoulder_3]
   mass: 0.884
-  principal_moments: [0.00032852016381885784, 0.0007409282405754699, 0.0007582143856775599]
+  principal_moments: [0.00032852, 0.000740928, 0.000758214]
 - links: [l_elbow_1, r_elbow_1]
   mass: 0.074
-  principal_moments: [9.22312579034602e-06, 2.8307916947179378e-05, 3.00699572624746e-05]
+  principal_moments: [9.22313e-06, 2.83079e-05, 3.007e-05]
 - links: [l_forearm, r_forearm]
   mass: 0.525
-  principal_moments: [0.00016384372696661453, 0.0006987608170123474, 0.000765426456021037]
+  principal_moments: [0.000163844, 0.000698761, 0.000765426]
 - links: [l_wrist_1, r_wrist_1]
   mass: 0.1
   principal_moments: [0.0, 0.0, 0.0]
 - links: [l_hand, r_hand]
   mass: 0.213
-  principal_moments: [0.00015514203418095197, 0.00024750334507855817, 0.0003830276207404895]
+  principal_moments: [0.000155142, 0.000247503, 0.000383028]
 - links: [r_shoulder_1]
   mass: 0.189
-  principal_moments: [2.419945170943886e-05, 0.0001132005438169014, 0.00012300000447365995]
+  principal_moments: [2.41995e-05, 0.000113201, 0.000123]
 group:
   label: C1
   order: 1
@@ -193,27 +193,35 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
+- tol: 0.334
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: r_upper_leg rotational inertia (s_xz)
 rejected:
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
-    by 3.14 (+9 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14 (153% of its range), torso_pitch
+    by 1.08 (58% of its range), l_hip_roll by 1.36 (57% of its range) (+3 more); limit residual 1.53 >
+    0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.331
-    momentum_linear: 0.0431
-    momentum_angular: 0.0401
-    composite_inertia: 0.0248
-    gravity_torque: 0.00999
-    com: 0.0077
+    momentum_linear: 0.044
+    momentum_angular: 0.0399
+    composite_inertia: 0.0249
+    gravity_torque: 0.0101
+    com: 0.00779
     parameters: 61.6
   diagnosis:
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
-    image_value: ixx 4.673e-44 kg m^2
+    image_value: ixx 0 kg m^2
     relative: 1.0
     scaled: 1.42322
     scale: its largest entry
@@ -223,7 +231,7 @@ rejected:
     image_link: r_lower_leg
     quantity: rotational inertia
     source_value: iyy 0.004451 kg m^2
-    image_value: iyy -4.675e-35 kg m^2
+    image_value: iyy 0 kg m^2
     relative: 1.0
     scaled: 1.39574
     scale: its largest entry
@@ -232,33 +240,33 @@ rejected:
   - source_link: r_upper_leg
     image_link: l_upper_leg
     quantity: rotational inertia
-    source_value: ixx 1.403e-36 kg m^2
+    source_value: ixx 0 kg m^2
     image_value: ixx 0.007591 kg m^2
-    relative: 61.64961941648664
+    relative: 61.6496
     scaled: 61.6496
     scale: its largest entry
   - source_link: r_lower_leg
     image_link: l_lower_leg
     quantity: rotational inertia
-    source_value: iyy 4.497e-27 kg m^2
+    source_value: iyy 0 kg m^2
     image_value: iyy 0.004451 kg m^2
-    relative: 35.44644045177415
+    relative: 35.4464
     scaled: 35.4464
     scale: its largest entry
   - source_link: r_ankle_1
     image_link: l_ankle_1
     quantity: rotational inertia
-    source_value: iyy 5.421e-20 kg m^2
+    source_value: iyy 0 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 5.640076085954529
+    relative: 5.64008
     scaled: 5.64008
     scale: its largest entry
   - source_link: r_hip_2
     image_link: l_hip_2
     quantity: rotational inertia
-    source_value: iyy -5.421e-20 kg m^2
+    source_value: iyy 0 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 5.552534015527089
+    relative: 5.55253
     scaled: 5.55253
     scale: its largest entry
   - source_link: r_hip_1
@@ -266,7 +274,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 4.428906958619255
+    relative: 4.42891
     scaled: 4.42891
     scale: its largest entry
   - source_link: chest
@@ -274,9 +282,17 @@ rejected:
     quantity: joint origin
     source_value: '[0.0055, -1.46e-08, 4.041e-08] m'
     image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
-    relative: 1.8837739771244995
+    relative: 1.88377
     scaled: 0.0188377
     scale: L
+  - source_link: l_ankle_1
+    image_link: r_ankle_1
+    quantity: rotational inertia
+    source_value: iyy 0.0006878 kg m^2
+    image_value: iyy 0 kg m^2
+    relative: 1.0
+    scaled: 1.43712
+    scale: its largest entry
   - source_link: l_hip_1
     image_link: r_hip_1
     quantity: rotational inertia
@@ -289,47 +305,24 @@ rejected:
     image_link: r_hip_2
     quantity: rotational inertia
     source_value: iyy 0.000738 kg m^2
-    image_value: iyy -5.421e-20 kg m^2
+    image_value: iyy 0 kg m^2
     relative: 1.0
     scaled: 1.31841
     scale: its largest entry
-  - source_link: l_ankle_1
-    image_link: r_ankle_1
-    quantity: rotational inertia
-    source_value: iyy 0.0006878 kg m^2
-    image_value: iyy 5.421e-20 kg m^2
-    relative: 1.0
-    scaled: 1.43712
-    scale: its largest entry
-  - source_link: r_shoulder_2
-    image_link: r_shoulder_2
-    quantity: CoM
-    source_value: '[9.406e-05, 0.00627, -0.0166] m'
-    image_value: '[-9.4e-05, -0.00627, -0.0166] m'
-    relative: 0.7067478156490107
-    scaled: 0.0214766
-    scale: L
-  - source_link: l_shoulder_2
-    image_link: l_shoulder_2
-    quantity: CoM
-    source_value: '[-9.394e-05, 0.00627, 0.0166] m'
-    image_value: '[9.4e-05, -0.00627, 0.0166] m'
-    relative: 0.7067477162339914
-    scaled: 0.0214766
-    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14, l_shoulder_pitch by 3.14, l_shoulder_yaw
-    by 3.14 (+9 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: torso_yaw by 3.14 (153% of its range), torso_pitch
+    by 1.08 (58% of its range), l_hip_roll by 1.36 (57% of its range) (+3 more); limit residual 1.53 >
+    0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0127
-    momentum_linear: 0.0431
-    momentum_angular: 0.0309
-    composite_inertia: 0.026
-    gravity_torque: 0.00999
-    com: 0.0077
+    mass_matrix_js: 0.0126
+    momentum_linear: 0.044
+    momentum_angular: 0.0308
+    composite_inertia: 0.0261
+    gravity_torque: 0.0101
+    com: 0.00779
     parameters: 1.88
   diagnosis:
   - source_link: chest
@@ -337,47 +330,31 @@ rejected:
     quantity: joint origin
     source_value: '[0.0055, 1.46e-08, 4.041e-08] m'
     image_value: '[-0.0055, 1.46e-08, 4.041e-08] m'
-    relative: 1.8837739771178672
+    relative: 1.88377
     scaled: 0.0188377
-    scale: L
-  - source_link: l_shoulder_2
-    image_link: r_shoulder_2
-    quantity: CoM
-    source_value: '[-9.393e-05, 0.00627, -0.0166] m'
-    image_value: '[-9.4e-05, -0.00627, -0.0166] m'
-    relative: 0.706668362541723
-    scaled: 0.0214742
-    scale: L
-  - source_link: r_shoulder_2
-    image_link: l_shoulder_2
-    quantity: CoM
-    source_value: '[9.405e-05, 0.00627, 0.0166] m'
-    image_value: '[9.4e-05, -0.00627, 0.0166] m'
-    relative: 0.7066683625382316
-    scaled: 0.0214742
     scale: L
   - source_link: l_shoulder_1
     image_link: r_shoulder_1
     quantity: rotational inertia
     source_value: ixx 5.442e-05 kg m^2
     image_value: ixx 0.000123 kg m^2
-    relative: 0.521310087728555
-    scaled: 0.52131
+    relative: 0.521292
+    scaled: 0.521292
     scale: its largest entry
   - source_link: r_shoulder_1
     image_link: l_shoulder_1
     quantity: rotational inertia
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
-    relative: 0.5213099889346684
-    scaled: 0.52131
+    relative: 0.521292
+    scaled: 0.521292
     scale: its largest entry
   - source_link: l_ankle_1
     image_link: l_ankle_1
     quantity: CoM
     source_value: '[-0.0054, -0.00163, 0.0172] m'
     image_value: '[-0.0054, 0.00163, 0.0172] m'
-    relative: 0.18010836272212585
+    relative: 0.180108
     scaled: 0.00558304
     scale: L
   - source_link: r_ankle_1
@@ -385,15 +362,15 @@ rejected:
     quantity: CoM
     source_value: '[-0.0054, -0.00163, -0.0172] m'
     image_value: '[-0.0054, 0.00163, -0.0172] m'
-    relative: 0.1800995444881955
-    scaled: 0.00558276
+    relative: 0.180097
+    scaled: 0.00558269
     scale: L
   - source_link: r_shoulder_3
     image_link: l_shoulder_3
     quantity: rotational inertia
     source_value: iyy 4.335e-05 kg m^2
     image_value: iyy 5.791e-05 kg m^2
-    relative: 0.12990405829651383
+    relative: 0.129904
     scaled: 0.129904
     scale: its largest entry
   - source_link: l_shoulder_3
@@ -401,29 +378,28 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
-    relative: 0.1299029460826802
+    relative: 0.129903
     scaled: 0.129903
     scale: its largest entry
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: l_hip_pitch by 3.14, l_hip_yaw by 3.14, r_hip_pitch
-    by 3.14 (+3 more); --ignore-limits keeps it'
+  stage: dynamics
+  reason: mass_matrix_js residual 0.334 > tol 0.07
   residuals:
     mass_matrix_js: 0.334
-    momentum_linear: 3.78e-05
+    momentum_linear: 3.87e-05
     momentum_angular: 0.0379
     composite_inertia: 0.0129
-    gravity_torque: 6.65e-06
-    com: 4.97e-06
+    gravity_torque: 6.74e-06
+    com: 5.35e-06
     parameters: 61.6
   diagnosis:
   - source_link: l_upper_leg
     image_link: r_upper_leg
     quantity: rotational inertia
     source_value: ixx 0.007591 kg m^2
-    image_value: ixx -2.004e-45 kg m^2
+    image_value: ixx 0 kg m^2
     relative: 1.0
     scaled: 1.42322
     scale: its largest entry
@@ -433,7 +409,7 @@ rejected:
     image_link: r_lower_leg
     quantity: rotational inertia
     source_value: iyy 0.004451 kg m^2
-    image_value: iyy -4.675e-35 kg m^2
+    image_value: iyy 0 kg m^2
     relative: 1.0
     scaled: 1.39574
     scale: its largest entry
@@ -443,7 +419,7 @@ rejected:
     image_link: r_ankle_1
     quantity: rotational inertia
     source_value: iyy 0.0006878 kg m^2
-    image_value: iyy 5.421e-20 kg m^2
+    image_value: iyy 0 kg m^2
     relative: 1.0
     scaled: 1.43712
     scale: its largest entry
@@ -452,33 +428,33 @@ rejected:
   - source_link: r_upper_leg
     image_link: l_upper_leg
     quantity: rotational inertia
-    source_value: ixx 8.82e-28 kg m^2
+    source_value: ixx 0 kg m^2
     image_value: ixx 0.007591 kg m^2
-    relative: 61.64961941648665
+    relative: 61.6496
     scaled: 61.6496
     scale: its largest entry
   - source_link: r_lower_leg
     image_link: l_lower_leg
     quantity: rotational inertia
-    source_value: iyy -1.588e-24 kg m^2
+    source_value: iyy 0 kg m^2
     image_value: iyy 0.004451 kg m^2
-    relative: 35.44644045177416
+    relative: 35.4464
     scaled: 35.4464
     scale: its largest entry
   - source_link: r_ankle_1
     image_link: l_ankle_1
     quantity: rotational inertia
-    source_value: iyy 5.421e-20 kg m^2
+    source_value: iyy 0 kg m^2
     image_value: iyy 0.0006878 kg m^2
-    relative: 5.640076085954531
+    relative: 5.64008
     scaled: 5.64008
     scale: its largest entry
   - source_link: r_hip_2
     image_link: l_hip_2
     quantity: rotational inertia
-    source_value: iyy -5.421e-20 kg m^2
+    source_value: iyy 0 kg m^2
     image_value: iyy 0.000738 kg m^2
-    relative: 5.552534015527089
+    relative: 5.55253
     scaled: 5.55253
     scale: its largest entry
   - source_link: r_hip_1
@@ -486,7 +462,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0 kg m^2
     image_value: izz 0.0005103 kg m^2
-    relative: 4.428906958619255
+    relative: 4.42891
     scaled: 4.42891
     scale: its largest entry
   - source_link: l_hip_1
@@ -501,7 +477,7 @@ rejected:
     image_link: r_hip_2
     quantity: rotational inertia
     source_value: iyy 0.000738 kg m^2
-    image_value: iyy -5.421e-20 kg m^2
+    image_value: iyy 0 kg m^2
     relative: 1.0
     scaled: 1.31841
     scale: its largest entry
@@ -510,7 +486,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixx 5.442e-05 kg m^2
     image_value: ixx 0.000123 kg m^2
-    relative: 0.52129201737743
+    relative: 0.521292
     scaled: 0.521292
     scale: its largest entry
   - source_link: r_shoulder_1
@@ -518,7 +494,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixx 0.000123 kg m^2
     image_value: ixx 5.442e-05 kg m^2
-    relative: 0.52129201737743
+    relative: 0.521292
     scaled: 0.521292
     scale: its largest entry
   - source_link: l_shoulder_3
@@ -526,7 +502,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 5.791e-05 kg m^2
     image_value: iyy 4.335e-05 kg m^2
-    relative: 0.12990339938207698
+    relative: 0.129903
     scaled: 0.129903
     scale: its largest entry
   - source_link: r_shoulder_3
@@ -534,7 +510,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyy 4.335e-05 kg m^2
     image_value: iyy 5.791e-05 kg m^2
-    relative: 0.12990339938207693
+    relative: 0.129903
     scaled: 0.129903
     scale: its largest entry
   - source_link: chest
@@ -542,7 +518,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz -0.004567 kg m^2
     image_value: iyz 0.004567 kg m^2
-    relative: 0.11587050863034387
+    relative: 0.115871
     scaled: 0.158602
     scale: its largest entry
 artifacts:

@@ -19,7 +19,7 @@ branches: []
 body_classes:
 - links: [iris__base_link]
   mass: 1.5349999999999995
-  principal_moments: [0.030033342149837137, 0.030575858149837133, 0.057553016000000005]
+  principal_moments: [0.0300333, 0.0305759, 0.057553]
 group:
   label: C2xC2
   order: 4
@@ -44,7 +44,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.34e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -68,7 +68,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.34e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0835
     diagnosis:
@@ -77,7 +77,7 @@ group:
       quantity: CoM
       source_value: '[0.13, -0.2, 0.023] m'
       image_value: '[0.13, -0.22, 0.023] m'
-      relative: 0.0834573073542977
+      relative: 0.0834573
       scaled: 20.0
       scale: L
     link_residuals:
@@ -101,7 +101,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.34e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -125,7 +125,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.34e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0835
     diagnosis:
@@ -134,7 +134,7 @@ group:
       quantity: CoM
       source_value: '[0.13, 0.2, 0.023] m'
       image_value: '[0.13, 0.22, 0.023] m'
-      relative: 0.0834573073542977
+      relative: 0.0834573
       scaled: 20.0
       scale: L
     link_residuals:
@@ -176,7 +176,7 @@ rejected:
     quantity: CoM
     source_value: '[0.13, 0.22, -0.023] m'
     image_value: '[0.13, 0.22, 0.023] m'
-    relative: 0.17928716616679055
+    relative: 0.179287
     scaled: 46.0
     scale: L
     test: com
@@ -186,7 +186,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.13, -0.2, -0.023] m'
     image_value: '[-0.13, -0.2, 0.023] m'
-    relative: 0.1919518069148848
+    relative: 0.191952
     scaled: 46.0
     scale: L
 - name: r180_y
@@ -208,7 +208,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.13, -0.22, -0.023] m'
     image_value: '[-0.13, -0.2, 0.023] m'
-    relative: 0.19549996747171416
+    relative: 0.1955
     scaled: 50.1597
     scale: L
     test: com
@@ -218,7 +218,7 @@ rejected:
     quantity: CoM
     source_value: '[0.13, 0.2, -0.023] m'
     image_value: '[0.13, 0.22, 0.023] m'
-    relative: 0.2093098619958432
+    relative: 0.20931
     scaled: 50.1597
     scale: L
 - name: s_xy
@@ -240,7 +240,7 @@ rejected:
     quantity: CoM
     source_value: '[0.13, -0.22, -0.023] m'
     image_value: '[0.13, -0.22, 0.023] m'
-    relative: 0.17928716616679055
+    relative: 0.179287
     scaled: 46.0
     scale: L
     test: com
@@ -250,7 +250,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.13, 0.2, -0.023] m'
     image_value: '[-0.13, 0.2, 0.023] m'
-    relative: 0.1919518069148848
+    relative: 0.191952
     scaled: 46.0
     scale: L
 - name: i
@@ -272,7 +272,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.13, 0.22, -0.023] m'
     image_value: '[-0.13, 0.2, 0.023] m'
-    relative: 0.19549996747171416
+    relative: 0.1955
     scaled: 50.1597
     scale: L
     test: com
@@ -282,7 +282,7 @@ rejected:
     quantity: CoM
     source_value: '[0.13, -0.2, -0.023] m'
     image_value: '[0.13, -0.22, 0.023] m'
-    relative: 0.2093098619958432
+    relative: 0.20931
     scaled: 50.1597
     scale: L
 artifacts:

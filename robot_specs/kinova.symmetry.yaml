@@ -28,22 +28,22 @@ branches:
 body_classes:
 - links: [base]
   mass: 0.46784
-  principal_moments: [0.000374272, 0.000951270861568, 0.000951270861568]
+  principal_moments: [0.000374272, 0.000951271, 0.000951271]
 - links: [j2s6s200_link_1]
   mass: 0.7477
-  principal_moments: [0.0005981599999999997, 0.00152031725204, 0.0015203172520400002]
+  principal_moments: [0.00059816, 0.00152032, 0.00152032]
 - links: [j2s6s200_link_2]
   mass: 0.99
-  principal_moments: [0.0007919999999999993, 0.010502207990999999, 0.010502207991]
+  principal_moments: [0.000792, 0.0105022, 0.0105022]
 - links: [j2s6s200_link_3]
   mass: 0.6763
-  principal_moments: [0.000304335, 0.00142022431908, 0.00142022431908]
+  principal_moments: [0.000304335, 0.00142022, 0.00142022]
 - links: [j2s6s200_link_4, j2s6s200_link_5]
   mass: 0.463
-  principal_moments: [9.259999999999997e-05, 0.0004321316048, 0.00043213160480000005]
+  principal_moments: [9.26e-05, 0.000432132, 0.000432132]
 - links: [j2s6s200_link_6]
   mass: 1.03
-  principal_moments: [0.0006020465870755484, 0.0007742145458816044, 0.0007950207948185758]
+  principal_moments: [0.000602047, 0.000774215, 0.000795021]
 group:
   label: C2xC2
   order: 4
@@ -101,12 +101,11 @@ group:
       composite_inertia: 0.0
       gravity_torque: 0.0
       com: 0.0
-      parameters: 2.35e-11
+      parameters: 0.0
     diagnosis: []
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.35346e-11, 0.0, 0.0,
-        0.0, 0.0]
+      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -120,7 +119,7 @@ group:
     joint_space:
       perm: [0, 1, 2, 3, 4, 5]
       sign: [-1, -1, -1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+      offset: [0.0, 6.283185307179586, 6.283185307179586, 0.0, 6.283185307179586, 3.14159265359]
     status: exact
     preserves_gravity: true
     feasible_limits: true
@@ -132,23 +131,17 @@ group:
       momentum_angular: 0.0
       composite_inertia: 0.0
       gravity_torque: 0.0
-      com: 1.76e-11
-      parameters: 2.73e-11
+      com: 0.0
+      parameters: 0.0
     diagnosis: []
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.35346e-11, 0.0, 0.0,
-        0.0, 0.0]
-      j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
-        0.0]
-      j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12,
-        0.0]
-      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.85432e-11, 0.0, 0.0,
-        0.0, 0.0]
-      j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02069e-11,
-        0.0]
-      j2s6s200_link_6: [0.0, 2.49341e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.5617e-11, 0.0, 0.0,
-        1.55772e-11, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_6: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
   - name: s_yz
@@ -157,7 +150,7 @@ group:
     joint_space:
       perm: [0, 1, 2, 3, 4, 5]
       sign: [-1, -1, -1, -1, -1, -1]
-      offset: [3.141592653589793, 0.0, 0.0, 0.0, 0.0, 3.141592653589793]
+      offset: [3.141592653589793, 6.283185307179586, 6.283185307179586, 0.0, 6.283185307179586, 3.14159265359]
     status: exact
     preserves_gravity: true
     feasible_limits: true
@@ -169,22 +162,17 @@ group:
       momentum_angular: 0.0
       composite_inertia: 0.0
       gravity_torque: 0.0
-      com: 1.74e-11
-      parameters: 2.73e-11
+      com: 0.0
+      parameters: 0.0
     diagnosis: []
     link_residuals:
       base: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       j2s6s200_link_1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02068e-11,
-        0.0]
-      j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 9.79315e-12,
-        0.0]
-      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.8543e-11, 0.0, 0.0, 0.0,
-        0.0]
-      j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.02068e-11,
-        0.0]
-      j2s6s200_link_6: [0.0, 2.08851e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 1.13518e-11, 1.55973e-11, 0.0, 0.0,
-        1.55772e-11, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_3: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_4: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_5: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      j2s6s200_link_6: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
 ladder:
@@ -203,22 +191,6 @@ continuous_symmetry:
   keeps_limits: true
   members: [r180_z]
 rejected:
-- name: i
-  description: inversion through the base origin
-  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [-0.0, -0.0, -0.2755] m; nearest
-    joint of the same type is j2s6s200_joint_2, its line through [-0.0, 0.0, 0.2755] m'
-  residuals: {}
-  diagnosis: []
-- name: s_xy
-  description: reflection through the xy-plane
-  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
-  stage: kinematics
-  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.0, 0.0, -0.2755] m; nearest
-    joint of the same type is j2s6s200_joint_2, its line through [0.0, 0.0, 0.2755] m'
-  residuals: {}
-  diagnosis: []
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -232,6 +204,22 @@ rejected:
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [-0.0, 0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [-0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
+- name: s_xy
+  description: reflection through the xy-plane
+  R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [0.0, 0.0, -0.2755] m; nearest
+    joint of the same type is j2s6s200_joint_2, its line through [0.0, 0.0, 0.2755] m'
+  residuals: {}
+  diagnosis: []
+- name: i
+  description: inversion through the base origin
+  R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: kinematics
+  reason: 'joint origin: R maps the axis line of j2s6s200_joint_2 through [-0.0, -0.0, -0.2755] m; nearest
     joint of the same type is j2s6s200_joint_2, its line through [-0.0, 0.0, 0.2755] m'
   residuals: {}
   diagnosis: []

@@ -34,16 +34,16 @@ branches:
 body_classes:
 - links: [trunk]
   mass: 13.733
-  principal_moments: [0.07332805212045246, 0.2506837455630218, 0.2544911403165258]
+  principal_moments: [0.0733281, 0.250684, 0.254491]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 1.096
-  principal_moments: [0.0008009257272198829, 0.0008856455064008211, 0.0009834907663792956]
+  principal_moments: [0.000800926, 0.000885646, 0.000983491]
 - links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
   mass: 1.528
-  principal_moments: [0.00177388536837054, 0.009280960558823227, 0.009923907072806238]
+  principal_moments: [0.00177389, 0.00928096, 0.00992391]
 - links: [FL_calf, FR_calf, RL_calf, RR_calf]
   mass: 0.301
-  principal_moments: [5.1843068848884254e-05, 0.0069690397521564055, 0.006983847753661952]
+  principal_moments: [5.18431e-05, 0.00696904, 0.00698385]
 group:
   label: C2
   order: 2
@@ -114,7 +114,7 @@ group:
       quantity: CoM
       source_value: '[-0.002196, -0.03662, -0.1234] m'
       image_value: '[-0.002196, -0.03738, -0.1234] m'
-      relative: 0.005919904659082781
+      relative: 0.0059199
       scaled: 0.00161231
       scale: L
       test: mass_matrix_js
@@ -124,7 +124,7 @@ group:
       quantity: CoM
       source_value: '[-0.002196, -0.03662, -0.1234] m'
       image_value: '[-0.002196, -0.03738, -0.1234] m'
-      relative: 0.005919904659082781
+      relative: 0.0059199
       scaled: 0.00161231
       scale: L
       test: mass_matrix_js
@@ -170,58 +170,261 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9, FR_calf_joint by 2.9, RL_calf_joint
-    by 2.9 (+9 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 2.97 (155% of its range), FR_hip_joint
+    by 2.97 (155% of its range), RL_hip_joint by 2.97 (155% of its range) (+1 more); limit residual 1.55
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0197
-    momentum_linear: 0.0244
-    momentum_angular: 0.101
-    composite_inertia: 0.0305
-    gravity_torque: 0.0584
-    com: 0.0586
+    mass_matrix_js: 0.343
+    momentum_linear: 1.2
+    momentum_angular: 0.882
+    composite_inertia: 0.148
+    gravity_torque: 0.0907
+    com: 0.0946
     parameters: 1.99
   diagnosis:
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[-0.000482, 0.05701, -0.032] m'
+    image_value: '[-0.000482, -0.05701, -0.032] m'
+    relative: 1.74405
+    scaled: 0.241255
+    scale: L
+    test: momentum_linear
+    contribution: 0.0926
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.000482, 0.05701, -0.032] m'
+    image_value: '[-0.000482, -0.05701, -0.032] m'
+    relative: 1.74405
+    scaled: 0.241255
+    scale: L
+    test: momentum_linear
+    contribution: 0.0926
+  - source_link: FL_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[-0.000482, -0.05701, -0.032] m'
+    image_value: '[-0.000482, 0.05701, -0.032] m'
+    relative: 1.74405
+    scaled: 0.241255
+    scale: L
+    test: momentum_linear
+    contribution: 0.0922
+  - source_link: RL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[-0.000482, -0.05701, -0.032] m'
+    image_value: '[-0.000482, 0.05701, -0.032] m'
+    relative: 1.74405
+    scaled: 0.241255
+    scale: L
+    test: momentum_linear
+    contribution: 0.0922
   - source_link: trunk
     image_link: trunk
     quantity: CoM
     source_value: '[0.002284, -4.1e-05, -0.02516] m'
     image_value: '[0.002284, -4.1e-05, 0.02516] m'
-    relative: 1.9918103691016797
+    relative: 1.99181
     scaled: 0.106493
     scale: L
-    test: momentum_angular
-    contribution: 0.714
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.002196, 0.03738, -0.1234] m'
+    image_value: '[-0.002196, -0.03738, -0.1234] m'
+    relative: 0.579833
+    scaled: 0.158189
+    scale: L
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.002196, 0.03738, -0.1234] m'
+    image_value: '[-0.002196, -0.03738, -0.1234] m'
+    relative: 0.579833
+    scaled: 0.158189
+    scale: L
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.002196, -0.03662, -0.1234] m'
+    image_value: '[-0.002196, 0.03662, -0.1234] m'
+    relative: 0.568979
+    scaled: 0.154964
+    scale: L
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.002196, -0.03662, -0.1234] m'
+    image_value: '[-0.002196, 0.03662, -0.1234] m'
+    relative: 0.568979
+    scaled: 0.154964
+    scale: L
+  - source_link: FL_hip
+    image_link: FL_hip
+    quantity: CoM
+    source_value: '[0.2178, 0.008134, 0.000864] m'
+    image_value: '[0.2178, -0.008134, 0.000864] m'
+    relative: 0.0746459
+    scaled: 0.0344214
+    scale: L
+  - source_link: FR_hip
+    image_link: FR_hip
+    quantity: CoM
+    source_value: '[0.2178, -0.008134, 0.000864] m'
+    image_value: '[0.2178, 0.008134, 0.000864] m'
+    relative: 0.0746459
+    scaled: 0.0344214
+    scale: L
+  - source_link: RL_hip
+    image_link: RL_hip
+    quantity: CoM
+    source_value: '[-0.2178, 0.008134, 0.000864] m'
+    image_value: '[-0.2178, -0.008134, 0.000864] m'
+    relative: 0.0746459
+    scaled: 0.0344214
+    scale: L
+  - source_link: RR_hip
+    image_link: RR_hip
+    quantity: CoM
+    source_value: '[-0.2178, -0.008134, 0.000864] m'
+    image_value: '[-0.2178, 0.008134, 0.000864] m'
+    relative: 0.0746459
+    scaled: 0.0344214
+    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9, FR_calf_joint by 2.9, RL_calf_joint
-    by 2.9 (+9 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 2.97 (155% of its range), FR_hip_joint
+    by 2.97 (155% of its range), RL_hip_joint by 2.97 (155% of its range) (+1 more); limit residual 1.55
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0199
-    momentum_linear: 0.0244
-    momentum_angular: 0.102
-    composite_inertia: 0.0305
-    gravity_torque: 0.0584
-    com: 0.0586
+    mass_matrix_js: 0.343
+    momentum_linear: 1.2
+    momentum_angular: 0.882
+    composite_inertia: 0.148
+    gravity_torque: 0.0907
+    com: 0.0946
     parameters: 1.99
   diagnosis:
+  - source_link: FL_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[-0.000482, 0.05701, -0.032] m'
+    image_value: '[-0.000482, -0.05701, -0.032] m'
+    relative: 1.74405
+    scaled: 0.241255
+    scale: L
+    test: momentum_linear
+    contribution: 0.289
+  - source_link: RL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.000482, 0.05701, -0.032] m'
+    image_value: '[-0.000482, -0.05701, -0.032] m'
+    relative: 1.74405
+    scaled: 0.241255
+    scale: L
+    test: momentum_linear
+    contribution: 0.289
   - source_link: trunk
     image_link: trunk
     quantity: CoM
     source_value: '[0.002284, 4.1e-05, -0.02516] m'
     image_value: '[0.002284, -4.1e-05, 0.02516] m'
-    relative: 1.9918130126761493
+    relative: 1.99181
     scaled: 0.106493
     scale: L
-    test: momentum_angular
-    contribution: 0.716
+  - source_link: FR_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[-0.000482, -0.05701, -0.032] m'
+    image_value: '[-0.000482, 0.05701, -0.032] m'
+    relative: 1.74405
+    scaled: 0.241255
+    scale: L
+  - source_link: RR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[-0.000482, -0.05701, -0.032] m'
+    image_value: '[-0.000482, 0.05701, -0.032] m'
+    relative: 1.74405
+    scaled: 0.241255
+    scale: L
+  - source_link: FL_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[-0.002196, 0.03662, -0.1234] m'
+    image_value: '[-0.002196, -0.03738, -0.1234] m'
+    relative: 0.574899
+    scaled: 0.156576
+    scale: L
+  - source_link: RL_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[-0.002196, 0.03662, -0.1234] m'
+    image_value: '[-0.002196, -0.03738, -0.1234] m'
+    relative: 0.574899
+    scaled: 0.156576
+    scale: L
+  - source_link: FR_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[-0.002196, -0.03738, -0.1234] m'
+    image_value: '[-0.002196, 0.03662, -0.1234] m'
+    relative: 0.573923
+    scaled: 0.156576
+    scale: L
+  - source_link: RR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[-0.002196, -0.03738, -0.1234] m'
+    image_value: '[-0.002196, 0.03662, -0.1234] m'
+    relative: 0.573923
+    scaled: 0.156576
+    scale: L
+  - source_link: FL_hip
+    image_link: FR_hip
+    quantity: CoM
+    source_value: '[0.2178, -0.008134, 0.000864] m'
+    image_value: '[0.2178, 0.008134, 0.000864] m'
+    relative: 0.0746459
+    scaled: 0.0344214
+    scale: L
+  - source_link: FR_hip
+    image_link: FL_hip
+    quantity: CoM
+    source_value: '[0.2178, 0.008134, 0.000864] m'
+    image_value: '[0.2178, -0.008134, 0.000864] m'
+    relative: 0.0746459
+    scaled: 0.0344214
+    scale: L
+  - source_link: RL_hip
+    image_link: RR_hip
+    quantity: CoM
+    source_value: '[-0.2178, -0.008134, 0.000864] m'
+    image_value: '[-0.2178, 0.008134, 0.000864] m'
+    relative: 0.0746459
+    scaled: 0.0344214
+    scale: L
+  - source_link: RR_hip
+    image_link: RL_hip
+    quantity: CoM
+    source_value: '[-0.2178, 0.008134, 0.000864] m'
+    image_value: '[-0.2178, -0.008134, 0.000864] m'
+    relative: 0.0746459
+    scaled: 0.0344214
+    scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14 (71% of its range), FR_thigh_joint
+    by 3.14 (71% of its range), RL_thigh_joint by 3.14 (71% of its range) (+5 more); limit residual 0.706
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0127
@@ -236,7 +439,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.002284, -4.1e-05, -0.02516] m'
     image_value: '[0.002284, -4.1e-05, 0.02516] m'
-    relative: 1.999997367247
+    relative: 2.0
     scaled: 0.106931
     scale: L
     test: momentum_angular
@@ -245,8 +448,9 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9, FR_calf_joint by 2.9, RL_calf_joint
-    by 2.9 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9 (134% of its range), FR_calf_joint
+    by 2.9 (134% of its range), RL_calf_joint by 2.9 (134% of its range) (+5 more); limit residual 1.34
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0197
     momentum_linear: 0.0165
@@ -261,7 +465,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.002284, -4.1e-05, 0.02516] m'
     image_value: '[0.002284, -4.1e-05, 0.02516] m'
-    relative: 0.18077865619027364
+    relative: 0.180779
     scaled: 0.00966542
     scale: L
     test: momentum_angular
@@ -271,7 +475,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0002504 kg m^2
     image_value: ixz 0.0002504 kg m^2
-    relative: 0.051735870374965465
+    relative: 0.0517359
     scaled: 0.0714924
     scale: its largest entry
     test: momentum_angular
@@ -281,7 +485,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0002504 kg m^2
     image_value: ixz 0.0002504 kg m^2
-    relative: 0.051735870374965465
+    relative: 0.0517359
     scaled: 0.0714924
     scale: its largest entry
     test: momentum_angular
@@ -290,8 +494,9 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9, FR_calf_joint by 2.9, RL_calf_joint
-    by 2.9 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.9 (134% of its range), FR_calf_joint
+    by 2.9 (134% of its range), RL_calf_joint by 2.9 (134% of its range) (+5 more); limit residual 1.34
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0199
     momentum_linear: 0.0165
@@ -306,7 +511,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.002284, 4.1e-05, 0.02516] m'
     image_value: '[0.002284, -4.1e-05, 0.02516] m'
-    relative: 0.18080778063742234
+    relative: 0.180808
     scaled: 0.00966697
     scale: L
     test: momentum_angular
@@ -316,7 +521,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0002504 kg m^2
     image_value: ixz 0.0002504 kg m^2
-    relative: 0.051735870374965465
+    relative: 0.0517359
     scaled: 0.0714924
     scale: its largest entry
     test: momentum_angular
@@ -326,7 +531,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.0002504 kg m^2
     image_value: ixz 0.0002504 kg m^2
-    relative: 0.051735870374965465
+    relative: 0.0517359
     scaled: 0.0714924
     scale: its largest entry
     test: momentum_angular
@@ -335,8 +540,9 @@ rejected:
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14, FR_thigh_joint by 3.14,
-    RL_thigh_joint by 3.14 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 3.14 (71% of its range), FR_thigh_joint
+    by 3.14 (71% of its range), RL_thigh_joint by 3.14 (71% of its range) (+5 more); limit residual 0.706
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.00148
     momentum_linear: 0.0127

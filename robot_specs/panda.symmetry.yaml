@@ -33,31 +33,31 @@ branches:
 body_classes:
 - links: [panda_link0]
   mass: 0.629769
-  principal_moments: [0.0031305107846664603, 0.0038798390919025424, 0.004304650123430997]
+  principal_moments: [0.00313051, 0.00387984, 0.00430465]
 - links: [panda_link1]
   mass: 4.970684
-  principal_moments: [0.008524556277543014, 0.7034354292338563, 0.7071370144886007]
+  principal_moments: [0.00852456, 0.703435, 0.707137]
 - links: [panda_link2]
   mass: 0.646926
-  principal_moments: [0.0027342504979895143, 0.02830010693683384, 0.031032642565176634]
+  principal_moments: [0.00273425, 0.0283001, 0.0310326]
 - links: [panda_link3]
   mass: 3.228604
-  principal_moments: [0.001246354440723819, 0.04147925727066559, 0.041501388288610566]
+  principal_moments: [0.00124635, 0.0414793, 0.0415014]
 - links: [panda_link4]
   mass: 3.587895
-  principal_moments: [0.010620083333833186, 0.028148276242039763, 0.03495964042412705]
+  principal_moments: [0.0106201, 0.0281483, 0.0349596]
 - links: [panda_link5]
   mass: 1.225946
-  principal_moments: [0.008034370472607986, 0.02885309126066156, 0.036762538266730434]
+  principal_moments: [0.00803437, 0.0288531, 0.0367625]
 - links: [panda_link6]
   mass: 1.666555
-  principal_moments: [0.0015978650692349988, 0.004310373704197246, 0.005842761226567757]
+  principal_moments: [0.00159787, 0.00431037, 0.00584276]
 - links: [panda_link7]
   mass: 1.465522
-  principal_moments: [0.00648372309967668, 0.014023429611894352, 0.01653759965853531]
+  principal_moments: [0.00648372, 0.0140234, 0.0165376]
 - links: [panda_leftfinger, panda_rightfinger]
   mass: 0.015
-  principal_moments: [7.5e-07, 2.3749999999999997e-06, 2.3749999999999997e-06]
+  principal_moments: [7.5e-07, 2.375e-06, 2.375e-06]
 group:
   label: C1
   order: 1
@@ -119,7 +119,8 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: panda_joint1 by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: panda_joint1 by 3.14 (54% of its range); limit
+    residual 0.542 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -134,7 +135,7 @@ rejected:
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of panda_joint2 through [0.0, -0.0, -0.333] m; nearest joint
-    of the same type is panda_joint2, its line through [0.0, 0.0, 0.333] m'
+    of the same type is panda_joint2, its line through [0.0, -0.0, 0.333] m'
   residuals: {}
   diagnosis: []
 - name: r180_x
@@ -149,8 +150,8 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: panda_joint1 by 3.14, panda_joint7 by 1.57; --ignore-limits
-    keeps it'
+  reason: 'maps the joint limits outside their ranges: panda_joint1 by 3.14 (54% of its range), panda_joint7
+    by 1.57 (27% of its range); limit residual 0.542 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.182
     momentum_linear: 0.0
@@ -165,7 +166,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01195, -0.04106, 0.3456] m'
     image_value: '[-0.01195, 0.04106, 0.3456] m'
-    relative: 0.23587042746972148
+    relative: 0.23587
     scaled: 0.0792194
     scale: L
     test: mass_matrix_js
@@ -175,7 +176,7 @@ rejected:
     quantity: CoM
     source_value: '[0.06015, -0.01412, 0.01052] m'
     image_value: '[0.06015, -0.01412, -0.01052] m'
-    relative: 0.3356195355619249
+    relative: 0.33562
     scaled: 0.0202886
     scale: L
     test: mass_matrix_js
@@ -185,7 +186,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.01025 kg m^2
     image_value: ixz 0.01025 kg m^2
-    relative: 0.6907191526012564
+    relative: 0.690719
     scaled: 1.03419
     scale: its largest entry
   - source_link: panda_link3
@@ -193,7 +194,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz 0.0128 kg m^2
     image_value: iyz -0.01281 kg m^2
-    relative: 0.6583880346885762
+    relative: 0.658388
     scaled: 1.03755
     scale: its largest entry
   - source_link: panda_link4
@@ -201,7 +202,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz -0.008641 kg m^2
     image_value: iyz 0.008641 kg m^2
-    relative: 0.5361611203665452
+    relative: 0.536161
     scaled: 0.873111
     scale: its largest entry
   - source_link: panda_link6
@@ -209,7 +210,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.001158 kg m^2
     image_value: ixz -0.001158 kg m^2
-    relative: 0.4592669157790458
+    relative: 0.459267
     scaled: 0.628451
     scale: its largest entry
   - source_link: panda_link7
@@ -217,14 +218,15 @@ rejected:
     quantity: CoM
     source_value: '[-0.004252, 0.01052, 0.0616] m'
     image_value: '[0.01052, -0.004252, 0.0616] m'
-    relative: 0.33347534576430976
+    relative: 0.333475
     scaled: 0.0201463
     scale: L
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: panda_joint7 by 1.57; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: panda_joint7 by 1.57 (27% of its range); limit
+    residual 0.271 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.182
     momentum_linear: 0.0
@@ -239,7 +241,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01195, -0.04106, 0.3456] m'
     image_value: '[-0.01195, 0.04106, 0.3456] m'
-    relative: 0.23587042746972148
+    relative: 0.23587
     scaled: 0.0792194
     scale: L
     test: mass_matrix_js
@@ -249,7 +251,7 @@ rejected:
     quantity: CoM
     source_value: '[0.06015, -0.01412, 0.01052] m'
     image_value: '[0.06015, -0.01412, -0.01052] m'
-    relative: 0.33561953556192503
+    relative: 0.33562
     scaled: 0.0202886
     scale: L
     test: mass_matrix_js
@@ -259,7 +261,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.01025 kg m^2
     image_value: ixz 0.01025 kg m^2
-    relative: 0.6907191526012565
+    relative: 0.690719
     scaled: 1.03419
     scale: its largest entry
   - source_link: panda_link3
@@ -267,7 +269,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz 0.01281 kg m^2
     image_value: iyz -0.01281 kg m^2
-    relative: 0.6583880346885762
+    relative: 0.658388
     scaled: 1.03755
     scale: its largest entry
   - source_link: panda_link4
@@ -275,7 +277,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz -0.008641 kg m^2
     image_value: iyz 0.008641 kg m^2
-    relative: 0.536161120366545
+    relative: 0.536161
     scaled: 0.873111
     scale: its largest entry
   - source_link: panda_link6
@@ -283,7 +285,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.001158 kg m^2
     image_value: ixz -0.001158 kg m^2
-    relative: 0.4592669157790457
+    relative: 0.459267
     scaled: 0.628451
     scale: its largest entry
   - source_link: panda_link7
@@ -291,7 +293,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.004252, 0.01052, 0.0616] m'
     image_value: '[0.01052, -0.004252, 0.0616] m'
-    relative: 0.3334753457643099
+    relative: 0.333475
     scaled: 0.0201463
     scale: L
 - name: s_xy
@@ -307,7 +309,7 @@ rejected:
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of panda_joint2 through [0.0, 0.0, -0.333] m; nearest joint
-    of the same type is panda_joint2, its line through [0.0, 0.0, 0.333] m'
+    of the same type is panda_joint2, its line through [0.0, -0.0, 0.333] m'
   residuals: {}
   diagnosis: []
 artifacts:

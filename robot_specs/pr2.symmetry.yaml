@@ -50,27 +50,14 @@ identification:
       recompute the inertia tensor', 'link "double_stereo_link": principal moments 0.001, 0.001, 0.01
       kg m^2 violate the triangle inequality I1 + I2 >= I3 (0.002 < 0.01), which every rigid body satisfies;
       the body is negligible (0.1 kg is 0.039% of the robot''s 257 kg; errors start at 5%), so morphoid
-      keeps it as written; recompute the inertia tensor', 'joint "r_gripper_r_finger_joint": mimics joint
-      "r_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s default),
-      so the symmetries found hold for the unconstrained model', 'joint "r_gripper_l_parallel_root_joint":
-      mimics joint "r_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "r_gripper_r_parallel_root_joint":
-      mimics joint "r_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "r_gripper_l_finger_tip_joint":
-      mimics joint "r_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "r_gripper_r_finger_tip_joint":
-      mimics joint "r_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "l_gripper_r_finger_joint":
-      mimics joint "l_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "l_gripper_l_parallel_root_joint":
-      mimics joint "l_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "l_gripper_r_parallel_root_joint":
-      mimics joint "l_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "l_gripper_l_finger_tip_joint":
-      mimics joint "l_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "l_gripper_r_finger_tip_joint":
-      mimics joint "l_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model']
+      keeps it as written; recompute the inertia tensor', '5 joints (r_gripper_r_finger_joint, r_gripper_l_parallel_root_joint,
+      r_gripper_r_parallel_root_joint, r_gripper_l_finger_tip_joint, r_gripper_r_finger_tip_joint): mimics
+      joint "r_gripper_l_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', '5 joints (l_gripper_r_finger_joint,
+      l_gripper_l_parallel_root_joint, l_gripper_r_parallel_root_joint, l_gripper_l_finger_tip_joint,
+      l_gripper_r_finger_tip_joint): mimics joint "l_gripper_l_finger_joint"; morphoid treats mimic joints
+      as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
+      model']
 branches:
 - label: b1
   dof: 30
@@ -78,49 +65,49 @@ branches:
 body_classes:
 - links: [base_footprint]
   mass: 134.416208
-  principal_moments: [4.8048708094637815, 7.573842648363734, 8.32757098000049]
+  principal_moments: [4.80487, 7.57384, 8.32757]
 - links: [torso_lift_link]
   mass: 36.249046
-  principal_moments: [0.5147046859028837, 2.5105208070927296, 2.783263312948926]
+  principal_moments: [0.514705, 2.51052, 2.78326]
 - links: [head_pan_link]
   mass: 1.611118
-  principal_moments: [0.0047785669221017055, 0.005233784923973628, 0.008651534560924668]
+  principal_moments: [0.00477857, 0.00523378, 0.00865153]
 - links: [head_tilt_link]
   mass: 2.169726999999999
-  principal_moments: [0.04103285759619654, 0.04229966782071916, 0.053810941768250534]
+  principal_moments: [0.0410329, 0.0422997, 0.0538109]
 - links: [l_shoulder_pan_link, r_shoulder_pan_link]
   mass: 25.799322
-  principal_moments: [0.24203263939719777, 0.8377005252117528, 0.9342013435410497]
+  principal_moments: [0.242033, 0.837701, 0.934201]
 - links: [l_shoulder_lift_link, r_shoulder_lift_link]
   mass: 2.74988
-  principal_moments: [0.01516808965268992, 0.020730163313329025, 0.026187368693981056]
+  principal_moments: [0.0151681, 0.0207302, 0.0261874]
 - links: [l_upper_arm_roll_link, r_upper_arm_roll_link]
   mass: 6.11769
-  principal_moments: [0.025109090290415713, 0.08941409148170174, 0.09060358164162337]
+  principal_moments: [0.0251091, 0.0894141, 0.0906036]
 - links: [l_elbow_flex_link, r_elbow_flex_link]
   mass: 1.90327
-  principal_moments: [0.0030897687844015113, 0.003964767656565599, 0.004418516239032889]
+  principal_moments: [0.00308977, 0.00396477, 0.00441852]
 - links: [l_forearm_roll_link, r_forearm_roll_link]
   mass: 2.68968
-  principal_moments: [0.014634180258052517, 0.02953350486265049, 0.03106335904983469]
+  principal_moments: [0.0146342, 0.0295335, 0.0310634]
 - links: [l_wrist_flex_link, r_wrist_flex_link]
   mass: 0.61402
-  principal_moments: [0.0001982441293697197, 0.0006433910668147349, 0.0006527714338155452]
+  principal_moments: [0.000198244, 0.000643391, 0.000652771]
 - links: [l_wrist_roll_link, r_wrist_roll_link]
   mass: 0.68107
-  principal_moments: [0.011351842771095445, 0.01205536485104034, 0.012243026703898673]
+  principal_moments: [0.0113518, 0.0120554, 0.012243]
 - links: [l_gripper_l_finger_link, l_gripper_l_parallel_link, r_gripper_l_finger_link, r_gripper_l_parallel_link]
   mass: 0.17126
-  principal_moments: [7.662394460973054e-05, 0.00018133591439139263, 0.0001977396309988768]
+  principal_moments: [7.66239e-05, 0.000181336, 0.00019774]
 - links: [l_gripper_l_finger_tip_link, l_gripper_r_finger_tip_link, r_gripper_l_finger_tip_link, r_gripper_r_finger_tip_link]
   mass: 0.04419
-  principal_moments: [3.2362449620368517e-06, 1.5004895037963148e-05, 1.541768e-05]
+  principal_moments: [3.23624e-06, 1.50049e-05, 1.54177e-05]
 - links: [l_gripper_r_finger_link, l_gripper_r_parallel_link, r_gripper_r_finger_link, r_gripper_r_parallel_link]
   mass: 0.17389
-  principal_moments: [7.668467062228329e-05, 0.0001813400017181775, 0.00019890313765953918]
+  principal_moments: [7.66847e-05, 0.00018134, 0.000198903]
 - links: [laser_tilt_mount_link]
   mass: 0.051000000000000004
-  principal_moments: [1.5411764705882335e-05, 0.00019999999999999998, 0.0002044117647058824]
+  principal_moments: [1.54118e-05, 0.0002, 0.000204412]
 group:
   label: C1
   order: 1
@@ -259,7 +246,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.001201, -0.02451, 0.6924] m'
     image_value: '[-0.001201, 0.02451, 0.6924] m'
-    relative: 0.07075696420280662
+    relative: 0.070757
     scaled: 0.0392808
     scale: L
     test: momentum_angular
@@ -269,7 +256,7 @@ rejected:
     quantity: CoM
     source_value: '[0.0232, 0.109, 0.0995] m'
     image_value: '[0.0232, -0.109, 0.0995] m'
-    relative: 1.4591984518848269
+    relative: 1.4592
     scaled: 0.174667
     scale: L
   - source_link: l_shoulder_lift_link
@@ -277,7 +264,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02195, 0.02664, -0.03127] m'
     image_value: '[0.02195, -0.02664, -0.03127] m'
-    relative: 1.1439417420317397
+    relative: 1.14394
     scaled: 0.0426892
     scale: L
   - source_link: r_shoulder_lift_link
@@ -285,7 +272,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02195, 0.02664, -0.03127] m'
     image_value: '[0.02195, -0.02664, -0.03127] m'
-    relative: 1.1439417420317397
+    relative: 1.14394
     scaled: 0.0426892
     scale: L
   - source_link: imu_link
@@ -293,7 +280,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.02977, 0.1497, 0.9547] m'
     image_value: '[-0.02977, -0.1497, 0.9547] m'
-    relative: 0.3096816786096299
+    relative: 0.309682
     scaled: 0.239887
     scale: L
   - source_link: l_shoulder_pan_link
@@ -301,7 +288,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixy 0.06087 kg m^2
     image_value: ixy -0.06087 kg m^2
-    relative: 0.18741203811016452
+    relative: 0.187412
     scaled: 0.273955
     scale: its largest entry
   - source_link: r_shoulder_pan_link
@@ -309,7 +296,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixy 0.06087 kg m^2
     image_value: ixy -0.06087 kg m^2
-    relative: 0.18741203811016452
+    relative: 0.187412
     scaled: 0.273955
     scale: its largest entry
   - source_link: bl_caster_rotation_link
@@ -317,7 +304,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixy 0.0007117 kg m^2
     image_value: ixy -0.0007117 kg m^2
-    relative: 0.08781356392615708
+    relative: 0.0878136
     scaled: 0.132284
     scale: its largest entry
   - source_link: head_pan_link
@@ -325,7 +312,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz 0.0003142 kg m^2
     image_value: iyz -0.0003142 kg m^2
-    relative: 0.07994700357073088
+    relative: 0.079947
     scaled: 0.079947
     scale: its largest entry
 artifacts:

@@ -30,13 +30,13 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 2.0
-  principal_moments: [0.00708333333333, 0.0270833333333, 0.0333333333333]
+  principal_moments: [0.00708333, 0.0270833, 0.0333333]
 - links: [BL_upperleg, BR_upperleg, FL_upperleg, FR_upperleg]
   mass: 0.162
   principal_moments: [1.0e-06, 0.000469609, 0.000469609]
 - links: [BL_shank, BR_shank, FL_shank, FR_shank]
   mass: 0.031
-  principal_moments: [1.0e-06, 0.00013583001935483876, 0.00013583001935483876]
+  principal_moments: [1.0e-06, 0.00013583, 0.00013583]
 group:
   label: C2xC2xC2
   order: 8

@@ -69,68 +69,35 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['joint "LFinger12": mimics joint "LHand"; morphoid treats mimic joints as independent joints
-      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "LFinger13":
-      mimics joint "LHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
-      so the symmetries found hold for the unconstrained model', 'joint "LFinger21": mimics joint "LHand";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "LFinger22": mimics joint "LHand"; morphoid treats mimic
-      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
-      model', 'joint "LFinger23": mimics joint "LHand"; morphoid treats mimic joints as independent joints
-      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "LFinger31":
-      mimics joint "LHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
-      so the symmetries found hold for the unconstrained model', 'joint "LFinger32": mimics joint "LHand";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "LFinger33": mimics joint "LHand"; morphoid treats mimic
-      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
-      model', 'joint "LThumb1": mimics joint "LHand"; morphoid treats mimic joints as independent joints
-      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "LThumb2":
-      mimics joint "LHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
-      so the symmetries found hold for the unconstrained model', 'joint "LThumb3": mimics joint "LHand";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "RFinger12": mimics joint "RHand"; morphoid treats mimic
-      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
-      model', 'joint "RFinger13": mimics joint "RHand"; morphoid treats mimic joints as independent joints
-      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "RFinger21":
-      mimics joint "RHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
-      so the symmetries found hold for the unconstrained model', 'joint "RFinger22": mimics joint "RHand";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "RFinger23": mimics joint "RHand"; morphoid treats mimic
-      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
-      model', 'joint "RFinger31": mimics joint "RHand"; morphoid treats mimic joints as independent joints
-      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "RFinger32":
-      mimics joint "RHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
-      so the symmetries found hold for the unconstrained model', 'joint "RFinger33": mimics joint "RHand";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "RThumb1": mimics joint "RHand"; morphoid treats mimic
-      joints as independent joints (pinocchio''s default), so the symmetries found hold for the unconstrained
-      model', 'joint "RThumb2": mimics joint "RHand"; morphoid treats mimic joints as independent joints
-      (pinocchio''s default), so the symmetries found hold for the unconstrained model', 'joint "RThumb3":
-      mimics joint "RHand"; morphoid treats mimic joints as independent joints (pinocchio''s default),
-      so the symmetries found hold for the unconstrained model', 'joint "LHand": moves no mass (link "LFinger11Link"
-      and everything below it are massless, so joints "LFinger12", "LFinger13" below it move none either);
+  warnings: ['11 joints (LFinger12, LFinger13, LFinger21, LFinger22, LFinger23, LFinger31, LFinger32,
+      LFinger33, LThumb1, LThumb2, LThumb3): mimics joint "LHand"; morphoid treats mimic joints as independent
+      joints (pinocchio''s default), so the symmetries found hold for the unconstrained model', '11 joints
+      (RFinger12, RFinger13, RFinger21, RFinger22, RFinger23, RFinger31, RFinger32, RFinger33, RThumb1,
+      RThumb2, RThumb3): mimics joint "RHand"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', 'joint "LHand": moves no mass
+      (link "LFinger11Link" and everything below it are massless, so joints "LFinger12", "LFinger13" below
+      it move none either); as mimic joints or their leaders they form a kinematic-only mechanism, which
+      morphoid keeps, with zero rows in the mass matrix', 'joint "RHand": moves no mass (link "RFinger11Link"
+      and everything below it are massless, so joints "RFinger12", "RFinger13" below it move none either);
       as mimic joints or their leaders they form a kinematic-only mechanism, which morphoid keeps, with
-      zero rows in the mass matrix', 'joint "RHand": moves no mass (link "RFinger11Link" and everything
-      below it are massless, so joints "RFinger12", "RFinger13" below it move none either); as mimic joints
+      zero rows in the mass matrix', 'joint "LFinger21": moves no mass (link "LFinger21Link" and everything
+      below it are massless, so joints "LFinger22", "LFinger23" below it move none either); as mimic joints
       or their leaders they form a kinematic-only mechanism, which morphoid keeps, with zero rows in the
-      mass matrix', 'joint "LFinger21": moves no mass (link "LFinger21Link" and everything below it are
-      massless, so joints "LFinger22", "LFinger23" below it move none either); as mimic joints or their
+      mass matrix', 'joint "LFinger31": moves no mass (link "LFinger31Link" and everything below it are
+      massless, so joints "LFinger32", "LFinger33" below it move none either); as mimic joints or their
       leaders they form a kinematic-only mechanism, which morphoid keeps, with zero rows in the mass matrix',
-    'joint "LFinger31": moves no mass (link "LFinger31Link" and everything below it are massless, so joints
-      "LFinger32", "LFinger33" below it move none either); as mimic joints or their leaders they form
-      a kinematic-only mechanism, which morphoid keeps, with zero rows in the mass matrix', 'joint "LThumb1":
-      moves no mass (link "LThumb1Link" and everything below it are massless, so joints "LThumb2", "LThumb3"
+    'joint "LThumb1": moves no mass (link "LThumb1Link" and everything below it are massless, so joints
+      "LThumb2", "LThumb3" below it move none either); as mimic joints or their leaders they form a kinematic-only
+      mechanism, which morphoid keeps, with zero rows in the mass matrix', 'joint "RFinger21": moves no
+      mass (link "RFinger21Link" and everything below it are massless, so joints "RFinger22", "RFinger23"
       below it move none either); as mimic joints or their leaders they form a kinematic-only mechanism,
-      which morphoid keeps, with zero rows in the mass matrix', 'joint "RFinger21": moves no mass (link
-      "RFinger21Link" and everything below it are massless, so joints "RFinger22", "RFinger23" below it
+      which morphoid keeps, with zero rows in the mass matrix', 'joint "RFinger31": moves no mass (link
+      "RFinger31Link" and everything below it are massless, so joints "RFinger32", "RFinger33" below it
       move none either); as mimic joints or their leaders they form a kinematic-only mechanism, which
-      morphoid keeps, with zero rows in the mass matrix', 'joint "RFinger31": moves no mass (link "RFinger31Link"
-      and everything below it are massless, so joints "RFinger32", "RFinger33" below it move none either);
+      morphoid keeps, with zero rows in the mass matrix', 'joint "RThumb1": moves no mass (link "RThumb1Link"
+      and everything below it are massless, so joints "RThumb2", "RThumb3" below it move none either);
       as mimic joints or their leaders they form a kinematic-only mechanism, which morphoid keeps, with
-      zero rows in the mass matrix', 'joint "RThumb1": moves no mass (link "RThumb1Link" and everything
-      below it are massless, so joints "RThumb2", "RThumb3" below it move none either); as mimic joints
-      or their leaders they form a kinematic-only mechanism, which morphoid keeps, with zero rows in the
-      mass matrix']
+      zero rows in the mass matrix']
 branches:
 - label: b1
   dof: 6
@@ -141,10 +108,10 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 4.16277
-  principal_moments: [0.021437155444422908, 0.2381673092847597, 0.2419164352708174]
+  principal_moments: [0.0214372, 0.238167, 0.241916]
 - links: [LHipYawLink, RHipYawLink]
   mass: 0.49477
-  principal_moments: [0.000622773, 0.0030366800000000004, 0.00347998]
+  principal_moments: [0.000622773, 0.00303668, 0.00347998]
 - links: [LHipRollLink, RHipRollLink]
   mass: 0.6607
   principal_moments: [0.000509559, 0.00089862, 0.000935392]
@@ -162,28 +129,28 @@ body_classes:
   principal_moments: [0.00350696, 0.0147353, 0.0162129]
 - links: [torso]
   mass: 9.9216
-  principal_moments: [0.10998337043609595, 0.12690624987811874, 0.12990037968578527]
+  principal_moments: [0.109983, 0.126906, 0.1299]
 - links: [LShoulderPitchLink, RShoulderPitchLink]
   mass: 0.69402
-  principal_moments: [0.0005705720165660485, 0.001940663174384454, 0.0020101108090494983]
+  principal_moments: [0.000570572, 0.00194066, 0.00201011]
 - links: [LShoulderYawLink]
   mass: 0.57151
-  principal_moments: [0.0006764056827245679, 0.0065672298656455535, 0.006645542451629879]
+  principal_moments: [0.000676406, 0.00656723, 0.00664554]
 - links: [LElbowRollLink, RElbowRollLink]
   mass: 0.39848
-  principal_moments: [0.00017899486392047317, 0.0007795597418274593, 0.0008043303942520673]
+  principal_moments: [0.000178995, 0.00077956, 0.00080433]
 - links: [LElbowYawLink]
   mass: 0.31265
-  principal_moments: [0.0003461091238483509, 0.0021102957250396384, 0.002126621151112011]
+  principal_moments: [0.000346109, 0.0021103, 0.00212662]
 - links: [LWristRollLink, RWristRollLink]
   mass: 0.17563
-  principal_moments: [6.697549238661602e-05, 0.0008405864726580285, 0.0008511965349553558]
+  principal_moments: [6.69755e-05, 0.000840586, 0.000851197]
 - links: [LWristYawLink, RWristYawLink]
   mass: 0.07595
-  principal_moments: [1.4539880739263388e-05, 3.8178940554231246e-05, 3.919077870650536e-05]
+  principal_moments: [1.45399e-05, 3.81789e-05, 3.91908e-05]
 - links: [l_wrist, r_wrist]
   mass: 0.16569
-  principal_moments: [0.00010992289277686758, 0.0010792601814099238, 0.0011568359258132086]
+  principal_moments: [0.000109923, 0.00107926, 0.00115684]
 - links: [LFinger21Link, LFinger22Link, LFinger23Link, LFinger31Link, LFinger32Link, LFinger33Link, LFinger11Link,
     LFinger12Link, LFinger13Link, LThumb1Link, LThumb2Link, LThumb3Link, RFinger21Link, RFinger22Link,
     RFinger23Link, RFinger31Link, RFinger32Link, RFinger33Link, RFinger11Link, RFinger12Link, RFinger13Link,
@@ -192,22 +159,22 @@ body_classes:
   principal_moments: [0.0, 0.0, 0.0]
 - links: [NeckYawLink]
   mass: 0.51016
-  principal_moments: [0.00018796179692887554, 0.0012215897377846707, 0.0012460834652864535]
+  principal_moments: [0.000187962, 0.00122159, 0.00124608]
 - links: [NeckPitchLink]
   mass: 0.23875
-  principal_moments: [0.00023280311539413981, 0.0008184436877634139, 0.0008719811968424466]
+  principal_moments: [0.000232803, 0.000818444, 0.000871981]
 - links: [HeadPitchLink]
   mass: 0.13981
-  principal_moments: [3.8612093521864924e-05, 5.411296237034361e-05, 7.25465441077915e-05]
+  principal_moments: [3.86121e-05, 5.4113e-05, 7.25465e-05]
 - links: [HeadRollLink]
   mass: 1.41282
-  principal_moments: [0.007289349657308681, 0.014969802097553449, 0.01732319824513787]
+  principal_moments: [0.00728935, 0.0149698, 0.0173232]
 - links: [RShoulderYawLink]
   mass: 0.57151
-  principal_moments: [0.0024031700125592853, 0.002420751702832619, 0.004823921714391905]
+  principal_moments: [0.00240317, 0.00242075, 0.00482392]
 - links: [RElbowYawLink]
   mass: 0.31265
-  principal_moments: [0.0007354543992897729, 0.0008711580089261811, 0.0016066124072159522]
+  principal_moments: [0.000735454, 0.000871158, 0.00160661]
 group:
   label: C1
   order: 1
@@ -323,8 +290,9 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LHipYaw by 3.14, RHipYaw by 3.14, TrunkYaw by 3.14
-    (+2 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LHipYaw by 3.14 (600% of its range), RHipYaw by
+    3.14 (600% of its range), TrunkYaw by 3.14 (200% of its range) (+2 more); limit residual 6 > 0.1;
+    --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.155
     momentum_linear: 0.00519
@@ -339,7 +307,7 @@ rejected:
     quantity: CoM
     source_value: '[0.07856, 0.00603, -0.04513] m'
     image_value: '[0.07856, -0.00603, -0.04513] m'
-    relative: 0.1328184859539437
+    relative: 0.132818
     scaled: 0.0139669
     scale: L
     test: mass_matrix_js
@@ -349,7 +317,7 @@ rejected:
     quantity: CoM
     source_value: '[0.07856, -0.00603, -0.04513] m'
     image_value: '[0.07856, 0.00603, -0.04513] m'
-    relative: 0.13281848595394352
+    relative: 0.132818
     scaled: 0.0139669
     scale: L
     test: mass_matrix_js
@@ -359,7 +327,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.002406 kg m^2
     image_value: izz 0.006644 kg m^2
-    relative: 0.8300791286278727
+    relative: 0.830079
     scaled: 1.0223
     scale: its largest entry
   - source_link: RElbowYawLink
@@ -367,7 +335,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.0007355 kg m^2
     image_value: izz 0.002111 kg m^2
-    relative: 0.7926298574321273
+    relative: 0.79263
     scaled: 0.976821
     scale: its largest entry
   - source_link: LShoulderYawLink
@@ -375,7 +343,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.006644 kg m^2
     image_value: izz 0.002406 kg m^2
-    relative: 0.5235336332339608
+    relative: 0.523534
     scaled: 0.738099
     scale: its largest entry
   - source_link: LElbowYawLink
@@ -383,7 +351,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.002111 kg m^2
     image_value: izz 0.0007355 kg m^2
-    relative: 0.5177569413309031
+    relative: 0.517757
     scaled: 0.739821
     scale: its largest entry
   - source_link: LAnklePitchLink
@@ -391,7 +359,7 @@ rejected:
     quantity: CoM
     source_value: '[0.00059, -0.00051, 0.00038] m'
     image_value: '[0.00059, 0.00051, 0.00038] m'
-    relative: 0.11812789456536041
+    relative: 0.118128
     scaled: 0.00118128
     scale: L
   - source_link: RAnklePitchLink
@@ -399,7 +367,7 @@ rejected:
     quantity: CoM
     source_value: '[0.00059, 0.00051, 0.00038] m'
     image_value: '[0.00059, -0.00051, 0.00038] m'
-    relative: 0.11812789456536041
+    relative: 0.118128
     scaled: 0.00118128
     scale: L
   - source_link: base_link
@@ -407,15 +375,16 @@ rejected:
     quantity: CoM
     source_value: '[-0.00932, 0, -0.2119] m'
     image_value: '[0.00932, 0, -0.2119] m'
-    relative: 0.08788105959310767
+    relative: 0.0878811
     scaled: 0.0215873
     scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LHipYaw by 3.14, RHipYaw by 3.14, TrunkYaw by 3.14
-    (+2 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LHipYaw by 3.14 (600% of its range), RHipYaw by
+    3.14 (600% of its range), TrunkYaw by 3.14 (200% of its range) (+2 more); limit residual 6 > 0.1;
+    --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0416
     momentum_linear: 0.00519
@@ -430,7 +399,7 @@ rejected:
     quantity: CoM
     source_value: '[0.07856, -0.00603, -0.04513] m'
     image_value: '[0.07856, 0.00603, -0.04513] m'
-    relative: 0.13281848595394352
+    relative: 0.132818
     scaled: 0.0139669
     scale: L
     test: mass_matrix_js
@@ -440,7 +409,7 @@ rejected:
     quantity: CoM
     source_value: '[0.07856, 0.00603, -0.04513] m'
     image_value: '[0.07856, -0.00603, -0.04513] m'
-    relative: 0.1328184859539437
+    relative: 0.132818
     scaled: 0.0139669
     scale: L
   - source_link: LAnklePitchLink
@@ -448,7 +417,7 @@ rejected:
     quantity: CoM
     source_value: '[0.00059, 0.00051, 0.00038] m'
     image_value: '[0.00059, -0.00051, 0.00038] m'
-    relative: 0.11812789456536041
+    relative: 0.118128
     scaled: 0.00118128
     scale: L
   - source_link: RAnklePitchLink
@@ -456,7 +425,7 @@ rejected:
     quantity: CoM
     source_value: '[0.00059, -0.00051, 0.00038] m'
     image_value: '[0.00059, 0.00051, 0.00038] m'
-    relative: 0.11812789456536041
+    relative: 0.118128
     scaled: 0.00118128
     scale: L
   - source_link: base_link
@@ -464,7 +433,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.00932, 0, -0.2119] m'
     image_value: '[0.00932, 0, -0.2119] m'
-    relative: 0.08788105959310767
+    relative: 0.0878811
     scaled: 0.0215873
     scale: L
 - name: r180_y
@@ -518,7 +487,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.002111 kg m^2
     image_value: izz 0.0007355 kg m^2
-    relative: 0.5177569413309031
+    relative: 0.517757
     scaled: 0.739821
     scale: its largest entry
     test: mass_matrix_js
@@ -528,7 +497,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.002406 kg m^2
     image_value: izz 0.006644 kg m^2
-    relative: 0.8300791286278727
+    relative: 0.830079
     scaled: 1.0223
     scale: its largest entry
   - source_link: RElbowYawLink
@@ -536,7 +505,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.0007355 kg m^2
     image_value: izz 0.002111 kg m^2
-    relative: 0.7926298574321273
+    relative: 0.79263
     scaled: 0.976821
     scale: its largest entry
   - source_link: LShoulderYawLink
@@ -544,7 +513,7 @@ rejected:
     quantity: rotational inertia
     source_value: izz 0.006644 kg m^2
     image_value: izz 0.002406 kg m^2
-    relative: 0.5235336332339607
+    relative: 0.523534
     scaled: 0.738099
     scale: its largest entry
 artifacts:

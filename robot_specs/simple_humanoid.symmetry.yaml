@@ -168,66 +168,141 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: WAIST_P by 3.14, WAIST_R by 3.14, LARM_SHOULDER_R
-    by 2.88 (+14 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LLEG_HIP_Y by 3.14 (300% of its range), RARM_SHOULDER_P
+    by 2.36 (100% of its range), LLEG_HIP_P by 1.22 (64% of its range) (+7 more); limit residual 3 > 0.1;
+    --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0556
-    momentum_angular: 0.00875
-    composite_inertia: 0.00802
-    gravity_torque: 0.0143
-    com: 0.0102
-    parameters: 2.0
+    mass_matrix_js: 0.0192
+    momentum_linear: 0.337
+    momentum_angular: 0.0547
+    composite_inertia: 0.059
+    gravity_torque: 0.081
+    com: 0.0649
+    parameters: 0.86
   diagnosis:
-  - source_link: WAIST_LINK1
-    image_link: WAIST_LINK1
+  - source_link: WAIST_LINK2
+    image_link: WAIST_LINK2
     quantity: CoM
-    source_value: '[1.225e-17, 0, 0.1] m'
-    image_value: '[-3.463e-33, 0, -0.1] m'
-    relative: 2.0000000000000004
+    source_value: '[-0.11, 0, 0.25] m'
+    image_value: '[0.11, 0, 0.25] m'
+    relative: 0.805477
+    scaled: 0.243699
+    scale: L
+    test: momentum_linear
+    contribution: 0.815
+  - source_link: LARM_LINK1
+    image_link: LARM_LINK1
+    quantity: CoM
+    source_value: '[-0.1, 0.21, 0] m'
+    image_value: '[0.1, 0.21, 0] m'
+    relative: 0.859867
     scaled: 0.221545
     scale: L
     test: momentum_linear
-    contribution: 1.0
+    contribution: 0.0847
+  - source_link: LLEG_LINK3
+    image_link: LLEG_LINK3
+    quantity: CoM
+    source_value: '[0, -0.04, -0.3535] m'
+    image_value: '[0, 0.04, -0.3535] m'
+    relative: 0.224873
+    scaled: 0.0886179
+    scale: L
+  - source_link: RLEG_LINK3
+    image_link: RLEG_LINK3
+    quantity: CoM
+    source_value: '[0, 0.04, -0.3535] m'
+    image_value: '[0, -0.04, -0.3535] m'
+    relative: 0.224873
+    scaled: 0.0886179
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LLEG_ANKLE_R by 3.14, RLEG_ANKLE_R by 3.14, WAIST_P
-    by 3.14 (+10 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LLEG_HIP_Y by 3.32 (317% of its range), WAIST_P
+    by 3.14 (124% of its range), WAIST_R by 3.14 (124% of its range) (+7 more); limit residual 3.17 >
+    0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0556
-    momentum_angular: 0.00875
-    composite_inertia: 0.00802
-    gravity_torque: 0.0143
-    com: 0.0102
+    mass_matrix_js: 0.00728
+    momentum_linear: 0.0673
+    momentum_angular: 0.0118
+    composite_inertia: 0.0108
+    gravity_torque: 0.0176
+    com: 0.0154
     parameters: 2.0
   diagnosis:
   - source_link: WAIST_LINK1
     image_link: WAIST_LINK1
     quantity: CoM
-    source_value: '[1.225e-17, 0, 0.1] m'
-    image_value: '[-3.463e-33, 0, -0.1] m'
-    relative: 2.0000000000000004
+    source_value: '[0, 0, 0.1] m'
+    image_value: '[0, 0, -0.1] m'
+    relative: 2.0
     scaled: 0.221545
     scale: L
     test: momentum_linear
-    contribution: 1.0
+    contribution: 0.44
+  - source_link: LLEG_LINK3
+    image_link: RLEG_LINK3
+    quantity: CoM
+    source_value: '[0, 0.04, -0.3535] m'
+    image_value: '[0, -0.04, -0.3535] m'
+    relative: 0.224873
+    scaled: 0.0886179
+    scale: L
+    test: momentum_linear
+    contribution: 0.173
+  - source_link: RLEG_LINK3
+    image_link: LLEG_LINK3
+    quantity: CoM
+    source_value: '[0, -0.04, -0.3535] m'
+    image_value: '[0, 0.04, -0.3535] m'
+    relative: 0.224873
+    scaled: 0.0886179
+    scale: L
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LARM_SHOULDER_R by 2.88, RARM_SHOULDER_R by 2.88,
-    LARM_WRIST_Y by 2.51 (+13 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LLEG_HIP_Y by 1.57 (150% of its range), WAIST_P
+    by 3.14 (124% of its range), WAIST_R by 3.14 (124% of its range) (+13 more); limit residual 1.5 >
+    0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.0
-    com: 0.0
-    parameters: 0.0
-  diagnosis: []
+    mass_matrix_js: 0.018
+    momentum_linear: 0.339
+    momentum_angular: 0.0553
+    composite_inertia: 0.0637
+    gravity_torque: 0.0817
+    com: 0.0619
+    parameters: 2.0
+  diagnosis:
+  - source_link: WAIST_LINK2
+    image_link: WAIST_LINK2
+    quantity: CoM
+    source_value: '[-0.11, 0, 0.25] m'
+    image_value: '[0.11, 0, 0.25] m'
+    relative: 0.805477
+    scaled: 0.243699
+    scale: L
+    test: momentum_linear
+    contribution: 0.764
+  - source_link: LARM_LINK1
+    image_link: LARM_LINK1
+    quantity: CoM
+    source_value: '[-0.1, 0.21, 0] m'
+    image_value: '[0.1, 0.21, 0] m'
+    relative: 0.859867
+    scaled: 0.221545
+    scale: L
+    test: momentum_linear
+    contribution: 0.0816
+  - source_link: WAIST_LINK1
+    image_link: WAIST_LINK1
+    quantity: CoM
+    source_value: '[0, 0, 0.1] m'
+    image_value: '[0, 0, -0.1] m'
+    relative: 2.0
+    scaled: 0.221545
+    scale: L
 artifacts:
   representations: {file: simple_humanoid.symmetry.npz, sha256: 33457596eceda12611025e7c04561404648145bde0cc4f59ec505d26aa3c9384}

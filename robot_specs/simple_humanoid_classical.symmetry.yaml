@@ -168,66 +168,171 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: WAIST_P by 3.14, WAIST_R by 3.14, LARM_SHOULDER_R
-    by 2.88 (+15 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LLEG_HIP_Y by 1.92 (100% of its range), RARM_SHOULDER_P
+    by 2.36 (100% of its range), RLEG_HIP_Y by 1.92 (100% of its range) (+7 more); limit residual 1 >
+    0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0571
-    momentum_angular: 0.00881
-    composite_inertia: 0.00862
-    gravity_torque: 0.0143
-    com: 0.0102
+    mass_matrix_js: 0.0175
+    momentum_linear: 0.35
+    momentum_angular: 0.0519
+    composite_inertia: 0.0596
+    gravity_torque: 0.0863
+    com: 0.0689
     parameters: 2.0
   diagnosis:
-  - source_link: WAIST_LINK1
-    image_link: WAIST_LINK1
+  - source_link: WAIST_LINK2
+    image_link: WAIST_LINK2
     quantity: CoM
-    source_value: '[1.225e-17, 0, 0.1] m'
-    image_value: '[-3.463e-33, 0, -0.1] m'
-    relative: 2.0000000000000004
+    source_value: '[-0.11, 0, 0.25] m'
+    image_value: '[0.11, 0, 0.25] m'
+    relative: 0.805477
+    scaled: 0.243699
+    scale: L
+    test: momentum_linear
+    contribution: 0.757
+  - source_link: LARM_LINK1
+    image_link: LARM_LINK1
+    quantity: CoM
+    source_value: '[-0.1, 0.21, 0] m'
+    image_value: '[0.1, 0.21, 0] m'
+    relative: 0.859867
     scaled: 0.221545
     scale: L
     test: momentum_linear
-    contribution: 1.0
+    contribution: 0.0818
+  - source_link: LLEG_LINK1
+    image_link: LLEG_LINK1
+    quantity: CoM
+    source_value: '[0, -0.1, 0] m'
+    image_value: '[0, 0.1, 0] m'
+    relative: 2.0
+    scaled: 0.221545
+    scale: L
+  - source_link: LLEG_LINK3
+    image_link: LLEG_LINK3
+    quantity: CoM
+    source_value: '[0, -0.04, 0] m'
+    image_value: '[0, 0.04, 0] m'
+    relative: 2.0
+    scaled: 0.0886179
+    scale: L
+  - source_link: RLEG_LINK1
+    image_link: RLEG_LINK1
+    quantity: CoM
+    source_value: '[0, 0.1, 0] m'
+    image_value: '[0, -0.1, 0] m'
+    relative: 2.0
+    scaled: 0.221545
+    scale: L
+  - source_link: RLEG_LINK3
+    image_link: RLEG_LINK3
+    quantity: CoM
+    source_value: '[0, 0.04, 0] m'
+    image_value: '[0, -0.04, 0] m'
+    relative: 2.0
+    scaled: 0.0886179
+    scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LLEG_ANKLE_R by 3.14, RLEG_ANKLE_R by 3.14, WAIST_P
-    by 3.14 (+8 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LLEG_HIP_P by 1.57 (150% of its range), WAIST_P
+    by 3.14 (124% of its range), WAIST_R by 3.14 (124% of its range) (+8 more); limit residual 1.5 > 0.1;
+    --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0571
-    momentum_angular: 0.00881
-    composite_inertia: 0.00862
-    gravity_torque: 0.0143
-    com: 0.0102
+    mass_matrix_js: 0.055
+    momentum_linear: 0.0711
+    momentum_angular: 0.0254
+    composite_inertia: 0.0158
+    gravity_torque: 0.0181
+    com: 0.0154
     parameters: 2.0
   diagnosis:
   - source_link: WAIST_LINK1
     image_link: WAIST_LINK1
     quantity: CoM
-    source_value: '[1.225e-17, 0, 0.1] m'
-    image_value: '[-3.463e-33, 0, -0.1] m'
-    relative: 2.0000000000000004
+    source_value: '[0, 0, 0.1] m'
+    image_value: '[0, 0, -0.1] m'
+    relative: 2.0
     scaled: 0.221545
     scale: L
     test: momentum_linear
-    contribution: 1.0
+    contribution: 0.406
+  - source_link: LLEG_LINK5
+    image_link: RLEG_LINK5
+    quantity: CoM
+    source_value: '[0.15, 0, 0] m'
+    image_value: '[-0.15, 0, 0] m'
+    relative: 2.0
+    scaled: 0.332317
+    scale: L
+  - source_link: RLEG_LINK5
+    image_link: LLEG_LINK5
+    quantity: CoM
+    source_value: '[0.15, 0, 0] m'
+    image_value: '[-0.15, 0, 0] m'
+    relative: 2.0
+    scaled: 0.332317
+    scale: L
+  - source_link: l_ankle
+    image_link: r_ankle
+    quantity: CoM
+    source_value: '[-0.28, 0, -0.2] m'
+    image_value: '[0.28, 0, -0.2] m'
+    relative: 1.62747
+    scaled: 0.620325
+    scale: L
+  - source_link: r_ankle
+    image_link: l_ankle
+    quantity: CoM
+    source_value: '[-0.28, 0, -0.2] m'
+    image_value: '[0.28, 0, -0.2] m'
+    relative: 1.62747
+    scaled: 0.620325
+    scale: L
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LARM_SHOULDER_R by 2.88, RARM_SHOULDER_R by 2.88,
-    LARM_WRIST_Y by 2.51 (+13 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LLEG_HIP_P by 1.57 (150% of its range), WAIST_P
+    by 3.14 (124% of its range), WAIST_R by 3.14 (124% of its range) (+13 more); limit residual 1.5 >
+    0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.0
-    com: 0.0
-    parameters: 0.0
-  diagnosis: []
+    mass_matrix_js: 0.0175
+    momentum_linear: 0.35
+    momentum_angular: 0.0512
+    composite_inertia: 0.062
+    gravity_torque: 0.0817
+    com: 0.0619
+    parameters: 2.0
+  diagnosis:
+  - source_link: WAIST_LINK2
+    image_link: WAIST_LINK2
+    quantity: CoM
+    source_value: '[-0.11, 0, 0.25] m'
+    image_value: '[0.11, 0, 0.25] m'
+    relative: 0.805477
+    scaled: 0.243699
+    scale: L
+    test: momentum_linear
+    contribution: 0.759
+  - source_link: LARM_LINK1
+    image_link: LARM_LINK1
+    quantity: CoM
+    source_value: '[-0.1, 0.21, 0] m'
+    image_value: '[0.1, 0.21, 0] m'
+    relative: 0.859867
+    scaled: 0.221545
+    scale: L
+    test: momentum_linear
+    contribution: 0.0866
+  - source_link: WAIST_LINK1
+    image_link: WAIST_LINK1
+    quantity: CoM
+    source_value: '[0, 0, 0.1] m'
+    image_value: '[0, 0, -0.1] m'
+    relative: 2.0
+    scaled: 0.221545
+    scale: L
 artifacts:
   representations: {file: simple_humanoid_classical.symmetry.npz, sha256: ec8363d8e1e98626753059e277ac8befefd8e8855c6632cf9e26b2d3b46378bf}

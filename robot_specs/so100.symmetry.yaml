@@ -31,22 +31,22 @@ body_classes:
   principal_moments: [0.01, 0.01, 0.01]
 - links: [shoulder]
   mass: 0.119226
-  principal_moments: [3.137120000000002e-05, 5.8997500000000026e-05, 5.942780000000008e-05]
+  principal_moments: [3.13712e-05, 5.89975e-05, 5.94278e-05]
 - links: [upper_arm]
   mass: 0.162409
-  principal_moments: [7.015220000000003e-05, 0.00016716400000000008, 0.00021331200000000028]
+  principal_moments: [7.01522e-05, 0.000167164, 0.000213312]
 - links: [lower_arm]
   mass: 0.147968
-  principal_moments: [4.842420000000005e-05, 0.00010774800000000012, 0.00013880300000000017]
+  principal_moments: [4.84242e-05, 0.000107748, 0.000138803]
 - links: [wrist]
   mass: 0.0661321
-  principal_moments: [1.9470400000000023e-05, 2.3904100000000024e-05, 3.454030000000004e-05]
+  principal_moments: [1.94704e-05, 2.39041e-05, 3.45403e-05]
 - links: [gripper]
   mass: 0.0929859
-  principal_moments: [2.7296100000000055e-05, 4.640980000000004e-05, 5.031360000000009e-05]
+  principal_moments: [2.72961e-05, 4.64098e-05, 5.03136e-05]
 - links: [jaw]
   mass: 0.0202444
-  principal_moments: [2.995480000000007e-06, 8.996510000000019e-06, 1.1126500000000023e-05]
+  principal_moments: [2.99548e-06, 8.99651e-06, 1.11265e-05]
 group:
   label: C1
   order: 1
@@ -136,7 +136,7 @@ rejected:
     quantity: CoM
     source_value: '[0.008527, -0.03523, -2.346e-05] m'
     image_value: '[-0.008527, -0.03523, -2.346e-05] m'
-    relative: 0.4704928517969561
+    relative: 0.470493
     scaled: 0.0695375
     scale: L
     test: mass_matrix_js
@@ -146,7 +146,7 @@ rejected:
     quantity: CoM
     source_value: '[0.003396, 0.001378, 0.0768] m'
     image_value: '[-0.003396, 0.001378, 0.0768] m'
-    relative: 0.08833721096007062
+    relative: 0.0883372
     scaled: 0.0276961
     scale: L
     test: mass_matrix_js

@@ -28,25 +28,25 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 0.147
-  principal_moments: [0.0001132328432002171, 0.00013180727904032427, 0.0001361268777594586]
+  principal_moments: [0.000113233, 0.000131807, 0.000136127]
 - links: [shoulder_link]
   mass: 0.100006
-  principal_moments: [2.3955239835030715e-05, 8.103880894259973e-05, 8.378355122236961e-05]
+  principal_moments: [2.39552e-05, 8.10388e-05, 8.37836e-05]
 - links: [upper_arm_link]
   mass: 0.103
-  principal_moments: [3.7245056292779764e-05, 0.000142486983402127, 0.0001508731603050933]
+  principal_moments: [3.72451e-05, 0.000142487, 0.000150873]
 - links: [lower_arm_link]
   mass: 0.104
-  principal_moments: [2.8312456912253566e-05, 0.00014530364353121698, 0.00016026169955652962]
+  principal_moments: [2.83125e-05, 0.000145304, 0.000160262]
 - links: [wrist_link]
   mass: 0.079
-  principal_moments: [1.8943443443779348e-05, 2.744737720897247e-05, 3.682647934724823e-05]
+  principal_moments: [1.89434e-05, 2.74474e-05, 3.68265e-05]
 - links: [gripper_link]
   mass: 0.087000001
-  principal_moments: [2.4283925350149087e-05, 3.772288699876374e-05, 4.337349842378216e-05]
+  principal_moments: [2.42839e-05, 3.77229e-05, 4.33735e-05]
 - links: [moving_jaw_so101_v1_link]
   mass: 0.012
-  principal_moments: [1.8652259035967718e-06, 5.290920121455268e-06, 6.63582397494798e-06]
+  principal_moments: [1.86523e-06, 5.29092e-06, 6.63582e-06]
 group:
   label: C1
   order: 1
@@ -130,7 +130,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0001034, -0.03861, -0.009838] m'
     image_value: '[-0.0001033, -0.03861, 0.009838] m'
-    relative: 0.493774223404258
+    relative: 0.493774
     scaled: 0.0458499
     scale: L
     test: mass_matrix_js
@@ -140,7 +140,7 @@ rejected:
     quantity: joint origin
     source_value: '[1.782e-09, 0.0001781, -1.735e-07] m'
     image_value: '[1.782e-09, -0.0001781, -1.735e-07] m'
-    relative: 0.08302052528505027
+    relative: 0.0830205
     scaled: 0.000830205
     scale: L
 artifacts:

@@ -34,14 +34,14 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 1.16115091
-  principal_moments: [0.005785740000000001, 0.01938108, 0.02476124]
+  principal_moments: [0.00578574, 0.0193811, 0.0247612]
 - links: [FL_SHOULDER, FL_UPPER_LEG, FR_SHOULDER, FR_UPPER_LEG, HL_SHOULDER, HL_UPPER_LEG, HR_SHOULDER,
     HR_UPPER_LEG]
   mass: 0.14853845
-  principal_moments: [2.4606914389924907e-05, 0.00041107, 0.00041756308561007515]
+  principal_moments: [2.46069e-05, 0.00041107, 0.000417563]
 - links: [FL_LOWER_LEG, FR_LOWER_LEG, HL_LOWER_LEG, HR_LOWER_LEG]
   mass: 0.03763607
-  principal_moments: [2.62453007531399e-06, 0.0001488193037682854, 0.0001492047736929714]
+  principal_moments: [2.62453e-06, 0.000148819, 0.000149205]
 group:
   label: C2xC2xC2
   order: 8
@@ -115,7 +115,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.03336, -0.07871] m'
       image_value: '[-1.377e-05, -0.03336, -0.07871] m'
-      relative: 0.00032216402370788743
+      relative: 0.000322164
       scaled: 7.69141e-05
       scale: L
       test: momentum_angular
@@ -125,7 +125,7 @@ group:
       quantity: CoM
       source_value: '[-1.377e-05, 0.03336, -0.07871] m'
       image_value: '[1.377e-05, 0.03336, -0.07871] m'
-      relative: 0.00032216402370788743
+      relative: 0.000322164
       scaled: 7.69141e-05
       scale: L
       test: momentum_angular
@@ -135,7 +135,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.03336, -0.07871] m'
       image_value: '[-1.377e-05, -0.03336, -0.07871] m'
-      relative: 0.00032216402370788743
+      relative: 0.000322164
       scaled: 7.69141e-05
       scale: L
       test: momentum_angular
@@ -145,7 +145,7 @@ group:
       quantity: CoM
       source_value: '[-1.377e-05, 0.03336, -0.07871] m'
       image_value: '[1.377e-05, 0.03336, -0.07871] m'
-      relative: 0.00032216402370788743
+      relative: 0.000322164
       scaled: 7.69141e-05
       scale: L
       test: momentum_angular
@@ -234,7 +234,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.03336, -0.07871] m'
       image_value: '[-1.377e-05, -0.03336, -0.07871] m'
-      relative: 0.00032216402370788743
+      relative: 0.000322164
       scaled: 7.69141e-05
       scale: L
       test: momentum_angular
@@ -244,7 +244,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.03336, -0.07871] m'
       image_value: '[-1.377e-05, -0.03336, -0.07871] m'
-      relative: 0.00032216402370788743
+      relative: 0.000322164
       scaled: 7.69141e-05
       scale: L
       test: momentum_angular
@@ -296,7 +296,7 @@ group:
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
       test: momentum_angular
@@ -306,7 +306,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
       test: momentum_angular
@@ -316,7 +316,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
     - source_link: HR_SHOULDER
@@ -324,7 +324,7 @@ group:
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
     link_residuals:
@@ -369,7 +369,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
       test: momentum_angular
@@ -379,7 +379,7 @@ group:
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
       test: momentum_angular
@@ -389,7 +389,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
     - source_link: HR_SHOULDER
@@ -397,7 +397,7 @@ group:
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
     link_residuals:
@@ -446,7 +446,7 @@ group:
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
       test: momentum_angular
@@ -456,7 +456,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
       test: momentum_angular
@@ -466,7 +466,7 @@ group:
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
     - source_link: HR_SHOULDER
@@ -474,7 +474,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
     link_residuals:
@@ -520,7 +520,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
       test: momentum_angular
@@ -530,7 +530,7 @@ group:
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
       test: momentum_angular
@@ -540,7 +540,7 @@ group:
       quantity: rotational inertia
       source_value: ixy 4.671e-05 kg m^2
       image_value: ixy -4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
     - source_link: HR_SHOULDER
@@ -548,7 +548,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -4.671e-05 kg m^2
       image_value: ixy 4.671e-05 kg m^2
-      relative: 0.2252742947124083
+      relative: 0.225274
       scaled: 0.320724
       scale: its largest entry
     link_residuals:
@@ -592,7 +592,7 @@ ladder:
   point_group: D2h
   elements: [e, s_xy, r180_x, s_xz, r180_y, s_yz, r180_z, i]
   keeps_gravity: false
-  broken_by: HL_SHOULDER rotational inertia (i)
+  broken_by: HL_SHOULDER rotational inertia (s_yz)
 rejected: []
 artifacts:
   representations: {file: solo12.symmetry.npz, sha256: b50a9c15bc555cc8071eda53c7a4192efb87296e144065c5ef0b421b8b3481ea}

@@ -30,13 +30,13 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 1.43315091
-  principal_moments: [0.005785740000000001, 0.01938108, 0.02476124]
+  principal_moments: [0.00578574, 0.0193811, 0.0247612]
 - links: [FL_UPPER_LEG, FR_UPPER_LEG, HL_UPPER_LEG, HR_UPPER_LEG]
   mass: 0.14853845
-  principal_moments: [2.46069143899249e-05, 0.00041107000000000003, 0.00041756308561007515]
+  principal_moments: [2.46069e-05, 0.00041107, 0.000417563]
 - links: [FL_LOWER_LEG, FR_LOWER_LEG, HL_LOWER_LEG, HR_LOWER_LEG]
   mass: 0.03763607
-  principal_moments: [2.62453007531399e-06, 0.0001488193037682854, 0.0001492047736929714]
+  principal_moments: [2.62453e-06, 0.000148819, 0.000149205]
 group:
   label: C2xC2xC2
   order: 8
@@ -106,7 +106,7 @@ group:
       quantity: CoM
       source_value: '[-1.377e-05, 0.124, -0.07871] m'
       image_value: '[1.377e-05, 0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular
@@ -116,7 +116,7 @@ group:
       quantity: CoM
       source_value: '[-1.377e-05, 0.124, -0.07871] m'
       image_value: '[1.377e-05, 0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular
@@ -126,7 +126,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.124, -0.07871] m'
       image_value: '[-1.377e-05, -0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular
@@ -136,7 +136,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.124, -0.07871] m'
       image_value: '[-1.377e-05, -0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular
@@ -217,7 +217,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.124, -0.07871] m'
       image_value: '[-1.377e-05, -0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular
@@ -227,7 +227,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.124, -0.07871] m'
       image_value: '[-1.377e-05, -0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular
@@ -308,7 +308,7 @@ group:
       quantity: CoM
       source_value: '[-1.377e-05, 0.124, -0.07871] m'
       image_value: '[1.377e-05, 0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular
@@ -318,7 +318,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.124, -0.07871] m'
       image_value: '[-1.377e-05, -0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular
@@ -399,7 +399,7 @@ group:
       quantity: CoM
       source_value: '[1.377e-05, -0.124, -0.07871] m'
       image_value: '[-1.377e-05, -0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular
@@ -409,7 +409,7 @@ group:
       quantity: CoM
       source_value: '[-1.377e-05, 0.124, -0.07871] m'
       image_value: '[1.377e-05, 0.124, -0.07871] m'
-      relative: 0.00018755749737010033
+      relative: 0.000187557
       scaled: 7.717e-05
       scale: L
       test: momentum_angular

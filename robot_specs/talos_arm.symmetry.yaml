@@ -21,19 +21,10 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['joint "gripper_left_inner_double_joint": mimics joint "gripper_left_joint"; morphoid treats
-      mimic joints as independent joints (pinocchio''s default), so the symmetries found hold for the
-      unconstrained model', 'joint "gripper_left_fingertip_1_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_fingertip_2_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_motor_single_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_inner_single_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_fingertip_3_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model']
+  warnings: ['6 joints (gripper_left_inner_double_joint, gripper_left_fingertip_1_joint, gripper_left_fingertip_2_joint,
+      gripper_left_motor_single_joint, gripper_left_inner_single_joint, gripper_left_fingertip_3_joint):
+      mimics joint "gripper_left_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model']
 branches:
 - label: b1
   dof: 7
@@ -41,28 +32,28 @@ branches:
 body_classes:
 - links: [arm_left_1_link]
   mass: 1.42896
-  principal_moments: [0.0015390088351935943, 0.005681756570249018, 0.005825234594557387]
+  principal_moments: [0.00153901, 0.00568176, 0.00582523]
 - links: [arm_left_2_link]
   mass: 1.67729
-  principal_moments: [0.002733770546620033, 0.007936208305703216, 0.008141021147676756]
+  principal_moments: [0.00273377, 0.00793621, 0.00814102]
 - links: [arm_left_3_link]
   mass: 1.47029
-  principal_moments: [0.0022652455882669945, 0.004184278333131491, 0.004765476078601516]
+  principal_moments: [0.00226525, 0.00418428, 0.00476548]
 - links: [arm_left_4_link]
   mass: 1.10216
-  principal_moments: [0.0009551859515012378, 0.002182087589206779, 0.002612726459291983]
+  principal_moments: [0.000955186, 0.00218209, 0.00261273]
 - links: [arm_left_5_link]
   mass: 1.77792
-  principal_moments: [0.00227842459007201, 0.0034948663157019755, 0.004372709094226014]
+  principal_moments: [0.00227842, 0.00349487, 0.00437271]
 - links: [arm_left_6_link]
   mass: 0.30931
   principal_moments: [0.000107, 0.000141, 0.000154]
 - links: [arm_left_7_link]
   mass: 1.5236210000000001
-  principal_moments: [0.0020472660122056647, 0.005487906999825987, 0.00601127004016449]
+  principal_moments: [0.00204727, 0.00548791, 0.00601127]
 - links: [gripper_left_motor_double_link]
   mass: 0.16889
-  principal_moments: [0.0011133747699872232, 0.0012021739427477485, 0.0013324512872650285]
+  principal_moments: [0.00111337, 0.00120217, 0.00133245]
 group:
   label: C1
   order: 1
@@ -112,87 +103,12 @@ ladder:
   keeps_gravity: true
   broken_by: ''
 rejected:
-- name: s_yz
-  description: reflection through the yz-plane
-  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_left_3_joint by 3.14;
-    --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.0926
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.00451
-    com: 0.0352
-    parameters: 1.52
-  diagnosis:
-  - source_link: gripper_left_motor_single_link
-    image_link: gripper_left_motor_single_link
-    quantity: CoM
-    source_value: '[-0.02589, -0.03309, -0.1289] m'
-    image_value: '[0.02589, -0.03309, -0.1289] m'
-    relative: 0.38199714867525686
-    scaled: 0.0799809
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.391
-  - source_link: arm_left_5_link
-    image_link: arm_left_5_link
-    quantity: CoM
-    source_value: '[6e-05, 0.00326, -0.1847] m'
-    image_value: '[-6e-05, 0.00326, -0.1847] m'
-    relative: 0.0006497065040269242
-    scaled: 0.000185355
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.102
-  - source_link: arm_left_3_link
-    image_link: arm_left_3_link
-    quantity: joint origin
-    source_value: '[-0.00493, 0, 0] m'
-    image_value: '[0.00493, 0, 0] m'
-    relative: 1.5230035554256618
-    scaled: 0.01523
-    scale: L
-  - source_link: gripper_left_motor_double_link
-    image_link: gripper_left_motor_double_link
-    quantity: CoM
-    source_value: '[-0.0227, 0.01781, -0.00977] m'
-    image_value: '[0.0227, 0.01781, -0.00977] m'
-    relative: 1.4903769970585317
-    scaled: 0.0701261
-    scale: L
-  - source_link: arm_left_4_link
-    image_link: arm_left_4_link
-    quantity: CoM
-    source_value: '[-0.00655, 0.02107, -0.02612] m'
-    image_value: '[-0.00655, -0.02107, -0.02612] m'
-    relative: 1.2324473254469144
-    scaled: 0.0650906
-    scale: L
-  - source_link: arm_left_2_link
-    image_link: arm_left_2_link
-    quantity: CoM
-    source_value: '[-0.031, 0.00049, -0.05209] m'
-    image_value: '[0.031, 0.00049, -0.05209] m'
-    relative: 1.02278928494857
-    scaled: 0.095767
-    scale: L
-  - source_link: arm_left_7_link
-    image_link: arm_left_7_link
-    quantity: CoM
-    source_value: '[-0.007525, 0.001378, -0.02463] m'
-    image_value: '[0.007525, 0.001378, -0.02463] m'
-    relative: 0.5835431529949106
-    scaled: 0.0232467
-    scale: L
 - name: r180_[0,0.946,0.324]
   description: rotation by 180 deg about [0,0.946,0.324]
-  R: [[-1.0, 0.0, 0.0], [0.0, 0.7901903449206715, 0.612861500499216], [0.0, 0.612861500499216, -0.7901903449206713]]
+  R: [[-1.0, 0.0, 0.0], [0.0, 0.7901903449, 0.6128615005], [0.0, 0.6128615005, -0.7901903449]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: arm_left_3_joint by 3.14, arm_left_2_joint by 0.921;
-    --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: arm_left_3_joint by 3.14 (64% of its range), arm_left_2_joint
+    by 0.921 (32% of its range); limit residual 0.643 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -207,7 +123,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.031, -0.00049, -0.05209] m'
     image_value: '[0.031, 0.00049, -0.05209] m'
-    relative: 1.0229170458073542
+    relative: 1.02292
     scaled: 0.0957789
     scale: L
     test: com
@@ -217,15 +133,15 @@ rejected:
     quantity: joint origin
     source_value: '[-0.00493, 0, 0] m'
     image_value: '[0.00493, 0, 0] m'
-    relative: 1.5230035554256618
+    relative: 1.523
     scaled: 0.01523
     scale: L
 - name: s_n[0,0.324,-0.946]
   description: reflection through the plane with normal [0,0.324,-0.946]
-  R: [[1.0, 0.0, 0.0], [0.0, 0.7901903449206715, 0.612861500499216], [0.0, 0.612861500499216, -0.7901903449206713]]
+  R: [[1.0, 0.0, 0.0], [0.0, 0.7901903449, 0.6128615005], [0.0, 0.6128615005, -0.7901903449]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_left_2_joint by 0.921;
-    --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14 (62% of its range), arm_left_2_joint
+    by 0.921 (32% of its range); limit residual 0.621 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0926
     momentum_linear: 0.0
@@ -240,7 +156,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.0227, 0.01781, -0.00977] m'
     image_value: '[0.0227, 0.01781, -0.00977] m'
-    relative: 1.4903769970585314
+    relative: 1.49038
     scaled: 0.0701261
     scale: L
     test: mass_matrix_js
@@ -250,7 +166,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.02589, -0.03309, -0.1289] m'
     image_value: '[0.02589, -0.03309, -0.1289] m'
-    relative: 0.38199714867525686
+    relative: 0.381997
     scaled: 0.0799809
     scale: L
     test: mass_matrix_js
@@ -260,7 +176,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.00655, 0.02107, -0.02612] m'
     image_value: '[-0.00655, -0.02107, -0.02612] m'
-    relative: 1.2324473254469146
+    relative: 1.23245
     scaled: 0.0650906
     scale: L
   - source_link: arm_left_7_link
@@ -268,7 +184,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.007525, 0.001378, -0.02463] m'
     image_value: '[0.007525, 0.001378, -0.02463] m'
-    relative: 0.5835431529949106
+    relative: 0.583543
     scaled: 0.0232467
     scale: L
   - source_link: arm_left_3_link
@@ -276,8 +192,83 @@ rejected:
     quantity: rotational inertia
     source_value: iyz 0.000609 kg m^2
     image_value: iyz -0.000609 kg m^2
-    relative: 0.26373492976465884
+    relative: 0.263735
     scaled: 0.409226
     scale: its largest entry
+- name: s_yz
+  description: reflection through the yz-plane
+  R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: limits
+  reason: 'maps the joint limits outside their ranges: arm_left_3_joint by 3.14 (64% of its range), arm_left_5_joint
+    by 3.14 (62% of its range); limit residual 0.643 > 0.1; --ignore-limits keeps it'
+  residuals:
+    mass_matrix_js: 0.0926
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00451
+    com: 0.0352
+    parameters: 1.52
+  diagnosis:
+  - source_link: gripper_left_motor_single_link
+    image_link: gripper_left_motor_single_link
+    quantity: CoM
+    source_value: '[-0.02589, -0.03309, -0.1289] m'
+    image_value: '[0.02589, -0.03309, -0.1289] m'
+    relative: 0.381997
+    scaled: 0.0799809
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.391
+  - source_link: arm_left_5_link
+    image_link: arm_left_5_link
+    quantity: CoM
+    source_value: '[6e-05, 0.00326, -0.1847] m'
+    image_value: '[-6e-05, 0.00326, -0.1847] m'
+    relative: 0.000649707
+    scaled: 0.000185355
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.102
+  - source_link: arm_left_3_link
+    image_link: arm_left_3_link
+    quantity: joint origin
+    source_value: '[-0.00493, 0, 0] m'
+    image_value: '[0.00493, 0, 0] m'
+    relative: 1.523
+    scaled: 0.01523
+    scale: L
+  - source_link: gripper_left_motor_double_link
+    image_link: gripper_left_motor_double_link
+    quantity: CoM
+    source_value: '[-0.0227, 0.01781, -0.00977] m'
+    image_value: '[0.0227, 0.01781, -0.00977] m'
+    relative: 1.49038
+    scaled: 0.0701261
+    scale: L
+  - source_link: arm_left_4_link
+    image_link: arm_left_4_link
+    quantity: CoM
+    source_value: '[-0.00655, 0.02107, -0.02612] m'
+    image_value: '[-0.00655, -0.02107, -0.02612] m'
+    relative: 1.23245
+    scaled: 0.0650906
+    scale: L
+  - source_link: arm_left_2_link
+    image_link: arm_left_2_link
+    quantity: CoM
+    source_value: '[-0.031, 0.00049, -0.05209] m'
+    image_value: '[0.031, 0.00049, -0.05209] m'
+    relative: 1.02279
+    scaled: 0.095767
+    scale: L
+  - source_link: arm_left_7_link
+    image_link: arm_left_7_link
+    quantity: CoM
+    source_value: '[-0.007525, 0.001378, -0.02463] m'
+    image_value: '[0.007525, 0.001378, -0.02463] m'
+    relative: 0.583543
+    scaled: 0.0232467
+    scale: L
 artifacts:
   representations: {file: talos_arm.symmetry.npz, sha256: af3058a7c2f00789320c9a17cd57c7a7cf401609056f0bb17f8182e67961c0c1}

@@ -46,29 +46,12 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['joint "gripper_left_inner_double_joint": mimics joint "gripper_left_joint"; morphoid treats
-      mimic joints as independent joints (pinocchio''s default), so the symmetries found hold for the
-      unconstrained model', 'joint "gripper_left_fingertip_1_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_fingertip_2_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_motor_single_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_inner_single_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_fingertip_3_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_inner_double_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_fingertip_1_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_fingertip_2_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_motor_single_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_inner_single_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_fingertip_3_joint": mimics joint "gripper_right_joint";
+  warnings: ['6 joints (gripper_left_inner_double_joint, gripper_left_fingertip_1_joint, gripper_left_fingertip_2_joint,
+      gripper_left_motor_single_joint, gripper_left_inner_single_joint, gripper_left_fingertip_3_joint):
+      mimics joint "gripper_left_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', '6 joints (gripper_right_inner_double_joint,
+      gripper_right_fingertip_1_joint, gripper_right_fingertip_2_joint, gripper_right_motor_single_joint,
+      gripper_right_inner_single_joint, gripper_right_fingertip_3_joint): mimics joint "gripper_right_joint";
       morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
       hold for the unconstrained model']
 branches:
@@ -81,67 +64,67 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 13.5381
-  principal_moments: [0.03994019578515309, 0.06988603908612365, 0.08239076512872319]
+  principal_moments: [0.0399402, 0.069886, 0.0823908]
 - links: [leg_left_1_link, leg_right_1_link]
   mass: 1.88569
-  principal_moments: [0.0026496564474110993, 0.004418110024903032, 0.00599623352768587]
+  principal_moments: [0.00264966, 0.00441811, 0.00599623]
 - links: [leg_left_2_link, leg_right_2_link]
   mass: 2.37607
-  principal_moments: [0.003338157333700606, 0.004044017257415552, 0.004226825408883841]
+  principal_moments: [0.00333816, 0.00404402, 0.00422683]
 - links: [leg_left_3_link, leg_right_3_link]
   mass: 6.82734
-  principal_moments: [0.024442803475951912, 0.11172521690010764, 0.12399697962394039]
+  principal_moments: [0.0244428, 0.111725, 0.123997]
 - links: [leg_left_4_link, leg_right_4_link]
   mass: 3.63668
-  principal_moments: [0.011642613679159829, 0.029431970689101927, 0.035316415631738235]
+  principal_moments: [0.0116426, 0.029432, 0.0353164]
 - links: [leg_left_5_link, leg_right_5_link]
   mass: 1.24433
-  principal_moments: [0.0028603385538621237, 0.010078936315703392, 0.011981725130434485]
+  principal_moments: [0.00286034, 0.0100789, 0.0119817]
 - links: [leg_left_6_link, leg_right_6_link]
   mass: 1.60457
-  principal_moments: [0.0033634304215134523, 0.005743757996382393, 0.006698278440859171]
+  principal_moments: [0.00336343, 0.00574376, 0.00669828]
 - links: [torso_1_link]
   mass: 3.02433
-  principal_moments: [0.004291999394080185, 0.007477263372785632, 0.007613737233134182]
+  principal_moments: [0.004292, 0.00747726, 0.00761374]
 - links: [torso_2_link]
   mass: 17.56011
-  principal_moments: [0.24806308625927312, 0.27989059025278357, 0.37545117081331825]
+  principal_moments: [0.248063, 0.279891, 0.375451]
 - links: [arm_left_1_link, arm_right_1_link]
   mass: 1.42896
-  principal_moments: [0.0015390088351935943, 0.005681756570249018, 0.005825234594557387]
+  principal_moments: [0.00153901, 0.00568176, 0.00582523]
 - links: [arm_left_2_link, arm_right_2_link]
   mass: 1.67729
-  principal_moments: [0.002733770546620033, 0.007936208305703216, 0.008141021147676756]
+  principal_moments: [0.00273377, 0.00793621, 0.00814102]
 - links: [arm_left_3_link, arm_right_3_link]
   mass: 1.47029
-  principal_moments: [0.0022652455882669945, 0.004184278333131491, 0.004765476078601516]
+  principal_moments: [0.00226525, 0.00418428, 0.00476548]
 - links: [arm_left_4_link, arm_right_4_link]
   mass: 1.10216
-  principal_moments: [0.0009551859515012378, 0.002182087589206779, 0.002612726459291983]
+  principal_moments: [0.000955186, 0.00218209, 0.00261273]
 - links: [arm_left_5_link, arm_right_5_link]
   mass: 1.77792
-  principal_moments: [0.00227842459007201, 0.0034948663157019755, 0.004372709094226014]
+  principal_moments: [0.00227842, 0.00349487, 0.00437271]
 - links: [arm_left_6_link, arm_right_6_link]
   mass: 0.30931
   principal_moments: [0.000107, 0.000141, 0.000154]
 - links: [arm_left_7_link, arm_right_7_link]
   mass: 1.5236210000000001
-  principal_moments: [0.0020472660122056647, 0.005487906999825987, 0.00601127004016449]
+  principal_moments: [0.00204727, 0.00548791, 0.00601127]
 - links: [gripper_left_motor_double_link, gripper_right_motor_double_link]
   mass: 0.16889
-  principal_moments: [0.0011133747699872232, 0.0012021739427477485, 0.0013324512872650285]
+  principal_moments: [0.00111337, 0.00120217, 0.00133245]
 - links: [head_1_link]
   mass: 0.65988
-  principal_moments: [0.0009090861314789653, 0.0010238284248945638, 0.001245085443626471]
+  principal_moments: [0.000909086, 0.00102383, 0.00124509]
 - links: [head_2_link]
   mass: 1.42353
-  principal_moments: [0.00446935882307494, 0.00708890448117033, 0.007348670732326827]
+  principal_moments: [0.00446936, 0.0070889, 0.00734867]
 group:
-  label: C1
-  order: 1
-  point_group: C1
-  generators: []
-  cayley: [[0]]
+  label: C2
+  order: 2
+  point_group: Cs
+  generators: [s_xz]
+  cayley: [[0, 1], [1, 0]]
   elements:
   - name: e
     description: identity
@@ -206,6 +189,208 @@ group:
     branch_permutations:
       b1: [0, 1]
       b2: [0]
+  - name: s_xz
+    description: reflection through the xz-plane
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+    joint_space:
+      perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 22, 23, 24, 25, 26, 27, 28, 29, 14, 15, 16,
+        17, 18, 19, 20, 21, 30, 31]
+      sign: [-1, -1, 1, 1, 1, -1, -1, -1, 1, 1, 1, -1, -1, 1, -1, -1, -1, 1, -1, -1, 1, 1, -1, -1, -1,
+        1, -1, -1, 1, 1, 1, -1]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    status: approximate
+    preserves_gravity: true
+    feasible_limits: true
+    limit_mismatch: 0.0
+    limit_violations: []
+    residuals:
+      mass_matrix_js: 0.061
+      momentum_linear: 0.00553
+      momentum_angular: 0.00906
+      composite_inertia: 0.00549
+      gravity_torque: 0.00259
+      com: 0.00256
+      parameters: 1.49
+    diagnosis:
+    - source_link: gripper_left_motor_double_link
+      image_link: gripper_right_motor_double_link
+      quantity: CoM
+      source_value: '[-0.0227, 0.01781, -0.00977] m'
+      image_value: '[0.0227, 0.01781, -0.00977] m'
+      relative: 1.49038
+      scaled: 0.0436027
+      scale: L
+      test: mass_matrix_js
+      contribution: 0.454
+    - source_link: gripper_right_motor_double_link
+      image_link: gripper_left_motor_double_link
+      quantity: CoM
+      source_value: '[-0.0227, 0.01781, -0.00977] m'
+      image_value: '[0.0227, 0.01781, -0.00977] m'
+      relative: 1.49038
+      scaled: 0.0436027
+      scale: L
+    - source_link: arm_left_4_link
+      image_link: arm_right_4_link
+      quantity: CoM
+      source_value: '[-0.00655, 0.02107, -0.02612] m'
+      image_value: '[-0.00655, -0.02107, -0.02612] m'
+      relative: 1.23245
+      scaled: 0.0404718
+      scale: L
+    - source_link: arm_right_4_link
+      image_link: arm_left_4_link
+      quantity: CoM
+      source_value: '[-0.00655, 0.02107, -0.02612] m'
+      image_value: '[-0.00655, -0.02107, -0.02612] m'
+      relative: 1.23245
+      scaled: 0.0404718
+      scale: L
+    - source_link: gripper_left_motor_single_link
+      image_link: gripper_right_motor_single_link
+      quantity: CoM
+      source_value: '[0.02589, 0.03309, -0.1289] m'
+      image_value: '[-0.02589, 0.03309, -0.1289] m'
+      relative: 0.381997
+      scaled: 0.0497301
+      scale: L
+    - source_link: gripper_right_motor_single_link
+      image_link: gripper_left_motor_single_link
+      quantity: CoM
+      source_value: '[-0.02589, -0.03309, -0.1289] m'
+      image_value: '[0.02589, -0.03309, -0.1289] m'
+      relative: 0.381997
+      scaled: 0.0497301
+      scale: L
+    - source_link: arm_left_6_link
+      image_link: arm_right_6_link
+      quantity: CoM
+      source_value: '[2e-05, 0.00197, -0.00059] m'
+      image_value: '[2e-05, -0.00197, -0.00059] m'
+      relative: 0.378402
+      scaled: 0.00378402
+      scale: L
+    - source_link: arm_right_6_link
+      image_link: arm_left_6_link
+      quantity: CoM
+      source_value: '[2e-05, 0.00197, -0.00059] m'
+      image_value: '[2e-05, -0.00197, -0.00059] m'
+      relative: 0.378402
+      scaled: 0.00378402
+      scale: L
+    - source_link: arm_left_3_link
+      image_link: arm_right_3_link
+      quantity: rotational inertia
+      source_value: iyz 0.000609 kg m^2
+      image_value: iyz -0.000609 kg m^2
+      relative: 0.263735
+      scaled: 0.409226
+      scale: its largest entry
+    - source_link: arm_right_3_link
+      image_link: arm_left_3_link
+      quantity: rotational inertia
+      source_value: iyz 0.000609 kg m^2
+      image_value: iyz -0.000609 kg m^2
+      relative: 0.263735
+      scaled: 0.409226
+      scale: its largest entry
+    - source_link: arm_left_1_link
+      image_link: arm_right_1_link
+      quantity: rotational inertia
+      source_value: ixy 0.000731 kg m^2
+      image_value: ixy -0.000731 kg m^2
+      relative: 0.2505
+      scaled: 0.356327
+      scale: its largest entry
+    - source_link: arm_right_1_link
+      image_link: arm_left_1_link
+      quantity: rotational inertia
+      source_value: ixy 0.000731 kg m^2
+      image_value: ixy -0.000731 kg m^2
+      relative: 0.2505
+      scaled: 0.356327
+      scale: its largest entry
+    - source_link: base_link
+      image_link: base_link
+      quantity: CoM
+      source_value: '[-0.08222, -0.00838, -0.07261] m'
+      image_value: '[-0.08222, 0.00838, -0.07261] m'
+      relative: 0.152347
+      scaled: 0.0160965
+      scale: L
+    - source_link: head_1_link
+      image_link: head_1_link
+      quantity: CoM
+      source_value: '[0.0012, -0.00145, 0.02165] m'
+      image_value: '[0.0012, 0.00145, 0.02165] m'
+      relative: 0.133446
+      scaled: 0.00278519
+      scale: L
+    link_residuals:
+      base_link: [0.0, 0.0, 0.152347, 0.0, 0.0, 0.0, 0.0, 0.00203152, 0.0, 0.0230065, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      leg_left_1_link: [0.0, 0.0, 0.000808003, 0.0, 0.0, 0.0, 0.0, 0.00809574, 0.0, 0.0197334, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      leg_left_2_link: [0.0, 0.0, 0.0247081, 0.0, 0.0, 0.0, 0.0, 0.0335549, 0.0, 0.00920532, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      leg_left_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      leg_left_4_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      leg_left_5_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      leg_left_6_link: [0.0, 0.0, 0.00592973, 0.0, 0.0, 0.0, 0.0, 0.00346008, 0.0, 0.00367633, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      leg_right_1_link: [0.0, 0.0, 0.000808003, 0.0, 0.0, 0.0, 0.0, 0.00809574, 0.0, 0.0197334, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      leg_right_2_link: [0.0, 0.0, 0.0247081, 0.0, 0.0, 0.0, 0.0, 0.0335549, 0.0, 0.00920532, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      leg_right_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      leg_right_4_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      leg_right_5_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      leg_right_6_link: [0.0, 0.0, 0.00592973, 0.0, 0.0, 0.0, 0.0, 0.00346008, 0.0, 0.00367633, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      torso_1_link: [0.0, 0.0, 0.00033818, 0.0, 0.0, 0.0, 0.0, 0.00017388, 0.0, 0.00017388, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      torso_2_link: [0.0, 0.0, 0.00623297, 0.0, 0.0, 0.0, 0.0, 0.00241242, 0.0, 2.64271e-05, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      arm_left_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.176537, 0.0, 0.01449, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      arm_left_2_link: [0.0, 0.0, 0.0161667, 0.0, 0.0, 0.0, 0.0, 0.00239453, 0.0, 0.00513115, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      arm_left_3_link: [0.0, 0.0, 0.127771, 0.0, 0.0, 0.0, 0.0, 0.0454398, 0.0, 0.180868, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      arm_left_4_link: [0.0, 0.0, 1.23245, 0.0, 0.0, 0.0, 0.0, 0.0571337, 0.0, 0.222312, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      arm_left_5_link: [0.0, 0.0, 0.0353007, 0.0, 0.0, 0.0, 0.0, 0.00430202, 0.0, 0.0320997, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      arm_left_6_link: [0.0, 0.0, 0.378402, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      arm_left_7_link: [0.0, 0.381997, 0.10686, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.0943501, 0.045288, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_left_motor_double_link: [0.0, 1.49038, 0.0, 0.0, 0.0, 0.0, 0.0, 0.06629, 0.035986, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      arm_right_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.176537, 0.0, 0.01449, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0]
+      arm_right_2_link: [0.0, 0.0, 0.0161667, 0.0, 0.0, 0.0, 0.0, 0.00239453, 0.0, 0.00513115, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      arm_right_3_link: [0.0, 0.0, 0.127771, 0.0, 0.0, 0.0, 0.0, 0.0454398, 0.0, 0.180868, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      arm_right_4_link: [0.0, 0.0, 1.23245, 0.0, 0.0, 0.0, 0.0, 0.0571337, 0.0, 0.222312, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      arm_right_5_link: [0.0, 0.0, 0.0353007, 0.0, 0.0, 0.0, 0.0, 0.00430202, 0.0, 0.0320997, 0.0, 0.0,
+        0.0, 0.0, 0.0, 0.0]
+      arm_right_6_link: [0.0, 0.0, 0.378402, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
+      arm_right_7_link: [0.0, 0.381997, 0.10686, 0.0, 0.0, 0.0, 0.0, 0.0943501, 0.0943501, 0.045288, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_right_motor_double_link: [0.0, 1.49038, 0.0, 0.0, 0.0, 0.0, 0.0, 0.06629, 0.035986, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      head_1_link: [0.0, 0.0, 0.133446, 0.0, 0.0, 0.0, 0.0, 0.00432281, 0.0, 0.0443088, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      head_2_link: [0.0, 0.0, 0.00535574, 0.0, 0.0, 0.0, 0.0, 0.00458767, 0.0, 0.0080743, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+    branch_permutations:
+      b1: [1, 0]
+      b2: [0]
 ladder:
 - tol: 0.0
   label: C1
@@ -214,128 +399,14 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
+- tol: 0.061
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: gripper_right_motor_double_link CoM (s_xz)
 rejected:
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: arm_left_5_joint by 3.14, arm_right_5_joint by
-    3.14, gripper_left_joint by 2.09 (+1 more); --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.0569
-    momentum_linear: 0.00413
-    momentum_angular: 0.00679
-    composite_inertia: 0.00452
-    gravity_torque: 0.00242
-    com: 0.00252
-    parameters: 1.23
-  diagnosis:
-  - source_link: gripper_left_motor_single_link
-    image_link: gripper_right_motor_single_link
-    quantity: CoM
-    source_value: '[-0.02589, -0.03309, -0.1289] m'
-    image_value: '[-0.02589, 0.03309, -0.1289] m'
-    relative: 0.4882304229283825
-    scaled: 0.0635601
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.0987
-  - source_link: arm_left_4_link
-    image_link: arm_right_4_link
-    quantity: CoM
-    source_value: '[-0.00655, 0.02107, -0.02612] m'
-    image_value: '[-0.00655, -0.02107, -0.02612] m'
-    relative: 1.2324473254469128
-    scaled: 0.0404718
-    scale: L
-  - source_link: arm_right_4_link
-    image_link: arm_left_4_link
-    quantity: CoM
-    source_value: '[-0.00655, 0.02107, -0.02612] m'
-    image_value: '[-0.00655, -0.02107, -0.02612] m'
-    relative: 1.2324473254469128
-    scaled: 0.0404718
-    scale: L
-  - source_link: gripper_left_motor_double_link
-    image_link: gripper_right_motor_double_link
-    quantity: CoM
-    source_value: '[0.0227, 0.01781, 0.00977] m'
-    image_value: '[0.0227, 0.01781, -0.00977] m'
-    relative: 0.6414530071040458
-    scaled: 0.0187664
-    scale: L
-  - source_link: gripper_right_motor_double_link
-    image_link: gripper_left_motor_double_link
-    quantity: CoM
-    source_value: '[0.0227, 0.01781, 0.00977] m'
-    image_value: '[0.0227, 0.01781, -0.00977] m'
-    relative: 0.6414530071040456
-    scaled: 0.0187664
-    scale: L
-  - source_link: arm_left_7_link
-    image_link: arm_right_7_link
-    quantity: CoM
-    source_value: '[-0.007525, 0.001378, -0.02463] m'
-    image_value: '[0.007525, 0.001378, -0.02463] m'
-    relative: 0.5835431529949106
-    scaled: 0.0144542
-    scale: L
-  - source_link: arm_right_7_link
-    image_link: arm_left_7_link
-    quantity: CoM
-    source_value: '[-0.007525, 0.001378, -0.02463] m'
-    image_value: '[0.007525, 0.001378, -0.02463] m'
-    relative: 0.5835431529949106
-    scaled: 0.0144542
-    scale: L
-  - source_link: arm_left_3_link
-    image_link: arm_right_3_link
-    quantity: rotational inertia
-    source_value: iyz 0.000609 kg m^2
-    image_value: iyz -0.000609 kg m^2
-    relative: 0.26373492976465895
-    scaled: 0.409226
-    scale: its largest entry
-  - source_link: arm_right_3_link
-    image_link: arm_left_3_link
-    quantity: rotational inertia
-    source_value: iyz 0.000609 kg m^2
-    image_value: iyz -0.000609 kg m^2
-    relative: 0.26373492976465895
-    scaled: 0.409226
-    scale: its largest entry
-  - source_link: arm_left_1_link
-    image_link: arm_right_1_link
-    quantity: rotational inertia
-    source_value: ixy 0.000731 kg m^2
-    image_value: ixy -0.000731 kg m^2
-    relative: 0.25050024120364506
-    scaled: 0.356327
-    scale: its largest entry
-  - source_link: arm_right_1_link
-    image_link: arm_left_1_link
-    quantity: rotational inertia
-    source_value: ixy 0.000731 kg m^2
-    image_value: ixy -0.000731 kg m^2
-    relative: 0.25050024120364506
-    scaled: 0.356327
-    scale: its largest entry
-  - source_link: base_link
-    image_link: base_link
-    quantity: CoM
-    source_value: '[-0.08222, -0.00838, -0.07261] m'
-    image_value: '[-0.08222, 0.00838, -0.07261] m'
-    relative: 0.15234749027386993
-    scaled: 0.0160965
-    scale: L
-  - source_link: head_1_link
-    image_link: head_1_link
-    quantity: CoM
-    source_value: '[0.0012, -0.00145, 0.02165] m'
-    image_value: '[0.0012, 0.00145, 0.02165] m'
-    relative: 0.1334458638836639
-    scaled: 0.00278519
-    scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -353,4 +424,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: talos_box.symmetry.npz, sha256: 285afc7c90c521723dfda60609171c7fe273c5536c0638f9ee3eab708a77ce3d}
+  representations: {file: talos_box.symmetry.npz, sha256: 76dcc4eb981ae35ea42810998be9fd0c7e7c84b3f24502f71f99e5ff53d68b45}

@@ -58,29 +58,12 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['joint "gripper_left_inner_double_joint": mimics joint "gripper_left_joint"; morphoid treats
-      mimic joints as independent joints (pinocchio''s default), so the symmetries found hold for the
-      unconstrained model', 'joint "gripper_left_fingertip_1_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_fingertip_2_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_motor_single_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_inner_single_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_fingertip_3_joint": mimics joint "gripper_left_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_inner_double_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_fingertip_1_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_fingertip_2_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_motor_single_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_inner_single_joint": mimics joint "gripper_right_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_right_fingertip_3_joint": mimics joint "gripper_right_joint";
+  warnings: ['6 joints (gripper_left_inner_double_joint, gripper_left_fingertip_1_joint, gripper_left_fingertip_2_joint,
+      gripper_left_motor_single_joint, gripper_left_inner_single_joint, gripper_left_fingertip_3_joint):
+      mimics joint "gripper_left_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
+      default), so the symmetries found hold for the unconstrained model', '6 joints (gripper_right_inner_double_joint,
+      gripper_right_fingertip_1_joint, gripper_right_fingertip_2_joint, gripper_right_motor_single_joint,
+      gripper_right_inner_single_joint, gripper_right_fingertip_3_joint): mimics joint "gripper_right_joint";
       morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
       hold for the unconstrained model']
 branches:
@@ -93,74 +76,74 @@ branches:
 body_classes:
 - links: [base_link]
   mass: 15.36284
-  principal_moments: [0.08410925958163973, 0.20053717950528052, 0.23241012771307984]
+  principal_moments: [0.0841093, 0.200537, 0.23241]
 - links: [leg_left_1_link, leg_right_1_link]
   mass: 1.845591
-  principal_moments: [0.0037207800103550236, 0.006429690016245799, 0.008496239953399175]
+  principal_moments: [0.00372078, 0.00642969, 0.00849624]
 - links: [leg_left_2_link, leg_right_2_link]
   mass: 1.490952
-  principal_moments: [0.001899180010342591, 0.0047434300364232245, 0.004977320013234184]
+  principal_moments: [0.00189918, 0.00474343, 0.00497732]
 - links: [leg_left_3_link, leg_right_3_link]
   mass: 6.239871
-  principal_moments: [0.025671240178095238, 0.14079148986504916, 0.15340865141685556]
+  principal_moments: [0.0256712, 0.140791, 0.153409]
 - links: [leg_left_4_link, leg_right_4_link]
   mass: 3.759951
-  principal_moments: [0.013620990084657569, 0.035966219936959226, 0.04292655016838321]
+  principal_moments: [0.013621, 0.0359662, 0.0429266]
 - links: [leg_left_5_link, leg_right_5_link]
   mass: 1.29096
-  principal_moments: [0.003521120020137166, 0.010046040050944902, 0.011820629988917933]
+  principal_moments: [0.00352112, 0.010046, 0.0118206]
 - links: [leg_left_6_link, leg_right_6_link]
   mass: 1.6077730000000001
-  principal_moments: [0.0037882832394507695, 0.006335614689902122, 0.007558445952163014]
+  principal_moments: [0.00378828, 0.00633561, 0.00755845]
 - links: [torso_1_link]
   mass: 2.294658
-  principal_moments: [0.004102560001140591, 0.006223860006732946, 0.006390910032126462]
+  principal_moments: [0.00410256, 0.00622386, 0.00639091]
 - links: [torso_2_link]
   mass: 16.98403
-  principal_moments: [0.2999909890617239, 0.320913491204507, 0.44497121547679513]
+  principal_moments: [0.299991, 0.320913, 0.444971]
 - links: [arm_left_1_link, arm_right_1_link]
   mass: 2.714567
-  principal_moments: [0.004185280004683633, 0.012374019919922902, 0.013591869995393469]
+  principal_moments: [0.00418528, 0.012374, 0.0135919]
 - links: [arm_left_2_link, arm_right_2_link]
   mass: 2.425086
-  principal_moments: [0.003682879980340944, 0.013800090135447808, 0.014092519884211249]
+  principal_moments: [0.00368288, 0.0138001, 0.0140925]
 - links: [arm_left_3_link, arm_right_3_link]
   mass: 2.208741
-  principal_moments: [0.0036592000259409244, 0.006991979994173922, 0.007356010009885155]
+  principal_moments: [0.0036592, 0.00699198, 0.00735601]
 - links: [arm_left_4_link, arm_right_4_link]
   mass: 0.877346
-  principal_moments: [0.0010310300033595787, 0.0025897299915822914, 0.00285736999505813]
+  principal_moments: [0.00103103, 0.00258973, 0.00285737]
 - links: [arm_left_5_link, arm_right_5_link]
   mass: 1.877923
-  principal_moments: [0.0022779999963834234, 0.0034950031578230337, 0.0043730040957935395]
+  principal_moments: [0.002278, 0.003495, 0.004373]
 - links: [arm_left_6_link, arm_right_6_link]
   mass: 0.40931
-  principal_moments: [0.00010699995812877005, 0.00014099999441650015, 0.00015400001745472978]
+  principal_moments: [0.000107, 0.000141, 0.000154]
 - links: [arm_left_7_link, arm_right_7_link]
   mass: 1.041975
-  principal_moments: [0.001048496881102418, 0.002723050640831928, 0.002729163599672322]
+  principal_moments: [0.0010485, 0.00272305, 0.00272916]
 - links: [gripper_left_inner_double_link, gripper_right_inner_double_link]
   mass: 0.087986
-  principal_moments: [7.400000825134508e-05, 8.899989325423767e-05, 0.00014400006849441725]
+  principal_moments: [7.4e-05, 8.89999e-05, 0.000144]
 - links: [gripper_left_fingertip_1_link, gripper_left_fingertip_2_link, gripper_left_fingertip_3_link,
     gripper_right_fingertip_1_link, gripper_right_fingertip_2_link, gripper_right_fingertip_3_link]
   mass: 0.026301
-  principal_moments: [1.9999955747964763e-06, 8.0e-06, 8.999994425203523e-06]
+  principal_moments: [2.0e-06, 8.0e-06, 8.99999e-06]
 - links: [gripper_left_inner_single_link, gripper_right_inner_single_link]
   mass: 0.047177
-  principal_moments: [1.0999998303886549e-05, 4.19999639214405e-05, 4.300001777467296e-05]
+  principal_moments: [1.1e-05, 4.2e-05, 4.3e-05]
 - links: [gripper_left_motor_double_link, gripper_right_motor_double_link]
   mass: 0.134356
-  principal_moments: [7.99999511963013e-05, 0.00022100010547023279, 0.00027199999333346587]
+  principal_moments: [8.0e-05, 0.000221, 0.000272]
 - links: [gripper_left_motor_single_link, gripper_right_motor_single_link]
   mass: 0.107923
-  principal_moments: [5.1000011998816985e-05, 0.0001420000700192355, 0.00017099987798194753]
+  principal_moments: [5.1e-05, 0.000142, 0.000171]
 - links: [head_1_link]
   mass: 0.73746
-  principal_moments: [0.0011097100023635433, 0.0020220199798798356, 0.00228089998775662]
+  principal_moments: [0.00110971, 0.00202202, 0.0022809]
 - links: [head_2_link]
   mass: 1.463954
-  principal_moments: [0.0057844931653794965, 0.010962949781489926, 0.0110857788680299]
+  principal_moments: [0.00578449, 0.0109629, 0.0110858]
 group:
   label: C2
   order: 2
@@ -286,7 +269,7 @@ group:
       quantity: CoM
       source_value: '[-0.02524, -0.01123, -0.008158] m'
       image_value: '[0.02524, -0.01123, -0.008158] m'
-      relative: 1.752406247806563
+      relative: 1.75241
       scaled: 0.0485125
       scale: L
       test: mass_matrix_js
@@ -296,7 +279,7 @@ group:
       quantity: CoM
       source_value: '[-0.01965, 0.01857, -0.012] m'
       image_value: '[0.01965, 0.01857, -0.012] m'
-      relative: 1.3287383644801696
+      relative: 1.32874
       scaled: 0.0377804
       scale: L
       test: mass_matrix_js
@@ -306,7 +289,7 @@ group:
       quantity: CoM
       source_value: '[-0.02524, -0.01123, -0.008158] m'
       image_value: '[0.02524, -0.01123, -0.008158] m'
-      relative: 1.7524062478065625
+      relative: 1.75241
       scaled: 0.0485125
       scale: L
     - source_link: gripper_right_motor_double_link
@@ -314,23 +297,23 @@ group:
       quantity: CoM
       source_value: '[-0.01965, 0.01857, -0.012] m'
       image_value: '[0.01965, 0.01857, -0.012] m'
-      relative: 1.3287383644801687
+      relative: 1.32874
       scaled: 0.0377804
-      scale: L
-    - source_link: gripper_right_inner_double_link
-      image_link: gripper_left_inner_double_link
-      quantity: CoM
-      source_value: '[0.01328, 0.03685, -0.02315] m'
-      image_value: '[-0.01328, 0.03685, -0.02315] m'
-      relative: 0.5838230969592736
-      scaled: 0.0255336
       scale: L
     - source_link: gripper_left_inner_double_link
       image_link: gripper_right_inner_double_link
       quantity: CoM
       source_value: '[0.01328, 0.03685, -0.02315] m'
       image_value: '[-0.01328, 0.03685, -0.02315] m'
-      relative: 0.5838230969592733
+      relative: 0.583823
+      scaled: 0.0255336
+      scale: L
+    - source_link: gripper_right_inner_double_link
+      image_link: gripper_left_inner_double_link
+      quantity: CoM
+      source_value: '[0.01328, 0.03685, -0.02315] m'
+      image_value: '[-0.01328, 0.03685, -0.02315] m'
+      relative: 0.583823
       scaled: 0.0255336
       scale: L
     - source_link: head_1_link
@@ -338,7 +321,7 @@ group:
       quantity: CoM
       source_value: '[-0.001572, 0.001579, 0.02176] m'
       image_value: '[-0.001572, -0.001579, 0.02176] m'
-      relative: 0.1444063322113569
+      relative: 0.144406
       scaled: 0.00303564
       scale: L
     link_residuals:
@@ -368,20 +351,20 @@ group:
       arm_left_6_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       arm_left_7_link: [0.0, 0.0336576, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00707876, 0.0203849, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
-      gripper_left_inner_double_link: [0.0, 0.583823, 2.85799e-12, 0.0, 0.0, 0.0, 0.0, 0.00239165, 0.00324768,
-        0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_left_fingertip_1_link: [0.0, 1.39039e-12, 9.663e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        5.61756e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_left_fingertip_2_link: [0.0, 1.39039e-12, 9.663e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        5.6176e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_left_inner_single_link: [0.0, 8.3253e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000429181, 0.000619175,
-        0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_left_fingertip_3_link: [0.0, 2.69212e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.85492e-12,
-        0.0, 0.0, 0.0, 1.02069e-11, 0.0]
-      gripper_left_motor_double_link: [0.0, 1.32874, 6.50521e-12, 0.0, 1.93724e-12, 1.93724e-12, 0.0,
-        0.197812, 0.0985089, 0.0, 1.59753e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_left_motor_single_link: [0.0, 1.75241, 8.5815e-12, 0.0, 1.27865e-12, 1.27865e-12, 0.0, 0.130566,
-        0.0616392, 0.0, 1.59753e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
+      gripper_left_inner_double_link: [0.0, 0.583823, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00239165, 0.00324768,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_left_fingertip_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      gripper_left_fingertip_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      gripper_left_inner_single_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000429181, 0.000619175, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_left_fingertip_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      gripper_left_motor_double_link: [0.0, 1.32874, 0.0, 0.0, 0.0, 0.0, 0.0, 0.197812, 0.0985089, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_left_motor_single_link: [0.0, 1.75241, 0.0, 0.0, 0.0, 0.0, 0.0, 0.130566, 0.0616392, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       arm_right_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       arm_right_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       arm_right_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
@@ -390,20 +373,20 @@ group:
       arm_right_6_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       arm_right_7_link: [0.0, 0.0336576, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00707876, 0.0203849, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0, 0.0]
-      gripper_right_inner_double_link: [0.0, 0.583823, 2.85952e-12, 0.0, 0.0, 0.0, 0.0, 0.00239165, 0.00324768,
-        0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_right_fingertip_1_link: [0.0, 1.39039e-12, 9.663e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        5.6176e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_right_fingertip_2_link: [0.0, 1.39039e-12, 9.663e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        5.61756e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_right_inner_single_link: [0.0, 8.3253e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000429181, 0.000619175,
-        0.0, 0.0, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_right_fingertip_3_link: [0.0, 2.69212e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 5.85492e-12,
-        0.0, 0.0, 0.0, 1.02069e-11, 0.0]
-      gripper_right_motor_double_link: [0.0, 1.32874, 6.50756e-12, 0.0, 1.93724e-12, 1.93724e-12, 0.0,
-        0.197812, 0.0985089, 0.0, 1.59753e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
-      gripper_right_motor_single_link: [0.0, 1.75241, 8.5803e-12, 0.0, 1.27865e-12, 1.27865e-12, 0.0,
-        0.130566, 0.0616392, 0.0, 1.59753e-12, 0.0, 0.0, 0.0, 9.79328e-12, 0.0]
+      gripper_right_inner_double_link: [0.0, 0.583823, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00239165, 0.00324768,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_right_fingertip_1_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      gripper_right_fingertip_2_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      gripper_right_inner_single_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.000429181, 0.000619175, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_right_fingertip_3_link: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0, 0.0]
+      gripper_right_motor_double_link: [0.0, 1.32874, 0.0, 0.0, 0.0, 0.0, 0.0, 0.197812, 0.0985089, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      gripper_right_motor_single_link: [0.0, 1.75241, 0.0, 0.0, 0.0, 0.0, 0.0, 0.130566, 0.0616392, 0.0,
+        0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
       head_1_link: [0.0, 0.0, 0.144406, 0.0, 0.0, 0.0, 0.0, 0.00289394, 0.0, 0.0254793, 0.0, 0.0, 0.0,
         0.0, 0.0, 0.0]
       head_2_link: [0.0, 0.0, 0.000736403, 0.0, 0.0, 0.0, 0.0, 0.00127738, 0.0, 0.00287816, 0.0, 0.0,

@@ -62,10 +62,7 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "base_antenna_left_link": inertia is not positive semi-definite (principal moments
-      -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06 kg is under 0.01%
-      of the robot''s 65.9 kg; errors start at 5%), so morphoid keeps it as written; fix the inertia tensor,
-      e.g. the signs of ixy, ixz, iyz', 'link "base_antenna_right_link": inertia is not positive semi-definite
+  warnings: ['2 links (base_antenna_left_link, base_antenna_right_link): inertia is not positive semi-definite
       (principal moments -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06
       kg is under 0.01% of the robot''s 65.9 kg; errors start at 5%), so morphoid keeps it as written;
       fix the inertia tensor, e.g. the signs of ixy, ixz, iyz']
@@ -79,63 +76,63 @@ branches:
 body_classes:
 - links: [base_footprint]
   mass: 43.10948200000001
-  principal_moments: [0.6710829214331783, 2.0417190653490507, 2.1129790279436436]
+  principal_moments: [0.671083, 2.04172, 2.11298]
 - links: [torso_lift_link]
   mass: 6.93198
-  principal_moments: [0.0893651956776681, 0.2447034628622407, 0.2504653414600912]
+  principal_moments: [0.0893652, 0.244703, 0.250465]
 - links: [arm_1_link]
   mass: 2.083078
-  principal_moments: [0.001984901786563203, 0.008534392267859793, 0.010519294052326003]
+  principal_moments: [0.0019849, 0.00853439, 0.0105193]
 - links: [arm_2_link]
   mass: 1.792499
-  principal_moments: [0.0016353150823751727, 0.0047024201489805845, 0.004833264768644246]
+  principal_moments: [0.00163532, 0.00470242, 0.00483326]
 - links: [arm_3_link]
   mass: 2.27586
-  principal_moments: [0.002603849404496818, 0.018183482637223743, 0.01871666795827944]
+  principal_moments: [0.00260385, 0.0181835, 0.0187167]
 - links: [arm_4_link]
   mass: 1.892788
-  principal_moments: [0.0022368017200383923, 0.01165867957411027, 0.012493518705851334]
+  principal_moments: [0.0022368, 0.0116587, 0.0124935]
 - links: [arm_5_link]
   mass: 1.07424
-  principal_moments: [0.0004035231410145721, 0.001603281096516231, 0.001680195762469197]
+  principal_moments: [0.000403523, 0.00160328, 0.0016802]
 - links: [arm_6_link]
   mass: 0.28722
-  principal_moments: [5.9e-05, 0.000106, 0.00012600000000000003]
+  principal_moments: [5.9e-05, 0.000106, 0.000126]
 - links: [arm_7_link]
   mass: 0.75955
-  principal_moments: [0.00041996324458737426, 0.002075044140663846, 0.0022325209284801946]
+  principal_moments: [0.000419963, 0.00207504, 0.00223252]
 - links: [hand_index_abd_link, hand_little_abd_link, hand_middle_abd_link, hand_ring_abd_link]
   mass: 0.018
-  principal_moments: [0.0010000000000000002, 0.0010000000000000007, 0.0010000000000000009]
+  principal_moments: [0.001, 0.001, 0.001]
 - links: [hand_index_virtual_1_link, hand_index_virtual_2_link, hand_index_virtual_3_link, hand_little_virtual_1_link,
     hand_little_virtual_2_link, hand_little_virtual_3_link, hand_middle_virtual_1_link, hand_middle_virtual_2_link,
     hand_middle_virtual_3_link, hand_ring_virtual_1_link, hand_ring_virtual_2_link, hand_ring_virtual_3_link,
     hand_thumb_virtual_1_link, hand_thumb_virtual_2_link]
   mass: 0.01
-  principal_moments: [0.0010000000000000002, 0.0010000000000000007, 0.0010000000000000009]
+  principal_moments: [0.001, 0.001, 0.001]
 - links: [hand_index_flex_1_link, hand_index_flex_2_link, hand_little_flex_1_link, hand_little_flex_2_link,
     hand_middle_flex_1_link, hand_middle_flex_2_link, hand_ring_flex_1_link, hand_ring_flex_2_link, hand_thumb_flex_1_link]
   mass: 0.009
-  principal_moments: [0.0010000000000000002, 0.0010000000000000007, 0.0010000000000000009]
+  principal_moments: [0.001, 0.001, 0.001]
 - links: [hand_index_flex_3_link, hand_little_flex_3_link, hand_middle_flex_3_link, hand_ring_flex_3_link,
     hand_thumb_flex_2_link]
   mass: 0.015
-  principal_moments: [0.0010000000000000002, 0.0010000000000000007, 0.0010000000000000009]
+  principal_moments: [0.001, 0.001, 0.001]
 - links: [hand_index_link, hand_mrl_link, hand_thumb_link]
   mass: 0.05
-  principal_moments: [0.0010000000000000005, 0.0010000000000000005, 0.0010000000000000009]
+  principal_moments: [0.001, 0.001, 0.001]
 - links: [hand_thumb_abd_link]
   mass: 0.014
-  principal_moments: [0.0010000000000000005, 0.0010000000000000005, 0.0010000000000000009]
+  principal_moments: [0.001, 0.001, 0.001]
 - links: [head_1_link]
   mass: 0.6222
-  principal_moments: [0.000861082871694885, 0.001219682679539424, 0.0014022344487656902]
+  principal_moments: [0.000861083, 0.00121968, 0.00140223]
 - links: [head_2_link]
   mass: 0.88593
-  principal_moments: [0.0034642717630362974, 0.004351318341032407, 0.005531519379195365]
+  principal_moments: [0.00346427, 0.00435132, 0.00553152]
 - links: [wheel_left_link, wheel_right_link]
   mass: 1.82362
-  principal_moments: [0.004997379304621881, 0.004997469735228868, 0.008392396920149247]
+  principal_moments: [0.00499738, 0.00499747, 0.0083924]
 group:
   label: C1
   order: 1

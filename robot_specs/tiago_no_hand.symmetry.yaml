@@ -26,10 +26,7 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['link "base_antenna_left_link": inertia is not positive semi-definite (principal moments
-      -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06 kg is under 0.01%
-      of the robot''s 65 kg; errors start at 5%), so morphoid keeps it as written; fix the inertia tensor,
-      e.g. the signs of ixy, ixz, iyz', 'link "base_antenna_right_link": inertia is not positive semi-definite
+  warnings: ['2 links (base_antenna_left_link, base_antenna_right_link): inertia is not positive semi-definite
       (principal moments -3.53486e-08, 3.50085e-08, 9.08701e-08 kg m^2); the body is negligible (1e-06
       kg is under 0.01% of the robot''s 65 kg; errors start at 5%), so morphoid keeps it as written; fix
       the inertia tensor, e.g. the signs of ixy, ixz, iyz']
@@ -43,40 +40,40 @@ branches:
 body_classes:
 - links: [base_footprint]
   mass: 43.10948200000001
-  principal_moments: [0.6710829214331783, 2.0417190653490507, 2.1129790279436436]
+  principal_moments: [0.671083, 2.04172, 2.11298]
 - links: [torso_lift_link]
   mass: 6.93198
-  principal_moments: [0.0893651956776681, 0.2447034628622407, 0.2504653414600912]
+  principal_moments: [0.0893652, 0.244703, 0.250465]
 - links: [arm_1_link]
   mass: 2.083078
-  principal_moments: [0.001984901786563203, 0.008534392267859793, 0.010519294052326003]
+  principal_moments: [0.0019849, 0.00853439, 0.0105193]
 - links: [arm_2_link]
   mass: 1.792499
-  principal_moments: [0.0016353150823751727, 0.0047024201489805845, 0.004833264768644246]
+  principal_moments: [0.00163532, 0.00470242, 0.00483326]
 - links: [arm_3_link]
   mass: 2.27586
-  principal_moments: [0.002603849404496818, 0.018183482637223743, 0.01871666795827944]
+  principal_moments: [0.00260385, 0.0181835, 0.0187167]
 - links: [arm_4_link]
   mass: 1.892788
-  principal_moments: [0.0022368017200383923, 0.01165867957411027, 0.012493518705851334]
+  principal_moments: [0.0022368, 0.0116587, 0.0124935]
 - links: [arm_5_link]
   mass: 1.07424
-  principal_moments: [0.0004035231410145721, 0.001603281096516231, 0.001680195762469197]
+  principal_moments: [0.000403523, 0.00160328, 0.0016802]
 - links: [arm_6_link]
   mass: 0.28722
-  principal_moments: [5.9e-05, 0.000106, 0.00012600000000000003]
+  principal_moments: [5.9e-05, 0.000106, 0.000126]
 - links: [arm_7_link]
   mass: 0.35934999999999995
-  principal_moments: [4.002480913882901e-06, 8.449643593702992e-05, 8.449891685091288e-05]
+  principal_moments: [4.00248e-06, 8.44964e-05, 8.44989e-05]
 - links: [head_1_link]
   mass: 0.6222
-  principal_moments: [0.000861082871694885, 0.001219682679539424, 0.0014022344487656902]
+  principal_moments: [0.000861083, 0.00121968, 0.00140223]
 - links: [head_2_link]
   mass: 0.88593
-  principal_moments: [0.0034642717630362974, 0.004351318341032407, 0.005531519379195365]
+  principal_moments: [0.00346427, 0.00435132, 0.00553152]
 - links: [wheel_left_link, wheel_right_link]
   mass: 1.82362
-  principal_moments: [0.004997379304621881, 0.004997469735228868, 0.008392396920149247]
+  principal_moments: [0.00499738, 0.00499747, 0.0083924]
 group:
   label: C1
   order: 1
@@ -135,23 +132,23 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: arm_5_joint by 3.14, arm_3_joint by 1.96, arm_1_joint
-    by 0.393; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: arm_3_joint by 1.96 (38% of its range), arm_1_joint
+    by 0.393 (14% of its range); limit residual 0.385 > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.0913
+    mass_matrix_js: 0.0886
     momentum_linear: 0.0
     momentum_angular: 0.0
     composite_inertia: 0.0
-    gravity_torque: 0.000412
-    com: 0.0245
+    gravity_torque: 0.000391
+    com: 0.0244
     parameters: 2.0
   diagnosis:
   - source_link: arm_3_link
     image_link: arm_3_link
     quantity: joint origin
-    source_value: '[0.015, -1.469e-13, 3.647e-13] m'
-    image_value: '[-0.015, -1.469e-13, 3.647e-13] m'
-    relative: 1.9999999999999982
+    source_value: '[0.015, 0, 0] m'
+    image_value: '[-0.015, 0, 0] m'
+    relative: 2.0
     scaled: 0.028223
     scale: L
   - source_link: xtion_rgb_optical_frame
@@ -159,7 +156,7 @@ rejected:
     quantity: CoM
     source_value: '[0.0908, 0.08, 0.022] m'
     image_value: '[0.0908, 0.08, -0.047] m'
-    relative: 0.5609822841149235
+    relative: 0.560982
     scaled: 0.0649128
     scale: L
   - source_link: arm_1_link
@@ -167,7 +164,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixy -0.002365 kg m^2
     image_value: ixy 0.002365 kg m^2
-    relative: 0.500330174591716
+    relative: 0.50033
     scaled: 0.732774
     scale: its largest entry
   - source_link: arm_2_link
@@ -175,7 +172,7 @@ rejected:
     quantity: CoM
     source_value: '[0.03526, 0.000327, 0.008011] m'
     image_value: '[0.03526, 0.000327, -0.008011] m'
-    relative: 0.4430376386289081
+    relative: 0.443038
     scaled: 0.0150729
     scale: L
   - source_link: arm_4_link
@@ -183,7 +180,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.001457 kg m^2
     image_value: ixz -0.001457 kg m^2
-    relative: 0.24205473288540771
+    relative: 0.242055
     scaled: 0.345962
     scale: its largest entry
 artifacts:

@@ -47,25 +47,11 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: ['joint "gripper_left_inner_finger_left_joint": mimics joint "gripper_left_finger_joint";
+  warnings: ['5 joints (gripper_left_inner_finger_left_joint, gripper_left_fingertip_left_joint, gripper_left_inner_finger_right_joint,
+      gripper_left_outer_finger_right_joint, gripper_left_fingertip_right_joint): mimics joint "gripper_left_finger_joint";
       morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_fingertip_left_joint": mimics joint "gripper_left_finger_joint";
-      morphoid treats mimic joints as independent joints (pinocchio''s default), so the symmetries found
-      hold for the unconstrained model', 'joint "gripper_left_inner_finger_right_joint": mimics joint
-      "gripper_left_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s default),
-      so the symmetries found hold for the unconstrained model', 'joint "gripper_left_outer_finger_right_joint":
-      mimics joint "gripper_left_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_left_fingertip_right_joint":
-      mimics joint "gripper_left_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_inner_finger_left_joint":
-      mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_fingertip_left_joint":
-      mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_inner_finger_right_joint":
-      mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_outer_finger_right_joint":
-      mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
-      default), so the symmetries found hold for the unconstrained model', 'joint "gripper_right_fingertip_right_joint":
+      hold for the unconstrained model', '5 joints (gripper_right_inner_finger_left_joint, gripper_right_fingertip_left_joint,
+      gripper_right_inner_finger_right_joint, gripper_right_outer_finger_right_joint, gripper_right_fingertip_right_joint):
       mimics joint "gripper_right_finger_joint"; morphoid treats mimic joints as independent joints (pinocchio''s
       default), so the symmetries found hold for the unconstrained model']
 branches:
@@ -78,46 +64,46 @@ branches:
 body_classes:
 - links: [base_footprint]
   mass: 40.857732301866754
-  principal_moments: [0.39250299236529107, 0.7333078062035475, 0.907514885372009]
+  principal_moments: [0.392503, 0.733308, 0.907515]
 - links: [wheel_front_left_link, wheel_front_right_link, wheel_rear_left_link, wheel_rear_right_link]
   mass: 0.70767
-  principal_moments: [0.00035491999999996525, 0.00035528910596987833, 0.00040131089403015654]
+  principal_moments: [0.00035492, 0.000355289, 0.000401311]
 - links: [torso_lift_link]
   mass: 3.43808005760296
-  principal_moments: [0.01778476929736331, 0.0298629792935919, 0.03018805730946182]
+  principal_moments: [0.0177848, 0.029863, 0.0301881]
 - links: [arm_left_1_link, arm_left_3_link, arm_right_1_link, arm_right_3_link]
   mass: 1.1325
-  principal_moments: [0.0009385346856355863, 0.0023801689605820833, 0.0025540063537823326]
+  principal_moments: [0.000938535, 0.00238017, 0.00255401]
 - links: [arm_left_2_link, arm_left_4_link, arm_right_2_link, arm_right_4_link]
   mass: 1.0436
-  principal_moments: [0.0008281685604367812, 0.0015195113539308012, 0.0016366900856324223]
+  principal_moments: [0.000828169, 0.00151951, 0.00163669]
 - links: [arm_left_5_link, arm_right_5_link]
   mass: 0.310763344920608
-  principal_moments: [0.0003040169839059712, 0.0014014508697400912, 0.0014979851376135402]
+  principal_moments: [0.000304017, 0.00140145, 0.00149799]
 - links: [arm_left_6_link, arm_right_6_link]
   mass: 1.34587360139295
-  principal_moments: [0.0009976388352233038, 0.0011898218608522256, 0.0012661807668944754]
+  principal_moments: [0.000997639, 0.00118982, 0.00126618]
 - links: [arm_left_7_link, arm_right_7_link]
   mass: 0.475823020899102
-  principal_moments: [0.0003734307924191593, 0.0005039082843827772, 0.0005763005356537587]
+  principal_moments: [0.000373431, 0.000503908, 0.000576301]
 - links: [gripper_left_outer_finger_left_link, gripper_left_outer_finger_right_link, gripper_right_outer_finger_left_link,
     gripper_right_outer_finger_right_link]
   mass: 0.0159887772377711
-  principal_moments: [4.382025916531311e-07, 6.036910681407146e-06, 6.1497269318820325e-06]
+  principal_moments: [4.38203e-07, 6.03691e-06, 6.14973e-06]
 - links: [gripper_left_inner_finger_left_link, gripper_left_inner_finger_right_link, gripper_right_inner_finger_left_link,
     gripper_right_inner_finger_right_link]
   mass: 0.018619
-  principal_moments: [2.547100000000006e-07, 4.880600000000007e-06, 4.957300000000011e-06]
+  principal_moments: [2.5471e-07, 4.8806e-06, 4.9573e-06]
 - links: [gripper_left_fingertip_left_link, gripper_left_fingertip_right_link, gripper_right_fingertip_left_link,
     gripper_right_fingertip_right_link]
   mass: 0.0335029606041878
-  principal_moments: [1.6511728411542284e-06, 2.8442813574110766e-06, 3.6975060696088355e-06]
+  principal_moments: [1.65117e-06, 2.84428e-06, 3.69751e-06]
 - links: [head_1_link]
   mass: 0.15566
-  principal_moments: [0.00031528792774174414, 0.0003502219668580437, 0.0005389101054002119]
+  principal_moments: [0.000315288, 0.000350222, 0.00053891]
 - links: [head_2_link]
   mass: 0.921359357446667
-  principal_moments: [0.002807995857068001, 0.005285511196238868, 0.00673605787918452]
+  principal_moments: [0.002808, 0.00528551, 0.00673606]
 group:
   label: C1
   order: 1
@@ -211,122 +197,14 @@ ladder:
   elements: [e]
   keeps_gravity: true
   broken_by: ''
+- tol: 0.0793
+  label: C2
+  order: 2
+  point_group: Cs
+  elements: [e, s_xz]
+  keeps_gravity: true
+  broken_by: arm_right_5_link CoM (s_xz)
 rejected:
-- name: s_xz
-  description: reflection through the xz-plane
-  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
-  stage: limits
-  reason: 'maps the joint limits outside their ranges: arm_left_7_joint by 3.14, arm_right_7_joint by
-    3.14; --ignore-limits keeps it'
-  residuals:
-    mass_matrix_js: 0.0821
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.00323
-    com: 0.00428
-    parameters: 0.447
-  diagnosis:
-  - source_link: arm_left_5_link
-    image_link: arm_right_5_link
-    quantity: CoM
-    source_value: '[9.892e-05, 0.02759, 0.238] m'
-    image_value: '[1.105e-05, -0.02759, 0.238] m'
-    relative: 0.23031480529798842
-    scaled: 0.0490677
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.668
-  - source_link: arm_left_6_link
-    image_link: arm_right_6_link
-    quantity: CoM
-    source_value: '[0.03177, -0.006515, -0.001394] m'
-    image_value: '[0.03177, -0.006515, 0.001394] m'
-    relative: 0.08591288107407107
-    scaled: 0.00247993
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.204
-  - source_link: arm_left_5_link
-    image_link: arm_right_5_link
-    quantity: rotational inertia
-    source_value: iyz -0.0003277 kg m^2
-    image_value: iyz 0.0003277 kg m^2
-    relative: 0.4469710392297655
-    scaled: 0.661392
-    scale: its largest entry
-  - source_link: arm_right_5_link
-    image_link: arm_left_5_link
-    quantity: rotational inertia
-    source_value: iyz -0.0003277 kg m^2
-    image_value: iyz 0.0003277 kg m^2
-    relative: 0.44697103922976533
-    scaled: 0.661392
-    scale: its largest entry
-  - source_link: arm_left_2_link
-    image_link: arm_right_2_link
-    quantity: rotational inertia
-    source_value: iyz 0.0001584 kg m^2
-    image_value: iyz -0.0001584 kg m^2
-    relative: 0.18855798675352672
-    scaled: 0.280338
-    scale: its largest entry
-  - source_link: arm_right_2_link
-    image_link: arm_left_2_link
-    quantity: rotational inertia
-    source_value: iyz 0.0001584 kg m^2
-    image_value: iyz -0.0001584 kg m^2
-    relative: 0.18855798675352667
-    scaled: 0.280338
-    scale: its largest entry
-  - source_link: arm_left_4_link
-    image_link: arm_right_4_link
-    quantity: rotational inertia
-    source_value: iyz -0.0001584 kg m^2
-    image_value: iyz 0.0001584 kg m^2
-    relative: 0.18855597079191713
-    scaled: 0.280335
-    scale: its largest entry
-  - source_link: arm_right_4_link
-    image_link: arm_left_4_link
-    quantity: rotational inertia
-    source_value: iyz -0.0001584 kg m^2
-    image_value: iyz 0.0001584 kg m^2
-    relative: 0.18855597079191702
-    scaled: 0.280335
-    scale: its largest entry
-  - source_link: head_2_link
-    image_link: head_2_link
-    quantity: rotational inertia
-    source_value: ixz 0.0005501 kg m^2
-    image_value: ixz -0.0005501 kg m^2
-    relative: 0.18455544173576355
-    scaled: 0.249425
-    scale: its largest entry
-  - source_link: arm_left_1_link
-    image_link: arm_right_1_link
-    quantity: CoM
-    source_value: '[-0.004392, 0.01618, -0.08167] m'
-    image_value: '[0.004392, 0.01618, -0.08167] m'
-    relative: 0.10535310832255357
-    scaled: 0.00781165
-    scale: L
-  - source_link: arm_right_1_link
-    image_link: arm_left_1_link
-    quantity: CoM
-    source_value: '[-0.004392, 0.01618, -0.08167] m'
-    image_value: '[0.004392, 0.01618, -0.08167] m'
-    relative: 0.10535276510864919
-    scaled: 0.00781165
-    scale: L
-  - source_link: arm_right_6_link
-    image_link: arm_left_6_link
-    quantity: CoM
-    source_value: '[0.03177, -0.006515, -0.001394] m'
-    image_value: '[0.03177, -0.006515, 0.001394] m'
-    relative: 0.08591288107407197
-    scaled: 0.00247993
-    scale: L
 - name: s_yz
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
@@ -343,5 +221,135 @@ rejected:
     nearest joint of the same type is arm_right_1_joint, its line through [0.2614, -0.2306, 0.6405] m'
   residuals: {}
   diagnosis: []
+- name: s_xz
+  description: reflection through the xz-plane
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+  stage: dynamics
+  reason: mass_matrix_js residual 0.0793 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.0793
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.00318
+    com: 0.00429
+    parameters: 0.447
+  diagnosis:
+  - source_link: arm_left_5_link
+    image_link: arm_right_5_link
+    quantity: CoM
+    source_value: '[9.892e-05, 0.02759, 0.238] m'
+    image_value: '[1.105e-05, -0.02759, 0.238] m'
+    relative: 0.230315
+    scaled: 0.0490677
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.636
+  - source_link: arm_left_6_link
+    image_link: arm_right_6_link
+    quantity: CoM
+    source_value: '[0.03177, -0.006515, -0.001394] m'
+    image_value: '[0.03177, -0.006515, 0.001394] m'
+    relative: 0.0859129
+    scaled: 0.00247993
+    scale: L
+    test: mass_matrix_js
+    contribution: 0.206
+  - source_link: arm_left_5_link
+    image_link: arm_right_5_link
+    quantity: rotational inertia
+    source_value: iyz -0.0003277 kg m^2
+    image_value: iyz 0.0003277 kg m^2
+    relative: 0.446971
+    scaled: 0.661392
+    scale: its largest entry
+  - source_link: arm_right_5_link
+    image_link: arm_left_5_link
+    quantity: rotational inertia
+    source_value: iyz -0.0003277 kg m^2
+    image_value: iyz 0.0003277 kg m^2
+    relative: 0.446971
+    scaled: 0.661392
+    scale: its largest entry
+  - source_link: arm_left_2_link
+    image_link: arm_right_2_link
+    quantity: rotational inertia
+    source_value: iyz 0.0001584 kg m^2
+    image_value: iyz -0.0001584 kg m^2
+    relative: 0.188558
+    scaled: 0.280338
+    scale: its largest entry
+  - source_link: arm_right_2_link
+    image_link: arm_left_2_link
+    quantity: rotational inertia
+    source_value: iyz 0.0001584 kg m^2
+    image_value: iyz -0.0001584 kg m^2
+    relative: 0.188558
+    scaled: 0.280338
+    scale: its largest entry
+  - source_link: arm_left_4_link
+    image_link: arm_right_4_link
+    quantity: rotational inertia
+    source_value: iyz -0.0001584 kg m^2
+    image_value: iyz 0.0001584 kg m^2
+    relative: 0.188556
+    scaled: 0.280335
+    scale: its largest entry
+  - source_link: arm_right_4_link
+    image_link: arm_left_4_link
+    quantity: rotational inertia
+    source_value: iyz -0.0001584 kg m^2
+    image_value: iyz 0.0001584 kg m^2
+    relative: 0.188556
+    scaled: 0.280335
+    scale: its largest entry
+  - source_link: head_2_link
+    image_link: head_2_link
+    quantity: rotational inertia
+    source_value: ixz 0.0005501 kg m^2
+    image_value: ixz -0.0005501 kg m^2
+    relative: 0.184555
+    scaled: 0.249425
+    scale: its largest entry
+  - source_link: arm_left_1_link
+    image_link: arm_right_1_link
+    quantity: CoM
+    source_value: '[-0.004392, 0.01618, -0.08167] m'
+    image_value: '[0.004392, 0.01618, -0.08167] m'
+    relative: 0.105353
+    scaled: 0.00781165
+    scale: L
+  - source_link: arm_right_1_link
+    image_link: arm_left_1_link
+    quantity: CoM
+    source_value: '[-0.004392, 0.01618, -0.08167] m'
+    image_value: '[0.004392, 0.01618, -0.08167] m'
+    relative: 0.105353
+    scaled: 0.00781165
+    scale: L
+  - source_link: arm_right_6_link
+    image_link: arm_left_6_link
+    quantity: CoM
+    source_value: '[0.03177, -0.006515, -0.001394] m'
+    image_value: '[0.03177, -0.006515, 0.001394] m'
+    relative: 0.0859129
+    scaled: 0.00247993
+    scale: L
+  - source_link: arm_left_7_link
+    image_link: arm_right_7_link
+    quantity: CoM
+    source_value: '[0.00174, 0.00223, 0.0617] m'
+    image_value: '[0.00174, -0.00223, 0.0617] m'
+    relative: 0.0722117
+    scaled: 0.00396669
+    scale: L
+  - source_link: arm_right_7_link
+    image_link: arm_left_7_link
+    quantity: CoM
+    source_value: '[0.00174, 0.00223, 0.0617] m'
+    image_value: '[0.00174, -0.00223, 0.0617] m'
+    relative: 0.0722117
+    scaled: 0.00396669
+    scale: L
 artifacts:
   representations: {file: tiago_pro.symmetry.npz, sha256: 7aa49fe9c5029c2218eafeb88677fe77ca1fa84f38e023a6655b7af99d9bb07e}

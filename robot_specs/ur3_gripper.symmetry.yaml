@@ -28,22 +28,22 @@ branches:
 body_classes:
 - links: [world]
   mass: 2.0
-  principal_moments: [0.0030531654454, 0.0030531654454, 0.005625]
+  principal_moments: [0.00305317, 0.00305317, 0.005625]
 - links: [shoulder_link]
   mass: 2.0
-  principal_moments: [0.005625, 0.0080931634294, 0.0080931634294]
+  principal_moments: [0.005625, 0.00809316, 0.00809316]
 - links: [upper_arm_link]
   mass: 3.42
-  principal_moments: [0.00961875, 0.0217284832211, 0.0217284832211]
+  principal_moments: [0.00961875, 0.0217285, 0.0217285]
 - links: [forearm_link]
   mass: 1.26
-  principal_moments: [0.003543750000000001, 0.006546806443779999, 0.00654680644378]
+  principal_moments: [0.00354375, 0.00654681, 0.00654681]
 - links: [wrist_1_link, wrist_2_link]
   mass: 0.8
-  principal_moments: [0.0020849991659999995, 0.002084999166, 0.0022499999999999994]
+  principal_moments: [0.002085, 0.002085, 0.00225]
 - links: [wrist_3_link]
   mass: 0.35
-  principal_moments: [0.000912187135125, 0.000912187135125, 0.000984375]
+  principal_moments: [0.000912187, 0.000912187, 0.000984375]
 group:
   label: C1
   order: 1
@@ -102,8 +102,8 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14; --ignore-limits keeps
-    it'
+  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14 (50% of its range);
+    limit residual 0.5 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -133,8 +133,8 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: shoulder_lift_joint by 3.14, wrist_1_joint by 3.14;
-    --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: shoulder_lift_joint by 3.14 (50% of its range),
+    wrist_1_joint by 3.14 (50% of its range); limit residual 0.5 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 3.04e-09
     momentum_linear: 0.0
@@ -147,9 +147,9 @@ rejected:
   - source_link: forearm_link
     image_link: forearm_link
     quantity: CoM
-    source_value: '[3.828e-10, 0.0273, 0.1066] m'
-    image_value: '[3.663e-18, 0.0273, 0.1066] m'
-    relative: 3.4776147172436777e-09
+    source_value: '[0, 0.0273, 0.1066] m'
+    image_value: '[0, 0.0273, 0.1066] m'
+    relative: 3.47761e-09
     scaled: 7.74159e-10
     scale: L
     test: mass_matrix_js
@@ -157,9 +157,9 @@ rejected:
   - source_link: upper_arm_link
     image_link: upper_arm_link
     quantity: CoM
-    source_value: '[4.373e-10, 0.1198, 0.1218] m'
-    image_value: '[6.989e-18, 0.1198, 0.1218] m'
-    relative: 2.5595507048553204e-09
+    source_value: '[0, 0.1198, 0.1218] m'
+    image_value: '[0, 0.1198, 0.1218] m'
+    relative: 2.55955e-09
     scaled: 8.8452e-10
     scale: L
     test: mass_matrix_js
@@ -168,8 +168,9 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14, shoulder_lift_joint
-    by 3.14, wrist_1_joint by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: shoulder_lift_joint by 3.14 (50% of its range),
+    shoulder_pan_joint by 3.14 (50% of its range), wrist_1_joint by 3.14 (50% of its range); limit residual
+    0.5 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 3.04e-09
     momentum_linear: 0.0
@@ -182,9 +183,9 @@ rejected:
   - source_link: forearm_link
     image_link: forearm_link
     quantity: CoM
-    source_value: '[3.828e-10, 0.0273, 0.1066] m'
-    image_value: '[3.663e-18, 0.0273, 0.1066] m'
-    relative: 3.477614717243688e-09
+    source_value: '[0, 0.0273, 0.1066] m'
+    image_value: '[0, 0.0273, 0.1066] m'
+    relative: 3.47761e-09
     scaled: 7.74159e-10
     scale: L
     test: mass_matrix_js
@@ -192,9 +193,9 @@ rejected:
   - source_link: upper_arm_link
     image_link: upper_arm_link
     quantity: CoM
-    source_value: '[4.373e-10, 0.1198, 0.1218] m'
-    image_value: '[6.989e-18, 0.1198, 0.1218] m'
-    relative: 2.559550704855323e-09
+    source_value: '[0, 0.1198, 0.1218] m'
+    image_value: '[0, 0.1198, 0.1218] m'
+    relative: 2.55955e-09
     scaled: 8.8452e-10
     scale: L
     test: mass_matrix_js

@@ -28,22 +28,22 @@ branches:
 body_classes:
 - links: [world]
   mass: 4.0
-  principal_moments: [0.00443333156, 0.00443333156, 0.0072]
+  principal_moments: [0.00443333, 0.00443333, 0.0072]
 - links: [shoulder_link]
   mass: 3.7
-  principal_moments: [0.00666, 0.010267495893, 0.010267495893]
+  principal_moments: [0.00666, 0.0102675, 0.0102675]
 - links: [upper_arm_link]
   mass: 8.393
-  principal_moments: [0.0151074, 0.22689067591, 0.22689067591]
+  principal_moments: [0.0151074, 0.226891, 0.226891]
 - links: [forearm_link]
   mass: 2.275
-  principal_moments: [0.004095, 0.049443313556, 0.049443313556]
+  principal_moments: [0.004095, 0.0494433, 0.0494433]
 - links: [wrist_1_link, wrist_2_link]
   mass: 1.219
-  principal_moments: [0.11117275553099999, 0.111172755531, 0.21942]
+  principal_moments: [0.111173, 0.111173, 0.21942]
 - links: [wrist_3_link]
   mass: 0.1879
-  principal_moments: [0.0171364731454, 0.017136473145400004, 0.033822000000000005]
+  principal_moments: [0.0171365, 0.0171365, 0.033822]
 group:
   label: C1
   order: 1
@@ -102,8 +102,8 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14; --ignore-limits keeps
-    it'
+  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14 (50% of its range);
+    limit residual 0.5 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -133,8 +133,8 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: shoulder_lift_joint by 3.14, wrist_1_joint by 3.14;
-    --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: shoulder_lift_joint by 3.14 (50% of its range),
+    wrist_1_joint by 3.14 (50% of its range); limit residual 0.5 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 3.68e-09
     momentum_linear: 0.0
@@ -148,8 +148,8 @@ rejected:
     image_link: upper_arm_link
     quantity: CoM
     source_value: '[1.005e-09, 0.1358, 0.28] m'
-    image_value: '[4.314e-18, 0.1358, 0.28] m'
-    relative: 3.2297279782791184e-09
+    image_value: '[0, 0.1358, 0.28] m'
+    relative: 3.22973e-09
     scaled: 1.21202e-09
     scale: L
     test: mass_matrix_js
@@ -158,8 +158,8 @@ rejected:
     image_link: forearm_link
     quantity: CoM
     source_value: '[8.974e-10, 0.01615, 0.25] m'
-    image_value: '[2.861e-18, 0.01615, 0.25] m'
-    relative: 3.5823262123807166e-09
+    image_value: '[0, 0.01615, 0.25] m'
+    relative: 3.58233e-09
     scaled: 1.08216e-09
     scale: L
     test: mass_matrix_js
@@ -168,8 +168,9 @@ rejected:
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: shoulder_pan_joint by 3.14, shoulder_lift_joint
-    by 3.14, wrist_1_joint by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: shoulder_lift_joint by 3.14 (50% of its range),
+    shoulder_pan_joint by 3.14 (50% of its range), wrist_1_joint by 3.14 (50% of its range); limit residual
+    0.5 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 3.68e-09
     momentum_linear: 0.0
@@ -183,8 +184,8 @@ rejected:
     image_link: upper_arm_link
     quantity: CoM
     source_value: '[1.005e-09, 0.1358, 0.28] m'
-    image_value: '[4.314e-18, 0.1358, 0.28] m'
-    relative: 3.22972797827912e-09
+    image_value: '[0, 0.1358, 0.28] m'
+    relative: 3.22973e-09
     scaled: 1.21202e-09
     scale: L
     test: mass_matrix_js
@@ -193,8 +194,8 @@ rejected:
     image_link: forearm_link
     quantity: CoM
     source_value: '[8.974e-10, 0.01615, 0.25] m'
-    image_value: '[2.861e-18, 0.01615, 0.25] m'
-    relative: 3.582326212380719e-09
+    image_value: '[0, 0.01615, 0.25] m'
+    relative: 3.58233e-09
     scaled: 1.08216e-09
     scale: L
     test: mass_matrix_js

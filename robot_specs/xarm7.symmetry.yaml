@@ -29,28 +29,28 @@ branches:
 body_classes:
 - links: [world]
   mass: 0.88556
-  principal_moments: [0.0016772467952872118, 0.003352824905872843, 0.003820228298839945]
+  principal_moments: [0.00167725, 0.00335282, 0.00382023]
 - links: [link1]
   mass: 2.382
-  principal_moments: [0.002938650792627241, 0.005333836524139719, 0.005691266683233042]
+  principal_moments: [0.00293865, 0.00533384, 0.00569127]
 - links: [link2]
   mass: 1.869
-  principal_moments: [0.0020131456173902553, 0.009377166699930304, 0.009598976682679446]
+  principal_moments: [0.00201315, 0.00937717, 0.00959898]
 - links: [link3]
   mass: 1.6383
-  principal_moments: [0.0019586799179946027, 0.002940886005995211, 0.0035172140760101897]
+  principal_moments: [0.00195868, 0.00294089, 0.00351721]
 - links: [link4]
   mass: 1.7269
-  principal_moments: [0.0018676265482913126, 0.0064794753616690855, 0.006571368090039613]
+  principal_moments: [0.00186763, 0.00647948, 0.00657137]
 - links: [link5]
   mass: 1.3203
-  principal_moments: [0.0013489023829970448, 0.0049907559027603885, 0.005347291714242581]
+  principal_moments: [0.0013489, 0.00499076, 0.00534729]
 - links: [link6]
   mass: 1.325
-  principal_moments: [0.0010727286578955803, 0.002216462642673625, 0.0024542086994308043]
+  principal_moments: [0.00107273, 0.00221646, 0.00245421]
 - links: [link7]
   mass: 0.17
-  principal_moments: [5.852361679447749e-05, 9.3e-05, 0.00013217638320552294]
+  principal_moments: [5.85236e-05, 9.3e-05, 0.000132176]
 group:
   label: C2
   order: 2
@@ -136,7 +136,7 @@ ladder:
   point_group: C2v
   elements: [e, r180_z, s_yz, s_xz]
   keeps_gravity: true
-  broken_by: link4 rotational inertia (s_yz)
+  broken_by: link2 rotational inertia (s_yz)
 continuous_symmetry:
   group: SO(2)
   joint: joint1
@@ -188,15 +188,23 @@ rejected:
     momentum_angular: 0.0
     composite_inertia: 0.0
     gravity_torque: 0.0227
-    com: 0.0234
-    parameters: 0.592
+    com: 0.0572
+    parameters: 0.661
   diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: rotational inertia
+    source_value: iyz 0.003172 kg m^2
+    image_value: iyz -0.003172 kg m^2
+    relative: 0.661091
+    scaled: 0.934534
+    scale: its largest entry
   - source_link: link4
     image_link: link4
     quantity: rotational inertia
     source_value: iyz 0.001762 kg m^2
     image_value: iyz -0.001762 kg m^2
-    relative: 0.5918753778143402
+    relative: 0.591875
     scaled: 0.946322
     scale: its largest entry
   - source_link: link6
@@ -204,15 +212,23 @@ rejected:
     quantity: CoM
     source_value: '[0.06469, 0.03278, -0.02141] m'
     image_value: '[0.06469, 0.03278, 0.02141] m'
-    relative: 0.5662645251859418
+    relative: 0.566265
     scaled: 0.0761273
     scale: L
+  - source_link: link1
+    image_link: link1
+    quantity: rotational inertia
+    source_value: iyz 0.0008734 kg m^2
+    image_value: iyz -0.0008734 kg m^2
+    relative: 0.296415
+    scaled: 0.434178
+    scale: its largest entry
   - source_link: link3
     image_link: link3
     quantity: rotational inertia
     source_value: iyz -0.0003389 kg m^2
     image_value: iyz 0.0003389 kg m^2
-    relative: 0.2599424615573908
+    relative: 0.259942
     scaled: 0.416769
     scale: its largest entry
   - source_link: link5
@@ -220,7 +236,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.00032, -0.01604, 0.3165] m'
     image_value: '[-0.00032, 0.01604, 0.3165] m'
-    relative: 0.10121397008406828
+    relative: 0.101214
     scaled: 0.0570273
     scale: L
 - name: s_xz
@@ -234,15 +250,23 @@ rejected:
     momentum_angular: 0.0
     composite_inertia: 0.0
     gravity_torque: 0.0227
-    com: 0.0234
-    parameters: 0.592
+    com: 0.0572
+    parameters: 0.661
   diagnosis:
+  - source_link: link2
+    image_link: link2
+    quantity: rotational inertia
+    source_value: iyz 0.003172 kg m^2
+    image_value: iyz -0.003172 kg m^2
+    relative: 0.661091
+    scaled: 0.934534
+    scale: its largest entry
   - source_link: link4
     image_link: link4
     quantity: rotational inertia
     source_value: iyz 0.001762 kg m^2
     image_value: iyz -0.001762 kg m^2
-    relative: 0.5918753778143402
+    relative: 0.591875
     scaled: 0.946322
     scale: its largest entry
   - source_link: link6
@@ -250,15 +274,23 @@ rejected:
     quantity: CoM
     source_value: '[0.06469, 0.03278, -0.02141] m'
     image_value: '[0.06469, 0.03278, 0.02141] m'
-    relative: 0.5662645251859418
+    relative: 0.566265
     scaled: 0.0761273
     scale: L
+  - source_link: link1
+    image_link: link1
+    quantity: rotational inertia
+    source_value: iyz 0.0008734 kg m^2
+    image_value: iyz -0.0008734 kg m^2
+    relative: 0.296415
+    scaled: 0.434178
+    scale: its largest entry
   - source_link: link3
     image_link: link3
     quantity: rotational inertia
     source_value: iyz -0.0003389 kg m^2
     image_value: iyz 0.0003389 kg m^2
-    relative: 0.25994246155739076
+    relative: 0.259942
     scaled: 0.416769
     scale: its largest entry
   - source_link: link5
@@ -266,7 +298,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.00032, -0.01604, 0.3165] m'
     image_value: '[-0.00032, 0.01604, 0.3165] m'
-    relative: 0.10121397008406828
+    relative: 0.101214
     scaled: 0.0570273
     scale: L
 artifacts:

@@ -29,28 +29,28 @@ branches:
 body_classes:
 - links: [world]
   mass: 0.47247481
-  principal_moments: [0.0003786577603646004, 0.000415206750495651, 0.0005313754891397485]
+  principal_moments: [0.000378658, 0.000415207, 0.000531375]
 - links: [link01]
   mass: 0.67332551
-  principal_moments: [0.0007193079115368317, 0.0008393617215586214, 0.001283280366904547]
+  principal_moments: [0.000719308, 0.000839362, 0.00128328]
 - links: [link02]
   mass: 1.19132258
-  principal_moments: [0.0010046826887863405, 0.02431125517369491, 0.024661152137518738]
+  principal_moments: [0.00100468, 0.0243113, 0.0246612]
 - links: [link03]
   mass: 0.83940874
-  principal_moments: [0.0005584319847385675, 0.009387114176283283, 0.00954365383897814]
+  principal_moments: [0.000558432, 0.00938711, 0.00954365]
 - links: [link04]
   mass: 0.56404563
-  principal_moments: [0.000302654756848166, 0.0009405295884601545, 0.0009816556546916797]
+  principal_moments: [0.000302655, 0.00094053, 0.000981656]
 - links: [link05]
   mass: 0.38938492
-  principal_moments: [0.00016733219779236638, 0.0005473169661462473, 0.0005589608360613863]
+  principal_moments: [0.000167332, 0.000547317, 0.000558961]
 - links: [link06]
   mass: 0.81479462
-  principal_moments: [0.0005637438140246148, 0.001850406780843349, 0.0018684538070926344]
+  principal_moments: [0.000563744, 0.00185041, 0.00186845]
 - links: [gripperMover]
   mass: 0.27621302
-  principal_moments: [0.00017237761845259838, 0.00027088818778116594, 0.00035904419376623574]
+  principal_moments: [0.000172378, 0.000270888, 0.000359044]
 group:
   label: C2
   order: 2
@@ -116,7 +116,7 @@ group:
       quantity: CoM
       source_value: '[0.01321, -0.004767, 0.003805] m'
       image_value: '[0.01321, 0.004767, 0.003805] m'
-      relative: 0.6554075686284401
+      relative: 0.655408
       scaled: 0.0261222
       scale: L
       test: mass_matrix_js
@@ -126,7 +126,7 @@ group:
       quantity: CoM
       source_value: '[0.04367, -0.003647, -0.001702] m'
       image_value: '[0.04367, 0.003647, -0.001702] m'
-      relative: 0.16634987222762665
+      relative: 0.16635
       scaled: 0.0199866
       scale: L
     - source_link: link03
@@ -134,7 +134,7 @@ group:
       quantity: CoM
       source_value: '[0.1061, 0.005418, 0.03476] m'
       image_value: '[0.1061, -0.005418, 0.03476] m'
-      relative: 0.09694837396052411
+      relative: 0.0969484
       scaled: 0.0296899
       scale: L
     link_residuals:
@@ -182,7 +182,8 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14 (60% of its range); limit residual
+    0.6 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -212,7 +213,8 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14 (60% of its range); limit residual
+    0.6 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0452
     momentum_linear: 0.0
@@ -227,7 +229,7 @@ rejected:
     quantity: CoM
     source_value: '[0.01321, -0.004767, 0.003805] m'
     image_value: '[0.01321, 0.004767, 0.003805] m'
-    relative: 0.6554075686284399
+    relative: 0.655408
     scaled: 0.0261222
     scale: L
     test: mass_matrix_js
@@ -237,7 +239,7 @@ rejected:
     quantity: CoM
     source_value: '[0.04367, -0.003647, -0.001702] m'
     image_value: '[0.04367, 0.003647, -0.001702] m'
-    relative: 0.16634987222762654
+    relative: 0.16635
     scaled: 0.0199866
     scale: L
   - source_link: link03
@@ -245,7 +247,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1061, 0.005418, 0.03476] m'
     image_value: '[0.1061, -0.005418, 0.03476] m'
-    relative: 0.09694837396052423
+    relative: 0.0969484
     scaled: 0.0296899
     scale: L
 - name: s_xy

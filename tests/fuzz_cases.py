@@ -11,12 +11,20 @@ random attribute): then exit 0 or the error form, nothing else.
 Categories (issue 14): ``description`` (URDF edits, XML attacks, huge robots), ``xacro``
 (runaway evaluation), ``spec`` (YAML and NPZ edits, read by every command), ``data``
 (trajectories, datasets, configurations), ``output`` (hostile -o paths), ``options``
-(numeric options and usage errors).
+(numeric options and usage errors). Issue 21: ``codegen`` (hostile names in a hand-edited spec
+and a layout; the generated module is imported in a subprocess, which must create nothing, and
+the MorphoSymm YAML must hold exactly its keys), ``layout`` (sizes, depth, non-regular files,
+backtracking regexes), ``morphosymm`` (config numbers, labels), ``defaults`` (parents outside
+the config's folder, chains), ``input-output`` (``-o`` naming an input by path, symlink or hard
+link), ``signals`` (SIGTERM/SIGHUP sent to a real augment process while it writes: exit 128 + n,
+the folder as it was).
 """
 
 from __future__ import annotations
 
+import copy
 import io
+import os
 import random
 import re
 import zipfile
@@ -30,7 +38,8 @@ import yaml
 
 SPEC = "spec.symmetry.yaml"
 NPZ = "spec.symmetry.npz"
-CATEGORIES = ("description", "xacro", "spec", "data", "output", "options")
+CATEGORIES = ("description", "xacro", "spec", "data", "output", "options", "codegen", "layout", "morphosymm",
+              "defaults", "input-output", "signals")
 
 
 @dataclass
@@ -44,6 +53,9 @@ class Case:
     culprit: str | None = None  # must appear in the error line
     expect: str = "error"  # "error", "ok" or "either"
     setup: Callable[[Path], None] | None = None  # e.g. make a FIFO
+    after: Callable[[Path], list[str]] | None = None  # more checks on the folder after the run
+    signal: int | None = None  # run as a subprocess and send this signal while it writes
+    forbidden: str | None = None  # must not appear in the output (a file's content, say)
 
     def __str__(self) -> str:
         """The case as its id in the test report."""
@@ -79,6 +91,26 @@ def make_base(folder: Path, run) -> None:
         'iyy="0.01" iyz="0" izz="0.01"/></inertial></link>'
         '<joint name="j" type="revolute"><parent link="base"/><child link="leg"/>'
         '<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'))
+    joints = [j["name"] for j in yaml.safe_load((folder / SPEC).read_text())["joints"]]
+    (folder / LAYOUT).write_text(yaml.safe_dump(base_layout(joints), sort_keys=False))
+    code, _, err = run(["export", SPEC, "--to", "morphosymm", "-o", CONFIG], folder)
+    assert code == 0, err
+
+
+LAYOUT = "layout.yaml"
+CONFIG = "ms.yaml"
+EXPORT_RL = ["export", SPEC, "--to", "isaaclab", "--layout", LAYOUT, "-o", "out/robot_symmetry.py"]
+CHECK_CONFIG = ["check", "robot.urdf", "--spec", CONFIG]
+
+
+def base_layout(joints: list[str]) -> dict:
+    """A valid layout of the base robot: every kind of term."""
+    return {"joint_order": joints, "default_joint_pos": {".*knee": 0.0},
+            "groups": {"policy": [{"term": "lin", "rep": "R3"}, {"term": "ang", "rep": "R3_pseudo", "history": 2},
+                                  {"term": "q", "rep": "Q_js"}, {"term": "scan", "rep": "grid", "shape": [3, 5],
+                                                                 "axes": ["y", "x"]},
+                                  {"term": "phase", "rep": "invariant", "size": 2}]},
+            "actions": {"rep": "TqQ_js"}}
 
 
 # --------------------------------------------------------------------------- helpers
@@ -243,9 +275,9 @@ def _spec_commands() -> list[list[str]]:
         ["basis", SPEC, "--rep", "TqQ_js+R3"],
         ["export", SPEC, "--to", "morphosymm", "-o", "out/m.yaml"],
         ["augment", "data.npz", "-s", SPEC, "-o", "out/aug.npz"],
-        ["decompose", "traj.npz", "--symmetry", SPEC, "-o", "out/iso.npz"],
+        ["decompose", "traj.npz", "--spec", SPEC, "-o", "out/iso.npz"],
         ["show", SPEC, "-o", "out/pic.png", "--q", "neutral"],
-        ["check", "robot.urdf", "--expect", SPEC, "-o", "out/report.txt"],
+        ["check", "robot.urdf", "--spec", SPEC, "-o", "out/report.txt"],
     ]
 
 
@@ -342,7 +374,7 @@ def spec_cases(rng: random.Random, base: Path, n: int) -> list[Case]:
 def data_cases(rng: random.Random, n: int) -> list[Case]:
     """Trajectories (decompose), datasets (augment) and configurations (show --q)."""
     q = np.zeros((5, 6))
-    decompose = ["decompose", "traj.npz", "--symmetry", SPEC, "-o", "out/iso.npz"]
+    decompose = ["decompose", "traj.npz", "--spec", SPEC, "-o", "out/iso.npz"]
     augment = ["augment", "data.npz", "-s", SPEC, "-o", "out/aug.npz"]
     traj = {
         "strings": _npz({"q": _npy(np.array([["a"] * 6] * 5)), "v": _npy(q), "dt": _npy(np.array(0.01))}),
@@ -364,7 +396,7 @@ def data_cases(rng: random.Random, n: int) -> list[Case]:
         "zip-not-npy": b"PK\x03\x04" + bytes(100),
     }
     cases = [Case(name, "data", decompose, {"traj.npz": data}, "traj.npz") for name, data in traj.items()]
-    csv_argv = ["decompose", "traj.csv", "--symmetry", SPEC]
+    csv_argv = ["decompose", "traj.csv", "--spec", SPEC]
     header = ",".join([f"q_{i}" for i in range(6)] + [f"v_{i}" for i in range(6)] + ["t"])
     row = ",".join(["0.1"] * 12)
     csvs = {
@@ -419,10 +451,10 @@ def output_cases() -> list[Case]:
     writers = {
         "identify": ["identify", "robot.urdf", "--samples", "8", "-o"],
         "augment": ["augment", "data.npz", "-s", SPEC, "-o"],
-        "decompose": ["decompose", "traj.npz", "--symmetry", SPEC, "-o"],
+        "decompose": ["decompose", "traj.npz", "--spec", SPEC, "-o"],
         "export": ["export", SPEC, "--to", "morphosymm", "-o"],
         "show": ["show", SPEC, "--q", "neutral", "-o"],
-        "check": ["check", "robot.urdf", "--expect", SPEC, "-o"],
+        "check": ["check", "robot.urdf", "--spec", SPEC, "-o"],
     }
     suffix = {"identify": ".yaml", "augment": ".npz", "decompose": ".npz", "export": ".yaml",
               "show": ".png", "check": ".txt"}
@@ -464,14 +496,14 @@ def option_cases() -> list[Case]:
         Case("rep-2000-terms", "options", ["basis", SPEC, "--rep", "+".join(["R3"] * 2000)], {}, "representation"),
         Case("rep-unknown", "options", ["basis", SPEC, "--rep", "nonsense"], {}, "nonsense"),
         Case("rep-empty-term", "options", ["basis", SPEC, "--rep", "R3++R3"], {}, "R3++R3"),
-        Case("subgroup-unknown", "options", ["basis", SPEC, "--subgroup", "e,zz"], {}, "zz"),
+        Case("subgroup-unknown", "options", ["basis", SPEC, "--elements", "e,zz"], {}, "zz"),
         Case("elements-unknown", "options", [*augment, "--elements", "zz"], {}, "zz"),
         Case("field-no-equals", "options", [*augment, "--field", "abc"], {}, "abc"),
         Case("unknown-option", "options", ["identify", "robot.urdf", "--frobnicate"], {}, "--frobnicate"),
         Case("missing-argument", "options", ["identify"], {}, "identify"),
         Case("unknown-command", "options", ["frobnicate"], {}, "frobnicate"),
-        Case("check-tol-nan", "options", ["check", "robot.urdf", "--expect", SPEC, "--tol", "nan"], {}, "--tol"),
-        Case("check-format", "options", ["check", "robot.urdf", "--expect", SPEC, "--format", "xml"], {}, "--format"),
+        Case("check-tol-nan", "options", ["check", "robot.urdf", "--spec", SPEC, "--tol", "nan"], {}, "--tol"),
+        Case("check-format", "options", ["check", "robot.urdf", "--spec", SPEC, "--format", "xml"], {}, "--format"),
         Case("export-to", "options", ["export", SPEC, "--to", "nowhere"], {}, "--to"),
         Case("xacro-arg", "options", ["identify", "robot.urdf.xacro", "--xacro-arg", "novalue"], {}, "--xacro-arg"),
         Case("long-robot-name", "options", ["identify", "r" * 100_000], {}, "rrrr"),
@@ -480,9 +512,263 @@ def option_cases() -> list[Case]:
     return cases
 
 
+# --------------------------------------------------------------------------- issue 21 categories
+_PIECES = ('"""', "'''", '"', "'", "\\", "\\N", "\\N{", "\n", "\r\n", "\u00e9", "\u540d", "#", "{}", "\t", "*/")
+_PAYLOAD = "__import__('pathlib').Path('PWNED').touch()"
+_IMPORT_CHECK = (
+    "import importlib.util, os, sys\n"
+    "spec = importlib.util.spec_from_file_location('generated', sys.argv[1])\n"
+    "module = importlib.util.module_from_spec(spec); spec.loader.exec_module(module)\n"
+    "assert os.listdir('.') == [], os.listdir('.')\n"
+    "import numpy as np\n"
+    "group, (dim, _) = next(iter(module.LAYOUT.items()))\n"
+    "out, _ = module.compute_symmetric_states(None, obs={group: np.ones((2, dim))})\n"
+    "assert out[group].shape == (2 * len(module.ELEMENTS), dim) and os.listdir('.') == []\n"
+    "print(module.describe()[:0] + 'ok')\n"
+)
+
+
+def _hostile_name(rng: random.Random) -> str:
+    pieces = [rng.choice(_PIECES) for _ in range(rng.randint(1, 4))]
+    pieces.insert(rng.randint(0, len(pieces)), f"\n{_PAYLOAD}\n")
+    return "n" + "".join(pieces) + "z"
+
+
+def _imports_cleanly(module: str) -> Callable[[Path], list[str]]:
+    def after(folder: Path) -> list[str]:
+        import subprocess
+        import sys
+        import tempfile
+
+        with tempfile.TemporaryDirectory() as empty:
+            done = subprocess.run([sys.executable, "-c", _IMPORT_CHECK, str(folder / module)], cwd=empty,
+                                  capture_output=True, text=True, timeout=120)
+            ran = os.listdir(empty)
+        problems = [] if done.returncode == 0 and done.stdout.strip() == "ok" else [
+            f"the generated module does not import cleanly: {done.stderr[-300:]!r}"]
+        return problems + ([f"importing it created {ran}"] if ran else [])
+
+    return after
+
+
+def _yaml_keys(path: str, keys: list[str]) -> Callable[[Path], list[str]]:
+    def after(folder: Path) -> list[str]:
+        found = list(yaml.safe_load((folder / path).read_text()))
+        return [] if found == keys else [f"{path} holds keys {found[:20]}, not {keys}"]
+
+    return after
+
+
+def codegen_cases(rng: random.Random, base: Path, n: int) -> list[Case]:
+    """Hostile names in a hand-edited spec (robot.name) and a layout (terms, groups): nothing runs."""
+    spec = yaml.safe_load((base / SPEC).read_text())
+    layout = yaml.safe_load((base / LAYOUT).read_text())
+    config_keys = list(yaml.safe_load((base / CONFIG).read_text()))
+    cases = []
+    for k in range(n):
+        doc, lay = copy.deepcopy(spec), copy.deepcopy(layout)
+        doc["robot"]["name"] = _hostile_name(rng)
+        terms = lay["groups"].pop("policy")
+        for term in terms:
+            term["term"] = _hostile_name(rng)
+        lay["groups"][_hostile_name(rng)] = terms
+        files = {SPEC: yaml.safe_dump(doc, allow_unicode=True).encode(),
+                 LAYOUT: yaml.safe_dump(lay, allow_unicode=True).encode()}
+        cases.append(Case(f"isaaclab-{k}", "codegen", EXPORT_RL, files, expect="ok",
+                          after=_imports_cleanly("out/robot_symmetry.py")))
+        cases.append(Case(f"morphosymm-{k}", "codegen", ["export", SPEC, "--to", "morphosymm", "-o", "out/m.yaml"],
+                          {SPEC: files[SPEC]}, expect="ok", after=_yaml_keys("out/m.yaml", config_keys)))
+    return cases
+
+
+def _backtracking_pattern(rng: random.Random) -> str:
+    """A regex that makes a backtracking matcher take exponential or high-polynomial time."""
+    x = rng.choice(["l", "le", "[a-z]", r"\w", "."])
+    return rng.choice([f"({x}|{x})+$", f"({x}+)+!", f"({x}*)*!", "(.*)" * rng.randint(8, 30) + "!",
+                       f"(({x})+)+" + "!" * rng.randint(1, 3), f"(?:{x}|{x}{x})+#"])
+
+
+def layout_cases(rng: random.Random, base: Path, n: int) -> list[Case]:
+    """Layout sizes, nesting, non-regular files and regexes: exit 2 naming the layout, never a hang."""
+    layout = yaml.safe_load((base / LAYOUT).read_text())
+    joints = layout["joint_order"]
+
+    def edited(edit) -> bytes:
+        doc = copy.deepcopy(layout)
+        edit(doc)
+        return yaml.safe_dump(doc, sort_keys=False).encode()
+
+    def term(doc, k):
+        return doc["groups"]["policy"][k]
+
+    mutations = [
+        ("grid", lambda d: term(d, 3).update(shape=[rng.randint(65, 30000), rng.randint(65, 30000)])),
+        ("history", lambda d: term(d, 1).update(history=rng.choice([4097, 10**6, 10**9, 10**18, 10**40]))),
+        ("group-history", lambda d: d["groups"].update(policy={"history": rng.randint(4097, 10**12),
+                                                               "terms": d["groups"]["policy"]})),
+        ("invariant", lambda d: term(d, 4).update(size=rng.choice([4097, 2**31, 2**62, 10**30]))),
+        ("group-sum", lambda d: d["groups"]["policy"].extend(
+            {"term": f"big{k}", "rep": "invariant", "size": 4000} for k in range(2))),
+        ("joint-order", lambda d: d.update(joint_order=joints + [f"x{k}" for k in range(rng.randint(300, 20000))])),
+        ("groups", lambda d: d["groups"].update({f"g{k}": [{"term": "w", "rep": "R3"}]
+                                                 for k in range(rng.randint(65, 500))})),
+        ("terms", lambda d: d["groups"]["policy"].extend({"term": f"t{k}", "rep": "R3"}
+                                                         for k in range(rng.randint(257, 2000)))),
+        ("regex", lambda d: d.update(default_joint_pos={_backtracking_pattern(rng): 0.1})),
+        ("regex-backref", lambda d: d.update(default_joint_pos={r"(l)\1.*": 0.0})),
+    ]
+    cases = []
+    for k in range(n):
+        label, edit = mutations[k % len(mutations)]
+        cases.append(Case(f"{label}-{k}", "layout", EXPORT_RL, {LAYOUT: edited(edit)}, LAYOUT))
+    depth = rng.randint(2000, 20000)
+    cases += [
+        Case("deep-lists", "layout", EXPORT_RL, {LAYOUT: b"groups: " + b"[" * depth + b"]" * depth}, LAYOUT),
+        Case("deep-maps", "layout", EXPORT_RL, {LAYOUT: b"groups: " + b"{a: " * depth + b"1" + b"}" * depth}, LAYOUT),
+        Case("huge-int", "layout", EXPORT_RL, {LAYOUT: b"groups: {p: [{term: w, rep: R3, history: "
+                                               + b"9" * rng.randint(4400, 9000) + b"}]}"}, LAYOUT),
+        Case("2MB", "layout", EXPORT_RL, {LAYOUT: b"joint_order: [" + b"j, " * 700_000 + b"]"}, LAYOUT),
+        Case("fifo", "layout", EXPORT_RL, {}, LAYOUT, setup=_fifo(LAYOUT)),
+        Case("folder", "layout", EXPORT_RL, {}, LAYOUT, setup=_folder(LAYOUT)),
+        Case("valid", "layout", EXPORT_RL, {}, expect="ok", after=_imports_cleanly("out/robot_symmetry.py")),
+    ]
+    return cases
+
+
+def _bad_entry(rng: random.Random, dim: int, reflection: bool):
+    if reflection:
+        return rng.choice([0, 2, -2, 0.5, -0.999, float("nan"), float("inf"), 1e300, True, "1", None, [1]])
+    return rng.choice([float("nan"), float("inf"), -float("inf"), 1e300, 10**30, 2**63, -1, dim, dim + 7,
+                       round(rng.uniform(0, dim - 1), 1) + 0.05, True, "0", None, [0]])
+
+
+def morphosymm_cases(rng: random.Random, base: Path, n: int) -> list[Case]:
+    """Config numbers (NaN, 1e300, huge, fractions, wrong types) and labels: exit 2 naming the config."""
+    config = yaml.safe_load((base / CONFIG).read_text())
+    dim = len(config["permutation_TqQ_js"][0])
+    keys = ["permutation_Q_js", "reflection_Q_js", "permutation_TqQ_js", "reflection_TqQ_js"]
+    cases = []
+    for k in range(n):
+        doc = copy.deepcopy(config)
+        choice = k % 4
+        if choice < 2:
+            key = rng.choice(keys)
+            row = doc[key][0]
+            row[rng.randrange(len(row))] = _bad_entry(rng, dim, key.startswith("reflection"))
+            label = key
+        elif choice == 2:
+            doc["q_zero"][rng.randrange(len(doc["q_zero"]))] = rng.choice(
+                [float("nan"), float("inf"), -1e300, 10**40, "1e999*np.pi", "__import__('os')", [1], None])
+            label = "q_zero"
+        else:
+            doc["group_label"] = rng.choice([f"C{rng.randint(17, 10**6)}", "C" + "9" * rng.randint(30, 5000),
+                                             "C0", "C1", "D8", "K4" * 30, 7, None])
+            label = "group_label"
+        cases.append(Case(f"{label}-{k}", "morphosymm", CHECK_CONFIG, {CONFIG: yaml.safe_dump(doc).encode()}, CONFIG))
+    return cases
+
+
+def _linked(name: str, target: str, hard: bool = False) -> Callable[[Path], None]:
+    def setup(folder: Path) -> None:
+        (folder / name).unlink(missing_ok=True)
+        (folder / name).parent.mkdir(parents=True, exist_ok=True)
+        if hard:
+            os.link(folder / target, folder / name)
+        else:
+            (folder / name).symlink_to(os.path.relpath(folder / target, (folder / name).parent))
+
+    return setup
+
+
+def defaults_cases(rng: random.Random, base: Path, n: int) -> list[Case]:
+    """``defaults`` reaching outside the config's folder, and chains past the limits: exit 2, nothing echoed."""
+    config = yaml.safe_load((base / CONFIG).read_text())
+    secret = yaml.safe_dump({"group_label": "SECRET-CONTENT", "permutation_Q_js": "SECRET-CONTENT"}).encode()
+    cases = []
+    for k in range(n):
+        kind = k % 4
+        doc = copy.deepcopy(config)
+        files = {"outside/secret.yaml": secret}
+        setup = None
+        if kind == 0:
+            doc["defaults"] = ["../" * rng.randint(1, 4) + "outside/secret"]
+        elif kind == 1:
+            doc["defaults"] = [str(base.parent / "outside" / "secret"), "/etc/passwd"][rng.randint(0, 1):][:1]
+        elif kind == 2:
+            doc["defaults"] = [f"cfg{k}"]
+            setup = _linked(f"cfg/cfg{k}.yaml", "outside/secret.yaml")
+        else:  # a chain deeper than the limit, each file naming the next several times
+            depth, fan = rng.randint(9, 14), rng.randint(2, 12)
+            for level in range(depth):
+                files[f"cfg/c{level}.yaml"] = yaml.safe_dump({"defaults": [f"c{level + 1}"] * fan}).encode()
+            files[f"cfg/c{depth}.yaml"] = b"x: 1\n"
+            doc["defaults"] = ["c0"]
+        files[f"cfg/{CONFIG}"] = yaml.safe_dump(doc).encode()
+        case = Case(f"defaults-{kind}-{k}", "defaults", ["check", "robot.urdf", "--spec", f"cfg/{CONFIG}"],
+                    files, CONFIG, setup=setup)
+        case.forbidden = "SECRET"
+        cases.append(case)
+    return cases
+
+
+def input_output_cases(rng: random.Random, n: int) -> list[Case]:
+    """``-o`` naming one of the command's inputs: the same path, another spelling, a symlink or a hard link."""
+    commands = [
+        (["identify", "robot.urdf", "--samples", "8", "-o"], ["robot.urdf"]),
+        (["check", "robot.urdf", "--spec", SPEC, "-o"], ["robot.urdf", SPEC]),
+        (["augment", "data.npz", "-s", SPEC, "-o"], ["data.npz", NPZ]),
+        (["decompose", "traj.npz", "--spec", SPEC, "-o"], ["traj.npz", NPZ]),
+        (["decompose", "traj.npz", "--spec", SPEC, "--plot"], [SPEC]),
+        (["export", SPEC, "--to", "morphosymm", "-o"], [SPEC]),
+        (["export", SPEC, "--to", "isaaclab", "--layout", LAYOUT, "-o"], [LAYOUT]),
+        (["export", SPEC, "--to", "index-map", "--layout", LAYOUT, "-o"], [LAYOUT]),
+        (["show", SPEC, "--q", "neutral", "-o"], [SPEC]),
+    ]
+    suffix = {"augment": ".npz", "decompose": ".npz", "isaaclab": ".py", "index-map": ".json", "show": ".png",
+              "--plot": ".png", "identify": ".yaml", "morphosymm": ".yaml", "check": ".txt"}
+    cases = []
+    for k in range(n):
+        argv, inputs = commands[k % len(commands)]
+        target = rng.choice(inputs)
+        how = rng.choice(["same", "dot", "symlink", "hardlink"])
+        key = next((w for w in reversed(argv) if w in suffix), argv[0])
+        name = f"links/out{k}{suffix[key]}"
+        setup = None
+        if how == "same" and target.endswith(suffix[key]):
+            out = target
+        elif how == "dot" and target.endswith(suffix[key]):
+            out = f"./links/../{target}"
+        else:
+            out, setup = name, _linked(name, target, hard=how == "hardlink")
+        cases.append(Case(f"{argv[0]}-{how}-{k}", "input-output", [*argv, out], {}, "this command reads",
+                          setup=setup))
+    return cases
+
+
+def signal_cases(rng: random.Random) -> list[Case]:
+    """SIGTERM and SIGHUP sent to a real augment process while it writes its temporary file."""
+    import signal
+
+    rows = 30_000
+    data = io.BytesIO()
+    np.savez(data, q_js=np.random.default_rng(1).normal(size=(rows, 6)),
+             v_js=np.random.default_rng(2).normal(size=(rows, 6)))
+    cases = []
+    for signum in (signal.SIGTERM, signal.SIGHUP):
+        for k in range(2):
+            chunk = str(rng.choice([1, 2, 3]))
+            cases.append(Case(f"{signal.Signals(signum).name}-{k}", "signals",
+                              ["augment", "big.npz", "-s", SPEC, "-o", "big.aug.npz", "--chunk", chunk],
+                              {"big.npz": data.getvalue()}, signal=signum))
+    return cases
+
+
 def generate(base: Path, seed: int = 14, random_cases: int = 120) -> list[Case]:
     """Every case: the named ones of each category, plus ``random_cases`` seeded mutations."""
     rng = random.Random(seed)
     share = max(1, random_cases // 3)
+    hostile = random.Random(seed + 21)  # the issue 21 categories: their own stream, the others' unchanged
     return [*description_cases(rng, base, share), *xacro_cases(), *spec_cases(rng, base, share),
-            *data_cases(rng, random_cases - 2 * share), *output_cases(), *option_cases()]
+            *data_cases(rng, random_cases - 2 * share), *output_cases(), *option_cases(),
+            *codegen_cases(hostile, base, 4), *layout_cases(hostile, base, 20), *morphosymm_cases(hostile, base, 24),
+            *defaults_cases(hostile, base, 12), *input_output_cases(hostile, 18), *signal_cases(hostile)]

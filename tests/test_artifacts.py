@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import hashlib
 import io
-import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -20,14 +19,9 @@ from typer.testing import CliRunner
 import morphoid
 from morphoid.cli.app import app
 from morphoid.errors import MorphoidError
-from morphoid.io.artifacts import (
-    ARTIFACT_KEY,
-    ArtifactError,
-    artifact_arrays,
-    load_artifacts,
-    npz_bytes,
-    write_artifacts,
-)
+from morphoid.io.arrays import npz_bytes
+from morphoid.io.artifacts import ARTIFACT_KEY, ArtifactError, artifact_arrays, load_artifacts
+from morphoid.io.spec import save_spec
 
 DECOMPOSITION_TOL = 1e-10
 EXACT = 1e-12
@@ -39,7 +33,7 @@ WITH_NPZ = [p for p in SPECS if f"\n  {ARTIFACT_KEY}:" in p.read_text()]  # YAML
 @pytest.fixture()
 def solo_spec(tmp_path, solo12_group):
     yaml_path = tmp_path / "solo12.symmetry.yaml"
-    return write_artifacts(solo12_group, yaml_path), yaml_path
+    return save_spec(solo12_group, yaml_path), yaml_path
 
 
 def check_arrays(arrays: dict, atol: float = DECOMPOSITION_TOL) -> None:
@@ -58,7 +52,7 @@ def check_arrays(arrays: dict, atol: float = DECOMPOSITION_TOL) -> None:
         assert len(arrays[f"irreps_{name}"]) == len(dims) == len(arrays[f"descriptions_{name}"])
 
 
-def test_write_artifacts_puts_the_npz_beside_the_yaml(solo_spec):
+def test_save_puts_the_npz_beside_the_yaml(solo_spec):
     group, yaml_path = solo_spec
     npz_path = yaml_path.with_name("solo12.symmetry.npz")
     assert sorted(p.name for p in yaml_path.parent.iterdir()) == [npz_path.name, yaml_path.name]
@@ -98,7 +92,7 @@ def test_npz_arrays_load_without_pickle(solo_spec):
 def test_npz_bytes_are_reproducible(solo12_group, tmp_path):
     first = npz_bytes(artifact_arrays(solo12_group))
     assert first == npz_bytes(artifact_arrays(solo12_group))
-    again = write_artifacts(solo12_group, tmp_path / "again.yaml")
+    again = save_spec(solo12_group, tmp_path / "again.yaml")
     assert again.artifacts[ARTIFACT_KEY]["sha256"] == hashlib.sha256(first).hexdigest()
 
 
@@ -107,7 +101,7 @@ def test_round_trip_through_the_yaml_alone(solo_spec, tmp_path):
     group, yaml_path = solo_spec
     loaded = morphoid.SymmetryGroup.load(yaml_path)
     assert loaded.pinocchio_robot is None
-    rewritten = write_artifacts(loaded, tmp_path / "copy" / "solo12.symmetry.yaml")
+    rewritten = save_spec(loaded, tmp_path / "copy" / "solo12.symmetry.yaml")
     assert rewritten.artifacts[ARTIFACT_KEY]["sha256"] == group.artifacts[ARTIFACT_KEY]["sha256"]
 
 
@@ -137,45 +131,17 @@ def test_a_pickled_npz_is_refused_even_with_a_matching_hash(solo_spec):
         load_artifacts(yaml_path)
 
 
-def test_missing_npz_or_entry_is_a_clear_error(solo_spec, solo12_group, tmp_path):
+def test_missing_npz_or_entry_is_a_clear_error(solo_spec, tmp_path):
     _, yaml_path = solo_spec
+    bare = tmp_path / "bare.yaml"
+    doc = yaml.safe_load(yaml_path.read_text())
+    del doc["artifacts"]  # a YAML-only spec, as a Python save wrote before the NPZ came with it
+    bare.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ArtifactError, match=f"no artifacts.{ARTIFACT_KEY} entry"):
+        load_artifacts(bare)
     yaml_path.with_suffix(".npz").unlink()
     with pytest.raises(ArtifactError, match="cannot read the NPZ"):
         load_artifacts(yaml_path)
-    bare = tmp_path / "bare.yaml"
-    solo12_group.save(bare)
-    with pytest.raises(ArtifactError, match=f"no artifacts.{ARTIFACT_KEY} entry"):
-        load_artifacts(bare)
-
-
-def test_a_failed_yaml_write_leaves_no_temporary_files(solo12_group, tmp_path, monkeypatch):
-    import morphoid.io.artifacts as artifacts
-
-    write = artifacts.atomic_write
-
-    def refuse_yaml(path, data):
-        if path.suffix == ".yaml":
-            raise OSError("disk full")
-        write(path, data)
-
-    monkeypatch.setattr(artifacts, "atomic_write", refuse_yaml)
-    with pytest.raises(OSError):
-        write_artifacts(solo12_group, tmp_path / "s.yaml")
-    assert [p.name for p in tmp_path.iterdir()] == ["s.npz"]  # complete, never half-written
-    assert zipfile.is_zipfile(tmp_path / "s.npz")
-
-
-def test_an_invalid_spec_writes_neither_file(solo12_group, tmp_path, monkeypatch):
-    import morphoid.io.artifacts as artifacts
-    from morphoid.errors import SpecError
-
-    def invalid(group, path):
-        raise SpecError(f"{path}: invalid")
-
-    monkeypatch.setattr(artifacts, "spec_text", invalid)
-    with pytest.raises(SpecError):
-        write_artifacts(solo12_group, tmp_path / "s.yaml")
-    assert list(tmp_path.iterdir()) == []
 
 
 def test_identify_writes_the_npz(tmp_path):

@@ -140,7 +140,7 @@ def test_augmented_labels_are_what_pinocchio_computes(robot_group):
     feet = feet_frames(group, robot)
     n = 24
     data = labelled_dataset(robot, feet, n, seed=3)
-    out = augment(data, group, {**STATE, **LABELS})
+    out = augment(data, group, {**STATE, **LABELS}, elements="all")
     assert len(out["element"]) == group.order * n
     for k, element in enumerate(group.elements):
         augmented = block(out, k, n)
@@ -161,7 +161,7 @@ def test_histories_and_full_configurations_augment_like_single_frames(tmp_path):
     n, frames = 6, 5
     flat = labelled_dataset(robot, feet, n * frames, seed=5)
     history = {k: x.reshape(n, frames, *x.shape[1:]) for k, x in flat.items()}
-    out = augment(history, group, {**STATE, **LABELS})
+    out = augment(history, group, {**STATE, **LABELS}, elements="all")
     assert out["q_js"].shape == (group.order * n, frames, robot.nq_js)
     for k, element in enumerate(group.elements):
         augmented = {name: x.reshape(n * frames, *x.shape[2:]) for name, x in block(out, k, n).items()}
@@ -186,7 +186,7 @@ def test_orientations_conjugate_like_act_q(robot_group):
     rotations = np.array([pin.Quaternion(*np.roll(x, 1)).matrix() for x in xyzw])
     data = {"xyzw": xyzw, "wxyz": np.roll(xyzw, 1, axis=1), "matrix": rotations,
             "flat": rotations.reshape(-1, 9)}
-    out = augment(data, group, {"xyzw": "quat", "wxyz": "quat_wxyz", "matrix": "rotmat", "flat": "rotmat"})
+    out = augment(data, group, {"xyzw": "quat", "wxyz": "quat_wxyz", "matrix": "rotmat", "flat": "rotmat"}, elements="all")
     for k, element in enumerate(group.elements):
         got = block(out, k, len(qs))
         expected = np.array([pin.Quaternion(*np.roll(q[3:7], 1)).matrix()
@@ -238,7 +238,7 @@ def test_round_trip_recovers_the_data(robot_group):
     _, group, _ = robot_group
     n = 40
     arrays, fields = every_kind_of_field(group, n, np.random.default_rng(2))
-    out = augment(arrays, group, fields)
+    out = augment(arrays, group, fields, elements="all")
     np.testing.assert_array_equal(out["element"], np.repeat(np.arange(group.order), n))
     assert list(out["element_names"]) == group.names
     inverses = group.finite_group.inverses
@@ -273,7 +273,7 @@ def test_orbit_is_every_element_applied(solo12_group):
     x = np.random.default_rng(0).normal(size=(5, 3, rep.dim))
     result = orbit(x, rep)
     assert result.shape == (solo12_group.order, 5, 3, rep.dim)
-    out = augment({"feet_pos": x}, solo12_group)
+    out = augment({"feet_pos": x}, solo12_group, elements="all")
     np.testing.assert_allclose(result.reshape(-1, 3, rep.dim), out["feet_pos"], atol=1e-15)
     assert orbit(x[0, 0], rep).shape == (solo12_group.order, rep.dim)
     with pytest.raises(FieldError, match="must be 12 long"):
@@ -294,7 +294,7 @@ def test_dtypes(solo12_group):
 def test_nan_does_not_spread_under_signed_permutations(solo12_group):
     v = np.zeros((3, 12))
     v[1, 4] = np.nan
-    out = augment({"v_js": v}, solo12_group)
+    out = augment({"v_js": v}, solo12_group, elements="all")
     rep = solo12_group.rep("TqQ_js")
     for k in range(solo12_group.order):
         rows, cols = np.nonzero(np.isnan(out["v_js"][3 * k:3 * k + 3]))
@@ -363,10 +363,10 @@ def test_unknown_elements(solo12_group):
 def test_streamed_file_equals_the_in_memory_result(tmp_path, solo12_group):
     arrays, fields = every_kind_of_field(solo12_group, 37, np.random.default_rng(6))
     path = tmp_path / "out.npz"
-    plan = write_augmented(path, arrays, solo12_group, fields, chunk=5)
+    plan = write_augmented(path, arrays, solo12_group, fields, chunk=5, elements="all")
     assert plan.n_out == 8 * 37
     loaded = load_arrays(path)  # allow_pickle=False
-    expected = augment(arrays, solo12_group, fields)
+    expected = augment(arrays, solo12_group, fields, elements="all")
     assert sorted(loaded) == sorted(expected)
     for name, x in expected.items():
         assert loaded[name].dtype == x.dtype
@@ -399,7 +399,7 @@ def test_streaming_memory_is_bounded_by_the_chunk(tmp_path, solo12_group):
     arrays = {"v_js": np.random.default_rng(0).normal(size=(20000, 12)), "feet_pos": np.zeros((20000, 12))}
     tracemalloc.start()
     try:
-        plan = write_augmented(tmp_path / "big.npz", arrays, solo12_group, chunk=500)
+        plan = write_augmented(tmp_path / "big.npz", arrays, solo12_group, chunk=500, elements="all")
         _, peak = tracemalloc.get_traced_memory()
     finally:
         tracemalloc.stop()

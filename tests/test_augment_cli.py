@@ -40,7 +40,7 @@ def files(folder: Path) -> list[str]:
 def test_augment_keeps_gravity_by_default(dataset, tmp_path):
     # Solo12's group has order 8; four elements turn gravity (the up/down mirror and its products)
     out = tmp_path / "aug_gravity.npz"
-    result = runner.invoke(app, ["augment", str(dataset), "--symmetry", SOLO12, "--field", "base_quat=quat",
+    result = runner.invoke(app, ["augment", str(dataset), "--spec", SOLO12, "--field", "base_quat=quat",
                                  "--field", "energy=invariant", "-o", str(out)])
     assert result.exit_code == 0, result.output
     assert f"solo12: {N} samples x 4 elements = {4 * N} samples" in result.output
@@ -54,7 +54,7 @@ def test_augment_keeps_gravity_by_default(dataset, tmp_path):
 
 def test_augment_writes_every_element(dataset, tmp_path):
     out = tmp_path / "aug.npz"
-    result = runner.invoke(app, ["augment", str(dataset), "--symmetry", SOLO12, "--field", "base_quat=quat",
+    result = runner.invoke(app, ["augment", str(dataset), "--spec", SOLO12, "--field", "base_quat=quat",
                                  "--field", "energy=invariant", "--elements", "all", "-o", str(out)])
     assert result.exit_code == 0, result.output
     for text in (f"solo12: {N} samples x 8 elements = {8 * N} samples", "contact", "legs (default)",
@@ -130,13 +130,40 @@ def test_installed_entry_point_augments(dataset, tmp_path):
     script = Path(sys.executable).with_name("morphoid")
     exe = [str(script)] if script.exists() else [sys.executable, "-m", "morphoid.cli.app"]
     out = tmp_path / "aug.npz"
-    done = subprocess.run([*exe, "augment", str(dataset), "--symmetry", SOLO12, "--field", "base_quat=quat",
+    done = subprocess.run([*exe, "augment", str(dataset), "--spec", SOLO12, "--field", "base_quat=quat",
                            "--field", "energy=invariant", "--chunk", "3", "--elements", "all", "-o", str(out)],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert f"wrote {out}" in done.stdout
     assert load_arrays(out)["q_js"].shape == (8 * N, 12)
-    bad = subprocess.run([*exe, "augment", str(dataset), "--symmetry", SOLO12, "-o", str(tmp_path / "x.npz")],
+    bad = subprocess.run([*exe, "augment", str(dataset), "--spec", SOLO12, "-o", str(tmp_path / "x.npz")],
                          capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "Traceback" not in bad.stderr
     assert not (tmp_path / "x.npz").exists()
+
+
+def test_scalars_and_joint_names_pass_through(tmp_path):
+    """decompose's file (a scalar dt, joint_names) is augmented: metadata copied, joints mapped by name."""
+    group = SymmetryGroup.load(SOLO12)
+    names = [j[0] for j in group.robot.joints]
+    rng = np.random.default_rng(4)
+    q_js, v_js = rng.uniform(-1, 1, (6, 12)), rng.normal(size=(6, 12))
+    ordered, shuffled = tmp_path / "ordered.npz", tmp_path / "shuffled.npz"
+    np.savez(ordered, q_js=q_js, v_js=v_js)
+    perm = rng.permutation(12)
+    np.savez(shuffled, q_js=q_js[:, perm], v_js=v_js[:, perm], dt=np.array(0.002),
+             joint_names=np.array([names[i] for i in perm]))
+    outputs = {}
+    for path in (ordered, shuffled):
+        out = tmp_path / f"{path.stem}.aug.npz"
+        result = runner.invoke(app, ["augment", str(path), "-s", SOLO12, "-o", str(out)])
+        assert result.exit_code == 0, result.output
+        outputs[path.stem] = load_arrays(out)
+    assert float(outputs["shuffled"]["dt"]) == 0.002 and outputs["shuffled"]["dt"].shape == ()
+    assert outputs["shuffled"]["joint_names"].tolist() == names
+    for key in ("q_js", "v_js"):
+        np.testing.assert_array_equal(outputs["shuffled"][key], outputs["ordered"][key])
+    np.savez(shuffled, q_js=q_js, v_js=v_js, joint_names=np.array([*names[:-1], "tail"]))
+    result = runner.invoke(app, ["augment", str(shuffled), "-s", SOLO12, "-o", str(tmp_path / "bad.npz")])
+    assert result.exit_code == 2 and "tail" in result.output and len(result.output.strip().splitlines()) == 1
+    assert not (tmp_path / "bad.npz").exists()

@@ -141,9 +141,9 @@ def test_representations_are_homomorphisms(ball_robot, name):
 def test_spec_round_trip_keeps_the_ball_rotations(ball_robot, tmp_path):
     _, group, _, path = ball_robot
     out = tmp_path / "ball.symmetry.yaml"
-    from morphoid.io.artifacts import write_artifacts
+    from morphoid.io.spec import save_spec
 
-    write_artifacts(group, out)
+    save_spec(group, out)
     loaded = load_spec(out)
     for a, b in zip(group.elements, loaded.elements):
         assert a.action.balls.keys() == b.action.balls.keys()
@@ -188,7 +188,7 @@ def test_cli_identify_then_check_holds(ball_robot, tmp_path):
     result = runner.invoke(app, ["identify", str(path), "-o", str(spec)])
     assert result.exit_code == 0, result.output
     assert label in result.output
-    result = runner.invoke(app, ["check", str(path), "--expect", str(spec)])
+    result = runner.invoke(app, ["check", str(path), "--spec", str(spec)])
     assert result.exit_code == 0, result.output
     result = runner.invoke(app, ["export", str(spec), "--to", "morphosymm", "-o", str(tmp_path / "m.yaml")])
     # the library error (ExportError), one line with exit code 2 in-process as from the console script
@@ -270,9 +270,9 @@ def test_augment_mujoco_qpos_of_a_ball_robot(ball_robot, tmp_path):
     data = tmp_path / "mj.npz"
     np.savez(data, qpos=_w_first(qs, robot))
     spec = tmp_path / "spec.yaml"
-    from morphoid.io.artifacts import write_artifacts
+    from morphoid.io.spec import save_spec
 
-    write_artifacts(group, spec)
+    save_spec(group, spec)
     runner = CliRunner()
     result = runner.invoke(app, ["augment", str(data), "-s", str(spec), "--field", "qpos=R3+quat+Q_js",
                                  "--qpos-order", "mujoco", "-e", "all", "-o", str(tmp_path / "out.npz")])

@@ -54,8 +54,8 @@ def test_basis_table_shows_the_subspaces(specs):
 
 
 def test_basis_json_for_the_k4_subgroup(specs):
-    result = runner.invoke(app, ["basis", str(specs["solo12"]), "--json",
-                                 "--subgroup", "e,s_xz,s_yz,r180_z"])
+    result = runner.invoke(app, ["basis", str(specs["solo12"]), "--format", "json",
+                                 "--elements", "e,s_xz,s_yz,r180_z"])
     assert result.exit_code == 0, result.output
     doc = json.loads(result.stdout)
     assert doc["group"] == "C2xC2" and doc["order"] == 4 and doc["rep"] == "TqQ_js"
@@ -68,7 +68,7 @@ def test_basis_json_for_the_k4_subgroup(specs):
 
 @pytest.mark.parametrize("rep", ["Q_js", "legs*R3", "TqQ_js+TqQ_js+R3+R3_pseudo", "regular"])
 def test_basis_of_other_representations(specs, rep):
-    result = runner.invoke(app, ["basis", str(specs["solo12"]), "--rep", rep, "--json"])
+    result = runner.invoke(app, ["basis", str(specs["solo12"]), "--rep", rep, "--format", "json"])
     assert result.exit_code == 0, result.output
     doc = json.loads(result.stdout)
     assert sum(s["dim"] for s in doc["subspaces"]) == doc["dim"]
@@ -87,7 +87,7 @@ def test_basis_errors_are_one_line_and_exit_2(specs):
     with pytest.raises(UnknownRepresentation) as library:
         SymmetryGroup.load(specs["solo12"]).rep("torques")
     assert one_error_line(result) == f"morphoid: error: {library.value}"
-    result = runner.invoke(app, ["basis", str(specs["solo12"]), "--subgroup", "e,s_xz,s_yz"])
+    result = runner.invoke(app, ["basis", str(specs["solo12"]), "--elements", "e,s_xz,s_yz"])
     assert "add r180_z" in one_error_line(result)
 
 
@@ -98,7 +98,7 @@ def entry_point() -> list[str]:
 
 @pytest.mark.slow
 def test_installed_entry_point_maps_errors_to_exit_2(specs):
-    ok = subprocess.run([*entry_point(), "basis", str(specs["bolt"]), "--json"],
+    ok = subprocess.run([*entry_point(), "basis", str(specs["bolt"]), "--format", "json"],
                         capture_output=True, text=True, check=False)
     assert ok.returncode == 0, ok.stderr
     assert json.loads(ok.stdout)["subspaces"][1]["description"] == "left and right legs in anti-phase"
@@ -142,7 +142,7 @@ def generator_matrix(perm, reflection) -> np.ndarray:
 @pytest.mark.parametrize("robot", ["solo12", "bolt", "kinova", "double_pendulum_continuous"])
 def test_morphosymm_export_reproduces_the_joint_space_action(specs, robot, tmp_path):
     out = tmp_path / f"{robot}.yaml"
-    result = runner.invoke(app, ["export", str(specs[robot]), "--to", "morphosymm", "-o", str(out)])
+    result = runner.invoke(app, ["export", str(specs[robot]), "--to", "morphosymm", "-o", str(out), "-e", "all"])
     assert result.exit_code == 0, result.output
     config = yaml.safe_load(out.read_text())
     group = morphoid.SymmetryGroup.load(specs[robot])
@@ -190,7 +190,7 @@ def test_morphosymm_export_reproduces_the_joint_space_action(specs, robot, tmp_p
 
 def test_solo12_export_centres_the_hip_flexions_at_a_right_angle(specs, tmp_path):
     out = tmp_path / "solo.yaml"
-    runner.invoke(app, ["export", str(specs["solo12"]), "--to", "morphosymm", "-o", str(out)])
+    runner.invoke(app, ["export", str(specs["solo12"]), "--to", "morphosymm", "-o", str(out), "-e", "all"])
     config = yaml.safe_load(out.read_text())
     assert config["group_label"] == "DH2"
     hfe = np.array(config["q_zero"][7:])[1::3]

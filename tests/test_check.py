@@ -30,10 +30,10 @@ from morphoid.cli.app import app
 from morphoid.errors import SpecError, UsageError
 from morphoid.robot.bundled import bundled_robots
 from morphoid.robot.load import load_robot
+from morphoid.symmetry.comparison import FINGERPRINT_COMPONENTS, compare_pairs, quantity_relative
 from morphoid.symmetry.group import SymmetryGroup
 from morphoid.symmetry.identify import find_symmetries, identify
 from morphoid.symmetry.joint_action import JointAction
-from morphoid.symmetry.verify import FINGERPRINT_COMPONENTS, compare_pairs, quantity_relative
 
 ROOT = Path(__file__).resolve().parents[1]
 SPECS = ROOT / "robot_specs"
@@ -395,17 +395,17 @@ def invoke(*args, env=None):
 
 
 def test_cli_exit_codes(tmp_path):
-    ok = invoke("solo12", "--expect", SPECS / "solo12.symmetry.yaml")
+    ok = invoke("solo12", "--spec", SPECS / "solo12.symmetry.yaml")
     assert ok.exit_code == 0 and "holds" in ok.stdout and "1 hold, 0 broken" in ok.stdout
     bad = invoke(unmirrored_solo12(tmp_path / "solo12.urdf"), "--specs", SPECS)
     assert bad.exit_code == 1 and "BROKEN" in bad.stdout and "MORPHOID001" in bad.stdout
     assert "FR_UPPER_LEG" in bad.stdout
     for args, message in [
         (("solo12",), "nothing to check against"),
-        (("solo12", "--expect", SPECS / "solo12.symmetry.yaml", "--specs", SPECS), "alternatives"),
+        (("solo12", "--spec", SPECS / "solo12.symmetry.yaml", "--specs", SPECS), "alternatives"),
         (("solo12", "--min-order", 2, "--format", "xml"), "unknown format"),
         ((tmp_path / "none" / "*.urdf", "--min-order", 2), "no file matches"),
-        (("solo12", "--expect", tmp_path / "missing.yaml"), "no such spec file"),
+        (("solo12", "--spec", tmp_path / "missing.yaml"), "no such spec file"),
         (("solo12", "--specs", tmp_path / "nowhere"), "not a folder"),
     ]:
         result = invoke(*args)
@@ -573,7 +573,7 @@ def test_text_output_is_plain_when_piped_and_honours_force_color(tmp_path):
 def test_bad_spec_is_an_input_error(tmp_path):
     broken = tmp_path / "solo12.symmetry.yaml"
     broken.write_text("schema_version: 1\ngroup: {}\n")
-    result = invoke("solo12", "--expect", broken)
+    result = invoke("solo12", "--spec", broken)
     assert result.exit_code == 2 and str(broken) in result.stderr
     with pytest.raises(SpecError):
         check_robot("solo12", broken)
@@ -645,7 +645,7 @@ def test_every_format_is_a_library_call_the_cli_writes_unchanged(tmp_path):
     assert list(REPORTERS) == ["text", "json", "github", "sarif", "junit"]
     for fmt in REPORTERS:
         out = tmp_path / f"report.{fmt}"
-        cli = invoke(path, "--expect", expected, "--format", fmt, "-o", out, env={"GITHUB_ACTIONS": ""})
+        cli = invoke(path, "--spec", expected, "--format", fmt, "-o", out, env={"GITHUB_ACTIONS": ""})
         assert cli.exit_code == 1, (fmt, cli.stderr)
         assert out.read_text() == render(fmt, [result]), fmt
     assert "BROKEN solo" in render("text", [result]) and "\x1b[" not in render("text", [result])

@@ -12,7 +12,7 @@ samples, so fewer would not buy time).
 A mutation is *detected* when the check fails, and the perturbed link is *named* when a cause of
 an error finding has the perturbed quantity and names the link (for a joint: the joint or its child
 link); a flip, which changes the joint map, is named when an error finding names the joint. The
-spec keeps every component of every pair (``link_residuals``, ``verify.FINGERPRINT_COMPONENTS``),
+spec keeps every component of every pair (``link_residuals``, ``comparison.FINGERPRINT_COMPONENTS``),
 so an edit shows even under a larger recorded difference of the same pair: every mutation is
 detected and named at both levels.
 """

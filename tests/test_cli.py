@@ -46,7 +46,7 @@ def test_identify_default_output_name(tmp_path, monkeypatch):
 
 def test_identify_json_is_the_spec(tmp_path):
     out = tmp_path / "bolt.yaml"
-    result = runner.invoke(app, ["identify", "bolt", "--json", "-o", str(out)])
+    result = runner.invoke(app, ["identify", "bolt", "--format", "json", "-o", str(out)])
     assert result.exit_code == 0, result.output
     doc = json.loads(result.stdout)
     assert doc == yaml.safe_load(out.read_text())
@@ -125,3 +125,13 @@ def test_installed_entry_point_runs(tmp_path):
     assert "order 8" in done.stdout
     bad = subprocess.run([*exe, "identify", str(tmp_path / "missing.urdf")], capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "Traceback" not in bad.stderr
+
+
+def test_identify_format_json_prints_the_spec_and_writes_nothing(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, ["identify", "bolt", "--format", "json"])
+    assert result.exit_code == 0, result.output
+    doc = json.loads(result.stdout)
+    assert doc["group"]["label"] == "C2" and doc["schema_version"] == 1
+    assert list(tmp_path.iterdir()) == []  # "instead of the summary": no spec file unless -o is given
+    assert "no file is written unless -o" in " ".join(runner.invoke(app, ["identify", "-h"]).stdout.split())

@@ -1,4 +1,4 @@
-"""The CLI convention (issue 10): spellings, aliases, -h, --version, metavars, one error map.
+"""The CLI convention (issues 10, 20): one spelling each, -h, --version, metavars, one error map.
 
 Every command is run in-process with typer's CliRunner; one subprocess per case checks that the
 console script (``python -m morphoid``) gives the same exit code and error line.
@@ -25,7 +25,7 @@ from morphoid.cli.console import progress_bar
 from morphoid.cli.options import range_text
 from morphoid.errors import UsageError
 from morphoid.io.arrays import load_arrays
-from morphoid.symmetry.subgroup import element_names
+from morphoid.symmetry.element_selection import element_names
 
 runner = CliRunner()
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
@@ -86,33 +86,51 @@ def test_elements_help_names_both_keywords(command):
     assert re.search(r"\ball\b", option.help) and re.search(r"\bgravity\b", option.help), option.help
 
 
-def test_readme_says_which_command_keeps_which_old_spelling():
-    readme = " ".join((ROOT / "README.md").read_text().split())
-    sentence = readme[readme.index("The earlier spellings"):].split(". ")[0]
-    claimed = {}
-    for alias, commands in re.findall(r"`(--[a-z-]+)` on ((?:`[a-z]+`(?: and |, )?)+)", sentence):
-        claimed[alias] = sorted(re.findall(r"`([a-z]+)`", commands))
-    hidden = {}
-    for command in COMMANDS:
-        for param in _click_command(command).params:
-            if getattr(param, "hidden", False):
-                for alias in param.opts:
-                    hidden.setdefault(alias, []).append(command)
-    assert claimed == {alias: sorted(commands) for alias, commands in hidden.items()}, sentence
+OLD_SPELLINGS = (("augment", "--symmetry"), ("decompose", "--symmetry"), ("check", "--expect"),
+                 ("show", "--element"), ("basis", "--subgroup"), ("export", "--subgroup"),
+                 ("identify", "--json"), ("basis", "--json"), ("decompose", "--json"),
+                 ("decompose", "--q-key"), ("decompose", "--v-key"), ("decompose", "--tau-key"),
+                 ("decompose", "--t-key"), ("decompose", "--dt-key"))
 
 
-def test_hidden_aliases_are_not_in_help():
+@pytest.mark.parametrize(("command", "old"), OLD_SPELLINGS)
+def test_never_released_spellings_are_gone(command, old):
+    params = [opt for p in _click_command(command).params for opt in (*p.opts, *p.secondary_opts)]
+    assert old not in params
+    assert not [p.name for p in _click_command(command).params if getattr(p, "hidden", False)]
+    result = runner.invoke(app, [command, "x", old, "y"])
+    assert result.exit_code == 2 and f"No such option: {old}" in result.stderr, result.output
+
+
+def test_readme_names_no_old_spelling():
+    readme = (ROOT / "README.md").read_text()
+    assert "earlier spellings" not in readme
+    for old in ("--symmetry", "--expect ", "--element ", "--subgroup", "--json", "-key"):
+        assert old not in readme, old
+
+
+def test_help_shows_one_spelling_each():
     helps = {c: runner.invoke(app, [c, "--help"]).stdout for c in COMMANDS}
-    for command, alias in (("augment", "--symmetry"), ("decompose", "--symmetry"), ("check", "--expect "),
-                           ("show", "--element "), ("basis", "--subgroup"), ("export", "--subgroup")):
-        assert alias not in helps[command], command
     for command in ("augment", "decompose", "check"):
         assert "-s, --spec FILE" in helps[command]
-    for command in ("augment", "basis", "export", "show"):
-        assert "-e, --elements NAMES" in helps[command]
+    for command in ("augment", "basis", "decompose", "export", "show"):
+        assert "-e, --elements NAMES" in helps[command], command
+    for command in ("identify", "basis", "decompose", "check"):
+        assert "--format FORMAT" in helps[command], command
     for command in ("identify", "check", "show", "decompose"):
         for option in ("--xacro-arg NAME:=VALUE", "--package-dir DIR", "--fixed-base"):
             assert option in helps[command], (command, option)
+    assert "--q Q" in helps["show"] and "--q NAME" in helps["decompose"]
+
+
+@pytest.mark.parametrize("command", [["identify", "bolt"], ["basis", SOLO12], ["decompose", "walk.npz", "-s", SOLO12],
+                                     ["check", "bolt", "--min-order", "2"]])
+def test_an_unknown_format_is_refused_in_one_line(command, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, [*command, "--format", "yaml"])
+    assert result.exit_code == 2, result.output
+    assert result.stderr.startswith("morphoid: error: --format yaml: unknown format; valid formats: text, json")
+    assert result.stderr.count("\n") == 1 and list(tmp_path.iterdir()) == []
 
 
 def test_version_is_the_distribution_version():
@@ -121,18 +139,12 @@ def test_version_is_the_distribution_version():
     assert result.stdout == f"morphoid {importlib.metadata.version('morphoid')}\n"
 
 
-@pytest.mark.parametrize("spelling", [["--spec"], ["-s"], ["--symmetry"]])
+@pytest.mark.parametrize("spelling", [["--spec"], ["-s"]])
 def test_augment_spec_spellings_write_the_same_file(dataset, tmp_path, spelling):
     out = tmp_path / f"aug{spelling[0]}.npz"
     result = runner.invoke(app, ["augment", str(dataset), *spelling, SOLO12, "-e", "e,s_xz", "-o", str(out)])
     assert result.exit_code == 0, result.output
     assert load_arrays(out)["element"].tolist() == [0] * 8 + [3] * 8  # e, s_xz in the group's indexing
-
-
-def test_an_option_and_its_alias_together_are_refused(dataset, tmp_path):
-    result = runner.invoke(app, ["augment", str(dataset), "--spec", SOLO12, "--symmetry", SOLO12])
-    assert result.exit_code == 2
-    assert result.stderr == "morphoid: error: --spec and --symmetry are the same option; give it once\n"
 
 
 def test_augment_without_a_spec_is_one_line():
@@ -141,19 +153,19 @@ def test_augment_without_a_spec_is_one_line():
 
 
 @pytest.mark.parametrize("spelling", [["-e", "s_xz,r180_z"], ["--elements", "s_xz", "--elements", "r180_z"],
-                                      ["--subgroup", "s_xz,r180_z"], ["-e", "s_xz", "--subgroup", "r180_z"]])
+                                      ["-e", "s_xz", "--elements", "r180_z"]])
 def test_basis_elements_spellings(spelling):
-    result = runner.invoke(app, ["basis", SOLO12, *spelling, "--json"])
+    result = runner.invoke(app, ["basis", SOLO12, *spelling, "--format", "json"])
     assert result.exit_code == 2  # {e, s_xz, r180_z} is not closed: s_xz r180_z = s_yz
     assert "add s_yz" in result.stderr
-    closed = runner.invoke(app, ["basis", SOLO12, *[a.replace("r180_z", "s_yz,r180_z") for a in spelling], "--json"])
+    closed = runner.invoke(app, ["basis", SOLO12, *[a.replace("r180_z", "s_yz,r180_z") for a in spelling], "--format", "json"])
     assert closed.exit_code == 0, closed.output
     assert yaml.safe_load(closed.stdout)["elements"] == ["e", "s_xz", "s_yz", "r180_z"]
 
 
 def test_export_elements_and_subgroup_agree(tmp_path):
     written = []
-    for k, spelling in enumerate((["-e", "e,s_xz"], ["--subgroup", "e,s_xz"], ["--elements", "s_xz"])):
+    for k, spelling in enumerate((["-e", "e,s_xz"], ["--elements", "e", "--elements", "s_xz"], ["--elements", "s_xz"])):
         out = tmp_path / f"c2_{k}.yaml"
         result = runner.invoke(app, ["export", SOLO12, "--to", "morphosymm", *spelling, "-o", str(out)])
         assert result.exit_code == 0, result.output
@@ -198,7 +210,7 @@ EMPTY = "morphoid: error: the element selection {} names no element; give elemen
 @pytest.mark.parametrize(("command", "selection"), [
     (["basis", SOLO12, "-e"], ""),
     (["basis", SOLO12, "-e"], ","),
-    (["basis", SOLO12, "--subgroup"], " "),
+    (["basis", SOLO12, "--elements"], " "),
     (["export", SOLO12, "--to", "morphosymm", "-o", "x.yaml", "-e"], ""),
     (["show", SOLO12, "-o", "x.png", "-e"], ""),
     (["augment", "{data}", "-s", SOLO12, "-o", "x.npz", "-e"], ""),
@@ -315,7 +327,9 @@ def test_augment_reports_progress_block_by_block(dataset, tmp_path):
     calls = []
     plan = write_augmented(tmp_path / "out.npz", dict(np.load(dataset)), SymmetryGroup.load(SOLO12),
                            elements="all", chunk=3, progress=lambda done, total: calls.append((done, total)))
-    total = 2 * 8 * 8  # two arrays, 8 elements x 8 samples
-    assert plan.n_out == 64 and {t for _, t in calls} == {total}
+    total = 8 * 8  # output samples (8 elements x 8 samples), as the summary counts them, not rows x arrays
+    assert plan.n_out == total and {t for _, t in calls} == {total}
     done = [d for d, _ in calls]
-    assert done == sorted(done) and done[-1] == total and len(done) == 2 * 8 * 3  # blocks of 3, 3, 2 samples
+    # two arrays written in turn, each in blocks of 3, 3, 2 rows per element: half a sample per row
+    assert done == sorted(done) and done[-1] == total and len(done) == 2 * 8 * 3
+    assert done[8 * 3 - 1] == total // 2

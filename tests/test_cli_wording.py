@@ -43,7 +43,7 @@ def test_library_messages_name_parameters_and_the_cli_names_flags(tmp_path, monk
     cases = [
         (DataError, lambda: finite_rows(bad, "q", "f.npz", drop=False), "drop_nan=True", "--drop-nan"),
         (DataError, lambda: read_trajectory(tmp_path / "traj.npz", solo), "TrajectoryKeys(q=NAME)",
-         "--q-key NAME"),
+         "--q NAME"),
         (DescriptionError, lambda: read_description(_xacro(tmp_path, '<link name="$(arg side)"/>')),
          "xacro_args={'side': 'value'}", "--xacro-arg side:=value"),
         (DescriptionError, lambda: read_description(_xacro(tmp_path, '<xacro:include filename="$(find nopkg)/a.xacro"/>')),

@@ -87,9 +87,30 @@ def prepare(case: Case, base: Path, folder: Path) -> None:
         if data is None:
             path.unlink(missing_ok=True)
         else:
+            path.parent.mkdir(parents=True, exist_ok=True)
             path.write_bytes(data)
     if case.setup is not None:
         case.setup(folder)
+
+
+def run_signalled(argv: list[str], cwd: Path, signum: int) -> tuple[int, str, str]:
+    """Run ``morphoid ARGV`` as a process; send ``signum`` once its temporary output file exists."""
+    import subprocess
+    import time
+
+    child = subprocess.Popen([sys.executable, "-m", "morphoid", *argv], cwd=cwd, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + CASE_TIME_LIMIT
+    while not list(cwd.rglob(".*.tmp")) and child.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.005)
+    if child.poll() is None:
+        child.send_signal(signum)
+    try:
+        out, err = child.communicate(timeout=CASE_TIME_LIMIT)
+    except subprocess.TimeoutExpired as e:
+        child.kill()
+        raise TimeoutError(f"morphoid {' '.join(argv)[:200]} ran past {CASE_TIME_LIMIT} s after the signal") from e
+    return child.returncode, out, err
 
 
 def violations(case: Case, base: Path, folder: Path) -> list[str]:
@@ -97,10 +118,17 @@ def violations(case: Case, base: Path, folder: Path) -> list[str]:
     prepare(case, base, folder)
     before = snapshot(folder)
     try:
-        code, _, err = run(case.argv, folder)
+        if case.signal is not None:
+            code, _, err = run_signalled(case.argv, folder, case.signal)
+        else:
+            code, _, err = run(case.argv, folder)
     except TimeoutError as e:
         return [f"hang: {e}"]
     after = snapshot(folder)
+    if case.signal is not None:  # a signalled run: the shell's exit code for it, nothing left behind
+        changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+        problems = [] if code == 128 + case.signal else [f"exit {code}, not {128 + case.signal}: {err[:300]!r}"]
+        return problems + ([f"left the folder changed: {changed[:5]}"] if changed else [])
     lines = err.splitlines()
     problems = []
     error_form = (code == 2 and len(lines) == 1 and lines[0].startswith("morphoid: error: ")
@@ -119,6 +147,10 @@ def violations(case: Case, base: Path, folder: Path) -> list[str]:
         changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
         if changed:
             problems.append(f"left the folder changed: {changed[:5]}")
+    if case.forbidden is not None and case.forbidden in err:
+        problems.append(f"the output echoes {case.forbidden!r}")
+    if case.after is not None and not problems:
+        problems += case.after(folder)
     return problems
 
 

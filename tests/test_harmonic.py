@@ -305,7 +305,7 @@ def test_invariant_pronk_is_in_the_trivial_subspace(groups, name):
     q = _about_reference(group, displacement @ average.T)
     summary = decompose_trajectory(group, group.pinocchio_robot, q, velocity @ average.T, t=t).summary()
     if name == "solo12":
-        pronk = next(s for s in summary["subspaces"] if s["description"] == "all legs synchronized")
+        pronk = next(s for s in summary["subspaces"] if s["symmetry_pattern"] == "all legs synchronized")
     else:
         pronk = next(s for s in summary["subspaces"] if s["irrep"] == group.irreps[0].name)  # trivial first
         fixed = np.array([rep.act(g, displacement @ average.T) for g in everything])
@@ -444,7 +444,7 @@ def test_solo12_gaits_land_in_the_subspace_their_symmetry_predicts(groups, solo_
     summary = decompose_trajectory(group, group.pinocchio_robot, q, v, t=t).summary()
     best = max(summary["subspaces"], key=lambda s: s["kinetic_energy_share"])
     predicted = _predicted(group, {CARRIER[leg]: np.cos(2 * np.pi * d) for leg, d in zip(LEGS[1:], delays[1:])})
-    assert best["description"] == words == predicted
+    assert best["symmetry_pattern"] == words == predicted
     assert best["kinetic_energy_share"] >= SHARE_MIN
 
 
@@ -467,10 +467,10 @@ def test_solo12_gaits_copied_in_the_world_split_swing_and_lift(groups, solo_stan
         parts[axis] = _predicted(group, characters)
         t, q, v = _gait(solo_stance, delays, _foot(amplitude), mirrored=False)
         summary = decompose_trajectory(group, group.pinocchio_robot, q, v, t=t).summary()
-        assert max(summary["subspaces"], key=lambda s: s["kinetic_energy_share"])["description"] == parts[axis]
+        assert max(summary["subspaces"], key=lambda s: s["kinetic_energy_share"])["symmetry_pattern"] == parts[axis]
         assert max(s["kinetic_energy_share"] for s in summary["subspaces"]) >= SHARE_MIN
     t, q, v = _gait(solo_stance, delays, _foot((0.05, 0.0, 0.03)), mirrored=False)
-    shares = {s["description"]: s["kinetic_energy_share"] for s in
+    shares = {s["symmetry_pattern"]: s["kinetic_energy_share"] for s in
               decompose_trajectory(group, group.pinocchio_robot, q, v, t=t).summary()["subspaces"]}
     assert parts["swing"] != parts["lift"]
     assert shares[parts["swing"]] + shares[parts["lift"]] >= SHARE_MIN
@@ -582,11 +582,17 @@ def test_energy_plot_is_labelled_with_the_modes(groups, tmp_path):
     q, v = _random_full(robot, 3000, np.random.default_rng(11))
     analysis = decompose_trajectory(group, robot, q, v, dt=0.01)
     figure = energy_figure(analysis)
-    area, bars = figure.axes[:2]
-    legend = " ".join(text.get_text().replace("\n", " ") for text in area.get_legend().get_texts())
-    for description in analysis.descriptions:
-        assert description in legend
-    assert "floating base" in legend
+    rows, bars = figure.axes[:-1], figure.axes[-1]
+    assert len(rows) == len(analysis.subspaces) + 1  # one row per subspace, and the base
+    titles = [ax.get_title(loc="left") for ax in rows]
+    for k, description in enumerate(analysis.descriptions):
+        assert titles[k].startswith(f"{k}: ") and description[:40] in titles[k]
+    assert "floating base" in titles[-1]
+    assert all(ax.get_shared_x_axes().joined(rows[0], ax) for ax in rows)  # a common time axis
+    for k, ax in enumerate(rows[:-1]):  # absolute energy [J]: the binned means of KE_k, not shares
+        y = ax.lines[0].get_ydata()
+        assert abs(np.mean(y) - np.mean(analysis.kinetic_energy[:, k])) <= 1e-9 * np.mean(analysis.kinetic_energy[:, k])
     assert len(bars.patches) == len(analysis.subspaces) + 2  # subspaces, base, cross terms
+    assert "J·s" in bars.get_xlabel()
     path = write_energy_plot(analysis, tmp_path / "energy.png")
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -6,6 +6,7 @@ The pipeline is a stack: each layer may import only itself and the layers below 
     algebra                       robot-free group theory
     robot                         reading descriptions, the model, its kinematics
     symmetry                      identification (robot, algebra)
+    geometry                      link shapes checked under each symmetry (robot, symmetry)
     reps                          representations of the group (symmetry)
     io                            files of the core (algebra, robot, symmetry, reps)
     applications                  augment, harmonic, check, show, rl: the core and io, not each other
@@ -28,7 +29,7 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "morphoid"
 BASE = {"errors", "_numerics", "_version"}
-CORE = ("algebra", "robot", "symmetry", "reps")
+CORE = ("algebra", "robot", "symmetry", "geometry", "reps")
 APPLICATIONS = {"augmentation", "harmonic", "check", "show", "rl"}
 
 # layer -> the layers it may import (besides itself)
@@ -39,7 +40,8 @@ MAY_IMPORT: dict[str, set[str]] = {
     "algebra": BASE,
     "robot": BASE | {"algebra"},
     "symmetry": BASE | {"algebra", "robot"},
-    "reps": BASE | {"algebra", "robot", "symmetry"},
+    "geometry": BASE | {"algebra", "robot", "symmetry"},
+    "reps": BASE | {"algebra", "robot", "symmetry", "geometry"},
     "io": BASE | set(CORE),
     **{app: BASE | set(CORE) | {"io"} for app in APPLICATIONS},
     "cli": BASE | set(CORE) | {"io"} | APPLICATIONS | {"morphoid"},
@@ -47,13 +49,9 @@ MAY_IMPORT: dict[str, set[str]] = {
     "morphoid": BASE | set(CORE) | {"io"} | APPLICATIONS,
 }
 
-# (importer, imported): why this upward import is a documented convenience
-ALLOWED: dict[tuple[str, str], str] = {
-    ("morphoid.symmetry.group", "morphoid.reps.representations"):
-        "SymmetryGroup.rep(name) builds a representation (lazy import; type hint)",
-    ("morphoid.symmetry.group", "morphoid.io.spec"):
-        "SymmetryGroup.save/load read and write the spec (lazy imports)",
-}
+# (importer, imported): why this upward import is a documented convenience. None is left: the two
+# there were (SymmetryGroup.rep, .save/.load) are wired by the package facade (symmetry.group.provide).
+ALLOWED: dict[tuple[str, str], str] = {}
 
 
 def module_name(path: Path) -> str:
@@ -248,3 +246,20 @@ def test_the_readme_layout_names_every_module():
     packages = {layer(m) for m in MODULES if layer(m) in APPLICATIONS | set(CORE) | {"io"}}
     missing = sorted((modules | packages) - named)
     assert not missing, f"add {', '.join(missing)} to the README's Layout section (Development)"
+
+
+def test_every_subpackage_names_its_public_api():
+    """Each subpackage's ``__init__`` has an ``__all__``: its public modules (no underscore, every one),
+    or, for a subpackage that re-exports (``geometry``), the names it re-exports, each defined."""
+    for init in sorted(PACKAGE.glob("*/__init__.py")):
+        tree = ast.parse(init.read_text(), str(init))
+        names = [ast.literal_eval(node.value) for node in tree.body if isinstance(node, ast.Assign)
+                 and any(isinstance(t, ast.Name) and t.id == "__all__" for t in node.targets)]
+        assert len(names) == 1, f"{init.relative_to(PACKAGE.parent)}: one __all__ naming its public API"
+        public = sorted({p.stem for p in init.parent.glob("*.py") if not p.stem.startswith("_")}
+                        | {p.parent.name for p in init.parent.glob("*/__init__.py")})
+        imported = {a.asname or a.name for node in tree.body if isinstance(node, ast.ImportFrom) for a in node.names}
+        if set(names[0]) <= set(public):
+            assert sorted(names[0]) == public, f"{init.relative_to(PACKAGE.parent)}: __all__ = {public}"
+        else:
+            assert set(names[0]) <= imported, f"{init.relative_to(PACKAGE.parent)}: __all__ names what it imports"

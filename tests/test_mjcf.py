@@ -207,7 +207,7 @@ def test_check_github_points_at_the_mjcf_body_line(tmp_path):
     thigh = text.index('<body name="right_thigh"')
     heavy = text[thigh:].replace('mass="0.4"', 'mass="0.44"', 1)
     mjcf.write_text(text[:thigh] + heavy)
-    result = runner.invoke(app, ["check", str(mjcf), "--expect", str(spec), "--format", "github"],
+    result = runner.invoke(app, ["check", str(mjcf), "--spec", str(spec), "--format", "github"],
                            env={"GITHUB_ACTIONS": ""})
     assert result.exit_code == 1, result.output
     line = text[:thigh].count("\n") + 1
@@ -255,16 +255,11 @@ INVALID = {
                      'joint "j" (line 2): type "hinj" is not an MJCF joint type'),
     "zero axis": (_bad('<body name="leg"><joint name="j" axis="0 0 0"/><geom size="0.1"/></body>'),
                   'joint "j" (line 2): axis is zero'),
-    "two joints": (_bad('<body name="leg"><joint name="a"/><joint name="b" axis="1 0 0"/>'
-                        '<geom size="0.1"/></body>'),
-                   'body "leg" (line 2): has 2 joints ("a", "b")'),
     "inner free": (_bad('<body name="leg"><freejoint name="f"/><geom size="0.1"/></body>'),
                    'joint "f" (line 2): is a free joint in body "leg"'),
     "inertiafromgeom false": (_bad('<body name="leg"><joint name="j"/><geom size="0.1"/></body>',
                                    '<compiler inertiafromgeom="false"/>'),
                               'body "leg" (line 2): has no <inertial> while compiler'),
-    "unnamed body": (_bad('<body><geom size="0.1"/></body>'),
-                     "<body> (line 2): has no name; pinocchio names unnamed bodies"),
     "duplicate joint": (_bad('<body name="a"><joint name="j"/><geom size="0.1"/></body>\n'
                              '<body name="b"><joint name="j"/><geom size="0.1"/></body>'),
                         'joint "j" (line 3): has the name of the joint at line 2'),
@@ -289,10 +284,10 @@ def test_invalid_mjcf_is_one_line_naming_file_and_element(tmp_path, case):
 
 
 def test_unsupported_features_are_their_own_class(tmp_path):
-    path = tmp_path / "two_joints.xml"
-    path.write_text(_bad('<body name="leg"><joint name="a"/><joint name="b" axis="1 0 0"/>'
-                         '<geom size="0.1"/></body>'))
-    with pytest.raises(UnsupportedDescription):
+    path = tmp_path / "attach.xml"
+    path.write_text(_bad('<body name="leg"><joint name="a"/><geom size="0.1"/>'
+                         '<attach model="arm" body="hand" prefix="r_"/></body>'))
+    with pytest.raises(UnsupportedDescription, match=r"<attach> \(line 2\): is not supported"):
         load_robot(path)
 
 

@@ -181,7 +181,7 @@ def export(spec: Path, out: Path, *extra: str):
 def test_round_trip_export_then_audit_holds(name, tmp_path):
     out = tmp_path / f"{name}.yaml"
     export(SPECS / f"{name}.symmetry.yaml", out)
-    result = runner.invoke(app, ["check", name, "--expect", str(out)])
+    result = runner.invoke(app, ["check", name, "--spec", str(out)])
     assert result.exit_code == 0, result.output
     assert "1 hold, 0 broken" in result.output
 
@@ -195,7 +195,7 @@ def test_a_wrong_sign_names_the_joint_and_the_corrected_entries(tmp_path):
     config["reflection_TqQ_js"][1][joint] *= -1  # generator 2 of K4: s_yz
     config["reflection_Q_js"][1][joint] *= -1
     out.write_text(yaml.safe_dump(config))
-    result = runner.invoke(app, ["check", "anymal", "--expect", str(out)])
+    result = runner.invoke(app, ["check", "anymal", "--spec", str(out)])
     assert result.exit_code == 1, result.output
     text = " ".join(result.output.split())
     assert "s_yz (generator 2 of K4) does not hold" in text
@@ -210,7 +210,7 @@ def test_entries_in_morphoid_order_are_caught(tmp_path):
     for key in ("permutation_Q_js", "reflection_Q_js", "permutation_TqQ_js", "reflection_TqQ_js"):
         config[key] = config[key][::-1]
     out.write_text(yaml.safe_dump(config))
-    result = runner.invoke(app, ["check", "anymal", "--expect", str(out)])
+    result = runner.invoke(app, ["check", "anymal", "--spec", str(out)])
     assert result.exit_code == 1, result.output
     assert "joints paired wrongly" in result.output
 
@@ -246,7 +246,7 @@ def test_wheeled_biped_config_keeping_the_wheel_sign_is_corrected(tmp_path):
     }
     path = tmp_path / "wheeled_biped.yaml"
     path.write_text(yaml.safe_dump(config))
-    result = runner.invoke(app, ["check", str(urdf), "--expect", str(path)])
+    result = runner.invoke(app, ["check", str(urdf), "--spec", str(path)])
     assert result.exit_code == 1, result.output
     text = " ".join(result.output.split())
     assert "joints with the wrong sign: left_wheel, right_wheel" in text
@@ -256,14 +256,14 @@ def test_wheeled_biped_config_keeping_the_wheel_sign_is_corrected(tmp_path):
     config["reflection_TqQ_js"] = [[1, 1, -1, 1, 1, -1]]
     config["reflection_Q_js"] = [[1, 1, 1, -1, 1, 1, 1, -1]]
     path.write_text(yaml.safe_dump(config))
-    result = runner.invoke(app, ["check", str(urdf), "--expect", str(path)])
+    result = runner.invoke(app, ["check", str(urdf), "--spec", str(path)])
     assert result.exit_code == 0, result.output
 
 
 @pytest.mark.parametrize("edit, message", slow_after([
     (lambda c: c.update(group_label="D8"), "group_label D8: not a group MorphoSymm builds"),
     (lambda c: c.update(permutation_TqQ_js=[[0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]]), "not a permutation"),
-    (lambda c: c["reflection_TqQ_js"][0].__setitem__(0, 2), "entries must be 1 or -1"),
+    (lambda c: c["reflection_TqQ_js"][0].__setitem__(0, 2), "reflection_TqQ_js[0][0]: 2 is not 1 or -1"),
     (lambda c: c.update(q_zero=[0.0] * 5), "q_zero: expected 7 + 12 entries"),
     (lambda c: c["q_zero"].__setitem__(8, "__import__('os')"), "q_zero[8]"),
     (lambda c: c.update(permutation_Q_js=[[1, 2]]), "permutation_Q_js[0]: expected 12 numbers"),
@@ -276,7 +276,7 @@ def test_bad_configs_are_one_line_exit_2(edit, message, tmp_path):
         config[key] = config[key][:1]
     edit(config)
     out.write_text(yaml.safe_dump(config))
-    result = runner.invoke(app, ["check", "solo12", "--expect", str(out)])
+    result = runner.invoke(app, ["check", "solo12", "--spec", str(out)])
     assert result.exit_code == 2, result.output
     assert message in result.output and "Traceback" not in result.output
 
@@ -292,10 +292,10 @@ def test_subgroup_options_pick_what_is_exported(tmp_path):
     out = tmp_path / "solo.yaml"
     config = export(SPECS / "solo12.symmetry.yaml", out, "--elements", "gravity")
     assert config["group_label"] == "K4" and config["morphoid_generators"] == ["s_xz", "s_yz"]
-    config = export(SPECS / "solo12.symmetry.yaml", out, "--subgroup", "e,s_xz", "--name", "solo_c2")
+    config = export(SPECS / "solo12.symmetry.yaml", out, "--elements", "e,s_xz", "--name", "solo_c2")
     assert config["group_label"] == "C2" and config["name"] == "solo_c2"
     result = runner.invoke(app, ["export", str(_a1_limits_ignored(tmp_path)), "--to", "morphosymm",
-                                 "-o", str(out), "--subgroup", "e,s_xz,r180_y,i"])
+                                 "-o", str(out), "--elements", "e,s_xz,r180_y,i"])
     # the library error (ExportError), one line with exit code 2 in-process as from the console script
     assert result.exit_code == 2 and result.stderr.count("\n") == 1
     assert "the largest it can is C2: --elements e,s_xz" in result.stderr
@@ -303,7 +303,7 @@ def test_subgroup_options_pick_what_is_exported(tmp_path):
 
 def test_export_notes_what_was_left_out_and_refuses_without_joints(tmp_path):
     result = runner.invoke(app, ["export", str(_a1_limits_ignored(tmp_path)), "--to", "morphosymm",
-                                 "-o", str(tmp_path / "a1.yaml")])
+                                 "-o", str(tmp_path / "a1.yaml"), "-e", "all"])
     assert result.exit_code == 0
     assert "left out r180_y, i" in " ".join(result.output.split())
     assert "Left out" in (tmp_path / "a1.yaml").read_text()
@@ -330,13 +330,14 @@ def test_refusal_is_one_line_and_exit_2_from_the_command_line(tmp_path):
 @pytest.mark.parametrize("name", slow_after(["solo12", "anymal", "bolt", "kinova"]))
 def test_npz_offsets_and_q_zero_agree_to_the_digit(name, tmp_path):
     """offset_Q_js[g] = (I - rep_Q_js[g]) q_zero exactly, not modulo 2 pi (Solo's hind hips)."""
-    from morphoid.io.artifacts import load_artifacts, write_artifacts
+    from morphoid.io.artifacts import load_artifacts
+    from morphoid.io.spec import save_spec
 
     group = morphoid.SymmetryGroup.load(SPECS / f"{name}.symmetry.yaml")
     spec = tmp_path / f"{name}.symmetry.yaml"
-    write_artifacts(group, spec)
+    save_spec(group, spec)
     arrays = load_artifacts(spec)
-    config = export(spec, tmp_path / "config.yaml")
+    config = export(spec, tmp_path / "config.yaml", "-e", "all")  # q_zero of the whole group
     q_zero = np.array(config["q_zero"][7:])
     revolute = arrays["periodic_Q_js"] | ~np.array([k == "continuous" for _, k, nq, _ in group.robot.joints
                                                     for _ in range(nq)])
@@ -353,7 +354,7 @@ def test_a_label_larger_than_the_robot_group_cannot_hold(tmp_path):
     for key in ("permutation_Q_js", "reflection_Q_js", "permutation_TqQ_js", "reflection_TqQ_js"):
         config[key] = [config[key][0], list(range(6)) if key.startswith("perm") else [1] * 6]
     out.write_text(yaml.safe_dump(config))
-    result = runner.invoke(app, ["check", "bolt", "--expect", str(out)])
+    result = runner.invoke(app, ["check", "bolt", "--spec", str(out)])
     assert result.exit_code == 1, result.output
     text = " ".join(result.output.split())
     assert "s_yz (generator 2 of K4) does not hold" in text and "K4 cannot hold" in text

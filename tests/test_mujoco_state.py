@@ -93,7 +93,7 @@ def test_decompose_qpos_order_mujoco_gives_the_pinocchio_energies(robot, tmp_pat
     np.savez(tmp_path / "pin.npz", q=qs, v=vs, tau=taus, dt=0.01)
     np.savez(tmp_path / "mj.npz", q=qpos, v=qvel, tau=qfrc, dt=0.01)
     source = robot.source
-    runs = [runner.invoke(app, ["decompose", str(tmp_path / name), "--robot", source, "--json",
+    runs = [runner.invoke(app, ["decompose", str(tmp_path / name), "--robot", source, "--format", "json",
                                 *extra])
             for name, extra in (("pin.npz", []), ("mj.npz", ["--qpos-order", "mujoco"]))]
     assert all(r.exit_code == 0 for r in runs), [r.output for r in runs]

@@ -29,11 +29,13 @@ from morphoid.augmentation import augment, field_representation
 from morphoid.io.spec import to_document
 from morphoid.reps.representations import UnknownRepresentation
 from morphoid.robot.load import load_robot
+from morphoid.robot.model import JointInfo
+from morphoid.symmetry.acceptance import TESTS
+from morphoid.symmetry.comparison import FINGERPRINT_COMPONENTS
 from morphoid.symmetry.elements import SymmetryElement
-from morphoid.symmetry.group import RobotInfo, SymmetryGroup
+from morphoid.symmetry.group import Discrepancy, RobotInfo, SymmetryGroup, Verification
 from morphoid.symmetry.identify import identify
 from morphoid.symmetry.joint_action import JointAction
-from morphoid.symmetry.verify import FINGERPRINT_COMPONENTS, TESTS, Discrepancy, Verification
 
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
 COST_ATOL = 1e-9
@@ -185,7 +187,7 @@ def random_groups(draw) -> SymmetryGroup:
                         draw(st.sampled_from(["exact", "approximate", "broken"])), verification())
         for i, (R, p, s, o) in enumerate(maps))
     info = RobotInfo(name=draw(names), source=draw(names), sha256="", base=draw(st.sampled_from(["floating", "fixed"])),
-                     joints=tuple((joint_names[i], types[i], *JOINT_TYPES[types[i]]) for i in range(n)),
+                     joints=tuple(JointInfo(joint_names[i], types[i], *JOINT_TYPES[types[i]]) for i in range(n)),
                      length_scale=draw(positive), mass=draw(positive), format=draw(st.sampled_from(["urdf", "mjcf"])))
     cayley = np.array([[a ^ b for b in range(order)] for a in range(order)])
     return SymmetryGroup(
@@ -205,10 +207,10 @@ def _exact_fields(group: SymmetryGroup):
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(group=random_groups())
 def test_random_groups_survive_the_yaml_round_trip(group):
-    """save then load (the user's path: YAML text, schema, consistency and group-law checks)."""
+    """save then load (the user's path: YAML and NPZ, schema, consistency, NPZ and group-law checks)."""
     with tempfile.TemporaryDirectory() as folder:
         loaded = SymmetryGroup.load(group.save(Path(folder) / "random.symmetry.yaml"))
-    assert to_document(loaded) == to_document(group)
+    assert to_document(loaded) == {**to_document(group), "artifacts": loaded.artifacts}
     assert _exact_fields(loaded) == _exact_fields(group)
 
 

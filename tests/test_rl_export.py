@@ -144,6 +144,28 @@ def test_anymal_issue_layout_equals_the_hand_written_maps(tmp_path):
     np.testing.assert_array_equal(actions[front_back], hand_front_back_joints(a))
 
 
+def test_isaaclab_block_order_stacks_original_left_right_front_back_diagonal(tmp_path):
+    """Isaac Lab's hand-written functions index blocks by position: 0 original, 1 left-right,
+    2 front-back, 3 diagonal. Oracle: the hand-written maps, at those positions."""
+    module = exported(tmp_path, SPECS / "anymal.symmetry.yaml", ISSUE_LAYOUT, "--block-order", "isaaclab")
+    assert module.ELEMENTS == ("e", "s_xz", "s_yz", "r180_z")
+    assert [d.split(":")[0] for d in module.ELEMENT_DESCRIPTIONS] == list(module.ELEMENTS)
+    x = np.random.default_rng(1).standard_normal((16, 235))
+    out = blocks(module, x)
+    np.testing.assert_array_equal(out[0], x)
+    np.testing.assert_array_equal(out[1], hand_obs(x, "left_right"))
+    np.testing.assert_array_equal(out[2], hand_obs(x, "front_back"))
+    np.testing.assert_array_equal(out[3], hand_obs(hand_obs(x, "left_right"), "front_back"))
+    _, actions = module.compute_symmetric_states(None, actions=x[:, :12])
+    np.testing.assert_array_equal(actions.reshape(4, 16, 12)[1], hand_left_right_joints(x[:, :12]))
+    result, out = export(tmp_path, SPECS / "anymal.symmetry.yaml", ISSUE_LAYOUT, "--block-order", "isaaclab",
+                         to="index-map")
+    document = json.loads(out.read_text())
+    assert [e["name"] for e in document["elements"]] == ["e", "s_xz", "s_yz", "r180_z"]
+    assert refusal(tmp_path, SPECS / "anymal.symmetry.yaml", ISSUE_LAYOUT, "--block-order", "nope").endswith(
+        "expected one of spec, isaaclab")
+
+
 def test_header_names_spec_elements_and_layout(tmp_path):
     spec = SPECS / "anymal.symmetry.yaml"
     result, out = export(tmp_path, spec, ISSUE_LAYOUT)
@@ -151,10 +173,13 @@ def test_header_names_spec_elements_and_layout(tmp_path):
     import hashlib
 
     header = ast.get_docstring(ast.parse(text))
-    assert hashlib.sha256(spec.read_bytes()).hexdigest() in header
-    assert hashlib.sha256((tmp_path / "layout.yaml").read_bytes()).hexdigest() in header
-    for name in ("s_yz: reflection through the yz-plane", "48:235 height_scan grid 11x17", "RslRlSymmetryCfg"):
-        assert name in header
+    assert "RslRlSymmetryCfg" in header and "describe()" in header  # names only in data (test_generated_code)
+    module = load_module(out)
+    assert module.SOURCE["spec_sha256"] == hashlib.sha256(spec.read_bytes()).hexdigest()
+    assert module.SOURCE["layout_sha256"] == hashlib.sha256((tmp_path / "layout.yaml").read_bytes()).hexdigest()
+    summary = module.describe()
+    for name in ("s_yz: reflection through the yz-plane", "48:235 height_scan grid 11x17", module.SOURCE["spec_sha256"]):
+        assert name in summary
     top_imports = [n for n in ast.parse(text).body if isinstance(n, (ast.Import, ast.ImportFrom))]
     assert [alias.name for n in top_imports for alias in n.names] == ["numpy"]  # no torch at module level
 
@@ -384,22 +409,15 @@ def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
     for is_critic in (False, True):
         older, _ = module.compute_symmetric_states(obs=x, actions=None, env=None, is_critic=is_critic)
         np.testing.assert_array_equal(older, mapped["policy"])
-    with pytest.raises(ValueError, match="'privileged' is not in the layout"):
-        module.compute_symmetric_states(None, obs={"privileged": x})
+    # a group the layout lacks is repeated unmirrored, as Isaac Lab's own functions do, and said once
+    with pytest.warns(UserWarning, match="'privileged' is not in the layout.*repeated unmirrored") as said:
+        passed, _ = module.compute_symmetric_states(None, obs={"policy": x, "privileged": x[:, :7]})
+        module.compute_symmetric_states(None, obs={"privileged": x[:, :7]})
+    assert len([w for w in said if "'privileged'" in str(w.message)]) == 1  # once, whatever else warned
+    np.testing.assert_array_equal(passed["privileged"], np.tile(x[:, :7], (4, 1)))
+    np.testing.assert_array_equal(passed["policy"], mapped["policy"])
     with pytest.raises(ValueError, match=r"shape \(N, 235\)"):
         module.compute_symmetric_states(None, obs=x[:, :200])
-
-    class Robot:
-        joint_names = ["LF_HAA", "LF_HFE", "LF_KFE", "LH_HAA", "LH_HFE", "LH_KFE",
-                       "RF_HAA", "RF_HFE", "RF_KFE", "RH_HAA", "RH_HFE", "RH_KFE"]  # depth first
-
-    class Env:
-        scene = {"robot": Robot()}
-
-    env = Env()
-    for _ in range(2):  # and again on the next call
-        with pytest.raises(ValueError, match="joint order"):
-            module.compute_symmetric_states(env, obs=x)
 
     class Manager:
         active_terms = {"policy": [t for t, _ in module.OBS_TERMS["policy"]][:-1]}
@@ -409,16 +427,61 @@ def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
         scene = {"robot": type("R", (), {"joint_names": list(module.JOINT_ORDER)})()}
         observation_manager = Manager()
 
-    with pytest.raises(ValueError, match="height_scan"):
-        module.compute_symmetric_states(FlatEnv(), obs=x)
+    for _ in range(2):  # a term the layout has not: refused, and again on the next call
+        with pytest.raises(ValueError, match="height_scan"):
+            module.compute_symmetric_states(FlatEnv(), obs=x)
     Manager.active_terms = {"policy": [t for t, _ in module.OBS_TERMS["policy"]], "critic": ["other"]}
     Manager.group_obs_term_dim = {"policy": [(s,) for _, s in module.OBS_TERMS["policy"]], "critic": [(5,)]}
     checked, _ = module.compute_symmetric_states(FlatEnv(), obs=x)  # the critic group is not in the layout
     np.testing.assert_array_equal(checked, mapped["policy"])
-    with pytest.raises(ValueError, match="'critic' is not in the layout"):  # the env has a critic group of its own
-        module.compute_symmetric_states(FlatEnv(), obs=x, obs_type="critic")
-    with pytest.raises(ValueError, match="'critic' is not in the layout"):  # is_critic=True is that group
-        module.compute_symmetric_states(obs=x, env=FlatEnv(), is_critic=True)
+    with pytest.warns(UserWarning, match="'critic' is not in the layout"):  # the env has a critic of its own
+        critic, _ = module.compute_symmetric_states(FlatEnv(), obs=x[:, :5], obs_type="critic")
+    np.testing.assert_array_equal(critic, np.tile(x[:, :5], (4, 1)))
+
+    class Robot:
+        joint_names = ["LF_HAA", "LF_HFE", "LF_KFE", "LH_HAA", "LH_HFE", "LH_KFE"]  # half the robot
+
+    class Env:
+        scene = {"robot": Robot()}
+
+    for _ in range(2):
+        with pytest.raises(ValueError, match=r"missing: \['RF_HAA'"):
+            module.compute_symmetric_states(Env(), obs=x)
+
+
+def test_the_simulators_joint_and_term_order_is_followed_at_the_first_call(tmp_path):
+    """Oracle: a module generated for the simulator's own orders gives the same batches."""
+    depth_first = ["LF_HAA", "LF_HFE", "LF_KFE", "LH_HAA", "LH_HFE", "LH_KFE",
+                   "RF_HAA", "RF_HFE", "RF_KFE", "RH_HAA", "RH_HFE", "RH_KFE"]
+    layout = yaml.safe_load(ISSUE_LAYOUT)
+    for sub in "abc":
+        (tmp_path / sub).mkdir()
+    module = exported(tmp_path / "a", SPECS / "anymal.symmetry.yaml", layout)
+    swapped_terms = [layout["groups"]["policy"][k] for k in (1, 0, 2, 3, 5, 4, 6, 7)]  # two pairs of terms
+    native = exported(tmp_path / "b", SPECS / "anymal.symmetry.yaml",
+                      {**layout, "joint_order": depth_first, "groups": {"policy": swapped_terms}})
+    native_terms = native.OBS_TERMS["policy"]
+
+    class Manager:
+        active_terms = {"policy": [t for t, _ in native_terms]}
+        group_obs_term_dim = {"policy": [(size,) for _, size in native_terms]}
+
+    class Env:
+        scene = {"robot": type("R", (), {"joint_names": depth_first})()}
+        observation_manager = Manager()
+
+    rng = np.random.default_rng(3)
+    x, a = rng.standard_normal((5, 235)), rng.standard_normal((5, 12))
+    env = Env()
+    for _ in range(2):
+        got = module.compute_symmetric_states(env, obs=x, actions=a)
+        want = native.compute_symmetric_states(None, obs=x, actions=a)
+        np.testing.assert_array_equal(got[0], want[0])
+        np.testing.assert_array_equal(got[1], want[1])
+    # the same module still maps batches in the layout's order without an env
+    np.testing.assert_array_equal(module.compute_symmetric_states(None, obs=x)[0],
+                                  exported(tmp_path / "c", SPECS / "anymal.symmetry.yaml", layout)
+                                  .compute_symmetric_states(None, obs=x)[0])
 
 
 # ----------------------------------------------------------------------------- refusals

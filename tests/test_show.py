@@ -351,7 +351,7 @@ def test_show_command_writes_the_picture(tmp_path):
     assert f"wrote {out} (8 elements, 1440x850 px)" in result.output
     assert png_size(out) == (1440, 850)
     out = tmp_path / "one.svg"
-    result = runner.invoke(app, ["show", str(SPECS / "solo12.symmetry.yaml"), "--element", "s_xz",
+    result = runner.invoke(app, ["show", str(SPECS / "solo12.symmetry.yaml"), "--elements", "s_xz",
                                  "--q", "neutral", "-o", str(out)])
     assert result.exit_code == 0, result.output
     assert ET.parse(out).getroot().get("width") == f"{7.2 * 72:g}pt"
@@ -370,7 +370,7 @@ def test_show_default_output_name(tmp_path, monkeypatch):
 
 
 @pytest.mark.parametrize(("args", "message"), slow_after([
-    (["--element", "s_zz"], "no element s_zz in solo12's group; elements: e, s_xy, r180_x"),
+    (["--elements", "s_zz"], "no element s_zz in solo12's group; elements: e, s_xy, r180_x"),
     (["--q", "{tmp}/missing.npy"], "missing.npy: no such file"),
     (["--q", "{tmp}/bad.csv"], "bad.csv: 2 values, expected 19"),
     (["--modes", "--q", "neutral"], "--modes draws every isotypic subspace"),
@@ -399,7 +399,7 @@ def test_installed_entry_point_draws(tmp_path):
     done = subprocess.run([*exe, "-o", str(out)], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert ET.parse(out).getroot().tag.endswith("svg")
-    bad = subprocess.run([*exe, "--element", "nope", "-o", str(tmp_path / "x.png")],
+    bad = subprocess.run([*exe, "--elements", "nope", "-o", str(tmp_path / "x.png")],
                          capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "Traceback" not in bad.stderr
     assert not (tmp_path / "x.png").exists()

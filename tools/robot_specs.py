@@ -79,7 +79,12 @@ def fresh_mjcf_document(name: str) -> dict:
 
 
 def drift(committed, fresh, path: str = "") -> list[str]:
-    """Differences between two spec documents, tolerant only where floating point must be."""
+    """Differences between two spec documents: text and integers exactly, numbers within a tolerance.
+
+    Specs carry no round-off (values below ``morphoid._numerics.NOISE_RTOL`` of their scale are
+    0, measures are rounded), so the tolerance only absorbs a measure rounded at a digit
+    boundary: 1e-9 relative, ``RESIDUAL_RTOL`` for residuals (3 digits).
+    """
     if isinstance(committed, dict) and isinstance(fresh, dict):
         out = []
         for key in sorted(set(committed) | set(fresh)):
@@ -99,7 +104,7 @@ def drift(committed, fresh, path: str = "") -> list[str]:
         if not math.isclose(float(committed), float(fresh), rel_tol=rtol, abs_tol=1e-12):
             return [f"{path}: committed {committed}, fresh {fresh}"]
         return []
-    if committed != fresh and "/diagnosis/" not in path + "/":
+    if committed != fresh:  # text carries no round-off (morphoid._numerics): compared exactly
         return [f"{path}: committed {committed!r}, fresh {fresh!r}"]
     return []
 
@@ -107,7 +112,7 @@ def drift(committed, fresh, path: str = "") -> list[str]:
 def write_all() -> None:
     """Regenerate every spec (YAML and, when available, NPZ) and the README table."""
     from morphoid import identify
-    from morphoid.io.artifacts import write_artifacts
+    from morphoid.io.spec import save_spec
     from morphoid.robot.bundled import bundled_robots
 
     SPECS.mkdir(exist_ok=True)
@@ -115,7 +120,7 @@ def write_all() -> None:
     for name in sorted(bundled_robots()):
         group = identify(name)
         out = SPECS / f"{name}.symmetry.yaml"
-        group = write_artifacts(group, out)
+        group = save_spec(group, out)
         status = ", ".join(f"{e.name} ({e.status})" for e in group.elements[1:]) or "-"
         rows.append(f"| {name} | {group.robot.base} | {len(group.robot.joints)} | {group.label} | {group.order} "
                     f"| {group.point_group} | {status} |")
@@ -140,7 +145,7 @@ def write_all() -> None:
 def _write_mjcf() -> str:
     """Write the shared MJCF robots' specs; return their README section."""
     from morphoid.errors import MorphoidError
-    from morphoid.io.artifacts import write_artifacts
+    from morphoid.io.spec import save_spec
 
     MJCF_SPECS.mkdir(exist_ok=True)
     rows = []
@@ -153,7 +158,7 @@ def _write_mjcf() -> str:
             rows.append(f"| {relative} | - | - | refused | - | - | {reason} |")
             print(f"{name}: refused: {reason}", flush=True)
             continue
-        group = write_artifacts(group, MJCF_SPECS / f"{name}.symmetry.yaml")
+        group = save_spec(group, MJCF_SPECS / f"{name}.symmetry.yaml")
         status = ", ".join(f"{e.name} ({e.status})" for e in group.elements[1:]) or "-"
         rows.append(f"| {relative} | {group.robot.base} | {len(group.robot.joints)} | {group.label} "
                     f"| {group.order} | {group.point_group} | {status} |")

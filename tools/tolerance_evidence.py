@@ -20,8 +20,8 @@ import numpy as np
 
 from morphoid import find_symmetries, load_robot
 from morphoid.robot.bundled import bundled_robots
+from morphoid.symmetry.acceptance import ACCEPTANCE_TESTS
 from morphoid.symmetry.identify import DEFAULT_TOL
-from morphoid.symmetry.verify import ACCEPTANCE_TESTS
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "tolerance.md"
 GAP_LOW, GAP_HIGH = 1e-2, 1.5e-1  # below: CAD rounding everywhere; above: defects nobody calls noise
@@ -57,9 +57,95 @@ def rows() -> list[Row]:
                 d = discrepancies[0]
                 cause = f"{d.image_link} {d.quantity}"
             out.append(Row(residuals[test], name, element, test,
-                           not v.limit_violations if v is not None else True,
+                           v.feasible_limits if v is not None else True,
                            None if v is None else v.preserves_gravity, cause))
     return sorted(out, key=lambda r: r.residual)
+
+
+@dataclass(frozen=True)
+class LimitRow:
+    """One candidate's limit residual: the largest fraction of a range its image box leaves."""
+
+    residual: float
+    robot: str
+    element: str
+    joint: str  # the joint where it is largest, with the amount [rad | m] and the range
+
+
+def limit_rows() -> list[LimitRow]:
+    """The limit residual of every non-identity candidate with a joint map, on every bundled robot.
+
+    Only the kinematics is needed (the joint map and the ranges): no dynamics is computed.
+    """
+    from morphoid.algebra.point_group import describe
+    from morphoid.robot.kinematics import length_scale, pose
+    from morphoid.symmetry.candidates import base_candidates
+    from morphoid.symmetry.joint_action import derive_joint_map
+    from morphoid.symmetry.limits import limit_residual
+
+    out = []
+    for name in sorted(bundled_robots()):
+        robot = load_robot(name)
+        p0 = pose(robot, robot.neutral())
+        L = length_scale(robot, p0)
+        for candidate in base_candidates(robot, p0, L):
+            action = derive_joint_map(robot, candidate.R, p0, L).action
+            if action is None or np.allclose(candidate.R, np.eye(3)):
+                continue
+            residual, joints = limit_residual(robot, action)
+            where = ""
+            if residual > 0:
+                worst = max(range(len(robot.joints)), key=lambda i: _leave_fraction(robot, action, i))
+                joint = robot.joints[worst]
+                where = f"{joint.name} ({_leave(robot, action, worst):.3g} of {joint.upper - joint.lower:.3g})"
+            out.append(LimitRow(residual, name, describe(candidate.R)[0], where))
+    return sorted(out, key=lambda r: r.residual)
+
+
+def _leave(robot, action, i: int) -> float:
+    from morphoid.symmetry.limits import range_leave
+
+    return range_leave(robot.joints[int(action.perm[i])], robot.joints[i], action.sign[i], action.offset[i])
+
+
+def _leave_fraction(robot, action, i: int) -> float:
+    joint = robot.joints[i]
+    return _leave(robot, action, i) / max(joint.upper - joint.lower, 1e-12)
+
+
+def limits_section(table: list[LimitRow]) -> list[str]:
+    """docs/tolerance.md's section on LIMIT_EXACT and LIMIT_TOL."""
+    from morphoid.symmetry.limits import LIMIT_EXACT, LIMIT_TOL, limit_status
+
+    nonzero = [r for r in table if r.residual > 0]
+    lines = [
+        "## Joint limits",
+        "",
+        "An element's *limit residual* is the largest fraction of a joint's range by which the image of",
+        "the joint-limit box leaves the box (joint i's image range is s [lo_j, hi_j] + o, angles",
+        "compared modulo a full turn). It is graded like the dynamics: exact up to",
+        f"`LIMIT_EXACT` = {LIMIT_EXACT:g} (the description's rounding), approximate up to `LIMIT_TOL` =",
+        f"{LIMIT_TOL:g}, broken above (rejected at the limits stage; `--ignore-limits` keeps it). The",
+        "limit residual of every non-identity candidate with a joint map on the bundled robots, where",
+        f"it is not zero ({len(table) - len(nonzero)} of {len(table)} are zero):",
+        "",
+        "| limit residual | robot | element | where (leaves by, of the range) | grade |",
+        "|---:|---|---|---|---|",
+        *[f"| {r.residual:.3g} | {r.robot} | {r.element} | {r.joint} | {limit_status(r.residual)} |"
+          for r in nonzero if r.residual < 0.5],
+        "",
+        f"{sum(1 for r in nonzero if r.residual >= 0.5)} more leave by half a range or more (offset-pi maps"
+        " on bounded joints, ranges that do not mirror).",
+        "",
+        "The rounding cluster ends more than a decade below `LIMIT_EXACT`; the first real difference",
+        "is a fraction of a percent. Public descriptions tried beside these: a Menagerie quadruped's",
+        "two front hip ranges end at 2.24363 and 2.29511 rad (1.6%), Valkyrie's torso yaw range is",
+        "[-1.329, 1.181] (5.9%). `LIMIT_TOL` sits in the widest gap above them, between icub's neck",
+        "roll (7.7%) and ANYmal C's hip abductions under a half turn (19%, ranges that differ in",
+        "kind: inward and outward abduction); half turns on bounded joints leave by 50% or more.",
+        "",
+    ]
+    return lines
 
 
 def gaps(table: list[Row], count: int = 4) -> list[tuple[Row, Row, float]]:
@@ -199,6 +285,7 @@ def main() -> None:
                      f"{'yes' if r.within_limits else 'no'} | {gravity} | {r.cause or '-'} | {status} |")
     exact = sum(1 for r in table if r.residual < EXACT)
     lines += ["", f"{exact} further candidates are exact (< 1e-9) and not listed.", ""]
+    lines += limits_section(limit_rows())
     OUT.write_text("\n".join(lines))
     print(f"wrote {OUT} ({len(table)} candidates); widest gaps: "
           + ", ".join(f"{a.residual:.3g}..{b.residual:.3g} ({r:.2f}x)" for a, b, r in widest))

@@ -75,48 +75,57 @@ def _reflection_normal(R: np.ndarray) -> np.ndarray | None:
 
 
 def schoenflies(rotations: list[np.ndarray]) -> str:
-    """Schoenflies symbol of a finite subgroup of O(3) given by all its matrices."""
-    n = len(rotations)
+    """Schoenflies symbol of a finite subgroup of O(3) given by all its matrices.
+
+    The flowchart: no rotation (C1, Ci, Cs); several axes of order >= 3 (the cubic and icosahedral
+    groups, by their number of rotations); else the principal axis of order n, n perpendicular
+    two-fold axes (the D family), then the horizontal and vertical mirrors.
+    """
     proper = [R for R in rotations if np.linalg.det(R) > 0 and not np.allclose(R, np.eye(3), atol=1e-9)]
     improper = [R for R in rotations if np.linalg.det(R) < 0]
     inversion = any(np.allclose(R, -np.eye(3), atol=1e-9) for R in improper)
-    normals = [v for v in (_reflection_normal(R) for R in improper) if v is not None]
     if not proper:
-        if not improper:
-            return "C1"
-        return "Ci" if inversion else "Cs"
+        return ("Ci" if inversion else "Cs") if improper else "C1"
+    orders = _axis_orders(proper)
+    if sum(k >= 3 for _, k in orders) > 1:
+        return _polyhedral(len(proper) + 1, bool(improper), inversion, len(rotations))
+    normals = [v for v in (_reflection_normal(R) for R in improper) if v is not None]
+    return _axial(orders, normals, bool(improper))
+
+
+def _axial(orders: list[tuple[np.ndarray, int]], normals: list[np.ndarray], improper: bool) -> str:
+    """One principal axis of order n: the D family (n perpendicular two-fold axes), else C, S."""
+    principal, order = max(orders, key=lambda t: t[1])
+    perpendicular_c2 = sum(k == 2 and abs(a @ principal) < 1e-6 for a, k in orders)
+    sigma_h = any(abs(abs(v @ principal) - 1.0) < 1e-6 for v in normals)
+    if perpendicular_c2 >= 2 if order == 2 else perpendicular_c2 == order:
+        return f"D{order}h" if sigma_h else (f"D{order}d" if improper else f"D{order}")
+    if sigma_h:
+        return f"C{order}h"
+    if any(abs(v @ principal) < 1e-6 for v in normals):
+        return f"C{order}v"
+    return f"S{2 * order}" if improper else f"C{order}"
+
+
+def _axis_orders(proper: list[np.ndarray]) -> list[tuple[np.ndarray, int]]:
+    """Each rotation axis with its order (the number of rotations about it, plus the identity)."""
     axes: list[tuple[np.ndarray, int]] = []
     for R in proper:
         axis, _ = _rotation_axis_angle(R)
-        for k, (a, count) in enumerate(axes):
-            if abs(abs(a @ axis) - 1.0) < 1e-6:
-                axes[k] = (a, count + 1)
-                break
+        k = next((k for k, (a, _) in enumerate(axes) if abs(abs(a @ axis) - 1.0) < 1e-6), None)
+        if k is None:
+            axes.append((axis, 2))
         else:
-            axes.append((axis, 1))
-    orders = [(a, count + 1) for a, count in axes]
-    high = [a for a, k in orders if k >= 3]
-    if len(high) > 1:
-        proper_count = len(proper) + 1
-        if proper_count == 12:
-            return "Th" if inversion else ("Td" if improper else "T")
-        if proper_count == 24:
-            return "Oh" if improper else "O"
-        if proper_count == 60:
-            return "Ih" if improper else "I"
-        return f"G{n}"
-    principal, order = max(orders, key=lambda t: t[1])
-    perpendicular_c2 = [a for a, k in orders if k == 2 and abs(a @ principal) < 1e-6]
-    sigma_h = any(abs(abs(v @ principal) - 1.0) < 1e-6 for v in normals)
-    sigma_v = sum(abs(v @ principal) < 1e-6 for v in normals)
-    if order == 2 and len(perpendicular_c2) >= 2 or order > 2 and len(perpendicular_c2) == order:
-        if sigma_h:
-            return f"D{order}h"
-        return f"D{order}d" if improper else f"D{order}"
-    if sigma_h:
-        return f"C{order}h"
-    if sigma_v:
-        return f"C{order}v"
-    if improper:
-        return f"S{2 * order}"
-    return f"C{order}"
+            axes[k] = (axes[k][0], axes[k][1] + 1)
+    return axes
+
+
+def _polyhedral(proper_count: int, improper: bool, inversion: bool, n: int) -> str:
+    """T, Td, Th (12 rotations), O, Oh (24), I, Ih (60); ``G<n>`` for anything else."""
+    if proper_count == 12:
+        return "Th" if inversion else ("Td" if improper else "T")
+    if proper_count == 24:
+        return "Oh" if improper else "O"
+    if proper_count == 60:
+        return "Ih" if improper else "I"
+    return f"G{n}"

@@ -9,7 +9,7 @@ tolerance and samples, then compared with the recorded group G:
   current description must have g with that very map (MORPHOID003), its acceptance residuals
   within tol (MORPHOID001);
 - the fingerprint: for every body pair (k, phi_g(k)), the vector f_k of absolute relative
-  differences of :data:`morphoid.symmetry.verify.FINGERPRINT_COMPONENTS` (mass; CoM x, y, z and the six
+  differences of :data:`morphoid.symmetry.comparison.FINGERPRINT_COMPONENTS` (mass; CoM x, y, z and the six
   inertia entries in the image body's joint frame; joint origin (its anchor on the axis line,
   see :func:`morphoid.robot.kinematics.joint_anchors`) and axis x, y, z in the base frame) must not
   exceed the recorded one in any component: f_k,i > f_k,i,rec + FINGERPRINT_ATOL
@@ -21,7 +21,7 @@ Why those thresholds: f_k is computed at the neutral pose without random samples
 stores it to 6 significant digits. Harmless edits (reordered elements, visuals, meshes, comments)
 reproduce it bit for bit (tests/test_check.py), so the threshold only has to absorb the 6-digit
 rounding (one unit in the last digit is at most 1e-5 relative) and floating-point noise on exact
-pairs (< 1e-12, stored as 0). A 0.1% edit of a mass, CoM or inertia moves some component by
+pairs (at most 1e-9, stored as 0). A 0.1% edit of a mass, CoM or inertia moves some component by
 ~1e-3 / sqrt(3) or more, a 0.1% tilt of a joint axis moves a component of a' - s R a by ~1e-3
 (where 1 - |cos| moves by 5e-7): all far above 1e-9 + 1e-4 f_k,i,rec. The current f_k is computed
 with the recorded length scale L and total mass, so a symmetric edit that changes the robot's size
@@ -46,25 +46,19 @@ from pathlib import Path
 
 import numpy as np
 
-from morphoid._numerics import wrap_angle
-from morphoid.errors import MorphoidError, SpecError, UsageError
+from morphoid._numerics import stored_measure, wrap_angle
+from morphoid.algebra.finite_group import structure_label
+from morphoid.algebra.group_names import group_structure
+from morphoid.errors import ConfigError, MorphoidError, SpecError, UnsupportedDescription, UsageError
 from morphoid.robot.kinematics import length_scale, pose
 from morphoid.robot.model import Robot
+from morphoid.symmetry.acceptance import ACCEPTANCE_TESTS, TESTS, draw_samples
+from morphoid.symmetry.comparison import QUANTITY_COMPONENTS, Cause, compare_pairs, component_indices, quantity_relative
 from morphoid.symmetry.elements import same_element
 from morphoid.symmetry.group import SymmetryGroup
 from morphoid.symmetry.identify import DEFAULT_SAMPLES, DEFAULT_TOL, find_symmetries
 from morphoid.symmetry.joint_action import JointAction
-from morphoid.symmetry.verify import (
-    ACCEPTANCE_TESTS,
-    QUANTITY_COMPONENTS,
-    TESTS,
-    Cause,
-    compare_pairs,
-    component_indices,
-    draw_samples,
-    quantity_relative,
-    verify,
-)
+from morphoid.symmetry.verify import verify
 
 FINGERPRINT_ATOL = 1e-9
 FINGERPRINT_RTOL = 1e-4
@@ -104,6 +98,9 @@ RULES = (
          "note"),
     Rule("MORPHOID008", "residual-increased",
          "A verification residual grew although no pair of links differs more than recorded.", "note"),
+    Rule("MORPHOID009", "inertial-unlike-geometry",
+         "A link's <inertial> contradicts its shapes: CoM outside them, an inertia unlike theirs, or the "
+         "same tensor on unlike links (geometry=True / --geometry).", "note"),
 )
 RULE = {r.name: r for r in RULES}
 
@@ -195,8 +192,8 @@ class CheckResult:
 
 
 def fingerprint(x: float) -> float:
-    """A fingerprint component as a spec stores it (6 significant digits, noise < 1e-12 as 0)."""
-    return 0.0 if x < 1e-12 else float(f"{min(x, 1e300):.6g}")
+    """A fingerprint component as a spec stores it (6 significant digits, round-off as 0)."""
+    return stored_measure(x, 6)
 
 
 def increased(recorded: float, current: float) -> bool:
@@ -284,8 +281,8 @@ def _residual_increases(recorded: dict[str, float], current: dict[str, float]) -
 
 
 def _round3(x: float) -> float:
-    """A verification residual as a spec stores it (3 significant digits, noise as 0)."""
-    return 0.0 if x < 1e-12 else float(f"{min(x, 1e300):.3g}")
+    """A verification residual as a spec stores it (3 significant digits, round-off as 0)."""
+    return stored_measure(x, 3)
 
 
 def _more(items: list, shown: int = MAX_CAUSES_IN_MESSAGE) -> str:
@@ -385,6 +382,20 @@ def _blame(findings: list[Finding]) -> list[Finding]:
     return out
 
 
+def expected_structure(expect_group: str | None) -> str | None:
+    """The isomorphism type ``expect_group`` names (``K4``, ``C2v``, ``D2`` -> ``C2xC2``), or None.
+
+    Groups compare by structure, so the abstract label, the point group and MorphoSymm's label of
+    one group all hold; a name that names no group is a UsageError, before any work.
+    """
+    if expect_group is None:
+        return None
+    try:
+        return group_structure(expect_group)
+    except UsageError as e:
+        raise UsageError(f"expect_group={e}") from e
+
+
 def check_robot(
     robot: str | Path | Robot,
     expected: SymmetryGroup | str | Path | None = None,
@@ -396,8 +407,12 @@ def check_robot(
     xacro_args: dict[str, str] | None = None,
     package_dirs: Sequence[str | Path] = (),
     samples: int | None = None,
+    geometry: bool = False,
 ) -> CheckResult:
     """Check a description against a recorded spec, a group label and/or a minimum order.
+
+    With ``geometry``, each link's ``<inertial>`` is also held against its visual shapes
+    (:mod:`morphoid.geometry.inertials`): a note (MORPHOID009) per contradiction, on the link.
 
     ``expected`` is a :class:`SymmetryGroup` or the path of its spec; its tol, samples,
     kinematic-only flag and base type are used unless overridden. Raises
@@ -414,6 +429,7 @@ def check_robot(
                          "min_order=N")
     if min_order is not None and min_order < 1:
         raise UsageError(f"min_order=N must be at least 1, got {min_order}")
+    wanted = expected_structure(expect_group)
     if fixed_base is None and expected is not None:
         fixed_base = expected.robot.base == "fixed"
     if isinstance(robot, Robot):
@@ -435,13 +451,20 @@ def check_robot(
     elements: list[ElementCheck] = []
     if expected is not None:
         elements, findings = _compare(expected, loaded, current, tol, samples)
-    if expect_group is not None and current.label != expect_group:
-        findings.append(Finding(RULE["group-changed"],
-                                f"group {current.title}, expected {expect_group}"))
+    if wanted is not None and structure_label(current.finite_group) != wanted:
+        named = expect_group if wanted == expect_group else f"{expect_group} ({wanted})"
+        findings.append(Finding(RULE["group-changed"], f"group {current.title}, expected {named}"))
     if min_order is not None and current.order < min_order:
         findings.append(Finding(RULE["order-below-minimum"],
                                 f"group {current.title} has order {current.order} < --min-order "
                                 f"{min_order}"))
+    if geometry:
+        from morphoid.geometry import inertial_findings, load_geometry
+
+        shapes = load_geometry(loaded.source if isinstance(robot, Robot) else robot, kind="visual",
+                               xacro_args=xacro_args, package_dirs=package_dirs)
+        findings += [Finding(RULE["inertial-unlike-geometry"], f.message, target=("link", f.link))
+                     for f in inertial_findings(loaded, shapes)]
     return CheckResult(
         robot=loaded.name, path=_description_path(robot, loaded), spec=spec_path,
         expected_label=expected.label if expected is not None else expect_group,
@@ -539,8 +562,15 @@ def check_morphosymm(
     config_path = str(config_path)
     document = read_config_document(config_path) if document is None else document
     fixed_base = bool(document.get("fix_base", False))
-    loaded = robot if isinstance(robot, Robot) else load_robot(
-        robot, fixed_base=fixed_base or None, xacro_args=xacro_args, package_dirs=package_dirs)
+    try:
+        loaded = robot if isinstance(robot, Robot) else load_robot(
+            robot, fixed_base=fixed_base or None, xacro_args=xacro_args, package_dirs=package_dirs)
+    except UnsupportedDescription as e:
+        if fixed_base and "free joint" in str(e):  # the config asked for it, not a flag the user passed
+            raise ConfigError(f"{config_path}: fix_base: true, but {robot} has a free joint, so its base "
+                              "floats; set fix_base: false, or remove the free joint to audit it with its "
+                              "base fixed") from e
+        raise
     joints = loaded.joint_infos
     config = read_config(document, config_path, joints)
     tol = DEFAULT_TOL if tol is None else tol

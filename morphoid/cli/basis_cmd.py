@@ -10,15 +10,14 @@ import typer
 from rich.table import Table
 
 from morphoid.cli.console import console
-from morphoid.cli.options import Command, SpecArgument, elements_option, hidden_list
+from morphoid.cli.options import Command, SpecArgument, check_format, elements_option, format_option
 
 
 def basis(
     spec: SpecArgument,
     rep: Annotated[str, typer.Option("--rep", metavar="REP", help="Representation to decompose, e.g. TqQ_js, Q_js, legs, legs*R3, TqQ_js+R3.")] = "TqQ_js",
     elements: elements_option("The elements of a subgroup to use instead of the whole group, comma-separated or repeated, e.g. e,s_xz,s_yz,r180_z, gravity (the elements keeping gravity) or all.  [default: all]") = [],  # noqa: B006
-    subgroup: hidden_list("--subgroup") = [],  # noqa: B006
-    as_json: Annotated[bool, typer.Option("--json", help="Print the subspaces as JSON instead of a table.")] = False,
+    fmt: format_option("text (a table) or json (the subspaces as JSON).") = "text",
 ) -> None:
     """Show the isotypic subspaces of a representation: irrep, multiplicity, dimension, mode."""
     from morphoid.algebra.isotypic import validate_decomposition
@@ -26,9 +25,10 @@ def basis(
     from morphoid.reps.representations import restrict
     from morphoid.symmetry.group import SymmetryGroup
 
+    check_format(fmt)
     group = SymmetryGroup.load(spec)
-    if elements or subgroup:
-        group = restrict(group, [*elements, *subgroup])
+    if elements:
+        group = restrict(group, elements)
     representation = group.rep(rep)
     decomposition = representation.isotypic_decomposition()
     modes = describe_modes(group, representation, decomposition)
@@ -39,7 +39,7 @@ def basis(
          "description": m.summary, "detail": m.detail}
         for s, m in zip(decomposition.subspaces, modes, strict=True)
     ]
-    if as_json:
+    if fmt == "json":
         document = {"spec": str(spec), "robot": group.robot.name, "group": group.label,
                     "order": group.order, "elements": group.names, "rep": representation.name,
                     "dim": representation.dim, "affine": representation.is_affine,

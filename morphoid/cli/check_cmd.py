@@ -24,8 +24,7 @@ from morphoid.cli.options import (
     PackageDirs,
     XacroArgs,
     check_fixed_base,
-    hidden_path,
-    one_of,
+    check_format,
     robot_options,
     spec_option,
     xacro_args,
@@ -60,9 +59,8 @@ def spec_name(robot: str) -> str:
 def check(
     robots: Annotated[list[str], typer.Argument(metavar="ROBOT", show_default=False, help="Descriptions: .urdf/.xacro/MJCF files, globs such as 'urdf/**/*.urdf' (quoted; expanded by morphoid), or bundled robot names.")],
     spec: spec_option("Spec every ROBOT must match (written by morphoid identify), or a MorphoSymm robot config to audit.") = None,
-    expect: hidden_path("--expect") = None,
     specs: Annotated[Path | None, typer.Option("--specs", metavar="DIR", help="Folder of specs: ROBOT pairs with DIR/<name>.symmetry.yaml (urdf/solo12.urdf -> DIR/solo12.symmetry.yaml).")] = None,
-    expect_group: Annotated[str | None, typer.Option("--expect-group", metavar="LABEL", help="Group label every ROBOT must have, e.g. C2xC2.")] = None,
+    expect_group: Annotated[str | None, typer.Option("--expect-group", metavar="LABEL", help="Group every ROBOT must have, compared by structure: an abstract label (C2xC2), a point group (C2v, D2h) or a MorphoSymm label (K4, DH2), any case.")] = None,
     min_order: Annotated[int | None, typer.Option("--min-order", metavar="N", help="Smallest group order accepted.")] = None,
     tol: Annotated[float | None, typer.Option("--tol", metavar="TOL", help="Acceptance tolerance (default: the spec's, else 7e-2).")] = None,
     fmt: Annotated[str, typer.Option("--format", metavar="FORMAT", help=f"Output: {', '.join(REPORTERS)}.")] = "text",
@@ -70,6 +68,7 @@ def check(
     xacro_arg: XacroArgs = [],  # noqa: B006
     package_dir: PackageDirs = [],  # noqa: B006
     fixed_base: FixedBase = False,
+    geometry: Annotated[bool, typer.Option("--geometry", help="Also hold each link's <inertial> against its visual shapes (notes MORPHOID009).")] = False,
 ) -> None:
     """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error).
 
@@ -77,16 +76,15 @@ def check(
     code 2, but the others are still checked and the report is still written (stdout or -o),
     listing the errors beside the results.
     """
-    from morphoid.check.gate import check_morphosymm, check_robot
+    from morphoid.check.gate import check_morphosymm, check_robot, expected_structure
     from morphoid.cli.errors import report
     from morphoid.cli.options import check_tol
     from morphoid.cli.wording import cli_wording
-    from morphoid.io.atomic import check_output
+    from morphoid.io.atomic import check_not_input, check_output
     from morphoid.symmetry.group import SymmetryGroup
 
-    if fmt not in REPORTERS:
-        raise UsageError(f"--format {fmt}: unknown format; valid formats: {', '.join(REPORTERS)}")
-    expect = one_of(spec, expect, "--spec", "--expect")
+    check_format(fmt, tuple(REPORTERS))
+    expect = spec
     if expect is not None and specs is not None:
         raise UsageError("--spec and --specs are alternatives: give one spec for every robot, "
                          "or a folder to pair them by name")
@@ -96,8 +94,10 @@ def check(
     if specs is not None and not specs.is_dir():
         raise UsageError(f"--specs {specs}: not a folder")
     check_tol(tol)
+    expected_structure(expect_group)  # a name that names no group: one line, exit 2, before any work
     if output is not None:
         check_output(output, "-o")
+        check_not_input(output, {"spec": expect}, "-o")
     options = robot_options(xacro_arg, package_dir, fixed_base)
     morphosymm = _morphosymm_document(expect)
     if morphosymm is not None and (expect_group is not None or min_order is not None):
@@ -111,6 +111,9 @@ def check(
 
     results, errors = [], []
     described = expand_robots(robots)
+    for d in described if output is not None else ():
+        paired = specs / f"{spec_name(d)}{SPEC_SUFFIX}" if specs is not None else None
+        check_not_input(output, {"description": d, "spec": paired}, "-o")
     with progress_bar("checking", minimum=2) as progress:
         if progress is not None:
             progress(0, len(described))
@@ -129,7 +132,7 @@ def check(
                     if specs is not None:
                         check_fixed_base(expected, fixed_base)
                     result = check_robot(robot, expected, expect_group=expect_group,
-                                         min_order=min_order, tol=tol, **options)
+                                         min_order=min_order, tol=tol, geometry=geometry, **options)
                 if spec is not None:
                     result = _with_spec(result, str(spec))
                 results.append(result)
@@ -168,15 +171,15 @@ def _no_spec(robot: str, spec: Path, xacro_arg: list[str], package_dir: list[Pat
 
 
 def _morphosymm_document(expect: Path | None) -> dict | None:
-    """The YAML of --expect when it is a MorphoSymm robot config (recognised by its keys)."""
-    from morphoid.io.morphosymm import is_morphosymm_config, read_config_document
+    """The YAML of --spec when it is a MorphoSymm robot config (its keys), its defaults merged.
 
-    if expect is None or not expect.is_file():
+    Once the file is a config, a problem in it or its defaults is reported as the config's.
+    """
+    from morphoid.io.morphosymm import is_morphosymm_config, is_morphosymm_file, read_config_document
+
+    if expect is None or not expect.is_file() or not is_morphosymm_file(expect):
         return None
-    try:
-        document = read_config_document(expect)
-    except MorphoidError:
-        return None  # not ours to report: the spec reader names the problem
+    document = read_config_document(expect)
     return document if is_morphosymm_config(document) else None
 
 

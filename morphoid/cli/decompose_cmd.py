@@ -14,6 +14,7 @@ from typing import Annotated
 
 import typer
 from rich.table import Table
+from rich.text import Text
 
 from morphoid.cli.console import console, progress_bar
 from morphoid.cli.options import (
@@ -22,8 +23,9 @@ from morphoid.cli.options import (
     PackageDirs,
     XacroArgs,
     check_fixed_base,
-    hidden_path,
-    one_of,
+    check_format,
+    elements_option,
+    format_option,
     robot_options,
     spec_option,
 )
@@ -33,30 +35,36 @@ PROGRESS_MIN_SAMPLES = 100_000  # a progress bar below this would only flicker
 
 
 def decompose(
-    traj: Annotated[Path, typer.Argument(metavar="TRAJ", show_default=False, help="Trajectory .npz (no pickles) or .csv with a header: q (T x nq or T x nq_js), v (T x nv or T x nv_js), optional tau, t or dt. Pinocchio joint order, radians.")],
+    traj: Annotated[Path, typer.Argument(metavar="TRAJ", show_default=False, help="Trajectory .npz (no pickles) or .csv with a header: q (T x nq or T x nq_js), v (T x nv or T x nv_js), optional tau, t or dt. Pinocchio joint order, radians. Or a ROS bag (.bag, a ROS 2 bag folder, .db3, .mcap; pip install \"morphoid[ros]\").")],
     spec: spec_option("Spec YAML written by `morphoid identify` [default: identify --robot first].") = None,
-    symmetry: hidden_path("--symmetry") = None,
     robot: Annotated[str | None, typer.Option("--robot", metavar="ROBOT", help="URDF/xacro/MJCF file or bundled robot name [default: the spec's source].")] = None,
     xacro_arg: XacroArgs = [],  # noqa: B006
     package_dir: PackageDirs = [],  # noqa: B006
     fixed_base: FixedBase = False,
     output: Annotated[Path | None, typer.Option("-o", "--output", metavar="FILE", help="Write every array (projections, energies, powers) to this .npz.")] = None,
-    plot: Annotated[Path | None, typer.Option("--plot", metavar="FILE", help="Draw the energy share per subspace over time and the totals (.png or .svg).")] = None,
-    as_json: Annotated[bool, typer.Option("--json", help="Print the summary as JSON instead of a table.")] = False,
-    q_key: Annotated[str | None, typer.Option("--q-key", metavar="NAME", help="Name of the configuration array [default: q].")] = None,
-    v_key: Annotated[str | None, typer.Option("--v-key", metavar="NAME", help="Name of the velocity array [default: v].")] = None,
-    tau_key: Annotated[str | None, typer.Option("--tau-key", metavar="NAME", help="Name of the torque array [default: tau].")] = None,
-    t_key: Annotated[str | None, typer.Option("--t-key", metavar="NAME", help="Name of the time stamps [s] [default: t].")] = None,
-    dt_key: Annotated[str | None, typer.Option("--dt-key", metavar="NAME", help="Name of the time step [s] [default: dt].")] = None,
+    plot: Annotated[Path | None, typer.Option("--plot", metavar="FILE", help="Draw each part's kinetic energy over time, one row each on a common time axis, and the totals (.png or .svg).")] = None,
+    elements: elements_option("The elements of a subgroup to decompose under instead of the whole group, comma-separated or repeated, e.g. e,s_xz, gravity (the elements keeping gravity) or all.  [default: all]") = [],  # noqa: B006
+    fmt: format_option("text (a table) or json (the summary as JSON).") = "text",
+    q_key: Annotated[str | None, typer.Option("--q", metavar="NAME", help="Name of the configuration array in TRAJ [default: q].")] = None,
+    v_key: Annotated[str | None, typer.Option("--v", metavar="NAME", help="Name of the velocity array in TRAJ [default: v].")] = None,
+    tau_key: Annotated[str | None, typer.Option("--tau", metavar="NAME", help="Name of the torque array in TRAJ [default: tau].")] = None,
+    t_key: Annotated[str | None, typer.Option("--t", metavar="NAME", help="Name of the time stamps [s] in TRAJ [default: t].")] = None,
+    dt_key: Annotated[str | None, typer.Option("--dt", metavar="NAME", help="Name of the time step [s] in TRAJ [default: dt].")] = None,
+    topic: Annotated[str | None, typer.Option("--topic", metavar="TOPIC", help="For a ROS bag TRAJ: its sensor_msgs/JointState topic [default: the only one]. Joints are mapped by name.")] = None,
+    base_topic: Annotated[str | None, typer.Option("--base-topic", metavar="TOPIC", help="For a ROS bag TRAJ of a floating-base robot: its nav_msgs/Odometry topic, for the full state (interpolated at the joint states' stamps).")] = None,
     drop_nan: Annotated[bool, typer.Option("--drop-nan", help="Drop samples with NaN or inf instead of refusing the file.")] = False,
     qpos_order: Annotated[str, typer.Option("--qpos-order", metavar="ORDER", help="pinocchio, or mujoco for data recorded from MuJoCo (MJCF robots): base quaternion w x y z, free-joint qvel and qfrc linear part in the world frame; converted.")] = "pinocchio",
+    joint_order: Annotated[str | None, typer.Option("--joint-order", metavar="NAMES", help="The joints of TRAJ's columns in order, comma-separated, mapped onto the robot's by name [default: TRAJ's joint_names array, else pinocchio order].")] = None,
 ) -> None:
     """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
     from morphoid.harmonic.decompose import harmonic_analysis
     from morphoid.harmonic.plot import check_plot_path, require_matplotlib, write_energy_plot
-    from morphoid.io.atomic import check_output
+    from morphoid.io.artifacts import npz_path_for
+    from morphoid.io.atomic import check_not_input, check_output
     from morphoid.io.trajectory import TrajectoryKeys, read_trajectory
 
+    check_format(fmt)
+    as_json = fmt == "json"
     if output is not None and output.suffix.lower() != ".npz":
         raise UsageError(f"-o {output}: the arrays are written as .npz; use -o OUT.npz")
     if output is not None:
@@ -69,17 +77,33 @@ def decompose(
         check_plot_path(plot)
         check_output(plot, "--plot")
         require_matplotlib()
-    spec = one_of(spec, symmetry, "--spec", "--symmetry")
-    group, loaded, basis, descriptions = _group_and_robot(spec, robot, robot_options(xacro_arg, package_dir, fixed_base))
+    inputs = {"trajectory": traj, "spec": spec, "spec's NPZ": spec and npz_path_for(spec), "description": robot}
+    for path, option in ((output, "-o"), (plot, "--plot")):
+        if path is not None:
+            check_not_input(path, inputs, option)
+    group, loaded, basis, descriptions, widened = _group_and_robot(
+        spec, robot, robot_options(xacro_arg, package_dir, fixed_base))
+    if elements:  # a subgroup's isotypic basis is not the saved one: computed afresh
+        from morphoid.reps.representations import restrict
+
+        group, basis, descriptions = restrict(group, elements), None, None
     named = {"q": q_key, "v": v_key, "tau": tau_key, "t": t_key, "dt": dt_key}
     keys = TrajectoryKeys(**{role: key for role, key in named.items() if key is not None})
     required = tuple(role for role, key in named.items() if key is not None and role != "q")
-    trajectory = read_trajectory(traj, loaded, keys, required=required, drop_nan=drop_nan)
+    names = None if joint_order is None else [n.strip() for n in joint_order.split(",") if n.strip()]
+    if joint_order is not None and not names:
+        raise UsageError(f"--joint-order {joint_order!r}: name the joints of the columns, comma-separated")
+    trajectory = read_trajectory(traj, loaded, keys, required=required, drop_nan=drop_nan, joint_names=names,
+                                 topic=topic, base_topic=base_topic)
     if qpos_order == "mujoco":
         trajectory = trajectory_from_mujoco(loaded, trajectory)
     with progress_bar("decomposing", PROGRESS_MIN_SAMPLES) as progress:
         analysis = harmonic_analysis(group, loaded, trajectory, basis=basis, descriptions=descriptions,
                                      progress=progress)
+    if widened:
+        import dataclasses
+
+        analysis = dataclasses.replace(analysis, notes=(*analysis.notes, widened))
     written = []
     if output is not None:
         from morphoid.io.arrays import save_arrays
@@ -104,10 +128,12 @@ def decompose(
 
 
 def _group_and_robot(spec: Path | None, robot: str | None, options: dict):
-    """(group, robot, basis, descriptions): from the spec (and its NPZ), or identify ``robot``.
+    """(group, robot, basis, descriptions, note): from the spec (and its NPZ), or identify ``robot``.
 
     ``options`` are the robot options (:func:`~morphoid.cli.options.robot_options`); beside a spec
-    the base is the spec's.
+    the base is the spec's. Kinetic energy sees neither joint limits nor gravity, so the elements
+    left out for them (a spec's rejections at those stages) are put back by identifying again
+    with ``ignore_limits=True``; ``note`` says which (or is None).
     """
     from morphoid.harmonic.decompose import saved_basis
     from morphoid.io.artifacts import ARTIFACT_KEY, load_artifacts
@@ -121,45 +147,104 @@ def _group_and_robot(spec: Path | None, robot: str | None, options: dict):
                              "to identify its symmetries first")
         from morphoid.symmetry.identify import find_symmetries
 
-        loaded = load_robot(robot, **options)
-        group, _ = find_symmetries(loaded)
-        return group, loaded, None, None
+        loaded = _energy_robot(lambda: load_robot(robot, **options))
+        group, _ = find_symmetries(loaded, ignore_limits=True)
+        limited = [e.name for e in group.elements if e.verification is not None and e.verification.limit_violations]
+        return group, loaded, None, None, _limits_note(limited)
     group = SymmetryGroup.load(spec)
     check_fixed_base(group, options["fixed_base"] is True)
-    loaded = matching_robot(group, robot, xacro_args=options["xacro_args"], package_dirs=options["package_dirs"])
+    loaded = _energy_robot(lambda: matching_robot(group, robot, xacro_args=options["xacro_args"],
+                                                  package_dirs=options["package_dirs"]))
+    left_out = [r.name for r in group.rejected if r.stage in ("limits", "gravity")]
+    if left_out and not group.kinematic_only:
+        from morphoid.symmetry.identify import find_symmetries
+
+        wider, _ = find_symmetries(loaded, tol=group.tol, samples=group.samples, ignore_limits=True)
+        back = [e.name for e in wider.elements if e.name in left_out]
+        if back:
+            return wider, loaded, None, None, _limits_note(back, spec)
     if ARTIFACT_KEY not in group.artifacts:
-        return group, loaded, None, None
+        return group, loaded, None, None, None
     basis, descriptions = saved_basis(load_artifacts(spec))
-    return group, loaded, basis, descriptions
+    return group, loaded, basis, descriptions, None
+
+
+def _energy_robot(load):
+    """``load()``, refusing physically impossible inertias with the advice that fits decompose.
+
+    Kinetic energy is computed from M(q), which such inertias make meaningless, so the
+    kinematic-only way past them (identify's) does not apply: the links are named and their
+    inertias are what to correct.
+    """
+    from morphoid.errors import DescriptionError
+    from morphoid.robot.validation import IMPOSSIBLE_INERTIA, KINEMATIC_ONLY_HINT
+
+    try:
+        return load()
+    except DescriptionError as e:
+        bad = [(element, message) for element, message in e.problems if any(t in message for t in IMPOSSIBLE_INERTIA)]
+        if not bad or len(bad) != len(e.problems):
+            raise
+        first = bad[0][1].removesuffix(KINEMATIC_ONLY_HINT)
+        raise DescriptionError(e.path, [(", ".join(element for element, _ in bad), (
+            f"{first}{' (and the others likewise)' if len(bad) > 1 else ''}; decompose computes the kinetic energy "
+            "from the mass matrix these inertias make meaningless: correct each named link's <inertia> in the "
+            "description (principal moments with I1 + I2 >= I3, positive semi-definite); a kinematic-only "
+            "analysis cannot decompose"))]) from e
+
+
+def _limits_note(names: list[str], spec: Path | None = None) -> str | None:
+    if not names:
+        return None
+    where = f"left out of {spec.name} for joint limits or gravity" if spec is not None else \
+        "which map the joint limits outside their ranges"
+    return (f"the decomposition uses {', '.join(names)}, {where}: kinetic energy sees neither; "
+            "-e/--elements chooses the elements")
 
 
 def _render(out, analysis, summary: dict, traj: Path, written: list[str]) -> None:
     timed = analysis.t is not None or analysis.dt is not None
-    energy_unit, work_unit = ("J s", "J") if timed else ("J, summed", "W, summed")
+    energy_column = "energy over the window [J·s]" if timed else "kinetic energy summed over samples [J]"
+    work_unit = "J" if timed else "W, summed"
     has_work = analysis.power is not None
+    joint_shares = analysis.kinetic_energy_joints is not None
     table = Table(title=f"{analysis.robot}: kinetic energy of {traj.name} ({summary['samples']} samples) "
                         f"per isotypic subspace of TqQ_js under {analysis.group}")
-    for column in ("#", "irrep", "dim", "description", "share", f"kinetic energy [{energy_unit}]",
+    for column in ("#", "irrep", "dim", "what the robot does (world) / symmetry pattern", "share",
+                   *(["joint share"] if joint_shares else []), "mean kinetic energy [J]", energy_column,
                    *([f"work [{work_unit}]"] if has_work else [])):
-        table.add_column(column, justify="left" if column in ("irrep", "description") else "right")
+        table.add_column(column, justify="left" if column[0].isalpha() and "[" not in column else "right",
+                         ratio=3 if column.startswith("what") else None)
 
-    def row(index, irrep, dim, description, part, work=None):
+    def row(index, irrep, dim, description, part, work=None, mean=None):
         share = "-" if part.get("kinetic_energy_share") is None else f"{100 * part['kinetic_energy_share']:.2f}%"
-        table.add_row(index, irrep, dim, description, share, f"{part['kinetic_energy']:.6g}",
+        joint = part.get("joint_space_share")
+        table.add_row(index, irrep, dim, description, share,
+                      *([("-" if joint is None else f"{100 * joint:.2f}%")] if joint_shares else []),
+                      "-" if mean is None else f"{mean:.6g}", f"{part['kinetic_energy']:.6g}",
                       *([("-" if work is None else f"{work:.6g}")] if has_work else []))
 
     for s in summary["subspaces"]:
-        row(str(s["index"]), s["irrep"], str(s["dim"]), s["description"], s, s["power"])
+        words = Text(s["description"])
+        if s["symmetry_pattern"] != s["description"]:
+            words.append(f"\n{s['symmetry_pattern']}", style="dim")
+        row(str(s["index"]), s["irrep"], str(s["dim"]), words, s, s["power"], s["kinetic_energy_mean"])
     if "floating_base" in summary:
         base = summary["floating_base"]
-        row("", "", "6", "floating base (base twist, joints at rest)", base, base["power"])
-    row("", "", "", "cross terms (couplings between the parts)", summary["cross_terms"])
+        row("", "", "6", "floating base (base twist, joints at rest)", base, base["power"],
+            float(analysis.kinetic_energy_base.mean()))
+    row("", "", "", "cross terms (couplings between the parts)", summary["cross_terms"],
+        mean=float(analysis.kinetic_energy_cross.mean()))
     total = {"kinetic_energy": summary["total_kinetic_energy"], "kinetic_energy_share": 1.0}
     work = None if not has_work else sum(s["power"] for s in summary["subspaces"]) + (
         summary.get("floating_base", {}).get("power") or 0.0)
-    row("", "", "", "total", total, work)
+    row("", "", "", "total", total, work, summary["total_kinetic_energy_mean"])
     out.print(table)
-    out.print(f"integrated by {analysis.integration}; shares of the total kinetic energy")
+    out.print(f"integrated by {analysis.integration}; share: of the total kinetic energy"
+              + ("; joint share: of the joint-space kinetic energy 1/2 v_js^T M_js v_js (base at rest, "
+                 f"{summary['joint_space']['kinetic_energy']:.6g}), the paper's quantity" if joint_shares else ""))
+    out.print("first line: how the branch ends (feet) move in the world, per axis at a symmetric posture; "
+              "second: the symmetry pattern (leg b does the mirror image of leg a's joint motion)")
     for note in summary["notes"]:
         out.print(f"note: {note}")
     for path in written:

@@ -13,12 +13,19 @@ import sys
 from collections.abc import Callable
 
 import typer
-from typer._click import exceptions as click_errors  # typer's vendored click
 
 from morphoid.cli.wording import cli_wording
 from morphoid.errors import MorphoidError, UsageError, shorten
 
 OUTPUT_OPTIONS = ("-o", "--output", "--plot")
+# click's usage-error base, reached through typer's public BadParameter (a click UsageError):
+# typer up to 0.15 re-exports click's exceptions, later ones vendor click; no private module either way.
+CLICK_ERROR = next(c for c in typer.BadParameter.__mro__ if c.__name__ == "ClickException")
+
+
+def _asks_for_help(error: BaseException) -> bool:
+    """True for click 8.2's NoArgsIsHelpError (a command run without its arguments); 8.1 prints the help itself."""
+    return any(c.__name__ == "NoArgsIsHelpError" for c in type(error).__mro__)
 
 
 def report(error: MorphoidError) -> None:
@@ -46,11 +53,12 @@ def exit_code(invoke: Callable[[], object], argv: list[str]) -> int:
             return 2
         sys.stderr.write("morphoid: interrupted\n")
         return 130
-    except click_errors.NoArgsIsHelpError as e:
-        # `morphoid` alone asks for help, as `morphoid -h` does: help on stdout, exit 0 (click 8.2+ would exit 2)
-        sys.stdout.write(e.ctx.get_help() + "\n" if e.ctx is not None else str(e) + "\n")
-        return 0
-    except click_errors.ClickException as e:
+    except CLICK_ERROR as e:
+        if _asks_for_help(e):
+            # `morphoid` alone asks for help, as `morphoid -h` does: help on stdout, exit 0 (click 8.2+ would exit 2)
+            ctx = getattr(e, "ctx", None)
+            sys.stdout.write(ctx.get_help() + "\n" if ctx is not None else str(e) + "\n")
+            return 0
         report(MorphoidError(usage_message(e)))
         return 2
     except Exception as e:
@@ -75,7 +83,7 @@ def refuse_folder_outputs(argv: list[str]) -> None:
                              f"{value}out.yaml")
 
 
-def usage_message(error: click_errors.ClickException) -> str:
+def usage_message(error: Exception) -> str:
     """A click usage error on one line: the command, what is wrong, where to read the usage."""
     ctx = getattr(error, "ctx", None)
     command = ctx.command_path if ctx is not None else "morphoid"

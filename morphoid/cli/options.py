@@ -7,9 +7,9 @@ The CLI convention, in one place:
 - element selections are ``--elements/-e NAMES`` (comma-separated or repeated; ``all``,
   ``gravity``);
 - wherever a robot is loaded: ``--xacro-arg``, ``--package-dir``, ``--fixed-base``;
-- metavars say what to type (FILE, NAMES, N), not Python types;
-- old spellings (``--symmetry``, ``--expect``, ``--element``, ``--subgroup``) stay as hidden
-  aliases (:func:`hidden_path`, :func:`hidden_list`; a file given twice is refused by :func:`one_of`).
+- machine-readable output is ``--format FORMAT`` (``text`` or ``json``; ``check`` adds ``github``,
+  ``sarif``, ``junit``), never a separate ``--json``;
+- metavars say what to type (FILE, NAMES, N), not Python types.
 """
 
 from __future__ import annotations
@@ -87,21 +87,20 @@ def elements_option(help: str):
     return Annotated[list[str], typer.Option("--elements", "-e", metavar="NAMES", show_default=False, help=help)]
 
 
-def hidden_path(name: str):
-    """A file option kept for an old spelling (``--symmetry``, ``--expect``), not in --help."""
-    return Annotated[Path | None, typer.Option(name, metavar="FILE", hidden=True)]
+TEXT, JSON = "text", "json"
+OUTPUT_FORMATS = (TEXT, JSON)
 
 
-def hidden_list(name: str):
-    """A repeatable option kept for an old spelling (``--element``, ``--subgroup``), not in --help."""
-    return Annotated[list[str], typer.Option(name, metavar="NAMES", hidden=True)]
+def format_option(help: str):
+    """``--format FORMAT``: ``text`` (rich, for people) or ``json`` (for scripts) on stdout."""
+    return Annotated[str, typer.Option("--format", metavar="FORMAT", help=help)]
 
 
-def one_of(value, alias_value, option: str, alias: str):
-    """The value of ``option`` or of its hidden old spelling ``alias``; both given is a usage error."""
-    if value is not None and alias_value is not None:
-        raise UsageError(f"{option} and {alias} are the same option; give it once")
-    return value if value is not None else alias_value
+def check_format(fmt: str, formats: tuple[str, ...] = OUTPUT_FORMATS) -> str:
+    """``--format`` is one of ``formats``; anything else is a usage error naming them."""
+    if fmt not in formats:
+        raise UsageError(f"--format {fmt}: unknown format; valid formats: {', '.join(formats)}")
+    return fmt
 
 
 def xacro_args(items: list[str]) -> dict[str, str]:

@@ -6,10 +6,11 @@ import numpy as np
 from rich.console import Console
 from rich.table import Table
 
+from morphoid.cli.wording import cli_wording
 from morphoid.symmetry.group import SymmetryGroup
 from morphoid.symmetry.identify import Analysis
 
-_STATUS_STYLE = {"exact": "green", "approximate": "yellow", "broken": "red"}
+_STATUS_STYLE = {"exact": "green", "approximate": "yellow", "broken": "red", "geometric": "cyan"}
 
 
 def _cycles(perm: list[int], names: tuple[str, ...]) -> str:
@@ -63,12 +64,24 @@ def gravity_summary(group: SymmetryGroup) -> str:
     keep = group.gravity_keeping
     turn = [n for n in group.names if n not in keep]
     limits = [e.name for e in group.elements if not e.verification.feasible_limits]
+    close = [e.name for e in group.elements if e.verification.limits_status == "approximate"]
     text = f"keep gravity: {', '.join(keep)}" + (f"; turn it: {', '.join(turn)}" if turn else "")
+    if close:
+        text += f"; map the joint limits onto themselves approximately: {', '.join(close)}"
     if limits:
         text += f"; map the joint limits outside their ranges (--ignore-limits): {', '.join(limits)}"
-    else:
+    elif not close:
         text += "; all map the joint limits onto themselves"
     return text
+
+
+def _limits_cell(v) -> str:
+    """The limits column: map (exact), the residual (approximate), or differ (--ignore-limits)."""
+    if v.limits_status == "exact":
+        return "map"
+    if v.limits_status == "approximate":
+        return f"[yellow]within {v.limit_mismatch:.2g}[/]"
+    return f"[yellow]differ {v.limit_mismatch:.2g}[/]"
 
 
 def render_identify(console: Console, group: SymmetryGroup, analysis: Analysis | None,
@@ -92,7 +105,7 @@ def render_identify(console: Console, group: SymmetryGroup, analysis: Analysis |
         table.add_row(
             e.name, e.words, f"[{_STATUS_STYLE[e.status]}]{e.status}[/]",
             "kept" if v.preserves_gravity else "[yellow]flipped[/]",
-            "map" if v.feasible_limits else "[yellow]differ[/]",
+            _limits_cell(v),
             f"{v.worst:.2g}", joint_map_summary(group, e.name),
         )
     console.print(table)
@@ -111,6 +124,7 @@ def render_identify(console: Console, group: SymmetryGroup, analysis: Analysis |
         for e in group.elements[1:]:
             console.print(full_joint_map(group, e.name))
             console.print("  residuals: " + ", ".join(f"{k} {x:.2g}" for k, x in e.verification.residuals.items()))
+        _render_choices(console, group, analysis)
     if group.rejected:
         console.print("\n[bold]Rejected candidates[/bold]")
         rejected = Table(show_lines=False)
@@ -122,12 +136,25 @@ def render_identify(console: Console, group: SymmetryGroup, analysis: Analysis |
         console.print(rejected)
     shown = group.warnings if verbose else group.warnings[:5]
     for w in shown:
-        console.print(f"[yellow]warning:[/] {w}", markup=True, highlight=False)
+        console.print(f"[yellow]warning:[/] {cli_wording(w)}", markup=True, highlight=False)
     if len(shown) < len(group.warnings):
         console.print(f"[yellow]warning:[/] ... and {len(group.warnings) - len(shown)} more "
                       "(all in the spec under identification.warnings, or with --verbose)")
     if output:
         console.print(f"\nwrote {output}")
+
+
+def _render_choices(console: Console, group: SymmetryGroup, analysis: Analysis | None) -> None:
+    """Where a joint map was chosen among kinematically equivalent ones: the alternatives, and why."""
+    if analysis is None or not analysis.joint_map_choices:
+        return
+    console.print("\n[bold]Joint maps chosen among equivalent ones[/bold] (ranked by: limits kept, "
+                  "bodies placed, fewer offsets, fewer sign flips)")
+    kept = set(group.names)
+    for name, choices in analysis.joint_map_choices.items():
+        tag = "" if name in kept else " (rejected)"
+        for choice in choices:
+            console.print(f"  {name}{tag} at {choice.describe()}", highlight=False)
 
 
 def _render_stages(console: Console, group: SymmetryGroup, analysis: Analysis) -> None:
@@ -152,3 +179,27 @@ def _render_stages(console: Console, group: SymmetryGroup, analysis: Analysis) -
     for b in analysis.branch_types:
         console.print(f"  {b.label}: {b.dof} dof, {len(b.instances)} instance(s): {', '.join(b.instance_names)}")
     console.print("[bold]4-6. Joint-space actions, verification and status[/bold]: below")
+
+
+def render_geometry(console: Console, report, verified_by_geometry: bool) -> None:
+    """The geometry's verdict under the summary of ``morphoid identify --geometry``."""
+    how = "verifies the group" if verified_by_geometry else "second witness, the dynamics decides"
+    console.print(f"\n[bold]Geometry[/bold] ({report.kind} shapes of {report.links_with_geometry} links, "
+                  f"tol {report.tol:g} of a link's size; {how})")
+    for line in report.lines():
+        console.print(f"  {line}", highlight=False, markup=False)
+
+
+def print_gravity_notes(out, group, names: list[str], defaulted: bool) -> None:
+    """The warning when ``names`` turn gravity, else (default selection) the note on what it left out.
+
+    ``defaulted``: the selection was the gravity-keeping default. The same two texts for augment and every export (:mod:`morphoid.symmetry.element_selection`).
+    """
+    from morphoid.cli.wording import cli_wording
+    from morphoid.symmetry.element_selection import gravity_left_out, gravity_turning, gravity_warning
+
+    included = gravity_turning(group, names)
+    if included:
+        out.print(f"[yellow]warning:[/] {cli_wording(gravity_warning(included))}", highlight=False)
+    elif defaulted and gravity_turning(group):
+        out.print(f"note: {cli_wording(gravity_left_out(gravity_turning(group)))}", highlight=False)

@@ -19,7 +19,6 @@ from morphoid.cli.options import (
     XacroArgs,
     check_fixed_base,
     elements_option,
-    hidden_list,
     safe_stem,
     xacro_args,
 )
@@ -31,7 +30,6 @@ def show(
     q: Annotated[str | None, typer.Option("--q", metavar="Q", help="Configuration: random (seeded), neutral, or a .npy/.npz/.csv/.txt file with one configuration (nq, or nq_js joint values) [default: random].")] = None,
     output: Annotated[Path | None, typer.Option("-o", "--output", metavar="FILE", help="Image to write, .png or .svg [default: <robot>.symmetries.png, or <robot>.modes.png].")] = None,
     elements: elements_option("Only these elements, beside the identity: names, comma-separated or repeated, gravity (the elements keeping gravity) or all.  [default: all]") = [],  # noqa: B006
-    element: hidden_list("--element") = [],  # noqa: B006
     modes: Annotated[bool, typer.Option("--modes", help="One panel per isotypic subspace of TqQ_js instead: the robot displaced from neutral along it.")] = False,
     robot: Annotated[str | None, typer.Option("--robot", metavar="ROBOT", help="The robot's URDF, xacro or MJCF file, or a bundled name, when the spec's source is not at hand.")] = None,
     xacro_arg: XacroArgs = [],  # noqa: B006
@@ -40,13 +38,13 @@ def show(
     seed: Annotated[int, typer.Option("--seed", metavar="N", help="Seed of --q random.")] = 0,
 ) -> None:
     """Draw the robot in the configuration g.q for every symmetry g, or its normal modes."""
-    from morphoid.io.atomic import check_output
+    from morphoid.io.atomic import check_not_input, check_output
     from morphoid.io.spec import matching_robot
     from morphoid.show import scene as pictures
+    from morphoid.symmetry.element_selection import element_names
     from morphoid.symmetry.group import SymmetryGroup
-    from morphoid.symmetry.subgroup import element_names
 
-    names = [*elements, *element]
+    names = list(elements)
     if modes and (element_names(names) or q is not None):
         raise UsageError("--modes draws every isotypic subspace from the neutral configuration; "
                          "drop --elements and --q")
@@ -57,6 +55,7 @@ def show(
     if out.suffix.lower().lstrip(".") not in pictures.FORMATS:
         raise UsageError(f"-o {out}: use a .png or .svg file name")
     check_output(out, "-o")
+    check_not_input(out, {"spec": spec, "description": robot}, "-o")
     loaded = matching_robot(group, robot, xacro_args=xacro_args(xacro_arg), package_dirs=package_dir)
     if modes:
         picture = pictures.mode_picture(group, loaded)

@@ -12,13 +12,14 @@ from collections.abc import Callable
 
 FLAG_WORDING: tuple[tuple[re.Pattern, str | Callable[[re.Match], str]], ...] = (
     (re.compile(r"\bdrop_nan=True\b"), "--drop-nan"),
-    (re.compile(r"\bTrajectoryKeys\((q|v|tau|t|dt)=NAME\)"), r"--\1-key NAME"),
+    (re.compile(r"\bTrajectoryKeys\((q|v|tau|t|dt)=NAME\)"), r"--\1 NAME"),
     (re.compile(r"\bpackage_dirs=\[DIR\]"), "--package-dir DIR"),
     (re.compile(r"\bpackage_dirs\b"), "--package-dir"),
     (re.compile(r"\bxacro_args=\{'([^']*)': 'value'\}"), r"--xacro-arg \1:=value"),
     (re.compile(r"\bxacro_args=\.\.\. applies"), "--xacro-arg applies"),
     (re.compile(r"\bkinematic_only=True\b"), "--kinematic-only"),
     (re.compile(r"\bdrop fixed_base=True\b"), "drop --fixed-base"),
+    (re.compile(r"\bidentify it with fixed_base=True\b"), "identify it with --fixed-base"),
     (re.compile(r"^tol must be positive\b"), "--tol must be positive"),
     (re.compile(r"\bexpected=SPEC, expect_group=LABEL or min_order=N\b"),
      "--spec SPEC.yaml, --specs DIR, --expect-group LABEL or --min-order N"),
@@ -35,6 +36,16 @@ FLAG_WORDING: tuple[tuple[re.Pattern, str | Callable[[re.Match], str]], ...] = (
     (re.compile(r"\bsubgroup=\[([^\]]*)\]"), lambda m: "--elements " + m[1].replace("'", "").replace(", ", ",")),
     (re.compile(r"\bpass name='\.\.\.' to set another\b"), "pass --name to set another"),
     (re.compile(r"\bwith elements=\.\.\."), "with --elements"),
+    (re.compile(r"\btopic='/TOPIC'"), "--topic /TOPIC"),
+    (re.compile(r"\bwith invariant=\[NAME, \.\.\.\]"), "with --field NAME=invariant"),
+    (re.compile(r"\binvariant=\['([^']*)'\]"), r"--field \1=invariant"),
+    (re.compile(r"\bcameras='drop'"), "--cameras drop"),
+    (re.compile(r"\bbase_topic='/TOPIC'"), "--base-topic /TOPIC"),
+    (re.compile(r"\bbase_topic='([^']*)' is for"), r"--base-topic \1 is for"),
+    (re.compile(r"\bengine='dask' needs"), "--engine dask needs"),
+    (re.compile(r"\btopic='([^']*)' is for ROS bags"), r"--topic \1 is for ROS bags"),
+    (re.compile(r"\belements='(gravity|all)'"), r"--elements \1"),
+    (re.compile(r"^expect_group='([^']*)'"), r"--expect-group \1"),
     (re.compile(r"\bidentify\(ROBOT\)\.save\('([^']*)'\)"), r"morphoid identify ROBOT -o \1"),
 )
 

@@ -21,6 +21,7 @@ base-joint coupling, so the parts sum to ``1/2 v^T M v`` of the whole robot.
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -78,6 +79,9 @@ class HarmonicAnalysis:
     power_base: np.ndarray | None
     dropped: np.ndarray
     notes: tuple[str, ...] = ()
+    kinetic_energy_joints: np.ndarray | None = None  # (N,) 1/2 v_js^T M_js v_js (base at rest), with a base twist
+    technical: tuple[str, ...] = ()  # the character-based descriptions (reps.modes), beside ``descriptions``
+    readings: tuple = ()  # the WorldReading of each subspace (harmonic.readings), when computed
 
     @property
     def samples(self) -> int:
@@ -107,12 +111,16 @@ class HarmonicAnalysis:
         energies = self.integrate(self.kinetic_energy)
         work = None if self.power is None else self.integrate(self.power)
         mean = lambda x: float(np.mean(x))  # noqa: E731
+        joints = total if self.kinetic_energy_joints is None else float(self.integrate(self.kinetic_energy_joints))
         rows = []
         for k, s in enumerate(self.subspaces):
             rows.append({
                 "index": s.index, "irrep": s.irrep, "dim": s.dim, "multiplicity": s.multiplicity,
                 "description": self.descriptions[k],
+                "symmetry_pattern": self.technical[k] if self.technical else self.descriptions[k],
+                "world_motion": dict(self.readings[k].axes) if self.readings else {},
                 "kinetic_energy": float(energies[k]), "kinetic_energy_share": _share(energies[k], total),
+                "joint_space_share": _share(energies[k], joints),
                 "kinetic_energy_mean": mean(self.kinetic_energy[:, k]),
                 "power": None if work is None else float(work[k]),
                 "power_mean": None if self.power is None else mean(self.power[:, k]),
@@ -131,6 +139,11 @@ class HarmonicAnalysis:
                 "kinetic_energy": base, "kinetic_energy_share": _share(base, total),
                 "power": None if self.power_base is None else float(self.integrate(self.power_base)),
             }
+        document["joint_space"] = {
+            "kinetic_energy": joints, "kinetic_energy_share": _share(joints, total),
+            "meaning": "1/2 v_js^T M_js v_js, the joints moving with the base at rest (the paper's joint-space "
+                       "kinetic energy); joint_space_share = subspace / this, kinetic_energy_share = subspace / total",
+        }
         document["notes"] = list(self.notes)
         return document
 
@@ -140,6 +153,7 @@ class HarmonicAnalysis:
             "T": self.T, "subspace_start": np.array([s.start for s in self.subspaces]),
             "subspace_stop": np.array([s.stop for s in self.subspaces]),
             "irreps": _strings(s.irrep for s in self.subspaces), "descriptions": _strings(self.descriptions),
+            "symmetry_patterns": _strings(self.technical or self.descriptions),
             "coordinates": _strings(self.coordinates), "q_ref": self.q_ref,
             "q_iso": self.q_iso, "v_iso": self.v_iso, "momentum_iso": self.momentum_iso,
             "kinetic_energy": self.kinetic_energy, "kinetic_energy_cross": self.kinetic_energy_cross,
@@ -147,6 +161,7 @@ class HarmonicAnalysis:
             "kinetic_energy_integrated": self.integrate(self.kinetic_energy),
         }
         optional = {"tau_iso": self.tau_iso, "power": self.power, "power_base": self.power_base,
+                    "kinetic_energy_joints": self.kinetic_energy_joints,
                     "kinetic_energy_base": self.kinetic_energy_base, "t": self.t}
         out.update({k: x for k, x in optional.items() if x is not None})
         if self.dt is not None:
@@ -192,7 +207,9 @@ def harmonic_analysis(
     """Project a checked trajectory onto the isotypic subspaces of ``TqQ_js`` and split its energy.
 
     ``basis`` and ``descriptions`` default to the group's (``describe_modes``); pass the spec's
-    saved ones with :func:`saved_basis`. Samples are processed ``chunk`` at a time, on ``threads``
+    saved ones with :func:`saved_basis`. Those character-based descriptions become ``technical``;
+    ``descriptions`` say what the branch ends do in the world (:func:`~morphoid.harmonic.readings.world_readings`,
+    at :func:`~morphoid.harmonic.readings.reading_posture`). Samples are processed ``chunk`` at a time, on ``threads``
     threads (default: the usable cores) where no RNEA runs, and ``progress(done, total)`` is called
     after each chunk, in order. Raises RobotMismatch (:func:`~morphoid.io.spec.matching_robot`).
     """
@@ -206,9 +223,13 @@ def harmonic_analysis(
         descriptions = tuple(m.summary for m in describe_modes(group, rep, basis)) \
             if descriptions is None else tuple(descriptions)
     q_ref, notes = _reference(group, trajectory)
+    from morphoid.harmonic.readings import reading_posture, world_readings
+
+    readings = world_readings(group, robot, basis, reading_posture(group, q_ref), tuple(descriptions))
     with _single_threaded_blas():
-        return _decompose(group, robot, trajectory, basis, tuple(descriptions), q_ref, notes,
-                          max(1, int(chunk)), JointSpaceInertia(robot, threads), progress)
+        analysis = _decompose(group, robot, trajectory, basis, tuple(r.summary for r in readings), q_ref, notes,
+                              max(1, int(chunk)), JointSpaceInertia(robot, threads), progress)
+    return dataclasses.replace(analysis, technical=tuple(descriptions), readings=readings)
 
 
 def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref, notes, chunk, inertia,
@@ -226,6 +247,7 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
         ke = np.empty((n, K))
         ke_total, ke_cross = np.empty(n), np.empty(n)
         ke_base = np.empty(n) if base else None
+        ke_joints = np.empty(n) if base else None
         power = np.empty((n, K)) if has_tau else None
         power_base = np.empty(n) if base and has_tau and trajectory.tau_full else None
     projectors = np.concatenate([T[r].T @ T[r] for r in rows])  # (K d, d): the stacked P_k
@@ -246,6 +268,7 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
         p_js = products.sum(axis=0)  # samples last
         total = 0.5 * np.einsum("dn,nd->n", p_js, v_js)
         if base:
+            ke_joints[s] = total
             ke_base[s] = 0.5 * base_energy2
             total += ke_base[s] + np.einsum("dn,nd->n", coupling, v_js)
             p_js += coupling
@@ -277,6 +300,7 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
         q_iso=q_iso, v_iso=v_iso, tau_iso=tau_iso, momentum_iso=p_iso, kinetic_energy=ke,
         kinetic_energy_base=ke_base, kinetic_energy_cross=ke_cross, kinetic_energy_total=ke_total,
         power=power, power_base=power_base, dropped=trajectory.dropped, notes=tuple(notes),
+        kinetic_energy_joints=ke_joints,
     )
 
 

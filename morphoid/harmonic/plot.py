@@ -1,10 +1,10 @@
-"""``decompose --plot``: the kinetic energy share of each isotypic subspace over time, and totals.
+"""``decompose --plot``: the kinetic energy of each isotypic subspace over time, and totals.
 
-Left, a stacked area: per time bin, each part's share of the sum of the non-negative parts
-(subspaces, and the floating base when the base velocity is known); the cross terms, of either
-sign, are left out of the area and shown as a bar. Right, the time-integrated energy of every part
-as bars, labelled with the mode descriptions. Matplotlib with the Agg canvas (no display); the
-file is written atomically.
+The paper's layout: one row per part (each subspace, and the floating base when the base
+velocity is known) with its absolute kinetic energy [J] over a common time axis, so instants of
+near-zero energy stay near zero rather than filling a stacked share; right, the energy of every
+part over the window as bars, the cross terms (of either sign) included. Matplotlib with the
+Agg canvas (no display); the file is written atomically.
 """
 
 from __future__ import annotations
@@ -21,7 +21,6 @@ from morphoid.io.atomic import atomic_write
 
 FORMATS = ("png", "svg")
 MAX_BINS = 1000  # time bins of the area plot (long trajectories are averaged per bin)
-LABEL_WIDTH = 34  # characters per line of a legend entry
 
 
 def require_matplotlib() -> None:
@@ -41,7 +40,12 @@ def check_plot_path(path: str | Path) -> Path:
 
 
 def energy_figure(analysis: HarmonicAnalysis):
-    """The matplotlib Figure (Agg canvas): stacked shares over time and integrated totals."""
+    """The matplotlib Figure (Agg canvas), the paper's layout: one row per part, a common time axis.
+
+    Each row draws the part's absolute kinetic energy [J] over time (means per time bin), titled
+    by its description; the right column holds the energy of every part over the window [J s]
+    (or summed over samples without time stamps), the cross terms included.
+    """
     require_matplotlib()
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -52,33 +56,41 @@ def energy_figure(analysis: HarmonicAnalysis):
         labels.append("floating base (joints at rest)")
         parts.append(analysis.kinetic_energy_base)
     time, binned = _bins(analysis, np.stack(parts, axis=1))
-    sums = binned.sum(axis=1, keepdims=True)
-    shares = np.divide(binned, sums, out=np.zeros_like(binned), where=sums > 0)
     totals = [*analysis.integrate(np.stack(parts, axis=1)), float(analysis.integrate(analysis.kinetic_energy_cross))]
-
-    fig = Figure(figsize=(12.0, 4.8), dpi=100)
+    timed = analysis.t is not None or analysis.dt is not None
+    rows = len(labels)
+    fig = Figure(figsize=(12.0, 1.2 + 1.15 * rows), dpi=100)  # 1.15 in per row
     FigureCanvasAgg(fig)
-    area, bars = fig.subplots(1, 2, gridspec_kw={"width_ratios": [2.2, 1.0]})
-    colours = [f"C{k % 10}" for k in range(len(labels))]
-    wrapped = [textwrap.fill(label, LABEL_WIDTH) for label in labels]
-    area.stackplot(time, shares.T, labels=wrapped, colors=colours, alpha=0.85)
-    area.set_ylim(0.0, 1.0)
-    area.set_xlim(time[0], time[-1] if time[-1] > time[0] else time[0] + 1)
-    area.set_xlabel("time [s]" if analysis.t is not None or analysis.dt is not None else "sample")
-    area.set_ylabel("share of kinetic energy (cross terms excluded)")
-    area.legend(loc="upper left", bbox_to_anchor=(0.0, -0.14), ncol=min(3, len(labels)), fontsize=8,
-                frameon=False)
-    unit = "J s" if analysis.t is not None or analysis.dt is not None else "J, summed"
-    names = [*wrapped, "cross terms"]
+    grid = fig.add_gridspec(rows, 2, width_ratios=[2.6, 1.0], hspace=0.55, wspace=0.35)
+    colours = [f"C{k % 10}" for k in range(rows)]
+    top = 1.05 * float(binned.max()) if binned.size and binned.max() > 0 else 1.0
+    first = None
+    for k, label in enumerate(labels):
+        ax = fig.add_subplot(grid[k, 0], sharex=first)
+        first = first or ax
+        ax.fill_between(time, binned[:, k], color=colours[k], alpha=0.35, lw=0)
+        ax.plot(time, binned[:, k], color=colours[k], lw=1.0)
+        ax.set_title(textwrap.shorten(label, 110), fontsize=8, loc="left")
+        ax.set_ylabel("[J]", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.set_ylim(0.0, top)  # one scale: a part of round-off energy reads as flat, not as a signal
+        if k < rows - 1:
+            ax.tick_params(labelbottom=False)
+    first.set_xlim(time[0], time[-1] if time[-1] > time[0] else time[0] + 1)
+    ax.set_xlabel("time [s]" if timed else "sample")
+    bars = fig.add_subplot(grid[:, 1])
+    names = [label.split(":")[0] if ":" in label else label for label in labels] + ["cross terms"]
+    names = [f"subspace {n}" if n.isdigit() else n for n in names]
     positions = np.arange(len(names))
     bars.barh(positions, totals, color=[*colours, "0.6"])
-    bars.set_yticks(positions, [textwrap.fill(n, 24) for n in names], fontsize=7)
+    bars.set_yticks(positions, [textwrap.fill(n, 18, break_on_hyphens=False) for n in names], fontsize=8)
     bars.invert_yaxis()
     bars.axvline(0.0, color="0.3", lw=0.8)
-    bars.set_xlabel(f"integrated kinetic energy [{unit}]")
+    bars.set_xlabel("energy over the window [J·s]" if timed else "kinetic energy summed over samples [J]")
     fig.suptitle(f"{analysis.robot}: kinetic energy per isotypic subspace, {analysis.group}, "
                  f"{analysis.samples} samples", fontsize=11)
-    fig.subplots_adjust(left=0.06, right=0.98, bottom=0.3, top=0.9, wspace=0.45)
+    height = 1.2 + 1.15 * rows  # [in]
+    fig.subplots_adjust(left=0.07, right=0.98, bottom=0.5 / height + 0.04, top=1 - 0.55 / height)
     return fig
 
 

@@ -13,7 +13,7 @@ import io
 import re
 import stat
 import zipfile
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -229,3 +229,29 @@ def save_arrays(path: str | Path, arrays: Mapping[str, np.ndarray]) -> Path:
     path = Path(path)
     atomic_write(path, npz_bytes(arrays))
     return path
+
+
+def joint_columns(names: Sequence[str], joints: Sequence[str], where: str) -> np.ndarray:
+    """``index`` with ``data[:, index]`` in ``joints`` order, mapping the data's ``names``.
+
+    Used for every recording whose columns are named (ROS bags, NPZ ``joint_names``, CSV headers,
+    ``joint_names=[...]``). A joint of the robot missing from the data, or a name the robot lacks, is a DataError that
+    lists them (extra names are refused rather than dropped: a renamed joint would otherwise
+    vanish silently).
+    """
+    names, joints = [str(n) for n in names], [str(j) for j in joints]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise DataError(f"{where}: joint {', '.join(twice)} named twice; name each joint once")
+    missing = [j for j in joints if j not in names]
+    unknown = [n for n in names if n not in joints]
+    if missing or unknown:
+        parts = []
+        if missing:
+            parts.append(f"the robot's joint{'s' * (len(missing) > 1)} {', '.join(missing)} "
+                         f"{'are' if len(missing) > 1 else 'is'} missing")
+        if unknown:
+            parts.append(f"{', '.join(unknown)} {'are' if len(unknown) > 1 else 'is'} not joints of the robot")
+        raise DataError(f"{where}: {'; '.join(parts)} (robot joints: {', '.join(joints)}); record every joint of the "
+                        "robot, under the description's names")
+    return np.array([names.index(j) for j in joints], dtype=np.int64)

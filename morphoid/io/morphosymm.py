@@ -32,11 +32,14 @@ from __future__ import annotations
 import ast
 import importlib.util
 import math
+import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from morphoid._numerics import wrap_offsets
 from morphoid.algebra.point_group import describe
@@ -45,9 +48,11 @@ from morphoid.io.atomic import atomic_write
 from morphoid.io.spec import dump_yaml
 from morphoid.reps.fixed_point import joint_fixed_point, keeps_half_turn
 from morphoid.reps.representations import main_branch, restrict
+from morphoid.symmetry.candidates import MAX_IDENTICAL_BRANCHES
 from morphoid.symmetry.group import SymmetryGroup
 
 R_ATOL = 1e-6  # two isometries are the same when their matrices agree to this
+MAX_CYCLIC_ORDER = MAX_IDENTICAL_BRANCHES  # C<n>: n copies of a branch on the base, as identify takes
 
 CONVENTION_SOURCE = (
     "morpho-symm 0.1.10, morpho_symm/utils/robot_utils.py: get_escnn_group (label -> escnn "
@@ -125,8 +130,8 @@ def convention(label: str) -> Convention | None:
     """MorphoSymm's generator isometries for ``label`` (C<n> is the rotation by 2 pi / n about z)."""
     if label in CONVENTIONS:
         return CONVENTIONS[label]
-    match = re.fullmatch(r"C(\d+)", str(label))
-    if match and int(match.group(1)) >= 3:
+    match = re.fullmatch(r"C(\d{1,6})", str(label))
+    if match and 3 <= int(match.group(1)) <= MAX_CYCLIC_ORDER:
         n = int(match.group(1))
         return Convention(label, (_rot_z(2 * np.pi / n),), f"CyclicGroup({n}); rep_R3 = irrep(1) + "
                           f"trivial: generator element(1), the rotation by 360/{n} deg about z")
@@ -362,9 +367,46 @@ def write_morphosymm(group: SymmetryGroup, path: str | Path, *, subgroup: list[s
     if plan.left_out:
         header.insert(1, f"Left out (MorphoSymm cannot express them with {plan.label}): "
                          f"{', '.join(plan.left_out)}.")
-    text = "".join(f"# {line}\n" for line in header) + dump_yaml(config.document)
+    body = _annotated(dump_yaml(config.document, allow_unicode=False))
+    text = "".join(f"# {_comment_text(line)}\n" for line in header) + body
+    if yaml.safe_load(text) != config.document:  # a guard: the comments hold no data, the emitter all of it
+        raise ExportError(f"{path}: the MorphoSymm config does not read back as written; nothing written, "
+                          "please report this")
     atomic_write(Path(path), text)
     return config
+
+
+# MorphoSymm's own defaults (base_robot.yaml, "Visualization aux variables"; morpho_symm/robots/
+# PinSimWrapper.py and PinBulletWrapper.py): written as they are, with what each means, since
+# morphoid computes none of them.
+PLACEHOLDER_COMMENTS = {
+    "hip_height": "hip_height: MorphoSymm's default, not this robot's: its visualization scripts place "
+                  "the robot and the camera by it; set the resting hip height [m] to draw it well",
+    "endeff_names": "endeff_names: null lets MorphoSymm's PyBullet wrapper guess the end effectors (the "
+                    "joints outside the joint space not named base, hip, imu, camera, ...); list them to choose",
+    "init_q": "init_q: null starts MorphoSymm's simulation at its default: base at the origin, identity "
+              "quaternion, every joint at 0 (not q_zero)",
+}
+
+
+def _comment_text(text: str) -> str:
+    """``text`` as one line of printable ASCII: anything else (newline, NUL, non-ASCII) escaped.
+
+    A YAML comment ends at a line break (PyYAML also breaks at U+0085, U+2028, U+2029), so a
+    name that carried one into the header would start a key of its own.
+    """
+    return "".join(c if " " <= c <= "~" else ascii(c)[1:-1] for c in text)
+
+
+def _annotated(text: str) -> str:
+    """The emitted config with a fixed comment above each placeholder key (top-level lines only)."""
+    out = []
+    for line in text.splitlines(keepends=True):
+        key = line.split(":", 1)[0]
+        if key in PLACEHOLDER_COMMENTS and line.startswith(f"{key}: "):
+            out.append(f"# {PLACEHOLDER_COMMENTS[key]}\n")
+        out.append(line)
+    return "".join(out)
 
 
 # ----------------------------------------------------------------------------- reading configs
@@ -400,33 +442,80 @@ def is_morphosymm_config(document) -> bool:
             and any(k in document for k in (*MORPHOSYMM_KEYS, "permutation_TqQ_js")))
 
 
-def read_config_document(path: str | Path, _depth: int = 0) -> dict:
+def is_morphosymm_file(path: str | Path) -> bool:
+    """``path`` holds a MorphoSymm robot config by its own keys (or ``defaults``), not a morphoid spec.
+
+    Only the file itself is read: its parents are read, and their problems reported, by
+    :func:`read_config_document`. An unreadable file is not one (the spec reader names its problem).
+    """
+    try:
+        document = _read_yaml_mapping(Path(path))
+    except ConfigError:
+        return False
+    return is_morphosymm_config(document) or ("defaults" in document and "schema_version" not in document)
+
+
+MAX_DEFAULTS_DEPTH = 8  # parents of parents in a defaults chain (MorphoSymm's own: 1, base_robot)
+MAX_DEFAULTS_FILES = 32  # config files one defaults graph may read
+MAX_CONFIG_BYTES = 2**20  # a config of 300 joints and 8 generators is under 100 kB
+_DEFAULT_NAME = re.compile(r"[A-Za-z0-9_+\-][A-Za-z0-9_.+\-]*(/[A-Za-z0-9_+\-][A-Za-z0-9_.+\-]*)*")
+
+
+def read_config_document(path: str | Path) -> dict:
     """The YAML mapping of a config, its ``defaults`` merged in as MorphoSymm does.
 
     MorphoSymm's ``load_config_hierarchy`` loads each parent named in ``defaults`` from the
     config's own folder and lets the child override it; a parent that is not there (an exported
-    config outside MorphoSymm's folder names ``base_robot``) is skipped here. ConfigError names
-    the file for anything unreadable.
+    config outside MorphoSymm's folder names ``base_robot``) is skipped here. A parent is a name
+    inside that folder (no ``..``, no absolute path, no symlink out of it), each file is read once
+    (a cycle or a diamond reads nothing twice), at most ``MAX_DEFAULTS_DEPTH`` deep and
+    ``MAX_DEFAULTS_FILES`` in all. ConfigError names the file for anything unreadable and never
+    echoes a parent's content.
     """
     path = Path(path)
-    document = _read_yaml_mapping(path)
-    parents = document.get("defaults") or []
-    if not isinstance(parents, list) or _depth > 8:
-        raise ConfigError(f"{path}: defaults: expected a list of config names (no cycles)")
-    merged: dict = {}
-    for parent in parents:
-        parent_path = path.parent / f"{parent}.yaml"
-        if isinstance(parent, str) and parent != "_self_" and parent_path.is_file():
-            merged.update(read_config_document(parent_path, _depth + 1))
-    merged.update(document)
-    return merged
+    folder = path.parent.resolve()
+    seen: set[Path] = set()
+
+    def read(file: Path, depth: int) -> dict:
+        seen.add(file.resolve())
+        document = _read_yaml_mapping(file)
+        parents = document.get("defaults") or []
+        if not isinstance(parents, list) or len(parents) > MAX_DEFAULTS_FILES:
+            raise ConfigError(f"{file}: defaults: expected a list of at most {MAX_DEFAULTS_FILES} config names")
+        merged: dict = {}
+        for k, parent in enumerate(parents):
+            if not isinstance(parent, str) or parent == "_self_":
+                continue
+            if not _DEFAULT_NAME.fullmatch(parent) or len(parent) > 200:
+                raise ConfigError(f"{file}: defaults[{k}]: not a config name in {path.parent}/ (letters, digits, "
+                                  "'_+-.' and '/' between names; no '..', no absolute path)")
+            parent_path = file.parent / f"{parent}.yaml"
+            resolved = parent_path.resolve()
+            if folder not in resolved.parents:
+                raise ConfigError(f"{file}: defaults[{k}]: {parent}.yaml resolves outside the config's folder "
+                                  f"{path.parent}/; MorphoSymm reads parents from that folder only")
+            if resolved in seen or not resolved.is_file():
+                continue  # read once; a missing parent is MorphoSymm's base_robot, not here
+            if depth >= MAX_DEFAULTS_DEPTH or len(seen) >= MAX_DEFAULTS_FILES:
+                raise ConfigError(f"{path}: defaults: the chain reaches more than {MAX_DEFAULTS_DEPTH} levels or "
+                                  f"{MAX_DEFAULTS_FILES} files (at {file}, defaults[{k}]); flatten it")
+            merged.update(read(parent_path, depth + 1))
+        merged.update(document)
+        return merged
+
+    return read(path, 0)
 
 
 def _read_yaml_mapping(path: Path) -> dict:
-    import yaml
 
     try:
-        document = yaml.safe_load(path.read_text())
+        if not stat.S_ISREG(path.stat().st_mode):  # a FIFO would block the read forever
+            raise ConfigError(f"{path}: not a regular file (a folder, FIFO or device); name a config YAML file")
+        with open(path, "rb", opener=lambda p, flags: os.open(p, flags | os.O_NONBLOCK)) as handle:
+            data = handle.read(MAX_CONFIG_BYTES + 1)
+        if len(data) > MAX_CONFIG_BYTES:
+            raise ConfigError(f"{path}: over {MAX_CONFIG_BYTES} bytes, more than a robot config holds")
+        document = yaml.safe_load(data.decode("utf-8"))
     except FileNotFoundError as e:
         raise ConfigError(f"{path}: no such file") from e
     except OSError as e:
@@ -434,7 +523,7 @@ def _read_yaml_mapping(path: Path) -> dict:
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         raise ConfigError(f"{path}:{f' line {mark.line + 1}' if mark else ''}: not valid YAML") from e
-    except (ValueError, RecursionError) as e:  # not UTF-8 text; nesting deeper than Python's stack
+    except (ValueError, RecursionError, MemoryError) as e:  # not UTF-8; an int of 4300+ digits; deep nesting
         raise ConfigError(f"{path}: not a YAML text file ({type(e).__name__})") from e
     if not isinstance(document, dict):
         raise ConfigError(f"{path}: not a MorphoSymm robot config (expected a mapping with "
@@ -453,7 +542,15 @@ def read_config(document: dict, path: str | Path, joints) -> ReadConfig:
     missing = [k for k in MORPHOSYMM_KEYS if k not in document]
     if missing:
         raise ConfigError(f"{path}: not a MorphoSymm robot config: no {', '.join(missing)}")
-    label = str(document["group_label"])
+    label = document["group_label"]
+    label = str(label)[:40] if isinstance(label, str) else repr(label)[:40]
+    cyclic = re.fullmatch(r"C(\d+)", label) if len(str(document["group_label"])) <= 40 else None
+    if cyclic and int(cyclic.group(1)) > MAX_CYCLIC_ORDER:
+        raise ConfigError(f"{path}: group_label {label}: a rotation by 360/n deg moves n identical branches, "
+                          f"and morphoid takes at most {MAX_CYCLIC_ORDER} (C<n> up to C{MAX_CYCLIC_ORDER})")
+    if len(str(document["group_label"])) > 40:
+        raise ConfigError(f"{path}: group_label {label}...: not a label MorphoSymm knows; use one of "
+                          f"{_labels_text()}")
     conv = convention(label)
     if conv is None:
         raise ConfigError(f"{path}: group_label {label}: not a group MorphoSymm builds with faithful "
@@ -529,13 +626,41 @@ def _entry_lists(document: dict, key: str, path: str, k: int, dim: int) -> list[
         have = len(value) if isinstance(value, list) else 0
         raise ConfigError(f"{path}: {key}: {k} list(s) needed, one per generator of "
                           f"{document['group_label']}, found {have}")
+    reflection = key.startswith("reflection")
+    rows = []
     for g, row in enumerate(value[:k]):
-        if not isinstance(row, list) or len(row) != dim or not all(
-                isinstance(x, (int, float)) and not isinstance(x, bool) for x in row):
+        if not isinstance(row, list) or len(row) != dim:
             size = len(row) if isinstance(row, list) else "no list"
             raise ConfigError(f"{path}: {key}[{g}]: expected {dim} numbers (the robot's joint "
                               f"space), found {size}")
-    return [list(row) for row in value[:k]]
+        entries = []
+        for i, x in enumerate(row):
+            number = _whole_number(x)
+            valid = number in (1, -1) if reflection else number is not None and 0 <= number < dim
+            if not valid:
+                want = ("1 or -1 (a sign)" if reflection else
+                        f"a whole number from 0 to {dim - 1} (an index; a fraction would be truncated)")
+                raise ConfigError(f"{path}: {key}[{g}][{i}]: {_shown_entry(x)} is not {want}")
+            entries.append(number)
+        rows.append(entries)
+    return rows
+
+
+def _whole_number(x) -> int | None:
+    """``x`` as an int when it is one (``3`` or ``3.0``), else None (NaN, 1.9, 1e300 beyond any index, True)."""
+    if isinstance(x, bool):
+        return None
+    if isinstance(x, int):
+        return x if abs(x) < 2**31 else None
+    if isinstance(x, float) and math.isfinite(x) and x.is_integer() and abs(x) < 2**31:
+        return int(x)
+    return None
+
+
+def _shown_entry(x) -> str:
+    if isinstance(x, int) and not isinstance(x, bool) and abs(x) >= 10**12:
+        return "an integer this large"
+    return repr(x)[:40]
 
 
 def _check_signed_permutation(path, rep, g, perm, sign):
@@ -554,13 +679,18 @@ def _q_rows(joints, starts, i, perm, sign, half) -> str:
     return f"[{c}] / [{int(sign[i])}]"
 
 
+MAX_Q_ZERO = 1e6  # [m, rad]: |q_zero| entries; beyond, cos and sin of an angle keep no digit of it
 _SAFE_NAMES = {"pi": math.pi, "np.pi": math.pi, "math.pi": math.pi}
 
 
 def _number(value, path: str, index: int) -> float:
     """A q_zero entry: a number or an arithmetic expression of pi (MorphoSymm eval()s them)."""
     if isinstance(value, (int, float)) and not isinstance(value, bool):
-        return float(value)
+        out = float(value) if not isinstance(value, int) or abs(value) < 2**63 else math.inf
+        if not (math.isfinite(out) and abs(out) <= MAX_Q_ZERO):
+            raise ConfigError(f"{path}: q_zero[{index}] = {_shown_entry(value)}: not a finite number within "
+                              f"+-{MAX_Q_ZERO:g} (base position [m], quaternion, joints [rad, m])")
+        return out
 
     def ev(node):
         if isinstance(node, ast.Expression):
@@ -582,9 +712,9 @@ def _number(value, path: str, index: int) -> float:
         out = ev(ast.parse(str(value), mode="eval"))
     except (SyntaxError, ValueError, RecursionError):
         out = math.nan
-    if not math.isfinite(out):
-        raise ConfigError(f"{path}: q_zero[{index}] = {value!r}: not a number or an expression of "
-                          "np.pi such as -np.pi/2")
+    if not (math.isfinite(out) and abs(out) <= MAX_Q_ZERO):
+        raise ConfigError(f"{path}: q_zero[{index}] = {str(value)[:40]!r}: not a number or an expression of "
+                          f"np.pi such as -np.pi/2 (finite, within +-{MAX_Q_ZERO:g})")
     return out
 
 
@@ -644,7 +774,7 @@ def _title(group: SymmetryGroup) -> str:
 
 def _labels_text() -> str:
     parts = [f"{c.label} = [{', '.join(c.names)}]" for c in CONVENTIONS.values()]
-    return "; ".join(parts + ["C<n> (n >= 3) = [r<360/n>_z]"])
+    return "; ".join(parts + [f"C<n> (3 <= n <= {MAX_CYCLIC_ORDER}) = [r<360/n>_z]"])
 
 
 def _clean(x: float) -> float:

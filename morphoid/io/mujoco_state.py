@@ -12,6 +12,12 @@ so the hinge and slide coordinates agree one for one. They differ on the free jo
 
 A ball joint's quaternion is ``w x y z`` in qpos and ``x y z w`` in q, in full and in joint-space
 vectors alike; its velocity is the angular velocity in the child frame in both.
+
+The one module for these conventions (``QPOS_ORDERS`` names them), used two ways: ``decompose``
+converts MuJoCo data to pinocchio's (:func:`from_mujoco`, velocities turned into the base frame),
+while ``augment`` keeps the data as recorded and writes the representation in MuJoCo's coordinates
+instead (:func:`mujoco_quaternions`: quaternions reordered; velocities need nothing there, as the
+group turns the free joint's by R in either frame).
 """
 
 from __future__ import annotations
@@ -21,11 +27,38 @@ import dataclasses
 import numpy as np
 
 from morphoid.errors import UsageError
+from morphoid.reps.representations import Representation
 from morphoid.robot.model import Robot
 
-__all__ = ["QPOS_ORDERS", "from_mujoco", "to_mujoco", "trajectory_from_mujoco"]
+__all__ = ["QPOS_ORDERS", "from_mujoco", "mujoco_quaternions", "to_mujoco", "trajectory_from_mujoco"]
 
 QPOS_ORDERS = ("pinocchio", "mujoco")
+
+
+def mujoco_quaternions(rep: Representation) -> Representation:
+    """``rep`` with every quaternion written w x y z (MuJoCo's qpos) instead of x y z w.
+
+    A quaternion is a run of coordinates named ``qx, qy, qz, qw`` (``quat``) or ``<joint>.qx``..
+    ``<joint>.qw`` (a ball joint in ``Q_js``); with P the reordering, the matrices become
+    P rho P^T and the offsets P b. MuJoCo's velocities need nothing: a ball joint's angular
+    velocity is in its child frame in both, and the free joint's turns by R whether it is written
+    in the world frame or in the base frame.
+    """
+    names, order, k = list(rep.coordinates), list(range(rep.dim)), 0
+    while k + 4 <= len(names):
+        run = names[k:k + 4]
+        stem = run[0][:-2]
+        if run == [f"{stem}q{c}" for c in "xyzw"] and (not stem or stem.endswith(".")):
+            order[k:k + 4] = [k + 3, k, k + 1, k + 2]
+            k += 4
+        else:
+            k += 1
+    if order == list(range(rep.dim)):
+        return rep
+    return dataclasses.replace(rep, matrices=rep.matrices[:, order][:, :, order],
+                               offsets=rep.offsets[:, order], periodic=rep.periodic[order],
+                               coordinates=tuple(names[i] for i in order),
+                               owners=tuple(rep.owners[i] for i in order))
 
 
 def _rotations(quat_xyzw: np.ndarray) -> np.ndarray:

@@ -1,13 +1,14 @@
 """The symmetry spec file: ``SymmetryGroup`` <-> YAML, validated against the shipped JSON Schema.
 
-Schema: ``morphoid/io/schema/symmetry_spec.schema.json`` (``schema_version: 1``). Every file written
-or read is validated; writes go to a temporary file that is renamed into place, so a failure never
-leaves a half-written spec.
+Schema: ``morphoid/io/schema/symmetry_spec.schema.json`` (``schema_version: 1``). One save and one
+load: :func:`save_spec` writes ``SPEC.npz`` and ``SPEC.yaml`` as one transaction (a failure never
+leaves a half-written or mismatched pair); :func:`load_spec` validates the YAML and checks the NPZ
+it references (:mod:`morphoid.io.artifacts`).
 """
 
 from __future__ import annotations
 
-import hashlib
+import dataclasses
 import json
 import stat
 from functools import lru_cache
@@ -18,18 +19,35 @@ import jsonschema
 import numpy as np
 import yaml
 
-from morphoid._numerics import wrap_angle
+from morphoid._numerics import rotation_entry, significant, stored_measure, wrap_angle
 from morphoid._version import GENERATOR
-from morphoid.errors import ArtifactError, RobotMismatch, RobotNotFound, SpecError
-from morphoid.io.atomic import atomic_write
+from morphoid.errors import SpecError
+from morphoid.io.artifacts import (
+    ARTIFACT_KEY,
+    COMPOSITION_TOL,
+    artifact_arrays,
+    artifact_name,
+    encode_artifacts,
+    npz_path_for,
+    read_artifacts,
+)
+from morphoid.io.atomic import atomic_write_all
 from morphoid.robot.model import JointInfo
-from morphoid.symmetry.action import joint_space_affine, signed_permutation
-from morphoid.symmetry.branches import BranchType
-from morphoid.symmetry.elements import Rejection, SymmetryElement
-from morphoid.symmetry.group import BodyClass, RobotInfo, SymmetryGroup
-from morphoid.symmetry.joint_action import JointAction
-from morphoid.symmetry.selection import Rung
-from morphoid.symmetry.verify import Discrepancy, Verification
+from morphoid.symmetry.action import joint_space_affine
+from morphoid.symmetry.group import (
+    BodyClass,
+    BranchType,
+    ContinuousSymmetry,
+    Discrepancy,
+    JointAction,
+    Rejection,
+    RobotInfo,
+    Rung,
+    SymmetryElement,
+    SymmetryGroup,
+    Verification,
+)
+from morphoid.symmetry.matching import matching_robot  # noqa: F401 (its old home; morphoid.symmetry.matching)
 
 SCHEMA_VERSION = 1
 # libyaml's reader when it is there (5x faster on a spec), the same safe constructors either way
@@ -60,13 +78,14 @@ def _float(x: float) -> float:
 
 
 def _matrix(R: np.ndarray) -> list[list[float]]:
-    return [[_float(v) for v in row] for row in R]
+    """A rotation's entries as written (:func:`morphoid._numerics.rotation_entry`)."""
+    return [[rotation_entry(float(v)) for v in row] for row in R]
 
 
 def _discrepancy(d: Discrepancy) -> dict:
     out = {"source_link": d.source_link, "image_link": d.image_link, "quantity": d.quantity,
            "source_value": d.source_value, "image_value": d.image_value,
-           "relative": _float(min(d.relative, 1e300))}
+           "relative": significant(min(d.relative, 1e300))}
     if d.scaled is not None:
         out.update(scaled=float(f"{min(d.scaled, 1e300):.6g}"), scale=d.scale)
     if d.contribution is not None:
@@ -86,19 +105,19 @@ def _continuous(c) -> dict:
 
 
 def _residuals(res: dict[str, float]) -> dict[str, float]:
-    """Residuals to 3 significant digits, floating-point noise (< 1e-12) as 0.
+    """Residuals to 3 significant digits, round-off (<= ``NOISE_RTOL``) as 0.
 
     Specs must not drift between machines whose BLAS round differently.
     """
-    return {k: 0.0 if v < 1e-12 else float(f"{min(v, 1e300):.3g}") for k, v in res.items()}
+    return {k: stored_measure(v, 3) for k, v in res.items()}
 
 
 def _fingerprint(components) -> list[float]:
-    """A pair's fingerprint to 6 significant digits (enough to see a 1e-4 relative edit), noise as 0.
+    """A pair's fingerprint to 6 significant digits (enough to see a 1e-4 relative edit), round-off as 0.
 
-    One number per ``verify.FINGERPRINT_COMPONENTS``.
+    One number per ``comparison.FINGERPRINT_COMPONENTS``.
     """
-    return [0.0 if x < 1e-12 else float(f"{min(float(x), 1e300):.6g}") for x in components]
+    return [stored_measure(x, 6) for x in components]
 
 
 def _joint_space(action: JointAction, joint_names: list[str]) -> dict:
@@ -130,12 +149,20 @@ def _balls(joint_space: dict, joint_names: list[str], where: str) -> dict[int, n
     return out
 
 
+def _verification(e: SymmetryElement) -> Verification:
+    """An element's verification; a spec holds verified elements only."""
+    if e.verification is None:
+        raise SpecError(f"element {e.name!r} was never verified; a spec holds verified elements only "
+                        "(build the group with identify)")
+    return e.verification
+
+
 def to_document(group: SymmetryGroup) -> dict:
     """The spec as plain data (what YAML and ``--json`` print)."""
     r = group.robot
     elements = []
     for e in group.elements:
-        v = e.verification
+        v = _verification(e)
         elements.append({
             "name": e.name, "description": e.words, "R": _matrix(e.R),
             "joint_space": _joint_space(e.action, r.joint_names),
@@ -183,9 +210,11 @@ def to_document(group: SymmetryGroup) -> dict:
 
 
 MAX_SPEC_BYTES = 64 * 2**20  # a spec of a 1000-joint robot is a few MB
-MAX_ARTIFACT_BYTES = 512 * 2**20
 MAX_SAMPLES = 100_000  # random configurations per verification test (identify --samples)
 ORTHOGONALITY_TOL = 1e-6  # |R R^T - I| and ||det R| - 1| of a stored isometry (printed to 17 digits)
+
+
+REGENERATE = "regenerate it with morphoid identify"
 
 
 def _check_consistency(doc: dict, where: str) -> None:
@@ -194,67 +223,83 @@ def _check_consistency(doc: dict, where: str) -> None:
     Numbers are finite, sizes agree, R is orthogonal, perms are permutations, the Cayley table
     is a group table of that order, the NPZ is named by a plain file name.
     """
-    regenerate = "regenerate it with morphoid identify"
     _check_finite(doc, where, "")
-    ident = doc["identification"]
-    if not ident["tol"] > 0:
-        raise SpecError(f"{where}: identification/tol is {ident['tol']}; a tolerance must be a finite "
-                        f"number > 0 (the default is 7e-2); {regenerate}")
-    if not 1 <= ident["samples"] <= MAX_SAMPLES:
-        raise SpecError(f"{where}: identification/samples is {ident['samples']}; expected 1 to "
-                        f"{MAX_SAMPLES}; {regenerate}")
+    _check_identification(doc["identification"], where)
+    _check_joints(doc["joints"], where)
+    _check_group(doc, where)
     names = [j["name"] for j in doc["joints"]]
-    twice = sorted({n for n in names if names.count(n) > 1}) if len(set(names)) != len(names) else []
-    if twice:
-        raise SpecError(f"{where}: joints: joint {twice[0]!r} is listed twice; {regenerate}")
-    n_js = len(doc["joints"])
-    for j in doc["joints"]:
-        sizes = (j["nq"], j["nv"])
-        if sizes != (4, 3) if j["type"] == "ball" else sizes not in ((1, 1), (2, 1)):
-            raise SpecError(f"{where}: joints: joint {j['name']!r} is {j['type']} with nq {j['nq']} and "
-                            f"nv {j['nv']}; a ball joint has nq 4 and nv 3, every other joint nq 1 or 2 "
-                            f"and nv 1; {regenerate}")
-    g = doc["group"]
-    order = g["order"]
-    if len(g["elements"]) != order or len(g["cayley"]) != order:
-        raise SpecError(f"{where}: group: order {order} but {len(g['elements'])} elements and "
-                        f"{len(g['cayley'])} Cayley rows; {regenerate}")
-    element_names = [e["name"] for e in g["elements"]]
-    if len(set(element_names)) != len(element_names):
-        raise SpecError(f"{where}: group/elements: two elements share a name; {regenerate}")
-    for gen in g["generators"]:
-        if gen not in element_names:
-            raise SpecError(f"{where}: group/generators: {gen!r} is not an element; {regenerate}")
-    for kind, items in (("group/elements", g["elements"]), ("rejected", doc["rejected"])):
-        for e in items:
-            _check_isometry(np.array(e["R"], dtype=float), f"{where}: {kind}/{e['name']}/R")
-    for e in g["elements"]:
-        js = e["joint_space"]
-        if not (len(js["perm"]) == len(js["sign"]) == len(js["offset"]) == n_js):
-            raise SpecError(f"{where}: group/elements/{e['name']}/joint_space: expected {n_js} "
-                            f"entries (one per joint); {regenerate}")
-        if sorted(js["perm"]) != list(range(n_js)):
-            raise SpecError(f"{where}: group/elements/{e['name']}/joint_space/perm is not a "
-                            f"permutation of 0..{n_js - 1}; {regenerate}")
-        kinds = [j["type"] for j in doc["joints"]]
-        balls = sorted(js.get("ball", {}))
-        if balls != sorted(n for n, k in zip(names, kinds) if k == "ball") or any(
-                (kinds[p] == "ball") != (kinds[i] == "ball") for i, p in enumerate(js["perm"])):
-            raise SpecError(f"{where}: group/elements/{e['name']}/joint_space: its perm or its ball "
-                            f"record does not map each ball joint onto a ball joint; {regenerate}")
     for b in doc.get("branches", []):
         unknown = [n for n in b["instances"] if n not in names]
         if unknown:
             raise SpecError(f"{where}: branches/{b['label']}: joint {unknown[0]!r} is not in joints; "
-                            f"{regenerate}")
+                            f"{REGENERATE}")
+    entry = doc.get("artifacts", {}).get(ARTIFACT_KEY)
+    if entry is not None:
+        artifact_name(entry["file"], where)
+
+
+def _check_identification(ident: dict, where: str) -> None:
+    if not ident["tol"] > 0:
+        raise SpecError(f"{where}: identification/tol is {ident['tol']}; a tolerance must be a finite "
+                        f"number > 0 (the default is 7e-2); {REGENERATE}")
+    if not 1 <= ident["samples"] <= MAX_SAMPLES:
+        raise SpecError(f"{where}: identification/samples is {ident['samples']}; expected 1 to "
+                        f"{MAX_SAMPLES}; {REGENERATE}")
+
+
+def _check_joints(joints: list[dict], where: str) -> None:
+    """Joint names are unique; each joint's nq and nv fit its type."""
+    names = [j["name"] for j in joints]
+    twice = sorted({n for n in names if names.count(n) > 1}) if len(set(names)) != len(names) else []
+    if twice:
+        raise SpecError(f"{where}: joints: joint {twice[0]!r} is listed twice; {REGENERATE}")
+    for j in joints:
+        sizes = (j["nq"], j["nv"])
+        if sizes != (4, 3) if j["type"] == "ball" else sizes not in ((1, 1), (2, 1)):
+            raise SpecError(f"{where}: joints: joint {j['name']!r} is {j['type']} with nq {j['nq']} and "
+                            f"nv {j['nv']}; a ball joint has nq 4 and nv 3, every other joint nq 1 or 2 "
+                            f"and nv 1; {REGENERATE}")
+
+
+def _check_group(doc: dict, where: str) -> None:
+    """Order, element names, generators, isometries, joint maps and the Cayley table agree."""
+    g = doc["group"]
+    order = g["order"]
+    if len(g["elements"]) != order or len(g["cayley"]) != order:
+        raise SpecError(f"{where}: group: order {order} but {len(g['elements'])} elements and "
+                        f"{len(g['cayley'])} Cayley rows; {REGENERATE}")
+    element_names = [e["name"] for e in g["elements"]]
+    if len(set(element_names)) != len(element_names):
+        raise SpecError(f"{where}: group/elements: two elements share a name; {REGENERATE}")
+    for gen in g["generators"]:
+        if gen not in element_names:
+            raise SpecError(f"{where}: group/generators: {gen!r} is not an element; {REGENERATE}")
+    for kind, items in (("group/elements", g["elements"]), ("rejected", doc["rejected"])):
+        for e in items:
+            _check_isometry(np.array(e["R"], dtype=float), f"{where}: {kind}/{e['name']}/R")
+    for e in g["elements"]:
+        _check_joint_space(e, doc["joints"], where)
     table = np.array(g["cayley"])
     if table.shape != (order, order) or table.max(initial=0) >= order or any(
         sorted(row) != list(range(order)) for row in table
     ):
         raise SpecError(f"{where}: group/cayley is not the table of a group of order {order}")
-    entry = doc.get("artifacts", {}).get("representations")
-    if entry is not None:
-        artifact_name(entry["file"], where)
+
+
+def _check_joint_space(e: dict, joints: list[dict], where: str) -> None:
+    """An element's perm is a permutation of the joints, mapping ball joints onto ball joints."""
+    js, n_js = e["joint_space"], len(joints)
+    if not (len(js["perm"]) == len(js["sign"]) == len(js["offset"]) == n_js):
+        raise SpecError(f"{where}: group/elements/{e['name']}/joint_space: expected {n_js} "
+                        f"entries (one per joint); {REGENERATE}")
+    if sorted(js["perm"]) != list(range(n_js)):
+        raise SpecError(f"{where}: group/elements/{e['name']}/joint_space/perm is not a "
+                        f"permutation of 0..{n_js - 1}; {REGENERATE}")
+    ball = [j["type"] == "ball" for j in joints]
+    if sorted(js.get("ball", {})) != sorted(j["name"] for j, b in zip(joints, ball) if b) or any(
+            ball[p] != ball[i] for i, p in enumerate(js["perm"])):
+        raise SpecError(f"{where}: group/elements/{e['name']}/joint_space: its perm or its ball "
+                        f"record does not map each ball joint onto a ball joint; {REGENERATE}")
 
 
 def _check_finite(node, where: str, at: str) -> None:
@@ -278,47 +323,6 @@ def _check_isometry(R: np.ndarray, where: str) -> None:
     if not error <= ORTHOGONALITY_TOL or not abs(abs(np.linalg.det(R)) - 1) <= ORTHOGONALITY_TOL:
         raise SpecError(f"{where} is not orthogonal with det +-1 (|R R^T - I| = {error:.3g}); "
                         "regenerate the spec with morphoid identify")
-
-
-def artifact_name(name: str, where: str) -> str:
-    """The NPZ a spec references: a plain file name in the spec's own folder, nothing else."""
-    if not name or name in (".", "..") or "/" in name or "\\" in name or "\0" in name \
-            or Path(name).name != name:
-        raise SpecError(f"{where}: artifacts/representations/file {name!r} is not a file name "
-                        "beside the spec (paths to other folders are refused); regenerate it "
-                        "with morphoid identify")
-    return name
-
-
-def artifact_bytes(spec_path: Path, entry: dict, regenerate: str) -> tuple[Path, bytes]:
-    """The bytes of the NPZ a spec references, after checking the file and its sha256.
-
-    Refuses a name that leaves the spec's folder, anything but a regular file (``/dev/zero``
-    would never end), a file over ``MAX_ARTIFACT_BYTES``, and a sha256 other than the recorded one.
-    """
-    spec_path = Path(spec_path)
-    npz_path = spec_path.parent / artifact_name(entry["file"], str(spec_path))
-    try:
-        info = npz_path.stat()
-        if not stat.S_ISREG(info.st_mode):
-            raise ArtifactError(f"{npz_path}: the NPZ referenced by {spec_path} is not a regular file; "
-                            f"{regenerate}")
-        if info.st_size > MAX_ARTIFACT_BYTES:
-            raise ArtifactError(f"{npz_path}: {info.st_size} bytes, over the {MAX_ARTIFACT_BYTES >> 20} MB "
-                            f"of a spec's NPZ; {regenerate}")
-        with open(npz_path, "rb") as handle:
-            data = handle.read(MAX_ARTIFACT_BYTES + 1)
-    except OSError as e:
-        raise ArtifactError(f"{npz_path}: cannot read the NPZ referenced by {spec_path} "
-                        f"({e.strerror}); {regenerate}") from e
-    digest = hashlib.sha256(data).hexdigest()
-    if digest != entry["sha256"]:
-        raise ArtifactError(
-            f"{npz_path}: sha256 {digest[:12]}... differs from {str(entry['sha256'])[:12]}... "
-            f"recorded in {spec_path} (the NPZ was modified or belongs to another spec); "
-            f"{regenerate}"
-        )
-    return npz_path, data
 
 
 def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
@@ -379,17 +383,20 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
     )
 
 
-def _continuous_from(entry: dict | None):
+def _continuous_from(entry: dict | None) -> ContinuousSymmetry | None:
     if entry is None:
         return None
-    from morphoid.symmetry.continuous import ContinuousSymmetry
-
-    return ContinuousSymmetry(entry["group"], entry["joint"], tuple(float(x) for x in entry["axis"]),
+    x, y, z = (float(v) for v in entry["axis"])  # the schema's three numbers
+    return ContinuousSymmetry(entry["group"], entry["joint"], (x, y, z),
                               bool(entry["keeps_gravity"]), bool(entry["keeps_limits"]), tuple(entry["members"]))
 
 
-def dump_yaml(doc: dict) -> str:
-    """YAML text of a spec document, keys in schema order, short lists on one line."""
+def dump_yaml(doc: dict, allow_unicode: bool = True) -> str:
+    """YAML text of a spec document, keys in schema order, short lists on one line.
+
+    ``allow_unicode=False`` escapes every non-ASCII character: PyYAML writes U+0085 and U+2028
+    raw otherwise, and reads them back as line breaks.
+    """
 
     class Dumper(yaml.SafeDumper):
         pass
@@ -406,7 +413,7 @@ def dump_yaml(doc: dict) -> str:
 
     Dumper.add_representer(list, represent_list)
     Dumper.add_representer(dict, represent_dict)
-    return yaml.dump(doc, Dumper=Dumper, sort_keys=False, width=100, allow_unicode=True)
+    return yaml.dump(doc, Dumper=Dumper, sort_keys=False, width=100, allow_unicode=allow_unicode)
 
 
 def spec_text(group: SymmetryGroup, path: Path) -> str:
@@ -417,10 +424,23 @@ def spec_text(group: SymmetryGroup, path: Path) -> str:
     return dump_yaml(doc)
 
 
-def save_spec(group: SymmetryGroup, path: Path) -> Path:
-    """Validate and write the spec YAML atomically."""
-    atomic_write(path, spec_text(group, path))
-    return path
+def save_spec(group: SymmetryGroup, path: str | Path) -> SymmetryGroup:
+    """Write ``SPEC.npz`` and ``SPEC.yaml`` referencing it, as one transaction; the group as saved.
+
+    The arrays are computed from the group (:func:`morphoid.io.artifacts.artifact_arrays`), the
+    NPZ is named after the YAML (:func:`~morphoid.io.artifacts.npz_path_for`) and the YAML is
+    validated before either file is touched; both go to temporary files and are renamed NPZ
+    first, so a full disk, a refused spec or Ctrl-C leaves the old pair as it was
+    (:func:`~morphoid.io.atomic.atomic_write_all`). Any NPZ entry the group was loaded with is
+    replaced by the new one.
+    """
+    path = Path(path)
+    npz_path = npz_path_for(path)
+    data, sha256 = encode_artifacts(artifact_arrays(group))
+    group = dataclasses.replace(group, artifacts={
+        **group.artifacts, ARTIFACT_KEY: {"file": npz_path.name, "sha256": sha256}})
+    atomic_write_all([(npz_path, data), (path, spec_text(group, path))])
+    return group
 
 
 def load_spec(path: Path) -> SymmetryGroup:
@@ -463,16 +483,10 @@ def load_spec(path: Path) -> SymmetryGroup:
     if not isinstance(doc, dict):
         raise SpecError(f"{path}: not a morphoid spec (expected a mapping with schema_version)")
     group = from_document(doc, str(path))
-    entry = group.artifacts.get("representations")
-    if entry is not None:
-        fix = f"regenerate both with morphoid identify {group.robot.name} -o {path}"
-        npz_path, data = artifact_bytes(path, entry, fix)
-        _check_artifact_names(group, npz_path, data, fix)
+    if ARTIFACT_KEY in group.artifacts:
+        read_artifacts(path, group)
     _check_composition(group, str(path))
     return group
-
-
-COMPOSITION_TOL = 1e-6  # stored numbers are printed to 17 digits; an edit is far larger
 
 
 def _check_composition(group: SymmetryGroup, where: str) -> None:
@@ -502,104 +516,3 @@ def _check_composition(group: SymmetryGroup, where: str) -> None:
             if moved > COMPOSITION_TOL or np.abs(d).max(initial=0) > COMPOSITION_TOL:
                 raise SpecError(f"{where}: group/elements: {what}, but their joint_space maps do not compose "
                                 "to its map; an element was edited: regenerate the spec with morphoid identify")
-
-
-def _check_artifact_names(group: SymmetryGroup, npz_path: Path, data: bytes, fix: str) -> None:
-    """The NPZ names the spec's joints and elements (an edited YAML no longer matches it)."""
-    import io
-    import zipfile
-
-    try:
-        with np.load(io.BytesIO(data), allow_pickle=False) as archive:
-            coordinates = [str(x) for x in archive["coordinates_TqQ_js"]]
-            elements = [str(x) for x in archive["element_names"]]
-            stored = {name: archive[name] for name in ("R", "rep_TqQ_js") if name in archive.files}
-    except (KeyError, ValueError, OSError, EOFError, zipfile.BadZipFile) as e:
-        raise ArtifactError(f"{npz_path}: not an NPZ of plain arrays with the spec's names "
-                            f"({type(e).__name__}: {e}); {fix}") from e
-    expected_coordinates = group.robot.velocity_coordinates
-    if coordinates != expected_coordinates:
-        k = next((i for i, (a, b) in enumerate(zip(coordinates, expected_coordinates)) if a != b),
-                 min(len(coordinates), len(expected_coordinates)))
-        raise ArtifactError(f"{npz_path}: its joints differ from the spec's (joint {k}: "
-                            f"{(coordinates[k:k + 1] or ['none'])[0]!r} in the NPZ, "
-                            f"{(expected_coordinates[k:k + 1] or ['none'])[0]!r} in the YAML); {fix}")
-    if elements != list(group.names):
-        raise ArtifactError(f"{npz_path}: its elements differ from the spec's; {fix}")
-    # The YAML is what consumers act with; the NPZ must hold the same maps (an edited R or sign in
-    # the YAML keeps both files well formed and their hashes right, but they no longer agree).
-    expected = {"R": np.array([e.R for e in group.elements], dtype=float),
-                "rep_TqQ_js": np.array([signed_permutation(e.action) for e in group.elements]).reshape(
-                    group.order, len(expected_coordinates), len(expected_coordinates))}
-    for name, values in expected.items():
-        array = stored.get(name)
-        if array is None or array.shape != values.shape or not np.allclose(array, values, rtol=0,
-                                                                          atol=COMPOSITION_TOL):
-            k = next((i for i in range(group.order) if array is None or array.shape != values.shape
-                      or not np.allclose(array[i], values[i], rtol=0, atol=COMPOSITION_TOL)), 0)
-            raise ArtifactError(f"{npz_path}: its {name} of element {group.names[k]!r} differs from the "
-                                f"spec's; one of the two was edited; {fix}")
-
-
-def matching_robot(group: SymmetryGroup, robot=None, *, xacro_args: dict[str, str] | None = None,
-                   package_dirs=()):
-    """The robot ``group`` was identified on, checked against what the spec records about it.
-
-    ``robot`` is a loaded :class:`~morphoid.robot.model.Robot`, a description (a file or a bundled
-    name, loaded with the spec's base and ``xacro_args``/``package_dirs``), or None: the group's own
-    robot (identify's), else the description at the spec's source. The one rule: the joints
-    (name, type, nq, nv) in pinocchio order, the base (floating or fixed), the description format
-    and, when both are recorded, the sha256 of the expanded description equal the spec's. The hash
-    covers every axis, limit and inertia, so an edited description is refused even when its joints
-    are the same. Raises :class:`RobotMismatch` naming the first difference, or RobotNotFound.
-    """
-    from morphoid.robot.load import load_robot
-    from morphoid.robot.model import Robot
-
-    if robot is None and group.pinocchio_robot is not None:
-        robot = group.pinocchio_robot
-    if not isinstance(robot, Robot):
-        source = str(robot) if robot is not None else group.robot.source
-        try:
-            robot = load_robot(source, fixed_base=True if group.robot.base == "fixed" else None,
-                               xacro_args=xacro_args, package_dirs=package_dirs)
-        except RobotNotFound as e:
-            raise RobotNotFound(f"{e}; pass the description the spec of {group.robot.name} was made "
-                                "from") from e
-    difference = _robot_difference(group.robot, robot)
-    if difference:
-        raise RobotMismatch(f"{robot.source}: {difference}; use the robot the spec was made from, or "
-                            f"identify this one's symmetries (morphoid identify {robot.source})")
-    return robot
-
-
-def _robot_difference(spec: RobotInfo, robot) -> str | None:
-    """The first way ``robot`` differs from the spec's record of it (:func:`matching_robot`), or None."""
-    joints = robot.joint_infos
-    expected = tuple(spec.joints)
-    if joints != expected:
-        k = next((i for i, (a, b) in enumerate(zip(joints, expected)) if a != b),
-                 min(len(joints), len(expected)))
-        if k >= len(expected):
-            where = f"joint {k} ({joints[k][0]}) is not in the spec"
-        elif k >= len(joints):
-            where = f"the spec's joint {k} ({expected[k][0]}) is missing here"
-        else:
-            where = (f"joint {k} is {joints[k][0]} ({joints[k][1]}) here, {expected[k][0]} "
-                     f"({expected[k][1]}) in the spec")
-        return f"{len(joints)} joints, the spec of {spec.name} has {len(expected)}; {where}"
-    base = "floating" if robot.floating_base else "fixed"
-    if base != spec.base:
-        return f"a {base}-base robot, the spec of {spec.name} records a {spec.base} base"
-    if robot.source_format != spec.format:
-        return (f"a {robot.source_format.upper()} description, the spec of {spec.name} was made from "
-                f"a {spec.format.upper()} one")
-    if spec.sha256 and robot.sha256 and spec.sha256 != robot.sha256:
-        # a spec does not record the xacro arguments it was identified with: other values expand
-        # to another URDF, which is the likely cause when the same .xacro is reloaded
-        why = ("another robot, an edited description, or other xacro arguments than it was identified "
-               "with: pass the same xacro_args" if ".xacro" in str(robot.source) else
-               "another robot, or an edited description")
-        return (f"{spec.format.upper()} sha256 {robot.sha256[:12]}... differs from {spec.sha256[:12]}... "
-                f"recorded in the spec of {spec.name} ({why})")
-    return None

@@ -5,7 +5,7 @@ A field is a group representation (``Q_js``, ``R3``, ``legs*R3``, sums with ``+`
 a sum of named representations (the reasoning is in :mod:`morphoid.augmentation`'s docstring):
 ``quat`` ``(x, y, z, w)`` is ``R3_pseudo+trivial``, ``quat_wxyz`` ``trivial+R3_pseudo`` and
 ``rotmat`` (row-major) ``R3*R3``. Augmentation and the RL export read fields through here.
-Data recorded from MuJoCo writes its quaternions w first: :func:`mujoco_quaternions`.
+Data recorded from MuJoCo writes its quaternions w first: :func:`morphoid.io.mujoco_state.mujoco_quaternions`.
 """
 
 from __future__ import annotations
@@ -20,33 +20,6 @@ if TYPE_CHECKING:
     from morphoid.symmetry.group import SymmetryGroup
 
 ORIENTATIONS = {"quat": "R3_pseudo+trivial", "quat_wxyz": "trivial+R3_pseudo", "rotmat": "R3*R3"}
-QPOS_ORDERS = ("pinocchio", "mujoco")
-
-
-def mujoco_quaternions(rep: Representation) -> Representation:
-    """``rep`` with every quaternion written w x y z (MuJoCo's qpos) instead of x y z w.
-
-    A quaternion is a run of coordinates named ``qx, qy, qz, qw`` (``quat``) or ``<joint>.qx``..
-    ``<joint>.qw`` (a ball joint in ``Q_js``); with P the reordering, the matrices become
-    P rho P^T and the offsets P b. MuJoCo's velocities need nothing: a ball joint's angular
-    velocity is in its child frame in both, and the free joint's turns by R whether it is written
-    in the world frame or in the base frame.
-    """
-    names, order, k = list(rep.coordinates), list(range(rep.dim)), 0
-    while k + 4 <= len(names):
-        run = names[k:k + 4]
-        stem = run[0][:-2]
-        if run == [f"{stem}q{c}" for c in "xyzw"] and (not stem or stem.endswith(".")):
-            order[k:k + 4] = [k + 3, k, k + 1, k + 2]
-            k += 4
-        else:
-            k += 1
-    if order == list(range(rep.dim)):
-        return rep
-    return dataclasses.replace(rep, matrices=rep.matrices[:, order][:, :, order],
-                               offsets=rep.offsets[:, order], periodic=rep.periodic[order],
-                               coordinates=tuple(names[i] for i in order),
-                               owners=tuple(rep.owners[i] for i in order))
 
 
 def field_representation(group: SymmetryGroup, spec: str) -> Representation:

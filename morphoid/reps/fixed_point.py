@@ -8,7 +8,8 @@ of the hip flexion, ``q* = pi/2``. A continuous joint may instead keep a half tu
 ``q*`` absorbs (a revolute joint turned by a quarter turn, say) raise ExportError, as no linear
 format (MorphoSymm's ``q_zero``) can represent them.
 
-Used by the MorphoSymm export and check (``q_zero = q*``), the NPZ's offsets, and the harmonic
+Used by the MorphoSymm export and check (``q_zero = q*``), the NPZ's offsets
+(:func:`fixed_point_consistent_offsets`), and the harmonic
 analysis (its reference configuration ``q_ref``).
 """
 
@@ -49,6 +50,27 @@ def fixed_point_offsets(group: SymmetryGroup, q_star: np.ndarray | None = None) 
     return np.where(np.abs(out) < 1e-15, 0.0, out)
 
 
+def fixed_point_consistent_offsets(group: SymmetryGroup, offsets: np.ndarray) -> np.ndarray:
+    """``offset_Q_js``: the spec's offsets, each revolute angle's written as ``(I - A_g) q*``.
+
+    ``q*`` is the common fixed point of the joint-space action (MorphoSymm's ``q_zero``, the
+    centre of ``morphoid decompose``): the offsets then agree with it to the digit, not only
+    modulo 2 pi (Solo's hind hip flexions read -pi, their front ones pi). Without such a point
+    (a joint turned by a quarter turn) the spec's offsets are kept.
+    """
+    try:
+        exact = fixed_point_offsets(group, joint_fixed_point(group))
+    except ExportError:
+        return offsets
+    out = np.array(offsets, dtype=float, copy=True)
+    start = 0
+    for i, (_, kind, nq, _) in enumerate(group.robot.joints):
+        if kind != "continuous":
+            out[:, start] = exact[:, i]
+        start += int(nq)
+    return out
+
+
 def joint_fixed_point(group: SymmetryGroup) -> np.ndarray:
     """Joint values ``q*`` [rad or m] about which every element acts linearly (see above).
 
@@ -65,7 +87,7 @@ def joint_fixed_point(group: SymmetryGroup) -> np.ndarray:
     for j in range(n):
         if done[j]:
             continue
-        carriers = {}  # image joint i -> first element carrying j onto i
+        carriers: dict[int, int] = {}  # image joint i -> first element carrying j onto i
         for g, a in enumerate(actions):
             i = int(np.argsort(a.perm)[j])
             carriers.setdefault(i, g)

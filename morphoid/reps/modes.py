@@ -29,8 +29,7 @@ from morphoid.algebra.isotypic import IsotypicBasis
 
 if TYPE_CHECKING:
     from morphoid.reps.representations import Representation
-    from morphoid.symmetry.branches import BranchType
-    from morphoid.symmetry.group import SymmetryGroup
+    from morphoid.symmetry.group import BranchType, SymmetryGroup
 
 WEIGHT_TOL = 1e-9  # tr(S_b P_k) below this: the subspace does not move instance b
 PHASE_TOL = 1e-6  # |c - 1| below this: in phase; |c + 1|: anti-phase

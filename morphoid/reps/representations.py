@@ -45,7 +45,7 @@ from morphoid.algebra.isotypic import IsotypicBasis, isotypic_decomposition
 from morphoid.algebra.point_group import schoenflies
 from morphoid.errors import SubgroupError, UnknownRepresentation
 from morphoid.symmetry.action import joint_space_affine, signed_permutation
-from morphoid.symmetry.subgroup import element_names, select_elements
+from morphoid.symmetry.element_selection import element_names, select_elements
 
 if TYPE_CHECKING:
     from morphoid.symmetry.group import SymmetryGroup
@@ -195,7 +195,7 @@ def tensor_product(a: Representation, b: Representation) -> Representation:
 def restrict(group: SymmetryGroup, selection) -> SymmetryGroup:
     """The subgroup on the selected elements as a SymmetryGroup of its own (identity first).
 
-    ``selection`` is read by :func:`~morphoid.symmetry.subgroup.select_elements` (names, ``all``
+    ``selection`` is read by :func:`~morphoid.symmetry.element_selection.select_elements` (names, ``all``
     or ``gravity``; an empty one is the trivial group). Elements keep their names and actions; the
     Cayley table, generators, structure label and point group are recomputed, and the artifacts
     dropped. Raises UnknownElement for a name the group lacks, SubgroupError if the elements are

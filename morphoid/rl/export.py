@@ -24,6 +24,7 @@ By default only the elements that keep gravity (``R_g e_z = e_z``: the spec's
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -34,10 +35,10 @@ import numpy as np
 from morphoid._numerics import wrap_angle
 from morphoid.errors import ExportError, UnknownRepresentation
 from morphoid.reps.fields import field_representation
-from morphoid.reps.representations import main_branch, restrict
+from morphoid.reps.representations import MAX_DIM, MAX_TERMS, main_branch, restrict
 from morphoid.rl.layout import Layout, LayoutTerm
+from morphoid.symmetry.element_selection import ALL, GRAVITY_KEEPING, element_names, selected_names
 from morphoid.symmetry.group import SymmetryGroup
-from morphoid.symmetry.subgroup import ALL, GRAVITY, element_names, selected_names
 
 POSE_TOL = 1e-9  # [rad, m]: g.q0 - q0 below this is a symmetric default pose
 AXIS_TOL = 1e-9  # entries of R_g this close to 0 or +-1 are exactly that
@@ -52,6 +53,23 @@ class DenseBlock:
     dst: np.ndarray
     src: np.ndarray
     matrix: np.ndarray
+
+
+@dataclass(frozen=True)
+class SignedPermutations:
+    """Frame maps that are signed permutations, ``(g.x)_i = sign[g, i] x[perm[g, i]]``, kept as such.
+
+    Grids and invariants take this form, so a 64x64 height scan costs ``|G| x 4096`` entries,
+    not the ``|G| x 4096^2`` of its matrices.
+    """
+
+    perm: np.ndarray  # (|G|, d)
+    sign: np.ndarray  # (|G|, d)
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        """As the matrices would be: ``(|G|, d, d)``."""
+        return (*self.perm.shape, self.perm.shape[1])
 
 
 @dataclass(frozen=True)
@@ -107,11 +125,48 @@ class RLMaps:
     spec_sha256: str
     observations: dict[str, GroupMap]
     actions: GroupMap | None
+    block_order: tuple[int, ...] = ()  # indices into group.elements; () is the group's order
+
+    @property
+    def ordered_elements(self) -> list:
+        """The elements in the order of the stacked blocks (the identity first)."""
+        order = self.block_order or range(self.group.order)
+        return [self.group.elements[k] for k in order]
 
     @property
     def elements(self) -> list[str]:
         """Element names, in the order of the stacked blocks."""
-        return self.group.names
+        return [e.name for e in self.ordered_elements]
+
+
+# Isaac Lab's hand-written functions stack original, left-right, front-back, diagonal.
+ISAACLAB_BLOCKS = ("e", "s_xz", "s_yz", "r180_z")
+BLOCK_ORDERS = ("spec", "isaaclab")
+
+
+def in_block_order(maps: RLMaps, order: str) -> RLMaps:
+    """``maps`` with its blocks stacked in ``order``: the spec's, or Isaac Lab's (ISAACLAB_BLOCKS first).
+
+    Isaac Lab's ANYmal-style functions index the stacked batch by position (original, left-right,
+    front-back, diagonal); the elements they do not name follow in the spec's order.
+    """
+    if order not in BLOCK_ORDERS:
+        raise ExportError(f"block order {order!r}: expected one of {', '.join(BLOCK_ORDERS)}")
+    names = maps.group.names
+    if order == "spec":
+        rows = list(range(len(names)))
+    else:
+        rows = [names.index(n) for n in ISAACLAB_BLOCKS if n in names]
+        rows += [k for k in range(len(names)) if k not in rows]
+
+    def permuted(m: GroupMap | None) -> GroupMap | None:
+        if m is None:
+            return None
+        return dataclasses.replace(m, index=m.index[rows], sign=m.sign[rows], offset=m.offset[rows],
+                                   dense=tuple(m.dense[k] for k in rows))
+
+    return dataclasses.replace(maps, observations={k: permuted(m) for k, m in maps.observations.items()},
+                               actions=permuted(maps.actions), block_order=tuple(rows))
 
 
 # ----------------------------------------------------------------------------- elements
@@ -119,7 +174,7 @@ def choose_elements(group: SymmetryGroup, elements: str | Iterable[str] | None) 
     """The subgroup to export: ``gravity`` (default), ``all`` (the group as it is) or element names (closed)."""
     if element_names(elements) == [ALL]:
         return group
-    return restrict(group, selected_names(group, elements, default=GRAVITY))
+    return restrict(group, selected_names(group, elements, default=GRAVITY_KEEPING))
 
 
 # ----------------------------------------------------------------------------- building
@@ -182,11 +237,18 @@ class _Builder:
             d = matrices.shape[1]
             if term.size is not None and term.size != d:
                 self.problems.append(f"{term.where}: size {term.size} but {term.rep} has dimension {d}")
+            if start + term.history * d > MAX_DIM:
+                self.problems.append(f"{term.where}: the group reaches {start + term.history * d} values "
+                                     f"here (history x frame), over the limit of {MAX_DIM}")
+                break
             rows = start + np.arange(term.history * d).reshape(term.history, d)
             idx = np.zeros((order, term.history * d), dtype=int)
             sgn, off = np.zeros((order, term.history * d)), np.zeros((order, term.history * d))
             for g in range(order):
-                perm, s = _signed_permutation(matrices[g])
+                if isinstance(matrices, SignedPermutations):
+                    perm, s = matrices.perm[g], matrices.sign[g]
+                else:
+                    perm, s = _signed_permutation(matrices[g])
                 if perm is None:
                     idx[g], sgn[g] = rows.ravel(), 1.0
                     dense[g].append(DenseBlock(rows, rows, matrices[g]))
@@ -207,11 +269,15 @@ class _Builder:
         if term.rep == "grid":
             return self.grid(term)
         if term.rep == "invariant":
-            d = term.size or 1
-            return np.tile(np.eye(d), (self.group.order, 1, 1)), np.zeros((self.group.order, d)), \
-                tuple(f"{term.name}[{k}]" for k in range(d))
+            d, order = term.size or 1, self.group.order
+            identity = SignedPermutations(np.tile(np.arange(d), (order, 1)), np.ones((order, d)))
+            return identity, np.zeros((order, d)), tuple(f"{term.name}[{k}]" for k in range(d))
         parts = []
-        for summand in term.rep.split("+"):
+        summands = term.rep.split("+")
+        if len(summands) > MAX_TERMS:
+            self.problems.append(f"{term.where}: {len(summands)} summands, over the limit of {MAX_TERMS}")
+            return None
+        for summand in summands:
             factors = summand.split("*")
             if summand in JOINT_REPS:
                 part = self.joints(term, summand)
@@ -228,6 +294,9 @@ class _Builder:
             parts.append(part)
         order = self.group.order
         d = sum(p[0].shape[1] for p in parts)
+        if d > MAX_DIM:
+            self.problems.append(f"{term.where}: {term.rep} has {d} values per frame, over the limit of {MAX_DIM}")
+            return None
         matrices, offsets, k = np.zeros((order, d, d)), np.zeros((order, d)), 0
         for m, b, _ in parts:
             n = m.shape[1]
@@ -297,7 +366,7 @@ class _Builder:
         centred = cells - (shape - 1) / 2.0
         xy = centred[:, axis]
         order, d = self.group.order, len(cells)
-        matrices = np.zeros((order, d, d))
+        perms = np.zeros((order, d), dtype=int)
         for g, (element, R) in enumerate(zip(self.group.elements, self.rotations)):
             if not (_keeps_vertical(R) and R[2, 2] > 0):
                 self.problems.append(f"{term.where}: element {element.name} ({element.words}) turns the "
@@ -313,10 +382,9 @@ class _Builder:
                 self.problems.append(f"{term.where}: element {element.name} ({element.words}) does not map "
                                      f"the {shape[0]}x{shape[1]} grid onto itself; leave it out with elements=...")
                 return None
-            flat = np.ravel_multi_index(rounded.astype(int).T, tuple(shape))
-            matrices[g, np.arange(d), flat] = 1.0
+            perms[g] = np.ravel_multi_index(rounded.astype(int).T, tuple(shape))
         coordinates = tuple(f"{term.name}[{i},{j}]" for i, j in cells)
-        return matrices, np.zeros((order, d)), coordinates
+        return SignedPermutations(perms, np.ones((order, d))), np.zeros((order, d)), coordinates
 
     def generic(self, term: LayoutTerm, summand: str):
         try:

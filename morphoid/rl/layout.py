@@ -26,17 +26,27 @@ representation a check of its dimension). Parsing collects every problem of the 
 from __future__ import annotations
 
 import hashlib
-import re
+import os
+import stat
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
 
 from morphoid.errors import LayoutError
+from morphoid.reps.representations import MAX_DIM
+from morphoid.rl.patterns import PatternError, compile_pattern
+from morphoid.robot.validation import MAX_JOINTS
 
 TOP_KEYS = ("joint_order", "default_joint_pos", "leg_order", "groups", "actions")
 TERM_KEYS = ("term", "rep", "history", "shape", "axes", "size", "joints", "relative")
 GRID_AXES = ("x", "y")
+MAX_LAYOUT_BYTES = 2**20  # a layout of 300 joints and 50 terms is under 20 kB
+MAX_GROUPS = 64  # observation groups
+MAX_GROUP_TERMS = 256  # terms of one group
+# MAX_DIM (4096) bounds every group's values (history x frame) and every frame: the maps build
+# |G| x d x d matrices per frame and |G| x dim tables per group.
 
 
 @dataclass(frozen=True)
@@ -71,18 +81,31 @@ def load_layout(path: str | Path) -> Layout:
     """Read and parse a layout YAML; LayoutError naming the file and every problem otherwise."""
     path = Path(path)
     try:
-        data = path.read_bytes()
+        mode = path.stat().st_mode
+        if not stat.S_ISREG(mode):  # a FIFO or a device would block the read or never end
+            raise LayoutError(str(path), ["not a regular file (a folder, FIFO or device); name a layout "
+                                          "YAML file"])
+        with open(path, "rb", opener=lambda p, flags: os.open(p, flags | os.O_NONBLOCK)) as handle:
+            data = handle.read(MAX_LAYOUT_BYTES + 1)
     except FileNotFoundError as e:
         raise LayoutError(str(path), ["no such layout file; write one as in the README "
                                       "(section RL training)"]) from e
     except OSError as e:
         raise LayoutError(str(path), [f"cannot read the layout: {e.strerror}"]) from e
+    if len(data) > MAX_LAYOUT_BYTES:
+        raise LayoutError(str(path), [f"over {MAX_LAYOUT_BYTES} bytes; a layout names joints and terms "
+                                      "(under 20 kB for 300 joints)"])
     try:
         doc = yaml.safe_load(data)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         line = f"line {mark.line + 1}: " if mark else ""
         raise LayoutError(str(path), [f"{line}not valid YAML"]) from e
+    except ValueError as e:  # an integer of more than 4300 digits, not UTF-8 text
+        raise LayoutError(str(path), [f"not a YAML text layout ({str(e)[:80]})"]) from e
+    except (RecursionError, MemoryError) as e:  # nesting deeper than Python's stack
+        raise LayoutError(str(path), [f"nested too deeply to read ({type(e).__name__}); a layout is a "
+                                      "mapping of lists of terms"]) from e
     return parse_layout(doc, str(path), hashlib.sha256(data).hexdigest())
 
 
@@ -104,6 +127,8 @@ def parse_layout(doc, where: str = "<layout>", sha256: str = "") -> Layout:
     if not isinstance(raw_groups, dict) or not raw_groups:
         problems.append("groups: missing; give each observation group (policy, critic, ...) a list of "
                         "terms {term: NAME, rep: REP}")
+    elif len(raw_groups) > MAX_GROUPS:
+        problems.append(f"groups: {len(raw_groups)} groups, over the limit of {MAX_GROUPS}")
     else:
         for name, value in raw_groups.items():
             groups[str(name)] = _terms(value, f"groups/{name}", joint_order, problems)
@@ -128,7 +153,10 @@ def _names(value, key: str, problems: list[str], required: bool) -> tuple[str, .
     if not isinstance(value, list) or not all(isinstance(n, str) and n for n in value):
         problems.append(f"{key}: expected a list of joint names")
         return ()
-    twice = sorted({n for n in value if value.count(n) > 1})
+    if len(value) > MAX_JOINTS:
+        problems.append(f"{key}: {len(value)} names, over morphoid's limit of {MAX_JOINTS} joints")
+        return ()
+    twice = sorted(n for n, count in Counter(value).items() if count > 1)
     if twice:
         problems.append(f"{key}: {', '.join(twice)} listed twice")
     return tuple(value)
@@ -137,6 +165,9 @@ def _names(value, key: str, problems: list[str], required: bool) -> tuple[str, .
 def _default_pose(value, joint_order: tuple[str, ...], problems: list[str]) -> dict[str, float] | None:
     """One value per joint from exact names or Isaac Lab style regexes (full match)."""
     if value is None:
+        return None
+    if isinstance(value, dict) and len(value) > MAX_JOINTS:
+        problems.append(f"default_joint_pos: {len(value)} keys, over morphoid's limit of {MAX_JOINTS} joints")
         return None
     if isinstance(value, list):
         if len(value) != len(joint_order) or not all(_is_number(v) for v in value):
@@ -158,9 +189,9 @@ def _default_pose(value, joint_order: tuple[str, ...], problems: list[str]) -> d
             matched = [key]
         else:
             try:
-                pattern = re.compile(key)
-            except re.error:
-                problems.append(f"default_joint_pos/{key}: not a joint of joint_order nor a valid regex")
+                pattern = compile_pattern(key)
+            except PatternError as e:
+                problems.append(f"default_joint_pos/{key}: not a joint of joint_order, and as a regex: {e}")
                 continue
             matched = [n for n in joint_order if pattern.fullmatch(n)]
         if not matched:
@@ -183,6 +214,9 @@ def _terms(value, where: str, joint_order, problems: list[str]) -> tuple[LayoutT
         value = value.get("terms")
     if not isinstance(value, list) or not value:
         problems.append(f"{where}: expected a list of terms {{term: NAME, rep: REP}}")
+        return ()
+    if len(value) > MAX_GROUP_TERMS:
+        problems.append(f"{where}: {len(value)} terms, over the limit of {MAX_GROUP_TERMS}")
         return ()
     terms, seen = [], set()
     for k, item in enumerate(value):
@@ -215,8 +249,13 @@ def _term(item, where: str, history: int, joint_order, problems: list[str]) -> L
     shape, axes = (), ()
     if rep == "grid":
         shape = item.get("shape")
-        if not (isinstance(shape, list) and len(shape) == 2 and all(isinstance(s, int) and s > 0 for s in shape)):
+        if not (isinstance(shape, list) and len(shape) == 2
+                and all(isinstance(s, int) and not isinstance(s, bool) and s > 0 for s in shape)):
             problems.append(f"{where}: a grid needs shape: [ROWS, COLUMNS] (e.g. [11, 17])")
+            shape = ()
+        elif shape[0] * shape[1] > MAX_DIM:
+            problems.append(f"{where}: a {shape[0]}x{shape[1]} grid has {shape[0] * shape[1]} cells, over "
+                            f"the limit of {MAX_DIM} values")
             shape = ()
         axes = item.get("axes")
         if not (isinstance(axes, list) and sorted(str(a) for a in axes) == list(GRID_AXES)):
@@ -242,8 +281,14 @@ def _term(item, where: str, history: int, joint_order, problems: list[str]) -> L
 
 
 def _positive(value, where: str, problems: list[str]) -> int:
+    """A positive integer up to MAX_DIM (history and size count values of one group)."""
     if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-        problems.append(f"{where}: expected a positive integer, got {value!r}")
+        shown = "a negative number" if isinstance(value, int) and value < -10**12 else repr(value)[:40]
+        problems.append(f"{where}: expected a positive integer, got {shown}")
+        return 1
+    if value > MAX_DIM:
+        problems.append(f"{where}: {value if value < 10**12 else 'a number this large'} is over the limit "
+                        f"of {MAX_DIM} values")
         return 1
     return value
 

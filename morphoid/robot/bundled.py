@@ -1,6 +1,7 @@
 """The robots bundled in example-robot-data, under the names of its own loader.
 
-``morphoid identify go1``, ``morphoid identify path/to/robot.urdf`` and a spec's recorded source
+``morphoid identify go1`` (or ``erd:go1``, which no file or folder of the working folder
+shadows), ``morphoid identify path/to/robot.urdf`` and a spec's recorded source
 ``example-robot-data:go1_description/urdf/go1.urdf`` all go through :func:`resolve_robot`;
 :func:`portable_source` writes that last form.
 """
@@ -17,9 +18,11 @@ from pathlib import Path
 
 from morphoid.errors import RobotNotFound
 
-__all__ = ["BUNDLED_PREFIX", "BundledRobot", "bundled_robots", "portable_source", "resolve_robot", "robots_dir"]
+__all__ = ["BUNDLED_NAME_PREFIX", "BUNDLED_PREFIX", "BundledRobot", "bundled_robots", "portable_source",
+           "resolve_robot", "robots_dir"]
 
 BUNDLED_PREFIX = "example-robot-data:"  # how a spec's source names a file of example-robot-data
+BUNDLED_NAME_PREFIX = "erd:"  # a bundled robot by name, whatever the working folder holds
 
 # name -> (URDF path under example-robot-data's robots/ folder, floating base).
 # Names and files follow example_robot_data.robots_loader.ROBOTS (6.0). Floating base is its
@@ -137,6 +140,8 @@ def resolve_robot(arg: str) -> tuple[Path, BundledRobot | None]:
     """
     if arg.startswith(BUNDLED_PREFIX):
         return _from_portable_source(arg)
+    if arg.startswith(BUNDLED_NAME_PREFIX):
+        return _by_name(arg[len(BUNDLED_NAME_PREFIX):], arg)
     path = Path(arg).expanduser()
     try:
         path.stat()
@@ -147,14 +152,26 @@ def resolve_robot(arg: str) -> tuple[Path, BundledRobot | None]:
                             "or a bundled name") from e
     if path.is_file():
         return path, None
-    if path.is_dir():
-        raise RobotNotFound(f"{arg}: is a folder; pass the .urdf, .xacro or .xml file inside it")
     robots = _bundled_robots()
     key = arg.strip().lower().replace("-", "_")
+    if path.is_dir():
+        bundled = (f'; the bundled robot of that name is "{BUNDLED_NAME_PREFIX}{key}"'
+                   if key in robots else "")
+        raise RobotNotFound(f"{arg}: is a folder, not a robot description; pass the .urdf, .xacro "
+                            f"or .xml file inside it{bundled}")
     if key in robots:
         return robots[key].path, robots[key]
     if os.sep in arg or path.suffix:  # bundled names have no suffix: this was meant as a file
         raise RobotNotFound(f"{arg}: no such file")
+    return _by_name(arg, arg)
+
+
+def _by_name(name: str, arg: str) -> tuple[Path, BundledRobot]:
+    """The bundled robot ``name``; RobotNotFound with the closest names if there is none."""
+    robots = _bundled_robots()
+    key = name.strip().lower().replace("-", "_")
+    if key in robots:
+        return robots[key].path, robots[key]
     if not robots:
         raise RobotNotFound(f'"{arg}" is not a file, and no bundled robots are available because '
                             "example-robot-data is not installed (pip install example-robot-data)")

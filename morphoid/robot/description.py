@@ -15,6 +15,7 @@ import hashlib
 import io
 import json
 import os
+import re
 import select
 import signal
 import threading
@@ -25,7 +26,7 @@ from pathlib import Path
 
 from lxml import etree
 
-from morphoid.errors import DescriptionError, RobotNotFound
+from morphoid.errors import DescriptionError, RobotNotFound, UsageError
 from morphoid.robot.urdf_xml import local_name, parse_urdf, xml_children
 from morphoid.robot.validation import validate_urdf
 
@@ -47,6 +48,7 @@ class Description:
     sha256: str
     source_lines: dict[tuple[str, str], int] = field(repr=False)
     mesh_packages: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()  # warnings about how the file was read
 
 
 def read_description(
@@ -56,6 +58,9 @@ def read_description(
     package_dirs: Sequence[Path] = (),
 ) -> Description:
     """Read a ``.urdf`` file, or expand a ``.xacro``/``.urdf.xacro`` file, without validating it.
+
+    A ``.urdf`` holding xacro (``xacro:`` elements, ``${...}``, ``$(arg ...)``) is expanded too,
+    with a note; ``xacro_args`` for a file that is not expanded is a :class:`UsageError`.
 
     ``$(find pkg)`` and ``package://pkg/`` are resolved through ``package_dirs``, then
     ``ROS_PACKAGE_PATH`` (and ``AMENT_PREFIX_PATH``), then the folders above ``path``.
@@ -68,18 +73,29 @@ def read_description(
                                                      f"{MAX_DESCRIPTION_BYTES >> 20} MB limit of a description; "
                                                      "remove what the dynamics does not need")])
     package_dirs = tuple(Path(d).expanduser().absolute() for d in package_dirs)
-    if path.suffix == ".xacro":
-        xml = _expand_xacro(path, dict(xacro_args or {}), package_dirs)
-        root = _root_or_raise(xml, path)
-        source_lines = _xacro_source_lines(path, _robot_elements(root))
-    else:
+    notes: tuple[str, ...] = ()
+    text = None
+    if path.suffix != ".xacro":
         try:
-            xml = path.read_bytes().decode("utf-8-sig")
+            text = path.read_bytes().decode("utf-8-sig")
         except UnicodeDecodeError as e:
             raise DescriptionError(
                 str(path), [("robot", f"is not UTF-8 text ({e.reason} at byte {e.start}); "
                                       "save the file as UTF-8")]
             ) from e
+        found = _xacro_in(text)
+        if found:
+            notes = (f"robot: {path.name} holds xacro ({found[:40]}), so morphoid expanded it with "
+                     "xacro; name the file .urdf.xacro to say so",)
+        elif xacro_args:
+            raise UsageError(f"{path}: xacro_args=... applies to xacro files, and {path.name} holds "
+                             "no xacro (no xacro: element, ${...} or $(arg ...)); drop it")
+    if text is None or notes:
+        xml = _expand_xacro(path, dict(xacro_args or {}), package_dirs)
+        root = _root_or_raise(xml, path)
+        source_lines = _xacro_source_lines(path, _robot_elements(root))
+    else:
+        xml = text
         root = _root_or_raise(xml, path)
         source_lines = {key: el.sourceline for key, el in _robot_elements(root).items()}
     meshes = {_package_name(uri) for uri in _mesh_uris(root)}
@@ -91,6 +107,7 @@ def read_description(
         sha256=hashlib.sha256(xml.encode("utf-8")).hexdigest(),
         source_lines=source_lines,
         mesh_packages=tuple(unresolved),
+        notes=notes,
     )
 
 
@@ -184,6 +201,27 @@ class _PackageNotFound(Exception):
         self.package = package
 
 
+# xacro in a file named .urdf (a wheeled base's files): a substitution of xacro in a value
+_XACRO_SUBSTITUTION = re.compile(r"\$\{[^}]*\}|\$\((arg|find|env|optenv|eval|dirname) ")
+_XACRO_NAMESPACE = "http://www.ros.org/wiki/xacro"
+
+
+def _xacro_in(text: str) -> str:
+    """What makes ``text`` xacro: an xacro element or a substitution ("" for plain URDF).
+
+    Generated URDFs often keep ``xmlns:xacro`` on ``<robot>``: a declaration is not xacro.
+    """
+    try:
+        root = parse_urdf(text)
+    except etree.XMLSyntaxError:
+        return ""  # validation reports the XML
+    for el in root.iter(etree.Element):
+        if el.tag.startswith(f"{{{_XACRO_NAMESPACE}}}") or el.tag.startswith("xacro:"):
+            return f"<{local_name(el)}>"
+        for value in el.attrib.values():
+            if (match := _XACRO_SUBSTITUTION.search(value)) is not None:
+                return match[0]
+    return ""
 MAX_DESCRIPTION_BYTES = 64 * 2**20  # a URDF file (a 300-joint robot is under 1 MB)
 XACRO_TIME_LIMIT = 30.0  # [s] of xacro evaluation; a macro calling itself twice per level never ends
 XACRO_OUTPUT_LIMIT = 64 * 2**20  # characters of expanded URDF (a 1000-joint robot is ~2 MB)
@@ -337,7 +375,8 @@ def _run_xacro(path: Path, args: dict[str, str], package_dirs: tuple[Path, ...])
             doc = xacro.process_file(str(path), mappings=args)
         except Exception as e:
             current = (xacro.filestack or [None])[-1]
-            raise DescriptionError(str(path), [("xacro", _xacro_message(e, path, current))]) from e
+            message = _xacro_message(e, path, current) + _empty_args_hint(path, args)
+            raise DescriptionError(str(path), [("xacro", message)]) from e
         finally:
             del xacro.all_includes[n_includes:]
     # process_file prepends a 4-comment banner naming the input path: drop it so the text, and
@@ -401,6 +440,22 @@ def _xacro_message(error: Exception, path: Path, current: str | None) -> str:
     if current and Path(current).resolve() != path.resolve():
         text += f" (in {current})"
     return text
+
+
+def _empty_args_hint(path: Path, args: Mapping[str, str]) -> str:
+    """Name the arguments of the top file left at an empty default: the likely cause."""
+    try:
+        source = etree.parse(str(path), etree.XMLParser(resolve_entities=False, no_network=True))
+    except (OSError, etree.XMLSyntaxError):
+        return ""
+    empty = [el.get("name") for el in source.iter(etree.Element)
+             if local_name(el) == "xacro:arg" and el.get("name") and el.get("default") == ""
+             and not args.get(el.get("name"))]
+    if not empty:
+        return ""
+    names = ", ".join(empty[:5])
+    return (f"; the xacro argument{'s' * (len(empty) > 1)} {names} {'are' if len(empty) > 1 else 'is'} "
+            f"empty (the default): pass xacro_args={{'{empty[0]}': 'value'}}")
 
 
 def _enclosing_package(filename) -> Path | None:

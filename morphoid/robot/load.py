@@ -67,7 +67,8 @@ def _load_urdf(path: Path, bundled: BundledRobot | None, options: LoadOptions) -
             fixed_base = True
     description = read_description(path, xacro_args=options.xacro_args, package_dirs=dirs)
     xml, frozen = freeze_zero_range_joints(description.xml)
-    warnings = [*frozen, *raise_if_invalid(xml, str(path), kinematic_only=options.kinematic_only)]
+    warnings = [*description.notes, *frozen,
+                *raise_if_invalid(xml, str(path), kinematic_only=options.kinematic_only)]
     name = bundled.name if bundled is not None else (description.name or path.stem)
     robot = build_robot(
         xml, name=name, source=portable_source(path), sha256=description.sha256,

@@ -10,7 +10,10 @@ gets wrong or leaves out, measured on MuJoCo Menagerie (``README.md``, *MJCF inp
 - the inertia of each body as written (``<inertial>``, or from primitive geoms through pinocchio),
   so diagnoses name MJCF bodies; a body whose inertia would come from a mesh is refused by
   :mod:`morphoid.robot.mjcf_validation` (pinocchio silently gives it 1 kg and a unit inertia);
-- the lines of every ``<body>`` and ``<joint>``, for ``check --format github``.
+- the lines of every ``<body>`` and ``<joint>``, for ``check --format github``;
+- what pinocchio does not read (``<include>``, ``<replicate>``, ``<frame>``, unnamed bodies,
+  several joints in one body) is expanded first by :mod:`morphoid.robot.mjcf_expand`, and
+  pinocchio reads the expanded text.
 
 Body and joint names may coincide (cassie): frames are always looked up with their type.
 """
@@ -19,6 +22,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import tempfile
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,6 +32,18 @@ import pinocchio as pin
 from lxml import etree
 
 from morphoid.errors import DescriptionError, RobotNotFound, UnsupportedDescription
+from morphoid.robot.mjcf_expand import (
+    SOURCE_ATTRIBUTE,
+    check_numbers,
+    element_label,
+    expand_includes,
+    expand_mjcf,
+    floats,
+    orientation,
+    parse_mjcf,
+    serialize,
+    where,
+)
 from morphoid.robot.model import LinkInertial, LoopConstraint, Robot, robot_from_model
 
 __all__ = [
@@ -53,6 +69,12 @@ class MjcfJoint:
     limited: bool
     range: tuple[float, float]  # [rad] for hinges, [m] for slides
     ref: float
+    source: str = ""  # the included file it is written in ("": the top file)
+
+    @property
+    def where(self) -> str:
+        """``line N`` or ``line N of part.xml``."""
+        return f"line {self.line}" + (f" of {self.source}" if self.source else "")
 
 
 @dataclass(frozen=True)
@@ -68,6 +90,12 @@ class MjcfBody:
     inertial_rot: np.ndarray | None = field(default=None, repr=False)  # inertial frame in body
     inertia: np.ndarray | None = field(default=None, repr=False)  # (3, 3) in the inertial frame
     geoms: tuple[dict[str, str], ...] = field(default=(), repr=False)  # resolved attributes
+    source: str = ""  # the included file it is written in ("": the top file)
+
+    @property
+    def where(self) -> str:
+        """``line N`` or ``line N of part.xml``."""
+        return f"line {self.line}" + (f" of {self.source}" if self.source else "")
 
 
 @dataclass(frozen=True)
@@ -83,7 +111,10 @@ class MjcfDescription:
     bodies: tuple[MjcfBody, ...]
     equalities: tuple[tuple[str, dict[str, str], int], ...]  # (tag, attributes, line)
     source_lines: dict[tuple[str, str], int] = field(repr=False)
-    unsupported_tags: tuple[tuple[str, int], ...] = ()  # <include>, <frame>, <replicate>...
+    unsupported_tags: tuple[tuple[str, int], ...] = ()  # <attach>
+    read_problems: tuple[tuple[str, str], ...] = ()  # (element, message): errors found reading
+    expanded_xml: bytes | None = field(default=None, repr=False)  # what pinocchio reads, if changed
+    warnings: tuple[str, ...] = ()
 
     @property
     def free_joint(self) -> MjcfJoint | None:
@@ -92,55 +123,99 @@ class MjcfDescription:
 
 
 def read_mjcf(path: str | Path) -> MjcfDescription:
-    """Parse an MJCF file and resolve its default classes (no validation: see mjcf_validation)."""
+    """Parse an MJCF file, expand it (:mod:`morphoid.robot.mjcf_expand`) and resolve its classes.
+
+    Nothing is validated here but what the expansion needs: problems found while reading (unknown
+    classes, compiler settings, numbers) are kept in ``read_problems`` for mjcf_validation.
+    """
     path = Path(path)
     if not path.is_file():
         raise RobotNotFound(f"{path}: no such file")
-    try:
-        xml = path.read_bytes().decode("utf-8-sig")
-    except UnicodeDecodeError as e:
-        raise DescriptionError(str(path), [("mujoco", f"is not UTF-8 text ({e.reason} at byte "
-                                                      f"{e.start}); save the file as UTF-8")]) from e
-    parser = etree.XMLParser(resolve_entities=False, no_network=True, remove_comments=True)
-    try:
-        root = etree.fromstring(xml.encode("utf-8"), parser)
-    except etree.XMLSyntaxError as e:
-        line, column = e.position
-        raise DescriptionError(str(path), [("mujoco", f"not well-formed XML at line {line}, "
-                                                      f"column {column}: {e.msg}; fix the XML "
-                                                      "syntax")]) from None
+    data = path.read_bytes()
+    root = parse_mjcf(data, path)
     if root.tag != "mujoco":
         fix = ("rename it to .urdf" if root.tag == "robot"
                else 'an MJCF file is one <mujoco model="..."> element')
         raise DescriptionError(str(path), [("mujoco", f"root element is <{root.tag}>, not "
                                                       f"<mujoco>; {fix}")])
     _check_size(root, path)
+    included = expand_includes(root, path)
+    _check_size(root, path)
+    xml = data.decode("utf-8-sig")
+    digest = hashlib.sha256(xml.encode("utf-8"))
+    for text in included:  # an included file is part of the description
+        digest.update(text)
     compiler: dict[str, str] = {}
     for el in root.iter("compiler"):
-        compiler.update(el.attrib)
+        compiler.update(_own(el))
+    problems = _compiler_problems(compiler)
     angle_scale = 1.0 if compiler.get("angle", "degree") == "radian" else np.pi / 180
+    eulerseq = compiler.get("eulerseq", "xyz")
     reader = _Reader(root, compiler, angle_scale)
+    problems += reader.problems
+    problems += check_numbers(root, reader.resolve, compiler)
+    expanded, named = None, []
+    if not problems:
+        changed, named = expand_mjcf(root, path, reader.resolve, angle_scale, eulerseq)
+        _check_size(root, path)
+        if changed or included:
+            expanded = serialize(root)
     bodies: list[MjcfBody] = []
     for world in root.iter("worldbody"):
         for body in world:
             if body.tag == "body":
                 reader.body(body, None, "main", bodies)
-    equalities = tuple((el.tag, dict(el.attrib), el.sourceline)
+    equalities = tuple((el.tag, _own(el), el.sourceline)
                        for eq in root.iter("equality") if eq.getparent().tag != "default"
                        for el in eq if isinstance(el.tag, str))
     lines: dict[tuple[str, str], int] = {}
     for body in bodies:
-        lines.setdefault(("link", body.name), body.line)
+        if not body.source:
+            lines.setdefault(("link", body.name), body.line)
         for joint in body.joints:
-            lines.setdefault(("joint", joint.name), joint.line)
-    unsupported = tuple((el.tag, el.sourceline) for el in root.iter("include", "frame", "replicate",
+            if not joint.source:
+                lines.setdefault(("joint", joint.name), joint.line)
+    unsupported = tuple((el.tag, el.sourceline) for el in root.iter("frame", "replicate",
                                                                     "attach"))
+    warnings: tuple[str, ...] = ()
+    if named:
+        listed = ", ".join(f'"{name}" ({at})' for at, name in named[:6])
+        more = f" and {len(named) - 6} more" if len(named) > 6 else ""
+        warnings = (f"{len(named)} bod{'ies' if len(named) > 1 else 'y'} without a name, named "
+                    f"after the parent and the place among its bodies: {listed}{more}; write "
+                    '<body name="..."> to choose the names',)
     return MjcfDescription(
-        path=path, name=root.get("model", ""), xml=xml,
-        sha256=hashlib.sha256(xml.encode("utf-8")).hexdigest(), angle_scale=angle_scale,
-        compiler=compiler, bodies=tuple(bodies), equalities=equalities, source_lines=lines,
-        unsupported_tags=unsupported,
+        path=path, name=root.get("model", ""), xml=xml, sha256=digest.hexdigest(),
+        angle_scale=angle_scale, compiler=compiler, bodies=tuple(bodies), equalities=equalities,
+        source_lines=lines, unsupported_tags=unsupported, read_problems=tuple(problems),
+        expanded_xml=expanded, warnings=warnings,
     )
+
+
+def _own(el) -> dict[str, str]:
+    return {k: v for k, v in el.attrib.items() if k != SOURCE_ATTRIBUTE}
+
+
+_COMPILER_WORDS = {"angle": ("degree", "radian"), "autolimits": ("true", "false"),
+                   "inertiafromgeom": ("true", "false", "auto")}
+
+
+def _compiler_problems(compiler: dict[str, str]) -> list[tuple[str, str]]:
+    """Compiler settings MuJoCo refuses, which morphoid would otherwise read as a default."""
+    problems = []
+    for key, words in _COMPILER_WORDS.items():
+        if key in compiler and compiler[key] not in words:
+            problems.append(("compiler", f'{key}="{compiler[key][:40]}" is not '
+                                         f"{' or '.join(words)}; write one of them"))
+    seq = compiler.get("eulerseq", "xyz")
+    if len(seq) != 3 or any(c not in "xyzXYZ" for c in seq):
+        problems.append(("compiler", f'eulerseq="{seq[:40]}" is not three of x, y, z, X, Y, Z; '
+                                     'write e.g. eulerseq="xyz"'))
+    group = compiler.get("inertiagrouprange", "0 5").split()
+    if len(group) != 2 or not all(g.lstrip("-").isdigit() for g in group):
+        problems.append(("compiler", f'inertiagrouprange="{compiler["inertiagrouprange"][:40]}" '
+                                     'is not two whole numbers; write e.g. inertiagrouprange="0 5"'))
+    return problems
 
 
 class _Reader:
@@ -149,42 +224,66 @@ class _Reader:
     def __init__(self, root, compiler: dict[str, str], angle_scale: float):
         self.compiler, self.angle_scale = compiler, angle_scale
         self.classes: dict[str, dict[str, dict[str, str]]] = {}
+        self.class_lines: dict[str, str] = {}
+        self.problems: list[tuple[str, str]] = []
         for default in root.findall("default"):
             self._defaults(default, {})
         self.classes.setdefault("main", {})
-        self.unnamed = 0
+        for world in root.iter("worldbody"):
+            for el in world.iter(etree.Element):
+                for key in ("class", "childclass"):
+                    name = el.get(key)
+                    if name is not None and name not in self.classes:
+                        self.problems.append((element_label(el),
+                                              f'{key}="{name[:60]}" names no <default class>; '
+                                              f'define <default class="{name[:60]}"> or fix the '
+                                              "name"))
 
     def _defaults(self, default, inherited: dict[str, dict[str, str]]) -> None:
         tables = {tag: dict(attrs) for tag, attrs in inherited.items()}
         for child in default:
             if isinstance(child.tag, str) and child.tag != "default":
-                tables.setdefault(child.tag, {}).update(child.attrib)
-        self.classes[default.get("class", "main")] = tables
+                tables.setdefault(child.tag, {}).update(_own(child))
+        name = default.get("class", "main")
+        if name in self.classes:
+            self.problems.append((f'<default class="{name[:60]}"> ({where(default)})',
+                                  f"repeats the class of {self.class_lines[name]} (MuJoCo "
+                                  "refuses this); give each default class a unique name"))
+        self.classes.setdefault(name, tables)
+        self.class_lines.setdefault(name, where(default))
         for child in default.findall("default"):
             self._defaults(child, tables)
 
     def attrs(self, el, active: str) -> dict[str, str]:
         """The element's attributes over those of its class (or the enclosing childclass)."""
         tables = self.classes.get(el.get("class", active), self.classes["main"])
-        return {**tables.get(el.tag, {}), **el.attrib}
+        return {**tables.get(el.tag, {}), **_own(el)}
+
+    def resolve(self, el) -> dict[str, str]:
+        """:meth:`attrs` under the childclass of the nearest enclosing body or frame."""
+        active, parent = "main", el.getparent()
+        while parent is not None:
+            if parent.get("childclass") in self.classes:
+                active = parent.get("childclass")
+                break
+            parent = parent.getparent()
+        return self.attrs(el, active)
 
     def body(self, el, parent: str | None, active: str, out: list[MjcfBody]) -> None:
         active = el.get("childclass", active)
-        name = el.get("name")
-        if not name:
-            self.unnamed += 1
-            name = f"body #{self.unnamed}"
+        name = el.get("name") or f"body #{len(out) + 1}"
         joints = []
         for child in el:
             if child.tag == "freejoint":
                 joints.append(MjcfJoint(child.get("name") or f"{name}_free", "free",
-                                        child.sourceline, (), False, (0.0, 0.0), 0.0))
+                                        child.sourceline, (), False, (0.0, 0.0), 0.0,
+                                        child.get(SOURCE_ATTRIBUTE, "")))
             elif child.tag == "joint":
                 joints.append(self.joint(child, name, active, len(joints)))
         inertial = el.find("inertial")
         geoms = tuple(self.attrs(g, active) for g in el.findall("geom"))
         body = MjcfBody(name=name, line=el.sourceline, parent=parent, joints=tuple(joints),
-                        mass=None, geoms=geoms)
+                        mass=None, geoms=geoms, source=el.get(SOURCE_ATTRIBUTE, ""))
         if inertial is not None and self.compiler.get("inertiafromgeom") != "true":
             body = dataclasses.replace(body, **self.inertial(inertial))
         out.append(body)
@@ -194,7 +293,7 @@ class _Reader:
     def joint(self, el, body: str, active: str, index: int) -> MjcfJoint:
         a = self.attrs(el, active)
         kind = a.get("type", "hinge")
-        scale = self.angle_scale if kind == "hinge" else 1.0
+        scale = self.angle_scale if kind in ("hinge", "ball") else 1.0
         rng = _floats(a.get("range")) or (0.0, 0.0)
         limited = a.get("limited", "auto")
         if limited == "auto":
@@ -206,6 +305,7 @@ class _Reader:
             axis=_floats(a.get("axis")) or (0.0, 0.0, 1.0), limited=is_limited,
             range=tuple(scale * x for x in rng[:2]) if len(rng) >= 2 else (0.0, 0.0),
             ref=scale * ((_floats(a.get("ref")) or (0.0,))[0]),
+            source=el.get(SOURCE_ATTRIBUTE, ""),
         )
 
     def inertial(self, el) -> dict:
@@ -234,41 +334,7 @@ def _check_size(root, path: Path) -> None:
                                                       "bodies); split the model")])
 
 
-def orientation(attrs, angle_scale: float, eulerseq: str = "xyz") -> np.ndarray:
-    """The rotation an MJCF element's ``quat``/``axisangle``/``euler``/``xyaxes``/``zaxis`` gives.
-
-    ``quat`` is w x y z; ``euler`` follows ``compiler eulerseq`` (lower case: rotating axes, upper
-    case: fixed axes), in the compiler's angle unit like ``axisangle``.
-    """
-    if (q := _floats(attrs.get("quat"))) is not None and len(q) == 4:
-        return pin.Quaternion(q[0], q[1], q[2], q[3]).normalized().matrix()
-    if (aa := _floats(attrs.get("axisangle"))) is not None and len(aa) == 4:
-        axis = np.array(aa[:3]) / np.linalg.norm(aa[:3])
-        return pin.exp3(axis * aa[3] * angle_scale)
-    if (eu := _floats(attrs.get("euler"))) is not None and len(eu) == 3:
-        rot = np.eye(3)
-        for axis_name, angle in zip(eulerseq, eu):
-            step = pin.exp3(np.eye(3)["xyz".index(axis_name.lower())] * angle * angle_scale)
-            rot = rot @ step if axis_name.islower() else step @ rot
-        return rot
-    if (xy := _floats(attrs.get("xyaxes"))) is not None and len(xy) == 6:
-        x = np.array(xy[:3]) / np.linalg.norm(xy[:3])
-        y = np.array(xy[3:]) - np.dot(xy[3:], x) * x
-        y /= np.linalg.norm(y)
-        return np.column_stack([x, y, np.cross(x, y)])
-    if (z := _floats(attrs.get("zaxis"))) is not None and len(z) == 3:
-        z = np.array(z) / np.linalg.norm(z)
-        return pin.Quaternion.FromTwoVectors(np.array([0.0, 0.0, 1.0]), z).matrix()
-    return np.eye(3)
-
-
-def _floats(text: str | None) -> tuple[float, ...] | None:
-    if text is None:
-        return None
-    try:
-        return tuple(float(x) for x in text.split())
-    except ValueError:
-        return None
+_floats = floats
 
 
 # --- the robot --------------------------------------------------------------------------------
@@ -292,7 +358,7 @@ def build_mjcf_robot(description: MjcfDescription, *, name: str, source: str,
             "worldbody", "has no free joint, so MuJoCo fixes the base to the world; add "
             "<freejoint/> to the root body for a floating base")])
     try:
-        model = pin.buildModelFromMJCF(str(path))  # never a root joint (module docstring)
+        model = _pinocchio_model(description)
     except (RuntimeError, ValueError) as e:
         text = str(e).rsplit("message:", 1)[-1]  # pinocchio prefixes its source file and line
         raise DescriptionError(str(path), [("mujoco", f"pinocchio cannot read it: "
@@ -303,6 +369,16 @@ def build_mjcf_robot(description: MjcfDescription, *, name: str, source: str,
                              floating=floating, source_lines=description.source_lines)
     return dataclasses.replace(robot, link_inertials=_body_inertials(model, description),
                                source_format="mjcf", loops=loop_constraints(description))
+
+
+def _pinocchio_model(description: MjcfDescription) -> pin.Model:
+    """The pinocchio model of the file, or of its expansion (written to a temporary file)."""
+    if description.expanded_xml is None:
+        return pin.buildModelFromMJCF(str(description.path))  # never a root joint (docstring)
+    with tempfile.TemporaryDirectory(prefix="morphoid-mjcf-") as folder:
+        expanded = Path(folder) / description.path.name
+        expanded.write_bytes(description.expanded_xml)
+        return pin.buildModelFromMJCF(str(expanded))
 
 
 def loop_constraints(description: MjcfDescription) -> tuple[LoopConstraint, ...]:

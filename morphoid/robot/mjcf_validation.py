@@ -3,12 +3,14 @@
 The same findings, with the same severities, as :mod:`morphoid.robot.validation` gives a URDF (see
 there), each naming the MJCF element and its line:
 
-- ``error``: numbers that are not finite, unknown joint types, zero axes, inverted ranges,
+- ``error``: what reading found (:mod:`morphoid.robot.mjcf_expand`: malformed, non-finite,
+  negative or degenerate numbers, unknown or repeated classes, compiler settings MuJoCo refuses,
+  ``limited="true"`` without a range), numbers that are not finite, unknown joint types, zero axes, inverted ranges,
   negative masses, an impossible inertia on a significant body, a joint that moves no mass, and
   a body whose inertia MuJoCo would compute from a mesh (pinocchio reads no mesh and silently
   gives such a body 1 kg and a unit inertia);
-- ``unsupported``: several joints in one body, a free joint below the root body,
-  several free bodies, ``<include>``/``<frame>``/``<replicate>``/``<attach>``;
+- ``unsupported``: a free joint with other joints in one body, a free joint below the root
+  body, several free bodies, ``<attach>``;
 - ``warning``: closed kinematic loops (``<equality connect|weld>``: morphoid analyses the tree
   with the loops cut; :mod:`morphoid.symmetry.loops` then checks which elements map the
   ``connect`` constraints onto each other), joint couplings (``<equality joint|tendon>``,
@@ -28,11 +30,11 @@ from morphoid.robot.mjcf import MJCF_JOINT_TYPES, MjcfBody, MjcfDescription
 from morphoid.robot.validation import (
     ERROR,
     INERTIA_ATOL,
-    INERTIA_RTOL,
     SIGNIFICANT_MASS_SHARE,
     UNSUPPORTED,
     WARNING,
     Problem,
+    inertia_defect,
 )
 
 __all__ = ["raise_if_invalid_mjcf", "validate_mjcf"]
@@ -55,11 +57,14 @@ def raise_if_invalid_mjcf(description: MjcfDescription) -> list[str]:
 
 def validate_mjcf(description: MjcfDescription) -> list[Problem]:
     """Every problem of an MJCF file, each with its severity; empty if it is flawless."""
-    problems: list[Problem] = []
+    problems = [Problem(element, message) for element, message in description.read_problems]
+    if problems:  # the file was not expanded: the body tree below would be partial
+        return problems
     for tag, line in description.unsupported_tags:
         problems.append(Problem(f"<{tag}> (line {line})", "is not supported by morphoid's MJCF "
-                                "reader; write the bodies it produces out in the file",
-                                UNSUPPORTED))
+                                "reader; write the bodies it produces out in the file (or "
+                                "<include> their file)", UNSUPPORTED))
+    problems += [Problem("worldbody", w, WARNING) for w in description.warnings]
     bodies = description.bodies
     if not bodies:
         problems.append(Problem("worldbody", "has no <body>; describe the robot's bodies in "
@@ -77,24 +82,18 @@ def validate_mjcf(description: MjcfDescription) -> list[Problem]:
 
 
 def _label(body: MjcfBody) -> str:
-    return f'body "{body.name}" (line {body.line})'
+    return f'body "{body.name}" ({body.where})'
 
 
 def _check_body(body: MjcfBody, description: MjcfDescription, total: float, problems) -> None:
     label = _label(body)
-    if body.name.startswith("body #"):
-        problems.append(Problem(f"<body> (line {body.line})",
-                                "has no name; pinocchio names unnamed bodies after their parent "
-                                "and silently drops those whose names then collide, with their "
-                                'joints; write <body name="...">'))
-    moving = [j for j in body.joints if j.type != "free"]
-    if len(moving) > 1:
-        names = ", ".join(f'"{j.name}"' for j in moving)
-        problems.append(Problem(label, f"has {len(moving)} joints ({names}); morphoid needs one "
-                                       "joint per body: nest one child body per joint "
-                                       "(massless bodies in between)", UNSUPPORTED))
+    if len(body.joints) > 1:  # several hinges are read as a chain: only a free joint stays
+        names = ", ".join(f'"{j.name}"' for j in body.joints)
+        problems.append(Problem(label, f"has a free joint and other joints ({names}); a free "
+                                       "body's other joints belong in a child body",
+                                UNSUPPORTED))
     for joint in body.joints:
-        jl = f'joint "{joint.name}" (line {joint.line})'
+        jl = f'joint "{joint.name}" ({joint.where})'
         if joint.type not in MJCF_JOINT_TYPES:
             problems.append(Problem(jl, f'type "{joint.type}" is not an MJCF joint type; write '
                                         'one of hinge, slide, ball, free'))
@@ -124,21 +123,22 @@ def _check_body(body: MjcfBody, description: MjcfDescription, total: float, prob
                                        'use inertiafromgeom="auto"'))
     elif _from_meshes(body, description):
         problems.append(Problem(label, "has no <inertial> and a mesh geom, so MuJoCo computes "
-                                       "its inertia from the mesh, which morphoid does not read "
-                                       "(pinocchio would give it 1 kg); add an <inertial> with "
-                                       "the body's mass and diaginertia"))
+                                       "its inertia from the mesh (compiler inertiafromgeom), "
+                                       "which morphoid does not read (pinocchio would give it "
+                                       "1 kg); add an <inertial> with the body's mass and "
+                                       "diaginertia to this body"))
 
 
 def _check_unique(bodies, problems) -> None:
     """Body names, and joint names, must be unique (pinocchio keys its frames by name)."""
-    seen: dict[tuple[str, str], int] = {}
+    seen: dict[tuple[str, str], str] = {}
     for body in bodies:
-        items = [("body", body.name, body.line)] if not body.name.startswith("body #") else []
-        items += [("joint", j.name, j.line) for j in body.joints]
+        items = [("body", body.name, body.where)]
+        items += [("joint", j.name, j.where) for j in body.joints]
         for kind, name, line in items:
             if (kind, name) in seen:
-                problems.append(Problem(f'{kind} "{name}" (line {line})',
-                                        f"has the name of the {kind} at line "
+                problems.append(Problem(f'{kind} "{name}" ({line})',
+                                        f"has the name of the {kind} at "
                                         f"{seen[(kind, name)]}; give each {kind} a unique name"))
             seen.setdefault((kind, name), line)
 
@@ -158,16 +158,8 @@ def _check_inertial(body: MjcfBody, label: str, total: float, problems) -> None:
     tensor = body.inertia
     if np.max(np.abs(tensor)) <= INERTIA_ATOL:
         return
-    moments = np.linalg.eigvalsh(tensor)
-    scale = float(np.max(np.abs(moments)))
-    text = ", ".join(f"{v:.6g}" for v in moments)
-    if moments[0] < -(INERTIA_RTOL * scale + INERTIA_ATOL):
-        wrong = f"inertia is not positive semi-definite (principal moments {text} kg m^2)"
-    elif moments[0] + moments[1] < moments[2] * (1 - INERTIA_RTOL) - INERTIA_ATOL:
-        wrong = (f"principal moments {text} kg m^2 violate the triangle inequality I1 + I2 >= I3 "
-                 f"({moments[0] + moments[1]:.6g} < {moments[2]:.6g}), which every rigid body "
-                 "satisfies")
-    else:
+    wrong = inertia_defect(tensor)
+    if wrong is None:
         return
     fix = "recompute the inertia"
     share = m / total if total > 0 else 1.0
@@ -211,7 +203,7 @@ def _check_free_joints(bodies, problems) -> None:
     free = [(b, j) for b in bodies for j in b.joints if j.type == "free"]
     for body, joint in free:
         if body.parent is not None:
-            problems.append(Problem(f'joint "{joint.name}" (line {joint.line})',
+            problems.append(Problem(f'joint "{joint.name}" ({joint.where})',
                                     f'is a free joint in body "{body.name}", below the root '
                                     "body; morphoid analyses one robot whose only free joint is "
                                     "on its root body", UNSUPPORTED))
@@ -249,7 +241,7 @@ def _check_moving_mass(bodies, masses: dict[str, float | None], problems) -> Non
         if w is not None and w <= 0:
             reported.add(b.name)
             joint = b.joints[0]
-            problems.append(Problem(f'joint "{joint.name}" (line {joint.line})',
+            problems.append(Problem(f'joint "{joint.name}" ({joint.where})',
                                     f'moves no mass (body "{b.name}" and everything below it '
                                     "are massless), so the mass matrix is singular; give the "
                                     "body an <inertial> with a mass"))

@@ -20,6 +20,7 @@ import pinocchio as pin
 from lxml import etree
 
 from morphoid.errors import UnsupportedDescription
+from morphoid.robot.urdf_xml import parse_urdf
 
 REVOLUTE, CONTINUOUS, PRISMATIC = "revolute", "continuous", "prismatic"
 BALL = "ball"  # spherical: q a unit quaternion (x, y, z, w), v the angular velocity in the child frame
@@ -206,7 +207,7 @@ def freeze_zero_range_joints(xml: str) -> tuple[str, list[str]]:
     axis). Returns the new XML and one warning per frozen joint, naming it.
     """
     try:
-        root = etree.fromstring(xml.encode())
+        root = parse_urdf(xml)
     except etree.XMLSyntaxError:
         return xml, []
     warnings = []
@@ -276,7 +277,7 @@ def build_robot(
     ``fixed_base=None`` means floating base unless the URDF roots the robot in a fixed ``world`` link.
     Geometry and meshes are never loaded.
     """
-    root = etree.fromstring(xml.encode())
+    root = parse_urdf(xml)
     if fixed_base is None:
         fixed_base = _has_world_root(root)
     if fixed_base or _root_is_floating_joint(root):

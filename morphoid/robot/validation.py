@@ -32,8 +32,9 @@ from dataclasses import dataclass
 import numpy as np
 from lxml import etree
 
+from morphoid._numerics import denoise
 from morphoid.errors import DescriptionError, UnsupportedDescription
-from morphoid.robot.urdf_xml import local_name, parse_urdf, xml_child, xml_children
+from morphoid.robot.urdf_xml import local_name, parse_urdf, undeclared_prefixes, xml_child, xml_children
 
 __all__ = [
     "ERROR",
@@ -139,6 +140,14 @@ def validate_urdf(xml: str, path: str) -> list[Problem]:
     if early:
         return early
     problems: list[Problem] = []
+    prefixes = undeclared_prefixes(root)
+    if prefixes:
+        shown = ", ".join(f"{p[:40]}:" for p in prefixes[:5])
+        problems.append(Problem("robot", f"uses the XML namespace prefix{'es' * (len(prefixes) > 1)} "
+                                         f"{shown} without declaring {'them' if len(prefixes) > 1 else 'it'}; "
+                                         "read as urdfdom reads it (prefixed elements are not URDF and are "
+                                         f'ignored); declare xmlns:{prefixes[0][:40]}="..." on <robot> to '
+                                         "make the file well-formed XML", WARNING))
     if not root.get("name"):
         problems.append(Problem("robot", 'has no name attribute; write <robot name="my_robot">'))
 
@@ -350,19 +359,11 @@ def _check_inertial(link, label: str, total_mass: float, problems) -> None:
                                        "mass, or set the inertia to zero for a massless frame",
                                 WARNING))
         return
-    moments = np.linalg.eigvalsh(tensor)  # principal moments, ascending
-    scale = float(np.max(np.abs(moments)))
-    text = ", ".join(f"{v:.6g}" for v in moments)
-    if moments[0] < -(INERTIA_RTOL * scale + INERTIA_ATOL):
-        wrong = f"inertia is not positive semi-definite (principal moments {text} kg m^2)"
-        fix = "fix the inertia tensor, e.g. the signs of ixy, ixz, iyz"
-    elif moments[0] + moments[1] < moments[2] * (1 - INERTIA_RTOL) - INERTIA_ATOL:
-        wrong = (f"principal moments {text} kg m^2 violate the triangle inequality I1 + I2 >= I3 "
-                 f"({moments[0] + moments[1]:.6g} < {moments[2]:.6g}), which every rigid body "
-                 "satisfies")
-        fix = "recompute the inertia tensor"
-    else:
+    wrong = inertia_defect(tensor)
+    if wrong is None:
         return
+    fix = ("fix the inertia tensor, e.g. the signs of ixy, ixz, iyz" if "semi-definite" in wrong
+           else "recompute the inertia tensor")
     share = m / total_mass
     if share >= SIGNIFICANT_MASS_SHARE:
         problems.append(Problem(label, f"{wrong}; {fix}{KINEMATIC_ONLY_HINT}"))
@@ -371,6 +372,25 @@ def _check_inertial(link, label: str, total_mass: float, problems) -> None:
                                        f"{_percent(share)} of the robot's {total_mass:.3g} kg; "
                                        f"errors start at {_percent(SIGNIFICANT_MASS_SHARE)}), so "
                                        f"morphoid keeps it as written; {fix}", WARNING))
+
+
+def inertia_defect(tensor: np.ndarray) -> str | None:
+    """What makes a rotational inertia [kg m^2] impossible for a rigid body, or None.
+
+    The principal moments (ascending) are printed with round-off as 0 (``denoise``): the
+    eigenvalues of a dummy link's ``diag(0, 0, 3e-6)`` come out as -2e-22, 3e-23 or so, a
+    different pair on every BLAS kernel, and are the zeros the file wrote.
+    """
+    moments = denoise(np.linalg.eigvalsh(tensor))  # principal moments, ascending
+    scale = float(np.max(np.abs(moments)))
+    text = ", ".join(f"{v:.6g}" for v in moments)
+    if moments[0] < -(INERTIA_RTOL * scale + INERTIA_ATOL):
+        return f"inertia is not positive semi-definite (principal moments {text} kg m^2)"
+    if moments[0] + moments[1] < moments[2] * (1 - INERTIA_RTOL) - INERTIA_ATOL:
+        about = " (an inertia about one axis only)" if np.count_nonzero(moments) == 1 else ""
+        return (f"principal moments {text} kg m^2{about} violate the triangle inequality I1 + I2 >= I3 "
+                f"({moments[0] + moments[1]:.6g} < {moments[2]:.6g}), which every rigid body satisfies")
+    return None
 
 
 def _percent(share: float) -> str:

@@ -34,7 +34,7 @@ from morphoid.robot.model import CONTINUOUS, PRISMATIC, Robot
 from morphoid.robot.sampling import NearNeutral, random_configurations
 from morphoid.symmetry.action import act_q
 from morphoid.symmetry.branches import branch_types, subtree
-from morphoid.symmetry.subgroup import select_elements
+from morphoid.symmetry.element_selection import select_elements
 
 RANDOM_AMPLITUDE = 0.6  # [rad] (or [L] for prismatic joints): --q random stays legible
 MODE_AMPLITUDE = 0.5  # [rad] (or [L]) of the largest joint displacement in a mode panel
@@ -370,7 +370,7 @@ def _null_vector(M: np.ndarray) -> np.ndarray:
 def symmetry_picture(group, robot: Robot, q: np.ndarray, elements=None, caption: str = "") -> Picture:
     """One panel per element chosen by ``elements`` (all by default), in the group's order.
 
-    ``elements`` is read by :func:`~morphoid.symmetry.subgroup.select_elements` (names, ``all``,
+    ``elements`` is read by :func:`~morphoid.symmetry.element_selection.select_elements` (names, ``all``,
     ``gravity``); the identity is always drawn, first.
     """
     length = group.robot.length_scale

@@ -33,9 +33,7 @@ import pinocchio as pin
 from morphoid.robot.model import Robot
 from morphoid.robot.sampling import random_configurations
 from morphoid.symmetry.action import act_q, signed_permutation, velocity_rep
-from morphoid.symmetry.joint_action import JointAction
-
-GRAVITY = np.array([0.0, 0.0, -9.81])
+from morphoid.symmetry.group import GRAVITY, JointAction, preserves_gravity  # noqa: F401 (preserves_gravity's old home)
 
 
 # ----------------------------------------------------------------------------- the quantities
@@ -267,6 +265,3 @@ def dynamics_residuals(robot: Robot, R: np.ndarray, action: JointAction, L: floa
     return {**{name: residual(images) for name, residual in ACCEPTANCE.items()}, "parameters": 0.0}
 
 
-def preserves_gravity(R: np.ndarray) -> bool:
-    """R g = g: the element maps the robot under gravity to the robot under the same gravity."""
-    return bool(np.allclose(R @ GRAVITY, GRAVITY, atol=1e-9))

@@ -20,7 +20,7 @@ import numpy as np
 import pinocchio as pin
 
 from morphoid.robot.model import BALL, CONTINUOUS, Joint, JointInfo, Robot
-from morphoid.symmetry.joint_action import JointAction
+from morphoid.symmetry.group import JointAction
 
 
 def signed_permutation(action: JointAction) -> np.ndarray:

@@ -10,9 +10,9 @@ is what verification decides, so a wrong inertia on one leg is reported, not sil
 from __future__ import annotations
 
 import weakref
-from dataclasses import dataclass
 
 from morphoid.robot.model import BALL, PRISMATIC, Robot
+from morphoid.symmetry.group import BranchType
 
 
 def joint_kind(joint_type: str) -> str:
@@ -49,16 +49,6 @@ def subtree(robot: Robot, root: int) -> list[int]:
         if robot.joints[i].parent in members:
             members.add(i)
     return sorted(members)
-
-
-@dataclass(frozen=True)
-class BranchType:
-    """A unique kinematic branch s_i with its instances s_i,1..s_i,n (roots, in pinocchio order)."""
-
-    label: str
-    dof: int
-    instances: tuple[int, ...]  # joint index of each instance's root joint
-    instance_names: tuple[str, ...]  # URDF name of each instance's root joint
 
 
 def branch_types(robot: Robot) -> tuple[BranchType, ...]:

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from morphoid._numerics import rank_key
 from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.errors import LimitError
 from morphoid.robot.kinematics import Pose, joint_anchors
@@ -160,10 +161,11 @@ def _generate(features: list[Feature], tol: float) -> list[np.ndarray]:
     # The base CoM is tested, never used to generate: it is short and noisy, so the angles it makes
     # with the anchors are unreliable.
     points = [f for f in features if not f.is_line and f.label != "com"]
-    ordered = sorted(points, key=lambda f: -np.linalg.norm(f.vector)) + [f for f in features if f.is_line]
+    # rank_key: mirror-image anchors have equal lengths up to round-off; the first listed wins
+    ordered = sorted(points, key=lambda f: -rank_key(np.linalg.norm(f.vector))) + [f for f in features if f.is_line]
     u = ordered[0]
     u_hat = u.vector / np.linalg.norm(u.vector)
-    v = max(ordered[1:], key=lambda f: np.linalg.norm(np.cross(u_hat, f.vector / np.linalg.norm(f.vector))))
+    v = max(ordered[1:], key=lambda f: rank_key(np.linalg.norm(np.cross(u_hat, f.vector / np.linalg.norm(f.vector)))))
     source = _frame(u.vector, v.vector)
     cos_uv = u_hat @ v.vector / np.linalg.norm(v.vector)
     flip = np.diag([1.0, 1.0, -1.0])
@@ -258,7 +260,7 @@ def base_candidates(robot: Robot, p0: Pose, L: float) -> list[Candidate]:
         inertia_error = float(np.linalg.norm(R @ inertia @ R.T - inertia) / inertia_norm)
         member = com_error <= PAIR_TOL and inertia_error <= INERTIA_TOL
         out.append(Candidate(R, anchor_error, com_error, inertia_error, member))
-    out.sort(key=lambda c: (not np.allclose(c.R, np.eye(3)), c.anchor_error, *_listing_key(robot, p0, c.R)))
+    out.sort(key=lambda c: (not np.allclose(c.R, np.eye(3)), rank_key(c.anchor_error), *_listing_key(robot, p0, c.R)))
     return out
 
 

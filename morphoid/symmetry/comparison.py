@@ -18,42 +18,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from morphoid._numerics import denoise, rank_key
 from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.robot.kinematics import Pose, joint_anchors, pose
 from morphoid.robot.model import BALL, Robot
 from morphoid.symmetry.action import act_q
-from morphoid.symmetry.joint_action import JointAction
+from morphoid.symmetry.group import Discrepancy, JointAction
 
 MASS_FLOOR = 1e-3
 INERTIA_FLOOR = 1e-3
 LENGTH_FLOOR = 1e-2  # fraction of L under which a lever arm is compared against 0.01 L
-
-
-@dataclass(frozen=True)
-class Discrepancy:
-    """One quantity of a pair of links that differs under an element."""
-
-    source_link: str
-    image_link: str
-    quantity: str  # mass | CoM | rotational inertia | joint origin | joint axis
-    source_value: str
-    image_value: str
-    relative: float  # against the pair's own scale (see compare_pairs): the fingerprint's measure
-    scaled: float | None = None  # the difference against the scale that matters (``scale``)
-    scale: str = ""  # "L", "its mass", "its largest entry"
-    test: str = ""  # the acceptance test this parameter was measured against (diagnosis)
-    contribution: float | None = None  # how much of that test's residual mirroring it removes
-
-    def __str__(self) -> str:
-        shown = self.relative if self.scaled is None else self.scaled
-        amount = f"{100 * shown:.3g}%" + (f" of {self.scale}" if self.scale else "")
-        if self.contribution is not None:
-            amount += f"; {self.contribution:.2g} of the {self.test} residual"
-        if self.source_link == self.image_link:
-            return (f"{self.source_link} {self.quantity} is not invariant: {self.image_value}, "
-                    f"mapped {self.source_value} ({amount})")
-        return (f"{self.image_link} {self.quantity} {self.image_value} vs {self.source_link} "
-                f"{self.source_value} mapped ({amount})")
 
 
 # A pair's fingerprint, one absolute relative difference per component, in this order (the
@@ -147,12 +121,21 @@ class PairComparison:
     @property
     def worst(self) -> Cause:
         """The quantity that differs most (relative to its own scale)."""
-        return max(self.causes, key=lambda c: c.discrepancy.relative)
+        return max(self.causes, key=lambda c: rank_key(c.discrepancy.relative))
 
 
-def fmt_vec(x: np.ndarray, unit: str) -> str:
-    """'[0.1, -0.2, 0] m': a vector as diagnoses print it."""
-    return "[" + ", ".join(f"{v:.4g}" for v in x) + f"] {unit}"
+def fmt_vec(x: np.ndarray, unit: str, scale: float) -> str:
+    """'[0.1, -0.2, 0] m': a vector as diagnoses print it, round-off against ``scale`` as 0.
+
+    ``scale`` is the quantity's own (the robot's length L for a CoM or a lever, 1 for an axis):
+    an entry mirrored onto the plane of symmetry comes out as 1e-17 m, and prints 0.
+    """
+    return "[" + ", ".join(f"{v:.4g}" for v in denoise(x, scale)) + f"] {unit}"
+
+
+def _fmt_entry(label: str, value: float, scale: float) -> str:
+    """'ixz -0.0001084 kg m^2': one inertia entry as diagnoses print it (round-off as 0)."""
+    return f"{label} {float(denoise([value], scale)[0]):.4g} kg m^2"
 
 
 def _rel(diff: float, scale: float) -> float:
@@ -203,7 +186,9 @@ def _compare_mass(src: _MassPoint, img: _MassPoint, R, origin_src, origin_img, f
     com_src = frame_img.T @ (R @ (src.com - origin_src))
     com_img = frame_img.T @ (img.com - origin_img)
     com_scale = max(np.linalg.norm(com_src), length_floor)
-    out.append(Cause(Discrepancy(src.name, img.name, "CoM", fmt_vec(com_src, "m"), fmt_vec(com_img, "m"),
+    length = length_floor / LENGTH_FLOOR  # L
+    out.append(Cause(Discrepancy(src.name, img.name, "CoM", fmt_vec(com_src, "m", length),
+                                 fmt_vec(com_img, "m", length),
                                  _rel(np.linalg.norm(com_img - com_src), com_scale),
                                  _rel(np.linalg.norm(com_img - com_src), length_floor / LENGTH_FLOOR), "L"),
                      target, _rel_components(com_img - com_src, com_scale)))
@@ -214,8 +199,8 @@ def _compare_mass(src: _MassPoint, img: _MassPoint, R, origin_src, origin_img, f
     k = max(range(len(_INERTIA_ENTRIES)), key=lambda i: abs(diff[_INERTIA_ENTRIES[i]]))
     label, entry = QUANTITY_COMPONENTS["rotational inertia"][k], _INERTIA_ENTRIES[k]
     out.append(Cause(Discrepancy(src.name, img.name, "rotational inertia",
-                                 f"{label} {inertia_src[entry]:.4g} kg m^2",
-                                 f"{label} {inertia_img[entry]:.4g} kg m^2",
+                                 _fmt_entry(label, inertia_src[entry], inertia_scale),
+                                 _fmt_entry(label, inertia_img[entry], inertia_scale),
                                  _rel(np.linalg.norm(diff), inertia_scale),
                                  _rel(np.linalg.norm(diff), max(np.abs(inertia_src).max(), inertia_floor)),
                                  "its largest entry"),
@@ -258,7 +243,7 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
             lever_img = a1[m] - a1[robot.joints[m - 1].parent + 1]
             scale = max(np.linalg.norm(lever_src), LENGTH_FLOOR * L)
             causes.append(Cause(Discrepancy(
-                src_key, img_key, "joint origin", fmt_vec(lever_src, "m"), fmt_vec(lever_img, "m"),
+                src_key, img_key, "joint origin", fmt_vec(lever_src, "m", L), fmt_vec(lever_img, "m", L),
                 _rel(np.linalg.norm(lever_img - lever_src), scale),
                 _rel(np.linalg.norm(lever_img - lever_src), L), "L"),
                 joint, _rel_components(lever_img - lever_src, scale)))
@@ -266,7 +251,7 @@ def compare_pairs(robot: Robot, R: np.ndarray, action: JointAction, L: float, to
             # a ball joint is a point: no axis, nothing to compare (its cosine would read 0)
             cosine = 1.0 if robot.joints[m - 1].type == BALL else float(axis_src @ axis_img)
             causes.append(Cause(Discrepancy(
-                src_key, img_key, "joint axis", fmt_vec(axis_src, ""), fmt_vec(axis_img, ""),
+                src_key, img_key, "joint axis", fmt_vec(axis_src, "", 1.0), fmt_vec(axis_img, "", 1.0),
                 1.0 - min(abs(cosine), 1.0)),
                 joint, tuple(float(x) for x in np.abs(axis_img - np.copysign(1.0, cosine) * axis_src))))
         pairs = [(_MassPoint(src_key, p0.masses[k], p0.coms[k], p0.inertias[k]),

@@ -11,41 +11,17 @@ joint's range is kept only by a full turn.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from morphoid._numerics import wrap_angle
 from morphoid.robot.model import CONTINUOUS, REVOLUTE, Robot
+from morphoid.symmetry.group import ContinuousSymmetry
 
 __all__ = ["ContinuousSymmetry", "continuous_symmetry"]
 
 LINE_TOL = 1e-9  # [m per m of L]: distance of the axis line from the base origin
 AXIS_TOL = 1e-9  # [-]: direction comparisons of unit vectors
 OFFSET_TOL = 1e-9  # [rad]
-
-
-@dataclass(frozen=True)
-class ContinuousSymmetry:
-    """SO(2): rotations about ``axis`` through the base origin, acting as ``joint += theta``."""
-
-    group: str  # "SO(2)"
-    joint: str
-    axis: tuple[float, float, float]  # unit, base frame
-    keeps_gravity: bool  # axis parallel to gravity
-    keeps_limits: bool  # a continuous joint (or a revolute range of a full turn)
-    members: tuple[str, ...]  # elements of the discrete group that are rotations of this family
-
-    def summary(self) -> str:
-        """One line for the identify summary."""
-        a = ", ".join(f"{x:.3g}" for x in self.axis)
-        words = [f"continuous symmetry {self.group}: every rotation about [{a}] through the base origin "
-                 f"({self.joint} turned by the same angle)",
-                 "keeps gravity" if self.keeps_gravity else "turns gravity",
-                 "within the joint limits" if self.keeps_limits else f"leaves {self.joint}'s range"]
-        if self.members:
-            words.append("members: " + ", ".join(self.members))
-        return "; ".join(words)
 
 
 def continuous_symmetry(robot: Robot, elements, L: float) -> ContinuousSymmetry | None:
@@ -74,7 +50,8 @@ def continuous_symmetry(robot: Robot, elements, L: float) -> ContinuousSymmetry 
     keeps_gravity = bool(np.linalg.norm(np.cross(axis, [0.0, 0.0, 1.0])) <= AXIS_TOL)
     keeps_limits = first.type == CONTINUOUS or (first.upper - first.lower) >= 2 * np.pi - OFFSET_TOL
     members = tuple(e.name for e in elements[1:] if _is_member(e, axis, roots[0]))
-    return ContinuousSymmetry("SO(2)", first.name, tuple(float(x) for x in axis), keeps_gravity,
+    x, y, z = (float(v) for v in axis)
+    return ContinuousSymmetry("SO(2)", first.name, (x, y, z), keeps_gravity,
                               bool(keeps_limits), members)
 
 

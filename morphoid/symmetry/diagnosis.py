@@ -20,12 +20,13 @@ from dataclasses import replace
 import numpy as np
 import pinocchio as pin
 
+from morphoid._numerics import rank_key
 from morphoid.robot.kinematics import Pose, pose
 from morphoid.robot.model import Robot
 from morphoid.symmetry.acceptance import ACCEPTANCE_TESTS, GRAVITY, Samples, dynamics, dynamics_residuals
 from morphoid.symmetry.action import act_q
-from morphoid.symmetry.comparison import Discrepancy, PairComparison
-from morphoid.symmetry.joint_action import JointAction
+from morphoid.symmetry.comparison import PairComparison
+from morphoid.symmetry.group import Discrepancy, JointAction
 
 EXACT = 1e-9
 RANK_SAMPLES = 24
@@ -69,7 +70,8 @@ def _suspects(robot: Robot, R: np.ndarray, phi: list[int], p0: Pose, p1: Pose, L
         for size, quantity in ((dm * L * L, "mass"), (p0.masses[k] * dc * L, "CoM"), (dI, "rotational inertia")):
             if size > 1e-15:
                 out.append((float(size), k, m, quantity))
-    return sorted(out, key=lambda s: -s[0])[:MAX_SUSPECTS]
+    largest = max((s[0] for s in out), default=0.0)
+    return sorted(out, key=lambda s: (-rank_key(s[0], largest), s[1], s[2], s[3]))[:MAX_SUSPECTS]
 
 
 def _cause_of(robot: Robot, pair: PairComparison, quantity: str) -> Discrepancy | None:
@@ -89,7 +91,8 @@ def _cause_of(robot: Robot, pair: PairComparison, quantity: str) -> Discrepancy 
         return shown * link.mass
 
     found = [c.discrepancy for c in pair.causes if c.discrepancy.quantity == quantity]
-    return max(found, key=size) if found else None
+    largest = max((size(d) for d in found), default=0.0)
+    return max(found, key=lambda d: rank_key(size(d), largest)) if found else None
 
 
 def rank_causes(robot: Robot, R: np.ndarray, action: JointAction, L: float, samples: Samples,
@@ -123,4 +126,4 @@ def rank_causes(robot: Robot, R: np.ndarray, action: JointAction, L: float, samp
         cause = _cause_of(robot, pairs[k], quantity)
         if share >= MIN_CONTRIBUTION and cause is not None:
             out.append(replace(cause, test=test, contribution=float(min(share, 1.0))))
-    return sorted(out, key=lambda d: -d.contribution)
+    return sorted(out, key=lambda d: (-rank_key(d.contribution), d.source_link, d.image_link, d.quantity))

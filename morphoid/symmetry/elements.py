@@ -9,14 +9,13 @@ like its sign, B = B_g B_h[perm_g].
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
 import numpy as np
 
 from morphoid._numerics import wrap_angle, wrap_offsets
 from morphoid.robot.model import BALL, PRISMATIC, Robot
-from morphoid.symmetry.joint_action import JointAction
-from morphoid.symmetry.verify import Discrepancy, Verification, preserves_gravity
+from morphoid.symmetry.group import JointAction, Rejection, SymmetryElement, Verification  # noqa: F401 (Rejection's old home)
 
 EXACT_TOL = 1e-9  # residuals below this are floating-point noise: the element is exact
 
@@ -54,43 +53,6 @@ def same_element(a: tuple[np.ndarray, JointAction], b: tuple[np.ndarray, JointAc
         return False
     d = np.abs(aa.offset - ab.offset)
     return bool(np.all(np.minimum(d, np.abs(d - 2 * np.pi)) < atol))
-
-
-@dataclass(frozen=True)
-class SymmetryElement:
-    """One morphological symmetry g: its isometry, joint-space action and verification."""
-
-    name: str
-    words: str
-    R: np.ndarray
-    action: JointAction
-    status: str  # exact | approximate | broken
-    verification: Verification | None = None
-
-    @property
-    def as_pair(self) -> tuple[np.ndarray, JointAction]:
-        """(R, action), the form ``compose`` takes."""
-        return self.R, self.action
-
-    @property
-    def keeps_gravity(self) -> bool:
-        """R g = g: the verification's flag, or from R for an element that was not verified."""
-        if self.verification is not None:
-            return bool(self.verification.preserves_gravity)
-        return preserves_gravity(np.asarray(self.R, dtype=float))
-
-
-@dataclass(frozen=True)
-class Rejection:
-    """A candidate isometry that is not a symmetry, with why."""
-
-    name: str
-    words: str
-    R: np.ndarray
-    stage: str  # "kinematics" | "limits" | "gravity" | "dynamics" | "closure" | "loops"
-    reason: str
-    residuals: dict[str, float] = field(default_factory=dict)
-    discrepancies: tuple[Discrepancy, ...] = ()
 
 
 def cayley_table(robot: Robot, elements: list[SymmetryElement]) -> np.ndarray | None:

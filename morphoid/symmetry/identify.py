@@ -14,17 +14,20 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import re
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
 
+from morphoid._numerics import denoise, significant
 from morphoid.algebra.finite_group import FiniteGroup, structure_label
 from morphoid.algebra.point_group import describe, schoenflies
 from morphoid.errors import MorphoidError
 from morphoid.robot.kinematics import length_scale, pose
 from morphoid.robot.model import Robot
+from morphoid.symmetry.acceptance import ACCEPTANCE_TESTS, draw_samples
 from morphoid.symmetry.branches import BranchType, branch_permutation, branch_types
 from morphoid.symmetry.candidates import Candidate, base_candidates
 from morphoid.symmetry.continuous import continuous_symmetry
@@ -36,10 +39,11 @@ from morphoid.symmetry.elements import (
     consistent_offsets,
 )
 from morphoid.symmetry.group import BodyClass, RobotInfo, SymmetryGroup
-from morphoid.symmetry.joint_action import derive_joint_action
+from morphoid.symmetry.joint_action import JointAction, JointMapChoice, derive_joint_map
+from morphoid.symmetry.ladder import choose, ladder, subgroups
+from morphoid.symmetry.limits import LIMIT_TOL, fit_offset
 from morphoid.symmetry.loops import unmapped_loops
-from morphoid.symmetry.selection import choose, ladder, subgroups
-from morphoid.symmetry.verify import ACCEPTANCE_TESTS, draw_samples, verify
+from morphoid.symmetry.verify import verify
 
 # Evidence for the default: docs/tolerance.md (regenerate with tools/tolerance_evidence.py).
 # Over the 64 bundled robots, sagittal mirrors broken only by CAD rounding, sensor placement or an
@@ -59,6 +63,8 @@ class Analysis:
     candidates: tuple[Candidate, ...]
     branch_types: tuple[BranchType, ...]
     branch_permutations: dict[str, dict[str, list[int]]]  # element name -> branch label -> perm
+    # element (or candidate) name -> where its joint map was chosen among equivalent ones, and why
+    joint_map_choices: dict[str, tuple[JointMapChoice, ...]] = field(default_factory=dict)
 
 
 def body_classes(robot: Robot, masses, inertias) -> tuple[BodyClass, ...]:
@@ -79,10 +85,12 @@ def body_classes(robot: Robot, masses, inertias) -> tuple[BodyClass, ...]:
                 break
         else:
             classes.append([k])
+    # As recorded: round-off (below NOISE_RTOL of the robot's largest moment) as 0, six digits.
+    largest = max((float(np.abs(m).max()) for m in moments), default=0.0)
     return tuple(
         BodyClass(
             links=tuple(names[k] for k in members), mass=float(masses[members[0]]),
-            principal_moments=tuple(float(x) for x in moments[members[0]]),
+            principal_moments=tuple(significant(x) for x in denoise(moments[members[0]], largest)),
         )
         for members in classes
     )
@@ -94,11 +102,23 @@ def _status(worst: float, tol: float) -> str:
     return "approximate" if worst <= tol else "broken"
 
 
-def _limit_reason(check) -> str:
-    parts = [f"{joint} by {amount:.3g}" for joint, amount in check.limit_violations[:3]]
+def _grade(check, tol: float, ignore_limits: bool) -> str:
+    """The element's status: the worse of its dynamics' and its limits' (unless limits are ignored)."""
+    status = _status(check.worst, tol)
+    if ignore_limits:
+        return status
+    return max(status, check.limits_status, key=lambda s: ("exact", "approximate", "broken").index(s))
+
+
+def _limit_reason(check, robot: Robot) -> str:
+    ranges = {j.name: j.upper - j.lower for j in robot.joints}
+    parts = [f"{joint} by {amount:.3g} ("
+             + (f"{amount / ranges[joint]:.0%} of its range)" if ranges[joint] > 0 else "its range is one value)")
+             for joint, amount in check.limit_violations[:3]]
     more = len(check.limit_violations) - 3
     return ("maps the joint limits outside their ranges: " + ", ".join(parts)
-            + (f" (+{more} more)" if more > 0 else "") + "; --ignore-limits keeps it")
+            + (f" (+{more} more)" if more > 0 else "")
+            + f"; limit residual {check.limit_mismatch:.3g} > {LIMIT_TOL:g}; --ignore-limits keeps it")
 
 
 def find_symmetries(
@@ -111,13 +131,16 @@ def find_symmetries(
     An element enters the group when its worst acceptance residual is within ``tol`` (any, with
     ``kinematic_only``), its image of the joint-limit box stays in the box (unless
     ``ignore_limits``) and, with ``keep_gravity``, it maps gravity onto itself. The group is the
-    largest closed subgroup of those (:mod:`morphoid.symmetry.selection`); the ladder lists it at every
+    largest closed subgroup of those (:mod:`morphoid.symmetry.ladder`); the ladder lists it at every
     tolerance where it changes.
     """
     if tol <= 0:
         raise MorphoidError(f"tol must be positive, got {tol}")
     p0 = pose(robot, robot.neutral())
     L = length_scale(robot, p0)
+    notes = _mass_notes(robot, p0)
+    if not float(p0.masses.sum()) > 0:
+        kinematic_only = True  # nothing dynamic can be verified: every element is kinematic only
     classes = body_classes(robot, p0.masses, p0.inertias)
     candidates = base_candidates(robot, p0, L)
     types = branch_types(robot)
@@ -126,17 +149,21 @@ def find_symmetries(
     eligible: list[SymmetryElement] = []
     rejected: list[Rejection] = []
     loop_warnings: list[str] = []
+    choices: dict[str, tuple[JointMapChoice, ...]] = {}
     for cand in candidates:
         name, words, _ = describe(cand.R)
-        action, mismatch = derive_joint_action(robot, cand.R, p0, L)
+        derivation = derive_joint_map(robot, cand.R, p0, L)
+        action, mismatch = derivation.action, derivation.mismatch
+        if derivation.choices and not np.allclose(cand.R, np.eye(3)):  # the identity's are no news
+            choices[name] = derivation.choices
         if mismatch is not None:
             rejected.append(Rejection(name, words, cand.R, "kinematics",
                                       f"{mismatch.quantity}: {mismatch.detail}"))
             continue
         check = verify(robot, cand.R, action, p0, L, tol, draws)
-        element = SymmetryElement(name, words, cand.R, action, _status(check.worst, tol), check)
-        if check.limit_violations and not ignore_limits:
-            rejected.append(Rejection(name, words, cand.R, "limits", _limit_reason(check),
+        element = SymmetryElement(name, words, cand.R, action, _grade(check, tol, ignore_limits), check)
+        if not check.feasible_limits and not ignore_limits:
+            rejected.append(Rejection(name, words, cand.R, "limits", _limit_reason(check, robot),
                                       dict(check.residuals), check.discrepancies))
         elif keep_gravity and not check.preserves_gravity:
             rejected.append(Rejection(name, words, cand.R, "gravity",
@@ -151,9 +178,9 @@ def find_symmetries(
 
     def recheck(R, action):
         check = verify(robot, R, action, p0, L, tol, draws)
-        return _status(check.worst, tol), check
+        return _grade(check, tol, ignore_limits), check
 
-    eligible = consistent_offsets(robot, eligible, recheck)
+    eligible = [_offsets_in_range(robot, e) for e in consistent_offsets(robot, eligible, recheck)]
     spans = subgroups(robot, eligible)
     chosen = choose(robot, eligible, None if kinematic_only else tol, spans)
     rungs = ladder(robot, eligible, spans)
@@ -188,11 +215,75 @@ def find_symmetries(
         label=structure_label(abstract), point_group=schoenflies([e.R for e in kept]),
         tol=tol, kinematic_only=kinematic_only, samples=samples,
         branches=tuple(types), branch_permutations=perms, body_classes=classes,
-        warnings=(*robot.warnings, *loop_warnings), pinocchio_robot=robot, ladder=rungs,
+        warnings=(*notes, *grouped_warnings(robot.warnings), *loop_warnings), pinocchio_robot=robot, ladder=rungs,
         ignore_limits=ignore_limits, keep_gravity=keep_gravity,
         continuous=continuous_symmetry(robot, kept, L),
     )
-    return group, Analysis(classes, tuple(candidates), types, perms)
+    return group, Analysis(classes, tuple(candidates), types, perms, choices)
+
+
+PLACEHOLDER_MASS = 1000.0  # [kg] a root body this heavy (or massless) on a floating base is a placeholder
+
+
+def _mass_notes(robot: Robot, p0) -> tuple[str, ...]:
+    """What the masses say about the run: nothing dynamic verified, or a root that looks bolted down."""
+    if not float(p0.masses.sum()) > 0:
+        return (f"{robot.source}: no link has a mass or an inertia, so nothing dynamic was verified: "
+                "every element is a kinematic symmetry only (its residuals are zero by construction)",)
+    root_mass = float(p0.masses[0])
+    if robot.floating_base and robot.joints and (root_mass <= 0 or root_mass >= PLACEHOLDER_MASS):
+        root = robot.base_links[0] if robot.base_links else "the root link"
+        what = "is massless" if root_mass <= 0 else f"weighs {root_mass:.4g} kg"
+        return (f"{root} {what}, a placeholder of a robot bolted down: if it is, identify it with "
+                "fixed_base=True (its own mass then enters nothing)",)
+    return ()
+
+
+def grouped_warnings(warnings: tuple[str, ...]) -> tuple[str, ...]:
+    """Warnings that differ only by the quoted name they start with, as one line listing the names.
+
+    ``joint "a": ... cannot move`` for twelve joints is one warning naming the twelve.
+    """
+    pattern = re.compile(r'^(joint|link|body) "([^"]+)": (.*)$', re.DOTALL)
+    groups: dict[tuple[str, str], list[str]] = {}
+    order: list[tuple[str, str] | str] = []
+    for w in warnings:
+        m = pattern.match(w)
+        if m is None:
+            order.append(w)
+            continue
+        key = (m[1], m[3])
+        if key not in groups:
+            groups[key] = []
+            order.append(key)
+        groups[key].append(m[2])
+    out = []
+    for item in order:
+        if isinstance(item, str):
+            out.append(item)
+            continue
+        kind, text = item
+        names = groups[item]
+        if len(names) == 1:
+            out.append(f'{kind} "{names[0]}": {text}')
+        else:
+            out.append(f"{len(names)} {kind}s ({', '.join(names)}): {text}")
+    return tuple(out)
+
+
+def _offsets_in_range(robot: Robot, element: SymmetryElement) -> SymmetryElement:
+    """The element with each revolute offset the representative (mod 2 pi) that keeps its range.
+
+    Composing elements to make their free offsets agree wraps offsets into (-pi, pi]; the action
+    is the same modulo 2 pi, only the stored number changes.
+    """
+    a = element.action
+    offset = np.array([fit_offset(robot.joints[int(a.perm[i])], joint, a.sign[i], a.offset[i])
+                       for i, joint in enumerate(robot.joints)])
+    if np.array_equal(offset, a.offset):
+        return element
+    return replace(element, action=JointAction(perm=a.perm, sign=a.sign, offset=offset, free=a.free,
+                                               balls=a.balls))
 
 
 def identify(

@@ -32,7 +32,7 @@ joint coordinates the action is (the spec's convention)
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
@@ -42,6 +42,8 @@ from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.robot.kinematics import Pose, joint_anchors, pose, rotation_about
 from morphoid.robot.model import BALL, CONTINUOUS, PRISMATIC, Robot
 from morphoid.symmetry.branches import subtree, subtree_signatures
+from morphoid.symmetry.group import JointAction
+from morphoid.symmetry.limits import fit_offset, range_leave
 
 AXIS_TOL = 0.05  # 1 - |cos| allowed between mapped and image joint axes when pairing
 PAIR_TOL = 0.05  # joint-line pairing tolerance, fraction of the robot's length scale
@@ -49,26 +51,6 @@ SIBLING_TOL = 1e-3  # image joints whose anchors (/L) and axes agree this well a
 NOISE_ANGLE = 1e-2  # [rad] a fitted offset this close to a multiple of pi/2 may be CAD noise
 NOISE_DISPLACEMENT = 1e-3  # fraction of L, the same for prismatic offsets around 0
 NOISE_COST = 2e-3  # ... if the right angle matches the child body within this much worse
-
-
-@dataclass(frozen=True)
-class JointAction:
-    """Signed permutation with offsets on the joint space (velocity coordinates, nv_js)."""
-
-    perm: np.ndarray  # (n,) int: image joint i takes source joint perm[i]
-    sign: np.ndarray  # (n,) +-1
-    offset: np.ndarray  # (n,) [rad] or [m]
-    # (n,) bool or None: offsets the kinematics leaves free (set by derive_joint_action), which
-    # the group may change to make elements compose (``group.consistent_offsets``).
-    free: np.ndarray | None = field(default=None, compare=False, repr=False)
-    # Ball joints: image joint i -> the (3, 3) proper rotation B_i acting on its rotation and its
-    # angular velocity (module docstring); empty when the robot has no ball joint.
-    balls: dict[int, np.ndarray] = field(default_factory=dict, compare=False, repr=False)
-
-    @property
-    def joint_map(self) -> np.ndarray:
-        """phi: source joint j goes to image joint joint_map[j]."""
-        return np.argsort(self.perm)
 
 
 @dataclass(frozen=True)
@@ -145,12 +127,57 @@ _GENERIC_SHIFTS = (0.037, -0.191)  # [fraction of L] the same for prismatic join
 
 
 def frame_offsets(R: np.ndarray, frame_src: np.ndarray, frame_img: np.ndarray, axis: np.ndarray) -> list[float]:
+    """The angles about ``axis`` that turn the image child frame onto the R-mapped source frame."""
+    return frame_fits(R, frame_src, frame_img, axis)[0]
+
+
+FRAME_FIT_TOL = 2e-3  # a joint-frame fit worse than this (Frobenius) says the frames were written apart
+_DISTINCT_MOMENTS = 1e-3  # principal moments closer than this (relative) leave the principal axes free
+
+
+def principal_axes(inertia: np.ndarray) -> list[np.ndarray]:
+    """The principal axes of a rotational inertia whose moment differs from the other two."""
+    values, vectors = np.linalg.eigh(inertia)
+    scale = max(float(values.max()), 1e-300)
+    return [vectors[:, k] for k in range(3)
+            if all(abs(values[k] - values[m]) > _DISTINCT_MOMENTS * scale for m in range(3) if m != k)]
+
+
+def child_frame_offsets(R, p0: Pose, p_img: Pose, j: int, i: int, axis: np.ndarray) -> list[float]:
+    """The angles of image joint i that map its child frame onto the R-mapped frame of j's child.
+
+    The joint frames as written when they fit (two mirrored frames written alike); when no angle
+    makes them agree (frames written independently: an MJCF body's CAD quaternion, a joint frame
+    turned for convenience), the child bodies' principal axes, the frame their mass distribution
+    defines in the world whatever the description's frames (unless two moments coincide).
+    """
+    frames, misfit = frame_fits(R, p0.rotations[j + 1], p_img.rotations[i + 1], axis)
+    if misfit <= FRAME_FIT_TOL:
+        return frames
+    src, img = principal_axes(p0.inertias[j + 1]), principal_axes(p_img.inertias[i + 1])
+    angles = []
+    for d_src, d_img in zip(src, img):  # eigh orders both by moment: distinct axes pair up
+        for sgn in (1.0, -1.0):
+            t = _perp_angle(axis, d_img, sgn * (R @ d_src), 1e-3)
+            if t is not None:
+                angles.append(_snap_angle(t))
+    if not angles:  # the body is symmetric about the joint axis: any angle moves it alike
+        return [0.0, np.pi]
+    # the angles every distinct axis agrees on (a line fits two angles a half turn apart)
+    common = [t for t in dict.fromkeys(angles) if all(
+        any(abs(_wrap(t - u)) < 1e-3 for u in angles[2 * k:2 * k + 2]) for k in range(len(angles) // 2))]
+    return sorted(common or list(dict.fromkeys(angles)), key=lambda t: (round(abs(t), 9), -t))
+
+
+def frame_fits(R: np.ndarray, frame_src: np.ndarray, frame_img: np.ndarray,
+               axis: np.ndarray) -> tuple[list[float], float]:
     """The angles about ``axis`` that turn the image child frame onto the R-mapped source frame.
 
     R F_src is left-handed when R is a reflection; it is compared with the image frame F_img up to
     flipping frame axes (F_src S, S a diagonal of signs with det S = det R). For every S the best
     angle solves max_t tr(Rot(a, t) F_img (R F_src S)^T) in closed form. The exact fits are
-    returned smallest first: two mirrored frames written alike give 0, then pi.
+    returned smallest first (two mirrored frames written alike give 0, then pi), with the best
+    fit's residual (0 when the frames agree exactly at those angles).
     """
     skew = pin.skew(axis)
     normal = np.eye(3) - np.outer(axis, axis)
@@ -163,7 +190,7 @@ def frame_offsets(R: np.ndarray, frame_src: np.ndarray, frame_img: np.ndarray, a
         t = float(np.arctan2(np.trace(skew @ N), np.trace(normal @ N)))
         fits.append((float(np.linalg.norm(rotation_about(axis, t) @ frame_img - M)), _snap_angle(t)))
     best = min(r for r, _ in fits)
-    return sorted({t for r, t in fits if r <= best + 1e-6}, key=lambda t: (round(abs(t), 9), -t))
+    return sorted({t for r, t in fits if r <= best + 1e-6}, key=lambda t: (round(abs(t), 9), -t)), float(best)
 
 
 def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float, bool]]:
@@ -196,7 +223,7 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
         def moved(t):
             return [x + t * axis for x in img_points], img_axes
     else:
-        frames = frame_offsets(R, p0.rotations[j + 1], p_img.rotations[i + 1], axis)
+        frames = child_frame_offsets(R, p0, p_img, j, i, axis)
         zero = frames[0]
         trials = [zero, 0.0, np.pi / 2, np.pi, -np.pi / 2]
         for m in mapped:
@@ -225,9 +252,18 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
     if all(cost(t) <= best + 1e-4 for t in generic):
         # A continuum: nothing below i fixes the angle. The frame decides, up to the axis flip a
         # mirror leaves open (0 or pi for frames written alike); the child body ranks those.
-        if prismatic or len(frames) == 1:
+        # A half turn more is the same frame with the axis flipped the other way: it joins the
+        # class when the child body lands as well (a body symmetric about the axis), and the
+        # choice between them is then the limits' (``_Walk.branch``).
+        if prismatic:
             return [(_finish(zero, prismatic), True)]
-        return [(t, True) for t in _rank_by_child(R, p0, p_img, j, i, anchor, axis, L, frames)]
+        turned = frames + [_snap_angle(t + np.pi) for t in frames]
+        angles = list(dict.fromkeys(round(t, 12) for t in turned))
+        keys = _child_keys(R, p0, p_img, j, i, anchor, axis, L, angles)
+        best_key = min(keys.values())
+        in_class = [t for t in angles if t in frames or keys[t] == best_key]
+        in_class = [t for t in in_class if keys[t] == best_key] or in_class
+        return [(t, True) for t in sorted(in_class, key=lambda t: keys[t])]
     tied = [k for k, c in enumerate(scored) if c <= best + 1e-4]
     unique: dict[float, int] = {}
     for k in tied:
@@ -277,8 +313,8 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
     return options
 
 
-def _rank_by_child(R, p0, p_img, j, i, anchor, axis, L, angles) -> list[float]:
-    """``angles`` ordered by how well the child body lands (CoM, then inertia); stable on ties."""
+def _child_keys(R, p0, p_img, j, i, anchor, axis, L, angles) -> dict[float, tuple[int, int]]:
+    """How well the child body lands at each of ``angles``: (CoM / L, inertia, relative) in 1e-4."""
     com, inertia = R @ p0.coms[j + 1], R @ p0.inertias[j + 1] @ R.T
     scale = max(np.linalg.norm(inertia), 1e-12)
 
@@ -288,7 +324,7 @@ def _rank_by_child(R, p0, p_img, j, i, anchor, axis, L, angles) -> list[float]:
         return (round(float(np.linalg.norm(com - c) / L) / 1e-4),
                 round(float(np.linalg.norm(inertia - rot @ p_img.inertias[i + 1] @ rot.T) / scale) / 1e-4))
 
-    return sorted(angles, key=key)
+    return {t: key(t) for t in angles}
 
 
 def _distance(a: float, b: float, prismatic: bool) -> float:
@@ -417,10 +453,47 @@ def _pair(robot, R, p0, a0, p_img, a_img, sources, images, L):
         rs = [inverse[c] for c in members]
         d = np.array([[_sibling_cost(robot, R, p0, a0, p_img, a_img, sources[r], images[c], L)
                        for c in members] for r in rs])
-        sub_rows, sub_cols = linear_sum_assignment(np.where(np.isfinite(d), d, 1e6))
-        for a, b in zip(sub_rows, sub_cols):
+        d = np.where(np.isfinite(d), d, 1e6)
+        for a, b in enumerate(_sibling_assignment(robot, R, p0, p_img, [sources[r] for r in rs],
+                                                  [images[c] for c in members], d)):
             assignment[rs[a]] = members[b]
     return {sources[r]: images[c] for r, c in assignment.items()}, None
+
+
+MAX_SIBLINGS = 6  # siblings on one line whose tied pairings are all compared (6! = 720)
+
+
+def _sibling_assignment(robot, R, p0, p_img, sources, images, d) -> list[int]:
+    """Pair siblings on one line (``d``: their subtree costs), returning image column per source.
+
+    The subtrees decide (two fingers on one rail whose bodies differ, two wheels at the axle's
+    ends). Where they tie (fingers whose CoMs sit on the rail at one point), every tied pairing
+    moves the same bodies, and the one keeping the joints' ranges wins (signs from the axes,
+    offsets 0), then the one pairing fewer joints with themselves (more, for R = I): a finger
+    paired with itself maps its stroke onto negative displacements, its sibling moving the other
+    way does not; a wheel paired with itself needs a half turn its sibling does not.
+    """
+    rows, cols = linear_sum_assignment(d)
+    best = float(d[rows, cols].sum())
+    n = len(sources)
+    if n > MAX_SIBLINGS:
+        return [int(c) for _, c in sorted(zip(rows, cols))]
+    det = float(np.sign(np.linalg.det(R)))
+    identity = bool(np.allclose(R, np.eye(3)))  # the identity pairs every joint with itself
+
+    def sign(j, i):
+        s = float(np.sign((R @ p0.axes[j + 1]) @ p_img.axes[i + 1]) or 1.0)
+        return s if robot.joints[i].type == PRISMATIC else det * s
+
+    tied = []
+    for perm in itertools.permutations(range(n)):
+        cost = float(sum(d[a, perm[a]] for a in range(n)))
+        if cost <= best + 1e-9:
+            j_i = [(sources[a], images[perm[a]]) for a in range(n)]
+            leave = sum(range_leave(robot.joints[j], robot.joints[i], sign(j, i), 0.0) for j, i in j_i)
+            selves = sum(j == i for j, i in j_i)
+            tied.append(((round(leave, 9), -selves if identity else selves, cost), list(perm)))
+    return min(tied)[1] if tied else [int(c) for _, c in sorted(zip(rows, cols))]
 
 
 def _orthonormal(B: np.ndarray) -> np.ndarray:
@@ -431,30 +504,95 @@ def _orthonormal(B: np.ndarray) -> np.ndarray:
     return np.where(np.abs(B - nearest) < 1e-12, nearest, B) + 0.0
 
 
+@dataclass(frozen=True)
+class JointMapAlternative:
+    """One kinematic solution at a tie: an image joint's offset, its subtree derived.
+
+    What ranks the alternatives (``key``, smaller first): how far the image of the subtree's
+    limit box leaves it (summed over its joints, [rad | m], to 1e-3, the limit margin's scale),
+    then the CoM placement of its bodies (/L, the dynamics' proxy at this stage; equal to 1e-9
+    for solutions moving the same masses), then the number of non-zero offsets, then the number
+    of sign flips.
+    """
+
+    offset: float
+    limits_leave: float
+    placement: float
+    offsets: int
+    flips: int
+
+    @property
+    def key(self) -> tuple:
+        """What ranks the alternatives, smaller first (the class docstring)."""
+        return (round(self.limits_leave, 3), round(self.placement, 9), self.offsets, self.flips)
+
+    def describe(self) -> str:
+        """The offset and what it gives, in words."""
+        limits = "keeps the limits" if self.limits_leave < 1e-3 else f"limits leave by {self.limits_leave:.3g}"
+        return (f"offset {self.offset:.4g} ({limits}, bodies placed to {self.placement:.2g} L, "
+                f"{self.offsets} non-zero offsets, {self.flips} sign flips)")
+
+
+@dataclass(frozen=True)
+class JointMapChoice:
+    """Where the kinematics left a choice: the image joint and its alternatives, chosen first."""
+
+    joint: str
+    alternatives: tuple[JointMapAlternative, ...]
+
+    def describe(self) -> str:
+        """Why this alternative, in words."""
+        chosen, *others = self.alternatives
+        return (f"{self.joint}: {chosen.describe()} over " + "; ".join(o.describe() for o in others))
+
+
+@dataclass(frozen=True)
+class JointMapDerivation:
+    """The joint-space action realising R (or why none does), and the choices made on the way."""
+
+    action: JointAction | None
+    mismatch: KinematicMismatch | None
+    choices: tuple[JointMapChoice, ...] = ()
+
+
 MAX_TRIALS = 256  # subtree derivations one candidate may try before giving up on alternatives
 
 
 def derive_joint_action(robot: Robot, R: np.ndarray, p0: Pose, L: float):
-    """Return (JointAction, None) realising R on the joint space, or (None, KinematicMismatch).
+    """Return (JointAction, None) realising R on the joint space, or (None, KinematicMismatch)."""
+    derivation = derive_joint_map(robot, R, p0, L)
+    return derivation.action, derivation.mismatch
+
+
+def derive_joint_map(robot: Robot, R: np.ndarray, p0: Pose, L: float) -> JointMapDerivation:
+    """The joint-space action realising R, chosen among the kinematically equivalent ones.
 
     The tree is walked from the base; where a joint has several kinematic solutions for its
-    offset, each is derived with its whole subtree (depth first); those whose subtree does not map
-    are dropped, and of the others the one placing the subtree's bodies best is kept.
+    offset (the class: an offset pi on a joint with the sign changes it implies below, a chain
+    end's free half turn), each is derived with its whole subtree (depth first); those whose
+    subtree does not map are dropped, and the others are ranked (:class:`JointMapAlternative`):
+    the limit box kept, then the bodies placed best, then fewer offsets, then fewer sign flips.
+    Every offset of a bounded revolute joint is stored as the representative modulo 2 pi that
+    keeps its range (``limits.fit_offset``).
     """
     n = robot.n_js
     state = _Walk(robot, R, p0, L)
     mapping, problem = _pair(robot, R, p0, state.a0, state.p_img, state.a_img,
                              robot.children(-1), robot.children(-1), L)
     if problem:
-        return None, problem
+        return JointMapDerivation(None, problem)
     for j, i in mapping.items():
         problem = state.branch(j, i)
         if problem:
-            return None, problem
+            return JointMapDerivation(None, problem)
     phi = state.phi
     assert (phi >= 0).all() and len(set(phi.tolist())) == n
-    return JointAction(perm=np.argsort(phi), sign=state.sign, offset=state.offset, free=state.free,
-                       balls=dict(sorted(state.balls.items()))), None
+    perm = np.argsort(phi)
+    offset = np.array([fit_offset(robot.joints[int(perm[i])], robot.joints[i], state.sign[i], state.offset[i])
+                       for i in range(n)])
+    action = JointAction(perm=perm, sign=state.sign, offset=offset, free=state.free,
+                         balls=dict(sorted(state.balls.items())))
+    return JointMapDerivation(action, None, tuple(JointMapChoice(name, alts) for name, alts in state.choices))
 
 
 class _Walk:
@@ -471,6 +609,8 @@ class _Walk:
         self.data = robot.model.createData()
         self.a0 = joint_anchors(robot, p0)
         self.trials = 0
+        # (image joint name, its ranked alternatives) wherever the kinematics left a choice
+        self.choices: list[tuple[str, tuple[JointMapAlternative, ...]]] = []
         self._refresh()
 
     def _refresh(self) -> None:
@@ -482,7 +622,10 @@ class _Walk:
         robot = self.robot
         for k in subtree(robot, j):
             self.phi[k] = -1 if k != j else self.phi[k]
-        for k in subtree(robot, i):
+        below = subtree(robot, i)
+        names = {robot.joints[k].name for k in below if k != i}  # i's own choice is being made
+        self.choices = [c for c in self.choices if c[0] not in names]
+        for k in below:
             set_joint(robot, self.q_img, k, 0.0)
             self.offset[k], self.free[k] = 0.0, False
             self.balls.pop(k, None)
@@ -512,17 +655,25 @@ class _Walk:
             )
         self.sign[i] = np.sign(cosine) * (1.0 if joint_i.type == PRISMATIC else self.det)
         options = _offset_options(robot, R, p0, self.a0, self.p_img, self.a_img, j, i, L)
+        # A tie taken without exploring (below) takes the option keeping its own range first.
+        options = [options[k] for k in sorted(
+            range(len(options)), key=lambda k: round(range_leave(joint_j, joint_i, self.sign[i], options[k][0]), 9))]
         dirty = False
         if len(options) > 1 and explore:
-            # Several kinematic solutions: each is derived with its subtree (deeper ties taking
-            # their first solution that maps), and the one placing the subtree's bodies best is
-            # kept, then derived in full. The mass distribution ranks solutions, it never moves one.
+            # Several kinematic solutions (an offset pi on a joint with sign changes below it, a
+            # chain end's free turn): each is derived with its subtree (deeper ties taking their
+            # first solution that maps) and the class is ranked (``JointMapAlternative``): the
+            # subtree's limit box kept, then its bodies placed best, then fewer offsets, then fewer
+            # sign flips. The winner is derived in full. Mass ranks solutions, it never moves one.
             ranked = []
             for attempt, option in enumerate(options):
                 if self._try(j, i, option, attempt > 0, explore=False) is None:
-                    ranked.append((round(self._placement(j), 9), attempt))
+                    ranked.append((self._choice(j, option[0]), attempt))
             if ranked:
-                options = [options[min(ranked)[1]]]
+                ranked.sort(key=lambda c: (c[0].key, c[1]))
+                options = [options[ranked[0][1]]]
+                if len(ranked) > 1:
+                    self.choices.append((joint_i.name, tuple(c for c, _ in ranked)))
             dirty = True
         first_problem = None
         for attempt, option in enumerate(options):
@@ -552,6 +703,16 @@ class _Walk:
             set_joint(self.robot, self.q_img, i, value)
             self._refresh()
         return self._children(j, i, explore)
+
+    def _choice(self, j: int, offset: float) -> JointMapAlternative:
+        """The ranking of the solution now derived below source joint j (its image's offset given)."""
+        below = subtree(self.robot, j)
+        images = [int(self.phi[k]) for k in below]
+        leave = sum(range_leave(self.robot.joints[k], self.robot.joints[i], self.sign[i], self.offset[i])
+                    for k, i in zip(below, images))
+        return JointMapAlternative(offset=float(offset), limits_leave=float(leave), placement=self._placement(j),
+                       offsets=int(sum(abs(self.offset[i]) > 1e-12 for i in images)),
+                       flips=int(sum(self.sign[i] < 0 for i in images)))
 
     def _placement(self, j: int) -> float:
         """How far the bodies of j's subtree land from their images: sum of CoM distances / L."""

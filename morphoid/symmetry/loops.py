@@ -24,7 +24,7 @@ import pinocchio as pin
 
 from morphoid.robot.model import LoopConstraint, Robot
 from morphoid.symmetry.action import act_q
-from morphoid.symmetry.joint_action import JointAction
+from morphoid.symmetry.group import JointAction
 
 LOOP_TOL = 1e-2  # fraction of L between a mapped anchor and the image constraint's anchor
 

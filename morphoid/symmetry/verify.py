@@ -9,141 +9,32 @@ For an element g = (R, joint action), :func:`verify` gathers what decides and wh
   links, is the spec's ``parameters`` residual and each pair's fingerprint
   (``Verification.link_residuals``) that ``morphoid check`` compares;
 - which parameter produces the deciding residual, measured (:mod:`morphoid.symmetry.diagnosis`);
-- whether the joint limits map onto themselves.
+- how far the image of the joint-limit box leaves it (``limits``), graded like the dynamics.
 
-The names of the two modules above are re-exported here: this is the stage's entry point.
+Their names are imported from those modules; this one is the stage's entry point (:func:`verify`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 
+from morphoid._numerics import rank_key
 from morphoid.robot.kinematics import Pose
 from morphoid.robot.model import Robot
-from morphoid.symmetry.acceptance import (
-    ACCEPTANCE,
-    ACCEPTANCE_TESTS,
-    GRAVITY,
-    TESTS,
-    Dynamics,
-    Samples,
-    acceptance_test,
-    draw_samples,
-    dynamics,
-    dynamics_residuals,
-    moving_mass,
-    preserves_gravity,
-)
-from morphoid.symmetry.comparison import (
-    FINGERPRINT_COMPONENTS,
-    INERTIA_FLOOR,
-    LENGTH_FLOOR,
-    MASS_FLOOR,
-    QUANTITY_COMPONENTS,
-    Cause,
-    Discrepancy,
-    PairComparison,
-    compare_pairs,
-    component_indices,
-    distinct_percentages,
-    fmt_vec,
-    quantity_relative,
-)
+from morphoid.symmetry.acceptance import Samples, dynamics_residuals
+from morphoid.symmetry.comparison import compare_pairs
 from morphoid.symmetry.diagnosis import rank_causes
-from morphoid.symmetry.joint_action import JointAction
+from morphoid.symmetry.group import JointAction, Verification, preserves_gravity
+from morphoid.symmetry.limits import LIMIT_EXACT, LIMIT_TOL, limit_residual
 
-__all__ = [
-    "ACCEPTANCE",
-    "ACCEPTANCE_TESTS",
-    "FINGERPRINT_COMPONENTS",
-    "GRAVITY",
-    "INERTIA_FLOOR",
-    "LENGTH_FLOOR",
-    "LIMIT_MARGIN_ABS",
-    "LIMIT_MARGIN_REL",
-    "MASS_FLOOR",
-    "QUANTITY_COMPONENTS",
-    "TESTS",
-    "Cause",
-    "Discrepancy",
-    "Dynamics",
-    "PairComparison",
-    "Samples",
-    "Verification",
-    "acceptance_test",
-    "compare_pairs",
-    "component_indices",
-    "distinct_percentages",
-    "draw_samples",
-    "dynamics",
-    "dynamics_residuals",
-    "fmt_vec",
-    "limit_margin",
-    "limit_violations",
-    "moving_mass",
-    "preserves_gravity",
-    "quantity_relative",
-    "verify",
-]
+__all__ = ["LIMIT_EXACT", "LIMIT_TOL", "limit_violations", "verify"]
 
-LIMIT_MARGIN_ABS = 1e-3  # [rad | m] an image of the limit box may leave it by max(this, ...)
-LIMIT_MARGIN_REL = 1e-2  # ... this fraction of the joint's range
-
-
-@dataclass(frozen=True)
-class Verification:
-    """Worst relative residual of each test, and what breaks the element."""
-
-    residuals: dict[str, float]
-    preserves_gravity: bool
-    feasible_limits: bool
-    limit_mismatch: float
-    discrepancies: tuple[Discrepancy, ...]  # pairs over tolerance, worst first
-    # The fingerprint of every body pair (``PairComparison.fingerprint``, FINGERPRINT_COMPONENTS),
-    # keyed by the source body's first link: what `morphoid check` compares component by
-    # component, so a 0.1% edit of any link shows even under a larger recorded difference.
-    link_residuals: dict[str, tuple[float, ...]] = field(default_factory=dict)
-    # (joint, how far [rad | m] the image of the limit box leaves it), beyond ``limit_margin``
-    limit_violations: tuple[tuple[str, float], ...] = ()
-
-    @property
-    def worst(self) -> float:
-        """The largest acceptance residual: what --tol is compared with."""
-        return max(self.residuals[k] for k in ACCEPTANCE_TESTS)
-
-
-def limit_margin(joint) -> float:
-    """How far [rad | m] an image of the limit box may leave it: max(1e-3, 1% of the range)."""
-    return max(LIMIT_MARGIN_ABS, LIMIT_MARGIN_REL * (joint.upper - joint.lower))
 
 
 def limit_violations(robot: Robot, action: JointAction) -> tuple[float, tuple[tuple[str, float], ...]]:
-    """(worst relative mismatch, joints whose image range leaves their box by more than the margin).
-
-    The image of joint j's range [lo_j, hi_j] under (g.q)_i = s q_j + o must lie in [lo_i, hi_i];
-    each violation is (joint i, how far [rad | m] the image leaves it). The mismatch is the
-    largest endpoint difference relative to the range (0 when the ranges map onto each other).
-    """
-    worst, out = 0.0, []
-    for i, joint in enumerate(robot.joints):
-        src = robot.joints[int(action.perm[i])]
-        if not (np.isfinite(src.lower) and np.isfinite(joint.lower)):
-            continue
-        lo, hi = sorted((action.sign[i] * src.lower + action.offset[i],
-                         action.sign[i] * src.upper + action.offset[i]))
-        if joint.type != "prismatic":  # an interval of angles is the same shifted by 2 pi
-            if joint.upper - joint.lower >= 2 * np.pi - 1e-9 and src.upper - src.lower >= 2 * np.pi - 1e-9:
-                continue  # a full turn maps onto itself whatever the offset
-            turns = np.round((joint.lower - lo) / (2 * np.pi)) * 2 * np.pi
-            lo, hi = lo + turns, hi + turns
-        span = max(joint.upper - joint.lower, 1e-9)
-        worst = max(worst, abs(lo - joint.lower) / span, abs(hi - joint.upper) / span)
-        leaves = max(joint.lower - lo, hi - joint.upper, 0.0)
-        if leaves > limit_margin(joint):
-            out.append((joint.name, float(leaves)))
-    return float(worst), tuple(sorted(out, key=lambda x: -x[1]))
+    """(the limit residual, (joint, how far [rad | m] its image range leaves its box) beyond LIMIT_EXACT)."""
+    residual, joints = limit_residual(robot, action)
+    return residual, tuple((name, leave) for name, leave, _ in joints)
 
 
 def verify(
@@ -163,13 +54,13 @@ def verify(
     res["parameters"] = max((d.relative for d in worst_pairs), default=0.0)
     ranked = rank_causes(robot, R, action, L, samples, res, pairs, p0)
     named = {(d.source_link, d.image_link, d.quantity) for d in ranked}
-    over = [d for d in sorted(worst_pairs, key=lambda d: -d.relative)
+    over = [d for d in sorted(worst_pairs, key=lambda d: (-rank_key(d.relative), d.source_link, d.image_link))
             if d.relative > tol and (d.source_link, d.image_link, d.quantity) not in named]
     mismatch, violations = limit_violations(robot, action)
     return Verification(
         residuals=res,
         preserves_gravity=preserves_gravity(R),
-        feasible_limits=not violations,
+        feasible_limits=mismatch <= LIMIT_TOL,
         limit_mismatch=mismatch,
         discrepancies=tuple(ranked) + tuple(over),
         link_residuals={pair.key: pair.fingerprint for pair in pairs},

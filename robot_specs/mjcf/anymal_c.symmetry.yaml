@@ -38,13 +38,13 @@ body_classes:
   principal_moments: [0.217374, 0.624031, 0.639559]
 - links: [LF_HIP, RF_HIP, LH_HIP, RH_HIP]
   mass: 2.781
-  principal_moments: [0.0032908099999999986, 0.0049186799999999895, 0.005857289999999991]
+  principal_moments: [0.00329081, 0.00491868, 0.00585729]
 - links: [LF_THIGH, RF_THIGH, LH_THIGH, RH_THIGH]
   mass: 3.071
-  principal_moments: [0.004184649999999986, 0.029894299999999995, 0.03024999999999989]
+  principal_moments: [0.00418465, 0.0298943, 0.03025]
 - links: [LF_SHANK, RF_SHANK, LH_SHANK, RH_SHANK]
   mass: 0.58842
-  principal_moments: [0.001119269999999991, 0.009238379999999997, 0.010163699999999935]
+  principal_moments: [0.00111927, 0.00923838, 0.0101637]
 group:
   label: C2xC2
   order: 4
@@ -115,7 +115,7 @@ group:
       quantity: rotational inertia
       source_value: ixz -0.0001091 kg m^2
       image_value: ixz 0.0001071 kg m^2
-      relative: 0.03688771406659036
+      relative: 0.0368877
       scaled: 0.0536306
       scale: its largest entry
       test: momentum_angular
@@ -125,7 +125,7 @@ group:
       quantity: rotational inertia
       source_value: iyz -0.0001148 kg m^2
       image_value: iyz 9.445e-05 kg m^2
-      relative: 0.007520676036088545
+      relative: 0.00752068
       scaled: 0.0107475
       scale: its largest entry
       test: momentum_angular
@@ -135,7 +135,7 @@ group:
       quantity: rotational inertia
       source_value: ixz 0.0001071 kg m^2
       image_value: ixz -0.0001091 kg m^2
-      relative: 0.03689838139936071
+      relative: 0.0368984
       scaled: 0.0536476
       scale: its largest entry
       test: momentum_angular
@@ -145,7 +145,7 @@ group:
       quantity: rotational inertia
       source_value: iyz -9.445e-05 kg m^2
       image_value: iyz 0.0001148 kg m^2
-      relative: 0.007520687377853947
+      relative: 0.00752069
       scaled: 0.0107475
       scale: its largest entry
       test: momentum_angular
@@ -200,7 +200,7 @@ group:
       quantity: CoM
       source_value: '[-0.0025, 0, 0.05021] m'
       image_value: '[0.0025, 0, 0.05021] m'
-      relative: 0.0994642781182846
+      relative: 0.0994643
       scaled: 0.00793374
       scale: L
       test: momentum_angular
@@ -255,7 +255,7 @@ group:
       quantity: CoM
       source_value: '[-0.0025, 0, 0.05021] m'
       image_value: '[0.0025, 0, 0.05021] m'
-      relative: 0.0994642781182846
+      relative: 0.0994643
       scaled: 0.00793374
       scale: L
       test: momentum_angular
@@ -303,8 +303,9 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, RF_HAA by 0.23, LH_HAA by 0.23
-    (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23 (19% of its range), LH_HAA by 0.23
+    (19% of its range), RF_HAA by 0.23 (19% of its range) (+1 more); limit residual 0.19 > 0.1; --ignore-limits
+    keeps it'
   residuals:
     mass_matrix_js: 0.312
     momentum_linear: 0.108
@@ -319,7 +320,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, -0.06125, -0.08066] m'
     image_value: '[0.1896, 0.06125, -0.08066] m'
-    relative: 0.5699756654975559
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -329,7 +330,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, 0.06125, -0.08066] m'
     image_value: '[0.1896, -0.06125, -0.08066] m'
-    relative: 0.5699756654975557
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -339,7 +340,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, -0.06125, -0.08066] m'
     image_value: '[0.1896, 0.06125, -0.08066] m'
-    relative: 0.5699756654975466
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -349,7 +350,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, 0.06125, -0.08066] m'
     image_value: '[0.1896, -0.06125, -0.08066] m'
-    relative: 0.5699756654975461
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -359,15 +360,16 @@ rejected:
     quantity: CoM
     source_value: '[0.0025, 0, -0.05021] m'
     image_value: '[0.0025, 0, 0.05021] m'
-    relative: 1.9975251831650105
+    relative: 1.99753
     scaled: 0.159332
     scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, RF_HAA by 0.23, LH_HAA by 0.23
-    (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23 (19% of its range), LH_HAA by 0.23
+    (19% of its range), RF_HAA by 0.23 (19% of its range) (+1 more); limit residual 0.19 > 0.1; --ignore-limits
+    keeps it'
   residuals:
     mass_matrix_js: 0.312
     momentum_linear: 0.108
@@ -382,7 +384,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, -0.06125, -0.08066] m'
     image_value: '[0.1896, 0.06125, -0.08066] m'
-    relative: 0.5699756654975559
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -392,7 +394,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, 0.06125, -0.08066] m'
     image_value: '[0.1896, -0.06125, -0.08066] m'
-    relative: 0.5699756654975466
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -402,7 +404,7 @@ rejected:
     quantity: CoM
     source_value: '[0.0025, 0, -0.05021] m'
     image_value: '[0.0025, 0, 0.05021] m'
-    relative: 1.9975251831650105
+    relative: 1.99753
     scaled: 0.159332
     scale: L
   - source_link: RF_SHANK
@@ -410,7 +412,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, 0.06125, -0.08066] m'
     image_value: '[0.1896, -0.06125, -0.08066] m'
-    relative: 0.5699756654975559
+    relative: 0.569976
     scaled: 0.194385
     scale: L
   - source_link: RH_SHANK
@@ -418,15 +420,16 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, -0.06125, -0.08066] m'
     image_value: '[0.1896, 0.06125, -0.08066] m'
-    relative: 0.5699756654975462
+    relative: 0.569976
     scaled: 0.194385
     scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, RF_HAA by 0.23, LH_HAA by 0.23
-    (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23 (19% of its range), LH_HAA by 0.23
+    (19% of its range), RF_HAA by 0.23 (19% of its range) (+1 more); limit residual 0.19 > 0.1; --ignore-limits
+    keeps it'
   residuals:
     mass_matrix_js: 0.312
     momentum_linear: 0.108
@@ -441,7 +444,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, 0.06125, -0.08066] m'
     image_value: '[0.1896, -0.06125, -0.08066] m'
-    relative: 0.5699756654975521
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -451,7 +454,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, -0.06125, -0.08066] m'
     image_value: '[0.1896, 0.06125, -0.08066] m'
-    relative: 0.5699756654975521
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -469,7 +472,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, 0.06125, -0.08066] m'
     image_value: '[0.1896, -0.06125, -0.08066] m'
-    relative: 0.5699756654975504
+    relative: 0.569976
     scaled: 0.194385
     scale: L
   - source_link: RH_SHANK
@@ -477,15 +480,16 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, -0.06125, -0.08066] m'
     image_value: '[0.1896, 0.06125, -0.08066] m'
-    relative: 0.5699756654975499
+    relative: 0.569976
     scaled: 0.194385
     scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23, RF_HAA by 0.23, LH_HAA by 0.23
-    (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: LF_HAA by 0.23 (19% of its range), LH_HAA by 0.23
+    (19% of its range), RF_HAA by 0.23 (19% of its range) (+1 more); limit residual 0.19 > 0.1; --ignore-limits
+    keeps it'
   residuals:
     mass_matrix_js: 0.312
     momentum_linear: 0.108
@@ -500,7 +504,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, 0.06125, -0.08066] m'
     image_value: '[0.1896, -0.06125, -0.08066] m'
-    relative: 0.569975665497552
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -510,7 +514,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, -0.06125, -0.08066] m'
     image_value: '[0.1896, 0.06125, -0.08066] m'
-    relative: 0.5699756654975521
+    relative: 0.569976
     scaled: 0.194385
     scale: L
     test: mass_matrix_js
@@ -528,7 +532,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, -0.06125, -0.08066] m'
     image_value: '[0.1896, 0.06125, -0.08066] m'
-    relative: 0.5699756654975504
+    relative: 0.569976
     scaled: 0.194385
     scale: L
   - source_link: RH_SHANK
@@ -536,7 +540,7 @@ rejected:
     quantity: CoM
     source_value: '[0.1896, 0.06125, -0.08066] m'
     image_value: '[0.1896, -0.06125, -0.08066] m'
-    relative: 0.5699756654975499
+    relative: 0.569976
     scaled: 0.194385
     scale: L
 artifacts:

@@ -54,40 +54,40 @@ branches:
 body_classes:
 - links: [cassie-pelvis]
   mass: 10.33
-  principal_moments: [0.04921736971941926, 0.08576911192362281, 0.08631651835695792]
+  principal_moments: [0.0492174, 0.0857691, 0.0863165]
 - links: [left-hip-roll, right-hip-roll]
   mass: 1.82
-  principal_moments: [0.0017220970483183833, 0.003792896299051976, 0.003844006652629642]
+  principal_moments: [0.0017221, 0.0037929, 0.00384401]
 - links: [left-hip-yaw, right-hip-yaw]
   mass: 1.171
-  principal_moments: [0.0008419999617653008, 0.0024430000334149903, 0.002803000004819707]
+  principal_moments: [0.000842, 0.002443, 0.002803]
 - links: [left-hip-pitch, right-hip-pitch]
   mass: 5.52
-  principal_moments: [0.010894046623387959, 0.029717600540735068, 0.03025735283587697]
+  principal_moments: [0.010894, 0.0297176, 0.0302574]
 - links: [left-achilles-rod, right-achilles-rod]
   mass: 0.1567
-  principal_moments: [3.753999630197295e-06, 0.0044870000003119975, 0.004488000000057807]
+  principal_moments: [3.754e-06, 0.004487, 0.004488]
 - links: [left-knee, right-knee]
   mass: 0.9438
-  principal_moments: [0.0011194620733786498, 0.004380167329918292, 0.00516204964190153]
+  principal_moments: [0.00111946, 0.00438017, 0.00516205]
 - links: [left-shin, right-shin]
   mass: 0.577
-  principal_moments: [0.00035629124644556904, 0.014707027313833528, 0.014731071439720897]
+  principal_moments: [0.000356291, 0.014707, 0.0147311]
 - links: [left-tarsus, right-tarsus]
   mass: 0.782
-  principal_moments: [0.0003879580666828858, 0.013598802621111796, 0.01367461931220532]
+  principal_moments: [0.000387958, 0.0135988, 0.0136746]
 - links: [left-heel-spring, right-heel-spring]
   mass: 0.126
-  principal_moments: [2.932297212096681e-05, 0.00020070184760696637, 0.00022257518027206673]
+  principal_moments: [2.9323e-05, 0.000200702, 0.000222575]
 - links: [left-foot-crank, right-foot-crank]
   mass: 0.1261
-  principal_moments: [2.6514919073929775e-05, 4.962099250756168e-05, 6.37880884185085e-05]
+  principal_moments: [2.65149e-05, 4.9621e-05, 6.37881e-05]
 - links: [left-plantar-rod, right-plantar-rod]
   mass: 0.1186
-  principal_moments: [2.778999653836055e-06, 0.0017740000003091418, 0.0017750000000370213]
+  principal_moments: [2.779e-06, 0.001774, 0.001775]
 - links: [left-foot, right-foot]
   mass: 0.1498
-  principal_moments: [5.272209064648015e-05, 0.00028907137778451093, 0.00033262653156900895]
+  principal_moments: [5.27221e-05, 0.000289071, 0.000332627]
 group:
   label: C2
   order: 2
@@ -177,7 +177,7 @@ group:
       quantity: CoM
       source_value: '[0.05066, -0.000346, 0.02841] m'
       image_value: '[0.05066, 0.000346, 0.02841] m'
-      relative: 0.011913899473589314
+      relative: 0.0119139
       scaled: 0.000614673
       scale: L
       test: composite_inertia
@@ -187,7 +187,7 @@ group:
       quantity: rotational inertia
       source_value: iyz 0.000414 kg m^2
       image_value: iyz -0.000414 kg m^2
-      relative: 0.008925212478113558
+      relative: 0.00892521
       scaled: 0.0135813
       scale: its largest entry
       test: composite_inertia
@@ -250,8 +250,8 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the centre of left-achilles-rod at [-0.049, 0.09, 0.09] m; nearest joint
-    of the same type is left-achilles-rod, its centre at [-0.049, 0.18, 0.09] m'
+  reason: 'joint origin: R maps the axis line of left-hip-pitch through [-0.049, 0.135, 0.09] m; nearest
+    joint of the same type is left-hip-pitch, its line through [-0.049, 0.135, -0.09] m'
   residuals: {}
   diagnosis: []
 - name: s_yz
@@ -266,8 +266,8 @@ rejected:
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
-  reason: 'joint origin: R maps the centre of left-achilles-rod at [-0.049, -0.09, 0.09] m; nearest joint
-    of the same type is right-achilles-rod, its centre at [-0.049, -0.18, 0.09] m'
+  reason: 'joint origin: R maps the axis line of left-hip-pitch through [-0.049, -0.135, 0.09] m; nearest
+    joint of the same type is right-hip-pitch, its line through [-0.049, -0.135, -0.09] m'
   residuals: {}
   diagnosis: []
 - name: r180_z

@@ -47,7 +47,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.4e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -71,7 +71,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.4e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -95,7 +95,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.4e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -119,7 +119,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.4e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -143,7 +143,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.4e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -167,7 +167,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.4e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -191,7 +191,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.4e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []
@@ -215,7 +215,7 @@ group:
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
-      gravity_torque: 1.4e-12
+      gravity_torque: 0.0
       com: 0.0
       parameters: 0.0
     diagnosis: []

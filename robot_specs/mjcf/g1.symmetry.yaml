@@ -55,55 +55,55 @@ branches:
 body_classes:
 - links: [pelvis]
   mass: 3.813
-  principal_moments: [0.007918400000000003, 0.009308900000000002, 0.010549]
+  principal_moments: [0.0079184, 0.0093089, 0.010549]
 - links: [left_hip_pitch_link, right_hip_pitch_link]
   mass: 1.35
-  principal_moments: [0.00116212, 0.0015342199999999998, 0.0018151700000000003]
+  principal_moments: [0.00116212, 0.00153422, 0.00181517]
 - links: [left_hip_roll_link, right_hip_roll_link]
   mass: 1.52
-  principal_moments: [0.00148755, 0.002411690000000001, 0.00254986]
+  principal_moments: [0.00148755, 0.00241169, 0.00254986]
 - links: [left_hip_yaw_link, right_hip_yaw_link]
   mass: 1.702
-  principal_moments: [0.0016013900000000014, 0.00717575, 0.0077616600000000036]
+  principal_moments: [0.00160139, 0.00717575, 0.00776166]
 - links: [left_knee_link, right_knee_link]
   mass: 1.932
-  principal_moments: [0.0014645800000000003, 0.011277800000000003, 0.011380400000000002]
+  principal_moments: [0.00146458, 0.0112778, 0.0113804]
 - links: [left_ankle_pitch_link, right_ankle_pitch_link]
   mass: 0.074
-  principal_moments: [6.919500000000002e-06, 1.4080500000000005e-05, 1.8900000000000002e-05]
+  principal_moments: [6.9195e-06, 1.40805e-05, 1.89e-05]
 - links: [left_ankle_roll_link, right_ankle_roll_link]
   mass: 0.608
-  principal_moments: [0.0002176209999999999, 0.0016160999999999992, 0.0016721799999999992]
+  principal_moments: [0.000217621, 0.0016161, 0.00167218]
 - links: [waist_yaw_link]
   mass: 0.214
-  principal_moments: [0.00010220500000000004, 0.00010771400000000003, 0.00016353100000000004]
+  principal_moments: [0.000102205, 0.000107714, 0.000163531]
 - links: [waist_roll_link]
   mass: 0.086
   principal_moments: [6.339e-06, 7.079e-06, 8.245e-06]
 - links: [torso_link]
   mass: 7.818
-  principal_moments: [0.027373499999999988, 0.109825, 0.12184700000000001]
+  principal_moments: [0.0273735, 0.109825, 0.121847]
 - links: [left_shoulder_pitch_link, right_shoulder_pitch_link]
   mass: 0.718
-  principal_moments: [0.000406394, 0.0004328420000000003, 0.0004658640000000003]
+  principal_moments: [0.000406394, 0.000432842, 0.000465864]
 - links: [left_shoulder_roll_link, right_shoulder_roll_link]
   mass: 0.643
-  principal_moments: [0.00038897699999999993, 0.0006180110000000002, 0.000691311]
+  principal_moments: [0.000388977, 0.000618011, 0.000691311]
 - links: [left_shoulder_yaw_link, right_shoulder_yaw_link]
   mass: 0.734
-  principal_moments: [0.00040066100000000045, 0.0010321700000000013, 0.0010618700000000012]
+  principal_moments: [0.000400661, 0.00103217, 0.00106187]
 - links: [left_elbow_link, right_elbow_link]
   mass: 0.6
-  principal_moments: [0.0002593530000000001, 0.0004216120000000001, 0.00044303500000000026]
+  principal_moments: [0.000259353, 0.000421612, 0.000443035]
 - links: [left_wrist_roll_link, right_wrist_roll_link]
   mass: 0.085445
-  principal_moments: [3.5779800000000074e-05, 4.9664600000000067e-05, 5.482110000000007e-05]
+  principal_moments: [3.57798e-05, 4.96646e-05, 5.48211e-05]
 - links: [left_wrist_pitch_link, right_wrist_pitch_link]
   mass: 0.48405
-  principal_moments: [0.0001646480000000002, 0.00042987300000000054, 0.00043035300000000056]
+  principal_moments: [0.000164648, 0.000429873, 0.000430353]
 - links: [left_wrist_yaw_link, right_wrist_yaw_link]
   mass: 0.254576
-  principal_moments: [0.00014756600000000015, 0.000559993, 0.0006461130000000007]
+  principal_moments: [0.000147566, 0.000559993, 0.000646113]
 group:
   label: C2
   order: 2
@@ -218,7 +218,7 @@ group:
       quantity: CoM
       source_value: '[0.002032, -0.0003397, 0.1846] m'
       image_value: '[0.002032, 0.0003397, 0.1846] m'
-      relative: 0.0036806147208653804
+      relative: 0.00368061
       scaled: 0.000867905
       scale: L
       test: momentum_linear

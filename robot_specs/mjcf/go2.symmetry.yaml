@@ -35,16 +35,16 @@ branches:
 body_classes:
 - links: [base]
   mass: 6.921
-  principal_moments: [0.024453100000000005, 0.09807710000000006, 0.10702700000000002]
+  principal_moments: [0.0244531, 0.0980771, 0.107027]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 0.678
-  principal_moments: [0.0004799670000000001, 0.0005960030000000004, 0.0008840300000000002]
+  principal_moments: [0.000479967, 0.000596003, 0.00088403]
 - links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
   mass: 1.152
-  principal_moments: [0.0008787870000000006, 0.005841490000000001, 0.005949730000000001]
+  principal_moments: [0.000878787, 0.00584149, 0.00594973]
 - links: [FL_calf, FR_calf, RL_calf, RR_calf]
   mass: 0.241352
-  principal_moments: [5.313969999999977e-05, 0.0014635599999999994, 0.0014900999999999998]
+  principal_moments: [5.31397e-05, 0.00146356, 0.0014901]
 group:
   label: C2
   order: 2
@@ -115,7 +115,7 @@ group:
       quantity: rotational inertia
       source_value: ixy -0.0001217 kg m^2
       image_value: ixy 0.0001217 kg m^2
-      relative: 0.0024131032523023715
+      relative: 0.0024131
       scaled: 0.00332001
       scale: its largest entry
       test: composite_inertia
@@ -157,246 +157,197 @@ rejected:
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.72, FR_calf_joint by 2.72, RL_calf_joint
-    by 2.72 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (150% of its range), FR_hip_joint
+    by 3.14 (150% of its range), RL_hip_joint by 3.14 (150% of its range) (+1 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.046
-    momentum_linear: 0.1
-    momentum_angular: 0.0934
-    composite_inertia: 0.0267
-    gravity_torque: 0.0127
-    com: 0.0133
-    parameters: 0.493
+    mass_matrix_js: 0.483
+    momentum_linear: 1.59
+    momentum_angular: 1.29
+    composite_inertia: 0.256
+    gravity_torque: 0.0949
+    com: 0.103
+    parameters: 1.82
   diagnosis:
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
-    image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
-    scale: L
-    test: momentum_linear
-    contribution: 0.158
-  - source_link: RR_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
-    image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
-    scale: L
-    test: momentum_linear
-    contribution: 0.132
   - source_link: FL_thigh
     image_link: FL_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0732, -0.0327] m'
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
     image_value: '[-0.00374, 0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
+    relative: 1.82409
+    scaled: 0.339935
     scale: L
     test: momentum_linear
-    contribution: 0.0962
+    contribution: 0.0544
+  - source_link: FR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.339935
+    scale: L
+    test: momentum_linear
+    contribution: 0.0544
   - source_link: RL_thigh
     image_link: RL_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0732, -0.0327] m'
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
     image_value: '[-0.00374, 0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
+    relative: 1.82409
+    scaled: 0.339935
     scale: L
     test: momentum_linear
-    contribution: 0.0847
+    contribution: 0.0544
+  - source_link: RR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.339935
+    scale: L
+    test: momentum_linear
+    contribution: 0.0544
+  - source_link: FL_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 1.11351
+    scaled: 0.440605
+    scale: L
+  - source_link: FR_calf
+    image_link: FR_calf
+    quantity: CoM
+    source_value: '[0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 1.11351
+    scaled: 0.440605
+    scale: L
+  - source_link: RL_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 1.11351
+    scaled: 0.440605
+    scale: L
+  - source_link: RR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 1.11351
+    scaled: 0.440605
+    scale: L
   - source_link: base
     image_link: base
     quantity: CoM
     source_value: '[0.02111, 0, 0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
-    relative: 0.49267185226913346
+    relative: 0.492672
     scaled: 0.0249192
-    scale: L
-  - source_link: FR_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260359
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260359
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FL_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260351
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260351
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FL_calf
-    image_link: FL_calf
-    quantity: CoM
-    source_value: '[-0.006296, 0.09488, -0.1414] m'
-    image_value: '[0.006296, 0.09488, -0.1414] m'
-    relative: 0.07389096254324555
-    scaled: 0.0292379
-    scale: L
-  - source_link: FR_calf
-    image_link: FR_calf
-    quantity: CoM
-    source_value: '[-0.006296, -0.09488, -0.1414] m'
-    image_value: '[0.006296, -0.09488, -0.1414] m'
-    relative: 0.07389096254324555
-    scaled: 0.0292379
-    scale: L
-  - source_link: RL_calf
-    image_link: RL_calf
-    quantity: CoM
-    source_value: '[-0.006296, 0.09488, -0.1414] m'
-    image_value: '[0.006296, 0.09488, -0.1414] m'
-    relative: 0.07389096254324555
-    scaled: 0.0292379
-    scale: L
-  - source_link: RR_calf
-    image_link: RR_calf
-    quantity: CoM
-    source_value: '[-0.006296, -0.09488, -0.1414] m'
-    image_value: '[0.006296, -0.09488, -0.1414] m'
-    relative: 0.07389096254324555
-    scaled: 0.0292379
     scale: L
 - name: r180_x
   description: rotation by 180 deg about x
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: FL_calf_joint by 2.72, FR_calf_joint by 2.72, RL_calf_joint
-    by 2.72 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (150% of its range), FR_hip_joint
+    by 3.14 (150% of its range), RL_hip_joint by 3.14 (150% of its range) (+1 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.046
-    momentum_linear: 0.1
-    momentum_angular: 0.0934
-    composite_inertia: 0.0268
-    gravity_torque: 0.0127
-    com: 0.0133
-    parameters: 0.493
+    mass_matrix_js: 0.483
+    momentum_linear: 1.59
+    momentum_angular: 1.29
+    composite_inertia: 0.256
+    gravity_torque: 0.0949
+    com: 0.103
+    parameters: 1.82
   diagnosis:
   - source_link: FL_thigh
     image_link: FR_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
     image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
+    relative: 1.82409
+    scaled: 0.339935
     scale: L
     test: momentum_linear
-    contribution: 0.273
+    contribution: 0.233
   - source_link: RL_thigh
     image_link: RR_thigh
     quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
     image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
+    relative: 1.82409
+    scaled: 0.339935
     scale: L
     test: momentum_linear
-    contribution: 0.22
+    contribution: 0.233
+  - source_link: FR_thigh
+    image_link: FL_thigh
+    quantity: CoM
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.339935
+    scale: L
+  - source_link: RR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.339935
+    scale: L
   - source_link: FL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    source_value: '[0.006296, 0.09488, -0.1414] m'
     image_value: '[0.006296, -0.09488, -0.1414] m'
-    relative: 0.07389096254324555
-    scaled: 0.0292379
+    relative: 1.11351
+    scaled: 0.440605
     scale: L
-    test: momentum_linear
-    contribution: 0.128
+  - source_link: FR_calf
+    image_link: FL_calf
+    quantity: CoM
+    source_value: '[0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 1.11351
+    scaled: 0.440605
+    scale: L
   - source_link: RL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    source_value: '[0.006296, 0.09488, -0.1414] m'
     image_value: '[0.006296, -0.09488, -0.1414] m'
-    relative: 0.07389096254324555
-    scaled: 0.0292379
+    relative: 1.11351
+    scaled: 0.440605
     scale: L
-    test: momentum_linear
-    contribution: 0.0942
+  - source_link: RR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 1.11351
+    scaled: 0.440605
+    scale: L
   - source_link: base
     image_link: base
     quantity: CoM
     source_value: '[0.02111, 0, 0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
-    relative: 0.49267185226913346
+    relative: 0.492672
     scaled: 0.0249192
-    scale: L
-  - source_link: FL_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260355
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FR_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260355
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260355
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260355
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FR_calf
-    image_link: FL_calf
-    quantity: CoM
-    source_value: '[-0.006296, 0.09488, -0.1414] m'
-    image_value: '[0.006296, 0.09488, -0.1414] m'
-    relative: 0.07389096254324555
-    scaled: 0.0292379
-    scale: L
-  - source_link: RR_calf
-    image_link: RL_calf
-    quantity: CoM
-    source_value: '[-0.006296, 0.09488, -0.1414] m'
-    image_value: '[0.006296, 0.09488, -0.1414] m'
-    relative: 0.07389096254324555
-    scaled: 0.0292379
     scale: L
 - name: r180_y
   description: rotation by 180 deg about y
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.09, RR_thigh_joint by 2.09,
-    FL_thigh_joint by 2.09 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 2.09 (41% of its range), FR_thigh_joint
+    by 2.09 (41% of its range), RL_thigh_joint by 2.09 (41% of its range) (+1 more); limit residual 0.414
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.00104
@@ -420,234 +371,193 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
-    FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (150% of its range), FR_hip_joint
+    by 3.14 (150% of its range), RL_hip_joint by 3.14 (150% of its range) (+5 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.046
-    momentum_linear: 0.101
-    momentum_angular: 0.129
-    composite_inertia: 0.0282
-    gravity_torque: 0.0495
-    com: 0.0501
+    mass_matrix_js: 0.483
+    momentum_linear: 1.59
+    momentum_angular: 1.29
+    composite_inertia: 0.259
+    gravity_torque: 0.1
+    com: 0.102
     parameters: 1.94
   diagnosis:
+  - source_link: FL_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.339935
+    scale: L
+    test: momentum_linear
+    contribution: 0.233
+  - source_link: FR_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.339935
+    scale: L
+    test: momentum_linear
+    contribution: 0.233
   - source_link: base
     image_link: base
     quantity: CoM
     source_value: '[-0.02111, 0, -0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
-    relative: 1.9383690169783723
+    relative: 1.93837
     scaled: 0.0980423
     scale: L
-    test: momentum_angular
-    contribution: 0.251
-  - source_link: FR_calf
-    image_link: RR_calf
+  - source_link: RL_thigh
+    image_link: FL_thigh
     quantity: CoM
-    source_value: '[-0.006296, -0.09488, -0.1414] m'
-    image_value: '[0.006296, -0.09488, -0.1414] m'
-    relative: 0.07389096254324538
-    scaled: 0.0292379
-    scale: L
-    test: momentum_angular
-    contribution: 0.0951
-  - source_link: FR_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
-    image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
-    scale: L
-    test: momentum_angular
-    contribution: 0.0849
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: CoM
-    source_value: '[0.00374, 0.0732, -0.0327] m'
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
     image_value: '[-0.00374, 0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
+    relative: 1.82409
+    scaled: 0.339935
     scale: L
-    test: momentum_angular
-    contribution: 0.0768
+  - source_link: RR_thigh
+    image_link: FR_thigh
+    quantity: CoM
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.339935
+    scale: L
   - source_link: FL_calf
     image_link: RL_calf
     quantity: CoM
-    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    source_value: '[0.006296, -0.09488, -0.1414] m'
     image_value: '[0.006296, 0.09488, -0.1414] m'
-    relative: 0.07389096254324538
-    scaled: 0.0292379
+    relative: 1.11351
+    scaled: 0.440605
     scale: L
-    test: momentum_angular
-    contribution: 0.07
-  - source_link: FR_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260368
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260368
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FL_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260359
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260359
-    scaled: 0.146201
-    scale: its largest entry
+  - source_link: FR_calf
+    image_link: RR_calf
+    quantity: CoM
+    source_value: '[0.006296, 0.09488, -0.1414] m'
+    image_value: '[0.006296, -0.09488, -0.1414] m'
+    relative: 1.11351
+    scaled: 0.440605
+    scale: L
   - source_link: RL_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    source_value: '[0.006296, -0.09488, -0.1414] m'
     image_value: '[0.006296, 0.09488, -0.1414] m'
-    relative: 0.07389096254324538
-    scaled: 0.0292379
+    relative: 1.11351
+    scaled: 0.440605
     scale: L
   - source_link: RR_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    source_value: '[0.006296, 0.09488, -0.1414] m'
     image_value: '[0.006296, -0.09488, -0.1414] m'
-    relative: 0.07389096254324538
-    scaled: 0.0292379
+    relative: 1.11351
+    scaled: 0.440605
     scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.97, RR_thigh_joint by 2.97,
-    FL_thigh_joint by 2.97 (+5 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_hip_joint by 3.14 (150% of its range), FR_hip_joint
+    by 3.14 (150% of its range), RL_hip_joint by 3.14 (150% of its range) (+5 more); limit residual 1.5
+    > 0.1; --ignore-limits keeps it'
   residuals:
-    mass_matrix_js: 0.046
-    momentum_linear: 0.101
-    momentum_angular: 0.129
-    composite_inertia: 0.0282
-    gravity_torque: 0.0495
-    com: 0.0501
+    mass_matrix_js: 0.483
+    momentum_linear: 1.59
+    momentum_angular: 1.29
+    composite_inertia: 0.259
+    gravity_torque: 0.1
+    com: 0.102
     parameters: 1.94
   diagnosis:
+  - source_link: FL_thigh
+    image_link: RR_thigh
+    quantity: CoM
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
+    image_value: '[-0.00374, -0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.339935
+    scale: L
+    test: momentum_linear
+    contribution: 0.233
+  - source_link: FR_thigh
+    image_link: RL_thigh
+    quantity: CoM
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
+    image_value: '[-0.00374, 0.0732, -0.0327] m'
+    relative: 1.82409
+    scaled: 0.339935
+    scale: L
+    test: momentum_linear
+    contribution: 0.233
   - source_link: base
     image_link: base
     quantity: CoM
     source_value: '[-0.02111, 0, -0.005366] m'
     image_value: '[0.02111, 0, -0.005366] m'
-    relative: 1.9383690169783723
+    relative: 1.93837
     scaled: 0.0980423
     scale: L
-    test: momentum_angular
-    contribution: 0.251
-  - source_link: FR_calf
-    image_link: RL_calf
+  - source_link: RL_thigh
+    image_link: FR_thigh
     quantity: CoM
-    source_value: '[-0.006296, 0.09488, -0.1414] m'
-    image_value: '[0.006296, 0.09488, -0.1414] m'
-    relative: 0.07389096254324538
-    scaled: 0.0292379
-    scale: L
-    test: momentum_angular
-    contribution: 0.0886
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: CoM
-    source_value: '[0.00374, -0.0732, -0.0327] m'
+    source_value: '[-0.00374, 0.0732, -0.0327] m'
     image_value: '[-0.00374, -0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
+    relative: 1.82409
+    scaled: 0.339935
     scale: L
-    test: momentum_angular
-    contribution: 0.0813
-  - source_link: FR_thigh
-    image_link: RL_thigh
+  - source_link: RR_thigh
+    image_link: FL_thigh
     quantity: CoM
-    source_value: '[0.00374, 0.0732, -0.0327] m'
+    source_value: '[-0.00374, -0.0732, -0.0327] m'
     image_value: '[-0.00374, 0.0732, -0.0327] m'
-    relative: 0.09319819450250404
-    scaled: 0.0173682
+    relative: 1.82409
+    scaled: 0.339935
     scale: L
-    test: momentum_angular
-    contribution: 0.0807
   - source_link: FL_calf
     image_link: RR_calf
     quantity: CoM
-    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    source_value: '[0.006296, 0.09488, -0.1414] m'
     image_value: '[0.006296, -0.09488, -0.1414] m'
-    relative: 0.07389096254324538
-    scaled: 0.0292379
+    relative: 1.11351
+    scaled: 0.440605
     scale: L
-    test: momentum_angular
-    contribution: 0.0762
-  - source_link: FL_thigh
-    image_link: RR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260365
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: FR_thigh
-    image_link: RL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260365
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RL_thigh
-    image_link: FR_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260365
-    scaled: 0.146201
-    scale: its largest entry
-  - source_link: RR_thigh
-    image_link: FL_thigh
-    quantity: rotational inertia
-    source_value: ixz 0.000289 kg m^2
-    image_value: ixz -0.000289 kg m^2
-    relative: 0.10183650686260365
-    scaled: 0.146201
-    scale: its largest entry
+  - source_link: FR_calf
+    image_link: RL_calf
+    quantity: CoM
+    source_value: '[0.006296, -0.09488, -0.1414] m'
+    image_value: '[0.006296, 0.09488, -0.1414] m'
+    relative: 1.11351
+    scaled: 0.440605
+    scale: L
   - source_link: RL_calf
     image_link: FR_calf
     quantity: CoM
-    source_value: '[-0.006296, -0.09488, -0.1414] m'
+    source_value: '[0.006296, 0.09488, -0.1414] m'
     image_value: '[0.006296, -0.09488, -0.1414] m'
-    relative: 0.07389096254324538
-    scaled: 0.0292379
+    relative: 1.11351
+    scaled: 0.440605
     scale: L
   - source_link: RR_calf
     image_link: FL_calf
     quantity: CoM
-    source_value: '[-0.006296, 0.09488, -0.1414] m'
+    source_value: '[0.006296, -0.09488, -0.1414] m'
     image_value: '[0.006296, 0.09488, -0.1414] m'
-    relative: 0.07389096254324538
-    scaled: 0.0292379
+    relative: 1.11351
+    scaled: 0.440605
     scale: L
 - name: i
   description: inversion through the base origin
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: RL_thigh_joint by 2.09, RR_thigh_joint by 2.09,
-    FL_thigh_joint by 2.09 (+1 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: FL_thigh_joint by 2.09 (41% of its range), FR_thigh_joint
+    by 2.09 (41% of its range), RL_thigh_joint by 2.09 (41% of its range) (+1 more); limit residual 0.414
+    > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.00104

@@ -45,37 +45,37 @@ branches:
 body_classes:
 - links: [pelvis]
   mass: 5.39
-  principal_moments: [0.008246190000000007, 0.04458210000000002, 0.04902110000000001]
+  principal_moments: [0.00824619, 0.0445821, 0.0490211]
 - links: [left_hip_yaw_link, right_hip_yaw_link]
   mass: 2.244
-  principal_moments: [0.00189201, 0.00296885, 0.003044940000000002]
+  principal_moments: [0.00189201, 0.00296885, 0.00304494]
 - links: [left_hip_roll_link, right_hip_roll_link]
   mass: 2.232
-  principal_moments: [0.00205492, 0.002253250000000001, 0.0024326400000000002]
+  principal_moments: [0.00205492, 0.00225325, 0.00243264]
 - links: [left_hip_pitch_link, right_hip_pitch_link]
   mass: 4.152
-  principal_moments: [0.00510909000000001, 0.08214570000000002, 0.08295030000000002]
+  principal_moments: [0.00510909, 0.0821457, 0.0829503]
 - links: [left_knee_link, right_knee_link]
   mass: 1.721
-  principal_moments: [0.0019428000000000006, 0.012310399999999999, 0.012523700000000006]
+  principal_moments: [0.0019428, 0.0123104, 0.0125237]
 - links: [left_ankle_link, right_ankle_link]
   mass: 0.446
-  principal_moments: [0.00021420199999999998, 0.0021896100000000003, 0.00220848]
+  principal_moments: [0.000214202, 0.00218961, 0.00220848]
 - links: [torso_link]
   mass: 17.789
-  principal_moments: [0.1278370000000001, 0.40962800000000005, 0.48731500000000005]
+  principal_moments: [0.127837, 0.409628, 0.487315]
 - links: [left_shoulder_pitch_link, right_shoulder_pitch_link]
   mass: 1.033
-  principal_moments: [0.0008581980000000001, 0.0009871130000000002, 0.00129936]
+  principal_moments: [0.000858198, 0.000987113, 0.00129936]
 - links: [left_shoulder_roll_link, right_shoulder_roll_link]
   mass: 0.793
-  principal_moments: [0.0010033600000000002, 0.0015825599999999998, 0.0017038799999999994]
+  principal_moments: [0.00100336, 0.00158256, 0.00170388]
 - links: [left_shoulder_yaw_link, right_shoulder_yaw_link]
   mass: 0.839
-  principal_moments: [0.0006226870000000008, 0.0037036700000000005, 0.0040803800000000015]
+  principal_moments: [0.000622687, 0.00370367, 0.00408038]
 - links: [left_elbow_link, right_elbow_link]
   mass: 0.669
-  principal_moments: [0.00040830499999999965, 0.006005789999999998, 0.006018290000000001]
+  principal_moments: [0.000408305, 0.00600579, 0.00601829]
 group:
   label: C2
   order: 2
@@ -167,7 +167,7 @@ group:
       quantity: CoM
       source_value: '[0.000489, -0.002797, 0.2048] m'
       image_value: '[0.000489, 0.002797, 0.2048] m'
-      relative: 0.02730649602353372
+      relative: 0.0273065
       scaled: 0.00535488
       scale: L
       test: momentum_linear
@@ -229,133 +229,175 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: left_hip_yaw by 3.14, left_hip_roll by 3.14, left_hip_pitch
-    by 3.14 (+8 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: left_hip_yaw by 3.14 (365% of its range), right_hip_yaw
+    by 3.14 (365% of its range), torso by 3.14 (67% of its range); limit residual 3.65 > 0.1; --ignore-limits
+    keeps it'
   residuals:
-    mass_matrix_js: 0.0897
-    momentum_linear: 0.0581
-    momentum_angular: 0.0712
-    composite_inertia: 0.025
-    gravity_torque: 0.005
-    com: 0.00435
-    parameters: 0.638
+    mass_matrix_js: 0.503
+    momentum_linear: 0.843
+    momentum_angular: 0.475
+    composite_inertia: 0.149
+    gravity_torque: 0.0348
+    com: 0.0202
+    parameters: 1.64
   diagnosis:
-  - source_link: right_ankle_link
-    image_link: right_ankle_link
-    quantity: CoM
-    source_value: '[0.06722, -0.1155, 0.04497] m'
-    image_value: '[0.06722, -0.1155, -0.04497] m'
-    relative: 0.6378340125043891
-    scaled: 0.0860955
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.272
-  - source_link: left_ankle_link
-    image_link: left_ankle_link
-    quantity: CoM
-    source_value: '[0.06722, 0.1155, 0.04497] m'
-    image_value: '[0.06722, 0.1155, -0.04497] m'
-    relative: 0.6378340125043891
-    scaled: 0.0860955
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.219
-  - source_link: right_knee_link
-    image_link: right_knee_link
-    quantity: rotational inertia
-    source_value: ixz -0.001086 kg m^2
-    image_value: ixz 0.001086 kg m^2
-    relative: 0.1742305829141178
-    scaled: 0.246089
-    scale: its largest entry
-  - source_link: left_knee_link
-    image_link: left_knee_link
-    quantity: rotational inertia
-    source_value: ixz -0.001086 kg m^2
-    image_value: ixz 0.001086 kg m^2
-    relative: 0.17423058291411778
-    scaled: 0.246089
-    scale: its largest entry
-  - source_link: left_hip_pitch_link
-    image_link: left_hip_pitch_link
-    quantity: CoM
-    source_value: '[-0.00746, 0.0919, -0.08193] m'
-    image_value: '[0.00746, 0.0919, -0.08193] m'
-    relative: 0.12096233577960626
-    scaled: 0.0142822
-    scale: L
   - source_link: right_hip_pitch_link
     image_link: right_hip_pitch_link
     quantity: CoM
-    source_value: '[-0.00746, -0.0919, -0.08193] m'
+    source_value: '[0.00746, 0.0919, -0.08193] m'
     image_value: '[0.00746, -0.0919, -0.08193] m'
-    relative: 0.12096233577960608
-    scaled: 0.0142822
+    relative: 1.49014
+    scaled: 0.175943
+    scale: L
+    test: momentum_linear
+    contribution: 0.217
+  - source_link: left_hip_pitch_link
+    image_link: left_hip_pitch_link
+    quantity: CoM
+    source_value: '[0.00746, -0.0919, -0.08193] m'
+    image_value: '[0.00746, 0.0919, -0.08193] m'
+    relative: 1.49014
+    scaled: 0.175943
+    scale: L
+    test: momentum_linear
+    contribution: 0.216
+  - source_link: right_knee_link
+    image_link: right_knee_link
+    quantity: CoM
+    source_value: '[-0.00136, 0.1102, -0.1384] m'
+    image_value: '[-0.00136, -0.1102, -0.1384] m'
+    relative: 1.24604
+    scaled: 0.211055
+    scale: L
+    test: momentum_linear
+    contribution: 0.122
+  - source_link: left_knee_link
+    image_link: left_knee_link
+    quantity: CoM
+    source_value: '[-0.00136, -0.1102, -0.1384] m'
+    image_value: '[-0.00136, 0.1102, -0.1384] m'
+    relative: 1.24604
+    scaled: 0.211055
+    scale: L
+    test: momentum_linear
+    contribution: 0.122
+  - source_link: left_ankle_link
+    image_link: left_ankle_link
+    quantity: CoM
+    source_value: '[0.06722, -0.1155, -0.04497] m'
+    image_value: '[0.06722, 0.1155, -0.04497] m'
+    relative: 1.63834
+    scaled: 0.221145
+    scale: L
+  - source_link: right_ankle_link
+    image_link: right_ankle_link
+    quantity: CoM
+    source_value: '[0.06722, 0.1155, -0.04497] m'
+    image_value: '[0.06722, -0.1155, -0.04497] m'
+    relative: 1.63834
+    scaled: 0.221145
+    scale: L
+  - source_link: left_hip_roll_link
+    image_link: left_hip_roll_link
+    quantity: CoM
+    source_value: '[0.03367, 0.00319, -9e-05] m'
+    image_value: '[0.03367, -0.00319, -9e-05] m'
+    relative: 0.188652
+    scaled: 0.00610728
+    scale: L
+  - source_link: right_hip_roll_link
+    image_link: right_hip_roll_link
+    quantity: CoM
+    source_value: '[0.03367, -0.00319, -9e-05] m'
+    image_value: '[0.03367, 0.00319, -9e-05] m'
+    relative: 0.188652
+    scaled: 0.00610728
     scale: L
 - name: r180_z
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: left_hip_yaw by 3.14, left_hip_roll by 3.14, left_hip_pitch
-    by 3.14 (+8 more); --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: left_hip_yaw by 3.14 (365% of its range), right_hip_yaw
+    by 3.14 (365% of its range), torso by 3.14 (67% of its range); limit residual 3.65 > 0.1; --ignore-limits
+    keeps it'
   residuals:
-    mass_matrix_js: 0.0897
-    momentum_linear: 0.0505
-    momentum_angular: 0.0681
-    composite_inertia: 0.024
-    gravity_torque: 0.00333
-    com: 0.0031
-    parameters: 0.638
+    mass_matrix_js: 0.503
+    momentum_linear: 0.842
+    momentum_angular: 0.475
+    composite_inertia: 0.148
+    gravity_torque: 0.0344
+    com: 0.0204
+    parameters: 1.64
   diagnosis:
-  - source_link: left_ankle_link
-    image_link: right_ankle_link
-    quantity: CoM
-    source_value: '[0.06722, -0.1155, 0.04497] m'
-    image_value: '[0.06722, -0.1155, -0.04497] m'
-    relative: 0.6378340125043891
-    scaled: 0.0860955
-    scale: L
-    test: mass_matrix_js
-    contribution: 0.846
-  - source_link: right_ankle_link
-    image_link: left_ankle_link
-    quantity: CoM
-    source_value: '[0.06722, 0.1155, 0.04497] m'
-    image_value: '[0.06722, 0.1155, -0.04497] m'
-    relative: 0.6378340125043891
-    scaled: 0.0860955
-    scale: L
-  - source_link: left_knee_link
-    image_link: right_knee_link
-    quantity: rotational inertia
-    source_value: ixz -0.001086 kg m^2
-    image_value: ixz 0.001086 kg m^2
-    relative: 0.17423058291411778
-    scaled: 0.246089
-    scale: its largest entry
-  - source_link: right_knee_link
-    image_link: left_knee_link
-    quantity: rotational inertia
-    source_value: ixz -0.001086 kg m^2
-    image_value: ixz 0.001086 kg m^2
-    relative: 0.17423058291411778
-    scaled: 0.246089
-    scale: its largest entry
-  - source_link: right_hip_pitch_link
-    image_link: left_hip_pitch_link
-    quantity: CoM
-    source_value: '[-0.00746, 0.0919, -0.08193] m'
-    image_value: '[0.00746, 0.0919, -0.08193] m'
-    relative: 0.12096233577960626
-    scaled: 0.0142822
-    scale: L
   - source_link: left_hip_pitch_link
     image_link: right_hip_pitch_link
     quantity: CoM
-    source_value: '[-0.00746, -0.0919, -0.08193] m'
+    source_value: '[0.00746, 0.0919, -0.08193] m'
     image_value: '[0.00746, -0.0919, -0.08193] m'
-    relative: 0.12096233577960608
-    scaled: 0.0142822
+    relative: 1.49014
+    scaled: 0.175943
+    scale: L
+    test: momentum_linear
+    contribution: 0.604
+  - source_link: left_knee_link
+    image_link: right_knee_link
+    quantity: CoM
+    source_value: '[-0.00136, 0.1102, -0.1384] m'
+    image_value: '[-0.00136, -0.1102, -0.1384] m'
+    relative: 1.24604
+    scaled: 0.211055
+    scale: L
+    test: momentum_linear
+    contribution: 0.283
+  - source_link: left_ankle_link
+    image_link: right_ankle_link
+    quantity: CoM
+    source_value: '[0.06722, 0.1155, -0.04497] m'
+    image_value: '[0.06722, -0.1155, -0.04497] m'
+    relative: 1.63834
+    scaled: 0.221145
+    scale: L
+    test: momentum_linear
+    contribution: 0.0721
+  - source_link: right_ankle_link
+    image_link: left_ankle_link
+    quantity: CoM
+    source_value: '[0.06722, -0.1155, -0.04497] m'
+    image_value: '[0.06722, 0.1155, -0.04497] m'
+    relative: 1.63834
+    scaled: 0.221145
+    scale: L
+  - source_link: right_hip_pitch_link
+    image_link: left_hip_pitch_link
+    quantity: CoM
+    source_value: '[0.00746, -0.0919, -0.08193] m'
+    image_value: '[0.00746, 0.0919, -0.08193] m'
+    relative: 1.49014
+    scaled: 0.175943
+    scale: L
+  - source_link: right_knee_link
+    image_link: left_knee_link
+    quantity: CoM
+    source_value: '[-0.00136, -0.1102, -0.1384] m'
+    image_value: '[-0.00136, 0.1102, -0.1384] m'
+    relative: 1.24604
+    scaled: 0.211055
+    scale: L
+  - source_link: left_hip_roll_link
+    image_link: right_hip_roll_link
+    quantity: CoM
+    source_value: '[0.03367, -0.00319, -9e-05] m'
+    image_value: '[0.03367, 0.00319, -9e-05] m'
+    relative: 0.188652
+    scaled: 0.00610728
+    scale: L
+  - source_link: right_hip_roll_link
+    image_link: left_hip_roll_link
+    quantity: CoM
+    source_value: '[0.03367, 0.00319, -9e-05] m'
+    image_value: '[0.03367, -0.00319, -9e-05] m'
+    relative: 0.188652
+    scaled: 0.00610728
     scale: L
 - name: r180_y
   description: rotation by 180 deg about y

@@ -33,31 +33,31 @@ branches:
 body_classes:
 - links: [link0]
   mass: 0.629769
-  principal_moments: [0.0031305107846664603, 0.0038798390919025424, 0.004304650123430997]
+  principal_moments: [0.00313051, 0.00387984, 0.00430465]
 - links: [link1]
   mass: 4.970684
-  principal_moments: [0.008524556277543014, 0.7034354292338563, 0.7071370144886007]
+  principal_moments: [0.00852456, 0.703435, 0.707137]
 - links: [link2]
   mass: 0.646926
-  principal_moments: [0.002734250497989515, 0.028300106936833828, 0.031032642565176634]
+  principal_moments: [0.00273425, 0.0283001, 0.0310326]
 - links: [link3]
   mass: 3.228604
-  principal_moments: [0.001246354440723826, 0.04147925727066558, 0.04150138828861051]
+  principal_moments: [0.00124635, 0.0414793, 0.0415014]
 - links: [link4]
   mass: 3.587895
-  principal_moments: [0.010620083333833154, 0.028148276242039725, 0.03495964042412695]
+  principal_moments: [0.0106201, 0.0281483, 0.0349596]
 - links: [link5]
   mass: 1.225946
-  principal_moments: [0.008034370472607936, 0.02885309126066138, 0.03676253826673041]
+  principal_moments: [0.00803437, 0.0288531, 0.0367625]
 - links: [link6]
   mass: 1.666555
-  principal_moments: [0.001597865069234997, 0.004310373704197198, 0.005842761226567695]
+  principal_moments: [0.00159787, 0.00431037, 0.00584276]
 - links: [link7]
   mass: 1.465522
-  principal_moments: [0.0064837231042755555, 0.014023429661302574, 0.016537599606794948]
+  principal_moments: [0.00648372, 0.0140234, 0.0165376]
 - links: [left_finger, right_finger]
   mass: 0.015
-  principal_moments: [7.499999999999841e-07, 2.3749999999999506e-06, 2.375e-06]
+  principal_moments: [7.5e-07, 2.375e-06, 2.375e-06]
 group:
   label: C1
   order: 1
@@ -119,7 +119,8 @@ rejected:
   description: rotation by 180 deg about z
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint1 by 3.14; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14 (54% of its range); limit residual
+    0.542 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.0
     momentum_linear: 0.0
@@ -134,7 +135,7 @@ rejected:
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of joint2 through [0.0, -0.0, -0.333] m; nearest joint of
-    the same type is joint2, its line through [0.0, 0.0, 0.333] m'
+    the same type is joint2, its line through [0.0, -0.0, 0.333] m'
   residuals: {}
   diagnosis: []
 - name: r180_x
@@ -149,8 +150,8 @@ rejected:
   description: reflection through the yz-plane
   R: [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint1 by 3.14, joint7 by 1.57; --ignore-limits
-    keeps it'
+  reason: 'maps the joint limits outside their ranges: joint1 by 3.14 (54% of its range), joint7 by 1.57
+    (27% of its range); limit residual 0.542 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.11
     momentum_linear: 0.0
@@ -165,7 +166,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01195, -0.04106, 0.3456] m'
     image_value: '[-0.01195, 0.04106, 0.3456] m'
-    relative: 0.23587042746972317
+    relative: 0.23587
     scaled: 0.0792194
     scale: L
     test: mass_matrix_js
@@ -175,7 +176,7 @@ rejected:
     quantity: CoM
     source_value: '[0.06015, -0.01412, 0.01052] m'
     image_value: '[0.06015, -0.01412, -0.01052] m'
-    relative: 0.3356195355619213
+    relative: 0.33562
     scaled: 0.0202886
     scale: L
     test: mass_matrix_js
@@ -185,7 +186,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02752, -0.03925, 0.2495] m'
     image_value: '[0.02752, 0.03925, 0.2495] m'
-    relative: 0.30899613143111604
+    relative: 0.308996
     scaled: 0.0757219
     scale: L
     test: mass_matrix_js
@@ -195,7 +196,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.01025 kg m^2
     image_value: ixz 0.01025 kg m^2
-    relative: 0.6907191526012569
+    relative: 0.690719
     scaled: 1.03419
     scale: its largest entry
   - source_link: link3
@@ -203,7 +204,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz 0.0128 kg m^2
     image_value: iyz -0.0128 kg m^2
-    relative: 0.6583880346885752
+    relative: 0.658388
     scaled: 1.03755
     scale: its largest entry
   - source_link: link4
@@ -211,7 +212,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz -0.008641 kg m^2
     image_value: iyz 0.008641 kg m^2
-    relative: 0.5361611203665436
+    relative: 0.536161
     scaled: 0.873111
     scale: its largest entry
   - source_link: link6
@@ -219,7 +220,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.001158 kg m^2
     image_value: ixz -0.001158 kg m^2
-    relative: 0.4592669157790495
+    relative: 0.459267
     scaled: 0.628451
     scale: its largest entry
   - source_link: link7
@@ -227,14 +228,15 @@ rejected:
     quantity: CoM
     source_value: '[-0.004252, 0.01052, 0.0616] m'
     image_value: '[0.01052, -0.004252, 0.0616] m'
-    relative: 0.3334753457643118
+    relative: 0.333475
     scaled: 0.0201463
     scale: L
 - name: s_xz
   description: reflection through the xz-plane
   R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
   stage: limits
-  reason: 'maps the joint limits outside their ranges: joint7 by 1.57; --ignore-limits keeps it'
+  reason: 'maps the joint limits outside their ranges: joint7 by 1.57 (27% of its range); limit residual
+    0.271 > 0.1; --ignore-limits keeps it'
   residuals:
     mass_matrix_js: 0.11
     momentum_linear: 0.0
@@ -249,7 +251,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.01195, -0.04106, 0.3456] m'
     image_value: '[-0.01195, 0.04106, 0.3456] m'
-    relative: 0.23587042746972317
+    relative: 0.23587
     scaled: 0.0792194
     scale: L
     test: mass_matrix_js
@@ -259,7 +261,7 @@ rejected:
     quantity: CoM
     source_value: '[0.06015, -0.01412, 0.01052] m'
     image_value: '[0.06015, -0.01412, -0.01052] m'
-    relative: 0.3356195355619214
+    relative: 0.33562
     scaled: 0.0202886
     scale: L
     test: mass_matrix_js
@@ -269,7 +271,7 @@ rejected:
     quantity: CoM
     source_value: '[0.02752, -0.03925, 0.2495] m'
     image_value: '[0.02752, 0.03925, 0.2495] m'
-    relative: 0.3089961314311161
+    relative: 0.308996
     scaled: 0.0757219
     scale: L
     test: mass_matrix_js
@@ -279,7 +281,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz -0.01025 kg m^2
     image_value: ixz 0.01025 kg m^2
-    relative: 0.6907191526012568
+    relative: 0.690719
     scaled: 1.03419
     scale: its largest entry
   - source_link: link3
@@ -287,7 +289,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz 0.0128 kg m^2
     image_value: iyz -0.0128 kg m^2
-    relative: 0.6583880346885752
+    relative: 0.658388
     scaled: 1.03755
     scale: its largest entry
   - source_link: link4
@@ -295,7 +297,7 @@ rejected:
     quantity: rotational inertia
     source_value: iyz -0.008641 kg m^2
     image_value: iyz 0.008641 kg m^2
-    relative: 0.5361611203665437
+    relative: 0.536161
     scaled: 0.873111
     scale: its largest entry
   - source_link: link6
@@ -303,7 +305,7 @@ rejected:
     quantity: rotational inertia
     source_value: ixz 0.001158 kg m^2
     image_value: ixz -0.001158 kg m^2
-    relative: 0.45926691577904943
+    relative: 0.459267
     scaled: 0.628451
     scale: its largest entry
   - source_link: link7
@@ -311,7 +313,7 @@ rejected:
     quantity: CoM
     source_value: '[-0.004252, 0.01052, 0.0616] m'
     image_value: '[0.01052, -0.004252, 0.0616] m'
-    relative: 0.3334753457643118
+    relative: 0.333475
     scaled: 0.0201463
     scale: L
 - name: s_xy
@@ -327,7 +329,7 @@ rejected:
   R: [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
   stage: kinematics
   reason: 'joint origin: R maps the axis line of joint2 through [0.0, 0.0, -0.333] m; nearest joint of
-    the same type is joint2, its line through [0.0, 0.0, 0.333] m'
+    the same type is joint2, its line through [0.0, -0.0, 0.333] m'
   residuals: {}
   diagnosis: []
 artifacts:

@@ -12,38 +12,15 @@ changes: robustness to the threshold is part of the answer.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
 
+from morphoid._numerics import rank_key
 from morphoid.algebra.finite_group import FiniteGroup, structure_label
 from morphoid.algebra.point_group import schoenflies
 from morphoid.robot.model import Robot
-from morphoid.symmetry.elements import EXACT_TOL, SymmetryElement, cayley_table, generated_span, product_table
+from morphoid.symmetry.elements import EXACT_TOL, cayley_table, generated_span, product_table
+from morphoid.symmetry.group import Rung, SymmetryElement
 
 SAME_RUNG = 1.05  # thresholds closer than this factor are one rung
-
-
-@dataclass(frozen=True)
-class Rung:
-    """The subgroup reported for every --tol from ``tol`` up to the next rung's."""
-
-    tol: float  # its threshold: the worst acceptance residual of its elements
-    label: str
-    order: int
-    point_group: str
-    elements: tuple[str, ...]
-    keeps_gravity: bool  # every element maps gravity onto itself
-    broken_by: str = ""  # what its threshold element's residual comes from (below tol it breaks)
-
-    def short(self) -> str:
-        """'2.9e-04 C2xC2 {e, s_xz, s_yz, r180_z}' (elements listed up to order 4)."""
-        where = f"{self.tol:.2g}" if self.tol > 0 else "exact"
-        members = f"{{{', '.join(self.elements)}}}" if self.order <= 4 else f"(order {self.order})"
-        return f"{where} {self.label} {members}" + (f" broken by {self.broken_by}" if self.broken_by else "")
-
-    def __str__(self) -> str:
-        where = f"at --tol {self.tol:.2g}" if self.tol > 0 else "exact"
-        text = f"{where}: {self.label} {{{', '.join(self.elements)}}}"
-        return text + (f", broken by {self.broken_by}" if self.broken_by else "")
 
 
 def _worst(e: SymmetryElement) -> float:
@@ -74,7 +51,7 @@ def _key(span: frozenset[int], elements: list[SymmetryElement]) -> tuple:
     """Larger first, then keeping gravity, then the smaller threshold (as a sort key, ascending)."""
     threshold = max(_worst(elements[k]) for k in span)
     gravity = all(elements[k].keeps_gravity for k in span)
-    return (-len(span), not gravity, threshold, sorted(span))
+    return (-len(span), not gravity, rank_key(threshold), sorted(span))
 
 
 def choose(robot: Robot, elements: list[SymmetryElement], tol: float | None,
@@ -99,8 +76,9 @@ def ladder(robot: Robot, elements: list[SymmetryElement],
         last = span
         members = [elements[k] for k in sorted(span)]
         table = cayley_table(robot, members)
+        assert table is not None, "a span of the group's elements is closed"  # choose() returns spans
         label = structure_label(FiniteGroup(cayley=table, names=tuple(e.name for e in members)))
-        top = max(members, key=_worst)
+        top = max(members, key=lambda e: rank_key(_worst(e)))
         cause = ""
         if top.verification is not None and top.verification.discrepancies and _worst(top) > 0:
             d = top.verification.discrepancies[0]

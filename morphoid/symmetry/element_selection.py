@@ -18,8 +18,8 @@ if TYPE_CHECKING:
     from morphoid.symmetry.group import SymmetryGroup
 
 ALL = "all"
-GRAVITY = "gravity"
-KEYWORDS = (ALL, GRAVITY)
+GRAVITY_KEEPING = "gravity"  # the keyword for the elements with R g = g (the vector is group.GRAVITY)
+KEYWORDS = (ALL, GRAVITY_KEEPING)
 
 
 def element_names(selection: str | Iterable[str] | None, known: Iterable[str] = ()) -> list[str]:
@@ -56,7 +56,7 @@ def select_elements(group: SymmetryGroup, selection: str | Iterable[str] | None,
     names = element_names(selection, group.names) or [default]
     if names == [ALL]:
         return list(range(group.order))
-    if names == [GRAVITY]:
+    if names == [GRAVITY_KEEPING]:
         keep = set(group.gravity_keeping)  # the identity keeps gravity
         return [k for k, name in enumerate(group.names) if name in keep]
     unknown = [n for n in names if n not in group.names]
@@ -68,3 +68,28 @@ def select_elements(group: SymmetryGroup, selection: str | Iterable[str] | None,
 def selected_names(group: SymmetryGroup, selection: str | Iterable[str] | None, default: str = ALL) -> list[str]:
     """:func:`select_elements` as element names."""
     return [group.names[k] for k in select_elements(group, selection, default)]
+
+
+def gravity_turning(group: SymmetryGroup, names: Iterable[str] | None = None) -> list[str]:
+    """Those of ``names`` (default: every element) whose R maps gravity elsewhere, R g != g."""
+    keep = set(group.gravity_keeping)
+    chosen = set(group.names if names is None else names)
+    return [n for n in group.names if n in chosen and n not in keep]
+
+
+def gravity_warning(turning: Iterable[str]) -> str:
+    """The one warning for a selection that includes elements turning gravity (augment, every export)."""
+    turning = list(turning)
+    verb = "turns" if len(turning) == 1 else "turn"
+    return (f"{', '.join(turning)} {verb} gravity (R g != g): the image of a sample recorded or simulated "
+            "under gravity is a sample under turned gravity, which the robot never meets; "
+            "elements='gravity', the default, leaves them out")
+
+
+def gravity_left_out(turning: Iterable[str]) -> str:
+    """The one note for the default selection, naming the elements it leaves out and why."""
+    turning = list(turning)
+    verb = "turns" if len(turning) == 1 else "turn"
+    return (f"left out {', '.join(turning)}: {'it' if len(turning) == 1 else 'they'} {verb} gravity "
+            "(R g != g), so the image of a sample recorded or simulated under gravity would be a sample "
+            "under turned gravity; elements='all' includes them")
