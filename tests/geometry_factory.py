@@ -99,3 +99,56 @@ def quadruped(folder: Path, *, foot_scale: dict[str, float] | None = None, shin_
     path = folder / f"{name}.urdf"
     path.write_text(f'<robot name="{name}">\n' + "".join(links) + "".join(joints) + "</robot>\n")
     return path
+
+
+def mjcf_quadruped(folder: Path, *, moved: str | None = None, by: float = 0.01, name: str = "meshquad_mjcf") -> Path:
+    """The quadruped of :func:`quadruped` as MJCF: ``folder/NAME.xml``; return its path.
+
+    Every geom type morphoid reads: the torso a box (collision) under a visual ellipsoid (class
+    ``visual``: contype and conaffinity 0), each thigh the STL cylinder mesh (asset ``thigh``
+    under ``compiler meshdir``) with a visual cylinder by ``fromto``, each shin a capsule by
+    ``fromto``, each foot (welded, no joint) the OBJ sphere mesh (an unnamed asset: MuJoCo names
+    it ``foot`` after its file). MuJoCo's half sizes are written, so the shapes are those of the
+    URDF. ``moved``: the body whose collision geom is moved by ``by`` metres along x. (No knob
+    for impossible inertias: MuJoCo itself refuses to compile them.)
+    """
+    write_meshes(folder / "meshes")
+
+    def shift(body: str) -> float:
+        return by if body == moved else 0.0
+
+    def inertial(m, com, inertia) -> str:
+        d = [float(x) for x in np.diag(inertia)]
+        return (f'<inertial pos="{com[0]!r} {com[1]!r} {com[2]!r}" mass="{m!r}" '
+                f'diaginertia="{d[0]!r} {d[1]!r} {d[2]!r}"/>')
+
+    legs = []
+    for leg, (x, y) in LEGS.items():
+        r, h = THIGH
+        legs.append(
+            f'<body name="{leg}_thigh" pos="{x!r} {y!r} 0">'
+            f'<joint name="{leg}_hip" axis="1 0 0" range="-1 1"/>'
+            + inertial(0.6, (0, 0, -0.1), solid_cylinder(0.6, *THIGH))
+            + f'<geom type="mesh" mesh="thigh" pos="{shift(leg + "_thigh")!r} 0 -0.1"/>'
+            f'<geom class="visual" type="cylinder" fromto="0 0 0 0 0 {-h!r}" size="{r!r}"/>'
+            f'<body name="{leg}_shin" pos="0 0 -0.2">'
+            f'<joint name="{leg}_knee" axis="0 1 0" range="-2 2"/>'
+            + inertial(0.3, (0, 0, -0.1), solid_box(0.3, 0.03, 0.03, 0.2))
+            + f'<geom type="capsule" fromto="{shift(leg + "_shin")!r} 0 0 {shift(leg + "_shin")!r} 0 -0.2" '
+            'size="0.015"/>'
+            f'<body name="{leg}_foot" pos="0 0 -0.2">'
+            + inertial(0.1, (0, 0, 0), solid_sphere(0.1, FOOT_RADIUS))
+            + f'<geom type="mesh" mesh="foot" pos="{shift(leg + "_foot")!r} 0 0"/>'
+            "</body></body></body>\n")
+    text = (f'<mujoco model="{name}">\n<compiler angle="radian" meshdir="meshes"/>\n'
+            '<default><default class="visual"><geom contype="0" conaffinity="0"/></default></default>\n'
+            '<asset><mesh name="thigh" file="thigh.stl"/><mesh file="foot.obj"/></asset>\n'
+            '<worldbody>\n<geom type="plane" size="2 2 0.1"/>\n'
+            '<body name="torso" pos="0 0 0.5"><freejoint/>'
+            + inertial(8.0, (0, 0, 0), solid_box(8.0, 0.6, 0.3, 0.1))
+            + f'<geom type="box" pos="{shift("torso")!r} 0 0" size="0.3 0.15 0.05"/>'
+            '<geom class="visual" type="ellipsoid" size="0.3 0.15 0.06"/>\n'
+            + "".join(legs) + "</body>\n</worldbody>\n</mujoco>\n")
+    path = folder / f"{name}.xml"
+    path.write_text(text)
+    return path

@@ -5,7 +5,8 @@ phi(k) at g.q0 must satisfy R G_k(q0) = G_phi(k)(g.q0) (the shapes in the base f
 pair this module measures, in metres, how far that is from true:
 
 - both bodies only primitives, kind for kind: exactly, by their defining points (a box's eight
-  corners, a cylinder's or capsule's axis end points and radius, a sphere's centre and radius),
+  corners, a cylinder's or capsule's axis end points and radius, a sphere's centre and radius,
+  an ellipsoid's six axis end points),
   matched one to one; the distance is the largest displacement of a defining point (or radius);
 - otherwise (meshes): by the surface moments of each body's shapes together (primitives
   tessellated): d = max(|R c_k - c_phi(k)|, ||R S_k R^T - S_phi(k)||_2, |rho_k - rho_phi(k)|), with
@@ -100,6 +101,9 @@ def _defining_points(shape: Shape, rotation: np.ndarray, translation: np.ndarray
         return corners @ rotation.T + translation, ()
     if shape.kind == "sphere":
         return translation[None, :], (shape.size[0],)
+    if shape.kind == "ellipsoid":
+        axes = rotation * np.asarray(shape.size)  # column i: semi-axis i
+        return np.vstack([translation + axes.T, translation - axes.T]), ()
     radius, length = shape.size
     axis = rotation[:, 2] * 0.5 * length
     return np.array([translation - axis, translation + axis]), (radius,)

@@ -21,7 +21,6 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from morphoid.errors import UsageError
 from morphoid.robot.bundled import resolve_robot
 from morphoid.robot.description import find_package, read_description
 from morphoid.robot.model import Robot, freeze_zero_range_joints
@@ -29,7 +28,7 @@ from morphoid.robot.urdf_xml import local_name, parse_urdf, xml_child, xml_child
 
 __all__ = ["KINDS", "PRIMITIVES", "RobotGeometry", "Shape", "load_geometry", "placed", "urdf_geometry"]
 
-PRIMITIVES = ("box", "cylinder", "sphere", "capsule")
+PRIMITIVES = ("box", "cylinder", "sphere", "capsule", "ellipsoid")  # ellipsoid: MJCF only
 KINDS = ("collision", "visual")
 
 
@@ -38,7 +37,8 @@ class Shape:
     """One geometric shape of a link, in the link frame.
 
     ``size``: box (x, y, z) full lengths [m]; cylinder and capsule (radius, length); sphere
-    (radius,). A mesh has ``vertices`` (N, 3) [m, scaled] and ``triangles`` (M, 3) in its own frame.
+    (radius,); ellipsoid (x, y, z) semi-axes. A mesh has ``vertices`` (N, 3) [m, scaled] and
+    ``triangles`` (M, 3) in its own frame.
     """
 
     link: str
@@ -82,9 +82,10 @@ def load_geometry(
     robot: str | Path, *, kind: str = "collision", xacro_args: dict[str, str] | None = None,
     package_dirs=(),
 ) -> RobotGeometry:
-    """The shapes of a URDF/xacro path or a bundled robot name (the same arguments as ``load_robot``).
+    """The shapes of a URDF/xacro/MJCF path or a bundled robot name (the arguments of ``load_robot``).
 
     ``kind="collision"`` reads ``<collision>``; a link without any takes its ``<visual>`` shapes.
+    An MJCF file's geoms are read by :func:`morphoid.geometry.mjcf_geoms.mjcf_geometry`.
     """
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {', '.join(KINDS)}, got {kind!r}")
@@ -92,8 +93,10 @@ def load_geometry(
     dirs = [Path(d).expanduser().absolute() for d in package_dirs]
     if bundled is not None:
         dirs += list(bundled.package_dirs)
-    if path.suffix in (".xml", ".mjcf"):
-        raise UsageError(f"{path}: the geometry of MJCF files is not read yet; only URDF and xacro shapes are")
+    if path.suffix.lower() in (".xml", ".mjcf"):
+        from morphoid.geometry.mjcf_geoms import mjcf_geometry
+
+        return mjcf_geometry(path, kind=kind)
     description = read_description(path, xacro_args=xacro_args, package_dirs=dirs)
     xml, _ = freeze_zero_range_joints(description.xml)
     return urdf_geometry(xml, path, dirs, kind=kind)

@@ -127,6 +127,9 @@ def tessellate(kind: str, size: tuple[float, ...], segments: int = SEGMENTS) -> 
     if kind == "sphere":
         u = np.linspace(0.0, np.pi, segments // 2 + 1)[1:-1]
         return _revolve(size[0] * np.sin(u), -size[0] * np.cos(u), -size[0], size[0], segments)
+    if kind == "ellipsoid":  # the unit sphere stretched along its axes (a linear map keeps it closed)
+        v, t = tessellate("sphere", (1.0,), segments)
+        return v * np.asarray(size, dtype=float), t
     radius, length = size
     if kind == "cylinder":
         r, z = np.array([radius, radius]), np.array([-0.5 * length, 0.5 * length])

@@ -115,6 +115,7 @@ class MjcfDescription:
     read_problems: tuple[tuple[str, str], ...] = ()  # (element, message): errors found reading
     expanded_xml: bytes | None = field(default=None, repr=False)  # what pinocchio reads, if changed
     warnings: tuple[str, ...] = ()
+    meshes: dict[str, dict[str, str]] = field(default_factory=dict, repr=False)  # <asset><mesh> by name
 
     @property
     def free_joint(self) -> MjcfJoint | None:
@@ -175,6 +176,11 @@ def read_mjcf(path: str | Path) -> MjcfDescription:
         for joint in body.joints:
             if not joint.source:
                 lines.setdefault(("joint", joint.name), joint.line)
+    meshes = {}  # MuJoCo names an unnamed mesh asset after its file's stem
+    for asset in root.iter("asset"):
+        for el in asset.iter("mesh"):
+            attrs = reader.attrs(el, "main")
+            meshes.setdefault(attrs.get("name") or Path(attrs.get("file", "")).stem, attrs)
     unsupported = tuple((el.tag, el.sourceline) for el in root.iter("frame", "replicate",
                                                                     "attach"))
     warnings: tuple[str, ...] = ()
@@ -188,7 +194,7 @@ def read_mjcf(path: str | Path) -> MjcfDescription:
         path=path, name=root.get("model", ""), xml=xml, sha256=digest.hexdigest(),
         angle_scale=angle_scale, compiler=compiler, bodies=tuple(bodies), equalities=equalities,
         source_lines=lines, unsupported_tags=unsupported, read_problems=tuple(problems),
-        expanded_xml=expanded, warnings=warnings,
+        expanded_xml=expanded, warnings=warnings, meshes=meshes,
     )
 
 
