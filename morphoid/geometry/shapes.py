@@ -7,7 +7,8 @@ be read is listed once in ``RobotGeometry.missing`` and its shape left out; noth
 for a missing file.
 
 Poses are in the link frame (URDF ``<origin>``); :func:`placed` puts a shape in the base frame
-with pinocchio forward kinematics.
+with pinocchio forward kinematics. :func:`morphoid.geometry.load.load_geometry` reads a robot's
+shapes whatever its format (MJCF geoms: :mod:`morphoid.geometry.mjcf_geoms`).
 """
 
 from __future__ import annotations
@@ -21,12 +22,12 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from morphoid.robot.bundled import resolve_robot
-from morphoid.robot.description import find_package, read_description
-from morphoid.robot.model import Robot, freeze_zero_range_joints
+from morphoid.robot.description import find_package
+from morphoid.robot.model import Robot
 from morphoid.robot.urdf_xml import local_name, parse_urdf, xml_child, xml_children
 
-__all__ = ["KINDS", "PRIMITIVES", "RobotGeometry", "Shape", "load_geometry", "placed", "urdf_geometry"]
+__all__ = ["KINDS", "PRIMITIVES", "RobotGeometry", "Shape", "mesh_error", "placed", "read_mesh", "resolve_mesh",
+           "urdf_geometry"]
 
 PRIMITIVES = ("box", "cylinder", "sphere", "capsule", "ellipsoid")  # ellipsoid: MJCF only
 KINDS = ("collision", "visual")
@@ -76,30 +77,6 @@ def placed(robot: Robot, q: np.ndarray) -> dict[str, pin.SE3]:
         if frame.type == pin.FrameType.BODY:
             out[frame.name] = data.oMf[fid]
     return out
-
-
-def load_geometry(
-    robot: str | Path, *, kind: str = "collision", xacro_args: dict[str, str] | None = None,
-    package_dirs=(),
-) -> RobotGeometry:
-    """The shapes of a URDF/xacro/MJCF path or a bundled robot name (the arguments of ``load_robot``).
-
-    ``kind="collision"`` reads ``<collision>``; a link without any takes its ``<visual>`` shapes.
-    An MJCF file's geoms are read by :func:`morphoid.geometry.mjcf_geoms.mjcf_geometry`.
-    """
-    if kind not in KINDS:
-        raise ValueError(f"kind must be one of {', '.join(KINDS)}, got {kind!r}")
-    path, bundled = resolve_robot(str(robot))
-    dirs = [Path(d).expanduser().absolute() for d in package_dirs]
-    if bundled is not None:
-        dirs += list(bundled.package_dirs)
-    if path.suffix.lower() in (".xml", ".mjcf"):
-        from morphoid.geometry.mjcf_geoms import mjcf_geometry
-
-        return mjcf_geometry(path, kind=kind)
-    description = read_description(path, xacro_args=xacro_args, package_dirs=dirs)
-    xml, _ = freeze_zero_range_joints(description.xml)
-    return urdf_geometry(xml, path, dirs, kind=kind)
 
 
 def urdf_geometry(xml: str, path: Path, package_dirs=(), *, kind: str = "collision") -> RobotGeometry:
@@ -165,12 +142,12 @@ def _shape(link: str, element, path: Path, package_dirs: tuple, missing: dict[st
     try:
         vertices, triangles = read_mesh(str(file), scale)
     except ValueError as e:
-        missing.setdefault(str(file), _reason(e))
+        missing.setdefault(str(file), mesh_error(e))
         return None
     return Shape(link, "mesh", rotation, xyz, (), vertices, triangles, str(file))
 
 
-def _reason(error: Exception) -> str:
+def mesh_error(error: Exception) -> str:
     """The message of a reader's error in one line (coal's spans several: keep its 'message:')."""
     lines = [line.strip() for line in str(error).splitlines() if line.strip()]
     said = [line.removeprefix("message:").strip() for line in lines if line.startswith("message:")]
