@@ -169,19 +169,22 @@ def _bad_inputs(tmp_path, edited_solo_urdf):
     cases.append(([traj], "give the symmetry spec with --spec SPEC.yaml, or the robot with --robot ROBOT"))
     cases.append(([traj, "--spec", SOLO, "-o", tmp_path / "out.csv"], "use -o OUT.npz"))
     cases.append(([traj, "--spec", SOLO, "--plot", tmp_path / "out.jpg"], "use a .png or .svg file name"))
+    cases.append(([traj, "--spec", SOLO, "--trajectory-plot", tmp_path / "out.pdf"], "use a .png or .svg file name"))
+    cases.append(([traj, "--spec", SOLO, "--t0", "5"],
+                  "the window from 5 s to the end holds no sample of solo12's recording, which spans 0 s to 0.995 s"))
     return cases
 
 
 CASES = ("dims", "nan", "keys", "named key", "pickle", "other robot", "edited urdf", "no spec", "-o suffix",
-         "--plot suffix")
+         "--plot suffix", "--trajectory-plot suffix", "empty window")
 
 
 @pytest.mark.parametrize("case", slow_after(range(len(CASES)), fast=3), ids=CASES)
 def test_bad_input_is_one_line_exit_2_and_no_output(tmp_path, edited_solo_urdf, case):
     args, words = _bad_inputs(tmp_path, edited_solo_urdf)[case]
     before = sorted(p.name for p in tmp_path.iterdir())
-    outputs = [] if any(a in ("-o", "--plot") for a in args) else \
-        ["-o", tmp_path / "out.npz", "--plot", tmp_path / "out.png"]
+    outputs = [] if any(a in ("-o", "--plot", "--trajectory-plot") for a in args) else \
+        ["-o", tmp_path / "out.npz", "--plot", tmp_path / "out.png", "--trajectory-plot", tmp_path / "q.png"]
     result = _run(*args, *outputs)
     assert result.exit_code == 2, result.output
     assert words in result.stderr, result.stderr

@@ -582,7 +582,7 @@ def test_energy_plot_is_labelled_with_the_modes(groups, tmp_path):
     q, v = _random_full(robot, 3000, np.random.default_rng(11))
     analysis = decompose_trajectory(group, robot, q, v, dt=0.01)
     figure = energy_figure(analysis)
-    rows, bars = figure.axes[:-1], figure.axes[-1]
+    rows, bars = figure.axes[:-2], figure.axes[-1]  # the energy rows, the share row, the bars
     assert len(rows) == len(analysis.subspaces) + 1  # one row per subspace, and the base
     titles = [ax.get_title(loc="left") for ax in rows]
     for k, description in enumerate(analysis.descriptions):

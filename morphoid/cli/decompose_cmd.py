@@ -55,10 +55,17 @@ def decompose(
     drop_nan: Annotated[bool, typer.Option("--drop-nan", help="Drop samples with NaN or inf instead of refusing the file.")] = False,
     qpos_order: Annotated[str, typer.Option("--qpos-order", metavar="ORDER", help="pinocchio, or mujoco for data recorded from MuJoCo (MJCF robots): base quaternion w x y z, free-joint qvel and qfrc linear part in the world frame; converted.")] = "pinocchio",
     joint_order: Annotated[str | None, typer.Option("--joint-order", metavar="NAMES", help="The joints of TRAJ's columns in order, comma-separated, mapped onto the robot's by name [default: TRAJ's joint_names array, else pinocchio order].")] = None,
+    t0: Annotated[float | None, typer.Option("--t0", metavar="SECONDS", help="Start of the time window analysed (table, JSON, -o and plots): TRAJ's time stamps t, else dt times the sample index; a sample index without either [default: the first sample].")] = None,
+    t1: Annotated[float | None, typer.Option("--t1", metavar="SECONDS", help="End of the time window, included [default: the last sample].")] = None,
+    trajectory_plot: Annotated[Path | None, typer.Option("--trajectory-plot", metavar="FILE", help="Draw each subspace's trajectory over time, T_k (q_js - q*) and T_k v_js, one row each (.png or .svg).")] = None,
+    smooth: Annotated[float | None, typer.Option("--smooth", metavar="SECONDS", min=0.0, help="Window of the --plot share row's moving average, in seconds (samples without time stamps); 0 draws the per-sample share [default: 1/200 of the window's span].")] = None,
+    mask: Annotated[float | None, typer.Option("--mask", metavar="FRACTION", min=0.0, show_default=False, help="--plot's share row leaves out instants whose subspace energy sum_k KE_k is below FRACTION of the recording's mean (over the whole recording, whatever the window) [default: 0.01].")] = None,
 ) -> None:
     """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
     from morphoid.harmonic.decompose import harmonic_analysis
-    from morphoid.harmonic.plot import check_plot_path, require_matplotlib, write_energy_plot
+    from morphoid.harmonic.plot import check_plot_path, require_matplotlib, write_energy_plot, write_trajectory_plot
+    from morphoid.harmonic.series import MASK_FRACTION
+    from morphoid.harmonic.window import time_window
     from morphoid.io.artifacts import npz_path_for
     from morphoid.io.atomic import check_not_input, check_output
     from morphoid.io.trajectory import TrajectoryKeys, read_trajectory
@@ -73,12 +80,15 @@ def decompose(
 
     if qpos_order not in QPOS_ORDERS:
         raise UsageError(f"--qpos-order {qpos_order}: expected one of {', '.join(QPOS_ORDERS)}")
-    if plot is not None:
-        check_plot_path(plot)
-        check_output(plot, "--plot")
-        require_matplotlib()
+    for path, option in ((plot, "--plot"), (trajectory_plot, "--trajectory-plot")):
+        if path is not None:
+            check_plot_path(path)
+            check_output(path, option)
+            require_matplotlib()
+    if t0 is not None and t1 is not None and t1 < t0:
+        raise UsageError(f"--t1 {t1:g} is before --t0 {t0:g}")
     inputs = {"trajectory": traj, "spec": spec, "spec's NPZ": spec and npz_path_for(spec), "description": robot}
-    for path, option in ((output, "-o"), (plot, "--plot")):
+    for path, option in ((output, "-o"), (plot, "--plot"), (trajectory_plot, "--trajectory-plot")):
         if path is not None:
             check_not_input(path, inputs, option)
     group, loaded, basis, descriptions, widened = _group_and_robot(
@@ -104,6 +114,7 @@ def decompose(
         import dataclasses
 
         analysis = dataclasses.replace(analysis, notes=(*analysis.notes, widened))
+    analysis = time_window(analysis, t0, t1)
     written = []
     if output is not None:
         from morphoid.io.arrays import save_arrays
@@ -111,8 +122,11 @@ def decompose(
         save_arrays(output, analysis.arrays())
         written.append(str(output))
     if plot is not None:
-        write_energy_plot(analysis, plot)
+        write_energy_plot(analysis, plot, smooth, MASK_FRACTION if mask is None else mask)
         written.append(str(plot))
+    if trajectory_plot is not None:
+        write_trajectory_plot(analysis, trajectory_plot)
+        written.append(str(trajectory_plot))
     summary = analysis.summary()
     if as_json:
         summary["trajectory"] = str(traj)

@@ -42,7 +42,7 @@ from morphoid.io.trajectory import (
     trajectory_from_arrays,
 )
 from morphoid.reps.fixed_point import joint_fixed_point
-from morphoid.robot.model import Robot
+from morphoid.robot.model import PRISMATIC, Robot
 
 DEFAULT_CHUNK = 8192  # samples per batch: its arrays stay in cache, and memory stays flat
 
@@ -55,7 +55,10 @@ class HarmonicAnalysis:
     ``q_iso`` [rad, m] about ``q_ref``, ``v_iso``, ``tau_iso`` [N m, N] (None without tau) and the
     joint momentum ``momentum_iso`` [kg m^2/s]. Energies [J]: ``kinetic_energy`` (N, K),
     ``kinetic_energy_base`` (N,) or None, ``kinetic_energy_cross`` and ``kinetic_energy_total``
-    (N,); powers [W]: ``power`` (N, K) and ``power_base`` or None.
+    (N,); powers [W]: ``power`` (N, K) and ``power_base`` or None. ``energy_scale`` [J], the
+    mean of ``sum_k kinetic_energy[:, k]`` over the whole recording, stays that of the recording in a
+    time window (:func:`~morphoid.harmonic.window.time_window`): plots mask instants below a
+    fraction of it.
     """
 
     robot: str
@@ -82,6 +85,10 @@ class HarmonicAnalysis:
     kinetic_energy_joints: np.ndarray | None = None  # (N,) 1/2 v_js^T M_js v_js (base at rest), with a base twist
     technical: tuple[str, ...] = ()  # the character-based descriptions (reps.modes), beside ``descriptions``
     readings: tuple = ()  # the WorldReading of each subspace (harmonic.readings), when computed
+    first_sample: int = 0  # index in the recording of sample 0 (harmonic.window)
+    energy_scale: float | None = None  # [J] the whole recording's mean of sum_k KE_k (see below)
+    window: tuple[float, float] | None = None  # times of the first and last sample kept (harmonic.window)
+    prismatic: tuple[str, ...] = ()  # the coordinates in metres (prismatic joints); the others are in radians
 
     @property
     def samples(self) -> int:
@@ -131,6 +138,9 @@ class HarmonicAnalysis:
             "total_kinetic_energy": total, "total_kinetic_energy_mean": mean(self.kinetic_energy_total),
             "subspaces": rows,
         }
+        if self.window is not None:
+            document["window"] = {"start": self.window[0], "stop": self.window[1], "first_sample": self.first_sample,
+                                  "unit": "s" if self.t is not None or self.dt is not None else "sample"}
         cross = float(self.integrate(self.kinetic_energy_cross))
         document["cross_terms"] = {"kinetic_energy": cross, "kinetic_energy_share": _share(cross, total)}
         if self.kinetic_energy_base is not None:
@@ -166,6 +176,8 @@ class HarmonicAnalysis:
         out.update({k: x for k, x in optional.items() if x is not None})
         if self.dt is not None:
             out["dt"] = np.array(self.dt)
+        if self.first_sample:  # a time window's offset in the recording
+            out["first_sample"] = np.array(self.first_sample)
         return out
 
 
@@ -229,7 +241,8 @@ def harmonic_analysis(
     with _single_threaded_blas():
         analysis = _decompose(group, robot, trajectory, basis, tuple(r.summary for r in readings), q_ref, notes,
                               max(1, int(chunk)), JointSpaceInertia(robot, threads), progress)
-    return dataclasses.replace(analysis, technical=tuple(descriptions), readings=readings)
+    scale = float(np.mean(analysis.kinetic_energy.sum(axis=1))) if analysis.samples else 0.0
+    return dataclasses.replace(analysis, technical=tuple(descriptions), readings=readings, energy_scale=scale)
 
 
 def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref, notes, chunk, inertia,
@@ -300,7 +313,7 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
         q_iso=q_iso, v_iso=v_iso, tau_iso=tau_iso, momentum_iso=p_iso, kinetic_energy=ke,
         kinetic_energy_base=ke_base, kinetic_energy_cross=ke_cross, kinetic_energy_total=ke_total,
         power=power, power_base=power_base, dropped=trajectory.dropped, notes=tuple(notes),
-        kinetic_energy_joints=ke_joints,
+        kinetic_energy_joints=ke_joints, prismatic=tuple(j.name for j in robot.joints if j.type == PRISMATIC),
     )
 
 
