@@ -30,23 +30,26 @@ COMMAND = "morphoid show robot_specs/solo12.symmetry.yaml -o docs/solo12_symmetr
 
 
 def readme_picture():
-    """The Picture the README shows: every element of Solo12's group at a seeded random q."""
+    """The Picture the README shows: every element of Solo12's group at a seeded random q, its meshes drawn."""
     from morphoid.io.spec import matching_robot
     from morphoid.show import scene as show
+    from morphoid.show.meshes import drawable_geometry
     from morphoid.symmetry.group import SymmetryGroup
 
     group = SymmetryGroup.load(SPEC)
     robot = matching_robot(group)
     q = show.configuration(robot, "random", seed=0)
-    return show.symmetry_picture(group, robot, q, caption="q random (seed 0)")
+    geometry, _ = drawable_geometry(robot)
+    meshes = show.picture_meshes(robot, geometry) if geometry is not None else None
+    return show.symmetry_picture(group, robot, q, caption="q random (seed 0)", meshes=meshes)
 
 
 def geometry_digest(picture) -> str:
-    """sha256 of every panel's titles and drawn points, rounded to 1e-6 m."""
+    """sha256 of every panel's titles and drawn points (sticks and mesh vertices), rounded to 1e-6 m."""
     h = hashlib.sha256(picture.title.encode())
     for panel in picture.panels:
         h.update(f"{panel.title}\n{panel.subtitle}\n".encode())
-        points = np.vstack([panel.figure.points(), panel.environment.points()])
+        points = np.vstack([panel.points(), panel.environment.points()])
         h.update(np.round(points, 6).astype("<f8").tobytes() + b"\0")
     return h.hexdigest()
 

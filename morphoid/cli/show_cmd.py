@@ -1,5 +1,8 @@
 """``morphoid show SPEC``: draw a spec's symmetries (or its normal modes) to a PNG or SVG file.
 
+The robot's shapes are drawn where they can be read (decimated meshes and primitives,
+:mod:`morphoid.show.meshes`), stick figures otherwise, with a note saying why.
+
 The image is written atomically, so a failed run leaves no file behind.
 """
 
@@ -36,6 +39,7 @@ def show(
     package_dir: PackageDirs = [],  # noqa: B006
     fixed_base: FixedBase = False,
     seed: Annotated[int, typer.Option("--seed", metavar="N", help="Seed of --q random.")] = 0,
+    sticks: Annotated[bool, typer.Option("--sticks", help="Draw stick figures even where the robot's meshes can be read (they are drawn by default, decimated).")] = False,
 ) -> None:
     """Draw the robot in the configuration g.q for every symmetry g, or its normal modes."""
     from morphoid.io.atomic import check_not_input, check_output
@@ -57,17 +61,28 @@ def show(
     check_output(out, "-o")
     check_not_input(out, {"spec": spec, "description": robot}, "-o")
     loaded = matching_robot(group, robot, xacro_args=xacro_args(xacro_arg), package_dirs=package_dir)
+    meshes, note = None, ""
+    if not sticks:
+        from morphoid.show.meshes import drawable_geometry
+
+        geometry, note = drawable_geometry(loaded, xacro_args=xacro_args(xacro_arg), package_dirs=package_dir)
+        meshes = pictures.picture_meshes(loaded, geometry) if geometry is not None else None
     if modes:
-        picture = pictures.mode_picture(group, loaded)
+        picture = pictures.mode_picture(group, loaded, meshes=meshes)
     else:
         q_arg = q if q is not None else "random"
         configuration = pictures.configuration(loaded, q_arg, seed=seed)
         caption = f"q {q_arg}" + (f" (seed {seed})" if q_arg == "random" else "")
-        picture = pictures.symmetry_picture(group, loaded, configuration, names, caption=caption)
+        picture = pictures.symmetry_picture(group, loaded, configuration, names, caption=caption, meshes=meshes)
     pictures.render(picture, out)
     width, height = picture.pixels
     what = "isotypic subspaces" if modes else "elements"
     console().print(f"wrote {out} ({len(picture.panels)} {what}, {width}x{height} px)")
+    if meshes is not None:
+        console().print(f"drew the {meshes.kind} shapes of {len(meshes.links)} links "
+                        f"({meshes.faces} of their {meshes.faces_read} triangles per panel)", highlight=False)
+    if note:
+        console().print(f"note: {note}", highlight=False)
 
 
 def register(app: typer.Typer) -> None:

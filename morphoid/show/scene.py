@@ -11,6 +11,10 @@ A mode picture draws one panel per isotypic subspace X_k of TqQ_js: the robot at
 ``q0 (+) a u_k`` (pinocchio's integrate), ``u_k`` the sum of the rows of T_k scaled to a largest
 entry of 1, over a grey ghost of the neutral pose q0.
 
+Where the robot's shapes are at hand (:mod:`morphoid.show.meshes`), each panel draws them
+instead of the sticks: every link's surface, decimated once in its own frame and placed at the
+panel's configuration, coloured by its limb and shaded by a fixed light.
+
 Geometry is returned as frozen dataclasses (metres, world frame); :func:`draw` and
 :func:`render` turn a :class:`Picture` into a matplotlib figure and a PNG or SVG file.
 """
@@ -28,10 +32,12 @@ import numpy as np
 import pinocchio as pin
 
 from morphoid.errors import ConfigurationError, DataError, MissingPlotDependency, UsageError
+from morphoid.geometry.shapes import RobotGeometry
 from morphoid.io.atomic import atomic_write
 from morphoid.robot.kinematics import length_scale
 from morphoid.robot.model import CONTINUOUS, PRISMATIC, Robot
 from morphoid.robot.sampling import NearNeutral, random_configurations
+from morphoid.show.meshes import LinkMesh, RobotMeshes, placed_meshes, robot_meshes
 from morphoid.symmetry.action import act_q
 from morphoid.symmetry.branches import branch_types, subtree
 from morphoid.symmetry.element_selection import select_elements
@@ -114,6 +120,11 @@ class Panel:
     environment: Environment
     marker: SymmetryMarker | None
     ghost: StickFigure | None = None
+    meshes: tuple[LinkMesh, ...] = ()  # the links' surfaces at q (drawn instead of the sticks)
+
+    def points(self) -> np.ndarray:
+        """Every drawn point of the robot (sticks, and meshes when drawn), (N, 3)."""
+        return np.vstack([self.figure.points(), *(m.vertices for m in self.meshes)])
 
 
 @dataclass(frozen=True)
@@ -127,6 +138,7 @@ class Picture:
     upper: np.ndarray  # (3,) [m]
     columns: int
     dpi: int = DPI
+    meshes: RobotMeshes | None = None  # the shapes drawn, None for stick figures
 
     @property
     def rows(self) -> int:
@@ -319,9 +331,9 @@ def _base_outline(origin: np.ndarray, anchors: np.ndarray) -> np.ndarray:
     return np.array(segments, dtype=float).reshape(-1, 2, 3)
 
 
-def environment(figure: StickFigure, length: float) -> Environment:
-    """The ground patch just below ``figure`` and a gravity arrow beside it (unmapped)."""
-    low = figure.points()[:, 2].min() - 0.03 * length
+def environment(figure: StickFigure, length: float, lowest: float | None = None) -> Environment:
+    """The ground patch just below ``figure`` (or ``lowest`` [m]) and a gravity arrow beside it (unmapped)."""
+    low = min(figure.points()[:, 2].min(), np.inf if lowest is None else lowest) - 0.03 * length
     cx, cy = figure.base_origin[:2]
     h = GROUND_HALF * length
     ground = np.array([[cx - h, cy - h, low], [cx + h, cy - h, low],
@@ -367,27 +379,50 @@ def _null_vector(M: np.ndarray) -> np.ndarray:
 
 
 # ----------------------------------------------------------------------------- pictures
-def symmetry_picture(group, robot: Robot, q: np.ndarray, elements=None, caption: str = "") -> Picture:
+def symmetry_picture(group, robot: Robot, q: np.ndarray, elements=None, caption: str = "",
+                     meshes: RobotMeshes | None = None) -> Picture:
     """One panel per element chosen by ``elements`` (all by default), in the group's order.
 
     ``elements`` is read by :func:`~morphoid.symmetry.element_selection.select_elements` (names, ``all``,
-    ``gravity``); the identity is always drawn, first.
+    ``gravity``); the identity is always drawn, first. With ``meshes``
+    (:func:`morphoid.show.meshes.robot_meshes`) each panel draws the links' surfaces at g.q.
     """
     length = group.robot.length_scale
     chosen = [group.elements[k] for k in sorted(select_elements(group, elements))]
-    base_env = environment(stick_figure(robot, q), length)
+    base_env = environment(stick_figure(robot, q), length, _lowest(robot, meshes, q))
     panels = []
     for element in chosen:
         R = np.asarray(element.R, dtype=float)
         gq = act_q(robot, R, element.action, q)
         panels.append(Panel(element.name, element.words, R, gq, stick_figure(robot, gq),
-                            map_environment(base_env, R), symmetry_marker(R, length)))
+                            map_environment(base_env, R), symmetry_marker(R, length),
+                            meshes=placed_meshes(robot, meshes, gq) if meshes is not None else ()))
     title = f"{group.robot.name}: {group.title}" + (f"; panels show g.q, {caption}" if caption else "")
-    return _picture(title, panels, robot, length)
+    return _picture(title, panels, robot, length, meshes)
 
 
-def mode_picture(group, robot: Robot, amplitude: float = MODE_AMPLITUDE) -> Picture:
-    """One panel per isotypic subspace of TqQ_js: the robot at q0 displaced along it."""
+def _lowest(robot: Robot, meshes: RobotMeshes | None, q: np.ndarray) -> float | None:
+    """The lowest point of the drawn surfaces at q [m] (the ground goes below it), or None."""
+    placed = placed_meshes(robot, meshes, q) if meshes is not None else ()
+    return min((float(m.vertices[:, 2].min()) for m in placed if len(m.vertices)), default=None)
+
+
+def picture_meshes(robot: Robot, geometry: RobotGeometry) -> RobotMeshes:
+    """The shapes of ``geometry`` decimated for a picture, each link in its limb's colour."""
+    return robot_meshes(robot, geometry, link_colours(robot))
+
+
+def link_colours(robot: Robot) -> dict[str, int]:
+    """Each link's legend index: the limb its joint belongs to (-1 for the base's links)."""
+    out = dict.fromkeys(robot.base_links, -1)
+    for colour, (_, _, members) in enumerate(_limb_layout(robot)):
+        for i in members:
+            out.update(dict.fromkeys(robot.joints[i].links, colour))
+    return out
+
+
+def mode_picture(group, robot: Robot, amplitude: float = MODE_AMPLITUDE, meshes: RobotMeshes | None = None) -> Picture:
+    """One panel per isotypic subspace of TqQ_js: the robot at q0 displaced along it (its surfaces with ``meshes``)."""
     from morphoid.reps.modes import describe_modes
 
     if robot.n_js == 0:
@@ -410,20 +445,24 @@ def mode_picture(group, robot: Robot, amplitude: float = MODE_AMPLITUDE) -> Pict
         shown.append((title, textwrap.fill(modes[k].summary, 48, max_lines=2, placeholder=" ..."), q))
     figures = [stick_figure(robot, q) for _, _, q in shown]
     lowest = min(figures + [ghost], key=lambda f: f.points()[:, 2].min())
-    env = environment(lowest, length)
+    surfaces = [_lowest(robot, meshes, q) for _, _, q in shown]
+    env = environment(lowest, length, min((x for x in surfaces if x is not None), default=None))
     eye = np.eye(3)
-    panels = [Panel(t, s, eye, q, f, env, None, ghost) for (t, s, q), f in zip(shown, figures)]
+    panels = [Panel(t, s, eye, q, f, env, None, ghost,
+                    meshes=placed_meshes(robot, meshes, q) if meshes is not None else ())
+              for (t, s, q), f in zip(shown, figures)]
     title = f"{group.robot.name}: isotypic subspaces of TqQ_js under {group.title}"
-    return _picture(title, panels, robot, length)
+    return _picture(title, panels, robot, length, meshes)
 
 
-def _picture(title: str, panels: list[Panel], robot: Robot, length: float) -> Picture:
+def _picture(title: str, panels: list[Panel], robot: Robot, length: float,
+             meshes: RobotMeshes | None = None) -> Picture:
     """Shared camera: the box holding every panel's robot and environment, with a margin."""
-    points = np.vstack([p.figure.points() for p in panels] + [p.environment.points() for p in panels])
+    points = np.vstack([p.points() for p in panels] + [p.environment.points() for p in panels])
     margin = 0.05 * length
     legend = tuple(name for name, _, _ in _limb_layout(robot))
     return Picture(title, tuple(panels), legend, points.min(axis=0) - margin,
-                   points.max(axis=0) + margin, min(MAX_COLUMNS, len(panels)))
+                   points.max(axis=0) + margin, min(MAX_COLUMNS, len(panels)), meshes=meshes)
 
 
 # ----------------------------------------------------------------------------- rendering
@@ -431,7 +470,9 @@ def draw(picture: Picture):
     """The matplotlib Figure of ``picture`` (Agg canvas; no pyplot, no display).
 
     Robot and environment artists are Line3D with gids ``robot/...`` and ``env/...`` whose
-    ``get_data_3d()`` are the panel's points (segments separated by NaN).
+    ``get_data_3d()`` are the panel's points (segments separated by NaN). A panel with meshes
+    draws them as one Poly3DCollection, gid ``robot/meshes``, one polygon per triangle of its
+    links in order (so matplotlib sorts them by depth together), instead of the robot's sticks.
     """
     try:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -484,8 +525,34 @@ def draw(picture: Picture):
                    ms=11, ls="none", zorder=6)
         if panel.ghost is not None:
             _figure(ax, panel.ghost, "ghost", lambda k: "#b8b8b8", zorder=3, lw=1.4)
-        _figure(ax, panel.figure, "robot", colour, zorder=4, lw=2.2)
+        if panel.meshes:
+            ax.add_collection3d(_surfaces(panel.meshes, colour))
+        else:
+            _figure(ax, panel.figure, "robot", colour, zorder=4, lw=2.2)
     return fig
+
+
+BASE_COLOUR = "#8a8a8a"
+_LIGHT = np.array([math.cos(math.radians(ELEVATION)) * math.cos(math.radians(AZIMUTH)),
+                   math.cos(math.radians(ELEVATION)) * math.sin(math.radians(AZIMUTH)),
+                   math.sin(math.radians(ELEVATION)) + 1.0])  # from the camera, raised
+_LIGHT = _LIGHT / np.linalg.norm(_LIGHT)
+
+
+def _surfaces(meshes: tuple[LinkMesh, ...], colour):
+    """One Poly3DCollection of every link's triangles, each shaded by |n . light| (CAD normals are unreliable)."""
+    from matplotlib.colors import to_rgb
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    triangles = np.concatenate([m.vertices[m.faces] for m in meshes])
+    base = np.concatenate([np.tile(to_rgb(BASE_COLOUR if m.colour < 0 else colour(m.colour)), (len(m.faces), 1))
+                           for m in meshes])
+    normal = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
+    normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-300)
+    shade = 0.45 + 0.55 * np.abs(normal @ _LIGHT)
+    faces = np.column_stack([np.clip(base * shade[:, None], 0.0, 1.0), np.ones(len(base))])
+    return Poly3DCollection(triangles, facecolors=faces, edgecolors="none", linewidths=0.0, zorder=4,
+                            gid="robot/meshes")
 
 
 def _figure(ax, figure: StickFigure, prefix: str, colour, zorder: int, lw: float) -> None:
