@@ -69,6 +69,12 @@ CASES = {
                         'joint "j" (line 2): range="0 nan" is not finite'),
     "bad replicate count": (_file('<replicate count="many"><geom size="0.1"/></replicate>'),
                             '<replicate> (line 3): count="many" is not a whole number'),
+    "nan connect anchor": (_file().replace("</mujoco>", '<equality>\n<connect body1="leg" body2="base" '
+                                           'anchor="nan 0 0"/></equality></mujoco>'),
+                           '<connect> (line 5): anchor="nan 0 0" is not finite'),
+    "short weld relpose": (_file().replace("</mujoco>", '<equality>\n<weld body1="leg" relpose="0 0 1"/>'
+                                           "</equality></mujoco>"),
+                           '<weld> (line 5): relpose="0 0 1" is not 7 numbers'),
     "nan frame": (_file('<frame pos="0 nan 0"><geom size="0.1"/></frame>'),
                   '<frame> (line 3) in body "leg": pos="0 nan 0" is not finite'),
 }

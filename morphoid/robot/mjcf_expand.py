@@ -72,10 +72,13 @@ _NUMERIC: dict[str, dict[str, int | tuple[int, int]]] = {
     "geom": {**_POSE, "size": (1, 3), "fromto": 6, "mass": 1, "density": 1},
     "site": {**_POSE, "size": (1, 3), "fromto": 6},
     "replicate": {"offset": 3, "euler": 3},
+    "connect": {"anchor": 3},  # in <equality>
+    "weld": {"anchor": 3, "relpose": 7, "torquescale": 1},
 }
+_EQUALITY = ("connect", "weld")
 _NONNEGATIVE = {"mass", "density", "size"}
 _BOUNDS = {"pos": (MAX_LENGTH, "m"), "fromto": (MAX_LENGTH, "m"), "size": (MAX_LENGTH, "m"),
-           "offset": (MAX_LENGTH, "m"), "euler": (MAX_LENGTH, "of the compiler's angle unit"),
+           "offset": (MAX_LENGTH, "m"), "anchor": (MAX_LENGTH, "m"), "euler": (MAX_LENGTH, "of the compiler's angle unit"),
            "axisangle": (MAX_LENGTH, ""), "range": (MAX_LENGTH, ""), "ref": (MAX_LENGTH, ""),
            "mass": (MAX_INERTIAL, "kg"), "density": (MAX_INERTIAL, "kg/m^3"),
            "diaginertia": (MAX_INERTIAL, "kg m^2"), "fullinertia": (MAX_INERTIAL, "kg m^2")}
@@ -218,7 +221,10 @@ def check_numbers(root, resolve: Resolve, compiler: dict[str, str]) -> list[tupl
     """Every malformed, non-finite, out-of-range or degenerate number of the body tree."""
     problems: list[tuple[str, str]] = []
     for world in root.iter("worldbody"):
-        for el in world.iter(*_NUMERIC):
+        for el in world.iter(*(t for t in _NUMERIC if t not in _EQUALITY)):
+            _check_element(el, resolve(el), problems)
+    for equality in root.iter("equality"):
+        for el in equality.iter(*_EQUALITY):
             _check_element(el, resolve(el), problems)
     # <tendon> and <default> hold <joint> elements too: only the body tree's are joints
     for el in (j for world in root.iter("worldbody") for j in world.iter("joint")):
