@@ -447,6 +447,12 @@ def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
     for _ in range(2):
         with pytest.raises(ValueError, match=r"missing: \['RF_HAA'"):
             module.compute_symmetric_states(Env(), obs=x)
+    # An env collected after its check leaves its id to the next object: a new env at that id is
+    # checked anew (the entry of a dead env at the same id does not pass it).
+    half = Env()
+    module._CHECKED[id(half)] = (FlatEnv(), *module._CHECKED[next(iter(module._CHECKED))][1:])
+    with pytest.raises(ValueError, match=r"missing: \['RF_HAA'"):
+        module.compute_symmetric_states(half, obs=x)
 
 
 def test_the_simulators_joint_and_term_order_is_followed_at_the_first_call(tmp_path):

@@ -286,7 +286,9 @@ def _runs(columns):
 
 _LAYOUT_GROUPS = {name: _GroupMap(name, table) for name, table in _MAPS.items()}
 _LAYOUT_ACTIONS = None if _ACTIONS is None else _GroupMap("actions", _ACTIONS)
-_CHECKED = {}  # id(env) -> (groups, actions), the maps in that simulator's order
+# id(env) -> (env, groups, actions), the maps in that simulator's order. The env itself is kept:
+# an id is reused once its object is collected, and a new env must be checked anew.
+_CHECKED = {}
 _UNMIRRORED = set()
 
 
@@ -322,7 +324,7 @@ def _env_groups(env):
 
 
 def _group_for(obs_type, width, env=None):
-    groups = _CHECKED[id(env)][0] if env is not None else _LAYOUT_GROUPS
+    groups = _CHECKED[id(env)][1] if env is not None else _LAYOUT_GROUPS
     if obs_type in groups:
         return groups[obs_type]
     # Isaac Lab's rule: without a critic group the critic observes the policy group.
@@ -352,7 +354,7 @@ def _check_env(env):
     The simulator may order the joints (and a group's terms) differently from the layout: the maps
     are then rewritten for its order. Joints or terms the layout does not have cannot be mirrored.
     """
-    if env is None or id(env) in _CHECKED:
+    if env is None or (id(env) in _CHECKED and _CHECKED[id(env)][0] is env):
         return
     base = getattr(env, "unwrapped", env)
     try:
@@ -387,7 +389,7 @@ def _check_env(env):
     actions = _LAYOUT_ACTIONS
     if actions is not None and joint_names is not None:
         actions = actions.reordered(_layout_columns(None, None, joint_names))
-    _CHECKED[id(env)] = (groups, actions)  # only once it passed: a failed check fails again on the next call
+    _CHECKED[id(env)] = (env, groups, actions)  # only once it passed: a failed check fails again on the next call
 
 
 def describe():
@@ -434,7 +436,7 @@ def compute_symmetric_states(env=None, obs=None, actions=None, obs_type="policy"
             obs_aug = _group_for(obs_type, obs.shape[-1], env)(obs)
     actions_aug = None
     if actions is not None:
-        action_map = _CHECKED[id(env)][1] if env is not None else _LAYOUT_ACTIONS
+        action_map = _CHECKED[id(env)][2] if env is not None else _LAYOUT_ACTIONS
         if action_map is None:
             raise ValueError("the layout this module was generated from has no actions; add actions: {rep: TqQ_js}")
         actions_aug = action_map(actions)
