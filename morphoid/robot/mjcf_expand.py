@@ -78,7 +78,8 @@ _NUMERIC: dict[str, dict[str, int | tuple[int, int]]] = {
 _EQUALITY = ("connect", "weld")
 _NONNEGATIVE = {"mass", "density", "size"}
 _BOUNDS = {"pos": (MAX_LENGTH, "m"), "fromto": (MAX_LENGTH, "m"), "size": (MAX_LENGTH, "m"),
-           "offset": (MAX_LENGTH, "m"), "anchor": (MAX_LENGTH, "m"), "euler": (MAX_LENGTH, "of the compiler's angle unit"),
+           "offset": (MAX_LENGTH, "m"), "anchor": (MAX_LENGTH, "m"),
+           "euler": (MAX_LENGTH, "of the compiler's angle unit"),
            "axisangle": (MAX_LENGTH, ""), "range": (MAX_LENGTH, ""), "ref": (MAX_LENGTH, ""),
            "mass": (MAX_INERTIAL, "kg"), "density": (MAX_INERTIAL, "kg/m^3"),
            "diaginertia": (MAX_INERTIAL, "kg m^2"), "fullinertia": (MAX_INERTIAL, "kg m^2")}
