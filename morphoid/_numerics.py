@@ -31,6 +31,10 @@ NOISE_RTOL = 1e-9
 # Significant digits of a computed measure written to a spec (principal moments, relative
 # differences): enough to see a 1e-4 relative edit; a BLAS kernel moves the 15th or 16th.
 SIGNIFICANT_DIGITS = 6
+# Significant digits of a sum or norm of the description's own numbers (the robot's mass, its
+# length scale L): every digit a URDF or MJCF writes (rarely more than 9) and none of the last
+# bits that the order of summation decides (2.50000279, not 2.5000027900000004).
+SUM_DIGITS = 12
 
 
 def wrap_angle(angle):

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:a1_description/urdf/a1.urdf
   sha256: 48ddf0c904a271358e6f0e6b74c25bf3c704575888182b24c367761c92f46d43
   base: floating
-  length_scale: 0.4020262450937702
-  mass: 13.741000000000001
+  length_scale: 0.402026245094
+  mass: 13.741
 joints:
 - {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
 - {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:alex_description/urdf/alex_nub_hands.urdf
   sha256: 32ed4eaa35fd6764e38a3a2a33b84ebeecd7f30fa410e5727d0b4ee78468f1b5
   base: fixed
-  length_scale: 0.7159317689193573
+  length_scale: 0.715931768919
   mass: 46.798
 joints:
 - {name: SpineYaw, type: revolute, nq: 1, nv: 1}

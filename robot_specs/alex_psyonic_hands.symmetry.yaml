@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:alex_description/urdf/alex_psyonic_hands.urdf
   sha256: 1fb8a4f8db2347af4f5260141bedfbfdd23309b7cbeed3e552f033553b69851b
   base: fixed
-  length_scale: 0.7159317689193573
-  mass: 47.71683788000001
+  length_scale: 0.715931768919
+  mass: 47.71683788
 joints:
 - {name: SpineYaw, type: revolute, nq: 1, nv: 1}
 - {name: SpineRoll, type: revolute, nq: 1, nv: 1}

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:alex_description/urdf/alex_sake_hands.urdf
   sha256: e1e16982e59730e993bd3c3b32cb49575e15025a3f0520d01947c7cfb17b4b5b
   base: fixed
-  length_scale: 0.7159317689193573
-  mass: 47.598000000000006
+  length_scale: 0.715931768919
+  mass: 47.598
 joints:
 - {name: SpineYaw, type: revolute, nq: 1, nv: 1}
 - {name: SpineRoll, type: revolute, nq: 1, nv: 1}
@@ -74,7 +74,7 @@ body_classes:
   mass: 0.909
   principal_moments: [0.000471331, 0.000493431, 0.000516439]
 - links: [LeftGripperYawLink, RightGripperYawLink]
-  mass: 0.5509999999999999
+  mass: 0.551
   principal_moments: [0.000335552, 0.00151472, 0.00170909]
 - links: [LeftSakeBaseFingerLink1, LeftSakeBaseFingerLink2, RightSakeBaseFingerLink1, RightSakeBaseFingerLink2]
   mass: 0.1

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:alexander_description/urdf/alexander_v1.lowerBodyOnly.urdf
   sha256: c4091adcece19c0772f575a5582ca5c4e1f6f78e4b9b90757063d74a7be2afe6
   base: floating
-  length_scale: 0.9424381775318339
-  mass: 49.08069742972
+  length_scale: 0.942438177532
+  mass: 49.0806974297
 joints:
 - {name: LEFT_HIP_X, type: revolute, nq: 1, nv: 1}
 - {name: LEFT_HIP_Z, type: revolute, nq: 1, nv: 1}

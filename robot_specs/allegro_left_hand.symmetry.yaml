@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:allegro_hand_description/urdf/allegro_left_hand.urdf
   sha256: 842d0cc817f7130522daddc8ca4ef50168dddc79eb848af657cdc160511089ee
   base: fixed
-  length_scale: 0.1620877408650382
-  mass: 0.9548999999999999
+  length_scale: 0.162087740865
+  mass: 0.9549
 joints:
 - {name: joint_0.0, type: revolute, nq: 1, nv: 1}
 - {name: joint_1.0, type: revolute, nq: 1, nv: 1}

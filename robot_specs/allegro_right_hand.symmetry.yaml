@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:allegro_hand_description/urdf/allegro_right_hand.urdf
   sha256: 79d43eb18475a2d6b1fa7cdf072f0f1077375519bab7c82ce88c4dce62d67d40
   base: fixed
-  length_scale: 0.1620877408650382
-  mass: 0.9548999999999999
+  length_scale: 0.162087740865
+  mass: 0.9549
 joints:
 - {name: joint_0.0, type: revolute, nq: 1, nv: 1}
 - {name: joint_1.0, type: revolute, nq: 1, nv: 1}

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:anymal_b_simple_description/robots/anymal.urdf
   sha256: 9f85de351af569eec3af82477535e0e4a483c9e03edd8095e342292f315316e2
   base: floating
-  length_scale: 0.5883689491780874
-  mass: 30.475397462000004
+  length_scale: 0.588368949178
+  mass: 30.475397462
 joints:
 - {name: LF_HAA, type: revolute, nq: 1, nv: 1}
 - {name: LF_HFE, type: revolute, nq: 1, nv: 1}
@@ -36,7 +36,7 @@ branches:
   instances: [LF_HAA, LH_HAA, RF_HAA, RH_HAA]
 body_classes:
 - links: [base]
-  mass: 16.843508758000002
+  mass: 16.843508758
   principal_moments: [0.218479, 0.624257, 0.640634]
 - links: [LF_HIP, LH_HIP, RF_HIP, RH_HIP]
   mass: 1.42462064
@@ -45,7 +45,7 @@ body_classes:
   mass: 1.634976467
   principal_moments: [0.00228302, 0.0120427, 0.0122697]
 - links: [LF_SHANK, LH_SHANK, RF_SHANK, RH_SHANK]
-  mass: 0.34837506900000004
+  mass: 0.348375069
   principal_moments: [0.000675026, 0.00723783, 0.00777339]
 group:
   label: C2xC2

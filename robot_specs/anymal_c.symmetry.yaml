@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:anymal_c_simple_description/urdf/anymal.urdf
   sha256: c45196fd362d03ced73a38763d05bcf89da6347da1b38bc32bb8c2339f72da76
   base: floating
-  length_scale: 0.6302198258761029
+  length_scale: 0.630219825876
   mass: 52.13485
 joints:
 - {name: LF_HAA, type: revolute, nq: 1, nv: 1}
@@ -40,16 +40,16 @@ branches:
   instances: [LF_HAA, LH_HAA, RF_HAA, RH_HAA]
 body_classes:
 - links: [base]
-  mass: 26.37317000000001
+  mass: 26.37317
   principal_moments: [0.214513, 1.78522, 1.83585]
 - links: [LF_HIP, LH_HIP, RF_HIP, RH_HIP]
   mass: 2.781
   principal_moments: [0.00329081, 0.00491868, 0.00585729]
 - links: [LF_THIGH, LH_THIGH, RF_THIGH, RH_THIGH]
-  mass: 3.0709999999999997
+  mass: 3.071
   principal_moments: [0.00418465, 0.0298943, 0.03025]
 - links: [LF_SHANK, LH_SHANK, RF_SHANK, RH_SHANK]
-  mass: 0.5884199999999999
+  mass: 0.58842
   principal_moments: [0.00111927, 0.00923838, 0.0101637]
 group:
   label: C2xC2

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:anymal_b_simple_description/robots/anymal-kinova.urdf
   sha256: 470cd048934c8789d786e1d44ce4d84a35c1a7ec886816fd0b81305d808feb56
   base: floating
-  length_scale: 0.5883689491780874
+  length_scale: 0.588368949178
   mass: 35.693337462
 joints:
 - {name: LF_HAA, type: revolute, nq: 1, nv: 1}
@@ -54,7 +54,7 @@ body_classes:
   mass: 1.634976467
   principal_moments: [0.00228302, 0.0120427, 0.0122697]
 - links: [LF_SHANK, LH_SHANK, RF_SHANK, RH_SHANK]
-  mass: 0.34837506900000004
+  mass: 0.348375069
   principal_moments: [0.000675026, 0.00723783, 0.00777339]
 - links: [j2s6s200_link_1]
   mass: 0.7477
@@ -129,11 +129,11 @@ group:
       perm: [6, 7, 8, 9, 10, 11, 0, 1, 2, 3, 4, 5, 12, 13, 14, 15, 16, 17]
       sign: [-1, 1, 1, -1, 1, 1, -1, 1, 1, -1, 1, 1, -1, -1, -1, -1, -1, -1]
       offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 6.283185307179586, 6.283185307179586,
-        0.0, 6.283185307179586, -3.141592653589586]
+        0.0, 6.283185307179586, 3.141592653589793]
     status: approximate
     preserves_gravity: true
     feasible_limits: true
-    limit_mismatch: 5.570992621007869e-13
+    limit_mismatch: 0.0
     limit_violations: []
     residuals:
       mass_matrix_js: 2.27e-09
@@ -223,4 +223,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: anymal_kinova.symmetry.npz, sha256: 8923e1cad153da08bdaf93720625cc5a39aec7bb7ca47e03ca409a728486fc81}
+  representations: {file: anymal_kinova.symmetry.npz, sha256: c73fcddafd8f02c9e962795341643049309a4537048d6d9605f3f0be8e27e488}

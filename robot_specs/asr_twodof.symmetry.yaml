@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:asr_twodof_description/urdf/TwoDofs.urdf
   sha256: 316bee90aac526afdf82639d72e7841e333bb01bd8fc6d77baa1a98779742e3f
   base: fixed
-  length_scale: 0.2827083302628347
+  length_scale: 0.282708330263
   mass: 2.1
 joints:
 - {name: J1, type: revolute, nq: 1, nv: 1}
@@ -16,7 +16,9 @@ identification:
   kinematic_only: false
   ignore_limits: false
   keep_gravity: false
-  warnings: []
+  warnings: ['s_xz: the base''s joint frames fit the exact reflection through the xz-plane only to 1.6
+      mrad (angles written to a few digits, such as rpy="1.57"); morphoid uses the exact isometry, and
+      its residuals say how far the robot is from it']
 branches:
 - label: b1
   dof: 2
@@ -64,33 +66,42 @@ group:
       b1: [0]
   - name: s_xz
     description: reflection through the xz-plane
-    R: [[0.9999987317, 0.0015926529, 0.0], [0.0015926529, -0.9999987317, 0.0], [0.0, 0.0, 1.0]]
+    R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
     joint_space:
       perm: [0, 1]
       sign: [-1, -1]
-      offset: [0.0, 0.0]
-    status: exact
+      offset: [0.0, -0.0015926535897929917]
+    status: approximate
     preserves_gravity: true
     feasible_limits: true
-    limit_mismatch: 0.0
-    limit_violations: []
+    limit_mismatch: 0.000253607
+    limit_violations:
+    - {joint: J2, amount: 0.00159265}
     residuals:
-      mass_matrix_js: 0.0
+      mass_matrix_js: 0.00105
       momentum_linear: 0.0
       momentum_angular: 0.0
       composite_inertia: 0.0
       gravity_torque: 0.0
-      com: 0.0
-      parameters: 0.0
+      com: 0.000738
+      parameters: 0.00159
     diagnosis: []
     link_residuals:
       world: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Link1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-      Link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+      Link1: [0.0, 0.000680073, 5.4156e-07, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00159265, 0.0, 0.0,
+        0.0, 0.0]
+      Link2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.00159265, 0.0, 0.0, 0.0, 0.0]
     branch_permutations:
       b1: [0]
 ladder:
 - tol: 0.0
+  label: C1
+  order: 1
+  point_group: C1
+  elements: [e]
+  keeps_gravity: true
+  broken_by: ''
+- tol: 0.00105
   label: C2
   order: 2
   point_group: Cs
@@ -101,44 +112,10 @@ ladder:
   label: C2xC2
   order: 4
   point_group: C2v
-  elements: [e, r180_x, s_xz, s_xy]
+  elements: [e, s_xy, r180_x, s_xz]
   keeps_gravity: false
-  broken_by: Link1 CoM (r180_x)
+  broken_by: Link1 CoM (s_xy)
 rejected:
-- name: r180_x
-  description: rotation by 180 deg about x
-  R: [[0.9999987317, 0.0015926529, 0.0], [0.0015926529, -0.9999987317, 0.0], [0.0, 0.0, -1.0]]
-  stage: dynamics
-  reason: com residual 1.27 > tol 0.07
-  residuals:
-    mass_matrix_js: 0.0
-    momentum_linear: 0.0
-    momentum_angular: 0.0
-    composite_inertia: 0.0
-    gravity_torque: 0.0
-    com: 1.27
-    parameters: 1.81
-  diagnosis:
-  - source_link: Link1
-    image_link: Link1
-    quantity: CoM
-    source_value: '[0, 0.085, -0.18] m'
-    image_value: '[0, 0.085, 0.18] m'
-    relative: 1.8085
-    scaled: 1.2734
-    scale: L
-    test: com
-    contribution: 0.5
-  - source_link: Link2
-    image_link: Link2
-    quantity: CoM
-    source_value: '[0, 0.085, -0.18] m'
-    image_value: '[0, 0.085, 0.18] m'
-    relative: 1.8085
-    scaled: 1.2734
-    scale: L
-    test: com
-    contribution: 0.5
 - name: s_xy
   description: reflection through the xy-plane
   R: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]
@@ -173,5 +150,39 @@ rejected:
     scale: L
     test: com
     contribution: 0.5
+- name: r180_x
+  description: rotation by 180 deg about x
+  R: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]
+  stage: dynamics
+  reason: com residual 1.27 > tol 0.07
+  residuals:
+    mass_matrix_js: 0.00105
+    momentum_linear: 0.0
+    momentum_angular: 0.0
+    composite_inertia: 0.0
+    gravity_torque: 0.0
+    com: 1.27
+    parameters: 1.81
+  diagnosis:
+  - source_link: Link1
+    image_link: Link1
+    quantity: CoM
+    source_value: '[0.0001354, 0.085, -0.18] m'
+    image_value: '[0, 0.085, 0.18] m'
+    relative: 1.8085
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
+  - source_link: Link2
+    image_link: Link2
+    quantity: CoM
+    source_value: '[0, 0.085, -0.18] m'
+    image_value: '[0, 0.085, 0.18] m'
+    relative: 1.8085
+    scaled: 1.2734
+    scale: L
+    test: com
+    contribution: 0.5
 artifacts:
-  representations: {file: asr_twodof.symmetry.npz, sha256: 8375d36cfc2f8e50284dba004e962b1e01d88c7f4db59a562d4fd6ee55ffe035}
+  representations: {file: asr_twodof.symmetry.npz, sha256: 7ba9d73a6684ea5650d8a296670d1dda5e517c5c11d1e6243e38b4ed09b531f4}

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:b1_description/urdf/b1.urdf
   sha256: 7bb88a0762cb8215dabd2fb67705bc52fc790f1745b1cc661d5cca20ba6b3738
   base: floating
-  length_scale: 0.6906128684773898
-  mass: 55.689001000000005
+  length_scale: 0.690612868477
+  mass: 55.689001
 joints:
 - {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
 - {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}
@@ -36,7 +36,7 @@ branches:
   instances: [FL_hip_joint, FR_hip_joint, RL_hip_joint, RR_hip_joint]
 body_classes:
 - links: [base]
-  mass: 25.79700100000001
+  mass: 25.797001
   principal_moments: [0.187708, 0.787701, 0.820613]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 2.366

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:b1_description/urdf/b1-z1.urdf
   sha256: 5e0f040a977cea41e83102a1144faf060ae9b112052529bba191d16d2db7c5c6
   base: floating
-  length_scale: 0.6906128684773898
-  mass: 60.90997083000001
+  length_scale: 0.690612868477
+  mass: 60.90997083
 joints:
 - {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
 - {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}
@@ -46,7 +46,7 @@ branches:
   instances: [joint1]
 body_classes:
 - links: [base]
-  mass: 26.26947581000001
+  mass: 26.26947581
   principal_moments: [0.192107, 0.846924, 0.875946]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 2.366

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:baxter_description/urdf/baxter.urdf
   sha256: 90f0d999242caadb1499dfb5f1f1b1525927a825cefe23f00f450860957ddc73
   base: fixed
-  length_scale: 1.3931864562085163
-  mass: 137.33261044000002
+  length_scale: 1.39318645621
+  mass: 137.33261044
 joints:
 - {name: head_pan, type: revolute, nq: 1, nv: 1}
 - {name: left_s0, type: revolute, nq: 1, nv: 1}
@@ -47,7 +47,7 @@ branches:
   instances: [left_s0, right_s0]
 body_classes:
 - links: [base]
-  mass: 96.20113244000001
+  mass: 96.20113244
   principal_moments: [5.4728, 7.20434, 7.7498]
 - links: [head]
   mass: 0.988238
@@ -56,13 +56,13 @@ body_classes:
   mass: 5.70044
   principal_moments: [0.0331351, 0.0377511, 0.0498344]
 - links: [left_lower_shoulder, right_lower_shoulder]
-  mass: 3.2270800000000004
+  mass: 3.22708
   principal_moments: [0.0112938, 0.0212329, 0.0278993]
 - links: [left_upper_elbow, right_upper_elbow]
   mass: 4.31272
   principal_moments: [0.011409, 0.0273625, 0.0287695]
 - links: [left_lower_elbow, right_lower_elbow]
-  mass: 2.0721600000000002
+  mass: 2.07216
   principal_moments: [0.00685707, 0.00950034, 0.01321]
 - links: [left_upper_forearm, right_upper_forearm]
   mass: 2.24675
@@ -71,7 +71,7 @@ body_classes:
   mass: 1.60979
   principal_moments: [0.00379383, 0.00552689, 0.00708828]
 - links: [left_wrist, right_wrist]
-  mass: 0.8426799999999999
+  mass: 0.84268
   principal_moments: [0.000560131, 0.00285006, 0.00291837]
 - links: [l_gripper_l_finger, l_gripper_r_finger, r_gripper_l_finger, r_gripper_r_finger]
   mass: 0.03
@@ -152,7 +152,7 @@ group:
     status: approximate
     preserves_gravity: true
     feasible_limits: true
-    limit_mismatch: 8.010350650921106e-10
+    limit_mismatch: 0.0
     limit_violations: []
     residuals:
       mass_matrix_js: 0.0418

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:bolt_description/robots/bolt.urdf
   sha256: 81138e8bcd5b39c59c5d18861ad6d9dff87f194cade4a33ce82f7268f9b8f4a8
   base: floating
-  length_scale: 0.3755351335940025
+  length_scale: 0.375535133594
   mass: 1.25387789
 joints:
 - {name: FL_HAA, type: revolute, nq: 1, nv: 1}

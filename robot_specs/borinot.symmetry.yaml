@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:borinot_description/urdf/borinot_flying_arm_2.urdf
   sha256: 76aaa60d8a0981346249df3bb0a5dec5ee6b99d7c294440333ab32a69383e650
   base: floating
-  length_scale: 0.3415941109797297
-  mass: 2.9105384499999998
+  length_scale: 0.34159411098
+  mass: 2.91053845
 joints:
 - {name: flying_arm_2__j_bl_link1, type: revolute, nq: 1, nv: 1}
 - {name: flying_arm_2__j_link1_link2, type: revolute, nq: 1, nv: 1}

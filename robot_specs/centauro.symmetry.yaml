@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:centauro_description/urdf/centauro.urdf
   sha256: f16aed127c510580f546ad254fefb2c36c83b12c86403738bb8cdc8d835ec421
   base: floating
-  length_scale: 0.9624852011857176
+  length_scale: 0.962485201186
   mass: 117.11808198
 joints:
 - {name: hip_yaw_1, type: revolute, nq: 1, nv: 1}
@@ -84,7 +84,7 @@ body_classes:
   mass: 1.8569388
   principal_moments: [0.00863736, 0.00863736, 0.0163766]
 - links: [torso_2]
-  mass: 12.892517860000002
+  mass: 12.89251786
   principal_moments: [0.0272949, 0.0480334, 0.0642204]
 - links: [arm1_1, arm2_1]
   mass: 1.9628675
@@ -102,7 +102,7 @@ body_classes:
   mass: 1.4908547
   principal_moments: [0.00272262, 0.00776657, 0.00856963]
 - links: [arm1_6, arm2_6]
-  mass: 2.3963612000000003
+  mass: 2.3963612
   principal_moments: [0.00420367, 0.00747232, 0.00772103]
 - links: [d435_head_motor]
   mass: 0.90278686

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:double_pendulum_description/urdf/double_pendulum.urdf
   sha256: da35e78442a786afa652d01768226cb8224b6ff324e694c56a5e752bc40946be
   base: fixed
-  length_scale: 0.23710557195530013
-  mass: 0.7010000000000001
+  length_scale: 0.237105571955
+  mass: 0.701
 joints:
 - {name: joint1, type: revolute, nq: 1, nv: 1}
 - {name: joint2, type: revolute, nq: 1, nv: 1}

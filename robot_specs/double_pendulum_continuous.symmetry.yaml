@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:double_pendulum_description/urdf/double_pendulum_continuous.urdf
   sha256: ebdef1b5d1182149f7740ad7d513cc6d1b5efb55b00e6ff355ae37ee2e19c316
   base: fixed
-  length_scale: 0.23710557195530013
-  mass: 0.7010000000000001
+  length_scale: 0.237105571955
+  mass: 0.701
 joints:
 - {name: joint1, type: continuous, nq: 2, nv: 1}
 - {name: joint2, type: continuous, nq: 2, nv: 1}

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:double_pendulum_description/urdf/double_pendulum_simple.urdf
   sha256: 0abde3dc5cd1100df4ff49e3a71d4e8e6fa8a5f118df809f3d0324df769d2fa6
   base: fixed
-  length_scale: 0.20348525745124635
-  mass: 0.6000000000000001
+  length_scale: 0.203485257451
+  mass: 0.6
 joints:
 - {name: joint1, type: revolute, nq: 1, nv: 1}
 - {name: joint2, type: revolute, nq: 1, nv: 1}

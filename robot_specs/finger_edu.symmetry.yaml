@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:finger_edu_description/robots/finger_edu.urdf
   sha256: b8fc8e7d59db30b765db6cf0723e6b056ce348e4b8acce8dac1de0113c8f6378
   base: fixed
-  length_scale: 0.34514091325138496
-  mass: 2.3377800000000004
+  length_scale: 0.345140913251
+  mass: 2.33778
 joints:
 - {name: finger_base_to_upper_joint, type: revolute, nq: 1, nv: 1}
 - {name: finger_upper_to_middle_joint, type: revolute, nq: 1, nv: 1}

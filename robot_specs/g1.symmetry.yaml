@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:g1_description/urdf/g1_29dof_rev_1_0.urdf
   sha256: 0e00fa4c4bc89b3ead3fcbd6d51964d3f03b834dc7fec9d5b9eab17dcafb8173
   base: floating
-  length_scale: 0.7827653966696454
-  mass: 33.34114202000001
+  length_scale: 0.78276539667
+  mass: 33.34114202
 joints:
 - {name: left_hip_pitch_joint, type: revolute, nq: 1, nv: 1}
 - {name: left_hip_roll_joint, type: revolute, nq: 1, nv: 1}
@@ -80,7 +80,7 @@ body_classes:
   mass: 0.086
   principal_moments: [6.339e-06, 7.079e-06, 8.245e-06]
 - links: [torso_link]
-  mass: 7.817000000000001
+  mass: 7.817
   principal_moments: [0.0273733, 0.109773, 0.121795]
 - links: [left_shoulder_pitch_link, right_shoulder_pitch_link]
   mass: 0.718

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:g1_description/urdf/g1_29dof_with_hand_rev_1_0.urdf
   sha256: d808f4791eee679840d30ab87ee5b599df73d869591a9f96e5768a7905acf985
   base: floating
-  length_scale: 0.7827653966696454
+  length_scale: 0.78276539667
   mass: 34.394234
 joints:
 - {name: left_hip_pitch_joint, type: revolute, nq: 1, nv: 1}
@@ -94,7 +94,7 @@ body_classes:
   mass: 0.086
   principal_moments: [6.339e-06, 7.079e-06, 8.245e-06]
 - links: [torso_link]
-  mass: 7.817000000000001
+  mass: 7.817
   principal_moments: [0.0273733, 0.109773, 0.121795]
 - links: [left_shoulder_pitch_link, right_shoulder_pitch_link]
   mass: 0.718

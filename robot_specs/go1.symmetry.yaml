@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:go1_description/urdf/go1.urdf
   sha256: 38454eb65ead5affc0ad3c838f1537da9b42919c518633cb8c375483cdbe87cc
   base: floating
-  length_scale: 0.42702897150092983
-  mass: 13.100528999999998
+  length_scale: 0.427028971501
+  mass: 13.100529
 joints:
 - {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
 - {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}
@@ -36,13 +36,13 @@ branches:
   instances: [FL_hip_joint, FR_hip_joint, RL_hip_joint, RR_hip_joint]
 body_classes:
 - links: [base]
-  mass: 5.561080999999999
+  mass: 5.561081
   principal_moments: [0.0181511, 0.0680052, 0.0774351]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
-  mass: 0.6799999999999999
+  mass: 0.68
   principal_moments: [0.000398719, 0.000468438, 0.000734064]
 - links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
-  mass: 1.0090000000000001
+  mass: 1.009
   principal_moments: [0.000709268, 0.00460903, 0.00478717]
 - links: [FL_calf, FR_calf, RL_calf, RR_calf]
   mass: 0.195862

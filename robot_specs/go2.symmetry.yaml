@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:go2_description/urdf/go2.urdf
   sha256: 3fb769f452410513a29f1d3bc9751e96def8771fa40a268f5b646c537e0b25f0
   base: floating
-  length_scale: 0.42461446366317235
-  mass: 16.085000000000004
+  length_scale: 0.424614463663
+  mass: 16.085
 joints:
 - {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
 - {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}
@@ -33,13 +33,13 @@ branches:
   instances: [FL_hip_joint, FR_hip_joint, RL_hip_joint, RR_hip_joint]
 body_classes:
 - links: [base]
-  mass: 7.277000000000002
+  mass: 7.277
   principal_moments: [0.0256883, 0.102954, 0.112672]
 - links: [FL_hip, FR_hip, RL_hip, RR_hip]
   mass: 0.767
   principal_moments: [0.000539972, 0.000658288, 0.000998153]
 - links: [FL_thigh, FR_thigh, RL_thigh, RR_thigh]
-  mass: 1.2409999999999999
+  mass: 1.241
   principal_moments: [0.00094178, 0.00600351, 0.00615153]
 - links: [FL_calf, FR_calf, RL_calf, RR_calf]
   mass: 0.194

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:hextilt_description/urdf/hextilt_flying_arm_5.urdf
   sha256: 3297d3f0de3a6f4fb49a3698fe591e74a0579bb1569325058906a971d7fa6ba4
   base: floating
-  length_scale: 0.3186403173991245
-  mass: 1.6864130000000002
+  length_scale: 0.318640317399
+  mass: 1.686413
 joints:
 - {name: flying_arm_5__j_base_link_link_1, type: revolute, nq: 1, nv: 1}
 - {name: flying_arm_5__j_link_1_link_2, type: revolute, nq: 1, nv: 1}
@@ -26,7 +26,7 @@ branches:
   instances: [flying_arm_5__j_base_link_link_1]
 body_classes:
 - links: [hextilt__base_link]
-  mass: 1.2991300000000001
+  mass: 1.29913
   principal_moments: [0.0020009, 0.0020139, 0.0030321]
 - links: [flying_arm_5__link_1]
   mass: 0.12284

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:human_description/robots/human.urdf
   sha256: dd07967adaa5d4b4aee3e1537ccedca80cff996a2cda04090e0d88ca7c792c90
   base: floating
-  length_scale: 1.0138471285159316
+  length_scale: 1.01384712852
   mass: 74.712
 joints:
 - {name: left_hip_Z, type: revolute, nq: 1, nv: 1}

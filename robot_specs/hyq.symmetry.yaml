@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:hyq_description/robots/hyq_no_sensors.urdf
   sha256: 0846e80a596e0569f9b480f41cba97db299d6efcdd9406786df24dcf853fc5d5
   base: floating
-  length_scale: 0.7005941904768913
-  mass: 86.77400500000002
+  length_scale: 0.700594190477
+  mass: 86.774005
 joints:
 - {name: lf_haa_joint, type: revolute, nq: 1, nv: 1}
 - {name: lf_hfe_joint, type: revolute, nq: 1, nv: 1}

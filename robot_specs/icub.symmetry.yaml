@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:icub_description/robots/icub.urdf
   sha256: 621ab7fabcaf7f2669ff4ab760f25a5794c60a51b9472a496f17c802f503640d
   base: floating
-  length_scale: 0.583946652751895
+  length_scale: 0.583946652752
   mass: 28.346871
 joints:
 - {name: l_hip_pitch, type: revolute, nq: 1, nv: 1}
@@ -98,7 +98,7 @@ body_classes:
   mass: 0.1
   principal_moments: [0.00052876, 0.00180504, 0.002031]
 - links: [chest]
-  mass: 4.909999999999999
+  mass: 4.91
   principal_moments: [0.0141212, 0.076091, 0.0817598]
 - links: [l_shoulder_1]
   mass: 0.189

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:icub_description/robots/icub_reduced.urdf
   sha256: 8f9b21a2128ec0259e56c11f4f1e629f7707bf229ecbad9aeb9d05144b1864b4
   base: floating
-  length_scale: 0.583946652751895
+  length_scale: 0.583946652752
   mass: 28.346871
 joints:
 - {name: l_hip_pitch, type: revolute, nq: 1, nv: 1}
@@ -95,7 +95,7 @@ body_classes:
   mass: 0.1
   principal_moments: [0.00052876, 0.00180504, 0.002031]
 - links: [chest]
-  mass: 6.446869999999999
+  mass: 6.44687
   principal_moments: [0.0721331, 0.083665, 0.136043]
 - links: [l_shoulder_1]
   mass: 0.189

@@ -6,7 +6,7 @@ robot:
   sha256: 23342acdb60426593db78f09948f8cfd864ba4af5137639dc8ecbb18179e94fe
   base: floating
   length_scale: 0.001
-  mass: 1.5349999999999995
+  mass: 1.535
 joints: []
 identification:
   tol: 0.07
@@ -18,7 +18,7 @@ identification:
 branches: []
 body_classes:
 - links: [iris__base_link]
-  mass: 1.5349999999999995
+  mass: 1.535
   principal_moments: [0.0300333, 0.0305759, 0.057553]
 group:
   label: C2xC2

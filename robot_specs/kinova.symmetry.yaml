@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:kinova_description/robots/kinova.urdf
   sha256: a9a0a8a1a21b82419b15293fca47b8a35c57e7200eaf1e39dadb6bfd7e44eabb
   base: fixed
-  length_scale: 0.2755046460588278
+  length_scale: 0.275504646059
   mass: 4.83784
 joints:
 - {name: j2s6s200_joint_1, type: continuous, nq: 2, nv: 1}
@@ -119,11 +119,11 @@ group:
     joint_space:
       perm: [0, 1, 2, 3, 4, 5]
       sign: [-1, -1, -1, -1, -1, -1]
-      offset: [0.0, 6.283185307179586, 6.283185307179586, 0.0, 6.283185307179586, 3.14159265359]
+      offset: [0.0, 6.283185307179586, 6.283185307179586, 0.0, 6.283185307179586, 3.141592653589793]
     status: exact
     preserves_gravity: true
     feasible_limits: true
-    limit_mismatch: 5.570992621007869e-13
+    limit_mismatch: 0.0
     limit_violations: []
     residuals:
       mass_matrix_js: 0.0
@@ -150,11 +150,11 @@ group:
     joint_space:
       perm: [0, 1, 2, 3, 4, 5]
       sign: [-1, -1, -1, -1, -1, -1]
-      offset: [3.141592653589793, 6.283185307179586, 6.283185307179586, 0.0, 6.283185307179586, 3.14159265359]
+      offset: [3.141592653589793, 6.283185307179586, 6.283185307179586, 0.0, 6.283185307179586, 3.141592653589793]
     status: exact
     preserves_gravity: true
     feasible_limits: true
-    limit_mismatch: 5.570992621007869e-13
+    limit_mismatch: 0.0
     limit_violations: []
     residuals:
       mass_matrix_js: 0.0

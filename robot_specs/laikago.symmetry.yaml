@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:laikago_description/urdf/laikago.urdf
   sha256: e3744eecf629d996ed5bab109f84f7ceee7df59fb89b711716e99598eb7d6bca
   base: floating
-  length_scale: 0.47261290926725413
-  mass: 25.432999999999996
+  length_scale: 0.472612909267
+  mass: 25.433
 joints:
 - {name: FL_hip_joint, type: revolute, nq: 1, nv: 1}
 - {name: FL_thigh_joint, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:panda_description/urdf/panda.urdf
   sha256: 63792d2679f22c4e41cda2c4d9d903644e628970ad0656b9eec8485113941555
   base: fixed
-  length_scale: 1.0367415299871032
+  length_scale: 1.03674152999
   mass: 17.451901
 joints:
 - {name: panda_joint1, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:panda_description/urdf/panda_collision.urdf
   sha256: 582aea6f0dda13e6dca083a9f6776efc31c4782ecadbc92c1c5a586647368808
   base: fixed
-  length_scale: 1.0367415299871032
+  length_scale: 1.03674152999
   mass: 17.451901
 joints:
 - {name: panda_joint1, type: revolute, nq: 1, nv: 1}

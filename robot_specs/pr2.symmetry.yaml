@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:pr2_description/urdf/pr2.urdf
   sha256: 904acbb0483704077304d03fdab6130e54b95cd44aedbb00085090a59795d110
   base: floating
-  length_scale: 1.2480895800482432
+  length_scale: 1.24808958005
   mass: 257.164323
 joints:
 - {name: torso_lift_joint, type: prismatic, nq: 1, nv: 1}
@@ -73,7 +73,7 @@ body_classes:
   mass: 1.611118
   principal_moments: [0.00477857, 0.00523378, 0.00865153]
 - links: [head_tilt_link]
-  mass: 2.169726999999999
+  mass: 2.169727
   principal_moments: [0.0410329, 0.0422997, 0.0538109]
 - links: [l_shoulder_pan_link, r_shoulder_pan_link]
   mass: 25.799322
@@ -106,7 +106,7 @@ body_classes:
   mass: 0.17389
   principal_moments: [7.66847e-05, 0.00018134, 0.000198903]
 - links: [laser_tilt_mount_link]
-  mass: 0.051000000000000004
+  mass: 0.051
   principal_moments: [1.54118e-05, 0.0002, 0.000204412]
 group:
   label: C1

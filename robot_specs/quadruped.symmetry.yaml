@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:quadruped_description/urdf/quadruped.urdf
   sha256: faaf73930eae025ab54dd5185196f57a9c3ff7ff72dc67f4d27565dab2778fa3
   base: floating
-  length_scale: 0.34507594024640537
-  mass: 2.7720000000000002
+  length_scale: 0.345075940246
+  mass: 2.772
 joints:
 - {name: BL_HFE, type: revolute, nq: 1, nv: 1}
 - {name: BL_KFE, type: revolute, nq: 1, nv: 1}

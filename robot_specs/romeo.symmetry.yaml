@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:romeo_description/urdf/romeo.urdf
   sha256: e73a3bf1fd209be00d918a25d2385eaba1823e0b41dbb8768db9497c3d576fbf
   base: floating
-  length_scale: 0.8634709047790783
+  length_scale: 0.863470904779
   mass: 40.52937
 joints:
 - {name: LHipYaw, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:simple_humanoid_description/urdf/simple_humanoid.urdf
   sha256: 45ea718c44a2f543a44fa6e9305551bfd9a3cc25442d2d93a6af7688724abda1
   base: floating
-  length_scale: 0.9027525962299969
+  length_scale: 0.90275259623
   mass: 130.8
 joints:
 - {name: LLEG_HIP_R, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:simple_humanoid_description/urdf/simple_humanoid_classical.urdf
   sha256: 44b58d575fecbdfe5ee1d1dc041b0bc24e1a75dc2a14244cc4ea11f07798cf48
   base: floating
-  length_scale: 0.9027525962299969
+  length_scale: 0.90275259623
   mass: 130.8
 joints:
 - {name: LLEG_HIP_Y, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:so_arm_description/urdf/so100.urdf
   sha256: aac37d11b14194d72bf5cc8d0880377f3b37ea52fe896f29d8640c7aa9ece3a5
   base: fixed
-  length_scale: 0.2452355766222394
+  length_scale: 0.245235576622
   mass: 1.6089654
 joints:
 - {name: shoulder_pan, type: revolute, nq: 1, nv: 1}

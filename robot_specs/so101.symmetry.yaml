@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:so_arm_description/urdf/so101.urdf
   sha256: 80dc2c1029838e94687580eab3c1308ce11a0af67fa383362d44564071bf8c34
   base: fixed
-  length_scale: 0.4291368425577216
-  mass: 0.6320060009999999
+  length_scale: 0.429136842558
+  mass: 0.632006001
 joints:
 - {name: shoulder_pan, type: revolute, nq: 1, nv: 1}
 - {name: shoulder_lift, type: revolute, nq: 1, nv: 1}

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:solo_description/robots/solo12.urdf
   sha256: d200b04281c30544bb38fec2cc42c9284d45ff960c1380120b373abc5345aaa5
   base: floating
-  length_scale: 0.35806201271156723
-  mass: 2.5000027900000004
+  length_scale: 0.358062012712
+  mass: 2.50000279
 joints:
 - {name: FL_HAA, type: revolute, nq: 1, nv: 1}
 - {name: FL_HFE, type: revolute, nq: 1, nv: 1}

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:solo_description/robots/solo.urdf
   sha256: 20d0ea671e0f49a9a1ea6ca171e44823201d0b1f8b50703ba3d3c5d9cadb4a98
   base: floating
-  length_scale: 0.35687437573560693
-  mass: 2.1778489899999998
+  length_scale: 0.356874375736
+  mass: 2.17784899
 joints:
 - {name: FL_HFE, type: revolute, nq: 1, nv: 1}
 - {name: FL_KFE, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:talos_data/robots/talos_left_arm.urdf
   sha256: b9c94fbc1db2d56b65abf963f5a4919b89fd5a2923e73c87e10f0dc98dfbc20d
   base: fixed
-  length_scale: 0.6474049233092068
+  length_scale: 0.647404923309
   mass: 9.458441
 joints:
 - {name: arm_left_2_joint, type: revolute, nq: 1, nv: 1}
@@ -49,7 +49,7 @@ body_classes:
   mass: 0.30931
   principal_moments: [0.000107, 0.000141, 0.000154]
 - links: [arm_left_7_link]
-  mass: 1.5236210000000001
+  mass: 1.523621
   principal_moments: [0.00204727, 0.00548791, 0.00601127]
 - links: [gripper_left_motor_double_link]
   mass: 0.16889

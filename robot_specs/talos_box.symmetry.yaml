@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:talos_data/robots/talos_reduced_box.urdf
   sha256: 9dd77380ea419ccf66811a2ea8aa4b70349a43aec8133b35acee3ee841cbff46
   base: floating
-  length_scale: 1.0412200141227699
-  mass: 90.27219200000002
+  length_scale: 1.04122001412
+  mass: 90.272192
 joints:
 - {name: leg_left_1_joint, type: revolute, nq: 1, nv: 1}
 - {name: leg_left_2_joint, type: revolute, nq: 1, nv: 1}
@@ -108,7 +108,7 @@ body_classes:
   mass: 0.30931
   principal_moments: [0.000107, 0.000141, 0.000154]
 - links: [arm_left_7_link, arm_right_7_link]
-  mass: 1.5236210000000001
+  mass: 1.523621
   principal_moments: [0.00204727, 0.00548791, 0.00601127]
 - links: [gripper_left_motor_double_link, gripper_right_motor_double_link]
   mass: 0.16889

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:talos_data/robots/talos_full_v2.urdf
   sha256: 324bbb822227358915ea22d469813834562eb7bd57dd556df90c4c9be5ea3361
   base: floating
-  length_scale: 1.0404337435363404
+  length_scale: 1.04043374354
   mass: 93.335724
 joints:
 - {name: leg_left_1_joint, type: revolute, nq: 1, nv: 1}
@@ -93,7 +93,7 @@ body_classes:
   mass: 1.29096
   principal_moments: [0.00352112, 0.010046, 0.0118206]
 - links: [leg_left_6_link, leg_right_6_link]
-  mass: 1.6077730000000001
+  mass: 1.607773
   principal_moments: [0.00378828, 0.00633561, 0.00755845]
 - links: [torso_1_link]
   mass: 2.294658

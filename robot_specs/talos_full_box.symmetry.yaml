@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:talos_data/robots/talos_full_v2_box.urdf
   sha256: 4f9aed8911d260ce58aef29a4cc5f71db3a83ad03ea80ea8e43f014f93122f98
   base: floating
-  length_scale: 1.0404337435363404
+  length_scale: 1.04043374354
   mass: 93.335724
 joints:
 - {name: leg_left_1_joint, type: revolute, nq: 1, nv: 1}
@@ -93,7 +93,7 @@ body_classes:
   mass: 1.29096
   principal_moments: [0.00352112, 0.010046, 0.0118206]
 - links: [leg_left_6_link, leg_right_6_link]
-  mass: 1.6077730000000001
+  mass: 1.607773
   principal_moments: [0.00378828, 0.00633561, 0.00755845]
 - links: [torso_1_link]
   mass: 2.294658

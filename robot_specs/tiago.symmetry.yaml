@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:tiago_description/robots/tiago.urdf
   sha256: 71f7582a95bc27425dee30aeda2f82bf5a93cb5caebc631c061a6f3d56388bfc
   base: fixed
-  length_scale: 1.2623615149483316
+  length_scale: 1.26236151495
   mass: 65.894067
 joints:
 - {name: torso_lift_joint, type: prismatic, nq: 1, nv: 1}
@@ -75,7 +75,7 @@ branches:
   instances: [wheel_left_joint, wheel_right_joint]
 body_classes:
 - links: [base_footprint]
-  mass: 43.10948200000001
+  mass: 43.109482
   principal_moments: [0.671083, 2.04172, 2.11298]
 - links: [torso_lift_link]
   mass: 6.93198

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:tiago_description/robots/tiago_dual.urdf
   sha256: 14a09a7a92a82d28b83c3e0599e274813621bf60b57f769b37e18c2ea3775fd9
   base: fixed
-  length_scale: 1.4089880984213918
-  mass: 98.04571880000002
+  length_scale: 1.40898809842
+  mass: 98.0457188
 joints:
 - {name: caster_back_left_1_joint, type: continuous, nq: 2, nv: 1}
 - {name: caster_back_left_2_joint, type: continuous, nq: 2, nv: 1}
@@ -131,7 +131,7 @@ branches:
   instances: [torso_lift_joint]
 body_classes:
 - links: [base_footprint]
-  mass: 42.55840200000001
+  mass: 42.558402
   principal_moments: [0.648977, 2.01773, 2.07845]
 - links: [caster_back_left_1_link, caster_back_right_1_link, caster_front_left_1_link, caster_front_right_1_link]
   mass: 0.05144761

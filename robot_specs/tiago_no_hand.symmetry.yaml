@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:tiago_description/robots/tiago_no_hand.urdf
   sha256: 059d8c091664ea57e7a927ed7c82b808e1cd95b8efcb223af2baf1ae3aaa1e77
   base: fixed
-  length_scale: 1.0629641953916658
-  mass: 64.96186700000001
+  length_scale: 1.06296419539
+  mass: 64.961867
 joints:
 - {name: torso_lift_joint, type: prismatic, nq: 1, nv: 1}
 - {name: arm_1_joint, type: revolute, nq: 1, nv: 1}
@@ -39,7 +39,7 @@ branches:
   instances: [wheel_left_joint, wheel_right_joint]
 body_classes:
 - links: [base_footprint]
-  mass: 43.10948200000001
+  mass: 43.109482
   principal_moments: [0.671083, 2.04172, 2.11298]
 - links: [torso_lift_link]
   mass: 6.93198
@@ -63,7 +63,7 @@ body_classes:
   mass: 0.28722
   principal_moments: [5.9e-05, 0.000106, 0.000126]
 - links: [arm_7_link]
-  mass: 0.35934999999999995
+  mass: 0.35935
   principal_moments: [4.00248e-06, 8.44964e-05, 8.44989e-05]
 - links: [head_1_link]
   mass: 0.6222

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:tiago_pro_description/robots/tiago_pro.urdf
   sha256: 69361d508b973ced8e74201564092d4b0adaa178b8e84b6e42b640fcea3ec0e3
   base: fixed
-  length_scale: 1.1243985763498732
-  mass: 61.445274602709546
+  length_scale: 1.12439857635
+  mass: 61.4452746027
 joints:
 - {name: wheel_front_left_joint, type: continuous, nq: 2, nv: 1}
 - {name: wheel_front_right_joint, type: continuous, nq: 2, nv: 1}
@@ -63,13 +63,13 @@ branches:
   instances: [torso_lift_joint]
 body_classes:
 - links: [base_footprint]
-  mass: 40.857732301866754
+  mass: 40.8577323019
   principal_moments: [0.392503, 0.733308, 0.907515]
 - links: [wheel_front_left_link, wheel_front_right_link, wheel_rear_left_link, wheel_rear_right_link]
   mass: 0.70767
   principal_moments: [0.00035492, 0.000355289, 0.000401311]
 - links: [torso_lift_link]
-  mass: 3.43808005760296
+  mass: 3.4380800576
   principal_moments: [0.0177848, 0.029863, 0.0301881]
 - links: [arm_left_1_link, arm_left_3_link, arm_right_1_link, arm_right_3_link]
   mass: 1.1325
@@ -78,17 +78,17 @@ body_classes:
   mass: 1.0436
   principal_moments: [0.000828169, 0.00151951, 0.00163669]
 - links: [arm_left_5_link, arm_right_5_link]
-  mass: 0.310763344920608
+  mass: 0.310763344921
   principal_moments: [0.000304017, 0.00140145, 0.00149799]
 - links: [arm_left_6_link, arm_right_6_link]
-  mass: 1.34587360139295
+  mass: 1.34587360139
   principal_moments: [0.000997639, 0.00118982, 0.00126618]
 - links: [arm_left_7_link, arm_right_7_link]
-  mass: 0.475823020899102
+  mass: 0.475823020899
   principal_moments: [0.000373431, 0.000503908, 0.000576301]
 - links: [gripper_left_outer_finger_left_link, gripper_left_outer_finger_right_link, gripper_right_outer_finger_left_link,
     gripper_right_outer_finger_right_link]
-  mass: 0.0159887772377711
+  mass: 0.0159887772378
   principal_moments: [4.38203e-07, 6.03691e-06, 6.14973e-06]
 - links: [gripper_left_inner_finger_left_link, gripper_left_inner_finger_right_link, gripper_right_inner_finger_left_link,
     gripper_right_inner_finger_right_link]
@@ -96,13 +96,13 @@ body_classes:
   principal_moments: [2.5471e-07, 4.8806e-06, 4.9573e-06]
 - links: [gripper_left_fingertip_left_link, gripper_left_fingertip_right_link, gripper_right_fingertip_left_link,
     gripper_right_fingertip_right_link]
-  mass: 0.0335029606041878
+  mass: 0.0335029606042
   principal_moments: [1.65117e-06, 2.84428e-06, 3.69751e-06]
 - links: [head_1_link]
   mass: 0.15566
   principal_moments: [0.000315288, 0.000350222, 0.00053891]
 - links: [head_2_link]
-  mass: 0.921359357446667
+  mass: 0.921359357447
   principal_moments: [0.002808, 0.00528551, 0.00673606]
 group:
   label: C1

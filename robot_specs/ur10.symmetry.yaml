@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:ur_description/urdf/ur10_robot.urdf
   sha256: 16e4d9c85f01d2533fa219d28e2e5a2ce93836be7afaf243b46be4ba76e0d4ea
   base: fixed
-  length_scale: 1.2023512097064137
-  mass: 32.699999999999996
+  length_scale: 1.20235120971
+  mass: 32.7
 joints:
 - {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}
 - {name: shoulder_lift_joint, type: revolute, nq: 1, nv: 1}

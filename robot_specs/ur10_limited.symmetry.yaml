@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:ur_description/urdf/ur10_joint_limited_robot.urdf
   sha256: 47efc7cc109c0d49d3d23d8845e602c3396bfe5e7f6f533909b29c318493dda1
   base: fixed
-  length_scale: 1.2023512097064137
-  mass: 32.699999999999996
+  length_scale: 1.20235120971
+  mass: 32.7
 joints:
 - {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}
 - {name: shoulder_lift_joint, type: revolute, nq: 1, nv: 1}

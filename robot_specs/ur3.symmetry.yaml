@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:ur_description/urdf/ur3_robot.urdf
   sha256: 679f2ee7e9b182e746a5a93b53a336ae8dffc63ec554c272b2c8ba3692d086eb
   base: fixed
-  length_scale: 0.49442263550598053
+  length_scale: 0.494422635506
   mass: 10.63
 joints:
 - {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:ur_description/urdf/ur3_gripper.urdf
   sha256: ed726f227992641e0f24b4991e0b4edece4b769880c965cf0e8ac19437c5b45c
   base: fixed
-  length_scale: 0.4944226357572465
+  length_scale: 0.494422635757
   mass: 10.63
 joints:
 - {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}

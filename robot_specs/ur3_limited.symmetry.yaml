@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:ur_description/urdf/ur3_joint_limited_robot.urdf
   sha256: 356dd55ebd3a83ed6bc7f55434acafa4876551eb66008adc1830aa7043beceda
   base: fixed
-  length_scale: 0.49442263550598053
+  length_scale: 0.494422635506
   mass: 10.63
 joints:
 - {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:ur_description/urdf/ur5_robot.urdf
   sha256: cede880fc2a987ef9dd23bbcda3e0ad1e7b1df8b58d638d100cfbff8ebc806cb
   base: fixed
-  length_scale: 0.8293133378173256
+  length_scale: 0.829313337817
   mass: 20.9939
 joints:
 - {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:ur_description/urdf/ur5_gripper.urdf
   sha256: 9b312a5e616ee115c975e6a86df70f97c6b3aa7446f551016c6093186c97bfd1
   base: fixed
-  length_scale: 0.8293133379745987
+  length_scale: 0.829313337975
   mass: 20.9939
 joints:
 - {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}

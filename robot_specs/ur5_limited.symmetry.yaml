@@ -5,7 +5,7 @@ robot:
   source: example-robot-data:ur_description/urdf/ur5_joint_limited_robot.urdf
   sha256: 8b8daa5ee444419b44da46bbb994a4e7d41b496d2caa5c4bf996d1cd5706ba64
   base: fixed
-  length_scale: 0.8293133378173256
+  length_scale: 0.829313337817
   mass: 20.9939
 joints:
 - {name: shoulder_pan_joint, type: revolute, nq: 1, nv: 1}

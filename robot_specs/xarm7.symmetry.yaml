@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:xarm_description/urdf/xarm7.urdf
   sha256: fa967d080d05b53e2171499fc0a77dc7d51bf5d2992c0334eb0e886faa5a04a1
   base: fixed
-  length_scale: 0.5624555537986486
-  mass: 11.317060000000001
+  length_scale: 0.562455553799
+  mass: 11.31706
 joints:
 - {name: joint1, type: revolute, nq: 1, nv: 1}
 - {name: joint2, type: revolute, nq: 1, nv: 1}

@@ -5,8 +5,8 @@ robot:
   source: example-robot-data:z1_description/urdf/z1.urdf
   sha256: 0bfc0429ed53210f3867be3d8b4402c3e13b69934392223782535c99d31a76b0
   base: fixed
-  length_scale: 0.3649825338286751
-  mass: 5.2209698300000005
+  length_scale: 0.364982533829
+  mass: 5.22096983
 joints:
 - {name: joint1, type: revolute, nq: 1, nv: 1}
 - {name: joint2, type: revolute, nq: 1, nv: 1}

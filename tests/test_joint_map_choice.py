@@ -296,3 +296,80 @@ def test_a_quadruped_with_legs_at_45_degrees_is_c4v_exact_in_any_body_frames(tmp
     for e in g.elements:
         assert e.status == "exact"
         assert_exact_symmetry(g, e.name, n_samples=2)
+
+
+# --- rounding in the description (issue 23 item 4) ---------------------------------------------
+
+
+def _urdf_inertial(m, diag, xyz=(0, 0, 0)) -> str:
+    ixx, iyy, izz = diag
+    return (f'<inertial><origin xyz="{xyz[0]} {xyz[1]} {xyz[2]}"/><mass value="{m}"/>'
+            f'<inertia ixx="{ixx}" iyy="{iyy}" izz="{izz}" ixy="0" ixz="0" iyz="0"/></inertial>')
+
+
+def _wheelbot(roll: str) -> str:
+    """Two wheels on one axle whose joint frames are turned by ``roll`` about x (axle = local z),
+    as ROS descriptions write them; a caster off the axle breaks every symmetry but s_xz."""
+    s = f'<robot name="wheelbot"><link name="base">{_urdf_inertial(4.0, (0.05, 0.07, 0.1), (0.05, 0, 0.05))}</link>'
+    for side, y in (("left", 0.18), ("right", -0.18)):
+        s += (f'<joint name="{side}_wheel_joint" type="continuous"><parent link="base"/>'
+              f'<child link="{side}_wheel"/><origin xyz="0 {y} 0" rpy="{roll} 0 0"/><axis xyz="0 0 1"/></joint>'
+              f'<link name="{side}_wheel">{_urdf_inertial(0.5, (0.002, 0.002, 0.003))}</link>')
+    s += ('<joint name="caster_joint" type="fixed"><parent link="base"/><child link="caster"/>'
+          f'<origin xyz="0.2 0 -0.05"/></joint><link name="caster">{_urdf_inertial(0.1, (1e-4, 1e-4, 1e-4))}</link>')
+    return s + "</robot>"
+
+
+def _arm(yaw: str) -> str:
+    """A fixed-base arm in the xz-plane whose first joint's frame is turned by ``yaw`` about z."""
+    limit = '<limit lower="-2" upper="2" effort="1" velocity="1"/>'
+    return ('<robot name="arm"><link name="world"/><joint name="fix" type="fixed"><parent link="world"/>'
+            f'<child link="base"/></joint><link name="base">{_urdf_inertial(3.0, (0.02, 0.02, 0.03), (0, 0, 0.05))}</link>'
+            '<joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>'
+            f'<origin xyz="0 0 0.1" rpy="0 0 {yaw}"/><axis xyz="0 0 1"/>{limit.replace("-2", "-3").replace("2", "3")}</joint>'
+            f'<link name="l1">{_urdf_inertial(1.0, (0.01, 0.01, 0.005), (0, 0, 0.1))}</link>'
+            '<joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0 0 0.2"/>'
+            f'<axis xyz="0 1 0"/>{limit}</joint><link name="l2">{_urdf_inertial(0.8, (0.001, 0.01, 0.01), (0.15, 0, 0))}</link>'
+            '<joint name="j3" type="revolute"><parent link="l2"/><child link="l3"/><origin xyz="0.3 0 0"/>'
+            f'<axis xyz="0 1 0"/>{limit}</joint><link name="l3">{_urdf_inertial(0.5, (5e-4, 5e-3, 5e-3), (0.1, 0, 0))}</link>'
+            "</robot>")
+
+
+def _action(element):
+    return list(element.action.perm), list(element.action.sign), [round(float(o), 9) for o in element.action.offset]
+
+
+@pytest.mark.parametrize("roll", ["-1.57", "-1.5708", "-1.571"])
+def test_a_wheel_rpy_written_to_a_few_digits_keeps_the_exact_mirror(tmp_path, roll):
+    # rpy="-1.57" is 0.8 mrad off -pi/2: before, the tool fitted a mirror tilted by 1.6 mrad that
+    # paired each wheel with itself and turned gravity. The exact twin is the oracle.
+    exact_path, rounded_path = tmp_path / "exact.urdf", tmp_path / "rounded.urdf"
+    exact_path.write_text(_wheelbot(repr(-np.pi / 2)))
+    rounded_path.write_text(_wheelbot(roll))
+    exact, rounded = identify(exact_path, samples=32), identify(rounded_path, samples=32)
+    assert exact.names == rounded.names == ["e", "s_xz"]
+    s = rounded.element("s_xz")
+    assert np.array_equal(s.R, np.diag([1.0, -1.0, 1.0]))  # snapped to the exact isometry
+    assert s.keeps_gravity and s.status == "approximate"
+    assert _action(s) == _action(exact.element("s_xz"))
+    assert list(s.action.perm) == [1, 0]  # the wheels swap
+    assert_exact_symmetry(exact, "s_xz")  # the map is the exact twin's exact symmetry (FK, CRBA)
+
+
+@pytest.mark.parametrize("yaw", ["3.14", "3.1416", "-3.1416"])
+def test_an_arm_base_rpy_written_to_a_few_digits_keeps_its_mirror_and_rotation(tmp_path, yaw):
+    # rpy="0 0 3.1416" on the first joint: the arm's plane mirror and its rotation about the first
+    # joint must survive the rounding, as in the exact twin.
+    exact_path, rounded_path = tmp_path / "exact.urdf", tmp_path / "rounded.urdf"
+    exact_path.write_text(_arm(repr(np.pi)))
+    rounded_path.write_text(_arm(yaw))
+    exact = identify(exact_path, samples=32)
+    rounded = identify(rounded_path, samples=32)
+    assert exact.names == rounded.names == ["e", "s_xz"]
+    assert np.array_equal(rounded.element("s_xz").R, np.diag([1.0, -1.0, 1.0]))
+    assert rounded.element("s_xz").status == "approximate"
+    perm, sign, _ = _action(rounded.element("s_xz"))
+    assert (perm, sign) == _action(exact.element("s_xz"))[:2]
+    assert exact.continuous is not None and rounded.continuous is not None
+    assert np.allclose(rounded.continuous.axis, exact.continuous.axis, atol=1e-12)
+    assert_exact_symmetry(exact, "s_xz")

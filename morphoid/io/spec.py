@@ -19,7 +19,7 @@ import jsonschema
 import numpy as np
 import yaml
 
-from morphoid._numerics import rotation_entry, significant, stored_measure, wrap_angle
+from morphoid._numerics import SIGNIFICANT_DIGITS, rotation_entry, significant, stored_measure, wrap_angle
 from morphoid._version import GENERATOR
 from morphoid.errors import SpecError
 from morphoid.io.artifacts import (
@@ -169,7 +169,7 @@ def to_document(group: SymmetryGroup) -> dict:
             "status": e.status,
             "preserves_gravity": bool(v.preserves_gravity),
             "feasible_limits": bool(v.feasible_limits),
-            "limit_mismatch": _float(min(v.limit_mismatch, 1e300)),
+            "limit_mismatch": stored_measure(v.limit_mismatch, SIGNIFICANT_DIGITS),
             "limit_violations": [{"joint": j, "amount": float(f"{a:.6g}")} for j, a in v.limit_violations],
             "residuals": _residuals(v.residuals),
             "diagnosis": [_discrepancy(d) for d in v.discrepancies],

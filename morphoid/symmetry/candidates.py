@@ -35,6 +35,12 @@ from morphoid.robot.model import BALL, Robot
 from morphoid.symmetry.branches import subtree, subtree_signatures
 
 PAIR_TOL = 0.05  # anchor matching tolerance, fraction of the robot's length scale L
+# [rad] Descriptions write angles to 3-5 significant digits: rpy="1.57" is 0.8 mrad off pi/2,
+# "3.14" 1.6 mrad off pi, "1.5708" 4e-6. An isometry fitted between two such frames is off the
+# exact one by up to twice the rounding; within SNAP_ANGLE it is that exact isometry (docs/tolerance.md).
+ROUNDING_ANGLE = 2e-3
+SNAP_ANGLE = 2 * ROUNDING_ANGLE
+NOTED_ROUNDING = 1e-4  # [rad] a fit this far off the exact isometry is worth a word: above CAD print noise
 INERTIA_TOL = 0.10  # relative Frobenius tolerance on the base inertia for membership in G_B
 _PARALLEL = 1e-3  # |sin| under which two directions count as parallel
 MAX_IDENTICAL_BRANCHES = 16  # copies of one branch type on the base (see _check_identical_branches)
@@ -58,6 +64,7 @@ class Candidate:
     com_error: float  # |R c - c| / L
     inertia_error: float  # ||R I R^T - I||_F / ||I||_F
     in_base_group: bool  # member of G_B: all three within tolerance
+    rounding: float = 0.0  # [rad] angle between R and the isometry the base's frames fit (snap)
 
 
 def base_features(robot: Robot, p0: Pose, L: float) -> list[Feature]:
@@ -213,7 +220,7 @@ def _polar(R: np.ndarray) -> np.ndarray:
     return u @ vt
 
 
-def snap(R: np.ndarray, atol: float = 1e-3) -> np.ndarray:
+def snap(R: np.ndarray, atol: float = 4e-3) -> np.ndarray:
     """Nearest orthogonal matrix, rounded to 0, ±1/2, ±sqrt(2)/2, ±sqrt(3)/2, ±1 when within atol.
 
     Anchors from CAD are noisy at the 1e-4 level; the symmetry they approximate is exact.
@@ -247,7 +254,8 @@ def base_candidates(robot: Robot, p0: Pose, L: float) -> list[Candidate]:
     elif not spans_plane:
         axis = directions[0]
         generating.append(Feature(_gauge_direction(robot, p0, axis, L), "gauge", True))
-    rotations = _dedupe([snap(R) for R in _generate(generating, PAIR_TOL * L)] + [np.eye(3)])
+    fits = _generate(generating, PAIR_TOL * L)
+    rotations = _dedupe([snap(R) for R in fits] + [np.eye(3)])
 
     inertia = p0.inertias[0]
     inertia_norm = max(np.linalg.norm(inertia), 1e-12)
@@ -259,9 +267,17 @@ def base_candidates(robot: Robot, p0: Pose, L: float) -> list[Candidate]:
         com_error = float(np.linalg.norm(R @ p0.coms[0] - p0.coms[0]) / L)
         inertia_error = float(np.linalg.norm(R @ inertia @ R.T - inertia) / inertia_norm)
         member = com_error <= PAIR_TOL and inertia_error <= INERTIA_TOL
-        out.append(Candidate(R, anchor_error, com_error, inertia_error, member))
+        out.append(Candidate(R, anchor_error, com_error, inertia_error, member, _rounding(R, fits)))
     out.sort(key=lambda c: (not np.allclose(c.R, np.eye(3)), rank_key(c.anchor_error), *_listing_key(robot, p0, c.R)))
     return out
+
+
+def _rounding(R: np.ndarray, fits: list[np.ndarray]) -> float:
+    """[rad] The angle between R and the nearest fit of the same handedness (0 if R is a fit)."""
+    angles = [float(np.arccos(np.clip((np.trace(F.T @ R) - 1) / 2, -1.0, 1.0)))
+              for F in (_polar(F) for F in fits) if np.linalg.det(F) * np.linalg.det(R) > 0]
+    close = [a for a in angles if a <= 2 * SNAP_ANGLE]
+    return min(close) if close else 0.0
 
 
 def _listing_key(robot: Robot, p0: Pose, R: np.ndarray) -> tuple[int, bool]:

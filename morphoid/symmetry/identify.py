@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from morphoid._numerics import denoise, significant
+from morphoid._numerics import SUM_DIGITS, denoise, significant
 from morphoid.algebra.finite_group import FiniteGroup, structure_label
 from morphoid.algebra.point_group import describe, schoenflies
 from morphoid.errors import MorphoidError
@@ -29,7 +29,7 @@ from morphoid.robot.kinematics import length_scale, pose
 from morphoid.robot.model import Robot
 from morphoid.symmetry.acceptance import ACCEPTANCE_TESTS, draw_samples
 from morphoid.symmetry.branches import BranchType, branch_permutation, branch_types
-from morphoid.symmetry.candidates import Candidate, base_candidates
+from morphoid.symmetry.candidates import NOTED_ROUNDING, Candidate, base_candidates
 from morphoid.symmetry.continuous import continuous_symmetry
 from morphoid.symmetry.elements import (
     EXACT_TOL,
@@ -89,7 +89,7 @@ def body_classes(robot: Robot, masses, inertias) -> tuple[BodyClass, ...]:
     largest = max((float(np.abs(m).max()) for m in moments), default=0.0)
     return tuple(
         BodyClass(
-            links=tuple(names[k] for k in members), mass=float(masses[members[0]]),
+            links=tuple(names[k] for k in members), mass=significant(masses[members[0]], SUM_DIGITS),
             principal_moments=tuple(significant(x) for x in denoise(moments[members[0]], largest)),
         )
         for members in classes
@@ -150,8 +150,10 @@ def find_symmetries(
     rejected: list[Rejection] = []
     loop_warnings: list[str] = []
     choices: dict[str, tuple[JointMapChoice, ...]] = {}
+    rounded: dict[str, float] = {}
     for cand in candidates:
         name, words, _ = describe(cand.R)
+        rounded[name] = cand.rounding
         derivation = derive_joint_map(robot, cand.R, p0, L)
         action, mismatch = derivation.action, derivation.mismatch
         if derivation.choices and not np.allclose(cand.R, np.eye(3)):  # the identity's are no news
@@ -196,6 +198,7 @@ def find_symmetries(
             stage, reason = "closure", "its products with the other elements are not symmetries"
         rejected.append(Rejection(element.name, element.words, element.R, stage, reason,
                                   dict(v.residuals), v.discrepancies))
+    notes = (*notes, *(_rounding_note(e, rounded[e.name]) for e in kept if rounded[e.name] > NOTED_ROUNDING))
     cayley = cayley_table(robot, kept)
     abstract = FiniteGroup(cayley=cayley, names=tuple(e.name for e in kept))
     abstract.check_axioms()
@@ -207,7 +210,8 @@ def find_symmetries(
         name=robot.name, source=robot.source, sha256=robot.sha256,
         base="floating" if robot.floating_base else "fixed",
         joints=robot.joint_infos,
-        length_scale=L, mass=float(p0.masses.sum()), format=robot.source_format,
+        length_scale=significant(L, SUM_DIGITS), mass=significant(p0.masses.sum(), SUM_DIGITS),
+        format=robot.source_format,
     )
     group = SymmetryGroup(
         robot=info, elements=tuple(kept), rejected=tuple(rejected), cayley=cayley,
@@ -237,6 +241,12 @@ def _mass_notes(robot: Robot, p0) -> tuple[str, ...]:
         return (f"{root} {what}, a placeholder of a robot bolted down: if it is, identify it with "
                 "fixed_base=True (its own mass then enters nothing)",)
     return ()
+
+
+def _rounding_note(element: SymmetryElement, angle: float) -> str:
+    return (f"{element.name}: the base's joint frames fit the exact {element.words} only to "
+            f"{angle * 1e3:.2g} mrad (angles written to a few digits, such as rpy=\"1.57\"); morphoid "
+            "uses the exact isometry, and its residuals say how far the robot is from it")
 
 
 def grouped_warnings(warnings: tuple[str, ...]) -> tuple[str, ...]:

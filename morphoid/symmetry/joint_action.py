@@ -42,12 +42,13 @@ from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.robot.kinematics import Pose, joint_anchors, pose, rotation_about
 from morphoid.robot.model import BALL, CONTINUOUS, PRISMATIC, Robot
 from morphoid.symmetry.branches import subtree, subtree_signatures
+from morphoid.symmetry.candidates import SNAP_ANGLE
 from morphoid.symmetry.group import JointAction
 from morphoid.symmetry.limits import fit_offset, range_leave
 
 AXIS_TOL = 0.05  # 1 - |cos| allowed between mapped and image joint axes when pairing
 PAIR_TOL = 0.05  # joint-line pairing tolerance, fraction of the robot's length scale
-SIBLING_TOL = 1e-3  # image joints whose anchors (/L) and axes agree this well are on one line
+SIBLING_TOL = SNAP_ANGLE  # image joints whose anchors (/L) and axes agree this well are on one line
 NOISE_ANGLE = 1e-2  # [rad] a fitted offset this close to a multiple of pi/2 may be CAD noise
 NOISE_DISPLACEMENT = 1e-3  # fraction of L, the same for prismatic offsets around 0
 NOISE_COST = 2e-3  # ... if the right angle matches the child body within this much worse
@@ -258,7 +259,10 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
         if prismatic:
             return [(_finish(zero, prismatic), True)]
         turned = frames + [_snap_angle(t + np.pi) for t in frames]
-        angles = list(dict.fromkeys(round(t, 12) for t in turned))
+        firsts: dict[float, float] = {}
+        for t in turned:  # equal angles once, each as first computed (a rounded key, not a rounded angle)
+            firsts.setdefault(round(t, 12), t)
+        angles = list(firsts.values())
         keys = _child_keys(R, p0, p_img, j, i, anchor, axis, L, angles)
         best_key = min(keys.values())
         in_class = [t for t in angles if t in frames or keys[t] == best_key]

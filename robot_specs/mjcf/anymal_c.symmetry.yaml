@@ -5,8 +5,8 @@ robot:
   source: mujoco_menagerie:anybotics_anymal_c/anymal_c.xml
   sha256: 5b7c72770d904ea0fa6fc0ca3a40d5d94dee13ecfc889381dfb0d0c5c82832d3
   base: floating
-  length_scale: 0.6302199408138156
-  mass: 44.96517999999999
+  length_scale: 0.630219940814
+  mass: 44.96518
   format: mjcf
 joints:
 - {name: LF_HAA, type: revolute, nq: 1, nv: 1}

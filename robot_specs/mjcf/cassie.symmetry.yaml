@@ -5,7 +5,7 @@ robot:
   source: mujoco_menagerie:agility_cassie/cassie.xml
   sha256: 4d0972b8cf498cb670774c15a475157689af173249f428f1ea5c55c29cd7b89e
   base: floating
-  length_scale: 1.1258010600229644
+  length_scale: 1.12580106002
   mass: 33.312
   format: mjcf
 joints:

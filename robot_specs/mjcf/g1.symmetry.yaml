@@ -5,8 +5,8 @@ robot:
   source: mujoco_menagerie:unitree_g1/g1.xml
   sha256: a5a93bad95569046a9409acf016e2ae7851a013607cdec8123564fb270dc8c1d
   base: floating
-  length_scale: 0.7827653965068178
-  mass: 33.341142000000005
+  length_scale: 0.782765396507
+  mass: 33.341142
   format: mjcf
 joints:
 - {name: left_hip_pitch_joint, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: mujoco_menagerie:unitree_go2/go2.xml
   sha256: fb884943f0c676ce41c5089658ebda3a9089d67382effee6ecea1b144734c3d8
   base: floating
-  length_scale: 0.4306710891224777
+  length_scale: 0.430671089122
   mass: 15.206408
   format: mjcf
 joints:

@@ -5,8 +5,8 @@ robot:
   source: mujoco_menagerie:unitree_h1/h1.xml
   sha256: 2a39649d2f9a9016d9bab321dd003979f5a1ca52f341490d35fbffd6d53d05a8
   base: floating
-  length_scale: 1.0446544301078708
-  mass: 51.437000000000005
+  length_scale: 1.04465443011
+  mass: 51.437
   format: mjcf
 joints:
 - {name: left_hip_yaw, type: revolute, nq: 1, nv: 1}

@@ -5,7 +5,7 @@ robot:
   source: mujoco_menagerie:franka_emika_panda/panda.xml
   sha256: 8f636d2bb204f8df4b39206025d3d796b01d30ca7e90d77b42d5a097ab9e53ba
   base: fixed
-  length_scale: 1.036741529987102
+  length_scale: 1.03674152999
   mass: 17.451901
   format: mjcf
 joints:
