@@ -1,29 +1,46 @@
-"""Wall time of `morphoid identify` as a whole process, against the issue's budgets.
+"""Wall time of `morphoid identify` as a whole process, as a ratio to the import floor (issue 26).
 
-    python benchmarks/bench_identify.py
+    python benchmarks/bench_identify.py            # 5 pairs per robot
+    python benchmarks/bench_identify.py --pairs 9 --stages
 
-Prints, from one run each: the process time for solo12 (budget 1.5 s) and talos_full (budget 3 s),
-their ratio to the budget, and what dominates (imports, loading, candidates + joint actions,
-verification, closure, writing) measured in-process.
+The floor is ``python -c 'import pinocchio, numpy, yaml, rich, typer'``: what any Python CLI on
+these libraries pays before doing anything. Each pair runs the floor then the command, back to
+back, so that a shared, loaded machine slows both alike; the median ratio of the pairs is compared
+with the target (solo12 2x, talos_full 3x). Bytecode is cached in a temporary folder (as for an
+installed package; this tree may run with PYTHONDONTWRITEBYTECODE) after one warm-up run of each.
+``--stages`` adds an in-process breakdown: imports, loading, candidates + joint actions,
+verification samples, the whole identification, writing.
 """
 
 from __future__ import annotations
 
+import argparse
+import os
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-BUDGETS = {"solo12": 1.5, "talos_full": 3.0}
+TARGETS = {"solo12": 2.0, "talos_full": 3.0}  # process time / import floor
+FLOOR = "import pinocchio, numpy, yaml, rich, typer"
 
 
-def process_time(robot: str) -> float:
+def _run(argv: list[str], env: dict) -> float:
+    start = time.perf_counter()
+    subprocess.run(argv, check=True, capture_output=True, env=env)
+    return time.perf_counter() - start
+
+
+def pairs(robot: str, n: int, env: dict) -> tuple[list[float], list[float]]:
+    """``n`` (floor, identify) process times, back to back, after one warm-up of each."""
     with tempfile.TemporaryDirectory() as tmp:
-        start = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "morphoid.cli.app", "identify", robot, "-o", str(Path(tmp) / "s.yaml")],
-                       check=True, capture_output=True)
-        return time.perf_counter() - start
+        identify = [sys.executable, "-m", "morphoid", "identify", robot, "-o", str(Path(tmp) / "s.yaml")]
+        floor = [sys.executable, "-c", FLOOR]
+        _run(floor, env), _run(identify, env)
+        out = [(_run(floor, env), _run(identify, env)) for _ in range(n)]
+    return [f for f, _ in out], [c for _, c in out]
 
 
 def stages(robot: str) -> dict[str, float]:
@@ -65,11 +82,25 @@ def stages(robot: str) -> dict[str, float]:
 
 
 def main() -> None:
-    for robot, budget in BUDGETS.items():
-        wall = process_time(robot)
-        print(f"{robot}: whole process {wall:.2f} s, budget {budget:.1f} s, ratio {wall / budget:.2f}")
-        for stage, seconds in stages(robot).items():
-            print(f"    {stage:45s} {seconds:6.3f} s")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--pairs", type=int, default=5)
+    parser.add_argument("--stages", action="store_true", help="add the in-process breakdown")
+    args = parser.parse_args()
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    with tempfile.TemporaryDirectory() as cache:
+        env = {**os.environ, "PYTHONPYCACHEPREFIX": cache}
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+        for robot, target in TARGETS.items():
+            floor, wall = pairs(robot, args.pairs, env)
+            ratios = [w / f for f, w in zip(floor, wall)]
+            ratio = statistics.median(ratios)
+            print(f"{robot}: identify / import floor = {ratio:.2f} (median of {args.pairs} pairs, "
+                  f"min {min(ratios):.2f}, max {max(ratios):.2f}; target {target:.0f}x: "
+                  f"{'met' if ratio <= target else 'NOT met'}); floor {statistics.median(floor):.3f} s, "
+                  f"identify {statistics.median(wall):.3f} s")
+            if args.stages:
+                for stage, seconds in stages(robot).items():
+                    print(f"    {stage:45s} {seconds:6.3f} s")
 
 
 if __name__ == "__main__":

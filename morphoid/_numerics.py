@@ -20,6 +20,8 @@ measures differ in the last bits are listed in one order everywhere.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 TWO_PI = 2 * np.pi
@@ -35,6 +37,16 @@ SIGNIFICANT_DIGITS = 6
 # length scale L): every digit a URDF or MJCF writes (rarely more than 9) and none of the last
 # bits that the order of summation decides (2.50000279, not 2.5000027900000004).
 SUM_DIGITS = 12
+
+
+def euclidean_norm(x: np.ndarray) -> float:
+    """``numpy.linalg.norm(x)`` of a real array (Frobenius for a matrix), bit for bit, without its dispatch.
+
+    numpy computes it as ``sqrt(x.ravel(order="K") @ itself)``; the hot loops of identification
+    call it on 3-vectors and 3x3 matrices, where the dispatch costs ten times the arithmetic.
+    """
+    flat = x.ravel(order="K")
+    return math.sqrt(flat.dot(flat))
 
 
 def wrap_angle(angle):

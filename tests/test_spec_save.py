@@ -15,10 +15,13 @@ import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from typer.testing import CliRunner
 
 import morphoid
 import morphoid.io.atomic as atomic
+import morphoid.io.spec as spec_io
 from morphoid.cli.app import app
 from morphoid.errors import OutputError, SpecError
 from morphoid.io.spec import to_document
@@ -184,3 +187,51 @@ def test_a_file_size_limit_leaves_the_old_pair(old_pair):
     assert done.returncode == 2, done.stderr
     assert done.stderr.count("\n") == 1 and "File too large" in done.stderr and str(path) in done.stderr
     _assert_untouched(path, before)
+
+
+# ----------------------------------------------------------------------------- libyaml's emitter
+needs_libyaml = pytest.mark.skipif(spec_io._C_DUMPER is None, reason="PyYAML built without libyaml")
+
+
+@needs_libyaml
+def test_libyaml_writes_the_committed_bytes_of_every_spec(monkeypatch):
+    """The oracle: PyYAML's pure-Python emitter, which wrote the committed specs."""
+    import yaml
+
+    for path in COMMITTED:
+        text = path.read_text()
+        doc = yaml.load(text, Loader=yaml.CSafeLoader)
+        assert spec_io._writes_alike(doc), path.name  # so the C emitter writes it
+        fast = spec_io.dump_yaml(doc)
+        with monkeypatch.context() as m:
+            m.setattr(spec_io, "_C_DUMPER", None)
+            assert spec_io.dump_yaml(doc) == fast == text, path.name
+
+
+_ASCII_TEXT = st.text(alphabet=st.characters(min_codepoint=0x20, max_codepoint=0x7E), max_size=160)
+
+
+@needs_libyaml
+@settings(max_examples=200, deadline=None)
+@given(names=st.lists(_ASCII_TEXT, min_size=1, max_size=4), numbers=st.lists(st.floats(), max_size=5),
+       allow_unicode=st.booleans())
+def test_libyaml_and_pyyaml_write_the_same_bytes_for_printable_ascii(names, numbers, allow_unicode):
+    """Quotes, colons, hashes, leading dashes, long words: the strings a spec may hold, any length."""
+    doc = {"robot": {"name": names[0], "source": names[-1], "length_scale": 1.0}, "links": dict.fromkeys(names, 1.0),
+           "joints": [{"name": n, "type": "revolute", "nq": 1, "nv": 1} for n in names],
+           "rejected": [{"name": n, "reason": " ".join(names * 3), "residuals": dict.fromkeys(names, 0.5),
+                         "R": [numbers, [1.0, 0.0]]} for n in names],
+           "warnings": names}
+    fast = spec_io.dump_yaml(doc, allow_unicode=allow_unicode)
+    spec_io_c, spec_io._C_DUMPER = spec_io._C_DUMPER, None
+    try:
+        assert spec_io.dump_yaml(doc, allow_unicode=allow_unicode) == fast
+    finally:
+        spec_io._C_DUMPER = spec_io_c
+
+
+def test_a_document_libyaml_writes_otherwise_keeps_the_python_emitter():
+    assert spec_io._writes_alike({"a": ["b c", {"d": 1.5}]})
+    assert not spec_io._writes_alike({"a": ["caf\u00e9"]}) and not spec_io._writes_alike({"line\nbreak": 1})
+    assert not spec_io._writes_alike(["tab\there"]) and not spec_io._writes_alike({"": 1})
+    assert spec_io._writes_alike({"k" * 100: 1}) and not spec_io._writes_alike({"k" * 101: 1})

@@ -18,6 +18,10 @@ def linear_sum_assignment(cost: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     n, m = cost.shape
     if n == 0:
         return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+    if n == 1:  # what the loop below does for one row: its first smallest entry (NaN as +inf)
+        row = cost[0]
+        col = np.array([int(np.argmin(np.where(row < np.inf, row, np.inf)))])
+        return (col, np.zeros(1, dtype=int)) if transposed else (np.zeros(1, dtype=int), col)
     # Shortest augmenting paths with potentials (Jonker-Volgenant form), 1-based sentinels.
     u, v = np.zeros(n + 1), np.zeros(m + 1)
     match = np.zeros(m + 1, dtype=int)  # match[j] = row assigned to column j (1-based), 0 = free

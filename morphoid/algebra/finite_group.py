@@ -197,13 +197,15 @@ class FiniteGroup:
 
     def subgroup_generated(self, elements) -> tuple[int, ...]:
         """Sorted elements of the subgroup ``<elements>`` (contains e)."""
-        members, gens = np.array([0]), np.asarray(list(elements), dtype=np.int64)
-        while gens.size:
-            grown = np.union1d(members, self.cayley[np.ix_(members, gens)].ravel())
-            if grown.size == members.size:
+        # sets of ints, not numpy.union1d: its first call imports numpy.ma, which nothing else
+        # of an identification needs
+        members, gens = {0}, [int(g) for g in elements]
+        while gens:
+            grown = members | {int(x) for x in self.cayley[np.ix_(sorted(members), gens)].ravel()}
+            if len(grown) == len(members):
                 break
             members = grown
-        return tuple(int(x) for x in members)
+        return tuple(sorted(members))
 
     @cached_property
     def generators(self) -> tuple[int, ...]:

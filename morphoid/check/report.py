@@ -14,14 +14,17 @@ import json
 import os
 from collections.abc import Callable
 from pathlib import Path
-from xml.etree import ElementTree as ET
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 from rich.text import Text
 
 from morphoid._version import GENERATOR, VERSION
-from morphoid.check.gate import RULES, CheckResult, Finding
 from morphoid.errors import UsageError
+
+if TYPE_CHECKING:  # the gate and the XML writer are imported by the formats that use them: the CLI
+    # imports this module for every command (tests/test_imports.py)
+    from morphoid.check.gate import CheckResult, Finding
 
 SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
 _LEVEL_STYLE = {"error": "bold red", "note": "cyan"}
@@ -212,6 +215,8 @@ def _sarif_level(level: str) -> str:
 
 def to_sarif(results: list[CheckResult], errors: list[InputError]) -> str:
     """SARIF 2.1.0 for code scanning; rule ids MORPHOID001... are stable across versions."""
+    from morphoid.check.gate import RULES
+
     index = {rule.id: k for k, rule in enumerate(RULES)}
     rules = [{"id": rule.id, "name": rule.name, "shortDescription": {"text": rule.summary},
               "fullDescription": {"text": rule.summary},
@@ -256,6 +261,8 @@ def to_sarif(results: list[CheckResult], errors: list[InputError]) -> str:
 
 def to_junit(results: list[CheckResult], errors: list[InputError]) -> str:
     """JUnit XML: one suite per description, one case per recorded element plus the group."""
+    from xml.etree import ElementTree as ET
+
     suites = ET.Element("testsuites", name="morphoid check")
     total = failures = n_errors = 0
     for r in results:
@@ -297,7 +304,7 @@ def to_junit(results: list[CheckResult], errors: list[InputError]) -> str:
 
 
 # --- registry --------------------------------------------------------------------------------
-Reporter = Callable[[list[CheckResult], list[InputError]], str]
+Reporter = Callable[[list["CheckResult"], list[InputError]], str]
 REPORTERS: dict[str, Reporter] = {
     "text": to_text,
     "json": to_json,

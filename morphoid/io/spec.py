@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 import stat
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
-import jsonschema
 import numpy as np
 import yaml
 
@@ -32,6 +32,7 @@ from morphoid.io.artifacts import (
     read_artifacts,
 )
 from morphoid.io.atomic import atomic_write_all
+from morphoid.io.compiled_schema import compile_schema
 from morphoid.robot.model import JointInfo
 from morphoid.symmetry.action import joint_space_affine
 from morphoid.symmetry.group import (
@@ -61,8 +62,21 @@ def schema() -> dict:
     return json.loads(text)
 
 
+@lru_cache(maxsize=1)
+def _schema_check():
+    """The schema compiled once (:mod:`morphoid.io.compiled_schema`): document -> valid or not."""
+    return compile_schema(schema())
+
+
 def validate(document: dict, where: str) -> None:
-    """Raise SpecError naming the first schema violation (path inside the document)."""
+    """Raise SpecError naming the first schema violation (path inside the document).
+
+    The compiled check decides; jsonschema, imported only then, words what is wrong.
+    """
+    if _schema_check()(document):
+        return
+    import jsonschema
+
     validator = jsonschema.Draft202012Validator(schema())
     errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
     if errors:
@@ -391,14 +405,36 @@ def _continuous_from(entry: dict | None) -> ContinuousSymmetry | None:
                               bool(entry["keeps_gravity"]), bool(entry["keeps_limits"]), tuple(entry["members"]))
 
 
+_C_DUMPER = getattr(yaml, "CSafeDumper", None)
+_PRINTABLE_ASCII = re.compile(r"[ -~]*")
+_KEY_CHARACTERS = 100  # the emitters disagree on keys from 123 characters
+
+
+def _writes_alike(node) -> bool:
+    """Both emitters write ``node`` alike: its strings printable ASCII (U+0020 to U+007E), its keys 1 to 100 of them."""
+    if isinstance(node, str):
+        return _PRINTABLE_ASCII.fullmatch(node) is not None
+    if isinstance(node, dict):
+        return all(isinstance(k, str) and 0 < len(k) <= _KEY_CHARACTERS and _writes_alike(k) and _writes_alike(v)
+                   for k, v in node.items())
+    if isinstance(node, list):
+        return all(_writes_alike(x) for x in node)
+    return True
+
+
 def dump_yaml(doc: dict, allow_unicode: bool = True) -> str:
     """YAML text of a spec document, keys in schema order, short lists on one line.
 
     ``allow_unicode=False`` escapes every non-ASCII character: PyYAML writes U+0085 and U+2028
     raw otherwise, and reads them back as line breaks.
     """
+    # libyaml's emitter writes the same bytes as PyYAML's (tests/test_spec_save.py holds them to
+    # it) when every string is printable ASCII and every key a short one; it folds long escaped
+    # or non-ASCII strings at other columns and writes empty keys, and keys of some 123
+    # characters and more, as simple keys, so those documents keep the pure-Python emitter.
+    base = _C_DUMPER if _C_DUMPER is not None and _writes_alike(doc) else yaml.SafeDumper
 
-    class Dumper(yaml.SafeDumper):
+    class Dumper(base):
         pass
 
     def represent_list(dumper, data):

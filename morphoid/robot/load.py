@@ -14,8 +14,6 @@ from pathlib import Path
 from morphoid.errors import RobotNotFound, UsageError
 from morphoid.robot.bundled import BundledRobot, portable_source, resolve_robot
 from morphoid.robot.description import read_description
-from morphoid.robot.mjcf import build_mjcf_robot, read_mjcf
-from morphoid.robot.mjcf_validation import raise_if_invalid_mjcf
 from morphoid.robot.model import Robot, build_robot, freeze_zero_range_joints, robot_from_model
 from morphoid.robot.validation import raise_if_invalid
 
@@ -79,6 +77,10 @@ def _load_urdf(path: Path, bundled: BundledRobot | None, options: LoadOptions) -
 
 def _load_mjcf(path: Path, bundled: BundledRobot | None, options: LoadOptions) -> Robot:
     """MuJoCo's MJCF, read by pinocchio (see morphoid.robot.mjcf)."""
+    # imported here: a URDF run never loads the MJCF reader (tests/test_imports.py)
+    from morphoid.robot.mjcf import build_mjcf_robot, read_mjcf
+    from morphoid.robot.mjcf_validation import raise_if_invalid_mjcf
+
     if options.xacro_args:
         raise UsageError(f"{path}: xacro_args=... applies to xacro files, not to MJCF")
     description = read_mjcf(path)

@@ -71,7 +71,12 @@ class Samples:
 
 
 def _full(M: np.ndarray) -> np.ndarray:
-    return np.triu(M) + np.triu(M, 1).T
+    """Symmetric matrices (..., n, n) from their upper triangles (pinocchio's CRBA fills only those).
+
+    ``triu(M) + triu(M, 1).T`` entry for entry (+ 0.0 as there), for a stack at once.
+    """
+    upper = np.triu(np.ones(M.shape[-2:], dtype=bool))
+    return np.where(upper, M, np.swapaxes(M, -1, -2)) + 0.0
 
 
 def dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None) -> Dynamics:
@@ -94,8 +99,7 @@ def dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None) -> Dy
     model.gravity = pin.Motion(np.asarray(gravity, dtype=float), np.zeros(3))
     try:
         for k, q in enumerate(qs):
-            M = pin.crba(model, data, q)
-            mjs[k] = _full(M[js, js])
+            mjs[k] = pin.crba(model, data, q)[js, js]
             taus[k] = pin.computeGeneralizedGravity(model, data, q)
             if robot.floating_base:
                 Ag = pin.ccrba(model, data, q, zero_v)
@@ -106,7 +110,7 @@ def dynamics(robot: Robot, qs: np.ndarray, gravity: np.ndarray, data=None) -> Dy
                 coms[k] = pin.centerOfMass(model, data, q, False)
     finally:
         model.gravity = saved
-    return Dynamics(coms, mjs, momentum, composite, taus)
+    return Dynamics(coms, _full(mjs), momentum, composite, taus)
 
 
 def draw_samples(robot: Robot, n: int, seed: int) -> Samples:

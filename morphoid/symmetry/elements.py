@@ -47,7 +47,9 @@ def _angular(robot: Robot) -> np.ndarray:
 def same_element(a: tuple[np.ndarray, JointAction], b: tuple[np.ndarray, JointAction], atol=1e-6) -> bool:
     """Equal isometry and equal joint action (offsets modulo 2 pi)."""
     (Ra, aa), (Rb, ab) = a, b
-    if not np.allclose(Ra, Rb, atol=atol) or not np.array_equal(aa.perm, ab.perm):
+    # numpy.allclose(Ra, Rb, atol=atol) for finite matrices, without its dispatch (the Cayley
+    # table compares |G|^3 pairs)
+    if not (np.abs(Ra - Rb) <= atol + 1e-5 * np.abs(Rb)).all() or not np.array_equal(aa.perm, ab.perm):
         return False
     if not np.array_equal(aa.sign, ab.sign) or not same_balls(aa, ab, atol):
         return False

@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
-from morphoid._numerics import wrap_angle
+from morphoid._numerics import euclidean_norm, wrap_angle
 from morphoid.algebra.assignment import linear_sum_assignment
 from morphoid.robot.kinematics import Pose, joint_anchors, pose, rotation_about
 from morphoid.robot.model import BALL, CONTINUOUS, PRISMATIC, Robot
@@ -79,9 +79,12 @@ def set_joint(robot: Robot, q: np.ndarray, index: int, value: float) -> None:
         q[joint.idx_q] = value
 
 
+_HALF_TURN_SNAP = 1e-12 + 1e-5 * np.pi  # numpy.isclose(w, -pi, atol=1e-12), on a scalar without numpy
+
+
 def _wrap(angle: float) -> float:
-    wrapped = wrap_angle(angle)
-    return float(np.pi if np.isclose(wrapped, -np.pi, atol=1e-12) else wrapped)
+    wrapped = float(wrap_angle(angle))
+    return float(np.pi) if abs(wrapped + np.pi) <= _HALF_TURN_SNAP else wrapped
 
 
 def _snap_angle(angle: float, atol: float = 1e-7) -> float:
@@ -97,7 +100,7 @@ def _child_features(robot: Robot, anchors: np.ndarray, p: Pose, j: int):
 
 def _line_mismatch(u: np.ndarray, w: np.ndarray) -> float:
     """Distance between two unit directions taken up to sign (axes are lines)."""
-    return float(min(np.linalg.norm(u - w), np.linalg.norm(u + w)))
+    return float(min(euclidean_norm(u - w), euclidean_norm(u + w)))
 
 
 def _joint_cost(mapped, mapped_axes, image, image_axes, labels, L: float) -> float:
@@ -117,12 +120,12 @@ def _joint_cost(mapped, mapped_axes, image, image_axes, labels, L: float) -> flo
 def _perp_angle(axis, a, b, floor) -> float | None:
     """Signed angle about ``axis`` turning the normal part of a onto that of b (None if tiny)."""
     a_perp, b_perp = a - axis * (a @ axis), b - axis * (b @ axis)
-    if min(np.linalg.norm(a_perp), np.linalg.norm(b_perp)) <= floor:
+    if min(euclidean_norm(a_perp), euclidean_norm(b_perp)) <= floor:
         return None
     return float(np.arctan2(axis @ np.cross(a_perp, b_perp), a_perp @ b_perp))
 
 
-_SIGN_FLIPS = tuple(np.diag(d) for d in itertools.product((1.0, -1.0), repeat=3))
+_SIGN_FLIPS = tuple((np.diag(d), float(np.prod(d))) for d in itertools.product((1.0, -1.0), repeat=3))
 _GENERIC_ANGLES = (0.37, 1.91, -2.63)  # no symmetric feature sits at these angles by design
 _GENERIC_SHIFTS = (0.037, -0.191)  # [fraction of L] the same for prismatic joints
 
@@ -183,13 +186,15 @@ def frame_fits(R: np.ndarray, frame_src: np.ndarray, frame_img: np.ndarray,
     skew = pin.skew(axis)
     normal = np.eye(3) - np.outer(axis, axis)
     fits = []
-    for S in _SIGN_FLIPS:
-        M = R @ frame_src @ S
-        if np.linalg.det(M) < 0:
+    mapped = R @ frame_src
+    handedness = np.linalg.det(mapped)  # +-1: det(M) = det(R F_src) det(S) has its sign
+    for S, det_S in _SIGN_FLIPS:
+        if handedness * det_S < 0:
             continue
+        M = mapped @ S
         N = frame_img @ M.T
         t = float(np.arctan2(np.trace(skew @ N), np.trace(normal @ N)))
-        fits.append((float(np.linalg.norm(rotation_about(axis, t) @ frame_img - M)), _snap_angle(t)))
+        fits.append((float(euclidean_norm(rotation_about(axis, t) @ frame_img - M)), _snap_angle(t)))
     best = min(r for r, _ in fits)
     return sorted({t for r, t in fits if r <= best + 1e-6}, key=lambda t: (round(abs(t), 9), -t)), float(best)
 
@@ -281,18 +286,18 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
         # orders them, it never creates one: the subtree below (deeper joints at zero), the child
         # body's CoM, the child's inertia, then closeness to the frame's zero.
         mapped_com, mapped_inertia = R @ p0.coms[j + 1], R @ p0.inertias[j + 1] @ R.T
-        inertia_scale = max(np.linalg.norm(mapped_inertia), 1e-12)
+        inertia_scale = max(euclidean_norm(mapped_inertia), 1e-12)
 
         def turn(t):
             return np.eye(3) if prismatic else rotation_about(axis, t)
 
         def child_com(t):
             c = p_img.coms[i + 1] + t * axis if prismatic else anchor + turn(t) @ (p_img.coms[i + 1] - anchor)
-            return float(np.linalg.norm(mapped_com - c) / L)
+            return float(euclidean_norm(mapped_com - c) / L)
 
         def child_inertia(t):
             rot = turn(t)
-            return float(np.linalg.norm(mapped_inertia - rot @ p_img.inertias[i + 1] @ rot.T) / inertia_scale)
+            return float(euclidean_norm(mapped_inertia - rot @ p_img.inertias[i + 1] @ rot.T) / inertia_scale)
 
         def deep(t):
             return _subtree_cost(robot, R, p0, a0, p_img, a_img, j, i, t, prismatic, L)
@@ -320,13 +325,13 @@ def _offset_options(robot, R, p0, a0, p_img, a_img, j, i, L) -> list[tuple[float
 def _child_keys(R, p0, p_img, j, i, anchor, axis, L, angles) -> dict[float, tuple[int, int]]:
     """How well the child body lands at each of ``angles``: (CoM / L, inertia, relative) in 1e-4."""
     com, inertia = R @ p0.coms[j + 1], R @ p0.inertias[j + 1] @ R.T
-    scale = max(np.linalg.norm(inertia), 1e-12)
+    scale = max(euclidean_norm(inertia), 1e-12)
 
     def key(t):
         rot = rotation_about(axis, t)
         c = anchor + rot @ (p_img.coms[i + 1] - anchor)
-        return (round(float(np.linalg.norm(com - c) / L) / 1e-4),
-                round(float(np.linalg.norm(inertia - rot @ p_img.inertias[i + 1] @ rot.T) / scale) / 1e-4))
+        return (round(float(euclidean_norm(com - c) / L) / 1e-4),
+                round(float(euclidean_norm(inertia - rot @ p_img.inertias[i + 1] @ rot.T) / scale) / 1e-4))
 
     return {t: key(t) for t in angles}
 
@@ -444,7 +449,7 @@ def _pair(robot, R, p0, a0, p_img, a_img, sources, images, L):
         for members in groups:
             m = members[0]
             if (signatures[images[c]] == signatures[images[m]]
-                    and np.linalg.norm(targets[c] - targets[m]) <= SIBLING_TOL * L
+                    and euclidean_norm(targets[c] - targets[m]) <= SIBLING_TOL * L
                     and _line_mismatch(p_img.axes[images[c] + 1], p_img.axes[images[m] + 1]) <= SIBLING_TOL):
                 members.append(c)
                 break
