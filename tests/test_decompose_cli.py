@@ -349,3 +349,39 @@ def test_impossible_inertias_are_refused_with_the_fix(tmp_path):
     line = result.output.strip()
     assert len(line.splitlines()) == 1 and "left_thigh" in line and "triangle inequality" in line
     assert "correct each named link's <inertia>" in line and "--kinematic-only analyses" not in line
+
+
+def test_progress_on_a_terminal_counts_samples(tmp_path, monkeypatch):
+    """On a terminal the bar counts the samples decomposed, ending at the recording's length."""
+    import io
+
+    from rich.console import Console
+
+    from morphoid.cli import decompose_cmd
+
+    n = decompose_cmd.PROGRESS_MIN_SAMPLES + 20_000
+    rng = np.random.default_rng(5)
+    path = tmp_path / "long.npz"
+    np.savez(path, q=rng.uniform(-1, 1, (n, 12)), v=rng.normal(size=(n, 12)), dt=1e-3)
+    screen = io.StringIO()
+    monkeypatch.setattr("morphoid.cli.console.on_terminal", lambda: True)
+    monkeypatch.setattr("morphoid.cli.console.Console",
+                        lambda **options: Console(file=screen, force_terminal=True, width=120) if options.get("stderr")
+                        else Console(**options))
+    calls = []
+    library = decompose_cmd.progress_bar
+
+    def recording(*args, **options):  # the callback the library gets, wrapped to see its counts
+        import contextlib
+
+        @contextlib.contextmanager
+        def bar():
+            with library(*args, **options) as progress:
+                yield lambda done, total: (calls.append((done, total)), progress(done, total))
+        return bar()
+
+    monkeypatch.setattr(decompose_cmd, "progress_bar", recording)
+    result = _run(path, "--spec", SOLO)
+    assert result.exit_code == 0, result.output
+    assert calls[-1] == (n, n) and [d for d, _ in calls] == sorted(d for d, _ in calls)  # samples, in order
+    assert f"{n:,}/{n:,} samples" in screen.getvalue()

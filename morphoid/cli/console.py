@@ -34,11 +34,13 @@ def on_terminal() -> bool:
 
 
 @contextmanager
-def progress_bar(label: str, minimum: int = 1) -> Iterator[Progress | None]:
+def progress_bar(label: str, minimum: int = 1, unit: str = "") -> Iterator[Progress | None]:
     """A transient rich progress bar on stderr, as a ``progress(done, total)`` callback for the library.
 
     Yields None (draw nothing) when not :func:`on_terminal`. The bar appears at the first call,
     and only if its ``total`` reaches ``minimum`` (a bar over a short task would only flicker).
+    With a ``unit`` the counts are written with thousands separators and the unit
+    ("250,000/1,000,000 samples").
     """
     if not on_terminal():
         yield None
@@ -46,7 +48,8 @@ def progress_bar(label: str, minimum: int = 1) -> Iterator[Progress | None]:
     from rich.progress import BarColumn, TextColumn, TimeRemainingColumn
     from rich.progress import Progress as Bar
 
-    bar = Bar(TextColumn(label), BarColumn(), TextColumn("{task.completed}/{task.total}"),
+    counts = f"{{task.completed:,.0f}}/{{task.total:,.0f}} {unit}" if unit else "{task.completed}/{task.total}"
+    bar = Bar(TextColumn(label), BarColumn(), TextColumn(counts),
               TimeRemainingColumn(), console=Console(stderr=True), transient=True)
     task = None
 

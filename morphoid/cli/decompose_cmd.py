@@ -107,7 +107,7 @@ def decompose(
                                  topic=topic, base_topic=base_topic)
     if qpos_order == "mujoco":
         trajectory = trajectory_from_mujoco(loaded, trajectory)
-    with progress_bar("decomposing", PROGRESS_MIN_SAMPLES) as progress:
+    with progress_bar("decomposing", PROGRESS_MIN_SAMPLES, unit="samples") as progress:
         analysis = harmonic_analysis(group, loaded, trajectory, basis=basis, descriptions=descriptions,
                                      progress=progress)
     if widened:

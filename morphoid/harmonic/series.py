@@ -111,7 +111,7 @@ def energy_series(analysis: HarmonicAnalysis, smooth: float | None = None, mask:
 def trajectory_series(analysis: HarmonicAnalysis, bins: int = MAX_BINS) -> TrajectorySeries:
     """Each subspace's isotypic coordinates of q and v over time, reduced to at most ``bins`` bins."""
     time, label = sample_times(analysis)
-    out = {f"{x}_{kind}": [] for x in "qv" for kind in ("mean", "low", "high")}
+    out: dict[str, list[np.ndarray]] = {f"{x}_{kind}": [] for x in "qv" for kind in ("mean", "low", "high")}
     for s in analysis.subspaces:
         for x, iso in (("q", analysis.q_iso), ("v", analysis.v_iso)):
             block = iso[:, s.start:s.stop]
