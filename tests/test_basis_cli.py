@@ -60,9 +60,15 @@ def test_basis_json_for_the_k4_subgroup(specs):
     doc = json.loads(result.stdout)
     assert doc["group"] == "C2xC2" and doc["order"] == 4 and doc["rep"] == "TqQ_js"
     assert [s["dim"] for s in doc["subspaces"]] == [3, 3, 3, 3]
-    assert [s["description"] for s in doc["subspaces"]] == [
+    assert [s["symmetry_pattern"] for s in doc["subspaces"]] == [
         "all legs synchronized", "left and right legs synchronized",
         "front and back legs synchronized", "diagonal legs synchronized"]
+    assert doc["descriptions"] == "world motion of the branch ends"
+    # as decompose names them: the front/back mirror s_yz reverses fore-aft, so "all legs synchronized"
+    # (every chi = +1) swings the front pair against the hind pair, a bound
+    assert [s["world_motion"]["fore-aft"] for s in doc["subspaces"]] == [
+        "front and hind pairs in phase (bound-like)", "all legs in phase (pronk-like)",
+        "diagonal pairs in phase (trot-like)", "same-side pairs in phase (pace-like)"]
     assert max(doc["residuals"].values()) < 1e-10
 
 
@@ -101,7 +107,7 @@ def test_installed_entry_point_maps_errors_to_exit_2(specs):
     ok = subprocess.run([*entry_point(), "basis", str(specs["bolt"]), "--format", "json"],
                         capture_output=True, text=True, check=False)
     assert ok.returncode == 0, ok.stderr
-    assert json.loads(ok.stdout)["subspaces"][1]["description"] == "left and right legs in anti-phase"
+    assert json.loads(ok.stdout)["subspaces"][1]["symmetry_pattern"] == "left and right legs in anti-phase"
     bad = subprocess.run([*entry_point(), "basis", str(specs["bolt"]), "--rep", "torques"],
                          capture_output=True, text=True, check=False)
     assert bad.returncode == 2

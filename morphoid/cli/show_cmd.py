@@ -68,7 +68,7 @@ def show(
         geometry, note = drawable_geometry(loaded, xacro_args=xacro_args(xacro_arg), package_dirs=package_dir)
         meshes = pictures.picture_meshes(loaded, geometry) if geometry is not None else None
     if modes:
-        picture = pictures.mode_picture(group, loaded, meshes=meshes)
+        picture = _world_subtitles(pictures.mode_picture(group, loaded, meshes=meshes), group, loaded)
     else:
         q_arg = q if q is not None else "random"
         configuration = pictures.configuration(loaded, q_arg, seed=seed)
@@ -83,6 +83,24 @@ def show(
                         f"({meshes.faces} of their {meshes.faces_read} triangles per panel)", highlight=False)
     if note:
         console().print(f"note: {note}", highlight=False)
+
+
+def _world_subtitles(picture, group, robot):
+    """The mode picture with each panel's subspace named as decompose names it (the world reading).
+
+    The panels follow ``TqQ_js``'s isotypic decomposition in order, as the readings do; a
+    subspace that moves no branch end keeps its symmetry pattern (the reading falls back to it).
+    """
+    import dataclasses
+    import textwrap
+
+    from morphoid.harmonic.readings import subspace_readings
+
+    readings = subspace_readings(group, robot)
+    words = [textwrap.fill(r.summary, 52, max_lines=3, break_on_hyphens=False, placeholder=" ...") for r in readings]
+    panels = tuple(dataclasses.replace(panel, subtitle=subtitle)
+                   for panel, subtitle in zip(picture.panels, words, strict=True))
+    return dataclasses.replace(picture, panels=panels)
 
 
 def register(app: typer.Typer) -> None:

@@ -94,6 +94,31 @@ def reading_posture(group, q_ref: np.ndarray) -> np.ndarray:
     return np.array(q_ref, dtype=float)
 
 
+def subspace_readings(group, robot: Robot, basis: IsotypicBasis | None = None,
+                      technical: tuple[str, ...] | None = None) -> tuple[WorldReading, ...]:
+    """Every isotypic subspace of ``TqQ_js`` read in the world, as ``decompose`` names them.
+
+    ``basis`` defaults to the group's decomposition of ``TqQ_js`` (``Q_js``'s linear part has the
+    same one) and ``technical`` to its character-based descriptions (``describe_modes``); the
+    posture is :func:`reading_posture` of the group's symmetric reference configuration ``q*``
+    (``q = 0`` where there is none), as in :func:`~morphoid.harmonic.decompose.harmonic_analysis`.
+    """
+    from morphoid.errors import ExportError
+    from morphoid.reps.fixed_point import joint_fixed_point
+
+    if basis is None or technical is None:
+        from morphoid.reps.modes import describe_modes
+
+        rep = group.rep("TqQ_js")
+        basis = rep.isotypic_decomposition() if basis is None else basis
+        technical = tuple(m.summary for m in describe_modes(group, rep, basis)) if technical is None else technical
+    try:
+        q_ref = joint_fixed_point(group)
+    except ExportError:
+        q_ref = np.zeros(len(group.robot.joints))
+    return world_readings(group, robot, basis, reading_posture(group, q_ref), tuple(technical))
+
+
 def branch_ends(group, robot: Robot, q_js: np.ndarray) -> tuple[BranchEnd, ...]:
     """The end of every instance of every branch type with two or more instances, at ``q_js`` angles.
 
