@@ -22,13 +22,13 @@ from morphoid.cli.options import (
     FixedBase,
     PackageDirs,
     XacroArgs,
-    check_fixed_base,
     check_format,
     elements_option,
     format_option,
     robot_options,
     spec_option,
 )
+from morphoid.cli.wording import cli_wording
 from morphoid.errors import UsageError
 
 PROGRESS_MIN_SAMPLES = 100_000  # a progress bar below this would only flicker
@@ -63,6 +63,7 @@ def decompose(
 ) -> None:
     """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
     from morphoid.harmonic.decompose import harmonic_analysis
+    from morphoid.harmonic.inputs import decomposition_inputs
     from morphoid.harmonic.plot import check_plot_path, require_matplotlib, write_energy_plot, write_trajectory_plot
     from morphoid.harmonic.series import MASK_FRACTION
     from morphoid.harmonic.window import time_window
@@ -91,12 +92,12 @@ def decompose(
     for path, option in ((output, "-o"), (plot, "--plot"), (trajectory_plot, "--trajectory-plot")):
         if path is not None:
             check_not_input(path, inputs, option)
-    group, loaded, basis, descriptions, widened = _group_and_robot(
-        spec, robot, robot_options(xacro_arg, package_dir, fixed_base))
-    if elements:  # a subgroup's isotypic basis is not the saved one: computed afresh
-        from morphoid.reps.representations import restrict
-
-        group, basis, descriptions = restrict(group, elements), None, None
+    if spec is None and robot is None:
+        raise UsageError("give the symmetry spec with --spec SPEC.yaml, or the robot with --robot ROBOT "
+                         "to identify its symmetries first")
+    prepared = decomposition_inputs(spec, robot, elements=elements or None, **robot_options(xacro_arg, package_dir,
+                                                                                            fixed_base))
+    group, loaded = prepared.group, prepared.robot
     named = {"q": q_key, "v": v_key, "tau": tau_key, "t": t_key, "dt": dt_key}
     keys = TrajectoryKeys(**{role: key for role, key in named.items() if key is not None})
     required = tuple(role for role, key in named.items() if key is not None and role != "q")
@@ -108,12 +109,12 @@ def decompose(
     if qpos_order == "mujoco":
         trajectory = trajectory_from_mujoco(loaded, trajectory)
     with progress_bar("decomposing", PROGRESS_MIN_SAMPLES, unit="samples") as progress:
-        analysis = harmonic_analysis(group, loaded, trajectory, basis=basis, descriptions=descriptions,
-                                     progress=progress)
-    if widened:
+        analysis = harmonic_analysis(group, loaded, trajectory, basis=prepared.basis,
+                                     descriptions=prepared.descriptions, progress=progress)
+    if prepared.notes:
         import dataclasses
 
-        analysis = dataclasses.replace(analysis, notes=(*analysis.notes, widened))
+        analysis = dataclasses.replace(analysis, notes=(*analysis.notes, *prepared.notes))
     analysis = time_window(analysis, t0, t1)
     written = []
     if output is not None:
@@ -139,81 +140,6 @@ def decompose(
     if turning:
         console().print(f"note: the decomposition uses every element of {group.title}, "
                         f"{', '.join(turning)} included: kinetic energy does not see gravity")
-
-
-def _group_and_robot(spec: Path | None, robot: str | None, options: dict):
-    """(group, robot, basis, descriptions, note): from the spec (and its NPZ), or identify ``robot``.
-
-    ``options`` are the robot options (:func:`~morphoid.cli.options.robot_options`); beside a spec
-    the base is the spec's. Kinetic energy sees neither joint limits nor gravity, so the elements
-    left out for them (a spec's rejections at those stages) are put back by identifying again
-    with ``ignore_limits=True``; ``note`` says which (or is None).
-    """
-    from morphoid.harmonic.decompose import saved_basis
-    from morphoid.io.artifacts import ARTIFACT_KEY, load_artifacts
-    from morphoid.io.spec import matching_robot
-    from morphoid.robot.load import load_robot
-    from morphoid.symmetry.group import SymmetryGroup
-
-    if spec is None:
-        if robot is None:
-            raise UsageError("give the symmetry spec with --spec SPEC.yaml, or the robot with --robot ROBOT "
-                             "to identify its symmetries first")
-        from morphoid.symmetry.identify import find_symmetries
-
-        loaded = _energy_robot(lambda: load_robot(robot, **options))
-        group, _ = find_symmetries(loaded, ignore_limits=True)
-        limited = [e.name for e in group.elements if e.verification is not None and e.verification.limit_violations]
-        return group, loaded, None, None, _limits_note(limited)
-    group = SymmetryGroup.load(spec)
-    check_fixed_base(group, options["fixed_base"] is True)
-    loaded = _energy_robot(lambda: matching_robot(group, robot, xacro_args=options["xacro_args"],
-                                                  package_dirs=options["package_dirs"]))
-    left_out = [r.name for r in group.rejected if r.stage in ("limits", "gravity")]
-    if left_out and not group.kinematic_only:
-        from morphoid.symmetry.identify import find_symmetries
-
-        wider, _ = find_symmetries(loaded, tol=group.tol, samples=group.samples, ignore_limits=True)
-        back = [e.name for e in wider.elements if e.name in left_out]
-        if back:
-            return wider, loaded, None, None, _limits_note(back, spec)
-    if ARTIFACT_KEY not in group.artifacts:
-        return group, loaded, None, None, None
-    basis, descriptions = saved_basis(load_artifacts(spec))
-    return group, loaded, basis, descriptions, None
-
-
-def _energy_robot(load):
-    """``load()``, refusing physically impossible inertias with the advice that fits decompose.
-
-    Kinetic energy is computed from M(q), which such inertias make meaningless, so the
-    kinematic-only way past them (identify's) does not apply: the links are named and their
-    inertias are what to correct.
-    """
-    from morphoid.errors import DescriptionError
-    from morphoid.robot.validation import IMPOSSIBLE_INERTIA, KINEMATIC_ONLY_HINT
-
-    try:
-        return load()
-    except DescriptionError as e:
-        bad = [(element, message) for element, message in e.problems if any(t in message for t in IMPOSSIBLE_INERTIA)]
-        if not bad or len(bad) != len(e.problems):
-            raise
-        first = bad[0][1].removesuffix(KINEMATIC_ONLY_HINT)
-        raise DescriptionError(e.path, [(", ".join(element for element, _ in bad), (
-            f"{first}{' (and the others likewise)' if len(bad) > 1 else ''}; decompose computes the kinetic energy "
-            "from the mass matrix these inertias make meaningless: correct each named link's <inertia> in the "
-            "description (principal moments with I1 + I2 >= I3, positive semi-definite); a kinematic-only "
-            "analysis cannot decompose"))]) from e
-
-
-def _limits_note(names: list[str], spec: Path | None = None) -> str | None:
-    if not names:
-        return None
-    where = f"left out of {spec.name} for joint limits or gravity" if spec is not None else \
-        "which map the joint limits outside their ranges"
-    return (f"the decomposition uses {', '.join(names)}, {where}: kinetic energy sees neither; "
-            "-e/--elements chooses the elements")
 
 
 def _render(out, analysis, summary: dict, traj: Path, written: list[str]) -> None:
@@ -260,7 +186,7 @@ def _render(out, analysis, summary: dict, traj: Path, written: list[str]) -> Non
     out.print("first line: how the branch ends (feet) move in the world, per axis at a symmetric posture; "
               "second: the symmetry pattern (leg b does the mirror image of leg a's joint motion)")
     for note in summary["notes"]:
-        out.print(f"note: {note}")
+        out.print(f"note: {cli_wording(note)}")
     for path in written:
         out.print(f"wrote {path}")
 
