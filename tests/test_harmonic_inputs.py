@@ -82,3 +82,32 @@ def test_refusals_name_no_flags():
         decomposition_inputs(SOLO, fixed_base=True)
     assert "--" not in str(floating.value)
     assert "drop --fixed-base, or identify it with --fixed-base" in cli_wording(str(floating.value))
+
+
+def test_decompose_trajectory_reads_mujocos_order_as_augment_does(tmp_path):
+    """Oracle: the same motion written in pinocchio's conventions (to_mujoco inverts from_mujoco)."""
+    import mjcf_factory
+
+    from morphoid.harmonic.decompose import decompose_trajectory
+    from morphoid.io.mujoco_state import to_mujoco
+
+    path = tmp_path / "biped.xml"
+    path.write_text(mjcf_factory.urdf_to_mjcf(biped()))  # MuJoCo's joint order is the MJCF file's
+    group = morphoid.identify(path)
+    robot = group.pinocchio_robot
+    rng = np.random.default_rng(8)
+    n = 30
+    q = np.tile(robot.neutral(), (n, 1))
+    q[:, :3] = rng.normal(size=(n, 3))
+    q[:, 3:7] = rng.normal(size=(n, 4))
+    q[:, 3:7] /= np.linalg.norm(q[:, 3:7], axis=1, keepdims=True)
+    q[:, 7:] = rng.uniform(-1, 1, (n, robot.n_js))
+    v, tau = rng.normal(size=(n, robot.model.nv)), rng.normal(size=(n, robot.model.nv))
+    expected = decompose_trajectory(group, robot, q, v, tau, dt=0.01)
+    qpos, qvel, qfrc = to_mujoco(robot, q, v, tau)
+    assert not np.allclose(qpos, q)  # the quaternion is written w x y z
+    got = decompose_trajectory(group, robot, qpos, qvel, qfrc, dt=0.01, qpos_order="mujoco")
+    for name in ("kinetic_energy", "kinetic_energy_base", "kinetic_energy_total", "power", "power_base"):
+        assert np.allclose(getattr(got, name), getattr(expected, name), rtol=1e-9, atol=1e-12), name
+    with pytest.raises(UsageError, match="qpos order 'mjx'"):
+        decompose_trajectory(group, robot, qpos, qvel, dt=0.01, qpos_order="mjx")

@@ -30,7 +30,7 @@ import numpy as np
 
 from morphoid._numerics import wrap_angle_upper
 from morphoid.algebra.isotypic import IsotypicBasis, IsotypicSubspace
-from morphoid.errors import ExportError, UnsupportedDescription
+from morphoid.errors import ExportError, UnsupportedDescription, UsageError
 from morphoid.harmonic.inertia import JointSpaceInertia
 from morphoid.io.spec import matching_robot
 from morphoid.io.trajectory import (
@@ -196,17 +196,26 @@ def refuse_ball_joints(robot: Robot) -> None:
 
 def decompose_trajectory(
     group, robot: Robot | str | None = None, q=None, v=None, tau=None, t=None, dt=None, *, drop_nan: bool = False,
-    **options,
+    qpos_order: str = "pinocchio", **options,
 ) -> HarmonicAnalysis:
     """:func:`harmonic_analysis` of arrays, checked by :func:`~morphoid.io.trajectory.trajectory_from_arrays`.
 
     ``q`` is (N, nq) or (N, nq_js), ``v`` and ``tau`` (N, nv) or (N, nv_js), ``t`` (N,) [s], ``dt``
     [s]; ``options`` go to :func:`harmonic_analysis`. ``robot`` (a Robot, a description,
     or None: the group's own, else the spec's source) must match the spec (:func:`matching_robot`).
+    ``qpos_order="mujoco"``: arrays recorded from MuJoCo (base quaternion w x y z, free-joint
+    velocity and force's linear part in the world frame), converted as ``augment`` reads them
+    (:func:`~morphoid.io.mujoco_state.trajectory_from_mujoco`).
     """
+    from morphoid.io.mujoco_state import QPOS_ORDERS, trajectory_from_mujoco
+
+    if qpos_order not in QPOS_ORDERS:
+        raise UsageError(f"qpos order {qpos_order!r}: expected one of {', '.join(QPOS_ORDERS)}")
     robot = matching_robot(group, robot)
     refuse_ball_joints(robot)
     trajectory = trajectory_from_arrays(robot, q, v, tau, t, dt, drop_nan=drop_nan)
+    if qpos_order == "mujoco":
+        trajectory = trajectory_from_mujoco(robot, trajectory)
     return harmonic_analysis(group, robot, trajectory, **options)
 
 
