@@ -37,12 +37,19 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from morphoid.errors import FieldError, GravityWarning, UnknownRepresentation
+from morphoid.errors import FieldError, GeometricWarning, GravityWarning, UnknownRepresentation
 from morphoid.io.atomic import atomic_open
 from morphoid.io.mujoco_state import QPOS_ORDERS, mujoco_quaternions
 from morphoid.reps.fields import field_representation
 from morphoid.reps.representations import Representation
-from morphoid.symmetry.element_selection import GRAVITY_KEEPING, gravity_turning, gravity_warning, select_elements
+from morphoid.symmetry.element_selection import (
+    GRAVITY_KEEPING,
+    geometric_elements,
+    geometric_warning,
+    gravity_turning,
+    gravity_warning,
+    select_elements,
+)
 
 if TYPE_CHECKING:
     from morphoid.io.rosbag import JointStates
@@ -220,8 +227,17 @@ def plan_augmentation(
     turning = gravity_turning(group, [group.names[g] for g in chosen])
     if turning:
         warnings.warn(gravity_warning(turning), GravityWarning, stacklevel=3)
+    _warn_geometric(group, chosen, 4)
     n = next(iter(lengths.values()), 0)
     return AugmentationPlan(tuple(actions), tuple(chosen), tuple(group.names), int(n), metadata)
+
+
+def _warn_geometric(group: SymmetryGroup, chosen, stacklevel: int) -> None:
+    """GeometricWarning when the chosen elements include some the dynamics never verified."""
+    geometric = geometric_elements(group, [group.names[g] for g in chosen])
+    if geometric:
+        warnings.warn(geometric_warning(geometric, "augmenting data by them"), GeometricWarning,
+                      stacklevel=stacklevel)
 
 
 def is_metadata(array) -> bool:
@@ -520,6 +536,7 @@ def augment_dataset(
     turning = gravity_turning(group, [group.names[g] for g in chosen])
     if turning:
         warnings.warn(gravity_warning(turning), GravityWarning, stacklevel=2)
+    _warn_geometric(group, chosen, 3)
     write_augmented_dataset(dataset, output, group, chosen, invariant=invariant, cameras=cameras)
     return dataset, tuple(chosen)
 

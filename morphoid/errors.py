@@ -196,6 +196,15 @@ class UnknownElement(MorphoidError):
                          f"{', '.join(self.valid)}{extra}")
 
 
+class GeometricWarning(UserWarning):
+    """Elements verified by the robot's shapes, not its dynamics, used where the dynamics matter.
+
+    identify's geometry path marks them ``geometric`` (:func:`morphoid.geometry.geometric_group`);
+    augment and decompose use them with this warning (the CLI prints it as ``warning: ...``),
+    with the same text everywhere (:func:`morphoid.symmetry.element_selection.geometric_warning`).
+    """
+
+
 class GravityWarning(UserWarning):
     """A selection includes elements that turn gravity (R g != g): warned, not refused.
 

@@ -268,3 +268,78 @@ def test_check_geometry_notes_the_swapped_inertial_on_its_line(tmp_path):
     assert any(x.startswith("::notice") and f"line={foot_line}," in x and "FL_foot" in x and "outside" in x
                for x in lines)
     assert "MORPHOID009" not in _cli("check", path, "--min-order", "1", "--format", "github").output
+
+
+def test_check_reverifies_a_geometric_spec_by_the_shapes(tmp_path):
+    from morphoid.check.gate import check_robot
+
+    spec = tmp_path / "q.yaml"
+    path = quadruped(tmp_path / "recorded", impossible_thigh=True)
+    assert _cli("identify", path, "--geometry", "--samples", "16", "-o", spec).exit_code == 0
+    same = check_robot(path, spec)  # loads although the inertias are impossible: the shapes decide
+    assert same.holds and [e.status for e in same.elements] == ["holds"] * 3
+
+    larger = check_robot(quadruped(tmp_path / "edited", impossible_thigh=True, foot_scale={"FL": 1.05}), spec)
+    assert not larger.holds
+    broken = [f for f in larger.findings if f.rule.id == "MORPHOID001"]
+    assert {f.element for f in broken} == {"s_xz", "s_yz", "r180_z"}
+    assert all(f.target == ("link", "FL_foot") and "verified by geometry" in f.message
+               and "FL_foot mesh" in f.message for f in broken)
+    assert larger.line_of(broken[0]) is not None  # annotations point at the <link>
+
+    result = _cli("check", tmp_path / "edited" / "meshquad.urdf", "--spec", spec)
+    assert result.exit_code == 1 and "MORPHOID001" in result.output
+
+
+@pytest.fixture(scope="module")
+def geometric_spec(tmp_path_factory):
+    """A spec the geometry verified (--kinematic-only --geometry) of a robot whose inertias are fine."""
+    folder = tmp_path_factory.mktemp("geometric")
+    path = quadruped(folder)
+    spec = folder / "q.yaml"
+    made = _cli("identify", path, "--kinematic-only", "--geometry", "--samples", "16", "-o", spec)
+    assert made.exit_code == 0, made.output
+    return folder, path, spec
+
+
+def _samples(robot, n=8):
+    rng = np.random.default_rng(0)
+    return {"q_js": rng.uniform(-0.5, 0.5, (n, robot.n_js)), "v_js": rng.normal(size=(n, robot.n_js))}
+
+
+def test_augment_and_decompose_warn_on_a_geometric_spec(geometric_spec):
+    import warnings
+
+    from morphoid.augmentation import augment
+    from morphoid.errors import GeometricWarning
+    from morphoid.harmonic.decompose import decompose_trajectory
+    from morphoid.symmetry.group import SymmetryGroup
+
+    _, path, spec = geometric_spec
+    group = SymmetryGroup.load(spec)
+    robot = load_robot(path)
+    arrays = _samples(robot)
+    with pytest.warns(GeometricWarning, match="s_xz, s_yz, r180_z were verified by the robot's shapes"):
+        augment(arrays, group)
+    with pytest.warns(GeometricWarning, match="splitting the energy by them"):
+        decompose_trajectory(group, path, q=arrays["q_js"], v=arrays["v_js"], dt=0.01)
+    dynamic, _ = find_symmetries(robot, samples=16)  # the same group verified by the dynamics: no warning
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", GeometricWarning)
+        augment(arrays, dynamic)
+
+
+def test_the_cli_says_the_dynamics_were_not_verified(geometric_spec):
+    folder, path, spec = geometric_spec
+    data = folder / "walk.npz"
+    np.savez(data, **_samples(load_robot(path)))
+    augmented = _cli("augment", data, "--spec", spec, "-o", folder / "walk.augmented.npz")
+    assert augmented.exit_code == 0, augmented.output
+    words = " ".join(augmented.output.split())  # the console wraps long lines
+    assert words.count("warning: s_xz, s_yz, r180_z were verified by the robot's shapes, not by its dynamics") == 1
+    assert "GeometricWarning" not in words  # in the CLI's words, once
+    decomposed = _cli("decompose", data, "--spec", spec, "--q", "q_js", "--v", "v_js")
+    assert decomposed.exit_code == 0, decomposed.output
+    words = " ".join(decomposed.output.split())
+    assert "splitting the energy by them assumes the dynamics share the symmetry" in words
+    assert "GeometricWarning" not in words

@@ -169,3 +169,16 @@ def test_every_geom_is_where_mujoco_puts_it(symmetric):
                 assert min(errors) < 1e-6, (kind, body, shape.kind, errors)  # MuJoCo keeps float32 meshes
                 compared += 1
     assert compared == 26
+
+
+def test_check_reverifies_a_geometric_mjcf_spec(tmp_path):
+    from morphoid.check.gate import check_robot
+
+    spec = tmp_path / "q.yaml"
+    made = _cli("identify", mjcf_quadruped(tmp_path), "--kinematic-only", "--geometry", "--samples", "16",
+                "-o", spec)
+    assert made.exit_code == 0, made.output
+    moved = check_robot(mjcf_quadruped(tmp_path / "moved", moved="FL_foot"), spec)
+    broken = [f for f in moved.findings if f.rule.id == "MORPHOID001"]
+    assert {f.element for f in broken} == {"s_xz", "s_yz", "r180_z"}
+    assert all(f.target == ("link", "FL_foot") for f in broken) and moved.line_of(broken[0]) is not None

@@ -50,6 +50,7 @@ from morphoid._numerics import stored_measure, wrap_angle
 from morphoid.algebra.finite_group import structure_label
 from morphoid.algebra.group_names import group_structure
 from morphoid.errors import ConfigError, MorphoidError, SpecError, UnsupportedDescription, UsageError
+from morphoid.geometry.witness import GEOMETRIC
 from morphoid.robot.kinematics import length_scale, pose
 from morphoid.robot.model import Robot
 from morphoid.symmetry.acceptance import ACCEPTANCE_TESTS, TESTS, draw_samples
@@ -289,8 +290,13 @@ def _more(items: list, shown: int = MAX_CAUSES_IN_MESSAGE) -> str:
     return f" (and {len(items) - shown} more)" if len(items) > shown else ""
 
 
-def _compare_element(expected, e, loaded, current, tol, draws, names):
-    """(ElementCheck, findings) of one recorded element on the current description."""
+def _compare_element(expected, e, loaded, current, tol, draws, names, shapes=None):
+    """(ElementCheck, findings) of one recorded element on the current description.
+
+    A ``geometric`` element (verified by the shapes, not the dynamics) is broken when the current
+    shapes no longer map onto their images (``shapes``: the geometry's report on the current
+    kinematic group), whatever its dynamics residual, which never verified it.
+    """
     action = translate_action(e.action, expected.robot.joint_names, names)
     match = next((c for c in current.elements if same_element(c.as_pair, (e.R, action))), None)
     same_R = next((c for c in current.elements if np.allclose(c.R, e.R, atol=R_ATOL)), None)
@@ -318,6 +324,7 @@ def _compare_element(expected, e, loaded, current, tol, draws, names):
     regressions = _dedupe(regressions)
 
     findings = []
+    lost_shapes = None
     label = f"{e.name} ({e.words})"
     if match is not None:
         status = "holds"
@@ -331,8 +338,22 @@ def _compare_element(expected, e, loaded, current, tol, draws, names):
             f"{_more(changes)} (a flipped or tilted joint axis, or swapped joint names?)",
             e.name, ("joint", first) if first else None))
     else:
-        status = "broken" if worst > tol or e.status == "broken" else "missing"
-    if status == "broken":
+        geometric = e.status == GEOMETRIC
+        lost_shapes = shapes.element(e.name) if geometric and shapes is not None else None
+        if lost_shapes is not None and lost_shapes.mirrored(shapes.tol):
+            lost_shapes = None  # mirrored, but no longer in a closed group of such elements
+        status = "broken" if lost_shapes is not None or (not geometric and (worst > tol or e.status == "broken")) \
+            else "missing"
+    if status == "broken" and lost_shapes is not None:
+        worst_pair = lost_shapes.residuals[0]
+        where = worst_pair.parts[0] if worst_pair.parts else worst_pair
+        findings.append(Finding(
+            RULE["symmetry-broken"],
+            f"{label}, verified by geometry, no longer holds: its shapes are not mirrored (worst "
+            f"{lost_shapes.worst:.2g} of a link's size > tol {shapes.tol:g}): "
+            f"{worst_pair.describe(expected.robot.length_scale)}",
+            e.name, ("link", where.link)))
+    elif status == "broken":
         # The pairs that moved explain the break; pairs over tol that were already recorded so
         # (Solo12's copied shoulder products of inertia) are not news.
         causes = regressions or _dedupe([c for pair in pairs for c in pair.causes
@@ -413,6 +434,10 @@ def check_robot(
 
     With ``geometry``, each link's ``<inertial>`` is also held against its visual shapes
     (:mod:`morphoid.geometry.inertials`): a note (MORPHOID009) per contradiction, on the link.
+    A spec whose elements are ``geometric`` (the shapes verified them, not the dynamics) is
+    checked by the shapes again (:func:`morphoid.geometry.geometric_group` of the current
+    kinematic symmetries), its robot loaded whatever its inertias: an element whose shapes no
+    longer map onto their images is broken (MORPHOID001) on the link that differs most.
 
     ``expected`` is a :class:`SymmetryGroup` or the path of its spec; its tol, samples,
     kinematic-only flag and base type are used unless overridden. Raises
@@ -432,11 +457,14 @@ def check_robot(
     wanted = expected_structure(expect_group)
     if fixed_base is None and expected is not None:
         fixed_base = expected.robot.base == "fixed"
+    # a spec the geometry verified (identify --geometry) is checked by the geometry again: its
+    # robot may have inertias the dynamics cannot use, so they are not required here either
+    geometric = expected is not None and any(e.status == GEOMETRIC for e in expected.elements)
     if isinstance(robot, Robot):
         loaded = robot
     else:
         loaded = load_robot(robot, fixed_base=fixed_base, xacro_args=xacro_args,
-                            package_dirs=package_dirs)
+                            package_dirs=package_dirs, kinematic_only=geometric)
     if expected is not None and expected.robot.format != loaded.source_format:
         where = spec_path or "the spec"
         raise SpecError(f"{where}: recorded from a {expected.robot.format.upper()} description, but "
@@ -445,12 +473,19 @@ def check_robot(
     tol = tol if tol is not None else (expected.tol if expected is not None else DEFAULT_TOL)
     samples = samples or (expected.samples if expected is not None else DEFAULT_SAMPLES)
     kinematic_only = bool(expected.kinematic_only) if expected is not None else False
-    current, _ = find_symmetries(loaded, tol=tol, kinematic_only=kinematic_only, samples=samples)
+    current, _ = find_symmetries(loaded, tol=tol, kinematic_only=kinematic_only or geometric, samples=samples)
+    shapes = None
+    if geometric:
+        from morphoid.geometry import geometric_group, load_geometry
+
+        where = loaded.source if isinstance(robot, Robot) else robot
+        current, shapes = geometric_group(current, load_geometry(where, xacro_args=xacro_args,
+                                                                 package_dirs=package_dirs))
 
     findings: list[Finding] = []
     elements: list[ElementCheck] = []
     if expected is not None:
-        elements, findings = _compare(expected, loaded, current, tol, samples)
+        elements, findings = _compare(expected, loaded, current, tol, samples, shapes)
     if wanted is not None and structure_label(current.finite_group) != wanted:
         named = expect_group if wanted == expect_group else f"{expect_group} ({wanted})"
         findings.append(Finding(RULE["group-changed"], f"group {current.title}, expected {named}"))
@@ -475,7 +510,7 @@ def check_robot(
 
 
 def _compare(expected: SymmetryGroup, loaded: Robot, current: SymmetryGroup, tol: float,
-             samples: int) -> tuple[list[ElementCheck], list[Finding]]:
+             samples: int, shapes=None) -> tuple[list[ElementCheck], list[Finding]]:
     names = [j.name for j in loaded.joints]
     recorded = expected.robot.joint_names
     findings: list[Finding] = []
@@ -498,7 +533,7 @@ def _compare(expected: SymmetryGroup, loaded: Robot, current: SymmetryGroup, tol
             return cache[0]
 
         for e in expected.elements[1:]:  # elements[0], the identity, holds by definition
-            check, found = _compare_element(expected, e, loaded, current, tol, draws, names)
+            check, found = _compare_element(expected, e, loaded, current, tol, draws, names, shapes)
             elements.append(check)
             findings += found
         findings = _blame(findings)

@@ -14,7 +14,7 @@ import typer
 
 from morphoid.cli.console import console, progress_bar
 from morphoid.cli.options import Command, elements_option, spec_option
-from morphoid.errors import GravityWarning, UsageError
+from morphoid.errors import GeometricWarning, GravityWarning, UsageError
 
 PROGRESS_MIN_ROWS = 200_000  # augmented samples below which a bar would only flicker
 
@@ -73,6 +73,7 @@ def augment(
     try:
         with progress_bar("augmenting", PROGRESS_MIN_ROWS) as progress, warnings.catch_warnings():
             warnings.simplefilter("ignore", GravityWarning)  # printed below, after the table
+            warnings.simplefilter("ignore", GeometricWarning)  # likewise
             plan = write_augmented(out_path, arrays, group, fields, selection, chunk=chunk,
                                     qpos_order=qpos_order, progress=progress)
     except FieldError as e:  # name the dataset: the problems are about its arrays
@@ -118,6 +119,7 @@ def _augment_bag(data: Path, spec: Path, selection, output: Path | None, topic: 
     group = SymmetryGroup.load(spec)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", GravityWarning)  # printed below, in the words of every command
+        warnings.simplefilter("ignore", GeometricWarning)  # likewise
         plan, states = augment_bag(data, group, output, topic, selection)
     names = [plan.element_names[g] for g in plan.elements]
     out = console()
@@ -147,6 +149,7 @@ def _augment_dataset(data: Path, spec: Path, selection, output: Path | None, fie
     group = SymmetryGroup.load(spec)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", GravityWarning)  # printed below, in the words of every command
+        warnings.simplefilter("ignore", GeometricWarning)  # likewise
         dataset, chosen = augment_dataset(data, group, output, selection, invariant=list(fields), cameras=cameras)
     names = [group.names[g] for g in chosen]
     out = console()
@@ -172,7 +175,10 @@ def _augment_batch(data: Path, spec: Path, selection, output: Path | None, field
                    workers: int | None, **options) -> None:
     """Every recording of a folder or glob into one output folder, file by file."""
     from morphoid.augmentation import augment_recordings, parse_fields
+    from morphoid.cli.render import print_geometric_warning
     from morphoid.io.engines import ENGINES, recordings
+    from morphoid.symmetry.element_selection import GRAVITY_KEEPING, select_elements
+    from morphoid.symmetry.group import SymmetryGroup
 
     if engine not in ENGINES:
         raise UsageError(f"--engine {engine}: expected one of {', '.join(ENGINES)}")
@@ -184,10 +190,14 @@ def _augment_batch(data: Path, spec: Path, selection, output: Path | None, field
         raise UsageError(f"-o {folder}: is a file; a batch is written into a folder")
     if any(folder.resolve() == s.resolve() for s in sources):
         raise UsageError(f"-o {folder}: is one of the inputs; name another folder")
-    with progress_bar("augmenting files", 2) as progress:
+    with progress_bar("augmenting files", 2) as progress, warnings.catch_warnings():
+        warnings.simplefilter("ignore", GeometricWarning)  # printed below, once for every file
         results = augment_recordings(sources, spec, folder, parse_fields(field), selection, engine, workers,
                                      progress=progress if engine == "serial" else None, **options)
     out = console()
+    group = SymmetryGroup.load(spec)
+    print_geometric_warning(out, group, [group.names[g] for g in select_elements(group, selection, default=GRAVITY_KEEPING)],
+                            "augmenting data by them")
     for source, written, n_in, n_out in results:
         out.print(f"{source}: {n_in} samples -> {written} ({n_out})")
     out.print(f"wrote {len(results)} recordings into {folder} ({sum(r[3] for r in results)} samples)")

@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import json
 import sys
+import warnings
 from pathlib import Path
 from typing import Annotated
 
 import typer
+from rich.console import Console
 from rich.table import Table
 from rich.text import Text
 
@@ -29,7 +31,7 @@ from morphoid.cli.options import (
     spec_option,
 )
 from morphoid.cli.wording import cli_wording
-from morphoid.errors import UsageError
+from morphoid.errors import GeometricWarning, UsageError
 
 PROGRESS_MIN_SAMPLES = 100_000  # a progress bar below this would only flicker
 
@@ -108,9 +110,13 @@ def decompose(
                                  topic=topic, base_topic=base_topic)
     if qpos_order == "mujoco":
         trajectory = trajectory_from_mujoco(loaded, trajectory)
-    with progress_bar("decomposing", PROGRESS_MIN_SAMPLES, unit="samples") as progress:
+    with progress_bar("decomposing", PROGRESS_MIN_SAMPLES, unit="samples") as progress, warnings.catch_warnings():
+        warnings.simplefilter("ignore", GeometricWarning)  # printed on stderr in the CLI's words
         analysis = harmonic_analysis(group, loaded, trajectory, basis=prepared.basis,
                                      descriptions=prepared.descriptions, progress=progress)
+    from morphoid.cli.render import print_geometric_warning
+
+    print_geometric_warning(Console(stderr=True, highlight=False), group, None, "splitting the energy by them")
     if prepared.notes:
         import dataclasses
 

@@ -203,3 +203,14 @@ def print_gravity_notes(out, group, names: list[str], defaulted: bool) -> None:
         out.print(f"[yellow]warning:[/] {cli_wording(gravity_warning(included))}", highlight=False)
     elif defaulted and gravity_turning(group):
         out.print(f"note: {cli_wording(gravity_left_out(gravity_turning(group)))}", highlight=False)
+    print_geometric_warning(out, group, names, "augmenting data by them")
+
+
+def print_geometric_warning(out, group, names: list[str] | None, use: str) -> None:
+    """The warning when ``names`` (default all) include elements the geometry verified, not the dynamics."""
+    from morphoid.cli.wording import cli_wording
+    from morphoid.symmetry.element_selection import geometric_elements, geometric_warning
+
+    geometric = geometric_elements(group, names)
+    if geometric:
+        out.print(f"[yellow]warning:[/] {cli_wording(geometric_warning(geometric, use))}", highlight=False)

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import warnings
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -30,7 +31,7 @@ import numpy as np
 
 from morphoid._numerics import wrap_angle_upper
 from morphoid.algebra.isotypic import IsotypicBasis, IsotypicSubspace
-from morphoid.errors import ExportError, UnsupportedDescription, UsageError
+from morphoid.errors import ExportError, GeometricWarning, UnsupportedDescription, UsageError
 from morphoid.harmonic.inertia import JointSpaceInertia
 from morphoid.io.spec import matching_robot
 from morphoid.io.trajectory import (
@@ -43,6 +44,7 @@ from morphoid.io.trajectory import (
 )
 from morphoid.reps.fixed_point import joint_fixed_point
 from morphoid.robot.model import PRISMATIC, Robot
+from morphoid.symmetry.element_selection import geometric_elements, geometric_warning
 
 DEFAULT_CHUNK = 8192  # samples per batch: its arrays stay in cache, and memory stays flat
 
@@ -236,6 +238,8 @@ def harmonic_analysis(
     """
     matching_robot(group, robot)
     refuse_ball_joints(robot)
+    if geometric := geometric_elements(group):  # the energy split needs M(q) equivariant: never verified
+        warnings.warn(geometric_warning(geometric, "splitting the energy by them"), GeometricWarning, stacklevel=2)
     if basis is None or descriptions is None:
         from morphoid.reps.modes import describe_modes
 

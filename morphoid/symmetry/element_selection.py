@@ -86,6 +86,24 @@ def gravity_warning(turning: Iterable[str]) -> str:
             "elements='gravity', the default, leaves them out")
 
 
+GEOMETRIC_STATUS = "geometric"  # morphoid.geometry.GEOMETRIC: verified by the shapes, not by the dynamics
+
+
+def geometric_elements(group, names: Iterable[str] | None = None) -> list[str]:
+    """The elements (of ``names``, default all) that the geometry verified instead of the dynamics."""
+    chosen = set(group.names if names is None else names)
+    return [e.name for e in group.elements[1:] if e.name in chosen and e.status == GEOMETRIC_STATUS]  # not e
+
+
+def geometric_warning(geometric: Iterable[str], use: str) -> str:
+    """The one warning for using elements the dynamics never verified (augment, decompose): ``use`` says how."""
+    geometric = list(geometric)
+    verb = "was" if len(geometric) == 1 else "were"
+    return (f"{', '.join(geometric)} {verb} verified by the robot's shapes, not by its dynamics (its inertias "
+            f"were unusable or not used): {use} assumes the dynamics share the symmetry, which nothing checked; "
+            "identify the robot again with usable inertias to verify it")
+
+
 def gravity_left_out(turning: Iterable[str]) -> str:
     """The one note for the default selection, naming the elements it leaves out and why."""
     turning = list(turning)
