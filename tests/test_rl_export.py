@@ -25,7 +25,7 @@ from typer.testing import CliRunner
 from morphoid import SymmetryGroup, identify
 from morphoid.augmentation import augment
 from morphoid.cli.app import app
-from morphoid.reps.representations import main_branch
+from morphoid.reps.representations import main_branch, restrict
 from morphoid.rl.export import build_maps
 from morphoid.rl.layout import parse_layout
 
@@ -799,3 +799,96 @@ def test_the_readme_layout_is_the_issue_layout_and_exports(tmp_path):
     assert yaml.safe_load(block) == yaml.safe_load(ISSUE_LAYOUT)
     module = exported(tmp_path, SPECS / "anymal.symmetry.yaml", block)
     assert module.OBS_TERMS["policy"][-1] == ("height_scan", 187)
+
+
+# ----------------------------------------------------------------------------- gait clock
+GAITS = {  # each leg's phase offset in the gait [periods]
+    "trot": {"LF_HAA": 0.0, "RH_HAA": 0.0, "RF_HAA": 0.5, "LH_HAA": 0.5},
+    "pace": {"LF_HAA": 0.0, "LH_HAA": 0.0, "RF_HAA": 0.5, "RH_HAA": 0.5},
+    "bound": {"LF_HAA": 0.0, "RF_HAA": 0.0, "LH_HAA": 0.5, "RH_HAA": 0.5},
+    "pronk": {"LF_HAA": 0.0, "RF_HAA": 0.0, "LH_HAA": 0.0, "RH_HAA": 0.0},
+}
+
+
+def _contacts(clock: np.ndarray, offsets: list[float]) -> np.ndarray:
+    """(N, legs): a foot is down in the first 60% of its own phase (an asymmetric duty factor)."""
+    return ((clock[:, None] + np.asarray(offsets)[None]) % 1.0) < 0.6
+
+
+def _clock_layout(gait: dict, encoding: str = "sin_cos") -> dict:
+    order = list(SymmetryGroup.load(SPECS / "anymal.symmetry.yaml").robot.joint_names)
+    term = {"term": "gait_clock", "rep": "clock", "phases": gait}
+    if encoding != "sin_cos":
+        term["encoding"] = encoding
+    return {"joint_order": order, "groups": {"policy": [term, {"term": "foot_phase", "rep": "legs"}]},
+            "leg_order": ["LF_HAA", "LH_HAA", "RF_HAA", "RH_HAA"]}
+
+
+@pytest.mark.parametrize("gait", sorted(GAITS))
+@pytest.mark.parametrize("encoding", ["sin_cos", "cos_sin"])
+def test_a_gait_clock_shifts_as_the_legs_it_carries_step(gait, encoding):
+    # Oracle: the image of a gait is leg pi(k) stepping as leg k did; the clock phi' whose contact
+    # pattern is that image is found by search over 1/100 periods, never from the shift formula.
+    group = SymmetryGroup.load(SPECS / "anymal.symmetry.yaml")
+    legs = main_branch(group)
+    layout = parse_layout(_clock_layout(GAITS[gait], encoding))
+    maps = build_maps(group, layout)
+    offsets = [GAITS[gait][group.robot.joint_names[root]] for root in legs.instances]
+    clock = np.linspace(0.0, 1.0, 400, endpoint=False) + 0.0013
+    sincos = np.column_stack([np.sin(2 * np.pi * clock), np.cos(2 * np.pi * clock)])
+    per_leg = np.tile(clock[:, None], (1, 4))  # the foot_phase term, in leg_order, here equal
+    x = np.column_stack([sincos if encoding == "sin_cos" else sincos[:, ::-1], per_leg])
+    out = maps.observations["policy"].apply(x).reshape(len(maps.elements), len(clock), -1)
+    for g, name in enumerate(maps.elements):
+        carried = group.branch_permutations[name][legs.label]
+        image = np.zeros_like(_contacts(clock, offsets))
+        image[:, carried] = _contacts(clock, offsets)
+        found = [s for s in np.arange(100) / 100 if np.array_equal(_contacts(clock + s, offsets), image)]
+        assert found, (gait, name)
+        # every shift within a sample spacing of the true one matches: their circular mean, to 1/100
+        mean = np.angle(np.exp(2j * np.pi * np.array(found)).sum()) / (2 * np.pi)
+        shifted = clock + np.round(mean * 100) / 100
+        expected = np.column_stack([np.sin(2 * np.pi * shifted), np.cos(2 * np.pi * shifted)])
+        got = out[g][:, :2] if encoding == "sin_cos" else out[g][:, 1::-1]
+        np.testing.assert_allclose(got, expected, atol=1e-12)
+
+
+def test_an_element_that_does_not_keep_the_gait_is_refused_naming_the_legs():
+    # A lateral-sequence walk (LF 0, RH 1/4, RF 1/2, LH 3/4) is kept by the left-right mirror
+    # (half a period) but not by the front-back one: LF onto LH shifts by 1/4, LH onto LF by 3/4.
+    group = SymmetryGroup.load(SPECS / "anymal.symmetry.yaml")
+    walk = {"LF_HAA": 0.0, "RH_HAA": 0.25, "RF_HAA": 0.5, "LH_HAA": 0.75}
+    with pytest.raises(Exception, match=r"s_yz does not keep the gait of phases: it carries LF_HAA \(0\) onto "
+                                        r"LH_HAA \(0.75\)"):
+        build_maps(group, parse_layout(_clock_layout(walk)))
+    kept = build_maps(restrict(group, ["e", "s_xz"]), parse_layout(_clock_layout(walk)))
+    half = kept.observations["policy"].apply(np.array([[0.0, 1.0, 0, 0, 0, 0]]))[1]
+    np.testing.assert_allclose(half[:2], [0.0, -1.0], atol=1e-12)
+
+
+@pytest.mark.parametrize("phases, message", [
+    (None, "a clock needs phases"),
+    ({"LF_HAA": 0.0}, "phases must name one joint of each leg once"),
+    ({"LF_HAA": 0, "LF_HFE": 0.5, "RF_HAA": 0, "RH_HAA": 0.5}, "phases must name one joint of each leg once"),
+    ({"LF_HAA": float("nan"), "LH_HAA": 0, "RF_HAA": 0, "RH_HAA": 0}, "must be a finite number of periods"),
+    ({"nope": 0.0}, "'nope', which is not in joint_order"),
+])
+def test_bad_clock_phases_are_one_clear_problem(tmp_path, phases, message):
+    layout = _clock_layout(GAITS["trot"])
+    term = layout["groups"]["policy"][0]
+    if phases is None:
+        del term["phases"]
+    else:
+        term["phases"] = phases
+    result, out = export(tmp_path, SPECS / "anymal.symmetry.yaml", layout)
+    assert result.exit_code == 2 and message in result.output and "Traceback" not in result.output
+    assert not out.exists()
+
+
+def test_the_generated_module_maps_a_clock_as_the_library(tmp_path):
+    module = exported(tmp_path, SPECS / "anymal.symmetry.yaml", _clock_layout(GAITS["trot"]))
+    x = np.array([[np.sin(0.3), np.cos(0.3), 0.1, 0.2, 0.3, 0.4]])
+    got = blocks(module, x)
+    maps = build_maps(SymmetryGroup.load(SPECS / "anymal.symmetry.yaml"), parse_layout(_clock_layout(GAITS["trot"])))
+    assert list(module.ELEMENTS) == maps.elements
+    np.testing.assert_allclose(got.reshape(-1, 6), maps.observations["policy"].apply(x), atol=1e-12)

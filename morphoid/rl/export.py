@@ -14,6 +14,12 @@ is not a signed permutation, e.g. a 120 degree rotation), built term by term fro
   ``wz`` is a pseudo-vector component, ``det(R_g) R_zz``; R_g must keep the vertical axis.
 - ``grid``: a height scan on a centred regular grid, ``h'(p) = h(R_g^T p)`` cell by cell; R_g
   must keep ``+e_z`` and map the grid onto itself (a 90 degree turn needs a square grid).
+- ``clock``: a gait's clock phi as ``(sin 2 pi phi, cos 2 pi phi)``, with each leg's phase offset
+  phi_k in the gait (the layout's ``phases``). g carries leg k onto leg pi(k), which must then
+  step as leg k did: the image's clock is phi + phi_k - phi_pi(k), one shift for every leg (a
+  trot's left-right mirror: half a period; its diagonal turn: none), and the values turn by that
+  shift. An element under which the legs' offsets are not one shift does not keep the gait: it
+  is refused, naming the legs. Per-leg phases that permute with the legs are ``legs``.
 - anything :func:`morphoid.reps.fields.field_representation` knows (``R3``, ``R3_pseudo``, ``legs``,
   ``legs*R3``, ``quat``, irreps, sums with ``+``), with ``legs`` in ``leg_order``; ``invariant``
   of any ``size``.
@@ -42,6 +48,7 @@ from morphoid.symmetry.group import SymmetryGroup
 
 POSE_TOL = 1e-9  # [rad, m]: g.q0 - q0 below this is a symmetric default pose
 AXIS_TOL = 1e-9  # entries of R_g this close to 0 or +-1 are exactly that
+CLOCK_TOL = 1e-9  # [periods] legs' phase shifts this close are one shift
 JOINT_REPS = ("Q_js", "TqQ_js")
 PLANAR_COMMAND = ("vx", "vy", "wz")
 
@@ -268,6 +275,8 @@ class _Builder:
         """``(matrices (G, d, d), offsets (G, d), coordinates)`` of one frame, or None (problem noted)."""
         if term.rep == "grid":
             return self.grid(term)
+        if term.rep == "clock":
+            return self.clock(term)
         if term.rep == "invariant":
             d, order = term.size or 1, self.group.order
             identity = SignedPermutations(np.tile(np.arange(d), (order, 1)), np.ones((order, d)))
@@ -405,6 +414,50 @@ class _Builder:
             offsets = offsets[:, rows]
             coordinates = tuple(coordinates[r] for r in rows)
         return matrices, offsets, tuple(f"{term.name}.{c}" for c in coordinates)
+
+    def clock(self, term: LayoutTerm):
+        """A gait clock's (sin, cos) turned by the phase shift each element makes (module docstring)."""
+        legs = main_branch(self.group)
+        if legs is None or not term.phases:
+            self.problems.append(f"{term.where}: a clock needs legs (a branch repeated on the base) and "
+                                 "phases for them")
+            return None
+        owner = {self.group.robot.joint_names[j]: k for k, root in enumerate(legs.instances)
+                 for j in range(root, root + legs.dof)}
+        offset: dict[int, float] = {}
+        for joint, phase in term.phases:
+            k = owner.get(joint)
+            if k is None or k in offset:
+                self.problems.append(f"{term.where}: phases must name one joint of each leg once; legs (by "
+                                     f"root joint): {', '.join(legs.instance_names)}")
+                return None
+            offset[k] = phase
+        if len(offset) != len(legs.instances):
+            self.problems.append(f"{term.where}: phases must name one joint of each leg once; legs (by root "
+                                 f"joint): {', '.join(legs.instance_names)}")
+            return None
+        order = self.group.order
+        matrices = np.zeros((order, 2, 2))
+        for g, element in enumerate(self.group.elements):
+            carried = self.group.branch_permutations.get(element.name, {}).get(legs.label)
+            if carried is None:
+                self.problems.append(f"{term.where}: the spec has no leg permutation for {element.name}")
+                return None
+            shifts = [(offset[k] - offset[carried[k]]) % 1.0 for k in range(len(carried))]
+            shift = shifts[0]
+            if any(min(abs(t - shift), 1.0 - abs(t - shift)) > CLOCK_TOL for t in shifts):
+                pairs = ", ".join(f"{legs.instance_names[k]} ({offset[k]:g}) onto {legs.instance_names[carried[k]]} "
+                                  f"({offset[carried[k]]:g})" for k in range(len(carried)))
+                self.problems.append(f"{term.where}: {element.name} does not keep the gait of phases: it carries "
+                                     f"{pairs}, not one shift of the clock; leave {element.name} out "
+                                     "(--elements) or correct the phases")
+                return None
+            a = 2 * np.pi * shift
+            c, s = _snap(np.array([np.cos(a), np.sin(a)]))
+            turn = np.array([[c, s], [-s, c]])  # (sin, cos)(phi) -> (sin, cos)(phi + shift)
+            matrices[g] = turn if term.encoding == "sin_cos" else turn.T
+        names = ("sin", "cos") if term.encoding == "sin_cos" else ("cos", "sin")
+        return matrices, np.zeros((order, 2)), tuple(f"{term.name}.{n}" for n in names)
 
     def _leg_permutation(self, term: LayoutTerm, legs) -> list[int] | None:
         """Instance index of each entry of leg_order (any joint of a leg names the leg)."""

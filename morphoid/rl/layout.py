@@ -13,19 +13,24 @@ representations (see :mod:`morphoid.rl.export` for what each one means)::
         - {term: joint_pos, rep: Q_js}                           # q - default_joint_pos
         - {term: height_scan, rep: grid, shape: [11, 17], axes: [y, x]}
         - {term: phase, rep: invariant, size: 2}
+        - {term: gait_clock, rep: clock, phases: {LF_HAA: 0, RH_HAA: 0, RF_HAA: 0.5, LH_HAA: 0.5}}
     actions: {rep: TqQ_js}             # or a list of terms like a group
 
 A term may take ``history: H`` (H frames, oldest first, each mapped alike: Isaac Lab's
 ``history_length`` with ``flatten_history_dim=True``), ``joints: [...]`` (a subset of
 ``joint_order`` for a joint representation), ``relative: false`` (a ``Q_js`` term measured from
-zero, not from the default pose) and ``size: n`` (required for ``invariant``; for any other
-representation a check of its dimension). Parsing collects every problem of the file in one
+zero, not from the default pose), ``size: n`` (required for ``invariant``; for any other
+representation a check of its dimension) and ``phases`` (required for ``clock``: each leg's phase
+offset in the gait, in periods, the leg named by any of its joints as in ``leg_order``; the
+term holds ``(sin 2 pi phi, cos 2 pi phi)`` of the gait's clock phi, or ``(cos, sin)`` with
+``encoding: cos_sin``). Parsing collects every problem of the file in one
 :class:`LayoutError`.
 """
 
 from __future__ import annotations
 
 import hashlib
+import math
 import os
 import stat
 from collections import Counter
@@ -40,7 +45,8 @@ from morphoid.rl.patterns import PatternError, compile_pattern
 from morphoid.robot.validation import MAX_JOINTS
 
 TOP_KEYS = ("joint_order", "default_joint_pos", "leg_order", "groups", "actions")
-TERM_KEYS = ("term", "rep", "history", "shape", "axes", "size", "joints", "relative")
+TERM_KEYS = ("term", "rep", "history", "shape", "axes", "size", "joints", "relative", "phases", "encoding")
+CLOCK_ENCODINGS = ("sin_cos", "cos_sin")
 GRID_AXES = ("x", "y")
 MAX_LAYOUT_BYTES = 2**20  # a layout of 300 joints and 50 terms is under 20 kB
 MAX_GROUPS = 64  # observation groups
@@ -62,6 +68,8 @@ class LayoutTerm:
     size: int | None = None
     joints: tuple[str, ...] | None = None  # None: the whole joint_order
     relative: bool = True  # Q_js: measured from default_joint_pos
+    phases: tuple[tuple[str, float], ...] = ()  # clock: (a joint of the leg, its phase offset [periods])
+    encoding: str = "sin_cos"  # clock: the order of its two values
 
 
 @dataclass(frozen=True)
@@ -277,7 +285,33 @@ def _term(item, where: str, history: int, joint_order, problems: list[str]) -> L
     if not isinstance(relative, bool):
         problems.append(f"{where}: relative must be true or false")
         relative = True
-    return LayoutTerm(name, rep, where, history, shape, axes, size, joints, relative)
+    phases, encoding = _clock(item, rep, where, joint_order, problems)
+    return LayoutTerm(name, rep, where, history, shape, axes, size, joints, relative, phases, encoding)
+
+
+def _clock(item: dict, rep: str, where: str, joint_order, problems: list[str]):
+    """A clock term's ``phases`` (joint name, offset in periods) and ``encoding``."""
+    if rep != "clock":
+        if "phases" in item or "encoding" in item:
+            problems.append(f"{where}: phases and encoding are for rep: clock")
+        return (), "sin_cos"
+    raw, encoding = item.get("phases"), item.get("encoding", "sin_cos")
+    if encoding not in CLOCK_ENCODINGS:
+        problems.append(f"{where}: encoding must be {' or '.join(CLOCK_ENCODINGS)}")
+        encoding = "sin_cos"
+    if not isinstance(raw, dict) or not raw or len(raw) > MAX_JOINTS:
+        problems.append(f"{where}: a clock needs phases: {{JOINT: PHASE, ...}}, one joint of each leg "
+                        "with the leg's phase offset in the gait, in periods (a trot: 0 and 0.5)")
+        return (), encoding
+    phases = []
+    for joint, value in raw.items():
+        if not isinstance(joint, str) or joint not in joint_order:
+            problems.append(f"{where}: phases names {str(joint)[:60]!r}, which is not in joint_order")
+        elif not _is_number(value) or not math.isfinite(float(min(max(value, -1e300), 1e300))):
+            problems.append(f"{where}: the phase of {joint} must be a finite number of periods")
+        else:
+            phases.append((joint, float(value)))
+    return tuple(phases), encoding
 
 
 def _positive(value, where: str, problems: list[str]) -> int:
