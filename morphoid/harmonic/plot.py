@@ -128,7 +128,7 @@ def trajectory_figure(analysis: HarmonicAnalysis):
                 colour = f"C{c % 10}"
                 if series.per_bin > 1:
                     ax.fill_between(series.time, low[:, c], high[:, c], color=colour, alpha=0.25, lw=0)
-                ax.plot(series.time, mean[:, c], color=colour, lw=0.9)
+                ax.plot(series.time, mean[:, c], color=colour, lw=0.9 if series.per_bin == 1 else 0.5)
             if column == 0:  # the row's title, over both columns
                 ax.set_title(textwrap.shorten(label, 170), fontsize=8, loc="left")
             ax.set_ylabel(f"{'q_iso' if x == 'q' else 'v_iso'} {units[x]}", fontsize=8)
