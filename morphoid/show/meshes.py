@@ -72,16 +72,24 @@ def decimate(vertices: np.ndarray, faces: np.ndarray, budget: int) -> tuple[np.n
 
 
 def _cluster(vertices: np.ndarray, faces: np.ndarray, cell: float) -> tuple[np.ndarray, np.ndarray]:
-    keys = np.floor((vertices - vertices.min(axis=0)) / max(cell, 1e-12)).astype(np.int64)
-    _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+    # one int64 key per grid cell (and per triangle): 1-D np.unique is many times faster than axis=0
+    cell = max(cell, float(np.ptp(vertices, axis=0).max()) / 2**20, 1e-12)
+    keys = np.floor((vertices - vertices.min(axis=0)) / cell).astype(np.int64)
+    span = keys.max(axis=0) + 1
+    _, inverse, counts = np.unique((keys[:, 0] * span[1] + keys[:, 1]) * span[2] + keys[:, 2],
+                                   return_inverse=True, return_counts=True)
     inverse = inverse.reshape(-1)
-    merged = np.zeros((len(counts), 3))
-    np.add.at(merged, inverse, vertices)
-    merged /= counts[:, None]
+    merged = np.column_stack([np.bincount(inverse, weights=vertices[:, k], minlength=len(counts))
+                              for k in range(3)]) / counts[:, None]
     f = inverse[faces]
     keep = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 2] != f[:, 0])
     f = f[keep]
-    _, first = np.unique(np.sort(f, axis=1), axis=0, return_index=True)
+    ordered = np.sort(f, axis=1)
+    n = np.int64(len(counts))
+    if n < 2**20:  # n^3 fits in an int64
+        _, first = np.unique((ordered[:, 0] * n + ordered[:, 1]) * n + ordered[:, 2], return_index=True)
+    else:
+        _, first = np.unique(ordered, axis=0, return_index=True)
     return merged, f[np.sort(first)]
 
 
