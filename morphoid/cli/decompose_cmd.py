@@ -44,7 +44,8 @@ def decompose(
     package_dir: PackageDirs = [],  # noqa: B006
     fixed_base: FixedBase = False,
     output: Annotated[Path | None, typer.Option("-o", "--output", metavar="FILE", help="Write every array (projections, energies, powers) to this .npz.")] = None,
-    plot: Annotated[Path | None, typer.Option("--plot", metavar="FILE", help="Draw each part's kinetic energy over time, one row each on a common time axis, and the totals (.png or .svg).")] = None,
+    plot: Annotated[Path | None, typer.Option("--plot", metavar="FILE", help="Draw each part's kinetic energy over time, one row each on a common time axis, the subspaces' shares (smoothed, negligible instants masked: --smooth, --mask) and the totals (.png or .svg).")] = None,
+    trajectory_plot: Annotated[Path | None, typer.Option("--trajectory-plot", metavar="FILE", help="Draw each subspace's trajectory over time, T_k (q_js - q*) and T_k v_js, one row each (.png or .svg).")] = None,
     elements: elements_option("The elements of a subgroup to decompose under instead of the whole group, comma-separated or repeated, e.g. e,s_xz, gravity (the elements keeping gravity) or all.  [default: all]") = [],  # noqa: B006
     fmt: format_option("text (a table) or json (the summary as JSON).") = "text",
     q_key: Annotated[str | None, typer.Option("--q", metavar="NAME", help="Name of the configuration array in TRAJ [default: q].")] = None,
@@ -59,7 +60,6 @@ def decompose(
     joint_order: Annotated[str | None, typer.Option("--joint-order", metavar="NAMES", help="The joints of TRAJ's columns in order, comma-separated, mapped onto the robot's by name [default: TRAJ's joint_names array, else pinocchio order].")] = None,
     t0: Annotated[float | None, typer.Option("--t0", metavar="SECONDS", help="Start of the time window analysed (table, JSON, -o and plots): TRAJ's time stamps t, else dt times the sample index; a sample index without either [default: the first sample].")] = None,
     t1: Annotated[float | None, typer.Option("--t1", metavar="SECONDS", help="End of the time window, included [default: the last sample].")] = None,
-    trajectory_plot: Annotated[Path | None, typer.Option("--trajectory-plot", metavar="FILE", help="Draw each subspace's trajectory over time, T_k (q_js - q*) and T_k v_js, one row each (.png or .svg).")] = None,
     smooth: Annotated[float | None, typer.Option("--smooth", metavar="SECONDS", min=0.0, help="Window of the --plot share row's moving average, in seconds (samples without time stamps); 0 draws the per-sample share [default: 1/200 of the window's span].")] = None,
     mask: Annotated[float | None, typer.Option("--mask", metavar="FRACTION", min=0.0, show_default=False, help="--plot's share row leaves out instants whose subspace energy sum_k KE_k is below FRACTION of the recording's mean (over the whole recording, whatever the window) [default: 0.01].")] = None,
 ) -> None:
