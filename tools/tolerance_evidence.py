@@ -113,6 +113,71 @@ def _leave_fraction(robot, action, i: int) -> float:
     return _leave(robot, action, i) / max(joint.upper - joint.lower, 1e-12)
 
 
+def rounding_rows() -> list[tuple[float, str]]:
+    """(angle [rad], robot): how far each bundled robot's base frames fit their exact isometries.
+
+    The largest angle per robot between a candidate and the fit it was snapped from; only the
+    kinematics is read.
+    """
+    from morphoid.robot.kinematics import length_scale, pose
+    from morphoid.symmetry.candidates import base_candidates
+
+    rows = []
+    for name in sorted(bundled_robots()):
+        robot = load_robot(name)
+        p0 = pose(robot, robot.neutral())
+        angles = [c.rounding for c in base_candidates(robot, p0, length_scale(robot, p0))]
+        if max(angles, default=0.0) > 1e-12:
+            rows.append((max(angles), name))
+    return sorted(rows)
+
+
+WRITTEN_ANGLES = (("1.5708", np.pi / 2, "pi/2"), ("3.1416", np.pi, "pi"), ("0.785", np.pi / 4, "pi/4"),
+                  ("1.571", np.pi / 2, "pi/2"), ("1.57", np.pi / 2, "pi/2"), ("3.14", np.pi, "pi"))
+
+
+def rounding_section(rows: list[tuple[float, str]]) -> list[str]:
+    """docs/tolerance.md's section on ROUNDING_ANGLE and SNAP_ANGLE."""
+    from morphoid.symmetry.candidates import NOTED_ROUNDING, ROUNDING_ANGLE, SNAP_ANGLE
+
+    return [
+        "",
+        "## Description rounding (`ROUNDING_ANGLE`)",
+        "",
+        "Candidate isometries are fitted to the base's joint anchors and axes (`symmetry/candidates.py`),",
+        "and descriptions write their frames to a few digits. The angles they round, and by how much:",
+        "",
+        "| written | meant | off by [rad] |",
+        "|---|---|---:|",
+        *[f"| `{w}` | {name} | {abs(float(w) - exact):.1e} |" for w, exact, name in WRITTEN_ANGLES],
+        "",
+        f"`ROUNDING_ANGLE` = {ROUNDING_ANGLE:g} rad covers angles written to three significant digits. An",
+        "isometry fitted between two such frames (a left wheel's and a right wheel's) is off the exact",
+        f"one by up to twice that, so a fit within `SNAP_ANGLE` = {SNAP_ANGLE:g} rad of an exact isometry",
+        "(entries 0, +-1/2, +-sqrt(2)/2, +-sqrt(3)/2, +-1) is that isometry, and siblings whose lines",
+        "agree within `SNAP_ANGLE` (relative, anchors against L) share one line. Snapping hides nothing:",
+        "the element is then verified against the dynamics with the exact isometry, so the rounding",
+        "shows in its residuals (approximate, or broken past `--tol`), and identify says by how much the",
+        f"frames missed it when that is above `NOTED_ROUNDING` = {NOTED_ROUNDING:g} rad (above a CAD export's",
+        "printing noise). The next isometries a real robot has are tens of degrees away (a 16-leg ring's",
+        "22.5 deg).",
+        "",
+        "Bundled robots whose frames fit an isometry only after snapping (the largest angle of each):",
+        "",
+        "| angle [rad] | robot |",
+        "|---:|---|",
+        *[f"| {a:.2g} | {name} |" for a, name in rows],
+        "",
+        "Public descriptions beside these: TurtleBot3 burger and waffle (ROBOTIS-GIT/turtlebot3) write",
+        "both wheel joints with `rpy=\"-1.57 0 0\"`; with the old snapping (1e-3 on R's entries) their",
+        "mirror came out tilted by 1.6 mrad, turning gravity and pairing each wheel with itself with two",
+        "offsets; now it is the exact mirror, keeping gravity and swapping the wheels",
+        "(tests/test_joint_map_choice.py reproduces this and `rpy=\"0 0 3.14\"` on an arm's first",
+        "joint, with the exact twin as the oracle).",
+        "",
+    ]
+
+
 def limits_section(table: list[LimitRow]) -> list[str]:
     """docs/tolerance.md's section on LIMIT_EXACT and LIMIT_TOL."""
     from morphoid.symmetry.limits import LIMIT_EXACT, LIMIT_TOL, limit_status
@@ -230,12 +295,19 @@ def main() -> None:
         "  CoMs, 4.2%), hyq's sagittal mirror (trunk CoM 2.2 cm left, 5.6%), ANYmal C's front/back",
         "  mirror (lidar CoM, 5.7%). Solo12 would be C2xC2 {e, s_xy, r180_x, s_xz}, of which only",
         "  two elements keep gravity, and ANYmal C C2.",
-        f"- **{DEFAULT_TOL:g}** (the default), the middle of the widest gap above that cluster, accepts",
+        f"- **{DEFAULT_TOL:g}** (the default), in the gap above that cluster (0.061 to 0.0755, talos's",
+        "  mirror with its gripper motor CoMs at 6.1% of M_js against so101's wrist CoM at 7.6%), accepts",
         "  it: Solo12 keeps its order 8 (four elements keep gravity, what augmenting data recorded",
         "  under gravity uses), ANYmal C gets the K4 its users expect, and every accepted element",
         "  says which parameter produces its residual and how much of it. It rejects so100's mirror",
         "  (wrist CoM, 8.5% of M_js), bolt's front/back mirror (shoulder CoMs, 9.2% of the angular",
         "  momentum), and everything above.",
+        "- **0.12**, the middle of the wider gap 0.092 to 0.148 (since the joint maps keep the limits,",
+        "  more candidates reach this table, and this gap outgrew the default's), would accept those",
+        "  too, with tiago_pro's mirror (arm CoM, 7.9%) and the half turns about y of go1 and laikago",
+        "  (trunk CoMs, 8.2% and 8.7%, gravity-turning). They are single-body defects of 7.5-9%, the",
+        "  size the default was chosen to reject; the default stays, and the ladder shows each robot's",
+        "  group at 0.12.",
         "- `--tol 1e-2` or `1e-3` keep what is symmetric to CAD precision; `--kinematic-only` keeps",
         "  every kinematic symmetry and still reports the residuals; the ladder printed by",
         "  `morphoid identify` and stored in the spec gives every robot's group at every tolerance.",
@@ -286,6 +358,7 @@ def main() -> None:
     exact = sum(1 for r in table if r.residual < EXACT)
     lines += ["", f"{exact} further candidates are exact (< 1e-9) and not listed.", ""]
     lines += limits_section(limit_rows())
+    lines += rounding_section(rounding_rows())
     OUT.write_text("\n".join(lines))
     print(f"wrote {OUT} ({len(table)} candidates); widest gaps: "
           + ", ".join(f"{a.residual:.3g}..{b.residual:.3g} ({r:.2f}x)" for a, b, r in widest))
