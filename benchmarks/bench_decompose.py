@@ -5,7 +5,14 @@ once per isotypic subspace and sample, with peak memory under 2x the input array
 on LOOP_SAMPLES samples and is extrapolated linearly (its cost per sample is constant). Two inputs:
 joint-space q and v (the paper's experiment), and full q, v with tau (floating base, power too).
 Peak memory is tracemalloc's peak during the call (numpy's buffers included), outputs included.
-Run: ``python benchmarks/bench_decompose.py [samples]``. Prints ratios from one run, asserts nothing.
+Run: ``python benchmarks/bench_decompose.py [samples]``. Prints ratios from one run.
+
+The guard (issue 26): decompose stays where it is (0.76 us/sample joint space, 1.49 us full state,
+23.6x and 11.8x the loop, peak memory < 2x the input, measured on the 2-core machine). The
+speed-ups against the loop, measured in the same run (so a loaded machine slows both), must stay
+above ``GUARD_SPEEDUP`` (the recorded figures less 15% for noise) and the memory under
+``TARGET_MEMORY``; the last line says "guard: held" or names what regressed, and the exit status
+is 1 then (for CI; no test times anything).
 """
 
 from __future__ import annotations
@@ -30,6 +37,8 @@ SAMPLES = 1_000_000
 LOOP_SAMPLES = 20_000
 TARGET_SPEEDUP = 5.0
 TARGET_MEMORY = 2.0  # peak / input bytes
+# speed-up over the loop, per input: the figures of issue 26 (23.6x, 11.8x) less 15% for noise
+GUARD_SPEEDUP = {"joint-space q, v": 0.85 * 23.6, "full q, v, tau": 0.85 * 11.8}
 
 
 def trajectory(robot, n: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
@@ -91,6 +100,7 @@ def main() -> None:
         "joint-space q, v": ({"q": data["q"][:, 7:], "v": data["v"][:, 6:], "t": data["t"]}, False),
         "full q, v, tau": (data, True),
     }
+    regressions = []
     for label, (arrays, full) in cases.items():
         start = time.perf_counter()
         analysis = decompose_trajectory(group, robot, **arrays)
@@ -116,6 +126,16 @@ def main() -> None:
         print(f"  max relative difference of KE_k from the loop: {error:.1e}")
         print(f"  peak memory during the call {peak / 2**20:.0f} MiB = {peak / inputs:.2f}x the input "
               f"(target < {TARGET_MEMORY:.0f}x; the per-sample outputs are most of it)")
+        speedup = per_subspace / batched  # the issue's figures are against the K-call loop
+        print(f"  guard: speed-up {speedup:.1f}x over the {K}-call loop, "
+              f"{speedup / GUARD_SPEEDUP[label]:.2f} of the floor {GUARD_SPEEDUP[label]:.1f}x; memory "
+              f"{peak / inputs / TARGET_MEMORY:.2f} of its ceiling")
+        if speedup < GUARD_SPEEDUP[label]:
+            regressions.append(f"{label}: {speedup:.1f}x < {GUARD_SPEEDUP[label]:.1f}x the loop")
+        if peak / inputs >= TARGET_MEMORY:
+            regressions.append(f"{label}: peak memory {peak / inputs:.2f}x the input")
+    print("\nguard: " + ("held" if not regressions else "REGRESSED: " + "; ".join(regressions)))
+    sys.exit(1 if regressions else 0)
 
 
 if __name__ == "__main__":

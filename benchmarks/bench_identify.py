@@ -23,13 +23,15 @@ import tempfile
 import time
 from pathlib import Path
 
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))  # this tree's morphoid, also in-process (--stages)
 TARGETS = {"solo12": 2.0, "talos_full": 3.0}  # process time / import floor
 FLOOR = "import pinocchio, numpy, yaml, rich, typer"
 
 
 def _run(argv: list[str], env: dict) -> float:
     start = time.perf_counter()
-    subprocess.run(argv, check=True, capture_output=True, env=env)
+    subprocess.run(argv, check=True, capture_output=True, env=env, cwd=ROOT)  # ROOT: this tree's morphoid
     return time.perf_counter() - start
 
 
@@ -49,7 +51,7 @@ def stages(robot: str) -> dict[str, float]:
     code = ("import time; t=time.perf_counter(); "
             "import morphoid.cli.app, morphoid.symmetry.identify, morphoid.io.spec; print(time.perf_counter()-t)")
     out["imports (fresh process)"] = float(subprocess.run([sys.executable, "-c", code], capture_output=True,
-                                                          text=True, check=True).stdout)
+                                                          text=True, check=True, cwd=ROOT).stdout)
     from morphoid.robot.kinematics import length_scale, pose
     from morphoid.robot.load import load_robot
     from morphoid.symmetry.acceptance import draw_samples

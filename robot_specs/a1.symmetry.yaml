@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: c19417fcef4c0968a317783cbfeee73f300ae01b609dc738d896fbdc4268f560
 robot:
   name: a1
   source: example-robot-data:a1_description/urdf/a1.urdf

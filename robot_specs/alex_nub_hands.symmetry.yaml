@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 9ceef3c1244c865a72691920faf8b44a6432ecf1ac47cc87b2911d94e889840b
 robot:
   name: alex_nub_hands
   source: example-robot-data:alex_description/urdf/alex_nub_hands.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: f218593ae608a9c5edc66674f3c56c406355d7ebdcec583cb6d4305bd074c06c
 robot:
   name: alex_psyonic_hands
   source: example-robot-data:alex_description/urdf/alex_psyonic_hands.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: c5ee187d4575fcaf3fe08daca6dcbaad0af730460a2b204510090b7b4c3f9511
 robot:
   name: alex_sake_hands
   source: example-robot-data:alex_description/urdf/alex_sake_hands.urdf

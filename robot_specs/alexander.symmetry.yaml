@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: abe0119c3c7385d69fab0a8a06dd9581e820d1a03e6135366e484005bd290b64
 robot:
   name: alexander
   source: example-robot-data:alexander_description/urdf/alexander_v1.lowerBodyOnly.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: b857373cbebb807c16a80d0f1aad70bca4d3b22886614aace7c04321b204cc52
 robot:
   name: allegro_left_hand
   source: example-robot-data:allegro_hand_description/urdf/allegro_left_hand.urdf

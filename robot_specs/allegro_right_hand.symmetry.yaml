@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 48ed6a2ab95d0e8ac519da31efc620daa57f3a4b08999b22084f4c6ff4af4641
 robot:
   name: allegro_right_hand
   source: example-robot-data:allegro_hand_description/urdf/allegro_right_hand.urdf

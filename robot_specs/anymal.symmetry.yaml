@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: c091d986b60c2b864ba6522f13b394028b1ee92a14915dc0e56df9419723aff6
 robot:
   name: anymal
   source: example-robot-data:anymal_b_simple_description/robots/anymal.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 243a50d60620966047d91dd9b8a1f00dfd0070ae8337b6d319e7a86af3983f1c
 robot:
   name: anymal_c
   source: example-robot-data:anymal_c_simple_description/urdf/anymal.urdf

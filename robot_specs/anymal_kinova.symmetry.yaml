@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 0d292b288778840abe8c6f1e2a0373bde585e496d620d1b6bd1a892f93f2c05f
 robot:
   name: anymal_kinova
   source: example-robot-data:anymal_b_simple_description/robots/anymal-kinova.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 106218080437461a2d1de9135b59067a8d0eef409b3ee807fc0e2748a1e08afa
 robot:
   name: asr_twodof
   source: example-robot-data:asr_twodof_description/urdf/TwoDofs.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 8d806486f84386c8c90a73f72a6a754e7b245fbdda85860203b7540250199a77
 robot:
   name: b1
   source: example-robot-data:b1_description/urdf/b1.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 508d7a9144f426e45f1abbcb3e2ede13485e8f44106cdd0232865efcb580503e
 robot:
   name: b1_z1
   source: example-robot-data:b1_description/urdf/b1-z1.urdf

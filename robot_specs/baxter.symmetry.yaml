@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 9d91a6c04541c1f8b2c6f5fda68e1a387206e94f7330263d0a3ba421186613f8
 robot:
   name: baxter
   source: example-robot-data:baxter_description/urdf/baxter.urdf

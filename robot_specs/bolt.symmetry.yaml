@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: abfcd2e5c25370b7ab99b94d40ee5dd2222bfa7b07f75cb02dbdfbca316f4b74
 robot:
   name: bolt
   source: example-robot-data:bolt_description/robots/bolt.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 6a4b8ff2420cabd3bf32231c16f1ad2932f96c34f9c7b02527428c360d959e23
 robot:
   name: borinot
   source: example-robot-data:borinot_description/urdf/borinot_flying_arm_2.urdf

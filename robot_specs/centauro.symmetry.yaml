@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 23a8666df8c200e9be77e13a584b1cfa5c5eefa58fa34804c451c23ff9b8a8d8
 robot:
   name: centauro
   source: example-robot-data:centauro_description/urdf/centauro.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 8b128727385c32d0b922140541ec35aea014d29ad5811c8ec19c645b7bab37d9
 robot:
   name: double_pendulum
   source: example-robot-data:double_pendulum_description/urdf/double_pendulum.urdf

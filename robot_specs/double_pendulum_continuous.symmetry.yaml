@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 8c14cea3c3d496684a88af8203c3b346ea3288fbfa23191cf748e368554d3262
 robot:
   name: double_pendulum_continuous
   source: example-robot-data:double_pendulum_description/urdf/double_pendulum_continuous.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 39ae4341832b11bcad8d211f5a7035ab40dd782cd6ef3489ccfa185f17f10fd0
 robot:
   name: double_pendulum_simple
   source: example-robot-data:double_pendulum_description/urdf/double_pendulum_simple.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: f1102313376ad153633726366b419d9770c88d653189a646714eff6678efad7f
 robot:
   name: finger_edu
   source: example-robot-data:finger_edu_description/robots/finger_edu.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 294fd6de0ce78d1e0c02e968d8d6bb3549fc05c913cd5be971270068bd6c62c2
 robot:
   name: g1
   source: example-robot-data:g1_description/urdf/g1_29dof_rev_1_0.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 1060fbc159b5cb2abcdf05cb3677e9b41b621455b3d4908455b43dca26b91363
 robot:
   name: g1_with_hands
   source: example-robot-data:g1_description/urdf/g1_29dof_with_hand_rev_1_0.urdf

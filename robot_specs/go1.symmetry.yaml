@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 7e6aa4ea9847733b5ed9e3f91e3156fb11f8af8a27ba0b2320a348aa866f406b
 robot:
   name: go1
   source: example-robot-data:go1_description/urdf/go1.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 70cc7a2e6c0cad95a0a8d8764d70d334ae2947c3c33797c946226dee7953d84d
 robot:
   name: go2
   source: example-robot-data:go2_description/urdf/go2.urdf

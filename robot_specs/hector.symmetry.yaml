@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 58fa329d1c390104619b392c01adf6a1dcaa1ef6a8c4e3dfa6b61e13e7a6484e
 robot:
   name: hector
   source: example-robot-data:hector_description/robots/quadrotor_base.urdf

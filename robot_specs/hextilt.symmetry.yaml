@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 295fd5da9f2b3b7e3a2b0fb371fad9a384aa953c1bd27a24ab70844f2426cd51
 robot:
   name: hextilt
   source: example-robot-data:hextilt_description/urdf/hextilt_flying_arm_5.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 54e4816647c9eb14de890ded6ed6ca33318418e235609b1285f8010eaed3df19
 robot:
   name: human
   source: example-robot-data:human_description/robots/human.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 537e06ff2d68ac1d0802e0e04e9ce55c4f28b25ad9b2a3c4f50d2fe214ad3844
 robot:
   name: hyq
   source: example-robot-data:hyq_description/robots/hyq_no_sensors.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: df8536d4cba07aba47a56e9acd79cec8784b89d3ffe562fe4736899544094003
 robot:
   name: icub
   source: example-robot-data:icub_description/robots/icub.urdf

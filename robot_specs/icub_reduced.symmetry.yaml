@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 653adbbd242af83708657aea54a13952792cef725e337940c3505f6814e86a2e
 robot:
   name: icub_reduced
   source: example-robot-data:icub_description/robots/icub_reduced.urdf

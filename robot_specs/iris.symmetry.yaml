@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 4c362f66abfee4b393f4907436ad3bb1bdd58a8826ce3799addf485dc01b621d
 robot:
   name: iris
   source: example-robot-data:iris_description/robots/iris_simple.urdf

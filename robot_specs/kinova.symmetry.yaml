@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: de800a76bf606faa8d35477f37489692d4cfc4788e2d560ac69cd97b60244a60
 robot:
   name: kinova
   source: example-robot-data:kinova_description/robots/kinova.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 6ed1655b60c514f1dcb1245c6c558dd6a945f04147d0949e05399a0aebca523c
 robot:
   name: laikago
   source: example-robot-data:laikago_description/urdf/laikago.urdf

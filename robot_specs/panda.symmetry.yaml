@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 81e5856ab5740552b368794876b3c6f6ea06b147d2c9fdc7884cec93f2c9a458
 robot:
   name: panda
   source: example-robot-data:panda_description/urdf/panda.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: f63a14ccf18773696803db8c676ba51c4920386bda03d21873904deeaae58d44
 robot:
   name: panda_collision
   source: example-robot-data:panda_description/urdf/panda_collision.urdf

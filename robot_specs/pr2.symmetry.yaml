@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 6ac92daa26a8752baf4d9f6d52cbbb7bcd76b93438225e987cc7e1aba1bc4931
 robot:
   name: pr2
   source: example-robot-data:pr2_description/urdf/pr2.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 834a0680af15ea9b3584a846b2d213b4e95084cda0a03601a7defbf6a7896dff
 robot:
   name: quadruped
   source: example-robot-data:quadruped_description/urdf/quadruped.urdf

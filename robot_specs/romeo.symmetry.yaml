@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 2a9bb840aa08fb63b0180e5ae285335ec147e594c1161a78d207e29682e5f80a
 robot:
   name: romeo
   source: example-robot-data:romeo_description/urdf/romeo.urdf

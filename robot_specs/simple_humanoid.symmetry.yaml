@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: c04e5fd0b6eda2fd2a3721991c075910905fa2f02353c6f46b47e0200c235cf0
 robot:
   name: simple_humanoid
   source: example-robot-data:simple_humanoid_description/urdf/simple_humanoid.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: a1a6d1a073252e7eed438d380c137757d1825a2cb1a5aec292fa276996b9e15e
 robot:
   name: simple_humanoid_classical
   source: example-robot-data:simple_humanoid_description/urdf/simple_humanoid_classical.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 18c789e535c2769b6d95d6e53d213eeb54c1d110c0525eb978ec4aba7cc17ca0
 robot:
   name: so100
   source: example-robot-data:so_arm_description/urdf/so100.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 6b44f716c8bed04d81c76195abb13e66492da0f1665b57a94b5a66e9abf38c32
 robot:
   name: so101
   source: example-robot-data:so_arm_description/urdf/so101.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 798239314c559e493e471c306dc638ae315253593b867ea7752b00c12ce417ea
 robot:
   name: solo12
   source: example-robot-data:solo_description/robots/solo12.urdf

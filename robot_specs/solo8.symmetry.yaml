@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: fe04e52731f762d7bf82e620809a4f678e78bb8d2f71c91d73a5787c53d6ed16
 robot:
   name: solo8
   source: example-robot-data:solo_description/robots/solo.urdf

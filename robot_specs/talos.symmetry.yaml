@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 330f7af89f03bf6d82628df87b81a339f06699043239470b906afa5aa0be61f1
 robot:
   name: talos
   source: example-robot-data:talos_data/robots/talos_reduced.urdf

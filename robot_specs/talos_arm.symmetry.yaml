@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: ebce8b9bbcca8d68cd547d4986b4c1adeb91011bf669759650d861c190be0db1
 robot:
   name: talos_arm
   source: example-robot-data:talos_data/robots/talos_left_arm.urdf

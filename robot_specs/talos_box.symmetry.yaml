@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 713a7b814a8e99c1fe6e676866795cbd4ea77382be5ca1060fc4f0eaf2d1aaf7
 robot:
   name: talos_box
   source: example-robot-data:talos_data/robots/talos_reduced_box.urdf

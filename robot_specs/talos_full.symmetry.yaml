@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 4d61e0826aa1a11a5d6bdfc292bd2a38138891efbeafe2af7862c7b34e53c7ac
 robot:
   name: talos_full
   source: example-robot-data:talos_data/robots/talos_full_v2.urdf

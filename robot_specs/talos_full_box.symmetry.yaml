@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 604ac56890ec036c15db8d1b60dce5c838483a2e674d3b74f5a0ee288d198ada
 robot:
   name: talos_full_box
   source: example-robot-data:talos_data/robots/talos_full_v2_box.urdf

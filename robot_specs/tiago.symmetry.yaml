@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 60ef330071688cf4a0213578011c11f0e41cd05ba0e3993bc1ef6d5c33076b60
 robot:
   name: tiago
   source: example-robot-data:tiago_description/robots/tiago.urdf

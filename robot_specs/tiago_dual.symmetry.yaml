@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 0ceec1c8f2376923ee96e4bc9f1a95f3b2aebab72e293e597ffd3ec5ce7e7ebe
 robot:
   name: tiago_dual
   source: example-robot-data:tiago_description/robots/tiago_dual.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 06c4e39e8deb39fcec485a9058bbf8c41e0f6a660b8e7f1734994527b62e605c
 robot:
   name: tiago_no_hand
   source: example-robot-data:tiago_description/robots/tiago_no_hand.urdf

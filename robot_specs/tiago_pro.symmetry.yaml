@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 349ea6a6a162f838e682d47f4891d3d4ace6d6f89d16cd13ba72099c7c7d086f
 robot:
   name: tiago_pro
   source: example-robot-data:tiago_pro_description/robots/tiago_pro.urdf

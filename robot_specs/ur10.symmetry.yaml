@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 5edb7b188773d6a046c1bf2c9838b06f77c884b56d693f26189a997357d8483e
 robot:
   name: ur10
   source: example-robot-data:ur_description/urdf/ur10_robot.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: a5bff360ab4f6de112d7a7f22bd3c60ce8dd151d0482cbb9c2dd95606bed229b
 robot:
   name: ur10_limited
   source: example-robot-data:ur_description/urdf/ur10_joint_limited_robot.urdf

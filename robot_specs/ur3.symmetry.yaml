@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: d2d259c8c8215bae98cec2b6d529b588648f4c245a3043d220985e797a5377e6
 robot:
   name: ur3
   source: example-robot-data:ur_description/urdf/ur3_robot.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: fbfb65c80d8e64c86010bfbe12875c672009df67846b3f64e80a7da3f394827a
 robot:
   name: ur3_gripper
   source: example-robot-data:ur_description/urdf/ur3_gripper.urdf

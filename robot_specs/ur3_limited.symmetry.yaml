@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 1c221353897c110bd5ad7192e1dfd102c5ac4e7072e1cf9666c7f43f1b256573
 robot:
   name: ur3_limited
   source: example-robot-data:ur_description/urdf/ur3_joint_limited_robot.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 12c2fd8495d201bff1811b7f9e3cf36835ca710d9212483df0aa8da29bd0d8d6
 robot:
   name: ur5
   source: example-robot-data:ur_description/urdf/ur5_robot.urdf

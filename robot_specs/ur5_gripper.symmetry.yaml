@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: d56b27b4343960441dab1aceea557b48712e8b95710301df25adb05353343277
 robot:
   name: ur5_gripper
   source: example-robot-data:ur_description/urdf/ur5_gripper.urdf

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: dfb6ac53897561445ef8d0f2d2c5c443bd50b203b84c382ce738a38ef1f55884
 robot:
   name: ur5_limited
   source: example-robot-data:ur_description/urdf/ur5_joint_limited_robot.urdf

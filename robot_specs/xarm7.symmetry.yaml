@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 1472a8f3e551eccc03b8e9f01774cc32beee73a40bcd3223b971a8231adef233
 robot:
   name: xarm7
   source: example-robot-data:xarm_description/urdf/xarm7.urdf

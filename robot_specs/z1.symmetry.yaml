@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 9fa0dfb71d2e06d406792b4bdac520db5c99e475a38bbfa4768f1f7942c51e50
 robot:
   name: z1
   source: example-robot-data:z1_description/urdf/z1.urdf

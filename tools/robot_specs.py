@@ -90,6 +90,8 @@ def drift(committed, fresh, path: str = "") -> list[str]:
         for key in sorted(set(committed) | set(fresh)):
             if key == "artifacts":
                 continue  # checked through the arrays, not the zip bytes
+            if key == "document_sha256":
+                continue  # the digest of the rest, which is compared here within its tolerances
             if key not in committed or key not in fresh:
                 out.append(f"{path}/{key}: only in {'fresh run' if key in fresh else 'committed spec'}")
                 continue

@@ -47,6 +47,7 @@ from pathlib import Path
 import numpy as np
 
 from morphoid._numerics import stored_measure, wrap_angle
+from morphoid._version import GENERATOR
 from morphoid.algebra.finite_group import structure_label
 from morphoid.algebra.group_names import group_structure
 from morphoid.errors import ConfigError, MorphoidError, SpecError, UnsupportedDescription, UsageError
@@ -165,6 +166,9 @@ class CheckResult:
     elements: tuple[ElementCheck, ...]
     findings: tuple[Finding, ...]
     source_lines: dict[tuple[str, str], int] = field(default_factory=dict, repr=False)
+    # True when the description (its expanded text's sha256) and morphoid (its version) are those
+    # that wrote the unedited spec: the recorded verification stands, nothing was identified again
+    recorded: bool = False
 
     @property
     def holds(self) -> bool:
@@ -429,8 +433,15 @@ def check_robot(
     package_dirs: Sequence[str | Path] = (),
     samples: int | None = None,
     geometry: bool = False,
+    recheck: bool = False,
 ) -> CheckResult:
     """Check a description against a recorded spec, a group label and/or a minimum order.
+
+    A URDF or xacro whose expanded text has the sha256 the spec records, checked by the morphoid
+    version that wrote the spec (unedited since: its ``document_sha256`` matches), with the spec's
+    own identification settings, is not identified again: the identification is deterministic,
+    so it would find the recorded group, and the result says so (``CheckResult.recorded``).
+    ``recheck`` identifies it all the same.
 
     With ``geometry``, each link's ``<inertial>`` is also held against its visual shapes
     (:mod:`morphoid.geometry.inertials`): a note (MORPHOID009) per contradiction, on the link.
@@ -460,6 +471,10 @@ def check_robot(
     # a spec the geometry verified (identify --geometry) is checked by the geometry again: its
     # robot may have inertias the dynamics cannot use, so they are not required here either
     geometric = expected is not None and any(e.status == GEOMETRIC for e in expected.elements)
+    # (its shapes, mesh files the description's sha256 does not cover, are read again too)
+    if not recheck and not geometry and not geometric and expected is not None and not isinstance(robot, Robot) \
+            and _recorded_stands(expected, robot, tol, samples, fixed_base, xacro_args, package_dirs):
+        return _recorded_result(robot, expected, spec_path, wanted, expect_group, min_order)
     if isinstance(robot, Robot):
         loaded = robot
     else:
@@ -506,6 +521,40 @@ def check_robot(
         expected_order=expected.order if expected is not None else None,
         label=current.label, order=current.order, point_group=current.point_group, tol=tol,
         elements=tuple(elements), findings=tuple(findings), source_lines=dict(loaded.source_lines),
+    )
+
+
+def _recorded_stands(expected: SymmetryGroup, robot, tol, samples, fixed_base, xacro_args, package_dirs) -> bool:
+    """Identifying ``robot`` again would reproduce ``expected``: same description, morphoid and settings."""
+    from morphoid.robot.load import description_sha256
+
+    same_settings = (tol in (None, expected.tol) and (not samples or samples == expected.samples)
+                     and fixed_base == (expected.robot.base == "fixed")
+                     and not expected.ignore_limits and not expected.keep_gravity)  # what the check identifies with
+    if not same_settings or expected.written_by != GENERATOR or expected.robot.format != "urdf" \
+            or not expected.robot.sha256:
+        return False
+    return description_sha256(robot, xacro_args=xacro_args, package_dirs=package_dirs) == expected.robot.sha256
+
+
+def _recorded_result(robot, expected: SymmetryGroup, spec_path, wanted, expect_group, min_order) -> CheckResult:
+    """The check of an unchanged description: the recorded group and residuals, as identification would give."""
+    findings = []
+    if wanted is not None and structure_label(expected.finite_group) != wanted:
+        named = expect_group if wanted == expect_group else f"{expect_group} ({wanted})"
+        findings.append(Finding(RULE["group-changed"], f"group {expected.title}, expected {named}"))
+    if min_order is not None and expected.order < min_order:
+        findings.append(Finding(RULE["order-below-minimum"],
+                                f"group {expected.title} has order {expected.order} < --min-order {min_order}"))
+    elements = []
+    for e in expected.elements[1:]:
+        worst = _worst(e.verification.residuals if e.verification else {})[1]
+        elements.append(ElementCheck(e.name, e.words, e.status, "holds", worst, worst))
+    return CheckResult(
+        robot=expected.robot.name, path=_description_path(robot, None), spec=spec_path,  # as recorded
+        expected_label=expected.label, expected_order=expected.order, label=expected.label,
+        order=expected.order, point_group=expected.point_group, tol=expected.tol,
+        elements=tuple(elements), findings=tuple(findings), recorded=True,
     )
 
 

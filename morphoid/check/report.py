@@ -30,6 +30,7 @@ SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
 _LEVEL_STYLE = {"error": "bold red", "note": "cyan"}
 
 InputError = tuple[str, str]  # (robot argument, one-line message)
+UNCHANGED = "unchanged since the spec: same description sha256 and morphoid version, not identified again"
 TEXT_WIDTH = 140  # columns of the plain-text report written to a file
 
 
@@ -61,7 +62,10 @@ def summary_line(results: list[CheckResult], errors: list[InputError]) -> str:
     if errors:
         parts.append(f"{len(errors)} could not be checked")
     n = len(results) + len(errors)
-    return f"{n} description{'s' if n != 1 else ''} checked: {', '.join(parts)}"
+    recorded = sum(r.recorded for r in results)
+    unchanged = (f" ({recorded} unchanged since their spec, passed on the recorded verification "
+                 "without identifying them again; --recheck identifies them)") if recorded else ""
+    return f"{n} description{'s' if n != 1 else ''} checked: {', '.join(parts)}{unchanged}"
 
 
 # --- text ------------------------------------------------------------------------------------
@@ -80,6 +84,8 @@ def render_text(console: Console, results: list[CheckResult], errors: list[Input
         if r.expected_label and (r.expected_label, r.expected_order) != (r.label, r.order):
             order = f" (order {r.expected_order})" if r.expected_order else ""
             head.append(f", expected {r.expected_label}{order}")
+        if r.recorded:
+            head.append(f" ({UNCHANGED})", style="dim")
         console.print(head)
         for f in r.findings:
             line = Text("  ")
@@ -127,7 +133,7 @@ def to_json(results: list[CheckResult], errors: list[InputError]) -> str:
         "summary": summary_line(results, errors),
         "results": [{
             "robot": r.robot, "file": display_path(r.path),
-            "spec": display_path(r.spec) if r.spec else None, "holds": r.holds, "tol": r.tol,
+            "spec": display_path(r.spec) if r.spec else None, "holds": r.holds, "recorded": r.recorded, "tol": r.tol,
             "group": {"label": r.label, "order": r.order, "point_group": r.point_group},
             "expected": {"label": r.expected_label, "order": r.expected_order},
             "elements": [{"name": e.name, "description": e.words, "status": e.status,

@@ -69,6 +69,7 @@ def check(
     package_dir: PackageDirs = [],  # noqa: B006
     fixed_base: FixedBase = False,
     geometry: Annotated[bool, typer.Option("--geometry", help="Also hold each link's <inertial> against its visual shapes (notes MORPHOID009).")] = False,
+    recheck: Annotated[bool, typer.Option("--recheck", help="Identify every description again, also one unchanged since its spec was written (a URDF or xacro whose expanded text has the sha256 the unedited spec records, checked by the morphoid version that wrote it), which otherwise passes on the recorded verification.")] = False,
 ) -> None:
     """Check that descriptions still have their recorded symmetry (exit 0 holds, 1 broken, 2 error).
 
@@ -131,8 +132,8 @@ def check(
                 else:
                     if specs is not None:
                         check_fixed_base(expected, fixed_base)
-                    result = check_robot(robot, expected, expect_group=expect_group,
-                                         min_order=min_order, tol=tol, geometry=geometry, **options)
+                    result = check_robot(robot, expected, expect_group=expect_group, min_order=min_order,
+                                         tol=tol, geometry=geometry, recheck=recheck, **options)
                 if spec is not None:
                     result = _with_spec(result, str(spec))
                 results.append(result)

@@ -9,6 +9,7 @@ it references (:mod:`morphoid.io.artifacts`).
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import re
 import stat
@@ -220,7 +221,22 @@ def to_document(group: SymmetryGroup) -> dict:
     }
     if group.artifacts:
         doc["artifacts"] = {k: dict(v) for k, v in group.artifacts.items()}
-    return doc
+    digest = document_sha256(doc)
+    head = {"schema_version": doc.pop("schema_version"), "generator": doc.pop("generator")}
+    return {**head, "document_sha256": digest, **doc}
+
+
+def document_sha256(doc: dict) -> str:
+    """The digest of a spec's content: sha256 of its canonical JSON (sorted keys, ASCII), read as written.
+
+    ``document_sha256`` itself and ``artifacts`` (the NPZ's name and digest, checked on their own)
+    are left out, so a spec saved under another name keeps its digest. A spec whose digest still
+    matches was not edited since morphoid wrote it (:func:`load_spec` records its ``generator``
+    in ``SymmetryGroup.written_by`` then), which lets the check gate trust it.
+    """
+    content = {k: v for k, v in doc.items() if k not in ("document_sha256", "artifacts")}
+    text = json.dumps(content, sort_keys=True, separators=(",", ":"), ensure_ascii=True, allow_nan=False)
+    return hashlib.sha256(text.encode("ascii")).hexdigest()
 
 
 MAX_SPEC_BYTES = 64 * 2**20  # a spec of a 1000-joint robot is a few MB
@@ -394,7 +410,16 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
         continuous=_continuous_from(doc.get("continuous_symmetry")),
         ignore_limits=ident.get("ignore_limits", False), keep_gravity=ident.get("keep_gravity", False),
         artifacts={k: dict(v) for k, v in doc.get("artifacts", {}).items()},
+        written_by=doc["generator"] if doc.get("document_sha256") == _content_digest(doc) else "",
     )
+
+
+def _content_digest(doc: dict) -> str | None:
+    """:func:`document_sha256` of a document read from a file (None if its numbers cannot be written as JSON)."""
+    try:
+        return document_sha256(doc)
+    except (TypeError, ValueError):  # a YAML-only value (a date) or a NaN: never a digest morphoid wrote
+        return None
 
 
 def _continuous_from(entry: dict | None) -> ContinuousSymmetry | None:

@@ -17,7 +17,7 @@ from morphoid.robot.description import read_description
 from morphoid.robot.model import Robot, build_robot, freeze_zero_range_joints, robot_from_model
 from morphoid.robot.validation import raise_if_invalid
 
-__all__ = ["READERS", "LoadOptions", "description_stem", "load_robot", "robot_from_model"]
+__all__ = ["READERS", "LoadOptions", "description_sha256", "description_stem", "load_robot", "robot_from_model"]
 
 
 @dataclass(frozen=True)
@@ -56,14 +56,36 @@ def load_robot(
     return READERS[_suffix(path)](path, bundled, options)
 
 
+def description_sha256(
+    robot: str | Path,
+    *,
+    xacro_args: dict[str, str] | None = None,
+    package_dirs: Sequence[str | Path] = (),
+) -> str | None:
+    """The ``Robot.sha256`` :func:`load_robot` would record, without validating or building the robot.
+
+    That is the sha256 of a URDF's text, or of a xacro's expansion (the text pinocchio reads), for
+    URDF and xacro only: None for MJCF, whose inertias may come from its mesh files.
+    """
+    path, bundled = resolve_robot(str(robot))
+    if READERS[_suffix(path)] is not _load_urdf:
+        return None
+    options = LoadOptions(xacro_args=xacro_args,
+                          package_dirs=tuple(Path(d).expanduser().absolute() for d in package_dirs))
+    return _read_urdf(path, bundled, options).sha256
+
+
+def _read_urdf(path: Path, bundled: BundledRobot | None, options: LoadOptions):
+    dirs = [*options.package_dirs, *([bundled.package_root] if bundled is not None else [])]
+    return read_description(path, xacro_args=options.xacro_args, package_dirs=dirs)
+
+
 def _load_urdf(path: Path, bundled: BundledRobot | None, options: LoadOptions) -> Robot:
     """URDF, and xacro expanded to URDF (read_description tells them apart)."""
-    dirs, fixed_base = list(options.package_dirs), options.fixed_base
-    if bundled is not None:
-        dirs.append(bundled.package_root)
-        if fixed_base is None and not bundled.floating_base:
-            fixed_base = True
-    description = read_description(path, xacro_args=options.xacro_args, package_dirs=dirs)
+    fixed_base = options.fixed_base
+    if bundled is not None and fixed_base is None and not bundled.floating_base:
+        fixed_base = True
+    description = _read_urdf(path, bundled, options)
     xml, frozen = freeze_zero_range_joints(description.xml)
     warnings = [*description.notes, *frozen,
                 *raise_if_invalid(xml, str(path), kinematic_only=options.kinematic_only)]

@@ -291,6 +291,9 @@ class SymmetryGroup:
     ignore_limits: bool = False
     keep_gravity: bool = False
     continuous: ContinuousSymmetry | None = None  # SO(2) of a fixed base turning about its first joint
+    # the morphoid that wrote the spec this group was loaded from, when the spec's document_sha256
+    # still matches its content (not edited since); "" for a fresh group, an older or edited spec
+    written_by: str = ""
 
     @property
     def order(self) -> int:

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 46a5973f7c62ac1da683bbeb0822c625b579d2243a168047e98a4a9d4a1adbbb
 robot:
   name: anymal_c
   source: mujoco_menagerie:anybotics_anymal_c/anymal_c.xml

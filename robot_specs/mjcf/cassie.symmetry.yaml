@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: a7e0bb7252dda26036aa379fff37ecd07f15f73759ec7f6992a32b9aeb4d7c7f
 robot:
   name: cassie
   source: mujoco_menagerie:agility_cassie/cassie.xml

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 812fe9ffde833864de42060bb1cc71fa5b18fc2891491e7eadb28660f2f71eca
 robot:
   name: cf2
   source: mujoco_menagerie:bitcraze_crazyflie_2/cf2.xml

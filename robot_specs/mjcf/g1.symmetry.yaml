@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: ec8d8f5f9062f144e4e9a10ea539f99cc76f0f8e4b415be4572cff6e37ac4d7f
 robot:
   name: g1_29dof_rev_1_0
   source: mujoco_menagerie:unitree_g1/g1.xml

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 36e4b3682d31fd0257738a1f1822254948c00722be89862857ecd926b1612c3c
 robot:
   name: go2
   source: mujoco_menagerie:unitree_go2/go2.xml

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: 3c636d5d8300b8e65736fbaced13b719fbd2c23eb21685ec6505201628453010
 robot:
   name: h1
   source: mujoco_menagerie:unitree_h1/h1.xml

@@ -1,5 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
+document_sha256: e0a4050572d3955dc85b90839dccf2bebb748a2842891a0ba01ed4f35027828a
 robot:
   name: panda
   source: mujoco_menagerie:franka_emika_panda/panda.xml
