@@ -134,3 +134,30 @@ def test_without_the_geometry_extra_the_other_meshes_are_drawn_and_the_note_says
     assert note.startswith("4 links drawn without a mesh") and "pip install 'morphoid[geometry]'" in note
     assert load_geometry(path).unread == geometry.unread  # what identify --geometry reports too
     shapes.read_mesh.cache_clear()
+
+
+def test_the_highlighted_link_and_its_partner_in_each_panel(quad):
+    _, _, robot, group = quad
+    geometry, _ = drawable_geometry(robot)
+    q = scene.configuration(robot, "random", seed=5)
+    picture = scene.symmetry_picture(group, robot, q, meshes=scene.picture_meshes(robot, geometry),
+                                     highlight="FL_foot")
+    partners = {p.title: p.highlight for p in picture.panels}
+    assert partners == {"e": "FL_foot", "s_xz": "FR_foot", "s_yz": "HL_foot", "r180_z": "HR_foot"}
+    source = next(m for m in picture.panels[0].meshes if m.link == "FL_foot").vertices.mean(axis=0)
+    for panel in picture.panels:  # the partner at g.q sits where R puts the link at q
+        image = next(m for m in panel.meshes if m.link == panel.highlight).vertices.mean(axis=0)
+        assert np.allclose(image, panel.R @ source, atol=1e-9)
+    fig = scene.draw(picture)
+    (surface,) = [c for c in fig.axes[1].collections if c.get_gid() == "robot/meshes"]
+    coloured = np.ptp(surface.get_facecolor()[:, :3], axis=1) > 0.1  # matplotlib may reorder the faces
+    fr_foot = next(m for m in picture.panels[1].meshes if m.link == "FR_foot")
+    assert coloured.sum() == len(fr_foot.faces)  # the partner in its limb's colour, every other face grey
+
+
+def test_highlight_names_a_link(quad):
+    from morphoid.errors import UsageError
+
+    _, _, robot, group = quad
+    with pytest.raises(UsageError, match="no link 'nope' in meshquad; links: base, FL_thigh"):
+        scene.symmetry_picture(group, robot, robot.neutral(), highlight="nope")

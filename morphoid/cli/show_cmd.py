@@ -40,6 +40,7 @@ def show(
     fixed_base: FixedBase = False,
     seed: Annotated[int, typer.Option("--seed", metavar="N", help="Seed of --q random.")] = 0,
     sticks: Annotated[bool, typer.Option("--sticks", help="Draw stick figures even where the robot's meshes can be read (they are drawn by default, decimated).")] = False,
+    highlight: Annotated[str | None, typer.Option("--highlight", metavar="LINK", help="With meshes: draw LINK in full colour in panel e and, in each panel g, its mirrored partner (the link g maps it onto), the others faded.")] = None,
 ) -> None:
     """Draw the robot in the configuration g.q for every symmetry g, or its normal modes."""
     from morphoid.io.atomic import check_not_input, check_output
@@ -49,6 +50,8 @@ def show(
     from morphoid.symmetry.group import SymmetryGroup
 
     names = list(elements)
+    if modes and highlight is not None:
+        raise UsageError("--highlight marks a link's mirrored partner in each element's panel; drop --modes")
     if modes and (element_names(names) or q is not None):
         raise UsageError("--modes draws every isotypic subspace from the neutral configuration; "
                          "drop --elements and --q")
@@ -73,7 +76,8 @@ def show(
         q_arg = q if q is not None else "random"
         configuration = pictures.configuration(loaded, q_arg, seed=seed)
         caption = f"q {q_arg}" + (f" (seed {seed})" if q_arg == "random" else "")
-        picture = pictures.symmetry_picture(group, loaded, configuration, names, caption=caption, meshes=meshes)
+        picture = pictures.symmetry_picture(group, loaded, configuration, names, caption=caption, meshes=meshes,
+                                            highlight=highlight)
     pictures.render(picture, out)
     width, height = picture.pixels
     what = "isotypic subspaces" if modes else "elements"

@@ -121,6 +121,7 @@ class Panel:
     marker: SymmetryMarker | None
     ghost: StickFigure | None = None
     meshes: tuple[LinkMesh, ...] = ()  # the links' surfaces at q (drawn instead of the sticks)
+    highlight: str = ""  # the link drawn in full colour, the others faded (the partner of the chosen link)
 
     def points(self) -> np.ndarray:
         """Every drawn point of the robot (sticks, and meshes when drawn), (N, 3)."""
@@ -380,13 +381,17 @@ def _null_vector(M: np.ndarray) -> np.ndarray:
 
 # ----------------------------------------------------------------------------- pictures
 def symmetry_picture(group, robot: Robot, q: np.ndarray, elements=None, caption: str = "",
-                     meshes: RobotMeshes | None = None) -> Picture:
+                     meshes: RobotMeshes | None = None, highlight: str | None = None) -> Picture:
     """One panel per element chosen by ``elements`` (all by default), in the group's order.
 
     ``elements`` is read by :func:`~morphoid.symmetry.element_selection.select_elements` (names, ``all``,
     ``gravity``); the identity is always drawn, first. With ``meshes``
-    (:func:`morphoid.show.meshes.robot_meshes`) each panel draws the links' surfaces at g.q.
+    (:func:`morphoid.show.meshes.robot_meshes`) each panel draws the links' surfaces at g.q;
+    ``highlight`` names a link drawn in full colour in panel e, and in panel g its mirrored
+    partner (:func:`partner_link`), the other links faded.
     """
+    if highlight is not None and highlight not in link_colours(robot):
+        raise UsageError(f"no link {highlight!r} in {robot.name}; links: {', '.join(link_colours(robot))}")
     length = group.robot.length_scale
     chosen = [group.elements[k] for k in sorted(select_elements(group, elements))]
     base_env = environment(stick_figure(robot, q), length, _lowest(robot, meshes, q))
@@ -396,7 +401,8 @@ def symmetry_picture(group, robot: Robot, q: np.ndarray, elements=None, caption:
         gq = act_q(robot, R, element.action, q)
         panels.append(Panel(element.name, element.words, R, gq, stick_figure(robot, gq),
                             map_environment(base_env, R), symmetry_marker(R, length),
-                            meshes=placed_meshes(robot, meshes, gq) if meshes is not None else ()))
+                            meshes=placed_meshes(robot, meshes, gq) if meshes is not None else (),
+                            highlight=partner_link(robot, element.action, highlight) if highlight else ""))
     title = f"{group.robot.name}: {group.title}" + (f"; panels show g.q, {caption}" if caption else "")
     return _picture(title, panels, robot, length, meshes)
 
@@ -410,6 +416,21 @@ def _lowest(robot: Robot, meshes: RobotMeshes | None, q: np.ndarray) -> float | 
 def picture_meshes(robot: Robot, geometry: RobotGeometry) -> RobotMeshes:
     """The shapes of ``geometry`` decimated for a picture, each link in its limb's colour."""
     return robot_meshes(robot, geometry, link_colours(robot))
+
+
+def partner_link(robot: Robot, action, link: str) -> str:
+    """The link that ``action`` maps ``link`` onto: at g.q it sits where R puts ``link`` at q.
+
+    Body k (the base, or joint k's links) goes to body phi(k); within a body of several links
+    (merged by fixed joints) the link at the same place in the image body's list.
+    """
+    bodies = [robot.base_links, *(j.links for j in robot.joints)]
+    image = [0, *(1 + int(k) for k in action.joint_map)]
+    for k, links in enumerate(bodies):
+        if link in links:
+            target = bodies[image[k]]
+            return target[links.index(link)] if links.index(link) < len(target) else target[0]
+    raise UsageError(f"no link {link!r} in {robot.name}")
 
 
 def link_colours(robot: Robot) -> dict[str, int]:
@@ -526,27 +547,35 @@ def draw(picture: Picture):
         if panel.ghost is not None:
             _figure(ax, panel.ghost, "ghost", lambda k: "#b8b8b8", zorder=3, lw=1.4)
         if panel.meshes:
-            ax.add_collection3d(_surfaces(panel.meshes, colour))
+            ax.add_collection3d(_surfaces(panel.meshes, colour, panel.highlight))
         else:
             _figure(ax, panel.figure, "robot", colour, zorder=4, lw=2.2)
     return fig
 
 
 BASE_COLOUR = "#8a8a8a"
+FADED_COLOUR = (0.86, 0.86, 0.86)
 _LIGHT = np.array([math.cos(math.radians(ELEVATION)) * math.cos(math.radians(AZIMUTH)),
                    math.cos(math.radians(ELEVATION)) * math.sin(math.radians(AZIMUTH)),
                    math.sin(math.radians(ELEVATION)) + 1.0])  # from the camera, raised
 _LIGHT = _LIGHT / np.linalg.norm(_LIGHT)
 
 
-def _surfaces(meshes: tuple[LinkMesh, ...], colour):
-    """One Poly3DCollection of every link's triangles, each shaded by |n . light| (CAD normals are unreliable)."""
+def _surfaces(meshes: tuple[LinkMesh, ...], colour, highlight: str = ""):
+    """One Poly3DCollection of every link's triangles, each shaded by |n . light| (CAD normals are unreliable).
+
+    With ``highlight``, that link keeps its colour and the others fade to a pale grey.
+    """
     from matplotlib.colors import to_rgb
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     triangles = np.concatenate([m.vertices[m.faces] for m in meshes])
-    base = np.concatenate([np.tile(to_rgb(BASE_COLOUR if m.colour < 0 else colour(m.colour)), (len(m.faces), 1))
-                           for m in meshes])
+    def rgb(m: LinkMesh):
+        if highlight and m.link != highlight:
+            return FADED_COLOUR
+        return to_rgb(BASE_COLOUR if m.colour < 0 else colour(m.colour))
+
+    base = np.concatenate([np.tile(rgb(m), (len(m.faces), 1)) for m in meshes])
     normal = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
     normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-300)
     shade = 0.45 + 0.55 * np.abs(normal @ _LIGHT)
