@@ -64,7 +64,7 @@ def decompose(
     mask: Annotated[float | None, typer.Option("--mask", metavar="FRACTION", min=0.0, show_default=False, help="--plot's share row leaves out instants whose subspace energy sum_k KE_k is below FRACTION of the recording's mean (over the whole recording, whatever the window) [default: 0.01].")] = None,
 ) -> None:
     """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
-    from morphoid.harmonic.decompose import harmonic_analysis
+    from morphoid.harmonic.decompose import harmonic_analysis, small_pages
     from morphoid.harmonic.inputs import decomposition_inputs
     from morphoid.harmonic.plot import check_plot_path, require_matplotlib, write_energy_plot, write_trajectory_plot
     from morphoid.harmonic.series import MASK_FRACTION
@@ -106,8 +106,9 @@ def decompose(
     names = None if joint_order is None else [n.strip() for n in joint_order.split(",") if n.strip()]
     if joint_order is not None and not names:
         raise UsageError(f"--joint-order {joint_order!r}: name the joints of the columns, comma-separated")
-    trajectory = read_trajectory(traj, loaded, keys, required=required, drop_nan=drop_nan, joint_names=names,
-                                 topic=topic, base_topic=base_topic)
+    with small_pages():  # a recording read once: huge pages would only stall its first touch
+        trajectory = read_trajectory(traj, loaded, keys, required=required, drop_nan=drop_nan, joint_names=names,
+                                     topic=topic, base_topic=base_topic)
     if qpos_order == "mujoco":
         trajectory = trajectory_from_mujoco(loaded, trajectory)
     with progress_bar("decomposing", PROGRESS_MIN_SAMPLES, unit="samples") as progress, warnings.catch_warnings():

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import functools
 import warnings
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -103,10 +104,25 @@ class HarmonicAnalysis:
         return "trapezoid over t" if self.t is not None else ("dt * sum" if self.dt is not None else "sum")
 
     def integrate(self, x: np.ndarray) -> np.ndarray:
-        """Time integral over the samples (axis 0): trapezoid over ``t``, ``dt * sum``, or a sum."""
+        """Time integral over the samples (axis 0): trapezoid over ``t``, ``dt * sum``, or a sum.
+
+        The trapezoid rule as weights, ``sum_i w_i x_i`` with ``w_i = (t_{i+1} - t_{i-1}) / 2``
+        (half a step at either end), computed once: np.trapezoid differences ``t`` and builds
+        its products again for every call (0.2 s a call on 1e6 samples).
+        """
         if self.t is not None:
-            return np.trapezoid(x, self.t, axis=0) if len(self.t) > 1 else np.zeros(np.shape(x)[1:])
+            return np.tensordot(self._trapezoid_weights, x, axes=(0, 0))
         return (self.dt if self.dt is not None else 1.0) * np.sum(x, axis=0)
+
+    @functools.cached_property
+    def _trapezoid_weights(self) -> np.ndarray:
+        t = np.asarray(self.t, dtype=float)
+        weights = np.zeros(len(t))
+        if len(t) > 1:
+            steps = np.diff(t)
+            weights[:-1] += 0.5 * steps
+            weights[1:] += 0.5 * steps
+        return weights
 
     def projection(self, name: str, k: int) -> np.ndarray:
         """``P_k x`` in joint coordinates (N, n_js) for ``name`` in q, v, tau, momentum."""
@@ -267,7 +283,7 @@ def _decompose(group, robot, trajectory: Trajectory, basis, descriptions, q_ref,
     v0 = robot.v_js_offset()
     periodic = periodic_joints(robot)
     has_tau = trajectory.tau is not None
-    with _small_pages():
+    with small_pages():
         q_iso, v_iso, p_iso = (np.empty((n, d)) for _ in range(3))
         tau_iso = np.empty((n, d)) if has_tau else None
         ke = np.empty((n, K))
@@ -370,12 +386,15 @@ def _single_threaded_blas():
 
 
 @contextlib.contextmanager
-def _small_pages():
+def small_pages():
     """Allocate without numpy's ``madvise(MADV_HUGEPAGE)`` (a no-op where numpy lacks the switch).
 
-    The outputs are written once, chunk after chunk; where the kernel compacts memory on a
-    huge-page fault (transparent_hugepage/defrag = madvise) the first touch of every 2 MiB stalls,
-    which cost 0.9 s of 3.4 s on 1e6 samples with full state, and huge pages buy a stream nothing.
+    The switch is numpy's, for the whole process, so use it around one step at a time (reading
+    a recording, allocating the outputs). The outputs are written once, chunk after chunk; where
+    the kernel compacts memory on a huge-page fault (transparent_hugepage/defrag = madvise) the
+    first touch of every 2 MiB stalls, which cost 0.9 s of 3.4 s on 1e6 samples with full state,
+    and huge pages buy a stream nothing; reading that recording's 381 MiB NPZ took 1.2-1.6 s
+    with them, 0.5-0.75 s without.
     """
     core = getattr(np, "_core", None) or getattr(np, "core", None)  # numpy 2, numpy 1
     switch = getattr(getattr(core, "multiarray", None), "_set_madvise_hugepage", None)
