@@ -25,11 +25,11 @@ import math
 import numpy as np
 
 TWO_PI = 2 * np.pi
-ZERO_OFFSET = 1e-12  # [rad] or [m]: an offset this small is written as exactly 0
 # Double-precision round-off is ~1e-16 of a value's scale; chains of products (forward kinematics,
 # eigenvalues) grow it to ~1e-14. A computed value below 1e-9 of its scale is taken as that
 # round-off, five orders of magnitude above it and below anything a URDF or MJCF writes on purpose.
 NOISE_RTOL = 1e-9
+ZERO_OFFSET = NOISE_RTOL  # [rad] or [m]: an offset this small is round-off, written as exactly 0
 # Significant digits of a computed measure written to a spec (principal moments, relative
 # differences): enough to see a 1e-4 relative edit; a BLAS kernel moves the 15th or 16th.
 SIGNIFICANT_DIGITS = 6

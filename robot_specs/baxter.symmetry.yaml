@@ -148,8 +148,8 @@ group:
     joint_space:
       perm: [0, 10, 11, 12, 13, 14, 15, 16, 18, 17, 1, 2, 3, 4, 5, 6, 7, 9, 8]
       sign: [-1, -1, 1, -1, 1, -1, 1, -1, -1, -1, -1, 1, -1, 1, -1, 1, -1, -1, -1]
-      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.668788462559513e-11, -1.668796329184844e-11,
-        0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.6687963291845854e-11, -1.6687884625597714e-11]
+      offset: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0]
     status: approximate
     preserves_gravity: true
     feasible_limits: true
@@ -357,4 +357,4 @@ rejected:
   residuals: {}
   diagnosis: []
 artifacts:
-  representations: {file: baxter.symmetry.npz, sha256: 589457f0d6311fb07d0696bbd1cdc3ac76811bfb82879b2f0a75f0e77aa7f3bd}
+  representations: {file: baxter.symmetry.npz, sha256: 960d317e938590b504bdf9504786a6f3de69e8327b6cd268adfbf28bceed07dd}

@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from morphoid._numerics import SUM_DIGITS, denoise, significant
+from morphoid._numerics import SUM_DIGITS, ZERO_OFFSET, denoise, significant
 from morphoid.algebra.finite_group import FiniteGroup, structure_label
 from morphoid.algebra.point_group import describe, schoenflies
 from morphoid.errors import MorphoidError
@@ -285,11 +285,13 @@ def _offsets_in_range(robot: Robot, element: SymmetryElement) -> SymmetryElement
     """The element with each revolute offset the representative (mod 2 pi) that keeps its range.
 
     Composing elements to make their free offsets agree wraps offsets into (-pi, pi]; the action
-    is the same modulo 2 pi, only the stored number changes.
+    is the same modulo 2 pi, only the stored number changes. An offset below ``ZERO_OFFSET`` is
+    the round-off of a fit (baxter's fingers: -1.7e-11 m, its last digits the BLAS kernel's): 0.
     """
     a = element.action
     offset = np.array([fit_offset(robot.joints[int(a.perm[i])], joint, a.sign[i], a.offset[i])
                        for i, joint in enumerate(robot.joints)])
+    offset = np.where(np.abs(offset) < ZERO_OFFSET, 0.0, offset) + 0.0
     if np.array_equal(offset, a.offset):
         return element
     return replace(element, action=JointAction(perm=a.perm, sign=a.sign, offset=offset, free=a.free,
