@@ -76,8 +76,22 @@ def test_number_ranges_read_as_words():
         "at least 1", "at most 2.5", "between 1 and 9", None)
 
 
+def test_out_of_range_numbers_are_refused_in_one_line():
+    result = runner.invoke(app, ["augment", "data.npz", "-s", "spec.yaml", "--chunk", "0"])
+    assert result.exit_code == 2 and "--chunk 0: must be at least 1" in result.output
+
+
 def _click_command(name: str):
     return typer.main.get_command(app).commands[name]
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_help_points_only_at_what_an_installed_user_has(command):
+    # docs/ and tools/ are not in the wheel; the README is (the package description)
+    texts = [p.help or "" for p in _click_command(command).params] + [_click_command(command).help or ""]
+    assert not [t for t in texts if re.search(r"\b(docs|tools)/", t)], command
+    for section in re.findall(r'README[^"]*"([^"]+)"', " ".join(texts)):
+        assert f"## {section}\n" in (Path(__file__).resolve().parents[1] / "README.md").read_text(), section
 
 
 @pytest.mark.parametrize("command", ["augment", "basis", "export", "show"])

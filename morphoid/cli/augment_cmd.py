@@ -13,7 +13,7 @@ from typing import Annotated
 import typer
 
 from morphoid.cli.console import console, progress_bar
-from morphoid.cli.options import Command, elements_option, spec_option
+from morphoid.cli.options import Command, check_range, elements_option, spec_option
 from morphoid.errors import GeometricWarning, GravityWarning, UsageError
 
 PROGRESS_MIN_ROWS = 200_000  # augmented samples below which a bar would only flicker
@@ -25,11 +25,11 @@ def augment(
     field: Annotated[list[str], typer.Option("--field", "-f", metavar="NAME=REP", show_default=False, help="The representation of array NAME, e.g. imu_acc=R3, base_quat=quat, energy=invariant (repeatable). Defaults: q_js=Q_js, v_js=TqQ_js, tau=TqQ_js, base_lin_vel=R3, base_ang_vel=R3_pseudo, feet_pos=legs*R3, contact=legs.")] = [],  # noqa: B006
     elements: elements_option("gravity (the elements that keep gravity), all, or element names, comma-separated or repeated (the identity is always kept, first).  [default: gravity]") = [],  # noqa: B006
     output: Annotated[Path | None, typer.Option("-o", "--output", metavar="FILE", help="The augmented .npz [default: <DATA>.augmented.npz].")] = None,
-    chunk: Annotated[int | None, typer.Option("--chunk", metavar="N", min=1, help="Samples transformed and written per block (bounds memory).")] = None,
+    chunk: Annotated[int | None, typer.Option("--chunk", metavar="N", help="Samples transformed and written per block (bounds memory).  [at least 1]")] = None,
     qpos_order: Annotated[str, typer.Option("--qpos-order", metavar="ORDER", help="pinocchio, or mujoco for data recorded from MuJoCo: every quaternion (quat, ball joints in Q_js) is w x y z.")] = "pinocchio",
     cameras: Annotated[str | None, typer.Option("--cameras", metavar="drop", help="For a LeRobot dataset with camera features: drop them (a joint map cannot mirror pictures).")] = None,
     engine: Annotated[str, typer.Option("--engine", metavar="ENGINE", help="For a folder or glob of recordings: serial (one file at a time) or dask (its bag, on an active distributed client or local processes; pip install \"morphoid[dask]\").")] = "serial",
-    workers: Annotated[int | None, typer.Option("--workers", metavar="N", min=1, help="Local processes for --engine dask without a cluster.")] = None,
+    workers: Annotated[int | None, typer.Option("--workers", metavar="N", help="Local processes for --engine dask without a cluster.  [at least 1]")] = None,
     topic: Annotated[str | None, typer.Option("--topic", metavar="TOPIC", help="For a ROS bag DATA: its sensor_msgs/JointState topic [default: the only one]. Joints are mapped by name.")] = None,
 ) -> None:
     """Augment a dataset with the robot's symmetries: every sample x becomes g.x for each g."""
@@ -43,6 +43,8 @@ def augment(
     from morphoid.symmetry.element_selection import GRAVITY_KEEPING, element_names
     from morphoid.symmetry.group import SymmetryGroup
 
+    check_range(chunk, "--chunk", low=1)
+    check_range(workers, "--workers", low=1)
     if qpos_order not in QPOS_ORDERS:
         raise UsageError(f"--qpos-order {qpos_order}: expected one of {', '.join(QPOS_ORDERS)}")
     if spec is None:

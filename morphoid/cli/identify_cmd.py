@@ -29,7 +29,7 @@ def identify(
     robot: Annotated[str, typer.Argument(metavar="ROBOT", show_default=False, help="A .urdf/.xacro/MJCF file or a bundled robot name (see `morphoid robots`).")],
     output: Annotated[Path | None, typer.Option("-o", "--output", metavar="FILE", help="Spec file to write (and SPEC.npz beside it) [default: <robot>.symmetry.yaml; with --format json: none].")] = None,
     fixed_base: FixedBase = False,
-    tol: Annotated[float | None, typer.Option("--tol", metavar="TOL", help="Relative whole-body dynamics residual under which a symmetry is accepted [default: 7e-2, see docs/tolerance.md].")] = None,
+    tol: Annotated[float | None, typer.Option("--tol", metavar="TOL", help="Relative whole-body dynamics residual under which a symmetry is accepted [default: 7e-2; the evidence: the README (the package description), \"What identification does\", step 6].")] = None,
     kinematic_only: Annotated[bool, typer.Option("--kinematic-only", help="Accept every kinematic symmetry whatever the inertias; residuals are still reported.")] = False,
     ignore_limits: Annotated[bool, typer.Option("--ignore-limits", help="Keep elements that map the joint limits outside their ranges.")] = False,
     keep_gravity: Annotated[bool, typer.Option("--keep-gravity", help="Keep only elements that map gravity onto itself.")] = False,

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from typer.core import TyperArgument, TyperCommand, TyperOption
+from typer.core import TyperArgument, TyperCommand
 
 from morphoid.errors import UsageError
 from morphoid.io.spec import MAX_SAMPLES
@@ -32,7 +32,9 @@ class Command(TyperCommand):
 
     Arguments show their metavar (``SPEC``), not a type (typer adds ``<path>``, ``<list[str]>``),
     and appear in the usage line as click writes them (``check [OPTIONS] ROBOT...``; typer writes
-    ``{ROBOT}...``); number ranges read ``[at least 1]``, not ``[x>=1]``.
+    ``{ROBOT}...``). Number options take no ``min=``/``max=`` (typer's range text, ``[x>=1]``, is
+    drawn by hooks that changed between typer releases): their help ends in :func:`range_text`'s
+    words and :func:`check_range` refuses what is outside.
     """
 
     def __init__(self, *args, **kwargs):
@@ -42,8 +44,6 @@ class Command(TyperCommand):
                 param._usage_display_name = functools.partial(usage_name, param)
                 if param.metavar is not None:
                     param.display_type_rich = _no_type
-            elif isinstance(param, TyperOption):
-                param._get_number_range_help_str = functools.partial(range_text, param.min, param.max)
 
 
 def _no_type(ctx) -> None:
@@ -128,6 +128,14 @@ def check_tol(tol: float | None, option: str = "--tol") -> float | None:
     if tol is not None and not (math.isfinite(tol) and tol > 0):
         raise UsageError(f"{option} {tol}: must be a finite number > 0, e.g. {option} 7e-2")
     return tol
+
+
+def check_range(value: float | None, option: str, low: float | None = None, high: float | None = None):
+    """A number option within ``[low, high]`` (None: unbounded on that side; an unset option passes)."""
+    if value is not None and ((low is not None and value < low) or (high is not None and value > high)):
+        shown = str(value) if len(str(value)) <= 20 else f"{str(value)[:12]}... ({len(str(value))} digits)"
+        raise UsageError(f"{option} {shown}: must be {range_text(low, high)}")
+    return value
 
 
 def check_samples(samples: int, option: str = "--samples") -> int:
