@@ -113,7 +113,8 @@ def test_never_released_spellings_are_gone(command, old):
     assert old not in params
     assert not [p.name for p in _click_command(command).params if getattr(p, "hidden", False)]
     result = runner.invoke(app, [command, "x", old, "y"])
-    assert result.exit_code == 2 and f"No such option: {old}" in result.stderr, result.output
+    # click's wording differs between releases: "No such option: --x" (typer's copy of click) or "No such option '--x'"
+    assert result.exit_code == 2 and re.search(f"No such option(: {old}| '{old}')", result.stderr), result.output
 
 
 def test_readme_names_no_old_spelling():

@@ -14,7 +14,6 @@ The CLI convention, in one place:
 
 from __future__ import annotations
 
-import functools
 import math
 import re
 from pathlib import Path
@@ -40,10 +39,13 @@ class Command(TyperCommand):
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         for param in self.params:
-            if isinstance(param, TyperArgument):
-                param._usage_display_name = functools.partial(usage_name, param)
-                if param.metavar is not None:
-                    param.display_type_rich = _no_type
+            if isinstance(param, TyperArgument) and param.metavar is not None:
+                param.display_type_rich = _no_type  # read by typer >= 0.26 for the help table; earlier ones show the metavar
+
+    def collect_usage_pieces(self, ctx) -> list[str]:
+        """The usage line after the command's name (click's public hook): ``[OPTIONS] ROBOT...``."""
+        pieces = [self.options_metavar] if self.options_metavar else []
+        return pieces + [usage_name(p) for p in self.get_params(ctx) if isinstance(p, TyperArgument)]
 
 
 def _no_type(ctx) -> None:
