@@ -175,55 +175,77 @@ def names_target(m: Mutation, findings) -> bool:
                for f in findings for c in f.causes)
 
 
-def test_mutation_suite(tmp_path, capsys):
-    rng = np.random.default_rng(SEED)
+def mutants() -> tuple[list[str], dict[str, list[tuple[Mutation, bytes]]]]:
+    """Every mutant, drawn in one pass with the seeded generator: robots planned, each URDF text by robot.
+
+    The draws (targets, then directions in order) do not depend on how the checks are split, so each
+    robot's checks can run in their own test (on their own xdist worker) and see the same mutants.
+    """
+    global _MUTANTS
+    if _MUTANTS is None:
+        rng = np.random.default_rng(SEED)
+        planned, by_robot = [], {}
+        for name, _spec, mutations in plan(rng):
+            planned.append(name)
+            text = bundled_robots()[name].path.read_bytes()
+            by_robot[name] = []
+            for m in mutations:
+                root = etree.fromstring(text)
+                mutate(root, m, rng)
+                by_robot[name].append((m, etree.tostring(root)))
+        _MUTANTS = (planned, by_robot)
+    return _MUTANTS
+
+
+_MUTANTS: tuple[list[str], dict[str, list[tuple[Mutation, bytes]]]] | None = None
+
+
+def test_the_suite_covers_every_paired_robot_and_every_kind():
+    planned, by_robot = mutants()
+    mutations = [m for robot in by_robot.values() for m, _ in robot]
+    assert len(mutations) >= 200 and len(planned) >= 20
+    assert {(m.kind, m.level) for m in mutations} == {(k, lv) for k in (*LINK_KINDS, *JOINT_KINDS)
+                                                      for lv in LEVELS} | {(FLIP, None)}
+
+
+@pytest.mark.parametrize("name", sorted(bundled_robots()))
+def test_mutation_suite(name, tmp_path, capsys):
+    """Every mutation of ``name`` at 1% and 0.1% is detected and names its target; every flip too."""
+    mutations = mutants()[1].get(name)
+    if not mutations:
+        pytest.skip(f"{name}: its recorded group is trivial or pairs no bodies with others")
+    spec = SymmetryGroup.load(SPECS / f"{name}.symmetry.yaml")
     start = time.perf_counter()
     tally: dict[tuple[str, float | None], list[int]] = defaultdict(lambda: [0, 0, 0])
     misses = []
-    n_robots = 0
-    for name, spec, mutations in plan(rng):
-        n_robots += 1
-        text = bundled_robots()[name].path.read_bytes()
-        for m in mutations:
-            root = etree.fromstring(text)
-            mutate(root, m, rng)
-            path = tmp_path / f"{name}.urdf"
-            path.write_bytes(etree.tostring(root))
-            result = check_robot(path, spec)
-            named = names_target(m, result.errors)
-            detected = not result.holds
-            row = tally[(m.kind, m.level)]
-            row[0] += 1
-            row[1] += detected
-            row[2] += detected and named
-            if not (detected and named):
-                misses.append((m, detected, "; ".join(f.message for f in result.errors)[:200]))
-    elapsed = time.perf_counter() - start
-
-    def rates(level):
-        rows = [v for (k, lv), v in tally.items() if lv == level]
-        n = sum(r[0] for r in rows)
-        return n, sum(r[1] for r in rows) / n, sum(r[2] for r in rows) / n
-
-    total = sum(v[0] for v in tally.values())
+    for m, text in mutations:
+        path = tmp_path / f"{name}.urdf"
+        path.write_bytes(text)
+        result = check_robot(path, spec)
+        named = names_target(m, result.errors)
+        detected = not result.holds
+        row = tally[(m.kind, m.level)]
+        row[0] += 1
+        row[1] += detected
+        row[2] += detected and named
+        if not (detected and named):
+            misses.append((m, detected, "; ".join(f.message for f in result.errors)[:200]))
     with capsys.disabled():
-        print(f"\nmorphoid check mutation suite: {total} mutations over {n_robots} robots, "
-              f"{elapsed:.1f} s (seed {SEED})")
-        print(f"  {'kind':20s} {'level':>6s} {'n':>4s} {'detected':>9s} {'named':>7s}")
+        print(f"\nmorphoid check mutation suite, {name}: {len(mutations)} mutations, "
+              f"{time.perf_counter() - start:.1f} s (seed {SEED})")
         for (kind, level), (n, det, nam) in sorted(tally.items(), key=lambda kv: (kv[0][0], -(kv[0][1] or 0))):
             size = "flip" if level is None else f"{100 * level:g}%"
-            print(f"  {kind:20s} {size:>6s} {n:4d} {100 * det / n:8.1f}% {100 * nam / n:6.1f}%")
-        for level in (*LEVELS, None):
-            n, det, nam = rates(level)
-            size = "flip" if level is None else f"{100 * level:g}%"
-            print(f"  all at {size:5s}: {n} mutations, detected {100 * det:.1f}%, link named {100 * nam:.1f}%")
+            print(f"  {kind:20s} {size:>6s} {n:4d} detected {det}/{n}, named {nam}/{n}")
         for m, detected, message in misses:
             print(f"  miss ({'detected' if detected else 'not detected'}): {m}: {message}")
-    assert total >= 200
     for level in LEVELS:
-        n, detected, named = rates(level)
-        assert detected >= MIN_DETECTED and named >= MIN_NAMED, (level, [str(m) for m, *_ in misses])
-    assert rates(None)[1:] == (1.0, 1.0)  # a flipped axis always changes the joint map
+        rows = [v for (k, lv), v in tally.items() if lv == level]
+        n = sum(r[0] for r in rows)
+        if n:
+            assert sum(r[1] for r in rows) / n >= MIN_DETECTED and sum(r[2] for r in rows) / n >= MIN_NAMED, (
+                level, [str(m) for m, *_ in misses])
+    flips = tally.get((FLIP, None))
+    assert flips is None or flips[1] == flips[2] == flips[0]  # a flipped axis always changes the joint map
 
 
 @pytest.mark.parametrize("name", ["solo12", "talos"])
