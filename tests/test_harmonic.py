@@ -38,12 +38,12 @@ ROBOTS = ("solo12", "bolt", "anymal", "star3")
 
 
 @pytest.fixture(scope="module")
-def groups(tmp_path_factory, solo12_group):
+def groups(tmp_path_factory, solo12_group, identified):
     path = tmp_path_factory.mktemp("urdf") / "star3.urdf"
     path.write_text(star(3, chiral=0.02))
     out = {"solo12": solo12_group, "star3": morphoid.identify(path)}
     for name in ("bolt", "anymal"):
-        out[name] = morphoid.identify(name)
+        out[name] = identified(name)
     return out
 
 

@@ -102,8 +102,8 @@ def test_legs_contact_states_read_like_the_joint_modes(k4):
     assert legs == list(PAPER_K4.values())
 
 
-def test_biped_legs_in_phase_and_in_anti_phase():
-    group = morphoid.identify("bolt")
+def test_biped_legs_in_phase_and_in_anti_phase(identified):
+    group = identified("bolt")
     summaries = [m.summary for m in describe_modes(group, group.rep("TqQ_js"))]
     assert summaries == ["left and right legs synchronized", "left and right legs in anti-phase"]
 
@@ -130,8 +130,8 @@ def test_four_legged_star_pairs_opposite_legs(tmp_path):
     assert "legs 90 deg out of phase (travelling wave)" in summaries
 
 
-def test_single_chain_modes_name_the_joints():
-    group = morphoid.identify("double_pendulum")
+def test_single_chain_modes_name_the_joints(identified):
+    group = identified("double_pendulum")
     (mode,) = describe_modes(group, group.rep("TqQ_js"))
     assert "joint1" in mode.summary and "joint2" in mode.summary
     assert "sign flipped by s_xz" in mode.detail
@@ -154,16 +154,16 @@ def test_every_committed_spec_has_descriptions(path):
         assert all(m.summary and "\n" not in m.summary for m in modes)
 
 
-def test_quadruped_with_only_the_sagittal_mirror_pairs_left_and_right():
-    group = morphoid.identify("go1")
+def test_quadruped_with_only_the_sagittal_mirror_pairs_left_and_right(identified):
+    group = identified("go1")
     assert group.names == ["e", "s_xz"]
     summaries = [m.summary for m in describe_modes(group, group.rep("TqQ_js"))]
     assert summaries == ["left and right legs synchronized", "left and right legs in anti-phase"]
 
 
-def test_legs_no_symmetry_maps_onto_each_other_move_independently():
+def test_legs_no_symmetry_maps_onto_each_other_move_independently(identified):
     """hyq at tol 5e-2, limits ignored: only the up/down mirror s_xy, which maps every leg onto itself."""
-    group = morphoid.identify("hyq", tol=5e-2, ignore_limits=True)
+    group = identified("hyq", tol=5e-2, ignore_limits=True)
     assert group.names == ["e", "s_xy"]
     summaries = [m.summary for m in describe_modes(group, group.rep("TqQ_js"))]
     assert summaries == ["legs move independently (invariant)",

@@ -48,7 +48,7 @@ _GROUPS: dict[str, morphoid.SymmetryGroup] = {}
 
 
 @pytest.fixture(scope="module")
-def groups(tmp_path_factory, solo12_group):
+def groups(tmp_path_factory, solo12_group, identified):
     """The robots the issue names, identified once per module."""
     if not _GROUPS:
         urdf = tmp_path_factory.mktemp("urdf") / "star3.urdf"
@@ -57,7 +57,7 @@ def groups(tmp_path_factory, solo12_group):
         _GROUPS["solo12_K4"] = restrict(solo12_group, K4)
         _GROUPS["star3_C3"] = morphoid.identify(str(urdf))
         for name in ("bolt", "double_pendulum", "kinova"):
-            _GROUPS[name] = morphoid.identify(name)
+            _GROUPS[name] = identified(name)
     return _GROUPS
 
 

@@ -6,6 +6,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from morphoid.io.spec import to_document
 from morphoid.robot.bundled import bundled_robots
 from morphoid.symmetry.group import SymmetryGroup
 
@@ -18,10 +19,10 @@ _spec.loader.exec_module(tool)
 
 
 @pytest.mark.parametrize("name", sorted(bundled_robots()))
-def test_committed_spec_matches_a_fresh_run(name):
+def test_committed_spec_matches_a_fresh_run(name, identified):
     path = ROOT / "robot_specs" / f"{name}.symmetry.yaml"
     assert path.exists(), f"run: python tools/robot_specs.py (no spec for {name})"
-    problems = tool.drift(yaml.safe_load(path.read_text()), tool.fresh_document(name))
+    problems = tool.drift(yaml.safe_load(path.read_text()), to_document(identified(name)))
     assert not problems, f"{name} drifted ({len(problems)}): {problems[:3]}; regenerate: python tools/robot_specs.py"
 
 
