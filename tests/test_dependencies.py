@@ -81,3 +81,36 @@ def test_the_scan_sees_imports():
     # the oracle itself: modules morphoid certainly imports, at top level and inside functions
     assert {"numpy", "pinocchio", "yaml", "lxml", "xacro", "example_robot_data", "threadpoolctl"} <= PACKAGE_IMPORTS
     assert "yourdfpy" not in PACKAGE_IMPORTS and "trimesh" not in PACKAGE_IMPORTS
+
+
+def _lowest_tool():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("lowest_constraints", ROOT / "tools" / "lowest_constraints.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_lowest_constraints_pin_every_declared_floor(tmp_path):
+    tool = _lowest_tool()
+    out = tmp_path / "lowest.txt"
+    assert tool.main(["-o", str(out)]) == 0
+    pins = dict(line.split("==") for line in out.read_text().splitlines() if not line.startswith("#"))
+    for requirement in [r for r, _ in RUNTIME] + EXTRAS["test"]:
+        floor = re.search(r">=\s*([^,;\s]+)", requirement).group(1)
+        assert pins[_distribution(requirement)] == floor, requirement
+    assert pins["dask"] == "2024.1" and "[" not in out.read_text()  # extras of a requirement are not constraints
+
+
+def test_a_requirement_without_a_floor_is_named(tmp_path, capsys):
+    pyproject = tmp_path / "pyproject.toml"
+    pyproject.write_text('[project]\ndependencies = ["numpy>=2.2", "rich", "typer<1"]\n'
+                         '[project.optional-dependencies]\nplot = ["matplotlib>=3.9"]\n')
+    tool = _lowest_tool()
+    assert tool.main(["--pyproject", str(pyproject)]) == 1
+    assert "for rich; typer<1" in capsys.readouterr().err
+    assert tool.main(["--pyproject", str(pyproject), "--extras", "plot", "-o", str(tmp_path / "c.txt")]) == 1
+    pyproject.write_text('[project]\ndependencies = ["numpy>=2.2,<3", "pin >= 4.0 ; python_version >= \'3.10\'"]\n')
+    assert tool.main(["--pyproject", str(pyproject), "-o", str(tmp_path / "c.txt")]) == 0
+    assert (tmp_path / "c.txt").read_text().splitlines()[1:] == ["numpy==2.2", "pin==4.0"]
