@@ -25,6 +25,7 @@ from morphoid.cli.options import (
     PackageDirs,
     XacroArgs,
     check_format,
+    check_range,
     elements_option,
     format_option,
     robot_options,
@@ -60,8 +61,8 @@ def decompose(
     joint_order: Annotated[str | None, typer.Option("--joint-order", metavar="NAMES", help="The joints of TRAJ's columns in order, comma-separated, mapped onto the robot's by name [default: TRAJ's joint_names array, else pinocchio order].")] = None,
     t0: Annotated[float | None, typer.Option("--t0", metavar="SECONDS", help="Start of the time window analysed (table, JSON, -o and plots): TRAJ's time stamps t, else dt times the sample index; a sample index without either [default: the first sample].")] = None,
     t1: Annotated[float | None, typer.Option("--t1", metavar="SECONDS", help="End of the time window, included [default: the last sample].")] = None,
-    smooth: Annotated[float | None, typer.Option("--smooth", metavar="SECONDS", min=0.0, help="Window of the --plot share row's moving average, in seconds (samples without time stamps); 0 draws the per-sample share [default: 1/200 of the window's span].")] = None,
-    mask: Annotated[float | None, typer.Option("--mask", metavar="FRACTION", min=0.0, show_default=False, help="--plot's share row leaves out instants whose subspace energy sum_k KE_k is below FRACTION of the recording's mean (over the whole recording, whatever the window) [default: 0.01].")] = None,
+    smooth: Annotated[float | None, typer.Option("--smooth", metavar="SECONDS", help="Window of the --plot share row's moving average, in seconds (samples without time stamps); 0 draws the per-sample share [default: 1/200 of the window's span].  [at least 0]")] = None,
+    mask: Annotated[float | None, typer.Option("--mask", metavar="FRACTION", show_default=False, help="--plot's share row leaves out instants whose subspace energy sum_k KE_k is below FRACTION of the recording's mean (over the whole recording, whatever the window) [default: 0.01].  [at least 0]")] = None,
 ) -> None:
     """Project a trajectory on the isotypic subspaces and split its kinetic energy among them."""
     from morphoid.harmonic.decompose import harmonic_analysis, small_pages
@@ -74,6 +75,8 @@ def decompose(
     from morphoid.io.trajectory import TrajectoryKeys, read_trajectory
 
     check_format(fmt)
+    check_range(smooth, "--smooth", low=0)
+    check_range(mask, "--mask", low=0)
     as_json = fmt == "json"
     if output is not None and output.suffix.lower() != ".npz":
         raise UsageError(f"-o {output}: the arrays are written as .npz; use -o OUT.npz")
