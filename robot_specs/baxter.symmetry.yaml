@@ -1,6 +1,6 @@
 schema_version: 1
 generator: morphoid 0.1.0
-document_sha256: 9d91a6c04541c1f8b2c6f5fda68e1a387206e94f7330263d0a3ba421186613f8
+document_sha256: 459081be5c96b1c6482a560efd54fde5e0f982b1d4706a131b478e34b0f8d9c9
 robot:
   name: baxter
   source: example-robot-data:baxter_description/urdf/baxter.urdf

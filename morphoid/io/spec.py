@@ -16,6 +16,7 @@ import stat
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
@@ -458,9 +459,7 @@ def dump_yaml(doc: dict, allow_unicode: bool = True) -> str:
     # or non-ASCII strings at other columns and writes empty keys, and keys of some 123
     # characters and more, as simple keys, so those documents keep the pure-Python emitter.
     base = _C_DUMPER if _C_DUMPER is not None and _writes_alike(doc) else yaml.SafeDumper
-
-    class Dumper(base):
-        pass
+    Dumper: Any = type("Dumper", (base,), {})  # a class of its own: the representers below stay on it
 
     def represent_list(dumper, data):
         flow = all(not isinstance(x, (dict, list)) for x in data) or (
