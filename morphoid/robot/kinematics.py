@@ -72,12 +72,16 @@ def joint_anchors(robot: Robot, p: Pose) -> np.ndarray:
     Anchors are built from lines only, so an isometry R fixing the base origin maps anchors onto
     anchors, and turning a joint about its axis turns every anchor below it with the bodies.
     """
-    anchors = np.empty_like(p.origins)
-    anchors[0] = p.origins[0]
+    # o + a (a . (parent - o)) on Python floats: the same products and sums, in numpy's order
+    # (its 3-vector dot adds left to right), without an array operation per joint
+    origins, axes = p.origins.tolist(), p.axes.tolist()
+    anchors = [origins[0]]
     for k, joint in enumerate(robot.joints):
-        o, a = p.origins[k + 1], p.axes[k + 1]
-        anchors[k + 1] = o + a * (a @ (anchors[joint.parent + 1] - o))
-    return anchors
+        (o0, o1, o2), (a0, a1, a2) = origins[k + 1], axes[k + 1]
+        x0, x1, x2 = anchors[joint.parent + 1]
+        t = a0 * (x0 - o0) + a1 * (x1 - o1) + a2 * (x2 - o2)
+        anchors.append([o0 + a0 * t, o1 + a1 * t, o2 + a2 * t])
+    return np.array(anchors, dtype=float).reshape(p.origins.shape)
 
 
 def length_scale(robot: Robot, neutral_pose: Pose | None = None) -> float:

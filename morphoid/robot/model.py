@@ -13,6 +13,7 @@ joint angle zero), which is also the world frame: the base pose is the identity.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import NamedTuple
 
 import numpy as np
@@ -139,7 +140,15 @@ class Robot:
 
     def children(self, parent: int) -> list[int]:
         """Indices of the joints whose parent is ``parent`` (-1 for the base)."""
-        return [i for i, j in enumerate(self.joints) if j.parent == parent]
+        return list(self._children.get(parent, ()))
+
+    @cached_property
+    def _children(self) -> dict[int, tuple[int, ...]]:
+        """Parent index -> its children's indices, in joint order (the joint-map search asks often)."""
+        out: dict[int, list[int]] = {}
+        for i, j in enumerate(self.joints):
+            out.setdefault(j.parent, []).append(i)
+        return {parent: tuple(kids) for parent, kids in out.items()}
 
     def neutral(self) -> np.ndarray:
         """The full neutral configuration q0 (pinocchio's neutral: identity base, zero angles)."""

@@ -103,15 +103,29 @@ def _line_mismatch(u: np.ndarray, w: np.ndarray) -> float:
     return float(min(euclidean_norm(u - w), euclidean_norm(u + w)))
 
 
+def _line_mismatches(us, ws) -> np.ndarray:
+    """:func:`_line_mismatch` of every direction of ``us`` (rows) against every one of ``ws``, at once.
+
+    numpy's norm along the last axis of 3-vectors adds the squares in the order ``dot`` does, so
+    the entries are the pairwise calls' to the bit (tests/test_assignment.py).
+    """
+    u, w = np.asarray(us, dtype=float)[:, None], np.asarray(ws, dtype=float)[None]
+    return np.minimum(np.linalg.norm(u - w, axis=2), np.linalg.norm(u + w, axis=2))
+
+
 def _joint_cost(mapped, mapped_axes, image, image_axes, labels, L: float) -> float:
     """Optimally paired child-joint anchors (/L) plus the mismatch of their axis lines."""
     cost = 0.0
     for label in set(labels):
         idx = [k for k, lab in enumerate(labels) if lab == label]
+        if len(idx) == 1:  # one child of its kind, paired with itself: the 1 x 1 case below, entry for entry
+            k = idx[0]
+            cost += float(euclidean_norm(mapped[k] - image[k]) / L + _line_mismatch(mapped_axes[k], image_axes[k]))
+            continue
         a = np.array([mapped[k] for k in idx])
         b = np.array([image[k] for k in idx])
         d = np.linalg.norm(a[:, None] - b[None], axis=2) / L
-        d = d + np.array([[_line_mismatch(mapped_axes[r], image_axes[c]) for c in idx] for r in idx])
+        d = d + _line_mismatches([mapped_axes[r] for r in idx], [image_axes[c] for c in idx])
         rows, cols = linear_sum_assignment(d)
         cost += float(d[rows, cols].sum())
     return cost
@@ -122,7 +136,13 @@ def _perp_angle(axis, a, b, floor) -> float | None:
     a_perp, b_perp = a - axis * (a @ axis), b - axis * (b @ axis)
     if min(euclidean_norm(a_perp), euclidean_norm(b_perp)) <= floor:
         return None
-    return float(np.arctan2(axis @ np.cross(a_perp, b_perp), a_perp @ b_perp))
+    return float(np.arctan2(axis @ _cross(a_perp, b_perp), a_perp @ b_perp))
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``numpy.cross`` of two 3-vectors, the same products and differences, without its dispatch."""
+    (a0, a1, a2), (b0, b1, b2) = a.tolist(), b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
 _SIGN_FLIPS = tuple((np.diag(d), float(np.prod(d))) for d in itertools.product((1.0, -1.0), repeat=3))
@@ -363,7 +383,7 @@ def _subtree_cost(robot, R, p0, a0, p_img, a_img, j, i, t, prismatic, L) -> floa
         a = np.array([np.concatenate([R @ a0[k + 1], R @ p0.coms[k + 1]]) for k in src])
         b = np.array([np.concatenate([move(a_img[k + 1]), move(p_img.coms[k + 1])]) for k in img])
         d = np.linalg.norm(a[:, None] - b[None], axis=2) / L
-        d = d + np.array([[_line_mismatch(R @ p0.axes[k + 1], rot @ p_img.axes[m + 1]) for m in img] for k in src])
+        d = d + _line_mismatches([R @ p0.axes[k + 1] for k in src], [rot @ p_img.axes[m + 1] for m in img])
         rows, cols = linear_sum_assignment(d)
         cost += float(d[rows, cols].sum())
     return cost
@@ -424,7 +444,7 @@ def _pair(robot, R, p0, a0, p_img, a_img, sources, images, L):
     mapped = np.array([R @ a0[j + 1] for j in sources])
     targets = np.array([a_img[i + 1] for i in images])
     cost = np.linalg.norm(mapped[:, None] - targets[None], axis=2) / L
-    turn = np.array([[_line_mismatch(R @ p0.axes[j + 1], p_img.axes[i + 1]) for i in images] for j in sources])
+    turn = _line_mismatches([R @ p0.axes[j + 1] for j in sources], [p_img.axes[i + 1] for i in images])
     same_type = np.array([[signatures[j] == signatures[i] for i in images] for j in sources])
     cost_typed = np.where(same_type, cost + turn, 1e6)
     rows, cols = linear_sum_assignment(cost_typed)
