@@ -92,6 +92,10 @@ def main() -> None:
     K = len(basis.subspaces)
     data = trajectory(robot, n, np.random.default_rng(0))
     inertia = JointSpaceInertia(robot)
+    import os
+
+    # decompose runs on every core and the loop on one: on a loaded machine the ratio drops
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"solo12, {group.title}: {K} subspaces of TqQ_js, {n:,} samples; M_js evaluated by the "
           f"{'exact trigonometric form' if inertia.exact_form else 'batched RNEA'}, the base rows by the "
           f"{'trigonometric form' if inertia.base_form else 'batched RNEA'} "
