@@ -176,3 +176,17 @@ def test_cli_window_smoothing_mask_and_trajectory_plot(recording, tmp_path):
     assert trajectory.read_text().lstrip().startswith("<?xml")
     result = CliRunner().invoke(app, ["decompose", str(traj), "-s", str(spec), "--t0", "3", "--t1", "2"])
     assert result.exit_code == 2 and "--t1 2 is before --t0 3" in result.stderr
+
+
+def test_integrals_over_a_window_are_the_trapezoid_rule(recording):
+    """Oracle: np.trapezoid over the stamps, uneven ones included, for the recording and a window."""
+    group, robot, q, v, _ = recording
+    rng = np.random.default_rng(4)
+    t = np.cumsum(rng.uniform(0.5 * DT, 1.5 * DT, N))  # [s] uneven steps
+    analysis = decompose_trajectory(group, robot, q, v, t=t)
+    for part in (analysis, time_window(analysis, t[2000], t[9000])):
+        for x in (part.kinetic_energy, part.kinetic_energy_total):
+            expected = np.trapezoid(x, part.t, axis=0)
+            assert np.allclose(part.integrate(x), expected, rtol=1e-12, atol=0)
+    single = time_window(analysis, t[5], t[5])
+    assert single.samples == 1 and not single.integrate(single.kinetic_energy).any()
