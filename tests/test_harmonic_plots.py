@@ -102,6 +102,7 @@ def test_energy_figure_draws_the_series(recording):
     assert len(layers) == len(analysis.subspaces)  # one stacked layer per subspace
     title = share.get_title(loc="left")
     assert "smoothed over 0.05 s (51 samples)" in title and f"{series.masked} masked" in title
+    assert "below 2% of the recording's mean sum_k KE_k" in " ".join(title.split())
     assert [p.get_width() for p in bars.patches] == pytest.approx(list(series.totals), rel=EXACT)
 
 

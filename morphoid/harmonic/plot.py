@@ -171,7 +171,8 @@ def _share_title(series, timed: bool) -> str:
                  else "per sample, not smoothed")
     masked = 100.0 * series.masked / series.samples if series.samples else 0.0
     return (f"share of each subspace in their kinetic energy sum_k KE_k, {smoothing}; gaps: instants below "
-            f"{series.mask_threshold:.3g} J (of the recording's mean), {series.masked} masked ({masked:.1f}%)")
+            f"{100 * series.mask:.3g}% of the recording's mean sum_k KE_k ({series.mask_threshold:.3g} J), "
+            f"{series.masked} masked ({masked:.1f}%)")
 
 
 def _span(analysis: HarmonicAnalysis, series) -> str:

@@ -39,8 +39,8 @@ class EnergySeries:
     ``energy`` (B, P) [J] bin means; ``totals`` (P + 1,) each part's energy over the window and the
     cross terms' [J s] (``dt`` or ``t``), else summed over samples [J]; ``share`` (B, K), NaN
     where every sample of the bin is masked. ``smooth`` [s or samples] (0: per sample) spans
-    ``smooth_samples`` samples (median over the recording); ``mask_threshold`` [J]; ``masked``
-    counts the masked instants.
+    ``smooth_samples`` samples (median over the recording); ``mask_threshold`` [J], ``mask`` times
+    the recording's energy scale; ``masked`` counts the masked instants.
     """
 
     time: np.ndarray
@@ -54,6 +54,7 @@ class EnergySeries:
     mask_threshold: float
     masked: int
     samples: int
+    mask: float = MASK_FRACTION  # mask_threshold / the recording's energy scale
 
 
 @dataclass(frozen=True, eq=False)
@@ -105,7 +106,7 @@ def energy_series(analysis: HarmonicAnalysis, smooth: float | None = None, mask:
     _, share_binned = _reduce(time, share, bins, np.add, nan_mean=True)
     return EnergySeries(time=centres, time_label=label, labels=tuple(labels), energy=binned, totals=totals,
                         share=share_binned, smooth=smooth, smooth_samples=width, mask_threshold=threshold,
-                        masked=int(len(kept) - kept.sum()), samples=analysis.samples)
+                        masked=int(len(kept) - kept.sum()), samples=analysis.samples, mask=max(float(mask), 0.0))
 
 
 def trajectory_series(analysis: HarmonicAnalysis, bins: int = MAX_BINS) -> TrajectorySeries:
