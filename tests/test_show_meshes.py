@@ -102,7 +102,7 @@ def test_show_draws_meshes_or_says_why_it_draws_sticks(tmp_path):
     spec = _spec(tmp_path, path)
     drawn = runner.invoke(app, ["show", str(spec), "-o", str(tmp_path / "m.png")])
     assert drawn.exit_code == 0, drawn.output
-    assert "drew the visual shapes of 13 links" in drawn.output and "note:" not in drawn.output
+    assert "drew the shapes of 13 links" in drawn.output and "note:" not in drawn.output
     forced = runner.invoke(app, ["show", str(spec), "--sticks", "-o", str(tmp_path / "s.png")])
     assert forced.exit_code == 0 and "drew the" not in forced.output
 
@@ -131,7 +131,7 @@ def test_without_the_geometry_extra_the_other_meshes_are_drawn_and_the_note_says
     robot = load_robot(path)
     geometry, note = drawable_geometry(robot)
     assert geometry is not None and geometry.unread == {f"{leg}_foot" for leg in ("FL", "FR", "HL", "HR")}
-    assert note.startswith("4 links drawn without a mesh") and "pip install 'morphoid[geometry]'" in note
+    assert note.startswith("4 links drawn without their shapes") and "pip install 'morphoid[geometry]'" in note
     assert load_geometry(path).unread == geometry.unread  # what identify --geometry reports too
     shapes.read_mesh.cache_clear()
 
@@ -161,3 +161,17 @@ def test_highlight_names_a_link(quad):
     _, _, robot, group = quad
     with pytest.raises(UsageError, match="no link 'nope' in meshquad; links: base, FL_thigh"):
         scene.symmetry_picture(group, robot, robot.neutral(), highlight="nope")
+
+
+def test_a_link_whose_visual_mesh_is_missing_is_drawn_by_its_collision_shapes(tmp_path):
+    from geometry_factory import mjcf_quadruped
+
+    path = mjcf_quadruped(tmp_path)
+    text = path.read_text().replace('<geom class="visual" type="ellipsoid" size="0.3 0.15 0.06"/>',
+                                    '<geom class="visual" type="mesh" mesh="torso_cad"/>')
+    text = text.replace('<mesh file="foot.obj"/>', '<mesh file="foot.obj"/><mesh file="no_such_torso.stl" name="torso_cad"/>')
+    path.write_text(text)
+    geometry, note = drawable_geometry(load_robot(path))
+    assert [s.kind for s in geometry.shapes["torso"]] == ["box"]  # its collision box
+    assert [s.kind for s in geometry.shapes["FL_thigh"]] == ["cylinder"]  # the others keep their visual shapes
+    assert note.startswith("1 links drawn with their collision shapes") and "no_such_torso.stl" in note

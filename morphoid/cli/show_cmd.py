@@ -83,7 +83,7 @@ def show(
     what = "isotypic subspaces" if modes else "elements"
     console().print(f"wrote {out} ({len(picture.panels)} {what}, {width}x{height} px)")
     if meshes is not None:
-        console().print(f"drew the {meshes.kind} shapes of {len(meshes.links)} links "
+        console().print(f"drew the shapes of {len(meshes.links)} links "
                         f"({meshes.faces} of their {meshes.faces_read} triangles per panel)", highlight=False)
     if note:
         console().print(f"note: {note}", highlight=False)

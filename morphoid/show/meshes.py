@@ -139,24 +139,39 @@ def placed_meshes(robot: Robot, meshes: RobotMeshes, q: np.ndarray) -> tuple[Lin
 
 def drawable_geometry(robot: Robot, *, xacro_args: dict[str, str] | None = None, package_dirs=()
                       ) -> tuple[RobotGeometry | None, str]:
-    """The shapes to draw (visual, a link without any: collision), or None; and a note on what is not drawn.
+    """The shapes to draw, or None; and a note on what is not drawn as it is described.
 
-    None when the description has no shapes or none could be read (missing mesh files, or a
-    format that needs coal: ``pip install 'morphoid[geometry]'``): the picture draws sticks and the
-    note says why. Never raises for the shapes: a picture does not depend on them.
+    Each link's visual shapes; a link without any, or whose visual mesh cannot be read, its
+    collision shapes (the Menagerie's MJCF without its mesh files keeps its collision primitives).
+    None when no link has a shape that can be read (missing mesh files, or a format that needs
+    coal: ``pip install 'morphoid[geometry]'``): the picture draws sticks and the note says why.
+    Never raises for the shapes: a picture does not depend on them.
     """
+    import dataclasses
+
     from morphoid.errors import MorphoidError
     from morphoid.geometry.load import load_geometry
 
+    where = {"xacro_args": xacro_args, "package_dirs": package_dirs}
     try:
-        geometry = load_geometry(robot.source, kind="visual", xacro_args=xacro_args, package_dirs=package_dirs)
+        geometry = load_geometry(robot.source, kind="visual", **where)
     except (MorphoidError, OSError, ValueError) as e:
         return None, f"sticks drawn: the shapes of {robot.name} cannot be read ({e})"
     missing = "; ".join(geometry.missing[:2]) + (f" (+{len(geometry.missing) - 2} more)"
                                                  if len(geometry.missing) > 2 else "")
+    substituted: list[str] = []
+    if geometry.unread:
+        collision = load_geometry(robot.source, kind="collision", **where)
+        substituted = sorted(link for link in geometry.unread
+                             if collision.shapes.get(link) and link not in collision.unread)
+        shapes = {**geometry.shapes, **{link: collision.shapes[link] for link in substituted}}
+        geometry = dataclasses.replace(geometry, shapes=shapes, unread=geometry.unread - set(substituted))
     if not geometry.links:
         why = f"no mesh could be read: {missing}" if geometry.missing else "its description has no shapes"
         return None, f"sticks drawn: {why}"
+    notes = []
+    if substituted:
+        notes.append(f"{len(substituted)} links drawn with their collision shapes")
     if geometry.unread:
-        return geometry, f"{len(geometry.unread)} links drawn without a mesh that could not be read: {missing}"
-    return geometry, ""
+        notes.append(f"{len(geometry.unread)} links drawn without their shapes")
+    return geometry, (f"{' and '.join(notes)}: a visual mesh could not be read ({missing})" if notes else "")
