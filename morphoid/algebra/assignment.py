@@ -100,6 +100,7 @@ def _small(cost: list[list[float]], n: int, m: int) -> list[int]:
                 # numpy.argmin: the first NaN, else the first smallest
                 if delta is None or (delta == delta and (c != c or c < delta)):
                     j1, delta = j, c
+            assert delta is not None  # m >= 1 columns: the loop above set it
             for j in range(m + 1):
                 if used[j]:
                     u[match[j]] += delta
