@@ -37,7 +37,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from morphoid.errors import FieldError, GeometricWarning, GravityWarning, UnknownRepresentation
+from morphoid.errors import (
+    DataError,
+    FieldError,
+    GeometricWarning,
+    GravityWarning,
+    MorphoidError,
+    UnknownRepresentation,
+)
 from morphoid.io.atomic import atomic_open
 from morphoid.io.mujoco_state import QPOS_ORDERS, mujoco_quaternions
 from morphoid.reps.fields import field_representation
@@ -607,4 +614,10 @@ def augment_recordings(sources: Iterable[Path], spec: str | Path, folder: str | 
 
 
 def _augment_pair(pair, spec, fields, elements, options):
-    return augment_one(pair[0], spec, pair[1], fields, elements, **options)
+    """One recording of a batch; its refusal names it (the files before it stay written, each whole)."""
+    try:
+        return augment_one(pair[0], spec, pair[1], fields, elements, **options)
+    except MorphoidError as e:
+        if str(e).startswith(str(pair[0])):
+            raise
+        raise DataError(f"{pair[0]}: {e}") from e

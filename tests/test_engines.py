@@ -77,3 +77,36 @@ def test_batch_refusals_and_the_command(tmp_path):
     assert pattern.exit_code == 2 and "-o FOLDER" in pattern.output
     single = CliRunner().invoke(app, ["augment", str(folder / "run0.npz"), "-s", str(SOLO), "--engine", "dask"])
     assert single.exit_code == 2 and "folder or glob" in single.output
+
+
+def test_a_batch_output_folder_may_end_with_a_slash(tmp_path):
+    # README: morphoid augment "logs/**/*.bag" -s SPEC -o out/ ; the slash names the folder it means
+    import subprocess
+    import sys
+
+    folder = _folder(tmp_path, 2)
+    run = subprocess.run([sys.executable, "-m", "morphoid", "augment", str(folder / "run*.npz"), "-s", str(SOLO),
+                          "-o", f"{tmp_path / 'out'}/"], capture_output=True, text=True, cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["run0.augmented.npz", "run1.augmented.npz"]
+    single = subprocess.run([sys.executable, "-m", "morphoid", "augment", str(folder / "run0.npz"), "-s", str(SOLO),
+                             "-o", f"{tmp_path / 'one'}/"], capture_output=True, text=True, cwd=tmp_path)
+    assert single.returncode == 2 and "names a folder" in single.stderr
+
+
+def test_a_refused_recording_of_a_batch_is_named(tmp_path):
+    folder = _folder(tmp_path, 2)
+    np.savez(folder / "run9.npz", q_js=np.zeros((5, 3)))  # three joints: not Solo12's
+    result = CliRunner().invoke(app, ["augment", str(folder), "-s", str(SOLO)])
+    assert result.exit_code == 2
+    assert f"{folder / 'run9.npz'}: " in result.output and "Traceback" not in result.output
+
+
+def test_a_missing_recording_or_package_folder_is_one_line(tmp_path):
+    missing = CliRunner().invoke(app, ["augment", str(tmp_path / "towel_dataset"), "-s", str(SOLO),
+                                       "--cameras", "drop"])
+    assert missing.exit_code == 2 and "no such file or folder" in missing.output
+    package = CliRunner().invoke(app, ["identify", "solo12", "--package-dir", str(tmp_path / "nope"),
+                                       "-o", str(tmp_path / "s.yaml")])
+    assert package.exit_code == 2 and "--package-dir" in package.output and "no such folder" in package.output
+    assert not (tmp_path / "s.yaml").exists()

@@ -53,6 +53,9 @@ def augment(
     from morphoid.io.lerobot import is_dataset
     from morphoid.io.rosbag import is_bag
 
+    if not data.exists() and not _is_batch(data):
+        raise UsageError(f"{data}: no such file or folder; name a recording (.npz, .csv, a ROS bag or a LeRobot "
+                         "dataset), a folder of them or a quoted glob")
     if _is_batch(data):
         return _augment_batch(data, spec, selection, output, field, engine, workers, chunk=chunk,
                               qpos_order=qpos_order, topic=topic, cameras=cameras)

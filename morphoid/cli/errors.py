@@ -71,7 +71,13 @@ def exit_code(invoke: Callable[[], object], argv: list[str]) -> int:
 
 
 def refuse_folder_outputs(argv: list[str]) -> None:
-    """Refuse ``-o DIR/``: click turns it into Path("DIR"), a file, before any check sees the slash."""
+    """Refuse ``-o DIR/``: click turns it into Path("DIR"), a file, before any check sees the slash.
+
+    ``augment FOLDER`` or ``augment "GLOB"`` writes one file per recording into the folder ``-o``
+    names, so there the slash is what it means.
+    """
+    if _augments_many(argv):
+        return
     for k, arg in enumerate(argv):
         option, _, value = arg.partition("=")
         if option in OUTPUT_OPTIONS and not value and k + 1 < len(argv):
@@ -81,6 +87,14 @@ def refuse_folder_outputs(argv: list[str]) -> None:
         if value.endswith(("/", os.sep)):
             raise UsageError(f"{option} {value}: names a folder; name a file in it, e.g. {option} "
                              f"{value}out.yaml")
+
+
+def _augments_many(argv: list[str]) -> bool:
+    """``augment`` whose recording (its first positional argument) is a folder or a glob."""
+    if not argv or argv[0] != "augment":
+        return False
+    data = next((a for a in argv[1:] if not a.startswith("-")), None)
+    return data is not None and (any(c in data for c in "*?[") or os.path.isdir(data))
 
 
 def usage_message(error: Exception) -> str:

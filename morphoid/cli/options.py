@@ -121,6 +121,10 @@ def robot_options(xacro_arg: list[str], package_dir: list[Path], fixed_base: boo
 
     Without ``--fixed-base`` the base is left to the description (None), not forced floating.
     """
+    missing = [d for d in package_dir if not d.is_dir()]
+    if missing:
+        raise UsageError(f"--package-dir {missing[0]}: no such folder; name the folder that holds the "
+                         "description's packages (a ROS workspace's src)")
     return {"xacro_args": xacro_args(xacro_arg), "package_dirs": list(package_dir),
             "fixed_base": True if fixed_base else None}
 
