@@ -651,3 +651,11 @@ def test_every_format_is_a_library_call_the_cli_writes_unchanged(tmp_path):
     assert "BROKEN solo" in render("text", [result]) and "\x1b[" not in render("text", [result])
     with pytest.raises(UsageError, match="formats: text, json, github, sarif, junit"):
         render("xml", [result])
+
+
+def test_an_unreadable_description_is_named_once_in_the_text_report(tmp_path):
+    broken = tmp_path / "robot.urdf"
+    broken.write_text("<robot name='r'><link name='a'></robot>")
+    result = CliRunner().invoke(app, ["check", str(broken), "--min-order", "2"])
+    line = next(x for x in result.output.splitlines() if x.startswith("ERROR "))
+    assert line.count(str(broken)) == 1, line

@@ -96,7 +96,8 @@ def render_text(console: Console, results: list[CheckResult], errors: list[Input
             line.append(f": {f.message}")
             console.print(line)
     for robot, message in errors:
-        console.print(Text.assemble(("ERROR ", "bold red"), f"{robot}: {message}"))
+        said = message if message.startswith(f"{robot}: ") else f"{robot}: {message}"  # the file once
+        console.print(Text.assemble(("ERROR ", "bold red"), said))
     console.print(Text(summary_line(results, errors), style="bold"))
 
 
