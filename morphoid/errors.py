@@ -78,6 +78,18 @@ class UsageError(MorphoidError):
     """Command-line options that contradict each other or name unknown things."""
 
 
+class MissingSpec(UsageError):
+    """A description with no spec where pairing by name puts it; ``refusal`` is why identify cannot record one.
+
+    ``robot`` and ``spec`` are the description and the spec path it pairs with; ``refusal`` is the
+    error loading the description raised (None: it loads, and the message says how to record its spec).
+    """
+
+    def __init__(self, message: str, robot: str, spec, refusal: MorphoidError | None = None):
+        self.robot, self.spec, self.refusal = robot, spec, refusal
+        super().__init__(message)
+
+
 class OutputError(MorphoidError):
     """An output path that morphoid refuses to write (a folder, a device, a FIFO, /proc, ...)."""
 
