@@ -103,6 +103,19 @@ def plan_checks(robots: Sequence[str], spec: str | Path | None = None, specs: st
     Raises UsageError for contradictory options or a glob that matches nothing, and what loading
     the one spec raises.
     """
+    _refuse_contradictions(spec, specs, expect_group, min_order)
+    spec = Path(spec) if spec is not None else None
+    morphosymm, expected = _one_spec(spec, expect_group, min_order, fixed_base)
+    described = expand_robots(robots)
+    pairs = tuple((d, Path(specs) / f"{spec_name(d)}{SPEC_SUFFIX}" if specs is not None else spec)
+                  for d in described)
+    return CheckPlan(pairs, specs is not None, expected, morphosymm, expect_group, min_order, tol,
+                     True if fixed_base else None, dict(xacro_args or {}), tuple(Path(d) for d in package_dirs),
+                     geometry, recheck)
+
+
+def _refuse_contradictions(spec, specs, expect_group: str | None, min_order: int | None) -> None:
+    """One spec or a folder of them, and something to check against, before any work."""
     if spec is not None and specs is not None:
         raise UsageError("spec and specs are alternatives: give one spec for every robot, "
                          "or a folder to pair them by name")
@@ -111,7 +124,11 @@ def plan_checks(robots: Sequence[str], spec: str | Path | None = None, specs: st
     if specs is not None and not Path(specs).is_dir():
         raise UsageError(f"specs={str(specs)!r}: not a folder")
     expected_structure(expect_group)  # a name that names no group: refused before any work
-    spec = Path(spec) if spec is not None else None
+
+
+def _one_spec(spec: Path | None, expect_group: str | None, min_order: int | None,
+              fixed_base: bool | None) -> tuple[dict | None, SymmetryGroup | None]:
+    """The one spec's MorphoSymm document, or its group (each None when it is not that, or absent)."""
     morphosymm = morphosymm_document(spec)
     if morphosymm is not None and (expect_group is not None or min_order is not None):
         raise UsageError("a MorphoSymm config as the spec checks its own group_label; "
@@ -121,12 +138,7 @@ def plan_checks(robots: Sequence[str], spec: str | Path | None = None, specs: st
     expected = SymmetryGroup.load(spec) if spec is not None and morphosymm is None else None
     if expected is not None:
         _refuse_floating(expected, fixed_base)
-    described = expand_robots(robots)
-    pairs = tuple((d, Path(specs) / f"{spec_name(d)}{SPEC_SUFFIX}" if specs is not None else spec)
-                  for d in described)
-    return CheckPlan(pairs, specs is not None, expected, morphosymm, expect_group, min_order, tol,
-                     True if fixed_base else None, dict(xacro_args or {}), tuple(Path(d) for d in package_dirs),
-                     geometry, recheck)
+    return morphosymm, expected
 
 
 def run_checks(plan: CheckPlan, progress: Callable[[int, int], None] | None = None,
