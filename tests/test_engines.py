@@ -110,3 +110,13 @@ def test_a_missing_recording_or_package_folder_is_one_line(tmp_path):
                                        "-o", str(tmp_path / "s.yaml")])
     assert package.exit_code == 2 and "--package-dir" in package.output and "no such folder" in package.output
     assert not (tmp_path / "s.yaml").exists()
+
+
+def test_a_folder_of_subfolders_says_to_quote_a_recursive_glob(tmp_path):
+    folder = _folder(tmp_path, 1)
+    nested = tmp_path / "logs" / "day1"
+    nested.mkdir(parents=True)
+    (folder / "run0.npz").rename(nested / "run0.npz")
+    with pytest.raises(DataError, match=r"in subfolders: quote a recursive glob, e.g. '.*logs/\*\*/\*\.npz'"):
+        recordings(tmp_path / "logs")
+    assert recordings(str(tmp_path / "logs" / "**" / "*.npz")) == [nested / "run0.npz"]

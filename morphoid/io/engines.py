@@ -11,6 +11,7 @@ whichever engine ran them.
 from __future__ import annotations
 
 import glob
+import itertools
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -47,8 +48,10 @@ def recordings(source: str | Path) -> list[Path]:
     else:
         raise DataError(f"{path}: no such file or folder")
     if not items:
-        raise DataError(f"{where} matching no recording (.npz, .csv, ROS bags, LeRobot datasets); "
-                        "check the path")
+        deeper = path.is_dir() and any(is_recording(p) for p in itertools.islice(path.rglob("*"), 10_000))
+        hint = (f"its recordings are in subfolders: quote a recursive glob, e.g. '{path}/**/*.npz'" if deeper
+                else "check the path")
+        raise DataError(f"{where} matching no recording (.npz, .csv, ROS bags, LeRobot datasets); {hint}")
     if len(items) > MAX_FILES:
         raise DataError(f"{where} matching {len(items)} recordings, more than {MAX_FILES}; split the batch")
     return items
