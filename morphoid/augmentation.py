@@ -617,7 +617,6 @@ def _augment_pair(pair, spec, fields, elements, options):
     """One recording of a batch; its refusal names it (the files before it stay written, each whole)."""
     try:
         return augment_one(pair[0], spec, pair[1], fields, elements, **options)
-    except MorphoidError as e:
-        if str(e).startswith(str(pair[0])):
-            raise
-        raise DataError(f"{pair[0]}: {e}") from e
+    except MorphoidError as e:  # always a DataError: one argument, so it crosses a Dask worker's pickling whole
+        said = str(e)
+        raise DataError(said if said.startswith(f"{pair[0]}: ") else f"{pair[0]}: {said}") from e

@@ -22,7 +22,7 @@ from morphoid._version import GENERATOR
 from morphoid.check.gate import check_robot
 from morphoid.cli.app import app
 from morphoid.io.spec import document_sha256, to_document
-from morphoid.symmetry.group import SymmetryGroup
+from morphoid.symmetry.group import UNVERIFIED, SymmetryGroup
 from morphoid.symmetry.identify import identify
 
 SPECS = Path(__file__).resolve().parents[1] / "robot_specs"
@@ -77,10 +77,28 @@ def test_an_edited_spec_is_checked_in_full_and_the_edit_found(biped_pair):
     pair, values = next((k, v) for k, v in element["link_residuals"].items() if any(v))
     element["link_residuals"][pair] = [0.0] * len(values)
     spec_path.write_text(yaml.safe_dump(doc, sort_keys=False))
-    assert SymmetryGroup.load(spec_path).written_by == ""
+    assert SymmetryGroup.load(spec_path).written_by == UNVERIFIED
     result = check_robot(path, spec_path)
     assert not result.recorded and not result.holds
     assert {f.rule.name for f in result.errors} == {"asymmetry-increased"}
+
+
+@pytest.mark.parametrize("edit", ["drop the digest", "a key JSON cannot write", "load and save"])
+def test_an_edited_spec_never_passes_on_its_record(biped_pair, edit):
+    """No digest, a digest that cannot be computed, or a library re-save of an edited spec: re-identified."""
+    path, spec_path = biped_pair
+    doc = yaml.safe_load(spec_path.read_text())
+    doc["identification"]["tol"] = 1e-6  # an edit that a full check finds (every element breaks it)
+    edited = spec_path.parent / "edited.symmetry.yaml"  # beside the NPZ its artifacts name
+    if edit == "drop the digest":
+        del doc["document_sha256"]
+    elif edit == "a key JSON cannot write":
+        doc["group"]["elements"][0]["residuals"][1] = 0.0
+    edited.write_text(yaml.safe_dump(doc, sort_keys=False))
+    if edit == "load and save":
+        SymmetryGroup.load(edited).save(edited)
+    assert SymmetryGroup.load(edited).written_by == UNVERIFIED
+    assert not check_robot(path, edited).recorded
 
 
 def test_the_document_digest_leaves_out_itself_and_the_npz_entry(biped_pair):

@@ -120,3 +120,15 @@ def test_a_folder_of_subfolders_says_to_quote_a_recursive_glob(tmp_path):
     with pytest.raises(DataError, match=r"in subfolders: quote a recursive glob, e.g. '.*logs/\*\*/\*\.npz'"):
         recordings(tmp_path / "logs")
     assert recordings(str(tmp_path / "logs" / "**" / "*.npz")) == [nested / "run0.npz"]
+
+
+def test_a_batch_output_folder_may_end_with_a_slash_whatever_the_order_of_options(tmp_path):
+    import subprocess
+    import sys
+
+    folder = _folder(tmp_path, 1)
+    run = subprocess.run([sys.executable, "-m", "morphoid", "augment", "-s", str(SOLO), "-o", f"{tmp_path / 'outb'}/",
+                          str(folder / "run*.npz")], capture_output=True, text=True, cwd=tmp_path,
+                         env={**__import__("os").environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1])})
+    assert run.returncode == 0, run.stderr
+    assert [p.name for p in (tmp_path / "outb").iterdir()] == ["run0.augmented.npz"]

@@ -181,7 +181,7 @@ def test_header_names_spec_elements_and_layout(tmp_path):
     for name in ("s_yz: reflection through the yz-plane", "48:235 height_scan grid 11x17", module.SOURCE["spec_sha256"]):
         assert name in summary
     top_imports = [n for n in ast.parse(text).body if isinstance(n, (ast.Import, ast.ImportFrom))]
-    assert [alias.name for n in top_imports for alias in n.names] == ["numpy"]  # no torch at module level
+    assert [alias.name for n in top_imports for alias in n.names] == ["weakref", "numpy"]  # no torch at module level
 
 
 def test_module_runs_with_torch_absent(tmp_path, monkeypatch):
@@ -450,7 +450,8 @@ def test_groups_mapping_critic_fallback_and_env_checks(tmp_path):
     # An env collected after its check leaves its id to the next object: a new env at that id is
     # checked anew (the entry of a dead env at the same id does not pass it).
     half = Env()
-    module._CHECKED[id(half)] = (FlatEnv(), *module._CHECKED[next(iter(module._CHECKED))][1:])
+    stale = FlatEnv()
+    module._CHECKED[id(half)] = (lambda: stale, *module._CHECKED[next(iter(module._CHECKED))][1:])
     with pytest.raises(ValueError, match=r"missing: \['RF_HAA'"):
         module.compute_symmetric_states(half, obs=x)
 
@@ -892,3 +893,38 @@ def test_the_generated_module_maps_a_clock_as_the_library(tmp_path):
     maps = build_maps(SymmetryGroup.load(SPECS / "anymal.symmetry.yaml"), parse_layout(_clock_layout(GAITS["trot"])))
     assert list(module.ELEMENTS) == maps.elements
     np.testing.assert_allclose(got.reshape(-1, 6), maps.observations["policy"].apply(x), atol=1e-12)
+
+
+def test_clock_phases_are_read_modulo_a_period_and_never_overflow(tmp_path):
+    # 1.7e308 - (-1.7e308) overflows to inf, and inf % 1 is NaN: read modulo one period, no NaN
+    # reaches the module; an int of 400 digits is a phase like any other, inf is refused.
+    huge = {"LF_HAA": 1.7e308, "RH_HAA": 0, "RF_HAA": -1.7e308, "LH_HAA": 0.5}
+    result, out = export(tmp_path, SPECS / "anymal.symmetry.yaml", _clock_layout(huge))
+    if result.exit_code == 0:
+        module = load_module(out)
+        assert np.isfinite(blocks(module, np.array([[0.0, 1.0, 0, 0, 0, 0]]))).all()
+    else:
+        assert result.exit_code == 2 and "Traceback" not in result.output
+    many = {"LF_HAA": 10**400, "RH_HAA": 0, "RF_HAA": 0.5, "LH_HAA": 0.5}
+    assert parse_layout(_clock_layout(many)).groups["policy"][0].phases[0] == ("LF_HAA", 0.0)
+    result, out = export(tmp_path, SPECS / "anymal.symmetry.yaml", _clock_layout({**many, "LF_HAA": float("inf")}))
+    assert result.exit_code == 2 and "finite number of periods" in result.output
+
+
+def test_a_checked_env_is_still_collected(tmp_path):
+    import gc
+    import weakref
+
+    module = exported(tmp_path, SPECS / "anymal.symmetry.yaml", ISSUE_LAYOUT)
+
+    class Env:
+        scene = {"robot": type("R", (), {"joint_names": list(module.JOINT_ORDER)})()}
+
+    env = Env()
+    x = np.zeros((2, module.compute_symmetric_states(None, obs=np.zeros((1, 235)))[0].shape[1]))
+    module.compute_symmetric_states(env, obs=x)
+    assert id(env) in module._CHECKED
+    alive = weakref.ref(env)
+    del env
+    gc.collect()
+    assert alive() is None  # the module's record of the check does not keep the env

@@ -235,3 +235,21 @@ def test_a_document_libyaml_writes_otherwise_keeps_the_python_emitter():
     assert not spec_io._writes_alike({"a": ["caf\u00e9"]}) and not spec_io._writes_alike({"line\nbreak": 1})
     assert not spec_io._writes_alike(["tab\there"]) and not spec_io._writes_alike({"": 1})
     assert spec_io._writes_alike({"k" * 100: 1}) and not spec_io._writes_alike({"k" * 101: 1})
+
+
+def test_a_spec_with_number_and_word_keys_in_one_mapping_is_one_error(tmp_path):
+    # the schema's errors are sorted by where they are: a path of ints and strs must not crash the sort
+    import shutil
+
+    import yaml
+
+    from morphoid.errors import SpecError
+    from morphoid.symmetry.group import SymmetryGroup
+
+    source = Path(__file__).resolve().parents[1] / "robot_specs" / "solo12.symmetry.yaml"
+    shutil.copy(source.with_suffix(".npz"), tmp_path / "solo12.symmetry.npz")
+    doc = yaml.safe_load(source.read_text())
+    doc["group"]["elements"][0]["residuals"].update({1: "bad", "zz": "bad"})
+    (tmp_path / "solo12.symmetry.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
+    with pytest.raises(SpecError):
+        SymmetryGroup.load(tmp_path / "solo12.symmetry.yaml")

@@ -8,6 +8,7 @@ the console script, ``python -m morphoid``, ``app()`` and typer's ``CliRunner`` 
 
 from __future__ import annotations
 
+import glob
 import os
 import sys
 from collections.abc import Callable
@@ -90,11 +91,15 @@ def refuse_folder_outputs(argv: list[str]) -> None:
 
 
 def _augments_many(argv: list[str]) -> bool:
-    """``augment`` whose recording (its first positional argument) is a folder or a glob."""
+    """``augment`` given a folder or a glob, wherever it stands among the options.
+
+    The other arguments augment takes are files, names and numbers.
+    """
     if not argv or argv[0] != "augment":
         return False
-    data = next((a for a in argv[1:] if not a.startswith("-")), None)
-    return data is not None and (any(c in data for c in "*?[") or os.path.isdir(data))
+    outputs = {argv[k + 1] for k, a in enumerate(argv[:-1]) if a in OUTPUT_OPTIONS}
+    return any(glob.has_magic(a) or os.path.isdir(a) for a in argv[1:]
+               if not a.startswith("-") and a not in outputs)
 
 
 def usage_message(error: Exception) -> str:

@@ -38,6 +38,7 @@ from morphoid.io.compiled_schema import compile_schema
 from morphoid.robot.model import JointInfo
 from morphoid.symmetry.action import joint_space_affine
 from morphoid.symmetry.group import (
+    UNVERIFIED,
     BodyClass,
     BranchType,
     ContinuousSymmetry,
@@ -80,7 +81,7 @@ def validate(document: dict, where: str) -> None:
     import jsonschema
 
     validator = jsonschema.Draft202012Validator(schema())
-    errors = sorted(validator.iter_errors(document), key=lambda e: list(e.absolute_path))
+    errors = sorted(validator.iter_errors(document), key=lambda e: [str(p) for p in e.absolute_path])
     if errors:
         error = errors[0]
         at = "/".join(str(p) for p in error.absolute_path) or "(top level)"
@@ -222,9 +223,10 @@ def to_document(group: SymmetryGroup) -> dict:
     }
     if group.artifacts:
         doc["artifacts"] = {k: dict(v) for k, v in group.artifacts.items()}
-    digest = document_sha256(doc)
     head = {"schema_version": doc.pop("schema_version"), "generator": doc.pop("generator")}
-    return {**head, "document_sha256": digest, **doc}
+    if group.written_by not in ("", GENERATOR):  # loaded from an edited or older spec: saving it vouches for nothing
+        return {**head, **doc}
+    return {**head, "document_sha256": document_sha256({**head, **doc}), **doc}
 
 
 def document_sha256(doc: dict) -> str:
@@ -411,8 +413,14 @@ def from_document(doc: dict, where: str = "<spec>") -> SymmetryGroup:
         continuous=_continuous_from(doc.get("continuous_symmetry")),
         ignore_limits=ident.get("ignore_limits", False), keep_gravity=ident.get("keep_gravity", False),
         artifacts={k: dict(v) for k, v in doc.get("artifacts", {}).items()},
-        written_by=doc["generator"] if doc.get("document_sha256") == _content_digest(doc) else "",
+        written_by=doc["generator"] if _unedited(doc) else UNVERIFIED,
     )
+
+
+def _unedited(doc: dict) -> bool:
+    """The document carries the digest morphoid wrote for exactly this content (no digest: no)."""
+    recorded = doc.get("document_sha256")
+    return isinstance(recorded, str) and recorded == _content_digest(doc)
 
 
 def _content_digest(doc: dict) -> str | None:

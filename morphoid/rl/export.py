@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -445,7 +446,8 @@ class _Builder:
                 return None
             shifts = [(offset[k] - offset[carried[k]]) % 1.0 for k in range(len(carried))]
             shift = shifts[0]
-            if any(min(abs(t - shift), 1.0 - abs(t - shift)) > CLOCK_TOL for t in shifts):
+            if not all(math.isfinite(t) for t in shifts) or any(
+                    min(abs(t - shift), 1.0 - abs(t - shift)) > CLOCK_TOL for t in shifts):
                 pairs = ", ".join(f"{legs.instance_names[k]} ({offset[k]:g}) onto {legs.instance_names[carried[k]]} "
                                   f"({offset[carried[k]]:g})" for k in range(len(carried)))
                 self.problems.append(f"{term.where}: {element.name} does not keep the gait of phases: it carries "

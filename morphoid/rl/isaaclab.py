@@ -106,6 +106,8 @@ def isaaclab_module(maps: RLMaps) -> str:
         "                                    data_augmentation_func=compute_symmetric_states)",
         '"""',
         "",
+        "import weakref",
+        "",
         "import numpy as np",
         "",
         '__all__ = ["compute_symmetric_states", "describe"]',
@@ -286,9 +288,17 @@ def _runs(columns):
 
 _LAYOUT_GROUPS = {name: _GroupMap(name, table) for name, table in _MAPS.items()}
 _LAYOUT_ACTIONS = None if _ACTIONS is None else _GroupMap("actions", _ACTIONS)
-# id(env) -> (env, groups, actions), the maps in that simulator's order. The env itself is kept:
-# an id is reused once its object is collected, and a new env must be checked anew.
+# id(env) -> (a reference to env, groups, actions), the maps in that simulator's order. The
+# reference tells a new env at a collected env's id (CPython reuses ids) from the checked one; it is
+# weak where the env allows it, so a checked env is still collected.
 _CHECKED = {}
+
+
+def _reference(env):
+    try:
+        return weakref.ref(env)
+    except TypeError:  # an object without weak references (__slots__): kept alive instead
+        return lambda: env
 _UNMIRRORED = set()
 
 
@@ -354,7 +364,7 @@ def _check_env(env):
     The simulator may order the joints (and a group's terms) differently from the layout: the maps
     are then rewritten for its order. Joints or terms the layout does not have cannot be mirrored.
     """
-    if env is None or (id(env) in _CHECKED and _CHECKED[id(env)][0] is env):
+    if env is None or (id(env) in _CHECKED and _CHECKED[id(env)][0]() is env):
         return
     base = getattr(env, "unwrapped", env)
     try:
@@ -389,7 +399,8 @@ def _check_env(env):
     actions = _LAYOUT_ACTIONS
     if actions is not None and joint_names is not None:
         actions = actions.reordered(_layout_columns(None, None, joint_names))
-    _CHECKED[id(env)] = (env, groups, actions)  # only once it passed: a failed check fails again on the next call
+    # only once it passed: a failed check fails again on the next call
+    _CHECKED[id(env)] = (_reference(env), groups, actions)
 
 
 def describe():

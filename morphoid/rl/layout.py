@@ -307,10 +307,10 @@ def _clock(item: dict, rep: str, where: str, joint_order, problems: list[str]):
     for joint, value in raw.items():
         if not isinstance(joint, str) or joint not in joint_order:
             problems.append(f"{where}: phases names {str(joint)[:60]!r}, which is not in joint_order")
-        elif not _is_number(value) or not math.isfinite(float(min(max(value, -1e300), 1e300))):
+        elif not _is_number(value) or not (isinstance(value, int) or math.isfinite(value)):
             problems.append(f"{where}: the phase of {joint} must be a finite number of periods")
-        else:
-            phases.append((joint, float(value)))
+        else:  # a phase is defined modulo one period; reduced exactly (an int of any size too)
+            phases.append((joint, float(value % 1) if isinstance(value, int) else math.fmod(value, 1.0) % 1.0))
     return tuple(phases), encoding
 
 

@@ -32,12 +32,15 @@ if TYPE_CHECKING:
     from morphoid.algebra.finite_group import FiniteGroup, Irrep
     from morphoid.robot.model import JointInfo, Robot
 
-__all__ = ["GRAVITY", "BodyClass", "BranchType", "ContinuousSymmetry", "Discrepancy", "JointAction",
+__all__ = ["GRAVITY", "UNVERIFIED", "BodyClass", "BranchType", "ContinuousSymmetry", "Discrepancy", "JointAction",
            "Rejection", "RobotInfo", "Rung", "SymmetryElement", "SymmetryGroup", "Verification",
            "preserves_gravity", "provide"]
 
 GRAVITY = np.array([0.0, 0.0, -9.81])  # [m/s^2] in the base frame: the vector, not the selection keyword
 DIAGNOSIS_RESIDUAL = "parameters"  # the one residual key that is not an acceptance test
+
+
+UNVERIFIED = "unverified"  # SymmetryGroup.written_by of a spec whose content its digest does not vouch for
 
 
 def preserves_gravity(R: np.ndarray) -> bool:
@@ -292,7 +295,8 @@ class SymmetryGroup:
     keep_gravity: bool = False
     continuous: ContinuousSymmetry | None = None  # SO(2) of a fixed base turning about its first joint
     # the morphoid that wrote the spec this group was loaded from, when the spec's document_sha256
-    # still matches its content (not edited since); "" for a fresh group, an older or edited spec
+    # still matches its content (not edited since); "" for a fresh group; UNVERIFIED for a spec
+    # without a matching digest (edited, or older): saving such a group writes no digest
     written_by: str = ""
 
     @property
