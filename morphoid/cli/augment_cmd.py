@@ -6,6 +6,7 @@ a terminal a progress bar follows the blocks written.
 
 from __future__ import annotations
 
+import contextlib
 import warnings
 from pathlib import Path
 from typing import Annotated
@@ -76,9 +77,7 @@ def augment(
     fields = parse_fields(field)
     arrays = load_arrays(data)
     try:
-        with progress_bar("augmenting", PROGRESS_MIN_ROWS) as progress, warnings.catch_warnings():
-            warnings.simplefilter("ignore", GravityWarning)  # printed below, after the table
-            warnings.simplefilter("ignore", GeometricWarning)  # likewise
+        with progress_bar("augmenting", PROGRESS_MIN_ROWS) as progress, _printed_below(GravityWarning):
             plan = write_augmented(out_path, arrays, group, fields, selection, chunk=chunk,
                                     qpos_order=qpos_order, progress=progress)
     except FieldError as e:  # name the dataset: the problems are about its arrays
@@ -122,9 +121,7 @@ def _augment_bag(data: Path, spec: Path, selection, output: Path | None, topic: 
     if output.resolve() == data.resolve():
         raise UsageError(f"-o {output}: is the input bag; name another output")
     group = SymmetryGroup.load(spec)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", GravityWarning)  # printed below, in the words of every command
-        warnings.simplefilter("ignore", GeometricWarning)  # likewise
+    with _printed_below(GravityWarning):
         plan, states = augment_bag(data, group, output, topic, selection)
     names = [plan.element_names[g] for g in plan.elements]
     out = console()
@@ -152,9 +149,7 @@ def _augment_dataset(data: Path, spec: Path, selection, output: Path | None, fie
     if output.resolve() == data.resolve():
         raise UsageError(f"-o {output}: is the input dataset; name another output")
     group = SymmetryGroup.load(spec)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", GravityWarning)  # printed below, in the words of every command
-        warnings.simplefilter("ignore", GeometricWarning)  # likewise
+    with _printed_below(GravityWarning):
         dataset, chosen = augment_dataset(data, group, output, selection, invariant=list(fields), cameras=cameras)
     names = [group.names[g] for g in chosen]
     out = console()
@@ -162,6 +157,15 @@ def _augment_dataset(data: Path, spec: Path, selection, output: Path | None, fie
               f"{dataset.version}) x {len(names)} elements ({', '.join(names)}), features mapped by joint name")
     print_gravity_notes(out, group, names, defaulted=element_names(selection) == [GRAVITY_KEEPING])
     out.print(f"wrote {output}: {len(dataset.episodes) * len(names)} episodes, statistics recomputed")
+
+
+@contextlib.contextmanager
+def _printed_below(*kinds: type[Warning]):
+    """Silence the library's GeometricWarning (and ``kinds``): the command prints them in its own words."""
+    with warnings.catch_warnings():
+        for kind in (GeometricWarning, *kinds):
+            warnings.simplefilter("ignore", kind)
+        yield
 
 
 def _is_batch(data: Path) -> bool:
@@ -195,8 +199,7 @@ def _augment_batch(data: Path, spec: Path, selection, output: Path | None, field
         raise UsageError(f"-o {folder}: is a file; a batch is written into a folder")
     if any(folder.resolve() == s.resolve() for s in sources):
         raise UsageError(f"-o {folder}: is one of the inputs; name another folder")
-    with progress_bar("augmenting files", 2) as progress, warnings.catch_warnings():
-        warnings.simplefilter("ignore", GeometricWarning)  # printed below, once for every file
+    with progress_bar("augmenting files", 2) as progress, _printed_below():  # once for every file
         results = augment_recordings(sources, spec, folder, parse_fields(field), selection, engine, workers,
                                      progress=progress if engine == "serial" else None, **options)
     out = console()

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from morphoid.geometry.shapes import RobotGeometry, Shape, mesh_error, read_mesh
+from morphoid.geometry.shapes import RobotGeometry, Shape, mesh_shape
 from morphoid.robot.mjcf import MjcfDescription, read_mjcf
 from morphoid.robot.mjcf_expand import floats, orientation
 
@@ -123,12 +123,7 @@ def _mesh(body: str, geom: dict[str, str], rotation: np.ndarray, translation: np
     if file is None:
         missing.setdefault(asset.get("file", name), "not found (beside the model, under compiler meshdir or assetdir)")
         return None
-    try:
-        vertices, triangles = read_mesh(str(file), scale)
-    except ValueError as e:
-        missing.setdefault(str(file), mesh_error(e))
-        return None
-    return Shape(body, "mesh", rotation, translation, (), vertices, triangles, str(file))
+    return mesh_shape(body, rotation, translation, file, scale, missing)
 
 
 def _mesh_file(file: str, description: MjcfDescription) -> Path | None:

@@ -139,12 +139,17 @@ def _shape(link: str, element, path: Path, package_dirs: tuple, missing: dict[st
     if file is None:
         missing.setdefault(uri, "not found (pass its package folder with package_dirs)")
         return None
+    return mesh_shape(link, rotation, xyz, file, scale, missing)
+
+
+def mesh_shape(owner: str, rotation, translation, file, scale, missing: dict[str, str]) -> Shape | None:
+    """The mesh ``file`` read as a Shape of ``owner``; None, and why in ``missing``, if it cannot be read."""
     try:
         vertices, triangles = read_mesh(str(file), scale)
     except ValueError as e:
         missing.setdefault(str(file), mesh_error(e))
         return None
-    return Shape(link, "mesh", rotation, xyz, (), vertices, triangles, str(file))
+    return Shape(owner, "mesh", rotation, translation, (), vertices, triangles, str(file))
 
 
 def mesh_error(error: Exception) -> str:
