@@ -195,3 +195,25 @@ def ball_legged(legs: int = 2, *, tilted: bool = True, loops: str = "") -> str:
             '  <worldbody>\n    <body name="pelvis" pos="0 0 1">\n      <freejoint/>\n'
             '      <inertial pos="0 0 0" mass="5" diaginertia="0.1 0.08 0.05"/>\n'
             + "\n".join(bodies) + f"\n    </body>\n  </worldbody>\n{equality}</mujoco>\n")
+
+
+def assert_refused_in_one_line(tmp_path, text: str, expected: str) -> None:
+    """``text`` as an MJCF file: load_robot refuses it in one line naming the file and ``expected``;
+    identify exits 2 with that line (no traceback, no internal error) and writes nothing."""
+    import pytest
+    from typer.testing import CliRunner
+
+    from morphoid.cli.app import app
+    from morphoid.errors import DescriptionError
+    from morphoid.robot.load import load_robot
+
+    path = tmp_path / "robot.xml"
+    path.write_text(text)
+    with pytest.raises(DescriptionError) as raised:
+        load_robot(path)
+    message = str(raised.value)
+    assert message.startswith(f"{path}: ") and expected in message and "\n" not in message
+    result = CliRunner().invoke(app, ["identify", str(path), "-o", str(tmp_path / "out.yaml")])
+    assert result.exit_code == 2 and "Traceback" not in result.output
+    assert "internal error" not in result.output
+    assert not (tmp_path / "out.yaml").exists()

@@ -271,16 +271,7 @@ INVALID = {
 
 @pytest.mark.parametrize("case", sorted(INVALID))
 def test_invalid_mjcf_is_one_line_naming_file_and_element(tmp_path, case):
-    text, expected = INVALID[case]
-    path = tmp_path / "robot.xml"
-    path.write_text(text)
-    with pytest.raises(DescriptionError) as raised:
-        load_robot(path)
-    message = str(raised.value)
-    assert message.startswith(f"{path}: ") and expected in message and "\n" not in message
-    result = runner.invoke(app, ["identify", str(path), "-o", str(tmp_path / "out.yaml")])
-    assert result.exit_code == 2 and "Traceback" not in result.output
-    assert not (tmp_path / "out.yaml").exists()
+    mjcf_factory.assert_refused_in_one_line(tmp_path, *INVALID[case])
 
 
 def test_unsupported_features_are_their_own_class(tmp_path):

@@ -7,10 +7,9 @@ morphoid used to read as something else: a default class, degrees, an internal e
 from __future__ import annotations
 
 import pytest
+from mjcf_factory import assert_refused_in_one_line
 from typer.testing import CliRunner
 
-from morphoid.cli.app import app
-from morphoid.errors import DescriptionError
 from morphoid.robot.load import load_robot
 
 runner = CliRunner()
@@ -82,17 +81,7 @@ CASES = {
 
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_bad_mjcf_numbers_are_one_line_exit_2(tmp_path, case):
-    text, expected = CASES[case]
-    path = tmp_path / "robot.xml"
-    path.write_text(text)
-    with pytest.raises(DescriptionError) as raised:
-        load_robot(path)
-    message = str(raised.value)
-    assert message.startswith(f"{path}: ") and expected in message and "\n" not in message
-    result = runner.invoke(app, ["identify", str(path), "-o", str(tmp_path / "out.yaml")])
-    assert result.exit_code == 2 and "Traceback" not in result.output
-    assert "internal error" not in result.output
-    assert not (tmp_path / "out.yaml").exists()
+    assert_refused_in_one_line(tmp_path, *CASES[case])
 
 
 def test_radian_and_degree_read_every_angle_alike(tmp_path):
